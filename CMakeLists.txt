@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.20)
+project(armkin VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARMKIN_SANITIZE "Build with AddressSanitizer and UBSan, halting on the first error" OFF)
+option(ARMKIN_BUILD_TESTS "Build the test suite" ON)
+option(ARMKIN_BUILD_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+
+if(ARMKIN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(MuJoCo REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(orocos_kdl QUIET)
+
+set(ARMKIN_WARNINGS -Wall -Wextra -Wpedantic)
+
+# --- the library: core arithmetic (no MuJoCo), the MuJoCo bridge, the experiments -------------
+add_library(armkin_core
+  src/core/chain.cpp
+  src/core/fk.cpp
+  src/core/jacobian.cpp
+  src/core/random.cpp
+  src/core/stats.cpp
+)
+target_include_directories(armkin_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(armkin_core PUBLIC Eigen3::Eigen Threads::Threads)
+target_compile_options(armkin_core PRIVATE ${ARMKIN_WARNINGS})
+set_target_properties(armkin_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+
+add_library(armkin_mujoco
+  src/mujoco/model.cpp
+)
+target_link_libraries(armkin_mujoco PUBLIC armkin_core PRIVATE MuJoCo::MuJoCo)
+target_compile_options(armkin_mujoco PRIVATE ${ARMKIN_WARNINGS})
+target_compile_definitions(armkin_mujoco PRIVATE
+  ARMKIN_SOURCE_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
+
+add_library(armkin_experiments
+  src/experiments/fk_diff.cpp
+)
+target_link_libraries(armkin_experiments PUBLIC armkin_core armkin_mujoco)
+target_compile_options(armkin_experiments PRIVATE ${ARMKIN_WARNINGS})
+set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSITION_INDEPENDENT_CODE ON)
+
+# --- the command-line tool -------------------------------------------------------------------
+add_executable(armkin
+  apps/armkin/main.cpp
+  apps/armkin/cli.cpp
+  apps/armkin/cmd_fk.cpp
+)
+target_link_libraries(armkin PRIVATE armkin_experiments fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_options(armkin PRIVATE ${ARMKIN_WARNINGS})
+set_target_properties(armkin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# --- install and export ----------------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(TARGETS armkin_core armkin_mujoco armkin_experiments EXPORT armkinTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS armkin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/armkin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/models
+  FILES_MATCHING PATTERN "*.xml" PATTERN "*.md")
+install(EXPORT armkinTargets NAMESPACE armkin:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
+configure_package_config_file(cmake/armkinConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/armkinConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES cmake/FindMuJoCo.cmake ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/armkinConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
+
+if(ARMKIN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,138 @@
+// fk-diff and break: armkin's FK against mj_kinematics, and the same FK broken on purpose.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "armkin/error.hpp"
+#include "armkin/experiments/fk_diff.hpp"
+#include "cli.hpp"
+#include "report.hpp"
+
+namespace armkin::cli {
+
+nlohmann::json to_json(const experiments::FkDiffResult& r) {
+  nlohmann::json j{{"command", "fk-diff"},
+                   {"model", r.model},
+                   {"end_frame", r.end_frame},
+                   {"joints", r.joints},
+                   {"poses", r.poses},
+                   {"seed", r.seed},
+                   {"worst_position_m", r.worst_position_m},
+                   {"worst_position_pose", r.worst_position_pose},
+                   {"worst_rotation", r.worst_rotation},
+                   {"worst_rotation_pose", r.worst_rotation_pose},
+                   {"mujoco_version", r.mujoco_version}};
+  return j;
+}
+
+void print_table(const experiments::FkDiffResult& r, bool per_body) {
+  fmt::print("fk-diff: armkin FK against mj_kinematics (MuJoCo {})\n", r.mujoco_version);
+  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame,
+             fmt::join(r.joints, ", "));
+  fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
+  fmt::print("  worst position gap  {} m   (pose {})\n", sci(r.worst_position_m), r.worst_position_pose);
+  fmt::print("  worst rotation gap  {}     (pose {}, largest |R entry| difference)\n", sci(r.worst_rotation),
+             r.worst_rotation_pose);
+  if (per_body) {
+    fmt::print("\n  frame by frame at pose {}:\n  {:<24} {:>12} {:>12}\n", r.worst_position_pose, "frame",
+               "position m", "rotation");
+    for (const auto& f : r.per_body) fmt::print("  {:<24} {:>12} {:>12}\n", f.body, sci(f.position_m), sci(f.rotation));
+  }
+}
+
+nlohmann::json to_json(const experiments::BreakResult& r) {
+  nlohmann::json j{{"command", "break"},
+                   {"model", r.model},
+                   {"offsets", r.offsets},
+                   {"swap", {r.swap.i, r.swap.j}},
+                   {"swap_names", {r.swap.name_i, r.swap.name_j}},
+                   {"poses", r.poses},
+                   {"seed", r.seed},
+                   {"median_m", r.swap.median_m},
+                   {"worst_m", r.swap.worst_m}};
+  if (!r.pairs.empty()) {
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const auto& p : r.pairs)
+      pairs.push_back({{"swap", {p.i, p.j}}, {"names", {p.name_i, p.name_j}}, {"median_m", p.median_m}, {"worst_m", p.worst_m}});
+    j["pairs"] = pairs;
+  }
+  return j;
+}
+
+void print_table(const experiments::BreakResult& r) {
+  fmt::print("break: swap two fixed offsets and measure how far the tip moves\n");
+  fmt::print("  offsets    ");
+  for (size_t i = 0; i < r.offsets.size(); ++i) fmt::print("{}{} {}", i ? ", " : "", i, r.offsets[i]);
+  fmt::print("\n  poses      {} (seed {})\n", r.poses, r.seed);
+  fmt::print("  swap {},{} ({} <-> {}): median {} m, worst {} m\n", r.swap.i, r.swap.j, r.swap.name_i,
+             r.swap.name_j, fmt::format("{:.3f}", r.swap.median_m), fmt::format("{:.3f}", r.swap.worst_m));
+  if (!r.pairs.empty()) {
+    fmt::print("\n  {:<6} {:<32} {:>10} {:>10}\n", "swap", "offsets", "median m", "worst m");
+    for (const auto& p : r.pairs)
+      fmt::print("  {:<6} {:<32} {:>10.4f} {:>10.4f}\n", fmt::format("{},{}", p.i, p.j),
+                 p.name_i + " <-> " + p.name_j, p.median_m, p.worst_m);
+  }
+}
+
+void add_fk_commands(Registry& reg) {
+  {
+    auto* sub = reg.app->add_subcommand("fk-diff", "armkin's FK against mj_kinematics over random poses");
+    auto cfg = std::make_shared<experiments::FkDiffConfig>();
+    auto chain = std::make_shared<ChainOptions>();
+    auto per_body = std::make_shared<bool>(false);
+    auto json = std::make_shared<bool>(false);
+    add_chain_options(sub, *chain);
+    sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
+    add_seed_option(sub, cfg->seed);
+    sub->add_flag("--per-body", *per_body, "frame-by-frame table for the worst pose");
+    sub->add_flag("--json", *json, "print one JSON object");
+    reg.on_run(sub, [=] {
+      cfg->chain = chain->spec();
+      cfg->model = chain->model;
+      const auto r = experiments::run_fk_diff(*cfg);
+      if (*json) {
+        auto j = to_json(r);
+        if (*per_body) {
+          for (const auto& f : r.per_body)
+            j["per_body"].push_back({{"frame", f.body}, {"position_m", f.position_m}, {"rotation", f.rotation}});
+        }
+        print_json(j);
+      } else {
+        print_table(r, *per_body);
+      }
+      return 0;
+    });
+  }
+  {
+    auto* sub = reg.app->add_subcommand("break", "swap two chain offsets and measure the tip disagreement");
+    auto cfg = std::make_shared<experiments::BreakConfig>();
+    auto chain = std::make_shared<ChainOptions>();
+    auto swap = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
+    add_chain_options(sub, *chain);
+    sub->add_option("--swap", *swap, "two offset indices I,J (default: upper_arm,lower_arm)");
+    sub->add_flag("--all-pairs", cfg->all_pairs, "a table over every pair of offsets");
+    sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
+    add_seed_option(sub, cfg->seed);
+    sub->add_flag("--json", *json, "print one JSON object");
+    reg.on_run(sub, [=] {
+      cfg->chain = chain->spec();
+      cfg->model = chain->model;
+      if (!swap->empty()) {
+        const auto v = parse_numbers(*swap, "--swap", 2);
+        for (double x : v)
+          if (x != std::floor(x) || std::abs(x) > 1e6)
+            throw InputError("--swap takes two whole offset indices, got " + *swap);
+        cfg->swap = std::array<int, 2>{static_cast<int>(v[0]), static_cast<int>(v[1])};
+      }
+      const auto r = experiments::run_break(*cfg);
+      if (*json)
+        print_json(to_json(r));
+      else
+        print_table(r);
+      return 0;
+    });
+  }
+}
+
+}  // namespace armkin::cli

@@ -1,0 +1,39 @@
+// armkin: the command-line front end. Parses arguments, runs one experiment, prints a table or
+// (with --json) one JSON object. Bad input: one line on stderr and exit code 2.
+#include <algorithm>
+#include <iostream>
+
+#include "armkin/error.hpp"
+#include "cli.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"armkin: kinematics of a MuJoCo arm, verified against MuJoCo"};
+  app.require_subcommand(1);
+  std::function<int()> action;
+  armkin::cli::Registry reg{&app, &action};
+  armkin::cli::add_fk_commands(reg);
+  try {
+    // An unknown first word is a mistyped command: name the valid ones.
+    if (argc > 1 && argv[1][0] != '-') {
+      std::vector<std::string> names;
+      for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+      if (std::find(names.begin(), names.end(), argv[1]) == names.end())
+        throw armkin::InputError(std::string("unknown command '") + argv[1] + "'; commands: " + armkin::join_names(names));
+    }
+    app.parse(argc, argv);
+    return action ? action() : 0;
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::string msg = e.what();
+    for (char& c : msg)
+      if (c == '\n') c = ' ';
+    std::cerr << "armkin: error: " << msg << "\n";
+    return 2;
+  } catch (const armkin::InputError& e) {
+    std::cerr << "armkin: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "armkin: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

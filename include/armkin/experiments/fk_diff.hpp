@@ -1,0 +1,69 @@
+// Experiment 1: armkin's FK against mj_kinematics, and the same FK broken on purpose.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+
+namespace armkin::experiments {
+
+struct FkDiffConfig {
+  std::string model;  // empty: the embedded SO-101
+  ChainSpec chain;
+  int poses = 2000;
+  uint64_t seed = 1;
+};
+
+struct FrameGap {
+  std::string body;
+  double position_m = 0;  // |p_WB(armkin) - data.xpos|, Euclidean, m
+  double rotation = 0;    // max |R_WB(armkin) - data.xmat| over entries
+};
+
+struct FkDiffResult {
+  std::string model, end_frame, mujoco_version;
+  std::vector<std::string> joints;
+  int poses = 0;
+  uint64_t seed = 0;
+  double worst_position_m = 0;   // max over poses of |p_WE(armkin) - site_xpos|, m
+  int worst_position_pose = -1;  // index of the pose that gave it
+  double worst_rotation = 0;     // max over poses of the largest |R entry| gap
+  int worst_rotation_pose = -1;
+  std::vector<double> worst_q;       // the coordinates of the worst-position pose
+  std::vector<FrameGap> per_body;    // for the worst-position pose, chain order, the end frame last
+};
+
+FkDiffResult run_fk_diff(const FkDiffConfig& config);
+
+struct BreakConfig {
+  std::string model;
+  ChainSpec chain;
+  std::optional<std::array<int, 2>> swap;  // none: upper_arm with lower_arm if present
+  bool all_pairs = false;
+  int poses = 2000;
+  uint64_t seed = 1;
+};
+
+struct SwapResult {
+  int i = 0, j = 0;
+  std::string name_i, name_j;
+  double median_m = 0;  // median over poses of |p_WE(broken) - p_WE(intact)|
+  double worst_m = 0;
+};
+
+struct BreakResult {
+  std::string model;
+  std::vector<std::string> offsets;  // chain order, the end frame last
+  int poses = 0;
+  uint64_t seed = 0;
+  SwapResult swap;                // the requested (or default) swap
+  std::vector<SwapResult> pairs;  // with all_pairs: every i < j
+};
+
+BreakResult run_break(const BreakConfig& config);
+
+}  // namespace armkin::experiments

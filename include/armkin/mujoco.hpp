@@ -1,0 +1,76 @@
+// armkin's bridge to a compiled MuJoCo model: loading, chain extraction and the reference
+// oracle. This header does not include <mujoco/mujoco.h>; the MuJoCo types are only declared.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/spatial.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace armkin::mj {
+
+struct ModelDeleter {
+  void operator()(mjModel_* m) const;
+};
+struct DataDeleter {
+  void operator()(mjData_* d) const;
+};
+using ModelPtr = std::unique_ptr<mjModel_, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData_, DataDeleter>;
+
+// The MuJoCo library's version, e.g. "2.2.2".
+std::string version();
+
+// The embedded SO-101 scene (models/so101/scene.xml), looked up next to the installed
+// executable first, then in the source tree it was built from. Throws InputError if neither
+// exists.
+std::string default_model_path();
+
+// Compiles an MJCF file. Throws InputError with MuJoCo's message when the file is missing or
+// MuJoCo rejects it.
+ModelPtr load_model(const std::string& path);
+DataPtr make_data(const mjModel_* m);
+
+// Copies out of a compiled model the arrays a chain is built from.
+KinematicArrays kinematic_arrays(const mjModel_* m);
+
+// Reference results from MuJoCo for one chain: data.qpos is qpos0 except at the chain's joints.
+struct ReferencePose {
+  Vec3 p_WE{};                  // site_xpos (or xpos for a body end frame)
+  Mat3 R_WE{};                  // site_xmat (or xmat)
+  std::vector<Vec3> p_WB;       // (chain bodies) data.xpos
+  std::vector<Mat3> R_WB;       // (chain bodies) data.xmat
+  std::vector<double> jacp;     // (3 x dof) mj_jacSite / mj_jacBody, chain columns only
+  std::vector<double> jacr;     // (3 x dof)
+};
+
+// Runs mj_kinematics for the chain coordinates q and fills the pose fields. With jacobians, it
+// also runs mj_comPos (mj_jacSite needs cdof and subtree_com) and fills jacp and jacr.
+void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* q,
+               bool jacobians, ReferencePose& out);
+
+// Number of warnings MuJoCo has recorded in d since it was made or reset, and a one-line
+// description of the first kind that fired ("" when none).
+int warning_count(const mjData_* d, std::string* first = nullptr);
+
+}  // namespace armkin::mj
+
+namespace armkin::mj {
+
+// A compiled model with its chain, extracted once; the common input of every experiment.
+struct Arm {
+  std::string model_path;
+  ModelPtr model;
+  KinematicArrays arrays;
+  Chain chain;
+};
+
+// Loads model_path (empty: the embedded SO-101) and extracts the chain for spec.
+Arm load_arm(const std::string& model_path, const ChainSpec& spec);
+
+}  // namespace armkin::mj

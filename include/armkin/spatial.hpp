@@ -1,0 +1,168 @@
+// armkin's own spatial arithmetic: vectors, quaternions (w, x, y, z), row-major 3x3 matrices.
+//
+// Every function is templated on the scalar so that the same code runs on double and on
+// std::complex<double> (complex-step derivatives). The double versions reproduce MuJoCo's
+// engine_util_spatial / engine_util_blas step for step, because bit-level agreement with
+// mj_kinematics is the goal; the special cases (zero vector, null quaternion, zero angle) are
+// kept for the same reason.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <complex>
+
+namespace armkin {
+
+template <class T> using Vec3T = std::array<T, 3>;
+template <class T> using QuatT = std::array<T, 4>;  // (w, x, y, z), as in MuJoCo
+template <class T> using Mat3T = std::array<T, 9>;  // row-major, as MuJoCo's xmat
+
+using Vec3 = Vec3T<double>;
+using Quat = QuatT<double>;
+using Mat3 = Mat3T<double>;
+
+// Real part of a scalar: branch decisions use it, so that a complex perturbation never changes
+// which branch the double computation takes.
+inline double real_part(double x) { return x; }
+inline double real_part(const std::complex<double>& x) { return x.real(); }
+
+// Exact comparison of the whole value: a complex angle (0 + i h) is not zero, so complex-step
+// derivatives survive the "zero angle" shortcut.
+inline bool is_exactly(double x, double v) { return x == v; }
+inline bool is_exactly(const std::complex<double>& x, double v) {
+  return x.real() == v && x.imag() == 0.0;
+}
+
+template <class T, class U>
+inline Vec3T<T> to_scalar(const Vec3T<U>& v) {
+  return {T(v[0]), T(v[1]), T(v[2])};
+}
+template <class T, class U>
+inline QuatT<T> to_scalar(const QuatT<U>& q) {
+  return {T(q[0]), T(q[1]), T(q[2]), T(q[3])};
+}
+
+inline constexpr Quat kIdentityQuat{1.0, 0.0, 0.0, 0.0};
+
+template <class T>
+inline bool is_null_quat(const QuatT<T>& q) {
+  return is_exactly(q[0], 1.0) && is_exactly(q[1], 0.0) && is_exactly(q[2], 0.0) &&
+         is_exactly(q[3], 0.0);
+}
+
+// res = mat * vec (mju_rotVecMat).
+template <class T, class V>
+inline Vec3T<T> rotate(const Mat3T<T>& m, const Vec3T<V>& v) {
+  return {m[0] * v[0] + m[1] * v[1] + m[2] * v[2],  //
+          m[3] * v[0] + m[4] * v[1] + m[5] * v[2],  //
+          m[6] * v[0] + m[7] * v[1] + m[8] * v[2]};
+}
+
+// res = mat' * vec (mju_rotVecMatT).
+template <class T, class V>
+inline Vec3T<T> rotate_transposed(const Mat3T<T>& m, const Vec3T<V>& v) {
+  return {m[0] * v[0] + m[3] * v[1] + m[6] * v[2],  //
+          m[1] * v[0] + m[4] * v[1] + m[7] * v[2],  //
+          m[2] * v[0] + m[5] * v[1] + m[8] * v[2]};
+}
+
+// Rotation matrix of a unit quaternion (mju_quat2Mat); the null quaternion gives the exact
+// identity.
+template <class T>
+inline Mat3T<T> quat_to_matrix(const QuatT<T>& q) {
+  if (is_null_quat(q)) {
+    return {T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1)};
+  }
+  const T q00 = q[0] * q[0], q01 = q[0] * q[1], q02 = q[0] * q[2], q03 = q[0] * q[3];
+  const T q11 = q[1] * q[1], q12 = q[1] * q[2], q13 = q[1] * q[3];
+  const T q22 = q[2] * q[2], q23 = q[2] * q[3], q33 = q[3] * q[3];
+  Mat3T<T> r;
+  r[0] = q00 + q11 - q22 - q33;
+  r[4] = q00 - q11 + q22 - q33;
+  r[8] = q00 - q11 - q22 + q33;
+  r[1] = T(2) * (q12 - q03);
+  r[2] = T(2) * (q13 + q02);
+  r[3] = T(2) * (q12 + q03);
+  r[5] = T(2) * (q23 - q01);
+  r[6] = T(2) * (q13 - q02);
+  r[7] = T(2) * (q23 + q01);
+  return r;
+}
+
+// Hamilton product a * b (mju_mulQuat): the rotation b applied in the frame of a.
+template <class T, class U>
+inline QuatT<T> quat_multiply(const QuatT<T>& a, const QuatT<U>& b) {
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
+
+// Rotate a vector by a quaternion (mju_rotVecQuat): v + 2 w (u x v) + 2 u x (u x v), with u the
+// vector part, evaluated in MuJoCo's order: t = w v + u x v, then v + 2 u x t.
+template <class T, class V>
+inline Vec3T<T> quat_rotate(const QuatT<T>& q, const Vec3T<V>& v) {
+  if (is_exactly(v[0], 0.0) && is_exactly(v[1], 0.0) && is_exactly(v[2], 0.0)) {
+    return {T(0), T(0), T(0)};
+  }
+  if (is_null_quat(q)) {
+    return {T(v[0]), T(v[1]), T(v[2])};
+  }
+  const Vec3T<T> t{q[0] * v[0] + q[2] * v[2] - q[3] * v[1],  //
+                   q[0] * v[1] + q[3] * v[0] - q[1] * v[2],  //
+                   q[0] * v[2] + q[1] * v[1] - q[2] * v[0]};
+  return {v[0] + T(2) * (q[2] * t[2] - q[3] * t[1]),  //
+          v[1] + T(2) * (q[3] * t[0] - q[1] * t[2]),  //
+          v[2] + T(2) * (q[1] * t[1] - q[2] * t[0])};
+}
+
+// Quaternion of a rotation by `angle` about the unit `axis` (mju_axisAngle2Quat); a zero angle
+// gives the exact null quaternion.
+template <class T>
+inline QuatT<T> axis_angle_quat(const Vec3& axis, const T& angle) {
+  if (is_exactly(angle, 0.0)) {
+    return {T(1), T(0), T(0), T(0)};
+  }
+  using std::cos;
+  using std::sin;
+  const T s = sin(angle * 0.5);
+  return {cos(angle * 0.5), axis[0] * s, axis[1] * s, axis[2] * s};
+}
+
+// Normalise in place (mju_normalize4 of MuJoCo 2.2): multiply by 1/norm, even when the norm is
+// already 1 to within rounding; below 1e-15 (mjMINVAL) the quaternion is reset to null.
+template <class T>
+inline void quat_normalize(QuatT<T>& q) {
+  using std::sqrt;
+  const T norm = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  constexpr double kMinVal = 1e-15;
+  if (real_part(norm) < kMinVal) {
+    q = {T(1), T(0), T(0), T(0)};
+  } else {
+    const T inv = T(1) / norm;
+    q[0] *= inv;
+    q[1] *= inv;
+    q[2] *= inv;
+    q[3] *= inv;
+  }
+}
+
+template <class T>
+inline Vec3T<T> add(const Vec3T<T>& a, const Vec3T<T>& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+template <class T>
+inline Vec3T<T> sub(const Vec3T<T>& a, const Vec3T<T>& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+template <class T>
+inline Vec3T<T> cross(const Vec3T<T>& a, const Vec3T<T>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+template <class T>
+inline T dot(const Vec3T<T>& a, const Vec3T<T>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+}  // namespace armkin

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# The whole test suite, twice: a Release build, then a Debug build with AddressSanitizer and
+# UBSan that halts on the first error.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+scripts/setup.sh build
+(cd build && ctest --output-on-failure -j"$jobs")
+scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON
+(cd build-asan && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+   ctest --output-on-failure -j"$jobs")

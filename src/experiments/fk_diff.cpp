@@ -1,0 +1,128 @@
+#include "armkin/experiments/fk_diff.hpp"
+
+#include <algorithm>
+
+#include "armkin/error.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/mujoco.hpp"
+#include "armkin/random.hpp"
+#include "armkin/stats.hpp"
+
+namespace armkin::experiments {
+
+namespace {
+void check_poses(int poses) {
+  if (poses < 1) throw InputError("--poses must be at least 1, got " + std::to_string(poses));
+}
+}  // namespace
+
+FkDiffResult run_fk_diff(const FkDiffConfig& config) {
+  check_poses(config.poses);
+  mj::Arm arm = mj::load_arm(config.model, config.chain);
+  const Chain& chain = arm.chain;
+  mj::DataPtr data = mj::make_data(arm.model.get());
+
+  FkDiffResult r;
+  r.model = arm.model_path;
+  r.end_frame = chain.end.name;
+  r.mujoco_version = mj::version();
+  r.joints = chain.coord_names();
+  r.poses = config.poses;
+  r.seed = config.seed;
+
+  Rng rng(config.seed);
+  FkWorkspace ws(chain);
+  mj::ReferencePose ref;
+  std::vector<double> q(chain.dof());
+  std::vector<std::vector<double>> all_q;
+  for (int k = 0; k < config.poses; ++k) {
+    sample_q(chain, rng, q.data());
+    forward_kinematics(chain, q.data(), ws);
+    mj::reference(arm.model.get(), data.get(), chain, q.data(), false, ref);
+    const double pos = norm(sub(ws.p_WE, ref.p_WE));
+    const double rot = max_abs_diff(ws.R_WE.data(), ref.R_WE.data(), 9);
+    if (pos > r.worst_position_m || r.worst_position_pose < 0) {
+      r.worst_position_m = pos;
+      r.worst_position_pose = k;
+      r.worst_q = q;
+    }
+    if (rot > r.worst_rotation || r.worst_rotation_pose < 0) {
+      r.worst_rotation = rot;
+      r.worst_rotation_pose = k;
+    }
+  }
+
+  // Body by body at the worst pose: the first row that diverges names the broken edge.
+  forward_kinematics(chain, r.worst_q.data(), ws);
+  mj::reference(arm.model.get(), data.get(), chain, r.worst_q.data(), false, ref);
+  for (size_t b = 0; b < chain.bodies.size(); ++b) {
+    r.per_body.push_back({chain.bodies[b].name, norm(sub(ws.p_WB[b], ref.p_WB[b])),
+                          max_abs_diff(ws.R_WB[b].data(), ref.R_WB[b].data(), 9)});
+  }
+  r.per_body.push_back({chain.end.name, norm(sub(ws.p_WE, ref.p_WE)),
+                        max_abs_diff(ws.R_WE.data(), ref.R_WE.data(), 9)});
+  return r;
+}
+
+namespace {
+
+int offset_index(const Chain& chain, const std::string& name) {
+  for (int i = 0; i < chain.num_offsets(); ++i)
+    if (chain.offset(i).name == name) return i;
+  return -1;
+}
+
+SwapResult measure_swap(const Chain& intact, int i, int j, const std::vector<double>& qs) {
+  const Chain broken = swap_offsets(intact, i, j);
+  FkWorkspace a(intact), b(broken);
+  const int n = intact.dof();
+  std::vector<double> gaps;
+  gaps.reserve(qs.size() / std::max(n, 1));
+  for (size_t k = 0; k + n <= qs.size(); k += n) {
+    forward_kinematics(intact, qs.data() + k, a);
+    forward_kinematics(broken, qs.data() + k, b);
+    gaps.push_back(norm(sub(a.p_WE, b.p_WE)));
+  }
+  return {i, j, intact.offset(i).name, intact.offset(j).name, median(gaps), max_of(gaps)};
+}
+
+}  // namespace
+
+BreakResult run_break(const BreakConfig& config) {
+  check_poses(config.poses);
+  mj::Arm arm = mj::load_arm(config.model, config.chain);
+  const Chain& chain = arm.chain;
+
+  BreakResult r;
+  r.model = arm.model_path;
+  r.poses = config.poses;
+  r.seed = config.seed;
+  for (int i = 0; i < chain.num_offsets(); ++i) r.offsets.push_back(chain.offset(i).name);
+
+  int i = 0, j = 0;
+  if (config.swap) {
+    i = (*config.swap)[0];
+    j = (*config.swap)[1];
+  } else {
+    i = offset_index(chain, "upper_arm");
+    j = offset_index(chain, "lower_arm");
+    if (i < 0 || j < 0) {  // another arm: the two offsets before the end frame's
+      i = std::max(0, chain.num_offsets() - 3);
+      j = chain.num_offsets() - 2;
+    }
+  }
+  swap_offsets(chain, i, j);  // validates the indices before any work
+
+  Rng rng(config.seed);
+  std::vector<double> qs(static_cast<size_t>(config.poses) * chain.dof());
+  for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * chain.dof());
+
+  r.swap = measure_swap(chain, i, j, qs);
+  if (config.all_pairs) {
+    for (int a = 0; a < chain.num_offsets(); ++a)
+      for (int b = a + 1; b < chain.num_offsets(); ++b) r.pairs.push_back(measure_swap(chain, a, b, qs));
+  }
+  return r;
+}
+
+}  // namespace armkin::experiments

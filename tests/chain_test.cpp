@@ -1,0 +1,105 @@
+// Chain extraction: what lands in the chain, and the errors for what cannot.
+#include "armkin/chain.hpp"
+
+#include <gtest/gtest.h>
+
+#include "armkin/error.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin {
+namespace {
+
+// Two joints in one body, a fixed body first, a distractor free body and an unrelated hinge.
+constexpr const char* kTwoJointBody = R"(
+<mujoco>
+  <compiler angle="radian"/>
+  <worldbody>
+    <body name="floater" pos="0 0 1"><freejoint name="float"/><geom size="0.1"/></body>
+    <body name="mount" pos="0 0 0.1" quat="0.9 0 0.1 0"><geom size="0.02"/>
+      <body name="arm" pos="0.1 0 0">
+        <joint name="slide_x" type="slide" axis="1 0 0" ref="0.02" range="-0.1 0.1" limited="true"/>
+        <joint name="hinge_z" axis="0 0.6 0.8" pos="0.01 0 0" ref="0.3"/>
+        <geom size="0.02"/>
+        <site name="tip" pos="0.2 0 0" quat="0 1 0 0"/>
+      </body>
+    </body>
+    <body name="other" pos="1 0 0"><joint name="other_hinge"/><geom size="0.02"/></body>
+  </worldbody>
+</mujoco>)";
+
+TEST(ExtractChain, PathBodiesJointsAndAddresses) {
+  auto m = test::load_xml(kTwoJointBody);
+  const auto arrays = mj::kinematic_arrays(m.get());
+  const Chain c = extract_chain(arrays, {"tip", "", {}});
+  ASSERT_EQ(c.bodies.size(), 2u);
+  EXPECT_EQ(c.bodies[0].name, "mount");
+  EXPECT_EQ(c.bodies[1].name, "arm");
+  ASSERT_EQ(c.dof(), 2);
+  EXPECT_EQ(c.joints[0].name, "slide_x");
+  EXPECT_EQ(c.joints[0].type, JointType::kSlide);
+  EXPECT_EQ(c.joints[0].qposadr, 7);  // after the free joint's 7 numbers
+  EXPECT_EQ(c.joints[0].dofadr, 6);
+  EXPECT_DOUBLE_EQ(c.joints[0].qpos0, 0.02);
+  EXPECT_DOUBLE_EQ(c.joints[1].qpos0, 0.3);
+  EXPECT_TRUE(c.joints[0].limited);
+  EXPECT_FALSE(c.joints[1].limited);
+  EXPECT_NEAR(c.joints[1].axis[2], 0.8, 1e-15);
+  EXPECT_EQ(c.end.kind, EndKind::kSite);
+  EXPECT_NEAR(c.end.quat[1], 1.0, 1e-15);
+  EXPECT_EQ(c.first_moving_body(), 1);  // "mount" is the fixed base
+  EXPECT_EQ(c.num_offsets(), 2);
+  EXPECT_EQ(c.offset(0).name, "arm");
+  EXPECT_EQ(c.offset(1).name, "tip");
+}
+
+TEST(ExtractChain, JointSubsetInGivenOrder) {
+  auto m = test::load_xml(kTwoJointBody);
+  const Chain c = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {"hinge_z"}});
+  ASSERT_EQ(c.dof(), 1);
+  EXPECT_EQ(c.coord_names(), std::vector<std::string>{"hinge_z"});
+  EXPECT_EQ(c.joints[0].coord, -1);  // slide_x is held at qpos0
+}
+
+void expect_error(const KinematicArrays& a, const ChainSpec& spec, const std::string& needle) {
+  try {
+    extract_chain(a, spec);
+    ADD_FAILURE() << "no error; wanted one containing: " << needle;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
+  }
+}
+
+TEST(ExtractChain, ErrorsNameTheAlternatives) {
+  auto m = test::load_xml(kTwoJointBody);
+  const auto a = mj::kinematic_arrays(m.get());
+  expect_error(a, {"nope", "", {}}, "unknown site 'nope'; sites: tip");
+  expect_error(a, {"tip", "nobody", {}}, "unknown body 'nobody'; bodies: world, floater, mount, arm, other");
+  expect_error(a, {"tip", "", {"elbow"}}, "joint 'elbow' is unknown; joints on the path to site 'tip': slide_x, hinge_z");
+  expect_error(a, {"tip", "", {"other_hinge"}}, "joint 'other_hinge' is not on the path to site 'tip'");
+  expect_error(a, {"tip", "", {"hinge_z", "hinge_z"}}, "named twice");
+  expect_error(a, {"tip", "floater", {}}, "joint 'float' on the path to body 'floater' is a free joint");
+  expect_error(a, {"tip", "mount", {}}, "no joint on the path from the world to body 'mount'");
+}
+
+TEST(ExtractChain, BallJointOnThePathIsRejected) {
+  auto m = test::load_xml(R"(
+<mujoco><worldbody><body name="b"><joint name="shoulder_ball" type="ball"/><geom size="0.1"/>
+  <site name="s" pos="0.1 0 0"/></body></worldbody></mujoco>)");
+  expect_error(mj::kinematic_arrays(m.get()), {"s", "", {}}, "joint 'shoulder_ball' on the path to site 's' is a ball joint; armkin supports hinge and slide joints");
+}
+
+TEST(SwapOffsets, ExchangesAndValidates) {
+  auto m = test::load_xml(kTwoJointBody);
+  const Chain c = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}});
+  const Chain s = swap_offsets(c, 0, 1);
+  EXPECT_EQ(s.bodies[1].pos, c.end.pos);
+  EXPECT_EQ(s.end.quat, c.bodies[1].quat);
+  EXPECT_EQ(s.bodies[0].pos, c.bodies[0].pos);  // the base mount is untouched
+  EXPECT_THROW(swap_offsets(c, 0, 2), InputError);
+  EXPECT_THROW(swap_offsets(c, -1, 1), InputError);
+  EXPECT_THROW(swap_offsets(c, 1, 1), InputError);
+}
+
+}  // namespace
+}  // namespace armkin

@@ -1,0 +1,75 @@
+// The fk-diff and break subcommands as a user runs them: output, JSON and bad input.
+#include "cli_helpers.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin::test {
+namespace {
+
+TEST(FkDiffCommand, JsonCarriesTheDocumentedKeys) {
+  const RunResult r = run_armkin("fk-diff --poses 200 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = r.json();
+  for (const char* key : {"command", "model", "end_frame", "joints", "poses", "seed", "worst_position_m",
+                          "worst_rotation", "mujoco_version"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["command"], "fk-diff");
+  EXPECT_EQ(j["poses"], 200);
+  EXPECT_EQ(j["end_frame"], "gripperframe");
+  EXPECT_LE(j["worst_position_m"].get<double>(), 1e-15);
+}
+
+TEST(FkDiffCommand, TablePerBodyAndDeterminism) {
+  const RunResult a = run_armkin("fk-diff --poses 100 --seed 5 --per-body");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_NE(a.out.find("worst position gap"), std::string::npos);
+  EXPECT_NE(a.out.find("lower_arm"), std::string::npos);
+  EXPECT_EQ(a.out, run_armkin("fk-diff --poses 100 --seed 5 --per-body").out);
+}
+
+TEST(FkDiffCommand, ReferenceModelWithMeshes) {
+  if (reference_so101().empty()) GTEST_SKIP() << "reference model not present";
+  const RunResult r = run_armkin("fk-diff --json --model " + reference_so101());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_LE(r.json()["worst_position_m"].get<double>(), 1e-15);
+  EXPECT_LE(r.json()["worst_rotation"].get<double>(), 1e-15);
+}
+
+TEST(FkDiffCommand, BadInput) {
+  expect_bad_input("fk-diff --model /no/such/file.xml", "model file '/no/such/file.xml' not found");
+  const std::string bad = write_temp_xml("<mujoco><worldbody><body><geom size='0.1'/></body></worldbod></mujoco>");
+  expect_bad_input("fk-diff --model " + bad, "MuJoCo rejected model");
+  expect_bad_input("fk-diff --site nope", "unknown site 'nope'; sites: baseframe, gripperframe");
+  expect_bad_input("fk-diff --body nope", "unknown body 'nope'; bodies: world, base, shoulder");
+  expect_bad_input("fk-diff --joints shoulder_pan,elbow", "joint 'elbow' is unknown");
+  const std::string ball = write_temp_xml(
+      "<mujoco><worldbody><body name='b'><joint name='ball' type='ball'/><geom size='0.1'/>"
+      "<site name='gripperframe' pos='0.2 0 0'/></body></worldbody></mujoco>");
+  expect_bad_input("fk-diff --model " + ball, "joint 'ball' on the path to site 'gripperframe' is a ball joint");
+  expect_bad_input("fk-diff --poses 0", "--poses must be at least 1");
+  expect_bad_input("fk-diff --poses -5", "--poses");
+  expect_bad_input("fk-diff --poses abc", "--poses");
+  expect_bad_input("fk-diff --seed x", "--seed");
+  expect_bad_input("fk-dif", "unknown command 'fk-dif'; commands: fk-diff, break");
+}
+
+TEST(BreakCommand, AllPairsJson) {
+  const RunResult r = run_armkin("break --all-pairs --poses 300 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = r.json();
+  EXPECT_EQ(j["command"], "break");
+  EXPECT_EQ(j["swap"], nlohmann::json({1, 2}));
+  EXPECT_EQ(j["pairs"].size(), 15u);
+  EXPECT_GT(j["median_m"].get<double>(), 0.01);
+}
+
+TEST(BreakCommand, BadInput) {
+  expect_bad_input("break --swap 0,9", "--swap needs two different offsets from 0 to 5");
+  expect_bad_input("break --swap 1", "--swap needs 2 numbers");
+  expect_bad_input("break --swap 1,x", "'x' is not a number");
+  expect_bad_input("break --swap 1.5,2", "whole offset indices");
+  expect_bad_input("break --swap -1,2", "--swap");
+  expect_bad_input("break --poses 0", "--poses must be at least 1");
+}
+
+}  // namespace
+}  // namespace armkin::test

@@ -1,0 +1,69 @@
+// The fk-diff and break experiments, end to end through the library.
+#include "armkin/experiments/fk_diff.hpp"
+
+#include <gtest/gtest.h>
+
+#include "armkin/error.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin::experiments {
+namespace {
+
+TEST(FkDiff, EmbeddedSo101IsRoundingOnly) {
+  FkDiffConfig cfg;  // the embedded model, 2000 poses, seed 1
+  const auto r = run_fk_diff(cfg);
+  EXPECT_EQ(r.poses, 2000);
+  EXPECT_EQ(r.joints.size(), 5u);
+  EXPECT_LE(r.worst_position_m, 1e-15);
+  EXPECT_LE(r.worst_rotation, 1e-15);
+  ASSERT_EQ(r.per_body.size(), 7u);  // six bodies and the site
+  EXPECT_EQ(r.per_body.back().body, "gripperframe");
+}
+
+TEST(FkDiff, SameSeedSameResult) {
+  FkDiffConfig cfg;
+  cfg.poses = 50;
+  cfg.seed = 9;
+  const auto a = run_fk_diff(cfg), b = run_fk_diff(cfg);
+  EXPECT_EQ(a.worst_q, b.worst_q);
+  cfg.seed = 10;
+  EXPECT_NE(run_fk_diff(cfg).worst_q, a.worst_q);
+}
+
+TEST(FkDiff, RejectsZeroPoses) {
+  FkDiffConfig cfg;
+  cfg.poses = 0;
+  EXPECT_THROW(run_fk_diff(cfg), InputError);
+}
+
+TEST(Break, DefaultSwapIsUpperArmLowerArm) {
+  BreakConfig cfg;
+  const auto r = run_break(cfg);
+  EXPECT_EQ(r.swap.name_i, "upper_arm");
+  EXPECT_EQ(r.swap.name_j, "lower_arm");
+  EXPECT_GT(r.swap.median_m, 0.01);
+  EXPECT_GE(r.swap.worst_m, r.swap.median_m);
+}
+
+TEST(Break, EveryPairMovesTheTipMoreThanACentimetre) {
+  BreakConfig cfg;
+  cfg.all_pairs = true;
+  const auto r = run_break(cfg);
+  ASSERT_EQ(r.offsets.size(), 6u);  // shoulder .. gripper, then gripperframe; base is the mount
+  EXPECT_EQ(r.pairs.size(), 15u);
+  for (const auto& p : r.pairs) EXPECT_GT(p.median_m, 0.01) << p.name_i << " <-> " << p.name_j;
+}
+
+TEST(Break, SwapOutOfRangeNamesTheOffsets) {
+  BreakConfig cfg;
+  cfg.swap = std::array<int, 2>{0, 6};
+  try {
+    run_break(cfg);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("5 gripperframe"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace armkin::experiments

@@ -1,0 +1,37 @@
+// Test helpers shared by the MuJoCo-facing tests: MuJoCo warnings and errors become test
+// failures, inline XML models are compiled from strings, and random "trap" chains are generated
+// from a seed.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+
+#include "armkin/mujoco.hpp"
+
+namespace armkin::test {
+
+// Installs handlers that turn mju_warning and mju_error into test failures for the whole test
+// program (registered once, from a gtest Environment).
+void install_mujoco_handlers();
+
+// Writes xml to a fresh temporary file and returns its path.
+std::string write_temp_xml(const std::string& xml, const std::string& stem = "model");
+
+// Loads an inline model; fails the test (and throws) if MuJoCo rejects it.
+armkin::mj::ModelPtr load_xml(const std::string& xml);
+
+// Paths of the models the tests use.
+std::string embedded_so101();     // models/so101/scene.xml
+std::string reference_so101();    // ../shared/models/so101-mujoco2/scene.xml ("" when absent)
+std::string arm6();               // models/arm6/scene.xml
+
+// A random chain full of traps, from seed: tilted joint axes, anchors off the body origin,
+// nonzero refs (qpos0), slide joints, bodies with several joints and with none, fixed bodies
+// between the world and the first joint, a rotated end site `tip`, a distractor free body listed
+// before the arm (so qpos addresses shift), and a side branch with its own joint.
+// min_joints bounds the number of joints on the path from below.
+std::string trap_model_xml(uint64_t seed, int min_joints = 1);
+
+}  // namespace armkin::test

@@ -1,0 +1,83 @@
+// armkin's own quaternion and matrix arithmetic, against closed forms (no MuJoCo here).
+#include "armkin/spatial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace armkin {
+namespace {
+
+constexpr double kTol = 1e-15;
+
+TEST(Spatial, NullQuaternionGivesExactIdentity) {
+  const Mat3 r = quat_to_matrix(kIdentityQuat);
+  const Mat3 eye{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  EXPECT_EQ(r, eye);
+}
+
+TEST(Spatial, QuarterTurnAboutZ) {
+  const double h = std::sqrt(0.5);
+  const Mat3 r = quat_to_matrix(Quat{h, 0, 0, h});
+  const Mat3 want{0, -1, 0, 1, 0, 0, 0, 0, 1};
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(r[i], want[i], kTol) << i;
+  const Vec3 v = quat_rotate(Quat{h, 0, 0, h}, Vec3{1, 0, 0});
+  EXPECT_NEAR(v[0], 0, kTol);
+  EXPECT_NEAR(v[1], 1, kTol);
+}
+
+TEST(Spatial, ProductComposesRotations) {
+  // Rotating by a then by b (in a's frame) is the matrix product R(a) R(b).
+  const Quat a = axis_angle_quat(Vec3{0, 0, 1}, 0.7);
+  const Quat b = axis_angle_quat(Vec3{1, 0, 0}, -1.3);
+  const Mat3 ab = quat_to_matrix(quat_multiply(a, b));
+  const Mat3 ra = quat_to_matrix(a), rb = quat_to_matrix(b);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k) s += ra[3 * i + k] * rb[3 * k + j];
+      EXPECT_NEAR(ab[3 * i + j], s, kTol);
+    }
+}
+
+TEST(Spatial, AxisAngleMatchesRodrigues) {
+  const Vec3 axis{2.0 / 3, -1.0 / 3, 2.0 / 3};
+  const double t = 1.1;
+  const Mat3 r = quat_to_matrix(axis_angle_quat(axis, t));
+  const double c = std::cos(t), s = std::sin(t), C = 1 - c;
+  const auto [x, y, z] = axis;
+  const Mat3 want{c + x * x * C,     x * y * C - z * s, x * z * C + y * s,  //
+                  y * x * C + z * s, c + y * y * C,     y * z * C - x * s,  //
+                  z * x * C - y * s, z * y * C + x * s, c + z * z * C};
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(r[i], want[i], 4 * kTol) << i;
+}
+
+TEST(Spatial, ZeroAngleIsExactlyNull) {
+  EXPECT_EQ(axis_angle_quat(Vec3{0, 1, 0}, 0.0), kIdentityQuat);
+  // A complex angle 0 + i h is not zero: the derivative must survive.
+  const auto q = axis_angle_quat(Vec3{0, 1, 0}, std::complex<double>(0, 1e-20));
+  EXPECT_NEAR(q[2].imag(), 0.5e-20, 1e-36);
+}
+
+TEST(Spatial, NormalizeFollowsMujocoThresholds) {
+  Quat q{2, 0, 0, 0};
+  quat_normalize(q);
+  EXPECT_EQ(q, kIdentityQuat);
+  Quat tiny{1e-16, 0, 0, 0};
+  quat_normalize(tiny);
+  EXPECT_EQ(tiny, kIdentityQuat);
+  Quat near{0, -0.37980131721282989, -0.92506808368000637, 0};  // |q| = 1 - 1.1e-16
+  quat_normalize(near);  // still scaled, as MuJoCo 2.2 does
+  EXPECT_EQ(near[2], -0.92506808368000659);
+}
+
+TEST(Spatial, RotateAgreesWithTranspose) {
+  const Mat3 r = quat_to_matrix(axis_angle_quat(Vec3{0.6, 0, 0.8}, 2.0));
+  const Vec3 v{0.3, -0.2, 0.9};
+  const Vec3 back = rotate_transposed(r, rotate(r, v));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], v[i], kTol);
+}
+
+}  // namespace
+}  // namespace armkin
