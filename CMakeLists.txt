@@ -31,13 +31,13 @@ find_package(orocos_kdl QUIET)
 set(ARMKIN_WARNINGS -Wall -Wextra -Wpedantic)
 
 # --- the library: core arithmetic (no MuJoCo), the MuJoCo bridge, the experiments -------------
-add_library(armkin_core
-  src/core/chain.cpp
-  src/core/fk.cpp
-  src/core/jacobian.cpp
-  src/core/random.cpp
-  src/core/stats.cpp
-)
+# Sources are globbed per layer so that adding a file needs no edit here.
+file(GLOB ARMKIN_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+file(GLOB ARMKIN_MUJOCO_SOURCES CONFIGURE_DEPENDS src/mujoco/*.cpp)
+file(GLOB ARMKIN_EXPERIMENT_SOURCES CONFIGURE_DEPENDS src/experiments/*.cpp)
+file(GLOB ARMKIN_APP_SOURCES CONFIGURE_DEPENDS apps/armkin/*.cpp)
+
+add_library(armkin_core ${ARMKIN_CORE_SOURCES})
 target_include_directories(armkin_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -45,28 +45,20 @@ target_link_libraries(armkin_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(armkin_core PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 
-add_library(armkin_mujoco
-  src/mujoco/model.cpp
-)
+add_library(armkin_mujoco ${ARMKIN_MUJOCO_SOURCES})
 target_link_libraries(armkin_mujoco PUBLIC armkin_core PRIVATE MuJoCo::MuJoCo)
 target_compile_options(armkin_mujoco PRIVATE ${ARMKIN_WARNINGS})
 target_compile_definitions(armkin_mujoco PRIVATE
   ARMKIN_SOURCE_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
 
-add_library(armkin_experiments
-  src/experiments/fk_diff.cpp
-)
+add_library(armkin_experiments ${ARMKIN_EXPERIMENT_SOURCES})
 target_link_libraries(armkin_experiments PUBLIC armkin_core armkin_mujoco)
 target_compile_options(armkin_experiments PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSITION_INDEPENDENT_CODE ON)
 
 # --- the command-line tool -------------------------------------------------------------------
-add_executable(armkin
-  apps/armkin/main.cpp
-  apps/armkin/cli.cpp
-  apps/armkin/cmd_fk.cpp
-)
+add_executable(armkin ${ARMKIN_APP_SOURCES})
 target_link_libraries(armkin PRIVATE armkin_experiments fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(armkin PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
