@@ -50,12 +50,32 @@ target_link_libraries(armkin_mujoco PUBLIC armkin_core PRIVATE MuJoCo::MuJoCo)
 target_compile_options(armkin_mujoco PRIVATE ${ARMKIN_WARNINGS})
 target_compile_definitions(armkin_mujoco PRIVATE
   ARMKIN_SOURCE_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+# The MuJoCo 3 oracle (src/mujoco/oracle3.cpp) runs oracle/mujoco3 in Node and parses its JSON.
+# Header-only and private, so installed consumers need not find it.
+target_link_libraries(armkin_mujoco PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+target_compile_definitions(armkin_mujoco PRIVATE
+  ARMKIN_SOURCE_ORACLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/oracle/mujoco3")
 set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
 
 add_library(armkin_experiments ${ARMKIN_EXPERIMENT_SOURCES})
 target_link_libraries(armkin_experiments PUBLIC armkin_core armkin_mujoco)
 target_compile_options(armkin_experiments PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSITION_INDEPENDENT_CODE ON)
+
+# Orocos KDL, an optional peer for comparisons (ik --compare-kdl, the benchmarks); only src/kdl/
+# includes it. In-tree users get it through armkin_experiments; the installed package has none.
+if(orocos_kdl_FOUND)
+  file(GLOB ARMKIN_KDL_SOURCES CONFIGURE_DEPENDS src/kdl/*.cpp)
+  add_library(armkin_kdl STATIC ${ARMKIN_KDL_SOURCES})
+  target_include_directories(armkin_kdl PUBLIC ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(armkin_kdl PUBLIC armkin_core ${orocos_kdl_LIBRARIES})
+  # The prebuilt KDL assumes glibc's 16-byte-aligned malloc; Eigen drops that assumption under
+  # AddressSanitizer, and the two then free each other's blocks differently. Keep every Eigen user
+  # that can meet KDL (all of them sit above this library) on KDL's side. A no-op without ASan.
+  target_compile_definitions(armkin_kdl PUBLIC ARMKIN_HAVE_KDL EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  target_compile_options(armkin_kdl PRIVATE ${ARMKIN_WARNINGS})
+  target_link_libraries(armkin_experiments PUBLIC $<BUILD_INTERFACE:armkin_kdl>)
+endif()
 
 # --- the command-line tool -------------------------------------------------------------------
 add_executable(armkin ${ARMKIN_APP_SOURCES})
@@ -72,6 +92,8 @@ install(TARGETS armkin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/armkin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/models
   FILES_MATCHING PATTERN "*.xml" PATTERN "*.md")
+# The MuJoCo 3 oracle with its node_modules (run `npm ci` in oracle/mujoco3 before installing).
+install(DIRECTORY oracle/mujoco3 DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/oracle USE_SOURCE_PERMISSIONS)
 install(EXPORT armkinTargets NAMESPACE armkin:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
 configure_package_config_file(cmake/armkinConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cmake
@@ -85,4 +107,8 @@ install(FILES cmake/FindMuJoCo.cmake ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cm
 if(ARMKIN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(ARMKIN_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()

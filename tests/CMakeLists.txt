@@ -20,3 +20,11 @@ foreach(test_source ${ARMKIN_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   armkin_test(${test_name} mujoco_fixture.cpp)
 endforeach()
+
+# The installed library and tool, used from outside through find_package.
+set(consumer_flags "")
+if(ARMKIN_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME install_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_consumer PROPERTIES ENVIRONMENT "CONSUMER_CXX_FLAGS=${consumer_flags}" TIMEOUT 600)

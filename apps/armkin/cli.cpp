@@ -57,7 +57,7 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& fl
     const double v = item.empty() ? 0 : std::strtod(item.c_str(), &end);
     if (item.empty() || end != item.c_str() + item.size())
       throw InputError(flag + ": '" + item + "' is not a number");
-    if (!std::isfinite(v) || errno == ERANGE && std::abs(v) > 1)
+    if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1))
       throw InputError(flag + ": '" + item + "' is not a finite number");
     out.push_back(v);
   }

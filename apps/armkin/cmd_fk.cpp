@@ -22,11 +22,13 @@ nlohmann::json to_json(const experiments::FkDiffResult& r) {
                    {"worst_rotation", r.worst_rotation},
                    {"worst_rotation_pose", r.worst_rotation_pose},
                    {"mujoco_version", r.mujoco_version}};
+  if (!r.oracle.empty()) j["oracle"] = r.oracle;
   return j;
 }
 
 void print_table(const experiments::FkDiffResult& r, bool per_body) {
-  fmt::print("fk-diff: armkin FK against mj_kinematics (MuJoCo {})\n", r.mujoco_version);
+  fmt::print("fk-diff: armkin FK against mj_kinematics (MuJoCo {}{})\n", r.mujoco_version,
+             r.oracle.empty() ? "" : ", the Node oracle");
   fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame,
              fmt::join(r.joints, ", "));
   fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
@@ -81,14 +83,17 @@ void add_fk_commands(Registry& reg) {
     auto chain = std::make_shared<ChainOptions>();
     auto per_body = std::make_shared<bool>(false);
     auto json = std::make_shared<bool>(false);
+    auto oracle = std::make_shared<std::string>("mujoco2");
     add_chain_options(sub, *chain);
     sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
     add_seed_option(sub, cfg->seed);
+    sub->add_option("--oracle", *oracle, experiments::kOracleHelp)->capture_default_str();
     sub->add_flag("--per-body", *per_body, "frame-by-frame table for the worst pose");
     sub->add_flag("--json", *json, "print one JSON object");
     reg.on_run(sub, [=] {
       cfg->chain = chain->spec();
       cfg->model = chain->model;
+      cfg->oracle = experiments::parse_oracle(*oracle);
       const auto r = experiments::run_fk_diff(*cfg);
       if (*json) {
         auto j = to_json(r);

@@ -12,6 +12,11 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   armkin::cli::Registry reg{&app, &action};
   armkin::cli::add_fk_commands(reg);
+  armkin::cli::add_jacobian_commands(reg);
+  armkin::cli::add_settle_commands(reg);
+  armkin::cli::add_lesson_commands(reg);
+  armkin::cli::add_ik_commands(reg);
+  armkin::cli::add_bench_commands(reg);
   try {
     // An unknown first word is a mistyped command: name the valid ones.
     if (argc > 1 && argv[1][0] != '-') {

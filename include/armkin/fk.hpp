@@ -35,11 +35,27 @@ using FkWorkspaceC = FkWorkspaceT<std::complex<double>>;
 template <class T>
 void forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws);
 
+// The same kernel, writing only the end frame (ws.p_WE, ws.R_WE): the body frames, axes and
+// anchors are left as they were. Its end frame is bit-identical to forward_kinematics'.
+template <class T>
+void forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws);
+
+// End frames of two poses q_a and q_b (dof values each) in one pass of the same kernel on
+// two-lane SIMD values: each lane performs exactly the scalar operations, so both results are
+// bit-identical to forward_kinematics_end's. Writes p_WE (2 x 3, pose a first) and, unless null,
+// R_WE (2 x 9). ws is used only for chains of more than 32 coordinates. For batch throughput.
+void forward_kinematics_end_x2(const Chain& chain, const double* q_a, const double* q_b,
+                               FkWorkspace& ws, double* p_WE, double* R_WE);
+
 extern template struct FkWorkspaceT<double>;
 extern template struct FkWorkspaceT<std::complex<double>>;
 extern template void forward_kinematics<double>(const Chain&, const double*, FkWorkspace&);
 extern template void forward_kinematics<std::complex<double>>(const Chain&,
                                                               const std::complex<double>*,
                                                               FkWorkspaceC&);
+extern template void forward_kinematics_end<double>(const Chain&, const double*, FkWorkspace&);
+extern template void forward_kinematics_end<std::complex<double>>(const Chain&,
+                                                                  const std::complex<double>*,
+                                                                  FkWorkspaceC&);
 
 }  // namespace armkin

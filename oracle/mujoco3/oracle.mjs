@@ -311,21 +311,31 @@ async function main() {
       mj.mj_objectVelocity(m, d, endType.value, endId, vel6, 0);  // [rot; lin], world frame
       const v = vel6.GetView();
       let floorContact = null;
-      if (floorId >= 0) {
-        floorContact = false;
-        const geomBody = m.geom_bodyid;
-        for (let i = 0; i < d.ncon; i++) {
-          const c = d.contact.get(i);
+      let floorContacts = 0, floorDeepest = 0, selfContacts = 0;
+      const geomBody = m.geom_bodyid, rootId = m.body_rootid;
+      for (let i = 0; i < d.ncon; i++) {
+        const c = d.contact.get(i);
+        // exclude == 0: an active contact (not merely within the margin/gap)
+        if (c.exclude === 0) {
+          const b1 = geomBody[c.geom1], b2 = geomBody[c.geom2];
+          // Self contact: two geoms of one kinematic tree (same root body), neither on the world.
+          if (b1 !== 0 && b2 !== 0 && rootId[b1] === rootId[b2]) selfContacts += 1;
           const other = c.geom1 === floorId ? c.geom2 : c.geom2 === floorId ? c.geom1 : -1;
-          // exclude == 0: an active contact (not merely within the margin/gap)
-          if (other >= 0 && geomBody[other] !== 0 && c.exclude === 0) floorContact = true;
-          c.delete();
+          if (floorId >= 0 && other >= 0 && geomBody[other] !== 0) {
+            floorContacts += 1;
+            floorDeepest = Math.min(floorDeepest, c.dist);
+          }
         }
+        c.delete();
       }
+      if (floorId >= 0) floorContact = floorContacts > 0;
       settleOut.push({
         site_xpos: endPos(),
         site_speed: Math.hypot(v[3], v[4], v[5]),
         floor_contact: floorContact,
+        floor_contacts: floorContacts,
+        floor_deepest: floorDeepest,
+        self_contacts: selfContacts,
         qpos: list(d.qpos),
         qvel: list(d.qvel),
         ncon: d.ncon,

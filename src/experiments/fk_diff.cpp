@@ -18,49 +18,51 @@ void check_poses(int poses) {
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   check_poses(config.poses);
-  mj::Arm arm = mj::load_arm(config.model, config.chain);
+  ReferenceArm arm = load_reference_arm(config.model, config.chain, config.oracle);
   const Chain& chain = arm.chain;
-  mj::DataPtr data = mj::make_data(arm.model.get());
 
   FkDiffResult r;
   r.model = arm.model_path;
   r.end_frame = chain.end.name;
-  r.mujoco_version = mj::version();
+  r.mujoco_version = arm.mujoco_version;
+  if (config.oracle == Oracle::kMujoco3) r.oracle = arm.label();
   r.joints = chain.coord_names();
   r.poses = config.poses;
   r.seed = config.seed;
 
+  // Every pose first: the MuJoCo 3 oracle answers them all in one Node call.
+  const int n = chain.dof();
   Rng rng(config.seed);
+  std::vector<double> qs(static_cast<size_t>(config.poses) * n);
+  for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * n);
+
   FkWorkspace ws(chain);
-  mj::ReferencePose ref;
-  std::vector<double> q(chain.dof());
-  std::vector<std::vector<double>> all_q;
-  for (int k = 0; k < config.poses; ++k) {
-    sample_q(chain, rng, q.data());
-    forward_kinematics(chain, q.data(), ws);
-    mj::reference(arm.model.get(), data.get(), chain, q.data(), false, ref);
+  mj::ReferencePose worst_ref;
+  visit_references(arm, qs, false, [&](int k, const mj::ReferencePose& ref) {
+    const double* q = qs.data() + static_cast<size_t>(k) * n;
+    forward_kinematics(chain, q, ws);
     const double pos = norm(sub(ws.p_WE, ref.p_WE));
     const double rot = max_abs_diff(ws.R_WE.data(), ref.R_WE.data(), 9);
     if (pos > r.worst_position_m || r.worst_position_pose < 0) {
       r.worst_position_m = pos;
       r.worst_position_pose = k;
-      r.worst_q = q;
+      r.worst_q.assign(q, q + n);
+      worst_ref = ref;
     }
     if (rot > r.worst_rotation || r.worst_rotation_pose < 0) {
       r.worst_rotation = rot;
       r.worst_rotation_pose = k;
     }
-  }
+  });
 
   // Body by body at the worst pose: the first row that diverges names the broken edge.
   forward_kinematics(chain, r.worst_q.data(), ws);
-  mj::reference(arm.model.get(), data.get(), chain, r.worst_q.data(), false, ref);
   for (size_t b = 0; b < chain.bodies.size(); ++b) {
-    r.per_body.push_back({chain.bodies[b].name, norm(sub(ws.p_WB[b], ref.p_WB[b])),
-                          max_abs_diff(ws.R_WB[b].data(), ref.R_WB[b].data(), 9)});
+    r.per_body.push_back({chain.bodies[b].name, norm(sub(ws.p_WB[b], worst_ref.p_WB[b])),
+                          max_abs_diff(ws.R_WB[b].data(), worst_ref.R_WB[b].data(), 9)});
   }
-  r.per_body.push_back({chain.end.name, norm(sub(ws.p_WE, ref.p_WE)),
-                        max_abs_diff(ws.R_WE.data(), ref.R_WE.data(), 9)});
+  r.per_body.push_back({chain.end.name, norm(sub(ws.p_WE, worst_ref.p_WE)),
+                        max_abs_diff(ws.R_WE.data(), worst_ref.R_WE.data(), 9)});
   return r;
 }
 

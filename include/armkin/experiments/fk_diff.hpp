@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/reference.hpp"
 
 namespace armkin::experiments {
 
@@ -16,6 +17,7 @@ struct FkDiffConfig {
   ChainSpec chain;
   int poses = 2000;
   uint64_t seed = 1;
+  Oracle oracle = Oracle::kMujoco2;  // which MuJoCo compiles the model and answers
 };
 
 struct FrameGap {
@@ -26,6 +28,7 @@ struct FrameGap {
 
 struct FkDiffResult {
   std::string model, end_frame, mujoco_version;
+  std::string oracle;  // "mujoco 3.3.8" when the MuJoCo 3 oracle answered; empty for the linked MuJoCo
   std::vector<std::string> joints;
   int poses = 0;
   uint64_t seed = 0;

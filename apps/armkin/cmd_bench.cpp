@@ -1,0 +1,118 @@
+// bench: armkin's FK, Jacobian, IK and batch FK beside MuJoCo and KDL, measured in one run.
+#include "cmd_bench.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "cli.hpp"
+
+namespace armkin::cli {
+
+nlohmann::json to_json(const experiments::BenchResult& r) {
+  return {{"command", "bench"},
+          {"model", r.model},
+          {"end_frame", r.end_frame},
+          {"dof", r.dof},
+          {"seed", r.seed},
+          {"poses", r.poses},
+          {"repetitions", r.repetitions},
+          {"targets", r.targets},
+          {"batch_poses", r.batch_poses},
+          {"optimized_build", r.optimized},
+          {"mujoco_version", r.mujoco_version},
+          {"kdl_available", r.kdl_available},
+          {"kdl_note", r.kdl_note},
+          {"fk_ns", r.fk_ns},
+          {"fk_all_frames_ns", r.fk_all_frames_ns},
+          {"fk_jacobian_ns", r.fk_jacobian_ns},
+          {"ik_us", r.ik_us},
+          {"ik_solved_fraction", r.ik_solved_fraction},
+          {"ik_dls_us", r.ik_dls_us},
+          {"ik_dls_solved_fraction", r.ik_dls_solved_fraction},
+          {"mj_kinematics_ns", r.mj_kinematics_ns},
+          {"mj_jacobian_ns", r.mj_jacobian_ns},
+          {"kdl_fk_ns", r.kdl_fk_ns},
+          {"kdl_jacobian_ns", r.kdl_jacobian_ns},
+          {"kdl_lma_us", r.kdl_lma_us},
+          {"kdl_lma_solved_fraction", r.kdl_lma_solved_fraction},
+          {"batch_fk_poses_per_s", {{"threads_1", r.batch_fk_poses_per_s_1}, {"threads_2", r.batch_fk_poses_per_s_2}}},
+          {"ratios",
+           {{"fk_vs_mj", r.fk_vs_mj()},
+            {"fk_vs_kdl", r.fk_vs_kdl()},
+            {"jacobian_vs_mj", r.jacobian_vs_mj()},
+            {"jacobian_vs_kdl", r.jacobian_vs_kdl()},
+            {"ik_vs_kdl_lma", r.ik_vs_kdl_lma()}}}};
+}
+
+namespace {
+
+std::string ratio(double x) { return std::isfinite(x) ? fmt::format("{:.1f}x", x) : "-"; }
+std::string ns(double x) { return std::isfinite(x) ? fmt::format("{:.0f} ns", x) : "-"; }
+std::string us(double x) { return std::isfinite(x) ? fmt::format("{:.1f} us", x) : "-"; }
+std::string pct(double x) { return std::isfinite(x) ? fmt::format("{:.0f}%", 100 * x) : "-"; }
+
+}  // namespace
+
+void print_table(const experiments::BenchResult& r) {
+  fmt::print("bench: armkin beside MuJoCo {} and Orocos KDL, one process, the same inputs\n", r.mujoco_version);
+  fmt::print("  model      {}\n  end frame  {} ({} joints)\n", r.model, r.end_frame, r.dof);
+  fmt::print("  inputs     {} random poses x {} passes (median), {} IK targets, seed {}\n", r.poses,
+             r.repetitions, r.targets, r.seed);
+  if (!r.optimized) fmt::print("  WARNING    not a Release build (no NDEBUG): these timings mean nothing\n");
+  if (!r.kdl_available) fmt::print("  KDL        {}\n", r.kdl_note);
+  fmt::print("\n  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "per call", "armkin", "MuJoCo", "KDL",
+             "vs MuJoCo", "vs KDL");
+  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, end frame", ns(r.fk_ns), ns(r.mj_kinematics_ns),
+             ns(r.kdl_fk_ns), ratio(r.fk_vs_mj()), ratio(r.fk_vs_kdl()));
+  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, every chain frame", ns(r.fk_all_frames_ns),
+             ns(r.mj_kinematics_ns), "", ratio(r.mj_kinematics_ns / r.fk_all_frames_ns), "");
+  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK + Jacobian", ns(r.fk_jacobian_ns),
+             ns(r.mj_jacobian_ns), ns(r.kdl_jacobian_ns), ratio(r.jacobian_vs_mj()), ratio(r.jacobian_vs_kdl()));
+  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "IK default, 1 um (median/target)", us(r.ik_us), "",
+             us(r.kdl_lma_us), "", ratio(r.ik_vs_kdl_lma()));
+  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "IK dls, 0.1 mm (median/target)", us(r.ik_dls_us), "",
+             us(r.kdl_lma_us), "", ratio(r.kdl_lma_us / r.ik_dls_us));
+  fmt::print("\n  IK solved: default {}, dls {}; KDL LMA {} (1e-5 m, within the limits)\n", pct(r.ik_solved_fraction),
+             pct(r.ik_dls_solved_fraction), pct(r.kdl_lma_solved_fraction));
+  fmt::print("  batch FK ({} poses a run): {:.1f} M poses/s on 1 thread, {:.1f} M poses/s on 2 threads\n",
+             r.batch_poses, 1e-6 * r.batch_fk_poses_per_s_1, 1e-6 * r.batch_fk_poses_per_s_2);
+  fmt::print("\n  MuJoCo: copy qpos + mj_kinematics (every body, geom and site of the model); for the\n"
+             "  Jacobian, + mj_comPos + mj_jacSite. KDL: ChainFkSolverPos_recursive, ChainJntToJacSolver,\n"
+             "  ChainIkSolverPos_LMA (position-only weights, eps 1e-5) from a zero seed. armkin: only\n"
+             "  the chain to the end frame; IK from the same zero seed.\n");
+}
+
+void add_bench_commands(Registry& reg) {
+  auto* sub = reg.app->add_subcommand("bench", "FK, Jacobian and IK timings beside MuJoCo and KDL, in one run");
+  auto cfg = std::make_shared<experiments::BenchConfig>();
+  auto chain = std::make_shared<ChainOptions>();
+  auto json = std::make_shared<bool>(false);
+  auto quick = std::make_shared<bool>(false);
+  add_chain_options(sub, *chain);
+  add_seed_option(sub, cfg->seed);
+  sub->add_option("--poses", cfg->poses, "random poses for the per-call timings")->capture_default_str();
+  sub->add_option("--targets", cfg->targets, "IK targets")->capture_default_str();
+  sub->add_flag("--quick", *quick, "a tiny budget (for tests; the figures are rough)");
+  sub->add_flag("--json", *json, "print one JSON object");
+  reg.on_run(sub, [=] {
+    experiments::BenchConfig c = *cfg;
+    if (*quick) {
+      c = experiments::BenchConfig::quick();
+      c.seed = cfg->seed;
+    }
+    c.chain = chain->spec();
+    c.model = chain->model;
+    const auto r = experiments::run_bench(c);
+    if (!r.optimized) std::cerr << "armkin: warning: not a Release build; the timings are not representative\n";
+    if (*json)
+      print_json(to_json(r));
+    else
+      print_table(r);
+    return 0;
+  });
+}
+
+}  // namespace armkin::cli

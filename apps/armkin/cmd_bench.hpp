@@ -1,0 +1,13 @@
+// Table and JSON renderings of the speed comparison (`armkin bench`), shared with `lesson`.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "armkin/experiments/bench.hpp"
+
+namespace armkin::cli {
+
+nlohmann::json to_json(const experiments::BenchResult& r);
+void print_table(const experiments::BenchResult& r);
+
+}  // namespace armkin::cli

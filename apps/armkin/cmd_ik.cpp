@@ -1,0 +1,232 @@
+// ik: one target, the lesson's batch of targets, and the batch beside Orocos KDL.
+#include "cmd_ik.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "armkin/error.hpp"
+#include "cli.hpp"
+
+namespace armkin::cli {
+
+namespace {
+const char* kAxisNames[] = {"x", "y", "z"};
+
+experiments::IkDirection parse_direction(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw InputError("--direction takes AXIS:DX,DY,DZ (axis x, y or z), got '" + text + "'");
+  const std::string axis = text.substr(0, colon);
+  experiments::IkDirection d;
+  d.axis = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+  if (d.axis < 0) throw InputError("unknown axis '" + axis + "' in --direction; axes: x, y, z");
+  const auto v = parse_numbers(text.substr(colon + 1), "--direction", 3);
+  d.direction_W = {v[0], v[1], v[2]};
+  if (norm(d.direction_W) == 0) throw InputError("--direction must not be the zero vector");
+  return d;
+}
+
+std::string vec3(const Vec3& v, int digits = 4) {
+  return fmt::format("({:.{}f}, {:.{}f}, {:.{}f})", v[0], digits, v[1], digits, v[2], digits);
+}
+}  // namespace
+
+nlohmann::json to_json(const experiments::IkSingleResult& r) {
+  nlohmann::json j{{"command", "ik"},
+                   {"status", to_string(r.ik.status)},
+                   {"q", r.ik.q},
+                   {"joints", r.joints},
+                   {"residual_m", r.ik.residual},
+                   {"iterations", r.ik.iterations},
+                   {"restarts", r.ik.restarts},
+                   {"method", to_string(r.method)},
+                   {"model", r.model},
+                   {"end_frame", r.end_frame},
+                   {"target", r.target.p_WE},
+                   {"p_WE", r.p_WE}};
+  if (r.target.has_direction) {
+    j["direction"] = {{"axis", kAxisNames[r.target.axis]}, {"target", r.target.direction_W}, {"reached", r.axis_W}};
+    j["residual_rad"] = r.ik.residual_rad;
+  }
+  if (r.usable_checked) {
+    j["usable"] = r.ik.status == IkStatus::kSolved;
+    j["below_floor"] = r.below_floor;
+    j["floor_contacts"] = r.floor_contacts;
+    j["rejected"] = r.ik.rejected;
+  }
+  return j;
+}
+
+void print_table(const experiments::IkSingleResult& r) {
+  fmt::print("ik: {} ({} solver)\n", to_string(r.ik.status), to_string(r.method));
+  fmt::print("  model       {}\n  end frame   {}\n", r.model, r.end_frame);
+  fmt::print("  target      {} m\n", vec3(r.target.p_WE));
+  if (r.target.has_direction) {
+    const double n = norm(r.target.direction_W);
+    const Vec3 d{r.target.direction_W[0] / n, r.target.direction_W[1] / n, r.target.direction_W[2] / n};
+    fmt::print("  direction   end-frame {} along {}; reached {}\n", kAxisNames[r.target.axis], vec3(d), vec3(r.axis_W));
+  }
+  fmt::print("  reached     {} m\n", vec3(r.p_WE));
+  for (size_t c = 0; c < r.joints.size(); ++c) fmt::print("  {:<14} {:>10.6f}\n", r.joints[c], r.ik.q[c]);
+  fmt::print("  residual    {} m", sci(r.ik.residual));
+  if (r.target.has_direction) fmt::print(", direction {} rad", sci(r.ik.residual_rad));
+  fmt::print("\n  iterations  {} ({} restarts)\n", r.ik.iterations, r.ik.restarts);
+  if (r.usable_checked) {
+    if (r.below_floor)
+      fmt::print("  usable      no: the target is below the floor (q is the reachable, unusable solution)\n");
+    else
+      fmt::print("  usable      {} ({} solutions rejected for touching the floor; {} penetrating contacts at q)\n",
+                 r.ik.status == IkStatus::kSolved ? "yes" : "no", r.ik.rejected, r.floor_contacts);
+  }
+  if (r.ik.status == IkStatus::kUnreachable && !r.below_floor)
+    fmt::print("  (not reachable as asked: q is the closest configuration found)\n");
+}
+
+nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target) {
+  nlohmann::json j{{"command", "ik"},
+                   {"method", to_string(r.method)},
+                   {"targets", r.targets},
+                   {"solved", r.solved},
+                   {"median_iterations", r.median_iterations},
+                   {"median_residual_m", r.median_residual_m},
+                   {"below_floor", r.below_floor},
+                   {"seed", r.seed},
+                   {"tolerance_m", r.tolerance_m},
+                   {"worst_residual_m", r.worst_residual_m},
+                   {"median_time_us", r.median_time_us},
+                   {"model", r.model},
+                   {"end_frame", r.end_frame}};
+  if (r.usable_checked) {
+    j["usable"] = r.usable;
+    j["rejected"] = r.rejected;
+  }
+  if (per_target) {
+    j["iterations"] = r.iterations;
+    nlohmann::json st = nlohmann::json::array();
+    for (IkStatus s : r.status) st.push_back(to_string(s));
+    j["status"] = st;
+    j["residual_m"] = r.residual_m;
+  }
+  return j;
+}
+
+void print_table(const experiments::IkBatchResult& r) {
+  fmt::print("ik: {} targets from FK of random angles within the limits ({} solver, seed {})\n", r.targets,
+             to_string(r.method), r.seed);
+  fmt::print("  model      {}\n  end frame  {}\n  tolerance  {} m\n\n", r.model, r.end_frame, sci(r.tolerance_m, 0));
+  fmt::print("  {:<34} {:>12}\n", "measure", "value");
+  fmt::print("  {:<34} {:>12}\n", "targets", r.targets);
+  fmt::print("  {:<34} {:>12}\n", "targets solved", r.solved);
+  fmt::print("  {:<34} {:>12}\n", "median iterations", fmt::format("{:g}", r.median_iterations));
+  fmt::print("  {:<34} {:>12}\n", "median residual", r.median_residual_m >= 1e-6 ? mm(r.median_residual_m, 3)
+                                                                                 : sci(r.median_residual_m) + " m");
+  fmt::print("  {:<34} {:>12}\n", "worst residual", sci(r.worst_residual_m) + " m");
+  fmt::print("  {:<34} {:>12}\n", "targets below the floor (z < 0)", r.below_floor);
+  if (r.usable_checked) fmt::print("  {:<34} {:>12}\n", "targets with a usable solution", r.usable);
+  fmt::print("  {:<34} {:>12}\n", "median time per target", fmt::format("{:.1f} us", r.median_time_us));
+}
+
+nlohmann::json to_json(const experiments::IkCompareResult& r) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : r.rows)
+    rows.push_back({{"solver", row.solver},
+                    {"task", row.task},
+                    {"seed", row.seed},
+                    {"tolerance", row.tolerance},
+                    {"targets", row.targets},
+                    {"solved", row.solved},
+                    {"median_time_us", row.median_time_us},
+                    {"median_residual_m", row.median_residual_m}});
+  return {{"command", "ik --compare-kdl"}, {"model", r.model}, {"end_frame", r.end_frame},
+          {"targets", r.targets},          {"seed", r.seed},   {"rows", rows}};
+}
+
+void print_table(const experiments::IkCompareResult& r) {
+  fmt::print("ik --compare-kdl: {} targets from FK of random angles (seed {}); success = within tolerance by armkin's\n"
+             "FK and within the joint limits\n  model      {}\n  end frame  {}\n\n",
+             r.targets, r.seed, r.model, r.end_frame);
+  fmt::print("  {:<28} {:<9} {:<10} {:>9} {:>9} {:>13} {:>16}\n", "solver", "task", "seed", "tolerance", "solved",
+             "median time", "median residual");
+  for (const auto& row : r.rows)
+    fmt::print("  {:<28} {:<9} {:<10} {:>9} {:>9} {:>13} {:>16}\n", row.solver, row.task, row.seed,
+               sci(row.tolerance, 0), fmt::format("{}/{}", row.solved, row.targets),
+               fmt::format("{:.1f} us", row.median_time_us),
+               std::isnan(row.median_residual_m) ? std::string("-") : sci(row.median_residual_m) + " m");
+}
+
+void add_ik_commands(Registry& reg) {
+  auto* sub = reg.app->add_subcommand("ik", "inverse kinematics: one target, or the lesson's batch of targets");
+  auto chain = std::make_shared<ChainOptions>();
+  auto target = std::make_shared<std::string>();
+  auto direction = std::make_shared<std::string>();
+  auto from = std::make_shared<std::string>();
+  auto method = std::make_shared<std::string>("default");
+  auto usable = std::make_shared<bool>(false);
+  auto json = std::make_shared<bool>(false);
+  auto compare = std::make_shared<bool>(false);
+  auto targets = std::make_shared<int>(200);
+  auto seed = std::make_shared<uint64_t>(1);
+  add_chain_options(sub, *chain);
+  sub->add_option("--target", *target, "solve one target X,Y,Z (m, world frame)");
+  sub->add_option("--direction", *direction, "also point an end-frame axis: AXIS:DX,DY,DZ (axis x, y or z)");
+  sub->add_option("--from", *from, "first seed Q1,...,QN within the limits (default: the solver's seeds)");
+  sub->add_option("--method", *method, "solver: default or dls (the lesson's)")->capture_default_str();
+  sub->add_flag("--usable", *usable, "reject solutions in which an arm geom penetrates the floor");
+  sub->add_option("--targets", *targets, "batch: number of targets")->capture_default_str();
+  add_seed_option(sub, *seed);
+  sub->add_flag("--compare-kdl", *compare, "batch: armkin beside Orocos KDL's LMA and NR_JL");
+  sub->add_flag("--json", *json, "print one JSON object");
+  reg.on_run(sub, [=] {
+    const IkMethod m = parse_ik_method(*method);
+    if (!target->empty()) {
+      if (*compare) throw InputError("--compare-kdl runs a batch of targets; drop --target");
+      experiments::IkSingleConfig cfg;
+      cfg.model = chain->model;
+      cfg.chain = chain->spec();
+      const auto t = parse_numbers(*target, "--target", 3);
+      cfg.target = {t[0], t[1], t[2]};
+      if (!direction->empty()) cfg.direction = parse_direction(*direction);
+      if (!from->empty()) cfg.from = parse_numbers(*from, "--from");
+      cfg.method = m;
+      cfg.usable = *usable;
+      cfg.seed = *seed;
+      const auto r = experiments::run_ik_single(cfg);
+      if (*json)
+        print_json(to_json(r));
+      else
+        print_table(r);
+      return r.ik.status == IkStatus::kSolved ? 0 : 1;
+    }
+    if (!direction->empty() || !from->empty())
+      throw InputError("--direction and --from need --target (one target)");
+    if (*compare) {
+      experiments::IkCompareConfig cfg;
+      cfg.model = chain->model;
+      cfg.chain = chain->spec();
+      cfg.targets = *targets;
+      cfg.seed = *seed;
+      const auto r = experiments::run_ik_compare_kdl(cfg);
+      if (*json)
+        print_json(to_json(r));
+      else
+        print_table(r);
+      return 0;
+    }
+    experiments::IkBatchConfig cfg;
+    cfg.model = chain->model;
+    cfg.chain = chain->spec();
+    cfg.targets = *targets;
+    cfg.seed = *seed;
+    cfg.method = m;
+    cfg.usable = *usable;
+    const auto r = experiments::run_ik_batch(cfg);
+    if (*json)
+      print_json(to_json(r));
+    else
+      print_table(r);
+    return 0;
+  });
+}
+
+}  // namespace armkin::cli

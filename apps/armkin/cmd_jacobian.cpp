@@ -1,0 +1,249 @@
+// jacobian-diff, eps-sweep and rank: the end-frame Jacobian three ways against mj_jacSite, the
+// finite-difference step valley, and the rank of the Jacobian over random poses.
+#include "cmd_jacobian.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <optional>
+
+#include "armkin/error.hpp"
+#include "cli.hpp"
+
+namespace armkin::cli {
+
+namespace {
+
+// The lesson's forward-difference figure for this step, if the lesson measured it.
+std::optional<double> lesson_forward(double eps) {
+  for (const auto& [e, worst] : experiments::kLessonForward)
+    if (std::abs(eps - e) <= 1e-9 * e) return worst;
+  return std::nullopt;
+}
+
+nlohmann::json valley_json(const experiments::Valley& v) { return {{"eps", v.eps}, {"worst", v.worst}}; }
+
+nlohmann::json singular_json(const experiments::SingularStats& s) {
+  return {{"median", s.median}, {"min", s.min}, {"max", s.max}};
+}
+
+nlohmann::json ranks_json(const std::vector<experiments::RankCount>& counts) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& c : counts) j.push_back({{"rank", c.rank}, {"poses", c.poses}});
+  return j;
+}
+
+nlohmann::json nearest_json(const std::vector<experiments::SingularPose>& poses,
+                            const std::vector<std::string>& joints) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& p : poses) {
+    nlohmann::json q = nlohmann::json::object();
+    for (size_t c = 0; c < joints.size(); ++c) q[joints[c]] = p.q[c];
+    j.push_back({{"pose", p.pose},
+                 {"min_singular_full", p.min_singular_full},
+                 {"min_singular_position", p.min_singular_position},
+                 {"q", q}});
+  }
+  return j;
+}
+
+std::string ranks_text(const std::vector<experiments::RankCount>& counts) {
+  std::string s;
+  for (const auto& c : counts) s += fmt::format("{}rank {} at {} poses", s.empty() ? "" : ", ", c.rank, c.poses);
+  return s;
+}
+
+void print_nearest(const std::vector<experiments::SingularPose>& poses, const std::vector<std::string>& joints) {
+  fmt::print("  {:>6} {:>11} {:>11}", "pose", "sigma_min 6", "sigma_min 3");
+  for (const auto& name : joints) fmt::print(" {:>13}", name);
+  fmt::print("\n");
+  for (const auto& p : poses) {
+    fmt::print("  {:>6} {:>11} {:>11}", p.pose, sci(p.min_singular_full), sci(p.min_singular_position));
+    for (double v : p.q) fmt::print(" {:>13.4f}", v);
+    fmt::print("\n");
+  }
+}
+
+}  // namespace
+
+nlohmann::json to_json(const experiments::JacobianDiffResult& r) {
+  nlohmann::json j{{"command", "jacobian-diff"},
+          {"model", r.model},
+          {"end_frame", r.end_frame},
+          {"joints", r.joints},
+          {"poses", r.poses},
+          {"seed", r.seed},
+          {"worst_position_jacobian", r.worst_position_jacobian},
+          {"worst_position_pose", r.worst_position_pose},
+          {"worst_rotation_jacobian", r.worst_rotation_jacobian},
+          {"worst_rotation_pose", r.worst_rotation_pose},
+          {"worst_complex_step", r.worst_complex_step},
+          {"worst_complex_step_pose", r.worst_complex_step_pose},
+          {"complex_step_h", r.complex_step_h},
+          {"mujoco_version", r.mujoco_version}};
+  if (!r.oracle.empty()) j["oracle"] = r.oracle;
+  return j;
+}
+
+void print_table(const experiments::JacobianDiffResult& r) {
+  fmt::print("jacobian-diff: armkin's Jacobians against mj_jacSite (MuJoCo {}{})\n", r.mujoco_version,
+             r.oracle.empty() ? "" : ", the Node oracle");
+  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame, fmt::join(r.joints, ", "));
+  fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
+  fmt::print("  analytic, position rows   worst {} m/rad   (pose {})\n", sci(r.worst_position_jacobian),
+             r.worst_position_pose);
+  fmt::print("  analytic, rotation rows   worst {} rad/rad (pose {})\n", sci(r.worst_rotation_jacobian),
+             r.worst_rotation_pose);
+  fmt::print("  complex step (h {}), position rows  worst {} m/rad (pose {})\n", sci(r.complex_step_h, 0),
+             sci(r.worst_complex_step), r.worst_complex_step_pose);
+}
+
+nlohmann::json to_json(const experiments::EpsSweepResult& r) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : r.rows)
+    rows.push_back({{"eps", row.eps}, {"forward", row.forward}, {"central", row.central}, {"complex_step", row.complex_step}});
+  nlohmann::json lesson = nlohmann::json::array();
+  for (const auto& [e, worst] : experiments::kLessonForward) lesson.push_back({{"eps", e}, {"forward", worst}});
+  return {{"command", "eps-sweep"},
+          {"model", r.model},
+          {"end_frame", r.end_frame},
+          {"joints", r.joints},
+          {"poses", r.poses},
+          {"seed", r.seed},
+          {"rows", rows},
+          {"valley", {{"forward", valley_json(r.forward)}, {"central", valley_json(r.central)}}},
+          {"machine_eps", r.machine_eps},
+          {"sqrt_machine_eps", r.sqrt_machine_eps},
+          {"cbrt_machine_eps", r.cbrt_machine_eps},
+          {"lesson_forward", lesson}};
+}
+
+void print_table(const experiments::EpsSweepResult& r) {
+  fmt::print("eps-sweep: finite differences and the complex step of armkin's FK against mj_jacSite\n");
+  fmt::print("  model      {}\n  end frame  {}\n  poses      {} (seed {})\n", r.model, r.end_frame, r.poses, r.seed);
+  fmt::print("  worst |jacp - mj_jacSite| over the poses, m/rad; * marks the bottom of each valley\n\n");
+  fmt::print("  {:>8}  {:>10}   {:>10}   {:>12}  {:>15}\n", "eps", "forward", "central", "complex step",
+             "lesson forward");
+  for (size_t i = 0; i < r.rows.size(); ++i) {
+    const auto& row = r.rows[i];
+    const auto lesson = lesson_forward(row.eps);
+    const int at = static_cast<int>(i);
+    fmt::print("  {:>8}  {:>10}{:1}  {:>10}{:1}  {:>12}  {:>15}\n", sci(row.eps, 1), sci(row.forward),
+               at == r.forward.row ? "*" : "", sci(row.central), at == r.central.row ? "*" : "",
+               sci(row.complex_step), lesson ? sci(*lesson, 1) : "-");
+  }
+  fmt::print("\n  forward valley  eps {}  worst {}   sqrt(machine eps) = {}\n", sci(r.forward.eps, 1),
+             sci(r.forward.worst), sci(r.sqrt_machine_eps));
+  fmt::print("  central valley  eps {}  worst {}   cbrt(machine eps) = {}\n", sci(r.central.eps, 1),
+             sci(r.central.worst), sci(r.cbrt_machine_eps));
+}
+
+nlohmann::json to_json(const experiments::RankResult& r) {
+  return {{"command", "rank"},
+          {"model", r.model},
+          {"end_frame", r.end_frame},
+          {"joints", r.joints},
+          {"poses", r.poses},
+          {"seed", r.seed},
+          {"rel_tol", r.rel_tol},
+          {"rank_full", r.rank_full},
+          {"rank_position", r.rank_position},
+          {"ranks_full", ranks_json(r.ranks_full)},
+          {"ranks_position", ranks_json(r.ranks_position)},
+          {"min_singular", singular_json(r.min_singular)},
+          {"min_singular_position", singular_json(r.min_singular_position)},
+          {"nearest_full", nearest_json(r.nearest_full, r.joints)},
+          {"nearest_position", nearest_json(r.nearest_position, r.joints)}};
+}
+
+void print_table(const experiments::RankResult& r) {
+  fmt::print("rank: singular values of the end-frame Jacobian over random poses (Eigen JacobiSVD)\n");
+  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame, fmt::join(r.joints, ", "));
+  fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
+  fmt::print("  rank: singular values above {} x the largest\n\n", sci(r.rel_tol, 0));
+  fmt::print("  full 6 x {}      rank {}   ({})\n", r.dof, r.rank_full, ranks_text(r.ranks_full));
+  fmt::print("  position 3 x {}  rank {}   ({})\n\n", r.dof, r.rank_position, ranks_text(r.ranks_position));
+  fmt::print("  smallest singular value    median      min        max\n");
+  fmt::print("  full (m/rad and rad/rad)   {:>9}  {:>9}  {:>9}\n", sci(r.min_singular.median), sci(r.min_singular.min),
+             sci(r.min_singular.max));
+  fmt::print("  position (m/rad)           {:>9}  {:>9}  {:>9}\n", sci(r.min_singular_position.median),
+             sci(r.min_singular_position.min), sci(r.min_singular_position.max));
+  fmt::print("\n  nearest to a singularity of the full Jacobian (joint angles in rad or m):\n");
+  print_nearest(r.nearest_full, r.joints);
+  fmt::print("\n  nearest to a singularity of the position Jacobian:\n");
+  print_nearest(r.nearest_position, r.joints);
+}
+
+void add_jacobian_commands(Registry& reg) {
+  {
+    auto* sub = reg.app->add_subcommand("jacobian-diff", "analytic and complex-step Jacobians against mj_jacSite");
+    auto cfg = std::make_shared<experiments::JacobianDiffConfig>();
+    auto chain = std::make_shared<ChainOptions>();
+    auto json = std::make_shared<bool>(false);
+    auto oracle = std::make_shared<std::string>("mujoco2");
+    add_chain_options(sub, *chain);
+    sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
+    add_seed_option(sub, cfg->seed);
+    sub->add_option("--oracle", *oracle, experiments::kOracleHelp)->capture_default_str();
+    sub->add_flag("--json", *json, "print one JSON object");
+    reg.on_run(sub, [=] {
+      cfg->chain = chain->spec();
+      cfg->model = chain->model;
+      cfg->oracle = experiments::parse_oracle(*oracle);
+      const auto r = experiments::run_jacobian_diff(*cfg);
+      if (*json)
+        print_json(to_json(r));
+      else
+        print_table(r);
+      return 0;
+    });
+  }
+  {
+    auto* sub = reg.app->add_subcommand("eps-sweep", "finite-difference step sweep against mj_jacSite");
+    auto cfg = std::make_shared<experiments::EpsSweepConfig>();
+    auto chain = std::make_shared<ChainOptions>();
+    auto eps = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
+    add_chain_options(sub, *chain);
+    auto* eps_opt = sub->add_option("--eps", *eps, "comma-separated steps (default: 1e-2,1e-4,...,1e-12)");
+    auto* fine = sub->add_flag("--fine", cfg->fine, "1e-1 to 1e-14, four steps a decade");
+    fine->excludes(eps_opt);
+    sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
+    add_seed_option(sub, cfg->seed);
+    sub->add_flag("--json", *json, "print one JSON object");
+    reg.on_run(sub, [=] {
+      cfg->chain = chain->spec();
+      cfg->model = chain->model;
+      // `--eps ""` is an empty list, not the default.
+      if (eps_opt->count() > 0) cfg->eps = parse_numbers(*eps, "--eps");
+      const auto r = experiments::run_eps_sweep(*cfg);
+      if (*json)
+        print_json(to_json(r));
+      else
+        print_table(r);
+      return 0;
+    });
+  }
+  {
+    auto* sub = reg.app->add_subcommand("rank", "rank and smallest singular value of the Jacobian");
+    auto cfg = std::make_shared<experiments::RankConfig>();
+    auto chain = std::make_shared<ChainOptions>();
+    auto json = std::make_shared<bool>(false);
+    add_chain_options(sub, *chain);
+    sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
+    add_seed_option(sub, cfg->seed);
+    sub->add_flag("--json", *json, "print one JSON object");
+    reg.on_run(sub, [=] {
+      cfg->chain = chain->spec();
+      cfg->model = chain->model;
+      const auto r = experiments::run_rank(*cfg);
+      if (*json)
+        print_json(to_json(r));
+      else
+        print_table(r);
+      return 0;
+    });
+  }
+}
+
+}  // namespace armkin::cli

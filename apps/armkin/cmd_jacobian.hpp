@@ -1,0 +1,18 @@
+// Table and JSON renderings of the Jacobian experiments (jacobian-diff, eps-sweep, rank), shared
+// by their subcommands and by `lesson`.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "armkin/experiments/jacobian.hpp"
+
+namespace armkin::cli {
+
+nlohmann::json to_json(const experiments::JacobianDiffResult& r);
+void print_table(const experiments::JacobianDiffResult& r);
+nlohmann::json to_json(const experiments::EpsSweepResult& r);
+void print_table(const experiments::EpsSweepResult& r);
+nlohmann::json to_json(const experiments::RankResult& r);
+void print_table(const experiments::RankResult& r);
+
+}  // namespace armkin::cli

@@ -1,0 +1,828 @@
+// `armkin lesson`: runs every experiment of the lesson with its defaults, in the lesson's order,
+// prints each table with the lesson's figure beside ours, and writes the report directory.
+// Experiments whose command module is not in this build are listed as missing, so the command
+// works at every stage of the project.
+#include "cmd_lesson.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <future>
+#include <iostream>
+
+#include "armkin/error.hpp"
+#include "armkin/experiments/fk_diff.hpp"
+#include "armkin/mujoco.hpp"
+#include "cli.hpp"
+#include "report.hpp"
+#include "svg.hpp"
+
+#if __has_include("cmd_jacobian.hpp")
+#include "cmd_jacobian.hpp"
+#define ARMKIN_LESSON_JACOBIAN 1
+#endif
+#if __has_include("cmd_ik.hpp")
+#include "cmd_ik.hpp"
+#define ARMKIN_LESSON_IK 1
+#endif
+#if __has_include("cmd_settle.hpp")
+#include "cmd_settle.hpp"
+#define ARMKIN_LESSON_SETTLE 1
+#endif
+
+namespace armkin::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using lesson::Figure;
+using lesson::Row;
+using lesson::Section;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct Options {
+  std::string out = "lesson-report";
+  std::string model;
+  uint64_t seed = 1;
+  bool quick = false;
+  bool json = false;
+};
+
+// The counts of the lesson's defaults, and the --quick ones (a few seconds in all).
+struct Counts {
+  int fk_poses, break_poses, eps_poses, jac_poses, rank_poses, ik_targets, settle_targets, sweep_targets;
+};
+Counts counts_for(bool quick) {
+  if (quick) return {200, 200, 20, 100, 100, 40, 16, 8};
+  return {2000, 2000, 200, 2000, 2000, 200, 200, 200};
+}
+
+// ---- progress on stderr ----------------------------------------------------------------------
+
+// Runs each experiment on a worker thread while the main thread draws a bar on stderr, but only
+// when stderr is a terminal and only once an experiment has run for a second.
+class Progress {
+ public:
+  Progress(int total, bool enabled) : total_(total), enabled_(enabled) {}
+
+  template <class F>
+  auto run(const std::string& name, F&& f) -> decltype(f()) {
+    ++done_;
+    if (!enabled_) return f();
+    const auto t0 = Clock::now();
+    auto fut = std::async(std::launch::async, std::forward<F>(f));
+    bool drawn = false;
+    while (fut.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
+      const double t = seconds_since(t0);
+      if (t < 1.0) continue;
+      draw(name, t);
+      drawn = true;
+    }
+    if (drawn) std::fputs("\r\033[K", stderr);
+    return fut.get();
+  }
+
+ private:
+  void draw(const std::string& name, double t) {
+    constexpr int kWidth = 24;
+    const int filled = kWidth * (done_ - 1) / std::max(total_, 1);
+    static const char* const kSpin = "|/-\\";
+    const int spin = static_cast<int>(t * 8) % 4;
+    std::fprintf(stderr, "\r\033[K[%s%c%s] %d/%d %s  %.1f s", std::string(filled, '#').c_str(), kSpin[spin],
+                 std::string(kWidth - filled - 1, '.').c_str(), done_, total_, name.c_str(), t);
+    std::fflush(stderr);
+  }
+  int total_, done_ = 0;
+  bool enabled_;
+};
+
+// What a print_table wrote to stdout, captured through a temporary file so that the same text
+// goes to the terminal and into the report.
+std::string capture_stdout(const std::function<void()>& print) {
+  std::fflush(stdout);
+  std::cout.flush();
+  FILE* tmp = std::tmpfile();
+  if (!tmp) throw std::runtime_error("cannot create a temporary file");
+  const int saved = dup(STDOUT_FILENO);
+  dup2(fileno(tmp), STDOUT_FILENO);
+  try {
+    print();
+  } catch (...) {
+    std::fflush(stdout);
+    dup2(saved, STDOUT_FILENO);
+    close(saved);
+    std::fclose(tmp);
+    throw;
+  }
+  std::fflush(stdout);
+  std::cout.flush();
+  dup2(saved, STDOUT_FILENO);
+  close(saved);
+  std::string text;
+  std::rewind(tmp);
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, tmp)) > 0) text.append(buf, n);
+  std::fclose(tmp);
+  return text;
+}
+
+// ---- comparison rows -------------------------------------------------------------------------
+
+std::string metres(double v) {
+  if (!std::isfinite(v)) return "-";
+  if (v == 0) return "0 m (bit-identical)";
+  const double a = std::abs(v);
+  if (a >= 1) return fmt::format("{:.3f} m", v);
+  if (a >= 1e-5) return fmt::format("{:.3g} mm", v * 1e3);
+  return sci(v) + " m";
+}
+
+// Agreement of two positive figures within a factor.
+Row compare(std::string quantity, double lesson, double ours, double factor, std::string lesson_text = "",
+            std::string ours_text = "") {
+  Row r{std::move(quantity), lesson_text.empty() ? metres(lesson) : lesson_text,
+        ours_text.empty() ? metres(ours) : ours_text, true, false};
+  r.agree = lesson > 0 && ours > 0 && std::max(lesson / ours, ours / lesson) <= factor;
+  return r;
+}
+Row ours_only(std::string quantity, std::string ours, std::string lesson = "-") {
+  return {std::move(quantity), std::move(lesson), std::move(ours), false, true};
+}
+Row count_row(std::string quantity, int lesson, int ours, int tolerance) {
+  return {std::move(quantity), std::to_string(lesson), std::to_string(ours), true,
+          std::abs(lesson - ours) <= tolerance};
+}
+// "145 of 198" against "130 of 200": agreement of the shares, within tolerance(expected count).
+Row share_row(std::string quantity, int lesson, int lesson_of, int ours, int ours_of,
+              const std::function<int(int)>& tolerance) {
+  const int expected = static_cast<int>(std::lround(static_cast<double>(lesson) * ours_of / lesson_of));
+  return {std::move(quantity), fmt::format("{} of {}", lesson, lesson_of), fmt::format("{} of {}", ours, ours_of),
+          true, std::abs(ours - expected) <= tolerance(expected)};
+}
+
+Figure make_figure(std::string file, std::string caption, std::string svg) {
+  return {std::move(file), std::move(caption), std::move(svg)};
+}
+
+svg::Series series(std::string name, std::string color = "", bool dashed = false) {
+  svg::Series s;
+  s.name = std::move(name);
+  s.color = std::move(color);
+  s.dashed = dashed;
+  return s;
+}
+svg::Axis axis(std::string title, bool log, double min = NAN, double max = NAN) {
+  svg::Axis a;
+  a.title = std::move(title);
+  a.log = log;
+  a.min = min;
+  a.max = max;
+  return a;
+}
+svg::Group group(std::string name, std::vector<double> values, std::string color) {
+  svg::Group g;
+  g.name = std::move(name);
+  g.values = std::move(values);
+  g.color = std::move(color);
+  return g;
+}
+
+// The figures of the ladder, collected as the experiments run.
+struct LadderFigures {
+  double geometry = NAN, fd = NAN, servo = NAN, contact = NAN, broken = NAN;
+};
+
+// Everything one run shares.
+struct Run {
+  Options opt;
+  Counts n{};
+  Progress* progress = nullptr;
+  nlohmann::json experiments = nlohmann::json::object();
+  nlohmann::json timing = nlohmann::json::object();
+  std::vector<Section> sections;
+  LadderFigures ladder;
+
+  // Runs one experiment: times it, stores its JSON, captures its table.
+  template <class F, class J, class P, class D>
+  void step(Section s, F&& run, J&& to_json_fn, P&& print_fn, D&& describe) {
+    const auto t0 = Clock::now();
+    const auto result = progress->run(s.command, std::forward<F>(run));
+    s.seconds = seconds_since(t0);
+    experiments[s.command] = to_json_fn(result);
+    timing[s.command] = std::round(s.seconds * 100) / 100;
+    s.terminal = capture_stdout([&] { print_fn(result); });
+    describe(s, result);
+    sections.push_back(std::move(s));
+  }
+  void missing(Section s) {
+    s.available = false;
+    sections.push_back(std::move(s));
+  }
+};
+
+Section section(std::string command, std::string title, std::string explanation) {
+  Section s;
+  s.command = std::move(command);
+  s.title = std::move(title);
+  s.explanation = std::move(explanation);
+  return s;
+}
+
+constexpr const char* kDifferentPoses =
+    "our random poses are not the lesson's (armkin's own seeded generator, seed {}), and we link MuJoCo {} where "
+    "the lesson used MuJoCo 3 from Python";
+
+// ---- the experiments, in the lesson's order ---------------------------------------------------
+
+void run_fk(Run& run) {
+  experiments::FkDiffConfig fk;
+  fk.model = run.opt.model;
+  fk.poses = run.n.fk_poses;
+  fk.seed = run.opt.seed;
+  run.step(
+      section("fk-diff", "Our FK against MuJoCo's",
+              "The same random joint angles go through armkin's forward kinematics and through mj_kinematics, "
+              "and the tool-frame poses are subtracted. Both compose the same fixed offsets and hinge turns in the "
+              "same order, so what is left is rounding in the last bits of a double; a real mistake (a transposed "
+              "rotation, a wrong composition order) would show up as centimetres, and anything above 1e-12 m "
+              "would count as one."),
+      [fk] { return experiments::run_fk_diff(fk); }, [](const auto& r) { return to_json(r); },
+      [](const auto& r) { print_table(r, false); },
+      [&run](Section& s, const experiments::FkDiffResult& r) {
+        run.ladder.geometry = r.worst_position_m;
+        s.rows.push_back(ours_only("random poses", std::to_string(r.poses), "2000"));
+        // Both at rounding level (a few units of 1e-16) counts as agreement.
+        Row pos = compare("worst tool-point gap", 3.5e-16, r.worst_position_m, 10);
+        pos.agree = r.worst_position_m <= 1e-15;
+        s.rows.push_back(pos);
+        s.rows.push_back(ours_only("worst rotation-matrix entry gap", sci(r.worst_rotation)));
+        s.rows.push_back({"a bug would exceed", "1e-12 m", "1e-12 m", false, true});
+        s.why = fmt::format(
+            "both gaps are rounding, but rounding depends on the exact poses and operation order; {}",
+            fmt::format(kDifferentPoses, r.seed, r.mujoco_version));
+      });
+
+  experiments::BreakConfig br;
+  br.model = run.opt.model;
+  br.poses = run.n.break_poses;
+  br.seed = run.opt.seed;
+  run.step(
+      section("break", "Breaking the chain on purpose",
+              "To prove that the diff has teeth, two fixed link offsets of our chain are swapped and the tool point "
+              "of the broken chain is compared with the intact one over random poses. A composition mistake moves "
+              "the tip by tens of centimetres, so a passing diff can never be confused with a broken one."),
+      [br] { return experiments::run_break(br); }, [](const auto& r) { return to_json(r); },
+      [](const auto& r) { print_table(r); },
+      [&run](Section& s, const experiments::BreakResult& r) {
+        run.ladder.broken = r.swap.median_m;
+        s.rows.push_back(ours_only("offsets swapped", r.swap.name_i + " <-> " + r.swap.name_j, "two of six (unnamed)"));
+        s.rows.push_back(compare("median tip move", 0.25, r.swap.median_m, 1.25, "about 0.25 m",
+                                 fmt::format("{:.3f} m", r.swap.median_m)));
+        s.rows.push_back(compare("worst tip move", 0.59, r.swap.worst_m, 1.25, "about 0.59 m",
+                                 fmt::format("{:.3f} m", r.swap.worst_m)));
+        s.why = "the lesson does not say which two offsets it swapped; we swap " + r.swap.name_i + " and " +
+                r.swap.name_j + ", over our own random poses";
+      });
+}
+
+#ifdef ARMKIN_LESSON_JACOBIAN
+std::string eps_figure(const experiments::EpsSweepResult& r) {
+  svg::LineChart c;
+  c.title = "The finite-difference valley";
+  c.x = axis("step eps (rad)", true);
+  c.y = axis("worst |J - mj_jacSite| over the poses (m/rad)", true);
+  svg::Series fwd = series("forward difference"), cen = series("central difference"), cs = series("complex step"),
+              les = series("lesson, forward", "#777777", true);
+  for (const auto& row : r.rows) {
+    fwd.x.push_back(row.eps), fwd.y.push_back(row.forward);
+    cen.x.push_back(row.eps), cen.y.push_back(row.central);
+    cs.x.push_back(row.eps), cs.y.push_back(row.complex_step);
+  }
+  for (const auto& [e, w] : experiments::kLessonForward) les.x.push_back(e), les.y.push_back(w);
+  c.series = {fwd, cen, cs, les};
+  c.vlines = {{r.sqrt_machine_eps, "sqrt(machine eps)"}};
+  return svg::line_chart(c);
+}
+
+void run_jacobians(Run& run) {
+  experiments::EpsSweepConfig eps;
+  eps.model = run.opt.model;
+  eps.poses = run.n.eps_poses;
+  eps.seed = run.opt.seed;
+  run.step(
+      section("eps-sweep", "The finite-difference valley",
+              "A finite-difference Jacobian carries two errors: truncation, which shrinks with the step eps, and "
+              "cancellation between two nearly equal FK results, which grows as eps shrinks. They cross near the "
+              "square root of machine epsilon for the forward difference (about 1.5e-8) and near its cube root for "
+              "the central one. The complex step subtracts nothing, so it stays at rounding level however small "
+              "the step."),
+      [eps] { return experiments::run_eps_sweep(eps); }, [](const auto& r) { return to_json(r); },
+      [](const auto& r) { print_table(r); },
+      [&run](Section& s, const experiments::EpsSweepResult& r) {
+        run.ladder.fd = r.forward.worst;
+        for (const auto& row : r.rows) {
+          for (const auto& [e, w] : experiments::kLessonForward)
+            if (std::abs(e / row.eps - 1) < 1e-9)
+              s.rows.push_back(compare(fmt::format("forward difference, eps {}", sci(e, 0)), w, row.forward, 3,
+                                       sci(w, 1), sci(row.forward)));
+        }
+        Row bottom{"forward valley bottom (eps)", "1e-08", sci(r.forward.eps, 0), true,
+                   std::abs(std::log10(r.forward.eps) + 8) <= 1.0 + 1e-9};
+        s.rows.push_back(bottom);
+        s.rows.push_back(ours_only("central valley bottom (eps, worst)",
+                                   fmt::format("{}, {}", sci(r.central.eps, 0), sci(r.central.worst))));
+        double cs_small = 0;
+        for (const auto& row : r.rows)
+          if (row.eps <= 1e-8 * (1 + 1e-9)) cs_small = std::max(cs_small, row.complex_step);
+        s.rows.push_back(ours_only("complex step, worst for eps <= 1e-8", sci(cs_small)));
+        s.rows.push_back(ours_only("sqrt / cbrt of machine eps",
+                                   fmt::format("{} / {}", sci(r.sqrt_machine_eps), sci(r.cbrt_machine_eps))));
+        s.why = "the round-off side of the valley depends on which poses are sampled and on the order of operations "
+                "inside each FK; " +
+                fmt::format(kDifferentPoses, r.seed, mj::version());
+        s.figures.push_back(make_figure("eps-valley.svg",
+                                        "Worst disagreement with mj_jacSite against the step, log-log; the dashed "
+                                        "grey line is the lesson's forward column",
+                                        eps_figure(r)));
+      });
+
+  experiments::JacobianDiffConfig jd;
+  jd.model = run.opt.model;
+  jd.poses = run.n.jac_poses;
+  jd.seed = run.opt.seed;
+  run.step(
+      section("jacobian-diff", "The analytic Jacobian against mj_jacSite",
+              "The lesson only had finite differences; armkin also builds the Jacobian analytically from the joint "
+              "axes and anchors, and by the complex step through the same templated FK. Both are compared entry by "
+              "entry with mj_jacSite after mj_kinematics and mj_comPos, and both agree to rounding."),
+      [jd] { return experiments::run_jacobian_diff(jd); }, [](const auto& r) { return to_json(r); },
+      [](const auto& r) { print_table(r); },
+      [](Section& s, const experiments::JacobianDiffResult& r) {
+        s.rows.push_back(ours_only("analytic, position rows (m/rad)", sci(r.worst_position_jacobian),
+                                   "- (not in the lesson)"));
+        s.rows.push_back(ours_only("analytic, rotation rows (rad/rad)", sci(r.worst_rotation_jacobian),
+                                   "- (not in the lesson)"));
+        s.rows.push_back(ours_only("complex step, position rows (m/rad)", sci(r.worst_complex_step),
+                                   "- (not in the lesson)"));
+        s.rows.push_back(ours_only("finite differences, eps 1e-6 (m/rad)", "see eps-sweep", "about 2e-7"));
+      });
+
+  experiments::RankConfig rk;
+  rk.model = run.opt.model;
+  rk.poses = run.n.rank_poses;
+  rk.seed = run.opt.seed;
+  run.step(
+      section("rank", "The rank of a five-joint arm",
+              "Five joints can move the tool frame in at most five independent directions, so the 6 x 5 Jacobian "
+              "of the SO-101 has rank five and one direction of tool motion is always out of reach; the position "
+              "rows alone have rank three. The smallest singular value over random poses shows how near they come "
+              "to a singularity."),
+      [rk] { return experiments::run_rank(rk); }, [](const auto& r) { return to_json(r); },
+      [](const auto& r) { print_table(r); },
+      [](Section& s, const experiments::RankResult& r) {
+        s.rows.push_back(count_row("rank of the 6 x n Jacobian", 5, r.rank_full, 0));
+        s.rows.push_back(ours_only("rank of the 3 x n position Jacobian", std::to_string(r.rank_position),
+                                   "3 (implied)"));
+        s.rows.push_back(ours_only("smallest singular value, median / min",
+                                   fmt::format("{} / {}", sci(r.min_singular.median), sci(r.min_singular.min))));
+        s.why = "the lesson's figure is for the SO-101; this model has " + std::to_string(r.dof) + " chain joints";
+      });
+}
+#endif
+
+#ifdef ARMKIN_LESSON_IK
+void run_ik(Run& run) {
+  using armkin::IkMethod;
+  using armkin::IkStatus;
+  auto solved_iterations = [](const experiments::IkBatchResult& r) {
+    std::vector<int> out;
+    for (size_t k = 0; k < r.iterations.size() && k < r.status.size(); ++k)
+      if (r.status[k] == IkStatus::kSolved) out.push_back(r.iterations[k]);
+    return out;
+  };
+  // Shares of the lesson's 200 targets against ours; the count below the floor varies by
+  // about +-6 between random draws of 200.
+  const std::function<int(int)> spread = [](int expected) { return std::max(3, expected / 4); };
+  const std::function<int(int)> few = [](int) { return 3; };
+  const std::string targets_why = fmt::format(
+      "the targets are FK of our own random angles (seed {}), not the lesson's, so the counts vary by a few",
+      run.opt.seed);
+
+  experiments::IkBatchConfig ik;
+  ik.model = run.opt.model;
+  ik.targets = run.n.ik_targets;
+  ik.seed = run.opt.seed;
+  auto default_iterations = std::make_shared<std::vector<int>>();
+  run.step(
+      section("ik", "Inverse kinematics on a five-joint arm",
+              "Targets are made by FK of random angles within the limits, so every one is reachable, and each is "
+              "solved for position only. armkin's default solver (Levenberg-Marquardt with limit-aware steps and "
+              "several seeds) solves all of them to 1e-9 m in a few iterations, where the lesson's damped least "
+              "squares stops at its 0.1 mm tolerance; five joints for three coordinates leave the wrist free."),
+      [ik] { return experiments::run_ik_batch(ik); }, [](const auto& r) { return to_json(r, false); },
+      [](const auto& r) { print_table(r); },
+      [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
+        *default_iterations = solved_iterations(r);
+        s.rows.push_back(ours_only("targets", std::to_string(r.targets), "200"));
+        s.rows.push_back(ours_only("tolerance", sci(r.tolerance_m, 0) + " m", "0.1 mm"));
+        s.rows.push_back(share_row("targets solved", 198, 200, r.solved, r.targets, few));
+        s.rows.push_back(compare("median iterations", 16, r.median_iterations, 1.3, "16",
+                                 fmt::format("{:g}", r.median_iterations)));
+        s.rows.push_back(compare("median residual", 0.05e-3, r.median_residual_m, 1.5));
+        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.targets, spread));
+        s.why = "our default solver is not the lesson's: it converges quadratically and polishes to 1e-9 m, so it "
+                "needs fewer iterations and leaves a far smaller residual (ik --method dls below is the lesson's "
+                "solver); " + targets_why;
+      });
+
+  experiments::IkBatchConfig dls = ik;
+  dls.method = IkMethod::kDls;
+  run.step(
+      section("ik --method dls", "The lesson's solver, damped least squares",
+              "The lesson's update, J^T (J J^T + lambda^2 I)^-1 e with every step clipped into the joint limits and "
+              "random restarts, run on the same targets. It reproduces the lesson's table: nearly every target "
+              "solved to 0.1 mm in about fifteen iterations."),
+      [dls] { return experiments::run_ik_batch(dls); }, [](const auto& r) { return to_json(r, false); },
+      [](const auto& r) { print_table(r); },
+      [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
+        s.rows.push_back(ours_only("tolerance", sci(r.tolerance_m, 0) + " m", "0.1 mm"));
+        s.rows.push_back(share_row("targets solved", 198, 200, r.solved, r.targets, few));
+        s.rows.push_back(compare("median iterations", 16, r.median_iterations, 1.3, "16",
+                                 fmt::format("{:g}", r.median_iterations)));
+        s.rows.push_back(compare("median residual", 0.05e-3, r.median_residual_m, 1.5));
+        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.targets, spread));
+        s.why = "the residual depends on where inside the 0.1 mm tolerance each run stops, and " + targets_why;
+        svg::Histogram h;
+        h.title = "IK iterations per solved target";
+        h.x_title = "iterations (summed over restarts)";
+        h.y_title = "targets";
+        svg::HistSeries a, b;
+        a.name = "armkin default";
+        a.values = *default_iterations;
+        a.color = "#0072B2";
+        b.name = "dls (the lesson's)";
+        b.values = solved_iterations(r);
+        b.color = "#D55E00";
+        h.series = {a, b};
+        h.overflow_at = 40;  // the restarts of the damped solver make a long, thin tail
+        s.figures.push_back(make_figure("ik-iterations.svg",
+                                        "How many iterations each solved target took, armkin's default solver "
+                                        "against the lesson's damped least squares, on the same targets",
+                                        svg::histogram(h)));
+      });
+
+  experiments::IkBatchConfig us = ik;
+  us.usable = true;
+  run.step(
+      section("ik --usable", "Reachable is not usable",
+              "Joint limits say which configurations the mechanism can hold, not where it is sensible to be: about "
+              "a quarter of the reachable targets lie below the floor. With --usable a solution is accepted only "
+              "when MuJoCo's collision detection finds no arm geom in the floor, and the solver restarts until it "
+              "finds one; a target under the floor has none."),
+      [us] { return experiments::run_ik_batch(us); }, [](const auto& r) { return to_json(r, false); },
+      [](const auto& r) { print_table(r); },
+      [&](Section& s, const experiments::IkBatchResult& r) {
+        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.targets, spread));
+        s.rows.push_back(ours_only("targets with a usable solution", fmt::format("{} of {}", r.usable, r.targets),
+                                   "at most 151 (implied)"));
+        s.rows.push_back(ours_only("solutions turned down by the floor check", std::to_string(r.rejected)));
+        s.why = targets_why;
+      });
+}
+#endif
+
+#ifdef ARMKIN_LESSON_SETTLE
+std::vector<double> group_gaps(const experiments::SettleResult& r, experiments::PoseGroup g) {
+  std::vector<double> out;
+  for (const auto& p : r.poses)
+    if (p.group == g) out.push_back(p.gap_m);
+  return out;
+}
+
+void run_physics(Run& run) {
+  using experiments::PoseGroup;
+  experiments::SettleConfig st;
+  st.model = run.opt.model;
+  st.targets = run.n.settle_targets;
+  st.seed = run.opt.seed;
+  const std::string settle_why =
+      "our targets come from our own random angles (seed " + std::to_string(run.opt.seed) + "), we run MuJoCo " +
+      mj::version() +
+      " instead of 3, and our model is mesh-free (the gripper's collision meshes are primitives), which changes "
+      "which poses touch the floor and how they rest on it; we also count self-contact and unsettled poses apart, "
+      "where the lesson has only two groups";
+  auto free_gaps = std::make_shared<std::vector<double>>();
+  auto floor_gaps = std::make_shared<std::vector<double>>();
+  run.step(
+      section("settle", "Where the agreement stops",
+              "Each IK solution is written into the position servos' setpoints and two seconds of physics run. In "
+              "free space a proportional servo has to keep a small error to hold the arm up against gravity, so "
+              "the tip stops a fraction of a millimetre short; where the solution lies inside the floor, contact "
+              "stops the arm tens of millimetres away. Gravity torque divided by kp, mapped through the Jacobian, "
+              "predicts the free-space gap."),
+      [st] { return experiments::run_settle(st); }, [](const auto& r) { return to_json(r); },
+      [](const auto& r) { print_table(r); },
+      [&, free_gaps, floor_gaps](Section& s, const experiments::SettleResult& r) {
+        run.ladder.servo = r.free.median_gap_m;
+        run.ladder.contact = r.contact.median_gap_m;
+        *free_gaps = group_gaps(r, PoseGroup::kFree);
+        *floor_gaps = group_gaps(r, PoseGroup::kFloor);
+        // Pose counts scale with the number of targets: compare shares of the commanded poses.
+        const std::function<int(int)> tenth = [](int expected) { return std::max(3, expected / 10); };
+        s.rows.push_back(share_row("free-space poses", 145, 198, r.free.poses, r.solved, tenth));
+        s.rows.push_back(compare("free space, median gap", 0.22e-3, r.free.median_gap_m, 1.3));
+        s.rows.push_back(compare("free space, worst gap", 0.54e-3, r.free.worst_gap_m, 1.3));
+        s.rows.push_back(share_row("floor-contact poses", 53, 198, r.contact.poses, r.solved, tenth));
+        s.rows.push_back(compare("floor contact, median gap", 86.3e-3, r.contact.median_gap_m, 1.3));
+        s.rows.push_back(compare("floor contact, worst gap", 237.7e-3, r.contact.worst_gap_m, 1.3));
+        s.rows.push_back(ours_only("arm touching itself / unsettled",
+                                   fmt::format("{} / {}", r.self_contact.poses, r.unsettled)));
+        s.rows.push_back(ours_only("predicted / measured, free space (median)",
+                                   fmt::format("{:.3f}", r.predicted_over_measured)));
+        s.why = settle_why;
+      });
+
+  experiments::KpSweepConfig kp;
+  kp.model = run.opt.model;
+  kp.targets = run.n.sweep_targets;
+  kp.seed = run.opt.seed;
+  run.step(
+      section("kp-sweep", "Raising the servo gain",
+              "A stiffer servo needs a smaller angle error to produce the same holding torque, so the free-space gap "
+              "falls roughly as 1/kp. The contact gap hardly moves: there the floor, not the gain, decides where "
+              "the arm stops."),
+      [kp] { return experiments::run_kp_sweep(kp); }, [](const auto& r) { return to_json(r); },
+      [](const auto& r) { print_table(r); },
+      [](Section& s, const experiments::KpSweepResult& r) {
+        const experiments::KpRow* base = nullptr;
+        const experiments::KpRow* stiff = nullptr;
+        for (const auto& row : r.rows) {
+          if (std::abs(row.kp - 998.22) < 1e-6) base = &row;
+          if (std::abs(row.kp - 4000) < 1e-6) stiff = &row;
+        }
+        if (base && stiff) {
+          const double f = stiff->free.median_gap_m / base->free.median_gap_m - 1;
+          const double c = stiff->contact.median_gap_m / base->contact.median_gap_m - 1;
+          s.rows.push_back({"free-space median, kp 998.22 to 4000", "shrinks",
+                            fmt::format("{} to {} ({:+.0f} %)", metres(base->free.median_gap_m),
+                                        metres(stiff->free.median_gap_m), 100 * f),
+                            true, f <= -0.3});
+          s.rows.push_back({"floor-contact median, kp 998.22 to 4000", "does not shrink",
+                            fmt::format("{} to {} ({:+.0f} %)", metres(base->contact.median_gap_m),
+                                        metres(stiff->contact.median_gap_m), 100 * c),
+                            true, std::abs(c) < 0.25});
+        }
+        for (const auto& row : r.rows)
+          if (row.free.poses == 0)
+            s.rows.push_back(ours_only(fmt::format("kp {:g}", row.kp),
+                                       fmt::format("no free-space pose settled ({} unsettled)", row.unsettled)));
+        s.why = "the lesson reports only the direction of the change, for kp 4000 against the model's 998.22";
+        svg::LineChart c;
+        c.title = "Settle gap against servo gain";
+        c.x = axis("servo gain kp (N m/rad)", true);
+        c.y = axis("gap between target and settled tip (m)", true);
+        svg::Series fm = series("free space, median", "#0072B2"), fw = series("free space, worst", "#0072B2", true),
+                    cm = series("floor contact, median", "#D55E00"),
+                    cw = series("floor contact, worst", "#D55E00", true);
+        for (const auto& row : r.rows) {
+          auto add = [&](svg::Series& se, double v) { se.x.push_back(row.kp), se.y.push_back(v); };
+          add(fm, row.free.poses ? row.free.median_gap_m : NAN);
+          add(fw, row.free.poses ? row.free.worst_gap_m : NAN);
+          add(cm, row.contact.poses ? row.contact.median_gap_m : NAN);
+          add(cw, row.contact.poses ? row.contact.worst_gap_m : NAN);
+        }
+        c.series = {fm, fw, cm, cw};
+        c.vlines = {{998.22, "model's kp"}};
+        s.figures.push_back(make_figure("kp-sweep.svg",
+                                        "Free-space and floor-contact gaps, median and worst, against kp (log-log)",
+                                        svg::line_chart(c)));
+      });
+
+  experiments::SettleConfig gc = st;
+  gc.gravity_comp = true;
+  run.step(
+      section("settle --gravity-comp", "Gravity compensation",
+              "Adding the gravity torque as a feed-forward removes the reason for the free-space error, so the "
+              "free-space gap all but vanishes; what remains is bounded by the joints' friction loss divided by "
+              "kp. In contact the servo still pushes towards a pose inside the floor, so the contact gap stays."),
+      [gc] { return experiments::run_settle(gc); }, [](const auto& r) { return to_json(r); },
+      [](const auto& r) { print_table(r); },
+      [&run, free_gaps, floor_gaps](Section& s, const experiments::SettleResult& r) {
+        const double base_free = run.ladder.servo;
+        s.rows.push_back(ours_only("free space, median gap", metres(r.free.median_gap_m) +
+                                   (std::isfinite(base_free) ? " (was " + metres(base_free) + ")" : "")));
+        s.rows.push_back(ours_only("floor contact, median gap", metres(r.contact.median_gap_m) +
+                                   (std::isfinite(run.ladder.contact) ? " (was " + metres(run.ladder.contact) + ")" : "")));
+        s.rows.push_back(ours_only("friction-loss band, median", metres(r.friction_band_median_m)));
+        svg::StripChart c;
+        c.title = "Settle gaps: free space against floor contact";
+        c.y = axis("gap between target and settled tip (m)", true);
+        c.x_title = "pose group, after 2 s of physics";
+        auto free_gc = group_gaps(r, experiments::PoseGroup::kFree);
+        auto floor_gc = group_gaps(r, experiments::PoseGroup::kFloor);
+        c.groups = {group("free space", *free_gaps, "#0072B2"), group("floor contact", *floor_gaps, "#D55E00"),
+                    group("free, gravity comp.", free_gc, "#56B4E9"),
+                    group("floor, gravity comp.", floor_gc, "#E69F00")};
+        s.figures.push_back(make_figure("settle-gaps.svg",
+                                        "Gap per pose on a log scale, with the quartiles and the median beside each "
+                                        "group; without and with gravity compensation",
+                                        svg::strip_chart(c)));
+      });
+}
+#endif
+
+// ---- the ladder -------------------------------------------------------------------------------
+
+void build_ladder(const LadderFigures& l, lesson::Report& report) {
+  struct Rung {
+    const char* name;
+    double lesson, ours;
+    const char* lesson_text;
+    double factor;  // agreement within this factor, as in the experiment's own table
+  };
+  const Rung rungs[] = {
+      {"geometry: our FK against MuJoCo's (worst)", 3.5e-16, l.geometry, "3.5e-16 m", 10},
+      {"finite-difference Jacobian, best step (worst)", 1.8e-8, l.fd, "1.8e-08 m/rad", 3},
+      {"servo settling in free space (median)", 0.22e-3, l.servo, "0.22 mm", 1.3},
+      {"the arm pressed into the floor (median)", 86e-3, l.contact, "86 mm", 1.3},
+      {"for scale: a swapped link offset (break, median)", 0.25, l.broken, "about 0.25 m", 1.25},
+  };
+  svg::BarChart c;
+  c.title = "The error ladder: ours beside the lesson's";
+  c.value = axis("gap (m; m/rad for the Jacobian)", true, 1e-17, 1);
+  c.width = 900;
+  svg::BarSeries lesson_bars{"lesson", {}, "#9aa4ad"}, ours{"armkin", {}, "#0072B2"};
+  std::vector<std::string> lesson_labels, our_labels;
+  for (const auto& r : rungs) {
+    c.categories.push_back(r.name);
+    lesson_bars.values.push_back(r.lesson);
+    ours.values.push_back(r.ours);
+    lesson_labels.push_back(r.lesson_text);
+    const bool per_rad = r.lesson == 1.8e-8;
+    const bool broken = r.lesson == 0.25;
+    const std::string text = !std::isfinite(r.ours) ? ""
+                             : per_rad             ? sci(r.ours) + " m/rad"
+                             : broken              ? fmt::format("{:.3f} m", r.ours)
+                                                   : metres(r.ours);
+    our_labels.push_back(text);
+    report.ladder.push_back(std::isfinite(r.ours) ? compare(r.name, r.lesson, r.ours, r.factor, r.lesson_text, text)
+                                                  : ours_only(r.name, "not measured in this build", r.lesson_text));
+  }
+  report.ladder[0].agree = l.geometry <= 1e-15;  // rounding against rounding
+  c.series = {lesson_bars, ours};
+  c.bar_labels = {lesson_labels, our_labels};
+  report.overview.push_back(make_figure("ladder.svg",
+                                        "Each kind of error on one log scale, from rounding in the geometry to "
+                                        "contact; grey bars are the lesson's figures, blue ours",
+                                        svg::bar_chart(c)));
+}
+
+// ---- output -----------------------------------------------------------------------------------
+
+void print_section(const Section& s, int k, int n) {
+  fmt::print("\n== {}/{}  armkin {}  ({:.1f} s) {}\n", k, n, s.command, s.seconds,
+             std::string(std::max<int>(0, 60 - static_cast<int>(s.command.size())), '='));
+  if (!s.available) {
+    fmt::print("  not in this build of armkin\n");
+    return;
+  }
+  fmt::print("{}", s.terminal);
+  fmt::print("\n  {:<46} {:>22}  {:<24}\n", "lesson against ours", "lesson", "ours");
+  for (const auto& r : s.rows)
+    fmt::print("  {:<46} {:>22}  {:<24} {}\n", r.quantity, r.lesson, r.ours,
+               r.compared ? (r.agree ? "agrees" : "DIFFERS") : "");
+  if (s.differs() && !s.why.empty()) fmt::print("  why: {}\n", s.why);
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  if (!f) throw InputError("--out: cannot write " + p.string());
+}
+
+// Creates the output directory up front, so that a bad --out fails before a minute of physics.
+fs::path prepare_out(const std::string& out) {
+  if (out.empty()) throw InputError("--out needs a directory name");
+  const fs::path dir(out);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError("--out '" + out + "' is an existing file; give a directory (it is created if missing)");
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw InputError("--out '" + out + "' cannot be created: " + ec.message());
+  const fs::path probe = dir / ".armkin-write-test";
+  {
+    std::ofstream f(probe);
+    if (!f) throw InputError("--out '" + out + "' is not writable");
+  }
+  fs::remove(probe, ec);
+  return dir;
+}
+
+int run_lesson(const Options& opt) {
+  const fs::path dir = prepare_out(opt.out);
+  const auto t0 = Clock::now();
+  const int total = 11;
+  Progress progress(total, isatty(STDERR_FILENO) != 0);
+  Run run;
+  run.opt = opt;
+  run.n = counts_for(opt.quick);
+  run.progress = &progress;
+
+  lesson::Report report;
+  report.model = opt.model.empty() ? mj::default_model_path() : opt.model;
+  report.mujoco_version = mj::version();
+  report.seed = opt.seed;
+  report.quick = opt.quick;
+
+  run_fk(run);
+#ifdef ARMKIN_LESSON_JACOBIAN
+  run_jacobians(run);
+#else
+  run.missing(section("eps-sweep", "The finite-difference valley", ""));
+  run.missing(section("jacobian-diff", "The analytic Jacobian against mj_jacSite", ""));
+  run.missing(section("rank", "The rank of a five-joint arm", ""));
+#endif
+#ifdef ARMKIN_LESSON_IK
+  run_ik(run);
+#else
+  run.missing(section("ik", "Inverse kinematics on a five-joint arm", ""));
+  run.missing(section("ik --method dls", "The lesson's solver, damped least squares", ""));
+  run.missing(section("ik --usable", "Reachable is not usable", ""));
+#endif
+#ifdef ARMKIN_LESSON_SETTLE
+  run_physics(run);
+#else
+  run.missing(section("settle", "Where the agreement stops", ""));
+  run.missing(section("kp-sweep", "Raising the servo gain", ""));
+  run.missing(section("settle --gravity-comp", "Gravity compensation", ""));
+#endif
+  build_ladder(run.ladder, report);
+  report.total_seconds = seconds_since(t0);
+  report.sections = std::move(run.sections);
+
+  nlohmann::json results{{"command", "lesson"},
+                         {"seed", opt.seed},
+                         {"model", report.model},
+                         {"mujoco_version", report.mujoco_version},
+                         {"quick", opt.quick},
+                         {"experiments", run.experiments},
+                         {"seconds", run.timing},
+                         {"total_seconds", std::round(report.total_seconds * 100) / 100}};
+  nlohmann::json missing = nlohmann::json::array();
+  for (const auto& s : report.sections)
+    if (!s.available) missing.push_back(s.command);
+  results["not_in_this_build"] = missing;
+  nlohmann::json ladder = nlohmann::json::array();
+  for (const auto& r : report.ladder) ladder.push_back({{"rung", r.quantity}, {"lesson", r.lesson}, {"ours", r.ours}});
+  results["ladder"] = ladder;
+
+  write_file(dir / "results.json", results.dump(2) + "\n");
+  for (const auto& f : report.overview) write_file(dir / f.file, svg::as_file(f.svg));
+  for (const auto& s : report.sections)
+    for (const auto& f : s.figures) write_file(dir / f.file, svg::as_file(f.svg));
+  write_file(dir / "report.html", lesson::render_html(report));
+  write_file(dir / "report.md", lesson::render_markdown(report));
+
+  if (opt.json) {
+    print_json(results);
+    return 0;
+  }
+  fmt::print("armkin lesson: every experiment of \"Your kinematics meets theirs\", the lesson's figures beside ours\n");
+  fmt::print("  MuJoCo {}, model {}, seed {}{}\n", report.mujoco_version, report.model, opt.seed,
+             opt.quick ? ", --quick" : "");
+  int k = 0;
+  for (const auto& s : report.sections) print_section(s, ++k, static_cast<int>(report.sections.size()));
+  fmt::print("\n== the error ladder {}\n", std::string(50, '='));
+  for (const auto& r : report.ladder)
+    fmt::print("  {:<52} {:>16}  {:<14} {}\n", r.quantity, r.lesson, r.ours,
+               r.compared ? (r.agree ? "agrees" : "differs") : "");
+  fmt::print("\n  wrote {}/results.json, report.html, report.md and the SVG figures ({:.1f} s in all)\n",
+             dir.string(), report.total_seconds);
+  return 0;
+}
+
+}  // namespace
+
+void add_lesson_commands(Registry& reg) {
+  auto* sub = reg.app->add_subcommand("lesson", "every experiment of the lesson, with a report directory");
+  auto opt = std::make_shared<Options>();
+  sub->add_option("--out", opt->out, "report directory (created if missing)")->capture_default_str();
+  sub->add_option("--model", opt->model, "MJCF file (default: the embedded SO-101 scene)");
+  add_seed_option(sub, opt->seed);
+  sub->add_flag("--quick", opt->quick, "small counts, so that the run takes a few seconds (for tests)");
+  sub->add_flag("--json", opt->json, "print results.json on stdout instead of the tables");
+  reg.on_run(sub, [opt] { return run_lesson(*opt); });
+}
+
+}  // namespace armkin::cli

@@ -1,0 +1,243 @@
+// settle, kp-sweep and ladder: IK solutions commanded to MuJoCo's position servos, and where the
+// agreement between the geometry and the physics stops.
+#include "cmd_settle.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "armkin/error.hpp"
+#include "cli.hpp"
+
+namespace armkin::cli {
+
+namespace {
+
+nlohmann::json group_json(const experiments::GroupStats& g) {
+  return {{"poses", g.poses}, {"median_gap_m", g.median_gap_m}, {"worst_gap_m", g.worst_gap_m}};
+}
+
+// "0.220 mm"; below a micrometre "3.1e-06 mm", so that what gravity compensation leaves shows;
+// "-" for an empty group or a figure that is not available.
+std::string gap_mm(double m) {
+  if (!std::isfinite(m)) return "-";
+  return m < 1e-6 && m != 0 ? fmt::format("{:.1e} mm", m * 1e3) : mm(m, 3);
+}
+
+// A ratio to three decimals, "-" when there is none.
+std::string ratio(double v) { return std::isfinite(v) ? fmt::format("{:.3f}", v) : "-"; }
+
+void group_row(const std::string& name, const experiments::GroupStats& g) {
+  fmt::print("  {:<28} {:>6} {:>14} {:>14}\n", name, g.poses, gap_mm(g.median_gap_m), gap_mm(g.worst_gap_m));
+}
+
+// --targets, --seed, --seconds; the experiment checks their values.
+void add_common(CLI::App* sub, int& targets, uint64_t& seed, double& seconds) {
+  sub->add_option("--targets", targets, "number of IK targets (FK of random angles within the limits)")
+      ->capture_default_str();
+  add_seed_option(sub, seed);
+  sub->add_option("--seconds", seconds, "simulated time per pose, s, at most 3600")->capture_default_str();
+}
+
+void add_speed_option(CLI::App* sub, double& speed) {
+  sub->add_option("--unsettled-speed", speed, "end-frame speed above which a pose has not settled, m/s")
+      ->capture_default_str();
+}
+
+}  // namespace
+
+nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
+  nlohmann::json j{{"command", "settle"},
+                   {"model", r.model},
+                   {"engine", r.engine},
+                   {"end_frame", r.end_frame},
+                   {"joints", r.joints},
+                   {"targets", r.targets},
+                   {"seed", r.seed},
+                   {"solved", r.solved},
+                   {"kp", r.kp},
+                   {"seconds", r.seconds},
+                   {"steps", r.steps},
+                   {"gravity_comp", r.gravity_comp},
+                   {"free", group_json(r.free)},
+                   {"contact", group_json(r.contact)},
+                   {"self_contact", group_json(r.self_contact)},
+                   {"unsettled", r.unsettled},
+                   {"unsettled_speed_mps", r.unsettled_speed},
+                   {"predicted_over_measured", r.predicted_over_measured},
+                   {"predicted_median_m", r.predicted_median_m},
+                   {"friction_band_median_m", r.friction_band_median_m},
+                   {"warnings", r.warnings}};
+  if (!r.first_warning.empty()) j["first_warning"] = r.first_warning;
+  if (per_pose) {
+    nlohmann::json poses = nlohmann::json::array();
+    for (const auto& p : r.poses) {
+      nlohmann::json pj{{"index", p.index},
+                        {"group", experiments::to_string(p.group)},
+                        {"target_m", p.target},
+                        {"q_cmd", p.q_cmd},
+                        {"p_WE_m", p.p_WE},
+                        {"gap_m", p.gap_m},
+                        {"speed_mps", p.speed},
+                        {"deepest_m", p.deepest_m}};
+      if (p.predicted_m >= 0) pj["predicted_m"] = p.predicted_m;
+      if (p.friction_band_m >= 0) pj["friction_band_m"] = p.friction_band_m;
+      poses.push_back(pj);
+    }
+    j["poses"] = poses;
+  }
+  return j;
+}
+
+void print_table(const experiments::SettleResult& r, bool per_pose) {
+  fmt::print("settle: IK solutions commanded to MuJoCo's position servos ({})\n", r.engine);
+  fmt::print("  model      {}\n  end frame  {}\n", r.model, r.end_frame);
+  fmt::print("  targets    {} (seed {}), {} solved by the default IK solver and commanded\n", r.targets, r.seed,
+             r.solved);
+  fmt::print("  servos     kp {:g} N m/rad, {:g} s = {} steps, gravity compensation {}\n", r.kp, r.seconds, r.steps,
+             r.gravity_comp ? "on (ideal feed-forward)" : "off");
+  fmt::print("\n  {:<28} {:>6} {:>14} {:>14}\n", "group", "poses", "median gap", "worst gap");
+  group_row("free space", r.free);
+  group_row("touching the floor", r.contact);
+  group_row("arm touching itself", r.self_contact);
+  fmt::print("  {:<28} {:>6}\n", fmt::format("unsettled (> {:g} mm/s)", r.unsettled_speed * 1e3), r.unsettled);
+  fmt::print("  {:<28} {:>6} {:>14} {:>14}\n", "lesson: free space", 145, "0.220 mm", "0.540 mm");
+  fmt::print("  {:<28} {:>6} {:>14} {:>14}\n", "lesson: touching the floor", 53, "86.300 mm", "237.700 mm");
+  fmt::print("\n  prediction, free space: gravity bias at rest / kp, through jacp\n");
+  if (r.gravity_comp)
+    fmt::print("    not applicable: the feed-forward cancels the gravity bias (measured median {})\n",
+               gap_mm(r.free.median_gap_m));
+  else
+    fmt::print("    predicted median {}, measured median {}, median predicted/measured {}\n",
+               gap_mm(r.predicted_median_m), gap_mm(r.free.median_gap_m), ratio(r.predicted_over_measured));
+  fmt::print("    friction-loss band (frictionloss / kp through |jacp|): median {}\n", gap_mm(r.friction_band_median_m));
+  fmt::print("  MuJoCo warnings: {}{}\n", r.warnings, r.first_warning.empty() ? "" : " (" + r.first_warning + ")");
+  if (per_pose) {
+    fmt::print("\n  {:>5} {:>14} {:>14} {:>8} {:>14}\n", "pose", "predicted", "measured", "ratio", "friction band");
+    for (const auto& p : r.poses) {
+      if (p.group != experiments::PoseGroup::kFree) continue;
+      fmt::print("  {:>5} {:>14} {:>14} {:>8.3f} {:>14}\n", p.index, gap_mm(p.predicted_m), gap_mm(p.gap_m),
+                 p.gap_m > 0 ? p.predicted_m / p.gap_m : NAN, gap_mm(p.friction_band_m));
+    }
+  }
+}
+
+nlohmann::json to_json(const experiments::KpSweepResult& r) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : r.rows)
+    rows.push_back({{"kp", row.kp},
+                    {"free", group_json(row.free)},
+                    {"contact", group_json(row.contact)},
+                    {"self_contact", row.self_contact},
+                    {"unsettled", row.unsettled},
+                    {"predicted_over_measured", row.predicted_over_measured}});
+  return {{"command", "kp-sweep"}, {"model", r.model},       {"engine", r.engine},
+          {"targets", r.targets},  {"seed", r.seed},         {"seconds", r.seconds},
+          {"gravity_comp", r.gravity_comp}, {"rows", rows}};
+}
+
+void print_table(const experiments::KpSweepResult& r) {
+  fmt::print("kp-sweep: the settle experiment at each servo gain ({})\n", r.engine);
+  fmt::print("  model      {}\n  targets    {} (seed {}), {:g} s per pose, gravity compensation {}\n", r.model,
+             r.targets, r.seed, r.seconds, r.gravity_comp ? "on" : "off");
+  fmt::print("\n  {:>10} | {:>5} {:>11} {:>11} | {:>5} {:>11} {:>11} | {:>4} {:>9} {:>10}\n", "kp N m/rad", "free",
+             "median", "worst", "floor", "median", "worst", "self", "unsettled", "pred/meas");
+  for (const auto& row : r.rows)
+    fmt::print("  {:>10g} | {:>5} {:>11} {:>11} | {:>5} {:>11} {:>11} | {:>4} {:>9} {:>10}\n", row.kp,
+               row.free.poses, gap_mm(row.free.median_gap_m), gap_mm(row.free.worst_gap_m), row.contact.poses,
+               gap_mm(row.contact.median_gap_m), gap_mm(row.contact.worst_gap_m), row.self_contact, row.unsettled,
+               ratio(row.predicted_over_measured));
+}
+
+nlohmann::json to_json(const experiments::LadderResult& r) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : r.rows)
+    rows.push_back({{"name", row.name}, {"value", row.value}, {"unit", row.unit}, {"source", row.source},
+                    {"lesson", row.lesson}});
+  return {{"command", "ladder"}, {"model", r.model}, {"engine", r.engine}, {"seed", r.seed}, {"rows", rows}};
+}
+
+void print_table(const experiments::LadderResult& r) {
+  fmt::print("ladder: the gap between the point asked for and the point reached, step by step ({})\n", r.engine);
+  fmt::print("  model      {}\n\n", r.model);
+  fmt::print("  {:<48} {:>10} {:>10} {:<6} {}\n", "rung", "armkin", "lesson", "unit", "measured by");
+  for (const auto& row : r.rows)
+    fmt::print("  {:<48} {:>10} {:>10} {:<6} {}\n", row.name, sci(row.value), sci(row.lesson), row.unit, row.source);
+}
+
+void add_settle_commands(Registry& reg) {
+  {
+    auto* sub = reg.app->add_subcommand("settle", "command IK solutions to MuJoCo's servos and measure the gap");
+    auto cfg = std::make_shared<experiments::SettleConfig>();
+    auto chain = std::make_shared<ChainOptions>();
+    auto kp = std::make_shared<double>(0);
+    auto json = std::make_shared<bool>(false);
+    auto per_pose = std::make_shared<bool>(false);
+    auto oracle = std::make_shared<std::string>("mujoco2");
+    add_chain_options(sub, *chain);
+    add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
+    auto* kp_opt = sub->add_option("--kp", *kp, "position gain of the chain's servos, N m/rad (default: the model's)");
+    sub->add_flag("--gravity-comp", cfg->gravity_comp, "add the gravity torque as a feed-forward on every step");
+    add_speed_option(sub, cfg->unsettled_speed);
+    sub->add_option("--oracle", *oracle, std::string("the physics; ") + experiments::kOracleHelp)->capture_default_str();
+    sub->add_flag("--per-pose", *per_pose, "predicted against measured for every free-space pose (JSON: all poses)");
+    sub->add_flag("--json", *json, "print one JSON object");
+    reg.on_run(sub, [=] {
+      cfg->chain = chain->spec();
+      cfg->model = chain->model;
+      cfg->oracle = experiments::parse_oracle(*oracle);
+      if (kp_opt->count() > 0) cfg->kp = *kp;
+      const auto r = experiments::run_settle(*cfg);
+      if (*json)
+        print_json(to_json(r, *per_pose));
+      else
+        print_table(r, *per_pose);
+      return 0;
+    });
+  }
+  {
+    auto* sub = reg.app->add_subcommand("kp-sweep", "the settle experiment at several servo gains");
+    auto cfg = std::make_shared<experiments::KpSweepConfig>();
+    auto chain = std::make_shared<ChainOptions>();
+    auto list = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
+    add_chain_options(sub, *chain);
+    add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
+    auto* list_opt = sub->add_option("--kp-list", *list, "comma-separated gains, N m/rad (default: 250,500,998.22,2000,4000,8000)");
+    sub->add_flag("--gravity-comp", cfg->gravity_comp, "add the gravity feed-forward in every run");
+    add_speed_option(sub, cfg->unsettled_speed);
+    sub->add_flag("--json", *json, "print one JSON object");
+    reg.on_run(sub, [=] {
+      cfg->chain = chain->spec();
+      cfg->model = chain->model;
+      if (list_opt->count() > 0) cfg->kp_list = parse_numbers(*list, "--kp-list");
+      const auto r = experiments::run_kp_sweep(*cfg);
+      if (*json)
+        print_json(to_json(r));
+      else
+        print_table(r);
+      return 0;
+    });
+  }
+  {
+    auto* sub = reg.app->add_subcommand("ladder", "the error ladder: geometry, finite differences, servo, contact");
+    auto cfg = std::make_shared<experiments::LadderConfig>();
+    auto chain = std::make_shared<ChainOptions>();
+    auto json = std::make_shared<bool>(false);
+    add_chain_options(sub, *chain);
+    add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
+    sub->add_flag("--json", *json, "print one JSON object");
+    reg.on_run(sub, [=] {
+      cfg->chain = chain->spec();
+      cfg->model = chain->model;
+      const auto r = experiments::run_ladder(*cfg);
+      if (*json)
+        print_json(to_json(r));
+      else
+        print_table(r);
+      return 0;
+    });
+  }
+}
+
+}  // namespace armkin::cli

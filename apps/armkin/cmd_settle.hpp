@@ -1,0 +1,20 @@
+// Table and JSON renderings of the physics experiments (settle, kp-sweep, ladder), shared by
+// their subcommands and by `lesson`.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "armkin/experiments/settle.hpp"
+
+namespace armkin::cli {
+
+// per_pose: add the "poses" array (target, commanded q, gap, group, predicted) for figures.
+nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose = false);
+// per_pose: list predicted against measured for every free-space pose.
+void print_table(const experiments::SettleResult& r, bool per_pose = false);
+nlohmann::json to_json(const experiments::KpSweepResult& r);
+void print_table(const experiments::KpSweepResult& r);
+nlohmann::json to_json(const experiments::LadderResult& r);
+void print_table(const experiments::LadderResult& r);
+
+}  // namespace armkin::cli

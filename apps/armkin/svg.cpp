@@ -1,0 +1,459 @@
+#include "svg.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+
+namespace armkin::svg {
+
+namespace {
+
+// Okabe-Ito: distinguishable with the common colour-vision deficiencies, and in greyscale print
+// helped by the per-series marker shapes.
+const char* const kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
+constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
+constexpr const char* kFont = "font-family=\"Helvetica, Arial, sans-serif\"";
+
+std::string colour(const std::string& chosen, int index) {
+  return chosen.empty() ? kPalette[index % kPaletteSize] : chosen;
+}
+
+std::string num(double v) { return fmt::format("{:.1f}", v); }
+
+bool usable(double v, bool log) { return std::isfinite(v) && (!log || v > 0); }
+
+// Maps data values to pixels along one axis.
+struct Scale {
+  double lo, hi;    // data range
+  double p0, p1;    // pixel positions of lo and hi
+  bool log;
+  double operator()(double v) const {
+    const double t = log ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo)) : (v - lo) / (hi - lo);
+    return p0 + t * (p1 - p0);
+  }
+};
+
+double nice_step(double span) {
+  const double raw = span / 5;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
+}
+
+// Fits [lo, hi] to the values and the axis settings: whole decades on a log axis, whole steps on
+// a linear one. with_zero pins a linear axis to start at 0 (counts).
+void fit_range(const Axis& axis, std::vector<double> values, bool with_zero, double& lo, double& hi) {
+  values.erase(std::remove_if(values.begin(), values.end(), [&](double v) { return !usable(v, axis.log); }),
+               values.end());
+  double dmin = values.empty() ? (axis.log ? 1e-3 : 0) : *std::min_element(values.begin(), values.end());
+  double dmax = values.empty() ? (axis.log ? 1 : 1) : *std::max_element(values.begin(), values.end());
+  if (axis.log) {
+    lo = std::isfinite(axis.min) && axis.min > 0 ? axis.min : std::pow(10.0, std::floor(std::log10(dmin) + 1e-9));
+    hi = std::isfinite(axis.max) && axis.max > 0 ? axis.max : std::pow(10.0, std::ceil(std::log10(dmax) - 1e-9));
+    if (!(hi > lo)) hi = lo * 10;
+    return;
+  }
+  if (with_zero) dmin = std::min(dmin, 0.0);
+  if (dmax <= dmin) dmax = dmin + 1;
+  const double step = nice_step(dmax - dmin);
+  lo = std::isfinite(axis.min) ? axis.min : std::floor(dmin / step + 1e-9) * step;
+  hi = std::isfinite(axis.max) ? axis.max : std::ceil(dmax / step - 1e-9) * step;
+  if (!(hi > lo)) hi = lo + step;
+}
+
+// "10^-8" becomes 10 with a raised exponent; other labels are plain text.
+std::string tick_text(const std::string& label) {
+  const auto caret = label.find('^');
+  if (caret == std::string::npos) return escape(label);
+  std::string exp = label.substr(caret + 1);
+  if (!exp.empty() && exp[0] == '-') exp = "\u2212" + exp.substr(1);  // a real minus sign
+  return escape(label.substr(0, caret)) + "<tspan dy=\"-6\" font-size=\"9\">" + escape(exp) + "</tspan>";
+}
+
+// Marker shapes by series index, so that series stay apart in greyscale.
+std::string marker(int index, double x, double y, const std::string& fill) {
+  const double r = 3.8;
+  switch (index % 4) {
+    case 0:
+      return fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\"/>", num(x), num(y), r, fill);
+    case 1:
+      return fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>", num(x - r), num(y - r),
+                         num(2 * r), num(2 * r), fill);
+    case 2:
+      return fmt::format("<path d=\"M{} {}L{} {}L{} {}Z\" fill=\"{}\"/>", num(x), num(y - r - 1), num(x + r + 0.5),
+                         num(y + r), num(x - r - 0.5), num(y + r), fill);
+    default:
+      return fmt::format("<path d=\"M{} {}L{} {}L{} {}L{} {}Z\" fill=\"{}\"/>", num(x), num(y - r - 1), num(x + r + 1),
+                         num(y), num(x), num(y + r + 1), num(x - r - 1), num(y), fill);
+  }
+}
+
+std::string open_svg(int width, int height, const std::string& title) {
+  return fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" role=\"img\" "
+      "aria-label=\"{2}\" {3} font-size=\"12\">\n<title>{2}</title>\n"
+      "<rect width=\"{0}\" height=\"{1}\" fill=\"#ffffff\"/>\n"
+      "<text class=\"chart-title\" x=\"{4}\" y=\"22\" text-anchor=\"middle\" font-size=\"15\" "
+      "font-weight=\"bold\">{2}</text>\n",
+      width, height, escape(title), kFont, width / 2);
+}
+
+// Grid, ticks and tick labels along the bottom (horizontal) axis of the plot box.
+std::string x_axis(const Scale& s, double y_bottom, double y_top, const std::string& title, double title_y) {
+  std::string out = "<g class=\"axis x-axis\">\n";
+  for (const Tick& t : ticks(s.lo, s.hi, s.log)) {
+    const double x = s(t.value);
+    const bool major = !t.label.empty();
+    out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"1\"/>\n",
+                       num(x), num(y_top), num(y_bottom), major ? "#dddddd" : "#f0f0f0");
+    out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#444444\"/>\n", num(x),
+                       num(y_bottom), num(y_bottom + (major ? 5 : 3)));
+    if (major)
+      out += fmt::format("<text class=\"tick\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", num(x),
+                         num(y_bottom + 19), tick_text(t.label));
+  }
+  out += fmt::format("<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"#444444\"/>\n", num(s.p0), num(s.p1),
+                     num(y_bottom));
+  out += fmt::format("<text class=\"axis-title\" x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"13\">{}</text>\n",
+                     num((s.p0 + s.p1) / 2), num(title_y), escape(title));
+  return out + "</g>\n";
+}
+
+// The same for the left (vertical) axis; s maps to pixel rows.
+std::string y_axis(const Scale& s, double x_left, double x_right, const std::string& title, double title_x) {
+  std::string out = "<g class=\"axis y-axis\">\n";
+  for (const Tick& t : ticks(s.lo, s.hi, s.log)) {
+    const double y = s(t.value);
+    const bool major = !t.label.empty();
+    out += fmt::format("<line x1=\"{1}\" y1=\"{0}\" x2=\"{2}\" y2=\"{0}\" stroke=\"{3}\" stroke-width=\"1\"/>\n",
+                       num(y), num(x_left), num(x_right), major ? "#dddddd" : "#f0f0f0");
+    out += fmt::format("<line x1=\"{1}\" y1=\"{0}\" x2=\"{2}\" y2=\"{0}\" stroke=\"#444444\"/>\n", num(y),
+                       num(x_left - (major ? 5 : 3)), num(x_left));
+    if (major)
+      out += fmt::format("<text class=\"tick\" x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n", num(x_left - 8),
+                         num(y + 4), tick_text(t.label));
+  }
+  out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#444444\"/>\n", num(x_left),
+                     num(s.p0), num(s.p1));
+  const double mid = (s.p0 + s.p1) / 2;
+  out += fmt::format(
+      "<text class=\"axis-title\" x=\"{0}\" y=\"{1}\" text-anchor=\"middle\" font-size=\"13\" "
+      "transform=\"rotate(-90 {0} {1})\">{2}</text>\n",
+      num(title_x), num(mid), escape(title));
+  return out + "</g>\n";
+}
+
+// A legend column at (x, y): swatch (line and marker, or a block) and name per entry.
+struct LegendEntry {
+  std::string name, colour;
+  int shape;  // marker index; -1 for a filled block
+  bool dashed;
+};
+std::string legend(const std::vector<LegendEntry>& entries, double x, double y) {
+  std::string out = "<g class=\"legend\">\n";
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const auto& e = entries[i];
+    const double yy = y + 20.0 * static_cast<double>(i);
+    if (e.shape < 0) {
+      out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"18\" height=\"10\" fill=\"{}\"/>\n", num(x), num(yy - 5),
+                         e.colour);
+    } else {
+      out += fmt::format("<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"2\"{4}/>\n",
+                         num(x - 2), num(x + 20), num(yy), e.colour, e.dashed ? " stroke-dasharray=\"5 3\"" : "");
+      out += marker(e.shape, x + 9, yy, e.colour) + "\n";
+    }
+    out += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", num(x + 26), num(yy + 4), escape(e.name));
+  }
+  return out + "</g>\n";
+}
+
+double text_width(const std::string& s, double font_px) { return 0.56 * font_px * static_cast<double>(s.size()); }
+
+}  // namespace
+
+std::string escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        // Control characters other than tab and newline are not allowed in XML 1.0.
+        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
+    }
+  }
+  return out;
+}
+
+std::string as_file(const std::string& svg_element) {
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + svg_element;
+}
+
+std::vector<Tick> ticks(double lo, double hi, bool log) {
+  std::vector<Tick> out;
+  if (log) {
+    const int d0 = static_cast<int>(std::ceil(std::log10(lo) - 1e-9));
+    const int d1 = static_cast<int>(std::floor(std::log10(hi) + 1e-9));
+    const int decades = std::max(d1 - d0, 1);
+    const int every = (decades + 7) / 8;  // at most about eight labelled decades
+    for (int d = d0 - 1; d <= d1; ++d) {
+      const double base = std::pow(10.0, d);
+      if (base >= lo * (1 - 1e-9) && base <= hi * (1 + 1e-9))
+        out.push_back({base, (d % every == 0) ? "10^" + std::to_string(d) : ""});
+      // Minor ticks at 2..9 when the axis is short enough for them to be seen.
+      if (decades <= 4)
+        for (int m = 2; m <= 9; ++m) {
+          const double v = m * base;
+          if (v > lo * (1 + 1e-9) && v < hi * (1 - 1e-9))
+            out.push_back({v, decades <= 1 && (m == 2 || m == 5) ? fmt::format("{}\u00d710^{}", m, d) : ""});
+        }
+    }
+    return out;
+  }
+  const double step = nice_step(hi - lo);
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step)
+    out.push_back({v, fmt::format("{:g}", std::abs(v) < step * 1e-9 ? 0.0 : v)});
+  return out;
+}
+
+std::string line_chart(const LineChart& c) {
+  const double left = 80, right_legend = 180, top = 40, bottom = 58;
+  const double x0 = left, x1 = c.width - right_legend, y0 = top, y1 = c.height - bottom;
+  std::vector<double> xs, ys;
+  for (const auto& s : c.series) {
+    xs.insert(xs.end(), s.x.begin(), s.x.end());
+    ys.insert(ys.end(), s.y.begin(), s.y.end());
+  }
+  for (const auto& m : c.vlines) xs.push_back(m.x);
+  Scale sx{0, 1, x0, x1, c.x.log}, sy{0, 1, y1, y0, c.y.log};
+  fit_range(c.x, xs, false, sx.lo, sx.hi);
+  fit_range(c.y, ys, false, sy.lo, sy.hi);
+
+  std::string out = open_svg(c.width, c.height, c.title);
+  out += y_axis(sy, x0, x1, c.y.title, 18);
+  out += x_axis(sx, y1, y0, c.x.title, c.height - 14);
+  for (const auto& m : c.vlines) {
+    if (!usable(m.x, sx.log) || m.x < sx.lo || m.x > sx.hi) continue;
+    const double x = sx(m.x);
+    out += fmt::format(
+        "<g class=\"reference\"><line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#777777\" "
+        "stroke-width=\"1.5\" stroke-dasharray=\"2 3\"/>\n<text x=\"{3}\" y=\"{4}\" fill=\"#555555\">{5}</text></g>\n",
+        num(x), num(y0), num(y1), num(x + 4), num(y0 + 12), escape(m.label));
+  }
+  out += "<g class=\"data\">\n";
+  std::vector<LegendEntry> entries;
+  for (size_t i = 0; i < c.series.size(); ++i) {
+    const Series& s = c.series[i];
+    const std::string col = colour(s.color, static_cast<int>(i));
+    entries.push_back({s.name, col, static_cast<int>(i), s.dashed});
+    std::string d, marks;
+    bool pen_down = false;
+    const size_t n = std::min(s.x.size(), s.y.size());
+    for (size_t k = 0; k < n; ++k) {
+      if (!usable(s.x[k], sx.log) || !usable(s.y[k], sy.log)) {
+        pen_down = false;  // a gap in the line where a point cannot be drawn
+        continue;
+      }
+      const double px = sx(s.x[k]), py = sy(std::clamp(s.y[k], sy.lo, sy.hi));
+      d += fmt::format("{}{} {}", pen_down ? "L" : "M", num(px), num(py));
+      pen_down = true;
+      if (s.markers) marks += marker(static_cast<int>(i), px, py, col);
+    }
+    out += fmt::format("<g class=\"series\" data-name=\"{}\">\n", escape(s.name));
+    if (s.line && !d.empty())
+      out += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"{}/>\n", d, col,
+                         s.dashed ? " stroke-dasharray=\"6 4\"" : "");
+    out += marks + "\n</g>\n";
+  }
+  out += "</g>\n";
+  out += legend(entries, x1 + 18, y0 + 10);
+  return out + "</svg>\n";
+}
+
+std::string bar_chart(const BarChart& c) {
+  const double bar_h = 16, bar_gap = 3, row_gap = 16, top = 42 + 20.0 * static_cast<double>(c.series.size());
+  double label_w = 0;
+  for (const auto& cat : c.categories) label_w = std::max(label_w, text_width(cat, 12));
+  const double x0 = std::min(label_w + 20, 280.0), x1 = c.width - 110.0;
+  const size_t ns = c.series.size();
+  const double row_h = static_cast<double>(ns) * (bar_h + bar_gap) + row_gap;
+  const double y1 = top + row_h * static_cast<double>(c.categories.size());
+  const int height = static_cast<int>(y1 + 58);
+
+  std::vector<double> vals;
+  for (const auto& s : c.series) vals.insert(vals.end(), s.values.begin(), s.values.end());
+  Scale sx{0, 1, x0, x1, c.value.log};
+  fit_range(c.value, vals, !c.value.log, sx.lo, sx.hi);
+
+  std::string out = open_svg(c.width, height, c.title);
+  std::vector<LegendEntry> entries;
+  for (size_t i = 0; i < ns; ++i) entries.push_back({c.series[i].name, colour(c.series[i].color, int(i)), -1, false});
+  // The legend runs across under the title.
+  out += "<g class=\"legend\">\n";
+  double lx = x0;
+  for (const auto& e : entries) {
+    out += fmt::format("<rect x=\"{}\" y=\"34\" width=\"18\" height=\"10\" fill=\"{}\"/>\n", num(lx), e.colour);
+    out += fmt::format("<text x=\"{}\" y=\"43\">{}</text>\n", num(lx + 24), escape(e.name));
+    lx += 40 + text_width(e.name, 12);
+  }
+  out += "</g>\n";
+  out += x_axis(sx, y1, top - 6, c.value.title, height - 14);
+  out += "<g class=\"data\">\n";
+  for (size_t k = 0; k < c.categories.size(); ++k) {
+    const double ry = top + row_h * static_cast<double>(k);
+    out += fmt::format("<text class=\"category\" x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n", num(x0 - 8),
+                       num(ry + (row_h - row_gap) / 2 + 4), escape(c.categories[k]));
+    for (size_t i = 0; i < ns; ++i) {
+      const double v = k < c.series[i].values.size() ? c.series[i].values[k] : std::nan("");
+      const double by = ry + static_cast<double>(i) * (bar_h + bar_gap);
+      std::string label = i < c.bar_labels.size() && k < c.bar_labels[i].size() ? c.bar_labels[i][k] : "";
+      if (!std::isfinite(v)) {
+        out += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#888888\" font-style=\"italic\">{}: not measured</text>\n",
+                           num(x0 + 6), num(by + bar_h - 4), escape(c.series[i].name));
+        continue;
+      }
+      // Zero (bit-exact) on a log axis: a stub at the axis floor, with its label.
+      const double xe = usable(v, sx.log) ? sx(std::clamp(v, sx.lo, sx.hi)) : x0 + 2;
+      out += fmt::format("<rect class=\"bar\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n", num(x0),
+                         num(by), num(std::max(xe - x0, 1.0)), num(bar_h), entries[i].colour);
+      if (!label.empty())
+        out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\">{}</text>\n", num(xe + 4), num(by + bar_h - 4),
+                           escape(label));
+    }
+  }
+  out += "</g>\n";
+  return out + "</svg>\n";
+}
+
+std::string strip_chart(const StripChart& c) {
+  const double x0 = 80, x1 = c.width - 20.0, y0 = 40, y1 = c.height - 64.0;
+  std::vector<double> vals;
+  for (const auto& g : c.groups) vals.insert(vals.end(), g.values.begin(), g.values.end());
+  Scale sy{0, 1, y1, y0, c.y.log};
+  fit_range(c.y, vals, false, sy.lo, sy.hi);
+
+  std::string out = open_svg(c.width, c.height, c.title);
+  out += y_axis(sy, x0, x1, c.y.title, 18);
+  out += fmt::format("<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"#444444\"/>\n", num(x0), num(x1),
+                     num(y1));
+  out += fmt::format("<text class=\"axis-title\" x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"13\">{}</text>\n",
+                     num((x0 + x1) / 2), c.height - 12, escape(c.x_title));
+  out += "<g class=\"data\">\n";
+  const double col_w = (x1 - x0) / static_cast<double>(std::max<size_t>(c.groups.size(), 1));
+  uint64_t jitter = 0x9E3779B97F4A7C15ull;  // fixed: the same figure every run
+  for (size_t gi = 0; gi < c.groups.size(); ++gi) {
+    const Group& g = c.groups[gi];
+    const std::string col = colour(g.color, static_cast<int>(gi));
+    const double cx = x0 + col_w * (static_cast<double>(gi) + 0.5);
+    std::vector<double> v;
+    for (double x : g.values)
+      if (usable(x, sy.log)) v.push_back(x);
+    std::sort(v.begin(), v.end());
+    out += fmt::format("<g class=\"series\" data-name=\"{}\">\n", escape(g.name));
+    out += fmt::format("<text class=\"category\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", num(cx),
+                       num(y1 + 18), escape(g.name));
+    out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" fill=\"#555555\">n = {}</text>\n", num(cx),
+                       num(y1 + 34), v.size());
+    if (v.empty()) {
+      out += "</g>\n";
+      continue;
+    }
+    auto quantile = [&](double p) {
+      const double pos = p * static_cast<double>(v.size() - 1);
+      const size_t i = static_cast<size_t>(pos);
+      const double f = pos - static_cast<double>(i);
+      return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+    };
+    const double half = std::min(col_w * 0.28, 60.0);
+    for (double x : v) {
+      jitter = jitter * 6364136223846793005ull + 1442695040888963407ull;
+      const double j = (static_cast<double>(jitter >> 11) / 9007199254740992.0 - 0.5) * 2 * half;
+      out += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"2.4\" fill=\"{}\" fill-opacity=\"0.45\"/>\n", num(cx + j),
+                         num(sy(std::clamp(x, sy.lo, sy.hi))), col);
+    }
+    const double q1 = sy(quantile(0.25)), q2 = sy(quantile(0.5)), q3 = sy(quantile(0.75));
+    const double lo = sy(std::clamp(v.front(), sy.lo, sy.hi)), hi = sy(std::clamp(v.back(), sy.lo, sy.hi));
+    const double bx = cx + half + 14;  // the box sits beside the dots, not on top of them
+    out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#333333\"/>\n", num(bx + 8), num(lo),
+                       num(hi));
+    out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"16\" height=\"{}\" fill=\"#ffffff\" stroke=\"#333333\"/>\n",
+                       num(bx), num(q3), num(std::max(q1 - q3, 1.0)));
+    out += fmt::format("<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"3\"/>\n",
+                       num(bx - 2), num(bx + 18), num(q2), col);
+    out += "</g>\n";
+  }
+  out += "</g>\n";
+  return out + "</svg>\n";
+}
+
+std::string histogram(const Histogram& c) {
+  const double x0 = 70, x1 = c.width - (c.series.size() > 1 ? 170.0 : 20.0), y0 = 40, y1 = c.height - 58.0;
+  auto bin_of = [&](int v) { return c.overflow_at > 0 ? std::min(v, c.overflow_at) : v; };
+  int vmin = 0, vmax = 0;
+  bool any = false;
+  for (const auto& s : c.series)
+    for (int raw : s.values) {
+      const int v = bin_of(raw);
+      vmin = any ? std::min(vmin, v) : v;
+      vmax = any ? std::max(vmax, v) : v;
+      any = true;
+    }
+  std::vector<std::map<int, int>> counts(c.series.size());
+  double top_count = 1;
+  for (size_t i = 0; i < c.series.size(); ++i)
+    for (int v : c.series[i].values) top_count = std::max(top_count, static_cast<double>(++counts[i][bin_of(v)]));
+  Scale sy{0, 1, y1, y0, false};
+  Axis ya;
+  fit_range(ya, {0.0, top_count}, true, sy.lo, sy.hi);
+  const int nbins = vmax - vmin + 1;
+  const double bin_w = (x1 - x0) / nbins;
+
+  std::string out = open_svg(c.width, c.height, c.title);
+  out += y_axis(sy, x0, x1, c.y_title, 18);
+  out += "<g class=\"axis x-axis\">\n";
+  out += fmt::format("<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"#444444\"/>\n", num(x0), num(x1),
+                     num(y1));
+  const int every = std::max(1, (nbins + 19) / 20);
+  for (int b = vmin; b <= vmax; ++b) {
+    const bool overflow = c.overflow_at > 0 && b == c.overflow_at;
+    if ((b - vmin) % every != 0 && !overflow) continue;
+    if (!overflow && c.overflow_at > 0 && vmax == c.overflow_at && c.overflow_at - b < std::max(every, 2))
+      continue;  // leave room for the overflow bin's label
+    const double cx = x0 + bin_w * (b - vmin + 0.5);
+    out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#444444\"/>\n", num(cx), num(y1),
+                       num(y1 + 4));
+    out += fmt::format("<text class=\"tick\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}{}</text>\n", num(cx),
+                       num(y1 + 18), overflow ? "\u2265" : "", b);
+  }
+  out += fmt::format("<text class=\"axis-title\" x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"13\">{}</text>\n",
+                     num((x0 + x1) / 2), c.height - 14, escape(c.x_title));
+  out += "</g>\n<g class=\"data\">\n";
+  const double ns = static_cast<double>(std::max<size_t>(c.series.size(), 1));
+  std::vector<LegendEntry> entries;
+  for (size_t i = 0; i < c.series.size(); ++i) {
+    const std::string col = colour(c.series[i].color, static_cast<int>(i));
+    entries.push_back({c.series[i].name, col, -1, false});
+    out += fmt::format("<g class=\"series\" data-name=\"{}\">\n", escape(c.series[i].name));
+    for (const auto& [v, n] : counts[i]) {
+      const double bx = x0 + bin_w * (v - vmin) + bin_w * 0.08 + bin_w * 0.84 * static_cast<double>(i) / ns;
+      const double y = sy(n);
+      out += fmt::format("<rect class=\"bar\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{}: {} "
+                         "at {}{}</title></rect>\n",
+                         num(bx), num(y), num(std::max(bin_w * 0.84 / ns, 1.0)), num(y1 - y), col,
+                         escape(c.series[i].name), n, c.overflow_at > 0 && v == c.overflow_at ? "\u2265" : "", v);
+    }
+    out += "</g>\n";
+  }
+  out += "</g>\n";
+  if (c.series.size() > 1) out += legend(entries, x1 + 18, y0 + 10);
+  return out + "</svg>\n";
+}
+
+}  // namespace armkin::svg

@@ -1,0 +1,288 @@
+// armkin-bench: FK, Jacobian and IK on the embedded SO-101, beside mj_kinematics and Orocos KDL.
+//
+// Every benchmark cycles over the same random poses (and targets, the end-frame positions of
+// other random poses), generated once outside the timed loops. The batch benchmarks report
+// poses per second in the "items_per_second" counter.
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "armkin/batch.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/ik.hpp"
+#include "armkin/jacobian.hpp"
+#include "armkin/mujoco.hpp"
+#include "armkin/random.hpp"
+#if defined(ARMKIN_HAVE_KDL) && !defined(__SANITIZE_ADDRESS__)  // see src/experiments/bench.cpp
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+
+#include "armkin/kdl.hpp"
+#endif
+
+namespace {
+
+using namespace armkin;
+
+constexpr int kPoses = 1024;  // a power of two, so the cycling index is a mask
+constexpr int kTargets = 64;  // IK is slow enough that a few dozen targets cover the spread
+constexpr uint64_t kSeed = 1;
+
+// The inputs every benchmark shares, made once.
+struct Inputs {
+  mj::Arm arm;
+  int n = 0;
+  std::vector<double> q;     // (kPoses x dof)
+  std::vector<double> qpos;  // (kPoses x nq) the same poses as full MuJoCo qpos
+  std::vector<IkTarget> targets;
+
+  Inputs() : arm(mj::load_arm("", ChainSpec{})) {
+    const Chain& chain = arm.chain;
+    n = chain.dof();
+    q.resize(kPoses * n);
+    qpos.resize(kPoses * arm.arrays.nq);
+    Rng rng(kSeed);
+    for (int i = 0; i < kPoses; ++i) {
+      sample_q(chain, rng, &q[i * n]);
+      chain_to_qpos(chain, arm.arrays, &q[i * n], &qpos[i * arm.arrays.nq]);
+    }
+    FkWorkspace ws(chain);
+    std::vector<double> qt(n);
+    for (int i = 0; i < kTargets; ++i) {
+      sample_q(chain, rng, qt.data());
+      forward_kinematics(chain, qt.data(), ws);
+      IkTarget t;
+      t.p_WE = ws.p_WE;
+      targets.push_back(t);
+    }
+  }
+};
+
+Inputs& inputs() {
+  static Inputs in;
+  return in;
+}
+
+void BM_ArmkinFkEndFrame(benchmark::State& state) {
+  Inputs& in = inputs();
+  FkWorkspace ws(in.arm.chain);
+  int i = 0;
+  for (auto _ : state) {
+    forward_kinematics_end(in.arm.chain, &in.q[i * in.n], ws);
+    benchmark::DoNotOptimize(ws.p_WE);
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(BM_ArmkinFkEndFrame);
+
+void BM_ArmkinFkAllFrames(benchmark::State& state) {
+  Inputs& in = inputs();
+  FkWorkspace ws(in.arm.chain);
+  int i = 0;
+  for (auto _ : state) {
+    forward_kinematics(in.arm.chain, &in.q[i * in.n], ws);
+    benchmark::DoNotOptimize(ws.p_WE);
+    benchmark::DoNotOptimize(ws.p_WB.data());
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(BM_ArmkinFkAllFrames);
+
+void BM_ArmkinFkJacobian(benchmark::State& state) {
+  Inputs& in = inputs();
+  FkWorkspace ws(in.arm.chain);
+  std::vector<double> jacp(3 * in.n), jacr(3 * in.n);
+  int i = 0;
+  for (auto _ : state) {
+    forward_kinematics(in.arm.chain, &in.q[i * in.n], ws);
+    jacobian(in.arm.chain, ws, jacp.data(), jacr.data());
+    benchmark::DoNotOptimize(jacp.data());
+    benchmark::DoNotOptimize(jacr.data());
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(BM_ArmkinFkJacobian);
+
+// IK per target from a zero seed (within the SO-101's limits), like KDL LMA below.
+void ik_bench(benchmark::State& state, IkOptions options) {
+  Inputs& in = inputs();
+  IkWorkspace ws(in.arm.chain);
+  IkResult out;
+  out.q.resize(in.n);
+  const std::vector<double> zero(in.n, 0.0);
+  int i = 0, solved = 0, total = 0;
+  for (auto _ : state) {
+    solve_ik(in.arm.chain, in.targets[i], zero.data(), options, ws, out);
+    solved += out.status == IkStatus::kSolved;
+    ++total;
+    i = (i + 1) % kTargets;
+  }
+  state.counters["solved_fraction"] = total ? double(solved) / total : 0.0;
+}
+
+void BM_ArmkinIkDefault1um(benchmark::State& state) {
+  IkOptions o = IkOptions::default_solver();
+  o.tolerance = 1e-6;
+  ik_bench(state, o);
+}
+BENCHMARK(BM_ArmkinIkDefault1um)->Unit(benchmark::kMicrosecond);
+
+void BM_ArmkinIkDls(benchmark::State& state) { ik_bench(state, IkOptions::dls()); }
+BENCHMARK(BM_ArmkinIkDls)->Unit(benchmark::kMicrosecond);
+
+// Batch FK over 64k poses a run (the 1024 poses, repeated), so that handing work to the threads
+// is a small part of a run. Wall time: items_per_second is poses per second.
+void BM_ArmkinBatchFk(benchmark::State& state) {
+  Inputs& in = inputs();
+  constexpr int kBatch = 64 * kPoses;
+  std::vector<double> q(static_cast<size_t>(kBatch) * in.n), p_WE(3 * static_cast<size_t>(kBatch));
+  for (int i = 0; i < kBatch; ++i)
+    std::copy(&in.q[(i % kPoses) * in.n], &in.q[(i % kPoses) * in.n] + in.n, &q[static_cast<size_t>(i) * in.n]);
+  const int threads = static_cast<int>(state.range(0));
+  BatchWorkspace batch(in.arm.chain, threads);
+  for (auto _ : state) {
+    batch_fk(in.arm.chain, batch, q.data(), kBatch, p_WE.data(), nullptr);
+    benchmark::DoNotOptimize(p_WE.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kBatch);
+}
+BENCHMARK(BM_ArmkinBatchFk)->Arg(1)->Arg(2)->UseRealTime();
+
+// --- MuJoCo -------------------------------------------------------------------------------------
+
+void BM_MjKinematics(benchmark::State& state) {
+  Inputs& in = inputs();
+  mjModel* m = in.arm.model.get();
+  mj::DataPtr data = mj::make_data(m);
+  mjData* d = data.get();
+  int i = 0;
+  for (auto _ : state) {
+    mju_copy(d->qpos, &in.qpos[i * m->nq], m->nq);
+    mj_kinematics(m, d);
+    benchmark::DoNotOptimize(d->site_xpos);
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(BM_MjKinematics);
+
+// MuJoCo's path to a site Jacobian: mj_jacSite reads cdof and subtree_com from mj_comPos.
+void BM_MjKinematicsComPosJacSite(benchmark::State& state) {
+  Inputs& in = inputs();
+  mjModel* m = in.arm.model.get();
+  mj::DataPtr data = mj::make_data(m);
+  mjData* d = data.get();
+  std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
+  const int site = in.arm.chain.end.mj_id;
+  int i = 0;
+  for (auto _ : state) {
+    mju_copy(d->qpos, &in.qpos[i * m->nq], m->nq);
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_jacSite(m, d, jacp.data(), jacr.data(), site);
+    benchmark::DoNotOptimize(jacp.data());
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(BM_MjKinematicsComPosJacSite);
+
+// --- KDL ----------------------------------------------------------------------------------------
+#if defined(ARMKIN_HAVE_KDL) && !defined(__SANITIZE_ADDRESS__)  // see src/experiments/bench.cpp
+
+// The chain converted once, and the poses in KDL's joint order and convention.
+struct KdlInputs {
+  kdl::KdlChain k;
+  std::vector<KDL::JntArray> q;
+  KdlInputs() : k(kdl::to_kdl(inputs().arm.chain)) {
+    Inputs& in = inputs();
+    q.assign(kPoses, KDL::JntArray(in.n));
+    for (int i = 0; i < kPoses; ++i) kdl::to_kdl_q(k, &in.q[i * in.n], q[i]);
+  }
+};
+
+KdlInputs& kdl_inputs() {
+  static KdlInputs k;
+  return k;
+}
+
+void BM_KdlFk(benchmark::State& state) {
+  KdlInputs& k = kdl_inputs();
+  KDL::ChainFkSolverPos_recursive fk(k.k.chain);
+  KDL::Frame frame;
+  int i = 0;
+  for (auto _ : state) {
+    fk.JntToCart(k.q[i], frame);
+    benchmark::DoNotOptimize(frame);
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(BM_KdlFk);
+
+void BM_KdlJacobian(benchmark::State& state) {
+  KdlInputs& k = kdl_inputs();
+  KDL::ChainJntToJacSolver solver(k.k.chain);
+  KDL::Jacobian jac(inputs().n);
+  int i = 0;
+  for (auto _ : state) {
+    solver.JntToJac(k.q[i], jac);
+    benchmark::DoNotOptimize(jac.data.data());
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(BM_KdlJacobian);
+
+// LMA with position-only weights (KDL's default eps 1e-5, 500 iterations) from a zero seed.
+// Success: within 1e-5 m by armkin's FK and within the joint limits, which LMA does not know.
+void BM_KdlLma(benchmark::State& state) {
+  Inputs& in = inputs();
+  KdlInputs& k = kdl_inputs();
+  Eigen::Matrix<double, 6, 1> L;
+  L << 1, 1, 1, 0, 0, 0;
+  KDL::ChainIkSolverPos_LMA lma(k.k.chain, L, 1e-5, 500, 1e-15);
+  const std::vector<double> zero(in.n, 0.0);
+  KDL::JntArray q_init(in.n), q_out(in.n);
+  kdl::to_kdl_q(k.k, zero.data(), q_init);
+  std::vector<KDL::Frame> goals;
+  for (const IkTarget& t : in.targets) goals.emplace_back(kdl::to_kdl(t.p_WE));
+  FkWorkspace fk(in.arm.chain);
+  std::vector<double> q(in.n);
+  int i = 0, solved = 0, total = 0;
+  for (auto _ : state) {
+    lma.CartToJnt(q_init, goals[i], q_out);
+    state.PauseTiming();
+    kdl::from_kdl_q(k.k, q_out, q.data());
+    forward_kinematics(in.arm.chain, q.data(), fk);
+    bool ok = norm(sub(fk.p_WE, in.targets[i].p_WE)) <= 1e-5;
+    for (int c = 0; c < in.n; ++c) {
+      const Range r = limit_range(in.arm.chain, c);
+      ok = ok && q[c] >= r.lower && q[c] <= r.upper;
+    }
+    solved += ok;
+    ++total;
+    state.ResumeTiming();
+    i = (i + 1) % kTargets;
+  }
+  state.counters["solved_fraction"] = total ? double(solved) / total : 0.0;
+}
+BENCHMARK(BM_KdlLma)->Unit(benchmark::kMicrosecond);
+
+#endif  // KDL
+
+}  // namespace
+
+int main(int argc, char** argv) {
+#ifndef NDEBUG
+  std::fprintf(stderr,
+               "\n*** WARNING: armkin-bench was built without NDEBUG (not a Release build); ***\n"
+               "*** its timings are not representative. Configure with -DCMAKE_BUILD_TYPE=Release. ***\n\n");
+#endif
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  inputs();  // load the model and draw the inputs before any timing
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

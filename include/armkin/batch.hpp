@@ -1,0 +1,87 @@
+// Batch FK, Jacobian and IK over arrays of poses or targets, spread over a fixed set of threads.
+//
+// A BatchWorkspace is made once for one chain and a thread count: it starts the worker threads
+// (std::thread) and gives each one its own FK and IK workspace. The batch_* calls then allocate
+// nothing. Every item is computed by the single-call function (forward_kinematics_end,
+// forward_kinematics + jacobian, solve_ik) on inputs that depend only on the item, so the results
+// are bit-identical to the single calls and do not depend on the thread count or on which thread
+// took which item.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/ik.hpp"
+
+namespace armkin {
+
+class BatchWorkspace {
+ public:
+  // threads >= 1 (the calling thread counts as one; threads - 1 workers are started). Throws
+  // InputError for threads < 1.
+  BatchWorkspace(const Chain& chain, int threads);
+  ~BatchWorkspace();
+  BatchWorkspace(const BatchWorkspace&) = delete;
+  BatchWorkspace& operator=(const BatchWorkspace&) = delete;
+
+  int threads() const { return static_cast<int>(slots_.size()); }
+  int dof() const { return dof_; }
+
+  // Per-thread state. Public so that the batch functions (free functions) can use it.
+  struct Slot {
+    explicit Slot(const Chain& chain);
+    FkWorkspace fk;
+    IkWorkspace ik;
+    IkResult result;  // result.q sized to dof, so solve_ik allocates nothing
+  };
+  Slot& slot(int t) { return *slots_[t]; }
+
+  // Runs job(context, slot, begin, end) over [0, count) in chunks of `chunk` items, on every
+  // thread, and returns when all items are done. Allocates nothing.
+  using Job = void (*)(const void* context, Slot& slot, int begin, int end);
+  void run(Job job, const void* context, int count, int chunk);
+
+ private:
+  void worker_loop(int t);
+  void work(int t);
+
+  int dof_ = 0;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_cv_, done_cv_;
+  uint64_t generation_ = 0;  // bumped for each run; workers wait for a new one
+  int busy_ = 0;             // workers still working on the current generation
+  bool stop_ = false;
+  // The current run, read by the workers after they see a new generation.
+  Job job_ = nullptr;
+  const void* context_ = nullptr;
+  int count_ = 0, chunk_ = 1;
+  std::atomic<int> next_{0};  // the next unclaimed item
+};
+
+// End-frame FK of `count` poses. q: (count x dof). p_WE: (count x 3), m. R_WE: (count x 9),
+// row-major, or null to skip the rotations.
+void batch_fk(const Chain& chain, BatchWorkspace& ws, const double* q, int count, double* p_WE,
+              double* R_WE);
+
+// Analytic Jacobians of `count` poses (mj_jacSite layout). q: (count x dof). jacp, jacr:
+// (count x 3 x dof), either may be null.
+void batch_jacobian(const Chain& chain, BatchWorkspace& ws, const double* q, int count,
+                    double* jacp, double* jacr);
+
+// IK for `count` targets with the same options. q_init: (count x dof) seeds, or null (the solver
+// picks its seeds). q_out: (count x dof). status, residual (m), iterations: (count) each, and
+// each may be null.
+void batch_ik(const Chain& chain, BatchWorkspace& ws, const IkTarget* targets, int count,
+              const double* q_init, const IkOptions& options, double* q_out, IkStatus* status,
+              double* residual, int* iterations);
+
+}  // namespace armkin

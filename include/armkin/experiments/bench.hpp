@@ -1,0 +1,74 @@
+// The speed comparison behind `armkin bench`: armkin's FK, Jacobian, IK and batch FK beside
+// mj_kinematics (+ mj_comPos + mj_jacSite) and Orocos KDL, all measured in one process on the
+// same random poses and targets.
+//
+// Its timing harness is deliberately simple, so that the command line needs no Google Benchmark
+// (bench/armkin-bench has the Google Benchmark version): the calling thread's CPU time
+// (CLOCK_THREAD_CPUTIME_ID) around a block of calls, one untimed warm-up pass first, and the
+// median over repetitions of the mean time per call. IK is timed target by target with
+// steady_clock (the median of a few repetitions of each), and its figure is the median over
+// targets. Batch throughput is wall-clock time (the median over runs), so it suffers when other
+// processes share the cores.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+
+namespace armkin::experiments {
+
+struct BenchConfig {
+  std::string model;     // empty: the embedded SO-101
+  ChainSpec chain;
+  uint64_t seed = 1;     // draws the poses and the IK targets
+  int poses = 1024;      // random poses cycled through by every per-call timing
+  int repetitions = 31;  // timed passes over the poses; the median is reported
+  int targets = 200;     // IK targets (end-frame positions of other random poses)
+  int ik_repetitions = 3;         // timed solves of each target
+  int batch_poses = 65536;        // poses per batch FK run
+  int batch_repetitions = 11;
+  // A tiny budget for tests: a few poses and targets, a handful of repetitions.
+  static BenchConfig quick();
+};
+
+struct BenchResult {
+  std::string model, end_frame, mujoco_version;
+  int dof = 0;
+  uint64_t seed = 0;
+  int poses = 0, repetitions = 0, targets = 0, batch_poses = 0;
+  bool optimized = false;      // the library was built with NDEBUG (a Release build)
+  bool kdl_available = false;  // KDL was measured; the kdl_* figures are NaN otherwise
+  std::string kdl_note;        // why KDL was not measured ("" when it was)
+
+  // armkin, per call
+  double fk_ns = 0;             // forward_kinematics_end: the end frame only
+  double fk_all_frames_ns = 0;  // forward_kinematics: every chain frame, axis and anchor
+  double fk_jacobian_ns = 0;    // forward_kinematics + jacobian (jacp and jacr)
+  double ik_us = 0;             // solve_ik, default solver, position to 1 um, zero seed
+  double ik_dls_us = 0;         // solve_ik, IkOptions::dls() (0.1 mm), zero seed
+  double ik_solved_fraction = 0, ik_dls_solved_fraction = 0;
+  // MuJoCo, per call
+  double mj_kinematics_ns = 0;  // copy qpos + mj_kinematics (every body, geom and site)
+  double mj_jacobian_ns = 0;    // mj_kinematics + mj_comPos + mj_jacSite
+  // KDL, per call
+  double kdl_fk_ns = 0;         // ChainFkSolverPos_recursive::JntToCart to the end frame
+  double kdl_jacobian_ns = 0;   // ChainJntToJacSolver::JntToJac
+  double kdl_lma_us = 0;        // ChainIkSolverPos_LMA, position-only weights, zero seed
+  double kdl_lma_solved_fraction = 0;  // within 1e-5 m (by armkin's FK) and within the limits
+  // Batch FK throughput (end frame positions), poses per second
+  double batch_fk_poses_per_s_1 = 0, batch_fk_poses_per_s_2 = 0;
+
+  // The ratios (how many times faster armkin is), from the figures above.
+  double fk_vs_mj() const { return mj_kinematics_ns / fk_ns; }
+  double fk_vs_kdl() const { return kdl_fk_ns / fk_ns; }
+  double jacobian_vs_mj() const { return mj_jacobian_ns / fk_jacobian_ns; }
+  double jacobian_vs_kdl() const { return kdl_jacobian_ns / fk_jacobian_ns; }
+  double ik_vs_kdl_lma() const { return kdl_lma_us / ik_us; }
+};
+
+// Throws InputError for a count below 1 or a bad chain.
+BenchResult run_bench(const BenchConfig& config);
+
+}  // namespace armkin::experiments

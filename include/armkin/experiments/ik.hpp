@@ -1,0 +1,127 @@
+// The IK experiments: one target, the lesson's batch of targets made by FK of random angles,
+// and the same batch solved by Orocos KDL beside armkin.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/ik.hpp"
+#include "armkin/spatial.hpp"
+
+namespace armkin::experiments {
+
+// The lesson's targets: FK of n random angles within the limits, drawn from Rng(seed). q_source
+// (n x dof), when given, receives the angles each target was made from.
+std::vector<Vec3> make_ik_targets(const Chain& chain, int n, uint64_t seed,
+                                  std::vector<double>* q_source = nullptr);
+
+// The solver seed of target k of a batch: deterministic, different for every target.
+uint64_t target_seed(uint64_t seed, int k);
+
+struct IkDirection {
+  int axis = 2;       // end-frame axis: 0 = x, 1 = y, 2 = z
+  Vec3 direction_W{};  // nonzero; normalised by the solver
+};
+
+struct IkSingleConfig {
+  std::string model;  // empty: the embedded SO-101
+  ChainSpec chain;
+  Vec3 target{};                         // p_WE, m
+  std::optional<IkDirection> direction;  // 5 rows instead of 3
+  std::vector<double> from;              // empty: the solver's seeds; else dof values in limits
+  IkMethod method = IkMethod::kDefault;
+  bool usable = false;                   // reject solutions that penetrate the floor
+  std::string floor = "floor";
+  uint64_t seed = 1;
+};
+
+struct IkSingleResult {
+  std::string model, end_frame;
+  std::vector<std::string> joints;
+  IkMethod method = IkMethod::kDefault;
+  IkOptions options;
+  IkTarget target;
+  IkResult ik;
+  Vec3 p_WE{};               // FK of the returned q
+  Vec3 axis_W{};             // with a direction: the end-frame axis at the returned q
+  bool usable_checked = false;
+  bool below_floor = false;  // target z below the floor plane: no usable solution exists
+  int floor_contacts = 0;    // penetrating arm-floor contacts at the returned q (with --usable)
+  double deepest_m = 0;
+};
+
+// Throws InputError for a non-finite target or direction, a zero direction, an axis outside
+// 0..2, a --from of the wrong length or outside the limits (naming the joint and its range).
+IkSingleResult run_ik_single(const IkSingleConfig& config);
+
+struct IkBatchConfig {
+  std::string model;
+  ChainSpec chain;
+  int targets = 200;
+  uint64_t seed = 1;
+  IkMethod method = IkMethod::kDefault;
+  bool usable = false;
+  std::string floor = "floor";
+};
+
+struct IkBatchResult {
+  std::string model, end_frame;
+  std::vector<std::string> joints;
+  IkMethod method = IkMethod::kDefault;
+  double tolerance_m = 0;
+  int targets = 0;
+  uint64_t seed = 0;
+  int solved = 0;                 // reachable: solved within tolerance, within limits
+  double median_iterations = 0;   // over solved targets
+  double median_residual_m = 0;   // over solved targets
+  double worst_residual_m = 0;
+  int below_floor = 0;            // targets with end-frame z below the floor plane (z < 0)
+  bool usable_checked = false;
+  int usable = 0;                 // targets with a solution that penetrates nothing
+  int rejected = 0;               // solutions the floor check turned down
+  double median_time_us = 0;      // wall time per target (not deterministic)
+  // Per target, in order (for histograms and for the settle experiment).
+  std::vector<Vec3> target;
+  std::vector<IkStatus> status;
+  std::vector<int> iterations;
+  std::vector<double> residual_m;
+  std::vector<std::vector<double>> q;       // the solution (or closest point) of each target
+  std::vector<unsigned char> is_below_floor;
+  std::vector<unsigned char> is_usable;     // with usable_checked
+};
+
+IkBatchResult run_ik_batch(const IkBatchConfig& config);
+
+// --compare-kdl: armkin and Orocos KDL on the same targets.
+struct IkCompareConfig {
+  std::string model;
+  ChainSpec chain;
+  int targets = 200;
+  uint64_t seed = 1;
+};
+
+struct IkSolverRow {
+  std::string solver;     // e.g. "armkin default", "KDL LMA (position weights)"
+  std::string task;       // "position" or "pose"
+  std::string seed;       // how the solver was seeded
+  double tolerance = 0;   // m (and rad for a pose)
+  int targets = 0;
+  int solved = 0;         // within tolerance and within the joint limits, re-measured by armkin FK
+  double median_time_us = 0;
+  double median_residual_m = 0;  // over solved targets
+};
+
+struct IkCompareResult {
+  std::string model, end_frame;
+  int targets = 0;
+  uint64_t seed = 0;
+  std::vector<IkSolverRow> rows;
+};
+
+// Throws InputError when armkin was built without KDL.
+IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config);
+
+}  // namespace armkin::experiments

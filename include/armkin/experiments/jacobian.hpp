@@ -1,0 +1,140 @@
+// Experiment 2: the end-frame Jacobian three ways (analytic, finite differences, complex step)
+// against mj_jacSite, the finite-difference step sweep, and the rank of the Jacobian.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/experiments/reference.hpp"
+
+namespace armkin::experiments {
+
+// ---- jacobian-diff ------------------------------------------------------------------------
+
+struct JacobianDiffConfig {
+  std::string model;  // empty: the embedded SO-101
+  ChainSpec chain;
+  int poses = 2000;
+  uint64_t seed = 1;
+  double complex_step_h = 1e-20;  // rad or m; tiny, since the complex step has no cancellation
+  Oracle oracle = Oracle::kMujoco2;  // which MuJoCo compiles the model and answers
+};
+
+struct JacobianDiffResult {
+  std::string model, end_frame, mujoco_version;
+  std::string oracle;  // "mujoco 3.3.8" when the MuJoCo 3 oracle answered; empty for the linked MuJoCo
+  std::vector<std::string> joints;
+  int poses = 0;
+  uint64_t seed = 0;
+  double complex_step_h = 0;
+  // Each: max over poses and entries of |ours - mj_jacSite| (mj_jacBody for a body end frame).
+  double worst_position_jacobian = 0;  // analytic jacp, m/rad (m/m for a slide)
+  int worst_position_pose = -1;        // index of the pose that gave it
+  double worst_rotation_jacobian = 0;  // analytic jacr, rad/rad
+  int worst_rotation_pose = -1;
+  double worst_complex_step = 0;  // complex-step jacp, m/rad
+  int worst_complex_step_pose = -1;
+};
+
+JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config);
+
+// ---- eps-sweep ----------------------------------------------------------------------------
+
+// The lesson's step list, and its measured forward-difference column (eps, worst m/rad).
+inline constexpr std::array<double, 6> kLessonEps{1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
+inline constexpr std::array<std::pair<double, double>, 6> kLessonForward{
+    {{1e-2, 2.2e-3}, {1e-4, 2.2e-5}, {1e-6, 2.2e-7}, {1e-8, 1.8e-8}, {1e-10, 1.6e-6}, {1e-12, 1.7e-4}}};
+
+// The --fine grid: 1e-1 down to 1e-14, four points a decade (53 steps).
+std::vector<double> fine_eps_grid();
+
+struct EpsSweepConfig {
+  std::string model;
+  ChainSpec chain;
+  std::vector<double> eps;  // empty: kLessonEps (or the fine grid with fine)
+  bool fine = false;        // use fine_eps_grid(); not together with a non-empty eps
+  int poses = 200;
+  uint64_t seed = 1;
+};
+
+struct EpsRow {
+  double eps = 0;           // step, rad or m (also the complex step's h)
+  double forward = 0;       // worst |forward difference - mj_jacSite| over poses and jacp entries
+  double central = 0;       // the same for central differences
+  double complex_step = 0;  // the same for the complex step with h = eps
+};
+
+struct Valley {
+  double eps = 0;    // the step with the smallest worst disagreement
+  double worst = 0;  // that disagreement, m/rad
+  int row = -1;      // its index in rows
+};
+
+struct EpsSweepResult {
+  std::string model, end_frame;
+  std::vector<std::string> joints;
+  int poses = 0;
+  uint64_t seed = 0;
+  std::vector<EpsRow> rows;  // in the order the steps were given
+  Valley forward, central;
+  double machine_eps = 0;  // DBL_EPSILON, the unit of round-off u
+  double sqrt_machine_eps = 0;  // where theory puts the forward valley
+  double cbrt_machine_eps = 0;  // where theory puts the central valley
+};
+
+// Throws InputError for poses < 1, an empty step list, or a step that is not finite and > 0.
+EpsSweepResult run_eps_sweep(const EpsSweepConfig& config);
+
+// ---- rank ---------------------------------------------------------------------------------
+
+struct RankConfig {
+  std::string model;
+  ChainSpec chain;
+  int poses = 2000;
+  uint64_t seed = 1;
+  // A singular value counts towards the rank when it exceeds rel_tol times the largest one. Far
+  // above rounding (~1e-16) and far below what random poses come near (see docs/jacobians.md).
+  double rel_tol = 1e-10;
+  int nearest = 5;  // how many poses nearest to a singularity to report
+};
+
+struct SingularPose {
+  int pose = -1;
+  double min_singular_full = 0;      // smallest singular value of the 6 x n Jacobian
+  double min_singular_position = 0;  // smallest singular value of the 3 x n jacp
+  std::vector<double> q;             // (dof) the pose's coordinates, rad or m
+};
+
+struct SingularStats {
+  double median = 0, min = 0, max = 0;  // of the smallest singular value over the poses
+};
+
+struct RankCount {
+  int rank = 0;
+  int poses = 0;
+};
+
+struct RankResult {
+  std::string model, end_frame;
+  std::vector<std::string> joints;
+  int poses = 0;
+  uint64_t seed = 0;
+  int dof = 0;
+  double rel_tol = 0;
+  int rank_full = 0;      // the most common rank of the 6 x n Jacobian [jacp; jacr]
+  int rank_position = 0;  // the most common rank of the 3 x n jacp
+  std::vector<RankCount> ranks_full, ranks_position;  // every rank seen, ascending
+  SingularStats min_singular;           // full Jacobian (mixed units: m/rad and rad/rad)
+  SingularStats min_singular_position;  // jacp, m/rad
+  std::vector<SingularPose> nearest_full;      // smallest min_singular_full first
+  std::vector<SingularPose> nearest_position;  // smallest min_singular_position first
+};
+
+// Singular values by Eigen's JacobiSVD of the analytic Jacobian (which matches mj_jacSite).
+RankResult run_rank(const RankConfig& config);
+
+}  // namespace armkin::experiments

@@ -1,0 +1,172 @@
+// Experiment 4: where the agreement stops. Command IK solutions to MuJoCo's position servos, run
+// the physics, and measure the gap between the target and where the end frame settles; the kp
+// sweep; and the error ladder from the geometry to contact.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/experiments/reference.hpp"
+#include "armkin/spatial.hpp"
+
+namespace armkin::experiments {
+
+// A pose whose end frame still moves faster than this at the end of the run has not settled,
+// m/s. Free-space poses stop dead (about 1e-14 m/s after 2 s); poses pressed into the floor
+// creep at 1 to 2 mm/s (MuJoCo's contacts are soft, so a steady push slips slowly), and a few
+// slide at 1 to 2 cm/s. 1 cm/s counts the creeping ones as settled on the floor.
+inline constexpr double kUnsettledSpeed = 1e-2;
+
+struct SettleConfig {
+  std::string model;  // empty: the embedded SO-101
+  ChainSpec chain;
+  int targets = 200;  // the IK experiment's targets: FK of random q within the limits
+  uint64_t seed = 1;
+  double seconds = 2.0;       // simulated time per pose, s (0 < seconds <= 3600)
+  std::optional<double> kp;   // the servos' position gain, N m/rad; none: as compiled
+  bool gravity_comp = false;  // ideal gravity feed-forward on every step
+  double unsettled_speed = kUnsettledSpeed;  // m/s
+  std::string floor = "floor";               // the floor geom's name
+  Oracle oracle = Oracle::kMujoco2;  // the physics: the linked MuJoCo, or MuJoCo 3.3.8 in Node
+};
+
+// Free space: no active contact of any arm geom. Floor: an arm geom touches the floor. Self: the
+// arm touches only itself (a link pressed against another link). Unsettled: still moving at the
+// end (whatever it touches). Unsolved: the IK solver found no solution; not commanded.
+enum class PoseGroup { kFree, kFloor, kSelf, kUnsettled, kUnsolved };
+const char* to_string(PoseGroup g);
+
+// One pose. A physics backend fills target, q_cmd, p_WE, speed, the contact flags and (when it
+// can) predicted_m and friction_band_m; summarize_settle does the rest.
+struct PoseRecord {
+  int index = 0;
+  Vec3 target{};              // the IK target, m
+  std::vector<double> q_cmd;  // (dof) the commanded solution, rad or m
+  bool solved = true;
+  Vec3 p_WE{};                // end-frame position after the run, m
+  double speed = 0;           // end-frame linear speed at the end, m/s
+  bool floor_contact = false;
+  bool self_contact = false;
+  double deepest_m = 0;       // deepest arm-floor penetration (<= 0), m
+  double predicted_m = -1;    // predicted standing error |jacp g / kp|, m; < 0: not available
+  double friction_band_m = -1;  // sum_c |jacp_c| frictionloss_c / kp_c, m; < 0: not available
+  // Filled by summarize_settle:
+  double gap_m = 0;  // |target - p_WE|, m
+  PoseGroup group = PoseGroup::kFree;
+};
+
+struct GroupStats {
+  int poses = 0;
+  double median_gap_m = 0;  // NaN when the group is empty
+  double worst_gap_m = 0;
+};
+
+struct SettleResult {
+  std::string model, end_frame, engine;  // engine: "mujoco 2.2.2"
+  std::vector<std::string> joints;
+  int targets = 0;
+  uint64_t seed = 0;
+  double kp = 0;       // the servos' gain in the run (the first chain servo's), N m/rad
+  double seconds = 0;
+  int steps = 0;       // mj_step calls per pose
+  bool gravity_comp = false;
+  double unsettled_speed = 0;
+  int solved = 0;      // targets the IK solver solved (and so commanded)
+  GroupStats free, contact, self_contact;
+  int unsettled = 0;
+  // Over the free-space poses: median of predicted / measured, and the medians of each (NaN
+  // with gravity compensation, which cancels what the prediction predicts).
+  double predicted_over_measured = 0;
+  double predicted_median_m = 0;
+  double friction_band_median_m = 0;
+  int warnings = 0;  // MuJoCo warnings over all runs
+  std::string first_warning;
+  std::vector<PoseRecord> poses;  // every target, in order
+};
+
+// Fills gap_m and group of every record and the group statistics of r (r.poses and
+// r.unsettled_speed must be set). The common tail of every physics backend.
+void summarize_settle(SettleResult& r);
+
+// The IK experiment's targets and the default solver's solutions for them (PoseRecord index,
+// target, q_cmd, solved): what every physics backend commands.
+std::vector<PoseRecord> settle_targets(const Chain& chain, int targets, uint64_t seed);
+
+// run_settle with config.oracle == kMujoco3: the same targets and solutions, stepped by MuJoCo
+// 3.3.8 through the Node oracle (src/experiments/settle_mujoco3.cpp). predicted_m and
+// friction_band_m are not available there (-1).
+SettleResult run_settle_mujoco3(const SettleConfig& config);
+
+// Throws InputError for targets < 1, kp not finite and > 0, seconds not finite and > 0 or above
+// 3600, a model without a position servo on every chain joint (naming those that lack one), or
+// a model without the floor geom.
+SettleResult run_settle(const SettleConfig& config);
+
+// ---- kp sweep -----------------------------------------------------------------------------
+
+inline const std::vector<double> kDefaultKpList{250, 500, 998.22, 2000, 4000, 8000};
+
+struct KpSweepConfig {
+  std::string model;
+  ChainSpec chain;
+  int targets = 200;
+  uint64_t seed = 1;
+  double seconds = 2.0;
+  bool gravity_comp = false;
+  std::vector<double> kp_list = kDefaultKpList;  // N m/rad
+  double unsettled_speed = kUnsettledSpeed;       // m/s
+};
+
+struct KpRow {
+  double kp = 0;
+  GroupStats free, contact;
+  int self_contact = 0;
+  int unsettled = 0;
+  double predicted_over_measured = 0;
+};
+
+struct KpSweepResult {
+  std::string model, end_frame, engine;
+  int targets = 0;
+  uint64_t seed = 0;
+  double seconds = 0;
+  bool gravity_comp = false;
+  std::vector<KpRow> rows;  // in kp_list order
+};
+
+// The IK targets are solved once; each kp runs the same solutions. Throws as run_settle, and for
+// an empty kp list.
+KpSweepResult run_kp_sweep(const KpSweepConfig& config);
+
+// ---- the error ladder ---------------------------------------------------------------------
+
+struct LadderConfig {
+  std::string model;
+  ChainSpec chain;
+  int fk_poses = 2000;  // fk-diff
+  int fd_poses = 200;   // eps-sweep
+  int targets = 200;    // settle
+  uint64_t seed = 1;
+  double seconds = 2.0;
+};
+
+struct LadderRow {
+  std::string name;    // what is measured
+  double value = 0;    // ours
+  std::string unit;    // "m" or "m/rad"
+  std::string source;  // which experiment, and which statistic
+  double lesson = 0;   // the lesson's figure, same unit
+};
+
+struct LadderResult {
+  std::string model, engine;
+  uint64_t seed = 0;
+  std::vector<LadderRow> rows;  // smallest first: geometry, finite differences, servo, contact
+};
+
+LadderResult run_ladder(const LadderConfig& config);
+
+}  // namespace armkin::experiments

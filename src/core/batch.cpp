@@ -1,0 +1,179 @@
+#include "armkin/batch.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "armkin/error.hpp"
+#include "armkin/jacobian.hpp"
+
+namespace armkin {
+
+BatchWorkspace::Slot::Slot(const Chain& chain) : fk(chain), ik(chain) { result.q.resize(chain.dof()); }
+
+BatchWorkspace::BatchWorkspace(const Chain& chain, int threads) : dof_(chain.dof()) {
+  if (threads < 1)
+    throw InputError("thread count " + std::to_string(threads) + " is not valid; use 1 or more");
+  for (int t = 0; t < threads; ++t) slots_.push_back(std::make_unique<Slot>(chain));
+  for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { worker_loop(t); });
+}
+
+BatchWorkspace::~BatchWorkspace() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  start_cv_.notify_all();
+  for (auto& w : workers_) w.join();
+}
+
+void BatchWorkspace::work(int t) {
+  // Items are claimed in chunks from a shared counter, so a slow item (a hard IK target) does
+  // not hold up the others; which thread takes which chunk does not change any result.
+  for (;;) {
+    const int begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
+    if (begin >= count_) return;
+    job_(context_, *slots_[t], begin, std::min(begin + chunk_, count_));
+  }
+}
+
+void BatchWorkspace::worker_loop(int t) {
+  uint64_t seen = 0;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      start_cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+    }
+    work(t);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (--busy_ == 0) done_cv_.notify_one();
+    }
+  }
+}
+
+void BatchWorkspace::run(Job job, const void* context, int count, int chunk) {
+  if (count <= 0) return;
+  if (workers_.empty()) {  // one thread: no hand-over at all
+    job(context, *slots_[0], 0, count);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = job;
+    context_ = context;
+    count_ = count;
+    chunk_ = std::max(chunk, 1);
+    next_.store(0, std::memory_order_relaxed);
+    busy_ = static_cast<int>(workers_.size());
+    ++generation_;
+  }
+  start_cv_.notify_all();
+  work(0);
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_cv_.wait(lock, [&] { return busy_ == 0; });
+}
+
+namespace {
+
+void check_sizes(const Chain& chain, const BatchWorkspace& ws, int count) {
+  if (ws.dof() != chain.dof())
+    throw InputError("the batch workspace was made for a chain with " + std::to_string(ws.dof()) +
+                     " coordinates, not " + std::to_string(chain.dof()));
+  if (count < 0) throw InputError("batch count " + std::to_string(count) + " is negative");
+}
+
+// Chunks big enough that the shared counter is touched rarely, small enough to balance.
+int chunk_for(int count, int threads, int floor) {
+  return std::max(floor, count / (8 * threads));
+}
+
+struct FkJob {
+  const Chain* chain;
+  const double* q;
+  double* p_WE;
+  double* R_WE;
+};
+
+void fk_job(const void* context, BatchWorkspace::Slot& slot, int begin, int end) {
+  const FkJob& c = *static_cast<const FkJob*>(context);
+  const size_t n = c.chain->dof();
+  int i = begin;
+  // Two poses a pass through the two-lane kernel (bit-identical to one at a time).
+  for (; i + 1 < end; i += 2)
+    forward_kinematics_end_x2(*c.chain, c.q + n * i, c.q + n * (i + 1), slot.fk, c.p_WE + 3 * static_cast<size_t>(i),
+                              c.R_WE ? c.R_WE + 9 * static_cast<size_t>(i) : nullptr);
+  if (i < end) {
+    forward_kinematics_end(*c.chain, c.q + n * i, slot.fk);
+    std::copy(slot.fk.p_WE.begin(), slot.fk.p_WE.end(), c.p_WE + 3 * static_cast<size_t>(i));
+    if (c.R_WE) std::copy(slot.fk.R_WE.begin(), slot.fk.R_WE.end(), c.R_WE + 9 * static_cast<size_t>(i));
+  }
+}
+
+struct JacobianJob {
+  const Chain* chain;
+  const double* q;
+  double* jacp;
+  double* jacr;
+};
+
+void jacobian_job(const void* context, BatchWorkspace::Slot& slot, int begin, int end) {
+  const JacobianJob& c = *static_cast<const JacobianJob*>(context);
+  const size_t n = c.chain->dof();
+  for (int i = begin; i < end; ++i) {
+    forward_kinematics(*c.chain, c.q + i * n, slot.fk);
+    jacobian(*c.chain, slot.fk, c.jacp ? c.jacp + 3 * n * i : nullptr,
+             c.jacr ? c.jacr + 3 * n * i : nullptr);
+  }
+}
+
+struct IkJob {
+  const Chain* chain;
+  const IkTarget* targets;
+  const double* q_init;
+  const IkOptions* options;
+  double* q_out;
+  IkStatus* status;
+  double* residual;
+  int* iterations;
+};
+
+void ik_job(const void* context, BatchWorkspace::Slot& slot, int begin, int end) {
+  const IkJob& c = *static_cast<const IkJob*>(context);
+  const size_t n = c.chain->dof();
+  for (int i = begin; i < end; ++i) {
+    solve_ik(*c.chain, c.targets[i], c.q_init ? c.q_init + n * i : nullptr, *c.options, slot.ik,
+             slot.result);
+    std::copy(slot.result.q.begin(), slot.result.q.end(), c.q_out + n * i);
+    if (c.status) c.status[i] = slot.result.status;
+    if (c.residual) c.residual[i] = slot.result.residual;
+    if (c.iterations) c.iterations[i] = slot.result.iterations;
+  }
+}
+
+}  // namespace
+
+void batch_fk(const Chain& chain, BatchWorkspace& ws, const double* q, int count, double* p_WE,
+              double* R_WE) {
+  check_sizes(chain, ws, count);
+  const FkJob job{&chain, q, p_WE, R_WE};
+  ws.run(fk_job, &job, count, chunk_for(count, ws.threads(), 256));
+}
+
+void batch_jacobian(const Chain& chain, BatchWorkspace& ws, const double* q, int count,
+                    double* jacp, double* jacr) {
+  check_sizes(chain, ws, count);
+  const JacobianJob job{&chain, q, jacp, jacr};
+  ws.run(jacobian_job, &job, count, chunk_for(count, ws.threads(), 128));
+}
+
+void batch_ik(const Chain& chain, BatchWorkspace& ws, const IkTarget* targets, int count,
+              const double* q_init, const IkOptions& options, double* q_out, IkStatus* status,
+              double* residual, int* iterations) {
+  check_sizes(chain, ws, count);
+  const IkJob job{&chain, targets, q_init, &options, q_out, status, residual, iterations};
+  ws.run(ik_job, &job, count, 1);  // targets differ a lot in cost: balance one at a time
+}
+
+}  // namespace armkin

@@ -1,0 +1,290 @@
+#include "armkin/experiments/bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <limits>
+
+#include "armkin/batch.hpp"
+#include "armkin/error.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/ik.hpp"
+#include "armkin/jacobian.hpp"
+#include "armkin/mujoco.hpp"
+#include "armkin/mujoco_calls.hpp"
+#include "armkin/random.hpp"
+#include "armkin/stats.hpp"
+// Under AddressSanitizer, Eigen stops assuming that malloc is 16-byte aligned
+// (EIGEN_MALLOC_ALREADY_ALIGNED), so this build's inline Eigen allocator differs from the one
+// the KDL library was compiled with, and KDL frees memory our copy allocated (ASan: bad-free in
+// ChainIkSolverPos_LMA). The comparison with KDL is left out of such builds.
+#if defined(ARMKIN_HAVE_KDL) && !defined(__SANITIZE_ADDRESS__)
+#define ARMKIN_BENCH_KDL 1
+#endif
+#ifdef ARMKIN_BENCH_KDL
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+
+#include "armkin/kdl.hpp"
+#endif
+
+namespace armkin::experiments {
+
+BenchConfig BenchConfig::quick() {
+  BenchConfig c;
+  c.poses = 64;
+  c.repetitions = 3;
+  c.targets = 8;
+  c.ik_repetitions = 1;
+  c.batch_poses = 2048;
+  c.batch_repetitions = 3;
+  return c;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Results are summed into this so that no timed call can be optimised away.
+volatile double g_sink = 0;
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// The CPU time of the calling thread, s: on a shared machine, other processes taking the core
+// away do not count against a single-threaded timing (they still pollute its caches).
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The median over `reps` passes of the mean thread CPU time per call, in ns, of f(i) for i in
+// [0, count); one untimed pass first warms the caches and the branch predictors.
+template <class F>
+double ns_per_call(int count, int reps, F&& f) {
+  for (int i = 0; i < count; ++i) f(i);
+  std::vector<double> per_call(reps);
+  for (int r = 0; r < reps; ++r) {
+    const double t0 = thread_cpu_seconds();
+    for (int i = 0; i < count; ++i) f(i);
+    const double t1 = thread_cpu_seconds();
+    per_call[r] = 1e9 * (t1 - t0) / count;
+  }
+  return median(per_call);
+}
+
+// The median over `reps` runs of the wall-clock time of f(), in s (for multi-threaded runs).
+template <class F>
+double wall_seconds(int reps, F&& f) {
+  f();
+  std::vector<double> t(reps);
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    f();
+    const auto t1 = Clock::now();
+    t[r] = seconds(t0, t1);
+  }
+  return median(t);
+}
+
+// Per-target IK timing: each target solved `reps` times (its median kept), then the median over
+// targets, in us. solve(i) is timed; solved(i), untimed, judges its answer. A first untimed pass
+// over a few targets warms up.
+template <class F, class G>
+double us_per_target(int targets, int reps, double* solved_fraction, F&& solve, G&& solved_ok) {
+  for (int i = 0; i < std::min(targets, 4); ++i) solve(i);
+  std::vector<double> per_target(targets), times(reps);
+  int solved = 0;
+  for (int i = 0; i < targets; ++i) {
+    for (int r = 0; r < reps; ++r) {
+      const auto t0 = Clock::now();
+      solve(i);
+      const auto t1 = Clock::now();
+      times[r] = 1e6 * seconds(t0, t1);
+    }
+    solved += solved_ok(i);
+    per_target[i] = median(times);
+  }
+  *solved_fraction = targets ? static_cast<double>(solved) / targets : 0.0;
+  return median(per_target);
+}
+
+bool within_limits(const Chain& chain, const double* q) {
+  for (int c = 0; c < chain.dof(); ++c) {
+    const Range r = limit_range(chain, c);
+    if (!(q[c] >= r.lower && q[c] <= r.upper)) return false;
+  }
+  return true;
+}
+
+void check_count(int value, const char* name) {
+  if (value < 1) throw InputError(std::string(name) + " must be at least 1, not " + std::to_string(value));
+}
+
+}  // namespace
+
+BenchResult run_bench(const BenchConfig& config) {
+  check_count(config.poses, "poses");
+  check_count(config.repetitions, "repetitions");
+  check_count(config.targets, "targets");
+  check_count(config.ik_repetitions, "ik repetitions");
+  check_count(config.batch_poses, "batch poses");
+  check_count(config.batch_repetitions, "batch repetitions");
+  const mj::Arm arm = mj::load_arm(config.model, config.chain);
+  const Chain& chain = arm.chain;
+  const int n = chain.dof();
+  const int nq = arm.arrays.nq;
+  const mjModel_* m = arm.model.get();
+
+  BenchResult out;
+  out.model = arm.model_path;
+  out.end_frame = chain.end.name;
+  out.mujoco_version = mj::version();
+  out.dof = n;
+  out.seed = config.seed;
+  out.poses = config.poses;
+  out.repetitions = config.repetitions;
+  out.targets = config.targets;
+  out.batch_poses = config.batch_poses;
+#ifdef NDEBUG
+  out.optimized = true;
+#endif
+
+  // The same inputs for every side, drawn before any timing: poses (chain coordinates and the
+  // matching full qpos), and IK targets that are end-frame positions of other random poses.
+  Rng rng(config.seed);
+  std::vector<double> q(static_cast<size_t>(config.poses) * n), qpos(static_cast<size_t>(config.poses) * nq);
+  for (int i = 0; i < config.poses; ++i) {
+    sample_q(chain, rng, &q[static_cast<size_t>(i) * n]);
+    chain_to_qpos(chain, arm.arrays, &q[static_cast<size_t>(i) * n], &qpos[static_cast<size_t>(i) * nq]);
+  }
+  std::vector<IkTarget> targets(config.targets);
+  FkWorkspace fk(chain);
+  {
+    std::vector<double> qt(n);
+    for (IkTarget& t : targets) {
+      sample_q(chain, rng, qt.data());
+      forward_kinematics(chain, qt.data(), fk);
+      t.p_WE = fk.p_WE;
+    }
+  }
+  const std::vector<double> zero(n, 0.0);
+  const double* seed_q = within_limits(chain, zero.data()) ? zero.data() : nullptr;
+  const auto q_of = [&](int i) { return &q[static_cast<size_t>(i) * n]; };
+
+  // --- armkin ---
+  out.fk_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+    forward_kinematics_end(chain, q_of(i), fk);
+    g_sink = g_sink + fk.p_WE[0];
+  });
+  out.fk_all_frames_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+    forward_kinematics(chain, q_of(i), fk);
+    g_sink = g_sink + fk.p_WE[0];
+  });
+  std::vector<double> jacp(3 * n), jacr(3 * n);
+  out.fk_jacobian_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+    forward_kinematics(chain, q_of(i), fk);
+    jacobian(chain, fk, jacp.data(), jacr.data());
+    g_sink = g_sink + jacp[0];
+  });
+  {
+    IkWorkspace ws(chain);
+    IkResult res;
+    res.q.resize(n);
+    IkOptions fine = IkOptions::default_solver();
+    fine.tolerance = 1e-6;
+    const auto solved = [&](int) { return res.status == IkStatus::kSolved; };
+    out.ik_us = us_per_target(
+        config.targets, config.ik_repetitions, &out.ik_solved_fraction,
+        [&](int i) { solve_ik(chain, targets[i], seed_q, fine, ws, res); }, solved);
+    const IkOptions dls = IkOptions::dls();
+    out.ik_dls_us = us_per_target(
+        config.targets, config.ik_repetitions, &out.ik_dls_solved_fraction,
+        [&](int i) { solve_ik(chain, targets[i], seed_q, dls, ws, res); }, solved);
+  }
+  {
+    // Batch throughput over a larger array: the poses above, repeated.
+    const int count = config.batch_poses;
+    std::vector<double> qb(static_cast<size_t>(count) * n), p(3 * static_cast<size_t>(count));
+    for (int i = 0; i < count; ++i)
+      std::copy(q_of(i % config.poses), q_of(i % config.poses) + n, &qb[static_cast<size_t>(i) * n]);
+    for (int threads : {1, 2}) {
+      BatchWorkspace batch(chain, threads);
+      const double s = wall_seconds(config.batch_repetitions, [&] {
+        batch_fk(chain, batch, qb.data(), count, p.data(), nullptr);
+        g_sink = g_sink + p[0];
+      });
+      (threads == 1 ? out.batch_fk_poses_per_s_1 : out.batch_fk_poses_per_s_2) = count / s;
+    }
+  }
+
+  // --- MuJoCo ---
+  {
+    mj::DataPtr data = mj::make_data(m);
+    const auto qpos_of = [&](int i) { return &qpos[static_cast<size_t>(i) * nq]; };
+    out.mj_kinematics_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+      mj::kinematics(m, data.get(), qpos_of(i));
+    });
+    const int nv = arm.arrays.nv;
+    std::vector<double> mjp(3 * nv), mjr(3 * nv);
+    out.mj_jacobian_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+      mj::end_jacobian(m, data.get(), qpos_of(i), chain.end, mjp.data(), mjr.data());
+      g_sink = g_sink + mjp[0];
+    });
+  }
+
+  // --- KDL ---
+  out.kdl_fk_ns = out.kdl_jacobian_ns = out.kdl_lma_us = out.kdl_lma_solved_fraction = kNaN;
+#if defined(ARMKIN_HAVE_KDL) && !defined(ARMKIN_BENCH_KDL)
+  out.kdl_note = "left out of an AddressSanitizer build (Eigen's allocator differs from the KDL library's)";
+#elif !defined(ARMKIN_HAVE_KDL)
+  out.kdl_note = "armkin was built without Orocos KDL";
+#endif
+#ifdef ARMKIN_BENCH_KDL
+  out.kdl_available = true;
+  {
+    const kdl::KdlChain k = kdl::to_kdl(chain);
+    // Joint values in KDL's order and convention, converted before the timing.
+    std::vector<KDL::JntArray> kq(config.poses, KDL::JntArray(n));
+    for (int i = 0; i < config.poses; ++i) kdl::to_kdl_q(k, q_of(i), kq[i]);
+    KDL::ChainFkSolverPos_recursive kfk(k.chain);
+    KDL::Frame frame;
+    out.kdl_fk_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+      kfk.JntToCart(kq[i], frame);
+      g_sink = g_sink + frame.p.x();
+    });
+    KDL::ChainJntToJacSolver kjac(k.chain);
+    KDL::Jacobian jac(n);
+    out.kdl_jacobian_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+      kjac.JntToJac(kq[i], jac);
+      g_sink = g_sink + jac(0, 0);
+    });
+    // LMA with position-only weights, KDL's default eps 1e-5 and 500 iterations, from the zero
+    // seed; success is judged by armkin's FK of the answer (1e-5 m) and the joint limits.
+    Eigen::Matrix<double, 6, 1> L;
+    L << 1, 1, 1, 0, 0, 0;
+    KDL::ChainIkSolverPos_LMA lma(k.chain, L, 1e-5, 500, 1e-15);
+    KDL::JntArray q_init(n), q_out(n);
+    kdl::to_kdl_q(k, zero.data(), q_init);
+    std::vector<KDL::Frame> goals(config.targets);
+    for (int i = 0; i < config.targets; ++i) goals[i] = KDL::Frame(kdl::to_kdl(targets[i].p_WE));
+    std::vector<double> qk(n);
+    out.kdl_lma_us = us_per_target(
+        config.targets, config.ik_repetitions, &out.kdl_lma_solved_fraction,
+        [&](int i) { lma.CartToJnt(q_init, goals[i], q_out); },
+        [&](int i) {
+          kdl::from_kdl_q(k, q_out, qk.data());
+          forward_kinematics(chain, qk.data(), fk);
+          return norm(sub(fk.p_WE, targets[i].p_WE)) <= 1e-5 && within_limits(chain, qk.data());
+        });
+  }
+#endif
+  return out;
+}
+
+}  // namespace armkin::experiments

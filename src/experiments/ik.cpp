@@ -1,0 +1,198 @@
+#include "armkin/experiments/ik.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "armkin/collision.hpp"
+#include "armkin/error.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/mujoco.hpp"
+#include "armkin/random.hpp"
+#include "armkin/stats.hpp"
+
+namespace armkin::experiments {
+
+std::vector<Vec3> make_ik_targets(const Chain& chain, int n, uint64_t seed, std::vector<double>* q_source) {
+  Rng rng(seed);
+  FkWorkspace fk(chain);
+  const int dof = chain.dof();
+  std::vector<double> q(dof);
+  std::vector<Vec3> out(n);
+  if (q_source) q_source->resize(static_cast<size_t>(n) * dof);
+  for (int k = 0; k < n; ++k) {
+    sample_q(chain, rng, q.data());
+    forward_kinematics(chain, q.data(), fk);
+    out[k] = fk.p_WE;
+    if (q_source) std::copy(q.begin(), q.end(), q_source->begin() + static_cast<size_t>(k) * dof);
+  }
+  return out;
+}
+
+uint64_t target_seed(uint64_t seed, int k) {
+  return seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(k);
+}
+
+namespace {
+
+std::string fmt_num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+void check_targets(int n) {
+  if (n < 1) throw InputError("--targets must be at least 1, got " + std::to_string(n));
+}
+
+}  // namespace
+
+IkSingleResult run_ik_single(const IkSingleConfig& config) {
+  for (double v : config.target)
+    if (!std::isfinite(v)) throw InputError("--target must be three finite numbers (m)");
+  if (config.direction) {
+    const IkDirection& d = *config.direction;
+    if (d.axis < 0 || d.axis > 2) throw InputError("unknown --direction axis; axes: x, y, z");
+    for (double v : d.direction_W)
+      if (!std::isfinite(v)) throw InputError("--direction must be three finite numbers");
+    if (norm(d.direction_W) == 0) throw InputError("--direction must not be the zero vector");
+  }
+  mj::Arm arm = mj::load_arm(config.model, config.chain);
+  const Chain& chain = arm.chain;
+  const int n = chain.dof();
+  if (!config.from.empty()) {
+    if (static_cast<int>(config.from.size()) != n)
+      throw InputError("--from takes " + std::to_string(n) + " values (" + join_names(chain.coord_names()) +
+                       "), got " + std::to_string(config.from.size()));
+    for (int c = 0; c < n; ++c) {
+      const Range r = limit_range(chain, c);
+      const double v = config.from[c];
+      if (!std::isfinite(v) || v < r.lower || v > r.upper)
+        throw InputError("--from " + chain.coord_names()[c] + " = " + fmt_num(v) + " is outside its limits [" +
+                         fmt_num(r.lower) + ", " + fmt_num(r.upper) + "]");
+    }
+  }
+
+  IkSingleResult r;
+  r.model = arm.model_path;
+  r.end_frame = chain.end.name;
+  r.joints = chain.coord_names();
+  r.method = config.method;
+  r.options = IkOptions::preset(config.method);
+  r.options.seed = config.seed;
+  r.target.p_WE = config.target;
+  if (config.direction) {
+    r.target.has_direction = true;
+    r.target.axis = config.direction->axis;
+    r.target.direction_W = config.direction->direction_W;
+  }
+  IkWorkspace ws(chain);
+  std::unique_ptr<mj::FloorCheck> floor;
+  if (config.usable) {
+    floor = std::make_unique<mj::FloorCheck>(arm.model.get(), chain, config.floor);
+    r.options.accept = mj::accept_above_floor;
+    r.options.accept_user = floor.get();
+    r.usable_checked = true;
+    r.below_floor = config.target[2] < floor->floor_z;
+  }
+  if (r.below_floor) {
+    // Every configuration that puts the end frame under the floor puts some arm geom there too
+    // (the end frame sits between the jaws): no usable solution exists. Show the reachable one.
+    IkOptions reach = r.options;
+    reach.accept = nullptr;
+    solve_ik(chain, r.target, config.from.empty() ? nullptr : config.from.data(), reach, ws, r.ik);
+    if (r.ik.status == IkStatus::kSolved) r.ik.status = IkStatus::kUnreachable;
+  } else {
+    solve_ik(chain, r.target, config.from.empty() ? nullptr : config.from.data(), r.options, ws, r.ik);
+  }
+  forward_kinematics(chain, r.ik.q.data(), ws.fk);
+  r.p_WE = ws.fk.p_WE;
+  const int k = r.target.axis;
+  r.axis_W = {ws.fk.R_WE[k], ws.fk.R_WE[3 + k], ws.fk.R_WE[6 + k]};
+  if (floor) {
+    const mj::FloorContact fc = mj::floor_contact(*floor, r.ik.q.data());
+    r.floor_contacts = fc.contacts;
+    r.deepest_m = fc.deepest_m;
+  }
+  return r;
+}
+
+IkBatchResult run_ik_batch(const IkBatchConfig& config) {
+  check_targets(config.targets);
+  mj::Arm arm = mj::load_arm(config.model, config.chain);
+  const Chain& chain = arm.chain;
+  const int n = chain.dof();
+
+  IkBatchResult r;
+  r.model = arm.model_path;
+  r.end_frame = chain.end.name;
+  r.joints = chain.coord_names();
+  r.method = config.method;
+  r.targets = config.targets;
+  r.seed = config.seed;
+  const IkOptions base = IkOptions::preset(config.method);
+  r.tolerance_m = base.tolerance;
+
+  std::vector<double> q_source;
+  r.target = make_ik_targets(chain, config.targets, config.seed, &q_source);
+  IkWorkspace ws(chain);
+  // One mjData for the whole run (about 160 MB for the SO-101 scene).
+  std::unique_ptr<mj::FloorCheck> floor;
+  if (config.usable) floor = std::make_unique<mj::FloorCheck>(arm.model.get(), chain, config.floor);
+  r.usable_checked = config.usable;
+  const double floor_z = floor ? floor->floor_z : 0.0;
+
+  IkResult ik;
+  ik.q.resize(n);
+  std::vector<double> its, res, times;
+  r.status.resize(config.targets);
+  r.iterations.resize(config.targets);
+  r.residual_m.resize(config.targets);
+  r.q.resize(config.targets);
+  r.is_below_floor.resize(config.targets);
+  r.is_usable.resize(config.targets);
+  for (int k = 0; k < config.targets; ++k) {
+    IkTarget t;
+    t.p_WE = r.target[k];
+    IkOptions o = base;
+    o.seed = target_seed(config.seed, k);
+    const auto t0 = std::chrono::steady_clock::now();
+    solve_ik(chain, t, nullptr, o, ws, ik);
+    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    const bool below = t.p_WE[2] < floor_z;
+    r.below_floor += below;
+    r.is_below_floor[k] = below;
+    if (ik.status == IkStatus::kSolved) {
+      ++r.solved;
+      its.push_back(ik.iterations);
+      res.push_back(ik.residual);
+      r.worst_residual_m = std::max(r.worst_residual_m, ik.residual);
+    }
+    r.status[k] = ik.status;
+    r.iterations[k] = ik.iterations;
+    r.residual_m[k] = ik.residual;
+    r.q[k] = ik.q;
+    if (floor && !below) {
+      // Usable: the reachable solution if it touches nothing, else search again with the floor
+      // check as the solver's acceptance test (it restarts until a solution passes).
+      bool ok = ik.status == IkStatus::kSolved && mj::floor_contact(*floor, ik.q.data()).contacts == 0;
+      if (!ok) {
+        o.accept = mj::accept_above_floor;
+        o.accept_user = floor.get();
+        solve_ik(chain, t, nullptr, o, ws, ik);
+        r.rejected += ik.rejected;
+        ok = ik.status == IkStatus::kSolved;
+        if (ok) r.q[k] = ik.q;
+      }
+      r.usable += ok;
+      r.is_usable[k] = ok;
+    }
+  }
+  r.median_iterations = median(its);
+  r.median_residual_m = median(res);
+  r.median_time_us = median(times);
+  return r;
+}
+
+}  // namespace armkin::experiments

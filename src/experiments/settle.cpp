@@ -1,0 +1,262 @@
+#include "armkin/experiments/settle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "armkin/error.hpp"
+#include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/ik.hpp"
+#include "armkin/experiments/jacobian.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/ik.hpp"
+#include "armkin/mujoco.hpp"
+#include "armkin/physics.hpp"
+#include "armkin/stats.hpp"
+
+namespace armkin::experiments {
+
+const char* to_string(PoseGroup g) {
+  switch (g) {
+    case PoseGroup::kFree: return "free";
+    case PoseGroup::kFloor: return "floor";
+    case PoseGroup::kSelf: return "self";
+    case PoseGroup::kUnsettled: return "unsettled";
+    case PoseGroup::kUnsolved: return "unsolved";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMaxSeconds = 3600;  // beyond an hour of simulated time a typo is likelier than intent
+
+void check_common(int targets, double seconds) {
+  if (targets < 1) throw InputError("--targets must be at least 1, got " + std::to_string(targets));
+  if (!std::isfinite(seconds) || seconds <= 0 || seconds > kMaxSeconds)
+    throw InputError("--seconds must be a finite number in (0, 3600], got " + std::to_string(seconds));
+}
+
+void check_kp(double kp) {
+  if (!std::isfinite(kp) || kp <= 0) throw InputError("--kp must be a finite number > 0, got " + std::to_string(kp));
+}
+
+void check_speed(double v) {
+  if (!std::isfinite(v) || v <= 0)
+    throw InputError("--unsettled-speed must be a finite number > 0 (m/s), got " + std::to_string(v));
+}
+
+GroupStats stats_of(const std::vector<double>& gaps) {
+  return {static_cast<int>(gaps.size()), gaps.empty() ? kNaN : median(gaps), gaps.empty() ? kNaN : max_of(gaps)};
+}
+
+// The model, its servos, one reusable mjData, and the IK solutions of the targets: everything
+// that does not change from one kp to the next.
+struct Session {
+  mj::Arm arm;
+  mj::Servos servos;
+  std::unique_ptr<mj::SettleWorkspace> ws;
+  std::vector<PoseRecord> poses;  // target, q_cmd, solved
+  int solved = 0;
+};
+
+void make_targets(Session& s, int n, uint64_t seed) {
+  s.poses = settle_targets(s.arm.chain, n, seed);
+  s.solved = 0;
+  for (const PoseRecord& p : s.poses) s.solved += p.solved;
+}
+
+Session open_session(const std::string& model, const ChainSpec& spec, const std::string& floor, int targets,
+                     uint64_t seed) {
+  Session s;
+  s.arm = mj::load_arm(model, spec);
+  s.servos = mj::find_servos(s.arm.model.get(), s.arm.chain);
+  s.ws = std::make_unique<mj::SettleWorkspace>(s.arm.model.get(), s.arm.chain, floor);
+  if (s.ws->floor_id < 0) throw InputError("the model has no geom named '" + floor + "' (the floor of the contact test)");
+  make_targets(s, targets, seed);
+  return s;
+}
+
+// Runs every solved pose through the native MuJoCo at the session's current kp.
+SettleResult run_physics(Session& s, double seconds, bool gravity_comp, double unsettled_speed, uint64_t seed) {
+  const mjModel_* m = s.arm.model.get();
+  const Chain& chain = s.arm.chain;
+  SettleResult r;
+  r.model = s.arm.model_path;
+  r.end_frame = chain.end.name;
+  r.engine = "mujoco " + mj::version();
+  r.joints = chain.coord_names();
+  r.targets = static_cast<int>(s.poses.size());
+  r.seed = seed;
+  r.kp = s.servos.kp.front();
+  r.seconds = seconds;
+  r.gravity_comp = gravity_comp;
+  r.unsettled_speed = unsettled_speed;
+  r.solved = s.solved;
+  r.poses = s.poses;
+
+  mj::SettleOptions options;
+  options.seconds = seconds;
+  options.gravity_comp = gravity_comp;
+  mj::SettleOutcome out;
+  mj::StandingError se;
+  for (PoseRecord& p : r.poses) {
+    if (!p.solved) continue;
+    mj::settle(m, chain, s.servos, p.q_cmd.data(), options, *s.ws, out);
+    p.p_WE = out.p_WE;
+    p.speed = out.speed;
+    p.floor_contact = out.floor_contact;
+    p.self_contact = out.self_contacts > 0;
+    p.deepest_m = out.deepest_m;
+    r.steps = out.steps;
+    if (out.warnings > 0 && r.first_warning.empty()) r.first_warning = out.first_warning;
+    r.warnings += out.warnings;
+    mj::predict_standing_error(m, chain, s.servos, p.q_cmd.data(), *s.ws, se);
+    // The prediction is the gravity sag; with the feed-forward there is none to predict.
+    p.predicted_m = gravity_comp ? -1.0 : se.gap_m;
+    p.friction_band_m = se.friction_band_m;
+  }
+  summarize_settle(r);
+  return r;
+}
+
+}  // namespace
+
+// The IK experiment's targets (make_ik_targets: FK of random q within the limits, seeded), each
+// solved by the default solver with the IK experiment's per-target seed, so that `armkin ik
+// --targets N --seed S` and `armkin settle` command the same solutions. The solution commanded
+// is the solver's, not the sample the target came from.
+std::vector<PoseRecord> settle_targets(const Chain& chain, int n, uint64_t seed) {
+  const std::vector<Vec3> targets = make_ik_targets(chain, n, seed);
+  IkWorkspace ik_ws(chain);
+  IkResult ik;
+  std::vector<PoseRecord> poses(n);
+  for (int k = 0; k < n; ++k) {
+    PoseRecord& p = poses[k];
+    p.index = k;
+    p.target = targets[k];
+    IkTarget target;
+    target.p_WE = targets[k];
+    IkOptions options = IkOptions::default_solver();
+    options.seed = target_seed(seed, k);
+    solve_ik(chain, target, nullptr, options, ik_ws, ik);
+    p.solved = ik.status == IkStatus::kSolved;
+    p.q_cmd = ik.q;
+  }
+  return poses;
+}
+
+void summarize_settle(SettleResult& r) {
+  std::vector<double> free, floor, self, ratio, predicted, band;
+  r.unsettled = 0;
+  r.solved = 0;
+  for (PoseRecord& p : r.poses) {
+    if (!p.solved) {
+      p.group = PoseGroup::kUnsolved;
+      p.gap_m = kNaN;
+      continue;
+    }
+    ++r.solved;
+    p.gap_m = norm(sub(p.target, p.p_WE));
+    if (!(p.speed <= r.unsettled_speed)) {
+      p.group = PoseGroup::kUnsettled;
+      ++r.unsettled;
+    } else if (p.floor_contact) {
+      p.group = PoseGroup::kFloor;
+      floor.push_back(p.gap_m);
+    } else if (p.self_contact) {
+      p.group = PoseGroup::kSelf;
+      self.push_back(p.gap_m);
+    } else {
+      p.group = PoseGroup::kFree;
+      free.push_back(p.gap_m);
+      if (p.predicted_m >= 0 && p.gap_m > 0) {
+        ratio.push_back(p.predicted_m / p.gap_m);
+        predicted.push_back(p.predicted_m);
+      }
+      if (p.friction_band_m >= 0) band.push_back(p.friction_band_m);
+    }
+  }
+  r.free = stats_of(free);
+  r.contact = stats_of(floor);
+  r.self_contact = stats_of(self);
+  r.predicted_over_measured = ratio.empty() ? kNaN : median(ratio);
+  r.predicted_median_m = predicted.empty() ? kNaN : median(predicted);
+  r.friction_band_median_m = band.empty() ? kNaN : median(band);
+}
+
+SettleResult run_settle(const SettleConfig& config) {
+  check_common(config.targets, config.seconds);
+  if (config.kp) check_kp(*config.kp);
+  check_speed(config.unsettled_speed);
+  if (config.oracle == Oracle::kMujoco3) return run_settle_mujoco3(config);
+  Session s = open_session(config.model, config.chain, config.floor, config.targets, config.seed);
+  // The run owns its model, so the gain is set in place; the file on disk is untouched.
+  if (config.kp) mj::set_servo_kp(s.arm.model.get(), s.servos, *config.kp);
+  return run_physics(s, config.seconds, config.gravity_comp, config.unsettled_speed, config.seed);
+}
+
+KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
+  check_common(config.targets, config.seconds);
+  if (config.kp_list.empty()) throw InputError("--kp-list needs at least one kp");
+  for (double kp : config.kp_list) check_kp(kp);
+  check_speed(config.unsettled_speed);
+  Session s = open_session(config.model, config.chain, "floor", config.targets, config.seed);
+  KpSweepResult out;
+  out.model = s.arm.model_path;
+  out.end_frame = s.arm.chain.end.name;
+  out.engine = "mujoco " + mj::version();
+  out.targets = config.targets;
+  out.seed = config.seed;
+  out.seconds = config.seconds;
+  out.gravity_comp = config.gravity_comp;
+  for (double kp : config.kp_list) {
+    mj::set_servo_kp(s.arm.model.get(), s.servos, kp);
+    const SettleResult r = run_physics(s, config.seconds, config.gravity_comp, config.unsettled_speed, config.seed);
+    out.rows.push_back({kp, r.free, r.contact, r.self_contact.poses, r.unsettled, r.predicted_over_measured});
+  }
+  return out;
+}
+
+LadderResult run_ladder(const LadderConfig& config) {
+  LadderResult out;
+  out.seed = config.seed;
+
+  FkDiffConfig fk;
+  fk.model = config.model;
+  fk.chain = config.chain;
+  fk.poses = config.fk_poses;
+  fk.seed = config.seed;
+  const FkDiffResult g = run_fk_diff(fk);
+  out.model = g.model;
+  out.engine = "mujoco " + g.mujoco_version;
+
+  EpsSweepConfig eps;
+  eps.model = config.model;
+  eps.chain = config.chain;
+  eps.poses = config.fd_poses;
+  eps.seed = config.seed;
+  const EpsSweepResult e = run_eps_sweep(eps);
+
+  SettleConfig sc;
+  sc.model = config.model;
+  sc.chain = config.chain;
+  sc.targets = config.targets;
+  sc.seed = config.seed;
+  sc.seconds = config.seconds;
+  const SettleResult s = run_settle(sc);
+
+  out.rows.push_back({"geometry: armkin FK vs mj_kinematics", g.worst_position_m, "m",
+                      "fk-diff, worst end-frame gap of " + std::to_string(g.poses) + " poses", 3.5e-16});
+  out.rows.push_back({"finite-difference Jacobian (forward, best step)", e.forward.worst, "m/rad",
+                      "eps-sweep valley bottom, worst entry of " + std::to_string(e.poses) + " poses", 1.8e-8});
+  out.rows.push_back({"position servo settling, free space", s.free.median_gap_m, "m",
+                      "settle, median of " + std::to_string(s.free.poses) + " free-space poses", 0.22e-3});
+  out.rows.push_back({"arm pressed into the floor", s.contact.median_gap_m, "m",
+                      "settle, median of " + std::to_string(s.contact.poses) + " floor-contact poses", 86.3e-3});
+  return out;
+}
+
+}  // namespace armkin::experiments

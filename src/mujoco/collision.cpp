@@ -1,0 +1,57 @@
+// The floor check behind `armkin ik --usable`.
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+
+#include "armkin/collision.hpp"
+#include "armkin/error.hpp"
+
+namespace armkin::mj {
+
+FloorCheck::FloorCheck(const mjModel_* m, const Chain& ch, const std::string& floor_geom)
+    : model(m), chain(&ch), data(make_data(m)), arm_geom(m->ngeom, 0) {
+  floor_id = mj_name2id(m, mjOBJ_GEOM, floor_geom.c_str());
+  if (floor_id < 0) {
+    std::vector<std::string> names;
+    for (int g = 0; g < m->ngeom; ++g)
+      if (const char* n = mj_id2name(m, mjOBJ_GEOM, g)) names.emplace_back(n);
+    throw InputError("no geom '" + floor_geom + "' to check against; named geoms: " + join_names(names));
+  }
+  // The arm is every body under the root of the chain's first body (the floor hangs off the
+  // world body, whose geoms are never the arm's).
+  const int root = m->body_rootid[ch.bodies.front().mj_id];
+  const int floor_body = m->geom_bodyid[floor_id];
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    arm_geom[g] = b != 0 && b != floor_body && m->body_rootid[b] == root;
+  }
+  mj_kinematics(m, data.get());
+  floor_z = data->geom_xpos[3 * floor_id + 2];
+}
+
+FloorContact floor_contact(FloorCheck& fc, const double* q) {
+  const mjModel* m = fc.model;
+  mjData* d = fc.data.get();
+  const Chain& chain = *fc.chain;
+  mju_copy(d->qpos, m->qpos0, m->nq);
+  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints[chain.coord_joint[c]].qposadr] = q[c];
+  // Kinematics places the geoms; collision finds the contacts (both in MuJoCo 2.2 and 3.x).
+  mj_kinematics(m, d);
+  mj_collision(m, d);
+  ++fc.checks;
+  FloorContact out;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& con = d->contact[i];
+    const int other = con.geom1 == fc.floor_id ? con.geom2 : con.geom2 == fc.floor_id ? con.geom1 : -1;
+    if (other < 0 || !fc.arm_geom[other] || !(con.dist < 0)) continue;
+    ++out.contacts;
+    out.deepest_m = std::min(out.deepest_m, static_cast<double>(con.dist));
+  }
+  return out;
+}
+
+bool accept_above_floor(const double* q, void* user) {
+  return floor_contact(*static_cast<FloorCheck*>(user), q).contacts == 0;
+}
+
+}  // namespace armkin::mj

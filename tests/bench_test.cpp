@@ -1,0 +1,48 @@
+// The bench experiment: every figure measured and positive on a tiny budget, the inputs recorded,
+// bad counts rejected. No timing is asserted.
+#include "armkin/experiments/bench.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "armkin/error.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin::experiments {
+namespace {
+
+TEST(Bench, QuickRunMeasuresEverything) {
+  BenchConfig c = BenchConfig::quick();
+  c.seed = 7;
+  const BenchResult r = run_bench(c);
+  EXPECT_EQ(r.seed, 7u);
+  EXPECT_EQ(r.dof, 5);
+  EXPECT_EQ(r.end_frame, "gripperframe");
+  EXPECT_EQ(r.poses, c.poses);
+  for (double x : {r.fk_ns, r.fk_all_frames_ns, r.fk_jacobian_ns, r.ik_us, r.ik_dls_us, r.mj_kinematics_ns,
+                   r.mj_jacobian_ns, r.batch_fk_poses_per_s_1, r.batch_fk_poses_per_s_2})
+    EXPECT_GT(x, 0);
+  // The IK targets are reachable end-frame positions: the default solver gets them all.
+  EXPECT_EQ(r.ik_solved_fraction, 1.0);
+  if (r.kdl_available) {
+    for (double x : {r.kdl_fk_ns, r.kdl_jacobian_ns, r.kdl_lma_us}) EXPECT_GT(x, 0);
+    EXPECT_GE(r.kdl_lma_solved_fraction, 0.0);
+    EXPECT_LE(r.kdl_lma_solved_fraction, 1.0);
+  } else {
+    EXPECT_TRUE(std::isnan(r.kdl_fk_ns));
+  }
+  EXPECT_DOUBLE_EQ(r.fk_vs_mj(), r.mj_kinematics_ns / r.fk_ns);
+}
+
+TEST(Bench, BadCountsAreInputErrors) {
+  BenchConfig c = BenchConfig::quick();
+  c.poses = 0;
+  EXPECT_THROW(run_bench(c), InputError);
+  c = BenchConfig::quick();
+  c.targets = -1;
+  EXPECT_THROW(run_bench(c), InputError);
+}
+
+}  // namespace
+}  // namespace armkin::experiments

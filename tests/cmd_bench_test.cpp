@@ -1,0 +1,57 @@
+// armkin bench: the JSON carries every figure, positive, and the ratios agree with the figures.
+// Timings themselves are never asserted (they depend on the machine and its load).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cli_helpers.hpp"
+
+namespace armkin::test {
+namespace {
+
+TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
+  const RunResult r = run_armkin("bench --quick --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = r.json();
+  for (const char* key : {"fk_ns", "fk_all_frames_ns", "fk_jacobian_ns", "ik_us", "ik_dls_us", "mj_kinematics_ns",
+                          "mj_jacobian_ns"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_GT(j[key].get<double>(), 0) << key;
+  }
+  ASSERT_TRUE(j.contains("batch_fk_poses_per_s"));
+  EXPECT_GT(j["batch_fk_poses_per_s"]["threads_1"].get<double>(), 0);
+  EXPECT_GT(j["batch_fk_poses_per_s"]["threads_2"].get<double>(), 0);
+  const bool kdl = j["kdl_available"].get<bool>();
+  for (const char* key : {"kdl_fk_ns", "kdl_jacobian_ns", "kdl_lma_us"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    if (kdl) {
+      EXPECT_GT(j[key].get<double>(), 0) << key;
+    }
+  }
+  const auto& ratios = j["ratios"];
+  for (const char* key : {"fk_vs_mj", "fk_vs_kdl", "jacobian_vs_mj", "jacobian_vs_kdl", "ik_vs_kdl_lma"})
+    ASSERT_TRUE(ratios.contains(key)) << key;
+  EXPECT_DOUBLE_EQ(ratios["fk_vs_mj"].get<double>(), j["mj_kinematics_ns"].get<double>() / j["fk_ns"].get<double>());
+  EXPECT_DOUBLE_EQ(ratios["jacobian_vs_mj"].get<double>(),
+                   j["mj_jacobian_ns"].get<double>() / j["fk_jacobian_ns"].get<double>());
+  if (kdl) {
+    EXPECT_DOUBLE_EQ(ratios["ik_vs_kdl_lma"].get<double>(), j["kdl_lma_us"].get<double>() / j["ik_us"].get<double>());
+  }
+  EXPECT_EQ(j["seed"].get<int>(), 1);
+  EXPECT_EQ(j["end_frame"].get<std::string>(), "gripperframe");
+}
+
+TEST(CmdBench, TableNamesEverySide) {
+  const RunResult r = run_armkin("bench --quick");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* text : {"FK, end frame", "FK + Jacobian", "IK default", "batch FK", "mj_kinematics"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text;
+}
+
+TEST(CmdBench, BadInputIsOneLine) {
+  expect_bad_input("bench --quick --site nowhere", "nowhere");
+  expect_bad_input("bench --poses 0", "poses");
+}
+
+}  // namespace
+}  // namespace armkin::test

@@ -1,0 +1,311 @@
+// `armkin lesson`: one --quick run into a fresh directory, then its results.json, its SVG figures,
+// its report pages (opened in headless Chromium when installed), and bad --out values.
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <set>
+
+#include "cli_helpers.hpp"
+#include "xml_check.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using armkin::test::run_armkin;
+using armkin::test::RunResult;
+using armkin::test::slurp;
+
+// Every experiment of the lesson, under its key in results.json, and the subcommand it needs.
+const std::vector<std::pair<std::string, std::string>> kExperiments = {
+    {"fk-diff", "fk-diff"}, {"break", "break"},      {"eps-sweep", "eps-sweep"},
+    {"jacobian-diff", "jacobian-diff"}, {"rank", "rank"}, {"ik", "ik"},
+    {"ik --method dls", "ik"}, {"ik --usable", "ik"}, {"settle", "settle"},
+    {"kp-sweep", "kp-sweep"}, {"settle --gravity-comp", "settle"}};
+
+// ctest runs every TEST in its own process, so one test makes the (few seconds) quick run and
+// checks all of its outputs in turn.
+fs::path dir;
+RunResult run;
+
+bool has_command(const std::string& name) {
+  static const std::string help = run_armkin("--help").out;
+  return help.find("\n  " + name + " ") != std::string::npos;
+}
+
+void QuickRunSucceedsQuietlyWhenStderrIsNotATerminal() {
+  EXPECT_EQ(run.err, "") << "no progress bar when stderr is a file";
+}
+
+void ResultsJsonCarriesEveryExperimentThisBuildHas() {
+  ASSERT_EQ(run.code, 0) << run.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "results.json"));
+  EXPECT_EQ(run.json(), j) << "--json prints results.json";
+  EXPECT_EQ(j.at("command"), "lesson");
+  EXPECT_EQ(j.at("seed"), 1);
+  EXPECT_EQ(j.at("quick"), true);
+  EXPECT_NE(j.at("model").get<std::string>().find("so101"), std::string::npos);
+  EXPECT_FALSE(j.at("mujoco_version").get<std::string>().empty());
+  const auto& ex = j.at("experiments");
+  const auto& missing = j.at("not_in_this_build");
+  for (const auto& [key, command] : kExperiments) {
+    SCOPED_TRACE(key);
+    if (has_command(command)) {
+      ASSERT_TRUE(ex.contains(key)) << "armkin has '" << command << "', so the lesson must run it";
+      EXPECT_TRUE(ex.at(key).is_object());
+    } else {
+      EXPECT_NE(std::find(missing.begin(), missing.end(), key), missing.end());
+    }
+  }
+  // The figures themselves: the geometry agrees to rounding, a swapped offset moves the tip by cm.
+  EXPECT_LE(ex.at("fk-diff").at("worst_position_m").get<double>(), 1e-15);
+  EXPECT_EQ(ex.at("fk-diff").at("poses"), 200);
+  EXPECT_GT(ex.at("break").at("median_m").get<double>(), 0.01);
+  if (ex.contains("eps-sweep")) {
+    const double bottom = ex.at("eps-sweep").at("valley").at("forward").at("eps").get<double>();
+    EXPECT_GE(bottom, 1e-9);
+    EXPECT_LE(bottom, 1e-7);
+  }
+  if (ex.contains("settle")) {
+    const double free_median = ex.at("settle").at("free").at("median_gap_m").get<double>();
+    EXPECT_GT(free_median, 0.05e-3);
+    EXPECT_LT(free_median, 1e-3);
+  }
+  ASSERT_TRUE(j.at("ladder").is_array());
+  EXPECT_EQ(j.at("ladder").size(), 5u);
+}
+
+void EverySvgIsWellFormedWithLabelledAxesAndData() {
+  ASSERT_EQ(run.code, 0) << run.err;
+  std::set<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".svg") files.insert(e.path().filename().string());
+  EXPECT_TRUE(files.count("ladder.svg"));
+  if (has_command("eps-sweep")) {
+    EXPECT_TRUE(files.count("eps-valley.svg"));
+  }
+  if (has_command("ik")) {
+    EXPECT_TRUE(files.count("ik-iterations.svg"));
+  }
+  if (has_command("settle")) {
+    EXPECT_TRUE(files.count("settle-gaps.svg"));
+    EXPECT_TRUE(files.count("kp-sweep.svg"));
+  }
+  for (const auto& f : files) {
+    SCOPED_TRACE(f);
+    const auto doc = armkin::test::parse_xml(slurp(dir / f));
+    ASSERT_TRUE(doc.ok()) << doc.error;
+    std::string why;
+    EXPECT_TRUE(armkin::test::xmllint_ok((dir / f).string(), &why)) << why;
+    const auto titles = doc.with_class("axis-title");
+    ASSERT_FALSE(titles.empty());
+    for (const auto* t : titles) EXPECT_FALSE(t->text.empty());
+    EXPECT_FALSE(doc.with_class("tick").empty() && doc.with_class("category").empty());
+    // Data: marks inside the data group.
+    int marks = 0;
+    for (size_t i = 0; i < doc.elements.size(); ++i) {
+      const auto& g = doc.elements[i];
+      if (g.name != "g" || !g.attrs.count("class") || g.attrs.at("class") != "data") continue;
+      for (size_t k = i + 1; k < doc.elements.size() && doc.elements[k].depth > g.depth; ++k)
+        marks += doc.elements[k].name == "circle" || doc.elements[k].name == "rect" || doc.elements[k].name == "path";
+    }
+    EXPECT_GE(marks, 4);
+  }
+}
+
+void ReportPagesAreSelfContainedAndCarryEveryFigure() {
+  ASSERT_EQ(run.code, 0) << run.err;
+  const std::string html = slurp(dir / "report.html");
+  const std::string md = slurp(dir / "report.md");
+  ASSERT_FALSE(html.empty());
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  // Nothing to fetch: no scripts, links or external images; the only URL is the SVG namespace.
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find(" src="), std::string::npos);
+  EXPECT_EQ(html.find(" href="), std::string::npos);
+  size_t pos = 0;
+  while ((pos = html.find("http", pos)) != std::string::npos) {
+    EXPECT_EQ(html.compare(pos, 26, "http://www.w3.org/2000/svg"), 0) << html.substr(pos, 60);
+    ++pos;
+  }
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".svg") continue;
+    const std::string name = e.path().filename().string();
+    EXPECT_NE(html.find("(" + name + ")"), std::string::npos) << name << " inline in report.html";
+    EXPECT_NE(md.find("](" + name + ")"), std::string::npos) << name << " referenced by report.md";
+  }
+  for (const auto& [key, command] : kExperiments) {
+    EXPECT_NE(html.find("armkin " + key + "</code>"), std::string::npos) << key;
+    EXPECT_NE(md.find("`armkin " + key + "`"), std::string::npos) << key;
+  }
+  EXPECT_NE(html.find("The error ladder"), std::string::npos);
+  EXPECT_NE(html.find("@media print"), std::string::npos);
+}
+
+// ---- the screenshot: a minimal PNG reader over the system's zlib ----------------------------
+
+using UncompressFn = int (*)(unsigned char*, unsigned long*, const unsigned char*, unsigned long);
+
+UncompressFn zlib_uncompress() {
+  static void* lib = dlopen("libz.so.1", RTLD_NOW);
+  return lib ? reinterpret_cast<UncompressFn>(dlsym(lib, "uncompress")) : nullptr;
+}
+
+uint32_t be32(const unsigned char* p) { return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3]; }
+
+// Decodes an 8-bit RGB or RGBA, non-interlaced PNG (what Chromium writes) into RGBA pixels.
+bool decode_png(const std::string& file, int& width, int& height, std::vector<uint32_t>& pixels, std::string& why) {
+  const auto* p = reinterpret_cast<const unsigned char*>(file.data());
+  if (file.size() < 8 || std::memcmp(p, "\x89PNG\r\n\x1a\n", 8) != 0) return why = "not a PNG", false;
+  std::string idat;
+  int depth = 0, colour = 0, interlace = 0;
+  for (size_t i = 8; i + 12 <= file.size();) {
+    const uint32_t len = be32(p + i);
+    const std::string type(file.data() + i + 4, 4);
+    if (i + 12 + len > file.size()) return why = "truncated chunk", false;
+    const unsigned char* d = p + i + 8;
+    if (type == "IHDR") {
+      width = static_cast<int>(be32(d));
+      height = static_cast<int>(be32(d + 4));
+      depth = d[8], colour = d[9], interlace = d[12];
+    } else if (type == "IDAT") {
+      idat.append(reinterpret_cast<const char*>(d), len);
+    }
+    i += 12 + len;
+  }
+  if (depth != 8 || (colour != 2 && colour != 6) || interlace != 0)
+    return why = "unsupported PNG layout (depth " + std::to_string(depth) + ", colour " + std::to_string(colour) + ")",
+           false;
+  const int bpp = colour == 6 ? 4 : 3;
+  const size_t stride = static_cast<size_t>(width) * bpp;
+  std::vector<unsigned char> raw((stride + 1) * height);
+  unsigned long raw_len = raw.size();
+  UncompressFn inflate = zlib_uncompress();
+  if (!inflate) return why = "libz.so.1 not found", false;
+  if (inflate(raw.data(), &raw_len, reinterpret_cast<const unsigned char*>(idat.data()), idat.size()) != 0 ||
+      raw_len != raw.size())
+    return why = "bad image data", false;
+  // Undo the per-row filters (PNG specification, section 9).
+  std::vector<unsigned char> img(stride * height), prev(stride, 0);
+  for (int y = 0; y < height; ++y) {
+    const unsigned char filter = raw[y * (stride + 1)];
+    const unsigned char* in = &raw[y * (stride + 1) + 1];
+    unsigned char* out = &img[y * stride];
+    for (size_t x = 0; x < stride; ++x) {
+      const int a = x >= size_t(bpp) ? out[x - bpp] : 0, b = prev[x], c = x >= size_t(bpp) ? prev[x - bpp] : 0;
+      int v = in[x];
+      switch (filter) {
+        case 0: break;
+        case 1: v += a; break;
+        case 2: v += b; break;
+        case 3: v += (a + b) / 2; break;
+        case 4: {
+          const int pa = std::abs(b - c), pb = std::abs(a - c), pc = std::abs(a + b - 2 * c);
+          v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+          break;
+        }
+        default: return why = "bad filter", false;
+      }
+      out[x] = static_cast<unsigned char>(v);
+    }
+    std::memcpy(prev.data(), out, stride);
+  }
+  pixels.resize(static_cast<size_t>(width) * height);
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const unsigned char* q = &img[i * bpp];
+    pixels[i] = uint32_t(q[0]) << 24 | uint32_t(q[1]) << 16 | uint32_t(q[2]) << 8 | (bpp == 4 ? q[3] : 255);
+  }
+  return true;
+}
+
+void ReportRendersInHeadlessChromium() {
+  ASSERT_EQ(run.code, 0) << run.err;
+  if (!fs::exists("/usr/bin/chromium") || !zlib_uncompress()) return;  // the test below says so
+  const fs::path profile = dir / "chromium-profile";
+  const fs::path png = dir / "screenshot.png";
+  const std::string cmd =
+      "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync --user-data-dir='" +
+      profile.string() + "' --screenshot='" + png.string() + "' --window-size=1280,2000 'file://" +
+      (dir / "report.html").string() + "' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  int w = 0, h = 0;
+  std::vector<uint32_t> px;
+  std::string why;
+  ASSERT_TRUE(decode_png(slurp(png), w, h, px, why)) << why;
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 2000);
+  std::set<uint32_t> colours(px.begin(), px.end());
+  size_t non_white = 0, blue = 0;
+  for (uint32_t c : px) {
+    non_white += c != 0xffffffffu;
+    // The ladder's bars and the headings' rule are the palette's blue, #0072B2.
+    const int r = c >> 24, g = (c >> 16) & 255, b = (c >> 8) & 255;
+    blue += r < 40 && g > 90 && g < 140 && b > 150 && b < 200;
+  }
+  EXPECT_GE(colours.size(), 100u) << "a blank or text-only page has few colours";
+  EXPECT_GT(non_white, px.size() / 50) << "at least 2 % of the page is drawn";
+  EXPECT_GT(blue, 2000u) << "the ladder figure's bars are visible";
+}
+
+TEST(Lesson, QuickRunWritesEveryOutput) {
+  dir = fs::temp_directory_path() / ("armkin-lesson-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  // --json as well: stdout must then be exactly results.json.
+  run = run_armkin("lesson --quick --json --out '" + dir.string() + "'");
+  ASSERT_EQ(run.code, 0) << run.err;
+  {
+    SCOPED_TRACE("quiet");
+    QuickRunSucceedsQuietlyWhenStderrIsNotATerminal();
+  }
+  {
+    SCOPED_TRACE("results.json");
+    ResultsJsonCarriesEveryExperimentThisBuildHas();
+  }
+  {
+    SCOPED_TRACE("svg");
+    EverySvgIsWellFormedWithLabelledAxesAndData();
+  }
+  {
+    SCOPED_TRACE("report pages");
+    ReportPagesAreSelfContainedAndCarryEveryFigure();
+  }
+  {
+    SCOPED_TRACE("chromium");
+    ReportRendersInHeadlessChromium();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Lesson, ChromiumAndZlibArePresentForTheScreenshotCheck) {
+  if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "chromium is not installed (Debian package chromium)";
+  if (!zlib_uncompress()) GTEST_SKIP() << "libz.so.1 not found, cannot read the screenshot";
+  SUCCEED();
+}
+
+// ---- bad --out ---------------------------------------------------------------------------------
+
+TEST(LessonBadInput, OutIsAnExistingFile) {
+  const fs::path file = fs::temp_directory_path() / ("armkin-lesson-file-" + std::to_string(getpid()));
+  std::ofstream(file) << "x";
+  armkin::test::expect_bad_input("lesson --quick --out '" + file.string() + "'", "existing file");
+  fs::remove(file);
+}
+
+TEST(LessonBadInput, OutCannotBeCreated) {
+  const fs::path file = fs::temp_directory_path() / ("armkin-lesson-parent-" + std::to_string(getpid()));
+  std::ofstream(file) << "x";
+  armkin::test::expect_bad_input("lesson --quick --out '" + (file / "report").string() + "'", "cannot be created");
+  fs::remove(file);
+}
+
+TEST(LessonBadInput, EmptyOutAndBadSeed) {
+  armkin::test::expect_bad_input("lesson --quick --out ''", "--out");
+  armkin::test::expect_bad_input("lesson --quick --seed x", "--seed");
+}
+
+}  // namespace

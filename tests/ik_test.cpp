@@ -1,0 +1,337 @@
+// The IK solver: the lesson's dls preset against its table, the default solver's acceptance
+// figures on the SO-101, on random trap chains and on arm6, direction tasks, infeasible tasks,
+// invalid input and the acceptance callback.
+#include "armkin/ik.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "armkin/error.hpp"
+#include "armkin/mujoco.hpp"
+#include "armkin/random.hpp"
+#include "armkin/stats.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin {
+namespace {
+
+// The full acceptance counts run in the Release pass; the sanitizer pass runs a tenth of them
+// (the assertions are the same).
+#ifdef NDEBUG
+constexpr int kScale = 10;
+#else
+constexpr int kScale = 1;
+#endif
+
+enum class Task { kPosition, kDirection, kPose };
+
+struct BatchStats {
+  int targets = 0, solved = 0, outside_limits = 0, false_success = 0;
+  double median_iterations = 0, median_residual = 0, worst_residual = 0, worst_rad = 0;
+  double solve_seconds = 0;  // wall time inside solve_ik, summed
+};
+
+Chain load_chain(const std::string& path, const std::string& site) {
+  auto m = mj::load_model(path);
+  ChainSpec spec;
+  spec.site = site;
+  return extract_chain(mj::kinematic_arrays(m.get()), spec);
+}
+
+BatchStats run_batch(const Chain& chain, Task task, int n, const IkOptions& o, uint64_t seed) {
+  Rng rng(seed);
+  IkWorkspace ws(chain);
+  IkResult r;
+  FkWorkspace check(chain);
+  std::vector<double> q(chain.dof());
+  std::vector<double> its, res;
+  BatchStats s;
+  s.targets = n;
+  for (int k = 0; k < n; ++k) {
+    sample_q(chain, rng, q.data());
+    forward_kinematics(chain, q.data(), check);
+    IkTarget t;
+    t.p_WE = check.p_WE;
+    if (task == Task::kDirection) {
+      t.has_direction = true;
+      t.axis = k % 3;
+      t.direction_W = {check.R_WE[t.axis], check.R_WE[3 + t.axis], check.R_WE[6 + t.axis]};
+    } else if (task == Task::kPose) {
+      t.has_rotation = true;
+      t.R_WE = check.R_WE;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    solve_ik(chain, t, nullptr, o, ws, r);
+    s.solve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (int c = 0; c < chain.dof(); ++c) {
+      const Range lim = limit_range(chain, c);
+      s.outside_limits += r.q[c] < lim.lower || r.q[c] > lim.upper;
+    }
+    if (r.status != IkStatus::kSolved) continue;
+    // Re-measure with a fresh FK: success must be real, not the solver's word.
+    forward_kinematics(chain, r.q.data(), check);
+    const double gap = norm(sub(check.p_WE, t.p_WE));
+    s.false_success += gap > o.tolerance || gap != r.residual;
+    ++s.solved;
+    its.push_back(r.iterations);
+    res.push_back(r.residual);
+    s.worst_residual = std::max(s.worst_residual, r.residual);
+    s.worst_rad = std::max(s.worst_rad, r.residual_rad);
+  }
+  s.median_iterations = median(its);
+  s.median_residual = median(res);
+  return s;
+}
+
+void print(const char* what, const BatchStats& s) {
+  std::printf("%-28s %6d/%-6d median it %4.1f median res %.3g worst res %.3g worst rad %.3g\n",
+              what, s.solved, s.targets, s.median_iterations, s.median_residual,
+              s.worst_residual, s.worst_rad);
+}
+
+TEST(Ik, DlsReproducesTheLessonsTable) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  const BatchStats s = run_batch(chain, Task::kPosition, 200, IkOptions::dls(), 1);
+  print("dls, SO-101", s);
+  EXPECT_GE(s.solved, 195);  // the lesson: 198 of 200
+  EXPECT_LE(s.worst_residual, 1e-4);
+  EXPECT_GE(s.median_iterations, 10);  // the lesson: 16; a fixed damping converges linearly
+  EXPECT_LE(s.median_iterations, 25);
+  EXPECT_EQ(s.outside_limits, 0);
+  EXPECT_EQ(s.false_success, 0);
+}
+
+TEST(Ik, DefaultSolvesEverySo101TargetToANanometre) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  const int n = 1000 * kScale;  // 10,000 in the Release pass
+  const BatchStats s = run_batch(chain, Task::kPosition, n, IkOptions{}, 7);
+  print("default, SO-101", s);
+  EXPECT_EQ(s.solved, n);
+  EXPECT_LE(s.worst_residual, 1e-9);
+  EXPECT_LE(s.median_iterations, 8);
+  EXPECT_EQ(s.outside_limits, 0);
+  EXPECT_EQ(s.false_success, 0);
+#ifdef NDEBUG
+  EXPECT_EQ(n, 10000);
+#endif
+}
+
+TEST(Ik, DefaultBeatsDlsOnTheSameTargets) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  const BatchStats d = run_batch(chain, Task::kPosition, 200, IkOptions::dls(), 1);
+  const BatchStats s = run_batch(chain, Task::kPosition, 200, IkOptions{}, 1);
+  EXPECT_EQ(s.solved, s.targets);
+  EXPECT_GE(s.solved, d.solved);
+  EXPECT_LT(s.median_iterations, d.median_iterations);
+  EXPECT_LT(s.median_residual, d.median_residual * 1e-3);
+}
+
+#ifdef NDEBUG
+// Speed, in the optimised build only: the whole batch of 200, default against dls. The margin
+// is wide (about 3x measured) so that a busy machine does not flip it.
+TEST(Ik, DefaultIsFasterThanDls) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  auto time_batch = [&](const IkOptions& o) { return run_batch(chain, Task::kPosition, 200, o, 1).solve_seconds; };
+  time_batch(IkOptions{});  // warm-up
+  double best_default = 1e9, best_dls = 1e9;
+  for (int i = 0; i < 3; ++i) {
+    best_default = std::min(best_default, time_batch(IkOptions{}));
+    best_dls = std::min(best_dls, time_batch(IkOptions::dls()));
+  }
+  std::printf("200 targets: default %.2f ms, dls %.2f ms\n", 1e3 * best_default, 1e3 * best_dls);
+  EXPECT_LT(best_default, best_dls);
+}
+#endif
+
+TEST(Ik, DefaultOnTrapChains) {
+  const uint64_t chains = kScale == 1 ? 6 : 12;  // each chain builds two seed tables
+  for (uint64_t seed = 1; seed <= chains; ++seed) {
+    SCOPED_TRACE("trap chain seed " + std::to_string(seed));
+    auto m = test::load_xml(test::trap_model_xml(seed, 3));
+    ChainSpec spec;
+    spec.site = "tip";
+    const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), spec);
+    ASSERT_GE(chain.dof(), 3);
+    const int n = 100 * kScale;
+    for (Task task : {Task::kPosition, Task::kPose}) {
+      const BatchStats s = run_batch(chain, task, n, IkOptions{}, seed);
+      print(task == Task::kPose ? "trap chain, pose" : "trap chain, position", s);
+      EXPECT_GE(s.solved, 0.999 * n) << "dof " << chain.dof();
+      EXPECT_LE(s.worst_residual, 1e-9);
+      EXPECT_EQ(s.outside_limits, 0);
+      EXPECT_EQ(s.false_success, 0);
+    }
+  }
+}
+
+TEST(Ik, DefaultOnArm6PositionAndPose) {
+  const Chain chain = load_chain(test::arm6(), "tool");
+  ASSERT_EQ(chain.dof(), 6);
+  const int n = 200 * kScale;
+  for (Task task : {Task::kPosition, Task::kPose}) {
+    const BatchStats s = run_batch(chain, task, n, IkOptions{}, 3);
+    print(task == Task::kPose ? "arm6, pose" : "arm6, position", s);
+    EXPECT_GE(s.solved, 0.999 * n);
+    EXPECT_LE(s.worst_residual, 1e-9);
+    EXPECT_LE(s.worst_rad, 1e-9);
+    EXPECT_EQ(s.outside_limits, 0);
+    EXPECT_EQ(s.false_success, 0);
+  }
+}
+
+TEST(Ik, DirectionTargetsFromFk) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  const int n = 100 * kScale;
+  const BatchStats s = run_batch(chain, Task::kDirection, n, IkOptions{}, 5);
+  print("default, SO-101, direction", s);
+  EXPECT_GE(s.solved, 0.99 * n);
+  EXPECT_LE(s.worst_residual, 1e-9);
+  EXPECT_LE(s.worst_rad, 1e-9);
+  EXPECT_EQ(s.outside_limits, 0);
+  EXPECT_EQ(s.false_success, 0);
+}
+
+TEST(Ik, InfeasibleDirectionIsUnreachableWithTheClosestSolution) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  IkWorkspace ws(chain);
+  IkResult r;
+  // A point in front of the arm, with the gripper's x axis asked to point straight down and
+  // then straight up: the second cannot be done at this point on a 5-joint arm.
+  std::vector<double> q(chain.dof(), 0.0);
+  forward_kinematics(chain, q.data(), ws.fk);
+  IkTarget t;
+  t.p_WE = ws.fk.p_WE;
+  t.has_direction = true;
+  t.axis = 2;
+  t.direction_W = {ws.fk.R_WE[2], ws.fk.R_WE[5], ws.fk.R_WE[8]};
+  IkOptions o;
+  o.max_restarts = 10;
+  solve_ik(chain, t, nullptr, o, ws, r);
+  EXPECT_EQ(r.status, IkStatus::kSolved);
+  // The gripper's z axis pointing along the line from the base: a rotation the wrist cannot
+  // make while the tip stays at this point.
+  const Vec3 zc{ws.fk.R_WE[2], ws.fk.R_WE[5], ws.fk.R_WE[8]};
+  t.direction_W = {-zc[0], -zc[1], -zc[2]};
+  solve_ik(chain, t, nullptr, o, ws, r);
+  std::printf("infeasible direction: %s, residual %.3g m, %.3g rad, %d iterations\n",
+              to_string(r.status), r.residual, r.residual_rad, r.iterations);
+  EXPECT_EQ(r.status, IkStatus::kUnreachable);
+  EXPECT_GT(r.residual_rad + r.residual / o.rotation_weight, 1e-3);
+  for (int c = 0; c < chain.dof(); ++c) {
+    const Range lim = limit_range(chain, c);
+    EXPECT_GE(r.q[c], lim.lower);
+    EXPECT_LE(r.q[c], lim.upper);
+  }
+  // The closest solution returned is no worse than the start.
+  double p0, r0, p1, r1;
+  ik_residual(chain, t, q.data(), ws, &p0, &r0);
+  ik_residual(chain, t, r.q.data(), ws, &p1, &r1);
+  EXPECT_LT(p1 * p1 + std::pow(o.rotation_weight * r1, 2), p0 * p0 + std::pow(o.rotation_weight * r0, 2));
+}
+
+TEST(Ik, OutOfReachIsUnreachableNeverSolved) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  IkWorkspace ws(chain);
+  IkResult r;
+  IkTarget t;
+  t.p_WE = {2.0, 0.0, 0.3};  // two metres away; the arm reaches about half a metre
+  IkOptions o;
+  o.max_restarts = 5;
+  solve_ik(chain, t, nullptr, o, ws, r);
+  EXPECT_EQ(r.status, IkStatus::kUnreachable);
+  EXPECT_GT(r.residual, 1.0);
+  IkOptions d = IkOptions::dls();
+  d.max_restarts = 2;
+  solve_ik(chain, t, nullptr, d, ws, r);
+  EXPECT_NE(r.status, IkStatus::kSolved);
+}
+
+TEST(Ik, InvalidInput) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  IkWorkspace ws(chain);
+  IkResult r;
+  IkOptions o;
+  IkTarget t;
+  t.p_WE = {std::numeric_limits<double>::quiet_NaN(), 0, 0.1};
+  solve_ik(chain, t, nullptr, o, ws, r);
+  EXPECT_EQ(r.status, IkStatus::kInvalidInput);
+  t.p_WE = {0.2, 0, 0.1};
+  t.has_direction = true;
+  t.direction_W = {0, 0, 0};
+  solve_ik(chain, t, nullptr, o, ws, r);
+  EXPECT_EQ(r.status, IkStatus::kInvalidInput);
+  t.direction_W = {0, 0, 1};
+  t.axis = 3;
+  solve_ik(chain, t, nullptr, o, ws, r);
+  EXPECT_EQ(r.status, IkStatus::kInvalidInput);
+  t.has_direction = false;
+  std::vector<double> q(chain.dof(), 0.0);
+  q[1] = 10.0;  // outside shoulder_lift's range
+  solve_ik(chain, t, q.data(), o, ws, r);
+  EXPECT_EQ(r.status, IkStatus::kInvalidInput);
+  for (int c = 0; c < chain.dof(); ++c) {
+    const Range lim = limit_range(chain, c);
+    EXPECT_GE(r.q[c], lim.lower);
+    EXPECT_LE(r.q[c], lim.upper);
+  }
+  EXPECT_THROW(parse_ik_method("newton"), InputError);
+  EXPECT_EQ(parse_ik_method("dls"), IkMethod::kDls);
+}
+
+TEST(Ik, FromSeedIsUsedAndDeterministic) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  IkWorkspace ws(chain);
+  std::vector<double> q{0.3, -0.4, 0.5, 0.2, 0.1};
+  forward_kinematics(chain, q.data(), ws.fk);
+  IkTarget t;
+  t.p_WE = ws.fk.p_WE;
+  IkResult a, b;
+  // Starting at a solution: nothing to do.
+  solve_ik(chain, t, q.data(), IkOptions{}, ws, a);
+  EXPECT_EQ(a.status, IkStatus::kSolved);
+  EXPECT_EQ(a.iterations, 0);
+  EXPECT_EQ(a.q, q);
+  // The same call twice gives the same bits.
+  t.p_WE[0] += 0.02;
+  solve_ik(chain, t, nullptr, IkOptions{}, ws, a);
+  solve_ik(chain, t, nullptr, IkOptions{}, ws, b);
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
+// The acceptance callback: reject every solution with a negative first joint; the solver must
+// restart until it finds one it may return, and say so when it cannot.
+bool positive_pan(const double* q, void* user) {
+  ++*static_cast<int*>(user);
+  return q[0] > 0;
+}
+
+TEST(Ik, AcceptanceCallbackRejectsAndRestarts) {
+  const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
+  IkWorkspace ws(chain);
+  std::vector<double> q{0.8, 0.2, 0.3, 0.2, 0.1};
+  forward_kinematics(chain, q.data(), ws.fk);
+  IkTarget t;
+  t.p_WE = ws.fk.p_WE;
+  int calls = 0;
+  IkOptions o;
+  o.accept = positive_pan;
+  o.accept_user = &calls;
+  IkResult r;
+  solve_ik(chain, t, nullptr, o, ws, r);
+  EXPECT_EQ(r.status, IkStatus::kSolved);
+  EXPECT_GT(r.q[0], 0);
+  EXPECT_EQ(calls, r.rejected + 1);
+  // Nothing is acceptable: not solved, and every rejection counted.
+  o.accept = [](const double*, void*) { return false; };
+  o.max_restarts = 4;
+  solve_ik(chain, t, nullptr, o, ws, r);
+  EXPECT_EQ(r.status, IkStatus::kUnreachable);
+  EXPECT_EQ(r.rejected, 5);
+}
+
+}  // namespace
+}  // namespace armkin
