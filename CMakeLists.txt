@@ -64,7 +64,10 @@ set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSI
 
 # Orocos KDL, an optional peer for comparisons (ik --compare-kdl, the benchmarks); only src/kdl/
 # includes it. In-tree users get it through armkin_experiments; the installed package has none.
-if(orocos_kdl_FOUND)
+# Not in sanitized builds: Debian's KDL and an ASan-instrumented Eigen disagree on who frees
+# KDL's matrices, and ASan reports a bad free inside ChainIkSolverPos_LMA::CartToJnt. The
+# comparison runs in the Release pass; the sanitized pass tests the without-KDL paths.
+if(orocos_kdl_FOUND AND NOT ARMKIN_SANITIZE)
   file(GLOB ARMKIN_KDL_SOURCES CONFIGURE_DEPENDS src/kdl/*.cpp)
   add_library(armkin_kdl STATIC ${ARMKIN_KDL_SOURCES})
   target_include_directories(armkin_kdl PUBLIC ${orocos_kdl_INCLUDE_DIRS})
