@@ -18,29 +18,13 @@
 #include "armkin/stats.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
+#include "oracle3_skip.hpp"
 
 namespace armkin::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-// "" when Node and mujoco-js are both there, else why not.
-std::string oracle_missing() {
-  try {
-    oracle3::node_executable();
-    oracle3::oracle_script();
-    return "";
-  } catch (const InputError& e) {
-    return e.what();
-  }
-}
-
-#define SKIP_WITHOUT_ORACLE()                                                                          \
-  do {                                                                                                 \
-    if (const std::string why = oracle_missing(); !why.empty())                                        \
-      GTEST_SKIP() << "MuJoCo 3 oracle unavailable (" << why << "); scripts/setup.sh installs Node and " \
-                      "mujoco-js";                                                                     \
-  } while (0)
 
 // The unedited upstream SO-101, which MuJoCo 2.2 cannot load ("" when absent).
 std::string upstream_so101() {

@@ -9,26 +9,11 @@
 #include "armkin/oracle3.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
+#include "oracle3_skip.hpp"
 
 namespace armkin::experiments {
 namespace {
 
-std::string oracle_missing() {
-  try {
-    oracle3::node_executable();
-    oracle3::oracle_script();
-    return "";
-  } catch (const InputError& e) {
-    return e.what();
-  }
-}
-
-#define SKIP_WITHOUT_ORACLE()                                                                          \
-  do {                                                                                                 \
-    if (const std::string why = oracle_missing(); !why.empty())                                        \
-      GTEST_SKIP() << "MuJoCo 3 oracle unavailable (" << why << "); scripts/setup.sh installs Node and " \
-                      "mujoco-js";                                                                     \
-  } while (0)
 
 TEST(SettleMujoco3, SameTargetsAndEndPointsAsTheLinkedMujocoOnTheEmbeddedModel) {
   SKIP_WITHOUT_ORACLE();
@@ -79,7 +64,7 @@ TEST(SettleMujoco3, KpOverrideAndGravityCompReachTheOracle) {
 
 TEST(SettleMujoco3, Command) {
   test::expect_bad_input("settle --oracle mujoco9 --targets 2", "unknown oracle 'mujoco9'; oracles: mujoco2, mujoco3");
-  if (!oracle_missing().empty()) GTEST_SKIP() << "MuJoCo 3 oracle unavailable: " << oracle_missing();
+  SKIP_WITHOUT_ORACLE();
   const test::RunResult r = test::run_armkin("settle --oracle mujoco3 --targets 4 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.json()["engine"], "mujoco 3.3.8");
