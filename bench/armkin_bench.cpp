@@ -79,6 +79,19 @@ void BM_ArmkinFkEndFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_ArmkinFkEndFrame);
 
+// The bit-exact kernel (mj_kinematics' operations in its order), for comparison.
+void BM_ArmkinFkEndFrameMujocoKernel(benchmark::State& state) {
+  Inputs& in = inputs();
+  FkWorkspace ws(in.arm.chain);
+  int i = 0;
+  for (auto _ : state) {
+    forward_kinematics_end(in.arm.chain, &in.q[i * in.n], ws, FkKernel::kMujoco);
+    benchmark::DoNotOptimize(ws.p_WE);
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(BM_ArmkinFkEndFrameMujocoKernel);
+
 void BM_ArmkinFkAllFrames(benchmark::State& state) {
   Inputs& in = inputs();
   FkWorkspace ws(in.arm.chain);
@@ -86,7 +99,7 @@ void BM_ArmkinFkAllFrames(benchmark::State& state) {
   for (auto _ : state) {
     forward_kinematics(in.arm.chain, &in.q[i * in.n], ws);
     benchmark::DoNotOptimize(ws.p_WE);
-    benchmark::DoNotOptimize(ws.p_WB.data());
+    benchmark::DoNotOptimize(ws.anchor_W.data());
     i = (i + 1) & (kPoses - 1);
   }
 }

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "armkin/error.hpp"
 #include "mujoco_fixture.hpp"
 
@@ -99,6 +102,95 @@ TEST(SwapOffsets, ExchangesAndValidates) {
   EXPECT_THROW(swap_offsets(c, 0, 2), InputError);
   EXPECT_THROW(swap_offsets(c, -1, 1), InputError);
   EXPECT_THROW(swap_offsets(c, 1, 1), InputError);
+}
+
+// The joint-frame form at q: the product F_0 M_0 ... F_tip in plain 3x3 arithmetic, independent
+// of the kernel's code (which is tested against MuJoCo in fk_test.cpp).
+void compose_frames(const Chain& c, const std::vector<double>& q, Mat3& R, Vec3& p) {
+  R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  p = {0, 0, 0};
+  const auto apply = [&](const Mat3& Rf, const Vec3& pf) {
+    p = add(p, rotate(R, pf));
+    R = mat_multiply(R, Rf);
+  };
+  for (const JointFrame& f : c.frames) {
+    apply(f.F.R, f.F.p);
+    if (f.coord < 0) continue;
+    const double x = q[f.coord] + f.offset;
+    if (f.slide) {
+      apply({1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, x});
+    } else {
+      const double a = x + f.quarter_turns * (M_PI / 2);
+      apply({std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1}, {0, 0, 0});
+    }
+  }
+  apply(c.tip.R, c.tip.p);
+}
+
+TEST(JointFrames, So101FixedRotationsAreAboutX) {
+  // Between two SO-101 joints every fixed rotation is a turn about x (0 or 90 degrees once the
+  // twists are absorbed), and the twists are whole quarter turns, applied exactly.
+  const Chain c = extract_chain(mj::kinematic_arrays(mj::load_model(test::embedded_so101()).get()), {});
+  ASSERT_EQ(c.frames.size(), 5u);
+  for (size_t k = 0; k < c.frames.size(); ++k) {
+    const JointFrame& f = c.frames[k];
+    EXPECT_EQ(f.coord, static_cast<int>(k));
+    EXPECT_EQ(f.joint, static_cast<int>(k));
+    EXPECT_FALSE(f.slide);
+    EXPECT_EQ(f.offset, 0.0) << k;  // qpos0 is 0 and every twist is a multiple of 90 degrees
+    EXPECT_GE(f.quarter_turns, 0);
+    EXPECT_LT(f.quarter_turns, 4);
+    EXPECT_EQ(c.quarter_turns[k], static_cast<uint64_t>(f.quarter_turns));
+    if (k == 0) continue;
+    EXPECT_NE(f.F.kind, FixedTransform::Kind::kGeneral) << k;
+    if (f.F.kind == FixedTransform::Kind::kAboutX) {
+      EXPECT_EQ(f.F.R[4], f.F.cos_x);
+      EXPECT_EQ(f.F.R[7], f.F.sin_x);
+    }
+  }
+  EXPECT_EQ(c.quarter_turns.size(), 8u);
+}
+
+TEST(JointFrames, ReproduceTheOffsetsAtEveryPose) {
+  // Joint frames with their origins at the anchors and z along the axes: a slide and a tilted
+  // hinge on one body, a nonzero ref on each.
+  auto m = test::load_xml(kTwoJointBody);
+  const Chain c = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}});
+  ASSERT_EQ(c.frames.size(), 2u);
+  EXPECT_TRUE(c.frames[0].slide);
+  EXPECT_EQ(c.frames[0].offset, -0.02);  // -ref
+  // A slide cannot absorb the next frame's twist, so that frame stays a general rotation.
+  EXPECT_EQ(c.frames[1].F.kind, FixedTransform::Kind::kGeneral);
+  auto d = mj::make_data(m.get());
+  mj::ReferencePose ref;
+  for (const std::vector<double>& q : {std::vector<double>{0.02, 0.3}, {0.05, -1.0}, {-0.1, 2.5}}) {
+    Mat3 R;
+    Vec3 p;
+    compose_frames(c, q, R, p);
+    mj::reference(m.get(), d.get(), c, q.data(), false, ref);
+    EXPECT_LE(norm(sub(p, ref.p_WE)), 1e-15);
+    for (int k = 0; k < 9; ++k) EXPECT_NEAR(R[k], ref.R_WE[k], 2e-15);
+    // Joint 1's frame: its z axis is MuJoCo's xaxis (checked by the FK tests through the kernel).
+  }
+}
+
+TEST(JointFrames, SetOffsetRebuildsThem) {
+  const Chain c = extract_chain(mj::kinematic_arrays(mj::load_model(test::embedded_so101()).get()), {});
+  const Chain s = swap_offsets(c, 1, 2);
+  const std::vector<double> q{0.3, -0.4, 0.5, 0.2, -1.0};
+  Mat3 Rc, Rs;
+  Vec3 pc, ps;
+  compose_frames(c, q, Rc, pc);
+  compose_frames(s, q, Rs, ps);
+  EXPECT_GT(norm(sub(pc, ps)), 0.01);  // the swapped chain's frames moved with its offsets
+  Chain edited = c;
+  edited.set_offset(1, s.offset(1));
+  edited.set_offset(2, s.offset(2));
+  Mat3 Re;
+  Vec3 pe;
+  compose_frames(edited, q, Re, pe);
+  EXPECT_EQ(pe, ps);
+  EXPECT_EQ(Re, Rs);
 }
 
 }  // namespace

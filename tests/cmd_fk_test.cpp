@@ -31,7 +31,10 @@ TEST(FkDiffCommand, ReferenceModelWithMeshes) {
   const RunResult r = run_armkin("fk-diff --json --model " + reference_so101());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_LE(r.json()["worst_position_m"].get<double>(), 1e-15);
-  EXPECT_LE(r.json()["worst_rotation"].get<double>(), 1e-15);
+  EXPECT_LE(r.json()["worst_rotation"].get<double>(), 2e-15);
+  EXPECT_EQ(r.json()["kernel"], "fast");
+  EXPECT_EQ(r.json()["mujoco_kernel"]["worst_position_m"].get<double>(), 0.0);
+  EXPECT_EQ(r.json()["mujoco_kernel"]["worst_rotation"].get<double>(), 0.0);
 }
 
 TEST(FkDiffCommand, BadInput) {

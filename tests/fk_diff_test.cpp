@@ -14,9 +14,16 @@ TEST(FkDiff, EmbeddedSo101IsRoundingOnly) {
   const auto r = run_fk_diff(cfg);
   EXPECT_EQ(r.poses, 2000);
   EXPECT_EQ(r.joints.size(), 5u);
+  // The fast kernel: rounding. The MuJoCo-order kernel: MuJoCo's own bits.
   EXPECT_LE(r.worst_position_m, 1e-15);
-  EXPECT_LE(r.worst_rotation, 1e-15);
+  EXPECT_LE(r.worst_rotation, 2e-15);
+  EXPECT_LE(r.worst_axis, 2e-15);
+  EXPECT_LE(r.worst_anchor_m, 1e-15);
+  EXPECT_GT(r.worst_position_m, 0.0);  // not the same operations, so not the same bits
+  EXPECT_EQ(r.mujoco_kernel_worst_position_m, 0.0);
+  EXPECT_EQ(r.mujoco_kernel_worst_rotation, 0.0);
   ASSERT_EQ(r.per_body.size(), 7u);  // six bodies and the site
+  for (const auto& f : r.per_body) EXPECT_EQ(f.position_m, 0.0) << f.body;
   EXPECT_EQ(r.per_body.back().body, "gripperframe");
 }
 

@@ -1,9 +1,14 @@
-// armkin's FK against mj_kinematics: the "matches MuJoCo" tolerance is rounding (1e-15 m for the
-// SO-101, 1e-14 for the random trap chains).
+// armkin's FK against mj_kinematics. The MuJoCo-order kernel matches bit for bit on the SO-101;
+// the fast kernel, and both kernels on the random trap chains, match to rounding: the "matches
+// MuJoCo" tolerances are 1e-15 m (2e-15 for rotation entries) on the arms and 1e-14 on the traps.
 #include "armkin/fk.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
+
+#include "armkin/error.hpp"
 #include "armkin/mujoco.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
@@ -13,10 +18,11 @@ namespace armkin {
 namespace {
 
 struct Gap {
-  double position = 0, rotation = 0, body_position = 0, body_rotation = 0;
+  double position = 0, rotation = 0, axis = 0, anchor = 0, body_position = 0, body_rotation = 0;
 };
 
-Gap worst_gap(const mjModel_* m, const Chain& chain, int poses, uint64_t seed) {
+// Worst gaps against mj_kinematics. Body frames exist only in the MuJoCo-order kernel.
+Gap worst_gap(const mjModel_* m, const Chain& chain, int poses, uint64_t seed, FkKernel kernel) {
   auto d = mj::make_data(m);
   FkWorkspace ws(chain);
   mj::ReferencePose ref;
@@ -25,10 +31,23 @@ Gap worst_gap(const mjModel_* m, const Chain& chain, int poses, uint64_t seed) {
   Gap g;
   for (int k = 0; k < poses; ++k) {
     sample_q(chain, rng, q.data());
-    forward_kinematics(chain, q.data(), ws);
+    // The first poses are special angles, where a shortcut for exact zeros would show: all
+    // zeros, all -0, qpos0, the lower and the upper ranges, and quarter turns.
+    for (int c = 0; c < chain.dof() && k < 6; ++c) {
+      const ChainJoint& j = chain.joints[chain.coord_joint[c]];
+      const Range r = sample_range(chain, c);
+      const double special[6] = {0.0, -0.0, j.qpos0, r.lower, r.upper, (c % 3 - 1) * (M_PI / 2)};
+      q[c] = special[k];
+    }
+    forward_kinematics(chain, q.data(), ws, kernel);
     mj::reference(m, d.get(), chain, q.data(), false, ref);
     g.position = std::max(g.position, norm(sub(ws.p_WE, ref.p_WE)));
     g.rotation = std::max(g.rotation, max_abs_diff(ws.R_WE.data(), ref.R_WE.data(), 9));
+    for (size_t j = 0; j < chain.joints.size(); ++j) {
+      g.axis = std::max(g.axis, max_abs_diff(ws.axis_W[j].data(), ref.axis_W[j].data(), 3));
+      g.anchor = std::max(g.anchor, norm(sub(ws.anchor_W[j], ref.anchor_W[j])));
+    }
+    if (kernel != FkKernel::kMujoco) continue;
     for (size_t b = 0; b < chain.bodies.size(); ++b) {
       g.body_position = std::max(g.body_position, norm(sub(ws.p_WB[b], ref.p_WB[b])));
       g.body_rotation = std::max(g.body_rotation, max_abs_diff(ws.R_WB[b].data(), ref.R_WB[b].data(), 9));
@@ -37,39 +56,56 @@ Gap worst_gap(const mjModel_* m, const Chain& chain, int poses, uint64_t seed) {
   return g;
 }
 
-void expect_matches(const std::string& path, const ChainSpec& spec, double tol, int poses = 2000) {
+// The fast kernel within tol (positions, m) and rot_tol (rotation entries and axes); the
+// MuJoCo-order kernel exactly when exact, else within tol.
+void expect_matches(const std::string& path, const ChainSpec& spec, double tol, double rot_tol, bool exact,
+                    int poses = 2000) {
   auto m = mj::load_model(path);
   const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), spec);
-  const Gap g = worst_gap(m.get(), chain, poses, 1);
-  EXPECT_LE(g.position, tol) << path;
-  EXPECT_LE(g.rotation, tol) << path;
-  EXPECT_LE(g.body_position, tol) << path;
-  EXPECT_LE(g.body_rotation, tol) << path;
+  const Gap f = worst_gap(m.get(), chain, poses, 1, FkKernel::kFast);
+  EXPECT_LE(f.position, tol) << path;
+  EXPECT_LE(f.rotation, rot_tol) << path;
+  EXPECT_LE(f.axis, rot_tol) << path;
+  EXPECT_LE(f.anchor, tol) << path;
+  const Gap g = worst_gap(m.get(), chain, poses, 1, FkKernel::kMujoco);
+  const double mj_tol = exact ? 0.0 : tol;
+  EXPECT_LE(g.position, mj_tol) << path;
+  EXPECT_LE(g.rotation, mj_tol) << path;
+  EXPECT_LE(g.axis, mj_tol) << path;
+  EXPECT_LE(g.anchor, mj_tol) << path;
+  EXPECT_LE(g.body_position, mj_tol) << path;
+  EXPECT_LE(g.body_rotation, mj_tol) << path;
 }
 
-TEST(ForwardKinematics, EmbeddedSo101MatchesMujoco) { expect_matches(test::embedded_so101(), {}, 1e-15); }
+// SO-101: the fast kernel within 1e-15 m and 2e-15 (rotation entries), the MuJoCo-order kernel
+// bit for bit.
+TEST(ForwardKinematics, EmbeddedSo101MatchesMujoco) { expect_matches(test::embedded_so101(), {}, 1e-15, 2e-15, true); }
 
 TEST(ForwardKinematics, ReferenceSo101WithMeshesMatchesMujoco) {
   if (test::reference_so101().empty()) GTEST_SKIP() << "../shared/models/so101-mujoco2 not present";
-  expect_matches(test::reference_so101(), {}, 1e-15);
+  expect_matches(test::reference_so101(), {}, 1e-15, 2e-15, true);
 }
 
 TEST(ForwardKinematics, BodyEndFrameAndJointSubset) {
-  expect_matches(test::embedded_so101(), {"", "wrist", {}}, 1e-15);
-  expect_matches(test::embedded_so101(), {"gripperframe", "", {"elbow_flex", "shoulder_pan"}}, 1e-15);
+  expect_matches(test::embedded_so101(), {"", "wrist", {}}, 1e-15, 2e-15, true);
+  expect_matches(test::embedded_so101(), {"gripperframe", "", {"elbow_flex", "shoulder_pan"}}, 1e-15, 2e-15, true);
 }
 
-TEST(ForwardKinematics, SixJointArmMatchesMujoco) { expect_matches(test::arm6(), {"tool", "", {}}, 1e-14); }
+TEST(ForwardKinematics, SixJointArmMatchesMujoco) { expect_matches(test::arm6(), {"tool", "", {}}, 1e-15, 2e-15, false); }
 
 TEST(ForwardKinematics, RandomTrapChainsMatchMujoco) {
   for (uint64_t seed = 1; seed <= 40; ++seed) {
     SCOPED_TRACE("trap seed " + std::to_string(seed));
     auto m = test::load_xml(test::trap_model_xml(seed));
     const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}});
-    const Gap g = worst_gap(m.get(), chain, 300, seed);
-    EXPECT_LE(g.position, 1e-14);
-    EXPECT_LE(g.rotation, 1e-14);
-    EXPECT_LE(g.body_position, 1e-14);
+    for (FkKernel kernel : {FkKernel::kFast, FkKernel::kMujoco}) {
+      const Gap g = worst_gap(m.get(), chain, 300, seed, kernel);
+      EXPECT_LE(g.position, 1e-14) << to_string(kernel);
+      EXPECT_LE(g.rotation, 1e-14) << to_string(kernel);
+      EXPECT_LE(g.axis, 1e-14) << to_string(kernel);
+      EXPECT_LE(g.anchor, 1e-14) << to_string(kernel);
+      EXPECT_LE(g.body_position, 1e-14) << to_string(kernel);
+    }
   }
 }
 
@@ -105,11 +141,16 @@ TEST(ForwardKinematics, SwappedOffsetsAreCaught) {
   auto m = mj::load_model(test::embedded_so101());
   const Chain intact = extract_chain(mj::kinematic_arrays(m.get()), {});
   const Chain broken = swap_offsets(intact, 1, 2);  // upper_arm <-> lower_arm
-  const Gap g = worst_gap(m.get(), broken, 200, 1);
-  EXPECT_GT(g.position, 0.01);
+  for (FkKernel kernel : {FkKernel::kFast, FkKernel::kMujoco}) {
+    const Gap g = worst_gap(m.get(), broken, 200, 1, kernel);
+    EXPECT_GT(g.position, 0.01) << to_string(kernel);
+  }
 }
 
 TEST(ForwardKinematics, ComplexScalarAgreesWithDouble) {
+  // The complex instantiation (complex-step derivatives) of each kernel: the MuJoCo-order one
+  // equals the double one exactly; the fast one uses libm's complex sin and cos where the double
+  // build uses armkin's own, so it agrees to rounding.
   auto m = mj::load_model(test::embedded_so101());
   const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {});
   FkWorkspace ws(chain);
@@ -120,9 +161,112 @@ TEST(ForwardKinematics, ComplexScalarAgreesWithDouble) {
   for (int k = 0; k < 100; ++k) {
     sample_q(chain, rng, q.data());
     for (int c = 0; c < chain.dof(); ++c) qc[c] = q[c];
+    forward_kinematics(chain, q.data(), ws, FkKernel::kMujoco);
+    forward_kinematics(chain, qc.data(), wc, FkKernel::kMujoco);
+    for (int r = 0; r < 3; ++r) EXPECT_EQ(wc.p_WE[r].real(), ws.p_WE[r]);
     forward_kinematics(chain, q.data(), ws);
     forward_kinematics(chain, qc.data(), wc);
-    for (int r = 0; r < 3; ++r) EXPECT_EQ(wc.p_WE[r].real(), ws.p_WE[r]);
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_NEAR(wc.p_WE[r].real(), ws.p_WE[r], 1e-15);
+      EXPECT_EQ(wc.p_WE[r].imag(), 0.0);
+    }
+    for (int r = 0; r < 9; ++r) EXPECT_NEAR(wc.R_WE[r].real(), ws.R_WE[r], 2e-15);
+  }
+}
+
+// Every chain the tests use: the SO-101 (whole, a subset, a body end frame), arm6 and trap chains.
+std::vector<Chain> test_chains() {
+  std::vector<Chain> chains;
+  auto so101 = mj::load_model(test::embedded_so101());
+  const KinematicArrays a = mj::kinematic_arrays(so101.get());
+  chains.push_back(extract_chain(a, {}));
+  chains.push_back(extract_chain(a, {"gripperframe", "", {"wrist_roll", "shoulder_lift"}}));
+  chains.push_back(extract_chain(a, {"", "wrist", {}}));
+  auto arm6 = mj::load_model(test::arm6());
+  chains.push_back(extract_chain(mj::kinematic_arrays(arm6.get()), {"tool", "", {}}));
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    auto m = test::load_xml(test::trap_model_xml(seed));
+    chains.push_back(extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}}));
+  }
+  return chains;
+}
+
+bool same_frames(const FkWorkspace& a, const FkWorkspace& b) {
+  const auto eq = [](const auto& x, const auto& y) { return std::memcmp(x.data(), y.data(), sizeof(x)) == 0; };
+  if (!eq(a.p_WE, b.p_WE) || !eq(a.R_WE, b.R_WE)) return false;
+  for (size_t j = 0; j < a.axis_W.size(); ++j)
+    if (!eq(a.axis_W[j], b.axis_W[j]) || !eq(a.anchor_W[j], b.anchor_W[j])) return false;
+  return true;
+}
+
+TEST(ForwardKinematics, FastKernelBuildsAreBitIdentical) {
+  // forward_kinematics runs the AVX2 build of the fast kernel when the CPU has AVX2: it must give
+  // the baseline (SSE2) build's bits, so that results do not depend on the machine.
+  if (!detail::fk_simd_available(detail::FkSimd::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2";
+  for (const Chain& chain : test_chains()) {
+    FkWorkspace a(chain), b(chain);
+    Rng rng(5);
+    std::vector<double> q(chain.dof());
+    int differ = 0;
+    for (int k = 0; k < 500; ++k) {
+      sample_q(chain, rng, q.data());
+      if (k == 0) q.assign(q.size(), 0.0);
+      detail::forward_kinematics_simd(chain, q.data(), a, detail::FkSimd::kBaseline);
+      detail::forward_kinematics_simd(chain, q.data(), b, detail::FkSimd::kAvx2);
+      differ += !same_frames(a, b);
+    }
+    EXPECT_EQ(differ, 0) << chain.end.name << " " << chain.dof() << " joints";
+  }
+}
+
+TEST(ForwardKinematics, EndFramePassEqualsTheFullPass) {
+  for (const Chain& chain : test_chains()) {
+    FkWorkspace all(chain), end(chain);
+    Rng rng(6);
+    std::vector<double> q(chain.dof());
+    for (int k = 0; k < 200; ++k) {
+      sample_q(chain, rng, q.data());
+      for (FkKernel kernel : {FkKernel::kFast, FkKernel::kMujoco}) {
+        forward_kinematics(chain, q.data(), all, kernel);
+        forward_kinematics_end(chain, q.data(), end, kernel);
+        ASSERT_EQ(std::memcmp(all.p_WE.data(), end.p_WE.data(), sizeof(Vec3)), 0) << to_string(kernel);
+        ASSERT_EQ(std::memcmp(all.R_WE.data(), end.R_WE.data(), sizeof(Mat3)), 0) << to_string(kernel);
+      }
+    }
+  }
+}
+
+TEST(ForwardKinematics, KernelsAgreeFarOutsideTheLimits) {
+  // Angles beyond the fast sine's reduced range go to libm; the kernels still agree to rounding
+  // relative to the angle. Non-finite angles give non-finite frames, without a crash.
+  for (const Chain& chain : test_chains()) {
+    FkWorkspace a(chain), b(chain);
+    std::vector<double> q(chain.dof());
+    for (double big : {4e4, -2.5e5, 1e7}) {
+      for (int c = 0; c < chain.dof(); ++c) q[c] = big * (c + 1) / chain.dof();
+      forward_kinematics(chain, q.data(), a);
+      forward_kinematics(chain, q.data(), b, FkKernel::kMujoco);
+      // A slide moved by 1e7 m: compare relative to the size of the numbers.
+      const double scale = std::max(1.0, norm(b.p_WE));
+      EXPECT_LE(norm(sub(a.p_WE, b.p_WE)) / scale, 1e-9) << big;
+      EXPECT_LE(max_abs_diff(a.R_WE.data(), b.R_WE.data(), 9), 1e-9) << big;
+    }
+    q.assign(q.size(), 0.3);
+    q[0] = std::numeric_limits<double>::quiet_NaN();
+    forward_kinematics(chain, q.data(), a);
+    EXPECT_TRUE(std::isnan(a.p_WE[0]) || std::isnan(a.R_WE[0]) || std::isnan(a.R_WE[4]));
+  }
+}
+
+TEST(ForwardKinematics, KernelNames) {
+  EXPECT_EQ(parse_fk_kernel("fast"), FkKernel::kFast);
+  EXPECT_EQ(parse_fk_kernel("mujoco"), FkKernel::kMujoco);
+  EXPECT_STREQ(to_string(FkKernel::kMujoco), "mujoco");
+  try {
+    parse_fk_kernel("exact");
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "unknown FK kernel 'exact'; kernels: fast, mujoco");
   }
 }
 

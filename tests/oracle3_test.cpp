@@ -313,7 +313,8 @@ TEST(Oracle3Command, DefaultOracleKeepsTheJsonUnchanged) {
   const RunResult r = run_armkin("fk-diff --poses 20 --json --oracle mujoco2");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_FALSE(r.json().contains("oracle"));
-  EXPECT_EQ(r.json()["worst_position_m"].get<double>(), 0.0);
+  EXPECT_EQ(r.json()["mujoco_kernel"]["worst_position_m"].get<double>(), 0.0);
+  EXPECT_LE(r.json()["worst_position_m"].get<double>(), 1e-15);
 }
 
 TEST(Oracle3Command, BadInput) {

@@ -28,6 +28,8 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
           {"fk_ns", r.fk_ns},
           {"fk_all_frames_ns", r.fk_all_frames_ns},
           {"fk_jacobian_ns", r.fk_jacobian_ns},
+          {"fk_mujoco_kernel_ns", r.fk_mujoco_kernel_ns},
+          {"fk_simd", r.fk_simd},
           {"ik_us", r.ik_us},
           {"ik_solved_fraction", r.ik_solved_fraction},
           {"ik_dls_us", r.ik_dls_us},
@@ -67,6 +69,9 @@ void print_table(const experiments::BenchResult& r) {
              "vs MuJoCo", "vs KDL");
   fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, end frame", ns(r.fk_ns), ns(r.mj_kinematics_ns),
              ns(r.kdl_fk_ns), ratio(r.fk_vs_mj()), ratio(r.fk_vs_kdl()));
+  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, end frame, MuJoCo-order kernel",
+             ns(r.fk_mujoco_kernel_ns), ns(r.mj_kinematics_ns), ns(r.kdl_fk_ns),
+             ratio(r.mj_kinematics_ns / r.fk_mujoco_kernel_ns), ratio(r.kdl_fk_ns / r.fk_mujoco_kernel_ns));
   fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, every chain frame", ns(r.fk_all_frames_ns),
              ns(r.mj_kinematics_ns), "", ratio(r.mj_kinematics_ns / r.fk_all_frames_ns), "");
   fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK + Jacobian", ns(r.fk_jacobian_ns),
@@ -82,7 +87,8 @@ void print_table(const experiments::BenchResult& r) {
   fmt::print("\n  MuJoCo: copy qpos + mj_kinematics (every body, geom and site of the model); for the\n"
              "  Jacobian, + mj_comPos + mj_jacSite. KDL: ChainFkSolverPos_recursive, ChainJntToJacSolver,\n"
              "  ChainIkSolverPos_LMA (position-only weights, eps 1e-5) from a zero seed. armkin: only\n"
-             "  the chain to the end frame; IK from the same zero seed.\n");
+             "  the chain to the end frame; IK from the same zero seed. armkin's FK is its fast kernel\n"
+             "  ({} build) unless marked MuJoCo-order.\n", r.fk_simd);
 }
 
 void add_bench_commands(Registry& reg) {

@@ -21,6 +21,11 @@ nlohmann::json to_json(const experiments::FkDiffResult& r) {
                    {"worst_position_pose", r.worst_position_pose},
                    {"worst_rotation", r.worst_rotation},
                    {"worst_rotation_pose", r.worst_rotation_pose},
+                   {"worst_axis", r.worst_axis},
+                   {"worst_anchor_m", r.worst_anchor_m},
+                   {"kernel", "fast"},
+                   {"mujoco_kernel", {{"worst_position_m", r.mujoco_kernel_worst_position_m},
+                                      {"worst_rotation", r.mujoco_kernel_worst_rotation}}},
                    {"mujoco_version", r.mujoco_version}};
   if (!r.oracle.empty()) j["oracle"] = r.oracle;
   return j;
@@ -32,12 +37,17 @@ void print_table(const experiments::FkDiffResult& r, bool per_body) {
   fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame,
              fmt::join(r.joints, ", "));
   fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
+  fmt::print("\n  armkin's FK (fast kernel: joint frames, rotation matrices)\n");
   fmt::print("  worst position gap  {} m   (pose {})\n", sci(r.worst_position_m), r.worst_position_pose);
   fmt::print("  worst rotation gap  {}     (pose {}, largest |R entry| difference)\n", sci(r.worst_rotation),
              r.worst_rotation_pose);
+  fmt::print("  worst joint axis    {}     worst joint anchor {} m\n", sci(r.worst_axis), sci(r.worst_anchor_m));
+  fmt::print("\n  the MuJoCo-order kernel (mj_kinematics' own operations, quaternions and all)\n");
+  fmt::print("  worst position gap  {} m\n", sci(r.mujoco_kernel_worst_position_m));
+  fmt::print("  worst rotation gap  {}\n", sci(r.mujoco_kernel_worst_rotation));
   if (per_body) {
-    fmt::print("\n  frame by frame at pose {}:\n  {:<24} {:>12} {:>12}\n", r.worst_position_pose, "frame",
-               "position m", "rotation");
+    fmt::print("\n  body by body at pose {} (MuJoCo-order kernel):\n  {:<24} {:>12} {:>12}\n", r.worst_position_pose,
+               "frame", "position m", "rotation");
     for (const auto& f : r.per_body) fmt::print("  {:<24} {:>12} {:>12}\n", f.body, sci(f.position_m), sci(f.rotation));
   }
 }

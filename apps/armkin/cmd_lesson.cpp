@@ -253,10 +253,12 @@ void run_fk(Run& run) {
   run.step(
       section("fk-diff", "Our FK against MuJoCo's",
               "The same random joint angles go through armkin's forward kinematics and through mj_kinematics, "
-              "and the tool-frame poses are subtracted. Both compose the same fixed offsets and hinge turns in the "
-              "same order, so what is left is rounding in the last bits of a double; a real mistake (a transposed "
-              "rotation, a wrong composition order) would show up as centimetres, and anything above 1e-12 m "
-              "would count as one."),
+              "and the tool-frame poses are subtracted. armkin's FK composes the same fixed offsets and hinge "
+              "turns as rotation matrices about each joint's own axis, MuJoCo's as quaternions, so what is left "
+              "is rounding in the last bits of a double; a real mistake (a transposed rotation, a wrong "
+              "composition order) would show up as centimetres, and anything above 1e-12 m would count as one. "
+              "armkin also keeps a second kernel that performs mj_kinematics' own operations in its order: "
+              "that one agrees bit for bit."),
       [fk] { return experiments::run_fk_diff(fk); }, [](const auto& r) { return to_json(r); },
       [](const auto& r) { print_table(r, false); },
       [&run](Section& s, const experiments::FkDiffResult& r) {
@@ -267,6 +269,7 @@ void run_fk(Run& run) {
         pos.agree = r.worst_position_m <= 1e-15;
         s.rows.push_back(pos);
         s.rows.push_back(ours_only("worst rotation-matrix entry gap", sci(r.worst_rotation)));
+        s.rows.push_back(ours_only("MuJoCo-order kernel, worst tool-point gap", sci(r.mujoco_kernel_worst_position_m)));
         s.rows.push_back({"a bug would exceed", "1e-12 m", "1e-12 m", false, true});
         s.why = fmt::format(
             "both gaps are rounding, but rounding depends on the exact poses and operation order; {}",

@@ -6,6 +6,8 @@
 // chain the same way.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -90,11 +92,50 @@ struct Offset {
   Quat quat{1, 0, 0, 0};
 };
 
+// A fixed rigid transform of the joint-frame form below: R and p in full, and the shape of R, so
+// that the kernel multiplies by it with as few operations as it needs.
+struct FixedTransform {
+  enum class Kind : int {
+    kGeneral,   // a full rotation matrix
+    kAboutX,    // R = Rx(alpha), stored as cos_x and sin_x
+    kIdentity,  // R is exactly the identity: only the translation
+  };
+  Mat3 R{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major
+  Vec3 p{};                           // m
+  Kind kind = Kind::kGeneral;
+  double cos_x = 1, sin_x = 0;  // kAboutX
+};
+
+// The chain in joint-frame form: the input of the fast FK kernel, derived from the offsets above
+// by build_joint_frames. The end frame is
+//   T_WE = F_0 M_0(q) F_1 M_1(q) ... F_{n-1} M_{n-1}(q) F_tip,
+// where joint k's frame J_k has its origin at the joint's anchor and its z axis along the joint's
+// axis, M_k turns about (hinge) or moves along (slide) that z axis, and F_k is the fixed transform
+// from the previous joint's frame (the world for k = 0) to J_k: a product of body offsets, computed
+// once. Each frame's twist about its own z axis is free; it is chosen so that F_k is a rotation
+// about x alone wherever the previous joint is a hinge that can absorb the rest as a constant
+// angle. Entries within 1e-15 of 0 or +-1 in a rotation that is a multiple of 90 degrees are
+// snapped to those values, which is what lets most arms' fixed rotations cost nothing.
+struct JointFrame {
+  FixedTransform F;   // from the previous joint frame (P) to this one (J)
+  double offset = 0;  // M_k's angle (rad) or displacement (m) is q[coord] + offset: -qpos0, plus
+                      // the part of the next frame's rotation that this hinge absorbed...
+  int quarter_turns = 0;  // ...plus quarter_turns * pi/2 (0 to 3): the absorbed multiples of 90
+                          // degrees, applied exactly by swapping and negating sin and cos
+  int coord = -1;     // chain coordinate; -1: held at qpos0, where M_k is the identity
+  int joint = -1;     // index in Chain::joints
+  bool slide = false;
+};
+
 struct Chain {
   std::vector<ChainBody> bodies;   // from the world's child to the end frame's body
   std::vector<ChainJoint> joints;  // every joint on the path, in model order
   std::vector<int> coord_joint;    // (dof): joint index of each chain coordinate
   EndFrame end;
+  std::vector<JointFrame> frames;  // (joints) the joint-frame form, in joint order
+  std::vector<uint64_t> quarter_turns;  // (joints rounded up to 8) frames[k].quarter_turns, then
+                                        // zeros: read by the kernel as whole vectors
+  FixedTransform tip;              // F_tip: the end frame in the last joint's frame
 
   int dof() const { return static_cast<int>(coord_joint.size()); }
   std::vector<std::string> coord_names() const;
@@ -103,8 +144,12 @@ struct Chain {
   // Offsets in chain order, the end frame last.
   int num_offsets() const { return static_cast<int>(bodies.size()) - first_moving_body() + 1; }
   Offset offset(int i) const;
-  void set_offset(int i, const Offset& o);
+  void set_offset(int i, const Offset& o);  // also rebuilds the joint-frame form
 };
+
+// Derives chain.frames and chain.tip from the bodies, joints and end frame. extract_chain and
+// set_offset call it; call it again after editing those fields by hand.
+void build_joint_frames(Chain& chain);
 
 // Builds the chain from the world to spec's end frame. Throws InputError for an unknown site,
 // body or joint (naming the valid ones), a ball or free joint on the path, or a path with no

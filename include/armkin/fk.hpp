@@ -1,17 +1,34 @@
 // Forward kinematics over a chain: one pass from the world to the end frame.
 //
-// The kernel is templated on the scalar (double, or std::complex<double> for complex-step
-// derivatives); it is the only FK in armkin. For double it performs mj_kinematics' operations in
-// mj_kinematics' order, so its results agree with MuJoCo's to the last bit or within rounding.
+// Two kernels, one API. Both are templated on the scalar (double, or std::complex<double> for
+// complex-step derivatives), and everything in armkin (Jacobian, IK, batch, the experiments)
+// reaches them through the functions below.
+// - FkKernel::kMujoco performs mj_kinematics' own operations in mj_kinematics' order, quaternions
+//   and all, so that its double results equal MuJoCo 2.2.2's bit for bit. It is the proof that
+//   armkin's arithmetic is MuJoCo's.
+// - FkKernel::kFast (the default) runs the chain's joint-frame form (Chain::frames): fixed
+//   rotations precomputed at extraction, each joint a turn about its own frame's z axis, rotation
+//   matrices throughout, armkin's own vectorised sin/cos. Its results agree with MuJoCo's to
+//   rounding (a few 1e-16 m, tested against MuJoCo on random and trap chains), at a fraction of
+//   the cost.
 #pragma once
 
 #include <complex>
+#include <string>
 #include <vector>
 
 #include "armkin/chain.hpp"
 #include "armkin/spatial.hpp"
 
 namespace armkin {
+
+enum class FkKernel {
+  kFast,    // joint-frame form: agrees with MuJoCo to rounding
+  kMujoco,  // mj_kinematics' operations in its order: bit-identical to MuJoCo 2.2.2
+};
+const char* to_string(FkKernel k);  // "fast" or "mujoco"
+// "fast" or "mujoco"; throws InputError naming both.
+FkKernel parse_fk_kernel(const std::string& name);
 
 // Workspace for FK: sized for one chain in the constructor, never reallocated afterwards.
 // Frames are in the world (W) frame; B is a chain body, E the end frame.
@@ -30,32 +47,42 @@ struct FkWorkspaceT {
 using FkWorkspace = FkWorkspaceT<double>;
 using FkWorkspaceC = FkWorkspaceT<std::complex<double>>;
 
-// Fills ws from the chain coordinates q (chain.dof() values, rad or m). ws must have been made
-// for this chain; its sizes are checked only in debug builds, since this is the hot path.
+// Fills ws from the chain coordinates q (chain.dof() values, rad or m): the end frame, and every
+// joint's axis and anchor (what the Jacobian needs). The body frames p_WB, q_WB and R_WB are
+// MuJoCo's body frames and only the kMujoco kernel writes them; kFast leaves them as they were.
+// ws must have been made for this chain; its sizes are checked only in debug builds, since this
+// is the hot path.
 template <class T>
-void forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws);
+void forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws,
+                        FkKernel kernel = FkKernel::kFast);
 
-// The same kernel, writing only the end frame (ws.p_WE, ws.R_WE): the body frames, axes and
-// anchors are left as they were. Its end frame is bit-identical to forward_kinematics'.
+// The same kernel, writing only the end frame (ws.p_WE, ws.R_WE); everything else in ws is left
+// as it was. Its end frame is bit-identical to forward_kinematics' with the same kernel.
 template <class T>
-void forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws);
+void forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws,
+                            FkKernel kernel = FkKernel::kFast);
 
-// End frames of two poses q_a and q_b (dof values each) in one pass of the same kernel on
-// two-lane SIMD values: each lane performs exactly the scalar operations, so both results are
-// bit-identical to forward_kinematics_end's. Writes p_WE (2 x 3, pose a first) and, unless null,
-// R_WE (2 x 9). ws is used only for chains of more than 32 coordinates. For batch throughput.
-void forward_kinematics_end_x2(const Chain& chain, const double* q_a, const double* q_b,
-                               FkWorkspace& ws, double* p_WE, double* R_WE);
+namespace detail {
+// The fast kernel's double builds, for the test that they agree bit for bit: forward_kinematics
+// picks AVX2 at run time when the CPU has it, else the baseline (SSE2) build.
+enum class FkSimd { kBaseline, kAvx2 };
+bool fk_simd_available(FkSimd simd);
+// forward_kinematics(chain, q, ws, FkKernel::kFast) with the given build; throws InputError when
+// the CPU lacks it.
+void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& ws, FkSimd simd);
+}  // namespace detail
 
 extern template struct FkWorkspaceT<double>;
 extern template struct FkWorkspaceT<std::complex<double>>;
-extern template void forward_kinematics<double>(const Chain&, const double*, FkWorkspace&);
+extern template void forward_kinematics<double>(const Chain&, const double*, FkWorkspace&,
+                                               FkKernel);
 extern template void forward_kinematics<std::complex<double>>(const Chain&,
                                                               const std::complex<double>*,
-                                                              FkWorkspaceC&);
-extern template void forward_kinematics_end<double>(const Chain&, const double*, FkWorkspace&);
+                                                              FkWorkspaceC&, FkKernel);
+extern template void forward_kinematics_end<double>(const Chain&, const double*, FkWorkspace&,
+                                                   FkKernel);
 extern template void forward_kinematics_end<std::complex<double>>(const Chain&,
                                                                   const std::complex<double>*,
-                                                                  FkWorkspaceC&);
+                                                                  FkWorkspaceC&, FkKernel);
 
 }  // namespace armkin

@@ -45,6 +45,8 @@ struct ReferencePose {
   Mat3 R_WE{};                  // site_xmat (or xmat)
   std::vector<Vec3> p_WB;       // (chain bodies) data.xpos
   std::vector<Mat3> R_WB;       // (chain bodies) data.xmat
+  std::vector<Vec3> axis_W;     // (chain joints) data.xaxis
+  std::vector<Vec3> anchor_W;   // (chain joints) data.xanchor
   std::vector<double> jacp;     // (3 x dof) mj_jacSite / mj_jacBody, chain columns only
   std::vector<double> jacr;     // (3 x dof)
 };

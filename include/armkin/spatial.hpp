@@ -147,6 +147,20 @@ inline void quat_normalize(QuatT<T>& q) {
   }
 }
 
+// a * b for row-major 3x3 matrices.
+template <class T>
+inline Mat3T<T> mat_multiply(const Mat3T<T>& a, const Mat3T<T>& b) {
+  Mat3T<T> r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+  return r;
+}
+
+template <class T>
+inline Mat3T<T> transpose(const Mat3T<T>& a) {
+  return {a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8]};
+}
+
 template <class T>
 inline Vec3T<T> add(const Vec3T<T>& a, const Vec3T<T>& b) {
   return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};

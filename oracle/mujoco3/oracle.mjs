@@ -241,6 +241,7 @@ async function main() {
     poseOut.push({
       site_xpos: endPos(), site_xmat: endMat(),
       xpos: list(d.xpos), xmat: list(d.xmat),
+      xanchor: list(d.xanchor), xaxis: list(d.xaxis),
       jacp: list(jacp.GetView()), jacr: list(jacr.GetView()),
     });
   });

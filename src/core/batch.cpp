@@ -99,12 +99,7 @@ struct FkJob {
 void fk_job(const void* context, BatchWorkspace::Slot& slot, int begin, int end) {
   const FkJob& c = *static_cast<const FkJob*>(context);
   const size_t n = c.chain->dof();
-  int i = begin;
-  // Two poses a pass through the two-lane kernel (bit-identical to one at a time).
-  for (; i + 1 < end; i += 2)
-    forward_kinematics_end_x2(*c.chain, c.q + n * i, c.q + n * (i + 1), slot.fk, c.p_WE + 3 * static_cast<size_t>(i),
-                              c.R_WE ? c.R_WE + 9 * static_cast<size_t>(i) : nullptr);
-  if (i < end) {
+  for (int i = begin; i < end; ++i) {
     forward_kinematics_end(*c.chain, c.q + n * i, slot.fk);
     std::copy(slot.fk.p_WE.begin(), slot.fk.p_WE.end(), c.p_WE + 3 * static_cast<size_t>(i));
     if (c.R_WE) std::copy(slot.fk.R_WE.begin(), slot.fk.R_WE.end(), c.R_WE + 9 * static_cast<size_t>(i));

@@ -1,6 +1,7 @@
 #include "armkin/chain.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "armkin/error.hpp"
@@ -46,7 +47,154 @@ Quat quat_at(const std::vector<double>& a, int i) {
   return {a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]};
 }
 
+// A rigid transform X = (R, p): a point x in the child frame is R x + p in the parent frame.
+struct Xform {
+  Mat3 R{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Vec3 p{};
+};
+Xform compose(const Xform& a, const Xform& b) { return {mat_multiply(a.R, b.R), add(rotate(a.R, b.p), a.p)}; }
+Xform inverse(const Xform& a) {
+  const Mat3 Rt = transpose(a.R);
+  const Vec3 p = rotate(Rt, a.p);
+  return {Rt, {-p[0], -p[1], -p[2]}};
+}
+Mat3 rot_z(double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c, -s, 0, s, c, 0, 0, 0, 1};
+}
+
+// A rotation whose z column is the unit axis a, by Gram-Schmidt from x (from y when a is near x):
+// an axis along +-z gives an exactly diagonal matrix, so z-axis joints keep their body's frame.
+Mat3 frame_of_axis(const Vec3& a) {
+  const Vec3 h = std::fabs(a[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const double d = dot(h, a);
+  Vec3 x{h[0] - d * a[0], h[1] - d * a[1], h[2] - d * a[2]};
+  const double n = norm(x);
+  x = {x[0] / n, x[1] / n, x[2] / n};
+  const Vec3 y = cross(a, x);
+  return {x[0], y[0], a[0], x[1], y[1], a[1], x[2], y[2], a[2]};
+}
+
+// Writes R = Rz(phi1) Rx(alpha) Rz(phi2) (z-x-z angles, alpha in [0, pi]) and returns whether the
+// fit reproduces every entry of R to within kFitTolerance. The fit fails only when R is not a
+// rotation to rounding; near alpha = 0 or pi, phi1 and phi2 are ill-conditioned, and the check is
+// what makes the result trustworthy there.
+constexpr double kFitTolerance = 1e-15;
+bool fit_zxz(const Mat3& R, double& phi1, double& cos_a, double& sin_a, double& phi2) {
+  sin_a = std::hypot(R[2], R[5]);
+  cos_a = R[8];
+  if (sin_a > 1e-9) {
+    phi1 = std::atan2(R[2], -R[5]);
+    phi2 = std::atan2(R[6], R[7]);
+  } else {  // z axes (anti)parallel: R = Rz(phi1) Rx(0 or pi)
+    phi1 = std::atan2(R[3], R[0]);
+    phi2 = 0;
+  }
+  const Mat3 Rx{1, 0, 0, 0, cos_a, -sin_a, 0, sin_a, cos_a};
+  const Mat3 fit = mat_multiply(mat_multiply(rot_z(phi1), Rx), rot_z(phi2));
+  for (int k = 0; k < 9; ++k)
+    if (!(std::fabs(fit[k] - R[k]) <= kFitTolerance)) return false;
+  return true;
+}
+
 }  // namespace
+
+// Snaps F's rotation to a signed permutation when every entry is within kFitTolerance of 0 or
+// +-1 (turns that are multiples of 90 degrees: exact products, and often the identity), then sets
+// its kind: the identity, a rotation about x when F was fitted as one, general otherwise.
+void classify(FixedTransform& F, bool about_x) {
+  Mat3 snapped{};
+  std::array<int, 3> in_row{0, 0, 0}, in_column{0, 0, 0};
+  bool permutation = true;
+  for (int k = 0; k < 9 && permutation; ++k) {
+    const double v = F.R[k];
+    if (std::fabs(std::fabs(v) - 1) <= kFitTolerance) {
+      snapped[k] = v > 0 ? 1.0 : -1.0;
+      ++in_row[k / 3];
+      ++in_column[k % 3];
+    } else if (!(std::fabs(v) <= kFitTolerance)) {
+      permutation = false;
+    }
+  }
+  for (int i = 0; i < 3; ++i) permutation = permutation && in_row[i] == 1 && in_column[i] == 1;
+  if (permutation) F.R = snapped;
+  const Mat3 identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  if (F.R == identity) {
+    F.kind = FixedTransform::Kind::kIdentity;
+  } else if (about_x) {
+    F.kind = FixedTransform::Kind::kAboutX;
+    F.cos_x = F.R[4];
+    F.sin_x = F.R[7];
+  } else {
+    F.kind = FixedTransform::Kind::kGeneral;
+  }
+}
+
+void build_joint_frames(Chain& chain) {
+  // The raw form: F_k = (everything since the previous joint frame) * G_k, with G_k = (frame of
+  // the axis, anchor) in the body; after the joint, G_k^-1 leads back to the body frame. The
+  // bodies before the first joint, and the offsets of the bodies between joints, fold into F.
+  chain.frames.clear();
+  Xform since;  // from the previous joint frame (or the world) to the current body point
+  for (const ChainBody& body : chain.bodies) {
+    since = compose(since, {quat_to_matrix(body.quat), body.pos});
+    for (int j = body.joint_begin; j < body.joint_end; ++j) {
+      const ChainJoint& jnt = chain.joints[j];
+      const Xform G{frame_of_axis(jnt.axis), jnt.pos};
+      const Xform F = compose(since, G);
+      JointFrame f;
+      f.F.R = F.R;
+      f.F.p = F.p;
+      f.offset = -jnt.qpos0;  // mj_kinematics turns a hinge by qpos - qpos0
+      f.coord = jnt.coord;
+      f.joint = j;
+      f.slide = jnt.type == JointType::kSlide;
+      chain.frames.push_back(f);
+      since = inverse(G);
+    }
+  }
+  const Xform tip = compose(since, {quat_to_matrix(chain.end.quat), chain.end.pos});
+  chain.tip = FixedTransform{};
+  chain.tip.R = tip.R;
+  chain.tip.p = tip.p;
+
+  // Twists. When joint k-1 is a moving hinge, write F_k's rotation as Rz(phi1) Rx(alpha) Rz(phi2):
+  // Rz(phi1) commutes with joint k-1's turn, so it becomes part of that hinge's angle offset (the
+  // translation is rotated back by it), and Rz(phi2) commutes with joint k's motion, so it moves
+  // on into F_{k+1} (a twist of frame k about its own axis). F_k is left a rotation about x.
+  for (size_t k = 0; k < chain.frames.size(); ++k) {
+    JointFrame& f = chain.frames[k];
+    double phi1, cos_a, sin_a, phi2;
+    const bool absorb = k > 0 && !chain.frames[k - 1].slide && chain.frames[k - 1].coord >= 0 &&
+                        fit_zxz(f.F.R, phi1, cos_a, sin_a, phi2);
+    if (absorb) {
+      // A multiple of 90 degrees (to within the fit's tolerance) goes to the exact quarter turns.
+      JointFrame& prev = chain.frames[k - 1];
+      const double turns = std::nearbyint(phi1 / (M_PI / 2));
+      Mat3 Rz1 = rot_z(phi1);
+      if (std::fabs(phi1 - turns * (M_PI / 2)) <= kFitTolerance) {
+        const int q = static_cast<int>(((static_cast<long>(turns) % 4) + 4) % 4);
+        prev.quarter_turns = (prev.quarter_turns + q) % 4;
+        constexpr double kCos[4] = {1, 0, -1, 0}, kSin[4] = {0, 1, 0, -1};
+        Rz1 = {kCos[q], -kSin[q], 0, kSin[q], kCos[q], 0, 0, 0, 1};
+      } else {
+        prev.offset += phi1;
+      }
+      f.F.p = rotate_transposed(Rz1, f.F.p);
+      f.F.R = {1, 0, 0, 0, cos_a, -sin_a, 0, sin_a, cos_a};
+      if (phi2 != 0) {
+        const Mat3 Rz2 = rot_z(phi2);
+        FixedTransform& next = k + 1 < chain.frames.size() ? chain.frames[k + 1].F : chain.tip;
+        next.R = mat_multiply(Rz2, next.R);
+        next.p = rotate(Rz2, next.p);
+      }
+    }
+    classify(f.F, absorb);
+  }
+  classify(chain.tip, false);
+  chain.quarter_turns.assign((chain.frames.size() + 7) / 8 * 8, 0);
+  for (size_t k = 0; k < chain.frames.size(); ++k) chain.quarter_turns[k] = chain.frames[k].quarter_turns;
+}
 
 std::vector<std::string> Chain::coord_names() const {
   std::vector<std::string> out;
@@ -75,6 +223,7 @@ void Chain::set_offset(int i, const Offset& o) {
     end.pos = o.pos;
     end.quat = o.quat;
   }
+  build_joint_frames(*this);
 }
 
 Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
@@ -137,9 +286,7 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
   for (const auto& j : chain.joints) path_joints.push_back(j.name);
   if (chain.joints.empty()) throw InputError("no joint on the path from the world to " + end_desc);
 
-  if (spec.joints.empty()) {
-    for (int j = 0; j < static_cast<int>(chain.joints.size()); ++j) chain.coord_joint.push_back(j);
-  } else {
+  if (!spec.joints.empty()) {
     for (const auto& name : spec.joints) {
       const int j = find_name(path_joints, name);
       if (j < 0) {
@@ -151,9 +298,11 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
       chain.joints[j].coord = static_cast<int>(chain.coord_joint.size());
       chain.coord_joint.push_back(j);
     }
-    return chain;
+  } else {
+    for (int j = 0; j < static_cast<int>(chain.joints.size()); ++j) chain.coord_joint.push_back(j);
+    for (int c = 0; c < chain.dof(); ++c) chain.joints[chain.coord_joint[c]].coord = c;
   }
-  for (int c = 0; c < chain.dof(); ++c) chain.joints[chain.coord_joint[c]].coord = c;
+  build_joint_frames(chain);
   return chain;
 }
 

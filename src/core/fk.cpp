@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
+#include <cstring>
+#include <string>
+#include <type_traits>
+
+#include "armkin/error.hpp"
+#include "armkin/trig.hpp"
 
 namespace armkin {
 
@@ -31,120 +34,13 @@ inline QuatT<T> axis_angle_quat_given(const Vec3& axis, const T& angle, const T&
   return {c, axis[0] * s, axis[1] * s, axis[2] * s};
 }
 
-// --- Two poses at once -------------------------------------------------------------------------
-// Pack2 holds the same quantity for two poses (lanes). Its + - * / and sqrt are the IEEE lane-wise
-// operations (SSE2 mulpd, sqrtpd, ...), each rounding exactly as the scalar one does, and sin /
-// cos call libm per lane; so as long as both lanes take the same branch, each lane performs the
-// scalar kernel's operations exactly. The branches (zero angle, null quaternion, tiny norm) are
-// tested on both lanes: when the lanes disagree, the step is redone lane by lane with the scalar
-// function, so every lane's result is the scalar result, bit for bit.
-using V2 = double __attribute__((vector_size(16)));
-
-struct Pack2 {
-  V2 v;
-  Pack2() = default;
-  Pack2(double x) : v{x, x} {}  // NOLINT: a constant broadcast, as T(0) or T(2) in the kernel
-  explicit Pack2(V2 x) : v(x) {}
-  Pack2(double a, double b) : v{a, b} {}
-  double operator[](int i) const { return v[i]; }
-  Pack2& operator+=(const Pack2& o) {
-    v += o.v;
-    return *this;
-  }
-  Pack2& operator*=(const Pack2& o) {
-    v *= o.v;
-    return *this;
-  }
-};
-inline Pack2 operator+(const Pack2& a, const Pack2& b) { return Pack2(a.v + b.v); }
-inline Pack2 operator-(const Pack2& a, const Pack2& b) { return Pack2(a.v - b.v); }
-inline Pack2 operator*(const Pack2& a, const Pack2& b) { return Pack2(a.v * b.v); }
-inline Pack2 operator/(const Pack2& a, const Pack2& b) { return Pack2(a.v / b.v); }
-inline Pack2 operator+(const Pack2& a, double b) { return a + Pack2(b); }
-inline Pack2 operator-(const Pack2& a, double b) { return a - Pack2(b); }
-inline Pack2 operator*(const Pack2& a, double b) { return a * Pack2(b); }
-inline Pack2 operator*(double a, const Pack2& b) { return Pack2(a) * b; }
-inline Pack2 sqrt(const Pack2& x) {
-#ifdef __SSE2__
-  return Pack2(V2(_mm_sqrt_pd(__m128d(x.v))));
-#else
-  return Pack2(std::sqrt(x[0]), std::sqrt(x[1]));
-#endif
-}
-inline Pack2 sin(const Pack2& x) { return Pack2(std::sin(x[0]), std::sin(x[1])); }
-inline Pack2 cos(const Pack2& x) { return Pack2(std::cos(x[0]), std::cos(x[1])); }
-// Whole-value test, true only when both lanes pass (the general templates' shortcuts).
-inline bool is_exactly(const Pack2& x, double v) { return x[0] == v && x[1] == v; }
-
-template <size_t N>
-std::array<double, N> lane(const std::array<Pack2, N>& x, int i) {
-  std::array<double, N> r;
-  for (size_t k = 0; k < N; ++k) r[k] = x[k][i];
-  return r;
-}
-template <size_t N>
-std::array<Pack2, N> join(const std::array<double, N>& a, const std::array<double, N>& b) {
-  std::array<Pack2, N> r;
-  for (size_t k = 0; k < N; ++k) r[k] = Pack2(a[k], b[k]);
-  return r;
-}
-inline bool null_lane(const QuatT<Pack2>& q, int i) { return is_null_quat(lane(q, i)); }
-
-// The overloads the kernel picks for Pack2 (more specialised than the general templates, which
-// the using-declarations keep visible beside them).
-using armkin::axis_angle_quat;
-using armkin::quat_normalize;
-using armkin::quat_rotate;
-using armkin::quat_to_matrix;
-template <class V>
-inline Vec3T<Pack2> quat_rotate(const QuatT<Pack2>& q, const Vec3T<V>& v) {
-  if (null_lane(q, 0) != null_lane(q, 1))
-    return join(armkin::quat_rotate(lane(q, 0), v), armkin::quat_rotate(lane(q, 1), v));
-  return armkin::quat_rotate<Pack2, V>(q, v);
-}
-inline Mat3T<Pack2> quat_to_matrix(const QuatT<Pack2>& q) {
-  if (null_lane(q, 0) != null_lane(q, 1))
-    return join(armkin::quat_to_matrix(lane(q, 0)), armkin::quat_to_matrix(lane(q, 1)));
-  return armkin::quat_to_matrix<Pack2>(q);
-}
-inline QuatT<Pack2> axis_angle_quat(const Vec3& axis, const Pack2& angle) {
-  if ((angle[0] == 0.0) != (angle[1] == 0.0))
-    return join(armkin::axis_angle_quat(axis, angle[0]), armkin::axis_angle_quat(axis, angle[1]));
-  return armkin::axis_angle_quat<Pack2>(axis, angle);
-}
-inline QuatT<Pack2> axis_angle_quat_given(const Vec3& axis, const Pack2& angle, const Pack2& s,
-                                          const Pack2& c) {
-  if ((angle[0] == 0.0) != (angle[1] == 0.0))
-    return join(axis_angle_quat_given(axis, angle[0], s[0], c[0]),
-                axis_angle_quat_given(axis, angle[1], s[1], c[1]));
-  return axis_angle_quat_given<Pack2>(axis, angle, s, c);
-}
-// quat_normalize's "tiny norm" branch, lane by lane when the lanes disagree.
-inline void quat_normalize(QuatT<Pack2>& q) {
-  constexpr double kMinVal = 1e-15;  // as in spatial.hpp's quat_normalize
-  const Pack2 n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-  const Pack2 norm = sqrt(n2);
-  if ((norm[0] < kMinVal) || (norm[1] < kMinVal)) {
-    Quat a = lane(q, 0), b = lane(q, 1);
-    armkin::quat_normalize(a);
-    armkin::quat_normalize(b);
-    q = join(a, b);
-    return;
-  }
-  // Both lanes take the scalar's main branch: multiply by 1 / norm.
-  const Pack2 inv = Pack2(1.0) / norm;
-  q[0] *= inv;
-  q[1] *= inv;
-  q[2] *= inv;
-  q[3] *= inv;
-}
-
-// The one FK kernel. kAllFrames stores every body frame, joint axis and anchor in ws (what the
-// Jacobian needs); without it only the end frame is written and the running frame stays in
-// registers. Both perform the same operations in the same order, so their end frames are
-// bit-identical.
+// --- FkKernel::kMujoco ---------------------------------------------------------------------------
+// mj_kinematics' operations in mj_kinematics' order. kAllFrames stores every body frame, joint
+// axis and anchor in ws (what the Jacobian needs); without it only the end frame is written and
+// the running frame stays in registers. Both perform the same operations in the same order, so
+// their end frames are bit-identical.
 template <class T, bool kAllFrames>
-inline void fk_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& p_WE,
+inline void mujoco_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& p_WE,
                       Mat3T<T>& R_WE) {
   if constexpr (kAllFrames)
     assert(ws->p_WB.size() == chain.bodies.size() && ws->axis_W.size() == chain.joints.size());
@@ -222,55 +118,306 @@ inline void fk_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T
   }
 }
 
+// --- FkKernel::kFast -----------------------------------------------------------------------------
+// The joint-frame form (Chain::frames): T_WE = F_0 M_0 F_1 M_1 ... M_{n-1} F_tip. The running
+// frame is held as its three rotation columns and its origin, each a column vector over the rows
+// x, y, z: a joint's turn about its frame's z axis mixes columns x and y, a fixed rotation about x
+// mixes y and z, and nothing is normalised. For double a column is one 4-lane vector (the fourth
+// lane is padding), so that each line below is a few SIMD instructions.
+
+// Forced inlining: the AVX2 entry points below compile the kernel for AVX2 only if it is inlined
+// into them.
+#if defined(__GNUC__)
+#define ARMKIN_INLINE inline __attribute__((always_inline))
+#else
+#define ARMKIN_INLINE inline
+#endif
+
+// A column of three values, lane by lane (for double, complex and any scalar).
+template <class T>
+struct Col {
+  using Scalar = T;
+  // The sines and cosines, two at a time (SSE2).
+  using TrigV = Lanes2;
+  using TrigU = Lanes2U;
+  static constexpr int kTrigLanes = 2;
+  std::array<T, 3> v;
+  static ARMKIN_INLINE Col make(const T& x, const T& y, const T& z) { return {{x, y, z}}; }
+  ARMKIN_INLINE T operator[](int i) const { return v[i]; }
+  friend ARMKIN_INLINE Col operator+(const Col& a, const Col& b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2]}}; }
+  friend ARMKIN_INLINE Col operator-(const Col& a, const Col& b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]}}; }
+  template <class S>
+  friend ARMKIN_INLINE Col operator*(const Col& a, const S& s) { return {{a.v[0] * s, a.v[1] * s, a.v[2] * s}}; }
+};
+
+// A column of doubles as one 4-lane vector (the fourth lane is padding), for the AVX2 build of
+// the kernel: each line of it becomes one or two instructions. Its lane-wise + - * are the IEEE
+// operations, rounding exactly as the scalar ones do, so it gives Col<double>'s results bit for
+// bit. (On baseline x86-64 the compiler splits 4-lane vectors badly, so that build uses Col.)
+struct Col4 {
+  using Scalar = double;
+  using TrigV = Lanes4;
+  using TrigU = Lanes4U;
+  static constexpr int kTrigLanes = 4;
+  using V = double __attribute__((vector_size(32)));
+  V v;
+  static ARMKIN_INLINE Col4 make(double x, double y, double z) { return {V{x, y, z, 0.0}}; }
+  ARMKIN_INLINE double operator[](int i) const { return v[i]; }
+  friend ARMKIN_INLINE Col4 operator+(const Col4& a, const Col4& b) { return {a.v + b.v}; }
+  friend ARMKIN_INLINE Col4 operator-(const Col4& a, const Col4& b) { return {a.v - b.v}; }
+  friend ARMKIN_INLINE Col4 operator*(const Col4& a, double s) { return {a.v * s}; }
+};
+
+template <class C>
+struct Frame {
+  C x, y, z;  // rotation columns (R_WJ's columns)
+  C p;        // origin, m
+};
+
+// frame <- frame * F.
+template <class C>
+ARMKIN_INLINE void apply_fixed(Frame<C>& f, const FixedTransform& F) {
+  f.p = f.p + (f.x * F.p[0] + f.y * F.p[1] + f.z * F.p[2]);
+  switch (F.kind) {
+    case FixedTransform::Kind::kIdentity:
+      break;
+    case FixedTransform::Kind::kAboutX: {
+      const C y = f.y * F.cos_x + f.z * F.sin_x;
+      f.z = f.z * F.cos_x - f.y * F.sin_x;
+      f.y = y;
+      break;
+    }
+    case FixedTransform::Kind::kGeneral: {
+      const C x = f.x * F.R[0] + f.y * F.R[3] + f.z * F.R[6];
+      const C y = f.x * F.R[1] + f.y * F.R[4] + f.z * F.R[7];
+      f.z = f.x * F.R[2] + f.y * F.R[5] + f.z * F.R[8];
+      f.x = x;
+      f.y = y;
+      break;
+    }
+  }
+}
+
+template <class C>
+ARMKIN_INLINE Vec3T<typename C::Scalar> to_vec3(const C& c) {
+  return {c[0], c[1], c[2]};
+}
+
+// Motion values x_k = q[coord] + offset, with their sines and cosines, for the first kHoisted
+// frames: computed before the pass over the chain, C::kTrigLanes at a time.
+constexpr int kHoisted = 8;  // a multiple of every kTrigLanes
+
+template <class T>
+ARMKIN_INLINE T motion_value(const JointFrame& f, const T* q) {
+  return f.coord >= 0 ? q[f.coord] + f.offset : T(0);
+}
+
+// sin and cos of x + q pi/2 from those of x (q in 0..3): swaps and negations, exact.
+template <class T>
+ARMKIN_INLINE void add_quarter_turns(int q, T& s, T& c) {
+  const T s0 = s, c0 = c;
+  switch (q & 3) {
+    case 1: s = c0; c = -s0; break;
+    case 2: s = -s0; c = -c0; break;
+    case 3: s = -c0; c = s0; break;
+    default: break;
+  }
+}
+
+template <class C, class T>
+ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T* c) {
+  const JointFrame* frames = chain.frames.data();
+  if constexpr (std::is_same_v<T, double>) {
+    // Each block of lanes is assembled in registers: storing the values one by one and loading
+    // them as a vector would stall on the failed store-to-load forwarding.
+    using V = typename C::TrigV;
+    using U = typename C::TrigU;
+    constexpr int kW = C::kTrigLanes;
+    bool outside = false;
+    for (int i = 0; i < n; i += kW) {
+      V xv{}, sv, cv;
+      U turns;
+      std::memcpy(&turns, chain.quarter_turns.data() + i, sizeof(U));
+      for (int l = 0; l < kW; ++l)
+        if (i + l < n) xv[l] = motion_value(frames[i + l], q);
+      sin_cos_lanes<V, U>(xv, sv, cv, turns);
+      std::memcpy(x + i, &xv, sizeof(V));
+      std::memcpy(s + i, &sv, sizeof(V));
+      std::memcpy(c + i, &cv, sizeof(V));
+      outside |= any_lane_outside<V, U, kW>(xv);
+    }
+    if (outside) {  // libm's values for the rare angles outside the reduced range
+      sin_cos_outside(x, n, s, c);
+      for (int k = 0; k < n; ++k)
+        if (!(std::fabs(x[k]) <= kSinCosReducedRange)) add_quarter_turns(frames[k].quarter_turns, s[k], c[k]);
+    }
+  } else {
+    using std::cos;
+    using std::sin;
+    for (int k = 0; k < n; ++k) {
+      x[k] = motion_value(frames[k], q);
+      s[k] = sin(x[k]);
+      c[k] = cos(x[k]);
+      add_quarter_turns(frames[k].quarter_turns, s[k], c[k]);
+    }
+  }
+}
+
+template <class C, bool kAllFrames, class T = typename C::Scalar>
+ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& p_WE,
+                               Mat3T<T>& R_WE) {
+  if constexpr (kAllFrames) assert(ws->axis_W.size() == chain.joints.size());
+  const int n = static_cast<int>(chain.frames.size());
+  const JointFrame* frames = chain.frames.data();
+  const int nhoist = std::min(n, kHoisted);
+  alignas(32) T x[kHoisted], s[kHoisted], c[kHoisted];
+  motions<C>(chain, q, nhoist, x, s, c);
+
+  Frame<C> f;  // the current joint frame in W
+  {
+    const Mat3& R = frames[0].F.R;
+    const Vec3& p = frames[0].F.p;
+    f.x = C::make(R[0], R[3], R[6]);
+    f.y = C::make(R[1], R[4], R[7]);
+    f.z = C::make(R[2], R[5], R[8]);
+    f.p = C::make(p[0], p[1], p[2]);
+  }
+  for (int k = 0; k < n; ++k) {
+    const JointFrame& jf = frames[k];
+    const bool moves = jf.coord >= 0;  // a held joint sits at qpos0: no motion
+    T xk{}, sk{}, ck{};
+    if (moves && k < nhoist) {
+      xk = x[k];
+      sk = s[k];
+      ck = c[k];
+    } else if (moves) {
+      using std::cos;
+      using std::sin;
+      xk = q[jf.coord] + jf.offset;
+      sk = sin(xk);
+      ck = cos(xk);
+      add_quarter_turns(jf.quarter_turns, sk, ck);
+    }
+    bool turned = false;
+    if (k > 0) {
+      if (jf.F.kind == FixedTransform::Kind::kAboutX && moves && !jf.slide) {
+        // Rx(alpha) Rz(x_k) as one matrix: a shorter chain of dependent products than two turns.
+        f.p = f.p + (f.x * jf.F.p[0] + f.y * jf.F.p[1] + f.z * jf.F.p[2]);
+        const double ca = jf.F.cos_x, sa = jf.F.sin_x;
+        const T cs = sk * ca, cc = ck * ca, ss = sk * sa, sc = ck * sa;
+        const C x_new = f.x * ck + f.y * cs + f.z * ss;
+        const C y_new = f.y * cc + f.z * sc - f.x * sk;
+        f.z = f.z * ca - f.y * sa;
+        f.x = x_new;
+        f.y = y_new;
+        turned = true;
+      } else {
+        apply_fixed(f, jf.F);
+      }
+    }
+    if constexpr (kAllFrames) {
+      ws->axis_W[jf.joint] = to_vec3(f.z);    // the frame's z axis is the joint axis (the turn
+      ws->anchor_W[jf.joint] = to_vec3(f.p);  // about z leaves it), and its origin the anchor
+    }
+    if (!moves || turned) continue;
+    if (jf.slide) {
+      f.p = f.p + f.z * xk;
+    } else {
+      const C x_new = f.x * ck + f.y * sk;
+      f.y = f.y * ck - f.x * sk;
+      f.x = x_new;
+    }
+  }
+  apply_fixed(f, chain.tip);  // the end frame in the last joint frame
+  p_WE = to_vec3(f.p);
+  R_WE = {f.x[0], f.y[0], f.z[0], f.x[1], f.y[1], f.z[1], f.x[2], f.y[2], f.z[2]};
+}
+
+// The double entry points of the fast kernel: baseline x86-64 (SSE2), and an AVX2 build chosen at
+// run time when the CPU has it. Both perform the same IEEE operations (no FMA: ISO C++ mode does
+// not contract, and AVX2 alone has no FMA), so they give the same bits.
+void fast_double(const Chain& chain, const double* q, FkWorkspace* ws, bool all, Vec3& p, Mat3& R) {
+  if (all)
+    fast_kernel<Col<double>, true>(chain, q, ws, p, R);
+  else
+    fast_kernel<Col<double>, false>(chain, q, ws, p, R);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define ARMKIN_FK_AVX2 1
+__attribute__((target("avx2"))) void fast_double_avx2(const Chain& chain, const double* q, FkWorkspace* ws,
+                                                      bool all, Vec3& p, Mat3& R) {
+  if (all)
+    fast_kernel<Col4, true>(chain, q, ws, p, R);
+  else
+    fast_kernel<Col4, false>(chain, q, ws, p, R);
+}
+const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
+#else
+#define ARMKIN_FK_AVX2 0
+constexpr bool kHaveAvx2 = false;
+#endif
+
+inline void fast_dispatch(const Chain& chain, const double* q, FkWorkspace* ws, bool all, Vec3& p, Mat3& R) {
+#if ARMKIN_FK_AVX2
+  if (kHaveAvx2) return fast_double_avx2(chain, q, ws, all, p, R);
+#endif
+  fast_double(chain, q, ws, all, p, R);
+}
+
+template <class T, bool kAllFrames>
+inline void fast(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& p, Mat3T<T>& R) {
+  if constexpr (std::is_same_v<T, double>)
+    fast_dispatch(chain, q, ws, kAllFrames, p, R);
+  else
+    fast_kernel<Col<T>, kAllFrames>(chain, q, ws, p, R);
+}
+
 }  // namespace
 
-template <class T>
-void forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws) {
-  fk_kernel<T, true>(chain, q, &ws, ws.p_WE, ws.R_WE);
+namespace detail {
+bool fk_simd_available(FkSimd simd) { return simd == FkSimd::kBaseline || kHaveAvx2; }
+void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& ws, FkSimd simd) {
+  if (!fk_simd_available(simd)) throw InputError("this CPU has no AVX2");
+#if ARMKIN_FK_AVX2
+  if (simd == FkSimd::kAvx2) return fast_double_avx2(chain, q, &ws, true, ws.p_WE, ws.R_WE);
+#endif
+  fast_double(chain, q, &ws, true, ws.p_WE, ws.R_WE);
+}
+}  // namespace detail
+
+const char* to_string(FkKernel k) { return k == FkKernel::kFast ? "fast" : "mujoco"; }
+
+FkKernel parse_fk_kernel(const std::string& name) {
+  if (name == "fast") return FkKernel::kFast;
+  if (name == "mujoco") return FkKernel::kMujoco;
+  throw InputError("unknown FK kernel '" + name + "'; kernels: fast, mujoco");
 }
 
 template <class T>
-void forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws) {
-  fk_kernel<T, false>(chain, q, nullptr, ws.p_WE, ws.R_WE);
+void forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws, FkKernel kernel) {
+  if (kernel == FkKernel::kFast)
+    fast<T, true>(chain, q, &ws, ws.p_WE, ws.R_WE);
+  else
+    mujoco_kernel<T, true>(chain, q, &ws, ws.p_WE, ws.R_WE);
 }
 
-void forward_kinematics_end_x2(const Chain& chain, const double* q_a, const double* q_b,
-                               FkWorkspace& ws, double* p_WE, double* R_WE) {
-  constexpr int kMaxDof = 32;
-  const int n = chain.dof();
-  if (n > kMaxDof) {  // no stack room for the lanes: two scalar passes
-    for (int i = 0; i < 2; ++i) {
-      forward_kinematics_end(chain, i ? q_b : q_a, ws);
-      std::copy(ws.p_WE.begin(), ws.p_WE.end(), p_WE + 3 * i);
-      if (R_WE) std::copy(ws.R_WE.begin(), ws.R_WE.end(), R_WE + 9 * i);
-    }
-    return;
-  }
-  Pack2 q[kMaxDof];
-  for (int c = 0; c < n; ++c) q[c] = Pack2(q_a[c], q_b[c]);
-  Vec3T<Pack2> p;
-  Mat3T<Pack2> R;
-  fk_kernel<Pack2, false>(chain, q, nullptr, p, R);
-  for (int k = 0; k < 3; ++k) {
-    p_WE[k] = p[k][0];
-    p_WE[3 + k] = p[k][1];
-  }
-  if (R_WE) {
-    for (int k = 0; k < 9; ++k) {
-      R_WE[k] = R[k][0];
-      R_WE[9 + k] = R[k][1];
-    }
-  }
+template <class T>
+void forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws, FkKernel kernel) {
+  if (kernel == FkKernel::kFast)
+    fast<T, false>(chain, q, nullptr, ws.p_WE, ws.R_WE);
+  else
+    mujoco_kernel<T, false>(chain, q, nullptr, ws.p_WE, ws.R_WE);
 }
 
 template struct FkWorkspaceT<double>;
 template struct FkWorkspaceT<std::complex<double>>;
-template void forward_kinematics<double>(const Chain&, const double*, FkWorkspace&);
+template void forward_kinematics<double>(const Chain&, const double*, FkWorkspace&, FkKernel);
 template void forward_kinematics<std::complex<double>>(const Chain&, const std::complex<double>*,
-                                                       FkWorkspaceC&);
-template void forward_kinematics_end<double>(const Chain&, const double*, FkWorkspace&);
+                                                       FkWorkspaceC&, FkKernel);
+template void forward_kinematics_end<double>(const Chain&, const double*, FkWorkspace&, FkKernel);
 template void forward_kinematics_end<std::complex<double>>(const Chain&,
                                                            const std::complex<double>*,
-                                                           FkWorkspaceC&);
+                                                           FkWorkspaceC&, FkKernel);
 
 }  // namespace armkin

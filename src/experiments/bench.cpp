@@ -178,8 +178,13 @@ BenchResult run_bench(const BenchConfig& config) {
   const auto q_of = [&](int i) { return &q[static_cast<size_t>(i) * n]; };
 
   // --- armkin ---
+  out.fk_simd = detail::fk_simd_available(detail::FkSimd::kAvx2) ? "avx2" : "baseline";
   out.fk_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
     forward_kinematics_end(chain, q_of(i), fk);
+    g_sink = g_sink + fk.p_WE[0];
+  });
+  out.fk_mujoco_kernel_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+    forward_kinematics_end(chain, q_of(i), fk, FkKernel::kMujoco);
     g_sink = g_sink + fk.p_WE[0];
   });
   out.fk_all_frames_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {

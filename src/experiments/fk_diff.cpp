@@ -36,11 +36,11 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   std::vector<double> qs(static_cast<size_t>(config.poses) * n);
   for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * n);
 
-  FkWorkspace ws(chain);
+  FkWorkspace ws(chain), exact(chain);
   mj::ReferencePose worst_ref;
   visit_references(arm, qs, false, [&](int k, const mj::ReferencePose& ref) {
     const double* q = qs.data() + static_cast<size_t>(k) * n;
-    forward_kinematics(chain, q, ws);
+    forward_kinematics(chain, q, ws);  // the default kernel, kFast
     const double pos = norm(sub(ws.p_WE, ref.p_WE));
     const double rot = max_abs_diff(ws.R_WE.data(), ref.R_WE.data(), 9);
     if (pos > r.worst_position_m || r.worst_position_pose < 0) {
@@ -53,16 +53,24 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
       r.worst_rotation = rot;
       r.worst_rotation_pose = k;
     }
+    for (size_t j = 0; j < chain.joints.size(); ++j) {
+      r.worst_axis = std::max(r.worst_axis, max_abs_diff(ws.axis_W[j].data(), ref.axis_W[j].data(), 3));
+      r.worst_anchor_m = std::max(r.worst_anchor_m, norm(sub(ws.anchor_W[j], ref.anchor_W[j])));
+    }
+    forward_kinematics_end(chain, q, exact, FkKernel::kMujoco);
+    r.mujoco_kernel_worst_position_m = std::max(r.mujoco_kernel_worst_position_m, norm(sub(exact.p_WE, ref.p_WE)));
+    r.mujoco_kernel_worst_rotation =
+        std::max(r.mujoco_kernel_worst_rotation, max_abs_diff(exact.R_WE.data(), ref.R_WE.data(), 9));
   });
 
   // Body by body at the worst pose: the first row that diverges names the broken edge.
-  forward_kinematics(chain, r.worst_q.data(), ws);
+  forward_kinematics(chain, r.worst_q.data(), exact, FkKernel::kMujoco);
   for (size_t b = 0; b < chain.bodies.size(); ++b) {
-    r.per_body.push_back({chain.bodies[b].name, norm(sub(ws.p_WB[b], worst_ref.p_WB[b])),
-                          max_abs_diff(ws.R_WB[b].data(), worst_ref.R_WB[b].data(), 9)});
+    r.per_body.push_back({chain.bodies[b].name, norm(sub(exact.p_WB[b], worst_ref.p_WB[b])),
+                          max_abs_diff(exact.R_WB[b].data(), worst_ref.R_WB[b].data(), 9)});
   }
-  r.per_body.push_back({chain.end.name, norm(sub(ws.p_WE, worst_ref.p_WE)),
-                        max_abs_diff(ws.R_WE.data(), worst_ref.R_WE.data(), 9)});
+  r.per_body.push_back({chain.end.name, norm(sub(exact.p_WE, worst_ref.p_WE)),
+                        max_abs_diff(exact.R_WE.data(), worst_ref.R_WE.data(), 9)});
   return r;
 }
 

@@ -106,6 +106,14 @@ void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* 
     std::memcpy(out.p_WB[b].data(), d->xpos + 3 * id, sizeof(Vec3));
     std::memcpy(out.R_WB[b].data(), d->xmat + 9 * id, sizeof(Mat3));
   }
+  const int nj = static_cast<int>(chain.joints.size());
+  out.anchor_W.resize(nj);
+  out.axis_W.resize(nj);
+  for (int j = 0; j < nj; ++j) {
+    const int id = chain.joints[j].mj_id;
+    std::memcpy(out.anchor_W[j].data(), d->xanchor + 3 * id, sizeof(Vec3));
+    std::memcpy(out.axis_W[j].data(), d->xaxis + 3 * id, sizeof(Vec3));
+  }
   const bool site = chain.end.kind == EndKind::kSite;
   const int id = chain.end.mj_id;
   std::memcpy(out.p_WE.data(), (site ? d->site_xpos : d->xpos) + 3 * id, sizeof(Vec3));

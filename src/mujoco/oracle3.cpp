@@ -408,6 +408,17 @@ std::vector<mj::ReferencePose> references(const Model& model, const Chain& chain
         std::copy_n(xpos.begin() + 3 * id, 3, r.p_WB[b].begin());
         std::copy_n(xmat.begin() + 9 * id, 9, r.R_WB[b].begin());
       }
+      const std::vector<double> xanchor = doubles(p.at("xanchor")), xaxis = doubles(p.at("xaxis"));
+      if (xanchor.size() != 3u * compiled.arrays.njnt || xaxis.size() != 3u * compiled.arrays.njnt)
+        throw InputError("MuJoCo 3 oracle: pose " + std::to_string(k) + " has joint arrays of the wrong size");
+      const int nj = static_cast<int>(chain.joints.size());
+      r.anchor_W.resize(nj);
+      r.axis_W.resize(nj);
+      for (int j = 0; j < nj; ++j) {
+        const int id = chain.joints[j].mj_id;
+        std::copy_n(xanchor.begin() + 3 * id, 3, r.anchor_W[j].begin());
+        std::copy_n(xaxis.begin() + 3 * id, 3, r.axis_W[j].begin());
+      }
       r.jacp.resize(3 * n);
       r.jacr.resize(3 * n);
       for (int c = 0; c < n; ++c) {

@@ -41,11 +41,13 @@ struct BenchResult {
   bool optimized = false;      // the library was built with NDEBUG (a Release build)
   bool kdl_available = false;  // KDL was measured; the kdl_* figures are NaN otherwise
   std::string kdl_note;        // why KDL was not measured ("" when it was)
+  std::string fk_simd;         // the fast kernel's build this CPU runs: "avx2" or "baseline"
 
   // armkin, per call
-  double fk_ns = 0;             // forward_kinematics_end: the end frame only
+  double fk_ns = 0;             // forward_kinematics_end: the end frame only (fast kernel)
   double fk_all_frames_ns = 0;  // forward_kinematics: every chain frame, axis and anchor
   double fk_jacobian_ns = 0;    // forward_kinematics + jacobian (jacp and jacr)
+  double fk_mujoco_kernel_ns = 0;  // forward_kinematics_end with FkKernel::kMujoco (bit-exact)
   double ik_us = 0;             // solve_ik, default solver, position to 1 um, zero seed
   double ik_dls_us = 0;         // solve_ik, IkOptions::dls() (0.1 mm), zero seed
   double ik_solved_fraction = 0, ik_dls_solved_fraction = 0;

@@ -32,12 +32,20 @@ struct FkDiffResult {
   std::vector<std::string> joints;
   int poses = 0;
   uint64_t seed = 0;
+  // armkin's FK (the default, fast kernel) against MuJoCo:
   double worst_position_m = 0;   // max over poses of |p_WE(armkin) - site_xpos|, m
   int worst_position_pose = -1;  // index of the pose that gave it
   double worst_rotation = 0;     // max over poses of the largest |R entry| gap
   int worst_rotation_pose = -1;
-  std::vector<double> worst_q;       // the coordinates of the worst-position pose
-  std::vector<FrameGap> per_body;    // for the worst-position pose, chain order, the end frame last
+  double worst_axis = 0;         // max over poses and joints of |axis_W - data.xaxis|
+  double worst_anchor_m = 0;     // max over poses and joints of |anchor_W - data.xanchor|, m
+  std::vector<double> worst_q;   // the coordinates of the worst-position pose
+  // The same poses through FkKernel::kMujoco (mj_kinematics' own operations, in its order):
+  double mujoco_kernel_worst_position_m = 0;
+  double mujoco_kernel_worst_rotation = 0;
+  // Frame by frame at the worst-position pose, from the MuJoCo-order kernel (the only one that
+  // computes MuJoCo's body frames): chain order, the end frame last.
+  std::vector<FrameGap> per_body;
 };
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config);
