@@ -125,6 +125,15 @@ struct JointFrame {
   int coord = -1;     // chain coordinate; -1: held at qpos0, where M_k is the identity
   int joint = -1;     // index in Chain::joints
   bool slide = false;
+  // What the kernel does at this frame (from F.kind, slide and coord), so that it branches once.
+  enum class Step : int {
+    kTurn,         // a moving hinge after a translation-only F
+    kTurnAboutX,   // a moving hinge after F = Rx(alpha): one combined rotation
+    kTurnGeneral,  // a moving hinge after a general F
+    kSlide,        // a moving slide after any F
+    kHeld,         // a held joint: F alone
+  };
+  Step step = Step::kHeld;
 };
 
 struct Chain {

@@ -192,6 +192,17 @@ void build_joint_frames(Chain& chain) {
     classify(f.F, absorb);
   }
   classify(chain.tip, false);
+  for (JointFrame& f : chain.frames) {
+    using Step = JointFrame::Step;
+    using Kind = FixedTransform::Kind;
+    if (f.coord < 0) {
+      f.step = Step::kHeld;
+    } else if (f.slide) {
+      f.step = Step::kSlide;
+    } else {
+      f.step = f.F.kind == Kind::kIdentity ? Step::kTurn : f.F.kind == Kind::kAboutX ? Step::kTurnAboutX : Step::kTurnGeneral;
+    }
+  }
   chain.quarter_turns.assign((chain.frames.size() + 7) / 8 * 8, 0);
   for (size_t k = 0; k < chain.frames.size(); ++k) chain.quarter_turns[k] = chain.frames[k].quarter_turns;
 }

@@ -234,6 +234,9 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
     using U = typename C::TrigU;
     constexpr int kW = C::kTrigLanes;
     bool outside = false;
+    // Unrolled: with one or two blocks, hoisting the polynomial's constants out of a loop
+    // (broadcast, spill, reload) would cost more than the loop saves.
+#pragma GCC unroll 2
     for (int i = 0; i < n; i += kW) {
       V xv{}, sv, cv;
       U turns;
@@ -263,17 +266,30 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
   }
 }
 
+template <class C>
+ARMKIN_INLINE void turn_about_z(Frame<C>& f, typename C::Scalar s, typename C::Scalar c) {
+  const C x = f.x * c + f.y * s;
+  f.y = f.y * c - f.x * s;
+  f.x = x;
+}
+
+template <class C>
+ARMKIN_INLINE void translate(Frame<C>& f, const Vec3& p) {
+  f.p = f.p + (f.x * p[0] + f.y * p[1] + f.z * p[2]);
+}
+
 template <class C, bool kAllFrames, class T = typename C::Scalar>
 ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& p_WE,
                                Mat3T<T>& R_WE) {
+  using Step = JointFrame::Step;
   if constexpr (kAllFrames) assert(ws->axis_W.size() == chain.joints.size());
   const int n = static_cast<int>(chain.frames.size());
   const JointFrame* frames = chain.frames.data();
-  const int nhoist = std::min(n, kHoisted);
   alignas(32) T x[kHoisted], s[kHoisted], c[kHoisted];
-  motions<C>(chain, q, nhoist, x, s, c);
+  motions<C>(chain, q, std::min(n, kHoisted), x, s, c);
 
-  Frame<C> f;  // the current joint frame in W
+  // Frame 0: the world is the identity, so the running frame starts as F_0 itself.
+  Frame<C> f;
   {
     const Mat3& R = frames[0].F.R;
     const Vec3& p = frames[0].F.p;
@@ -284,25 +300,30 @@ ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* 
   }
   for (int k = 0; k < n; ++k) {
     const JointFrame& jf = frames[k];
-    const bool moves = jf.coord >= 0;  // a held joint sits at qpos0: no motion
-    T xk{}, sk{}, ck{};
-    if (moves && k < nhoist) {
+    T xk, sk, ck;
+    if (k < kHoisted) {
       xk = x[k];
       sk = s[k];
       ck = c[k];
-    } else if (moves) {
+    } else {  // chains of more than kHoisted joints: the rest one by one
       using std::cos;
       using std::sin;
-      xk = q[jf.coord] + jf.offset;
+      xk = motion_value(jf, q);
       sk = sin(xk);
       ck = cos(xk);
       add_quarter_turns(jf.quarter_turns, sk, ck);
     }
-    bool turned = false;
-    if (k > 0) {
-      if (jf.F.kind == FixedTransform::Kind::kAboutX && moves && !jf.slide) {
+    // The fixed transform F_k (F_0 is already in f), then the joint's motion. A turn about z
+    // leaves the z axis and the origin alone, so the joint's axis and anchor can be read after it.
+    const Step step = k > 0 ? jf.step : (jf.step == Step::kSlide || jf.step == Step::kHeld ? jf.step : Step::kTurn);
+    switch (step) {
+      case Step::kTurn:
+        if (k > 0) translate(f, jf.F.p);
+        turn_about_z(f, sk, ck);
+        break;
+      case Step::kTurnAboutX: {
         // Rx(alpha) Rz(x_k) as one matrix: a shorter chain of dependent products than two turns.
-        f.p = f.p + (f.x * jf.F.p[0] + f.y * jf.F.p[1] + f.z * jf.F.p[2]);
+        translate(f, jf.F.p);
         const double ca = jf.F.cos_x, sa = jf.F.sin_x;
         const T cs = sk * ca, cc = ck * ca, ss = sk * sa, sc = ck * sa;
         const C x_new = f.x * ck + f.y * cs + f.z * ss;
@@ -310,22 +331,25 @@ ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* 
         f.z = f.z * ca - f.y * sa;
         f.x = x_new;
         f.y = y_new;
-        turned = true;
-      } else {
-        apply_fixed(f, jf.F);
+        break;
       }
+      case Step::kTurnGeneral:
+        apply_fixed(f, jf.F);
+        turn_about_z(f, sk, ck);
+        break;
+      case Step::kSlide:
+      case Step::kHeld:
+        if (k > 0) apply_fixed(f, jf.F);
+        if constexpr (kAllFrames) {
+          ws->axis_W[jf.joint] = to_vec3(f.z);
+          ws->anchor_W[jf.joint] = to_vec3(f.p);
+        }
+        if (step == Step::kSlide) f.p = f.p + f.z * xk;
+        continue;
     }
     if constexpr (kAllFrames) {
-      ws->axis_W[jf.joint] = to_vec3(f.z);    // the frame's z axis is the joint axis (the turn
-      ws->anchor_W[jf.joint] = to_vec3(f.p);  // about z leaves it), and its origin the anchor
-    }
-    if (!moves || turned) continue;
-    if (jf.slide) {
-      f.p = f.p + f.z * xk;
-    } else {
-      const C x_new = f.x * ck + f.y * sk;
-      f.y = f.y * ck - f.x * sk;
-      f.x = x_new;
+      ws->axis_W[jf.joint] = to_vec3(f.z);    // the frame's z axis is the joint axis
+      ws->anchor_W[jf.joint] = to_vec3(f.p);  // and its origin the anchor
     }
   }
   apply_fixed(f, chain.tip);  // the end frame in the last joint frame
