@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -255,6 +257,98 @@ TEST(ForwardKinematics, KernelsAgreeFarOutsideTheLimits) {
     q[0] = std::numeric_limits<double>::quiet_NaN();
     forward_kinematics(chain, q.data(), a);
     EXPECT_TRUE(std::isnan(a.p_WE[0]) || std::isnan(a.R_WE[0]) || std::isnan(a.R_WE[4]));
+  }
+}
+
+// The chain's FK in long double from the raw offsets (body_pos, body_quat, axes, anchors, the
+// site), by Rodrigues' formula: an independent reference a few bits finer than double.
+struct LongPose {
+  std::array<long double, 9> R;
+  std::array<long double, 3> p;
+};
+LongPose long_double_fk(const Chain& chain, const double* q) {
+  using L = long double;
+  using M = std::array<L, 9>;
+  using V = std::array<L, 3>;
+  const auto mul = [](const M& a, const M& b) {
+    M r{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) r[3 * i + j] += a[3 * i + k] * b[3 * k + j];
+    return r;
+  };
+  const auto rot = [](const M& a, const V& v) {
+    return V{a[0] * v[0] + a[1] * v[1] + a[2] * v[2], a[3] * v[0] + a[4] * v[1] + a[5] * v[2],
+             a[6] * v[0] + a[7] * v[1] + a[8] * v[2]};
+  };
+  const auto quat = [](const Quat& qd) {
+    L w = qd[0], x = qd[1], y = qd[2], z = qd[3];
+    const L n = std::sqrt(w * w + x * x + y * y + z * z);
+    w /= n, x /= n, y /= n, z /= n;
+    return M{w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
+             2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
+             2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z};
+  };
+  LongPose X{{1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}};
+  const auto move = [&](const V& d) {
+    const V t = rot(X.R, d);
+    for (int i = 0; i < 3; ++i) X.p[i] += t[i];
+  };
+  for (const ChainBody& b : chain.bodies) {
+    move({b.pos[0], b.pos[1], b.pos[2]});
+    X.R = mul(X.R, quat(b.quat));
+    for (int j = b.joint_begin; j < b.joint_end; ++j) {
+      const ChainJoint& jnt = chain.joints[j];
+      const L angle = jnt.coord >= 0 ? L(q[jnt.coord]) - L(jnt.qpos0) : L(0);
+      V a{jnt.axis[0], jnt.axis[1], jnt.axis[2]};
+      const L n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+      for (L& v : a) v /= n;
+      if (jnt.type == JointType::kSlide) {
+        move({a[0] * angle, a[1] * angle, a[2] * angle});
+        continue;
+      }
+      const L c = std::cos(angle), s = std::sin(angle), t = 1 - c;
+      const M Ra{c + a[0] * a[0] * t,        a[0] * a[1] * t - a[2] * s, a[0] * a[2] * t + a[1] * s,
+                 a[1] * a[0] * t + a[2] * s, c + a[1] * a[1] * t,        a[1] * a[2] * t - a[0] * s,
+                 a[2] * a[0] * t - a[1] * s, a[2] * a[1] * t + a[0] * s, c + a[2] * a[2] * t};
+      const V anchor{jnt.pos[0], jnt.pos[1], jnt.pos[2]};
+      const V turned = rot(Ra, anchor);
+      move({anchor[0] - turned[0], anchor[1] - turned[1], anchor[2] - turned[2]});  // about the anchor
+      X.R = mul(X.R, Ra);
+    }
+  }
+  move({chain.end.pos[0], chain.end.pos[1], chain.end.pos[2]});
+  X.R = mul(X.R, quat(chain.end.quat));
+  return X;
+}
+
+TEST(ForwardKinematics, BothKernelsAreWithinRoundingOfLongDouble) {
+  // Neither kernel is the truth: against a long-double FK of the same offsets, the fast kernel's
+  // error is of the size of the MuJoCo-order kernel's (that is, of MuJoCo's own).
+  for (const Chain& chain : test_chains()) {
+    FkWorkspace ws(chain);
+    Rng rng(8);
+    std::vector<double> q(chain.dof());
+    double worst[2][2] = {{0, 0}, {0, 0}};
+    for (int k = 0; k < 2000; ++k) {
+      sample_q(chain, rng, q.data());
+      const LongPose ref = long_double_fk(chain, q.data());
+      for (int kernel = 0; kernel < 2; ++kernel) {
+        forward_kinematics_end(chain, q.data(), ws, kernel ? FkKernel::kMujoco : FkKernel::kFast);
+        long double d2 = 0;
+        for (int i = 0; i < 3; ++i) d2 += (ws.p_WE[i] - ref.p[i]) * (ws.p_WE[i] - ref.p[i]);
+        worst[kernel][0] = std::max(worst[kernel][0], static_cast<double>(std::sqrt(d2)));
+        for (int i = 0; i < 9; ++i)
+          worst[kernel][1] = std::max(worst[kernel][1], static_cast<double>(std::fabs(ws.R_WE[i] - ref.R[i])));
+      }
+    }
+    std::printf("%-14s %d joints: fast %.2e m %.2e, mujoco-order %.2e m %.2e\n", chain.end.name.c_str(),
+                chain.dof(), worst[0][0], worst[0][1], worst[1][0], worst[1][1]);
+    const bool arm = chain.end.name != "tip";  // the SO-101 and arm6; trap chains are larger
+    EXPECT_LE(worst[0][0], arm ? 1e-15 : 1e-14);
+    EXPECT_LE(worst[0][1], arm ? 2e-15 : 1e-14);
+    EXPECT_LE(worst[0][0], 3 * worst[1][0] + 2e-16);  // no worse than a few times MuJoCo's order
+    EXPECT_LE(worst[0][1], 3 * worst[1][1] + 4e-16);
   }
 }
 

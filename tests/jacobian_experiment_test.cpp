@@ -39,6 +39,10 @@ TEST(JacobianDiff, So101AnalyticAndComplexStepMatchMjJacSite) {
   EXPECT_LE(r.worst_position_jacobian, kMatchesMujoco);
   EXPECT_LE(r.worst_rotation_jacobian, kMatchesMujoco);
   EXPECT_LE(r.worst_complex_step, kMatchesMujoco);
+  // From the MuJoCo-order kernel's frames: the position rows to rounding, the rotation rows (the
+  // joint axes themselves) bit for bit.
+  EXPECT_LE(r.mujoco_kernel_worst_position_jacobian, 1e-15);
+  EXPECT_EQ(r.mujoco_kernel_worst_rotation_jacobian, 0.0);
   for (int pose : {r.worst_position_pose, r.worst_rotation_pose, r.worst_complex_step_pose}) {
     EXPECT_GE(pose, 0);
     EXPECT_LT(pose, 2000);

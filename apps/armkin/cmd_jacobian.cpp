@@ -80,6 +80,9 @@ nlohmann::json to_json(const experiments::JacobianDiffResult& r) {
           {"worst_complex_step", r.worst_complex_step},
           {"worst_complex_step_pose", r.worst_complex_step_pose},
           {"complex_step_h", r.complex_step_h},
+          {"mujoco_kernel",
+           {{"worst_position_jacobian", r.mujoco_kernel_worst_position_jacobian},
+            {"worst_rotation_jacobian", r.mujoco_kernel_worst_rotation_jacobian}}},
           {"mujoco_version", r.mujoco_version}};
   if (!r.oracle.empty()) j["oracle"] = r.oracle;
   return j;
@@ -96,6 +99,8 @@ void print_table(const experiments::JacobianDiffResult& r) {
              r.worst_rotation_pose);
   fmt::print("  complex step (h {}), position rows  worst {} m/rad (pose {})\n", sci(r.complex_step_h, 0),
              sci(r.worst_complex_step), r.worst_complex_step_pose);
+  fmt::print("  from the MuJoCo-order FK kernel's frames: position rows {}, rotation rows {}\n",
+             sci(r.mujoco_kernel_worst_position_jacobian), sci(r.mujoco_kernel_worst_rotation_jacobian));
 }
 
 nlohmann::json to_json(const experiments::EpsSweepResult& r) {

@@ -69,6 +69,12 @@ JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
                r.worst_rotation_pose);
     keep_worst(max_abs_diff(jacp_cs.data(), ref.jacp.data(), 3 * n), k, r.worst_complex_step,
                r.worst_complex_step_pose);
+    forward_kinematics(chain, q, ws, FkKernel::kMujoco);
+    jacobian(chain, ws, jacp.data(), jacr.data());
+    r.mujoco_kernel_worst_position_jacobian =
+        std::max(r.mujoco_kernel_worst_position_jacobian, max_abs_diff(jacp.data(), ref.jacp.data(), 3 * n));
+    r.mujoco_kernel_worst_rotation_jacobian =
+        std::max(r.mujoco_kernel_worst_rotation_jacobian, max_abs_diff(jacr.data(), ref.jacr.data(), 3 * n));
   });
   return r;
 }

@@ -38,6 +38,9 @@ struct JacobianDiffResult {
   int worst_rotation_pose = -1;
   double worst_complex_step = 0;  // complex-step jacp, m/rad
   int worst_complex_step_pose = -1;
+  // The analytic Jacobian from the MuJoCo-order FK kernel's frames instead of the fast kernel's.
+  double mujoco_kernel_worst_position_jacobian = 0;
+  double mujoco_kernel_worst_rotation_jacobian = 0;
 };
 
 JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config);
