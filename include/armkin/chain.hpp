@@ -96,14 +96,17 @@ struct Offset {
 // that the kernel multiplies by it with as few operations as it needs.
 struct FixedTransform {
   enum class Kind : int {
-    kGeneral,   // a full rotation matrix
-    kAboutX,    // R = Rx(alpha), stored as cos_x and sin_x
-    kIdentity,  // R is exactly the identity: only the translation
+    kGeneral,      // a full rotation matrix
+    kAboutX,       // R = Rx(alpha), stored as cos_x and sin_x (exactly 0 and +-1 for quarter turns)
+    kPermutation,  // a signed permutation (every turn a multiple of 90 degrees), not about x
+    kIdentity,     // R is exactly the identity: only the translation
   };
   Mat3 R{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major
   Vec3 p{};                           // m
   Kind kind = Kind::kGeneral;
-  double cos_x = 1, sin_x = 0;  // kAboutX
+  double cos_x = 1, sin_x = 0;           // kAboutX
+  std::array<int, 3> column{0, 1, 2};    // kPermutation: column j of the product R_WP R is
+  std::array<double, 3> sign{1, 1, 1};   // sign[j] times column column[j] of R_WP
 };
 
 // The chain in joint-frame form: the input of the fast FK kernel, derived from the offsets above
@@ -129,6 +132,7 @@ struct JointFrame {
   enum class Step : int {
     kTurn,         // a moving hinge after a translation-only F
     kTurnAboutX,   // a moving hinge after F = Rx(alpha): one combined rotation
+    kTurnQuarterX,  // a moving hinge after F = Rx(+-90 or 180 degrees): a swap, then the turn
     kTurnGeneral,  // a moving hinge after a general F
     kSlide,        // a moving slide after any F
     kHeld,         // a held joint: F alone
@@ -144,6 +148,8 @@ struct Chain {
   std::vector<JointFrame> frames;  // (joints) the joint-frame form, in joint order
   std::vector<uint64_t> quarter_turns;  // (joints rounded up to 8) frames[k].quarter_turns, then
                                         // zeros: read by the kernel as whole vectors
+  std::vector<double> offsets;          // (joints rounded up to 8) frames[k].offset, then zeros
+  bool coords_in_order = false;         // frames[k].coord == k for every k: q is read as vectors
   FixedTransform tip;              // F_tip: the end frame in the last joint's frame
 
   int dof() const { return static_cast<int>(coord_joint.size()); }

@@ -117,7 +117,15 @@ void classify(FixedTransform& F, bool about_x) {
     }
   }
   for (int i = 0; i < 3; ++i) permutation = permutation && in_row[i] == 1 && in_column[i] == 1;
-  if (permutation) F.R = snapped;
+  if (permutation) {
+    F.R = snapped;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        if (F.R[3 * i + j] != 0) {
+          F.column[j] = i;
+          F.sign[j] = F.R[3 * i + j];
+        }
+  }
   const Mat3 identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
   if (F.R == identity) {
     F.kind = FixedTransform::Kind::kIdentity;
@@ -126,7 +134,7 @@ void classify(FixedTransform& F, bool about_x) {
     F.cos_x = F.R[4];
     F.sin_x = F.R[7];
   } else {
-    F.kind = FixedTransform::Kind::kGeneral;
+    F.kind = permutation ? FixedTransform::Kind::kPermutation : FixedTransform::Kind::kGeneral;
   }
 }
 
@@ -200,11 +208,22 @@ void build_joint_frames(Chain& chain) {
     } else if (f.slide) {
       f.step = Step::kSlide;
     } else {
-      f.step = f.F.kind == Kind::kIdentity ? Step::kTurn : f.F.kind == Kind::kAboutX ? Step::kTurnAboutX : Step::kTurnGeneral;
+      const bool quarter = f.F.kind == Kind::kAboutX && f.F.sin_x * f.F.sin_x + f.F.cos_x * f.F.cos_x == 1 &&
+                           (f.F.sin_x == 0 || f.F.cos_x == 0);
+      f.step = f.F.kind == Kind::kIdentity ? Step::kTurn
+               : quarter                   ? Step::kTurnQuarterX
+               : f.F.kind == Kind::kAboutX ? Step::kTurnAboutX
+                                           : Step::kTurnGeneral;
     }
   }
   chain.quarter_turns.assign((chain.frames.size() + 7) / 8 * 8, 0);
-  for (size_t k = 0; k < chain.frames.size(); ++k) chain.quarter_turns[k] = chain.frames[k].quarter_turns;
+  chain.offsets.assign(chain.quarter_turns.size(), 0.0);
+  chain.coords_in_order = true;
+  for (size_t k = 0; k < chain.frames.size(); ++k) {
+    chain.quarter_turns[k] = chain.frames[k].quarter_turns;
+    chain.offsets[k] = chain.frames[k].offset;
+    chain.coords_in_order = chain.coords_in_order && chain.frames[k].coord == static_cast<int>(k);
+  }
 }
 
 std::vector<std::string> Chain::coord_names() const {

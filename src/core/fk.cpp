@@ -146,6 +146,7 @@ struct Col {
   ARMKIN_INLINE T operator[](int i) const { return v[i]; }
   friend ARMKIN_INLINE Col operator+(const Col& a, const Col& b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2]}}; }
   friend ARMKIN_INLINE Col operator-(const Col& a, const Col& b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]}}; }
+  friend ARMKIN_INLINE Col operator-(const Col& a) { return {{-a.v[0], -a.v[1], -a.v[2]}}; }
   template <class S>
   friend ARMKIN_INLINE Col operator*(const Col& a, const S& s) { return {{a.v[0] * s, a.v[1] * s, a.v[2] * s}}; }
 };
@@ -165,6 +166,7 @@ struct Col4 {
   ARMKIN_INLINE double operator[](int i) const { return v[i]; }
   friend ARMKIN_INLINE Col4 operator+(const Col4& a, const Col4& b) { return {a.v + b.v}; }
   friend ARMKIN_INLINE Col4 operator-(const Col4& a, const Col4& b) { return {a.v - b.v}; }
+  friend ARMKIN_INLINE Col4 operator-(const Col4& a) { return {-a.v}; }
   friend ARMKIN_INLINE Col4 operator*(const Col4& a, double s) { return {a.v * s}; }
 };
 
@@ -187,6 +189,7 @@ ARMKIN_INLINE void apply_fixed(Frame<C>& f, const FixedTransform& F) {
       f.y = y;
       break;
     }
+    case FixedTransform::Kind::kPermutation:  // the snapped entries: exact products
     case FixedTransform::Kind::kGeneral: {
       const C x = f.x * F.R[0] + f.y * F.R[3] + f.z * F.R[6];
       const C y = f.x * F.R[1] + f.y * F.R[4] + f.z * F.R[7];
@@ -241,8 +244,15 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
       V xv{}, sv, cv;
       U turns;
       std::memcpy(&turns, chain.quarter_turns.data() + i, sizeof(U));
-      for (int l = 0; l < kW; ++l)
-        if (i + l < n) xv[l] = motion_value(frames[i + l], q);
+      if (chain.coords_in_order && i + kW <= n) {  // x = q + offset, a whole vector at once
+        V offsets;
+        std::memcpy(&xv, q + i, sizeof(V));
+        std::memcpy(&offsets, chain.offsets.data() + i, sizeof(V));
+        xv = xv + offsets;
+      } else {
+        for (int l = 0; l < kW; ++l)
+          if (i + l < n) xv[l] = motion_value(frames[i + l], q);
+      }
       sin_cos_lanes<V, U>(xv, sv, cv, turns);
       std::memcpy(x + i, &xv, sizeof(V));
       std::memcpy(s + i, &sv, sizeof(V));
@@ -333,6 +343,20 @@ ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* 
         f.y = y_new;
         break;
       }
+      case Step::kTurnQuarterX: {
+        // Rx(90), Rx(180) or Rx(-90): columns y and z trade places and signs, exactly.
+        translate(f, jf.F.p);
+        const C y = f.y, z = f.z;
+        if (jf.F.cos_x == 0) {
+          f.y = jf.F.sin_x > 0 ? z : -z;
+          f.z = jf.F.sin_x > 0 ? -y : y;
+        } else {
+          f.y = -y;
+          f.z = -z;
+        }
+        turn_about_z(f, sk, ck);
+        break;
+      }
       case Step::kTurnGeneral:
         apply_fixed(f, jf.F);
         turn_about_z(f, sk, ck);
@@ -352,7 +376,19 @@ ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* 
       ws->anchor_W[jf.joint] = to_vec3(f.p);  // and its origin the anchor
     }
   }
-  apply_fixed(f, chain.tip);  // the end frame in the last joint frame
+  // The end frame in the last joint frame. A signed permutation (the usual tool frame) only
+  // chooses which column goes where, at the stores.
+  if (chain.tip.kind == FixedTransform::Kind::kPermutation) {
+    translate(f, chain.tip.p);
+    p_WE = to_vec3(f.p);
+    const C cols[3] = {f.x, f.y, f.z};
+    for (int j = 0; j < 3; ++j) {
+      const C col = chain.tip.sign[j] > 0 ? cols[chain.tip.column[j]] : -cols[chain.tip.column[j]];
+      for (int i = 0; i < 3; ++i) R_WE[3 * i + j] = col[i];
+    }
+    return;
+  }
+  apply_fixed(f, chain.tip);
   p_WE = to_vec3(f.p);
   R_WE = {f.x[0], f.y[0], f.z[0], f.x[1], f.y[1], f.z[1], f.x[2], f.y[2], f.z[2]};
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <functional>
 #include <limits>
 
 #include "armkin/batch.hpp"
@@ -40,6 +41,7 @@ BenchConfig BenchConfig::quick() {
   c.ik_repetitions = 1;
   c.batch_poses = 2048;
   c.batch_repetitions = 3;
+  c.warmup_seconds = 0.002;
   return c;
 }
 
@@ -63,20 +65,49 @@ double thread_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// The median over `reps` passes of the mean thread CPU time per call, in ns, of f(i) for i in
-// [0, count); one untimed pass first warms the caches and the branch predictors.
-template <class F>
-double ns_per_call(int count, int reps, F&& f) {
-  for (int i = 0; i < count; ++i) f(i);
-  std::vector<double> per_call(reps);
-  for (int r = 0; r < reps; ++r) {
-    const double t0 = thread_cpu_seconds();
-    for (int i = 0; i < count; ++i) f(i);
-    const double t1 = thread_cpu_seconds();
-    per_call[r] = 1e9 * (t1 - t0) / count;
+// The per-call figures, measured together: each case is a pass of `count` calls (the loop inside
+// the lambda, so that no indirect call is timed). All cases are first run in turn for at least
+// warmup_seconds of CPU time (the core reaches its clock and the caches and branch predictors
+// their state), then timed in rounds, one pass of every case a round, so that a drift of the
+// machine's speed during the run falls on all of them alike. Each figure is the median over
+// rounds of the mean thread CPU time per call, in ns.
+class PerCallTimer {
+ public:
+  PerCallTimer(int count, int rounds, double warmup_seconds)
+      : count_(count), rounds_(rounds), warmup_(warmup_seconds) {}
+  template <class F>
+  void add(double* out, F f) {
+    const int count = count_;
+    cases_.push_back({out, [f, count]() mutable {
+                        for (int i = 0; i < count; ++i) f(i);
+                      }});
   }
-  return median(per_call);
-}
+  void run() {
+    const double start = thread_cpu_seconds();
+    do {
+      for (Case& c : cases_) c.pass();
+    } while (thread_cpu_seconds() - start < warmup_);
+    std::vector<std::vector<double>> samples(cases_.size(), std::vector<double>(rounds_));
+    for (int r = 0; r < rounds_; ++r) {
+      for (size_t k = 0; k < cases_.size(); ++k) {
+        const double t0 = thread_cpu_seconds();
+        cases_[k].pass();
+        const double t1 = thread_cpu_seconds();
+        samples[k][r] = 1e9 * (t1 - t0) / count_;
+      }
+    }
+    for (size_t k = 0; k < cases_.size(); ++k) *cases_[k].out = median(samples[k]);
+  }
+
+ private:
+  struct Case {
+    double* out;
+    std::function<void()> pass;
+  };
+  int count_, rounds_;
+  double warmup_;
+  std::vector<Case> cases_;
+};
 
 // The median over `reps` runs of the wall-clock time of f(), in s (for multi-threaded runs).
 template <class F>
@@ -177,26 +208,58 @@ BenchResult run_bench(const BenchConfig& config) {
   const double* seed_q = within_limits(chain, zero.data()) ? zero.data() : nullptr;
   const auto q_of = [&](int i) { return &q[static_cast<size_t>(i) * n]; };
 
-  // --- armkin ---
+  // --- the per-call figures: armkin, MuJoCo and KDL in the same rounds ---
   out.fk_simd = detail::fk_simd_available(detail::FkSimd::kAvx2) ? "avx2" : "baseline";
-  out.fk_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+  out.kdl_fk_ns = out.kdl_jacobian_ns = out.kdl_lma_us = out.kdl_lma_solved_fraction = kNaN;
+  PerCallTimer timer(config.poses, config.repetitions, config.warmup_seconds);
+  timer.add(&out.fk_ns, [&](int i) {
     forward_kinematics_end(chain, q_of(i), fk);
     g_sink = g_sink + fk.p_WE[0];
   });
-  out.fk_mujoco_kernel_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+  timer.add(&out.fk_mujoco_kernel_ns, [&](int i) {
     forward_kinematics_end(chain, q_of(i), fk, FkKernel::kMujoco);
     g_sink = g_sink + fk.p_WE[0];
   });
-  out.fk_all_frames_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+  timer.add(&out.fk_all_frames_ns, [&](int i) {
     forward_kinematics(chain, q_of(i), fk);
     g_sink = g_sink + fk.p_WE[0];
   });
   std::vector<double> jacp(3 * n), jacr(3 * n);
-  out.fk_jacobian_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
+  timer.add(&out.fk_jacobian_ns, [&](int i) {
     forward_kinematics(chain, q_of(i), fk);
     jacobian(chain, fk, jacp.data(), jacr.data());
     g_sink = g_sink + jacp[0];
   });
+  mj::DataPtr data = mj::make_data(m);
+  const auto qpos_of = [&](int i) { return &qpos[static_cast<size_t>(i) * nq]; };
+  timer.add(&out.mj_kinematics_ns, [&](int i) { mj::kinematics(m, data.get(), qpos_of(i)); });
+  const int nv = arm.arrays.nv;
+  std::vector<double> mjp(3 * nv), mjr(3 * nv);
+  timer.add(&out.mj_jacobian_ns, [&](int i) {
+    mj::end_jacobian(m, data.get(), qpos_of(i), chain.end, mjp.data(), mjr.data());
+    g_sink = g_sink + mjp[0];
+  });
+#ifdef ARMKIN_BENCH_KDL
+  out.kdl_available = true;
+  const kdl::KdlChain k = kdl::to_kdl(chain);
+  // Joint values in KDL's order and convention, converted before the timing.
+  std::vector<KDL::JntArray> kq(config.poses, KDL::JntArray(n));
+  for (int i = 0; i < config.poses; ++i) kdl::to_kdl_q(k, q_of(i), kq[i]);
+  KDL::ChainFkSolverPos_recursive kfk(k.chain);
+  KDL::Frame frame;
+  timer.add(&out.kdl_fk_ns, [&](int i) {
+    kfk.JntToCart(kq[i], frame);
+    g_sink = g_sink + frame.p.x();
+  });
+  KDL::ChainJntToJacSolver kjac(k.chain);
+  KDL::Jacobian jac(n);
+  timer.add(&out.kdl_jacobian_ns, [&](int i) {
+    kjac.JntToJac(kq[i], jac);
+    g_sink = g_sink + jac(0, 0);
+  });
+#endif
+  timer.run();
+
   {
     IkWorkspace ws(chain);
     IkResult res;
@@ -228,47 +291,14 @@ BenchResult run_bench(const BenchConfig& config) {
     }
   }
 
-  // --- MuJoCo ---
-  {
-    mj::DataPtr data = mj::make_data(m);
-    const auto qpos_of = [&](int i) { return &qpos[static_cast<size_t>(i) * nq]; };
-    out.mj_kinematics_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
-      mj::kinematics(m, data.get(), qpos_of(i));
-    });
-    const int nv = arm.arrays.nv;
-    std::vector<double> mjp(3 * nv), mjr(3 * nv);
-    out.mj_jacobian_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
-      mj::end_jacobian(m, data.get(), qpos_of(i), chain.end, mjp.data(), mjr.data());
-      g_sink = g_sink + mjp[0];
-    });
-  }
-
-  // --- KDL ---
-  out.kdl_fk_ns = out.kdl_jacobian_ns = out.kdl_lma_us = out.kdl_lma_solved_fraction = kNaN;
+  // --- KDL's IK ---
 #if defined(ARMKIN_HAVE_KDL) && !defined(ARMKIN_BENCH_KDL)
   out.kdl_note = "left out of an AddressSanitizer build (Eigen's allocator differs from the KDL library's)";
 #elif !defined(ARMKIN_HAVE_KDL)
   out.kdl_note = "armkin was built without Orocos KDL";
 #endif
 #ifdef ARMKIN_BENCH_KDL
-  out.kdl_available = true;
   {
-    const kdl::KdlChain k = kdl::to_kdl(chain);
-    // Joint values in KDL's order and convention, converted before the timing.
-    std::vector<KDL::JntArray> kq(config.poses, KDL::JntArray(n));
-    for (int i = 0; i < config.poses; ++i) kdl::to_kdl_q(k, q_of(i), kq[i]);
-    KDL::ChainFkSolverPos_recursive kfk(k.chain);
-    KDL::Frame frame;
-    out.kdl_fk_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
-      kfk.JntToCart(kq[i], frame);
-      g_sink = g_sink + frame.p.x();
-    });
-    KDL::ChainJntToJacSolver kjac(k.chain);
-    KDL::Jacobian jac(n);
-    out.kdl_jacobian_ns = ns_per_call(config.poses, config.repetitions, [&](int i) {
-      kjac.JntToJac(kq[i], jac);
-      g_sink = g_sink + jac(0, 0);
-    });
     // LMA with position-only weights, KDL's default eps 1e-5 and 500 iterations, from the zero
     // seed; success is judged by armkin's FK of the answer (1e-5 m) and the joint limits.
     Eigen::Matrix<double, 6, 1> L;

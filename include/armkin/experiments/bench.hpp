@@ -4,8 +4,8 @@
 //
 // Its timing harness is deliberately simple, so that the command line needs no Google Benchmark
 // (bench/armkin-bench has the Google Benchmark version): the calling thread's CPU time
-// (CLOCK_THREAD_CPUTIME_ID) around a block of calls, one untimed warm-up pass first, and the
-// median over repetitions of the mean time per call. IK is timed target by target with
+// (CLOCK_THREAD_CPUTIME_ID) around a block of calls, after a warm-up of every case, the cases
+// interleaved round by round, and the median over rounds of the mean time per call. IK is timed target by target with
 // steady_clock (the median of a few repetitions of each), and its figure is the median over
 // targets. Batch throughput is wall-clock time (the median over runs), so it suffers when other
 // processes share the cores.
@@ -24,7 +24,9 @@ struct BenchConfig {
   ChainSpec chain;
   uint64_t seed = 1;     // draws the poses and the IK targets
   int poses = 1024;      // random poses cycled through by every per-call timing
-  int repetitions = 31;  // timed passes over the poses; the median is reported
+  int repetitions = 31;  // timed rounds (a pass over the poses for every per-call figure); the
+                         // median is reported
+  double warmup_seconds = 0.2;  // CPU time spent running every case before the timed rounds
   int targets = 200;     // IK targets (end-frame positions of other random poses)
   int ik_repetitions = 3;         // timed solves of each target
   int batch_poses = 65536;        // poses per batch FK run
