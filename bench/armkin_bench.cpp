@@ -92,6 +92,26 @@ void BM_ArmkinFkEndFrameMujocoKernel(benchmark::State& state) {
 }
 BENCHMARK(BM_ArmkinFkEndFrameMujocoKernel);
 
+// Every chain frame with each build of the fast kernel: the baseline (SSE2) one, which CPUs
+// without AVX2 run, and the AVX2 one (skipped where the CPU lacks it).
+void BM_ArmkinFkAllFramesSimd(benchmark::State& state) {
+  const auto simd = static_cast<detail::FkSimd>(state.range(0));
+  if (!detail::fk_simd_available(simd)) {
+    state.SkipWithError("this CPU has no AVX2");
+    return;
+  }
+  Inputs& in = inputs();
+  FkWorkspace ws(in.arm.chain);
+  int i = 0;
+  for (auto _ : state) {
+    detail::forward_kinematics_simd(in.arm.chain, &in.q[i * in.n], ws, simd);
+    benchmark::DoNotOptimize(ws.p_WE);
+    i = (i + 1) & (kPoses - 1);
+  }
+  state.SetLabel(simd == detail::FkSimd::kAvx2 ? "avx2" : "baseline");
+}
+BENCHMARK(BM_ArmkinFkAllFramesSimd)->Arg(static_cast<int>(detail::FkSimd::kBaseline))->Arg(static_cast<int>(detail::FkSimd::kAvx2));
+
 void BM_ArmkinFkAllFrames(benchmark::State& state) {
   Inputs& in = inputs();
   FkWorkspace ws(in.arm.chain);

@@ -20,9 +20,10 @@ TEST(Bench, QuickRunMeasuresEverything) {
   EXPECT_EQ(r.dof, 5);
   EXPECT_EQ(r.end_frame, "gripperframe");
   EXPECT_EQ(r.poses, c.poses);
-  for (double x : {r.fk_ns, r.fk_all_frames_ns, r.fk_jacobian_ns, r.ik_us, r.ik_dls_us, r.mj_kinematics_ns,
-                   r.mj_jacobian_ns, r.batch_fk_poses_per_s_1, r.batch_fk_poses_per_s_2})
+  for (double x : {r.fk_ns, r.fk_all_frames_ns, r.fk_jacobian_ns, r.fk_mujoco_kernel_ns, r.ik_us, r.ik_dls_us,
+                   r.mj_kinematics_ns, r.mj_jacobian_ns, r.batch_fk_poses_per_s_1, r.batch_fk_poses_per_s_2})
     EXPECT_GT(x, 0);
+  EXPECT_TRUE(r.fk_simd == "avx2" || r.fk_simd == "baseline") << r.fk_simd;
   // The IK targets are reachable end-frame positions: the default solver gets them all.
   EXPECT_EQ(r.ik_solved_fraction, 1.0);
   if (r.kdl_available) {

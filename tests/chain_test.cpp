@@ -149,6 +149,22 @@ TEST(JointFrames, So101FixedRotationsAreAboutX) {
     }
   }
   EXPECT_EQ(c.quarter_turns.size(), 8u);
+  // The steps the kernel takes: the pan-to-lift and flex-to-roll turns are quarter turns about x,
+  // the three pitch axes are parallel (no rotation at all), and the tool frame is a signed
+  // permutation of the roll joint's frame.
+  using Step = JointFrame::Step;
+  EXPECT_EQ(c.frames[1].step, Step::kTurnQuarterX);
+  EXPECT_EQ(c.frames[2].step, Step::kTurn);
+  EXPECT_EQ(c.frames[3].step, Step::kTurn);
+  EXPECT_EQ(c.frames[4].step, Step::kTurnQuarterX);
+  EXPECT_EQ(c.tip.kind, FixedTransform::Kind::kGeneral);  // the gripper is tilted by about 2 degrees
+  EXPECT_TRUE(c.coords_in_order);
+  // A subset in another order, with the other joints held, reads q lane by lane.
+  const Chain sub = extract_chain(mj::kinematic_arrays(mj::load_model(test::embedded_so101()).get()),
+                                  {"gripperframe", "", {"elbow_flex", "shoulder_pan"}});
+  EXPECT_FALSE(sub.coords_in_order);
+  EXPECT_EQ(sub.frames[1].step, Step::kHeld);
+  EXPECT_EQ(sub.frames[2].coord, 0);
 }
 
 TEST(JointFrames, ReproduceTheOffsetsAtEveryPose) {

@@ -13,8 +13,8 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
   const RunResult r = run_armkin("bench --quick --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = r.json();
-  for (const char* key : {"fk_ns", "fk_all_frames_ns", "fk_jacobian_ns", "ik_us", "ik_dls_us", "mj_kinematics_ns",
-                          "mj_jacobian_ns"}) {
+  for (const char* key : {"fk_ns", "fk_all_frames_ns", "fk_jacobian_ns", "fk_mujoco_kernel_ns", "ik_us", "ik_dls_us",
+                          "mj_kinematics_ns", "mj_jacobian_ns"}) {
     ASSERT_TRUE(j.contains(key)) << key;
     EXPECT_GT(j[key].get<double>(), 0) << key;
   }

@@ -176,7 +176,40 @@ TEST(ForwardKinematics, ComplexScalarAgreesWithDouble) {
   }
 }
 
-// Every chain the tests use: the SO-101 (whole, a subset, a body end frame), arm6 and trap chains.
+// Right angles everywhere: quarter-turn body rotations, axes along x, y and z, a slide, a held
+// joint, and a tool site turned by 90 degrees. The fast kernel's exact shortcuts (quarter turns
+// about x, identity offsets, a signed-permutation tool frame) all occur, and must match MuJoCo.
+constexpr const char* kRightAngles = R"(
+<mujoco>
+  <compiler angle="degree"/>
+  <worldbody>
+    <body name="base" pos="0 0 0.1" euler="0 0 90">
+      <joint name="j0" axis="0 0 1"/>
+      <geom size="0.02"/>
+      <body name="b1" pos="0 0.05 0.1" euler="90 0 0">
+        <joint name="j1" axis="0 0 1" pos="0 0 0.02"/>
+        <geom size="0.02"/>
+        <body name="b2" pos="0.2 0 0">
+          <joint name="j2" axis="0 0 1"/>
+          <geom size="0.02"/>
+          <body name="b3" pos="0.15 0 0" euler="0 90 0">
+            <joint name="j3" axis="1 0 0"/>
+            <joint name="s4" type="slide" axis="0 1 0" limited="true" range="-0.05 0.05"/>
+            <geom size="0.02"/>
+            <body name="b5" pos="0 0 0.05" euler="-90 0 0">
+              <joint name="j5" axis="0 -1 0" ref="30"/>
+              <geom size="0.02"/>
+              <site name="tool" pos="0.01 0 0.08" euler="0 90 0"/>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>)";
+
+// Every chain the tests use: the SO-101 (whole, a subset, a body end frame), arm6, trap chains and
+// the right-angle arm.
 std::vector<Chain> test_chains() {
   std::vector<Chain> chains;
   auto so101 = mj::load_model(test::embedded_so101());
@@ -190,6 +223,8 @@ std::vector<Chain> test_chains() {
     auto m = test::load_xml(test::trap_model_xml(seed));
     chains.push_back(extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}}));
   }
+  auto right = test::load_xml(kRightAngles);
+  chains.push_back(extract_chain(mj::kinematic_arrays(right.get()), {"tool", "", {}}));
   return chains;
 }
 
@@ -344,11 +379,36 @@ TEST(ForwardKinematics, BothKernelsAreWithinRoundingOfLongDouble) {
     }
     std::printf("%-14s %d joints: fast %.2e m %.2e, mujoco-order %.2e m %.2e\n", chain.end.name.c_str(),
                 chain.dof(), worst[0][0], worst[0][1], worst[1][0], worst[1][1]);
-    const bool arm = chain.end.name != "tip";  // the SO-101 and arm6; trap chains are larger
+    const bool arm = chain.end.name != "tip";  // the arms; the trap chains' offsets are larger
     EXPECT_LE(worst[0][0], arm ? 1e-15 : 1e-14);
     EXPECT_LE(worst[0][1], arm ? 2e-15 : 1e-14);
     EXPECT_LE(worst[0][0], 3 * worst[1][0] + 2e-16);  // no worse than a few times MuJoCo's order
     EXPECT_LE(worst[0][1], 3 * worst[1][1] + 4e-16);
+  }
+}
+
+TEST(ForwardKinematics, RightAngleShortcutsMatchMujoco) {
+  auto m = test::load_xml(kRightAngles);
+  const KinematicArrays a = mj::kinematic_arrays(m.get());
+  for (const ChainSpec& spec : {ChainSpec{"tool", "", {}}, ChainSpec{"tool", "", {"j5", "j0", "s4", "j2"}}}) {
+    const Chain chain = extract_chain(a, spec);
+    int quarter = 0, plain = 0;
+    for (const JointFrame& f : chain.frames) {
+      quarter += f.step == JointFrame::Step::kTurnQuarterX;
+      plain += f.step == JointFrame::Step::kTurn;
+    }
+    if (spec.joints.empty()) {  // (held joints in the subset break the absorption of twists)
+      EXPECT_GT(quarter, 0);
+      EXPECT_GT(plain, 0);
+    }
+    EXPECT_EQ(chain.tip.kind, FixedTransform::Kind::kPermutation);
+    for (FkKernel kernel : {FkKernel::kFast, FkKernel::kMujoco}) {
+      const Gap g = worst_gap(m.get(), chain, 500, 3, kernel);
+      EXPECT_LE(g.position, 1e-15) << to_string(kernel);
+      EXPECT_LE(g.rotation, 2e-15) << to_string(kernel);
+      EXPECT_LE(g.axis, 2e-15) << to_string(kernel);
+      EXPECT_LE(g.anchor, 1e-15) << to_string(kernel);
+    }
   }
 }
 

@@ -83,7 +83,7 @@ std::string header_line(const Report& r) {
 
 constexpr const char* kIntro =
     "armkin runs every experiment of the lesson \"Your kinematics meets theirs\" on the same arm and puts "
-    "the lesson's published figures beside ours. The geometry is checked first, to the last bit, so that "
+    "the lesson's published figures beside ours. The geometry is checked first, down to rounding, so that "
     "every larger gap further down can be blamed on physics, not on our arithmetic.";
 
 }  // namespace
