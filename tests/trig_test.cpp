@@ -107,7 +107,6 @@ TEST(SinCos, QuarterTurnsAreExact) {
   }
 }
 
-#if defined(__GNUC__)
 TEST(SinCos, VectorLanesEqualTheScalarFunction) {
   Rng rng(3);
   std::vector<double> x(4096);
@@ -129,7 +128,6 @@ TEST(SinCos, VectorLanesEqualTheScalarFunction) {
     }
   }
 }
-#endif
 
 TEST(SinCos, ArrayFormHandsOutOfRangeAnglesToLibm) {
   const std::vector<double> x{0.5, 2e6, -1.25, std::numeric_limits<double>::infinity(), 3.0};

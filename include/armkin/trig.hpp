@@ -98,13 +98,12 @@ inline uint64_t get_lane(uint64_t v, int) { return v; }
 template <class U>
 inline uint64_t get_lane(const U& v, int l) { return v[l]; }
 
-#if defined(__GNUC__)
-// Vectors of two and four doubles, and their uint64_t twins, for sin_cos_lanes.
+// Vectors of two and four doubles, and their uint64_t twins, for sin_cos_lanes (GCC and Clang
+// vector extensions, which armkin's FK needs).
 using Lanes2 = double __attribute__((vector_size(16)));
 using Lanes2U = uint64_t __attribute__((vector_size(16)));
 using Lanes4 = double __attribute__((vector_size(32)));
 using Lanes4U = uint64_t __attribute__((vector_size(32)));
-#endif
 
 // Whether any lane of x lies outside the reduced range or is not finite: one compare of |x|
 // (NaN compares false), then the lanes.
@@ -139,7 +138,6 @@ inline void sin_cos_outside(const double* x, int n, double* s, double* c) {
 inline void sin_cos(const double* x, int n, double* s, double* c) {
   int i = 0;
   bool outside = false;
-#if defined(__GNUC__)
   for (; i + 2 <= n; i += 2) {
     Lanes2 xv, sv, cv;
     std::memcpy(&xv, x + i, sizeof(xv));
@@ -148,7 +146,6 @@ inline void sin_cos(const double* x, int n, double* s, double* c) {
     std::memcpy(c + i, &cv, sizeof(cv));
     outside |= any_lane_outside<Lanes2, Lanes2U, 2>(xv);
   }
-#endif
   for (; i < n; ++i) {
     sin_cos_reduced(x[i], s[i], c[i]);
     outside |= any_lane_outside<double, uint64_t, 1>(x[i]);

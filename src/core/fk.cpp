@@ -176,10 +176,24 @@ struct Frame {
   C p;        // origin, m
 };
 
+// frame <- frame * Rz(angle), given the angle's sine and cosine.
+template <class C>
+ARMKIN_INLINE void turn_about_z(Frame<C>& f, typename C::Scalar s, typename C::Scalar c) {
+  const C x = f.x * c + f.y * s;
+  f.y = f.y * c - f.x * s;
+  f.x = x;
+}
+
+// frame <- frame * (identity, p).
+template <class C>
+ARMKIN_INLINE void translate(Frame<C>& f, const Vec3& p) {
+  f.p = f.p + (f.x * p[0] + f.y * p[1] + f.z * p[2]);
+}
+
 // frame <- frame * F.
 template <class C>
 ARMKIN_INLINE void apply_fixed(Frame<C>& f, const FixedTransform& F) {
-  f.p = f.p + (f.x * F.p[0] + f.y * F.p[1] + f.z * F.p[2]);
+  translate(f, F.p);
   switch (F.kind) {
     case FixedTransform::Kind::kIdentity:
       break;
@@ -274,18 +288,6 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
       add_quarter_turns(frames[k].quarter_turns, s[k], c[k]);
     }
   }
-}
-
-template <class C>
-ARMKIN_INLINE void turn_about_z(Frame<C>& f, typename C::Scalar s, typename C::Scalar c) {
-  const C x = f.x * c + f.y * s;
-  f.y = f.y * c - f.x * s;
-  f.x = x;
-}
-
-template <class C>
-ARMKIN_INLINE void translate(Frame<C>& f, const Vec3& p) {
-  f.p = f.p + (f.x * p[0] + f.y * p[1] + f.z * p[2]);
 }
 
 template <class C, bool kAllFrames, class T = typename C::Scalar>
