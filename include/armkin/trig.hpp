@@ -38,7 +38,7 @@ inline constexpr double kPio2Lo = 0x1.3198a2e037073p-69;
 inline constexpr double kRoundMagic = 0x1.8p52;
 
 // Taylor coefficients 1/n! with alternating signs. On |r| <= pi/4 the first omitted terms
-// (r^19/19! and r^18/18!) are below 1e-19, far under the last place of the result.
+// (r^19/19! and r^18/18!) are below 1e-19 and 3e-18, far under the last place of the result.
 inline constexpr double kS3 = -1.0 / 6, kS5 = 1.0 / 120, kS7 = -1.0 / 5040, kS9 = 1.0 / 362880,
                         kS11 = -1.0 / 39916800, kS13 = 1.0 / 6227020800,
                         kS15 = -1.0 / 1307674368000, kS17 = 1.0 / 355687428096000;
@@ -48,7 +48,6 @@ inline constexpr double kC4 = 1.0 / 24, kC6 = -1.0 / 720, kC8 = 1.0 / 40320,
 
 }  // namespace trig_detail
 
-// sin(x) and cos(x), with no branch and no libm call (valid for |x| <= kSinCosReducedRange).
 // sin(x) and cos(x) with no branch and no libm call, valid for |x| <= kSinCosReducedRange. V is
 // double, or a vector of doubles (GCC's vector extension) with U the vector of uint64_t of the
 // same width: every lane then gets exactly the double result.
