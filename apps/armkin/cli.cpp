@@ -27,6 +27,14 @@ void add_chain_options(CLI::App* sub, ChainOptions& o) {
   sub->add_option("--joints", o.joints, "comma-separated chain joints (default: all on the path)");
 }
 
+std::shared_ptr<CommandOptions> add_command_options(CLI::App* sub) {
+  auto o = std::make_shared<CommandOptions>();
+  add_chain_options(sub, o->chain);
+  return o;
+}
+
+void add_json_flag(CLI::App* sub, CommandOptions& o) { sub->add_flag("--json", o.json, "print one JSON object"); }
+
 void add_seed_option(CLI::App* sub, uint64_t& seed) {
   sub->add_option("--seed", seed, "random seed")->capture_default_str();
 }

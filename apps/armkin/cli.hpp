@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -34,6 +35,23 @@ struct ChainOptions {
 
 // --model, --site, --body, --joints.
 void add_chain_options(CLI::App* sub, ChainOptions& o);
+
+// What every experiment command takes besides its own options: the chain and --json. Shared
+// between the options (filled while parsing) and the command's action.
+struct CommandOptions {
+  ChainOptions chain;
+  bool json = false;
+  // An experiment config's `model` and `chain`, from the chain options.
+  template <class Config>
+  void apply(Config& cfg) const {
+    cfg.model = chain.model;
+    cfg.chain = chain.spec();
+  }
+};
+// Adds the chain options to sub (--json comes later, with add_json_flag, so that it is listed
+// after the command's own options).
+std::shared_ptr<CommandOptions> add_command_options(CLI::App* sub);
+void add_json_flag(CLI::App* sub, CommandOptions& o);
 // --seed S (default 1).
 void add_seed_option(CLI::App* sub, uint64_t& seed);
 

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli.hpp"
+#include "emit.hpp"
 
 namespace armkin::cli {
 
@@ -94,30 +95,23 @@ void print_table(const experiments::BenchResult& r) {
 void add_bench_commands(Registry& reg) {
   auto* sub = reg.app->add_subcommand("bench", "FK, Jacobian and IK timings beside MuJoCo and KDL, in one run");
   auto cfg = std::make_shared<experiments::BenchConfig>();
-  auto chain = std::make_shared<ChainOptions>();
-  auto json = std::make_shared<bool>(false);
   auto quick = std::make_shared<bool>(false);
-  add_chain_options(sub, *chain);
+  auto opts = add_command_options(sub);
   add_seed_option(sub, cfg->seed);
   sub->add_option("--poses", cfg->poses, "random poses for the per-call timings")->capture_default_str();
   sub->add_option("--targets", cfg->targets, "IK targets")->capture_default_str();
   sub->add_flag("--quick", *quick, "a tiny budget (for tests; the figures are rough)");
-  sub->add_flag("--json", *json, "print one JSON object");
+  add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
     experiments::BenchConfig c = *cfg;
     if (*quick) {
       c = experiments::BenchConfig::quick();
       c.seed = cfg->seed;
     }
-    c.chain = chain->spec();
-    c.model = chain->model;
+    opts->apply(c);
     const auto r = experiments::run_bench(c);
     if (!r.optimized) std::cerr << "armkin: warning: not a Release build; the timings are not representative\n";
-    if (*json)
-      print_json(to_json(r));
-    else
-      print_table(r);
-    return 0;
+    return emit(r, opts->json);
   });
 }
 

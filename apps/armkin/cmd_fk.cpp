@@ -6,6 +6,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/fk_diff.hpp"
 #include "cli.hpp"
+#include "emit.hpp"
 #include "report.hpp"
 
 namespace armkin::cli {
@@ -90,22 +91,19 @@ void add_fk_commands(Registry& reg) {
   {
     auto* sub = reg.app->add_subcommand("fk-diff", "armkin's FK against mj_kinematics over random poses");
     auto cfg = std::make_shared<experiments::FkDiffConfig>();
-    auto chain = std::make_shared<ChainOptions>();
     auto per_body = std::make_shared<bool>(false);
-    auto json = std::make_shared<bool>(false);
     auto oracle = std::make_shared<std::string>("mujoco2");
-    add_chain_options(sub, *chain);
+    auto opts = add_command_options(sub);
     sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
     add_seed_option(sub, cfg->seed);
     sub->add_option("--oracle", *oracle, experiments::kOracleHelp)->capture_default_str();
     sub->add_flag("--per-body", *per_body, "frame-by-frame table for the worst pose");
-    sub->add_flag("--json", *json, "print one JSON object");
+    add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
-      cfg->chain = chain->spec();
-      cfg->model = chain->model;
+      opts->apply(*cfg);
       cfg->oracle = experiments::parse_oracle(*oracle);
       const auto r = experiments::run_fk_diff(*cfg);
-      if (*json) {
+      if (opts->json) {
         auto j = to_json(r);
         if (*per_body) {
           for (const auto& f : r.per_body)
@@ -121,18 +119,15 @@ void add_fk_commands(Registry& reg) {
   {
     auto* sub = reg.app->add_subcommand("break", "swap two chain offsets and measure the tip disagreement");
     auto cfg = std::make_shared<experiments::BreakConfig>();
-    auto chain = std::make_shared<ChainOptions>();
     auto swap = std::make_shared<std::string>();
-    auto json = std::make_shared<bool>(false);
-    add_chain_options(sub, *chain);
+    auto opts = add_command_options(sub);
     sub->add_option("--swap", *swap, "two offset indices I,J (default: upper_arm,lower_arm)");
     sub->add_flag("--all-pairs", cfg->all_pairs, "a table over every pair of offsets");
     sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
     add_seed_option(sub, cfg->seed);
-    sub->add_flag("--json", *json, "print one JSON object");
+    add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
-      cfg->chain = chain->spec();
-      cfg->model = chain->model;
+      opts->apply(*cfg);
       if (!swap->empty()) {
         const auto v = parse_numbers(*swap, "--swap", 2);
         for (double x : v)
@@ -140,12 +135,7 @@ void add_fk_commands(Registry& reg) {
             throw InputError("--swap takes two whole offset indices, got " + *swap);
         cfg->swap = std::array<int, 2>{static_cast<int>(v[0]), static_cast<int>(v[1])};
       }
-      const auto r = experiments::run_break(*cfg);
-      if (*json)
-        print_json(to_json(r));
-      else
-        print_table(r);
-      return 0;
+      return emit(experiments::run_break(*cfg), opts->json);
     });
   }
 }

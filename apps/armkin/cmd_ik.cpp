@@ -7,6 +7,7 @@
 
 #include "armkin/error.hpp"
 #include "cli.hpp"
+#include "emit.hpp"
 
 namespace armkin::cli {
 
@@ -157,17 +158,15 @@ void print_table(const experiments::IkCompareResult& r) {
 
 void add_ik_commands(Registry& reg) {
   auto* sub = reg.app->add_subcommand("ik", "inverse kinematics: one target, or the lesson's batch of targets");
-  auto chain = std::make_shared<ChainOptions>();
   auto target = std::make_shared<std::string>();
   auto direction = std::make_shared<std::string>();
   auto from = std::make_shared<std::string>();
   auto method = std::make_shared<std::string>("default");
   auto usable = std::make_shared<bool>(false);
-  auto json = std::make_shared<bool>(false);
   auto compare = std::make_shared<bool>(false);
   auto targets = std::make_shared<int>(200);
   auto seed = std::make_shared<uint64_t>(1);
-  add_chain_options(sub, *chain);
+  auto opts = add_command_options(sub);
   sub->add_option("--target", *target, "solve one target X,Y,Z (m, world frame)");
   sub->add_option("--direction", *direction, "also point an end-frame axis: AXIS:DX,DY,DZ (axis x, y or z)");
   sub->add_option("--from", *from, "first seed Q1,...,QN within the limits (default: the solver's seeds)");
@@ -176,14 +175,13 @@ void add_ik_commands(Registry& reg) {
   sub->add_option("--targets", *targets, "batch: number of targets")->capture_default_str();
   add_seed_option(sub, *seed);
   sub->add_flag("--compare-kdl", *compare, "batch: armkin beside Orocos KDL's LMA and NR_JL");
-  sub->add_flag("--json", *json, "print one JSON object");
+  add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
     const IkMethod m = parse_ik_method(*method);
     if (!target->empty()) {
       if (*compare) throw InputError("--compare-kdl runs a batch of targets; drop --target");
       experiments::IkSingleConfig cfg;
-      cfg.model = chain->model;
-      cfg.chain = chain->spec();
+      opts->apply(cfg);
       const auto t = parse_numbers(*target, "--target", 3);
       cfg.target = {t[0], t[1], t[2]};
       if (!direction->empty()) cfg.direction = parse_direction(*direction);
@@ -192,7 +190,7 @@ void add_ik_commands(Registry& reg) {
       cfg.usable = *usable;
       cfg.seed = *seed;
       const auto r = experiments::run_ik_single(cfg);
-      if (*json)
+      if (opts->json)
         print_json(to_json(r));
       else
         print_table(r);
@@ -202,30 +200,18 @@ void add_ik_commands(Registry& reg) {
       throw InputError("--direction and --from need --target (one target)");
     if (*compare) {
       experiments::IkCompareConfig cfg;
-      cfg.model = chain->model;
-      cfg.chain = chain->spec();
+      opts->apply(cfg);
       cfg.targets = *targets;
       cfg.seed = *seed;
-      const auto r = experiments::run_ik_compare_kdl(cfg);
-      if (*json)
-        print_json(to_json(r));
-      else
-        print_table(r);
-      return 0;
+      return emit(experiments::run_ik_compare_kdl(cfg), opts->json);
     }
     experiments::IkBatchConfig cfg;
-    cfg.model = chain->model;
-    cfg.chain = chain->spec();
+    opts->apply(cfg);
     cfg.targets = *targets;
     cfg.seed = *seed;
     cfg.method = m;
     cfg.usable = *usable;
-    const auto r = experiments::run_ik_batch(cfg);
-    if (*json)
-      print_json(to_json(r));
-    else
-      print_table(r);
-    return 0;
+    return emit(experiments::run_ik_batch(cfg), opts->json);
   });
 }
 

@@ -9,6 +9,7 @@
 
 #include "armkin/error.hpp"
 #include "cli.hpp"
+#include "emit.hpp"
 
 namespace armkin::cli {
 
@@ -183,70 +184,46 @@ void add_jacobian_commands(Registry& reg) {
   {
     auto* sub = reg.app->add_subcommand("jacobian-diff", "analytic and complex-step Jacobians against mj_jacSite");
     auto cfg = std::make_shared<experiments::JacobianDiffConfig>();
-    auto chain = std::make_shared<ChainOptions>();
-    auto json = std::make_shared<bool>(false);
     auto oracle = std::make_shared<std::string>("mujoco2");
-    add_chain_options(sub, *chain);
+    auto opts = add_command_options(sub);
     sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
     add_seed_option(sub, cfg->seed);
     sub->add_option("--oracle", *oracle, experiments::kOracleHelp)->capture_default_str();
-    sub->add_flag("--json", *json, "print one JSON object");
+    add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
-      cfg->chain = chain->spec();
-      cfg->model = chain->model;
+      opts->apply(*cfg);
       cfg->oracle = experiments::parse_oracle(*oracle);
-      const auto r = experiments::run_jacobian_diff(*cfg);
-      if (*json)
-        print_json(to_json(r));
-      else
-        print_table(r);
-      return 0;
+      return emit(experiments::run_jacobian_diff(*cfg), opts->json);
     });
   }
   {
     auto* sub = reg.app->add_subcommand("eps-sweep", "finite-difference step sweep against mj_jacSite");
     auto cfg = std::make_shared<experiments::EpsSweepConfig>();
-    auto chain = std::make_shared<ChainOptions>();
     auto eps = std::make_shared<std::string>();
-    auto json = std::make_shared<bool>(false);
-    add_chain_options(sub, *chain);
+    auto opts = add_command_options(sub);
     auto* eps_opt = sub->add_option("--eps", *eps, "comma-separated steps (default: 1e-2,1e-4,...,1e-12)");
     auto* fine = sub->add_flag("--fine", cfg->fine, "1e-1 to 1e-14, four steps a decade");
     fine->excludes(eps_opt);
     sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
     add_seed_option(sub, cfg->seed);
-    sub->add_flag("--json", *json, "print one JSON object");
+    add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
-      cfg->chain = chain->spec();
-      cfg->model = chain->model;
+      opts->apply(*cfg);
       // `--eps ""` is an empty list, not the default.
       if (eps_opt->count() > 0) cfg->eps = parse_numbers(*eps, "--eps");
-      const auto r = experiments::run_eps_sweep(*cfg);
-      if (*json)
-        print_json(to_json(r));
-      else
-        print_table(r);
-      return 0;
+      return emit(experiments::run_eps_sweep(*cfg), opts->json);
     });
   }
   {
     auto* sub = reg.app->add_subcommand("rank", "rank and smallest singular value of the Jacobian");
     auto cfg = std::make_shared<experiments::RankConfig>();
-    auto chain = std::make_shared<ChainOptions>();
-    auto json = std::make_shared<bool>(false);
-    add_chain_options(sub, *chain);
+    auto opts = add_command_options(sub);
     sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
     add_seed_option(sub, cfg->seed);
-    sub->add_flag("--json", *json, "print one JSON object");
+    add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
-      cfg->chain = chain->spec();
-      cfg->model = chain->model;
-      const auto r = experiments::run_rank(*cfg);
-      if (*json)
-        print_json(to_json(r));
-      else
-        print_table(r);
-      return 0;
+      opts->apply(*cfg);
+      return emit(experiments::run_rank(*cfg), opts->json);
     });
   }
 }

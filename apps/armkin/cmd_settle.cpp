@@ -8,6 +8,7 @@
 
 #include "armkin/error.hpp"
 #include "cli.hpp"
+#include "emit.hpp"
 
 namespace armkin::cli {
 
@@ -169,26 +170,23 @@ void add_settle_commands(Registry& reg) {
   {
     auto* sub = reg.app->add_subcommand("settle", "command IK solutions to MuJoCo's servos and measure the gap");
     auto cfg = std::make_shared<experiments::SettleConfig>();
-    auto chain = std::make_shared<ChainOptions>();
     auto kp = std::make_shared<double>(0);
-    auto json = std::make_shared<bool>(false);
     auto per_pose = std::make_shared<bool>(false);
     auto oracle = std::make_shared<std::string>("mujoco2");
-    add_chain_options(sub, *chain);
+    auto opts = add_command_options(sub);
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
     auto* kp_opt = sub->add_option("--kp", *kp, "position gain of the chain's servos, N m/rad (default: the model's)");
     sub->add_flag("--gravity-comp", cfg->gravity_comp, "add the gravity torque as a feed-forward on every step");
     add_speed_option(sub, cfg->unsettled_speed);
     sub->add_option("--oracle", *oracle, std::string("the physics; ") + experiments::kOracleHelp)->capture_default_str();
     sub->add_flag("--per-pose", *per_pose, "predicted against measured for every free-space pose (JSON: all poses)");
-    sub->add_flag("--json", *json, "print one JSON object");
+    add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
-      cfg->chain = chain->spec();
-      cfg->model = chain->model;
+      opts->apply(*cfg);
       cfg->oracle = experiments::parse_oracle(*oracle);
       if (kp_opt->count() > 0) cfg->kp = *kp;
       const auto r = experiments::run_settle(*cfg);
-      if (*json)
+      if (opts->json)
         print_json(to_json(r, *per_pose));
       else
         print_table(r, *per_pose);
@@ -198,44 +196,28 @@ void add_settle_commands(Registry& reg) {
   {
     auto* sub = reg.app->add_subcommand("kp-sweep", "the settle experiment at several servo gains");
     auto cfg = std::make_shared<experiments::KpSweepConfig>();
-    auto chain = std::make_shared<ChainOptions>();
     auto list = std::make_shared<std::string>();
-    auto json = std::make_shared<bool>(false);
-    add_chain_options(sub, *chain);
+    auto opts = add_command_options(sub);
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
     auto* list_opt = sub->add_option("--kp-list", *list, "comma-separated gains, N m/rad (default: 250,500,998.22,2000,4000,8000)");
     sub->add_flag("--gravity-comp", cfg->gravity_comp, "add the gravity feed-forward in every run");
     add_speed_option(sub, cfg->unsettled_speed);
-    sub->add_flag("--json", *json, "print one JSON object");
+    add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
-      cfg->chain = chain->spec();
-      cfg->model = chain->model;
+      opts->apply(*cfg);
       if (list_opt->count() > 0) cfg->kp_list = parse_numbers(*list, "--kp-list");
-      const auto r = experiments::run_kp_sweep(*cfg);
-      if (*json)
-        print_json(to_json(r));
-      else
-        print_table(r);
-      return 0;
+      return emit(experiments::run_kp_sweep(*cfg), opts->json);
     });
   }
   {
     auto* sub = reg.app->add_subcommand("ladder", "the error ladder: geometry, finite differences, servo, contact");
     auto cfg = std::make_shared<experiments::LadderConfig>();
-    auto chain = std::make_shared<ChainOptions>();
-    auto json = std::make_shared<bool>(false);
-    add_chain_options(sub, *chain);
+    auto opts = add_command_options(sub);
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
-    sub->add_flag("--json", *json, "print one JSON object");
+    add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
-      cfg->chain = chain->spec();
-      cfg->model = chain->model;
-      const auto r = experiments::run_ladder(*cfg);
-      if (*json)
-        print_json(to_json(r));
-      else
-        print_table(r);
-      return 0;
+      opts->apply(*cfg);
+      return emit(experiments::run_ladder(*cfg), opts->json);
     });
   }
 }
