@@ -40,6 +40,33 @@ void add_common(CLI::App* sub, int& targets, uint64_t& seed, double& seconds) {
   sub->add_option("--seconds", seconds, "simulated time per pose, s, at most 3600")->capture_default_str();
 }
 
+// --start and --method: where each run starts and whose IK solutions are commanded. Parsed in
+// the action, so that a bad name gets the experiment's one-line error.
+struct StartMethod {
+  std::string start = "home";
+  std::string method = "default";
+  template <class Config>
+  void apply(Config& cfg) const {
+    cfg.start = experiments::parse_settle_start(start);
+    cfg.method = parse_ik_method(method);
+  }
+};
+
+std::shared_ptr<StartMethod> add_start_method(CLI::App* sub) {
+  auto sm = std::make_shared<StartMethod>();
+  sub->add_option("--start", sm->start,
+                  "where each run starts: home (the model's qpos0) or solution (at rest at the IK solution)")
+      ->capture_default_str();
+  sub->add_option("--method", sm->method, "the IK solver whose solutions are commanded: default or dls (the lesson's)")
+      ->capture_default_str();
+  return sm;
+}
+
+std::string start_text(experiments::SettleStart s) {
+  return s == experiments::SettleStart::kSolution ? "at rest at the IK solution (qpos = solution, mj_forward)"
+                                                  : "home pose (mj_resetData: qpos0, at rest)";
+}
+
 void add_speed_option(CLI::App* sub, double& speed) {
   sub->add_option("--unsettled-speed", speed, "end-frame speed above which a pose has not settled, m/s")
       ->capture_default_str();
@@ -60,6 +87,8 @@ nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
                    {"seconds", r.seconds},
                    {"steps", r.steps},
                    {"gravity_comp", r.gravity_comp},
+                   {"start", experiments::to_string(r.start)},
+                   {"method", to_string(r.method)},
                    {"free", group_json(r.free)},
                    {"contact", group_json(r.contact)},
                    {"self_contact", group_json(r.self_contact)},
@@ -93,8 +122,9 @@ nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
 void print_table(const experiments::SettleResult& r, bool per_pose) {
   fmt::print("settle: IK solutions commanded to MuJoCo's position servos ({})\n", r.engine);
   fmt::print("  model      {}\n  end frame  {}\n", r.model, r.end_frame);
-  fmt::print("  targets    {} (seed {}), {} solved by the default IK solver and commanded\n", r.targets, r.seed,
-             r.solved);
+  fmt::print("  targets    {} (seed {}), {} solved by the {} IK solver and commanded\n", r.targets, r.seed,
+             r.solved, to_string(r.method));
+  fmt::print("  start      {}\n", start_text(r.start));
   fmt::print("  servos     kp {:g} N m/rad, {:g} s = {} steps, gravity compensation {}\n", r.kp, r.seconds, r.steps,
              r.gravity_comp ? "on (ideal feed-forward)" : "off");
   fmt::print("\n  {:<28} {:>6} {:>14} {:>14}\n", "group", "poses", "median gap", "worst gap");
@@ -134,13 +164,15 @@ nlohmann::json to_json(const experiments::KpSweepResult& r) {
                     {"predicted_over_measured", row.predicted_over_measured}});
   return {{"command", "kp-sweep"}, {"model", r.model},       {"engine", r.engine},
           {"targets", r.targets},  {"seed", r.seed},         {"seconds", r.seconds},
-          {"gravity_comp", r.gravity_comp}, {"rows", rows}};
+          {"gravity_comp", r.gravity_comp}, {"start", experiments::to_string(r.start)},
+          {"method", to_string(r.method)}, {"rows", rows}};
 }
 
 void print_table(const experiments::KpSweepResult& r) {
   fmt::print("kp-sweep: the settle experiment at each servo gain ({})\n", r.engine);
   fmt::print("  model      {}\n  targets    {} (seed {}), {:g} s per pose, gravity compensation {}\n", r.model,
              r.targets, r.seed, r.seconds, r.gravity_comp ? "on" : "off");
+  fmt::print("  IK solver  {}, start {}\n", to_string(r.method), start_text(r.start));
   fmt::print("\n  {:>10} | {:>5} {:>11} {:>11} | {:>5} {:>11} {:>11} | {:>4} {:>9} {:>10}\n", "kp N m/rad", "free",
              "median", "worst", "floor", "median", "worst", "self", "unsettled", "pred/meas");
   for (const auto& row : r.rows)
@@ -155,12 +187,14 @@ nlohmann::json to_json(const experiments::LadderResult& r) {
   for (const auto& row : r.rows)
     rows.push_back({{"name", row.name}, {"value", row.value}, {"unit", row.unit}, {"source", row.source},
                     {"lesson", row.lesson}});
-  return {{"command", "ladder"}, {"model", r.model}, {"engine", r.engine}, {"seed", r.seed}, {"rows", rows}};
+  return {{"command", "ladder"}, {"model", r.model}, {"engine", r.engine}, {"seed", r.seed},
+          {"start", experiments::to_string(r.start)}, {"method", to_string(r.method)}, {"rows", rows}};
 }
 
 void print_table(const experiments::LadderResult& r) {
   fmt::print("ladder: the gap between the point asked for and the point reached, step by step ({})\n", r.engine);
-  fmt::print("  model      {}\n\n", r.model);
+  fmt::print("  model      {}\n  settle     {} IK solver, start {}\n\n", r.model, to_string(r.method),
+             start_text(r.start));
   fmt::print("  {:<48} {:>10} {:>10} {:<6} {}\n", "rung", "armkin", "lesson", "unit", "measured by");
   for (const auto& row : r.rows)
     fmt::print("  {:<48} {:>10} {:>10} {:<6} {}\n", row.name, sci(row.value), sci(row.lesson), row.unit, row.source);
@@ -175,6 +209,7 @@ void add_settle_commands(Registry& reg) {
     auto oracle = std::make_shared<std::string>("mujoco2");
     auto opts = add_command_options(sub);
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
+    auto sm = add_start_method(sub);
     auto* kp_opt = sub->add_option("--kp", *kp, "position gain of the chain's servos, N m/rad (default: the model's)");
     sub->add_flag("--gravity-comp", cfg->gravity_comp, "add the gravity torque as a feed-forward on every step");
     add_speed_option(sub, cfg->unsettled_speed);
@@ -183,6 +218,7 @@ void add_settle_commands(Registry& reg) {
     add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
       opts->apply(*cfg);
+      sm->apply(*cfg);
       cfg->oracle = experiments::parse_oracle(*oracle);
       if (kp_opt->count() > 0) cfg->kp = *kp;
       const auto r = experiments::run_settle(*cfg);
@@ -199,12 +235,14 @@ void add_settle_commands(Registry& reg) {
     auto list = std::make_shared<std::string>();
     auto opts = add_command_options(sub);
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
+    auto sm = add_start_method(sub);
     auto* list_opt = sub->add_option("--kp-list", *list, "comma-separated gains, N m/rad (default: 250,500,998.22,2000,4000,8000)");
     sub->add_flag("--gravity-comp", cfg->gravity_comp, "add the gravity feed-forward in every run");
     add_speed_option(sub, cfg->unsettled_speed);
     add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
       opts->apply(*cfg);
+      sm->apply(*cfg);
       if (list_opt->count() > 0) cfg->kp_list = parse_numbers(*list, "--kp-list");
       return emit(experiments::run_kp_sweep(*cfg), opts->json);
     });
@@ -214,9 +252,11 @@ void add_settle_commands(Registry& reg) {
     auto cfg = std::make_shared<experiments::LadderConfig>();
     auto opts = add_command_options(sub);
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
+    auto sm = add_start_method(sub);
     add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
       opts->apply(*cfg);
+      sm->apply(*cfg);
       return emit(experiments::run_ladder(*cfg), opts->json);
     });
   }

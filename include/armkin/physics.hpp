@@ -47,6 +47,9 @@ void gravity_bias(const mjModel_* m, const mjData_* d, double* qfrc_gravity);
 struct SettleOptions {
   double seconds = 2.0;       // simulated time, s; the step count is round(seconds / timestep)
   bool gravity_comp = false;  // qfrc_applied = gravity_bias before every step (ideal feed-forward)
+  // false: start at the model's qpos0 (mj_resetData). true: start at rest at the command, the
+  // chain's joints at q_cmd (other joints at qpos0), then mj_forward.
+  bool start_at_command = false;
 };
 
 // Everything a run of settles needs, made once. data is the one mjData of the run: for the
@@ -81,7 +84,8 @@ struct SettleOutcome {
   std::string first_warning;   // "" when none
 };
 
-// One settle run: mj_resetData; ctrl = q_cmd for the chain's servos (MuJoCo clamps ctrl into
+// One settle run: mj_resetData (then, with start_at_command, qpos = q_cmd at the chain joints,
+// qvel 0, mj_forward); ctrl = q_cmd for the chain's servos (MuJoCo clamps ctrl into
 // ctrlrange); every other actuator holds hold_ctrl (its joint's qpos0 clamped into ctrlrange,
 // or 0 clamped, for an actuator without a joint transmission); mj_step for options.seconds
 // (through mj_step1 / mj_step2 so that the gravity feed-forward sees the step's own kinematics);

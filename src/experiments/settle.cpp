@@ -28,6 +28,14 @@ const char* to_string(PoseGroup g) {
   return "?";
 }
 
+const char* to_string(SettleStart s) { return s == SettleStart::kSolution ? "solution" : "home"; }
+
+SettleStart parse_settle_start(const std::string& name) {
+  if (name == "home") return SettleStart::kHome;
+  if (name == "solution") return SettleStart::kSolution;
+  throw InputError("unknown start '" + name + "'; starts: home (the model's qpos0), solution (at rest at the command)");
+}
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -62,25 +70,37 @@ struct Session {
   int solved = 0;
 };
 
-void make_targets(Session& s, int n, uint64_t seed) {
-  s.poses = settle_targets(s.arm.chain, n, seed);
+void make_targets(Session& s, int n, uint64_t seed, IkMethod method) {
+  s.poses = settle_targets(s.arm.chain, n, seed, method);
   s.solved = 0;
   for (const PoseRecord& p : s.poses) s.solved += p.solved;
 }
 
 Session open_session(const std::string& model, const ChainSpec& spec, const std::string& floor, int targets,
-                     uint64_t seed) {
+                     uint64_t seed, IkMethod method) {
   Session s;
   s.arm = mj::load_arm(model, spec);
   s.servos = mj::find_servos(s.arm.model.get(), s.arm.chain);
   s.ws = std::make_unique<mj::SettleWorkspace>(s.arm.model.get(), s.arm.chain, floor);
   if (s.ws->floor_id < 0) throw InputError("the model has no geom named '" + floor + "' (the floor of the contact test)");
-  make_targets(s, targets, seed);
+  make_targets(s, targets, seed, method);
   return s;
 }
 
+// How a run is set up, besides the session's kp.
+struct RunSetup {
+  double seconds = 2;
+  bool gravity_comp = false;
+  double unsettled_speed = kUnsettledSpeed;
+  uint64_t seed = 1;
+  SettleStart start = SettleStart::kHome;
+  IkMethod method = IkMethod::kDefault;
+};
+
 // Runs every solved pose through the native MuJoCo at the session's current kp.
-SettleResult run_physics(Session& s, double seconds, bool gravity_comp, double unsettled_speed, uint64_t seed) {
+SettleResult run_physics(Session& s, const RunSetup& setup) {
+  const double seconds = setup.seconds;
+  const bool gravity_comp = setup.gravity_comp;
   const mjModel_* m = s.arm.model.get();
   const Chain& chain = s.arm.chain;
   SettleResult r;
@@ -89,17 +109,20 @@ SettleResult run_physics(Session& s, double seconds, bool gravity_comp, double u
   r.engine = "mujoco " + mj::version();
   r.joints = chain.coord_names();
   r.targets = static_cast<int>(s.poses.size());
-  r.seed = seed;
+  r.seed = setup.seed;
   r.kp = s.servos.kp.front();
   r.seconds = seconds;
   r.gravity_comp = gravity_comp;
-  r.unsettled_speed = unsettled_speed;
+  r.start = setup.start;
+  r.method = setup.method;
+  r.unsettled_speed = setup.unsettled_speed;
   r.solved = s.solved;
   r.poses = s.poses;
 
   mj::SettleOptions options;
   options.seconds = seconds;
   options.gravity_comp = gravity_comp;
+  options.start_at_command = setup.start == SettleStart::kSolution;
   mj::SettleOutcome out;
   mj::StandingError se;
   for (PoseRecord& p : r.poses) {
@@ -125,10 +148,10 @@ SettleResult run_physics(Session& s, double seconds, bool gravity_comp, double u
 }  // namespace
 
 // The IK experiment's targets (make_ik_targets: FK of random q within the limits, seeded), each
-// solved by the default solver with the IK experiment's per-target seed, so that `armkin ik
-// --targets N --seed S` and `armkin settle` command the same solutions. The solution commanded
-// is the solver's, not the sample the target came from.
-std::vector<PoseRecord> settle_targets(const Chain& chain, int n, uint64_t seed) {
+// solved by method's preset with the IK experiment's per-target seed, so that `armkin ik
+// --targets N --seed S --method M` and `armkin settle --method M` command the same solutions. The
+// solution commanded is the solver's, not the sample the target came from.
+std::vector<PoseRecord> settle_targets(const Chain& chain, int n, uint64_t seed, IkMethod method) {
   const std::vector<Vec3> targets = make_ik_targets(chain, n, seed);
   IkWorkspace ik_ws(chain);
   IkResult ik;
@@ -139,7 +162,7 @@ std::vector<PoseRecord> settle_targets(const Chain& chain, int n, uint64_t seed)
     p.target = targets[k];
     IkTarget target;
     target.p_WE = targets[k];
-    IkOptions options = IkOptions::default_solver();
+    IkOptions options = IkOptions::preset(method);
     options.seed = target_seed(seed, k);
     solve_ik(chain, target, nullptr, options, ik_ws, ik);
     p.solved = ik.status == IkStatus::kSolved;
@@ -192,10 +215,11 @@ SettleResult run_settle(const SettleConfig& config) {
   if (config.kp) check_kp(*config.kp);
   check_speed(config.unsettled_speed);
   if (config.oracle == Oracle::kMujoco3) return run_settle_mujoco3(config);
-  Session s = open_session(config.model, config.chain, config.floor, config.targets, config.seed);
+  Session s = open_session(config.model, config.chain, config.floor, config.targets, config.seed, config.method);
   // The run owns its model, so the gain is set in place; the file on disk is untouched.
   if (config.kp) mj::set_servo_kp(s.arm.model.get(), s.servos, *config.kp);
-  return run_physics(s, config.seconds, config.gravity_comp, config.unsettled_speed, config.seed);
+  return run_physics(s, {config.seconds, config.gravity_comp, config.unsettled_speed, config.seed, config.start,
+                         config.method});
 }
 
 KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
@@ -203,7 +227,7 @@ KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
   if (config.kp_list.empty()) throw InputError("--kp-list needs at least one kp");
   for (double kp : config.kp_list) check_kp(kp);
   check_speed(config.unsettled_speed);
-  Session s = open_session(config.model, config.chain, "floor", config.targets, config.seed);
+  Session s = open_session(config.model, config.chain, "floor", config.targets, config.seed, config.method);
   KpSweepResult out;
   out.model = s.arm.model_path;
   out.end_frame = s.arm.chain.end.name;
@@ -212,9 +236,13 @@ KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
   out.seed = config.seed;
   out.seconds = config.seconds;
   out.gravity_comp = config.gravity_comp;
+  out.start = config.start;
+  out.method = config.method;
+  const RunSetup setup{config.seconds, config.gravity_comp, config.unsettled_speed, config.seed, config.start,
+                       config.method};
   for (double kp : config.kp_list) {
     mj::set_servo_kp(s.arm.model.get(), s.servos, kp);
-    const SettleResult r = run_physics(s, config.seconds, config.gravity_comp, config.unsettled_speed, config.seed);
+    const SettleResult r = run_physics(s, setup);
     out.rows.push_back({kp, r.free, r.contact, r.self_contact.poses, r.unsettled, r.predicted_over_measured});
   }
   return out;
@@ -223,6 +251,8 @@ KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
 LadderResult run_ladder(const LadderConfig& config) {
   LadderResult out;
   out.seed = config.seed;
+  out.start = config.start;
+  out.method = config.method;
 
   FkDiffConfig fk;
   fk.model = config.model;
@@ -246,6 +276,8 @@ LadderResult run_ladder(const LadderConfig& config) {
   sc.targets = config.targets;
   sc.seed = config.seed;
   sc.seconds = config.seconds;
+  sc.start = config.start;
+  sc.method = config.method;
   const SettleResult s = run_settle(sc);
 
   out.rows.push_back({"geometry: armkin FK vs mj_kinematics", g.worst_position_m, "m",

@@ -66,8 +66,10 @@ SettleResult run_settle_mujoco3(const SettleConfig& config) {
   r.kp = config.kp ? *config.kp : servos.kp.front();
   r.seconds = config.seconds;
   r.gravity_comp = config.gravity_comp;
+  r.start = config.start;
+  r.method = config.method;
   r.unsettled_speed = config.unsettled_speed;
-  r.poses = settle_targets(chain, config.targets, config.seed);
+  r.poses = settle_targets(chain, config.targets, config.seed, config.method);
 
   // As the native run: round(seconds / timestep) steps, at least one.
   const double steps_d = std::round(config.seconds / model.timestep);
@@ -95,6 +97,11 @@ SettleResult run_settle_mujoco3(const SettleConfig& config) {
     run.ctrl = hold;
     for (int c = 0; c < chain.dof(); ++c) run.ctrl[servos.actuator[c]] = p.q_cmd[c];
     run.steps = r.steps;
+    if (config.start == SettleStart::kSolution) {
+      // The oracle starts from this qpos at rest and runs mj_forward, as the native run does.
+      run.qpos.resize(model.arrays.nq);
+      chain_to_qpos(chain, model.arrays, p.q_cmd.data(), run.qpos.data());
+    }
     run_of[k] = static_cast<int>(request.runs.size());
     request.runs.push_back(std::move(run));
   }

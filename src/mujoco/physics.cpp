@@ -127,6 +127,12 @@ void settle(const mjModel_* m, const Chain& chain, const Servos& servos, const d
 
   mjData* d = ws.data.get();
   mj_resetData(m, d);  // qpos0, zero velocity, zero qfrc_applied, warnings cleared
+  if (options.start_at_command) {
+    // At rest at the command: the servos start with no error to pull through, so the run
+    // measures where the arm settles from there, not the path from home.
+    for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints[chain.coord_joint[c]].qposadr] = q_cmd[c];
+    mj_forward(m, d);
+  }
   mju_copy(d->ctrl, ws.hold_ctrl.data(), m->nu);
   for (int c = 0; c < chain.dof(); ++c) d->ctrl[servos.actuator[c]] = q_cmd[c];
 

@@ -10,6 +10,7 @@
 
 #include "armkin/chain.hpp"
 #include "armkin/experiments/reference.hpp"
+#include "armkin/ik.hpp"
 #include "armkin/spatial.hpp"
 
 namespace armkin::experiments {
@@ -19,6 +20,16 @@ namespace armkin::experiments {
 // creep at 1 to 2 mm/s (MuJoCo's contacts are soft, so a steady push slips slowly), and a few
 // slide at 1 to 2 cm/s. 1 cm/s counts the creeping ones as settled on the floor.
 inline constexpr double kUnsettledSpeed = 1e-2;
+
+// Where each run's physics starts. The lesson says only "command each IK solution, then run 2 s
+// of physics".
+enum class SettleStart {
+  kHome,      // mj_resetData: the model's qpos0 at rest; the servos then pull the arm to the command
+  kSolution,  // qpos = the commanded solution (other joints at qpos0), qvel = 0, mj_forward
+};
+const char* to_string(SettleStart s);
+// "home" or "solution"; throws InputError naming both.
+SettleStart parse_settle_start(const std::string& name);
 
 struct SettleConfig {
   std::string model;  // empty: the embedded SO-101
@@ -31,6 +42,8 @@ struct SettleConfig {
   double unsettled_speed = kUnsettledSpeed;  // m/s
   std::string floor = "floor";               // the floor geom's name
   Oracle oracle = Oracle::kMujoco2;  // the physics: the linked MuJoCo, or MuJoCo 3.3.8 in Node
+  SettleStart start = SettleStart::kHome;
+  IkMethod method = IkMethod::kDefault;  // the solver whose solutions are commanded (its preset)
 };
 
 // Free space: no active contact of any arm geom. Floor: an arm geom touches the floor. Self: the
@@ -73,6 +86,8 @@ struct SettleResult {
   double seconds = 0;
   int steps = 0;       // mj_step calls per pose
   bool gravity_comp = false;
+  SettleStart start = SettleStart::kHome;
+  IkMethod method = IkMethod::kDefault;
   double unsettled_speed = 0;
   int solved = 0;      // targets the IK solver solved (and so commanded)
   GroupStats free, contact, self_contact;
@@ -91,9 +106,11 @@ struct SettleResult {
 // r.unsettled_speed must be set). The common tail of every physics backend.
 void summarize_settle(SettleResult& r);
 
-// The IK experiment's targets and the default solver's solutions for them (PoseRecord index,
-// target, q_cmd, solved): what every physics backend commands.
-std::vector<PoseRecord> settle_targets(const Chain& chain, int targets, uint64_t seed);
+// The IK experiment's targets and the solutions of method's preset for them (PoseRecord index,
+// target, q_cmd, solved): what every physics backend commands. The same solutions as `armkin ik
+// --targets N --seed S --method M`.
+std::vector<PoseRecord> settle_targets(const Chain& chain, int targets, uint64_t seed,
+                                       IkMethod method = IkMethod::kDefault);
 
 // run_settle with config.oracle == kMujoco3: the same targets and solutions, stepped by MuJoCo
 // 3.3.8 through the Node oracle (src/experiments/settle_mujoco3.cpp). predicted_m and
@@ -118,6 +135,8 @@ struct KpSweepConfig {
   bool gravity_comp = false;
   std::vector<double> kp_list = kDefaultKpList;  // N m/rad
   double unsettled_speed = kUnsettledSpeed;       // m/s
+  SettleStart start = SettleStart::kHome;
+  IkMethod method = IkMethod::kDefault;
 };
 
 struct KpRow {
@@ -134,6 +153,8 @@ struct KpSweepResult {
   uint64_t seed = 0;
   double seconds = 0;
   bool gravity_comp = false;
+  SettleStart start = SettleStart::kHome;
+  IkMethod method = IkMethod::kDefault;
   std::vector<KpRow> rows;  // in kp_list order
 };
 
@@ -151,6 +172,8 @@ struct LadderConfig {
   int targets = 200;    // settle
   uint64_t seed = 1;
   double seconds = 2.0;
+  SettleStart start = SettleStart::kHome;  // of the settle rungs
+  IkMethod method = IkMethod::kDefault;
 };
 
 struct LadderRow {
@@ -164,6 +187,8 @@ struct LadderRow {
 struct LadderResult {
   std::string model, engine;
   uint64_t seed = 0;
+  SettleStart start = SettleStart::kHome;
+  IkMethod method = IkMethod::kDefault;
   std::vector<LadderRow> rows;  // smallest first: geometry, finite differences, servo, contact
 };
 
