@@ -26,6 +26,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# tinyxml2 (the XML library MuJoCo itself uses) reads model files' text without MuJoCo.
+find_package(tinyxml2 REQUIRED)
 find_package(orocos_kdl QUIET)
 
 set(ARMKIN_WARNINGS -Wall -Wextra -Wpedantic)
@@ -41,7 +43,7 @@ add_library(armkin_core ${ARMKIN_CORE_SOURCES})
 target_include_directories(armkin_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(armkin_core PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(armkin_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE tinyxml2::tinyxml2)
 target_compile_options(armkin_core PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 

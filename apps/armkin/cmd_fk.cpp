@@ -27,7 +27,9 @@ nlohmann::json to_json(const experiments::FkDiffResult& r) {
                    {"kernel", "fast"},
                    {"mujoco_kernel", {{"worst_position_m", r.mujoco_kernel_worst_position_m},
                                       {"worst_rotation", r.mujoco_kernel_worst_rotation}}},
-                   {"mujoco_version", r.mujoco_version}};
+                   {"mujoco_version", r.mujoco_version},
+                   {"offsets_from", experiments::to_string(r.offsets_from)}};
+  if (r.offsets_from == experiments::OffsetsFrom::kText) j["text_vs_compiled"] = r.text_vs_compiled;
   if (!r.oracle.empty()) j["oracle"] = r.oracle;
   return j;
 }
@@ -38,6 +40,10 @@ void print_table(const experiments::FkDiffResult& r, bool per_body) {
   fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame,
              fmt::join(r.joints, ", "));
   fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
+  if (r.offsets_from == experiments::OffsetsFrom::kText)
+    fmt::print("  offsets    typed from the model file's text (MuJoCo's compiled model is only the reference);\n"
+               "             largest gap between a typed and a compiled number {}\n",
+               sci(r.text_vs_compiled));
   fmt::print("\n  armkin's FK (fast kernel: joint frames, rotation matrices)\n");
   fmt::print("  worst position gap  {} m   (pose {})\n", sci(r.worst_position_m), r.worst_position_pose);
   fmt::print("  worst rotation gap  {}     (pose {}, largest |R entry| difference)\n", sci(r.worst_rotation),
@@ -93,15 +99,21 @@ void add_fk_commands(Registry& reg) {
     auto cfg = std::make_shared<experiments::FkDiffConfig>();
     auto per_body = std::make_shared<bool>(false);
     auto oracle = std::make_shared<std::string>("mujoco2");
+    auto offsets = std::make_shared<std::string>("compiled");
     auto opts = add_command_options(sub);
     sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
     add_seed_option(sub, cfg->seed);
     sub->add_option("--oracle", *oracle, experiments::kOracleHelp)->capture_default_str();
+    sub->add_option("--offsets-from", *offsets,
+                    "where armkin's chain gets its numbers: compiled (MuJoCo's compiled model) or text (the model "
+                    "file as written, read with tinyxml2)")
+        ->capture_default_str();
     sub->add_flag("--per-body", *per_body, "frame-by-frame table for the worst pose");
     add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
       opts->apply(*cfg);
       cfg->oracle = experiments::parse_oracle(*oracle);
+      cfg->offsets_from = experiments::parse_offsets_from(*offsets);
       const auto r = experiments::run_fk_diff(*cfg);
       if (opts->json) {
         auto j = to_json(r);

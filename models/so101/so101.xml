@@ -28,9 +28,11 @@
 
   <default>
     <!-- Feetech STS3215 servo: joint and position-servo figures shared by all six joints.
+         Each joint writes its own axis, so that the frames can be read from this text alone
+         (`armkin fk-diff --offsets-from text`).
          Gains: kp 998.22 N m/rad, kv 2.731 N m s/rad, torque limit 2.94 N m. -->
     <default class="servo">
-      <joint type="hinge" axis="0 0 1" damping="0.60" frictionloss="0.052" armature="0.028"/>
+      <joint type="hinge" damping="0.60" frictionloss="0.052" armature="0.028"/>
       <general gaintype="fixed" biastype="affine" gainprm="998.22" biasprm="0 -998.22 -2.731"
                forcerange="-2.94 2.94"/>
     </default>
@@ -53,7 +55,7 @@
       <site name="baseframe" group="3" pos="0 0 0" quat="1 0 0 0"/>
 
       <body name="shoulder" pos="0.0388353 0 0.0624" quat="0 0 -1 0">
-        <joint name="shoulder_pan" class="servo" range="-1.91986 1.91986"/>
+        <joint name="shoulder_pan" class="servo" axis="0 0 1" range="-1.91986 1.91986"/>
         <inertial pos="-0.0307604 -1.7e-05 -0.0252713" mass="0.100006"
                   fullinertia="8.3759e-05 8.10403e-05 2.39783e-05 7.55525e-08 -1.16342e-06 1.54663e-07"/>
         <!-- pan servo body, base motor holder -->
@@ -61,7 +63,7 @@
         <geom class="link_collision" pos="-0.025 0 0" quat="1 1 -1 1" size="0.038 0.025 0.02"/>
 
         <body name="upper_arm" pos="-0.0303992 -0.0182778 -0.0542" quat="1 -1 -1 -1">
-          <joint name="shoulder_lift" class="servo" range="-1.7453293 1.7453293"/>
+          <joint name="shoulder_lift" class="servo" axis="0 0 1" range="-1.7453293 1.7453293"/>
           <inertial pos="-0.089847 -0.008382 0.018409" mass="0.103"
                     fullinertia="4.08002e-05 0.000147318 0.000142487 -1.97819e-05 -4.03016e-08 8.97326e-09"/>
           <geom class="link_collision" pos="-0.06 0 0.02" quat="0 -1 1 0" size="0.01 0.07 0.03"/>
@@ -69,21 +71,21 @@
 
           <body name="lower_arm" pos="-0.11257 -0.028 0" quat="1 0 0 1">
             <!-- range includes the published 5 degree calibration offset -->
-            <joint name="elbow_flex" class="servo" range="-1.69 1.69"/>
+            <joint name="elbow_flex" class="servo" axis="0 0 1" range="-1.69 1.69"/>
             <inertial pos="-0.098070 0.0032438 0.018283" mass="0.104"
                       fullinertia="2.87438e-05 0.000159844 0.00014529 7.41152e-06 1.26409e-06 -4.90188e-08"/>
             <geom class="link_collision" pos="-0.05 0 0.0182" quat="0 1 0 0" size="0.07 0.01 0.03"/>
             <geom class="link_collision" pos="-0.125 0.005 0.018" quat="0 -1 0 0" size="0.023 0.013 0.018"/>
 
             <body name="wrist" pos="-0.1349 0.0052 0" quat="1 0 0 -1">
-              <joint name="wrist_flex" class="servo" range="-1.658063 1.658063"/>
+              <joint name="wrist_flex" class="servo" axis="0 0 1" range="-1.658063 1.658063"/>
               <inertial pos="-0.000103312 -0.0386143 0.0281156" mass="0.079"
                         fullinertia="3.68263e-05 2.5391e-05 2.1e-05 1.7893e-08 -5.28128e-08 3.6412e-06"/>
               <geom class="link_collision" pos="0 -0.0424 0.0256" quat="1 1 1 -1" size="0.029 0.015 0.018"/>
               <geom class="link_collision" pos="0 -0.02 0.0191" quat="1 -1 -1 -1" size="0.027 0.01 0.03"/>
 
               <body name="gripper" pos="5.55112e-17 -0.0611 0.0181" quat="0.0172091 -0.0172091 0.706897 0.706897">
-                <joint name="wrist_roll" class="servo" range="-2.7438473 2.7438473"/>
+                <joint name="wrist_roll" class="servo" axis="0 0 1" range="-2.7438473 2.7438473"/>
                 <inertial pos="0.000214 0.000245 -0.025187" mass="0.087"
                           fullinertia="2.75087e-05 4.33657e-05 3.45059e-05 -3.35241e-07 -5.7352e-06 -5.17847e-08"/>
                 <!-- fixed jaw: wrist roll follower block, then the jaw pads down to the tip -->
@@ -114,7 +116,7 @@
                 </body>
 
                 <body name="moving_jaw_so101_v1" pos="0.0202 0.0188 -0.0234" quat="1 1 0 0">
-                  <joint name="gripper" class="servo" range="-0.174533 1.7453292"/>
+                  <joint name="gripper" class="servo" axis="0 0 1" range="-0.174533 1.7453292"/>
                   <inertial pos="-0.001575 -0.0300244 0.0192755" mass="0.012"
                             fullinertia="6.61427e-06 1.89032e-06 5.28738e-06 -3.19807e-07 -5.90717e-09 -1.09945e-07"/>
                   <geom name="moving_jaw_box1" class="pad" pos="0 -0.013 0.019" size="0.01 0.01 0.015"/>

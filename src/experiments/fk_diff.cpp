@@ -1,9 +1,12 @@
 #include "armkin/experiments/fk_diff.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
+#include "armkin/mjcf_text.hpp"
 #include "armkin/mujoco.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
@@ -14,11 +17,52 @@ namespace {
 void check_poses(int poses) {
   if (poses < 1) throw InputError("--poses must be at least 1, got " + std::to_string(poses));
 }
+
+double max_gap(const double* a, const double* b, int n) {
+  double m = 0;
+  for (int i = 0; i < n; ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+// The largest difference between the numbers of two chains of one model.
+double chain_number_gap(const Chain& a, const Chain& b) {
+  double m = 0;
+  for (size_t i = 0; i < a.bodies.size(); ++i) {
+    m = std::max(m, max_gap(a.bodies[i].pos.data(), b.bodies[i].pos.data(), 3));
+    m = std::max(m, max_gap(a.bodies[i].quat.data(), b.bodies[i].quat.data(), 4));
+  }
+  for (size_t j = 0; j < a.joints.size(); ++j) {
+    m = std::max(m, max_gap(a.joints[j].axis.data(), b.joints[j].axis.data(), 3));
+    m = std::max(m, max_gap(a.joints[j].pos.data(), b.joints[j].pos.data(), 3));
+    m = std::max(m, std::abs(a.joints[j].qpos0 - b.joints[j].qpos0));
+  }
+  m = std::max(m, max_gap(a.end.pos.data(), b.end.pos.data(), 3));
+  return std::max(m, max_gap(a.end.quat.data(), b.end.quat.data(), 4));
+}
 }  // namespace
+
+OffsetsFrom parse_offsets_from(const std::string& name) {
+  if (name == "compiled") return OffsetsFrom::kCompiled;
+  if (name == "text") return OffsetsFrom::kText;
+  throw InputError("unknown --offsets-from '" + name + "'; sources: compiled (MuJoCo's compiled model), text (the "
+                   "model file as written)");
+}
+
+const char* to_string(OffsetsFrom o) { return o == OffsetsFrom::kText ? "text" : "compiled"; }
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   check_poses(config.poses);
   ReferenceArm arm = load_reference_arm(config.model, config.chain, config.oracle);
+  double text_gap = std::numeric_limits<double>::quiet_NaN();
+  if (config.offsets_from == OffsetsFrom::kText) {
+    // The chain from the numbers as typed; the compiled model stays only as the reference (its
+    // ids and addresses, checked to be the text's, say where to read MuJoCo's answers).
+    const KinematicArrays text = read_mjcf_text(arm.model_path);
+    check_same_structure(text, arm.arrays);
+    Chain typed = extract_chain(text, config.chain);
+    text_gap = chain_number_gap(typed, arm.chain);
+    arm.chain = std::move(typed);
+  }
   const Chain& chain = arm.chain;
 
   FkDiffResult r;
@@ -29,6 +73,8 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   r.joints = chain.coord_names();
   r.poses = config.poses;
   r.seed = config.seed;
+  r.offsets_from = config.offsets_from;
+  r.text_vs_compiled = text_gap;
 
   // Every pose first: the MuJoCo 3 oracle answers them all in one Node call.
   const int n = chain.dof();

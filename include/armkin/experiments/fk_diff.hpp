@@ -12,12 +12,21 @@
 
 namespace armkin::experiments {
 
+// Where armkin's chain gets its numbers: MuJoCo's compiled model (body_pos, body_quat, ...), or
+// the model file's text as written (armkin/mjcf_text.hpp), the compiled model then being only
+// the reference it is diffed against.
+enum class OffsetsFrom { kCompiled, kText };
+// "compiled" or "text"; throws InputError naming both.
+OffsetsFrom parse_offsets_from(const std::string& name);
+const char* to_string(OffsetsFrom o);
+
 struct FkDiffConfig {
   std::string model;  // empty: the embedded SO-101
   ChainSpec chain;
   int poses = 2000;
   uint64_t seed = 1;
   Oracle oracle = Oracle::kMujoco2;  // which MuJoCo compiles the model and answers
+  OffsetsFrom offsets_from = OffsetsFrom::kCompiled;
 };
 
 struct FrameGap {
@@ -32,6 +41,11 @@ struct FkDiffResult {
   std::vector<std::string> joints;
   int poses = 0;
   uint64_t seed = 0;
+  OffsetsFrom offsets_from = OffsetsFrom::kCompiled;
+  // With offsets from the text: the largest difference between a chain number read from the
+  // text (body pos/quat, joint axis/pos/qpos0, site pos/quat, after normalisation) and the same
+  // number as MuJoCo compiled it; NaN otherwise.
+  double text_vs_compiled = 0;
   // armkin's FK (the default, fast kernel) against MuJoCo:
   double worst_position_m = 0;   // max over poses of |p_WE(armkin) - site_xpos|, m
   int worst_position_pose = -1;  // index of the pose that gave it
