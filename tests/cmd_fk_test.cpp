@@ -37,6 +37,28 @@ TEST(FkDiffCommand, ReferenceModelWithMeshes) {
   EXPECT_EQ(r.json()["mujoco_kernel"]["worst_rotation"].get<double>(), 0.0);
 }
 
+TEST(FkDiffCommand, OffsetsFromText) {
+  const RunResult r = run_armkin("fk-diff --poses 200 --offsets-from text --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = r.json();
+  EXPECT_EQ(j["offsets_from"], "text");
+  EXPECT_EQ(j["text_vs_compiled"].get<double>(), 0.0);
+  EXPECT_LE(j["worst_position_m"].get<double>(), 1e-15);
+  EXPECT_EQ(run_armkin("fk-diff --poses 5 --json").json()["offsets_from"], "compiled");
+  const RunResult t = run_armkin("fk-diff --poses 20 --offsets-from text");
+  EXPECT_NE(t.out.find("typed from the model file's text"), std::string::npos) << t.out;
+  // A trap chain whose first body sets its frame with euler: refused, exit 2, one line.
+  const std::string trap = trap_model_xml(5);
+  const size_t q = trap.find("quat=\"");
+  ASSERT_NE(q, std::string::npos);
+  const std::string euler = trap.substr(0, q) + "euler=\"0.3 0.2 0.1\"" + trap.substr(trap.find('"', q + 6) + 1);
+  const std::string path = write_temp_xml(euler, "trap_euler");
+  expect_bad_input("fk-diff --site tip --offsets-from text --model " + path, "sets its frame with 'euler'");
+  EXPECT_TRUE(run_armkin("fk-diff --site tip --offsets-from text --model " + path).out.empty());
+  EXPECT_EQ(run_armkin("fk-diff --site tip --poses 10 --model " + path).code, 0);  // MuJoCo reads it
+  expect_bad_input("fk-diff --offsets-from xml", "unknown --offsets-from 'xml'; sources: compiled");
+}
+
 TEST(FkDiffCommand, BadInput) {
   expect_bad_input("fk-diff --model /no/such/file.xml", "model file '/no/such/file.xml' not found");
   const std::string bad = write_temp_xml("<mujoco><worldbody><body><geom size='0.1'/></body></worldbod></mujoco>");

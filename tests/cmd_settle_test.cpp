@@ -23,6 +23,29 @@ TEST(CmdSettle, JsonHasTheIssueKeys) {
                 j["self_contact"]["poses"].get<int>() + j["unsettled"].get<int>(),
             j["solved"].get<int>());
   EXPECT_FALSE(j.contains("poses"));
+  EXPECT_EQ(j["start"], "home");
+  EXPECT_EQ(j["method"], "default");
+}
+
+TEST(CmdSettle, StartAndMethodReachEveryCommand) {
+  const RunResult r = run_armkin("settle --targets 3 --seconds 0.5 --start solution --method dls --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.json()["start"], "solution");
+  EXPECT_EQ(r.json()["method"], "dls");
+  const RunResult t = run_armkin("settle --targets 2 --seconds 0.5 --start solution --method dls");
+  EXPECT_NE(t.out.find("solved by the dls IK solver"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("at rest at the IK solution"), std::string::npos) << t.out;
+  const RunResult k = run_armkin("kp-sweep --kp-list 500 --targets 2 --seconds 0.5 --start solution --method dls --json");
+  ASSERT_EQ(k.code, 0) << k.err;
+  EXPECT_EQ(k.json()["start"], "solution");
+  EXPECT_EQ(k.json()["method"], "dls");
+  const RunResult l = run_armkin("ladder --targets 2 --seconds 0.5 --start solution --method dls --json");
+  ASSERT_EQ(l.code, 0) << l.err;
+  EXPECT_EQ(l.json()["start"], "solution");
+  EXPECT_EQ(l.json()["method"], "dls");
+  expect_bad_input("settle --start zero", "unknown start 'zero'; starts: home");
+  expect_bad_input("kp-sweep --start zero", "unknown start 'zero'");
+  expect_bad_input("ladder --method lm", "unknown --method 'lm'; methods: default, dls");
 }
 
 TEST(CmdSettle, KpAndGravityCompAndPerPose) {

@@ -245,6 +245,33 @@ TEST(Settle, So101FreeSpacePoseMatchesThePrediction) {
   EXPECT_GT(se.friction_band_m, 0);
 }
 
+TEST(Settle, StartAtTheCommandBeginsThereAndEndsAtTheSameEquilibrium) {
+  const Loaded a = so101();
+  const Servos s = find_servos(a.model.get(), a.chain);
+  SettleWorkspace ws(a.model.get(), a.chain, "floor");
+  const std::vector<double> q{0.3, -0.4, 0.5, 0.3, 0.1};  // free space, as above
+  FkWorkspace fk(a.chain);
+  forward_kinematics(a.chain, q.data(), fk);
+  SettleOptions one_step;
+  one_step.seconds = a.model->opt.timestep;
+  SettleOptions at_command = one_step;
+  at_command.start_at_command = true;
+  SettleOutcome home, start;
+  settle(a.model.get(), a.chain, s, q.data(), one_step, ws, home);
+  settle(a.model.get(), a.chain, s, q.data(), at_command, ws, start);
+  EXPECT_EQ(start.steps, 1);
+  EXPECT_GT(norm(sub(home.p_WE, fk.p_WE)), 0.05);   // one step from qpos0: still near home
+  EXPECT_LT(norm(sub(start.p_WE, fk.p_WE)), 1e-4);  // one step from the command: barely sagged
+  // After 2 s both rest at the same static equilibrium, kp (ctrl - q) = gravity.
+  SettleOptions full;
+  settle(a.model.get(), a.chain, s, q.data(), full, ws, home);
+  full.start_at_command = true;
+  settle(a.model.get(), a.chain, s, q.data(), full, ws, start);
+  EXPECT_EQ(start.warnings, 0) << start.first_warning;
+  EXPECT_LT(start.speed, 1e-6);
+  EXPECT_LT(norm(sub(start.p_WE, home.p_WE)), 1e-9);
+}
+
 TEST(Settle, So101PressedIntoTheFloorTouchesIt) {
   const Loaded a = so101();
   const Servos s = find_servos(a.model.get(), a.chain);

@@ -44,6 +44,29 @@ TEST(SettleMujoco3, SameTargetsAndEndPointsAsTheLinkedMujocoOnTheEmbeddedModel) 
   EXPECT_EQ(r.free.poses, free);
 }
 
+TEST(SettleMujoco3, StartAtTheSolutionAndDlsReachTheOracle) {
+  SKIP_WITHOUT_ORACLE();
+  SettleConfig c;
+  c.targets = 8;
+  c.start = SettleStart::kSolution;
+  c.method = IkMethod::kDls;
+  const SettleResult native = run_settle(c);
+  c.oracle = Oracle::kMujoco3;
+  const SettleResult r = run_settle(c);
+  EXPECT_EQ(r.start, SettleStart::kSolution);
+  EXPECT_EQ(r.method, IkMethod::kDls);
+  ASSERT_EQ(r.poses.size(), native.poses.size());
+  int free = 0;
+  for (size_t k = 0; k < r.poses.size(); ++k) {
+    const PoseRecord &a = r.poses[k], &b = native.poses[k];
+    EXPECT_EQ(a.q_cmd, b.q_cmd);  // the dls solutions, the same in both
+    if (a.group != PoseGroup::kFree || b.group != PoseGroup::kFree) continue;
+    ++free;
+    EXPECT_LE(norm(sub(a.p_WE, b.p_WE)), 1e-12) << k;
+  }
+  EXPECT_GT(free, 2);
+}
+
 TEST(SettleMujoco3, KpOverrideAndGravityCompReachTheOracle) {
   SKIP_WITHOUT_ORACLE();
   SettleConfig c;

@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/ik.hpp"
+#include "armkin/mujoco.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin::experiments {
@@ -109,6 +111,69 @@ TEST(Settle, SameSeedSameResult) {
   }
   c.seed = 2;
   EXPECT_NE(run_settle(c).poses[0].target, a.poses[0].target);
+}
+
+#ifdef NDEBUG
+constexpr int kStartTargets = 60;
+#else
+constexpr int kStartTargets = 12;
+#endif
+
+// Both starts for one solver, on the same targets and solutions.
+std::pair<SettleResult, SettleResult> home_and_solution(IkMethod method) {
+  SettleConfig c = config();
+  c.targets = kStartTargets;
+  c.method = method;
+  SettleResult home = run_settle(c);
+  c.start = SettleStart::kSolution;
+  return {std::move(home), run_settle(c)};
+}
+
+TEST(Settle, FreeSpaceDoesNotMoveWithTheStartButContactDoes) {
+  for (IkMethod method : {IkMethod::kDefault, IkMethod::kDls}) {
+    SCOPED_TRACE(to_string(method));
+    const auto [home, solution] = home_and_solution(method);
+    EXPECT_EQ(home.start, SettleStart::kHome);
+    EXPECT_EQ(solution.start, SettleStart::kSolution);
+    EXPECT_EQ(solution.method, method);
+    EXPECT_EQ(solution.warnings, 0) << solution.first_warning;
+    ASSERT_EQ(home.poses.size(), solution.poses.size());
+    for (size_t k = 0; k < home.poses.size(); ++k) EXPECT_EQ(home.poses[k].q_cmd, solution.poses[k].q_cmd);
+    // A static equilibrium does not care where it started.
+    ASSERT_GT(home.free.poses, kStartTargets / 3);
+    ASSERT_GT(solution.free.poses, kStartTargets / 3);
+    EXPECT_NEAR(solution.free.median_gap_m / home.free.median_gap_m, 1.0, 0.02);
+#ifdef NDEBUG
+    // Contact does: starting at the solution, the arm does not swing down into the floor from
+    // home (200 targets: 196 to 72 mm for the default solver, 173 to 88 mm for dls).
+    ASSERT_GT(home.contact.poses, 5);
+    ASSERT_GT(solution.contact.poses, 5);
+    EXPECT_LT(solution.contact.median_gap_m, 0.8 * home.contact.median_gap_m);
+#endif
+  }
+}
+
+TEST(Settle, DlsCommandsTheSolutionsOfIkMethodDls) {
+  const mj::Arm arm = mj::load_arm("", ChainSpec{});
+  IkBatchConfig ik;
+  ik.targets = 10;
+  ik.method = IkMethod::kDls;
+  const IkBatchResult batch = run_ik_batch(ik);
+  const std::vector<PoseRecord> poses = settle_targets(arm.chain, 10, 1, IkMethod::kDls);
+  ASSERT_EQ(poses.size(), 10u);
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_EQ(poses[k].q_cmd, batch.q[k]) << k;
+    EXPECT_EQ(poses[k].solved, batch.status[k] == IkStatus::kSolved) << k;
+  }
+  // And they are not the default solver's.
+  EXPECT_NE(settle_targets(arm.chain, 10, 1, IkMethod::kDefault)[0].q_cmd, poses[0].q_cmd);
+}
+
+TEST(Settle, StartNames) {
+  EXPECT_EQ(parse_settle_start("home"), SettleStart::kHome);
+  EXPECT_EQ(parse_settle_start("solution"), SettleStart::kSolution);
+  EXPECT_STREQ(to_string(SettleStart::kSolution), "solution");
+  EXPECT_THROW(parse_settle_start("qpos0"), InputError);
 }
 
 TEST(Settle, RejectsBadInput) {

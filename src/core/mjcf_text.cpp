@@ -228,8 +228,12 @@ struct Reader {
     const char* limited = attr(j, "limited", cls, defaults.joint);
     const std::string lim = limited ? limited : "auto";
     a.jnt_limited.push_back(lim == "true" || (lim == "auto" && autolimits && range_text != nullptr));
-    // qpos0: the identity quaternion for free and ball joints, ref for hinges and slides.
-    if (code == 0) a.qpos0.insert(a.qpos0.end(), {0, 0, 0, 1, 0, 0, 0});
+    // qpos0: the identity quaternion for a ball joint, ref for hinges and slides.
+    // A free joint's qpos0 is its body's frame as given (the body was read just before).
+    if (code == 0) {
+      a.qpos0.insert(a.qpos0.end(), a.body_pos.begin() + 3 * body, a.body_pos.begin() + 3 * body + 3);
+      a.qpos0.insert(a.qpos0.end(), a.body_quat.begin() + 4 * body, a.body_quat.begin() + 4 * body + 4);
+    }
     if (code == 1) a.qpos0.insert(a.qpos0.end(), {1, 0, 0, 0});
     if (code >= 2) {
       double ref = 0;

@@ -1,0 +1,205 @@
+// The MJCF text reader: the numbers as written give the compiled model's numbers bit for bit,
+// the FK built from them agrees with mj_kinematics, and every other way of setting a frame is
+// refused with one line naming the element and the attribute.
+#include "armkin/mjcf_text.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "armkin/error.hpp"
+#include "armkin/experiments/fk_diff.hpp"
+#include "armkin/mujoco.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every frame number and the structure, exactly.
+void expect_same_arrays(const KinematicArrays& t, const KinematicArrays& c) {
+  check_same_structure(t, c);
+  EXPECT_EQ(t.body_pos, c.body_pos);
+  EXPECT_EQ(t.body_quat, c.body_quat);
+  EXPECT_EQ(t.jnt_axis, c.jnt_axis);
+  EXPECT_EQ(t.jnt_pos, c.jnt_pos);
+  EXPECT_EQ(t.jnt_limited, c.jnt_limited);
+  EXPECT_EQ(t.qpos0, c.qpos0);
+  EXPECT_EQ(t.site_pos, c.site_pos);
+  EXPECT_EQ(t.site_quat, c.site_quat);
+  ASSERT_EQ(t.jnt_range.size(), c.jnt_range.size());
+  for (size_t i = 0; i < t.jnt_range.size(); ++i) EXPECT_NEAR(t.jnt_range[i], c.jnt_range[i], 1e-15) << i;
+}
+
+void expect_text_equals_compiled(const std::string& path) {
+  SCOPED_TRACE(path);
+  const auto m = mj::load_model(path);
+  expect_same_arrays(read_mjcf_text(path), mj::kinematic_arrays(m.get()));
+}
+
+experiments::FkDiffResult fk_from_text(const std::string& path, const std::string& site, int poses = 300) {
+  experiments::FkDiffConfig c;
+  c.model = path;
+  c.chain.site = site;
+  c.poses = poses;
+  c.offsets_from = experiments::OffsetsFrom::kText;
+  return experiments::run_fk_diff(c);
+}
+
+TEST(MjcfText, ThreeArmsGiveTheCompiledNumbersBitForBit) {
+  expect_text_equals_compiled(test::embedded_so101());  // scene.xml: through its <include>
+  expect_text_equals_compiled(test::arm6());
+  if (!test::reference_so101().empty()) expect_text_equals_compiled(test::reference_so101());
+}
+
+TEST(MjcfText, FkFromTheTextAgreesWithMujocoOnTheThreeArms) {
+  for (const auto& [path, site] : {std::pair<std::string, std::string>{test::embedded_so101(), "gripperframe"},
+                                   {test::arm6(), "tool"},
+                                   {test::reference_so101(), "gripperframe"}}) {
+    if (path.empty()) continue;  // the reference model is not in this checkout
+    SCOPED_TRACE(path);
+    const auto r = fk_from_text(path, site);
+    EXPECT_EQ(r.offsets_from, experiments::OffsetsFrom::kText);
+    EXPECT_EQ(r.text_vs_compiled, 0.0);
+    EXPECT_LE(r.worst_position_m, 1e-15);
+    EXPECT_EQ(r.mujoco_kernel_worst_position_m, 0.0);  // the same numbers, MuJoCo's operations
+  }
+}
+
+TEST(MjcfText, TrapChainsFromTheirText) {
+  // Unnormalised quaternions and axes, refs, slides, a free distractor, a side branch.
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    SCOPED_TRACE(seed);
+    const std::string path = test::write_temp_xml(test::trap_model_xml(seed), "trap");
+    expect_text_equals_compiled(path);
+    const auto r = fk_from_text(path, "tip", 100);
+    EXPECT_LE(r.worst_position_m, 1e-14);
+    // The same numbers as the compiled chain, so the same answers to the bit.
+    experiments::FkDiffConfig c;
+    c.model = path;
+    c.chain.site = "tip";
+    c.poses = 100;
+    const auto compiled = experiments::run_fk_diff(c);
+    EXPECT_EQ(r.worst_position_m, compiled.worst_position_m);
+    EXPECT_EQ(r.mujoco_kernel_worst_position_m, compiled.mujoco_kernel_worst_position_m);
+  }
+}
+
+// A small model around one element, with a floor-free world.
+std::string arm(const std::string& compiler, const std::string& defaults, const std::string& body_attrs,
+                const std::string& inside) {
+  return "<mujoco>" + compiler + "<default>" + defaults + "</default><worldbody><body name=\"link\" " + body_attrs +
+         "><joint name=\"j\" axis=\"0 1 0\" range=\"-1 1\"/><geom type=\"sphere\" size=\"0.1\"/>" + inside +
+         "</body></worldbody></mujoco>";
+}
+
+TEST(MjcfText, DegreesDefaultsAndTypesAsMujocoReadsThem) {
+  // No compiler angle: degrees, MuJoCo's default; a hinge's ref and range are converted.
+  const std::string deg =
+      "<mujoco><default><default class=\"s\"><joint type=\"slide\" range=\"-0.1 0.2\" limited=\"true\"/></default>"
+      "</default><worldbody><body name=\"a\" pos=\"0.1 0 0\" quat=\"0.9 0.1 0.2 0.3\">"
+      "<joint name=\"h\" axis=\"1 2 3\" ref=\"30\" range=\"-90 45\" limited=\"true\"/><geom size=\"0.1\"/>"
+      "<body name=\"b\" childclass=\"s\" pos=\"0 0.2 0\"><joint name=\"s1\" axis=\"0 0 2\" ref=\"0.05\"/>"
+      "<geom size=\"0.1\"/><site name=\"tip\" pos=\"0 0 0.1\" quat=\"1 1 0 0\"/></body></body></worldbody></mujoco>";
+  const std::string path = test::write_temp_xml(deg, "deg");
+  expect_text_equals_compiled(path);
+  const KinematicArrays t = read_mjcf_text(path);
+  EXPECT_EQ(t.jnt_type[1], 2);  // slide, from the childclass
+  EXPECT_NEAR(t.qpos0[0], 30 * 3.14159265358979323846 / 180, 1e-16);
+  EXPECT_LE(fk_from_text(path, "tip", 50).worst_position_m, 1e-15);
+}
+
+TEST(MjcfText, NestedIncludesAreSplicedInPlace) {
+  const fs::path dir = fs::temp_directory_path() / ("armkin-mjcf-text-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "sub");
+  std::ofstream(dir / "main.xml") << "<mujoco><compiler angle=\"radian\"/><include file=\"sub/arm.xml\"/>"
+                                     "<worldbody><body name=\"late\" pos=\"1 0 0\"><joint name=\"late_j\"/>"
+                                     "<geom size=\"0.1\"/></body></worldbody></mujoco>";
+  std::ofstream(dir / "sub" / "arm.xml") << "<mujoco><include file=\"sub/tip.xml\"/><worldbody><body name=\"a\" "
+                                            "pos=\"0 0 0.1\"><joint name=\"ja\" axis=\"0 1 0\"/><geom size=\"0.1\"/>"
+                                            "</body></worldbody></mujoco>";
+  std::ofstream(dir / "sub" / "tip.xml") << "<mujoco><worldbody><site name=\"world_site\" pos=\"0 1 0\"/>"
+                                            "</worldbody></mujoco>";
+  expect_text_equals_compiled((dir / "main.xml").string());
+  const KinematicArrays t = read_mjcf_text((dir / "main.xml").string());
+  EXPECT_EQ(t.body_names, (std::vector<std::string>{"world", "a", "late"}));
+  fs::remove_all(dir);
+}
+
+// Exactly one line, naming the element and the attribute.
+void expect_refused(const std::string& xml, const std::string& element, const std::string& attribute) {
+  SCOPED_TRACE(xml);
+  const std::string path = test::write_temp_xml(xml, "refused");
+  try {
+    read_mjcf_text(path);
+    ADD_FAILURE() << "not refused";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_NE(what.find(element), std::string::npos) << what;
+    EXPECT_NE(what.find(attribute), std::string::npos) << what;
+  }
+}
+
+TEST(MjcfText, RefusesEveryOtherWayOfSettingAFrame) {
+  const std::string rad = "<compiler angle=\"radian\"/>";
+  expect_refused(arm(rad, "", "euler=\"0.1 0 0\"", ""), "body 'link'", "euler");
+  expect_refused(arm(rad, "", "axisangle=\"0 0 1 0.5\"", ""), "body 'link'", "axisangle");
+  expect_refused(arm(rad, "", "xyaxes=\"1 0 0 0 1 0\"", ""), "body 'link'", "xyaxes");
+  expect_refused(arm(rad, "", "zaxis=\"0 0 1\"", ""), "body 'link'", "zaxis");
+  expect_refused(arm(rad, "", "", "<site name=\"s\" type=\"capsule\" size=\"0.01\" fromto=\"0 0 0 0 0 1\"/>"),
+                 "site 's'", "fromto");
+  expect_refused(arm(rad, "", "", "<site name=\"s\" euler=\"0 0 1\"/>"), "site 's'", "euler");
+  // Degrees with an axis-angle: named as such.
+  expect_refused(arm("", "", "axisangle=\"0 0 1 30\"", ""), "angle=\"degree\"", "axisangle");
+  // A default class (the top one, or one a childclass names) setting a frame attribute.
+  expect_refused(arm(rad, "<joint axis=\"1 0 0\"/>", "", ""), "default class 'main'", "joint 'axis'");
+  expect_refused(arm(rad, "<default class=\"c\"><site quat=\"1 0 0 1\"/></default>", "childclass=\"c\"",
+                     "<site name=\"s\"/>"),
+                 "default class 'c'", "site 'quat'");
+  expect_refused(arm(rad, "<default class=\"c\"><joint pos=\"0 0 1\"/></default>", "", ""), "default class 'c'",
+                 "joint 'pos'");
+  expect_refused("<mujoco><compiler angle=\"radian\" coordinate=\"global\"/><worldbody/></mujoco>", "compiler",
+                 "coordinate");
+  expect_refused("<mujoco><worldbody><frame pos=\"1 0 0\"><body name=\"b\"/></frame></worldbody></mujoco>",
+                 "<frame>", "line");
+  expect_refused(arm(rad, "", "", "<site name=\"s\" pos=\"0 0\"/>"), "site 's'", "pos");  // two numbers
+}
+
+TEST(MjcfText, RefusedFileFailsTheFkDiffBeforeAnyPose) {
+  std::string xml = test::trap_model_xml(3);
+  xml = std::regex_replace(xml, std::regex("quat=\"[^\"]*\""), "euler=\"0.1 0.2 0.3\"",
+                           std::regex_constants::format_first_only);
+  const std::string path = test::write_temp_xml(xml, "trap_euler");
+  EXPECT_THROW(fk_from_text(path, "tip", 10), InputError);
+  experiments::FkDiffConfig compiled;  // the compiled path still reads the same file
+  compiled.model = path;
+  compiled.chain.site = "tip";
+  compiled.poses = 10;
+  EXPECT_LE(experiments::run_fk_diff(compiled).worst_position_m, 1e-14);
+}
+
+TEST(MjcfText, StructureMismatchIsNamed) {
+  const auto m = mj::load_model(test::arm6());
+  KinematicArrays c = mj::kinematic_arrays(m.get());
+  KinematicArrays t = read_mjcf_text(test::arm6());
+  t.jnt_names[2] = "renamed";
+  try {
+    check_same_structure(t, c);
+    ADD_FAILURE() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("jnt_names[2]"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MjcfText, MissingOrBrokenFiles) {
+  EXPECT_THROW(read_mjcf_text("/nonexistent/model.xml"), InputError);
+  EXPECT_THROW(read_mjcf_text(test::write_temp_xml("<mujoco><worldbody>", "broken")), InputError);
+  EXPECT_THROW(read_mjcf_text(test::write_temp_xml("<robot name=\"urdf\"/>", "urdf")), InputError);
+}
+
+}  // namespace
+}  // namespace armkin
