@@ -73,7 +73,14 @@ void ResultsJsonCarriesEveryExperimentThisBuildHas() {
     const double free_median = ex.at("settle").at("free").at("median_gap_m").get<double>();
     EXPECT_GT(free_median, 0.05e-3);
     EXPECT_LT(free_median, 1e-3);
+    // The comparison row uses the setting closest to the lesson (docs/physics.md).
+    EXPECT_EQ(ex.at("settle").at("method"), "dls");
+    EXPECT_EQ(ex.at("settle").at("start"), "solution");
   }
+  // The numbers typed from the XML give the same answer.
+  ASSERT_TRUE(ex.contains("fk-diff --offsets-from text"));
+  EXPECT_EQ(ex.at("fk-diff --offsets-from text").at("offsets_from"), "text");
+  EXPECT_LE(ex.at("fk-diff --offsets-from text").at("worst_position_m").get<double>(), 1e-15);
   ASSERT_TRUE(j.at("ladder").is_array());
   EXPECT_EQ(j.at("ladder").size(), 5u);
 }
@@ -121,6 +128,8 @@ void ReportPagesAreSelfContainedAndCarryEveryFigure() {
   const std::string html = slurp(dir / "report.html");
   const std::string md = slurp(dir / "report.md");
   ASSERT_FALSE(html.empty());
+  EXPECT_NE(md.find("offsets typed from the XML"), std::string::npos);
+  EXPECT_NE(html.find("offsets typed from the XML"), std::string::npos);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   // Nothing to fetch: no scripts, links or external images; the only URL is the SVG namespace.
   EXPECT_EQ(html.find("<script"), std::string::npos);

@@ -66,6 +66,18 @@ TEST(ReportHtml, EscapesTextAndInlinesFigures) {
   EXPECT_TRUE(doc.ok()) << doc.error;
 }
 
+TEST(ReportHtml, AWhyMarkedShownAppearsWhenEveryRowAgrees) {
+  Report r = sample();
+  r.sections[1].why = "the setting compared";
+  r.sections[1].show_why = true;
+  EXPECT_TRUE(r.sections[1].why_shown());
+  EXPECT_FALSE(r.sections[1].differs());
+  const std::string html = render_html(r), md = render_markdown(r);
+  EXPECT_NE(html.find("<b>How we compare:</b> the setting compared"), std::string::npos);
+  EXPECT_NE(md.find("**How we compare:** the setting compared"), std::string::npos);
+  EXPECT_NE(md.find("**Why we differ:** different <targets>"), std::string::npos);  // the other one unchanged
+}
+
 TEST(ReportMarkdown, ReferencesFiguresAndEscapesPipes) {
   const std::string md = render_markdown(sample());
   EXPECT_EQ(md.rfind("# armkin", 0), 0u);

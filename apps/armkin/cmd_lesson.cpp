@@ -201,6 +201,10 @@ svg::Group group(std::string name, std::vector<double> values, std::string color
 // The figures of the ladder, collected as the experiments run.
 struct LadderFigures {
   double geometry = NAN, fd = NAN, servo = NAN, contact = NAN, broken = NAN;
+  // settle's default setting (home start, default solver) at the model's kp, from the kp sweep's
+  // row, for the gravity-compensation section: its targets, free and floor medians.
+  int default_targets = 0;
+  double default_free = NAN, default_contact = NAN;
 };
 
 // Everything one run shares.
@@ -261,7 +265,7 @@ void run_fk(Run& run) {
               "that one agrees bit for bit."),
       [fk] { return experiments::run_fk_diff(fk); }, [](const auto& r) { return to_json(r); },
       [](const auto& r) { print_table(r, false); },
-      [&run](Section& s, const experiments::FkDiffResult& r) {
+      [&run, fk](Section& s, const experiments::FkDiffResult& r) {
         run.ladder.geometry = r.worst_position_m;
         s.rows.push_back(ours_only("random poses", std::to_string(r.poses), "2000"));
         // Both at rounding level (a few units of 1e-16) counts as agreement.
@@ -270,6 +274,19 @@ void run_fk(Run& run) {
         s.rows.push_back(pos);
         s.rows.push_back(ours_only("worst rotation-matrix entry gap", sci(r.worst_rotation)));
         s.rows.push_back(ours_only("MuJoCo-order kernel, worst tool-point gap", sci(r.mujoco_kernel_worst_position_m)));
+        // The lesson's check-yourself question: the numbers typed from the XML, not read from
+        // the compiled model, must give the same answer (fk-diff --offsets-from text).
+        experiments::FkDiffConfig typed = fk;
+        typed.offsets_from = experiments::OffsetsFrom::kText;
+        std::string typed_gap;
+        try {
+          const auto t = experiments::run_fk_diff(typed);
+          run.experiments["fk-diff --offsets-from text"] = to_json(t);
+          typed_gap = sci(t.worst_position_m) + " m";
+        } catch (const InputError& e) {
+          typed_gap = std::string("not read: ") + e.what();
+        }
+        s.rows.push_back(ours_only("offsets typed from the XML", typed_gap, "the same answer"));
         s.rows.push_back({"a bug would exceed", "1e-12 m", "1e-12 m", false, true});
         s.why = fmt::format(
             "both gaps are rounding, but rounding depends on the exact poses and operation order; {}",
@@ -515,16 +532,22 @@ std::vector<double> group_gaps(const experiments::SettleResult& r, experiments::
 
 void run_physics(Run& run) {
   using experiments::PoseGroup;
+  // The setting closest to the lesson (docs/physics.md, the solver-by-start table): the lesson's
+  // DLS solutions, with the 2 s of physics starting at rest at each solution. `armkin settle`'s
+  // default (home start, armkin's solver) is one flag away: 64 floor poses, 196 mm median.
   experiments::SettleConfig st;
   st.model = run.opt.model;
   st.targets = run.n.settle_targets;
   st.seed = run.opt.seed;
+  st.method = armkin::IkMethod::kDls;
+  st.start = experiments::SettleStart::kSolution;
   const std::string settle_why =
-      "our targets come from our own random angles (seed " + std::to_string(run.opt.seed) + "), we run MuJoCo " +
-      mj::version() +
-      " instead of 3, and our model is mesh-free (the gripper's collision meshes are primitives), which changes "
-      "which poses touch the floor and how they rest on it; we also count self-contact and unsettled poses apart, "
-      "where the lesson has only two groups";
+      "we compare the setting closest to the lesson, which does not say where its 2 s start: the lesson's DLS "
+      "solutions with the physics starting at rest at each solution (settle --method dls --start solution; from the "
+      "home pose with armkin's default solver the floor median is 196 mm); our targets come from our own random "
+      "angles (seed " + std::to_string(run.opt.seed) + "), we run MuJoCo " + mj::version() +
+      " instead of 3, and our model is mesh-free, which changes which poses touch the floor; we also count "
+      "self-contact and unsettled poses apart, where the lesson has only two groups";
   auto free_gaps = std::make_shared<std::vector<double>>();
   auto floor_gaps = std::make_shared<std::vector<double>>();
   run.step(
@@ -533,7 +556,10 @@ void run_physics(Run& run) {
               "free space a proportional servo has to keep a small error to hold the arm up against gravity, so "
               "the tip stops a fraction of a millimetre short; where the solution lies inside the floor, contact "
               "stops the arm tens of millimetres away. Gravity torque divided by kp, mapped through the Jacobian, "
-              "predicts the free-space gap."),
+              "predicts the free-space gap. The lesson does not say where its 2 s of physics start; the setting "
+              "closest to its figures, compared here, commands its damped-least-squares solutions and starts each "
+              "run at rest at the solution (from the home pose the arm meets the floor on its way down, and the "
+              "floor gap more than doubles)."),
       [st] { return experiments::run_settle(st); }, [](const auto& r) { return to_json(r); },
       [](const auto& r) { print_table(r); },
       [&, free_gaps, floor_gaps](Section& s, const experiments::SettleResult& r) {
@@ -553,7 +579,12 @@ void run_physics(Run& run) {
                                    fmt::format("{} / {}", r.self_contact.poses, r.unsettled)));
         s.rows.push_back(ours_only("predicted / measured, free space (median)",
                                    fmt::format("{:.3f}", r.predicted_over_measured)));
+        s.rows.push_back(ours_only("setting compared (the closest to the lesson)",
+                                   fmt::format("--method {} --start {}", armkin::to_string(r.method),
+                                               experiments::to_string(r.start)),
+                                   "DLS, start not said"));
         s.why = settle_why;
+        s.show_why = true;  // the setting compared is worth saying even when every row agrees
       });
 
   experiments::KpSweepConfig kp;
@@ -567,12 +598,17 @@ void run_physics(Run& run) {
               "the arm stops."),
       [kp] { return experiments::run_kp_sweep(kp); }, [](const auto& r) { return to_json(r); },
       [](const auto& r) { print_table(r); },
-      [](Section& s, const experiments::KpSweepResult& r) {
+      [&run](Section& s, const experiments::KpSweepResult& r) {
         const experiments::KpRow* base = nullptr;
         const experiments::KpRow* stiff = nullptr;
         for (const auto& row : r.rows) {
           if (std::abs(row.kp - 998.22) < 1e-6) base = &row;
           if (std::abs(row.kp - 4000) < 1e-6) stiff = &row;
+        }
+        if (base) {
+          run.ladder.default_targets = r.targets;
+          run.ladder.default_free = base->free.median_gap_m;
+          run.ladder.default_contact = base->contact.median_gap_m;
         }
         if (base && stiff) {
           const double f = stiff->free.median_gap_m / base->free.median_gap_m - 1;
@@ -612,8 +648,12 @@ void run_physics(Run& run) {
                                         svg::line_chart(c)));
       });
 
+  // Gravity compensation at settle's default setting (home start, armkin's solver, whose 1e-12 m
+  // residual leaves the sag alone to remove; the dls solutions stop up to 0.1 mm from the target).
   experiments::SettleConfig gc = st;
   gc.gravity_comp = true;
+  gc.method = armkin::IkMethod::kDefault;
+  gc.start = experiments::SettleStart::kHome;
   run.step(
       section("settle --gravity-comp", "Gravity compensation",
               "Adding the gravity torque as a feed-forward removes the reason for the free-space error, so the "
@@ -622,11 +662,13 @@ void run_physics(Run& run) {
       [gc] { return experiments::run_settle(gc); }, [](const auto& r) { return to_json(r); },
       [](const auto& r) { print_table(r); },
       [&run, free_gaps, floor_gaps](Section& s, const experiments::SettleResult& r) {
-        const double base_free = run.ladder.servo;
-        s.rows.push_back(ours_only("free space, median gap", metres(r.free.median_gap_m) +
-                                   (std::isfinite(base_free) ? " (was " + metres(base_free) + ")" : "")));
-        s.rows.push_back(ours_only("floor contact, median gap", metres(r.contact.median_gap_m) +
-                                   (std::isfinite(run.ladder.contact) ? " (was " + metres(run.ladder.contact) + ")" : "")));
+        // "was": the same setting without the feed-forward (the kp sweep's row at the model's kp),
+        // when it ran on the same targets.
+        const bool same = run.ladder.default_targets == r.targets;
+        auto was = [same](double v) { return same && std::isfinite(v) ? " (was " + metres(v) + ")" : std::string(); };
+        s.rows.push_back(ours_only("free space, median gap", metres(r.free.median_gap_m) + was(run.ladder.default_free)));
+        s.rows.push_back(
+            ours_only("floor contact, median gap", metres(r.contact.median_gap_m) + was(run.ladder.default_contact)));
         s.rows.push_back(ours_only("friction-loss band, median", metres(r.friction_band_median_m)));
         svg::StripChart c;
         c.title = "Settle gaps: free space against floor contact";
@@ -634,7 +676,8 @@ void run_physics(Run& run) {
         c.x_title = "pose group, after 2 s of physics";
         auto free_gc = group_gaps(r, experiments::PoseGroup::kFree);
         auto floor_gc = group_gaps(r, experiments::PoseGroup::kFloor);
-        c.groups = {group("free space", *free_gaps, "#0072B2"), group("floor contact", *floor_gaps, "#D55E00"),
+        c.groups = {group("free (dls, at solution)", *free_gaps, "#0072B2"),
+                    group("floor (dls, at solution)", *floor_gaps, "#D55E00"),
                     group("free, gravity comp.", free_gc, "#56B4E9"),
                     group("floor, gravity comp.", floor_gc, "#E69F00")};
         s.figures.push_back(make_figure("settle-gaps.svg",
@@ -705,7 +748,7 @@ void print_section(const Section& s, int k, int n) {
   for (const auto& r : s.rows)
     fmt::print("  {:<46} {:>22}  {:<24} {}\n", r.quantity, r.lesson, r.ours,
                r.compared ? (r.agree ? "agrees" : "DIFFERS") : "");
-  if (s.differs() && !s.why.empty()) fmt::print("  why: {}\n", s.why);
+  if (s.why_shown()) fmt::print("  why: {}\n", s.why);
 }
 
 void write_file(const fs::path& p, const std::string& text) {

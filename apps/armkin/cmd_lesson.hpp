@@ -30,10 +30,12 @@ struct Section {
   std::string explanation;  // two or three sentences
   std::vector<Row> rows;
   std::string why;          // one line: why we differ, shown when a compared row disagrees
+  bool show_why = false;    // show it even when every row agrees (it says what was compared)
   std::string terminal;     // the experiment's own table, as `armkin <command>` prints it
   std::vector<Figure> figures;
   double seconds = 0;       // wall time of the run
   bool available = true;    // false: this build has no such experiment
+  bool why_shown() const { return !why.empty() && (show_why || differs()); }
   bool differs() const {
     for (const auto& r : rows)
       if (r.compared && !r.agree) return true;

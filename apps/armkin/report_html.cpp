@@ -114,7 +114,9 @@ std::string render_html(const Report& r) {
     }
     out += "<p>" + escape(s.explanation) + "</p>\n";
     out += html_table(s.rows);
-    if (s.differs() && !s.why.empty()) out += "<p class=\"why\"><b>Why we differ:</b> " + escape(s.why) + "</p>\n";
+    if (s.why_shown())
+      out += std::string("<p class=\"why\"><b>") + (s.differs() ? "Why we differ:" : "How we compare:") + "</b> " +
+             escape(s.why) + "</p>\n";
     for (const auto& f : s.figures) out += html_figure(f);
     out += fmt::format("<details><summary>terminal output ({:.1f} s)</summary>\n<pre>{}</pre>\n</details>\n",
                        s.seconds, escape(s.terminal));
@@ -141,7 +143,7 @@ std::string render_markdown(const Report& r) {
       continue;
     }
     out += s.explanation + "\n\n" + md_table(s.rows) + "\n";
-    if (s.differs() && !s.why.empty()) out += "**Why we differ:** " + s.why + "\n\n";
+    if (s.why_shown()) out += std::string(s.differs() ? "**Why we differ:** " : "**How we compare:** ") + s.why + "\n\n";
     for (const auto& f : s.figures) out += "![" + f.caption + "](" + f.file + ")\n\n";
     out += fmt::format("<details><summary>terminal output ({:.1f} s)</summary>\n\n```text\n{}```\n\n</details>\n\n",
                        s.seconds, s.terminal);
