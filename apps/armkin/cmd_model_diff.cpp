@@ -1,0 +1,163 @@
+// model-diff: where two model files of one arm disagree, and what explains it.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "armkin/experiments/model_diff.hpp"
+#include "cli.hpp"
+
+namespace armkin::cli {
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+nlohmann::json vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+nlohmann::json gap_json(const experiments::GapSummary& g, bool rotation) {
+  nlohmann::json j{{"median_m", g.median_m}, {"worst_m", g.worst_m}};
+  if (rotation) j["worst_rotation_deg"] = g.worst_rotation_deg;
+  j["worst_pose"] = g.worst_pose;
+  j["worst_q"] = g.worst_q;
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const experiments::ModelDiffResult& r) {
+  nlohmann::json map = nlohmann::json::array();
+  for (const auto& [a, b] : r.joint_map) map.push_back({a, b});
+  nlohmann::json joints = nlohmann::json::array();
+  for (const auto& row : r.joints)
+    joints.push_back({{"a", row.a},
+                      {"b", row.b},
+                      {"anchor_gap_m", row.anchor_gap_m},
+                      {"axis_gap_deg", row.axis_gap_deg},
+                      {"range_a", {row.range_a[0], row.range_a[1]}},
+                      {"range_b", {row.range_b[0], row.range_b[1]}},
+                      {"diverges", row.diverges}});
+  nlohmann::json unid = nlohmann::json::array();
+  for (const auto& u : r.fit.unidentifiable) {
+    nlohmann::json j{{"params", u.params}, {"meaning", u.meaning}};
+    if (u.has_combined) {
+      j["combined_rad"] = u.combined;
+      j["combined_in"] = u.combined_in;
+    }
+    unid.push_back(j);
+  }
+  nlohmann::json j{
+      {"command", "model-diff"},
+      {"model_a", r.model_a},
+      {"model_b", r.model_b},
+      {"frame_a", r.frame_a},
+      {"frame_b", r.frame_b},
+      {"joint_map", map},
+      {"poses", r.poses},
+      {"seed", r.seed},
+      {"raw", gap_json(r.raw, true)},
+      {"joints", joints},
+      {"tool", {{"position_gap_m", r.tool_gap_m}, {"rotation_gap_deg", r.tool_rotation_gap_deg}, {"diverges", r.tool_diverges}}},
+      {"first_divergence", r.first_divergence.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.first_divergence)},
+      {"fit",
+       {{"kind", experiments::to_string(r.fit.kind)},
+        {"joint_offsets_rad", r.fit.joint_offsets_rad},
+        {"joint_signs", r.fit.joint_signs},
+        {"base", {{"xyz_m", vec(r.fit.base_xyz_m)}, {"rotvec_rad", vec(r.fit.base_rotvec_rad)}}},
+        {"tool", {{"xyz_m", vec(r.fit.tool_xyz_m)}, {"rotvec_rad", vec(r.fit.tool_rotvec_rad)}, {"axes_of", r.fit.tool_body}}},
+        {"rank", r.fit.rank},
+        {"params", r.fit.params},
+        {"starts", r.fit.starts},
+        {"unidentifiable", unid}}},
+      {"after_fit", gap_json(r.after_fit, true)},
+      {"verdict", r.verdict}};
+  if (r.link.present)
+    j["link"] = {{"joint", r.link.joint},
+                 {"body", r.link.body},
+                 {"shift_m", vec(r.link.shift_m)},
+                 {"length_change_m", r.link.length_change_m},
+                 {"after_median_m", r.link.after_median_m},
+                 {"after_worst_m", r.link.after_worst_m}};
+  return j;
+}
+
+void print_table(const experiments::ModelDiffResult& r) {
+  fmt::print("model-diff: two models of one arm at the same joint readings\n");
+  fmt::print("  A  {}  (frame {})\n  B  {}  (frame {})\n", r.model_a, r.frame_a, r.model_b, r.frame_b);
+  fmt::print("  poses {} within the limits of both (seed {})\n", r.poses, r.seed);
+  fmt::print("\n  raw gap of the tool frames\n");
+  fmt::print("  tool point  median {}  worst {} (pose {})\n", mm(r.raw.median_m, 3), mm(r.raw.worst_m, 3), r.raw.worst_pose);
+  fmt::print("  tool rotation worst {:.3f} deg\n", r.raw.worst_rotation_deg);
+  fmt::print("\n  joint by joint, bases aligned (worst over the poses)\n");
+  fmt::print("  {:<28} {:>12} {:>12}  {:>20}  {:>20}\n", "joint (A / B)", "anchor", "axis deg", "range A rad", "range B rad");
+  for (const auto& row : r.joints) {
+    const std::string name = row.a == row.b ? row.a : row.a + " / " + row.b;
+    fmt::print("  {:<28} {:>12} {:>12.5f}  {:>20}  {:>20}{}\n", name, mm(row.anchor_gap_m, 4), row.axis_gap_deg,
+               fmt::format("{:.4f} {:.4f}", row.range_a[0], row.range_a[1]),
+               fmt::format("{:.4f} {:.4f}", row.range_b[0], row.range_b[1]), row.diverges ? "  <- diverges" : "");
+  }
+  fmt::print("  {:<28} {:>12} {:>12.5f}{}\n", "tool frame", mm(r.tool_gap_m, 4), r.tool_rotation_gap_deg,
+             r.tool_diverges ? "  <- diverges" : "");
+  fmt::print("  first divergence: {}\n",
+             r.first_divergence.empty() ? "none (all within rounding)"
+                                        : (r.first_divergence == "tool" ? "the tool frame" : "joint " + r.first_divergence));
+  if (r.fit.kind != experiments::FitKind::kNone) {
+    fmt::print("\n  fit ({}): {} parameters, rank {}, best of {} starts\n", experiments::to_string(r.fit.kind), r.fit.params,
+               r.fit.rank, r.fit.starts);
+    if (r.fit.kind != experiments::FitKind::kFrames) {
+      fmt::print("  {:<28} {:>14} {:>6}\n", "joint", "zero offset", "sign");
+      for (size_t c = 0; c < r.joints.size(); ++c)
+        fmt::print("  {:<28} {:>10.5f} deg {:>6}\n", r.joints[c].a, r.fit.joint_offsets_rad[c] * kDeg, r.fit.joint_signs[c]);
+    }
+    if (r.fit.kind != experiments::FitKind::kZeros) {
+      auto frame = [](const char* name, const Vec3& p, const Vec3& w, const std::string& axes) {
+        fmt::print("  {:<5} xyz ({:.4f}, {:.4f}, {:.4f}) mm  turn {:.4f} deg about ({:.4f}, {:.4f}, {:.4f}){}\n", name, p[0] * 1e3,
+                   p[1] * 1e3, p[2] * 1e3, std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * kDeg,
+                   w[0], w[1], w[2], axes.empty() ? "" : "  (axes of " + axes + ")");
+      };
+      frame("base", r.fit.base_xyz_m, r.fit.base_rotvec_rad, "");
+      frame("tool", r.fit.tool_xyz_m, r.fit.tool_rotvec_rad, r.fit.tool_body);
+    }
+    for (const auto& u : r.fit.unidentifiable) {
+      fmt::print("  not separable: {}\n", fmt::join(u.params, ", "));
+      fmt::print("    {}{}\n", u.meaning,
+                 u.has_combined ? fmt::format("; combined {:.5f} deg, reported in {}", u.combined * kDeg, u.combined_in) : "");
+    }
+    fmt::print("  after the fit: median {}  worst {}  rotation {:.2e} deg\n", mm(r.after_fit.median_m, 4),
+               mm(r.after_fit.worst_m, 4), r.after_fit.worst_rotation_deg);
+    if (r.link.present)
+      fmt::print("  with body {}'s offset fitted too: shift ({:.4f}, {:.4f}, {:.4f}) mm, worst {}\n", r.link.body,
+                 r.link.shift_m[0] * 1e3, r.link.shift_m[1] * 1e3, r.link.shift_m[2] * 1e3, mm(r.link.after_worst_m, 6));
+  }
+  fmt::print("\n  verdict: {}\n", r.verdict);
+}
+
+void add_model_diff_commands(Registry& reg) {
+  auto* sub = reg.app->add_subcommand("model-diff", "where two model files of one arm disagree, and what explains it");
+  auto cfg = std::make_shared<experiments::ModelDiffConfig>();
+  auto map = std::make_shared<std::string>();
+  auto fit = std::make_shared<std::string>("all");
+  auto json = std::make_shared<bool>(false);
+  sub->add_option("A", cfg->model_a, "model file A (MJCF or URDF)")->required();
+  sub->add_option("B", cfg->model_b, "model file B (MJCF or URDF)")->required();
+  sub->add_option("--frame-a", cfg->frame_a, "tool frame of A: a site or a body")->capture_default_str();
+  sub->add_option("--frame-b", cfg->frame_b, "tool frame of B: a site or a body")->capture_default_str();
+  sub->add_option("--joint-map", *map, "joint pairs a1:b1,a2:b2,... (default: the joints on both paths, by name)");
+  sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
+  add_seed_option(sub, cfg->seed);
+  sub->add_option("--fit", *fit, "what to fit: none, zeros (joint zeros and signs), frames (base and tool), all")
+      ->capture_default_str();
+  sub->add_flag("--json", *json, "print one JSON object");
+  reg.on_run(sub, [=] {
+    cfg->fit = experiments::parse_fit_kind(*fit);
+    if (!map->empty()) cfg->joint_map = experiments::parse_joint_map(*map);
+    const auto r = experiments::run_model_diff(*cfg);
+    if (*json)
+      print_json(to_json(r));
+    else
+      print_table(r);
+    return 0;
+  });
+}
+
+}  // namespace armkin::cli

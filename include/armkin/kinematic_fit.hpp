@@ -1,0 +1,122 @@
+// Least-squares fit of named kinematic parameters to observed end-frame poses.
+//
+// The model is one chain with a few parameters around it:
+//   X_WE_observed(q) ~ X_base * X_WE_chain(s .* q + offset; body shifts) * X_tool,
+// where s is a per-coordinate sign (+1 or -1), offset a per-coordinate zero offset, X_base a fixed
+// transform in front of the chain's world and X_tool a fixed transform after its end frame. The
+// fit is Levenberg-Marquardt over the chosen parameters, with armkin's analytic Jacobian for the
+// joint columns, from several starts (closed-form frame alignment, quarter turns and sign flips
+// of each joint), keeping the best. After the fit, the rank of the fit's Jacobian (SVD of the
+// column-scaled Jacobian) says which parameters the observations identify; each null direction
+// is reported as a group of parameters that only their combination moves.
+//
+// model-diff fits one model of an arm to poses of another; calibration fits a model to measured
+// poses. Both are this one engine.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/spatial.hpp"
+
+namespace armkin {
+
+// A rigid transform: v_A = R v_B + p for X_AB.
+struct Transform {
+  Mat3 R{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major
+  Vec3 p{};                           // m
+};
+Transform compose(const Transform& a, const Transform& b);  // a * b
+Transform inverse(const Transform& a);
+
+// Rotation vector (axis times angle, rad) of a rotation matrix, and back. The angle is in
+// [0, pi]; at exactly pi the axis sign is arbitrary.
+Vec3 rotvec_from_matrix(const Mat3& R);
+Mat3 matrix_from_rotvec(const Vec3& w);
+// The angle (rad) of R_a^T R_b: how far apart two orientations are.
+double rotation_angle(const Mat3& R_a, const Mat3& R_b);
+
+enum class ParamKind {
+  kJointOffset,      // index: chain coordinate
+  kBaseTranslation,  // axis: x, y, z of the observed world
+  kBaseRotation,     // axis: a turn about the observed world's x, y, z (left perturbation)
+  kToolTranslation,  // axis: in the chain's end frame
+  kToolRotation,     // axis: a turn about the tool frame's own x, y, z (right perturbation)
+  kBodyShift,        // index: chain offset (Chain::offset numbering, not the end frame); axis: in
+                     // the parent body's frame; added to that body's position
+};
+
+struct KinematicParam {
+  ParamKind kind = ParamKind::kJointOffset;
+  int index = 0;
+  int axis = 0;
+  std::string name;  // e.g. "shoulder_pan offset", "base rz", "tool x", "lower_arm y"
+};
+
+// Parameter lists for the common cases, named from the chain.
+std::vector<KinematicParam> joint_offset_params(const Chain& chain);
+std::vector<KinematicParam> frame_params();  // base x y z rx ry rz, tool x y z rx ry rz
+std::vector<KinematicParam> body_shift_params(const Chain& chain, int offset_index);
+
+// The values of every parameter, fitted or not.
+struct KinematicParams {
+  std::vector<double> offset;  // (dof) rad or m: the chain coordinate is sign * q + offset
+  std::vector<int> sign;       // (dof) +1 or -1
+  Transform base;              // X_base: the chain's world in the observed world
+  Transform tool;              // X_tool: the observed end frame in the chain's end frame
+  std::vector<Vec3> body_shift;  // (chain offsets, the end frame excluded) m, in the parent frame
+  static KinematicParams identity(const Chain& chain);
+};
+
+// Observed poses: for pose k, coordinates q[k * dof ...], end frame p_WE[k], R_WE[k].
+struct PoseObservations {
+  int dof = 0;
+  std::vector<double> q;
+  std::vector<Vec3> p_WE;
+  std::vector<Mat3> R_WE;
+  int size() const { return static_cast<int>(p_WE.size()); }
+};
+
+struct FitOptions {
+  int max_iterations = 200;        // per Levenberg-Marquardt run
+  double rotation_weight_m = 0.1;  // weight of the orientation rows (R_pred - R_obs), m
+  int screening_poses = 200;       // starts are compared on this many poses, the best polished on all
+  bool search_starts = true;       // quarter turns and sign flips of each joint, frame alignment
+  double rank_tolerance = 1e-9;    // singular values below this times the largest are null
+};
+
+// A set of parameters that only their combination moves (one null direction of the Jacobian).
+struct NullGroup {
+  std::vector<int> params;      // indices into the parameter list
+  std::vector<double> weights;  // the null vector's components on them (largest magnitude 1)
+};
+
+struct FitResult {
+  KinematicParams values;
+  double cost = 0;          // sum of squared residuals (m^2)
+  int iterations = 0;       // of the run that gave the result
+  int starts = 0;           // how many starts were tried
+  int rank = 0;             // of the fit's Jacobian at the result
+  std::vector<double> singular_values;  // of the column-scaled Jacobian, largest first
+  std::vector<NullGroup> unidentifiable;
+};
+
+// Predicted end frame of the parametrised chain for observed coordinates q (dof values).
+void predict_pose(const Chain& chain, const KinematicParams& values, const double* q, Vec3& p_WE,
+                  Mat3& R_WE);
+
+// Fits params to obs, from start (and, with options.search_starts, from the candidates described
+// at the top of this file). Signs are searched only when joint offsets are fitted. Throws
+// InputError when obs is empty or its dof is not the chain's.
+FitResult fit_kinematic_params(const Chain& chain, const std::vector<KinematicParam>& params,
+                               const PoseObservations& obs, const std::vector<KinematicParams>& starts,
+                               const FitOptions& options = {});
+
+// The closed-form frame estimate for fixed joint parameters: base and tool rotations by
+// alternating orthogonal Procrustes (Kabsch) on the observed and predicted orientations, then both
+// translations by linear least squares. Returns values with base and tool replaced.
+KinematicParams align_frames(const Chain& chain, const KinematicParams& values, const PoseObservations& obs,
+                             int max_poses);
+
+}  // namespace armkin

@@ -1,0 +1,559 @@
+#include "armkin/kinematic_fit.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "armkin/error.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/jacobian.hpp"
+
+namespace armkin {
+
+Transform compose(const Transform& a, const Transform& b) {
+  return {mat_multiply(a.R, b.R), add(rotate(a.R, b.p), a.p)};
+}
+
+Transform inverse(const Transform& a) {
+  const Mat3 Rt = transpose(a.R);
+  const Vec3 p = rotate(Rt, a.p);
+  return {Rt, {-p[0], -p[1], -p[2]}};
+}
+
+Mat3 matrix_from_rotvec(const Vec3& w) {
+  const double angle = norm(w);
+  if (angle == 0) return Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const Vec3 u{w[0] / angle, w[1] / angle, w[2] / angle};
+  return quat_to_matrix(axis_angle_quat(u, angle));
+}
+
+Vec3 rotvec_from_matrix(const Mat3& R) {
+  // Through the quaternion: accurate near 0 and near pi alike.
+  const double tr = R[0] + R[4] + R[8];
+  Quat q;
+  if (tr > 0) {
+    const double s = 2 * std::sqrt(tr + 1);
+    q = {0.25 * s, (R[7] - R[5]) / s, (R[2] - R[6]) / s, (R[3] - R[1]) / s};
+  } else if (R[0] > R[4] && R[0] > R[8]) {
+    const double s = 2 * std::sqrt(1 + R[0] - R[4] - R[8]);
+    q = {(R[7] - R[5]) / s, 0.25 * s, (R[1] + R[3]) / s, (R[2] + R[6]) / s};
+  } else if (R[4] > R[8]) {
+    const double s = 2 * std::sqrt(1 + R[4] - R[0] - R[8]);
+    q = {(R[2] - R[6]) / s, (R[1] + R[3]) / s, 0.25 * s, (R[5] + R[7]) / s};
+  } else {
+    const double s = 2 * std::sqrt(1 + R[8] - R[0] - R[4]);
+    q = {(R[3] - R[1]) / s, (R[2] + R[6]) / s, (R[5] + R[7]) / s, 0.25 * s};
+  }
+  if (q[0] < 0) q = {-q[0], -q[1], -q[2], -q[3]};
+  const Vec3 v{q[1], q[2], q[3]};
+  const double s = norm(v);
+  if (s == 0) return {0, 0, 0};
+  const double angle = 2 * std::atan2(s, q[0]);
+  return {v[0] / s * angle, v[1] / s * angle, v[2] / s * angle};
+}
+
+double rotation_angle(const Mat3& R_a, const Mat3& R_b) {
+  return norm(rotvec_from_matrix(mat_multiply(transpose(R_a), R_b)));
+}
+
+std::vector<KinematicParam> joint_offset_params(const Chain& chain) {
+  std::vector<KinematicParam> out;
+  for (int c = 0; c < chain.dof(); ++c)
+    out.push_back({ParamKind::kJointOffset, c, 0, chain.joints[chain.coord_joint[c]].name + " offset"});
+  return out;
+}
+
+std::vector<KinematicParam> frame_params() {
+  std::vector<KinematicParam> out;
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kBaseTranslation, 0, a, std::string("base ") + axes[a]});
+  for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kBaseRotation, 0, a, std::string("base r") + axes[a]});
+  for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kToolTranslation, 0, a, std::string("tool ") + axes[a]});
+  for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kToolRotation, 0, a, std::string("tool r") + axes[a]});
+  return out;
+}
+
+std::vector<KinematicParam> body_shift_params(const Chain& chain, int offset_index) {
+  if (offset_index < 0 || offset_index >= chain.num_offsets() - 1)
+    throw InputError("body offset index " + std::to_string(offset_index) + " is out of range 0.." +
+                     std::to_string(chain.num_offsets() - 2));
+  const std::string body = chain.offset(offset_index).name;
+  std::vector<KinematicParam> out;
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kBodyShift, offset_index, a, body + " " + axes[a]});
+  return out;
+}
+
+KinematicParams KinematicParams::identity(const Chain& chain) {
+  KinematicParams v;
+  v.offset.assign(chain.dof(), 0.0);
+  v.sign.assign(chain.dof(), 1);
+  v.body_shift.assign(std::max(0, chain.num_offsets() - 1), Vec3{0, 0, 0});
+  return v;
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+bool any_shift(const KinematicParams& v) {
+  for (const auto& s : v.body_shift)
+    if (s[0] != 0 || s[1] != 0 || s[2] != 0) return true;
+  return false;
+}
+
+// The chain with the body shifts applied (a copy only when there are any).
+Chain shifted_chain(const Chain& chain, const KinematicParams& v) {
+  Chain out = chain;
+  for (size_t i = 0; i < v.body_shift.size(); ++i) {
+    Offset o = out.offset(static_cast<int>(i));
+    o.pos = add(o.pos, v.body_shift[i]);
+    out.set_offset(static_cast<int>(i), o);
+  }
+  return out;
+}
+
+Mat3 skew_times(const Vec3& w, const Mat3& R) {  // [w]x R, column by column
+  Mat3 out;
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 col{R[c], R[3 + c], R[6 + c]};
+    const Vec3 x = cross(w, col);
+    out[c] = x[0];
+    out[3 + c] = x[1];
+    out[6 + c] = x[2];
+  }
+  return out;
+}
+
+Mat3 times_skew(const Mat3& R, const Vec3& e) {  // R [e]x
+  const Mat3 S{0, -e[2], e[1], e[2], 0, -e[0], -e[1], e[0], 0};
+  return mat_multiply(R, S);
+}
+
+Mat3 project_to_rotation(const Eigen::Matrix3d& M) {
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) D(2, 2) = -1;
+  const Eigen::Matrix3d R = svd.matrixU() * D * svd.matrixV().transpose();
+  Mat3 out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out[3 * r + c] = R(r, c);
+  return out;
+}
+
+Eigen::Matrix3d to_eigen(const Mat3& R) {
+  Eigen::Matrix3d M;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) M(r, c) = R[3 * r + c];
+  return M;
+}
+
+// Residuals and their Jacobian for one parameter state over a subset of the observations.
+class Evaluator {
+ public:
+  Evaluator(const Chain& chain, const std::vector<KinematicParam>& params, const PoseObservations& obs,
+            std::vector<int> poses, const FitOptions& options)
+      : chain_(chain), params_(params), obs_(obs), poses_(std::move(poses)), w_(options.rotation_weight_m),
+        work_(chain), ws_(chain), qa_(chain.dof()), jacp_(3 * chain.dof()), jacr_(3 * chain.dof()) {
+    for (const auto& p : params_) bodies_ |= p.kind == ParamKind::kBodyShift;
+  }
+
+  int rows() const { return 12 * static_cast<int>(poses_.size()); }
+
+  // Sum of squared residuals; with J, also the Jacobian (rows() x params).
+  double evaluate(const KinematicParams& v, Eigen::MatrixXd* J, Eigen::VectorXd* r) {
+    if (bodies_ || any_shift(v)) work_ = shifted_chain(chain_, v);
+    const Chain& chain = (bodies_ || any_shift(v)) ? work_ : chain_;
+    const int n = chain.dof(), m = static_cast<int>(params_.size());
+    const FkKernel kernel = bodies_ ? FkKernel::kMujoco : FkKernel::kFast;  // kMujoco fills R_WB
+    if (J) J->resize(rows(), m);
+    if (r) r->resize(rows());
+    double cost = 0;
+    for (size_t k = 0; k < poses_.size(); ++k) {
+      const int pose = poses_[k];
+      const double* q = obs_.q.data() + static_cast<size_t>(pose) * n;
+      for (int c = 0; c < n; ++c) qa_[c] = v.sign[c] * q[c] + v.offset[c];
+      forward_kinematics(chain, qa_.data(), ws_, kernel);
+      const Vec3 t_E = rotate(ws_.R_WE, v.tool.p);  // tool offset, chain world
+      const Mat3 R_pred = mat_multiply(mat_multiply(v.base.R, ws_.R_WE), v.tool.R);
+      const Vec3 p_pred = add(rotate(v.base.R, add(ws_.p_WE, t_E)), v.base.p);
+      double res[12];
+      for (int i = 0; i < 3; ++i) res[i] = p_pred[i] - obs_.p_WE[pose][i];
+      for (int i = 0; i < 9; ++i) res[3 + i] = w_ * (R_pred[i] - obs_.R_WE[pose][i]);
+      for (int i = 0; i < 12; ++i) cost += res[i] * res[i];
+      if (r)
+        for (int i = 0; i < 12; ++i) (*r)(12 * k + i) = res[i];
+      if (!J) continue;
+      jacobian(chain, ws_, jacp_.data(), jacr_.data());  // armkin's analytic Jacobian at p_WE
+      for (int col = 0; col < m; ++col) {
+        const KinematicParam& p = params_[col];
+        Vec3 dp{0, 0, 0};
+        Mat3 dR{};
+        Vec3 e{0, 0, 0};
+        e[p.axis] = 1;
+        switch (p.kind) {
+          case ParamKind::kJointOffset: {
+            const Vec3 lin{jacp_[p.index], jacp_[n + p.index], jacp_[2 * n + p.index]};
+            const Vec3 ang{jacr_[p.index], jacr_[n + p.index], jacr_[2 * n + p.index]};
+            dp = rotate(v.base.R, add(lin, cross(ang, t_E)));  // moved from p_WE to the tool point
+            dR = skew_times(rotate(v.base.R, ang), R_pred);
+            break;
+          }
+          case ParamKind::kBaseTranslation: dp = e; break;
+          case ParamKind::kBaseRotation:
+            dp = cross(e, sub(p_pred, v.base.p));
+            dR = skew_times(e, R_pred);
+            break;
+          case ParamKind::kToolTranslation: dp = rotate(v.base.R, rotate(ws_.R_WE, e)); break;
+          case ParamKind::kToolRotation: dR = times_skew(R_pred, e); break;
+          case ParamKind::kBodyShift: {
+            const int b = chain.first_moving_body() + p.index;
+            const Mat3 R_parent = b == 0 ? Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1} : ws_.R_WB[b - 1];
+            dp = rotate(v.base.R, rotate(R_parent, e));
+            break;
+          }
+        }
+        for (int i = 0; i < 3; ++i) (*J)(12 * k + i, col) = dp[i];
+        for (int i = 0; i < 9; ++i) (*J)(12 * k + 3 + i, col) = w_ * dR[i];
+      }
+    }
+    return cost;
+  }
+
+  // The state moved by step (one entry per parameter).
+  KinematicParams retract(const KinematicParams& v, const Eigen::VectorXd& step) const {
+    KinematicParams out = v;
+    Vec3 base_rot{0, 0, 0}, tool_rot{0, 0, 0};
+    for (size_t i = 0; i < params_.size(); ++i) {
+      const KinematicParam& p = params_[i];
+      const double d = step(static_cast<int>(i));
+      switch (p.kind) {
+        case ParamKind::kJointOffset: out.offset[p.index] += d; break;
+        case ParamKind::kBaseTranslation: out.base.p[p.axis] += d; break;
+        case ParamKind::kBaseRotation: base_rot[p.axis] += d; break;
+        case ParamKind::kToolTranslation: out.tool.p[p.axis] += d; break;
+        case ParamKind::kToolRotation: tool_rot[p.axis] += d; break;
+        case ParamKind::kBodyShift: out.body_shift[p.index][p.axis] += d; break;
+      }
+    }
+    out.base.R = mat_multiply(matrix_from_rotvec(base_rot), out.base.R);
+    out.tool.R = mat_multiply(out.tool.R, matrix_from_rotvec(tool_rot));
+    return out;
+  }
+
+ private:
+  const Chain& chain_;
+  const std::vector<KinematicParam>& params_;
+  const PoseObservations& obs_;
+  std::vector<int> poses_;
+  double w_;
+  bool bodies_ = false;
+  Chain work_;
+  FkWorkspace ws_;
+  std::vector<double> qa_, jacp_, jacr_;
+};
+
+struct Run {
+  KinematicParams values;
+  double cost = 0;
+  int iterations = 0;
+};
+
+// Levenberg-Marquardt with Marquardt's diagonal scaling; null directions are held by the damping.
+Run levenberg_marquardt(Evaluator& ev, const KinematicParams& start, int max_iterations) {
+  Run run{start, ev.evaluate(start, nullptr, nullptr), 0};
+  Eigen::MatrixXd J;
+  Eigen::VectorXd r;
+  double lambda = 1e-3;
+  for (int it = 0; it < max_iterations; ++it) {
+    run.iterations = it + 1;
+    ev.evaluate(run.values, &J, &r);
+    const Eigen::MatrixXd A = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * r;
+    const double max_diag = A.diagonal().maxCoeff();
+    if (!(max_diag > 0)) break;
+    bool accepted = false;
+    while (lambda < 1e12) {
+      Eigen::MatrixXd H = A;
+      for (int i = 0; i < H.rows(); ++i) H(i, i) += lambda * std::max(A(i, i), 1e-12 * max_diag);
+      const Eigen::VectorXd step = H.ldlt().solve(-g);
+      const KinematicParams next = ev.retract(run.values, step);
+      const double cost = ev.evaluate(next, nullptr, nullptr);
+      if (std::isfinite(cost) && cost < run.cost) {
+        const double gain = run.cost - cost;
+        run.values = next;
+        const double old = run.cost;
+        run.cost = cost;
+        lambda = std::max(lambda / 5, 1e-12);
+        accepted = true;
+        if (gain <= 1e-15 * old || cost == 0) return run;
+        break;
+      }
+      lambda *= 8;
+    }
+    if (!accepted) break;
+  }
+  return run;
+}
+
+std::vector<int> pose_subset(int n, int count) {
+  std::vector<int> out;
+  if (count <= 0 || count >= n) {
+    for (int i = 0; i < n; ++i) out.push_back(i);
+    return out;
+  }
+  for (int i = 0; i < count; ++i) out.push_back(static_cast<int>(static_cast<long long>(i) * n / count));
+  return out;
+}
+
+bool has_kind(const std::vector<KinematicParam>& params, ParamKind kind) {
+  return std::any_of(params.begin(), params.end(), [&](const KinematicParam& p) { return p.kind == kind; });
+}
+
+// The line of a chain coordinate's joint: anchor and axis in the chain's world (at q) and its
+// index in chain order.
+int chain_order_extreme(const Chain& chain, bool first) {
+  int best = -1;
+  for (int c = 0; c < chain.dof(); ++c)
+    if (best < 0 || (first ? chain.coord_joint[c] < chain.coord_joint[best] : chain.coord_joint[c] > chain.coord_joint[best]))
+      best = c;
+  return best;
+}
+
+Transform turn_about_line(const Vec3& c, const Vec3& u, double angle) {
+  Transform t;
+  t.R = quat_to_matrix(axis_angle_quat(u, angle));
+  t.p = sub(c, rotate(t.R, c));
+  return t;
+}
+
+// Twist angle of R about the unit axis u (swing-twist split of its quaternion), in (-pi, pi].
+double twist_angle(const Mat3& R, const Vec3& u) {
+  const Vec3 w = rotvec_from_matrix(R);
+  const double angle = norm(w);
+  if (angle == 0) return 0;
+  const double half = angle / 2;
+  const double qw = std::cos(half);
+  const double proj = (w[0] * u[0] + w[1] * u[1] + w[2] * u[2]) / angle * std::sin(half);
+  double tau = 2 * std::atan2(proj, qw);
+  if (tau > kPi) tau -= 2 * kPi;
+  if (tau <= -kPi) tau += 2 * kPi;
+  return tau;
+}
+
+// The exact symmetries of the model: a turn of the base about the first joint's line is the same
+// motion as that joint's zero, and a turn of the tool about the last joint's line is the same as
+// the last joint's zero. Moves the twist of base and tool about those lines into the offsets, so
+// that each combined value is reported once, in the joint.
+void canonicalize(const Chain& chain, const std::vector<KinematicParam>& params, KinematicParams& v) {
+  auto fitted_offset = [&](int c) {
+    return std::any_of(params.begin(), params.end(),
+                       [&](const KinematicParam& p) { return p.kind == ParamKind::kJointOffset && p.index == c; });
+  };
+  const Chain work = shifted_chain(chain, v);
+  FkWorkspace ws(work);
+  std::vector<double> qa(work.dof());
+  for (int c = 0; c < work.dof(); ++c) qa[c] = v.offset[c];
+  if (has_kind(params, ParamKind::kBaseRotation)) {
+    const int c = chain_order_extreme(work, true);
+    const int j = work.coord_joint[c];
+    if (fitted_offset(c) && work.joints[j].type == JointType::kHinge) {
+      forward_kinematics(work, qa.data(), ws);
+      const Vec3 u = ws.axis_W[j], anchor = ws.anchor_W[j];
+      const double tau = twist_angle(v.base.R, u);
+      v.base = compose(v.base, turn_about_line(anchor, u, -tau));
+      v.offset[c] += tau;
+      qa[c] = v.offset[c];
+    }
+  }
+  if (has_kind(params, ParamKind::kToolRotation)) {
+    const int c = chain_order_extreme(work, false);
+    const int j = work.coord_joint[c];
+    if (fitted_offset(c) && work.joints[j].type == JointType::kHinge) {
+      forward_kinematics(work, qa.data(), ws);
+      const Mat3 Rt = transpose(ws.R_WE);
+      const Vec3 u = rotate(Rt, ws.axis_W[j]);
+      const Vec3 anchor = rotate(Rt, sub(ws.anchor_W[j], ws.p_WE));
+      // Twist of the tool about u on the left: R_t = R_u(tau) R_swing.
+      const double tau = twist_angle(v.tool.R, u);
+      v.tool = compose(turn_about_line(anchor, u, -tau), v.tool);
+      v.offset[c] += tau;
+    }
+  }
+}
+
+}  // namespace
+
+void predict_pose(const Chain& chain, const KinematicParams& v, const double* q, Vec3& p_WE, Mat3& R_WE) {
+  const Chain work = any_shift(v) ? shifted_chain(chain, v) : chain;
+  FkWorkspace ws(work);
+  std::vector<double> qa(work.dof());
+  for (int c = 0; c < work.dof(); ++c) qa[c] = v.sign[c] * q[c] + v.offset[c];
+  forward_kinematics(work, qa.data(), ws);
+  const Transform X = compose(compose(v.base, Transform{ws.R_WE, ws.p_WE}), v.tool);
+  p_WE = X.p;
+  R_WE = X.R;
+}
+
+namespace {
+// align_frames for the free sides only.
+KinematicParams align_free_frames(const Chain& chain, const KinematicParams& v, const PoseObservations& obs,
+                                  int max_poses, bool base_free, bool tool_free) {
+  KinematicParams out = v;
+  if (!base_free && !tool_free) return out;
+  const std::vector<int> poses = pose_subset(obs.size(), max_poses);
+  const Chain work = any_shift(v) ? shifted_chain(chain, v) : chain;
+  FkWorkspace ws(work);
+  std::vector<double> qa(work.dof());
+  std::vector<Transform> fk;
+  for (int k : poses) {
+    const double* q = obs.q.data() + static_cast<size_t>(k) * work.dof();
+    for (int c = 0; c < work.dof(); ++c) qa[c] = v.sign[c] * q[c] + v.offset[c];
+    forward_kinematics(work, qa.data(), ws);
+    fk.push_back({ws.R_WE, ws.p_WE});
+  }
+  // Rotations: R_obs = R_b R_E R_t, alternating Procrustes from both identities.
+  if (base_free) out.base.R = Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  if (tool_free) out.tool.R = Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (int it = 0; it < 30; ++it) {
+    if (base_free) {
+      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+      for (size_t i = 0; i < poses.size(); ++i)
+        M += to_eigen(obs.R_WE[poses[i]]) * to_eigen(mat_multiply(fk[i].R, out.tool.R)).transpose();
+      out.base.R = project_to_rotation(M);
+    }
+    if (tool_free) {
+      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+      for (size_t i = 0; i < poses.size(); ++i)
+        M += to_eigen(mat_multiply(out.base.R, fk[i].R)).transpose() * to_eigen(obs.R_WE[poses[i]]);
+      out.tool.R = project_to_rotation(M);
+    }
+    if (!(base_free && tool_free)) break;  // one side alone is solved in closed form
+  }
+  // Translations: p_obs = R_b p_E + R_b R_E p_t + p_b, linear in (p_b, p_t).
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    Eigen::Matrix<double, 3, 6> row = Eigen::Matrix<double, 3, 6>::Zero();
+    if (base_free) row.leftCols<3>() = Eigen::Matrix3d::Identity();
+    if (tool_free) row.rightCols<3>() = to_eigen(mat_multiply(out.base.R, fk[i].R));
+    Vec3 rhs = sub(obs.p_WE[poses[i]], rotate(out.base.R, fk[i].p));
+    if (!base_free) rhs = sub(rhs, out.base.p);
+    if (!tool_free) rhs = sub(rhs, rotate(mat_multiply(out.base.R, fk[i].R), out.tool.p));
+    const Eigen::Vector3d e(rhs[0], rhs[1], rhs[2]);
+    A += row.transpose() * row;
+    b += row.transpose() * e;
+  }
+  for (int i = 0; i < 6; ++i) A(i, i) += 1e-15;
+  const Eigen::Matrix<double, 6, 1> x = A.ldlt().solve(b);
+  if (base_free) out.base.p = {x(0), x(1), x(2)};
+  if (tool_free) out.tool.p = {x(3), x(4), x(5)};
+  return out;
+}
+}  // namespace
+
+KinematicParams align_frames(const Chain& chain, const KinematicParams& values, const PoseObservations& obs,
+                             int max_poses) {
+  return align_free_frames(chain, values, obs, max_poses, true, true);
+}
+
+FitResult fit_kinematic_params(const Chain& chain, const std::vector<KinematicParam>& params,
+                               const PoseObservations& obs, const std::vector<KinematicParams>& starts,
+                               const FitOptions& options) {
+  if (obs.size() == 0) throw InputError("the fit needs at least one observed pose");
+  if (obs.dof != chain.dof() || obs.q.size() != static_cast<size_t>(obs.size()) * chain.dof() ||
+      obs.R_WE.size() != obs.p_WE.size())
+    throw InputError("the observations have " + std::to_string(obs.dof) + " coordinates per pose; the chain has " +
+                     std::to_string(chain.dof()));
+  if (starts.empty()) throw InputError("the fit needs at least one start");
+  const bool base_free = has_kind(params, ParamKind::kBaseRotation) && has_kind(params, ParamKind::kBaseTranslation);
+  const bool tool_free = has_kind(params, ParamKind::kToolRotation) && has_kind(params, ParamKind::kToolTranslation);
+  const bool joints = has_kind(params, ParamKind::kJointOffset);
+
+  Evaluator screen(chain, params, obs, pose_subset(obs.size(), options.screening_poses), options);
+  FitResult result;
+  Run best;
+  best.cost = std::numeric_limits<double>::infinity();
+  auto try_start = [&](KinematicParams start) {
+    ++result.starts;
+    Run run = levenberg_marquardt(screen, start, options.max_iterations);
+    if (run.cost < best.cost) {
+      best = run;
+      return true;
+    }
+    return false;
+  };
+  for (const auto& s : starts) {
+    try_start(s);
+    if (options.search_starts && (base_free || tool_free))
+      try_start(align_free_frames(chain, s, obs, options.screening_poses, base_free, tool_free));
+  }
+  // Quarter turns and sign flips of one joint at a time, from the best so far: a wrong zero by a
+  // quarter turn, or a reversed axis, is a separate basin that damping alone does not leave.
+  if (options.search_starts && joints) {
+    for (int pass = 0; pass < 2; ++pass) {
+      bool improved = false;
+      for (const auto& p : params) {
+        if (p.kind != ParamKind::kJointOffset) continue;
+        for (int variant = 0; variant < 4; ++variant) {
+          KinematicParams s = best.values;
+          if (variant < 3)
+            s.offset[p.index] += (variant + 1) * kPi / 2;
+          else
+            s.sign[p.index] = -s.sign[p.index];
+          if (base_free || tool_free) s = align_free_frames(chain, s, obs, options.screening_poses, base_free, tool_free);
+          const double before = best.cost;
+          if (try_start(s) && best.cost < before * (1 - 1e-6)) improved = true;
+        }
+      }
+      if (!improved) break;
+    }
+  }
+  // Polish on every pose.
+  Evaluator full(chain, params, obs, pose_subset(obs.size(), 0), options);
+  Run polished = levenberg_marquardt(full, best.values, options.max_iterations);
+  if (joints) {
+    for (int c = 0; c < chain.dof(); ++c) polished.values.offset[c] = std::remainder(polished.values.offset[c], 2 * kPi);
+    canonicalize(chain, params, polished.values);
+    polished.cost = full.evaluate(polished.values, nullptr, nullptr);
+  }
+  result.values = polished.values;
+  result.cost = polished.cost;
+  result.iterations = polished.iterations;
+
+  // Identifiability: singular values of the column-scaled Jacobian (through a QR, since J is tall).
+  Eigen::MatrixXd J;
+  full.evaluate(result.values, &J, nullptr);
+  const int m = static_cast<int>(params.size());
+  Eigen::VectorXd scale(m);
+  for (int c = 0; c < m; ++c) {
+    const double s = J.col(c).norm();
+    scale(c) = s > 0 ? s : 1;
+    J.col(c) /= scale(c);
+  }
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+  const Eigen::MatrixXd R = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  result.singular_values.assign(sv.data(), sv.data() + sv.size());
+  const double tol = options.rank_tolerance * (m > 0 ? sv(0) : 0);
+  for (int i = 0; i < m; ++i) {
+    if (sv(i) > tol) {
+      ++result.rank;
+      continue;
+    }
+    const Eigen::VectorXd v = svd.matrixV().col(i);
+    const double top = v.cwiseAbs().maxCoeff();
+    NullGroup g;
+    for (int c = 0; c < m; ++c)
+      if (std::abs(v(c)) > 0.05 * top) {
+        g.params.push_back(c);
+        g.weights.push_back(v(c) / top);
+      }
+    result.unidentifiable.push_back(g);
+  }
+  return result;
+}
+
+}  // namespace armkin

@@ -1,0 +1,504 @@
+#include "armkin/experiments/model_diff.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "armkin/chain.hpp"
+#include "armkin/error.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/mujoco.hpp"
+#include "armkin/random.hpp"
+#include "armkin/stats.hpp"
+
+namespace armkin::experiments {
+
+FitKind parse_fit_kind(const std::string& name) {
+  if (name == "none") return FitKind::kNone;
+  if (name == "zeros") return FitKind::kZeros;
+  if (name == "frames") return FitKind::kFrames;
+  if (name == "all") return FitKind::kAll;
+  throw InputError("unknown --fit '" + name + "'; choices: none, zeros, frames, all");
+}
+
+const char* to_string(FitKind kind) {
+  switch (kind) {
+    case FitKind::kNone: return "none";
+    case FitKind::kZeros: return "zeros";
+    case FitKind::kFrames: return "frames";
+    case FitKind::kAll: return "all";
+  }
+  return "?";
+}
+
+std::vector<std::pair<std::string, std::string>> parse_joint_map(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string entry = text.substr(start, comma - start);
+    const size_t colon = entry.find(':');
+    if (colon == std::string::npos || entry.find(':', colon + 1) != std::string::npos || colon == 0 ||
+        colon + 1 == entry.size())
+      throw InputError("--joint-map entry '" + entry + "' is not of the form joint_a:joint_b");
+    out.emplace_back(entry.substr(0, colon), entry.substr(colon + 1));
+    start = comma + 1;
+  }
+  return out;
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
+
+struct Side {
+  std::string path, label;  // label: "model A" or "model B"
+  KinematicArrays arrays;
+  Chain chain;
+  Transform X_W_base;  // the body that carries the first moving body, in the world
+};
+
+std::string fmt(const char* format, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, a);
+  return buf;
+}
+
+// A length in the unit that reads best: "19.9 mm", "2.6 µm", "3.1e-10 m".
+std::string length_text(double m) {
+  const double a = std::abs(m);
+  if (a == 0) return "0 m";
+  if (a >= 1e-3) return fmt("%.1f mm", m * 1e3);
+  if (a >= 1e-7) return fmt("%.1f µm", m * 1e6);
+  return fmt("%.1e m", m);
+}
+
+std::string angle_text(double rad) {
+  const double d = std::abs(rad * kDeg);
+  return d >= 0.1 ? fmt("%.1f°", rad * kDeg) : fmt("%.3g°", rad * kDeg);
+}
+
+ChainSpec frame_spec(const KinematicArrays& m, const std::string& frame, const std::string& label,
+                     const std::string& path) {
+  ChainSpec spec;
+  if (std::find(m.site_names.begin(), m.site_names.end(), frame) != m.site_names.end()) {
+    spec.site = frame;
+  } else if (std::find(m.body_names.begin(), m.body_names.end(), frame) != m.body_names.end() && frame != "world") {
+    spec.body = frame;
+  } else {
+    std::vector<std::string> sites, bodies;
+    for (const auto& s : m.site_names)
+      if (!s.empty()) sites.push_back(s);
+    for (size_t b = 1; b < m.body_names.size(); ++b)
+      if (!m.body_names[b].empty()) bodies.push_back(m.body_names[b]);
+    throw InputError("frame '" + frame + "' is neither a site nor a body of " + label + " (" + path +
+                     "); sites: " + join_names(sites) + "; bodies: " + join_names(bodies));
+  }
+  return spec;
+}
+
+Side load_side(const std::string& path, const std::string& frame, const std::string& label) {
+  Side s;
+  s.path = path.empty() ? mj::default_model_path() : path;
+  s.label = label;
+  s.arrays = mj::kinematic_arrays(mj::load_model(s.path).get());
+  s.chain = extract_chain(s.arrays, frame_spec(s.arrays, frame, label, s.path));
+  return s;
+}
+
+// The frame of the body that carries the first moving body: the arm's base.
+Transform base_frame(const Chain& chain) {
+  Transform X;
+  for (int b = 0; b < chain.first_moving_body(); ++b)
+    X = compose(X, Transform{quat_to_matrix(chain.bodies[b].quat), chain.bodies[b].pos});
+  return X;
+}
+
+// The chain again, with the given joints (in that order) as coordinates.
+Chain with_joints(const Side& s, const std::vector<std::string>& joints) {
+  ChainSpec spec;
+  if (s.chain.end.kind == EndKind::kSite)
+    spec.site = s.chain.end.name;
+  else
+    spec.body = s.chain.end.name;
+  spec.joints = joints;
+  return extract_chain(s.arrays, spec);
+}
+
+std::vector<std::string> path_joints(const Chain& chain) {
+  std::vector<std::string> out;
+  for (const auto& j : chain.joints) out.push_back(j.name);
+  return out;
+}
+
+int index_of(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+// Matches the joints (by name, or by the map), checks them and orders the pairs as A's path.
+std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, const Side& b,
+                                                              std::vector<std::pair<std::string, std::string>> map) {
+  const auto ja = path_joints(a.chain), jb = path_joints(b.chain);
+  const std::string end_a = "'" + a.chain.end.name + "'", end_b = "'" + b.chain.end.name + "'";
+  if (map.empty()) {
+    if (ja.size() != jb.size())
+      throw InputError("model A has " + std::to_string(ja.size()) + " joints on the path to " + end_a + " and model B has " +
+                       std::to_string(jb.size()) + " on the path to " + end_b + "; give --joint-map a1:b1,...");
+    for (const auto& n : ja) {
+      if (index_of(jb, n) < 0)
+        throw InputError("joint '" + n + "' of model A is not on model B's path to " + end_b + " (" + join_names(jb) +
+                         "); give --joint-map a1:b1,...");
+      map.emplace_back(n, n);
+    }
+  }
+  std::vector<std::string> used_a, used_b;
+  for (const auto& [na, nb] : map) {
+    if (index_of(ja, na) < 0)
+      throw InputError("--joint-map names joint '" + na + "', which is not on model A's path to " + end_a +
+                       "; joints: " + join_names(ja));
+    if (index_of(jb, nb) < 0)
+      throw InputError("--joint-map names joint '" + nb + "', which is not on model B's path to " + end_b +
+                       "; joints: " + join_names(jb));
+    if (index_of(used_a, na) >= 0 || index_of(used_b, nb) >= 0)
+      throw InputError("--joint-map names joint '" + (index_of(used_a, na) >= 0 ? na : nb) + "' twice");
+    used_a.push_back(na);
+    used_b.push_back(nb);
+  }
+  std::stable_sort(map.begin(), map.end(),
+                   [&](const auto& x, const auto& y) { return index_of(ja, x.first) < index_of(ja, y.first); });
+  return map;
+}
+
+double axis_angle_deg(const Vec3& u, const Vec3& v) {
+  return std::atan2(norm(cross(u, v)), dot(u, v)) * kDeg;
+}
+
+Vec3 in_frame(const Transform& X, const Vec3& p_W) { return rotate_transposed(X.R, sub(p_W, X.p)); }
+
+GapSummary summarize(const std::vector<double>& gaps, const std::vector<double>& rot_deg, const std::vector<double>& qs,
+                     int dof) {
+  GapSummary g;
+  g.median_m = median(gaps);
+  for (size_t k = 0; k < gaps.size(); ++k) {
+    if (g.worst_pose < 0 || gaps[k] > g.worst_m) {
+      g.worst_m = gaps[k];
+      g.worst_pose = static_cast<int>(k);
+    }
+    g.worst_rotation_deg = std::max(g.worst_rotation_deg, rot_deg[k]);
+  }
+  g.worst_q.assign(qs.begin() + static_cast<long>(g.worst_pose) * dof, qs.begin() + static_cast<long>(g.worst_pose + 1) * dof);
+  return g;
+}
+
+// "along -x", "about y", or the components when no single axis carries it.
+std::string direction_text(const Vec3& v, double magnitude, bool rotation) {
+  const char* axes[3] = {"x", "y", "z"};
+  int top = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(v[i]) > std::abs(v[top])) top = i;
+  bool single = true;
+  for (int i = 0; i < 3; ++i)
+    if (i != top && std::abs(v[i]) > 1e-3 * magnitude) single = false;
+  if (rotation) {
+    const double angle = norm(v);
+    if (single) return angle_text(v[top] < 0 ? -angle : angle) + " about " + axes[top];
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s about (%.3f, %.3f, %.3f)", angle_text(angle).c_str(), v[0] / angle, v[1] / angle,
+                  v[2] / angle);
+    return buf;
+  }
+  const double len = norm(v);
+  if (single) return length_text(len) + " along " + (v[top] < 0 ? "-" : "") + axes[top];
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s (%.2f, %.2f, %.2f mm)", length_text(len).c_str(), v[0] * 1e3, v[1] * 1e3, v[2] * 1e3);
+  return buf;
+}
+
+std::string frame_difference(const Vec3& xyz, const Vec3& rotvec) {
+  std::vector<std::string> parts;
+  if (norm(xyz) > kRoundingM) parts.push_back(direction_text(xyz, norm(xyz), false));
+  if (norm(rotvec) * kDeg > kRoundingDeg) parts.push_back(direction_text(rotvec, norm(rotvec), true));
+  if (parts.empty()) return "";
+  return parts.size() == 1 ? parts[0] : parts[0] + " and " + parts[1];
+}
+
+std::vector<KinematicParam> params_for(FitKind kind, const Chain& chain) {
+  std::vector<KinematicParam> out;
+  if (kind == FitKind::kZeros || kind == FitKind::kAll) out = joint_offset_params(chain);
+  if (kind == FitKind::kFrames || kind == FitKind::kAll) {
+    const auto f = frame_params();
+    out.insert(out.end(), f.begin(), f.end());
+  }
+  return out;
+}
+
+// Anchor and axis gaps of the fitted model A (in B's world) against B, per coordinate, worst over
+// the poses; the index of the first beyond rounding, or -1.
+struct FittedTable {
+  std::vector<double> anchor_m, axis_deg;
+  int first = -1;
+};
+FittedTable fitted_table(const Chain& a, const Chain& b, const KinematicParams& v, const std::vector<double>& qs, int poses) {
+  const int n = a.dof();
+  FittedTable t;
+  t.anchor_m.assign(n, 0);
+  t.axis_deg.assign(n, 0);
+  FkWorkspace wa(a), wb(b);
+  std::vector<double> qa(n);
+  for (int k = 0; k < poses; ++k) {
+    const double* q = qs.data() + static_cast<size_t>(k) * n;
+    for (int c = 0; c < n; ++c) qa[c] = v.sign[c] * q[c] + v.offset[c];
+    forward_kinematics(a, qa.data(), wa);
+    forward_kinematics(b, q, wb);
+    for (int c = 0; c < n; ++c) {
+      const int ja = a.coord_joint[c], jb = b.coord_joint[c];
+      const Vec3 anchor = add(rotate(v.base.R, wa.anchor_W[ja]), v.base.p);
+      Vec3 axis = rotate(v.base.R, wa.axis_W[ja]);
+      if (v.sign[c] < 0) axis = {-axis[0], -axis[1], -axis[2]};
+      t.anchor_m[c] = std::max(t.anchor_m[c], norm(sub(anchor, wb.anchor_W[jb])));
+      t.axis_deg[c] = std::max(t.axis_deg[c], axis_angle_deg(axis, wb.axis_W[jb]));
+    }
+  }
+  for (int c = 0; c < n && t.first < 0; ++c)
+    if (t.anchor_m[c] > kRoundingM || t.axis_deg[c] > kRoundingDeg) t.first = c;
+  return t;
+}
+
+}  // namespace
+
+ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
+  if (config.poses < 1) throw InputError("--poses must be at least 1, got " + std::to_string(config.poses));
+  if (config.poses > 1000000) throw InputError("--poses must be at most 1000000, got " + std::to_string(config.poses));
+  Side A = load_side(config.model_a, config.frame_a, "model A");
+  Side B = load_side(config.model_b, config.frame_b, "model B");
+  const auto map = match_joints(A, B, config.joint_map);
+  std::vector<std::string> names_a, names_b;
+  for (const auto& [na, nb] : map) {
+    names_a.push_back(na);
+    names_b.push_back(nb);
+  }
+  A.chain = with_joints(A, names_a);
+  B.chain = with_joints(B, names_b);
+  A.X_W_base = base_frame(A.chain);
+  B.X_W_base = base_frame(B.chain);
+  const Chain& ca = A.chain;
+  const Chain& cb = B.chain;
+  const int n = ca.dof();
+
+  ModelDiffResult r;
+  r.model_a = A.path;
+  r.model_b = B.path;
+  r.frame_a = ca.end.name;
+  r.frame_b = cb.end.name;
+  r.joint_map = map;
+  r.poses = config.poses;
+  r.seed = config.seed;
+
+  // Poses within the limits of both (B's where the two ranges do not overlap): B's readings,
+  // given to both models as they are.
+  std::vector<Range> ranges(n);
+  for (int c = 0; c < n; ++c) {
+    const Range ra = sample_range(ca, c), rb = sample_range(cb, c);
+    ranges[c] = {std::max(ra.lower, rb.lower), std::min(ra.upper, rb.upper)};
+    if (!(ranges[c].lower < ranges[c].upper)) ranges[c] = rb;
+  }
+  Rng rng(config.seed);
+  std::vector<double> qs(static_cast<size_t>(config.poses) * n);
+  for (int k = 0; k < config.poses; ++k)
+    for (int c = 0; c < n; ++c) qs[static_cast<size_t>(k) * n + c] = rng.uniform(ranges[c].lower, ranges[c].upper);
+
+  // The raw gap and the joint-by-joint table, both models at the same q.
+  FkWorkspace wa(ca), wb(cb);
+  PoseObservations obs;
+  obs.dof = n;
+  obs.q = qs;
+  std::vector<double> gaps(config.poses), rots(config.poses);
+  r.joints.resize(n);
+  for (int c = 0; c < n; ++c) {
+    JointRow& row = r.joints[c];
+    row.a = names_a[c];
+    row.b = names_b[c];
+    const Range ra = sample_range(ca, c), rb = sample_range(cb, c);
+    row.range_a[0] = ra.lower, row.range_a[1] = ra.upper;
+    row.range_b[0] = rb.lower, row.range_b[1] = rb.upper;
+    row.limited_a = ca.joints[ca.coord_joint[c]].limited;
+    row.limited_b = cb.joints[cb.coord_joint[c]].limited;
+  }
+  for (int k = 0; k < config.poses; ++k) {
+    const double* q = qs.data() + static_cast<size_t>(k) * n;
+    forward_kinematics(ca, q, wa);
+    forward_kinematics(cb, q, wb);
+    gaps[k] = norm(sub(wb.p_WE, wa.p_WE));
+    rots[k] = rotation_angle(wa.R_WE, wb.R_WE) * kDeg;
+    obs.p_WE.push_back(wb.p_WE);
+    obs.R_WE.push_back(wb.R_WE);
+    for (int c = 0; c < n; ++c) {
+      const int ja = ca.coord_joint[c], jb = cb.coord_joint[c];
+      JointRow& row = r.joints[c];
+      row.anchor_gap_m = std::max(row.anchor_gap_m, norm(sub(in_frame(A.X_W_base, wa.anchor_W[ja]), in_frame(B.X_W_base, wb.anchor_W[jb]))));
+      row.axis_gap_deg = std::max(row.axis_gap_deg, axis_angle_deg(rotate_transposed(A.X_W_base.R, wa.axis_W[ja]),
+                                                                   rotate_transposed(B.X_W_base.R, wb.axis_W[jb])));
+    }
+    r.tool_gap_m = std::max(r.tool_gap_m, norm(sub(in_frame(A.X_W_base, wa.p_WE), in_frame(B.X_W_base, wb.p_WE))));
+    r.tool_rotation_gap_deg =
+        std::max(r.tool_rotation_gap_deg, rotation_angle(mat_multiply(transpose(A.X_W_base.R), wa.R_WE),
+                                                         mat_multiply(transpose(B.X_W_base.R), wb.R_WE)) * kDeg);
+  }
+  r.raw = summarize(gaps, rots, qs, n);
+  for (auto& row : r.joints) {
+    row.diverges = row.anchor_gap_m > kRoundingM || row.axis_gap_deg > kRoundingDeg;
+    if (row.diverges && r.first_divergence.empty()) r.first_divergence = row.a;
+  }
+  r.tool_diverges = r.tool_gap_m > kRoundingM || r.tool_rotation_gap_deg > kRoundingDeg;
+  if (r.first_divergence.empty() && r.tool_diverges) r.first_divergence = "tool";
+
+  // The fit.
+  KinematicParams fitted = KinematicParams::identity(ca);
+  r.fit.kind = config.fit;
+  r.fit.tool_body = ca.bodies.back().name;
+  const auto params = params_for(config.fit, ca);
+  r.fit.params = static_cast<int>(params.size());
+  if (!params.empty()) {
+    std::vector<KinematicParams> starts{fitted};
+    if (config.fit != FitKind::kFrames) {
+      // The difference of the range midpoints (two calibrations of one arm), and the signs the
+      // table suggests (an axis turned by more than 90 degrees).
+      KinematicParams mid = fitted;
+      bool any = false;
+      for (int c = 0; c < n; ++c) {
+        if (!r.joints[c].limited_a || !r.joints[c].limited_b) continue;
+        mid.offset[c] = 0.5 * (r.joints[c].range_a[0] + r.joints[c].range_a[1]) -
+                        0.5 * (r.joints[c].range_b[0] + r.joints[c].range_b[1]);
+        any |= mid.offset[c] != 0;
+      }
+      if (any) starts.push_back(mid);
+      KinematicParams flipped = fitted;
+      any = false;
+      for (int c = 0; c < n; ++c)
+        if (r.joints[c].axis_gap_deg > 90) flipped.sign[c] = -1, any = true;
+      if (any) starts.push_back(flipped);
+    }
+    const FitResult fr = fit_kinematic_params(ca, params, obs, starts);
+    fitted = fr.values;
+    r.fit.rank = fr.rank;
+    r.fit.singular_values = fr.singular_values;
+    r.fit.starts = fr.starts;
+    for (const auto& g : fr.unidentifiable) {
+      Unidentifiable u;
+      int joint_param = -1;
+      bool base_rot = false, tool_rot = false;
+      for (int i : g.params) {
+        u.params.push_back(params[i].name);
+        if (params[i].kind == ParamKind::kJointOffset) joint_param = i;
+        base_rot |= params[i].kind == ParamKind::kBaseRotation;
+        tool_rot |= params[i].kind == ParamKind::kToolRotation;
+      }
+      if (joint_param >= 0 && (base_rot || tool_rot)) {
+        const std::string joint = names_a[params[joint_param].index];
+        u.meaning = std::string("a turn of the ") + (base_rot ? "base" : "tool") + " about " + joint +
+                    "'s axis is the same motion as " + joint + "'s zero";
+        u.has_combined = true;
+        u.combined = fitted.offset[params[joint_param].index];
+        u.combined_in = params[joint_param].name;
+      } else {
+        u.meaning = "these parameters move the tool together; how they split is arbitrary";
+      }
+      r.fit.unidentifiable.push_back(u);
+    }
+  }
+  r.fit.joint_offsets_rad = fitted.offset;
+  r.fit.joint_signs = fitted.sign;
+  const Transform base_B_in_A = inverse(fitted.base);
+  r.fit.base_xyz_m = base_B_in_A.p;
+  r.fit.base_rotvec_rad = rotvec_from_matrix(base_B_in_A.R);
+  const Mat3 R_site = ca.end.kind == EndKind::kSite ? quat_to_matrix(ca.end.quat) : Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  r.fit.tool_xyz_m = rotate(R_site, fitted.tool.p);
+  r.fit.tool_rotvec_rad = rotate(R_site, rotvec_from_matrix(fitted.tool.R));
+
+  // What the fit leaves.
+  auto after = [&](const Chain& chain, const KinematicParams& v) {
+    std::vector<double> g(config.poses), rot(config.poses);
+    for (int k = 0; k < config.poses; ++k) {
+      Vec3 p;
+      Mat3 R;
+      predict_pose(chain, v, qs.data() + static_cast<size_t>(k) * n, p, R);
+      g[k] = norm(sub(p, obs.p_WE[k]));
+      rot[k] = rotation_angle(R, obs.R_WE[k]) * kDeg;
+    }
+    return summarize(g, rot, qs, n);
+  };
+  r.after_fit = params.empty() ? r.raw : after(ca, fitted);
+  const bool explained = r.after_fit.worst_m <= kRoundingM && r.after_fit.worst_rotation_deg <= kRoundingDeg;
+
+  // A geometric difference: locate it on the first joint that the fitted model places wrongly,
+  // and fit that joint's body offset as well.
+  const FittedTable table = fitted_table(ca, cb, fitted, qs, config.poses);
+  if (!explained && !params.empty() && table.first >= 0) {
+    const int j = ca.coord_joint[table.first];
+    int body = 0;
+    while (!(ca.bodies[body].joint_begin <= j && j < ca.bodies[body].joint_end)) ++body;
+    const int offset_index = body - ca.first_moving_body();
+    auto link_params = params;
+    const auto shift = body_shift_params(ca, offset_index);
+    link_params.insert(link_params.end(), shift.begin(), shift.end());
+    FitOptions opts;
+    opts.search_starts = false;
+    const FitResult lr = fit_kinematic_params(ca, link_params, obs, {fitted}, opts);
+    const GapSummary with_link = after(ca, lr.values);
+    r.link.present = true;
+    r.link.joint = names_a[table.first];
+    r.link.body = ca.bodies[body].name;
+    r.link.shift_m = lr.values.body_shift[offset_index];
+    const Vec3 pos = ca.bodies[body].pos;
+    r.link.length_change_m = norm(add(pos, r.link.shift_m)) - norm(pos);
+    r.link.after_median_m = with_link.median_m;
+    r.link.after_worst_m = with_link.worst_m;
+  }
+
+  // The verdict, in one line.
+  auto agree = [](double m) { return m == 0 ? std::string("exactly") : "to " + length_text(m) + " (rounding)"; };
+  double joints_agree = 0;
+  for (double g : table.anchor_m) joints_agree = std::max(joints_agree, g);
+  if (params.empty()) {
+    if (!r.tool_diverges && r.first_divergence.empty() && r.raw.worst_m <= kRoundingM)
+      r.verdict = "same arm: the models agree " + agree(r.raw.worst_m);
+    else
+      r.verdict = "the models differ by " + length_text(r.raw.worst_m) + " at worst, first at " +
+                  (r.first_divergence == "tool" ? "the tool frame" : "joint " + r.first_divergence) +
+                  "; --fit zeros|frames|all explains what it can";
+  } else if (explained) {
+    std::vector<std::string> findings;
+    const std::string tool = frame_difference(r.fit.tool_xyz_m, r.fit.tool_rotvec_rad);
+    if (!tool.empty()) findings.push_back("the tool frames differ by " + tool);
+    const std::string base = frame_difference(r.fit.base_xyz_m, r.fit.base_rotvec_rad);
+    if (!base.empty()) findings.push_back("the bases differ by " + base);
+    for (int c = 0; c < n; ++c) {
+      if (fitted.sign[c] < 0) findings.push_back("joint " + names_a[c] + " turns the other way");
+      if (std::abs(fitted.offset[c]) * kDeg > kRoundingDeg)
+        findings.push_back("joint " + names_a[c] + "'s zero differs by " + angle_text(fitted.offset[c]));
+    }
+    std::string list;
+    for (size_t i = 0; i < findings.size(); ++i) list += (i ? (i + 1 == findings.size() ? " and " : ", ") : "") + findings[i];
+    if (findings.empty())
+      r.verdict = "same arm: the models agree " + agree(r.after_fit.worst_m);
+    else
+      r.verdict = "same arm: " + list + "; the joints agree to " + length_text(joints_agree) +
+                  (joints_agree > 0 ? " (rounding in the files)" : "");
+  } else if (r.link.present) {
+    r.verdict = "a geometric difference remains at joint " + r.link.joint + ": " + length_text(r.after_fit.worst_m) +
+                " after the fit; body " + r.link.body + "'s offset differs by " +
+                direction_text(r.link.shift_m, norm(r.link.shift_m), false) + " (" +
+                (r.link.length_change_m >= 0 ? "longer by " : "shorter by ") + length_text(std::abs(r.link.length_change_m)) +
+                "), which leaves " + length_text(r.link.after_worst_m);
+  } else {
+    r.verdict = "a difference remains at the tool frame: " + length_text(r.after_fit.worst_m) + ", " +
+                angle_text(r.after_fit.worst_rotation_deg / kDeg) + " after the fit" +
+                (config.fit == FitKind::kZeros ? "; --fit frames or all measures it" : "");
+  }
+  return r;
+}
+
+}  // namespace armkin::experiments

@@ -1,0 +1,190 @@
+// model-diff on real files and on synthetic pairs made here from the embedded SO-101: a known
+// joint offset, a flipped axis, a moved tool frame and a changed link length. Each must be found,
+// fitted to what was changed and named in the verdict.
+#include "armkin/experiments/model_diff.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "armkin/error.hpp"
+#include "cli_helpers.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin::experiments {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::string so101_text() { return test::slurp(std::string(ARMKIN_SOURCE_DIR) + "/models/so101/so101.xml"); }
+
+// The embedded SO-101 with one substring replaced (which must occur exactly once).
+std::string variant(const std::string& from, const std::string& to, const std::string& stem) {
+  std::string xml = so101_text();
+  const size_t at = xml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  EXPECT_EQ(xml.find(from, at + 1), std::string::npos) << from;
+  if (at != std::string::npos) xml.replace(at, from.size(), to);
+  return test::write_temp_xml(xml, stem);
+}
+
+ModelDiffResult diff(const std::string& b, FitKind fit, int poses = 400) {
+  ModelDiffConfig cfg;
+  cfg.model_a = test::embedded_so101();
+  cfg.model_b = b;
+  cfg.fit = fit;
+  cfg.poses = poses;
+  return run_model_diff(cfg);
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(ModelDiff, EmbeddedAgainstMenagerieIsTheSameArm) {
+  if (test::reference_so101().empty()) GTEST_SKIP() << "reference model not present";
+  ModelDiffConfig cfg;
+  cfg.model_a = test::embedded_so101();
+  cfg.model_b = test::reference_so101();
+  const ModelDiffResult r = run_model_diff(cfg);
+  EXPECT_EQ(r.poses, 2000);
+  EXPECT_LE(r.raw.worst_m, 1e-15);
+  EXPECT_LE(r.raw.worst_rotation_deg, 1e-12);
+  EXPECT_TRUE(r.first_divergence.empty()) << r.first_divergence;
+  ASSERT_EQ(r.joints.size(), 5u);
+  for (const auto& row : r.joints) {
+    EXPECT_EQ(row.a, row.b);
+    EXPECT_LE(row.anchor_gap_m, 1e-15) << row.a;
+  }
+  EXPECT_LE(r.after_fit.worst_m, 1e-12);
+  EXPECT_TRUE(has(r.verdict, "same arm: the models agree")) << r.verdict;
+}
+
+TEST(ModelDiff, KnownJointOffsetIsFittedAndNamed) {
+  // ref = 0.1 makes B's body sit at its offset when its reading is 0.1: A's angle = q - 0.1.
+  const std::string b = variant("name=\"elbow_flex\" class=\"servo\"", "name=\"elbow_flex\" class=\"servo\" ref=\"0.1\"", "offset");
+  const ModelDiffResult r = diff(b, FitKind::kZeros);
+  EXPECT_GT(r.raw.median_m, 5e-3);
+  EXPECT_EQ(r.first_divergence, "wrist_flex");  // the first frame that elbow_flex moves
+  EXPECT_NEAR(r.fit.joint_offsets_rad[2], -0.1, 1e-6);
+  for (int c : {0, 1, 3, 4}) EXPECT_NEAR(r.fit.joint_offsets_rad[c], 0, 1e-9) << c;
+  for (int s : r.fit.joint_signs) EXPECT_EQ(s, 1);
+  EXPECT_LE(r.after_fit.worst_m, 1e-12);
+  EXPECT_EQ(r.fit.rank, 5);
+  EXPECT_TRUE(has(r.verdict, "same arm: joint elbow_flex's zero differs by -5.7°")) << r.verdict;
+}
+
+TEST(ModelDiff, FlippedAxisIsASignAndNamed) {
+  const std::string b =
+      variant("name=\"wrist_flex\" class=\"servo\"", "name=\"wrist_flex\" class=\"servo\" axis=\"0 0 -1\"", "flip");
+  const ModelDiffResult r = diff(b, FitKind::kAll);
+  EXPECT_NEAR(r.joints[3].axis_gap_deg, 180, 1e-9);
+  EXPECT_TRUE(r.joints[3].diverges);
+  EXPECT_EQ(r.first_divergence, "wrist_flex");
+  EXPECT_EQ(r.fit.joint_signs, (std::vector<int>{1, 1, 1, -1, 1}));
+  for (double o : r.fit.joint_offsets_rad) EXPECT_NEAR(o, 0, 1e-6);
+  EXPECT_LE(r.after_fit.worst_m, 1e-12);
+  EXPECT_EQ(r.fit.rank, 15);  // 17 parameters: pan zero ~ base yaw, roll zero ~ tool roll
+  EXPECT_EQ(r.fit.unidentifiable.size(), 2u);
+  EXPECT_TRUE(has(r.verdict, "joint wrist_flex turns the other way")) << r.verdict;
+  EXPECT_FALSE(has(r.verdict, "tool")) << r.verdict;
+}
+
+TEST(ModelDiff, MovedToolFrameIsFittedAndNamed) {
+  const std::string b = variant("name=\"gripperframe\" group=\"3\" pos=\"0.012 -0.000218 -0.098127\" quat=\"1 0 1 0\"",
+                                "name=\"gripperframe\" group=\"3\" pos=\"0.022 -0.000218 -0.093127\" quat=\"0 0 1 0\"", "tool");
+  const ModelDiffResult r = diff(b, FitKind::kFrames);
+  EXPECT_EQ(r.first_divergence, "tool");
+  EXPECT_NEAR(r.tool_gap_m, std::hypot(0.010, 0.005), 1e-12);
+  EXPECT_NEAR(r.tool_rotation_gap_deg, 90, 1e-9);
+  const Vec3 want{0.010, 0, 0.005};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.fit.tool_xyz_m[i], want[i], 1e-6) << i;
+    EXPECT_NEAR(r.fit.tool_rotvec_rad[i], i == 1 ? kPi / 2 : 0, 1e-6) << i;
+    EXPECT_NEAR(r.fit.base_xyz_m[i], 0, 1e-9) << i;
+    EXPECT_NEAR(r.fit.base_rotvec_rad[i], 0, 1e-9) << i;
+  }
+  EXPECT_EQ(r.fit.tool_body, "gripper");
+  EXPECT_LE(r.after_fit.worst_m, 1e-12);
+  EXPECT_TRUE(has(r.verdict, "same arm: the tool frames differ by 11.2 mm (10.00, 0.00, 5.00 mm) and 90.0° about y"))
+      << r.verdict;
+}
+
+TEST(ModelDiff, ChangedLinkLengthRemainsAndIsLocated) {
+  // lower_arm sits 5 mm further along upper_arm's x: no zero, sign or frame explains that.
+  const std::string b = variant("name=\"lower_arm\" pos=\"-0.11257 -0.028 0\"", "name=\"lower_arm\" pos=\"-0.11757 -0.028 0\"", "link");
+  const ModelDiffResult r = diff(b, FitKind::kAll);
+  EXPECT_EQ(r.first_divergence, "elbow_flex");
+  EXPECT_NEAR(r.joints[2].anchor_gap_m, 0.005, 1e-12);
+  EXPECT_GT(r.after_fit.worst_m, 1e-4);
+  ASSERT_TRUE(r.link.present);
+  EXPECT_EQ(r.link.joint, "elbow_flex");
+  EXPECT_EQ(r.link.body, "lower_arm");
+  EXPECT_NEAR(r.link.shift_m[0], -0.005, 1e-6);
+  EXPECT_NEAR(r.link.shift_m[1], 0, 1e-6);
+  EXPECT_NEAR(r.link.shift_m[2], 0, 1e-6);
+  EXPECT_NEAR(r.link.length_change_m, std::hypot(0.11757, 0.028) - std::hypot(0.11257, 0.028), 1e-6);
+  EXPECT_LE(r.link.after_worst_m, 1e-9);
+  EXPECT_TRUE(has(r.verdict, "a geometric difference remains at joint elbow_flex")) << r.verdict;
+  EXPECT_TRUE(has(r.verdict, "body lower_arm's offset differs by 5.0 mm along -x")) << r.verdict;
+}
+
+TEST(ModelDiff, JointMapPairsRenamedJoints) {
+  const std::string b = variant("name=\"wrist_roll\"", "name=\"roll\"", "renamed");
+  ModelDiffConfig cfg;
+  cfg.model_a = test::embedded_so101();
+  cfg.model_b = b;
+  cfg.poses = 100;
+  cfg.fit = FitKind::kNone;
+  EXPECT_THROW(run_model_diff(cfg), InputError);
+  cfg.joint_map = parse_joint_map("wrist_roll:roll,shoulder_pan:shoulder_pan,shoulder_lift:shoulder_lift,"
+                                  "elbow_flex:elbow_flex,wrist_flex:wrist_flex");
+  const ModelDiffResult r = run_model_diff(cfg);
+  EXPECT_EQ(r.joint_map.back(), (std::pair<std::string, std::string>{"wrist_roll", "roll"}));  // A's path order
+  EXPECT_LE(r.raw.worst_m, 1e-15);
+  EXPECT_TRUE(has(r.verdict, "same arm")) << r.verdict;
+}
+
+TEST(ModelDiff, SameSeedSameNumbers) {
+  const std::string b = variant("name=\"elbow_flex\" class=\"servo\"", "name=\"elbow_flex\" class=\"servo\" ref=\"0.1\"", "seed");
+  const ModelDiffResult x = diff(b, FitKind::kNone, 50), y = diff(b, FitKind::kNone, 50);
+  EXPECT_EQ(x.raw.median_m, y.raw.median_m);
+  EXPECT_EQ(x.raw.worst_q, y.raw.worst_q);
+}
+
+TEST(ModelDiff, BadInput) {
+  ModelDiffConfig cfg;
+  cfg.model_a = test::embedded_so101();
+  cfg.model_b = test::embedded_so101();
+  cfg.frame_b = "nope";
+  try {
+    run_model_diff(cfg);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has(e.what(), "frame 'nope' is neither a site nor a body of model B")) << e.what();
+    EXPECT_TRUE(has(e.what(), "sites: baseframe, gripperframe")) << e.what();
+  }
+  cfg.frame_b = "gripperframe";
+  cfg.joint_map = parse_joint_map("shoulder_pan:elbow");
+  try {
+    run_model_diff(cfg);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has(e.what(), "joint 'elbow', which is not on model B's path")) << e.what();
+  }
+  EXPECT_THROW(parse_joint_map("a:b,c"), InputError);
+  EXPECT_THROW(parse_joint_map("a::b"), InputError);
+  EXPECT_THROW(parse_fit_kind("some"), InputError);
+  // Different joint counts and no map: the gripper's own frame adds the gripper joint.
+  cfg.joint_map.clear();
+  cfg.frame_b = "moving_jaw_so101_v1";
+  try {
+    run_model_diff(cfg);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has(e.what(), "model A has 5 joints on the path to 'gripperframe' and model B has 6")) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace armkin::experiments
