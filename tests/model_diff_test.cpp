@@ -20,14 +20,19 @@ constexpr double kPi = std::numbers::pi;
 
 std::string so101_text() { return test::slurp(std::string(ARMKIN_SOURCE_DIR) + "/models/so101/so101.xml"); }
 
-// The embedded SO-101 with one substring replaced (which must occur exactly once).
-std::string variant(const std::string& from, const std::string& to, const std::string& stem) {
+// The embedded SO-101 with substrings replaced (each must occur exactly once).
+std::string variant(const std::vector<std::pair<std::string, std::string>>& edits, const std::string& stem) {
   std::string xml = so101_text();
-  const size_t at = xml.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  EXPECT_EQ(xml.find(from, at + 1), std::string::npos) << from;
-  if (at != std::string::npos) xml.replace(at, from.size(), to);
+  for (const auto& [from, to] : edits) {
+    const size_t at = xml.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    EXPECT_EQ(xml.find(from, at + 1), std::string::npos) << from;
+    if (at != std::string::npos) xml.replace(at, from.size(), to);
+  }
   return test::write_temp_xml(xml, stem);
+}
+std::string variant(const std::string& from, const std::string& to, const std::string& stem) {
+  return variant({{from, to}}, stem);
 }
 
 ModelDiffResult diff(const std::string& b, FitKind fit, int poses = 400) {
@@ -62,7 +67,7 @@ TEST(ModelDiff, EmbeddedAgainstMenagerieIsTheSameArm) {
 
 TEST(ModelDiff, KnownJointOffsetIsFittedAndNamed) {
   // ref = 0.1 makes B's body sit at its offset when its reading is 0.1: A's angle = q - 0.1.
-  const std::string b = variant("name=\"elbow_flex\" class=\"servo\"", "name=\"elbow_flex\" class=\"servo\" ref=\"0.1\"", "offset");
+  const std::string b = variant("<joint name=\"elbow_flex\" class=\"servo\"", "<joint name=\"elbow_flex\" class=\"servo\" ref=\"0.1\"", "offset");
   const ModelDiffResult r = diff(b, FitKind::kZeros);
   EXPECT_GT(r.raw.median_m, 5e-3);
   EXPECT_EQ(r.first_divergence, "wrist_flex");  // the first frame that elbow_flex moves
@@ -76,7 +81,7 @@ TEST(ModelDiff, KnownJointOffsetIsFittedAndNamed) {
 
 TEST(ModelDiff, FlippedAxisIsASignAndNamed) {
   const std::string b =
-      variant("name=\"wrist_flex\" class=\"servo\"", "name=\"wrist_flex\" class=\"servo\" axis=\"0 0 -1\"", "flip");
+      variant("<joint name=\"wrist_flex\" class=\"servo\"", "<joint name=\"wrist_flex\" class=\"servo\" axis=\"0 0 -1\"", "flip");
   const ModelDiffResult r = diff(b, FitKind::kAll);
   EXPECT_NEAR(r.joints[3].axis_gap_deg, 180, 1e-9);
   EXPECT_TRUE(r.joints[3].diverges);
@@ -113,24 +118,39 @@ TEST(ModelDiff, MovedToolFrameIsFittedAndNamed) {
 TEST(ModelDiff, ChangedLinkLengthRemainsAndIsLocated) {
   // lower_arm sits 5 mm further along upper_arm's x: no zero, sign or frame explains that.
   const std::string b = variant("name=\"lower_arm\" pos=\"-0.11257 -0.028 0\"", "name=\"lower_arm\" pos=\"-0.11757 -0.028 0\"", "link");
-  const ModelDiffResult r = diff(b, FitKind::kAll);
-  EXPECT_EQ(r.first_divergence, "elbow_flex");
-  EXPECT_NEAR(r.joints[2].anchor_gap_m, 0.005, 1e-12);
-  EXPECT_GT(r.after_fit.worst_m, 1e-4);
-  ASSERT_TRUE(r.link.present);
-  EXPECT_EQ(r.link.joint, "elbow_flex");
-  EXPECT_EQ(r.link.body, "lower_arm");
-  EXPECT_NEAR(r.link.shift_m[0], -0.005, 1e-6);
-  EXPECT_NEAR(r.link.shift_m[1], 0, 1e-6);
-  EXPECT_NEAR(r.link.shift_m[2], 0, 1e-6);
-  EXPECT_NEAR(r.link.length_change_m, std::hypot(0.11757, 0.028) - std::hypot(0.11257, 0.028), 1e-6);
-  EXPECT_LE(r.link.after_worst_m, 1e-9);
-  EXPECT_TRUE(has(r.verdict, "a geometric difference remains at joint elbow_flex")) << r.verdict;
-  EXPECT_TRUE(has(r.verdict, "body lower_arm's offset differs by 5.0 mm along -x")) << r.verdict;
+  const double longer = std::hypot(0.11757, 0.028) - std::hypot(0.11257, 0.028);
+  {
+    // With the zeros fitted, shoulder_lift's and elbow_flex's zeros can turn the link in the
+    // plane of their parallel axes: the length is what the poses fix (one null direction).
+    const ModelDiffResult r = diff(b, FitKind::kAll);
+    EXPECT_EQ(r.first_divergence, "elbow_flex");
+    EXPECT_NEAR(r.joints[2].anchor_gap_m, 0.005, 1e-12);
+    EXPECT_GT(r.after_fit.worst_m, 1e-4);
+    ASSERT_TRUE(r.link.present);
+    EXPECT_EQ(r.link.joint, "elbow_flex");
+    EXPECT_EQ(r.link.body, "lower_arm");
+    EXPECT_NEAR(r.link.length_change_m, longer, 1e-6);
+    EXPECT_EQ(r.link.params - r.link.rank, 3);
+    EXPECT_LE(r.link.after_worst_m, 1e-9);
+    EXPECT_TRUE(has(r.verdict, "a geometric difference remains at joint elbow_flex")) << r.verdict;
+    EXPECT_TRUE(has(r.verdict, "the link to it (body lower_arm's offset) is 4.858 mm longer")) << r.verdict;
+  }
+  {
+    // With the frames alone, the shift itself is determined.
+    const ModelDiffResult r = diff(b, FitKind::kFrames);
+    ASSERT_TRUE(r.link.present);
+    EXPECT_EQ(r.link.body, "lower_arm");
+    EXPECT_NEAR(r.link.shift_m[0], -0.005, 1e-6);
+    EXPECT_NEAR(r.link.shift_m[1], 0, 1e-6);
+    EXPECT_NEAR(r.link.shift_m[2], 0, 1e-6);
+    EXPECT_NEAR(r.link.length_change_m, longer, 1e-6);
+    EXPECT_EQ(r.link.rank, r.link.params);
+    EXPECT_LE(r.link.after_worst_m, 1e-9);
+  }
 }
 
 TEST(ModelDiff, JointMapPairsRenamedJoints) {
-  const std::string b = variant("name=\"wrist_roll\"", "name=\"roll\"", "renamed");
+  const std::string b = variant({{"<joint name=\"wrist_roll\"", "<joint name=\"roll\""}, {"joint=\"wrist_roll\"", "joint=\"roll\""}}, "renamed");
   ModelDiffConfig cfg;
   cfg.model_a = test::embedded_so101();
   cfg.model_b = b;
@@ -146,7 +166,7 @@ TEST(ModelDiff, JointMapPairsRenamedJoints) {
 }
 
 TEST(ModelDiff, SameSeedSameNumbers) {
-  const std::string b = variant("name=\"elbow_flex\" class=\"servo\"", "name=\"elbow_flex\" class=\"servo\" ref=\"0.1\"", "seed");
+  const std::string b = variant("<joint name=\"elbow_flex\" class=\"servo\"", "<joint name=\"elbow_flex\" class=\"servo\" ref=\"0.1\"", "seed");
   const ModelDiffResult x = diff(b, FitKind::kNone, 50), y = diff(b, FitKind::kNone, 50);
   EXPECT_EQ(x.raw.median_m, y.raw.median_m);
   EXPECT_EQ(x.raw.worst_q, y.raw.worst_q);

@@ -433,29 +433,37 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   r.after_fit = params.empty() ? r.raw : after(ca, fitted);
   const bool explained = r.after_fit.worst_m <= kRoundingM && r.after_fit.worst_rotation_deg <= kRoundingDeg;
 
-  // A geometric difference: locate it on the first joint that the fitted model places wrongly,
-  // and fit that joint's body offset as well.
+  // A geometric difference: locate it on one link. Each body that carries a matched joint has its
+  // offset fitted in turn, with the fit's own parameters; the body that explains the most (the
+  // first in chain order among equals) is named.
   const FittedTable table = fitted_table(ca, cb, fitted, qs, config.poses);
-  if (!explained && !params.empty() && table.first >= 0) {
-    const int j = ca.coord_joint[table.first];
-    int body = 0;
-    while (!(ca.bodies[body].joint_begin <= j && j < ca.bodies[body].joint_end)) ++body;
-    const int offset_index = body - ca.first_moving_body();
-    auto link_params = params;
-    const auto shift = body_shift_params(ca, offset_index);
-    link_params.insert(link_params.end(), shift.begin(), shift.end());
-    FitOptions opts;
-    opts.search_starts = false;
-    const FitResult lr = fit_kinematic_params(ca, link_params, obs, {fitted}, opts);
-    const GapSummary with_link = after(ca, lr.values);
-    r.link.present = true;
-    r.link.joint = names_a[table.first];
-    r.link.body = ca.bodies[body].name;
-    r.link.shift_m = lr.values.body_shift[offset_index];
-    const Vec3 pos = ca.bodies[body].pos;
-    r.link.length_change_m = norm(add(pos, r.link.shift_m)) - norm(pos);
-    r.link.after_median_m = with_link.median_m;
-    r.link.after_worst_m = with_link.worst_m;
+  if (!explained && !params.empty()) {
+    double best_worst = r.after_fit.worst_m;
+    for (int c = 0; c < n; ++c) {
+      const int j = ca.coord_joint[c];
+      int body = 0;
+      while (!(ca.bodies[body].joint_begin <= j && j < ca.bodies[body].joint_end)) ++body;
+      const int offset_index = body - ca.first_moving_body();
+      auto link_params = params;
+      const auto shift = body_shift_params(ca, offset_index);
+      link_params.insert(link_params.end(), shift.begin(), shift.end());
+      FitOptions opts;
+      opts.search_starts = false;
+      const FitResult lr = fit_kinematic_params(ca, link_params, obs, {fitted}, opts);
+      const GapSummary with_link = after(ca, lr.values);
+      if (with_link.worst_m >= best_worst - std::max(kRoundingM, 1e-3 * best_worst)) continue;
+      best_worst = with_link.worst_m;
+      r.link.present = true;
+      r.link.joint = names_a[c];
+      r.link.body = ca.bodies[body].name;
+      r.link.shift_m = lr.values.body_shift[offset_index];
+      const Vec3 pos = ca.bodies[body].pos;
+      r.link.length_change_m = norm(add(pos, r.link.shift_m)) - norm(pos);
+      r.link.after_median_m = with_link.median_m;
+      r.link.after_worst_m = with_link.worst_m;
+      r.link.rank = lr.rank;
+      r.link.params = static_cast<int>(link_params.size());
+    }
   }
 
   // The verdict, in one line.
@@ -488,11 +496,13 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
       r.verdict = "same arm: " + list + "; the joints agree to " + length_text(joints_agree) +
                   (joints_agree > 0 ? " (rounding in the files)" : "");
   } else if (r.link.present) {
+    const double len = r.link.length_change_m, shift = norm(r.link.shift_m);
+    const std::string change = std::abs(len) >= 0.5 * shift
+                                   ? fmt("%.3f mm ", std::abs(len) * 1e3) + (len >= 0 ? "longer" : "shorter")
+                                   : "moved by " + direction_text(r.link.shift_m, shift, false);
     r.verdict = "a geometric difference remains at joint " + r.link.joint + ": " + length_text(r.after_fit.worst_m) +
-                " after the fit; body " + r.link.body + "'s offset differs by " +
-                direction_text(r.link.shift_m, norm(r.link.shift_m), false) + " (" +
-                (r.link.length_change_m >= 0 ? "longer by " : "shorter by ") + length_text(std::abs(r.link.length_change_m)) +
-                "), which leaves " + length_text(r.link.after_worst_m);
+                " after the fit; the link to it (body " + r.link.body + "'s offset) is " + change + ", which leaves " +
+                length_text(r.link.after_worst_m);
   } else {
     r.verdict = "a difference remains at the tool frame: " + length_text(r.after_fit.worst_m) + ", " +
                 angle_text(r.after_fit.worst_rotation_deg / kDeg) + " after the fit" +

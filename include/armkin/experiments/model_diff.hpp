@@ -93,9 +93,13 @@ struct LinkFinding {
   bool present = false;
   std::string joint;      // the first joint beyond rounding (after the fit's own parameters)
   std::string body;       // the body that carries it; its offset from its parent was fitted
-  Vec3 shift_m{};         // fitted change of that offset, in the parent body's frame
+  // Fitted change of that offset, in the parent body's frame. When joint zeros are fitted too and
+  // the joints before and after the link are parallel, only its length (and its component along
+  // the axes) is determined: the shift is then one of several equivalent ones (see rank).
+  Vec3 shift_m{};
   double length_change_m = 0;  // |pos + shift| - |pos|
   double after_median_m = 0, after_worst_m = 0;  // what remains with the shift fitted too
+  int rank = 0, params = 0;  // of that fit
 };
 
 struct ModelDiffResult {
