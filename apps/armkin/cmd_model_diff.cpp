@@ -111,9 +111,11 @@ void print_table(const experiments::ModelDiffResult& r) {
     }
     if (r.fit.kind != experiments::FitKind::kZeros) {
       auto frame = [](const char* name, const Vec3& p, const Vec3& w, const std::string& axes) {
+        const double angle = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        const double s = angle > 0 ? 1 / angle : 0;
         fmt::print("  {:<5} xyz ({:.4f}, {:.4f}, {:.4f}) mm  turn {:.4f} deg about ({:.4f}, {:.4f}, {:.4f}){}\n", name, p[0] * 1e3,
-                   p[1] * 1e3, p[2] * 1e3, std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * kDeg,
-                   w[0], w[1], w[2], axes.empty() ? "" : "  (axes of " + axes + ")");
+                   p[1] * 1e3, p[2] * 1e3, angle * kDeg, w[0] * s, w[1] * s, w[2] * s,
+                   axes.empty() ? "" : "  (axes of " + axes + ")");
       };
       frame("base", r.fit.base_xyz_m, r.fit.base_rotvec_rad, "");
       frame("tool", r.fit.tool_xyz_m, r.fit.tool_rotvec_rad, r.fit.tool_body);
