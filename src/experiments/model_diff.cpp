@@ -468,8 +468,14 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
 
   // The verdict, in one line.
   auto agree = [](double m) { return m == 0 ? std::string("exactly") : "to " + length_text(m) + " (rounding)"; };
+  // How well the joints agree: the raw table when no joint diverges there (each model's own base),
+  // else the fitted model's anchors.
   double joints_agree = 0;
-  for (double g : table.anchor_m) joints_agree = std::max(joints_agree, g);
+  const bool raw_joints_agree = std::none_of(r.joints.begin(), r.joints.end(), [](const JointRow& row) { return row.diverges; });
+  if (raw_joints_agree)
+    for (const auto& row : r.joints) joints_agree = std::max(joints_agree, row.anchor_gap_m);
+  else
+    for (double g : table.anchor_m) joints_agree = std::max(joints_agree, g);
   if (params.empty()) {
     if (!r.tool_diverges && r.first_divergence.empty() && r.raw.worst_m <= kRoundingM)
       r.verdict = "same arm: the models agree " + agree(r.raw.worst_m);
