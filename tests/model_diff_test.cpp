@@ -81,7 +81,7 @@ TEST(ModelDiff, KnownJointOffsetIsFittedAndNamed) {
 
 TEST(ModelDiff, FlippedAxisIsASignAndNamed) {
   const std::string b =
-      variant("<joint name=\"wrist_flex\" class=\"servo\"", "<joint name=\"wrist_flex\" class=\"servo\" axis=\"0 0 -1\"", "flip");
+      variant("<joint name=\"wrist_flex\" class=\"servo\" axis=\"0 0 1\"", "<joint name=\"wrist_flex\" class=\"servo\" axis=\"0 0 -1\"", "flip");
   const ModelDiffResult r = diff(b, FitKind::kAll);
   EXPECT_NEAR(r.joints[3].axis_gap_deg, 180, 1e-9);
   EXPECT_TRUE(r.joints[3].diverges);
