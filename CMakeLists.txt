@@ -83,8 +83,15 @@ if(orocos_kdl_FOUND AND NOT ARMKIN_SANITIZE)
 endif()
 
 # --- the command-line tool -------------------------------------------------------------------
-add_executable(armkin ${ARMKIN_APP_SOURCES})
-target_link_libraries(armkin PRIVATE armkin_experiments fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+# Everything but main() is a library, so that the Python module returns the same JSON as --json.
+list(FILTER ARMKIN_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(armkin_cli STATIC ${ARMKIN_APP_SOURCES})
+target_include_directories(armkin_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps/armkin)
+target_link_libraries(armkin_cli PUBLIC armkin_experiments fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_options(armkin_cli PRIVATE ${ARMKIN_WARNINGS})
+set_target_properties(armkin_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_executable(armkin apps/armkin/main.cpp)
+target_link_libraries(armkin PRIVATE armkin_cli)
 target_compile_options(armkin PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -109,9 +116,29 @@ install(FILES cmake/FindMuJoCo.cmake ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cm
   ${CMAKE_CURRENT_BINARY_DIR}/armkinConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
 
+# --- the Python module (`import armkin`) -----------------------------------------------------
+# Debian's pybind11-dev and python3-numpy serve /usr/bin/python3 only, and another python3 may come
+# first on PATH: name the interpreter rather than search for one.
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the armkin module is built for")
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module NumPy)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python_FOUND AND pybind11_FOUND)
+  set(ARMKIN_PYTHON_DEFAULT ON)
+else()
+  set(ARMKIN_PYTHON_DEFAULT OFF)
+endif()
+option(ARMKIN_BUILD_PYTHON "Build the Python module (needs pybind11-dev and python3-numpy)" ${ARMKIN_PYTHON_DEFAULT})
+
 if(ARMKIN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(ARMKIN_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(ARMKIN_BUILD_BENCH)

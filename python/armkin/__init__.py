@@ -1,0 +1,58 @@
+"""armkin: kinematics of a MuJoCo arm, in armkin's own arithmetic, checked against MuJoCo.
+
+    >>> import armkin
+    >>> arm = armkin.load()              # the embedded SO-101, end frame "gripperframe"
+    >>> p, R = arm.fk([0] * arm.n)       # (3,) m and (3, 3)
+    >>> P, Rs = arm.fk(Q)                # Q (N, n): (N, 3) and (N, 3, 3)
+    >>> sol = arm.ik([0.2, 0.0, 0.1])    # sol.status, sol.q, sol.residual, sol.ok
+
+Units are SI (m, rad); quaternions are (w, x, y, z); rotation matrices satisfy v_W = R_WE v_E.
+Errors: armkin.ModelError (a ValueError) for a bad model or name, ValueError for a bad argument,
+RuntimeError for anything else; each carries the CLI's one-line message.
+"""
+import os as _os
+
+from . import _armkin
+from ._armkin import Arm, IkBatchSolution, IkSolution, IkStatus, ModelError
+from . import _config
+
+__all__ = ["load", "Arm", "IkStatus", "IkSolution", "IkBatchSolution", "ModelError", "experiments",
+           "lerobot", "default_model_path"]
+
+
+def default_model_path():
+    """The embedded SO-101 scene (MJCF): next to an installed package, else None (the library
+    then finds it in the source tree it was built from)."""
+    rel = _config.MODEL_DIR_FROM_PACKAGE
+    if rel is None:
+        return None
+    path = _os.path.normpath(_os.path.join(_os.path.dirname(__file__), rel, "so101", "scene.xml"))
+    return path if _os.path.isfile(path) else None
+
+
+def load(path=None, site="gripperframe", body=None, joints=None):
+    """Load an arm: a model file and the chain from the world to one end frame.
+
+    path    MJCF file (str or os.PathLike); None: the embedded SO-101 scene.
+    site    end-frame site (default "gripperframe"); ignored when body is given.
+    body    end-frame body instead of a site.
+    joints  list of joint names that become the chain coordinates, in that order; None: every
+            joint on the path (other joints on the path are held at their qpos0).
+
+    Returns an armkin.Arm with
+      n            number of chain coordinates (5 on the SO-101)
+      joint_names  their joint names, in order
+      lower, upper (n,) joint limits, rad (m for a slide); -inf/+inf when unlimited
+      fk(q)        (n,) -> (p_WE (3,) m, R_WE (3, 3)); (N, n) -> (N, 3), (N, 3, 3)
+      jacobian(q)  (n,) -> (6, n) [linear m/rad; angular rad/rad]; (N, n) -> (N, 6, n)
+      ik(target)   (3,) m -> IkSolution; (N, 3) -> IkBatchSolution (see help(Arm.ik))
+
+    Raises armkin.ModelError (a ValueError) with the CLI's one-line message for a missing or
+    malformed file, or an unknown site, body or joint (the message lists the valid names).
+    """
+    if path is None:
+        path = default_model_path()
+    return Arm(path, site=site, body=body, joints=joints)
+
+
+from . import experiments  # noqa: E402  (needs _armkin)

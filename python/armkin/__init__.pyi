@@ -1,0 +1,10 @@
+import os
+from typing import Optional, Sequence, Union
+
+from . import experiments as experiments
+from ._armkin import Arm as Arm, IkBatchSolution as IkBatchSolution, IkSolution as IkSolution
+from ._armkin import IkStatus as IkStatus, ModelError as ModelError
+
+def default_model_path() -> Optional[str]: ...
+def load(path: Optional[Union[str, os.PathLike]] = None, site: str = "gripperframe",
+         body: Optional[str] = None, joints: Optional[Sequence[str]] = None) -> Arm: ...

@@ -1,0 +1,569 @@
+// armkin._armkin: the Python extension. A loaded arm (Arm) with FK, Jacobian and IK over NumPy
+// arrays, single and batched; the experiments live in experiments.cpp.
+//
+// Single calls hold the GIL (they take tens of nanoseconds: releasing it would cost more) and use
+// the arm's own workspaces, which the GIL protects. Batches release the GIL and run on a
+// BatchWorkspace guarded by the arm's mutex, so two Python threads may share an arm.
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "armkin/batch.hpp"
+#include "armkin/chain.hpp"
+#include "armkin/collision.hpp"
+#include "armkin/error.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/ik.hpp"
+#include "armkin/jacobian.hpp"
+#include "armkin/mujoco.hpp"
+#include "armkin/random.hpp"
+#include "common.hpp"
+
+namespace armkin::py_bind {
+namespace {
+
+using Array = py::array_t<double>;
+
+// Below this many items a batch runs on the calling thread: waking the workers costs more.
+constexpr long kParallelFrom = 4096;
+
+int hardware_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+struct IkSolution {
+  IkStatus status = IkStatus::kInvalidInput;
+  Array q;
+  double residual = 0;      // m
+  double residual_rad = 0;  // rad
+  int iterations = 0;
+  int restarts = 0;
+  bool ok() const { return status == IkStatus::kSolved; }
+};
+
+struct IkBatchSolution {
+  py::array_t<int8_t> status;
+  Array q;
+  Array residual;
+  py::array_t<int32_t> iterations;
+  py::array_t<bool> ok;
+};
+
+class Arm {
+ public:
+  Arm(const std::string& path, const ChainSpec& spec) : arm_(load(path, spec)), fk_(arm_.chain) {}
+
+  const Chain& chain() const { return arm_.chain; }
+  int n() const { return chain().dof(); }
+  const std::string& model_path() const { return arm_.model_path; }
+
+  Array limits(bool upper) const {
+    Array out(n());
+    for (int c = 0; c < n(); ++c) out.mutable_data()[c] = upper ? limit_range(chain(), c).upper : limit_range(chain(), c).lower;
+    return out;
+  }
+
+  // ---- FK ---------------------------------------------------------------------------------
+  py::tuple fk(py::handle q_in, py::object threads) {
+    const Array q = as_float64(q_in, "q");
+    if (q.ndim() == 1 && q.shape(0) == n()) {
+      const double* qd = q.data();
+      check_finite(qd, n(), 0, "q");
+      forward_kinematics_end(chain(), qd, fk_);
+      Array p(3), R(std::vector<py::ssize_t>{3, 3});
+      std::copy(fk_.p_WE.begin(), fk_.p_WE.end(), p.mutable_data());
+      std::copy(fk_.R_WE.begin(), fk_.R_WE.end(), R.mutable_data());
+      return py::make_tuple(std::move(p), std::move(R));
+    }
+    const long N = batch_rows(q, "q", n());
+    Array P(std::vector<py::ssize_t>{N, 3}), R(std::vector<py::ssize_t>{N, 3, 3});
+    const double* qd = q.data();
+    double* pd = P.mutable_data();
+    double* rd = R.mutable_data();
+    const int t = thread_count(threads, N);
+    long bad = -1;
+    {
+      py::gil_scoped_release release;
+      bad = first_non_finite(qd, N * n());
+      if (bad < 0 && N > 0) {
+        std::lock_guard<std::mutex> lock(batch_mutex_);
+        batch_fk(chain(), batch(t), qd, static_cast<int>(N), pd, rd);
+      }
+    }
+    if (bad >= 0) throw_non_finite("q", qd, bad, n(), "joint coordinates");
+    return py::make_tuple(std::move(P), std::move(R));
+  }
+
+  // ---- Jacobian ---------------------------------------------------------------------------
+  Array jacobian(py::handle q_in, py::object threads) {
+    const Array q = as_float64(q_in, "q");
+    const int dof = n();
+    if (q.ndim() == 1 && q.shape(0) == dof) {
+      check_finite(q.data(), dof, 0, "q");
+      Array J(std::vector<py::ssize_t>{6, dof});
+      forward_kinematics(chain(), q.data(), fk_);
+      armkin::jacobian(chain(), fk_, J.mutable_data(), J.mutable_data() + 3 * dof);
+      return J;
+    }
+    const long N = batch_rows(q, "q", dof);
+    Array J(std::vector<py::ssize_t>{N, 6, dof});
+    const JacobianJob job{&chain(), q.data(), J.mutable_data(), dof};
+    const int t = thread_count(threads, N);
+    long bad = -1;
+    {
+      py::gil_scoped_release release;
+      bad = first_non_finite(job.q, N * dof);
+      if (bad < 0 && N > 0) {
+        std::lock_guard<std::mutex> lock(batch_mutex_);
+        batch(t).run(&JacobianJob::run, &job, static_cast<int>(N), 256);
+      }
+    }
+    if (bad >= 0) throw_non_finite("q", job.q, bad, dof, "joint coordinates");
+    return J;
+  }
+
+  // ---- IK ---------------------------------------------------------------------------------
+  py::object ik(py::handle target_in, py::handle q0_in, const std::string& method, py::object tol,
+                py::object direction, bool usable, uint64_t seed, py::object threads) {
+    IkOptions options = IkOptions::preset(parse_ik_method(method));
+    options.seed = seed;
+    if (!tol.is_none()) {
+      const double t = tol.cast<double>();
+      if (!std::isfinite(t) || t <= 0) throw ArgumentError("tol must be a finite number > 0 (m), got " + py::str(tol).cast<std::string>());
+      options.tolerance = t;
+    }
+    IkTarget base;
+    if (!direction.is_none()) parse_direction(direction, base);
+    const Array target = as_float64(target_in, "target");
+    const int dof = n();
+    // q0: none, one seed for every target, or one per target.
+    std::optional<Array> q0;
+    if (!q0_in.is_none()) q0 = as_float64(q0_in, "q0");
+
+    if (target.ndim() == 1 && target.shape(0) == 3) {
+      check_finite(target.data(), 3, 0, "target");
+      base.p_WE = {target.data()[0], target.data()[1], target.data()[2]};
+      const double* seed_q = nullptr;
+      if (q0) {
+        if (q0->ndim() != 1 || q0->shape(0) != dof)
+          throw ArgumentError("q0 must have shape (" + std::to_string(dof) + ",), got " + shape_string(*q0));
+        check_seed(q0->data());
+        seed_q = q0->data();
+      }
+      return py::cast(solve_one(base, seed_q, options, usable));
+    }
+    if (target.ndim() != 2 || target.shape(1) != 3)
+      throw ArgumentError("target must have shape (3,) or (N, 3), got " + shape_string(target));
+    const long N = target.shape(0);
+    if (N > (1L << 30)) throw ArgumentError("at most 2^30 targets per batch");
+    check_finite(target.data(), N * 3, 3, "target");
+    std::vector<double> seeds;
+    if (q0) {
+      if (q0->ndim() == 1 && q0->shape(0) == dof) {
+        check_seed(q0->data());
+        seeds.resize(static_cast<size_t>(N) * dof);
+        for (long k = 0; k < N; ++k) std::copy(q0->data(), q0->data() + dof, seeds.begin() + k * dof);
+      } else if (q0->ndim() == 2 && q0->shape(0) == N && q0->shape(1) == dof) {
+        for (long k = 0; k < N; ++k) check_seed(q0->data() + k * dof);
+        seeds.assign(q0->data(), q0->data() + N * dof);
+      } else {
+        throw ArgumentError("q0 must have shape (" + std::to_string(dof) + ",) or (" + std::to_string(N) + ", " +
+                            std::to_string(dof) + "), got " + shape_string(*q0));
+      }
+    }
+    std::vector<IkTarget> targets(N, base);
+    for (long k = 0; k < N; ++k) targets[k].p_WE = {target.data()[3 * k], target.data()[3 * k + 1], target.data()[3 * k + 2]};
+    IkBatchSolution out;
+    out.q = Array(std::vector<py::ssize_t>{N, dof});
+    out.residual = Array(N);
+    out.iterations = py::array_t<int32_t>(N);
+    out.status = py::array_t<int8_t>(N);
+    out.ok = py::array_t<bool>(N);
+    std::vector<IkStatus> status(N);
+    double* qd = out.q.mutable_data();
+    double* rd = out.residual.mutable_data();
+    int* it = reinterpret_cast<int*>(out.iterations.mutable_data());
+    const int t = thread_count(threads, N);
+    {
+      py::gil_scoped_release release;
+      if (usable) {
+        // The floor check owns one mjData: one target at a time, on this thread.
+        for (long k = 0; k < N; ++k) {
+          const IkSolution s = solve_one_nogil(targets[k], seeds.empty() ? nullptr : seeds.data() + k * dof, options, true);
+          std::copy(s.q.data(), s.q.data() + dof, qd + k * dof);
+          status[k] = s.status;
+          rd[k] = s.residual;
+          it[k] = s.iterations;
+        }
+      } else if (N > 0) {
+        std::lock_guard<std::mutex> lock(batch_mutex_);
+        batch_ik(chain(), batch(t), targets.data(), static_cast<int>(N), seeds.empty() ? nullptr : seeds.data(), options,
+                 qd, status.data(), rd, it);
+      }
+    }
+    for (long k = 0; k < N; ++k) {
+      out.status.mutable_data()[k] = static_cast<int8_t>(status[k]);
+      out.ok.mutable_data()[k] = status[k] == IkStatus::kSolved;
+    }
+    return py::cast(std::move(out));
+  }
+
+  // ---- references and helpers for tests and the lesson --------------------------------------
+  // MuJoCo's own answer (mj_kinematics on the loaded model) for one pose.
+  py::tuple mujoco_fk(py::handle q_in) {
+    const Array q = as_float64(q_in, "q");
+    if (q.ndim() != 1 || q.shape(0) != n())
+      throw ArgumentError("q must have shape (" + std::to_string(n()) + ",), got " + shape_string(q));
+    check_finite(q.data(), n(), 0, "q");
+    if (!data_) data_ = mj::make_data(arm_.model.get());
+    mj::reference(arm_.model.get(), data_.get(), chain(), q.data(), false, reference_);
+    Array p(3), R(std::vector<py::ssize_t>{3, 3});
+    std::copy(reference_.p_WE.begin(), reference_.p_WE.end(), p.mutable_data());
+    std::copy(reference_.R_WE.begin(), reference_.R_WE.end(), R.mutable_data());
+    return py::make_tuple(std::move(p), std::move(R));
+  }
+
+  Array random_poses(long count, uint64_t seed) const {
+    if (count < 0) throw ArgumentError("count must be >= 0, got " + std::to_string(count));
+    Array out(std::vector<py::ssize_t>{count, n()});
+    Rng rng(seed);
+    for (long k = 0; k < count; ++k) sample_q(chain(), rng, out.mutable_data() + k * n());
+    return out;
+  }
+
+  // The chain's fixed offsets and joints, as the lesson's FK reads them from the model.
+  py::dict geometry() const {
+    auto vec = [](const auto& v) {
+      Array a(static_cast<py::ssize_t>(v.size()));
+      std::copy(v.begin(), v.end(), a.mutable_data());
+      return a;
+    };
+    py::list bodies;
+    for (const ChainBody& b : chain().bodies) {
+      py::list joints;
+      for (int j = b.joint_begin; j < b.joint_end; ++j) {
+        const ChainJoint& cj = chain().joints[j];
+        py::dict d;
+        d["name"] = cj.name;
+        d["type"] = cj.type == JointType::kSlide ? "slide" : "hinge";
+        d["axis"] = vec(cj.axis);
+        d["pos"] = vec(cj.pos);
+        d["qpos0"] = cj.qpos0;
+        d["coord"] = cj.coord;
+        joints.append(d);
+      }
+      py::dict d;
+      d["name"] = b.name;
+      d["pos"] = vec(b.pos);
+      d["quat"] = vec(b.quat);
+      d["joints"] = joints;
+      bodies.append(d);
+    }
+    py::dict end;
+    end["name"] = chain().end.name;
+    end["kind"] = chain().end.kind == EndKind::kSite ? "site" : "body";
+    end["pos"] = vec(chain().end.pos);
+    end["quat"] = vec(chain().end.quat);
+    py::dict g;
+    g["bodies"] = bodies;
+    g["end"] = end;
+    return g;
+  }
+
+ private:
+  struct JacobianJob {
+    const Chain* chain;
+    const double* q;
+    double* out;
+    int dof;
+    // Each item is forward_kinematics + jacobian, as in the single call: the same bits.
+    static void run(const void* ctx, BatchWorkspace::Slot& slot, int begin, int end) {
+      const auto& j = *static_cast<const JacobianJob*>(ctx);
+      for (int k = begin; k < end; ++k) {
+        forward_kinematics(*j.chain, j.q + static_cast<size_t>(k) * j.dof, slot.fk);
+        double* J = j.out + static_cast<size_t>(k) * 6 * j.dof;
+        armkin::jacobian(*j.chain, slot.fk, J, J + 3 * j.dof);
+      }
+    }
+  };
+
+  static mj::Arm load(const std::string& path, const ChainSpec& spec) {
+    try {
+      return mj::load_arm(path, spec);
+    } catch (const InputError& e) {
+      throw ModelError(e.what());
+    }
+  }
+
+  static long batch_rows(const Array& q, const char* name, int dof) {
+    if (q.ndim() != 2 || q.shape(1) != dof)
+      throw ArgumentError(std::string(name) + " must have shape (" + std::to_string(dof) + ",) or (N, " + std::to_string(dof) +
+                          "), got " + shape_string(q));
+    if (q.shape(0) > (1L << 30)) throw ArgumentError("at most 2^30 poses per batch");
+    return q.shape(0);
+  }
+
+  static void check_finite(const double* v, long count, long row_length, const char* name) {
+    const long bad = first_non_finite(v, count);
+    if (bad >= 0)
+      throw_non_finite(name, v, bad, row_length, std::string(name) == "target" ? "target positions (m)" : "joint coordinates");
+  }
+
+  // A seed within the limits, as the CLI's --from requires (same message).
+  void check_seed(const double* q) const {
+    check_finite(q, n(), 0, "q0");
+    for (int c = 0; c < n(); ++c) {
+      const Range r = limit_range(chain(), c);
+      if (q[c] < r.lower || q[c] > r.upper)
+        throw ArgumentError("q0 " + chain().coord_names()[c] + " = " + py::str(py::float_(q[c])).cast<std::string>() +
+                            " is outside its limits [" + py::str(py::float_(r.lower)).cast<std::string>() + ", " +
+                            py::str(py::float_(r.upper)).cast<std::string>() + "]");
+    }
+  }
+
+  static void parse_direction(py::handle d, IkTarget& t) {
+    // (dx, dy, dz) for the end frame's z axis, or (axis, (dx, dy, dz)) with axis "x", "y", "z" or 0..2.
+    py::object vec = py::reinterpret_borrow<py::object>(d);
+    t.axis = 2;
+    if (py::isinstance<py::tuple>(d) && py::len(d) == 2) {
+      py::tuple pair = py::reinterpret_borrow<py::tuple>(d);
+      py::object axis = pair[0];
+      if (py::isinstance<py::str>(axis)) {
+        const std::string a = axis.cast<std::string>();
+        if (a != "x" && a != "y" && a != "z") throw ArgumentError("unknown direction axis '" + a + "'; axes: x, y, z");
+        t.axis = a[0] - 'x';
+      } else {
+        const int a = axis.cast<int>();
+        if (a < 0 || a > 2) throw ArgumentError("unknown direction axis " + std::to_string(a) + "; axes: x, y, z (0, 1, 2)");
+        t.axis = a;
+      }
+      vec = pair[1];
+    }
+    const Array v = as_float64(vec, "direction");
+    if (v.ndim() != 1 || v.shape(0) != 3) throw ArgumentError("direction must be three finite numbers, got shape " + shape_string(v));
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(v.data()[i])) throw ArgumentError("direction must be three finite numbers");
+    t.direction_W = {v.data()[0], v.data()[1], v.data()[2]};
+    if (norm(t.direction_W) == 0) throw ArgumentError("direction must not be the zero vector");
+    t.has_direction = true;
+  }
+
+  IkSolution solve_one(const IkTarget& target, const double* q0, IkOptions options, bool usable) {
+    return solve_one_nogil(target, q0, options, usable);
+  }
+
+  // Uses the arm's single-call IK workspace: the caller holds the GIL, or runs alone (usable
+  // batches, under the batch mutex's absence but with this arm's only solver running).
+  IkSolution solve_one_nogil(const IkTarget& target, const double* q0, IkOptions options, bool usable) {
+    if (!ik_ws_) ik_ws_ = std::make_unique<IkWorkspace>(chain());
+    bool below_floor = false;
+    if (usable) {
+      if (!floor_) floor_ = std::make_unique<mj::FloorCheck>(arm_.model.get(), chain());
+      below_floor = target.p_WE[2] < floor_->floor_z;
+      if (!below_floor) {
+        options.accept = mj::accept_above_floor;
+        options.accept_user = floor_.get();
+      }
+    }
+    solve_ik(chain(), target, q0, options, *ik_ws_, ik_result_);
+    // Under the floor no usable solution exists: the reachable one is returned as unreachable.
+    if (below_floor && ik_result_.status == IkStatus::kSolved) ik_result_.status = IkStatus::kUnreachable;
+    IkSolution s;
+    s.status = ik_result_.status;
+    s.residual = ik_result_.residual;
+    s.residual_rad = ik_result_.residual_rad;
+    s.iterations = ik_result_.iterations;
+    s.restarts = ik_result_.restarts;
+    {
+      // Only the array needs the GIL (the usable batch loop runs without it).
+      py::gil_scoped_acquire acquire;
+      s.q = Array(n());
+      std::copy(ik_result_.q.begin(), ik_result_.q.end(), s.q.mutable_data());
+    }
+    return s;
+  }
+
+  int thread_count(py::object threads, long items) const {
+    if (threads.is_none()) return items >= kParallelFrom ? hardware_threads() : 1;
+    const int t = threads.cast<int>();
+    if (t < 1) throw ArgumentError("thread count " + std::to_string(t) + " is not valid; use 1 or more");
+    return t;
+  }
+
+  // Caller holds batch_mutex_.
+  BatchWorkspace& batch(int threads) {
+    auto& ws = batch_[threads];
+    if (!ws) ws = std::make_unique<BatchWorkspace>(chain(), threads);
+    return *ws;
+  }
+
+  mj::Arm arm_;
+  FkWorkspace fk_;
+  std::unique_ptr<IkWorkspace> ik_ws_;
+  IkResult ik_result_;
+  std::unique_ptr<mj::FloorCheck> floor_;
+  mj::DataPtr data_;
+  mj::ReferencePose reference_;
+  std::mutex batch_mutex_;
+  std::map<int, std::unique_ptr<BatchWorkspace>> batch_;
+};
+
+ChainSpec make_spec(const std::string& site, const std::optional<std::string>& body, py::object joints) {
+  ChainSpec spec;
+  spec.site = site;
+  if (body) spec.body = *body;
+  if (!joints.is_none()) {
+    if (py::isinstance<py::str>(joints)) throw ArgumentError("joints must be a list of joint names, not one string");
+    for (py::handle j : joints) spec.joints.push_back(py::str(j).cast<std::string>());
+  }
+  return spec;
+}
+
+const char* kLoadDoc = R"(Load an arm: a model file and the chain from the world to one end frame.
+
+path    MJCF file (str or os.PathLike); None: the embedded SO-101 scene.
+site    end-frame site (default "gripperframe"); ignored when body is given.
+body    end-frame body instead of a site.
+joints  list of joint names that become the chain coordinates, in that order; None: every
+        joint on the path. Other joints on the path are held at their qpos0.
+
+Returns an Arm. Raises armkin.ModelError (a ValueError) with the CLI's one-line message for a
+missing or malformed file, or an unknown site, body or joint (the message lists the valid ones).)";
+
+const char* kFkDoc = R"(Forward kinematics of the end frame (E) in the world (W).
+
+q        (n,) joint coordinates (rad for hinges, m for slides), or (N, n) for N poses.
+threads  batches only: worker threads (None: all cores when N >= 4096, else 1).
+
+Returns (p_WE, R_WE): (3,) position in m and (3, 3) rotation matrix (v_W = R_WE v_E), or
+(N, 3) and (N, 3, 3) for a batch. Results equal the single call bit for bit whatever the thread
+count. A C-contiguous float64 q is read in place; other real dtypes are converted. Raises
+ValueError for a wrong shape, a complex or non-numeric dtype, or a non-finite entry. Batches
+release the GIL.)";
+
+const char* kJacobianDoc = R"(Geometric Jacobian of the end frame, world-aligned, at the end-frame point
+(the layout of MuJoCo's mj_jacSite).
+
+q        (n,) or (N, n) joint coordinates (rad or m).
+threads  batches only: worker threads (None: all cores when N >= 4096, else 1).
+
+Returns (6, n), or (N, 6, n): rows 0-2 are the linear part (m/rad; m/m for a slide), rows 3-5
+the angular part (rad/rad; 0 for a slide). Raises ValueError as fk does.)";
+
+const char* kIkDoc = R"(Inverse kinematics: joint coordinates that put the end frame at target.
+
+target     (3,) end-frame position in W, m; or (N, 3) for N targets (solved in parallel,
+           GIL released).
+q0         (n,) first seed within the joint limits, or (N, n) one per target; None: the
+           solver's own seeds (the default method's seed table).
+method     "default" (Levenberg-Marquardt with an active set for the limits, seeded from a
+           table of sampled poses) or "dls" (the lesson's damped least squares, 0.1 mm).
+tol        position tolerance, m (None: 1e-9 for "default", 1e-4 for "dls").
+direction  also point an end-frame axis: (dx, dy, dz) for its z axis, or (axis, (dx, dy, dz))
+           with axis "x", "y" or "z". Tolerance 1e-9 rad.
+usable     reject solutions that push an arm geom into the floor (MuJoCo collision; the
+           model needs a geom named "floor"). A target below the floor is UNREACHABLE.
+seed       restart generator seed: the same seed gives the same answer.
+threads    batches only: worker threads (None: all cores when N >= 4096, else 1).
+
+Returns an IkSolution (one target) with
+  status        armkin.IkStatus: SOLVED (within tol), NOT_CONVERGED (budget ran out),
+                UNREACHABLE (stopped short of the target, or every solution was rejected),
+                INVALID_INPUT
+  q             (n,) joint coordinates, always within the limits (the closest found on failure)
+  residual      position error |p_WE(q) - target|, m
+  residual_rad  direction error, rad (0 without direction)
+  iterations    total solver iterations; restarts: attempts after the first
+  ok            status == SOLVED
+or an IkBatchSolution (N targets) with arrays status (N,) int8 (IkStatus values), q (N, n),
+residual (N,) m, iterations (N,) int32 and ok (N,) bool. Raises ValueError (same messages as the
+CLI) for an unknown method, a non-finite target, a bad direction or a q0 outside the limits.)";
+
+}  // namespace
+
+void init_module(py::module_& m) {
+  m.doc() = "armkin's C++ core: kinematics of a MuJoCo arm, checked against MuJoCo.";
+
+  static py::exception<ModelError> model_error(m, "ModelError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ModelError& e) {
+      PyErr_SetString(model_error.ptr(), e.what());
+    } catch (const ArgumentError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  py::enum_<IkStatus>(m, "IkStatus", py::arithmetic(), "IK outcome (also the int8 values of a batch's status array)")
+      .value("SOLVED", IkStatus::kSolved, "residual within the tolerance")
+      .value("NOT_CONVERGED", IkStatus::kNotConverged, "the iteration / restart budget ran out")
+      .value("UNREACHABLE", IkStatus::kUnreachable, "every attempt stopped short of the target, or was rejected")
+      .value("INVALID_INPUT", IkStatus::kInvalidInput, "the input could not be solved as given");
+
+  py::class_<IkSolution>(m, "IkSolution", "One IK answer; see Arm.ik.")
+      .def_readonly("status", &IkSolution::status, "armkin.IkStatus")
+      .def_readonly("q", &IkSolution::q, "(n,) joint coordinates within the limits, rad or m")
+      .def_readonly("residual", &IkSolution::residual, "position error, m")
+      .def_readonly("residual_rad", &IkSolution::residual_rad, "direction error, rad")
+      .def_readonly("iterations", &IkSolution::iterations, "solver iterations over all attempts")
+      .def_readonly("restarts", &IkSolution::restarts, "attempts after the first")
+      .def_property_readonly("ok", &IkSolution::ok, "status == IkStatus.SOLVED")
+      .def("__repr__", [](const IkSolution& s) {
+        return "IkSolution(status=" + std::string(to_string(s.status)) + ", q=" + py::repr(s.q).cast<std::string>() +
+               ", residual=" + py::repr(py::float_(s.residual)).cast<std::string>() +
+               ", iterations=" + std::to_string(s.iterations) + ")";
+      });
+
+  py::class_<IkBatchSolution>(m, "IkBatchSolution", "IK answers for N targets; see Arm.ik.")
+      .def_readonly("status", &IkBatchSolution::status, "(N,) int8, IkStatus values")
+      .def_readonly("q", &IkBatchSolution::q, "(N, n) joint coordinates, rad or m")
+      .def_readonly("residual", &IkBatchSolution::residual, "(N,) position errors, m")
+      .def_readonly("iterations", &IkBatchSolution::iterations, "(N,) int32")
+      .def_readonly("ok", &IkBatchSolution::ok, "(N,) bool: status == SOLVED");
+
+  py::class_<Arm>(m, "Arm", "A loaded arm: the model and its chain, extracted once. Make one with armkin.load.")
+      .def(py::init([](py::object path, const std::string& site, std::optional<std::string> body, py::object joints) {
+             std::string p;
+             if (!path.is_none()) p = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+             return std::make_unique<Arm>(p, make_spec(site, body, joints));
+           }),
+           py::arg("path") = py::none(), py::arg("site") = "gripperframe", py::arg("body") = py::none(),
+           py::arg("joints") = py::none(), kLoadDoc)
+      .def_property_readonly("n", &Arm::n, "number of chain coordinates")
+      .def_property_readonly("joint_names", [](const Arm& a) { return a.chain().coord_names(); },
+                             "the chain coordinates' joint names, in order")
+      .def_property_readonly("lower", [](const Arm& a) { return a.limits(false); },
+                             "(n,) lower joint limits, rad or m (-inf for an unlimited joint)")
+      .def_property_readonly("upper", [](const Arm& a) { return a.limits(true); },
+                             "(n,) upper joint limits, rad or m (+inf for an unlimited joint)")
+      .def_property_readonly("model_path", &Arm::model_path, "the model file that was loaded")
+      .def_property_readonly("end_frame", [](const Arm& a) { return a.chain().end.name; }, "the end frame's name")
+      .def("fk", &Arm::fk, py::arg("q"), py::arg("threads") = py::none(), kFkDoc)
+      .def("jacobian", &Arm::jacobian, py::arg("q"), py::arg("threads") = py::none(), kJacobianDoc)
+      .def("ik", &Arm::ik, py::arg("target"), py::arg("q0") = py::none(), py::arg("method") = "default",
+           py::arg("tol") = py::none(), py::arg("direction") = py::none(), py::arg("usable") = false,
+           py::arg("seed") = 1, py::arg("threads") = py::none(), kIkDoc)
+      .def("mujoco_fk", &Arm::mujoco_fk, py::arg("q"),
+           "MuJoCo's own answer for one pose: mj_kinematics on the loaded model (the reference armkin is "
+           "checked against). q (n,), rad or m. Returns (p_WE (3,) m, R_WE (3, 3)).")
+      .def("random_poses", &Arm::random_poses, py::arg("count"), py::arg("seed") = 1,
+           "(count, n) random joint coordinates within the limits: the poses the experiments draw for the "
+           "same seed (xoshiro256**; an unlimited hinge uses [-pi, pi]).")
+      .def("geometry", &Arm::geometry,
+           "The chain's fixed offsets and joints: {'bodies': [{'name', 'pos' (3,) m, 'quat' (4,) (w, x, y, z), "
+           "'joints': [{'name', 'type', 'axis' (3,), 'pos' (3,) m, 'qpos0', 'coord'}]}], 'end': {'name', "
+           "'kind', 'pos', 'quat'}}, each in its parent body's frame, as MuJoCo compiled them.");
+
+  add_experiments(m);
+}
+
+}  // namespace armkin::py_bind
+
+PYBIND11_MODULE(_armkin, m) { armkin::py_bind::init_module(m); }

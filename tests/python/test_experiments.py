@@ -1,0 +1,59 @@
+"""armkin.experiments (src/python/experiments.cpp): the same dicts as the CLI's --json."""
+import json
+
+import pytest
+
+import armkin
+import armkin.experiments as ex
+from conftest import run_cli
+
+
+def cli_json(*args):
+    code, out, err = run_cli(*args, "--json")
+    assert code == 0, err
+    return json.loads(out)
+
+
+@pytest.mark.parametrize("function, kwargs, command", [
+    (ex.fk_diff, dict(poses=100, seed=3), ["fk-diff", "--poses", "100", "--seed", "3"]),
+    (ex.break_, dict(poses=100, swap=(1, 3)), ["break", "--poses", "100", "--swap", "1,3"]),
+    (ex.break_, dict(poses=50, all_pairs=True), ["break", "--poses", "50", "--all-pairs"]),
+    (ex.jacobian_diff, dict(poses=50), ["jacobian-diff", "--poses", "50"]),
+    (ex.eps_sweep, dict(poses=20, eps=[1e-3, 1e-7]), ["eps-sweep", "--poses", "20", "--eps", "1e-3,1e-7"]),
+    (ex.rank, dict(poses=100, joints=["shoulder_lift", "elbow_flex", "wrist_flex"]),
+     ["rank", "--poses", "100", "--joints", "shoulder_lift,elbow_flex,wrist_flex"]),
+    (ex.ik, dict(target=[0.2, 0.05, 0.1], from_=[0, 0.1, 0, 0, 0]),
+     ["ik", "--target", "0.2,0.05,0.1", "--from", "0,0.1,0,0,0"]),
+    (ex.settle, dict(targets=6, seconds=0.5, kp=4000), ["settle", "--targets", "6", "--seconds", "0.5", "--kp", "4000"]),
+])
+def test_same_dict_as_the_cli(function, kwargs, command):
+    assert function(**kwargs) == cli_json(*command)
+
+
+def test_ik_batch_same_dict_but_the_wall_time():
+    got = ex.ik(targets=30, method="dls", seed=2)
+    want = cli_json("ik", "--targets", "30", "--method", "dls", "--seed", "2")
+    for d in (got, want):
+        assert d.pop("median_time_us") > 0  # wall time: differs from run to run
+    assert got == want
+
+
+def test_kp_sweep_ladder_and_bench_run():
+    k = ex.kp_sweep(targets=4, seconds=0.2, kp_list=[998.22, 4000])
+    assert [row["kp"] for row in k["rows"]] == [998.22, 4000]
+    b = ex.bench(quick=True)
+    assert b["command"] == "bench" and b["fk_ns"] > 0
+
+
+def test_bad_input_raises_value_error_with_the_cli_message():
+    code, _, err = run_cli("fk-diff", "--oracle", "mujoco9")
+    assert code == 2
+    with pytest.raises(ValueError) as e:
+        ex.fk_diff(oracle="mujoco9")
+    assert "armkin: error: " + str(e.value) == err.strip()
+    code, _, err = run_cli("settle", "--targets", "0")
+    with pytest.raises(ValueError) as e:
+        ex.settle(targets=0)
+    assert "armkin: error: " + str(e.value) == err.strip()
+    with pytest.raises(ValueError, match="not found"):
+        ex.rank(model="no/such.xml")
