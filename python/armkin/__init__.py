@@ -56,3 +56,4 @@ def load(path=None, site="gripperframe", body=None, joints=None):
 
 
 from . import experiments  # noqa: E402  (needs _armkin)
+from . import lerobot  # noqa: E402

@@ -2,6 +2,7 @@ import os
 from typing import Optional, Sequence, Union
 
 from . import experiments as experiments
+from . import lerobot as lerobot
 from ._armkin import Arm as Arm, IkBatchSolution as IkBatchSolution, IkSolution as IkSolution
 from ._armkin import IkStatus as IkStatus, ModelError as ModelError
 

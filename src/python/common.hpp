@@ -23,6 +23,27 @@ class ArgumentError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// True when o is a NumPy array of native float64 in C order: the input read in place.
+inline bool is_float64_c(PyObject* o) {
+  const auto& api = py::detail::npy_api::get();
+  if (!api.PyArray_Check_(o)) return false;
+  const auto* a = py::detail::array_proxy(o);
+  const auto* d = py::detail::array_descriptor_proxy(a->descr);
+  return d->type_num == py::detail::npy_api::NPY_DOUBLE_ && d->byteorder != '>' &&
+         (a->flags & py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_) != 0;
+}
+
+// A new, uninitialised float64 array of shape dims[0, nd), made through NumPy's C API directly
+// (the single-pose calls return two of them, and their cost is most of the call's).
+inline py::array_t<double> new_float64(int nd, const Py_intptr_t* dims) {
+  const auto& api = py::detail::npy_api::get();
+  static PyObject* const descr = api.PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);
+  Py_INCREF(descr);  // NewFromDescr steals a reference
+  PyObject* a = api.PyArray_NewFromDescr_(api.PyArray_Type_, descr, nd, dims, nullptr, nullptr, 0, nullptr);
+  if (!a) throw py::error_already_set();
+  return py::reinterpret_steal<py::array_t<double>>(a);
+}
+
 // A float64, C-contiguous array holding `name`'s values: the argument itself when it already is
 // one (no copy), else a converted copy. Real numbers of any dtype (bool, integers, floats) are
 // converted; complex numbers, strings and objects raise ValueError rather than lose a part.

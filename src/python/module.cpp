@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -69,16 +70,13 @@ class Arm {
 
   // ---- FK ---------------------------------------------------------------------------------
   py::tuple fk(py::handle q_in, py::object threads) {
-    const Array q = as_float64(q_in, "q");
-    if (q.ndim() == 1 && q.shape(0) == n()) {
-      const double* qd = q.data();
-      check_finite(qd, n(), 0, "q");
-      forward_kinematics_end(chain(), qd, fk_);
-      Array p(3), R(std::vector<py::ssize_t>{3, 3});
-      std::copy(fk_.p_WE.begin(), fk_.p_WE.end(), p.mutable_data());
-      std::copy(fk_.R_WE.begin(), fk_.R_WE.end(), R.mutable_data());
-      return py::make_tuple(std::move(p), std::move(R));
+    // One pose of float64 in C order, the common case: read in place, with no wrapper.
+    if (is_float64_c(q_in.ptr())) {
+      const auto* a = py::detail::array_proxy(q_in.ptr());
+      if (a->nd == 1 && a->dimensions[0] == n()) return fk_one(reinterpret_cast<const double*>(a->data));
     }
+    const Array q = as_float64(q_in, "q");
+    if (q.ndim() == 1 && q.shape(0) == n()) return fk_one(q.data());
     const long N = batch_rows(q, "q", n());
     Array P(std::vector<py::ssize_t>{N, 3}), R(std::vector<py::ssize_t>{N, 3, 3});
     const double* qd = q.data();
@@ -86,13 +84,12 @@ class Arm {
     double* rd = R.mutable_data();
     const int t = thread_count(threads, N);
     long bad = -1;
-    {
+    if (N > 0) {
       py::gil_scoped_release release;
-      bad = first_non_finite(qd, N * n());
-      if (bad < 0 && N > 0) {
-        std::lock_guard<std::mutex> lock(batch_mutex_);
-        batch_fk(chain(), batch(t), qd, static_cast<int>(N), pd, rd);
-      }
+      std::lock_guard<std::mutex> lock(batch_mutex_);
+      BatchWorkspace& ws = batch(t);
+      bad = scan_finite(ws, qd, N, n());
+      if (bad < 0) batch_fk(chain(), ws, qd, static_cast<int>(N), pd, rd);
     }
     if (bad >= 0) throw_non_finite("q", qd, bad, n(), "joint coordinates");
     return py::make_tuple(std::move(P), std::move(R));
@@ -114,13 +111,12 @@ class Arm {
     const JacobianJob job{&chain(), q.data(), J.mutable_data(), dof};
     const int t = thread_count(threads, N);
     long bad = -1;
-    {
+    if (N > 0) {
       py::gil_scoped_release release;
-      bad = first_non_finite(job.q, N * dof);
-      if (bad < 0 && N > 0) {
-        std::lock_guard<std::mutex> lock(batch_mutex_);
-        batch(t).run(&JacobianJob::run, &job, static_cast<int>(N), 256);
-      }
+      std::lock_guard<std::mutex> lock(batch_mutex_);
+      BatchWorkspace& ws = batch(t);
+      bad = scan_finite(ws, job.q, N, dof);
+      if (bad < 0) ws.run(&JacobianJob::run, &job, static_cast<int>(N), 256);
     }
     if (bad >= 0) throw_non_finite("q", job.q, bad, dof, "joint coordinates");
     return J;
@@ -128,16 +124,31 @@ class Arm {
 
   // ---- IK ---------------------------------------------------------------------------------
   py::object ik(py::handle target_in, py::handle q0_in, const std::string& method, py::object tol,
-                py::object direction, bool usable, uint64_t seed, py::object threads) {
+                py::object direction, bool usable, uint64_t seed, py::object threads, py::object rotation,
+                py::object rotation_weight, py::object max_iterations, py::object max_restarts) {
     IkOptions options = IkOptions::preset(parse_ik_method(method));
     options.seed = seed;
-    if (!tol.is_none()) {
-      const double t = tol.cast<double>();
-      if (!std::isfinite(t) || t <= 0) throw ArgumentError("tol must be a finite number > 0 (m), got " + py::str(tol).cast<std::string>());
-      options.tolerance = t;
+    if (!tol.is_none()) options.tolerance = positive(tol, "tol", "m");
+    if (!rotation_weight.is_none()) options.rotation_weight = positive(rotation_weight, "rotation_weight", "m/rad");
+    if (!max_iterations.is_none()) {
+      options.max_iterations = max_iterations.cast<int>();
+      if (options.max_iterations < 1) throw ArgumentError("max_iterations must be 1 or more");
+    }
+    if (!max_restarts.is_none()) {
+      options.max_restarts = max_restarts.cast<int>();
+      if (options.max_restarts < 0) throw ArgumentError("max_restarts must be 0 or more");
     }
     IkTarget base;
     if (!direction.is_none()) parse_direction(direction, base);
+    if (!rotation.is_none()) {
+      if (!direction.is_none()) throw ArgumentError("give rotation or direction, not both");
+      const Array R = as_float64(rotation, "rotation");
+      if (R.ndim() != 2 || R.shape(0) != 3 || R.shape(1) != 3)
+        throw ArgumentError("rotation must have shape (3, 3), got " + shape_string(R));
+      check_finite(R.data(), 9, 3, "rotation");
+      std::copy(R.data(), R.data() + 9, base.R_WE.begin());
+      base.has_rotation = true;
+    }
     const Array target = as_float64(target_in, "target");
     const int dof = n();
     // q0: none, one seed for every target, or one per target.
@@ -275,6 +286,42 @@ class Arm {
   }
 
  private:
+  py::tuple fk_one(const double* q) {
+    check_finite(q, n(), 0, "q");
+    forward_kinematics_end(chain(), q, fk_);
+    static constexpr Py_intptr_t kP[1] = {3}, kR[2] = {3, 3};
+    Array p = new_float64(1, kP), R = new_float64(2, kR);
+    std::copy(fk_.p_WE.begin(), fk_.p_WE.end(), p.mutable_data());
+    std::copy(fk_.R_WE.begin(), fk_.R_WE.end(), R.mutable_data());
+    PyObject* t = PyTuple_New(2);
+    if (!t) throw py::error_already_set();
+    PyTuple_SET_ITEM(t, 0, p.release().ptr());
+    PyTuple_SET_ITEM(t, 1, R.release().ptr());
+    return py::reinterpret_steal<py::tuple>(t);
+  }
+
+  // The first non-finite entry of values (rows x row_length), or -1, scanned on the batch's
+  // threads (a 10^6-pose batch is 40 MB to read).
+  struct FiniteScan {
+    const double* values;
+    long row_length;
+    mutable std::atomic<long> first{-1};
+    static void run(const void* ctx, BatchWorkspace::Slot&, int begin, int end) {
+      const auto& s = *static_cast<const FiniteScan*>(ctx);
+      const long bad = first_non_finite(s.values + begin * s.row_length, (end - begin) * s.row_length);
+      if (bad < 0) return;
+      const long index = begin * s.row_length + bad;
+      long seen = s.first.load();
+      while ((seen < 0 || index < seen) && !s.first.compare_exchange_weak(seen, index)) {
+      }
+    }
+  };
+  static long scan_finite(BatchWorkspace& ws, const double* values, long rows, long row_length) {
+    const FiniteScan scan{values, row_length};
+    ws.run(&FiniteScan::run, &scan, static_cast<int>(rows), 8192);
+    return scan.first.load();
+  }
+
   struct JacobianJob {
     const Chain* chain;
     const double* q;
@@ -387,6 +434,13 @@ class Arm {
     return s;
   }
 
+  static double positive(py::handle v, const char* name, const char* unit) {
+    const double x = v.cast<double>();
+    if (!std::isfinite(x) || x <= 0)
+      throw ArgumentError(std::string(name) + " must be a finite number > 0 (" + unit + "), got " + py::str(v).cast<std::string>());
+    return x;
+  }
+
   int thread_count(py::object threads, long items) const {
     if (threads.is_none()) return items >= kParallelFrom ? hardware_threads() : 1;
     const int t = threads.cast<int>();
@@ -469,6 +523,12 @@ usable     reject solutions that push an arm geom into the floor (MuJoCo collisi
            model needs a geom named "floor"). A target below the floor is UNREACHABLE.
 seed       restart generator seed: the same seed gives the same answer.
 threads    batches only: worker threads (None: all cores when N >= 4096, else 1).
+rotation   (3, 3) target rotation R_WE instead of a direction: the full pose (6 rows). On a
+           5-joint arm most poses are out of reach; the solver then stops at the weighted
+           least-squares optimum and says UNREACHABLE (armkin.lerobot uses this).
+rotation_weight  m per rad: how a radian of orientation error weighs against a metre (0.1).
+max_iterations   per attempt (default 40); max_restarts: attempts after the first (default 50;
+           0 keeps the answer on q0's branch).
 
 Returns an IkSolution (one target) with
   status        armkin.IkStatus: SOLVED (within tol), NOT_CONVERGED (budget ran out),
@@ -549,7 +609,9 @@ void init_module(py::module_& m) {
       .def("jacobian", &Arm::jacobian, py::arg("q"), py::arg("threads") = py::none(), kJacobianDoc)
       .def("ik", &Arm::ik, py::arg("target"), py::arg("q0") = py::none(), py::arg("method") = "default",
            py::arg("tol") = py::none(), py::arg("direction") = py::none(), py::arg("usable") = false,
-           py::arg("seed") = 1, py::arg("threads") = py::none(), kIkDoc)
+           py::arg("seed") = 1, py::arg("threads") = py::none(), py::arg("rotation") = py::none(),
+           py::arg("rotation_weight") = py::none(), py::arg("max_iterations") = py::none(),
+           py::arg("max_restarts") = py::none(), kIkDoc)
       .def("mujoco_fk", &Arm::mujoco_fk, py::arg("q"),
            "MuJoCo's own answer for one pose: mj_kinematics on the loaded model (the reference armkin is "
            "checked against). q (n,), rad or m. Returns (p_WE (3,) m, R_WE (3, 3)).")
@@ -560,6 +622,18 @@ void init_module(py::module_& m) {
            "The chain's fixed offsets and joints: {'bodies': [{'name', 'pos' (3,) m, 'quat' (4,) (w, x, y, z), "
            "'joints': [{'name', 'type', 'axis' (3,), 'pos' (3,) m, 'qpos0', 'coord'}]}], 'end': {'name', "
            "'kind', 'pos', 'quat'}}, each in its parent body's frame, as MuJoCo compiled them.");
+
+  // The floor under arm.fk's per-call cost, for bench/python_bench.py: pybind11's own way of
+  // taking a float64 array and returning a (3,) and a (3, 3) array, with no kinematics.
+  m.def(
+      "_bare_call",
+      [](py::array_t<double, py::array::c_style | py::array::forcecast> q) {
+        py::array_t<double> p(3), R(std::vector<py::ssize_t>{3, 3});
+        std::fill(p.mutable_data(), p.mutable_data() + 3, q.size() > 0 ? q.data()[0] : 0.0);
+        std::fill(R.mutable_data(), R.mutable_data() + 9, 0.0);
+        return py::make_tuple(std::move(p), std::move(R));
+      },
+      py::arg("q"), "benchmark reference: a bare pybind11 call with the shapes of fk (no kinematics)");
 
   add_experiments(m);
 }

@@ -1,0 +1,165 @@
+"""Speed of armkin from Python on the SO-101, beside the pure-NumPy lesson-style FK.
+
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--quick] [--json]
+
+Per-call figures are the median over repetitions of the mean time of a block of calls
+(time.perf_counter around timeit's loop), after a warm-up; batch figures are the median wall
+time of whole calls, output arrays included. IK is timed target by target (the mean of a few
+solves of each) and reported as the median over targets, as `armkin bench` does. The machine's
+load average is recorded at the start and at the end: other processes on the cores slow every
+figure, the batch ones most.
+"""
+import argparse
+import json
+import os
+import platform
+import statistics
+import sys
+import time
+import timeit
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "examples", "python"))
+
+import armkin  # noqa: E402
+import numpy_fk  # noqa: E402
+
+TARGETS = {  # the issue's targets
+    "fk_us": ("<=", 0.8),
+    "fk_batch_poses_per_s_2": (">=", 40e6),
+    "ik_us": ("<=", 2.5),
+    "numpy_single_ratio": (">=", 50.0),
+}
+
+
+def per_call(f, number, repeat):
+    """Median over `repeat` blocks of the mean seconds per call of f."""
+    f()
+    return statistics.median(t / number for t in timeit.repeat(f, number=number, repeat=repeat))
+
+
+def wall(f, repeat):
+    f()
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--quick", action="store_true", help="tiny counts (for tests; figures are rough)")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--batch", type=int, default=None, help="poses per batch (default 10^6)")
+    parser.add_argument("--seed", type=int, default=1)
+    args = parser.parse_args()
+    N = args.batch or (2000 if args.quick else 1_000_000)
+    number, repeat = (200, 3) if args.quick else (20000, 15)
+    n_targets, ik_reps = (10, 2) if args.quick else (200, 5)
+
+    load_start = os.getloadavg()
+    arm = armkin.load()
+    geometry = arm.geometry()
+    q = arm.random_poses(1, args.seed)[0]
+    Q = arm.random_poses(N, args.seed)
+    r = {"machine": {"cpu": cpu_model(), "cores": os.cpu_count(), "python": platform.python_version(),
+                     "numpy": np.__version__, "executable": sys.executable},
+         "model": arm.model_path, "seed": args.seed, "batch_poses": N, "quick": args.quick}
+
+    bare = armkin._armkin._bare_call
+    r["bare_call_us"] = per_call(lambda: bare(q), number, repeat) * 1e6
+    r["fk_us"] = per_call(lambda: arm.fk(q), number, repeat) * 1e6
+    r["jacobian_us"] = per_call(lambda: arm.jacobian(q), number, repeat) * 1e6
+
+    targets = arm.fk(arm.random_poses(n_targets, args.seed + 1))[0]
+    ik_times, solved = [], 0
+    for t in targets:
+        solved += arm.ik(t, tol=1e-6).ok
+        t0 = time.perf_counter()
+        for _ in range(ik_reps):
+            arm.ik(t, tol=1e-6)
+        ik_times.append((time.perf_counter() - t0) / ik_reps)
+    r["ik_us"] = statistics.median(ik_times) * 1e6
+    r["ik_solved_fraction"] = solved / n_targets
+
+    batch_repeat = 3 if args.quick else 7
+    for threads in (1, 2):
+        r[f"fk_batch_poses_per_s_{threads}"] = N / wall(lambda: arm.fk(Q, threads=threads), batch_repeat)
+    r["jacobian_batch_poses_per_s_2"] = N / wall(lambda: arm.jacobian(Q, threads=2), batch_repeat)
+    r["ik_batch_targets_per_s_2"] = n_targets * 10 / wall(
+        lambda: arm.ik(np.tile(targets, (10, 1)), tol=1e-6, threads=2), 3)
+
+    # The baseline: the lesson's FK in NumPy, one pose at a time and vectorised over the batch.
+    r["numpy_fk_us"] = per_call(lambda: numpy_fk.fk(geometry, q), max(number // 50, 20), repeat) * 1e6
+    r["numpy_batch_poses_per_s"] = N / wall(lambda: numpy_fk.fk_batch(geometry, Q), 3)
+    r["numpy_single_ratio"] = r["numpy_fk_us"] / r["fk_us"]
+    r["numpy_batch_ratio_2"] = r["fk_batch_poses_per_s_2"] / r["numpy_batch_poses_per_s"]
+
+    try:
+        from armkin import lerobot
+        urdf = os.path.join(HERE, "..", "..", "shared", "models", "so-arm100", "so101_new_calib.urdf")
+        kin = lerobot.RobotKinematics(urdf)
+        deg = np.zeros(len(kin.joint_names))
+        pose = kin.forward_kinematics(deg)
+        r["lerobot_fk_us"] = per_call(lambda: kin.forward_kinematics(deg), number // 4, repeat) * 1e6
+        r["lerobot_ik_us"] = per_call(lambda: kin.inverse_kinematics(deg, pose), number // 20, repeat) * 1e6
+    except (ImportError, ValueError, AttributeError) as e:
+        r["lerobot_note"] = f"not measured: {e}"
+
+    load_end = os.getloadavg()
+    r["machine"]["load_average_start"] = list(load_start)
+    r["machine"]["load_average_end"] = list(load_end)
+    r["targets"] = {}
+    for key, (op, bound) in TARGETS.items():
+        v = r[key]
+        r["targets"][key] = {"target": f"{op} {bound:g}", "met": v <= bound if op == "<=" else v >= bound}
+
+    if args.json:
+        print(json.dumps(r, indent=2))
+        return
+    m = r["machine"]
+    print(f"python_bench: armkin from Python, SO-101 ({m['cpu']}, {m['cores']} cores, Python {m['python']}, "
+          f"NumPy {m['numpy']})")
+    print(f"  load average {load_start[0]:.2f} at the start, {load_end[0]:.2f} at the end; batch {N} poses")
+    rows = [
+        ("bare pybind11 call (float64 in, (3,) and (3,3) out)", f"{r['bare_call_us']:.3f} us", ""),
+        ("arm.fk(q), one pose", f"{r['fk_us']:.3f} us", "fk_us"),
+        ("arm.jacobian(q), one pose", f"{r['jacobian_us']:.3f} us", ""),
+        (f"arm.ik(target, tol=1e-6), median of {n_targets}", f"{r['ik_us']:.3f} us", "ik_us"),
+        ("arm.fk(Q), 1 thread", f"{r['fk_batch_poses_per_s_1'] / 1e6:.1f} M poses/s", ""),
+        ("arm.fk(Q), 2 threads", f"{r['fk_batch_poses_per_s_2'] / 1e6:.1f} M poses/s", "fk_batch_poses_per_s_2"),
+        ("arm.jacobian(Q), 2 threads", f"{r['jacobian_batch_poses_per_s_2'] / 1e6:.1f} M poses/s", ""),
+        ("arm.ik(targets), 2 threads", f"{r['ik_batch_targets_per_s_2'] / 1e3:.0f} k targets/s", ""),
+        ("pure-NumPy FK, one pose", f"{r['numpy_fk_us']:.1f} us", ""),
+        ("pure-NumPy FK, vectorised", f"{r['numpy_batch_poses_per_s'] / 1e6:.2f} M poses/s", ""),
+        ("armkin vs NumPy, one pose", f"{r['numpy_single_ratio']:.0f}x", "numpy_single_ratio"),
+        ("armkin (2 threads) vs NumPy, vectorised", f"{r['numpy_batch_ratio_2']:.1f}x", ""),
+    ]
+    if "lerobot_fk_us" in r:
+        rows += [("lerobot.RobotKinematics.forward_kinematics", f"{r['lerobot_fk_us']:.2f} us", ""),
+                 ("lerobot.RobotKinematics.inverse_kinematics", f"{r['lerobot_ik_us']:.2f} us", "")]
+    for name, value, key in rows:
+        verdict = ""
+        if key:
+            t = r["targets"][key]
+            verdict = f"target {t['target']}: {'met' if t['met'] else 'NOT met'}"
+        print(f"  {name:<52} {value:>18}  {verdict}")
+
+
+if __name__ == "__main__":
+    main()

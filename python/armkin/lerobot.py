@@ -1,0 +1,133 @@
+"""A drop-in for LeRobot's kinematics (lerobot/model/kinematics.py) on armkin instead of placo.
+
+    # from lerobot.model.kinematics import RobotKinematics
+    from armkin.lerobot import RobotKinematics
+
+    kin = RobotKinematics("so101_new_calib.urdf", target_frame_name="gripper_frame_link")
+    T = kin.forward_kinematics(joint_pos_deg)                        # (4, 4) pose, m
+    joint_pos_deg = kin.inverse_kinematics(joint_pos_deg, T_target)  # degrees in and out
+    J = kin.compute_frame_jacobian(joint_pos_deg)                    # (6, n): linear rows first
+
+The same signatures, units (degrees for joints, metres for poses) and conventions as LeRobot's.
+The URDF (or MJCF) is read by armkin's model loader, meshes not needed. The IK solves the
+weighted pose task to convergence within the joint limits, seeded from current_joint_pos and
+restricted to that seed's branch (no random restarts): LeRobot calls it at every control tick,
+and a jump to another branch of the 5-joint arm's solutions would throw the arm across the table.
+"""
+import numpy as np
+
+from . import ModelError, load
+
+__all__ = ["RobotKinematics"]
+
+
+class RobotKinematics:
+    """Forward and inverse kinematics of one frame of a robot, LeRobot's API on armkin.
+
+    urdf_path          URDF or MJCF file (str or os.PathLike).
+    target_frame_name  the frame that FK reports and IK places: a link (body) of the model, or
+                       an MJCF site (default "gripper_frame_link", the SO-101 URDF's tool frame).
+    joint_names        the joints that joint_pos_deg lists, in order; None: every joint on the
+                       path from the world to the target frame (the SO-101's five arm joints).
+                       Values after these (the gripper) pass through inverse_kinematics unchanged.
+    """
+
+    def __init__(self, urdf_path, target_frame_name="gripper_frame_link", joint_names=None):
+        self.urdf_path = urdf_path
+        self.target_frame_name = target_frame_name
+        self._arm = _load_frame(urdf_path, target_frame_name, joint_names)
+        self.joint_names = list(self._arm.joint_names)
+        self._n = self._arm.n
+        self._lower = self._arm.lower
+        self._upper = self._arm.upper
+        self._frames = {}
+
+    def forward_kinematics(self, joint_pos_deg):
+        """(4, 4) homogeneous pose of the target frame in the world (metres), for joint positions
+        in degrees (the first len(joint_names) values of joint_pos_deg are read)."""
+        q = np.deg2rad(self._angles(joint_pos_deg))
+        p, R = self._arm.fk(q)
+        T = np.eye(4)
+        T[:3, :3] = R
+        T[:3, 3] = p
+        return T
+
+    def inverse_kinematics(self, current_joint_pos, desired_ee_pose, position_weight=1.0, orientation_weight=0.01):
+        """Joint positions (degrees) that place the target frame at desired_ee_pose ((4, 4), m).
+
+        Minimises position_weight^2 |p - p*|^2 + orientation_weight^2 |angle(R* R^T)|^2 (metres
+        and radians) within the joint limits, iterating to convergence from current_joint_pos
+        (degrees), on that seed's branch. orientation_weight=0 reaches for the position alone.
+        A target out of reach gives the closest pose found. Values of current_joint_pos after
+        the len(joint_names) joints (the gripper) are returned unchanged.
+        """
+        current = np.asarray(current_joint_pos, dtype=np.float64)
+        q0 = np.clip(np.deg2rad(self._angles(current)), self._lower, self._upper)
+        T = np.asarray(desired_ee_pose, dtype=np.float64)
+        if T.shape != (4, 4):
+            raise ValueError(f"desired_ee_pose must have shape (4, 4), got {T.shape}")
+        if not np.isfinite(T).all():
+            raise ValueError("desired_ee_pose must be finite")
+        if not (np.isfinite(position_weight) and position_weight > 0):
+            raise ValueError(f"position_weight must be a finite number > 0, got {position_weight}")
+        if not (np.isfinite(orientation_weight) and orientation_weight >= 0):
+            raise ValueError(f"orientation_weight must be a finite number >= 0, got {orientation_weight}")
+        if orientation_weight == 0:
+            sol = self._arm.ik(T[:3, 3], q0=q0, max_restarts=0, max_iterations=100)
+        else:
+            sol = self._arm.ik(T[:3, 3], q0=q0, rotation=T[:3, :3], rotation_weight=orientation_weight / position_weight,
+                               max_restarts=0, max_iterations=100)
+        deg = np.rad2deg(sol.q)
+        if current.shape[0] > self._n:
+            out = current.copy()
+            out[: self._n] = deg
+            return out
+        return deg
+
+    def compute_frame_jacobian(self, joint_pos_deg, frame_name=None, joint_names=None):
+        """(6, n) Jacobian of a frame (default: the target frame) at joint_pos_deg (degrees): rows
+        0-2 linear velocity (m/rad), rows 3-5 angular velocity (rad/rad), taken at the frame's
+        origin with the world's axes (placo's LOCAL_WORLD_ALIGNED). Columns follow joint_names
+        (default: this object's joint_names); joints that do not move the frame give zeros."""
+        q = np.deg2rad(self._angles(joint_pos_deg))
+        frame = self.target_frame_name if frame_name is None else frame_name
+        if frame == self.target_frame_name:
+            J, names = self._arm.jacobian(q), self.joint_names
+        else:
+            arm, index = self._frame_arm(frame)
+            J, names = arm.jacobian(q[index]), arm.joint_names
+        columns = self.joint_names if joint_names is None else list(joint_names)
+        out = np.zeros((6, len(columns)))
+        for c, name in enumerate(columns):
+            if name not in self.joint_names:
+                raise ValueError(f"unknown joint '{name}'; joints: {', '.join(self.joint_names)}")
+            if name in names:
+                out[:, c] = J[:, names.index(name)]
+        return out
+
+    def _angles(self, joint_pos_deg):
+        a = np.asarray(joint_pos_deg, dtype=np.float64)
+        if a.ndim != 1 or a.shape[0] < self._n:
+            raise ValueError(f"joint positions must have at least {self._n} values ({', '.join(self.joint_names)}), "
+                             f"got shape {a.shape}")
+        return a[: self._n]
+
+    def _frame_arm(self, frame):
+        # Another frame: its own chain over the joints it shares with this one.
+        if frame not in self._frames:
+            path = _load_frame(self.urdf_path, frame, None).joint_names
+            shared = [j for j in path if j in self.joint_names]
+            arm = _load_frame(self.urdf_path, frame, shared)
+            self._frames[frame] = (arm, np.array([self.joint_names.index(j) for j in shared], dtype=np.intp))
+        return self._frames[frame]
+
+
+def _load_frame(path, frame, joints):
+    """The chain to a link (body) named frame, or else to a site of that name."""
+    try:
+        return load(path, body=frame, joints=joints)
+    except ModelError as body_error:
+        try:
+            return load(path, site=frame, joints=joints)
+        except ModelError:
+            raise body_error from None
