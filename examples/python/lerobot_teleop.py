@@ -2,8 +2,8 @@
 the tool target moves a little, and inverse_kinematics is solved from the previous answer.
 
 Two paths of 500 targets each, the tool's orientation held at the start's: a straight line of
-20 cm (sideways, along world y, 15 cm above the base, 25 cm in front of it) and a circle of 20 cm
-diameter about the line's middle, in the horizontal plane. For each it reports the tool error (position, and
+20 cm (sideways, along world y, 15 cm above the base, 25 cm in front of it) and a horizontal
+circle 20 cm around, through the same start: both move the tool 0.4 mm a tick. For each it reports the tool error (position, and
 orientation for orientation_weight > 0) and the largest joint step between ticks, beside the
 step the straight-line motion needs: the joint step of the minimum-norm solution of the same
 Cartesian step, J^+ dx, from the position Jacobian at the previous answer. A jump to another
@@ -21,9 +21,9 @@ from armkin.lerobot import RobotKinematics
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 MAKERS_URDF = os.path.join(ROOT, "..", "shared", "models", "so-arm100", "so101_new_calib.urdf")
-CENTER = np.array([0.25, 0.0, 0.15])  # m: the middle of both paths, in front of the arm
-RADIUS = 0.10  # m: the line runs from CENTER - (0, RADIUS, 0) to CENTER + (0, RADIUS, 0); the
-               # circle, of that radius about CENTER, starts and ends at the line's start
+START = np.array([0.25, -0.10, 0.15])  # m: where both paths start, in front of the arm
+LENGTH = 0.20  # m: the line runs LENGTH along world y; the circle (horizontal, through START,
+               # its centre towards +y) is LENGTH around, so both move the tool 0.4 mm a tick
 GRIPPER_DEG = 10.0  # a trailing gripper value, which must pass through unchanged
 
 
@@ -44,10 +44,10 @@ def path_targets(T0, kind, ticks):
     """ticks (4, 4) targets: the start pose's orientation, positions along the path."""
     s = np.arange(1, ticks + 1) / ticks
     if kind == "line":
-        points = CENTER + np.stack([0 * s, RADIUS * (2 * s - 1), 0 * s], axis=1)
+        points = START + np.stack([0 * s, LENGTH * s, 0 * s], axis=1)
     else:
-        a = 2 * np.pi * s
-        points = CENTER + RADIUS * np.stack([np.sin(a), -np.cos(a), 0 * s], axis=1)
+        a, r = 2 * np.pi * s, LENGTH / (2 * np.pi)
+        points = START + r * np.stack([np.sin(a), 1 - np.cos(a), 0 * s], axis=1)
     targets = np.repeat(T0[None], ticks, axis=0)
     targets[:, :3, 3] = points
     return targets
@@ -56,10 +56,9 @@ def path_targets(T0, kind, ticks):
 def start_pose(kin):
     """Joint positions (degrees, the gripper last) with the tool at the paths' start."""
     T = np.eye(4)
-    T[:3, 3] = CENTER - [0, RADIUS, 0]
-    zero = np.zeros(len(kin.joint_names) + 1)
-    zero[-1] = GRIPPER_DEG
-    return kin.inverse_kinematics(zero, T, orientation_weight=0.0)
+    T[:3, 3] = START
+    seed = np.append(np.rad2deg((kin._lower + kin._upper) / 2), GRIPPER_DEG)  # mid-range
+    return kin.inverse_kinematics(seed, T, orientation_weight=0.0)
 
 
 def run(kin, kind, ticks=500, orientation_weight=0.01):
@@ -104,7 +103,7 @@ def main():
     kin = RobotKinematics(args.urdf, target_frame_name=args.frame)
     results = [run(kin, kind, args.ticks, w) for kind in ("line", "circle") for w in (0.01, 0.0)]
     if args.json:
-        print(json.dumps({"urdf": os.path.normpath(args.urdf), "frame": args.frame, "center_m": CENTER.tolist(), "radius_m": RADIUS,
+        print(json.dumps({"urdf": os.path.normpath(args.urdf), "frame": args.frame, "start_m": START.tolist(), "length_m": LENGTH,
                           "runs": results}, indent=2))
         return
     print(f"teleoperation through armkin.lerobot.RobotKinematics ({os.path.basename(args.urdf)}, {args.frame})")
