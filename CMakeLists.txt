@@ -125,7 +125,9 @@ if(Python_FOUND)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG QUIET)
 endif()
-if(Python_FOUND AND pybind11_FOUND)
+# Not in sanitized builds by default: an ASan extension needs the sanitizer runtimes preloaded into
+# an uninstrumented Python (python/CMakeLists.txt does that when the option is turned on).
+if(Python_FOUND AND pybind11_FOUND AND NOT ARMKIN_SANITIZE)
   set(ARMKIN_PYTHON_DEFAULT ON)
 else()
   set(ARMKIN_PYTHON_DEFAULT OFF)

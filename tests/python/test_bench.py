@@ -1,0 +1,21 @@
+"""bench/python_bench.py runs and reports every figure the issue asks for (no timing is asserted:
+speed goals are benchmark figures, not tests)."""
+import json
+import os
+import subprocess
+import sys
+
+from conftest import ROOT
+
+
+def test_python_bench_quick_json():
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "bench", "python_bench.py"), "--quick", "--json"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)
+    for key in ("bare_call_us", "fk_us", "jacobian_us", "ik_us", "fk_batch_poses_per_s_1", "fk_batch_poses_per_s_2",
+                "numpy_fk_us", "numpy_batch_poses_per_s", "numpy_single_ratio", "numpy_batch_ratio_2"):
+        assert r[key] > 0, key
+    assert r["ik_solved_fraction"] == 1.0
+    assert set(r["targets"]) == {"fk_us", "fk_batch_poses_per_s_2", "ik_us", "numpy_single_ratio"}
+    assert len(r["machine"]["load_average_start"]) == 3
