@@ -199,22 +199,21 @@ class Arm {
     double* rd = out.residual.mutable_data();
     int* it = reinterpret_cast<int*>(out.iterations.mutable_data());
     const int t = thread_count(threads, N);
-    {
-      py::gil_scoped_release release;
-      if (usable) {
-        // The floor check owns one mjData: one target at a time, on this thread.
-        for (long k = 0; k < N; ++k) {
-          const IkSolution s = solve_one_nogil(targets[k], seeds.empty() ? nullptr : seeds.data() + k * dof, options, true);
-          std::copy(s.q.data(), s.q.data() + dof, qd + k * dof);
-          status[k] = s.status;
-          rd[k] = s.residual;
-          it[k] = s.iterations;
-        }
-      } else if (N > 0) {
-        std::lock_guard<std::mutex> lock(batch_mutex_);
-        batch_ik(chain(), batch(t), targets.data(), static_cast<int>(N), seeds.empty() ? nullptr : seeds.data(), options,
-                 qd, status.data(), rd, it);
+    if (usable) {
+      // The floor check owns one mjData, and the single-call workspace is the GIL's: one target
+      // at a time, on this thread, with the GIL held.
+      for (long k = 0; k < N; ++k) {
+        const IkSolution s = solve_one(targets[k], seeds.empty() ? nullptr : seeds.data() + k * dof, options, true);
+        std::copy(s.q.data(), s.q.data() + dof, qd + k * dof);
+        status[k] = s.status;
+        rd[k] = s.residual;
+        it[k] = s.iterations;
       }
+    } else if (N > 0) {
+      py::gil_scoped_release release;
+      std::lock_guard<std::mutex> lock(batch_mutex_);
+      batch_ik(chain(), batch(t), targets.data(), static_cast<int>(N), seeds.empty() ? nullptr : seeds.data(), options,
+               qd, status.data(), rd, it);
     }
     for (long k = 0; k < N; ++k) {
       out.status.mutable_data()[k] = static_cast<int8_t>(status[k]);
@@ -399,13 +398,8 @@ class Arm {
     t.has_direction = true;
   }
 
+  // Uses the arm's single-call IK workspace, which the GIL (held by the caller) protects.
   IkSolution solve_one(const IkTarget& target, const double* q0, IkOptions options, bool usable) {
-    return solve_one_nogil(target, q0, options, usable);
-  }
-
-  // Uses the arm's single-call IK workspace: the caller holds the GIL, or runs alone (usable
-  // batches, under the batch mutex's absence but with this arm's only solver running).
-  IkSolution solve_one_nogil(const IkTarget& target, const double* q0, IkOptions options, bool usable) {
     if (!ik_ws_) ik_ws_ = std::make_unique<IkWorkspace>(chain());
     bool below_floor = false;
     if (usable) {
@@ -425,12 +419,8 @@ class Arm {
     s.residual_rad = ik_result_.residual_rad;
     s.iterations = ik_result_.iterations;
     s.restarts = ik_result_.restarts;
-    {
-      // Only the array needs the GIL (the usable batch loop runs without it).
-      py::gil_scoped_acquire acquire;
-      s.q = Array(n());
-      std::copy(ik_result_.q.begin(), ik_result_.q.end(), s.q.mutable_data());
-    }
+    s.q = Array(n());
+    std::copy(ik_result_.q.begin(), ik_result_.q.end(), s.q.mutable_data());
     return s;
   }
 

@@ -160,8 +160,12 @@ def test_ik_direction_and_usable(arm):
     assert s2.ok
     below = arm.ik([0.2, 0.0, -0.05], usable=True)
     assert below.status == armkin.IkStatus.UNREACHABLE
-    above = arm.ik(arm.fk(q_true)[0] if p[2] > 0.05 else [0.2, 0.0, 0.15], usable=True)
+    above_target = p if p[2] > 0.05 else np.array([0.2, 0.0, 0.15])
+    above = arm.ik(above_target, usable=True)
     assert above.ok
+    both = arm.ik(np.array([[0.2, 0.0, -0.05], above_target]), usable=True)
+    assert both.status[0] == int(armkin.IkStatus.UNREACHABLE) and both.ok[1] and not both.ok[0]
+    assert np.array_equal(both.q[1], above.q)
 
 
 @pytest.mark.parametrize("kwargs, message", [
