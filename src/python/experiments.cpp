@@ -103,15 +103,16 @@ void add_experiments(py::module_& parent) {
   m.def(
       "fk_diff",
       [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int poses, uint64_t seed,
-         std::string oracle) {
+         std::string oracle, std::string offsets_from) {
         ex::FkDiffConfig c;
         apply(c, {model, site, body, joints});
         c.poses = poses;
         c.seed = seed;
         c.oracle = ex::parse_oracle(oracle);
+        c.offsets_from = ex::parse_offsets_from(offsets_from);
         return run([c] { return cli::to_json(ex::run_fk_diff(c)); });
       },
-      ARMKIN_CHAIN_ARGS, "poses"_a = 2000, "seed"_a = 1, "oracle"_a = "mujoco2",
+      ARMKIN_CHAIN_ARGS, "poses"_a = 2000, "seed"_a = 1, "oracle"_a = "mujoco2", "offsets_from"_a = "compiled",
       (std::string("`armkin fk-diff`: armkin's FK against mj_kinematics over random poses (worst gaps in m). ") +
        kChainDoc)
           .c_str());
@@ -229,8 +230,10 @@ void add_experiments(py::module_& parent) {
       "settle",
       [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int targets,
          uint64_t seed, double seconds, std::optional<double> kp, bool gravity_comp, double unsettled_speed,
-         std::string oracle, bool per_pose) {
+         std::string oracle, bool per_pose, std::string start, std::string method) {
         ex::SettleConfig c;
+        c.start = ex::parse_settle_start(start);
+        c.method = parse_ik_method(method);
         apply(c, {model, site, body, joints});
         c.targets = targets;
         c.seed = seed;
@@ -243,7 +246,7 @@ void add_experiments(py::module_& parent) {
       },
       ARMKIN_CHAIN_ARGS, "targets"_a = 200, "seed"_a = 1, "seconds"_a = 2.0, "kp"_a = py::none(),
       "gravity_comp"_a = false, "unsettled_speed"_a = ex::kUnsettledSpeed, "oracle"_a = "mujoco2",
-      "per_pose"_a = false,
+      "per_pose"_a = false, "start"_a = "home", "method"_a = "default",
       (std::string("`armkin settle`: IK solutions commanded to MuJoCo's position servos (kp in N m/rad, None: the "
                    "model's), `seconds` of physics, gaps per group in m. ") +
        kChainDoc)
@@ -253,8 +256,10 @@ void add_experiments(py::module_& parent) {
       "kp_sweep",
       [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int targets,
          uint64_t seed, double seconds, bool gravity_comp, std::optional<std::vector<double>> kp_list,
-         double unsettled_speed) {
+         double unsettled_speed, std::string start, std::string method) {
         ex::KpSweepConfig c;
+        c.start = ex::parse_settle_start(start);
+        c.method = parse_ik_method(method);
         apply(c, {model, site, body, joints});
         c.targets = targets;
         c.seed = seed;
@@ -265,22 +270,24 @@ void add_experiments(py::module_& parent) {
         return run([c] { return cli::to_json(ex::run_kp_sweep(c)); });
       },
       ARMKIN_CHAIN_ARGS, "targets"_a = 200, "seed"_a = 1, "seconds"_a = 2.0, "gravity_comp"_a = false,
-      "kp_list"_a = py::none(), "unsettled_speed"_a = ex::kUnsettledSpeed,
+      "kp_list"_a = py::none(), "unsettled_speed"_a = ex::kUnsettledSpeed, "start"_a = "home", "method"_a = "default",
       (std::string("`armkin kp-sweep`: the settle experiment at each servo gain of kp_list (N m/rad). ") + kChainDoc)
           .c_str());
 
   m.def(
       "ladder",
       [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int targets,
-         uint64_t seed, double seconds) {
+         uint64_t seed, double seconds, std::string start, std::string method) {
         ex::LadderConfig c;
+        c.start = ex::parse_settle_start(start);
+        c.method = parse_ik_method(method);
         apply(c, {model, site, body, joints});
         c.targets = targets;
         c.seed = seed;
         c.seconds = seconds;
         return run([c] { return cli::to_json(ex::run_ladder(c)); });
       },
-      ARMKIN_CHAIN_ARGS, "targets"_a = 200, "seed"_a = 1, "seconds"_a = 2.0,
+      ARMKIN_CHAIN_ARGS, "targets"_a = 200, "seed"_a = 1, "seconds"_a = 2.0, "start"_a = "home", "method"_a = "default",
       (std::string("`armkin ladder`: the error ladder from geometry to contact. ") + kChainDoc).c_str());
 
   m.def(

@@ -25,6 +25,9 @@ def cli_json(*args):
     (ex.ik, dict(target=[0.2, 0.05, 0.1], from_=[0, 0.1, 0, 0, 0]),
      ["ik", "--target", "0.2,0.05,0.1", "--from", "0,0.1,0,0,0"]),
     (ex.settle, dict(targets=6, seconds=0.5, kp=4000), ["settle", "--targets", "6", "--seconds", "0.5", "--kp", "4000"]),
+    (ex.settle, dict(targets=4, seconds=0.3, start="solution", method="dls"),
+     ["settle", "--targets", "4", "--seconds", "0.3", "--start", "solution", "--method", "dls"]),
+    (ex.fk_diff, dict(poses=30, offsets_from="text"), ["fk-diff", "--poses", "30", "--offsets-from", "text"]),
 ])
 def test_same_dict_as_the_cli(function, kwargs, command):
     assert function(**kwargs) == cli_json(*command)
