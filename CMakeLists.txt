@@ -48,7 +48,7 @@ target_compile_options(armkin_core PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 
 add_library(armkin_mujoco ${ARMKIN_MUJOCO_SOURCES})
-target_link_libraries(armkin_mujoco PUBLIC armkin_core PRIVATE MuJoCo::MuJoCo)
+target_link_libraries(armkin_mujoco PUBLIC armkin_core PRIVATE MuJoCo::MuJoCo tinyxml2::tinyxml2)
 target_compile_options(armkin_mujoco PRIVATE ${ARMKIN_WARNINGS})
 target_compile_definitions(armkin_mujoco PRIVATE
   ARMKIN_SOURCE_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
@@ -59,8 +59,16 @@ target_compile_definitions(armkin_mujoco PRIVATE
   ARMKIN_SOURCE_ORACLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/oracle/mujoco3")
 set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
 
+# The second URDF reader: urdfdom into a chain's arrays, without MuJoCo (src/urdf/).
+find_package(urdfdom REQUIRED)
+file(GLOB ARMKIN_URDF_SOURCES CONFIGURE_DEPENDS src/urdf/*.cpp)
+add_library(armkin_urdf ${ARMKIN_URDF_SOURCES})
+target_link_libraries(armkin_urdf PUBLIC armkin_core PRIVATE urdfdom::urdfdom_model)
+target_compile_options(armkin_urdf PRIVATE ${ARMKIN_WARNINGS})
+set_target_properties(armkin_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
+
 add_library(armkin_experiments ${ARMKIN_EXPERIMENT_SOURCES})
-target_link_libraries(armkin_experiments PUBLIC armkin_core armkin_mujoco)
+target_link_libraries(armkin_experiments PUBLIC armkin_core armkin_mujoco armkin_urdf)
 target_compile_options(armkin_experiments PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSITION_INDEPENDENT_CODE ON)
 
@@ -97,7 +105,7 @@ set_target_properties(armkin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 
 # --- install and export ----------------------------------------------------------------------
 include(CMakePackageConfigHelpers)
-install(TARGETS armkin_core armkin_mujoco armkin_experiments EXPORT armkinTargets
+install(TARGETS armkin_core armkin_mujoco armkin_urdf armkin_experiments EXPORT armkinTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS armkin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,6 +2,8 @@
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
 
+#include <filesystem>
+
 namespace armkin::test {
 namespace {
 
@@ -59,10 +61,47 @@ TEST(FkDiffCommand, OffsetsFromText) {
   expect_bad_input("fk-diff --offsets-from xml", "unknown --offsets-from 'xml'; sources: compiled");
 }
 
+bool mj_version_below_3() { return mj::version() < "3"; }  // the tool links the same MuJoCo
+const std::string kMakers = ARMKIN_SOURCE_DIR "/../shared/models/so-arm100/";
+
+TEST(FkDiffCommand, MakersUrdfWithoutMeshes) {
+  if (!std::filesystem::exists(kMakers + "so101_new_calib.urdf")) GTEST_SKIP() << "so-arm100 not present";
+  const std::string model = "--model " + kMakers + "so101_new_calib.urdf --body gripper_frame_link --json";
+  const RunResult r = run_armkin("fk-diff " + model);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err_lines(), 1) << r.err;  // the note: how many meshes were dropped
+  EXPECT_NE(r.err.find("armkin: note: kinematics only: 13 mesh files are missing"), std::string::npos) << r.err;
+  EXPECT_EQ(r.json()["poses"], 2000);
+  EXPECT_EQ(r.json()["reader"], "mujoco");
+  EXPECT_LE(r.json()["worst_position_m"].get<double>(), 1e-15);
+  const RunResult u = run_armkin("fk-diff --reader urdfdom " + model);
+  ASSERT_EQ(u.code, 0) << u.err;
+  EXPECT_EQ(u.json()["reader"], "urdfdom");
+  EXPECT_LE(u.json()["worst_position_m"].get<double>(), 1e-14);
+  EXPECT_LE(u.json()["worst_anchor_m"].get<double>(), 1e-14);
+}
+
+TEST(FkDiffCommand, MakersMjcfLoadsForKinematics) {
+  if (!std::filesystem::exists(kMakers + "so101_new_calib.xml")) GTEST_SKIP() << "so-arm100 not present";
+  const RunResult r = run_armkin("fk-diff --poses 200 --json --model " + kMakers + "so101_new_calib.xml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err_lines(), mj_version_below_3() ? 2 : 1) << r.err;
+  if (mj_version_below_3()) EXPECT_NE(r.err.find("kv on position"), std::string::npos) << r.err;
+  EXPECT_LE(r.json()["worst_position_m"].get<double>(), 1e-15);
+}
+
 TEST(FkDiffCommand, BadInput) {
   expect_bad_input("fk-diff --model /no/such/file.xml", "model file '/no/such/file.xml' not found");
   const std::string bad = write_temp_xml("<mujoco><worldbody><body><geom size='0.1'/></body></worldbod></mujoco>");
-  expect_bad_input("fk-diff --model " + bad, "MuJoCo rejected model");
+  expect_bad_input("fk-diff --model " + bad, "looks like MJCF but is not well-formed XML");
+  const std::string rejected = write_temp_xml("<mujoco><worldbody><body><geom size='-1' type='nope'/></body></worldbody></mujoco>");
+  expect_bad_input("fk-diff --model " + rejected, "MuJoCo rejected model");
+  const std::string sdf = write_temp_xml("<sdf version='1.6'><model name='m'/></sdf>");
+  expect_bad_input("fk-diff --model " + sdf, "is neither MJCF nor URDF: its root element is <sdf>");
+  expect_bad_input("jacobian-diff --model " + sdf, "is neither MJCF nor URDF");
+  expect_bad_input("fk-diff --model " ARMKIN_SOURCE_DIR "/README.md", "is neither MJCF nor URDF: it is not XML");
+  expect_bad_input("fk-diff --reader kdl", "unknown reader 'kdl'; readers: mujoco, urdfdom");
+  expect_bad_input("fk-diff --reader urdfdom", "--reader urdfdom reads URDF files");
   expect_bad_input("fk-diff --site nope", "unknown site 'nope'; sites: baseframe, gripperframe");
   expect_bad_input("fk-diff --body nope", "unknown body 'nope'; bodies: world, base, shoulder");
   expect_bad_input("fk-diff --joints shoulder_pan,elbow", "joint 'elbow' is unknown");

@@ -1,6 +1,8 @@
 // settle, kp-sweep and ladder as a user runs them: JSON keys, tables, exit codes.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
 
@@ -89,6 +91,15 @@ TEST(CmdSettle, Ladder) {
   ASSERT_EQ(j["rows"].size(), 4u);
   EXPECT_EQ(j["rows"][0]["unit"], "m");
   EXPECT_EQ(j["rows"][1]["unit"], "m/rad");
+}
+
+TEST(CmdSettle, RefusesAModelWhoseMeshesAreMissing) {
+  const std::string makers = ARMKIN_SOURCE_DIR "/../shared/models/so-arm100/";
+  if (!std::filesystem::exists(makers + "so101_new_calib.urdf")) GTEST_SKIP() << "so-arm100 not present";
+  for (const char* file : {"so101_new_calib.urdf", "so101_new_calib.xml"}) {
+    for (const char* cmd : {"settle", "kp-sweep", "ladder", "lesson --quick --out /nonexistent/never"})
+      expect_bad_input(std::string(cmd) + " --model " + makers + file, "mesh files are missing");
+  }
 }
 
 TEST(CmdSettle, BadInput) {

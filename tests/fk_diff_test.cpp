@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "armkin/error.hpp"
 #include "mujoco_fixture.hpp"
 
@@ -35,6 +37,29 @@ TEST(FkDiff, SameSeedSameResult) {
   EXPECT_EQ(a.worst_q, b.worst_q);
   cfg.seed = 10;
   EXPECT_NE(run_fk_diff(cfg).worst_q, a.worst_q);
+}
+
+TEST(FkDiff, UrdfdomReadingAgainstMujocosReading) {
+  const std::string urdf = ARMKIN_SOURCE_DIR "/../shared/models/so-arm100/so101_new_calib.urdf";
+  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "so-arm100 not present";
+  FkDiffConfig cfg;
+  cfg.model = urdf;
+  cfg.chain.body = "gripper_frame_link";
+  cfg.reader = Reader::kUrdfdom;
+  const FkDiffResult r = run_fk_diff(cfg);
+  EXPECT_EQ(r.reader, "urdfdom");
+  EXPECT_EQ(r.poses, 2000);
+  EXPECT_LE(r.worst_position_m, 1e-14);
+  EXPECT_LE(r.worst_anchor_m, 1e-14);
+  EXPECT_EQ(r.per_body.front().body, "base_link");
+  cfg.reader = Reader::kMujoco;
+  EXPECT_LE(run_fk_diff(cfg).worst_position_m, 1e-15);
+  EXPECT_EQ(parse_reader("urdfdom"), Reader::kUrdfdom);
+  EXPECT_THROW(parse_reader("kdl"), InputError);
+  cfg.model = "";  // the embedded MJCF: urdfdom cannot read it
+  cfg.chain = {};
+  cfg.reader = Reader::kUrdfdom;
+  EXPECT_THROW(run_fk_diff(cfg), InputError);
 }
 
 TEST(FkDiff, RejectsZeroPoses) {

@@ -20,11 +20,16 @@ ChainSpec ChainOptions::spec() const {
 }
 
 void add_chain_options(CLI::App* sub, ChainOptions& o) {
-  sub->add_option("--model", o.model, "MJCF file (default: the embedded SO-101 scene)");
+  sub->add_option("--model", o.model, kModelHelp);
   auto* site = sub->add_option("--site", o.site, "end-frame site")->capture_default_str();
   auto* body = sub->add_option("--body", o.body, "end-frame body (instead of --site)");
   site->excludes(body);
   sub->add_option("--joints", o.joints, "comma-separated chain joints (default: all on the path)");
+}
+
+void check_model(const std::string& model, mj::ModelUse use) {
+  if (model.empty()) return;
+  for (const auto& note : mj::prepare_model_file(model, {use}).edits.notes) std::cerr << "armkin: note: " << note << "\n";
 }
 
 std::shared_ptr<CommandOptions> add_command_options(CLI::App* sub) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/mujoco/model_file.hpp"
 
 namespace armkin::cli {
 
@@ -36,14 +37,26 @@ struct ChainOptions {
 // --model, --site, --body, --joints.
 void add_chain_options(CLI::App* sub, ChainOptions& o);
 
+// The --model help text (MJCF or URDF, the embedded SO-101 by default).
+inline constexpr const char* kModelHelp =
+    "MJCF or URDF file (default: the embedded SO-101 scene); missing meshes are dropped for kinematics";
+
+// Reads the --model file as the command will load it (empty: the embedded model, nothing to say)
+// and prints the loader's notes on stderr, one line each ("armkin: note: ..."). Throws InputError
+// here, before the command prints anything, for a file that is neither MJCF nor URDF, or, for
+// physics, one whose mesh files are missing.
+void check_model(const std::string& model, mj::ModelUse use);
+
 // What every experiment command takes besides its own options: the chain and --json. Shared
 // between the options (filled while parsing) and the command's action.
 struct CommandOptions {
   ChainOptions chain;
   bool json = false;
-  // An experiment config's `model` and `chain`, from the chain options.
+  mj::ModelUse use = mj::ModelUse::kKinematics;  // kPhysics for settle, kp-sweep, ladder
+  // An experiment config's `model` and `chain`, from the chain options, after check_model.
   template <class Config>
   void apply(Config& cfg) const {
+    check_model(chain.model, use);
     cfg.model = chain.model;
     cfg.chain = chain.spec();
   }

@@ -31,6 +31,7 @@ nlohmann::json to_json(const experiments::FkDiffResult& r) {
                    {"offsets_from", experiments::to_string(r.offsets_from)}};
   if (r.offsets_from == experiments::OffsetsFrom::kText) j["text_vs_compiled"] = r.text_vs_compiled;
   if (!r.oracle.empty()) j["oracle"] = r.oracle;
+  j["reader"] = r.reader;
   return j;
 }
 
@@ -39,6 +40,7 @@ void print_table(const experiments::FkDiffResult& r, bool per_body) {
              r.oracle.empty() ? "" : ", the Node oracle");
   fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame,
              fmt::join(r.joints, ", "));
+  if (r.reader != "mujoco") fmt::print("  reader     {} (armkin's chain read without MuJoCo)\n", r.reader);
   fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
   if (r.offsets_from == experiments::OffsetsFrom::kText)
     fmt::print("  offsets    typed from the model file's text (MuJoCo's compiled model is only the reference);\n"
@@ -100,6 +102,7 @@ void add_fk_commands(Registry& reg) {
     auto per_body = std::make_shared<bool>(false);
     auto oracle = std::make_shared<std::string>("mujoco2");
     auto offsets = std::make_shared<std::string>("compiled");
+    auto reader = std::make_shared<std::string>("mujoco");
     auto opts = add_command_options(sub);
     sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
     add_seed_option(sub, cfg->seed);
@@ -107,6 +110,9 @@ void add_fk_commands(Registry& reg) {
     sub->add_option("--offsets-from", *offsets,
                     "where armkin's chain gets its numbers: compiled (MuJoCo's compiled model) or text (the model "
                     "file as written, read with tinyxml2)")
+    sub->add_option("--reader", *reader,
+                    "who reads the file for armkin's chain: mujoco (the compiled model) or urdfdom (a URDF, "
+                    "without MuJoCo)")
         ->capture_default_str();
     sub->add_flag("--per-body", *per_body, "frame-by-frame table for the worst pose");
     add_json_flag(sub, *opts);
@@ -114,6 +120,7 @@ void add_fk_commands(Registry& reg) {
       opts->apply(*cfg);
       cfg->oracle = experiments::parse_oracle(*oracle);
       cfg->offsets_from = experiments::parse_offsets_from(*offsets);
+      cfg->reader = experiments::parse_reader(*reader);
       const auto r = experiments::run_fk_diff(*cfg);
       if (opts->json) {
         auto j = to_json(r);

@@ -776,6 +776,7 @@ fs::path prepare_out(const std::string& out) {
 }
 
 int run_lesson(const Options& opt) {
+  check_model(opt.model, mj::ModelUse::kPhysics);  // the lesson runs settle: refuse before any output
   const fs::path dir = prepare_out(opt.out);
   const auto t0 = Clock::now();
   const int total = 11;
@@ -864,7 +865,7 @@ void add_lesson_commands(Registry& reg) {
   auto* sub = reg.app->add_subcommand("lesson", "every experiment of the lesson, with a report directory");
   auto opt = std::make_shared<Options>();
   sub->add_option("--out", opt->out, "report directory (created if missing)")->capture_default_str();
-  sub->add_option("--model", opt->model, "MJCF file (default: the embedded SO-101 scene)");
+  sub->add_option("--model", opt->model, kModelHelp);
   add_seed_option(sub, opt->seed);
   sub->add_flag("--quick", opt->quick, "small counts, so that the run takes a few seconds (for tests)");
   sub->add_flag("--json", opt->json, "print results.json on stdout instead of the tables");

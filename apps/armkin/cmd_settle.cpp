@@ -208,6 +208,7 @@ void add_settle_commands(Registry& reg) {
     auto per_pose = std::make_shared<bool>(false);
     auto oracle = std::make_shared<std::string>("mujoco2");
     auto opts = add_command_options(sub);
+    opts->use = mj::ModelUse::kPhysics;
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
     auto sm = add_start_method(sub);
     auto* kp_opt = sub->add_option("--kp", *kp, "position gain of the chain's servos, N m/rad (default: the model's)");
@@ -234,6 +235,7 @@ void add_settle_commands(Registry& reg) {
     auto cfg = std::make_shared<experiments::KpSweepConfig>();
     auto list = std::make_shared<std::string>();
     auto opts = add_command_options(sub);
+    opts->use = mj::ModelUse::kPhysics;
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
     auto sm = add_start_method(sub);
     auto* list_opt = sub->add_option("--kp-list", *list, "comma-separated gains, N m/rad (default: 250,500,998.22,2000,4000,8000)");
@@ -251,6 +253,7 @@ void add_settle_commands(Registry& reg) {
     auto* sub = reg.app->add_subcommand("ladder", "the error ladder: geometry, finite differences, servo, contact");
     auto cfg = std::make_shared<experiments::LadderConfig>();
     auto opts = add_command_options(sub);
+    opts->use = mj::ModelUse::kPhysics;
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
     auto sm = add_start_method(sub);
     add_json_flag(sub, *opts);

@@ -70,9 +70,11 @@ struct Arm {
   ModelPtr model;
   KinematicArrays arrays;
   Chain chain;
+  std::vector<std::string> notes;  // what loading dropped from the file, one line each (model_file.hpp)
 };
 
-// Loads model_path (empty: the embedded SO-101) and extracts the chain for spec.
+// Loads model_path (empty: the embedded SO-101), MJCF or URDF, for kinematics (mesh files that are
+// missing are dropped: armkin/mujoco/model_file.hpp) and extracts the chain for spec.
 Arm load_arm(const std::string& model_path, const ChainSpec& spec);
 
 }  // namespace armkin::mj

@@ -8,8 +8,10 @@
 #include "armkin/fk.hpp"
 #include "armkin/mjcf_text.hpp"
 #include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model_file.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
+#include "armkin/urdf.hpp"
 
 namespace armkin::experiments {
 
@@ -50,6 +52,34 @@ OffsetsFrom parse_offsets_from(const std::string& name) {
 
 const char* to_string(OffsetsFrom o) { return o == OffsetsFrom::kText ? "text" : "compiled"; }
 
+Reader parse_reader(const std::string& name) {
+  if (name == "mujoco") return Reader::kMujoco;
+  if (name == "urdfdom") return Reader::kUrdfdom;
+  throw InputError("unknown reader '" + name + "'; readers: mujoco, urdfdom");
+}
+
+std::string reader_name(Reader reader) { return reader == Reader::kUrdfdom ? "urdfdom" : "mujoco"; }
+
+namespace {
+// armkin's chain from urdfdom's reading of the file, checked to be the same path of the same
+// bodies and joints as MuJoCo's (the reference is indexed through MuJoCo's chain).
+Chain urdfdom_chain(const std::string& path, const ChainSpec& spec, const Chain& mujoco) {
+  if (mj::prepare_model_file(path).format != mj::ModelFormat::kUrdf)
+    throw InputError("--reader urdfdom reads URDF files; '" + path + "' is MJCF");
+  Chain chain = extract_chain(urdf::read_urdf(path), spec);
+  std::vector<std::string> a, b;
+  for (const auto& body : chain.bodies) a.push_back(body.name);
+  for (const auto& body : mujoco.bodies) b.push_back(body.name);
+  if (a != b)
+    throw InputError("urdfdom and MuJoCo read different bodies on the path to " + chain.end.name + ": " +
+                     join_names(a) + " against " + join_names(b));
+  if (chain.coord_names() != mujoco.coord_names())
+    throw InputError("urdfdom and MuJoCo read different joints on the path to " + chain.end.name + ": " +
+                     join_names(chain.coord_names()) + " against " + join_names(mujoco.coord_names()));
+  return chain;
+}
+}  // namespace
+
 FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   check_poses(config.poses);
   ReferenceArm arm = load_reference_arm(config.model, config.chain, config.oracle);
@@ -63,13 +93,22 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
     text_gap = chain_number_gap(typed, arm.chain);
     arm.chain = std::move(typed);
   }
-  const Chain& chain = arm.chain;
+  // urdfdom's chain is armkin's side only: MuJoCo's answers are still read through arm.chain's
+  // ids and addresses (urdfdom may order sibling links differently).
+  Chain urdf_chain;
+  if (config.reader == Reader::kUrdfdom) {
+    if (config.offsets_from == OffsetsFrom::kText)
+      throw InputError("--reader urdfdom and --offsets-from text are two sources for armkin's chain; pick one");
+    urdf_chain = urdfdom_chain(arm.model_path, config.chain, arm.chain);
+  }
+  const Chain& chain = config.reader == Reader::kUrdfdom ? urdf_chain : arm.chain;
 
   FkDiffResult r;
   r.model = arm.model_path;
   r.end_frame = chain.end.name;
   r.mujoco_version = arm.mujoco_version;
   if (config.oracle == Oracle::kMujoco3) r.oracle = arm.label();
+  r.reader = reader_name(config.reader);
   r.joints = chain.coord_names();
   r.poses = config.poses;
   r.seed = config.seed;

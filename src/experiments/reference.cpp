@@ -1,6 +1,7 @@
 #include "armkin/experiments/reference.hpp"
 
 #include "armkin/error.hpp"
+#include "armkin/mujoco/model_file.hpp"
 
 namespace armkin::experiments {
 
@@ -17,7 +18,9 @@ ReferenceArm load_reference_arm(const std::string& model_path, const ChainSpec& 
   arm.oracle = oracle;
   arm.model_path = model_path.empty() ? mj::default_model_path() : model_path;
   if (oracle == Oracle::kMujoco2) {
-    arm.native = mj::load_model(arm.model_path);
+    mj::LoadedModel loaded = mj::load_model_file(arm.model_path);
+    arm.native = std::move(loaded.model);
+    arm.notes = std::move(loaded.notes);
     arm.data = mj::make_data(arm.native.get());
     arm.arrays = mj::kinematic_arrays(arm.native.get());
     arm.mujoco_version = mj::version();

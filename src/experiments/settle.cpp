@@ -10,6 +10,7 @@
 #include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/jacobian.hpp"
 #include "armkin/fk.hpp"
+#include "armkin/mujoco/model_file.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/mujoco.hpp"
 #include "armkin/physics.hpp"
@@ -79,7 +80,7 @@ void make_targets(Session& s, int n, uint64_t seed, IkMethod method) {
 Session open_session(const std::string& model, const ChainSpec& spec, const std::string& floor, int targets,
                      uint64_t seed, IkMethod method) {
   Session s;
-  s.arm = mj::load_arm(model, spec);
+  s.arm = mj::load_arm(model, spec, {mj::ModelUse::kPhysics});
   s.servos = mj::find_servos(s.arm.model.get(), s.arm.chain);
   s.ws = std::make_unique<mj::SettleWorkspace>(s.arm.model.get(), s.arm.chain, floor);
   if (s.ws->floor_id < 0) throw InputError("the model has no geom named '" + floor + "' (the floor of the contact test)");

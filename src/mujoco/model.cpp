@@ -7,6 +7,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model_file.hpp"
 
 namespace armkin::mj {
 
@@ -152,13 +153,6 @@ int warning_count(const mjData_* d, std::string* first) {
 
 namespace armkin::mj {
 
-Arm load_arm(const std::string& model_path, const ChainSpec& spec) {
-  Arm arm;
-  arm.model_path = model_path.empty() ? default_model_path() : model_path;
-  arm.model = load_model(arm.model_path);
-  arm.arrays = kinematic_arrays(arm.model.get());
-  arm.chain = extract_chain(arm.arrays, spec);
-  return arm;
-}
+Arm load_arm(const std::string& model_path, const ChainSpec& spec) { return load_arm(model_path, spec, {}); }
 
 }  // namespace armkin::mj

@@ -20,6 +20,16 @@ enum class OffsetsFrom { kCompiled, kText };
 OffsetsFrom parse_offsets_from(const std::string& name);
 const char* to_string(OffsetsFrom o);
 
+// Who reads the model file for armkin's side of fk-diff.
+enum class Reader {
+  kMujoco,   // the chain comes from the model MuJoCo compiled (the oracle's own arrays)
+  kUrdfdom,  // a URDF read by urdfdom, without MuJoCo (armkin/urdf.hpp): two independent readings
+};
+
+// "mujoco" or "urdfdom". Throws InputError for any other name, listing the valid ones.
+Reader parse_reader(const std::string& name);
+std::string reader_name(Reader reader);
+
 struct FkDiffConfig {
   std::string model;  // empty: the embedded SO-101
   ChainSpec chain;
@@ -27,6 +37,7 @@ struct FkDiffConfig {
   uint64_t seed = 1;
   Oracle oracle = Oracle::kMujoco2;  // which MuJoCo compiles the model and answers
   OffsetsFrom offsets_from = OffsetsFrom::kCompiled;
+  Reader reader = Reader::kMujoco;
 };
 
 struct FrameGap {
@@ -38,6 +49,7 @@ struct FrameGap {
 struct FkDiffResult {
   std::string model, end_frame, mujoco_version;
   std::string oracle;  // "mujoco 3.3.8" when the MuJoCo 3 oracle answered; empty for the linked MuJoCo
+  std::string reader = "mujoco";  // who read the file for armkin's chain: "mujoco" or "urdfdom"
   std::vector<std::string> joints;
   int poses = 0;
   uint64_t seed = 0;

@@ -36,6 +36,7 @@ struct ReferenceArm {
   mj::ModelPtr native;  // kMujoco2 only
   mj::DataPtr data;     // kMujoco2 only
   oracle3::Model mujoco3;  // kMujoco3 only
+  std::vector<std::string> notes;  // kMujoco2: what loading dropped from the file (model_file.hpp)
 
   // "mujoco 3.3.8": the label the JSON output carries under "oracle".
   std::string label() const { return "mujoco " + mujoco_version; }

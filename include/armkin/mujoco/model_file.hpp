@@ -1,0 +1,96 @@
+// Model files as users have them: MJCF or URDF (told apart by the root element, not the file
+// name), with mesh files that may be missing and attributes from a newer MuJoCo. The one loader
+// behind every command's --model. Does not include <mujoco/mujoco.h>.
+//
+// For kinematics, what cannot change a frame may be dropped before MuJoCo compiles the file:
+// geoms whose mesh file is missing (with their mesh assets and the contact pairs that name them),
+// and MuJoCo 3 attributes that MuJoCo 2.2 rejects and only physics or rendering reads. A URDF
+// keeps its fixed links as bodies (MuJoCo fuses them by default). For physics nothing is dropped,
+// and a model with missing mesh files is refused.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/mujoco.hpp"
+
+namespace armkin::mj {
+
+enum class ModelFormat { kMjcf, kUrdf };
+
+// "MJCF" or "URDF".
+std::string format_name(ModelFormat format);
+
+// What the model is loaded for.
+enum class ModelUse {
+  kKinematics,  // frames only: missing meshes and physics-only MuJoCo 3 attributes are dropped
+  kPhysics,     // collision geometry and dynamics: nothing is dropped, missing meshes are an error
+};
+
+struct ModelFileOptions {
+  ModelUse use = ModelUse::kKinematics;
+  // The MuJoCo that will compile the result, as mj_version() gives it (222 for 2.2.2, 338 for
+  // 3.3.8); 0: the linked MuJoCo. MuJoCo 3 attributes are only dropped below 300.
+  int mujoco_version = 0;
+};
+
+// What was changed in the file before compiling, and the one-line notes that say so.
+struct ModelFileEdits {
+  int mesh_geoms_dropped = 0;   // MJCF geoms, or URDF <visual>/<collision> elements, whose mesh is missing
+  int mesh_assets_dropped = 0;  // MJCF <mesh> assets, or distinct URDF mesh files, that are missing
+  int contact_pairs_dropped = 0;           // MJCF <pair> elements that named a dropped geom
+  std::vector<std::string> missing_files;  // the mesh files looked for, resolved, in file order
+  std::vector<std::string> attributes_dropped;  // e.g. "kv on position (7)", in file order
+  bool fixed_links_kept = false;  // URDF: compiled with fusestatic="false"
+  // One line each, for the user: what was dropped and why. Empty when nothing was.
+  std::vector<std::string> notes;
+};
+
+// A model file read and edited, not compiled yet.
+struct PreparedModel {
+  std::string path;  // the file as given
+  ModelFormat format = ModelFormat::kMjcf;
+  ModelFileEdits edits;
+  // The text MuJoCo compiles, every file reference in it absolute (includes inlined). Empty: the
+  // file compiles as it is, from its own path.
+  std::string xml;
+};
+
+// Reads and edits path for options.use. Throws InputError when the file is missing, is not XML,
+// has a root element other than <mujoco> or <robot>, includes a file that is missing, or (for
+// physics) names mesh files that are missing.
+PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions& options = {});
+
+// A compiled model and what was done to its file.
+struct LoadedModel {
+  std::string path;
+  ModelFormat format = ModelFormat::kMjcf;
+  ModelFileEdits edits;
+  std::vector<std::string> notes;  // = edits.notes: one line each, to print on stderr
+  ModelPtr model;
+};
+
+// prepare_model_file, then MuJoCo's compiler (the edited text goes through a temporary file in
+// a fresh directory of its own, removed afterwards). Throws InputError as prepare_model_file
+// does, or with MuJoCo's message when it rejects the model.
+LoadedModel load_model_file(const std::string& path, const ModelFileOptions& options = {});
+
+// A MuJoCo 3 attribute that MuJoCo 2.2 rejects and that places no frame, dropped for kinematics
+// below MuJoCo 3 (with value: only when it has that value, e.g. integrator="implicitfast").
+struct Mujoco3Attribute {
+  std::string element, attribute, value;
+};
+const std::vector<Mujoco3Attribute>& mujoco3_physics_attributes();
+
+// "2.2.2" for 222.
+std::string version_text(int version);
+
+// Compiles an already prepared model (load_model_file is prepare_model_file, then this).
+ModelPtr compile_prepared(const PreparedModel& prepared);
+
+// load_arm for a purpose: load_model_file (empty path: the embedded SO-101), then the chain;
+// arm.notes are the loader's notes.
+Arm load_arm(const std::string& model_path, const ChainSpec& spec, const ModelFileOptions& options);
+
+}  // namespace armkin::mj

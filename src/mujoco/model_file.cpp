@@ -1,0 +1,509 @@
+// Reading MJCF and URDF files as users have them (tinyxml2 for the edits), then compiling them.
+#include "armkin/mujoco/model_file.hpp"
+
+#include <mujoco/mujoco.h>
+#include <tinyxml2.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <system_error>
+
+#include "armkin/error.hpp"
+
+namespace armkin::mj {
+
+namespace fs = std::filesystem;
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+
+std::string format_name(ModelFormat format) { return format == ModelFormat::kUrdf ? "URDF" : "MJCF"; }
+
+const std::vector<Mujoco3Attribute>& mujoco3_physics_attributes() {
+  // Each was checked against MuJoCo 2.2.2 (model_file_test rejects them one by one there): an
+  // attribute MuJoCo 3 added that moves no frame. Never list one that places a body, joint or
+  // site (pos, quat, axis, ref, range, alignfree, ...).
+  static const std::vector<Mujoco3Attribute> table{
+      {"position", "kv", ""},           {"position", "dampratio", ""},   {"position", "inheritrange", ""},
+      {"position", "timeconst", ""},    {"intvelocity", "inheritrange", ""},
+      {"general", "actdim", ""},        {"general", "actearly", ""},
+      {"option", "integrator", "implicitfast"},
+      {"option", "ls_iterations", ""},  {"option", "ls_tolerance", ""},  {"option", "ccd_iterations", ""},
+      {"option", "ccd_tolerance", ""},  {"option", "sdf_iterations", ""}, {"option", "sdf_initpoints", ""},
+      {"option", "actuatorgroupdisable", ""}, {"option", "o_friction", ""},
+      {"flag", "eulerdamp", ""},        {"flag", "nativeccd", ""},       {"flag", "island", ""},
+      {"flag", "autoreset", ""},
+      {"joint", "actuatorfrcrange", ""}, {"joint", "actuatorfrclimited", ""}, {"joint", "actuatorgravcomp", ""},
+      {"body", "gravcomp", ""},
+      {"camera", "resolution", ""},     {"camera", "focal", ""},         {"camera", "focalpixel", ""},
+      {"camera", "principal", ""},      {"camera", "principalpixel", ""}, {"camera", "sensorsize", ""},
+      {"mesh", "maxhullvert", ""},
+      {"compiler", "saveinertial", ""},
+  };
+  return table;
+}
+
+namespace {
+
+// Kinematics never reads masses, but MuJoCo refuses a moving body without any ("mass and inertia
+// of moving bodies must be larger than mjMINVAL"): URDF links without <inertial>, or MJCF bodies
+// whose mass came from a mesh that was dropped. These lower bounds move no frame.
+constexpr const char* kBoundMass = "1e-9";
+constexpr const char* kBoundInertia = "1e-12";
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::string attr(const XMLElement* e, const char* name) {
+  const char* v = e->Attribute(name);
+  return v ? v : "";
+}
+
+bool exists_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
+// A directory attribute (meshdir, texturedir) relative to the model's directory.
+fs::path asset_dir(const fs::path& model_dir, const std::string& dir) {
+  if (dir.empty()) return model_dir;
+  const fs::path d(dir);
+  return d.is_absolute() ? d : model_dir / d;
+}
+
+// Every element under e, depth first, parents before children, except under <default> (defaults
+// are not instances).
+template <class F>
+void for_each_element(XMLElement* e, const F& f) {
+  for (XMLElement* c = e->FirstChildElement(); c;) {
+    XMLElement* next = c->NextSiblingElement();  // f may delete c
+    const bool is_default = std::string(c->Name()) == "default";
+    if (f(c) && !is_default) for_each_element(c, f);
+    c = next;
+  }
+}
+
+// Same, including defaults.
+template <class F>
+void for_each_element_all(XMLElement* e, const F& f) {
+  for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    f(c);
+    for_each_element_all(c, f);
+  }
+}
+
+// "XML_ERROR_PARSING_TEXT at line 1".
+std::string xml_error(const XMLDocument& doc) {
+  return std::string(doc.ErrorName()) + (doc.ErrorLineNum() > 0 ? " at line " + std::to_string(doc.ErrorLineNum()) : "");
+}
+
+void load_xml(XMLDocument& doc, const std::string& path, const std::string& what) {
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) throw InputError(what + " is not XML (" + xml_error(doc) + ")");
+}
+
+// MuJoCo's <include file>: the included file's <mujoco> children replace the element. Paths are
+// relative to the main model's directory, as MuJoCo resolves them. An included file's own
+// includes are expanded in it first; stack holds the files being expanded, against cycles.
+void inline_includes(XMLElement* parent, const fs::path& model_dir, std::vector<std::string>& stack,
+                     const std::string& model) {
+  XMLDocument* doc = parent->GetDocument();
+  for (XMLElement* c = parent->FirstChildElement(); c;) {
+    XMLElement* next = c->NextSiblingElement();
+    if (std::string(c->Name()) != "include") {
+      inline_includes(c, model_dir, stack, model);
+      c = next;
+      continue;
+    }
+    const std::string file = attr(c, "file");
+    if (file.empty()) throw InputError("model '" + model + "': an <include> without a file attribute");
+    const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : model_dir / file;
+    if (!exists_file(p))
+      throw InputError("model '" + model + "' includes '" + file + "', which was not found (looked for " +
+                       p.lexically_normal().string() + ")");
+    const std::string key = fs::weakly_canonical(p).string();
+    if (std::find(stack.begin(), stack.end(), key) != stack.end())
+      throw InputError("model '" + model + "' includes '" + file + "' within itself");
+    if (stack.size() > 32) throw InputError("model '" + model + "': <include> nested more than 32 deep");
+    XMLDocument sub;
+    load_xml(sub, p.string(), "included file '" + p.string() + "'");
+    XMLElement* root = sub.RootElement();
+    if (!root || std::string(root->Name()) != "mujoco")
+      throw InputError("included file '" + p.string() + "' has no <mujoco> root element");
+    stack.push_back(key);
+    inline_includes(root, model_dir, stack, model);
+    stack.pop_back();
+    tinyxml2::XMLNode* after = c;
+    for (const tinyxml2::XMLNode* s = root->FirstChild(); s; s = s->NextSibling())
+      after = parent->InsertAfterChild(after, s->DeepClone(doc));
+    parent->DeleteChild(c);
+    c = next;
+  }
+}
+
+struct MjcfDirs {
+  std::string meshdir, texturedir, assetdir;
+  bool strippath = false;
+  bool has_boundmass = false, has_boundinertia = false;
+};
+
+MjcfDirs read_compiler(XMLElement* root) {
+  MjcfDirs d;
+  for_each_element_all(root, [&](XMLElement* e) {
+    if (std::string(e->Name()) != "compiler") return;
+    if (e->Attribute("meshdir")) d.meshdir = attr(e, "meshdir");
+    if (e->Attribute("texturedir")) d.texturedir = attr(e, "texturedir");
+    if (e->Attribute("assetdir")) d.assetdir = attr(e, "assetdir");
+    if (e->Attribute("strippath")) d.strippath = attr(e, "strippath") == "true";
+    d.has_boundmass |= e->Attribute("boundmass") != nullptr;
+    d.has_boundinertia |= e->Attribute("boundinertia") != nullptr;
+  });
+  return d;
+}
+
+// Where MuJoCo looks for an asset file: the path stripped when strippath is set, then an
+// absolute path as it is, else under the asset directory.
+fs::path mjcf_asset_path(const fs::path& model_dir, const std::string& dir, const std::string& file, bool strip) {
+  fs::path f(file);
+  if (strip) f = f.filename();
+  if (f.is_absolute()) return f.lexically_normal();
+  return (asset_dir(model_dir, dir) / f).lexically_normal();
+}
+
+XMLElement* last_compiler(XMLDocument& doc, XMLElement* root) {
+  XMLElement* last = nullptr;
+  for (XMLElement* c = root->FirstChildElement("compiler"); c; c = c->NextSiblingElement("compiler")) last = c;
+  if (!last) {
+    last = doc.NewElement("compiler");
+    root->InsertFirstChild(last);
+  }
+  return last;
+}
+
+std::string mesh_note(const ModelFileEdits& e, ModelFormat format) {
+  const auto n = [](int k, const std::string& what) { return std::to_string(k) + " " + what + (k == 1 ? "" : "s"); };
+  std::string s = "kinematics only: " + n(static_cast<int>(e.missing_files.size()), "mesh file") +
+                  (e.missing_files.size() == 1 ? " is" : " are") + " missing (first: " + e.missing_files.front() +
+                  "); dropped ";
+  if (format == ModelFormat::kUrdf)
+    s += "the " + n(e.mesh_geoms_dropped, "visual or collision mesh element") + " that use them";
+  else
+    s += "the " + n(e.mesh_assets_dropped, "mesh asset") + " and the " + n(e.mesh_geoms_dropped, "geom") + " that use them";
+  if (e.contact_pairs_dropped > 0) s += ", and " + n(e.contact_pairs_dropped, "contact pair") + " naming those geoms";
+  return s;
+}
+
+std::string missing_error(const std::string& path, const ModelFileEdits& e) {
+  return "model '" + path + "': " + std::to_string(e.missing_files.size()) + " mesh file" +
+         (e.missing_files.size() == 1 ? " is" : "s are") + " missing (first: " + e.missing_files.front() +
+         "); physics needs the collision geometry, so this command cannot run without them (kinematics-only "
+         "commands drop the meshes)";
+}
+
+// ---------------------------------------------------------------------------------------- MJCF
+
+void prepare_mjcf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options, int version) {
+  XMLElement* root = doc.RootElement();
+  const fs::path model_dir = fs::absolute(out.path).parent_path();
+  std::vector<std::string> stack{fs::weakly_canonical(out.path).string()};
+  inline_includes(root, model_dir, stack, out.path);
+  const MjcfDirs dirs = read_compiler(root);
+  const std::string meshdir = dirs.meshdir.empty() ? dirs.assetdir : dirs.meshdir;
+  const std::string texturedir = dirs.texturedir.empty() ? dirs.assetdir : dirs.texturedir;
+  ModelFileEdits& edits = out.edits;
+  const bool kinematics = options.use == ModelUse::kKinematics;
+
+  // Mesh assets whose files are missing; for kinematics, they and their geoms go.
+  std::set<std::string> dropped_meshes;
+  for_each_element(root, [&](XMLElement* e) {
+    if (std::string(e->Name()) != "mesh" || !e->Attribute("file")) return true;
+    const std::string file = attr(e, "file");
+    const fs::path p = mjcf_asset_path(model_dir, meshdir, file, dirs.strippath);
+    if (exists_file(p)) return true;
+    edits.missing_files.push_back(p.string());
+    if (kinematics) {
+      dropped_meshes.insert(e->Attribute("name") ? attr(e, "name") : fs::path(file).stem().string());
+      ++edits.mesh_assets_dropped;
+      e->Parent()->DeleteChild(e);
+      return false;
+    }
+    return true;
+  });
+  if (!kinematics && !edits.missing_files.empty()) throw InputError(missing_error(out.path, edits));
+
+  std::set<std::string> dropped_geoms;
+  if (!dropped_meshes.empty()) {
+    for_each_element(root, [&](XMLElement* e) {
+      if (std::string(e->Name()) != "geom" || !dropped_meshes.count(attr(e, "mesh"))) return true;
+      if (e->Attribute("name")) dropped_geoms.insert(attr(e, "name"));
+      ++edits.mesh_geoms_dropped;
+      e->Parent()->DeleteChild(e);
+      return false;
+    });
+    for_each_element(root, [&](XMLElement* e) {
+      if (std::string(e->Name()) != "pair") return true;
+      if (!dropped_geoms.count(attr(e, "geom1")) && !dropped_geoms.count(attr(e, "geom2"))) return true;
+      ++edits.contact_pairs_dropped;
+      e->Parent()->DeleteChild(e);
+      return false;
+    });
+    edits.notes.push_back(mesh_note(edits, ModelFormat::kMjcf));
+  }
+
+  // MuJoCo 3 attributes that this MuJoCo rejects and kinematics does not read.
+  if (kinematics && version < 300) {
+    std::vector<std::pair<std::string, int>> counts;  // "kv on position", in first-seen order
+    for_each_element_all(root, [&](XMLElement* e) {
+      for (const auto& a : mujoco3_physics_attributes()) {
+        if (a.element != e->Name() || !e->Attribute(a.attribute.c_str())) continue;
+        if (!a.value.empty() && attr(e, a.attribute.c_str()) != a.value) continue;
+        e->DeleteAttribute(a.attribute.c_str());
+        const std::string label = a.value.empty() ? a.attribute + " on " + a.element
+                                                  : a.attribute + "=\"" + a.value + "\" on " + a.element;
+        auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == label; });
+        if (it == counts.end())
+          counts.emplace_back(label, 1);
+        else
+          ++it->second;
+      }
+    });
+    if (!counts.empty()) {
+      std::string list;
+      for (const auto& [label, n] : counts) {
+        edits.attributes_dropped.push_back(label + " (" + std::to_string(n) + ")");
+        list += (list.empty() ? "" : ", ") + edits.attributes_dropped.back();
+      }
+      edits.notes.push_back("kinematics only: dropped MuJoCo 3 attributes that MuJoCo " + version_text(version) +
+                            " rejects and kinematics does not read: " + list);
+    }
+  }
+
+  if (edits.notes.empty()) return;  // compiles from its own path, as it is
+
+  // The edited text is compiled from elsewhere: make every file it names absolute.
+  for_each_element_all(root, [&](XMLElement* e) {
+    const std::string name = e->Name();
+    if (name == "mesh" || name == "hfield" || name == "skin") {
+      if (e->Attribute("file"))
+        e->SetAttribute("file", mjcf_asset_path(model_dir, meshdir, attr(e, "file"), dirs.strippath).c_str());
+    } else if (name == "texture") {
+      for (const char* a : {"file", "fileright", "fileleft", "fileup", "filedown", "filefront", "fileback"})
+        if (e->Attribute(a)) e->SetAttribute(a, mjcf_asset_path(model_dir, texturedir, attr(e, a), dirs.strippath).c_str());
+    } else if (name == "compiler") {
+      for (const char* a : {"meshdir", "texturedir", "assetdir", "strippath"}) e->DeleteAttribute(a);
+    }
+  });
+  if (!dropped_meshes.empty()) {
+    XMLElement* c = last_compiler(doc, root);
+    if (!dirs.has_boundmass) c->SetAttribute("boundmass", kBoundMass);
+    if (!dirs.has_boundinertia) c->SetAttribute("boundinertia", kBoundInertia);
+  }
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  out.xml = printer.CStr();
+}
+
+// ---------------------------------------------------------------------------------------- URDF
+
+// Where a URDF mesh file may be, in order: as written relative to the URDF's directory (or the
+// path of a file:// URI), a package:// path under the URDF's directory or its parent (armkin
+// knows no ROS packages), then where MuJoCo looks (the name without its directories, under
+// meshdir, when strippath is on, as it is by default for URDF).
+std::vector<fs::path> urdf_mesh_candidates(const fs::path& dir, const std::string& meshdir, bool strip,
+                                           const std::string& filename) {
+  std::vector<fs::path> out;
+  const std::string pkg = "package://", file = "file://";
+  std::string plain = filename;
+  if (filename.rfind(pkg, 0) == 0) {
+    const std::string rest = filename.substr(pkg.size());
+    const size_t slash = rest.find('/');
+    const std::string inside = slash == std::string::npos ? rest : rest.substr(slash + 1);
+    out.push_back((dir / inside).lexically_normal());
+    out.push_back((dir / ".." / inside).lexically_normal());
+    plain = inside;
+  } else if (filename.rfind(file, 0) == 0) {
+    plain = filename.substr(file.size());
+    out.push_back(fs::path(plain).lexically_normal());
+  } else {
+    const fs::path p(filename);
+    out.push_back(p.is_absolute() ? p.lexically_normal() : (dir / p).lexically_normal());
+  }
+  fs::path f(plain);
+  if (strip) f = f.filename();
+  out.push_back(f.is_absolute() ? f.lexically_normal() : (asset_dir(dir, meshdir) / f).lexically_normal());
+  return out;
+}
+
+void prepare_urdf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options) {
+  XMLElement* robot = doc.RootElement();
+  const fs::path dir = fs::absolute(out.path).parent_path();
+  ModelFileEdits& edits = out.edits;
+  const bool kinematics = options.use == ModelUse::kKinematics;
+
+  // MuJoCo's URDF extension: <mujoco><compiler .../></mujoco> inside <robot>.
+  XMLElement* mujoco = robot->FirstChildElement("mujoco");
+  if (!mujoco) {
+    mujoco = doc.NewElement("mujoco");
+    robot->InsertFirstChild(mujoco);
+  }
+  XMLElement* compiler = mujoco->FirstChildElement("compiler");
+  if (!compiler) compiler = mujoco->InsertNewChildElement("compiler");
+  const std::string meshdir = attr(compiler, "meshdir");
+  const bool strip = compiler->Attribute("strippath") ? attr(compiler, "strippath") == "true" : true;
+
+  std::set<std::string> missing;
+  for (XMLElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
+    for (XMLElement* g = link->FirstChildElement(); g;) {
+      XMLElement* next = g->NextSiblingElement();
+      const std::string kind = g->Name();
+      XMLElement* mesh = nullptr;
+      if (kind == "visual" || kind == "collision")
+        if (XMLElement* geometry = g->FirstChildElement("geometry")) mesh = geometry->FirstChildElement("mesh");
+      if (mesh && mesh->Attribute("filename")) {
+        const auto candidates = urdf_mesh_candidates(dir, meshdir, strip, attr(mesh, "filename"));
+        const auto found = std::find_if(candidates.begin(), candidates.end(), exists_file);
+        if (found != candidates.end()) {
+          mesh->SetAttribute("filename", found->string().c_str());
+        } else {
+          if (missing.insert(candidates.front().string()).second) edits.missing_files.push_back(candidates.front().string());
+          if (kinematics) {
+            ++edits.mesh_geoms_dropped;
+            link->DeleteChild(g);
+          }
+        }
+      }
+      g = next;
+    }
+  }
+  if (!edits.missing_files.empty()) {
+    if (!kinematics) throw InputError(missing_error(out.path, edits));
+    edits.mesh_assets_dropped = static_cast<int>(edits.missing_files.size());
+    edits.notes.push_back(mesh_note(edits, ModelFormat::kUrdf));
+  }
+
+  // Fixed links stay bodies (MuJoCo's URDF default fuses them away, and a tool frame with them);
+  // mesh paths are absolute now, so MuJoCo must not strip them.
+  compiler->SetAttribute("fusestatic", "false");
+  compiler->SetAttribute("strippath", "false");
+  edits.fixed_links_kept = true;
+  if (kinematics) {
+    if (!compiler->Attribute("boundmass")) compiler->SetAttribute("boundmass", kBoundMass);
+    if (!compiler->Attribute("boundinertia")) compiler->SetAttribute("boundinertia", kBoundInertia);
+  }
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  out.xml = printer.CStr();
+}
+
+// A fresh directory of armkin's own for one edited model, removed with everything in it.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "armkin-model-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory in " + fs::temp_directory_path().string());
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+}  // namespace
+
+std::string version_text(int version) {
+  return std::to_string(version / 100) + "." + std::to_string(version / 10 % 10) + "." + std::to_string(version % 10);
+}
+
+PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions& options) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError("model file '" + path + "' not found");
+  if (!fs::is_regular_file(path, ec)) throw InputError("model path '" + path + "' is not a file");
+  PreparedModel out;
+  out.path = path;
+  XMLDocument doc;
+  const std::string neither = "model '" + path + "' is neither MJCF nor URDF";
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+    // A broken MJCF or URDF is named as such; anything else is neither.
+    std::ifstream in(path, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(in.gcount()));
+    for (const auto& [tag, format] : {std::pair{"<mujoco", ModelFormat::kMjcf}, std::pair{"<robot", ModelFormat::kUrdf}})
+      if (head.find(tag) != std::string::npos)
+        throw InputError("model '" + path + "' looks like " + format_name(format) + " but is not well-formed XML (" +
+                         xml_error(doc) + ")");
+    throw InputError(neither + ": it is not XML (" + xml_error(doc) + ")");
+  }
+  const XMLElement* root = doc.RootElement();
+  const std::string name = root ? root->Name() : "";
+  if (name == "mujoco") {
+    out.format = ModelFormat::kMjcf;
+    prepare_mjcf(doc, out, options, options.mujoco_version > 0 ? options.mujoco_version : mj_version());
+  } else if (name == "robot") {
+    out.format = ModelFormat::kUrdf;
+    prepare_urdf(doc, out, options);
+  } else {
+    throw InputError(neither + ": its root element is <" + name + ">, not <mujoco> (MJCF) or <robot> (URDF)");
+  }
+  return out;
+}
+
+ModelPtr compile_prepared(const PreparedModel& prepared) {
+  char error[1000] = "";
+  auto reject = [&](const std::string& where) {
+    throw InputError("MuJoCo rejected model '" + prepared.path + "'" + where + ": " + one_line(error));
+  };
+  if (prepared.xml.empty()) {
+    mjModel* m = mj_loadXML(prepared.path.c_str(), nullptr, error, sizeof(error));
+    if (!m) reject("");
+    return ModelPtr(m);
+  }
+  TempDir tmp;
+  const fs::path file = tmp.path() / (prepared.format == ModelFormat::kUrdf ? "model.urdf" : "model.xml");
+  {
+    std::ofstream os(file, std::ios::binary);
+    os << prepared.xml;
+    if (!os) throw std::runtime_error("cannot write " + file.string());
+  }
+  mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof(error));
+  if (!m) reject(" (after armkin's edits for " + format_name(prepared.format) + ")");
+  return ModelPtr(m);
+}
+
+LoadedModel load_model_file(const std::string& path, const ModelFileOptions& options) {
+  PreparedModel prepared = prepare_model_file(path, options);
+  LoadedModel out;
+  out.model = compile_prepared(prepared);
+  out.path = prepared.path;
+  out.format = prepared.format;
+  out.edits = std::move(prepared.edits);
+  out.notes = out.edits.notes;
+  return out;
+}
+
+Arm load_arm(const std::string& model_path, const ChainSpec& spec, const ModelFileOptions& options) {
+  Arm arm;
+  arm.model_path = model_path.empty() ? default_model_path() : model_path;
+  LoadedModel loaded = load_model_file(arm.model_path, options);
+  arm.notes = std::move(loaded.notes);
+  arm.model = std::move(loaded.model);
+  arm.arrays = kinematic_arrays(arm.model.get());
+  arm.chain = extract_chain(arm.arrays, spec);
+  return arm;
+}
+
+}  // namespace armkin::mj
