@@ -110,6 +110,7 @@ void add_fk_commands(Registry& reg) {
     sub->add_option("--offsets-from", *offsets,
                     "where armkin's chain gets its numbers: compiled (MuJoCo's compiled model) or text (the model "
                     "file as written, read with tinyxml2)")
+        ->capture_default_str();
     sub->add_option("--reader", *reader,
                     "who reads the file for armkin's chain: mujoco (the compiled model) or urdfdom (a URDF, "
                     "without MuJoCo)")
