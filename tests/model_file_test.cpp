@@ -179,7 +179,6 @@ TEST(ModelFile, NeitherMjcfNorUrdfIsOneLine) {
   const fs::path d = fresh_dir("neither");
   for (const auto& [name, text, needle] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"notes.txt", "just some text\n", "it is not XML"},
-           {"model.xml", "<mujoco><worldbody>", "it is not XML"},
            {"robot.sdf", "<sdf version=\"1.6\"><model name=\"m\"/></sdf>", "its root element is <sdf>"},
            {"empty.urdf", "", "it is not XML"}}) {
     const std::string path = write(d / name, text);
@@ -191,6 +190,18 @@ TEST(ModelFile, NeitherMjcfNorUrdfIsOneLine) {
       EXPECT_NE(msg.find("is neither MJCF nor URDF"), std::string::npos) << msg;
       EXPECT_NE(msg.find(needle), std::string::npos) << msg;
       EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  }
+  // A broken MJCF or URDF is named as what it meant to be.
+  for (const auto& [name, text, needle] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"model.xml", "<mujoco><worldbody>", "looks like MJCF but is not well-formed XML"},
+           {"robot.urdf", "<?xml version='1.0'?>\n<robot name='r'><link name='a'></robot>",
+            "looks like URDF but is not well-formed XML"}}) {
+    try {
+      mj::prepare_model_file(write(d / name, text));
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   }
   EXPECT_THROW(mj::prepare_model_file((d / "absent.xml").string()), InputError);
