@@ -325,7 +325,7 @@ TEST(Oracle3Command, BadInput) {
     expect_bad_input("fk-diff --oracle mujoco3 --poses 5", "ARMKIN_NODE='/no/such/node' is not an executable file");
   }
   if (oracle_missing().empty()) {
-    const std::string bad = write_temp_xml("<mujoco><worldbody><body><geom size='0.1'/></body></worldbod></mujoco>");
+    const std::string bad = write_temp_xml("<mujoco><worldbody><body><geom type='nope' size='0.1'/></body></worldbody></mujoco>");
     expect_bad_input("fk-diff --oracle mujoco3 --model " + bad, "MuJoCo rejected the model");
   }
 }
