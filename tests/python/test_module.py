@@ -214,6 +214,9 @@ def test_model_errors_carry_the_cli_message(tmp_path):
     assert "gripperframe" in str(e.value)
     bad = tmp_path / "bad.xml"
     bad.write_text("<mujoco><worldbody><body></mujoco>")
+    with pytest.raises(armkin.ModelError, match="looks like MJCF but is not well-formed XML"):
+        armkin.load(bad)
+    bad.write_text("<mujoco><worldbody><body><geom type='nope'/></body></worldbody></mujoco>")
     with pytest.raises(armkin.ModelError, match="MuJoCo rejected model"):
         armkin.load(bad)
     with pytest.raises(armkin.ModelError, match="joint"):
