@@ -57,7 +57,7 @@ TEST(ModelDiffCommand, BadInput) {
   const std::string so101 = embedded_so101();
   expect_bad_input("model-diff " + so101 + " /no/such/model.xml", "model file '/no/such/model.xml' not found");
   const std::string text = write_temp_xml("this is neither MJCF nor URDF", "garbage");
-  expect_bad_input("model-diff " + so101 + " " + text, "MuJoCo rejected model");
+  expect_bad_input("model-diff " + so101 + " " + text, "is neither MJCF nor URDF");
   expect_bad_input("model-diff " + so101 + " " + so101 + " --joint-map shoulder_pan:elbow",
                    "joint 'elbow', which is not on model B's path to 'gripperframe'; joints: shoulder_pan");
   expect_bad_input("model-diff " + so101 + " " + so101 + " --joint-map shoulder_pan", "is not of the form joint_a:joint_b");

@@ -65,6 +65,60 @@ TEST(ModelDiff, EmbeddedAgainstMenagerieIsTheSameArm) {
   EXPECT_TRUE(has(r.verdict, "same arm: the models agree")) << r.verdict;
 }
 
+// The makers' files (../shared/models/so-arm100), read through the loader of every --model:
+// meshes absent, the URDF's fixed links kept.
+std::string makers(const std::string& file) {
+  const std::string path = std::string(ARMKIN_SOURCE_DIR) + "/../shared/models/so-arm100/" + file;
+  return std::filesystem::exists(path) ? path : "";
+}
+
+ModelDiffResult diff_files(const std::string& a, const std::string& frame_a, const std::string& b,
+                           const std::string& frame_b, FitKind fit) {
+  ModelDiffConfig cfg;
+  cfg.model_a = a;
+  cfg.frame_a = frame_a;
+  cfg.model_b = b;
+  cfg.frame_b = frame_b;
+  cfg.fit = fit;
+  return run_model_diff(cfg);
+}
+
+TEST(ModelDiff, MenagerieAgainstMakersUrdfDiffersByTheToolFrame) {
+  if (test::reference_so101().empty() || makers("so101_new_calib.urdf").empty())
+    GTEST_SKIP() << "reference models not present";
+  const ModelDiffResult r = diff_files(test::reference_so101(), "gripperframe", makers("so101_new_calib.urdf"),
+                                       "gripper_frame_link", FitKind::kFrames);
+  // The tool frames are 19.9 mm and a quarter turn apart; every joint agrees to the URDF's rounding.
+  EXPECT_NEAR(r.raw.median_m, 0.0199, 0.0002);
+  EXPECT_NEAR(r.raw.worst_rotation_deg, 90.0, 0.01);
+  EXPECT_EQ(r.first_divergence, "tool");
+  for (const auto& row : r.joints) EXPECT_LE(row.anchor_gap_m, 1e-5) << row.a;
+  EXPECT_LE(r.after_fit.worst_m, 10e-6);
+  EXPECT_TRUE(has(r.verdict, "same arm: the tool frames differ by 19.9 mm")) << r.verdict;
+}
+
+TEST(ModelDiff, MakersUrdfAgainstMakersMjcfTurnTheToolFrame) {
+  if (makers("so101_new_calib.urdf").empty() || makers("so101_new_calib.xml").empty())
+    GTEST_SKIP() << "reference models not present";
+  const ModelDiffResult r = diff_files(makers("so101_new_calib.urdf"), "gripper_frame_link",
+                                       makers("so101_new_calib.xml"), "gripperframe", FitKind::kAll);
+  // Same tool point to a few micrometres, tool axes a quarter turn apart.
+  EXPECT_LE(r.raw.worst_m, 1e-5);
+  EXPECT_NEAR(r.raw.worst_rotation_deg, 90.0, 0.01);
+  EXPECT_EQ(r.first_divergence, "tool");
+  EXPECT_LE(r.after_fit.worst_m, 10e-6);
+  EXPECT_TRUE(has(r.verdict, "same arm")) << r.verdict;
+}
+
+TEST(ModelDiff, EmbeddedAgainstMakersUrdfIsMenageriesGap) {
+  if (makers("so101_new_calib.urdf").empty()) GTEST_SKIP() << "reference models not present";
+  const ModelDiffResult r = diff_files(test::embedded_so101(), "gripperframe", makers("so101_new_calib.urdf"),
+                                       "gripper_frame_link", FitKind::kFrames);
+  EXPECT_NEAR(r.raw.median_m, 0.0199, 0.0002);
+  EXPECT_EQ(r.first_divergence, "tool");
+  EXPECT_LE(r.after_fit.worst_m, 10e-6);
+}
+
 TEST(ModelDiff, KnownJointOffsetIsFittedAndNamed) {
   // ref = 0.1 makes B's body sit at its offset when its reading is 0.1: A's angle = q - 0.1.
   const std::string b = variant("<joint name=\"elbow_flex\" class=\"servo\"", "<joint name=\"elbow_flex\" class=\"servo\" ref=\"0.1\"", "offset");

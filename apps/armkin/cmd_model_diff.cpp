@@ -152,6 +152,8 @@ void add_model_diff_commands(Registry& reg) {
   sub->add_flag("--json", *json, "print one JSON object");
   reg.on_run(sub, [=] {
     cfg->fit = experiments::parse_fit_kind(*fit);
+    check_model(cfg->model_a, mj::ModelUse::kKinematics);
+    check_model(cfg->model_b, mj::ModelUse::kKinematics);
     if (!map->empty()) cfg->joint_map = experiments::parse_joint_map(*map);
     const auto r = experiments::run_model_diff(*cfg);
     if (*json)

@@ -9,6 +9,7 @@
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model_file.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 
@@ -103,7 +104,8 @@ Side load_side(const std::string& path, const std::string& frame, const std::str
   Side s;
   s.path = path.empty() ? mj::default_model_path() : path;
   s.label = label;
-  s.arrays = mj::kinematic_arrays(mj::load_model(s.path).get());
+  // The loader of every --model: MJCF or URDF, missing meshes dropped (kinematics only).
+  s.arrays = mj::kinematic_arrays(mj::load_model_file(s.path).model.get());
   s.chain = extract_chain(s.arrays, frame_spec(s.arrays, frame, label, s.path));
   return s;
 }
