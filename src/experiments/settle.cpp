@@ -11,8 +11,8 @@
 #include "armkin/experiments/jacobian.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
-#include "armkin/mujoco.hpp"
-#include "armkin/physics.hpp"
+#include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/physics.hpp"
 #include "armkin/stats.hpp"
 
 namespace armkin::experiments {
