@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "parse.hpp"
 
 namespace armkin::cli {
 
@@ -32,6 +33,9 @@ struct ChainOptions {
   std::string joints;
   ChainSpec spec() const;
 };
+
+// A CLI11 check that refuses an empty value ("--model: needs a file, got an empty value").
+CLI::Validator not_empty(const std::string& what);
 
 // --model, --site, --body, --joints.
 void add_chain_options(CLI::App* sub, ChainOptions& o);
@@ -55,11 +59,7 @@ void add_json_flag(CLI::App* sub, CommandOptions& o);
 // --seed S (default 1).
 void add_seed_option(CLI::App* sub, uint64_t& seed);
 
-// Parses a comma-separated list of finite numbers for `flag`. Throws InputError (naming the flag
-// and the bad entry) on an empty list, a non-numeric entry or a non-finite value; with
-// expected > 0, also on a different count.
-std::vector<double> parse_numbers(const std::string& text, const std::string& flag, size_t expected = 0);
-std::vector<std::string> split_names(const std::string& text);
+// parse_numbers, split_names, parse_direction, parse_seed and num() are in parse.hpp.
 
 // Prints one JSON object on stdout.
 void print_json(const nlohmann::json& j);

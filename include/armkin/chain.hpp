@@ -171,6 +171,12 @@ void build_joint_frames(Chain& chain);
 // joint in it.
 Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
 
+// A hash of every number and index the chain's kinematics depend on (offsets, joints, limits, end
+// frame, coordinates): two chains with the same fingerprint compute the same FK. Workspaces that
+// hold chain-specific data (IkWorkspace's limits and seed table) record it, so that one made for
+// another chain is refused.
+uint64_t fingerprint(const Chain& chain);
+
 // A copy of the chain with offsets i and j exchanged (the "break" experiment).
 // Throws InputError when an index is out of range.
 Chain swap_offsets(const Chain& chain, int i, int j);

@@ -22,6 +22,7 @@ enum class IkStatus {
   kUnreachable,   // every attempt stopped at a stationary point short of the target, or every
                   // solution found was rejected by the acceptance callback: q is the closest
   kInvalidInput,  // non-finite target, zero direction, bad axis, q_init outside the limits...
+  kWrongWorkspace,  // the workspace was made for another chain: nothing computed, q is NaN
 };
 const char* to_string(IkStatus s);
 
@@ -89,6 +90,10 @@ struct IkSeedTable {
 struct IkWorkspace {
   explicit IkWorkspace(const Chain& chain, int seed_table_samples = kDefaultSeedTableSamples);
   static constexpr int kDefaultSeedTableSamples = 8192;
+  uint64_t chain_fingerprint = 0;  // fingerprint() of the chain it was made for
+  // Whether ws was made for chain (its fingerprint and every buffer's size); solve_ik checks it
+  // on every call and answers kWrongWorkspace otherwise.
+  bool fits(const Chain& chain) const;
   FkWorkspace fk;
   IkSeedTable table;
   std::vector<double> jacp, jacr;   // (3 x dof) row-major

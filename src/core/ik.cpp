@@ -16,6 +16,7 @@ const char* to_string(IkStatus s) {
     case IkStatus::kNotConverged: return "not_converged";
     case IkStatus::kUnreachable: return "unreachable";
     case IkStatus::kInvalidInput: return "invalid_input";
+    case IkStatus::kWrongWorkspace: return "wrong_workspace";
   }
   return "?";
 }
@@ -69,6 +70,7 @@ IkWorkspace::IkWorkspace(const Chain& chain, int seed_table_samples)
       free_index(chain.dof()),
       rhs(chain.dof()),
       A(std::max(6, chain.dof()) * std::max(6, chain.dof())) {
+  chain_fingerprint = fingerprint(chain);
   const int n = chain.dof();
   for (int c = 0; c < n; ++c) {
     const Range r = limit_range(chain, c);
@@ -516,9 +518,11 @@ void ik_residual(const Chain& chain, const IkTarget& target, const double* q, Ik
                  double* position_m, double* rotation_rad) {
   Task t{&chain, &target};
   t.rows = target.has_rotation ? 6 : target.has_direction ? 5 : 3;
-  if (t.rows == 5) {
-    const double dn = norm(target.direction_W);
-    t.dir = {target.direction_W[0] / dn, target.direction_W[1] / dn, target.direction_W[2] / dn};
+  if (t.rows == 5 && !normalized(target.direction_W, t.dir)) t.dir = {NAN, NAN, NAN};
+  if (!ws.fk.fits(chain) || ws.q.size() != static_cast<size_t>(chain.dof())) {
+    if (position_m) *position_m = NAN;
+    if (rotation_rad) *rotation_rad = NAN;
+    return;
   }
   forward_kinematics(chain, q, ws.fk);
   TaskEval ev;
@@ -527,10 +531,25 @@ void ik_residual(const Chain& chain, const IkTarget& target, const double* q, Ik
   if (rotation_rad) *rotation_rad = ev.rot;
 }
 
+bool IkWorkspace::fits(const Chain& chain) const {
+  const size_t n = static_cast<size_t>(chain.dof());
+  const size_t m = static_cast<size_t>(std::max(6, chain.dof()));
+  return chain_fingerprint == fingerprint(chain) && fk.fits(chain) && jacp.size() == 3 * n && jacr.size() == 3 * n &&
+         J.size() == 6 * n && q.size() == n && q_try.size() == n && dq.size() == n && grad.size() == n &&
+         lower.size() == n && upper.size() == n && free.size() == n && free_index.size() == n && rhs.size() == n &&
+         A.size() == m * m && table.q.size() == static_cast<size_t>(table.samples) * n;
+}
+
 void solve_ik(const Chain& chain, const IkTarget& target, const double* q_init,
               const IkOptions& o, IkWorkspace& ws, IkResult& out) {
   const int n = chain.dof();
   if (static_cast<int>(out.q.size()) != n) out.q.resize(n);
+  if (!ws.fits(chain)) {
+    std::fill(out.q.begin(), out.q.end(), std::numeric_limits<double>::quiet_NaN());
+    out = IkResult{IkStatus::kWrongWorkspace, std::move(out.q), 0, 0, 0, std::numeric_limits<double>::quiet_NaN(),
+                   std::numeric_limits<double>::quiet_NaN(), 0};
+    return;
+  }
   out.iterations = 0;
   out.restarts = 0;
   out.rejected = 0;
@@ -549,11 +568,8 @@ void solve_ik(const Chain& chain, const IkTarget& target, const double* q_init,
   Task t{&chain, &target};
   t.wr = o.rotation_weight;
   t.rows = target.has_rotation ? 6 : target.has_direction ? 5 : 3;
-  if (t.rows == 5) {
-    const double dn = norm(target.direction_W);
-    valid = valid && finite3(target.direction_W) && dn > 0 && target.axis >= 0 && target.axis <= 2;
-    if (valid) t.dir = {target.direction_W[0] / dn, target.direction_W[1] / dn, target.direction_W[2] / dn};
-  }
+  if (t.rows == 5)
+    valid = valid && normalized(target.direction_W, t.dir) && target.axis >= 0 && target.axis <= 2;
   if (t.rows == 6)
     for (double v : target.R_WE) valid = valid && std::isfinite(v);
   if (q_init)
