@@ -41,6 +41,17 @@ struct KinematicArrays {
   std::vector<int> site_bodyid;         // (nsite)
   std::vector<double> site_pos;         // (nsite x 3), m, in the body frame
   std::vector<double> site_quat;        // (nsite x 4), in the body frame
+  // Geoms, for the arm's extent (armkin workspace --usable). Empty when the source has none.
+  int ngeom = 0;
+  std::vector<std::string> geom_names;  // (ngeom)
+  std::vector<int> geom_type;           // (ngeom), mjtGeom
+  std::vector<int> geom_bodyid;         // (ngeom)
+  std::vector<int> geom_contype;        // (ngeom)
+  std::vector<int> geom_conaffinity;    // (ngeom)
+  std::vector<double> geom_size;        // (ngeom x 3), m
+  std::vector<double> geom_pos;         // (ngeom x 3), m, in the body frame
+  std::vector<double> geom_quat;        // (ngeom x 4), in the body frame
+  std::vector<double> geom_rbound;      // (ngeom), radius of the bounding sphere, m
 };
 
 // Which end frame, and which joints are the chain's coordinates.
@@ -140,6 +151,25 @@ struct JointFrame {
   Step step = Step::kHeld;
 };
 
+// Geom types, numbered as MuJoCo's mjtGeom (those armkin bounds exactly; the rest use rbound).
+enum class GeomType : int { kPlane = 0, kHfield = 1, kSphere = 2, kCapsule = 3, kEllipsoid = 4, kCylinder = 5,
+                            kBox = 6, kMesh = 7 };
+
+// A geom of the arm, placed in a joint frame of the fast kernel's form, so that its world pose is
+// the running frame after joint `frame` times (R_JG, p_JG). Geoms of bodies off the path (a
+// gripper's jaw) hang on their nearest chain body, with the joints in between held at qpos0.
+struct ChainGeom {
+  std::string name;
+  int mj_id = -1;
+  int frame = -1;  // index in Chain::frames; -1: fixed in the world (the base, before any joint)
+  Mat3 R_JG{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Vec3 p_JG{};
+  GeomType type = GeomType::kSphere;
+  Vec3 size{};            // geom_size, m
+  double rbound = 0;      // geom_rbound, m
+  int contype = 1, conaffinity = 1;
+};
+
 struct Chain {
   std::vector<ChainBody> bodies;   // from the world's child to the end frame's body
   std::vector<ChainJoint> joints;  // every joint on the path, in model order
@@ -151,6 +181,7 @@ struct Chain {
   std::vector<double> offsets;          // (joints rounded up to 8) frames[k].offset, then zeros
   bool coords_in_order = false;         // frames[k].coord == k for every k: q is read as vectors
   FixedTransform tip;              // F_tip: the end frame in the last joint's frame
+  std::vector<ChainGeom> geoms;    // every geom of the arm (the bodies under the first chain body)
 
   int dof() const { return static_cast<int>(coord_joint.size()); }
   std::vector<std::string> coord_names() const;

@@ -138,6 +138,72 @@ void classify(FixedTransform& F, bool about_x) {
   }
 }
 
+namespace {
+
+// The arm's geoms in the joint frames of chain.frames. Every body is placed at the model's qpos0
+// (where each joint's motion is the identity), each joint frame likewise, and a geom's pose in
+// its joint frame is the difference of the two: rounding of order 1e-16 m, harmless for the
+// floor test it serves.
+void place_geoms(Chain& chain, const KinematicArrays& m) {
+  chain.geoms.clear();
+  if (m.ngeom == 0) return;
+  std::vector<Xform> X_WB(m.nbody);
+  for (int b = 1; b < m.nbody; ++b)  // parents come before children in MuJoCo's numbering
+    X_WB[b] = compose(X_WB[m.body_parentid[b]], {quat_to_matrix(quat_at(m.body_quat, b)), vec3_at(m.body_pos, b)});
+  // Joint frames at qpos0: F_k, then M_k at the motion value qpos0 + offset (+ quarter turns).
+  const int nf = static_cast<int>(chain.frames.size());
+  std::vector<Xform> X_WJ(nf);
+  Xform running;
+  for (int k = 0; k < nf; ++k) {
+    const JointFrame& f = chain.frames[k];
+    running = compose(running, {f.F.R, f.F.p});
+    if (f.coord >= 0) {
+      const double x = chain.joints[f.joint].qpos0 + f.offset;
+      if (f.slide)
+        running = compose(running, {Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}, Vec3{0, 0, x}});
+      else
+        running = compose(running, {rot_z(x + f.quarter_turns * (M_PI / 2)), Vec3{}});
+    }
+    X_WJ[k] = running;
+  }
+  // Each model body's nearest ancestor on the chain, and the last joint frame at or before it.
+  std::vector<int> chain_index(m.nbody, -1);
+  for (size_t i = 0; i < chain.bodies.size(); ++i) chain_index[chain.bodies[i].mj_id] = static_cast<int>(i);
+  std::vector<int> frame_of_body(chain.bodies.size(), -1);
+  for (int k = 0; k < nf; ++k) {
+    const int j = chain.frames[k].joint;
+    for (size_t i = 0; i < chain.bodies.size(); ++i)
+      if (j >= chain.bodies[i].joint_begin && j < chain.bodies[i].joint_end)
+        for (size_t i2 = i; i2 < chain.bodies.size(); ++i2) frame_of_body[i2] = k;
+  }
+  const int first = chain.first_moving_body();
+  for (int g = 0; g < m.ngeom; ++g) {
+    if (m.geom_type[g] == static_cast<int>(GeomType::kPlane)) continue;
+    int b = m.geom_bodyid[g];
+    while (b != 0 && chain_index[b] < 0) b = m.body_parentid[b];
+    if (b == 0) continue;  // not on the arm (the world, the floor, other free bodies)
+    const int i = chain_index[b];
+    ChainGeom cg;
+    cg.name = g < static_cast<int>(m.geom_names.size()) ? m.geom_names[g] : "";
+    cg.mj_id = g;
+    cg.frame = i < first ? -1 : frame_of_body[i];
+    const Xform X_WG = compose(X_WB[m.geom_bodyid[g]], {quat_to_matrix(quat_at(m.geom_quat, g)), vec3_at(m.geom_pos, g)});
+    const Xform X_JG = cg.frame < 0 ? X_WG : compose(inverse(X_WJ[cg.frame]), X_WG);
+    cg.R_JG = X_JG.R;
+    cg.p_JG = X_JG.p;
+    cg.type = static_cast<GeomType>(m.geom_type[g]);
+    cg.size = vec3_at(m.geom_size, g);
+    cg.rbound = m.geom_rbound[g];
+    cg.contype = m.geom_contype[g];
+    cg.conaffinity = m.geom_conaffinity[g];
+    chain.geoms.push_back(cg);
+  }
+  std::stable_sort(chain.geoms.begin(), chain.geoms.end(),
+                   [](const ChainGeom& a, const ChainGeom& b) { return a.frame < b.frame; });
+}
+
+}  // namespace
+
 void build_joint_frames(Chain& chain) {
   // The raw form: F_k = (everything since the previous joint frame) * G_k, with G_k = (frame of
   // the axis, anchor) in the body; after the joint, G_k^-1 leads back to the body frame. The
@@ -333,6 +399,7 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
     for (int c = 0; c < chain.dof(); ++c) chain.joints[chain.coord_joint[c]].coord = c;
   }
   build_joint_frames(chain);
+  place_geoms(chain, m);
   return chain;
 }
 

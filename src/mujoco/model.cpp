@@ -90,6 +90,16 @@ KinematicArrays kinematic_arrays(const mjModel_* m) {
   k.site_bodyid = copy(m->site_bodyid, m->nsite);
   k.site_pos = copy(m->site_pos, 3 * m->nsite);
   k.site_quat = copy(m->site_quat, 4 * m->nsite);
+  k.ngeom = m->ngeom;
+  k.geom_names = names(m, m->name_geomadr, m->ngeom);
+  k.geom_type = copy(m->geom_type, m->ngeom);
+  k.geom_bodyid = copy(m->geom_bodyid, m->ngeom);
+  k.geom_contype = copy(m->geom_contype, m->ngeom);
+  k.geom_conaffinity = copy(m->geom_conaffinity, m->ngeom);
+  k.geom_size = copy(m->geom_size, 3 * m->ngeom);
+  k.geom_pos = copy(m->geom_pos, 3 * m->ngeom);
+  k.geom_quat = copy(m->geom_quat, 4 * m->ngeom);
+  k.geom_rbound = copy(m->geom_rbound, m->ngeom);
   return k;
 }
 
