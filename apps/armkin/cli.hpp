@@ -76,5 +76,6 @@ void add_settle_commands(Registry& reg);
 void add_lesson_commands(Registry& reg);
 void add_ik_commands(Registry& reg);
 void add_bench_commands(Registry& reg);
+void add_workspace_commands(Registry& reg);
 
 }  // namespace armkin::cli

@@ -6,6 +6,7 @@
 #include "cmd_ik.hpp"
 #include "cmd_jacobian.hpp"
 #include "cmd_settle.hpp"
+#include "cmd_workspace.hpp"
 #include "report.hpp"
 
 namespace armkin::cli {

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   armkin::cli::add_lesson_commands(reg);
   armkin::cli::add_ik_commands(reg);
   armkin::cli::add_bench_commands(reg);
+  armkin::cli::add_workspace_commands(reg);
   try {
     // An unknown first word is a mistyped command: name the valid ones.
     if (argc > 1 && argv[1][0] != '-') {
