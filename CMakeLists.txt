@@ -80,7 +80,9 @@ set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSI
 if(orocos_kdl_FOUND AND NOT ARMKIN_SANITIZE)
   file(GLOB ARMKIN_KDL_SOURCES CONFIGURE_DEPENDS src/kdl/*.cpp)
   add_library(armkin_kdl STATIC ${ARMKIN_KDL_SOURCES})
-  target_include_directories(armkin_kdl PUBLIC ${orocos_kdl_INCLUDE_DIRS})
+  # kdl/kdl_chain.hpp is private to the build tree (src/), like the library itself.
+  target_include_directories(armkin_kdl PUBLIC ${orocos_kdl_INCLUDE_DIRS}
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
   target_link_libraries(armkin_kdl PUBLIC armkin_core ${orocos_kdl_LIBRARIES})
   # The prebuilt KDL assumes glibc's 16-byte-aligned malloc; Eigen drops that assumption under
   # AddressSanitizer, and the two then free each other's blocks differently. Keep every Eigen user
@@ -109,6 +111,8 @@ install(TARGETS armkin_core armkin_mujoco armkin_urdf armkin_experiments EXPORT 
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS armkin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Public headers only: the core in armkin/, the MuJoCo bridge in armkin/mujoco/, the experiments in
+# armkin/experiments/. Internal headers (src/core/trig.hpp, src/kdl/kdl_chain.hpp) stay in src/.
 install(DIRECTORY include/armkin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/models
   FILES_MATCHING PATTERN "*.xml" PATTERN "*.md")

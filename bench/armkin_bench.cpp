@@ -14,14 +14,14 @@
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #if defined(ARMKIN_HAVE_KDL) && !defined(__SANITIZE_ADDRESS__)  // see src/experiments/bench.cpp
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
-#include "armkin/kdl.hpp"
+#include "kdl/kdl_chain.hpp"
 #endif
 
 namespace {

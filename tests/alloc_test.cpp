@@ -14,7 +14,7 @@
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
 

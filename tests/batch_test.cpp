@@ -8,7 +8,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
 

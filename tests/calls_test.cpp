@@ -1,10 +1,10 @@
 // The bare MuJoCo calls the benchmarks time give MuJoCo's own answers (the same as mj::reference).
-#include "armkin/mujoco_calls.hpp"
+#include "armkin/mujoco/calls.hpp"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
 

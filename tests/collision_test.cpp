@@ -1,7 +1,7 @@
 // The floor check: a configuration that dips the gripper under the floor is caught, a raised
 // one is not, geoms that cannot collide are ignored as MuJoCo ignores them, and the check agrees
 // with a full mj_forward.
-#include "armkin/collision.hpp"
+#include "armkin/mujoco/collision.hpp"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>

@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "armkin/error.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 #include "mujoco_fixture.hpp"

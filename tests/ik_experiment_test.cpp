@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "armkin/collision.hpp"
+#include "armkin/mujoco/collision.hpp"
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin::experiments {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 #include "mujoco_fixture.hpp"

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "armkin/fk.hpp"
-#include "armkin/kdl.hpp"
-#include "armkin/mujoco.hpp"
+#include "kdl/kdl_chain.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
 

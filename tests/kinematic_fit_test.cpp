@@ -11,7 +11,7 @@
 #include "armkin/chain.hpp"
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
 

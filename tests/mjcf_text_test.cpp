@@ -11,7 +11,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/fk_diff.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 
 namespace armkin::test {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "armkin/error.hpp"
-#include "armkin/oracle3.hpp"
+#include "armkin/mujoco/oracle3.hpp"
 
 namespace armkin::test {
 

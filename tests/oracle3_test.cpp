@@ -1,7 +1,7 @@
 // The MuJoCo 3 oracle (Node + mujoco-js): the arrays it compiles, settle runs, every way the Node
 // side can fail, and fk-diff / jacobian-diff --oracle mujoco3 on the upstream SO-101. Each Node call compiles
 // the model again (~3 s for the upstream meshes), so each test makes as few calls as it can.
-#include "armkin/oracle3.hpp"
+#include "armkin/mujoco/oracle3.hpp"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>

@@ -1,5 +1,5 @@
 // Position servos, the gravity bias, settle runs and the standing-error prediction.
-#include "armkin/physics.hpp"
+#include "armkin/mujoco/physics.hpp"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>

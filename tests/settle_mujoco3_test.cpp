@@ -6,7 +6,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/settle.hpp"
-#include "armkin/oracle3.hpp"
+#include "armkin/mujoco/oracle3.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
 #include "oracle3_skip.hpp"

@@ -9,7 +9,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/ik.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin::experiments {

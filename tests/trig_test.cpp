@@ -1,6 +1,6 @@
 // armkin's sin/cos against libm: within one unit in the last place on the reduced range, libm's
 // own values outside it, and the vector lanes equal to the scalar function bit for bit.
-#include "armkin/trig.hpp"
+#include "core/trig.hpp"
 
 #include <gtest/gtest.h>
 

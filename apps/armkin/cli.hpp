@@ -82,13 +82,4 @@ std::string sci(double v, int digits = 2);
 // A millimetre figure: "0.22 mm".
 std::string mm(double metres, int digits = 2);
 
-// Each command module adds its subcommands.
-void add_fk_commands(Registry& reg);
-void add_jacobian_commands(Registry& reg);
-void add_settle_commands(Registry& reg);
-void add_lesson_commands(Registry& reg);
-void add_ik_commands(Registry& reg);
-void add_bench_commands(Registry& reg);
-void add_model_diff_commands(Registry& reg);
-
 }  // namespace armkin::cli

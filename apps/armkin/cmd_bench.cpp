@@ -92,7 +92,7 @@ void print_table(const experiments::BenchResult& r) {
              "  ({} build) unless marked MuJoCo-order.\n", r.fk_simd);
 }
 
-void add_bench_commands(Registry& reg) {
+void add_bench_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand("bench", "FK, Jacobian and IK timings beside MuJoCo and KDL, in one run");
   auto cfg = std::make_shared<experiments::BenchConfig>();
   auto quick = std::make_shared<bool>(false);

@@ -4,10 +4,12 @@
 #include <nlohmann/json.hpp>
 
 #include "armkin/experiments/bench.hpp"
+#include "cli.hpp"
 
 namespace armkin::cli {
 
 nlohmann::json to_json(const experiments::BenchResult& r);
 void print_table(const experiments::BenchResult& r);
+void add_bench_command(Registry& reg);
 
 }  // namespace armkin::cli

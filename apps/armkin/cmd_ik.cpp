@@ -156,7 +156,7 @@ void print_table(const experiments::IkCompareResult& r) {
                std::isnan(row.median_residual_m) ? std::string("-") : sci(row.median_residual_m) + " m");
 }
 
-void add_ik_commands(Registry& reg) {
+void add_ik_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand("ik", "inverse kinematics: one target, or the lesson's batch of targets");
   auto target = std::make_shared<std::string>();
   auto direction = std::make_shared<std::string>();

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "armkin/experiments/ik.hpp"
+#include "cli.hpp"
 
 namespace armkin::cli {
 
@@ -14,5 +15,6 @@ nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target = tr
 void print_table(const experiments::IkBatchResult& r);
 nlohmann::json to_json(const experiments::IkCompareResult& r);
 void print_table(const experiments::IkCompareResult& r);
+void add_ik_command(Registry& reg);
 
 }  // namespace armkin::cli

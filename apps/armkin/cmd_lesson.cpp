@@ -1,7 +1,5 @@
 // `armkin lesson`: runs every experiment of the lesson with its defaults, in the lesson's order,
 // prints each table with the lesson's figure beside ours, and writes the report directory.
-// Experiments whose command module is not in this build are listed as missing, so the command
-// works at every stage of the project.
 #include "cmd_lesson.hpp"
 
 #include <fmt/format.h>
@@ -18,23 +16,15 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/fk_diff.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "cli.hpp"
-#include "report.hpp"
-#include "svg.hpp"
-
-#if __has_include("cmd_jacobian.hpp")
-#include "cmd_jacobian.hpp"
-#define ARMKIN_LESSON_JACOBIAN 1
-#endif
-#if __has_include("cmd_ik.hpp")
+#include "cmd_break.hpp"
+#include "cmd_fk_diff.hpp"
 #include "cmd_ik.hpp"
-#define ARMKIN_LESSON_IK 1
-#endif
-#if __has_include("cmd_settle.hpp")
-#include "cmd_settle.hpp"
-#define ARMKIN_LESSON_SETTLE 1
-#endif
+#include "cmd_jacobian_family.hpp"
+#include "cmd_settle_family.hpp"
+#include "report_html.hpp"
+#include "svg.hpp"
 
 namespace armkin::cli {
 
@@ -316,7 +306,6 @@ void run_fk(Run& run) {
       });
 }
 
-#ifdef ARMKIN_LESSON_JACOBIAN
 std::string eps_figure(const experiments::EpsSweepResult& r) {
   svg::LineChart c;
   c.title = "The finite-difference valley";
@@ -419,9 +408,7 @@ void run_jacobians(Run& run) {
         s.why = "the lesson's figure is for the SO-101; this model has " + std::to_string(r.dof) + " chain joints";
       });
 }
-#endif
 
-#ifdef ARMKIN_LESSON_IK
 void run_ik(Run& run) {
   using armkin::IkMethod;
   using armkin::IkStatus;
@@ -520,9 +507,7 @@ void run_ik(Run& run) {
         s.why = targets_why;
       });
 }
-#endif
 
-#ifdef ARMKIN_LESSON_SETTLE
 std::vector<double> group_gaps(const experiments::SettleResult& r, experiments::PoseGroup g) {
   std::vector<double> out;
   for (const auto& p : r.poses)
@@ -686,7 +671,6 @@ void run_physics(Run& run) {
                                         svg::strip_chart(c)));
       });
 }
-#endif
 
 // ---- the ladder -------------------------------------------------------------------------------
 
@@ -793,27 +777,9 @@ int run_lesson(const Options& opt) {
   report.quick = opt.quick;
 
   run_fk(run);
-#ifdef ARMKIN_LESSON_JACOBIAN
   run_jacobians(run);
-#else
-  run.missing(section("eps-sweep", "The finite-difference valley", ""));
-  run.missing(section("jacobian-diff", "The analytic Jacobian against mj_jacSite", ""));
-  run.missing(section("rank", "The rank of a five-joint arm", ""));
-#endif
-#ifdef ARMKIN_LESSON_IK
   run_ik(run);
-#else
-  run.missing(section("ik", "Inverse kinematics on a five-joint arm", ""));
-  run.missing(section("ik --method dls", "The lesson's solver, damped least squares", ""));
-  run.missing(section("ik --usable", "Reachable is not usable", ""));
-#endif
-#ifdef ARMKIN_LESSON_SETTLE
   run_physics(run);
-#else
-  run.missing(section("settle", "Where the agreement stops", ""));
-  run.missing(section("kp-sweep", "Raising the servo gain", ""));
-  run.missing(section("settle --gravity-comp", "Gravity compensation", ""));
-#endif
   build_ladder(run.ladder, report);
   report.total_seconds = seconds_since(t0);
   report.sections = std::move(run.sections);
@@ -861,7 +827,7 @@ int run_lesson(const Options& opt) {
 
 }  // namespace
 
-void add_lesson_commands(Registry& reg) {
+void add_lesson_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand("lesson", "every experiment of the lesson, with a report directory");
   auto opt = std::make_shared<Options>();
   sub->add_option("--out", opt->out, "report directory (created if missing)")->capture_default_str();

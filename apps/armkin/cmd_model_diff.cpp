@@ -1,4 +1,6 @@
 // model-diff: where two model files of one arm disagree, and what explains it.
+#include "cmd_model_diff.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>

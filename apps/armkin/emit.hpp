@@ -2,17 +2,12 @@
 #pragma once
 
 #include "cli.hpp"
-#include "cmd_bench.hpp"
-#include "cmd_ik.hpp"
-#include "cmd_jacobian.hpp"
-#include "cmd_settle.hpp"
-#include "report.hpp"
 
 namespace armkin::cli {
 
-// Defined after every to_json / print_table overload is declared, so that the calls below see
-// them all (they live in armkin::cli, the results in armkin::experiments: no ADL). Returns the
-// exit code.
+// The calls below find the to_json / print_table overloads declared before this header (they live
+// in armkin::cli, the results in armkin::experiments: no ADL), so a command file includes its own
+// header first and this one after it. Returns the exit code.
 template <class Result>
 int emit(const Result& r, bool json) {
   if (json)

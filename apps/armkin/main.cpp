@@ -5,18 +5,27 @@
 
 #include "armkin/error.hpp"
 #include "cli.hpp"
+#include "cmd_bench.hpp"
+#include "cmd_break.hpp"
+#include "cmd_fk_diff.hpp"
+#include "cmd_ik.hpp"
+#include "cmd_jacobian_family.hpp"
+#include "cmd_lesson.hpp"
+#include "cmd_model_diff.hpp"
+#include "cmd_settle_family.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"armkin: kinematics of a MuJoCo arm, verified against MuJoCo"};
   app.require_subcommand(1);
   std::function<int()> action;
   armkin::cli::Registry reg{&app, &action};
-  armkin::cli::add_fk_commands(reg);
-  armkin::cli::add_jacobian_commands(reg);
-  armkin::cli::add_settle_commands(reg);
-  armkin::cli::add_lesson_commands(reg);
-  armkin::cli::add_ik_commands(reg);
-  armkin::cli::add_bench_commands(reg);
+  armkin::cli::add_fk_diff_command(reg);
+  armkin::cli::add_break_command(reg);
+  armkin::cli::add_jacobian_family(reg);
+  armkin::cli::add_settle_family(reg);
+  armkin::cli::add_lesson_command(reg);
+  armkin::cli::add_ik_command(reg);
+  armkin::cli::add_bench_command(reg);
   armkin::cli::add_model_diff_commands(reg);
   try {
     // An unknown first word is a mistyped command: name the valid ones.

@@ -1,7 +1,8 @@
 // The lesson report as HTML and as Markdown, from the same Report.
+#include "report_html.hpp"
+
 #include <fmt/format.h>
 
-#include "cmd_lesson.hpp"
 #include "svg.hpp"
 
 namespace armkin::cli::lesson {

@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "armkin/error.hpp"
-#include "armkin/trig.hpp"
+#include "trig.hpp"
 
 namespace armkin {
 

@@ -12,8 +12,8 @@
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
-#include "armkin/mujoco.hpp"
-#include "armkin/mujoco_calls.hpp"
+#include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/calls.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 // Under AddressSanitizer, Eigen stops assuming that malloc is 16-byte aligned
@@ -28,7 +28,7 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
-#include "armkin/kdl.hpp"
+#include "kdl/kdl_chain.hpp"
 #endif
 
 namespace armkin::experiments {

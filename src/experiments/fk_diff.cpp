@@ -7,7 +7,7 @@
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mjcf_text.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"

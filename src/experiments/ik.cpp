@@ -5,10 +5,10 @@
 #include <cmath>
 #include <memory>
 
-#include "armkin/collision.hpp"
+#include "armkin/mujoco/collision.hpp"
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 

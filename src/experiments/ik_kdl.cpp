@@ -7,7 +7,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/fk.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 
@@ -17,7 +17,7 @@
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 
-#include "armkin/kdl.hpp"
+#include "kdl/kdl_chain.hpp"
 #endif
 
 namespace armkin::experiments {

@@ -9,7 +9,7 @@
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/jacobian.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 

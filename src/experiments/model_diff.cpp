@@ -8,7 +8,7 @@
 #include "armkin/chain.hpp"
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"

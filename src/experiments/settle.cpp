@@ -12,8 +12,8 @@
 #include "armkin/fk.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/ik.hpp"
-#include "armkin/mujoco.hpp"
-#include "armkin/physics.hpp"
+#include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/physics.hpp"
 #include "armkin/stats.hpp"
 
 namespace armkin::experiments {

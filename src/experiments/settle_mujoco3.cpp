@@ -1,5 +1,5 @@
 // The settle experiment with MuJoCo 3.3.8 as the physics: the same IK targets and solutions,
-// commanded to the same servos, but stepped by the Node oracle (armkin/oracle3.hpp).
+// commanded to the same servos, but stepped by the Node oracle (armkin/mujoco/oracle3.hpp).
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -7,7 +7,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/settle.hpp"
-#include "armkin/oracle3.hpp"
+#include "armkin/mujoco/oracle3.hpp"
 
 namespace armkin::experiments {
 

@@ -1,5 +1,5 @@
 // armkin chain -> KDL chain.
-#include "armkin/kdl.hpp"
+#include "kdl/kdl_chain.hpp"
 
 #include <algorithm>
 

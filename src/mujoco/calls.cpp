@@ -1,6 +1,6 @@
 #include <mujoco/mujoco.h>
 
-#include "armkin/mujoco_calls.hpp"
+#include "armkin/mujoco/calls.hpp"
 
 namespace armkin::mj {
 

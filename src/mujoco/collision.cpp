@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "armkin/collision.hpp"
+#include "armkin/mujoco/collision.hpp"
 #include "armkin/error.hpp"
 
 namespace armkin::mj {

@@ -6,7 +6,7 @@
 #include <system_error>
 
 #include "armkin/error.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
 
 namespace armkin::mj {

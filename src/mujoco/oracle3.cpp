@@ -1,6 +1,6 @@
 // The MuJoCo 3 oracle: spawn Node on oracle/mujoco3/oracle.mjs, talk JSON over pipes.
 // This file does not include <mujoco/mujoco.h>: MuJoCo 3 lives in the Node process.
-#include "armkin/oracle3.hpp"
+#include "armkin/mujoco/oracle3.hpp"
 
 #include <fcntl.h>
 #include <poll.h>

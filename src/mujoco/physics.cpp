@@ -1,5 +1,5 @@
-// Position servos, settle runs and the standing-error prediction (see armkin/physics.hpp).
-#include "armkin/physics.hpp"
+// Position servos, settle runs and the standing-error prediction (see armkin/mujoco/physics.hpp).
+#include "armkin/mujoco/physics.hpp"
 
 #include <mujoco/mujoco.h>
 

@@ -1,7 +1,7 @@
 // Loads a model with the installed armkin, runs FK and the Jacobian, and prints the tip.
 #include <armkin/fk.hpp>
 #include <armkin/jacobian.hpp>
-#include <armkin/mujoco.hpp>
+#include <armkin/mujoco/model.hpp>
 #include <cstdio>
 #include <vector>
 

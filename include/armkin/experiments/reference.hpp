@@ -1,5 +1,5 @@
 // Where the experiments get MuJoCo's answers: the linked MuJoCo 2.2, or MuJoCo 3.3.8 through the
-// Node oracle (armkin/oracle3.hpp). Both give the model's arrays, the chain built from them, and
+// Node oracle (armkin/mujoco/oracle3.hpp). Both give the model's arrays, the chain built from them, and
 // one mj::ReferencePose per pose, so an experiment is written once for either.
 #pragma once
 
@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
-#include "armkin/mujoco.hpp"
-#include "armkin/oracle3.hpp"
+#include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/oracle3.hpp"
 
 namespace armkin::experiments {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 
 namespace armkin::mj {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/spatial.hpp"
 
 namespace armkin::oracle3 {

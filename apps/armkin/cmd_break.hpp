@@ -1,15 +1,15 @@
-// Table and JSON renderings of experiment results, shared by the subcommands and `lesson`.
+// `armkin break`: its table and JSON (shared with `lesson`) and its registration.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include "armkin/experiments/fk_diff.hpp"
+#include "cli.hpp"
 
 namespace armkin::cli {
 
-nlohmann::json to_json(const experiments::FkDiffResult& r);
-void print_table(const experiments::FkDiffResult& r, bool per_body);
 nlohmann::json to_json(const experiments::BreakResult& r);
 void print_table(const experiments::BreakResult& r);
+void add_break_command(Registry& reg);
 
 }  // namespace armkin::cli

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "armkin/experiments/jacobian.hpp"
+#include "cli.hpp"
 
 namespace armkin::cli {
 
@@ -14,5 +15,6 @@ nlohmann::json to_json(const experiments::EpsSweepResult& r);
 void print_table(const experiments::EpsSweepResult& r);
 nlohmann::json to_json(const experiments::RankResult& r);
 void print_table(const experiments::RankResult& r);
+void add_jacobian_family(Registry& reg);
 
 }  // namespace armkin::cli

@@ -1,4 +1,4 @@
-// The fk-diff and break subcommands as a user runs them: output, JSON and bad input.
+// The fk-diff subcommand as a user runs it: output, JSON and bad input.
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
 
@@ -114,25 +114,6 @@ TEST(FkDiffCommand, BadInput) {
   expect_bad_input("fk-diff --poses abc", "--poses");
   expect_bad_input("fk-diff --seed x", "--seed");
   expect_bad_input("fk-dif", "unknown command 'fk-dif'; commands: fk-diff, break");
-}
-
-TEST(BreakCommand, AllPairsJson) {
-  const RunResult r = run_armkin("break --all-pairs --poses 300 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
-  EXPECT_EQ(j["command"], "break");
-  EXPECT_EQ(j["swap"], nlohmann::json({1, 2}));
-  EXPECT_EQ(j["pairs"].size(), 15u);
-  EXPECT_GT(j["median_m"].get<double>(), 0.01);
-}
-
-TEST(BreakCommand, BadInput) {
-  expect_bad_input("break --swap 0,9", "--swap needs two different offsets from 0 to 5");
-  expect_bad_input("break --swap 1", "--swap needs 2 numbers");
-  expect_bad_input("break --swap 1,x", "'x' is not a number");
-  expect_bad_input("break --swap 1.5,2", "whole offset indices");
-  expect_bad_input("break --swap -1,2", "--swap");
-  expect_bad_input("break --poses 0", "--poses must be at least 1");
 }
 
 }  // namespace

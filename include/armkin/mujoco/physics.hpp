@@ -8,7 +8,7 @@
 
 #include "armkin/chain.hpp"
 #include "armkin/fk.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/spatial.hpp"
 
 namespace armkin::mj {

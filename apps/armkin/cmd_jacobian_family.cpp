@@ -1,6 +1,6 @@
 // jacobian-diff, eps-sweep and rank: the end-frame Jacobian three ways against mj_jacSite, the
 // finite-difference step valley, and the rank of the Jacobian over random poses.
-#include "cmd_jacobian.hpp"
+#include "cmd_jacobian_family.hpp"
 
 #include <fmt/format.h>
 
@@ -180,7 +180,7 @@ void print_table(const experiments::RankResult& r) {
   print_nearest(r.nearest_position, r.joints);
 }
 
-void add_jacobian_commands(Registry& reg) {
+void add_jacobian_family(Registry& reg) {
   {
     auto* sub = reg.app->add_subcommand("jacobian-diff", "analytic and complex-step Jacobians against mj_jacSite");
     auto cfg = std::make_shared<experiments::JacobianDiffConfig>();

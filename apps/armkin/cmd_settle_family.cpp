@@ -1,6 +1,6 @@
 // settle, kp-sweep and ladder: IK solutions commanded to MuJoCo's position servos, and where the
 // agreement between the geometry and the physics stops.
-#include "cmd_settle.hpp"
+#include "cmd_settle_family.hpp"
 
 #include <fmt/format.h>
 
@@ -200,7 +200,7 @@ void print_table(const experiments::LadderResult& r) {
     fmt::print("  {:<48} {:>10} {:>10} {:<6} {}\n", row.name, sci(row.value), sci(row.lesson), row.unit, row.source);
 }
 
-void add_settle_commands(Registry& reg) {
+void add_settle_family(Registry& reg) {
   {
     auto* sub = reg.app->add_subcommand("settle", "command IK solutions to MuJoCo's servos and measure the gap");
     auto cfg = std::make_shared<experiments::SettleConfig>();

@@ -1,10 +1,11 @@
 // Table and JSON renderings of the physics experiments (settle, kp-sweep, ladder), shared by
-// their subcommands and by `lesson`.
+// their subcommands and by `lesson`, and the registration of the family.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include "armkin/experiments/settle.hpp"
+#include "cli.hpp"
 
 namespace armkin::cli {
 
@@ -16,5 +17,6 @@ nlohmann::json to_json(const experiments::KpSweepResult& r);
 void print_table(const experiments::KpSweepResult& r);
 nlohmann::json to_json(const experiments::LadderResult& r);
 void print_table(const experiments::LadderResult& r);
+void add_settle_family(Registry& reg);
 
 }  // namespace armkin::cli
