@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -31,6 +32,13 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// The tool under test: this build's, or ARMKIN_BINARY_OVERRIDE (to run the CLI tests, or compare
+// the golden copy, against another build).
+inline std::string armkin_binary() {
+  const char* other = std::getenv("ARMKIN_BINARY_OVERRIDE");
+  return other && *other ? other : ARMKIN_BINARY;
+}
+
 // args is passed to /bin/sh, so quote as in a shell.
 inline RunResult run_armkin(const std::string& args) {
   static int counter = 0;
@@ -38,7 +46,7 @@ inline RunResult run_armkin(const std::string& args) {
   std::filesystem::create_directories(dir);
   const auto out = dir / ("out" + std::to_string(counter));
   const auto err = dir / ("err" + std::to_string(counter++));
-  const std::string cmd = std::string(ARMKIN_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const std::string cmd = armkin_binary() + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -1,0 +1,262 @@
+// The golden copy: every experiment, run as a user runs it with --json (small counts, seeds 1 and
+// 7), against the output stored in tests/golden/. It guards "no figure changes" across refactors.
+//
+// How a run is compared with its golden file:
+//   - strings, booleans, integers (counts, poses, iterations, groups, indices) and array lengths:
+//     identical; a key missing on either side is a difference;
+//   - floats: equal to a relative 1e-6 (finer than any figure the tables print);
+//   - rounding-level floats (|golden| < 1e-9: FK and Jacobian gaps against MuJoCo, IK residuals):
+//     only the threshold they sit under must hold: 1e-15, 1e-14, 1e-12 or 1e-9, the first that is
+//     at least twice the golden value (so 2.7e-16 m must stay under 1e-15 m);
+//   - wall-clock fields (kExcluded below) are not stored and not compared;
+//   - the model path is stored relative to the source tree.
+// ARMKIN_BINARY_OVERRIDE=path runs another build's armkin against the same files (cli_helpers.hpp).
+// The lesson's report.md is compared too, as text: every word identical except numbers, which
+// must print the same (the rounding-level ones under the same threshold as above), with its wall
+// times masked.
+//
+// When your change alters a field on purpose (a renamed key, a new field, a different count),
+// regenerate the files, then read the diff and say in your commit which fields changed and why:
+//   ARMKIN_UPDATE_GOLDEN=1 build/tests/golden_test            # all cases
+//   ARMKIN_UPDATE_GOLDEN=1 build/tests/golden_test --gtest_filter='*ik_batch*'   # some
+//   git diff tests/golden/
+// In update mode each test writes its file and is reported as skipped, so a normal run is needed
+// afterwards to see it pass.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "cli_helpers.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using armkin::test::run_armkin;
+using armkin::test::RunResult;
+using armkin::test::slurp;
+using nlohmann::json;
+
+struct Case {
+  std::string name;  // file stem in tests/golden/
+  std::string args;  // without --seed and --json
+  bool needs_kdl = false;
+};
+
+// Small counts, so that the whole set runs in seconds; together they touch every experiment and
+// every per-item array the JSON carries.
+const std::vector<Case> kCases = {
+    {"fk_diff", "fk-diff --poses 200 --per-body"},
+    {"break", "break --all-pairs --poses 200"},
+    {"jacobian_diff", "jacobian-diff --poses 100"},
+    {"eps_sweep", "eps-sweep --poses 20"},
+    {"rank", "rank --poses 100"},
+    {"ik_single", "ik --target 0.2,0,0.15"},
+    {"ik_single_direction", "ik --target 0.25,0.05,0.1 --direction z:0,0,-1"},
+    {"ik_batch", "ik --targets 40"},
+    {"ik_batch_dls", "ik --targets 40 --method dls"},
+    {"ik_batch_usable", "ik --targets 40 --usable"},
+    {"ik_compare_kdl", "ik --compare-kdl --targets 16", true},
+    {"settle", "settle --targets 10 --seconds 1 --per-pose"},
+    {"settle_gravity_comp", "settle --targets 10 --seconds 1 --gravity-comp"},
+    {"kp_sweep", "kp-sweep --targets 6 --seconds 0.5"},
+    {"ladder", "ladder --targets 10 --seconds 1"},
+    {"lesson_quick", "lesson --quick"},
+};
+
+// Wall-clock fields: a key with one of these names is dropped wherever it appears, except
+// "seconds", which is wall time only at the top of the lesson's results (elsewhere it is the
+// simulated time per pose).
+const std::vector<std::string> kExcluded = {"median_time_us", "median_us", "total_seconds", "lma_us",
+                                            "nr_jl_us"};
+
+bool update_mode() {
+  const char* v = std::getenv("ARMKIN_UPDATE_GOLDEN");
+  return v && *v && std::string(v) != "0";
+}
+
+fs::path golden_dir() { return fs::path(ARMKIN_SOURCE_DIR) / "tests" / "golden"; }
+
+// The embedded models' paths differ by checkout (and by install prefix): keep what follows models/.
+std::string relative_paths(const std::string& text) {
+  static const std::regex checkout(R"([^\s"'`]*/models/)");
+  return std::regex_replace(text, checkout, "$$SOURCE/models/");
+}
+
+void normalise(json& j, bool top) {
+  if (j.is_object()) {
+    for (const auto& key : kExcluded) j.erase(key);
+    if (top && j.value("command", "") == "lesson") j.erase("seconds");
+    for (auto& [key, value] : j.items()) normalise(value, false);
+  } else if (j.is_array()) {
+    for (auto& v : j) normalise(v, false);
+  } else if (j.is_string()) {
+    j = relative_paths(j.get<std::string>());
+  }
+}
+
+// The threshold a rounding-level golden value sits under.
+double rounding_threshold(double golden) {
+  for (double t : {1e-15, 1e-14, 1e-12, 1e-9})
+    if (t >= 2 * std::abs(golden)) return t;
+  return 1e-9;
+}
+
+bool same_number(double golden, double now) {
+  if (std::abs(golden) < 1e-9) return std::abs(now) < rounding_threshold(golden);
+  return std::abs(now - golden) <= 1e-6 * std::abs(golden);
+}
+
+void compare(const json& golden, const json& now, const std::string& path, std::vector<std::string>& out) {
+  auto differ = [&](const std::string& what) {
+    if (out.size() < 30) out.push_back(path + ": " + what);
+  };
+  if (golden.is_number_float() || now.is_number_float()) {
+    if (!golden.is_number() || !now.is_number())
+      differ("golden " + golden.dump() + ", now " + now.dump());
+    else if (!same_number(golden.get<double>(), now.get<double>()))
+      differ("golden " + golden.dump() + ", now " + now.dump());
+    return;
+  }
+  if (golden.is_number_integer() && now.is_number_integer()) {  // signed or not, as parsed
+    if (golden.dump() != now.dump()) differ("golden " + golden.dump() + ", now " + now.dump());
+    return;
+  }
+  if (golden.type() != now.type()) return differ("golden " + golden.dump() + ", now " + now.dump());
+  if (golden.is_object()) {
+    for (const auto& [key, value] : golden.items()) {
+      if (!now.contains(key))
+        differ("key '" + key + "' is gone");
+      else
+        compare(value, now[key], path + "/" + key, out);
+    }
+    for (const auto& [key, value] : now.items())
+      if (!golden.contains(key)) differ("new key '" + key + "'");
+  } else if (golden.is_array()) {
+    if (golden.size() != now.size())
+      return differ("golden has " + std::to_string(golden.size()) + " entries, now " + std::to_string(now.size()));
+    for (size_t i = 0; i < golden.size(); ++i) compare(golden[i], now[i], path + "/" + std::to_string(i), out);
+  } else if (golden != now) {
+    differ("golden " + golden.dump() + ", now " + now.dump());
+  }
+}
+
+// report.md with its wall times masked and the model path made relative.
+std::string normalise_report(const std::string& md) {
+  std::string s = relative_paths(md);
+  s = std::regex_replace(s, std::regex(R"(\(\d+(\.\d+)? s\)</summary>)"), "(WALL)</summary>");
+  s = std::regex_replace(s, std::regex(R"(· \d+(\.\d+)? s on this machine)"), "· WALL on this machine");
+  s = std::regex_replace(s, std::regex(R"((median time[^\n|]*?)\d+(\.\d+)? us)"), "$1WALL us");
+  return s;
+}
+
+// Word by word; a word that is a number (optionally with a sign, a unit or punctuation after it
+// is split off by the regex) is compared as a printed figure.
+void compare_text(const std::string& golden, const std::string& now, std::vector<std::string>& out) {
+  static const std::regex word(R"([-+]?\d+(\.\d+)?([eE][-+]?\d+)?|[^\s\d]+|\d+)");
+  auto words = [](const std::string& s) {
+    std::vector<std::string> w;
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), word); it != std::sregex_iterator(); ++it)
+      w.push_back(it->str());
+    return w;
+  };
+  const auto g = words(golden), n = words(now);
+  const size_t count = std::min(g.size(), n.size());
+  for (size_t i = 0; i < count && out.size() < 30; ++i) {
+    if (g[i] == n[i]) continue;
+    char* end_g = nullptr;
+    char* end_n = nullptr;
+    const double vg = std::strtod(g[i].c_str(), &end_g), vn = std::strtod(n[i].c_str(), &end_n);
+    const bool numbers = *end_g == '\0' && *end_n == '\0' && !g[i].empty() && !n[i].empty();
+    if (numbers && std::abs(vg) < 1e-9 && std::abs(vn) < rounding_threshold(vg)) continue;
+    std::string context;
+    for (size_t k = i >= 6 ? i - 6 : 0; k < std::min(count, i + 4); ++k) context += g[k] + " ";
+    out.push_back("report.md word " + std::to_string(i) + ": golden '" + g[i] + "', now '" + n[i] + "' (near: " +
+                  context + ")");
+  }
+  if (g.size() != n.size() && out.size() < 30)
+    out.push_back("report.md has " + std::to_string(g.size()) + " words in the golden copy, now " +
+                  std::to_string(n.size()));
+}
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+struct Param {
+  Case c;
+  int seed;
+};
+
+class Golden : public ::testing::TestWithParam<Param> {};
+
+TEST_P(Golden, MatchesTheStoredRun) {
+  const auto& [c, seed] = GetParam();
+#ifndef ARMKIN_HAVE_KDL
+  if (c.needs_kdl) GTEST_SKIP() << "this build has no KDL";
+#endif
+  const std::string stem = c.name + "-seed" + std::to_string(seed);
+  const fs::path out_dir = fs::temp_directory_path() / ("armkin-golden-" + std::to_string(getpid()));
+  std::string args = c.args + " --seed " + std::to_string(seed) + " --json";
+  const bool lesson = c.args.rfind("lesson", 0) == 0;
+  if (lesson) args += " --out " + out_dir.string();
+  const RunResult r = run_armkin(args);
+  // ik --target exits 1 when it finds no solution, and still prints its JSON: the code is stored.
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << "armkin " << args << "\n" << r.err;
+  json now = r.json();
+  normalise(now, true);
+  now["exit_code"] = r.code;
+  std::string report;
+  if (lesson) report = normalise_report(slurp(out_dir / "report.md"));
+  fs::remove_all(out_dir);
+
+  const fs::path json_file = golden_dir() / (stem + ".json");
+  const fs::path md_file = golden_dir() / (stem + ".md");
+  if (update_mode()) {
+    write(json_file, now.dump(2) + "\n");
+    if (lesson) write(md_file, report);
+    GTEST_SKIP() << "wrote " << json_file;
+  }
+  ASSERT_TRUE(fs::exists(json_file)) << json_file << " is missing; see the comment at the top of golden_test.cpp";
+  std::vector<std::string> diffs;
+  compare(json::parse(slurp(json_file)), now, "", diffs);
+  if (lesson) compare_text(slurp(md_file), report, diffs);
+  std::string all;
+  for (const auto& d : diffs) all += "\n  " + d;
+  EXPECT_TRUE(diffs.empty()) << "armkin " << args << " differs from " << json_file << ":" << all
+                             << "\nIf the change is intended, regenerate (see golden_test.cpp).";
+}
+
+std::vector<Param> params() {
+  std::vector<Param> p;
+  for (const auto& c : kCases)
+    for (int seed : {1, 7}) p.push_back({c, seed});
+  return p;
+}
+
+INSTANTIATE_TEST_SUITE_P(Runs, Golden, ::testing::ValuesIn(params()), [](const auto& info) {
+  return info.param.c.name + "_seed" + std::to_string(info.param.seed);
+});
+
+// The comparison itself must be able to fail.
+TEST(GoldenCompare, SeesEveryKindOfDifference) {
+  std::vector<std::string> d;
+  compare(json{{"n", 3}, {"x", 0.25}, {"gap", 2.7e-16}, {"s", "a"}, {"v", {1, 2}}},
+          json{{"n", 4}, {"x", 0.2501}, {"gap", 1.1e-15}, {"s", "b"}, {"v", {1}}, {"extra", 1}}, "", d);
+  EXPECT_EQ(d.size(), 6u);  // n, x, gap over its 1e-15 threshold, s, v's length, the new key
+  d.clear();
+  compare(json{{"x", 0.25}, {"gap", 2.7e-16}, {"zero", 0.0}}, json{{"x", 0.25 * (1 + 1e-9)}, {"gap", 9e-16}, {"zero", 5e-16}},
+          "", d);
+  EXPECT_TRUE(d.empty());
+  d.clear();
+  compare_text("gap 2.72e-16 m, median 0.218 mm agrees", "gap 3.1e-16 m, median 0.219 mm agrees", d);
+  EXPECT_EQ(d.size(), 1u);  // 0.218 -> 0.219; the rounding-level gap stays under 1e-15
+}
+
+}  // namespace
