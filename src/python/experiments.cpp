@@ -15,10 +15,11 @@
 #include "armkin/experiments/settle.hpp"
 #include "cmd_bench.hpp"
 #include "cmd_ik.hpp"
-#include "cmd_jacobian.hpp"
-#include "cmd_settle.hpp"
+#include "cmd_jacobian_family.hpp"
+#include "cmd_settle_family.hpp"
 #include "common.hpp"
-#include "report.hpp"
+#include "cmd_break.hpp"
+#include "cmd_fk_diff.hpp"
 
 namespace armkin::py_bind {
 namespace {

@@ -17,12 +17,12 @@
 
 #include "armkin/batch.hpp"
 #include "armkin/chain.hpp"
-#include "armkin/collision.hpp"
+#include "armkin/mujoco/collision.hpp"
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "common.hpp"
 
