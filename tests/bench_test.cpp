@@ -16,10 +16,10 @@ TEST(Bench, QuickRunMeasuresEverything) {
   BenchConfig c = BenchConfig::quick();
   c.seed = 7;
   const BenchResult r = run_bench(c);
-  EXPECT_EQ(r.seed, 7u);
+  EXPECT_EQ(r.run.seed, 7u);
   EXPECT_EQ(r.dof, 5);
-  EXPECT_EQ(r.end_frame, "gripperframe");
-  EXPECT_EQ(r.poses, c.poses);
+  EXPECT_EQ(r.run.end_frame, "gripperframe");
+  EXPECT_EQ(r.run.count, c.poses);
   for (double x : {r.fk_ns, r.fk_all_frames_ns, r.fk_jacobian_ns, r.fk_mujoco_kernel_ns, r.ik_us, r.ik_dls_us,
                    r.mj_kinematics_ns, r.mj_jacobian_ns, r.batch_fk_poses_per_s_1, r.batch_fk_poses_per_s_2})
     EXPECT_GT(x, 0);

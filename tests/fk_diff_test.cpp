@@ -14,8 +14,8 @@ namespace {
 TEST(FkDiff, EmbeddedSo101IsRoundingOnly) {
   FkDiffConfig cfg;  // the embedded model, 2000 poses, seed 1
   const auto r = run_fk_diff(cfg);
-  EXPECT_EQ(r.poses, 2000);
-  EXPECT_EQ(r.joints.size(), 5u);
+  EXPECT_EQ(r.run.count, 2000);
+  EXPECT_EQ(r.run.joints.size(), 5u);
   // The fast kernel: rounding. The MuJoCo-order kernel: MuJoCo's own bits.
   EXPECT_LE(r.worst_position_m, 1e-15);
   EXPECT_LE(r.worst_rotation, 2e-15);

@@ -17,7 +17,7 @@ TEST(IkExperiment, BatchCountsAndPerTargetRecords) {
   IkBatchConfig cfg;
   cfg.targets = 200;
   const IkBatchResult r = run_ik_batch(cfg);
-  EXPECT_EQ(r.targets, 200);
+  EXPECT_EQ(r.run.count, 200);
   EXPECT_EQ(r.solved, 200);
   EXPECT_LE(r.median_iterations, 8);
   EXPECT_LE(r.worst_residual_m, 1e-9);
@@ -51,13 +51,13 @@ TEST(IkExperiment, UsableSolutionsNeverPenetrateTheFloor) {
   const IkBatchResult r = run_ik_batch(cfg);
   EXPECT_TRUE(r.usable_checked);
   EXPECT_GT(r.usable, 0);
-  EXPECT_LE(r.usable, r.targets - r.below_floor);
+  EXPECT_LE(r.usable, r.run.count - r.below_floor);
   // Re-check every usable solution with a fresh floor check, independently of the solver.
   mj::Arm arm = mj::load_arm("", ChainSpec{});
   mj::FloorCheck fc(arm.model.get(), arm.chain);
   FkWorkspace fk(arm.chain);
   int usable = 0;
-  for (int k = 0; k < r.targets; ++k) {
+  for (int k = 0; k < r.run.count; ++k) {
     if (r.is_below_floor[k]) {
       EXPECT_FALSE(r.is_usable[k]);
     }

@@ -33,9 +33,9 @@ void expect_within_a_decade(double eps, double centre) {
 TEST(JacobianDiff, So101AnalyticAndComplexStepMatchMjJacSite) {
   JacobianDiffConfig cfg;  // the embedded SO-101, 2000 poses, seed 1
   const auto r = run_jacobian_diff(cfg);
-  EXPECT_EQ(r.poses, 2000);
-  EXPECT_EQ(r.end_frame, "gripperframe");
-  EXPECT_EQ(r.joints.size(), 5u);
+  EXPECT_EQ(r.run.count, 2000);
+  EXPECT_EQ(r.run.end_frame, "gripperframe");
+  EXPECT_EQ(r.run.joints.size(), 5u);
   EXPECT_LE(r.worst_position_jacobian, kMatchesMujoco);
   EXPECT_LE(r.worst_rotation_jacobian, kMatchesMujoco);
   EXPECT_LE(r.worst_complex_step, kMatchesMujoco);
@@ -55,7 +55,7 @@ TEST(JacobianDiff, SixJointArmAndBodyEndFrame) {
   cfg.chain = {"tool", "", {}};
   cfg.poses = 300;
   auto r = run_jacobian_diff(cfg);
-  EXPECT_EQ(r.joints.size(), 6u);
+  EXPECT_EQ(r.run.joints.size(), 6u);
   EXPECT_LE(r.worst_position_jacobian, kMatchesMujoco);
   EXPECT_LE(r.worst_rotation_jacobian, kMatchesMujoco);
   EXPECT_LE(r.worst_complex_step, kMatchesMujoco);
@@ -64,7 +64,7 @@ TEST(JacobianDiff, SixJointArmAndBodyEndFrame) {
   cfg.chain = {"", "lower_arm", {}};  // mj_jacBody
   cfg.poses = 300;
   r = run_jacobian_diff(cfg);
-  EXPECT_EQ(r.end_frame, "lower_arm");
+  EXPECT_EQ(r.run.end_frame, "lower_arm");
   EXPECT_LE(r.worst_position_jacobian, kMatchesMujoco);
   EXPECT_LE(r.worst_rotation_jacobian, kMatchesMujoco);
   EXPECT_LE(r.worst_complex_step, kMatchesMujoco);

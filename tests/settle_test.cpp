@@ -36,7 +36,7 @@ const SettleResult& baseline() {
 
 TEST(Settle, EmbeddedSo101Acceptance) {
   const SettleResult& r = baseline();
-  EXPECT_EQ(r.targets, kTargets);
+  EXPECT_EQ(r.run.count, kTargets);
   EXPECT_EQ(r.solved, kTargets);
   EXPECT_EQ(r.kp, 998.22);
   EXPECT_EQ(r.steps, 400);

@@ -79,6 +79,14 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& fl
   return out;
 }
 
+nlohmann::json to_json(const experiments::RunInfo& run) {
+  return {{"model", run.model},
+          {"end_frame", run.end_frame},
+          {"joints", run.joints},
+          {run.items == experiments::RunInfo::Items::kPoses ? "poses" : "targets", run.count},
+          {"seed", run.seed}};
+}
+
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
 
 std::string sci(double v, int digits) { return fmt::format("{:.{}e}", v, digits); }

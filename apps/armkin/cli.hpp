@@ -12,6 +12,7 @@
 
 #include "armkin/chain.hpp"
 #include "armkin/mujoco/model_file.hpp"
+#include "armkin/experiments/run_info.hpp"
 
 namespace armkin::cli {
 
@@ -73,6 +74,10 @@ void add_seed_option(CLI::App* sub, uint64_t& seed);
 // expected > 0, also on a different count.
 std::vector<double> parse_numbers(const std::string& text, const std::string& flag, size_t expected = 0);
 std::vector<std::string> split_names(const std::string& text);
+
+// The run header of every result: model, end_frame, joints, seed, and the count under "poses" or
+// "targets". Each command's to_json starts from it.
+nlohmann::json to_json(const experiments::RunInfo& run);
 
 // Prints one JSON object on stdout.
 void print_json(const nlohmann::json& j);

@@ -13,41 +13,39 @@
 namespace armkin::cli {
 
 nlohmann::json to_json(const experiments::BenchResult& r) {
-  return {{"command", "bench"},
-          {"model", r.model},
-          {"end_frame", r.end_frame},
-          {"dof", r.dof},
-          {"seed", r.seed},
-          {"poses", r.poses},
-          {"repetitions", r.repetitions},
-          {"targets", r.targets},
-          {"batch_poses", r.batch_poses},
-          {"optimized_build", r.optimized},
-          {"mujoco_version", r.mujoco_version},
-          {"kdl_available", r.kdl_available},
-          {"kdl_note", r.kdl_note},
-          {"fk_ns", r.fk_ns},
-          {"fk_all_frames_ns", r.fk_all_frames_ns},
-          {"fk_jacobian_ns", r.fk_jacobian_ns},
-          {"fk_mujoco_kernel_ns", r.fk_mujoco_kernel_ns},
-          {"fk_simd", r.fk_simd},
-          {"ik_us", r.ik_us},
-          {"ik_solved_fraction", r.ik_solved_fraction},
-          {"ik_dls_us", r.ik_dls_us},
-          {"ik_dls_solved_fraction", r.ik_dls_solved_fraction},
-          {"mj_kinematics_ns", r.mj_kinematics_ns},
-          {"mj_jacobian_ns", r.mj_jacobian_ns},
-          {"kdl_fk_ns", r.kdl_fk_ns},
-          {"kdl_jacobian_ns", r.kdl_jacobian_ns},
-          {"kdl_lma_us", r.kdl_lma_us},
-          {"kdl_lma_solved_fraction", r.kdl_lma_solved_fraction},
-          {"batch_fk_poses_per_s", {{"threads_1", r.batch_fk_poses_per_s_1}, {"threads_2", r.batch_fk_poses_per_s_2}}},
-          {"ratios",
-           {{"fk_vs_mj", r.fk_vs_mj()},
-            {"fk_vs_kdl", r.fk_vs_kdl()},
-            {"jacobian_vs_mj", r.jacobian_vs_mj()},
-            {"jacobian_vs_kdl", r.jacobian_vs_kdl()},
-            {"ik_vs_kdl_lma", r.ik_vs_kdl_lma()}}}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "bench"},
+            {"dof", r.dof},
+            {"repetitions", r.repetitions},
+            {"targets", r.targets},
+            {"batch_poses", r.batch_poses},
+            {"optimized_build", r.optimized},
+            {"mujoco_version", r.mujoco_version},
+            {"kdl_available", r.kdl_available},
+            {"kdl_note", r.kdl_note},
+            {"fk_ns", r.fk_ns},
+            {"fk_all_frames_ns", r.fk_all_frames_ns},
+            {"fk_jacobian_ns", r.fk_jacobian_ns},
+            {"fk_mujoco_kernel_ns", r.fk_mujoco_kernel_ns},
+            {"fk_simd", r.fk_simd},
+            {"ik_us", r.ik_us},
+            {"ik_solved_fraction", r.ik_solved_fraction},
+            {"ik_dls_us", r.ik_dls_us},
+            {"ik_dls_solved_fraction", r.ik_dls_solved_fraction},
+            {"mj_kinematics_ns", r.mj_kinematics_ns},
+            {"mj_jacobian_ns", r.mj_jacobian_ns},
+            {"kdl_fk_ns", r.kdl_fk_ns},
+            {"kdl_jacobian_ns", r.kdl_jacobian_ns},
+            {"kdl_lma_us", r.kdl_lma_us},
+            {"kdl_lma_solved_fraction", r.kdl_lma_solved_fraction},
+            {"batch_fk_poses_per_s", {{"threads_1", r.batch_fk_poses_per_s_1}, {"threads_2", r.batch_fk_poses_per_s_2}}},
+            {"ratios",
+             {{"fk_vs_mj", r.fk_vs_mj()},
+              {"fk_vs_kdl", r.fk_vs_kdl()},
+              {"jacobian_vs_mj", r.jacobian_vs_mj()},
+              {"jacobian_vs_kdl", r.jacobian_vs_kdl()},
+              {"ik_vs_kdl_lma", r.ik_vs_kdl_lma()}}}});
+  return j;
 }
 
 namespace {
@@ -61,9 +59,9 @@ std::string pct(double x) { return std::isfinite(x) ? fmt::format("{:.0f}%", 100
 
 void print_table(const experiments::BenchResult& r) {
   fmt::print("bench: armkin beside MuJoCo {} and Orocos KDL, one process, the same inputs\n", r.mujoco_version);
-  fmt::print("  model      {}\n  end frame  {} ({} joints)\n", r.model, r.end_frame, r.dof);
-  fmt::print("  inputs     {} random poses x {} passes (median), {} IK targets, seed {}\n", r.poses,
-             r.repetitions, r.targets, r.seed);
+  fmt::print("  model      {}\n  end frame  {} ({} joints)\n", r.run.model, r.run.end_frame, r.dof);
+  fmt::print("  inputs     {} random poses x {} passes (median), {} IK targets, seed {}\n", r.run.count,
+             r.repetitions, r.targets, r.run.seed);
   if (!r.optimized) fmt::print("  WARNING    not a Release build (no NDEBUG): these timings mean nothing\n");
   if (!r.kdl_available) fmt::print("  KDL        {}\n", r.kdl_note);
   fmt::print("\n  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "per call", "armkin", "MuJoCo", "KDL",

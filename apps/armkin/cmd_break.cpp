@@ -13,15 +13,13 @@
 namespace armkin::cli {
 
 nlohmann::json to_json(const experiments::BreakResult& r) {
-  nlohmann::json j{{"command", "break"},
-                   {"model", r.model},
-                   {"offsets", r.offsets},
-                   {"swap", {r.swap.i, r.swap.j}},
-                   {"swap_names", {r.swap.name_i, r.swap.name_j}},
-                   {"poses", r.poses},
-                   {"seed", r.seed},
-                   {"median_m", r.swap.median_m},
-                   {"worst_m", r.swap.worst_m}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "break"},
+            {"offsets", r.offsets},
+            {"swap", {r.swap.i, r.swap.j}},
+            {"swap_names", {r.swap.name_i, r.swap.name_j}},
+            {"median_m", r.swap.median_m},
+            {"worst_m", r.swap.worst_m}});
   if (!r.pairs.empty()) {
     nlohmann::json pairs = nlohmann::json::array();
     for (const auto& p : r.pairs)
@@ -35,7 +33,7 @@ void print_table(const experiments::BreakResult& r) {
   fmt::print("break: swap two fixed offsets and measure how far the tip moves\n");
   fmt::print("  offsets    ");
   for (size_t i = 0; i < r.offsets.size(); ++i) fmt::print("{}{} {}", i ? ", " : "", i, r.offsets[i]);
-  fmt::print("\n  poses      {} (seed {})\n", r.poses, r.seed);
+  fmt::print("\n  poses      {} (seed {})\n", r.run.count, r.run.seed);
   fmt::print("  swap {},{} ({} <-> {}): median {} m, worst {} m\n", r.swap.i, r.swap.j, r.swap.name_i,
              r.swap.name_j, fmt::format("{:.3f}", r.swap.median_m), fmt::format("{:.3f}", r.swap.worst_m));
   if (!r.pairs.empty()) {

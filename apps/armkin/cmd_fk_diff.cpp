@@ -9,23 +9,19 @@
 namespace armkin::cli {
 
 nlohmann::json to_json(const experiments::FkDiffResult& r) {
-  nlohmann::json j{{"command", "fk-diff"},
-                   {"model", r.model},
-                   {"end_frame", r.end_frame},
-                   {"joints", r.joints},
-                   {"poses", r.poses},
-                   {"seed", r.seed},
-                   {"worst_position_m", r.worst_position_m},
-                   {"worst_position_pose", r.worst_position_pose},
-                   {"worst_rotation", r.worst_rotation},
-                   {"worst_rotation_pose", r.worst_rotation_pose},
-                   {"worst_axis", r.worst_axis},
-                   {"worst_anchor_m", r.worst_anchor_m},
-                   {"kernel", "fast"},
-                   {"mujoco_kernel", {{"worst_position_m", r.mujoco_kernel_worst_position_m},
-                                      {"worst_rotation", r.mujoco_kernel_worst_rotation}}},
-                   {"mujoco_version", r.mujoco_version},
-                   {"offsets_from", experiments::to_string(r.offsets_from)}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "fk-diff"},
+            {"worst_position_m", r.worst_position_m},
+            {"worst_position_pose", r.worst_position_pose},
+            {"worst_rotation", r.worst_rotation},
+            {"worst_rotation_pose", r.worst_rotation_pose},
+            {"worst_axis", r.worst_axis},
+            {"worst_anchor_m", r.worst_anchor_m},
+            {"kernel", "fast"},
+            {"mujoco_kernel", {{"worst_position_m", r.mujoco_kernel_worst_position_m},
+                               {"worst_rotation", r.mujoco_kernel_worst_rotation}}},
+            {"mujoco_version", r.mujoco_version},
+            {"offsets_from", experiments::to_string(r.offsets_from)}});
   if (r.offsets_from == experiments::OffsetsFrom::kText) j["text_vs_compiled"] = r.text_vs_compiled;
   if (!r.oracle.empty()) j["oracle"] = r.oracle;
   j["reader"] = r.reader;
@@ -35,10 +31,10 @@ nlohmann::json to_json(const experiments::FkDiffResult& r) {
 void print_table(const experiments::FkDiffResult& r, bool per_body) {
   fmt::print("fk-diff: armkin FK against mj_kinematics (MuJoCo {}{})\n", r.mujoco_version,
              r.oracle.empty() ? "" : ", the Node oracle");
-  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame,
-             fmt::join(r.joints, ", "));
+  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.run.model, r.run.end_frame,
+             fmt::join(r.run.joints, ", "));
   if (r.reader != "mujoco") fmt::print("  reader     {} (armkin's chain read without MuJoCo)\n", r.reader);
-  fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
+  fmt::print("  poses      {} (seed {})\n", r.run.count, r.run.seed);
   if (r.offsets_from == experiments::OffsetsFrom::kText)
     fmt::print("  offsets    typed from the model file's text (MuJoCo's compiled model is only the reference);\n"
                "             largest gap between a typed and a compiled number {}\n",

@@ -34,18 +34,16 @@ std::string vec3(const Vec3& v, int digits = 4) {
 }  // namespace
 
 nlohmann::json to_json(const experiments::IkSingleResult& r) {
-  nlohmann::json j{{"command", "ik"},
-                   {"status", to_string(r.ik.status)},
-                   {"q", r.ik.q},
-                   {"joints", r.joints},
-                   {"residual_m", r.ik.residual},
-                   {"iterations", r.ik.iterations},
-                   {"restarts", r.ik.restarts},
-                   {"method", to_string(r.method)},
-                   {"model", r.model},
-                   {"end_frame", r.end_frame},
-                   {"target", r.target.p_WE},
-                   {"p_WE", r.p_WE}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "ik"},
+            {"status", to_string(r.ik.status)},
+            {"q", r.ik.q},
+            {"residual_m", r.ik.residual},
+            {"iterations", r.ik.iterations},
+            {"restarts", r.ik.restarts},
+            {"method", to_string(r.method)},
+            {"target", r.target.p_WE},
+            {"p_WE", r.p_WE}});
   if (r.target.has_direction) {
     j["direction"] = {{"axis", kAxisNames[r.target.axis]}, {"target", r.target.direction_W}, {"reached", r.axis_W}};
     j["residual_rad"] = r.ik.residual_rad;
@@ -61,7 +59,7 @@ nlohmann::json to_json(const experiments::IkSingleResult& r) {
 
 void print_table(const experiments::IkSingleResult& r) {
   fmt::print("ik: {} ({} solver)\n", to_string(r.ik.status), to_string(r.method));
-  fmt::print("  model       {}\n  end frame   {}\n", r.model, r.end_frame);
+  fmt::print("  model       {}\n  end frame   {}\n", r.run.model, r.run.end_frame);
   fmt::print("  target      {} m\n", vec3(r.target.p_WE));
   if (r.target.has_direction) {
     const double n = norm(r.target.direction_W);
@@ -69,7 +67,7 @@ void print_table(const experiments::IkSingleResult& r) {
     fmt::print("  direction   end-frame {} along {}; reached {}\n", kAxisNames[r.target.axis], vec3(d), vec3(r.axis_W));
   }
   fmt::print("  reached     {} m\n", vec3(r.p_WE));
-  for (size_t c = 0; c < r.joints.size(); ++c) fmt::print("  {:<14} {:>10.6f}\n", r.joints[c], r.ik.q[c]);
+  for (size_t c = 0; c < r.run.joints.size(); ++c) fmt::print("  {:<14} {:>10.6f}\n", r.run.joints[c], r.ik.q[c]);
   fmt::print("  residual    {} m", sci(r.ik.residual));
   if (r.target.has_direction) fmt::print(", direction {} rad", sci(r.ik.residual_rad));
   fmt::print("\n  iterations  {} ({} restarts)\n", r.ik.iterations, r.ik.restarts);
@@ -85,19 +83,16 @@ void print_table(const experiments::IkSingleResult& r) {
 }
 
 nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target) {
-  nlohmann::json j{{"command", "ik"},
-                   {"method", to_string(r.method)},
-                   {"targets", r.targets},
-                   {"solved", r.solved},
-                   {"median_iterations", r.median_iterations},
-                   {"median_residual_m", r.median_residual_m},
-                   {"below_floor", r.below_floor},
-                   {"seed", r.seed},
-                   {"tolerance_m", r.tolerance_m},
-                   {"worst_residual_m", r.worst_residual_m},
-                   {"median_time_us", r.median_time_us},
-                   {"model", r.model},
-                   {"end_frame", r.end_frame}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "ik"},
+            {"method", to_string(r.method)},
+            {"solved", r.solved},
+            {"median_iterations", r.median_iterations},
+            {"median_residual_m", r.median_residual_m},
+            {"below_floor", r.below_floor},
+            {"tolerance_m", r.tolerance_m},
+            {"worst_residual_m", r.worst_residual_m},
+            {"median_time_us", r.median_time_us}});
   if (r.usable_checked) {
     j["usable"] = r.usable;
     j["rejected"] = r.rejected;
@@ -113,11 +108,11 @@ nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target) {
 }
 
 void print_table(const experiments::IkBatchResult& r) {
-  fmt::print("ik: {} targets from FK of random angles within the limits ({} solver, seed {})\n", r.targets,
-             to_string(r.method), r.seed);
-  fmt::print("  model      {}\n  end frame  {}\n  tolerance  {} m\n\n", r.model, r.end_frame, sci(r.tolerance_m, 0));
+  fmt::print("ik: {} targets from FK of random angles within the limits ({} solver, seed {})\n", r.run.count,
+             to_string(r.method), r.run.seed);
+  fmt::print("  model      {}\n  end frame  {}\n  tolerance  {} m\n\n", r.run.model, r.run.end_frame, sci(r.tolerance_m, 0));
   fmt::print("  {:<34} {:>12}\n", "measure", "value");
-  fmt::print("  {:<34} {:>12}\n", "targets", r.targets);
+  fmt::print("  {:<34} {:>12}\n", "targets", r.run.count);
   fmt::print("  {:<34} {:>12}\n", "targets solved", r.solved);
   fmt::print("  {:<34} {:>12}\n", "median iterations", fmt::format("{:g}", r.median_iterations));
   fmt::print("  {:<34} {:>12}\n", "median residual", r.median_residual_m >= 1e-6 ? mm(r.median_residual_m, 3)
@@ -139,14 +134,15 @@ nlohmann::json to_json(const experiments::IkCompareResult& r) {
                     {"solved", row.solved},
                     {"median_time_us", row.median_time_us},
                     {"median_residual_m", row.median_residual_m}});
-  return {{"command", "ik --compare-kdl"}, {"model", r.model}, {"end_frame", r.end_frame},
-          {"targets", r.targets},          {"seed", r.seed},   {"rows", rows}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "ik --compare-kdl"}, {"rows", rows}});
+  return j;
 }
 
 void print_table(const experiments::IkCompareResult& r) {
   fmt::print("ik --compare-kdl: {} targets from FK of random angles (seed {}); success = within tolerance by armkin's\n"
              "FK and within the joint limits\n  model      {}\n  end frame  {}\n\n",
-             r.targets, r.seed, r.model, r.end_frame);
+             r.run.count, r.run.seed, r.run.model, r.run.end_frame);
   fmt::print("  {:<28} {:<9} {:<10} {:>9} {:>9} {:>13} {:>16}\n", "solver", "task", "seed", "tolerance", "solved",
              "median time", "median residual");
   for (const auto& row : r.rows)

@@ -68,23 +68,19 @@ void print_nearest(const std::vector<experiments::SingularPose>& poses, const st
 }  // namespace
 
 nlohmann::json to_json(const experiments::JacobianDiffResult& r) {
-  nlohmann::json j{{"command", "jacobian-diff"},
-          {"model", r.model},
-          {"end_frame", r.end_frame},
-          {"joints", r.joints},
-          {"poses", r.poses},
-          {"seed", r.seed},
-          {"worst_position_jacobian", r.worst_position_jacobian},
-          {"worst_position_pose", r.worst_position_pose},
-          {"worst_rotation_jacobian", r.worst_rotation_jacobian},
-          {"worst_rotation_pose", r.worst_rotation_pose},
-          {"worst_complex_step", r.worst_complex_step},
-          {"worst_complex_step_pose", r.worst_complex_step_pose},
-          {"complex_step_h", r.complex_step_h},
-          {"mujoco_kernel",
-           {{"worst_position_jacobian", r.mujoco_kernel_worst_position_jacobian},
-            {"worst_rotation_jacobian", r.mujoco_kernel_worst_rotation_jacobian}}},
-          {"mujoco_version", r.mujoco_version}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "jacobian-diff"},
+            {"worst_position_jacobian", r.worst_position_jacobian},
+            {"worst_position_pose", r.worst_position_pose},
+            {"worst_rotation_jacobian", r.worst_rotation_jacobian},
+            {"worst_rotation_pose", r.worst_rotation_pose},
+            {"worst_complex_step", r.worst_complex_step},
+            {"worst_complex_step_pose", r.worst_complex_step_pose},
+            {"complex_step_h", r.complex_step_h},
+            {"mujoco_kernel",
+             {{"worst_position_jacobian", r.mujoco_kernel_worst_position_jacobian},
+              {"worst_rotation_jacobian", r.mujoco_kernel_worst_rotation_jacobian}}},
+            {"mujoco_version", r.mujoco_version}});
   if (!r.oracle.empty()) j["oracle"] = r.oracle;
   return j;
 }
@@ -92,8 +88,8 @@ nlohmann::json to_json(const experiments::JacobianDiffResult& r) {
 void print_table(const experiments::JacobianDiffResult& r) {
   fmt::print("jacobian-diff: armkin's Jacobians against mj_jacSite (MuJoCo {}{})\n", r.mujoco_version,
              r.oracle.empty() ? "" : ", the Node oracle");
-  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame, fmt::join(r.joints, ", "));
-  fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
+  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.run.model, r.run.end_frame, fmt::join(r.run.joints, ", "));
+  fmt::print("  poses      {} (seed {})\n", r.run.count, r.run.seed);
   fmt::print("  analytic, position rows   worst {} m/rad   (pose {})\n", sci(r.worst_position_jacobian),
              r.worst_position_pose);
   fmt::print("  analytic, rotation rows   worst {} rad/rad (pose {})\n", sci(r.worst_rotation_jacobian),
@@ -110,23 +106,20 @@ nlohmann::json to_json(const experiments::EpsSweepResult& r) {
     rows.push_back({{"eps", row.eps}, {"forward", row.forward}, {"central", row.central}, {"complex_step", row.complex_step}});
   nlohmann::json lesson = nlohmann::json::array();
   for (const auto& [e, worst] : experiments::kLessonForward) lesson.push_back({{"eps", e}, {"forward", worst}});
-  return {{"command", "eps-sweep"},
-          {"model", r.model},
-          {"end_frame", r.end_frame},
-          {"joints", r.joints},
-          {"poses", r.poses},
-          {"seed", r.seed},
-          {"rows", rows},
-          {"valley", {{"forward", valley_json(r.forward)}, {"central", valley_json(r.central)}}},
-          {"machine_eps", r.machine_eps},
-          {"sqrt_machine_eps", r.sqrt_machine_eps},
-          {"cbrt_machine_eps", r.cbrt_machine_eps},
-          {"lesson_forward", lesson}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "eps-sweep"},
+            {"rows", rows},
+            {"valley", {{"forward", valley_json(r.forward)}, {"central", valley_json(r.central)}}},
+            {"machine_eps", r.machine_eps},
+            {"sqrt_machine_eps", r.sqrt_machine_eps},
+            {"cbrt_machine_eps", r.cbrt_machine_eps},
+            {"lesson_forward", lesson}});
+  return j;
 }
 
 void print_table(const experiments::EpsSweepResult& r) {
   fmt::print("eps-sweep: finite differences and the complex step of armkin's FK against mj_jacSite\n");
-  fmt::print("  model      {}\n  end frame  {}\n  poses      {} (seed {})\n", r.model, r.end_frame, r.poses, r.seed);
+  fmt::print("  model      {}\n  end frame  {}\n  poses      {} (seed {})\n", r.run.model, r.run.end_frame, r.run.count, r.run.seed);
   fmt::print("  worst |jacp - mj_jacSite| over the poses, m/rad; * marks the bottom of each valley\n\n");
   fmt::print("  {:>8}  {:>10}   {:>10}   {:>12}  {:>15}\n", "eps", "forward", "central", "complex step",
              "lesson forward");
@@ -145,27 +138,24 @@ void print_table(const experiments::EpsSweepResult& r) {
 }
 
 nlohmann::json to_json(const experiments::RankResult& r) {
-  return {{"command", "rank"},
-          {"model", r.model},
-          {"end_frame", r.end_frame},
-          {"joints", r.joints},
-          {"poses", r.poses},
-          {"seed", r.seed},
-          {"rel_tol", r.rel_tol},
-          {"rank_full", r.rank_full},
-          {"rank_position", r.rank_position},
-          {"ranks_full", ranks_json(r.ranks_full)},
-          {"ranks_position", ranks_json(r.ranks_position)},
-          {"min_singular", singular_json(r.min_singular)},
-          {"min_singular_position", singular_json(r.min_singular_position)},
-          {"nearest_full", nearest_json(r.nearest_full, r.joints)},
-          {"nearest_position", nearest_json(r.nearest_position, r.joints)}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "rank"},
+            {"rel_tol", r.rel_tol},
+            {"rank_full", r.rank_full},
+            {"rank_position", r.rank_position},
+            {"ranks_full", ranks_json(r.ranks_full)},
+            {"ranks_position", ranks_json(r.ranks_position)},
+            {"min_singular", singular_json(r.min_singular)},
+            {"min_singular_position", singular_json(r.min_singular_position)},
+            {"nearest_full", nearest_json(r.nearest_full, r.run.joints)},
+            {"nearest_position", nearest_json(r.nearest_position, r.run.joints)}});
+  return j;
 }
 
 void print_table(const experiments::RankResult& r) {
   fmt::print("rank: singular values of the end-frame Jacobian over random poses (Eigen JacobiSVD)\n");
-  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.model, r.end_frame, fmt::join(r.joints, ", "));
-  fmt::print("  poses      {} (seed {})\n", r.poses, r.seed);
+  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.run.model, r.run.end_frame, fmt::join(r.run.joints, ", "));
+  fmt::print("  poses      {} (seed {})\n", r.run.count, r.run.seed);
   fmt::print("  rank: singular values above {} x the largest\n\n", sci(r.rel_tol, 0));
   fmt::print("  full 6 x {}      rank {}   ({})\n", r.dof, r.rank_full, ranks_text(r.ranks_full));
   fmt::print("  position 3 x {}  rank {}   ({})\n\n", r.dof, r.rank_position, ranks_text(r.ranks_position));
@@ -175,9 +165,9 @@ void print_table(const experiments::RankResult& r) {
   fmt::print("  position (m/rad)           {:>9}  {:>9}  {:>9}\n", sci(r.min_singular_position.median),
              sci(r.min_singular_position.min), sci(r.min_singular_position.max));
   fmt::print("\n  nearest to a singularity of the full Jacobian (joint angles in rad or m):\n");
-  print_nearest(r.nearest_full, r.joints);
+  print_nearest(r.nearest_full, r.run.joints);
   fmt::print("\n  nearest to a singularity of the position Jacobian:\n");
-  print_nearest(r.nearest_position, r.joints);
+  print_nearest(r.nearest_position, r.run.joints);
 }
 
 void add_jacobian_family(Registry& reg) {

@@ -257,7 +257,7 @@ void run_fk(Run& run) {
       [](const auto& r) { print_table(r, false); },
       [&run, fk](Section& s, const experiments::FkDiffResult& r) {
         run.ladder.geometry = r.worst_position_m;
-        s.rows.push_back(ours_only("random poses", std::to_string(r.poses), "2000"));
+        s.rows.push_back(ours_only("random poses", std::to_string(r.run.count), "2000"));
         // Both at rounding level (a few units of 1e-16) counts as agreement.
         Row pos = compare("worst tool-point gap", 3.5e-16, r.worst_position_m, 10);
         pos.agree = r.worst_position_m <= 1e-15;
@@ -280,7 +280,7 @@ void run_fk(Run& run) {
         s.rows.push_back({"a bug would exceed", "1e-12 m", "1e-12 m", false, true});
         s.why = fmt::format(
             "both gaps are rounding, but rounding depends on the exact poses and operation order; {}",
-            fmt::format(kDifferentPoses, r.seed, r.mujoco_version));
+            fmt::format(kDifferentPoses, r.run.seed, r.mujoco_version));
       });
 
   experiments::BreakConfig br;
@@ -359,7 +359,7 @@ void run_jacobians(Run& run) {
                                    fmt::format("{} / {}", sci(r.sqrt_machine_eps), sci(r.cbrt_machine_eps))));
         s.why = "the round-off side of the valley depends on which poses are sampled and on the order of operations "
                 "inside each FK; " +
-                fmt::format(kDifferentPoses, r.seed, mj::version());
+                fmt::format(kDifferentPoses, r.run.seed, mj::version());
         s.figures.push_back(make_figure("eps-valley.svg",
                                         "Worst disagreement with mj_jacSite against the step, log-log; the dashed "
                                         "grey line is the lesson's forward column",
@@ -441,13 +441,13 @@ void run_ik(Run& run) {
       [](const auto& r) { print_table(r); },
       [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
         *default_iterations = solved_iterations(r);
-        s.rows.push_back(ours_only("targets", std::to_string(r.targets), "200"));
+        s.rows.push_back(ours_only("targets", std::to_string(r.run.count), "200"));
         s.rows.push_back(ours_only("tolerance", sci(r.tolerance_m, 0) + " m", "0.1 mm"));
-        s.rows.push_back(share_row("targets solved", 198, 200, r.solved, r.targets, few));
+        s.rows.push_back(share_row("targets solved", 198, 200, r.solved, r.run.count, few));
         s.rows.push_back(compare("median iterations", 16, r.median_iterations, 1.3, "16",
                                  fmt::format("{:g}", r.median_iterations)));
         s.rows.push_back(compare("median residual", 0.05e-3, r.median_residual_m, 1.5));
-        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.targets, spread));
+        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.run.count, spread));
         s.why = "our default solver is not the lesson's: it converges quadratically and polishes to 1e-9 m, so it "
                 "needs fewer iterations and leaves a far smaller residual (ik --method dls below is the lesson's "
                 "solver); " + targets_why;
@@ -464,11 +464,11 @@ void run_ik(Run& run) {
       [](const auto& r) { print_table(r); },
       [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
         s.rows.push_back(ours_only("tolerance", sci(r.tolerance_m, 0) + " m", "0.1 mm"));
-        s.rows.push_back(share_row("targets solved", 198, 200, r.solved, r.targets, few));
+        s.rows.push_back(share_row("targets solved", 198, 200, r.solved, r.run.count, few));
         s.rows.push_back(compare("median iterations", 16, r.median_iterations, 1.3, "16",
                                  fmt::format("{:g}", r.median_iterations)));
         s.rows.push_back(compare("median residual", 0.05e-3, r.median_residual_m, 1.5));
-        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.targets, spread));
+        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.run.count, spread));
         s.why = "the residual depends on where inside the 0.1 mm tolerance each run stops, and " + targets_why;
         svg::Histogram h;
         h.title = "IK iterations per solved target";
@@ -500,8 +500,8 @@ void run_ik(Run& run) {
       [us] { return experiments::run_ik_batch(us); }, [](const auto& r) { return to_json(r, false); },
       [](const auto& r) { print_table(r); },
       [&](Section& s, const experiments::IkBatchResult& r) {
-        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.targets, spread));
-        s.rows.push_back(ours_only("targets with a usable solution", fmt::format("{} of {}", r.usable, r.targets),
+        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.run.count, spread));
+        s.rows.push_back(ours_only("targets with a usable solution", fmt::format("{} of {}", r.usable, r.run.count),
                                    "at most 151 (implied)"));
         s.rows.push_back(ours_only("solutions turned down by the floor check", std::to_string(r.rejected)));
         s.why = targets_why;

@@ -75,29 +75,25 @@ void add_speed_option(CLI::App* sub, double& speed) {
 }  // namespace
 
 nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
-  nlohmann::json j{{"command", "settle"},
-                   {"model", r.model},
-                   {"engine", r.engine},
-                   {"end_frame", r.end_frame},
-                   {"joints", r.joints},
-                   {"targets", r.targets},
-                   {"seed", r.seed},
-                   {"solved", r.solved},
-                   {"kp", r.kp},
-                   {"seconds", r.seconds},
-                   {"steps", r.steps},
-                   {"gravity_comp", r.gravity_comp},
-                   {"start", experiments::to_string(r.start)},
-                   {"method", to_string(r.method)},
-                   {"free", group_json(r.free)},
-                   {"contact", group_json(r.contact)},
-                   {"self_contact", group_json(r.self_contact)},
-                   {"unsettled", r.unsettled},
-                   {"unsettled_speed_mps", r.unsettled_speed},
-                   {"predicted_over_measured", r.predicted_over_measured},
-                   {"predicted_median_m", r.predicted_median_m},
-                   {"friction_band_median_m", r.friction_band_median_m},
-                   {"warnings", r.warnings}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "settle"},
+            {"engine", r.engine},
+            {"solved", r.solved},
+            {"kp", r.kp},
+            {"seconds", r.seconds},
+            {"steps", r.steps},
+            {"gravity_comp", r.gravity_comp},
+            {"start", experiments::to_string(r.start)},
+            {"method", to_string(r.method)},
+            {"free", group_json(r.free)},
+            {"contact", group_json(r.contact)},
+            {"self_contact", group_json(r.self_contact)},
+            {"unsettled", r.unsettled},
+            {"unsettled_speed_mps", r.unsettled_speed},
+            {"predicted_over_measured", r.predicted_over_measured},
+            {"predicted_median_m", r.predicted_median_m},
+            {"friction_band_median_m", r.friction_band_median_m},
+            {"warnings", r.warnings}});
   if (!r.first_warning.empty()) j["first_warning"] = r.first_warning;
   if (per_pose) {
     nlohmann::json poses = nlohmann::json::array();
@@ -121,8 +117,8 @@ nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
 
 void print_table(const experiments::SettleResult& r, bool per_pose) {
   fmt::print("settle: IK solutions commanded to MuJoCo's position servos ({})\n", r.engine);
-  fmt::print("  model      {}\n  end frame  {}\n", r.model, r.end_frame);
-  fmt::print("  targets    {} (seed {}), {} solved by the {} IK solver and commanded\n", r.targets, r.seed,
+  fmt::print("  model      {}\n  end frame  {}\n", r.run.model, r.run.end_frame);
+  fmt::print("  targets    {} (seed {}), {} solved by the {} IK solver and commanded\n", r.run.count, r.run.seed,
              r.solved, to_string(r.method));
   fmt::print("  start      {}\n", start_text(r.start));
   fmt::print("  servos     kp {:g} N m/rad, {:g} s = {} steps, gravity compensation {}\n", r.kp, r.seconds, r.steps,
@@ -162,16 +158,18 @@ nlohmann::json to_json(const experiments::KpSweepResult& r) {
                     {"self_contact", row.self_contact},
                     {"unsettled", row.unsettled},
                     {"predicted_over_measured", row.predicted_over_measured}});
-  return {{"command", "kp-sweep"}, {"model", r.model},       {"engine", r.engine},
-          {"targets", r.targets},  {"seed", r.seed},         {"seconds", r.seconds},
-          {"gravity_comp", r.gravity_comp}, {"start", experiments::to_string(r.start)},
-          {"method", to_string(r.method)}, {"rows", rows}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "kp-sweep"}, {"engine", r.engine},
+            {"seconds", r.seconds},
+            {"gravity_comp", r.gravity_comp}, {"start", experiments::to_string(r.start)},
+            {"method", to_string(r.method)}, {"rows", rows}});
+  return j;
 }
 
 void print_table(const experiments::KpSweepResult& r) {
   fmt::print("kp-sweep: the settle experiment at each servo gain ({})\n", r.engine);
-  fmt::print("  model      {}\n  targets    {} (seed {}), {:g} s per pose, gravity compensation {}\n", r.model,
-             r.targets, r.seed, r.seconds, r.gravity_comp ? "on" : "off");
+  fmt::print("  model      {}\n  targets    {} (seed {}), {:g} s per pose, gravity compensation {}\n", r.run.model,
+             r.run.count, r.run.seed, r.seconds, r.gravity_comp ? "on" : "off");
   fmt::print("  IK solver  {}, start {}\n", to_string(r.method), start_text(r.start));
   fmt::print("\n  {:>10} | {:>5} {:>11} {:>11} | {:>5} {:>11} {:>11} | {:>4} {:>9} {:>10}\n", "kp N m/rad", "free",
              "median", "worst", "floor", "median", "worst", "self", "unsettled", "pred/meas");
@@ -187,13 +185,15 @@ nlohmann::json to_json(const experiments::LadderResult& r) {
   for (const auto& row : r.rows)
     rows.push_back({{"name", row.name}, {"value", row.value}, {"unit", row.unit}, {"source", row.source},
                     {"lesson", row.lesson}});
-  return {{"command", "ladder"}, {"model", r.model}, {"engine", r.engine}, {"seed", r.seed},
-          {"start", experiments::to_string(r.start)}, {"method", to_string(r.method)}, {"rows", rows}};
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "ladder"}, {"engine", r.engine}, {"start", experiments::to_string(r.start)},
+            {"method", to_string(r.method)}, {"rows", rows}});
+  return j;
 }
 
 void print_table(const experiments::LadderResult& r) {
   fmt::print("ladder: the gap between the point asked for and the point reached, step by step ({})\n", r.engine);
-  fmt::print("  model      {}\n  settle     {} IK solver, start {}\n\n", r.model, to_string(r.method),
+  fmt::print("  model      {}\n  settle     {} IK solver, start {}\n\n", r.run.model, to_string(r.method),
              start_text(r.start));
   fmt::print("  {:<48} {:>10} {:>10} {:<6} {}\n", "rung", "armkin", "lesson", "unit", "measured by");
   for (const auto& row : r.rows)

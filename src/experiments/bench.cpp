@@ -153,19 +153,19 @@ bool within_limits(const Chain& chain, const double* q) {
   return true;
 }
 
-void check_count(int value, const char* name) {
+void check_at_least_one(int value, const char* name) {
   if (value < 1) throw InputError(std::string(name) + " must be at least 1, not " + std::to_string(value));
 }
 
 }  // namespace
 
 BenchResult run_bench(const BenchConfig& config) {
-  check_count(config.poses, "poses");
-  check_count(config.repetitions, "repetitions");
-  check_count(config.targets, "targets");
-  check_count(config.ik_repetitions, "ik repetitions");
-  check_count(config.batch_poses, "batch poses");
-  check_count(config.batch_repetitions, "batch repetitions");
+  check_at_least_one(config.poses, "poses");
+  check_at_least_one(config.repetitions, "repetitions");
+  check_at_least_one(config.targets, "targets");
+  check_at_least_one(config.ik_repetitions, "ik repetitions");
+  check_at_least_one(config.batch_poses, "batch poses");
+  check_at_least_one(config.batch_repetitions, "batch repetitions");
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
@@ -173,12 +173,9 @@ BenchResult run_bench(const BenchConfig& config) {
   const mjModel_* m = arm.model.get();
 
   BenchResult out;
-  out.model = arm.model_path;
-  out.end_frame = chain.end.name;
+  out.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
   out.mujoco_version = mj::version();
   out.dof = n;
-  out.seed = config.seed;
-  out.poses = config.poses;
   out.repetitions = config.repetitions;
   out.targets = config.targets;
   out.batch_poses = config.batch_poses;

@@ -16,10 +16,6 @@
 namespace armkin::experiments {
 
 namespace {
-void check_poses(int poses) {
-  if (poses < 1) throw InputError("--poses must be at least 1, got " + std::to_string(poses));
-}
-
 double max_gap(const double* a, const double* b, int n) {
   double m = 0;
   for (int i = 0; i < n; ++i) m = std::max(m, std::abs(a[i] - b[i]));
@@ -81,7 +77,7 @@ Chain urdfdom_chain(const std::string& path, const ChainSpec& spec, const Chain&
 }  // namespace
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config) {
-  check_poses(config.poses);
+  check_count(RunInfo::Items::kPoses, config.poses);
   ReferenceArm arm = load_reference_arm(config.model, config.chain, config.oracle);
   double text_gap = std::numeric_limits<double>::quiet_NaN();
   if (config.offsets_from == OffsetsFrom::kText) {
@@ -104,14 +100,10 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   const Chain& chain = config.reader == Reader::kUrdfdom ? urdf_chain : arm.chain;
 
   FkDiffResult r;
-  r.model = arm.model_path;
-  r.end_frame = chain.end.name;
+  r.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
   r.mujoco_version = arm.mujoco_version;
   if (config.oracle == Oracle::kMujoco3) r.oracle = arm.label();
   r.reader = reader_name(config.reader);
-  r.joints = chain.coord_names();
-  r.poses = config.poses;
-  r.seed = config.seed;
   r.offsets_from = config.offsets_from;
   r.text_vs_compiled = text_gap;
 
@@ -184,14 +176,12 @@ SwapResult measure_swap(const Chain& intact, int i, int j, const std::vector<dou
 }  // namespace
 
 BreakResult run_break(const BreakConfig& config) {
-  check_poses(config.poses);
+  check_count(RunInfo::Items::kPoses, config.poses);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
 
   BreakResult r;
-  r.model = arm.model_path;
-  r.poses = config.poses;
-  r.seed = config.seed;
+  r.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
   for (int i = 0; i < chain.num_offsets(); ++i) r.offsets.push_back(chain.offset(i).name);
 
   int i = 0, j = 0;

@@ -42,10 +42,6 @@ std::string fmt_num(double v) {
   return buf;
 }
 
-void check_targets(int n) {
-  if (n < 1) throw InputError("--targets must be at least 1, got " + std::to_string(n));
-}
-
 }  // namespace
 
 IkSingleResult run_ik_single(const IkSingleConfig& config) {
@@ -75,9 +71,7 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
   }
 
   IkSingleResult r;
-  r.model = arm.model_path;
-  r.end_frame = chain.end.name;
-  r.joints = chain.coord_names();
+  r.run = run_info(arm.model_path, chain, RunInfo::Items::kTargets, 1, config.seed);
   r.method = config.method;
   r.options = IkOptions::preset(config.method);
   r.options.seed = config.seed;
@@ -119,18 +113,14 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
 }
 
 IkBatchResult run_ik_batch(const IkBatchConfig& config) {
-  check_targets(config.targets);
+  check_count(RunInfo::Items::kTargets, config.targets);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
 
   IkBatchResult r;
-  r.model = arm.model_path;
-  r.end_frame = chain.end.name;
-  r.joints = chain.coord_names();
+  r.run = run_info(arm.model_path, chain, RunInfo::Items::kTargets, config.targets, config.seed);
   r.method = config.method;
-  r.targets = config.targets;
-  r.seed = config.seed;
   const IkOptions base = IkOptions::preset(config.method);
   r.tolerance_m = base.tolerance;
 

@@ -70,15 +70,12 @@ struct Scorer {
 }  // namespace
 
 IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
-  if (config.targets < 1) throw InputError("--targets must be at least 1, got " + std::to_string(config.targets));
+  check_count(RunInfo::Items::kTargets, config.targets);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
   IkCompareResult out;
-  out.model = arm.model_path;
-  out.end_frame = chain.end.name;
-  out.targets = config.targets;
-  out.seed = config.seed;
+  out.run = run_info(arm.model_path, chain, RunInfo::Items::kTargets, config.targets, config.seed);
 
   std::vector<double> q_source;
   const std::vector<Vec3> targets = make_ik_targets(chain, config.targets, config.seed, &q_source);

@@ -17,10 +17,6 @@ namespace armkin::experiments {
 
 namespace {
 
-void check_poses(int poses) {
-  if (poses < 1) throw InputError("--poses must be at least 1, got " + std::to_string(poses));
-}
-
 // Keeps the largest value seen and the pose it came from (the first pose on a tie).
 void keep_worst(double gap, int pose, double& worst, int& worst_pose) {
   if (gap > worst || worst_pose < 0) {
@@ -32,7 +28,7 @@ void keep_worst(double gap, int pose, double& worst, int& worst_pose) {
 }  // namespace
 
 JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
-  check_poses(config.poses);
+  check_count(RunInfo::Items::kPoses, config.poses);
   if (!(std::isfinite(config.complex_step_h) && config.complex_step_h > 0))
     throw InputError("the complex step h must be a finite number > 0");
   ReferenceArm arm = load_reference_arm(config.model, config.chain, config.oracle);
@@ -40,13 +36,9 @@ JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
   const int n = chain.dof();
 
   JacobianDiffResult r;
-  r.model = arm.model_path;
-  r.end_frame = chain.end.name;
+  r.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
   r.mujoco_version = arm.mujoco_version;
   if (config.oracle == Oracle::kMujoco3) r.oracle = arm.label();
-  r.joints = chain.coord_names();
-  r.poses = config.poses;
-  r.seed = config.seed;
   r.complex_step_h = config.complex_step_h;
 
   // Every pose first: the MuJoCo 3 oracle answers them all in one Node call.
@@ -118,7 +110,7 @@ Valley valley_bottom(const std::vector<EpsRow>& rows, double EpsRow::*column) {
 }  // namespace
 
 EpsSweepResult run_eps_sweep(const EpsSweepConfig& config) {
-  check_poses(config.poses);
+  check_count(RunInfo::Items::kPoses, config.poses);
   const std::vector<double> steps = sweep_steps(config);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
@@ -126,11 +118,7 @@ EpsSweepResult run_eps_sweep(const EpsSweepConfig& config) {
   mj::DataPtr data = mj::make_data(arm.model.get());
 
   EpsSweepResult r;
-  r.model = arm.model_path;
-  r.end_frame = chain.end.name;
-  r.joints = chain.coord_names();
-  r.poses = config.poses;
-  r.seed = config.seed;
+  r.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
   r.machine_eps = DBL_EPSILON;
   r.sqrt_machine_eps = std::sqrt(DBL_EPSILON);
   r.cbrt_machine_eps = std::cbrt(DBL_EPSILON);
@@ -217,7 +205,7 @@ std::vector<SingularPose> nearest(const std::vector<double>& key, const std::vec
 }  // namespace
 
 RankResult run_rank(const RankConfig& config) {
-  check_poses(config.poses);
+  check_count(RunInfo::Items::kPoses, config.poses);
   if (!(std::isfinite(config.rel_tol) && config.rel_tol > 0 && config.rel_tol < 1))
     throw InputError("the rank tolerance must be a number in (0, 1)");
   mj::Arm arm = mj::load_arm(config.model, config.chain);
@@ -225,11 +213,7 @@ RankResult run_rank(const RankConfig& config) {
   const int n = chain.dof();
 
   RankResult r;
-  r.model = arm.model_path;
-  r.end_frame = chain.end.name;
-  r.joints = chain.coord_names();
-  r.poses = config.poses;
-  r.seed = config.seed;
+  r.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
   r.dof = n;
   r.rel_tol = config.rel_tol;
 

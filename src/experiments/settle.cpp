@@ -43,7 +43,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMaxSeconds = 3600;  // beyond an hour of simulated time a typo is likelier than intent
 
 void check_common(int targets, double seconds) {
-  if (targets < 1) throw InputError("--targets must be at least 1, got " + std::to_string(targets));
+  check_count(RunInfo::Items::kTargets, targets);
   if (!std::isfinite(seconds) || seconds <= 0 || seconds > kMaxSeconds)
     throw InputError("--seconds must be a finite number in (0, 3600], got " + std::to_string(seconds));
 }
@@ -105,12 +105,9 @@ SettleResult run_physics(Session& s, const RunSetup& setup) {
   const mjModel_* m = s.arm.model.get();
   const Chain& chain = s.arm.chain;
   SettleResult r;
-  r.model = s.arm.model_path;
-  r.end_frame = chain.end.name;
+  r.run = run_info(s.arm.model_path, chain, RunInfo::Items::kTargets, static_cast<int>(s.poses.size()),
+                   setup.seed);
   r.engine = "mujoco " + mj::version();
-  r.joints = chain.coord_names();
-  r.targets = static_cast<int>(s.poses.size());
-  r.seed = setup.seed;
   r.kp = s.servos.kp.front();
   r.seconds = seconds;
   r.gravity_comp = gravity_comp;
@@ -230,11 +227,8 @@ KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
   check_speed(config.unsettled_speed);
   Session s = open_session(config.model, config.chain, "floor", config.targets, config.seed, config.method);
   KpSweepResult out;
-  out.model = s.arm.model_path;
-  out.end_frame = s.arm.chain.end.name;
+  out.run = run_info(s.arm.model_path, s.arm.chain, RunInfo::Items::kTargets, config.targets, config.seed);
   out.engine = "mujoco " + mj::version();
-  out.targets = config.targets;
-  out.seed = config.seed;
   out.seconds = config.seconds;
   out.gravity_comp = config.gravity_comp;
   out.start = config.start;
@@ -251,7 +245,6 @@ KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
 
 LadderResult run_ladder(const LadderConfig& config) {
   LadderResult out;
-  out.seed = config.seed;
   out.start = config.start;
   out.method = config.method;
 
@@ -261,7 +254,6 @@ LadderResult run_ladder(const LadderConfig& config) {
   fk.poses = config.fk_poses;
   fk.seed = config.seed;
   const FkDiffResult g = run_fk_diff(fk);
-  out.model = g.model;
   out.engine = "mujoco " + g.mujoco_version;
 
   EpsSweepConfig eps;
@@ -280,11 +272,12 @@ LadderResult run_ladder(const LadderConfig& config) {
   sc.start = config.start;
   sc.method = config.method;
   const SettleResult s = run_settle(sc);
+  out.run = s.run;
 
   out.rows.push_back({"geometry: armkin FK vs mj_kinematics", g.worst_position_m, "m",
-                      "fk-diff, worst end-frame gap of " + std::to_string(g.poses) + " poses", 3.5e-16});
+                      "fk-diff, worst end-frame gap of " + std::to_string(g.run.count) + " poses", 3.5e-16});
   out.rows.push_back({"finite-difference Jacobian (forward, best step)", e.forward.worst, "m/rad",
-                      "eps-sweep valley bottom, worst entry of " + std::to_string(e.poses) + " poses", 1.8e-8});
+                      "eps-sweep valley bottom, worst entry of " + std::to_string(e.run.count) + " poses", 1.8e-8});
   out.rows.push_back({"position servo settling, free space", s.free.median_gap_m, "m",
                       "settle, median of " + std::to_string(s.free.poses) + " free-space poses", 0.22e-3});
   out.rows.push_back({"arm pressed into the floor", s.contact.median_gap_m, "m",

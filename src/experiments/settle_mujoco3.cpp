@@ -57,12 +57,8 @@ SettleResult run_settle_mujoco3(const SettleConfig& config) {
   const Servos3 servos = find_servos3(model.actuators, chain);
 
   SettleResult r;
-  r.model = path;
-  r.end_frame = chain.end.name;
+  r.run = run_info(path, chain, RunInfo::Items::kTargets, config.targets, config.seed);
   r.engine = "mujoco " + model.mujoco_version;
-  r.joints = chain.coord_names();
-  r.targets = config.targets;
-  r.seed = config.seed;
   r.kp = config.kp ? *config.kp : servos.kp.front();
   r.seconds = config.seconds;
   r.gravity_comp = config.gravity_comp;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
 
@@ -36,10 +37,10 @@ struct BenchConfig {
 };
 
 struct BenchResult {
-  std::string model, end_frame, mujoco_version;
+  RunInfo run;  // model, end frame, joints, the random poses, seed
+  std::string mujoco_version;
   int dof = 0;
-  uint64_t seed = 0;
-  int poses = 0, repetitions = 0, targets = 0, batch_poses = 0;
+  int repetitions = 0, targets = 0, batch_poses = 0;
   bool optimized = false;      // the library was built with NDEBUG (a Release build)
   bool kdl_available = false;  // KDL was measured; the kdl_* figures are NaN otherwise
   std::string kdl_note;        // why KDL was not measured ("" when it was)

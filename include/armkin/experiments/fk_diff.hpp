@@ -9,6 +9,7 @@
 
 #include "armkin/chain.hpp"
 #include "armkin/experiments/reference.hpp"
+#include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
 
@@ -47,12 +48,10 @@ struct FrameGap {
 };
 
 struct FkDiffResult {
-  std::string model, end_frame, mujoco_version;
+  RunInfo run;  // model, end frame, joints, poses, seed
+  std::string mujoco_version;
   std::string oracle;  // "mujoco 3.3.8" when the MuJoCo 3 oracle answered; empty for the linked MuJoCo
   std::string reader = "mujoco";  // who read the file for armkin's chain: "mujoco" or "urdfdom"
-  std::vector<std::string> joints;
-  int poses = 0;
-  uint64_t seed = 0;
   OffsetsFrom offsets_from = OffsetsFrom::kCompiled;
   // With offsets from the text: the largest difference between a chain number read from the
   // text (body pos/quat, joint axis/pos/qpos0, site pos/quat, after normalisation) and the same
@@ -93,10 +92,8 @@ struct SwapResult {
 };
 
 struct BreakResult {
-  std::string model;
+  RunInfo run;  // model, end frame, joints, poses, seed
   std::vector<std::string> offsets;  // chain order, the end frame last
-  int poses = 0;
-  uint64_t seed = 0;
   SwapResult swap;                // the requested (or default) swap
   std::vector<SwapResult> pairs;  // with all_pairs: every i < j
 };

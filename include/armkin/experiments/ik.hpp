@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/run_info.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/spatial.hpp"
 
@@ -39,8 +40,7 @@ struct IkSingleConfig {
 };
 
 struct IkSingleResult {
-  std::string model, end_frame;
-  std::vector<std::string> joints;
+  RunInfo run;  // model, end frame, joints, one target, the solver's seed
   IkMethod method = IkMethod::kDefault;
   IkOptions options;
   IkTarget target;
@@ -68,12 +68,9 @@ struct IkBatchConfig {
 };
 
 struct IkBatchResult {
-  std::string model, end_frame;
-  std::vector<std::string> joints;
+  RunInfo run;  // model, end frame, joints, targets, seed
   IkMethod method = IkMethod::kDefault;
   double tolerance_m = 0;
-  int targets = 0;
-  uint64_t seed = 0;
   int solved = 0;                 // reachable: solved within tolerance, within limits
   double median_iterations = 0;   // over solved targets
   double median_residual_m = 0;   // over solved targets
@@ -115,9 +112,7 @@ struct IkSolverRow {
 };
 
 struct IkCompareResult {
-  std::string model, end_frame;
-  int targets = 0;
-  uint64_t seed = 0;
+  RunInfo run;  // model, end frame, joints, targets, seed
   std::vector<IkSolverRow> rows;
 };
 

@@ -10,6 +10,7 @@
 
 #include "armkin/chain.hpp"
 #include "armkin/experiments/reference.hpp"
+#include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
 
@@ -25,11 +26,9 @@ struct JacobianDiffConfig {
 };
 
 struct JacobianDiffResult {
-  std::string model, end_frame, mujoco_version;
+  RunInfo run;  // model, end frame, joints, poses, seed
+  std::string mujoco_version;
   std::string oracle;  // "mujoco 3.3.8" when the MuJoCo 3 oracle answered; empty for the linked MuJoCo
-  std::vector<std::string> joints;
-  int poses = 0;
-  uint64_t seed = 0;
   double complex_step_h = 0;
   // Each: max over poses and entries of |ours - mj_jacSite| (mj_jacBody for a body end frame).
   double worst_position_jacobian = 0;  // analytic jacp, m/rad (m/m for a slide)
@@ -78,10 +77,7 @@ struct Valley {
 };
 
 struct EpsSweepResult {
-  std::string model, end_frame;
-  std::vector<std::string> joints;
-  int poses = 0;
-  uint64_t seed = 0;
+  RunInfo run;  // model, end frame, joints, poses, seed
   std::vector<EpsRow> rows;  // in the order the steps were given
   Valley forward, central;
   double machine_eps = 0;  // DBL_EPSILON, the unit of round-off u
@@ -122,10 +118,7 @@ struct RankCount {
 };
 
 struct RankResult {
-  std::string model, end_frame;
-  std::vector<std::string> joints;
-  int poses = 0;
-  uint64_t seed = 0;
+  RunInfo run;  // model, end frame, joints, poses, seed
   int dof = 0;
   double rel_tol = 0;
   int rank_full = 0;      // the most common rank of the 6 x n Jacobian [jacp; jacr]

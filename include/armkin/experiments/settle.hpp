@@ -10,6 +10,7 @@
 
 #include "armkin/chain.hpp"
 #include "armkin/experiments/reference.hpp"
+#include "armkin/experiments/run_info.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/spatial.hpp"
 
@@ -78,10 +79,8 @@ struct GroupStats {
 };
 
 struct SettleResult {
-  std::string model, end_frame, engine;  // engine: "mujoco 2.2.2"
-  std::vector<std::string> joints;
-  int targets = 0;
-  uint64_t seed = 0;
+  RunInfo run;  // model, end frame, joints, targets, seed
+  std::string engine;  // "mujoco 2.2.2"
   double kp = 0;       // the servos' gain in the run (the first chain servo's), N m/rad
   double seconds = 0;
   int steps = 0;       // mj_step calls per pose
@@ -148,9 +147,8 @@ struct KpRow {
 };
 
 struct KpSweepResult {
-  std::string model, end_frame, engine;
-  int targets = 0;
-  uint64_t seed = 0;
+  RunInfo run;  // model, end frame, joints, targets, seed
+  std::string engine;
   double seconds = 0;
   bool gravity_comp = false;
   SettleStart start = SettleStart::kHome;
@@ -185,8 +183,8 @@ struct LadderRow {
 };
 
 struct LadderResult {
-  std::string model, engine;
-  uint64_t seed = 0;
+  RunInfo run;  // model, end frame, joints, the settle targets, seed
+  std::string engine;
   SettleStart start = SettleStart::kHome;
   IkMethod method = IkMethod::kDefault;
   std::vector<LadderRow> rows;  // smallest first: geometry, finite differences, servo, contact

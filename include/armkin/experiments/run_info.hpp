@@ -1,0 +1,31 @@
+// The run header every experiment's result carries: which model, which chain, how many poses or
+// targets, which seed. Filled by one function, written to JSON by one function (apps/armkin).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+
+namespace armkin::experiments {
+
+struct RunInfo {
+  // What the run's items are: random poses (fk-diff, jacobian-diff...) or IK targets (ik,
+  // settle...). The JSON key of the count is "poses" or "targets" accordingly.
+  enum class Items { kPoses, kTargets };
+  std::string model;                // the model file, as loaded
+  std::string end_frame;            // the chain's end frame (a site or body name)
+  std::vector<std::string> joints;  // the chain's coordinates, in order
+  Items items = Items::kPoses;
+  int count = 0;                    // how many poses or targets the run drew
+  uint64_t seed = 0;                // the seed they were drawn from
+};
+
+RunInfo run_info(const std::string& model_path, const Chain& chain, RunInfo::Items items, int count,
+                 uint64_t seed);
+
+// Throws InputError when count < 1, naming the option ("--poses must be at least 1, got 0").
+void check_count(RunInfo::Items items, int count);
+
+}  // namespace armkin::experiments
