@@ -209,7 +209,7 @@ void BM_MjKinematicsComPosJacSite(benchmark::State& state) {
   mj::DataPtr data = mj::make_data(m);
   mjData* d = data.get();
   std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
-  const int site = in.arm.chain.end.mj_id;
+  const int site = in.arm.chain.end().mj_id;
   int i = 0;
   for (auto _ : state) {
     mju_copy(d->qpos, &in.qpos[i * m->nq], m->nq);

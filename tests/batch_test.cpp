@@ -29,7 +29,7 @@ void expect_fk_and_jacobian_match(const Chain& chain, int count) {
   const size_t n = chain.dof();
   std::vector<double> q = random_poses(chain, count, 3);
   // A pose at qpos0 exercises the exact zero-angle shortcut.
-  for (size_t c = 0; c < n; ++c) q[c] = chain.joints[chain.coord_joint[c]].qpos0;
+  for (size_t c = 0; c < n; ++c) q[c] = chain.joints()[chain.coord_joint()[c]].qpos0;
   // Single-call references.
   FkWorkspace ws(chain);
   std::vector<double> p_ref(3 * count), R_ref(9 * count), jp_ref(3 * n * count), jr_ref(3 * n * count);

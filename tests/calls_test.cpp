@@ -25,11 +25,11 @@ TEST(MujocoCalls, KinematicsAndJacobianMatchReference) {
     chain_to_qpos(arm.chain, arm.arrays, q.data(), qpos.data());
     mj::reference(m, d_ref.get(), arm.chain, q.data(), true, ref);
     mj::kinematics(m, d.get(), qpos.data());
-    const int site = arm.chain.end.mj_id;
+    const int site = arm.chain.end().mj_id;
     for (int r = 0; r < 3; ++r) EXPECT_EQ(d->site_xpos[3 * site + r], ref.p_WE[r]);
-    mj::end_jacobian(m, d.get(), qpos.data(), arm.chain.end, jacp.data(), jacr.data());
+    mj::end_jacobian(m, d.get(), qpos.data(), arm.chain.end(), jacp.data(), jacr.data());
     for (int c = 0; c < n; ++c) {
-      const int dof = arm.chain.joints[arm.chain.coord_joint[c]].dofadr;
+      const int dof = arm.chain.joints()[arm.chain.coord_joint()[c]].dofadr;
       for (int r = 0; r < 3; ++r) {
         EXPECT_EQ(jacp[r * m->nv + dof], ref.jacp[r * n + c]);
         EXPECT_EQ(jacr[r * m->nv + dof], ref.jacr[r * n + c]);

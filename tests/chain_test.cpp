@@ -34,25 +34,25 @@ TEST(ExtractChain, PathBodiesJointsAndAddresses) {
   auto m = test::load_xml(kTwoJointBody);
   const auto arrays = mj::kinematic_arrays(m.get());
   const Chain c = extract_chain(arrays, {"tip", "", {}});
-  ASSERT_EQ(c.bodies.size(), 2u);
-  EXPECT_EQ(c.bodies[0].name, "mount");
-  EXPECT_EQ(c.bodies[1].name, "arm");
+  ASSERT_EQ(c.bodies().size(), 2u);
+  EXPECT_EQ(c.bodies()[0].name, "mount");
+  EXPECT_EQ(c.bodies()[1].name, "arm");
   ASSERT_EQ(c.dof(), 2);
-  EXPECT_EQ(c.joints[0].name, "slide_x");
-  EXPECT_EQ(c.joints[0].type, JointType::kSlide);
-  EXPECT_EQ(c.joints[0].qposadr, 7);  // after the free joint's 7 numbers
-  EXPECT_EQ(c.joints[0].dofadr, 6);
-  EXPECT_DOUBLE_EQ(c.joints[0].qpos0, 0.02);
-  EXPECT_DOUBLE_EQ(c.joints[1].qpos0, 0.3);
-  EXPECT_TRUE(c.joints[0].limited);
-  EXPECT_FALSE(c.joints[1].limited);
-  EXPECT_NEAR(c.joints[1].axis[2], 0.8, 1e-15);
-  EXPECT_EQ(c.end.kind, EndKind::kSite);
-  EXPECT_NEAR(c.end.quat[1], 1.0, 1e-15);
+  EXPECT_EQ(c.joints()[0].name, "slide_x");
+  EXPECT_EQ(c.joints()[0].type, JointType::kSlide);
+  EXPECT_EQ(c.joints()[0].qposadr, 7);  // after the free joint's 7 numbers
+  EXPECT_EQ(c.joints()[0].dofadr, 6);
+  EXPECT_DOUBLE_EQ(c.joints()[0].qpos0, 0.02);
+  EXPECT_DOUBLE_EQ(c.joints()[1].qpos0, 0.3);
+  EXPECT_TRUE(c.joints()[0].limited);
+  EXPECT_FALSE(c.joints()[1].limited);
+  EXPECT_NEAR(c.joints()[1].axis[2], 0.8, 1e-15);
+  EXPECT_EQ(c.end().kind, EndKind::kSite);
+  EXPECT_NEAR(c.end().quat[1], 1.0, 1e-15);
   EXPECT_EQ(c.first_moving_body(), 1);  // "mount" is the fixed base
-  EXPECT_EQ(c.num_offsets(), 2);
-  EXPECT_EQ(c.offset(0).name, "arm");
-  EXPECT_EQ(c.offset(1).name, "tip");
+  EXPECT_EQ(c.num_link_offsets(), 2);
+  EXPECT_EQ(c.link_offset(0).name, "arm");
+  EXPECT_EQ(c.link_offset(1).name, "tip");
 }
 
 TEST(ExtractChain, JointSubsetInGivenOrder) {
@@ -60,7 +60,7 @@ TEST(ExtractChain, JointSubsetInGivenOrder) {
   const Chain c = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {"hinge_z"}});
   ASSERT_EQ(c.dof(), 1);
   EXPECT_EQ(c.coord_names(), std::vector<std::string>{"hinge_z"});
-  EXPECT_EQ(c.joints[0].coord, -1);  // slide_x is held at qpos0
+  EXPECT_EQ(c.joints()[0].coord, -1);  // slide_x is held at qpos0
 }
 
 void expect_error(const KinematicArrays& a, const ChainSpec& spec, const std::string& needle) {
@@ -95,13 +95,20 @@ TEST(ExtractChain, BallJointOnThePathIsRejected) {
 TEST(SwapOffsets, ExchangesAndValidates) {
   auto m = test::load_xml(kTwoJointBody);
   const Chain c = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}});
-  const Chain s = swap_offsets(c, 0, 1);
-  EXPECT_EQ(s.bodies[1].pos, c.end.pos);
-  EXPECT_EQ(s.end.quat, c.bodies[1].quat);
-  EXPECT_EQ(s.bodies[0].pos, c.bodies[0].pos);  // the base mount is untouched
-  EXPECT_THROW(swap_offsets(c, 0, 2), InputError);
-  EXPECT_THROW(swap_offsets(c, -1, 1), InputError);
-  EXPECT_THROW(swap_offsets(c, 1, 1), InputError);
+  const Chain s = swap_link_offsets(c, 0, 1);
+  EXPECT_EQ(s.bodies()[1].pos, c.end().pos);
+  EXPECT_EQ(s.end().quat, c.bodies()[1].quat);
+  EXPECT_EQ(s.bodies()[0].pos, c.bodies()[0].pos);  // the base mount is untouched
+  EXPECT_THROW(swap_link_offsets(c, 0, 2), InputError);
+  EXPECT_THROW(swap_link_offsets(c, -1, 1), InputError);
+  EXPECT_THROW(swap_link_offsets(c, 1, 1), InputError);
+  // The library says what is wrong; naming the command-line option is the CLI's job.
+  try {
+    swap_link_offsets(c, 0, 2);
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0 arm, 1 tip"), std::string::npos) << e.what();
+  }
 }
 
 // The joint-frame form at q: the product F_0 M_0 ... F_tip in plain 3x3 arithmetic, independent
@@ -113,10 +120,10 @@ void compose_frames(const Chain& c, const std::vector<double>& q, Mat3& R, Vec3&
     p = add(p, rotate(R, pf));
     R = mat_multiply(R, Rf);
   };
-  for (const JointFrame& f : c.frames) {
+  for (const JointFrame& f : c.frames()) {
     apply(f.F.R, f.F.p);
     if (f.coord < 0) continue;
-    const double x = q[f.coord] + f.offset;
+    const double x = q[f.coord] + f.motion_offset;
     if (f.slide) {
       apply({1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, x});
     } else {
@@ -124,23 +131,23 @@ void compose_frames(const Chain& c, const std::vector<double>& q, Mat3& R, Vec3&
       apply({std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1}, {0, 0, 0});
     }
   }
-  apply(c.tip.R, c.tip.p);
+  apply(c.tip().R, c.tip().p);
 }
 
 TEST(JointFrames, So101FixedRotationsAreAboutX) {
   // Between two SO-101 joints every fixed rotation is a turn about x (0 or 90 degrees once the
   // twists are absorbed), and the twists are whole quarter turns, applied exactly.
   const Chain c = extract_chain(mj::kinematic_arrays(mj::load_model(test::embedded_so101()).get()), {});
-  ASSERT_EQ(c.frames.size(), 5u);
-  for (size_t k = 0; k < c.frames.size(); ++k) {
-    const JointFrame& f = c.frames[k];
+  ASSERT_EQ(c.frames().size(), 5u);
+  for (size_t k = 0; k < c.frames().size(); ++k) {
+    const JointFrame& f = c.frames()[k];
     EXPECT_EQ(f.coord, static_cast<int>(k));
     EXPECT_EQ(f.joint, static_cast<int>(k));
     EXPECT_FALSE(f.slide);
-    EXPECT_EQ(f.offset, 0.0) << k;  // qpos0 is 0 and every twist is a multiple of 90 degrees
+    EXPECT_EQ(f.motion_offset, 0.0) << k;  // qpos0 is 0 and every twist is a multiple of 90 degrees
     EXPECT_GE(f.quarter_turns, 0);
     EXPECT_LT(f.quarter_turns, 4);
-    EXPECT_EQ(c.quarter_turns[k], static_cast<uint64_t>(f.quarter_turns));
+    EXPECT_EQ(c.quarter_turns()[k], static_cast<uint64_t>(f.quarter_turns));
     if (k == 0) continue;
     EXPECT_NE(f.F.kind, FixedTransform::Kind::kGeneral) << k;
     if (f.F.kind == FixedTransform::Kind::kAboutX) {
@@ -148,23 +155,23 @@ TEST(JointFrames, So101FixedRotationsAreAboutX) {
       EXPECT_EQ(f.F.R[7], f.F.sin_x);
     }
   }
-  EXPECT_EQ(c.quarter_turns.size(), 8u);
+  EXPECT_EQ(c.quarter_turns().size(), 8u);
   // The steps the kernel takes: the pan-to-lift and flex-to-roll turns are quarter turns about x,
   // the three pitch axes are parallel (no rotation at all), and the tool frame is a signed
   // permutation of the roll joint's frame.
   using Step = JointFrame::Step;
-  EXPECT_EQ(c.frames[1].step, Step::kTurnQuarterX);
-  EXPECT_EQ(c.frames[2].step, Step::kTurn);
-  EXPECT_EQ(c.frames[3].step, Step::kTurn);
-  EXPECT_EQ(c.frames[4].step, Step::kTurnQuarterX);
-  EXPECT_EQ(c.tip.kind, FixedTransform::Kind::kGeneral);  // the gripper is tilted by about 2 degrees
-  EXPECT_TRUE(c.coords_in_order);
+  EXPECT_EQ(c.frames()[1].step, Step::kTurnQuarterX);
+  EXPECT_EQ(c.frames()[2].step, Step::kTurn);
+  EXPECT_EQ(c.frames()[3].step, Step::kTurn);
+  EXPECT_EQ(c.frames()[4].step, Step::kTurnQuarterX);
+  EXPECT_EQ(c.tip().kind, FixedTransform::Kind::kGeneral);  // the gripper is tilted by about 2 degrees
+  EXPECT_TRUE(c.coords_in_order());
   // A subset in another order, with the other joints held, reads q lane by lane.
   const Chain sub = extract_chain(mj::kinematic_arrays(mj::load_model(test::embedded_so101()).get()),
                                   {"gripperframe", "", {"elbow_flex", "shoulder_pan"}});
-  EXPECT_FALSE(sub.coords_in_order);
-  EXPECT_EQ(sub.frames[1].step, Step::kHeld);
-  EXPECT_EQ(sub.frames[2].coord, 0);
+  EXPECT_FALSE(sub.coords_in_order());
+  EXPECT_EQ(sub.frames()[1].step, Step::kHeld);
+  EXPECT_EQ(sub.frames()[2].coord, 0);
 }
 
 TEST(JointFrames, ReproduceTheOffsetsAtEveryPose) {
@@ -172,11 +179,11 @@ TEST(JointFrames, ReproduceTheOffsetsAtEveryPose) {
   // hinge on one body, a nonzero ref on each.
   auto m = test::load_xml(kTwoJointBody);
   const Chain c = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}});
-  ASSERT_EQ(c.frames.size(), 2u);
-  EXPECT_TRUE(c.frames[0].slide);
-  EXPECT_EQ(c.frames[0].offset, -0.02);  // -ref
+  ASSERT_EQ(c.frames().size(), 2u);
+  EXPECT_TRUE(c.frames()[0].slide);
+  EXPECT_EQ(c.frames()[0].motion_offset, -0.02);  // -ref
   // A slide cannot absorb the next frame's twist, so that frame stays a general rotation.
-  EXPECT_EQ(c.frames[1].F.kind, FixedTransform::Kind::kGeneral);
+  EXPECT_EQ(c.frames()[1].F.kind, FixedTransform::Kind::kGeneral);
   auto d = mj::make_data(m.get());
   mj::ReferencePose ref;
   for (const std::vector<double>& q : {std::vector<double>{0.02, 0.3}, {0.05, -1.0}, {-0.1, 2.5}}) {
@@ -190,23 +197,25 @@ TEST(JointFrames, ReproduceTheOffsetsAtEveryPose) {
   }
 }
 
-TEST(JointFrames, SetOffsetRebuildsThem) {
+// A chain never changes: swapping two link offsets makes a new chain whose joint frames follow the
+// swap, leaves the source as it was, and swapping back gives the source's frames exactly.
+TEST(JointFrames, SwapMakesANewChainAndLeavesTheSourceAlone) {
   const Chain c = extract_chain(mj::kinematic_arrays(mj::load_model(test::embedded_so101()).get()), {});
-  const Chain s = swap_offsets(c, 1, 2);
   const std::vector<double> q{0.3, -0.4, 0.5, 0.2, -1.0};
-  Mat3 Rc, Rs;
-  Vec3 pc, ps;
+  Mat3 Rc, Rs, Rc2, Rb;
+  Vec3 pc, ps, pc2, pb;
   compose_frames(c, q, Rc, pc);
+  const Chain s = swap_link_offsets(c, 1, 2);
   compose_frames(s, q, Rs, ps);
   EXPECT_GT(norm(sub(pc, ps)), 0.01);  // the swapped chain's frames moved with its offsets
-  Chain edited = c;
-  edited.set_offset(1, s.offset(1));
-  edited.set_offset(2, s.offset(2));
-  Mat3 Re;
-  Vec3 pe;
-  compose_frames(edited, q, Re, pe);
-  EXPECT_EQ(pe, ps);
-  EXPECT_EQ(Re, Rs);
+  EXPECT_EQ(s.link_offset(1).pos, c.link_offset(2).pos);
+  compose_frames(c, q, Rc2, pc2);
+  EXPECT_EQ(pc2, pc);  // the source is untouched
+  EXPECT_EQ(Rc2, Rc);
+  const Chain back = swap_link_offsets(s, 1, 2);
+  compose_frames(back, q, Rb, pb);
+  EXPECT_EQ(pb, pc);
+  EXPECT_EQ(Rb, Rc);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ TEST(BreakCommand, AllPairsJson) {
 }
 
 TEST(BreakCommand, BadInput) {
-  expect_bad_input("break --swap 0,9", "--swap needs two different offsets from 0 to 5");
+  expect_bad_input("break --swap 0,9", "--swap: the link offsets to swap must be two different ones from 0 to 5");
   expect_bad_input("break --swap 1", "--swap needs 2 numbers");
   expect_bad_input("break --swap 1,x", "'x' is not a number");
   expect_bad_input("break --swap 1.5,2", "whole offset indices");

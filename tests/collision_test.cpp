@@ -56,7 +56,7 @@ TEST(Collision, AgreesWithMjForward) {
     const mj::FloorContact c = mj::floor_contact(fc, q.data());
     // The same configuration through the whole forward pass.
     mju_copy(d->qpos, m->qpos0, m->nq);
-    for (int k = 0; k < chain.dof(); ++k) d->qpos[chain.joints[chain.coord_joint[k]].qposadr] = q[k];
+    for (int k = 0; k < chain.dof(); ++k) d->qpos[chain.joints()[chain.coord_joint()[k]].qposadr] = q[k];
     mj_forward(m.get(), d.get());
     int expected = 0;
     for (int k = 0; k < d->ncon; ++k) {

@@ -36,7 +36,7 @@ Gap worst_gap(const mjModel_* m, const Chain& chain, int poses, uint64_t seed, F
     // The first poses are special angles, where a shortcut for exact zeros would show: all
     // zeros, all -0, qpos0, the lower and the upper ranges, and quarter turns.
     for (int c = 0; c < chain.dof() && k < 6; ++c) {
-      const ChainJoint& j = chain.joints[chain.coord_joint[c]];
+      const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];
       const Range r = sample_range(chain, c);
       const double special[6] = {0.0, -0.0, j.qpos0, r.lower, r.upper, (c % 3 - 1) * (M_PI / 2)};
       q[c] = special[k];
@@ -45,12 +45,12 @@ Gap worst_gap(const mjModel_* m, const Chain& chain, int poses, uint64_t seed, F
     mj::reference(m, d.get(), chain, q.data(), false, ref);
     g.position = std::max(g.position, norm(sub(ws.p_WE, ref.p_WE)));
     g.rotation = std::max(g.rotation, max_abs_diff(ws.R_WE.data(), ref.R_WE.data(), 9));
-    for (size_t j = 0; j < chain.joints.size(); ++j) {
+    for (size_t j = 0; j < chain.joints().size(); ++j) {
       g.axis = std::max(g.axis, max_abs_diff(ws.axis_W[j].data(), ref.axis_W[j].data(), 3));
       g.anchor = std::max(g.anchor, norm(sub(ws.anchor_W[j], ref.anchor_W[j])));
     }
     if (kernel != FkKernel::kMujoco) continue;
-    for (size_t b = 0; b < chain.bodies.size(); ++b) {
+    for (size_t b = 0; b < chain.bodies().size(); ++b) {
       g.body_position = std::max(g.body_position, norm(sub(ws.p_WB[b], ref.p_WB[b])));
       g.body_rotation = std::max(g.body_rotation, max_abs_diff(ws.R_WB[b].data(), ref.R_WB[b].data(), 9));
     }
@@ -117,18 +117,18 @@ TEST(ForwardKinematics, TrapChainsCarryEveryTrap) {
   for (uint64_t seed = 1; seed <= 40; ++seed) {
     auto m = test::load_xml(test::trap_model_xml(seed));
     const Chain c = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}});
-    for (const auto& b : c.bodies) {
+    for (const auto& b : c.bodies()) {
       multi += b.joint_end - b.joint_begin >= 2;
       empty += b.joint_end == b.joint_begin;
     }
-    for (const auto& j : c.joints) {
+    for (const auto& j : c.joints()) {
       slides += j.type == JointType::kSlide;
       refs += j.qpos0 != 0;
       anchors += norm(j.pos) > 0;
       tilted += std::abs(j.axis[2]) < 0.99;
       EXPECT_GE(j.qposadr, 7);  // the distractor free body comes first
     }
-    EXPECT_NE(c.end.quat, kIdentityQuat);
+    EXPECT_NE(c.end().quat, kIdentityQuat);
   }
   EXPECT_GT(slides, 5);
   EXPECT_GT(multi, 5);
@@ -142,7 +142,7 @@ TEST(ForwardKinematics, SwappedOffsetsAreCaught) {
   // The test has teeth: a chain with two offsets exchanged is centimetres away from MuJoCo.
   auto m = mj::load_model(test::embedded_so101());
   const Chain intact = extract_chain(mj::kinematic_arrays(m.get()), {});
-  const Chain broken = swap_offsets(intact, 1, 2);  // upper_arm <-> lower_arm
+  const Chain broken = swap_link_offsets(intact, 1, 2);  // upper_arm <-> lower_arm
   for (FkKernel kernel : {FkKernel::kFast, FkKernel::kMujoco}) {
     const Gap g = worst_gap(m.get(), broken, 200, 1, kernel);
     EXPECT_GT(g.position, 0.01) << to_string(kernel);
@@ -252,7 +252,7 @@ TEST(ForwardKinematics, FastKernelBuildsAreBitIdentical) {
       detail::forward_kinematics_simd(chain, q.data(), b, detail::FkSimd::kAvx2);
       differ += !same_frames(a, b);
     }
-    EXPECT_EQ(differ, 0) << chain.end.name << " " << chain.dof() << " joints";
+    EXPECT_EQ(differ, 0) << chain.end().name << " " << chain.dof() << " joints";
   }
 }
 
@@ -329,11 +329,11 @@ LongPose long_double_fk(const Chain& chain, const double* q) {
     const V t = rot(X.R, d);
     for (int i = 0; i < 3; ++i) X.p[i] += t[i];
   };
-  for (const ChainBody& b : chain.bodies) {
+  for (const ChainBody& b : chain.bodies()) {
     move({b.pos[0], b.pos[1], b.pos[2]});
     X.R = mul(X.R, quat(b.quat));
     for (int j = b.joint_begin; j < b.joint_end; ++j) {
-      const ChainJoint& jnt = chain.joints[j];
+      const ChainJoint& jnt = chain.joints()[j];
       const L angle = jnt.coord >= 0 ? L(q[jnt.coord]) - L(jnt.qpos0) : L(0);
       V a{jnt.axis[0], jnt.axis[1], jnt.axis[2]};
       const L n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
@@ -352,8 +352,8 @@ LongPose long_double_fk(const Chain& chain, const double* q) {
       X.R = mul(X.R, Ra);
     }
   }
-  move({chain.end.pos[0], chain.end.pos[1], chain.end.pos[2]});
-  X.R = mul(X.R, quat(chain.end.quat));
+  move({chain.end().pos[0], chain.end().pos[1], chain.end().pos[2]});
+  X.R = mul(X.R, quat(chain.end().quat));
   return X;
 }
 
@@ -377,9 +377,9 @@ TEST(ForwardKinematics, BothKernelsAreWithinRoundingOfLongDouble) {
           worst[kernel][1] = std::max(worst[kernel][1], static_cast<double>(std::fabs(ws.R_WE[i] - ref.R[i])));
       }
     }
-    std::printf("%-14s %d joints: fast %.2e m %.2e, mujoco-order %.2e m %.2e\n", chain.end.name.c_str(),
+    std::printf("%-14s %d joints: fast %.2e m %.2e, mujoco-order %.2e m %.2e\n", chain.end().name.c_str(),
                 chain.dof(), worst[0][0], worst[0][1], worst[1][0], worst[1][1]);
-    const bool arm = chain.end.name != "tip";  // the arms; the trap chains' offsets are larger
+    const bool arm = chain.end().name != "tip";  // the arms; the trap chains' offsets are larger
     EXPECT_LE(worst[0][0], arm ? 1e-15 : 1e-14);
     EXPECT_LE(worst[0][1], arm ? 2e-15 : 1e-14);
     EXPECT_LE(worst[0][0], 3 * worst[1][0] + 2e-16);  // no worse than a few times MuJoCo's order
@@ -393,7 +393,7 @@ TEST(ForwardKinematics, RightAngleShortcutsMatchMujoco) {
   for (const ChainSpec& spec : {ChainSpec{"tool", "", {}}, ChainSpec{"tool", "", {"j5", "j0", "s4", "j2"}}}) {
     const Chain chain = extract_chain(a, spec);
     int quarter = 0, plain = 0;
-    for (const JointFrame& f : chain.frames) {
+    for (const JointFrame& f : chain.frames()) {
       quarter += f.step == JointFrame::Step::kTurnQuarterX;
       plain += f.step == JointFrame::Step::kTurn;
     }
@@ -401,7 +401,7 @@ TEST(ForwardKinematics, RightAngleShortcutsMatchMujoco) {
       EXPECT_GT(quarter, 0);
       EXPECT_GT(plain, 0);
     }
-    EXPECT_EQ(chain.tip.kind, FixedTransform::Kind::kPermutation);
+    EXPECT_EQ(chain.tip().kind, FixedTransform::Kind::kPermutation);
     for (FkKernel kernel : {FkKernel::kFast, FkKernel::kMujoco}) {
       const Gap g = worst_gap(m.get(), chain, 500, 3, kernel);
       EXPECT_LE(g.position, 1e-15) << to_string(kernel);

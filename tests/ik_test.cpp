@@ -278,6 +278,11 @@ TEST(Ik, InvalidInput) {
     EXPECT_LE(r.q[c], lim.upper);
   }
   EXPECT_THROW(parse_ik_method("newton"), InputError);
+  try {
+    parse_ik_method("newton");
+  } catch (const InputError& e) {  // no command-line option in a library message
+    EXPECT_STREQ(e.what(), "unknown IK method 'newton'; methods: default, dls");
+  }
   EXPECT_EQ(parse_ik_method("dls"), IkMethod::kDls);
 }
 

@@ -151,7 +151,7 @@ TEST(Oracle3, ArraysAndAnswersMatchMujoco2OnMujoco2Models) {
       rot = std::max(rot, max_abs_diff(ref2.R_WE.data(), refs3[k].R_WE.data(), 9));
       jac = std::max({jac, max_abs_diff(ref2.jacp.data(), refs3[k].jacp.data(), 3 * n),
                       max_abs_diff(ref2.jacr.data(), refs3[k].jacr.data(), 3 * n)});
-      ASSERT_EQ(refs3[k].p_WB.size(), chain.bodies.size());
+      ASSERT_EQ(refs3[k].p_WB.size(), chain.bodies().size());
     }
     EXPECT_LE(pos, 1e-15);
     EXPECT_LE(rot, 1e-14);

@@ -16,6 +16,23 @@ TEST(Rng, SameSeedSameSequence) {
   }
 }
 
+// The first outputs against an independent implementation of xoshiro256** seeded by splitmix64
+// (written from the published algorithm, in Python): a changed constant, shift or seeding shows.
+TEST(Rng, GoldenValues) {
+  Rng one(1);
+  EXPECT_EQ(one.next(), 0xb3f2af6d0fc710c5ULL);
+  EXPECT_EQ(one.next(), 0x853b559647364ceaULL);
+  EXPECT_EQ(one.next(), 0x92f89756082a4514ULL);
+  EXPECT_EQ(one.next(), 0x642e1c7bc266a3a7ULL);
+  Rng seven(7);
+  EXPECT_EQ(seven.next(), 0xb358faf74ef9765aULL);
+  EXPECT_EQ(seven.next(), 0x475c3d964f482cd2ULL);
+  Rng u(1);  // uniform() keeps the top 53 bits
+  EXPECT_EQ(u.uniform(), 0.7029218331588505);
+  EXPECT_EQ(u.uniform(), 0.5204366199388569);
+  EXPECT_EQ(u.uniform(), 0.5741057000197225);
+}
+
 TEST(Rng, UniformStaysInRangeAndCoversIt) {
   Rng rng(1);
   double lo = 1, hi = 0, sum = 0;
@@ -33,21 +50,37 @@ TEST(Rng, UniformStaysInRangeAndCoversIt) {
   EXPECT_NEAR(sum / n, 0.5, 0.01);
 }
 
+// Two hinges on one body, the first limited to [-0.5, 0.25], the second unlimited; a chain is
+// only ever made by extract_chain, here from arrays written by hand.
 Chain two_joint_chain() {
-  Chain c;
-  c.bodies.push_back({"a", 1, {0, 0, 0}, {1, 0, 0, 0}, 0, 2});
-  ChainJoint limited;
-  limited.name = "limited";
-  limited.limited = true;
-  limited.lower = -0.5;
-  limited.upper = 0.25;
-  limited.coord = 0;
-  ChainJoint free_hinge;
-  free_hinge.name = "unlimited";
-  free_hinge.coord = 1;
-  c.joints = {limited, free_hinge};
-  c.coord_joint = {0, 1};
-  return c;
+  KinematicArrays m;
+  m.nq = m.nv = 2;
+  m.nbody = 2;
+  m.njnt = 2;
+  m.nsite = 1;
+  m.body_names = {"world", "a"};
+  m.jnt_names = {"limited", "unlimited"};
+  m.site_names = {"tip"};
+  m.body_parentid = {0, 0};
+  m.body_jntadr = {-1, 0};
+  m.body_jntnum = {0, 2};
+  m.body_pos = {0, 0, 0, 0, 0, 0};
+  m.body_quat = {1, 0, 0, 0, 1, 0, 0, 0};
+  m.jnt_type = {3, 3};
+  m.jnt_bodyid = {1, 1};
+  m.jnt_qposadr = {0, 1};
+  m.jnt_dofadr = {0, 1};
+  m.jnt_limited = {1, 0};
+  m.jnt_axis = {0, 0, 1, 0, 1, 0};
+  m.jnt_pos = {0, 0, 0, 0, 0, 0};
+  m.jnt_range = {-0.5, 0.25, 0, 0};
+  m.qpos0 = {0, 0};
+  m.site_bodyid = {1};
+  m.site_pos = {0.1, 0, 0};
+  m.site_quat = {1, 0, 0, 0};
+  ChainSpec spec;
+  spec.site = "tip";
+  return extract_chain(m, spec);
 }
 
 TEST(SampleQ, LimitedWithinRangeUnlimitedWithinPi) {

@@ -12,6 +12,7 @@
 
 #include "armkin/chain.hpp"
 #include "armkin/mujoco/model_file.hpp"
+#include "armkin/error.hpp"
 #include "armkin/experiments/run_info.hpp"
 
 namespace armkin::cli {
@@ -78,6 +79,17 @@ std::vector<std::string> split_names(const std::string& text);
 // The run header of every result: model, end_frame, joints, seed, and the count under "poses" or
 // "targets". Each command's to_json starts from it.
 nlohmann::json to_json(const experiments::RunInfo& run);
+
+// Runs f; a library InputError it throws gets `flag` in front, so that the user learns which
+// option was wrong (the library does not know the command line).
+template <class F>
+auto with_flag(const std::string& flag, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw InputError(flag + ": " + e.what());
+  }
+}
 
 // Prints one JSON object on stdout.
 void print_json(const nlohmann::json& j);

@@ -173,7 +173,7 @@ void add_ik_command(Registry& reg) {
   sub->add_flag("--compare-kdl", *compare, "batch: armkin beside Orocos KDL's LMA and NR_JL");
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
-    const IkMethod m = parse_ik_method(*method);
+    const IkMethod m = with_flag("--method", [&] { return parse_ik_method(*method); });
     if (!target->empty()) {
       if (*compare) throw InputError("--compare-kdl runs a batch of targets; drop --target");
       experiments::IkSingleConfig cfg;

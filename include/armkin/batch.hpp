@@ -36,7 +36,7 @@ class BatchWorkspace {
 
   // Per-thread state. Public so that the batch functions (free functions) can use it.
   struct Slot {
-    explicit Slot(const Chain& chain);
+    Slot(const Chain& chain, std::shared_ptr<const IkSeedTable> table);
     FkWorkspace fk;
     IkWorkspace ik;
     IkResult result;  // result.q sized to dof, so solve_ik allocates nothing

@@ -83,10 +83,11 @@ struct EndFrame {
   Quat quat{1, 0, 0, 0};  // site_quat (null for a body end frame)
 };
 
-// A fixed offset of the chain, the T_k of T_WE = T_base (prod_k T_k J_k(q_k)) T_tip: the offset of
-// each body from the first one that carries a joint, then the end frame's offset. The fixed
-// bodies before the first joint form the base mount and are not numbered.
-struct Offset {
+// A link offset: a fixed transform of the chain, the T_k of T_WE = T_base (prod_k T_k J_k(q_k))
+// T_tip: the offset of each body from the first one that carries a joint, then the end frame's.
+// The fixed bodies before the first joint form the base mount and are not numbered. (Not to be
+// confused with a joint's motion offset, JointFrame::motion_offset, which is an angle.)
+struct LinkOffset {
   std::string name;
   Vec3 pos{};
   Quat quat{1, 0, 0, 0};
@@ -110,7 +111,7 @@ struct FixedTransform {
 };
 
 // The chain in joint-frame form: the input of the fast FK kernel, derived from the offsets above
-// by build_joint_frames. The end frame is
+// when the chain is made. The end frame is
 //   T_WE = F_0 M_0(q) F_1 M_1(q) ... F_{n-1} M_{n-1}(q) F_tip,
 // where joint k's frame J_k has its origin at the joint's anchor and its z axis along the joint's
 // axis, M_k turns about (hinge) or moves along (slide) that z axis, and F_k is the fixed transform
@@ -121,8 +122,9 @@ struct FixedTransform {
 // snapped to those values, which is what lets most arms' fixed rotations cost nothing.
 struct JointFrame {
   FixedTransform F;   // from the previous joint frame (P) to this one (J)
-  double offset = 0;  // M_k's angle (rad) or displacement (m) is q[coord] + offset: -qpos0, plus
-                      // the part of the next frame's rotation that this hinge absorbed...
+  double motion_offset = 0;  // M_k's angle (rad) or displacement (m) is q[coord] + motion_offset:
+                             // -qpos0, plus the part of the next frame's rotation that this
+                             // hinge absorbed...
   int quarter_turns = 0;  // ...plus quarter_turns * pi/2 (0 to 3): the absorbed multiples of 90
                           // degrees, applied exactly by swapping and negating sin and cos
   int coord = -1;     // chain coordinate; -1: held at qpos0, where M_k is the identity
@@ -140,40 +142,62 @@ struct JointFrame {
   Step step = Step::kHeld;
 };
 
-struct Chain {
-  std::vector<ChainBody> bodies;   // from the world's child to the end frame's body
-  std::vector<ChainJoint> joints;  // every joint on the path, in model order
-  std::vector<int> coord_joint;    // (dof): joint index of each chain coordinate
-  EndFrame end;
-  std::vector<JointFrame> frames;  // (joints) the joint-frame form, in joint order
-  std::vector<uint64_t> quarter_turns;  // (joints rounded up to 8) frames[k].quarter_turns, then
-                                        // zeros: read by the kernel as whole vectors
-  std::vector<double> offsets;          // (joints rounded up to 8) frames[k].offset, then zeros
-  bool coords_in_order = false;         // frames[k].coord == k for every k: q is read as vectors
-  FixedTransform tip;              // F_tip: the end frame in the last joint's frame
+// Immutable once made: extract_chain builds one from a model's arrays, swap_link_offsets builds a
+// changed copy, and nothing edits a chain in place, so the joint-frame form derived from the
+// bodies and joints can never fall out of step with them. A default-constructed chain is empty
+// (no joints); it exists so that a chain can be a member that is assigned later.
+class Chain {
+ public:
+  Chain() = default;
 
-  int dof() const { return static_cast<int>(coord_joint.size()); }
+  // The path as extracted.
+  const std::vector<ChainBody>& bodies() const { return bodies_; }    // world's child to the end body
+  const std::vector<ChainJoint>& joints() const { return joints_; }   // every joint on the path, model order
+  const std::vector<int>& coord_joint() const { return coord_joint_; }  // (dof) joint index of each coordinate
+  const EndFrame& end() const { return end_; }
+
+  int dof() const { return static_cast<int>(coord_joint_.size()); }
   std::vector<std::string> coord_names() const;
-  // Index in bodies of the first body that carries a joint.
+  // Index in bodies() of the first body that carries a joint.
   int first_moving_body() const;
-  // Offsets in chain order, the end frame last.
-  int num_offsets() const { return static_cast<int>(bodies.size()) - first_moving_body() + 1; }
-  Offset offset(int i) const;
-  void set_offset(int i, const Offset& o);  // also rebuilds the joint-frame form
-};
+  // Link offsets in chain order, the end frame's last.
+  int num_link_offsets() const { return static_cast<int>(bodies_.size()) - first_moving_body() + 1; }
+  LinkOffset link_offset(int i) const;
 
-// Derives chain.frames and chain.tip from the bodies, joints and end frame. extract_chain and
-// set_offset call it; call it again after editing those fields by hand.
-void build_joint_frames(Chain& chain);
+  // The joint-frame form that the fast FK kernel runs, derived from the above at construction.
+  const std::vector<JointFrame>& frames() const { return frames_; }  // (joints) in joint order
+  const FixedTransform& tip() const { return tip_; }  // F_tip: the end frame in the last joint's frame
+  // (joints rounded up to 8) frames()[k].quarter_turns and .motion_offset, then zeros: read by the
+  // kernel as whole vectors.
+  const std::vector<uint64_t>& quarter_turns() const { return quarter_turns_; }
+  const std::vector<double>& motion_offsets() const { return motion_offsets_; }
+  bool coords_in_order() const { return coords_in_order_; }  // frames()[k].coord == k for every k
+
+ private:
+  friend Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
+  friend Chain swap_link_offsets(const Chain& chain, int i, int j);
+  void set_link_offset(int i, const LinkOffset& o);  // for swap_link_offsets, on its own copy
+  void build_joint_frames();
+
+  std::vector<ChainBody> bodies_;
+  std::vector<ChainJoint> joints_;
+  std::vector<int> coord_joint_;
+  EndFrame end_;
+  std::vector<JointFrame> frames_;
+  std::vector<uint64_t> quarter_turns_;
+  std::vector<double> motion_offsets_;
+  bool coords_in_order_ = false;
+  FixedTransform tip_;
+};
 
 // Builds the chain from the world to spec's end frame. Throws InputError for an unknown site,
 // body or joint (naming the valid ones), a ball or free joint on the path, or a path with no
 // joint in it.
 Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
 
-// A copy of the chain with offsets i and j exchanged (the "break" experiment).
-// Throws InputError when an index is out of range.
-Chain swap_offsets(const Chain& chain, int i, int j);
+// A new chain with link offsets i and j exchanged (the "break" experiment); chain is unchanged.
+// Throws InputError when an index is out of range or i == j.
+Chain swap_link_offsets(const Chain& chain, int i, int j);
 
 // The model's full qpos for the chain coordinates q: qpos0 everywhere, q at the chain's joints.
 void chain_to_qpos(const Chain& chain, const KinematicArrays& model, const double* q,

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -73,7 +74,10 @@ struct IkOptions {
 
 // Seeds for the default solver: configurations sampled within the limits once, binned by the
 // end-frame position on a uniform grid, so that a target's first seed already lies a cell away.
+// Read-only data of one chain, like the chain itself: built once by make_ik_seed_table and shared
+// by every workspace (every batch slot) that solves on that chain.
 struct IkSeedTable {
+  int dof = 0;                  // the chain's coordinates
   int samples = 0;
   int grid = 0;                 // cells per axis
   Vec3 lower{};                 // grid origin in W, m
@@ -84,13 +88,23 @@ struct IkSeedTable {
   std::vector<int> cell_start;  // (grid^3 + 1) samples of cell c are [cell_start[c], cell_start[c+1])
 };
 
-// Every buffer the solver needs, sized once for one chain. seed_table_samples = 0 builds no
-// table (the default solver then seeds from random samples only).
+inline constexpr int kDefaultSeedTableSamples = 8192;
+
+// The seed table of chain: `samples` FK samples (0: an empty table, and the default solver then
+// seeds from random samples only). Deterministic: the same chain gives the same table.
+std::shared_ptr<const IkSeedTable> make_ik_seed_table(const Chain& chain,
+                                                      int samples = kDefaultSeedTableSamples);
+
+// Every buffer the solver needs, sized once for one chain, and the chain's shared seed table.
 struct IkWorkspace {
+  // Builds its own table of seed_table_samples samples.
   explicit IkWorkspace(const Chain& chain, int seed_table_samples = kDefaultSeedTableSamples);
-  static constexpr int kDefaultSeedTableSamples = 8192;
+  // Shares table (made by make_ik_seed_table for this chain; throws InputError if its size
+  // differs).
+  IkWorkspace(const Chain& chain, std::shared_ptr<const IkSeedTable> table);
+  static constexpr int kDefaultSeedTableSamples = armkin::kDefaultSeedTableSamples;
   FkWorkspace fk;
-  IkSeedTable table;
+  std::shared_ptr<const IkSeedTable> table;
   std::vector<double> jacp, jacr;   // (3 x dof) row-major
   std::vector<double> J;            // (6 x dof) task Jacobian rows, row-major
   std::vector<double> q, q_try, dq, grad;  // (dof)

@@ -2,18 +2,24 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
 
 namespace armkin {
 
-BatchWorkspace::Slot::Slot(const Chain& chain) : fk(chain), ik(chain) { result.q.resize(chain.dof()); }
+BatchWorkspace::Slot::Slot(const Chain& chain, std::shared_ptr<const IkSeedTable> table)
+    : fk(chain), ik(chain, std::move(table)) {
+  result.q.resize(chain.dof());
+}
 
 BatchWorkspace::BatchWorkspace(const Chain& chain, int threads) : dof_(chain.dof()) {
   if (threads < 1)
     throw InputError("thread count " + std::to_string(threads) + " is not valid; use 1 or more");
-  for (int t = 0; t < threads; ++t) slots_.push_back(std::make_unique<Slot>(chain));
+  // One seed table for the chain, shared by every slot.
+  const std::shared_ptr<const IkSeedTable> table = make_ik_seed_table(chain);
+  for (int t = 0; t < threads; ++t) slots_.push_back(std::make_unique<Slot>(chain, table));
   for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { worker_loop(t); });
 }
 

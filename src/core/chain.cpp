@@ -138,46 +138,46 @@ void classify(FixedTransform& F, bool about_x) {
   }
 }
 
-void build_joint_frames(Chain& chain) {
+void Chain::build_joint_frames() {
   // The raw form: F_k = (everything since the previous joint frame) * G_k, with G_k = (frame of
   // the axis, anchor) in the body; after the joint, G_k^-1 leads back to the body frame. The
   // bodies before the first joint, and the offsets of the bodies between joints, fold into F.
-  chain.frames.clear();
+  frames_.clear();
   Xform since;  // from the previous joint frame (or the world) to the current body point
-  for (const ChainBody& body : chain.bodies) {
+  for (const ChainBody& body : bodies_) {
     since = compose(since, {quat_to_matrix(body.quat), body.pos});
     for (int j = body.joint_begin; j < body.joint_end; ++j) {
-      const ChainJoint& jnt = chain.joints[j];
+      const ChainJoint& jnt = joints_[j];
       const Xform G{frame_of_axis(jnt.axis), jnt.pos};
       const Xform F = compose(since, G);
       JointFrame f;
       f.F.R = F.R;
       f.F.p = F.p;
-      f.offset = -jnt.qpos0;  // mj_kinematics turns a hinge by qpos - qpos0
+      f.motion_offset = -jnt.qpos0;  // mj_kinematics turns a hinge by qpos - qpos0
       f.coord = jnt.coord;
       f.joint = j;
       f.slide = jnt.type == JointType::kSlide;
-      chain.frames.push_back(f);
+      frames_.push_back(f);
       since = inverse(G);
     }
   }
-  const Xform tip = compose(since, {quat_to_matrix(chain.end.quat), chain.end.pos});
-  chain.tip = FixedTransform{};
-  chain.tip.R = tip.R;
-  chain.tip.p = tip.p;
+  const Xform tip = compose(since, {quat_to_matrix(end_.quat), end_.pos});
+  tip_ = FixedTransform{};
+  tip_.R = tip.R;
+  tip_.p = tip.p;
 
   // Twists. When joint k-1 is a moving hinge, write F_k's rotation as Rz(phi1) Rx(alpha) Rz(phi2):
   // Rz(phi1) commutes with joint k-1's turn, so it becomes part of that hinge's angle offset (the
   // translation is rotated back by it), and Rz(phi2) commutes with joint k's motion, so it moves
   // on into F_{k+1} (a twist of frame k about its own axis). F_k is left a rotation about x.
-  for (size_t k = 0; k < chain.frames.size(); ++k) {
-    JointFrame& f = chain.frames[k];
+  for (size_t k = 0; k < frames_.size(); ++k) {
+    JointFrame& f = frames_[k];
     double phi1, cos_a, sin_a, phi2;
-    const bool absorb = k > 0 && !chain.frames[k - 1].slide && chain.frames[k - 1].coord >= 0 &&
+    const bool absorb = k > 0 && !frames_[k - 1].slide && frames_[k - 1].coord >= 0 &&
                         fit_zxz(f.F.R, phi1, cos_a, sin_a, phi2);
     if (absorb) {
       // A multiple of 90 degrees (to within the fit's tolerance) goes to the exact quarter turns.
-      JointFrame& prev = chain.frames[k - 1];
+      JointFrame& prev = frames_[k - 1];
       const double turns = std::nearbyint(phi1 / (M_PI / 2));
       Mat3 Rz1 = rot_z(phi1);
       if (std::fabs(phi1 - turns * (M_PI / 2)) <= kFitTolerance) {
@@ -186,21 +186,21 @@ void build_joint_frames(Chain& chain) {
         constexpr double kCos[4] = {1, 0, -1, 0}, kSin[4] = {0, 1, 0, -1};
         Rz1 = {kCos[q], -kSin[q], 0, kSin[q], kCos[q], 0, 0, 0, 1};
       } else {
-        prev.offset += phi1;
+        prev.motion_offset += phi1;
       }
       f.F.p = rotate_transposed(Rz1, f.F.p);
       f.F.R = {1, 0, 0, 0, cos_a, -sin_a, 0, sin_a, cos_a};
       if (phi2 != 0) {
         const Mat3 Rz2 = rot_z(phi2);
-        FixedTransform& next = k + 1 < chain.frames.size() ? chain.frames[k + 1].F : chain.tip;
+        FixedTransform& next = k + 1 < frames_.size() ? frames_[k + 1].F : tip_;
         next.R = mat_multiply(Rz2, next.R);
         next.p = rotate(Rz2, next.p);
       }
     }
     classify(f.F, absorb);
   }
-  classify(chain.tip, false);
-  for (JointFrame& f : chain.frames) {
+  classify(tip_, false);
+  for (JointFrame& f : frames_) {
     using Step = JointFrame::Step;
     using Kind = FixedTransform::Kind;
     if (f.coord < 0) {
@@ -216,44 +216,43 @@ void build_joint_frames(Chain& chain) {
                                            : Step::kTurnGeneral;
     }
   }
-  chain.quarter_turns.assign((chain.frames.size() + 7) / 8 * 8, 0);
-  chain.offsets.assign(chain.quarter_turns.size(), 0.0);
-  chain.coords_in_order = true;
-  for (size_t k = 0; k < chain.frames.size(); ++k) {
-    chain.quarter_turns[k] = chain.frames[k].quarter_turns;
-    chain.offsets[k] = chain.frames[k].offset;
-    chain.coords_in_order = chain.coords_in_order && chain.frames[k].coord == static_cast<int>(k);
+  quarter_turns_.assign((frames_.size() + 7) / 8 * 8, 0);
+  motion_offsets_.assign(quarter_turns_.size(), 0.0);
+  coords_in_order_ = true;
+  for (size_t k = 0; k < frames_.size(); ++k) {
+    quarter_turns_[k] = frames_[k].quarter_turns;
+    motion_offsets_[k] = frames_[k].motion_offset;
+    coords_in_order_ = coords_in_order_ && frames_[k].coord == static_cast<int>(k);
   }
 }
 
 std::vector<std::string> Chain::coord_names() const {
   std::vector<std::string> out;
-  for (int j : coord_joint) out.push_back(joints[j].name);
+  for (int j : coord_joint_) out.push_back(joints_[j].name);
   return out;
 }
 
 int Chain::first_moving_body() const {
-  for (int b = 0; b < static_cast<int>(bodies.size()); ++b)
-    if (bodies[b].joint_end > bodies[b].joint_begin) return b;
-  return static_cast<int>(bodies.size());
+  for (int b = 0; b < static_cast<int>(bodies_.size()); ++b)
+    if (bodies_[b].joint_end > bodies_[b].joint_begin) return b;
+  return static_cast<int>(bodies_.size());
 }
 
-Offset Chain::offset(int i) const {
+LinkOffset Chain::link_offset(int i) const {
   i += first_moving_body();
-  if (i < static_cast<int>(bodies.size())) return {bodies[i].name, bodies[i].pos, bodies[i].quat};
-  return {end.name, end.pos, end.quat};
+  if (i < static_cast<int>(bodies_.size())) return {bodies_[i].name, bodies_[i].pos, bodies_[i].quat};
+  return {end_.name, end_.pos, end_.quat};
 }
 
-void Chain::set_offset(int i, const Offset& o) {
+void Chain::set_link_offset(int i, const LinkOffset& o) {
   i += first_moving_body();
-  if (i < static_cast<int>(bodies.size())) {
-    bodies[i].pos = o.pos;
-    bodies[i].quat = o.quat;
+  if (i < static_cast<int>(bodies_.size())) {
+    bodies_[i].pos = o.pos;
+    bodies_[i].quat = o.quat;
   } else {
-    end.pos = o.pos;
-    end.quat = o.quat;
+    end_.pos = o.pos;
+    end_.quat = o.quat;
   }
-  build_joint_frames(*this);
 }
 
 Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
@@ -264,16 +263,16 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
     if (end_body < 0)
       throw InputError("unknown body '" + spec.body + "'; bodies: " + join_names(nonempty(m.body_names)));
     if (end_body == 0) throw InputError("body 'world' has no joints above it; pick a body of the arm");
-    chain.end = {EndKind::kBody, spec.body, end_body, Vec3{0, 0, 0}, Quat{1, 0, 0, 0}};
+    chain.end_ = {EndKind::kBody, spec.body, end_body, Vec3{0, 0, 0}, Quat{1, 0, 0, 0}};
   } else {
     const int site = find_name(m.site_names, spec.site);
     if (site < 0)
       throw InputError("unknown site '" + spec.site + "'; sites: " + join_names(nonempty(m.site_names)));
     end_body = m.site_bodyid[site];
-    chain.end = {EndKind::kSite, spec.site, site, vec3_at(m.site_pos, site), quat_at(m.site_quat, site)};
+    chain.end_ = {EndKind::kSite, spec.site, site, vec3_at(m.site_pos, site), quat_at(m.site_quat, site)};
   }
   const std::string end_desc =
-      std::string(chain.end.kind == EndKind::kSite ? "site '" : "body '") + chain.end.name + "'";
+      std::string(chain.end_.kind == EndKind::kSite ? "site '" : "body '") + chain.end_.name + "'";
 
   // Walk from the end body up to the world, then lay the path out parents first.
   std::vector<int> path;
@@ -286,7 +285,7 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
     body.mj_id = b;
     body.pos = vec3_at(m.body_pos, b);
     body.quat = quat_at(m.body_quat, b);
-    body.joint_begin = static_cast<int>(chain.joints.size());
+    body.joint_begin = static_cast<int>(chain.joints_.size());
     for (int k = 0; k < m.body_jntnum[b]; ++k) {
       const int j = m.body_jntadr[b] + k;
       const int type = m.jnt_type[j];
@@ -306,15 +305,15 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
       jnt.mj_id = j;
       jnt.qposadr = m.jnt_qposadr[j];
       jnt.dofadr = m.jnt_dofadr[j];
-      chain.joints.push_back(jnt);
+      chain.joints_.push_back(jnt);
     }
-    body.joint_end = static_cast<int>(chain.joints.size());
-    chain.bodies.push_back(body);
+    body.joint_end = static_cast<int>(chain.joints_.size());
+    chain.bodies_.push_back(body);
   }
 
   std::vector<std::string> path_joints;
-  for (const auto& j : chain.joints) path_joints.push_back(j.name);
-  if (chain.joints.empty()) throw InputError("no joint on the path from the world to " + end_desc);
+  for (const auto& j : chain.joints_) path_joints.push_back(j.name);
+  if (chain.joints_.empty()) throw InputError("no joint on the path from the world to " + end_desc);
 
   if (!spec.joints.empty()) {
     for (const auto& name : spec.joints) {
@@ -324,36 +323,37 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
         throw InputError("joint '" + name + "' is " + (elsewhere ? "not on the path to " : "unknown; joints on the path to ") +
                          (elsewhere ? end_desc + "; joints on the path: " : end_desc + ": ") + join_names(path_joints));
       }
-      if (chain.joints[j].coord >= 0) throw InputError("joint '" + name + "' is named twice in --joints");
-      chain.joints[j].coord = static_cast<int>(chain.coord_joint.size());
-      chain.coord_joint.push_back(j);
+      if (chain.joints_[j].coord >= 0) throw InputError("joint '" + name + "' is named twice in the chain's joint list");
+      chain.joints_[j].coord = static_cast<int>(chain.coord_joint_.size());
+      chain.coord_joint_.push_back(j);
     }
   } else {
-    for (int j = 0; j < static_cast<int>(chain.joints.size()); ++j) chain.coord_joint.push_back(j);
-    for (int c = 0; c < chain.dof(); ++c) chain.joints[chain.coord_joint[c]].coord = c;
+    for (int j = 0; j < static_cast<int>(chain.joints_.size()); ++j) chain.coord_joint_.push_back(j);
+    for (int c = 0; c < chain.dof(); ++c) chain.joints_[chain.coord_joint_[c]].coord = c;
   }
-  build_joint_frames(chain);
+  chain.build_joint_frames();
   return chain;
 }
 
-Chain swap_offsets(const Chain& chain, int i, int j) {
-  const int n = chain.num_offsets();
+Chain swap_link_offsets(const Chain& chain, int i, int j) {
+  const int n = chain.num_link_offsets();
   if (i < 0 || j < 0 || i >= n || j >= n || i == j) {
     std::vector<std::string> names;
-    for (int k = 0; k < n; ++k) names.push_back(std::to_string(k) + " " + chain.offset(k).name);
-    throw InputError("--swap needs two different offsets from 0 to " + std::to_string(n - 1) + " (" + join_names(names) +
+    for (int k = 0; k < n; ++k) names.push_back(std::to_string(k) + " " + chain.link_offset(k).name);
+    throw InputError("the link offsets to swap must be two different ones from 0 to " + std::to_string(n - 1) + " (" + join_names(names) +
                      "), got " + std::to_string(i) + "," + std::to_string(j));
   }
   Chain out = chain;
-  const Offset a = chain.offset(i), b = chain.offset(j);
-  out.set_offset(i, {a.name, b.pos, b.quat});
-  out.set_offset(j, {b.name, a.pos, a.quat});
+  const LinkOffset a = chain.link_offset(i), b = chain.link_offset(j);
+  out.set_link_offset(i, {a.name, b.pos, b.quat});
+  out.set_link_offset(j, {b.name, a.pos, a.quat});
+  out.build_joint_frames();
   return out;
 }
 
 void chain_to_qpos(const Chain& chain, const KinematicArrays& model, const double* q, double* qpos) {
   std::copy(model.qpos0.begin(), model.qpos0.end(), qpos);
-  for (int c = 0; c < chain.dof(); ++c) qpos[chain.joints[chain.coord_joint[c]].qposadr] = q[c];
+  for (int c = 0; c < chain.dof(); ++c) qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[c];
 }
 
 }  // namespace armkin

@@ -14,11 +14,11 @@ namespace armkin {
 
 template <class T>
 FkWorkspaceT<T>::FkWorkspaceT(const Chain& chain)
-    : p_WB(chain.bodies.size()),
-      q_WB(chain.bodies.size()),
-      R_WB(chain.bodies.size()),
-      axis_W(chain.joints.size()),
-      anchor_W(chain.joints.size()) {}
+    : p_WB(chain.bodies().size()),
+      q_WB(chain.bodies().size()),
+      R_WB(chain.bodies().size()),
+      axis_W(chain.joints().size()),
+      anchor_W(chain.joints().size()) {}
 
 namespace {
 
@@ -43,17 +43,17 @@ template <class T, bool kAllFrames>
 inline void mujoco_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& p_WE,
                       Mat3T<T>& R_WE) {
   if constexpr (kAllFrames)
-    assert(ws->p_WB.size() == chain.bodies.size() && ws->axis_W.size() == chain.joints.size());
-  const int nbody = static_cast<int>(chain.bodies.size());
-  const ChainBody* bodies = chain.bodies.data();
-  const ChainJoint* joints = chain.joints.data();
+    assert(ws->p_WB.size() == chain.bodies().size() && ws->axis_W.size() == chain.joints().size());
+  const int nbody = static_cast<int>(chain.bodies().size());
+  const ChainBody* bodies = chain.bodies().data();
+  const ChainJoint* joints = chain.joints().data();
   // The parent's frame, carried from one body to the next.
   Vec3T<T> p_WP{};
   QuatT<T> q_WP{};
   Mat3T<T> R_WP{};
   // The sines and cosines depend on q alone: computing them first takes the libm calls off the
   // dependent chain of products that links each body to its parent.
-  const int nhoist = std::min(static_cast<int>(chain.joints.size()), kHoistedJoints);
+  const int nhoist = std::min(static_cast<int>(chain.joints().size()), kHoistedJoints);
   T half_sin[kHoistedJoints], half_cos[kHoistedJoints];
   for (int j = 0; j < nhoist; ++j) {
     const ChainJoint& jnt = joints[j];
@@ -109,9 +109,9 @@ inline void mujoco_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, V
     }
   }
   // The end frame is placed from its body's frame (mj_local2Global).
-  if (chain.end.kind == EndKind::kSite) {
-    p_WE = add(rotate(R_WP, chain.end.pos), p_WP);
-    R_WE = quat_to_matrix(quat_multiply(q_WP, chain.end.quat));
+  if (chain.end().kind == EndKind::kSite) {
+    p_WE = add(rotate(R_WP, chain.end().pos), p_WP);
+    R_WE = quat_to_matrix(quat_multiply(q_WP, chain.end().quat));
   } else {
     p_WE = p_WP;
     R_WE = R_WP;
@@ -220,13 +220,13 @@ ARMKIN_INLINE Vec3T<typename C::Scalar> to_vec3(const C& c) {
   return {c[0], c[1], c[2]};
 }
 
-// Motion values x_k = q[coord] + offset, with their sines and cosines, for the first kHoisted
+// Motion values x_k = q[coord] + motion_offset, with their sines and cosines, for the first kHoisted
 // frames: computed before the pass over the chain, C::kTrigLanes at a time.
 constexpr int kHoisted = 8;  // a multiple of every kTrigLanes
 
 template <class T>
 ARMKIN_INLINE T motion_value(const JointFrame& f, const T* q) {
-  return f.coord >= 0 ? q[f.coord] + f.offset : T(0);
+  return f.coord >= 0 ? q[f.coord] + f.motion_offset : T(0);
 }
 
 // sin and cos of x + q pi/2 from those of x (q in 0..3): swaps and negations, exact.
@@ -243,7 +243,7 @@ ARMKIN_INLINE void add_quarter_turns(int q, T& s, T& c) {
 
 template <class C, class T>
 ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T* c) {
-  const JointFrame* frames = chain.frames.data();
+  const JointFrame* frames = chain.frames().data();
   if constexpr (std::is_same_v<T, double>) {
     // Each block of lanes is assembled in registers: storing the values one by one and loading
     // them as a vector would stall on the failed store-to-load forwarding.
@@ -257,11 +257,11 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
     for (int i = 0; i < n; i += kW) {
       V xv{}, sv, cv;
       U turns;
-      std::memcpy(&turns, chain.quarter_turns.data() + i, sizeof(U));
-      if (chain.coords_in_order && i + kW <= n) {  // x = q + offset, a whole vector at once
+      std::memcpy(&turns, chain.quarter_turns().data() + i, sizeof(U));
+      if (chain.coords_in_order() && i + kW <= n) {  // x = q + motion_offset, a whole vector at once
         V offsets;
         std::memcpy(&xv, q + i, sizeof(V));
-        std::memcpy(&offsets, chain.offsets.data() + i, sizeof(V));
+        std::memcpy(&offsets, chain.motion_offsets().data() + i, sizeof(V));
         xv = xv + offsets;
       } else {
         for (int l = 0; l < kW; ++l)
@@ -294,9 +294,9 @@ template <class C, bool kAllFrames, class T = typename C::Scalar>
 ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& p_WE,
                                Mat3T<T>& R_WE) {
   using Step = JointFrame::Step;
-  if constexpr (kAllFrames) assert(ws->axis_W.size() == chain.joints.size());
-  const int n = static_cast<int>(chain.frames.size());
-  const JointFrame* frames = chain.frames.data();
+  if constexpr (kAllFrames) assert(ws->axis_W.size() == chain.joints().size());
+  const int n = static_cast<int>(chain.frames().size());
+  const JointFrame* frames = chain.frames().data();
   alignas(32) T x[kHoisted], s[kHoisted], c[kHoisted];
   motions<C>(chain, q, std::min(n, kHoisted), x, s, c);
 
@@ -380,17 +380,17 @@ ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* 
   }
   // The end frame in the last joint frame. A signed permutation (the usual tool frame) only
   // chooses which column goes where, at the stores.
-  if (chain.tip.kind == FixedTransform::Kind::kPermutation) {
-    translate(f, chain.tip.p);
+  if (chain.tip().kind == FixedTransform::Kind::kPermutation) {
+    translate(f, chain.tip().p);
     p_WE = to_vec3(f.p);
     const C cols[3] = {f.x, f.y, f.z};
     for (int j = 0; j < 3; ++j) {
-      const C col = chain.tip.sign[j] > 0 ? cols[chain.tip.column[j]] : -cols[chain.tip.column[j]];
+      const C col = chain.tip().sign[j] > 0 ? cols[chain.tip().column[j]] : -cols[chain.tip().column[j]];
       for (int i = 0; i < 3; ++i) R_WE[3 * i + j] = col[i];
     }
     return;
   }
-  apply_fixed(f, chain.tip);
+  apply_fixed(f, chain.tip());
   p_WE = to_vec3(f.p);
   R_WE = {f.x[0], f.y[0], f.z[0], f.x[1], f.y[1], f.z[1], f.x[2], f.y[2], f.z[2]};
 }

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <string>
+#include <utility>
 
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
@@ -31,7 +34,7 @@ const char* to_string(IkMethod m) {
 IkMethod parse_ik_method(const std::string& name) {
   if (name == "default") return IkMethod::kDefault;
   if (name == "dls") return IkMethod::kDls;
-  throw InputError("unknown --method '" + name + "'; methods: default, dls");
+  throw InputError("unknown IK method '" + name + "'; methods: default, dls");
 }
 
 IkOptions IkOptions::default_solver() { return IkOptions{}; }
@@ -54,31 +57,16 @@ IkOptions IkOptions::preset(IkMethod m) {
   return m == IkMethod::kDls ? dls() : default_solver();
 }
 
-IkWorkspace::IkWorkspace(const Chain& chain, int seed_table_samples)
-    : fk(chain),
-      jacp(3 * chain.dof()),
-      jacr(3 * chain.dof()),
-      J(6 * chain.dof()),
-      q(chain.dof()),
-      q_try(chain.dof()),
-      dq(chain.dof()),
-      grad(chain.dof()),
-      lower(chain.dof()),
-      upper(chain.dof()),
-      free(chain.dof()),
-      free_index(chain.dof()),
-      rhs(chain.dof()),
-      A(std::max(6, chain.dof()) * std::max(6, chain.dof())) {
+std::shared_ptr<const IkSeedTable> make_ik_seed_table(const Chain& chain, int samples) {
+  auto table = std::make_shared<IkSeedTable>();
+  IkSeedTable& t = *table;
   const int n = chain.dof();
-  for (int c = 0; c < n; ++c) {
-    const Range r = limit_range(chain, c);
-    lower[c] = r.lower;
-    upper[c] = r.upper;
-  }
-  if (seed_table_samples <= 0) return;
+  t.dof = n;
+  if (samples <= 0) return table;
 
   // A fixed generator: the table, and so every answer, is the same on every run.
-  const int m = seed_table_samples;
+  const int m = samples;
+  FkWorkspace fk(chain);
   Rng rng(0x5eed7ab1eULL);
   std::vector<double> qs(static_cast<size_t>(m) * n);
   std::vector<Vec3> ps(m);
@@ -110,7 +98,6 @@ IkWorkspace::IkWorkspace(const Chain& chain, int seed_table_samples)
   int g = 1;
   while ((g + 1) * (g + 1) * (g + 1) * 2 <= m) ++g;
   const double span = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-9});
-  IkSeedTable& t = table;
   t.samples = m;
   t.grid = g;
   t.cell = span * (1 + 1e-9) / g;
@@ -136,6 +123,36 @@ IkWorkspace::IkWorkspace(const Chain& chain, int seed_table_samples)
     std::copy_n(&qs[static_cast<size_t>(i) * n], n, &t.q[static_cast<size_t>(d) * n]);
     t.p_WE[d] = ps[i];
     t.R_WE[d] = Rs[i];
+  }
+  return table;
+}
+
+IkWorkspace::IkWorkspace(const Chain& chain, int seed_table_samples)
+    : IkWorkspace(chain, make_ik_seed_table(chain, seed_table_samples)) {}
+
+IkWorkspace::IkWorkspace(const Chain& chain, std::shared_ptr<const IkSeedTable> seed_table)
+    : fk(chain),
+      table(std::move(seed_table)),
+      jacp(3 * chain.dof()),
+      jacr(3 * chain.dof()),
+      J(6 * chain.dof()),
+      q(chain.dof()),
+      q_try(chain.dof()),
+      dq(chain.dof()),
+      grad(chain.dof()),
+      lower(chain.dof()),
+      upper(chain.dof()),
+      free(chain.dof()),
+      free_index(chain.dof()),
+      rhs(chain.dof()),
+      A(std::max(6, chain.dof()) * std::max(6, chain.dof())) {
+  if (!table || table->dof != chain.dof())
+    throw InputError("the IK seed table was made for a chain with " + std::to_string(table ? table->dof : -1) +
+                     " coordinates, not " + std::to_string(chain.dof()));
+  for (int c = 0; c < chain.dof(); ++c) {
+    const Range r = limit_range(chain, c);
+    lower[c] = r.lower;
+    upper[c] = r.upper;
   }
 }
 
@@ -292,7 +309,7 @@ void evaluate(const Task& t, IkWorkspace& ws, bool want_jacobian, TaskEval& out)
 // With `pick` >= 0, the pick-th sample found in that ring instead (for restarts). Returns the
 // sample index, or -1 when the ring is empty.
 int table_seed(const Task& t, IkWorkspace& ws, int ring, int pick) {
-  const IkSeedTable& tb = ws.table;
+  const IkSeedTable& tb = *ws.table;
   if (tb.samples == 0) return -1;
   int idx[3];
   for (int k = 0; k < 3; ++k)
@@ -588,7 +605,7 @@ void solve_ik(const Chain& chain, const IkTarget& target, const double* q_init,
       from_table = table_seed(t, ws, 1, static_cast<int>(rng.next() % 4096));
     }
     if (from_table >= 0) {
-      std::copy_n(&ws.table.q[static_cast<size_t>(from_table) * n], n, ws.q.begin());
+      std::copy_n(&ws.table->q[static_cast<size_t>(from_table) * n], n, ws.q.begin());
     } else if (!(attempt == 0 && q_init)) {
       const int k = lm ? std::max(o.seed_candidates, 1) : 1;
       double best_cost = std::numeric_limits<double>::infinity();

@@ -5,10 +5,10 @@ namespace armkin {
 void jacobian(const Chain& chain, const FkWorkspace& ws, double* jacp, double* jacr) {
   const int n = chain.dof();
   for (int c = 0; c < n; ++c) {
-    const int j = chain.coord_joint[c];
+    const int j = chain.coord_joint()[c];
     const Vec3& axis = ws.axis_W[j];
     Vec3 lin, ang;
-    if (chain.joints[j].type == JointType::kSlide) {
+    if (chain.joints()[j].type == JointType::kSlide) {
       lin = axis;
       ang = {0, 0, 0};
     } else {

@@ -36,14 +36,14 @@ double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
 Range sample_range(const Chain& chain, int c) {
-  const ChainJoint& j = chain.joints[chain.coord_joint[c]];
+  const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];
   if (j.limited) return {j.lower, j.upper};
   if (j.type == JointType::kSlide) return {-kUnlimitedSlide, kUnlimitedSlide};
   return {-std::numbers::pi, std::numbers::pi};
 }
 
 Range limit_range(const Chain& chain, int c) {
-  const ChainJoint& j = chain.joints[chain.coord_joint[c]];
+  const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];
   if (j.limited) return {j.lower, j.upper};
   constexpr double inf = std::numeric_limits<double>::infinity();
   return {-inf, inf};

@@ -233,7 +233,7 @@ BenchResult run_bench(const BenchConfig& config) {
   const int nv = arm.arrays.nv;
   std::vector<double> mjp(3 * nv), mjr(3 * nv);
   timer.add(&out.mj_jacobian_ns, [&](int i) {
-    mj::end_jacobian(m, data.get(), qpos_of(i), chain.end, mjp.data(), mjr.data());
+    mj::end_jacobian(m, data.get(), qpos_of(i), chain.end(), mjp.data(), mjr.data());
     g_sink = g_sink + mjp[0];
   });
 #ifdef ARMKIN_BENCH_KDL

@@ -130,7 +130,7 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
       r.worst_rotation = rot;
       r.worst_rotation_pose = k;
     }
-    for (size_t j = 0; j < chain.joints.size(); ++j) {
+    for (size_t j = 0; j < chain.joints().size(); ++j) {
       r.worst_axis = std::max(r.worst_axis, max_abs_diff(ws.axis_W[j].data(), ref.axis_W[j].data(), 3));
       r.worst_anchor_m = std::max(r.worst_anchor_m, norm(sub(ws.anchor_W[j], ref.anchor_W[j])));
     }
@@ -142,11 +142,11 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
 
   // Body by body at the worst pose: the first row that diverges names the broken edge.
   forward_kinematics(chain, r.worst_q.data(), exact, FkKernel::kMujoco);
-  for (size_t b = 0; b < chain.bodies.size(); ++b) {
-    r.per_body.push_back({chain.bodies[b].name, norm(sub(exact.p_WB[b], worst_ref.p_WB[b])),
+  for (size_t b = 0; b < chain.bodies().size(); ++b) {
+    r.per_body.push_back({chain.bodies()[b].name, norm(sub(exact.p_WB[b], worst_ref.p_WB[b])),
                           max_abs_diff(exact.R_WB[b].data(), worst_ref.R_WB[b].data(), 9)});
   }
-  r.per_body.push_back({chain.end.name, norm(sub(exact.p_WE, worst_ref.p_WE)),
+  r.per_body.push_back({chain.end().name, norm(sub(exact.p_WE, worst_ref.p_WE)),
                         max_abs_diff(exact.R_WE.data(), worst_ref.R_WE.data(), 9)});
   return r;
 }
@@ -154,13 +154,13 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
 namespace {
 
 int offset_index(const Chain& chain, const std::string& name) {
-  for (int i = 0; i < chain.num_offsets(); ++i)
-    if (chain.offset(i).name == name) return i;
+  for (int i = 0; i < chain.num_link_offsets(); ++i)
+    if (chain.link_offset(i).name == name) return i;
   return -1;
 }
 
 SwapResult measure_swap(const Chain& intact, int i, int j, const std::vector<double>& qs) {
-  const Chain broken = swap_offsets(intact, i, j);
+  const Chain broken = swap_link_offsets(intact, i, j);
   FkWorkspace a(intact), b(broken);
   const int n = intact.dof();
   std::vector<double> gaps;
@@ -170,7 +170,7 @@ SwapResult measure_swap(const Chain& intact, int i, int j, const std::vector<dou
     forward_kinematics(broken, qs.data() + k, b);
     gaps.push_back(norm(sub(a.p_WE, b.p_WE)));
   }
-  return {i, j, intact.offset(i).name, intact.offset(j).name, median(gaps), max_of(gaps)};
+  return {i, j, intact.link_offset(i).name, intact.link_offset(j).name, median(gaps), max_of(gaps)};
 }
 
 }  // namespace
@@ -182,7 +182,7 @@ BreakResult run_break(const BreakConfig& config) {
 
   BreakResult r;
   r.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
-  for (int i = 0; i < chain.num_offsets(); ++i) r.offsets.push_back(chain.offset(i).name);
+  for (int i = 0; i < chain.num_link_offsets(); ++i) r.offsets.push_back(chain.link_offset(i).name);
 
   int i = 0, j = 0;
   if (config.swap) {
@@ -192,11 +192,16 @@ BreakResult run_break(const BreakConfig& config) {
     i = offset_index(chain, "upper_arm");
     j = offset_index(chain, "lower_arm");
     if (i < 0 || j < 0) {  // another arm: the two offsets before the end frame's
-      i = std::max(0, chain.num_offsets() - 3);
-      j = chain.num_offsets() - 2;
+      i = std::max(0, chain.num_link_offsets() - 3);
+      j = chain.num_link_offsets() - 2;
     }
   }
-  swap_offsets(chain, i, j);  // validates the indices before any work
+  // Validates the indices before any work; the library's message gets the option's name.
+  try {
+    swap_link_offsets(chain, i, j);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--swap: ") + e.what());
+  }
 
   Rng rng(config.seed);
   std::vector<double> qs(static_cast<size_t>(config.poses) * chain.dof());
@@ -204,8 +209,8 @@ BreakResult run_break(const BreakConfig& config) {
 
   r.swap = measure_swap(chain, i, j, qs);
   if (config.all_pairs) {
-    for (int a = 0; a < chain.num_offsets(); ++a)
-      for (int b = a + 1; b < chain.num_offsets(); ++b) r.pairs.push_back(measure_swap(chain, a, b, qs));
+    for (int a = 0; a < chain.num_link_offsets(); ++a)
+      for (int b = a + 1; b < chain.num_link_offsets(); ++b) r.pairs.push_back(measure_swap(chain, a, b, qs));
   }
   return r;
 }

@@ -6,7 +6,7 @@ namespace armkin::experiments {
 
 RunInfo run_info(const std::string& model_path, const Chain& chain, RunInfo::Items items, int count,
                  uint64_t seed) {
-  return {model_path, chain.end.name, chain.coord_names(), items, count, seed};
+  return {model_path, chain.end().name, chain.coord_names(), items, count, seed};
 }
 
 void check_count(RunInfo::Items items, int count) {

@@ -25,7 +25,7 @@ Servos3 find_servos3(const oracle3::ActuatorArrays& a, const Chain& chain) {
   Servos3 s;
   std::vector<std::string> missing;
   for (int c = 0; c < chain.dof(); ++c) {
-    const ChainJoint& j = chain.joints[chain.coord_joint[c]];
+    const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];
     int found = -1;
     for (int u = 0; u < a.nu && found < 0; ++u) {
       const double kp = a.gainprm[3 * u];

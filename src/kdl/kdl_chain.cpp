@@ -19,10 +19,10 @@ KdlChain to_kdl(const Chain& chain) {
   const int n = chain.dof();
   k.kdl_index.assign(n, -1);
   int next = 0;
-  for (const ChainBody& body : chain.bodies) {
+  for (const ChainBody& body : chain.bodies()) {
     k.chain.addSegment(KDL::Segment(body.name, KDL::Joint(KDL::Joint::Fixed), offset_frame(body.pos, body.quat)));
     for (int j = body.joint_begin; j < body.joint_end; ++j) {
-      const ChainJoint& jnt = chain.joints[j];
+      const ChainJoint& jnt = chain.joints()[j];
       if (jnt.coord < 0) continue;  // held at qpos0: no motion
       const auto type = jnt.type == JointType::kSlide ? KDL::Joint::TransAxis : KDL::Joint::RotAxis;
       // A hinge turns about its anchor: move to the anchor, turn, move back (fixed frames,
@@ -38,8 +38,8 @@ KdlChain to_kdl(const Chain& chain) {
       k.qpos0.push_back(jnt.qpos0);
     }
   }
-  k.chain.addSegment(KDL::Segment(chain.end.name, KDL::Joint(KDL::Joint::Fixed),
-                                  offset_frame(chain.end.pos, chain.end.quat)));
+  k.chain.addSegment(KDL::Segment(chain.end().name, KDL::Joint(KDL::Joint::Fixed),
+                                  offset_frame(chain.end().pos, chain.end().quat)));
   k.q_min.resize(n);
   k.q_max.resize(n);
   for (int c = 0; c < n; ++c) {

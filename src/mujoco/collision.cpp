@@ -19,7 +19,7 @@ FloorCheck::FloorCheck(const mjModel_* m, const Chain& ch, const std::string& fl
   }
   // The arm is every body under the root of the chain's first body (the floor hangs off the
   // world body, whose geoms are never the arm's).
-  const int root = m->body_rootid[ch.bodies.front().mj_id];
+  const int root = m->body_rootid[ch.bodies().front().mj_id];
   const int floor_body = m->geom_bodyid[floor_id];
   for (int g = 0; g < m->ngeom; ++g) {
     const int b = m->geom_bodyid[g];
@@ -34,7 +34,7 @@ FloorContact floor_contact(FloorCheck& fc, const double* q) {
   mjData* d = fc.data.get();
   const Chain& chain = *fc.chain;
   mju_copy(d->qpos, m->qpos0, m->nq);
-  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints[chain.coord_joint[c]].qposadr] = q[c];
+  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[c];
   // Kinematics places the geoms; collision finds the contacts (both in MuJoCo 2.2 and 3.x).
   mj_kinematics(m, d);
   mj_collision(m, d);

@@ -97,26 +97,26 @@ KinematicArrays kinematic_arrays(const mjModel_* m) {
 void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* q, bool jacobians,
                ReferencePose& out) {
   mju_copy(d->qpos, m->qpos0, m->nq);
-  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints[chain.coord_joint[c]].qposadr] = q[c];
+  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[c];
   mj_kinematics(m, d);
-  const int nb = static_cast<int>(chain.bodies.size());
+  const int nb = static_cast<int>(chain.bodies().size());
   out.p_WB.resize(nb);
   out.R_WB.resize(nb);
   for (int b = 0; b < nb; ++b) {
-    const int id = chain.bodies[b].mj_id;
+    const int id = chain.bodies()[b].mj_id;
     std::memcpy(out.p_WB[b].data(), d->xpos + 3 * id, sizeof(Vec3));
     std::memcpy(out.R_WB[b].data(), d->xmat + 9 * id, sizeof(Mat3));
   }
-  const int nj = static_cast<int>(chain.joints.size());
+  const int nj = static_cast<int>(chain.joints().size());
   out.anchor_W.resize(nj);
   out.axis_W.resize(nj);
   for (int j = 0; j < nj; ++j) {
-    const int id = chain.joints[j].mj_id;
+    const int id = chain.joints()[j].mj_id;
     std::memcpy(out.anchor_W[j].data(), d->xanchor + 3 * id, sizeof(Vec3));
     std::memcpy(out.axis_W[j].data(), d->xaxis + 3 * id, sizeof(Vec3));
   }
-  const bool site = chain.end.kind == EndKind::kSite;
-  const int id = chain.end.mj_id;
+  const bool site = chain.end().kind == EndKind::kSite;
+  const int id = chain.end().mj_id;
   std::memcpy(out.p_WE.data(), (site ? d->site_xpos : d->xpos) + 3 * id, sizeof(Vec3));
   std::memcpy(out.R_WE.data(), (site ? d->site_xmat : d->xmat) + 9 * id, sizeof(Mat3));
   if (!jacobians) return;
@@ -131,7 +131,7 @@ void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* 
   out.jacp.resize(3 * n);
   out.jacr.resize(3 * n);
   for (int c = 0; c < n; ++c) {
-    const int dof = chain.joints[chain.coord_joint[c]].dofadr;
+    const int dof = chain.joints()[chain.coord_joint()[c]].dofadr;
     for (int r = 0; r < 3; ++r) {
       out.jacp[r * n + c] = jacp[r * m->nv + dof];
       out.jacr[r * n + c] = jacr[r * m->nv + dof];

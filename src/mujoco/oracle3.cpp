@@ -373,7 +373,7 @@ std::vector<mj::ReferencePose> references(const Model& model, const Chain& chain
                      std::to_string(n) + "-coordinate poses");
   const size_t poses = qs.size() / n;
   json request{{"model", model.path}};
-  add_end_frame(request, chain.end);
+  add_end_frame(request, chain.end());
   json list = json::array();
   std::vector<double> qpos(model.arrays.nq);
   for (size_t k = 0; k < poses; ++k) {
@@ -389,7 +389,7 @@ std::vector<mj::ReferencePose> references(const Model& model, const Chain& chain
     if (out.size() != poses)
       throw InputError("MuJoCo 3 oracle: asked for " + std::to_string(poses) + " poses, got " + std::to_string(out.size()));
     const int nv = compiled.arrays.nv;
-    const int nb = static_cast<int>(chain.bodies.size());
+    const int nb = static_cast<int>(chain.bodies().size());
     std::vector<mj::ReferencePose> refs(poses);
     for (size_t k = 0; k < poses; ++k) {
       const json& p = out[k];
@@ -404,25 +404,25 @@ std::vector<mj::ReferencePose> references(const Model& model, const Chain& chain
       r.p_WB.resize(nb);
       r.R_WB.resize(nb);
       for (int b = 0; b < nb; ++b) {
-        const int id = chain.bodies[b].mj_id;
+        const int id = chain.bodies()[b].mj_id;
         std::copy_n(xpos.begin() + 3 * id, 3, r.p_WB[b].begin());
         std::copy_n(xmat.begin() + 9 * id, 9, r.R_WB[b].begin());
       }
       const std::vector<double> xanchor = doubles(p.at("xanchor")), xaxis = doubles(p.at("xaxis"));
       if (xanchor.size() != 3u * compiled.arrays.njnt || xaxis.size() != 3u * compiled.arrays.njnt)
         throw InputError("MuJoCo 3 oracle: pose " + std::to_string(k) + " has joint arrays of the wrong size");
-      const int nj = static_cast<int>(chain.joints.size());
+      const int nj = static_cast<int>(chain.joints().size());
       r.anchor_W.resize(nj);
       r.axis_W.resize(nj);
       for (int j = 0; j < nj; ++j) {
-        const int id = chain.joints[j].mj_id;
+        const int id = chain.joints()[j].mj_id;
         std::copy_n(xanchor.begin() + 3 * id, 3, r.anchor_W[j].begin());
         std::copy_n(xaxis.begin() + 3 * id, 3, r.axis_W[j].begin());
       }
       r.jacp.resize(3 * n);
       r.jacr.resize(3 * n);
       for (int c = 0; c < n; ++c) {
-        const int dof = chain.joints[chain.coord_joint[c]].dofadr;
+        const int dof = chain.joints()[chain.coord_joint()[c]].dofadr;
         for (int row = 0; row < 3; ++row) {
           r.jacp[row * n + c] = jacp[row * nv + dof];
           r.jacr[row * n + c] = jacr[row * nv + dof];

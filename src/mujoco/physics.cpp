@@ -34,7 +34,7 @@ Servos find_servos(const mjModel_* m, const Chain& chain) {
   Servos s;
   std::vector<std::string> missing;
   for (int c = 0; c < chain.dof(); ++c) {
-    const ChainJoint& j = chain.joints[chain.coord_joint[c]];
+    const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];
     int found = -1;
     for (int a = 0; a < m->nu && found < 0; ++a)
       if (is_position_servo(m, a, j.mj_id)) found = a;
@@ -110,7 +110,7 @@ SettleWorkspace::SettleWorkspace(const mjModel_* m, const Chain& chain, const st
     hold_ctrl[a] = v;
   }
   // The arm is every body under the chain's first body's root (the floor lives on the world).
-  const int root = m->body_rootid[chain.bodies.front().mj_id];
+  const int root = m->body_rootid[chain.bodies().front().mj_id];
   for (int g = 0; g < m->ngeom; ++g) arm_geom[g] = m->body_rootid[m->geom_bodyid[g]] == root && m->geom_bodyid[g] != 0;
   floor_id = floor_geom.empty() ? -1 : mj_name2id(m, mjOBJ_GEOM, floor_geom.c_str());
 }
@@ -150,8 +150,8 @@ void settle(const mjModel_* m, const Chain& chain, const Servos& servos, const d
   }
   mj_forward(m, d);  // kinematics, velocities and contacts of the final state
 
-  const bool site = chain.end.kind == EndKind::kSite;
-  const int id = chain.end.mj_id;
+  const bool site = chain.end().kind == EndKind::kSite;
+  const int id = chain.end().mj_id;
   std::memcpy(out.p_WE.data(), (site ? d->site_xpos : d->xpos) + 3 * id, sizeof(Vec3));
   mjtNum vel[6];  // [angular; linear] at the end-frame point, world-aligned
   mj_objectVelocity(m, d, site ? mjOBJ_SITE : mjOBJ_XBODY, id, vel, 0);
@@ -174,7 +174,7 @@ void settle(const mjModel_* m, const Chain& chain, const Servos& servos, const d
   }
   out.floor_contact = out.floor_contacts > 0;
   out.q.resize(chain.dof());
-  for (int c = 0; c < chain.dof(); ++c) out.q[c] = d->qpos[chain.joints[chain.coord_joint[c]].qposadr];
+  for (int c = 0; c < chain.dof(); ++c) out.q[c] = d->qpos[chain.joints()[chain.coord_joint()[c]].qposadr];
   out.steps = steps;
   out.first_warning.clear();
   out.warnings = warning_count(d, &out.first_warning);
@@ -184,7 +184,7 @@ void predict_standing_error(const mjModel_* m, const Chain& chain, const Servos&
                             SettleWorkspace& ws, StandingError& out) {
   mjData* d = ws.data.get();
   mju_copy(d->qpos, m->qpos0, m->nq);
-  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints[chain.coord_joint[c]].qposadr] = q[c];
+  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[c];
   mj_kinematics(m, d);
   mj_comPos(m, d);
   gravity_bias(m, d, ws.qfrc.data());
@@ -200,7 +200,7 @@ void predict_standing_error(const mjModel_* m, const Chain& chain, const Servos&
   out.friction_band_m = 0;
   out.torque_ratio = 0;
   for (int c = 0; c < n; ++c) {
-    const double g = ws.qfrc[chain.joints[chain.coord_joint[c]].dofadr];
+    const double g = ws.qfrc[chain.joints()[chain.coord_joint()[c]].dofadr];
     out.gravity[c] = g;
     const double dq = -g / servos.kp[c];
     const Vec3 col{ws.jacp[c], ws.jacp[n + c], ws.jacp[2 * n + c]};
