@@ -18,30 +18,55 @@ namespace armkin {
 // Joint types, numbered as MuJoCo's mjtJoint.
 enum class JointType : int { kFree = 0, kBall = 1, kSlide = 2, kHinge = 3 };
 
-// The mjModel fields a chain is made from. Shapes and sentinels follow mjModel.
+// The mjModel fields a chain is made from, listed once (as MuJoCo's mjxmacro.h lists its own):
+// X(type, name, count, per_row) for a field of count x per_row entries, count being one of the
+// sizes nbody, njnt, nsite, nq. KinematicArrays, the copy from a compiled mjModel
+// (src/mujoco/model.cpp), the MuJoCo 3 oracle's parser (src/mujoco/oracle3.cpp) and the size
+// check (check_sizes) all expand this one list. Shapes and sentinels follow mjModel:
+//   body_parentid  world is body 0, its own parent      body_jntadr  -1: no joints
+//   body_pos       m, in the parent frame               body_quat    (w, x, y, z), in the parent frame
+//   jnt_type       mjtJoint                             jnt_limited  0 or 1
+//   jnt_axis       unit, in the body frame              jnt_pos      m, the anchor in the body frame
+//   jnt_range      rad or m                             qpos0        the reference configuration
+//   site_pos       m, in the body frame                 site_quat    in the body frame
+#define ARMKIN_KINEMATIC_FIELDS(X) \
+  X(int, body_parentid, nbody, 1)  \
+  X(int, body_jntadr, nbody, 1)    \
+  X(int, body_jntnum, nbody, 1)    \
+  X(double, body_pos, nbody, 3)    \
+  X(double, body_quat, nbody, 4)   \
+  X(int, jnt_type, njnt, 1)        \
+  X(int, jnt_bodyid, njnt, 1)      \
+  X(int, jnt_qposadr, njnt, 1)     \
+  X(int, jnt_dofadr, njnt, 1)      \
+  X(int, jnt_limited, njnt, 1)     \
+  X(double, jnt_axis, njnt, 3)     \
+  X(double, jnt_pos, njnt, 3)      \
+  X(double, jnt_range, njnt, 2)    \
+  X(double, qpos0, nq, 1)          \
+  X(int, site_bodyid, nsite, 1)    \
+  X(double, site_pos, nsite, 3)    \
+  X(double, site_quat, nsite, 4)
+// The names, one per object: X(name, count, mjModel's name address field).
+#define ARMKIN_KINEMATIC_NAMES(X)         \
+  X(body_names, nbody, name_bodyadr)      \
+  X(jnt_names, njnt, name_jntadr)         \
+  X(site_names, nsite, name_siteadr)
+
 struct KinematicArrays {
   int nq = 0, nv = 0, nbody = 0, njnt = 0, nsite = 0;
-  std::vector<std::string> body_names;  // (nbody)
-  std::vector<std::string> jnt_names;   // (njnt)
-  std::vector<std::string> site_names;  // (nsite)
-  std::vector<int> body_parentid;       // (nbody); world is body 0, its own parent
-  std::vector<int> body_jntadr;         // (nbody); -1: no joints
-  std::vector<int> body_jntnum;         // (nbody)
-  std::vector<double> body_pos;         // (nbody x 3), m, in the parent frame
-  std::vector<double> body_quat;        // (nbody x 4), (w, x, y, z), in the parent frame
-  std::vector<int> jnt_type;            // (njnt), mjtJoint
-  std::vector<int> jnt_bodyid;          // (njnt)
-  std::vector<int> jnt_qposadr;         // (njnt)
-  std::vector<int> jnt_dofadr;          // (njnt)
-  std::vector<int> jnt_limited;         // (njnt), 0 or 1
-  std::vector<double> jnt_axis;         // (njnt x 3), unit, in the body frame
-  std::vector<double> jnt_pos;          // (njnt x 3), m, anchor in the body frame
-  std::vector<double> jnt_range;        // (njnt x 2), rad or m
-  std::vector<double> qpos0;            // (nq), the reference configuration
-  std::vector<int> site_bodyid;         // (nsite)
-  std::vector<double> site_pos;         // (nsite x 3), m, in the body frame
-  std::vector<double> site_quat;        // (nsite x 4), in the body frame
+#define ARMKIN_NAMES_MEMBER(name, count, adr) std::vector<std::string> name;  // (count)
+  ARMKIN_KINEMATIC_NAMES(ARMKIN_NAMES_MEMBER)
+#undef ARMKIN_NAMES_MEMBER
+#define ARMKIN_FIELD_MEMBER(type, name, count, per_row) std::vector<type> name;  // (count x per_row)
+  ARMKIN_KINEMATIC_FIELDS(ARMKIN_FIELD_MEMBER)
+#undef ARMKIN_FIELD_MEMBER
 };
+
+// Throws InputError naming the first field whose size does not match its count (source says
+// where the arrays came from, e.g. "MuJoCo 3 oracle"). extract_chain calls it, so a short array
+// is never read past its end, whichever MuJoCo filled it.
+void check_sizes(const KinematicArrays& arrays, const std::string& source);
 
 // Which end frame, and which joints are the chain's coordinates.
 struct ChainSpec {
@@ -199,8 +224,11 @@ Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
 // Throws InputError when an index is out of range or i == j.
 Chain swap_link_offsets(const Chain& chain, int i, int j);
 
-// The model's full qpos for the chain coordinates q: qpos0 everywhere, q at the chain's joints.
-void chain_to_qpos(const Chain& chain, const KinematicArrays& model, const double* q,
-                   double* qpos);
+// The model's full qpos (nq) for the chain coordinates q: qpos0 everywhere, q at the chain's
+// joints. The one qpos fill: the MuJoCo bridge, the floor check and the oracle all use it.
+void chain_to_qpos(const Chain& chain, const double* qpos0, int nq, const double* q, double* qpos);
+inline void chain_to_qpos(const Chain& chain, const KinematicArrays& model, const double* q, double* qpos) {
+  chain_to_qpos(chain, model.qpos0.data(), model.nq, q, qpos);
+}
 
 }  // namespace armkin

@@ -255,7 +255,24 @@ void Chain::set_link_offset(int i, const LinkOffset& o) {
   }
 }
 
+void check_sizes(const KinematicArrays& k, const std::string& source) {
+  const auto need = [&](size_t got, long long want, const char* name) {
+    if (static_cast<long long>(got) != want)
+      throw InputError(source + ": model field " + name + " has " + std::to_string(got) + " entries, expected " +
+                       std::to_string(want));
+  };
+  for (int count : {k.nq, k.nv, k.nbody, k.njnt, k.nsite})
+    if (count < 0) throw InputError(source + ": a model size is negative");
+#define ARMKIN_CHECK_NAMES(name, count, adr) need(k.name.size(), k.count, #name);
+  ARMKIN_KINEMATIC_NAMES(ARMKIN_CHECK_NAMES)
+#undef ARMKIN_CHECK_NAMES
+#define ARMKIN_CHECK_FIELD(type, name, count, per_row) need(k.name.size(), 1LL * per_row * k.count, #name);
+  ARMKIN_KINEMATIC_FIELDS(ARMKIN_CHECK_FIELD)
+#undef ARMKIN_CHECK_FIELD
+}
+
 Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
+  check_sizes(m, "model arrays");
   Chain chain;
   int end_body = -1;
   if (!spec.body.empty()) {
@@ -351,8 +368,8 @@ Chain swap_link_offsets(const Chain& chain, int i, int j) {
   return out;
 }
 
-void chain_to_qpos(const Chain& chain, const KinematicArrays& model, const double* q, double* qpos) {
-  std::copy(model.qpos0.begin(), model.qpos0.end(), qpos);
+void chain_to_qpos(const Chain& chain, const double* qpos0, int nq, const double* q, double* qpos) {
+  std::copy(qpos0, qpos0 + nq, qpos);
   for (int c = 0; c < chain.dof(); ++c) qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[c];
 }
 

@@ -17,14 +17,7 @@ FloorCheck::FloorCheck(const mjModel_* m, const Chain& ch, const std::string& fl
       if (const char* n = mj_id2name(m, mjOBJ_GEOM, g)) names.emplace_back(n);
     throw InputError("no geom '" + floor_geom + "' to check against; named geoms: " + join_names(names));
   }
-  // The arm is every body under the root of the chain's first body (the floor hangs off the
-  // world body, whose geoms are never the arm's).
-  const int root = m->body_rootid[ch.bodies().front().mj_id];
-  const int floor_body = m->geom_bodyid[floor_id];
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int b = m->geom_bodyid[g];
-    arm_geom[g] = b != 0 && b != floor_body && m->body_rootid[b] == root;
-  }
+  arm_geom = arm_geoms(m, ch, floor_id);
   mj_kinematics(m, data.get());
   floor_z = data->geom_xpos[3 * floor_id + 2];
 }
@@ -33,8 +26,7 @@ FloorContact floor_contact(FloorCheck& fc, const double* q) {
   const mjModel* m = fc.model;
   mjData* d = fc.data.get();
   const Chain& chain = *fc.chain;
-  mju_copy(d->qpos, m->qpos0, m->nq);
-  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[c];
+  chain_to_qpos(chain, m->qpos0, m->nq, q, d->qpos);
   // Kinematics places the geoms; collision finds the contacts (both in MuJoCo 2.2 and 3.x).
   mj_kinematics(m, d);
   mj_collision(m, d);

@@ -57,11 +57,11 @@ std::vector<std::string> names(const mjModel* m, const int* adr, int n) {
   for (int i = 0; i < n; ++i) out.emplace_back(m->names + adr[i]);
   return out;
 }
-template <class T>
-std::vector<T> copy(const T* a, int n) {
+// A copy converted to T (jnt_limited is mjtByte in mjModel, int in KinematicArrays).
+template <class T, class S>
+std::vector<T> copy_as(const S* a, long long n) {
   return std::vector<T>(a, a + n);
 }
-std::vector<int> copy_bytes(const mjtByte* a, int n) { return std::vector<int>(a, a + n); }
 }  // namespace
 
 KinematicArrays kinematic_arrays(const mjModel_* m) {
@@ -71,72 +71,86 @@ KinematicArrays kinematic_arrays(const mjModel_* m) {
   k.nbody = m->nbody;
   k.njnt = m->njnt;
   k.nsite = m->nsite;
-  k.body_names = names(m, m->name_bodyadr, m->nbody);
-  k.jnt_names = names(m, m->name_jntadr, m->njnt);
-  k.site_names = names(m, m->name_siteadr, m->nsite);
-  k.body_parentid = copy(m->body_parentid, m->nbody);
-  k.body_jntadr = copy(m->body_jntadr, m->nbody);
-  k.body_jntnum = copy(m->body_jntnum, m->nbody);
-  k.body_pos = copy(m->body_pos, 3 * m->nbody);
-  k.body_quat = copy(m->body_quat, 4 * m->nbody);
-  k.jnt_type = copy(m->jnt_type, m->njnt);
-  k.jnt_bodyid = copy(m->jnt_bodyid, m->njnt);
-  k.jnt_qposadr = copy(m->jnt_qposadr, m->njnt);
-  k.jnt_dofadr = copy(m->jnt_dofadr, m->njnt);
-  k.jnt_limited = copy_bytes(m->jnt_limited, m->njnt);
-  k.jnt_axis = copy(m->jnt_axis, 3 * m->njnt);
-  k.jnt_pos = copy(m->jnt_pos, 3 * m->njnt);
-  k.jnt_range = copy(m->jnt_range, 2 * m->njnt);
-  k.qpos0 = copy(m->qpos0, m->nq);
-  k.site_bodyid = copy(m->site_bodyid, m->nsite);
-  k.site_pos = copy(m->site_pos, 3 * m->nsite);
-  k.site_quat = copy(m->site_quat, 4 * m->nsite);
+#define ARMKIN_COPY_NAMES(name, count, adr) k.name = names(m, m->adr, m->count);
+  ARMKIN_KINEMATIC_NAMES(ARMKIN_COPY_NAMES)
+#undef ARMKIN_COPY_NAMES
+#define ARMKIN_COPY_FIELD(type, name, count, per_row) k.name = copy_as<type>(m->name, 1LL * per_row * m->count);
+  ARMKIN_KINEMATIC_FIELDS(ARMKIN_COPY_FIELD)
+#undef ARMKIN_COPY_FIELD
   return k;
 }
 
-void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* q, bool jacobians,
-               ReferencePose& out) {
-  mju_copy(d->qpos, m->qpos0, m->nq);
-  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[c];
-  mj_kinematics(m, d);
+void gather_reference(const Chain& chain, const WorldArrays& w, ReferencePose& out) {
   const int nb = static_cast<int>(chain.bodies().size());
   out.p_WB.resize(nb);
   out.R_WB.resize(nb);
   for (int b = 0; b < nb; ++b) {
     const int id = chain.bodies()[b].mj_id;
-    std::memcpy(out.p_WB[b].data(), d->xpos + 3 * id, sizeof(Vec3));
-    std::memcpy(out.R_WB[b].data(), d->xmat + 9 * id, sizeof(Mat3));
+    std::memcpy(out.p_WB[b].data(), w.xpos + 3 * id, sizeof(Vec3));
+    std::memcpy(out.R_WB[b].data(), w.xmat + 9 * id, sizeof(Mat3));
   }
   const int nj = static_cast<int>(chain.joints().size());
   out.anchor_W.resize(nj);
   out.axis_W.resize(nj);
   for (int j = 0; j < nj; ++j) {
     const int id = chain.joints()[j].mj_id;
-    std::memcpy(out.anchor_W[j].data(), d->xanchor + 3 * id, sizeof(Vec3));
-    std::memcpy(out.axis_W[j].data(), d->xaxis + 3 * id, sizeof(Vec3));
+    std::memcpy(out.anchor_W[j].data(), w.xanchor + 3 * id, sizeof(Vec3));
+    std::memcpy(out.axis_W[j].data(), w.xaxis + 3 * id, sizeof(Vec3));
   }
-  const bool site = chain.end().kind == EndKind::kSite;
-  const int id = chain.end().mj_id;
-  std::memcpy(out.p_WE.data(), (site ? d->site_xpos : d->xpos) + 3 * id, sizeof(Vec3));
-  std::memcpy(out.R_WE.data(), (site ? d->site_xmat : d->xmat) + 9 * id, sizeof(Mat3));
-  if (!jacobians) return;
-
-  mj_comPos(m, d);  // mj_jac reads cdof and subtree_com, which only mj_comPos computes
-  std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
-  if (site)
-    mj_jacSite(m, d, jacp.data(), jacr.data(), id);
-  else
-    mj_jacBody(m, d, jacp.data(), jacr.data(), id);
+  std::memcpy(out.p_WE.data(), w.p_WE, sizeof(Vec3));
+  std::memcpy(out.R_WE.data(), w.R_WE, sizeof(Mat3));
+  if (!w.jacp) return;
   const int n = chain.dof();
   out.jacp.resize(3 * n);
   out.jacr.resize(3 * n);
   for (int c = 0; c < n; ++c) {
     const int dof = chain.joints()[chain.coord_joint()[c]].dofadr;
     for (int r = 0; r < 3; ++r) {
-      out.jacp[r * n + c] = jacp[r * m->nv + dof];
-      out.jacr[r * n + c] = jacr[r * m->nv + dof];
+      out.jacp[r * n + c] = w.jacp[r * w.nv + dof];
+      out.jacr[r * n + c] = w.jacr[r * w.nv + dof];
     }
   }
+}
+
+void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* q, bool jacobians,
+               ReferencePose& out) {
+  chain_to_qpos(chain, m->qpos0, m->nq, q, d->qpos);
+  mj_kinematics(m, d);
+  const bool site = chain.end().kind == EndKind::kSite;
+  const int id = chain.end().mj_id;
+  WorldArrays w;
+  w.xpos = d->xpos;
+  w.xmat = d->xmat;
+  w.xanchor = d->xanchor;
+  w.xaxis = d->xaxis;
+  w.p_WE = (site ? d->site_xpos : d->xpos) + 3 * id;
+  w.R_WE = (site ? d->site_xmat : d->xmat) + 9 * id;
+  std::vector<mjtNum> jacp, jacr;
+  if (jacobians) {
+    mj_comPos(m, d);  // mj_jac reads cdof and subtree_com, which only mj_comPos computes
+    jacp.resize(3 * m->nv);
+    jacr.resize(3 * m->nv);
+    if (site)
+      mj_jacSite(m, d, jacp.data(), jacr.data(), id);
+    else
+      mj_jacBody(m, d, jacp.data(), jacr.data(), id);
+    w.jacp = jacp.data();
+    w.jacr = jacr.data();
+    w.nv = m->nv;
+  }
+  gather_reference(chain, w, out);
+}
+
+std::vector<unsigned char> arm_geoms(const mjModel_* m, const Chain& chain, int floor_geom) {
+  std::vector<unsigned char> arm(m->ngeom, 0);
+  if (chain.bodies().empty()) return arm;
+  const int root = m->body_rootid[chain.bodies().front().mj_id];
+  const int floor_body = floor_geom >= 0 ? m->geom_bodyid[floor_geom] : -1;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    arm[g] = b != 0 && b != floor_body && m->body_rootid[b] == root;
+  }
+  return arm;
 }
 
 int warning_count(const mjData_* d, std::string* first) {

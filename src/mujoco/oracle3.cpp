@@ -18,6 +18,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <system_error>
+#include <type_traits>
 
 #include "armkin/error.hpp"
 
@@ -228,6 +229,15 @@ std::vector<double> doubles(const json& a) {
   return v;
 }
 
+// A kinematic field: integers as they are, doubles through doubles() (null is not finite).
+template <class T>
+std::vector<T> parse_field(const json& a) {
+  if constexpr (std::is_same_v<T, double>)
+    return doubles(a);
+  else
+    return a.get<std::vector<T>>();
+}
+
 Model parse_model(const std::string& path, const json& reply) {
   const json& m = reply.at("model");
   Model out;
@@ -239,26 +249,12 @@ Model parse_model(const std::string& path, const json& reply) {
   k.nbody = m.at("nbody");
   k.njnt = m.at("njnt");
   k.nsite = m.at("nsite");
-  k.body_names = get_vec<std::string>(m, "body_names");
-  k.jnt_names = get_vec<std::string>(m, "jnt_names");
-  k.site_names = get_vec<std::string>(m, "site_names");
-  k.body_parentid = get_vec<int>(m, "body_parentid");
-  k.body_jntadr = get_vec<int>(m, "body_jntadr");
-  k.body_jntnum = get_vec<int>(m, "body_jntnum");
-  k.body_pos = doubles(m.at("body_pos"));
-  k.body_quat = doubles(m.at("body_quat"));
-  k.jnt_type = get_vec<int>(m, "jnt_type");
-  k.jnt_bodyid = get_vec<int>(m, "jnt_bodyid");
-  k.jnt_qposadr = get_vec<int>(m, "jnt_qposadr");
-  k.jnt_dofadr = get_vec<int>(m, "jnt_dofadr");
-  k.jnt_limited = get_vec<int>(m, "jnt_limited");
-  k.jnt_axis = doubles(m.at("jnt_axis"));
-  k.jnt_pos = doubles(m.at("jnt_pos"));
-  k.jnt_range = doubles(m.at("jnt_range"));
-  k.qpos0 = doubles(m.at("qpos0"));
-  k.site_bodyid = get_vec<int>(m, "site_bodyid");
-  k.site_pos = doubles(m.at("site_pos"));
-  k.site_quat = doubles(m.at("site_quat"));
+#define ARMKIN_PARSE_NAMES(name, count, adr) k.name = get_vec<std::string>(m, #name);
+  ARMKIN_KINEMATIC_NAMES(ARMKIN_PARSE_NAMES)
+#undef ARMKIN_PARSE_NAMES
+#define ARMKIN_PARSE_FIELD(type, name, count, per_row) k.name = parse_field<type>(m.at(#name));
+  ARMKIN_KINEMATIC_FIELDS(ARMKIN_PARSE_FIELD)
+#undef ARMKIN_PARSE_FIELD
   ActuatorArrays& a = out.actuators;
   a.nu = m.at("nu");
   a.names = get_vec<std::string>(m, "actuator_names");
@@ -276,14 +272,12 @@ Model parse_model(const std::string& path, const json& reply) {
       throw InputError(std::string("MuJoCo 3 oracle: model field ") + name + " has " + std::to_string(got) +
                        " entries, expected " + std::to_string(want));
   };
-  need(k.body_pos.size(), 3LL * k.nbody, "body_pos");
-  need(k.body_quat.size(), 4LL * k.nbody, "body_quat");
-  need(k.body_parentid.size(), k.nbody, "body_parentid");
-  need(k.jnt_axis.size(), 3LL * k.njnt, "jnt_axis");
-  need(k.jnt_range.size(), 2LL * k.njnt, "jnt_range");
-  need(k.qpos0.size(), k.nq, "qpos0");
-  need(k.site_pos.size(), 3LL * k.nsite, "site_pos");
+  check_sizes(k, "MuJoCo 3 oracle");  // every kinematic field
+  need(a.names.size(), a.nu, "actuator_names");
+  need(a.trntype.size(), a.nu, "actuator_trntype");
   need(a.trnid.size(), 2LL * a.nu, "actuator_trnid");
+  need(a.gainprm.size(), 3LL * a.nu, "actuator_gainprm");
+  need(a.biasprm.size(), 3LL * a.nu, "actuator_biasprm");
   return out;
 }
 
@@ -389,45 +383,29 @@ std::vector<mj::ReferencePose> references(const Model& model, const Chain& chain
     if (out.size() != poses)
       throw InputError("MuJoCo 3 oracle: asked for " + std::to_string(poses) + " poses, got " + std::to_string(out.size()));
     const int nv = compiled.arrays.nv;
-    const int nb = static_cast<int>(chain.bodies().size());
     std::vector<mj::ReferencePose> refs(poses);
     for (size_t k = 0; k < poses; ++k) {
       const json& p = out[k];
-      mj::ReferencePose& r = refs[k];
-      r.p_WE = vec3(p.at("site_xpos"));
-      r.R_WE = mat3(p.at("site_xmat"));
+      const Vec3 p_WE = vec3(p.at("site_xpos"));
+      const Mat3 R_WE = mat3(p.at("site_xmat"));
       const std::vector<double> xpos = doubles(p.at("xpos")), xmat = doubles(p.at("xmat"));
       const std::vector<double> jacp = doubles(p.at("jacp")), jacr = doubles(p.at("jacr"));
-      if (xpos.size() != 3u * compiled.arrays.nbody || xmat.size() != 9u * compiled.arrays.nbody ||
-          jacp.size() != 3u * nv || jacr.size() != 3u * nv)
-        throw InputError("MuJoCo 3 oracle: pose " + std::to_string(k) + " has arrays of the wrong size");
-      r.p_WB.resize(nb);
-      r.R_WB.resize(nb);
-      for (int b = 0; b < nb; ++b) {
-        const int id = chain.bodies()[b].mj_id;
-        std::copy_n(xpos.begin() + 3 * id, 3, r.p_WB[b].begin());
-        std::copy_n(xmat.begin() + 9 * id, 9, r.R_WB[b].begin());
-      }
       const std::vector<double> xanchor = doubles(p.at("xanchor")), xaxis = doubles(p.at("xaxis"));
-      if (xanchor.size() != 3u * compiled.arrays.njnt || xaxis.size() != 3u * compiled.arrays.njnt)
-        throw InputError("MuJoCo 3 oracle: pose " + std::to_string(k) + " has joint arrays of the wrong size");
-      const int nj = static_cast<int>(chain.joints().size());
-      r.anchor_W.resize(nj);
-      r.axis_W.resize(nj);
-      for (int j = 0; j < nj; ++j) {
-        const int id = chain.joints()[j].mj_id;
-        std::copy_n(xanchor.begin() + 3 * id, 3, r.anchor_W[j].begin());
-        std::copy_n(xaxis.begin() + 3 * id, 3, r.axis_W[j].begin());
-      }
-      r.jacp.resize(3 * n);
-      r.jacr.resize(3 * n);
-      for (int c = 0; c < n; ++c) {
-        const int dof = chain.joints()[chain.coord_joint()[c]].dofadr;
-        for (int row = 0; row < 3; ++row) {
-          r.jacp[row * n + c] = jacp[row * nv + dof];
-          r.jacr[row * n + c] = jacr[row * nv + dof];
-        }
-      }
+      const size_t nbody = compiled.arrays.nbody, njnt = compiled.arrays.njnt;
+      if (xpos.size() != 3 * nbody || xmat.size() != 9 * nbody || xanchor.size() != 3 * njnt ||
+          xaxis.size() != 3 * njnt || jacp.size() != 3u * nv || jacr.size() != 3u * nv)
+        throw InputError("MuJoCo 3 oracle: pose " + std::to_string(k) + " has arrays of the wrong size");
+      mj::WorldArrays w;
+      w.xpos = xpos.data();
+      w.xmat = xmat.data();
+      w.xanchor = xanchor.data();
+      w.xaxis = xaxis.data();
+      w.p_WE = p_WE.data();
+      w.R_WE = R_WE.data();
+      w.jacp = jacp.data();
+      w.jacr = jacr.data();
+      w.nv = nv;
+      mj::gather_reference(chain, w, refs[k]);
     }
     if (reloaded) *reloaded = std::move(compiled);
     return refs;

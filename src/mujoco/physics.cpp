@@ -109,10 +109,8 @@ SettleWorkspace::SettleWorkspace(const mjModel_* m, const Chain& chain, const st
     if (m->actuator_ctrllimited[a]) v = std::clamp(v, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
     hold_ctrl[a] = v;
   }
-  // The arm is every body under the chain's first body's root (the floor lives on the world).
-  const int root = m->body_rootid[chain.bodies().front().mj_id];
-  for (int g = 0; g < m->ngeom; ++g) arm_geom[g] = m->body_rootid[m->geom_bodyid[g]] == root && m->geom_bodyid[g] != 0;
   floor_id = floor_geom.empty() ? -1 : mj_name2id(m, mjOBJ_GEOM, floor_geom.c_str());
+  arm_geom = arm_geoms(m, chain, floor_id);
 }
 
 void settle(const mjModel_* m, const Chain& chain, const Servos& servos, const double* q_cmd,
@@ -183,8 +181,7 @@ void settle(const mjModel_* m, const Chain& chain, const Servos& servos, const d
 void predict_standing_error(const mjModel_* m, const Chain& chain, const Servos& servos, const double* q,
                             SettleWorkspace& ws, StandingError& out) {
   mjData* d = ws.data.get();
-  mju_copy(d->qpos, m->qpos0, m->nq);
-  for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[c];
+  chain_to_qpos(chain, m->qpos0, m->nq, q, d->qpos);
   mj_kinematics(m, d);
   mj_comPos(m, d);
   gravity_bias(m, d, ws.qfrc.data());

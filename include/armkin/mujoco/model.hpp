@@ -51,10 +51,34 @@ struct ReferencePose {
   std::vector<double> jacr;     // (3 x dof)
 };
 
+// MuJoCo's world-frame arrays after mj_kinematics, in mjData's layout, which the linked MuJoCo and
+// the MuJoCo 3 oracle both give: xpos (nbody x 3), xmat (nbody x 9), xanchor and xaxis (njnt x 3),
+// the end frame's position and matrix, and (optionally) its jacp and jacr (3 x nv).
+struct WorldArrays {
+  const double* xpos = nullptr;
+  const double* xmat = nullptr;
+  const double* xanchor = nullptr;
+  const double* xaxis = nullptr;
+  const double* p_WE = nullptr;
+  const double* R_WE = nullptr;
+  const double* jacp = nullptr;  // null: no Jacobian
+  const double* jacr = nullptr;
+  int nv = 0;
+};
+
+// Picks the chain's bodies, joints, end frame and Jacobian columns out of w: the one gather of
+// both MuJoCos.
+void gather_reference(const Chain& chain, const WorldArrays& w, ReferencePose& out);
+
 // Runs mj_kinematics for the chain coordinates q and fills the pose fields. With jacobians, it
 // also runs mj_comPos (mj_jacSite needs cdof and subtree_com) and fills jacp and jacr.
 void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* q,
                bool jacobians, ReferencePose& out);
+
+// The one rule for which geoms are the arm's (ngeom entries, 1: the arm): every geom on a body
+// under the root of the chain's first body, except the world's and the floor's body (floor_geom
+// -1: no floor). The floor check (collision.hpp) and the settle runs (physics.hpp) both use it.
+std::vector<unsigned char> arm_geoms(const mjModel_* m, const Chain& chain, int floor_geom);
 
 // Number of warnings MuJoCo has recorded in d since it was made or reset, and a one-line
 // description of the first kind that fired ("" when none).
