@@ -73,7 +73,8 @@ target_compile_options(armkin_experiments PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSITION_INDEPENDENT_CODE ON)
 
 # Orocos KDL, an optional peer for comparisons (ik --compare-kdl, the benchmarks); only src/kdl/
-# includes it. In-tree users get it through armkin_experiments; the installed package has none.
+# includes it. armkin_kdl is installed (armkin::kdl, no headers) because the experiments library
+# calls it, and the package config then finds orocos_kdl for its users.
 # Not in sanitized builds: Debian's KDL and an ASan-instrumented Eigen disagree on who frees
 # KDL's matrices, and ASan reports a bad free inside ChainIkSolverPos_LMA::CartToJnt. The
 # comparison runs in the Release pass; the sanitized pass tests the without-KDL paths.
@@ -89,11 +90,16 @@ if(orocos_kdl_FOUND AND NOT ARMKIN_SANITIZE)
   # that can meet KDL (all of them sit above this library) on KDL's side. A no-op without ASan.
   target_compile_definitions(armkin_kdl PUBLIC ARMKIN_HAVE_KDL EIGEN_MALLOC_ALREADY_ALIGNED=1)
   target_compile_options(armkin_kdl PRIVATE ${ARMKIN_WARNINGS})
-  target_link_libraries(armkin_experiments PUBLIC $<BUILD_INTERFACE:armkin_kdl>)
+  set_target_properties(armkin_kdl PROPERTIES EXPORT_NAME kdl POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(armkin_experiments PUBLIC armkin_kdl)
+  set(ARMKIN_WITH_KDL ON)
+else()
+  set(ARMKIN_WITH_KDL OFF)
 endif()
 
 # --- the command-line tool -------------------------------------------------------------------
-# Everything but main() is a library, so that the Python module returns the same JSON as --json.
+# Everything but main() is a library, so that the Python module returns the same JSON as --json and
+# tests link the printers and the report writer instead of compiling apps/ sources. Not installed.
 list(FILTER ARMKIN_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(armkin_cli STATIC ${ARMKIN_APP_SOURCES})
 target_include_directories(armkin_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps/armkin)
@@ -107,7 +113,11 @@ set_target_properties(armkin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 
 # --- install and export ----------------------------------------------------------------------
 include(CMakePackageConfigHelpers)
-install(TARGETS armkin_core armkin_mujoco armkin_urdf armkin_experiments EXPORT armkinTargets
+set(ARMKIN_INSTALLED_LIBRARIES armkin_core armkin_mujoco armkin_urdf armkin_experiments)
+if(ARMKIN_WITH_KDL)
+  list(APPEND ARMKIN_INSTALLED_LIBRARIES armkin_kdl)
+endif()
+install(TARGETS ${ARMKIN_INSTALLED_LIBRARIES} EXPORT armkinTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS armkin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,6 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+# setup.sh installs every tool the suite uses (chromium among them), so here a missing one is a
+# failure, not a skip.
+export ARMKIN_REQUIRE_TOOLS=1
 scripts/setup.sh build
 (cd build && ctest --output-on-failure -j"$jobs")
 scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON

@@ -5,7 +5,7 @@ include(GoogleTest)
 # there, the reference data in ../shared/models.
 function(armkin_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE armkin_experiments MuJoCo::MuJoCo GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE armkin_cli armkin_experiments MuJoCo::MuJoCo GTest::gtest_main)
   # src/ for the internal headers that some tests check directly (core/trig.hpp).
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE

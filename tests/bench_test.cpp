@@ -28,12 +28,32 @@ TEST(Bench, QuickRunMeasuresEverything) {
   EXPECT_EQ(r.ik_solved_fraction, 1.0);
   if (r.kdl_available) {
     for (double x : {r.kdl_fk_ns, r.kdl_jacobian_ns, r.kdl_lma_us}) EXPECT_GT(x, 0);
-    EXPECT_GE(r.kdl_lma_solved_fraction, 0.0);
-    EXPECT_LE(r.kdl_lma_solved_fraction, 1.0);
+    // A fraction of whole targets, and KDL's LMA solves most of them (7 of 8 here).
+    const double solved = r.kdl_lma_solved_fraction * c.targets;
+    EXPECT_EQ(solved, std::round(solved));
+    EXPECT_GE(solved, c.targets / 2);
+    EXPECT_LE(solved, c.targets);
   } else {
     EXPECT_TRUE(std::isnan(r.kdl_fk_ns));
   }
-  EXPECT_DOUBLE_EQ(r.fk_vs_mj(), r.mj_kinematics_ns / r.fk_ns);
+}
+
+// The ratios are "how many times faster armkin is": the peer's time over ours, each the right pair.
+TEST(Bench, RatiosDivideThePeerByArmkin) {
+  BenchResult r;
+  r.fk_ns = 40;
+  r.fk_jacobian_ns = 50;
+  r.ik_us = 2;
+  r.mj_kinematics_ns = 1000;
+  r.kdl_fk_ns = 500;
+  r.mj_jacobian_ns = 1200;
+  r.kdl_jacobian_ns = 1250;
+  r.kdl_lma_us = 30;
+  EXPECT_EQ(r.fk_vs_mj(), 25);
+  EXPECT_EQ(r.fk_vs_kdl(), 12.5);
+  EXPECT_EQ(r.jacobian_vs_mj(), 24);
+  EXPECT_EQ(r.jacobian_vs_kdl(), 25);
+  EXPECT_EQ(r.ik_vs_kdl_lma(), 15);
 }
 
 TEST(Bench, BadCountsAreInputErrors) {

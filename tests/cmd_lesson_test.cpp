@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <set>
@@ -231,9 +232,24 @@ bool decode_png(const std::string& file, int& width, int& height, std::vector<ui
   return true;
 }
 
+// scripts/test.sh (and so CI) installs every tool and sets ARMKIN_REQUIRE_TOOLS: there a missing
+// Chromium fails the suite instead of skipping the screenshot.
+bool tools_required() {
+  const char* v = std::getenv("ARMKIN_REQUIRE_TOOLS");
+  return v && *v && std::string(v) != "0";
+}
+std::string missing_tool() {
+  if (!fs::exists("/usr/bin/chromium")) return "chromium is not installed (Debian package chromium)";
+  if (!zlib_uncompress()) return "libz.so.1 not found, cannot read the screenshot";
+  return "";
+}
+
 void ReportRendersInHeadlessChromium() {
   ASSERT_EQ(run.code, 0) << run.err;
-  if (!fs::exists("/usr/bin/chromium") || !zlib_uncompress()) return;  // the test below says so
+  if (const std::string why = missing_tool(); !why.empty()) {
+    if (tools_required()) ADD_FAILURE() << why << "; ARMKIN_REQUIRE_TOOLS is set";
+    return;  // outside scripts/test.sh, the test below reports the skip
+  }
   const fs::path profile = dir / "chromium-profile";
   const fs::path png = dir / "screenshot.png";
   const std::string cmd =
@@ -290,10 +306,19 @@ TEST(Lesson, QuickRunWritesEveryOutput) {
   fs::remove_all(dir);
 }
 
+// Makes a skipped screenshot visible in the test report; with ARMKIN_REQUIRE_TOOLS, a failure.
 TEST(Lesson, ChromiumAndZlibArePresentForTheScreenshotCheck) {
-  if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "chromium is not installed (Debian package chromium)";
-  if (!zlib_uncompress()) GTEST_SKIP() << "libz.so.1 not found, cannot read the screenshot";
-  SUCCEED();
+  const std::string why = missing_tool();
+  if (why.empty()) {  // the tools are there: the PNG reader's zlib must inflate a known stream
+    const unsigned char packed[] = {0x78, 0x9c, 0x4b, 0x2c, 0xca, 0xcd, 0xce, 0xcc, 0x03, 0x00, 0x08, 0xbb, 0x02, 0x83};
+    unsigned char text[16] = {};
+    unsigned long len = sizeof text;
+    ASSERT_EQ(zlib_uncompress()(text, &len, packed, sizeof packed), 0);
+    EXPECT_EQ(std::string(reinterpret_cast<const char*>(text), len), "armkin");
+    return;
+  }
+  if (tools_required()) FAIL() << why << "; ARMKIN_REQUIRE_TOOLS is set";
+  GTEST_SKIP() << why;
 }
 
 // ---- bad --out ---------------------------------------------------------------------------------

@@ -23,7 +23,8 @@ TEST(IkKdl, CompareRunsEverySolverOnTheSameTargets) {
   EXPECT_EQ(r.rows[1].solved, 50);  // armkin default, zero seed
   EXPECT_GE(r.rows[2].solved, 45);  // armkin dls
   EXPECT_GT(r.rows[3].solved, 20);  // KDL LMA converges on most targets, within limits or not
-  EXPECT_GE(r.rows[4].solved, 0);   // KDL NR_JL on the full pose: often not
+  EXPECT_LE(r.rows[4].solved, r.rows[4].targets);  // KDL NR_JL on the full pose: often not...
+  EXPECT_LT(r.rows[4].solved, r.rows[5].solved);    // ...and fewer than armkin on the same task
   EXPECT_GE(r.rows[5].solved, 49);  // armkin default on the full pose
   EXPECT_GE(r.rows[0].solved, r.rows[3].solved);
 }

@@ -3,12 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "armkin/fk.hpp"
-#include "kdl/kdl_chain.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
 
+// Without KDL (the sanitized build) there is nothing to convert, and no test.
 #ifdef ARMKIN_HAVE_KDL
+#include "kdl/kdl_chain.hpp"
 #include <kdl/chainfksolverpos_recursive.hpp>
 #endif
 
@@ -75,8 +76,6 @@ TEST(KdlChain, JointSubsetIsMappedByName) {
   EXPECT_EQ(k.kdl_index[0], 1);
   EXPECT_EQ(k.kdl_index[1], 0);
 }
-#else
-TEST(KdlChain, Skipped) { GTEST_SKIP() << "built without Orocos KDL"; }
 #endif
 
 }  // namespace

@@ -1,8 +1,7 @@
 // The lesson report's HTML and Markdown renderings: escaping, the why line only where a row
 // differs, missing experiments named, figures inline in HTML and by path in Markdown.
-#define FMT_HEADER_ONLY  // these files belong to the armkin executable; compile them in
-#include "../apps/armkin/report_html.cpp"
-#include "../apps/armkin/svg.cpp"
+#include "report_html.hpp"
+#include "svg.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,6 @@
 // The lesson report's SVG writer: escaping, ticks, and every chart kind well-formed, with its
 // axes labelled and its data drawn where the scales put it.
-#define FMT_HEADER_ONLY  // svg.cpp belongs to the armkin executable; compile it in, header-only fmt
-#include "../apps/armkin/svg.cpp"
+#include "svg.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

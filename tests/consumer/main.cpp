@@ -1,4 +1,4 @@
-// Loads a model with the installed armkin, runs FK and the Jacobian, and prints the tip.
+// The MuJoCo bridge: loads a model with the installed armkin, runs FK and the Jacobian, prints the tip.
 #include <armkin/fk.hpp>
 #include <armkin/jacobian.hpp>
 #include <armkin/mujoco/model.hpp>

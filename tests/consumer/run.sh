@@ -12,6 +12,19 @@ cmake --build "$tmp/build" >/dev/null
 out=$("$tmp/build/consumer" "$tmp/prefix/share/armkin/models/so101/scene.xml")
 echo "$out"
 [[ "$out" == "dof 5 tip "* ]]
+core=$("$tmp/build/consumer_core")
+echo "$core"
+# q = 0.3 rad about z: the tip at 0.5 (cos q, sin q, 0), moving along 0.5 (-sin q, cos q, 0).
+[[ "$core" == "core dof 1 tip 0.477668 0.147760 0.000000 jacp -0.147760 0.477668 0.000000" ]]
+if ldd "$tmp/build/consumer_core" | grep -qi mujoco; then echo "consumer_core loads MuJoCo"; exit 1; fi
+# Only public headers are installed: no internal ones, and no MuJoCo include outside armkin/mujoco/.
+inc="$tmp/prefix/include/armkin"
+for f in trig.hpp kdl.hpp kdl_chain.hpp; do
+  if find "$inc" -name "$f" | grep -q .; then echo "internal header $f is installed"; exit 1; fi
+done
+if grep -l 'mujoco/mujoco.h' "$inc"/*.hpp "$inc"/experiments/*.hpp 2>/dev/null | grep -q .; then
+  echo "a core or experiments header includes MuJoCo"; exit 1
+fi
 model=$("$tmp/prefix/bin/armkin" fk-diff --poses 10 --json | grep '"model"')
 echo "$model"
 [[ "$model" == *"$tmp/prefix/share/armkin/models/so101/scene.xml"* ]]
