@@ -28,6 +28,7 @@ TEST(Reference, LinkedMujocoVisitsEveryPoseInOrderWithMjReferenceAnswers) {
   ChainSpec spec;
   spec.site = "tool";
   ReferenceArm arm = load_reference_arm(test::arm6(), spec, Oracle::kMujoco2);
+  EXPECT_EQ(arm.oracle(), Oracle::kMujoco2);
   EXPECT_EQ(arm.mujoco_version, mj::version());
   EXPECT_EQ(arm.label(), "mujoco " + mj::version());
   const int n = arm.chain.dof(), poses = 7;

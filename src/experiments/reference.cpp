@@ -1,5 +1,7 @@
 #include "armkin/experiments/reference.hpp"
 
+#include <utility>
+
 #include "armkin/error.hpp"
 #include "armkin/mujoco/model_file.hpp"
 
@@ -15,19 +17,20 @@ std::string oracle_name(Oracle oracle) { return oracle == Oracle::kMujoco3 ? "mu
 
 ReferenceArm load_reference_arm(const std::string& model_path, const ChainSpec& spec, Oracle oracle) {
   ReferenceArm arm;
-  arm.oracle = oracle;
   arm.model_path = model_path.empty() ? mj::default_model_path() : model_path;
   if (oracle == Oracle::kMujoco2) {
     mj::LoadedModel loaded = mj::load_model_file(arm.model_path);
-    arm.native = std::move(loaded.model);
     arm.notes = std::move(loaded.notes);
-    arm.data = mj::make_data(arm.native.get());
-    arm.arrays = mj::kinematic_arrays(arm.native.get());
+    LinkedMujoco linked{std::move(loaded.model), nullptr};
+    linked.data = mj::make_data(linked.model.get());
+    arm.arrays = mj::kinematic_arrays(linked.model.get());
     arm.mujoco_version = mj::version();
+    arm.engine = std::move(linked);
   } else {
-    arm.mujoco3 = oracle3::load(arm.model_path);
-    arm.arrays = arm.mujoco3.arrays;
-    arm.mujoco_version = arm.mujoco3.mujoco_version;
+    oracle3::Model compiled = oracle3::load(arm.model_path);
+    arm.arrays = compiled.arrays;
+    arm.mujoco_version = compiled.mujoco_version;
+    arm.engine = std::move(compiled);
   }
   // The chain comes from the arrays this MuJoCo compiled: MuJoCo 2.2 may not load the file at all.
   arm.chain = extract_chain(arm.arrays, spec);
@@ -39,16 +42,17 @@ void visit_references(ReferenceArm& arm, const std::vector<double>& qs, bool jac
   const int n = arm.chain.dof();
   const int poses = n > 0 ? static_cast<int>(qs.size() / n) : 0;
   if (poses == 0) return;
-  if (arm.oracle == Oracle::kMujoco2) {
+  if (auto* linked = std::get_if<LinkedMujoco>(&arm.engine)) {
     mj::ReferencePose ref;
     for (int k = 0; k < poses; ++k) {
-      mj::reference(arm.native.get(), arm.data.get(), arm.chain, qs.data() + static_cast<size_t>(k) * n, jacobians,
-                    ref);
+      mj::reference(linked->model.get(), linked->data.get(), arm.chain, qs.data() + static_cast<size_t>(k) * n,
+                    jacobians, ref);
       visit(k, ref);
     }
     return;
   }
-  const std::vector<mj::ReferencePose> refs = oracle3::references(arm.mujoco3, arm.chain, qs);
+  const std::vector<mj::ReferencePose> refs =
+      oracle3::references(std::get<oracle3::Model>(arm.engine), arm.chain, qs);
   for (int k = 0; k < poses; ++k) visit(k, refs[k]);
 }
 

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "armkin/chain.hpp"
@@ -26,18 +27,22 @@ inline constexpr const char* kOracleHelp =
 Oracle parse_oracle(const std::string& name);
 std::string oracle_name(Oracle oracle);
 
+// The linked MuJoCo: the compiled model and one mjData for its answers.
+struct LinkedMujoco {
+  mj::ModelPtr model;
+  mj::DataPtr data;
+};
+
 // A model compiled by the chosen MuJoCo, and the chain extracted from what that MuJoCo compiled.
 struct ReferenceArm {
-  Oracle oracle = Oracle::kMujoco2;
   std::string model_path;
   std::string mujoco_version;  // e.g. "2.2.2" or "3.3.8"
   KinematicArrays arrays;
   Chain chain;
-  mj::ModelPtr native;  // kMujoco2 only
-  mj::DataPtr data;     // kMujoco2 only
-  oracle3::Model mujoco3;  // kMujoco3 only
-  std::vector<std::string> notes;  // kMujoco2: what loading dropped from the file (model_file.hpp)
+  std::variant<LinkedMujoco, oracle3::Model> engine;  // which MuJoCo answers, with its state
+  std::vector<std::string> notes;  // the linked MuJoCo: what loading dropped from the file (model_file.hpp)
 
+  Oracle oracle() const { return std::holds_alternative<LinkedMujoco>(engine) ? Oracle::kMujoco2 : Oracle::kMujoco3; }
   // "mujoco 3.3.8": the label the JSON output carries under "oracle".
   std::string label() const { return "mujoco " + mujoco_version; }
 };
