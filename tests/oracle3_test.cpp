@@ -179,8 +179,8 @@ TEST(Oracle3, SettleRunHoldsAPoseAndReportsTheFloor) {
   req.floor_geom = "floor";
   const auto reply = oracle3::settle(embedded_so101(), ChainSpec{}, req);
   ASSERT_EQ(reply.runs.size(), 3u);
-  ASSERT_TRUE(reply.runs[2].floor_contact.has_value());
-  EXPECT_TRUE(*reply.runs[2].floor_contact);
+  ASSERT_TRUE(reply.runs[2].floor_checked);
+  EXPECT_TRUE(reply.runs[2].floor_contact);
   EXPECT_GT(reply.runs[2].floor_contacts, 0);
   EXPECT_LT(reply.runs[2].deepest_m, 0.0);
   EXPECT_LT(reply.runs[2].p_WE[2], 0.05);
@@ -189,8 +189,8 @@ TEST(Oracle3, SettleRunHoldsAPoseAndReportsTheFloor) {
   EXPECT_EQ(reply.model.actuators.nu, 6);
   EXPECT_NEAR(reply.runs[0].time, 400 * reply.model.timestep, 1e-12);
   EXPECT_LT(reply.runs[0].speed, 1e-3);
-  ASSERT_TRUE(reply.runs[0].floor_contact.has_value());
-  EXPECT_FALSE(*reply.runs[0].floor_contact);
+  ASSERT_TRUE(reply.runs[0].floor_checked);
+  EXPECT_FALSE(reply.runs[0].floor_contact);
   // With no steps, the reported end frame is FK at the start pose: MuJoCo 3 kinematics.
   const Chain chain = extract_chain(reply.model.arrays, ChainSpec{});
   FkWorkspace ws(chain);

@@ -112,7 +112,7 @@ SettleResult run_settle_mujoco3(const SettleConfig& config) {
     PoseRecord& p = r.poses[k];
     p.p_WE = out.p_WE;
     p.speed = out.speed;
-    p.floor_contact = out.floor_contact.value_or(false);
+    p.floor_contact = out.floor_checked && out.floor_contact;
     p.self_contact = out.self_contacts > 0;
     p.deepest_m = out.deepest_m;
     p.predicted_m = -1;  // the prediction needs MuJoCo's gravity bias, not reported by the oracle

@@ -443,7 +443,8 @@ SettleReply settle(const std::string& model_path, const ChainSpec& end, const Se
       SettleOutcome o;
       o.p_WE = vec3(r.at("site_xpos"));
       o.speed = r.at("site_speed").is_null() ? std::numeric_limits<double>::quiet_NaN() : r.at("site_speed").get<double>();
-      if (!r.at("floor_contact").is_null()) o.floor_contact = r.at("floor_contact").get<bool>();
+      o.floor_checked = !r.at("floor_contact").is_null();
+      if (o.floor_checked) o.floor_contact = r.at("floor_contact").get<bool>();
       o.floor_contacts = r.at("floor_contacts");
       o.deepest_m = r.at("floor_deepest");
       o.self_contacts = r.at("self_contacts");

@@ -170,10 +170,13 @@ void settle(const mjModel_* m, const Chain& chain, const Servos& servos, const d
     ++out.floor_contacts;
     out.deepest_m = std::min(out.deepest_m, static_cast<double>(con.dist));
   }
+  out.floor_checked = ws.floor_id >= 0;
   out.floor_contact = out.floor_contacts > 0;
   out.q.resize(chain.dof());
   for (int c = 0; c < chain.dof(); ++c) out.q[c] = d->qpos[chain.joints()[chain.coord_joint()[c]].qposadr];
   out.steps = steps;
+  out.ncon = d->ncon;
+  out.time = d->time;
   out.first_warning.clear();
   out.warnings = warning_count(d, &out.first_warning);
 }

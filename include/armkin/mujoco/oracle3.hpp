@@ -18,6 +18,7 @@
 
 #include "armkin/chain.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/physics.hpp"
 #include "armkin/spatial.hpp"
 
 namespace armkin::oracle3 {
@@ -87,19 +88,9 @@ struct SettleRequest {
   std::string floor_geom;  // geom name for the contact flag; empty: no flag
 };
 
-struct SettleOutcome {
-  Vec3 p_WE{};                        // the end frame's position after the last step, m
-  double speed = 0;                   // |linear velocity| of the end frame, m/s
-  std::optional<bool> floor_contact;  // an active contact between the floor and the arm; none
-                                      // without a floor geom
-  int floor_contacts = 0;             // active floor contacts with a geom off the world body
-  double deepest_m = 0;               // most negative dist among them, m (0: none)
-  int self_contacts = 0;              // active contacts within one kinematic tree
-  std::vector<double> qpos;           // (nq) final state
-  std::vector<double> qvel;           // (nv)
-  int ncon = 0;                       // contacts in the final state
-  double time = 0;                    // simulated time, s
-};
+// One run's end: mj::SettleOutcome (physics.hpp), the same struct as the linked MuJoCo's; the
+// oracle fills p_WE, speed, the contact fields, qpos, qvel, ncon and time.
+using SettleOutcome = mj::SettleOutcome;
 
 struct SettleReply {
   Model model;                        // as compiled for these runs (actuators before the override)
