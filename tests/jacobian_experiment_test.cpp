@@ -1,6 +1,7 @@
 // The Jacobian experiments end to end through the library: jacobian-diff at ULP level, the
 // finite-difference valley at the finite-difference level, and the rank of the Jacobian.
 #include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/lesson.hpp"
 
 #include <gtest/gtest.h>
 
@@ -100,7 +101,9 @@ TEST(EpsSweep, LessonListReproducesTheValley) {
   EpsSweepConfig cfg;  // the lesson's six steps, 200 poses, seed 1
   const auto r = run_eps_sweep(cfg);
   ASSERT_EQ(r.rows.size(), 6u);
-  for (size_t i = 0; i < r.rows.size(); ++i) EXPECT_EQ(r.rows[i].eps, kLessonEps[i]);
+  const std::vector<double> lesson_steps{1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12};  // the lesson's table
+  EXPECT_EQ(lesson_eps(), lesson_steps);
+  for (size_t i = 0; i < r.rows.size(); ++i) EXPECT_EQ(r.rows[i].eps, lesson_steps[i]);
 
   // Forward: truncation on the left, cancellation on the right, bottom near sqrt(u).
   expect_within_a_decade(r.forward.eps, 1e-8);

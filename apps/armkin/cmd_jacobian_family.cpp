@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/lesson.hpp"
 #include "cli.hpp"
 #include "emit.hpp"
 
@@ -17,8 +18,8 @@ namespace {
 
 // The lesson's forward-difference figure for this step, if the lesson measured it.
 std::optional<double> lesson_forward(double eps) {
-  for (const auto& [e, worst] : experiments::kLessonForward)
-    if (std::abs(eps - e) <= 1e-9 * e) return worst;
+  for (const auto& f : experiments::lesson_forward_column())
+    if (std::abs(eps - f.at) <= 1e-9 * f.at) return f.value;
   return std::nullopt;
 }
 
@@ -105,7 +106,7 @@ nlohmann::json to_json(const experiments::EpsSweepResult& r) {
   for (const auto& row : r.rows)
     rows.push_back({{"eps", row.eps}, {"forward", row.forward}, {"central", row.central}, {"complex_step", row.complex_step}});
   nlohmann::json lesson = nlohmann::json::array();
-  for (const auto& [e, worst] : experiments::kLessonForward) lesson.push_back({{"eps", e}, {"forward", worst}});
+  for (const auto& f : experiments::lesson_forward_column()) lesson.push_back({{"eps", f.at}, {"forward", f.value}});
   nlohmann::json j = to_json(r.run);
   j.update({{"command", "eps-sweep"},
             {"rows", rows},

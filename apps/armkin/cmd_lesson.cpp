@@ -16,6 +16,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/lesson.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "cli.hpp"
 #include "cmd_break.hpp"
@@ -161,6 +162,29 @@ Row share_row(std::string quantity, int lesson, int lesson_of, int ours, int our
           true, std::abs(ours - expected) <= tolerance(expected)};
 }
 
+// The lesson's figures come from one table (armkin/experiments/lesson.hpp), never from literals here.
+using experiments::LessonFigureId;
+const experiments::LessonFigure& lesson_fig(LessonFigureId id) { return experiments::lesson_figure(id); }
+
+// A figure of ours against the lesson's, agreeing within the table's factor.
+Row compare_to(std::string quantity, LessonFigureId id, double ours, std::string lesson_text = "",
+               std::string ours_text = "") {
+  const auto& f = lesson_fig(id);
+  return compare(std::move(quantity), f.value, ours, f.tolerance, std::move(lesson_text), std::move(ours_text));
+}
+
+// A count against the lesson's share ("145 of 198"), within the table's fraction of the count the
+// share predicts for our sample, and at least its min_count.
+Row share_of(std::string quantity, LessonFigureId id, LessonFigureId of, int ours, int ours_of) {
+  const auto& f = lesson_fig(id);
+  const double fraction = f.tolerance;
+  const int at_least = f.min_count;
+  return share_row(std::move(quantity), static_cast<int>(f.value), static_cast<int>(lesson_fig(of).value), ours,
+                   ours_of, [fraction, at_least](int expected) {
+                     return std::max(at_least, static_cast<int>(expected * fraction + 1e-9));
+                   });
+}
+
 Figure make_figure(std::string file, std::string caption, std::string svg) {
   return {std::move(file), std::move(caption), std::move(svg)};
 }
@@ -257,9 +281,10 @@ void run_fk(Run& run) {
       [](const auto& r) { print_table(r, false); },
       [&run, fk](Section& s, const experiments::FkDiffResult& r) {
         run.ladder.geometry = r.worst_position_m;
-        s.rows.push_back(ours_only("random poses", std::to_string(r.run.count), "2000"));
+        s.rows.push_back(ours_only("random poses", std::to_string(r.run.count),
+                                   fmt::format("{:g}", lesson_fig(LessonFigureId::kFkPoses).value)));
         // Both at rounding level (a few units of 1e-16) counts as agreement.
-        Row pos = compare("worst tool-point gap", 3.5e-16, r.worst_position_m, 10);
+        Row pos = compare_to("worst tool-point gap", LessonFigureId::kFkWorstPosition, r.worst_position_m);
         pos.agree = r.worst_position_m <= 1e-15;
         s.rows.push_back(pos);
         s.rows.push_back(ours_only("worst rotation-matrix entry gap", sci(r.worst_rotation)));
@@ -297,10 +322,12 @@ void run_fk(Run& run) {
       [&run](Section& s, const experiments::BreakResult& r) {
         run.ladder.broken = r.swap.median_m;
         s.rows.push_back(ours_only("offsets swapped", r.swap.name_i + " <-> " + r.swap.name_j, "two of six (unnamed)"));
-        s.rows.push_back(compare("median tip move", 0.25, r.swap.median_m, 1.25, "about 0.25 m",
-                                 fmt::format("{:.3f} m", r.swap.median_m)));
-        s.rows.push_back(compare("worst tip move", 0.59, r.swap.worst_m, 1.25, "about 0.59 m",
-                                 fmt::format("{:.3f} m", r.swap.worst_m)));
+        s.rows.push_back(compare_to("median tip move", LessonFigureId::kBreakMedian, r.swap.median_m,
+                                    fmt::format("about {:g} m", lesson_fig(LessonFigureId::kBreakMedian).value),
+                                    fmt::format("{:.3f} m", r.swap.median_m)));
+        s.rows.push_back(compare_to("worst tip move", LessonFigureId::kBreakWorst, r.swap.worst_m,
+                                    fmt::format("about {:g} m", lesson_fig(LessonFigureId::kBreakWorst).value),
+                                    fmt::format("{:.3f} m", r.swap.worst_m)));
         s.why = "the lesson does not say which two offsets it swapped; we swap " + r.swap.name_i + " and " +
                 r.swap.name_j + ", over our own random poses";
       });
@@ -318,7 +345,7 @@ std::string eps_figure(const experiments::EpsSweepResult& r) {
     cen.x.push_back(row.eps), cen.y.push_back(row.central);
     cs.x.push_back(row.eps), cs.y.push_back(row.complex_step);
   }
-  for (const auto& [e, w] : experiments::kLessonForward) les.x.push_back(e), les.y.push_back(w);
+  for (const auto& f : experiments::lesson_forward_column()) les.x.push_back(f.at), les.y.push_back(f.value);
   c.series = {fwd, cen, cs, les};
   c.vlines = {{r.sqrt_machine_eps, "sqrt(machine eps)"}};
   return svg::line_chart(c);
@@ -341,13 +368,14 @@ void run_jacobians(Run& run) {
       [&run](Section& s, const experiments::EpsSweepResult& r) {
         run.ladder.fd = r.forward.worst;
         for (const auto& row : r.rows) {
-          for (const auto& [e, w] : experiments::kLessonForward)
-            if (std::abs(e / row.eps - 1) < 1e-9)
-              s.rows.push_back(compare(fmt::format("forward difference, eps {}", sci(e, 0)), w, row.forward, 3,
-                                       sci(w, 1), sci(row.forward)));
+          for (const auto& f : experiments::lesson_forward_column())
+            if (std::abs(f.at / row.eps - 1) < 1e-9)
+              s.rows.push_back(compare(fmt::format("forward difference, eps {}", sci(f.at, 0)), f.value, row.forward,
+                                       f.tolerance, sci(f.value, 1), sci(row.forward)));
         }
-        Row bottom{"forward valley bottom (eps)", "1e-08", sci(r.forward.eps, 0), true,
-                   std::abs(std::log10(r.forward.eps) + 8) <= 1.0 + 1e-9};
+        const auto& valley = lesson_fig(LessonFigureId::kForwardValleyEps);  // within a factor of ten
+        Row bottom{"forward valley bottom (eps)", sci(valley.value, 0), sci(r.forward.eps, 0), true,
+                   std::abs(std::log10(r.forward.eps / valley.value)) <= std::log10(valley.tolerance) + 1e-9};
         s.rows.push_back(bottom);
         s.rows.push_back(ours_only("central valley bottom (eps, worst)",
                                    fmt::format("{}, {}", sci(r.central.eps, 0), sci(r.central.worst))));
@@ -400,7 +428,8 @@ void run_jacobians(Run& run) {
       [rk] { return experiments::run_rank(rk); }, [](const auto& r) { return to_json(r); },
       [](const auto& r) { print_table(r); },
       [](Section& s, const experiments::RankResult& r) {
-        s.rows.push_back(count_row("rank of the 6 x n Jacobian", 5, r.rank_full, 0));
+        s.rows.push_back(count_row("rank of the 6 x n Jacobian", static_cast<int>(lesson_fig(LessonFigureId::kRank).value),
+                                   r.rank_full, 0));
         s.rows.push_back(ours_only("rank of the 3 x n position Jacobian", std::to_string(r.rank_position),
                                    "3 (implied)"));
         s.rows.push_back(ours_only("smallest singular value, median / min",
@@ -418,10 +447,8 @@ void run_ik(Run& run) {
       if (r.status[k] == IkStatus::kSolved) out.push_back(r.iterations[k]);
     return out;
   };
-  // Shares of the lesson's 200 targets against ours; the count below the floor varies by
-  // about +-6 between random draws of 200.
-  const std::function<int(int)> spread = [](int expected) { return std::max(3, expected / 4); };
-  const std::function<int(int)> few = [](int) { return 3; };
+  // Shares of the lesson's 200 targets against ours (share_of); the count below the floor varies
+  // by about +-6 between random draws of 200, hence its wider tolerance in the table.
   const std::string targets_why = fmt::format(
       "the targets are FK of our own random angles (seed {}), not the lesson's, so the counts vary by a few",
       run.opt.seed);
@@ -441,13 +468,16 @@ void run_ik(Run& run) {
       [](const auto& r) { print_table(r); },
       [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
         *default_iterations = solved_iterations(r);
-        s.rows.push_back(ours_only("targets", std::to_string(r.run.count), "200"));
+        s.rows.push_back(ours_only("targets", std::to_string(r.run.count),
+                                   fmt::format("{:g}", lesson_fig(LessonFigureId::kIkTargets).value)));
         s.rows.push_back(ours_only("tolerance", sci(r.tolerance_m, 0) + " m", "0.1 mm"));
-        s.rows.push_back(share_row("targets solved", 198, 200, r.solved, r.run.count, few));
-        s.rows.push_back(compare("median iterations", 16, r.median_iterations, 1.3, "16",
-                                 fmt::format("{:g}", r.median_iterations)));
-        s.rows.push_back(compare("median residual", 0.05e-3, r.median_residual_m, 1.5));
-        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.run.count, spread));
+        s.rows.push_back(share_of("targets solved", LessonFigureId::kIkSolved, LessonFigureId::kIkTargets, r.solved, r.run.count));
+        s.rows.push_back(compare_to("median iterations", LessonFigureId::kIkMedianIterations, r.median_iterations,
+                                    fmt::format("{:g}", lesson_fig(LessonFigureId::kIkMedianIterations).value),
+                                    fmt::format("{:g}", r.median_iterations)));
+        s.rows.push_back(compare_to("median residual", LessonFigureId::kIkMedianResidual, r.median_residual_m));
+        s.rows.push_back(share_of("targets below the floor", LessonFigureId::kIkBelowFloor, LessonFigureId::kIkTargets, r.below_floor,
+                                  r.run.count));
         s.why = "our default solver is not the lesson's: it converges quadratically and polishes to 1e-9 m, so it "
                 "needs fewer iterations and leaves a far smaller residual (ik --method dls below is the lesson's "
                 "solver); " + targets_why;
@@ -464,11 +494,13 @@ void run_ik(Run& run) {
       [](const auto& r) { print_table(r); },
       [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
         s.rows.push_back(ours_only("tolerance", sci(r.tolerance_m, 0) + " m", "0.1 mm"));
-        s.rows.push_back(share_row("targets solved", 198, 200, r.solved, r.run.count, few));
-        s.rows.push_back(compare("median iterations", 16, r.median_iterations, 1.3, "16",
-                                 fmt::format("{:g}", r.median_iterations)));
-        s.rows.push_back(compare("median residual", 0.05e-3, r.median_residual_m, 1.5));
-        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.run.count, spread));
+        s.rows.push_back(share_of("targets solved", LessonFigureId::kIkSolved, LessonFigureId::kIkTargets, r.solved, r.run.count));
+        s.rows.push_back(compare_to("median iterations", LessonFigureId::kIkMedianIterations, r.median_iterations,
+                                    fmt::format("{:g}", lesson_fig(LessonFigureId::kIkMedianIterations).value),
+                                    fmt::format("{:g}", r.median_iterations)));
+        s.rows.push_back(compare_to("median residual", LessonFigureId::kIkMedianResidual, r.median_residual_m));
+        s.rows.push_back(share_of("targets below the floor", LessonFigureId::kIkBelowFloor, LessonFigureId::kIkTargets, r.below_floor,
+                                  r.run.count));
         s.why = "the residual depends on where inside the 0.1 mm tolerance each run stops, and " + targets_why;
         svg::Histogram h;
         h.title = "IK iterations per solved target";
@@ -500,9 +532,12 @@ void run_ik(Run& run) {
       [us] { return experiments::run_ik_batch(us); }, [](const auto& r) { return to_json(r, false); },
       [](const auto& r) { print_table(r); },
       [&](Section& s, const experiments::IkBatchResult& r) {
-        s.rows.push_back(share_row("targets below the floor", 49, 200, r.below_floor, r.run.count, spread));
+        s.rows.push_back(share_of("targets below the floor", LessonFigureId::kIkBelowFloor, LessonFigureId::kIkTargets, r.below_floor,
+                                  r.run.count));
         s.rows.push_back(ours_only("targets with a usable solution", fmt::format("{} of {}", r.usable, r.run.count),
-                                   "at most 151 (implied)"));
+                                   fmt::format("at most {:g} (implied)",
+                                               lesson_fig(LessonFigureId::kIkTargets).value -
+                                                   lesson_fig(LessonFigureId::kIkBelowFloor).value)));
         s.rows.push_back(ours_only("solutions turned down by the floor check", std::to_string(r.rejected)));
         s.why = targets_why;
       });
@@ -553,13 +588,13 @@ void run_physics(Run& run) {
         *free_gaps = group_gaps(r, PoseGroup::kFree);
         *floor_gaps = group_gaps(r, PoseGroup::kFloor);
         // Pose counts scale with the number of targets: compare shares of the commanded poses.
-        const std::function<int(int)> tenth = [](int expected) { return std::max(3, expected / 10); };
-        s.rows.push_back(share_row("free-space poses", 145, 198, r.free.poses, r.solved, tenth));
-        s.rows.push_back(compare("free space, median gap", 0.22e-3, r.free.median_gap_m, 1.3));
-        s.rows.push_back(compare("free space, worst gap", 0.54e-3, r.free.worst_gap_m, 1.3));
-        s.rows.push_back(share_row("floor-contact poses", 53, 198, r.contact.poses, r.solved, tenth));
-        s.rows.push_back(compare("floor contact, median gap", 86.3e-3, r.contact.median_gap_m, 1.3));
-        s.rows.push_back(compare("floor contact, worst gap", 237.7e-3, r.contact.worst_gap_m, 1.3));
+        using Id = LessonFigureId;
+        s.rows.push_back(share_of("free-space poses", Id::kFreePoses, Id::kSettleTrials, r.free.poses, r.solved));
+        s.rows.push_back(compare_to("free space, median gap", Id::kFreeMedian, r.free.median_gap_m));
+        s.rows.push_back(compare_to("free space, worst gap", Id::kFreeWorst, r.free.worst_gap_m));
+        s.rows.push_back(share_of("floor-contact poses", Id::kFloorPoses, Id::kSettleTrials, r.contact.poses, r.solved));
+        s.rows.push_back(compare_to("floor contact, median gap", Id::kFloorMedian, r.contact.median_gap_m));
+        s.rows.push_back(compare_to("floor contact, worst gap", Id::kFloorWorst, r.contact.worst_gap_m));
         s.rows.push_back(ours_only("arm touching itself / unsettled",
                                    fmt::format("{} / {}", r.self_contact.poses, r.unsettled)));
         s.rows.push_back(ours_only("predicted / measured, free space (median)",
@@ -675,18 +710,26 @@ void run_physics(Run& run) {
 // ---- the ladder -------------------------------------------------------------------------------
 
 void build_ladder(const LadderFigures& l, lesson::Report& report) {
+  // Each rung names its figure in the lesson's table (value, unit and agreement factor come from
+  // there) and prints it as the lesson's own ladder does.
   struct Rung {
     const char* name;
-    double lesson, ours;
-    const char* lesson_text;
-    double factor;  // agreement within this factor, as in the experiment's own table
+    LessonFigureId id;
+    double ours;
+    std::string lesson_text;
   };
+  using Id = LessonFigureId;
+  const auto v = [](Id id) { return lesson_fig(id).value; };
   const Rung rungs[] = {
-      {"geometry: our FK against MuJoCo's (worst)", 3.5e-16, l.geometry, "3.5e-16 m", 10},
-      {"finite-difference Jacobian, best step (worst)", 1.8e-8, l.fd, "1.8e-08 m/rad", 3},
-      {"servo settling in free space (median)", 0.22e-3, l.servo, "0.22 mm", 1.3},
-      {"the arm pressed into the floor (median)", 86e-3, l.contact, "86 mm", 1.3},
-      {"for scale: a swapped link offset (break, median)", 0.25, l.broken, "about 0.25 m", 1.25},
+      {"geometry: our FK against MuJoCo's (worst)", Id::kFkWorstPosition, l.geometry,
+       fmt::format("{:g} m", v(Id::kFkWorstPosition))},
+      {"finite-difference Jacobian, best step (worst)", Id::kForward1e8, l.fd, sci(v(Id::kForward1e8), 1) + " m/rad"},
+      {"servo settling in free space (median)", Id::kFreeMedian, l.servo, fmt::format("{:g} mm", 1e3 * v(Id::kFreeMedian))},
+      // The lesson's own ladder rounds this one to whole millimetres.
+      {"the arm pressed into the floor (median)", Id::kFloorMedian, l.contact,
+       fmt::format("{:.0f} mm", 1e3 * v(Id::kFloorMedian))},
+      {"for scale: a swapped link offset (break, median)", Id::kBreakMedian, l.broken,
+       fmt::format("about {:g} m", v(Id::kBreakMedian))},
   };
   svg::BarChart c;
   c.title = "The error ladder: ours beside the lesson's";
@@ -696,17 +739,18 @@ void build_ladder(const LadderFigures& l, lesson::Report& report) {
   std::vector<std::string> lesson_labels, our_labels;
   for (const auto& r : rungs) {
     c.categories.push_back(r.name);
-    lesson_bars.values.push_back(r.lesson);
+    const auto& fig = lesson_fig(r.id);
+    lesson_bars.values.push_back(fig.value);
     ours.values.push_back(r.ours);
     lesson_labels.push_back(r.lesson_text);
-    const bool per_rad = r.lesson == 1.8e-8;
-    const bool broken = r.lesson == 0.25;
+    const bool per_rad = std::string(fig.unit) == "m/rad";
+    const bool broken = r.id == LessonFigureId::kBreakMedian;
     const std::string text = !std::isfinite(r.ours) ? ""
                              : per_rad             ? sci(r.ours) + " m/rad"
                              : broken              ? fmt::format("{:.3f} m", r.ours)
                                                    : metres(r.ours);
     our_labels.push_back(text);
-    report.ladder.push_back(std::isfinite(r.ours) ? compare(r.name, r.lesson, r.ours, r.factor, r.lesson_text, text)
+    report.ladder.push_back(std::isfinite(r.ours) ? compare(r.name, fig.value, r.ours, fig.tolerance, r.lesson_text, text)
                                                   : ours_only(r.name, "not measured in this build", r.lesson_text));
   }
   report.ladder[0].agree = l.geometry <= 1e-15;  // rounding against rounding

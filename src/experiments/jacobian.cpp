@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/lesson.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/jacobian.hpp"
 #include "armkin/mujoco/model.hpp"
@@ -83,7 +84,7 @@ std::vector<double> sweep_steps(const EpsSweepConfig& config) {
   if (config.fine && !config.eps.empty())
     throw InputError("--fine chooses its own steps; give either --fine or --eps, not both");
   std::vector<double> steps = config.fine ? fine_eps_grid() : config.eps;
-  if (steps.empty()) steps.assign(kLessonEps.begin(), kLessonEps.end());
+  if (steps.empty()) steps = lesson_eps();
   for (double e : steps) {
     if (!std::isfinite(e)) throw InputError("--eps: every step must be a finite number > 0, got a non-finite one");
     if (e <= 0) {

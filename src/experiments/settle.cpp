@@ -9,6 +9,7 @@
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/lesson.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/ik.hpp"
@@ -275,13 +276,17 @@ LadderResult run_ladder(const LadderConfig& config) {
   out.run = s.run;
 
   out.rows.push_back({"geometry: armkin FK vs mj_kinematics", g.worst_position_m, "m",
-                      "fk-diff, worst end-frame gap of " + std::to_string(g.run.count) + " poses", 3.5e-16});
+                      "fk-diff, worst end-frame gap of " + std::to_string(g.run.count) + " poses",
+                      lesson_figure(LessonFigureId::kFkWorstPosition).value});
   out.rows.push_back({"finite-difference Jacobian (forward, best step)", e.forward.worst, "m/rad",
-                      "eps-sweep valley bottom, worst entry of " + std::to_string(e.run.count) + " poses", 1.8e-8});
+                      "eps-sweep valley bottom, worst entry of " + std::to_string(e.run.count) + " poses",
+                      lesson_figure(LessonFigureId::kForward1e8).value});
   out.rows.push_back({"position servo settling, free space", s.free.median_gap_m, "m",
-                      "settle, median of " + std::to_string(s.free.poses) + " free-space poses", 0.22e-3});
+                      "settle, median of " + std::to_string(s.free.poses) + " free-space poses",
+                      lesson_figure(LessonFigureId::kFreeMedian).value});
   out.rows.push_back({"arm pressed into the floor", s.contact.median_gap_m, "m",
-                      "settle, median of " + std::to_string(s.contact.poses) + " floor-contact poses", 86.3e-3});
+                      "settle, median of " + std::to_string(s.contact.poses) + " floor-contact poses",
+                      lesson_figure(LessonFigureId::kFloorMedian).value});
   return out;
 }
 

@@ -46,18 +46,13 @@ JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config);
 
 // ---- eps-sweep ----------------------------------------------------------------------------
 
-// The lesson's step list, and its measured forward-difference column (eps, worst m/rad).
-inline constexpr std::array<double, 6> kLessonEps{1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
-inline constexpr std::array<std::pair<double, double>, 6> kLessonForward{
-    {{1e-2, 2.2e-3}, {1e-4, 2.2e-5}, {1e-6, 2.2e-7}, {1e-8, 1.8e-8}, {1e-10, 1.6e-6}, {1e-12, 1.7e-4}}};
-
 // The --fine grid: 1e-1 down to 1e-14, four points a decade (53 steps).
 std::vector<double> fine_eps_grid();
 
 struct EpsSweepConfig {
   std::string model;
   ChainSpec chain;
-  std::vector<double> eps;  // empty: kLessonEps (or the fine grid with fine)
+  std::vector<double> eps;  // empty: the lesson's steps, lesson_eps() (or the fine grid with fine)
   bool fine = false;        // use fine_eps_grid(); not together with a non-empty eps
   int poses = 200;
   uint64_t seed = 1;
