@@ -3,6 +3,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -89,6 +92,15 @@ auto with_flag(const std::string& flag, F&& f) -> decltype(f()) {
   } catch (const InputError& e) {
     throw InputError(flag + ": " + e.what());
   }
+}
+
+// Tables are written into a fmt::memory_buffer, never straight to stdout, so that `lesson` can put
+// the very same text into its report. print_text runs write on a fresh buffer and prints it.
+template <class F>
+void print_text(F&& write) {
+  fmt::memory_buffer out;
+  write(out);
+  std::fwrite(out.data(), 1, out.size(), stdout);
 }
 
 // Prints one JSON object on stdout.

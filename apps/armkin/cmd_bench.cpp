@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <iterator>
+
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -57,33 +59,33 @@ std::string pct(double x) { return std::isfinite(x) ? fmt::format("{:.0f}%", 100
 
 }  // namespace
 
-void print_table(const experiments::BenchResult& r) {
-  fmt::print("bench: armkin beside MuJoCo {} and Orocos KDL, one process, the same inputs\n", r.mujoco_version);
-  fmt::print("  model      {}\n  end frame  {} ({} joints)\n", r.run.model, r.run.end_frame, r.dof);
-  fmt::print("  inputs     {} random poses x {} passes (median), {} IK targets, seed {}\n", r.run.count,
+void print_table(const experiments::BenchResult& r, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "bench: armkin beside MuJoCo {} and Orocos KDL, one process, the same inputs\n", r.mujoco_version);
+  fmt::format_to(std::back_inserter(out), "  model      {}\n  end frame  {} ({} joints)\n", r.run.model, r.run.end_frame, r.dof);
+  fmt::format_to(std::back_inserter(out), "  inputs     {} random poses x {} passes (median), {} IK targets, seed {}\n", r.run.count,
              r.repetitions, r.targets, r.run.seed);
-  if (!r.optimized) fmt::print("  WARNING    not a Release build (no NDEBUG): these timings mean nothing\n");
-  if (!r.kdl_available) fmt::print("  KDL        {}\n", r.kdl_note);
-  fmt::print("\n  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "per call", "armkin", "MuJoCo", "KDL",
+  if (!r.optimized) fmt::format_to(std::back_inserter(out), "  WARNING    not a Release build (no NDEBUG): these timings mean nothing\n");
+  if (!r.kdl_available) fmt::format_to(std::back_inserter(out), "  KDL        {}\n", r.kdl_note);
+  fmt::format_to(std::back_inserter(out), "\n  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "per call", "armkin", "MuJoCo", "KDL",
              "vs MuJoCo", "vs KDL");
-  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, end frame", ns(r.fk_ns), ns(r.mj_kinematics_ns),
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, end frame", ns(r.fk_ns), ns(r.mj_kinematics_ns),
              ns(r.kdl_fk_ns), ratio(r.fk_vs_mj()), ratio(r.fk_vs_kdl()));
-  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, end frame, MuJoCo-order kernel",
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, end frame, MuJoCo-order kernel",
              ns(r.fk_mujoco_kernel_ns), ns(r.mj_kinematics_ns), ns(r.kdl_fk_ns),
              ratio(r.mj_kinematics_ns / r.fk_mujoco_kernel_ns), ratio(r.kdl_fk_ns / r.fk_mujoco_kernel_ns));
-  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, every chain frame", ns(r.fk_all_frames_ns),
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK, every chain frame", ns(r.fk_all_frames_ns),
              ns(r.mj_kinematics_ns), "", ratio(r.mj_kinematics_ns / r.fk_all_frames_ns), "");
-  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK + Jacobian", ns(r.fk_jacobian_ns),
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK + Jacobian", ns(r.fk_jacobian_ns),
              ns(r.mj_jacobian_ns), ns(r.kdl_jacobian_ns), ratio(r.jacobian_vs_mj()), ratio(r.jacobian_vs_kdl()));
-  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "IK default, 1 um (median/target)", us(r.ik_us), "",
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "IK default, 1 um (median/target)", us(r.ik_us), "",
              us(r.kdl_lma_us), "", ratio(r.ik_vs_kdl_lma()));
-  fmt::print("  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "IK dls, 0.1 mm (median/target)", us(r.ik_dls_us), "",
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "IK dls, 0.1 mm (median/target)", us(r.ik_dls_us), "",
              us(r.kdl_lma_us), "", ratio(r.kdl_lma_us / r.ik_dls_us));
-  fmt::print("\n  IK solved: default {}, dls {}; KDL LMA {} (1e-5 m, within the limits)\n", pct(r.ik_solved_fraction),
+  fmt::format_to(std::back_inserter(out), "\n  IK solved: default {}, dls {}; KDL LMA {} (1e-5 m, within the limits)\n", pct(r.ik_solved_fraction),
              pct(r.ik_dls_solved_fraction), pct(r.kdl_lma_solved_fraction));
-  fmt::print("  batch FK ({} poses a run): {:.1f} M poses/s on 1 thread, {:.1f} M poses/s on 2 threads\n",
+  fmt::format_to(std::back_inserter(out), "  batch FK ({} poses a run): {:.1f} M poses/s on 1 thread, {:.1f} M poses/s on 2 threads\n",
              r.batch_poses, 1e-6 * r.batch_fk_poses_per_s_1, 1e-6 * r.batch_fk_poses_per_s_2);
-  fmt::print("\n  MuJoCo: copy qpos + mj_kinematics (every body, geom and site of the model); for the\n"
+  fmt::format_to(std::back_inserter(out), "\n  MuJoCo: copy qpos + mj_kinematics (every body, geom and site of the model); for the\n"
              "  Jacobian, + mj_comPos + mj_jacSite. KDL: ChainFkSolverPos_recursive, ChainJntToJacSolver,\n"
              "  ChainIkSolverPos_LMA (position-only weights, eps 1e-5) from a zero seed. armkin: only\n"
              "  the chain to the end frame; IK from the same zero seed. armkin's FK is its fast kernel\n"

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <iterator>
+
 #include <cmath>
 
 #include "armkin/error.hpp"
@@ -29,17 +31,17 @@ nlohmann::json to_json(const experiments::BreakResult& r) {
   return j;
 }
 
-void print_table(const experiments::BreakResult& r) {
-  fmt::print("break: swap two fixed offsets and measure how far the tip moves\n");
-  fmt::print("  offsets    ");
-  for (size_t i = 0; i < r.offsets.size(); ++i) fmt::print("{}{} {}", i ? ", " : "", i, r.offsets[i]);
-  fmt::print("\n  poses      {} (seed {})\n", r.run.count, r.run.seed);
-  fmt::print("  swap {},{} ({} <-> {}): median {} m, worst {} m\n", r.swap.i, r.swap.j, r.swap.name_i,
+void print_table(const experiments::BreakResult& r, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "break: swap two fixed offsets and measure how far the tip moves\n");
+  fmt::format_to(std::back_inserter(out), "  offsets    ");
+  for (size_t i = 0; i < r.offsets.size(); ++i) fmt::format_to(std::back_inserter(out), "{}{} {}", i ? ", " : "", i, r.offsets[i]);
+  fmt::format_to(std::back_inserter(out), "\n  poses      {} (seed {})\n", r.run.count, r.run.seed);
+  fmt::format_to(std::back_inserter(out), "  swap {},{} ({} <-> {}): median {} m, worst {} m\n", r.swap.i, r.swap.j, r.swap.name_i,
              r.swap.name_j, fmt::format("{:.3f}", r.swap.median_m), fmt::format("{:.3f}", r.swap.worst_m));
   if (!r.pairs.empty()) {
-    fmt::print("\n  {:<6} {:<32} {:>10} {:>10}\n", "swap", "offsets", "median m", "worst m");
+    fmt::format_to(std::back_inserter(out), "\n  {:<6} {:<32} {:>10} {:>10}\n", "swap", "offsets", "median m", "worst m");
     for (const auto& p : r.pairs)
-      fmt::print("  {:<6} {:<32} {:>10.4f} {:>10.4f}\n", fmt::format("{},{}", p.i, p.j),
+      fmt::format_to(std::back_inserter(out), "  {:<6} {:<32} {:>10.4f} {:>10.4f}\n", fmt::format("{},{}", p.i, p.j),
                  p.name_i + " <-> " + p.name_j, p.median_m, p.worst_m);
   }
 }

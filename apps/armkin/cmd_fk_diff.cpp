@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <iterator>
+
 #include "armkin/experiments/fk_diff.hpp"
 #include "cli.hpp"
 
@@ -28,29 +30,30 @@ nlohmann::json to_json(const experiments::FkDiffResult& r) {
   return j;
 }
 
-void print_table(const experiments::FkDiffResult& r, bool per_body) {
-  fmt::print("fk-diff: armkin FK against mj_kinematics (MuJoCo {}{})\n", r.mujoco_version,
+void print_table(const experiments::FkDiffResult& r, fmt::memory_buffer& out, bool per_body) {
+  fmt::format_to(std::back_inserter(out), "fk-diff: armkin FK against mj_kinematics (MuJoCo {}{})\n", r.mujoco_version,
              r.oracle.empty() ? "" : ", the Node oracle");
-  fmt::print("  model      {}\n  end frame  {}\n  joints     {}\n", r.run.model, r.run.end_frame,
+  fmt::format_to(std::back_inserter(out), "  model      {}\n  end frame  {}\n  joints     {}\n", r.run.model, r.run.end_frame,
              fmt::join(r.run.joints, ", "));
-  if (r.reader != "mujoco") fmt::print("  reader     {} (armkin's chain read without MuJoCo)\n", r.reader);
-  fmt::print("  poses      {} (seed {})\n", r.run.count, r.run.seed);
+  if (r.reader != "mujoco")
+    fmt::format_to(std::back_inserter(out), "  reader     {} (armkin's chain read without MuJoCo)\n", r.reader);
+  fmt::format_to(std::back_inserter(out), "  poses      {} (seed {})\n", r.run.count, r.run.seed);
   if (r.offsets_from == experiments::OffsetsFrom::kText)
-    fmt::print("  offsets    typed from the model file's text (MuJoCo's compiled model is only the reference);\n"
+    fmt::format_to(std::back_inserter(out), "  offsets    typed from the model file's text (MuJoCo's compiled model is only the reference);\n"
                "             largest gap between a typed and a compiled number {}\n",
                sci(r.text_vs_compiled));
-  fmt::print("\n  armkin's FK (fast kernel: joint frames, rotation matrices)\n");
-  fmt::print("  worst position gap  {} m   (pose {})\n", sci(r.worst_position_m), r.worst_position_pose);
-  fmt::print("  worst rotation gap  {}     (pose {}, largest |R entry| difference)\n", sci(r.worst_rotation),
+  fmt::format_to(std::back_inserter(out), "\n  armkin's FK (fast kernel: joint frames, rotation matrices)\n");
+  fmt::format_to(std::back_inserter(out), "  worst position gap  {} m   (pose {})\n", sci(r.worst_position_m), r.worst_position_pose);
+  fmt::format_to(std::back_inserter(out), "  worst rotation gap  {}     (pose {}, largest |R entry| difference)\n", sci(r.worst_rotation),
              r.worst_rotation_pose);
-  fmt::print("  worst joint axis    {}     worst joint anchor {} m\n", sci(r.worst_axis), sci(r.worst_anchor_m));
-  fmt::print("\n  the MuJoCo-order kernel (mj_kinematics' own operations, quaternions and all)\n");
-  fmt::print("  worst position gap  {} m\n", sci(r.mujoco_kernel_worst_position_m));
-  fmt::print("  worst rotation gap  {}\n", sci(r.mujoco_kernel_worst_rotation));
+  fmt::format_to(std::back_inserter(out), "  worst joint axis    {}     worst joint anchor {} m\n", sci(r.worst_axis), sci(r.worst_anchor_m));
+  fmt::format_to(std::back_inserter(out), "\n  the MuJoCo-order kernel (mj_kinematics' own operations, quaternions and all)\n");
+  fmt::format_to(std::back_inserter(out), "  worst position gap  {} m\n", sci(r.mujoco_kernel_worst_position_m));
+  fmt::format_to(std::back_inserter(out), "  worst rotation gap  {}\n", sci(r.mujoco_kernel_worst_rotation));
   if (per_body) {
-    fmt::print("\n  body by body at pose {} (MuJoCo-order kernel):\n  {:<24} {:>12} {:>12}\n", r.worst_position_pose,
+    fmt::format_to(std::back_inserter(out), "\n  body by body at pose {} (MuJoCo-order kernel):\n  {:<24} {:>12} {:>12}\n", r.worst_position_pose,
                "frame", "position m", "rotation");
-    for (const auto& f : r.per_body) fmt::print("  {:<24} {:>12} {:>12}\n", f.body, sci(f.position_m), sci(f.rotation));
+    for (const auto& f : r.per_body) fmt::format_to(std::back_inserter(out), "  {:<24} {:>12} {:>12}\n", f.body, sci(f.position_m), sci(f.rotation));
   }
 }
 
@@ -89,7 +92,7 @@ void add_fk_diff_command(Registry& reg) {
       }
       print_json(j);
     } else {
-      print_table(r, *per_body);
+      print_text([&](fmt::memory_buffer& out) { print_table(r, out, *per_body); });
     }
     return 0;
   });

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <iterator>
+
 #include <cmath>
 
 #include "armkin/error.hpp"
@@ -57,29 +59,29 @@ nlohmann::json to_json(const experiments::IkSingleResult& r) {
   return j;
 }
 
-void print_table(const experiments::IkSingleResult& r) {
-  fmt::print("ik: {} ({} solver)\n", to_string(r.ik.status), to_string(r.method));
-  fmt::print("  model       {}\n  end frame   {}\n", r.run.model, r.run.end_frame);
-  fmt::print("  target      {} m\n", vec3(r.target.p_WE));
+void print_table(const experiments::IkSingleResult& r, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "ik: {} ({} solver)\n", to_string(r.ik.status), to_string(r.method));
+  fmt::format_to(std::back_inserter(out), "  model       {}\n  end frame   {}\n", r.run.model, r.run.end_frame);
+  fmt::format_to(std::back_inserter(out), "  target      {} m\n", vec3(r.target.p_WE));
   if (r.target.has_direction) {
     const double n = norm(r.target.direction_W);
     const Vec3 d{r.target.direction_W[0] / n, r.target.direction_W[1] / n, r.target.direction_W[2] / n};
-    fmt::print("  direction   end-frame {} along {}; reached {}\n", kAxisNames[r.target.axis], vec3(d), vec3(r.axis_W));
+    fmt::format_to(std::back_inserter(out), "  direction   end-frame {} along {}; reached {}\n", kAxisNames[r.target.axis], vec3(d), vec3(r.axis_W));
   }
-  fmt::print("  reached     {} m\n", vec3(r.p_WE));
-  for (size_t c = 0; c < r.run.joints.size(); ++c) fmt::print("  {:<14} {:>10.6f}\n", r.run.joints[c], r.ik.q[c]);
-  fmt::print("  residual    {} m", sci(r.ik.residual));
-  if (r.target.has_direction) fmt::print(", direction {} rad", sci(r.ik.residual_rad));
-  fmt::print("\n  iterations  {} ({} restarts)\n", r.ik.iterations, r.ik.restarts);
+  fmt::format_to(std::back_inserter(out), "  reached     {} m\n", vec3(r.p_WE));
+  for (size_t c = 0; c < r.run.joints.size(); ++c) fmt::format_to(std::back_inserter(out), "  {:<14} {:>10.6f}\n", r.run.joints[c], r.ik.q[c]);
+  fmt::format_to(std::back_inserter(out), "  residual    {} m", sci(r.ik.residual));
+  if (r.target.has_direction) fmt::format_to(std::back_inserter(out), ", direction {} rad", sci(r.ik.residual_rad));
+  fmt::format_to(std::back_inserter(out), "\n  iterations  {} ({} restarts)\n", r.ik.iterations, r.ik.restarts);
   if (r.usable_checked) {
     if (r.below_floor)
-      fmt::print("  usable      no: the target is below the floor (q is the reachable, unusable solution)\n");
+      fmt::format_to(std::back_inserter(out), "  usable      no: the target is below the floor (q is the reachable, unusable solution)\n");
     else
-      fmt::print("  usable      {} ({} solutions rejected for touching the floor; {} penetrating contacts at q)\n",
+      fmt::format_to(std::back_inserter(out), "  usable      {} ({} solutions rejected for touching the floor; {} penetrating contacts at q)\n",
                  r.ik.status == IkStatus::kSolved ? "yes" : "no", r.ik.rejected, r.floor_contacts);
   }
   if (r.ik.status == IkStatus::kUnreachable && !r.below_floor)
-    fmt::print("  (not reachable as asked: q is the closest configuration found)\n");
+    fmt::format_to(std::back_inserter(out), "  (not reachable as asked: q is the closest configuration found)\n");
 }
 
 nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target) {
@@ -107,20 +109,20 @@ nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target) {
   return j;
 }
 
-void print_table(const experiments::IkBatchResult& r) {
-  fmt::print("ik: {} targets from FK of random angles within the limits ({} solver, seed {})\n", r.run.count,
+void print_table(const experiments::IkBatchResult& r, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "ik: {} targets from FK of random angles within the limits ({} solver, seed {})\n", r.run.count,
              to_string(r.method), r.run.seed);
-  fmt::print("  model      {}\n  end frame  {}\n  tolerance  {} m\n\n", r.run.model, r.run.end_frame, sci(r.tolerance_m, 0));
-  fmt::print("  {:<34} {:>12}\n", "measure", "value");
-  fmt::print("  {:<34} {:>12}\n", "targets", r.run.count);
-  fmt::print("  {:<34} {:>12}\n", "targets solved", r.solved);
-  fmt::print("  {:<34} {:>12}\n", "median iterations", fmt::format("{:g}", r.median_iterations));
-  fmt::print("  {:<34} {:>12}\n", "median residual", r.median_residual_m >= 1e-6 ? mm(r.median_residual_m, 3)
+  fmt::format_to(std::back_inserter(out), "  model      {}\n  end frame  {}\n  tolerance  {} m\n\n", r.run.model, r.run.end_frame, sci(r.tolerance_m, 0));
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "measure", "value");
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "targets", r.run.count);
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "targets solved", r.solved);
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "median iterations", fmt::format("{:g}", r.median_iterations));
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "median residual", r.median_residual_m >= 1e-6 ? mm(r.median_residual_m, 3)
                                                                                  : sci(r.median_residual_m) + " m");
-  fmt::print("  {:<34} {:>12}\n", "worst residual", sci(r.worst_residual_m) + " m");
-  fmt::print("  {:<34} {:>12}\n", "targets below the floor (z < 0)", r.below_floor);
-  if (r.usable_checked) fmt::print("  {:<34} {:>12}\n", "targets with a usable solution", r.usable);
-  fmt::print("  {:<34} {:>12}\n", "median time per target", fmt::format("{:.1f} us", r.median_time_us));
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "worst residual", sci(r.worst_residual_m) + " m");
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "targets below the floor (z < 0)", r.below_floor);
+  if (r.usable_checked) fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "targets with a usable solution", r.usable);
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "median time per target", fmt::format("{:.1f} us", r.median_time_us));
 }
 
 nlohmann::json to_json(const experiments::IkCompareResult& r) {
@@ -139,14 +141,14 @@ nlohmann::json to_json(const experiments::IkCompareResult& r) {
   return j;
 }
 
-void print_table(const experiments::IkCompareResult& r) {
-  fmt::print("ik --compare-kdl: {} targets from FK of random angles (seed {}); success = within tolerance by armkin's\n"
+void print_table(const experiments::IkCompareResult& r, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "ik --compare-kdl: {} targets from FK of random angles (seed {}); success = within tolerance by armkin's\n"
              "FK and within the joint limits\n  model      {}\n  end frame  {}\n\n",
              r.run.count, r.run.seed, r.run.model, r.run.end_frame);
-  fmt::print("  {:<28} {:<9} {:<10} {:>9} {:>9} {:>13} {:>16}\n", "solver", "task", "seed", "tolerance", "solved",
+  fmt::format_to(std::back_inserter(out), "  {:<28} {:<9} {:<10} {:>9} {:>9} {:>13} {:>16}\n", "solver", "task", "seed", "tolerance", "solved",
              "median time", "median residual");
   for (const auto& row : r.rows)
-    fmt::print("  {:<28} {:<9} {:<10} {:>9} {:>9} {:>13} {:>16}\n", row.solver, row.task, row.seed,
+    fmt::format_to(std::back_inserter(out), "  {:<28} {:<9} {:<10} {:>9} {:>9} {:>13} {:>16}\n", row.solver, row.task, row.seed,
                sci(row.tolerance, 0), fmt::format("{}/{}", row.solved, row.targets),
                fmt::format("{:.1f} us", row.median_time_us),
                std::isnan(row.median_residual_m) ? std::string("-") : sci(row.median_residual_m) + " m");
@@ -189,7 +191,7 @@ void add_ik_command(Registry& reg) {
       if (opts->json)
         print_json(to_json(r));
       else
-        print_table(r);
+        print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
       return r.ik.status == IkStatus::kSolved ? 0 : 1;
     }
     if (!direction->empty() || !from->empty())

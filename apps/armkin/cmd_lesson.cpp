@@ -97,37 +97,6 @@ class Progress {
   bool enabled_;
 };
 
-// What a print_table wrote to stdout, captured through a temporary file so that the same text
-// goes to the terminal and into the report.
-std::string capture_stdout(const std::function<void()>& print) {
-  std::fflush(stdout);
-  std::cout.flush();
-  FILE* tmp = std::tmpfile();
-  if (!tmp) throw std::runtime_error("cannot create a temporary file");
-  const int saved = dup(STDOUT_FILENO);
-  dup2(fileno(tmp), STDOUT_FILENO);
-  try {
-    print();
-  } catch (...) {
-    std::fflush(stdout);
-    dup2(saved, STDOUT_FILENO);
-    close(saved);
-    std::fclose(tmp);
-    throw;
-  }
-  std::fflush(stdout);
-  std::cout.flush();
-  dup2(saved, STDOUT_FILENO);
-  close(saved);
-  std::string text;
-  std::rewind(tmp);
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, tmp)) > 0) text.append(buf, n);
-  std::fclose(tmp);
-  return text;
-}
-
 // ---- comparison rows -------------------------------------------------------------------------
 
 std::string metres(double v) {
@@ -231,7 +200,8 @@ struct Run {
   std::vector<Section> sections;
   LadderFigures ladder;
 
-  // Runs one experiment: times it, stores its JSON, captures its table.
+  // Runs one experiment: times it, stores its JSON, keeps its table (written into a buffer, the
+  // same text the command prints).
   template <class F, class J, class P, class D>
   void step(Section s, F&& run, J&& to_json_fn, P&& print_fn, D&& describe) {
     const auto t0 = Clock::now();
@@ -239,7 +209,9 @@ struct Run {
     s.seconds = seconds_since(t0);
     experiments[s.command] = to_json_fn(result);
     timing[s.command] = std::round(s.seconds * 100) / 100;
-    s.terminal = capture_stdout([&] { print_fn(result); });
+    fmt::memory_buffer table;
+    print_fn(result, table);
+    s.terminal = fmt::to_string(table);
     describe(s, result);
     sections.push_back(std::move(s));
   }
@@ -278,7 +250,7 @@ void run_fk(Run& run) {
               "armkin also keeps a second kernel that performs mj_kinematics' own operations in its order: "
               "that one agrees bit for bit."),
       [fk] { return experiments::run_fk_diff(fk); }, [](const auto& r) { return to_json(r); },
-      [](const auto& r) { print_table(r, false); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out, false); },
       [&run, fk](Section& s, const experiments::FkDiffResult& r) {
         run.ladder.geometry = r.worst_position_m;
         s.rows.push_back(ours_only("random poses", std::to_string(r.run.count),
@@ -318,7 +290,7 @@ void run_fk(Run& run) {
               "of the broken chain is compared with the intact one over random poses. A composition mistake moves "
               "the tip by tens of centimetres, so a passing diff can never be confused with a broken one."),
       [br] { return experiments::run_break(br); }, [](const auto& r) { return to_json(r); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&run](Section& s, const experiments::BreakResult& r) {
         run.ladder.broken = r.swap.median_m;
         s.rows.push_back(ours_only("offsets swapped", r.swap.name_i + " <-> " + r.swap.name_j, "two of six (unnamed)"));
@@ -364,7 +336,7 @@ void run_jacobians(Run& run) {
               "the central one. The complex step subtracts nothing, so it stays at rounding level however small "
               "the step."),
       [eps] { return experiments::run_eps_sweep(eps); }, [](const auto& r) { return to_json(r); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&run](Section& s, const experiments::EpsSweepResult& r) {
         run.ladder.fd = r.forward.worst;
         for (const auto& row : r.rows) {
@@ -404,7 +376,7 @@ void run_jacobians(Run& run) {
               "axes and anchors, and by the complex step through the same templated FK. Both are compared entry by "
               "entry with mj_jacSite after mj_kinematics and mj_comPos, and both agree to rounding."),
       [jd] { return experiments::run_jacobian_diff(jd); }, [](const auto& r) { return to_json(r); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [](Section& s, const experiments::JacobianDiffResult& r) {
         s.rows.push_back(ours_only("analytic, position rows (m/rad)", sci(r.worst_position_jacobian),
                                    "- (not in the lesson)"));
@@ -426,7 +398,7 @@ void run_jacobians(Run& run) {
               "rows alone have rank three. The smallest singular value over random poses shows how near they come "
               "to a singularity."),
       [rk] { return experiments::run_rank(rk); }, [](const auto& r) { return to_json(r); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [](Section& s, const experiments::RankResult& r) {
         s.rows.push_back(count_row("rank of the 6 x n Jacobian", static_cast<int>(lesson_fig(LessonFigureId::kRank).value),
                                    r.rank_full, 0));
@@ -465,7 +437,7 @@ void run_ik(Run& run) {
               "several seeds) solves all of them to 1e-9 m in a few iterations, where the lesson's damped least "
               "squares stops at its 0.1 mm tolerance; five joints for three coordinates leave the wrist free."),
       [ik] { return experiments::run_ik_batch(ik); }, [](const auto& r) { return to_json(r, false); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
         *default_iterations = solved_iterations(r);
         s.rows.push_back(ours_only("targets", std::to_string(r.run.count),
@@ -491,7 +463,7 @@ void run_ik(Run& run) {
               "random restarts, run on the same targets. It reproduces the lesson's table: nearly every target "
               "solved to 0.1 mm in about fifteen iterations."),
       [dls] { return experiments::run_ik_batch(dls); }, [](const auto& r) { return to_json(r, false); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
         s.rows.push_back(ours_only("tolerance", sci(r.tolerance_m, 0) + " m", "0.1 mm"));
         s.rows.push_back(share_of("targets solved", LessonFigureId::kIkSolved, LessonFigureId::kIkTargets, r.solved, r.run.count));
@@ -530,7 +502,7 @@ void run_ik(Run& run) {
               "when MuJoCo's collision detection finds no arm geom in the floor, and the solver restarts until it "
               "finds one; a target under the floor has none."),
       [us] { return experiments::run_ik_batch(us); }, [](const auto& r) { return to_json(r, false); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&](Section& s, const experiments::IkBatchResult& r) {
         s.rows.push_back(share_of("targets below the floor", LessonFigureId::kIkBelowFloor, LessonFigureId::kIkTargets, r.below_floor,
                                   r.run.count));
@@ -581,7 +553,7 @@ void run_physics(Run& run) {
               "run at rest at the solution (from the home pose the arm meets the floor on its way down, and the "
               "floor gap more than doubles)."),
       [st] { return experiments::run_settle(st); }, [](const auto& r) { return to_json(r); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&, free_gaps, floor_gaps](Section& s, const experiments::SettleResult& r) {
         run.ladder.servo = r.free.median_gap_m;
         run.ladder.contact = r.contact.median_gap_m;
@@ -617,7 +589,7 @@ void run_physics(Run& run) {
               "falls roughly as 1/kp. The contact gap hardly moves: there the floor, not the gain, decides where "
               "the arm stops."),
       [kp] { return experiments::run_kp_sweep(kp); }, [](const auto& r) { return to_json(r); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&run](Section& s, const experiments::KpSweepResult& r) {
         const experiments::KpRow* base = nullptr;
         const experiments::KpRow* stiff = nullptr;
@@ -680,7 +652,7 @@ void run_physics(Run& run) {
               "free-space gap all but vanishes; what remains is bounded by the joints' friction loss divided by "
               "kp. In contact the servo still pushes towards a pose inside the floor, so the contact gap stays."),
       [gc] { return experiments::run_settle(gc); }, [](const auto& r) { return to_json(r); },
-      [](const auto& r) { print_table(r); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&run, free_gaps, floor_gaps](Section& s, const experiments::SettleResult& r) {
         // "was": the same setting without the feed-forward (the kp sweep's row at the model's kp),
         // when it ran on the same targets.

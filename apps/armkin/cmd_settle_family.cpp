@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <iterator>
+
 #include <cmath>
 
 #include "armkin/error.hpp"
@@ -28,8 +30,8 @@ std::string gap_mm(double m) {
 // A ratio to three decimals, "-" when there is none.
 std::string ratio(double v) { return std::isfinite(v) ? fmt::format("{:.3f}", v) : "-"; }
 
-void group_row(const std::string& name, const experiments::GroupStats& g) {
-  fmt::print("  {:<28} {:>6} {:>14} {:>14}\n", name, g.poses, gap_mm(g.median_gap_m), gap_mm(g.worst_gap_m));
+void group_row(const std::string& name, const experiments::GroupStats& g, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "  {:<28} {:>6} {:>14} {:>14}\n", name, g.poses, gap_mm(g.median_gap_m), gap_mm(g.worst_gap_m));
 }
 
 // --targets, --seed, --seconds; the experiment checks their values.
@@ -115,35 +117,35 @@ nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
   return j;
 }
 
-void print_table(const experiments::SettleResult& r, bool per_pose) {
-  fmt::print("settle: IK solutions commanded to MuJoCo's position servos ({})\n", r.engine);
-  fmt::print("  model      {}\n  end frame  {}\n", r.run.model, r.run.end_frame);
-  fmt::print("  targets    {} (seed {}), {} solved by the {} IK solver and commanded\n", r.run.count, r.run.seed,
+void print_table(const experiments::SettleResult& r, fmt::memory_buffer& out, bool per_pose) {
+  fmt::format_to(std::back_inserter(out), "settle: IK solutions commanded to MuJoCo's position servos ({})\n", r.engine);
+  fmt::format_to(std::back_inserter(out), "  model      {}\n  end frame  {}\n", r.run.model, r.run.end_frame);
+  fmt::format_to(std::back_inserter(out), "  targets    {} (seed {}), {} solved by the {} IK solver and commanded\n", r.run.count, r.run.seed,
              r.solved, to_string(r.method));
-  fmt::print("  start      {}\n", start_text(r.start));
-  fmt::print("  servos     kp {:g} N m/rad, {:g} s = {} steps, gravity compensation {}\n", r.kp, r.seconds, r.steps,
+  fmt::format_to(std::back_inserter(out), "  start      {}\n", start_text(r.start));
+  fmt::format_to(std::back_inserter(out), "  servos     kp {:g} N m/rad, {:g} s = {} steps, gravity compensation {}\n", r.kp, r.seconds, r.steps,
              r.gravity_comp ? "on (ideal feed-forward)" : "off");
-  fmt::print("\n  {:<28} {:>6} {:>14} {:>14}\n", "group", "poses", "median gap", "worst gap");
-  group_row("free space", r.free);
-  group_row("touching the floor", r.contact);
-  group_row("arm touching itself", r.self_contact);
-  fmt::print("  {:<28} {:>6}\n", fmt::format("unsettled (> {:g} mm/s)", r.unsettled_speed * 1e3), r.unsettled);
-  fmt::print("  {:<28} {:>6} {:>14} {:>14}\n", "lesson: free space", 145, "0.220 mm", "0.540 mm");
-  fmt::print("  {:<28} {:>6} {:>14} {:>14}\n", "lesson: touching the floor", 53, "86.300 mm", "237.700 mm");
-  fmt::print("\n  prediction, free space: gravity bias at rest / kp, through jacp\n");
+  fmt::format_to(std::back_inserter(out), "\n  {:<28} {:>6} {:>14} {:>14}\n", "group", "poses", "median gap", "worst gap");
+  group_row("free space", r.free, out);
+  group_row("touching the floor", r.contact, out);
+  group_row("arm touching itself", r.self_contact, out);
+  fmt::format_to(std::back_inserter(out), "  {:<28} {:>6}\n", fmt::format("unsettled (> {:g} mm/s)", r.unsettled_speed * 1e3), r.unsettled);
+  fmt::format_to(std::back_inserter(out), "  {:<28} {:>6} {:>14} {:>14}\n", "lesson: free space", 145, "0.220 mm", "0.540 mm");
+  fmt::format_to(std::back_inserter(out), "  {:<28} {:>6} {:>14} {:>14}\n", "lesson: touching the floor", 53, "86.300 mm", "237.700 mm");
+  fmt::format_to(std::back_inserter(out), "\n  prediction, free space: gravity bias at rest / kp, through jacp\n");
   if (r.gravity_comp)
-    fmt::print("    not applicable: the feed-forward cancels the gravity bias (measured median {})\n",
+    fmt::format_to(std::back_inserter(out), "    not applicable: the feed-forward cancels the gravity bias (measured median {})\n",
                gap_mm(r.free.median_gap_m));
   else
-    fmt::print("    predicted median {}, measured median {}, median predicted/measured {}\n",
+    fmt::format_to(std::back_inserter(out), "    predicted median {}, measured median {}, median predicted/measured {}\n",
                gap_mm(r.predicted_median_m), gap_mm(r.free.median_gap_m), ratio(r.predicted_over_measured));
-  fmt::print("    friction-loss band (frictionloss / kp through |jacp|): median {}\n", gap_mm(r.friction_band_median_m));
-  fmt::print("  MuJoCo warnings: {}{}\n", r.warnings, r.first_warning.empty() ? "" : " (" + r.first_warning + ")");
+  fmt::format_to(std::back_inserter(out), "    friction-loss band (frictionloss / kp through |jacp|): median {}\n", gap_mm(r.friction_band_median_m));
+  fmt::format_to(std::back_inserter(out), "  MuJoCo warnings: {}{}\n", r.warnings, r.first_warning.empty() ? "" : " (" + r.first_warning + ")");
   if (per_pose) {
-    fmt::print("\n  {:>5} {:>14} {:>14} {:>8} {:>14}\n", "pose", "predicted", "measured", "ratio", "friction band");
+    fmt::format_to(std::back_inserter(out), "\n  {:>5} {:>14} {:>14} {:>8} {:>14}\n", "pose", "predicted", "measured", "ratio", "friction band");
     for (const auto& p : r.poses) {
       if (p.group != experiments::PoseGroup::kFree) continue;
-      fmt::print("  {:>5} {:>14} {:>14} {:>8.3f} {:>14}\n", p.index, gap_mm(p.predicted_m), gap_mm(p.gap_m),
+      fmt::format_to(std::back_inserter(out), "  {:>5} {:>14} {:>14} {:>8.3f} {:>14}\n", p.index, gap_mm(p.predicted_m), gap_mm(p.gap_m),
                  p.gap_m > 0 ? p.predicted_m / p.gap_m : NAN, gap_mm(p.friction_band_m));
     }
   }
@@ -166,15 +168,15 @@ nlohmann::json to_json(const experiments::KpSweepResult& r) {
   return j;
 }
 
-void print_table(const experiments::KpSweepResult& r) {
-  fmt::print("kp-sweep: the settle experiment at each servo gain ({})\n", r.engine);
-  fmt::print("  model      {}\n  targets    {} (seed {}), {:g} s per pose, gravity compensation {}\n", r.run.model,
+void print_table(const experiments::KpSweepResult& r, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "kp-sweep: the settle experiment at each servo gain ({})\n", r.engine);
+  fmt::format_to(std::back_inserter(out), "  model      {}\n  targets    {} (seed {}), {:g} s per pose, gravity compensation {}\n", r.run.model,
              r.run.count, r.run.seed, r.seconds, r.gravity_comp ? "on" : "off");
-  fmt::print("  IK solver  {}, start {}\n", to_string(r.method), start_text(r.start));
-  fmt::print("\n  {:>10} | {:>5} {:>11} {:>11} | {:>5} {:>11} {:>11} | {:>4} {:>9} {:>10}\n", "kp N m/rad", "free",
+  fmt::format_to(std::back_inserter(out), "  IK solver  {}, start {}\n", to_string(r.method), start_text(r.start));
+  fmt::format_to(std::back_inserter(out), "\n  {:>10} | {:>5} {:>11} {:>11} | {:>5} {:>11} {:>11} | {:>4} {:>9} {:>10}\n", "kp N m/rad", "free",
              "median", "worst", "floor", "median", "worst", "self", "unsettled", "pred/meas");
   for (const auto& row : r.rows)
-    fmt::print("  {:>10g} | {:>5} {:>11} {:>11} | {:>5} {:>11} {:>11} | {:>4} {:>9} {:>10}\n", row.kp,
+    fmt::format_to(std::back_inserter(out), "  {:>10g} | {:>5} {:>11} {:>11} | {:>5} {:>11} {:>11} | {:>4} {:>9} {:>10}\n", row.kp,
                row.free.poses, gap_mm(row.free.median_gap_m), gap_mm(row.free.worst_gap_m), row.contact.poses,
                gap_mm(row.contact.median_gap_m), gap_mm(row.contact.worst_gap_m), row.self_contact, row.unsettled,
                ratio(row.predicted_over_measured));
@@ -191,13 +193,13 @@ nlohmann::json to_json(const experiments::LadderResult& r) {
   return j;
 }
 
-void print_table(const experiments::LadderResult& r) {
-  fmt::print("ladder: the gap between the point asked for and the point reached, step by step ({})\n", r.engine);
-  fmt::print("  model      {}\n  settle     {} IK solver, start {}\n\n", r.run.model, to_string(r.method),
+void print_table(const experiments::LadderResult& r, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "ladder: the gap between the point asked for and the point reached, step by step ({})\n", r.engine);
+  fmt::format_to(std::back_inserter(out), "  model      {}\n  settle     {} IK solver, start {}\n\n", r.run.model, to_string(r.method),
              start_text(r.start));
-  fmt::print("  {:<48} {:>10} {:>10} {:<6} {}\n", "rung", "armkin", "lesson", "unit", "measured by");
+  fmt::format_to(std::back_inserter(out), "  {:<48} {:>10} {:>10} {:<6} {}\n", "rung", "armkin", "lesson", "unit", "measured by");
   for (const auto& row : r.rows)
-    fmt::print("  {:<48} {:>10} {:>10} {:<6} {}\n", row.name, sci(row.value), sci(row.lesson), row.unit, row.source);
+    fmt::format_to(std::back_inserter(out), "  {:<48} {:>10} {:>10} {:<6} {}\n", row.name, sci(row.value), sci(row.lesson), row.unit, row.source);
 }
 
 void add_settle_family(Registry& reg) {
@@ -226,7 +228,7 @@ void add_settle_family(Registry& reg) {
       if (opts->json)
         print_json(to_json(r, *per_pose));
       else
-        print_table(r, *per_pose);
+        print_text([&](fmt::memory_buffer& out) { print_table(r, out, *per_pose); });
       return 0;
     });
   }

@@ -13,7 +13,7 @@ int emit(const Result& r, bool json) {
   if (json)
     print_json(to_json(r));
   else
-    print_table(r);
+    print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
   return 0;
 }
 
