@@ -48,7 +48,7 @@ TEST(FkDiff, UrdfdomReadingAgainstMujocosReading) {
   cfg.reader = Reader::kUrdfdom;
   const FkDiffResult r = run_fk_diff(cfg);
   EXPECT_EQ(r.reader, "urdfdom");
-  EXPECT_EQ(r.poses, 2000);
+  EXPECT_EQ(r.run.count, 2000);
   EXPECT_LE(r.worst_position_m, 1e-14);
   EXPECT_LE(r.worst_anchor_m, 1e-14);
   EXPECT_EQ(r.per_body.front().body, "base_link");

@@ -156,7 +156,7 @@ TEST(ModelFile, MakersMjcfLoadsForKinematicsWithKvDropped) {
   EXPECT_NE(loaded.notes[1].find("kv on position"), std::string::npos) << loaded.notes[1];
   const Chain chain = extract_chain(mj::kinematic_arrays(loaded.model.get()), {});
   EXPECT_EQ(chain.dof(), 5);
-  EXPECT_EQ(chain.end.name, "gripperframe");
+  EXPECT_EQ(chain.end().name, "gripperframe");
   EXPECT_THROW(mj::load_model_file(kMakersMjcf, {mj::ModelUse::kPhysics}), InputError);
 }
 

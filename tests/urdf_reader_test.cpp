@@ -133,12 +133,12 @@ double worst_gap_against_mujoco(const std::string& path, const std::string& end_
   const mj::Arm arm = mj::load_arm(path, {"", end_body, {}}, mj::ModelFileOptions{});
   const Chain chain = extract_chain(urdf::read_urdf(path), {"", end_body, {}});
   EXPECT_EQ(chain.coord_names(), arm.chain.coord_names());
-  EXPECT_EQ(chain.bodies.size(), arm.chain.bodies.size());
-  for (size_t j = 0; j < chain.joints.size() && j < arm.chain.joints.size(); ++j) {
-    EXPECT_EQ(chain.joints[j].type, arm.chain.joints[j].type) << chain.joints[j].name;
-    EXPECT_EQ(chain.joints[j].limited, arm.chain.joints[j].limited) << chain.joints[j].name;
-    EXPECT_EQ(chain.joints[j].lower, arm.chain.joints[j].lower) << chain.joints[j].name;
-    EXPECT_EQ(chain.joints[j].upper, arm.chain.joints[j].upper) << chain.joints[j].name;
+  EXPECT_EQ(chain.bodies().size(), arm.chain.bodies().size());
+  for (size_t j = 0; j < chain.joints().size() && j < arm.chain.joints().size(); ++j) {
+    EXPECT_EQ(chain.joints()[j].type, arm.chain.joints()[j].type) << chain.joints()[j].name;
+    EXPECT_EQ(chain.joints()[j].limited, arm.chain.joints()[j].limited) << chain.joints()[j].name;
+    EXPECT_EQ(chain.joints()[j].lower, arm.chain.joints()[j].lower) << chain.joints()[j].name;
+    EXPECT_EQ(chain.joints()[j].upper, arm.chain.joints()[j].upper) << chain.joints()[j].name;
   }
   mj::DataPtr d = mj::make_data(arm.model.get());
   FkWorkspace ws(chain);
@@ -151,7 +151,7 @@ double worst_gap_against_mujoco(const std::string& path, const std::string& end_
     forward_kinematics(chain, q.data(), ws);
     mj::reference(arm.model.get(), d.get(), arm.chain, q.data(), false, ref);
     worst = std::max(worst, norm(sub(ws.p_WE, ref.p_WE)));
-    for (size_t j = 0; j < chain.joints.size(); ++j)
+    for (size_t j = 0; j < chain.joints().size(); ++j)
       worst = std::max(worst, norm(sub(ws.anchor_W[j], ref.anchor_W[j])));
   }
   return worst;

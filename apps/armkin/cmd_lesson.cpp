@@ -598,7 +598,7 @@ void run_physics(Run& run) {
           if (std::abs(row.kp - 4000) < 1e-6) stiff = &row;
         }
         if (base) {
-          run.ladder.default_targets = r.targets;
+          run.ladder.default_targets = r.run.count;
           run.ladder.default_free = base->free.median_gap_m;
           run.ladder.default_contact = base->contact.median_gap_m;
         }
@@ -656,7 +656,7 @@ void run_physics(Run& run) {
       [&run, free_gaps, floor_gaps](Section& s, const experiments::SettleResult& r) {
         // "was": the same setting without the feed-forward (the kp sweep's row at the model's kp),
         // when it ran on the same targets.
-        const bool same = run.ladder.default_targets == r.targets;
+        const bool same = run.ladder.default_targets == r.run.count;
         auto was = [same](double v) { return same && std::isfinite(v) ? " (was " + metres(v) + ")" : std::string(); };
         s.rows.push_back(ours_only("free space, median gap", metres(r.free.median_gap_m) + was(run.ladder.default_free)));
         s.rows.push_back(

@@ -167,8 +167,8 @@ struct JointFrame {
   Step step = Step::kHeld;
 };
 
-// Immutable once made: extract_chain builds one from a model's arrays, swap_link_offsets builds a
-// changed copy, and nothing edits a chain in place, so the joint-frame form derived from the
+// Immutable once made: extract_chain builds one from a model's arrays, with_link_offsets and
+// swap_link_offsets build a changed copy, and nothing edits a chain in place, so the joint-frame form derived from the
 // bodies and joints can never fall out of step with them. A default-constructed chain is empty
 // (no joints); it exists so that a chain can be a member that is assigned later.
 class Chain {
@@ -200,8 +200,8 @@ class Chain {
 
  private:
   friend Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
-  friend Chain swap_link_offsets(const Chain& chain, int i, int j);
-  void set_link_offset(int i, const LinkOffset& o);  // for swap_link_offsets, on its own copy
+  friend Chain with_link_offsets(const Chain& chain, const std::vector<LinkOffset>& offsets);
+  void set_link_offset(int i, const LinkOffset& o);  // for with_link_offsets, on its own copy
   void build_joint_frames();
 
   std::vector<ChainBody> bodies_;
@@ -219,6 +219,11 @@ class Chain {
 // body or joint (naming the valid ones), a ball or free joint on the path, or a path with no
 // joint in it.
 Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
+
+// A new chain with every link offset's pos and quat replaced by offsets' (num_link_offsets() of
+// them, in link_offset order; names are kept): a fitted or calibrated model. chain is unchanged.
+// Throws InputError when the count differs.
+Chain with_link_offsets(const Chain& chain, const std::vector<LinkOffset>& offsets);
 
 // A new chain with link offsets i and j exchanged (the "break" experiment); chain is unchanged.
 // Throws InputError when an index is out of range or i == j.

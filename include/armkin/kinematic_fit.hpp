@@ -43,7 +43,7 @@ enum class ParamKind {
   kBaseRotation,     // axis: a turn about the observed world's x, y, z (left perturbation)
   kToolTranslation,  // axis: in the chain's end frame
   kToolRotation,     // axis: a turn about the tool frame's own x, y, z (right perturbation)
-  kBodyShift,        // index: chain offset (Chain::offset numbering, not the end frame); axis: in
+  kBodyShift,        // index: chain offset (Chain::link_offset numbering, not the end frame); axis: in
                      // the parent body's frame; added to that body's position
 };
 

@@ -352,6 +352,17 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
   return chain;
 }
 
+Chain with_link_offsets(const Chain& chain, const std::vector<LinkOffset>& offsets) {
+  const int n = chain.num_link_offsets();
+  if (static_cast<int>(offsets.size()) != n)
+    throw InputError("a chain with " + std::to_string(n) + " link offsets cannot take " +
+                     std::to_string(offsets.size()));
+  Chain out = chain;
+  for (int k = 0; k < n; ++k) out.set_link_offset(k, {chain.link_offset(k).name, offsets[k].pos, offsets[k].quat});
+  out.build_joint_frames();
+  return out;
+}
+
 Chain swap_link_offsets(const Chain& chain, int i, int j) {
   const int n = chain.num_link_offsets();
   if (i < 0 || j < 0 || i >= n || j >= n || i == j) {
@@ -360,12 +371,10 @@ Chain swap_link_offsets(const Chain& chain, int i, int j) {
     throw InputError("the link offsets to swap must be two different ones from 0 to " + std::to_string(n - 1) + " (" + join_names(names) +
                      "), got " + std::to_string(i) + "," + std::to_string(j));
   }
-  Chain out = chain;
-  const LinkOffset a = chain.link_offset(i), b = chain.link_offset(j);
-  out.set_link_offset(i, {a.name, b.pos, b.quat});
-  out.set_link_offset(j, {b.name, a.pos, a.quat});
-  out.build_joint_frames();
-  return out;
+  std::vector<LinkOffset> offsets;
+  for (int k = 0; k < n; ++k) offsets.push_back(chain.link_offset(k));
+  std::swap(offsets[i], offsets[j]);
+  return with_link_offsets(chain, offsets);
 }
 
 void chain_to_qpos(const Chain& chain, const double* qpos0, int nq, const double* q, double* qpos) {

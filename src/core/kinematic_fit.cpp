@@ -60,7 +60,7 @@ double rotation_angle(const Mat3& R_a, const Mat3& R_b) {
 std::vector<KinematicParam> joint_offset_params(const Chain& chain) {
   std::vector<KinematicParam> out;
   for (int c = 0; c < chain.dof(); ++c)
-    out.push_back({ParamKind::kJointOffset, c, 0, chain.joints[chain.coord_joint[c]].name + " offset"});
+    out.push_back({ParamKind::kJointOffset, c, 0, chain.joints()[chain.coord_joint()[c]].name + " offset"});
   return out;
 }
 
@@ -75,10 +75,10 @@ std::vector<KinematicParam> frame_params() {
 }
 
 std::vector<KinematicParam> body_shift_params(const Chain& chain, int offset_index) {
-  if (offset_index < 0 || offset_index >= chain.num_offsets() - 1)
+  if (offset_index < 0 || offset_index >= chain.num_link_offsets() - 1)
     throw InputError("body offset index " + std::to_string(offset_index) + " is out of range 0.." +
-                     std::to_string(chain.num_offsets() - 2));
-  const std::string body = chain.offset(offset_index).name;
+                     std::to_string(chain.num_link_offsets() - 2));
+  const std::string body = chain.link_offset(offset_index).name;
   std::vector<KinematicParam> out;
   const char* axes[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kBodyShift, offset_index, a, body + " " + axes[a]});
@@ -89,7 +89,7 @@ KinematicParams KinematicParams::identity(const Chain& chain) {
   KinematicParams v;
   v.offset.assign(chain.dof(), 0.0);
   v.sign.assign(chain.dof(), 1);
-  v.body_shift.assign(std::max(0, chain.num_offsets() - 1), Vec3{0, 0, 0});
+  v.body_shift.assign(std::max(0, chain.num_link_offsets() - 1), Vec3{0, 0, 0});
   return v;
 }
 
@@ -105,13 +105,10 @@ bool any_shift(const KinematicParams& v) {
 
 // The chain with the body shifts applied (a copy only when there are any).
 Chain shifted_chain(const Chain& chain, const KinematicParams& v) {
-  Chain out = chain;
-  for (size_t i = 0; i < v.body_shift.size(); ++i) {
-    Offset o = out.offset(static_cast<int>(i));
-    o.pos = add(o.pos, v.body_shift[i]);
-    out.set_offset(static_cast<int>(i), o);
-  }
-  return out;
+  std::vector<LinkOffset> offsets;
+  for (int i = 0; i < chain.num_link_offsets(); ++i) offsets.push_back(chain.link_offset(i));
+  for (size_t i = 0; i < v.body_shift.size(); ++i) offsets[i].pos = add(offsets[i].pos, v.body_shift[i]);
+  return with_link_offsets(chain, offsets);
 }
 
 Mat3 skew_times(const Vec3& w, const Mat3& R) {  // [w]x R, column by column
@@ -316,7 +313,7 @@ bool has_kind(const std::vector<KinematicParam>& params, ParamKind kind) {
 int chain_order_extreme(const Chain& chain, bool first) {
   int best = -1;
   for (int c = 0; c < chain.dof(); ++c)
-    if (best < 0 || (first ? chain.coord_joint[c] < chain.coord_joint[best] : chain.coord_joint[c] > chain.coord_joint[best]))
+    if (best < 0 || (first ? chain.coord_joint()[c] < chain.coord_joint()[best] : chain.coord_joint()[c] > chain.coord_joint()[best]))
       best = c;
   return best;
 }
@@ -357,8 +354,8 @@ void canonicalize(const Chain& chain, const std::vector<KinematicParam>& params,
   for (int c = 0; c < work.dof(); ++c) qa[c] = v.offset[c];
   if (has_kind(params, ParamKind::kBaseRotation)) {
     const int c = chain_order_extreme(work, true);
-    const int j = work.coord_joint[c];
-    if (fitted_offset(c) && work.joints[j].type == JointType::kHinge) {
+    const int j = work.coord_joint()[c];
+    if (fitted_offset(c) && work.joints()[j].type == JointType::kHinge) {
       forward_kinematics(work, qa.data(), ws);
       const Vec3 u = ws.axis_W[j], anchor = ws.anchor_W[j];
       const double tau = twist_angle(v.base.R, u);
@@ -369,8 +366,8 @@ void canonicalize(const Chain& chain, const std::vector<KinematicParam>& params,
   }
   if (has_kind(params, ParamKind::kToolRotation)) {
     const int c = chain_order_extreme(work, false);
-    const int j = work.coord_joint[c];
-    if (fitted_offset(c) && work.joints[j].type == JointType::kHinge) {
+    const int j = work.coord_joint()[c];
+    if (fitted_offset(c) && work.joints()[j].type == JointType::kHinge) {
       forward_kinematics(work, qa.data(), ws);
       const Mat3 Rt = transpose(ws.R_WE);
       const Vec3 u = rotate(Rt, ws.axis_W[j]);

@@ -25,17 +25,17 @@ double max_gap(const double* a, const double* b, int n) {
 // The largest difference between the numbers of two chains of one model.
 double chain_number_gap(const Chain& a, const Chain& b) {
   double m = 0;
-  for (size_t i = 0; i < a.bodies.size(); ++i) {
-    m = std::max(m, max_gap(a.bodies[i].pos.data(), b.bodies[i].pos.data(), 3));
-    m = std::max(m, max_gap(a.bodies[i].quat.data(), b.bodies[i].quat.data(), 4));
+  for (size_t i = 0; i < a.bodies().size(); ++i) {
+    m = std::max(m, max_gap(a.bodies()[i].pos.data(), b.bodies()[i].pos.data(), 3));
+    m = std::max(m, max_gap(a.bodies()[i].quat.data(), b.bodies()[i].quat.data(), 4));
   }
-  for (size_t j = 0; j < a.joints.size(); ++j) {
-    m = std::max(m, max_gap(a.joints[j].axis.data(), b.joints[j].axis.data(), 3));
-    m = std::max(m, max_gap(a.joints[j].pos.data(), b.joints[j].pos.data(), 3));
-    m = std::max(m, std::abs(a.joints[j].qpos0 - b.joints[j].qpos0));
+  for (size_t j = 0; j < a.joints().size(); ++j) {
+    m = std::max(m, max_gap(a.joints()[j].axis.data(), b.joints()[j].axis.data(), 3));
+    m = std::max(m, max_gap(a.joints()[j].pos.data(), b.joints()[j].pos.data(), 3));
+    m = std::max(m, std::abs(a.joints()[j].qpos0 - b.joints()[j].qpos0));
   }
-  m = std::max(m, max_gap(a.end.pos.data(), b.end.pos.data(), 3));
-  return std::max(m, max_gap(a.end.quat.data(), b.end.quat.data(), 4));
+  m = std::max(m, max_gap(a.end().pos.data(), b.end().pos.data(), 3));
+  return std::max(m, max_gap(a.end().quat.data(), b.end().quat.data(), 4));
 }
 }  // namespace
 
@@ -64,13 +64,13 @@ Chain urdfdom_chain(const std::string& path, const ChainSpec& spec, const Chain&
     throw InputError("--reader urdfdom reads URDF files; '" + path + "' is MJCF");
   Chain chain = extract_chain(urdf::read_urdf(path), spec);
   std::vector<std::string> a, b;
-  for (const auto& body : chain.bodies) a.push_back(body.name);
-  for (const auto& body : mujoco.bodies) b.push_back(body.name);
+  for (const auto& body : chain.bodies()) a.push_back(body.name);
+  for (const auto& body : mujoco.bodies()) b.push_back(body.name);
   if (a != b)
-    throw InputError("urdfdom and MuJoCo read different bodies on the path to " + chain.end.name + ": " +
+    throw InputError("urdfdom and MuJoCo read different bodies on the path to " + chain.end().name + ": " +
                      join_names(a) + " against " + join_names(b));
   if (chain.coord_names() != mujoco.coord_names())
-    throw InputError("urdfdom and MuJoCo read different joints on the path to " + chain.end.name + ": " +
+    throw InputError("urdfdom and MuJoCo read different joints on the path to " + chain.end().name + ": " +
                      join_names(chain.coord_names()) + " against " + join_names(mujoco.coord_names()));
   return chain;
 }

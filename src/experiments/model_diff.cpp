@@ -114,24 +114,24 @@ Side load_side(const std::string& path, const std::string& frame, const std::str
 Transform base_frame(const Chain& chain) {
   Transform X;
   for (int b = 0; b < chain.first_moving_body(); ++b)
-    X = compose(X, Transform{quat_to_matrix(chain.bodies[b].quat), chain.bodies[b].pos});
+    X = compose(X, Transform{quat_to_matrix(chain.bodies()[b].quat), chain.bodies()[b].pos});
   return X;
 }
 
 // The chain again, with the given joints (in that order) as coordinates.
 Chain with_joints(const Side& s, const std::vector<std::string>& joints) {
   ChainSpec spec;
-  if (s.chain.end.kind == EndKind::kSite)
-    spec.site = s.chain.end.name;
+  if (s.chain.end().kind == EndKind::kSite)
+    spec.site = s.chain.end().name;
   else
-    spec.body = s.chain.end.name;
+    spec.body = s.chain.end().name;
   spec.joints = joints;
   return extract_chain(s.arrays, spec);
 }
 
 std::vector<std::string> path_joints(const Chain& chain) {
   std::vector<std::string> out;
-  for (const auto& j : chain.joints) out.push_back(j.name);
+  for (const auto& j : chain.joints()) out.push_back(j.name);
   return out;
 }
 
@@ -144,7 +144,7 @@ int index_of(const std::vector<std::string>& names, const std::string& name) {
 std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, const Side& b,
                                                               std::vector<std::pair<std::string, std::string>> map) {
   const auto ja = path_joints(a.chain), jb = path_joints(b.chain);
-  const std::string end_a = "'" + a.chain.end.name + "'", end_b = "'" + b.chain.end.name + "'";
+  const std::string end_a = "'" + a.chain.end().name + "'", end_b = "'" + b.chain.end().name + "'";
   if (map.empty()) {
     if (ja.size() != jb.size())
       throw InputError("model A has " + std::to_string(ja.size()) + " joints on the path to " + end_a + " and model B has " +
@@ -256,7 +256,7 @@ FittedTable fitted_table(const Chain& a, const Chain& b, const KinematicParams& 
     forward_kinematics(a, qa.data(), wa);
     forward_kinematics(b, q, wb);
     for (int c = 0; c < n; ++c) {
-      const int ja = a.coord_joint[c], jb = b.coord_joint[c];
+      const int ja = a.coord_joint()[c], jb = b.coord_joint()[c];
       const Vec3 anchor = add(rotate(v.base.R, wa.anchor_W[ja]), v.base.p);
       Vec3 axis = rotate(v.base.R, wa.axis_W[ja]);
       if (v.sign[c] < 0) axis = {-axis[0], -axis[1], -axis[2]};
@@ -293,8 +293,8 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   ModelDiffResult r;
   r.model_a = A.path;
   r.model_b = B.path;
-  r.frame_a = ca.end.name;
-  r.frame_b = cb.end.name;
+  r.frame_a = ca.end().name;
+  r.frame_b = cb.end().name;
   r.joint_map = map;
   r.poses = config.poses;
   r.seed = config.seed;
@@ -326,8 +326,8 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     const Range ra = sample_range(ca, c), rb = sample_range(cb, c);
     row.range_a[0] = ra.lower, row.range_a[1] = ra.upper;
     row.range_b[0] = rb.lower, row.range_b[1] = rb.upper;
-    row.limited_a = ca.joints[ca.coord_joint[c]].limited;
-    row.limited_b = cb.joints[cb.coord_joint[c]].limited;
+    row.limited_a = ca.joints()[ca.coord_joint()[c]].limited;
+    row.limited_b = cb.joints()[cb.coord_joint()[c]].limited;
   }
   for (int k = 0; k < config.poses; ++k) {
     const double* q = qs.data() + static_cast<size_t>(k) * n;
@@ -338,7 +338,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     obs.p_WE.push_back(wb.p_WE);
     obs.R_WE.push_back(wb.R_WE);
     for (int c = 0; c < n; ++c) {
-      const int ja = ca.coord_joint[c], jb = cb.coord_joint[c];
+      const int ja = ca.coord_joint()[c], jb = cb.coord_joint()[c];
       JointRow& row = r.joints[c];
       row.anchor_gap_m = std::max(row.anchor_gap_m, norm(sub(in_frame(A.X_W_base, wa.anchor_W[ja]), in_frame(B.X_W_base, wb.anchor_W[jb]))));
       row.axis_gap_deg = std::max(row.axis_gap_deg, axis_angle_deg(rotate_transposed(A.X_W_base.R, wa.axis_W[ja]),
@@ -360,7 +360,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   // The fit.
   KinematicParams fitted = KinematicParams::identity(ca);
   r.fit.kind = config.fit;
-  r.fit.tool_body = ca.bodies.back().name;
+  r.fit.tool_body = ca.bodies().back().name;
   const auto params = params_for(config.fit, ca);
   r.fit.params = static_cast<int>(params.size());
   if (!params.empty()) {
@@ -416,7 +416,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   const Transform base_B_in_A = inverse(fitted.base);
   r.fit.base_xyz_m = base_B_in_A.p;
   r.fit.base_rotvec_rad = rotvec_from_matrix(base_B_in_A.R);
-  const Mat3 R_site = ca.end.kind == EndKind::kSite ? quat_to_matrix(ca.end.quat) : Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const Mat3 R_site = ca.end().kind == EndKind::kSite ? quat_to_matrix(ca.end().quat) : Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
   r.fit.tool_xyz_m = rotate(R_site, fitted.tool.p);
   r.fit.tool_rotvec_rad = rotate(R_site, rotvec_from_matrix(fitted.tool.R));
 
@@ -442,9 +442,9 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   if (!explained && !params.empty()) {
     double best_worst = r.after_fit.worst_m;
     for (int c = 0; c < n; ++c) {
-      const int j = ca.coord_joint[c];
+      const int j = ca.coord_joint()[c];
       int body = 0;
-      while (!(ca.bodies[body].joint_begin <= j && j < ca.bodies[body].joint_end)) ++body;
+      while (!(ca.bodies()[body].joint_begin <= j && j < ca.bodies()[body].joint_end)) ++body;
       const int offset_index = body - ca.first_moving_body();
       auto link_params = params;
       const auto shift = body_shift_params(ca, offset_index);
@@ -457,9 +457,9 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
       best_worst = with_link.worst_m;
       r.link.present = true;
       r.link.joint = names_a[c];
-      r.link.body = ca.bodies[body].name;
+      r.link.body = ca.bodies()[body].name;
       r.link.shift_m = lr.values.body_shift[offset_index];
-      const Vec3 pos = ca.bodies[body].pos;
+      const Vec3 pos = ca.bodies()[body].pos;
       r.link.length_change_m = norm(add(pos, r.link.shift_m)) - norm(pos);
       r.link.after_median_m = with_link.median_m;
       r.link.after_worst_m = with_link.worst_m;

@@ -128,7 +128,7 @@ void settle(const mjModel_* m, const Chain& chain, const Servos& servos, const d
   if (options.start_at_command) {
     // At rest at the command: the servos start with no error to pull through, so the run
     // measures where the arm settles from there, not the path from home.
-    for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints[chain.coord_joint[c]].qposadr] = q_cmd[c];
+    for (int c = 0; c < chain.dof(); ++c) d->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q_cmd[c];
     mj_forward(m, d);
   }
   mju_copy(d->ctrl, ws.hold_ctrl.data(), m->nu);

@@ -253,10 +253,10 @@ class Arm {
       return a;
     };
     py::list bodies;
-    for (const ChainBody& b : chain().bodies) {
+    for (const ChainBody& b : chain().bodies()) {
       py::list joints;
       for (int j = b.joint_begin; j < b.joint_end; ++j) {
-        const ChainJoint& cj = chain().joints[j];
+        const ChainJoint& cj = chain().joints()[j];
         py::dict d;
         d["name"] = cj.name;
         d["type"] = cj.type == JointType::kSlide ? "slide" : "hinge";
@@ -274,10 +274,10 @@ class Arm {
       bodies.append(d);
     }
     py::dict end;
-    end["name"] = chain().end.name;
-    end["kind"] = chain().end.kind == EndKind::kSite ? "site" : "body";
-    end["pos"] = vec(chain().end.pos);
-    end["quat"] = vec(chain().end.quat);
+    end["name"] = chain().end().name;
+    end["kind"] = chain().end().kind == EndKind::kSite ? "site" : "body";
+    end["pos"] = vec(chain().end().pos);
+    end["quat"] = vec(chain().end().quat);
     py::dict g;
     g["bodies"] = bodies;
     g["end"] = end;
@@ -594,7 +594,7 @@ void init_module(py::module_& m) {
       .def_property_readonly("upper", [](const Arm& a) { return a.limits(true); },
                              "(n,) upper joint limits, rad or m (+inf for an unlimited joint)")
       .def_property_readonly("model_path", &Arm::model_path, "the model file that was loaded")
-      .def_property_readonly("end_frame", [](const Arm& a) { return a.chain().end.name; }, "the end frame's name")
+      .def_property_readonly("end_frame", [](const Arm& a) { return a.chain().end().name; }, "the end frame's name")
       .def("fk", &Arm::fk, py::arg("q"), py::arg("threads") = py::none(), kFkDoc)
       .def("jacobian", &Arm::jacobian, py::arg("q"), py::arg("threads") = py::none(), kJacobianDoc)
       .def("ik", &Arm::ik, py::arg("target"), py::arg("q0") = py::none(), py::arg("method") = "default",
