@@ -11,11 +11,19 @@ endif()
 option(ARMKIN_SANITIZE "Build with AddressSanitizer and UBSan, halting on the first error" OFF)
 option(ARMKIN_BUILD_TESTS "Build the test suite" ON)
 option(ARMKIN_BUILD_BENCH "Build the benchmarks" ON)
+option(ARMKIN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; a build directory of its own)" OFF)
 
 include(GNUInstallDirs)
 
 if(ARMKIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The fuzz build instruments everything for libFuzzer's coverage, with ASan and UBSan halting on
+# the first error; only the fuzz targets link libFuzzer's main.
+if(ARMKIN_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -167,4 +175,8 @@ endif()
 
 if(ARMKIN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(ARMKIN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

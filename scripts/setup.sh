@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 
 debs=(build-essential cmake pkg-config libmujoco-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
       libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev chromium libxml2-utils
-      libtinyxml2-dev liburdfdom-dev python3-dev pybind11-dev python3-numpy python3-pytest)
+      libtinyxml2-dev liburdfdom-dev python3-dev pybind11-dev python3-numpy python3-pytest
+      clang-14 libclang-rt-14-dev)  # clang-14 and its libFuzzer runtime: scripts/fuzz.sh
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

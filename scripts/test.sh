@@ -12,3 +12,5 @@ scripts/setup.sh build
 scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON
 (cd build-asan && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
    ctest --output-on-failure -j"$jobs")
+# The fuzz targets (tests/fuzz), a minute each, built with clang in build-fuzz/.
+scripts/fuzz.sh "${ARMKIN_FUZZ_SECONDS:-60}"

@@ -29,3 +29,8 @@ if(ARMKIN_SANITIZE)
 endif()
 add_test(NAME install_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_consumer PROPERTIES ENVIRONMENT "CONSUMER_CXX_FLAGS=${consumer_flags}" TIMEOUT 600)
+
+# The parsers of outside text live with the command line (apps/armkin/parse.cpp); their test
+# builds that file as the tool does.
+target_sources(parse_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/armkin/parse.cpp)
+target_include_directories(parse_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/armkin)

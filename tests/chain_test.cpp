@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "armkin/error.hpp"
@@ -216,6 +217,79 @@ TEST(JointFrames, SwapMakesANewChainAndLeavesTheSourceAlone) {
   compose_frames(back, q, Rb, pb);
   EXPECT_EQ(pb, pc);
   EXPECT_EQ(Rb, Rc);
+}
+
+}  // namespace
+}  // namespace armkin
+
+namespace armkin {
+namespace {
+
+// Every number the chain is built from is checked at extraction, naming the element and field.
+std::string extraction_error(const KinematicArrays& a, const ChainSpec& spec) {
+  try {
+    extract_chain(a, spec);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(ExtractChain, RefusesNonFiniteAndHugeNumbers) {
+  auto m = test::load_xml(kTwoJointBody);
+  const KinematicArrays good = mj::kinematic_arrays(m.get());
+  const ChainSpec spec{"tip", "", {}};
+  ASSERT_EQ(extraction_error(good, spec), "(accepted)");
+  const int arm = 3, slide = 1, hinge = 2, tip = 0;  // ids in kTwoJointBody
+  ASSERT_EQ(good.body_names[arm], "arm");
+  ASSERT_EQ(good.jnt_names[hinge], "hinge_z");
+  struct Case {
+    std::vector<double> KinematicArrays::*field;
+    int index;
+    double value;
+    std::string message;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const Case cases[] = {
+      {&KinematicArrays::body_pos, 3 * arm + 1, nan, "body 'arm' pos is not finite"},
+      {&KinematicArrays::body_pos, 3 * 2 + 2, inf, "body 'mount' pos is not finite"},
+      {&KinematicArrays::body_pos, 3 * arm, 1e300, "body 'arm' pos is too large (an entry above 1e6 m in size)"},
+      {&KinematicArrays::body_quat, 4 * arm, nan, "body 'arm' quat is not finite"},
+      {&KinematicArrays::body_quat, 4 * arm, 2, "body 'arm' quat is not of unit length"},
+      {&KinematicArrays::jnt_axis, 3 * hinge, -inf, "joint 'hinge_z' axis is not finite"},
+      {&KinematicArrays::jnt_axis, 3 * hinge, 0.5, "joint 'hinge_z' axis is not of unit length"},
+      {&KinematicArrays::jnt_pos, 3 * hinge + 2, nan, "joint 'hinge_z' pos is not finite"},
+      {&KinematicArrays::jnt_range, 2 * slide + 1, inf, "joint 'slide_x' range is not finite"},
+      {&KinematicArrays::jnt_range, 2 * slide, 1e7, "joint 'slide_x' range is too large (an entry above 1e6 m in size)"},
+      {&KinematicArrays::jnt_range, 2 * slide, 0.5, "joint 'slide_x' range is empty (lower limit above the upper)"},
+      {&KinematicArrays::qpos0, 0 + 7, nan, "joint 'slide_x' ref is not finite"},
+      {&KinematicArrays::site_pos, 3 * tip, nan, "site 'tip' pos is not finite"},
+      {&KinematicArrays::site_quat, 4 * tip + 3, inf, "site 'tip' quat is not finite"},
+  };
+  for (const Case& c : cases) {
+    KinematicArrays bad = good;
+    (bad.*c.field)[c.index] = c.value;
+    EXPECT_EQ(extraction_error(bad, spec), c.message);
+  }
+  // Numbers off the path do not matter: the other hinge's range, the floater's position.
+  KinematicArrays off = good;
+  off.jnt_range[2 * 3] = nan;
+  off.body_pos[3 * 1] = inf;
+  EXPECT_EQ(extraction_error(off, spec), "(accepted)");
+  // An unnamed body is named by its id.
+  KinematicArrays unnamed = good;
+  unnamed.body_names[arm] = "";
+  unnamed.body_pos[3 * arm] = nan;
+  EXPECT_EQ(extraction_error(unnamed, spec), "body #3 (unnamed) pos is not finite");
+}
+
+TEST(ExtractChain, FingerprintTellsChainsApart) {
+  auto m = test::load_xml(kTwoJointBody);
+  const KinematicArrays a = mj::kinematic_arrays(m.get());
+  const Chain c = extract_chain(a, {"tip", "", {}});
+  EXPECT_EQ(fingerprint(c), fingerprint(extract_chain(a, {"tip", "", {}})));
+  EXPECT_NE(fingerprint(c), fingerprint(extract_chain(a, {"tip", "", {"hinge_z"}})));
+  EXPECT_NE(fingerprint(c), fingerprint(swap_link_offsets(c, 0, 1)));
 }
 
 }  // namespace

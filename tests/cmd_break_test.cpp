@@ -20,7 +20,7 @@ TEST(BreakCommand, BadInput) {
   expect_bad_input("break --swap 1,x", "'x' is not a number");
   expect_bad_input("break --swap 1.5,2", "whole offset indices");
   expect_bad_input("break --swap -1,2", "--swap");
-  expect_bad_input("break --poses 0", "--poses must be at least 1");
+  expect_bad_input("break --poses 0", "--poses must be from 1 to ");
 }
 
 }  // namespace

@@ -109,7 +109,7 @@ TEST(FkDiffCommand, BadInput) {
       "<mujoco><worldbody><body name='b'><joint name='ball' type='ball'/><geom size='0.1'/>"
       "<site name='gripperframe' pos='0.2 0 0'/></body></worldbody></mujoco>");
   expect_bad_input("fk-diff --model " + ball, "joint 'ball' on the path to site 'gripperframe' is a ball joint");
-  expect_bad_input("fk-diff --poses 0", "--poses must be at least 1");
+  expect_bad_input("fk-diff --poses 0", "--poses must be from 1 to ");
   expect_bad_input("fk-diff --poses -5", "--poses");
   expect_bad_input("fk-diff --poses abc", "--poses");
   expect_bad_input("fk-diff --seed x", "--seed");

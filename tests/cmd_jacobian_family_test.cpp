@@ -77,9 +77,9 @@ TEST(EpsSweepCommand, FineGridAndOwnList) {
 }
 
 TEST(EpsSweepCommand, BadInput) {
-  expect_bad_input("eps-sweep --eps 0", "--eps: every step must be > 0, got 0");
-  expect_bad_input("eps-sweep --eps 1e-3,-1e-3", "--eps: every step must be > 0, got -0.001");
-  expect_bad_input("eps-sweep --eps=-1e-3", "every step must be > 0");
+  expect_bad_input("eps-sweep --eps 0", "--eps: every step must be from 1e-300 to 1 (rad or m), got 0");
+  expect_bad_input("eps-sweep --eps 1e-3,-1e-3", "--eps: every step must be from 1e-300 to 1 (rad or m), got -0.001");
+  expect_bad_input("eps-sweep --eps=-1e-3", "every step must be from 1e-300 to 1");
   expect_bad_input("eps-sweep --eps nan", "--eps: 'nan' is not a finite number");
   expect_bad_input("eps-sweep --eps inf", "--eps: 'inf' is not a finite number");
   expect_bad_input("eps-sweep --eps 1e400", "not a finite number");
@@ -87,7 +87,7 @@ TEST(EpsSweepCommand, BadInput) {
   expect_bad_input("eps-sweep --eps abc", "--eps: 'abc' is not a number");
   expect_bad_input("eps-sweep --eps 1e-2,,1e-4", "is not a number");
   expect_bad_input("eps-sweep --fine --eps 1e-3", "--fine");
-  expect_bad_input("eps-sweep --poses 0", "--poses must be at least 1");
+  expect_bad_input("eps-sweep --poses 0", "--poses must be from 1 to ");
   expect_bad_input("eps-sweep --site nope", "unknown site 'nope'");
 }
 
@@ -120,10 +120,10 @@ TEST(RankCommand, SixJointArm) {
 }
 
 TEST(RankCommand, BadInput) {
-  expect_bad_input("rank --poses 0", "--poses must be at least 1");
+  expect_bad_input("rank --poses 0", "--poses must be from 1 to ");
   expect_bad_input("rank --poses x", "--poses");
   expect_bad_input("rank --site nope", "unknown site 'nope'");
-  expect_bad_input("jacobian-diff --poses 0", "--poses must be at least 1");
+  expect_bad_input("jacobian-diff --poses 0", "--poses must be from 1 to ");
   expect_bad_input("jacobian-diff --joints nope", "joint 'nope' is unknown");
   expect_bad_input("jacobian-diff --seed x", "--seed");
 }

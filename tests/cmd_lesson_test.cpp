@@ -1,6 +1,9 @@
 // `armkin lesson`: one --quick run into a fresh directory, then its results.json, its SVG figures,
 // its report pages (opened in headless Chromium when installed), and bad --out values.
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -335,6 +338,41 @@ TEST(LessonBadInput, OutCannotBeCreated) {
   std::ofstream(file) << "x";
   armkin::test::expect_bad_input("lesson --quick --out '" + (file / "report").string() + "'", "cannot be created");
   fs::remove(file);
+}
+
+// ---- interrupted runs ---------------------------------------------------------------------------
+
+// Ctrl-C mid-run: the process stops, says on stderr that the report was not written, and leaves
+// no results.json (an older one included), so nothing in DIR looks like a complete report.
+TEST(LessonInterrupt, SigintLeavesNoCompleteLookingReport) {
+  const fs::path dir = fs::temp_directory_path() / ("armkin-lesson-int-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "results.json") << "{\"from\": \"an older run\"}\n";
+  const fs::path err = dir.string() + ".err";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDERR_FILENO);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    execl(ARMKIN_BINARY, ARMKIN_BINARY, "lesson", "--quick", "--out", dir.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  usleep(1500 * 1000);  // the quick run takes several seconds: this lands inside it
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the interrupt";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT);
+  EXPECT_FALSE(fs::exists(dir / "results.json"));
+  const std::string text = armkin::test::slurp(err);
+  EXPECT_NE(text.find("armkin: interrupted: the report in " + dir.string() + " was not written"), std::string::npos)
+      << text;
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  fs::remove_all(dir);
+  fs::remove(err);
 }
 
 TEST(LessonBadInput, EmptyOutAndBadSeed) {

@@ -426,3 +426,48 @@ TEST(ForwardKinematics, KernelNames) {
 
 }  // namespace
 }  // namespace armkin
+
+namespace armkin {
+namespace {
+
+// A workspace made for another chain is refused on every call, in every build, and the end frame
+// it leaves is NaN; slots no kernel wrote are NaN, never stale.
+TEST(ForwardKinematics, WrongWorkspaceIsRefused) {
+  auto m = mj::load_model(test::embedded_so101());
+  const auto arrays = mj::kinematic_arrays(m.get());
+  const Chain full = extract_chain(arrays, {});
+  const Chain shorter = extract_chain(arrays, {"", "lower_arm", {}});
+  FkWorkspace ws(shorter);
+  const std::vector<double> q(full.dof(), 0.1);
+  EXPECT_EQ(forward_kinematics(full, q.data(), ws), FkStatus::kWrongWorkspace);
+  EXPECT_EQ(forward_kinematics(full, q.data(), ws, FkKernel::kMujoco), FkStatus::kWrongWorkspace);
+  EXPECT_EQ(forward_kinematics_end(full, q.data(), ws), FkStatus::kWrongWorkspace);
+  for (double v : ws.p_WE) EXPECT_TRUE(std::isnan(v));
+  for (double v : ws.R_WE) EXPECT_TRUE(std::isnan(v));
+  EXPECT_THROW(detail::forward_kinematics_simd(full, q.data(), ws, detail::FkSimd::kBaseline), InputError);
+  FkWorkspaceC wsc(shorter);
+  const std::vector<std::complex<double>> qc(full.dof(), 0.1);
+  EXPECT_EQ(forward_kinematics(full, qc.data(), wsc), FkStatus::kWrongWorkspace);
+  EXPECT_EQ(forward_kinematics(shorter, q.data(), ws), FkStatus::kOk);
+}
+
+TEST(ForwardKinematics, UnwrittenSlotsAreNan) {
+  auto m = mj::load_model(test::embedded_so101());
+  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {});
+  FkWorkspace ws(chain);
+  for (double v : ws.p_WE) EXPECT_TRUE(std::isnan(v));
+  for (const auto& p : ws.p_WB) EXPECT_TRUE(std::isnan(p[0]));
+  const std::vector<double> q(chain.dof(), 0.2);
+  ASSERT_EQ(forward_kinematics(chain, q.data(), ws), FkStatus::kOk);
+  for (double v : ws.p_WE) EXPECT_TRUE(std::isfinite(v));
+  for (const auto& a : ws.axis_W) EXPECT_TRUE(std::isfinite(a[0]));
+  for (const auto& p : ws.p_WB) EXPECT_TRUE(std::isnan(p[0]));  // the fast kernel writes no body frames
+  forward_kinematics(chain, q.data(), ws, FkKernel::kMujoco);
+  for (const auto& p : ws.p_WB) EXPECT_TRUE(std::isfinite(p[0]));
+  forward_kinematics(chain, q.data(), ws);  // the MuJoCo-order frames are now stale: NaN again
+  for (const auto& p : ws.p_WB) EXPECT_TRUE(std::isnan(p[0]));
+  for (const auto& r : ws.R_WB) EXPECT_TRUE(std::isnan(r[4]));
+}
+
+}  // namespace
+}  // namespace armkin

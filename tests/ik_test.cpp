@@ -367,3 +367,63 @@ TEST(Ik, AcceptanceCallbackRejectsAndRestarts) {
 
 }  // namespace
 }  // namespace armkin
+
+namespace armkin {
+namespace {
+
+// A workspace made for another chain, even one of the same size, is refused with its own status
+// and NaN outputs, never an out-of-bounds read or an answer for the wrong limits.
+TEST(Ik, WrongWorkspaceIsRefused) {
+  auto m = mj::load_model(test::embedded_so101());
+  const auto arrays = mj::kinematic_arrays(m.get());
+  const Chain full = extract_chain(arrays, {});
+  const Chain shorter = extract_chain(arrays, {"", "lower_arm", {}});
+  const Chain swapped = swap_link_offsets(full, 1, 2);  // same sizes, other numbers
+  IkTarget t;
+  t.p_WE = {0.2, 0, 0.15};
+  IkResult r;
+  for (const Chain* other : {&shorter, &swapped}) {
+    IkWorkspace ws(*other, 256);
+    EXPECT_FALSE(ws.fits(full));
+    solve_ik(full, t, nullptr, IkOptions{}, ws, r);
+    EXPECT_EQ(r.status, IkStatus::kWrongWorkspace);
+    EXPECT_STREQ(to_string(r.status), "wrong_workspace");
+    ASSERT_EQ(r.q.size(), static_cast<size_t>(full.dof()));
+    for (double v : r.q) EXPECT_TRUE(std::isnan(v));
+    EXPECT_TRUE(std::isnan(r.residual));
+    double pos = 0, rad = 0;
+    if (other == &shorter) {
+      ik_residual(full, t, r.q.data(), ws, &pos, &rad);
+      EXPECT_TRUE(std::isnan(pos));
+    }
+  }
+  IkWorkspace ws(full, 256);
+  EXPECT_TRUE(ws.fits(full));
+  solve_ik(full, t, nullptr, IkOptions{}, ws, r);
+  EXPECT_NE(r.status, IkStatus::kWrongWorkspace);
+}
+
+// A direction of any finite magnitude is the same task as its unit vector.
+TEST(Ik, HugeAndTinyDirectionsAreNormalisedWithoutOverflow) {
+  auto m = mj::load_model(test::embedded_so101());
+  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {});
+  IkWorkspace ws(chain, 1024);
+  IkTarget t;
+  t.p_WE = {0.2, 0, 0.15};
+  t.has_direction = true;
+  IkResult unit, huge, tiny;
+  t.direction_W = {1, 1, 0};
+  solve_ik(chain, t, nullptr, IkOptions{}, ws, unit);
+  t.direction_W = {1e300, 1e300, 0};
+  solve_ik(chain, t, nullptr, IkOptions{}, ws, huge);
+  t.direction_W = {1e-300, 1e-300, 0};
+  solve_ik(chain, t, nullptr, IkOptions{}, ws, tiny);
+  EXPECT_NE(huge.status, IkStatus::kInvalidInput);
+  EXPECT_EQ(huge.status, unit.status);
+  EXPECT_EQ(huge.q, unit.q);
+  EXPECT_EQ(tiny.q, unit.q);
+  EXPECT_EQ(huge.residual_rad, unit.residual_rad);
+}
+
+}  // namespace
+}  // namespace armkin

@@ -266,3 +266,30 @@ TEST(Rank, RejectsBadInput) {
 
 }  // namespace
 }  // namespace armkin::experiments
+
+namespace armkin::experiments {
+namespace {
+
+// The complex step at eps 1e3 used to read 0.0: cosh(1e3) overflows, every entry was inf or NaN,
+// and the summary dropped them. Steps above 1 are now refused; at 1 every column is a number.
+TEST(EpsSweep, StepsAboveOneAreRefusedAndOneIsHonest) {
+  EpsSweepConfig c;
+  c.poses = 5;
+  c.eps = {1e3};
+  EXPECT_THROW(run_eps_sweep(c), InputError);
+  c.eps = {1e300, 1e-6};
+  EXPECT_THROW(run_eps_sweep(c), InputError);
+  c.eps = {1, 1e-6};
+  const EpsSweepResult r = run_eps_sweep(c);
+  ASSERT_EQ(r.rows.size(), 2u);
+  for (const auto& row : r.rows) {
+    EXPECT_TRUE(std::isfinite(row.forward));
+    EXPECT_TRUE(std::isfinite(row.central));
+    EXPECT_TRUE(std::isfinite(row.complex_step));
+  }
+  EXPECT_GT(r.rows[0].complex_step, 1e-3);  // truncation at a 1 rad step is large, not 0
+  EXPECT_LT(r.rows[1].complex_step, 1e-12);
+}
+
+}  // namespace
+}  // namespace armkin::experiments

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
@@ -83,6 +85,23 @@ TEST(Jacobian, HeldJointHasNoColumn) {
   mj::reference(m.get(), d.get(), chain, q, true, ref);
   EXPECT_LE(max_abs_diff(jp.data(), ref.jacp.data(), 6), kMatchesMujoco);
   EXPECT_LE(max_abs_diff(jr.data(), ref.jacr.data(), 6), kMatchesMujoco);
+}
+
+}  // namespace
+}  // namespace armkin
+
+namespace armkin {
+namespace {
+
+TEST(Jacobian, WrongWorkspaceGivesNan) {
+  auto m = mj::load_model(test::embedded_so101());
+  const auto arrays = mj::kinematic_arrays(m.get());
+  const Chain full = extract_chain(arrays, {});
+  const FkWorkspace ws(extract_chain(arrays, {"", "lower_arm", {}}));
+  std::vector<double> jacp(3 * full.dof(), 0.0), jacr(3 * full.dof(), 0.0);
+  jacobian(full, ws, jacp.data(), jacr.data());
+  for (double v : jacp) EXPECT_TRUE(std::isnan(v));
+  for (double v : jacr) EXPECT_TRUE(std::isnan(v));
 }
 
 }  // namespace

@@ -19,12 +19,20 @@ ChainSpec ChainOptions::spec() const {
   return s;
 }
 
+// An empty value would otherwise read as "not given" (the default model, the site, every joint).
+CLI::Validator not_empty(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& v) { return v.empty() ? "needs " + what + ", got an empty value" : std::string(); },
+      "", "not empty");
+}
+
 void add_chain_options(CLI::App* sub, ChainOptions& o) {
-  sub->add_option("--model", o.model, kModelHelp);
-  auto* site = sub->add_option("--site", o.site, "end-frame site")->capture_default_str();
-  auto* body = sub->add_option("--body", o.body, "end-frame body (instead of --site)");
+  sub->add_option("--model", o.model, kModelHelp)->check(not_empty("a file"));
+  auto* site = sub->add_option("--site", o.site, "end-frame site")->capture_default_str()->check(not_empty("a site name"));
+  auto* body = sub->add_option("--body", o.body, "end-frame body (instead of --site)")->check(not_empty("a body name"));
   site->excludes(body);
-  sub->add_option("--joints", o.joints, "comma-separated chain joints (default: all on the path)");
+  sub->add_option("--joints", o.joints, "comma-separated chain joints (default: all on the path)")
+      ->check(not_empty("joint names"));
 }
 
 void check_model(const std::string& model, mj::ModelUse use) {
@@ -41,42 +49,10 @@ std::shared_ptr<CommandOptions> add_command_options(CLI::App* sub) {
 void add_json_flag(CLI::App* sub, CommandOptions& o) { sub->add_flag("--json", o.json, "print one JSON object"); }
 
 void add_seed_option(CLI::App* sub, uint64_t& seed) {
-  sub->add_option("--seed", seed, "random seed")->capture_default_str();
-}
-
-std::vector<std::string> split_names(const std::string& text) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= text.size() && !text.empty()) {
-    const size_t comma = text.find(',', start);
-    const size_t end = comma == std::string::npos ? text.size() : comma;
-    std::string item = text.substr(start, end - start);
-    const auto first = item.find_first_not_of(" \t");
-    const auto last = item.find_last_not_of(" \t");
-    out.push_back(first == std::string::npos ? "" : item.substr(first, last - first + 1));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-std::vector<double> parse_numbers(const std::string& text, const std::string& flag, size_t expected) {
-  const std::vector<std::string> items = split_names(text);
-  if (items.empty()) throw InputError(flag + " needs at least one number, got an empty list");
-  std::vector<double> out;
-  for (const auto& item : items) {
-    char* end = nullptr;
-    errno = 0;
-    const double v = item.empty() ? 0 : std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size())
-      throw InputError(flag + ": '" + item + "' is not a number");
-    if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1))
-      throw InputError(flag + ": '" + item + "' is not a finite number");
-    out.push_back(v);
-  }
-  if (expected > 0 && out.size() != expected)
-    throw InputError(flag + " needs " + std::to_string(expected) + " numbers, got " + std::to_string(out.size()));
-  return out;
+  // Parsed by parse_seed: CLI11 would clamp 99999999999999999999999 to 2^64-1 without a word.
+  sub->add_option_function<std::string>(
+         "--seed", [&seed](const std::string& text) { seed = parse_seed(text); }, "random seed")
+      ->default_str(std::to_string(seed));
 }
 
 nlohmann::json to_json(const experiments::RunInfo& run) {

@@ -17,6 +17,7 @@
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/error.hpp"
 #include "armkin/experiments/run_info.hpp"
+#include "parse.hpp"
 
 namespace armkin::cli {
 
@@ -38,6 +39,9 @@ struct ChainOptions {
   std::string joints;
   ChainSpec spec() const;
 };
+
+// A CLI11 check that refuses an empty value ("--model: needs a file, got an empty value").
+CLI::Validator not_empty(const std::string& what);
 
 // --model, --site, --body, --joints.
 void add_chain_options(CLI::App* sub, ChainOptions& o);
@@ -73,11 +77,7 @@ void add_json_flag(CLI::App* sub, CommandOptions& o);
 // --seed S (default 1).
 void add_seed_option(CLI::App* sub, uint64_t& seed);
 
-// Parses a comma-separated list of finite numbers for `flag`. Throws InputError (naming the flag
-// and the bad entry) on an empty list, a non-numeric entry or a non-finite value; with
-// expected > 0, also on a different count.
-std::vector<double> parse_numbers(const std::string& text, const std::string& flag, size_t expected = 0);
-std::vector<std::string> split_names(const std::string& text);
+// parse_numbers, split_names, parse_direction, parse_seed and num() are in parse.hpp.
 
 // The run header of every result: model, end_frame, joints, seed, and the count under "poses" or
 // "targets". Each command's to_json starts from it.

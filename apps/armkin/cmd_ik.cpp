@@ -16,22 +16,8 @@ namespace armkin::cli {
 namespace {
 const char* kAxisNames[] = {"x", "y", "z"};
 
-experiments::IkDirection parse_direction(const std::string& text) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos)
-    throw InputError("--direction takes AXIS:DX,DY,DZ (axis x, y or z), got '" + text + "'");
-  const std::string axis = text.substr(0, colon);
-  experiments::IkDirection d;
-  d.axis = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
-  if (d.axis < 0) throw InputError("unknown axis '" + axis + "' in --direction; axes: x, y, z");
-  const auto v = parse_numbers(text.substr(colon + 1), "--direction", 3);
-  d.direction_W = {v[0], v[1], v[2]};
-  if (norm(d.direction_W) == 0) throw InputError("--direction must not be the zero vector");
-  return d;
-}
-
 std::string vec3(const Vec3& v, int digits = 4) {
-  return fmt::format("({:.{}f}, {:.{}f}, {:.{}f})", v[0], digits, v[1], digits, v[2], digits);
+  return "(" + num(v[0], digits) + ", " + num(v[1], digits) + ", " + num(v[2], digits) + ")";
 }
 }  // namespace
 
@@ -64,8 +50,8 @@ void print_table(const experiments::IkSingleResult& r, fmt::memory_buffer& out) 
   fmt::format_to(std::back_inserter(out), "  model       {}\n  end frame   {}\n", r.run.model, r.run.end_frame);
   fmt::format_to(std::back_inserter(out), "  target      {} m\n", vec3(r.target.p_WE));
   if (r.target.has_direction) {
-    const double n = norm(r.target.direction_W);
-    const Vec3 d{r.target.direction_W[0] / n, r.target.direction_W[1] / n, r.target.direction_W[2] / n};
+    Vec3 d{NAN, NAN, NAN};
+    normalized(r.target.direction_W, d);
     fmt::format_to(std::back_inserter(out), "  direction   end-frame {} along {}; reached {}\n", kAxisNames[r.target.axis], vec3(d), vec3(r.axis_W));
   }
   fmt::format_to(std::back_inserter(out), "  reached     {} m\n", vec3(r.p_WE));
@@ -84,7 +70,7 @@ void print_table(const experiments::IkSingleResult& r, fmt::memory_buffer& out) 
     fmt::format_to(std::back_inserter(out), "  (not reachable as asked: q is the closest configuration found)\n");
 }
 
-nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target) {
+nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target, bool timing) {
   nlohmann::json j = to_json(r.run);
   j.update({{"command", "ik"},
             {"method", to_string(r.method)},
@@ -93,8 +79,8 @@ nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target) {
             {"median_residual_m", r.median_residual_m},
             {"below_floor", r.below_floor},
             {"tolerance_m", r.tolerance_m},
-            {"worst_residual_m", r.worst_residual_m},
-            {"median_time_us", r.median_time_us}});
+            {"worst_residual_m", r.worst_residual_m}});
+  if (timing) j["median_time_us"] = r.median_time_us;
   if (r.usable_checked) {
     j["usable"] = r.usable;
     j["rejected"] = r.rejected;
@@ -125,17 +111,18 @@ void print_table(const experiments::IkBatchResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "median time per target", fmt::format("{:.1f} us", r.median_time_us));
 }
 
-nlohmann::json to_json(const experiments::IkCompareResult& r) {
+nlohmann::json to_json(const experiments::IkCompareResult& r, bool timing) {
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : r.rows)
+  for (const auto& row : r.rows) {
     rows.push_back({{"solver", row.solver},
                     {"task", row.task},
                     {"seed", row.seed},
                     {"tolerance", row.tolerance},
                     {"targets", row.targets},
                     {"solved", row.solved},
-                    {"median_time_us", row.median_time_us},
                     {"median_residual_m", row.median_residual_m}});
+    if (timing) rows.back()["median_time_us"] = row.median_time_us;
+  }
   nlohmann::json j = to_json(r.run);
   j.update({{"command", "ik --compare-kdl"}, {"rows", rows}});
   return j;
@@ -165,25 +152,37 @@ void add_ik_command(Registry& reg) {
   auto targets = std::make_shared<int>(200);
   auto seed = std::make_shared<uint64_t>(1);
   auto opts = add_command_options(sub);
-  sub->add_option("--target", *target, "solve one target X,Y,Z (m, world frame)");
-  sub->add_option("--direction", *direction, "also point an end-frame axis: AXIS:DX,DY,DZ (axis x, y or z)");
-  sub->add_option("--from", *from, "first seed Q1,...,QN within the limits (default: the solver's seeds)");
-  sub->add_option("--method", *method, "solver: default or dls (the lesson's)")->capture_default_str();
-  sub->add_flag("--usable", *usable, "reject solutions in which an arm geom penetrates the floor");
-  sub->add_option("--targets", *targets, "batch: number of targets")->capture_default_str();
+  auto timing = std::make_shared<bool>(false);
+  auto* target_opt = sub->add_option("--target", *target, "solve one target X,Y,Z (m, world frame)");
+  auto* direction_opt =
+      sub->add_option("--direction", *direction, "also point an end-frame axis: AXIS:DX,DY,DZ (axis x, y or z)");
+  auto* from_opt =
+      sub->add_option("--from", *from, "first seed Q1,...,QN within the limits (default: the solver's seeds)");
+  auto* method_opt =
+      sub->add_option("--method", *method, "solver: default or dls (the lesson's)")->capture_default_str();
+  auto* usable_opt = sub->add_flag("--usable", *usable, "reject solutions in which an arm geom penetrates the floor");
+  auto* targets_opt = sub->add_option("--targets", *targets, "batch: number of targets (at most 100000)")
+                          ->capture_default_str();
   add_seed_option(sub, *seed);
-  sub->add_flag("--compare-kdl", *compare, "batch: armkin beside Orocos KDL's LMA and NR_JL");
+  auto* compare_opt = sub->add_flag("--compare-kdl", *compare, "batch: armkin beside Orocos KDL's LMA and NR_JL");
+  auto* timing_opt =
+      sub->add_flag("--timing", *timing, "batch: add the wall-clock median_time_us to --json (not deterministic)");
+  // Flags that would otherwise be silently ignored are refused together (one line from CLI11).
+  target_opt->excludes(targets_opt)->excludes(compare_opt)->excludes(timing_opt);
+  direction_opt->needs(target_opt);
+  from_opt->needs(target_opt);
+  compare_opt->excludes(method_opt)->excludes(usable_opt);
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
     const IkMethod m = with_flag("--method", [&] { return parse_ik_method(*method); });
-    if (!target->empty()) {
-      if (*compare) throw InputError("--compare-kdl runs a batch of targets; drop --target");
+    // Given counts, not empty strings, decide: `--target ''` is an empty target, not no target.
+    if (target_opt->count() > 0) {
       experiments::IkSingleConfig cfg;
       opts->apply(cfg);
       const auto t = parse_numbers(*target, "--target", 3);
       cfg.target = {t[0], t[1], t[2]};
-      if (!direction->empty()) cfg.direction = parse_direction(*direction);
-      if (!from->empty()) cfg.from = parse_numbers(*from, "--from");
+      if (direction_opt->count() > 0) cfg.direction = parse_direction(*direction);
+      if (from_opt->count() > 0) cfg.from = parse_numbers(*from, "--from");
       cfg.method = m;
       cfg.usable = *usable;
       cfg.seed = *seed;
@@ -194,14 +193,17 @@ void add_ik_command(Registry& reg) {
         print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
       return r.ik.status == IkStatus::kSolved ? 0 : 1;
     }
-    if (!direction->empty() || !from->empty())
-      throw InputError("--direction and --from need --target (one target)");
     if (*compare) {
       experiments::IkCompareConfig cfg;
       opts->apply(cfg);
       cfg.targets = *targets;
       cfg.seed = *seed;
-      return emit(experiments::run_ik_compare_kdl(cfg), opts->json);
+      const auto r = experiments::run_ik_compare_kdl(cfg);
+      if (opts->json)
+        print_json(to_json(r, *timing));
+      else
+        print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
+      return 0;
     }
     experiments::IkBatchConfig cfg;
     opts->apply(cfg);
@@ -209,7 +211,12 @@ void add_ik_command(Registry& reg) {
     cfg.seed = *seed;
     cfg.method = m;
     cfg.usable = *usable;
-    return emit(experiments::run_ik_batch(cfg), opts->json);
+    const auto r = experiments::run_ik_batch(cfg);
+    if (opts->json)
+      print_json(to_json(r, true, *timing));
+    else
+      print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
+    return 0;
   });
 }
 

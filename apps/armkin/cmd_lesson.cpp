@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -47,6 +49,7 @@ struct Options {
   uint64_t seed = 1;
   bool quick = false;
   bool json = false;
+  bool timing = false;  // wall-clock seconds in results.json (not deterministic)
 };
 
 // The counts of the lesson's defaults, and the --quick ones (a few seconds in all).
@@ -436,7 +439,7 @@ void run_ik(Run& run) {
               "solved for position only. armkin's default solver (Levenberg-Marquardt with limit-aware steps and "
               "several seeds) solves all of them to 1e-9 m in a few iterations, where the lesson's damped least "
               "squares stops at its 0.1 mm tolerance; five joints for three coordinates leave the wrist free."),
-      [ik] { return experiments::run_ik_batch(ik); }, [](const auto& r) { return to_json(r, false); },
+      [ik] { return experiments::run_ik_batch(ik); }, [t = run.opt.timing](const auto& r) { return to_json(r, false, t); },
       [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
         *default_iterations = solved_iterations(r);
@@ -462,7 +465,7 @@ void run_ik(Run& run) {
               "The lesson's update, J^T (J J^T + lambda^2 I)^-1 e with every step clipped into the joint limits and "
               "random restarts, run on the same targets. It reproduces the lesson's table: nearly every target "
               "solved to 0.1 mm in about fifteen iterations."),
-      [dls] { return experiments::run_ik_batch(dls); }, [](const auto& r) { return to_json(r, false); },
+      [dls] { return experiments::run_ik_batch(dls); }, [t = run.opt.timing](const auto& r) { return to_json(r, false, t); },
       [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&, default_iterations](Section& s, const experiments::IkBatchResult& r) {
         s.rows.push_back(ours_only("tolerance", sci(r.tolerance_m, 0) + " m", "0.1 mm"));
@@ -501,7 +504,7 @@ void run_ik(Run& run) {
               "a quarter of the reachable targets lie below the floor. With --usable a solution is accepted only "
               "when MuJoCo's collision detection finds no arm geom in the floor, and the solver restarts until it "
               "finds one; a target under the floor has none."),
-      [us] { return experiments::run_ik_batch(us); }, [](const auto& r) { return to_json(r, false); },
+      [us] { return experiments::run_ik_batch(us); }, [t = run.opt.timing](const auto& r) { return to_json(r, false, t); },
       [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
       [&](Section& s, const experiments::IkBatchResult& r) {
         s.rows.push_back(share_of("targets below the floor", LessonFigureId::kIkBelowFloor, LessonFigureId::kIkTargets, r.below_floor,
@@ -751,10 +754,52 @@ void print_section(const Section& s, int k, int n) {
   if (s.why_shown()) fmt::print("  why: {}\n", s.why);
 }
 
+// ---- writing the report ---------------------------------------------------------------------
+// Each file is written under a temporary name in DIR and renamed into place, results.json last
+// (and an older results.json removed first), so that a run stopped at any point never leaves a
+// report that looks complete. SIGINT and SIGTERM say so on stderr, remove the temporary file
+// being written, and end the process as the signal would.
+
+// What the signal handler needs, as plain C strings (it may only make async-signal-safe calls).
+char g_interrupt_message[4096] = "";
+char g_partial_file[4096] = "";
+
+void on_interrupt(int sig) {
+  if (g_partial_file[0]) unlink(g_partial_file);
+  const ssize_t ignored = write(STDERR_FILENO, g_interrupt_message, std::strlen(g_interrupt_message));
+  (void)ignored;
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void install_interrupt_handler(const fs::path& dir) {
+  std::snprintf(g_interrupt_message, sizeof g_interrupt_message,
+                "armkin: interrupted: the report in %s was not written (no results.json)\n", dir.c_str());
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+}
+
 void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-  if (!f) throw InputError("--out: cannot write " + p.string());
+  const fs::path tmp = p.parent_path() / ("." + p.filename().string() + ".tmp-" + std::to_string(getpid()));
+  std::snprintf(g_partial_file, sizeof g_partial_file, "%s", tmp.c_str());
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      g_partial_file[0] = 0;
+      throw InputError("--out: cannot write " + p.string());
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, p, ec);
+  g_partial_file[0] = 0;
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError("--out: cannot write " + p.string() + ": " + ec.message());
+  }
 }
 
 // Creates the output directory up front, so that a bad --out fails before a minute of physics.
@@ -778,6 +823,11 @@ fs::path prepare_out(const std::string& out) {
 int run_lesson(const Options& opt) {
   check_model(opt.model, mj::ModelUse::kPhysics);  // the lesson runs settle: refuse before any output
   const fs::path dir = prepare_out(opt.out);
+  install_interrupt_handler(dir);
+  {
+    std::error_code ec;
+    fs::remove(dir / "results.json", ec);  // an older run's would make a partial report look whole
+  }
   const auto t0 = Clock::now();
   const int total = 11;
   Progress progress(total, isatty(STDERR_FILENO) != 0);
@@ -805,9 +855,11 @@ int run_lesson(const Options& opt) {
                          {"model", report.model},
                          {"mujoco_version", report.mujoco_version},
                          {"quick", opt.quick},
-                         {"experiments", run.experiments},
-                         {"seconds", run.timing},
-                         {"total_seconds", std::round(report.total_seconds * 100) / 100}};
+                         {"experiments", run.experiments}};
+  if (opt.timing) {
+    results["seconds"] = run.timing;
+    results["total_seconds"] = std::round(report.total_seconds * 100) / 100;
+  }
   nlohmann::json missing = nlohmann::json::array();
   for (const auto& s : report.sections)
     if (!s.available) missing.push_back(s.command);
@@ -816,12 +868,14 @@ int run_lesson(const Options& opt) {
   for (const auto& r : report.ladder) ladder.push_back({{"rung", r.quantity}, {"lesson", r.lesson}, {"ours", r.ours}});
   results["ladder"] = ladder;
 
-  write_file(dir / "results.json", results.dump(2) + "\n");
   for (const auto& f : report.overview) write_file(dir / f.file, svg::as_file(f.svg));
   for (const auto& s : report.sections)
     for (const auto& f : s.figures) write_file(dir / f.file, svg::as_file(f.svg));
   write_file(dir / "report.html", lesson::render_html(report));
   write_file(dir / "report.md", lesson::render_markdown(report));
+  write_file(dir / "results.json", results.dump(2) + "\n");
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
 
   if (opt.json) {
     print_json(results);
@@ -847,10 +901,11 @@ void add_lesson_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand("lesson", "every experiment of the lesson, with a report directory");
   auto opt = std::make_shared<Options>();
   sub->add_option("--out", opt->out, "report directory (created if missing)")->capture_default_str();
-  sub->add_option("--model", opt->model, kModelHelp);
+  sub->add_option("--model", opt->model, kModelHelp)->check(not_empty("a file"));
   add_seed_option(sub, opt->seed);
   sub->add_flag("--quick", opt->quick, "small counts, so that the run takes a few seconds (for tests)");
   sub->add_flag("--json", opt->json, "print results.json on stdout instead of the tables");
+  sub->add_flag("--timing", opt->timing, "add wall-clock seconds to results.json (they differ from run to run)");
   reg.on_run(sub, [opt] { return run_lesson(*opt); });
 }
 

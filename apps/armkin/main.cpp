@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "armkin/error.hpp"
+#include "armkin/mujoco/messages.hpp"
 #include "cli.hpp"
 #include "cmd_bench.hpp"
 #include "cmd_break.hpp"
@@ -27,21 +28,28 @@ int main(int argc, char** argv) {
   armkin::cli::add_ik_command(reg);
   armkin::cli::add_bench_command(reg);
   armkin::cli::add_model_diff_commands(reg);
+  std::vector<std::string> names;
+  for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  // MuJoCo's own messages never reach stdout: its warnings are collected and printed on stderr
+  // (each once) after a command that succeeded; its errors become bad-input errors.
+  armkin::mj::MessageSink mujoco_messages;
   try {
     // An unknown first word is a mistyped command: name the valid ones.
     if (argc > 1 && argv[1][0] != '-') {
-      std::vector<std::string> names;
-      for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
       if (std::find(names.begin(), names.end(), argv[1]) == names.end())
         throw armkin::InputError(std::string("unknown command '") + argv[1] + "'; commands: " + armkin::join_names(names));
     }
     app.parse(argc, argv);
-    return action ? action() : 0;
+    const int code = action ? action() : 0;
+    for (const auto& w : mujoco_messages.warnings()) std::cerr << "armkin: MuJoCo warning: " << w << "\n";
+    return code;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::string msg = e.what();
     for (char& c : msg)
       if (c == '\n') c = ' ';
+    // No subcommand chosen (`armkin`, `armkin --bogus`): list them.
+    if (app.get_subcommands().empty()) msg += "; commands: " + armkin::join_names(names);
     std::cerr << "armkin: error: " << msg << "\n";
     return 2;
   } catch (const armkin::InputError& e) {

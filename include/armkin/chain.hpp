@@ -220,6 +220,13 @@ class Chain {
 // joint in it.
 Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
 
+// A hash of every number and index the chain's kinematics depend on (offsets, joints, limits, end
+// frame, coordinates): two chains with the same fingerprint compute the same FK. Workspaces that
+// hold chain-specific data (IkWorkspace's limits and seed table) record it, so that one made for
+// another chain is refused.
+uint64_t fingerprint(const Chain& chain);
+
+
 // A new chain with every link offset's pos and quat replaced by offsets' (num_link_offsets() of
 // them, in link_offset order; names are kept): a fitted or calibrated model. chain is unchanged.
 // Throws InputError when the count differs.

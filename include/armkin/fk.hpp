@@ -30,11 +30,22 @@ const char* to_string(FkKernel k);  // "fast" or "mujoco"
 // "fast" or "mujoco"; throws InputError naming both.
 FkKernel parse_fk_kernel(const std::string& name);
 
+// What an FK call did. kWrongWorkspace: ws was made for a chain of another shape (its sizes are
+// checked on every call, in every build); nothing was computed and p_WE and R_WE are NaN.
+enum class FkStatus { kOk, kWrongWorkspace };
+
 // Workspace for FK: sized for one chain in the constructor, never reallocated afterwards.
-// Frames are in the world (W) frame; B is a chain body, E the end frame.
+// Frames are in the world (W) frame; B is a chain body, E the end frame. Every slot starts as NaN
+// (Drake's habit), so a slot read before any kernel wrote it shows at once.
 template <class T>
 struct FkWorkspaceT {
   explicit FkWorkspaceT(const Chain& chain);
+  // Whether ws has the sizes of chain's bodies and joints.
+  bool fits(const Chain& chain) const {
+    return p_WB.size() == chain.bodies.size() && q_WB.size() == chain.bodies.size() &&
+           R_WB.size() == chain.bodies.size() && axis_W.size() == chain.joints.size() &&
+           anchor_W.size() == chain.joints.size();
+  }
 
   std::vector<Vec3T<T>> p_WB;      // (bodies) body origin in W, m           (mjData.xpos)
   std::vector<QuatT<T>> q_WB;      // (bodies) body orientation in W         (mjData.xquat)
@@ -43,24 +54,25 @@ struct FkWorkspaceT {
   std::vector<Vec3T<T>> anchor_W;  // (joints) joint anchor in W, m          (mjData.xanchor)
   Vec3T<T> p_WE{};                 // end frame origin in W, m               (site_xpos)
   Mat3T<T> R_WE{};                 // end frame rotation in W                (site_xmat)
+  bool body_frames_written = false;  // the last forward_kinematics was kMujoco's
 };
 using FkWorkspace = FkWorkspaceT<double>;
 using FkWorkspaceC = FkWorkspaceT<std::complex<double>>;
 
 // Fills ws from the chain coordinates q (chain.dof() values, rad or m): the end frame, and every
 // joint's axis and anchor (what the Jacobian needs). The body frames p_WB, q_WB and R_WB are
-// MuJoCo's body frames and only the kMujoco kernel writes them; kFast leaves them as they were.
-// ws must have been made for this chain; its sizes are checked only in debug builds, since this
-// is the hot path.
+// MuJoCo's body frames and only the kMujoco kernel writes them; kFast sets them to NaN (once,
+// when the previous call had written them), so that no stale frame is read as current.
+// ws must have been made for this chain (checked: kWrongWorkspace otherwise).
 template <class T>
-void forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws,
-                        FkKernel kernel = FkKernel::kFast);
+FkStatus forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws,
+                            FkKernel kernel = FkKernel::kFast);
 
 // The same kernel, writing only the end frame (ws.p_WE, ws.R_WE); everything else in ws is left
 // as it was. Its end frame is bit-identical to forward_kinematics' with the same kernel.
 template <class T>
-void forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws,
-                            FkKernel kernel = FkKernel::kFast);
+FkStatus forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws,
+                                FkKernel kernel = FkKernel::kFast);
 
 namespace detail {
 // The fast kernel's double builds, for the test that they agree bit for bit: forward_kinematics
@@ -74,14 +86,14 @@ void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& w
 
 extern template struct FkWorkspaceT<double>;
 extern template struct FkWorkspaceT<std::complex<double>>;
-extern template void forward_kinematics<double>(const Chain&, const double*, FkWorkspace&,
-                                               FkKernel);
-extern template void forward_kinematics<std::complex<double>>(const Chain&,
+extern template FkStatus forward_kinematics<double>(const Chain&, const double*, FkWorkspace&,
+                                                   FkKernel);
+extern template FkStatus forward_kinematics<std::complex<double>>(const Chain&,
                                                               const std::complex<double>*,
                                                               FkWorkspaceC&, FkKernel);
-extern template void forward_kinematics_end<double>(const Chain&, const double*, FkWorkspace&,
-                                                   FkKernel);
-extern template void forward_kinematics_end<std::complex<double>>(const Chain&,
+extern template FkStatus forward_kinematics_end<double>(const Chain&, const double*, FkWorkspace&,
+                                                       FkKernel);
+extern template FkStatus forward_kinematics_end<std::complex<double>>(const Chain&,
                                                                   const std::complex<double>*,
                                                                   FkWorkspaceC&, FkKernel);
 

@@ -23,6 +23,7 @@ enum class IkStatus {
   kUnreachable,   // every attempt stopped at a stationary point short of the target, or every
                   // solution found was rejected by the acceptance callback: q is the closest
   kInvalidInput,  // non-finite target, zero direction, bad axis, q_init outside the limits...
+  kWrongWorkspace,  // the workspace was made for another chain: nothing computed, q is NaN
 };
 const char* to_string(IkStatus s);
 
@@ -78,6 +79,7 @@ struct IkOptions {
 // by every workspace (every batch slot) that solves on that chain.
 struct IkSeedTable {
   int dof = 0;                  // the chain's coordinates
+  uint64_t chain_fingerprint = 0;  // fingerprint() of the chain it was made for
   int samples = 0;
   int grid = 0;                 // cells per axis
   Vec3 lower{};                 // grid origin in W, m
@@ -103,6 +105,10 @@ struct IkWorkspace {
   // differs).
   IkWorkspace(const Chain& chain, std::shared_ptr<const IkSeedTable> table);
   static constexpr int kDefaultSeedTableSamples = armkin::kDefaultSeedTableSamples;
+  uint64_t chain_fingerprint = 0;  // fingerprint() of the chain it was made for
+  // Whether ws was made for chain (its fingerprint, its seed table's and every buffer's size);
+  // solve_ik checks it on every call and answers kWrongWorkspace otherwise.
+  bool fits(const Chain& chain) const;
   FkWorkspace fk;
   std::shared_ptr<const IkSeedTable> table;
   std::vector<double> jacp, jacr;   // (3 x dof) row-major

@@ -14,7 +14,8 @@ namespace armkin {
 
 // Analytic (geometric) Jacobian from a workspace that forward_kinematics has just filled.
 // A hinge's column is axis_W x (p_WE - anchor_W) for jacp and axis_W for jacr; a slide's is
-// axis_W for jacp and zero for jacr. Either output may be null.
+// axis_W for jacp and zero for jacr. Either output may be null. A workspace made for another
+// chain (FkWorkspace::fits) gives NaN in every entry.
 void jacobian(const Chain& chain, const FkWorkspace& ws, double* jacp, double* jacr);
 
 enum class FdScheme { kForward, kCentral };

@@ -7,6 +7,7 @@
 // kept for the same reason.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -178,5 +179,17 @@ inline T dot(const Vec3T<T>& a, const Vec3T<T>& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+// v / |v| for a vector from outside (a user's direction): divided by its largest component first,
+// so that the squares neither overflow ((1e300, 1e300, 0) gives (0.707, 0.707, 0), not (0, 0, 0))
+// nor underflow (1e-200). Returns false, leaving out as it was, for a zero or non-finite v.
+inline bool normalized(const Vec3& v, Vec3& out) {
+  const double m = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+  if (!(m > 0) || !std::isfinite(m)) return false;
+  const Vec3 s{v[0] / m, v[1] / m, v[2] / m};
+  const double n = norm(s);
+  out = {s[0] / n, s[1] / n, s[2] / n};
+  return true;
+}
 
 }  // namespace armkin

@@ -97,6 +97,34 @@ bool fit_zxz(const Mat3& R, double& phi1, double& cos_a, double& sin_a, double& 
   return true;
 }
 
+// Every number the chain is built from is checked once, at extraction: MuJoCo's XML parser
+// warns about 'nan' but accepts it, and says nothing about 'inf' or 1e300, and either would reach
+// every FK result (or overflow in it) as a confident wrong answer. Quaternions and axes must be
+// unit, as MuJoCo's compiler leaves them; lengths and angles at most kMaxModelValue in size, so
+// that no sum or product of them in the FK can overflow.
+constexpr double kMaxModelValue = 1e6;  // m or rad
+
+std::string element(const char* kind, const std::vector<std::string>& names, int id) {
+  const std::string& name = names[id];
+  return name.empty() ? std::string(kind) + " #" + std::to_string(id) + " (unnamed)"
+                      : std::string(kind) + " '" + name + "'";
+}
+
+void check_values(const std::string& what, const char* field, const double* v, int n, const char* unit) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) throw InputError(what + " " + field + " is not finite");
+  for (int i = 0; i < n; ++i)
+    if (std::fabs(v[i]) > kMaxModelValue)
+      throw InputError(what + " " + field + " is too large (an entry above 1e6 " + unit + " in size)");
+}
+
+void check_unit(const std::string& what, const char* field, const double* v, int n) {
+  check_values(what, field, v, n, "");
+  double s = 0;
+  for (int i = 0; i < n; ++i) s += v[i] * v[i];
+  if (!(std::fabs(std::sqrt(s) - 1) <= 1e-9)) throw InputError(what + " " + field + " is not of unit length");
+}
+
 }  // namespace
 
 // Snaps F's rotation to a signed permutation when every entry is within kFitTolerance of 0 or
@@ -287,6 +315,9 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
       throw InputError("unknown site '" + spec.site + "'; sites: " + join_names(nonempty(m.site_names)));
     end_body = m.site_bodyid[site];
     chain.end_ = {EndKind::kSite, spec.site, site, vec3_at(m.site_pos, site), quat_at(m.site_quat, site)};
+    const std::string what = element("site", m.site_names, site);
+    check_values(what, "pos", chain.end_.pos.data(), 3, "m");
+    check_unit(what, "quat", chain.end_.quat.data(), 4);
   }
   const std::string end_desc =
       std::string(chain.end_.kind == EndKind::kSite ? "site '" : "body '") + chain.end_.name + "'";
@@ -302,6 +333,9 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
     body.mj_id = b;
     body.pos = vec3_at(m.body_pos, b);
     body.quat = quat_at(m.body_quat, b);
+    const std::string what = element("body", m.body_names, b);
+    check_values(what, "pos", body.pos.data(), 3, "m");
+    check_unit(what, "quat", body.quat.data(), 4);
     body.joint_begin = static_cast<int>(chain.joints_.size());
     for (int k = 0; k < m.body_jntnum[b]; ++k) {
       const int j = m.body_jntadr[b] + k;
@@ -322,6 +356,14 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
       jnt.mj_id = j;
       jnt.qposadr = m.jnt_qposadr[j];
       jnt.dofadr = m.jnt_dofadr[j];
+      const std::string jwhat = element("joint", m.jnt_names, j);
+      const char* unit = jnt.type == JointType::kHinge ? "rad" : "m";
+      check_unit(jwhat, "axis", jnt.axis.data(), 3);
+      check_values(jwhat, "pos", jnt.pos.data(), 3, "m");
+      check_values(jwhat, "range", &m.jnt_range[2 * j], 2, unit);
+      check_values(jwhat, "ref", &jnt.qpos0, 1, unit);
+      if (jnt.limited && !(jnt.lower <= jnt.upper))
+        throw InputError(jwhat + " range is empty (lower limit above the upper)");
       chain.joints_.push_back(jnt);
     }
     body.joint_end = static_cast<int>(chain.joints_.size());
@@ -350,6 +392,44 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
   }
   chain.build_joint_frames();
   return chain;
+}
+
+namespace {
+// FNV-1a over the bytes of each value.
+struct Hasher {
+  uint64_t h = 1469598103934665603ULL;
+  template <class T>
+  void add(const T& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    for (size_t i = 0; i < sizeof(T); ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  }
+};
+}  // namespace
+
+uint64_t fingerprint(const Chain& chain) {
+  Hasher hs;
+  hs.add(chain.bodies().size());
+  for (const ChainBody& b : chain.bodies()) {
+    hs.add(b.pos);
+    hs.add(b.quat);
+    hs.add(b.joint_begin);
+    hs.add(b.joint_end);
+  }
+  hs.add(chain.joints().size());
+  for (const ChainJoint& j : chain.joints()) {
+    hs.add(j.type);
+    hs.add(j.axis);
+    hs.add(j.pos);
+    hs.add(j.qpos0);
+    hs.add(j.limited);
+    hs.add(j.lower);
+    hs.add(j.upper);
+    hs.add(j.coord);
+  }
+  hs.add(chain.end().kind);
+  hs.add(chain.end().pos);
+  hs.add(chain.end().quat);
+  return hs.h;
 }
 
 Chain with_link_offsets(const Chain& chain, const std::vector<LinkOffset>& offsets) {

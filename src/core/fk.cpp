@@ -1,9 +1,11 @@
 #include "armkin/fk.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <type_traits>
 
@@ -12,13 +14,32 @@
 
 namespace armkin {
 
+namespace {
+
+template <class T, size_t N>
+std::array<T, N> nan_array() {
+  std::array<T, N> a;
+  a.fill(T(std::numeric_limits<double>::quiet_NaN()));
+  return a;
+}
+
+template <class T>
+void fill_end_nan(FkWorkspaceT<T>& ws) {
+  ws.p_WE = nan_array<T, 3>();
+  ws.R_WE = nan_array<T, 9>();
+}
+
+}  // namespace
+
 template <class T>
 FkWorkspaceT<T>::FkWorkspaceT(const Chain& chain)
-    : p_WB(chain.bodies().size()),
-      q_WB(chain.bodies().size()),
-      R_WB(chain.bodies().size()),
-      axis_W(chain.joints().size()),
-      anchor_W(chain.joints().size()) {}
+    : p_WB(chain.bodies().size(), nan_array<T, 3>()),
+      q_WB(chain.bodies().size(), nan_array<T, 4>()),
+      R_WB(chain.bodies().size(), nan_array<T, 9>()),
+      axis_W(chain.joints().size(), nan_array<T, 3>()),
+      anchor_W(chain.joints().size(), nan_array<T, 3>()),
+      p_WE(nan_array<T, 3>()),
+      R_WE(nan_array<T, 9>()) {}
 
 namespace {
 
@@ -441,6 +462,7 @@ namespace detail {
 bool fk_simd_available(FkSimd simd) { return simd == FkSimd::kBaseline || kHaveAvx2; }
 void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& ws, FkSimd simd) {
   if (!fk_simd_available(simd)) throw InputError("this CPU has no AVX2");
+  if (!ws.fits(chain)) throw InputError("the FK workspace was made for another chain");
 #if ARMKIN_FK_AVX2
   if (simd == FkSimd::kAvx2) return fast_double_avx2(chain, q, &ws, true, ws.p_WE, ws.R_WE);
 #endif
@@ -457,28 +479,46 @@ FkKernel parse_fk_kernel(const std::string& name) {
 }
 
 template <class T>
-void forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws, FkKernel kernel) {
-  if (kernel == FkKernel::kFast)
+FkStatus forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws, FkKernel kernel) {
+  if (!ws.fits(chain)) {
+    fill_end_nan(ws);
+    return FkStatus::kWrongWorkspace;
+  }
+  if (kernel == FkKernel::kFast) {
+    if (ws.body_frames_written) {
+      std::fill(ws.p_WB.begin(), ws.p_WB.end(), nan_array<T, 3>());
+      std::fill(ws.q_WB.begin(), ws.q_WB.end(), nan_array<T, 4>());
+      std::fill(ws.R_WB.begin(), ws.R_WB.end(), nan_array<T, 9>());
+      ws.body_frames_written = false;
+    }
     fast<T, true>(chain, q, &ws, ws.p_WE, ws.R_WE);
-  else
+  } else {
     mujoco_kernel<T, true>(chain, q, &ws, ws.p_WE, ws.R_WE);
+    ws.body_frames_written = true;
+  }
+  return FkStatus::kOk;
 }
 
 template <class T>
-void forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws, FkKernel kernel) {
+FkStatus forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws, FkKernel kernel) {
+  if (!ws.fits(chain)) {
+    fill_end_nan(ws);
+    return FkStatus::kWrongWorkspace;
+  }
   if (kernel == FkKernel::kFast)
     fast<T, false>(chain, q, nullptr, ws.p_WE, ws.R_WE);
   else
     mujoco_kernel<T, false>(chain, q, nullptr, ws.p_WE, ws.R_WE);
+  return FkStatus::kOk;
 }
 
 template struct FkWorkspaceT<double>;
 template struct FkWorkspaceT<std::complex<double>>;
-template void forward_kinematics<double>(const Chain&, const double*, FkWorkspace&, FkKernel);
-template void forward_kinematics<std::complex<double>>(const Chain&, const std::complex<double>*,
+template FkStatus forward_kinematics<double>(const Chain&, const double*, FkWorkspace&, FkKernel);
+template FkStatus forward_kinematics<std::complex<double>>(const Chain&, const std::complex<double>*,
                                                        FkWorkspaceC&, FkKernel);
-template void forward_kinematics_end<double>(const Chain&, const double*, FkWorkspace&, FkKernel);
-template void forward_kinematics_end<std::complex<double>>(const Chain&,
+template FkStatus forward_kinematics_end<double>(const Chain&, const double*, FkWorkspace&, FkKernel);
+template FkStatus forward_kinematics_end<std::complex<double>>(const Chain&,
                                                            const std::complex<double>*,
                                                            FkWorkspaceC&, FkKernel);
 

@@ -19,6 +19,7 @@ const char* to_string(IkStatus s) {
     case IkStatus::kNotConverged: return "not_converged";
     case IkStatus::kUnreachable: return "unreachable";
     case IkStatus::kInvalidInput: return "invalid_input";
+    case IkStatus::kWrongWorkspace: return "wrong_workspace";
   }
   return "?";
 }
@@ -62,6 +63,7 @@ std::shared_ptr<const IkSeedTable> make_ik_seed_table(const Chain& chain, int sa
   IkSeedTable& t = *table;
   const int n = chain.dof();
   t.dof = n;
+  t.chain_fingerprint = fingerprint(chain);
   if (samples <= 0) return table;
 
   // A fixed generator: the table, and so every answer, is the same on every run.
@@ -131,7 +133,8 @@ IkWorkspace::IkWorkspace(const Chain& chain, int seed_table_samples)
     : IkWorkspace(chain, make_ik_seed_table(chain, seed_table_samples)) {}
 
 IkWorkspace::IkWorkspace(const Chain& chain, std::shared_ptr<const IkSeedTable> seed_table)
-    : fk(chain),
+    : chain_fingerprint(fingerprint(chain)),
+      fk(chain),
       table(std::move(seed_table)),
       jacp(3 * chain.dof()),
       jacr(3 * chain.dof()),
@@ -149,6 +152,8 @@ IkWorkspace::IkWorkspace(const Chain& chain, std::shared_ptr<const IkSeedTable> 
   if (!table || table->dof != chain.dof())
     throw InputError("the IK seed table was made for a chain with " + std::to_string(table ? table->dof : -1) +
                      " coordinates, not " + std::to_string(chain.dof()));
+  if (table->chain_fingerprint != chain_fingerprint)
+    throw InputError("the IK seed table was made for another chain");
   for (int c = 0; c < chain.dof(); ++c) {
     const Range r = limit_range(chain, c);
     lower[c] = r.lower;
@@ -533,9 +538,11 @@ void ik_residual(const Chain& chain, const IkTarget& target, const double* q, Ik
                  double* position_m, double* rotation_rad) {
   Task t{&chain, &target};
   t.rows = target.has_rotation ? 6 : target.has_direction ? 5 : 3;
-  if (t.rows == 5) {
-    const double dn = norm(target.direction_W);
-    t.dir = {target.direction_W[0] / dn, target.direction_W[1] / dn, target.direction_W[2] / dn};
+  if (t.rows == 5 && !normalized(target.direction_W, t.dir)) t.dir = {NAN, NAN, NAN};
+  if (!ws.fk.fits(chain) || ws.q.size() != static_cast<size_t>(chain.dof())) {
+    if (position_m) *position_m = NAN;
+    if (rotation_rad) *rotation_rad = NAN;
+    return;
   }
   forward_kinematics(chain, q, ws.fk);
   TaskEval ev;
@@ -544,10 +551,26 @@ void ik_residual(const Chain& chain, const IkTarget& target, const double* q, Ik
   if (rotation_rad) *rotation_rad = ev.rot;
 }
 
+bool IkWorkspace::fits(const Chain& chain) const {
+  const size_t n = static_cast<size_t>(chain.dof());
+  const size_t m = static_cast<size_t>(std::max(6, chain.dof()));
+  return chain_fingerprint == fingerprint(chain) && fk.fits(chain) && jacp.size() == 3 * n && jacr.size() == 3 * n &&
+         J.size() == 6 * n && q.size() == n && q_try.size() == n && dq.size() == n && grad.size() == n &&
+         lower.size() == n && upper.size() == n && free.size() == n && free_index.size() == n && rhs.size() == n &&
+         A.size() == m * m && table && table->chain_fingerprint == chain_fingerprint &&
+         table->q.size() == static_cast<size_t>(table->samples) * n;
+}
+
 void solve_ik(const Chain& chain, const IkTarget& target, const double* q_init,
               const IkOptions& o, IkWorkspace& ws, IkResult& out) {
   const int n = chain.dof();
   if (static_cast<int>(out.q.size()) != n) out.q.resize(n);
+  if (!ws.fits(chain)) {
+    std::fill(out.q.begin(), out.q.end(), std::numeric_limits<double>::quiet_NaN());
+    out = IkResult{IkStatus::kWrongWorkspace, std::move(out.q), 0, 0, 0, std::numeric_limits<double>::quiet_NaN(),
+                   std::numeric_limits<double>::quiet_NaN(), 0};
+    return;
+  }
   out.iterations = 0;
   out.restarts = 0;
   out.rejected = 0;
@@ -566,11 +589,8 @@ void solve_ik(const Chain& chain, const IkTarget& target, const double* q_init,
   Task t{&chain, &target};
   t.wr = o.rotation_weight;
   t.rows = target.has_rotation ? 6 : target.has_direction ? 5 : 3;
-  if (t.rows == 5) {
-    const double dn = norm(target.direction_W);
-    valid = valid && finite3(target.direction_W) && dn > 0 && target.axis >= 0 && target.axis <= 2;
-    if (valid) t.dir = {target.direction_W[0] / dn, target.direction_W[1] / dn, target.direction_W[2] / dn};
-  }
+  if (t.rows == 5)
+    valid = valid && normalized(target.direction_W, t.dir) && target.axis >= 0 && target.axis <= 2;
   if (t.rows == 6)
     for (double v : target.R_WE) valid = valid && std::isfinite(v);
   if (q_init)

@@ -1,9 +1,18 @@
 #include "armkin/jacobian.hpp"
 
+#include <limits>
+
 namespace armkin {
 
 void jacobian(const Chain& chain, const FkWorkspace& ws, double* jacp, double* jacr) {
   const int n = chain.dof();
+  if (!ws.fits(chain)) {  // made for another chain: no out-of-bounds read, every entry NaN
+    for (int k = 0; k < 3 * n; ++k) {
+      if (jacp) jacp[k] = std::numeric_limits<double>::quiet_NaN();
+      if (jacr) jacr[k] = std::numeric_limits<double>::quiet_NaN();
+    }
+    return;
+  }
   for (int c = 0; c < n; ++c) {
     const int j = chain.coord_joint()[c];
     const Vec3& axis = ws.axis_W[j];

@@ -9,6 +9,7 @@
 
 #include "armkin/batch.hpp"
 #include "armkin/error.hpp"
+#include "armkin/experiments/limits.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
@@ -153,19 +154,17 @@ bool within_limits(const Chain& chain, const double* q) {
   return true;
 }
 
-void check_at_least_one(int value, const char* name) {
-  if (value < 1) throw InputError(std::string(name) + " must be at least 1, not " + std::to_string(value));
-}
+void check_bench_count(int value, const char* name) { check_count(name, value, kMaxBenchCount); }
 
 }  // namespace
 
 BenchResult run_bench(const BenchConfig& config) {
-  check_at_least_one(config.poses, "poses");
-  check_at_least_one(config.repetitions, "repetitions");
-  check_at_least_one(config.targets, "targets");
-  check_at_least_one(config.ik_repetitions, "ik repetitions");
-  check_at_least_one(config.batch_poses, "batch poses");
-  check_at_least_one(config.batch_repetitions, "batch repetitions");
+  check_bench_count(config.poses, "--poses");
+  check_bench_count(config.targets, "--targets");
+  check_bench_count(config.repetitions, "the repetitions");
+  check_bench_count(config.ik_repetitions, "the IK repetitions");
+  check_bench_count(config.batch_poses, "the batch poses");
+  check_bench_count(config.batch_repetitions, "the batch repetitions");
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();

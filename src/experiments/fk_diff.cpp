@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/limits.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mjcf_text.hpp"
 #include "armkin/mujoco/model.hpp"
@@ -77,7 +78,7 @@ Chain urdfdom_chain(const std::string& path, const ChainSpec& spec, const Chain&
 }  // namespace
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config) {
-  check_count(RunInfo::Items::kPoses, config.poses);
+  check_count("--poses", config.poses, kMaxPoses);
   ReferenceArm arm = load_reference_arm(config.model, config.chain, config.oracle);
   double text_gap = std::numeric_limits<double>::quiet_NaN();
   if (config.offsets_from == OffsetsFrom::kText) {
@@ -131,13 +132,13 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
       r.worst_rotation_pose = k;
     }
     for (size_t j = 0; j < chain.joints().size(); ++j) {
-      r.worst_axis = std::max(r.worst_axis, max_abs_diff(ws.axis_W[j].data(), ref.axis_W[j].data(), 3));
-      r.worst_anchor_m = std::max(r.worst_anchor_m, norm(sub(ws.anchor_W[j], ref.anchor_W[j])));
+      r.worst_axis = worst_of(r.worst_axis, max_abs_diff(ws.axis_W[j].data(), ref.axis_W[j].data(), 3));
+      r.worst_anchor_m = worst_of(r.worst_anchor_m, norm(sub(ws.anchor_W[j], ref.anchor_W[j])));
     }
     forward_kinematics_end(chain, q, exact, FkKernel::kMujoco);
-    r.mujoco_kernel_worst_position_m = std::max(r.mujoco_kernel_worst_position_m, norm(sub(exact.p_WE, ref.p_WE)));
+    r.mujoco_kernel_worst_position_m = worst_of(r.mujoco_kernel_worst_position_m, norm(sub(exact.p_WE, ref.p_WE)));
     r.mujoco_kernel_worst_rotation =
-        std::max(r.mujoco_kernel_worst_rotation, max_abs_diff(exact.R_WE.data(), ref.R_WE.data(), 9));
+        worst_of(r.mujoco_kernel_worst_rotation, max_abs_diff(exact.R_WE.data(), ref.R_WE.data(), 9));
   });
 
   // Body by body at the worst pose: the first row that diverges names the broken edge.
@@ -176,7 +177,7 @@ SwapResult measure_swap(const Chain& intact, int i, int j, const std::vector<dou
 }  // namespace
 
 BreakResult run_break(const BreakConfig& config) {
-  check_count(RunInfo::Items::kPoses, config.poses);
+  check_count("--poses", config.poses, kMaxPoses);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
 

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "armkin/mujoco/collision.hpp"
 #include "armkin/error.hpp"
+#include "armkin/experiments/limits.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
@@ -47,12 +49,16 @@ std::string fmt_num(double v) {
 IkSingleResult run_ik_single(const IkSingleConfig& config) {
   for (double v : config.target)
     if (!std::isfinite(v)) throw InputError("--target must be three finite numbers (m)");
+  for (double v : config.target)
+    if (std::fabs(v) > kMaxTargetM)
+      throw InputError("--target is too far: each coordinate must be within 1e6 m of the origin");
   if (config.direction) {
     const IkDirection& d = *config.direction;
     if (d.axis < 0 || d.axis > 2) throw InputError("unknown --direction axis; axes: x, y, z");
     for (double v : d.direction_W)
       if (!std::isfinite(v)) throw InputError("--direction must be three finite numbers");
-    if (norm(d.direction_W) == 0) throw InputError("--direction must not be the zero vector");
+    Vec3 unit;
+    if (!normalized(d.direction_W, unit)) throw InputError("--direction must not be the zero vector");
   }
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
@@ -113,7 +119,7 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
 }
 
 IkBatchResult run_ik_batch(const IkBatchConfig& config) {
-  check_count(RunInfo::Items::kTargets, config.targets);
+  check_count("--targets", config.targets, kMaxIkTargets);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
@@ -157,7 +163,7 @@ IkBatchResult run_ik_batch(const IkBatchConfig& config) {
       ++r.solved;
       its.push_back(ik.iterations);
       res.push_back(ik.residual);
-      r.worst_residual_m = std::max(r.worst_residual_m, ik.residual);
+      r.worst_residual_m = worst_of(r.worst_residual_m, ik.residual);
     }
     r.status[k] = ik.status;
     r.iterations[k] = ik.iterations;
@@ -179,6 +185,8 @@ IkBatchResult run_ik_batch(const IkBatchConfig& config) {
       r.is_usable[k] = ok;
     }
   }
+  // No solved target: no residual to report (JSON null; `solved` says why), never a 0.
+  if (r.solved == 0) r.worst_residual_m = std::numeric_limits<double>::quiet_NaN();
   r.median_iterations = median(its);
   r.median_residual_m = median(res);
   r.median_time_us = median(times);

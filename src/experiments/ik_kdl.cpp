@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mujoco/model.hpp"
@@ -54,7 +55,7 @@ struct Scorer {
     const double pos = norm(sub(fk.p_WE, p_target));
     double rot = 0;
     if (R_target)
-      for (int i = 0; i < 9; ++i) rot = std::max(rot, std::abs(fk.R_WE[i] - (*R_target)[i]));
+      for (int i = 0; i < 9; ++i) rot = worst_of(rot, std::abs(fk.R_WE[i] - (*R_target)[i]));
     if (pos <= row.tolerance && rot <= 10 * row.tolerance && within_limits(chain, q)) {
       ++row.solved;
       residuals.push_back(pos);
@@ -70,7 +71,7 @@ struct Scorer {
 }  // namespace
 
 IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
-  check_count(RunInfo::Items::kTargets, config.targets);
+  check_count("--targets", config.targets, kMaxIkTargets);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();

@@ -8,6 +8,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/limits.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/jacobian.hpp"
 #include "armkin/mujoco/model.hpp"
@@ -29,7 +30,7 @@ void keep_worst(double gap, int pose, double& worst, int& worst_pose) {
 }  // namespace
 
 JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
-  check_count(RunInfo::Items::kPoses, config.poses);
+  check_count("--poses", config.poses, kMaxPoses);
   if (!(std::isfinite(config.complex_step_h) && config.complex_step_h > 0))
     throw InputError("the complex step h must be a finite number > 0");
   ReferenceArm arm = load_reference_arm(config.model, config.chain, config.oracle);
@@ -65,9 +66,9 @@ JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
     forward_kinematics(chain, q, ws, FkKernel::kMujoco);
     jacobian(chain, ws, jacp.data(), jacr.data());
     r.mujoco_kernel_worst_position_jacobian =
-        std::max(r.mujoco_kernel_worst_position_jacobian, max_abs_diff(jacp.data(), ref.jacp.data(), 3 * n));
+        worst_of(r.mujoco_kernel_worst_position_jacobian, max_abs_diff(jacp.data(), ref.jacp.data(), 3 * n));
     r.mujoco_kernel_worst_rotation_jacobian =
-        std::max(r.mujoco_kernel_worst_rotation_jacobian, max_abs_diff(jacr.data(), ref.jacr.data(), 3 * n));
+        worst_of(r.mujoco_kernel_worst_rotation_jacobian, max_abs_diff(jacr.data(), ref.jacr.data(), 3 * n));
   });
   return r;
 }
@@ -85,12 +86,13 @@ std::vector<double> sweep_steps(const EpsSweepConfig& config) {
     throw InputError("--fine chooses its own steps; give either --fine or --eps, not both");
   std::vector<double> steps = config.fine ? fine_eps_grid() : config.eps;
   if (steps.empty()) steps = lesson_eps();
+  check_count("--eps (the number of steps)", static_cast<long long>(steps.size()), kMaxEpsSteps);
   for (double e : steps) {
     if (!std::isfinite(e)) throw InputError("--eps: every step must be a finite number > 0, got a non-finite one");
-    if (e <= 0) {
+    if (!(e >= kMinEps && e <= kMaxEps)) {
       char text[32];
       std::snprintf(text, sizeof text, "%g", e);
-      throw InputError(std::string("--eps: every step must be > 0, got ") + text);
+      throw InputError(std::string("--eps: every step must be from 1e-300 to 1 (rad or m), got ") + text);
     }
   }
   return steps;
@@ -99,6 +101,7 @@ std::vector<double> sweep_steps(const EpsSweepConfig& config) {
 Valley valley_bottom(const std::vector<EpsRow>& rows, double EpsRow::*column) {
   Valley v;
   for (size_t i = 0; i < rows.size(); ++i) {
+    if (!std::isfinite(rows[i].*column)) continue;  // a failed row is never the bottom
     if (v.row < 0 || rows[i].*column < v.worst) {
       v.row = static_cast<int>(i);
       v.worst = rows[i].*column;
@@ -111,7 +114,7 @@ Valley valley_bottom(const std::vector<EpsRow>& rows, double EpsRow::*column) {
 }  // namespace
 
 EpsSweepResult run_eps_sweep(const EpsSweepConfig& config) {
-  check_count(RunInfo::Items::kPoses, config.poses);
+  check_count("--poses", config.poses, kMaxSweepPoses);
   const std::vector<double> steps = sweep_steps(config);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
@@ -144,11 +147,11 @@ EpsSweepResult run_eps_sweep(const EpsSweepConfig& config) {
       const double* q = qs.data() + k * dof;
       const double* want = ref_jacp.data() + k * 3 * dof;
       jacobian_fd(chain, q, eps, FdScheme::kForward, dws, jac.data());
-      row.forward = std::max(row.forward, max_abs_diff(jac.data(), want, 3 * n));
+      row.forward = worst_of(row.forward, max_abs_diff(jac.data(), want, 3 * n));
       jacobian_fd(chain, q, eps, FdScheme::kCentral, dws, jac.data());
-      row.central = std::max(row.central, max_abs_diff(jac.data(), want, 3 * n));
+      row.central = worst_of(row.central, max_abs_diff(jac.data(), want, 3 * n));
       jacobian_complex_step(chain, q, eps, dws, jac.data());
-      row.complex_step = std::max(row.complex_step, max_abs_diff(jac.data(), want, 3 * n));
+      row.complex_step = worst_of(row.complex_step, max_abs_diff(jac.data(), want, 3 * n));
     }
     r.rows.push_back(row);
   }
@@ -206,7 +209,7 @@ std::vector<SingularPose> nearest(const std::vector<double>& key, const std::vec
 }  // namespace
 
 RankResult run_rank(const RankConfig& config) {
-  check_count(RunInfo::Items::kPoses, config.poses);
+  check_count("--poses", config.poses, kMaxPoses);
   if (!(std::isfinite(config.rel_tol) && config.rel_tol > 0 && config.rel_tol < 1))
     throw InputError("the rank tolerance must be a number in (0, 1)");
   mj::Arm arm = mj::load_arm(config.model, config.chain);

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/jacobian.hpp"
@@ -43,14 +45,21 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMaxSeconds = 3600;  // beyond an hour of simulated time a typo is likelier than intent
 
-void check_common(int targets, double seconds) {
-  check_count(RunInfo::Items::kTargets, targets);
-  if (!std::isfinite(seconds) || seconds <= 0 || seconds > kMaxSeconds)
-    throw InputError("--seconds must be a finite number in (0, 3600], got " + std::to_string(seconds));
+std::string fmt_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
-void check_kp(double kp) {
-  if (!std::isfinite(kp) || kp <= 0) throw InputError("--kp must be a finite number > 0, got " + std::to_string(kp));
+void check_common(int targets, double seconds) {
+  check_count("--targets", targets, kMaxSettleTargets);
+  if (!std::isfinite(seconds) || seconds <= 0 || seconds > kMaxSeconds)
+    throw InputError("--seconds must be a finite number in (0, 3600], got " + fmt_number(seconds));
+}
+
+void check_kp(double kp, const char* flag) {
+  if (!std::isfinite(kp) || kp <= 0)
+    throw InputError(std::string(flag) + ": every gain must be a finite number > 0, got " + fmt_number(kp));
 }
 
 void check_speed(double v) {
@@ -211,7 +220,7 @@ void summarize_settle(SettleResult& r) {
 
 SettleResult run_settle(const SettleConfig& config) {
   check_common(config.targets, config.seconds);
-  if (config.kp) check_kp(*config.kp);
+  if (config.kp) check_kp(*config.kp, "--kp");
   check_speed(config.unsettled_speed);
   if (config.oracle == Oracle::kMujoco3) return run_settle_mujoco3(config);
   Session s = open_session(config.model, config.chain, config.floor, config.targets, config.seed, config.method);
@@ -224,7 +233,8 @@ SettleResult run_settle(const SettleConfig& config) {
 KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
   check_common(config.targets, config.seconds);
   if (config.kp_list.empty()) throw InputError("--kp-list needs at least one kp");
-  for (double kp : config.kp_list) check_kp(kp);
+  check_count("--kp-list (the number of gains)", static_cast<long long>(config.kp_list.size()), kMaxKpList);
+  for (double kp : config.kp_list) check_kp(kp, "--kp-list");
   check_speed(config.unsettled_speed);
   Session s = open_session(config.model, config.chain, "floor", config.targets, config.seed, config.method);
   KpSweepResult out;

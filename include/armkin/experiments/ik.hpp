@@ -27,6 +27,10 @@ struct IkDirection {
   Vec3 direction_W{};  // nonzero; normalised by the solver
 };
 
+// The largest |coordinate| of an --target, m: beyond it the residual's square would overflow
+// long before a reachable target comes into question.
+inline constexpr double kMaxTargetM = 1e6;
+
 struct IkSingleConfig {
   std::string model;  // empty: the embedded SO-101
   ChainSpec chain;
@@ -74,12 +78,12 @@ struct IkBatchResult {
   int solved = 0;                 // reachable: solved within tolerance, within limits
   double median_iterations = 0;   // over solved targets
   double median_residual_m = 0;   // over solved targets
-  double worst_residual_m = 0;
+  double worst_residual_m = 0;    // over solved targets; NaN when none was solved
   int below_floor = 0;            // targets with end-frame z below the floor plane (z < 0)
   bool usable_checked = false;
   int usable = 0;                 // targets with a solution that penetrates nothing
   int rejected = 0;               // solutions the floor check turned down
-  double median_time_us = 0;      // wall time per target (not deterministic)
+  double median_time_us = 0;      // wall time per target (not deterministic; JSON only with --timing)
   // Per target, in order (for histograms and for the settle experiment).
   std::vector<Vec3> target;
   std::vector<IkStatus> status;

@@ -49,6 +49,11 @@ JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config);
 // The --fine grid: 1e-1 down to 1e-14, four points a decade (53 steps).
 std::vector<double> fine_eps_grid();
 
+// The steps eps-sweep accepts. Above 1 the complex step is meaningless: sin(q + i h) grows as
+// cosh(h), which overflows past h = 710 (at 1e3 and 1e300 every complex-step entry was inf or
+// NaN, which a summary that dropped NaN showed as 0.0). Below 1e-300 the step is subnormal.
+inline constexpr double kMinEps = 1e-300, kMaxEps = 1;
+
 struct EpsSweepConfig {
   std::string model;
   ChainSpec chain;

@@ -25,7 +25,4 @@ struct RunInfo {
 RunInfo run_info(const std::string& model_path, const Chain& chain, RunInfo::Items items, int count,
                  uint64_t seed);
 
-// Throws InputError when count < 1, naming the option ("--poses must be at least 1, got 0").
-void check_count(RunInfo::Items items, int count);
-
 }  // namespace armkin::experiments

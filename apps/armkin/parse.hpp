@@ -1,0 +1,35 @@
+// The parsers for text from outside (flag values): number lists, --direction, --seed, and the
+// fixed, readable number format of the tables. Standalone (no CLI11), so that the fuzz targets in
+// tests/fuzz build them as the command line does.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "armkin/experiments/ik.hpp"
+
+namespace armkin::cli {
+
+// "a, b" -> {"a", "b"} (entries trimmed of spaces and tabs; "" -> {}).
+std::vector<std::string> split_names(const std::string& text);
+
+// Parses a comma-separated list of finite numbers for `flag`. Throws InputError (naming the flag
+// and the bad entry) on an empty list or entry, a non-numeric entry, a non-finite or overflowing
+// value, or more than kMaxListEntries entries; with expected > 0, also on a different count.
+inline constexpr size_t kMaxListEntries = 1000;
+std::vector<double> parse_numbers(const std::string& text, const std::string& flag, size_t expected = 0);
+
+// --direction AXIS:DX,DY,DZ (axis x, y or z; a finite, nonzero vector of any magnitude).
+experiments::IkDirection parse_direction(const std::string& text);
+
+// --seed: a whole number from 0 to 2^64-1, decimal. Throws InputError for anything else
+// (including a value out of range, which strtoull would clamp).
+uint64_t parse_seed(const std::string& text);
+
+// A number in a fixed, readable form of bounded length: "0.2000" (fixed with `digits` decimals)
+// for magnitudes from 1e-3 to 1e6, "1.0000e+300" beyond them, "nan"/"inf"/"-inf" for non-finite.
+std::string num(double v, int digits = 4);
+
+}  // namespace armkin::cli

@@ -1,0 +1,180 @@
+// The bad-input catalogue: every hostile input of issue 12 and the older ones (missing or
+// malformed model, unknown names, out-of-range flags), run through the armkin binary as a user
+// would. Each must give exit code 2, exactly one line on stderr that names the problem, and
+// nothing on stdout. docs/bad-input.md lists the same cases.
+#include <string>
+
+#include "cli_helpers.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin::test {
+namespace {
+
+// A two-link arm whose second body, joint or site carries `attr` (an attribute with a bad
+// number in it) in place of its ordinary one.
+std::string arm_xml(const std::string& l2_body, const std::string& j2_joint, const std::string& tip_site) {
+  return "<mujoco><worldbody>"
+         "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
+         "<body name='l2' " + l2_body + "><joint name='j2' type='hinge' " + j2_joint + "/>"
+         "<geom size='0.02' mass='0.1'/><site name='tip' " + tip_site + "/></body></body>"
+         "</worldbody></mujoco>";
+}
+std::string arm(const std::string& l2_body, const std::string& j2_joint = "axis='0 1 0'",
+                const std::string& tip_site = "pos='0 0 0.1'") {
+  return write_temp_xml(arm_xml(l2_body, j2_joint, tip_site), "arm");
+}
+
+// Exit 2, one line on stderr containing needle, empty stdout.
+void refused(const std::string& args, const std::string& needle) {
+  SCOPED_TRACE("armkin " + args);
+  const RunResult r = run_armkin(args);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err_lines(), 1) << r.err;
+  EXPECT_NE(r.err.find("armkin: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
+  EXPECT_EQ(r.out, "") << "stdout must stay empty";
+}
+
+// Case 1: non-finite numbers in a model, in every field the chain is built from.
+TEST(BadInput, NonFiniteModelNumbers) {
+  const std::string nan_pos = arm("pos='0 nan 0.1'");
+  refused("fk-diff --model " + nan_pos + " --site tip --poses 5", "body 'l2' pos is not finite");
+  refused("fk-diff --model " + nan_pos + " --site tip --poses 5 --json", "body 'l2' pos is not finite");
+  refused("ik --model " + nan_pos + " --site tip --target 0.1,0,0.2", "body 'l2' pos is not finite");
+  refused("ik --model " + nan_pos + " --site tip --targets 20 --json", "body 'l2' pos is not finite");
+  const std::string inf_pos = arm("pos='0 inf 0.1'");  // MuJoCo says nothing about inf
+  refused("fk-diff --model " + inf_pos + " --site tip --poses 5", "body 'l2' pos is not finite");
+  refused("jacobian-diff --model " + inf_pos + " --site tip --poses 5", "body 'l2' pos is not finite");
+  refused("fk-diff --model " + arm("pos='0 0 0.1' quat='1 0 inf 0'") + " --site tip", "body 'l2' quat is not finite");
+  refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 nan 1'") + " --site tip",
+          "joint 'j2' axis is not finite");
+  refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 1 0' pos='inf 0 0'") + " --site tip",
+          "joint 'j2' pos is not finite");
+  refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 1 0' limited='true' range='-1 inf'") + " --site tip",
+          "joint 'j2' range is not finite");
+  refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 1 0' ref='nan'") + " --site tip",
+          "joint 'j2' ref is not finite");
+  refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 1 0'", "pos='0 -inf 0'") + " --site tip",
+          "site 'tip' pos is not finite");
+  refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 1 0'", "pos='0 0 0' quat='nan 0 0 1'") + " --site tip",
+          "site 'tip' quat is not finite");
+  // Finite but so large that the FK's sums could overflow.
+  refused("fk-diff --model " + arm("pos='0 1e300 0.1'") + " --site tip", "body 'l2' pos is too large");
+  refused("settle --model " + nan_pos + " --site tip --targets 2", "body 'l2' pos is not finite");
+}
+
+// Case 1, second half: a MuJoCo warning on a model that still loads goes to stderr, once, and
+// stdout stays one JSON object. (The NaN is in a geom off the chain, so the chain is sound.)
+TEST(BadInput, MujocoWarningGoesToStderrOnce) {
+  const std::string xml =
+      "<mujoco><worldbody><geom type='sphere' size='0.1' rgba='nan 0 0 1' pos='1 1 0'/>"
+      "<geom type='sphere' size='0.1' rgba='nan 1 0 1' pos='2 1 0'/>"
+      "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
+      "<site name='tip' pos='0.1 0 0'/></body></worldbody></mujoco>";
+  const RunResult r = run_armkin("fk-diff --model " + write_temp_xml(xml, "warn") + " --site tip --poses 5 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NO_THROW(r.json()) << r.out;
+  EXPECT_EQ(r.err_lines(), 1) << r.err;
+  EXPECT_NE(r.err.find("armkin: MuJoCo warning: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("NaN"), std::string::npos) << r.err;
+}
+
+// Case 2: the direction is normalised without overflow; (1e300, 1e300, 0) is (1, 1, 0).
+TEST(BadInput, HugeDirectionIsTheSameDirection) {
+  const std::string base = "ik --target 0.2,0,0.15 --json --direction z:";
+  const RunResult huge = run_armkin(base + "1e300,1e300,0");
+  const RunResult unit = run_armkin(base + "1,1,0");
+  ASSERT_EQ(unit.code, huge.code) << huge.err;
+  const auto a = huge.json(), b = unit.json();
+  EXPECT_EQ(a["status"], b["status"]);
+  EXPECT_EQ(a["q"], b["q"]);
+  EXPECT_EQ(a["residual_rad"], b["residual_rad"]);
+  EXPECT_EQ(a["direction"]["reached"], b["direction"]["reached"]);
+  const RunResult table = run_armkin("ik --target 0.2,0,0.15 --direction z:1e300,1e300,0");
+  EXPECT_NE(table.out.find("along (0.7071, 0.7071, 0.0000)"), std::string::npos) << table.out;
+  refused("ik --target 0.2,0,0.15 --direction z:0,0,0", "--direction must not be the zero vector");
+  refused("ik --target 0.2,0,0.15 --direction z:1e-320,0,nan", "not a finite number");
+}
+
+// Case 3: eps beyond 1 (where the complex step overflows) is refused, not shown as 0.0.
+TEST(BadInput, EpsSweepStepLimit) {
+  refused("eps-sweep --eps 1e300,1e3,1,1e-6 --json", "--eps: every step must be from 1e-300 to 1 (rad or m), got 1e+300");
+  refused("eps-sweep --eps 1e3", "got 1000");
+  refused("eps-sweep --eps 1e-320", "got 9.99989e-321");
+}
+
+// Case 4: every count has a maximum, checked before any work.
+TEST(BadInput, CountLimits) {
+  refused("fk-diff --poses 1000000000", "--poses must be from 1 to 1000000, got 1000000000");
+  refused("break --poses 1000001", "--poses must be from 1 to 1000000");
+  refused("jacobian-diff --poses 1000001", "--poses must be from 1 to 1000000");
+  refused("rank --poses 1000001", "--poses must be from 1 to 1000000");
+  refused("eps-sweep --poses 100001", "--poses must be from 1 to 100000");
+  refused("ik --targets 1000000000", "--targets must be from 1 to 100000, got 1000000000");
+  refused("ik --compare-kdl --targets 1000000000", "--targets must be from 1 to 100000");
+  refused("settle --targets 10001", "--targets must be from 1 to 10000");
+  refused("kp-sweep --targets 10001", "--targets must be from 1 to 10000");
+  refused("ladder --targets 10001", "--targets must be from 1 to 10000");
+  std::string many = "1";
+  for (int i = 0; i < 100; ++i) many += ",2";
+  refused("kp-sweep --kp-list " + many, "--kp-list (the number of gains) must be from 1 to 100, got 101");
+  std::string steps = "1e-3";
+  for (int i = 0; i < 100; ++i) steps += ",1e-4";
+  refused("eps-sweep --eps " + steps, "must be from 1 to 100, got 101");
+  refused("bench --poses 0", "--poses must be from 1 to 1000000, got 0");
+  refused("bench --targets 1000001", "--targets must be from 1 to 1000000");
+  refused("fk-diff --poses 99999999999", "--poses");  // beyond int: CLI11's own one-line error
+}
+
+// Case 6: inputs that were silently ignored or read the wrong way.
+TEST(BadInput, IgnoredOrMisreadFlags) {
+  refused("ik --target ''", "--target needs at least one number, got an empty list");
+  refused("ik --target 0.2,0,0.15 --from ''", "--from needs at least one number, got an empty list");
+  refused("fk-diff --joints ''", "--joints");
+  refused("fk-diff --model ''", "--model");
+  refused("fk-diff --body ''", "--body");
+  refused("ik --target 0.2,0,0.15 --targets 5", "--targets");
+  refused("ik --target 0.2,0,0.15 --compare-kdl", "--compare-kdl");
+  refused("ik --target 0.2,0,0.15 --timing", "--timing");
+  refused("ik --direction z:0,0,1", "--direction");
+  refused("ik --from 0,0,0,0,0", "--from");
+  refused("ik --compare-kdl --method dls", "--method");
+  refused("fk-diff --seed 99999999999999999999999", "--seed must be a whole number from 0 to 18446744073709551615");
+  refused("fk-diff --seed -1", "--seed must be a whole number");
+  refused("fk-diff --seed 1.5", "--seed must be a whole number");
+  refused("kp-sweep --kp-list 0,100", "--kp-list: every gain must be a finite number > 0, got 0");
+  refused("", "A subcommand is required; commands: fk-diff, break");
+  refused("--bogus", "commands: fk-diff, break");
+  refused("bench --poses 0", "--poses must be");
+}
+
+// Case 7: a huge target is refused with a readable line, not a 300-digit number and an inf.
+TEST(BadInput, HugeTarget) {
+  refused("ik --target 1e300,0,0.15", "--target is too far: each coordinate must be within 1e6 m of the origin");
+  refused("ik --target 0.1,0,nan", "not a finite number");
+  refused("ik --target 0.1,0", "--target needs 3 numbers, got 2");
+}
+
+// The older cases: missing or malformed model, unknown names, out-of-range flags.
+TEST(BadInput, OlderCases) {
+  refused("fk-diff --model /no/such/file.xml", "model file '/no/such/file.xml' not found");
+  refused("fk-diff --model /tmp", "is not a file");
+  refused("fk-diff --model " + write_temp_xml("<mujoco><worldbody></worldbod></mujoco>", "bad"), "MuJoCo rejected model");
+  refused("fk-diff --model " + write_temp_xml("", "empty"), "MuJoCo rejected model");
+  refused("fk-diff --site nope", "unknown site 'nope'; sites: baseframe, gripperframe");
+  refused("fk-diff --body nope", "unknown body 'nope'; bodies: world, base");
+  refused("fk-diff --joints shoulder_pan,elbow", "joint 'elbow' is unknown");
+  refused("fk-diff --joints shoulder_pan,shoulder_pan", "named twice");
+  refused("fk-diff --site gripperframe --body base", "--site");
+  refused("fk-dif", "unknown command 'fk-dif'; commands: fk-diff");
+  refused("fk-diff --poses 0", "--poses must be from 1 to 1000000, got 0");
+  refused("fk-diff --oracle mujoco9", "unknown oracle 'mujoco9'; oracles: mujoco2, mujoco3");
+  refused("ik --target 0.2,0,0.15 --method newton", "unknown --method 'newton'; methods: default, dls");
+  refused("settle --seconds 0", "--seconds must be a finite number in (0, 3600], got 0");
+  refused("settle --kp -3", "--kp: every gain must be a finite number > 0, got -3");
+  refused("break --swap 0,0", "--swap needs two different offsets");
+  refused("lesson --out ''", "--out needs a directory name");
+}
+
+}  // namespace
+}  // namespace armkin::test

@@ -1,0 +1,74 @@
+// The same seed gives the same bytes: every experiment's --json, run twice with small counts, is
+// compared byte for byte. Only bench and an explicit --timing carry wall-clock figures.
+#include <filesystem>
+#include <string>
+
+#include "cli_helpers.hpp"
+
+namespace armkin::test {
+namespace {
+
+void same_bytes_twice(const std::string& args) {
+  SCOPED_TRACE("armkin " + args);
+  const RunResult a = run_armkin(args);
+  const RunResult b = run_armkin(args);
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_FALSE(a.out.empty());
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(a.out.find("time_us"), std::string::npos) << "a wall-clock field without --timing";
+  EXPECT_EQ(a.out.find("seconds\""), std::string::npos) << "a wall-clock field without --timing";
+}
+
+TEST(JsonDeterminism, GeometryExperiments) {
+  same_bytes_twice("fk-diff --poses 50 --seed 7 --per-body --json");
+  same_bytes_twice("break --poses 50 --seed 7 --all-pairs --json");
+  same_bytes_twice("jacobian-diff --poses 30 --seed 7 --json");
+  same_bytes_twice("eps-sweep --poses 10 --seed 7 --json");
+  same_bytes_twice("rank --poses 50 --seed 7 --json");
+}
+
+TEST(JsonDeterminism, IkExperiments) {
+  same_bytes_twice("ik --targets 30 --seed 7 --json");
+  same_bytes_twice("ik --targets 10 --seed 7 --method dls --json");
+  same_bytes_twice("ik --targets 6 --seed 7 --usable --json");
+  same_bytes_twice("ik --target 0.2,0,0.15 --direction z:0,0,-1 --seed 7 --json");
+#ifdef ARMKIN_HAVE_KDL
+  same_bytes_twice("ik --compare-kdl --targets 10 --seed 7 --json");
+#endif
+}
+
+TEST(JsonDeterminism, TimingComesBackOnlyWhenAskedFor) {
+  const RunResult r = run_armkin("ik --targets 5 --timing --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.json().contains("median_time_us"));
+}
+
+TEST(JsonDeterminism, PhysicsExperiments) {
+  // `seconds` here is the simulated time (a config value), not wall time.
+  const auto twice = [](const std::string& args) {
+    SCOPED_TRACE("armkin " + args);
+    const RunResult a = run_armkin(args), b = run_armkin(args);
+    ASSERT_EQ(a.code, 0) << a.err;
+    EXPECT_EQ(a.out, b.out);
+    EXPECT_EQ(a.out.find("time_us"), std::string::npos);
+  };
+  twice("settle --targets 3 --seconds 0.3 --seed 7 --per-pose --json");
+  twice("kp-sweep --targets 2 --seconds 0.3 --kp-list 500,2000 --seed 7 --json");
+  twice("ladder --targets 2 --seconds 0.3 --seed 7 --json");
+}
+
+TEST(JsonDeterminism, LessonQuick) {
+  const auto dir = std::filesystem::temp_directory_path() / ("armkin-determinism-" + std::to_string(getpid()));
+  const std::string args = "lesson --quick --seed 3 --json --out " + dir.string();
+  const RunResult a = run_armkin(args), b = run_armkin(args);
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_FALSE(a.json().contains("total_seconds"));
+  EXPECT_EQ(slurp(dir / "results.json"), a.out);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace armkin::test
