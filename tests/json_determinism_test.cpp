@@ -8,12 +8,13 @@
 namespace armkin::test {
 namespace {
 
-void same_bytes_twice(const std::string& args) {
+// code: the expected exit code (ik exits 1 when the target is not reached).
+void same_bytes_twice(const std::string& args, int code = 0) {
   SCOPED_TRACE("armkin " + args);
   const RunResult a = run_armkin(args);
   const RunResult b = run_armkin(args);
-  ASSERT_EQ(a.code, 0) << a.err;
-  ASSERT_EQ(b.code, 0) << b.err;
+  ASSERT_EQ(a.code, code) << a.err;
+  ASSERT_EQ(b.code, code) << b.err;
   EXPECT_FALSE(a.out.empty());
   EXPECT_EQ(a.out, b.out);
   EXPECT_EQ(a.out.find("time_us"), std::string::npos) << "a wall-clock field without --timing";
@@ -32,7 +33,8 @@ TEST(JsonDeterminism, IkExperiments) {
   same_bytes_twice("ik --targets 30 --seed 7 --json");
   same_bytes_twice("ik --targets 10 --seed 7 --method dls --json");
   same_bytes_twice("ik --targets 6 --seed 7 --usable --json");
-  same_bytes_twice("ik --target 0.2,0,0.15 --direction z:0,0,-1 --seed 7 --json");
+  same_bytes_twice("ik --target 0.2,0,0.15 --seed 7 --json");
+  same_bytes_twice("ik --target 0.2,0,0.15 --direction z:0,0,-1 --seed 7 --json", 1);  // not reachable
 #ifdef ARMKIN_HAVE_KDL
   same_bytes_twice("ik --compare-kdl --targets 10 --seed 7 --json");
 #endif

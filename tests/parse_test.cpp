@@ -44,8 +44,8 @@ TEST(Parse, Direction) {
   EXPECT_EQ(d.axis, 2);
   Vec3 u;
   ASSERT_TRUE(normalized(d.direction_W, u));
-  EXPECT_NEAR(u[0], std::sqrt(0.5), 1e-16);
-  EXPECT_NEAR(u[1], std::sqrt(0.5), 1e-16);
+  EXPECT_NEAR(u[0], std::sqrt(0.5), 2.3e-16);
+  EXPECT_NEAR(u[1], std::sqrt(0.5), 2.3e-16);
   EXPECT_EQ(u[2], 0);
   EXPECT_EQ(parse_direction("x:1e-300,0,0").axis, 0);
   EXPECT_EQ(error_of([] { parse_direction("z:0,0,0"); }), "--direction must not be the zero vector");

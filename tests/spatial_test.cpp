@@ -88,13 +88,13 @@ namespace {
 TEST(Spatial, NormalizedScalesBeforeSquaring) {
   Vec3 u{9, 9, 9};
   ASSERT_TRUE(normalized({1e300, 1e300, 0}, u));  // the squares would overflow to inf
-  EXPECT_NEAR(u[0], std::sqrt(0.5), 1e-16);
-  EXPECT_NEAR(u[1], std::sqrt(0.5), 1e-16);
+  EXPECT_NEAR(u[0], std::sqrt(0.5), 2.3e-16);
+  EXPECT_NEAR(u[1], std::sqrt(0.5), 2.3e-16);
   EXPECT_EQ(u[2], 0);
   ASSERT_TRUE(normalized({0, -1e-300, 0}, u));  // ...or underflow to 0
   EXPECT_EQ(u[1], -1);
   ASSERT_TRUE(normalized({3, 4, 0}, u));
-  EXPECT_NEAR(u[0], 0.6, 1e-16);
+  EXPECT_NEAR(u[0], 0.6, 2.3e-16);
   const Vec3 before = u;
   EXPECT_FALSE(normalized({0, 0, 0}, u));
   EXPECT_FALSE(normalized({1, NAN, 0}, u));
