@@ -184,8 +184,9 @@ inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 // so that the squares neither overflow ((1e300, 1e300, 0) gives (0.707, 0.707, 0), not (0, 0, 0))
 // nor underflow (1e-200). Returns false, leaving out as it was, for a zero or non-finite v.
 inline bool normalized(const Vec3& v, Vec3& out) {
+  if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) return false;
   const double m = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
-  if (!(m > 0) || !std::isfinite(m)) return false;
+  if (!(m > 0)) return false;
   const Vec3 s{v[0] / m, v[1] / m, v[2] / m};
   const double n = norm(s);
   out = {s[0] / n, s[1] / n, s[2] / n};
