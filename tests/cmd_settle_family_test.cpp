@@ -47,7 +47,7 @@ TEST(CmdSettle, StartAndMethodReachEveryCommand) {
   EXPECT_EQ(l.json()["method"], "dls");
   expect_bad_input("settle --start zero", "unknown start 'zero'; starts: home");
   expect_bad_input("kp-sweep --start zero", "unknown start 'zero'");
-  expect_bad_input("ladder --method lm", "unknown --method 'lm'; methods: default, dls");
+  expect_bad_input("ladder --method lm", "--method: unknown IK method 'lm'; methods: default, dls");
 }
 
 TEST(CmdSettle, KpAndGravityCompAndPerPose) {

@@ -49,8 +49,8 @@ struct StartMethod {
   std::string method = "default";
   template <class Config>
   void apply(Config& cfg) const {
-    cfg.start = experiments::parse_settle_start(start);
-    cfg.method = parse_ik_method(method);
+    cfg.start = with_flag("--start", [&] { return experiments::parse_settle_start(start); });
+    cfg.method = with_flag("--method", [&] { return parse_ik_method(method); });
   }
 };
 

@@ -42,9 +42,9 @@ struct FkWorkspaceT {
   explicit FkWorkspaceT(const Chain& chain);
   // Whether ws has the sizes of chain's bodies and joints.
   bool fits(const Chain& chain) const {
-    return p_WB.size() == chain.bodies.size() && q_WB.size() == chain.bodies.size() &&
-           R_WB.size() == chain.bodies.size() && axis_W.size() == chain.joints.size() &&
-           anchor_W.size() == chain.joints.size();
+    return p_WB.size() == chain.bodies().size() && q_WB.size() == chain.bodies().size() &&
+           R_WB.size() == chain.bodies().size() && axis_W.size() == chain.joints().size() &&
+           anchor_W.size() == chain.joints().size();
   }
 
   std::vector<Vec3T<T>> p_WB;      // (bodies) body origin in W, m           (mjData.xpos)

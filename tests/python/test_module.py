@@ -169,7 +169,7 @@ def test_ik_direction_and_usable(arm):
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    (dict(method="newton"), "unknown --method 'newton'; methods: default, dls"),
+    (dict(method="newton"), "unknown IK method 'newton'; methods: default, dls"),
     (dict(tol=-1.0), "tol must be a finite number > 0 (m), got -1.0"),
     (dict(direction=[0, 0, 0]), "direction must not be the zero vector"),
     (dict(direction=("w", [0, 0, 1])), "unknown direction axis 'w'; axes: x, y, z"),
