@@ -159,8 +159,8 @@ TEST(BadInput, HugeTarget) {
 TEST(BadInput, OlderCases) {
   refused("fk-diff --model /no/such/file.xml", "model file '/no/such/file.xml' not found");
   refused("fk-diff --model /tmp", "is not a file");
-  refused("fk-diff --model " + write_temp_xml("<mujoco><worldbody></worldbod></mujoco>", "bad"), "MuJoCo rejected model");
-  refused("fk-diff --model " + write_temp_xml("", "empty"), "MuJoCo rejected model");
+  refused("fk-diff --model " + write_temp_xml("<mujoco><worldbody></worldbod></mujoco>", "bad"), "is not well-formed XML");
+  refused("fk-diff --model " + write_temp_xml("", "empty"), "is neither MJCF nor URDF");
   refused("fk-diff --site nope", "unknown site 'nope'; sites: baseframe, gripperframe");
   refused("fk-diff --body nope", "unknown body 'nope'; bodies: world, base");
   refused("fk-diff --joints shoulder_pan,elbow", "joint 'elbow' is unknown");
@@ -172,7 +172,7 @@ TEST(BadInput, OlderCases) {
   refused("ik --target 0.2,0,0.15 --method newton", "--method: unknown IK method 'newton'; methods: default, dls");
   refused("settle --seconds 0", "--seconds must be a finite number in (0, 3600], got 0");
   refused("settle --kp -3", "--kp: every gain must be a finite number > 0, got -3");
-  refused("break --swap 0,0", "--swap needs two different offsets");
+  refused("break --swap 0,0", "--swap: the link offsets to swap must be two different ones");
   refused("lesson --out ''", "--out needs a directory name");
 }
 

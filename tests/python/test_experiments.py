@@ -33,11 +33,10 @@ def test_same_dict_as_the_cli(function, kwargs, command):
     assert function(**kwargs) == cli_json(*command)
 
 
-def test_ik_batch_same_dict_but_the_wall_time():
+def test_ik_batch_same_dict_and_no_wall_time():
     got = ex.ik(targets=30, method="dls", seed=2)
     want = cli_json("ik", "--targets", "30", "--method", "dls", "--seed", "2")
-    for d in (got, want):
-        assert d.pop("median_time_us") > 0  # wall time: differs from run to run
+    assert "median_time_us" not in got  # wall time only with the CLI's --timing
     assert got == want
 
 
