@@ -197,6 +197,8 @@ class Chain {
   const std::vector<uint64_t>& quarter_turns() const { return quarter_turns_; }
   const std::vector<double>& motion_offsets() const { return motion_offsets_; }
   bool coords_in_order() const { return coords_in_order_; }  // frames()[k].coord == k for every k
+  // fingerprint() below, computed once when the chain is made (the chain never changes after).
+  uint64_t fingerprint() const { return fingerprint_; }
 
  private:
   friend Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
@@ -213,6 +215,7 @@ class Chain {
   std::vector<double> motion_offsets_;
   bool coords_in_order_ = false;
   FixedTransform tip_;
+  uint64_t fingerprint_ = 0;
 };
 
 // Builds the chain from the world to spec's end frame. Throws InputError for an unknown site,
@@ -224,7 +227,7 @@ Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
 // frame, coordinates): two chains with the same fingerprint compute the same FK. Workspaces that
 // hold chain-specific data (IkWorkspace's limits and seed table) record it, so that one made for
 // another chain is refused.
-uint64_t fingerprint(const Chain& chain);
+inline uint64_t fingerprint(const Chain& chain) { return chain.fingerprint(); }
 
 
 // A new chain with every link offset's pos and quat replaced by offsets' (num_link_offsets() of

@@ -166,6 +166,9 @@ void classify(FixedTransform& F, bool about_x) {
   }
 }
 
+// FNV-1a over every number the kinematics depend on (defined below, with its hasher).
+static uint64_t hash_chain(const Chain& chain);
+
 void Chain::build_joint_frames() {
   // The raw form: F_k = (everything since the previous joint frame) * G_k, with G_k = (frame of
   // the axis, anchor) in the body; after the joint, G_k^-1 leads back to the body frame. The
@@ -252,6 +255,7 @@ void Chain::build_joint_frames() {
     motion_offsets_[k] = frames_[k].motion_offset;
     coords_in_order_ = coords_in_order_ && frames_[k].coord == static_cast<int>(k);
   }
+  fingerprint_ = hash_chain(*this);
 }
 
 std::vector<std::string> Chain::coord_names() const {
@@ -406,7 +410,7 @@ struct Hasher {
 };
 }  // namespace
 
-uint64_t fingerprint(const Chain& chain) {
+static uint64_t hash_chain(const Chain& chain) {
   Hasher hs;
   hs.add(chain.bodies().size());
   for (const ChainBody& b : chain.bodies()) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Geometry>
+
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
 #include "armkin/random.hpp"
@@ -169,48 +171,14 @@ bool finite3(const Vec3& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
-// Rotation vector (axis * angle, in the frame R is expressed in) of a rotation matrix, through
-// the quaternion so that it is well conditioned near both 0 and pi.
+// Rotation vector (axis * angle, in the frame R is expressed in) of a rotation matrix. Eigen
+// goes through the quaternion (Shepperd's choice of the largest component), which keeps it well
+// conditioned near both 0 and pi.
 Vec3 rotation_log(const Mat3& R) {
-  // Shepperd's method: pick the largest of w, x, y, z to divide by.
-  const double tr = R[0] + R[4] + R[8];
-  double w, x, y, z;
-  if (tr > R[0] && tr > R[4] && tr > R[8]) {
-    const double s = 2 * std::sqrt(1 + tr);
-    w = 0.25 * s;
-    x = (R[7] - R[5]) / s;
-    y = (R[2] - R[6]) / s;
-    z = (R[3] - R[1]) / s;
-  } else if (R[0] > R[4] && R[0] > R[8]) {
-    const double s = 2 * std::sqrt(1 + R[0] - R[4] - R[8]);
-    w = (R[7] - R[5]) / s;
-    x = 0.25 * s;
-    y = (R[1] + R[3]) / s;
-    z = (R[2] + R[6]) / s;
-  } else if (R[4] > R[8]) {
-    const double s = 2 * std::sqrt(1 + R[4] - R[0] - R[8]);
-    w = (R[2] - R[6]) / s;
-    x = (R[1] + R[3]) / s;
-    y = 0.25 * s;
-    z = (R[5] + R[7]) / s;
-  } else {
-    const double s = 2 * std::sqrt(1 + R[8] - R[0] - R[4]);
-    w = (R[3] - R[1]) / s;
-    x = (R[2] + R[6]) / s;
-    y = (R[5] + R[7]) / s;
-    z = 0.25 * s;
-  }
-  if (w < 0) {
-    w = -w;
-    x = -x;
-    y = -y;
-    z = -z;
-  }
-  const double vn = std::sqrt(x * x + y * y + z * z);
-  if (vn < 1e-300) return {0, 0, 0};
-  const double angle = 2 * std::atan2(vn, w);
-  const double k = angle / vn;
-  return {x * k, y * k, z * k};
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> M(R.data());
+  const Eigen::AngleAxisd aa{Eigen::Quaterniond(M)};
+  const Eigen::Vector3d w = aa.angle() * aa.axis();
+  return {w[0], w[1], w[2]};
 }
 
 // Two unit vectors completing a to an orthonormal basis.
@@ -344,7 +312,10 @@ int table_seed(const Task& t, IkWorkspace& ws, int ring, int pick) {
   return best;
 }
 
-// Cholesky solve of the SPD n x n system A x = b in place (A lower triangle, b becomes x).
+// Cholesky solve of the SPD n x n system A x = b in place (A lower triangle, b becomes x; n <= 6).
+// Hand-written rather than Eigen::LLT on purpose: Eigen sums in another (vectorised) order, which
+// moves IK solutions by rounding, and through floor contact that changes counts of the lesson's
+// settle and kp-sweep runs (tests/golden_test.cpp caught it); the published figures must not move.
 bool cholesky_solve(double* A, int n, double* b) {
   for (int j = 0; j < n; ++j) {
     double d = A[j * n + j];
