@@ -17,6 +17,17 @@
 namespace armkin::experiments {
 
 namespace {
+template <class F>
+auto with_prefix(const std::string& prefix, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw InputError(prefix + e.what());
+  }
+}
+}  // namespace
+
+namespace {
 double max_gap(const double* a, const double* b, int n) {
   double m = 0;
   for (int i = 0; i < n; ++i) m = std::max(m, std::abs(a[i] - b[i]));
@@ -84,7 +95,8 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   if (config.offsets_from == OffsetsFrom::kText) {
     // The chain from the numbers as typed; the compiled model stays only as the reference (its
     // ids and addresses, checked to be the text's, say where to read MuJoCo's answers).
-    const KinematicArrays text = read_mjcf_text(arm.model_path);
+    // The reader does not know the command line; its refusals get the option's name here.
+    const KinematicArrays text = with_prefix("--offsets-from text: ", [&] { return read_mjcf_text(arm.model_path); });
     check_same_structure(text, arm.arrays);
     Chain typed = extract_chain(text, config.chain);
     text_gap = chain_number_gap(typed, arm.chain);

@@ -30,7 +30,7 @@ std::string default_model_path() {
   for (const auto& p : candidates)
     if (fs::is_regular_file(p, ec)) return p.string();
   throw InputError("the embedded SO-101 model was not found (looked in " + candidates.front().string() + " and " +
-                   candidates.back().string() + "); pass --model PATH");
+                   candidates.back().string() + "); give a model file");
 }
 
 ModelPtr load_model(const std::string& path) {
