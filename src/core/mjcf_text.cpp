@@ -36,7 +36,7 @@ std::string describe(const XMLElement* e) {
 }
 
 [[noreturn]] void refuse(const XMLElement* e, const std::string& attribute, const std::string& instead) {
-  throw InputError(" + describe(e) + " sets its frame with '" + attribute +
+  throw InputError(describe(e) + " sets its frame with '" + attribute +
                    "', which is not read from the text (" + instead + ")");
 }
 
@@ -50,13 +50,13 @@ std::vector<double> parse_list(const XMLElement* e, const char* attribute, const
     errno = 0;
     const double v = std::strtod(p, &end);
     if (end == p || !std::isfinite(v))
-      throw InputError(" + describe(e) + " attribute '" + attribute + "' is not a list of " +
+      throw InputError(describe(e) + " attribute '" + attribute + "' is not a list of " +
                        std::to_string(n) + " numbers: '" + text + "'");
     out.push_back(v);
     p = end;
   }
   if (out.size() != n)
-    throw InputError(" + describe(e) + " attribute '" + attribute + "' needs " +
+    throw InputError(describe(e) + " attribute '" + attribute + "' needs " +
                      std::to_string(n) + " numbers, got " + std::to_string(out.size()) + ": '" + text + "'");
   return out;
 }
@@ -71,7 +71,7 @@ void normalise(double* v, int n, const XMLElement* e, const char* attribute) {
   for (int i = 0; i < n; ++i) s += v[i] * v[i];
   const double norm = std::sqrt(s);
   if (!(norm > 1e-14))
-    throw InputError(" + describe(e) + " attribute '" + attribute + "' has zero length");
+    throw InputError(describe(e) + " attribute '" + attribute + "' has zero length");
   for (int i = 0; i < n; ++i) v[i] /= norm;
 }
 
@@ -79,10 +79,10 @@ void normalise(double* v, int n, const XMLElement* e, const char* attribute) {
 std::unique_ptr<XMLDocument> load(const fs::path& path) {
   auto doc = std::make_unique<XMLDocument>();
   if (doc->LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw InputError(cannot read " + path.string() + ": " + doc->ErrorStr());
+    throw InputError("cannot read " + path.string() + ": " + doc->ErrorStr());
   const XMLElement* root = doc->RootElement();
   if (!root || std::strcmp(root->Name(), "mujoco") != 0)
-    throw InputError(" + path.string() + " has no <mujoco> root element");
+    throw InputError(path.string() + " has no <mujoco> root element");
   return doc;
 }
 
@@ -98,9 +98,9 @@ void splice_includes(XMLDocument& doc, XMLElement* e, const fs::path& dir, int d
       continue;
     }
     const char* file = c->Attribute("file");
-    if (!file) throw InputError(" + describe(c) + " has no 'file' attribute");
+    if (!file) throw InputError(describe(c) + " has no 'file' attribute");
     if (depth >= kMaxIncludeDepth)
-      throw InputError(<include> nested more than " + std::to_string(kMaxIncludeDepth) +
+      throw InputError("<include> nested more than " + std::to_string(kMaxIncludeDepth) +
                        " deep at " + file);
     const auto inc = load(dir / file);
     splice_includes(*inc, inc->RootElement(), dir, depth + 1);
@@ -126,7 +126,7 @@ const std::set<std::string> kSiteFrame{"pos", "quat", "euler", "axisangle", "xya
 void read_default(const XMLElement* d, const std::string& parent, Defaults& out, bool top) {
   const char* cls = d->Attribute("class");
   const std::string name = cls ? cls : (top ? "main" : "");
-  if (name.empty()) throw InputError(a nested <default> has no class (line " +
+  if (name.empty()) throw InputError("a nested <default> has no class (line " +
                                      std::to_string(d->GetLineNum()) + ")");
   out.joint[name] = parent.empty() ? std::map<std::string, std::string>{} : out.joint[parent];
   out.site[name] = parent.empty() ? std::map<std::string, std::string>{} : out.site[parent];
@@ -136,7 +136,7 @@ void read_default(const XMLElement* d, const std::string& parent, Defaults& out,
     if (joint || site) {
       for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a; a = a->Next()) {
         if ((joint ? kJointFrame : kSiteFrame).count(a->Name()))
-          throw InputError(default class '" + name + "' sets " + c->Name() + " '" + a->Name() +
+          throw InputError("default class '" + name + "' sets " + c->Name() + " '" + a->Name() +
                            "', which is not read from the text (set it on each " + c->Name() + ")");
         (joint ? out.joint : out.site)[name][a->Name()] = a->Value();
       }
@@ -160,7 +160,7 @@ struct Reader {
     const std::string c = own ? own : cls;
     auto it = table.find(c);
     if (it == table.end()) {
-      if (own) throw InputError(" + describe(e) + " names an unknown default class '" + c + "'");
+      if (own) throw InputError(describe(e) + " names an unknown default class '" + c + "'");
       return nullptr;
     }
     auto v = it->second.find(name);
@@ -169,7 +169,7 @@ struct Reader {
 
   void check_frame_alternatives(const XMLElement* e) const {
     if (e->Attribute("axisangle") && degree)
-      throw InputError(" + describe(e) +
+      throw InputError(describe(e) +
                        " uses 'axisangle' under compiler angle=\"degree\", which is not read from the text (give 'quat')");
     for (const char* alt : {"euler", "axisangle", "xyaxes", "zaxis", "fromto"})
       if (e->Attribute(alt)) refuse(e, alt, "give 'quat'");
@@ -197,7 +197,7 @@ struct Reader {
     else if (type == "ball") code = 1;
     else if (type == "slide") code = 2;
     else if (type == "hinge") code = 3;
-    else throw InputError(" + describe(j) + " has an unknown type '" + type + "'");
+    else throw InputError(describe(j) + " has an unknown type '" + type + "'");
     const char* name = j->Attribute("name");
     a.jnt_names.push_back(name ? name : "");
     a.jnt_type.push_back(code);
@@ -276,7 +276,7 @@ struct Reader {
       if (tag == "joint" || tag == "freejoint") add_joint(c, id, cls);
       else if (tag == "site") add_site(c, id);
       else if (tag == "frame" || tag == "replicate" || tag == "composite" || tag == "flexcomp" || tag == "attach")
-        throw InputError(<" + tag + "> (line " + std::to_string(c->GetLineNum()) +
+        throw InputError("<" + tag + "> (line " + std::to_string(c->GetLineNum()) +
                          ") places bodies or frames in a way that is not read from the text");
     }
     a.body_jntnum.push_back(a.njnt - first_joint);
@@ -308,7 +308,7 @@ KinematicArrays read_mjcf_text(const std::string& model_path) {
       throw InputError(std::string("compiler coordinate=\"") + co +
                        "\" is not read from the text (only local frames)");
     if (is_true(c->Attribute("fusestatic")))
-      throw InputError(compiler fusestatic=\"true\" merges bodies, which the text does not show");
+      throw InputError("compiler fusestatic=\"true\" merges bodies, which the text does not show");
   }
   for (const XMLElement* d = root->FirstChildElement("default"); d; d = d->NextSiblingElement("default"))
     read_default(d, "", r.defaults, true);
@@ -327,9 +327,9 @@ KinematicArrays read_mjcf_text(const std::string& model_path) {
       const std::string tag = c->Name();
       if (tag == "site") r.add_site(c, 0);
       if (tag == "joint" || tag == "freejoint")
-        throw InputError(" + describe(c) + " sits on the world body");
+        throw InputError(describe(c) + " sits on the world body");
       if (tag == "frame" || tag == "replicate" || tag == "composite" || tag == "flexcomp" || tag == "attach")
-        throw InputError(<" + tag + "> (line " + std::to_string(c->GetLineNum()) +
+        throw InputError("<" + tag + "> (line " + std::to_string(c->GetLineNum()) +
                          ") places bodies or frames in a way that is not read from the text");
     }
   for (const XMLElement* w = root->FirstChildElement("worldbody"); w; w = w->NextSiblingElement("worldbody")) {
@@ -372,7 +372,7 @@ void check_same_structure(const KinematicArrays& text, const KinematicArrays& co
   same(text.site_names, compiled.site_names, "site_names");
   same(text.site_bodyid, compiled.site_bodyid, "site_bodyid");
   if (text.nq != compiled.nq || text.nv != compiled.nv)
-    throw InputError(the text gives nq " + std::to_string(text.nq) + ", nv " +
+    throw InputError("the text gives nq " + std::to_string(text.nq) + ", nv " +
                      std::to_string(text.nv) + "; the compiled model nq " + std::to_string(compiled.nq) + ", nv " +
                      std::to_string(compiled.nv));
 }
