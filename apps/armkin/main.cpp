@@ -8,6 +8,7 @@
 #include "cli.hpp"
 #include "cmd_bench.hpp"
 #include "cmd_break.hpp"
+#include "cmd_calibrate.hpp"
 #include "cmd_fk_diff.hpp"
 #include "cmd_ik.hpp"
 #include "cmd_jacobian_family.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   armkin::cli::add_ik_command(reg);
   armkin::cli::add_bench_command(reg);
   armkin::cli::add_model_diff_commands(reg);
+  armkin::cli::add_calibrate_command(reg);
   std::vector<std::string> names;
   for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
   // MuJoCo's own messages never reach stdout: its warnings are collected and printed on stderr

@@ -10,8 +10,11 @@
 // column-scaled Jacobian) says which parameters the observations identify; each null direction
 // is reported as a group of parameters that only their combination moves.
 //
-// model-diff fits one model of an arm to poses of another; calibration fits a model to measured
-// poses. Both are this one engine.
+// model-diff fits one model of an arm to poses of another; calibration (experiments/calibrate.hpp)
+// fits a model to measured tool points or poses. Both are this one engine. Calibration uses three
+// extensions: absolute Euler-angle parameters for small rotations (base, tool, each body), residual
+// rows for points or poses (FitOptions::rows), and a fit restricted to the identifiable subspace
+// (FitOptions::hold_unidentifiable) with standard errors from the residual.
 #pragma once
 
 #include <string>
@@ -45,6 +48,14 @@ enum class ParamKind {
   kToolRotation,     // axis: a turn about the tool frame's own x, y, z (right perturbation)
   kBodyShift,        // index: chain offset (Chain::link_offset numbering, not the end frame); axis: in
                      // the parent body's frame; added to that body's position
+  // Absolute angles (rad) of R0 Rx(a) Ry(b) Rz(c), axis 0, 1, 2 for a, b, c, after the nominal
+  // rotation R0. Unlike the incremental rotations above, the value is a coordinate: a parameter
+  // that is not fitted stays exactly at its value. z comes last, next to what follows the frame,
+  // so that a body's rz is exactly its joint's zero when the joint turns about the body's z axis
+  // through its origin (the SO-101's every joint).
+  kBaseEuler,   // the chain's world turned about the first joint's anchor (base_pivot)
+  kToolEuler,   // the tool frame turned about its own origin
+  kBodyEuler,   // index: chain offset; the body turned about its own origin, in its own axes
 };
 
 struct KinematicParam {
@@ -66,8 +77,23 @@ struct KinematicParams {
   Transform base;              // X_base: the chain's world in the observed world
   Transform tool;              // X_tool: the observed end frame in the chain's end frame
   std::vector<Vec3> body_shift;  // (chain offsets, the end frame excluded) m, in the parent frame
+  Vec3 base_euler{};             // rad, kBaseEuler: X_base is then base * (turn about the pivot)
+  Vec3 tool_euler{};             // rad, kToolEuler: R_tool is then tool.R * E(tool_euler)
+  std::vector<Vec3> body_euler;  // (chain offsets, the end frame excluded) rad, kBodyEuler
   static KinematicParams identity(const Chain& chain);
 };
+
+// Rx(e[0]) Ry(e[1]) Rz(e[2]), and its quaternion.
+Mat3 euler_matrix(const Vec3& e);
+Quat euler_quat(const Vec3& e);
+// The point the base Euler angles turn about: the first joint's anchor in the chain's world.
+Vec3 base_pivot(const Chain& chain);
+// The whole base and tool transforms of values (incremental and Euler parts together):
+// p_observed = X_base * X_WE_chain * X_tool.
+Transform effective_base(const Chain& chain, const KinematicParams& values);
+Transform effective_tool(const KinematicParams& values);
+// The chain with values' body shifts and body Euler angles applied to its offsets.
+Chain with_body_params(const Chain& chain, const KinematicParams& values);
 
 // Observed poses: for pose k, coordinates q[k * dof ...], end frame p_WE[k], R_WE[k].
 struct PoseObservations {
@@ -78,19 +104,51 @@ struct PoseObservations {
   int size() const { return static_cast<int>(p_WE.size()); }
 };
 
+// What each observed pose contributes to the residual.
+enum class ResidualRows {
+  kPoseMatrix,  // 12 rows: position (m), then rotation_weight_m * (R_pred - R_obs), entry by entry
+  kPoint,       // 3 rows: the tool point (m); orientations are ignored
+  kPose,        // 6 rows: position (m), then rotation_weight_m * rotvec(R_pred R_obs^T)
+};
+int rows_per_pose(ResidualRows rows);
+
 struct FitOptions {
   int max_iterations = 200;        // per Levenberg-Marquardt run
-  double rotation_weight_m = 0.1;  // weight of the orientation rows (R_pred - R_obs), m
+  double rotation_weight_m = 0.1;  // weight of the orientation rows, m (per rad for kPose)
+  ResidualRows rows = ResidualRows::kPoseMatrix;
+  // Find the null directions at the first start (on every pose), hold one parameter of each at its
+  // start value, and fit only the others, from the first start, without the start search: the
+  // fit then moves only within the identifiable subspace, and the standard errors come from the
+  // residual. FitResult::held and the NullGroups' reduced weights say which were held.
+  bool hold_unidentifiable = false;
   int screening_poses = 200;       // starts are compared on this many poses, the best polished on all
   bool search_starts = true;       // quarter turns and sign flips of each joint, frame alignment
   double rank_tolerance = 1e-9;    // singular values below this times the largest are null
 };
 
 // A set of parameters that only their combination moves (one null direction of the Jacobian).
+// With hold_unidentifiable, each group is one held parameter (params[0], weight 1) and the fitted
+// parameters that carry its effect: moving the held one by d and each other by weights[i] * d
+// changes no residual, to first order; the fitted values are then the combined values.
 struct NullGroup {
   std::vector<int> params;      // indices into the parameter list
-  std::vector<double> weights;  // the null vector's components on them (largest magnitude 1)
+  std::vector<double> weights;  // the null vector's components on them (largest magnitude 1, or
+                                // the held one's 1 with hold_unidentifiable), in parameter units
+  int held = -1;                // with hold_unidentifiable: the held parameter (= params[0])
 };
+
+// The rank analysis on its own: singular values of the column-scaled Jacobian (each column
+// divided by its norm, so that metres and radians weigh alike) at values.
+struct Identifiability {
+  int rank = 0;
+  std::vector<double> singular_values;  // largest first
+  double condition = 0;                 // largest / smallest of the rank nonzero ones
+  std::vector<NullGroup> unidentifiable;  // in the reduced form above
+  std::vector<int> held;                  // one parameter per null direction, the last in list order
+};
+Identifiability identifiability(const Chain& chain, const std::vector<KinematicParam>& params,
+                                const PoseObservations& obs, const KinematicParams& values,
+                                const FitOptions& options = {});
 
 struct FitResult {
   KinematicParams values;
@@ -100,6 +158,14 @@ struct FitResult {
   int rank = 0;             // of the fit's Jacobian at the result
   std::vector<double> singular_values;  // of the column-scaled Jacobian, largest first
   std::vector<NullGroup> unidentifiable;
+  // hold_unidentifiable only: the held parameters, the condition number, and per parameter the
+  // standard error (NaN when held, or when there are no more residual rows than fitted ones),
+  // sigma^2 (J^T J)^-1 over the fitted ones with sigma^2 = cost / (rows - fitted).
+  std::vector<int> held;
+  double condition = 0;
+  int residual_rows = 0;
+  double sigma = 0;  // residual scale per row (m for position rows)
+  std::vector<double> standard_error;
 };
 
 // Predicted end frame of the parametrised chain for observed coordinates q (dof values).

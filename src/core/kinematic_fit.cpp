@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "armkin/error.hpp"
@@ -90,26 +91,93 @@ KinematicParams KinematicParams::identity(const Chain& chain) {
   v.offset.assign(chain.dof(), 0.0);
   v.sign.assign(chain.dof(), 1);
   v.body_shift.assign(std::max(0, chain.num_link_offsets() - 1), Vec3{0, 0, 0});
+  v.body_euler.assign(std::max(0, chain.num_link_offsets() - 1), Vec3{0, 0, 0});
   return v;
+}
+
+int rows_per_pose(ResidualRows rows) {
+  switch (rows) {
+    case ResidualRows::kPoseMatrix: return 12;
+    case ResidualRows::kPoint: return 3;
+    case ResidualRows::kPose: return 6;
+  }
+  return 12;
+}
+
+Mat3 euler_matrix(const Vec3& e) { return quat_to_matrix(euler_quat(e)); }
+
+Quat euler_quat(const Vec3& e) {
+  const Quat qx = axis_angle_quat(Vec3{1, 0, 0}, e[0]);
+  const Quat qy = axis_angle_quat(Vec3{0, 1, 0}, e[1]);
+  const Quat qz = axis_angle_quat(Vec3{0, 0, 1}, e[2]);
+  return quat_multiply(quat_multiply(qx, qy), qz);
+}
+
+Vec3 base_pivot(const Chain& chain) {
+  FkWorkspace ws(chain);
+  std::vector<double> q(chain.dof(), 0.0);
+  forward_kinematics(chain, q.data(), ws);
+  return ws.anchor_W.empty() ? Vec3{0, 0, 0} : ws.anchor_W[0];  // the first joint: no joint moves it
 }
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-bool any_shift(const KinematicParams& v) {
+bool is_zero(const Vec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
+
+bool any_body_param(const KinematicParams& v) {
   for (const auto& s : v.body_shift)
-    if (s[0] != 0 || s[1] != 0 || s[2] != 0) return true;
+    if (!is_zero(s)) return true;
+  for (const auto& e : v.body_euler)
+    if (!is_zero(e)) return true;
   return false;
 }
 
-// The chain with the body shifts applied (a copy only when there are any).
-Chain shifted_chain(const Chain& chain, const KinematicParams& v) {
+// X_base from its incremental part and its Euler turn about the pivot c (in the chain's world):
+// p_obs = base.R (E (x - c) + c) + base.p.
+Transform effective_base_at(const KinematicParams& v, const Vec3& c) {
+  if (is_zero(v.base_euler)) return v.base;
+  const Mat3 E = euler_matrix(v.base_euler);
+  Transform out;
+  out.R = mat_multiply(v.base.R, E);
+  out.p = add(rotate(v.base.R, sub(c, rotate(E, c))), v.base.p);
+  return out;
+}
+
+// The angular velocities (in the frame before the turn) of the three Euler angles of e.
+std::array<Vec3, 3> euler_axes(const Vec3& e) {
+  const Mat3 Rx = quat_to_matrix(axis_angle_quat(Vec3{1, 0, 0}, e[0]));
+  const Mat3 Rxy = mat_multiply(Rx, quat_to_matrix(axis_angle_quat(Vec3{0, 1, 0}, e[1])));
+  return {Vec3{1, 0, 0}, Vec3{Rx[1], Rx[4], Rx[7]}, Vec3{Rxy[2], Rxy[5], Rxy[8]}};
+}
+
+}  // namespace
+
+Transform effective_base(const Chain& chain, const KinematicParams& values) {
+  return effective_base_at(values, base_pivot(chain));
+}
+
+Transform effective_tool(const KinematicParams& values) {
+  Transform t = values.tool;
+  if (!is_zero(values.tool_euler)) t.R = mat_multiply(t.R, euler_matrix(values.tool_euler));
+  return t;
+}
+
+Chain with_body_params(const Chain& chain, const KinematicParams& v) {
   std::vector<LinkOffset> offsets;
   for (int i = 0; i < chain.num_link_offsets(); ++i) offsets.push_back(chain.link_offset(i));
-  for (size_t i = 0; i < v.body_shift.size(); ++i) offsets[i].pos = add(offsets[i].pos, v.body_shift[i]);
+  const int n = std::max(0, chain.num_link_offsets() - 1);
+  for (int i = 0; i < n; ++i) {
+    const bool shift = i < static_cast<int>(v.body_shift.size()) && !is_zero(v.body_shift[i]);
+    const bool turn = i < static_cast<int>(v.body_euler.size()) && !is_zero(v.body_euler[i]);
+    if (shift) offsets[i].pos = add(offsets[i].pos, v.body_shift[i]);
+    if (turn) offsets[i].quat = quat_multiply(offsets[i].quat, euler_quat(v.body_euler[i]));
+  }
   return with_link_offsets(chain, offsets);
 }
+
+namespace {
 
 Mat3 skew_times(const Vec3& w, const Mat3& R) {  // [w]x R, column by column
   Mat3 out;
@@ -121,11 +189,6 @@ Mat3 skew_times(const Vec3& w, const Mat3& R) {  // [w]x R, column by column
     out[6 + c] = x[2];
   }
   return out;
-}
-
-Mat3 times_skew(const Mat3& R, const Vec3& e) {  // R [e]x
-  const Mat3 S{0, -e[2], e[1], e[2], 0, -e[0], -e[1], e[0], 0};
-  return mat_multiply(R, S);
 }
 
 Mat3 project_to_rotation(const Eigen::Matrix3d& M) {
@@ -146,24 +209,37 @@ Eigen::Matrix3d to_eigen(const Mat3& R) {
   return M;
 }
 
+bool uses_bodies(const std::vector<KinematicParam>& params) {
+  return std::any_of(params.begin(), params.end(), [](const KinematicParam& p) {
+    return p.kind == ParamKind::kBodyShift || p.kind == ParamKind::kBodyEuler;
+  });
+}
+
 // Residuals and their Jacobian for one parameter state over a subset of the observations.
 class Evaluator {
  public:
   Evaluator(const Chain& chain, const std::vector<KinematicParam>& params, const PoseObservations& obs,
             std::vector<int> poses, const FitOptions& options)
       : chain_(chain), params_(params), obs_(obs), poses_(std::move(poses)), w_(options.rotation_weight_m),
-        work_(chain), ws_(chain), qa_(chain.dof()), jacp_(3 * chain.dof()), jacr_(3 * chain.dof()) {
-    for (const auto& p : params_) bodies_ |= p.kind == ParamKind::kBodyShift;
-  }
+        mode_(options.rows), per_(rows_per_pose(options.rows)), pivot_(base_pivot(chain)), bodies_(uses_bodies(params)),
+        work_(chain), ws_(chain), qa_(chain.dof()), jacp_(3 * chain.dof()), jacr_(3 * chain.dof()) {}
 
-  int rows() const { return 12 * static_cast<int>(poses_.size()); }
+  int rows() const { return per_ * static_cast<int>(poses_.size()); }
+  int params() const { return static_cast<int>(params_.size()); }
+  const std::vector<KinematicParam>& param_list() const { return params_; }
 
   // Sum of squared residuals; with J, also the Jacobian (rows() x params).
   double evaluate(const KinematicParams& v, Eigen::MatrixXd* J, Eigen::VectorXd* r) {
-    if (bodies_ || any_shift(v)) work_ = shifted_chain(chain_, v);
-    const Chain& chain = (bodies_ || any_shift(v)) ? work_ : chain_;
+    const bool shifted = bodies_ || any_body_param(v);
+    if (shifted) work_ = with_body_params(chain_, v);
+    const Chain& chain = shifted ? work_ : chain_;
     const int n = chain.dof(), m = static_cast<int>(params_.size());
-    const FkKernel kernel = bodies_ ? FkKernel::kMujoco : FkKernel::kFast;  // kMujoco fills R_WB
+    const FkKernel kernel = bodies_ ? FkKernel::kMujoco : FkKernel::kFast;  // kMujoco fills p_WB, R_WB
+    const Transform Xb = effective_base_at(v, pivot_);
+    const Vec3 pivot_obs = add(rotate(v.base.R, pivot_), v.base.p);  // the base Euler turn's pivot, observed
+    const Transform Xt = effective_tool(v);
+    const auto base_axes = euler_axes(v.base_euler);
+    const auto tool_axes = euler_axes(v.tool_euler);
     if (J) J->resize(rows(), m);
     if (r) r->resize(rows());
     double cost = 0;
@@ -172,47 +248,75 @@ class Evaluator {
       const double* q = obs_.q.data() + static_cast<size_t>(pose) * n;
       for (int c = 0; c < n; ++c) qa_[c] = v.sign[c] * q[c] + v.offset[c];
       forward_kinematics(chain, qa_.data(), ws_, kernel);
-      const Vec3 t_E = rotate(ws_.R_WE, v.tool.p);  // tool offset, chain world
-      const Mat3 R_pred = mat_multiply(mat_multiply(v.base.R, ws_.R_WE), v.tool.R);
-      const Vec3 p_pred = add(rotate(v.base.R, add(ws_.p_WE, t_E)), v.base.p);
+      const Vec3 t_E = rotate(ws_.R_WE, Xt.p);  // tool offset, chain world
+      const Mat3 R_pre_tool = mat_multiply(mat_multiply(Xb.R, ws_.R_WE), v.tool.R);
+      const Mat3 R_pred = mat_multiply(mat_multiply(Xb.R, ws_.R_WE), Xt.R);
+      const Vec3 p_pred = add(rotate(Xb.R, add(ws_.p_WE, t_E)), Xb.p);
       double res[12];
       for (int i = 0; i < 3; ++i) res[i] = p_pred[i] - obs_.p_WE[pose][i];
-      for (int i = 0; i < 9; ++i) res[3 + i] = w_ * (R_pred[i] - obs_.R_WE[pose][i]);
-      for (int i = 0; i < 12; ++i) cost += res[i] * res[i];
+      if (mode_ == ResidualRows::kPoseMatrix) {
+        for (int i = 0; i < 9; ++i) res[3 + i] = w_ * (R_pred[i] - obs_.R_WE[pose][i]);
+      } else if (mode_ == ResidualRows::kPose) {
+        const Vec3 e = rotvec_from_matrix(mat_multiply(R_pred, transpose(obs_.R_WE[pose])));
+        for (int i = 0; i < 3; ++i) res[3 + i] = w_ * e[i];
+      }
+      for (int i = 0; i < per_; ++i) cost += res[i] * res[i];
       if (r)
-        for (int i = 0; i < 12; ++i) (*r)(12 * k + i) = res[i];
+        for (int i = 0; i < per_; ++i) (*r)(per_ * k + i) = res[i];
       if (!J) continue;
       jacobian(chain, ws_, jacp_.data(), jacr_.data());  // armkin's analytic Jacobian at p_WE
       for (int col = 0; col < m; ++col) {
         const KinematicParam& p = params_[col];
-        Vec3 dp{0, 0, 0};
-        Mat3 dR{};
+        Vec3 dp{0, 0, 0}, w{0, 0, 0};  // the tool point's velocity and the tool frame's, observed world
         Vec3 e{0, 0, 0};
         e[p.axis] = 1;
         switch (p.kind) {
           case ParamKind::kJointOffset: {
             const Vec3 lin{jacp_[p.index], jacp_[n + p.index], jacp_[2 * n + p.index]};
             const Vec3 ang{jacr_[p.index], jacr_[n + p.index], jacr_[2 * n + p.index]};
-            dp = rotate(v.base.R, add(lin, cross(ang, t_E)));  // moved from p_WE to the tool point
-            dR = skew_times(rotate(v.base.R, ang), R_pred);
+            dp = rotate(Xb.R, add(lin, cross(ang, t_E)));  // moved from p_WE to the tool point
+            w = rotate(Xb.R, ang);
             break;
           }
           case ParamKind::kBaseTranslation: dp = e; break;
           case ParamKind::kBaseRotation:
             dp = cross(e, sub(p_pred, v.base.p));
-            dR = skew_times(e, R_pred);
+            w = e;
             break;
-          case ParamKind::kToolTranslation: dp = rotate(v.base.R, rotate(ws_.R_WE, e)); break;
-          case ParamKind::kToolRotation: dR = times_skew(R_pred, e); break;
+          case ParamKind::kToolTranslation: dp = rotate(Xb.R, rotate(ws_.R_WE, e)); break;
+          case ParamKind::kToolRotation: w = rotate(R_pred, e); break;
           case ParamKind::kBodyShift: {
             const int b = chain.first_moving_body() + p.index;
             const Mat3 R_parent = b == 0 ? Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1} : ws_.R_WB[b - 1];
-            dp = rotate(v.base.R, rotate(R_parent, e));
+            dp = rotate(Xb.R, rotate(R_parent, e));
+            break;
+          }
+          case ParamKind::kBaseEuler:
+            w = rotate(v.base.R, base_axes[p.axis]);
+            dp = cross(w, sub(p_pred, pivot_obs));
+            break;
+          case ParamKind::kToolEuler: w = rotate(R_pre_tool, tool_axes[p.axis]); break;
+          case ParamKind::kBodyEuler: {
+            const int b = chain.first_moving_body() + p.index;
+            const Vec3 turn = p.index < static_cast<int>(v.body_euler.size()) ? v.body_euler[p.index] : Vec3{0, 0, 0};
+            // The body's frame before its own turn and its joints: parent * nominal offset; the
+            // turn's pivot is the body's origin there.
+            const Mat3 R_P = b == 0 ? Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1} : ws_.R_WB[b - 1];
+            const Vec3 p_P = b == 0 ? Vec3{0, 0, 0} : ws_.p_WB[b - 1];
+            const Mat3 R_pre = mat_multiply(R_P, quat_to_matrix(chain_.bodies[b].quat));
+            const Vec3 origin = add(p_P, rotate(R_P, chain.bodies[b].pos));
+            w = rotate(Xb.R, rotate(R_pre, euler_axes(turn)[p.axis]));
+            dp = cross(w, sub(p_pred, add(rotate(Xb.R, origin), Xb.p)));
             break;
           }
         }
-        for (int i = 0; i < 3; ++i) (*J)(12 * k + i, col) = dp[i];
-        for (int i = 0; i < 9; ++i) (*J)(12 * k + 3 + i, col) = w_ * dR[i];
+        for (int i = 0; i < 3; ++i) (*J)(per_ * k + i, col) = dp[i];
+        if (mode_ == ResidualRows::kPoseMatrix) {
+          const Mat3 dR = skew_times(w, R_pred);
+          for (int i = 0; i < 9; ++i) (*J)(per_ * k + 3 + i, col) = w_ * dR[i];
+        } else if (mode_ == ResidualRows::kPose) {
+          for (int i = 0; i < 3; ++i) (*J)(per_ * k + 3 + i, col) = w_ * w[i];  // exact where the residual is 0
+        }
       }
     }
     return cost;
@@ -232,6 +336,9 @@ class Evaluator {
         case ParamKind::kToolTranslation: out.tool.p[p.axis] += d; break;
         case ParamKind::kToolRotation: tool_rot[p.axis] += d; break;
         case ParamKind::kBodyShift: out.body_shift[p.index][p.axis] += d; break;
+        case ParamKind::kBaseEuler: out.base_euler[p.axis] += d; break;
+        case ParamKind::kToolEuler: out.tool_euler[p.axis] += d; break;
+        case ParamKind::kBodyEuler: out.body_euler[p.index][p.axis] += d; break;
       }
     }
     out.base.R = mat_multiply(matrix_from_rotvec(base_rot), out.base.R);
@@ -245,7 +352,10 @@ class Evaluator {
   const PoseObservations& obs_;
   std::vector<int> poses_;
   double w_;
-  bool bodies_ = false;
+  ResidualRows mode_;
+  int per_;
+  Vec3 pivot_;
+  bool bodies_;
   Chain work_;
   FkWorkspace ws_;
   std::vector<double> qa_, jacp_, jacr_;
@@ -348,7 +458,7 @@ void canonicalize(const Chain& chain, const std::vector<KinematicParam>& params,
     return std::any_of(params.begin(), params.end(),
                        [&](const KinematicParam& p) { return p.kind == ParamKind::kJointOffset && p.index == c; });
   };
-  const Chain work = shifted_chain(chain, v);
+  const Chain work = with_body_params(chain, v);
   FkWorkspace ws(work);
   std::vector<double> qa(work.dof());
   for (int c = 0; c < work.dof(); ++c) qa[c] = v.offset[c];
@@ -383,12 +493,13 @@ void canonicalize(const Chain& chain, const std::vector<KinematicParam>& params,
 }  // namespace
 
 void predict_pose(const Chain& chain, const KinematicParams& v, const double* q, Vec3& p_WE, Mat3& R_WE) {
-  const Chain work = any_shift(v) ? shifted_chain(chain, v) : chain;
+  const Chain work = any_body_param(v) ? with_body_params(chain, v) : chain;
   FkWorkspace ws(work);
   std::vector<double> qa(work.dof());
   for (int c = 0; c < work.dof(); ++c) qa[c] = v.sign[c] * q[c] + v.offset[c];
   forward_kinematics(work, qa.data(), ws);
-  const Transform X = compose(compose(v.base, Transform{ws.R_WE, ws.p_WE}), v.tool);
+  const Transform base = effective_base_at(v, is_zero(v.base_euler) ? Vec3{0, 0, 0} : base_pivot(chain));
+  const Transform X = compose(compose(base, Transform{ws.R_WE, ws.p_WE}), effective_tool(v));
   p_WE = X.p;
   R_WE = X.R;
 }
@@ -400,7 +511,7 @@ KinematicParams align_free_frames(const Chain& chain, const KinematicParams& v, 
   KinematicParams out = v;
   if (!base_free && !tool_free) return out;
   const std::vector<int> poses = pose_subset(obs.size(), max_poses);
-  const Chain work = any_shift(v) ? shifted_chain(chain, v) : chain;
+  const Chain work = any_body_param(v) ? with_body_params(chain, v) : chain;
   FkWorkspace ws(work);
   std::vector<double> qa(work.dof());
   std::vector<Transform> fk;
@@ -450,6 +561,206 @@ KinematicParams align_free_frames(const Chain& chain, const KinematicParams& v, 
 }
 }  // namespace
 
+namespace {
+
+void check_observations(const Chain& chain, const PoseObservations& obs) {
+  if (obs.size() == 0) throw InputError("the fit needs at least one observed pose");
+  if (obs.dof != chain.dof() || obs.q.size() != static_cast<size_t>(obs.size()) * chain.dof() ||
+      obs.R_WE.size() != obs.p_WE.size())
+    throw InputError("the observations have " + std::to_string(obs.dof) + " coordinates per pose; the chain has " +
+                     std::to_string(chain.dof()));
+}
+
+// A tall Jacobian's columns divided by their norms (a zero column keeps scale 1), then the SVD of
+// its triangular factor: the same singular values and right vectors as J's, at m x m cost.
+struct ScaledSvd {
+  Eigen::VectorXd scale, sv;
+  Eigen::MatrixXd V;
+};
+ScaledSvd scaled_svd(Eigen::MatrixXd J) {
+  const int m = static_cast<int>(J.cols());
+  ScaledSvd out;
+  out.scale.resize(m);
+  for (int c = 0; c < m; ++c) {
+    const double s = J.col(c).norm();
+    out.scale(c) = s > 0 ? s : 1;
+    J.col(c) /= out.scale(c);
+  }
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(m, m);
+  if (J.rows() >= m) {
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+    R = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
+  } else {
+    R.topRows(J.rows()) = J;  // fewer rows than columns: the SVD of J itself, padded
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullV);
+  out.sv = svd.singularValues();
+  out.V = svd.matrixV();
+  return out;
+}
+
+// Rank, singular values, condition and the null directions (largest component 1) at values.
+Identifiability analyze(Evaluator& ev, const KinematicParams& values, double tolerance) {
+  Eigen::MatrixXd J;
+  ev.evaluate(values, &J, nullptr);
+  const int m = ev.params();
+  const ScaledSvd s = scaled_svd(J);
+  Identifiability id;
+  id.singular_values.assign(s.sv.data(), s.sv.data() + s.sv.size());
+  const double tol = tolerance * (m > 0 ? s.sv(0) : 0);
+  for (int i = 0; i < m; ++i) {
+    if (s.sv(i) > tol) {
+      ++id.rank;
+      continue;
+    }
+    const Eigen::VectorXd v = s.V.col(i);
+    const double top = v.cwiseAbs().maxCoeff();
+    NullGroup g;
+    for (int c = 0; c < m; ++c)
+      if (std::abs(v(c)) > 0.05 * top) {
+        g.params.push_back(c);
+        g.weights.push_back(v(c) / top);
+      }
+    id.unidentifiable.push_back(g);
+  }
+  id.condition = id.rank > 0 ? s.sv(0) / s.sv(id.rank - 1) : 0;
+  return id;
+}
+
+// Chooses one parameter to hold per null direction (the last in list order that is independent
+// of those already chosen) and rewrites the null directions in the reduced form of NullGroup.
+void reduce(Identifiability& id, Evaluator& ev, const KinematicParams& values) {
+  const int m = ev.params(), k = m - id.rank;
+  id.unidentifiable.clear();
+  id.held.clear();
+  if (k <= 0) return;
+  Eigen::MatrixXd J;
+  ev.evaluate(values, &J, nullptr);
+  const ScaledSvd s = scaled_svd(J);
+  const Eigen::MatrixXd N = s.V.rightCols(k);  // scaled null basis, m x k
+  // Greedy pivoting on N's rows (Gram-Schmidt), by tiers: a body's parameters first, then the
+  // tool's, the base's, and a joint's zero last, so that the joints carry what the frames cannot
+  // tell apart from them; within a tier, the row with the largest remainder, the last in list
+  // order among ties (identical columns). A remainder under 0.1 (a poorly separated choice)
+  // is taken only when no tier offers better.
+  auto tier = [&](int c) {
+    switch (ev.param_list()[c].kind) {
+      case ParamKind::kBodyShift:
+      case ParamKind::kBodyEuler: return 3;
+      case ParamKind::kToolTranslation:
+      case ParamKind::kToolRotation:
+      case ParamKind::kToolEuler: return 2;
+      case ParamKind::kJointOffset: return 0;
+      default: return 1;
+    }
+  };
+  std::vector<Eigen::VectorXd> basis;
+  std::vector<int> held;
+  auto remainder = [&](int c) {
+    Eigen::VectorXd r = N.row(c).transpose();
+    for (const auto& b : basis) r -= b.dot(r) * b;
+    return r;
+  };
+  while (static_cast<int>(held.size()) < k) {
+    int best = -1;
+    for (const double floor : {0.1, 1e-3}) {
+      for (int t = 3; t >= 0 && best < 0; --t) {
+        double best_norm = floor;
+        for (int c = m - 1; c >= 0; --c) {
+          if (tier(c) != t || std::find(held.begin(), held.end(), c) != held.end()) continue;
+          const double r = remainder(c).norm();
+          if (r > best_norm * (1 + 1e-3)) {
+            best = c;
+            best_norm = r;
+          }
+        }
+      }
+      if (best >= 0) break;
+    }
+    if (best < 0) break;
+    const Eigen::VectorXd r = remainder(best);
+    basis.push_back(r / r.norm());
+    held.push_back(best);
+  }
+  std::sort(held.begin(), held.end());
+  const int h = static_cast<int>(held.size());
+  Eigen::MatrixXd NH(h, k);
+  for (int i = 0; i < h; ++i) NH.row(i) = N.row(held[i]);
+  // Reduced scaled basis: one column per held parameter, 1 there and 0 at the other held ones.
+  const Eigen::MatrixXd Nr = N * NH.completeOrthogonalDecomposition().pseudoInverse();
+  for (int i = 0; i < h; ++i) {
+    NullGroup g;
+    g.held = held[i];
+    g.params.push_back(held[i]);
+    g.weights.push_back(1.0);
+    for (int c = 0; c < m; ++c) {
+      if (std::find(held.begin(), held.end(), c) != held.end()) continue;
+      if (std::abs(Nr(c, i)) < 1e-6) continue;
+      g.params.push_back(c);
+      g.weights.push_back(Nr(c, i) * s.scale(held[i]) / s.scale(c));  // back to parameter units
+    }
+    id.unidentifiable.push_back(g);
+  }
+  id.held = held;
+}
+
+// The fit restricted to the identifiable subspace (FitOptions::hold_unidentifiable).
+FitResult fit_identifiable(const Chain& chain, const std::vector<KinematicParam>& params, const PoseObservations& obs,
+                           const KinematicParams& start, const FitOptions& options) {
+  const std::vector<int> all = pose_subset(obs.size(), 0);
+  Evaluator full(chain, params, obs, all, options);
+  Identifiability id = analyze(full, start, options.rank_tolerance);
+  reduce(id, full, start);
+  std::vector<KinematicParam> free;
+  std::vector<int> free_index;
+  for (int c = 0; c < static_cast<int>(params.size()); ++c)
+    if (std::find(id.held.begin(), id.held.end(), c) == id.held.end()) {
+      free.push_back(params[c]);
+      free_index.push_back(c);
+    }
+  FitResult result;
+  result.starts = 1;
+  result.values = start;
+  result.rank = id.rank;
+  result.singular_values = id.singular_values;
+  result.condition = id.condition;
+  result.unidentifiable = id.unidentifiable;
+  result.held = id.held;
+  result.standard_error.assign(params.size(), std::numeric_limits<double>::quiet_NaN());
+  Evaluator ev(chain, free, obs, all, options);
+  result.residual_rows = ev.rows();
+  if (free.empty()) {
+    result.cost = ev.evaluate(start, nullptr, nullptr);
+    return result;
+  }
+  const Run run = levenberg_marquardt(ev, start, options.max_iterations);
+  result.values = run.values;
+  result.cost = run.cost;
+  result.iterations = run.iterations;
+  // Standard errors: sigma^2 (J^T J)^-1 over the fitted parameters, at the result.
+  const int f = static_cast<int>(free.size());
+  const int dof = ev.rows() - f;
+  result.sigma = dof > 0 ? std::sqrt(run.cost / dof) : std::numeric_limits<double>::quiet_NaN();
+  Eigen::MatrixXd J;
+  ev.evaluate(run.values, &J, nullptr);
+  const ScaledSvd s = scaled_svd(J);
+  const double tol = options.rank_tolerance * s.sv(0);
+  Eigen::VectorXd var = Eigen::VectorXd::Zero(f);
+  bool full_rank = true;
+  for (int i = 0; i < f; ++i) {
+    if (!(s.sv(i) > tol)) {
+      full_rank = false;
+      break;
+    }
+    var += s.V.col(i).cwiseAbs2() / (s.sv(i) * s.sv(i));
+  }
+  if (dof > 0 && full_rank)
+    for (int j = 0; j < f; ++j) result.standard_error[free_index[j]] = result.sigma * std::sqrt(var(j)) / s.scale(j);
+  return result;
+}
+
+}  // namespace
+
 KinematicParams align_frames(const Chain& chain, const KinematicParams& values, const PoseObservations& obs,
                              int max_poses) {
   return align_free_frames(chain, values, obs, max_poses, true, true);
@@ -458,12 +769,9 @@ KinematicParams align_frames(const Chain& chain, const KinematicParams& values, 
 FitResult fit_kinematic_params(const Chain& chain, const std::vector<KinematicParam>& params,
                                const PoseObservations& obs, const std::vector<KinematicParams>& starts,
                                const FitOptions& options) {
-  if (obs.size() == 0) throw InputError("the fit needs at least one observed pose");
-  if (obs.dof != chain.dof() || obs.q.size() != static_cast<size_t>(obs.size()) * chain.dof() ||
-      obs.R_WE.size() != obs.p_WE.size())
-    throw InputError("the observations have " + std::to_string(obs.dof) + " coordinates per pose; the chain has " +
-                     std::to_string(chain.dof()));
+  check_observations(chain, obs);
   if (starts.empty()) throw InputError("the fit needs at least one start");
+  if (options.hold_unidentifiable) return fit_identifiable(chain, params, obs, starts.front(), options);
   const bool base_free = has_kind(params, ParamKind::kBaseRotation) && has_kind(params, ParamKind::kBaseTranslation);
   const bool tool_free = has_kind(params, ParamKind::kToolRotation) && has_kind(params, ParamKind::kToolTranslation);
   const bool joints = has_kind(params, ParamKind::kJointOffset);
@@ -519,38 +827,22 @@ FitResult fit_kinematic_params(const Chain& chain, const std::vector<KinematicPa
   result.cost = polished.cost;
   result.iterations = polished.iterations;
 
-  // Identifiability: singular values of the column-scaled Jacobian (through a QR, since J is tall).
-  Eigen::MatrixXd J;
-  full.evaluate(result.values, &J, nullptr);
-  const int m = static_cast<int>(params.size());
-  Eigen::VectorXd scale(m);
-  for (int c = 0; c < m; ++c) {
-    const double s = J.col(c).norm();
-    scale(c) = s > 0 ? s : 1;
-    J.col(c) /= scale(c);
-  }
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
-  const Eigen::MatrixXd R = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullV);
-  const Eigen::VectorXd sv = svd.singularValues();
-  result.singular_values.assign(sv.data(), sv.data() + sv.size());
-  const double tol = options.rank_tolerance * (m > 0 ? sv(0) : 0);
-  for (int i = 0; i < m; ++i) {
-    if (sv(i) > tol) {
-      ++result.rank;
-      continue;
-    }
-    const Eigen::VectorXd v = svd.matrixV().col(i);
-    const double top = v.cwiseAbs().maxCoeff();
-    NullGroup g;
-    for (int c = 0; c < m; ++c)
-      if (std::abs(v(c)) > 0.05 * top) {
-        g.params.push_back(c);
-        g.weights.push_back(v(c) / top);
-      }
-    result.unidentifiable.push_back(g);
-  }
+  const Identifiability id = analyze(full, result.values, options.rank_tolerance);
+  result.rank = id.rank;
+  result.singular_values = id.singular_values;
+  result.condition = id.condition;
+  result.unidentifiable = id.unidentifiable;
   return result;
+}
+
+Identifiability identifiability(const Chain& chain, const std::vector<KinematicParam>& params,
+                                const PoseObservations& obs, const KinematicParams& values,
+                                const FitOptions& options) {
+  check_observations(chain, obs);
+  Evaluator ev(chain, params, obs, pose_subset(obs.size(), 0), options);
+  Identifiability id = analyze(ev, values, options.rank_tolerance);
+  reduce(id, ev, values);
+  return id;
 }
 
 }  // namespace armkin

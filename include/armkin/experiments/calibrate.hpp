@@ -1,0 +1,136 @@
+// calibrate: fit a model to measurements of the arm that was actually built, and say what the
+// data can and cannot tell (docs/calibration.md).
+//
+// The measurements are joint readings with a measured tool point (or tool pose) per row
+// (experiments/calibration_csv.hpp), or, with `simulate`, made here from a perturbed copy of the
+// model. The fit is the kinematic fit of armkin/kinematic_fit.hpp with point (or pose) rows,
+// restricted to the identifiable subspace: one parameter of each unidentifiable combination is
+// held at its model value and the others carry the combination. Standard errors come from the
+// residual.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/kinematic_fit.hpp"
+
+namespace armkin::experiments {
+
+enum class CalibLevel {
+  kZeros,        // the joint zero offsets
+  kZerosFrames,  // also the base transform and the tool point (tool frame with pose rows)
+  kLinks,        // also every fixed body offset's translation and rotation
+};
+// "zeros", "zeros+frames" or "links"; throws InputError naming them (flag names the option).
+CalibLevel parse_calib_level(const std::string& name, const std::string& flag = "--params");
+const char* to_string(CalibLevel level);
+
+// The parameters of a level, named for people: "shoulder_pan zero", "base x", "base rz",
+// "tool x", "lower_arm y", "lower_arm rx". With pose rows the tool's rotation is fitted too.
+std::vector<KinematicParam> calibration_params(const Chain& chain, CalibLevel level, bool poses);
+
+// The perturbations of --simulate, each drawn uniformly within +- the figure.
+inline constexpr double kSimZeroRad = 2.0 * 3.14159265358979323846 / 180;   // joint zeros
+inline constexpr double kSimLinkM = 1e-3;                                  // body translations, per axis
+inline constexpr double kSimRotationRad = 0.5 * 3.14159265358979323846 / 180;  // body and base rotations
+inline constexpr double kSimBaseM = 2e-3;                                  // base translation, per axis
+inline constexpr double kSimToolM = 5e-3;                                  // tool point, per axis
+// Simulated poses keep the tool point at least this high above the floor (z = 0).
+inline constexpr double kSimFloorClearanceM = 0.02;
+// The goodness-of-fit line fires above this ratio of residual to expected noise.
+inline constexpr double kGoodnessRatio = 1.5;
+// The sweep's fit sizes, and the held-out figure it looks for.
+inline constexpr int kSweepSizes[] = {10, 20, 40, 80};
+inline constexpr double kSweepTargetM = 0.5e-3;
+inline constexpr int kSweepTestPoses = 200;
+
+struct CalibrateConfig {
+  std::string model;  // empty: the embedded SO-101
+  ChainSpec chain;
+  std::string data;   // the CSV file (not with simulate)
+  bool degrees = false;
+  bool allow_out_of_range = false;
+  CalibLevel params = CalibLevel::kZerosFrames;
+  double holdout = 0.2;  // fraction of the rows held out of the fit, chosen by seed
+  uint64_t seed = 1;
+  double expected_noise_m = -1;  // real data: per-axis noise of a measured point; < 0: not given
+  // --simulate
+  bool simulate = false;
+  bool has_simulate_params = false;
+  CalibLevel simulate_params = CalibLevel::kZerosFrames;  // default: params
+  int poses = 60;
+  double noise_m = 2e-4;  // per axis, Gaussian
+  bool sweep = true;      // repeat the fit for N = kSweepSizes
+};
+
+struct CalibParam {
+  std::string name;
+  std::string unit;      // "m" or "rad"
+  double value = 0;      // fitted, SI; the model's is 0 for every parameter
+  double stderr_ = 0;    // NaN when held or not estimable
+  bool identifiable = true;  // false when held or carrying an unidentifiable combination
+  bool held = false;         // held at its model value
+  bool has_truth = false;    // simulation
+  double true_value = 0;
+};
+
+struct CalibCombination {
+  std::string held;                 // the parameter held at its model value
+  std::vector<std::string> carried_by;
+  std::vector<double> weights;      // moving held by d and carried_by[i] by weights[i] d changes nothing
+  std::string text;                 // in words: "base rz = shoulder_pan zero"
+};
+
+struct GapStats {
+  int rows = 0;
+  double median_m = 0, worst_m = 0;  // tool point distance
+};
+
+struct GoodnessOfFit {
+  bool checked = false;           // an expected noise was given (or simulated)
+  double expected_noise_m = 0;
+  double residual_rms_m = 0;      // per axis, with the fitted parameters' degrees of freedom removed
+  double ratio = 0;               // residual / expected
+  bool fired = false;             // ratio > kGoodnessRatio
+  std::string message;            // one line
+};
+
+struct SweepRow {
+  int poses = 0;
+  bool fitted = false;  // false: fewer poses than identifiable parameters
+  double median_m = 0, worst_m = 0;  // against the truth on kSweepTestPoses test poses
+};
+
+struct CalibrateResult {
+  std::string model, data;
+  CalibLevel params = CalibLevel::kZerosFrames;
+  bool poses = false;  // pose rows (else points)
+  int rows = 0, holdout_rows = 0;  // fitted rows, held-out rows
+  uint64_t seed = 0;
+  int out_of_range_rows = 0;
+  int rank = 0, parameter_count = 0;
+  double condition = 0;
+  std::vector<CalibParam> parameters;
+  std::vector<CalibCombination> unidentifiable;
+  GapStats before, after, holdout;  // before / after: fitted rows; holdout: after, held-out rows
+  bool has_holdout_truth = false;
+  GapStats holdout_truth, holdout_truth_before;  // simulation: against the noise-free points
+  GoodnessOfFit goodness;
+  // Simulation.
+  bool simulated = false;
+  CalibLevel simulate_params = CalibLevel::kZerosFrames;
+  double noise_m = 0;
+  std::vector<SweepRow> sweep;
+  int poses_needed = 0;  // smallest sweep size under kSweepTargetM, 0 when none
+  // The values themselves, for writing and for tests.
+  Chain chain;
+  KinematicParams fitted, truth;
+  std::string model_name;
+  int iterations = 0;
+};
+
+CalibrateResult run_calibrate(const CalibrateConfig& config);
+
+}  // namespace armkin::experiments

@@ -1,0 +1,113 @@
+#include "armkin/mjcf_write.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "armkin/error.hpp"
+
+namespace armkin {
+
+namespace {
+
+std::string num(double v) {
+  if (v == 0) return "0";  // also turns -0 into 0
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string vec(const Vec3& v) { return num(v[0]) + " " + num(v[1]) + " " + num(v[2]); }
+std::string quat(const Quat& q) { return num(q[0]) + " " + num(q[1]) + " " + num(q[2]) + " " + num(q[3]); }
+
+Quat quat_from_matrix(const Mat3& R) {
+  const Vec3 w = rotvec_from_matrix(R);
+  const double angle = norm(w);
+  if (angle == 0) return {1, 0, 0, 0};
+  return axis_angle_quat(Vec3{w[0] / angle, w[1] / angle, w[2] / angle}, angle);
+}
+
+// XML attribute text: names are the model's own, escaped in case.
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& values, const std::string& model_name) {
+  const Chain chain = with_body_params(nominal, values);
+  const Transform base = effective_base(nominal, values);
+  const Transform tool = effective_tool(values);
+  std::string out;
+  out += "<!-- armkin calibrate: the calibrated chain of " + escape(model_name) +
+         " (kinematics only: no geoms, placeholder inertia) -->\n";
+  out += "<mujoco model=\"" + escape(model_name) + " calibrated\">\n";
+  out += "  <compiler angle=\"radian\"/>\n  <worldbody>\n";
+  std::string indent = "    ";
+  for (size_t b = 0; b < chain.bodies.size(); ++b) {
+    const ChainBody& body = chain.bodies[b];
+    Transform X{quat_to_matrix(body.quat), body.pos};
+    Quat q = body.quat;
+    if (b == 0) {  // the fitted base in front of the whole chain
+      X = compose(base, X);
+      q = quat_multiply(quat_from_matrix(base.R), body.quat);
+    }
+    out += indent + "<body" + (body.name.empty() ? std::string() : " name=\"" + escape(body.name) + "\"") + " pos=\"" + vec(X.p) + "\" quat=\"" + quat(q) + "\">\n";
+    const std::string in = indent + "  ";
+    out += in + "<inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-07 1e-07 1e-07\"/>\n";
+    for (int j = body.joint_begin; j < body.joint_end; ++j) {
+      const ChainJoint& jt = chain.joints[j];
+      Vec3 axis = jt.axis;
+      double ref = jt.qpos0;
+      if (jt.coord >= 0) {
+        const int sign = values.sign[jt.coord];
+        const double offset = values.offset[jt.coord];
+        if (sign != 1 && sign != -1) throw InputError("joint '" + jt.name + "' has sign " + std::to_string(sign) + "; it must be +1 or -1");
+        // The model turns by sign * q + offset - qpos0; MuJoCo turns by q - ref about the written axis.
+        if (sign == 1) {
+          ref = jt.qpos0 - offset;
+        } else {
+          axis = {-axis[0], -axis[1], -axis[2]};
+          ref = offset - jt.qpos0;
+        }
+      }
+      out += in + "<joint name=\"" + escape(jt.name) + "\" type=\"" + (jt.type == JointType::kSlide ? "slide" : "hinge") +
+             "\" axis=\"" + vec(axis) + "\" pos=\"" + vec(jt.pos) + "\" ref=\"" + num(ref) + "\"";
+      if (jt.limited)
+        out += " limited=\"true\" range=\"" + num(jt.lower) + " " + num(jt.upper) + "\"";
+      else
+        out += " limited=\"false\"";
+      out += "/>\n";
+    }
+    indent += "  ";
+  }
+  // The end frame with the fitted tool transform.
+  Transform X_site{Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}, Vec3{0, 0, 0}};
+  Quat q_site{1, 0, 0, 0};
+  std::string site_name = kCalibratedToolSite;
+  if (chain.end.kind == EndKind::kSite) {
+    X_site = Transform{quat_to_matrix(chain.end.quat), chain.end.pos};
+    q_site = chain.end.quat;
+    site_name = chain.end.name;
+  }
+  const Transform X_tool = compose(X_site, tool);
+  const Quat q_tool = quat_multiply(q_site, quat_from_matrix(tool.R));
+  out += indent + "<site name=\"" + escape(site_name) + "\" pos=\"" + vec(X_tool.p) + "\" quat=\"" + quat(q_tool) + "\"/>\n";
+  for (size_t b = chain.bodies.size(); b-- > 0;) {
+    indent.resize(indent.size() - 2);
+    out += indent + "</body>\n";
+  }
+  out += "  </worldbody>\n</mujoco>\n";
+  return out;
+}
+
+}  // namespace armkin
