@@ -1,0 +1,113 @@
+// The calibration CSV reader: what it accepts, and a one-line error for everything else.
+#include "armkin/experiments/calibration_csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "armkin/error.hpp"
+#include "armkin/mujoco.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin::experiments {
+namespace {
+
+const Chain& so101() {
+  static const Chain chain = mj::load_arm(test::embedded_so101(), ChainSpec{}).chain;
+  return chain;
+}
+
+const std::string kJoints = "shoulder_pan,shoulder_lift,elbow_flex,wrist_flex,wrist_roll";
+
+// The error message for text, or "" when it parses.
+std::string error_of(const std::string& text, const CsvOptions& options = {}) {
+  try {
+    parse_calibration_csv(text, "obs.csv", so101(), options);
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    return m;
+  }
+  return "";
+}
+
+TEST(CalibrationCsv, ReadsPointsInAnyColumnOrder) {
+  const std::string text = "# a comment\n\nx,y,z," + kJoints + "\n0.1, 0.2 ,0.3,0,0.1,-0.2,0.3,1.0\r\n0.4,0.5,0.6,0.01,0,0,0,0\n";
+  const CalibrationData d = parse_calibration_csv(text, "obs.csv", so101());
+  ASSERT_EQ(d.obs.size(), 2);
+  EXPECT_FALSE(d.poses);
+  EXPECT_EQ(d.obs.dof, 5);
+  EXPECT_EQ(d.obs.q[1], 0.1);
+  EXPECT_EQ(d.obs.q[4], 1.0);
+  EXPECT_EQ(d.obs.q[5], 0.01);
+  EXPECT_EQ(d.obs.p_WE[1][2], 0.6);
+  EXPECT_EQ(d.lines[0], 4);
+  EXPECT_EQ(d.out_of_range_rows, 0);
+}
+
+TEST(CalibrationCsv, ReadsPosesAndDegrees) {
+  const double h = std::sqrt(0.5);
+  const std::string text = kJoints + ",x,y,z,qw,qx,qy,qz\n90,0,0,0,-45,0.1,0.2,0.3," + std::to_string(h) + ",0," + std::to_string(h) + ",0\n";
+  const CalibrationData d = parse_calibration_csv(text, "obs.csv", so101(), {true, false});
+  ASSERT_TRUE(d.poses);
+  EXPECT_NEAR(d.obs.q[0], std::numbers::pi / 2, 1e-15);
+  EXPECT_NEAR(d.obs.q[4], -std::numbers::pi / 4, 1e-15);
+  // 90 degrees about y: x goes to -z.
+  EXPECT_NEAR(d.obs.R_WE[0][6], -1, 1e-6);
+  EXPECT_NEAR(d.obs.R_WE[0][2], 1, 1e-6);
+}
+
+TEST(CalibrationCsv, MissingOrForeignColumns) {
+  EXPECT_NE(error_of("shoulder_pan,shoulder_lift,elbow_flex,wrist_flex,x,y,z\n0,0,0,0,0,0,0\n")
+                .find("obs.csv: missing column 'wrist_roll'"),
+            std::string::npos);
+  EXPECT_NE(error_of(kJoints + ",x,y\n0,0,0,0,0,0,0\n").find("missing column 'z'"), std::string::npos);
+  EXPECT_NE(error_of(kJoints + ",x,y,z,qw\n0,0,0,0,0,0,0,0,1\n").find("missing column 'qx'"), std::string::npos);
+  // The gripper is a joint of the model, but not of the chain to gripperframe.
+  const std::string m = error_of(kJoints + ",gripper,x,y,z\n0,0,0,0,0,0,0,0,0\n");
+  EXPECT_NE(m.find("column 'gripper' is not a joint of the chain to 'gripperframe' (joints: shoulder_pan"), std::string::npos) << m;
+  EXPECT_NE(error_of(kJoints + ",x,x,y,z\n0,0,0,0,0,0,0,0,0\n").find("column 'x' appears twice"), std::string::npos);
+  EXPECT_NE(error_of("").find("no header line"), std::string::npos);
+  EXPECT_NE(error_of(kJoints + ",x,y,z\n").find("no data rows"), std::string::npos);
+}
+
+TEST(CalibrationCsv, CellsMustBeFiniteNumbers) {
+  const std::string h = kJoints + ",x,y,z\n";
+  EXPECT_NE(error_of(h + "0,0,abc,0,0,0,0,0\n").find("obs.csv line 2, column 'elbow_flex': 'abc' is not a number"), std::string::npos);
+  EXPECT_NE(error_of(h + "0,0,0,0,0,nan,0,0\n").find("column 'x': 'nan' is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(h + "0,0,0,0,0,0,inf,0\n").find("column 'y': 'inf' is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(h + "0,0,0,0,0,0,0,1e999\n").find("'1e999' is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(h + "0,0,0,0,0,0,0,\n").find("column 'z': '' is not a number"), std::string::npos);
+  EXPECT_NE(error_of(h + "0,0,0,0,0,0,0\n").find("line 2: 7 cells, the header has 8"), std::string::npos);
+}
+
+TEST(CalibrationCsv, AnglesOutsideTheLimits) {
+  const std::string text = kJoints + ",x,y,z\n0,0,0,0,0,0,0,0\n0,0,1.8,0,0,0,0,0\n";
+  const std::string m = error_of(text);
+  EXPECT_NE(m.find("obs.csv line 3, column 'elbow_flex': 1.8 is outside the joint's range [-1.69, 1.69] rad (give --allow-out-of-range"),
+            std::string::npos)
+      << m;
+  const CalibrationData d = parse_calibration_csv(text, "obs.csv", so101(), {false, true});
+  EXPECT_EQ(d.out_of_range_rows, 1);
+  EXPECT_EQ(d.obs.q[7], 1.8);
+  EXPECT_NE(error_of(kJoints + ",x,y,z\n0,0,100,0,0,0,0,0\n", {true, false}).find("100 deg is outside the joint's range [-96.8"),
+            std::string::npos);
+}
+
+TEST(CalibrationCsv, QuaternionsMustBeUnit) {
+  const std::string m = error_of(kJoints + ",x,y,z,qw,qx,qy,qz\n0,0,0,0,0,0,0,0,1,0.1,0,0\n");
+  EXPECT_NE(m.find("obs.csv line 2: the quaternion (qw, qx, qy, qz) has norm 1.00499, not 1"), std::string::npos) << m;
+  EXPECT_NE(error_of(kJoints + ",x,y,z,qw,qx,qy,qz\n0,0,0,0,0,0,0,0,0,0,0,0\n").find("has norm 0, not 1"), std::string::npos);
+  EXPECT_EQ(error_of(kJoints + ",x,y,z,qw,qx,qy,qz\n0,0,0,0,0,0,0,0,1.00001,0,0,0\n"), "");  // printed to 6 digits
+}
+
+TEST(CalibrationCsv, FileErrors) {
+  EXPECT_THROW(read_calibration_csv("/no/such/obs.csv", so101()), InputError);
+  const std::string path = test::write_temp_xml(kJoints + ",x,y,z\n0,0,0,0,0,0.1,0.2,0.3\n", "obs");
+  EXPECT_EQ(read_calibration_csv(path, so101()).obs.size(), 1);
+}
+
+}  // namespace
+}  // namespace armkin::experiments
