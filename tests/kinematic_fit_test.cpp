@@ -145,3 +145,114 @@ TEST(KinematicFit, BadInput) {
 
 }  // namespace
 }  // namespace armkin
+
+namespace armkin {
+namespace {
+
+// Every calibration parameter kind, at a state away from the model (so that the Euler angles'
+// axes are not the plain ones), on a trap chain.
+std::vector<KinematicParam> every_additive_kind(const Chain& chain) {
+  std::vector<KinematicParam> out = joint_offset_params(chain);
+  for (int a = 0; a < 3; ++a) {
+    out.push_back({ParamKind::kBaseTranslation, 0, a, "base t"});
+    out.push_back({ParamKind::kBaseEuler, 0, a, "base e"});
+    out.push_back({ParamKind::kToolTranslation, 0, a, "tool t"});
+    out.push_back({ParamKind::kToolEuler, 0, a, "tool e"});
+    for (int i = 0; i + 1 < chain.num_offsets(); ++i) {
+      out.push_back({ParamKind::kBodyShift, i, a, "shift"});
+      out.push_back({ParamKind::kBodyEuler, i, a, "turn"});
+    }
+  }
+  return out;
+}
+
+double& field(KinematicParams& v, const KinematicParam& p) {
+  switch (p.kind) {
+    case ParamKind::kJointOffset: return v.offset[p.index];
+    case ParamKind::kBaseTranslation: return v.base.p[p.axis];
+    case ParamKind::kBaseEuler: return v.base_euler[p.axis];
+    case ParamKind::kToolTranslation: return v.tool.p[p.axis];
+    case ParamKind::kToolEuler: return v.tool_euler[p.axis];
+    case ParamKind::kBodyShift: return v.body_shift[p.index][p.axis];
+    default: return v.body_euler[p.index][p.axis];
+  }
+}
+
+// The analytic Jacobian of the point and pose rows against central differences of the residuals
+// (the pose rows' rotation part is exact where the rotation residual is zero: observed = model).
+TEST(KinematicFitJacobian, EulerShiftAndJointColumnsMatchCentralDifferences) {
+  for (uint64_t seed : {2, 5, 9}) {
+    SCOPED_TRACE(seed);
+    const mj::Arm arm = mj::load_arm(test::write_temp_xml(test::trap_model_xml(seed, 3), "trap"), ChainSpec{"tip", "", {}});
+    const Chain& chain = arm.chain;
+    const auto params = every_additive_kind(chain);
+    Rng rng(seed);
+    KinematicParams v = KinematicParams::identity(chain);
+    for (const auto& p : params) field(v, p) = rng.uniform(-0.05, 0.05);
+    const PoseObservations obs = observe(chain, v, 6, seed);
+    for (ResidualRows rows : {ResidualRows::kPoint, ResidualRows::kPose, ResidualRows::kPoseMatrix}) {
+      FitOptions o;
+      o.rows = rows;
+      std::vector<double> J;
+      fit_residuals(chain, params, obs, v, o, nullptr, &J);
+      const int m = static_cast<int>(params.size());
+      const int n_rows = static_cast<int>(J.size()) / m;
+      EXPECT_EQ(n_rows, rows_per_pose(rows) * obs.size());
+      const double h = 1e-6;
+      for (int c = 0; c < m; ++c) {
+        KinematicParams a = v, b = v;
+        field(a, params[c]) += h;
+        field(b, params[c]) -= h;
+        std::vector<double> ra, rb;
+        fit_residuals(chain, params, obs, a, o, &ra, nullptr);
+        fit_residuals(chain, params, obs, b, o, &rb, nullptr);
+        for (int i = 0; i < n_rows; ++i)
+          EXPECT_NEAR(J[static_cast<size_t>(i) * m + c], (ra[i] - rb[i]) / (2 * h), 1e-6) << params[c].name << " row " << i;
+      }
+    }
+  }
+}
+
+// The fit restricted to the identifiable subspace: exact symmetries of the SO-101 become one held
+// parameter each, named in the reduced form, and the noise-free fit recovers the rest exactly.
+TEST(KinematicFitHold, HoldsOneOfEachSymmetryAndRecoversTheRest) {
+  const Chain chain = so101();
+  std::vector<KinematicParam> params = joint_offset_params(chain);
+  for (int a = 0; a < 3; ++a) params.push_back({ParamKind::kBaseEuler, 0, a, "base e"});
+  for (int a = 0; a < 3; ++a) params.push_back({ParamKind::kToolEuler, 0, a, "tool e"});
+  FitOptions o;
+  o.rows = ResidualRows::kPose;
+  o.hold_unidentifiable = true;
+  o.search_starts = false;
+  KinematicParams truth = KinematicParams::identity(chain);
+  truth.offset = {0.02, -0.01, 0.03, 0.015, -0.02};
+  truth.base_euler = {0.004, -0.006, 0};  // base rz is the pan zero: held, so the truth leaves it alone
+  // Tool rx turns about the roll axis (the tool's x), as the roll zero does, but the roll zero
+  // also moves the tool point, 12 mm off that axis: both are identifiable.
+  truth.tool_euler = {0.005, 0.007, -0.003};
+  const PoseObservations obs = observe(chain, truth, 40, 4);
+  const FitResult r = fit_kinematic_params(chain, params, obs, {KinematicParams::identity(chain)}, o);
+  EXPECT_EQ(r.rank, 10);
+  ASSERT_EQ(r.held.size(), 1u);
+  ASSERT_EQ(r.unidentifiable.size(), 1u);
+  for (const auto& g : r.unidentifiable) {
+    ASSERT_EQ(g.params.size(), 2u);
+    EXPECT_EQ(g.params[0], g.held);
+    EXPECT_EQ(params[g.params[1]].kind, ParamKind::kJointOffset);
+    EXPECT_NEAR(std::abs(g.weights[1]), 1, 1e-9);  // the same turn
+  }
+  EXPECT_EQ(params[r.held[0]].kind, ParamKind::kBaseEuler);
+  EXPECT_EQ(params[r.held[0]].axis, 2);
+  EXPECT_EQ(r.unidentifiable[0].params[1], 0);  // carried by the pan zero
+  for (int c = 0; c < chain.dof(); ++c) EXPECT_NEAR(r.values.offset[c], truth.offset[c], 1e-10) << c;
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(r.values.base_euler[a], truth.base_euler[a], 1e-10) << a;
+    EXPECT_NEAR(r.values.tool_euler[a], truth.tool_euler[a], 1e-10) << a;
+  }
+  EXPECT_EQ(r.values.base_euler[2], 0);  // held exactly
+  EXPECT_LE(r.cost, 1e-24);
+  for (int i : r.held) EXPECT_TRUE(std::isnan(r.standard_error[i]));
+}
+
+}  // namespace
+}  // namespace armkin

@@ -172,6 +172,13 @@ struct FitResult {
 void predict_pose(const Chain& chain, const KinematicParams& values, const double* q, Vec3& p_WE,
                   Mat3& R_WE);
 
+// The fit's residuals (rows_per_pose(options.rows) per pose) and their Jacobian (row-major, rows x
+// params) at values, on every pose: what the fit minimises, for tests of its derivatives. Returns
+// the sum of squares.
+double fit_residuals(const Chain& chain, const std::vector<KinematicParam>& params, const PoseObservations& obs,
+                     const KinematicParams& values, const FitOptions& options, std::vector<double>* residuals,
+                     std::vector<double>* jacobian);
+
 // Fits params to obs, from start (and, with options.search_starts, from the candidates described
 // at the top of this file). Signs are searched only when joint offsets are fitted. Throws
 // InputError when obs is empty or its dof is not the chain's.

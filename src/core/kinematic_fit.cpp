@@ -835,6 +835,23 @@ FitResult fit_kinematic_params(const Chain& chain, const std::vector<KinematicPa
   return result;
 }
 
+double fit_residuals(const Chain& chain, const std::vector<KinematicParam>& params, const PoseObservations& obs,
+                     const KinematicParams& values, const FitOptions& options, std::vector<double>* residuals,
+                     std::vector<double>* jacobian) {
+  check_observations(chain, obs);
+  Evaluator ev(chain, params, obs, pose_subset(obs.size(), 0), options);
+  Eigen::MatrixXd J;
+  Eigen::VectorXd r;
+  const double cost = ev.evaluate(values, jacobian ? &J : nullptr, &r);
+  if (residuals) residuals->assign(r.data(), r.data() + r.size());
+  if (jacobian) {
+    jacobian->resize(static_cast<size_t>(J.rows()) * J.cols());
+    for (int i = 0; i < J.rows(); ++i)
+      for (int c = 0; c < J.cols(); ++c) (*jacobian)[static_cast<size_t>(i) * J.cols() + c] = J(i, c);
+  }
+  return cost;
+}
+
 Identifiability identifiability(const Chain& chain, const std::vector<KinematicParam>& params,
                                 const PoseObservations& obs, const KinematicParams& values,
                                 const FitOptions& options) {
