@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "armkin/batch.hpp"
+#include "armkin/experiments/calibrate.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
@@ -303,6 +304,49 @@ void BM_KdlLma(benchmark::State& state) {
 BENCHMARK(BM_KdlLma)->Unit(benchmark::kMicrosecond);
 
 #endif  // KDL
+
+// calibrate's fit at --params links on 60 measured tool points (the truth of
+// `armkin calibrate --simulate --params links --seed 1`, 0.2 mm noise), from the model: the
+// identifiability analysis, the Levenberg-Marquardt run and the standard errors.
+void BM_CalibrateLinksFit60(benchmark::State& state) {
+  static const auto data = [] {
+    experiments::CalibrateConfig c;
+    c.simulate = true;
+    c.params = experiments::CalibLevel::kLinks;
+    c.sweep = false;
+    const experiments::CalibrateResult r = experiments::run_calibrate(c);
+    PoseObservations obs;
+    obs.dof = r.chain.dof();
+    Rng rng(kSeed);
+    std::vector<double> q(obs.dof);
+    while (obs.size() < 60) {
+      sample_q(r.chain, rng, q.data());
+      Vec3 p;
+      Mat3 R;
+      predict_pose(r.chain, r.truth, q.data(), p, R);
+      if (p[2] < experiments::kSimFloorClearanceM) continue;
+      // Noise of standard deviation 0.2 mm per axis (a sum of three uniform numbers).
+      for (int i = 0; i < 3; ++i) p[i] += 2e-4 * 2 * (rng.uniform() + rng.uniform() + rng.uniform() - 1.5);
+      obs.q.insert(obs.q.end(), q.begin(), q.end());
+      obs.p_WE.push_back(p);
+      obs.R_WE.push_back(R);
+    }
+    return std::make_pair(r.chain, obs);
+  }();
+  const Chain& chain = data.first;
+  const auto params = experiments::calibration_params(chain, experiments::CalibLevel::kLinks, false);
+  const FitOptions options = experiments::calibration_fit_options(false);
+  const KinematicParams model = KinematicParams::identity(chain);
+  int rank = 0;
+  for (auto _ : state) {
+    const FitResult r = fit_kinematic_params(chain, params, data.second, {model}, options);
+    rank = r.rank;
+    benchmark::DoNotOptimize(r.values.offset.data());
+  }
+  state.counters["rank"] = rank;
+  state.counters["rows"] = data.second.size();
+}
+BENCHMARK(BM_CalibrateLinksFit60)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -52,6 +52,15 @@ std::vector<KinematicParam> calibration_params(const Chain& chain, CalibLevel le
   return out;
 }
 
+FitOptions calibration_fit_options(bool poses) {
+  FitOptions o;
+  o.rows = poses ? ResidualRows::kPose : ResidualRows::kPoint;
+  o.hold_unidentifiable = true;
+  o.search_starts = false;
+  o.max_iterations = 100;
+  return o;
+}
+
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -161,15 +170,6 @@ Simulated observe(const Chain& chain, const KinematicParams& truth, const std::v
   return s;
 }
 
-FitOptions fit_options(bool poses) {
-  FitOptions o;
-  o.rows = poses ? ResidualRows::kPose : ResidualRows::kPoint;
-  o.hold_unidentifiable = true;
-  o.search_starts = false;
-  o.max_iterations = 100;
-  return o;
-}
-
 // The rank of a level on kSweepTestPoses poses spread over the joint ranges: how many parameters
 // good data identifies.
 int structural_rank(const Chain& chain, const std::vector<KinematicParam>& params, bool poses, uint64_t seed) {
@@ -183,7 +183,7 @@ int structural_rank(const Chain& chain, const std::vector<KinematicParam>& param
     obs.p_WE.push_back({0, 0, 0});
     obs.R_WE.push_back({1, 0, 0, 0, 1, 0, 0, 0, 1});
   }
-  return identifiability(chain, params, obs, KinematicParams::identity(chain), fit_options(poses)).rank;
+  return identifiability(chain, params, obs, KinematicParams::identity(chain), calibration_fit_options(poses)).rank;
 }
 
 std::string coefficient_text(double c, const KinematicParam& carrier, const KinematicParam& held) {
@@ -269,7 +269,7 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
     geometry.R_WE.assign(total, Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1});
     // Only what the fitted rows can show is perturbed: a change along an unidentifiable
     // combination moves no measured point, so the held parameters keep their model values.
-    const Identifiability id = identifiability(chain, sim_params, subset(geometry, fit_rows), r.truth, fit_options(false));
+    const Identifiability id = identifiability(chain, sim_params, subset(geometry, fit_rows), r.truth, calibration_fit_options(false));
     Rng perturb_rng(config.seed * 0x9E3779B97F4A7C15ull + 2);
     for (int i = 0; i < static_cast<int>(sim_params.size()); ++i) {
       const double x = perturb_rng.uniform(-1, 1) * sim_bound(sim_params[i]);
@@ -283,7 +283,7 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
 
   const PoseObservations fit_obs = subset(all, fit_rows), held_obs = subset(all, held_rows);
   const KinematicParams model = KinematicParams::identity(chain);
-  const FitResult fr = fit_kinematic_params(chain, params, fit_obs, {model}, fit_options(r.poses));
+  const FitResult fr = fit_kinematic_params(chain, params, fit_obs, {model}, calibration_fit_options(r.poses));
   r.fitted = fr.values;
   r.rows = static_cast<int>(fit_rows.size());
   r.holdout_rows = h;
@@ -394,7 +394,7 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
         Rng rng(config.seed * 0x9E3779B97F4A7C15ull + 100 + size);
         const std::vector<double> qs = usable_poses(chain, rng, size);
         const Simulated s = observe(chain, r.truth, qs, config.noise_m, rng);
-        const FitResult sf = fit_kinematic_params(chain, params, s.measured, {model}, fit_options(false));
+        const FitResult sf = fit_kinematic_params(chain, params, s.measured, {model}, calibration_fit_options(false));
         const GapStats g = gaps(chain, sf.values, test.measured, test.truth_points);
         row.fitted = true;
         row.median_m = g.median_m;

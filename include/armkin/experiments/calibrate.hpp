@@ -31,6 +31,10 @@ const char* to_string(CalibLevel level);
 // "tool x", "lower_arm y", "lower_arm rx". With pose rows the tool's rotation is fitted too.
 std::vector<KinematicParam> calibration_params(const Chain& chain, CalibLevel level, bool poses);
 
+// The options of calibrate's fit: point (or pose) rows, held to the identifiable subspace, from
+// the model without a start search.
+FitOptions calibration_fit_options(bool poses);
+
 // The perturbations of --simulate, each drawn uniformly within +- the figure.
 inline constexpr double kSimZeroRad = 2.0 * 3.14159265358979323846 / 180;   // joint zeros
 inline constexpr double kSimLinkM = 1e-3;                                  // body translations, per axis
