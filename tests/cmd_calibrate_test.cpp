@@ -120,6 +120,10 @@ TEST(CalibrateCommand, RealDataPointsDegreesAndPoses) {
     EXPECT_FALSE(j["parameters"][0].contains("true_value"));
     EXPECT_FALSE(j["goodness_of_fit"]["checked"].get<bool>());  // no --expected-noise
     EXPECT_EQ(j["holdout_rows"], 8);
+    const RunResult all = run_armkin("calibrate --data " + write_csv(truth_csv(truth, 40, false, false)) + " --params zeros --holdout 0 --json");
+    ASSERT_EQ(all.code, 0) << all.err;
+    EXPECT_EQ(all.json()["holdout_rows"], 0);
+    EXPECT_TRUE(all.json()["holdout"]["median_m"].is_null());
     EXPECT_LE(j["holdout"]["worst_m"].get<double>(), 1e-9);
   }
   {
@@ -196,6 +200,8 @@ TEST(CalibrateCommand, BadInput) {
   expect_bad_input("calibrate --simulate --holdout 1.5", "--holdout must be within [0, 0.9]");
   expect_bad_input("calibrate --simulate --noise -1", "--noise must be within [0, 0.1] m");
   expect_bad_input("calibrate --simulate --poses 1", "--poses must be within 2..100000");
+  expect_bad_input("calibrate --simulate --expected-noise -0.001", "--expected-noise must be within [0, 0.1] m");
+  expect_bad_input("calibrate --simulate --expected-noise nan", "--expected-noise");
   expect_bad_input("calibrate --simulate --model /no/such/model.xml", "model file '/no/such/model.xml' not found");
 }
 

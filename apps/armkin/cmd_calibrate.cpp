@@ -154,7 +154,8 @@ void add_calibrate_command(Registry& reg) {
   sub->add_option("--params", *level, "what to fit: zeros, zeros+frames, links")->capture_default_str();
   sub->add_option("--holdout", cfg->holdout, "fraction of the rows held out of the fit")->capture_default_str();
   add_seed_option(sub, cfg->seed);
-  sub->add_option("--expected-noise", cfg->expected_noise_m, "per-axis noise of the measured points, m (real data)");
+  auto expected = std::make_shared<double>(-1);
+  auto* expected_opt = sub->add_option("--expected-noise", *expected, "per-axis noise of the measured points, m (real data)");
   sub->add_flag("--simulate", cfg->simulate, "make the data from a perturbed copy of the model");
   sub->add_option("--simulate-params", *sim_level, "with --simulate: perturb this level (default: --params)");
   sub->add_option("--poses", cfg->poses, "with --simulate: rows to make")->capture_default_str();
@@ -170,6 +171,10 @@ void add_calibrate_command(Registry& reg) {
       cfg->has_simulate_params = true;
     }
     cfg->sweep = !*no_sweep;
+    if (expected_opt->count() > 0) {
+      if (!(*expected >= 0 && *expected <= 0.1)) throw InputError("--expected-noise must be within [0, 0.1] m");
+      cfg->expected_noise_m = *expected;
+    }
     opts->apply(*cfg);
     const auto r = experiments::run_calibrate(*cfg);
     if (!write->empty()) {

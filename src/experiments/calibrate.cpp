@@ -82,7 +82,7 @@ double& slot(KinematicParams& v, const KinematicParam& p) {
   }
   throw InputError("calibration parameter '" + p.name + "' has an incremental kind");
 }
-double value_of(const KinematicParams& v, const KinematicParam& p) { return slot(const_cast<KinematicParams&>(v), p); }
+double value_of(KinematicParams v, const KinematicParam& p) { return slot(v, p); }
 
 // The perturbation bound of a parameter in --simulate.
 double sim_bound(const KinematicParam& p) {
@@ -119,7 +119,10 @@ PoseObservations subset(const PoseObservations& obs, const std::vector<int>& row
 GapStats gaps(const Chain& chain, const KinematicParams& values, const PoseObservations& obs, const std::vector<Vec3>& targets) {
   GapStats g;
   g.rows = obs.size();
-  if (g.rows == 0) return g;
+  if (g.rows == 0) {  // no held-out rows: no figure (null in the JSON)
+    g.median_m = g.worst_m = std::numeric_limits<double>::quiet_NaN();
+    return g;
+  }
   std::vector<double> d(g.rows);
   for (int k = 0; k < g.rows; ++k) {
     Vec3 p;
@@ -210,7 +213,8 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
     throw InputError("--poses must be within 2..100000, got " + std::to_string(config.poses));
   if (!(std::isfinite(config.noise_m) && config.noise_m >= 0 && config.noise_m <= 0.1))
     throw InputError("--noise must be within [0, 0.1] m, got " + std::to_string(config.noise_m));
-  if (!std::isfinite(config.expected_noise_m)) throw InputError("--expected-noise must be a finite number of metres");
+  if (!std::isfinite(config.expected_noise_m) || config.expected_noise_m > 0.1)
+    throw InputError("--expected-noise must be within [0, 0.1] m");
 
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;

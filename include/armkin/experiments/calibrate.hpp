@@ -59,7 +59,7 @@ struct CalibrateConfig {
   CalibLevel params = CalibLevel::kZerosFrames;
   double holdout = 0.2;  // fraction of the rows held out of the fit, chosen by seed
   uint64_t seed = 1;
-  double expected_noise_m = -1;  // real data: per-axis noise of a measured point; < 0: not given
+  double expected_noise_m = -1;  // real data: per-axis noise of a measured point, m; -1: not given
   // --simulate
   bool simulate = false;
   bool has_simulate_params = false;
