@@ -146,8 +146,13 @@ TEST(CalibrateCommand, RealDataPointsDegreesAndPoses) {
     EXPECT_EQ(j["rows_kind"], "poses");
     EXPECT_EQ(j["parameters"].size(), 17u);
     EXPECT_LE(j["after"]["worst_m"].get<double>(), 1e-9);
-    for (const auto& p : j["parameters"])
-      if (p["name"] == "tool ry") EXPECT_NEAR(p["value"].get<double>(), -0.02, 1e-9);
+    int found = 0;
+    for (const auto& p : j["parameters"]) {
+      if (p["name"] != "tool ry") continue;
+      ++found;
+      EXPECT_NEAR(p["value"].get<double>(), -0.02, 1e-9);
+    }
+    EXPECT_EQ(found, 1);
   }
 }
 
