@@ -82,39 +82,39 @@ nlohmann::json to_json(const experiments::CalibrateResult& r, const std::string&
   return j;
 }
 
-void print_table(const experiments::CalibrateResult& r, const std::string& written) {
-  fmt::print("calibrate: fit the model to measured tool {}\n", r.poses ? "poses" : "points");
-  fmt::print("  model   {}\n", r.model);
+void print_table(const experiments::CalibrateResult& r, const std::string& written, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "calibrate: fit the model to measured tool {}\n", r.poses ? "poses" : "points");
+  fmt::format_to(std::back_inserter(out), "  model   {}\n", r.model);
   if (r.simulated)
-    fmt::print("  data    simulated: errors at --params {}, noise {} per axis (seed {})\n", experiments::to_string(r.simulate_params),
+    fmt::format_to(std::back_inserter(out), "  data    simulated: errors at --params {}, noise {} per axis (seed {})\n", experiments::to_string(r.simulate_params),
                mm(r.noise_m, 3), r.seed);
   else
-    fmt::print("  data    {}\n", r.data);
-  fmt::print("  rows    {} fitted, {} held out (seed {})\n", r.rows, r.holdout_rows, r.seed);
-  fmt::print("  params  {}: {} parameters, rank {}, condition {:.3g}\n\n", experiments::to_string(r.params), r.parameter_count, r.rank,
+    fmt::format_to(std::back_inserter(out), "  data    {}\n", r.data);
+  fmt::format_to(std::back_inserter(out), "  rows    {} fitted, {} held out (seed {})\n", r.rows, r.holdout_rows, r.seed);
+  fmt::format_to(std::back_inserter(out), "  params  {}: {} parameters, rank {}, condition {:.3g}\n\n", experiments::to_string(r.params), r.parameter_count, r.rank,
              r.condition);
   if (r.simulated)
-    fmt::print("  {:<22} {:>14} {:>13} {:>14}\n", "parameter", "fitted", "std error", "true");
+    fmt::format_to(std::back_inserter(out), "  {:<22} {:>14} {:>13} {:>14}\n", "parameter", "fitted", "std error", "true");
   else
-    fmt::print("  {:<22} {:>14} {:>13}\n", "parameter", "fitted", "std error");
+    fmt::format_to(std::back_inserter(out), "  {:<22} {:>14} {:>13}\n", "parameter", "fitted", "std error");
   for (const auto& p : r.parameters) {
     const std::string note = p.held ? "  held (unidentifiable)" : (p.identifiable ? "" : "  carries a combination");
     if (r.simulated)
-      fmt::print("  {:<22} {:>14} {:>13} {:>14}{}\n", p.name, readable(p.value, p.unit), readable(p.stderr_, p.unit),
+      fmt::format_to(std::back_inserter(out), "  {:<22} {:>14} {:>13} {:>14}{}\n", p.name, readable(p.value, p.unit), readable(p.stderr_, p.unit),
                  readable(p.true_value, p.unit), note);
     else
-      fmt::print("  {:<22} {:>14} {:>13}{}\n", p.name, readable(p.value, p.unit), readable(p.stderr_, p.unit), note);
+      fmt::format_to(std::back_inserter(out), "  {:<22} {:>14} {:>13}{}\n", p.name, readable(p.value, p.unit), readable(p.stderr_, p.unit), note);
   }
   if (!r.unidentifiable.empty()) {
-    fmt::print("\n  unidentifiable from this data ({}): one of each held at its model value\n", r.unidentifiable.size());
-    for (const auto& u : r.unidentifiable) fmt::print("    {}\n", u.text);
+    fmt::format_to(std::back_inserter(out), "\n  unidentifiable from this data ({}): one of each held at its model value\n", r.unidentifiable.size());
+    for (const auto& u : r.unidentifiable) fmt::format_to(std::back_inserter(out), "    {}\n", u.text);
   }
-  fmt::print("\n  tool-point error          median        worst\n");
-  auto row = [](const char* name, const experiments::GapStats& g) {
+  fmt::format_to(std::back_inserter(out), "\n  tool-point error          median        worst\n");
+  auto row = [&out](const char* name, const experiments::GapStats& g) {
     if (g.rows == 0)
-      fmt::print("  {:<22} {:>12} {:>12}\n", name, "-", "-");
+      fmt::format_to(std::back_inserter(out), "  {:<22} {:>12} {:>12}\n", name, "-", "-");
     else
-      fmt::print("  {:<22} {:>12} {:>12}\n", name, mm(g.median_m, 4), mm(g.worst_m, 4));
+      fmt::format_to(std::back_inserter(out), "  {:<22} {:>12} {:>12}\n", name, mm(g.median_m, 4), mm(g.worst_m, 4));
   };
   row("before, fitted rows", r.before);
   row("after, fitted rows", r.after);
@@ -123,21 +123,21 @@ void print_table(const experiments::CalibrateResult& r, const std::string& writt
     row("held out vs truth", r.holdout_truth);
     row("  (before the fit)", r.holdout_truth_before);
   }
-  fmt::print("\n  goodness of fit: {}\n", r.goodness.message);
+  fmt::format_to(std::back_inserter(out), "\n  goodness of fit: {}\n", r.goodness.message);
   if (!r.sweep.empty()) {
-    fmt::print("\n  poses needed (fresh poses, {} test poses against the truth)\n", experiments::kSweepTestPoses);
+    fmt::format_to(std::back_inserter(out), "\n  poses needed (fresh poses, {} test poses against the truth)\n", experiments::kSweepTestPoses);
     for (const auto& s : r.sweep) {
       if (s.fitted)
-        fmt::print("    N = {:<3}  median {}  worst {}\n", s.poses, mm(s.median_m, 4), mm(s.worst_m, 4));
+        fmt::format_to(std::back_inserter(out), "    N = {:<3}  median {}  worst {}\n", s.poses, mm(s.median_m, 4), mm(s.worst_m, 4));
       else
-        fmt::print("    N = {:<3}  fewer poses than identifiable parameters\n", s.poses);
+        fmt::format_to(std::back_inserter(out), "    N = {:<3}  fewer poses than identifiable parameters\n", s.poses);
     }
     if (r.poses_needed > 0)
-      fmt::print("    {} poses give a held-out error under {} against the truth\n", r.poses_needed, mm(experiments::kSweepTargetM, 1));
+      fmt::format_to(std::back_inserter(out), "    {} poses give a held-out error under {} against the truth\n", r.poses_needed, mm(experiments::kSweepTargetM, 1));
     else
-      fmt::print("    no size up to {} gives a held-out error under {}\n", experiments::kSweepSizes[3], mm(experiments::kSweepTargetM, 1));
+      fmt::format_to(std::back_inserter(out), "    no size up to {} gives a held-out error under {}\n", experiments::kSweepSizes[3], mm(experiments::kSweepTargetM, 1));
   }
-  if (!written.empty()) fmt::print("\n  calibrated model written to {}\n", written);
+  if (!written.empty()) fmt::format_to(std::back_inserter(out), "\n  calibrated model written to {}\n", written);
 }
 
 void add_calibrate_command(Registry& reg) {
@@ -193,7 +193,7 @@ void add_calibrate_command(Registry& reg) {
     if (opts->json)
       print_json(to_json(r, *write));
     else
-      print_table(r, *write);
+      print_text([&](fmt::memory_buffer& out) { print_table(r, *write, out); });
     return 0;
   });
 }
