@@ -184,7 +184,7 @@ void add_calibrate_command(Registry& reg) {
       // The file must load: MuJoCo compiles it and armkin finds the same chain in it.
       ChainSpec spec;
       spec.joints = r.chain.coord_names();
-      if (r.chain.end.kind == EndKind::kSite) spec.site = r.chain.end.name; else spec.site = kCalibratedToolSite;
+      if (r.chain.end().kind == EndKind::kSite) spec.site = r.chain.end().name; else spec.site = kCalibratedToolSite;
       mj::load_arm(*write, spec, mj::ModelFileOptions{});
     }
     if (r.out_of_range_rows > 0)

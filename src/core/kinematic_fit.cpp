@@ -303,8 +303,8 @@ class Evaluator {
             // turn's pivot is the body's origin there.
             const Mat3 R_P = b == 0 ? Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1} : ws_.R_WB[b - 1];
             const Vec3 p_P = b == 0 ? Vec3{0, 0, 0} : ws_.p_WB[b - 1];
-            const Mat3 R_pre = mat_multiply(R_P, quat_to_matrix(chain_.bodies[b].quat));
-            const Vec3 origin = add(p_P, rotate(R_P, chain.bodies[b].pos));
+            const Mat3 R_pre = mat_multiply(R_P, quat_to_matrix(chain_.bodies()[b].quat));
+            const Vec3 origin = add(p_P, rotate(R_P, chain.bodies()[b].pos));
             w = rotate(Xb.R, rotate(R_pre, euler_axes(turn)[p.axis]));
             dp = cross(w, sub(p_pred, add(rotate(Xb.R, origin), Xb.p)));
             break;

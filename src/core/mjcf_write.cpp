@@ -53,8 +53,8 @@ std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& v
   out += "<mujoco model=\"" + escape(model_name) + " calibrated\">\n";
   out += "  <compiler angle=\"radian\"/>\n  <worldbody>\n";
   std::string indent = "    ";
-  for (size_t b = 0; b < chain.bodies.size(); ++b) {
-    const ChainBody& body = chain.bodies[b];
+  for (size_t b = 0; b < chain.bodies().size(); ++b) {
+    const ChainBody& body = chain.bodies()[b];
     Transform X{quat_to_matrix(body.quat), body.pos};
     Quat q = body.quat;
     if (b == 0) {  // the fitted base in front of the whole chain
@@ -65,7 +65,7 @@ std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& v
     const std::string in = indent + "  ";
     out += in + "<inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-07 1e-07 1e-07\"/>\n";
     for (int j = body.joint_begin; j < body.joint_end; ++j) {
-      const ChainJoint& jt = chain.joints[j];
+      const ChainJoint& jt = chain.joints()[j];
       Vec3 axis = jt.axis;
       double ref = jt.qpos0;
       if (jt.coord >= 0) {
@@ -94,15 +94,15 @@ std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& v
   Transform X_site{Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}, Vec3{0, 0, 0}};
   Quat q_site{1, 0, 0, 0};
   std::string site_name = kCalibratedToolSite;
-  if (chain.end.kind == EndKind::kSite) {
-    X_site = Transform{quat_to_matrix(chain.end.quat), chain.end.pos};
-    q_site = chain.end.quat;
-    site_name = chain.end.name;
+  if (chain.end().kind == EndKind::kSite) {
+    X_site = Transform{quat_to_matrix(chain.end().quat), chain.end().pos};
+    q_site = chain.end().quat;
+    site_name = chain.end().name;
   }
   const Transform X_tool = compose(X_site, tool);
   const Quat q_tool = quat_multiply(q_site, quat_from_matrix(tool.R));
   out += indent + "<site name=\"" + escape(site_name) + "\" pos=\"" + vec(X_tool.p) + "\" quat=\"" + quat(q_tool) + "\"/>\n";
-  for (size_t b = chain.bodies.size(); b-- > 0;) {
+  for (size_t b = chain.bodies().size(); b-- > 0;) {
     indent.resize(indent.size() - 2);
     out += indent + "</body>\n";
   }

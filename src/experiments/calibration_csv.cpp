@@ -83,7 +83,7 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
       if (value_col[r] >= 0) throw InputError(name + ": column '" + h + "' appears twice");
       value_col[r] = static_cast<int>(i);
     } else {
-      throw InputError(name + ": column '" + h + "' is not a joint of the chain to '" + chain.end.name + "' (joints: " +
+      throw InputError(name + ": column '" + h + "' is not a joint of the chain to '" + chain.end().name + "' (joints: " +
                        join_names(joints) + ") nor one of x, y, z, qw, qx, qy, qz");
     }
     role[i] = r;
@@ -124,7 +124,7 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
     }
     bool outside = false;
     for (int c = 0; c < n; ++c) {
-      const ChainJoint& jt = chain.joints[chain.coord_joint[c]];
+      const ChainJoint& jt = chain.joints()[chain.coord_joint()[c]];
       const double q = cells[joint_col[c]] * (jt.type == JointType::kHinge ? to_rad : 1.0);
       const Range lim = limit_range(chain, c);
       if (q < lim.lower || q > lim.upper) {
