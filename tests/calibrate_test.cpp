@@ -12,7 +12,7 @@
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/mjcf_write.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"

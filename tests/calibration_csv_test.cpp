@@ -8,7 +8,7 @@
 #include <string>
 
 #include "armkin/error.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin::experiments {

@@ -9,7 +9,7 @@
 
 #include "armkin/fk.hpp"
 #include "armkin/kinematic_fit.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"

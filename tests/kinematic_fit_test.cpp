@@ -158,7 +158,7 @@ std::vector<KinematicParam> every_additive_kind(const Chain& chain) {
     out.push_back({ParamKind::kBaseEuler, 0, a, "base e"});
     out.push_back({ParamKind::kToolTranslation, 0, a, "tool t"});
     out.push_back({ParamKind::kToolEuler, 0, a, "tool e"});
-    for (int i = 0; i + 1 < chain.num_offsets(); ++i) {
+    for (int i = 0; i + 1 < chain.num_link_offsets(); ++i) {
       out.push_back({ParamKind::kBodyShift, i, a, "shift"});
       out.push_back({ParamKind::kBodyEuler, i, a, "turn"});
     }

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
 #include "xml_check.hpp"
@@ -101,7 +101,7 @@ TEST(MjcfWrite, TextIsWellFormedAndSaysWhatItIs) {
   EXPECT_EQ(text.find("<geom"), std::string::npos);
   const test::XmlDoc doc = test::parse_xml(text);
   EXPECT_TRUE(doc.ok()) << doc.error;
-  EXPECT_EQ(doc.count("body"), static_cast<int>(arm.chain.bodies.size()));
+  EXPECT_EQ(doc.count("body"), static_cast<int>(arm.chain.bodies().size()));
   EXPECT_EQ(doc.count("joint"), arm.chain.dof());
 }
 

@@ -10,7 +10,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/calibration_csv.hpp"
 #include "armkin/fk.hpp"
-#include "armkin/mujoco.hpp"
+#include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 
@@ -36,7 +36,7 @@ std::vector<KinematicParam> calibration_params(const Chain& chain, CalibLevel le
   std::vector<KinematicParam> out;
   const char* axes[3] = {"x", "y", "z"};
   for (int c = 0; c < chain.dof(); ++c)
-    out.push_back({ParamKind::kJointOffset, c, 0, chain.joints[chain.coord_joint[c]].name + " zero"});
+    out.push_back({ParamKind::kJointOffset, c, 0, chain.joints()[chain.coord_joint()[c]].name + " zero"});
   if (level == CalibLevel::kZeros) return out;
   for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kBaseTranslation, 0, a, std::string("base ") + axes[a]});
   for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kBaseEuler, 0, a, std::string("base r") + axes[a]});
@@ -44,8 +44,8 @@ std::vector<KinematicParam> calibration_params(const Chain& chain, CalibLevel le
   if (poses)  // a point has no orientation: the tool's rotation shows only in pose rows
     for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kToolEuler, 0, a, std::string("tool r") + axes[a]});
   if (level == CalibLevel::kZerosFrames) return out;
-  for (int i = 0; i + 1 < chain.num_offsets(); ++i) {
-    const std::string body = chain.offset(i).name;
+  for (int i = 0; i + 1 < chain.num_link_offsets(); ++i) {
+    const std::string body = chain.link_offset(i).name;
     for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kBodyShift, i, a, body + " " + axes[a]});
     for (int a = 0; a < 3; ++a) out.push_back({ParamKind::kBodyEuler, i, a, body + " r" + axes[a]});
   }
