@@ -532,6 +532,84 @@ bool IkWorkspace::fits(const Chain& chain) const {
          table->q.size() == static_cast<size_t>(table->samples) * n;
 }
 
+namespace {
+
+// The task solve_ik is asked, checked: false for a non-finite or out-of-range input (the
+// direction is normalised here, overflow-safe).
+bool make_task(const Chain& chain, const IkTarget& target, const double* q_init, const IkOptions& o,
+               const IkWorkspace& ws, Task& t) {
+  const int n = chain.dof();
+  bool valid = finite3(target.p_WE) && o.tolerance > 0 && o.tolerance_rad > 0 &&
+               o.max_iterations >= 0 && o.max_restarts >= 0 && o.lambda >= 0 &&
+               o.rotation_weight > 0 && static_cast<int>(ws.q.size()) == n;
+  t = Task{&chain, &target};
+  t.wr = o.rotation_weight;
+  t.rows = target.has_rotation ? 6 : target.has_direction ? 5 : 3;
+  if (t.rows == 5)
+    valid = valid && normalized(target.direction_W, t.dir) && target.axis >= 0 && target.axis <= 2;
+  if (t.rows == 6)
+    for (double v : target.R_WE) valid = valid && std::isfinite(v);
+  if (q_init)
+    for (int c = 0; c < n; ++c)
+      valid = valid && std::isfinite(q_init[c]) && q_init[c] >= ws.lower[c] && q_init[c] <= ws.upper[c];
+  return valid;
+}
+
+// The seed of one attempt, into ws.q: the caller's q_init first; otherwise (and on restarts)
+// random samples within the limits, of which the default solver keeps the one with the smallest
+// task error, alternating with stored samples of the seed table near the target.
+void seed_attempt(const Task& t, const IkOptions& o, const double* q_init, int attempt, Rng& rng,
+                  IkWorkspace& ws, TaskEval& ev) {
+  const Chain& chain = *t.chain;
+  const int n = chain.dof();
+  const bool lm = o.method == IkMethod::kDefault;
+  const int first_table = q_init ? 1 : 0;
+  int from_table = -1;
+  if (attempt == 0 && q_init) {
+    std::copy(q_init, q_init + n, ws.q.begin());
+    return;
+  }
+  if (lm && attempt == first_table) {
+    // The best stored sample in the target's cell, else in the ring around it.
+    from_table = table_seed(t, ws, 0, -1);
+    if (from_table < 0) from_table = table_seed(t, ws, 1, -1);
+  } else if (lm && (attempt - first_table) % 2 == 1) {
+    // Another stored sample near the target (the ring around its cell: a different branch more
+    // often than not).
+    from_table = table_seed(t, ws, 1, static_cast<int>(rng.next() % 4096));
+  }
+  if (from_table >= 0) {
+    std::copy_n(&ws.table->q[static_cast<size_t>(from_table) * n], n, ws.q.begin());
+    return;
+  }
+  const int k = lm ? std::max(o.seed_candidates, 1) : 1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < k; ++s) {
+    sample_q(chain, rng, ws.q_try.data());
+    clip_into(ws, n, ws.q_try.data());
+    if (k > 1) {
+      forward_kinematics(chain, ws.q_try.data(), ws.fk);
+      evaluate(t, ws, false, ev);
+    } else {
+      ev.cost = 0;
+    }
+    if (ev.cost < best_cost) {
+      best_cost = ev.cost;
+      std::copy(ws.q_try.begin(), ws.q_try.end(), ws.q.begin());
+    }
+  }
+}
+
+// ws.q and its error become the answer so far (the one copy of an attempt into the result).
+void keep_attempt(const IkWorkspace& ws, const TaskEval& ev, int attempt_iterations, IkResult& out) {
+  std::copy(ws.q.begin(), ws.q.end(), out.q.begin());
+  out.residual = ev.pos;
+  out.residual_rad = ev.rot;
+  out.last_attempt_iterations = attempt_iterations;
+}
+
+}  // namespace
+
 void solve_ik(const Chain& chain, const IkTarget& target, const double* q_init,
               const IkOptions& o, IkWorkspace& ws, IkResult& out) {
   const int n = chain.dof();
@@ -549,102 +627,44 @@ void solve_ik(const Chain& chain, const IkTarget& target, const double* q_init,
   out.residual_rad = 0;
   out.last_attempt_iterations = 0;
 
-  // Validate. On invalid input q is a point within the limits (the middle of each range).
+  // On invalid input q is a point within the limits (the middle of each range).
   for (int c = 0; c < n; ++c) {
     const Range r = sample_range(chain, c);
     out.q[c] = 0.5 * (r.lower + r.upper);
   }
-  bool valid = finite3(target.p_WE) && o.tolerance > 0 && o.tolerance_rad > 0 &&
-               o.max_iterations >= 0 && o.max_restarts >= 0 && o.lambda >= 0 &&
-               o.rotation_weight > 0 && static_cast<int>(ws.q.size()) == n;
   Task t{&chain, &target};
-  t.wr = o.rotation_weight;
-  t.rows = target.has_rotation ? 6 : target.has_direction ? 5 : 3;
-  if (t.rows == 5)
-    valid = valid && normalized(target.direction_W, t.dir) && target.axis >= 0 && target.axis <= 2;
-  if (t.rows == 6)
-    for (double v : target.R_WE) valid = valid && std::isfinite(v);
-  if (q_init)
-    for (int c = 0; c < n; ++c)
-      valid = valid && std::isfinite(q_init[c]) && q_init[c] >= ws.lower[c] && q_init[c] <= ws.upper[c];
-  if (!valid) {
+  if (!make_task(chain, target, q_init, o, ws, t)) {
     out.status = IkStatus::kInvalidInput;
     return;
   }
 
   Rng rng(o.seed);
-  TaskEval ev, best_ev;
-  best_ev.cost = std::numeric_limits<double>::infinity();
+  TaskEval ev;
+  double best_cost = std::numeric_limits<double>::infinity();
   bool all_stationary = true;
-  bool have_rejected = false;
-  const bool lm = o.method == IkMethod::kDefault;
+  bool have_rejected = false;  // a solution the acceptance callback turned down is in out
   for (int attempt = 0; attempt <= o.max_restarts; ++attempt) {
     out.restarts = attempt;
-    // Seed: the caller's q_init first; otherwise (and on restarts) random samples within the
-    // limits, of which the default solver keeps the one with the smallest task error.
-    const int first_table = q_init ? 1 : 0;
-    int from_table = -1;
-    if (attempt == 0 && q_init) {
-      std::copy(q_init, q_init + n, ws.q.begin());
-    } else if (lm && attempt == first_table) {
-      // The best stored sample in the target's cell, else in the ring around it.
-      from_table = table_seed(t, ws, 0, -1);
-      if (from_table < 0) from_table = table_seed(t, ws, 1, -1);
-    } else if (lm && (attempt - first_table) % 2 == 1) {
-      // Restarts alternate between another stored sample near the target (the ring around its
-      // cell: a different branch more often than not) and the best of a few random samples.
-      from_table = table_seed(t, ws, 1, static_cast<int>(rng.next() % 4096));
-    }
-    if (from_table >= 0) {
-      std::copy_n(&ws.table->q[static_cast<size_t>(from_table) * n], n, ws.q.begin());
-    } else if (!(attempt == 0 && q_init)) {
-      const int k = lm ? std::max(o.seed_candidates, 1) : 1;
-      double best_cost = std::numeric_limits<double>::infinity();
-      for (int s = 0; s < k; ++s) {
-        sample_q(chain, rng, ws.q_try.data());
-        clip_into(ws, n, ws.q_try.data());
-        if (k > 1) {
-          forward_kinematics(chain, ws.q_try.data(), ws.fk);
-          evaluate(t, ws, false, ev);
-        } else {
-          ev.cost = 0;
-        }
-        if (ev.cost < best_cost) {
-          best_cost = ev.cost;
-          std::copy(ws.q_try.begin(), ws.q_try.end(), ws.q.begin());
-        }
-      }
-    }
+    seed_attempt(t, o, q_init, attempt, rng, ws, ev);
     const int before = out.iterations;
-    const AttemptEnd end =
-        lm ? attempt_lm(t, o, ws, ev, out.iterations) : attempt_dls(t, o, ws, ev, out.iterations);
+    const AttemptEnd end = o.method == IkMethod::kDefault ? attempt_lm(t, o, ws, ev, out.iterations)
+                                                         : attempt_dls(t, o, ws, ev, out.iterations);
     if (end == AttemptEnd::kBudget) all_stationary = false;
     if (end == AttemptEnd::kSolved) {
-      if (o.accept == nullptr || o.accept(ws.q.data(), o.accept_user)) {
-        std::copy(ws.q.begin(), ws.q.end(), out.q.begin());
-        out.residual = ev.pos;
-        out.residual_rad = ev.rot;
-        out.last_attempt_iterations = out.iterations - before;
+      const bool accepted = o.accept == nullptr || o.accept(ws.q.data(), o.accept_user);
+      // Reachable but not usable: the first such solution is kept as the closest one.
+      if (accepted || !have_rejected) keep_attempt(ws, ev, out.iterations - before, out);
+      if (accepted) {
         out.status = IkStatus::kSolved;
         return;
       }
-      // Reachable but not usable: keep the first such solution as the closest one.
       ++out.rejected;
-      if (!have_rejected) {
-        have_rejected = true;
-        std::copy(ws.q.begin(), ws.q.end(), out.q.begin());
-        out.residual = ev.pos;
-        out.residual_rad = ev.rot;
-        out.last_attempt_iterations = out.iterations - before;
-      }
+      have_rejected = true;
       continue;
     }
-    if (!have_rejected && ev.cost < best_ev.cost) {
-      best_ev = ev;
-      std::copy(ws.q.begin(), ws.q.end(), out.q.begin());
-      out.residual = ev.pos;
-      out.residual_rad = ev.rot;
-      out.last_attempt_iterations = out.iterations - before;
+    if (!have_rejected && ev.cost < best_cost) {
+      best_cost = ev.cost;
+      keep_attempt(ws, ev, out.iterations - before, out);
     }
   }
   out.status = (have_rejected || all_stationary) ? IkStatus::kUnreachable : IkStatus::kNotConverged;
