@@ -15,6 +15,7 @@
 #include <functional>
 #include <future>
 #include <iostream>
+#include <optional>
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/fk_diff.hpp"
@@ -238,6 +239,26 @@ constexpr const char* kDifferentPoses =
 
 // ---- the experiments, in the lesson's order ---------------------------------------------------
 
+// fk-diff twice: the offsets from the compiled model, and typed from the XML (the lesson's
+// check-yourself question), which a model may refuse (e.g. an euler frame): then why.
+struct FkPair {
+  experiments::FkDiffResult compiled;
+  std::optional<experiments::FkDiffResult> typed;
+  std::string typed_error;
+};
+
+FkPair run_fk_pair(const experiments::FkDiffConfig& fk) {
+  FkPair p{experiments::run_fk_diff(fk), std::nullopt, {}};
+  experiments::FkDiffConfig typed = fk;
+  typed.offsets_from = experiments::OffsetsFrom::kText;
+  try {
+    p.typed = experiments::run_fk_diff(typed);
+  } catch (const InputError& e) {
+    p.typed_error = e.what();
+  }
+  return p;
+}
+
 void run_fk(Run& run) {
   experiments::FkDiffConfig fk;
   fk.model = run.opt.model;
@@ -252,9 +273,15 @@ void run_fk(Run& run) {
               "composition order) would show up as centimetres, and anything above 1e-12 m would count as one. "
               "armkin also keeps a second kernel that performs mj_kinematics' own operations in its order: "
               "that one agrees bit for bit."),
-      [fk] { return experiments::run_fk_diff(fk); }, [](const auto& r) { return to_json(r); },
-      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out, false); },
-      [&run, fk](Section& s, const experiments::FkDiffResult& r) {
+      [fk] { return run_fk_pair(fk); },
+      [&run](const FkPair& p) {
+        // The typed-offsets run is stored beside the section's own, under its own command.
+        if (p.typed) run.experiments["fk-diff --offsets-from text"] = to_json(*p.typed);
+        return to_json(p.compiled);
+      },
+      [](const FkPair& p, fmt::memory_buffer& out) { print_table(p.compiled, out, false); },
+      [&run](Section& s, const FkPair& p) {
+        const experiments::FkDiffResult& r = p.compiled;
         run.ladder.geometry = r.worst_position_m;
         s.rows.push_back(ours_only("random poses", std::to_string(r.run.count),
                                    fmt::format("{:g}", lesson_fig(LessonFigureId::kFkPoses).value)));
@@ -266,16 +293,8 @@ void run_fk(Run& run) {
         s.rows.push_back(ours_only("MuJoCo-order kernel, worst tool-point gap", sci(r.mujoco_kernel_worst_position_m)));
         // The lesson's check-yourself question: the numbers typed from the XML, not read from
         // the compiled model, must give the same answer (fk-diff --offsets-from text).
-        experiments::FkDiffConfig typed = fk;
-        typed.offsets_from = experiments::OffsetsFrom::kText;
-        std::string typed_gap;
-        try {
-          const auto t = experiments::run_fk_diff(typed);
-          run.experiments["fk-diff --offsets-from text"] = to_json(t);
-          typed_gap = sci(t.worst_position_m) + " m";
-        } catch (const InputError& e) {
-          typed_gap = std::string("not read: ") + e.what();
-        }
+        const std::string typed_gap =
+            p.typed ? sci(p.typed->worst_position_m) + " m" : std::string("not read: ") + p.typed_error;
         s.rows.push_back(ours_only("offsets typed from the XML", typed_gap, "the same answer"));
         s.rows.push_back({"a bug would exceed", "1e-12 m", "1e-12 m", false, true});
         s.why = fmt::format(
