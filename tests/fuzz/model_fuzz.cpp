@@ -78,11 +78,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   // Accepted: every number of the chain is finite, and so is every derived transform.
   double scale = 1;
-  for (const auto& b : chain.bodies) {
+  for (const auto& b : chain.bodies()) {
     require(finite(b.pos) && finite(b.quat), "a body offset is not finite");
     scale += std::fabs(b.pos[0]) + std::fabs(b.pos[1]) + std::fabs(b.pos[2]);
   }
-  for (const auto& j : chain.joints) {
+  for (const auto& j : chain.joints()) {
     require(finite(j.axis) && finite(j.pos) && std::isfinite(j.qpos0) && std::isfinite(j.lower) &&
                 std::isfinite(j.upper),
             "a joint value is not finite");
@@ -90,10 +90,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (j.type == armkin::JointType::kSlide)
       scale += std::fabs(j.qpos0) + (j.limited ? std::fabs(j.lower) + std::fabs(j.upper) : armkin::kUnlimitedSlide);
   }
-  require(finite(chain.end.pos) && finite(chain.end.quat), "the end frame is not finite");
-  scale += std::fabs(chain.end.pos[0]) + std::fabs(chain.end.pos[1]) + std::fabs(chain.end.pos[2]);
-  for (const auto& f : chain.frames) require(finite(f.F.R) && finite(f.F.p), "a joint frame is not finite");
-  require(finite(chain.tip.R) && finite(chain.tip.p), "the tip transform is not finite");
+  require(finite(chain.end().pos) && finite(chain.end().quat), "the end frame is not finite");
+  scale += std::fabs(chain.end().pos[0]) + std::fabs(chain.end().pos[1]) + std::fabs(chain.end().pos[2]);
+  for (const auto& f : chain.frames()) require(finite(f.F.R) && finite(f.F.p), "a joint frame is not finite");
+  require(finite(chain.tip().R) && finite(chain.tip().p), "the tip transform is not finite");
 
   // FK at a few poses, both kernels, against mj_kinematics.
   armkin::mj::DataPtr d = armkin::mj::make_data(model.get());
