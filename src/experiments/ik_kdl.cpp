@@ -192,7 +192,9 @@ IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
 
 #else
 
-IkCompareResult run_ik_compare_kdl(const IkCompareConfig&) {
+IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
+  // A bad count is refused as in a build with KDL, before the missing peer is named.
+  check_count("--targets", config.targets, kMaxIkTargets);
   throw InputError("--compare-kdl needs Orocos KDL: install liborocos-kdl-dev and rebuild armkin");
 }
 
