@@ -53,6 +53,9 @@ target_include_directories(armkin_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(armkin_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE tinyxml2::tinyxml2)
 target_compile_options(armkin_core PRIVATE ${ARMKIN_WARNINGS})
+# The FK kernel's builds (baseline, AVX2, AVX-512F with its FMA) must give the same bits: never fuse
+# a multiply and an add into one rounding.
+target_compile_options(armkin_core PRIVATE -ffp-contract=off)
 set_target_properties(armkin_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 
 add_library(armkin_mujoco ${ARMKIN_MUJOCO_SOURCES})

@@ -186,6 +186,31 @@ void BM_ArmkinBatchFk(benchmark::State& state) {
 }
 BENCHMARK(BM_ArmkinBatchFk)->Arg(1)->Arg(2)->UseRealTime();
 
+// The batch kernel alone (forward_kinematics_end_many, one thread, 4096 poses a call) in each
+// build this CPU has: CPU time per pose, so other processes on the cores matter less.
+void BM_ArmkinFkManySimd(benchmark::State& state) {
+  Inputs& in = inputs();
+  const auto simd = static_cast<detail::FkSimd>(state.range(0));
+  if (!detail::fk_simd_available(simd)) {
+    state.SkipWithError("this CPU lacks the build");
+    return;
+  }
+  constexpr int kBatch = 4 * kPoses;
+  std::vector<double> q(static_cast<size_t>(kBatch) * in.n), p_WE(3 * static_cast<size_t>(kBatch));
+  for (int i = 0; i < kBatch; ++i)
+    std::copy(&in.q[(i % kPoses) * in.n], &in.q[(i % kPoses) * in.n] + in.n, &q[static_cast<size_t>(i) * in.n]);
+  for (auto _ : state) {
+    detail::forward_kinematics_end_many_simd(in.arm.chain, q.data(), kBatch, p_WE.data(), nullptr, simd);
+    benchmark::DoNotOptimize(p_WE.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kBatch);
+  state.SetLabel(detail::to_string(simd));
+}
+BENCHMARK(BM_ArmkinFkManySimd)
+    ->Arg(static_cast<int>(detail::FkSimd::kBaseline))
+    ->Arg(static_cast<int>(detail::FkSimd::kAvx2))
+    ->Arg(static_cast<int>(detail::FkSimd::kAvx512));
+
 // --- MuJoCo -------------------------------------------------------------------------------------
 
 void BM_MjKinematics(benchmark::State& state) {

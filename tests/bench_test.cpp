@@ -24,6 +24,8 @@ TEST(Bench, QuickRunMeasuresEverything) {
                    r.mj_kinematics_ns, r.mj_jacobian_ns, r.batch_fk_poses_per_s_1, r.batch_fk_poses_per_s_2})
     EXPECT_GT(x, 0);
   EXPECT_TRUE(r.fk_simd == "avx2" || r.fk_simd == "baseline") << r.fk_simd;
+  EXPECT_TRUE(r.batch_fk_simd == "avx512" || r.batch_fk_simd == "avx2" || r.batch_fk_simd == "baseline")
+      << r.batch_fk_simd;
   // The IK targets are reachable end-frame positions: the default solver gets them all.
   EXPECT_EQ(r.ik_solved_fraction, 1.0);
   if (r.kdl_available) {

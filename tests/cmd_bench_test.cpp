@@ -21,6 +21,7 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
   ASSERT_TRUE(j.contains("batch_fk_poses_per_s"));
   EXPECT_GT(j["batch_fk_poses_per_s"]["threads_1"].get<double>(), 0);
   EXPECT_GT(j["batch_fk_poses_per_s"]["threads_2"].get<double>(), 0);
+  EXPECT_TRUE(j.contains("batch_fk_simd"));
   const bool kdl = j["kdl_available"].get<bool>();
   for (const char* key : {"kdl_fk_ns", "kdl_jacobian_ns", "kdl_lma_us"}) {
     ASSERT_TRUE(j.contains(key)) << key;

@@ -256,6 +256,64 @@ TEST(ForwardKinematics, FastKernelBuildsAreBitIdentical) {
   }
 }
 
+TEST(ForwardKinematics, ManyPosesKernelEqualsSinglePoseBitForBit) {
+  // forward_kinematics_end_many runs the kernel across poses (lanes of a vector); each lane must
+  // be the single-pose kernel's result to the last bit, in both builds, for every group size
+  // (partial groups included), and for lanes beyond the fast sine's range or not finite.
+  std::vector<Chain> chains = test_chains();
+  // More joints than the 8 whose sines are hoisted: ten bodies, tilted axes, a slide among them.
+  std::string xml = "<mujoco><worldbody>";
+  for (int b = 0; b < 10; ++b)
+    xml += "<body pos=\"0.05 0.01 0.02\" euler=\"0.3 0.1 0\"><joint name=\"j" + std::to_string(b) + "\" type=\"" +
+           (b == 6 ? "slide" : "hinge") + "\" axis=\"" + (b % 2 ? "1 0.2 0" : "0 0.3 1") +
+           "\" range=\"-2 2\" limited=\"true\"/><geom type=\"sphere\" size=\"0.01\"/>";
+  xml += "<site name=\"tip\" pos=\"0 0 0.03\"/>";
+  for (int b = 0; b < 10; ++b) xml += "</body>";
+  xml += "</worldbody></mujoco>";
+  auto longer = test::load_xml(xml);
+  chains.push_back(extract_chain(mj::kinematic_arrays(longer.get()), {"tip", "", {}}));
+  ASSERT_GT(chains.back().frames.size(), 8u);
+  for (const Chain& chain : chains) {
+    const size_t n = chain.dof();
+    const int count = 103;
+    std::vector<double> q(n * count);
+    Rng rng(8);
+    for (int i = 0; i < count; ++i) sample_q(chain, rng, &q[n * i]);
+    for (size_t c = 0; c < n; ++c) q[c] = chain.joints[chain.coord_joint[c]].qpos0;  // zero angles
+    q[n * 5] = 3e5;  // one lane outside the reduced range
+    q[n * 6 + n - 1] = -1e7;
+    q[n * 9] = std::numeric_limits<double>::quiet_NaN();
+    int nan_poses = 0;
+    FkWorkspace ws(chain);
+    std::vector<double> p_ref(3 * count), R_ref(9 * count);
+    for (int i = 0; i < count; ++i) {
+      forward_kinematics_end(chain, &q[n * i], ws);
+      std::copy(ws.p_WE.begin(), ws.p_WE.end(), &p_ref[3 * i]);
+      std::copy(ws.R_WE.begin(), ws.R_WE.end(), &R_ref[9 * i]);
+      nan_poses += std::isnan(ws.p_WE[0]) || std::isnan(ws.p_WE[1]) || std::isnan(ws.p_WE[2]);
+    }
+    EXPECT_EQ(nan_poses, 1);  // only the NaN pose: the rest are real numbers, compared bit for bit
+    for (auto simd : {detail::FkSimd::kBaseline, detail::FkSimd::kAvx2, detail::FkSimd::kAvx512}) {
+      if (!detail::fk_simd_available(simd)) continue;
+      // Equal bits, or both NaN (a NaN's sign and payload depend on operand order, not on math).
+      const auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+        for (size_t i = 0; i < a.size(); ++i)
+          if (std::memcmp(&a[i], &b[i], sizeof(double)) != 0 && !(std::isnan(a[i]) && std::isnan(b[i]))) return false;
+        return true;
+      };
+      for (int m : {1, 2, 3, 4, 5, 7, 9, count}) {
+        std::vector<double> p(3 * m), R(9 * m), p_only(3 * m);
+        detail::forward_kinematics_end_many_simd(chain, q.data(), m, p.data(), R.data(), simd);
+        detail::forward_kinematics_end_many_simd(chain, q.data(), m, p_only.data(), nullptr, simd);
+        const std::vector<double> p_want(p_ref.begin(), p_ref.begin() + 3 * m), R_want(R_ref.begin(), R_ref.begin() + 9 * m);
+        EXPECT_TRUE(same(p, p_want)) << chain.end.name << " " << m;
+        EXPECT_TRUE(same(R, R_want)) << chain.end.name << " " << m;
+        EXPECT_TRUE(same(p_only, p_want)) << chain.end.name << " " << m;
+      }
+    }
+  }
+}
+
 TEST(ForwardKinematics, EndFramePassEqualsTheFullPass) {
   for (const Chain& chain : test_chains()) {
     FkWorkspace all(chain), end(chain);

@@ -41,6 +41,7 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
             {"kdl_lma_us", r.kdl_lma_us},
             {"kdl_lma_solved_fraction", r.kdl_lma_solved_fraction},
             {"batch_fk_poses_per_s", {{"threads_1", r.batch_fk_poses_per_s_1}, {"threads_2", r.batch_fk_poses_per_s_2}}},
+            {"batch_fk_simd", r.batch_fk_simd},
             {"ratios",
              {{"fk_vs_mj", r.fk_vs_mj()},
               {"fk_vs_kdl", r.fk_vs_kdl()},
@@ -83,8 +84,8 @@ void print_table(const experiments::BenchResult& r, fmt::memory_buffer& out) {
              us(r.kdl_lma_us), "", ratio(r.kdl_lma_us / r.ik_dls_us));
   fmt::format_to(std::back_inserter(out), "\n  IK solved: default {}, dls {}; KDL LMA {} (1e-5 m, within the limits)\n", pct(r.ik_solved_fraction),
              pct(r.ik_dls_solved_fraction), pct(r.kdl_lma_solved_fraction));
-  fmt::format_to(std::back_inserter(out), "  batch FK ({} poses a run): {:.1f} M poses/s on 1 thread, {:.1f} M poses/s on 2 threads\n",
-             r.batch_poses, 1e-6 * r.batch_fk_poses_per_s_1, 1e-6 * r.batch_fk_poses_per_s_2);
+  fmt::format_to(std::back_inserter(out), "  batch FK ({} poses a run, {} build): {:.1f} M poses/s on 1 thread, {:.1f} M poses/s on 2 threads\n",
+             r.batch_poses, r.batch_fk_simd, 1e-6 * r.batch_fk_poses_per_s_1, 1e-6 * r.batch_fk_poses_per_s_2);
   fmt::format_to(std::back_inserter(out), "\n  MuJoCo: copy qpos + mj_kinematics (every body, geom and site of the model); for the\n"
              "  Jacobian, + mj_comPos + mj_jacSite. KDL: ChainFkSolverPos_recursive, ChainJntToJacSolver,\n"
              "  ChainIkSolverPos_LMA (position-only weights, eps 1e-5) from a zero seed. armkin: only\n"

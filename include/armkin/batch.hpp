@@ -2,10 +2,10 @@
 //
 // A BatchWorkspace is made once for one chain and a thread count: it starts the worker threads
 // (std::thread) and gives each one its own FK and IK workspace. The batch_* calls then allocate
-// nothing. Every item is computed by the single-call function (forward_kinematics_end,
-// forward_kinematics + jacobian, solve_ik) on inputs that depend only on the item, so the results
-// are bit-identical to the single calls and do not depend on the thread count or on which thread
-// took which item.
+// nothing. Every item is computed by a single-call function (forward_kinematics + jacobian,
+// solve_ik), or for the FK by its across-poses twin forward_kinematics_end_many, on inputs that
+// depend only on the item, so the results are bit-identical to the single calls and do not depend
+// on the thread count or on which thread took which item.
 #pragma once
 
 #include <atomic>
@@ -67,7 +67,8 @@ class BatchWorkspace {
   std::atomic<int> next_{0};  // the next unclaimed item
 };
 
-// End-frame FK of `count` poses. q: (count x dof). p_WE: (count x 3), m. R_WE: (count x 9),
+// End-frame FK of `count` poses (forward_kinematics_end_many, across poses, on every thread:
+// bit-identical to forward_kinematics_end). q: (count x dof). p_WE: (count x 3), m. R_WE: (count x 9),
 // row-major, or null to skip the rotations.
 void batch_fk(const Chain& chain, BatchWorkspace& ws, const double* q, int count, double* p_WE,
               double* R_WE);

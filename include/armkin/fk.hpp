@@ -74,14 +74,29 @@ template <class T>
 FkStatus forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws,
                                 FkKernel kernel = FkKernel::kFast);
 
+// The fast kernel's end frames of `count` poses, computed across poses: four at a time in AVX2
+// registers (eight with AVX-512F, two in the baseline build), one vector per coordinate. q: (count x dof), row by row.
+// p_WE: (count x 3), m. R_WE: (count x 9), row-major, or null to skip the rotations. Bit-identical
+// to forward_kinematics_end(chain, q + dof * i, ws) for every pose i (tested). One thread, no
+// allocation; batch_fk spreads it over threads.
+void forward_kinematics_end_many(const Chain& chain, const double* q, int count, double* p_WE,
+                                 double* R_WE);
+
 namespace detail {
 // The fast kernel's double builds, for the test that they agree bit for bit: forward_kinematics
 // picks AVX2 at run time when the CPU has it, else the baseline (SSE2) build.
-enum class FkSimd { kBaseline, kAvx2 };
+// forward_kinematics_end_many also has an AVX-512F build (kAvx512), chosen first when the CPU has
+// it; the single-pose kernel has none.
+enum class FkSimd { kBaseline, kAvx2, kAvx512 };
+const char* to_string(FkSimd simd);  // "baseline", "avx2", "avx512"
+FkSimd fk_many_simd();               // the build forward_kinematics_end_many runs on this CPU
 bool fk_simd_available(FkSimd simd);
 // forward_kinematics(chain, q, ws, FkKernel::kFast) with the given build; throws InputError when
 // the CPU lacks it.
 void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& ws, FkSimd simd);
+// forward_kinematics_end_many with the given build (same contract).
+void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int count, double* p_WE,
+                                      double* R_WE, FkSimd simd);
 }  // namespace detail
 
 extern template struct FkWorkspaceT<double>;

@@ -104,12 +104,10 @@ struct FkJob {
 
 void fk_job(const void* context, BatchWorkspace::Slot& slot, int begin, int end) {
   const FkJob& c = *static_cast<const FkJob*>(context);
-  const size_t n = c.chain->dof();
-  for (int i = begin; i < end; ++i) {
-    forward_kinematics_end(*c.chain, c.q + n * i, slot.fk);
-    std::copy(slot.fk.p_WE.begin(), slot.fk.p_WE.end(), c.p_WE + 3 * static_cast<size_t>(i));
-    if (c.R_WE) std::copy(slot.fk.R_WE.begin(), slot.fk.R_WE.end(), c.R_WE + 9 * static_cast<size_t>(i));
-  }
+  (void)slot;
+  const size_t at = static_cast<size_t>(begin);
+  forward_kinematics_end_many(*c.chain, c.q + c.chain->dof() * at, end - begin, c.p_WE + 3 * at,
+                              c.R_WE ? c.R_WE + 9 * at : nullptr);
 }
 
 struct JacobianJob {

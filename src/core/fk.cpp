@@ -191,6 +191,38 @@ struct Col4 {
   friend ARMKIN_INLINE Col4 operator*(const Col4& a, double s) { return {a.v * s}; }
 };
 
+// A column for the batch kernel, across poses: each of x, y, z is a vector V holding that
+// coordinate for kLanes poses (structure of arrays), so every line of the kernel runs kLanes poses
+// at once. Lane l performs exactly the operations that Col<double> performs for pose l, so its
+// results are the single-pose kernel's bit for bit.
+template <class V, class U>
+struct ColSoa {
+  using Scalar = V;
+  using Bits = U;
+  static constexpr int kLanes = sizeof(V) / sizeof(double);
+  std::array<V, 3> v;
+  static ARMKIN_INLINE ColSoa make(double x, double y, double z) {
+    ColSoa c;
+    for (int l = 0; l < kLanes; ++l) {
+      c.v[0][l] = x;
+      c.v[1][l] = y;
+      c.v[2][l] = z;
+    }
+    return c;
+  }
+  ARMKIN_INLINE const V& operator[](int i) const { return v[i]; }
+  friend ARMKIN_INLINE ColSoa operator+(const ColSoa& a, const ColSoa& b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2]}}; }
+  friend ARMKIN_INLINE ColSoa operator-(const ColSoa& a, const ColSoa& b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]}}; }
+  friend ARMKIN_INLINE ColSoa operator-(const ColSoa& a) { return {{-a.v[0], -a.v[1], -a.v[2]}}; }
+  template <class S>
+  friend ARMKIN_INLINE ColSoa operator*(const ColSoa& a, const S& s) { return {{a.v[0] * s, a.v[1] * s, a.v[2] * s}}; }
+};
+
+template <class T>
+struct IsSoa : std::false_type {};
+template <class V, class U>
+struct IsSoa<ColSoa<V, U>> : std::true_type {};
+
 template <class C>
 struct Frame {
   C x, y, z;  // rotation columns (R_WJ's columns)
@@ -265,7 +297,34 @@ ARMKIN_INLINE void add_quarter_turns(int q, T& s, T& c) {
 template <class C, class T>
 ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T* c) {
   const JointFrame* frames = chain.frames().data();
-  if constexpr (std::is_same_v<T, double>) {
+  if constexpr (IsSoa<C>::value) {
+    // Across poses: one frame's values for every lane at once, the same per-lane operations as
+    // below (sin_cos_lanes gives each lane the scalar result whatever the vector's width).
+    using U = typename C::Bits;
+    constexpr int kW = C::kLanes;
+    bool outside = false;
+    for (int k = 0; k < n; ++k) {
+      // (motion_value's expression, written out: a vector returned by value would change the
+      // ABI of a function compiled for the baseline.)
+      const T xv = frames[k].coord >= 0 ? q[frames[k].coord] + frames[k].motion_offset : T{};
+      U turns;
+      for (int l = 0; l < kW; ++l) turns[l] = static_cast<uint64_t>(frames[k].quarter_turns);
+      sin_cos_lanes<T, U>(xv, s[k], c[k], turns);
+      x[k] = xv;
+      outside |= any_lane_outside<T, U, kW>(xv);
+    }
+    if (outside) {
+      for (int k = 0; k < n; ++k) {
+        for (int l = 0; l < kW; ++l) {
+          if (std::fabs(x[k][l]) <= kSinCosReducedRange) continue;
+          double sl = std::sin(x[k][l]), cl = std::cos(x[k][l]);
+          add_quarter_turns(frames[k].quarter_turns, sl, cl);
+          s[k][l] = sl;
+          c[k][l] = cl;
+        }
+      }
+    }
+  } else if constexpr (std::is_same_v<T, double>) {
     // Each block of lanes is assembled in registers: storing the values one by one and loading
     // them as a vector would stall on the failed store-to-load forwarding.
     using V = typename C::TrigV;
@@ -338,6 +397,14 @@ ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* 
       xk = x[k];
       sk = s[k];
       ck = c[k];
+    } else if constexpr (IsSoa<C>::value) {  // as below, lane by lane
+      xk = jf.coord >= 0 ? q[jf.coord] + jf.motion_offset : T{};
+      for (int l = 0; l < C::kLanes; ++l) {
+        double sl = std::sin(xk[l]), cl = std::cos(xk[l]);
+        add_quarter_turns(jf.quarter_turns, sl, cl);
+        sk[l] = sl;
+        ck[l] = cl;
+      }
     } else {  // chains of more than kHoisted joints: the rest one by one
       using std::cos;
       using std::sin;
@@ -456,11 +523,118 @@ inline void fast(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& 
     fast_kernel<Col<T>, kAllFrames>(chain, q, ws, p, R);
 }
 
+// The batch kernel: poses in groups of C::kLanes, transposed into one vector per coordinate
+// (structure of arrays), run through fast_kernel across poses, and transposed back. A last
+// partial group repeats its last pose in the spare lanes, whose results are dropped.
+constexpr int kBatchMaxDof = 32;  // q of one group on the stack; longer chains go pose by pose
+
+template <class C, bool kRotations>
+ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE) {
+  using V = typename C::Scalar;
+  constexpr int kW = C::kLanes;
+  const size_t dof = chain.dof();
+  for (int i = 0; i < count; i += kW) {
+    const int lanes = std::min(kW, count - i);
+    V qv[kBatchMaxDof];
+    for (int l = 0; l < kW; ++l) {
+      const double* ql = q + dof * static_cast<size_t>(i + std::min(l, lanes - 1));
+      for (size_t c = 0; c < dof; ++c) qv[c][l] = ql[c];
+    }
+    Vec3T<V> p;
+    Mat3T<V> R;
+    fast_kernel<C, false>(chain, qv, static_cast<FkWorkspaceT<V>*>(nullptr), p, R);
+    for (int l = 0; l < lanes; ++l) {
+      double* pl = p_WE + 3 * static_cast<size_t>(i + l);
+      for (int r = 0; r < 3; ++r) pl[r] = p[r][l];
+      if constexpr (kRotations) {
+        double* Rl = R_WE + 9 * static_cast<size_t>(i + l);
+        for (int r = 0; r < 9; ++r) Rl[r] = R[r][l];
+      }
+    }
+  }
+}
+
+void batch_baseline(const Chain& chain, const double* q, int count, double* p, double* R) {
+  using C = ColSoa<Lanes2, Lanes2U>;
+  if (R)
+    batch_kernel<C, true>(chain, q, count, p, R);
+  else
+    batch_kernel<C, false>(chain, q, count, p, R);
+}
+
+#if ARMKIN_FK_AVX2
+__attribute__((target("avx2"))) void batch_avx2(const Chain& chain, const double* q, int count, double* p,
+                                                double* R) {
+  using C = ColSoa<Lanes4, Lanes4U>;
+  if (R)
+    batch_kernel<C, true>(chain, q, count, p, R);
+  else
+    batch_kernel<C, false>(chain, q, count, p, R);
+}
+
+// Eight poses per register where the CPU has AVX-512F: the same lane-wise operations (AVX-512F
+// has FMA, but ISO C++ mode does not contract), so the same bits, at twice the width.
+using Lanes8 = double __attribute__((vector_size(64)));
+using Lanes8U = uint64_t __attribute__((vector_size(64)));
+__attribute__((target("avx512f"))) void batch_avx512(const Chain& chain, const double* q, int count, double* p,
+                                                     double* R) {
+  using C = ColSoa<Lanes8, Lanes8U>;
+  if (R)
+    batch_kernel<C, true>(chain, q, count, p, R);
+  else
+    batch_kernel<C, false>(chain, q, count, p, R);
+}
+const bool kHaveAvx512 = __builtin_cpu_supports("avx512f");
+#else
+constexpr bool kHaveAvx512 = false;
+#endif
+
+void batch_dispatch(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE,
+                    detail::FkSimd simd) {
+  const bool avx2 = simd != detail::FkSimd::kBaseline;
+  if (chain.dof() > kBatchMaxDof) {
+    Vec3 p;
+    Mat3 R;
+    for (int i = 0; i < count; ++i) {
+      const size_t at = static_cast<size_t>(i);
+      if (avx2)
+        fast_dispatch(chain, q + chain.dof() * at, nullptr, false, p, R);
+      else
+        fast_double(chain, q + chain.dof() * at, nullptr, false, p, R);
+      std::copy(p.begin(), p.end(), p_WE + 3 * at);
+      if (R_WE) std::copy(R.begin(), R.end(), R_WE + 9 * at);
+    }
+    return;
+  }
+#if ARMKIN_FK_AVX2
+  if (simd == detail::FkSimd::kAvx512) return batch_avx512(chain, q, count, p_WE, R_WE);
+  if (simd == detail::FkSimd::kAvx2) return batch_avx2(chain, q, count, p_WE, R_WE);
+#endif
+  batch_baseline(chain, q, count, p_WE, R_WE);
+}
+
 }  // namespace
 
+void forward_kinematics_end_many(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE) {
+  batch_dispatch(chain, q, count, p_WE, R_WE, detail::fk_many_simd());
+}
+
 namespace detail {
-bool fk_simd_available(FkSimd simd) { return simd == FkSimd::kBaseline || kHaveAvx2; }
+void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int count, double* p_WE,
+                                      double* R_WE, FkSimd simd) {
+  if (!fk_simd_available(simd)) throw InputError(std::string("this CPU has no ") + to_string(simd));
+  batch_dispatch(chain, q, count, p_WE, R_WE, simd);
+}
+FkSimd fk_many_simd() { return kHaveAvx512 ? FkSimd::kAvx512 : kHaveAvx2 ? FkSimd::kAvx2 : FkSimd::kBaseline; }
+const char* to_string(FkSimd simd) {
+  return simd == FkSimd::kAvx512 ? "avx512" : simd == FkSimd::kAvx2 ? "avx2" : "baseline";
+}
+
+bool fk_simd_available(FkSimd simd) {
+  return simd == FkSimd::kBaseline || (simd == FkSimd::kAvx2 && kHaveAvx2) || (simd == FkSimd::kAvx512 && kHaveAvx512);
+}
 void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& ws, FkSimd simd) {
+  if (simd == FkSimd::kAvx512) throw InputError("the single-pose kernel has no avx512 build; builds: baseline, avx2");
   if (!fk_simd_available(simd)) throw InputError("this CPU has no AVX2");
   if (!ws.fits(chain)) throw InputError("the FK workspace was made for another chain");
 #if ARMKIN_FK_AVX2

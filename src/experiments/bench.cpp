@@ -206,6 +206,7 @@ BenchResult run_bench(const BenchConfig& config) {
 
   // --- the per-call figures: armkin, MuJoCo and KDL in the same rounds ---
   out.fk_simd = detail::fk_simd_available(detail::FkSimd::kAvx2) ? "avx2" : "baseline";
+  out.batch_fk_simd = detail::to_string(detail::fk_many_simd());
   out.kdl_fk_ns = out.kdl_jacobian_ns = out.kdl_lma_us = out.kdl_lma_solved_fraction = kNaN;
   PerCallTimer timer(config.poses, config.repetitions, config.warmup_seconds);
   timer.add(&out.fk_ns, [&](int i) {

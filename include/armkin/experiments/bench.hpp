@@ -45,6 +45,7 @@ struct BenchResult {
   bool kdl_available = false;  // KDL was measured; the kdl_* figures are NaN otherwise
   std::string kdl_note;        // why KDL was not measured ("" when it was)
   std::string fk_simd;         // the fast kernel's build this CPU runs: "avx2" or "baseline"
+  std::string batch_fk_simd;   // the batch FK's (across poses): "avx512", "avx2" or "baseline"
 
   // armkin, per call
   double fk_ns = 0;             // forward_kinematics_end: the end frame only (fast kernel)
@@ -62,7 +63,8 @@ struct BenchResult {
   double kdl_jacobian_ns = 0;   // ChainJntToJacSolver::JntToJac
   double kdl_lma_us = 0;        // ChainIkSolverPos_LMA, position-only weights, zero seed
   double kdl_lma_solved_fraction = 0;  // within 1e-5 m (by armkin's FK) and within the limits
-  // Batch FK throughput (end frame positions), poses per second
+  // Batch FK throughput (end frame positions, forward_kinematics_end_many on every thread), poses
+  // per second
   double batch_fk_poses_per_s_1 = 0, batch_fk_poses_per_s_2 = 0;
 
   // The ratios (how many times faster armkin is), from the figures above.
