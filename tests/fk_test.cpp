@@ -4,6 +4,7 @@
 #include "armkin/fk.hpp"
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <array>
 #include <cstdio>
@@ -279,7 +280,7 @@ TEST(ForwardKinematics, ManyPosesKernelEqualsSinglePoseBitForBit) {
     std::vector<double> q(n * count);
     Rng rng(8);
     for (int i = 0; i < count; ++i) sample_q(chain, rng, &q[n * i]);
-    for (size_t c = 0; c < n; ++c) q[c] = chain.joints[chain.coord_joint[c]].qpos0;  // zero angles
+    for (size_t c = 0; c < n; ++c) q[c] = chain.joints()[chain.coord_joint()[c]].qpos0;  // zero angles
     q[n * 5] = 3e5;  // one lane outside the reduced range
     q[n * 6 + n - 1] = -1e7;
     q[n * 9] = std::numeric_limits<double>::quiet_NaN();
@@ -306,10 +307,89 @@ TEST(ForwardKinematics, ManyPosesKernelEqualsSinglePoseBitForBit) {
         detail::forward_kinematics_end_many_simd(chain, q.data(), m, p.data(), R.data(), simd);
         detail::forward_kinematics_end_many_simd(chain, q.data(), m, p_only.data(), nullptr, simd);
         const std::vector<double> p_want(p_ref.begin(), p_ref.begin() + 3 * m), R_want(R_ref.begin(), R_ref.begin() + 9 * m);
-        EXPECT_TRUE(same(p, p_want)) << chain.end.name << " " << m;
-        EXPECT_TRUE(same(R, R_want)) << chain.end.name << " " << m;
-        EXPECT_TRUE(same(p_only, p_want)) << chain.end.name << " " << m;
+        EXPECT_TRUE(same(p, p_want)) << chain.end().name << " " << m;
+        EXPECT_TRUE(same(R, R_want)) << chain.end().name << " " << m;
+        EXPECT_TRUE(same(p_only, p_want)) << chain.end().name << " " << m;
       }
+    }
+  }
+}
+
+// Every geom type on moving bodies, tilted axes and geom frames, a nonzero ref, a side body (held
+// at qpos0, its geom carried by its chain parent) and a world-fixed base geom that is ignored.
+constexpr const char* kGeomArm = R"(<mujoco><worldbody>
+  <geom name="floor" type="plane" size="1 1 0.1"/>
+  <body name="distractor" pos="2 2 2"><freejoint/><geom type="sphere" size="0.05"/></body>
+  <body name="base" pos="0 0 0.05"><geom name="base_box" type="box" size="0.05 0.05 0.05"/>
+    <body name="l1" pos="0 0 0.06" quat="0.9 0.1 0.2 0">
+      <joint name="a" axis="0 0 1" range="-3 3" limited="true"/>
+      <geom name="cap" type="capsule" size="0.02" fromto="0 0 0 0.1 0 0.05"/>
+      <body name="l2" pos="0.1 0 0.05" euler="0.4 0 0.3">
+        <joint name="b" axis="0 1 0.2" ref="0.3" range="-2 2" limited="true"/>
+        <geom name="box" type="box" size="0.03 0.01 0.08" pos="0 0 0.08" euler="0.2 0.5 0.1"/>
+        <geom name="cyl" type="cylinder" size="0.015 0.04" pos="0.02 0 0.1" euler="1 0.3 0"/>
+        <body name="side" pos="0.03 0.03 0"><joint name="side_hinge" axis="1 0 0"/>
+          <geom name="side_ball" type="sphere" size="0.01" pos="0 0.02 0"/></body>
+        <body name="l3" pos="0 0 0.16">
+          <joint name="c" axis="1 0 0" range="-2 2" limited="true"/>
+          <geom name="ell" type="ellipsoid" size="0.03 0.015 0.05" pos="0 0 0.05" euler="0.3 0.2 0.7"/>
+          <site name="tip" pos="0 0 0.1"/>
+        </body>
+      </body>
+    </body>
+  </body>
+</worldbody></mujoco>)";
+
+// The lowest point of geom g from MuJoCo's own frame of it (geom_xpos, geom_xmat).
+double mujoco_lowest(const mjModel* m, const mjData* d, int g) {
+  const double* R = d->geom_xmat + 9 * g;
+  const double* s = m->geom_size + 3 * g;
+  const double a0 = R[6], a1 = R[7], a2 = R[8];  // world z components of the geom's axes
+  double e = m->geom_rbound[g];
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: e = s[0]; break;
+    case mjGEOM_CAPSULE: e = std::fabs(a2) * s[1] + s[0]; break;
+    case mjGEOM_BOX: e = std::fabs(a0) * s[0] + std::fabs(a1) * s[1] + std::fabs(a2) * s[2]; break;
+    case mjGEOM_CYLINDER: e = std::fabs(a2) * s[1] + s[0] * std::sqrt(std::max(0.0, 1 - a2 * a2)); break;
+    case mjGEOM_ELLIPSOID: e = std::hypot(a0 * s[0], a1 * s[1], a2 * s[2]); break;
+    default: break;
+  }
+  return d->geom_xpos[3 * g + 2] - e;
+}
+
+TEST(ForwardKinematics, LowestGeomPointMatchesMujocoGeomFrames) {
+  for (const std::string& xml : {std::string(kGeomArm), std::string()}) {
+    auto model = xml.empty() ? mj::load_model(test::embedded_so101()) : test::load_xml(xml);
+    const mjModel* m = model.get();
+    const Chain chain = extract_chain(mj::kinematic_arrays(m), xml.empty() ? ChainSpec{} : ChainSpec{"tip", "", {}});
+    mj::DataPtr data = mj::make_data(m);
+    int moving = 0;
+    for (const ChainGeom& g : chain.geoms()) moving += g.frame >= 0;
+    if (!xml.empty()) {
+      ASSERT_EQ(chain.geoms().size(), 5u + 1u);  // cap, box, cyl, side_ball, ell, and base_box (fixed)
+      EXPECT_EQ(chain.geoms().front().name, "base_box");
+      EXPECT_EQ(chain.geoms().front().frame, -1);
+      EXPECT_EQ(moving, 5);
+    }
+    const int count = 64;
+    const size_t n = chain.dof();
+    std::vector<double> q(n * count), p(3 * count), lowest(count);
+    Rng rng(12);
+    for (int i = 0; i < count; ++i) sample_q(chain, rng, &q[n * i]);
+    for (auto simd : {detail::FkSimd::kBaseline, detail::FkSimd::kAvx2, detail::FkSimd::kAvx512}) {
+      if (!detail::fk_simd_available(simd)) continue;
+      detail::forward_kinematics_end_many_simd(chain, q.data(), count, p.data(), nullptr, simd, lowest.data());
+      double worst = 0;
+      for (int i = 0; i < count; ++i) {
+        mju_copy(data->qpos, m->qpos0, m->nq);
+        for (size_t c = 0; c < n; ++c) data->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[n * i + c];
+        mj_kinematics(m, data.get());
+        double want = std::numeric_limits<double>::infinity();
+        for (const ChainGeom& g : chain.geoms())
+          if (g.frame >= 0) want = std::min(want, mujoco_lowest(m, data.get(), g.mj_id));
+        worst = std::max(worst, std::fabs(lowest[i] - want));
+      }
+      EXPECT_LE(worst, 1e-14) << detail::to_string(simd) << " " << moving << " geoms";
     }
   }
 }

@@ -20,7 +20,7 @@ enum class JointType : int { kFree = 0, kBall = 1, kSlide = 2, kHinge = 3 };
 
 // The mjModel fields a chain is made from, listed once (as MuJoCo's mjxmacro.h lists its own):
 // X(type, name, count, per_row) for a field of count x per_row entries, count being one of the
-// sizes nbody, njnt, nsite, nq. KinematicArrays, the copy from a compiled mjModel
+// sizes nbody, njnt, nsite, nq, ngeom. KinematicArrays, the copy from a compiled mjModel
 // (src/mujoco/model.cpp), the MuJoCo 3 oracle's parser (src/mujoco/oracle3.cpp) and the size
 // check (check_sizes) all expand this one list. Shapes and sentinels follow mjModel:
 //   body_parentid  world is body 0, its own parent      body_jntadr  -1: no joints
@@ -29,6 +29,10 @@ enum class JointType : int { kFree = 0, kBall = 1, kSlide = 2, kHinge = 3 };
 //   jnt_axis       unit, in the body frame              jnt_pos      m, the anchor in the body frame
 //   jnt_range      rad or m                             qpos0        the reference configuration
 //   site_pos       m, in the body frame                 site_quat    in the body frame
+//   geom_type      mjtGeom                              geom_size    m, MuJoCo's per-type sizes
+//   geom_pos       m, in the body frame                 geom_quat    in the body frame
+//   geom_rbound    m, the bounding sphere's radius      (geoms: for workspace --usable; a source
+//                                                        without geoms leaves ngeom 0)
 #define ARMKIN_KINEMATIC_FIELDS(X) \
   X(int, body_parentid, nbody, 1)  \
   X(int, body_jntadr, nbody, 1)    \
@@ -46,15 +50,24 @@ enum class JointType : int { kFree = 0, kBall = 1, kSlide = 2, kHinge = 3 };
   X(double, qpos0, nq, 1)          \
   X(int, site_bodyid, nsite, 1)    \
   X(double, site_pos, nsite, 3)    \
-  X(double, site_quat, nsite, 4)
+  X(double, site_quat, nsite, 4)   \
+  X(int, geom_type, ngeom, 1)      \
+  X(int, geom_bodyid, ngeom, 1)    \
+  X(int, geom_contype, ngeom, 1)   \
+  X(int, geom_conaffinity, ngeom, 1) \
+  X(double, geom_size, ngeom, 3)   \
+  X(double, geom_pos, ngeom, 3)    \
+  X(double, geom_quat, ngeom, 4)   \
+  X(double, geom_rbound, ngeom, 1)
 // The names, one per object: X(name, count, mjModel's name address field).
 #define ARMKIN_KINEMATIC_NAMES(X)         \
   X(body_names, nbody, name_bodyadr)      \
   X(jnt_names, njnt, name_jntadr)         \
-  X(site_names, nsite, name_siteadr)
+  X(site_names, nsite, name_siteadr)      \
+  X(geom_names, ngeom, name_geomadr)
 
 struct KinematicArrays {
-  int nq = 0, nv = 0, nbody = 0, njnt = 0, nsite = 0;
+  int nq = 0, nv = 0, nbody = 0, njnt = 0, nsite = 0, ngeom = 0;
 #define ARMKIN_NAMES_MEMBER(name, count, adr) std::vector<std::string> name;  // (count)
   ARMKIN_KINEMATIC_NAMES(ARMKIN_NAMES_MEMBER)
 #undef ARMKIN_NAMES_MEMBER
@@ -167,6 +180,25 @@ struct JointFrame {
   Step step = Step::kHeld;
 };
 
+// Geom types, numbered as MuJoCo's mjtGeom (those armkin bounds exactly; the rest use rbound).
+enum class GeomType : int { kPlane = 0, kHfield = 1, kSphere = 2, kCapsule = 3, kEllipsoid = 4, kCylinder = 5,
+                            kBox = 6, kMesh = 7 };
+
+// A geom of the arm, placed in a joint frame of the fast kernel's form, so that its world pose is
+// the running frame after joint `frame` times (R_JG, p_JG). Geoms of bodies off the path (a
+// gripper's jaw) hang on their nearest chain body, with the joints in between held at qpos0.
+struct ChainGeom {
+  std::string name;
+  int mj_id = -1;
+  int frame = -1;  // index in Chain::frames(); -1: fixed in the world (the base, before any joint)
+  Mat3 R_JG{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Vec3 p_JG{};
+  GeomType type = GeomType::kSphere;
+  Vec3 size{};        // geom_size, m
+  double rbound = 0;  // geom_rbound, m
+  int contype = 1, conaffinity = 1;
+};
+
 // Immutable once made: extract_chain builds one from a model's arrays, with_link_offsets and
 // swap_link_offsets build a changed copy, and nothing edits a chain in place, so the joint-frame form derived from the
 // bodies and joints can never fall out of step with them. A default-constructed chain is empty
@@ -199,12 +231,16 @@ class Chain {
   bool coords_in_order() const { return coords_in_order_; }  // frames()[k].coord == k for every k
   // fingerprint() below, computed once when the chain is made (the chain never changes after).
   uint64_t fingerprint() const { return fingerprint_; }
+  // Every geom of the arm (the bodies under the first chain body), placed at extraction in the
+  // joint frames above, sorted by frame. with_link_offsets keeps each in its joint frame.
+  const std::vector<ChainGeom>& geoms() const { return geoms_; }
 
  private:
   friend Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
   friend Chain with_link_offsets(const Chain& chain, const std::vector<LinkOffset>& offsets);
   void set_link_offset(int i, const LinkOffset& o);  // for with_link_offsets, on its own copy
   void build_joint_frames();
+  void place_geoms(const KinematicArrays& m);
 
   std::vector<ChainBody> bodies_;
   std::vector<ChainJoint> joints_;
@@ -216,6 +252,7 @@ class Chain {
   bool coords_in_order_ = false;
   FixedTransform tip_;
   uint64_t fingerprint_ = 0;
+  std::vector<ChainGeom> geoms_;
 };
 
 // Builds the chain from the world to spec's end frame. Throws InputError for an unknown site,

@@ -79,8 +79,12 @@ FkStatus forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>&
 // p_WE: (count x 3), m. R_WE: (count x 9), row-major, or null to skip the rotations. Bit-identical
 // to forward_kinematics_end(chain, q + dof * i, ws) for every pose i (tested). One thread, no
 // allocation; batch_fk spreads it over threads.
+// lowest_z (count), or null: the lowest world z reached by the arm's moving geoms (chain.geoms
+// with a joint frame: box, sphere, capsule, cylinder and ellipsoid exactly, other types by their
+// bounding sphere), +inf when there are none; throws InputError for chains of more than 32
+// coordinates.
 void forward_kinematics_end_many(const Chain& chain, const double* q, int count, double* p_WE,
-                                 double* R_WE);
+                                 double* R_WE, double* lowest_z = nullptr);
 
 namespace detail {
 // The fast kernel's double builds, for the test that they agree bit for bit: forward_kinematics
@@ -96,7 +100,7 @@ bool fk_simd_available(FkSimd simd);
 void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& ws, FkSimd simd);
 // forward_kinematics_end_many with the given build (same contract).
 void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int count, double* p_WE,
-                                      double* R_WE, FkSimd simd);
+                                      double* R_WE, FkSimd simd, double* lowest_z = nullptr);
 }  // namespace detail
 
 extern template struct FkWorkspaceT<double>;

@@ -168,6 +168,82 @@ void classify(FixedTransform& F, bool about_x) {
 
 // FNV-1a over every number the kinematics depend on (defined below, with its hasher).
 static uint64_t hash_chain(const Chain& chain);
+// The arm's geoms in the joint frames of frames(). Every body is placed at the model's qpos0
+// (where each joint's motion is the identity), each joint frame likewise, and a geom's pose in
+// its joint frame is the difference of the two: rounding of order 1e-16 m, harmless for the
+// floor test it serves.
+void Chain::place_geoms(const KinematicArrays& m) {
+  geoms_.clear();
+  if (m.ngeom == 0) return;
+  // MuJoCo numbers parents before children; other sources of arrays are held to that here, so
+  // that the climb below ends.
+  for (int b = 1; b < m.nbody; ++b)
+    if (m.body_parentid[b] < 0 || m.body_parentid[b] >= b)
+      throw InputError("model arrays: " + element("body", m.body_names, b) + " has its parent after it");
+  std::vector<Xform> X_WB(m.nbody);
+  for (int b = 1; b < m.nbody; ++b)  // parents come before children in MuJoCo's numbering
+    X_WB[b] = compose(X_WB[m.body_parentid[b]], {quat_to_matrix(quat_at(m.body_quat, b)), vec3_at(m.body_pos, b)});
+  // Joint frames at qpos0: F_k, then M_k at the motion value qpos0 + offset (+ quarter turns).
+  const int nf = static_cast<int>(frames_.size());
+  std::vector<Xform> X_WJ(nf);
+  Xform running;
+  for (int k = 0; k < nf; ++k) {
+    const JointFrame& f = frames_[k];
+    running = compose(running, {f.F.R, f.F.p});
+    if (f.coord >= 0) {
+      const double x = joints_[f.joint].qpos0 + f.motion_offset;
+      if (f.slide)
+        running = compose(running, {Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}, Vec3{0, 0, x}});
+      else
+        running = compose(running, {rot_z(x + f.quarter_turns * (M_PI / 2)), Vec3{}});
+    }
+    X_WJ[k] = running;
+  }
+  // Each model body's nearest ancestor on the chain, and the last joint frame at or before it.
+  std::vector<int> chain_index(m.nbody, -1);
+  for (size_t i = 0; i < bodies_.size(); ++i) chain_index[bodies_[i].mj_id] = static_cast<int>(i);
+  std::vector<int> frame_of_body(bodies_.size(), -1);
+  for (int k = 0; k < nf; ++k) {
+    const int j = frames_[k].joint;
+    for (size_t i = 0; i < bodies_.size(); ++i)
+      if (j >= bodies_[i].joint_begin && j < bodies_[i].joint_end)
+        for (size_t i2 = i; i2 < bodies_.size(); ++i2) frame_of_body[i2] = k;
+  }
+  const int first = first_moving_body();
+  for (int g = 0; g < m.ngeom; ++g) {
+    if (m.geom_type[g] == static_cast<int>(GeomType::kPlane)) continue;
+    const std::string what = element("geom", m.geom_names, g);
+    if (m.geom_bodyid[g] < 0 || m.geom_bodyid[g] >= m.nbody) throw InputError("model arrays: " + what + " has no body");
+    int b = m.geom_bodyid[g];
+    while (b != 0 && chain_index[b] < 0) b = m.body_parentid[b];
+    if (b == 0) continue;  // not on the arm (the world, the floor, other free bodies)
+    for (int o = m.geom_bodyid[g]; o != b; o = m.body_parentid[o]) {  // bodies off the path, under it
+      check_values(element("body", m.body_names, o), "pos", m.body_pos.data() + 3 * o, 3, "m");
+      check_unit(element("body", m.body_names, o), "quat", m.body_quat.data() + 4 * o, 4);
+    }
+    check_values(what, "pos", m.geom_pos.data() + 3 * g, 3, "m");
+    check_unit(what, "quat", m.geom_quat.data() + 4 * g, 4);
+    check_values(what, "size", m.geom_size.data() + 3 * g, 3, "m");
+    check_values(what, "rbound", m.geom_rbound.data() + g, 1, "m");
+    const int i = chain_index[b];
+    ChainGeom cg;
+    cg.name = g < static_cast<int>(m.geom_names.size()) ? m.geom_names[g] : "";
+    cg.mj_id = g;
+    cg.frame = i < first ? -1 : frame_of_body[i];
+    const Xform X_WG = compose(X_WB[m.geom_bodyid[g]], {quat_to_matrix(quat_at(m.geom_quat, g)), vec3_at(m.geom_pos, g)});
+    const Xform X_JG = cg.frame < 0 ? X_WG : compose(inverse(X_WJ[cg.frame]), X_WG);
+    cg.R_JG = X_JG.R;
+    cg.p_JG = X_JG.p;
+    cg.type = static_cast<GeomType>(m.geom_type[g]);
+    cg.size = vec3_at(m.geom_size, g);
+    cg.rbound = m.geom_rbound[g];
+    cg.contype = m.geom_contype[g];
+    cg.conaffinity = m.geom_conaffinity[g];
+    geoms_.push_back(cg);
+  }
+  std::stable_sort(geoms_.begin(), geoms_.end(),
+                   [](const ChainGeom& a, const ChainGeom& b) { return a.frame < b.frame; });
+}
 
 void Chain::build_joint_frames() {
   // The raw form: F_k = (everything since the previous joint frame) * G_k, with G_k = (frame of
@@ -293,7 +369,7 @@ void check_sizes(const KinematicArrays& k, const std::string& source) {
       throw InputError(source + ": model field " + name + " has " + std::to_string(got) + " entries, expected " +
                        std::to_string(want));
   };
-  for (int count : {k.nq, k.nv, k.nbody, k.njnt, k.nsite})
+  for (int count : {k.nq, k.nv, k.nbody, k.njnt, k.nsite, k.ngeom})
     if (count < 0) throw InputError(source + ": a model size is negative");
 #define ARMKIN_CHECK_NAMES(name, count, adr) need(k.name.size(), k.count, #name);
   ARMKIN_KINEMATIC_NAMES(ARMKIN_CHECK_NAMES)
@@ -395,6 +471,7 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
     for (int c = 0; c < chain.dof(); ++c) chain.joints_[chain.coord_joint_[c]].coord = c;
   }
   chain.build_joint_frames();
+  chain.place_geoms(m);
   return chain;
 }
 

@@ -370,9 +370,16 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
   }
 }
 
-template <class C, bool kAllFrames, class T = typename C::Scalar>
+// What the kernel does with each joint frame after its motion, besides the pass itself: nothing,
+// by default.
+struct NoFrameHook {
+  template <class C>
+  ARMKIN_INLINE void operator()(int, const Frame<C>&) {}
+};
+
+template <class C, bool kAllFrames, class T = typename C::Scalar, class Hook = NoFrameHook>
 ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& p_WE,
-                               Mat3T<T>& R_WE) {
+                               Mat3T<T>& R_WE, Hook&& hook = Hook{}) {
   using Step = JointFrame::Step;
   if constexpr (kAllFrames) assert(ws->axis_W.size() == chain.joints().size());
   const int n = static_cast<int>(chain.frames().size());
@@ -459,12 +466,14 @@ ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* 
           ws->anchor_W[jf.joint] = to_vec3(f.p);
         }
         if (step == Step::kSlide) f.p = f.p + f.z * xk;
+        hook(k, f);
         continue;
     }
     if constexpr (kAllFrames) {
       ws->axis_W[jf.joint] = to_vec3(f.z);    // the frame's z axis is the joint axis
       ws->anchor_W[jf.joint] = to_vec3(f.p);  // and its origin the anchor
     }
+    hook(k, f);
   }
   // The end frame in the last joint frame. A signed permutation (the usual tool frame) only
   // chooses which column goes where, at the stores.
@@ -523,13 +532,55 @@ inline void fast(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& 
     fast_kernel<Col<T>, kAllFrames>(chain, q, ws, p, R);
 }
 
+// The lowest point (world z) of the arm's geoms, lane by lane: after joint frame k, each geom
+// placed in that frame adds the height of its centre minus its half-extent along world z.
+template <class C>
+struct LowestHook {
+  using V = typename C::Scalar;
+  using U = typename C::Bits;
+  const ChainGeom* geom;  // sorted by frame; the world-fixed ones (frame -1) skipped
+  const ChainGeom* end;
+  V lowest;
+  ARMKIN_INLINE void operator()(int k, const Frame<C>& f) {
+    constexpr uint64_t kAbs = ~(uint64_t{1} << 63);
+    for (; geom != end && geom->frame == k; ++geom) {
+      const ChainGeom& g = *geom;
+      const V centre = f.p[2] + (f.x[2] * g.p_JG[0] + f.y[2] * g.p_JG[1] + f.z[2] * g.p_JG[2]);
+      V a[3];  // world z components of the geom's axes
+      V abs_a[3];
+      for (int j = 0; j < 3; ++j) {
+        a[j] = f.x[2] * g.R_JG[j] + f.y[2] * g.R_JG[3 + j] + f.z[2] * g.R_JG[6 + j];
+        abs_a[j] = ARMKIN_BIT_CAST(V, ARMKIN_BIT_CAST(U, a[j]) & kAbs);
+      }
+      V extent{};
+      switch (g.type) {
+        case GeomType::kSphere: extent = a[0] * 0.0 + g.size[0]; break;
+        case GeomType::kCapsule: extent = abs_a[2] * g.size[1] + g.size[0]; break;
+        case GeomType::kBox: extent = abs_a[0] * g.size[0] + abs_a[1] * g.size[1] + abs_a[2] * g.size[2]; break;
+        case GeomType::kCylinder:
+          for (int l = 0; l < C::kLanes; ++l)
+            extent[l] = std::fabs(a[2][l]) * g.size[1] + g.size[0] * std::sqrt(std::max(0.0, 1 - a[2][l] * a[2][l]));
+          break;
+        case GeomType::kEllipsoid:
+          for (int l = 0; l < C::kLanes; ++l)
+            extent[l] = std::hypot(a[0][l] * g.size[0], a[1][l] * g.size[1], a[2][l] * g.size[2]);
+          break;
+        default: extent = a[0] * 0.0 + g.rbound; break;  // a mesh or height field: its bounding sphere
+      }
+      const V low = centre - extent;
+      lowest = low < lowest ? low : lowest;
+    }
+  }
+};
+
 // The batch kernel: poses in groups of C::kLanes, transposed into one vector per coordinate
 // (structure of arrays), run through fast_kernel across poses, and transposed back. A last
 // partial group repeats its last pose in the spare lanes, whose results are dropped.
 constexpr int kBatchMaxDof = 32;  // q of one group on the stack; longer chains go pose by pose
 
-template <class C, bool kRotations>
-ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE) {
+template <class C, bool kRotations, bool kLowest>
+ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE,
+                                double* lowest_z) {
   using V = typename C::Scalar;
   constexpr int kW = C::kLanes;
   const size_t dof = chain.dof();
@@ -542,7 +593,17 @@ ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, 
     }
     Vec3T<V> p;
     Mat3T<V> R;
-    fast_kernel<C, false>(chain, qv, static_cast<FkWorkspaceT<V>*>(nullptr), p, R);
+    if constexpr (kLowest) {
+      const ChainGeom* g = chain.geoms().data();
+      const ChainGeom* g_end = g + chain.geoms().size();
+      while (g != g_end && g->frame < 0) ++g;
+      LowestHook<C> hook{g, g_end, {}};
+      for (int l = 0; l < kW; ++l) hook.lowest[l] = std::numeric_limits<double>::infinity();
+      fast_kernel<C, false>(chain, qv, static_cast<FkWorkspaceT<V>*>(nullptr), p, R, hook);
+      for (int l = 0; l < lanes; ++l) lowest_z[i + l] = hook.lowest[l];
+    } else {
+      fast_kernel<C, false>(chain, qv, static_cast<FkWorkspaceT<V>*>(nullptr), p, R);
+    }
     for (int l = 0; l < lanes; ++l) {
       double* pl = p_WE + 3 * static_cast<size_t>(i + l);
       for (int r = 0; r < 3; ++r) pl[r] = p[r][l];
@@ -554,22 +615,30 @@ ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, 
   }
 }
 
-void batch_baseline(const Chain& chain, const double* q, int count, double* p, double* R) {
+void batch_baseline(const Chain& chain, const double* q, int count, double* p, double* R, double* low) {
   using C = ColSoa<Lanes2, Lanes2U>;
-  if (R)
-    batch_kernel<C, true>(chain, q, count, p, R);
+  if (low && R)
+    batch_kernel<C, true, true>(chain, q, count, p, R, low);
+  else if (low)
+    batch_kernel<C, false, true>(chain, q, count, p, R, low);
+  else if (R)
+    batch_kernel<C, true, false>(chain, q, count, p, R, low);
   else
-    batch_kernel<C, false>(chain, q, count, p, R);
+    batch_kernel<C, false, false>(chain, q, count, p, R, low);
 }
 
 #if ARMKIN_FK_AVX2
 __attribute__((target("avx2"))) void batch_avx2(const Chain& chain, const double* q, int count, double* p,
-                                                double* R) {
+                                                double* R, double* low) {
   using C = ColSoa<Lanes4, Lanes4U>;
-  if (R)
-    batch_kernel<C, true>(chain, q, count, p, R);
+  if (low && R)
+    batch_kernel<C, true, true>(chain, q, count, p, R, low);
+  else if (low)
+    batch_kernel<C, false, true>(chain, q, count, p, R, low);
+  else if (R)
+    batch_kernel<C, true, false>(chain, q, count, p, R, low);
   else
-    batch_kernel<C, false>(chain, q, count, p, R);
+    batch_kernel<C, false, false>(chain, q, count, p, R, low);
 }
 
 // Eight poses per register where the CPU has AVX-512F: the same lane-wise operations (AVX-512F
@@ -577,12 +646,16 @@ __attribute__((target("avx2"))) void batch_avx2(const Chain& chain, const double
 using Lanes8 = double __attribute__((vector_size(64)));
 using Lanes8U = uint64_t __attribute__((vector_size(64)));
 __attribute__((target("avx512f"))) void batch_avx512(const Chain& chain, const double* q, int count, double* p,
-                                                     double* R) {
+                                                     double* R, double* low) {
   using C = ColSoa<Lanes8, Lanes8U>;
-  if (R)
-    batch_kernel<C, true>(chain, q, count, p, R);
+  if (low && R)
+    batch_kernel<C, true, true>(chain, q, count, p, R, low);
+  else if (low)
+    batch_kernel<C, false, true>(chain, q, count, p, R, low);
+  else if (R)
+    batch_kernel<C, true, false>(chain, q, count, p, R, low);
   else
-    batch_kernel<C, false>(chain, q, count, p, R);
+    batch_kernel<C, false, false>(chain, q, count, p, R, low);
 }
 const bool kHaveAvx512 = __builtin_cpu_supports("avx512f");
 #else
@@ -590,9 +663,12 @@ constexpr bool kHaveAvx512 = false;
 #endif
 
 void batch_dispatch(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE,
-                    detail::FkSimd simd) {
+                    double* lowest_z, detail::FkSimd simd) {
   const bool avx2 = simd != detail::FkSimd::kBaseline;
   if (chain.dof() > kBatchMaxDof) {
+    if (lowest_z)
+      throw InputError("the geoms' lowest points need a chain of at most " + std::to_string(kBatchMaxDof) +
+                       " coordinates, not " + std::to_string(chain.dof()));
     Vec3 p;
     Mat3 R;
     for (int i = 0; i < count; ++i) {
@@ -607,23 +683,24 @@ void batch_dispatch(const Chain& chain, const double* q, int count, double* p_WE
     return;
   }
 #if ARMKIN_FK_AVX2
-  if (simd == detail::FkSimd::kAvx512) return batch_avx512(chain, q, count, p_WE, R_WE);
-  if (simd == detail::FkSimd::kAvx2) return batch_avx2(chain, q, count, p_WE, R_WE);
+  if (simd == detail::FkSimd::kAvx512) return batch_avx512(chain, q, count, p_WE, R_WE, lowest_z);
+  if (simd == detail::FkSimd::kAvx2) return batch_avx2(chain, q, count, p_WE, R_WE, lowest_z);
 #endif
-  batch_baseline(chain, q, count, p_WE, R_WE);
+  batch_baseline(chain, q, count, p_WE, R_WE, lowest_z);
 }
 
 }  // namespace
 
-void forward_kinematics_end_many(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE) {
-  batch_dispatch(chain, q, count, p_WE, R_WE, detail::fk_many_simd());
+void forward_kinematics_end_many(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE,
+                                 double* lowest_z) {
+  batch_dispatch(chain, q, count, p_WE, R_WE, lowest_z, detail::fk_many_simd());
 }
 
 namespace detail {
 void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int count, double* p_WE,
-                                      double* R_WE, FkSimd simd) {
+                                      double* R_WE, FkSimd simd, double* lowest_z) {
   if (!fk_simd_available(simd)) throw InputError(std::string("this CPU has no ") + to_string(simd));
-  batch_dispatch(chain, q, count, p_WE, R_WE, simd);
+  batch_dispatch(chain, q, count, p_WE, R_WE, lowest_z, simd);
 }
 FkSimd fk_many_simd() { return kHaveAvx512 ? FkSimd::kAvx512 : kHaveAvx2 ? FkSimd::kAvx2 : FkSimd::kBaseline; }
 const char* to_string(FkSimd simd) {

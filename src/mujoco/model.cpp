@@ -71,6 +71,7 @@ KinematicArrays kinematic_arrays(const mjModel_* m) {
   k.nbody = m->nbody;
   k.njnt = m->njnt;
   k.nsite = m->nsite;
+  k.ngeom = m->ngeom;
 #define ARMKIN_COPY_NAMES(name, count, adr) k.name = names(m, m->adr, m->count);
   ARMKIN_KINEMATIC_NAMES(ARMKIN_COPY_NAMES)
 #undef ARMKIN_COPY_NAMES

@@ -249,6 +249,7 @@ Model parse_model(const std::string& path, const json& reply) {
   k.nbody = m.at("nbody");
   k.njnt = m.at("njnt");
   k.nsite = m.at("nsite");
+  k.ngeom = m.at("ngeom");
 #define ARMKIN_PARSE_NAMES(name, count, adr) k.name = get_vec<std::string>(m, #name);
   ARMKIN_KINEMATIC_NAMES(ARMKIN_PARSE_NAMES)
 #undef ARMKIN_PARSE_NAMES
