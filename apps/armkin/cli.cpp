@@ -59,7 +59,10 @@ nlohmann::json to_json(const experiments::RunInfo& run) {
   return {{"model", run.model},
           {"end_frame", run.end_frame},
           {"joints", run.joints},
-          {run.items == experiments::RunInfo::Items::kPoses ? "poses" : "targets", run.count},
+          {run.items == experiments::RunInfo::Items::kPoses     ? "poses"
+           : run.items == experiments::RunInfo::Items::kTargets ? "targets"
+                                                                 : "samples",
+           run.count},
           {"seed", run.seed}};
 }
 

@@ -15,6 +15,7 @@
 #include "cmd_lesson.hpp"
 #include "cmd_model_diff.hpp"
 #include "cmd_settle_family.hpp"
+#include "cmd_workspace.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"armkin: kinematics of a MuJoCo arm, verified against MuJoCo"};
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   armkin::cli::add_bench_command(reg);
   armkin::cli::add_model_diff_commands(reg);
   armkin::cli::add_calibrate_command(reg);
+  armkin::cli::add_workspace_command(reg);
   std::vector<std::string> names;
   for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
   // MuJoCo's own messages never reach stdout: its warnings are collected and printed on stderr

@@ -238,6 +238,7 @@ class Chain {
  private:
   friend Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
   friend Chain with_link_offsets(const Chain& chain, const std::vector<LinkOffset>& offsets);
+  friend Chain with_geoms(const Chain& chain, std::vector<ChainGeom> geoms);
   void set_link_offset(int i, const LinkOffset& o);  // for with_link_offsets, on its own copy
   void build_joint_frames();
   void place_geoms(const KinematicArrays& m);
@@ -275,6 +276,9 @@ Chain with_link_offsets(const Chain& chain, const std::vector<LinkOffset>& offse
 // A new chain with link offsets i and j exchanged (the "break" experiment); chain is unchanged.
 // Throws InputError when an index is out of range or i == j.
 Chain swap_link_offsets(const Chain& chain, int i, int j);
+// A copy of chain with only the given geoms (a subset of chain.geoms(), e.g. those that can touch
+// the floor), sorted by frame as extraction sorts them.
+Chain with_geoms(const Chain& chain, std::vector<ChainGeom> geoms);
 
 // The model's full qpos (nq) for the chain coordinates q: qpos0 everywhere, q at the chain's
 // joints. The one qpos fill: the MuJoCo bridge, the floor check and the oracle all use it.

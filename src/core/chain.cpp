@@ -524,6 +524,16 @@ Chain with_link_offsets(const Chain& chain, const std::vector<LinkOffset>& offse
   return out;
 }
 
+Chain with_geoms(const Chain& chain, std::vector<ChainGeom> geoms) {
+  const int nf = static_cast<int>(chain.frames_.size());
+  for (const ChainGeom& g : geoms)
+    if (g.frame < -1 || g.frame >= nf) throw InputError("geom '" + g.name + "' is on no joint frame of the chain");
+  std::stable_sort(geoms.begin(), geoms.end(), [](const ChainGeom& a, const ChainGeom& b) { return a.frame < b.frame; });
+  Chain out = chain;
+  out.geoms_ = std::move(geoms);
+  return out;
+}
+
 Chain swap_link_offsets(const Chain& chain, int i, int j) {
   const int n = chain.num_link_offsets();
   if (i < 0 || j < 0 || i >= n || j >= n || i == j) {

@@ -14,6 +14,8 @@ constexpr int kMaxIkTargets = 100'000;      // ik --targets (and --compare-kdl)
 constexpr int kMaxSettleTargets = 10'000;   // settle, kp-sweep, ladder --targets (physics per pose)
 constexpr int kMaxKpList = 100;             // kp-sweep --kp-list entries
 constexpr int kMaxBenchCount = 1'000'000;   // bench --poses, --targets and its repetitions
+constexpr long long kMaxWorkspaceSamples = 10'000'000'000LL;  // workspace --samples (1e10: minutes on 2 cores)
+constexpr int kMaxThreads = 64;             // workspace --threads
 
 // Throws InputError "FLAG must be from 1 to MAX, got VALUE" unless 1 <= value <= max.
 void check_count(const std::string& flag, long long value, long long max);

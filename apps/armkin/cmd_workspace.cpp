@@ -1,0 +1,336 @@
+// workspace: joint space sampled within the limits, the tool point binned into voxels; reachable,
+// usable and dexterous volumes with their convergence, the reach envelope, and two SVG heat maps.
+#include "cmd_workspace.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "armkin/error.hpp"
+#include "armkin/experiments/limits.hpp"
+#include "cli.hpp"
+#include "emit.hpp"
+#include "svg.hpp"
+
+namespace armkin::cli {
+
+namespace {
+
+const char* kAxisNames[] = {"x", "y", "z"};
+
+// 100000000 or 1e8: a whole number of samples in [1, 1e10].
+int64_t parse_samples(const std::string& text) {
+  size_t used = 0;
+  double v = std::nan("");
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !std::isfinite(v))
+    throw InputError("--samples takes a count such as 100000000 or 1e8, got '" + text + "'");
+  if (v != std::floor(v)) throw InputError("--samples " + text + " is not a whole number");
+  if (!(std::fabs(v) < 1e18))  // beyond what check_count can print as a whole number
+    throw InputError("--samples must be from 1 to " + std::to_string(experiments::kMaxWorkspaceSamples) + ", got " + text);
+  experiments::check_count("--samples", static_cast<long long>(v), experiments::kMaxWorkspaceSamples);
+  return static_cast<int64_t>(v);
+}
+
+// A colour ramp from dark blue through teal to yellow for t in [0, 1].
+std::string ramp(double t) {
+  static const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  t = std::clamp(t, 0.0, 1.0) * 4;
+  const int i = std::min(3, static_cast<int>(t));
+  const double f = t - i;
+  int c[3];
+  for (int k = 0; k < 3; ++k) c[k] = static_cast<int>(std::lround(stops[i][k] + f * (stops[i + 1][k] - stops[i][k])));
+  return fmt::format("#{:02x}{:02x}{:02x}", c[0], c[1], c[2]);
+}
+
+// One view: counts[(row) * nx + col] over a grid of nx columns (x) and nrows rows (y or z).
+std::string heat_map(const experiments::WorkspaceResult& r, bool top) {
+  const std::vector<uint32_t>& counts = top ? r.top : r.side;
+  const std::vector<uint32_t>& usable = top ? r.top_usable : r.side_usable;
+  const int nx = r.nx, nrows = top ? r.ny : r.nz;
+  const int row_axis = top ? 1 : 2;
+  // Crop to the cells with samples, then merge cells so that the map is at most 120 cells wide.
+  int c0 = nx, c1 = -1, r0 = nrows, r1 = -1;
+  for (int j = 0; j < nrows; ++j)
+    for (int i = 0; i < nx; ++i)
+      if (counts[static_cast<size_t>(j) * nx + i]) {
+        c0 = std::min(c0, i), c1 = std::max(c1, i), r0 = std::min(r0, j), r1 = std::max(r1, j);
+      }
+  if (c1 < 0) c0 = r0 = 0, c1 = nx - 1, r1 = nrows - 1;
+  const int merge = std::max(1, (std::max(c1 - c0, r1 - r0) + 1 + 119) / 120);
+  const int w = (c1 - c0) / merge + 1, h = (r1 - r0) / merge + 1;
+  std::vector<double> cell(static_cast<size_t>(w) * h, 0), cell_usable(cell.size(), 0);
+  for (int j = r0; j <= r1; ++j)
+    for (int i = c0; i <= c1; ++i) {
+      const size_t at = static_cast<size_t>((j - r0) / merge) * w + (i - c0) / merge;
+      cell[at] += counts[static_cast<size_t>(j) * nx + i];
+      cell_usable[at] += usable[static_cast<size_t>(j) * nx + i];
+    }
+  const double peak = *std::max_element(cell.begin(), cell.end());
+  const double px = std::max(2.0, std::floor(480.0 / std::max(w, h)));
+  const double left = 60, topm = 40, W = left + w * px + 150, H = topm + h * px + 50;
+  const double m_per_cell = merge * r.voxel;
+  const double x_min = r.origin[0] + c0 * r.voxel, row_min = r.origin[row_axis] + r0 * r.voxel;
+  // World (x, row coordinate) to pixels; rows grow upwards.
+  auto X = [&](double x) { return left + (x - x_min) / m_per_cell * px; };
+  auto Y = [&](double v) { return topm + h * px - (v - row_min) / m_per_cell * px; };
+  std::string s = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.0f} {:.0f}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n",
+      W, H, W, H);
+  s += fmt::format("<rect width=\"{:.0f}\" height=\"{:.0f}\" fill=\"white\"/>\n", W, H);
+  s += fmt::format("<text x=\"{}\" y=\"20\" font-size=\"14\">{}</text>\n", left,
+                   svg::escape(fmt::format("{} view (x, {}): tool-point samples per cell, {:.0f} mm cells, {} samples",
+                                           top ? "top" : "side", top ? "y" : "z", m_per_cell * 1000,
+                                           r.samples)));
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const double c = cell[static_cast<size_t>(j) * w + i];
+      if (c <= 0) continue;
+      const double t = std::log1p(c) / std::log1p(peak);
+      s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\"/>\n",
+                       left + i * px, topm + (h - 1 - j) * px, px, px, ramp(t));
+    }
+  if (r.usable_checked) {  // usable cells: a light overlay
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+        if (cell_usable[static_cast<size_t>(j) * w + i] > 0)
+          s += fmt::format(
+              "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#ffffff\" "
+              "stroke-opacity=\"0.55\" stroke-width=\"0.6\"/>\n",
+              left + i * px, topm + (h - 1 - j) * px, px, px);
+  }
+  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#444\"/>\n",
+                   left, topm, w * px, h * px);
+  // The floor (side view) and the base.
+  if (!top) {
+    const double fy = Y(r.floor_z);
+    s += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#8b4513\" stroke-width=\"2\"/>\n",
+                     left, fy, left + w * px, fy);
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#8b4513\">floor z = {:.3f} m</text>\n", left + 4, fy - 4,
+                     r.floor_z);
+    s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#888\" stroke=\"black\"/>\n",
+                     X(r.base_W[0]) - 0.02 / m_per_cell * px, Y(r.base_W[2]), 0.04 / m_per_cell * px,
+                     std::max(1.0, Y(r.floor_z) - Y(r.base_W[2])));
+  } else {
+    s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"#888\" stroke=\"black\"/>\n",
+                     X(r.base_W[0]), Y(r.base_W[1]), std::max(3.0, 0.02 / m_per_cell * px));
+  }
+  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">base</text>\n",
+                   X(r.base_W[0]) + 6, (top ? Y(r.base_W[1]) : Y(r.base_W[2])) - 6);
+  // The lesson's IK targets.
+  for (size_t k = 0; k < r.targets.size(); ++k) {
+    const Vec3& t = r.targets[k];
+    s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"{}\" stroke=\"black\" stroke-width=\"0.4\"/>\n",
+                     X(t[0]), Y(t[row_axis]), r.target_below_floor[k] ? "#e41a1c" : "#ffffff");
+  }
+  // Axes: ticks every 0.1 m.
+  for (double v = std::ceil(x_min * 10) / 10; v <= x_min + w * m_per_cell + 1e-9; v += 0.1)
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:.1f}</text>\n", X(v), topm + h * px + 16, v);
+  for (double v = std::ceil(row_min * 10) / 10; v <= row_min + h * m_per_cell + 1e-9; v += 0.1)
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:.1f}</text>\n", left - 4, Y(v) + 4, v);
+  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">x, m</text>\n", left + w * px / 2,
+                   topm + h * px + 34);
+  s += fmt::format("<text x=\"14\" y=\"{:.1f}\" transform=\"rotate(-90 14 {:.1f})\" text-anchor=\"middle\">{}, m</text>\n",
+                   topm + h * px / 2, topm + h * px / 2, top ? "y" : "z");
+  // Legend.
+  const double lx = left + w * px + 14;
+  for (int k = 0; k < 5; ++k)
+    s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"14\" height=\"14\" fill=\"{}\"/>\n", lx, topm + k * 16,
+                     ramp(1 - k / 4.0));
+  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{:.0f} samples</text>\n", lx + 18, topm + 11, peak);
+  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">1 (log scale)</text>\n", lx + 18, topm + 4 * 16 + 11);
+  double ly = topm + 5 * 16 + 14;
+  if (r.usable_checked) {
+    s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"14\" height=\"14\" fill=\"#3b528b\" stroke=\"white\"/>\n", lx, ly);
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">usable</text>\n", lx + 18, ly + 11);
+    ly += 20;
+  }
+  s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"#ffffff\" stroke=\"black\"/>\n", lx + 7, ly + 7);
+  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">IK target, above floor</text>\n", lx + 18, ly + 11);
+  ly += 18;
+  s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"#e41a1c\" stroke=\"black\"/>\n", lx + 7, ly + 7);
+  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">below floor</text>\n", lx + 18, ly + 11);
+  s += "</svg>\n";
+  return s;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  // Written beside, then renamed: a reader never sees half a file.
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) throw InputError("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+nlohmann::json volumes_json(const experiments::WorkspaceVolumes& v) {
+  return {{"quarter_l", v.quarter}, {"half_l", v.half}, {"all_l", v.all}, {"change", v.change()},
+          {"converged_2pct", v.converged()}};
+}
+
+}  // namespace
+
+std::string workspace_svg_top(const experiments::WorkspaceResult& r) { return heat_map(r, true); }
+std::string workspace_svg_side(const experiments::WorkspaceResult& r) { return heat_map(r, false); }
+
+nlohmann::json to_json(const experiments::WorkspaceResult& r, bool timing) {
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "workspace"},
+                   {"voxel_m", r.voxel},
+                   {"threads", r.threads},
+                   {"grid", {{"nx", r.nx}, {"ny", r.ny}, {"nz", r.nz}, {"origin", r.origin}}},
+                   {"memory_bytes", r.memory_bytes},
+                   {"floor_z", r.floor_z},
+                   {"base", r.base_W},
+                   {"reachable", volumes_json(r.reachable)}});
+  if (timing) j["seconds"] = r.seconds;
+  if (r.usable_checked) {
+    j["usable"] = volumes_json(r.usable);
+    j["usable_fraction"] = r.usable_fraction();
+    j["usable_sample_fraction"] = static_cast<double>(r.usable_samples) / r.samples;
+    j["arm_geoms"] = r.arm_geoms;
+  }
+  if (r.direction_checked) {
+    j["dexterous"] = volumes_json(r.dexterous);
+    j["direction"] = {{"axis", kAxisNames[r.axis]}, {"direction", r.direction_W}, {"cone_deg", r.cone_deg}};
+  }
+  nlohmann::json env = nlohmann::json::array();
+  for (size_t k = 0; k < r.envelope_z.size(); ++k)
+    if (std::isfinite(r.envelope_r[k])) env.push_back({{"z", r.envelope_z[k]}, {"r", r.envelope_r[k]}});
+  j["envelope"] = env;
+  int below = 0;
+  for (unsigned char b : r.target_below_floor) below += b;
+  j["ik_targets"] = {{"count", r.targets.size()}, {"below_floor", below}};
+  return j;
+}
+
+void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out), "workspace: tool point of {} over {} samples within the joint limits (seed {})\n", r.run.end_frame,
+             r.samples, r.seed);
+  fmt::format_to(std::back_inserter(out), "  model      {}\n", r.run.model);
+  fmt::format_to(std::back_inserter(out), "  voxels     {:.1f} mm, grid {} x {} x {} ({:.0f} MB)\n", r.voxel * 1000, r.nx, r.ny, r.nz,
+             r.memory_bytes / 1e6);
+  fmt::format_to(std::back_inserter(out), "\n  {:<34} {:>10} {:>10} {:>10} {:>14}\n", "volume, litres", "1/4", "1/2", "all", "1/2 -> all");
+  const auto row = [&](const std::string& name, const experiments::WorkspaceVolumes& v) {
+    fmt::format_to(std::back_inserter(out), "  {:<34} {:>10.3f} {:>10.3f} {:>10.3f} {:>13.2f}%\n", name, v.quarter, v.half, v.all, 100 * v.change());
+  };
+  row("reachable", r.reachable);
+  if (r.usable_checked) row("usable (above the floor)", r.usable);
+  if (r.direction_checked)
+    row(fmt::format("dexterous ({} within {:g} deg of {:g},{:g},{:g})", kAxisNames[r.axis], r.cone_deg,
+                    r.direction_W[0], r.direction_W[1], r.direction_W[2]),
+        r.dexterous);
+  if (r.usable_checked)
+    fmt::format_to(std::back_inserter(out), "\n  usable fraction  {:.1f}% of the reachable volume ({:.1f}% of the samples; {} arm geoms checked "
+               "against the floor at z = {:g} m)\n",
+               100 * r.usable_fraction(), 100.0 * r.usable_samples / r.samples, r.arm_geoms, r.floor_z);
+  const auto note = [&](const std::string& name, const experiments::WorkspaceVolumes& v) {
+    if (!v.converged())
+      fmt::format_to(std::back_inserter(out), "  NOTE: the {} volume has not converged to 2 % (it changed {:.2f}% from 1/2 to all the samples)\n",
+                 name, 100 * v.change());
+  };
+  fmt::format_to(std::back_inserter(out), "\n");
+  note("reachable", r.reachable);
+  if (r.usable_checked) note("usable", r.usable);
+  if (r.direction_checked) note("dexterous", r.dexterous);
+  fmt::format_to(std::back_inserter(out), "  reach envelope: farthest tool point from the base's vertical axis, per height (every 5 cm)\n");
+  fmt::format_to(std::back_inserter(out), "  {:>10} {:>10}\n", "z, m", "r, m");
+  double next = -1e9;
+  for (size_t k = 0; k < r.envelope_z.size(); ++k) {
+    if (!std::isfinite(r.envelope_r[k]) || r.envelope_z[k] < next) continue;
+    fmt::format_to(std::back_inserter(out), "  {:>10.3f} {:>10.3f}\n", r.envelope_z[k], r.envelope_r[k]);
+    next = r.envelope_z[k] + 0.05 - 1e-9;
+  }
+  int below = 0;
+  for (unsigned char b : r.target_below_floor) below += b;
+  fmt::format_to(std::back_inserter(out), "  the lesson's {} IK targets: {} below the floor\n", r.targets.size(), below);
+  fmt::format_to(std::back_inserter(out), "  time       {:.2f} s, {:.1f} M samples/s on {} threads\n", r.seconds, 1e-6 * r.samples / r.seconds,
+             r.threads);
+}
+
+void add_workspace_command(Registry& reg) {
+  auto* sub = reg.app->add_subcommand("workspace", "reachable, usable and dexterous volumes from sampled joint space");
+  auto samples = std::make_shared<std::string>("1e8");
+  auto voxel = std::make_shared<double>(0.005);
+  auto usable = std::make_shared<bool>(false);
+  auto direction = std::make_shared<std::string>();
+  auto cone = std::make_shared<double>(10);
+  auto out = std::make_shared<std::string>();
+  auto threads = std::make_shared<int>(2);
+  auto seed = std::make_shared<uint64_t>(1);
+  auto opts = add_command_options(sub);
+  sub->add_option("--samples", *samples, "joint-space samples, 1 to 1e10 (100000000 or 1e8)")->capture_default_str();
+  sub->add_option("--voxel", *voxel, "voxel edge, m")->capture_default_str();
+  sub->add_flag("--usable", *usable, "also the usable volume: tool above the floor, no arm geom below it");
+  sub->add_option("--direction", *direction, "also the dexterous volume: end-frame AXIS:DX,DY,DZ (axis x, y or z)");
+  sub->add_option("--cone", *cone, "half-angle of the --direction cone, degrees, in (0, 180]")->capture_default_str();
+  sub->add_option("--out", *out, "write workspace_top.svg and workspace_side.svg into this directory");
+  sub->add_option("--threads", *threads, "threads")->capture_default_str();
+  auto timing = std::make_shared<bool>(false);
+  sub->add_flag("--timing", *timing, "add the wall-clock seconds to --json (not deterministic)");
+  add_seed_option(sub, *seed);
+  add_json_flag(sub, *opts);
+  reg.on_run(sub, [=] {
+    experiments::WorkspaceConfig cfg;
+    opts->apply(cfg);
+    cfg.samples = parse_samples(*samples);
+    cfg.voxel = *voxel;
+    cfg.usable = *usable;
+    cfg.seed = *seed;
+    experiments::check_count("--threads", *threads, experiments::kMaxThreads);
+    cfg.threads = *threads;
+    if (!std::isfinite(*cone) || !(*cone > 0 && *cone <= 180))
+      throw InputError(fmt::format("--cone {} is out of range; use a half-angle in (0, 180] degrees", *cone));
+    if (!direction->empty()) {
+      const auto colon = direction->find(':');
+      if (colon == std::string::npos)
+        throw InputError("--direction takes AXIS:DX,DY,DZ (axis x, y or z), got '" + *direction + "'");
+      const std::string axis = direction->substr(0, colon);
+      cfg.axis = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+      if (cfg.axis < 0) throw InputError("unknown axis '" + axis + "' in --direction; axes: x, y, z");
+      const auto v = parse_numbers(direction->substr(colon + 1), "--direction", 3);
+      cfg.direction = true;
+      cfg.direction_W = {v[0], v[1], v[2]};
+      cfg.cone_deg = *cone;
+    } else if (sub->count("--cone") > 0) {
+      throw InputError("--cone needs --direction AXIS:DX,DY,DZ");
+    }
+    if (!out->empty() && !std::filesystem::is_directory(*out))
+      throw InputError("--out " + *out + " is not a directory");
+    if (isatty(2)) {
+      auto t0 = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+      cfg.progress = [t0](int64_t done, int64_t total) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - *t0).count();
+        std::cerr << fmt::format("\r  workspace {:5.1f}%  {:.3g} of {:.3g} samples, {:.1f} M samples/s   ",
+                                 100.0 * done / total, static_cast<double>(done), static_cast<double>(total),
+                                 s > 0 ? 1e-6 * done / s : 0.0)
+                  << (done >= total ? "\n" : "") << std::flush;
+      };
+    }
+    const auto r = experiments::run_workspace(cfg);
+    if (!out->empty()) {
+      write_file(std::filesystem::path(*out) / "workspace_top.svg", svg::as_file(workspace_svg_top(r)));
+      write_file(std::filesystem::path(*out) / "workspace_side.svg", svg::as_file(workspace_svg_side(r)));
+    }
+    if (opts->json)
+      print_json(to_json(r, *timing));
+    else
+      print_text([&](fmt::memory_buffer& o) { print_table(r, o); });
+    return 0;
+  });
+}
+
+}  // namespace armkin::cli

@@ -1,0 +1,90 @@
+// The arm's workspace, mapped: joint space sampled within the limits, the tool point binned into
+// voxels, and the volumes that are reachable, usable (tool above the floor and no arm geom below
+// it, by armkin's own FK of the geoms' frames) and dexterous (the tool axis within a cone).
+// Prints nothing; the grid is dense, so that a caller (the Python module) can hand it on as an
+// array.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/experiments/run_info.hpp"
+
+namespace armkin::experiments {
+
+struct WorkspaceConfig {
+  std::string model;  // empty: the embedded SO-101
+  ChainSpec chain;
+  int64_t samples = 100000000;  // 1 to 1e10
+  double voxel = 0.005;         // edge, m
+  bool usable = false;          // also the usable volume (needs the floor geom)
+  std::string floor = "floor";  // the floor plane's geom (its height; drawn even without --usable)
+  bool direction = false;       // also the dexterous volume:
+  int axis = 2;                 //   end-frame axis (0 x, 1 y, 2 z)
+  Vec3 direction_W{0, 0, -1};   //   within cone_deg of this world direction
+  double cone_deg = 10;         //   (0, 180]
+  uint64_t seed = 1;            // the samples, and the lesson's IK targets
+  int threads = 2;
+  int ik_targets = 200;         // the lesson's targets, plotted over the maps
+  // Called from the calling thread now and then with the samples done so far.
+  std::function<void(int64_t done, int64_t total)> progress;
+};
+
+struct WorkspaceVolumes {
+  double quarter = 0, half = 0, all = 0;  // litres, after 1/4, 1/2 and all the samples
+  double change() const { return all > 0 ? (all - half) / all : 0; }  // from 1/2 to all
+  bool converged() const { return std::abs(change()) <= 0.02; }
+};
+
+struct WorkspaceResult {
+  RunInfo run;  // count: the samples
+  int64_t samples = 0;
+  double voxel = 0;
+  uint64_t seed = 0;
+  int threads = 0;
+  // The grid: voxel (ix, iy, iz) spans origin + voxel * [i, i + 1) on each axis; flags at
+  // (iz * ny + iy) * nx + ix: bit 0 reached, bit 1 usable, bit 2 dexterous.
+  enum Flag : uint8_t { kReached = 1, kUsable = 2, kDexterous = 4 };
+  Vec3 origin{};
+  int nx = 0, ny = 0, nz = 0;
+  std::vector<uint8_t> grid;
+  double memory_bytes = 0;  // voxel grids and maps allocated for the run
+  Vec3 base_W{};            // the first joint's anchor (the base), m
+  double floor_z = 0;       // the floor plane's height, m
+  bool has_floor = false;   // the model has the floor geom
+  bool usable_checked = false, direction_checked = false;
+  int arm_geoms = 0;        // moving geoms checked against the floor
+  int axis = 2;
+  Vec3 direction_W{};
+  double cone_deg = 0;
+  WorkspaceVolumes reachable, usable, dexterous;
+  int64_t usable_samples = 0, dexterous_samples = 0;
+  // Samples per map cell: top view (x, y) at [iy * nx + ix], side view (x, z) at [iz * nx + ix];
+  // the usable samples likewise.
+  std::vector<uint32_t> top, top_usable, side, side_usable;
+  // The reach envelope: per voxel layer, its centre height and the farthest reached voxel centre
+  // from the base's vertical axis (NaN for an empty layer).
+  std::vector<double> envelope_z, envelope_r;
+  // The lesson's IK targets (FK of random angles, seed as above) and whether each is below the floor.
+  std::vector<Vec3> targets;
+  std::vector<unsigned char> target_below_floor;
+  double seconds = 0;  // wall time of the sampling (not deterministic)
+  double usable_fraction() const { return reachable.all > 0 ? usable.all / reachable.all : 0; }
+};
+
+// The voxel grids' memory for a run, in bytes (what the run would allocate), for the up-front
+// check; throws InputError as run_workspace does.
+double workspace_memory(const Chain& chain, double voxel, int threads);
+
+// Throws InputError for samples outside [1, 1e10], a voxel <= 0, non-finite or too small for the
+// memory (naming the memory it would need), a cone outside (0, 180], a zero direction, an axis
+// outside 0..2, threads < 1, or --usable on a model without the floor geom.
+WorkspaceResult workspace_map(const Chain& chain, const KinematicArrays& arrays, const WorkspaceConfig& config);
+// workspace_map on the loaded config.model / config.chain.
+WorkspaceResult run_workspace(const WorkspaceConfig& config);
+
+}  // namespace armkin::experiments

@@ -1,0 +1,63 @@
+// armkin workspace as a user runs it: JSON, SVG files, the same bytes for the same seed, and one
+// line and exit 2 for each kind of bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cli_helpers.hpp"
+#include "xml_check.hpp"
+
+namespace armkin::test {
+namespace {
+
+TEST(CmdWorkspace, JsonSvgAndDeterminism) {
+  const auto dir = std::filesystem::temp_directory_path() / ("armkin-ws-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string args = "workspace --samples 2e4 --voxel 0.02 --usable --direction z:0,0,-1 --cone 10 --json --out " + dir.string();
+  const RunResult r = run_armkin(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
+  const auto j = r.json();
+  EXPECT_EQ(j["command"], "workspace");
+  EXPECT_EQ(j["samples"], 20000);
+  EXPECT_GT(j["reachable"]["all_l"].get<double>(), j["usable"]["all_l"].get<double>());
+  EXPECT_GT(j["dexterous"]["all_l"].get<double>(), 0);
+  EXPECT_TRUE(j["usable_fraction"].is_number());
+  EXPECT_TRUE(j["reachable"].contains("converged_2pct"));
+  EXPECT_FALSE(j["envelope"].empty());
+  EXPECT_EQ(j["ik_targets"]["count"], 200);
+  for (const char* name : {"workspace_top.svg", "workspace_side.svg"}) {
+    std::string why;
+    EXPECT_TRUE(xmllint_ok((dir / name).string(), &why)) << why;
+    const std::string svg = slurp(dir / name);
+    EXPECT_NE(svg.find("below floor"), std::string::npos);
+    EXPECT_NE(svg.find("base"), std::string::npos);
+  }
+  EXPECT_NE(slurp(dir / "workspace_side.svg").find("floor z"), std::string::npos);
+  EXPECT_EQ(run_armkin(args).out, r.out);  // the same seed, the same bytes
+  const RunResult table = run_armkin("workspace --samples 1000 --voxel 0.02");
+  ASSERT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("not converged to 2 %"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("reach envelope"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CmdWorkspace, BadInput) {
+  expect_bad_input("workspace --voxel 0", "--voxel");
+  expect_bad_input("workspace --voxel -0.01", "--voxel");
+  expect_bad_input("workspace --voxel nan", "--voxel");
+  expect_bad_input("workspace --voxel 1e-5 --samples 10", "GB");
+  expect_bad_input("workspace --samples 0", "from 1 to 10000000000");
+  expect_bad_input("workspace --samples 2e10", "from 1 to 10000000000");
+  expect_bad_input("workspace --samples abc", "--samples");
+  expect_bad_input("workspace --samples inf", "--samples");
+  expect_bad_input("workspace --samples 10 --direction z:0,0,-1 --cone 0", "(0, 180]");
+  expect_bad_input("workspace --samples 10 --direction z:0,0,-1 --cone 181", "(0, 180]");
+  expect_bad_input("workspace --samples 10 --direction z:0,0,-1 --cone nan", "(0, 180]");
+  expect_bad_input("workspace --samples 10 --direction z:0,nan,-1", "--direction");
+  expect_bad_input("workspace --samples 10 --direction w:0,0,-1", "axes: x, y, z");
+  expect_bad_input("workspace --samples 10 --cone 20", "--direction");
+}
+
+}  // namespace
+}  // namespace armkin::test

@@ -1,0 +1,110 @@
+// workspace_map: the same map for any thread count, volumes that nest as they must, and a chain
+// whose workspace is known exactly.
+#include "armkin/experiments/workspace.hpp"
+
+#include <gtest/gtest.h>
+
+#include "armkin/error.hpp"
+#include "armkin/mujoco/model.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin::experiments {
+namespace {
+
+WorkspaceConfig small(int64_t samples, int threads) {
+  WorkspaceConfig c;
+  c.samples = samples;
+  c.voxel = 0.02;
+  c.usable = true;
+  c.direction = true;
+  c.direction_W = {0, 0, -1};
+  c.cone_deg = 30;
+  c.threads = threads;
+  c.ik_targets = 20;
+  return c;
+}
+
+TEST(Workspace, SameMapForAnyThreadCountAndNestedVolumes) {
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  // An odd count: the 1/4 and 1/2 boundaries fall inside blocks of samples.
+  const WorkspaceResult a = workspace_map(arm.chain, arm.arrays, small(50001, 1));
+  const WorkspaceResult b = workspace_map(arm.chain, arm.arrays, small(50001, 2));
+  EXPECT_EQ(a.grid, b.grid);
+  EXPECT_EQ(a.top, b.top);
+  EXPECT_EQ(a.side_usable, b.side_usable);
+  EXPECT_EQ(a.reachable.quarter, b.reachable.quarter);
+  EXPECT_EQ(a.usable.half, b.usable.half);
+  uint64_t total = 0;
+  for (uint32_t c : a.top) total += c;
+  EXPECT_EQ(total, 50001u);  // every sample binned
+  for (const WorkspaceVolumes* v : {&a.reachable, &a.usable, &a.dexterous}) {
+    EXPECT_LE(v->quarter, v->half);
+    EXPECT_LE(v->half, v->all);
+  }
+  EXPECT_GT(a.dexterous.all, 0);
+  EXPECT_LT(a.usable.all, a.reachable.all);
+  EXPECT_LT(a.dexterous.all, a.reachable.all);
+  for (uint8_t f : a.grid) {  // usable and dexterous voxels are reached voxels
+    if (f & (WorkspaceResult::kUsable | WorkspaceResult::kDexterous)) {
+      EXPECT_TRUE(f & WorkspaceResult::kReached);
+    }
+  }
+  // The SO-101's base stands on the floor: below it nothing is usable, and the arm reaches there.
+  EXPECT_NEAR(a.floor_z, 0.0, 0);
+  for (int iz = 0; iz < a.nz; ++iz) {
+    if (a.origin[2] + (iz + 1) * a.voxel > a.floor_z) break;
+    for (int i = 0; i < a.nx * a.ny; ++i) EXPECT_FALSE(a.grid[static_cast<size_t>(iz) * a.nx * a.ny + i] & WorkspaceResult::kUsable);
+  }
+  EXPECT_GT(a.reachable.all, a.usable.all + 1.0);  // litres below the floor
+  // A cone of 180 degrees holds every direction: dexterous = reachable.
+  WorkspaceConfig wide = small(20000, 2);
+  wide.cone_deg = 180;
+  const WorkspaceResult w = workspace_map(arm.chain, arm.arrays, wide);
+  EXPECT_EQ(w.dexterous.all, w.reachable.all);
+}
+
+TEST(Workspace, SlideArmReachesALineOfVoxels) {
+  // One slide along x through [0, 0.1] m: the tool points fill a segment 0.1 m long, so 10 or 11
+  // voxels of 1 cm (depending on where the grid's edges fall), and nothing else.
+  auto m = test::load_xml(R"(<mujoco><worldbody><body pos="0.003 0.004 0.2">
+      <joint name="s" type="slide" axis="1 0 0" range="0 0.1" limited="true"/>
+      <geom type="sphere" size="0.01"/><site name="tip" pos="0 0 0"/></body></worldbody></mujoco>)");
+  const KinematicArrays arrays = mj::kinematic_arrays(m.get());
+  const Chain chain = extract_chain(arrays, {"tip", "", {}});
+  WorkspaceConfig c;
+  c.samples = 20000;
+  c.voxel = 0.01;
+  c.ik_targets = 0;
+  const WorkspaceResult r = workspace_map(chain, arrays, c);
+  const double voxels = r.reachable.all / (1e3 * c.voxel * c.voxel * c.voxel);
+  EXPECT_GE(voxels, 10 - 1e-9);
+  EXPECT_LE(voxels, 11 + 1e-9);
+  EXPECT_NEAR(r.reachable.quarter, r.reachable.all, 1e-12);  // 5000 samples already fill 10 voxels
+  // The envelope: the farthest point from the base axis (x = 0.003, y = 0.004) is about 0.1 m away.
+  double far = 0;
+  for (double e : r.envelope_r)
+    if (std::isfinite(e)) far = std::max(far, e);
+  EXPECT_NEAR(far, 0.1, 0.011);
+  // No floor geom: --usable is refused, naming the geoms.
+  c.usable = true;
+  EXPECT_THROW(workspace_map(chain, arrays, c), InputError);
+}
+
+TEST(Workspace, BadConfigsThrowBeforeAllocating) {
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  WorkspaceConfig c;
+  c.samples = 0;
+  EXPECT_THROW(workspace_map(arm.chain, arm.arrays, c), InputError);
+  c.samples = 100;
+  c.voxel = 1e-5;  // 1e15 voxels
+  try {
+    workspace_map(arm.chain, arm.arrays, c);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("GB"), std::string::npos) << e.what();
+  }
+  EXPECT_GT(workspace_memory(arm.chain, 0.005, 2), 1e7);
+}
+
+}  // namespace
+}  // namespace armkin::experiments
