@@ -148,6 +148,29 @@ TEST(BadInput, IgnoredOrMisreadFlags) {
   refused("bench --poses 0", "--poses must be");
 }
 
+// The workspace map (#18): each refused up front, before any sampling.
+TEST(BadInput, Workspace) {
+  refused("workspace --voxel 0", "--voxel 0.000000 must be above 0 m");
+  refused("workspace --voxel -0.01", "must be above 0 m");
+  refused("workspace --voxel nan", "--voxel must be a finite number of metres");
+  refused("workspace --voxel inf", "--voxel must be a finite number of metres");
+  refused("workspace --voxel 1e-5 --samples 10", "is too small: its grids need");  // names the memory it would need
+  refused("workspace --samples 0", "--samples must be from 1 to 10000000000, got 0");
+  refused("workspace --samples 2e10", "--samples must be from 1 to 10000000000, got 20000000000");
+  refused("workspace --samples 1e300", "--samples must be from 1 to 10000000000");
+  refused("workspace --samples 1.5", "--samples 1.5 is not a whole number");
+  refused("workspace --samples nan", "--samples takes a count such as 100000000 or 1e8");
+  refused("workspace --samples ''", "--samples");
+  refused("workspace --samples 10 --direction z:0,0,-1 --cone 0", "--cone 0 is out of range; use a half-angle in (0, 180]");
+  refused("workspace --samples 10 --direction z:0,0,-1 --cone 180.5", "(0, 180]");
+  refused("workspace --samples 10 --direction z:0,0,-1 --cone nan", "(0, 180]");
+  refused("workspace --samples 10 --direction z:0,0,0", "zero vector");
+  refused("workspace --samples 10 --direction z:0,inf,-1", "--direction");
+  refused("workspace --samples 10 --cone 20", "--cone needs --direction");
+  refused("workspace --samples 10 --threads 0", "--threads must be from 1 to 64, got 0");
+  refused("workspace --samples 10 --out /no/such/dir", "--out /no/such/dir is not a directory");
+}
+
 // Case 7: a huge target is refused with a readable line, not a 300-digit number and an inf.
 TEST(BadInput, HugeTarget) {
   refused("ik --target 1e300,0,0.15", "--target is too far: each coordinate must be within 1e6 m of the origin");

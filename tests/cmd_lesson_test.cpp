@@ -28,7 +28,7 @@ const std::vector<std::pair<std::string, std::string>> kExperiments = {
     {"fk-diff", "fk-diff"}, {"break", "break"},      {"eps-sweep", "eps-sweep"},
     {"jacobian-diff", "jacobian-diff"}, {"rank", "rank"}, {"ik", "ik"},
     {"ik --method dls", "ik"}, {"ik --usable", "ik"}, {"settle", "settle"},
-    {"kp-sweep", "kp-sweep"}, {"settle --gravity-comp", "settle"}};
+    {"kp-sweep", "kp-sweep"}, {"settle --gravity-comp", "settle"}, {"workspace", "workspace"}};
 
 // ctest runs every TEST in its own process, so one test makes the (few seconds) quick run and
 // checks all of its outputs in turn.
@@ -100,6 +100,10 @@ void EverySvgIsWellFormedWithLabelledAxesAndData() {
   }
   if (has_command("ik")) {
     EXPECT_TRUE(files.count("ik-iterations.svg"));
+  }
+  if (has_command("workspace")) {
+    EXPECT_TRUE(files.count("workspace-top.svg"));
+    EXPECT_TRUE(files.count("workspace-side.svg"));
   }
   if (has_command("settle")) {
     EXPECT_TRUE(files.count("settle-gaps.svg"));
@@ -247,6 +251,10 @@ std::string missing_tool() {
   return "";
 }
 
+bool html_has_section(const std::string& id) {
+  return slurp(dir / "report.html").find("<section id=\"" + id + "\">") != std::string::npos;
+}
+
 void ReportRendersInHeadlessChromium() {
   ASSERT_EQ(run.code, 0) << run.err;
   if (const std::string why = missing_tool(); !why.empty()) {
@@ -278,6 +286,25 @@ void ReportRendersInHeadlessChromium() {
   EXPECT_GE(colours.size(), 100u) << "a blank or text-only page has few colours";
   EXPECT_GT(non_white, px.size() / 50) << "at least 2 % of the page is drawn";
   EXPECT_GT(blue, 2000u) << "the ladder figure's bars are visible";
+
+  // The workspace maps, under the IK sections: the page scrolled to their section shows the heat
+  // map's teal-to-green cells (its colour ramp; no other figure uses those hues).
+  if (html_has_section("workspace")) {
+    const fs::path png2 = dir / "screenshot-workspace.png";
+    const std::string cmd2 =
+        "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+        "--disable-background-networking --disable-component-update --disable-sync --user-data-dir='" +
+        profile.string() + "' --screenshot='" + png2.string() + "' --window-size=1280,2000 'file://" +
+        (dir / "report.html").string() + "#workspace' >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd2.c_str()), 0) << cmd2;
+    ASSERT_TRUE(decode_png(slurp(png2), w, h, px, why)) << why;
+    size_t heat = 0;
+    for (uint32_t c : px) {
+      const int r = c >> 24, g = (c >> 16) & 255, b = (c >> 8) & 255;
+      heat += r < 110 && g > 120 && g < 215 && b > 80 && b < 150 && g > r + 50;
+    }
+    EXPECT_GT(heat, 2000u) << "the workspace heat maps are visible";
+  }
 }
 
 TEST(Lesson, QuickRunWritesEveryOutput) {

@@ -273,7 +273,7 @@ TEST(ForwardKinematics, ManyPosesKernelEqualsSinglePoseBitForBit) {
   xml += "</worldbody></mujoco>";
   auto longer = test::load_xml(xml);
   chains.push_back(extract_chain(mj::kinematic_arrays(longer.get()), {"tip", "", {}}));
-  ASSERT_GT(chains.back().frames.size(), 8u);
+  ASSERT_GT(chains.back().frames().size(), 8u);
   for (const Chain& chain : chains) {
     const size_t n = chain.dof();
     const int count = 103;

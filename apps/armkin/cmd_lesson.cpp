@@ -27,6 +27,7 @@
 #include "cmd_ik.hpp"
 #include "cmd_jacobian_family.hpp"
 #include "cmd_settle_family.hpp"
+#include "cmd_workspace.hpp"
 #include "report_html.hpp"
 #include "svg.hpp"
 
@@ -56,10 +57,12 @@ struct Options {
 // The counts of the lesson's defaults, and the --quick ones (a few seconds in all).
 struct Counts {
   int fk_poses, break_poses, eps_poses, jac_poses, rank_poses, ik_targets, settle_targets, sweep_targets;
+  int64_t workspace_samples;
+  double workspace_voxel;  // m
 };
 Counts counts_for(bool quick) {
-  if (quick) return {200, 200, 20, 100, 100, 40, 16, 8};
-  return {2000, 2000, 200, 2000, 2000, 200, 200, 200};
+  if (quick) return {200, 200, 20, 100, 100, 40, 16, 8, 200'000, 0.01};
+  return {2000, 2000, 200, 2000, 2000, 200, 200, 200, 20'000'000, 0.005};
 }
 
 // ---- progress on stderr ----------------------------------------------------------------------
@@ -535,6 +538,42 @@ void run_ik(Run& run) {
         s.rows.push_back(ours_only("solutions turned down by the floor check", std::to_string(r.rejected)));
         s.why = targets_why;
       });
+
+  experiments::WorkspaceConfig ws;
+  ws.model = run.opt.model;
+  ws.samples = run.n.workspace_samples;
+  ws.voxel = run.n.workspace_voxel;
+  ws.usable = true;
+  ws.direction = true;  // the tool's z axis within 10 degrees of straight down: picking from a table
+  ws.seed = run.opt.seed;
+  ws.ik_targets = run.n.ik_targets;
+  run.step(
+      section("workspace", "Reachable is not usable, mapped",
+              "The lesson's third check-yourself question: joint limits describe the mechanism alone, and any "
+              "workspace you quote has to be intersected with the scene. Joint space is sampled within the "
+              "limits and the tool point binned into voxels; a sample is usable when the tool is above the floor "
+              "and no arm geom reaches below it (armkin's own FK of the geoms' frames). The IK targets above are "
+              "plotted on the maps, red when below the floor."),
+      [ws] { return experiments::run_workspace(ws); }, [t = run.opt.timing](const auto& r) { return to_json(r, t); },
+      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
+      [&](Section& s, const experiments::WorkspaceResult& r) {
+        s.rows.push_back(ours_only("joint-space samples", fmt::format("{}", r.samples)));
+        s.rows.push_back(ours_only("reachable volume", fmt::format("{:.1f} L", r.reachable.all)));
+        s.rows.push_back(ours_only("usable volume", fmt::format("{:.1f} L ({:.0f}% of reachable)", r.usable.all,
+                                                              100 * r.usable_fraction())));
+        s.rows.push_back(ours_only("pointing down within 10 deg", fmt::format("{:.2f} L", r.dexterous.all)));
+        s.rows.push_back(ours_only("change from 1/2 to all samples",
+                                   fmt::format("{:.1f}% / {:.1f}%", 100 * r.reachable.change(), 100 * r.usable.change())));
+        s.why = fmt::format("the lesson draws no map; these are ours, on {:.0f} mm voxels", r.voxel * 1000);
+        s.figures.push_back(make_figure("workspace-top.svg",
+                                        "Top view: tool-point samples per cell (log scale), usable cells outlined, "
+                                        "the base and the IK targets",
+                                        workspace_svg_top(r)));
+        s.figures.push_back(make_figure("workspace-side.svg",
+                                        "Side view: the floor cuts the reachable volume; targets below it (red) "
+                                        "have no usable solution",
+                                        workspace_svg_side(r)));
+      });
 }
 
 std::vector<double> group_gaps(const experiments::SettleResult& r, experiments::PoseGroup g) {
@@ -848,7 +887,7 @@ int run_lesson(const Options& opt) {
     fs::remove(dir / "results.json", ec);  // an older run's would make a partial report look whole
   }
   const auto t0 = Clock::now();
-  const int total = 11;
+  const int total = 12;
   Progress progress(total, isatty(STDERR_FILENO) != 0);
   Run run;
   run.opt = opt;

@@ -93,6 +93,7 @@ std::string heat_map(const experiments::WorkspaceResult& r, bool top) {
                    svg::escape(fmt::format("{} view (x, {}): tool-point samples per cell, {:.0f} mm cells, {} samples",
                                            top ? "top" : "side", top ? "y" : "z", m_per_cell * 1000,
                                            r.samples)));
+  s += "<g class=\"data\">\n";  // the heat map's cells (the lesson report's figure check counts them)
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       const double c = cell[static_cast<size_t>(j) * w + i];
@@ -101,6 +102,7 @@ std::string heat_map(const experiments::WorkspaceResult& r, bool top) {
       s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\"/>\n",
                        left + i * px, topm + (h - 1 - j) * px, px, px, ramp(t));
     }
+  s += "</g>\n";
   if (r.usable_checked) {  // usable cells: a light overlay
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i)
@@ -136,12 +138,12 @@ std::string heat_map(const experiments::WorkspaceResult& r, bool top) {
   }
   // Axes: ticks every 0.1 m.
   for (double v = std::ceil(x_min * 10) / 10; v <= x_min + w * m_per_cell + 1e-9; v += 0.1)
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:.1f}</text>\n", X(v), topm + h * px + 16, v);
+    s += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:.1f}</text>\n", X(v), topm + h * px + 16, v);
   for (double v = std::ceil(row_min * 10) / 10; v <= row_min + h * m_per_cell + 1e-9; v += 0.1)
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:.1f}</text>\n", left - 4, Y(v) + 4, v);
-  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">x, m</text>\n", left + w * px / 2,
+    s += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:.1f}</text>\n", left - 4, Y(v) + 4, v);
+  s += fmt::format("<text class=\"axis-title\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">x, m</text>\n", left + w * px / 2,
                    topm + h * px + 34);
-  s += fmt::format("<text x=\"14\" y=\"{:.1f}\" transform=\"rotate(-90 14 {:.1f})\" text-anchor=\"middle\">{}, m</text>\n",
+  s += fmt::format("<text class=\"axis-title\" x=\"14\" y=\"{:.1f}\" transform=\"rotate(-90 14 {:.1f})\" text-anchor=\"middle\">{}, m</text>\n",
                    topm + h * px / 2, topm + h * px / 2, top ? "y" : "z");
   // Legend.
   const double lx = left + w * px + 14;

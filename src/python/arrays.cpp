@@ -1,5 +1,6 @@
 // NumPy input checks shared by the bindings.
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "common.hpp"
@@ -34,6 +35,17 @@ std::string shape_string(const py::array& a) {
 }
 
 long first_non_finite(const double* values, long count) {
+  // A NaN or an infinity has every exponent bit set. The test is an OR over the bits, which the
+  // compiler vectorises (a branch per entry, as in isfinite, it does not); the index is looked
+  // for only when there is one.
+  constexpr uint64_t kExponent = 0x7ff0000000000000ULL;
+  uint64_t any = 0;
+  for (long i = 0; i < count; ++i) {
+    uint64_t bits;
+    std::memcpy(&bits, values + i, sizeof bits);
+    any |= static_cast<uint64_t>((bits & kExponent) == kExponent);
+  }
+  if (!any) return -1;
   for (long i = 0; i < count; ++i)
     if (!std::isfinite(values[i])) return i;
   return -1;

@@ -88,8 +88,7 @@ class Arm {
       py::gil_scoped_release release;
       std::lock_guard<std::mutex> lock(batch_mutex_);
       BatchWorkspace& ws = batch(t);
-      bad = scan_finite(ws, qd, N, n());
-      if (bad < 0) batch_fk(chain(), ws, qd, static_cast<int>(N), pd, rd);
+      bad = fk_checked(ws, qd, N, pd, rd);
     }
     if (bad >= 0) throw_non_finite("q", qd, bad, n(), "joint coordinates");
     return py::make_tuple(std::move(P), std::move(R));
@@ -319,6 +318,41 @@ class Arm {
     const FiniteScan scan{values, row_length};
     ws.run(&FiniteScan::run, &scan, static_cast<int>(rows), 8192);
     return scan.first.load();
+  }
+
+  // The batch FK with the finiteness check folded in: each thread checks a block of poses and
+  // runs forward_kinematics_end_many (what batch_fk runs, so the same bits) on it while it is
+  // still in cache, instead of a separate pass over the whole input first. Returns the first
+  // non-finite entry's index, or -1 (then every pose was computed).
+  struct FkCheckedJob {
+    const Chain* chain;
+    const double* q;
+    double* p;
+    double* R;
+    long dof;
+    mutable std::atomic<long> first{-1};
+    static void run(const void* ctx, BatchWorkspace::Slot&, int begin, int end) {
+      const auto& j = *static_cast<const FkCheckedJob*>(ctx);
+      constexpr int kBlock = 512;  // poses: 20 KB of angles for the SO-101, well inside L1/L2
+      for (int b = begin; b < end; b += kBlock) {
+        const int n = std::min(kBlock, end - b);
+        const double* qb = j.q + static_cast<size_t>(b) * j.dof;
+        const long bad = first_non_finite(qb, n * j.dof);
+        if (bad >= 0) {
+          const long index = b * j.dof + bad;
+          long seen = j.first.load();
+          while ((seen < 0 || index < seen) && !j.first.compare_exchange_weak(seen, index)) {
+          }
+          return;
+        }
+        forward_kinematics_end_many(*j.chain, qb, n, j.p + 3 * static_cast<size_t>(b), j.R + 9 * static_cast<size_t>(b));
+      }
+    }
+  };
+  long fk_checked(BatchWorkspace& ws, const double* q, long N, double* p, double* R) const {
+    const FkCheckedJob job{&chain(), q, p, R, n()};
+    ws.run(&FkCheckedJob::run, &job, static_cast<int>(N), std::max(2048, static_cast<int>(N / (8 * ws.threads()))));
+    return job.first.load();
   }
 
   struct JacobianJob {
