@@ -287,23 +287,24 @@ void ReportRendersInHeadlessChromium() {
   EXPECT_GT(non_white, px.size() / 50) << "at least 2 % of the page is drawn";
   EXPECT_GT(blue, 2000u) << "the ladder figure's bars are visible";
 
-  // The workspace maps, under the IK sections: the page scrolled to their section shows the heat
-  // map's teal-to-green cells (its colour ramp; no other figure uses those hues).
+  // The workspace maps, under the IK sections, far down the page: a screenshot tall enough for
+  // the whole report must show their teal-to-green cells (the heat maps' colour ramp; the other
+  // figures give a few thousand such pixels at most, the two maps tens of thousands).
   if (html_has_section("workspace")) {
-    const fs::path png2 = dir / "screenshot-workspace.png";
+    const fs::path tall = dir / "screenshot-tall.png";
     const std::string cmd2 =
         "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
         "--disable-background-networking --disable-component-update --disable-sync --user-data-dir='" +
-        profile.string() + "' --screenshot='" + png2.string() + "' --window-size=1280,2000 'file://" +
-        (dir / "report.html").string() + "#workspace' >/dev/null 2>&1";
+        profile.string() + "' --screenshot='" + tall.string() + "' --window-size=1280,12000 'file://" +
+        (dir / "report.html").string() + "' >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd2.c_str()), 0) << cmd2;
-    ASSERT_TRUE(decode_png(slurp(png2), w, h, px, why)) << why;
+    ASSERT_TRUE(decode_png(slurp(tall), w, h, px, why)) << why;
     size_t heat = 0;
     for (uint32_t c : px) {
       const int r = c >> 24, g = (c >> 16) & 255, b = (c >> 8) & 255;
       heat += r < 110 && g > 120 && g < 215 && b > 80 && b < 150 && g > r + 50;
     }
-    EXPECT_GT(heat, 2000u) << "the workspace heat maps are visible";
+    EXPECT_GT(heat, 20000u) << "the workspace heat maps are visible";
   }
 }
 
