@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -30,6 +32,68 @@ namespace armkin::py_bind {
 namespace {
 
 using Array = py::array_t<double>;
+
+// Large batch outputs come from a small cache of freed blocks: a fresh 100 MB block costs the
+// kernel about 18 ms of page faults and zeroing on this machine, more than the FK of 10^6 poses,
+// and a loop of batch calls would pay it on every call. A block goes back to the cache when its
+// NumPy array is freed (the capsule below); at most kCachedBlocks blocks, kCachedBytes in all, are
+// kept. The arrays are ordinary float64 arrays, every entry written by the FK.
+class BlockCache {
+ public:
+  static constexpr size_t kMinBytes = size_t{1} << 20;  // smaller arrays: NumPy's own allocation
+  static constexpr size_t kCachedBlocks = 4;
+  static constexpr size_t kCachedBytes = size_t{512} << 20;
+  static constexpr size_t kHeader = 64;  // the block's size, then the data at 64-byte alignment
+
+  static Array make(std::vector<py::ssize_t> shape) {
+    size_t bytes = sizeof(double);
+    for (py::ssize_t d : shape) bytes *= static_cast<size_t>(d);
+    if (bytes < kMinBytes) return Array(shape);
+    char* block = instance().take(bytes);
+    py::capsule owner(block + kHeader, [](void* data) { instance().give(static_cast<char*>(data) - kHeader); });
+    return Array(shape, reinterpret_cast<double*>(block + kHeader), owner);
+  }
+
+ private:
+  static BlockCache& instance() {
+    static BlockCache* cache = new BlockCache;  // never destroyed: arrays may outlive static destruction
+    return *cache;
+  }
+  char* take(size_t bytes) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (size_t i = 0; i < free_.size(); ++i)
+        if (size_of(free_[i]) == bytes) {
+          char* b = free_[i];
+          free_.erase(free_.begin() + static_cast<long>(i));
+          held_ -= bytes;
+          return b;
+        }
+    }
+    char* b = static_cast<char*>(std::aligned_alloc(64, (kHeader + bytes + 63) / 64 * 64));
+    if (!b) throw std::bad_alloc();
+    std::memcpy(b, &bytes, sizeof bytes);
+    return b;
+  }
+  void give(char* block) {
+    const size_t bytes = size_of(block);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (free_.size() < kCachedBlocks && held_ + bytes <= kCachedBytes) {
+      free_.push_back(block);
+      held_ += bytes;
+    } else {
+      std::free(block);
+    }
+  }
+  static size_t size_of(const char* block) {
+    size_t bytes;
+    std::memcpy(&bytes, block, sizeof bytes);
+    return bytes;
+  }
+  std::mutex mutex_;
+  std::vector<char*> free_;
+  size_t held_ = 0;
+};
 
 // Below this many items a batch runs on the calling thread: waking the workers costs more.
 constexpr long kParallelFrom = 4096;
@@ -78,7 +142,7 @@ class Arm {
     const Array q = as_float64(q_in, "q");
     if (q.ndim() == 1 && q.shape(0) == n()) return fk_one(q.data());
     const long N = batch_rows(q, "q", n());
-    Array P(std::vector<py::ssize_t>{N, 3}), R(std::vector<py::ssize_t>{N, 3, 3});
+    Array P = BlockCache::make({N, 3}), R = BlockCache::make({N, 3, 3});
     const double* qd = q.data();
     double* pd = P.mutable_data();
     double* rd = R.mutable_data();
