@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <dlfcn.h>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -44,17 +45,38 @@ class BlockCache {
   static constexpr size_t kCachedBlocks = 4;
   static constexpr size_t kCachedBytes = size_t{512} << 20;
   static constexpr size_t kHeader = 64;  // the block's size, then the data at 64-byte alignment
+  static constexpr unsigned kNumpyDomain = 389047;  // NumPy's tracemalloc domain
 
   static Array make(std::vector<py::ssize_t> shape) {
     size_t bytes = sizeof(double);
     for (py::ssize_t d : shape) bytes *= static_cast<size_t>(d);
     if (bytes < kMinBytes) return Array(shape);
     char* block = instance().take(bytes);
-    py::capsule owner(block + kHeader, [](void* data) { instance().give(static_cast<char*>(data) - kHeader); });
+    // Reported to tracemalloc in NumPy's domain, as NumPy reports its own data (the tests measure it).
+    if (const auto track = tracemalloc().track) track(kNumpyDomain, reinterpret_cast<uintptr_t>(block), bytes);
+    py::capsule owner(block + kHeader, [](void* data) {
+      char* b = static_cast<char*>(data) - kHeader;
+      if (const auto untrack = tracemalloc().untrack) untrack(kNumpyDomain, reinterpret_cast<uintptr_t>(b));
+      instance().give(b);
+    });
     return Array(shape, reinterpret_cast<double*>(block + kHeader), owner);
   }
 
  private:
+  // Python 3.11's tracemalloc.h declares these without C linkage, so they are looked up by name.
+  struct TraceMalloc {
+    int (*track)(unsigned, uintptr_t, size_t) = nullptr;
+    int (*untrack)(unsigned, uintptr_t) = nullptr;
+  };
+  static const TraceMalloc& tracemalloc() {
+    static const TraceMalloc t = [] {
+      TraceMalloc r;
+      r.track = reinterpret_cast<int (*)(unsigned, uintptr_t, size_t)>(dlsym(RTLD_DEFAULT, "PyTraceMalloc_Track"));
+      r.untrack = reinterpret_cast<int (*)(unsigned, uintptr_t)>(dlsym(RTLD_DEFAULT, "PyTraceMalloc_Untrack"));
+      return r;
+    }();
+    return t;
+  }
   static BlockCache& instance() {
     static BlockCache* cache = new BlockCache;  // never destroyed: arrays may outlive static destruction
     return *cache;
