@@ -555,7 +555,7 @@ void run_ik(Run& run) {
               "and no arm geom reaches below it (armkin's own FK of the geoms' frames). The IK targets above are "
               "plotted on the maps, red when below the floor."),
       [ws] { return experiments::run_workspace(ws); }, [t = run.opt.timing](const auto& r) { return to_json(r, t); },
-      [](const auto& r, fmt::memory_buffer& out) { print_table(r, out); },
+      [t = run.opt.timing](const auto& r, fmt::memory_buffer& out) { print_table(r, out, t); },
       [&](Section& s, const experiments::WorkspaceResult& r) {
         s.rows.push_back(ours_only("joint-space samples", fmt::format("{}", r.samples)));
         s.rows.push_back(ours_only("reachable volume", fmt::format("{:.1f} L", r.reachable.all)));

@@ -219,7 +219,7 @@ nlohmann::json to_json(const experiments::WorkspaceResult& r, bool timing) {
   return j;
 }
 
-void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out) {
+void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out, bool timing) {
   fmt::format_to(std::back_inserter(out), "workspace: tool point of {} over {} samples within the joint limits (seed {})\n", r.run.end_frame,
              r.samples, r.seed);
   fmt::format_to(std::back_inserter(out), "  model      {}\n", r.run.model);
@@ -259,8 +259,9 @@ void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out)
   int below = 0;
   for (unsigned char b : r.target_below_floor) below += b;
   fmt::format_to(std::back_inserter(out), "  the lesson's {} IK targets: {} below the floor\n", r.targets.size(), below);
-  fmt::format_to(std::back_inserter(out), "  time       {:.2f} s, {:.1f} M samples/s on {} threads\n", r.seconds, 1e-6 * r.samples / r.seconds,
-             r.threads);
+  if (timing)  // wall clock: not deterministic, so only when asked for
+    fmt::format_to(std::back_inserter(out), "  time       {:.2f} s, {:.1f} M samples/s on {} threads\n", r.seconds,
+                   1e-6 * r.samples / r.seconds, r.threads);
 }
 
 void add_workspace_command(Registry& reg) {
@@ -282,7 +283,7 @@ void add_workspace_command(Registry& reg) {
   sub->add_option("--out", *out, "write workspace_top.svg and workspace_side.svg into this directory");
   sub->add_option("--threads", *threads, "threads")->capture_default_str();
   auto timing = std::make_shared<bool>(false);
-  sub->add_flag("--timing", *timing, "add the wall-clock seconds to --json (not deterministic)");
+  sub->add_flag("--timing", *timing, "add the wall-clock seconds to --json and the table (not deterministic)");
   add_seed_option(sub, *seed);
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
@@ -330,7 +331,7 @@ void add_workspace_command(Registry& reg) {
     if (opts->json)
       print_json(to_json(r, *timing));
     else
-      print_text([&](fmt::memory_buffer& o) { print_table(r, o); });
+      print_text([&](fmt::memory_buffer& o) { print_table(r, o, *timing); });
     return 0;
   });
 }
