@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <dlfcn.h>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -30,6 +33,89 @@ namespace armkin::py_bind {
 namespace {
 
 using Array = py::array_t<double>;
+
+// Large batch outputs come from a small cache of freed blocks: a fresh 100 MB block costs the
+// kernel about 18 ms of page faults and zeroing on this machine, more than the FK of 10^6 poses,
+// and a loop of batch calls would pay it on every call. A block goes back to the cache when its
+// NumPy array is freed (the capsule below); at most kCachedBlocks blocks, kCachedBytes in all, are
+// kept. The arrays are ordinary float64 arrays, every entry written by the FK.
+class BlockCache {
+ public:
+  static constexpr size_t kMinBytes = size_t{1} << 20;  // smaller arrays: NumPy's own allocation
+  static constexpr size_t kCachedBlocks = 4;
+  static constexpr size_t kCachedBytes = size_t{512} << 20;
+  static constexpr size_t kHeader = 64;  // the block's size, then the data at 64-byte alignment
+  static constexpr unsigned kNumpyDomain = 389047;  // NumPy's tracemalloc domain
+
+  static Array make(std::vector<py::ssize_t> shape) {
+    size_t bytes = sizeof(double);
+    for (py::ssize_t d : shape) bytes *= static_cast<size_t>(d);
+    if (bytes < kMinBytes) return Array(shape);
+    char* block = instance().take(bytes);
+    // Reported to tracemalloc in NumPy's domain, as NumPy reports its own data (the tests measure it).
+    if (const auto track = tracemalloc().track) track(kNumpyDomain, reinterpret_cast<uintptr_t>(block), bytes);
+    py::capsule owner(block + kHeader, [](void* data) {
+      char* b = static_cast<char*>(data) - kHeader;
+      if (const auto untrack = tracemalloc().untrack) untrack(kNumpyDomain, reinterpret_cast<uintptr_t>(b));
+      instance().give(b);
+    });
+    return Array(shape, reinterpret_cast<double*>(block + kHeader), owner);
+  }
+
+ private:
+  // Python 3.11's tracemalloc.h declares these without C linkage, so they are looked up by name.
+  struct TraceMalloc {
+    int (*track)(unsigned, uintptr_t, size_t) = nullptr;
+    int (*untrack)(unsigned, uintptr_t) = nullptr;
+  };
+  static const TraceMalloc& tracemalloc() {
+    static const TraceMalloc t = [] {
+      TraceMalloc r;
+      r.track = reinterpret_cast<int (*)(unsigned, uintptr_t, size_t)>(dlsym(RTLD_DEFAULT, "PyTraceMalloc_Track"));
+      r.untrack = reinterpret_cast<int (*)(unsigned, uintptr_t)>(dlsym(RTLD_DEFAULT, "PyTraceMalloc_Untrack"));
+      return r;
+    }();
+    return t;
+  }
+  static BlockCache& instance() {
+    static BlockCache* cache = new BlockCache;  // never destroyed: arrays may outlive static destruction
+    return *cache;
+  }
+  char* take(size_t bytes) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (size_t i = 0; i < free_.size(); ++i)
+        if (size_of(free_[i]) == bytes) {
+          char* b = free_[i];
+          free_.erase(free_.begin() + static_cast<long>(i));
+          held_ -= bytes;
+          return b;
+        }
+    }
+    char* b = static_cast<char*>(std::aligned_alloc(64, (kHeader + bytes + 63) / 64 * 64));
+    if (!b) throw std::bad_alloc();
+    std::memcpy(b, &bytes, sizeof bytes);
+    return b;
+  }
+  void give(char* block) {
+    const size_t bytes = size_of(block);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (free_.size() < kCachedBlocks && held_ + bytes <= kCachedBytes) {
+      free_.push_back(block);
+      held_ += bytes;
+    } else {
+      std::free(block);
+    }
+  }
+  static size_t size_of(const char* block) {
+    size_t bytes;
+    std::memcpy(&bytes, block, sizeof bytes);
+    return bytes;
+  }
+  std::mutex mutex_;
+  std::vector<char*> free_;
+  size_t held_ = 0;
+};
 
 // Below this many items a batch runs on the calling thread: waking the workers costs more.
 constexpr long kParallelFrom = 4096;
@@ -78,7 +164,7 @@ class Arm {
     const Array q = as_float64(q_in, "q");
     if (q.ndim() == 1 && q.shape(0) == n()) return fk_one(q.data());
     const long N = batch_rows(q, "q", n());
-    Array P(std::vector<py::ssize_t>{N, 3}), R(std::vector<py::ssize_t>{N, 3, 3});
+    Array P = BlockCache::make({N, 3}), R = BlockCache::make({N, 3, 3});
     const double* qd = q.data();
     double* pd = P.mutable_data();
     double* rd = R.mutable_data();
@@ -88,8 +174,7 @@ class Arm {
       py::gil_scoped_release release;
       std::lock_guard<std::mutex> lock(batch_mutex_);
       BatchWorkspace& ws = batch(t);
-      bad = scan_finite(ws, qd, N, n());
-      if (bad < 0) batch_fk(chain(), ws, qd, static_cast<int>(N), pd, rd);
+      bad = fk_checked(ws, qd, N, pd, rd);
     }
     if (bad >= 0) throw_non_finite("q", qd, bad, n(), "joint coordinates");
     return py::make_tuple(std::move(P), std::move(R));
@@ -319,6 +404,41 @@ class Arm {
     const FiniteScan scan{values, row_length};
     ws.run(&FiniteScan::run, &scan, static_cast<int>(rows), 8192);
     return scan.first.load();
+  }
+
+  // The batch FK with the finiteness check folded in: each thread checks a block of poses and
+  // runs forward_kinematics_end_many (what batch_fk runs, so the same bits) on it while it is
+  // still in cache, instead of a separate pass over the whole input first. Returns the first
+  // non-finite entry's index, or -1 (then every pose was computed).
+  struct FkCheckedJob {
+    const Chain* chain;
+    const double* q;
+    double* p;
+    double* R;
+    long dof;
+    mutable std::atomic<long> first{-1};
+    static void run(const void* ctx, BatchWorkspace::Slot&, int begin, int end) {
+      const auto& j = *static_cast<const FkCheckedJob*>(ctx);
+      constexpr int kBlock = 512;  // poses: 20 KB of angles for the SO-101, well inside L1/L2
+      for (int b = begin; b < end; b += kBlock) {
+        const int n = std::min(kBlock, end - b);
+        const double* qb = j.q + static_cast<size_t>(b) * j.dof;
+        const long bad = first_non_finite(qb, n * j.dof);
+        if (bad >= 0) {
+          const long index = b * j.dof + bad;
+          long seen = j.first.load();
+          while ((seen < 0 || index < seen) && !j.first.compare_exchange_weak(seen, index)) {
+          }
+          return;
+        }
+        forward_kinematics_end_many(*j.chain, qb, n, j.p + 3 * static_cast<size_t>(b), j.R + 9 * static_cast<size_t>(b));
+      }
+    }
+  };
+  long fk_checked(BatchWorkspace& ws, const double* q, long N, double* p, double* R) const {
+    const FkCheckedJob job{&chain(), q, p, R, n()};
+    ws.run(&FkCheckedJob::run, &job, static_cast<int>(N), std::max(2048, static_cast<int>(N / (8 * ws.threads()))));
+    return job.first.load();
   }
 
   struct JacobianJob {
