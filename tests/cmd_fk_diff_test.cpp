@@ -86,7 +86,9 @@ TEST(FkDiffCommand, MakersMjcfLoadsForKinematics) {
   const RunResult r = run_armkin("fk-diff --poses 200 --json --model " + kMakers + "so101_new_calib.xml");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err_lines(), mj_version_below_3() ? 2 : 1) << r.err;
-  if (mj_version_below_3()) EXPECT_NE(r.err.find("kv on position"), std::string::npos) << r.err;
+  if (mj_version_below_3()) {
+    EXPECT_NE(r.err.find("kv on position"), std::string::npos) << r.err;
+  }
   EXPECT_LE(r.json()["worst_position_m"].get<double>(), 1e-15);
 }
 

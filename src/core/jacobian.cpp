@@ -4,13 +4,22 @@
 
 namespace armkin {
 
+namespace {
+[[gnu::cold, gnu::noinline]] void fill_nan(int n, double* jacp, double* jacr) {
+  for (int k = 0; k < 3 * n; ++k) {
+    if (jacp) jacp[k] = std::numeric_limits<double>::quiet_NaN();
+    if (jacr) jacr[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+}  // namespace
+
 void jacobian(const Chain& chain, const FkWorkspace& ws, double* jacp, double* jacr) {
   const int n = chain.dof();
-  if (!ws.fits(chain)) {  // made for another chain: no out-of-bounds read, every entry NaN
-    for (int k = 0; k < 3 * n; ++k) {
-      if (jacp) jacp[k] = std::numeric_limits<double>::quiet_NaN();
-      if (jacr) jacr[k] = std::numeric_limits<double>::quiet_NaN();
-    }
+  // Made for another chain: no out-of-bounds read, every entry NaN. Only the arrays read here
+  // are checked (the per-call cost is part of the Jacobian's benchmark figure).
+  const size_t nj = chain.joints().size();
+  if (ws.axis_W.size() != nj || ws.anchor_W.size() != nj) [[unlikely]] {
+    fill_nan(n, jacp, jacr);
     return;
   }
   for (int c = 0; c < n; ++c) {
