@@ -384,7 +384,7 @@ ARMKIN_INLINE void fast_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* 
   if constexpr (kAllFrames) assert(ws->axis_W.size() == chain.joints().size());
   const int n = static_cast<int>(chain.frames().size());
   const JointFrame* frames = chain.frames().data();
-  alignas(32) T x[kHoisted], s[kHoisted], c[kHoisted];
+  alignas(alignof(T) > 32 ? alignof(T) : 32) T x[kHoisted], s[kHoisted], c[kHoisted];
   motions<C>(chain, q, std::min(n, kHoisted), x, s, c);
 
   // Frame 0: the world is the identity, so the running frame starts as F_0 itself.
