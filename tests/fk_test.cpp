@@ -589,6 +589,34 @@ TEST(ForwardKinematics, WrongWorkspaceIsRefused) {
   EXPECT_EQ(forward_kinematics(shorter, q.data(), ws), FkStatus::kOk);
 }
 
+// The per-call check is the chain's shape, then the arrays the call writes: a workspace whose
+// array lost its size is refused by every call that writes that array, and only by those.
+TEST(ForwardKinematics, WorkspaceArrayOfAnotherSizeIsRefused) {
+  auto m = mj::load_model(test::embedded_so101());
+  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {});
+  const std::vector<double> q(chain.dof(), 0.1);
+  FkWorkspace ws(chain);
+  ws.anchor_W.resize(1);
+  EXPECT_FALSE(ws.fits(chain));
+  EXPECT_TRUE(ws.made_for(chain));
+  EXPECT_EQ(forward_kinematics(chain, q.data(), ws), FkStatus::kWrongWorkspace);
+  EXPECT_EQ(forward_kinematics(chain, q.data(), ws, FkKernel::kMujoco), FkStatus::kWrongWorkspace);
+  EXPECT_EQ(forward_kinematics_end(chain, q.data(), ws), FkStatus::kOk);  // writes p_WE and R_WE only
+  FkWorkspace ws_bodies(chain);
+  ws_bodies.R_WB.resize(2);
+  EXPECT_EQ(forward_kinematics(chain, q.data(), ws_bodies), FkStatus::kOk);  // the fast kernel writes no body frame
+  EXPECT_EQ(forward_kinematics(chain, q.data(), ws_bodies, FkKernel::kMujoco), FkStatus::kWrongWorkspace);
+  EXPECT_EQ(forward_kinematics_end(chain, q.data(), ws_bodies, FkKernel::kMujoco), FkStatus::kWrongWorkspace);
+  // A chain of the same shape with other offsets computes into the same workspace (the fits of
+  // model-diff and calibrate do): the shape, not the numbers, sizes a workspace.
+  std::vector<LinkOffset> offsets;
+  for (int i = 0; i < chain.num_link_offsets(); ++i) offsets.push_back(chain.link_offset(i));
+  offsets[1].pos[0] += 0.01;
+  const Chain moved = with_link_offsets(chain, offsets);
+  FkWorkspace ws_moved(chain);
+  EXPECT_EQ(forward_kinematics(moved, q.data(), ws_moved), FkStatus::kOk);
+}
+
 TEST(ForwardKinematics, UnwrittenSlotsAreNan) {
   auto m = mj::load_model(test::embedded_so101());
   const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {});

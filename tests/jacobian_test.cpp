@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "armkin/mujoco/model.hpp"
@@ -19,6 +20,7 @@ constexpr double kFiniteDifference = 1e-6;  // m/rad: truncation and cancellatio
 
 struct JacGaps {
   double analytic_p = 0, analytic_r = 0, complex_p = 0, central_p = 0;
+  double one_output = 0;  // jacp or jacr alone against the call that fills both: exactly 0
 };
 
 JacGaps worst_jacobian_gaps(const std::string& path, const ChainSpec& spec, int poses) {
@@ -29,13 +31,17 @@ JacGaps worst_jacobian_gaps(const std::string& path, const ChainSpec& spec, int 
   FkWorkspace ws(chain);
   DerivativeWorkspace dws(chain);
   mj::ReferencePose ref;
-  std::vector<double> q(n), jp(3 * n), jr(3 * n), jc(3 * n), jf(3 * n);
+  std::vector<double> q(n), jp(3 * n), jr(3 * n), jc(3 * n), jf(3 * n), jp_only(3 * n), jr_only(3 * n);
   Rng rng(11);
   JacGaps g;
   for (int k = 0; k < poses; ++k) {
     sample_q(chain, rng, q.data());
     forward_kinematics(chain, q.data(), ws);
     jacobian(chain, ws, jp.data(), jr.data());
+    jacobian(chain, ws, jp_only.data(), nullptr);
+    jacobian(chain, ws, nullptr, jr_only.data());
+    g.one_output = std::max({g.one_output, max_abs_diff(jp_only.data(), jp.data(), 3 * n),
+                             max_abs_diff(jr_only.data(), jr.data(), 3 * n)});
     jacobian_complex_step(chain, q.data(), 1e-20, dws, jc.data());
     jacobian_fd(chain, q.data(), 1e-6, FdScheme::kCentral, dws, jf.data());
     mj::reference(m.get(), d.get(), chain, q.data(), true, ref);
@@ -53,6 +59,7 @@ void expect_all(const JacGaps& g) {
   EXPECT_LE(g.complex_p, kMatchesMujoco);
   EXPECT_LE(g.central_p, kFiniteDifference);
   EXPECT_GT(g.central_p, 0.0);  // a finite difference is never exact: the check is live
+  EXPECT_EQ(g.one_output, 0.0);
 }
 
 TEST(Jacobian, So101MatchesMjJacSite) { expect_all(worst_jacobian_gaps(test::embedded_so101(), {}, 500)); }

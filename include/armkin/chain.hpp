@@ -231,6 +231,9 @@ class Chain {
   bool coords_in_order() const { return coords_in_order_; }  // frames()[k].coord == k for every k
   // fingerprint() below, computed once when the chain is made (the chain never changes after).
   uint64_t fingerprint() const { return fingerprint_; }
+  // The number of bodies and of joints in one word (bodies in the high half): what an FK workspace
+  // is sized by, compared in one instruction on every FK call.
+  uint64_t shape() const { return shape_; }
   // Every geom of the arm (the bodies under the first chain body), placed at extraction in the
   // joint frames above, sorted by frame. with_link_offsets keeps each in its joint frame.
   const std::vector<ChainGeom>& geoms() const { return geoms_; }
@@ -253,6 +256,7 @@ class Chain {
   bool coords_in_order_ = false;
   FixedTransform tip_;
   uint64_t fingerprint_ = 0;
+  uint64_t shape_ = 0;
   std::vector<ChainGeom> geoms_;
 };
 

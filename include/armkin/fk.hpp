@@ -30,8 +30,9 @@ const char* to_string(FkKernel k);  // "fast" or "mujoco"
 // "fast" or "mujoco"; throws InputError naming both.
 FkKernel parse_fk_kernel(const std::string& name);
 
-// What an FK call did. kWrongWorkspace: ws was made for a chain of another shape (its sizes are
-// checked on every call, in every build); nothing was computed and p_WE and R_WE are NaN.
+// What an FK call did. kWrongWorkspace: ws was made for a chain of another shape, or an array the
+// call writes no longer has its size (checked on every call, in every build); nothing was computed
+// and p_WE and R_WE are NaN.
 enum class FkStatus { kOk, kWrongWorkspace };
 
 // Workspace for FK: sized for one chain in the constructor, never reallocated afterwards.
@@ -40,9 +41,11 @@ enum class FkStatus { kOk, kWrongWorkspace };
 template <class T>
 struct FkWorkspaceT {
   explicit FkWorkspaceT(const Chain& chain);
-  // Whether ws has the sizes of chain's bodies and joints.
+  // Whether ws was made for a chain of chain's shape (its bodies and joints): one comparison.
+  bool made_for(const Chain& chain) const { return chain_shape_ == chain.shape(); }
+  // made_for, and every array still has the size of one.
   bool fits(const Chain& chain) const {
-    return p_WB.size() == chain.bodies().size() && q_WB.size() == chain.bodies().size() &&
+    return made_for(chain) && p_WB.size() == chain.bodies().size() && q_WB.size() == chain.bodies().size() &&
            R_WB.size() == chain.bodies().size() && axis_W.size() == chain.joints().size() &&
            anchor_W.size() == chain.joints().size();
   }
@@ -55,6 +58,9 @@ struct FkWorkspaceT {
   Vec3T<T> p_WE{};                 // end frame origin in W, m               (site_xpos)
   Mat3T<T> R_WE{};                 // end frame rotation in W                (site_xmat)
   bool body_frames_written = false;  // the last forward_kinematics was kMujoco's
+
+ private:
+  uint64_t chain_shape_;  // Chain::shape() of the chain it was made for
 };
 using FkWorkspace = FkWorkspaceT<double>;
 using FkWorkspaceC = FkWorkspaceT<std::complex<double>>;

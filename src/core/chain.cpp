@@ -332,6 +332,7 @@ void Chain::build_joint_frames() {
     coords_in_order_ = coords_in_order_ && frames_[k].coord == static_cast<int>(k);
   }
   fingerprint_ = hash_chain(*this);
+  shape_ = (static_cast<uint64_t>(bodies_.size()) << 32) | joints_.size();
 }
 
 std::vector<std::string> Chain::coord_names() const {

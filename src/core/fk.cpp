@@ -39,7 +39,8 @@ FkWorkspaceT<T>::FkWorkspaceT(const Chain& chain)
       axis_W(chain.joints().size(), nan_array<T, 3>()),
       anchor_W(chain.joints().size(), nan_array<T, 3>()),
       p_WE(nan_array<T, 3>()),
-      R_WE(nan_array<T, 9>()) {}
+      R_WE(nan_array<T, 9>()),
+      chain_shape_(chain.shape()) {}
 
 namespace {
 
@@ -729,37 +730,57 @@ FkKernel parse_fk_kernel(const std::string& name) {
   throw InputError("unknown FK kernel '" + name + "'; kernels: fast, mujoco");
 }
 
+
+namespace {
+template <class T>
+[[gnu::cold, gnu::noinline]] FkStatus wrong_workspace(FkWorkspaceT<T>& ws) {
+  fill_end_nan(ws);
+  return FkStatus::kWrongWorkspace;
+}
+
+// The fast kernel after the MuJoCo-order one: the body frames it wrote are no longer current.
+template <class T>
+[[gnu::cold, gnu::noinline]] void clear_body_frames(FkWorkspaceT<T>& ws) {
+  std::fill(ws.p_WB.begin(), ws.p_WB.end(), nan_array<T, 3>());
+  std::fill(ws.q_WB.begin(), ws.q_WB.end(), nan_array<T, 4>());
+  std::fill(ws.R_WB.begin(), ws.R_WB.end(), nan_array<T, 9>());
+  ws.body_frames_written = false;
+}
+
+// The MuJoCo-order kernel reads and writes every array: the whole size check.
+template <class T, bool kAllFrames>
+[[gnu::noinline]] FkStatus mujoco_entry(const Chain& chain, const T* q, FkWorkspaceT<T>& ws) {
+  if (!ws.fits(chain)) return wrong_workspace(ws);
+  mujoco_kernel<T, kAllFrames>(chain, q, kAllFrames ? &ws : nullptr, ws.p_WE, ws.R_WE);
+  if constexpr (kAllFrames) ws.body_frames_written = true;
+  return FkStatus::kOk;
+}
+}  // namespace
+
+// The per-call checks are what each call needs, so that they cost next to nothing beside the
+// kernel (the FK and Jacobian benchmark ratios include them): the shape of the chain the
+// workspace was made for always; the arrays a kernel writes, when it writes them. The rare paths
+// are out of line.
 template <class T>
 FkStatus forward_kinematics(const Chain& chain, const T* q, FkWorkspaceT<T>& ws, FkKernel kernel) {
-  if (!ws.fits(chain)) {
-    fill_end_nan(ws);
-    return FkStatus::kWrongWorkspace;
-  }
-  if (kernel == FkKernel::kFast) {
-    if (ws.body_frames_written) {
-      std::fill(ws.p_WB.begin(), ws.p_WB.end(), nan_array<T, 3>());
-      std::fill(ws.q_WB.begin(), ws.q_WB.end(), nan_array<T, 4>());
-      std::fill(ws.R_WB.begin(), ws.R_WB.end(), nan_array<T, 9>());
-      ws.body_frames_written = false;
-    }
-    fast<T, true>(chain, q, &ws, ws.p_WE, ws.R_WE);
-  } else {
-    mujoco_kernel<T, true>(chain, q, &ws, ws.p_WE, ws.R_WE);
-    ws.body_frames_written = true;
-  }
+  const size_t nj = chain.joints().size();
+  if (!ws.made_for(chain) || ws.axis_W.size() != nj || ws.anchor_W.size() != nj) [[unlikely]]
+    return wrong_workspace(ws);
+  if (kernel != FkKernel::kFast) [[unlikely]]
+    return mujoco_entry<T, true>(chain, q, ws);
+  if (ws.body_frames_written) [[unlikely]]
+    clear_body_frames(ws);
+  fast<T, true>(chain, q, &ws, ws.p_WE, ws.R_WE);
   return FkStatus::kOk;
 }
 
 template <class T>
 FkStatus forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>& ws, FkKernel kernel) {
-  if (!ws.fits(chain)) {
-    fill_end_nan(ws);
-    return FkStatus::kWrongWorkspace;
-  }
-  if (kernel == FkKernel::kFast)
-    fast<T, false>(chain, q, nullptr, ws.p_WE, ws.R_WE);
-  else
-    mujoco_kernel<T, false>(chain, q, nullptr, ws.p_WE, ws.R_WE);
+  if (!ws.made_for(chain)) [[unlikely]]  // the fast kernel writes only p_WE and R_WE
+    return wrong_workspace(ws);
+  if (kernel != FkKernel::kFast) [[unlikely]]
+    return mujoco_entry<T, false>(chain, q, ws);
+  fast<T, false>(chain, q, nullptr, ws.p_WE, ws.R_WE);
   return FkStatus::kOk;
 }
 

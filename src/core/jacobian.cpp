@@ -11,33 +11,47 @@ namespace {
     if (jacr) jacr[k] = std::numeric_limits<double>::quiet_NaN();
   }
 }
-}  // namespace
 
-void jacobian(const Chain& chain, const FkWorkspace& ws, double* jacp, double* jacr) {
+// The columns, with the requested outputs fixed at compile time (no null test per entry).
+template <bool kPosition, bool kRotation>
+void columns(const Chain& chain, const FkWorkspace& ws, double* jacp, double* jacr) {
   const int n = chain.dof();
-  // Made for another chain: no out-of-bounds read, every entry NaN. Only the arrays read here
-  // are checked (the per-call cost is part of the Jacobian's benchmark figure).
-  const size_t nj = chain.joints().size();
-  if (ws.axis_W.size() != nj || ws.anchor_W.size() != nj) [[unlikely]] {
-    fill_nan(n, jacp, jacr);
-    return;
-  }
+  const int* coord_joint = chain.coord_joint().data();
+  const ChainJoint* joints = chain.joints().data();
+  const Vec3* axis_W = ws.axis_W.data();
+  const Vec3* anchor_W = ws.anchor_W.data();
+  const Vec3 p_WE = ws.p_WE;
   for (int c = 0; c < n; ++c) {
-    const int j = chain.coord_joint()[c];
-    const Vec3& axis = ws.axis_W[j];
+    const int j = coord_joint[c];
+    const Vec3& axis = axis_W[j];
     Vec3 lin, ang;
-    if (chain.joints()[j].type == JointType::kSlide) {
+    if (joints[j].type == JointType::kSlide) {
       lin = axis;
       ang = {0, 0, 0};
     } else {
-      lin = cross(axis, sub(ws.p_WE, ws.anchor_W[j]));
+      lin = cross(axis, sub(p_WE, anchor_W[j]));
       ang = axis;
     }
     for (int r = 0; r < 3; ++r) {
-      if (jacp) jacp[r * n + c] = lin[r];
-      if (jacr) jacr[r * n + c] = ang[r];
+      if constexpr (kPosition) jacp[r * n + c] = lin[r];
+      if constexpr (kRotation) jacr[r * n + c] = ang[r];
     }
   }
+}
+}  // namespace
+
+void jacobian(const Chain& chain, const FkWorkspace& ws, double* jacp, double* jacr) {
+  // Made for another chain: no out-of-bounds read, every entry NaN. Only the arrays read here
+  // are checked (the per-call cost is part of the Jacobian's benchmark figure).
+  const size_t nj = chain.joints().size();
+  if (ws.axis_W.size() != nj || ws.anchor_W.size() != nj) [[unlikely]]
+    return fill_nan(chain.dof(), jacp, jacr);
+  if (jacp && jacr)
+    columns<true, true>(chain, ws, jacp, jacr);
+  else if (jacp)
+    columns<true, false>(chain, ws, jacp, nullptr);
+  else if (jacr)
+    columns<false, true>(chain, ws, nullptr, jacr);
 }
 
 DerivativeWorkspace::DerivativeWorkspace(const Chain& chain)
