@@ -111,8 +111,9 @@ struct IkWorkspace {
   bool fits(const Chain& chain) const;
   FkWorkspace fk;
   std::shared_ptr<const IkSeedTable> table;
-  std::vector<double> jacp, jacr;   // (3 x dof) row-major
-  std::vector<double> J;            // (6 x dof) task Jacobian rows, row-major
+  std::vector<double> jacr;          // (3 x dof) row-major, the rotation rows of the end frame
+  std::vector<double> J;             // (6 x dof) task Jacobian rows, row-major; the position rows
+                                     // are written into it by jacobian() directly
   std::vector<double> q, q_try, dq, grad;  // (dof)
   std::vector<double> lower, upper;  // (dof) limit_range
   std::vector<unsigned char> free;   // (dof) 1: joint moves this step; 0: held at a limit

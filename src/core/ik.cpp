@@ -138,7 +138,6 @@ IkWorkspace::IkWorkspace(const Chain& chain, std::shared_ptr<const IkSeedTable> 
     : chain_fingerprint(fingerprint(chain)),
       fk(chain),
       table(std::move(seed_table)),
-      jacp(3 * chain.dof()),
       jacr(3 * chain.dof()),
       J(6 * chain.dof()),
       q(chain.dof()),
@@ -223,8 +222,8 @@ void evaluate_pose(const Task& t, const Vec3& p_WE, const Mat3& R_WE, IkWorkspac
   out.e[2] = ep[2];
   out.pos = norm(ep);
   out.rot = 0;
-  if (want_jacobian) jacobian(*t.chain, fk, ws.jacp.data(), t.rows > 3 ? ws.jacr.data() : nullptr);
-  if (want_jacobian) std::copy(ws.jacp.begin(), ws.jacp.begin() + 3 * n, ws.J.begin());
+  // The position rows straight into J's first three rows (the same row-major layout).
+  if (want_jacobian) jacobian(*t.chain, fk, ws.J.data(), t.rows > 3 ? ws.jacr.data() : nullptr);
 
   if (t.rows == 5) {
     // Rotation that carries the current axis a onto the target direction d: a x d scaled to
@@ -525,7 +524,7 @@ void ik_residual(const Chain& chain, const IkTarget& target, const double* q, Ik
 bool IkWorkspace::fits(const Chain& chain) const {
   const size_t n = static_cast<size_t>(chain.dof());
   const size_t m = static_cast<size_t>(std::max(6, chain.dof()));
-  return chain_fingerprint == fingerprint(chain) && fk.fits(chain) && jacp.size() == 3 * n && jacr.size() == 3 * n &&
+  return chain_fingerprint == fingerprint(chain) && fk.fits(chain) && jacr.size() == 3 * n &&
          J.size() == 6 * n && q.size() == n && q_try.size() == n && dq.size() == n && grad.size() == n &&
          lower.size() == n && upper.size() == n && free.size() == n && free_index.size() == n && rhs.size() == n &&
          A.size() == m * m && table && table->chain_fingerprint == chain_fingerprint &&
