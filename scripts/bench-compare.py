@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Compares the speed ratios of two armkin builds: `armkin bench --json` of each, interleaved.
+
+Usage: /usr/bin/python3 scripts/bench-compare.py [--rounds 20] [--limit 5] OLD_ARMKIN NEW_ARMKIN
+
+The ratios (armkin against MuJoCo and KDL, measured in one process) are what must not drop. This
+VM runs a process at one of two speeds, about 1.4x apart, and the ratios differ a little between
+them, so runs are grouped by speed (mj_kinematics' time) and each group is compared on its own.
+Exit status 1 when a ratio of NEW is more than --limit percent below OLD's in a group where both
+builds have at least 3 runs.
+"""
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+
+RATIOS = {
+    "FK vs mj_kinematics": lambda r: r["mj_kinematics_ns"] / r["fk_ns"],
+    "FK vs KDL": lambda r: r["kdl_fk_ns"] / r["fk_ns"],
+    "FK + Jacobian vs mj_jacSite": lambda r: r["mj_jacobian_ns"] / r["fk_jacobian_ns"],
+    "FK + Jacobian vs KDL": lambda r: r["kdl_jacobian_ns"] / r["fk_jacobian_ns"],
+    "IK vs KDL LMA": lambda r: r["kdl_lma_us"] / r["ik_us"],
+}
+
+
+def bench(binary):
+    try:
+        out = subprocess.run([binary, "bench", "--json"], check=True, capture_output=True, text=True)
+        return json.loads(out.stdout)
+    except (OSError, subprocess.CalledProcessError, json.JSONDecodeError) as e:
+        print(f"bench-compare: '{binary} bench --json' failed: {str(e).splitlines()[0]}", file=sys.stderr)
+        sys.exit(2)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("old")
+    ap.add_argument("new")
+    ap.add_argument("--rounds", type=int, default=20)
+    ap.add_argument("--limit", type=float, default=5.0, help="largest allowed drop, percent")
+    a = ap.parse_args()
+    if a.rounds < 1 or not 0 < a.limit < 100:
+        print("bench-compare: --rounds must be >= 1 and --limit in (0, 100)", file=sys.stderr)
+        return 2
+    runs = {"old": [], "new": []}
+    for _ in range(a.rounds):
+        for key, binary in (("old", a.old), ("new", a.new)):
+            runs[key].append(bench(binary))
+    speeds = [r["mj_kinematics_ns"] for rs in runs.values() for r in rs]
+    lo, hi = min(speeds), max(speeds)
+    # Two speeds when the slowest run is clearly apart from the fastest: split at their geometric mean.
+    split = (lo * hi) ** 0.5 if hi > 1.2 * lo else float("inf")
+    failed = False
+    for name, in_group in (("fast", lambda r: r["mj_kinematics_ns"] < split),
+                           ("slow", lambda r: r["mj_kinematics_ns"] >= split)):
+        old = [r for r in runs["old"] if in_group(r)]
+        new = [r for r in runs["new"] if in_group(r)]
+        if not old and not new:
+            continue
+        print(f"{name} runs (mj_kinematics {'<' if name == 'fast' else '>='} {split:.0f} ns): "
+              f"old {len(old)}, new {len(new)}")
+        print(f"  {'median ratio':30} {'old':>8} {'new':>8} {'change':>8}")
+        for label, f in RATIOS.items():
+            mo = statistics.median(map(f, old)) if old else float("nan")
+            mn = statistics.median(map(f, new)) if new else float("nan")
+            change = 100 * (mn / mo - 1)
+            judged = len(old) >= 3 and len(new) >= 3
+            flag = ""
+            if judged and change < -a.limit:
+                flag, failed = "  DROP", True
+            print(f"  {label:30} {mo:8.2f} {mn:8.2f} {change:+7.1f}%{flag}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
