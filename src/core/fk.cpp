@@ -616,8 +616,10 @@ ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, 
   }
 }
 
-void batch_baseline(const Chain& chain, const double* q, int count, double* p, double* R, double* low) {
-  using C = ColSoa<Lanes2, Lanes2U>;
+// The outputs asked for, chosen once per call; inlined into each build below, so that it is
+// compiled for that build's instruction set.
+template <class C>
+ARMKIN_INLINE void batch_outputs(const Chain& chain, const double* q, int count, double* p, double* R, double* low) {
   if (low && R)
     batch_kernel<C, true, true>(chain, q, count, p, R, low);
   else if (low)
@@ -628,18 +630,14 @@ void batch_baseline(const Chain& chain, const double* q, int count, double* p, d
     batch_kernel<C, false, false>(chain, q, count, p, R, low);
 }
 
+void batch_baseline(const Chain& chain, const double* q, int count, double* p, double* R, double* low) {
+  batch_outputs<ColSoa<Lanes2, Lanes2U>>(chain, q, count, p, R, low);
+}
+
 #if ARMKIN_FK_AVX2
 __attribute__((target("avx2"))) void batch_avx2(const Chain& chain, const double* q, int count, double* p,
                                                 double* R, double* low) {
-  using C = ColSoa<Lanes4, Lanes4U>;
-  if (low && R)
-    batch_kernel<C, true, true>(chain, q, count, p, R, low);
-  else if (low)
-    batch_kernel<C, false, true>(chain, q, count, p, R, low);
-  else if (R)
-    batch_kernel<C, true, false>(chain, q, count, p, R, low);
-  else
-    batch_kernel<C, false, false>(chain, q, count, p, R, low);
+  batch_outputs<ColSoa<Lanes4, Lanes4U>>(chain, q, count, p, R, low);
 }
 
 // Eight poses per register where the CPU has AVX-512F: the same lane-wise operations (AVX-512F
@@ -648,15 +646,7 @@ using Lanes8 = double __attribute__((vector_size(64)));
 using Lanes8U = uint64_t __attribute__((vector_size(64)));
 __attribute__((target("avx512f"))) void batch_avx512(const Chain& chain, const double* q, int count, double* p,
                                                      double* R, double* low) {
-  using C = ColSoa<Lanes8, Lanes8U>;
-  if (low && R)
-    batch_kernel<C, true, true>(chain, q, count, p, R, low);
-  else if (low)
-    batch_kernel<C, false, true>(chain, q, count, p, R, low);
-  else if (R)
-    batch_kernel<C, true, false>(chain, q, count, p, R, low);
-  else
-    batch_kernel<C, false, false>(chain, q, count, p, R, low);
+  batch_outputs<ColSoa<Lanes8, Lanes8U>>(chain, q, count, p, R, low);
 }
 const bool kHaveAvx512 = __builtin_cpu_supports("avx512f");
 #else
