@@ -150,8 +150,8 @@ TEST(BadInput, IgnoredOrMisreadFlags) {
 
 // The workspace map (#18): each refused up front, before any sampling.
 TEST(BadInput, Workspace) {
-  refused("workspace --voxel 0", "--voxel 0.000000 must be above 0 m");
-  refused("workspace --voxel -0.01", "must be above 0 m");
+  refused("workspace --voxel 0", "--voxel 0 must be above 0 m");
+  refused("workspace --voxel -0.01", "--voxel -0.01 must be above 0 m");
   refused("workspace --voxel nan", "--voxel must be a finite number of metres");
   refused("workspace --voxel inf", "--voxel must be a finite number of metres");
   refused("workspace --voxel 1e-5 --samples 10", "is too small: its grids need");  // names the memory it would need

@@ -17,4 +17,8 @@ class InputError : public std::runtime_error {
 // "a, b, c" (or "(none)"), for error messages that list the alternatives.
 std::string join_names(const std::vector<std::string>& names);
 
+// A number as a message shows it: the shortest of printf's %g (0, -0.01, 1e-05), not
+// std::to_string's six fixed decimals (0.000000).
+std::string number_text(double v);
+
 }  // namespace armkin

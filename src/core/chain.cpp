@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "armkin/error.hpp"
@@ -16,6 +17,12 @@ std::string join_names(const std::vector<std::string>& names) {
     out += names[i];
   }
   return out;
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 namespace {

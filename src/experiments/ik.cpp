@@ -89,22 +89,13 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
   }
   IkWorkspace ws(chain);
   std::unique_ptr<mj::FloorCheck> floor;
+  const double* from = config.from.empty() ? nullptr : config.from.data();
   if (config.usable) {
     floor = std::make_unique<mj::FloorCheck>(arm.model.get(), chain, config.floor);
-    r.options.accept = mj::accept_above_floor;
-    r.options.accept_user = floor.get();
     r.usable_checked = true;
-    r.below_floor = config.target[2] < floor->floor_z;
-  }
-  if (r.below_floor) {
-    // Every configuration that puts the end frame under the floor puts some arm geom there too
-    // (the end frame sits between the jaws): no usable solution exists. Show the reachable one.
-    IkOptions reach = r.options;
-    reach.accept = nullptr;
-    solve_ik(chain, r.target, config.from.empty() ? nullptr : config.from.data(), reach, ws, r.ik);
-    if (r.ik.status == IkStatus::kSolved) r.ik.status = IkStatus::kUnreachable;
+    r.below_floor = mj::solve_usable_ik(chain, *floor, r.target, from, r.options, ws, r.ik);
   } else {
-    solve_ik(chain, r.target, config.from.empty() ? nullptr : config.from.data(), r.options, ws, r.ik);
+    solve_ik(chain, r.target, from, r.options, ws, r.ik);
   }
   forward_kinematics(chain, r.ik.q.data(), ws.fk);
   r.p_WE = ws.fk.p_WE;
@@ -174,9 +165,7 @@ IkBatchResult run_ik_batch(const IkBatchConfig& config) {
       // check as the solver's acceptance test (it restarts until a solution passes).
       bool ok = ik.status == IkStatus::kSolved && mj::floor_contact(*floor, ik.q.data()).contacts == 0;
       if (!ok) {
-        o.accept = mj::accept_above_floor;
-        o.accept_user = floor.get();
-        solve_ik(chain, t, nullptr, o, ws, ik);
+        mj::solve_usable_ik(chain, *floor, t, nullptr, o, ws, ik);
         r.rejected += ik.rejected;
         ok = ik.status == IkStatus::kSolved;
         if (ok) r.q[k] = ik.q;

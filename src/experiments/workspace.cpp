@@ -88,7 +88,7 @@ void check_config(const WorkspaceConfig& c) {
   if (!(c.samples >= 1 && c.samples <= 10000000000LL))
     throw InputError("--samples " + std::to_string(c.samples) + " is out of range; use 1 to 1e10");
   if (!std::isfinite(c.voxel)) throw InputError("--voxel must be a finite number of metres");
-  if (!(c.voxel > 0)) throw InputError("--voxel " + std::to_string(c.voxel) + " must be above 0 m");
+  if (!(c.voxel > 0)) throw InputError("--voxel " + number_text(c.voxel) + " must be above 0 m");
   if (c.threads < 1) throw InputError("thread count " + std::to_string(c.threads) + " is not valid; use 1 or more");
   if (c.direction) {
     if (c.axis < 0 || c.axis > 2) throw InputError("unknown end-frame axis; axes: x, y, z");
@@ -96,7 +96,7 @@ void check_config(const WorkspaceConfig& c) {
       if (!std::isfinite(v)) throw InputError("--direction must be finite");
     if (norm(c.direction_W) == 0) throw InputError("--direction must not be the zero vector");
     if (!std::isfinite(c.cone_deg) || !(c.cone_deg > 0 && c.cone_deg <= 180))
-      throw InputError("--cone " + std::to_string(c.cone_deg) + " is out of range; use a half-angle in (0, 180] degrees");
+      throw InputError("--cone " + number_text(c.cone_deg) + " is out of range; use a half-angle in (0, 180] degrees");
   }
 }
 
@@ -211,7 +211,7 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   const Grid grid = make_grid(chain, config.voxel);
   const double bytes = grid_bytes(grid, config.threads);
   if (!(bytes <= memory_limit()))
-    throw InputError("--voxel " + std::to_string(config.voxel) + " m is too small: its grids need " + human_bytes(bytes) +
+    throw InputError("--voxel " + number_text(config.voxel) + " m is too small: its grids need " + human_bytes(bytes) +
                      " (" + (grid.nx < 0 ? std::string("more than 1e7") : std::to_string(grid.nx)) +
                      " voxels a side, " + std::to_string(config.threads) + " threads), over the " +
                      human_bytes(memory_limit()) + " allowed (half this machine's memory); use a larger voxel");

@@ -46,4 +46,14 @@ bool accept_above_floor(const double* q, void* user) {
   return floor_contact(*static_cast<FloorCheck*>(user), q).contacts == 0;
 }
 
+bool solve_usable_ik(const Chain& chain, FloorCheck& floor, const IkTarget& target, const double* q_init,
+                     IkOptions options, IkWorkspace& ws, IkResult& out) {
+  const bool below_floor = target.p_WE[2] < floor.floor_z;
+  options.accept = below_floor ? nullptr : accept_above_floor;
+  options.accept_user = below_floor ? nullptr : &floor;
+  solve_ik(chain, target, q_init, options, ws, out);
+  if (below_floor && out.status == IkStatus::kSolved) out.status = IkStatus::kUnreachable;
+  return below_floor;
+}
+
 }  // namespace armkin::mj

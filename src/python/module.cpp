@@ -521,18 +521,12 @@ class Arm {
   // Uses the arm's single-call IK workspace, which the GIL (held by the caller) protects.
   IkSolution solve_one(const IkTarget& target, const double* q0, IkOptions options, bool usable) {
     if (!ik_ws_) ik_ws_ = std::make_unique<IkWorkspace>(chain());
-    bool below_floor = false;
     if (usable) {
       if (!floor_) floor_ = std::make_unique<mj::FloorCheck>(arm_.model.get(), chain());
-      below_floor = target.p_WE[2] < floor_->floor_z;
-      if (!below_floor) {
-        options.accept = mj::accept_above_floor;
-        options.accept_user = floor_.get();
-      }
+      mj::solve_usable_ik(chain(), *floor_, target, q0, options, *ik_ws_, ik_result_);
+    } else {
+      solve_ik(chain(), target, q0, options, *ik_ws_, ik_result_);
     }
-    solve_ik(chain(), target, q0, options, *ik_ws_, ik_result_);
-    // Under the floor no usable solution exists: the reachable one is returned as unreachable.
-    if (below_floor && ik_result_.status == IkStatus::kSolved) ik_result_.status = IkStatus::kUnreachable;
     IkSolution s;
     s.status = ik_result_.status;
     s.residual = ik_result_.residual;

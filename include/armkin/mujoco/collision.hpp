@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/ik.hpp"
 #include "armkin/mujoco/model.hpp"
 
 namespace armkin::mj {
@@ -38,5 +39,14 @@ FloorContact floor_contact(FloorCheck& fc, const double* q);
 
 // An IkAcceptFn: user is a FloorCheck*; accepts q when no arm geom penetrates the floor.
 bool accept_above_floor(const double* q, void* user);
+
+// The one rule for usable IK (a solution that pushes no arm geom into the floor), for the ik
+// command, the IK experiment and the Python module: solve_ik with the floor check as its
+// acceptance test, restarting until a solution passes. A target below the floor has no usable
+// solution (the end frame sits between the jaws, so some arm geom is under the floor with it):
+// the reachable one is computed instead and reported as kUnreachable. Returns whether the target
+// is below the floor.
+bool solve_usable_ik(const Chain& chain, FloorCheck& floor, const IkTarget& target, const double* q_init,
+                     IkOptions options, IkWorkspace& ws, IkResult& out);
 
 }  // namespace armkin::mj
