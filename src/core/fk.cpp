@@ -720,7 +720,6 @@ FkKernel parse_fk_kernel(const std::string& name) {
   throw InputError("unknown FK kernel '" + name + "'; kernels: fast, mujoco");
 }
 
-
 namespace {
 template <class T>
 [[gnu::cold, gnu::noinline]] FkStatus wrong_workspace(FkWorkspaceT<T>& ws) {
