@@ -45,4 +45,10 @@ if(NOT ARMKIN_SANITIZE)
                    $<TARGET_FILE:armkin> $<TARGET_FILE:armkin>)
   set_tests_properties(bench_compare_runs PROPERTIES
                        PASS_REGULAR_EXPRESSION "IK vs KDL LMA +[0-9.]+ +[0-9.]+ +[-+][0-9.]+%" TIMEOUT 300)
+  # Bad input: one line naming the valid range (exit 2), before any run.
+  add_test(NAME bench_compare_bad_rounds
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench-compare.py --rounds 0
+                   $<TARGET_FILE:armkin> $<TARGET_FILE:armkin>)
+  set_tests_properties(bench_compare_bad_rounds PROPERTIES
+                       PASS_REGULAR_EXPRESSION "^bench-compare: --rounds must be >= 1 and --limit in \\(0, 100\\)\n$" TIMEOUT 60)
 endif()
