@@ -28,7 +28,45 @@ if(ARMKIN_FUZZ)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+# --- Python and MuJoCo -----------------------------------------------------------------------
+# The project's Python is the virtual environment scripts/setup.sh makes (.venv, pinned by
+# requirements.txt); its mujoco package carries the MuJoCo C library and headers that armkin links
+# by default, so that the Python module and `import mujoco` share one libmujoco.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
+  set(Python_EXECUTABLE ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "the Python the armkin module is built for")
+endif()
+find_package(Python 3.10 QUIET COMPONENTS Interpreter Development.Module NumPy)
+
+# Which MuJoCo: pypi (the mujoco package of Python_EXECUTABLE, the default), system (Debian's
+# libmujoco-dev, 2.2.2), or prefix (MUJOCO_ROOT: a release tarball or a source build's install).
+set(ARMKIN_MUJOCO "pypi" CACHE STRING "the MuJoCo armkin links: pypi, system or prefix (with MUJOCO_ROOT)")
+set_property(CACHE ARMKIN_MUJOCO PROPERTY STRINGS pypi system prefix)
+if(ARMKIN_MUJOCO STREQUAL "pypi")
+  if(NOT Python_Interpreter_FOUND)
+    message(FATAL_ERROR "ARMKIN_MUJOCO=pypi needs a Python with the mujoco package (run scripts/setup.sh, "
+                        "or give -DPython_EXECUTABLE=...); -DARMKIN_MUJOCO=system links Debian's libmujoco-dev")
+  endif()
+  # find_spec locates the package without importing it (an import would load the library).
+  execute_process(COMMAND ${Python_EXECUTABLE} -c
+    "import importlib.util as u; s = u.find_spec('mujoco'); print(s.submodule_search_locations[0] if s else '')"
+    OUTPUT_VARIABLE ARMKIN_MUJOCO_PACKAGE_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT ARMKIN_MUJOCO_PACKAGE_DIR)
+    message(FATAL_ERROR "ARMKIN_MUJOCO=pypi: ${Python_EXECUTABLE} has no mujoco package (pip install -r requirements.txt)")
+  endif()
+  set(MUJOCO_ROOT ${ARMKIN_MUJOCO_PACKAGE_DIR})
+elseif(ARMKIN_MUJOCO STREQUAL "system")
+  unset(MUJOCO_ROOT)
+  unset(ENV{MUJOCO_ROOT})
+elseif(ARMKIN_MUJOCO STREQUAL "prefix")
+  if(NOT MUJOCO_ROOT AND NOT DEFINED ENV{MUJOCO_ROOT})
+    message(FATAL_ERROR "ARMKIN_MUJOCO=prefix needs MUJOCO_ROOT, a prefix with include/mujoco/mujoco.h and lib/libmujoco.so")
+  endif()
+else()
+  message(FATAL_ERROR "ARMKIN_MUJOCO is '${ARMKIN_MUJOCO}'; use pypi, system or prefix")
+endif()
 find_package(MuJoCo REQUIRED)
+message(STATUS "armkin links MuJoCo ${MuJoCo_VERSION}: ${MUJOCO_LIBRARY} (headers ${MUJOCO_INCLUDE_DIR})")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -150,10 +188,14 @@ install(FILES cmake/FindMuJoCo.cmake ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cm
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
 
 # --- the Python module (`import armkin`) -----------------------------------------------------
-# Debian's pybind11-dev and python3-numpy serve /usr/bin/python3 only, and another python3 may come
-# first on PATH: name the interpreter rather than search for one.
-set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the armkin module is built for")
-find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module NumPy)
+# pybind11 from the same Python environment (requirements.txt pins it).
+if(Python_FOUND AND NOT DEFINED pybind11_DIR)
+  execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir
+    OUTPUT_VARIABLE ARMKIN_PYBIND11_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(ARMKIN_PYBIND11_DIR)
+    set(pybind11_DIR ${ARMKIN_PYBIND11_DIR} CACHE PATH "pybind11's CMake files")
+  endif()
+endif()
 if(Python_FOUND)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG QUIET)
@@ -165,7 +207,7 @@ if(Python_FOUND AND pybind11_FOUND AND NOT ARMKIN_SANITIZE)
 else()
   set(ARMKIN_PYTHON_DEFAULT OFF)
 endif()
-option(ARMKIN_BUILD_PYTHON "Build the Python module (needs pybind11-dev and python3-numpy)" ${ARMKIN_PYTHON_DEFAULT})
+option(ARMKIN_BUILD_PYTHON "Build the Python module (needs the venv's pybind11 and numpy)" ${ARMKIN_PYTHON_DEFAULT})
 
 if(ARMKIN_BUILD_TESTS)
   enable_testing()

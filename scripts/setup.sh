@@ -1,18 +1,23 @@
 #!/usr/bin/env bash
-# Installs what armkin needs from Debian and npm when it is missing, then configures and builds.
+# Installs what armkin needs, then configures and builds.
+#   1. Debian packages that are missing (apt-get);
+#   2. the project's Python environment .venv (Debian's python3, 3.11), from requirements.txt,
+#      every version pinned; remade when requirements.txt changes. Its mujoco package carries the
+#      MuJoCo C library and headers that the default build links (ARMKIN_MUJOCO=pypi);
+#   3. CMake into BUILD_DIR, with ccache.
 # Usage: scripts/setup.sh [BUILD_DIR] [extra cmake args...]   (default build dir: build)
+# -DARMKIN_MUJOCO=system builds against Debian's libmujoco-dev (2.2.2) instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-debs=(build-essential cmake pkg-config libmujoco-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
+debs=(build-essential cmake pkg-config ccache libmujoco-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
       libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev chromium libxml2-utils
-      libtinyxml2-dev liburdfdom-dev python3-dev pybind11-dev python3-numpy python3-pytest
+      libtinyxml2-dev liburdfdom-dev python3 python3-dev python3-venv
       clang-14 libclang-rt-14-dev)  # clang-14 and its libFuzzer runtime: scripts/fuzz.sh
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-command -v node >/dev/null && command -v npm >/dev/null || missing+=(nodejs npm)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
   SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
@@ -20,12 +25,23 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# The MuJoCo 3 oracle (mujoco-js, from npm), pinned by its lock file.
-if [ -f oracle/mujoco3/package-lock.json ] && [ ! -d oracle/mujoco3/node_modules/mujoco-js ]; then
-  (cd oracle/mujoco3 && npm ci --no-audit --no-fund --loglevel=error)
+# The Python environment: Debian's interpreter (not whatever python3 comes first on PATH), so that
+# every machine of this kind builds the same module.
+python=/usr/bin/python3
+"$python" -c 'import sys; sys.exit(sys.version_info < (3, 11))' ||
+  { echo "setup: $python is older than 3.11 (the mujoco package needs 3.11 or later)" >&2; exit 1; }
+want=$(sha256sum requirements.txt | cut -d' ' -f1)
+if [ ! -x .venv/bin/python ] || [ "$(cat .venv/.requirements.sha256 2>/dev/null)" != "$want" ]; then
+  echo "setup: making .venv from requirements.txt"
+  rm -rf .venv
+  "$python" -m venv .venv
+  .venv/bin/pip install -q --disable-pip-version-check --no-input -r requirements.txt
+  echo "$want" > .venv/.requirements.sha256
 fi
 
 build=${1:-build}
 shift || true
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+export CCACHE_BASEDIR="$PWD"  # cache hits across build directories and clones
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+  -DPython_EXECUTABLE="$PWD/.venv/bin/python" "$@" >/dev/null
 cmake --build "$build" -j"$(nproc)"

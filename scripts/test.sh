@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite, twice: a Release build, then a Debug build with AddressSanitizer and
-# UBSan that halts on the first error.
+# The whole test suite, twice: a Release build against the default MuJoCo (PyPI's, in .venv), then
+# a Debug build with AddressSanitizer and UBSan that halts on the first error, against Debian's
+# MuJoCo 2.2.2: two MuJoCo versions for the price of the two builds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -9,7 +10,7 @@ jobs=$(nproc)
 export ARMKIN_REQUIRE_TOOLS=1
 scripts/setup.sh build
 (cd build && ctest --output-on-failure -j"$jobs")
-scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON
+scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON -DARMKIN_MUJOCO=system
 (cd build-asan && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
    ctest --output-on-failure -j"$jobs")
 # The fuzz targets (tests/fuzz), a minute each, built with clang in build-fuzz/.

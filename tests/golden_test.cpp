@@ -15,6 +15,10 @@
 // must print the same (the rounding-level ones under the same threshold as above), with its wall
 // times masked.
 //
+// The cases whose output depends on the MuJoCo version are stored per version
+// (tests/golden/mujoco-X.Y.Z/): the Release pass checks the default build's (PyPI's MuJoCo), the
+// sanitized pass Debian's 2.2.2. A version with no folder fails; it never passes unchecked.
+//
 // When your change alters a field on purpose (a renamed key, a new field, a different count),
 // regenerate the files, then read the diff and say in your commit which fields changed and why:
 //   ARMKIN_UPDATE_GOLDEN=1 build/tests/golden_test            # all cases
@@ -32,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "armkin/mujoco/version.hpp"
 #include "cli_helpers.hpp"
 
 namespace {
@@ -46,14 +51,17 @@ struct Case {
   std::string name;  // file stem in tests/golden/
   std::string args;  // without --seed and --json
   bool needs_kdl = false;
+  // Depends on the MuJoCo version (its version string, the gaps against it, the physics): stored
+  // per version in tests/golden/mujoco-X.Y.Z/, checked by the build that links that version.
+  bool per_version = false;
 };
 
 // Small counts, so that the whole set runs in seconds; together they touch every experiment and
 // every per-item array the JSON carries.
 const std::vector<Case> kCases = {
-    {"fk_diff", "fk-diff --poses 200 --per-body"},
+    {"fk_diff", "fk-diff --poses 200 --per-body", false, true},
     {"break", "break --all-pairs --poses 200"},
-    {"jacobian_diff", "jacobian-diff --poses 100"},
+    {"jacobian_diff", "jacobian-diff --poses 100", false, true},
     {"eps_sweep", "eps-sweep --poses 20"},
     {"rank", "rank --poses 100"},
     {"ik_single", "ik --target 0.2,0,0.15"},
@@ -62,11 +70,11 @@ const std::vector<Case> kCases = {
     {"ik_batch_dls", "ik --targets 40 --method dls"},
     {"ik_batch_usable", "ik --targets 40 --usable"},
     {"ik_compare_kdl", "ik --compare-kdl --targets 16", true},
-    {"settle", "settle --targets 10 --seconds 1 --per-pose"},
-    {"settle_gravity_comp", "settle --targets 10 --seconds 1 --gravity-comp"},
-    {"kp_sweep", "kp-sweep --targets 6 --seconds 0.5"},
-    {"ladder", "ladder --targets 10 --seconds 1"},
-    {"lesson_quick", "lesson --quick"},
+    {"settle", "settle --targets 10 --seconds 1 --per-pose", false, true},
+    {"settle_gravity_comp", "settle --targets 10 --seconds 1 --gravity-comp", false, true},
+    {"kp_sweep", "kp-sweep --targets 6 --seconds 0.5", false, true},
+    {"ladder", "ladder --targets 10 --seconds 1", false, true},
+    {"lesson_quick", "lesson --quick", false, true},
 };
 
 // Wall-clock fields: a key with one of these names is dropped wherever it appears, except
@@ -81,6 +89,10 @@ bool update_mode() {
 }
 
 fs::path golden_dir() { return fs::path(ARMKIN_SOURCE_DIR) / "tests" / "golden"; }
+// Where a case's files are: the version's folder for the cases that depend on it.
+fs::path golden_dir(const Case& c) {
+  return c.per_version ? golden_dir() / ("mujoco-" + armkin::mj::version()) : golden_dir();
+}
 
 // The embedded models' paths differ by checkout (and by install prefix): keep what follows models/.
 std::string relative_paths(const std::string& text) {
@@ -216,8 +228,8 @@ TEST_P(Golden, MatchesTheStoredRun) {
   if (lesson) report = normalise_report(slurp(out_dir / "report.md"));
   fs::remove_all(out_dir);
 
-  const fs::path json_file = golden_dir() / (stem + ".json");
-  const fs::path md_file = golden_dir() / (stem + ".md");
+  const fs::path json_file = golden_dir(c) / (stem + ".json");
+  const fs::path md_file = golden_dir(c) / (stem + ".md");
   if (update_mode()) {
     write(json_file, now.dump(2) + "\n");
     if (lesson) write(md_file, report);

@@ -55,6 +55,10 @@ std::string reference_so101() {
   const std::string p = ARMKIN_SOURCE_DIR "/../shared/models/so101-mujoco2/scene.xml";
   return std::filesystem::exists(p) ? p : "";
 }
+std::string upstream_so101() {
+  const std::string p = ARMKIN_SOURCE_DIR "/../shared/models/so101-menagerie/scene.xml";
+  return std::filesystem::exists(p) ? p : "";
+}
 
 namespace {
 

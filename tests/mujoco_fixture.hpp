@@ -9,6 +9,7 @@
 #include <string>
 
 #include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/version.hpp"
 
 namespace armkin::test {
 
@@ -26,6 +27,17 @@ armkin::mj::ModelPtr load_xml(const std::string& xml);
 std::string embedded_so101();     // models/so101/scene.xml
 std::string reference_so101();    // ../shared/models/so101-mujoco2/scene.xml ("" when absent)
 std::string arm6();               // models/arm6/scene.xml
+std::string upstream_so101();     // ../shared/models/so101-menagerie/scene.xml ("" when absent)
+
+// Tests of the upstream Menagerie SO-101 need MuJoCo 3.1.3 or later. On an older MuJoCo (the
+// sanitized pass links Debian's 2.2.2) they are reported as not applicable by version, a skip
+// that names the reason; a missing model file is a failure.
+#define ARMKIN_REQUIRE_UPSTREAM_SO101(path)                                                          \
+  if (!armkin::mj::loads_upstream_so101(armkin::mj::linked_version()))                             \
+    GTEST_SKIP() << "not applicable by version: the upstream SO-101 needs MuJoCo "                  \
+                 << armkin::mj::kUpstreamSo101Needs << ", this build links " << armkin::mj::version(); \
+  const std::string path = armkin::test::upstream_so101();                                          \
+  ASSERT_FALSE(path.empty()) << "../shared/models/so101-menagerie/scene.xml is missing"
 
 // A random chain full of traps, from seed: tilted joint axes, anchors off the body origin,
 // nonzero refs (qpos0), slide joints, bodies with several joints and with none, fixed bodies

@@ -5,6 +5,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/mujoco/messages.hpp"
+#include "armkin/mujoco/version.hpp"
 #include "cli.hpp"
 #include "cmd_bench.hpp"
 #include "cmd_break.hpp"
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   // (each once) after a command that succeeded; its errors become bad-input errors.
   armkin::mj::MessageSink mujoco_messages;
   try {
+    armkin::mj::check_linked_version();  // one MuJoCo's headers with another's library: stop at once
     // An unknown first word is a mistyped command: name the valid ones.
     if (argc > 1 && argv[1][0] != '-') {
       if (std::find(names.begin(), names.end(), argv[1]) == names.end())

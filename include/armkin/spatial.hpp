@@ -130,16 +130,28 @@ inline QuatT<T> axis_angle_quat(const Vec3& axis, const T& angle) {
   return {cos(angle * 0.5), axis[0] * s, axis[1] * s, axis[2] * s};
 }
 
-// Normalise in place (mju_normalize4 of MuJoCo 2.2): multiply by 1/norm, even when the norm is
-// already 1 to within rounding; below 1e-15 (mjMINVAL) the quaternion is reset to null.
+// How mj_kinematics normalises a body's quaternion (mju_normalize4), which changed between MuJoCo
+// versions. The bridge decides which rule the linked MuJoCo follows (src/mujoco/version.cpp) and
+// records it in the chain; the core never asks MuJoCo.
+enum class QuatNormalization : int {
+  kAlways = 0,      // MuJoCo 2.x: multiply by 1/|q| even when |q| is 1 to within rounding
+  kUnlessUnit = 1,  // MuJoCo 3.x: leave q as it is when | |q| - 1 | <= 1e-15 (mjMINVAL)
+  kUnlessUnitPairwise = 2,  // MuJoCo 4.x: as kUnlessUnit, with |q|^2 summed in pairs
+};
+
+// Normalise in place as mju_normalize4 does under `rule`; below 1e-15 (mjMINVAL) the quaternion
+// is reset to null.
 template <class T>
-inline void quat_normalize(QuatT<T>& q) {
+inline void quat_normalize(QuatT<T>& q, QuatNormalization rule = QuatNormalization::kAlways) {
+  using std::abs;
   using std::sqrt;
-  const T norm = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const T norm = rule == QuatNormalization::kUnlessUnitPairwise
+                     ? sqrt((q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]))
+                     : sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   constexpr double kMinVal = 1e-15;
   if (real_part(norm) < kMinVal) {
     q = {T(1), T(0), T(0), T(0)};
-  } else {
+  } else if (rule == QuatNormalization::kAlways || abs(real_part(norm) - 1.0) > kMinVal) {
     const T inv = T(1) / norm;
     q[0] *= inv;
     q[1] *= inv;

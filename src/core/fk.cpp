@@ -120,7 +120,7 @@ inline void mujoco_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, V
         p = sub(anchor_W, quat_rotate(quat, jnt.pos));
       }
     }
-    quat_normalize(quat);  // once per body, as mj_kinematics does
+    quat_normalize(quat, chain.quat_normalization());  // once per body, as mj_kinematics does
     q_WP = quat;
     p_WP = p;
     R_WP = quat_to_matrix(quat);

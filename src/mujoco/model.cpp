@@ -8,17 +8,13 @@
 #include "armkin/error.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
+#include "armkin/mujoco/version.hpp"
 
 namespace armkin::mj {
 
 void ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
 void DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
 
-std::string version() {
-  // mj_version() is 222 for 2.2.2 and 338 for 3.3.8.
-  const int v = mj_version();
-  return std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." + std::to_string(v % 10);
-}
 
 std::string default_model_path() {
   namespace fs = std::filesystem;
@@ -72,6 +68,7 @@ KinematicArrays kinematic_arrays(const mjModel_* m) {
   k.njnt = m->njnt;
   k.nsite = m->nsite;
   k.ngeom = m->ngeom;
+  k.quat_normalization = quat_normalization(mj_version());
 #define ARMKIN_COPY_NAMES(name, count, adr) k.name = names(m, m->adr, m->count);
   ARMKIN_KINEMATIC_NAMES(ARMKIN_COPY_NAMES)
 #undef ARMKIN_COPY_NAMES

@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "armkin/error.hpp"
+#include "armkin/mujoco/version.hpp"
 
 namespace armkin::mj {
 
@@ -258,7 +259,7 @@ void prepare_mjcf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& 
   }
 
   // MuJoCo 3 attributes that this MuJoCo rejects and kinematics does not read.
-  if (kinematics && version < 300) {
+  if (kinematics && rejects_mujoco3_attributes(version)) {
     std::vector<std::pair<std::string, int>> counts;  // "kv on position", in first-seen order
     for_each_element_all(root, [&](XMLElement* e) {
       for (const auto& a : mujoco3_physics_attributes()) {
@@ -424,9 +425,6 @@ class TempDir {
 
 }  // namespace
 
-std::string version_text(int version) {
-  return std::to_string(version / 100) + "." + std::to_string(version / 10 % 10) + "." + std::to_string(version % 10);
-}
 
 PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions& options) {
   std::error_code ec;

@@ -26,6 +26,7 @@
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/version.hpp"
 #include "armkin/random.hpp"
 #include "common.hpp"
 
@@ -651,6 +652,12 @@ CLI) for an unknown method, a non-finite target, a bad direction or a q0 outside
 
 void init_module(py::module_& m) {
   m.doc() = "armkin's C++ core: kinematics of a MuJoCo arm, checked against MuJoCo.";
+  // The import fails (ImportError) when the loaded libmujoco is not the one armkin was built with.
+  try {
+    mj::check_linked_version();
+  } catch (const std::exception& e) {
+    throw py::import_error(e.what());
+  }
 
   static py::exception<ModelError> model_error(m, "ModelError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {

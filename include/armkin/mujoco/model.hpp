@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/mujoco/version.hpp"  // version(): the linked MuJoCo
 #include "armkin/spatial.hpp"
 
 struct mjModel_;
@@ -22,9 +23,6 @@ struct DataDeleter {
 };
 using ModelPtr = std::unique_ptr<mjModel_, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData_, DataDeleter>;
-
-// The MuJoCo library's version, e.g. "2.2.2".
-std::string version();
 
 // The embedded SO-101 scene (models/so101/scene.xml), looked up next to the installed
 // executable first, then in the source tree it was built from. Throws InputError if neither

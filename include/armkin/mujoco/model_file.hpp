@@ -14,6 +14,7 @@
 
 #include "armkin/chain.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/version.hpp"
 
 namespace armkin::mj {
 
@@ -30,8 +31,8 @@ enum class ModelUse {
 
 struct ModelFileOptions {
   ModelUse use = ModelUse::kKinematics;
-  // The MuJoCo that will compile the result, as mj_version() gives it (222 for 2.2.2, 338 for
-  // 3.3.8); 0: the linked MuJoCo. MuJoCo 3 attributes are only dropped below 300.
+  // The MuJoCo that will compile the result, as mj_version() numbers it (version.hpp); 0: the
+  // linked MuJoCo. MuJoCo 3 attributes are only dropped below 3.0.
   int mujoco_version = 0;
 };
 
@@ -82,9 +83,6 @@ struct Mujoco3Attribute {
   std::string element, attribute, value;
 };
 const std::vector<Mujoco3Attribute>& mujoco3_physics_attributes();
-
-// "2.2.2" for 222.
-std::string version_text(int version);
 
 // Compiles an already prepared model (load_model_file is prepare_model_file, then this).
 ModelPtr compile_prepared(const PreparedModel& prepared);
