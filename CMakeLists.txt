@@ -139,6 +139,8 @@ install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/models
   FILES_MATCHING PATTERN "*.xml" PATTERN "*.md")
 # The MuJoCo 3 oracle with its node_modules (run `npm ci` in oracle/mujoco3 before installing).
 install(DIRECTORY oracle/mujoco3 DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/oracle USE_SOURCE_PERMISSIONS)
+# The licence and the credits of what armkin stands on (share/doc/armkin).
+install(FILES LICENSE NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT armkinTargets NAMESPACE armkin:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
 configure_package_config_file(cmake/armkinConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cmake

@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
 # Installs armkin from BUILD_DIR into a temporary prefix, builds the consumer project against it
-# with find_package, and checks that the installed tool finds its installed embedded model.
+# with find_package, and checks that the installed tool finds its installed embedded model and
+# that LICENSE and NOTICE are installed.
 set -euo pipefail
 build=$1 src=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$src/../.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+# The licence and the credits are installed, as they are in the source tree.
+for f in LICENSE NOTICE; do
+  if ! cmp -s "$root/$f" "$tmp/prefix/share/doc/armkin/$f"; then
+    echo "share/doc/armkin/$f is not installed or differs from the source tree's $f"; exit 1
+  fi
+done
 cmake -S "$src" -B "$tmp/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS="${CONSUMER_CXX_FLAGS:-}" -DCMAKE_EXE_LINKER_FLAGS="${CONSUMER_CXX_FLAGS:-}" >/dev/null
 cmake --build "$tmp/build" >/dev/null
