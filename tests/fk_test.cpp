@@ -94,7 +94,8 @@ TEST(ForwardKinematics, BodyEndFrameAndJointSubset) {
   expect_matches(test::embedded_so101(), {"gripperframe", "", {"elbow_flex", "shoulder_pan"}}, 1e-15, 2e-15, true);
 }
 
-TEST(ForwardKinematics, SixJointArmMatchesMujoco) { expect_matches(test::arm6(), {"tool", "", {}}, 1e-15, 2e-15, false); }
+// Six joints: the axes collect one more rounding than the SO-101's (2.1e-15 on MuJoCo 4.2.0).
+TEST(ForwardKinematics, SixJointArmMatchesMujoco) { expect_matches(test::arm6(), {"tool", "", {}}, 1e-15, 4e-15, false); }
 
 TEST(ForwardKinematics, RandomTrapChainsMatchMujoco) {
   for (uint64_t seed = 1; seed <= 40; ++seed) {

@@ -226,8 +226,9 @@ TEST(Rank, CoaxialHingesAreRankOne) {
     <mujoco>
       <worldbody>
         <body name="link" pos="0 0 0.1">
-          <joint name="a" type="hinge" axis="0.3 0.4 0.866" pos="0.01 0 0"/>
-          <joint name="b" type="hinge" axis="0.3 0.4 0.866" pos="0.01 0 0"/>
+          <!-- armature: two coaxial hinges make the mass matrix singular, which MuJoCo 4 warns about -->
+          <joint name="a" type="hinge" axis="0.3 0.4 0.866" pos="0.01 0 0" armature="0.01"/>
+          <joint name="b" type="hinge" axis="0.3 0.4 0.866" pos="0.01 0 0" armature="0.01"/>
           <geom type="box" size="0.1 0.02 0.02" pos="0.1 0 0"/>
           <site name="tip" pos="0.2 0.05 0"/>
         </body>

@@ -207,7 +207,9 @@ void CompareGeom(const mjModel* e, int ge, const mjModel* r, int gr, DiffLog& lo
   near("geom_friction", e->geom_friction + 3 * ge, r->geom_friction + 3 * gr, 3);
   near("geom_solref", e->geom_solref + mjNREF * ge, r->geom_solref + mjNREF * gr, mjNREF);
   near("geom_solimp", e->geom_solimp + mjNIMP * ge, r->geom_solimp + mjNIMP * gr, mjNIMP);
+#if mjVERSION_HEADER < 1000000  // geom_solmix is gone from mjModel in MuJoCo 4 (4002000 is 4.2.0)
   near("geom_solmix", e->geom_solmix + ge, r->geom_solmix + gr, 1);
+#endif
   near("geom_margin", e->geom_margin + ge, r->geom_margin + gr, 1);
   near("geom_gap", e->geom_gap + ge, r->geom_gap + gr, 1);
 }
@@ -291,8 +293,30 @@ TEST_F(So101ModelTest, EmbeddedMatchesReference) {
   // bodies: inertials (camera_mount's come from a mesh in the reference)
   ARMKIN_NEAR("body_mass", body_mass, r->nbody, 1, mjOBJ_BODY);
   ARMKIN_NEAR("body_ipos", body_ipos, r->nbody, 3, mjOBJ_BODY);
-  ARMKIN_NEAR("body_iquat", body_iquat, r->nbody, 4, mjOBJ_BODY);
-  ARMKIN_NEAR("body_inertia", body_inertia, r->nbody, 3, mjOBJ_BODY);
+  // The inertia tensor in the body frame, R diag(inertia) R^T: MuJoCo versions order a mesh's
+  // principal axes differently (4.2 gives camera_mount's iquat with its axes permuted), the
+  // tensor is what the physics reads.
+  {
+    double maxdiff = 0;
+    for (int b = 0; b < r->nbody; ++b) {
+      const auto tensor = [b](const mjModel* m) {
+        mjtNum R[9], I[9];
+        mju_quat2Mat(R, m->body_iquat + 4 * b);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) {
+            I[3 * i + j] = 0;
+            for (int k = 0; k < 3; ++k) I[3 * i + j] += R[3 * i + k] * m->body_inertia[3 * b + k] * R[3 * j + k];
+          }
+        return std::vector<double>(I, I + 9);
+      };
+      const auto ie = tensor(e), ir = tensor(r);
+      for (int i = 0; i < 9; ++i) {
+        EXPECT_NEAR(ie[i], ir[i], 1e-12) << "inertia tensor [" << i << "] of body " << b;
+        maxdiff = std::max(maxdiff, std::abs(ie[i] - ir[i]));
+      }
+    }
+    log.Note("body inertia tensor", maxdiff);
+  }
   ARMKIN_EQ("body_ipos", body_sameframe, r->nbody, 1, mjOBJ_BODY);
 
   // joints and dofs

@@ -587,7 +587,7 @@ void run_physics(Run& run) {
   using experiments::PoseGroup;
   // The setting closest to the lesson (docs/physics.md, the solver-by-start table): the lesson's
   // DLS solutions, with the 2 s of physics starting at rest at each solution. `armkin settle`'s
-  // default (home start, armkin's solver) is one flag away: 64 floor poses, 196 mm median.
+  // default (home start, armkin's solver) is one flag away (docs/physics.md has both, per MuJoCo).
   experiments::SettleConfig st;
   st.model = run.opt.model;
   st.targets = run.n.settle_targets;
@@ -597,9 +597,9 @@ void run_physics(Run& run) {
   const std::string settle_why =
       "we compare the setting closest to the lesson, which does not say where its 2 s start: the lesson's DLS "
       "solutions with the physics starting at rest at each solution (settle --method dls --start solution; from the "
-      "home pose with armkin's default solver the floor median is 196 mm); our targets come from our own random "
+      "home pose with armkin's default solver the floor gap more than doubles); our targets come from our own random "
       "angles (seed " + std::to_string(run.opt.seed) + "), we run MuJoCo " + mj::version() +
-      " instead of 3, and our model is mesh-free, which changes which poses touch the floor; we also count "
+      " (the lesson ran MuJoCo 3), and the embedded model is mesh-free, which changes which poses touch the floor; we also count "
       "self-contact and unsettled poses apart, where the lesson has only two groups";
   auto free_gaps = std::make_shared<std::vector<double>>();
   auto floor_gaps = std::make_shared<std::vector<double>>();
@@ -633,8 +633,8 @@ void run_physics(Run& run) {
         s.rows.push_back(ours_only("predicted / measured, free space (median)",
                                    fmt::format("{:.3f}", r.predicted_over_measured)));
         s.rows.push_back(ours_only("setting compared (the closest to the lesson)",
-                                   fmt::format("--method {} --start {}", armkin::to_string(r.method),
-                                               experiments::to_string(r.start)),
+                                   fmt::format("--method {} --start {}, MuJoCo {}", armkin::to_string(r.method),
+                                               experiments::to_string(r.start), mj::version()),
                                    "DLS, start not said"));
         s.why = settle_why;
         s.show_why = true;  // the setting compared is worth saying even when every row agrees

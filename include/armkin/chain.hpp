@@ -68,8 +68,8 @@ enum class JointType : int { kFree = 0, kBall = 1, kSlide = 2, kHinge = 3 };
 
 struct KinematicArrays {
   int nq = 0, nv = 0, nbody = 0, njnt = 0, nsite = 0, ngeom = 0;
-  // The compiling MuJoCo's quaternion normalisation, which the MuJoCo-order kernel mirrors.
-  QuatNormalization quat_normalization = QuatNormalization::kAlways;
+  // The compiling MuJoCo's quaternion arithmetic, which the MuJoCo-order kernel mirrors.
+  MujocoArithmetic mujoco_arithmetic = MujocoArithmetic::kV2;
 #define ARMKIN_NAMES_MEMBER(name, count, adr) std::vector<std::string> name;  // (count)
   ARMKIN_KINEMATIC_NAMES(ARMKIN_NAMES_MEMBER)
 #undef ARMKIN_NAMES_MEMBER
@@ -239,8 +239,8 @@ class Chain {
   // Every geom of the arm (the bodies under the first chain body), placed at extraction in the
   // joint frames above, sorted by frame. with_link_offsets keeps each in its joint frame.
   const std::vector<ChainGeom>& geoms() const { return geoms_; }
-  // The MuJoCo-order kernel's quaternion normalisation: the extracting MuJoCo's rule.
-  QuatNormalization quat_normalization() const { return quat_normalization_; }
+  // The MuJoCo-order kernel's quaternion arithmetic: the extracting MuJoCo's.
+  MujocoArithmetic mujoco_arithmetic() const { return mujoco_arithmetic_; }
 
  private:
   friend Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
@@ -262,7 +262,7 @@ class Chain {
   uint64_t fingerprint_ = 0;
   uint64_t shape_ = 0;
   std::vector<ChainGeom> geoms_;
-  QuatNormalization quat_normalization_ = QuatNormalization::kAlways;
+  MujocoArithmetic mujoco_arithmetic_ = MujocoArithmetic::kV2;
 };
 
 // Builds the chain from the world to spec's end frame. Throws InputError for an unknown site,

@@ -67,9 +67,19 @@ inline Vec3T<T> rotate_transposed(const Mat3T<T>& m, const Vec3T<V>& v) {
           m[2] * v[0] + m[5] * v[1] + m[8] * v[2]};
 }
 
+// The arithmetic of MuJoCo's quaternion helpers (mju_mulQuat, mju_quat2Mat, mju_normalize4), which
+// changed between versions. The bridge decides which one the linked MuJoCo has
+// (src/mujoco/version.cpp) and records it in the chain; the MuJoCo-order kernel follows it, and the
+// core never asks MuJoCo.
+enum class MujocoArithmetic : int {
+  kV2 = 2,  // MuJoCo 2.x: sums left to right; mju_normalize4 always multiplies by 1/|q|
+  kV3 = 3,  // MuJoCo 3.x: as 2.x, but a quaternion already unit to 1e-15 (mjMINVAL) is left alone
+  kV4 = 4,  // MuJoCo 4.x: as 3.x, with the four products of each sum added in pairs
+};
+
 // Rotation matrix of a unit quaternion (mju_quat2Mat); the null quaternion gives the exact
 // identity.
-template <class T>
+template <MujocoArithmetic kA = MujocoArithmetic::kV2, class T>
 inline Mat3T<T> quat_to_matrix(const QuatT<T>& q) {
   if (is_null_quat(q)) {
     return {T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1)};
@@ -78,9 +88,15 @@ inline Mat3T<T> quat_to_matrix(const QuatT<T>& q) {
   const T q11 = q[1] * q[1], q12 = q[1] * q[2], q13 = q[1] * q[3];
   const T q22 = q[2] * q[2], q23 = q[2] * q[3], q33 = q[3] * q[3];
   Mat3T<T> r;
-  r[0] = q00 + q11 - q22 - q33;
-  r[4] = q00 - q11 + q22 - q33;
-  r[8] = q00 - q11 - q22 + q33;
+  if constexpr (kA == MujocoArithmetic::kV4) {
+    r[0] = (q00 - q22) + (q11 - q33);
+    r[4] = (q00 + q22) - (q11 + q33);
+    r[8] = (q00 - q22) + (q33 - q11);
+  } else {
+    r[0] = q00 + q11 - q22 - q33;
+    r[4] = q00 - q11 + q22 - q33;
+    r[8] = q00 - q11 - q22 + q33;
+  }
   r[1] = T(2) * (q12 - q03);
   r[2] = T(2) * (q13 + q02);
   r[3] = T(2) * (q12 + q03);
@@ -91,12 +107,19 @@ inline Mat3T<T> quat_to_matrix(const QuatT<T>& q) {
 }
 
 // Hamilton product a * b (mju_mulQuat): the rotation b applied in the frame of a.
-template <class T, class U>
+template <MujocoArithmetic kA = MujocoArithmetic::kV2, class T, class U>
 inline QuatT<T> quat_multiply(const QuatT<T>& a, const QuatT<U>& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+  if constexpr (kA == MujocoArithmetic::kV4) {
+    return {(a[0] * b[0] - a[1] * b[1]) + (-a[2] * b[2] - a[3] * b[3]),
+            (a[0] * b[1] + a[1] * b[0]) + (a[2] * b[3] - a[3] * b[2]),
+            (a[0] * b[2] - a[1] * b[3]) + (a[2] * b[0] + a[3] * b[1]),
+            (a[0] * b[3] + a[1] * b[2]) + (-a[2] * b[1] + a[3] * b[0])};
+  } else {
+    return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+            a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+            a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+            a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+  }
 }
 
 // Rotate a vector by a quaternion (mju_rotVecQuat): v + 2 w (u x v) + 2 u x (u x v), with u the
@@ -130,28 +153,18 @@ inline QuatT<T> axis_angle_quat(const Vec3& axis, const T& angle) {
   return {cos(angle * 0.5), axis[0] * s, axis[1] * s, axis[2] * s};
 }
 
-// How mj_kinematics normalises a body's quaternion (mju_normalize4), which changed between MuJoCo
-// versions. The bridge decides which rule the linked MuJoCo follows (src/mujoco/version.cpp) and
-// records it in the chain; the core never asks MuJoCo.
-enum class QuatNormalization : int {
-  kAlways = 0,      // MuJoCo 2.x: multiply by 1/|q| even when |q| is 1 to within rounding
-  kUnlessUnit = 1,  // MuJoCo 3.x: leave q as it is when | |q| - 1 | <= 1e-15 (mjMINVAL)
-  kUnlessUnitPairwise = 2,  // MuJoCo 4.x: as kUnlessUnit, with |q|^2 summed in pairs
-};
 
-// Normalise in place as mju_normalize4 does under `rule`; below 1e-15 (mjMINVAL) the quaternion
-// is reset to null.
-template <class T>
-inline void quat_normalize(QuatT<T>& q, QuatNormalization rule = QuatNormalization::kAlways) {
+// Normalise in place as mju_normalize4 does; below 1e-15 (mjMINVAL) the quaternion is reset to null.
+template <MujocoArithmetic kA = MujocoArithmetic::kV2, class T>
+inline void quat_normalize(QuatT<T>& q) {
   using std::abs;
   using std::sqrt;
-  const T norm = rule == QuatNormalization::kUnlessUnitPairwise
-                     ? sqrt((q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]))
-                     : sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const T norm = kA == MujocoArithmetic::kV4 ? sqrt((q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]))
+                                             : sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   constexpr double kMinVal = 1e-15;
   if (real_part(norm) < kMinVal) {
     q = {T(1), T(0), T(0), T(0)};
-  } else if (rule == QuatNormalization::kAlways || abs(real_part(norm) - 1.0) > kMinVal) {
+  } else if (kA == MujocoArithmetic::kV2 || abs(real_part(norm) - 1.0) > kMinVal) {
     const T inv = T(1) / norm;
     q[0] *= inv;
     q[1] *= inv;

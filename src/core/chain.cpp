@@ -390,7 +390,7 @@ void check_sizes(const KinematicArrays& k, const std::string& source) {
 Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
   check_sizes(m, "model arrays");
   Chain chain;
-  chain.quat_normalization_ = m.quat_normalization;
+  chain.mujoco_arithmetic_ = m.mujoco_arithmetic;
   int end_body = -1;
   if (!spec.body.empty()) {
     end_body = find_name(m.body_names, spec.body);

@@ -61,7 +61,8 @@ inline QuatT<T> axis_angle_quat_given(const Vec3& axis, const T& angle, const T&
 // axis and anchor in ws (what the Jacobian needs); without it only the end frame is written and
 // the running frame stays in registers. Both perform the same operations in the same order, so
 // their end frames are bit-identical.
-template <class T, bool kAllFrames>
+// kA is the extracting MuJoCo's quaternion arithmetic (Chain::mujoco_arithmetic).
+template <class T, bool kAllFrames, MujocoArithmetic kA>
 inline void mujoco_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, Vec3T<T>& p_WE,
                       Mat3T<T>& R_WE) {
   if constexpr (kAllFrames)
@@ -92,7 +93,7 @@ inline void mujoco_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, V
     // mj_kinematics: the fixed offset, rotated by the parent's xmat; composed with body_quat.
     if (b > 0) {
       p = add(rotate(R_WP, body.pos), p_WP);
-      quat = quat_multiply(q_WP, body.quat);
+      quat = quat_multiply<kA>(q_WP, body.quat);
     } else {  // the parent is the world
       p = to_scalar<T>(body.pos);
       quat = to_scalar<T>(body.quat);
@@ -114,16 +115,16 @@ inline void mujoco_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, V
       if (slide) {
         for (int k = 0; k < 3; ++k) p[k] += axis_W[k] * angle;  // mju_addToScl3
       } else {
-        quat = quat_multiply(quat, j < nhoist ? axis_angle_quat_given(jnt.axis, angle, half_sin[j], half_cos[j])
+        quat = quat_multiply<kA>(quat, j < nhoist ? axis_angle_quat_given(jnt.axis, angle, half_sin[j], half_cos[j])
                                               : axis_angle_quat(jnt.axis, angle));
         // The rotation is about the anchor, not the body origin: move the origin back.
         p = sub(anchor_W, quat_rotate(quat, jnt.pos));
       }
     }
-    quat_normalize(quat, chain.quat_normalization());  // once per body, as mj_kinematics does
+    quat_normalize<kA>(quat);  // once per body, as mj_kinematics does
     q_WP = quat;
     p_WP = p;
-    R_WP = quat_to_matrix(quat);
+    R_WP = quat_to_matrix<kA>(quat);
     if constexpr (kAllFrames) {
       ws->q_WB[b] = q_WP;
       ws->p_WB[b] = p_WP;
@@ -133,7 +134,7 @@ inline void mujoco_kernel(const Chain& chain, const T* q, FkWorkspaceT<T>* ws, V
   // The end frame is placed from its body's frame (mj_local2Global).
   if (chain.end().kind == EndKind::kSite) {
     p_WE = add(rotate(R_WP, chain.end().pos), p_WP);
-    R_WE = quat_to_matrix(quat_multiply(q_WP, chain.end().quat));
+    R_WE = quat_to_matrix<kA>(quat_multiply<kA>(q_WP, chain.end().quat));
   } else {
     p_WE = p_WP;
     R_WE = R_WP;
@@ -740,7 +741,12 @@ template <class T>
 template <class T, bool kAllFrames>
 [[gnu::noinline]] FkStatus mujoco_entry(const Chain& chain, const T* q, FkWorkspaceT<T>& ws) {
   if (!ws.fits(chain)) return wrong_workspace(ws);
-  mujoco_kernel<T, kAllFrames>(chain, q, kAllFrames ? &ws : nullptr, ws.p_WE, ws.R_WE);
+  FkWorkspaceT<T>* frames = kAllFrames ? &ws : nullptr;
+  switch (chain.mujoco_arithmetic()) {
+    case MujocoArithmetic::kV2: mujoco_kernel<T, kAllFrames, MujocoArithmetic::kV2>(chain, q, frames, ws.p_WE, ws.R_WE); break;
+    case MujocoArithmetic::kV3: mujoco_kernel<T, kAllFrames, MujocoArithmetic::kV3>(chain, q, frames, ws.p_WE, ws.R_WE); break;
+    case MujocoArithmetic::kV4: mujoco_kernel<T, kAllFrames, MujocoArithmetic::kV4>(chain, q, frames, ws.p_WE, ws.R_WE); break;
+  }
   if constexpr (kAllFrames) ws.body_frames_written = true;
   return FkStatus::kOk;
 }

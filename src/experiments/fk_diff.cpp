@@ -74,7 +74,9 @@ namespace {
 Chain urdfdom_chain(const std::string& path, const ChainSpec& spec, const Chain& mujoco) {
   if (mj::prepare_model_file(path).format != mj::ModelFormat::kUrdf)
     throw InputError("--reader urdfdom reads URDF files; '" + path + "' is MJCF");
-  Chain chain = extract_chain(urdf::read_urdf(path), spec);
+  KinematicArrays arrays = urdf::read_urdf(path);
+  arrays.mujoco_arithmetic = mujoco.mujoco_arithmetic();  // the MuJoCo that answers (version.hpp)
+  Chain chain = extract_chain(arrays, spec);
   std::vector<std::string> a, b;
   for (const auto& body : chain.bodies()) a.push_back(body.name);
   for (const auto& body : mujoco.bodies()) b.push_back(body.name);
@@ -96,8 +98,9 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
     // The chain from the numbers as typed; the compiled model stays only as the reference (its
     // ids and addresses, checked to be the text's, say where to read MuJoCo's answers).
     // The reader does not know the command line; its refusals get the option's name here.
-    const KinematicArrays text = with_prefix("--offsets-from text: ", [&] { return read_mjcf_text(arm.model_path); });
+    KinematicArrays text = with_prefix("--offsets-from text: ", [&] { return read_mjcf_text(arm.model_path); });
     check_same_structure(text, arm.arrays);
+    text.mujoco_arithmetic = arm.arrays.mujoco_arithmetic;  // the MuJoCo that answers (version.hpp)
     Chain typed = extract_chain(text, config.chain);
     text_gap = chain_number_gap(typed, arm.chain);
     arm.chain = std::move(typed);

@@ -68,7 +68,7 @@ KinematicArrays kinematic_arrays(const mjModel_* m) {
   k.njnt = m->njnt;
   k.nsite = m->nsite;
   k.ngeom = m->ngeom;
-  k.quat_normalization = quat_normalization(mj_version());
+  k.mujoco_arithmetic = mujoco_arithmetic(mj_version());
 #define ARMKIN_COPY_NAMES(name, count, adr) k.name = names(m, m->adr, m->count);
   ARMKIN_KINEMATIC_NAMES(ARMKIN_COPY_NAMES)
 #undef ARMKIN_COPY_NAMES

@@ -39,12 +39,13 @@ bool rejects_mujoco3_attributes(int v) { return !at_least(v, 3, 0, 0); }
 
 bool loads_upstream_so101(int v) { return at_least(v, 3, 1, 3); }
 
-QuatNormalization quat_normalization(int v) {
-  // mju_normalize4: MuJoCo 2.x always multiplies by 1/|q|; 3.x skips a quaternion already unit to
-  // 1e-15; 4.x also sums the squares in pairs, (q0^2 + q1^2) + (q2^2 + q3^2).
-  if (!at_least(v, 3, 0, 0)) return QuatNormalization::kAlways;
-  if (!at_least(v, 4, 0, 0)) return QuatNormalization::kUnlessUnit;
-  return QuatNormalization::kUnlessUnitPairwise;
+MujocoArithmetic mujoco_arithmetic(int v) {
+  // mju_normalize4 in 2.x always multiplies by 1/|q|; 3.x (checked on 3.3.8) leaves a quaternion
+  // that is unit to 1e-15 alone; 4.x (checked on 4.2.0) also adds the products of mju_mulQuat,
+  // mju_quat2Mat's diagonal and mju_normalize4 in pairs, e.g. (a0 b0 - a1 b1) + (-a2 b2 - a3 b3).
+  if (!at_least(v, 3, 0, 0)) return MujocoArithmetic::kV2;
+  if (!at_least(v, 4, 0, 0)) return MujocoArithmetic::kV3;
+  return MujocoArithmetic::kV4;
 }
 
 }  // namespace armkin::mj

@@ -38,8 +38,8 @@ bool rejects_mujoco3_attributes(int version);
 bool loads_upstream_so101(int version);
 constexpr const char* kUpstreamSo101Needs = "3.1.3";
 
-// How mj_kinematics normalises each body's quaternion in this version, which the MuJoCo-order
-// kernel mirrors (recorded in the chain at extraction: KinematicArrays::quat_normalization).
-QuatNormalization quat_normalization(int version);
+// The arithmetic of mj_kinematics' quaternion helpers in this version, which the MuJoCo-order
+// kernel mirrors (recorded in the chain at extraction: KinematicArrays::mujoco_arithmetic).
+MujocoArithmetic mujoco_arithmetic(int version);
 
 }  // namespace armkin::mj
