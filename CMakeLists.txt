@@ -63,11 +63,6 @@ target_link_libraries(armkin_mujoco PUBLIC armkin_core PRIVATE MuJoCo::MuJoCo ti
 target_compile_options(armkin_mujoco PRIVATE ${ARMKIN_WARNINGS})
 target_compile_definitions(armkin_mujoco PRIVATE
   ARMKIN_SOURCE_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
-# The MuJoCo 3 oracle (src/mujoco/oracle3.cpp) runs oracle/mujoco3 in Node and parses its JSON.
-# Header-only and private, so installed consumers need not find it.
-target_link_libraries(armkin_mujoco PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-target_compile_definitions(armkin_mujoco PRIVATE
-  ARMKIN_SOURCE_ORACLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/oracle/mujoco3")
 set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
 
 # The second URDF reader: urdfdom into a chain's arrays, without MuJoCo (src/urdf/).
@@ -137,8 +132,6 @@ install(TARGETS armkin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/armkin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/models
   FILES_MATCHING PATTERN "*.xml" PATTERN "*.md")
-# The MuJoCo 3 oracle with its node_modules (run `npm ci` in oracle/mujoco3 before installing).
-install(DIRECTORY oracle/mujoco3 DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/oracle USE_SOURCE_PERMISSIONS)
 install(EXPORT armkinTargets NAMESPACE armkin:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
 configure_package_config_file(cmake/armkinConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cmake

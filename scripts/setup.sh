@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs what armkin needs from Debian and npm when it is missing, then configures and builds.
+# Installs what armkin needs from Debian when it is missing, then configures and builds.
 # Usage: scripts/setup.sh [BUILD_DIR] [extra cmake args...]   (default build dir: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,17 +12,11 @@ missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-command -v node >/dev/null && command -v npm >/dev/null || missing+=(nodejs npm)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
   SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
-
-# The MuJoCo 3 oracle (mujoco-js, from npm), pinned by its lock file.
-if [ -f oracle/mujoco3/package-lock.json ] && [ ! -d oracle/mujoco3/node_modules/mujoco-js ]; then
-  (cd oracle/mujoco3 && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
 build=${1:-build}

@@ -191,7 +191,7 @@ TEST(BadInput, OlderCases) {
   refused("fk-diff --site gripperframe --body base", "--site");
   refused("fk-dif", "unknown command 'fk-dif'; commands: fk-diff");
   refused("fk-diff --poses 0", "--poses must be from 1 to 1000000, got 0");
-  refused("fk-diff --oracle mujoco9", "unknown oracle 'mujoco9'; oracles: mujoco2, mujoco3");
+  refused("fk-diff --offsets-from typed", "unknown --offsets-from 'typed'; sources: compiled (MuJoCo's compiled model), text");
   refused("ik --target 0.2,0,0.15 --method newton", "--method: unknown IK method 'newton'; methods: default, dls");
   refused("settle --seconds 0", "--seconds must be a finite number in (0, 3600], got 0");
   refused("settle --kp -3", "--kp: every gain must be a finite number > 0, got -3");

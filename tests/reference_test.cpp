@@ -1,36 +1,20 @@
-// The reference source shared by fk-diff and jacobian-diff: oracle names, and the linked MuJoCo's
-// answers through it are exactly mj::reference's. (The MuJoCo 3 path is tested in
-// oracle3_test.cpp.)
+// The reference source shared by fk-diff and jacobian-diff: the linked MuJoCo's answers through it
+// are exactly mj::reference's.
 #include "armkin/experiments/reference.hpp"
 
 #include <gtest/gtest.h>
 
-#include "armkin/error.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin::experiments {
 namespace {
 
-TEST(Reference, OracleNames) {
-  EXPECT_EQ(parse_oracle("mujoco2"), Oracle::kMujoco2);
-  EXPECT_EQ(parse_oracle("mujoco3"), Oracle::kMujoco3);
-  EXPECT_EQ(oracle_name(Oracle::kMujoco3), "mujoco3");
-  try {
-    parse_oracle("MuJoCo3");
-    FAIL() << "no throw";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "unknown oracle 'MuJoCo3'; oracles: mujoco2, mujoco3");
-  }
-}
-
 TEST(Reference, LinkedMujocoVisitsEveryPoseInOrderWithMjReferenceAnswers) {
   ChainSpec spec;
   spec.site = "tool";
-  ReferenceArm arm = load_reference_arm(test::arm6(), spec, Oracle::kMujoco2);
-  EXPECT_EQ(arm.oracle(), Oracle::kMujoco2);
+  ReferenceArm arm = load_reference_arm(test::arm6(), spec);
   EXPECT_EQ(arm.mujoco_version, mj::version());
-  EXPECT_EQ(arm.label(), "mujoco " + mj::version());
   const int n = arm.chain.dof(), poses = 7;
   Rng rng(4);
   std::vector<double> qs(static_cast<size_t>(poses) * n);

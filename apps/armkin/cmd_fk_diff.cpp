@@ -25,14 +25,12 @@ nlohmann::json to_json(const experiments::FkDiffResult& r) {
             {"mujoco_version", r.mujoco_version},
             {"offsets_from", experiments::to_string(r.offsets_from)}});
   if (r.offsets_from == experiments::OffsetsFrom::kText) j["text_vs_compiled"] = r.text_vs_compiled;
-  if (!r.oracle.empty()) j["oracle"] = r.oracle;
   j["reader"] = r.reader;
   return j;
 }
 
 void print_table(const experiments::FkDiffResult& r, fmt::memory_buffer& out, bool per_body) {
-  fmt::format_to(std::back_inserter(out), "fk-diff: armkin FK against mj_kinematics (MuJoCo {}{})\n", r.mujoco_version,
-             r.oracle.empty() ? "" : ", the Node oracle");
+  fmt::format_to(std::back_inserter(out), "fk-diff: armkin FK against mj_kinematics (MuJoCo {})\n", r.mujoco_version);
   fmt::format_to(std::back_inserter(out), "  model      {}\n  end frame  {}\n  joints     {}\n", r.run.model, r.run.end_frame,
              fmt::join(r.run.joints, ", "));
   if (r.reader != "mujoco")
@@ -61,13 +59,11 @@ void add_fk_diff_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand("fk-diff", "armkin's FK against mj_kinematics over random poses");
   auto cfg = std::make_shared<experiments::FkDiffConfig>();
   auto per_body = std::make_shared<bool>(false);
-  auto oracle = std::make_shared<std::string>("mujoco2");
   auto offsets = std::make_shared<std::string>("compiled");
   auto reader = std::make_shared<std::string>("mujoco");
   auto opts = add_command_options(sub);
   sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
   add_seed_option(sub, cfg->seed);
-  sub->add_option("--oracle", *oracle, experiments::kOracleHelp)->capture_default_str();
   sub->add_option("--offsets-from", *offsets,
                   "where armkin's chain gets its numbers: compiled (MuJoCo's compiled model) or text (the model "
                   "file as written, read with tinyxml2)")
@@ -80,7 +76,6 @@ void add_fk_diff_command(Registry& reg) {
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
     opts->apply(*cfg);
-    cfg->oracle = experiments::parse_oracle(*oracle);
     cfg->offsets_from = experiments::parse_offsets_from(*offsets);
     cfg->reader = experiments::parse_reader(*reader);
     const auto r = experiments::run_fk_diff(*cfg);

@@ -84,13 +84,11 @@ nlohmann::json to_json(const experiments::JacobianDiffResult& r) {
              {{"worst_position_jacobian", r.mujoco_kernel_worst_position_jacobian},
               {"worst_rotation_jacobian", r.mujoco_kernel_worst_rotation_jacobian}}},
             {"mujoco_version", r.mujoco_version}});
-  if (!r.oracle.empty()) j["oracle"] = r.oracle;
   return j;
 }
 
 void print_table(const experiments::JacobianDiffResult& r, fmt::memory_buffer& out) {
-  fmt::format_to(std::back_inserter(out), "jacobian-diff: armkin's Jacobians against mj_jacSite (MuJoCo {}{})\n", r.mujoco_version,
-             r.oracle.empty() ? "" : ", the Node oracle");
+  fmt::format_to(std::back_inserter(out), "jacobian-diff: armkin's Jacobians against mj_jacSite (MuJoCo {})\n", r.mujoco_version);
   fmt::format_to(std::back_inserter(out), "  model      {}\n  end frame  {}\n  joints     {}\n", r.run.model, r.run.end_frame, fmt::join(r.run.joints, ", "));
   fmt::format_to(std::back_inserter(out), "  poses      {} (seed {})\n", r.run.count, r.run.seed);
   fmt::format_to(std::back_inserter(out), "  analytic, position rows   worst {} m/rad   (pose {})\n", sci(r.worst_position_jacobian),
@@ -177,15 +175,12 @@ void add_jacobian_family(Registry& reg) {
   {
     auto* sub = reg.app->add_subcommand("jacobian-diff", "analytic and complex-step Jacobians against mj_jacSite");
     auto cfg = std::make_shared<experiments::JacobianDiffConfig>();
-    auto oracle = std::make_shared<std::string>("mujoco2");
     auto opts = add_command_options(sub);
     sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
     add_seed_option(sub, cfg->seed);
-    sub->add_option("--oracle", *oracle, experiments::kOracleHelp)->capture_default_str();
     add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
       opts->apply(*cfg);
-      cfg->oracle = experiments::parse_oracle(*oracle);
       return emit(experiments::run_jacobian_diff(*cfg), opts->json);
     });
   }

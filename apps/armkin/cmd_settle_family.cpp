@@ -208,7 +208,6 @@ void add_settle_family(Registry& reg) {
     auto cfg = std::make_shared<experiments::SettleConfig>();
     auto kp = std::make_shared<double>(0);
     auto per_pose = std::make_shared<bool>(false);
-    auto oracle = std::make_shared<std::string>("mujoco2");
     auto opts = add_command_options(sub);
     opts->use = mj::ModelUse::kPhysics;
     add_common(sub, cfg->targets, cfg->seed, cfg->seconds);
@@ -216,13 +215,11 @@ void add_settle_family(Registry& reg) {
     auto* kp_opt = sub->add_option("--kp", *kp, "position gain of the chain's servos, N m/rad (default: the model's)");
     sub->add_flag("--gravity-comp", cfg->gravity_comp, "add the gravity torque as a feed-forward on every step");
     add_speed_option(sub, cfg->unsettled_speed);
-    sub->add_option("--oracle", *oracle, std::string("the physics; ") + experiments::kOracleHelp)->capture_default_str();
     sub->add_flag("--per-pose", *per_pose, "predicted against measured for every free-space pose (JSON: all poses)");
     add_json_flag(sub, *opts);
     reg.on_run(sub, [=] {
       opts->apply(*cfg);
       sm->apply(*cfg);
-      cfg->oracle = experiments::parse_oracle(*oracle);
       if (kp_opt->count() > 0) cfg->kp = *kp;
       const auto r = experiments::run_settle(*cfg);
       if (opts->json)

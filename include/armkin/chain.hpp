@@ -2,8 +2,8 @@
 //
 // A chain is extracted once from a compiled model and never changes afterwards. It is built from
 // KinematicArrays, a MuJoCo-free copy of the mjModel fields the chain needs, so that a model
-// compiled by any MuJoCo (the native 2.2 library, or MuJoCo 3 through the Node oracle) gives a
-// chain the same way.
+// compiled by any MuJoCo version, or read from the file's text (armkin/mjcf_text.hpp) or by
+// urdfdom (armkin/urdf.hpp), gives a chain the same way.
 #pragma once
 
 #include <array>
@@ -21,8 +21,8 @@ enum class JointType : int { kFree = 0, kBall = 1, kSlide = 2, kHinge = 3 };
 // The mjModel fields a chain is made from, listed once (as MuJoCo's mjxmacro.h lists its own):
 // X(type, name, count, per_row) for a field of count x per_row entries, count being one of the
 // sizes nbody, njnt, nsite, nq, ngeom. KinematicArrays, the copy from a compiled mjModel
-// (src/mujoco/model.cpp), the MuJoCo 3 oracle's parser (src/mujoco/oracle3.cpp) and the size
-// check (check_sizes) all expand this one list. Shapes and sentinels follow mjModel:
+// (src/mujoco/model.cpp) and the size check (check_sizes) all expand this one list. Shapes and
+// sentinels follow mjModel:
 //   body_parentid  world is body 0, its own parent      body_jntadr  -1: no joints
 //   body_pos       m, in the parent frame               body_quat    (w, x, y, z), in the parent frame
 //   jnt_type       mjtJoint                             jnt_limited  0 or 1
@@ -77,8 +77,8 @@ struct KinematicArrays {
 };
 
 // Throws InputError naming the first field whose size does not match its count (source says
-// where the arrays came from, e.g. "MuJoCo 3 oracle"). extract_chain calls it, so a short array
-// is never read past its end, whichever MuJoCo filled it.
+// where the arrays came from, e.g. "model arrays"). extract_chain calls it, so a short array
+// is never read past its end, whoever filled it.
 void check_sizes(const KinematicArrays& arrays, const std::string& source);
 
 // Which end frame, and which joints are the chain's coordinates.
@@ -285,7 +285,7 @@ Chain swap_link_offsets(const Chain& chain, int i, int j);
 Chain with_geoms(const Chain& chain, std::vector<ChainGeom> geoms);
 
 // The model's full qpos (nq) for the chain coordinates q: qpos0 everywhere, q at the chain's
-// joints. The one qpos fill: the MuJoCo bridge, the floor check and the oracle all use it.
+// joints. The one qpos fill: the MuJoCo bridge and the floor check both use it.
 void chain_to_qpos(const Chain& chain, const double* qpos0, int nq, const double* q, double* qpos);
 inline void chain_to_qpos(const Chain& chain, const KinematicArrays& model, const double* q, double* qpos) {
   chain_to_qpos(chain, model.qpos0.data(), model.nq, q, qpos);

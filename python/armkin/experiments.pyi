@@ -7,13 +7,12 @@ Joints = Optional[Sequence[str]]
 
 def fk_diff(model: Model = None, site: str = "gripperframe", body: Optional[str] = None,
             joints: Joints = None, poses: int = 2000, seed: int = 1,
-            oracle: str = "mujoco2", offsets_from: str = "compiled") -> dict[str, Any]: ...
+            offsets_from: str = "compiled") -> dict[str, Any]: ...
 def break_(model: Model = None, site: str = "gripperframe", body: Optional[str] = None,
            joints: Joints = None, swap: Optional[Tuple[int, int]] = None, all_pairs: bool = False,
            poses: int = 2000, seed: int = 1) -> dict[str, Any]: ...
 def jacobian_diff(model: Model = None, site: str = "gripperframe", body: Optional[str] = None,
-                  joints: Joints = None, poses: int = 2000, seed: int = 1,
-                  oracle: str = "mujoco2") -> dict[str, Any]: ...
+                  joints: Joints = None, poses: int = 2000, seed: int = 1) -> dict[str, Any]: ...
 def eps_sweep(model: Model = None, site: str = "gripperframe", body: Optional[str] = None,
               joints: Joints = None, eps: Optional[Sequence[float]] = None, fine: bool = False,
               poses: int = 200, seed: int = 1) -> dict[str, Any]: ...
@@ -27,7 +26,7 @@ def ik(model: Model = None, site: str = "gripperframe", body: Optional[str] = No
 def settle(model: Model = None, site: str = "gripperframe", body: Optional[str] = None,
            joints: Joints = None, targets: int = 200, seed: int = 1, seconds: float = 2.0,
            kp: Optional[float] = None, gravity_comp: bool = False, unsettled_speed: float = 0.01,
-           oracle: str = "mujoco2", per_pose: bool = False, start: str = "home",
+           per_pose: bool = False, start: str = "home",
            method: str = "default") -> dict[str, Any]: ...
 def kp_sweep(model: Model = None, site: str = "gripperframe", body: Optional[str] = None,
              joints: Joints = None, targets: int = 200, seed: int = 1, seconds: float = 2.0,

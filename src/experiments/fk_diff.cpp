@@ -6,6 +6,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/limits.hpp"
+#include "armkin/experiments/reference.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mjcf_text.hpp"
 #include "armkin/mujoco/model.hpp"
@@ -90,7 +91,7 @@ Chain urdfdom_chain(const std::string& path, const ChainSpec& spec, const Chain&
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   check_count("--poses", config.poses, kMaxPoses);
-  ReferenceArm arm = load_reference_arm(config.model, config.chain, config.oracle);
+  ReferenceArm arm = load_reference_arm(config.model, config.chain);
   double text_gap = std::numeric_limits<double>::quiet_NaN();
   if (config.offsets_from == OffsetsFrom::kText) {
     // The chain from the numbers as typed; the compiled model stays only as the reference (its
@@ -115,12 +116,11 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   FkDiffResult r;
   r.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
   r.mujoco_version = arm.mujoco_version;
-  if (config.oracle == Oracle::kMujoco3) r.oracle = arm.label();
   r.reader = reader_name(config.reader);
   r.offsets_from = config.offsets_from;
   r.text_vs_compiled = text_gap;
 
-  // Every pose first: the MuJoCo 3 oracle answers them all in one Node call.
+  // Every pose first, then MuJoCo's answers pose by pose.
   const int n = chain.dof();
   Rng rng(config.seed);
   std::vector<double> qs(static_cast<size_t>(config.poses) * n);

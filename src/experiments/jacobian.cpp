@@ -9,6 +9,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/lesson.hpp"
 #include "armkin/experiments/limits.hpp"
+#include "armkin/experiments/reference.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/jacobian.hpp"
 #include "armkin/mujoco/model.hpp"
@@ -33,17 +34,16 @@ JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
   check_count("--poses", config.poses, kMaxPoses);
   if (!(std::isfinite(config.complex_step_h) && config.complex_step_h > 0))
     throw InputError("the complex step h must be a finite number > 0");
-  ReferenceArm arm = load_reference_arm(config.model, config.chain, config.oracle);
+  ReferenceArm arm = load_reference_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
 
   JacobianDiffResult r;
   r.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
   r.mujoco_version = arm.mujoco_version;
-  if (config.oracle == Oracle::kMujoco3) r.oracle = arm.label();
   r.complex_step_h = config.complex_step_h;
 
-  // Every pose first: the MuJoCo 3 oracle answers them all in one Node call.
+  // Every pose first, then MuJoCo's answers pose by pose.
   Rng rng(config.seed);
   std::vector<double> qs(static_cast<size_t>(config.poses) * n);
   for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * n);

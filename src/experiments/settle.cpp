@@ -222,7 +222,6 @@ SettleResult run_settle(const SettleConfig& config) {
   check_common(config.targets, config.seconds);
   if (config.kp) check_kp(*config.kp, "--kp");
   check_speed(config.unsettled_speed);
-  if (config.oracle == Oracle::kMujoco3) return run_settle_mujoco3(config);
   Session s = open_session(config.model, config.chain, config.floor, config.targets, config.seed, config.method);
   // The run owns its model, so the gain is set in place; the file on disk is untouched.
   if (config.kp) mj::set_servo_kp(s.arm.model.get(), s.servos, *config.kp);

@@ -104,16 +104,15 @@ void add_experiments(py::module_& parent) {
   m.def(
       "fk_diff",
       [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int poses, uint64_t seed,
-         std::string oracle, std::string offsets_from) {
+         std::string offsets_from) {
         ex::FkDiffConfig c;
         apply(c, {model, site, body, joints});
         c.poses = poses;
         c.seed = seed;
-        c.oracle = ex::parse_oracle(oracle);
         c.offsets_from = ex::parse_offsets_from(offsets_from);
         return run([c] { return cli::to_json(ex::run_fk_diff(c)); });
       },
-      ARMKIN_CHAIN_ARGS, "poses"_a = 2000, "seed"_a = 1, "oracle"_a = "mujoco2", "offsets_from"_a = "compiled",
+      ARMKIN_CHAIN_ARGS, "poses"_a = 2000, "seed"_a = 1, "offsets_from"_a = "compiled",
       (std::string("`armkin fk-diff`: armkin's FK against mj_kinematics over random poses (worst gaps in m). ") +
        kChainDoc)
           .c_str());
@@ -138,16 +137,15 @@ void add_experiments(py::module_& parent) {
 
   m.def(
       "jacobian_diff",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int poses, uint64_t seed,
-         std::string oracle) {
+      [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int poses,
+         uint64_t seed) {
         ex::JacobianDiffConfig c;
         apply(c, {model, site, body, joints});
         c.poses = poses;
         c.seed = seed;
-        c.oracle = ex::parse_oracle(oracle);
         return run([c] { return cli::to_json(ex::run_jacobian_diff(c)); });
       },
-      ARMKIN_CHAIN_ARGS, "poses"_a = 2000, "seed"_a = 1, "oracle"_a = "mujoco2",
+      ARMKIN_CHAIN_ARGS, "poses"_a = 2000, "seed"_a = 1,
       (std::string("`armkin jacobian-diff`: analytic and complex-step Jacobians against mj_jacSite. ") + kChainDoc).c_str());
 
   m.def(
@@ -231,7 +229,7 @@ void add_experiments(py::module_& parent) {
       "settle",
       [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int targets,
          uint64_t seed, double seconds, std::optional<double> kp, bool gravity_comp, double unsettled_speed,
-         std::string oracle, bool per_pose, std::string start, std::string method) {
+         bool per_pose, std::string start, std::string method) {
         ex::SettleConfig c;
         c.start = ex::parse_settle_start(start);
         c.method = parse_ik_method(method);
@@ -242,12 +240,10 @@ void add_experiments(py::module_& parent) {
         c.kp = kp;
         c.gravity_comp = gravity_comp;
         c.unsettled_speed = unsettled_speed;
-        c.oracle = ex::parse_oracle(oracle);
         return run([c, per_pose] { return cli::to_json(ex::run_settle(c), per_pose); });
       },
       ARMKIN_CHAIN_ARGS, "targets"_a = 200, "seed"_a = 1, "seconds"_a = 2.0, "kp"_a = py::none(),
-      "gravity_comp"_a = false, "unsettled_speed"_a = ex::kUnsettledSpeed, "oracle"_a = "mujoco2",
-      "per_pose"_a = false, "start"_a = "home", "method"_a = "default",
+      "gravity_comp"_a = false, "unsettled_speed"_a = ex::kUnsettledSpeed, "per_pose"_a = false, "start"_a = "home", "method"_a = "default",
       (std::string("`armkin settle`: IK solutions commanded to MuJoCo's position servos (kp in N m/rad, None: the "
                    "model's), `seconds` of physics, gaps per group in m. ") +
        kChainDoc)

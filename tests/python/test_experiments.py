@@ -48,10 +48,10 @@ def test_kp_sweep_ladder_and_bench_run():
 
 
 def test_bad_input_raises_value_error_with_the_cli_message():
-    code, _, err = run_cli("fk-diff", "--oracle", "mujoco9")
+    code, _, err = run_cli("fk-diff", "--offsets-from", "typed")
     assert code == 2
     with pytest.raises(ValueError) as e:
-        ex.fk_diff(oracle="mujoco9")
+        ex.fk_diff(offsets_from="typed")
     assert "armkin: error: " + str(e.value) == err.strip()
     code, _, err = run_cli("settle", "--targets", "0")
     with pytest.raises(ValueError) as e:

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
-#include "armkin/experiments/reference.hpp"
 #include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
@@ -23,7 +22,7 @@ const char* to_string(OffsetsFrom o);
 
 // Who reads the model file for armkin's side of fk-diff.
 enum class Reader {
-  kMujoco,   // the chain comes from the model MuJoCo compiled (the oracle's own arrays)
+  kMujoco,   // the chain comes from the model MuJoCo compiled (the reference's own arrays)
   kUrdfdom,  // a URDF read by urdfdom, without MuJoCo (armkin/urdf.hpp): two independent readings
 };
 
@@ -36,7 +35,6 @@ struct FkDiffConfig {
   ChainSpec chain;
   int poses = 2000;
   uint64_t seed = 1;
-  Oracle oracle = Oracle::kMujoco2;  // which MuJoCo compiles the model and answers
   OffsetsFrom offsets_from = OffsetsFrom::kCompiled;
   Reader reader = Reader::kMujoco;
 };
@@ -50,7 +48,6 @@ struct FrameGap {
 struct FkDiffResult {
   RunInfo run;  // model, end frame, joints, poses, seed
   std::string mujoco_version;
-  std::string oracle;  // "mujoco 3.3.8" when the MuJoCo 3 oracle answered; empty for the linked MuJoCo
   std::string reader = "mujoco";  // who read the file for armkin's chain: "mujoco" or "urdfdom"
   OffsetsFrom offsets_from = OffsetsFrom::kCompiled;
   // With offsets from the text: the largest difference between a chain number read from the

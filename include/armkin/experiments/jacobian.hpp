@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
-#include "armkin/experiments/reference.hpp"
 #include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
@@ -22,13 +21,11 @@ struct JacobianDiffConfig {
   int poses = 2000;
   uint64_t seed = 1;
   double complex_step_h = 1e-20;  // rad or m; tiny, since the complex step has no cancellation
-  Oracle oracle = Oracle::kMujoco2;  // which MuJoCo compiles the model and answers
 };
 
 struct JacobianDiffResult {
   RunInfo run;  // model, end frame, joints, poses, seed
   std::string mujoco_version;
-  std::string oracle;  // "mujoco 3.3.8" when the MuJoCo 3 oracle answered; empty for the linked MuJoCo
   double complex_step_h = 0;
   // Each: max over poses and entries of |ours - mj_jacSite| (mj_jacBody for a body end frame).
   double worst_position_jacobian = 0;  // analytic jacp, m/rad (m/m for a slide)

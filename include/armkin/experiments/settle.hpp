@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
-#include "armkin/experiments/reference.hpp"
 #include "armkin/experiments/run_info.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/spatial.hpp"
@@ -42,7 +41,6 @@ struct SettleConfig {
   bool gravity_comp = false;  // ideal gravity feed-forward on every step
   double unsettled_speed = kUnsettledSpeed;  // m/s
   std::string floor = "floor";               // the floor geom's name
-  Oracle oracle = Oracle::kMujoco2;  // the physics: the linked MuJoCo, or MuJoCo 3.3.8 in Node
   SettleStart start = SettleStart::kHome;
   IkMethod method = IkMethod::kDefault;  // the solver whose solutions are commanded (its preset)
 };
@@ -110,11 +108,6 @@ void summarize_settle(SettleResult& r);
 // --targets N --seed S --method M`.
 std::vector<PoseRecord> settle_targets(const Chain& chain, int targets, uint64_t seed,
                                        IkMethod method = IkMethod::kDefault);
-
-// run_settle with config.oracle == kMujoco3: the same targets and solutions, stepped by MuJoCo
-// 3.3.8 through the Node oracle (src/experiments/settle_mujoco3.cpp). predicted_m and
-// friction_band_m are not available there (-1).
-SettleResult run_settle_mujoco3(const SettleConfig& config);
 
 // Throws InputError for targets < 1, kp not finite and > 0, seconds not finite and > 0 or above
 // 3600, a model without a position servo on every chain joint (naming those that lack one), or

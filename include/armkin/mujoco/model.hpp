@@ -1,5 +1,5 @@
-// armkin's bridge to a compiled MuJoCo model: loading, chain extraction and the reference
-// oracle. This header does not include <mujoco/mujoco.h>; the MuJoCo types are only declared.
+// armkin's bridge to a compiled MuJoCo model: loading, chain extraction and MuJoCo's reference
+// answers. This header does not include <mujoco/mujoco.h>; the MuJoCo types are only declared.
 #pragma once
 
 #include <memory>
@@ -51,9 +51,9 @@ struct ReferencePose {
   std::vector<double> jacr;     // (3 x dof)
 };
 
-// MuJoCo's world-frame arrays after mj_kinematics, in mjData's layout, which the linked MuJoCo and
-// the MuJoCo 3 oracle both give: xpos (nbody x 3), xmat (nbody x 9), xanchor and xaxis (njnt x 3),
-// the end frame's position and matrix, and (optionally) its jacp and jacr (3 x nv).
+// MuJoCo's world-frame arrays after mj_kinematics, in mjData's layout: xpos (nbody x 3), xmat
+// (nbody x 9), xanchor and xaxis (njnt x 3), the end frame's position and matrix, and
+// (optionally) its jacp and jacr (3 x nv).
 struct WorldArrays {
   const double* xpos = nullptr;
   const double* xmat = nullptr;
@@ -67,7 +67,7 @@ struct WorldArrays {
 };
 
 // Picks the chain's bodies, joints, end frame and Jacobian columns out of w: the one gather of
-// both MuJoCos.
+// MuJoCo's answers (reference() below calls it).
 void gather_reference(const Chain& chain, const WorldArrays& w, ReferencePose& out);
 
 // Runs mj_kinematics for the chain coordinates q and fills the pose fields. With jacobians, it

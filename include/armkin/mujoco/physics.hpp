@@ -69,7 +69,6 @@ struct SettleWorkspace {
 
 // Where a settle run ended. Kinematics, velocities and contacts are those of a final mj_forward
 // at the last state, so they are mutually consistent.
-// The end of one settle run, from either MuJoCo: settle() below, or oracle3::settle.
 struct SettleOutcome {
   Vec3 p_WE{};                 // end-frame position, m (site_xpos, or xpos for a body end frame)
   double speed = 0;            // |linear velocity| of the end-frame point, m/s (mj_objectVelocity)
@@ -86,8 +85,6 @@ struct SettleOutcome {
   std::string first_warning;   // "" when none
   int ncon = 0;                // contacts in the final state
   double time = 0;             // simulated time, s
-  std::vector<double> qpos;    // (nq) final state; the MuJoCo 3 oracle only
-  std::vector<double> qvel;    // (nv); the MuJoCo 3 oracle only
 };
 
 // One settle run: mj_resetData (then, with start_at_command, qpos = q_cmd at the chain joints,
