@@ -30,6 +30,7 @@ std::string default_model_path() {
 }
 
 ModelPtr load_model(const std::string& path) {
+  check_linked_version();  // a library user's start-up: one MuJoCo's headers, another's library
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError("model file '" + path + "' not found");

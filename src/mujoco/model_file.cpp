@@ -461,6 +461,7 @@ PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions
 }
 
 ModelPtr compile_prepared(const PreparedModel& prepared) {
+  check_linked_version();  // a library user's start-up: one MuJoCo's headers, another's library
   char error[1000] = "";
   auto reject = [&](const std::string& where) {
     throw InputError("MuJoCo rejected model '" + prepared.path + "'" + where + ": " + one_line(error));
