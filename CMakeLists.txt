@@ -8,6 +8,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# `pip install .` (scikit-build-core, which sets SKBUILD) builds the Python package only: the
+# module, the CLI and the libraries they need, no tests or benchmarks (pyproject.toml).
+if(SKBUILD)
+  set(ARMKIN_BUILD_TESTS OFF)
+  set(ARMKIN_BUILD_BENCH OFF)
+endif()
+
 option(ARMKIN_SANITIZE "Build with AddressSanitizer and UBSan, halting on the first error" OFF)
 option(ARMKIN_BUILD_TESTS "Build the test suite" ON)
 option(ARMKIN_BUILD_BENCH "Build the benchmarks" ON)
@@ -67,6 +74,16 @@ else()
 endif()
 find_package(MuJoCo REQUIRED)
 message(STATUS "armkin links MuJoCo ${MuJoCo_VERSION}: ${MUJOCO_LIBRARY} (headers ${MUJOCO_INCLUDE_DIR})")
+if(ARMKIN_MUJOCO STREQUAL "pypi")
+  # The package's headers, copied into the build tree: compile lines then name them by a path
+  # inside the build directory, the same for build/, for pip's build-wheel/ and whatever
+  # temporary environment pip built it in, so that ccache finds the objects of one in the other.
+  # cmake --install puts them (and the library) into the prefix (below).
+  set(ARMKIN_MUJOCO_STAGED_INCLUDE ${CMAKE_BINARY_DIR}/mujoco/include)
+  file(REMOVE_RECURSE ${ARMKIN_MUJOCO_STAGED_INCLUDE})
+  file(COPY ${MUJOCO_INCLUDE_DIR}/mujoco DESTINATION ${ARMKIN_MUJOCO_STAGED_INCLUDE})
+  set_target_properties(MuJoCo::MuJoCo PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${ARMKIN_MUJOCO_STAGED_INCLUDE})
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -161,39 +178,69 @@ target_compile_options(armkin PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # --- install and export ----------------------------------------------------------------------
-include(CMakePackageConfigHelpers)
-set(ARMKIN_INSTALLED_LIBRARIES armkin_core armkin_mujoco armkin_urdf armkin_experiments)
-if(ARMKIN_WITH_KDL)
-  list(APPEND ARMKIN_INSTALLED_LIBRARIES armkin_kdl)
+# Two layouts. `pip install .` (SKBUILD): the wheel's armkin/ package holds the module, the CLI
+# (armkin/bin/armkin, run by the `armkin` entry point) and the embedded models
+# (armkin/share/armkin/models, where the CLI looks beside its bin/), and links the libmujoco of
+# the installed mujoco package through $ORIGIN-relative rpaths: one MuJoCo in the process.
+# A plain `cmake --install`: the C++ package in the prefix, with the linked libmujoco and its
+# headers copied into lib/ and include/ when it came from the mujoco package (ARMKIN_MUJOCO=pypi),
+# and the binaries finding it through $ORIGIN/../lib: no rpath into the build tree or the venv.
+if(SKBUILD)
+  set(ARMKIN_INSTALL_BINDIR armkin/bin)
+  set(ARMKIN_INSTALL_DATADIR armkin/share/armkin)
+  # site-packages/armkin/bin/armkin -> site-packages/mujoco
+  set_target_properties(armkin PROPERTIES INSTALL_RPATH "$ORIGIN/../../mujoco")
+else()
+  set(ARMKIN_INSTALL_BINDIR ${CMAKE_INSTALL_BINDIR})
+  set(ARMKIN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/armkin)
+  file(RELATIVE_PATH _bin_to_lib ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(armkin PROPERTIES INSTALL_RPATH "$ORIGIN/${_bin_to_lib}")
 endif()
-install(TARGETS ${ARMKIN_INSTALLED_LIBRARIES} EXPORT armkinTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS armkin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# Public headers only: the core in armkin/, the MuJoCo bridge in armkin/mujoco/, the experiments in
-# armkin/experiments/. Internal headers (src/core/trig.hpp, src/kdl/kdl_chain.hpp) stay in src/.
-install(DIRECTORY include/armkin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/models
+install(TARGETS armkin RUNTIME DESTINATION ${ARMKIN_INSTALL_BINDIR})
+install(DIRECTORY models/ DESTINATION ${ARMKIN_INSTALL_DATADIR}/models
   FILES_MATCHING PATTERN "*.xml" PATTERN "*.md")
-# The MuJoCo 3 oracle with its node_modules (run `npm ci` in oracle/mujoco3 before installing).
-install(DIRECTORY oracle/mujoco3 DESTINATION ${CMAKE_INSTALL_DATADIR}/armkin/oracle USE_SOURCE_PERMISSIONS)
-install(EXPORT armkinTargets NAMESPACE armkin:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
-configure_package_config_file(cmake/armkinConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/armkinConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion)
-install(FILES cmake/FindMuJoCo.cmake ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/armkinConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
+
+set(ARMKIN_BUNDLE_MUJOCO OFF)
+if(NOT SKBUILD)
+  include(CMakePackageConfigHelpers)
+  set(ARMKIN_INSTALLED_LIBRARIES armkin_core armkin_mujoco armkin_urdf armkin_experiments)
+  if(ARMKIN_WITH_KDL)
+    list(APPEND ARMKIN_INSTALLED_LIBRARIES armkin_kdl)
+  endif()
+  install(TARGETS ${ARMKIN_INSTALLED_LIBRARIES} EXPORT armkinTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # Public headers only: the core in armkin/, the MuJoCo bridge in armkin/mujoco/, the experiments in
+  # armkin/experiments/. Internal headers (src/core/trig.hpp, src/kdl/kdl_chain.hpp) stay in src/.
+  install(DIRECTORY include/armkin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # The MuJoCo of the mujoco package goes with armkin (its soname is its file name,
+  # libmujoco.so.X.Y.Z); armkinConfig.cmake points find_dependency(MuJoCo) at the prefix.
+  if(ARMKIN_MUJOCO STREQUAL "pypi")
+    set(ARMKIN_BUNDLE_MUJOCO ON)
+    install(FILES ${MUJOCO_LIBRARY} DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(DIRECTORY ${ARMKIN_MUJOCO_STAGED_INCLUDE}/mujoco DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
+  # The MuJoCo 3 oracle with its node_modules (run `npm ci` in oracle/mujoco3 before installing).
+  install(DIRECTORY oracle/mujoco3 DESTINATION ${ARMKIN_INSTALL_DATADIR}/oracle USE_SOURCE_PERMISSIONS)
+  install(EXPORT armkinTargets NAMESPACE armkin:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
+  configure_package_config_file(cmake/armkinConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/armkinConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion)
+  install(FILES cmake/FindMuJoCo.cmake ${CMAKE_CURRENT_BINARY_DIR}/armkinConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/armkinConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armkin)
+endif()
 
 # --- the Python module (`import armkin`) -----------------------------------------------------
 # pybind11 from the same Python environment (requirements.txt pins it).
-if(Python_FOUND AND NOT DEFINED pybind11_DIR)
+# Asked on every configure: pip builds in a new temporary environment each time.
+if(Python_FOUND)
   execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir
     OUTPUT_VARIABLE ARMKIN_PYBIND11_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   if(ARMKIN_PYBIND11_DIR)
-    set(pybind11_DIR ${ARMKIN_PYBIND11_DIR} CACHE PATH "pybind11's CMake files")
+    set(pybind11_DIR ${ARMKIN_PYBIND11_DIR} CACHE PATH "pybind11's CMake files" FORCE)
   endif()
 endif()
 if(Python_FOUND)

@@ -11,6 +11,12 @@
 if(NOT MUJOCO_ROOT AND DEFINED ENV{MUJOCO_ROOT})
   set(MUJOCO_ROOT "$ENV{MUJOCO_ROOT}")
 endif()
+# A new root (pip builds in a new temporary environment every time) forgets what the old one found.
+if(NOT "${MUJOCO_ROOT}" STREQUAL "${_MUJOCO_ROOT_SEARCHED}")
+  unset(MUJOCO_INCLUDE_DIR CACHE)
+  unset(MUJOCO_LIBRARY CACHE)
+  set(_MUJOCO_ROOT_SEARCHED "${MUJOCO_ROOT}" CACHE INTERNAL "the MUJOCO_ROOT that MUJOCO_LIBRARY was found in")
+endif()
 if(MUJOCO_ROOT)
   find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h PATHS "${MUJOCO_ROOT}" PATH_SUFFIXES include NO_DEFAULT_PATH)
   if(NOT MUJOCO_LIBRARY)
