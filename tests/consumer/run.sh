@@ -28,4 +28,20 @@ fi
 model=$("$tmp/prefix/bin/armkin" fk-diff --poses 10 --json | grep '"model"')
 echo "$model"
 [[ "$model" == *"$tmp/prefix/share/armkin/models/so101/scene.xml"* ]]
+# Installed binaries find their libraries relative to themselves: every rpath entry starts with
+# $ORIGIN (none into the build tree or the venv). A pypi build installs its libmujoco in lib/.
+bins=("$tmp/prefix/bin/armkin")
+while IFS= read -r f; do bins+=("$f"); done < <(find "$tmp/prefix" -name '_armkin*.so')
+for f in "${bins[@]}"; do
+  paths=$(readelf -d "$f" | sed -n 's/.*(R\(UN\)\{0,1\}PATH).*\[\(.*\)\]/\2/p' | tr ':' '\n')
+  echo "rpath of ${f#"$tmp/prefix/"}: $(echo $paths)"
+  while IFS= read -r p; do
+    [ -z "$p" ] && continue
+    [[ "$p" == '$ORIGIN'* ]] || { echo "$f has an rpath entry that is not \$ORIGIN-relative: $p"; exit 1; }
+  done <<< "$paths"
+done
+if readelf -d "$tmp/prefix/bin/armkin" | grep -q 'libmujoco.so.[4-9]'; then
+  ls "$tmp/prefix/lib/"libmujoco.so.* >/dev/null || { echo "libmujoco is not installed in lib/"; exit 1; }
+  ls "$tmp/prefix/include/mujoco/mujoco.h" >/dev/null || { echo "MuJoCo's headers are not installed"; exit 1; }
+fi
 echo "install consumer: OK"
