@@ -5,18 +5,20 @@
     >>> p, R = arm.fk([0] * arm.n)       # (3,) m and (3, 3)
     >>> P, Rs = arm.fk(Q)                # Q (N, n): (N, 3) and (N, 3, 3)
     >>> sol = arm.ik([0.2, 0.0, 0.1])    # sol.status, sol.q, sol.residual, sol.ok
+    >>> arm = armkin.from_mujoco(model)  # the chain of your own mujoco.MjModel, read at the call
 
 Units are SI (m, rad); quaternions are (w, x, y, z); rotation matrices satisfy v_W = R_WE v_E.
 Errors: armkin.ModelError (a ValueError) for a bad model or name, ValueError for a bad argument,
 RuntimeError for anything else; each carries the CLI's one-line message.
 """
 import os as _os
+import sys as _sys
 
 from . import _armkin
 from ._armkin import Arm, IkBatchSolution, IkSolution, IkStatus, ModelError
 from . import _config
 
-__all__ = ["load", "Arm", "IkStatus", "IkSolution", "IkBatchSolution", "ModelError", "experiments",
+__all__ = ["load", "from_mujoco", "Arm", "IkStatus", "IkSolution", "IkBatchSolution", "ModelError", "experiments",
            "lerobot", "default_model_path"]
 
 
@@ -53,6 +55,38 @@ def load(path=None, site="gripperframe", body=None, joints=None):
     if path is None:
         path = default_model_path()
     return Arm(path, site=site, body=body, joints=joints)
+
+
+_SIZES = ("nq", "nv", "nbody", "njnt", "nsite", "ngeom")
+
+
+def from_mujoco(model, site="gripperframe", body=None, joints=None):
+    """An arm from your own compiled model: the chain of a mujoco.MjModel, read at the call.
+
+    model   a mujoco.MjModel (of the mujoco package armkin was built against: one libmujoco in
+            the process). Its compiled arrays are copied now (body_pos, body_quat, jnt_*, qpos0,
+            site_*, geom_* and the names): an edit of model.body_pos after the call does not
+            change this Arm; call from_mujoco again for the edited arm.
+    site    end-frame site (default "gripperframe"); ignored when body is given.
+    body    end-frame body instead of a site.
+    joints  list of joint names that become the chain coordinates, in that order; None: every
+            joint on the path (other joints on the path are held at their qpos0).
+
+    Returns an armkin.Arm with fk, jacobian, ik, random_poses and geometry, as armkin.load gives.
+    It keeps no compiled model of its own, so Arm.mujoco_fk and Arm.ik(usable=True) raise
+    RuntimeError (use armkin.load(path) for those); model_path is None.
+
+    Raises TypeError when model is not a mujoco.MjModel; armkin.ModelError (a ValueError) for a
+    ball or free joint on the path, an unknown site, body or joint (the message lists the valid
+    names), or a non-finite number or an index out of range in the arrays read.
+    """
+    mujoco = _sys.modules.get("mujoco")  # an MjModel comes with its module imported
+    if mujoco is None or not isinstance(model, mujoco.MjModel):
+        t = type(model)
+        raise TypeError(f"from_mujoco needs a mujoco.MjModel, got {t.__module__}.{t.__qualname__}")
+    sizes = {name: getattr(model, name) for name in _SIZES}
+    arrays = {name: getattr(model, name) for name in _armkin.KINEMATIC_FIELDS}
+    return _armkin._arm_from_arrays(sizes, arrays, model.names, site=site, body=body, joints=joints)
 
 
 from . import experiments  # noqa: E402  (needs _armkin)

@@ -60,7 +60,7 @@ class Arm:
     @property
     def upper(self) -> F64: ...  # (n,)
     @property
-    def model_path(self) -> str: ...
+    def model_path(self) -> Optional[str]: ...  # None: made by armkin.from_mujoco
     @property
     def end_frame(self) -> str: ...
     # (n,) -> ((3,), (3, 3)); (N, n) -> ((N, 3), (N, 3, 3))
@@ -77,4 +77,6 @@ class Arm:
     def random_poses(self, count: int, seed: int = 1) -> F64: ...  # (count, n)
     def geometry(self) -> dict[str, Any]: ...
 
-def _bare_call(q: ArrayLike) -> Tuple[F64, F64]: ...
+KINEMATIC_FIELDS: Tuple[str, ...]
+def _arm_from_arrays(sizes: dict[str, int], arrays: dict[str, Any], names: bytes, site: str = "gripperframe",
+                     body: Optional[str] = None, joints: Optional[Sequence[str]] = None) -> Arm: ...

@@ -6,6 +6,9 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "armkin/chain.hpp"
 
 namespace armkin::py_bind {
 
@@ -60,5 +63,12 @@ long first_non_finite(const double* values, long count);
                                    const char* what);
 
 void add_experiments(py::module_& m);
+
+// from_mujoco's arrays (model_arrays.cpp): the names of the MjModel attributes that are read (the
+// fields of ARMKIN_KINEMATIC_FIELDS, then the name addresses of ARMKIN_KINEMATIC_NAMES), and a
+// KinematicArrays from them: sizes {nq, nv, nbody, njnt, nsite, ngeom}, arrays {field: array},
+// names the model's names buffer. Raises ModelError for a wrong size, index or non-finite number.
+std::vector<std::string> kinematic_field_names();
+KinematicArrays kinematic_arrays_from(const py::dict& sizes, const py::dict& arrays, const py::bytes& names);
 
 }  // namespace armkin::py_bind

@@ -66,7 +66,11 @@ struct ChainArgs {
 
 template <class Config>
 void apply(Config& c, const ChainArgs& a) {
-  if (!a.model.is_none()) c.model = py::str(py::module_::import("os").attr("fspath")(a.model)).cast<std::string>();
+  // No model: the embedded SO-101 as armkin.load finds it (an installed package's own copy; in a
+  // build tree, None, and the library finds the source tree's).
+  py::object model = a.model;
+  if (model.is_none()) model = py::module_::import("armkin").attr("default_model_path")();
+  if (!model.is_none()) c.model = py::str(py::module_::import("os").attr("fspath")(model)).cast<std::string>();
   c.chain.site = a.site;
   if (a.body) c.chain.body = *a.body;
   if (!a.joints.is_none()) {

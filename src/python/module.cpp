@@ -144,10 +144,13 @@ struct IkBatchSolution {
 class Arm {
  public:
   Arm(const std::string& path, const ChainSpec& spec) : arm_(load(path, spec)), fk_(arm_.chain) {}
+  // armkin.from_mujoco: the chain of arrays read off a mujoco.MjModel, with no compiled model of
+  // armkin's own (mujoco_fk and usable IK need one: they raise, naming armkin.load).
+  Arm(KinematicArrays arrays, const ChainSpec& spec) : arm_(from_arrays(std::move(arrays), spec)), fk_(arm_.chain) {}
 
   const Chain& chain() const { return arm_.chain; }
   int n() const { return chain().dof(); }
-  const std::string& model_path() const { return arm_.model_path; }
+  py::object model_path() const { return arm_.model ? py::object(py::str(arm_.model_path)) : py::object(py::none()); }
 
   Array limits(bool upper) const {
     Array out(n());
@@ -212,6 +215,7 @@ class Arm {
   py::object ik(py::handle target_in, py::handle q0_in, const std::string& method, py::object tol,
                 py::object direction, bool usable, uint64_t seed, py::object threads, py::object rotation,
                 py::object rotation_weight, py::object max_iterations, py::object max_restarts) {
+    if (usable) need_model("Arm.ik(usable=True)", "or check the floor with MuJoCo's collision on your model");
     IkOptions options = IkOptions::preset(parse_ik_method(method));
     options.seed = seed;
     if (!tol.is_none()) options.tolerance = positive(tol, "tol", "m");
@@ -311,6 +315,7 @@ class Arm {
   // ---- references and helpers for tests and the lesson --------------------------------------
   // MuJoCo's own answer (mj_kinematics on the loaded model) for one pose.
   py::tuple mujoco_fk(py::handle q_in) {
+    need_model("Arm.mujoco_fk", "call mujoco.mj_kinematics on your model");
     const Array q = as_float64(q_in, "q");
     if (q.ndim() != 1 || q.shape(0) != n())
       throw ArgumentError("q must have shape (" + std::to_string(n()) + ",), got " + shape_string(q));
@@ -457,6 +462,24 @@ class Arm {
       }
     }
   };
+
+  static mj::Arm from_arrays(KinematicArrays arrays, const ChainSpec& spec) {
+    mj::Arm a;
+    a.arrays = std::move(arrays);
+    try {
+      a.chain = extract_chain(a.arrays, spec);
+    } catch (const InputError& e) {
+      throw ModelError(e.what());
+    }
+    return a;
+  }
+
+  // Raised by what needs MuJoCo's compiled model, which an arm made by from_mujoco has not.
+  void need_model(const char* what, const char* instead) const {
+    if (arm_.model) return;
+    throw std::runtime_error(std::string(what) + " needs the compiled model that armkin.load(path) keeps; this Arm was "
+                             "made by armkin.from_mujoco (load the model file with armkin.load(path), " + instead + ")");
+  }
 
   static mj::Arm load(const std::string& path, const ChainSpec& spec) {
     try {
@@ -714,7 +737,8 @@ void init_module(py::module_& m) {
                              "(n,) lower joint limits, rad or m (-inf for an unlimited joint)")
       .def_property_readonly("upper", [](const Arm& a) { return a.limits(true); },
                              "(n,) upper joint limits, rad or m (+inf for an unlimited joint)")
-      .def_property_readonly("model_path", &Arm::model_path, "the model file that was loaded")
+      .def_property_readonly("model_path", &Arm::model_path,
+                             "the model file that was loaded (None for an arm made by armkin.from_mujoco)")
       .def_property_readonly("end_frame", [](const Arm& a) { return a.chain().end().name; }, "the end frame's name")
       .def("fk", &Arm::fk, py::arg("q"), py::arg("threads") = py::none(), kFkDoc)
       .def("jacobian", &Arm::jacobian, py::arg("q"), py::arg("threads") = py::none(), kJacobianDoc)
@@ -734,17 +758,17 @@ void init_module(py::module_& m) {
            "'joints': [{'name', 'type', 'axis' (3,), 'pos' (3,) m, 'qpos0', 'coord'}]}], 'end': {'name', "
            "'kind', 'pos', 'quat'}}, each in its parent body's frame, as MuJoCo compiled them.");
 
-  // The floor under arm.fk's per-call cost, for bench/python_bench.py: pybind11's own way of
-  // taking a float64 array and returning a (3,) and a (3, 3) array, with no kinematics.
+  // armkin.from_mujoco's binding: python/armkin/__init__.py reads these attributes off the MjModel.
+  m.attr("KINEMATIC_FIELDS") = py::tuple(py::cast(kinematic_field_names()));
   m.def(
-      "_bare_call",
-      [](py::array_t<double, py::array::c_style | py::array::forcecast> q) {
-        py::array_t<double> p(3), R(std::vector<py::ssize_t>{3, 3});
-        std::fill(p.mutable_data(), p.mutable_data() + 3, q.size() > 0 ? q.data()[0] : 0.0);
-        std::fill(R.mutable_data(), R.mutable_data() + 9, 0.0);
-        return py::make_tuple(std::move(p), std::move(R));
+      "_arm_from_arrays",
+      [](const py::dict& sizes, const py::dict& arrays, const py::bytes& names, const std::string& site,
+         std::optional<std::string> body, py::object joints) {
+        return std::make_unique<Arm>(kinematic_arrays_from(sizes, arrays, names), make_spec(site, body, joints));
       },
-      py::arg("q"), "benchmark reference: a bare pybind11 call with the shapes of fk (no kinematics)");
+      py::arg("sizes"), py::arg("arrays"), py::arg("names"), py::arg("site") = "gripperframe",
+      py::arg("body") = py::none(), py::arg("joints") = py::none(),
+      "An Arm from a compiled model's arrays (see armkin.from_mujoco, which calls it).");
 
   add_experiments(m);
 }

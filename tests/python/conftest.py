@@ -12,6 +12,12 @@ if not any(os.path.isdir(os.path.join(p, "armkin")) for p in sys.path if p):
 
 SANITIZED = os.environ.get("ARMKIN_SANITIZED") == "1"
 
+# scripts/test.sh runs the suite on the package pip installed (ARMKIN_INSTALLED=1): make sure that
+# is the armkin imported, not a build tree's.
+if os.environ.get("ARMKIN_INSTALLED") == "1":
+    import armkin as _armkin
+    assert "site-packages" in _armkin.__file__, f"armkin imported from {_armkin.__file__}, not an installed package"
+
 
 def cli_binary():
     return os.environ.get("ARMKIN_BINARY", os.path.join(ROOT, "build", "bin", "armkin"))
@@ -29,3 +35,9 @@ def run_cli(*args):
 def arm():
     import armkin
     return armkin.load()
+
+
+def so101_scene():
+    """The embedded SO-101 scene: the installed package's copy, else the source tree's."""
+    import armkin
+    return armkin.default_model_path() or os.path.join(ROOT, "models", "so101", "scene.xml")
