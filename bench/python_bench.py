@@ -1,6 +1,13 @@
-"""Speed of armkin from Python on the SO-101, beside the pure-NumPy lesson-style FK.
+"""Speed of armkin from Python on the SO-101, beside the bare call of the binding libraries,
+MuJoCo's own FK from Python and the pure-NumPy lesson-style FK.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--quick] [--json]
+    PYTHONPATH=build/python .venv/bin/python bench/python_bench.py [--quick] [--json]
+
+The bare calls are the probe modules of bench/ (armkin_probe_pybind11, armkin_probe_nanobind:
+a float64 array in, a (3,) and a (3, 3) array out, no kinematics), built into build/bench/probes
+(or ARMKIN_PROBE_DIR); without them their figures are null. mujoco_fk_us is one pose through the
+mujoco package on the same model: data.qpos set, mujoco.mj_kinematics, data.site_xpos and
+data.site_xmat of the end site read (views, not copies).
 
 Per-call figures are the median over repetitions of the mean time of a block of calls
 (time.perf_counter around timeit's loop), after a warm-up; batch figures are the median wall
@@ -26,12 +33,45 @@ sys.path.insert(0, os.path.join(HERE, "..", "examples", "python"))
 import armkin  # noqa: E402
 import numpy_fk  # noqa: E402
 
-TARGETS = {  # the issue's targets
+PROBE_DIR = os.environ.get("ARMKIN_PROBE_DIR", os.path.join(HERE, "..", "build", "bench", "probes"))
+CHOSEN = "pybind11"  # the binding library of armkin._armkin
+
+TARGETS = {  # the issues' targets
     "fk_us": ("<=", 0.8),
     "fk_batch_poses_per_s_2": (">=", 40e6),
     "ik_us": ("<=", 2.5),
     "numpy_single_ratio": (">=", 50.0),
+    "fk_over_bare_call": ("<=", 1.3),  # arm.fk against the chosen library's bare call
+    "mujoco_fk_ratio": (">=", 3.0),  # mujoco_fk_us / fk_us
 }
+
+
+def probe(library):
+    """The bare_call of bench/probe_<library>.cpp, or None when it was not built."""
+    if not os.path.isdir(PROBE_DIR):
+        return None
+    sys.path.insert(0, PROBE_DIR)
+    try:
+        return __import__(f"armkin_probe_{library}").bare_call
+    except ImportError:
+        return None
+    finally:
+        sys.path.remove(PROBE_DIR)
+
+
+def mujoco_fk(arm, q):
+    """One pose of MuJoCo's FK from Python: set qpos, mj_kinematics, read the site's arrays."""
+    import mujoco
+    m = mujoco.MjModel.from_xml_path(arm.model_path)
+    d = mujoco.MjData(m)
+    adr = np.array([m.jnt_qposadr[m.joint(name).id] for name in arm.joint_names])
+    sid = m.site(arm.end_frame).id
+
+    def call():
+        d.qpos[adr] = q
+        mujoco.mj_kinematics(m, d)
+        return d.site_xpos[sid], d.site_xmat[sid]
+    return call
 
 
 def per_call(f, number, repeat):
@@ -81,9 +121,15 @@ def main():
                      "numpy": np.__version__, "executable": sys.executable},
          "model": arm.model_path, "seed": args.seed, "batch_poses": N, "quick": args.quick}
 
-    bare = armkin._armkin._bare_call
-    r["bare_call_us"] = per_call(lambda: bare(q), number, repeat) * 1e6
+    for library in ("pybind11", "nanobind"):
+        bare = probe(library)
+        r[f"bare_call_{library}_us"] = per_call(lambda: bare(q), number, repeat) * 1e6 if bare else None
+    r["binding"] = CHOSEN
+    r["bare_call_us"] = r[f"bare_call_{CHOSEN}_us"]
     r["fk_us"] = per_call(lambda: arm.fk(q), number, repeat) * 1e6
+    r["mujoco_fk_us"] = per_call(mujoco_fk(arm, q), number, repeat) * 1e6
+    r["fk_over_bare_call"] = r["fk_us"] / r["bare_call_us"] if r["bare_call_us"] else None
+    r["mujoco_fk_ratio"] = r["mujoco_fk_us"] / r["fk_us"]
     r["jacobian_us"] = per_call(lambda: arm.jacobian(q), number, repeat) * 1e6
 
     targets = arm.fk(arm.random_poses(n_targets, args.seed + 1))[0]
@@ -127,7 +173,8 @@ def main():
     r["targets"] = {}
     for key, (op, bound) in TARGETS.items():
         v = r[key]
-        r["targets"][key] = {"target": f"{op} {bound:g}", "met": v <= bound if op == "<=" else v >= bound}
+        met = None if v is None else v <= bound if op == "<=" else v >= bound
+        r["targets"][key] = {"target": f"{op} {bound:g}", "met": met}
 
     if args.json:
         print(json.dumps(r, indent=2))
@@ -136,9 +183,16 @@ def main():
     print(f"python_bench: armkin from Python, SO-101 ({m['cpu']}, {m['cores']} cores, Python {m['python']}, "
           f"NumPy {m['numpy']})")
     print(f"  load average {load_start[0]:.2f} at the start, {load_end[0]:.2f} at the end; batch {N} poses")
+    def us(v):
+        return "not built" if v is None else f"{v:.3f} us"
     rows = [
-        ("bare pybind11 call (float64 in, (3,) and (3,3) out)", f"{r['bare_call_us']:.3f} us", ""),
+        ("bare pybind11 call (float64 in, (3,) and (3,3) out)", us(r["bare_call_pybind11_us"]), ""),
+        ("bare nanobind call (the same)", us(r["bare_call_nanobind_us"]), ""),
         ("arm.fk(q), one pose", f"{r['fk_us']:.3f} us", "fk_us"),
+        (f"arm.fk(q) / bare {CHOSEN} call", "-" if r["fk_over_bare_call"] is None else f"{r['fk_over_bare_call']:.2f}x",
+         "fk_over_bare_call"),
+        ("MuJoCo from Python (qpos, mj_kinematics, site arrays)", f"{r['mujoco_fk_us']:.3f} us", ""),
+        ("MuJoCo from Python / arm.fk(q)", f"{r['mujoco_fk_ratio']:.1f}x", "mujoco_fk_ratio"),
         ("arm.jacobian(q), one pose", f"{r['jacobian_us']:.3f} us", ""),
         (f"arm.ik(target, tol=1e-6), median of {n_targets}", f"{r['ik_us']:.3f} us", "ik_us"),
         ("arm.fk(Q), 1 thread", f"{r['fk_batch_poses_per_s_1'] / 1e6:.1f} M poses/s", ""),
@@ -157,7 +211,7 @@ def main():
         verdict = ""
         if key:
             t = r["targets"][key]
-            verdict = f"target {t['target']}: {'met' if t['met'] else 'NOT met'}"
+            verdict = f"target {t['target']}: {'-' if t['met'] is None else 'met' if t['met'] else 'NOT met'}"
         print(f"  {name:<52} {value:>18}  {verdict}")
 
 

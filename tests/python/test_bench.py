@@ -5,7 +5,11 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 from conftest import ROOT
+
+PROBES = os.environ.get("ARMKIN_PROBE_DIR", os.path.join(ROOT, "build", "bench", "probes"))
 
 
 def test_python_bench_quick_json():
@@ -13,9 +17,16 @@ def test_python_bench_quick_json():
                        capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stderr
     r = json.loads(p.stdout)
-    for key in ("bare_call_us", "fk_us", "jacobian_us", "ik_us", "fk_batch_poses_per_s_1", "fk_batch_poses_per_s_2",
+    for key in ("fk_us", "mujoco_fk_us", "mujoco_fk_ratio", "jacobian_us", "ik_us", "fk_batch_poses_per_s_1", "fk_batch_poses_per_s_2",
                 "numpy_fk_us", "numpy_batch_poses_per_s", "numpy_single_ratio", "numpy_batch_ratio_2"):
         assert r[key] > 0, key
     assert r["ik_solved_fraction"] == 1.0
-    assert set(r["targets"]) == {"fk_us", "fk_batch_poses_per_s_2", "ik_us", "numpy_single_ratio"}
+    assert set(r["targets"]) == {"fk_us", "fk_batch_poses_per_s_2", "ik_us", "numpy_single_ratio",
+                                 "fk_over_bare_call", "mujoco_fk_ratio"}
+    assert r["binding"] == "pybind11"
+    if not os.path.isdir(PROBES):
+        pytest.skip(f"no binding probes in {PROBES} (built by the bench/ targets)")
+    for key in ("bare_call_us", "bare_call_pybind11_us", "bare_call_nanobind_us", "fk_over_bare_call"):
+        assert r[key] > 0, key
+    assert r["bare_call_us"] == r["bare_call_pybind11_us"]
     assert len(r["machine"]["load_average_start"]) == 3
