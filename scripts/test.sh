@@ -10,6 +10,8 @@ jobs=$(nproc)
 export ARMKIN_REQUIRE_TOOLS=1
 scripts/setup.sh build
 (cd build && ctest --output-on-failure -j"$jobs")
+# The package as pip installs it, tested from a fresh venv (a few minutes: ccache has build/'s objects).
+scripts/pip-test.sh
 scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON -DARMKIN_MUJOCO=system
 (cd build-asan && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
    ctest --output-on-failure -j"$jobs")
