@@ -44,6 +44,8 @@ def test_fk_so101_prints_the_diff_and_the_break():
     assert line.groups() == (f"{b['median_m']:.4f}", f"{b['worst_m']:.4f}")
     numpy_line = re.search(r"NumPy, tip displacement\s+median ([0-9.]+) m, worst ([0-9.]+) m", out)
     assert numpy_line.groups() == line.groups()  # the same swap, in NumPy, moves the tip as far
+    model_line = re.search(r"MjModel edited, from_mujoco\s+median ([0-9.]+) m, worst ([0-9.]+) m", out)
+    assert model_line.groups() == line.groups()  # and in the MjModel's own arrays
     assert 0.1 < b["median_m"] < 0.5
 
 
