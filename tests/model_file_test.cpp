@@ -144,7 +144,8 @@ TEST(ModelFile, MakersUrdfIsRefusedForPhysics) {
 
 TEST(ModelFile, MakersMjcfLoadsForKinematicsWithKvDropped) {
   if (!have_shared()) GTEST_SKIP() << "../shared/models/so-arm100 not present";
-  if (mj_version() >= 300) GTEST_SKIP() << "MuJoCo 3 reads kv itself";
+  if (!mj::rejects_mujoco3_attributes(mj::linked_version()))
+    GTEST_SKIP() << "not applicable by version: MuJoCo " << mj::version() << " reads kv itself (the edit is for 2.x)";
   // The file as published: MuJoCo 2.2 rejects it.
   EXPECT_THROW(mj::load_model(kMakersMjcf), InputError);
   const mj::LoadedModel loaded = mj::load_model_file(kMakersMjcf);
@@ -349,7 +350,8 @@ std::string probe_model(const mj::Mujoco3Attribute& a) {
 }
 
 TEST(ModelFile, EveryDroppedAttributeIsOneThatMujoco22Rejects) {
-  if (mj_version() >= 300) GTEST_SKIP() << "the table is for MuJoCo 2.2";
+  if (!mj::rejects_mujoco3_attributes(mj::linked_version()))
+    GTEST_SKIP() << "not applicable by version: the table is for MuJoCo 2.x, this build links " << mj::version();
   const fs::path d = fresh_dir("attributes");
   int i = 0;
   for (const auto& a : mj::mujoco3_physics_attributes()) {
