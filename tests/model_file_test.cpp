@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
@@ -409,6 +411,267 @@ TEST(ModelFile, UrdfMeshPathsAsUsersWriteThem) {
   const mj::LoadedModel p = mj::load_model_file(path, {mj::ModelUse::kPhysics});
   EXPECT_EQ(p.model->nmesh, 2);
   EXPECT_TRUE(p.notes.empty());
+}
+
+// ------------------------------------------------------------------- URDF joint types
+
+// A two-link URDF whose joint has `type` (the whole attribute, or nothing), and a transmission
+// that names the joint without a type (not a <robot> joint: never checked).
+std::string urdf_with_joint(const std::string& type) {
+  return R"(<robot name="r">
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="1e-3" ixy="0" ixz="0" iyy="1e-3" iyz="0" izz="1e-3"/></inertial></link>
+  <joint name="j1" )" + type + R"(><parent link="base"/><child link="l1"/><origin xyz="0.1 0.2 0.3" rpy="0 0 0.5"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <transmission name="t"><type>transmission_interface/SimpleTransmission</type>
+    <joint name="j1"><hardwareInterface>EffortJointInterface</hardwareInterface></joint></transmission>
+</robot>)";
+}
+
+// The five types MuJoCo 2.2.2 places after armkin's edits, as it places them.
+TEST(ModelFile, UrdfJointTypesThatMujocoTakes) {
+  const fs::path d = fresh_dir("urdf-types");
+  struct Case {
+    std::string type;
+    std::vector<int> jnt_type;  // what MuJoCo makes of it
+    std::vector<int> limited;
+  };
+  // MuJoCo reads <limit> for every type: a continuous joint with one is a limited hinge (urdfdom's
+  // reading, and URDF, leave it unlimited), and a planar joint's first slide gets it.
+  const std::vector<Case> cases{{"revolute", {mjJNT_HINGE}, {1}},
+                                {"continuous", {mjJNT_HINGE}, {1}},
+                                {"prismatic", {mjJNT_SLIDE}, {1}},
+                                {"fixed", {}, {}},
+                                {"planar", {mjJNT_SLIDE, mjJNT_SLIDE, mjJNT_HINGE}, {1, 0, 0}}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.type);
+    const mj::LoadedModel m = mj::load_model_file(write(d / (c.type + ".urdf"), urdf_with_joint("type=\"" + c.type + "\"")));
+    ASSERT_EQ(m.model->njnt, static_cast<int>(c.jnt_type.size()));
+    for (int j = 0; j < m.model->njnt; ++j) {
+      EXPECT_EQ(m.model->jnt_type[j], c.jnt_type[j]);
+      EXPECT_EQ(m.model->jnt_limited[j], c.limited[j]);
+    }
+    const int l1 = body_id(m.model.get(), "l1");
+    ASSERT_GE(l1, 0);
+    EXPECT_EQ(m.model->body_pos[3 * l1 + 1], 0.2);  // the frame is the origin's
+  }
+}
+
+// Anything else crashed MuJoCo 2.2.2 (SIGSEGV, no message) or was refused by it without naming the
+// joint: one line before MuJoCo reads the file, naming the joint, the type and the valid types.
+TEST(ModelFile, UrdfJointTypesOutsideUrdfAreOneLine) {
+  const fs::path d = fresh_dir("urdf-bad-types");
+  const std::string valid = "use revolute, continuous, prismatic, fixed or planar";
+  struct Case {
+    std::string attribute, needle;
+  };
+  const std::vector<Case> cases{
+      {"type=\"Revolute\"", "joint 'j1' has type \"Revolute\", which is not a URDF joint type; " + valid + " (types are lower case)"},
+      {"type=\"PRISMATIC\"", "has type \"PRISMATIC\""},
+      {"type=\"banana\"", "joint 'j1' has type \"banana\", which is not a URDF joint type; " + valid},
+      {"type=\"ball\"", "has type \"ball\""},
+      {"type=\"spherical\"", "has type \"spherical\""},
+      {"type=\"revolute \"", "has type \"revolute \""},
+      {"type=\"\"", "has type \"\""},
+      {"type=\"nan\"", "has type \"nan\""},  // a type, not a number
+      {"", "joint 'j1' has no type; " + valid},
+      {"type=\"floating\"", "joint 'j1' is floating: MuJoCo " + mj::version() + " makes it a free joint"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.attribute);
+    const std::string path = write(d / "robot.urdf", urdf_with_joint(c.attribute));
+    for (const auto use : {mj::ModelUse::kKinematics, mj::ModelUse::kPhysics}) {
+      try {
+        mj::prepare_model_file(path, {use});
+        ADD_FAILURE() << "accepted";
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(c.needle), std::string::npos) << what;
+        EXPECT_NE(what.find("model '" + path + "' line 4: "), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+      }
+    }
+    EXPECT_THROW(mj::load_model_file(path), InputError);
+  }
+}
+
+// ------------------------------------------------------------------- numbers in the text
+
+// Refused by the loader for `use`, with the message containing every needle.
+void expect_refused(const std::string& path, const std::vector<std::string>& needles) {
+  for (const auto use : {mj::ModelUse::kKinematics, mj::ModelUse::kPhysics}) {
+    try {
+      mj::load_model_file(path, {use});
+      ADD_FAILURE() << "accepted " << path;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      for (const auto& n : needles) EXPECT_NE(what.find(n), std::string::npos) << "needle: " << n << "\n" << what;
+      EXPECT_NE(what.find("; every number in a model file must be finite"), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+}
+
+// A two-body MJCF arm; each field, when set, replaces that place's attributes. Every place has a
+// trap MuJoCo itself lets through (a first entry nan makes a vector zeros, inf is taken silently).
+struct Mjcf {
+  std::string defaults, body, joint, geom, site, inertial, rest;
+  std::string xml() const {
+    const auto or_else = [](const std::string& a, const std::string& b) { return a.empty() ? b : a; };
+    return "<mujoco><default>" + defaults + "</default><worldbody>"
+           "<body name='l1' pos='0 0 0.1'><joint name='j1' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
+           "<body name='l2' " + or_else(body, "pos='0 0 0.1'") + "><joint name='j2' " + or_else(joint, "axis='0 1 0'") +
+           "/><geom name='g2' " + or_else(geom, "size='0.02'") + "/>"
+           "<inertial " + or_else(inertial, "pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'") + "/>"
+           "<site name='tip' " + or_else(site, "pos='0 0 0.1'") + "/></body></body>"
+           "</worldbody>" + rest + "</mujoco>";
+  }
+};
+
+TEST(ModelFile, NonFiniteMjcfNumbersAreRefusedWhereverTheyAre) {
+  const fs::path d = fresh_dir("mjcf-nonfinite");
+  struct Case {
+    Mjcf model;
+    std::vector<std::string> needles;
+  };
+  const auto body = [](const std::string& a) { Mjcf m; m.body = a; return m; };
+  const auto joint = [](const std::string& a) { Mjcf m; m.joint = a; return m; };
+  const auto geom = [](const std::string& a) { Mjcf m; m.geom = a; return m; };
+  const auto site = [](const std::string& a) { Mjcf m; m.site = a; return m; };
+  const auto inertial = [](const std::string& a) { Mjcf m; m.inertial = a; return m; };
+  const auto defaults = [](const std::string& a) { Mjcf m; m.defaults = a; return m; };
+  const auto rest = [](const std::string& a) { Mjcf m; m.rest = a; return m; };
+  const std::vector<Case> cases{
+      // The issue's case: MuJoCo 2.2.2 made this link offset (0, 0, 0), and armkin passed it.
+      {body("euler='nan -0.028 0'"), {"body 'l2' euler is not finite (\"nan -0.028 0\", entry 1 is nan)"}},
+      {body("quat='NaN 0 0 1'"), {"body 'l2' quat is not finite", "entry 1 is NaN"}},
+      {body("quat='NAN 0 0 1'"), {"entry 1 is NAN"}},
+      {body("quat='-nan 0 0 1'"), {"entry 1 is -nan"}},
+      {body("quat='1 0 0 +inf'"), {"entry 4 is +inf"}},
+      {body("axisangle='0 0 1 -Infinity'"), {"body 'l2' axisangle", "entry 4 is -Infinity"}},
+      {body("xyaxes='1 0 0 0 1 1e999'"), {"body 'l2' xyaxes", "entry 6 is 1e999"}},
+      {body("zaxis='0 nan(0x1) 1'"), {"body 'l2' zaxis", "entry 2 is nan(0x1)"}},
+      {joint("axis='INF 0 1'"), {"joint 'j2' axis is not finite", "entry 1 is INF"}},
+      {joint("range='nan 1' limited='true'"), {"joint 'j2' range"}},
+      {joint("ref='inf'"), {"joint 'j2' ref is not finite (\"inf\")"}},
+      {joint("pos='0 0 -1e400'"), {"joint 'j2' pos", "entry 3 is -1e400"}},
+      {joint("springref='nan' damping='1'"), {"joint 'j2' springref"}},
+      {joint("damping='inf'"), {"joint 'j2' damping"}},
+      {geom("fromto='nan 0 0 0 0 0.1'"), {"geom 'g2' fromto"}},
+      {geom("size='nan'"), {"geom 'g2' size"}},
+      {geom("rgba='nan 0 0 1'"), {"geom 'g2' rgba"}},  // off the chain, but still a number that is not one
+      {site("pos='nan 0 0.1'"), {"site 'tip' pos", "entry 1 is nan"}},
+      {site("quat='1 0 inf 0'"), {"site 'tip' quat"}},
+      {inertial("pos='0 0 0' mass='inf' diaginertia='1 1 1'"), {"body 'l2' inertial mass is not finite (\"inf\")"}},
+      {inertial("pos='nan 0 0' mass='1' diaginertia='1 1 1'"), {"body 'l2' inertial pos"}},
+      {inertial("pos='0 0 0' mass='1' fullinertia='1 1 1 0 0 -nan'"), {"body 'l2' inertial fullinertia", "entry 6 is -nan"}},
+      {defaults("<default class='arm'><joint range='0 nan'/></default>"), {"default class 'arm' joint range", "line 1"}},
+      {defaults("<geom size='inf'/>"), {"default class 'main' geom size"}},
+      {rest("<option gravity='0 0 nan'/>"), {"mujoco option gravity"}},
+      {rest("<actuator><position joint='j2' kp='nan'/></actuator>"), {"actuator position kp"}},
+  };
+  for (const Case& c : cases) {
+    const std::string xml = c.model.xml();
+    SCOPED_TRACE(xml);
+    expect_refused(write(d / "arm.xml", xml), c.needles);
+  }
+}
+
+TEST(ModelFile, NonFiniteNumbersInAnIncludedFileNameThatFile) {
+  const fs::path d = fresh_dir("mjcf-include-nonfinite");
+  write(d / "parts/link.xml",
+        "<mujoco>\n<body name='l2' pos='0 0 0.1'>\n<joint name='j2' axis='nan 1 0'/><geom size='0.02'/></body>\n</mujoco>");
+  const std::string main = write(d / "arm.xml",
+                                 "<mujoco><worldbody><body name='l1'><joint name='j1'/><geom size='0.02'/>"
+                                 "<include file='parts/link.xml'/></body></worldbody></mujoco>");
+  expect_refused(main, {"model '" + main + "', included file 'parts/link.xml' line 3: joint 'j2' axis is not finite"});
+  // One level further down.
+  write(d / "parts/outer.xml", "<mujoco><include file='parts/link.xml'/></mujoco>");
+  const std::string nested = write(d / "nested.xml",
+                                   "<mujoco><worldbody><body name='l1'><joint name='j1'/><geom size='0.02'/>"
+                                   "<include file='parts/outer.xml'/></body></worldbody></mujoco>");
+  expect_refused(nested, {"included file 'parts/link.xml' line 3: joint 'j2' axis"});
+}
+
+// A URDF arm with `attrs` in place of each place's ordinary attributes.
+std::string urdf_arm(const std::string& origin, const std::string& axis = "xyz=\"0 0 1\"",
+                     const std::string& limit = "lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"",
+                     const std::string& inertial = "<mass value=\"1\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>",
+                     const std::string& more = "") {
+  return R"(<robot name="r">
+  <link name="base"/>
+  <link name="l1"><inertial>)" + inertial + R"(</inertial></link>
+  <link name="l2"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin )" + origin + R"(/>
+    <axis )" + axis + R"(/><limit )" + limit + R"(/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>)" + more + R"(</joint>
+</robot>)";
+}
+
+TEST(ModelFile, NonFiniteUrdfNumbersAreRefused) {
+  const fs::path d = fresh_dir("urdf-nonfinite");
+  const std::string o = "xyz=\"0 0 0.1\" rpy=\"0 0 0\"";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
+      // model-diff called an arm with this origin "the same arm" as one without the rotation.
+      {urdf_arm("xyz=\"0 0 0.1\" rpy=\"nan 0.3 0\""), {"joint 'j1' origin rpy is not finite (\"nan 0.3 0\", entry 1 is nan)"}},
+      {urdf_arm("xyz=\"NaN 0 0.1\" rpy=\"0 0 0\""), {"joint 'j1' origin xyz", "entry 1 is NaN"}},
+      {urdf_arm("xyz=\"0 -inf 0.1\""), {"joint 'j1' origin xyz", "entry 2 is -inf"}},
+      {urdf_arm(o, "xyz=\"0 0 1e999\""), {"joint 'j1' axis xyz", "entry 3 is 1e999"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-nan\" upper=\"1\" effort=\"1\" velocity=\"1\""), {"joint 'j1' limit lower"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-1\" upper=\"Infinity\" effort=\"1\" velocity=\"1\""), {"joint 'j1' limit upper"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-1\" upper=\"1\" effort=\"inf\" velocity=\"1\""), {"joint 'j1' limit effort"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"NAN\""), {"joint 'j1' limit velocity"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"", "<mass value=\"nan\"/>"),
+       {"link 'l1' mass value is not finite (\"nan\")"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"",
+                "<origin xyz=\"inf 0 0\"/><mass value=\"1\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>"),
+       {"link 'l1' origin xyz"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"",
+                "<mass value=\"1\"/><inertia ixx=\"nan\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>"),
+       {"link 'l1' inertia ixx"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"",
+                "<mass value=\"1\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>",
+                "<mimic joint=\"j1\" multiplier=\"nan\" offset=\"0\"/>"),
+       {"joint 'j2' mimic multiplier"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"",
+                "<mass value=\"1\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>",
+                "<mimic joint=\"j1\" multiplier=\"1\" offset=\"-inf\"/>"),
+       {"joint 'j2' mimic offset"}},
+      {urdf_arm(o, "xyz=\"0 0 1\"", "lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"",
+                "<mass value=\"1\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/>",
+                "<dynamics damping=\"nan\" friction=\"0\"/>"),
+       {"joint 'j2' dynamics damping"}},
+  };
+  for (const auto& [xml, needles] : cases) {
+    SCOPED_TRACE(xml);
+    expect_refused(write(d / "arm.urdf", xml), needles);
+  }
+}
+
+// Names, classes, references and file names are text: one that reads like "nan" or "inf" is
+// not a number. Numbers that are finite in any spelling pass too.
+TEST(ModelFile, TextThatReadsLikeNanIsNotANumber) {
+  const fs::path d = fresh_dir("text-like-nan");
+  const std::string mjcf = write(d / "arm.xml",
+      "<mujoco model='inf'><default><default class='nan'><joint damping='0.1'/></default></default>"
+      "<asset><material name='Infinity' rgba='1 0 0 1'/><mesh name='NaN' file='inf.stl'/></asset>"
+      "<worldbody><body name='nan' pos='0 0 1e-999' childclass='nan'><joint name='inf' axis='0 .5 1'/>"
+      "<geom name='-nan' size='+0.02' material='Infinity' mass='1E-1'/><geom mesh='NaN'/>"
+      "<site name='INF' pos='.1 -0. 1.5e+0'/></body></worldbody>"
+      "<contact><exclude body1='nan' body2='world'/></contact></mujoco>");
+  const mj::LoadedModel m = mj::load_model_file(mjcf);  // inf.stl is missing: dropped with its geom
+  EXPECT_EQ(m.edits.mesh_assets_dropped, 1);
+  EXPECT_EQ(m.model->njnt, 1);
+  const std::string urdf = write(d / "robot.urdf", R"(<robot name="nan">
+  <link name="inf"/>
+  <link name="nan"><inertial><mass value="1"/><inertia ixx="1e-3" ixy="0" ixz="0" iyy="1e-3" iyz="0" izz="1e-3"/></inertial>
+    <visual><geometry><mesh filename="package://inf/meshes/nan.stl"/></geometry><material name="NaN"/></visual></link>
+  <joint name="Infinity" type="continuous"><parent link="inf"/><child link="nan"/><origin xyz="0 0 1e-400" rpy="-0 0 0"/></joint>
+</robot>)");
+  const mj::LoadedModel u = mj::load_model_file(urdf);
+  EXPECT_EQ(u.model->njnt, 1);
+  EXPECT_EQ(u.edits.mesh_geoms_dropped, 1);
 }
 
 }  // namespace

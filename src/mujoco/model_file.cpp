@@ -2,15 +2,19 @@
 #include "armkin/mujoco/model_file.hpp"
 
 #include <mujoco/mujoco.h>
+#include <locale.h>
 #include <tinyxml2.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+#include <string_view>
 #include <system_error>
 
 #include "armkin/error.hpp"
@@ -109,6 +113,83 @@ void load_xml(XMLDocument& doc, const std::string& path, const std::string& what
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) throw InputError(what + " is not XML (" + xml_error(doc) + ")");
 }
 
+// ------------------------------------------------------------------- numbers as written
+
+// Attributes whose values are names, references to other elements, file paths or the URDF joint
+// type: text, never numbers, so a body named "nan" or a mesh file "inf" is not refused. The
+// same attribute names in MJCF and URDF; every other attribute is read as numbers.
+bool is_text_attribute(std::string_view element, std::string_view attribute) {
+  static const std::set<std::string_view> text{
+      "name", "class", "childclass", "model", "prefix", "type",
+      // MJCF references
+      "body", "body1", "body2", "joint", "joint1", "joint2", "jointinparent", "geom", "geom1", "geom2", "site",
+      "tendon", "tendon1", "tendon2", "actuator", "mesh", "material", "texture", "hfield", "skin", "cranksite",
+      "slidersite", "sidesite", "refsite", "objname", "refname", "target", "plugin", "instance",
+      // files and directories
+      "file", "fileback", "filedown", "filefront", "fileleft", "fileright", "fileup", "meshdir", "texturedir",
+      "assetdir", "content_type",
+      // URDF: link references, mesh files, Gazebo's references
+      "link", "filename", "reference"};
+  if (attribute.find(':') != std::string_view::npos) return true;  // xmlns:xacro and other namespaces
+  return text.count(attribute) > 0 || (element == "text" && attribute == "data");
+}
+
+// A token that reads as a whole number in the C locale (whatever locale the caller set): MuJoCo
+// and urdfdom read "nan", "-NaN", "inf", "Infinity" and overflow such as 1e999 as numbers.
+bool parse_number(const std::string& token, double& value) {
+  static const locale_t c_locale = newlocale(LC_ALL_MASK, "C", nullptr);
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  value = c_locale ? strtod_l(begin, &end, c_locale) : std::strtod(begin, &end);
+  return end != begin && *end == '\0';
+}
+
+// "body 'l2'"; an element without a name after its nearest named (or default) ancestor: "joint
+// 'shoulder' origin", "default class 'arm' joint", "body 'l2' inertial"; else after its parent:
+// "worldbody geom".
+std::string element_label(const XMLElement* e) {
+  const auto own = [](const XMLElement* x) -> std::string {
+    const std::string tag = x->Name();
+    if (tag == "default") return "default class '" + (x->Attribute("class") ? attr(x, "class") : "main") + "'";
+    return x->Attribute("name") ? tag + " '" + attr(x, "name") + "'" : "";
+  };
+  if (const std::string s = own(e); !s.empty()) return s;
+  const auto up = [](const XMLElement* x) { return x->Parent() ? x->Parent()->ToElement() : nullptr; };
+  for (const XMLElement* a = up(e); a; a = up(a))
+    if (const std::string s = own(a); !s.empty()) return s + " " + e->Name();
+  return up(e) ? std::string(up(e)->Name()) + " " + e->Name() : std::string(e->Name());
+}
+
+// Every number of every attribute of the file's text must be finite. MuJoCo 2.2.2 turns a whole
+// vector into zeros when its first entry is nan (with only a warning) and takes inf silently,
+// so a frame offset could vanish before any check on the compiled model saw it. `where` names
+// the file ("model 'a.xml'", "model 'a.xml', included file 'b.xml'").
+void check_numbers(XMLElement* root, const std::string& where) {
+  const auto check = [&](const XMLElement* e) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      if (is_text_attribute(e->Name(), a->Name())) continue;
+      const std::string value = a->Value();
+      std::vector<std::string> tokens;
+      for (size_t i = value.find_first_not_of(" \t\r\n"); i != std::string::npos;) {
+        const size_t j = value.find_first_of(" \t\r\n", i);
+        tokens.push_back(value.substr(i, j == std::string::npos ? std::string::npos : j - i));
+        i = j == std::string::npos ? j : value.find_first_not_of(" \t\r\n", j);
+      }
+      for (size_t k = 0; k < tokens.size(); ++k) {
+        double v = 0;
+        if (!parse_number(tokens[k], v) || std::isfinite(v)) continue;  // a keyword, or a good number
+        const std::string shown = value.size() <= 48 ? value : value.substr(0, 45) + "...";
+        throw InputError(where + " line " + std::to_string(e->GetLineNum()) + ": " + element_label(e) + " " + a->Name() +
+                         " is not finite (\"" + shown + "\"" +
+                         (tokens.size() > 1 ? ", entry " + std::to_string(k + 1) + " is " + tokens[k] : "") +
+                         "); every number in a model file must be finite");
+      }
+    }
+  };
+  check(root);
+  for_each_element_all(root, check);
+}
+
 // MuJoCo's <include file>: the included file's <mujoco> children replace the element. Paths are
 // relative to the main model's directory, as MuJoCo resolves them. An included file's own
 // includes are expanded in it first; stack holds the files being expanded, against cycles.
@@ -137,6 +218,7 @@ void inline_includes(XMLElement* parent, const fs::path& model_dir, std::vector<
     XMLElement* root = sub.RootElement();
     if (!root || std::string(root->Name()) != "mujoco")
       throw InputError("included file '" + p.string() + "' has no <mujoco> root element");
+    check_numbers(root, "model '" + model + "', included file '" + file + "'");
     stack.push_back(key);
     inline_includes(root, model_dir, stack, model);
     stack.pop_back();
@@ -341,8 +423,32 @@ std::vector<fs::path> urdf_mesh_candidates(const fs::path& dir, const std::strin
   return out;
 }
 
+// URDF's joint types, as MuJoCo 2.2.2 takes them after armkin's edits. An unknown type ("Revolute",
+// "ball", "", ...) crashes MuJoCo 2.2.2's URDF parser (SIGSEGV, no message), so every <joint> of the
+// <robot> is checked first. "floating" is URDF, but MuJoCo makes it a free joint, which it allows
+// only on a top-level body, and with fixed links kept as bodies no link is top-level.
+void check_urdf_joint_types(const XMLElement* robot, const std::string& path) {
+  static const std::vector<std::string> types{"revolute", "continuous", "prismatic", "fixed", "planar"};
+  const std::string use = "; use revolute, continuous, prismatic, fixed or planar";
+  for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string where = "model '" + path + "' line " + std::to_string(j->GetLineNum()) + ": joint '" + attr(j, "name") + "'";
+    if (!j->Attribute("type")) throw InputError(where + " has no type" + use);
+    const std::string type = attr(j, "type");
+    if (std::find(types.begin(), types.end(), type) != types.end()) continue;
+    if (type == "floating")
+      throw InputError(where + " is floating: MuJoCo " + version_text(mj_version()) +
+                       " makes it a free joint, allowed only on a top-level body, and armkin keeps every link a body" + use);
+    std::string lower = type;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const bool case_only = lower == "floating" || std::find(types.begin(), types.end(), lower) != types.end();
+    throw InputError(where + " has type \"" + type + "\", which is not a URDF joint type" + use +
+                     (case_only ? " (types are lower case)" : ""));
+  }
+}
+
 void prepare_urdf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options) {
   XMLElement* robot = doc.RootElement();
+  check_urdf_joint_types(robot, out.path);
   const fs::path dir = fs::absolute(out.path).parent_path();
   ModelFileEdits& edits = out.edits;
   const bool kinematics = options.use == ModelUse::kKinematics;
@@ -448,8 +554,9 @@ PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions
                          xml_error(doc) + ")");
     throw InputError(neither + ": it is not XML (" + xml_error(doc) + ")");
   }
-  const XMLElement* root = doc.RootElement();
+  XMLElement* root = doc.RootElement();
   const std::string name = root ? root->Name() : "";
+  if (name == "mujoco" || name == "robot") check_numbers(root, "model '" + path + "'");
   if (name == "mujoco") {
     out.format = ModelFormat::kMjcf;
     prepare_mjcf(doc, out, options, options.mujoco_version > 0 ? options.mujoco_version : mj_version());

@@ -58,8 +58,12 @@ struct PreparedModel {
 };
 
 // Reads and edits path for options.use. Throws InputError when the file is missing, is not XML,
-// has a root element other than <mujoco> or <robot>, includes a file that is missing, or (for
-// physics) names mesh files that are missing.
+// has a root element other than <mujoco> or <robot>, includes a file that is missing, has a
+// number that is not finite in any attribute of its text or of an included file's (nan, inf,
+// 1e999; names, references and file names are text), has a URDF joint whose type is not
+// revolute, continuous, prismatic, fixed or planar (MuJoCo 2.2.2 crashes on an unknown one, and
+// cannot place a floating one below the root), or (for physics) names mesh files that are
+// missing. Every command's model, and Python's, is read here first.
 PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions& options = {});
 
 // A compiled model and what was done to its file.
