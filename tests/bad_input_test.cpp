@@ -64,19 +64,21 @@ TEST(BadInput, NonFiniteModelNumbers) {
 }
 
 // Case 1, second half: a MuJoCo warning on a model that still loads goes to stderr, once, and
-// stdout stays one JSON object. (The NaN is in a geom off the chain, so the chain is sound.)
+// stdout stays one JSON object. (A NaN in the text is refused now, issue 27, so the warning is
+// MuJoCo's full contact buffer: two arm spheres inside a post, one contact allowed.)
 TEST(BadInput, MujocoWarningGoesToStderrOnce) {
   const std::string xml =
-      "<mujoco><worldbody><geom type='sphere' size='0.1' rgba='nan 0 0 1' pos='1 1 0'/>"
-      "<geom type='sphere' size='0.1' rgba='nan 1 0 1' pos='2 1 0'/>"
-      "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
-      "<site name='tip' pos='0.1 0 0'/></body></worldbody></mujoco>";
-  const RunResult r = run_armkin("fk-diff --model " + write_temp_xml(xml, "warn") + " --site tip --poses 5 --json");
+      "<mujoco><size nconmax='1'/><worldbody><geom name='floor' type='plane' size='1 1 0.1'/>"
+      "<geom name='post' type='cylinder' size='0.08 0.1' pos='0 0 0.1'/>"
+      "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1'/>"
+      "<geom type='sphere' size='0.02' pos='0.05 0 0' mass='0.1'/><geom type='sphere' size='0.02' pos='-0.05 0 0' mass='0.1'/>"
+      "<site name='tip' pos='0.1 0 0.1'/></body></worldbody></mujoco>";
+  const RunResult r = run_armkin("ik --model " + write_temp_xml(xml, "warn") + " --site tip --usable --target 0.1,0,0.2 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NO_THROW(r.json()) << r.out;
   EXPECT_EQ(r.err_lines(), 1) << r.err;
   EXPECT_NE(r.err.find("armkin: MuJoCo warning: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("NaN"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("contact buffer is full"), std::string::npos) << r.err;
 }
 
 // Case 2: the direction is normalised without overflow; (1e300, 1e300, 0) is (1, 1, 0).
@@ -197,6 +199,138 @@ TEST(BadInput, OlderCases) {
   refused("settle --kp -3", "--kp: every gain must be a finite number > 0, got -3");
   refused("break --swap 0,0", "--swap: the link offsets to swap must be two different ones");
   refused("lesson --out ''", "--out needs a directory name");
+}
+
+// ---------------------------------------------------------------------------- issue 27
+
+// A two-link URDF arm (end body l2) with `joint1` as the first joint's attributes and `origin1`
+// as its origin's.
+std::string urdf_arm(const std::string& joint1, const std::string& origin1 = "xyz='0 0 0.1' rpy='0 0 0'",
+                     const std::string& stem = "arm") {
+  return write_temp_xml(
+      "<robot name='r'>\n"
+      "  <link name='base'/>\n"
+      "  <link name='l1'><inertial><mass value='0.1'/><inertia ixx='1e-4' ixy='0' ixz='0' iyy='1e-4' iyz='0' izz='1e-4'/></inertial></link>\n"
+      "  <link name='l2'><inertial><mass value='0.1'/><inertia ixx='1e-4' ixy='0' ixz='0' iyy='1e-4' iyz='0' izz='1e-4'/></inertial></link>\n"
+      "  <joint name='j1' " + joint1 + "><parent link='base'/><child link='l1'/><origin " + origin1 + "/><axis xyz='0 0 1'/>\n"
+      "    <limit lower='-1' upper='1' effort='1' velocity='1'/></joint>\n"
+      "  <joint name='j2' type='revolute'><parent link='l1'/><child link='l2'/><origin xyz='0 0 0.1'/><axis xyz='0 1 0'/>\n"
+      "    <limit lower='-1' upper='1' effort='1' velocity='1'/></joint>\n"
+      "</robot>\n",
+      stem);
+}
+
+// Item 1: a URDF joint type outside URDF's list crashed MuJoCo 2.2.2 (exit 139, no message) in
+// every command, model-diff and --reader urdfdom included.
+TEST(BadInput, UrdfJointTypes) {
+  const std::string good = urdf_arm("type='revolute'", "xyz='0 0 0.1' rpy='0 0 0'", "good");
+  const std::string valid = "use revolute, continuous, prismatic, fixed or planar";
+  for (const std::string type : {"Revolute", "REVOLUTE", "Continuous", "banana", "ball", "spherical", "", " revolute",
+                                 "revolute ", "hinge", "inf"}) {
+    const std::string bad = urdf_arm("type='" + type + "'");
+    const std::string needle = "joint 'j1' has type \"" + type + "\", which is not a URDF joint type; " + valid;
+    refused("fk-diff --model " + bad + " --body l2 --poses 5", needle);
+    refused("fk-diff --model " + bad + " --body l2 --poses 5 --json", needle);
+    refused("fk-diff --model " + bad + " --body l2 --poses 5 --reader urdfdom", needle);
+    refused("model-diff " + good + " " + bad + " --frame-a l2 --frame-b l2 --poses 5", needle);
+    refused("model-diff " + bad + " " + good + " --frame-a l2 --frame-b l2 --poses 5 --json", needle);
+    refused("ik --model " + bad + " --body l2 --target 0,0,0.2", needle);
+    refused("jacobian-diff --model " + bad + " --body l2 --poses 5", needle);
+    refused("settle --model " + bad + " --body l2 --targets 2", needle);
+  }
+  refused("fk-diff --model " + urdf_arm("type='Revolute'") + " --body l2", "(types are lower case)");
+  refused("fk-diff --model " + urdf_arm("") + " --body l2", "joint 'j1' has no type; " + valid);
+  refused("model-diff " + good + " " + urdf_arm("") + " --frame-a l2 --frame-b l2", "joint 'j1' has no type");
+  refused("fk-diff --model " + urdf_arm("type='floating'") + " --body l2",
+          " makes it a free joint, allowed only on a top-level body, and armkin keeps every link a body; " + valid);
+  refused("fk-diff --model " + urdf_arm("type='floating'") + " --body l2", "joint 'j1' is floating: MuJoCo ");
+  // The valid ones still load.
+  for (const std::string type : {"revolute", "continuous", "prismatic", "fixed"}) {
+    SCOPED_TRACE(type);
+    const RunResult r = run_armkin("fk-diff --model " + urdf_arm("type='" + type + "'") + " --body l2 --poses 5 --json");
+    EXPECT_EQ(r.code, 0) << r.err;
+  }
+}
+
+// Item 2: a non-finite number in the text. MuJoCo 2.2.2 makes a whole vector zeros when its first
+// entry is nan (and only warns), so the compiled numbers were finite and wrong: a link offset
+// of (0, 0, 0) that fk-diff passed and model-diff called "same arm".
+TEST(BadInput, NonFiniteNumbersInTheModelText) {
+  const std::string every = "; every number in a model file must be finite";
+  for (const std::string nan : {"nan", "NaN", "NAN", "-nan", "+nan", "nan(1)"}) {
+    const std::string m = arm("pos='" + nan + " -0.028 0'");
+    const std::string needle = "body 'l2' pos is not finite (\"" + nan + " -0.028 0\", entry 1 is " + nan + ")" + every;
+    refused("fk-diff --model " + m + " --site tip --poses 5", needle);
+    refused("fk-diff --model " + m + " --site tip --poses 5 --offsets-from text", needle);
+    refused("break --model " + m + " --site tip --poses 5", needle);
+    refused("rank --model " + m + " --site tip --poses 5", needle);
+    refused("eps-sweep --model " + m + " --site tip --poses 5", needle);
+    refused("workspace --model " + m + " --site tip --samples 10", needle);
+    refused("model-diff " + m + " " + arm("pos='0 -0.028 0'") + " --frame-a tip --frame-b tip --poses 5", needle);
+  }
+  for (const std::string inf : {"inf", "-inf", "INF", "Infinity", "-infinity", "1e999", "-1e400", "1e+309"}) {
+    refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 " + inf + " 0'") + " --site tip",
+            "joint 'j2' axis is not finite (\"0 " + inf + " 0\", entry 2 is " + inf + ")");
+  }
+  // Other attributes of the chain's elements, and of the ones beside it.
+  refused("fk-diff --model " + arm("pos='0 0 0.1' euler='0 0 nan'") + " --site tip", "body 'l2' euler is not finite");
+  refused("fk-diff --model " + arm("pos='0 0 0.1' axisangle='nan 0 1 1'") + " --site tip", "body 'l2' axisangle");
+  refused("fk-diff --model " + arm("pos='0 0 0.1' xyaxes='nan 0 0 0 1 0'") + " --site tip", "body 'l2' xyaxes");
+  refused("fk-diff --model " + arm("pos='0 0 0.1' zaxis='NaN 0 1'") + " --site tip", "body 'l2' zaxis");
+  refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 1 0' range='nan 1' limited='true'") + " --site tip",
+          "joint 'j2' range is not finite (\"nan 1\", entry 1 is nan)");
+  refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 1 0' armature='inf'") + " --site tip", "joint 'j2' armature");
+  refused("fk-diff --model " + arm("pos='0 0 0.1'", "axis='0 1 0'", "pos='0 0 0.1' size='nan'") + " --site tip",
+          "site 'tip' size");
+  // Before this issue, geoms off the chain were "not armkin's concern": their NaN was a warning.
+  refused("fk-diff --model " + write_temp_xml(
+              "<mujoco><worldbody><geom type='sphere' size='0.1' rgba='nan 0 0 1' pos='1 1 0'/>"
+              "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
+              "<site name='tip' pos='0.1 0 0'/></body></worldbody></mujoco>", "offchain") + " --site tip --poses 5 --json",
+          "worldbody geom rgba is not finite");
+  refused("fk-diff --model " + write_temp_xml(
+              "<mujoco><default><default class='arm'><joint range='-1 inf'/></default></default><worldbody>"
+              "<body name='l1' pos='0 0 0.1' childclass='arm'><joint name='j1' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
+              "<site name='tip' pos='0.1 0 0'/></body></worldbody></mujoco>", "default") + " --site tip",
+          "default class 'arm' joint range is not finite");
+  // In an included file: that file and its line are named.
+  const std::string part = write_temp_xml(
+      "<mujoco>\n<body name='l2' pos='0 0 0.1'>\n<joint name='j2' axis='0 1 0' ref='nan'/><geom size='0.02' mass='0.1'/>"
+      "<site name='tip'/></body>\n</mujoco>", "part");
+  const std::string main = write_temp_xml(
+      "<mujoco><worldbody><body name='l1' pos='0 0 0.1'><joint name='j1' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
+      "<include file='" + part + "'/></body></worldbody></mujoco>", "main");
+  refused("fk-diff --model " + main + " --site tip", "included file '" + part + "' line 3: joint 'j2' ref is not finite");
+  refused("fk-diff --model " + main + " --site tip --offsets-from text", "included file '" + part + "' line 3");
+  refused("model-diff " + main + " " + main + " --frame-a tip --frame-b tip", "joint 'j2' ref is not finite");
+  // URDF: the issue's model-diff case (an origin rpy starting with nan), and its other numbers.
+  const std::string good = urdf_arm("type='revolute'", "xyz='0 0 0.1' rpy='0 0 0'", "good");
+  const std::string rpy = urdf_arm("type='revolute'", "xyz='0 0 0.1' rpy='nan 0.3 0'");
+  refused("model-diff " + good + " " + rpy + " --frame-a l2 --frame-b l2 --poses 5",
+          "joint 'j1' origin rpy is not finite (\"nan 0.3 0\", entry 1 is nan)" + every);
+  refused("fk-diff --model " + rpy + " --body l2 --reader urdfdom", "joint 'j1' origin rpy is not finite");
+  refused("fk-diff --model " + urdf_arm("type='revolute'", "xyz='NaN 0 0.1'") + " --body l2", "joint 'j1' origin xyz");
+  refused("ik --model " + urdf_arm("type='revolute'", "xyz='0 0 0.1' rpy='0 -inf 0'") + " --body l2 --target 0,0,0.2",
+          "joint 'j1' origin rpy");
+}
+
+// Strings that read like numbers are names, not numbers.
+TEST(BadInput, NamesThatReadLikeNanAreNames) {
+  const std::string m = write_temp_xml(
+      "<mujoco><worldbody><body name='nan' pos='0 0 0.1'><joint name='inf' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
+      "<site name='Infinity' pos='0.1 0 0'/></body></worldbody></mujoco>", "names");
+  const RunResult r = run_armkin("fk-diff --model " + m + " --site Infinity --joints inf --poses 5 --json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+}
+
+// Item 3: thread counts. The CLI's --threads and the library share one limit (64).
+TEST(BadInput, ThreadCounts) {
+  refused("workspace --samples 10 --threads 0", "--threads must be from 1 to 64, got 0");
+  refused("workspace --samples 10 --threads -1", "--threads must be from 1 to 64, got -1");
+  refused("workspace --samples 10 --threads 65", "--threads must be from 1 to 64, got 65");
+  refused("workspace --samples 10 --threads 1000000", "--threads must be from 1 to 64, got 1000000");
+  refused("workspace --samples 10 --threads 99999999999", "--threads");  // beyond int: CLI11's own line
 }
 
 }  // namespace
