@@ -2,14 +2,25 @@
 // threads, for FK (end frame), Jacobians and IK.
 #include "armkin/batch.hpp"
 
+#include <dirent.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <climits>
 #include <cstring>
+#include <fstream>
+#include <new>
+#include <string>
+#include <system_error>
 
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
+#include "core/batch_testing.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin {
@@ -160,6 +171,131 @@ TEST(Batch, BadThreadCountOrChainIsInputError) {
   std::vector<double> q(5), p(3);
   EXPECT_THROW(batch_fk(arm.chain, batch, q.data(), 1, p.data(), nullptr), InputError);
 }
+
+// One limit for every face: 1 to 64 threads. 10^6 used to grow past 4 GB and never return.
+TEST(Batch, ThreadCountsOutsideOneTo64AreRefused) {
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  for (const int t : {0, -1, 65, 400, 1000000, INT_MIN, INT_MAX}) {
+    SCOPED_TRACE(t);
+    try {
+      BatchWorkspace batch(arm.chain, t);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_STREQ(e.what(), ("thread count " + std::to_string(t) + " is not valid; use 1 to 64").c_str());
+    }
+  }
+  EXPECT_THROW(check_thread_count(1LL << 40), InputError);
+  EXPECT_NO_THROW(check_thread_count(1));
+  EXPECT_NO_THROW(check_thread_count(kMaxBatchThreads));
+  // The largest count works, and gives the one-thread bits.
+  const std::vector<double> q = random_poses(arm.chain, 5000, 5);
+  std::vector<double> a(3 * 5000), b(3 * 5000);
+  BatchWorkspace one(arm.chain, 1), most(arm.chain, kMaxBatchThreads);
+  batch_fk(arm.chain, one, q.data(), 5000, a.data(), nullptr);
+  batch_fk(arm.chain, most, q.data(), 5000, b.data(), nullptr);
+  EXPECT_TRUE(same_bits(a.data(), b.data(), a.size()));
+}
+
+// The threads of this process (/proc/self/task), to see that none is left behind.
+int live_threads() {
+  int n = 0;
+  DIR* d = opendir("/proc/self/task");
+  if (!d) return -1;
+  while (const dirent* e = readdir(d)) n += e->d_name[0] != '.';
+  closedir(d);
+  return n;
+}
+
+// The hook fails worker `g_fail_at` (as std::thread does when the system refuses a thread, or
+// with bad_alloc), and is removed again however the test ends.
+int g_fail_at = 0;
+bool g_bad_alloc = false;
+struct FailingThreadStart {
+  FailingThreadStart(int at, bool bad_alloc) {
+    g_fail_at = at;
+    g_bad_alloc = bad_alloc;
+    detail::batch_before_thread_start = [](int worker) {
+      if (worker != g_fail_at) return;
+      if (g_bad_alloc) throw std::bad_alloc();
+      throw std::system_error(EAGAIN, std::generic_category(), "pthread_create");
+    };
+  }
+  ~FailingThreadStart() { detail::batch_before_thread_start = nullptr; }
+};
+
+// A thread that does not start: the started workers are stopped and joined (they used to be
+// left waiting on a condition variable that was being destroyed: a hang), and the error says
+// what happened and what to do.
+TEST(Batch, AThreadThatDoesNotStartStopsTheOthersAndIsOneLine) {
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  const int before = live_threads();
+  ASSERT_GT(before, 0);
+  for (const int at : {1, 5, 7}) {
+    for (const bool bad_alloc : {false, true}) {
+      SCOPED_TRACE("worker " + std::to_string(at) + (bad_alloc ? ", bad_alloc" : ", EAGAIN"));
+      const FailingThreadStart fail(at, bad_alloc);
+      try {
+        BatchWorkspace batch(arm.chain, 8);
+        ADD_FAILURE() << "no error";
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("cannot set up a batch on 8 threads (thread " + std::to_string(at + 1) + " did not start: "),
+                  std::string::npos) << what;
+        EXPECT_NE(what.find(bad_alloc ? "std::bad_alloc" : "Resource temporarily unavailable"), std::string::npos) << what;
+        EXPECT_NE(what.find("); use fewer threads"), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+      }
+      EXPECT_EQ(live_threads(), before);  // every started worker was joined
+    }
+  }
+  // Without the hook the same workspace starts and works.
+  BatchWorkspace batch(arm.chain, 8);
+  const std::vector<double> q = random_poses(arm.chain, 5000, 7);
+  std::vector<double> p(3 * 5000);
+  batch_fk(arm.chain, batch, q.data(), 5000, p.data(), nullptr);
+  EXPECT_EQ(live_threads(), before + 7);
+}
+
+// The same, for real: an address-space limit too small for 64 thread stacks, in a child process
+// (a hang there is a SIGALRM, not a stuck test). Sanitizers reserve terabytes of address space
+// at start-up, so the limit cannot be set under them.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+TEST(Batch, AnAddressSpaceLimitIsAnErrorNotAHang) { GTEST_SKIP() << "an address-space limit under a sanitizer"; }
+#else
+long vm_size_bytes() {
+  std::ifstream f("/proc/self/status");
+  std::string key;
+  long kb = -1;
+  while (f >> key)
+    if (key == "VmSize:") f >> kb;
+  return kb * 1024;
+}
+
+TEST(Batch, AnAddressSpaceLimitIsAnErrorNotAHang) {
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    alarm(60);
+    const rlim_t limit = static_cast<rlim_t>(vm_size_bytes()) + (rlim_t{48} << 20);  // 48 MB more
+    const rlimit r{limit, limit};
+    if (setrlimit(RLIMIT_AS, &r) != 0) _exit(3);
+    try {
+      BatchWorkspace batch(arm.chain, kMaxBatchThreads);
+      _exit(4);  // the limit did not bite: the test says nothing
+    } catch (const InputError& e) {
+      _exit(std::string(e.what()).find("cannot set up a batch on 64 threads") == 0 ? 0 : 1);
+    } catch (...) {
+      _exit(2);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_FALSE(WIFSIGNALED(status)) << "the child died of signal " << WTERMSIG(status) << " (14: the hang)";
+  if (WEXITSTATUS(status) == 4) GTEST_SKIP() << "64 threads fit in 48 MB more address space here";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: another message, 2: another exception, 3: setrlimit failed";
+}
+#endif
 
 }  // namespace
 }  // namespace armkin

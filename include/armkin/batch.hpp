@@ -22,10 +22,20 @@
 
 namespace armkin {
 
+// The most threads a batch runs on (the calling thread counts as one). The one limit of every
+// face: the CLI's --threads, Python's threads=, and the library. More is a typo, not an intent:
+// 10^6 threads would need gigabytes of stacks before the first pose.
+constexpr int kMaxBatchThreads = 64;
+
+// Throws InputError "thread count T is not valid; use 1 to 64" unless 1 <= threads <= kMaxBatchThreads.
+void check_thread_count(long long threads);
+
 class BatchWorkspace {
  public:
-  // threads >= 1 (the calling thread counts as one; threads - 1 workers are started). Throws
-  // InputError for threads < 1.
+  // 1 <= threads <= kMaxBatchThreads (the calling thread counts as one; threads - 1 workers are
+  // started). Throws InputError for another count (check_thread_count), and when the system
+  // refuses a thread or the memory for the workspaces: every worker already started is stopped
+  // and joined first, and the message says so.
   BatchWorkspace(const Chain& chain, int threads);
   ~BatchWorkspace();
   BatchWorkspace(const BatchWorkspace&) = delete;
@@ -51,6 +61,7 @@ class BatchWorkspace {
  private:
   void worker_loop(int t);
   void work(int t);
+  void stop_workers();  // tells every started worker to return, and joins it
 
   int dof_ = 0;
   std::vector<std::unique_ptr<Slot>> slots_;

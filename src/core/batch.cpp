@@ -1,13 +1,25 @@
 #include "armkin/batch.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <string>
 #include <utility>
 
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
+#include "batch_testing.hpp"
 
 namespace armkin {
+
+namespace detail {
+void (*batch_before_thread_start)(int worker) = nullptr;
+}
+
+void check_thread_count(long long threads) {
+  if (threads < 1 || threads > kMaxBatchThreads)
+    throw InputError("thread count " + std::to_string(threads) + " is not valid; use 1 to " +
+                     std::to_string(kMaxBatchThreads));
+}
 
 BatchWorkspace::Slot::Slot(const Chain& chain, std::shared_ptr<const IkSeedTable> table)
     : fk(chain), ik(chain, std::move(table)) {
@@ -15,21 +27,40 @@ BatchWorkspace::Slot::Slot(const Chain& chain, std::shared_ptr<const IkSeedTable
 }
 
 BatchWorkspace::BatchWorkspace(const Chain& chain, int threads) : dof_(chain.dof()) {
-  if (threads < 1)
-    throw InputError("thread count " + std::to_string(threads) + " is not valid; use 1 or more");
-  // One seed table for the chain, shared by every slot.
-  const std::shared_ptr<const IkSeedTable> table = make_ik_seed_table(chain);
-  for (int t = 0; t < threads; ++t) slots_.push_back(std::make_unique<Slot>(chain, table));
-  for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { worker_loop(t); });
+  check_thread_count(threads);
+  // A destructor does not run for a constructor that throws: without this, the members would be
+  // destroyed under the started workers (glibc's pthread_cond_destroy then waits for them
+  // forever, and a joinable std::thread terminates the process).
+  int starting = 0;  // the worker being started, when that failed
+  try {
+    // One seed table for the chain, shared by every slot.
+    const std::shared_ptr<const IkSeedTable> table = make_ik_seed_table(chain);
+    slots_.reserve(threads);
+    workers_.reserve(threads - 1);
+    for (int t = 0; t < threads; ++t) slots_.push_back(std::make_unique<Slot>(chain, table));
+    for (int t = 1; t < threads; ++t) {
+      starting = t;
+      if (detail::batch_before_thread_start) detail::batch_before_thread_start(t);
+      workers_.emplace_back([this, t] { worker_loop(t); });
+    }
+  } catch (const std::exception& e) {
+    stop_workers();
+    const std::string what = starting > 0 ? "thread " + std::to_string(starting + 1) + " did not start: " + e.what()
+                                          : std::string(e.what());
+    throw InputError("cannot set up a batch on " + std::to_string(threads) + " threads (" + what + "); use fewer threads");
+  }
 }
 
-BatchWorkspace::~BatchWorkspace() {
+BatchWorkspace::~BatchWorkspace() { stop_workers(); }
+
+void BatchWorkspace::stop_workers() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
   start_cv_.notify_all();
   for (auto& w : workers_) w.join();
+  workers_.clear();
 }
 
 void BatchWorkspace::work(int t) {

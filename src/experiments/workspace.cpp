@@ -7,8 +7,10 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <system_error>
 #include <thread>
 
+#include "armkin/batch.hpp"
 #include "armkin/error.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/fk.hpp"
@@ -84,12 +86,20 @@ double memory_limit() {
   return phys / 2;  // leave the rest to everything else on the machine
 }
 
+// Joins every thread of a vector when it goes out of scope.
+struct JoinAll {
+  std::vector<std::thread>& threads;
+  ~JoinAll() {
+    for (auto& t : threads) t.join();
+  }
+};
+
 void check_config(const WorkspaceConfig& c) {
   if (!(c.samples >= 1 && c.samples <= 10000000000LL))
     throw InputError("--samples " + std::to_string(c.samples) + " is out of range; use 1 to 1e10");
   if (!std::isfinite(c.voxel)) throw InputError("--voxel must be a finite number of metres");
   if (!(c.voxel > 0)) throw InputError("--voxel " + number_text(c.voxel) + " must be above 0 m");
-  if (c.threads < 1) throw InputError("thread count " + std::to_string(c.threads) + " is not valid; use 1 or more");
+  check_thread_count(c.threads);  // the batches' limit (armkin/batch.hpp)
   if (c.direction) {
     if (c.axis < 0 || c.axis > 2) throw InputError("unknown end-frame axis; axes: x, y, z");
     for (double v : c.direction_W)
@@ -255,21 +265,31 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
       auto work = [&, begin, end](int t, std::atomic<int64_t>* d) {
         run_blocks(run, tallies[t], begin, end, t, config.threads, d);
       };
+      // Every thread that started is joined however this block is left: when the system refuses
+      // one, the others finish their blocks (a joinable std::thread would end the process).
       std::vector<std::thread> workers;
-      for (int t = 1; t < config.threads; ++t) workers.emplace_back(work, t, &done);
+      workers.reserve(config.threads);
+      const JoinAll join_all{workers};
+      const auto start = [&](int t) {
+        try {
+          workers.emplace_back(work, t, &done);
+        } catch (const std::system_error& e) {
+          throw InputError("workspace: thread " + std::to_string(t + 1) + " of " + std::to_string(config.threads) +
+                           " did not start (" + e.what() + "); use fewer threads");
+        }
+      };
+      for (int t = 1; t < config.threads; ++t) start(t);
       if (config.progress) {
-        std::thread main_work(work, 0, &done);
+        start(0);
         while (true) {
           const int64_t d = done.load(std::memory_order_relaxed);
           config.progress(d, config.samples);
           if (d >= end) break;
           std::this_thread::sleep_for(std::chrono::milliseconds(100));
         }
-        main_work.join();
       } else {
         work(0, nullptr);
       }
-      for (auto& w : workers) w.join();
     }
     begin = end;
     // Count the occupied voxels of the union of the threads' grids.

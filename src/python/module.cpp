@@ -546,10 +546,18 @@ class Arm {
   }
 
   int thread_count(py::object threads, long items) const {
-    if (threads.is_none()) return items >= kParallelFrom ? hardware_threads() : 1;
-    const int t = threads.cast<int>();
-    if (t < 1) throw ArgumentError("thread count " + std::to_string(t) + " is not valid; use 1 or more");
-    return t;
+    if (threads.is_none()) return items >= kParallelFrom ? std::min(hardware_threads(), kMaxBatchThreads) : 1;
+    // Any Python int (numpy's too), read whole: 10**30 is refused by the same rule as 65, not
+    // cut to an int first.
+    const py::object n = py::reinterpret_steal<py::object>(PyNumber_Index(threads.ptr()));
+    if (!n) throw py::error_already_set();
+    int overflow = 0;
+    const long long t = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
+    if (overflow != 0)
+      throw ArgumentError("thread count " + py::str(n).cast<std::string>() + " is not valid; use 1 to " +
+                          std::to_string(kMaxBatchThreads));
+    check_thread_count(t);
+    return static_cast<int>(t);
   }
 
   // Caller holds batch_mutex_.

@@ -1,6 +1,10 @@
 """armkin's Python API (src/python/module.cpp): shapes, dtypes, errors, batches against loops,
 FK against MuJoCo and against the CLI's fk-diff."""
 import json
+import os
+import subprocess
+import sys
+import textwrap
 import threading
 import tracemalloc
 
@@ -8,7 +12,8 @@ import numpy as np
 import pytest
 
 import armkin
-from conftest import run_cli
+from armkin.lerobot import RobotKinematics
+from conftest import SANITIZED, run_cli
 
 
 def test_load_default_so101(arm):
@@ -74,7 +79,7 @@ def test_fk_batch_equals_loop_bit_for_bit(arm):
     assert np.array_equal(P3, P)
     empty_P, empty_R = arm.fk(np.zeros((0, 5)))
     assert empty_P.shape == (0, 3) and empty_R.shape == (0, 3, 3)
-    with pytest.raises(ValueError, match="thread count 0 is not valid; use 1 or more"):
+    with pytest.raises(ValueError, match="thread count 0 is not valid; use 1 to 64"):
         arm.fk(Q, threads=0)
 
 
@@ -255,3 +260,162 @@ def test_docstrings_give_shapes_units_and_statuses(arm):
     fk_doc = armkin.Arm.fk.__doc__
     for text in ("(N, 3, 3)", "GIL", "float64", "ValueError"):
         assert text in fk_doc
+
+
+# ---------------------------------------------------------------------------------- issue 27
+
+def in_a_child(code, timeout=120):
+    """Runs code in a fresh interpreter on this module, so that a crash or a hang fails this test
+    instead of killing or stopping pytest. Returns (exit code, stdout, stderr)."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
+    try:
+        p = subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, env=env,
+                           timeout=timeout)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"the child did not return within {timeout} s (a hang)")
+    return p.returncode, p.stdout, p.stderr
+
+
+URDF_ARM = """<robot name="r">
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+  <joint name="j1" {type}><parent link="base"/><child link="l1"/><origin xyz="0 0 0.1" rpy="{rpy}"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>
+"""
+
+
+@pytest.mark.parametrize("type_attribute, message", [
+    ('type="Revolute"', 'joint \'j1\' has type "Revolute", which is not a URDF joint type; use revolute, continuous, '
+                        'prismatic, fixed or planar (types are lower case)'),
+    ('type="banana"', 'joint \'j1\' has type "banana", which is not a URDF joint type'),
+    ('type="ball"', 'has type "ball"'),
+    ('type="spherical"', 'has type "spherical"'),
+    ('type=""', 'has type ""'),
+    ('', "joint 'j1' has no type; use revolute"),
+    ('type="floating"', "joint 'j1' is floating"),
+])
+def test_unknown_urdf_joint_type_is_model_error_not_a_crash(tmp_path, type_attribute, message):
+    path = tmp_path / "arm.urdf"
+    path.write_text(URDF_ARM.format(type=type_attribute, rpy="0 0 0"))
+    # MuJoCo 2.2.2 used to kill the interpreter here (SIGSEGV).
+    code, out, err = in_a_child(f"""
+        import armkin
+        from armkin.lerobot import RobotKinematics
+        for load in (lambda: armkin.load({str(path)!r}, body="l1"), lambda: RobotKinematics({str(path)!r}, "l1")):
+            try:
+                load()
+                print("loaded")
+            except armkin.ModelError as e:
+                print(type(e).__name__, isinstance(e, ValueError), e)
+        """)
+    assert code == 0, err
+    lines = out.splitlines()
+    assert len(lines) == 2, out
+    for line in lines:
+        assert line.startswith("ModelError True model '" + str(path) + "' line 4: "), line
+        assert message in line
+    assert err == ""
+    # The CLI's line is the same.
+    cli_code, _, cli_err = run_cli("fk-diff", "--model", str(path), "--body", "l1")
+    assert cli_code == 2 and cli_err == "armkin: error: " + lines[0][len("ModelError True "):] + "\n"
+
+
+def test_non_finite_model_text_is_model_error(tmp_path):
+    # MuJoCo 2.2.2 reads a vector whose first entry is nan as zeros: this link offset was (0, 0, 0).
+    mjcf = tmp_path / "arm.xml"
+    mjcf.write_text("<mujoco><worldbody><body name='l1' pos='nan -0.028 0'><joint name='j1'/><geom size='0.02'/>"
+                    "<site name='tip'/></body></worldbody></mujoco>")
+    with pytest.raises(armkin.ModelError) as e:
+        armkin.load(mjcf, site="tip")
+    assert str(e.value) == (f"model '{mjcf}' line 1: body 'l1' pos is not finite (\"nan -0.028 0\", entry 1 is nan); "
+                            "every number in a model file must be finite")
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text(URDF_ARM.format(type='type="revolute"', rpy="NaN 0.3 0"))
+    for load in (lambda: armkin.load(urdf, body="l1"), lambda: RobotKinematics(urdf, "l1")):
+        with pytest.raises(armkin.ModelError, match=r"line 4: joint 'j1' origin rpy is not finite \(\"NaN 0.3 0\", entry 1 is NaN\)"):
+            load()
+    part = tmp_path / "part.xml"
+    part.write_text("<mujoco><body name='l2'><joint name='j2' range='-1 inf' limited='true'/><geom size='0.02'/>"
+                    "<site name='tip'/></body></mujoco>")
+    main = tmp_path / "main.xml"
+    main.write_text("<mujoco><worldbody><body name='l1'><joint name='j1'/><geom size='0.02'/><include file='part.xml'/>"
+                    "</body></worldbody></mujoco>")
+    with pytest.raises(armkin.ModelError, match=r"included file 'part.xml' line 1: joint 'j2' range is not finite"):
+        armkin.load(main, site="tip")
+    # A name that reads like a number is a name.
+    mjcf.write_text("<mujoco><worldbody><body name='nan'><joint name='inf'/><geom size='0.02'/>"
+                    "<site name='Infinity' pos='0.1 0 0'/></body></worldbody></mujoco>")
+    assert armkin.load(mjcf, site="Infinity").joint_names == ["inf"]
+
+
+@pytest.mark.parametrize("threads", [0, -1, 65, 400, 10**6, 10**30, -10**30])
+def test_thread_counts_outside_1_to_64_are_value_errors(arm, threads):
+    Q = arm.random_poses(5000, seed=4)
+    message = f"^thread count {threads} is not valid; use 1 to 64$"
+    with pytest.raises(ValueError, match=message):
+        arm.fk(Q, threads=threads)
+    with pytest.raises(ValueError, match=message):
+        arm.jacobian(Q, threads=threads)
+    P, _ = arm.fk(Q)
+    with pytest.raises(ValueError, match=message):
+        arm.ik(P[:10], threads=threads)
+
+
+def test_thread_count_types_and_the_largest(arm):
+    Q = arm.random_poses(5000, seed=4)
+    P, R = arm.fk(Q, threads=1)
+    for threads in (64, np.int64(64), np.int32(3), True):
+        P2, R2 = arm.fk(Q, threads=threads)
+        assert np.array_equal(P2, P) and np.array_equal(R2, R)
+    for threads in (2.0, "2", [2]):
+        with pytest.raises(TypeError):
+            arm.fk(Q, threads=threads)
+
+
+def test_threads_10_to_the_6_returns_at_once():
+    # This grew past 4 GB and never returned.
+    code, out, err = in_a_child("""
+        import armkin
+        arm = armkin.load()
+        Q = arm.random_poses(5000)
+        for call in (arm.fk, arm.jacobian):
+            try:
+                call(Q, threads=10**6)
+            except ValueError as e:
+                print(e)
+        """, timeout=60)
+    assert code == 0, err
+    assert out == "thread count 1000000 is not valid; use 1 to 64\n" * 2
+
+
+@pytest.mark.skipif(SANITIZED, reason="sanitizers reserve terabytes of address space: no limit can be set")
+def test_threads_that_do_not_start_are_a_value_error_not_a_hang():
+    # With an address-space limit too small for 64 thread stacks, the pool's error path used to
+    # wait forever in pthread_cond_destroy while the workers it had started waited for work.
+    code, out, err = in_a_child("""
+        import resource
+        import armkin
+        arm = armkin.load()
+        Q = arm.random_poses(5000)
+        P, _ = arm.fk(Q)
+        with open("/proc/self/status") as f:
+            vm = next(int(line.split()[1]) * 1024 for line in f if line.startswith("VmSize:"))
+        limit = vm + (48 << 20)
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+        for call, x in ((arm.fk, Q), (arm.jacobian, Q), (arm.ik, P[:100])):
+            try:
+                call(x, threads=64)
+                print("ran")
+            except ValueError as e:
+                print(type(e).__name__, e)
+        """, timeout=120)
+    assert code == 0, err
+    lines = out.splitlines()
+    assert len(lines) == 3, out
+    if lines == ["ran"] * 3:
+        pytest.skip("64 threads fit in 48 MB more address space here")
+    for line in lines:
+        assert line.startswith("ValueError cannot set up a batch on 64 threads (thread "), line
+        assert line.endswith("); use fewer threads"), line

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "armkin/batch.hpp"
+
 namespace armkin::experiments {
 
 constexpr int kMaxPoses = 1'000'000;        // fk-diff, break, jacobian-diff, rank --poses
@@ -15,7 +17,7 @@ constexpr int kMaxSettleTargets = 10'000;   // settle, kp-sweep, ladder --target
 constexpr int kMaxKpList = 100;             // kp-sweep --kp-list entries
 constexpr int kMaxBenchCount = 1'000'000;   // bench --poses, --targets and its repetitions
 constexpr long long kMaxWorkspaceSamples = 10'000'000'000LL;  // workspace --samples (1e10: minutes on 2 cores)
-constexpr int kMaxThreads = 64;             // workspace --threads
+constexpr int kMaxThreads = kMaxBatchThreads;  // workspace --threads, and every batch (armkin/batch.hpp)
 
 // Throws InputError "FLAG must be from 1 to MAX, got VALUE" unless 1 <= value <= max.
 void check_count(const std::string& flag, long long value, long long max);
