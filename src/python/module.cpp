@@ -603,7 +603,8 @@ missing or malformed file, or an unknown site, body or joint (the message lists 
 const char* kFkDoc = R"(Forward kinematics of the end frame (E) in the world (W).
 
 q        (n,) joint coordinates (rad for hinges, m for slides), or (N, n) for N poses.
-threads  batches only: worker threads (None: all cores when N >= 4096, else 1).
+threads  batches only: worker threads, 1 to 64 (None: all cores, at most 64, when N >= 4096,
+         else 1).
 
 Returns (p_WE, R_WE): (3,) position in m and (3, 3) rotation matrix (v_W = R_WE v_E), or
 (N, 3) and (N, 3, 3) for a batch. Results equal the single call bit for bit whatever the thread
@@ -615,7 +616,8 @@ const char* kJacobianDoc = R"(Geometric Jacobian of the end frame, world-aligned
 (the layout of MuJoCo's mj_jacSite).
 
 q        (n,) or (N, n) joint coordinates (rad or m).
-threads  batches only: worker threads (None: all cores when N >= 4096, else 1).
+threads  batches only: worker threads, 1 to 64 (None: all cores, at most 64, when N >= 4096,
+         else 1).
 
 Returns (6, n), or (N, 6, n): rows 0-2 are the linear part (m/rad; m/m for a slide), rows 3-5
 the angular part (rad/rad; 0 for a slide). Raises ValueError as fk does.)";
@@ -634,7 +636,8 @@ direction  also point an end-frame axis: (dx, dy, dz) for its z axis, or (axis, 
 usable     reject solutions that push an arm geom into the floor (MuJoCo collision; the
            model needs a geom named "floor"). A target below the floor is UNREACHABLE.
 seed       restart generator seed: the same seed gives the same answer.
-threads    batches only: worker threads (None: all cores when N >= 4096, else 1).
+threads    batches only: worker threads, 1 to 64 (None: all cores, at most 64, when N >= 4096,
+           else 1).
 rotation   (3, 3) target rotation R_WE instead of a direction: the full pose (6 rows). On a
            5-joint arm most poses are out of reach; the solver then stops at the weighted
            least-squares optimum and says UNREACHABLE (armkin.lerobot uses this).
