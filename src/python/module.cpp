@@ -570,10 +570,18 @@ class Arm {
   }
 
   int thread_count(py::object threads, long items) const {
-    if (threads.is_none()) return items >= kParallelFrom ? hardware_threads() : 1;
-    const int t = threads.cast<int>();
-    if (t < 1) throw ArgumentError("thread count " + std::to_string(t) + " is not valid; use 1 or more");
-    return t;
+    if (threads.is_none()) return items >= kParallelFrom ? std::min(hardware_threads(), kMaxBatchThreads) : 1;
+    // Any Python int (numpy's too), read whole: 10**30 is refused by the same rule as 65, not
+    // cut to an int first.
+    const py::object n = py::reinterpret_steal<py::object>(PyNumber_Index(threads.ptr()));
+    if (!n) throw py::error_already_set();
+    int overflow = 0;
+    const long long t = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
+    if (overflow != 0)
+      throw ArgumentError("thread count " + py::str(n).cast<std::string>() + " is not valid; use 1 to " +
+                          std::to_string(kMaxBatchThreads));
+    check_thread_count(t);
+    return static_cast<int>(t);
   }
 
   // Caller holds batch_mutex_.
@@ -619,7 +627,8 @@ missing or malformed file, or an unknown site, body or joint (the message lists 
 const char* kFkDoc = R"(Forward kinematics of the end frame (E) in the world (W).
 
 q        (n,) joint coordinates (rad for hinges, m for slides), or (N, n) for N poses.
-threads  batches only: worker threads (None: all cores when N >= 4096, else 1).
+threads  batches only: worker threads, 1 to 64 (None: all cores, at most 64, when N >= 4096,
+         else 1).
 
 Returns (p_WE, R_WE): (3,) position in m and (3, 3) rotation matrix (v_W = R_WE v_E), or
 (N, 3) and (N, 3, 3) for a batch. Results equal the single call bit for bit whatever the thread
@@ -631,7 +640,8 @@ const char* kJacobianDoc = R"(Geometric Jacobian of the end frame, world-aligned
 (the layout of MuJoCo's mj_jacSite).
 
 q        (n,) or (N, n) joint coordinates (rad or m).
-threads  batches only: worker threads (None: all cores when N >= 4096, else 1).
+threads  batches only: worker threads, 1 to 64 (None: all cores, at most 64, when N >= 4096,
+         else 1).
 
 Returns (6, n), or (N, 6, n): rows 0-2 are the linear part (m/rad; m/m for a slide), rows 3-5
 the angular part (rad/rad; 0 for a slide). Raises ValueError as fk does.)";
@@ -650,7 +660,8 @@ direction  also point an end-frame axis: (dx, dy, dz) for its z axis, or (axis, 
 usable     reject solutions that push an arm geom into the floor (MuJoCo collision; the
            model needs a geom named "floor"). A target below the floor is UNREACHABLE.
 seed       restart generator seed: the same seed gives the same answer.
-threads    batches only: worker threads (None: all cores when N >= 4096, else 1).
+threads    batches only: worker threads, 1 to 64 (None: all cores, at most 64, when N >= 4096,
+           else 1).
 rotation   (3, 3) target rotation R_WE instead of a direction: the full pose (6 rows). On a
            5-joint arm most poses are out of reach; the solver then stops at the weighted
            least-squares optimum and says UNREACHABLE (armkin.lerobot uses this).
