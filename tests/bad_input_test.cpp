@@ -4,6 +4,7 @@
 // nothing on stdout. docs/bad-input.md lists the same cases.
 #include <string>
 
+#include "armkin/mujoco/version.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
 
@@ -64,21 +65,27 @@ TEST(BadInput, NonFiniteModelNumbers) {
 }
 
 // Case 1, second half: a MuJoCo warning on a model that still loads goes to stderr, once, and
-// stdout stays one JSON object. (A NaN in the text is refused now, issue 27, so the warning is
-// MuJoCo's full contact buffer: two arm spheres inside a post, one contact allowed.)
+// stdout stays one JSON object. (A NaN in the text is refused now, issue 27.) The warning is one
+// the linked MuJoCo gives: 2.x's full contact buffer (two arm spheres inside a post, one contact
+// allowed); from 3.0 on the buffer grows, and 4.2 warns instead about the singular mass matrix of
+// two coaxial hinges when it compiles the model.
 TEST(BadInput, MujocoWarningGoesToStderrOnce) {
+  const bool v2 = armkin::mj::rejects_mujoco3_attributes(armkin::mj::linked_version());
+  const std::string joints = v2 ? "<joint name='j1' type='hinge' axis='0 0 1'/>"
+                                : "<joint name='j1' type='hinge' axis='0 0 1'/><joint name='j2' type='hinge' axis='0 0 1'/>";
   const std::string xml =
       "<mujoco><size nconmax='1'/><worldbody><geom name='floor' type='plane' size='1 1 0.1'/>"
       "<geom name='post' type='cylinder' size='0.08 0.1' pos='0 0 0.1'/>"
-      "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1'/>"
+      "<body name='l1' pos='0 0 0.1'>" + joints +
       "<geom type='sphere' size='0.02' pos='0.05 0 0' mass='0.1'/><geom type='sphere' size='0.02' pos='-0.05 0 0' mass='0.1'/>"
       "<site name='tip' pos='0.1 0 0.1'/></body></worldbody></mujoco>";
   const RunResult r = run_armkin("ik --model " + write_temp_xml(xml, "warn") + " --site tip --usable --target 0.1,0,0.2 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;  // solved or not, the JSON is printed
   EXPECT_NO_THROW(r.json()) << r.out;
   EXPECT_EQ(r.err_lines(), 1) << r.err;
   EXPECT_NE(r.err.find("armkin: MuJoCo warning: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("contact buffer is full"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(v2 ? "contact buffer is full" : "Inertia matrix is too close to singular"), std::string::npos)
+      << r.err;
 }
 
 // Case 2: the direction is normalised without overflow; (1e300, 1e300, 0) is (1, 1, 0).

@@ -438,10 +438,12 @@ TEST(ModelFile, UrdfJointTypesThatMujocoTakes) {
     std::vector<int> jnt_type;  // what MuJoCo makes of it
     std::vector<int> limited;
   };
-  // MuJoCo reads <limit> for every type: a continuous joint with one is a limited hinge (urdfdom's
-  // reading, and URDF, leave it unlimited), and a planar joint's first slide gets it.
+  // MuJoCo 2.2.2 reads <limit> for every type: a continuous joint with one is a limited hinge
+  // (urdfdom's reading, URDF, and MuJoCo 4.2.0 leave it unlimited), and a planar joint's first
+  // slide gets it.
+  const int continuous_limited = mj::urdf_limits_continuous_joints(mj::linked_version());
   const std::vector<Case> cases{{"revolute", {mjJNT_HINGE}, {1}},
-                                {"continuous", {mjJNT_HINGE}, {1}},
+                                {"continuous", {mjJNT_HINGE}, {continuous_limited}},
                                 {"prismatic", {mjJNT_SLIDE}, {1}},
                                 {"fixed", {}, {}},
                                 {"planar", {mjJNT_SLIDE, mjJNT_SLIDE, mjJNT_HINGE}, {1, 0, 0}}};

@@ -39,6 +39,8 @@ bool rejects_mujoco3_attributes(int v) { return !at_least(v, 3, 0, 0); }
 
 bool loads_upstream_so101(int v) { return at_least(v, 3, 1, 3); }
 
+bool urdf_limits_continuous_joints(int v) { return !at_least(v, 4, 0, 0); }
+
 MujocoArithmetic mujoco_arithmetic(int v) {
   // mju_normalize4 in 2.x always multiplies by 1/|q|; 3.x (checked on 3.3.8) leaves a quaternion
   // that is unit to 1e-15 alone; 4.x (checked on 4.2.0) also adds the products of mju_mulQuat,

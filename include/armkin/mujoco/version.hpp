@@ -38,6 +38,10 @@ bool rejects_mujoco3_attributes(int version);
 bool loads_upstream_so101(int version);
 constexpr const char* kUpstreamSo101Needs = "3.1.3";
 
+// MuJoCo's URDF reader applies a continuous joint's <limit> (a limited hinge) in 2.2.2, and
+// leaves it unlimited, as URDF says, in 4.2.0 (the two checked; 3.x is taken as 2.x).
+bool urdf_limits_continuous_joints(int version);
+
 // The arithmetic of mj_kinematics' quaternion helpers in this version, which the MuJoCo-order
 // kernel mirrors (recorded in the chain at extraction: KinematicArrays::mujoco_arithmetic).
 MujocoArithmetic mujoco_arithmetic(int version);
