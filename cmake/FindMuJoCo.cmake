@@ -59,6 +59,4 @@ if(MuJoCo_FOUND AND NOT TARGET MuJoCo::MuJoCo)
   set_target_properties(MuJoCo::MuJoCo PROPERTIES
     IMPORTED_LOCATION "${MUJOCO_LIBRARY}"
     INTERFACE_INCLUDE_DIRECTORIES "${MUJOCO_INCLUDE_DIR}")
-  # A soname-less library would be recorded by its build path: the wheel's has its soname.
-  get_filename_component(MuJoCo_LIBRARY_DIR "${MUJOCO_LIBRARY}" DIRECTORY)
 endif()

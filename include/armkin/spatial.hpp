@@ -153,7 +153,6 @@ inline QuatT<T> axis_angle_quat(const Vec3& axis, const T& angle) {
   return {cos(angle * 0.5), axis[0] * s, axis[1] * s, axis[2] * s};
 }
 
-
 // Normalise in place as mju_normalize4 does; below 1e-15 (mjMINVAL) the quaternion is reset to null.
 template <MujocoArithmetic kA = MujocoArithmetic::kV2, class T>
 inline void quat_normalize(QuatT<T>& q) {

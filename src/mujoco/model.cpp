@@ -15,7 +15,6 @@ namespace armkin::mj {
 void ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
 void DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
 
-
 std::string default_model_path() {
   namespace fs = std::filesystem;
   std::error_code ec;
