@@ -107,7 +107,7 @@ KinematicArrays kinematic_arrays_from(const py::dict& sizes, const py::dict& arr
   k.nsite = size("nsite");
   k.ngeom = size("ngeom");
   // The MuJoCo of this process is the one that compiled the model (one libmujoco: armkin links
-  // the mujoco package's), so its normalisation is the model's.
+  // the mujoco package's), so its quaternion arithmetic is the model's (version.hpp).
   k.mujoco_arithmetic = mj::mujoco_arithmetic(mj::linked_version());
 #define ARMKIN_READ_FIELD(type, name, count, per_row) k.name = read<type>(arrays, #name, k.count, per_row);
   ARMKIN_KINEMATIC_FIELDS(ARMKIN_READ_FIELD)
