@@ -5,6 +5,8 @@
 #   scripts/fuzz.sh            # 60 s per target
 #   scripts/fuzz.sh 3600       # an hour per target
 #   scripts/fuzz.sh 600 model  # one target
+# The seed is fixed (ARMKIN_FUZZ_SEED, default 1), so a CI run explores the same inputs first and a
+# finding repeats; ARMKIN_FUZZ_SEED=0 lets libFuzzer pick one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -27,7 +29,7 @@ for target in numbers direction model; do
   # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: runaway memory is a failure.
   set +e
   (cd build-fuzz && "./tests/fuzz/${target}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-     -print_final_stats=1 "${dict[@]}" "$scratch" "$root/tests/fuzz/corpus/$target") >"$log" 2>&1
+     -print_final_stats=1 -seed="${ARMKIN_FUZZ_SEED:-1}" "${dict[@]}" "$scratch" "$root/tests/fuzz/corpus/$target") >"$log" 2>&1
   status=$?
   set -e
   rm -rf "$scratch"

@@ -395,6 +395,99 @@ TEST(ForwardKinematics, LowestGeomPointMatchesMujocoGeomFrames) {
   }
 }
 
+// Sites and geoms whose offset is within rounding of their body's frame or inertial frame: MuJoCo
+// 3.x and later mark them "same frame" (within about 1e-6) and mj_kinematics copies the body's
+// frame, so the offset it applies is not the compiled one (2.2 marks only exact equality). The
+// model fuzzer found the first (a site quat of 1e-7 off identity, a rotation 2e-7 away).
+constexpr const char* kSameFrameArm = R"(<mujoco><worldbody>
+  <body name="l1" pos="0 0 0.1" quat="0.9 0.1 0.2 0">
+    <joint name="a" axis="0 0 1" range="-3 3" limited="true"/>
+    <geom type="sphere" size="0.02" mass="0.1"/>
+    <body name="l2" pos="0.1 0 0.05" euler="0.4 0 0.3">
+      <joint name="b" axis="0 1 0.2" ref="0.3" range="-2 2" limited="true"/>
+      <inertial pos="0.01 0.02 0.03" quat="0.8 0.3 0.1 0.2" mass="0.2" diaginertia="1e-4 1e-4 1e-4"/>
+      <geom name="near_body" type="box" size="0.03 0.01 0.08" quat="1 3e-7 -2e-7 1e-7"/>
+      <geom name="near_rot" type="box" size="0.03 0.01 0.08" pos="0.02 0 0.1" quat="1 0 4e-7 0"/>
+      <site name="near_identity" quat="1 1e-7 0 0"/>
+      <site name="near_origin" pos="5e-7 0 -3e-7"/>
+      <site name="rot_only" pos="0.05 0 0.1" quat="1 0 0 6e-7"/>
+      <site name="at_inertia" pos="0.01 0.02 0.0300001" quat="0.8 0.3 0.1 0.2000002"/>
+      <site name="inertia_rot" pos="0.07 0 0.02" quat="0.8 0.3 0.1000003 0.2"/>
+      <site name="plain" pos="0.05 0.01 0.1" quat="0.7 0.1 0.7 0.1"/>
+    </body>
+  </body>
+</worldbody></mujoco>)";
+
+TEST(ForwardKinematics, SameFrameSitesAndGeomsMatchMujoco) {
+  auto model = test::load_xml(kSameFrameArm);
+  const mjModel* m = model.get();
+  for (const char* site : {"near_identity", "near_origin", "rot_only", "at_inertia", "inertia_rot", "plain"}) {
+    const Chain chain = extract_chain(mj::kinematic_arrays(m), {site, "", {}});
+    const Gap g = worst_gap(m, chain, 200, 3, FkKernel::kMujoco);
+    EXPECT_EQ(g.position, 0.0) << site;
+    EXPECT_EQ(g.rotation, 0.0) << site;
+    const Gap f = worst_gap(m, chain, 200, 3, FkKernel::kFast);
+    EXPECT_LE(f.position, 1e-15) << site;
+    EXPECT_LE(f.rotation, 2e-15) << site;
+  }
+  // The geoms' lowest points against MuJoCo's geom frames.
+  const Chain chain = extract_chain(mj::kinematic_arrays(m), {"plain", "", {}});
+  mj::DataPtr data = mj::make_data(m);
+  const int count = 32;
+  const size_t n = chain.dof();
+  std::vector<double> q(n * count), p(3 * count), lowest(count);
+  Rng rng(5);
+  for (int i = 0; i < count; ++i) sample_q(chain, rng, &q[n * i]);
+  detail::forward_kinematics_end_many_simd(chain, q.data(), count, p.data(), nullptr, detail::FkSimd::kBaseline,
+                                           lowest.data());
+  double worst = 0;
+  for (int i = 0; i < count; ++i) {
+    mju_copy(data->qpos, m->qpos0, m->nq);
+    for (size_t c = 0; c < n; ++c) data->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[n * i + c];
+    mj_kinematics(m, data.get());
+    double want = std::numeric_limits<double>::infinity();
+    for (const ChainGeom& g : chain.geoms()) want = std::min(want, mujoco_lowest(m, data.get(), g.mj_id));
+    worst = std::max(worst, std::fabs(lowest[i] - want));
+  }
+  EXPECT_LE(worst, 1e-14);
+}
+
+// resolve_sameframe's own checks: sizes and codes, named.
+TEST(ForwardKinematics, SameFrameMarksAreChecked) {
+  auto model = test::load_xml(kSameFrameArm);
+  KinematicArrays k = mj::kinematic_arrays(model.get());
+  SameFrameArrays s;
+  s.body_sameframe.assign(k.nbody, 0);
+  s.site_sameframe.assign(k.nsite, 0);
+  s.geom_sameframe.assign(k.ngeom, 0);
+  s.body_ipos.assign(3 * k.nbody, 0.0);
+  s.body_iquat.assign(4 * k.nbody, 0.0);
+  KinematicArrays same = k;
+  resolve_sameframe(same, s, "test");  // all 0: nothing moves
+  EXPECT_EQ(same.site_pos, k.site_pos);
+  EXPECT_EQ(same.site_quat, k.site_quat);
+  s.site_sameframe[1] = 5;
+  try {
+    resolve_sameframe(same, s, "test");
+    ADD_FAILURE() << "a frame code of 5 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "test: site_sameframe[1] is 5, not a frame code (0 to 4)");
+  }
+  s.site_sameframe[1] = 1;
+  s.geom_sameframe.pop_back();
+  try {
+    resolve_sameframe(same, s, "test");
+    ADD_FAILURE() << "a short geom_sameframe was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("geom_sameframe has"), std::string::npos) << e.what();
+  }
+  s.geom_sameframe.push_back(0);
+  resolve_sameframe(same, s, "test");  // site 1 now sits at its body's origin
+  EXPECT_EQ(std::vector<double>(same.site_pos.begin() + 3, same.site_pos.begin() + 6), std::vector<double>(3, 0.0));
+  EXPECT_EQ(std::vector<double>(same.site_quat.begin() + 4, same.site_quat.begin() + 8),
+            (std::vector<double>{1, 0, 0, 0}));
+}
+
 TEST(ForwardKinematics, EndFramePassEqualsTheFullPass) {
   for (const Chain& chain : test_chains()) {
     FkWorkspace all(chain), end(chain);

@@ -83,6 +83,19 @@ struct KinematicArrays {
 // is never read past its end, whoever filled it.
 void check_sizes(const KinematicArrays& arrays, const std::string& source);
 
+// MuJoCo's compiler marks a site or geom whose offset is its body's frame or inertial frame
+// (mjtSameFrame: 2.2 only when exactly equal, 3.x and later within about 1e-6), and mj_kinematics
+// then copies that frame instead of applying the offset (mj_local2Global). resolve_sameframe
+// writes into site_pos/site_quat and geom_pos/geom_quat the offsets mj_kinematics applies: the
+// body frame is (0, identity) and the inertial frame is (body_ipos, body_iquat), itself resolved
+// by body_sameframe. Applying those is bit-identical to the copy. Every MuJoCo source calls it.
+struct SameFrameArrays {
+  std::vector<int> body_sameframe, site_sameframe, geom_sameframe;  // mjtSameFrame, 0 to 4
+  std::vector<double> body_ipos, body_iquat;                        // (nbody x 3), (nbody x 4)
+};
+// Throws InputError (naming source) for a size that does not match or a code outside 0 to 4.
+void resolve_sameframe(KinematicArrays& arrays, const SameFrameArrays& same, const std::string& source);
+
 // Which end frame, and which joints are the chain's coordinates.
 struct ChainSpec {
   std::string site = "gripperframe";  // used when body is empty

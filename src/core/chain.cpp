@@ -387,6 +387,56 @@ void check_sizes(const KinematicArrays& k, const std::string& source) {
 #undef ARMKIN_CHECK_FIELD
 }
 
+void resolve_sameframe(KinematicArrays& k, const SameFrameArrays& s, const std::string& source) {
+  const auto need = [&](size_t got, long long want, const char* name) {
+    if (static_cast<long long>(got) != want)
+      throw InputError(source + ": model field " + name + " has " + std::to_string(got) + " entries, expected " +
+                       std::to_string(want));
+  };
+  need(s.body_sameframe.size(), k.nbody, "body_sameframe");
+  need(s.site_sameframe.size(), k.nsite, "site_sameframe");
+  need(s.geom_sameframe.size(), k.ngeom, "geom_sameframe");
+  need(s.body_ipos.size(), 3LL * k.nbody, "body_ipos");
+  need(s.body_iquat.size(), 4LL * k.nbody, "body_iquat");
+  need(k.site_bodyid.size(), k.nsite, "site_bodyid");
+  need(k.geom_bodyid.size(), k.ngeom, "geom_bodyid");
+  need(k.site_pos.size(), 3LL * k.nsite, "site_pos");
+  need(k.site_quat.size(), 4LL * k.nsite, "site_quat");
+  need(k.geom_pos.size(), 3LL * k.ngeom, "geom_pos");
+  need(k.geom_quat.size(), 4LL * k.ngeom, "geom_quat");
+  // mjtSameFrame: 0 none, 1 body, 2 inertia, 3 body rotation, 4 inertia rotation.
+  const auto code = [&](const std::vector<int>& v, int i, const char* name) {
+    if (v[i] < 0 || v[i] > 4)
+      throw InputError(source + ": " + name + "[" + std::to_string(i) + "] is " + std::to_string(v[i]) +
+                       ", not a frame code (0 to 4)");
+    return v[i];
+  };
+  const auto body_of = [&](int b, const char* what) {
+    if (b < 0 || b >= k.nbody) throw InputError(source + ": a " + what + "'s body is outside the model");
+    return b;
+  };
+  // The inertial frame of body b as mj_kinematics places it (its own mark says body or not).
+  const auto inertial = [&](int b, double* pos, double* quat) {
+    const int c = code(s.body_sameframe, b, "body_sameframe");
+    for (int i = 0; i < 3; ++i) pos[i] = c == 1 ? 0.0 : s.body_ipos[3 * b + i];
+    for (int i = 0; i < 4; ++i) quat[i] = c == 1 || c == 3 ? (i == 0 ? 1.0 : 0.0) : s.body_iquat[4 * b + i];
+  };
+  const auto resolve = [&](int c, int b, double* pos, double* quat) {
+    if (c == 0) return;
+    double ipos[3], iquat[4];
+    inertial(b, ipos, iquat);
+    if (c == 1 || c == 2)
+      for (int i = 0; i < 3; ++i) pos[i] = c == 1 ? 0.0 : ipos[i];
+    for (int i = 0; i < 4; ++i) quat[i] = c == 1 || c == 3 ? (i == 0 ? 1.0 : 0.0) : iquat[i];
+  };
+  for (int i = 0; i < k.nsite; ++i)
+    resolve(code(s.site_sameframe, i, "site_sameframe"), body_of(k.site_bodyid[i], "site"), &k.site_pos[3 * i],
+            &k.site_quat[4 * i]);
+  for (int i = 0; i < k.ngeom; ++i)
+    resolve(code(s.geom_sameframe, i, "geom_sameframe"), body_of(k.geom_bodyid[i], "geom"), &k.geom_pos[3 * i],
+            &k.geom_quat[4 * i]);
+}
+
 Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
   check_sizes(m, "model arrays");
   Chain chain;

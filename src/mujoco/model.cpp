@@ -75,6 +75,13 @@ KinematicArrays kinematic_arrays(const mjModel_* m) {
 #define ARMKIN_COPY_FIELD(type, name, count, per_row) k.name = copy_as<type>(m->name, 1LL * per_row * m->count);
   ARMKIN_KINEMATIC_FIELDS(ARMKIN_COPY_FIELD)
 #undef ARMKIN_COPY_FIELD
+  SameFrameArrays same;
+  same.body_sameframe = copy_as<int>(m->body_sameframe, m->nbody);
+  same.site_sameframe = copy_as<int>(m->site_sameframe, m->nsite);
+  same.geom_sameframe = copy_as<int>(m->geom_sameframe, m->ngeom);
+  same.body_ipos = copy_as<double>(m->body_ipos, 3LL * m->nbody);
+  same.body_iquat = copy_as<double>(m->body_iquat, 4LL * m->nbody);
+  resolve_sameframe(k, same, "model arrays");
   return k;
 }
 

@@ -6,6 +6,9 @@
 #include <cstring>
 #include <sstream>
 
+#include <utility>
+
+#include "armkin/error.hpp"
 #include "armkin/mujoco/version.hpp"
 #include "common.hpp"
 
@@ -89,6 +92,7 @@ std::vector<std::string> kinematic_field_names() {
 #define ARMKIN_NAME_ADR(name, count, adr) out.push_back(#adr);
   ARMKIN_KINEMATIC_NAMES(ARMKIN_NAME_ADR)
 #undef ARMKIN_NAME_ADR
+  for (const char* name : {"body_sameframe", "site_sameframe", "geom_sameframe", "body_ipos", "body_iquat"}) out.push_back(name);
   return out;
 }
 
@@ -146,6 +150,21 @@ KinematicArrays kinematic_arrays_from(const py::dict& sizes, const py::dict& arr
     if (k.jnt_qposadr[j] + width > k.nq)
       throw ModelError("model.jnt_qposadr[" + std::to_string(j) + "] is " + std::to_string(k.jnt_qposadr[j]) +
                        ", past the end of qpos (" + std::to_string(k.nq) + ")");
+  }
+  // Where mj_kinematics copies the body's or inertial frame, the offsets it applies (chain.hpp).
+  SameFrameArrays same;
+  same.body_sameframe = read<int>(arrays, "body_sameframe", k.nbody, 1);
+  same.site_sameframe = read<int>(arrays, "site_sameframe", k.nsite, 1);
+  same.geom_sameframe = read<int>(arrays, "geom_sameframe", k.ngeom, 1);
+  same.body_ipos = read<double>(arrays, "body_ipos", k.nbody, 3);
+  same.body_iquat = read<double>(arrays, "body_iquat", k.nbody, 4);
+  for (const auto& [v, name] : {std::pair{&same.body_sameframe, "body_sameframe"}, std::pair{&same.site_sameframe, "site_sameframe"},
+                                 std::pair{&same.geom_sameframe, "geom_sameframe"}})
+    check_range(*v, name, 1, 0, 5, "a frame code (mjtSameFrame)");
+  try {
+    resolve_sameframe(k, same, "model");
+  } catch (const InputError& e) {
+    throw ModelError(e.what());
   }
   return k;
 }

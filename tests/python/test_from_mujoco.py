@@ -153,3 +153,38 @@ def test_indices_out_of_range_are_refused(model):
     model.jnt_qposadr[2] = 99
     with pytest.raises(armkin.ModelError, match=r"^model.jnt_qposadr\[2\] is 99, not a qpos address"):
         armkin.from_mujoco(model)
+
+
+SAME_FRAME_ARM = """<mujoco><worldbody>
+  <body name="l1" pos="0 0 0.1" quat="0.9 0.1 0.2 0">
+    <joint name="a" axis="0 0 1" range="-3 3" limited="true"/>
+    <geom type="sphere" size="0.02" mass="0.1"/>
+    <body name="l2" pos="0.1 0 0.05" euler="0.4 0 0.3">
+      <joint name="b" axis="0 1 0.2" range="-2 2" limited="true"/>
+      <inertial pos="0.01 0.02 0.03" quat="0.8 0.3 0.1 0.2" mass="0.2" diaginertia="1e-4 1e-4 1e-4"/>
+      <site name="near_identity" quat="1 1e-7 0 0"/>
+      <site name="at_inertia" pos="0.01 0.02 0.0300001" quat="0.8 0.3 0.1 0.2000002"/>
+    </body>
+  </body>
+</worldbody></mujoco>"""
+
+
+@pytest.mark.parametrize("site", ["near_identity", "at_inertia"])
+def test_a_site_mujoco_places_in_its_body_frame(site):
+    """MuJoCo 3 and later copy the body's (or inertial) frame for a site within about 1e-6 of it;
+    from_mujoco's arm places the site the same way (the compiled offset is 2e-7 away)."""
+    m = mujoco.MjModel.from_xml_string(SAME_FRAME_ARM)
+    assert m.site_sameframe[m.site(site).id] != 0
+    arm = armkin.from_mujoco(m, site=site)
+    Q = np.random.default_rng(2).uniform(arm.lower, arm.upper, size=(200, arm.n))
+    P_mj, R_mj = mujoco_fk(m, mujoco.MjData(m), arm, Q, site)
+    P, R = arm.fk(Q)
+    assert np.max(np.linalg.norm(P - P_mj, axis=1)) <= 1e-15
+    assert np.max(np.abs(R - R_mj)) <= ROTATION_TOL
+
+
+def test_a_frame_code_out_of_range_is_refused():
+    m = mujoco.MjModel.from_xml_string(SAME_FRAME_ARM)
+    m.site_sameframe[1] = 9
+    with pytest.raises(armkin.ModelError, match=r"^model.site_sameframe\[1\] is 9, not a frame code \(mjtSameFrame\) \(0 to 4\)$"):
+        armkin.from_mujoco(m, site="near_identity")
