@@ -108,6 +108,31 @@ target_compile_definitions(armkin_mujoco PRIVATE
   ARMKIN_SOURCE_ORACLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/oracle/mujoco3")
 set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
 
+# Rendering (src/mujoco/render.cpp): MuJoCo's own renderer, offscreen through OSMesa (Mesa's
+# software OpenGL, Debian's libosmesa6-dev, found with pkg-config), and PNG files through libpng.
+# Without OSMesa the build still works and `armkin render` says in one line that it cannot render.
+# MuJoCo's OpenGL loader finds OSMesaGetProcAddress among the process's symbols, so the library
+# links libOSMesa itself (an absolute path, so that installed consumers need no pkg-config).
+option(ARMKIN_OSMESA "Render offscreen through OSMesa when pkg-config finds it" ON)
+find_package(PNG REQUIRED)
+target_link_libraries(armkin_mujoco PRIVATE PNG::PNG)
+set(ARMKIN_WITH_OSMESA OFF)
+if(ARMKIN_OSMESA)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(OSMESA QUIET osmesa)
+  endif()
+  if(OSMESA_FOUND)
+    set(ARMKIN_WITH_OSMESA ON)
+    target_include_directories(armkin_mujoco PRIVATE ${OSMESA_INCLUDE_DIRS})
+    target_link_libraries(armkin_mujoco PRIVATE ${OSMESA_LINK_LIBRARIES})
+    target_compile_definitions(armkin_mujoco PRIVATE ARMKIN_HAVE_OSMESA)
+    message(STATUS "armkin renders offscreen with OSMesa ${OSMESA_VERSION}")
+  else()
+    message(STATUS "OSMesa not found (pkg-config osmesa; Debian: libosmesa6-dev): armkin render will say it cannot render")
+  endif()
+endif()
+
 # The second URDF reader: urdfdom into a chain's arrays, without MuJoCo (src/urdf/).
 find_package(urdfdom REQUIRED)
 file(GLOB ARMKIN_URDF_SOURCES CONFIGURE_DEPENDS src/urdf/*.cpp)

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 
 debs=(build-essential cmake pkg-config ccache libmujoco-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
       libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev chromium libxml2-utils
-      libtinyxml2-dev liburdfdom-dev python3 python3-dev python3-venv
+      libtinyxml2-dev liburdfdom-dev libosmesa6-dev libpng-dev python3 python3-dev python3-venv
       clang-14 libclang-rt-14-dev)  # clang-14 and its libFuzzer runtime: scripts/fuzz.sh
 missing=()
 for p in "${debs[@]}"; do

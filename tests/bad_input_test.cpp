@@ -2,6 +2,7 @@
 // malformed model, unknown names, out-of-range flags), run through the armkin binary as a user
 // would. Each must give exit code 2, exactly one line on stderr that names the problem, and
 // nothing on stdout. docs/bad-input.md lists the same cases.
+#include <filesystem>
 #include <string>
 
 #include "cli_helpers.hpp"
@@ -197,6 +198,34 @@ TEST(BadInput, OlderCases) {
   refused("settle --kp -3", "--kp: every gain must be a finite number > 0, got -3");
   refused("break --swap 0,0", "--swap: the link offsets to swap must be two different ones");
   refused("lesson --out ''", "--out needs a directory name");
+}
+
+// `armkin render`: every flag is checked before anything is drawn, and a build without OSMesa
+// says so in one line. Nothing of these writes a file.
+TEST(BadInput, Render) {
+  const std::string out = (std::filesystem::temp_directory_path() / ("armkin-bad-" + std::to_string(getpid()) + ".png")).string();
+  const std::string ok = " --out '" + out + "'";
+  refused("render --pose 0,0,0,0" + ok, "--pose: needs 5 joint values (shoulder_pan, shoulder_lift, elbow_flex, wrist_flex, wrist_roll), got 4");
+  refused("render --pose 0,0,2,0,0" + ok, "--pose: joint elbow_flex: 2 is outside its range [-1.69, 1.69] rad");
+  refused("render --pose 0,0,nan,0,0" + ok, "--pose: joint elbow_flex: nan is not finite (its range is [-1.69, 1.69] rad)");
+  refused("render --pose 0,0,inf,0,0" + ok, "--pose: joint elbow_flex: inf is not finite");
+  refused("render --pose 0,x,0,0,0" + ok, "--pose: 'x' is not a number");
+  refused("render --pose 0,0,0,0,0 --ghost 0,0,0,0,3" + ok, "--ghost: joint wrist_roll: 3 is outside its range");
+  refused("render --pose 0,0,0,0,0 --frames gripperframe,tip" + ok,
+          "--frames: no site or body 'tip'; sites: baseframe, gripperframe; bodies: world, base");
+  refused("render --pose 0,0,0,0,0 --size 5000x300" + ok, "--size: each side must be from 16 to 4096 pixels, got '5000x300'");
+  refused("render --pose 0,0,0,0,0 --size 8x300" + ok, "--size: each side must be from 16 to 4096 pixels");
+  refused("render --pose 0,0,0,0,0 --size 800" + ok, "--size takes WxH in whole pixels (e.g. 800x600), got '800'");
+  refused("render --pose 0,0,0,0,0 --size 80.5x60" + ok, "--size takes WxH");
+  refused("render --pose 0,0,0,0,0 --camera 1,2,3" + ok, "--camera needs 6 numbers, got 3");
+  refused("render --pose 0,0,0,0,0 --camera 0,-95,1,0,0,0" + ok, "--camera: the elevation (the second number) must be from -90 to 90");
+  refused("render --pose 0,0,0,0,0 --camera 0,-20,0,0,0,0" + ok, "--camera: the distance (the third number) must be > 0 m");
+  refused("render --pose 0,0,0,0,0 --camera 0,-20,nan,0,0,0" + ok, "--camera: 'nan' is not a finite number");
+  refused("render --pose 0,0,0,0,0 --out /no/such/folder/a.png", "--out '/no/such/folder/a.png': the folder /no/such/folder does not exist");
+  refused("render --pose 0,0,0,0,0 --out /tmp", "--out '/tmp' is a directory; give a file name");
+  refused("render --pose 0,0,0,0,0 --out ''", "--out needs a file name");
+  refused("render" + ok, "--pose is required");
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace

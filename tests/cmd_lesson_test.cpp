@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <set>
 
+#include "armkin/mujoco/png.hpp"
+#include "armkin/mujoco/render.hpp"
 #include "cli_helpers.hpp"
 #include "xml_check.hpp"
 
@@ -139,11 +141,42 @@ void ReportPagesAreSelfContainedAndCarryEveryFigure() {
   EXPECT_NE(md.find("offsets typed from the XML"), std::string::npos);
   EXPECT_NE(html.find("offsets typed from the XML"), std::string::npos);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-  // Nothing to fetch: no scripts, links or external images; the only URL is the SVG namespace.
+  // Nothing to fetch: no scripts, links or external images; the only URL is the SVG namespace, and
+  // the only images are the PNG pictures beside the page, by relative path.
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
-  EXPECT_EQ(html.find(" src="), std::string::npos);
   EXPECT_EQ(html.find(" href="), std::string::npos);
+  for (size_t at = html.find(" src="); at != std::string::npos; at = html.find(" src=", at + 1)) {
+    const size_t end = html.find('"', at + 6);
+    ASSERT_NE(end, std::string::npos);
+    const std::string file = html.substr(at + 6, end - at - 6);
+    EXPECT_EQ(file.find('/'), std::string::npos) << file;
+    EXPECT_EQ(fs::path(file).extension(), ".png") << file;
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  }
+  // The pictures of the arm (MuJoCo's renderer): listed in results.json, 640 x 480, referenced by
+  // both pages.
+  const auto results = nlohmann::json::parse(slurp(dir / "results.json"));
+  if (armkin::mj::renderer_available()) {
+    std::set<std::string> pictures;
+    for (const auto& p : results.at("pictures")) pictures.insert(p.get<std::string>());
+    if (has_command("settle")) {
+      EXPECT_TRUE(pictures.count("settle-contact.png"));
+      EXPECT_TRUE(pictures.count("settle-free.png"));
+    }
+    if (has_command("ik")) EXPECT_TRUE(pictures.count("usable-below-floor.png"));
+    for (const auto& f : pictures) {
+      SCOPED_TRACE(f);
+      const auto img = armkin::mj::decode_png(slurp(dir / f));
+      EXPECT_EQ(img.width, 640);
+      EXPECT_EQ(img.height, 480);
+      EXPECT_NE(html.find("<img src=\"" + f + "\""), std::string::npos);
+      EXPECT_NE(md.find("](" + f + ")"), std::string::npos);
+    }
+  } else {
+    EXPECT_TRUE(results.at("pictures").empty());
+    EXPECT_NE(results.at("pictures_note").get<std::string>().find("OSMesa"), std::string::npos);
+  }
   size_t pos = 0;
   while ((pos = html.find("http", pos)) != std::string::npos) {
     EXPECT_EQ(html.compare(pos, 26, "http://www.w3.org/2000/svg"), 0) << html.substr(pos, 60);

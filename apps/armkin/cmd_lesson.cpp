@@ -21,11 +21,15 @@
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/lesson.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/model_file.hpp"
+#include "armkin/mujoco/png.hpp"
+#include "armkin/mujoco/render.hpp"
 #include "cli.hpp"
 #include "cmd_break.hpp"
 #include "cmd_fk_diff.hpp"
 #include "cmd_ik.hpp"
 #include "cmd_jacobian_family.hpp"
+#include "cmd_render.hpp"
 #include "cmd_settle_family.hpp"
 #include "cmd_workspace.hpp"
 #include "report_html.hpp"
@@ -52,6 +56,7 @@ struct Options {
   bool quick = false;
   bool json = false;
   bool timing = false;  // wall-clock seconds in results.json (not deterministic)
+  bool render = true;   // the pictures of the arm (MuJoCo's renderer); --no-render leaves them out
 };
 
 // The counts of the lesson's defaults, and the --quick ones (a few seconds in all).
@@ -162,7 +167,11 @@ Row share_of(std::string quantity, LessonFigureId id, LessonFigureId of, int our
 }
 
 Figure make_figure(std::string file, std::string caption, std::string svg) {
-  return {std::move(file), std::move(caption), std::move(svg)};
+  Figure f;
+  f.file = std::move(file);
+  f.caption = std::move(caption);
+  f.svg = std::move(svg);
+  return f;
 }
 
 svg::Series series(std::string name, std::string color = "", bool dashed = false) {
@@ -206,6 +215,31 @@ struct Run {
   nlohmann::json timing = nlohmann::json::object();
   std::vector<Section> sections;
   LadderFigures ladder;
+
+  // The pictures of the arm: one renderer for the run (its OpenGL and MuJoCo contexts are most of
+  // a picture's cost), made at the first picture, on the main thread that draws them all.
+  static constexpr int kPictureWidth = 640, kPictureHeight = 480;
+  std::optional<mj::Arm> arm;
+  std::unique_ptr<mj::Renderer> renderer;
+  double render_seconds = 0;
+  std::vector<std::string> pictures;  // file names, in the order drawn
+  bool can_render() const { return opt.render && mj::renderer_available(); }
+  Figure picture(std::string file, std::string caption, mj::RenderConfig config) {
+    const auto t0 = Clock::now();
+    if (!arm) arm = mj::load_arm(opt.model, ChainSpec{}, {mj::ModelUse::kPhysics});
+    if (!renderer) renderer = std::make_unique<mj::Renderer>(arm->model.get(), arm->chain, kPictureWidth, kPictureHeight);
+    config.width = kPictureWidth;
+    config.height = kPictureHeight;
+    Figure f;
+    f.file = std::move(file);
+    f.caption = std::move(caption);
+    f.png = mj::encode_png(renderer->render(config));
+    f.width = kPictureWidth;
+    f.height = kPictureHeight;
+    pictures.push_back(f.file);
+    render_seconds += seconds_since(t0);
+    return f;
+  }
 
   // Runs one experiment: times it, stores its JSON, keeps its table (written into a buffer, the
   // same text the command prints).
@@ -435,6 +469,76 @@ void run_jacobians(Run& run) {
       });
 }
 
+// ---- the pictures of the arm -------------------------------------------------------------------
+
+constexpr mj::Rgba kTargetRgba{0.95f, 0.1f, 0.1f, 1};
+
+// "Reachable is not usable": the deepest target below the floor, the arm at its IK solution
+// through the (translucent) floor.
+void below_floor_picture(Run& run, Section& s, const experiments::IkBatchResult& r) {
+  int k = -1;
+  for (size_t i = 0; i < r.target.size() && i < r.q.size(); ++i)
+    if (i < r.is_below_floor.size() && r.is_below_floor[i] && (k < 0 || r.target[i][2] < r.target[k][2]))
+      k = static_cast<int>(i);
+  if (k < 0) return;
+  mj::RenderConfig c;
+  c.q = r.q[k];
+  c.within_limits = false;
+  c.floor_alpha = 0.55f;
+  c.markers.push_back({r.target[k], 0.008, kTargetRgba});
+  const mj::Arm& arm = run.arm ? *run.arm : run.arm.emplace(mj::load_arm(run.opt.model, ChainSpec{}, {mj::ModelUse::kPhysics}));
+  c.camera = mj::fit_camera(arm.model.get(), arm.chain, {c.q}, {r.target[k], Vec3{r.target[k][0], r.target[k][1], 0}});
+  s.figures.push_back(run.picture(
+      "usable-below-floor.png",
+      fmt::format("Target {} lies {:.0f} mm below the floor (red): the IK solution reaches it, so it counts as "
+                  "reachable, but the arm passes through the floor (drawn translucent) to get there; ik --usable "
+                  "turns such a solution down",
+                  k, -1e3 * r.target[k][2]),
+      c));
+}
+
+// "Where the agreement stops": the worst floor-contact pose and the worst free-space pose, each
+// with the commanded IK solution as the ghost and the arm after the physics solid.
+void settle_pictures(Run& run, Section& s, const experiments::SettleResult& r) {
+  using experiments::PoseGroup;
+  auto worst = [&r](PoseGroup g) {
+    int k = -1;
+    for (size_t i = 0; i < r.poses.size(); ++i)
+      if (r.poses[i].group == g && !r.poses[i].q_end.empty() && (k < 0 || r.poses[i].gap_m > r.poses[k].gap_m))
+        k = static_cast<int>(i);
+    return k;
+  };
+  const int contact = worst(PoseGroup::kFloor), free = worst(PoseGroup::kFree);
+  const std::string contact_gap = contact >= 0 ? fmt::format("{:.1f} mm", 1e3 * r.poses[contact].gap_m) : "none";
+  const std::string free_gap = free >= 0 ? fmt::format("{:.2f} mm", 1e3 * r.poses[free].gap_m) : "none";
+  const mj::Arm& arm = run.arm ? *run.arm : run.arm.emplace(mj::load_arm(run.opt.model, ChainSpec{}, {mj::ModelUse::kPhysics}));
+  auto config = [&](const experiments::PoseRecord& p) {
+    mj::RenderConfig c;
+    c.q = p.q_end;
+    c.ghost = p.q_cmd;
+    c.within_limits = false;  // contact may push a settled joint a hair past its limit
+    c.floor_alpha = 0.6f;
+    c.markers.push_back({p.target, 0.007, kTargetRgba});
+    c.camera = mj::fit_camera(arm.model.get(), arm.chain, {p.q_end, p.q_cmd}, {p.target});
+    return c;
+  };
+  if (contact >= 0)
+    s.figures.push_back(run.picture(
+        "settle-contact.png",
+        fmt::format("The worst floor-contact pose (target {}): the commanded IK solution as the translucent ghost, "
+                    "reaching into the floor; the arm after 2 s of physics solid, stopped by the floor {} from the "
+                    "target (red). In free space the worst gap is {}",
+                    contact, contact_gap, free_gap),
+        config(r.poses[contact])));
+  if (free >= 0)
+    s.figures.push_back(run.picture(
+        "settle-free.png",
+        fmt::format("The worst free-space pose (target {}): ghost and solid arm coincide, {} apart at the tool "
+                    "(the servo's sag under gravity), against {} in floor contact",
+                    free, free_gap, contact_gap),
+        config(r.poses[free])));
+}
+
 void run_ik(Run& run) {
   using armkin::IkMethod;
   using armkin::IkStatus;
@@ -537,6 +641,7 @@ void run_ik(Run& run) {
                                                    lesson_fig(LessonFigureId::kIkBelowFloor).value)));
         s.rows.push_back(ours_only("solutions turned down by the floor check", std::to_string(r.rejected)));
         s.why = targets_why;
+        if (run.can_render()) below_floor_picture(run, s, r);
       });
 
   experiments::WorkspaceConfig ws;
@@ -638,6 +743,7 @@ void run_physics(Run& run) {
                                    "DLS, start not said"));
         s.why = settle_why;
         s.show_why = true;  // the setting compared is worth saying even when every row agrees
+        if (run.can_render()) settle_pictures(run, s, r);
       });
 
   experiments::KpSweepConfig kp;
@@ -914,9 +1020,15 @@ int run_lesson(const Options& opt) {
                          {"mujoco_version", report.mujoco_version},
                          {"quick", opt.quick},
                          {"experiments", run.experiments}};
+  results["pictures"] = run.pictures;
+  if (!opt.render)
+    results["pictures_note"] = "left out (--no-render)";
+  else if (!mj::renderer_available())
+    results["pictures_note"] = mj::renderer_missing();
   if (opt.timing) {
     results["seconds"] = run.timing;
     results["total_seconds"] = std::round(report.total_seconds * 100) / 100;
+    results["render_seconds"] = std::round(run.render_seconds * 100) / 100;
   }
   nlohmann::json missing = nlohmann::json::array();
   for (const auto& s : report.sections)
@@ -928,7 +1040,7 @@ int run_lesson(const Options& opt) {
 
   for (const auto& f : report.overview) write_file(dir / f.file, svg::as_file(f.svg));
   for (const auto& s : report.sections)
-    for (const auto& f : s.figures) write_file(dir / f.file, svg::as_file(f.svg));
+    for (const auto& f : s.figures) write_file(dir / f.file, f.is_picture() ? f.png : svg::as_file(f.svg));
   write_file(dir / "report.html", lesson::render_html(report));
   write_file(dir / "report.md", lesson::render_markdown(report));
   write_file(dir / "results.json", results.dump(2) + "\n");
@@ -948,8 +1060,9 @@ int run_lesson(const Options& opt) {
   for (const auto& r : report.ladder)
     fmt::print("  {:<52} {:>16}  {:<14} {}\n", r.quantity, r.lesson, r.ours,
                r.compared ? (r.agree ? "agrees" : "differs") : "");
-  fmt::print("\n  wrote {}/results.json, report.html, report.md and the SVG figures ({:.1f} s in all)\n",
-             dir.string(), report.total_seconds);
+  fmt::print("\n  wrote {}/results.json, report.html, report.md, the SVG figures and {} pictures ({:.1f} s in all, "
+             "{:.1f} s of it drawing the pictures)\n",
+             dir.string(), run.pictures.size(), report.total_seconds, run.render_seconds);
   return 0;
 }
 
@@ -964,6 +1077,8 @@ void add_lesson_command(Registry& reg) {
   sub->add_flag("--quick", opt->quick, "small counts, so that the run takes a few seconds (for tests)");
   sub->add_flag("--json", opt->json, "print results.json on stdout instead of the tables");
   sub->add_flag("--timing", opt->timing, "add wall-clock seconds to results.json (they differ from run to run)");
+  sub->add_flag("--no-render", [opt](int64_t) { opt->render = false; },
+                "leave out the pictures of the arm (MuJoCo's renderer), e.g. to measure what they cost");
   reg.on_run(sub, [opt] { return run_lesson(*opt); });
 }
 

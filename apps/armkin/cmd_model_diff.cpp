@@ -3,11 +3,18 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "armkin/error.hpp"
 #include "armkin/experiments/model_diff.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/mujoco/model_file.hpp"
+#include "armkin/mujoco/png.hpp"
+#include "armkin/mujoco/render.hpp"
 #include "cli.hpp"
+#include "cmd_render.hpp"
 
 namespace armkin::cli {
 
@@ -23,6 +30,54 @@ nlohmann::json gap_json(const experiments::GapSummary& g, bool rotation) {
   j["worst_pose"] = g.worst_pose;
   j["worst_q"] = g.worst_q;
   return j;
+}
+
+// One side's arm with its tool frame (a site, else a body) and the mapped joints as coordinates,
+// in the map's order, so that the worst pose's readings apply as they are.
+mj::Arm load_side(const std::string& model, const std::string& frame, const std::vector<std::string>& joints) {
+  ChainSpec spec;
+  spec.site = frame;
+  spec.joints = joints;
+  try {
+    return mj::load_arm(model, spec, {mj::ModelUse::kKinematics});
+  } catch (const InputError&) {
+    spec.site.clear();
+    spec.body = frame;
+    return mj::load_arm(model, spec, {mj::ModelUse::kKinematics});
+  }
+}
+
+// --render: model A at the worst raw pose, both tool frames as triads (B's shorter), a rod between
+// the two tool points labelled with the gap, and an inset close to the tool.
+void render_model_diff(const experiments::ModelDiffConfig& cfg, const experiments::ModelDiffResult& r,
+                       const std::string& out) {
+  std::vector<std::string> ja, jb;
+  for (const auto& [a, b] : r.joint_map) ja.push_back(a), jb.push_back(b);
+  const mj::Arm A = load_side(cfg.model_a, r.frame_a, ja);
+  const mj::Arm B = load_side(cfg.model_b, r.frame_b, jb);
+  const std::vector<double>& q = r.raw.worst_q;
+  FkWorkspace wa(A.chain), wb(B.chain);
+  forward_kinematics(A.chain, q.data(), wa);
+  forward_kinematics(B.chain, q.data(), wb);
+  const Vec3 pa = wa.p_WE, pb = wb.p_WE;
+  const double gap = std::sqrt((pb[0] - pa[0]) * (pb[0] - pa[0]) + (pb[1] - pa[1]) * (pb[1] - pa[1]) +
+                               (pb[2] - pa[2]) * (pb[2] - pa[2]));
+  const Vec3 mid{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
+
+  mj::RenderConfig c;
+  c.q = q;
+  c.triads = {mj::Triad{pa, wa.R_WE, 0.06}, mj::Triad{pb, wb.R_WE, 0.04}};
+  c.segments = {mj::Segment{pa, pb, 0.0015, {1.0f, 0.85f, 0.1f, 1}}};
+  c.labels = {mj::Label{mid, fmt::format("gap {:.2f} mm", gap * 1e3)}, mj::Label{pa, "A"}, mj::Label{pb, "B"}};
+  c.caption = fmt::format("model A at pose {} (the worst raw gap); tool frames of A (long) and B (short): {:.2f} mm apart",
+                          r.raw.worst_pose, gap * 1e3);
+  c.camera = mj::fit_camera(A.model.get(), A.chain, {q}, {pb});
+  mj::Camera close = *c.camera;
+  close.lookat_W = mid;
+  close.distance_m = std::max(0.12, 12 * gap);
+  c.inset = mj::Inset{close, 260, 195};
+  const mj::Image img = render_picture(A, c);
+  with_flag("--render", [&] { mj::write_png(img, out); });
 }
 
 }  // namespace
@@ -151,13 +206,21 @@ void add_model_diff_commands(Registry& reg) {
   add_seed_option(sub, cfg->seed);
   sub->add_option("--fit", *fit, "what to fit: none, zeros (joint zeros and signs), frames (base and tool), all")
       ->capture_default_str();
+  auto render = std::make_shared<std::string>();
+  sub->add_option("--render", *render,
+                  "also draw model A at the worst pose with both tool frames and the gap between them (a PNG file)");
   sub->add_flag("--json", *json, "print one JSON object");
   reg.on_run(sub, [=] {
+    if (sub->count("--render") > 0) {
+      check_png_out(*render, "--render");
+      if (!mj::renderer_available()) throw InputError("--render: " + mj::renderer_missing());
+    }
     cfg->fit = experiments::parse_fit_kind(*fit);
     check_model(cfg->model_a, mj::ModelUse::kKinematics);
     check_model(cfg->model_b, mj::ModelUse::kKinematics);
     if (!map->empty()) cfg->joint_map = experiments::parse_joint_map(*map);
     const auto r = experiments::run_model_diff(*cfg);
+    if (sub->count("--render") > 0) render_model_diff(*cfg, r, *render);
     if (*json)
       print_json(to_json(r));
     else

@@ -15,6 +15,7 @@
 #include "cmd_jacobian_family.hpp"
 #include "cmd_lesson.hpp"
 #include "cmd_model_diff.hpp"
+#include "cmd_render.hpp"
 #include "cmd_settle_family.hpp"
 #include "cmd_workspace.hpp"
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   armkin::cli::add_model_diff_commands(reg);
   armkin::cli::add_calibrate_command(reg);
   armkin::cli::add_workspace_command(reg);
+  armkin::cli::add_render_command(reg);
   std::vector<std::string> names;
   for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
   // MuJoCo's own messages never reach stdout: its warnings are collected and printed on stderr

@@ -30,7 +30,7 @@ p.missing { color: #57606a; font-style: italic; }
 pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: .7em; overflow-x: auto; font-size: 12px;
       line-height: 1.35; }
 figure { margin: 1.2em 0; }
-figure svg { max-width: 100%; height: auto; border: 1px solid #eaeef2; }
+figure svg, figure img { max-width: 100%; height: auto; border: 1px solid #eaeef2; }
 figcaption { color: #57606a; font-size: 13px; }
 details summary { cursor: pointer; color: #0969da; }
 @media print {
@@ -58,6 +58,9 @@ std::string html_table(const std::vector<Row>& rows) {
 }
 
 std::string html_figure(const Figure& f) {
+  if (f.is_picture())
+    return fmt::format("<figure>\n<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}\">\n<figcaption>{} ({})</figcaption>\n</figure>\n",
+                       escape(f.file), f.width, f.height, escape(f.caption), escape(f.caption), escape(f.file));
   return "<figure>\n" + f.svg + "<figcaption>" + escape(f.caption) + " (" + escape(f.file) +
          ")</figcaption>\n</figure>\n";
 }
@@ -123,8 +126,9 @@ std::string render_html(const Report& r) {
                        s.seconds, escape(s.terminal));
     out += "</section>\n";
   }
-  out += "<p class=\"meta\">Written by <code>armkin lesson</code>. Every figure on this page is an inline SVG "
-         "made by armkin; the page loads nothing from the network. The same numbers are in results.json.</p>\n";
+  out += "<p class=\"meta\">Written by <code>armkin lesson</code>. The charts are inline SVG made by armkin; the "
+         "pictures of the arm are PNG files beside this page, drawn by MuJoCo's own renderer. The page loads nothing "
+         "from the network. The same numbers are in results.json.</p>\n";
   return out + "</body>\n</html>\n";
 }
 

@@ -20,7 +20,12 @@ struct Row {
 struct Figure {
   std::string file;     // "ladder.svg", relative to the report directory
   std::string caption;
-  std::string svg;      // the <svg> element
+  std::string svg;      // the <svg> element (inline in report.html); empty for a picture
+  // A rendered picture: the PNG file's bytes, written next to report.html and referenced by it
+  // (<img src="FILE">) and by report.md; width and height in pixels.
+  std::string png;
+  int width = 0, height = 0;
+  bool is_picture() const { return !png.empty(); }
 };
 
 // One experiment as the report shows it.

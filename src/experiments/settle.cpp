@@ -137,6 +137,7 @@ SettleResult run_physics(Session& s, const RunSetup& setup) {
     if (!p.solved) continue;
     mj::settle(m, chain, s.servos, p.q_cmd.data(), options, *s.ws, out);
     p.p_WE = out.p_WE;
+    p.q_end = out.q;
     p.speed = out.speed;
     p.floor_contact = out.floor_contact;
     p.self_contact = out.self_contacts > 0;

@@ -111,6 +111,9 @@ SettleResult run_settle_mujoco3(const SettleConfig& config) {
     const oracle3::SettleOutcome& out = reply.runs[run_of[k]];
     PoseRecord& p = r.poses[k];
     p.p_WE = out.p_WE;
+    p.q_end = out.q;
+    if (p.q_end.empty() && !out.qpos.empty())
+      for (int c = 0; c < chain.dof(); ++c) p.q_end.push_back(out.qpos[chain.joints()[chain.coord_joint()[c]].qposadr]);
     p.speed = out.speed;
     p.floor_contact = out.floor_checked && out.floor_contact;
     p.self_contact = out.self_contacts > 0;

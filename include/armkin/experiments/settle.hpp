@@ -61,6 +61,8 @@ struct PoseRecord {
   std::vector<double> q_cmd;  // (dof) the commanded solution, rad or m
   bool solved = true;
   Vec3 p_WE{};                // end-frame position after the run, m
+  std::vector<double> q_end;  // (dof) the chain coordinates after the run; empty when the backend
+                              // does not report them
   double speed = 0;           // end-frame linear speed at the end, m/s
   bool floor_contact = false;
   bool self_contact = false;

@@ -1,0 +1,21 @@
+// PNG files of rendered pictures, through libpng: 8-bit RGB, no timestamp or other varying
+// chunk, so that the same picture gives the same bytes.
+#pragma once
+
+#include <string>
+
+#include "armkin/mujoco/render.hpp"
+
+namespace armkin::mj {
+
+// The PNG file's bytes.
+std::string encode_png(const Image& image);
+// Reads a PNG (any colour type libpng reads) into 8-bit RGB; alpha is dropped. Throws InputError
+// when bytes is not a PNG libpng can decode.
+Image decode_png(const std::string& bytes);
+
+// Writes encode_png(image) to path atomically: a temporary name in the same folder, then rename.
+// Throws InputError ("cannot write PATH: why") when the folder is missing or not writable.
+void write_png(const Image& image, const std::string& path);
+
+}  // namespace armkin::mj

@@ -1,0 +1,475 @@
+// Offscreen pictures by MuJoCo's renderer through OSMesa (see armkin/mujoco/render.hpp).
+#include "armkin/mujoco/render.hpp"
+
+#include <mujoco/mujoco.h>
+
+#ifdef ARMKIN_HAVE_OSMESA
+#include <GL/osmesa.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include "armkin/error.hpp"
+#include "armkin/fk.hpp"
+#include "armkin/mujoco/physics.hpp"  // copy_model
+
+namespace armkin::mj {
+
+bool renderer_available() {
+#ifdef ARMKIN_HAVE_OSMESA
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::string renderer_missing() {
+  if (renderer_available()) return "";
+  return "this armkin was built without OSMesa, so it cannot render (install libosmesa6-dev and rebuild: "
+         "scripts/setup.sh does both)";
+}
+
+namespace {
+
+double length(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+// A site or a body of the model, by name (sites first, as --site comes before --body).
+struct FrameRef {
+  bool site = true;
+  int id = -1;
+};
+
+std::vector<std::string> object_names(const mjModel* m, int type, int count) {
+  std::vector<std::string> out;
+  for (int i = 0; i < count; ++i)
+    if (const char* n = mj_id2name(m, type, i); n && *n) out.emplace_back(n);
+  return out;
+}
+
+FrameRef find_frame(const mjModel* m, const std::string& name) {
+  if (const int s = mj_name2id(m, mjOBJ_SITE, name.c_str()); s >= 0) return {true, s};
+  if (const int b = mj_name2id(m, mjOBJ_BODY, name.c_str()); b >= 0) return {false, b};
+  throw InputError("no site or body '" + name + "'; sites: " + join_names(object_names(m, mjOBJ_SITE, m->nsite)) +
+                   "; bodies: " + join_names(object_names(m, mjOBJ_BODY, m->nbody)));
+}
+
+void check_camera(const Camera& c, const std::string& what) {
+  const bool finite = std::isfinite(c.azimuth_deg) && std::isfinite(c.elevation_deg) && std::isfinite(c.distance_m) &&
+                      std::isfinite(c.lookat_W[0]) && std::isfinite(c.lookat_W[1]) && std::isfinite(c.lookat_W[2]);
+  if (!finite) throw InputError(what + ": every number must be finite");
+  if (!(c.distance_m > 0)) throw InputError(what + ": the distance must be > 0, got " + number_text(c.distance_m));
+  if (c.elevation_deg < -90 || c.elevation_deg > 90)
+    throw InputError(what + ": the elevation must be from -90 to 90 degrees, got " + number_text(c.elevation_deg));
+}
+
+void check_side(const char* what, int v) {
+  if (v < kMinImageSide || v > kMaxImageSide)
+    throw InputError(std::string(what) + " must be from " + std::to_string(kMinImageSide) + " to " +
+                     std::to_string(kMaxImageSide) + " pixels, got " + std::to_string(v));
+}
+
+// The inset's border, in pixels.
+constexpr int kInsetBorder = 2;
+
+void check_config(const mjModel* m, const Chain& chain, const RenderConfig& c) {
+  check_side("the width", c.width);
+  check_side("the height", c.height);
+  check_pose(chain, c.q, c.within_limits);
+  if (c.ghost) {
+    try {
+      check_pose(chain, *c.ghost, c.within_limits);
+    } catch (const InputError& e) {
+      throw InputError(std::string("the ghost pose: ") + e.what());
+    }
+  }
+  for (const auto& f : c.frames) find_frame(m, f);
+  if (!(c.triad_length_m > 0) || !std::isfinite(c.triad_length_m))
+    throw InputError("the triad length must be a finite number > 0");
+  if (c.camera) check_camera(*c.camera, "the camera");
+  if (c.inset) {
+    check_camera(c.inset->camera, "the inset camera");
+    if (c.inset->width < kMinImageSide || c.inset->height < kMinImageSide ||
+        c.inset->width + 2 * kInsetBorder > c.width || c.inset->height + 2 * kInsetBorder > c.height)
+      throw InputError("the inset (" + std::to_string(c.inset->width) + " x " + std::to_string(c.inset->height) +
+                       ") must be at least " + std::to_string(kMinImageSide) + " a side and fit inside the picture");
+  }
+  if (!(c.floor_alpha >= 0 && c.floor_alpha <= 1)) throw InputError("the floor alpha must be from 0 to 1");
+  auto finite3 = [](const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
+  for (const auto& s : c.segments)
+    if (!finite3(s.a_W) || !finite3(s.b_W) || !(s.radius_m > 0)) throw InputError("a segment is not finite");
+  for (const auto& t : c.triads) {
+    bool ok = finite3(t.p_W) && t.length_m > 0 && std::isfinite(t.length_m);
+    for (double v : t.R_W) ok = ok && std::isfinite(v);
+    if (!ok) throw InputError("a triad is not finite");
+  }
+  for (const auto& k : c.markers)
+    if (!finite3(k.p_W) || !(k.radius_m > 0)) throw InputError("a marker is not finite");
+  for (const auto& l : c.labels)
+    if (!finite3(l.p_W)) throw InputError("a label's point is not finite");
+}
+
+}  // namespace
+
+void check_frames(const mjModel_* m, const std::vector<std::string>& names) {
+  for (const auto& n : names) find_frame(m, n);
+}
+
+void check_pose(const Chain& chain, const std::vector<double>& q, bool within_limits) {
+  const int n = chain.dof();
+  if (static_cast<int>(q.size()) != n)
+    throw InputError("needs " + std::to_string(n) + " joint values (" + join_names(chain.coord_names()) + "), got " +
+                     std::to_string(q.size()));
+  for (int c = 0; c < n; ++c) {
+    const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];
+    const std::string range = j.limited ? " (its range is [" + number_text(j.lower) + ", " + number_text(j.upper) + "] " +
+                                              (j.type == JointType::kSlide ? "m)" : "rad)")
+                                        : std::string();
+    if (!std::isfinite(q[c])) throw InputError("joint " + j.name + ": " + number_text(q[c]) + " is not finite" + range);
+    if (within_limits && j.limited && (q[c] < j.lower || q[c] > j.upper))
+      throw InputError("joint " + j.name + ": " + number_text(q[c]) + " is outside its range [" + number_text(j.lower) +
+                       ", " + number_text(j.upper) + "] " + (j.type == JointType::kSlide ? "m" : "rad"));
+  }
+}
+
+Camera default_camera(const mjModel_* m, const Chain& chain) {
+  // The first joint's anchor with every joint at qpos0, and the reach: the link offsets after the
+  // first moving body, end to end.
+  std::vector<double> q0(chain.dof());
+  for (int c = 0; c < chain.dof(); ++c) q0[c] = chain.joints()[chain.coord_joint()[c]].qpos0;
+  FkWorkspace ws(chain);
+  forward_kinematics(chain, q0.data(), ws);
+  const Vec3 anchor = chain.joints().empty() ? Vec3{0, 0, 0} : ws.anchor_W[0];
+  double reach = 0;
+  for (int i = 1; i < chain.num_link_offsets(); ++i) reach += length(chain.link_offset(i).pos);
+  if (!(reach > 0)) reach = std::max(0.1, static_cast<double>(m->stat.extent));
+  Camera c;
+  c.azimuth_deg = m->vis.global.azimuth;
+  c.elevation_deg = m->vis.global.elevation;
+  const double half_fov = 0.5 * m->vis.global.fovy * M_PI / 180;
+  c.distance_m = 0.85 * reach / std::sin(half_fov);
+  c.lookat_W = {anchor[0], anchor[1], anchor[2] + reach / 4};
+  return c;
+}
+
+Camera fit_camera(const mjModel_* m, const Chain& chain, const std::vector<std::vector<double>>& poses,
+                  const std::vector<Vec3>& points) {
+  // Every joint anchor and end frame of the poses, and the points: their bounding box's centre,
+  // and the largest distance from it, grown by the arm's thickness.
+  std::vector<Vec3> all = points;
+  FkWorkspace ws(chain);
+  for (const auto& q : poses) {
+    check_pose(chain, q, false);
+    forward_kinematics(chain, q.data(), ws);
+    for (const auto& a : ws.anchor_W) all.push_back(a);
+    all.push_back(ws.p_WE);
+  }
+  Camera c = default_camera(m, chain);
+  if (all.empty()) return c;
+  Vec3 lo = all[0], hi = all[0];
+  for (const auto& p : all)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  const Vec3 centre{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
+  double r = 0;
+  for (const auto& p : all) r = std::max(r, length(Vec3{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]}));
+  r += 0.06;
+  const double half_fov = 0.5 * m->vis.global.fovy * M_PI / 180;
+  c.lookat_W = centre;
+  c.distance_m = r / std::sin(half_fov);
+  return c;
+}
+
+std::array<unsigned char, 6> drawn_geom_groups(const mjModel_* m, const Chain& chain) {
+  std::array<unsigned char, 6> on{1, 1, 1, 0, 0, 0};
+  const int floor = mj_name2id(m, mjOBJ_GEOM, "floor");
+  const std::vector<unsigned char> arm = arm_geoms(m, chain, floor);
+  bool visual = false;
+  for (int g = 0; g < m->ngeom; ++g) visual |= arm[g] && m->geom_group[g] >= 0 && m->geom_group[g] <= 2;
+  if (!visual) on[3] = 1;
+  return on;
+}
+
+#ifdef ARMKIN_HAVE_OSMESA
+
+namespace {
+
+// The OpenGL side of one picture: an OSMesa context drawing into our own buffer, and MuJoCo's
+// rendering context and scene. Everything is released in reverse order.
+class Gl {
+ public:
+  Gl(const mjModel* m, int width, int height)
+      : pixels_(static_cast<size_t>(width) * height * 4), width_(width), height_(height) {
+    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    if (!ctx_) throw InputError("OSMesa could not create an OpenGL context");
+    if (!OSMesaMakeCurrent(ctx_, pixels_.data(), GL_UNSIGNED_BYTE, width, height)) {
+      OSMesaDestroyContext(ctx_);
+      throw InputError("OSMesa could not make its OpenGL context current");
+    }
+    mjr_defaultContext(&con_);
+    mjr_makeContext(m, &con_, mjFONTSCALE_150);
+    mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+    mjv_defaultScene(&scn_);
+    mjv_makeScene(m, &scn_, 4000);
+    made_ = true;
+    if (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth < width || con_.offHeight < height)
+      throw InputError("MuJoCo could not make an offscreen buffer of " + std::to_string(width) + " x " +
+                       std::to_string(height) + " pixels");
+  }
+  ~Gl() {
+    if (made_) {
+      mjv_freeScene(&scn_);
+      mjr_freeContext(&con_);
+    }
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(ctx_);
+  }
+  Gl(const Gl&) = delete;
+  Gl& operator=(const Gl&) = delete;
+
+  // Another renderer on this thread may have made its own context current.
+  void make_current() {
+    if (!OSMesaMakeCurrent(ctx_, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_))
+      throw InputError("OSMesa could not make its OpenGL context current");
+  }
+
+  mjrContext con_;
+  mjvScene scn_;
+
+ private:
+  std::vector<unsigned char> pixels_;
+  int width_, height_;
+  OSMesaContext ctx_ = nullptr;
+  bool made_ = false;
+};
+
+mjvGeom* next_geom(mjvScene& scn) {
+  if (scn.ngeom >= scn.maxgeom) throw InputError("the scene has too many geoms to draw");
+  return &scn.geoms[scn.ngeom++];
+}
+
+// A rotation whose z axis is the unit vector z (row-major, as mjvGeom.mat): for arrows and rods,
+// which MuJoCo draws along their local z.
+void frame_along(const double z[3], mjtNum mat[9]) {
+  const double a[3] = {std::abs(z[0]) < 0.9 ? 1.0 : 0.0, std::abs(z[0]) < 0.9 ? 0.0 : 1.0, 0.0};
+  double x[3] = {a[1] * z[2] - a[2] * z[1], a[2] * z[0] - a[0] * z[2], a[0] * z[1] - a[1] * z[0]};
+  const double nx = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  for (double& v : x) v /= nx;
+  const double y[3] = {z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]};
+  for (int r = 0; r < 3; ++r) {
+    mat[3 * r + 0] = x[r];
+    mat[3 * r + 1] = y[r];
+    mat[3 * r + 2] = z[r];
+  }
+}
+
+// A rod (capsule) or an arrow from a to b.
+void add_connector(mjvScene& scn, int type, double radius, const double a[3], const double b[3], const float rgba[4]) {
+  double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (!(len > 0)) return;
+  for (double& v : d) v /= len;
+  mjtNum mat[9];
+  frame_along(d, mat);
+  mjvGeom* g = next_geom(scn);
+  if (type == mjGEOM_ARROW) {
+    const mjtNum size[3] = {radius, radius, len};
+    const mjtNum pos[3] = {a[0], a[1], a[2]};
+    mjv_initGeom(g, mjGEOM_ARROW, size, pos, mat, rgba);
+  } else {
+    const mjtNum size[3] = {radius, 0.5 * len, 0};
+    const mjtNum pos[3] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+    mjv_initGeom(g, mjGEOM_CAPSULE, size, pos, mat, rgba);
+  }
+  g->category = mjCAT_DECOR;
+}
+
+void set_pose(const mjModel* m, mjData* d, const Chain& chain, const std::vector<double>& q) {
+  chain_to_qpos(chain, m->qpos0, m->nq, q.data(), d->qpos);
+  mj_kinematics(m, d);
+  mj_camlight(m, d);  // the lights and cameras that move with bodies
+}
+
+// Builds the scene of config as seen by camera: the solid arm, the translucent floor, the
+// decorations, then the ghost. One mjData serves both poses (the SO-101's is 160 MB): the solid
+// pose's geoms and frames are taken before the ghost's pose is set.
+void build_scene(const mjModel* m, mjData* d, const Chain& chain, const RenderConfig& c, const mjvOption& opt,
+                 const Camera& camera, mjvScene& scn) {
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  cam.type = mjCAMERA_FREE;
+  cam.azimuth = camera.azimuth_deg;
+  cam.elevation = camera.elevation_deg;
+  cam.distance = camera.distance_m;
+  for (int i = 0; i < 3; ++i) cam.lookat[i] = camera.lookat_W[i];
+  mjvPerturb pert;
+  mjv_defaultPerturb(&pert);
+  set_pose(m, d, chain, c.q);
+  mjv_updateScene(m, d, &opt, &pert, &cam, mjCAT_ALL, &scn);
+
+  const int floor = c.floor.empty() ? -1 : mj_name2id(m, mjOBJ_GEOM, c.floor.c_str());
+  if (floor >= 0 && c.floor_alpha < 1)
+    for (int i = 0; i < scn.ngeom; ++i) {
+      mjvGeom& g = scn.geoms[i];
+      if (g.objtype != mjOBJ_GEOM || g.objid != floor) continue;
+      g.rgba[3] = c.floor_alpha;
+      g.reflectance = 0;
+      g.transparent = 1;
+    }
+
+  // Triads: x red, y green, z blue, along the columns of the frame's rotation.
+  static const float kAxisRgba[3][4] = {{0.9f, 0.1f, 0.1f, 1}, {0.1f, 0.8f, 0.1f, 1}, {0.15f, 0.3f, 1.0f, 1}};
+  auto triad = [&scn](const mjtNum* p, const mjtNum* R, double length) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const double tip[3] = {p[0] + length * R[axis], p[1] + length * R[3 + axis], p[2] + length * R[6 + axis]};
+      add_connector(scn, mjGEOM_ARROW, 0.06 * length, p, tip, kAxisRgba[axis]);
+    }
+  };
+  for (const auto& name : c.frames) {
+    const FrameRef f = find_frame(m, name);
+    triad(f.site ? d->site_xpos + 3 * f.id : d->xpos + 3 * f.id, f.site ? d->site_xmat + 9 * f.id : d->xmat + 9 * f.id,
+          c.triad_length_m);
+  }
+  for (const auto& t : c.triads) triad(t.p_W.data(), t.R_W.data(), t.length_m);
+  for (const auto& s : c.segments) add_connector(scn, mjGEOM_CAPSULE, s.radius_m, s.a_W.data(), s.b_W.data(), s.rgba.data());
+  for (const auto& k : c.markers) {
+    const mjtNum size[3] = {k.radius_m, k.radius_m, k.radius_m};
+    mjvGeom* g = next_geom(scn);
+    mjv_initGeom(g, mjGEOM_SPHERE, size, k.p_W.data(), nullptr, k.rgba.data());
+    g->category = mjCAT_DECOR;
+  }
+  for (const auto& l : c.labels) {
+    const mjtNum size[3] = {0.01, 0.01, 0.01};
+    const float white[4] = {1, 1, 1, 1};
+    mjvGeom* g = next_geom(scn);
+    mjv_initGeom(g, mjGEOM_LABEL, size, l.p_W.data(), nullptr, white);
+    g->category = mjCAT_DECOR;
+    std::snprintf(g->label, sizeof g->label, "%s", l.text.c_str());
+  }
+
+  if (c.ghost) {
+    set_pose(m, d, chain, *c.ghost);
+    const int first = scn.ngeom;
+    mjv_addGeoms(m, d, &opt, &pert, mjCAT_DYNAMIC, &scn);
+    for (int i = first; i < scn.ngeom; ++i) {
+      mjvGeom& g = scn.geoms[i];
+      for (int k = 0; k < 3; ++k) g.rgba[k] = 0.5f * g.rgba[k] + 0.5f * c.ghost_rgba[k];
+      g.rgba[3] = c.ghost_rgba[3];
+      g.reflectance = 0;
+      g.transparent = 1;
+      g.segid = -1;
+    }
+  }
+}
+
+// Reads the viewport's pixels (OpenGL's rows run from the bottom) into rows from the top.
+Image read_pixels(const mjrContext& con, int width, int height) {
+  std::vector<unsigned char> up(static_cast<size_t>(width) * height * 3);
+  mjr_readPixels(up.data(), nullptr, mjrRect{0, 0, width, height}, &con);
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.rgb.resize(up.size());
+  const size_t row = static_cast<size_t>(width) * 3;
+  for (int y = 0; y < height; ++y) std::memcpy(&img.rgb[y * row], &up[(height - 1 - y) * row], row);
+  return img;
+}
+
+}  // namespace
+
+struct Renderer::State {
+  ModelPtr model;  // the copy whose offscreen size is the renderer's
+  DataPtr data;
+  std::unique_ptr<Gl> gl;
+  mjvOption opt;
+};
+
+Renderer::Renderer(const mjModel_* m, const Chain& chain, int width, int height)
+    : chain_(chain), width_(width), height_(height), state_(std::make_unique<State>()) {
+  check_side("the width", width);
+  check_side("the height", height);
+  // The offscreen buffer is sized from the model's visual/global offwidth and offheight (640 x
+  // 480 unless the file says otherwise): set them, on a copy, to the renderer's size.
+  state_->model = copy_model(m);
+  mjModel* mc = state_->model.get();
+  mc->vis.global.offwidth = width;
+  mc->vis.global.offheight = height;
+  state_->data = make_data(mc);
+  if (!state_->data) throw InputError("MuJoCo could not allocate mjData for this model");
+  state_->gl = std::make_unique<Gl>(mc, width, height);
+  mjv_defaultOption(&state_->opt);
+  const auto groups = drawn_geom_groups(mc, chain);
+  for (int i = 0; i < mjNGROUP; ++i) {
+    state_->opt.geomgroup[i] = i < 6 ? groups[i] : 0;
+    state_->opt.sitegroup[i] = 0;  // frames are drawn as triads, when asked
+  }
+}
+
+Renderer::~Renderer() = default;
+
+Image Renderer::render(const RenderConfig& c) {
+  const mjModel* m = state_->model.get();
+  check_config(m, chain_, c);
+  if (c.width > width_ || c.height > height_)
+    throw InputError("the picture (" + std::to_string(c.width) + " x " + std::to_string(c.height) +
+                     ") is larger than the renderer's buffer (" + std::to_string(width_) + " x " +
+                     std::to_string(height_) + ")");
+  Gl& gl = *state_->gl;
+  gl.make_current();
+  mjData* d = state_->data.get();
+
+  const Camera camera = c.camera ? *c.camera : default_camera(m, chain_);
+  build_scene(m, d, chain_, c, state_->opt, camera, gl.scn_);
+  const mjrRect full{0, 0, c.width, c.height};
+  mjr_render(full, &gl.scn_, &gl.con_);
+  if (!c.caption.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, full, c.caption.c_str(), nullptr, &gl.con_);
+  Image img = read_pixels(gl.con_, c.width, c.height);
+
+  if (c.inset) {
+    // The close view, drawn into the buffer's bottom-left corner, read back and pasted into the
+    // picture's top-right corner inside a white border.
+    const int w = c.inset->width, h = c.inset->height;
+    build_scene(m, d, chain_, c, state_->opt, c.inset->camera, gl.scn_);
+    mjr_render(mjrRect{0, 0, w, h}, &gl.scn_, &gl.con_);
+    const Image inset = read_pixels(gl.con_, w, h);
+    const int x0 = c.width - w - 2 * kInsetBorder, y0 = 0;
+    for (int y = 0; y < h + 2 * kInsetBorder; ++y)
+      for (int x = 0; x < w + 2 * kInsetBorder; ++x) {
+        unsigned char* dst = &img.rgb[(static_cast<size_t>(y0 + y) * c.width + x0 + x) * 3];
+        const bool border = x < kInsetBorder || y < kInsetBorder || x >= w + kInsetBorder || y >= h + kInsetBorder;
+        if (border) {
+          dst[0] = dst[1] = dst[2] = 255;
+        } else {
+          std::memcpy(dst, &inset.rgb[(static_cast<size_t>(y - kInsetBorder) * w + x - kInsetBorder) * 3], 3);
+        }
+      }
+  }
+  return img;
+}
+
+Image render(const mjModel_* m, const Chain& chain, const RenderConfig& c) {
+  check_config(m, chain, c);
+  Renderer r(m, chain, c.width, c.height);
+  return r.render(c);
+}
+
+#else  // no OSMesa
+
+struct Renderer::State {};
+
+Renderer::Renderer(const mjModel_*, const Chain& chain, int width, int height)
+    : chain_(chain), width_(width), height_(height) {
+  throw InputError(renderer_missing());
+}
+Renderer::~Renderer() = default;
+Image Renderer::render(const RenderConfig&) { throw InputError(renderer_missing()); }
+
+Image render(const mjModel_* m, const Chain& chain, const RenderConfig& c) {
+  check_config(m, chain, c);
+  throw InputError(renderer_missing());
+}
+
+#endif
+
+}  // namespace armkin::mj

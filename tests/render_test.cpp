@@ -1,0 +1,261 @@
+// src/mujoco/render.cpp and png.cpp: offscreen pictures by MuJoCo's renderer. Sizes, PNG round
+// trips through libpng, determinism, a ghost pose that shows where the arm moved, and the
+// upstream arm's contact scene.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "armkin/error.hpp"
+#include "armkin/mujoco/model_file.hpp"
+#include "armkin/mujoco/png.hpp"
+#include "armkin/mujoco/render.hpp"
+#include "cli_helpers.hpp"
+#include "mujoco_fixture.hpp"
+
+namespace armkin::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const mj::Arm& embedded() {
+  static const mj::Arm arm = mj::load_arm(embedded_so101(), ChainSpec{});
+  return arm;
+}
+
+// A pose of the embedded SO-101 with the arm stretched out, and one folded back over the base.
+const std::vector<double> kOut = {0.3, 0.9, -0.6, 0.4, 0.0};
+const std::vector<double> kFolded = {-0.8, -1.2, 1.4, -0.9, 1.0};
+
+mj::RenderConfig config(const std::vector<double>& q, int w = 320, int h = 240) {
+  mj::RenderConfig c;
+  c.width = w;
+  c.height = h;
+  c.q = q;
+  return c;
+}
+
+size_t differing_pixels(const mj::Image& a, const mj::Image& b, int y_from = 0) {
+  size_t n = 0;
+  for (int y = y_from; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const size_t i = (static_cast<size_t>(y) * a.width + x) * 3;
+      n += std::abs(a.rgb[i] - b.rgb[i]) + std::abs(a.rgb[i + 1] - b.rgb[i + 1]) + std::abs(a.rgb[i + 2] - b.rgb[i + 2]) > 24;
+    }
+  return n;
+}
+
+#define ARMKIN_REQUIRE_RENDERER()                                                     \
+  if (!mj::renderer_available()) {                                                    \
+    if (const char* v = std::getenv("ARMKIN_REQUIRE_TOOLS"); v && *v && std::string(v) != "0") \
+      FAIL() << mj::renderer_missing() << "; ARMKIN_REQUIRE_TOOLS is set";           \
+    GTEST_SKIP() << mj::renderer_missing();                                           \
+  }
+
+TEST(Render, PictureHasTheAskedSizeAndDecodesBackThroughLibpng) {
+  ARMKIN_REQUIRE_RENDERER();
+  const mj::Arm& arm = embedded();
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{320, 240}, {17, 64}, {640, 480}, {1000, 300}}) {
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    const mj::Image img = mj::render(arm.model.get(), arm.chain, config(kOut, w, h));
+    ASSERT_EQ(img.width, w);
+    ASSERT_EQ(img.height, h);
+    ASSERT_EQ(img.rgb.size(), static_cast<size_t>(w) * h * 3);
+    const mj::Image back = mj::decode_png(mj::encode_png(img));
+    EXPECT_EQ(back.width, w);
+    EXPECT_EQ(back.height, h);
+    EXPECT_EQ(back.rgb, img.rgb) << "PNG is lossless";
+  }
+}
+
+TEST(Render, APictureLargerThanMuJoCosDefaultOffscreenBufferIsDrawnEverywhere) {
+  ARMKIN_REQUIRE_RENDERER();
+  // MuJoCo's offscreen buffer defaults to 640 x 480: a picture beyond it must still be drawn to its
+  // far corner (the sky at the top right is not black, and the floor at the bottom right is there).
+  const mj::Arm& arm = embedded();
+  const mj::Image img = mj::render(arm.model.get(), arm.chain, config(kOut, 1000, 700));
+  auto px = [&](int x, int y) {
+    const size_t i = (static_cast<size_t>(y) * img.width + x) * 3;
+    return img.rgb[i] + img.rgb[i + 1] + img.rgb[i + 2];
+  };
+  EXPECT_GT(px(990, 690), 30);
+  EXPECT_GT(px(990, 300), 30);
+}
+
+TEST(Render, TheSamePoseTwiceGivesTheSameBytes) {
+  ARMKIN_REQUIRE_RENDERER();
+  const mj::Arm& arm = embedded();
+  mj::RenderConfig c = config(kOut);
+  c.ghost = kFolded;
+  c.frames = {"gripperframe"};
+  const std::string a = mj::encode_png(mj::render(arm.model.get(), arm.chain, c));
+  const std::string b = mj::encode_png(mj::render(arm.model.get(), arm.chain, c));
+  EXPECT_EQ(a, b);
+  // And a renderer kept for several pictures gives the same picture as a fresh one.
+  mj::Renderer r(arm.model.get(), arm.chain, 400, 300);
+  (void)r.render(config(kFolded));
+  EXPECT_EQ(mj::encode_png(r.render(c)), a);
+}
+
+TEST(Render, AGhostPoseShowsWhereTheArmMoved) {
+  ARMKIN_REQUIRE_RENDERER();
+  const mj::Arm& arm = embedded();
+  const mj::Camera cam = mj::default_camera(arm.model.get(), arm.chain);
+  mj::RenderConfig solid = config(kOut);
+  solid.camera = cam;
+  mj::RenderConfig with_ghost = solid;
+  with_ghost.ghost = kFolded;
+  mj::RenderConfig same_ghost = solid;
+  same_ghost.ghost = kOut;
+  const mj::Image a = mj::render(arm.model.get(), arm.chain, solid);
+  const mj::Image b = mj::render(arm.model.get(), arm.chain, with_ghost);
+  const mj::Image moved = mj::render(arm.model.get(), arm.chain, config(kFolded));
+  // The ghost adds pixels where the folded arm is; the solid arm where it is stays drawn.
+  const size_t ghost_px = differing_pixels(a, b);
+  EXPECT_GT(ghost_px, 500u) << "the translucent ghost is visible";
+  EXPECT_GT(differing_pixels(a, moved), 500u) << "two poses differ";
+  // The ghost is translucent: where it covers the floor the floor still shows, so the picture is
+  // closer to the solid-only one than the moved arm drawn solid.
+  EXPECT_LT(ghost_px, differing_pixels(a, moved) * 3);
+  // A ghost at the solid pose changes little (it lies inside the solid arm).
+  EXPECT_LT(differing_pixels(a, mj::render(arm.model.get(), arm.chain, same_ghost)), ghost_px / 4);
+}
+
+TEST(Render, FramesAndDecorationsAreDrawn) {
+  ARMKIN_REQUIRE_RENDERER();
+  const mj::Arm& arm = embedded();
+  mj::RenderConfig plain = config(kOut);
+  mj::RenderConfig triads = plain;
+  triads.frames = {"gripperframe", "shoulder"};
+  triads.triad_length_m = 0.1;
+  triads.markers.push_back({{0.2, 0.1, 0.0}, 0.02, {1, 1, 0, 1}});
+  triads.caption = "armkin";
+  const mj::Image a = mj::render(arm.model.get(), arm.chain, plain);
+  const mj::Image b = mj::render(arm.model.get(), arm.chain, triads);
+  EXPECT_GT(differing_pixels(a, b), 100u);
+  // The x axes are red, the y axes green, the z axes blue: each colour appears.
+  size_t red = 0, green = 0, blue = 0;
+  for (size_t i = 0; i < b.rgb.size(); i += 3) {
+    const int r = b.rgb[i], g = b.rgb[i + 1], bl = b.rgb[i + 2];
+    red += r > 150 && g < 60 && bl < 60;
+    green += g > 120 && r < 80 && bl < 80;
+    blue += bl > 200 && r < 80 && g < 120;
+  }
+  EXPECT_GT(green, 10u);
+  EXPECT_GT(blue, 10u);
+  EXPECT_GT(red, 10u);
+}
+
+TEST(Render, AnInsetIsPastedIntoTheTopRightCorner) {
+  ARMKIN_REQUIRE_RENDERER();
+  const mj::Arm& arm = embedded();
+  mj::RenderConfig c = config(kOut, 400, 300);
+  const mj::Image plain = mj::render(arm.model.get(), arm.chain, c);
+  c.inset = mj::Inset{mj::Camera{90, -10, 0.2, {0.2, 0, 0.1}}, 120, 90};
+  const mj::Image img = mj::render(arm.model.get(), arm.chain, c);
+  // Its white border, and the rest of the picture untouched.
+  const size_t corner = (static_cast<size_t>(0) * 400 + 400 - 1) * 3;
+  EXPECT_EQ(img.rgb[corner], 255);
+  EXPECT_EQ(img.rgb[corner + 1], 255);
+  const size_t below = (static_cast<size_t>(200) * 400 + 100) * 3;
+  EXPECT_EQ(img.rgb[below], plain.rgb[below]);
+}
+
+TEST(Render, BadConfigurationsAreRefusedNamingTheProblem) {
+  const mj::Arm& arm = embedded();
+  auto refused = [&](const mj::RenderConfig& c, const std::string& needle) {
+    try {
+      mj::render(arm.model.get(), arm.chain, c);
+      ADD_FAILURE() << "accepted; expected: " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused(config({0, 0, 0}), "needs 5 joint values (shoulder_pan, shoulder_lift, elbow_flex, wrist_flex, wrist_roll)");
+  refused(config({0, 0, 3, 0, 0}), "joint elbow_flex: 3 is outside its range [-1.69, 1.69] rad");
+  refused(config({0, 0, NAN, 0, 0}), "joint elbow_flex: nan is not finite (its range is [-1.69, 1.69] rad)");
+  refused(config(kOut, 8, 100), "the width must be from 16 to 4096 pixels, got 8");
+  refused(config(kOut, 100, 5000), "the height must be from 16 to 4096 pixels, got 5000");
+  mj::RenderConfig frames = config(kOut);
+  frames.frames = {"nope"};
+  refused(frames, "no site or body 'nope'; sites: baseframe, gripperframe; bodies: world, base");
+  mj::RenderConfig ghost = config(kOut);
+  ghost.ghost = std::vector<double>{0, 0, 0, 0, 9};
+  refused(ghost, "the ghost pose: joint wrist_roll");
+  mj::RenderConfig cam = config(kOut);
+  cam.camera = mj::Camera{0, 0, -1, {0, 0, 0}};
+  refused(cam, "the distance must be > 0");
+}
+
+TEST(Render, PngWritesAtomicallyAndRefusesAFolderThatIsNotThere) {
+  mj::Image img;
+  img.width = 16;
+  img.height = 16;
+  img.rgb.assign(16 * 16 * 3, 100);
+  const fs::path dir = fs::temp_directory_path() / ("armkin-png-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  mj::write_png(img, (dir / "a.png").string());
+  EXPECT_EQ(mj::decode_png(slurp(dir / "a.png")).rgb, img.rgb);
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "a.png") << "no temporary left";
+  EXPECT_THROW(mj::write_png(img, (dir / "missing" / "a.png").string()), InputError);
+  EXPECT_THROW(mj::decode_png("not a png"), InputError);
+  EXPECT_THROW(mj::decode_png(mj::encode_png(img).substr(0, 60)), InputError);
+  fs::remove_all(dir);
+}
+
+// The upstream Menagerie arm (meshes; MuJoCo 3.1.3 or later): its contact scene, the settled arm
+// pressed on the floor with the commanded pose through it as the ghost. The ghost must show in
+// the floor's part of the picture, below the horizon.
+TEST(Render, UpstreamArmGhostShowsBelowTheHorizon) {
+  ARMKIN_REQUIRE_RENDERER();
+  ARMKIN_REQUIRE_UPSTREAM_SO101(path);
+  const mj::Arm arm = mj::load_arm(path, ChainSpec{}, {mj::ModelUse::kPhysics});
+  // Reaching down and forward: the commanded pose puts the gripper through the floor, the
+  // settled one rests on it.
+  const std::vector<double> commanded = {0.0, 1.2, 0.2, 0.9, 0.0};
+  const std::vector<double> settled = {0.0, 0.9, 0.2, 0.9, 0.0};
+  mj::RenderConfig c = config(settled, 480, 360);
+  c.camera = mj::Camera{160, -12, 0.9, {0.15, 0, 0.1}};
+  c.floor_alpha = 0.6f;
+  mj::RenderConfig g = c;
+  g.ghost = commanded;
+  const mj::Image a = mj::render(arm.model.get(), arm.chain, c);
+  const mj::Image b = mj::render(arm.model.get(), arm.chain, g);
+  // The horizon of a camera tilted 12 degrees down at fovy 45 lies 12/22.5 of the half height
+  // above the middle; below it is floor.
+  const int horizon = static_cast<int>(360 / 2 * (1 - 12.0 / 22.5));
+  EXPECT_GT(differing_pixels(a, b, horizon + 5), 200u);
+  // The meshes are drawn: the printed parts' yellow (the embedded arm's boxes are grey and red).
+  size_t yellow = 0;
+  for (size_t i = 0; i < a.rgb.size(); i += 3) yellow += a.rgb[i] > 150 && a.rgb[i + 1] > 110 && a.rgb[i + 2] < 60;
+  EXPECT_GT(yellow, 500u);
+  EXPECT_EQ(mj::encode_png(b), mj::encode_png(mj::render(arm.model.get(), arm.chain, g)));
+}
+
+// ---- the command ------------------------------------------------------------------------------
+
+TEST(RenderCommand, WritesThePngOfTheAskedSize) {
+  ARMKIN_REQUIRE_RENDERER();
+  const fs::path dir = fs::temp_directory_path() / ("armkin-render-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string out = (dir / "arm.png").string();
+  const RunResult r = run_armkin("render --pose 0.3,0.9,-0.6,0.4,0 --ghost 0,0,0,0,0 --frames gripperframe "
+                                 "--size 300x200 --json --out '" + out + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const auto j = r.json();
+  EXPECT_EQ(j.at("width"), 300);
+  EXPECT_EQ(j.at("height"), 200);
+  const mj::Image img = mj::decode_png(slurp(out));
+  EXPECT_EQ(img.width, 300);
+  EXPECT_EQ(img.height, 200);
+  const std::string first = slurp(out);
+  ASSERT_EQ(run_armkin("render --pose 0.3,0.9,-0.6,0.4,0 --ghost 0,0,0,0,0 --frames gripperframe "
+                       "--size 300x200 --out '" + out + "'").code, 0);
+  EXPECT_EQ(slurp(out), first) << "the same inputs give the same bytes";
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "arm.png");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace armkin::test
