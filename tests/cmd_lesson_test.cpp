@@ -339,6 +339,28 @@ void ReportRendersInHeadlessChromium() {
     }
     EXPECT_GT(heat, 20000u) << "the workspace heat maps are visible";
   }
+
+  // The pictures of the arm (MuJoCo's renderer, PNG files beside the page): the floor and the sky
+  // of MuJoCo's scene are dark, slightly blue greys that no chart of the report uses (its blue is
+  // #0072B2, its light blue #56B4E9, the heat maps are green). Three 640 x 480 pictures give about
+  // 850 000 such pixels; the page without them a few thousand.
+  const auto results = nlohmann::json::parse(slurp(dir / "results.json"));
+  if (!results.at("pictures").empty()) {
+    const fs::path tall = dir / "screenshot-pictures.png";
+    const std::string cmd3 =
+        "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+        "--disable-background-networking --disable-component-update --disable-sync --user-data-dir='" +
+        profile.string() + "' --screenshot='" + tall.string() + "' --window-size=1280,16000 'file://" +
+        (dir / "report.html").string() + "' >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd3.c_str()), 0) << cmd3;
+    ASSERT_TRUE(decode_png(slurp(tall), w, h, px, why)) << why;
+    size_t scene = 0;
+    for (uint32_t c : px) {
+      const int r = c >> 24, g = (c >> 16) & 255, b = (c >> 8) & 255;
+      scene += r >= 15 && r <= 80 && g >= r + 10 && g <= r + 45 && b >= g + 15 && b <= g + 50;
+    }
+    EXPECT_GT(scene, 150000u * results.at("pictures").size()) << "the rendered pictures are shown on the page";
+  }
 }
 
 TEST(Lesson, QuickRunWritesEveryOutput) {

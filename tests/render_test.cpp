@@ -90,11 +90,12 @@ TEST(Render, TheSamePoseTwiceGivesTheSameBytes) {
   c.frames = {"gripperframe"};
   const std::string a = mj::encode_png(mj::render(arm.model.get(), arm.chain, c));
   const std::string b = mj::encode_png(mj::render(arm.model.get(), arm.chain, c));
-  EXPECT_EQ(a, b);
+  EXPECT_TRUE(a == b) << "two fresh renderers";
   // And a renderer kept for several pictures gives the same picture as a fresh one.
-  mj::Renderer r(arm.model.get(), arm.chain, 400, 300);
+  mj::Renderer r(arm.model.get(), arm.chain, 320, 240);
   (void)r.render(config(kFolded));
-  EXPECT_EQ(mj::encode_png(r.render(c)), a);
+  EXPECT_TRUE(mj::encode_png(r.render(c)) == a) << "a renderer that drew another picture first";
+  EXPECT_TRUE(mj::encode_png(r.render(c)) == a) << "the same renderer twice";
 }
 
 TEST(Render, AGhostPoseShowsWhereTheArmMoved) {
@@ -105,8 +106,6 @@ TEST(Render, AGhostPoseShowsWhereTheArmMoved) {
   solid.camera = cam;
   mj::RenderConfig with_ghost = solid;
   with_ghost.ghost = kFolded;
-  mj::RenderConfig same_ghost = solid;
-  same_ghost.ghost = kOut;
   const mj::Image a = mj::render(arm.model.get(), arm.chain, solid);
   const mj::Image b = mj::render(arm.model.get(), arm.chain, with_ghost);
   const mj::Image moved = mj::render(arm.model.get(), arm.chain, config(kFolded));
@@ -117,8 +116,18 @@ TEST(Render, AGhostPoseShowsWhereTheArmMoved) {
   // The ghost is translucent: where it covers the floor the floor still shows, so the picture is
   // closer to the solid-only one than the moved arm drawn solid.
   EXPECT_LT(ghost_px, differing_pixels(a, moved) * 3);
-  // A ghost at the solid pose changes little (it lies inside the solid arm).
-  EXPECT_LT(differing_pixels(a, mj::render(arm.model.get(), arm.chain, same_ghost)), ghost_px / 4);
+  // The ghost is drawn where the folded arm is: the picture of the folded arm alone differs from
+  // the solid one there too.
+  size_t both = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const size_t i = (static_cast<size_t>(y) * a.width + x) * 3;
+      auto differs = [&](const mj::Image& u) {
+        return std::abs(a.rgb[i] - u.rgb[i]) + std::abs(a.rgb[i + 1] - u.rgb[i + 1]) + std::abs(a.rgb[i + 2] - u.rgb[i + 2]) > 24;
+      };
+      both += differs(b) && differs(moved);
+    }
+  EXPECT_GT(both, ghost_px / 2) << "the ghost's pixels are where the moved arm is";
 }
 
 TEST(Render, FramesAndDecorationsAreDrawn) {

@@ -404,6 +404,17 @@ Renderer::Renderer(const mjModel_* m, const Chain& chain, int width, int height)
     state_->opt.geomgroup[i] = i < 6 ? groups[i] : 0;
     state_->opt.sitegroup[i] = 0;  // frames are drawn as triads, when asked
   }
+  // The first frame a context draws differs from every later one in a few hundred pixels (state
+  // that OpenGL or MuJoCo sets up on first use); draw one that nobody sees, so that a picture's
+  // bytes do not depend on whether it was the renderer's first.
+  std::vector<double> q0(chain.dof());
+  for (int k = 0; k < chain.dof(); ++k) q0[k] = chain.joints()[chain.coord_joint()[k]].qpos0;
+  RenderConfig warm;
+  warm.width = width;
+  warm.height = height;
+  warm.q = q0;
+  warm.within_limits = false;
+  (void)render(warm);
 }
 
 Renderer::~Renderer() = default;
