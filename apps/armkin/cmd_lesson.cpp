@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -47,6 +48,14 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// CPU seconds of the whole process (every thread, llvmpipe's included): what the pictures cost
+// on a machine shared with other work, where wall time says more about the neighbours.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 struct Options {
@@ -221,11 +230,12 @@ struct Run {
   static constexpr int kPictureWidth = 640, kPictureHeight = 480;
   std::optional<mj::Arm> arm;
   std::unique_ptr<mj::Renderer> renderer;
-  double render_seconds = 0;
+  double render_seconds = 0, render_cpu_seconds = 0;
   std::vector<std::string> pictures;  // file names, in the order drawn
   bool can_render() const { return opt.render && mj::renderer_available(); }
   Figure picture(std::string file, std::string caption, mj::RenderConfig config) {
     const auto t0 = Clock::now();
+    const double cpu0 = process_cpu_seconds();
     if (!arm) arm = mj::load_arm(opt.model, ChainSpec{}, {mj::ModelUse::kPhysics});
     if (!renderer) renderer = std::make_unique<mj::Renderer>(arm->model.get(), arm->chain, kPictureWidth, kPictureHeight);
     config.width = kPictureWidth;
@@ -238,6 +248,7 @@ struct Run {
     f.height = kPictureHeight;
     pictures.push_back(f.file);
     render_seconds += seconds_since(t0);
+    render_cpu_seconds += process_cpu_seconds() - cpu0;
     return f;
   }
 
@@ -1029,6 +1040,8 @@ int run_lesson(const Options& opt) {
     results["seconds"] = run.timing;
     results["total_seconds"] = std::round(report.total_seconds * 100) / 100;
     results["render_seconds"] = std::round(run.render_seconds * 100) / 100;
+    results["cpu_seconds"] = std::round(process_cpu_seconds() * 100) / 100;
+    results["render_cpu_seconds"] = std::round(run.render_cpu_seconds * 100) / 100;
   }
   nlohmann::json missing = nlohmann::json::array();
   for (const auto& s : report.sections)

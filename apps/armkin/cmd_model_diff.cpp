@@ -68,9 +68,9 @@ void render_model_diff(const experiments::ModelDiffConfig& cfg, const experiment
   c.q = q;
   c.triads = {mj::Triad{pa, wa.R_WE, 0.06}, mj::Triad{pb, wb.R_WE, 0.04}};
   c.segments = {mj::Segment{pa, pb, 0.0015, {1.0f, 0.85f, 0.1f, 1}}};
-  c.labels = {mj::Label{mid, fmt::format("gap {:.2f} mm", gap * 1e3)}, mj::Label{pa, "A"}, mj::Label{pb, "B"}};
-  c.caption = fmt::format("model A at pose {} (the worst raw gap); tool frames of A (long) and B (short): {:.2f} mm apart",
-                          r.raw.worst_pose, gap * 1e3);
+  // One label, a little above the rod, so that it stays readable when the two points coincide.
+  c.labels = {mj::Label{Vec3{mid[0], mid[1], mid[2] + 0.03}, fmt::format("gap {:.2f} mm", gap * 1e3)}};
+  c.caption = fmt::format("A at pose {}, tool frames A (long), B (short)", r.raw.worst_pose);
   c.camera = mj::fit_camera(A.model.get(), A.chain, {q}, {pb});
   mj::Camera close = *c.camera;
   close.lookat_W = mid;
