@@ -266,5 +266,25 @@ TEST(RenderCommand, WritesThePngOfTheAskedSize) {
   fs::remove_all(dir);
 }
 
+TEST(RenderCommand, ModelDiffDrawsModelAWithBothToolFrames) {
+  ARMKIN_REQUIRE_RENDERER();
+  const fs::path out = fs::temp_directory_path() / ("armkin-model-diff-" + std::to_string(getpid()) + ".png");
+  const std::string a = embedded_so101();
+  const RunResult r = run_armkin("model-diff '" + a + "' '" + a + "' --poses 20 --fit none --json --render '" +
+                                 out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NO_THROW(r.json()) << "stdout stays the JSON";
+  const mj::Image img = mj::decode_png(slurp(out));
+  EXPECT_EQ(img.width, 800);
+  EXPECT_EQ(img.height, 600);
+  fs::remove(out);
+  const RunResult bad = run_armkin("model-diff '" + a + "' '" + a + "' --render /no/such/folder/x.png");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err_lines(), 1);
+  EXPECT_NE(bad.err.find("--render '/no/such/folder/x.png': the folder /no/such/folder does not exist"), std::string::npos)
+      << bad.err;
+  EXPECT_EQ(bad.out, "");
+}
+
 }  // namespace
 }  // namespace armkin::test

@@ -71,6 +71,7 @@ void render_model_diff(const experiments::ModelDiffConfig& cfg, const experiment
   // One label, a little above the rod, so that it stays readable when the two points coincide.
   c.labels = {mj::Label{Vec3{mid[0], mid[1], mid[2] + 0.03}, fmt::format("gap {:.2f} mm", gap * 1e3)}};
   c.caption = fmt::format("A at pose {}, tool frames A (long), B (short)", r.raw.worst_pose);
+  c.floor_alpha = 0.5f;  // random poses often put the tool below the floor
   c.camera = mj::fit_camera(A.model.get(), A.chain, {q}, {pb});
   mj::Camera close = *c.camera;
   close.lookat_W = mid;
