@@ -15,7 +15,6 @@ namespace armkin::mj {
 void ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
 void DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
 
-
 std::string default_model_path() {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -30,6 +29,7 @@ std::string default_model_path() {
 }
 
 ModelPtr load_model(const std::string& path) {
+  check_linked_version();  // a library user's start-up: one MuJoCo's headers, another's library
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError("model file '" + path + "' not found");

@@ -144,10 +144,13 @@ struct IkBatchSolution {
 class Arm {
  public:
   Arm(const std::string& path, const ChainSpec& spec) : arm_(load(path, spec)), fk_(arm_.chain) {}
+  // armkin.from_mujoco: the chain of arrays read off a mujoco.MjModel, with no compiled model of
+  // armkin's own (mujoco_fk and usable IK need one: they raise, naming armkin.load).
+  Arm(KinematicArrays arrays, const ChainSpec& spec) : arm_(from_arrays(std::move(arrays), spec)), fk_(arm_.chain) {}
 
   const Chain& chain() const { return arm_.chain; }
   int n() const { return chain().dof(); }
-  const std::string& model_path() const { return arm_.model_path; }
+  py::object model_path() const { return arm_.model ? py::object(py::str(arm_.model_path)) : py::object(py::none()); }
 
   Array limits(bool upper) const {
     Array out(n());
@@ -212,6 +215,7 @@ class Arm {
   py::object ik(py::handle target_in, py::handle q0_in, const std::string& method, py::object tol,
                 py::object direction, bool usable, uint64_t seed, py::object threads, py::object rotation,
                 py::object rotation_weight, py::object max_iterations, py::object max_restarts) {
+    if (usable) need_model("Arm.ik(usable=True)", "or check the floor with MuJoCo's collision on your model");
     IkOptions options = IkOptions::preset(parse_ik_method(method));
     options.seed = seed;
     if (!tol.is_none()) options.tolerance = positive(tol, "tol", "m");
@@ -311,6 +315,7 @@ class Arm {
   // ---- references and helpers for tests and the lesson --------------------------------------
   // MuJoCo's own answer (mj_kinematics on the loaded model) for one pose.
   py::tuple mujoco_fk(py::handle q_in) {
+    need_model("Arm.mujoco_fk", "call mujoco.mj_kinematics on your model");
     const Array q = as_float64(q_in, "q");
     if (q.ndim() != 1 || q.shape(0) != n())
       throw ArgumentError("q must have shape (" + std::to_string(n()) + ",), got " + shape_string(q));
@@ -458,6 +463,24 @@ class Arm {
     }
   };
 
+  static mj::Arm from_arrays(KinematicArrays arrays, const ChainSpec& spec) {
+    mj::Arm a;
+    a.arrays = std::move(arrays);
+    try {
+      a.chain = extract_chain(a.arrays, spec);
+    } catch (const InputError& e) {
+      throw ModelError(e.what());
+    }
+    return a;
+  }
+
+  // Raised by what needs MuJoCo's compiled model, which an arm made by from_mujoco has not.
+  void need_model(const char* what, const char* instead) const {
+    if (arm_.model) return;
+    throw std::runtime_error(std::string(what) + " needs the compiled model that armkin.load(path) keeps; this Arm was "
+                             "made by armkin.from_mujoco (load the model file with armkin.load(path), " + instead + ")");
+  }
+
   static mj::Arm load(const std::string& path, const ChainSpec& spec) {
     try {
       return mj::load_arm(path, spec);
@@ -547,10 +570,18 @@ class Arm {
   }
 
   int thread_count(py::object threads, long items) const {
-    if (threads.is_none()) return items >= kParallelFrom ? hardware_threads() : 1;
-    const int t = threads.cast<int>();
-    if (t < 1) throw ArgumentError("thread count " + std::to_string(t) + " is not valid; use 1 or more");
-    return t;
+    if (threads.is_none()) return items >= kParallelFrom ? std::min(hardware_threads(), kMaxBatchThreads) : 1;
+    // Any Python int (numpy's too), read whole: 10**30 is refused by the same rule as 65, not
+    // cut to an int first.
+    const py::object n = py::reinterpret_steal<py::object>(PyNumber_Index(threads.ptr()));
+    if (!n) throw py::error_already_set();
+    int overflow = 0;
+    const long long t = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
+    if (overflow != 0)
+      throw ArgumentError("thread count " + py::str(n).cast<std::string>() + " is not valid; use 1 to " +
+                          std::to_string(kMaxBatchThreads));
+    check_thread_count(t);
+    return static_cast<int>(t);
   }
 
   // Caller holds batch_mutex_.
@@ -596,7 +627,8 @@ missing or malformed file, or an unknown site, body or joint (the message lists 
 const char* kFkDoc = R"(Forward kinematics of the end frame (E) in the world (W).
 
 q        (n,) joint coordinates (rad for hinges, m for slides), or (N, n) for N poses.
-threads  batches only: worker threads (None: all cores when N >= 4096, else 1).
+threads  batches only: worker threads, 1 to 64 (None: all cores, at most 64, when N >= 4096,
+         else 1).
 
 Returns (p_WE, R_WE): (3,) position in m and (3, 3) rotation matrix (v_W = R_WE v_E), or
 (N, 3) and (N, 3, 3) for a batch. Results equal the single call bit for bit whatever the thread
@@ -608,7 +640,8 @@ const char* kJacobianDoc = R"(Geometric Jacobian of the end frame, world-aligned
 (the layout of MuJoCo's mj_jacSite).
 
 q        (n,) or (N, n) joint coordinates (rad or m).
-threads  batches only: worker threads (None: all cores when N >= 4096, else 1).
+threads  batches only: worker threads, 1 to 64 (None: all cores, at most 64, when N >= 4096,
+         else 1).
 
 Returns (6, n), or (N, 6, n): rows 0-2 are the linear part (m/rad; m/m for a slide), rows 3-5
 the angular part (rad/rad; 0 for a slide). Raises ValueError as fk does.)";
@@ -627,7 +660,8 @@ direction  also point an end-frame axis: (dx, dy, dz) for its z axis, or (axis, 
 usable     reject solutions that push an arm geom into the floor (MuJoCo collision; the
            model needs a geom named "floor"). A target below the floor is UNREACHABLE.
 seed       restart generator seed: the same seed gives the same answer.
-threads    batches only: worker threads (None: all cores when N >= 4096, else 1).
+threads    batches only: worker threads, 1 to 64 (None: all cores, at most 64, when N >= 4096,
+           else 1).
 rotation   (3, 3) target rotation R_WE instead of a direction: the full pose (6 rows). On a
            5-joint arm most poses are out of reach; the solver then stops at the weighted
            least-squares optimum and says UNREACHABLE (armkin.lerobot uses this).
@@ -714,7 +748,8 @@ void init_module(py::module_& m) {
                              "(n,) lower joint limits, rad or m (-inf for an unlimited joint)")
       .def_property_readonly("upper", [](const Arm& a) { return a.limits(true); },
                              "(n,) upper joint limits, rad or m (+inf for an unlimited joint)")
-      .def_property_readonly("model_path", &Arm::model_path, "the model file that was loaded")
+      .def_property_readonly("model_path", &Arm::model_path,
+                             "the model file that was loaded (None for an arm made by armkin.from_mujoco)")
       .def_property_readonly("end_frame", [](const Arm& a) { return a.chain().end().name; }, "the end frame's name")
       .def("fk", &Arm::fk, py::arg("q"), py::arg("threads") = py::none(), kFkDoc)
       .def("jacobian", &Arm::jacobian, py::arg("q"), py::arg("threads") = py::none(), kJacobianDoc)
@@ -734,17 +769,17 @@ void init_module(py::module_& m) {
            "'joints': [{'name', 'type', 'axis' (3,), 'pos' (3,) m, 'qpos0', 'coord'}]}], 'end': {'name', "
            "'kind', 'pos', 'quat'}}, each in its parent body's frame, as MuJoCo compiled them.");
 
-  // The floor under arm.fk's per-call cost, for bench/python_bench.py: pybind11's own way of
-  // taking a float64 array and returning a (3,) and a (3, 3) array, with no kinematics.
+  // armkin.from_mujoco's binding: python/armkin/__init__.py reads these attributes off the MjModel.
+  m.attr("KINEMATIC_FIELDS") = py::tuple(py::cast(kinematic_field_names()));
   m.def(
-      "_bare_call",
-      [](py::array_t<double, py::array::c_style | py::array::forcecast> q) {
-        py::array_t<double> p(3), R(std::vector<py::ssize_t>{3, 3});
-        std::fill(p.mutable_data(), p.mutable_data() + 3, q.size() > 0 ? q.data()[0] : 0.0);
-        std::fill(R.mutable_data(), R.mutable_data() + 9, 0.0);
-        return py::make_tuple(std::move(p), std::move(R));
+      "_arm_from_arrays",
+      [](const py::dict& sizes, const py::dict& arrays, const py::bytes& names, const std::string& site,
+         std::optional<std::string> body, py::object joints) {
+        return std::make_unique<Arm>(kinematic_arrays_from(sizes, arrays, names), make_spec(site, body, joints));
       },
-      py::arg("q"), "benchmark reference: a bare pybind11 call with the shapes of fk (no kinematics)");
+      py::arg("sizes"), py::arg("arrays"), py::arg("names"), py::arg("site") = "gripperframe",
+      py::arg("body") = py::none(), py::arg("joints") = py::none(),
+      "An Arm from a compiled model's arrays (see armkin.from_mujoco, which calls it).");
 
   add_experiments(m);
 }
