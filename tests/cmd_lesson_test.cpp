@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <set>
 
+#include "armkin/mujoco/png.hpp"
+#include "armkin/mujoco/render.hpp"
 #include "cli_helpers.hpp"
 #include "xml_check.hpp"
 
@@ -139,11 +141,42 @@ void ReportPagesAreSelfContainedAndCarryEveryFigure() {
   EXPECT_NE(md.find("offsets typed from the XML"), std::string::npos);
   EXPECT_NE(html.find("offsets typed from the XML"), std::string::npos);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-  // Nothing to fetch: no scripts, links or external images; the only URL is the SVG namespace.
+  // Nothing to fetch: no scripts, links or external images; the only URL is the SVG namespace, and
+  // the only images are the PNG pictures beside the page, by relative path.
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
-  EXPECT_EQ(html.find(" src="), std::string::npos);
   EXPECT_EQ(html.find(" href="), std::string::npos);
+  for (size_t at = html.find(" src="); at != std::string::npos; at = html.find(" src=", at + 1)) {
+    const size_t end = html.find('"', at + 6);
+    ASSERT_NE(end, std::string::npos);
+    const std::string file = html.substr(at + 6, end - at - 6);
+    EXPECT_EQ(file.find('/'), std::string::npos) << file;
+    EXPECT_EQ(fs::path(file).extension(), ".png") << file;
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  }
+  // The pictures of the arm (MuJoCo's renderer): listed in results.json, 640 x 480, referenced by
+  // both pages.
+  const auto results = nlohmann::json::parse(slurp(dir / "results.json"));
+  if (armkin::mj::renderer_available()) {
+    std::set<std::string> pictures;
+    for (const auto& p : results.at("pictures")) pictures.insert(p.get<std::string>());
+    if (has_command("settle")) {
+      EXPECT_TRUE(pictures.count("settle-contact.png"));
+      EXPECT_TRUE(pictures.count("settle-free.png"));
+    }
+    if (has_command("ik")) EXPECT_TRUE(pictures.count("usable-below-floor.png"));
+    for (const auto& f : pictures) {
+      SCOPED_TRACE(f);
+      const auto img = armkin::mj::decode_png(slurp(dir / f));
+      EXPECT_EQ(img.width, 640);
+      EXPECT_EQ(img.height, 480);
+      EXPECT_NE(html.find("<img src=\"" + f + "\""), std::string::npos);
+      EXPECT_NE(md.find("](" + f + ")"), std::string::npos);
+    }
+  } else {
+    EXPECT_TRUE(results.at("pictures").empty());
+    EXPECT_NE(results.at("pictures_note").get<std::string>().find("OSMesa"), std::string::npos);
+  }
   size_t pos = 0;
   while ((pos = html.find("http", pos)) != std::string::npos) {
     EXPECT_EQ(html.compare(pos, 26, "http://www.w3.org/2000/svg"), 0) << html.substr(pos, 60);
@@ -305,6 +338,28 @@ void ReportRendersInHeadlessChromium() {
       heat += r < 110 && g > 120 && g < 215 && b > 80 && b < 150 && g > r + 50;
     }
     EXPECT_GT(heat, 20000u) << "the workspace heat maps are visible";
+  }
+
+  // The pictures of the arm (MuJoCo's renderer, PNG files beside the page): the floor and the sky
+  // of MuJoCo's scene are dark, slightly blue greys that no chart of the report uses (its blue is
+  // #0072B2, its light blue #56B4E9, the heat maps are green). Three 640 x 480 pictures give about
+  // 850 000 such pixels; the page without them a few thousand.
+  const auto results = nlohmann::json::parse(slurp(dir / "results.json"));
+  if (!results.at("pictures").empty()) {
+    const fs::path tall = dir / "screenshot-pictures.png";
+    const std::string cmd3 =
+        "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+        "--disable-background-networking --disable-component-update --disable-sync --user-data-dir='" +
+        profile.string() + "' --screenshot='" + tall.string() + "' --window-size=1280,16000 'file://" +
+        (dir / "report.html").string() + "' >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd3.c_str()), 0) << cmd3;
+    ASSERT_TRUE(decode_png(slurp(tall), w, h, px, why)) << why;
+    size_t scene = 0;
+    for (uint32_t c : px) {
+      const int r = c >> 24, g = (c >> 16) & 255, b = (c >> 8) & 255;
+      scene += r >= 15 && r <= 80 && g >= r + 10 && g <= r + 45 && b >= g + 15 && b <= g + 50;
+    }
+    EXPECT_GT(scene, 150000u * results.at("pictures").size()) << "the rendered pictures are shown on the page";
   }
 }
 
