@@ -125,11 +125,18 @@ set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEP
 # Without OSMesa the build still works and `armkin render` says in one line that it cannot render.
 # MuJoCo's OpenGL loader finds OSMesaGetProcAddress among the process's symbols, so the library
 # links libOSMesa itself (an absolute path, so that installed consumers need no pkg-config).
+# Both are optional, so that `pip install .` works where neither is installed: without them the
+# one-line refusal names what is missing.
 option(ARMKIN_OSMESA "Render offscreen through OSMesa when pkg-config finds it" ON)
-find_package(PNG REQUIRED)
-target_link_libraries(armkin_mujoco PRIVATE PNG::PNG)
+find_package(PNG)
+if(PNG_FOUND)
+  target_link_libraries(armkin_mujoco PRIVATE PNG::PNG)
+  target_compile_definitions(armkin_mujoco PRIVATE ARMKIN_HAVE_PNG)
+else()
+  message(STATUS "libpng not found (Debian: libpng-dev): armkin render will say it cannot write pictures")
+endif()
 set(ARMKIN_WITH_OSMESA OFF)
-if(ARMKIN_OSMESA)
+if(ARMKIN_OSMESA AND PNG_FOUND)
   find_package(PkgConfig QUIET)
   if(PkgConfig_FOUND)
     pkg_check_modules(OSMESA QUIET osmesa)

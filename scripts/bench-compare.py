@@ -52,20 +52,23 @@ def main():
     # Two speeds when the slowest run is clearly apart from the fastest: split at their geometric mean.
     split = (lo * hi) ** 0.5 if hi > 1.2 * lo else float("inf")
     failed = False
-    for name, in_group in (("fast", lambda r: r["mj_kinematics_ns"] < split),
-                           ("slow", lambda r: r["mj_kinematics_ns"] >= split)):
-        old = [r for r in runs["old"] if in_group(r)]
-        new = [r for r in runs["new"] if in_group(r)]
+    groups = [(f"fast runs (mj_kinematics < {split:.0f} ns)", lambda r: r["mj_kinematics_ns"] < split),
+              (f"slow runs (mj_kinematics >= {split:.0f} ns)", lambda r: r["mj_kinematics_ns"] >= split)]
+    both = any(any(g(r) for r in runs["old"]) and any(g(r) for r in runs["new"]) for _, g in groups)
+    if not both:  # the machine changed speed between the builds' runs: pooled, shown, not judged
+        groups.append(("all runs (no speed group has both builds: not judged)", None))
+    for name, in_group in groups:
+        old = [r for r in runs["old"] if in_group is None or in_group(r)]
+        new = [r for r in runs["new"] if in_group is None or in_group(r)]
         if not old and not new:
             continue
-        print(f"{name} runs (mj_kinematics {'<' if name == 'fast' else '>='} {split:.0f} ns): "
-              f"old {len(old)}, new {len(new)}")
+        print(f"{name}: old {len(old)}, new {len(new)}")
         print(f"  {'median ratio':30} {'old':>8} {'new':>8} {'change':>8}")
         for label, f in RATIOS.items():
             mo = statistics.median(map(f, old)) if old else float("nan")
             mn = statistics.median(map(f, new)) if new else float("nan")
             change = 100 * (mn / mo - 1)
-            judged = len(old) >= 3 and len(new) >= 3
+            judged = in_group is not None and len(old) >= 3 and len(new) >= 3
             flag = ""
             if judged and change < -a.limit:
                 flag, failed = "  DROP", True

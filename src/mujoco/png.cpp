@@ -1,7 +1,9 @@
 // PNG encoding and decoding of rendered pictures, with libpng (see armkin/mujoco/png.hpp).
 #include "armkin/mujoco/png.hpp"
 
+#ifdef ARMKIN_HAVE_PNG
 #include <png.h>
+#endif
 #include <unistd.h>
 
 #include <csetjmp>
@@ -14,6 +16,8 @@
 #include "armkin/error.hpp"
 
 namespace armkin::mj {
+
+#ifdef ARMKIN_HAVE_PNG
 
 namespace {
 
@@ -119,6 +123,11 @@ Image decode_png(const std::string& bytes) {
   png_destroy_read_struct(&png, &info, nullptr);
   return img;
 }
+
+#else  // built without libpng: the render commands refuse first (renderer_available)
+std::string encode_png(const Image&) { throw InputError("this armkin was built without libpng, so it cannot write PNG"); }
+Image decode_png(const std::string&) { throw InputError("this armkin was built without libpng, so it cannot read PNG"); }
+#endif
 
 void write_png(const Image& image, const std::string& path) {
   namespace fs = std::filesystem;

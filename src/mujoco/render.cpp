@@ -28,8 +28,8 @@ bool renderer_available() {
 
 std::string renderer_missing() {
   if (renderer_available()) return "";
-  return "this armkin was built without OSMesa, so it cannot render (install libosmesa6-dev and rebuild: "
-         "scripts/setup.sh does both)";
+  return "this armkin was built without OSMesa or libpng, so it cannot render (install libosmesa6-dev and "
+         "libpng-dev and rebuild: scripts/setup.sh does both)";
 }
 
 namespace {
