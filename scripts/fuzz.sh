@@ -4,7 +4,7 @@
 # corpus in git stays as it is; a crash leaves its input as build-fuzz/crash-* and fails the run.
 #   scripts/fuzz.sh            # 60 s per target
 #   scripts/fuzz.sh 3600       # an hour per target
-#   scripts/fuzz.sh 600 model  # one target
+#   scripts/fuzz.sh 600 model  # one target (numbers, direction, model, urdf, csv)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -13,11 +13,11 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DARMKIN_FUZZ=ON \
   -DARMKIN_BUILD_TESTS=OFF -DARMKIN_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target numbers_fuzz direction_fuzz model_fuzz
+cmake --build build-fuzz -j"$(nproc)" --target numbers_fuzz direction_fuzz model_fuzz urdf_fuzz csv_fuzz
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 root=$(pwd)
-for target in numbers direction model; do
+for target in numbers direction model urdf csv; do
   [[ -n "$only" && "$only" != "$target" ]] && continue
   scratch=$(mktemp -d)
   log="$root/build-fuzz/$target.log"
@@ -31,7 +31,7 @@ for target in numbers direction model; do
   status=$?
   set -e
   rm -rf "$scratch"
-  grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|SUMMARY|model_fuzz:)|ERROR|[Cc]rash|Test unit written" "$log" || true
+  grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|SUMMARY|[a-z]+_fuzz:)|ERROR|[Cc]rash|Test unit written" "$log" || true
   if [[ $status -ne 0 ]]; then
     echo "fuzz target $target failed (exit $status): see $log; the input is in build-fuzz/" >&2
     exit 1

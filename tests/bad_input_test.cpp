@@ -2,6 +2,11 @@
 // malformed model, unknown names, out-of-range flags), run through the armkin binary as a user
 // would. Each must give exit code 2, exactly one line on stderr that names the problem, and
 // nothing on stdout. docs/bad-input.md lists the same cases.
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "armkin/mujoco/version.hpp"
@@ -205,7 +210,7 @@ TEST(BadInput, OlderCases) {
   refused("settle --seconds 0", "--seconds must be a finite number in (0, 3600], got 0");
   refused("settle --kp -3", "--kp: every gain must be a finite number > 0, got -3");
   refused("break --swap 0,0", "--swap: the link offsets to swap must be two different ones");
-  refused("lesson --out ''", "--out needs a directory name");
+  refused("lesson --out ''", "--out: needs a value, got an empty value");
 }
 
 // ---------------------------------------------------------------------------- issue 27
@@ -338,6 +343,247 @@ TEST(BadInput, ThreadCounts) {
   refused("workspace --samples 10 --threads 65", "--threads must be from 1 to 64, got 65");
   refused("workspace --samples 10 --threads 1000000", "--threads must be from 1 to 64, got 1000000");
   refused("workspace --samples 10 --threads 99999999999", "--threads");  // beyond int: CLI11's own line
+}
+
+
+// ---------------------------------------------------------------------------- issue 27, items 4-11
+
+// Item 4: a huge or tiny --direction is the unit direction, in workspace as in ik.
+TEST(BadInput, WorkspaceDirectionOfAnyScale) {
+  const std::string base = "workspace --samples 20000 --voxel 0.02 --json --direction ";
+  const auto dexterous = [&](const std::string& d) {
+    const RunResult r = run_armkin(base + d);
+    EXPECT_EQ(r.code, 0) << d << ": " << r.err;
+    return r.code == 0 ? r.json()["dexterous"] : nlohmann::json();
+  };
+  const auto down = dexterous("z:0,0,-1");
+  EXPECT_GT(down["all_l"].get<double>(), 0);
+  EXPECT_EQ(dexterous("z:0,0,-1e200"), down);
+  EXPECT_EQ(dexterous("z:0,0,-1e-300"), down);
+  EXPECT_EQ(dexterous("z:0,0,-4.9e-324"), down);  // subnormal: still a direction
+  const auto x = dexterous("x:1,0,0");
+  EXPECT_EQ(dexterous("x:1e-300,0,0"), x);
+  EXPECT_EQ(dexterous("x:1e308,0,0"), x);
+  EXPECT_EQ(dexterous("y:1e300,1e300,0"), dexterous("y:1,1,0"));
+  refused("workspace --samples 10 --direction z:0,0,0", "zero vector");
+  refused("workspace --samples 10 --direction z:-0,0,0", "zero vector");
+}
+
+// Items 9 and 10: workspace's empty values and a voxel that overflows the volumes.
+TEST(BadInput, WorkspaceEmptyValuesAndHugeVoxel) {
+  refused("workspace --samples 10 --direction ''", "--direction");
+  refused("workspace --samples 10 --out ''", "--out");
+  refused("workspace --samples 10 --voxel 1e300", "--voxel 1e+300 is too large; use at most 10 m");
+  refused("workspace --samples 10 --voxel 11", "is too large");
+  const RunResult ok = run_armkin("workspace --samples 1000 --voxel 10 --json");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+}
+
+// Two-link arms for model-diff: j2's type and range vary.
+std::string md_arm(const std::string& j2, const std::string& stem = "md") {
+  return write_temp_xml("<mujoco><worldbody><body name='l1' pos='0 0 0.1'>"
+                        "<joint name='j1' type='hinge' axis='0 0 1' limited='true' range='-1 1'/><geom size='0.02' mass='0.1'/>"
+                        "<body name='l2' pos='0 0 0.1'><joint name='j2' " + j2 + "/><geom size='0.02' mass='0.1'/>"
+                        "<site name='tip' pos='0.1 0 0.05'/></body></body></worldbody></mujoco>",
+                        stem);
+}
+
+// Item 4: model-diff's confident wrong answers.
+TEST(BadInput, ModelDiffWrongAnswers) {
+  const std::string so101 = embedded_so101();
+  // Fewer residuals than parameters (12 rows per pose, 17 parameters for --fit all of SO-101).
+  refused("model-diff " + so101 + " " + so101 + " --poses 1", "--poses 1 gives 12 residuals for the 17 parameters of --fit all; give --poses 2 or more");
+  refused("model-diff " + so101 + " " + so101 + " --poses 1 --json", "residuals for the 17 parameters");
+  // An empty path is not the embedded model.
+  refused("model-diff '' " + so101, "got an empty value");
+  refused("model-diff " + so101 + " ''", "got an empty value");
+  // A slide paired with a hinge, by name or by the map.
+  const std::string hinge = md_arm("type='hinge' axis='0 1 0' limited='true' range='-1 1'", "hinge");
+  const std::string slide = md_arm("type='slide' axis='0 1 0' limited='true' range='-0.1 0.1'", "slide");
+  const std::string type_needle = "joint 'j2' of model A is a hinge and joint 'j2' of model B is a slide; a pair must be of one type";
+  refused("model-diff " + hinge + " " + slide + " --frame-a tip --frame-b tip --poses 20", type_needle);
+  refused("model-diff " + hinge + " " + slide + " --frame-a tip --frame-b tip --poses 20 --joint-map j1:j1,j2:j2", type_needle);
+  refused("model-diff " + slide + " " + hinge + " --frame-a tip --frame-b tip --poses 20 --fit none",
+          "joint 'j2' of model A is a slide and joint 'j2' of model B is a hinge");
+  // Disjoint ranges: no pose lies within both.
+  const std::string low = md_arm("type='hinge' axis='0 1 0' limited='true' range='-1 -0.5'", "low");
+  const std::string high = md_arm("type='hinge' axis='0 1 0' limited='true' range='0.5 1'", "high");
+  refused("model-diff " + low + " " + high + " --frame-a tip --frame-b tip --poses 20",
+          "the ranges of joint 'j2' of model A [-1, -0.5] rad and joint 'j2' of model B [0.5, 1] rad do not overlap");
+  const std::string touch = md_arm("type='hinge' axis='0 1 0' limited='true' range='-0.5 0.5'", "touch");
+  refused("model-diff " + low + " " + touch + " --frame-a tip --frame-b tip --poses 20", "do not overlap");  // one point only
+  // A partial --joint-map held the others at zero while saying "same arm".
+  refused("model-diff " + so101 + " " + so101 + " --joint-map shoulder_pan:shoulder_pan",
+          "--joint-map leaves joint 'shoulder_lift' of model A's path to 'gripperframe' unpaired");
+  refused("model-diff " + so101 + " " + so101 + " --joint-map ''", "--joint-map");
+  // The message names --joint-map only when one was given.
+  const std::string other = md_arm("type='hinge' axis='0 1 0' limited='true' range='-1 1'", "other");
+  const RunResult mismatch = run_armkin("model-diff " + so101 + " " + other + " --frame-b tip");
+  EXPECT_EQ(mismatch.code, 2);
+  EXPECT_EQ(mismatch.err.find("--joint-map names"), std::string::npos) << mismatch.err;
+}
+
+// Item 4: a slide's offset is in metres, a hinge's in degrees (model-diff's verdict and table).
+TEST(BadInput, ModelDiffSlideOffsetInMetres) {
+  const std::string a = md_arm("type='slide' axis='0 1 0' limited='true' range='-0.1 0.1'", "sa");
+  const std::string b = md_arm("type='slide' axis='0 1 0' limited='true' range='-0.1 0.1' ref='0.003'", "sb");
+  const RunResult r = run_armkin("model-diff " + a + " " + b + " --frame-a tip --frame-b tip --poses 200 --fit zeros");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.find(" deg    "), std::string::npos);
+  EXPECT_NE(r.out.find("mm "), std::string::npos) << r.out;
+}
+
+// Item 4: the rank warning when the poses do not determine the fit.
+TEST(BadInput, ModelDiffRankWarning) {
+  const std::string so101 = embedded_so101();
+  const RunResult few = run_armkin("model-diff " + so101 + " " + so101 + " --poses 2 --json");
+  ASSERT_EQ(few.code, 0) << few.err;
+  const RunResult many = run_armkin("model-diff " + so101 + " " + so101 + " --poses 200 --json");
+  ASSERT_EQ(many.code, 0) << many.err;
+  const int rank_few = few.json()["fit"]["rank"], rank_many = many.json()["fit"]["rank"];
+  const std::string verdict_few = few.json()["verdict"], verdict_many = many.json()["verdict"];
+  EXPECT_EQ(verdict_many.find("warning"), std::string::npos) << verdict_many;
+  if (rank_few < rank_many) EXPECT_NE(verdict_few.find("warning: the fit's rank is"), std::string::npos) << verdict_few;
+}
+
+// Item 4: URDF limits, read the same by both readers.
+TEST(BadInput, UrdfLimits) {
+  const std::string swapped = write_temp_xml(
+      "<robot name='r'>\n  <link name='base'/>\n  <link name='l1'/>\n"
+      "  <joint name='j1' type='revolute'><parent link='base'/><child link='l1'/><axis xyz='0 0 1'/>\n"
+      "    <limit lower='1' upper='-1' effort='1' velocity='1'/></joint>\n</robot>\n", "swapped");
+  const std::string none = write_temp_xml(
+      "<robot name='r'>\n  <link name='base'/>\n  <link name='l1'/>\n"
+      "  <joint name='j1' type='revolute'><parent link='base'/><child link='l1'/><axis xyz='0 0 1'/></joint>\n</robot>\n",
+      "nolimit");
+  const std::string prismatic = write_temp_xml(
+      "<robot name='r'>\n  <link name='base'/>\n  <link name='l1'/>\n"
+      "  <joint name='j1' type='prismatic'><parent link='base'/><child link='l1'/><axis xyz='0 0 1'/>\n"
+      "    <limit lower='0.2' upper='0.1' effort='1' velocity='1'/></joint>\n</robot>\n", "prismatic");
+  const std::string mimic = write_temp_xml(
+      "<robot name='r'>\n  <link name='base'/>\n  <link name='l1'/>\n  <link name='l2'/>\n"
+      "  <joint name='j1' type='revolute'><parent link='base'/><child link='l1'/><axis xyz='0 0 1'/>\n"
+      "    <limit lower='-1' upper='1' effort='1' velocity='1'/></joint>\n"
+      "  <joint name='j2' type='revolute'><parent link='l1'/><child link='l2'/><axis xyz='0 1 0'/>\n"
+      "    <limit lower='-1' upper='1' effort='1' velocity='1'/>\n    <mimic joint='j1'/></joint>\n</robot>\n", "mimic");
+  for (const std::string reader : {"", " --reader urdfdom"}) {
+    refused("fk-diff --model " + swapped + " --body l1 --poses 5" + reader,
+            "line 4: joint 'j1': <limit> has lower 1 above upper -1; an empty range has no pose");
+    refused("fk-diff --model " + prismatic + " --body l1 --poses 5" + reader, "has lower 0.2 above upper 0.1");
+    refused("fk-diff --model " + none + " --body l1 --poses 5" + reader,
+            "line 4: joint 'j1' is revolute and has no <limit>");
+    refused("fk-diff --model " + mimic + " --body l2 --poses 5" + reader, "line 8: joint 'j2' has <mimic>");
+  }
+  refused("model-diff " + swapped + " " + swapped + " --frame-a l1 --frame-b l1", "above upper");
+  refused("ik --model " + none + " --body l1 --target 0,0,0", "has no <limit>");
+}
+
+// Item 11: the body count is bounded before MuJoCo compiles (2000 links took 76 s).
+TEST(BadInput, BodyCount) {
+  std::string links, joints;
+  for (int i = 0; i <= 1001; ++i) links += "<link name='l" + std::to_string(i) + "'/>";
+  for (int i = 0; i < 1001; ++i)
+    joints += "<joint name='j" + std::to_string(i) + "' type='fixed'><parent link='l" + std::to_string(i) +
+              "'/><child link='l" + std::to_string(i + 1) + "'/></joint>";
+  const std::string urdf = write_temp_xml("<robot name='many'>" + links + joints + "</robot>", "many");
+  refused("fk-diff --model " + urdf + " --body l3", "has 1002 <link> elements; armkin loads at most 1000");
+  std::string bodies, ends;
+  for (int i = 0; i < 1001; ++i) bodies += "<body name='b" + std::to_string(i) + "'>", ends += "</body>";
+  const std::string mjcf = write_temp_xml("<mujoco><worldbody>" + bodies + "<geom size='0.1'/>" + ends + "</worldbody></mujoco>", "many");
+  refused("fk-diff --model " + mjcf + " --body b3", "has 1001 <body> elements; armkin loads at most 1000");
+}
+
+// Item 4 and 5 and 9 and 10: calibrate.
+TEST(BadInput, Calibrate) {
+  const std::string header = "shoulder_pan,shoulder_lift,elbow_flex,wrist_flex,wrist_roll,x,y,z\n";
+  const std::string huge = write_temp_xml(header + "0,0,0,0,0,0.1,0.2,1e308\n0,0.1,0,0,0,0.1,0.2,0.3\n", "huge");
+  refused("calibrate --data " + huge, "column 'z': 1e+308 m is beyond 1000 m from the origin");
+  refused("calibrate --data /dev/zero", "data file '/dev/zero' is not a regular file");
+  refused("calibrate --data /tmp", "data file '/tmp' is a directory, not a file");
+  refused("calibrate --data ''", "--data");
+  const std::string fifo = testing::TempDir() + "armkin_bad_input_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  refused("calibrate --data " + fifo, "is not a regular file");  // no hang
+  refused("calibrate --simulate --poses 20 --no-sweep --write-model " + fifo, "--write-model '" + fifo + "' exists and is not a regular file");
+  std::remove(fifo.c_str());
+  // Flags of the other mode.
+  for (const std::string flag : {"--poses 20", "--noise 0.001", "--no-sweep", "--simulate-params zeros"})
+    refused("calibrate --data " + huge + " " + flag, "applies to --simulate only, not to --data");
+  for (const std::string flag : {"--degrees", "--expected-noise 0.001", "--allow-out-of-range"})
+    refused("calibrate --simulate " + flag, "applies to --data only, not to --simulate");
+  refused("calibrate --data " + huge + " --expected-noise 0", "--expected-noise must be within (0, 0.1] m, got 0");
+  const RunResult noise = run_armkin("calibrate --simulate --noise 1e300");
+  EXPECT_EQ(noise.code, 2);
+  EXPECT_NE(noise.err.find("--noise must be within [0, 0.1] m, got 1e+300"), std::string::npos) << noise.err;
+  EXPECT_LT(noise.err.size(), 120u) << noise.err;
+  refused("calibrate --simulate --holdout ''", "--holdout");
+  refused("calibrate --simulate --write-model ''", "--write-model");
+  refused("calibrate --simulate --write-model /no/such/dir/out.xml", "the directory '/no/such/dir' does not exist");
+}
+
+// Item 6: --write-model is atomic: a model that does not load back never replaces a file.
+TEST(BadInput, WriteModelIsAtomic) {
+  // Unnamed joints: the calibrated file cannot name the chain, so its load-back fails.
+  const std::string unnamed = write_temp_xml(
+      "<mujoco><worldbody><body name='l1' pos='0 0 0.1'><joint type='hinge' axis='0 0 1' limited='true' range='-1 1'/>"
+      "<geom size='0.02' mass='0.1'/><body name='l2' pos='0 0 0.1'><joint type='hinge' axis='0 1 0' limited='true' range='-1 1'/>"
+      "<geom size='0.02' mass='0.1'/><site name='tip' pos='0.1 0 0.05'/></body></body></worldbody></mujoco>", "unnamed");
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "armkin_write_model";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path target = dir / "out.xml";
+  std::ofstream(target) << "precious";
+  const RunResult r = run_armkin("calibrate --model " + unnamed + " --site tip --simulate --poses 30 --no-sweep --params zeros --write-model " + target.string());
+  if (r.code != 0) {
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err_lines(), 1) << r.err;
+    EXPECT_EQ(slurp(target), "precious");
+  }
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1) << "no temporary file is left behind";
+  // A model file named a--b: its name goes into an XML comment, which may not hold "--".
+  const std::filesystem::path dashed = dir / "a--b.xml";
+  std::filesystem::copy_file(md_arm("type='hinge' axis='0 1 0' limited='true' range='-1 1'", "dash"), dashed,
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::filesystem::path out = dir / "dashed-out.xml";
+  const RunResult d = run_armkin("calibrate --model " + dashed.string() + " --site tip --simulate --poses 30 --no-sweep --params zeros --write-model " + out.string());
+  ASSERT_EQ(d.code, 0) << d.err;
+  const RunResult back = run_armkin("fk-diff --model " + out.string() + " --site tip --poses 5");
+  EXPECT_EQ(back.code, 0) << back.err;
+  EXPECT_EQ(slurp(out).find("a--b"), std::string::npos);
+}
+
+// Item 4: calibrate --simulate perturbs a slide's zero in metres, and reports it in m.
+TEST(BadInput, CalibrateSlideUnits) {
+  const std::string slide = md_arm("type='slide' axis='0 1 0' limited='true' range='-0.1 0.1'", "cslide");
+  const RunResult r = run_armkin("calibrate --model " + slide + " --site tip --simulate --poses 40 --no-sweep --params zeros --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  bool seen = false;
+  for (const auto& p : r.json()["parameters"]) {
+    if (p["name"] != "j2 zero") continue;
+    seen = true;
+    EXPECT_EQ(p["unit"], "m");
+    EXPECT_LE(std::abs(p["true_value"].get<double>()), 2e-3);
+  }
+  EXPECT_TRUE(seen) << r.out;
+}
+
+// Item 7: exactly one line on stderr: the loader's notes wait for success; a newline in a file
+// name is escaped.
+TEST(BadInput, OneLineOnStderr) {
+  const std::string meshes = write_temp_xml(
+      "<mujoco><asset><mesh name='m' file='no-such-mesh.stl'/></asset><worldbody><body name='l1' pos='0 0 0.1'>"
+      "<joint name='j1' type='hinge' axis='0 0 1'/><geom type='mesh' mesh='m'/><geom size='0.02' mass='0.1'/>"
+      "<site name='tip' pos='0.1 0 0'/></body></worldbody></mujoco>", "meshes");
+  refused("fk-diff --model " + meshes + " --site tip --poses 0", "--poses");
+  refused("model-diff " + meshes + " " + meshes + " --frame-a tip --frame-b tip --poses 0", "--poses must be at least 1");
+  refused("workspace --model " + meshes + " --site tip --samples 10 --usable --voxel 0", "--voxel 0 must be above 0 m");
+  refused("ik --model " + meshes + " --site tip --target 0.1,0,0.1 --method newton", "unknown IK method");
+  const RunResult ok = run_armkin("fk-diff --model " + meshes + " --site tip --poses 5");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.err.find("armkin: note: "), std::string::npos) << ok.err;  // printed once it succeeded
+  refused("fk-diff --model '/tmp/a\nb.xml'", "/tmp/a\\nb.xml");
 }
 
 }  // namespace

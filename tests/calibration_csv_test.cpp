@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -110,4 +113,61 @@ TEST(CalibrationCsv, FileErrors) {
 }
 
 }  // namespace
+
+// Issue 27: a byte-order mark is read past; huge values, too many rows and files that are not
+// regular files are refused with one line.
+TEST(CalibrationCsv, ByteOrderMarkIsRead) {
+  const std::string body = kJoints + ",x,y,z\n0,0.1,-0.2,0.3,1.0,0.1,0.2,0.3\n";
+  const CalibrationData plain = parse_calibration_csv(body, "obs.csv", so101());
+  const CalibrationData bom = parse_calibration_csv("\xEF\xBB\xBF" + body, "obs.csv", so101());
+  EXPECT_EQ(bom.obs.q, plain.obs.q);
+  EXPECT_EQ(bom.obs.p_WE, plain.obs.p_WE);
+  // With the header after a comment, and with x first: the mark is only ever at the start.
+  EXPECT_EQ(error_of("\xEF\xBB\xBFx,y,z," + kJoints + "\n0.1,0.2,0.3,0,0,0,0,0\n"), "");
+  EXPECT_EQ(error_of("\xEF\xBB\xBF# c\n" + body), "");
+}
+
+TEST(CalibrationCsv, HugeValuesAreRefused) {
+  for (const std::string v : {"1e308", "-1e308", "1001", "1e4"}) {
+    SCOPED_TRACE(v);
+    const std::string m = error_of(kJoints + ",x,y,z\n0,0,0,0,0,0.1,0.2," + v + "\n");
+    EXPECT_NE(m.find("obs.csv line 2, column 'z': "), std::string::npos) << m;
+    EXPECT_NE(m.find("m is beyond 1000 m from the origin"), std::string::npos) << m;
+    EXPECT_LT(m.size(), 200u) << m;  // echoed compactly
+  }
+  EXPECT_EQ(error_of(kJoints + ",x,y,z\n0,0,0,0,0,0.1,0.2,999\n"), "");
+  const std::string q = error_of(kJoints + ",x,y,z\n1e300,0,0,0,0,0.1,0.2,0.3\n", {false, true});
+  EXPECT_NE(q.find("column 'shoulder_pan': 1e+300 is too large for a joint reading"), std::string::npos) << q;
+}
+
+TEST(CalibrationCsv, RowLimit) {
+  std::string text = kJoints + ",x,y,z\n";
+  const std::string row = "0,0,0,0,0,0.1,0.2,0.3\n";
+  text.reserve(text.size() + row.size() * (kMaxCsvRows + 1));
+  for (int i = 0; i <= kMaxCsvRows; ++i) text += row;
+  const std::string m = error_of(text);
+  EXPECT_NE(m.find("more than 1000000 data rows"), std::string::npos) << m;
+}
+
+TEST(CalibrationCsv, OnlyRegularFilesAreRead) {
+  const auto error_reading = [](const std::string& path) {
+    try {
+      read_calibration_csv(path, so101());
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_reading("/dev/zero").find("is not a regular file"), std::string::npos);
+  EXPECT_NE(error_reading("/dev/null").find("is not a regular file"), std::string::npos);
+  EXPECT_NE(error_reading("/tmp").find("'/tmp' is a directory, not a file"), std::string::npos);
+  EXPECT_NE(error_reading("").find("the path is empty"), std::string::npos);
+  EXPECT_NE(error_reading("/no/such.csv").find("'/no/such.csv' not found"), std::string::npos);
+  const std::string fifo = testing::TempDir() + "armkin_csv_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(error_reading(fifo).find("is not a regular file (a device, a FIFO or a socket)"), std::string::npos);  // no hang
+  std::remove(fifo.c_str());
+}
+
 }  // namespace armkin::experiments

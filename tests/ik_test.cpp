@@ -425,5 +425,33 @@ TEST(Ik, HugeAndTinyDirectionsAreNormalisedWithoutOverflow) {
   EXPECT_EQ(huge.residual_rad, unit.residual_rad);
 }
 
+
+// Issue 27: a rotation target must be a rotation (orthonormal, determinant +1, within 1e-6).
+TEST(Ik, RotationTargetMustBeARotation) {
+  const Mat3 I{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  EXPECT_EQ(rotation_target_problem(I), "");
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  EXPECT_EQ(rotation_target_problem(Mat3{c, -s, 0, s, c, 0, 0, 0, 1}), "");
+  EXPECT_EQ(rotation_target_problem(Mat3{0, 0, 1, 1, 0, 0, 0, 1, 0}), "");  // a cyclic permutation: det +1
+  // float32 rounding (about 6e-8 per entry) passes.
+  EXPECT_EQ(rotation_target_problem(Mat3{static_cast<float>(c), static_cast<float>(-s), 0, static_cast<float>(s),
+                                         static_cast<float>(c), 0, 0, 0, 1}), "");
+  for (const Mat3& R : {Mat3{1, 0, 0, 0, 1, 0, 0, 0, -1}, Mat3{0, 1, 0, 1, 0, 0, 0, 0, 1}, Mat3{-1, 0, 0, 0, -1, 0, 0, 0, -1}})
+    EXPECT_NE(rotation_target_problem(R).find("determinant is -1, not +1"), std::string::npos);
+  for (const Mat3& R : {Mat3{2, 0, 0, 0, 2, 0, 0, 0, 2}, Mat3{}, Mat3{1, 1e-5, 0, 0, 1, 0, 0, 0, 1}})
+    EXPECT_NE(rotation_target_problem(R).find("not orthonormal"), std::string::npos);
+  EXPECT_NE(rotation_target_problem(Mat3{NAN, 0, 0, 0, 1, 0, 0, 0, 1}).find("not finite"), std::string::npos);
+  // solve_ik refuses such a target, whatever the chain.
+  const Chain chain = mj::load_arm(test::embedded_so101(), ChainSpec{}).chain;
+  IkWorkspace ws(chain);
+  IkTarget t;
+  t.p_WE = {0.2, 0, 0.1};
+  t.has_rotation = true;
+  t.R_WE = Mat3{1, 0, 0, 0, 1, 0, 0, 0, -1};
+  IkResult r;
+  solve_ik(chain, t, nullptr, IkOptions{}, ws, r);
+  EXPECT_EQ(r.status, IkStatus::kInvalidInput);
+}
+
 }  // namespace
 }  // namespace armkin

@@ -260,5 +260,30 @@ TEST(ModelDiff, BadInput) {
   }
 }
 
+
+// Issue 27: what needs no model is checked first; an empty path is never the embedded model.
+TEST(ModelDiff, RefusesEmptyPathsAndFramesAndTooFewPoses) {
+  ModelDiffConfig cfg;
+  cfg.model_a = test::embedded_so101();
+  cfg.model_b = "";
+  EXPECT_THROW(check_model_diff_config(cfg), InputError);
+  EXPECT_THROW(run_model_diff(cfg), InputError);
+  cfg.model_b = cfg.model_a;
+  cfg.frame_b = "";
+  EXPECT_THROW(check_model_diff_config(cfg), InputError);
+  cfg.frame_b = "gripperframe";
+  check_model_diff_config(cfg);
+  cfg.poses = 1;  // 12 residuals for the 17 parameters of --fit all
+  try {
+    run_model_diff(cfg);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has(e.what(), "gives 12 residuals for the 17 parameters")) << e.what();
+  }
+  cfg.fit = FitKind::kZeros;  // 5 parameters: 12 residuals are enough
+  EXPECT_NO_THROW(run_model_diff(cfg));
+  EXPECT_STREQ(joint_type_text(JointType::kSlide), "slide");
+}
+
 }  // namespace
 }  // namespace armkin::experiments

@@ -35,9 +35,31 @@ void add_chain_options(CLI::App* sub, ChainOptions& o) {
       ->check(not_empty("joint names"));
 }
 
+namespace {
+std::vector<std::string>& notes() {
+  static std::vector<std::string> held;
+  return held;
+}
+}  // namespace
+
 void check_model(const std::string& model, mj::ModelUse use) {
   if (model.empty()) return;
-  for (const auto& note : mj::prepare_model_file(model, {use}).edits.notes) std::cerr << "armkin: note: " << note << "\n";
+  for (const auto& note : mj::prepare_model_file(model, {use}).edits.notes) notes().push_back(note);
+}
+
+const std::vector<std::string>& held_notes() { return notes(); }
+
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else
+      out += c;
+  }
+  return out;
 }
 
 std::shared_ptr<CommandOptions> add_command_options(CLI::App* sub) {

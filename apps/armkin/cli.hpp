@@ -51,10 +51,15 @@ inline constexpr const char* kModelHelp =
     "MJCF or URDF file (default: the embedded SO-101 scene); missing meshes are dropped for kinematics";
 
 // Reads the --model file as the command will load it (empty: the embedded model, nothing to say)
-// and prints the loader's notes on stderr, one line each ("armkin: note: ..."). Throws InputError
+// and keeps the loader's notes for main, which prints them on stderr ("armkin: note: ...") once
+// the command has succeeded, so that an error is the only line. Throws InputError
 // here, before the command prints anything, for a file that is neither MJCF nor URDF, or, for
 // physics, one whose mesh files are missing.
 void check_model(const std::string& model, mj::ModelUse use);
+// The notes check_model kept, in order.
+const std::vector<std::string>& held_notes();
+// An error message on one line: a newline (in a file name, say) shows as \n.
+std::string one_line(const std::string& text);
 
 // What every experiment command takes besides its own options: the chain and --json. Shared
 // between the options (filled while parsing) and the command's action.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <numbers>
@@ -140,6 +141,19 @@ void print_table(const experiments::CalibrateResult& r, const std::string& writt
   if (!written.empty()) fmt::format_to(std::back_inserter(out), "\n  calibrated model written to {}\n", written);
 }
 
+// --write-model's path: not empty, not a directory, a device or a FIFO (which would block the
+// write), in a directory that exists. Checked before anything is loaded.
+static void check_write_target(const std::string& path) {
+  if (path.empty()) throw InputError("--write-model: needs a file, got an empty value");
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw InputError("--write-model '" + path + "' exists and is not a regular file (a directory, a device or a FIFO)");
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+    throw InputError("--write-model '" + path + "': the directory '" + dir.string() + "' does not exist");
+}
+
 void add_calibrate_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand("calibrate", "fit the model to measurements of the arm that was built");
   auto opts = add_command_options(sub);
@@ -164,6 +178,17 @@ void add_calibrate_command(Registry& reg) {
   sub->add_option("--write-model", *write, "write the calibrated chain as an MJCF file");
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
+    // Flags of the other mode would be silently ignored: refused, naming the mode.
+    if (!cfg->simulate) {
+      for (const char* flag : {"--poses", "--noise", "--no-sweep", "--simulate-params"})
+        if (sub->count(flag) > 0) throw InputError(std::string(flag) + " applies to --simulate only, not to --data");
+    } else {
+      for (const char* flag : {"--degrees", "--expected-noise", "--allow-out-of-range"})
+        if (sub->count(flag) > 0)
+          throw InputError(std::string(flag) + " applies to --data only, not to --simulate" +
+                           (std::string(flag) == "--expected-noise" ? " (its noise is --noise)" : ""));
+    }
+    if (sub->count("--write-model") > 0) check_write_target(*write);
     cfg->params = experiments::parse_calib_level(*level);
     if (!sim_level->empty()) {
       if (!cfg->simulate) throw InputError("--simulate-params needs --simulate");
@@ -172,20 +197,43 @@ void add_calibrate_command(Registry& reg) {
     }
     cfg->sweep = !*no_sweep;
     if (expected_opt->count() > 0) {
-      if (!(*expected >= 0 && *expected <= 0.1)) throw InputError("--expected-noise must be within [0, 0.1] m");
+      if (!(*expected > 0 && *expected <= 0.1))
+        throw InputError("--expected-noise must be within (0, 0.1] m, got " + number_text(*expected));
       cfg->expected_noise_m = *expected;
     }
     opts->apply(*cfg);
     const auto r = experiments::run_calibrate(*cfg);
     if (!write->empty()) {
-      std::ofstream f(*write);
-      if (!(f << write_calibrated_mjcf(r.chain, r.fitted, r.model_name)) || !(f.close(), f))
-        throw InputError("--write-model: cannot write '" + *write + "'");
-      // The file must load: MuJoCo compiles it and armkin finds the same chain in it.
+      // Written under a temporary name beside the target, loaded back (MuJoCo compiles it and
+      // armkin finds the same chain in it), and only then renamed into place: a file that does
+      // not load never replaces an existing one.
+      const std::filesystem::path target(*write);
+      const std::filesystem::path tmp = target.parent_path() / ("." + target.filename().string() + ".armkin-tmp.xml");
+      {
+        std::ofstream f(tmp);
+        if (!(f << write_calibrated_mjcf(r.chain, r.fitted, r.model_name)) || !(f.close(), f)) {
+          std::error_code ec;
+          std::filesystem::remove(tmp, ec);
+          throw InputError("--write-model: cannot write '" + *write + "'");
+        }
+      }
       ChainSpec spec;
       spec.joints = r.chain.coord_names();
       if (r.chain.end().kind == EndKind::kSite) spec.site = r.chain.end().name; else spec.site = kCalibratedToolSite;
-      mj::load_arm(*write, spec, mj::ModelFileOptions{});
+      try {
+        mj::load_arm(tmp.string(), spec, mj::ModelFileOptions{});
+      } catch (const InputError& e) {
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
+        throw InputError("--write-model: the calibrated model does not load back, so '" + *write +
+                         "' was not written: " + e.what());
+      }
+      std::error_code ec;
+      std::filesystem::rename(tmp, target, ec);
+      if (ec) {
+        std::filesystem::remove(tmp, ec);
+        throw InputError("--write-model: cannot write '" + *write + "'");
+      }
     }
     if (r.out_of_range_rows > 0)
       std::cerr << "armkin: warning: " << r.out_of_range_rows

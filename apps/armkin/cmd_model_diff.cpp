@@ -109,7 +109,9 @@ void print_table(const experiments::ModelDiffResult& r) {
     if (r.fit.kind != experiments::FitKind::kFrames) {
       fmt::print("  {:<28} {:>14} {:>6}\n", "joint", "zero offset", "sign");
       for (size_t c = 0; c < r.joints.size(); ++c)
-        fmt::print("  {:<28} {:>10.5f} deg {:>6}\n", r.joints[c].a, r.fit.joint_offsets_rad[c] * kDeg, r.fit.joint_signs[c]);
+        fmt::print("  {:<28} {:>10.5f} {} {:>6}\n", r.joints[c].a,
+                   r.joints[c].slide ? r.fit.joint_offsets_rad[c] * 1e3 : r.fit.joint_offsets_rad[c] * kDeg,
+                   r.joints[c].slide ? "mm " : "deg", r.fit.joint_signs[c]);
     }
     if (r.fit.kind != experiments::FitKind::kZeros) {
       auto frame = [](const char* name, const Vec3& p, const Vec3& w, const std::string& axes) {
@@ -154,9 +156,11 @@ void add_model_diff_commands(Registry& reg) {
   sub->add_flag("--json", *json, "print one JSON object");
   reg.on_run(sub, [=] {
     cfg->fit = experiments::parse_fit_kind(*fit);
+    // Every check that needs no model first, so that an error is the only line on stderr.
+    if (sub->count("--joint-map") > 0) cfg->joint_map = experiments::parse_joint_map(*map);
+    experiments::check_model_diff_config(*cfg);
     check_model(cfg->model_a, mj::ModelUse::kKinematics);
     check_model(cfg->model_b, mj::ModelUse::kKinematics);
-    if (!map->empty()) cfg->joint_map = experiments::parse_joint_map(*map);
     const auto r = experiments::run_model_diff(*cfg);
     if (*json)
       print_json(to_json(r));

@@ -34,7 +34,17 @@ int main(int argc, char** argv) {
   armkin::cli::add_calibrate_command(reg);
   armkin::cli::add_workspace_command(reg);
   std::vector<std::string> names;
-  for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  for (auto* sub : app.get_subcommands({})) {
+    names.push_back(sub->get_name());
+    // Every option that takes a value refuses an empty one, which would read as "not given"
+    // (--joint-map '', --holdout '' read as 0, --out '', a positional model path '').
+    // The number lists (parse_numbers) already refuse '' with their own message.
+    static const std::vector<std::string> own_check{"--target", "--from", "--eps", "--kp-list", "--swap"};
+    for (auto* opt : sub->get_options())
+      if (opt->get_type_size_max() > 0 &&
+          std::find(own_check.begin(), own_check.end(), opt->get_name()) == own_check.end())
+        opt->check(armkin::cli::not_empty("a value"));
+  }
   // MuJoCo's own messages never reach stdout: its warnings are collected and printed on stderr
   // (each once) after a command that succeeded; its errors become bad-input errors.
   armkin::mj::MessageSink mujoco_messages;
@@ -47,22 +57,22 @@ int main(int argc, char** argv) {
     }
     app.parse(argc, argv);
     const int code = action ? action() : 0;
+    // The loader's notes wait until the command has succeeded: an error is the only line.
+    for (const auto& note : armkin::cli::held_notes()) std::cerr << "armkin: note: " << note << "\n";
     for (const auto& w : mujoco_messages.warnings()) std::cerr << "armkin: MuJoCo warning: " << w << "\n";
     return code;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::string msg = e.what();
-    for (char& c : msg)
-      if (c == '\n') c = ' ';
+    std::string msg = armkin::cli::one_line(e.what());
     // No subcommand chosen (`armkin`, `armkin --bogus`): list them.
     if (app.get_subcommands().empty()) msg += "; commands: " + armkin::join_names(names);
     std::cerr << "armkin: error: " << msg << "\n";
     return 2;
   } catch (const armkin::InputError& e) {
-    std::cerr << "armkin: error: " << e.what() << "\n";
+    std::cerr << "armkin: error: " << armkin::cli::one_line(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "armkin: internal error: " << e.what() << "\n";
+    std::cerr << "armkin: internal error: " << armkin::cli::one_line(e.what()) << "\n";
     return 1;
   }
 }

@@ -48,6 +48,14 @@ struct IkTarget {
   Mat3 R_WE{};             // target end-frame rotation in W, row-major
 };
 
+// A target rotation must be one: orthonormal (R^T R = I) with determinant +1, each within
+// kRotationTolerance (loose enough for a pose built in float32, about 1e-7 per entry). Returns ""
+// for a rotation, else what is wrong ("is not orthonormal (|R^T R - I| = 1), ...", "has
+// determinant -1, ..."), for the caller's message. solve_ik reports kInvalidInput for a target
+// that fails it; the Python module (Arm.ik, armkin.lerobot) raises ValueError with the text.
+inline constexpr double kRotationTolerance = 1e-6;
+std::string rotation_target_problem(const Mat3& R);
+
 // Optional acceptance test run on each solution that meets the tolerance (for example "no arm
 // geom penetrates the floor"). Returning false rejects it, and the solver restarts.
 using IkAcceptFn = bool (*)(const double* q, void* user);

@@ -65,6 +65,10 @@ struct KinematicParam {
   std::string name;  // e.g. "shoulder_pan offset", "base rz", "tool x", "lower_arm y"
 };
 
+// True when the parameter is a length (m): a translation, or the offset of a slide joint's
+// coordinate; false for an angle (rad). Every report's unit comes from here.
+bool is_length(const Chain& chain, const KinematicParam& p);
+
 // Parameter lists for the common cases, named from the chain.
 std::vector<KinematicParam> joint_offset_params(const Chain& chain);
 std::vector<KinematicParam> frame_params();  // base x y z rx ry rz, tool x y z rx ry rz

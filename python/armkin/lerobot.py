@@ -17,6 +17,7 @@ and a jump to another branch of the 5-joint arm's solutions would throw the arm 
 import numpy as np
 
 from . import ModelError, load
+from ._armkin import _rotation_problem
 
 __all__ = ["RobotKinematics"]
 
@@ -68,6 +69,14 @@ class RobotKinematics:
             raise ValueError(f"desired_ee_pose must have shape (4, 4), got {T.shape}")
         if not np.isfinite(T).all():
             raise ValueError("desired_ee_pose must be finite")
+        # A pose, or refused: Arm.ik's rule for the rotation, and the homogeneous last row.
+        if np.max(np.abs(T[3] - (0.0, 0.0, 0.0, 1.0))) > 1e-6:
+            raise ValueError(f"desired_ee_pose's last row must be (0, 0, 0, 1), got {tuple(float(x) for x in T[3])}")
+        problem = _rotation_problem(T[:3, :3])
+        if problem:
+            raise ValueError(f"desired_ee_pose's rotation (its upper-left 3x3) {problem}")
+        if np.max(np.abs(T[:3, 3])) > 1e6:
+            raise ValueError("desired_ee_pose is too far: each coordinate must be within 1e6 m of the origin")
         if not (np.isfinite(position_weight) and position_weight > 0):
             raise ValueError(f"position_weight must be a finite number > 0, got {position_weight}")
         if not (np.isfinite(orientation_weight) and orientation_weight >= 0):

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
@@ -521,6 +522,31 @@ void ik_residual(const Chain& chain, const IkTarget& target, const double* q, Ik
   if (rotation_rad) *rotation_rad = ev.rot;
 }
 
+std::string rotation_target_problem(const Mat3& R) {
+  for (double v : R)
+    if (!std::isfinite(v)) return "is not finite; a rotation matrix has finite entries";
+  // The largest entry of R^T R - I, and the determinant.
+  double off = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double d = R[i] * R[j] + R[3 + i] * R[3 + j] + R[6 + i] * R[6 + j] - (i == j ? 1.0 : 0.0);
+      off = std::max(off, std::fabs(d));
+    }
+  const double det = R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) +
+                     R[2] * (R[3] * R[7] - R[4] * R[6]);
+  char buf[160];
+  if (!(off <= kRotationTolerance)) {
+    std::snprintf(buf, sizeof buf, "is not a rotation matrix: not orthonormal (largest entry of R^T R - I is %.3g; "
+                  "the tolerance is 1e-6)", off);
+    return buf;
+  }
+  if (!(std::fabs(det - 1) <= kRotationTolerance)) {
+    std::snprintf(buf, sizeof buf, "is not a rotation matrix: its determinant is %.6g, not +1 (a reflection)", det);
+    return buf;
+  }
+  return "";
+}
+
 bool IkWorkspace::fits(const Chain& chain) const {
   const size_t n = static_cast<size_t>(chain.dof());
   const size_t m = static_cast<size_t>(std::max(6, chain.dof()));
@@ -546,8 +572,7 @@ bool make_task(const Chain& chain, const IkTarget& target, const double* q_init,
   t.rows = target.has_rotation ? 6 : target.has_direction ? 5 : 3;
   if (t.rows == 5)
     valid = valid && normalized(target.direction_W, t.dir) && target.axis >= 0 && target.axis <= 2;
-  if (t.rows == 6)
-    for (double v : target.R_WE) valid = valid && std::isfinite(v);
+  if (t.rows == 6) valid = valid && rotation_target_problem(target.R_WE).empty();
   if (q_init)
     for (int c = 0; c < n; ++c)
       valid = valid && std::isfinite(q_init[c]) && q_init[c] >= ws.lower[c] && q_init[c] <= ws.upper[c];

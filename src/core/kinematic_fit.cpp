@@ -58,6 +58,20 @@ double rotation_angle(const Mat3& R_a, const Mat3& R_b) {
   return norm(rotvec_from_matrix(mat_multiply(transpose(R_a), R_b)));
 }
 
+bool is_length(const Chain& chain, const KinematicParam& p) {
+  switch (p.kind) {
+    case ParamKind::kBaseTranslation:
+    case ParamKind::kToolTranslation:
+    case ParamKind::kBodyShift:
+      return true;
+    case ParamKind::kJointOffset:
+      return p.index >= 0 && p.index < chain.dof() &&
+             chain.joints()[chain.coord_joint()[p.index]].type == JointType::kSlide;
+    default:
+      return false;
+  }
+}
+
 std::vector<KinematicParam> joint_offset_params(const Chain& chain) {
   std::vector<KinematicParam> out;
   for (int c = 0; c < chain.dof(); ++c)

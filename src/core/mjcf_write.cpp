@@ -41,6 +41,17 @@ std::string escape(const std::string& s) {
   return out;
 }
 
+// XML comment text: "--" may not appear in a comment (a model file a--b.urdf made the file
+// ill-formed), so a space goes between two dashes; a newline becomes a space.
+std::string comment_text(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '-' && !out.empty() && out.back() == '-') out += ' ';
+    out += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& values, const std::string& model_name) {
@@ -48,7 +59,7 @@ std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& v
   const Transform base = effective_base(nominal, values);
   const Transform tool = effective_tool(values);
   std::string out;
-  out += "<!-- armkin calibrate: the calibrated chain of " + escape(model_name) +
+  out += "<!-- armkin calibrate: the calibrated chain of " + comment_text(model_name) +
          " (kinematics only: no geoms, placeholder inertia) -->\n";
   out += "<mujoco model=\"" + escape(model_name) + " calibrated\">\n";
   out += "  <compiler angle=\"radian\"/>\n  <worldbody>\n";

@@ -65,10 +65,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-bool is_translation(const KinematicParam& p) {
-  return p.kind == ParamKind::kBaseTranslation || p.kind == ParamKind::kToolTranslation || p.kind == ParamKind::kBodyShift;
-}
-
 double& slot(KinematicParams& v, const KinematicParam& p) {
   switch (p.kind) {
     case ParamKind::kJointOffset: return v.offset[p.index];
@@ -84,10 +80,10 @@ double& slot(KinematicParams& v, const KinematicParam& p) {
 }
 double value_of(KinematicParams v, const KinematicParam& p) { return slot(v, p); }
 
-// The perturbation bound of a parameter in --simulate.
-double sim_bound(const KinematicParam& p) {
+// The perturbation bound of a parameter in --simulate (a slide's zero in m, a hinge's in rad).
+double sim_bound(const Chain& chain, const KinematicParam& p) {
   switch (p.kind) {
-    case ParamKind::kJointOffset: return kSimZeroRad;
+    case ParamKind::kJointOffset: return is_length(chain, p) ? kSimSlideZeroM : kSimZeroRad;
     case ParamKind::kBaseTranslation: return kSimBaseM;
     case ParamKind::kToolTranslation: return kSimToolM;
     case ParamKind::kBodyShift: return kSimLinkM;
@@ -189,12 +185,12 @@ int structural_rank(const Chain& chain, const std::vector<KinematicParam>& param
   return identifiability(chain, params, obs, KinematicParams::identity(chain), calibration_fit_options(poses)).rank;
 }
 
-std::string coefficient_text(double c, const KinematicParam& carrier, const KinematicParam& held) {
+std::string coefficient_text(const Chain& chain, double c, const KinematicParam& carrier, const KinematicParam& held) {
   if (std::abs(c - 1) < 1e-6) return "";
   if (std::abs(c + 1) < 1e-6) return "-";
   char buf[48];
-  const char* u_c = is_translation(carrier) ? "m" : "rad";
-  const char* u_h = is_translation(held) ? "m" : "rad";
+  const char* u_c = is_length(chain, carrier) ? "m" : "rad";
+  const char* u_h = is_length(chain, held) ? "m" : "rad";
   if (std::string(u_c) == u_h)
     std::snprintf(buf, sizeof buf, "%.4g ", c);
   else
@@ -206,15 +202,16 @@ std::string coefficient_text(double c, const KinematicParam& carrier, const Kine
 
 CalibrateResult run_calibrate(const CalibrateConfig& config) {
   if (!(config.holdout >= 0 && config.holdout <= 0.9))
-    throw InputError("--holdout must be within [0, 0.9], got " + std::to_string(config.holdout));
+    throw InputError("--holdout must be within [0, 0.9], got " + number_text(config.holdout));
   if (config.simulate && !config.data.empty()) throw InputError("give --data or --simulate, not both");
   if (!config.simulate && config.data.empty()) throw InputError("calibrate needs --data obs.csv (or --simulate)");
   if (config.simulate && (config.poses < 2 || config.poses > 100000))
     throw InputError("--poses must be within 2..100000, got " + std::to_string(config.poses));
   if (!(std::isfinite(config.noise_m) && config.noise_m >= 0 && config.noise_m <= 0.1))
-    throw InputError("--noise must be within [0, 0.1] m, got " + std::to_string(config.noise_m));
-  if (!std::isfinite(config.expected_noise_m) || config.expected_noise_m > 0.1)
-    throw InputError("--expected-noise must be within [0, 0.1] m");
+    throw InputError("--noise must be within [0, 0.1] m, got " + number_text(config.noise_m));
+  // -1: not given. 0 is refused: real measurements have noise, and a ratio to zero means nothing.
+  if (config.expected_noise_m != -1 && !(config.expected_noise_m > 0 && config.expected_noise_m <= 0.1))
+    throw InputError("--expected-noise must be within (0, 0.1] m, got " + number_text(config.expected_noise_m));
 
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
@@ -276,7 +273,7 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
     const Identifiability id = identifiability(chain, sim_params, subset(geometry, fit_rows), r.truth, calibration_fit_options(false));
     Rng perturb_rng(config.seed * 0x9E3779B97F4A7C15ull + 2);
     for (int i = 0; i < static_cast<int>(sim_params.size()); ++i) {
-      const double x = perturb_rng.uniform(-1, 1) * sim_bound(sim_params[i]);
+      const double x = perturb_rng.uniform(-1, 1) * sim_bound(chain, sim_params[i]);
       if (std::find(id.held.begin(), id.held.end(), i) == id.held.end()) slot(r.truth, sim_params[i]) = x;
     }
     Rng noise_rng(config.seed * 0x9E3779B97F4A7C15ull + 3);
@@ -307,7 +304,7 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
       c.carried_by.push_back(params[g.params[i]].name);
       c.weights.push_back(g.weights[i]);
       const double coef = -g.weights[i];  // held + d is the same as carrier + coef d
-      std::string term = coefficient_text(std::abs(coef), params[g.params[i]], params[g.held]) + params[g.params[i]].name;
+      std::string term = coefficient_text(chain, std::abs(coef), params[g.params[i]], params[g.held]) + params[g.params[i]].name;
       rhs += rhs.empty() ? (coef < 0 ? "-" + term : term) : (coef < 0 ? " - " : " + ") + term;
     }
     c.text = c.held + " = " + (rhs.empty() ? "nothing: it moves no measured point" : rhs);
@@ -316,7 +313,7 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
   for (size_t i = 0; i < params.size(); ++i) {
     CalibParam p;
     p.name = params[i].name;
-    p.unit = is_translation(params[i]) ? "m" : "rad";
+    p.unit = is_length(chain, params[i]) ? "m" : "rad";
     p.value = value_of(r.fitted, params[i]);
     p.stderr_ = fr.standard_error[i];
     p.held = std::find(fr.held.begin(), fr.held.end(), static_cast<int>(i)) != fr.held.end();
@@ -383,6 +380,13 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
       g.message = buf;
     }
   }
+
+  // A fit whose figures are not finite is no result (a huge measured value made every one inf).
+  bool finite = std::isfinite(r.before.worst_m) && std::isfinite(r.after.worst_m) && std::isfinite(fr.cost);
+  for (const auto& p : r.parameters) finite = finite && std::isfinite(p.value);
+  if (!finite)
+    throw InputError("the calibration fit did not give finite values (tool-point error before " + number_text(r.before.worst_m) +
+                     " m, after " + number_text(r.after.worst_m) + " m); check the data for values out of scale");
 
   // How many poses are needed: the fit repeated on fresh poses of the same truth, judged on
   // kSweepTestPoses other poses against the noise-free points.

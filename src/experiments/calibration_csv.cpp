@@ -4,11 +4,13 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/calibrate.hpp"
 #include "armkin/random.hpp"
 
 namespace armkin::experiments {
@@ -50,7 +52,9 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
   const std::vector<std::string> quat_cols{"qw", "qx", "qy", "qz"};
   const std::string expected = "the header names the chain's joints (" + join_names(joints) +
                                ") and x,y,z, or x,y,z,qw,qx,qy,qz";
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
+  const bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+  std::istringstream in(bom ? text.substr(3) : text);
   std::string line;
   int line_no = 0;
   std::vector<std::string> header;
@@ -120,6 +124,14 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
         throw InputError(where + ", column '" + header[i] + "': '" + item + "' is not a number");
       if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1))
         throw InputError(where + ", column '" + header[i] + "': '" + item + "' is not a finite number");
+      // Measured coordinates within kMaxMeasuredM, joint values within 1e6 (rad, deg or m: the
+      // limits check them again unless --allow-out-of-range): beyond, the fit's sums overflow.
+      const bool coordinate = role[i] >= 0 && role[i] < 3;
+      if (coordinate && std::abs(v) > kMaxMeasuredM)
+        throw InputError(where + ", column '" + header[i] + "': " + fmt_g(v) + " m is beyond " + fmt_g(kMaxMeasuredM) +
+                         " m from the origin; a measured tool point is in metres");
+      if (role[i] < 0 && std::abs(v) > 1e6)
+        throw InputError(where + ", column '" + header[i] + "': " + fmt_g(v) + " is too large for a joint reading");
       cells[i] = v;
     }
     bool outside = false;
@@ -151,17 +163,38 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
     }
     data.obs.R_WE.push_back(R);
     data.lines.push_back(line_no);
+    if (data.obs.size() > kMaxCsvRows)
+      throw InputError(name + ": more than " + std::to_string(kMaxCsvRows) + " data rows (line " + std::to_string(line_no) +
+                       "); a calibration needs hundreds");
   }
   if (data.obs.size() == 0) throw InputError(name + ": no data rows after the header");
   return data;
 }
 
 CalibrationData read_calibration_csv(const std::string& path, const Chain& chain, const CsvOptions& options) {
-  std::ifstream f(path);
-  if (!f) throw InputError("data file '" + path + "' not found or not readable");
-  std::stringstream s;
-  s << f.rdbuf();
-  return parse_calibration_csv(s.str(), path, chain, options);
+  return parse_calibration_csv(read_regular_file(path, "data file", kMaxCsvBytes), path, chain, options);
+}
+
+std::string read_regular_file(const std::string& path, const std::string& what, uintmax_t max_bytes) {
+  if (path.empty()) throw InputError(what + ": the path is empty; give a file");
+  // Only a regular file: /dev/zero never ends, a FIFO blocks the open until a writer comes.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) throw InputError(what + " '" + path + "' not found");
+  if (std::filesystem::is_directory(st)) throw InputError(what + " '" + path + "' is a directory, not a file");
+  if (!std::filesystem::is_regular_file(st))
+    throw InputError(what + " '" + path + "' is not a regular file (a device, a FIFO or a socket)");
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(what + " '" + path + "' is not readable");
+  if (size > max_bytes)
+    throw InputError(what + " '" + path + "' has " + std::to_string(size) + " bytes; at most " + std::to_string(max_bytes) +
+                     " are read");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(what + " '" + path + "' is not readable");
+  std::string text(static_cast<size_t>(size), '\0');
+  f.read(text.data(), static_cast<std::streamsize>(size));
+  text.resize(static_cast<size_t>(f.gcount()));  // a file that shrank meanwhile
+  return text;
 }
 
 }  // namespace armkin::experiments

@@ -145,6 +145,8 @@ std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, con
                                                               std::vector<std::pair<std::string, std::string>> map) {
   const auto ja = path_joints(a.chain), jb = path_joints(b.chain);
   const std::string end_a = "'" + a.chain.end().name + "'", end_b = "'" + b.chain.end().name + "'";
+  const bool given = !map.empty();  // messages name --joint-map only when it was given
+  const std::string names = given ? "--joint-map names joint '" : "joint '";
   if (map.empty()) {
     if (ja.size() != jb.size())
       throw InputError("model A has " + std::to_string(ja.size()) + " joints on the path to " + end_a + " and model B has " +
@@ -159,16 +161,26 @@ std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, con
   std::vector<std::string> used_a, used_b;
   for (const auto& [na, nb] : map) {
     if (index_of(ja, na) < 0)
-      throw InputError("--joint-map names joint '" + na + "', which is not on model A's path to " + end_a +
+      throw InputError(names + na + "', which is not on model A's path to " + end_a +
                        "; joints: " + join_names(ja));
     if (index_of(jb, nb) < 0)
-      throw InputError("--joint-map names joint '" + nb + "', which is not on model B's path to " + end_b +
+      throw InputError(names + nb + "', which is not on model B's path to " + end_b +
                        "; joints: " + join_names(jb));
     if (index_of(used_a, na) >= 0 || index_of(used_b, nb) >= 0)
-      throw InputError("--joint-map names joint '" + (index_of(used_a, na) >= 0 ? na : nb) + "' twice");
+      throw InputError(names + (index_of(used_a, na) >= 0 ? na : nb) + "' twice");
     used_a.push_back(na);
     used_b.push_back(nb);
   }
+  // A partial map held the unmapped joints at zero while the verdict said "same arm": every
+  // joint on either path is paired, or the pair is refused.
+  for (const auto& n : ja)
+    if (index_of(used_a, n) < 0)
+      throw InputError("--joint-map leaves joint '" + n + "' of model A's path to " + end_a +
+                       " unpaired; pair every joint of both paths (" + join_names(ja) + ")");
+  for (const auto& n : jb)
+    if (index_of(used_b, n) < 0)
+      throw InputError("--joint-map leaves joint '" + n + "' of model B's path to " + end_b +
+                       " unpaired; pair every joint of both paths (" + join_names(jb) + ")");
   std::stable_sort(map.begin(), map.end(),
                    [&](const auto& x, const auto& y) { return index_of(ja, x.first) < index_of(ja, y.first); });
   return map;
@@ -269,11 +281,57 @@ FittedTable fitted_table(const Chain& a, const Chain& b, const KinematicParams& 
   return t;
 }
 
+// The rank of params on kIdentifiablePoses poses spread over the sampling ranges.
+int identifiable_count(const Chain& chain, const std::vector<KinematicParam>& params, const std::vector<Range>& ranges,
+                       uint64_t seed) {
+  constexpr int kIdentifiablePoses = 100;
+  Rng rng(seed * 0x9E3779B97F4A7C15ull + 11);
+  PoseObservations obs;
+  obs.dof = chain.dof();
+  for (int k = 0; k < kIdentifiablePoses; ++k) {
+    for (int c = 0; c < chain.dof(); ++c) obs.q.push_back(rng.uniform(ranges[c].lower, ranges[c].upper));
+    obs.p_WE.push_back({0, 0, 0});
+    obs.R_WE.push_back({1, 0, 0, 0, 1, 0, 0, 0, 1});
+  }
+  return identifiability(chain, params, obs, KinematicParams::identity(chain)).rank;
+}
+
+// Joints of different types are not two readings of one joint: a slide's metres against a
+// hinge's radians fit to nonsense. Names both.
+void check_pair_types(const Chain& ca, const Chain& cb) {
+  for (int c = 0; c < ca.dof(); ++c) {
+    const ChainJoint& ja = ca.joints()[ca.coord_joint()[c]];
+    const ChainJoint& jb = cb.joints()[cb.coord_joint()[c]];
+    if (ja.type != jb.type)
+      throw InputError("joint '" + ja.name + "' of model A is a " + joint_type_text(ja.type) + " and joint '" + jb.name +
+                       "' of model B is a " + joint_type_text(jb.type) + "; a pair must be of one type (pair joints with --joint-map)");
+  }
+}
+
 }  // namespace
 
-ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
+const char* joint_type_text(JointType type) {
+  switch (type) {
+    case JointType::kSlide: return "slide";
+    case JointType::kHinge: return "hinge";
+    case JointType::kBall: return "ball";
+    case JointType::kFree: return "free";
+  }
+  return "joint";
+}
+
+void check_model_diff_config(const ModelDiffConfig& config) {
   if (config.poses < 1) throw InputError("--poses must be at least 1, got " + std::to_string(config.poses));
   if (config.poses > 1000000) throw InputError("--poses must be at most 1000000, got " + std::to_string(config.poses));
+  // An empty path is a mistake, not "the embedded model": model-diff '' B compared SO-101 with itself.
+  if (config.model_a.empty()) throw InputError("model A: the path is empty; give a model file");
+  if (config.model_b.empty()) throw InputError("model B: the path is empty; give a model file");
+  if (config.frame_a.empty()) throw InputError("--frame-a is empty; give a site or a body of model A");
+  if (config.frame_b.empty()) throw InputError("--frame-b is empty; give a site or a body of model B");
+}
+
+ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
+  check_model_diff_config(config);
   Side A = load_side(config.model_a, config.frame_a, "model A");
   Side B = load_side(config.model_b, config.frame_b, "model B");
   const auto map = match_joints(A, B, config.joint_map);
@@ -284,6 +342,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   }
   A.chain = with_joints(A, names_a);
   B.chain = with_joints(B, names_b);
+  check_pair_types(A.chain, B.chain);
   A.X_W_base = base_frame(A.chain);
   B.X_W_base = base_frame(B.chain);
   const Chain& ca = A.chain;
@@ -301,11 +360,18 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
 
   // Poses within the limits of both (B's where the two ranges do not overlap): B's readings,
   // given to both models as they are.
+  // Ranges that do not overlap leave no pose within the limits of both: refused, naming them.
   std::vector<Range> ranges(n);
   for (int c = 0; c < n; ++c) {
     const Range ra = sample_range(ca, c), rb = sample_range(cb, c);
     ranges[c] = {std::max(ra.lower, rb.lower), std::min(ra.upper, rb.upper)};
-    if (!(ranges[c].lower < ranges[c].upper)) ranges[c] = rb;
+    if (!(ranges[c].lower < ranges[c].upper)) {
+      const char* unit = ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide ? " m" : " rad";
+      throw InputError("the ranges of joint '" + names_a[c] + "' of model A [" + number_text(ra.lower) + ", " +
+                       number_text(ra.upper) + "]" + unit + " and joint '" + names_b[c] + "' of model B [" +
+                       number_text(rb.lower) + ", " + number_text(rb.upper) + "]" + unit +
+                       " do not overlap: no pose is within the limits of both");
+    }
   }
   Rng rng(config.seed);
   std::vector<double> qs(static_cast<size_t>(config.poses) * n);
@@ -328,6 +394,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     row.range_b[0] = rb.lower, row.range_b[1] = rb.upper;
     row.limited_a = ca.joints()[ca.coord_joint()[c]].limited;
     row.limited_b = cb.joints()[cb.coord_joint()[c]].limited;
+    row.slide = ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide;
   }
   for (int k = 0; k < config.poses; ++k) {
     const double* q = qs.data() + static_cast<size_t>(k) * n;
@@ -363,6 +430,14 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   r.fit.tool_body = ca.bodies().back().name;
   const auto params = params_for(config.fit, ca);
   r.fit.params = static_cast<int>(params.size());
+  // Fewer residuals than parameters cannot determine them: --poses 1 named a 265 mm tool gap.
+  const int residuals = config.poses * rows_per_pose(FitOptions{}.rows);
+  if (!params.empty() && residuals < r.fit.params)
+    throw InputError("--poses " + std::to_string(config.poses) + " gives " + std::to_string(residuals) +
+                     " residuals for the " + std::to_string(r.fit.params) + " parameters of --fit " + to_string(config.fit) +
+                     "; give --poses " + std::to_string((r.fit.params + rows_per_pose(FitOptions{}.rows) - 1) /
+                                                         rows_per_pose(FitOptions{}.rows)) +
+                     " or more");
   if (!params.empty()) {
     std::vector<KinematicParams> starts{fitted};
     if (config.fit != FitKind::kFrames) {
@@ -386,6 +461,9 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     const FitResult fr = fit_kinematic_params(ca, params, obs, starts);
     fitted = fr.values;
     r.fit.rank = fr.rank;
+    // How many the parameters' symmetry allows (the rank on well-spread poses): below it, the
+    // poses do not determine what the fit names.
+    r.fit.identifiable = identifiable_count(ca, params, ranges, config.seed);
     r.fit.singular_values = fr.singular_values;
     r.fit.starts = fr.starts;
     for (const auto& g : fr.unidentifiable) {
@@ -493,8 +571,11 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     if (!base.empty()) findings.push_back("the bases differ by " + base);
     for (int c = 0; c < n; ++c) {
       if (fitted.sign[c] < 0) findings.push_back("joint " + names_a[c] + " turns the other way");
-      if (std::abs(fitted.offset[c]) * kDeg > kRoundingDeg)
-        findings.push_back("joint " + names_a[c] + "'s zero differs by " + angle_text(fitted.offset[c]));
+      const bool slide = ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide;
+      if (slide ? std::abs(fitted.offset[c]) > kRoundingM : std::abs(fitted.offset[c]) * kDeg > kRoundingDeg)
+        findings.push_back("joint " + names_a[c] + "'s zero differs by " +
+                           (ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide ? length_text(fitted.offset[c])
+                                                                                        : angle_text(fitted.offset[c])));
     }
     std::string list;
     for (size_t i = 0; i < findings.size(); ++i) list += (i ? (i + 1 == findings.size() ? " and " : ", ") : "") + findings[i];
@@ -516,6 +597,9 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
                 angle_text(r.after_fit.worst_rotation_deg / kDeg) + " after the fit" +
                 (config.fit == FitKind::kZeros ? "; --fit frames or all measures it" : "");
   }
+  if (!params.empty() && r.fit.rank < r.fit.identifiable)
+    r.verdict += "; warning: the fit's rank is " + std::to_string(r.fit.rank) + ", below the " +
+                 std::to_string(r.fit.identifiable) + " its parameters can have: too few poses to trust it (more --poses)";
   return r;
 }
 

@@ -99,12 +99,18 @@ void check_config(const WorkspaceConfig& c) {
     throw InputError("--samples " + std::to_string(c.samples) + " is out of range; use 1 to 1e10");
   if (!std::isfinite(c.voxel)) throw InputError("--voxel must be a finite number of metres");
   if (!(c.voxel > 0)) throw InputError("--voxel " + number_text(c.voxel) + " must be above 0 m");
+  // Larger than any arm: a voxel's volume (voxel^3) would overflow long before, and a grid of one
+  // cell measures nothing.
+  if (c.voxel > kMaxVoxelM)
+    throw InputError("--voxel " + number_text(c.voxel) + " is too large; use at most " + number_text(kMaxVoxelM) + " m");
   check_thread_count(c.threads);  // the batches' limit (armkin/batch.hpp)
   if (c.direction) {
     if (c.axis < 0 || c.axis > 2) throw InputError("unknown end-frame axis; axes: x, y, z");
     for (double v : c.direction_W)
       if (!std::isfinite(v)) throw InputError("--direction must be finite");
-    if (norm(c.direction_W) == 0) throw InputError("--direction must not be the zero vector");
+    // The overflow-safe normalisation that ik uses (armkin/spatial.hpp): 1e-300 and 1e200 are fine.
+    Vec3 unit;
+    if (!normalized(c.direction_W, unit)) throw InputError("--direction must not be the zero vector");
     if (!std::isfinite(c.cone_deg) || !(c.cone_deg > 0 && c.cone_deg <= 180))
       throw InputError("--cone " + number_text(c.cone_deg) + " is out of range; use a half-angle in (0, 180] degrees");
   }
@@ -239,8 +245,7 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
 
   Run run{&chain, &config, grid, config.voxel, r.floor_z, config.usable, config.direction};
   if (config.direction) {
-    const double n = norm(config.direction_W);
-    run.dir_W = {config.direction_W[0] / n, config.direction_W[1] / n, config.direction_W[2] / n};
+    normalized(config.direction_W, run.dir_W);  // nonzero and finite: check_config
     run.cos_cone = std::cos(config.cone_deg * M_PI / 180);
   }
   std::vector<Tally> tallies(config.threads);

@@ -292,11 +292,22 @@ std::string missing_error(const std::string& path, const ModelFileEdits& e) {
 
 // ---------------------------------------------------------------------------------------- MJCF
 
+// MuJoCo's compile time grows fast with the body count (2000 links: 76 s); no real arm or scene
+// comes near the bound.
+void check_body_count(XMLElement* root, const std::string& path, const char* tag) {
+  long count = 0;
+  for_each_element_all(root, [&](XMLElement* e) { count += std::string(e->Name()) == tag; });
+  if (count > kMaxModelBodies)
+    throw InputError("model '" + path + "' has " + std::to_string(count) + " <" + tag + "> elements; armkin loads at most " +
+                     std::to_string(kMaxModelBodies));
+}
+
 void prepare_mjcf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options, int version) {
   XMLElement* root = doc.RootElement();
   const fs::path model_dir = fs::absolute(out.path).parent_path();
   std::vector<std::string> stack{fs::weakly_canonical(out.path).string()};
   inline_includes(root, model_dir, stack, out.path);
+  check_body_count(root, out.path, "body");
   const MjcfDirs dirs = read_compiler(root);
   const std::string meshdir = dirs.meshdir.empty() ? dirs.assetdir : dirs.meshdir;
   const std::string texturedir = dirs.texturedir.empty() ? dirs.assetdir : dirs.texturedir;
@@ -447,9 +458,39 @@ void check_urdf_joint_types(const XMLElement* robot, const std::string& path) {
   }
 }
 
+// What MuJoCo's URDF path took silently and urdfdom refuses (or ignores), refused here for both
+// readers alike: a revolute or prismatic joint without <limit> (urdfdom: "no limit"; MuJoCo made
+// it unlimited), a <limit> with lower above upper (MuJoCo made the joint unlimited), and <mimic>
+// (both readers ignored it, so the mimicking joint moved freely).
+void check_urdf_joints(const XMLElement* robot, const std::string& path) {
+  for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string type = attr(j, "type");
+    const std::string where = "model '" + path + "' line " + std::to_string(j->GetLineNum()) + ": joint '" + attr(j, "name") + "'";
+    if (const XMLElement* m = j->FirstChildElement("mimic"))
+      throw InputError("model '" + path + "' line " + std::to_string(m->GetLineNum()) + ": joint '" + attr(j, "name") +
+                       "' has <mimic>, which armkin does not model (its chain coordinates are independent); "
+                       "remove the <mimic> or make the joint fixed");
+    if (type != "revolute" && type != "prismatic") continue;
+    const XMLElement* limit = j->FirstChildElement("limit");
+    if (!limit)
+      throw InputError(where + " is " + type + " and has no <limit>; give <limit lower=\"...\" upper=\"...\"> "
+                       "(or make it continuous)");
+    double lower = 0, upper = 0;
+    if (limit->Attribute("lower") && !parse_number(attr(limit, "lower"), lower))
+      throw InputError(where + ": <limit lower> \"" + attr(limit, "lower") + "\" is not a number");
+    if (limit->Attribute("upper") && !parse_number(attr(limit, "upper"), upper))
+      throw InputError(where + ": <limit upper> \"" + attr(limit, "upper") + "\" is not a number");
+    if (lower > upper)
+      throw InputError(where + ": <limit> has lower " + number_text(lower) + " above upper " + number_text(upper) +
+                       "; an empty range has no pose");
+  }
+}
+
 void prepare_urdf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options) {
   XMLElement* robot = doc.RootElement();
   check_urdf_joint_types(robot, out.path);
+  check_urdf_joints(robot, out.path);
+  check_body_count(robot, out.path, "link");
   const fs::path dir = fs::absolute(out.path).parent_path();
   ModelFileEdits& edits = out.edits;
   const bool kinematics = options.use == ModelUse::kKinematics;

@@ -5,10 +5,13 @@
 #include <pybind11/pybind11.h>
 
 #include <stdexcept>
+#include <type_traits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/mujoco/messages.hpp"
 
 namespace armkin::py_bind {
 
@@ -63,6 +66,44 @@ long first_non_finite(const double* values, long count);
                                    const char* what);
 
 void add_experiments(py::module_& m);
+
+// The chain arguments of armkin.load, from_mujoco and every experiment (module.cpp): site, body
+// and joints as a ChainSpec; an empty site, body, joint list or joint name raises ValueError.
+ChainSpec make_spec(const std::string& site, const std::optional<std::string>& body, py::object joints);
+// A model path argument (str or os.PathLike) named `name` in messages; "" raises ValueError.
+std::string model_path_arg(py::handle path, const char* name);
+// A real number (TypeError for a str, a complex, a bool, ...), a whole number within [lo, hi]
+// (TypeError for 1.5; ValueError, naming the range, for 10**12): never pybind11's RuntimeError.
+double real_number(py::handle v, const char* name);
+long long whole_number(py::handle v, const char* name, long long lo, long long hi);
+// Runs f with MuJoCo's messages taken off stdout (MuJoCo prints its warnings there, which a
+// program's own output would carry): each warning becomes a Python RuntimeWarning ("MuJoCo
+// warning: ..."), after f returns; a MuJoCo error raises ValueError. Call with the GIL held.
+template <class F>
+auto with_mujoco_messages(F&& f) -> decltype(f()) {
+  std::vector<std::string> warnings;
+  auto warn = [&] {
+    for (const auto& w : warnings)
+      if (PyErr_WarnEx(PyExc_RuntimeWarning, ("MuJoCo warning: " + w).c_str(), 1) != 0) throw py::error_already_set();
+  };
+  if constexpr (std::is_void_v<decltype(f())>) {
+    {
+      mj::MessageSink sink;
+      f();
+      warnings = sink.warnings();
+    }
+    warn();
+  } else {
+    mj::MessageSink sink;
+    auto result = f();
+    warnings = sink.warnings();
+    warn();
+    return result;
+  }
+}
+
+// The largest max_iterations / max_restarts that Arm.ik takes.
+inline constexpr long long kMaxIkIterations = 1'000'000;
 
 // from_mujoco's arrays (model_arrays.cpp): the names of the MjModel attributes that are read (the
 // fields of ARMKIN_KINEMATIC_FIELDS, then the name addresses of ARMKIN_KINEMATIC_NAMES), and a

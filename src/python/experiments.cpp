@@ -68,25 +68,25 @@ template <class Config>
 void apply(Config& c, const ChainArgs& a) {
   // No model: the embedded SO-101 as armkin.load finds it (an installed package's own copy; in a
   // build tree, None, and the library finds the source tree's).
+  // The checks of armkin.load (module.cpp): an empty path, site or joint list is refused.
   py::object model = a.model;
-  if (model.is_none()) model = py::module_::import("armkin").attr("default_model_path")();
-  if (!model.is_none()) c.model = py::str(py::module_::import("os").attr("fspath")(model)).cast<std::string>();
-  c.chain.site = a.site;
-  if (a.body) c.chain.body = *a.body;
-  if (!a.joints.is_none()) {
-    if (py::isinstance<py::str>(a.joints)) throw ArgumentError("joints must be a list of joint names, not one string");
-    for (py::handle j : a.joints) c.chain.joints.push_back(py::str(j).cast<std::string>());
+  if (!model.is_none()) {
+    c.model = model_path_arg(model, "model");
+  } else {
+    model = py::module_::import("armkin").attr("default_model_path")();
+    if (!model.is_none()) c.model = py::str(py::module_::import("os").attr("fspath")(model)).cast<std::string>();
   }
+  c.chain = make_spec(a.site, a.body, a.joints);
 }
 
 // Runs the experiment without the GIL and converts its JSON.
 template <class Run>
 py::object run(Run&& f) {
   nlohmann::json j;
-  {
+  with_mujoco_messages([&] {
     py::gil_scoped_release release;
     j = f();
-  }
+  });
   return to_python(j);
 }
 

@@ -24,6 +24,7 @@
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
+#include "armkin/experiments/ik.hpp"
 #include "armkin/jacobian.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/version.hpp"
@@ -220,14 +221,10 @@ class Arm {
     options.seed = seed;
     if (!tol.is_none()) options.tolerance = positive(tol, "tol", "m");
     if (!rotation_weight.is_none()) options.rotation_weight = positive(rotation_weight, "rotation_weight", "m/rad");
-    if (!max_iterations.is_none()) {
-      options.max_iterations = max_iterations.cast<int>();
-      if (options.max_iterations < 1) throw ArgumentError("max_iterations must be 1 or more");
-    }
-    if (!max_restarts.is_none()) {
-      options.max_restarts = max_restarts.cast<int>();
-      if (options.max_restarts < 0) throw ArgumentError("max_restarts must be 0 or more");
-    }
+    if (!max_iterations.is_none())
+      options.max_iterations = static_cast<int>(whole_number(max_iterations, "max_iterations", 1, kMaxIkIterations));
+    if (!max_restarts.is_none())
+      options.max_restarts = static_cast<int>(whole_number(max_restarts, "max_restarts", 0, kMaxIkIterations));
     IkTarget base;
     if (!direction.is_none()) parse_direction(direction, base);
     if (!rotation.is_none()) {
@@ -237,6 +234,9 @@ class Arm {
         throw ArgumentError("rotation must have shape (3, 3), got " + shape_string(R));
       check_finite(R.data(), 9, 3, "rotation");
       std::copy(R.data(), R.data() + 9, base.R_WE.begin());
+      // The library's rule (armkin/ik.hpp): orthonormal with determinant +1, within 1e-6.
+      const std::string problem = rotation_target_problem(base.R_WE);
+      if (!problem.empty()) throw ArgumentError("rotation " + problem);
       base.has_rotation = true;
     }
     const Array target = as_float64(target_in, "target");
@@ -247,6 +247,7 @@ class Arm {
 
     if (target.ndim() == 1 && target.shape(0) == 3) {
       check_finite(target.data(), 3, 0, "target");
+      check_target_range(target.data(), 3);
       base.p_WE = {target.data()[0], target.data()[1], target.data()[2]};
       const double* seed_q = nullptr;
       if (q0) {
@@ -262,6 +263,7 @@ class Arm {
     const long N = target.shape(0);
     if (N > (1L << 30)) throw ArgumentError("at most 2^30 targets per batch");
     check_finite(target.data(), N * 3, 3, "target");
+    check_target_range(target.data(), N * 3);
     std::vector<double> seeds;
     if (q0) {
       if (q0->ndim() == 1 && q0->shape(0) == dof) {
@@ -483,7 +485,7 @@ class Arm {
 
   static mj::Arm load(const std::string& path, const ChainSpec& spec) {
     try {
-      return mj::load_arm(path, spec);
+      return with_mujoco_messages([&] { return mj::load_arm(path, spec); });
     } catch (const InputError& e) {
       throw ModelError(e.what());
     }
@@ -562,8 +564,16 @@ class Arm {
     return s;
   }
 
+  // The CLI's --target bound (armkin/ik.hpp kMaxTargetM), with its message.
+  static void check_target_range(const double* v, long count) {
+    for (long i = 0; i < count; ++i)
+      if (!(std::abs(v[i]) <= kMaxTargetM))
+        throw ArgumentError("target is too far: each coordinate must be within 1e6 m of the origin (entry " +
+                            std::to_string(i) + " is " + number_text(v[i]) + ")");
+  }
+
   static double positive(py::handle v, const char* name, const char* unit) {
-    const double x = v.cast<double>();
+    const double x = real_number(v, name);
     if (!std::isfinite(x) || x <= 0)
       throw ArgumentError(std::string(name) + " must be a finite number > 0 (" + unit + "), got " + py::str(v).cast<std::string>());
     return x;
@@ -574,7 +584,11 @@ class Arm {
     // Any Python int (numpy's too), read whole: 10**30 is refused by the same rule as 65, not
     // cut to an int first.
     const py::object n = py::reinterpret_steal<py::object>(PyNumber_Index(threads.ptr()));
-    if (!n) throw py::error_already_set();
+    if (!n) {
+      PyErr_Clear();
+      throw py::type_error("threads must be a whole number (1 to " + std::to_string(kMaxBatchThreads) + "), got " +
+                           py::repr(threads).cast<std::string>());
+    }
     int overflow = 0;
     const long long t = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
     if (overflow != 0)
@@ -602,16 +616,64 @@ class Arm {
   std::map<int, std::unique_ptr<BatchWorkspace>> batch_;
 };
 
+}  // namespace
+
+// Empty values are refused, as the CLI refuses --site '', --joints '': an empty one would read as
+// "not given" (every joint on the path).
 ChainSpec make_spec(const std::string& site, const std::optional<std::string>& body, py::object joints) {
   ChainSpec spec;
+  if (site.empty() && !body) throw ArgumentError("site is empty; give a site name (or body=...)");
   spec.site = site;
-  if (body) spec.body = *body;
+  if (body) {
+    if (body->empty()) throw ArgumentError("body is empty; give a body name");
+    spec.body = *body;
+  }
   if (!joints.is_none()) {
     if (py::isinstance<py::str>(joints)) throw ArgumentError("joints must be a list of joint names, not one string");
-    for (py::handle j : joints) spec.joints.push_back(py::str(j).cast<std::string>());
+    for (py::handle j : joints) {
+      if (!py::isinstance<py::str>(j))
+        throw py::type_error("joints must be joint names (str), got " + py::repr(j).cast<std::string>());
+      spec.joints.push_back(j.cast<std::string>());
+      if (spec.joints.back().empty()) throw ArgumentError("joints: an empty joint name; give joint names");
+    }
+    if (spec.joints.empty()) throw ArgumentError("joints is empty; give joint names, or None for every joint on the path");
   }
   return spec;
 }
+
+std::string model_path_arg(py::handle path, const char* name) {
+  const std::string p = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+  if (p.empty())
+    throw ArgumentError(std::string(name) + " is empty; give a model file, or None for the embedded SO-101");
+  return p;
+}
+
+double real_number(py::handle v, const char* name) {
+  if (py::isinstance<py::bool_>(v) || !PyNumber_Check(v.ptr()) || PyComplex_Check(v.ptr()))
+    throw py::type_error(std::string(name) + " must be a real number, got " + py::repr(v).cast<std::string>());
+  const double x = PyFloat_AsDouble(v.ptr());
+  if (x == -1 && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw ArgumentError(std::string(name) + " must be a finite real number, got " + py::repr(v).cast<std::string>());
+  }
+  return x;
+}
+
+long long whole_number(py::handle v, const char* name, long long lo, long long hi) {
+  const py::object n = py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr()));
+  const std::string range = std::to_string(lo) + " to " + std::to_string(hi);
+  if (!n || py::isinstance<py::bool_>(v)) {
+    PyErr_Clear();
+    throw py::type_error(std::string(name) + " must be a whole number (" + range + "), got " + py::repr(v).cast<std::string>());
+  }
+  int overflow = 0;
+  const long long x = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
+  if (overflow != 0 || x < lo || x > hi)
+    throw ArgumentError(std::string(name) + " " + py::str(n).cast<std::string>() + " is out of range; use " + range);
+  return x;
+}
+
+namespace {
 
 const char* kLoadDoc = R"(Load an arm: a model file and the chain from the world to one end frame.
 
@@ -703,6 +765,9 @@ void init_module(py::module_& m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const InputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const py::cast_error& e) {
+      // pybind11's own "Unable to cast Python instance" would be a RuntimeError.
+      PyErr_SetString(PyExc_TypeError, e.what());
     }
   });
 
@@ -736,7 +801,7 @@ void init_module(py::module_& m) {
   py::class_<Arm>(m, "Arm", "A loaded arm: the model and its chain, extracted once. Make one with armkin.load.")
       .def(py::init([](py::object path, const std::string& site, std::optional<std::string> body, py::object joints) {
              std::string p;
-             if (!path.is_none()) p = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+             if (!path.is_none()) p = model_path_arg(path, "path");
              return std::make_unique<Arm>(p, make_spec(site, body, joints));
            }),
            py::arg("path") = py::none(), py::arg("site") = "gripperframe", py::arg("body") = py::none(),
@@ -780,6 +845,18 @@ void init_module(py::module_& m) {
       py::arg("sizes"), py::arg("arrays"), py::arg("names"), py::arg("site") = "gripperframe",
       py::arg("body") = py::none(), py::arg("joints") = py::none(),
       "An Arm from a compiled model's arrays (see armkin.from_mujoco, which calls it).");
+
+  m.def(
+      "_rotation_problem",
+      [](py::handle R_in) {
+        const Array R = as_float64(R_in, "rotation");
+        if (R.ndim() != 2 || R.shape(0) != 3 || R.shape(1) != 3)
+          throw ArgumentError("rotation must have shape (3, 3), got " + shape_string(R));
+        Mat3 m3;
+        std::copy(R.data(), R.data() + 9, m3.begin());
+        return rotation_target_problem(m3);
+      },
+      py::arg("R"), "'' for a rotation matrix (orthonormal, determinant +1, within 1e-6), else what is wrong.");
 
   add_experiments(m);
 }

@@ -69,6 +69,10 @@ KinematicArrays read_urdf(const std::string& path) {
   std::function<void(const ::urdf::LinkConstSharedPtr&, int, const ::urdf::JointConstSharedPtr&)> visit =
       [&](const ::urdf::LinkConstSharedPtr& link, int parent, const ::urdf::JointConstSharedPtr& joint) {
         const int body = add_body(link->name, parent, joint ? joint->parent_to_joint_origin_transform : ::urdf::Pose{});
+        if (joint && joint->mimic)  // as the MuJoCo path refuses it (model_file.cpp)
+          throw InputError("joint '" + joint->name + "' in '" + path +
+                           "' has <mimic>, which armkin does not model (its chain coordinates are independent); "
+                           "remove the <mimic> or make the joint fixed");
         if (joint && joint->type != ::urdf::Joint::FIXED) {
           int type = 0;
           bool limited = false;

@@ -1,5 +1,6 @@
 # libFuzzer targets (scripts/fuzz.sh builds them in build-fuzz/ and runs them): the numeric-list
-# parser, the --direction parser, and model loading plus chain extraction from a recipe. The
+# parser, the --direction parser, model loading plus chain extraction from a recipe, URDF
+# loading through both readers from a recipe, and the calibration CSV reader. The
 # whole build carries ASan, UBSan and libFuzzer's coverage (set in the top-level CMakeLists).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "ARMKIN_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++-14 (Debian clang-14, libclang-rt-14-dev)")
@@ -18,3 +19,7 @@ armkin_fuzzer(direction_fuzz ${PROJECT_SOURCE_DIR}/apps/armkin/parse.cpp)
 target_link_libraries(direction_fuzz PRIVATE armkin_core)
 armkin_fuzzer(model_fuzz)
 target_link_libraries(model_fuzz PRIVATE armkin_mujoco MuJoCo::MuJoCo)
+armkin_fuzzer(urdf_fuzz)
+target_link_libraries(urdf_fuzz PRIVATE armkin_mujoco armkin_urdf)
+armkin_fuzzer(csv_fuzz)
+target_link_libraries(csv_fuzz PRIVATE armkin_experiments)

@@ -36,7 +36,8 @@ std::vector<KinematicParam> calibration_params(const Chain& chain, CalibLevel le
 FitOptions calibration_fit_options(bool poses);
 
 // The perturbations of --simulate, each drawn uniformly within +- the figure.
-inline constexpr double kSimZeroRad = 2.0 * 3.14159265358979323846 / 180;   // joint zeros
+inline constexpr double kSimZeroRad = 2.0 * 3.14159265358979323846 / 180;   // hinge zeros
+inline constexpr double kSimSlideZeroM = 2e-3;                             // slide zeros, m
 inline constexpr double kSimLinkM = 1e-3;                                  // body translations, per axis
 inline constexpr double kSimRotationRad = 0.5 * 3.14159265358979323846 / 180;  // body and base rotations
 inline constexpr double kSimBaseM = 2e-3;                                  // base translation, per axis
@@ -49,6 +50,10 @@ inline constexpr double kGoodnessRatio = 1.5;
 inline constexpr int kSweepSizes[] = {10, 20, 40, 80};
 inline constexpr double kSweepTargetM = 0.5e-3;
 inline constexpr int kSweepTestPoses = 200;
+
+// A measured coordinate (x, y, z of the CSV) beyond this is refused: no arm reaches a kilometre,
+// and 1e308 made every residual overflow.
+inline constexpr double kMaxMeasuredM = 1e3;
 
 struct CalibrateConfig {
   std::string model;  // empty: the embedded SO-101

@@ -7,6 +7,7 @@
 // and the column.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,10 +28,20 @@ struct CalibrationData {
   std::vector<int> lines;   // (rows) the file line of each row, for messages
 };
 
-// Parses text (named `name` in messages) for chain.
+// The limits of a data file (docs/bad-input.md): its size, and its rows. A row costs about
+// 8 * (dof + 13) bytes once parsed (q, the point, the rotation, the line number).
+inline constexpr uintmax_t kMaxCsvBytes = 64u << 20;  // 64 MiB
+inline constexpr int kMaxCsvRows = 1'000'000;
+
+// Parses text (named `name` in messages) for chain. A leading UTF-8 byte-order mark is skipped.
+// Refuses a measured coordinate beyond kMaxMeasuredM (armkin/experiments/calibrate.hpp), a joint
+// value beyond 1e6, more than kMaxCsvRows rows.
 CalibrationData parse_calibration_csv(const std::string& text, const std::string& name, const Chain& chain,
                                       const CsvOptions& options = {});
-// Reads the file at path, then parse_calibration_csv. Throws InputError when it cannot be read.
+// The text of a regular file of at most max_bytes, for `what` ("data file") in messages; refuses
+// an empty path, a missing file, a directory, a device or FIFO, a larger file.
+std::string read_regular_file(const std::string& path, const std::string& what, uintmax_t max_bytes);
+// Reads the file at path (read_regular_file, kMaxCsvBytes), then parse_calibration_csv.
 CalibrationData read_calibration_csv(const std::string& path, const Chain& chain, const CsvOptions& options = {});
 
 // How far a quaternion's norm may be from 1 (measured poses print 6 or more digits).

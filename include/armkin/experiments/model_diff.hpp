@@ -30,7 +30,7 @@ FitKind parse_fit_kind(const std::string& name);
 const char* to_string(FitKind kind);
 
 struct ModelDiffConfig {
-  std::string model_a, model_b;  // empty: the embedded SO-101
+  std::string model_a, model_b;  // model files (an empty path is refused)
   std::string frame_a = "gripperframe", frame_b = "gripperframe";  // a site or a body of each
   // Pairs (joint of A, joint of B); empty: the joints on both paths, matched by name.
   std::vector<std::pair<std::string, std::string>> joint_map;
@@ -58,6 +58,7 @@ struct JointRow {
   double axis_gap_deg = 0;        // worst over poses of the angle between the axes
   double range_a[2]{}, range_b[2]{};  // sampling ranges (rad or m)
   bool limited_a = false, limited_b = false;
+  bool slide = false;             // both are slides (m), else both hinges (rad)
   bool diverges = false;          // beyond kRoundingM or kRoundingDeg
 };
 
@@ -82,6 +83,7 @@ struct FitReport {
   Vec3 tool_xyz_m{}, tool_rotvec_rad{};
   std::string tool_body;  // that body's name
   int rank = 0, params = 0;
+  int identifiable = 0;  // the rank the parameters have on well-spread poses; rank below it: a warning
   std::vector<double> singular_values;
   std::vector<Unidentifiable> unidentifiable;
   int starts = 0;
@@ -118,7 +120,14 @@ struct ModelDiffResult {
   std::string verdict;           // one line
 };
 
+// Throws InputError for what needs no model: --poses outside 1..1000000, an empty path or frame.
+// run_model_diff calls it first; the CLI calls it before it reads a model (one line on stderr).
+// Later, with the models: a pair of joints of different types, joint ranges that do not overlap,
+// a fit with fewer residuals than parameters.
+void check_model_diff_config(const ModelDiffConfig& config);
 ModelDiffResult run_model_diff(const ModelDiffConfig& config);
+// "slide", "hinge", ...
+const char* joint_type_text(JointType type);
 
 // Parses "a1:b1,a2:b2". Throws InputError on an entry without exactly one ':' or an empty name.
 std::vector<std::pair<std::string, std::string>> parse_joint_map(const std::string& text);

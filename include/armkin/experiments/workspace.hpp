@@ -16,6 +16,9 @@
 
 namespace armkin::experiments {
 
+// The largest voxel edge, m: larger than any arm (1e300 made every volume inf).
+inline constexpr double kMaxVoxelM = 10;
+
 struct WorkspaceConfig {
   std::string model;  // empty: the embedded SO-101
   ChainSpec chain;

@@ -65,7 +65,10 @@ struct PreparedModel {
 // revolute, continuous, prismatic, fixed or planar (MuJoCo 2.2.2 crashes on an unknown one, and
 // cannot place a floating one below the root), or (for physics) names mesh files that are
 // missing. Every command's model, and Python's, is read here first.
+// Also refused there: more than kMaxModelBodies bodies (<body> after includes, URDF <link>); a
+// URDF revolute or prismatic joint without <limit> or with lower above upper; a URDF <mimic>.
 PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions& options = {});
+inline constexpr long kMaxModelBodies = 1000;
 
 // A compiled model and what was done to its file.
 struct LoadedModel {
