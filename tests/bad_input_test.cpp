@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 #include "armkin/mujoco/version.hpp"
 #include "cli_helpers.hpp"
@@ -381,7 +382,7 @@ TEST(BadInput, WorkspaceEmptyValuesAndHugeVoxel) {
 
 // Two-link arms for model-diff: j2's type and range vary.
 std::string md_arm(const std::string& j2, const std::string& stem = "md") {
-  return write_temp_xml("<mujoco><worldbody><body name='l1' pos='0 0 0.1'>"
+  return write_temp_xml("<mujoco><compiler angle='radian'/><worldbody><body name='l1' pos='0 0 0.1'>"
                         "<joint name='j1' type='hinge' axis='0 0 1' limited='true' range='-1 1'/><geom size='0.02' mass='0.1'/>"
                         "<body name='l2' pos='0 0 0.1'><joint name='j2' " + j2 + "/><geom size='0.02' mass='0.1'/>"
                         "<site name='tip' pos='0.1 0 0.05'/></body></body></worldbody></mujoco>",
@@ -429,8 +430,9 @@ TEST(BadInput, ModelDiffSlideOffsetInMetres) {
   const std::string b = md_arm("type='slide' axis='0 1 0' limited='true' range='-0.1 0.1' ref='0.003'", "sb");
   const RunResult r = run_armkin("model-diff " + a + " " + b + " --frame-a tip --frame-b tip --poses 200 --fit zeros");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.out.find(" deg    "), std::string::npos);
-  EXPECT_NE(r.out.find("mm "), std::string::npos) << r.out;
+  // The fitted zeros' table: j2's in mm, and so is the verdict.
+  EXPECT_NE(r.out.find("j2                             -3.00000 mm "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("joint j2's zero differs by -3.0 mm"), std::string::npos) << r.out;
 }
 
 // Item 4: the rank warning when the poses do not determine the fit.
@@ -443,7 +445,9 @@ TEST(BadInput, ModelDiffRankWarning) {
   const int rank_few = few.json()["fit"]["rank"], rank_many = many.json()["fit"]["rank"];
   const std::string verdict_few = few.json()["verdict"], verdict_many = many.json()["verdict"];
   EXPECT_EQ(verdict_many.find("warning"), std::string::npos) << verdict_many;
-  if (rank_few < rank_many) EXPECT_NE(verdict_few.find("warning: the fit's rank is"), std::string::npos) << verdict_few;
+  if (rank_few < rank_many) {
+    EXPECT_NE(verdict_few.find("warning: the fit's rank is"), std::string::npos) << verdict_few;
+  }
 }
 
 // Item 4: URDF limits, read the same by both readers.
@@ -472,7 +476,7 @@ TEST(BadInput, UrdfLimits) {
     refused("fk-diff --model " + prismatic + " --body l1 --poses 5" + reader, "has lower 0.2 above upper 0.1");
     refused("fk-diff --model " + none + " --body l1 --poses 5" + reader,
             "line 4: joint 'j1' is revolute and has no <limit>");
-    refused("fk-diff --model " + mimic + " --body l2 --poses 5" + reader, "line 8: joint 'j2' has <mimic>");
+    refused("fk-diff --model " + mimic + " --body l2 --poses 5" + reader, "line 9: joint 'j2' has <mimic>");
   }
   refused("model-diff " + swapped + " " + swapped + " --frame-a l1 --frame-b l1", "above upper");
   refused("ik --model " + none + " --body l1 --target 0,0,0", "has no <limit>");
@@ -487,9 +491,9 @@ TEST(BadInput, BodyCount) {
               "'/><child link='l" + std::to_string(i + 1) + "'/></joint>";
   const std::string urdf = write_temp_xml("<robot name='many'>" + links + joints + "</robot>", "many");
   refused("fk-diff --model " + urdf + " --body l3", "has 1002 <link> elements; armkin loads at most 1000");
-  std::string bodies, ends;
-  for (int i = 0; i < 1001; ++i) bodies += "<body name='b" + std::to_string(i) + "'>", ends += "</body>";
-  const std::string mjcf = write_temp_xml("<mujoco><worldbody>" + bodies + "<geom size='0.1'/>" + ends + "</worldbody></mujoco>", "many");
+  std::string bodies;
+  for (int i = 0; i < 1001; ++i) bodies += "<body name='b" + std::to_string(i) + "'><geom size='0.1'/></body>";
+  const std::string mjcf = write_temp_xml("<mujoco><worldbody>" + bodies + "</worldbody></mujoco>", "many");
   refused("fk-diff --model " + mjcf + " --body b3", "has 1001 <body> elements; armkin loads at most 1000");
 }
 
@@ -508,8 +512,9 @@ TEST(BadInput, Calibrate) {
   refused("calibrate --simulate --poses 20 --no-sweep --write-model " + fifo, "--write-model '" + fifo + "' exists and is not a regular file");
   std::remove(fifo.c_str());
   // Flags of the other mode.
-  for (const std::string flag : {"--poses 20", "--noise 0.001", "--no-sweep", "--simulate-params zeros"})
+  for (const std::string flag : {"--poses 20", "--noise 0.001", "--no-sweep"})
     refused("calibrate --data " + huge + " " + flag, "applies to --simulate only, not to --data");
+  refused("calibrate --data " + huge + " --simulate-params zeros", "--simulate-params needs --simulate");
   for (const std::string flag : {"--degrees", "--expected-noise 0.001", "--allow-out-of-range"})
     refused("calibrate --simulate " + flag, "applies to --data only, not to --simulate");
   refused("calibrate --data " + huge + " --expected-noise 0", "--expected-noise must be within (0, 0.1] m, got 0");
@@ -529,7 +534,8 @@ TEST(BadInput, WriteModelIsAtomic) {
       "<mujoco><worldbody><body name='l1' pos='0 0 0.1'><joint type='hinge' axis='0 0 1' limited='true' range='-1 1'/>"
       "<geom size='0.02' mass='0.1'/><body name='l2' pos='0 0 0.1'><joint type='hinge' axis='0 1 0' limited='true' range='-1 1'/>"
       "<geom size='0.02' mass='0.1'/><site name='tip' pos='0.1 0 0.05'/></body></body></worldbody></mujoco>", "unnamed");
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "armkin_write_model";
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / ("armkin_write_model_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::filesystem::path target = dir / "out.xml";
   std::ofstream(target) << "precious";
@@ -551,7 +557,11 @@ TEST(BadInput, WriteModelIsAtomic) {
   ASSERT_EQ(d.code, 0) << d.err;
   const RunResult back = run_armkin("fk-diff --model " + out.string() + " --site tip --poses 5");
   EXPECT_EQ(back.code, 0) << back.err;
-  EXPECT_EQ(slurp(out).find("a--b"), std::string::npos);
+  const std::string text = slurp(out);
+  const size_t open = text.find("<!--"), close = text.find("-->", open + 4);
+  ASSERT_NE(close, std::string::npos);
+  EXPECT_EQ(text.substr(open + 4, close - open - 4).find("--"), std::string::npos) << text.substr(open, close - open + 3);
+  std::filesystem::remove_all(dir);
 }
 
 // Item 4: calibrate --simulate perturbs a slide's zero in metres, and reports it in m.
@@ -560,7 +570,8 @@ TEST(BadInput, CalibrateSlideUnits) {
   const RunResult r = run_armkin("calibrate --model " + slide + " --site tip --simulate --poses 40 --no-sweep --params zeros --json");
   ASSERT_EQ(r.code, 0) << r.err;
   bool seen = false;
-  for (const auto& p : r.json()["parameters"]) {
+  const nlohmann::json j = r.json();
+  for (const auto& p : j["parameters"]) {
     if (p["name"] != "j2 zero") continue;
     seen = true;
     EXPECT_EQ(p["unit"], "m");

@@ -146,7 +146,7 @@ TEST(CalibrationCsv, RowLimit) {
   text.reserve(text.size() + row.size() * (kMaxCsvRows + 1));
   for (int i = 0; i <= kMaxCsvRows; ++i) text += row;
   const std::string m = error_of(text);
-  EXPECT_NE(m.find("more than 1000000 data rows"), std::string::npos) << m;
+  EXPECT_NE(m.find("more than " + std::to_string(kMaxCsvRows) + " data rows"), std::string::npos) << m;
 }
 
 TEST(CalibrationCsv, OnlyRegularFilesAreRead) {

@@ -168,7 +168,7 @@ TEST(CalibrateCommand, WriteModelLoadsAndMatches) {
   EXPECT_LE(fk.json()["worst_position_m"].get<double>(), 1e-15) << fk.out;
   const RunResult t = run_armkin("calibrate --simulate --no-sweep --write-model " + out);
   EXPECT_NE(t.out.find("calibrated model written to " + out), std::string::npos) << t.out;
-  expect_bad_input("calibrate --simulate --no-sweep --write-model /no/such/dir/out.xml", "--write-model: cannot write '/no/such/dir/out.xml'");
+  expect_bad_input("calibrate --simulate --no-sweep --write-model /no/such/dir/out.xml", "--write-model '/no/such/dir/out.xml': the directory '/no/such/dir' does not exist");
 }
 
 TEST(CalibrateCommand, BadInput) {
@@ -205,8 +205,11 @@ TEST(CalibrateCommand, BadInput) {
   expect_bad_input("calibrate --simulate --holdout 1.5", "--holdout must be within [0, 0.9]");
   expect_bad_input("calibrate --simulate --noise -1", "--noise must be within [0, 0.1] m");
   expect_bad_input("calibrate --simulate --poses 1", "--poses must be within 2..100000");
-  expect_bad_input("calibrate --simulate --expected-noise -0.001", "--expected-noise must be within [0, 0.1] m");
-  expect_bad_input("calibrate --simulate --expected-noise nan", "--expected-noise");
+  // --expected-noise is real data's (issue 27: refused with --simulate, whose noise is --noise).
+  expect_bad_input("calibrate --data x.csv --expected-noise -0.001", "--expected-noise must be within (0, 0.1] m");
+  expect_bad_input("calibrate --data x.csv --expected-noise 0", "--expected-noise must be within (0, 0.1] m, got 0");
+  expect_bad_input("calibrate --data x.csv --expected-noise nan", "--expected-noise");
+  expect_bad_input("calibrate --simulate --expected-noise 0.001", "--expected-noise applies to --data only");
   expect_bad_input("calibrate --simulate --model /no/such/model.xml", "model file '/no/such/model.xml' not found");
 }
 

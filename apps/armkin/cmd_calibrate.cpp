@@ -180,7 +180,7 @@ void add_calibrate_command(Registry& reg) {
   reg.on_run(sub, [=] {
     // Flags of the other mode would be silently ignored: refused, naming the mode.
     if (!cfg->simulate) {
-      for (const char* flag : {"--poses", "--noise", "--no-sweep", "--simulate-params"})
+      for (const char* flag : {"--poses", "--noise", "--no-sweep"})  // --simulate-params: below
         if (sub->count(flag) > 0) throw InputError(std::string(flag) + " applies to --simulate only, not to --data");
     } else {
       for (const char* flag : {"--degrees", "--expected-noise", "--allow-out-of-range"})

@@ -53,8 +53,8 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
   const std::string expected = "the header names the chain's joints (" + join_names(joints) +
                                ") and x,y,z, or x,y,z,qw,qx,qy,qz";
   // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
-  const bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;
-  std::istringstream in(bom ? text.substr(3) : text);
+  std::istringstream in(text);
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) in.ignore(3);
   std::string line;
   int line_no = 0;
   std::vector<std::string> header;

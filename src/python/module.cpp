@@ -567,7 +567,7 @@ class Arm {
   // The CLI's --target bound (armkin/ik.hpp kMaxTargetM), with its message.
   static void check_target_range(const double* v, long count) {
     for (long i = 0; i < count; ++i)
-      if (!(std::abs(v[i]) <= kMaxTargetM))
+      if (!(std::abs(v[i]) <= experiments::kMaxTargetM))
         throw ArgumentError("target is too far: each coordinate must be within 1e6 m of the origin (entry " +
                             std::to_string(i) + " is " + number_text(v[i]) + ")");
   }

@@ -31,7 +31,7 @@ struct CalibrationData {
 // The limits of a data file (docs/bad-input.md): its size, and its rows. A row costs about
 // 8 * (dof + 13) bytes once parsed (q, the point, the rotation, the line number).
 inline constexpr uintmax_t kMaxCsvBytes = 64u << 20;  // 64 MiB
-inline constexpr int kMaxCsvRows = 1'000'000;
+inline constexpr int kMaxCsvRows = 100'000;  // the fit's Jacobian is 3 (or 6) rows a row
 
 // Parses text (named `name` in messages) for chain. A leading UTF-8 byte-order mark is skipped.
 // Refuses a measured coordinate beyond kMaxMeasuredM (armkin/experiments/calibrate.hpp), a joint
