@@ -482,6 +482,16 @@ TEST(BadInput, UrdfLimits) {
   refused("ik --model " + none + " --body l1 --target 0,0,0", "has no <limit>");
 }
 
+// Item 10: MuJoCo's line number in a URDF error is the line of the user's file, not of armkin's
+// edited copy (which has a <mujoco><compiler> added and is printed anew).
+TEST(BadInput, UrdfErrorLineIsTheUsersLine) {
+  const std::string urdf = write_temp_xml(
+      "<robot name='r'>\n\n\n  <link name='base'/>\n  <link name='l1'/>\n"
+      "  <joint name='j1' type='revolute'><parent link='base'/><child link='nope'/><axis xyz='0 0 1'/>\n"
+      "    <limit lower='-1' upper='1' effort='1' velocity='1'/></joint>\n</robot>\n", "line");
+  refused("fk-diff --model " + urdf + " --body l1", "Element 'joint', line 6");
+}
+
 // Item 11: the body count is bounded before MuJoCo compiles (2000 links took 76 s).
 TEST(BadInput, BodyCount) {
   std::string links, joints;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -548,6 +549,8 @@ void prepare_urdf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& 
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   out.xml = printer.CStr();
+  out.source_lines.push_back(robot->GetLineNum());
+  for_each_element_all(robot, [&](XMLElement* e) { out.source_lines.push_back(e->GetLineNum()); });
 }
 
 // A fresh directory of armkin's own for one edited model, removed with everything in it.
@@ -608,6 +611,36 @@ PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions
   return out;
 }
 
+namespace {
+
+// MuJoCo's "line N" of a URDF error is a line of the edited text: rewritten in place to the user's
+// line of the same element. False when there is no such number or element.
+bool user_lines(const PreparedModel& prepared, char* error, size_t size) {
+  if (prepared.source_lines.empty()) return false;
+  const std::string text = error;
+  const size_t at = text.find("line ");
+  if (at == std::string::npos) return false;
+  size_t end = at + 5;
+  while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+  if (end == at + 5) return false;
+  const int line = std::atoi(text.c_str() + at + 5);
+  XMLDocument edited;
+  if (edited.Parse(prepared.xml.c_str()) != tinyxml2::XML_SUCCESS || !edited.RootElement()) return false;
+  std::vector<int> lines{edited.RootElement()->GetLineNum()};
+  for_each_element_all(edited.RootElement(), [&](XMLElement* e) { lines.push_back(e->GetLineNum()); });
+  if (lines.size() != prepared.source_lines.size()) return false;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i] != line) continue;
+    if (prepared.source_lines[i] <= 0) return false;
+    const std::string fixed = text.substr(0, at) + "line " + std::to_string(prepared.source_lines[i]) + text.substr(end);
+    std::snprintf(error, size, "%s", fixed.c_str());
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 ModelPtr compile_prepared(const PreparedModel& prepared) {
   check_linked_version();  // a library user's start-up: one MuJoCo's headers, another's library
   char error[1000] = "";
@@ -627,7 +660,10 @@ ModelPtr compile_prepared(const PreparedModel& prepared) {
     if (!os) throw std::runtime_error("cannot write " + file.string());
   }
   mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof(error));
-  if (!m) reject(" (after armkin's edits for " + format_name(prepared.format) + ")");
+  if (!m) {
+    if (user_lines(prepared, error, sizeof(error))) reject("");
+    reject(" (after armkin's edits for " + format_name(prepared.format) + ")");
+  }
   return ModelPtr(m);
 }
 

@@ -56,6 +56,9 @@ struct PreparedModel {
   // The text MuJoCo compiles, every file reference in it absolute (includes inlined). Empty: the
   // file compiles as it is, from its own path.
   std::string xml;
+  // URDF: per element of xml, in document order, its line in the user's file (0: added by
+  // armkin), so that MuJoCo's "line N" of the edited text names the user's line.
+  std::vector<int> source_lines;
 };
 
 // Reads and edits path for options.use. Throws InputError when the file is missing, is not XML,
