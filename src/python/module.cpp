@@ -726,10 +726,11 @@ threads    batches only: worker threads, 1 to 64 (None: all cores, at most 64, w
            else 1).
 rotation   (3, 3) target rotation R_WE instead of a direction: the full pose (6 rows). On a
            5-joint arm most poses are out of reach; the solver then stops at the weighted
-           least-squares optimum and says UNREACHABLE (armkin.lerobot uses this).
+           least-squares optimum and says UNREACHABLE (armkin.lerobot uses this). It must be a
+           rotation: orthonormal with determinant +1 within 1e-6 (float32 passes), else ValueError.
 rotation_weight  m per rad: how a radian of orientation error weighs against a metre (0.1).
 max_iterations   per attempt (default 40); max_restarts: attempts after the first (default 50;
-           0 keeps the answer on q0's branch).
+           0 keeps the answer on q0's branch); whole numbers up to 1000000 (TypeError for 2.5).
 
 Returns an IkSolution (one target) with
   status        armkin.IkStatus: SOLVED (within tol), NOT_CONVERGED (budget ran out),
