@@ -16,6 +16,7 @@
 #include "armkin/experiments/calibration_csv.hpp"
 #include "armkin/mujoco/messages.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "armkin/random.hpp"
 
 namespace {
 

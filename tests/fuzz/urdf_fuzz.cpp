@@ -123,7 +123,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   try {
-    check_chain(armkin::extract_chain(armkin::read_urdf(path), spec), size + 1);
+    check_chain(armkin::extract_chain(armkin::urdf::read_urdf(path), spec), size + 1);
   } catch (const armkin::InputError& e) {
     require(std::string(e.what()).find('\n') == std::string::npos, "an error message of more than one line");
   }
