@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -292,11 +293,22 @@ std::string missing_error(const std::string& path, const ModelFileEdits& e) {
 
 // ---------------------------------------------------------------------------------------- MJCF
 
+// MuJoCo's compile time grows fast with the body count (2000 links: 76 s); no real arm or scene
+// comes near the bound.
+void check_body_count(XMLElement* root, const std::string& path, const char* tag) {
+  long count = 0;
+  for_each_element_all(root, [&](XMLElement* e) { count += std::string(e->Name()) == tag; });
+  if (count > kMaxModelBodies)
+    throw InputError("model '" + path + "' has " + std::to_string(count) + " <" + tag + "> elements; armkin loads at most " +
+                     std::to_string(kMaxModelBodies));
+}
+
 void prepare_mjcf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options, int version) {
   XMLElement* root = doc.RootElement();
   const fs::path model_dir = fs::absolute(out.path).parent_path();
   std::vector<std::string> stack{fs::weakly_canonical(out.path).string()};
   inline_includes(root, model_dir, stack, out.path);
+  check_body_count(root, out.path, "body");
   const MjcfDirs dirs = read_compiler(root);
   const std::string meshdir = dirs.meshdir.empty() ? dirs.assetdir : dirs.meshdir;
   const std::string texturedir = dirs.texturedir.empty() ? dirs.assetdir : dirs.texturedir;
@@ -447,9 +459,39 @@ void check_urdf_joint_types(const XMLElement* robot, const std::string& path) {
   }
 }
 
+// What MuJoCo's URDF path took silently and urdfdom refuses (or ignores), refused here for both
+// readers alike: a revolute or prismatic joint without <limit> (urdfdom: "no limit"; MuJoCo made
+// it unlimited), a <limit> with lower above upper (MuJoCo made the joint unlimited), and <mimic>
+// (both readers ignored it, so the mimicking joint moved freely).
+void check_urdf_joints(const XMLElement* robot, const std::string& path) {
+  for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string type = attr(j, "type");
+    const std::string where = "model '" + path + "' line " + std::to_string(j->GetLineNum()) + ": joint '" + attr(j, "name") + "'";
+    if (const XMLElement* m = j->FirstChildElement("mimic"))
+      throw InputError("model '" + path + "' line " + std::to_string(m->GetLineNum()) + ": joint '" + attr(j, "name") +
+                       "' has <mimic>, which armkin does not model (its chain coordinates are independent); "
+                       "remove the <mimic> or make the joint fixed");
+    if (type != "revolute" && type != "prismatic") continue;
+    const XMLElement* limit = j->FirstChildElement("limit");
+    if (!limit)
+      throw InputError(where + " is " + type + " and has no <limit>; give <limit lower=\"...\" upper=\"...\"> "
+                       "(or make it continuous)");
+    double lower = 0, upper = 0;
+    if (limit->Attribute("lower") && !parse_number(attr(limit, "lower"), lower))
+      throw InputError(where + ": <limit lower> \"" + attr(limit, "lower") + "\" is not a number");
+    if (limit->Attribute("upper") && !parse_number(attr(limit, "upper"), upper))
+      throw InputError(where + ": <limit upper> \"" + attr(limit, "upper") + "\" is not a number");
+    if (lower > upper)
+      throw InputError(where + ": <limit> has lower " + number_text(lower) + " above upper " + number_text(upper) +
+                       "; an empty range has no pose");
+  }
+}
+
 void prepare_urdf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options) {
   XMLElement* robot = doc.RootElement();
   check_urdf_joint_types(robot, out.path);
+  check_urdf_joints(robot, out.path);
+  check_body_count(robot, out.path, "link");
   const fs::path dir = fs::absolute(out.path).parent_path();
   ModelFileEdits& edits = out.edits;
   const bool kinematics = options.use == ModelUse::kKinematics;
@@ -507,6 +549,8 @@ void prepare_urdf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& 
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   out.xml = printer.CStr();
+  out.source_lines.push_back(robot->GetLineNum());
+  for_each_element_all(robot, [&](XMLElement* e) { out.source_lines.push_back(e->GetLineNum()); });
 }
 
 // A fresh directory of armkin's own for one edited model, removed with everything in it.
@@ -567,6 +611,36 @@ PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions
   return out;
 }
 
+namespace {
+
+// MuJoCo's "line N" of a URDF error is a line of the edited text: rewritten in place to the user's
+// line of the same element. False when there is no such number or element.
+bool user_lines(const PreparedModel& prepared, char* error, size_t size) {
+  if (prepared.source_lines.empty()) return false;
+  const std::string text = error;
+  const size_t at = text.find("line ");
+  if (at == std::string::npos) return false;
+  size_t end = at + 5;
+  while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+  if (end == at + 5) return false;
+  const int line = std::atoi(text.c_str() + at + 5);
+  XMLDocument edited;
+  if (edited.Parse(prepared.xml.c_str()) != tinyxml2::XML_SUCCESS || !edited.RootElement()) return false;
+  std::vector<int> lines{edited.RootElement()->GetLineNum()};
+  for_each_element_all(edited.RootElement(), [&](XMLElement* e) { lines.push_back(e->GetLineNum()); });
+  if (lines.size() != prepared.source_lines.size()) return false;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i] != line) continue;
+    if (prepared.source_lines[i] <= 0) return false;
+    const std::string fixed = text.substr(0, at) + "line " + std::to_string(prepared.source_lines[i]) + text.substr(end);
+    std::snprintf(error, size, "%s", fixed.c_str());
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 ModelPtr compile_prepared(const PreparedModel& prepared) {
   check_linked_version();  // a library user's start-up: one MuJoCo's headers, another's library
   char error[1000] = "";
@@ -586,7 +660,10 @@ ModelPtr compile_prepared(const PreparedModel& prepared) {
     if (!os) throw std::runtime_error("cannot write " + file.string());
   }
   mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof(error));
-  if (!m) reject(" (after armkin's edits for " + format_name(prepared.format) + ")");
+  if (!m) {
+    if (user_lines(prepared, error, sizeof(error))) reject("");
+    reject(" (after armkin's edits for " + format_name(prepared.format) + ")");
+  }
   return ModelPtr(m);
 }
 
