@@ -1,5 +1,6 @@
 """Speed of armkin from Python on the SO-101, beside the bare call of the binding libraries,
-MuJoCo's own FK from Python and the pure-NumPy lesson-style FK.
+MuJoCo's own FK from Python, the pure-NumPy lesson-style FK, and the Python peers (`peers`:
+mujoco, pin, placo, LeRobot's class, mink, ikpy; bench/python_peers.py says how each is timed).
 
     PYTHONPATH=build/python .venv/bin/python bench/python_bench.py [--quick] [--json]
 
@@ -32,6 +33,10 @@ sys.path.insert(0, os.path.join(HERE, "..", "examples", "python"))
 
 import armkin  # noqa: E402
 import numpy_fk  # noqa: E402
+import python_peers  # noqa: E402
+
+MAKERS_URDF = os.path.join(HERE, "..", "..", "shared", "models", "so-arm100", "so101_new_calib.urdf")
+MJCF_ROBOT = os.path.join(HERE, "..", "models", "so101", "so101.xml")
 
 PROBE_DIR = os.environ.get("ARMKIN_PROBE_DIR", os.path.join(HERE, "..", "build", "bench", "probes"))
 CHOSEN = "pybind11"  # the binding library of armkin._armkin
@@ -43,6 +48,8 @@ TARGETS = {  # the issues' targets
     "numpy_single_ratio": (">=", 50.0),
     "fk_over_bare_call": ("<=", 1.3),  # arm.fk against the chosen library's bare call
     "mujoco_fk_ratio": (">=", 3.0),  # mujoco_fk_us / fk_us
+    "peer_fk_ratio": (">=", 3.0),  # the fastest Python peer's FK / arm.fk
+    "peer_ik_ratio": (">=", 10.0),  # the fastest converged peer IK / arm.ik, at a solved fraction <= armkin's
 }
 
 
@@ -158,14 +165,28 @@ def main():
 
     try:
         from armkin import lerobot
-        urdf = os.path.join(HERE, "..", "..", "shared", "models", "so-arm100", "so101_new_calib.urdf")
-        kin = lerobot.RobotKinematics(urdf)
+        kin = lerobot.RobotKinematics(MAKERS_URDF)
         deg = np.zeros(len(kin.joint_names))
         pose = kin.forward_kinematics(deg)
         r["lerobot_fk_us"] = per_call(lambda: kin.forward_kinematics(deg), number // 4, repeat) * 1e6
         r["lerobot_ik_us"] = per_call(lambda: kin.inverse_kinematics(deg, pose), number // 20, repeat) * 1e6
     except (ImportError, ValueError, AttributeError) as e:
         r["lerobot_note"] = f"not measured: {e}"
+
+    # The peers (bench/python_peers.py): the makers' URDF arm, one pose, the IK targets above.
+    arm_urdf = armkin.load(MAKERS_URDF, body=python_peers.FRAME_URDF)
+    r["peers"] = python_peers.measure(arm_urdf, armkin.load(MJCF_ROBOT), MAKERS_URDF, MJCF_ROBOT, q, targets,
+                                      max(number // 4, 50), repeat, 1 if args.quick else 2)
+    fks = {k: v["fk_us"] for k, v in r["peers"].items() if v["fk_us"] is not None}
+    # Converged IK only: LeRobot's one QP step is a different task (docs/python.md).
+    iks = {k: v for k, v in r["peers"].items() if v["ik_us"] is not None and k != "lerobot_placo_one_step"}
+    r["peer_fk_fastest"] = min(fks, key=fks.get) if fks else None
+    r["peer_fk_ratio"] = fks[r["peer_fk_fastest"]] / r["fk_us"] if fks else None
+    r["peer_ik_fastest"] = min(iks, key=lambda k: iks[k]["ik_us"]) if iks else None
+    fastest = iks.get(r["peer_ik_fastest"])
+    r["peer_ik_ratio"] = (fastest["ik_us"] / r["ik_us"]
+                          if fastest and r["ik_solved_fraction"] >= fastest["ik_solved_fraction"] else None)
+    r["peers_missing"] = sorted(k for k, v in r["peers"].items() if v.get("note", "").startswith("missing"))
 
     load_end = os.getloadavg()
     r["machine"]["load_average_start"] = list(load_start)
@@ -207,6 +228,16 @@ def main():
     if "lerobot_fk_us" in r:
         rows += [("lerobot.RobotKinematics.forward_kinematics", f"{r['lerobot_fk_us']:.2f} us", ""),
                  ("lerobot.RobotKinematics.inverse_kinematics", f"{r['lerobot_ik_us']:.2f} us", "")]
+    for name, p in r["peers"].items():
+        f = lambda v, u: "-" if v is None else f"{v:.2f} {u}"  # noqa: E731
+        rows.append((f"peer {name} {p['version']}: fk / jacobian", f"{f(p['fk_us'], 'us')} / {f(p['jacobian_us'], 'us')}", ""))
+        if p["ik_us"] is not None:
+            rows.append((f"peer {name}: ik, solved 1 um / 0.1 mm",
+                         f"{p['ik_us']:.1f} us {p['ik_solved_fraction']:.2f}/{p['ik_solved_fraction_0p1mm']:.2f}", ""))
+    rows += [(f"fastest peer FK ({r['peer_fk_fastest']}) / arm.fk", "-" if r["peer_fk_ratio"] is None else
+              f"{r['peer_fk_ratio']:.1f}x", "peer_fk_ratio"),
+             (f"fastest converged peer IK ({r['peer_ik_fastest']}) / arm.ik", "-" if r["peer_ik_ratio"] is None else
+              f"{r['peer_ik_ratio']:.1f}x", "peer_ik_ratio")]
     for name, value, key in rows:
         verdict = ""
         if key:

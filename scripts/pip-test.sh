@@ -35,6 +35,11 @@ for f in "$site"/armkin/_armkin*.so "$site/armkin/bin/armkin"; do
 done
 (cd /tmp && "$OLDPWD/$venv/bin/python" -c "import mujoco, armkin")
 "$venv/bin/armkin" --help >/dev/null
+# armkin installed and imported without the peers; now the peers, for the tests beside them
+# (the same pins as .venv: requirements-peers.txt, lerobot without its dependencies).
+"$venv/bin/pip" install -q --no-input -r requirements-peers.txt
+"$venv/bin/pip" install -q --no-input --no-deps -r requirements-lerobot.txt
+echo "pip-test: the peers installed at $((SECONDS - start)) s"
 ARMKIN_INSTALLED=1 ARMKIN_BINARY="$PWD/$venv/bin/armkin" PYTHONDONTWRITEBYTECODE=1 \
   "$venv/bin/python" -m pytest -q -p no:cacheprovider tests/python
 echo "pip-test: OK in $((SECONDS - start)) s"

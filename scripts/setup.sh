@@ -3,7 +3,9 @@
 #   1. Debian packages that are missing (apt-get);
 #   2. the project's Python environment .venv (Debian's python3, 3.11), from requirements.txt,
 #      every version pinned; remade when requirements.txt changes. Its mujoco package carries the
-#      MuJoCo C library and headers that the default build links (ARMKIN_MUJOCO=pypi);
+#      MuJoCo C library and headers that the default build links (ARMKIN_MUJOCO=pypi); then the
+#      peers armkin is measured and tested beside, from requirements-peers.txt (pinned) and
+#      lerobot from requirements-lerobot.txt, without its dependencies (no torch);
 #   3. CMake into BUILD_DIR, with ccache.
 # Usage: scripts/setup.sh [BUILD_DIR] [extra cmake args...]   (default build dir: build)
 # -DARMKIN_MUJOCO=system builds against Debian's libmujoco-dev (2.2.2) instead.
@@ -30,12 +32,14 @@ fi
 python=/usr/bin/python3
 "$python" -c 'import sys; sys.exit(sys.version_info < (3, 11))' ||
   { echo "setup: $python is older than 3.11 (the mujoco package needs 3.11 or later)" >&2; exit 1; }
-want=$(sha256sum requirements.txt | cut -d' ' -f1)
+want=$(cat requirements.txt requirements-peers.txt requirements-lerobot.txt | sha256sum | cut -d' ' -f1)
 if [ ! -x .venv/bin/python ] || [ "$(cat .venv/.requirements.sha256 2>/dev/null)" != "$want" ]; then
-  echo "setup: making .venv from requirements.txt"
+  echo "setup: making .venv from requirements.txt, requirements-peers.txt, requirements-lerobot.txt"
   rm -rf .venv
   "$python" -m venv .venv
   .venv/bin/pip install -q --disable-pip-version-check --no-input -r requirements.txt
+  .venv/bin/pip install -q --disable-pip-version-check --no-input -c requirements.txt -r requirements-peers.txt
+  .venv/bin/pip install -q --disable-pip-version-check --no-input --no-deps -r requirements-lerobot.txt
   echo "$want" > .venv/.requirements.sha256
 fi
 

@@ -24,6 +24,7 @@ MAKERS_URDF = os.path.join(ROOT, "..", "shared", "models", "so-arm100", "so101_n
 START = np.array([0.25, -0.10, 0.15])  # m: where both paths start, in front of the arm
 LENGTH = 0.20  # m: the line runs LENGTH along world y; the circle (horizontal, through START,
                # its centre towards +y) is LENGTH around, so both move the tool 0.4 mm a tick
+ARM_JOINTS = ["shoulder_pan", "shoulder_lift", "elbow_flex", "wrist_flex", "wrist_roll"]
 GRIPPER_DEG = 10.0  # a trailing gripper value, which must pass through unchanged
 
 
@@ -100,7 +101,8 @@ def main():
     parser.add_argument("--ticks", type=int, default=500)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    kin = RobotKinematics(args.urdf, target_frame_name=args.frame)
+    # The five arm joints, as LeRobot's SO-101 code gives them (None would add the gripper joint).
+    kin = RobotKinematics(args.urdf, target_frame_name=args.frame, joint_names=ARM_JOINTS)
     results = [run(kin, kind, args.ticks, w) for kind in ("line", "circle") for w in (0.01, 0.0)]
     if args.json:
         print(json.dumps({"urdf": os.path.normpath(args.urdf), "frame": args.frame, "start_m": START.tolist(), "length_m": LENGTH,

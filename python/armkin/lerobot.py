@@ -27,25 +27,45 @@ class RobotKinematics:
     urdf_path          URDF or MJCF file (str or os.PathLike).
     target_frame_name  the frame that FK reports and IK places: a link (body) of the model, or
                        an MJCF site (default "gripper_frame_link", the SO-101 URDF's tool frame).
-    joint_names        the joints that joint_pos_deg lists, in order; None: every joint on the
-                       path from the world to the target frame (the SO-101's five arm joints).
+    joint_names        the joints that joint_pos_deg lists, in order; None: as LeRobot's (placo's),
+                       every movable joint of the URDF depth first (the SO-101's five arm joints
+                       and the gripper); an MJCF: the joints on the path to the target frame.
+                       Joints that do not move the frame (the gripper) pass through IK unchanged.
                        Values after these (the gripper) pass through inverse_kinematics unchanged.
     """
 
     def __init__(self, urdf_path, target_frame_name="gripper_frame_link", joint_names=None):
         self.urdf_path = urdf_path
         self.target_frame_name = target_frame_name
-        self._arm = _load_frame(urdf_path, target_frame_name, joint_names)
-        self.joint_names = list(self._arm.joint_names)
-        self._n = self._arm.n
+        path = _load_frame(urdf_path, target_frame_name, None)
+        # placo's velocity vector: the floating base's 6, then every joint of the model in
+        # Pinocchio's order (depth first from the root link); an MJCF: the path's joints.
+        self._model_joints = _urdf_joints(urdf_path) or list(path.joint_names)
+        self.joint_names = list(self._model_joints if joint_names is None else joint_names)
+        for name in self.joint_names:
+            if name not in self._model_joints:
+                raise ModelError(f"unknown joint '{name}'; joints: {', '.join(self._model_joints)}")
+        self._arm = _load_frame(urdf_path, target_frame_name, [j for j in self.joint_names if j in path.joint_names])
+        # The chain's coordinates among joint_names (the gripper moves no tool frame).
+        self._index = np.array([self.joint_names.index(j) for j in self._arm.joint_names], dtype=np.intp)
+        self._n = len(self.joint_names)
         self._lower = self._arm.lower
         self._upper = self._arm.upper
         self._frames = {}
 
+    def get_joint_v_offsets(self, joint_names=None):
+        """Column indices of joints (default: joint_names) in placo's 6 x nv frame Jacobian: the
+        floating base's 6 columns first, then the model's joints in Pinocchio's order."""
+        names = self.joint_names if joint_names is None else list(joint_names)
+        for name in names:
+            if name not in self._model_joints:
+                raise ValueError(f"unknown joint '{name}'; joints: {', '.join(self._model_joints)}")
+        return [6 + self._model_joints.index(name) for name in names]
+
     def forward_kinematics(self, joint_pos_deg):
         """(4, 4) homogeneous pose of the target frame in the world (metres), for joint positions
         in degrees (the first len(joint_names) values of joint_pos_deg are read)."""
-        q = np.deg2rad(self._angles(joint_pos_deg))
+        q = np.deg2rad(self._angles(joint_pos_deg)[self._index])
         p, R = self._arm.fk(q)
         T = np.eye(4)
         T[:3, :3] = R
@@ -62,7 +82,7 @@ class RobotKinematics:
         the len(joint_names) joints (the gripper) are returned unchanged.
         """
         current = np.asarray(current_joint_pos, dtype=np.float64)
-        q0 = np.clip(np.deg2rad(self._angles(current)), self._lower, self._upper)
+        q0 = np.clip(np.deg2rad(self._angles(current)[self._index]), self._lower, self._upper)
         T = np.asarray(desired_ee_pose, dtype=np.float64)
         if T.shape != (4, 4):
             raise ValueError(f"desired_ee_pose must have shape (4, 4), got {T.shape}")
@@ -77,12 +97,10 @@ class RobotKinematics:
         else:
             sol = self._arm.ik(T[:3, 3], q0=q0, rotation=T[:3, :3], rotation_weight=orientation_weight / position_weight,
                                max_restarts=0, max_iterations=100)
-        deg = np.rad2deg(sol.q)
-        if current.shape[0] > self._n:
-            out = current.copy()
-            out[: self._n] = deg
-            return out
-        return deg
+        # Joints that do not move the frame (the gripper) and trailing values pass through.
+        out = current.copy()
+        out[self._index] = np.rad2deg(sol.q)
+        return out if current.shape[0] > self._n else out[: self._n]
 
     def compute_frame_jacobian(self, joint_pos_deg, frame_name=None, joint_names=None):
         """(6, n) Jacobian of a frame (default: the target frame) at joint_pos_deg (degrees): rows
@@ -92,7 +110,7 @@ class RobotKinematics:
         q = np.deg2rad(self._angles(joint_pos_deg))
         frame = self.target_frame_name if frame_name is None else frame_name
         if frame == self.target_frame_name:
-            J, names = self._arm.jacobian(q), self.joint_names
+            J, names = self._arm.jacobian(q[self._index]), self._arm.joint_names
         else:
             arm, index = self._frame_arm(frame)
             J, names = arm.jacobian(q[index]), arm.joint_names
@@ -120,6 +138,30 @@ class RobotKinematics:
             arm = _load_frame(self.urdf_path, frame, shared)
             self._frames[frame] = (arm, np.array([self.joint_names.index(j) for j in shared], dtype=np.intp))
         return self._frames[frame]
+
+
+def _urdf_joints(path):
+    """A URDF's movable joints in Pinocchio's (placo's) order, depth first from the root link;
+    None for an MJCF. Called after armkin's loader has read the file."""
+    import xml.etree.ElementTree as ET
+    root = ET.parse(path).getroot()
+    if root.tag != "robot":
+        return None
+    children, child_links = {}, set()
+    for j in root.findall("joint"):
+        parent, child = j.find("parent").get("link"), j.find("child").get("link")
+        children.setdefault(parent, []).append((j, child))
+        child_links.add(child)
+    roots = [link.get("name") for link in root.findall("link") if link.get("name") not in child_links]
+    out = []
+
+    def visit(link):
+        for j, child in children.get(link, []):
+            if j.get("type") not in ("fixed", "floating"):
+                out.append(j.get("name"))
+            visit(child)
+    visit(roots[0])
+    return out
 
 
 def _load_frame(path, frame, joints):

@@ -10,6 +10,7 @@ class RobotKinematics:
     joint_names: list[str]
     def __init__(self, urdf_path: Union[str, os.PathLike], target_frame_name: str = "gripper_frame_link",
                  joint_names: Optional[Sequence[str]] = None) -> None: ...
+    def get_joint_v_offsets(self, joint_names: Optional[Sequence[str]] = None) -> list[int]: ...
     def forward_kinematics(self, joint_pos_deg: npt.ArrayLike) -> npt.NDArray[np.float64]: ...  # (4, 4)
     def inverse_kinematics(self, current_joint_pos: npt.ArrayLike, desired_ee_pose: npt.ArrayLike,
                            position_weight: float = 1.0,

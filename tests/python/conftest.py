@@ -41,3 +41,30 @@ def so101_scene():
     """The embedded SO-101 scene: the installed package's copy, else the source tree's."""
     import armkin
     return armkin.default_model_path() or os.path.join(ROOT, "models", "so101", "scene.xml")
+
+
+def peer(name):
+    """A peer armkin is tested beside (requirements-peers.txt, requirements-lerobot.txt): imported,
+    never skipped when missing (scripts/setup.sh installs them); the sanitized pass does not run
+    the peers (ARMKIN_SANITIZED=1: skipped)."""
+    if SANITIZED:
+        pytest.skip("the sanitized pass does not run the peers")
+    import importlib
+    return importlib.import_module(name)
+
+
+SHARED_URDF = os.path.join(ROOT, "..", "shared", "models", "so-arm100", "so101_new_calib.urdf")
+
+
+@pytest.fixture(scope="session")
+def meshless_urdf(tmp_path_factory):
+    """The makers' SO-101 URDF without its <visual> and <collision> elements: the same joints,
+    links and frames, for the peers that load the meshes it names (placo, LeRobot's class), which
+    ../shared does not hold. Written to a temporary directory at each run."""
+    import re
+    with open(SHARED_URDF) as f:
+        text = f.read()
+    text = re.sub(r"<visual>.*?</visual>|<collision>.*?</collision>", "", text, flags=re.S)
+    path = tmp_path_factory.mktemp("urdf") / "so101_new_calib.urdf"
+    path.write_text(text)
+    return str(path)

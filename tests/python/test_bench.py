@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, SANITIZED
 
 PROBES = os.environ.get("ARMKIN_PROBE_DIR", os.path.join(ROOT, "build", "bench", "probes"))
 
@@ -22,7 +22,18 @@ def test_python_bench_quick_json():
         assert r[key] > 0, key
     assert r["ik_solved_fraction"] == 1.0
     assert set(r["targets"]) == {"fk_us", "fk_batch_poses_per_s_2", "ik_us", "numpy_single_ratio",
-                                 "fk_over_bare_call", "mujoco_fk_ratio"}
+                                 "fk_over_bare_call", "mujoco_fk_ratio", "peer_fk_ratio", "peer_ik_ratio"}
+    # The peers are part of the set-up: a missing one fails here (the sanitized pass runs none).
+    assert set(r["peers"]) == {"mujoco", "pin", "placo", "lerobot_placo_one_step", "mink", "ikpy"}
+    if not SANITIZED:
+        assert r["peers_missing"] == [], r["peers_missing"]
+        for name, p in r["peers"].items():
+            assert p["version"], name
+            assert (p["fk_us"] or 0) > 0 or name == "mink", name
+            if name != "mujoco":
+                assert p["ik_us"] > 0 and 0 <= p["ik_solved_fraction"] <= p["ik_solved_fraction_0p1mm"] <= 1, name
+                assert p["ik_limit_violations"] == 0, name
+        assert r["peer_fk_ratio"] > 0
     assert r["binding"] == "pybind11"
     if not os.path.isdir(PROBES):
         pytest.skip(f"no binding probes in {PROBES} (built by the bench/ targets)")

@@ -36,7 +36,10 @@ if os.path.isfile(URDF):
 @pytest.fixture(scope="module", params=MODELS)
 def model(request):
     path, frame = request.param
-    return RobotKinematics(path, target_frame_name=frame), armkin.load(path, **_frame_kw(path, frame))
+    # The five arm joints given, as LeRobot's SO-101 code does (None: the URDF's gripper too,
+    # tests/python/test_lerobot_peer.py).
+    arm = armkin.load(path, **_frame_kw(path, frame))
+    return RobotKinematics(path, target_frame_name=frame, joint_names=arm.joint_names), arm
 
 
 def _frame_kw(path, frame):
