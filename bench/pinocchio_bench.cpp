@@ -1,0 +1,144 @@
+// armkin-pinocchio-bench: armkin beside Pinocchio (C++, the pin wheel's) in one run, on the same
+// arm, poses and IK targets; prints one JSON object. Never installed; not the CLI (issue 28).
+//
+//   build/bin/armkin-pinocchio-bench [MODEL] [--quick]    (MODEL: default the embedded SO-101)
+//
+// Pinocchio's model is built from armkin's chain (pinocchio_peer.cpp) and checked first: its end
+// frame must match armkin's FK within 1e-14 m over the 1000 poses, else exit 1 with no timing.
+// FK: forwardKinematics + updateFramePlacement against forward_kinematics_end; Jacobian:
+// computeFrameJacobian (LOCAL_WORLD_ALIGNED) against forward_kinematics + jacobian; IK: CLIK
+// (damped least squares, integrate, clipped) against solve_ik's default solver, both from the
+// zero pose, on the same 200 targets, to 1 um. Times are the median of 7 rounds over all inputs.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "armkin/fk.hpp"
+#include "armkin/ik.hpp"
+#include "armkin/jacobian.hpp"
+#include "armkin/mujoco/model.hpp"
+#include "armkin/random.hpp"
+#include "pinocchio_peer.hpp"
+
+using namespace armkin;
+
+namespace {
+
+template <class F>
+double median_ns_per_call(int calls, int rounds, F&& f) {
+  std::vector<double> t;
+  f(0);
+  for (int r = 0; r < rounds; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < calls; ++i) f(i);
+    t.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+volatile double g_sink = 0;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model;
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+    else model = argv[i];
+  }
+  const int kPoses = 1000, kTargets = quick ? 20 : 200, kRounds = quick ? 3 : 7;
+  constexpr double kTol = 1e-6;
+  constexpr int kPinIterations = 1000;
+  try {
+    ChainSpec spec;
+    if (!model.empty() && model.size() > 5 && model.substr(model.size() - 5) == ".urdf") spec.body = "gripper_frame_link";
+    const mj::Arm arm = mj::load_arm(model, spec);
+    const Chain& chain = arm.chain;
+    const int n = chain.dof();
+    Rng rng(1);
+    std::vector<double> q(kPoses * n);
+    for (int i = 0; i < kPoses; ++i) sample_q(chain, rng, &q[i * n]);
+    FkWorkspace ws(chain);
+    std::vector<IkTarget> targets(kTargets);
+    std::vector<double> qt(n);
+    for (auto& t : targets) {
+      sample_q(chain, rng, qt.data());
+      forward_kinematics(chain, qt.data(), ws);
+      t.p_WE = ws.p_WE;
+    }
+
+    peer::PinocchioArm pin(chain);
+    double p[3], R[9], worst = 0;
+    for (int i = 0; i < kPoses; ++i) {
+      forward_kinematics_end(chain, &q[i * n], ws);
+      pin.fk(&q[i * n], p, R);
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(p[k] - ws.p_WE[k]));
+    }
+    if (!(worst <= 1e-14)) {
+      std::fprintf(stderr, "armkin-pinocchio-bench: Pinocchio's end frame differs from armkin's by %.3g m (> 1e-14)\n", worst);
+      return 1;
+    }
+
+    const double armkin_fk = median_ns_per_call(kPoses, kRounds, [&](int i) {
+      forward_kinematics_end(chain, &q[i * n], ws);
+      g_sink = ws.p_WE[0];
+    });
+    const double pin_fk = median_ns_per_call(kPoses, kRounds, [&](int i) {
+      pin.fk(&q[i * n], p, R);
+      g_sink = p[0];
+    });
+    std::vector<double> jacp(3 * n), jacr(3 * n), jac(6 * n);
+    const double armkin_jac = median_ns_per_call(kPoses, kRounds, [&](int i) {
+      forward_kinematics(chain, &q[i * n], ws);
+      jacobian(chain, ws, jacp.data(), jacr.data());
+      g_sink = jacp[0];
+    });
+    const double pin_jac = median_ns_per_call(kPoses, kRounds, [&](int i) {
+      pin.jacobian(&q[i * n], jac.data());
+      g_sink = jac[0];
+    });
+
+    IkOptions options;
+    options.tolerance = kTol;
+    IkWorkspace iws(chain);
+    IkResult out;
+    const std::vector<double> zero(n, 0.0);
+    int armkin_solved = 0, pin_solved = 0;
+    std::vector<double> qi(n);
+    for (const auto& t : targets) {
+      solve_ik(chain, t, zero.data(), options, iws, out);
+      armkin_solved += out.status == IkStatus::kSolved;
+      qi = zero;
+      pin_solved += pin.ik(t.p_WE.data(), kTol, kPinIterations, qi.data());
+    }
+    const double armkin_ik = median_ns_per_call(kTargets, kRounds, [&](int i) {
+      solve_ik(chain, targets[i], zero.data(), options, iws, out);
+      g_sink = out.q[0];
+    }) / 1e3;
+    const double pin_ik = median_ns_per_call(kTargets, kRounds, [&](int i) {
+      qi = zero;
+      pin.ik(targets[i].p_WE.data(), kTol, kPinIterations, qi.data());
+      g_sink = qi[0];
+    }) / 1e3;
+
+    std::printf(
+        "{\"model\": \"%s\", \"poses\": %d, \"targets\": %d, \"tolerance_m\": %g, \"fk_agreement_m\": %.3g,\n"
+        " \"pinocchio_version\": \"%s\", \"pinocchio_fk_ns\": %.2f, \"pinocchio_jacobian_ns\": %.2f,\n"
+        " \"pinocchio_ik_us\": %.3f, \"pinocchio_ik_solved_fraction\": %.4f,\n"
+        " \"armkin_fk_ns\": %.2f, \"armkin_jacobian_ns\": %.2f, \"armkin_ik_us\": %.3f, \"armkin_ik_solved_fraction\": %.4f,\n"
+        " \"ratios\": {\"fk_vs_pinocchio\": %.3f, \"jacobian_vs_pinocchio\": %.3f, \"ik_vs_pinocchio\": %.3f}}\n",
+        arm.model_path.c_str(), kPoses, kTargets, kTol, worst, peer::PinocchioArm::version().c_str(), pin_fk, pin_jac,
+        pin_ik, double(pin_solved) / kTargets, armkin_fk, armkin_jac, armkin_ik, double(armkin_solved) / kTargets,
+        pin_fk / armkin_fk, pin_jac / armkin_jac, pin_ik / armkin_ik);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "armkin-pinocchio-bench: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
