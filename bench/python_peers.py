@@ -9,6 +9,7 @@ iterated to convergence, Pinocchio's CLIK (damped least squares on its frame Jac
 integrate, joints clipped), ikpy (scipy's optimizer over the URDF chain).
 """
 import importlib.metadata
+import os
 import re
 import statistics
 import tempfile
@@ -67,6 +68,10 @@ def _empty(version, note):
 
 def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, reps):
     """{name: figures} of every peer; q: one pose of the arm's joints (rad); targets (N, 3) m."""
+    if os.environ.get("ARMKIN_SANITIZED") == "1":  # the sanitized pass runs no peers
+        return {name: _empty(_version(dist), "not run in the sanitized pass") for name, dist in
+                (("mujoco", "mujoco"), ("pin", "pin"), ("placo", "placo"), ("lerobot_placo_one_step", "lerobot"),
+                 ("mink", "mink"), ("ikpy", "ikpy"))}
     lower, upper = arm_urdf.lower, arm_urdf.upper
     names = list(arm_urdf.joint_names)
     urdf = meshless(urdf)

@@ -2,6 +2,9 @@
 Pinocchio and MuJoCo on the makers' URDF and on the embedded MJCF, placo (URDF only) on the URDF
 (issue 28). A comparison of two different arms would be no benchmark."""
 import os
+import re
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -73,3 +76,44 @@ def test_placo_on_the_urdf(meshless_urdf):
         return robot.get_T_world_frame(URDF_FRAME)[:3, 3]
 
     assert _worst(arm, fk) <= TOL
+
+
+_BIND = re.compile(r"binding file (\S+) \[\d+\] to (\S+) \[\d+\]: normal symbol `([^']+)'")
+
+
+def _side(path):
+    """'debian' for armkin and the urdfdom/tinyxml2 it links, 'cmeel' for the pin wheel's prefix."""
+    name = os.path.basename(path)
+    if "cmeel.prefix" in path:
+        return "cmeel"
+    if name.startswith("_armkin") or name.startswith("liburdfdom") or name.startswith("libtinyxml2"):
+        return "debian"
+    return None
+
+
+def test_one_urdfdom_each_in_a_process_with_both(tmp_path, meshless_urdf):
+    """armkin (Debian's urdfdom 3.0, tinyxml2 9) and Pinocchio/placo (the prefix's urdfdom 4.0,
+    tinyxml2 10) in one Python process, each parsing a URDF: the dynamic linker binds no symbol of
+    one side to the other (LD_DEBUG=bindings)."""
+    peer("pinocchio")
+    code = (f"import armkin; armkin.load({SHARED_URDF!r}, body={URDF_FRAME!r})\n"
+            f"import pinocchio, placo; pinocchio.buildModelFromUrdf({meshless_urdf!r}); placo.RobotWrapper({meshless_urdf!r})\n"
+            f"armkin.load({SHARED_URDF!r}, body={URDF_FRAME!r})\n")
+    env = dict(os.environ, LD_DEBUG="bindings", LD_DEBUG_OUTPUT=str(tmp_path / "ld"))
+    subprocess.run([sys.executable, "-c", code], check=True, env=env, timeout=300)
+    crossings, seen = [], set()
+    for log in tmp_path.glob("ld.*"):
+        for line in log.read_text(errors="replace").splitlines():
+            m = _BIND.search(line)
+            if not m:
+                continue
+            a, b = _side(m.group(1)), _side(m.group(2))
+            seen.update(x for x in (a, b) if x)
+            # urdfdom's and tinyxml2's symbols, or any symbol they export or import. (GNU unique
+            # symbols are unified process-wide by design and cross: Eigen's cache-size statics,
+            # std::_Sp_make_shared_tag; Eigen is 3.4 on both sides.)
+            xml = any(os.path.basename(f).startswith(("liburdfdom", "libtinyxml2")) for f in m.group(1, 2))
+            if a and b and a != b and (xml or "urdf" in m.group(3) or "tinyxml2" in m.group(3)):
+                crossings.append(f"{m.group(1)} -> {m.group(2)}: {m.group(3)}")
+    assert seen == {"debian", "cmeel"}  # both sides were loaded and resolved symbols
+    assert not crossings, crossings[:10]
