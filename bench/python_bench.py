@@ -173,19 +173,38 @@ def main():
     except (ImportError, ValueError, AttributeError) as e:
         r["lerobot_note"] = f"not measured: {e}"
 
-    # The peers (bench/python_peers.py): the makers' URDF arm, one pose, the IK targets above.
+    # The peers (bench/python_peers.py). The makers' URDF is another arm than the embedded MJCF
+    # (tool frames up to 2 cm apart, other limits): armkin is measured on it too, with its own
+    # pose and targets, and each peer is compared with armkin on the arm it reads.
     arm_urdf = armkin.load(MAKERS_URDF, body=python_peers.FRAME_URDF)
-    r["peers"] = python_peers.measure(arm_urdf, armkin.load(MJCF_ROBOT), MAKERS_URDF, MJCF_ROBOT, q, targets,
-                                      max(number // 4, 50), repeat, 1 if args.quick else 2)
-    fks = {k: v["fk_us"] for k, v in r["peers"].items() if v["fk_us"] is not None}
-    # Converged IK only: LeRobot's one QP step is a different task (docs/python.md).
-    iks = {k: v for k, v in r["peers"].items() if v["ik_us"] is not None and k != "lerobot_placo_one_step"}
-    r["peer_fk_fastest"] = min(fks, key=fks.get) if fks else None
-    r["peer_fk_ratio"] = fks[r["peer_fk_fastest"]] / r["fk_us"] if fks else None
-    r["peer_ik_fastest"] = min(iks, key=lambda k: iks[k]["ik_us"]) if iks else None
-    fastest = iks.get(r["peer_ik_fastest"])
-    r["peer_ik_ratio"] = (fastest["ik_us"] / r["ik_us"]
-                          if fastest and r["ik_solved_fraction"] >= fastest["ik_solved_fraction"] else None)
+    q_urdf = arm_urdf.random_poses(1, args.seed)[0]
+    targets_urdf = arm_urdf.fk(arm_urdf.random_poses(n_targets, args.seed + 1))[0]
+    r["urdf_fk_us"] = per_call(lambda: arm_urdf.fk(q_urdf), number, repeat) * 1e6
+    r["urdf_jacobian_us"] = per_call(lambda: arm_urdf.jacobian(q_urdf), number, repeat) * 1e6
+    ik_times, solved = [], 0
+    for t in targets_urdf:
+        solved += arm_urdf.ik(t, tol=1e-6).ok
+        t0 = time.perf_counter()
+        for _ in range(ik_reps):
+            arm_urdf.ik(t, tol=1e-6)
+        ik_times.append((time.perf_counter() - t0) / ik_reps)
+    r["urdf_ik_us"] = statistics.median(ik_times) * 1e6
+    r["urdf_ik_solved_fraction"] = solved / n_targets
+    r["peers"] = python_peers.measure(arm_urdf, armkin.load(MJCF_ROBOT), MAKERS_URDF, MJCF_ROBOT, q_urdf, q, targets_urdf,
+                                      targets, max(number // 4, 50), repeat, 1 if args.quick else 2)
+    ours = {"urdf": (r["urdf_fk_us"], r["urdf_ik_us"], r["urdf_ik_solved_fraction"]),
+            "mjcf": (r["fk_us"], r["ik_us"], r["ik_solved_fraction"])}
+    # Per peer: its time over armkin's on the same arm. Converged IK only: LeRobot's one QP step
+    # is a different task (docs/python.md).
+    fk_ratios = {k: v["fk_us"] / ours[v["arm"]][0] for k, v in r["peers"].items() if v["fk_us"] is not None}
+    ik_ratios = {k: v["ik_us"] / ours[v["arm"]][1] for k, v in r["peers"].items()
+                 if v["ik_us"] is not None and k != "lerobot_placo_one_step"}
+    r["peer_fk_fastest"] = min(fk_ratios, key=fk_ratios.get) if fk_ratios else None
+    r["peer_fk_ratio"] = fk_ratios[r["peer_fk_fastest"]] if fk_ratios else None
+    r["peer_ik_fastest"] = min(ik_ratios, key=ik_ratios.get) if ik_ratios else None
+    fastest = r["peers"].get(r["peer_ik_fastest"])
+    r["peer_ik_ratio"] = (ik_ratios[r["peer_ik_fastest"]]
+                          if fastest and ours[fastest["arm"]][2] >= fastest["ik_solved_fraction"] else None)
     r["peers_missing"] = sorted(k for k, v in r["peers"].items() if v.get("note", "").startswith("missing"))
 
     load_end = os.getloadavg()
@@ -228,15 +247,18 @@ def main():
     if "lerobot_fk_us" in r:
         rows += [("lerobot.RobotKinematics.forward_kinematics", f"{r['lerobot_fk_us']:.2f} us", ""),
                  ("lerobot.RobotKinematics.inverse_kinematics", f"{r['lerobot_ik_us']:.2f} us", "")]
+    rows += [("arm.fk(q), one pose, the makers' URDF", f"{r['urdf_fk_us']:.3f} us", ""),
+             ("arm.ik(target, tol=1e-6), the makers' URDF", f"{r['urdf_ik_us']:.3f} us {r['urdf_ik_solved_fraction']:.2f}",
+              "")]
     for name, p in r["peers"].items():
         f = lambda v, u: "-" if v is None else f"{v:.2f} {u}"  # noqa: E731
-        rows.append((f"peer {name} {p['version']}: fk / jacobian", f"{f(p['fk_us'], 'us')} / {f(p['jacobian_us'], 'us')}", ""))
+        rows.append((f"peer {name} {p['version']} ({p['arm']}): fk / jacobian", f"{f(p['fk_us'], 'us')} / {f(p['jacobian_us'], 'us')}", ""))
         if p["ik_us"] is not None:
             rows.append((f"peer {name}: ik, solved 1 um / 0.1 mm",
                          f"{p['ik_us']:.1f} us {p['ik_solved_fraction']:.2f}/{p['ik_solved_fraction_0p1mm']:.2f}", ""))
-    rows += [(f"fastest peer FK ({r['peer_fk_fastest']}) / arm.fk", "-" if r["peer_fk_ratio"] is None else
+    rows += [(f"fastest peer FK ({r['peer_fk_fastest']}) / arm.fk, same arm", "-" if r["peer_fk_ratio"] is None else
               f"{r['peer_fk_ratio']:.1f}x", "peer_fk_ratio"),
-             (f"fastest converged peer IK ({r['peer_ik_fastest']}) / arm.ik", "-" if r["peer_ik_ratio"] is None else
+             (f"fastest converged peer IK ({r['peer_ik_fastest']}) / arm.ik, same arm", "-" if r["peer_ik_ratio"] is None else
               f"{r['peer_ik_ratio']:.1f}x", "peer_ik_ratio")]
     for name, value, key in rows:
         verdict = ""

@@ -1,7 +1,7 @@
 """The Python peers of bench/python_bench.py on the SO-101 (issue 28): the same arm (the makers'
-URDF, meshes stripped, or the embedded MJCF for MuJoCo and mink), the same pose and the same IK
-targets (tool position only, within the joint limits, tolerance 1 um), each peer from the
-arm's zero pose. A peer that is not installed is reported with a note and null figures.
+URDF, meshes stripped, or the embedded MJCF for MuJoCo and mink: two different arms, so each
+peer is compared with armkin on the arm it reads), the same pose and the same IK targets (tool
+position only, within the joint limits, tolerance 1 um), each peer from the arm's zero pose. A peer that is not installed is reported with a note and null figures.
 
 IK per peer: mink (a QP velocity step on the MuJoCo model, integrated, iterated to convergence
 as its examples do, daqp), placo once as LeRobot's class calls it (one soft QP step) and placo
@@ -62,12 +62,14 @@ def _ik_figures(solve, fk, targets, lower, upper, reps):
 
 
 def _empty(version, note):
-    return {"version": version, "fk_us": None, "jacobian_us": None, "ik_us": None, "ik_solved_fraction": None,
+    return {"version": version, "arm": None, "fk_us": None, "jacobian_us": None, "ik_us": None, "ik_solved_fraction": None,
             "ik_solved_fraction_0p1mm": None, "ik_median_residual_m": None, "ik_limit_violations": None, "note": note}
 
 
-def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, reps):
-    """{name: figures} of every peer; q: one pose of the arm's joints (rad); targets (N, 3) m."""
+def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q_urdf, q_mjcf, targets_urdf, targets_mjcf, number, repeat, reps):
+    """{name: figures} of every peer. The makers' URDF and the embedded MJCF are two arms (their
+    tool frames differ by up to 2 cm, their limits too): each peer gets the pose (rad) and IK
+    targets (N, 3) of the arm it reads, and its "arm" says which."""
     if os.environ.get("ARMKIN_SANITIZED") == "1":  # the sanitized pass runs no peers
         return {name: _empty(_version(dist), "not run in the sanitized pass") for name, dist in
                 (("mujoco", "mujoco"), ("pin", "pin"), ("placo", "placo"), ("lerobot_placo_one_step", "lerobot"),
@@ -92,7 +94,7 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
         jacp, jacr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
 
         def fk():
-            d.qpos[adr] = q
+            d.qpos[adr] = q_mjcf
             mujoco.mj_kinematics(m, d)
             return d.site_xpos[sid], d.site_xmat[sid]
 
@@ -101,7 +103,7 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
             mujoco.mj_comPos(m, d)
             mujoco.mj_jacSite(m, d, jacp, jacr, sid)
             return jacp, jacr
-        return {"fk_us": _per_call(fk, number, repeat), "jacobian_us": _per_call(jac, number, repeat),
+        return {"arm": "mjcf", "fk_us": _per_call(fk, number, repeat), "jacobian_us": _per_call(jac, number, repeat),
                 "ik_us": None, "ik_solved_fraction": None, "ik_solved_fraction_0p1mm": None,
                 "ik_median_residual_m": None, "ik_limit_violations": None,
                 "note": "no IK of its own (mink is the IK on MuJoCo); jacobian: mj_kinematics, mj_comPos, mj_jacSite"}
@@ -113,7 +115,7 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
         fid = model.getFrameId(FRAME_URDF)
         idx = np.array([model.joints[model.getJointId(n)].idx_q for n in names])
         qp = pin.neutral(model)
-        qp[idx] = q
+        qp[idx] = q_urdf
         lo, hi = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
 
         def fk():
@@ -140,8 +142,8 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
             qq[idx] = qa
             pin.forwardKinematics(model, data, qq)
             return pin.updateFramePlacement(model, data, fid).translation.copy()
-        return {"fk_us": _per_call(fk, number, repeat), "jacobian_us": _per_call(jac, number, repeat),
-                **_ik_figures(solve, pfk, targets, lower, upper, reps),
+        return {"arm": "urdf", "fk_us": _per_call(fk, number, repeat), "jacobian_us": _per_call(jac, number, repeat),
+                **_ik_figures(solve, pfk, targets_urdf, lower, upper, reps),
                 "note": "IK: CLIK, damped least squares (1e-6) on computeFrameJacobian, integrate, clipped"}
 
     def placo_robot():
@@ -160,7 +162,7 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
 
     def placo_peer():
         placo, robot, set_q, pfk = placo_robot()
-        set_q(q)
+        set_q(q_urdf)
 
         def fk():
             robot.update_kinematics()
@@ -183,8 +185,8 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
                 if np.linalg.norm(robot.get_T_world_frame(FRAME_URDF)[:3, 3] - t) <= TOL:
                     break
             return np.array([robot.get_joint(n) for n in names])
-        return {"fk_us": _per_call(fk, number, repeat), "jacobian_us": _per_call(jac, number, repeat),
-                **_ik_figures(solve, pfk, targets, lower, upper, reps),
+        return {"arm": "urdf", "fk_us": _per_call(fk, number, repeat), "jacobian_us": _per_call(jac, number, repeat),
+                **_ik_figures(solve, pfk, targets_urdf, lower, upper, reps),
                 "note": "fk: update_kinematics + get_T_world_frame; IK: position task, solve(True) iterated to 1 um"}
 
     def lerobot_peer():
@@ -192,15 +194,15 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
         import placo  # noqa: F401  (LeRobot's class imports it)
         kin = RobotKinematics(urdf, FRAME_URDF, joint_names=names)
         _, _, _, pfk = placo_robot()
-        deg = np.rad2deg(q)
+        deg = np.rad2deg(q_urdf)
         zero = np.zeros(len(names))
 
         def solve(t):
             T = np.eye(4)
             T[:3, 3] = t
             return np.deg2rad(kin.inverse_kinematics(zero, T, orientation_weight=0.0))
-        return {"fk_us": _per_call(lambda: kin.forward_kinematics(deg), number, repeat), "jacobian_us": None,
-                **_ik_figures(solve, pfk, targets, lower, upper, reps),
+        return {"arm": "urdf", "fk_us": _per_call(lambda: kin.forward_kinematics(deg), number, repeat),
+                "jacobian_us": None, **_ik_figures(solve, pfk, targets_urdf, lower, upper, reps),
                 "note": "lerobot.model.kinematics.RobotKinematics (placo): one inverse_kinematics call is one soft "
                         "QP step, from the zero pose; the PyPI release has no compute_frame_jacobian"}
 
@@ -229,8 +231,8 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
             qq[adr] = qa
             config.update(qq)
             return config.get_transform_frame_to_world(FRAME_MJCF, "site").translation()
-        return {"fk_us": None, "jacobian_us": None,
-                **_ik_figures(solve, mfk, targets, arm_mjcf.lower, arm_mjcf.upper, reps),
+        return {"arm": "mjcf", "fk_us": None, "jacobian_us": None,
+                **_ik_figures(solve, mfk, targets_mjcf, arm_mjcf.lower, arm_mjcf.upper, reps),
                 "note": "IK only (its FK is MuJoCo's): FrameTask position, solve_ik (daqp) + integrate_inplace "
                         "iterated to 1 um on the embedded MJCF, ConfigurationLimit"}
 
@@ -244,7 +246,7 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
         chain.active_links_mask = np.array(active)
         pos = [i for i, a in enumerate(active) if a]
         full = np.zeros(len(chain.links))
-        full[pos] = q
+        full[pos] = q_urdf
 
         def fk():
             return chain.forward_kinematics(full)
@@ -256,8 +258,8 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q, targets, number, repeat, re
             qq = np.zeros(len(chain.links))
             qq[pos] = qa
             return chain.forward_kinematics(qq)[:3, 3]
-        return {"fk_us": _per_call(fk, max(number // 20, 10), repeat), "jacobian_us": None,
-                **_ik_figures(solve, ifk, targets, lower, upper, 1),
+        return {"arm": "urdf", "fk_us": _per_call(fk, max(number // 20, 10), repeat), "jacobian_us": None,
+                **_ik_figures(solve, ifk, targets_urdf, lower, upper, 1),
                 "note": "fk: Chain.forward_kinematics of the URDF chain; IK: Chain.inverse_kinematics (scipy); "
                         "no Jacobian API"}
 

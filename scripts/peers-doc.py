@@ -44,7 +44,7 @@ def main():
         "Same arm everywhere: the SO-101, checked before timing (Pinocchio's end frame against armkin's",
         f"FK: {c['fk_agreement_m']:.2g} m over {c['poses']} poses; the pytest and gtest FK agreement tests hold",
         "every peer to 1e-14 m). IK: tool position only, within the joint limits, to 1 um, from the zero",
-        "pose, on the same random reachable targets for every solver.",
+        "pose, on the same random reachable targets (of the arm each reads) for every solver.",
         "",
         "## C++ (`build/bin/armkin-pinocchio-bench`)",
         "",
@@ -66,21 +66,27 @@ def main():
         "",
         "## Python (`bench/python_bench.py`, `peers`)",
         "",
-        "| peer | version | FK (us) | Jacobian (us) | IK (us) | solved 1 um | solved 0.1 mm | median residual (m) | limit violations |",
-        "|---|---|---|---|---|---|---|---|---|",
-        f"| armkin | this tree | {py['fk_us']:.2f} | {py['jacobian_us']:.2f} | {py['ik_us']:.2f} | "
+        "| peer | version | arm | FK (us) | Jacobian (us) | IK (us) | solved 1 um | solved 0.1 mm | median residual (m) | limit violations |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+        f"| armkin | this tree | urdf | {py['urdf_fk_us']:.2f} | {py['urdf_jacobian_us']:.2f} | {py['urdf_ik_us']:.2f} | "
+        f"{py['urdf_ik_solved_fraction']:.3f} | n/a | n/a | n/a |",
+        f"| armkin | this tree | mjcf | {py['fk_us']:.2f} | {py['jacobian_us']:.2f} | {py['ik_us']:.2f} | "
         f"{py['ik_solved_fraction']:.3f} | n/a | n/a | n/a |",
     ]
     for name, p in py["peers"].items():
-        out.append(f"| {name} | {p['version']} | {f(p['fk_us'], '.2f')} | {f(p['jacobian_us'], '.2f')} | "
+        out.append(f"| {name} | {p['version']} | {p['arm']} | {f(p['fk_us'], '.2f')} | {f(p['jacobian_us'], '.2f')} | "
                    f"{f(p['ik_us'], '.1f')} | {f(p['ik_solved_fraction'], '.3f')} | "
                    f"{f(p['ik_solved_fraction_0p1mm'], '.3f')} | {f(p['ik_median_residual_m'], '.2g')} | "
                    f"{f(p['ik_limit_violations'], 'd')} |")
-    out += ["", "Notes per peer (from the bench):", ""]
+    out += ["", "arm: the makers' URDF (`gripper_frame_link`) or the embedded MJCF (`so101.xml`, `gripperframe`),",
+            "two different arms (tool frames up to 2 cm apart, other limits): each peer has its own arm's pose",
+            "and targets, and the goals compare it with armkin on that arm. armkin's IK columns other than",
+            "the 1 um fraction are not measured by this bench (its answers are within the limits by contract).",
+            "", "Notes per peer (from the bench):", ""]
     out += [f"- {name}: {p['note']}" for name, p in py["peers"].items()]
     out += [
         "",
-        f"Goals (issue 28): armkin's one-pose FK at least 3x the fastest peer's: "
+        f"Goals (issue 28), each peer against armkin on the same arm: armkin's one-pose FK at least 3x the fastest peer's: "
         f"{py['peer_fk_ratio']:.2f}x ({py['peer_fk_fastest']}), "
         f"{'met' if py['peer_fk_ratio'] >= 3 else 'NOT met'}; armkin's converged IK at least 10x the fastest "
         f"converged peer's at an equal or better solved fraction: "

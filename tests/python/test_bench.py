@@ -34,6 +34,10 @@ def test_python_bench_quick_json():
                 assert p["ik_us"] > 0 and 0 <= p["ik_solved_fraction"] <= p["ik_solved_fraction_0p1mm"] <= 1, name
                 assert p["ik_limit_violations"] >= 0, name
         assert r["peer_fk_ratio"] > 0
+        for key in ("urdf_fk_us", "urdf_jacobian_us", "urdf_ik_us"):
+            assert r[key] > 0, key
+        assert r["urdf_ik_solved_fraction"] == 1.0
+        assert {p["arm"] for p in r["peers"].values()} == {"urdf", "mjcf"}
     assert r["binding"] == "pybind11"
     if not os.path.isdir(PROBES):
         pytest.skip(f"no binding probes in {PROBES} (built by the bench/ targets)")
