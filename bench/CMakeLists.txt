@@ -76,5 +76,5 @@ elseif(ARMKIN_BUILD_TESTS AND NOT ARMKIN_SANITIZE)
   # The peers are part of the set-up (scripts/setup.sh): a Release build without them fails.
   add_test(NAME pinocchio_peer_missing COMMAND ${CMAKE_COMMAND} -E echo
     "no Pinocchio peer: the venv has no pin wheel (scripts/setup.sh installs requirements-peers.txt)")
-  set_tests_properties(pinocchio_peer_missing PROPERTIES WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "^$")
+  set_tests_properties(pinocchio_peer_missing PROPERTIES WILL_FAIL TRUE)
 endif()

@@ -100,3 +100,25 @@ def test_gripper_passes_through_like_lerobots(pair):
     a, b = ours.inverse_kinematics(start, target), theirs.inverse_kinematics(start, target)
     assert a.shape == b.shape == (7,)
     assert np.array_equal(a[5:], start[5:]) and np.array_equal(b[5:], start[5:])
+
+
+def test_teleoperation_side_by_side_runs():
+    """bench/teleop_peers.py (the figures of docs/python.md), 50 ticks a path: both classes
+    answer every tick, pass the gripper through, and armkin's tracks the line and the circle to
+    1 mm (LeRobot's one QP step a tick is reported, not bounded)."""
+    peer("lerobot.model.kinematics")
+    import json
+    import subprocess
+    import sys
+    from conftest import ROOT
+    p = subprocess.run([sys.executable, f"{ROOT}/bench/teleop_peers.py", "--ticks", "50", "--json"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    runs = json.loads(p.stdout)["runs"]
+    assert set(runs) == {"line", "circle", "boundary"}
+    for path, solvers in runs.items():
+        for solver, r in solvers.items():
+            assert r["gripper_passed_through"], (path, solver)
+            assert np.isfinite(r["worst_position_error_m"]) and r["median_tick_us"] > 0, (path, solver)
+    for path in ("line", "circle"):
+        assert runs[path]["armkin"]["worst_position_error_m"] < 1e-3, path
