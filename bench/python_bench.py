@@ -43,6 +43,7 @@ TARGETS = {  # the issues' targets
     "numpy_single_ratio": (">=", 50.0),
     "fk_over_bare_call": ("<=", 1.3),  # arm.fk against the chosen library's bare call
     "mujoco_fk_ratio": (">=", 3.0),  # mujoco_fk_us / fk_us
+    "python_batch_vs_cpp": (">=", 0.9),  # arm.fk(Q) over the C++ batch, N poses, 2 threads (#29)
 }
 
 
@@ -88,6 +89,21 @@ def wall(f, repeat):
         f()
         times.append(time.perf_counter() - t0)
     return statistics.median(times)
+
+
+ARMKIN_CLI = os.environ.get("ARMKIN_CLI", os.path.join(HERE, "..", "build", "bin", "armkin"))
+
+
+def cpp_batch_poses_per_s(n, seed):
+    """The C++ batch FK's poses/s for n poses with the rotations, 2 threads (`armkin bench`'s
+    batch_fk_rotations_poses_per_s_2; its per-call figures on the quick budget are not used), or
+    None without the CLI (ARMKIN_CLI, default build/bin/armkin)."""
+    import subprocess
+    if not os.path.exists(ARMKIN_CLI):
+        return None
+    out = subprocess.run([ARMKIN_CLI, "bench", "--quick", "--json", "--seed", str(seed), "--batch-poses", str(n)],
+                         check=True, capture_output=True, text=True).stdout
+    return json.loads(out)["batch_fk_rotations_poses_per_s_2"]
 
 
 def cpu_model():
@@ -146,6 +162,10 @@ def main():
     batch_repeat = 3 if args.quick else 7
     for threads in (1, 2):
         r[f"fk_batch_poses_per_s_{threads}"] = N / wall(lambda: arm.fk(Q, threads=threads), batch_repeat)
+    # arm.fk(Q) against the C++ batch on the same N and threads (#29), timed in this invocation.
+    r["cpp_fk_batch_poses_per_s_2"] = cpp_batch_poses_per_s(N, args.seed)
+    r["python_batch_vs_cpp"] = (r["fk_batch_poses_per_s_2"] / r["cpp_fk_batch_poses_per_s_2"]
+                                if r["cpp_fk_batch_poses_per_s_2"] else None)
     r["jacobian_batch_poses_per_s_2"] = N / wall(lambda: arm.jacobian(Q, threads=2), batch_repeat)
     r["ik_batch_targets_per_s_2"] = n_targets * 10 / wall(
         lambda: arm.ik(np.tile(targets, (10, 1)), tol=1e-6, threads=2), 3)
@@ -197,6 +217,8 @@ def main():
         (f"arm.ik(target, tol=1e-6), median of {n_targets}", f"{r['ik_us']:.3f} us", "ik_us"),
         ("arm.fk(Q), 1 thread", f"{r['fk_batch_poses_per_s_1'] / 1e6:.1f} M poses/s", ""),
         ("arm.fk(Q), 2 threads", f"{r['fk_batch_poses_per_s_2'] / 1e6:.1f} M poses/s", "fk_batch_poses_per_s_2"),
+        ("arm.fk(Q), 2 threads / C++ batch (same N, threads)",
+         "-" if r["python_batch_vs_cpp"] is None else f"{r['python_batch_vs_cpp']:.2f}x", "python_batch_vs_cpp"),
         ("arm.jacobian(Q), 2 threads", f"{r['jacobian_batch_poses_per_s_2'] / 1e6:.1f} M poses/s", ""),
         ("arm.ik(targets), 2 threads", f"{r['ik_batch_targets_per_s_2'] / 1e3:.0f} k targets/s", ""),
         ("pure-NumPy FK, one pose", f"{r['numpy_fk_us']:.1f} us", ""),

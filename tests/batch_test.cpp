@@ -1,5 +1,6 @@
-// The batch API against the single calls: every result equal to the last bit, on 1 and 2
-// threads, for FK (end frame), Jacobians and IK.
+// The batch API against the single calls, on 1 and 2 threads: Jacobians and IK equal to the last
+// bit; the FK (end frame, the across-poses kernel) equal to forward_kinematics_end_many's bits
+// whatever the thread count, and within 5e-16 m (1e-15 per rotation entry) of the single calls.
 #include "armkin/batch.hpp"
 
 #include <dirent.h>
@@ -9,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <climits>
 #include <cstring>
 #include <fstream>
@@ -36,6 +38,18 @@ std::vector<double> random_poses(const Chain& chain, int count, uint64_t seed) {
   return q;
 }
 
+// Positions (per pose, the distance) within tol and rotation entries within rot_tol.
+bool near_poses(const std::vector<double>& p, const std::vector<double>& p_ref, const std::vector<double>& R,
+                const std::vector<double>& R_ref, double tol, double rot_tol) {
+  for (size_t i = 0; i < p.size() / 3; ++i) {
+    const double dx = p[3 * i] - p_ref[3 * i], dy = p[3 * i + 1] - p_ref[3 * i + 1], dz = p[3 * i + 2] - p_ref[3 * i + 2];
+    if (!(std::sqrt(dx * dx + dy * dy + dz * dz) <= tol)) return false;
+  }
+  for (size_t k = 0; k < R.size(); ++k)
+    if (!(std::fabs(R[k] - R_ref[k]) <= rot_tol)) return false;
+  return true;
+}
+
 void expect_fk_and_jacobian_match(const Chain& chain, int count) {
   const size_t n = chain.dof();
   std::vector<double> q = random_poses(chain, count, 3);
@@ -50,23 +64,29 @@ void expect_fk_and_jacobian_match(const Chain& chain, int count) {
     std::copy(ws.R_WE.begin(), ws.R_WE.end(), &R_ref[9 * i]);
     jacobian(chain, ws, &jp_ref[3 * n * i], &jr_ref[3 * n * i]);
   }
+  // The across-poses kernel in one call: what every thread count must give, bit for bit.
+  std::vector<double> p_many(3 * count), R_many(9 * count);
+  forward_kinematics_end_many(chain, q.data(), count, p_many.data(), R_many.data());
+  EXPECT_TRUE(near_poses(p_many, p_ref, R_many, R_ref, 5e-16, 1e-15));
   for (int threads : {1, 2}) {
     BatchWorkspace batch(chain, threads);
     std::vector<double> p(3 * count), R(9 * count), jp(3 * n * count), jr(3 * n * count);
     batch_fk(chain, batch, q.data(), count, p.data(), R.data());
-    EXPECT_TRUE(same_bits(p.data(), p_ref.data(), p.size())) << threads << " threads";
-    EXPECT_TRUE(same_bits(R.data(), R_ref.data(), R.size())) << threads << " threads";
-    // Positions only: the rotations are optional.
-    std::vector<double> p2(3 * count);
+    EXPECT_TRUE(same_bits(p.data(), p_many.data(), p.size())) << threads << " threads";
+    EXPECT_TRUE(same_bits(R.data(), R_many.data(), R.size())) << threads << " threads";
+    // Positions only: the rotations are optional (their own across-poses bits, within the bound).
+    std::vector<double> p2(3 * count), p2_many(3 * count);
+    forward_kinematics_end_many(chain, q.data(), count, p2_many.data(), nullptr);
     batch_fk(chain, batch, q.data(), count, p2.data(), nullptr);
-    EXPECT_TRUE(same_bits(p2.data(), p_ref.data(), p2.size())) << threads << " threads";
+    EXPECT_TRUE(same_bits(p2.data(), p2_many.data(), p2.size())) << threads << " threads";
+    EXPECT_TRUE(near_poses(p2, p_ref, {}, {}, 5e-16, 1e-15)) << threads << " threads";
     batch_jacobian(chain, batch, q.data(), count, jp.data(), jr.data());
     EXPECT_TRUE(same_bits(jp.data(), jp_ref.data(), jp.size())) << threads << " threads";
     EXPECT_TRUE(same_bits(jr.data(), jr_ref.data(), jr.size())) << threads << " threads";
   }
 }
 
-TEST(Batch, So101FkAndJacobianEqualSingleCallsBitForBit) {
+TEST(Batch, So101FkAndJacobianMatchSingleCalls) {
   const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
   expect_fk_and_jacobian_match(arm.chain, 2000);
 }

@@ -40,6 +40,16 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
   }
   EXPECT_EQ(j["seed"].get<int>(), 1);
   EXPECT_EQ(j["end_frame"].get<std::string>(), "gripperframe");
+  // The batch's ratios (#29), from the figures beside them.
+  const double p1 = j["batch_fk_poses_per_s"]["threads_1"].get<double>(), p2 = j["batch_fk_poses_per_s"]["threads_2"].get<double>();
+  EXPECT_DOUBLE_EQ(ratios["batch_simd_speedup"].get<double>(), p1 * j["fk_ns"].get<double>() * 1e-9);
+  EXPECT_DOUBLE_EQ(ratios["batch_thread_scaling"].get<double>(), p2 / p1);
+  EXPECT_GT(j["workspace_map_s"].get<double>(), 0);
+  EXPECT_GT(j["workspace_bare_fk_s"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(ratios["workspace_overhead"].get<double>(),
+                   j["workspace_map_s"].get<double>() / j["workspace_bare_fk_s"].get<double>());
+  EXPECT_EQ(j["workspace_samples"].get<int64_t>(), 100000);  // --quick
+  EXPECT_GT(j["batch_fk_rotations_poses_per_s_2"].get<double>(), 0);
 }
 
 TEST(CmdBench, TableNamesEverySide) {

@@ -258,10 +258,22 @@ TEST(ForwardKinematics, FastKernelBuildsAreBitIdentical) {
   }
 }
 
-TEST(ForwardKinematics, ManyPosesKernelEqualsSinglePoseBitForBit) {
+// The batch kernel's bound against the single-pose kernel (#29): its AVX2 + FMA and AVX-512F
+// builds fuse multiplies and adds and use a shorter sine, so they differ by rounding.
+// 5e-16 m on the arms (1.8e-16 seen on the SO-101, 3.3e-16 on arm6); the random trap chains,
+// longer and with tilted axes, reach 6.7e-16 m (a pose of the 103 below; 5.0e-16 over 40 chains
+// x 300 poses), over the 5e-16, so they are held to 1e-15. An angle beyond the fast sine's range (|x| > 1e5 rad, not a joint angle) is itself
+// rounded differently, so such a pose's bound is scaled by |x|.
+constexpr double kSinCosRange = 1e5;  // rad: kSinCosReducedRange (src/core/trig.hpp)
+constexpr double kBatchVsSingleTol = 5e-16;      // m, end positions, the arms
+constexpr double kBatchVsSingleTrapTol = 1e-15;  // m, the trap chains
+constexpr double kBatchVsSingleRotTol = 1e-15;   // rotation entries
+
+TEST(ForwardKinematics, ManyPosesKernelWithinBoundOfSinglePose) {
   // forward_kinematics_end_many runs the kernel across poses (lanes of a vector); each lane must
-  // be the single-pose kernel's result to the last bit, in both builds, for every group size
-  // (partial groups included), and for lanes beyond the fast sine's range or not finite.
+  // be the single-pose kernel's result, to the last bit in the baseline build and within
+  // kBatchVsSingleTol in the others, for every group size (partial groups included), and for
+  // lanes beyond the fast sine's range or not finite.
   std::vector<Chain> chains = test_chains();
   // More joints than the 8 whose sines are hoisted: ten bodies, tilted axes, a slide among them.
   std::string xml = "<mujoco><worldbody>";
@@ -303,17 +315,122 @@ TEST(ForwardKinematics, ManyPosesKernelEqualsSinglePoseBitForBit) {
           if (std::memcmp(&a[i], &b[i], sizeof(double)) != 0 && !(std::isnan(a[i]) && std::isnan(b[i]))) return false;
         return true;
       };
+      // Within tol (positions, per pose) and rot_tol (entries), and NaN exactly where NaN.
+      const auto near = [&](const std::vector<double>& a, const std::vector<double>& b, int stride, double tol_m) {
+        for (size_t i = 0; i < a.size(); i += stride) {
+          double big = 1;  // the pose's largest angle, when beyond the fast sine's range
+          for (size_t c = 0; c < n; ++c)
+            if (std::fabs(q[n * (i / stride) + c]) > kSinCosRange) big = std::max(big, std::fabs(q[n * (i / stride) + c]));
+          const double tol = tol_m * big;
+          double d2 = 0, worst = 0;
+          for (int k = 0; k < stride; ++k) {
+            if (std::isnan(a[i + k]) != std::isnan(b[i + k])) return false;
+            if (std::isnan(a[i + k])) continue;
+            const double d = a[i + k] - b[i + k];
+            d2 += d * d;
+            worst = std::max(worst, std::fabs(d));
+          }
+          if ((stride == 3 ? std::sqrt(d2) : worst) > tol) {
+            return false;
+          }
+        }
+        return true;
+      };
+      const bool exact = simd == detail::FkSimd::kBaseline;
+      const double tol_p = &chain - chains.data() < 4 ? kBatchVsSingleTol : kBatchVsSingleTrapTol;
       for (int m : {1, 2, 3, 4, 5, 7, 9, count}) {
         std::vector<double> p(3 * m), R(9 * m), p_only(3 * m);
         detail::forward_kinematics_end_many_simd(chain, q.data(), m, p.data(), R.data(), simd);
         detail::forward_kinematics_end_many_simd(chain, q.data(), m, p_only.data(), nullptr, simd);
         const std::vector<double> p_want(p_ref.begin(), p_ref.begin() + 3 * m), R_want(R_ref.begin(), R_ref.begin() + 9 * m);
-        EXPECT_TRUE(same(p, p_want)) << chain.end().name << " " << m;
-        EXPECT_TRUE(same(R, R_want)) << chain.end().name << " " << m;
-        EXPECT_TRUE(same(p_only, p_want)) << chain.end().name << " " << m;
+        if (exact) {
+          EXPECT_TRUE(same(p, p_want)) << chain.end().name << " " << m;
+          EXPECT_TRUE(same(R, R_want)) << chain.end().name << " " << m;
+        } else {
+          EXPECT_TRUE(near(p, p_want, 3, tol_p)) << chain.end().name << " " << m << " " << detail::to_string(simd);
+          EXPECT_TRUE(near(R, R_want, 9, kBatchVsSingleRotTol)) << chain.end().name << " " << m << " " << detail::to_string(simd);
+        }
+        // Without the rotations: the baseline's bits, or within the bound (the fused builds may
+        // fuse the positions' products differently when the rotations are not needed).
+        if (exact)
+          EXPECT_TRUE(same(p_only, p_want)) << chain.end().name << " " << m;
+        else
+          EXPECT_TRUE(near(p_only, p_want, 3, tol_p)) << chain.end().name << " " << m;
       }
     }
   }
+}
+
+// The batch kernel's builds against mj_kinematics and against the single-pose kernel (#29): end
+// positions within 1e-15 m of MuJoCo on the SO-101 and arm6 (1e-14 on 40 trap chains), and within
+// kBatchVsSingleTol of forward_kinematics_end, pose by pose; the worst gaps are printed.
+struct BatchGap {
+  double vs_mujoco = 0, vs_single = 0, rot_vs_mujoco = 0, rot_vs_single = 0;
+};
+BatchGap batch_gaps(const mjModel_* m, const Chain& chain, int poses, uint64_t seed, detail::FkSimd simd) {
+  auto d = mj::make_data(m);
+  const size_t n = chain.dof();
+  std::vector<double> q(n * poses), p(3 * poses), R(9 * poses);
+  Rng rng(seed);
+  for (int i = 0; i < poses; ++i) sample_q(chain, rng, &q[n * i]);
+  detail::forward_kinematics_end_many_simd(chain, q.data(), poses, p.data(), R.data(), simd);
+  FkWorkspace ws(chain);
+  mj::ReferencePose ref;
+  BatchGap g;
+  for (int i = 0; i < poses; ++i) {
+    forward_kinematics_end(chain, &q[n * i], ws);
+    mj::reference(m, d.get(), chain, &q[n * i], false, ref);
+    const Vec3 pi{p[3 * i], p[3 * i + 1], p[3 * i + 2]};
+    g.vs_mujoco = std::max(g.vs_mujoco, norm(sub(pi, ref.p_WE)));
+    g.vs_single = std::max(g.vs_single, norm(sub(pi, ws.p_WE)));
+    g.rot_vs_mujoco = std::max(g.rot_vs_mujoco, max_abs_diff(&R[9 * i], ref.R_WE.data(), 9));
+    g.rot_vs_single = std::max(g.rot_vs_single, max_abs_diff(&R[9 * i], ws.R_WE.data(), 9));
+  }
+  return g;
+}
+
+void expect_batch_within(const mjModel_* m, const Chain& chain, int poses, uint64_t seed, double tol, double rot_tol,
+                         BatchGap& worst, double single_tol = kBatchVsSingleTol) {
+  for (auto simd : {detail::FkSimd::kBaseline, detail::FkSimd::kAvx2, detail::FkSimd::kAvx512}) {
+    if (!detail::fk_simd_available(simd)) continue;
+    const BatchGap g = batch_gaps(m, chain, poses, seed, simd);
+    EXPECT_LE(g.vs_mujoco, tol) << detail::to_string(simd);
+    EXPECT_LE(g.rot_vs_mujoco, rot_tol) << detail::to_string(simd);
+    EXPECT_LE(g.vs_single, single_tol) << detail::to_string(simd);
+    EXPECT_LE(g.rot_vs_single, kBatchVsSingleRotTol) << detail::to_string(simd);
+    worst.vs_mujoco = std::max(worst.vs_mujoco, g.vs_mujoco);
+    worst.vs_single = std::max(worst.vs_single, g.vs_single);
+    worst.rot_vs_mujoco = std::max(worst.rot_vs_mujoco, g.rot_vs_mujoco);
+    worst.rot_vs_single = std::max(worst.rot_vs_single, g.rot_vs_single);
+  }
+}
+
+void print_gap(const char* what, const BatchGap& g) {
+  std::printf("%s: batch vs MuJoCo %.3g m (rotation %.3g), vs the single-pose kernel %.3g m (rotation %.3g)\n", what,
+              g.vs_mujoco, g.rot_vs_mujoco, g.vs_single, g.rot_vs_single);
+}
+
+TEST(ForwardKinematics, BatchKernelWithinBoundsOnTheArms) {
+  BatchGap worst;
+  auto so101 = mj::load_model(test::embedded_so101());
+  expect_batch_within(so101.get(), extract_chain(mj::kinematic_arrays(so101.get()), {}), 2000, 1, 1e-15, 2e-15, worst);
+  print_gap("SO-101", worst);
+  BatchGap worst6;
+  auto arm6 = mj::load_model(test::arm6());
+  expect_batch_within(arm6.get(), extract_chain(mj::kinematic_arrays(arm6.get()), {"tool", "", {}}), 2000, 1, 1e-15,
+                      4e-15, worst6);
+  print_gap("arm6", worst6);
+}
+
+TEST(ForwardKinematics, BatchKernelWithinBoundsOnTrapChains) {
+  BatchGap worst;
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    SCOPED_TRACE("trap seed " + std::to_string(seed));
+    auto m = test::load_xml(test::trap_model_xml(seed));
+    expect_batch_within(m.get(), extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}}), 300, seed, 1e-14,
+                        1e-14, worst, kBatchVsSingleTrapTol);
+  }
+  print_gap("40 trap chains", worst);
 }
 
 // Every geom type on moving bodies, tilted axes and geom frames, a nonzero ref, a side body (held

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
+#include <vector>
 
 namespace armkin {
 namespace {
@@ -98,6 +100,49 @@ TEST(SampleQ, LimitedWithinRangeUnlimitedWithinPi) {
   }
   EXPECT_GT(seen_hi, 3.1);
   EXPECT_TRUE(std::isinf(limit_range(c, 1).upper));
+}
+
+}  // namespace
+}  // namespace armkin
+
+namespace armkin {
+namespace {
+
+// RngLanes: the same seed the same numbers, each within its coordinate's range, covering it, and
+// the lanes' streams different from one another.
+TEST(RngLanes, SameSeedSameNumbersWithinRanges) {
+  const int period = 24;  // dof 3 with 8 lanes: lcm 24
+  std::vector<double> lo(period), span(period);
+  for (int e = 0; e < period; ++e) {
+    lo[e] = (e % 3) - 1.0;
+    span[e] = 0.5 * (1 + e % 3);
+  }
+  const size_t n = 8 * 3 * 1000;
+  std::vector<double> a(n), b(n), c(n);
+  RngLanes(7).uniform(lo.data(), span.data(), period, a.data(), n);
+  RngLanes(7).uniform(lo.data(), span.data(), period, b.data(), n);
+  RngLanes(8).uniform(lo.data(), span.data(), period, c.data(), n);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  double mins[3] = {1e9, 1e9, 1e9}, maxs[3] = {-1e9, -1e9, -1e9};
+  for (size_t e = 0; e < n; ++e) {
+    const int k = e % 3;
+    ASSERT_GE(a[e], lo[k]);
+    ASSERT_LT(a[e], lo[k] + span[k]);
+    mins[k] = std::min(mins[k], a[e]);
+    maxs[k] = std::max(maxs[k], a[e]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(mins[k] - lo[k], 0.01 * span[k]);
+    EXPECT_GT(maxs[k] - lo[k], 0.99 * span[k]);
+  }
+  for (int l = 1; l < 8; ++l) EXPECT_NE(a[0], a[l]);
+  // Two half-length draws continue the stream: the same numbers as one draw.
+  std::vector<double> d(n);
+  RngLanes r(7);
+  r.uniform(lo.data(), span.data(), period, d.data(), n / 2);
+  r.uniform(lo.data(), span.data(), period, d.data() + n / 2, n / 2);
+  EXPECT_EQ(a, d);
 }
 
 }  // namespace

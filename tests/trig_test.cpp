@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -52,6 +53,37 @@ TEST(SinCos, WithinOneUlpAcrossTheReducedRange) {
   }
   EXPECT_LE(worst, 1.0);
 }
+
+// The batch kernel's sine and cosine (sin_cos_lanes_minimax), built as the batch kernel builds it:
+// AVX2 with multiplies and adds fused. Not libm's bits, but within a unit or two in the last place.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target("avx2,fma"), optimize("fp-contract=fast"), noinline)) void minimax4(const double* x, double* s,
+                                                                                            double* c) {
+  Lanes4 xv, sv, cv;
+  std::memcpy(&xv, x, sizeof xv);
+  sin_cos_lanes_minimax<Lanes4, Lanes4U>(xv, sv, cv);
+  std::memcpy(s, &sv, sizeof sv);
+  std::memcpy(c, &cv, sizeof cv);
+}
+
+TEST(SinCos, BatchMinimaxWithinTwoUlpsOfLibm) {
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) GTEST_SKIP() << "no AVX2 + FMA";
+  Rng rng(3);
+  double worst = 0, worst_abs = 0;
+  for (int i = 0; i < 250000; ++i) {
+    double x[4], s[4], c[4];
+    for (double& v : x) v = i < 125000 ? rng.uniform(-10, 10) : rng.uniform(-kSinCosReducedRange, kSinCosReducedRange);
+    minimax4(x, s, c);
+    for (int l = 0; l < 4; ++l) {
+      worst = std::max({worst, ulps(s[l], std::sin(x[l])), ulps(c[l], std::cos(x[l]))});
+      worst_abs = std::max({worst_abs, std::fabs(s[l] - std::sin(x[l])), std::fabs(c[l] - std::cos(x[l]))});
+    }
+  }
+  std::printf("minimax sin/cos: worst %.3g ulp, %.3g absolute\n", worst, worst_abs);
+  EXPECT_LE(worst, 2.0);
+  EXPECT_LE(worst_abs, 2.3e-16);
+}
+#endif
 
 TEST(SinCos, SpecialValues) {
   double s, c;

@@ -48,6 +48,14 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
               {"jacobian_vs_mj", r.jacobian_vs_mj()},
               {"jacobian_vs_kdl", r.jacobian_vs_kdl()},
               {"ik_vs_kdl_lma", r.ik_vs_kdl_lma()}}}});
+  // The batch's ratios (#29) and the figures behind the workspace's.
+  j["batch_fk_rotations_poses_per_s_2"] = r.batch_fk_rotations_poses_per_s_2;
+  j["workspace_samples"] = r.workspace_samples;
+  j["workspace_map_s"] = r.workspace_map_s;
+  j["workspace_bare_fk_s"] = r.workspace_bare_fk_s;
+  j["ratios"]["batch_simd_speedup"] = r.batch_simd_speedup();
+  j["ratios"]["batch_thread_scaling"] = r.batch_thread_scaling();
+  j["ratios"]["workspace_overhead"] = r.workspace_overhead();
   return j;
 }
 
@@ -57,6 +65,14 @@ std::string ratio(double x) { return std::isfinite(x) ? fmt::format("{:.1f}x", x
 std::string ns(double x) { return std::isfinite(x) ? fmt::format("{:.0f} ns", x) : "-"; }
 std::string us(double x) { return std::isfinite(x) ? fmt::format("{:.1f} us", x) : "-"; }
 std::string pct(double x) { return std::isfinite(x) ? fmt::format("{:.0f}%", 100 * x) : "-"; }
+
+// The batch's ratios (#29): one line, after the batch FK's.
+void print_batch_ratios(const experiments::BenchResult& r, fmt::memory_buffer& out) {
+  fmt::format_to(std::back_inserter(out),
+                 "  batch ratios: SIMD {:.2f}x the single-pose rate, 2 threads {:.2f}x 1, workspace ({} samples, 2 threads) "
+                 "{:.2f}x the bare batch FK\n",
+                 r.batch_simd_speedup(), r.batch_thread_scaling(), r.workspace_samples, r.workspace_overhead());
+}
 
 }  // namespace
 
@@ -86,6 +102,7 @@ void print_table(const experiments::BenchResult& r, fmt::memory_buffer& out) {
              pct(r.ik_dls_solved_fraction), pct(r.kdl_lma_solved_fraction));
   fmt::format_to(std::back_inserter(out), "  batch FK ({} poses a run, {} build): {:.1f} M poses/s on 1 thread, {:.1f} M poses/s on 2 threads\n",
              r.batch_poses, r.batch_fk_simd, 1e-6 * r.batch_fk_poses_per_s_1, 1e-6 * r.batch_fk_poses_per_s_2);
+  print_batch_ratios(r, out);
   fmt::format_to(std::back_inserter(out), "\n  MuJoCo: copy qpos + mj_kinematics (every body, geom and site of the model); for the\n"
              "  Jacobian, + mj_comPos + mj_jacSite. KDL: ChainFkSolverPos_recursive, ChainJntToJacSolver,\n"
              "  ChainIkSolverPos_LMA (position-only weights, eps 1e-5) from a zero seed. armkin: only\n"
@@ -102,6 +119,9 @@ void add_bench_command(Registry& reg) {
   sub->add_option("--poses", cfg->poses, "random poses for the per-call timings")->capture_default_str();
   sub->add_option("--targets", cfg->targets, "IK targets")->capture_default_str();
   sub->add_flag("--quick", *quick, "a tiny budget (for tests; the figures are rough)");
+  auto batch_poses = std::make_shared<int>(0);
+  CLI::Option* batch_opt =
+      sub->add_option("--batch-poses", *batch_poses, "poses per batch FK run (default 65536; --quick 2048)");
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
     experiments::BenchConfig c = *cfg;
@@ -109,6 +129,7 @@ void add_bench_command(Registry& reg) {
       c = experiments::BenchConfig::quick();
       c.seed = cfg->seed;
     }
+    if (batch_opt->count() > 0) c.batch_poses = *batch_poses;  // checked by run_bench
     opts->apply(c);
     const auto r = experiments::run_bench(c);
     if (!r.optimized) std::cerr << "armkin: warning: not a Release build; the timings are not representative\n";

@@ -4,8 +4,9 @@
 // (std::thread) and gives each one its own FK and IK workspace. The batch_* calls then allocate
 // nothing. Every item is computed by a single-call function (forward_kinematics + jacobian,
 // solve_ik), or for the FK by its across-poses twin forward_kinematics_end_many, on inputs that
-// depend only on the item, so the results are bit-identical to the single calls and do not depend
-// on the thread count or on which thread took which item.
+// depend only on the item, so the results do not depend on the thread count or on which thread
+// took which item. Jacobians and IK are bit-identical to the single calls; the FK is within 5e-16
+// m of them (forward_kinematics_end_many's AVX2 and AVX-512F builds fuse multiplies and adds).
 #pragma once
 
 #include <atomic>
@@ -79,7 +80,7 @@ class BatchWorkspace {
 };
 
 // End-frame FK of `count` poses (forward_kinematics_end_many, across poses, on every thread:
-// bit-identical to forward_kinematics_end). q: (count x dof). p_WE: (count x 3), m. R_WE: (count x 9),
+// within 5e-16 m of forward_kinematics_end, 1e-15 per rotation entry). q: (count x dof). p_WE: (count x 3), m. R_WE: (count x 9),
 // row-major, or null to skip the rotations.
 void batch_fk(const Chain& chain, BatchWorkspace& ws, const double* q, int count, double* p_WE,
               double* R_WE);

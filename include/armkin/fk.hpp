@@ -82,9 +82,11 @@ FkStatus forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>&
 
 // The fast kernel's end frames of `count` poses, computed across poses: four at a time in AVX2
 // registers (eight with AVX-512F, two in the baseline build), one vector per coordinate. q: (count x dof), row by row.
-// p_WE: (count x 3), m. R_WE: (count x 9), row-major, or null to skip the rotations. Bit-identical
-// to forward_kinematics_end(chain, q + dof * i, ws) for every pose i (tested). One thread, no
-// allocation; batch_fk spreads it over threads.
+// p_WE: (count x 3), m. R_WE: (count x 9), row-major, or null to skip the rotations. Within
+// 5e-16 m (1e-15 per rotation entry) of forward_kinematics_end(chain, q + dof * i, ws) for every
+// pose i, and within 1e-15 m of mj_kinematics on the SO-101 (tested): the AVX2 + FMA and AVX-512F
+// builds fuse multiplies and adds and use a minimax sine; the baseline build gives its bits. One
+// thread, no allocation; batch_fk spreads it over threads.
 // lowest_z (count), or null: the lowest world z reached by the arm's moving geoms (chain.geoms
 // with a joint frame: box, sphere, capsule, cylinder and ellipsoid exactly, other types by their
 // bounding sphere), +inf when there are none; throws InputError for chains of more than 32

@@ -21,6 +21,23 @@ class Rng {
   uint64_t s_[4];
 };
 
+// kLanes independent xoshiro256** streams stepped together (one SIMD lane each), for bulk draws:
+// the workspace's samples. Lane l is seeded through splitmix64 from the seed, lane after lane, so
+// the same seed gives the same numbers with any compiler, standard library or instruction set.
+// Its numbers are not Rng's.
+class RngLanes {
+ public:
+  static constexpr int kLanes = 8;
+  explicit RngLanes(uint64_t seed);
+  // out[e] = lo[e % period] + span[e % period] * u_e for e in [0, n), u_e uniform in [0, 1) with
+  // 52 random bits, drawn from lane e % kLanes. period > 0 must be a multiple of kLanes, n of
+  // kLanes too.
+  void uniform(const double* lo, const double* span, int period, double* out, size_t n);
+
+ private:
+  alignas(64) uint64_t s_[4][kLanes];
+};
+
 // Range used to sample an unlimited joint: a hinge turns through [-pi, pi] rad, a slide moves
 // through [-kUnlimitedSlide, kUnlimitedSlide] m.
 inline constexpr double kUnlimitedSlide = 0.1;

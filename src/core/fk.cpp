@@ -195,12 +195,16 @@ struct Col4 {
 
 // A column for the batch kernel, across poses: each of x, y, z is a vector V holding that
 // coordinate for kLanes poses (structure of arrays), so every line of the kernel runs kLanes poses
-// at once. Lane l performs exactly the operations that Col<double> performs for pose l, so its
-// results are the single-pose kernel's bit for bit.
-template <class V, class U>
+// at once. Lane l performs the operations that Col<double> performs for pose l. With kRelaxed
+// false its results are the single-pose kernel's bit for bit (the baseline build); with kRelaxed
+// (the AVX2 + FMA and AVX-512F builds) the sines and cosines are sin_cos_lanes_minimax and the
+// builds fuse multiplies and adds, so the results differ from the single-pose kernel's by
+// rounding (tests/fk_test.cpp bounds it: within 5e-16 m).
+template <class V, class U, bool kRelaxedArithmetic = false>
 struct ColSoa {
   using Scalar = V;
   using Bits = U;
+  static constexpr bool kRelaxed = kRelaxedArithmetic;
   static constexpr int kLanes = sizeof(V) / sizeof(double);
   std::array<V, 3> v;
   static ARMKIN_INLINE ColSoa make(double x, double y, double z) {
@@ -222,8 +226,8 @@ struct ColSoa {
 
 template <class T>
 struct IsSoa : std::false_type {};
-template <class V, class U>
-struct IsSoa<ColSoa<V, U>> : std::true_type {};
+template <class V, class U, bool kR>
+struct IsSoa<ColSoa<V, U, kR>> : std::true_type {};
 
 template <class C>
 struct Frame {
@@ -311,7 +315,10 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
       const T xv = frames[k].coord >= 0 ? q[frames[k].coord] + frames[k].motion_offset : T{};
       U turns;
       for (int l = 0; l < kW; ++l) turns[l] = static_cast<uint64_t>(frames[k].quarter_turns);
-      sin_cos_lanes<T, U>(xv, s[k], c[k], turns);
+      if constexpr (C::kRelaxed)
+        sin_cos_lanes_minimax<T, U>(xv, s[k], c[k], turns);
+      else
+        sin_cos_lanes<T, U>(xv, s[k], c[k], turns);
       x[k] = xv;
       outside |= any_lane_outside<T, U, kW>(xv);
     }
@@ -636,21 +643,37 @@ void batch_baseline(const Chain& chain, const double* q, int count, double* p, d
 }
 
 #if ARMKIN_FK_AVX2
-__attribute__((target("avx2"))) void batch_avx2(const Chain& chain, const double* q, int count, double* p,
+// The AVX2 and AVX-512F batch builds give up the single-pose kernel's bits for speed: the
+// library is compiled with -ffp-contract=off (the single-pose builds must agree bit for bit), and
+// these two functions alone turn contraction back on, so that multiplies and adds fuse (FMA), and
+// use the minimax sine (ColSoa's kRelaxed). GCC's optimize attribute reaches the always_inline
+// kernel inlined into them; Clang's pragma reaches only the body's own lines, so a Clang build
+// (the fuzzers) fuses little, which the bounds allow as well.
+#if defined(__clang__)
+#define ARMKIN_FUSED_TARGET(isa) __attribute__((target(isa)))
+#define ARMKIN_FUSED_BODY _Pragma("clang fp contract(fast)")
+#else
+#define ARMKIN_FUSED_TARGET(isa) __attribute__((target(isa), optimize("fp-contract=fast")))
+#define ARMKIN_FUSED_BODY
+#endif
+ARMKIN_FUSED_TARGET("avx2,fma") void batch_avx2(const Chain& chain, const double* q, int count, double* p,
                                                 double* R, double* low) {
-  batch_outputs<ColSoa<Lanes4, Lanes4U>>(chain, q, count, p, R, low);
+  ARMKIN_FUSED_BODY
+  batch_outputs<ColSoa<Lanes4, Lanes4U, true>>(chain, q, count, p, R, low);
 }
 
-// Eight poses per register where the CPU has AVX-512F: the same lane-wise operations (AVX-512F
-// has FMA, but ISO C++ mode does not contract), so the same bits, at twice the width.
+// Eight poses per register where the CPU has AVX-512F (which includes FMA).
 using Lanes8 = double __attribute__((vector_size(64)));
 using Lanes8U = uint64_t __attribute__((vector_size(64)));
-__attribute__((target("avx512f"))) void batch_avx512(const Chain& chain, const double* q, int count, double* p,
+ARMKIN_FUSED_TARGET("avx512f") void batch_avx512(const Chain& chain, const double* q, int count, double* p,
                                                      double* R, double* low) {
-  batch_outputs<ColSoa<Lanes8, Lanes8U>>(chain, q, count, p, R, low);
+  ARMKIN_FUSED_BODY
+  batch_outputs<ColSoa<Lanes8, Lanes8U, true>>(chain, q, count, p, R, low);
 }
 const bool kHaveAvx512 = __builtin_cpu_supports("avx512f");
+const bool kHaveAvx2Fma = kHaveAvx2 && __builtin_cpu_supports("fma");
 #else
+constexpr bool kHaveAvx2Fma = false;
 constexpr bool kHaveAvx512 = false;
 #endif
 
@@ -676,7 +699,7 @@ void batch_dispatch(const Chain& chain, const double* q, int count, double* p_WE
   }
 #if ARMKIN_FK_AVX2
   if (simd == detail::FkSimd::kAvx512) return batch_avx512(chain, q, count, p_WE, R_WE, lowest_z);
-  if (simd == detail::FkSimd::kAvx2) return batch_avx2(chain, q, count, p_WE, R_WE, lowest_z);
+  if (simd == detail::FkSimd::kAvx2 && kHaveAvx2Fma) return batch_avx2(chain, q, count, p_WE, R_WE, lowest_z);
 #endif
   batch_baseline(chain, q, count, p_WE, R_WE, lowest_z);
 }
@@ -694,7 +717,7 @@ void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int c
   if (!fk_simd_available(simd)) throw InputError(std::string("this CPU has no ") + to_string(simd));
   batch_dispatch(chain, q, count, p_WE, R_WE, lowest_z, simd);
 }
-FkSimd fk_many_simd() { return kHaveAvx512 ? FkSimd::kAvx512 : kHaveAvx2 ? FkSimd::kAvx2 : FkSimd::kBaseline; }
+FkSimd fk_many_simd() { return kHaveAvx512 ? FkSimd::kAvx512 : kHaveAvx2Fma ? FkSimd::kAvx2 : FkSimd::kBaseline; }
 const char* to_string(FkSimd simd) {
   return simd == FkSimd::kAvx512 ? "avx512" : simd == FkSimd::kAvx2 ? "avx2" : "baseline";
 }

@@ -1,5 +1,6 @@
 #include "armkin/random.hpp"
 
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -34,6 +35,63 @@ uint64_t Rng::next() {
 double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+RngLanes::RngLanes(uint64_t seed) {
+  for (int l = 0; l < kLanes; ++l)
+    for (int w = 0; w < 4; ++w) s_[w][l] = splitmix64(seed);
+}
+
+namespace {
+using U8 = uint64_t __attribute__((vector_size(64)));
+using D8 = double __attribute__((vector_size(64)));
+static_assert(RngLanes::kLanes == 8);
+
+// xoshiro256** on eight lanes; x * 5 and x * 9 as shifts and adds (no 64-bit vector multiply
+// before AVX-512DQ), which is the same product modulo 2^64. Cloned for AVX-512F and AVX2 (the
+// lane values are integers: every build gives the same numbers).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void uniform_lanes(
+    uint64_t (*state)[RngLanes::kLanes], const double* lo, const double* span, int period, double* out,
+    size_t n) {
+  U8 s0, s1, s2, s3;
+  std::memcpy(&s0, state[0], sizeof(U8));
+  std::memcpy(&s1, state[1], sizeof(U8));
+  std::memcpy(&s2, state[2], sizeof(U8));
+  std::memcpy(&s3, state[3], sizeof(U8));
+  int at = 0;
+  for (size_t e = 0; e < n; e += RngLanes::kLanes) {
+    const U8 m5 = (s1 << 2) + s1;
+    const U8 r7 = (m5 << 7) | (m5 >> 57);
+    const U8 result = (r7 << 3) + r7;
+    const U8 t = s1 << 17;
+    s2 ^= s0;
+    s3 ^= s1;
+    s1 ^= s2;
+    s0 ^= s3;
+    s2 ^= t;
+    s3 = (s3 << 45) | (s3 >> 19);
+    // 52 bits as the mantissa of a double in [1, 2), minus 1: exact, no integer conversion.
+    const U8 bits = (result >> 12) | 0x3ff0000000000000ULL;
+    D8 u;
+    std::memcpy(&u, &bits, sizeof(D8));
+    u = u - 1.0;
+    D8 l, w;
+    std::memcpy(&l, lo + at, sizeof(D8));
+    std::memcpy(&w, span + at, sizeof(D8));
+    const D8 v = l + w * u;
+    std::memcpy(out + e, &v, sizeof(D8));
+    at += RngLanes::kLanes;
+    if (at == period) at = 0;
+  }
+  std::memcpy(state[0], &s0, sizeof(U8));
+  std::memcpy(state[1], &s1, sizeof(U8));
+  std::memcpy(state[2], &s2, sizeof(U8));
+  std::memcpy(state[3], &s3, sizeof(U8));
+}
+}  // namespace
+
+void RngLanes::uniform(const double* lo, const double* span, int period, double* out, size_t n) {
+  uniform_lanes(s_, lo, span, period, out, n);
+}
 
 Range sample_range(const Chain& chain, int c) {
   const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];

@@ -91,6 +91,48 @@ inline void sin_cos_lanes(const V& x, V& s, V& c, const U& quarter_turns = U{}) 
   c = ARMKIN_BIT_CAST(V, c_bits);
 }
 
+// The batch kernel's sine and cosine (forward_kinematics_end_many): the same reduction and
+// quadrant logic, with shorter minimax polynomials on |r| <= pi/4 (fdlibm's __kernel_sin and
+// __kernel_cos coefficients, degree 13 and 14, error below 2^-58 relative) instead of the Taylor
+// ones, and compiled where multiplies and adds fuse. Not bit-identical to sin_cos_lanes (an ulp
+// here and there); tests/trig_test.cpp bounds it against libm.
+namespace trig_detail {
+inline constexpr double kMS1 = -1.66666666666666324348e-01, kMS2 = 8.33333333332248946124e-03,
+                        kMS3 = -1.98412698298579493134e-04, kMS4 = 2.75573137070700676789e-06,
+                        kMS5 = -2.50507602534068634195e-08, kMS6 = 1.58969099521155010221e-10;
+inline constexpr double kMC1 = 4.16666666666666019037e-02, kMC2 = -1.38888888888741095749e-03,
+                        kMC3 = 2.48015872894767294178e-05, kMC4 = -2.75573143513906633035e-07,
+                        kMC5 = 2.08757232129817482790e-09, kMC6 = -1.13596475577881948265e-11;
+}  // namespace trig_detail
+
+template <class V, class U>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void sin_cos_lanes_minimax(const V& x, V& s, V& c, const U& quarter_turns = U{}) {
+  using namespace trig_detail;
+  const V y = x * kTwoOverPi + kRoundMagic;
+  const V k = y - kRoundMagic;
+  const U quadrant = ARMKIN_BIT_CAST(U, y) + quarter_turns;
+  const V r = (x - k * kPio2Hi) - (k * kPio2Mid + k * kPio2Lo);
+  const V z = r * r;
+  const V z2 = z * z;
+  // Estrin's form again: three pairs, then z^2 and z^4.
+  const V sin_p = (kMS1 + kMS2 * z) + ((kMS3 + kMS4 * z) + (kMS5 + kMS6 * z) * z2) * z2;
+  const U r_zero = ARMKIN_BIT_CAST(U, r == 0.0 ? U{} - 1 : U{});
+  const V sin_r = ARMKIN_BIT_CAST(V, (ARMKIN_BIT_CAST(U, r + (r * z) * sin_p) & ~r_zero) | (ARMKIN_BIT_CAST(U, r) & r_zero));
+  const V cos_p = (kMC1 + kMC2 * z) + ((kMC3 + kMC4 * z) + (kMC5 + kMC6 * z) * z2) * z2;
+  const V half_z = 0.5 * z;
+  const V w = 1.0 - half_z;
+  const V cos_r = w + (((1.0 - w) - half_z) + z2 * cos_p);
+  const U swap = U{} - (quadrant & 1);
+  const U sb = ARMKIN_BIT_CAST(U, sin_r), cb = ARMKIN_BIT_CAST(U, cos_r);
+  const U s_bits = ((sb & ~swap) | (cb & swap)) ^ ((quadrant & 2) << 62);
+  const U c_bits = ((cb & ~swap) | (sb & swap)) ^ (((quadrant + 1) & 2) << 62);
+  s = ARMKIN_BIT_CAST(V, s_bits);
+  c = ARMKIN_BIT_CAST(V, c_bits);
+}
+
 inline void sin_cos_reduced(double x, double& s, double& c) { sin_cos_lanes<double, uint64_t>(x, s, c); }
 
 inline uint64_t get_lane(uint64_t v, int) { return v; }

@@ -10,6 +10,7 @@
 #include "armkin/batch.hpp"
 #include "armkin/error.hpp"
 #include "armkin/experiments/limits.hpp"
+#include "armkin/experiments/workspace.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
@@ -43,6 +44,8 @@ BenchConfig BenchConfig::quick() {
   c.batch_poses = 2048;
   c.batch_repetitions = 3;
   c.warmup_seconds = 0.002;
+  c.workspace_samples = 100000;
+  c.workspace_repetitions = 1;
   return c;
 }
 
@@ -156,6 +159,47 @@ bool within_limits(const Chain& chain, const double* q) {
 
 void check_bench_count(int value, const char* name) { check_count(name, value, kMaxBenchCount); }
 
+// The workspace's overhead over the bare batch FK (#29): workspace_map on `samples` samples
+// without the floor test, and batch_fk over as many poses (qb, count poses, run again and again:
+// the kernel's inputs stay in cache as the workspace's blocks do), both on 2 threads, the runs
+// interleaved, medians.
+void time_workspace_overhead(const mj::Arm& arm, const BenchConfig& config, const std::vector<double>& qb, int count,
+                             BenchResult& out) {
+  const Chain& chain = arm.chain;
+  constexpr int kThreads = 2;
+  WorkspaceConfig wc;
+  wc.samples = config.workspace_samples;
+  wc.seed = config.seed;
+  wc.threads = kThreads;
+  wc.ik_targets = 0;
+  BatchWorkspace batch(chain, kThreads);
+  std::vector<double> p(3 * static_cast<size_t>(count));
+  const auto bare = [&] {
+    for (int64_t done = 0; done < config.workspace_samples; done += count) {
+      const int m = static_cast<int>(std::min<int64_t>(count, config.workspace_samples - done));
+      batch_fk(chain, batch, qb.data(), m, p.data(), nullptr);
+      g_sink = g_sink + p[0];
+    }
+  };
+  const auto map = [&] { g_sink = g_sink + workspace_map(chain, arm.arrays, wc).reachable.all; };
+  bare();
+  map();
+  std::vector<double> t_bare, t_map;
+  for (int r = 0; r < config.workspace_repetitions; ++r) {
+    auto t0 = Clock::now();
+    bare();
+    auto t1 = Clock::now();
+    t_bare.push_back(seconds(t0, t1));
+    t0 = Clock::now();
+    map();
+    t1 = Clock::now();
+    t_map.push_back(seconds(t0, t1));
+  }
+  out.workspace_samples = config.workspace_samples;
+  out.workspace_bare_fk_s = median(t_bare);
+  out.workspace_map_s = median(t_map);
+}
+
 }  // namespace
 
 BenchResult run_bench(const BenchConfig& config) {
@@ -163,8 +207,12 @@ BenchResult run_bench(const BenchConfig& config) {
   check_bench_count(config.targets, "--targets");
   check_bench_count(config.repetitions, "the repetitions");
   check_bench_count(config.ik_repetitions, "the IK repetitions");
-  check_bench_count(config.batch_poses, "the batch poses");
+  check_bench_count(config.batch_poses, "--batch-poses");
   check_bench_count(config.batch_repetitions, "the batch repetitions");
+  check_bench_count(config.workspace_repetitions, "the workspace repetitions");
+  if (!(config.workspace_samples >= 1 && config.workspace_samples <= 10000000000LL))
+    throw InputError("the workspace samples " + std::to_string(config.workspace_samples) +
+                     " are out of range; use 1 to 1e10");
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
@@ -286,6 +334,15 @@ BenchResult run_bench(const BenchConfig& config) {
       });
       (threads == 1 ? out.batch_fk_poses_per_s_1 : out.batch_fk_poses_per_s_2) = count / s;
     }
+    {
+      BatchWorkspace batch(chain, 2);
+      std::vector<double> R(9 * static_cast<size_t>(count));
+      out.batch_fk_rotations_poses_per_s_2 = count / wall_seconds(config.batch_repetitions, [&] {
+        batch_fk(chain, batch, qb.data(), count, p.data(), R.data());
+        g_sink = g_sink + R[0];
+      });
+    }
+    time_workspace_overhead(arm, config, qb, count, out);
   }
 
   // --- KDL's IK ---

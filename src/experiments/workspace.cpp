@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <numeric>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -65,10 +68,11 @@ Grid make_grid(const Chain& chain, double voxel) {
 }
 
 double grid_bytes(const Grid& g, int threads) {
-  // One byte of flags per voxel and thread, and four maps of 32-bit counts per thread.
+  // Three bits per voxel and thread (reached, usable, dexterous), four maps of 32-bit counts per
+  // thread, and the one-byte-a-voxel grid of the result.
   const double n = g.nx < 0 ? 1e21 : g.cells();
   const double maps = g.nx < 0 ? 0 : 4.0 * 4 * g.nx * (g.ny + g.nz);
-  return threads * (n + maps);
+  return threads * (3 * n / 8 + maps) + n;
 }
 
 std::string human_bytes(double b) {
@@ -111,8 +115,10 @@ void check_config(const WorkspaceConfig& c) {
 }
 
 // Per-thread accumulators.
+// The voxel flags are bitmaps (one bit a voxel, voxel i at bit i % 64 of word i / 64): a grid of
+// a byte a voxel was megabytes per thread, and its scattered updates missed the caches.
 struct Tally {
-  std::vector<uint8_t> flags;
+  std::vector<uint64_t> bits[3];  // reached, usable, dexterous (the last two empty unless checked)
   std::vector<uint32_t> top, top_usable, side, side_usable;
   int64_t usable = 0, dexterous = 0;
 };
@@ -134,51 +140,80 @@ void run_blocks(const Run& run, Tally& t, int64_t s_begin, int64_t s_end, int th
                 std::atomic<int64_t>* done) {
   const Chain& chain = *run.chain;
   const int dof = chain.dof();
+  // The block's kBlock x dof angles are drawn at once by RngLanes (kBlock * dof is a multiple of
+  // its lane count), each coordinate's range repeating with a period of lcm(dof, lanes) values.
+  static_assert(kBlock % RngLanes::kLanes == 0);
   std::vector<double> q(static_cast<size_t>(kBlock) * dof), p(3 * kBlock), R(run.dexterous ? 9 * kBlock : 0),
       lowest(run.usable ? kBlock : 0);
-  std::vector<Range> ranges(dof);
-  for (int c = 0; c < dof; ++c) ranges[c] = sample_range(chain, c);
+  std::vector<int64_t> voxel(kBlock);
+  std::vector<uint8_t> flag(kBlock);
+  std::vector<int32_t> top_at(kBlock), side_at(kBlock);  // the maps' cells (valid where voxel >= 0)
+  const int period = std::lcm(dof, RngLanes::kLanes);
+  std::vector<double> lo_e(period), span_e(period);
+  for (int e = 0; e < period; ++e) {
+    const Range r = sample_range(chain, e % dof);
+    lo_e[e] = r.lower;
+    span_e[e] = r.upper - r.lower;
+  }
   const Grid& g = run.grid;
   const double inv = 1 / run.voxel;
   const int64_t b0 = s_begin / kBlock, b1 = (s_end + kBlock - 1) / kBlock;
   for (int64_t b = b0 + thread; b < b1; b += stride) {
     const int64_t lo = std::max(s_begin, b * kBlock), hi = std::min(s_end, (b + 1) * kBlock);
     const int skip = static_cast<int>(lo - b * kBlock), n = static_cast<int>(hi - lo);
-    Rng rng(run.config->seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(b) * 0xbf58476d1ce4e5b9ULL + 1);
-    for (int i = 0; i < skip + n; ++i) {  // the block's rows from its start: the same numbers always
-      double* qi = &q[static_cast<size_t>(i < skip ? 0 : i - skip) * dof];
-      for (int c = 0; c < dof; ++c) qi[c] = rng.uniform(ranges[c].lower, ranges[c].upper);
-    }
-    forward_kinematics_end_many(chain, q.data(), n, p.data(), run.dexterous ? R.data() : nullptr,
-                                run.usable ? lowest.data() : nullptr);
+    RngLanes rng(run.config->seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(b) * 0xbf58476d1ce4e5b9ULL + 1);
+    // The whole block from its start, so that its rows are the same numbers always.
+    rng.uniform(lo_e.data(), span_e.data(), period, q.data(), q.size());
+    forward_kinematics_end_many(chain, q.data() + static_cast<size_t>(skip) * dof, n, p.data(),
+                                run.dexterous ? R.data() : nullptr, run.usable ? lowest.data() : nullptr);
+    // Binning in two passes. First every sample's voxel (a dense index, -1 outside the grid,
+    // which only a non-finite point is), map cells and flags; then the bitmap and map updates,
+    // each voxel's word prefetched kAhead samples before.
+    const int nx = g.nx, ny = g.ny, nz = g.nz;
+    const double ox = g.origin[0], oy = g.origin[1], oz = g.origin[2];
     for (int i = 0; i < n; ++i) {
       const double* pi = &p[3 * static_cast<size_t>(i)];
-      const int ix = static_cast<int>(std::floor((pi[0] - g.origin[0]) * inv));
-      const int iy = static_cast<int>(std::floor((pi[1] - g.origin[1]) * inv));
-      const int iz = static_cast<int>(std::floor((pi[2] - g.origin[2]) * inv));
-      if (ix < 0 || iy < 0 || iz < 0 || ix >= g.nx || iy >= g.ny || iz >= g.nz) continue;  // non-finite only
+      const int ix = static_cast<int>(std::floor((pi[0] - ox) * inv));
+      const int iy = static_cast<int>(std::floor((pi[1] - oy) * inv));
+      const int iz = static_cast<int>(std::floor((pi[2] - oz) * inv));
+      const bool inside = ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz;
+      voxel[i] = inside ? (static_cast<int64_t>(iz) * ny + iy) * nx + ix : -1;
+      top_at[i] = iy * nx + ix;
+      side_at[i] = iz * nx + ix;
       uint8_t f = WorkspaceResult::kReached;
-      const bool usable = run.usable && pi[2] > run.floor_z && lowest[i] > run.floor_z;
-      if (usable) f |= WorkspaceResult::kUsable;
+      if (run.usable && pi[2] > run.floor_z && lowest[i] > run.floor_z) f |= WorkspaceResult::kUsable;
       if (run.dexterous) {
         const double* Ri = &R[9 * static_cast<size_t>(i)];
         const int a = run.config->axis;
         const double d = Ri[a] * run.dir_W[0] + Ri[3 + a] * run.dir_W[1] + Ri[6 + a] * run.dir_W[2];
-        if (d >= run.cos_cone) {
-          f |= WorkspaceResult::kDexterous;
-          ++t.dexterous;
-        }
+        if (d >= run.cos_cone) f |= WorkspaceResult::kDexterous;
       }
-      const size_t at = (static_cast<size_t>(iz) * g.ny + iy) * g.nx + ix;
-      t.flags[at] |= f;
-      ++t.top[static_cast<size_t>(iy) * g.nx + ix];
-      ++t.side[static_cast<size_t>(iz) * g.nx + ix];
-      if (usable) {
-        ++t.usable;
-        ++t.top_usable[static_cast<size_t>(iy) * g.nx + ix];
-        ++t.side_usable[static_cast<size_t>(iz) * g.nx + ix];
+      flag[i] = f;
+    }
+    constexpr int kAhead = 48;
+    uint64_t *reached = t.bits[0].data(), *usable_bits = t.bits[1].data(), *dexterous_bits = t.bits[2].data();
+    uint32_t *top = t.top.data(), *side = t.side.data(), *top_u = t.top_usable.data(), *side_u = t.side_usable.data();
+    int64_t usable = 0, dexterous = 0;
+    for (int i = 0; i < n; ++i) {
+      if (i + kAhead < n && voxel[i + kAhead] >= 0) __builtin_prefetch(reached + (voxel[i + kAhead] >> 6), 1);
+      const int64_t at = voxel[i];
+      if (at < 0) continue;
+      const uint8_t f = flag[i];
+      const uint64_t bit = uint64_t{1} << (at & 63);
+      reached[at >> 6] |= bit;
+      if (f & WorkspaceResult::kUsable) usable_bits[at >> 6] |= bit;
+      if (f & WorkspaceResult::kDexterous) dexterous_bits[at >> 6] |= bit;
+      ++top[top_at[i]];
+      ++side[side_at[i]];
+      dexterous += (f & WorkspaceResult::kDexterous) != 0;
+      if (f & WorkspaceResult::kUsable) {
+        ++usable;
+        ++top_u[top_at[i]];
+        ++side_u[side_at[i]];
       }
     }
+    t.usable += usable;
+    t.dexterous += dexterous;
     if (done) done->fetch_add(n, std::memory_order_relaxed);
   }
 }
@@ -246,7 +281,10 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   std::vector<Tally> tallies(config.threads);
   const size_t cells = static_cast<size_t>(grid.nx) * grid.ny * grid.nz;
   for (Tally& t : tallies) {
-    t.flags.assign(cells, 0);
+    const size_t words = (cells + 63) / 64;
+    t.bits[0].assign(words, 0);
+    if (config.usable) t.bits[1].assign(words, 0);
+    if (config.direction) t.bits[2].assign(words, 0);
     t.top.assign(static_cast<size_t>(grid.nx) * grid.ny, 0);
     t.top_usable = t.top;
     t.side.assign(static_cast<size_t>(grid.nx) * grid.nz, 0);
@@ -293,13 +331,15 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     }
     begin = end;
     // Count the occupied voxels of the union of the threads' grids.
+    // The union of the threads' bitmaps, counted a word at a time.
     int64_t counts[3] = {0, 0, 0};
-    for (size_t i = 0; i < cells; ++i) {
-      uint8_t f = 0;
-      for (const Tally& t : tallies) f |= t.flags[i];
-      counts[0] += f & 1;
-      counts[1] += (f >> 1) & 1;
-      counts[2] += (f >> 2) & 1;
+    for (int v = 0; v < 3; ++v) {
+      const size_t words = tallies[0].bits[v].size();
+      for (size_t w = 0; w < words; ++w) {
+        uint64_t x = 0;
+        for (const Tally& t : tallies) x |= t.bits[v][w];
+        counts[v] += std::popcount(x);
+      }
     }
     for (int v = 0; v < 3; ++v) {
       double& slot = phase == 0 ? vols[v]->quarter : phase == 1 ? vols[v]->half : vols[v]->all;
@@ -314,8 +354,18 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   r.top_usable = r.top;
   r.side.assign(tallies[0].side.size(), 0);
   r.side_usable = r.side;
+  // The result's byte grid from the bitmaps: only the reached voxels are visited.
+  for (size_t w = 0; w < (cells + 63) / 64; ++w) {
+    uint64_t bits[3] = {0, 0, 0};
+    for (const Tally& t : tallies)
+      for (int v = 0; v < 3; ++v)
+        if (!t.bits[v].empty()) bits[v] |= t.bits[v][w];
+    for (uint64_t a = bits[0]; a != 0; a &= a - 1) {
+      const int b = std::countr_zero(a);
+      r.grid[64 * w + b] = static_cast<uint8_t>(1 | ((bits[1] >> b) & 1) << 1 | ((bits[2] >> b) & 1) << 2);
+    }
+  }
   for (const Tally& t : tallies) {
-    for (size_t i = 0; i < cells; ++i) r.grid[i] |= t.flags[i];
     for (size_t i = 0; i < r.top.size(); ++i) {
       r.top[i] += t.top[i];
       r.top_usable[i] += t.top_usable[i];
@@ -335,8 +385,13 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     double best = -1;
     for (int iy = 0; iy < grid.ny; ++iy) {
       const double y = grid.origin[1] + (iy + 0.5) * config.voxel - r.base_W[1];
-      for (int ix = 0; ix < grid.nx; ++ix) {
-        if (!(r.grid[(static_cast<size_t>(iz) * grid.ny + iy) * grid.nx + ix] & WorkspaceResult::kReached)) continue;
+      // |x| is largest at the row's first or last reached voxel: only those two are measured.
+      const uint8_t* row = &r.grid[(static_cast<size_t>(iz) * grid.ny + iy) * grid.nx];
+      int first = 0, last = grid.nx - 1;
+      while (first < grid.nx && !(row[first] & WorkspaceResult::kReached)) ++first;
+      if (first == grid.nx) continue;
+      while (!(row[last] & WorkspaceResult::kReached)) --last;
+      for (int ix : {first, last}) {
         const double x = grid.origin[0] + (ix + 0.5) * config.voxel - r.base_W[0];
         best = std::max(best, std::sqrt(x * x + y * y));
       }

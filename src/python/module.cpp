@@ -631,8 +631,8 @@ threads  batches only: worker threads, 1 to 64 (None: all cores, at most 64, whe
          else 1).
 
 Returns (p_WE, R_WE): (3,) position in m and (3, 3) rotation matrix (v_W = R_WE v_E), or
-(N, 3) and (N, 3, 3) for a batch. Results equal the single call bit for bit whatever the thread
-count. A C-contiguous float64 q is read in place; other real dtypes are converted. Raises
+(N, 3) and (N, 3, 3) for a batch. A batch is within 5e-16 m (1e-15 per rotation entry) of the
+single calls, and the same whatever the thread count. A C-contiguous float64 q is read in place; other real dtypes are converted. Raises
 ValueError for a wrong shape, a complex or non-numeric dtype, or a non-finite entry. Batches
 release the GIL.)";
 

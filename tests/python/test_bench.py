@@ -22,7 +22,10 @@ def test_python_bench_quick_json():
         assert r[key] > 0, key
     assert r["ik_solved_fraction"] == 1.0
     assert set(r["targets"]) == {"fk_us", "fk_batch_poses_per_s_2", "ik_us", "numpy_single_ratio",
-                                 "fk_over_bare_call", "mujoco_fk_ratio"}
+                                 "fk_over_bare_call", "mujoco_fk_ratio", "python_batch_vs_cpp"}
+    # The C++ side comes from build/bin/armkin (ARMKIN_CLI) when it was built.
+    if r["cpp_fk_batch_poses_per_s_2"] is not None:
+        assert r["python_batch_vs_cpp"] == r["fk_batch_poses_per_s_2"] / r["cpp_fk_batch_poses_per_s_2"] > 0
     assert r["binding"] == "pybind11"
     if not os.path.isdir(PROBES):
         pytest.skip(f"no binding probes in {PROBES} (built by the bench/ targets)")

@@ -64,13 +64,15 @@ def test_fk_batch_non_finite_names_the_entry(arm):
         arm.jacobian(Q)
 
 
-def test_fk_batch_equals_loop_bit_for_bit(arm):
+def test_fk_batch_within_bound_of_loop(arm):
+    # The batch kernel (FMA, its own sine) is within 5e-16 m of the single call, 1e-15 per
+    # rotation entry; its own bits do not depend on the thread count.
     Q = arm.random_poses(5000, seed=11)  # above the parallel threshold
     P, R = arm.fk(Q)
     assert P.shape == (5000, 3) and R.shape == (5000, 3, 3)
     for k in range(0, 5000, 7):
         p, r = arm.fk(Q[k])
-        assert np.array_equal(P[k], p) and np.array_equal(R[k], r)
+        assert np.linalg.norm(P[k] - p) <= 5e-16 and np.max(np.abs(R[k] - r)) <= 1e-15
     for threads in (1, 2, 3):
         P2, R2 = arm.fk(Q, threads=threads)
         assert np.array_equal(P2, P) and np.array_equal(R2, R)

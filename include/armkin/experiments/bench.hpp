@@ -32,6 +32,11 @@ struct BenchConfig {
   int ik_repetitions = 3;         // timed solves of each target
   int batch_poses = 65536;        // poses per batch FK run
   int batch_repetitions = 11;
+  // The workspace's overhead (#29): workspace_map on this many samples (no floor test, no
+  // direction) against the bare batch FK of as many poses, both on 2 threads, medians of
+  // workspace_repetitions runs each, interleaved.
+  int64_t workspace_samples = 10000000;
+  int workspace_repetitions = 3;
   // A tiny budget for tests: a few poses and targets, a handful of repetitions.
   static BenchConfig quick();
 };
@@ -66,6 +71,13 @@ struct BenchResult {
   // Batch FK throughput (end frame positions, forward_kinematics_end_many on every thread), poses
   // per second
   double batch_fk_poses_per_s_1 = 0, batch_fk_poses_per_s_2 = 0;
+  // The workspace's overhead, on 2 threads: wall seconds of workspace_map over workspace_samples
+  // samples, and of batch_fk over as many poses (the batch_poses array, run again and again).
+  int64_t workspace_samples = 0;
+  double workspace_map_s = 0, workspace_bare_fk_s = 0;
+  // Batch FK with the rotations too (what Python's arm.fk(Q) computes), 2 threads, poses/s: the
+  // C++ side of bench/python_bench.py's python_batch_vs_cpp.
+  double batch_fk_rotations_poses_per_s_2 = 0;
 
   // The ratios (how many times faster armkin is), from the figures above.
   double fk_vs_mj() const { return mj_kinematics_ns / fk_ns; }
@@ -73,6 +85,11 @@ struct BenchResult {
   double jacobian_vs_mj() const { return mj_jacobian_ns / fk_jacobian_ns; }
   double jacobian_vs_kdl() const { return kdl_jacobian_ns / fk_jacobian_ns; }
   double ik_vs_kdl_lma() const { return kdl_lma_us / ik_us; }
+  // The batch's ratios (#29), machine-independent: the batch's poses/s on 1 thread times the
+  // single-pose time (its SIMD gain); 2 threads over 1; the workspace over the bare batch FK.
+  double batch_simd_speedup() const { return batch_fk_poses_per_s_1 * fk_ns * 1e-9; }
+  double batch_thread_scaling() const { return batch_fk_poses_per_s_2 / batch_fk_poses_per_s_1; }
+  double workspace_overhead() const { return workspace_map_s / workspace_bare_fk_s; }
 };
 
 // Throws InputError for a count below 1 or a bad chain.
