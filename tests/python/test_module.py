@@ -105,12 +105,16 @@ def test_fk_agrees_with_mujoco_and_with_the_cli_fk_diff(arm):
     assert code == 0, err
     cli = json.loads(out)
     Q = arm.random_poses(poses, seed=1)  # the poses fk-diff draws for seed 1
-    P, R = arm.fk(Q)
+    # fk-diff runs the single-pose kernel: so do these calls. The batch (its own kernel, with
+    # FMA) is within 1e-15 m of MuJoCo too, but its worst pose need not be the same one.
+    P_batch, _ = arm.fk(Q)
     gaps = []
     for k in range(poses):
+        p, r = arm.fk(Q[k])
         p_mj, R_mj = arm.mujoco_fk(Q[k])
-        gaps.append(np.sqrt(np.sum((P[k] - p_mj) ** 2)))
-        assert np.max(np.abs(R[k] - R_mj)) <= cli["worst_rotation"]
+        gaps.append(np.sqrt(np.sum((p - p_mj) ** 2)))
+        assert np.max(np.abs(r - R_mj)) <= cli["worst_rotation"]
+        assert np.sqrt(np.sum((P_batch[k] - p_mj) ** 2)) < 1e-15
     assert int(np.argmax(gaps)) == cli["worst_position_pose"]
     assert max(gaps) == pytest.approx(cli["worst_position_m"], rel=1e-12, abs=0)
     assert 0 < max(gaps) < 1e-15
