@@ -178,8 +178,8 @@ void run_blocks(const Run& run, Tally& t, int64_t s_begin, int64_t s_end, int th
       const int iz = static_cast<int>(std::floor((pi[2] - oz) * inv));
       const bool inside = ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz;
       voxel[i] = inside ? (static_cast<int64_t>(iz) * ny + iy) * nx + ix : -1;
-      top_at[i] = iy * nx + ix;
-      side_at[i] = iz * nx + ix;
+      top_at[i] = inside ? iy * nx + ix : 0;  // (a point outside could overflow the products)
+      side_at[i] = inside ? iz * nx + ix : 0;
       uint8_t f = WorkspaceResult::kReached;
       if (run.usable && pi[2] > run.floor_z && lowest[i] > run.floor_z) f |= WorkspaceResult::kUsable;
       if (run.dexterous) {
