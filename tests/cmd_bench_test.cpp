@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "cli_helpers.hpp"
 
@@ -50,6 +51,17 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
                    j["workspace_map_s"].get<double>() / j["workspace_bare_fk_s"].get<double>());
   EXPECT_EQ(j["workspace_samples"].get<int64_t>(), 100000);  // --quick
   EXPECT_GT(j["batch_fk_rotations_poses_per_s_2"].get<double>(), 0);
+}
+
+// --batch-poses (#29: python_bench.py asks for its own N): outside 1 to 1e6 it is one line, exit 2.
+TEST(CmdBench, BatchPosesOutOfRangeIsOneLine) {
+  for (const char* bad : {"0", "-5", "1000001"}) {
+    const RunResult r = run_armkin(std::string("bench --quick --batch-poses ") + bad);
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_TRUE(r.out.empty()) << bad;
+    EXPECT_EQ(r.err_lines(), 1) << r.err;
+    EXPECT_NE(r.err.find("--batch-poses must be from 1 to 1000000, got"), std::string::npos) << r.err;
+  }
 }
 
 TEST(CmdBench, TableNamesEverySide) {
