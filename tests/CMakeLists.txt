@@ -12,7 +12,13 @@ function(armkin_test name)
     ARMKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ARMKIN_BINARY="$<TARGET_FILE:armkin>")
   target_compile_options(${name} PRIVATE ${ARMKIN_WARNINGS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+  if(ARMKIN_SANITIZE)
+    # Mesa's own process-lifetime allocations (the renderer's OSMesa) are not leaks of armkin's.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 ENVIRONMENT
+                         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+  endif()
 endfunction()
 
 # Every tests/*_test.cpp is its own executable; the shared helpers are linked into each.

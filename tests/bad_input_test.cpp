@@ -237,7 +237,7 @@ TEST(BadInput, Render) {
   refused("render --pose 0,0,0,0,0 --camera 0,-20,nan,0,0,0" + ok, "--camera: 'nan' is not a finite number");
   refused("render --pose 0,0,0,0,0 --out /no/such/folder/a.png", "--out '/no/such/folder/a.png': the folder /no/such/folder does not exist");
   refused("render --pose 0,0,0,0,0 --out /tmp", "--out '/tmp' is a directory; give a file name");
-  refused("render --pose 0,0,0,0,0 --out ''", "--out needs a file name");
+  refused("render --pose 0,0,0,0,0 --out ''", "--out: needs a value, got an empty value");
   refused("render" + ok, "--pose is required");
   EXPECT_FALSE(std::filesystem::exists(out));
 }

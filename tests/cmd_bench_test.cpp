@@ -2,6 +2,8 @@
 // Timings themselves are never asserted (they depend on the machine and its load).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <string>
 
@@ -51,6 +53,26 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
                    j["workspace_map_s"].get<double>() / j["workspace_bare_fk_s"].get<double>());
   EXPECT_EQ(j["workspace_samples"].get<int64_t>(), 100000);  // --quick
   EXPECT_GT(j["batch_fk_rotations_poses_per_s_2"].get<double>(), 0);
+  // Pinocchio (#28), from armkin-pinocchio-bench beside the binary: in a build that has it, every
+  // key is a positive figure and the ratios are the peer's own; else each is null and a note says why.
+  ASSERT_TRUE(j.contains("pinocchio_available"));
+  const bool pin = j["pinocchio_available"].get<bool>();
+  EXPECT_EQ(pin, std::filesystem::exists(std::filesystem::path(ARMKIN_BINARY).parent_path() / "armkin-pinocchio-bench"));
+  for (const char* key : {"pinocchio_fk_ns", "pinocchio_jacobian_ns", "pinocchio_ik_us", "pinocchio_ik_solved_fraction"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    if (pin) EXPECT_GT(j[key].get<double>(), 0) << key;
+    else EXPECT_TRUE(j[key].is_null()) << key;
+  }
+  for (const char* key : {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio"}) {
+    ASSERT_TRUE(ratios.contains(key)) << key;
+    if (pin) EXPECT_GT(ratios[key].get<double>(), 0) << key;
+  }
+  if (pin) {
+    EXPECT_FALSE(j["pinocchio_version"].get<std::string>().empty());
+    EXPECT_LE(j["pinocchio_fk_agreement_m"].get<double>(), 1e-14);
+  } else {
+    EXPECT_FALSE(j["pinocchio_note"].get<std::string>().empty());
+  }
 }
 
 // --batch-poses (#29: python_bench.py asks for its own N): outside 1 to 1e6 it is one line, exit 2.

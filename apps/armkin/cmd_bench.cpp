@@ -6,8 +6,11 @@
 #include <iterator>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sys/wait.h>
 
 #include "cli.hpp"
 #include "emit.hpp"
@@ -110,6 +113,89 @@ void print_table(const experiments::BenchResult& r, fmt::memory_buffer& out) {
              "  ({} build) unless marked MuJoCo-order.\n", r.fk_simd);
 }
 
+namespace {
+
+// Pinocchio (C++) beside armkin: armkin-pinocchio-bench, built next to armkin in the build tree
+// when the pin wheel is in .venv (bench/CMakeLists.txt), measures both in its own process;
+// Pinocchio never links into this binary (issue 28). Its figures and ratios join this run's JSON.
+struct PinocchioPeer {
+  bool available = false;
+  std::string note;
+  nlohmann::json figures;  // the peer's object: pinocchio_* keys and ratios
+};
+
+PinocchioPeer run_pinocchio_peer(bool quick) {
+  PinocchioPeer peer;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path program = self.parent_path() / "armkin-pinocchio-bench";
+  if (ec || !std::filesystem::is_regular_file(program)) {
+    peer.note = "armkin-pinocchio-bench is not beside this armkin (it is built in the build tree when .venv has the pin "
+                "wheel, and never installed)";
+    return peer;
+  }
+  const std::string command = "'" + program.string() + "'" + (quick ? " --quick" : "") + " 2>/dev/null";
+  FILE* f = popen(command.c_str(), "r");
+  if (!f) {
+    peer.note = "armkin-pinocchio-bench could not be started";
+    return peer;
+  }
+  std::string text;
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  const int status = pclose(f);
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (status != 0 || j.is_discarded() || !j.is_object() || !j.contains("ratios")) {
+    peer.note = "armkin-pinocchio-bench failed (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                "): run it alone to see why";
+    return peer;
+  }
+  peer.available = true;
+  peer.figures = j;
+  return peer;
+}
+
+struct BenchWithPeers {
+  experiments::BenchResult bench;
+  PinocchioPeer pinocchio;
+};
+
+constexpr const char* kPinocchioKeys[] = {"pinocchio_version", "pinocchio_fk_ns", "pinocchio_jacobian_ns", "pinocchio_ik_us",
+                                          "pinocchio_ik_solved_fraction"};
+constexpr const char* kPinocchioRatios[] = {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio"};
+
+nlohmann::json to_json(const BenchWithPeers& r) {
+  nlohmann::json j = armkin::cli::to_json(r.bench);
+  j["pinocchio_available"] = r.pinocchio.available;
+  j["pinocchio_note"] = r.pinocchio.note;
+  for (const char* key : kPinocchioKeys) j[key] = r.pinocchio.available ? r.pinocchio.figures.at(key) : nlohmann::json();
+  for (const char* key : kPinocchioRatios)
+    j["ratios"][key] = r.pinocchio.available ? r.pinocchio.figures.at("ratios").at(key) : nlohmann::json();
+  if (r.pinocchio.available) j["pinocchio_fk_agreement_m"] = r.pinocchio.figures.value("fk_agreement_m", nlohmann::json());
+  return j;
+}
+
+void print_table(const BenchWithPeers& r, fmt::memory_buffer& out) {
+  armkin::cli::print_table(r.bench, out);
+  if (!r.pinocchio.available) {
+    fmt::format_to(std::back_inserter(out), "\n  Pinocchio: {}\n", r.pinocchio.note);
+    return;
+  }
+  const nlohmann::json& p = r.pinocchio.figures;
+  const nlohmann::json& q = p.at("ratios");
+  fmt::format_to(std::back_inserter(out),
+                 "\n  Pinocchio {} (C++, its own process; the same arm to {:.1e} m): FK {} ({} for armkin there, {}), "
+                 "Jacobian {} ({}), IK {} solving {} ({} for armkin, {})\n",
+                 p.at("pinocchio_version").get<std::string>(), p.value("fk_agreement_m", 0.0),
+                 ns(p.at("pinocchio_fk_ns").get<double>()), ns(p.at("armkin_fk_ns").get<double>()),
+                 ratio(q.at("fk_vs_pinocchio").get<double>()), ns(p.at("pinocchio_jacobian_ns").get<double>()),
+                 ratio(q.at("jacobian_vs_pinocchio").get<double>()), us(p.at("pinocchio_ik_us").get<double>()),
+                 pct(p.at("pinocchio_ik_solved_fraction").get<double>()), us(p.at("armkin_ik_us").get<double>()),
+                 ratio(q.at("ik_vs_pinocchio").get<double>()));
+}
+
+}  // namespace
+
 void add_bench_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand("bench", "FK, Jacobian and IK timings beside MuJoCo and KDL, in one run");
   auto cfg = std::make_shared<experiments::BenchConfig>();
@@ -131,8 +217,13 @@ void add_bench_command(Registry& reg) {
     }
     if (batch_opt->count() > 0) c.batch_poses = *batch_poses;  // checked by run_bench
     opts->apply(c);
-    const auto r = experiments::run_bench(c);
-    if (!r.optimized) std::cerr << "armkin: warning: not a Release build; the timings are not representative\n";
+    BenchWithPeers r{experiments::run_bench(c), {}};
+    if (!r.bench.optimized) std::cerr << "armkin: warning: not a Release build; the timings are not representative\n";
+    // The peer measures the default arm (its own end frame rule); other models or frames get a note.
+    if (c.model.empty() && c.chain.site == ChainSpec{}.site && c.chain.body.empty() && c.chain.joints.empty())
+      r.pinocchio = run_pinocchio_peer(*quick);
+    else
+      r.pinocchio.note = "measured on the embedded SO-101's gripperframe only (run armkin bench without --model/--site)";
     return emit(r, opts->json);
   });
 }
