@@ -46,7 +46,7 @@ def main():
         "every peer to 1e-14 m). IK: tool position only, within the joint limits, to 1 um, from the zero",
         "pose, on the same random reachable targets (of the arm each reads) for every solver.",
         "",
-        "## C++ (`build/bin/armkin-pinocchio-bench`)",
+        "## C++ (`build/bin/armkin-pinocchio-bench`; `armkin bench` runs it and adds its keys)",
         "",
         "| peer | version | FK (ns) | Jacobian (ns) | IK (us) | IK solved (1 um) | armkin / peer |",
         "|---|---|---|---|---|---|---|",
