@@ -475,12 +475,33 @@ double mujoco_lowest(const mjModel* m, const mjData* d, int g) {
   return d->geom_xpos[3 * g + 2] - e;
 }
 
+// The worst gap between the batch kernel's lowest geom point (the simd build) and MuJoCo's own
+// geom frames, over count poses drawn from seed; the fixed geoms (frame -1) are not compared.
+double worst_lowest_gap(const mjModel* m, const Chain& chain, int count, uint64_t seed, detail::FkSimd simd) {
+  mj::DataPtr data = mj::make_data(m);
+  const size_t n = chain.dof();
+  std::vector<double> q(n * count), p(3 * count), lowest(count);
+  Rng rng(seed);
+  for (int i = 0; i < count; ++i) sample_q(chain, rng, &q[n * i]);
+  detail::forward_kinematics_end_many_simd(chain, q.data(), count, p.data(), nullptr, simd, lowest.data());
+  double worst = 0;
+  for (int i = 0; i < count; ++i) {
+    mju_copy(data->qpos, m->qpos0, m->nq);
+    for (size_t c = 0; c < n; ++c) data->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[n * i + c];
+    mj_kinematics(m, data.get());
+    double want = std::numeric_limits<double>::infinity();
+    for (const ChainGeom& g : chain.geoms())
+      if (g.frame >= 0) want = std::min(want, mujoco_lowest(m, data.get(), g.mj_id));
+    worst = std::max(worst, std::fabs(lowest[i] - want));
+  }
+  return worst;
+}
+
 TEST(ForwardKinematics, LowestGeomPointMatchesMujocoGeomFrames) {
   for (const std::string& xml : {std::string(kGeomArm), std::string()}) {
     auto model = xml.empty() ? mj::load_model(test::embedded_so101()) : test::load_xml(xml);
     const mjModel* m = model.get();
     const Chain chain = extract_chain(mj::kinematic_arrays(m), xml.empty() ? ChainSpec{} : ChainSpec{"tip", "", {}});
-    mj::DataPtr data = mj::make_data(m);
     int moving = 0;
     for (const ChainGeom& g : chain.geoms()) moving += g.frame >= 0;
     if (!xml.empty()) {
@@ -489,24 +510,9 @@ TEST(ForwardKinematics, LowestGeomPointMatchesMujocoGeomFrames) {
       EXPECT_EQ(chain.geoms().front().frame, -1);
       EXPECT_EQ(moving, 5);
     }
-    const int count = 64;
-    const size_t n = chain.dof();
-    std::vector<double> q(n * count), p(3 * count), lowest(count);
-    Rng rng(12);
-    for (int i = 0; i < count; ++i) sample_q(chain, rng, &q[n * i]);
     for (auto simd : {detail::FkSimd::kBaseline, detail::FkSimd::kAvx2, detail::FkSimd::kAvx512}) {
       if (!detail::fk_simd_available(simd)) continue;
-      detail::forward_kinematics_end_many_simd(chain, q.data(), count, p.data(), nullptr, simd, lowest.data());
-      double worst = 0;
-      for (int i = 0; i < count; ++i) {
-        mju_copy(data->qpos, m->qpos0, m->nq);
-        for (size_t c = 0; c < n; ++c) data->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[n * i + c];
-        mj_kinematics(m, data.get());
-        double want = std::numeric_limits<double>::infinity();
-        for (const ChainGeom& g : chain.geoms())
-          if (g.frame >= 0) want = std::min(want, mujoco_lowest(m, data.get(), g.mj_id));
-        worst = std::max(worst, std::fabs(lowest[i] - want));
-      }
+      const double worst = worst_lowest_gap(m, chain, 64, 12, simd);
       EXPECT_LE(worst, 1e-14) << detail::to_string(simd) << " " << moving << " geoms";
     }
   }
@@ -549,24 +555,7 @@ TEST(ForwardKinematics, SameFrameSitesAndGeomsMatchMujoco) {
   }
   // The geoms' lowest points against MuJoCo's geom frames.
   const Chain chain = extract_chain(mj::kinematic_arrays(m), {"plain", "", {}});
-  mj::DataPtr data = mj::make_data(m);
-  const int count = 32;
-  const size_t n = chain.dof();
-  std::vector<double> q(n * count), p(3 * count), lowest(count);
-  Rng rng(5);
-  for (int i = 0; i < count; ++i) sample_q(chain, rng, &q[n * i]);
-  detail::forward_kinematics_end_many_simd(chain, q.data(), count, p.data(), nullptr, detail::FkSimd::kBaseline,
-                                           lowest.data());
-  double worst = 0;
-  for (int i = 0; i < count; ++i) {
-    mju_copy(data->qpos, m->qpos0, m->nq);
-    for (size_t c = 0; c < n; ++c) data->qpos[chain.joints()[chain.coord_joint()[c]].qposadr] = q[n * i + c];
-    mj_kinematics(m, data.get());
-    double want = std::numeric_limits<double>::infinity();
-    for (const ChainGeom& g : chain.geoms()) want = std::min(want, mujoco_lowest(m, data.get(), g.mj_id));
-    worst = std::max(worst, std::fabs(lowest[i] - want));
-  }
-  EXPECT_LE(worst, 1e-14);
+  EXPECT_LE(worst_lowest_gap(m, chain, 32, 5, detail::FkSimd::kBaseline), 1e-14);
 }
 
 // resolve_sameframe's own checks: sizes and codes, named.
