@@ -23,7 +23,9 @@ option(ARMKIN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; a bui
 include(GNUInstallDirs)
 
 if(ARMKIN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -O1, as the sanitizers' authors advise: -O0 made Eigen's fits in the suite ~100x slower than
+  # Release (one model-diff test took 5 minutes), and -O1 keeps every check and the stack traces.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
