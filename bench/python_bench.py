@@ -221,6 +221,9 @@ def main():
                  if v["ik_us"] is not None and k != "lerobot_placo_one_step"}
     r["peer_fk_fastest"] = min(fk_ratios, key=fk_ratios.get) if fk_ratios else None
     r["peer_fk_ratio"] = fk_ratios[r["peer_fk_fastest"]] if fk_ratios else None
+    # pin's FK without reading its SE3's arrays (less work than arm.fk returns): the ratio beside.
+    pin_pose = r["peers"].get("pin", {}).get("fk_pose_only_us")
+    r["peer_fk_ratio_pin_pose_only"] = pin_pose / r["urdf_fk_us"] if pin_pose else None
     r["peer_ik_fastest"] = min(ik_ratios, key=ik_ratios.get) if ik_ratios else None
     fastest = r["peers"].get(r["peer_ik_fastest"])
     r["peer_ik_ratio"] = (ik_ratios[r["peer_ik_fastest"]]
@@ -278,8 +281,10 @@ def main():
         if p["ik_us"] is not None:
             rows.append((f"peer {name}: ik, solved 1 um / 0.1 mm",
                          f"{p['ik_us']:.1f} us {p['ik_solved_fraction']:.2f}/{p['ik_solved_fraction_0p1mm']:.2f}", ""))
-    rows += [(f"fastest peer FK ({r['peer_fk_fastest']}) / arm.fk, same arm", "-" if r["peer_fk_ratio"] is None else
+    rows += [(f"fastest peer FK ({r['peer_fk_fastest']}) / arm.fk, same arm, p and R arrays", "-" if r["peer_fk_ratio"] is None else
               f"{r['peer_fk_ratio']:.1f}x", "peer_fk_ratio"),
+             ("pin's FK, its SE3 alone (no arrays read) / arm.fk", "-" if r["peer_fk_ratio_pin_pose_only"] is None else
+              f"{r['peer_fk_ratio_pin_pose_only']:.1f}x", ""),
              (f"fastest converged peer IK ({r['peer_ik_fastest']}) / arm.ik, same arm", "-" if r["peer_ik_ratio"] is None else
               f"{r['peer_ik_ratio']:.1f}x", "peer_ik_ratio")]
     for name, value, key in rows:

@@ -3,6 +3,10 @@ URDF, meshes stripped, or the embedded MJCF for MuJoCo and mink: two different a
 peer is compared with armkin on the arm it reads), the same pose and the same IK targets (tool
 position only, within the joint limits, tolerance 1 um), each peer from the arm's zero pose. A peer that is not installed is reported with a note and null figures.
 
+FK per peer: the tool frame's position and rotation as NumPy arrays, what arm.fk returns (pin:
+the translation and rotation of the SE3 that updateFramePlacement returns; placo, LeRobot's
+class and ikpy: their 4x4 arrays; MuJoCo: views of site_xpos and site_xmat).
+
 IK per peer: mink (a QP velocity step on the MuJoCo model, integrated, iterated to convergence
 as its examples do, daqp), placo once as LeRobot's class calls it (one soft QP step) and placo
 iterated to convergence, Pinocchio's CLIK (damped least squares on its frame Jacobian,
@@ -118,7 +122,14 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q_urdf, q_mjcf, targets_urdf, 
         qp[idx] = q_urdf
         lo, hi = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
 
+        # The same work as arm.fk and the other peers' FK: the tool frame's position and rotation,
+        # as NumPy arrays (eigenpy's views of the SE3 that updateFramePlacement returns).
         def fk():
+            pin.forwardKinematics(model, data, qp)
+            M = pin.updateFramePlacement(model, data, fid)
+            return M.translation, M.rotation
+
+        def fk_pose():
             pin.forwardKinematics(model, data, qp)
             return pin.updateFramePlacement(model, data, fid)
 
@@ -142,9 +153,14 @@ def measure(arm_urdf, arm_mjcf, urdf, mjcf_robot, q_urdf, q_mjcf, targets_urdf, 
             qq[idx] = qa
             pin.forwardKinematics(model, data, qq)
             return pin.updateFramePlacement(model, data, fid).translation.copy()
-        return {"arm": "urdf", "fk_us": _per_call(fk, number, repeat), "jacobian_us": _per_call(jac, number, repeat),
+        fk_us = _per_call(fk, number, repeat)
+        pose_us = _per_call(fk_pose, number, repeat)
+        return {"arm": "urdf", "fk_us": fk_us, "fk_pose_only_us": pose_us, "jacobian_us": _per_call(jac, number, repeat),
                 **_ik_figures(solve, pfk, targets_urdf, lower, upper, reps),
-                "note": "IK: CLIK, damped least squares (1e-6) on computeFrameJacobian, integrate, clipped"}
+                "note": "fk: forwardKinematics + updateFramePlacement, then the SE3's translation and rotation read "
+                        "as NumPy arrays (eigenpy views), what arm.fk and the other peers' FK return; the SE3 "
+                        f"reference alone, no arrays read: {pose_us:.2f} us in this run. IK: CLIK, damped least "
+                        "squares (1e-6) on computeFrameJacobian, integrate, clipped"}
 
     def placo_robot():
         import placo
