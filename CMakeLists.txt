@@ -1,4 +1,5 @@
-cmake_minimum_required(VERSION 3.20)
+# 3.21: PROJECT_IS_TOP_LEVEL (Debian 12 has 3.25; pip uses it, CMakeLists.txt's minimum being met).
+cmake_minimum_required(VERSION 3.21)
 project(armkin VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -16,8 +17,9 @@ if(SKBUILD)
 endif()
 
 option(ARMKIN_SANITIZE "Build with AddressSanitizer and UBSan, halting on the first error" OFF)
-option(ARMKIN_BUILD_TESTS "Build the test suite" ON)
-option(ARMKIN_BUILD_BENCH "Build the benchmarks" ON)
+# Inside a parent project (add_subdirectory, FetchContent) armkin builds its libraries only.
+option(ARMKIN_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(ARMKIN_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(ARMKIN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; a build directory of its own)" OFF)
 
 include(GNUInstallDirs)
@@ -91,7 +93,50 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 # tinyxml2 (the XML library MuJoCo itself uses) reads model files' text without MuJoCo.
 find_package(tinyxml2 REQUIRED)
+
+# --- optional packages: ARMKIN_WITH_URDFDOM, ARMKIN_WITH_KDL (ARMKIN_WITH_PYTHON below) ---------
+# Each is ON by default where the project's own set-up installs the package (scripts/setup.sh),
+# and an option that is ON stops the configure with the package's name when it is missing: never
+# a silent switch-off. `pip install .` (SKBUILD) builds whatever it finds instead, so that a
+# pip install works on a machine without urdfdom or KDL; -DARMKIN_WITH_...=ON in CMAKE_ARGS (or
+# pyproject's cmake.define) makes pip fail loudly too. The sanitized build leaves KDL out (below).
+find_package(urdfdom QUIET)
 find_package(orocos_kdl QUIET)
+if(SKBUILD)
+  set(_armkin_urdfdom_default ${urdfdom_FOUND})
+  set(_armkin_kdl_default ${orocos_kdl_FOUND})
+else()
+  set(_armkin_urdfdom_default ON)
+  if(ARMKIN_SANITIZE)
+    set(_armkin_kdl_default OFF)
+  else()
+    set(_armkin_kdl_default ON)
+  endif()
+endif()
+option(ARMKIN_WITH_URDFDOM "Build the urdfdom URDF reader (fk-diff --reader urdfdom; Debian: liburdfdom-dev)" ${_armkin_urdfdom_default})
+option(ARMKIN_WITH_KDL "Build the Orocos KDL peer (ik --compare-kdl, bench; Debian: liborocos-kdl-dev)" ${_armkin_kdl_default})
+if(ARMKIN_WITH_URDFDOM AND NOT urdfdom_FOUND)
+  message(FATAL_ERROR "ARMKIN_WITH_URDFDOM is ON but urdfdom was not found: install it (Debian: "
+                      "apt-get install liburdfdom-dev, or scripts/setup.sh), give its prefix in "
+                      "CMAKE_PREFIX_PATH, or configure with -DARMKIN_WITH_URDFDOM=OFF")
+endif()
+if(ARMKIN_WITH_KDL AND NOT orocos_kdl_FOUND)
+  message(FATAL_ERROR "ARMKIN_WITH_KDL is ON but Orocos KDL (orocos_kdl) was not found: install it "
+                      "(Debian: apt-get install liborocos-kdl-dev, or scripts/setup.sh), give its prefix "
+                      "in CMAKE_PREFIX_PATH, or configure with -DARMKIN_WITH_KDL=OFF")
+endif()
+# Not in sanitized builds: Debian's KDL and an ASan-instrumented Eigen disagree on who frees
+# KDL's matrices, and ASan reports a bad free inside ChainIkSolverPos_LMA::CartToJnt. The
+# comparison runs in the Release pass; the sanitized pass tests the without-KDL paths.
+if(ARMKIN_WITH_KDL AND ARMKIN_SANITIZE)
+  message(FATAL_ERROR "ARMKIN_WITH_KDL and ARMKIN_SANITIZE are both ON: Debian's KDL and an ASan build of "
+                      "Eigen free each other's matrices differently; configure with -DARMKIN_WITH_KDL=OFF")
+endif()
+# The tests exercise both readers and the KDL comparison of every build that has it.
+if(ARMKIN_BUILD_TESTS AND NOT ARMKIN_WITH_URDFDOM)
+  message(FATAL_ERROR "the test suite needs urdfdom (fk-diff --reader urdfdom): install liburdfdom-dev, "
+                      "or configure with -DARMKIN_BUILD_TESTS=OFF")
+endif()
 
 set(ARMKIN_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -152,11 +197,15 @@ if(ARMKIN_OSMESA AND PNG_FOUND)
   endif()
 endif()
 
-# The second URDF reader: urdfdom into a chain's arrays, without MuJoCo (src/urdf/).
-find_package(urdfdom REQUIRED)
-file(GLOB ARMKIN_URDF_SOURCES CONFIGURE_DEPENDS src/urdf/*.cpp)
-add_library(armkin_urdf ${ARMKIN_URDF_SOURCES})
-target_link_libraries(armkin_urdf PUBLIC armkin_core PRIVATE urdfdom::urdfdom_model)
+# The second URDF reader: urdfdom into a chain's arrays, without MuJoCo (src/urdf/). Without
+# urdfdom, armkin::urdf::read_urdf says in one line that this build has no urdfdom.
+if(ARMKIN_WITH_URDFDOM)
+  add_library(armkin_urdf src/urdf/urdf_reader.cpp)
+  target_link_libraries(armkin_urdf PUBLIC armkin_core PRIVATE urdfdom::urdfdom_model)
+else()
+  add_library(armkin_urdf src/urdf/urdf_reader_none.cpp)
+  target_link_libraries(armkin_urdf PUBLIC armkin_core)
+endif()
 target_compile_options(armkin_urdf PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
 
@@ -168,10 +217,7 @@ set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSI
 # Orocos KDL, an optional peer for comparisons (ik --compare-kdl, the benchmarks); only src/kdl/
 # includes it. armkin_kdl is installed (armkin::kdl, no headers) because the experiments library
 # calls it, and the package config then finds orocos_kdl for its users.
-# Not in sanitized builds: Debian's KDL and an ASan-instrumented Eigen disagree on who frees
-# KDL's matrices, and ASan reports a bad free inside ChainIkSolverPos_LMA::CartToJnt. The
-# comparison runs in the Release pass; the sanitized pass tests the without-KDL paths.
-if(orocos_kdl_FOUND AND NOT ARMKIN_SANITIZE)
+if(ARMKIN_WITH_KDL)
   file(GLOB ARMKIN_KDL_SOURCES CONFIGURE_DEPENDS src/kdl/*.cpp)
   add_library(armkin_kdl STATIC ${ARMKIN_KDL_SOURCES})
   # kdl/kdl_chain.hpp is private to the build tree (src/), like the library itself.
@@ -185,9 +231,6 @@ if(orocos_kdl_FOUND AND NOT ARMKIN_SANITIZE)
   target_compile_options(armkin_kdl PRIVATE ${ARMKIN_WARNINGS})
   set_target_properties(armkin_kdl PROPERTIES EXPORT_NAME kdl POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(armkin_experiments PUBLIC armkin_kdl)
-  set(ARMKIN_WITH_KDL ON)
-else()
-  set(ARMKIN_WITH_KDL OFF)
 endif()
 
 # --- the command-line tool -------------------------------------------------------------------
@@ -274,21 +317,33 @@ if(Python_FOUND)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG QUIET)
 endif()
-# Not in sanitized builds by default: an ASan extension needs the sanitizer runtimes preloaded into
-# an uninstrumented Python (python/CMakeLists.txt does that when the option is turned on).
-if(Python_FOUND AND pybind11_FOUND AND NOT ARMKIN_SANITIZE)
-  set(ARMKIN_PYTHON_DEFAULT ON)
+# ON by default (pip needs it; scripts/setup.sh's .venv has pybind11 and numpy), and then a
+# missing piece stops the configure. Not in sanitized builds by default: an ASan extension needs
+# the sanitizer runtimes preloaded into an uninstrumented Python (python/CMakeLists.txt does that
+# when the option is turned on).
+if(ARMKIN_SANITIZE AND NOT SKBUILD)
+  set(_armkin_python_default OFF)
 else()
-  set(ARMKIN_PYTHON_DEFAULT OFF)
+  set(_armkin_python_default ON)
 endif()
-option(ARMKIN_BUILD_PYTHON "Build the Python module (needs the venv's pybind11 and numpy)" ${ARMKIN_PYTHON_DEFAULT})
+option(ARMKIN_WITH_PYTHON "Build the Python module (needs Python_EXECUTABLE's pybind11 and numpy)" ${_armkin_python_default})
+if(ARMKIN_WITH_PYTHON AND NOT (Python_FOUND AND pybind11_FOUND))
+  if(NOT Python_FOUND)
+    set(_armkin_python_missing "Python ${Python_EXECUTABLE} with its development files and NumPy (Debian: python3-dev; pip install numpy)")
+  else()
+    set(_armkin_python_missing "pybind11 in ${Python_EXECUTABLE} (pip install -r requirements.txt)")
+  endif()
+  message(FATAL_ERROR "ARMKIN_WITH_PYTHON is ON but ${_armkin_python_missing} was not found: run "
+                      "scripts/setup.sh (it makes .venv), give -DPython_EXECUTABLE=..., or configure "
+                      "with -DARMKIN_WITH_PYTHON=OFF")
+endif()
 
 if(ARMKIN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 
-if(ARMKIN_BUILD_PYTHON)
+if(ARMKIN_WITH_PYTHON)
   add_subdirectory(python)
 endif()
 

@@ -12,7 +12,7 @@ set_target_properties(armkin-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 # (3,) and a (3, 3) array out) through pybind11 and through nanobind, both from the venv, built
 # as the module is (Release, no size optimisation, no LTO). Imported from build/bench/probes;
 # never installed.
-if(ARMKIN_BUILD_PYTHON)
+if(ARMKIN_WITH_PYTHON)
   set(ARMKIN_PROBE_DIR ${CMAKE_BINARY_DIR}/bench/probes)
   pybind11_add_module(armkin_probe_pybind11 MODULE NO_EXTRAS probe_pybind11.cpp)
   set_target_properties(armkin_probe_pybind11 PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ARMKIN_PROBE_DIR})
