@@ -147,9 +147,14 @@ file(GLOB ARMKIN_MUJOCO_SOURCES CONFIGURE_DEPENDS src/mujoco/*.cpp)
 file(GLOB ARMKIN_EXPERIMENT_SOURCES CONFIGURE_DEPENDS src/experiments/*.cpp)
 file(GLOB ARMKIN_APP_SOURCES CONFIGURE_DEPENDS apps/armkin/*.cpp)
 
+# armkin/version.hpp: the project's version, written once above (project()).
+set(ARMKIN_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
+configure_file(cmake/version.hpp.in ${ARMKIN_GENERATED_INCLUDE}/armkin/version.hpp @ONLY)
+
 add_library(armkin_core ${ARMKIN_CORE_SOURCES})
 target_include_directories(armkin_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${ARMKIN_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(armkin_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE tinyxml2::tinyxml2)
 target_compile_options(armkin_core PRIVATE ${ARMKIN_WARNINGS})
@@ -273,16 +278,19 @@ install(DIRECTORY models/ DESTINATION ${ARMKIN_INSTALL_DATADIR}/models
 set(ARMKIN_BUNDLE_MUJOCO OFF)
 if(NOT SKBUILD)
   include(CMakePackageConfigHelpers)
-  set(ARMKIN_INSTALLED_LIBRARIES armkin_core armkin_mujoco armkin_urdf armkin_experiments)
-  if(ARMKIN_WITH_KDL)
-    list(APPEND ARMKIN_INSTALLED_LIBRARIES armkin_kdl)
-  endif()
-  install(TARGETS ${ARMKIN_INSTALLED_LIBRARIES} EXPORT armkinTargets
+  # The consumer's face (docs/conventions.md, "Installed headers"): the core (armkin::core), the
+  # urdfdom reader (armkin::urdf) and the MuJoCo bridge (armkin::mujoco), with their headers in
+  # armkin/ and armkin/mujoco/, the umbrella armkin/armkin.hpp and the generated armkin/version.hpp.
+  # The experiments (include/armkin/experiments/: the CLI's limits, the lesson's figures) are the
+  # CLI's and the Python module's, which link them statically: neither their headers nor their
+  # library (nor armkin_kdl, which only they call) are installed. Internal headers
+  # (src/core/trig.hpp, src/kdl/kdl_chain.hpp) stay in src/.
+  install(TARGETS armkin_core armkin_mujoco armkin_urdf EXPORT armkinTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  # Public headers only: the core in armkin/, the MuJoCo bridge in armkin/mujoco/, the experiments in
-  # armkin/experiments/. Internal headers (src/core/trig.hpp, src/kdl/kdl_chain.hpp) stay in src/.
-  install(DIRECTORY include/armkin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/armkin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+    PATTERN experiments EXCLUDE)
+  install(FILES ${ARMKIN_GENERATED_INCLUDE}/armkin/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armkin)
   # The MuJoCo of the mujoco package goes with armkin (its soname is its file name,
   # libmujoco.so.X.Y.Z); armkinConfig.cmake points find_dependency(MuJoCo) at the prefix.
   if(ARMKIN_MUJOCO STREQUAL "pypi")

@@ -1,12 +1,16 @@
 // The core alone: a chain from arrays written by hand (no MuJoCo anywhere), its FK and Jacobian.
-// Links armkin::core only; run.sh checks that the executable does not load libmujoco.
-#include <armkin/chain.hpp>
-#include <armkin/fk.hpp>
-#include <armkin/jacobian.hpp>
+// Links armkin::core only; run.sh checks that the executable does not load libmujoco. It includes
+// the umbrella header: every installed header compiles without MuJoCo's.
+#include <armkin/armkin.hpp>
 #include <cstdio>
 #include <vector>
 
-int main() {
+int main(int argc, char**) {
+  if (argc > 1) {  // `consumer_core version`: the installed armkin/version.hpp
+    std::printf("armkin %s %d.%d.%d\n", armkin::kVersionString, ARMKIN_VERSION_MAJOR, ARMKIN_VERSION_MINOR,
+                ARMKIN_VERSION_PATCH);
+    return 0;
+  }
   // One hinge about z at the world origin, a site 0.5 m along x.
   armkin::KinematicArrays m;
   m.nq = m.nv = m.njnt = m.nsite = 1;

@@ -25,11 +25,23 @@ echo "$core"
 # q = 0.3 rad about z: the tip at 0.5 (cos q, sin q, 0), moving along 0.5 (-sin q, cos q, 0).
 [[ "$core" == "core dof 1 tip 0.477668 0.147760 0.000000 jacp -0.147760 0.477668 0.000000" ]]
 if ldd "$tmp/build/consumer_core" | grep -qi mujoco; then echo "consumer_core loads MuJoCo"; exit 1; fi
-# Only public headers are installed: no internal ones, and no MuJoCo include outside armkin/mujoco/.
+# armkin/version.hpp says the version of project() in CMakeLists.txt, the macros and the string alike.
+version=$(sed -n 's/^project(armkin VERSION \([0-9.]*\).*/\1/p' "$root/CMakeLists.txt")
+out=$("$tmp/build/consumer_core" version)
+echo "$out"
+[[ "$out" == "armkin $version $version" ]] || { echo "armkin/version.hpp does not say $version"; exit 1; }
+# Only public headers are installed (docs/conventions.md, "Installed headers"): no internal ones,
+# not the experiments' (nor their library), nothing installed includes them, and no MuJoCo
+# include outside armkin/mujoco/.
 inc="$tmp/prefix/include/armkin"
 for f in trig.hpp kdl.hpp kdl_chain.hpp; do
   if find "$inc" -name "$f" | grep -q .; then echo "internal header $f is installed"; exit 1; fi
 done
+[ ! -e "$inc/experiments" ] || { echo "include/armkin/experiments is installed"; exit 1; }
+if grep -rl 'armkin/experiments/' "$inc" | grep -q .; then echo "an installed header includes an experiments header"; exit 1; fi
+if find "$tmp/prefix/lib" -name 'libarmkin_experiments*' -o -name 'libarmkin_kdl*' | grep -q .; then
+  echo "the experiments library is installed"; exit 1
+fi
 if grep -l 'mujoco/mujoco.h' "$inc"/*.hpp "$inc"/experiments/*.hpp 2>/dev/null | grep -q .; then
   echo "a core or experiments header includes MuJoCo"; exit 1
 fi
