@@ -139,6 +139,10 @@ if(ARMKIN_BUILD_TESTS AND NOT ARMKIN_WITH_URDFDOM)
 endif()
 
 set(ARMKIN_WARNINGS -Wall -Wextra -Wpedantic)
+# No absolute source path in what is installed (tests/consumer/run.sh checks): in the builds with
+# debug information and asserts, __FILE__ and the debug information name armkin's files relative
+# to the project. A Release build has neither (and keeps its ccache hits across checkouts).
+add_compile_options($<$<CONFIG:Debug,RelWithDebInfo>:-ffile-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=>)
 
 # --- the library: core arithmetic (no MuJoCo), the MuJoCo bridge, the experiments -------------
 # Sources are globbed per layer so that adding a file needs no edit here.
@@ -166,8 +170,10 @@ set_target_properties(armkin_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDE
 add_library(armkin_mujoco ${ARMKIN_MUJOCO_SOURCES})
 target_link_libraries(armkin_mujoco PUBLIC armkin_core PRIVATE MuJoCo::MuJoCo tinyxml2::tinyxml2)
 target_compile_options(armkin_mujoco PRIVATE ${ARMKIN_WARNINGS})
-target_compile_definitions(armkin_mujoco PRIVATE
-  ARMKIN_SOURCE_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+# The embedded models are found beside the running program (mj::default_model_path): the build
+# tree gets the installed layout, share/armkin/models, as a link to the source tree's models/.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/armkin)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/share/armkin/models SYMBOLIC)
 set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
 
 # Rendering (src/mujoco/render.cpp): MuJoCo's own renderer, offscreen through OSMesa (Mesa's

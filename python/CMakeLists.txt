@@ -47,10 +47,11 @@ add_custom_target(armkin_python_files ALL
   COMMENT "armkin Python package in ${ARMKIN_PYTHON_DIR}")
 add_dependencies(armkin_python armkin_python_files)
 
-# Where the embedded models and the CLI are, seen from the package: in the build tree the library
-# finds the models in the source tree; installed, they are in <prefix>/share/armkin/models and the
-# CLI in <prefix>/bin (in a wheel: armkin/share/armkin/models and armkin/bin).
-set(ARMKIN_PY_MODEL_DIR "None")
+# Where the embedded models and the CLI are, seen from the package, as relative paths: in the
+# build tree the source tree's models/; installed, <prefix>/share/armkin/models and the CLI in
+# <prefix>/bin (in a wheel: armkin/share/armkin/models and armkin/bin).
+file(RELATIVE_PATH ARMKIN_PY_MODEL_REL ${ARMKIN_PYTHON_DIR}/armkin ${PROJECT_SOURCE_DIR}/models)
+set(ARMKIN_PY_MODEL_DIR "\"${ARMKIN_PY_MODEL_REL}\"")
 set(ARMKIN_PY_CLI "None")
 configure_file(config.py.in ${ARMKIN_PYTHON_DIR}/armkin/_config.py @ONLY)
 file(RELATIVE_PATH ARMKIN_PY_MODEL_REL

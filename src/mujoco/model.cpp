@@ -15,17 +15,21 @@ namespace armkin::mj {
 void ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
 void DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
 
+// Found relative to the running program, never through a path compiled in: <prefix>/bin/armkin
+// reads <prefix>/share/armkin/models (a wheel: armkin/bin and armkin/share/armkin), and the build
+// tree mirrors that layout (build/share/armkin/models links the source tree's models/, for
+// build/bin and build/tests alike). Other programs give the model file.
 std::string default_model_path() {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  std::vector<fs::path> candidates;
-  if (!ec) candidates.push_back(exe.parent_path().parent_path() / "share/armkin/models/so101/scene.xml");
-  candidates.push_back(fs::path(ARMKIN_SOURCE_MODEL_DIR) / "so101/scene.xml");
-  for (const auto& p : candidates)
-    if (fs::is_regular_file(p, ec)) return p.string();
-  throw InputError("the embedded SO-101 model was not found (looked in " + candidates.front().string() + " and " +
-                   candidates.back().string() + "); give a model file");
+  if (ec) throw InputError("the embedded SO-101 model is found beside the program, which is unknown here; give a model file");
+  const fs::path p = exe.parent_path().parent_path() / "share/armkin/models/so101/scene.xml";
+  if (!fs::is_regular_file(p, ec))
+    throw InputError("the embedded SO-101 model was not found (looked in " + p.string() + "); give a model file");
+  // The build tree's link resolved: the path printed is the model's own.
+  const fs::path real = fs::canonical(p, ec);
+  return ec ? p.string() : real.string();
 }
 
 ModelPtr load_model(const std::string& path) {

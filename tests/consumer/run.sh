@@ -42,6 +42,15 @@ if grep -rl 'armkin/experiments/' "$inc" | grep -q .; then echo "an installed he
 if find "$tmp/prefix/lib" -name 'libarmkin_experiments*' -o -name 'libarmkin_kdl*' | grep -q .; then
   echo "the experiments library is installed"; exit 1
 fi
+# No absolute source path in anything installed that was compiled (libraries, the tool, the
+# module): the embedded models are found relative to the program, files are named relative to
+# the project (-ffile-prefix-map).
+while IFS= read -r f; do
+  if strings -a "$f" | grep -qF "$root/"; then
+    echo "${f#"$tmp/prefix/"} holds the source path $root/: $(strings -a "$f" | grep -F "$root/" | head -n 3 | tr '\n' ' ')"
+    exit 1
+  fi
+done < <(find "$tmp/prefix/lib" "$tmp/prefix/bin" -type f \( -name '*.a' -o -name '*.so*' -o -perm -u+x \) ! -name 'libmujoco*')
 if grep -l 'mujoco/mujoco.h' "$inc"/*.hpp "$inc"/experiments/*.hpp 2>/dev/null | grep -q .; then
   echo "a core or experiments header includes MuJoCo"; exit 1
 fi
