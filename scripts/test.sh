@@ -5,9 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
-# setup.sh installs every tool the suite uses (chromium among them), so here a missing one is a
-# failure, not a skip.
-export ARMKIN_REQUIRE_TOOLS=1
+# setup.sh installs every tool the suite uses (chromium among them) and ../shared is beside the
+# checkout, so here a missing one is a failure, not a skip (tests/require.hpp, tests/python/conftest.py).
+export ARMKIN_REQUIRE_ALL=1
 scripts/setup.sh build
 (cd build && ctest --output-on-failure -j"$jobs")
 # The package as pip installs it, tested from a fresh venv (a few minutes: ccache has build/'s objects).

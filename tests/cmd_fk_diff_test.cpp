@@ -29,7 +29,7 @@ TEST(FkDiffCommand, TablePerBodyAndDeterminism) {
 }
 
 TEST(FkDiffCommand, ReferenceModelWithMeshes) {
-  if (reference_so101().empty()) GTEST_SKIP() << "reference model not present";
+  if (reference_so101().empty()) ARMKIN_MISSING("reference model not present");
   const RunResult r = run_armkin("fk-diff --json --model " + reference_so101());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_LE(r.json()["worst_position_m"].get<double>(), 1e-15);
@@ -65,7 +65,7 @@ bool mj_version_below_3() { return mj::version() < "3"; }  // the tool links the
 const std::string kMakers = ARMKIN_SOURCE_DIR "/../shared/models/so-arm100/";
 
 TEST(FkDiffCommand, MakersUrdfWithoutMeshes) {
-  if (!std::filesystem::exists(kMakers + "so101_new_calib.urdf")) GTEST_SKIP() << "so-arm100 not present";
+  if (!std::filesystem::exists(kMakers + "so101_new_calib.urdf")) ARMKIN_MISSING("so-arm100 not present");
   const std::string model = "--model " + kMakers + "so101_new_calib.urdf --body gripper_frame_link --json";
   const RunResult r = run_armkin("fk-diff " + model);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -82,7 +82,7 @@ TEST(FkDiffCommand, MakersUrdfWithoutMeshes) {
 }
 
 TEST(FkDiffCommand, MakersMjcfLoadsForKinematics) {
-  if (!std::filesystem::exists(kMakers + "so101_new_calib.xml")) GTEST_SKIP() << "so-arm100 not present";
+  if (!std::filesystem::exists(kMakers + "so101_new_calib.xml")) ARMKIN_MISSING("so-arm100 not present");
   const RunResult r = run_armkin("fk-diff --poses 200 --json --model " + kMakers + "so101_new_calib.xml");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err_lines(), mj_version_below_3() ? 2 : 1) << r.err;

@@ -16,6 +16,7 @@
 #include "armkin/mujoco/png.hpp"
 #include "armkin/mujoco/render.hpp"
 #include "cli_helpers.hpp"
+#include "require.hpp"
 #include "xml_check.hpp"
 
 namespace {
@@ -272,12 +273,8 @@ bool decode_png(const std::string& file, int& width, int& height, std::vector<ui
   return true;
 }
 
-// scripts/test.sh (and so CI) installs every tool and sets ARMKIN_REQUIRE_TOOLS: there a missing
-// Chromium fails the suite instead of skipping the screenshot.
-bool tools_required() {
-  const char* v = std::getenv("ARMKIN_REQUIRE_TOOLS");
-  return v && *v && std::string(v) != "0";
-}
+// CI and scripts/test.sh install every tool: there a missing Chromium fails the suite instead of
+// skipping the screenshot (tests/require.hpp).
 std::string missing_tool() {
   if (!fs::exists("/usr/bin/chromium")) return "chromium is not installed (Debian package chromium)";
   if (!zlib_uncompress()) return "libz.so.1 not found, cannot read the screenshot";
@@ -291,8 +288,9 @@ bool html_has_section(const std::string& id) {
 void ReportRendersInHeadlessChromium() {
   ASSERT_EQ(run.code, 0) << run.err;
   if (const std::string why = missing_tool(); !why.empty()) {
-    if (tools_required()) ADD_FAILURE() << why << "; ARMKIN_REQUIRE_TOOLS is set";
-    return;  // outside scripts/test.sh, the test below reports the skip
+    if (const std::string r = armkin::test::missing_is_failure_because(); !r.empty())
+      ADD_FAILURE() << why << " (a failure, not a skip: " << r << ")";
+    return;  // elsewhere the test below reports the skip
   }
   const fs::path profile = dir / "chromium-profile";
   const fs::path png = dir / "screenshot.png";
@@ -392,7 +390,7 @@ TEST(Lesson, QuickRunWritesEveryOutput) {
   fs::remove_all(dir);
 }
 
-// Makes a skipped screenshot visible in the test report; with ARMKIN_REQUIRE_TOOLS, a failure.
+// Makes a skipped screenshot visible in the test report; in CI, a failure (tests/require.hpp).
 TEST(Lesson, ChromiumAndZlibArePresentForTheScreenshotCheck) {
   const std::string why = missing_tool();
   if (why.empty()) {  // the tools are there: the PNG reader's zlib must inflate a known stream
@@ -403,8 +401,7 @@ TEST(Lesson, ChromiumAndZlibArePresentForTheScreenshotCheck) {
     EXPECT_EQ(std::string(reinterpret_cast<const char*>(text), len), "armkin");
     return;
   }
-  if (tools_required()) FAIL() << why << "; ARMKIN_REQUIRE_TOOLS is set";
-  GTEST_SKIP() << why;
+  ARMKIN_MISSING(why);
 }
 
 // ---- bad --out ---------------------------------------------------------------------------------

@@ -95,7 +95,7 @@ TEST(CmdSettle, Ladder) {
 
 TEST(CmdSettle, RefusesAModelWhoseMeshesAreMissing) {
   const std::string makers = ARMKIN_SOURCE_DIR "/../shared/models/so-arm100/";
-  if (!std::filesystem::exists(makers + "so101_new_calib.urdf")) GTEST_SKIP() << "so-arm100 not present";
+  if (!std::filesystem::exists(makers + "so101_new_calib.urdf")) ARMKIN_MISSING("so-arm100 not present");
   for (const char* file : {"so101_new_calib.urdf", "so101_new_calib.xml"}) {
     for (const char* cmd : {"settle", "kp-sweep", "ladder", "lesson --quick --out /nonexistent/never"})
       expect_bad_input(std::string(cmd) + " --model " + makers + file, "mesh files are missing");

@@ -41,7 +41,7 @@ TEST(FkDiff, SameSeedSameResult) {
 
 TEST(FkDiff, UrdfdomReadingAgainstMujocosReading) {
   const std::string urdf = ARMKIN_SOURCE_DIR "/../shared/models/so-arm100/so101_new_calib.urdf";
-  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "so-arm100 not present";
+  if (!std::filesystem::exists(urdf)) ARMKIN_MISSING("so-arm100 not present");
   FkDiffConfig cfg;
   cfg.model = urdf;
   cfg.chain.body = "gripper_frame_link";

@@ -85,7 +85,7 @@ void expect_matches(const std::string& path, const ChainSpec& spec, double tol, 
 TEST(ForwardKinematics, EmbeddedSo101MatchesMujoco) { expect_matches(test::embedded_so101(), {}, 1e-15, 2e-15, true); }
 
 TEST(ForwardKinematics, ReferenceSo101WithMeshesMatchesMujoco) {
-  if (test::reference_so101().empty()) GTEST_SKIP() << "../shared/models/so101-mujoco2 not present";
+  if (test::reference_so101().empty()) ARMKIN_MISSING("../shared/models/so101-mujoco2 not present");
   expect_matches(test::reference_so101(), {}, 1e-15, 2e-15, true);
 }
 

@@ -47,7 +47,7 @@ ModelDiffResult diff(const std::string& b, FitKind fit, int poses = 400) {
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 TEST(ModelDiff, EmbeddedAgainstMenagerieIsTheSameArm) {
-  if (test::reference_so101().empty()) GTEST_SKIP() << "reference model not present";
+  if (test::reference_so101().empty()) ARMKIN_MISSING("reference model not present");
   ModelDiffConfig cfg;
   cfg.model_a = test::embedded_so101();
   cfg.model_b = test::reference_so101();
@@ -85,7 +85,7 @@ ModelDiffResult diff_files(const std::string& a, const std::string& frame_a, con
 
 TEST(ModelDiff, MenagerieAgainstMakersUrdfDiffersByTheToolFrame) {
   if (test::reference_so101().empty() || makers("so101_new_calib.urdf").empty())
-    GTEST_SKIP() << "reference models not present";
+    ARMKIN_MISSING("reference models not present");
   const ModelDiffResult r = diff_files(test::reference_so101(), "gripperframe", makers("so101_new_calib.urdf"),
                                        "gripper_frame_link", FitKind::kFrames);
   // The tool frames are 19.9 mm and a quarter turn apart; every joint agrees to the URDF's rounding.
@@ -99,7 +99,7 @@ TEST(ModelDiff, MenagerieAgainstMakersUrdfDiffersByTheToolFrame) {
 
 TEST(ModelDiff, MakersUrdfAgainstMakersMjcfTurnTheToolFrame) {
   if (makers("so101_new_calib.urdf").empty() || makers("so101_new_calib.xml").empty())
-    GTEST_SKIP() << "reference models not present";
+    ARMKIN_MISSING("reference models not present");
   const ModelDiffResult r = diff_files(makers("so101_new_calib.urdf"), "gripper_frame_link",
                                        makers("so101_new_calib.xml"), "gripperframe", FitKind::kAll);
   // Same tool point to a few micrometres, tool axes a quarter turn apart.
@@ -111,7 +111,7 @@ TEST(ModelDiff, MakersUrdfAgainstMakersMjcfTurnTheToolFrame) {
 }
 
 TEST(ModelDiff, EmbeddedAgainstMakersUrdfIsMenageriesGap) {
-  if (makers("so101_new_calib.urdf").empty()) GTEST_SKIP() << "reference models not present";
+  if (makers("so101_new_calib.urdf").empty()) ARMKIN_MISSING("reference models not present");
   const ModelDiffResult r = diff_files(test::embedded_so101(), "gripperframe", makers("so101_new_calib.urdf"),
                                        "gripper_frame_link", FitKind::kFrames);
   EXPECT_NEAR(r.raw.median_m, 0.0199, 0.0002);

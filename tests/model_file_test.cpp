@@ -86,7 +86,7 @@ void expect_same_kinematics(const KinematicArrays& a, const KinematicArrays& b) 
 // ------------------------------------------------------------------------ the makers' files
 
 TEST(ModelFile, MakersUrdfLoadsWithoutItsMeshesAndKeepsTheToolFrame) {
-  if (!have_shared()) GTEST_SKIP() << "../shared/models/so-arm100 not present";
+  if (!have_shared()) ARMKIN_MISSING("../shared/models/so-arm100 not present");
   const mj::LoadedModel loaded = mj::load_model_file(kUrdf);
   EXPECT_EQ(loaded.format, mj::ModelFormat::kUrdf);
   EXPECT_TRUE(loaded.edits.fixed_links_kept);
@@ -113,7 +113,7 @@ TEST(ModelFile, MakersUrdfLoadsWithoutItsMeshesAndKeepsTheToolFrame) {
 }
 
 TEST(ModelFile, MakersUrdfFkMatchesMujocoTo1e15) {
-  if (!have_shared()) GTEST_SKIP() << "../shared/models/so-arm100 not present";
+  if (!have_shared()) ARMKIN_MISSING("../shared/models/so-arm100 not present");
   const mj::Arm arm = mj::load_arm(kUrdf, {"", "gripper_frame_link", {}}, mj::ModelFileOptions{});
   mj::DataPtr d = mj::make_data(arm.model.get());
   FkWorkspace ws(arm.chain);
@@ -132,7 +132,7 @@ TEST(ModelFile, MakersUrdfFkMatchesMujocoTo1e15) {
 }
 
 TEST(ModelFile, MakersUrdfIsRefusedForPhysics) {
-  if (!have_shared()) GTEST_SKIP() << "../shared/models/so-arm100 not present";
+  if (!have_shared()) ARMKIN_MISSING("../shared/models/so-arm100 not present");
   try {
     mj::load_model_file(kUrdf, {mj::ModelUse::kPhysics});
     FAIL() << "a URDF without its meshes loaded for physics";
@@ -145,7 +145,7 @@ TEST(ModelFile, MakersUrdfIsRefusedForPhysics) {
 }
 
 TEST(ModelFile, MakersMjcfLoadsForKinematicsWithKvDropped) {
-  if (!have_shared()) GTEST_SKIP() << "../shared/models/so-arm100 not present";
+  if (!have_shared()) ARMKIN_MISSING("../shared/models/so-arm100 not present");
   if (!mj::rejects_mujoco3_attributes(mj::linked_version()))
     GTEST_SKIP() << "not applicable by version: MuJoCo " << mj::version() << " reads kv itself (the edit is for 2.x)";
   // The file as published: MuJoCo 2.2 rejects it.
@@ -167,7 +167,7 @@ TEST(ModelFile, ModelsThatNeedNothingCompileFromTheirOwnPath) {
   const mj::PreparedModel p = mj::prepare_model_file(test::embedded_so101(), {mj::ModelUse::kPhysics});
   EXPECT_TRUE(p.xml.empty());
   EXPECT_TRUE(p.edits.notes.empty());
-  if (test::reference_so101().empty()) GTEST_SKIP() << "so101-mujoco2 not present";
+  if (test::reference_so101().empty()) ARMKIN_MISSING("so101-mujoco2 not present");
   // The reference model with its meshes (an include, meshdir="../so101-menagerie/assets").
   for (auto use : {mj::ModelUse::kKinematics, mj::ModelUse::kPhysics}) {
     const mj::PreparedModel r = mj::prepare_model_file(test::reference_so101(), {use});

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "require.hpp"
+
 #ifndef ARMKIN_SOURCE_DIR
 #error "ARMKIN_SOURCE_DIR must be defined (path of the project root)"
 #endif
@@ -257,7 +259,7 @@ class So101ModelTest : public MujocoTest {};
 
 TEST_F(So101ModelTest, EmbeddedMatchesReference) {
   if (!std::filesystem::exists(kReferenceScene)) {
-    GTEST_SKIP() << "reference model not found: " << kReferenceScene;
+    ARMKIN_MISSING(std::string("reference model not found: ") + kReferenceScene);
   }
   ModelPtr embedded = Load(kEmbeddedScene);
   ModelPtr reference = Load(kReferenceScene);

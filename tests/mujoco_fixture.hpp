@@ -10,6 +10,7 @@
 
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/version.hpp"
+#include "require.hpp"  // ARMKIN_MISSING: a missing ../shared file or tool
 
 namespace armkin::test {
 

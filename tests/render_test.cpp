@@ -45,12 +45,8 @@ size_t differing_pixels(const mj::Image& a, const mj::Image& b, int y_from = 0) 
   return n;
 }
 
-#define ARMKIN_REQUIRE_RENDERER()                                                     \
-  if (!mj::renderer_available()) {                                                    \
-    if (const char* v = std::getenv("ARMKIN_REQUIRE_TOOLS"); v && *v && std::string(v) != "0") \
-      FAIL() << mj::renderer_missing() << "; ARMKIN_REQUIRE_TOOLS is set";           \
-    GTEST_SKIP() << mj::renderer_missing();                                           \
-  }
+#define ARMKIN_REQUIRE_RENDERER() \
+  if (!mj::renderer_available()) ARMKIN_MISSING(mj::renderer_missing())
 
 TEST(Render, PictureHasTheAskedSizeAndDecodesBackThroughLibpng) {
   ARMKIN_REQUIRE_RENDERER();

@@ -87,7 +87,7 @@ TEST(Settle, GravityCompensationRemovesTheFreeGapNotTheContactGap) {
 
 TEST(Settle, ReferenceModelWithMeshesAgrees) {
   const std::string ref = test::reference_so101();
-  if (ref.empty()) GTEST_SKIP() << "../shared/models/so101-mujoco2 not found";
+  if (ref.empty()) ARMKIN_MISSING("../shared/models/so101-mujoco2 not found");
   const SettleResult r = run_settle(config(ref));
   const SettleResult& b = baseline();
   EXPECT_EQ(r.warnings, 0) << r.first_warning;

@@ -164,7 +164,7 @@ TEST(UrdfReader, TrapChainAgreesWithMujocosImport) {
 }
 
 TEST(UrdfReader, MakersUrdfAgreesWithMujocoOver2000Poses) {
-  if (!fs::exists(kUrdf)) GTEST_SKIP() << "../shared/models/so-arm100 not present";
+  if (!fs::exists(kUrdf)) ARMKIN_MISSING("../shared/models/so-arm100 not present");
   EXPECT_LE(worst_gap_against_mujoco(kUrdf, "gripper_frame_link", 2000), 1e-14);
   const KinematicArrays k = urdf::read_urdf(kUrdf);
   EXPECT_EQ(k.njnt, 6);

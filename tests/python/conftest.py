@@ -12,6 +12,26 @@ if not any(os.path.isdir(os.path.join(p, "armkin")) for p in sys.path if p):
 
 SANITIZED = os.environ.get("ARMKIN_SANITIZED") == "1"
 
+
+def missing_is_failure_because():
+    """The variable that makes a missing piece a failure ("" when none does): CI runs with CI=true
+    and scripts/test.sh sets ARMKIN_REQUIRE_ALL=1. The same rule as tests/require.hpp."""
+    for name in ("ARMKIN_REQUIRE_ALL", "CI"):
+        v = os.environ.get(name, "")
+        if v and v not in ("0", "false", "False", "FALSE"):
+            return f"{name}={v}"
+    return ""
+
+
+def missing(why, allow_module_level=False):
+    """A test that cannot run because a file of ../shared or a tool is missing: a skip on a
+    developer's machine, a failure where everything must be there (missing_is_failure_because).
+    Not for what a build legitimately lacks (the sanitized pass's peers): those stay skips."""
+    because = missing_is_failure_because()
+    if because:
+        pytest.fail(f"{why} (a failure, not a skip: {because})", pytrace=False)
+    pytest.skip(why, allow_module_level=allow_module_level)
+
 # scripts/test.sh runs the suite on the package pip installed (ARMKIN_INSTALLED=1): make sure that
 # is the armkin imported, not a build tree's.
 if os.environ.get("ARMKIN_INSTALLED") == "1":

@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT, SANITIZED
+from conftest import ROOT, SANITIZED, missing
 
 PROBES = os.environ.get("ARMKIN_PROBE_DIR", os.path.join(ROOT, "build", "bench", "probes"))
 
@@ -44,7 +44,7 @@ def test_python_bench_quick_json():
         assert r["python_batch_vs_cpp"] == r["fk_batch_poses_per_s_2"] / r["cpp_fk_batch_poses_per_s_2"] > 0
     assert r["binding"] == "pybind11"
     if not os.path.isdir(PROBES):
-        pytest.skip(f"no binding probes in {PROBES} (built by the bench/ targets)")
+        missing(f"no binding probes in {PROBES} (built by the bench/ targets)")
     for key in ("bare_call_us", "bare_call_pybind11_us", "bare_call_nanobind_us", "fk_over_bare_call"):
         assert r[key] > 0, key
     assert r["bare_call_us"] == r["bare_call_pybind11_us"]

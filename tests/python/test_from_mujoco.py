@@ -4,9 +4,12 @@ import numpy as np
 import pytest
 
 import armkin
-from conftest import SANITIZED, so101_scene
+from conftest import SANITIZED, missing, so101_scene
 
-mujoco = pytest.importorskip("mujoco")
+try:
+    import mujoco
+except ImportError:
+    missing("the mujoco package is not installed (requirements.txt)", allow_module_level=True)
 pytestmark = pytest.mark.skipif(SANITIZED, reason="the sanitized build links Debian's MuJoCo, not the mujoco package's")
 
 

@@ -10,7 +10,7 @@ import pytest
 
 import armkin
 from armkin.lerobot import RobotKinematics
-from conftest import ROOT
+from conftest import ROOT, missing
 
 sys.path.insert(0, os.path.join(ROOT, "examples", "python"))
 import lerobot_teleop  # noqa: E402
@@ -19,23 +19,15 @@ URDF = os.path.join(ROOT, "..", "shared", "models", "so-arm100", "so101_new_cali
 MJCF = os.path.join(ROOT, "models", "so101", "scene.xml")
 
 
-def urdf_loads():
-    try:
-        armkin.load(URDF, body="gripper_frame_link")
-        return True
-    except ValueError:
-        return False
-
-
-MODELS = [pytest.param((MJCF, "gripperframe"), id="mjcf-site")]
-if os.path.isfile(URDF):
-    MODELS.append(pytest.param((URDF, "gripper_frame_link"), id="makers-urdf", marks=pytest.mark.skipif(
-        not urdf_loads(), reason="this build's loader reads no URDF (needs the model-files loader, issue 14)")))
+MODELS = [pytest.param((MJCF, "gripperframe"), id="mjcf-site"),
+          pytest.param((URDF, "gripper_frame_link"), id="makers-urdf")]
 
 
 @pytest.fixture(scope="module", params=MODELS)
 def model(request):
     path, frame = request.param
+    if not os.path.isfile(path):
+        missing(f"{path} is not present (../shared/models/so-arm100)")
     # The five arm joints given, as LeRobot's SO-101 code does (None: the URDF's gripper too,
     # tests/python/test_lerobot_peer.py).
     arm = armkin.load(path, **_frame_kw(path, frame))

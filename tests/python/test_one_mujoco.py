@@ -7,9 +7,12 @@ import sys
 
 import pytest
 
-from conftest import SANITIZED
+from conftest import SANITIZED, missing
 
-pytest.importorskip("mujoco")
+try:
+    import mujoco  # noqa: F401
+except ImportError:
+    missing("the mujoco package is not installed (requirements.txt)", allow_module_level=True)
 pytestmark = pytest.mark.skipif(SANITIZED, reason="the sanitized build links Debian's MuJoCo, not the mujoco package's")
 
 # Run in a fresh interpreter: which libmujoco files are mapped, and armkin's FK against
@@ -57,7 +60,7 @@ def test_one_libmujoco_whichever_is_imported_first(order):
 
 
 def test_same_process_results_equal_mj_kinematics():
-    import mujoco
+    import mujoco  # noqa: F401
     import numpy as np
 
     import armkin
