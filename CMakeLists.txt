@@ -170,7 +170,7 @@ set_target_properties(armkin_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDE
 add_library(armkin_mujoco ${ARMKIN_MUJOCO_SOURCES})
 target_link_libraries(armkin_mujoco PUBLIC armkin_core PRIVATE MuJoCo::MuJoCo tinyxml2::tinyxml2)
 target_compile_options(armkin_mujoco PRIVATE ${ARMKIN_WARNINGS})
-# The embedded models are found beside the running program (mj::default_model_path): the build
+# The embedded models are found above the running program (mj::default_model_path): the build
 # tree gets the installed layout, share/armkin/models, as a link to the source tree's models/.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/armkin)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/share/armkin/models SYMBOLIC)

@@ -15,21 +15,29 @@ namespace armkin::mj {
 void ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
 void DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
 
-// Found relative to the running program, never through a path compiled in: <prefix>/bin/armkin
-// reads <prefix>/share/armkin/models (a wheel: armkin/bin and armkin/share/armkin), and the build
-// tree mirrors that layout (build/share/armkin/models links the source tree's models/, for
-// build/bin and build/tests alike). Other programs give the model file.
+// Found relative to the running program, never through a path compiled in: the first
+// share/armkin/models/so101/scene.xml beside one of the program's ancestor directories. The
+// installed tool, <prefix>/bin/armkin, reads <prefix>/share/armkin/models (a wheel: armkin/bin
+// and armkin/share/armkin); the build tree mirrors that layout (build/share/armkin/models links
+// the source tree's models/) for build/bin, build/tests and build-fuzz/tests/fuzz alike. Other
+// programs give the model file.
 std::string default_model_path() {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw InputError("the embedded SO-101 model is found beside the program, which is unknown here; give a model file");
-  const fs::path p = exe.parent_path().parent_path() / "share/armkin/models/so101/scene.xml";
-  if (!fs::is_regular_file(p, ec))
-    throw InputError("the embedded SO-101 model was not found (looked in " + p.string() + "); give a model file");
-  // The build tree's link resolved: the path printed is the model's own.
-  const fs::path real = fs::canonical(p, ec);
-  return ec ? p.string() : real.string();
+  const fs::path rel = "share/armkin/models/so101/scene.xml";
+  for (fs::path d = exe.parent_path().parent_path();; d = d.parent_path()) {
+    const fs::path p = d / rel;
+    if (fs::is_regular_file(p, ec)) {
+      // The build tree's link resolved: the path printed is the model's own.
+      const fs::path real = fs::canonical(p, ec);
+      return ec ? p.string() : real.string();
+    }
+    if (d == d.parent_path()) break;
+  }
+  throw InputError("the embedded SO-101 model was not found (looked for " + rel.string() + " above " +
+                   exe.parent_path().string() + "); give a model file");
 }
 
 ModelPtr load_model(const std::string& path) {

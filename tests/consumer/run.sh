@@ -38,7 +38,7 @@ for f in trig.hpp kdl.hpp kdl_chain.hpp; do
   if find "$inc" -name "$f" | grep -q .; then echo "internal header $f is installed"; exit 1; fi
 done
 [ ! -e "$inc/experiments" ] || { echo "include/armkin/experiments is installed"; exit 1; }
-if grep -rl 'armkin/experiments/' "$inc" | grep -q .; then echo "an installed header includes an experiments header"; exit 1; fi
+if grep -rlE '#include *[<"]armkin/experiments/' "$inc" | grep -q .; then echo "an installed header includes an experiments header"; exit 1; fi
 if find "$tmp/prefix/lib" -name 'libarmkin_experiments*' -o -name 'libarmkin_kdl*' | grep -q .; then
   echo "the experiments library is installed"; exit 1
 fi
