@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -32,7 +31,8 @@ struct BatchStats {
   int targets = 0, solved = 0, outside_limits = 0, false_success = 0;
   int mujoco_checked = 0;  // solutions re-measured by mj_kinematics
   double median_iterations = 0, median_residual = 0, worst_residual = 0, worst_rad = 0;
-  double solve_seconds = 0;  // wall time inside solve_ik, summed
+  long long total_iterations = 0;  // every attempt's iterations over every target, solved or not
+  long long total_restarts = 0;
 };
 
 Chain load_chain(const std::string& path, const std::string& site) {
@@ -84,9 +84,9 @@ BatchStats run_batch(const Chain& chain, Task task, int n, const IkOptions& o, u
       t.has_rotation = true;
       t.R_WE = check.R_WE;
     }
-    const auto t0 = std::chrono::steady_clock::now();
     solve_ik(chain, t, nullptr, o, ws, r);
-    s.solve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.total_iterations += r.iterations;
+    s.total_restarts += r.restarts;
     for (int c = 0; c < chain.dof(); ++c) {
       const Range lim = limit_range(chain, c);
       s.outside_limits += r.q[c] < lim.lower || r.q[c] > lim.upper;
@@ -154,22 +154,25 @@ TEST(Ik, DefaultBeatsDlsOnTheSameTargets) {
   EXPECT_LT(s.median_residual, d.median_residual * 1e-3);
 }
 
-#ifdef NDEBUG
-// Speed, in the optimised build only: the whole batch of 200, default against dls. The margin
-// is wide (about 3x measured) so that a busy machine does not flip it.
-TEST(Ik, DefaultIsFasterThanDls) {
+// The work behind the default's speed, counted instead of timed (the times themselves are the
+// bench's: `armkin bench` ik_us against ik_dls_us, BM_ArmkinIkDls): over the same 200 targets,
+// every attempt's iterations (one FK and one Jacobian each) summed, failures and restarts
+// included. The seed table puts the default's first attempt near the answer and its steps
+// converge quadratically; dls's fixed damping converges linearly from one seed. Measured on
+// MuJoCo 4.2.0's SO-101: 1002 iterations (11 restarts) against 10872 (103); the bound is 5x.
+TEST(Ik, DefaultDoesAFifthOfDlssWorkOrLess) {
   const Chain chain = load_chain(test::embedded_so101(), "gripperframe");
-  auto time_batch = [&](const IkOptions& o) { return run_batch(chain, Task::kPosition, 200, o, 1).solve_seconds; };
-  time_batch(IkOptions{});  // warm-up
-  double best_default = 1e9, best_dls = 1e9;
-  for (int i = 0; i < 3; ++i) {
-    best_default = std::min(best_default, time_batch(IkOptions{}));
-    best_dls = std::min(best_dls, time_batch(IkOptions::dls()));
-  }
-  std::printf("200 targets: default %.2f ms, dls %.2f ms\n", 1e3 * best_default, 1e3 * best_dls);
-  EXPECT_LT(best_default, best_dls);
+  const BatchStats d = run_batch(chain, Task::kPosition, 200, IkOptions::dls(), 1);
+  const BatchStats s = run_batch(chain, Task::kPosition, 200, IkOptions{}, 1);
+  std::printf("200 targets: default %lld iterations (%lld restarts), dls %lld iterations (%lld restarts)\n",
+              s.total_iterations, s.total_restarts, d.total_iterations, d.total_restarts);
+  EXPECT_EQ(s.solved, s.targets);
+  EXPECT_GT(s.total_iterations, 0);
+  EXPECT_LT(5 * s.total_iterations, d.total_iterations);
+  // The same targets, the same counts: deterministic, unlike a wall-clock race.
+  const BatchStats again = run_batch(chain, Task::kPosition, 200, IkOptions{}, 1);
+  EXPECT_EQ(again.total_iterations, s.total_iterations);
 }
-#endif
 
 TEST(Ik, DefaultOnTrapChains) {
   const uint64_t chains = kScale == 1 ? 6 : 12;  // each chain builds two seed tables

@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "armkin/error.hpp"
+#include "armkin/experiments/jacobian.hpp"
+#include "cli_helpers.hpp"
 
 namespace armkin::experiments {
 namespace {
@@ -21,11 +26,43 @@ TEST(Limits, CheckCount) {
   EXPECT_THROW(check_count("--targets", -5, kMaxIkTargets), InputError);
 }
 
-TEST(Limits, BoundsAreOrdered) {
-  // The physics and the sweep run a pose many times over: their bounds are the tighter ones.
-  EXPECT_LT(kMaxSettleTargets, kMaxIkTargets);
-  EXPECT_LT(kMaxSweepPoses, kMaxPoses);
-  EXPECT_GE(kMaxEpsSteps, 25);  // --fine's grid fits
+// Each command enforces its row of the table: one above the bound is refused in one line that
+// names the bound, before any work (a run at the bound itself would take minutes).
+TEST(Limits, EveryCommandRefusesOneAboveItsBound) {
+  const auto above = [](long long max) { return std::to_string(max + 1); };
+  const auto names = [](long long max) { return "from 1 to " + std::to_string(max) + ", got " + std::to_string(max + 1); };
+  std::string many_eps, many_kp;
+  for (int i = 0; i <= kMaxEpsSteps; ++i) many_eps += (i ? "," : "") + std::string("1e-6");
+  for (int i = 0; i <= kMaxKpList; ++i) many_kp += (i ? "," : "") + std::string("5");
+  const struct {
+    std::string args;
+    long long max;
+  } cases[] = {
+      {"fk-diff --poses " + above(kMaxPoses), kMaxPoses},
+      {"break --poses " + above(kMaxPoses), kMaxPoses},
+      {"jacobian-diff --poses " + above(kMaxPoses), kMaxPoses},
+      {"rank --poses " + above(kMaxPoses), kMaxPoses},
+      {"eps-sweep --poses " + above(kMaxSweepPoses), kMaxSweepPoses},
+      {"eps-sweep --eps " + many_eps, kMaxEpsSteps},
+      {"ik --targets " + above(kMaxIkTargets), kMaxIkTargets},
+      {"settle --targets " + above(kMaxSettleTargets), kMaxSettleTargets},
+      {"kp-sweep --targets " + above(kMaxSettleTargets), kMaxSettleTargets},
+      {"ladder --targets " + above(kMaxSettleTargets), kMaxSettleTargets},
+      {"kp-sweep --kp-list " + many_kp, kMaxKpList},
+      {"bench --poses " + above(kMaxBenchCount), kMaxBenchCount},
+      {"workspace --samples " + above(kMaxWorkspaceSamples), kMaxWorkspaceSamples},
+      {"workspace --threads " + above(kMaxThreads), kMaxThreads},
+  };
+  for (const auto& c : cases) test::expect_bad_input(c.args, names(c.max));
+}
+
+// --fine's own grid (1e-1 to 1e-14, four a decade) is within the --eps bound: eps-sweep checks
+// its steps against it, whichever chose them.
+TEST(Limits, TheFineGridFitsTheStepBound) {
+  const std::vector<double> fine = fine_eps_grid();
+  EXPECT_EQ(fine.size(), 53u);
+  EXPECT_LE(static_cast<int>(fine.size()), kMaxEpsSteps);
+  EXPECT_NO_THROW(check_count("--eps (the number of steps)", static_cast<long long>(fine.size()), kMaxEpsSteps));
 }
 
 }  // namespace
