@@ -23,8 +23,8 @@ __all__ = ["load", "from_mujoco", "Arm", "IkStatus", "IkSolution", "IkBatchSolut
 
 
 def default_model_path():
-    """The embedded SO-101 scene (MJCF): next to an installed package, else None (the library
-    then finds it in the source tree it was built from)."""
+    """The embedded SO-101 scene (MJCF): next to an installed package, or the source tree's
+    models/ for a build tree's package (both named relative to the package); None if absent."""
     rel = _config.MODEL_DIR_FROM_PACKAGE
     if rel is None:
         return None
