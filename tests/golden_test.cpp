@@ -11,9 +11,11 @@
 //   - wall-clock fields (kExcluded below) are not stored and not compared;
 //   - the model path is stored relative to the source tree.
 // ARMKIN_BINARY_OVERRIDE=path runs another build's armkin against the same files (cli_helpers.hpp).
-// The lesson's report.md is compared too, as text: every word identical except numbers, which
-// must print the same (the rounding-level ones under the same threshold as above), with its wall
-// times masked.
+// The lesson's rows are compared too: report.md's "lesson against ours" tables (the error ladder,
+// then one per experiment), row by row, the lesson's figure, ours and the verdict; a figure's
+// numbers must print the same (the rounding-level ones under the same threshold as above). The
+// prose around them (titles, explanations, captions, row labels) is not compared: rewording the
+// report needs no regeneration.
 //
 // The cases whose output depends on the MuJoCo version are stored per version
 // (tests/golden/mujoco-X.Y.Z/): the Release pass checks the default build's (PyPI's MuJoCo), the
@@ -28,11 +30,13 @@
 // afterwards to see it pass.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -169,7 +173,8 @@ std::string normalise_report(const std::string& md) {
 
 // Word by word; a word that is a number (optionally with a sign, a unit or punctuation after it
 // is split off by the regex) is compared as a printed figure.
-void compare_text(const std::string& golden, const std::string& now, std::vector<std::string>& out) {
+void compare_words(const std::string& golden, const std::string& now, const std::string& where,
+                   std::vector<std::string>& out) {
   static const std::regex word(R"([-+]?\d+(\.\d+)?([eE][-+]?\d+)?|[^\s\d]+|\d+)");
   auto words = [](const std::string& s) {
     std::vector<std::string> w;
@@ -178,22 +183,81 @@ void compare_text(const std::string& golden, const std::string& now, std::vector
     return w;
   };
   const auto g = words(golden), n = words(now);
-  const size_t count = std::min(g.size(), n.size());
-  for (size_t i = 0; i < count && out.size() < 30; ++i) {
+  bool same = g.size() == n.size();
+  for (size_t i = 0; same && i < g.size(); ++i) {
     if (g[i] == n[i]) continue;
     char* end_g = nullptr;
     char* end_n = nullptr;
     const double vg = std::strtod(g[i].c_str(), &end_g), vn = std::strtod(n[i].c_str(), &end_n);
     const bool numbers = *end_g == '\0' && *end_n == '\0' && !g[i].empty() && !n[i].empty();
-    if (numbers && std::abs(vg) < 1e-9 && std::abs(vn) < rounding_threshold(vg)) continue;
-    std::string context;
-    for (size_t k = i >= 6 ? i - 6 : 0; k < std::min(count, i + 4); ++k) context += g[k] + " ";
-    out.push_back("report.md word " + std::to_string(i) + ": golden '" + g[i] + "', now '" + n[i] + "' (near: " +
-                  context + ")");
+    same = numbers && std::abs(vg) < 1e-9 && std::abs(vn) < rounding_threshold(vg);
   }
-  if (g.size() != n.size() && out.size() < 30)
-    out.push_back("report.md has " + std::to_string(g.size()) + " words in the golden copy, now " +
+  if (!same && out.size() < 30) out.push_back(where + ": golden '" + golden + "', now '" + now + "'");
+}
+
+// report.md's "lesson against ours" tables: for each row, its label, the lesson's figure, ours and
+// the verdict, as printed.
+using LessonTable = std::vector<std::array<std::string, 4>>;
+std::vector<LessonTable> lesson_tables(const std::string& md) {
+  std::vector<LessonTable> tables;
+  std::istringstream in(md);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("| quantity | lesson | ours |", 0) == 0) {
+      tables.emplace_back();
+      inside = true;
+      continue;
+    }
+    if (!inside || line.rfind("|---", 0) == 0) continue;
+    if (line.rfind("| ", 0) != 0) {
+      inside = false;
+      continue;
+    }
+    // Cells end at an unescaped " | " (report_html.cpp escapes a pipe in a cell as "\|").
+    std::vector<std::string> cells{""};
+    for (size_t i = 2; i < line.size(); ++i) {
+      if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
+        cells.back() += '|';
+        ++i;
+      } else if (line[i] == '|' && line[i - 1] == ' ') {
+        cells.back().pop_back();  // the space before the pipe
+        cells.emplace_back();
+        ++i;  // the space after it
+      } else {
+        cells.back() += line[i];
+      }
+    }
+    cells.resize(4);
+    tables.back().push_back({cells[0], cells[1], cells[2], cells[3]});
+  }
+  return tables;
+}
+
+// The lesson's rows, golden against now: the same tables with the same number of rows, and in each
+// row the same figure, ours (as printed figures, compare_words) and verdict.
+void compare_rows(const std::string& golden_md, const std::string& now_md, std::vector<std::string>& out) {
+  const auto g = lesson_tables(golden_md), n = lesson_tables(now_md);
+  if (g.size() != n.size()) {
+    out.push_back("report.md has " + std::to_string(g.size()) + " lesson tables in the golden copy, now " +
                   std::to_string(n.size()));
+    return;
+  }
+  for (size_t t = 0; t < g.size(); ++t) {
+    const std::string table = t == 0 ? "the ladder" : "section " + std::to_string(t);
+    if (g[t].size() != n[t].size()) {
+      out.push_back("report.md, " + table + ": " + std::to_string(g[t].size()) + " rows in the golden copy, now " +
+                    std::to_string(n[t].size()));
+      continue;
+    }
+    for (size_t r = 0; r < g[t].size(); ++r) {
+      const std::string where = "report.md, " + table + ", row " + std::to_string(r + 1) + " (" + g[t][r][0] + ")";
+      compare_words(g[t][r][1], n[t][r][1], where + ", lesson", out);
+      compare_words(g[t][r][2], n[t][r][2], where + ", ours", out);
+      if (g[t][r][3] != n[t][r][3] && out.size() < 30)
+        out.push_back(where + ": verdict golden '" + g[t][r][3] + "', now '" + n[t][r][3] + "'");
+    }
+  }
 }
 
 void write(const fs::path& p, const std::string& text) {
@@ -238,7 +302,7 @@ TEST_P(Golden, MatchesTheStoredRun) {
   ASSERT_TRUE(fs::exists(json_file)) << json_file << " is missing; see the comment at the top of golden_test.cpp";
   std::vector<std::string> diffs;
   compare(json::parse(slurp(json_file)), now, "", diffs);
-  if (lesson) compare_text(slurp(md_file), report, diffs);
+  if (lesson) compare_rows(slurp(md_file), report, diffs);
   std::string all;
   for (const auto& d : diffs) all += "\n  " + d;
   EXPECT_TRUE(diffs.empty()) << "armkin " << args << " differs from " << json_file << ":" << all
@@ -267,8 +331,32 @@ TEST(GoldenCompare, SeesEveryKindOfDifference) {
           "", d);
   EXPECT_TRUE(d.empty());
   d.clear();
-  compare_text("gap 2.72e-16 m, median 0.218 mm agrees", "gap 3.1e-16 m, median 0.219 mm agrees", d);
+  compare_words("2.72e-16 m, median 0.218 mm", "3.1e-16 m, median 0.219 mm", "cell", d);
   EXPECT_EQ(d.size(), 1u);  // 0.218 -> 0.219; the rounding-level gap stays under 1e-15
+}
+
+// The lesson's rows: a figure, an ours or a verdict that changes is seen; the wording around the
+// tables, and the rows' labels, are not compared.
+TEST(GoldenCompare, SeesTheLessonRowsAndNotTheProse) {
+  const std::string golden =
+      "# title\n\n| quantity | lesson | ours | |\n|---|---:|---:|---|\n| gap | 3.5e-16 m | 2.7e-16 m | agrees |\n"
+      "| a \\| b | 0.22 mm | 0.218 mm | agrees |\n\nSome prose.\n\n| quantity | lesson | ours | |\n|---|---:|---:|---|\n"
+      "| poses | 2000 | 200 |  |\n";
+  auto rows_of = [&](const std::string& now) {
+    std::vector<std::string> d;
+    compare_rows(golden, now, d);
+    return d.size();
+  };
+  EXPECT_EQ(lesson_tables(golden).size(), 2u);
+  EXPECT_EQ(lesson_tables(golden)[0][1][0], "a | b");
+  EXPECT_EQ(rows_of(golden), 0u);
+  std::string reworded = std::regex_replace(golden, std::regex("Some prose|# title"), "other words");
+  reworded = std::regex_replace(reworded, std::regex("\\| gap \\|"), "| the gap, renamed |");
+  EXPECT_EQ(rows_of(reworded), 0u) << reworded;
+  EXPECT_EQ(rows_of(std::regex_replace(golden, std::regex("0\\.218 mm"), "0.219 mm")), 1u);
+  EXPECT_EQ(rows_of(std::regex_replace(golden, std::regex("2\\.7e-16"), "3.1e-16")), 0u);  // under 1e-15
+  EXPECT_EQ(rows_of(std::regex_replace(golden, std::regex("0\\.218 mm \\| agrees"), "0.218 mm | **differs**")), 1u);
+  EXPECT_EQ(rows_of(std::regex_replace(golden, std::regex("\\| poses \\| 2000 \\| 200 \\|  \\|\\n"), "")), 1u);
 }
 
 }  // namespace

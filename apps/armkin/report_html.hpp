@@ -6,16 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "armkin/experiments/lesson.hpp"
+
 namespace armkin::cli::lesson {
 
-// One row of a "lesson against ours" table.
-struct Row {
-  std::string quantity;
-  std::string lesson;  // the lesson's published figure; "-" where it gives none
-  std::string ours;
-  bool compared = false;  // a like-for-like comparison was made
-  bool agree = true;      // only meaningful when compared
-};
+// One row of a "lesson against ours" table: run_lesson's.
+using Row = experiments::LessonRow;
 
 struct Figure {
   std::string file;     // "ladder.svg", relative to the report directory
@@ -28,24 +24,11 @@ struct Figure {
   bool is_picture() const { return !png.empty(); }
 };
 
-// One experiment as the report shows it.
-struct Section {
-  std::string command;      // e.g. "ik --usable": the key in results.json
-  std::string title;
-  std::string explanation;  // two or three sentences
-  std::vector<Row> rows;
-  std::string why;          // one line: why we differ, shown when a compared row disagrees
-  bool show_why = false;    // show it even when every row agrees (it says what was compared)
-  std::string terminal;     // the experiment's own table, as `armkin <command>` prints it
+// One experiment as the report shows it: run_lesson's section, with the experiment's own table
+// and the figures drawn from its result.
+struct Section : experiments::LessonSection {
+  std::string terminal;  // the experiment's own table, as `armkin <command>` prints it
   std::vector<Figure> figures;
-  double seconds = 0;       // wall time of the run
-  bool available = true;    // false: this build has no such experiment
-  bool why_shown() const { return !why.empty() && (show_why || differs()); }
-  bool differs() const {
-    for (const auto& r : rows)
-      if (r.compared && !r.agree) return true;
-    return false;
-  }
 };
 
 struct Report {

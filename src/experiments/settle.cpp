@@ -285,18 +285,7 @@ LadderResult run_ladder(const LadderConfig& config) {
   const SettleResult s = run_settle(sc);
   out.run = s.run;
 
-  out.rows.push_back({"geometry: armkin FK vs mj_kinematics", g.worst_position_m, "m",
-                      "fk-diff, worst end-frame gap of " + std::to_string(g.run.count) + " poses",
-                      lesson_figure(LessonFigureId::kFkWorstPosition).value});
-  out.rows.push_back({"finite-difference Jacobian (forward, best step)", e.forward.worst, "m/rad",
-                      "eps-sweep valley bottom, worst entry of " + std::to_string(e.run.count) + " poses",
-                      lesson_figure(LessonFigureId::kForward1e8).value});
-  out.rows.push_back({"position servo settling, free space", s.free.median_gap_m, "m",
-                      "settle, median of " + std::to_string(s.free.poses) + " free-space poses",
-                      lesson_figure(LessonFigureId::kFreeMedian).value});
-  out.rows.push_back({"arm pressed into the floor", s.contact.median_gap_m, "m",
-                      "settle, median of " + std::to_string(s.contact.poses) + " floor-contact poses",
-                      lesson_figure(LessonFigureId::kFloorMedian).value});
+  for (const auto& rung : ladder_rungs(g, e, s)) out.rows.push_back(rung.row);
   return out;
 }
 

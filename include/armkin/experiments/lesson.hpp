@@ -1,9 +1,23 @@
 // The lesson's published figures ("Your kinematics meets theirs", /work/shared/lesson), in one
-// table. `armkin lesson` (its comparison rows and the report), the error ladder (`armkin ladder`
-// and the report's ladder) and `armkin eps-sweep` all read them here, by name.
+// table, and `run_lesson`: every experiment of the lesson with the lesson's figure beside ours.
+// `armkin lesson` (its comparison rows and the report), the error ladder (`armkin ladder` and the
+// report's ladder) and `armkin eps-sweep` all read the figures here, by name.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
 #include <vector>
+
+#include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/ik.hpp"
+#include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/settle.hpp"
+#include "armkin/experiments/workspace.hpp"
 
 namespace armkin::experiments {
 
@@ -32,6 +46,11 @@ enum class LessonFigureId {
   kFloorPoses,
   kFloorMedian,
   kFloorWorst,
+  kKpModel,            // kp-sweep: the model's servo gain, and the stiffer one the lesson tries
+  kKpStiff,
+  kKpFreeChange,       // the change of the free-space median from kKpModel to kKpStiff: at most
+  kKpContactChange,    // ... of the contact median: within tolerance of no change
+  kRoundingLevel,      // two rounding-level gaps (FK against MuJoCo) agree when both are under it
 };
 
 struct LessonFigure {
@@ -52,5 +71,99 @@ const LessonFigure& lesson_figure(LessonFigureId id);
 std::vector<LessonFigure> lesson_forward_column();
 // Its steps, the default step list of eps-sweep.
 std::vector<double> lesson_eps();
+
+// ---- the lesson, run ------------------------------------------------------------------------
+
+// How a row's verdict is reached.
+enum class LessonRule {
+  kNone,      // ours only, nothing compared
+  kFactor,    // both positive, within `tolerance` (a factor) of each other
+  kRounding,  // ours under `tolerance` (the rounding level): rounding against rounding
+  kCount,     // |ours - figure| <= tolerance
+  kShare,     // a count against the lesson's share: within `tolerance` of the count it predicts
+  kDecade,    // |log10(ours / figure)| <= log10(tolerance)
+  kAtMost,    // ours <= figure
+  kWithin,    // |ours - figure| < tolerance
+};
+const char* to_string(LessonRule rule);
+
+// One row of a "lesson against ours" table.
+struct LessonRow {
+  std::string quantity;
+  std::string lesson;  // the lesson's figure as printed; "-" where it gives none
+  std::string ours;    // ours as printed
+  bool compared = false;  // a like-for-like comparison was made
+  bool agree = true;      // only meaningful when compared
+  LessonRule rule = LessonRule::kNone;
+  double figure = NAN;     // the lesson's figure, in the unit of `value` (for kShare: the expected count)
+  double value = NAN;      // ours
+  double tolerance = NAN;  // as the rule reads it
+};
+
+// One experiment of the lesson.
+struct LessonSection {
+  std::string command;      // e.g. "ik --usable": the key in results.json
+  std::string title;
+  std::string explanation;  // two or three sentences
+  std::vector<LessonRow> rows;
+  std::string why;          // one line: why we differ, shown when a compared row disagrees
+  bool show_why = false;    // show it even when every row agrees (it says what was compared)
+  double seconds = 0;       // wall time of the run
+  bool available = true;    // false: this build has no such experiment
+  bool differs() const {
+    for (const auto& r : rows)
+      if (r.compared && !r.agree) return true;
+    return false;
+  }
+  bool why_shown() const { return !why.empty() && (show_why || differs()); }
+};
+
+struct LessonConfig {
+  std::string model;
+  uint64_t seed = 1;
+  bool quick = false;  // small counts: a few seconds in all
+  // Called before each experiment (k from 1 to total), e.g. to show progress; may be empty.
+  std::function<void(int k, int total, const std::string& command)> on_step;
+};
+
+struct LessonResult {
+  std::string model;  // the model's path
+  std::string mujoco_version;
+  uint64_t seed = 1;
+  bool quick = false;
+  double seconds = 0;  // wall time of all the experiments
+  std::vector<LessonSection> sections;  // in the lesson's order
+  std::vector<LessonRow> ladder;        // the error ladder: ladder_rows' rungs, then the broken chain's
+
+  // The experiments' own results (their tables, JSON and figures), in the order run.
+  FkDiffResult fk;
+  std::optional<FkDiffResult> fk_typed;  // offsets typed from the XML, unless the model refuses
+  std::string fk_typed_error;            // why it refused
+  BreakResult broken;
+  EpsSweepResult eps;
+  JacobianDiffResult jacobian;
+  RankResult rank;
+  IkBatchResult ik, ik_dls, ik_usable;
+  WorkspaceResult workspace;
+  SettleResult settle, settle_gravity_comp;
+  KpSweepResult kp_sweep;
+};
+
+// The error ladder's rungs, one definition for `armkin ladder` (run_ladder) and the lesson's
+// ladder: geometry, finite differences, servo, contact, each with its figure in the table.
+struct LadderRung {
+  LessonFigureId figure;
+  LadderRow row;
+};
+std::vector<LadderRung> ladder_rungs(const FkDiffResult& fk, const EpsSweepResult& eps, const SettleResult& settle);
+
+// Runs every experiment of the lesson with its defaults (or --quick counts), in the lesson's
+// order. Throws what the experiments throw.
+LessonResult run_lesson(const LessonConfig& config);
+
+// The lesson's own part of results.json: command, seed, model, version, quick, the ladder (rung,
+// lesson, ours) and the experiments this build lacks. The experiments' JSON, the pictures and the
+// wall times are the caller's to add (`armkin lesson`).
+nlohmann::json to_json(const LessonResult& r);
 
 }  // namespace armkin::experiments

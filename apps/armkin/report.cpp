@@ -1,0 +1,433 @@
+#include "report.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <memory>
+#include <optional>
+
+#include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/png.hpp"
+#include "armkin/mujoco/render.hpp"
+#include "cli.hpp"
+#include "cmd_break.hpp"
+#include "cmd_fk_diff.hpp"
+#include "cmd_ik.hpp"
+#include "cmd_jacobian_family.hpp"
+#include "cmd_settle_family.hpp"
+#include "cmd_workspace.hpp"
+#include "file_io.hpp"
+#include "svg.hpp"
+
+namespace armkin::cli::lesson {
+
+namespace {
+
+namespace fs = std::filesystem;
+using armkin::IkStatus;
+using experiments::LessonFigureId;
+using experiments::LessonResult;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// CPU seconds of the whole process (every thread, llvmpipe's included): what the pictures cost
+// on a machine shared with other work, where wall time says more about the neighbours.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+Figure make_figure(std::string file, std::string caption, std::string svg) {
+  Figure f;
+  f.file = std::move(file);
+  f.caption = std::move(caption);
+  f.svg = std::move(svg);
+  return f;
+}
+
+svg::Series series(std::string name, std::string color = "", bool dashed = false) {
+  svg::Series s;
+  s.name = std::move(name);
+  s.color = std::move(color);
+  s.dashed = dashed;
+  return s;
+}
+svg::Axis axis(std::string title, bool log, double min = NAN, double max = NAN) {
+  svg::Axis a;
+  a.title = std::move(title);
+  a.log = log;
+  a.min = min;
+  a.max = max;
+  return a;
+}
+svg::Group group(std::string name, std::vector<double> values, std::string color) {
+  svg::Group g;
+  g.name = std::move(name);
+  g.values = std::move(values);
+  g.color = std::move(color);
+  return g;
+}
+
+// The pictures of the arm: one renderer for the run (its OpenGL and MuJoCo contexts are most of
+// a picture's cost), made at the first picture.
+struct Run {
+  std::string model;
+  bool render = true;
+  static constexpr int kPictureWidth = 640, kPictureHeight = 480;
+  std::optional<mj::Arm> arm;
+  std::unique_ptr<mj::Renderer> renderer;
+  double render_seconds = 0, render_cpu_seconds = 0;
+  std::vector<std::string> pictures;  // file names, in the order drawn
+  bool can_render() const { return render && mj::renderer_available(); }
+  const mj::Arm& the_arm() {
+    if (!arm) arm = mj::load_arm(model, ChainSpec{}, {mj::ModelUse::kPhysics});
+    return *arm;
+  }
+  Figure picture(std::string file, std::string caption, mj::RenderConfig config) {
+    const auto t0 = Clock::now();
+    const double cpu0 = process_cpu_seconds();
+    if (!renderer) renderer = std::make_unique<mj::Renderer>(the_arm().model.get(), the_arm().chain, kPictureWidth, kPictureHeight);
+    config.width = kPictureWidth;
+    config.height = kPictureHeight;
+    Figure f;
+    f.file = std::move(file);
+    f.caption = std::move(caption);
+    f.png = mj::encode_png(renderer->render(config));
+    f.width = kPictureWidth;
+    f.height = kPictureHeight;
+    pictures.push_back(f.file);
+    render_seconds += seconds_since(t0);
+    render_cpu_seconds += process_cpu_seconds() - cpu0;
+    return f;
+  }
+};
+
+std::string eps_figure(const experiments::EpsSweepResult& r) {
+  svg::LineChart c;
+  c.title = "The finite-difference valley";
+  c.x = axis("step eps (rad)", true);
+  c.y = axis("worst |J - mj_jacSite| over the poses (m/rad)", true);
+  svg::Series fwd = series("forward difference"), cen = series("central difference"), cs = series("complex step"),
+              les = series("lesson, forward", "#777777", true);
+  for (const auto& row : r.rows) {
+    fwd.x.push_back(row.eps), fwd.y.push_back(row.forward);
+    cen.x.push_back(row.eps), cen.y.push_back(row.central);
+    cs.x.push_back(row.eps), cs.y.push_back(row.complex_step);
+  }
+  for (const auto& f : experiments::lesson_forward_column()) les.x.push_back(f.at), les.y.push_back(f.value);
+  c.series = {fwd, cen, cs, les};
+  c.vlines = {{r.sqrt_machine_eps, "sqrt(machine eps)"}};
+  return svg::line_chart(c);
+}
+
+constexpr mj::Rgba kTargetRgba{0.95f, 0.1f, 0.1f, 1};
+
+// "Reachable is not usable": the deepest target below the floor, the arm at its IK solution
+// through the (translucent) floor.
+void below_floor_picture(Run& run, Section& s, const experiments::IkBatchResult& r) {
+  int k = -1;
+  for (size_t i = 0; i < r.target.size() && i < r.q.size(); ++i)
+    if (i < r.is_below_floor.size() && r.is_below_floor[i] && (k < 0 || r.target[i][2] < r.target[k][2]))
+      k = static_cast<int>(i);
+  if (k < 0) return;
+  mj::RenderConfig c;
+  c.q = r.q[k];
+  c.within_limits = false;
+  c.floor_alpha = 0.55f;
+  c.markers.push_back({r.target[k], 0.008, kTargetRgba});
+  const mj::Arm& arm = run.the_arm();
+  c.camera = mj::fit_camera(arm.model.get(), arm.chain, {c.q}, {r.target[k], Vec3{r.target[k][0], r.target[k][1], 0}});
+  s.figures.push_back(run.picture(
+      "usable-below-floor.png",
+      fmt::format("Target {} lies {:.0f} mm below the floor (red): the IK solution reaches it, so it counts as "
+                  "reachable, but the arm passes through the floor (drawn translucent) to get there; ik --usable "
+                  "turns such a solution down",
+                  k, -1e3 * r.target[k][2]),
+      c));
+}
+
+// "Where the agreement stops": the worst floor-contact pose and the worst free-space pose, each
+// with the commanded IK solution as the ghost and the arm after the physics solid.
+void settle_pictures(Run& run, Section& s, const experiments::SettleResult& r) {
+  using experiments::PoseGroup;
+  auto worst = [&r](PoseGroup g) {
+    int k = -1;
+    for (size_t i = 0; i < r.poses.size(); ++i)
+      if (r.poses[i].group == g && !r.poses[i].q_end.empty() && (k < 0 || r.poses[i].gap_m > r.poses[k].gap_m))
+        k = static_cast<int>(i);
+    return k;
+  };
+  const int contact = worst(PoseGroup::kFloor), free = worst(PoseGroup::kFree);
+  const std::string contact_gap = contact >= 0 ? fmt::format("{:.1f} mm", 1e3 * r.poses[contact].gap_m) : "none";
+  const std::string free_gap = free >= 0 ? fmt::format("{:.2f} mm", 1e3 * r.poses[free].gap_m) : "none";
+  const mj::Arm& arm = run.the_arm();
+  auto config = [&](const experiments::PoseRecord& p) {
+    mj::RenderConfig c;
+    c.q = p.q_end;
+    c.ghost = p.q_cmd;
+    c.within_limits = false;  // contact may push a settled joint a hair past its limit
+    c.floor_alpha = 0.6f;
+    c.markers.push_back({p.target, 0.007, kTargetRgba});
+    c.camera = mj::fit_camera(arm.model.get(), arm.chain, {p.q_end, p.q_cmd}, {p.target});
+    return c;
+  };
+  if (contact >= 0)
+    s.figures.push_back(run.picture(
+        "settle-contact.png",
+        fmt::format("The worst floor-contact pose (target {}): the commanded IK solution as the translucent ghost, "
+                    "reaching into the floor; the arm after 2 s of physics solid, stopped by the floor {} from the "
+                    "target (red). In free space the worst gap is {}",
+                    contact, contact_gap, free_gap),
+        config(r.poses[contact])));
+  if (free >= 0)
+    s.figures.push_back(run.picture(
+        "settle-free.png",
+        fmt::format("The worst free-space pose (target {}): ghost and solid arm coincide, {} apart at the tool "
+                    "(the servo's sag under gravity), against {} in floor contact",
+                    free, free_gap, contact_gap),
+        config(r.poses[free])));
+}
+
+std::vector<double> group_gaps(const experiments::SettleResult& r, experiments::PoseGroup g) {
+  std::vector<double> out;
+  for (const auto& p : r.poses)
+    if (p.group == g) out.push_back(p.gap_m);
+  return out;
+}
+
+std::vector<int> solved_iterations(const experiments::IkBatchResult& r) {
+  std::vector<int> out;
+  for (size_t k = 0; k < r.iterations.size() && k < r.status.size(); ++k)
+    if (r.status[k] == IkStatus::kSolved) out.push_back(r.iterations[k]);
+  return out;
+}
+
+std::string ik_iterations_figure(const LessonResult& r) {
+  svg::Histogram h;
+  h.title = "IK iterations per solved target";
+  h.x_title = "iterations (summed over restarts)";
+  h.y_title = "targets";
+  svg::HistSeries a, b;
+  a.name = "armkin default";
+  a.values = solved_iterations(r.ik);
+  a.color = "#0072B2";
+  b.name = "dls (the lesson's)";
+  b.values = solved_iterations(r.ik_dls);
+  b.color = "#D55E00";
+  h.series = {a, b};
+  h.overflow_at = 40;  // the restarts of the damped solver make a long, thin tail
+  return svg::histogram(h);
+}
+
+std::string kp_figure(const experiments::KpSweepResult& r) {
+  svg::LineChart c;
+  c.title = "Settle gap against servo gain";
+  c.x = axis("servo gain kp (N m/rad)", true);
+  c.y = axis("gap between target and settled tip (m)", true);
+  svg::Series fm = series("free space, median", "#0072B2"), fw = series("free space, worst", "#0072B2", true),
+              cm = series("floor contact, median", "#D55E00"), cw = series("floor contact, worst", "#D55E00", true);
+  for (const auto& row : r.rows) {
+    auto add = [&](svg::Series& se, double v) { se.x.push_back(row.kp), se.y.push_back(v); };
+    add(fm, row.free.poses ? row.free.median_gap_m : NAN);
+    add(fw, row.free.poses ? row.free.worst_gap_m : NAN);
+    add(cm, row.contact.poses ? row.contact.median_gap_m : NAN);
+    add(cw, row.contact.poses ? row.contact.worst_gap_m : NAN);
+  }
+  c.series = {fm, fw, cm, cw};
+  c.vlines = {{experiments::lesson_figure(LessonFigureId::kKpModel).value, "model's kp"}};
+  return svg::line_chart(c);
+}
+
+std::string settle_gaps_figure(const LessonResult& r) {
+  using experiments::PoseGroup;
+  svg::StripChart c;
+  c.title = "Settle gaps: free space against floor contact";
+  c.y = axis("gap between target and settled tip (m)", true);
+  c.x_title = "pose group, after 2 s of physics";
+  c.groups = {group("free (dls, at solution)", group_gaps(r.settle, PoseGroup::kFree), "#0072B2"),
+              group("floor (dls, at solution)", group_gaps(r.settle, PoseGroup::kFloor), "#D55E00"),
+              group("free, gravity comp.", group_gaps(r.settle_gravity_comp, PoseGroup::kFree), "#56B4E9"),
+              group("floor, gravity comp.", group_gaps(r.settle_gravity_comp, PoseGroup::kFloor), "#E69F00")};
+  return svg::strip_chart(c);
+}
+
+std::string ladder_figure(const std::vector<Row>& ladder) {
+  svg::BarChart c;
+  c.title = "The error ladder: ours beside the lesson's";
+  c.value = axis("gap (m; m/rad for the Jacobian)", true, 1e-17, 1);
+  c.width = 900;
+  svg::BarSeries lesson_bars{"lesson", {}, "#9aa4ad"}, ours{"armkin", {}, "#0072B2"};
+  std::vector<std::string> lesson_labels, our_labels;
+  for (const auto& r : ladder) {
+    c.categories.push_back(r.quantity);
+    lesson_bars.values.push_back(r.figure);
+    ours.values.push_back(r.value);
+    lesson_labels.push_back(r.lesson);
+    our_labels.push_back(std::isfinite(r.value) ? r.ours : "");
+  }
+  c.series = {lesson_bars, ours};
+  c.bar_labels = {lesson_labels, our_labels};
+  return svg::bar_chart(c);
+}
+
+// Each experiment's own table (as `armkin <command>` prints it), its JSON and its figures.
+void add_experiment(Section& s, const LessonResult& r, const ReportOptions& o, Run& run, nlohmann::json& json) {
+  fmt::memory_buffer table;
+  const std::string& c = s.command;
+  if (c == "fk-diff") {
+    print_table(r.fk, table, false);
+    json[c] = to_json(r.fk);
+    // The typed-offsets run is stored beside the section's own, under its own command.
+    if (r.fk_typed) json["fk-diff --offsets-from text"] = to_json(*r.fk_typed);
+  } else if (c == "break") {
+    print_table(r.broken, table);
+    json[c] = to_json(r.broken);
+  } else if (c == "eps-sweep") {
+    print_table(r.eps, table);
+    json[c] = to_json(r.eps);
+    s.figures.push_back(make_figure("eps-valley.svg",
+                                    "Worst disagreement with mj_jacSite against the step, log-log; the dashed "
+                                    "grey line is the lesson's forward column",
+                                    eps_figure(r.eps)));
+  } else if (c == "jacobian-diff") {
+    print_table(r.jacobian, table);
+    json[c] = to_json(r.jacobian);
+  } else if (c == "rank") {
+    print_table(r.rank, table);
+    json[c] = to_json(r.rank);
+  } else if (c == "ik") {
+    print_table(r.ik, table);
+    json[c] = to_json(r.ik, false, o.timing);
+  } else if (c == "ik --method dls") {
+    print_table(r.ik_dls, table);
+    json[c] = to_json(r.ik_dls, false, o.timing);
+    s.figures.push_back(make_figure("ik-iterations.svg",
+                                    "How many iterations each solved target took, armkin's default solver "
+                                    "against the lesson's damped least squares, on the same targets",
+                                    ik_iterations_figure(r)));
+  } else if (c == "ik --usable") {
+    print_table(r.ik_usable, table);
+    json[c] = to_json(r.ik_usable, false, o.timing);
+    if (run.can_render()) below_floor_picture(run, s, r.ik_usable);
+  } else if (c == "workspace") {
+    print_table(r.workspace, table, o.timing);
+    json[c] = to_json(r.workspace, o.timing);
+    s.figures.push_back(make_figure("workspace-top.svg",
+                                    "Top view: tool-point samples per cell (log scale), usable cells outlined, "
+                                    "the base and the IK targets",
+                                    workspace_svg_top(r.workspace)));
+    s.figures.push_back(make_figure("workspace-side.svg",
+                                    "Side view: the floor cuts the reachable volume; targets below it (red) "
+                                    "have no usable solution",
+                                    workspace_svg_side(r.workspace)));
+  } else if (c == "settle") {
+    print_table(r.settle, table);
+    json[c] = to_json(r.settle);
+    if (run.can_render()) settle_pictures(run, s, r.settle);
+  } else if (c == "kp-sweep") {
+    print_table(r.kp_sweep, table);
+    json[c] = to_json(r.kp_sweep);
+    s.figures.push_back(make_figure("kp-sweep.svg",
+                                    "Free-space and floor-contact gaps, median and worst, against kp (log-log)",
+                                    kp_figure(r.kp_sweep)));
+  } else if (c == "settle --gravity-comp") {
+    print_table(r.settle_gravity_comp, table);
+    json[c] = to_json(r.settle_gravity_comp);
+    s.figures.push_back(make_figure("settle-gaps.svg",
+                                    "Gap per pose on a log scale, with the quartiles and the median beside each "
+                                    "group; without and with gravity compensation",
+                                    settle_gaps_figure(r)));
+  }
+  s.terminal = fmt::to_string(table);
+}
+
+}  // namespace
+
+Built build_report(const LessonResult& r, const ReportOptions& options) {
+  Built b;
+  Run run;
+  run.model = r.model;
+  run.render = options.render;
+  b.report.model = r.model;
+  b.report.mujoco_version = r.mujoco_version;
+  b.report.seed = r.seed;
+  b.report.quick = r.quick;
+  b.report.ladder = r.ladder;
+  nlohmann::json experiments = nlohmann::json::object();
+  for (const auto& ls : r.sections) {
+    Section s;
+    static_cast<experiments::LessonSection&>(s) = ls;
+    if (s.available) add_experiment(s, r, options, run, experiments);
+    b.report.sections.push_back(std::move(s));
+  }
+  b.report.overview.push_back(make_figure("ladder.svg",
+                                          "Each kind of error on one log scale, from rounding in the geometry to "
+                                          "contact; grey bars are the lesson's figures, blue ours",
+                                          ladder_figure(r.ladder)));
+  b.results = experiments::to_json(r);
+  b.results["experiments"] = experiments;
+  b.results["pictures"] = run.pictures;
+  if (!options.render)
+    b.results["pictures_note"] = "left out (--no-render)";
+  else if (!mj::renderer_available())
+    b.results["pictures_note"] = mj::renderer_missing();
+  b.pictures = run.pictures;
+  b.render_seconds = run.render_seconds;
+  b.render_cpu_seconds = run.render_cpu_seconds;
+  return b;
+}
+
+// ---- writing the report ---------------------------------------------------------------------
+// Each file is written atomically (write_file_atomic), results.json last (and an older
+// results.json removed first), so that a run stopped at any point never leaves a report that
+// looks complete. SIGINT and SIGTERM say so on stderr, remove the temporary file being written,
+// and end the process as the signal would.
+
+namespace {
+
+// What the signal handler needs, as a plain C string (it may only make async-signal-safe calls).
+char g_interrupt_message[4096] = "";
+
+void on_interrupt(int sig) {
+  if (partial_file()[0]) unlink(partial_file());
+  const ssize_t ignored = write(STDERR_FILENO, g_interrupt_message, std::strlen(g_interrupt_message));
+  (void)ignored;
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+}  // namespace
+
+fs::path prepare_report_dir(const std::string& out) {
+  const fs::path dir = prepare_out_dir("--out", out);
+  std::snprintf(g_interrupt_message, sizeof g_interrupt_message,
+                "armkin: interrupted: the report in %s was not written (no results.json)\n", dir.c_str());
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  std::error_code ec;
+  fs::remove(dir / "results.json", ec);
+  return dir;
+}
+
+void write_report(const fs::path& dir, const Built& built, const nlohmann::json& results) {
+  const Report& report = built.report;
+  for (const auto& f : report.overview) write_file_atomic(dir / f.file, svg::as_file(f.svg), "--out");
+  for (const auto& s : report.sections)
+    for (const auto& f : s.figures)
+      write_file_atomic(dir / f.file, f.is_picture() ? f.png : svg::as_file(f.svg), "--out");
+  write_file_atomic(dir / "report.html", render_html(report), "--out");
+  write_file_atomic(dir / "report.md", render_markdown(report), "--out");
+  write_file_atomic(dir / "results.json", results.dump(2) + "\n", "--out");
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+}  // namespace armkin::cli::lesson

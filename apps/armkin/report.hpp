@@ -1,0 +1,37 @@
+// `armkin lesson`'s report: run_lesson's result with each experiment's own table, its figures and
+// the pictures of the arm, its results.json, and the report directory written from them.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "armkin/experiments/lesson.hpp"
+#include "report_html.hpp"
+
+namespace armkin::cli::lesson {
+
+struct ReportOptions {
+  bool render = true;   // the pictures of the arm (MuJoCo's renderer), when this build can draw
+  bool timing = false;  // wall-clock seconds in the IK and workspace tables and JSON
+};
+
+struct Built {
+  Report report;
+  nlohmann::json results;             // results.json, without the wall times
+  std::vector<std::string> pictures;  // file names, in the order drawn
+  double render_seconds = 0, render_cpu_seconds = 0;
+};
+
+Built build_report(const experiments::LessonResult& r, const ReportOptions& options);
+
+// Creates the report directory up front, so that a bad --out fails before a minute of physics, and
+// removes an older run's results.json (it would make a partial report look whole).
+std::filesystem::path prepare_report_dir(const std::string& out);
+
+// Writes every figure, report.html, report.md and results.json (last) into dir.
+void write_report(const std::filesystem::path& dir, const Built& built, const nlohmann::json& results);
+
+}  // namespace armkin::cli::lesson
