@@ -183,7 +183,37 @@ TEST(BadInput, Workspace) {
   refused("workspace --samples 10 --direction z:0,inf,-1", "--direction");
   refused("workspace --samples 10 --cone 20", "--cone needs --direction");
   refused("workspace --samples 10 --threads 0", "--threads must be from 1 to 64, got 0");
-  refused("workspace --samples 10 --out /no/such/dir", "--out /no/such/dir is not a directory");
+  refused("workspace --samples 10 --out /no/such/dir",
+          "--out '/no/such/dir': the folder /no/such does not exist (only the last folder is created)");
+}
+
+// One rule for every --out that names a folder (file_io.hpp, docs/bad-input.md): the last folder
+// is created, a missing parent or an existing file is refused, before any work, by each command.
+TEST(BadInput, OutFolderRuleIsTheSameForEveryCommand) {
+  namespace fs = std::filesystem;
+  const fs::path base = fs::temp_directory_path() / ("armkin-out-rule-" + std::to_string(getpid()));
+  fs::remove_all(base);
+  fs::create_directories(base);
+  std::ofstream(base / "file") << "x";
+  for (const std::string command : {"workspace --samples 1000 --voxel 0.02", "lesson --quick"}) {
+    SCOPED_TRACE(command);
+    const std::string missing = (base / "missing" / "report").string();
+    refused(command + " --out '" + missing + "'", "--out '" + missing + "': the folder " + (base / "missing").string() +
+                                                      " does not exist (only the last folder is created)");
+    EXPECT_FALSE(fs::exists(base / "missing"));
+    refused(command + " --out '" + (base / "file").string() + "'",
+            "--out '" + (base / "file").string() + "' is an existing file; give a folder (it is created if missing)");
+    refused(command + " --out '" + (base / "file" / "x").string() + "'",
+            "--out '" + (base / "file" / "x").string() + "' cannot be created: " + (base / "file").string() + " is a file");
+  }
+  // The last folder is created.
+  const fs::path made = base / "ws";
+  const auto r = armkin::test::run_armkin("workspace --samples 1000 --voxel 0.02 --json --out '" + made.string() + "'");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(made / "workspace_top.svg"));
+  for (const auto& e : fs::directory_iterator(made))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  fs::remove_all(base);
 }
 
 // Case 7: a huge target is refused with a readable line, not a 300-digit number and an inf.

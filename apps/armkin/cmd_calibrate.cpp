@@ -12,6 +12,7 @@
 #include "armkin/experiments/calibrate.hpp"
 #include "armkin/mjcf_write.hpp"
 #include "cmd_calibrate.hpp"
+#include "file_io.hpp"
 
 namespace armkin::cli {
 
@@ -207,33 +208,18 @@ void add_calibrate_command(Registry& reg) {
       // Written under a temporary name beside the target, loaded back (MuJoCo compiles it and
       // armkin finds the same chain in it), and only then renamed into place: a file that does
       // not load never replaces an existing one.
-      const std::filesystem::path target(*write);
-      const std::filesystem::path tmp = target.parent_path() / ("." + target.filename().string() + ".armkin-tmp.xml");
-      {
-        std::ofstream f(tmp);
-        if (!(f << write_calibrated_mjcf(r.chain, r.fitted, r.model_name)) || !(f.close(), f)) {
-          std::error_code ec;
-          std::filesystem::remove(tmp, ec);
-          throw InputError("--write-model: cannot write '" + *write + "'");
-        }
-      }
       ChainSpec spec;
       spec.joints = r.chain.coord_names();
       if (r.chain.end().kind == EndKind::kSite) spec.site = r.chain.end().name; else spec.site = kCalibratedToolSite;
-      try {
-        mj::load_arm(tmp.string(), spec, mj::ModelFileOptions{});
-      } catch (const InputError& e) {
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        throw InputError("--write-model: the calibrated model does not load back, so '" + *write +
-                         "' was not written: " + e.what());
-      }
-      std::error_code ec;
-      std::filesystem::rename(tmp, target, ec);
-      if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw InputError("--write-model: cannot write '" + *write + "'");
-      }
+      write_file_atomic(*write, write_calibrated_mjcf(r.chain, r.fitted, r.model_name), "--write-model",
+                        [&](const std::filesystem::path& tmp) {
+                          try {
+                            mj::load_arm(tmp.string(), spec, mj::ModelFileOptions{});
+                          } catch (const InputError& e) {
+                            throw InputError("--write-model: the calibrated model does not load back, so '" + *write +
+                                             "' was not written: " + e.what());
+                          }
+                        });
     }
     if (r.out_of_range_rows > 0)
       std::cerr << "armkin: warning: " << r.out_of_range_rows

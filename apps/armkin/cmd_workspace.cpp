@@ -16,6 +16,7 @@
 #include "armkin/experiments/limits.hpp"
 #include "cli.hpp"
 #include "emit.hpp"
+#include "file_io.hpp"
 #include "svg.hpp"
 
 namespace armkin::cli {
@@ -167,17 +168,6 @@ std::string heat_map(const experiments::WorkspaceResult& r, bool top) {
   return s;
 }
 
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  // Written beside, then renamed: a reader never sees half a file.
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw InputError("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 nlohmann::json volumes_json(const experiments::WorkspaceVolumes& v) {
   return {{"quarter_l", v.quarter}, {"half_l", v.half}, {"all_l", v.all}, {"change", v.change()},
           {"converged_2pct", v.converged()}};
@@ -311,8 +301,7 @@ void add_workspace_command(Registry& reg) {
     } else if (sub->count("--cone") > 0) {
       throw InputError("--cone needs --direction AXIS:DX,DY,DZ");
     }
-    if (!out->empty() && !std::filesystem::is_directory(*out))
-      throw InputError("--out " + *out + " is not a directory");
+    const std::filesystem::path out_dir = out->empty() ? std::filesystem::path() : prepare_out_dir("--out", *out);
     if (isatty(2)) {
       auto t0 = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
       cfg.progress = [t0](int64_t done, int64_t total) {
@@ -325,8 +314,8 @@ void add_workspace_command(Registry& reg) {
     }
     const auto r = experiments::run_workspace(cfg);
     if (!out->empty()) {
-      write_file(std::filesystem::path(*out) / "workspace_top.svg", svg::as_file(workspace_svg_top(r)));
-      write_file(std::filesystem::path(*out) / "workspace_side.svg", svg::as_file(workspace_svg_side(r)));
+      write_file_atomic(out_dir / "workspace_top.svg", svg::as_file(workspace_svg_top(r)), "--out");
+      write_file_atomic(out_dir / "workspace_side.svg", svg::as_file(workspace_svg_side(r)), "--out");
     }
     if (opts->json)
       print_json(to_json(r, *timing));
