@@ -43,130 +43,6 @@ int64_t parse_samples(const std::string& text) {
   return static_cast<int64_t>(v);
 }
 
-// A colour ramp from dark blue through teal to yellow for t in [0, 1].
-std::string ramp(double t) {
-  static const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
-  t = std::clamp(t, 0.0, 1.0) * 4;
-  const int i = std::min(3, static_cast<int>(t));
-  const double f = t - i;
-  int c[3];
-  for (int k = 0; k < 3; ++k) c[k] = static_cast<int>(std::lround(stops[i][k] + f * (stops[i + 1][k] - stops[i][k])));
-  return fmt::format("#{:02x}{:02x}{:02x}", c[0], c[1], c[2]);
-}
-
-// One view: counts[(row) * nx + col] over a grid of nx columns (x) and nrows rows (y or z).
-std::string heat_map(const experiments::WorkspaceResult& r, bool top) {
-  const std::vector<uint32_t>& counts = top ? r.top : r.side;
-  const std::vector<uint32_t>& usable = top ? r.top_usable : r.side_usable;
-  const int nx = r.nx, nrows = top ? r.ny : r.nz;
-  const int row_axis = top ? 1 : 2;
-  // Crop to the cells with samples, then merge cells so that the map is at most 120 cells wide.
-  int c0 = nx, c1 = -1, r0 = nrows, r1 = -1;
-  for (int j = 0; j < nrows; ++j)
-    for (int i = 0; i < nx; ++i)
-      if (counts[static_cast<size_t>(j) * nx + i]) {
-        c0 = std::min(c0, i), c1 = std::max(c1, i), r0 = std::min(r0, j), r1 = std::max(r1, j);
-      }
-  if (c1 < 0) c0 = r0 = 0, c1 = nx - 1, r1 = nrows - 1;
-  const int merge = std::max(1, (std::max(c1 - c0, r1 - r0) + 1 + 119) / 120);
-  const int w = (c1 - c0) / merge + 1, h = (r1 - r0) / merge + 1;
-  std::vector<double> cell(static_cast<size_t>(w) * h, 0), cell_usable(cell.size(), 0);
-  for (int j = r0; j <= r1; ++j)
-    for (int i = c0; i <= c1; ++i) {
-      const size_t at = static_cast<size_t>((j - r0) / merge) * w + (i - c0) / merge;
-      cell[at] += counts[static_cast<size_t>(j) * nx + i];
-      cell_usable[at] += usable[static_cast<size_t>(j) * nx + i];
-    }
-  const double peak = *std::max_element(cell.begin(), cell.end());
-  const double px = std::max(2.0, std::floor(480.0 / std::max(w, h)));
-  const double left = 60, topm = 40, W = left + w * px + 150, H = topm + h * px + 50;
-  const double m_per_cell = merge * r.voxel;
-  const double x_min = r.origin[0] + c0 * r.voxel, row_min = r.origin[row_axis] + r0 * r.voxel;
-  // World (x, row coordinate) to pixels; rows grow upwards.
-  auto X = [&](double x) { return left + (x - x_min) / m_per_cell * px; };
-  auto Y = [&](double v) { return topm + h * px - (v - row_min) / m_per_cell * px; };
-  std::string s = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.0f} {:.0f}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n",
-      W, H, W, H);
-  s += fmt::format("<rect width=\"{:.0f}\" height=\"{:.0f}\" fill=\"white\"/>\n", W, H);
-  s += fmt::format("<text x=\"{}\" y=\"20\" font-size=\"14\">{}</text>\n", left,
-                   svg::escape(fmt::format("{} view (x, {}): tool-point samples per cell, {:.0f} mm cells, {} samples",
-                                           top ? "top" : "side", top ? "y" : "z", m_per_cell * 1000,
-                                           r.samples)));
-  s += "<g class=\"data\">\n";  // the heat map's cells (the lesson report's figure check counts them)
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) {
-      const double c = cell[static_cast<size_t>(j) * w + i];
-      if (c <= 0) continue;
-      const double t = std::log1p(c) / std::log1p(peak);
-      s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\"/>\n",
-                       left + i * px, topm + (h - 1 - j) * px, px, px, ramp(t));
-    }
-  s += "</g>\n";
-  if (r.usable_checked) {  // usable cells: a light overlay
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i)
-        if (cell_usable[static_cast<size_t>(j) * w + i] > 0)
-          s += fmt::format(
-              "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#ffffff\" "
-              "stroke-opacity=\"0.55\" stroke-width=\"0.6\"/>\n",
-              left + i * px, topm + (h - 1 - j) * px, px, px);
-  }
-  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#444\"/>\n",
-                   left, topm, w * px, h * px);
-  // The floor (side view) and the base.
-  if (!top) {
-    const double fy = Y(r.floor_z);
-    s += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#8b4513\" stroke-width=\"2\"/>\n",
-                     left, fy, left + w * px, fy);
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#8b4513\">floor z = {:.3f} m</text>\n", left + 4, fy - 4,
-                     r.floor_z);
-    s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#888\" stroke=\"black\"/>\n",
-                     X(r.base_W[0]) - 0.02 / m_per_cell * px, Y(r.base_W[2]), 0.04 / m_per_cell * px,
-                     std::max(1.0, Y(r.floor_z) - Y(r.base_W[2])));
-  } else {
-    s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"#888\" stroke=\"black\"/>\n",
-                     X(r.base_W[0]), Y(r.base_W[1]), std::max(3.0, 0.02 / m_per_cell * px));
-  }
-  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">base</text>\n",
-                   X(r.base_W[0]) + 6, (top ? Y(r.base_W[1]) : Y(r.base_W[2])) - 6);
-  // The lesson's IK targets.
-  for (size_t k = 0; k < r.targets.size(); ++k) {
-    const Vec3& t = r.targets[k];
-    s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"{}\" stroke=\"black\" stroke-width=\"0.4\"/>\n",
-                     X(t[0]), Y(t[row_axis]), r.target_below_floor[k] ? "#e41a1c" : "#ffffff");
-  }
-  // Axes: ticks every 0.1 m.
-  for (double v = std::ceil(x_min * 10) / 10; v <= x_min + w * m_per_cell + 1e-9; v += 0.1)
-    s += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:.1f}</text>\n", X(v), topm + h * px + 16, v);
-  for (double v = std::ceil(row_min * 10) / 10; v <= row_min + h * m_per_cell + 1e-9; v += 0.1)
-    s += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:.1f}</text>\n", left - 4, Y(v) + 4, v);
-  s += fmt::format("<text class=\"axis-title\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">x, m</text>\n", left + w * px / 2,
-                   topm + h * px + 34);
-  s += fmt::format("<text class=\"axis-title\" x=\"14\" y=\"{:.1f}\" transform=\"rotate(-90 14 {:.1f})\" text-anchor=\"middle\">{}, m</text>\n",
-                   topm + h * px / 2, topm + h * px / 2, top ? "y" : "z");
-  // Legend.
-  const double lx = left + w * px + 14;
-  for (int k = 0; k < 5; ++k)
-    s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"14\" height=\"14\" fill=\"{}\"/>\n", lx, topm + k * 16,
-                     ramp(1 - k / 4.0));
-  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{:.0f} samples</text>\n", lx + 18, topm + 11, peak);
-  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">1 (log scale)</text>\n", lx + 18, topm + 4 * 16 + 11);
-  double ly = topm + 5 * 16 + 14;
-  if (r.usable_checked) {
-    s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"14\" height=\"14\" fill=\"#3b528b\" stroke=\"white\"/>\n", lx, ly);
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">usable</text>\n", lx + 18, ly + 11);
-    ly += 20;
-  }
-  s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"#ffffff\" stroke=\"black\"/>\n", lx + 7, ly + 7);
-  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">IK target, above floor</text>\n", lx + 18, ly + 11);
-  ly += 18;
-  s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"#e41a1c\" stroke=\"black\"/>\n", lx + 7, ly + 7);
-  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">below floor</text>\n", lx + 18, ly + 11);
-  s += "</svg>\n";
-  return s;
-}
 
 nlohmann::json volumes_json(const experiments::WorkspaceVolumes& v) {
   return {{"quarter_l", v.quarter}, {"half_l", v.half}, {"all_l", v.all}, {"change", v.change()},
@@ -175,8 +51,6 @@ nlohmann::json volumes_json(const experiments::WorkspaceVolumes& v) {
 
 }  // namespace
 
-std::string workspace_svg_top(const experiments::WorkspaceResult& r) { return heat_map(r, true); }
-std::string workspace_svg_side(const experiments::WorkspaceResult& r) { return heat_map(r, false); }
 
 nlohmann::json to_json(const experiments::WorkspaceResult& r, bool timing) {
   nlohmann::json j = to_json(r.run);
@@ -314,8 +188,8 @@ void add_workspace_command(Registry& reg) {
     }
     const auto r = experiments::run_workspace(cfg);
     if (!out->empty()) {
-      write_file_atomic(out_dir / "workspace_top.svg", svg::as_file(workspace_svg_top(r)), "--out");
-      write_file_atomic(out_dir / "workspace_side.svg", svg::as_file(workspace_svg_side(r)), "--out");
+      write_file_atomic(out_dir / "workspace_top.svg", svg::as_file(svg::workspace_top(r)), "--out");
+      write_file_atomic(out_dir / "workspace_side.svg", svg::as_file(svg::workspace_side(r)), "--out");
     }
     if (opts->json)
       print_json(to_json(r, *timing));

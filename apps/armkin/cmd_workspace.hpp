@@ -1,4 +1,4 @@
-// Table, JSON and SVG renderings of the workspace map, shared by `armkin workspace` and `lesson`.
+// Table and JSON renderings of the workspace map (its SVG heat maps: svg.hpp), shared by `armkin workspace` and `lesson`.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -12,9 +12,6 @@ namespace armkin::cli {
 // timing: add the wall-clock seconds (not deterministic).
 nlohmann::json to_json(const experiments::WorkspaceResult& r, bool timing = false);
 void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out, bool timing = false);
-// The heat maps as <svg> elements: top view (x, y) and side view (x, z).
-std::string workspace_svg_top(const experiments::WorkspaceResult& r);
-std::string workspace_svg_side(const experiments::WorkspaceResult& r);
 void add_workspace_command(Registry& reg);
 
 }  // namespace armkin::cli

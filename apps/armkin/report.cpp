@@ -323,11 +323,11 @@ void add_experiment(Section& s, const LessonResult& r, const ReportOptions& o, R
     s.figures.push_back(make_figure("workspace-top.svg",
                                     "Top view: tool-point samples per cell (log scale), usable cells outlined, "
                                     "the base and the IK targets",
-                                    workspace_svg_top(r.workspace)));
+                                    svg::workspace_top(r.workspace)));
     s.figures.push_back(make_figure("workspace-side.svg",
                                     "Side view: the floor cuts the reachable volume; targets below it (red) "
                                     "have no usable solution",
-                                    workspace_svg_side(r.workspace)));
+                                    svg::workspace_side(r.workspace)));
   } else if (c == "settle") {
     print_table(r.settle, table);
     json[c] = to_json(r.settle);

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "armkin/experiments/workspace.hpp"
+
 namespace armkin::svg {
 
 // Escapes &, <, >, " and ' for XML text and attribute values.
@@ -107,5 +109,10 @@ struct Tick {
   std::string label;  // "" for a minor tick
 };
 std::vector<Tick> ticks(double lo, double hi, bool log);
+
+// The workspace's heat maps as <svg> elements: samples per cell on a log colour scale, usable cells
+// outlined, the floor, the base and the IK targets; top view (x, y) and side view (x, z).
+std::string workspace_top(const experiments::WorkspaceResult& r);
+std::string workspace_side(const experiments::WorkspaceResult& r);
 
 }  // namespace armkin::svg
