@@ -46,11 +46,7 @@ double process_cpu_seconds() {
 }
 
 Figure make_figure(std::string file, std::string caption, std::string svg) {
-  Figure f;
-  f.file = std::move(file);
-  f.caption = std::move(caption);
-  f.svg = std::move(svg);
-  return f;
+  return {std::move(file), std::move(caption), std::move(svg)};
 }
 
 svg::Series series(std::string name, std::string color = "", bool dashed = false) {
@@ -282,27 +278,28 @@ std::string ladder_figure(const std::vector<Row>& ladder) {
 void add_experiment(Section& s, const LessonResult& r, const ReportOptions& o, Run& run, nlohmann::json& json) {
   fmt::memory_buffer table;
   const std::string& c = s.command;
+  // The experiments whose table and JSON take no options.
+  const auto plain = [&](const auto& result) {
+    print_table(result, table);
+    json[c] = to_json(result);
+  };
   if (c == "fk-diff") {
     print_table(r.fk, table, false);
     json[c] = to_json(r.fk);
     // The typed-offsets run is stored beside the section's own, under its own command.
     if (r.fk_typed) json["fk-diff --offsets-from text"] = to_json(*r.fk_typed);
   } else if (c == "break") {
-    print_table(r.broken, table);
-    json[c] = to_json(r.broken);
+    plain(r.broken);
   } else if (c == "eps-sweep") {
-    print_table(r.eps, table);
-    json[c] = to_json(r.eps);
+    plain(r.eps);
     s.figures.push_back(make_figure("eps-valley.svg",
                                     "Worst disagreement with mj_jacSite against the step, log-log; the dashed "
                                     "grey line is the lesson's forward column",
                                     eps_figure(r.eps)));
   } else if (c == "jacobian-diff") {
-    print_table(r.jacobian, table);
-    json[c] = to_json(r.jacobian);
+    plain(r.jacobian);
   } else if (c == "rank") {
-    print_table(r.rank, table);
-    json[c] = to_json(r.rank);
+    plain(r.rank);
   } else if (c == "ik") {
     print_table(r.ik, table);
     json[c] = to_json(r.ik, false, o.timing);
@@ -329,18 +326,15 @@ void add_experiment(Section& s, const LessonResult& r, const ReportOptions& o, R
                                     "have no usable solution",
                                     svg::workspace_side(r.workspace)));
   } else if (c == "settle") {
-    print_table(r.settle, table);
-    json[c] = to_json(r.settle);
+    plain(r.settle);
     if (run.can_render()) settle_pictures(run, s, r.settle);
   } else if (c == "kp-sweep") {
-    print_table(r.kp_sweep, table);
-    json[c] = to_json(r.kp_sweep);
+    plain(r.kp_sweep);
     s.figures.push_back(make_figure("kp-sweep.svg",
                                     "Free-space and floor-contact gaps, median and worst, against kp (log-log)",
                                     kp_figure(r.kp_sweep)));
   } else if (c == "settle --gravity-comp") {
-    print_table(r.settle_gravity_comp, table);
-    json[c] = to_json(r.settle_gravity_comp);
+    plain(r.settle_gravity_comp);
     s.figures.push_back(make_figure("settle-gaps.svg",
                                     "Gap per pose on a log scale, with the quartiles and the median beside each "
                                     "group; without and with gravity compensation",

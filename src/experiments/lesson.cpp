@@ -111,22 +111,16 @@ std::string metres(double v) {
 // Agreement of two positive figures within a factor.
 LessonRow compare(std::string quantity, double lesson, double ours, double factor, std::string lesson_text = "",
                   std::string ours_text = "") {
-  LessonRow r{std::move(quantity), lesson_text.empty() ? metres(lesson) : lesson_text,
-              ours_text.empty() ? metres(ours) : ours_text, true, false};
-  r.agree = lesson > 0 && ours > 0 && std::max(lesson / ours, ours / lesson) <= factor;
-  r.rule = LessonRule::kFactor;
-  r.figure = lesson, r.value = ours, r.tolerance = factor;
-  return r;
+  const bool agree = lesson > 0 && ours > 0 && std::max(lesson / ours, ours / lesson) <= factor;
+  return {std::move(quantity), lesson_text.empty() ? metres(lesson) : lesson_text,
+          ours_text.empty() ? metres(ours) : ours_text, true, agree, LessonRule::kFactor, lesson, ours, factor};
 }
 LessonRow ours_only(std::string quantity, std::string ours, std::string lesson = "-") {
   return {std::move(quantity), std::move(lesson), std::move(ours), false, true};
 }
 LessonRow count_row(std::string quantity, int lesson, int ours, int tolerance) {
-  LessonRow r{std::move(quantity), std::to_string(lesson), std::to_string(ours), true,
-              std::abs(lesson - ours) <= tolerance};
-  r.rule = LessonRule::kCount;
-  r.figure = lesson, r.value = ours, r.tolerance = tolerance;
-  return r;
+  return {std::move(quantity), std::to_string(lesson), std::to_string(ours), true, std::abs(lesson - ours) <= tolerance,
+          LessonRule::kCount, static_cast<double>(lesson), static_cast<double>(ours), static_cast<double>(tolerance)};
 }
 
 // A figure of ours against the lesson's, agreeing within the table's factor.
@@ -143,11 +137,9 @@ LessonRow share_of(std::string quantity, Id id, Id of, int ours, int ours_of) {
   const int lesson = static_cast<int>(f.value), lesson_of = static_cast<int>(fig(of));
   const int expected = static_cast<int>(std::lround(static_cast<double>(lesson) * ours_of / lesson_of));
   const int tolerance = std::max(f.min_count, static_cast<int>(expected * f.tolerance + 1e-9));
-  LessonRow r{std::move(quantity), format("%d of %d", lesson, lesson_of), format("%d of %d", ours, ours_of), true,
-              std::abs(ours - expected) <= tolerance};
-  r.rule = LessonRule::kShare;
-  r.figure = expected, r.value = ours, r.tolerance = tolerance;
-  return r;
+  return {std::move(quantity), format("%d of %d", lesson, lesson_of), format("%d of %d", ours, ours_of), true,
+          std::abs(ours - expected) <= tolerance, LessonRule::kShare, static_cast<double>(expected),
+          static_cast<double>(ours), static_cast<double>(tolerance)};
 }
 
 // Two rounding-level gaps: ours under the rounding level agrees with the lesson's.
@@ -184,6 +176,16 @@ Counts counts_for(bool quick) {
   return {2000, 2000, 200, 2000, 2000, 200, 200, 200, 20'000'000, 0.005};
 }
 
+// An experiment's config with the lesson's model and seed, and its count.
+template <class C, class N, class M>
+C config_for(const LessonConfig& c, N C::*count_field, M count) {
+  C out;
+  out.model = c.model;
+  out.*count_field = static_cast<N>(count);
+  out.seed = c.seed;
+  return out;
+}
+
 constexpr int kSteps = 12;
 
 // Runs one experiment: says so, times it, and keeps its section.
@@ -209,10 +211,7 @@ class Steps {
 // ---- the experiments, in the lesson's order ---------------------------------------------------
 
 void run_fk(const LessonConfig& config, const Counts& n, Steps& steps, LessonResult& out) {
-  FkDiffConfig fk;
-  fk.model = config.model;
-  fk.poses = n.fk_poses;
-  fk.seed = config.seed;
+  auto fk = config_for(config, &FkDiffConfig::poses, n.fk_poses);
   steps.step(
       section("fk-diff", "Our FK against MuJoCo's",
               "The same random joint angles go through armkin's forward kinematics and through mj_kinematics, "
@@ -250,10 +249,7 @@ void run_fk(const LessonConfig& config, const Counts& n, Steps& steps, LessonRes
                 different_poses(r.run.seed, r.mujoco_version);
       });
 
-  BreakConfig br;
-  br.model = config.model;
-  br.poses = n.break_poses;
-  br.seed = config.seed;
+  auto br = config_for(config, &BreakConfig::poses, n.break_poses);
   steps.step(
       section("break", "Breaking the chain on purpose",
               "To prove that the diff has teeth, two fixed link offsets of our chain are swapped and the tool point "
@@ -273,10 +269,7 @@ void run_fk(const LessonConfig& config, const Counts& n, Steps& steps, LessonRes
 }
 
 void run_jacobians(const LessonConfig& config, const Counts& n, Steps& steps, LessonResult& out) {
-  EpsSweepConfig eps;
-  eps.model = config.model;
-  eps.poses = n.eps_poses;
-  eps.seed = config.seed;
+  auto eps = config_for(config, &EpsSweepConfig::poses, n.eps_poses);
   steps.step(
       section("eps-sweep", "The finite-difference valley",
               "A finite-difference Jacobian carries two errors: truncation, which shrinks with the step eps, and "
@@ -294,11 +287,9 @@ void run_jacobians(const LessonConfig& config, const Counts& n, Steps& steps, Le
                                        sci(f.value, 1), sci(row.forward)));
         }
         const auto& valley = lesson_figure(Id::kForwardValleyEps);  // within a factor of ten
-        LessonRow bottom{"forward valley bottom (eps)", sci(valley.value, 0), sci(r.forward.eps, 0), true,
-                         std::abs(std::log10(r.forward.eps / valley.value)) <= std::log10(valley.tolerance) + 1e-9};
-        bottom.rule = LessonRule::kDecade;
-        bottom.figure = valley.value, bottom.value = r.forward.eps, bottom.tolerance = valley.tolerance;
-        s.rows.push_back(bottom);
+        s.rows.push_back({"forward valley bottom (eps)", sci(valley.value, 0), sci(r.forward.eps, 0), true,
+                          std::abs(std::log10(r.forward.eps / valley.value)) <= std::log10(valley.tolerance) + 1e-9,
+                          LessonRule::kDecade, valley.value, r.forward.eps, valley.tolerance});
         s.rows.push_back(ours_only("central valley bottom (eps, worst)",
                                    sci(r.central.eps, 0) + ", " + sci(r.central.worst)));
         double cs_small = 0;
@@ -311,10 +302,7 @@ void run_jacobians(const LessonConfig& config, const Counts& n, Steps& steps, Le
                 different_poses(r.run.seed, mj::version());
       });
 
-  JacobianDiffConfig jd;
-  jd.model = config.model;
-  jd.poses = n.jac_poses;
-  jd.seed = config.seed;
+  auto jd = config_for(config, &JacobianDiffConfig::poses, n.jac_poses);
   steps.step(
       section("jacobian-diff", "The analytic Jacobian against mj_jacSite",
               "The lesson only had finite differences; armkin also builds the Jacobian analytically from the joint "
@@ -329,10 +317,7 @@ void run_jacobians(const LessonConfig& config, const Counts& n, Steps& steps, Le
         s.rows.push_back(ours_only("finite differences, eps 1e-6 (m/rad)", "see eps-sweep", "about 2e-7"));
       });
 
-  RankConfig rk;
-  rk.model = config.model;
-  rk.poses = n.rank_poses;
-  rk.seed = config.seed;
+  auto rk = config_for(config, &RankConfig::poses, n.rank_poses);
   steps.step(
       section("rank", "The rank of a five-joint arm",
               "Five joints can move the tool frame in at most five independent directions, so the 6 x 5 Jacobian "
@@ -364,10 +349,7 @@ void run_ik(const LessonConfig& config, const Counts& n, Steps& steps, LessonRes
     s.rows.push_back(share_of("targets below the floor", Id::kIkBelowFloor, Id::kIkTargets, r.below_floor, r.run.count));
   };
 
-  IkBatchConfig ik;
-  ik.model = config.model;
-  ik.targets = n.ik_targets;
-  ik.seed = config.seed;
+  auto ik = config_for(config, &IkBatchConfig::targets, n.ik_targets);
   steps.step(
       section("ik", "Inverse kinematics on a five-joint arm",
               "Targets are made by FK of random angles within the limits, so every one is reachable, and each is "
@@ -450,10 +432,7 @@ void run_physics(const LessonConfig& config, const Counts& n, Steps& steps, Less
   // The setting closest to the lesson (docs/physics.md, the solver-by-start table): the lesson's
   // DLS solutions, with the 2 s of physics starting at rest at each solution. `armkin settle`'s
   // default (home start, armkin's solver) is one flag away (docs/physics.md has both, per MuJoCo).
-  SettleConfig st;
-  st.model = config.model;
-  st.targets = n.settle_targets;
-  st.seed = config.seed;
+  auto st = config_for(config, &SettleConfig::targets, n.settle_targets);
   st.method = IkMethod::kDls;
   st.start = SettleStart::kSolution;
   steps.step(
@@ -492,10 +471,7 @@ void run_physics(const LessonConfig& config, const Counts& n, Steps& steps, Less
         s.show_why = true;  // the setting compared is worth saying even when every row agrees
       });
 
-  KpSweepConfig kp;
-  kp.model = config.model;
-  kp.targets = n.sweep_targets;
-  kp.seed = config.seed;
+  auto kp = config_for(config, &KpSweepConfig::targets, n.sweep_targets);
   // settle's default setting (home start, default solver) at the model's kp, from the kp sweep's
   // row, for the gravity-compensation section: its targets, free and floor medians.
   int default_targets = 0;
@@ -524,21 +500,16 @@ void run_physics(const LessonConfig& config, const Counts& n, Steps& steps, Less
         if (base && stiff) {
           const double f = stiff->free.median_gap_m / base->free.median_gap_m - 1;
           const double c = stiff->contact.median_gap_m / base->contact.median_gap_m - 1;
-          LessonRow fr{"free-space median, " + from_to, "shrinks",
-                       metres(base->free.median_gap_m) + " to " + metres(stiff->free.median_gap_m) +
-                           format(" (%+.0f %%)", 100 * f),
-                       true, f <= fig(Id::kKpFreeChange)};
-          fr.rule = LessonRule::kAtMost;
-          fr.figure = fig(Id::kKpFreeChange), fr.value = f;
-          s.rows.push_back(fr);
+          s.rows.push_back({"free-space median, " + from_to, "shrinks",
+                            metres(base->free.median_gap_m) + " to " + metres(stiff->free.median_gap_m) +
+                                format(" (%+.0f %%)", 100 * f),
+                            true, f <= fig(Id::kKpFreeChange), LessonRule::kAtMost, fig(Id::kKpFreeChange), f});
           const auto& contact = lesson_figure(Id::kKpContactChange);
-          LessonRow cr{"floor-contact median, " + from_to, "does not shrink",
-                       metres(base->contact.median_gap_m) + " to " + metres(stiff->contact.median_gap_m) +
-                           format(" (%+.0f %%)", 100 * c),
-                       true, std::abs(c - contact.value) < contact.tolerance};
-          cr.rule = LessonRule::kWithin;
-          cr.figure = contact.value, cr.value = c, cr.tolerance = contact.tolerance;
-          s.rows.push_back(cr);
+          s.rows.push_back({"floor-contact median, " + from_to, "does not shrink",
+                            metres(base->contact.median_gap_m) + " to " + metres(stiff->contact.median_gap_m) +
+                                format(" (%+.0f %%)", 100 * c),
+                            true, std::abs(c - contact.value) < contact.tolerance, LessonRule::kWithin, contact.value,
+                            c, contact.tolerance});
         }
         for (const auto& row : r.rows)
           if (row.free.poses == 0)
