@@ -20,9 +20,12 @@ const char* partial_file() { return g_partial_file; }
 void write_file_atomic(const fs::path& path, const std::string& text, const std::string& flag,
                        const std::function<void(const fs::path& tmp)>& check) {
   // ".NAME.tmp-PID.EXT": hidden, and with the extension kept (a loader may go by it).
-  const fs::path tmp = path.parent_path() / ("." + path.stem().string() + ".tmp-" + std::to_string(getpid()) +
-                                             path.extension().string());
-  const std::string name = "'" + path.string() + "'";
+  std::string tmp_name = ".";
+  tmp_name += path.stem().string();
+  tmp_name += ".tmp-" + std::to_string(getpid());
+  tmp_name += path.extension().string();
+  const fs::path tmp = path.parent_path() / tmp_name;
+  const std::string name = std::string(1, '\'') + path.string() + '\'';
   std::snprintf(g_partial_file, sizeof g_partial_file, "%s", tmp.c_str());
   auto give_up = [&](const std::string& why) {
     std::error_code ec;
