@@ -115,6 +115,8 @@ set_target_properties(armkin_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDE
 
 add_library(armkin_mujoco ${ARMKIN_MUJOCO_SOURCES})
 target_link_libraries(armkin_mujoco PUBLIC armkin_core PRIVATE MuJoCo::MuJoCo tinyxml2::tinyxml2)
+# src/core/model_xml.hpp: the model-file DOM the pre-edit step shares with the text reader.
+target_include_directories(armkin_mujoco PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(armkin_mujoco PRIVATE ${ARMKIN_WARNINGS})
 target_compile_definitions(armkin_mujoco PRIVATE
   ARMKIN_SOURCE_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")

@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "armkin/error.hpp"
+#include "model_xml.hpp"
 
 namespace armkin {
 
@@ -23,10 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
-using tinyxml2::XMLNode;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxIncludeDepth = 16;
 
 // "body 'upper_arm'", "joint #3", "site 'tip'": how an error names an element.
 std::string describe(const XMLElement* e) {
@@ -75,44 +74,14 @@ void normalise(double* v, int n, const XMLElement* e, const char* attribute) {
   for (int i = 0; i < n; ++i) v[i] /= norm;
 }
 
-// Loads one file; its root must be <mujoco>.
+// Loads the main file; its root must be <mujoco>.
 std::unique_ptr<XMLDocument> load(const fs::path& path) {
   auto doc = std::make_unique<XMLDocument>();
-  if (doc->LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw InputError("cannot read " + path.string() + ": " + doc->ErrorStr());
+  xml::load(*doc, path.string(), "model '" + path.string() + "'");
   const XMLElement* root = doc->RootElement();
   if (!root || std::strcmp(root->Name(), "mujoco") != 0)
     throw InputError(path.string() + " has no <mujoco> root element");
   return doc;
-}
-
-// Replaces every <include file="..."/> under e by the children of the included file's <mujoco>
-// root, as MuJoCo does (paths relative to the main file's directory), recursively: an included
-// file's own includes are spliced before it is copied in.
-void splice_includes(XMLDocument& doc, XMLElement* e, const fs::path& dir, int depth) {
-  for (XMLElement* c = e->FirstChildElement(); c;) {
-    XMLElement* next = c->NextSiblingElement();
-    if (std::strcmp(c->Name(), "include") != 0) {
-      splice_includes(doc, c, dir, depth);
-      c = next;
-      continue;
-    }
-    const char* file = c->Attribute("file");
-    if (!file) throw InputError(describe(c) + " has no 'file' attribute");
-    if (depth >= kMaxIncludeDepth)
-      throw InputError("<include> nested more than " + std::to_string(kMaxIncludeDepth) +
-                       " deep at " + file);
-    const auto inc = load(dir / file);
-    splice_includes(*inc, inc->RootElement(), dir, depth + 1);
-    XMLNode* after = c;
-    for (const XMLElement* k = inc->RootElement()->FirstChildElement(); k; k = k->NextSiblingElement()) {
-      XMLNode* copy = k->DeepClone(&doc);
-      e->InsertAfterChild(after, copy);
-      after = copy;
-    }
-    e->DeleteChild(c);
-    c = next;
-  }
 }
 
 // Attributes a default class sets on joints and sites, with the classes' inheritance resolved.
@@ -294,7 +263,7 @@ KinematicArrays read_mjcf_text(const std::string& model_path) {
   const fs::path path(model_path);
   auto doc = load(path);
   XMLElement* root = doc->RootElement();
-  splice_includes(*doc, root, path.parent_path(), 0);
+  xml::splice_includes(root, path, model_path);
 
   Reader r;
   for (const XMLElement* c = root->FirstChildElement("compiler"); c; c = c->NextSiblingElement("compiler")) {

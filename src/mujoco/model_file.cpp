@@ -20,6 +20,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/mujoco/version.hpp"
+#include "core/model_xml.hpp"
 
 namespace armkin::mj {
 
@@ -106,15 +107,6 @@ void for_each_element_all(XMLElement* e, const F& f) {
   }
 }
 
-// "XML_ERROR_PARSING_TEXT at line 1".
-std::string xml_error(const XMLDocument& doc) {
-  return std::string(doc.ErrorName()) + (doc.ErrorLineNum() > 0 ? " at line " + std::to_string(doc.ErrorLineNum()) : "");
-}
-
-void load_xml(XMLDocument& doc, const std::string& path, const std::string& what) {
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) throw InputError(what + " is not XML (" + xml_error(doc) + ")");
-}
-
 // ------------------------------------------------------------------- numbers as written
 
 // Attributes whose values are names, references to other elements, file paths or the URDF joint
@@ -192,46 +184,6 @@ void check_numbers(XMLElement* root, const std::string& where) {
   for_each_element_all(root, check);
 }
 
-// MuJoCo's <include file>: the included file's <mujoco> children replace the element. Paths are
-// relative to the main model's directory, as MuJoCo resolves them. An included file's own
-// includes are expanded in it first; stack holds the files being expanded, against cycles.
-void inline_includes(XMLElement* parent, const fs::path& model_dir, std::vector<std::string>& stack,
-                     const std::string& model) {
-  XMLDocument* doc = parent->GetDocument();
-  for (XMLElement* c = parent->FirstChildElement(); c;) {
-    XMLElement* next = c->NextSiblingElement();
-    if (std::string(c->Name()) != "include") {
-      inline_includes(c, model_dir, stack, model);
-      c = next;
-      continue;
-    }
-    const std::string file = attr(c, "file");
-    if (file.empty()) throw InputError("model '" + model + "': an <include> without a file attribute");
-    const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : model_dir / file;
-    if (!exists_file(p))
-      throw InputError("model '" + model + "' includes '" + file + "', which was not found (looked for " +
-                       p.lexically_normal().string() + ")");
-    const std::string key = fs::weakly_canonical(p).string();
-    if (std::find(stack.begin(), stack.end(), key) != stack.end())
-      throw InputError("model '" + model + "' includes '" + file + "' within itself");
-    if (stack.size() > 32) throw InputError("model '" + model + "': <include> nested more than 32 deep");
-    XMLDocument sub;
-    load_xml(sub, p.string(), "included file '" + p.string() + "'");
-    XMLElement* root = sub.RootElement();
-    if (!root || std::string(root->Name()) != "mujoco")
-      throw InputError("included file '" + p.string() + "' has no <mujoco> root element");
-    check_numbers(root, "model '" + model + "', included file '" + file + "'");
-    stack.push_back(key);
-    inline_includes(root, model_dir, stack, model);
-    stack.pop_back();
-    tinyxml2::XMLNode* after = c;
-    for (const tinyxml2::XMLNode* s = root->FirstChild(); s; s = s->NextSibling())
-      after = parent->InsertAfterChild(after, s->DeepClone(doc));
-    parent->DeleteChild(c);
-    c = next;
-  }
-}
-
 struct MjcfDirs {
   std::string meshdir, texturedir, assetdir;
   bool strippath = false;
@@ -306,8 +258,9 @@ void check_body_count(XMLElement* root, const std::string& path, const char* tag
 void prepare_mjcf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options, int version) {
   XMLElement* root = doc.RootElement();
   const fs::path model_dir = fs::absolute(out.path).parent_path();
-  std::vector<std::string> stack{fs::weakly_canonical(out.path).string()};
-  inline_includes(root, model_dir, stack, out.path);
+  xml::splice_includes(root, out.path, out.path, [&](XMLElement* included, const std::string& file) {
+    check_numbers(included, "model '" + out.path + "', included file '" + file + "'");
+  });
   check_body_count(root, out.path, "body");
   const MjcfDirs dirs = read_compiler(root);
   const std::string meshdir = dirs.meshdir.empty() ? dirs.assetdir : dirs.meshdir;
@@ -593,8 +546,8 @@ PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions
     for (const auto& [tag, format] : {std::pair{"<mujoco", ModelFormat::kMjcf}, std::pair{"<robot", ModelFormat::kUrdf}})
       if (head.find(tag) != std::string::npos)
         throw InputError("model '" + path + "' looks like " + format_name(format) + " but is not well-formed XML (" +
-                         xml_error(doc) + ")");
-    throw InputError(neither + ": it is not XML (" + xml_error(doc) + ")");
+                         xml::error_text(doc) + ")");
+    throw InputError(neither + ": it is not XML (" + xml::error_text(doc) + ")");
   }
   XMLElement* root = doc.RootElement();
   const std::string name = root ? root->Name() : "";
