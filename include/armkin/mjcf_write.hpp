@@ -1,5 +1,5 @@
 // An MJCF file of a chain with fitted kinematic parameters: what `armkin calibrate --write-model`
-// writes. Text only, no MuJoCo: the numbers are the fitted chain's own, printed to 17 digits.
+// writes. No MuJoCo: tinyxml2 prints the document; the numbers are the fitted chain's own, to 17 digits.
 //
 // The file holds the chain alone: its bodies in a nest from the world (the first with the fitted
 // base folded into its offset), each with its offset and joints (hinge or slide, axis, anchor,

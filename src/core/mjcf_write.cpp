@@ -1,5 +1,7 @@
 #include "armkin/mjcf_write.hpp"
 
+#include <tinyxml2.h>
+
 #include <cmath>
 #include <cstdio>
 
@@ -8,6 +10,8 @@
 namespace armkin {
 
 namespace {
+
+using tinyxml2::XMLElement;
 
 std::string num(double v) {
   if (v == 0) return "0";  // also turns -0 into 0
@@ -24,21 +28,6 @@ Quat quat_from_matrix(const Mat3& R) {
   const double angle = norm(w);
   if (angle == 0) return {1, 0, 0, 0};
   return axis_angle_quat(Vec3{w[0] / angle, w[1] / angle, w[2] / angle}, angle);
-}
-
-// XML attribute text: names are the model's own, escaped in case.
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 // XML comment text: "--" may not appear in a comment (a model file a--b.urdf made the file
@@ -58,12 +47,16 @@ std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& v
   const Chain chain = with_body_params(nominal, values);
   const Transform base = effective_base(nominal, values);
   const Transform tool = effective_tool(values);
-  std::string out;
-  out += "<!-- armkin calibrate: the calibrated chain of " + comment_text(model_name) +
-         " (kinematics only: no geoms, placeholder inertia) -->\n";
-  out += "<mujoco model=\"" + escape(model_name) + " calibrated\">\n";
-  out += "  <compiler angle=\"radian\"/>\n  <worldbody>\n";
-  std::string indent = "    ";
+  // tinyxml2 builds the document and prints it (escaping names as attribute text).
+  tinyxml2::XMLDocument doc;
+  doc.InsertEndChild(doc.NewComment((" armkin calibrate: the calibrated chain of " + comment_text(model_name) +
+                                     " (kinematics only: no geoms, placeholder inertia) ").c_str()));
+  XMLElement* mujoco = doc.NewElement("mujoco");
+  doc.InsertEndChild(mujoco);
+  mujoco->SetAttribute("model", (model_name + " calibrated").c_str());
+  mujoco->InsertNewChildElement("compiler")->SetAttribute("angle", "radian");
+  XMLElement* parent = mujoco->InsertNewChildElement("worldbody");
+  const auto set = [](XMLElement* e, const char* name, const std::string& value) { e->SetAttribute(name, value.c_str()); };
   for (size_t b = 0; b < chain.bodies().size(); ++b) {
     const ChainBody& body = chain.bodies()[b];
     Transform X{quat_to_matrix(body.quat), body.pos};
@@ -72,9 +65,14 @@ std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& v
       X = compose(base, X);
       q = quat_multiply(quat_from_matrix(base.R), body.quat);
     }
-    out += indent + "<body" + (body.name.empty() ? std::string() : " name=\"" + escape(body.name) + "\"") + " pos=\"" + vec(X.p) + "\" quat=\"" + quat(q) + "\">\n";
-    const std::string in = indent + "  ";
-    out += in + "<inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-07 1e-07 1e-07\"/>\n";
+    XMLElement* e = parent->InsertNewChildElement("body");
+    if (!body.name.empty()) set(e, "name", body.name);
+    set(e, "pos", vec(X.p));
+    set(e, "quat", quat(q));
+    XMLElement* inertial = e->InsertNewChildElement("inertial");
+    set(inertial, "pos", "0 0 0");
+    set(inertial, "mass", "0.001");
+    set(inertial, "diaginertia", "1e-07 1e-07 1e-07");
     for (int j = body.joint_begin; j < body.joint_end; ++j) {
       const ChainJoint& jt = chain.joints()[j];
       Vec3 axis = jt.axis;
@@ -91,15 +89,16 @@ std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& v
           ref = offset - jt.qpos0;
         }
       }
-      out += in + "<joint name=\"" + escape(jt.name) + "\" type=\"" + (jt.type == JointType::kSlide ? "slide" : "hinge") +
-             "\" axis=\"" + vec(axis) + "\" pos=\"" + vec(jt.pos) + "\" ref=\"" + num(ref) + "\"";
-      if (jt.limited)
-        out += " limited=\"true\" range=\"" + num(jt.lower) + " " + num(jt.upper) + "\"";
-      else
-        out += " limited=\"false\"";
-      out += "/>\n";
+      XMLElement* joint = e->InsertNewChildElement("joint");
+      set(joint, "name", jt.name);
+      set(joint, "type", jt.type == JointType::kSlide ? "slide" : "hinge");
+      set(joint, "axis", vec(axis));
+      set(joint, "pos", vec(jt.pos));
+      set(joint, "ref", num(ref));
+      set(joint, "limited", jt.limited ? "true" : "false");
+      if (jt.limited) set(joint, "range", num(jt.lower) + " " + num(jt.upper));
     }
-    indent += "  ";
+    parent = e;
   }
   // The end frame with the fitted tool transform.
   Transform X_site{Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}, Vec3{0, 0, 0}};
@@ -112,13 +111,13 @@ std::string write_calibrated_mjcf(const Chain& nominal, const KinematicParams& v
   }
   const Transform X_tool = compose(X_site, tool);
   const Quat q_tool = quat_multiply(q_site, quat_from_matrix(tool.R));
-  out += indent + "<site name=\"" + escape(site_name) + "\" pos=\"" + vec(X_tool.p) + "\" quat=\"" + quat(q_tool) + "\"/>\n";
-  for (size_t b = chain.bodies().size(); b-- > 0;) {
-    indent.resize(indent.size() - 2);
-    out += indent + "</body>\n";
-  }
-  out += "  </worldbody>\n</mujoco>\n";
-  return out;
+  XMLElement* site = parent->InsertNewChildElement("site");
+  set(site, "name", site_name);
+  set(site, "pos", vec(X_tool.p));
+  set(site, "quat", quat(q_tool));
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
 }
 
 }  // namespace armkin
