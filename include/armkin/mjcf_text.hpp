@@ -26,7 +26,9 @@ namespace armkin {
 // class that sets a frame attribute (joint pos, axis or ref; site pos, quat or their
 // alternatives); compiler angle="degree" together with an axis-angle; compiler
 // coordinate="global" or fusestatic="true"; <frame>, <replicate>, <composite>, <flexcomp>,
-// <attach>. Also for a file that is missing or not XML, or a number that does not parse.
+// <attach>. Also for a file that is missing or not XML, or a number that does not parse, and for
+// an <include> that is missing, has no <mujoco> root, includes itself or nests too deep (the
+// splicer the MuJoCo loader uses too: src/core/model_xml.hpp).
 KinematicArrays read_mjcf_text(const std::string& model_path);
 
 // Checks that arrays read from the text number the model as the compiled arrays do: the same
