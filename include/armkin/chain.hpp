@@ -302,6 +302,16 @@ Chain swap_link_offsets(const Chain& chain, int i, int j);
 // the floor), sorted by frame as extraction sorts them.
 Chain with_geoms(const Chain& chain, std::vector<ChainGeom> geoms);
 
+// The one rule for which geoms are the arm's (ngeom entries, 1: the arm), used by the chain's own
+// geoms (Chain::geoms, the workspace's floor bound), MuJoCo's floor check, the settle runs and the
+// renderer: a geom on the chain's first body or on a body under it (the chain starts at a
+// top-level body, so this is the arm's whole tree: its base, the path, the bodies hanging off it),
+// except planes (a floor or a wall, unbounded; MuJoCo collides no plane with a plane). Bodies are
+// numbered as MuJoCo numbers them, parents before children; a geom whose body is out of range is
+// not the arm's.
+std::vector<unsigned char> arm_geom_mask(const Chain& chain, int nbody, const int* body_parentid, int ngeom,
+                                         const int* geom_bodyid, const int* geom_type);
+
 // The model's full qpos (nq) for the chain coordinates q: qpos0 everywhere, q at the chain's
 // joints. The one qpos fill: the MuJoCo bridge and the floor check both use it.
 void chain_to_qpos(const Chain& chain, const double* qpos0, int nq, const double* q, double* qpos);

@@ -217,13 +217,16 @@ void Chain::place_geoms(const KinematicArrays& m) {
         for (size_t i2 = i; i2 < bodies_.size(); ++i2) frame_of_body[i2] = k;
   }
   const int first = first_moving_body();
+  for (int g = 0; g < m.ngeom; ++g)
+    if (m.geom_type[g] != static_cast<int>(GeomType::kPlane) && (m.geom_bodyid[g] < 0 || m.geom_bodyid[g] >= m.nbody))
+      throw InputError("model arrays: " + element("geom", m.geom_names, g) + " has no body");
+  const std::vector<unsigned char> arm =
+      arm_geom_mask(*this, m.nbody, m.body_parentid.data(), m.ngeom, m.geom_bodyid.data(), m.geom_type.data());
   for (int g = 0; g < m.ngeom; ++g) {
-    if (m.geom_type[g] == static_cast<int>(GeomType::kPlane)) continue;
+    if (!arm[g]) continue;  // not on the arm (the world, the floor, planes, other free bodies)
     const std::string what = element("geom", m.geom_names, g);
-    if (m.geom_bodyid[g] < 0 || m.geom_bodyid[g] >= m.nbody) throw InputError("model arrays: " + what + " has no body");
     int b = m.geom_bodyid[g];
-    while (b != 0 && chain_index[b] < 0) b = m.body_parentid[b];
-    if (b == 0) continue;  // not on the arm (the world, the floor, other free bodies)
+    while (chain_index[b] < 0) b = m.body_parentid[b];  // the nearest chain body at or above it
     for (int o = m.geom_bodyid[g]; o != b; o = m.body_parentid[o]) {  // bodies off the path, under it
       check_values(element("body", m.body_names, o), "pos", m.body_pos.data() + 3 * o, 3, "m");
       check_unit(element("body", m.body_names, o), "quat", m.body_quat.data() + 4 * o, 4);

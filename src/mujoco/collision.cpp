@@ -17,7 +17,7 @@ FloorCheck::FloorCheck(const mjModel_* m, const Chain& ch, const std::string& fl
       if (const char* n = mj_id2name(m, mjOBJ_GEOM, g)) names.emplace_back(n);
     throw InputError("no geom '" + floor_geom + "' to check against; named geoms: " + join_names(names));
   }
-  arm_geom = arm_geoms(m, ch, floor_id);
+  arm_geom = arm_geoms(m, ch);
   mj_kinematics(m, data.get());
   floor_z = data->geom_xpos[3 * floor_id + 2];
 }

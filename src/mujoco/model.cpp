@@ -146,16 +146,8 @@ void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* 
   gather_reference(chain, w, out);
 }
 
-std::vector<unsigned char> arm_geoms(const mjModel_* m, const Chain& chain, int floor_geom) {
-  std::vector<unsigned char> arm(m->ngeom, 0);
-  if (chain.bodies().empty()) return arm;
-  const int root = m->body_rootid[chain.bodies().front().mj_id];
-  const int floor_body = floor_geom >= 0 ? m->geom_bodyid[floor_geom] : -1;
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int b = m->geom_bodyid[g];
-    arm[g] = b != 0 && b != floor_body && m->body_rootid[b] == root;
-  }
-  return arm;
+std::vector<unsigned char> arm_geoms(const mjModel_* m, const Chain& chain) {
+  return arm_geom_mask(chain, m->nbody, m->body_parentid, m->ngeom, m->geom_bodyid, m->geom_type);
 }
 
 int warning_count(const mjData_* d, std::string* first) {

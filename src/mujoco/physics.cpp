@@ -15,8 +15,16 @@ namespace armkin::mj {
 
 namespace {
 
+// The one rule for which joint an actuator drives: a joint transmission to a hinge or a slide
+// (the joints a chain has). -1: none (a tendon, site or body transmission, a ball or free joint).
+int driven_joint(const mjModel* m, int a) {
+  if (m->actuator_trntype[a] != mjTRN_JOINT) return -1;
+  const int j = m->actuator_trnid[2 * a];
+  return j >= 0 && j < m->njnt && (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) ? j : -1;
+}
+
 bool is_position_servo(const mjModel* m, int a, int joint) {
-  if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != joint) return false;
+  if (driven_joint(m, a) != joint) return false;
   if (m->actuator_dyntype[a] != mjDYN_NONE) return false;
   if (m->actuator_gaintype[a] != mjGAIN_FIXED || m->actuator_biastype[a] != mjBIAS_AFFINE) return false;
   if (m->actuator_gear[6 * a] != 1.0) return false;
@@ -102,15 +110,12 @@ SettleWorkspace::SettleWorkspace(const mjModel_* m, const Chain& chain, const st
   if (!data) throw InputError("MuJoCo could not allocate mjData for this model");
   for (int a = 0; a < m->nu; ++a) {
     double v = 0;
-    if (m->actuator_trntype[a] == mjTRN_JOINT) {
-      const int j = m->actuator_trnid[2 * a];
-      if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) v = m->qpos0[m->jnt_qposadr[j]];
-    }
+    if (const int j = driven_joint(m, a); j >= 0) v = m->qpos0[m->jnt_qposadr[j]];
     if (m->actuator_ctrllimited[a]) v = std::clamp(v, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
     hold_ctrl[a] = v;
   }
   floor_id = floor_geom.empty() ? -1 : mj_name2id(m, mjOBJ_GEOM, floor_geom.c_str());
-  arm_geom = arm_geoms(m, chain, floor_id);
+  arm_geom = arm_geoms(m, chain);
 }
 
 void settle(const mjModel_* m, const Chain& chain, const Servos& servos, const double* q_cmd,

@@ -183,8 +183,7 @@ Camera fit_camera(const mjModel_* m, const Chain& chain, const std::vector<std::
 
 std::array<unsigned char, 6> drawn_geom_groups(const mjModel_* m, const Chain& chain) {
   std::array<unsigned char, 6> on{1, 1, 1, 0, 0, 0};
-  const int floor = mj_name2id(m, mjOBJ_GEOM, "floor");
-  const std::vector<unsigned char> arm = arm_geoms(m, chain, floor);
+  const std::vector<unsigned char> arm = arm_geoms(m, chain);
   bool visual = false;
   for (int g = 0; g < m->ngeom; ++g) visual |= arm[g] && m->geom_group[g] >= 0 && m->geom_group[g] <= 2;
   if (!visual) on[3] = 1;

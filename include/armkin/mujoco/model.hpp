@@ -73,10 +73,9 @@ void gather_reference(const Chain& chain, const WorldArrays& w, ReferencePose& o
 void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* q,
                bool jacobians, ReferencePose& out);
 
-// The one rule for which geoms are the arm's (ngeom entries, 1: the arm): every geom on a body
-// under the root of the chain's first body, except the world's and the floor's body (floor_geom
-// -1: no floor). The floor check (collision.hpp) and the settle runs (physics.hpp) both use it.
-std::vector<unsigned char> arm_geoms(const mjModel_* m, const Chain& chain, int floor_geom);
+// arm_geom_mask (chain.hpp) over the compiled model: the one rule for which geoms are the arm's.
+// The floor check (collision.hpp), the settle runs (physics.hpp) and the renderer use it.
+std::vector<unsigned char> arm_geoms(const mjModel_* m, const Chain& chain);
 
 // Number of warnings MuJoCo has recorded in d since it was made or reset, and a one-line
 // description of the first kind that fired ("" when none).

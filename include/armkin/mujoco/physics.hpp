@@ -60,7 +60,7 @@ struct SettleWorkspace {
   SettleWorkspace(const mjModel_* m, const Chain& chain, const std::string& floor_geom);
   DataPtr data;
   std::vector<double> hold_ctrl;     // (nu) ctrl of the actuators off the chain (see settle)
-  std::vector<unsigned char> arm_geom;  // (ngeom) 1: a geom of the arm (same root body as the chain)
+  std::vector<unsigned char> arm_geom;  // (ngeom) 1: a geom of the arm (arm_geom_mask, chain.hpp)
   int floor_id = -1;                 // geom id of the floor, -1: none
   std::vector<double> qfrc;          // (nv) scratch for the gravity feed-forward
   FkWorkspace fk;                    // for the prediction's Jacobian
