@@ -161,7 +161,7 @@ target_compile_options(armkin_urdf PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
 
 add_library(armkin_experiments ${ARMKIN_EXPERIMENT_SOURCES})
-target_link_libraries(armkin_experiments PUBLIC armkin_core armkin_mujoco armkin_urdf)
+target_link_libraries(armkin_experiments PUBLIC armkin_core armkin_mujoco armkin_urdf nlohmann_json::nlohmann_json)
 target_compile_options(armkin_experiments PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSITION_INDEPENDENT_CODE ON)
 

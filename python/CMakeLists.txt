@@ -23,7 +23,7 @@ file(GLOB ARMKIN_PYTHON_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/pyth
 # NO_EXTRAS: no link-time optimisation or stripping, so that ccache and the sanitizers work as
 # for the rest of the build.
 pybind11_add_module(armkin_python MODULE NO_EXTRAS ${ARMKIN_PYTHON_SOURCES})
-target_link_libraries(armkin_python PRIVATE armkin_cli)
+target_link_libraries(armkin_python PRIVATE armkin_experiments)
 target_compile_options(armkin_python PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_python PROPERTIES
   OUTPUT_NAME _armkin

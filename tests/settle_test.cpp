@@ -190,16 +190,16 @@ TEST(Settle, RejectsBadInput) {
   for (double kp : {0.0, -5.0, std::nan(""), double(INFINITY)}) {
     SettleConfig k = c;
     k.kp = kp;
-    expect_bad(k, "--kp");
+    expect_bad(k, "kp: every gain must be");  // the parameter; the CLI says --kp
   }
   for (double s : {0.0, -1.0, 3601.0, std::nan("")}) {
     SettleConfig k = c;
     k.seconds = s;
-    expect_bad(k, "--seconds");
+    expect_bad(k, "seconds must be a finite number");
   }
   SettleConfig t = c;
   t.targets = 0;
-  expect_bad(t, "--targets");
+  expect_bad(t, "targets must be from 1");
   SettleConfig f = c;
   f.floor = "ground";
   expect_bad(f, "'ground'");

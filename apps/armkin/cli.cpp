@@ -77,17 +77,6 @@ void add_seed_option(CLI::App* sub, uint64_t& seed) {
       ->default_str(std::to_string(seed));
 }
 
-nlohmann::json to_json(const experiments::RunInfo& run) {
-  return {{"model", run.model},
-          {"end_frame", run.end_frame},
-          {"joints", run.joints},
-          {run.items == experiments::RunInfo::Items::kPoses     ? "poses"
-           : run.items == experiments::RunInfo::Items::kTargets ? "targets"
-                                                                 : "samples",
-           run.count},
-          {"seed", run.seed}};
-}
-
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
 
 std::string sci(double v, int digits) { return fmt::format("{:.{}e}", v, digits); }

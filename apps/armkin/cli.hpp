@@ -16,6 +16,7 @@
 #include "armkin/chain.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/error.hpp"
+#include "armkin/experiments/json.hpp"
 #include "armkin/experiments/run_info.hpp"
 #include "parse.hpp"
 
@@ -84,9 +85,8 @@ void add_seed_option(CLI::App* sub, uint64_t& seed);
 
 // parse_numbers, split_names, parse_direction, parse_seed and num() are in parse.hpp.
 
-// The run header of every result: model, end_frame, joints, seed, and the count under "poses" or
-// "targets". Each command's to_json starts from it.
-nlohmann::json to_json(const experiments::RunInfo& run);
+// Every result's JSON is the experiments layer's (armkin/experiments/json.hpp).
+using experiments::to_json;
 
 // Runs f; a library InputError it throws gets `flag` in front, so that the user learns which
 // option was wrong (the library does not know the command line).

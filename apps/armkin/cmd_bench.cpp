@@ -17,51 +17,6 @@
 
 namespace armkin::cli {
 
-nlohmann::json to_json(const experiments::BenchResult& r) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "bench"},
-            {"dof", r.dof},
-            {"repetitions", r.repetitions},
-            {"targets", r.targets},
-            {"batch_poses", r.batch_poses},
-            {"optimized_build", r.optimized},
-            {"mujoco_version", r.mujoco_version},
-            {"kdl_available", r.kdl_available},
-            {"kdl_note", r.kdl_note},
-            {"fk_ns", r.fk_ns},
-            {"fk_all_frames_ns", r.fk_all_frames_ns},
-            {"fk_jacobian_ns", r.fk_jacobian_ns},
-            {"fk_mujoco_kernel_ns", r.fk_mujoco_kernel_ns},
-            {"fk_simd", r.fk_simd},
-            {"ik_us", r.ik_us},
-            {"ik_solved_fraction", r.ik_solved_fraction},
-            {"ik_dls_us", r.ik_dls_us},
-            {"ik_dls_solved_fraction", r.ik_dls_solved_fraction},
-            {"mj_kinematics_ns", r.mj_kinematics_ns},
-            {"mj_jacobian_ns", r.mj_jacobian_ns},
-            {"kdl_fk_ns", r.kdl_fk_ns},
-            {"kdl_jacobian_ns", r.kdl_jacobian_ns},
-            {"kdl_lma_us", r.kdl_lma_us},
-            {"kdl_lma_solved_fraction", r.kdl_lma_solved_fraction},
-            {"batch_fk_poses_per_s", {{"threads_1", r.batch_fk_poses_per_s_1}, {"threads_2", r.batch_fk_poses_per_s_2}}},
-            {"batch_fk_simd", r.batch_fk_simd},
-            {"ratios",
-             {{"fk_vs_mj", r.fk_vs_mj()},
-              {"fk_vs_kdl", r.fk_vs_kdl()},
-              {"jacobian_vs_mj", r.jacobian_vs_mj()},
-              {"jacobian_vs_kdl", r.jacobian_vs_kdl()},
-              {"ik_vs_kdl_lma", r.ik_vs_kdl_lma()}}}});
-  // The batch's ratios (#29) and the figures behind the workspace's.
-  j["batch_fk_rotations_poses_per_s_2"] = r.batch_fk_rotations_poses_per_s_2;
-  j["workspace_samples"] = r.workspace_samples;
-  j["workspace_map_s"] = r.workspace_map_s;
-  j["workspace_bare_fk_s"] = r.workspace_bare_fk_s;
-  j["ratios"]["batch_simd_speedup"] = r.batch_simd_speedup();
-  j["ratios"]["batch_thread_scaling"] = r.batch_thread_scaling();
-  j["ratios"]["workspace_overhead"] = r.workspace_overhead();
-  return j;
-}
-
 namespace {
 
 std::string ratio(double x) { return std::isfinite(x) ? fmt::format("{:.1f}x", x) : "-"; }
@@ -165,7 +120,7 @@ constexpr const char* kPinocchioKeys[] = {"pinocchio_version", "pinocchio_fk_ns"
 constexpr const char* kPinocchioRatios[] = {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio"};
 
 nlohmann::json to_json(const BenchWithPeers& r) {
-  nlohmann::json j = armkin::cli::to_json(r.bench);
+  nlohmann::json j = experiments::to_json(r.bench);
   j["pinocchio_available"] = r.pinocchio.available;
   j["pinocchio_note"] = r.pinocchio.note;
   for (const char* key : kPinocchioKeys) j[key] = r.pinocchio.available ? r.pinocchio.figures.at(key) : nlohmann::json();

@@ -8,7 +8,6 @@
 
 namespace armkin::cli {
 
-nlohmann::json to_json(const experiments::BenchResult& r);
 void print_table(const experiments::BenchResult& r, fmt::memory_buffer& out);
 void add_bench_command(Registry& reg);
 

@@ -8,7 +8,6 @@
 
 namespace armkin::cli {
 
-nlohmann::json to_json(const experiments::BreakResult& r);
 void print_table(const experiments::BreakResult& r, fmt::memory_buffer& out);
 void add_break_command(Registry& reg);
 

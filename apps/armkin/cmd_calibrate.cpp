@@ -12,14 +12,13 @@
 #include "armkin/experiments/calibrate.hpp"
 #include "armkin/mjcf_write.hpp"
 #include "cmd_calibrate.hpp"
+#include "declared.hpp"
 
 namespace armkin::cli {
 
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-
-nlohmann::json gap_json(const experiments::GapStats& g) { return {{"median_m", g.median_m}, {"worst_m", g.worst_m}}; }
 
 // A parameter value in readable units: mm or degrees.
 std::string readable(double v, const std::string& unit) {
@@ -28,60 +27,6 @@ std::string readable(double v, const std::string& unit) {
 }
 
 }  // namespace
-
-nlohmann::json to_json(const experiments::CalibrateResult& r, const std::string& written) {
-  nlohmann::json params = nlohmann::json::array();
-  for (const auto& p : r.parameters) {
-    nlohmann::json j{{"name", p.name}, {"unit", p.unit}, {"value", p.value}, {"stderr", p.stderr_}, {"identifiable", p.identifiable},
-                     {"held", p.held}};
-    if (p.has_truth) j["true_value"] = p.true_value;
-    params.push_back(j);
-  }
-  nlohmann::json unid = nlohmann::json::array();
-  for (const auto& u : r.unidentifiable)
-    unid.push_back({{"combination", u.text}, {"held", u.held}, {"carried_by", u.carried_by}, {"weights", u.weights}});
-  nlohmann::json j{{"command", "calibrate"},
-                   {"model", r.model},
-                   {"data", r.simulated ? nlohmann::json(nullptr) : nlohmann::json(r.data)},
-                   {"params", experiments::to_string(r.params)},
-                   {"rows_kind", r.poses ? "poses" : "points"},
-                   {"rows", r.rows},
-                   {"holdout_rows", r.holdout_rows},
-                   {"seed", r.seed},
-                   {"out_of_range_rows", r.out_of_range_rows},
-                   {"rank", r.rank},
-                   {"parameter_count", r.parameter_count},
-                   {"parameters", params},
-                   {"unidentifiable", unid},
-                   {"condition", r.condition},
-                   {"before", gap_json(r.before)},
-                   {"after", gap_json(r.after)},
-                   {"holdout", gap_json(r.holdout)}};
-  if (r.has_holdout_truth) j["holdout_truth"] = gap_json(r.holdout_truth);
-  const auto& g = r.goodness;
-  j["goodness_of_fit"] = {{"checked", g.checked},
-                          {"expected_noise_m", g.checked ? nlohmann::json(g.expected_noise_m) : nlohmann::json(nullptr)},
-                          {"residual_rms_m", g.residual_rms_m},
-                          {"ratio", g.checked ? nlohmann::json(g.ratio) : nlohmann::json(nullptr)},
-                          {"fired", g.fired},
-                          {"message", g.message}};
-  j["written_model"] = written.empty() ? nlohmann::json(nullptr) : nlohmann::json(written);
-  if (r.simulated) {
-    nlohmann::json sweep = nlohmann::json::array();
-    for (const auto& s : r.sweep)
-      sweep.push_back({{"poses", s.poses},
-                       {"fitted", s.fitted},
-                       {"median_m", s.fitted ? nlohmann::json(s.median_m) : nlohmann::json(nullptr)},
-                       {"worst_m", s.fitted ? nlohmann::json(s.worst_m) : nlohmann::json(nullptr)}});
-    j["simulation"] = {{"simulate_params", experiments::to_string(r.simulate_params)},
-                       {"noise_m", r.noise_m},
-                       {"holdout_truth_before", gap_json(r.holdout_truth_before)},
-                       {"sweep", sweep},
-                       {"sweep_target_m", experiments::kSweepTargetM},
-                       {"poses_needed", r.poses_needed > 0 ? nlohmann::json(r.poses_needed) : nlohmann::json(nullptr)}};
-  }
-  return j;
-}
 
 void print_table(const experiments::CalibrateResult& r, const std::string& written, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "calibrate: fit the model to measured tool {}\n", r.poses ? "poses" : "points");
@@ -155,52 +100,18 @@ static void check_write_target(const std::string& path) {
 }
 
 void add_calibrate_command(Registry& reg) {
-  auto* sub = reg.app->add_subcommand("calibrate", "fit the model to measurements of the arm that was built");
+  const auto& decl = experiments::calibrate_params();
+  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
   auto opts = add_command_options(sub);
-  auto cfg = std::make_shared<experiments::CalibrateConfig>();
-  auto level = std::make_shared<std::string>("zeros+frames");
-  auto sim_level = std::make_shared<std::string>();
+  auto args = std::make_shared<experiments::Args>(decl);
+  add_declared_options(sub, args);
+  // Not a parameter of the experiment: the file the CLI writes.
   auto write = std::make_shared<std::string>();
-  auto no_sweep = std::make_shared<bool>(false);
-  sub->add_option("--data", cfg->data, "CSV of joint readings and measured tool points (or poses)");
-  sub->add_flag("--degrees", cfg->degrees, "the CSV's joint angles are in degrees");
-  sub->add_flag("--allow-out-of-range", cfg->allow_out_of_range, "keep rows whose angles are outside the joint limits");
-  sub->add_option("--params", *level, "what to fit: zeros, zeros+frames, links")->capture_default_str();
-  sub->add_option("--holdout", cfg->holdout, "fraction of the rows held out of the fit")->capture_default_str();
-  add_seed_option(sub, cfg->seed);
-  auto expected = std::make_shared<double>(-1);
-  auto* expected_opt = sub->add_option("--expected-noise", *expected, "per-axis noise of the measured points, m (real data)");
-  sub->add_flag("--simulate", cfg->simulate, "make the data from a perturbed copy of the model");
-  sub->add_option("--simulate-params", *sim_level, "with --simulate: perturb this level (default: --params)");
-  sub->add_option("--poses", cfg->poses, "with --simulate: rows to make")->capture_default_str();
-  sub->add_option("--noise", cfg->noise_m, "with --simulate: Gaussian noise per axis, m")->capture_default_str();
-  sub->add_flag("--no-sweep", *no_sweep, "with --simulate: skip the N = 10, 20, 40, 80 sweep");
   sub->add_option("--write-model", *write, "write the calibrated chain as an MJCF file");
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
-    // Flags of the other mode would be silently ignored: refused, naming the mode.
-    if (!cfg->simulate) {
-      for (const char* flag : {"--poses", "--noise", "--no-sweep"})  // --simulate-params: below
-        if (sub->count(flag) > 0) throw InputError(std::string(flag) + " applies to --simulate only, not to --data");
-    } else {
-      for (const char* flag : {"--degrees", "--expected-noise", "--allow-out-of-range"})
-        if (sub->count(flag) > 0)
-          throw InputError(std::string(flag) + " applies to --data only, not to --simulate" +
-                           (std::string(flag) == "--expected-noise" ? " (its noise is --noise)" : ""));
-    }
+    const auto cfg = std::make_shared<experiments::CalibrateConfig>(experiments::calibrate_config(*args));
     if (sub->count("--write-model") > 0) check_write_target(*write);
-    cfg->params = experiments::parse_calib_level(*level);
-    if (!sim_level->empty()) {
-      if (!cfg->simulate) throw InputError("--simulate-params needs --simulate");
-      cfg->simulate_params = experiments::parse_calib_level(*sim_level, "--simulate-params");
-      cfg->has_simulate_params = true;
-    }
-    cfg->sweep = !*no_sweep;
-    if (expected_opt->count() > 0) {
-      if (!(*expected > 0 && *expected <= 0.1))
-        throw InputError("--expected-noise must be within (0, 0.1] m, got " + number_text(*expected));
-      cfg->expected_noise_m = *expected;
-    }
     opts->apply(*cfg);
     const auto r = experiments::run_calibrate(*cfg);
     if (!write->empty()) {

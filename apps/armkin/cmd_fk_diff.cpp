@@ -7,27 +7,9 @@
 
 #include "armkin/experiments/fk_diff.hpp"
 #include "cli.hpp"
+#include "declared.hpp"
 
 namespace armkin::cli {
-
-nlohmann::json to_json(const experiments::FkDiffResult& r) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "fk-diff"},
-            {"worst_position_m", r.worst_position_m},
-            {"worst_position_pose", r.worst_position_pose},
-            {"worst_rotation", r.worst_rotation},
-            {"worst_rotation_pose", r.worst_rotation_pose},
-            {"worst_axis", r.worst_axis},
-            {"worst_anchor_m", r.worst_anchor_m},
-            {"kernel", "fast"},
-            {"mujoco_kernel", {{"worst_position_m", r.mujoco_kernel_worst_position_m},
-                               {"worst_rotation", r.mujoco_kernel_worst_rotation}}},
-            {"mujoco_version", r.mujoco_version},
-            {"offsets_from", experiments::to_string(r.offsets_from)}});
-  if (r.offsets_from == experiments::OffsetsFrom::kText) j["text_vs_compiled"] = r.text_vs_compiled;
-  j["reader"] = r.reader;
-  return j;
-}
 
 void print_table(const experiments::FkDiffResult& r, fmt::memory_buffer& out, bool per_body) {
   fmt::format_to(std::back_inserter(out), "fk-diff: armkin FK against mj_kinematics (MuJoCo {})\n", r.mujoco_version);
@@ -56,40 +38,8 @@ void print_table(const experiments::FkDiffResult& r, fmt::memory_buffer& out, bo
 }
 
 void add_fk_diff_command(Registry& reg) {
-  auto* sub = reg.app->add_subcommand("fk-diff", "armkin's FK against mj_kinematics over random poses");
-  auto cfg = std::make_shared<experiments::FkDiffConfig>();
-  auto per_body = std::make_shared<bool>(false);
-  auto offsets = std::make_shared<std::string>("compiled");
-  auto reader = std::make_shared<std::string>("mujoco");
-  auto opts = add_command_options(sub);
-  sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
-  add_seed_option(sub, cfg->seed);
-  sub->add_option("--offsets-from", *offsets,
-                  "where armkin's chain gets its numbers: compiled (MuJoCo's compiled model) or text (the model "
-                  "file as written, read with tinyxml2)")
-      ->capture_default_str();
-  sub->add_option("--reader", *reader,
-                  "who reads the file for armkin's chain: mujoco (the compiled model) or urdfdom (a URDF, "
-                  "without MuJoCo)")
-      ->capture_default_str();
-  sub->add_flag("--per-body", *per_body, "frame-by-frame table for the worst pose");
-  add_json_flag(sub, *opts);
-  reg.on_run(sub, [=] {
-    opts->apply(*cfg);
-    cfg->offsets_from = experiments::parse_offsets_from(*offsets);
-    cfg->reader = experiments::parse_reader(*reader);
-    const auto r = experiments::run_fk_diff(*cfg);
-    if (opts->json) {
-      auto j = to_json(r);
-      if (*per_body) {
-        for (const auto& f : r.per_body)
-          j["per_body"].push_back({{"frame", f.body}, {"position_m", f.position_m}, {"rotation", f.rotation}});
-      }
-      print_json(j);
-    } else {
-      print_text([&](fmt::memory_buffer& out) { print_table(r, out, *per_body); });
-    }
-    return 0;
+  add_declared_command(reg, experiments::fk_diff_params(), [](const experiments::Args& args, fmt::memory_buffer& out) {
+    print_table(experiments::run_fk_diff(experiments::fk_diff_config(args)), out, args.flag("per_body"));
   });
 }
 

@@ -8,7 +8,6 @@
 
 namespace armkin::cli {
 
-nlohmann::json to_json(const experiments::FkDiffResult& r);
 void print_table(const experiments::FkDiffResult& r, fmt::memory_buffer& out, bool per_body);
 void add_fk_diff_command(Registry& reg);
 

@@ -9,6 +9,7 @@
 
 #include "armkin/error.hpp"
 #include "cli.hpp"
+#include "declared.hpp"
 #include "emit.hpp"
 
 namespace armkin::cli {
@@ -20,30 +21,6 @@ std::string vec3(const Vec3& v, int digits = 4) {
   return "(" + num(v[0], digits) + ", " + num(v[1], digits) + ", " + num(v[2], digits) + ")";
 }
 }  // namespace
-
-nlohmann::json to_json(const experiments::IkSingleResult& r) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "ik"},
-            {"status", to_string(r.ik.status)},
-            {"q", r.ik.q},
-            {"residual_m", r.ik.residual},
-            {"iterations", r.ik.iterations},
-            {"restarts", r.ik.restarts},
-            {"method", to_string(r.method)},
-            {"target", r.target.p_WE},
-            {"p_WE", r.p_WE}});
-  if (r.target.has_direction) {
-    j["direction"] = {{"axis", kAxisNames[r.target.axis]}, {"target", r.target.direction_W}, {"reached", r.axis_W}};
-    j["residual_rad"] = r.ik.residual_rad;
-  }
-  if (r.usable_checked) {
-    j["usable"] = r.ik.status == IkStatus::kSolved;
-    j["below_floor"] = r.below_floor;
-    j["floor_contacts"] = r.floor_contacts;
-    j["rejected"] = r.ik.rejected;
-  }
-  return j;
-}
 
 void print_table(const experiments::IkSingleResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "ik: {} ({} solver)\n", to_string(r.ik.status), to_string(r.method));
@@ -70,31 +47,6 @@ void print_table(const experiments::IkSingleResult& r, fmt::memory_buffer& out) 
     fmt::format_to(std::back_inserter(out), "  (not reachable as asked: q is the closest configuration found)\n");
 }
 
-nlohmann::json to_json(const experiments::IkBatchResult& r, bool per_target, bool timing) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "ik"},
-            {"method", to_string(r.method)},
-            {"solved", r.solved},
-            {"median_iterations", r.median_iterations},
-            {"median_residual_m", r.median_residual_m},
-            {"below_floor", r.below_floor},
-            {"tolerance_m", r.tolerance_m},
-            {"worst_residual_m", r.worst_residual_m}});
-  if (timing) j["median_time_us"] = r.median_time_us;
-  if (r.usable_checked) {
-    j["usable"] = r.usable;
-    j["rejected"] = r.rejected;
-  }
-  if (per_target) {
-    j["iterations"] = r.iterations;
-    nlohmann::json st = nlohmann::json::array();
-    for (IkStatus s : r.status) st.push_back(to_string(s));
-    j["status"] = st;
-    j["residual_m"] = r.residual_m;
-  }
-  return j;
-}
-
 void print_table(const experiments::IkBatchResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "ik: {} targets from FK of random angles within the limits ({} solver, seed {})\n", r.run.count,
              to_string(r.method), r.run.seed);
@@ -111,23 +63,6 @@ void print_table(const experiments::IkBatchResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "median time per target", fmt::format("{:.1f} us", r.median_time_us));
 }
 
-nlohmann::json to_json(const experiments::IkCompareResult& r, bool timing) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : r.rows) {
-    rows.push_back({{"solver", row.solver},
-                    {"task", row.task},
-                    {"seed", row.seed},
-                    {"tolerance", row.tolerance},
-                    {"targets", row.targets},
-                    {"solved", row.solved},
-                    {"median_residual_m", row.median_residual_m}});
-    if (timing) rows.back()["median_time_us"] = row.median_time_us;
-  }
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "ik --compare-kdl"}, {"rows", rows}});
-  return j;
-}
-
 void print_table(const experiments::IkCompareResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "ik --compare-kdl: {} targets from FK of random angles (seed {}); success = within tolerance by armkin's\n"
              "FK and within the joint limits\n  model      {}\n  end frame  {}\n\n",
@@ -142,80 +77,39 @@ void print_table(const experiments::IkCompareResult& r, fmt::memory_buffer& out)
 }
 
 void add_ik_command(Registry& reg) {
-  auto* sub = reg.app->add_subcommand("ik", "inverse kinematics: one target, or the lesson's batch of targets");
-  auto target = std::make_shared<std::string>();
-  auto direction = std::make_shared<std::string>();
-  auto from = std::make_shared<std::string>();
-  auto method = std::make_shared<std::string>("default");
-  auto usable = std::make_shared<bool>(false);
-  auto compare = std::make_shared<bool>(false);
-  auto targets = std::make_shared<int>(200);
-  auto seed = std::make_shared<uint64_t>(1);
+  namespace ex = experiments;
+  const auto& decl = ex::ik_params();
+  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
+  auto args = std::make_shared<ex::Args>(decl);
   auto opts = add_command_options(sub);
-  auto timing = std::make_shared<bool>(false);
-  auto* target_opt = sub->add_option("--target", *target, "solve one target X,Y,Z (m, world frame)");
-  auto* direction_opt =
-      sub->add_option("--direction", *direction, "also point an end-frame axis: AXIS:DX,DY,DZ (axis x, y or z)");
-  auto* from_opt =
-      sub->add_option("--from", *from, "first seed Q1,...,QN within the limits (default: the solver's seeds)");
-  auto* method_opt =
-      sub->add_option("--method", *method, "solver: default or dls (the lesson's)")->capture_default_str();
-  auto* usable_opt = sub->add_flag("--usable", *usable, "reject solutions in which an arm geom penetrates the floor");
-  auto* targets_opt = sub->add_option("--targets", *targets, "batch: number of targets (at most 100000)")
-                          ->capture_default_str();
-  add_seed_option(sub, *seed);
-  auto* compare_opt = sub->add_flag("--compare-kdl", *compare, "batch: armkin beside Orocos KDL's LMA and NR_JL");
-  auto* timing_opt =
-      sub->add_flag("--timing", *timing, "batch: add the wall-clock median_time_us to --json (not deterministic)");
+  auto o = add_declared_options(sub, args);
   // Flags that would otherwise be silently ignored are refused together (one line from CLI11).
-  target_opt->excludes(targets_opt)->excludes(compare_opt)->excludes(timing_opt);
-  direction_opt->needs(target_opt);
-  from_opt->needs(target_opt);
-  compare_opt->excludes(method_opt)->excludes(usable_opt);
+  o.at("target")->excludes(o.at("targets"))->excludes(o.at("compare_kdl"))->excludes(o.at("timing"));
+  o.at("direction")->needs(o.at("target"));
+  o.at("from_")->needs(o.at("target"));
+  o.at("compare_kdl")->excludes(o.at("method"))->excludes(o.at("usable"));
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
-    const IkMethod m = with_flag("--method", [&] { return parse_ik_method(*method); });
-    // Given counts, not empty strings, decide: `--target ''` is an empty target, not no target.
-    if (target_opt->count() > 0) {
-      experiments::IkSingleConfig cfg;
-      opts->apply(cfg);
-      const auto t = parse_numbers(*target, "--target", 3);
-      cfg.target = {t[0], t[1], t[2]};
-      if (direction_opt->count() > 0) cfg.direction = parse_direction(*direction);
-      if (from_opt->count() > 0) cfg.from = parse_numbers(*from, "--from");
-      cfg.method = m;
-      cfg.usable = *usable;
-      cfg.seed = *seed;
-      const auto r = experiments::run_ik_single(cfg);
-      if (opts->json)
-        print_json(to_json(r));
-      else
-        print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
+    opts->apply(*args);
+    const ex::IkMode mode = ex::ik_mode(*args);
+    if (opts->json) {
+      const auto j = ex::run_experiment(decl.command, *args);
+      print_json(j);
+      // One target not solved: exit code 1 (the batch's "status" is a list).
+      return mode == ex::IkMode::kSingle && j.at("status") != to_string(IkStatus::kSolved) ? 1 : 0;
+    }
+    if (mode == ex::IkMode::kSingle) {
+      const auto r = ex::run_ik_single(ex::ik_single_config(*args));
+      print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
       return r.ik.status == IkStatus::kSolved ? 0 : 1;
     }
-    if (*compare) {
-      experiments::IkCompareConfig cfg;
-      opts->apply(cfg);
-      cfg.targets = *targets;
-      cfg.seed = *seed;
-      const auto r = experiments::run_ik_compare_kdl(cfg);
-      if (opts->json)
-        print_json(to_json(r, *timing));
-      else
-        print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
+    if (mode == ex::IkMode::kCompareKdl) {
+      const auto r = ex::run_ik_compare_kdl(ex::ik_compare_config(*args));
+      print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
       return 0;
     }
-    experiments::IkBatchConfig cfg;
-    opts->apply(cfg);
-    cfg.targets = *targets;
-    cfg.seed = *seed;
-    cfg.method = m;
-    cfg.usable = *usable;
-    const auto r = experiments::run_ik_batch(cfg);
-    if (opts->json)
-      print_json(to_json(r, true, *timing));
-    else
-      print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
+    const auto r = ex::run_ik_batch(ex::ik_batch_config(*args));
+    print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
     return 0;
   });
 }

@@ -12,6 +12,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/lesson.hpp"
 #include "cli.hpp"
+#include "declared.hpp"
 #include "emit.hpp"
 
 namespace armkin::cli {
@@ -23,32 +24,6 @@ std::optional<double> lesson_forward(double eps) {
   for (const auto& f : experiments::lesson_forward_column())
     if (std::abs(eps - f.at) <= 1e-9 * f.at) return f.value;
   return std::nullopt;
-}
-
-nlohmann::json valley_json(const experiments::Valley& v) { return {{"eps", v.eps}, {"worst", v.worst}}; }
-
-nlohmann::json singular_json(const experiments::SingularStats& s) {
-  return {{"median", s.median}, {"min", s.min}, {"max", s.max}};
-}
-
-nlohmann::json ranks_json(const std::vector<experiments::RankCount>& counts) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& c : counts) j.push_back({{"rank", c.rank}, {"poses", c.poses}});
-  return j;
-}
-
-nlohmann::json nearest_json(const std::vector<experiments::SingularPose>& poses,
-                            const std::vector<std::string>& joints) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& p : poses) {
-    nlohmann::json q = nlohmann::json::object();
-    for (size_t c = 0; c < joints.size(); ++c) q[joints[c]] = p.q[c];
-    j.push_back({{"pose", p.pose},
-                 {"min_singular_full", p.min_singular_full},
-                 {"min_singular_position", p.min_singular_position},
-                 {"q", q}});
-  }
-  return j;
 }
 
 std::string ranks_text(const std::vector<experiments::RankCount>& counts) {
@@ -70,23 +45,6 @@ void print_nearest(const std::vector<experiments::SingularPose>& poses, const st
 
 }  // namespace
 
-nlohmann::json to_json(const experiments::JacobianDiffResult& r) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "jacobian-diff"},
-            {"worst_position_jacobian", r.worst_position_jacobian},
-            {"worst_position_pose", r.worst_position_pose},
-            {"worst_rotation_jacobian", r.worst_rotation_jacobian},
-            {"worst_rotation_pose", r.worst_rotation_pose},
-            {"worst_complex_step", r.worst_complex_step},
-            {"worst_complex_step_pose", r.worst_complex_step_pose},
-            {"complex_step_h", r.complex_step_h},
-            {"mujoco_kernel",
-             {{"worst_position_jacobian", r.mujoco_kernel_worst_position_jacobian},
-              {"worst_rotation_jacobian", r.mujoco_kernel_worst_rotation_jacobian}}},
-            {"mujoco_version", r.mujoco_version}});
-  return j;
-}
-
 void print_table(const experiments::JacobianDiffResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "jacobian-diff: armkin's Jacobians against mj_jacSite (MuJoCo {})\n", r.mujoco_version);
   fmt::format_to(std::back_inserter(out), "  model      {}\n  end frame  {}\n  joints     {}\n", r.run.model, r.run.end_frame, fmt::join(r.run.joints, ", "));
@@ -99,23 +57,6 @@ void print_table(const experiments::JacobianDiffResult& r, fmt::memory_buffer& o
              sci(r.worst_complex_step), r.worst_complex_step_pose);
   fmt::format_to(std::back_inserter(out), "  from the MuJoCo-order FK kernel's frames: position rows {}, rotation rows {}\n",
              sci(r.mujoco_kernel_worst_position_jacobian), sci(r.mujoco_kernel_worst_rotation_jacobian));
-}
-
-nlohmann::json to_json(const experiments::EpsSweepResult& r) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : r.rows)
-    rows.push_back({{"eps", row.eps}, {"forward", row.forward}, {"central", row.central}, {"complex_step", row.complex_step}});
-  nlohmann::json lesson = nlohmann::json::array();
-  for (const auto& f : experiments::lesson_forward_column()) lesson.push_back({{"eps", f.at}, {"forward", f.value}});
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "eps-sweep"},
-            {"rows", rows},
-            {"valley", {{"forward", valley_json(r.forward)}, {"central", valley_json(r.central)}}},
-            {"machine_eps", r.machine_eps},
-            {"sqrt_machine_eps", r.sqrt_machine_eps},
-            {"cbrt_machine_eps", r.cbrt_machine_eps},
-            {"lesson_forward", lesson}});
-  return j;
 }
 
 void print_table(const experiments::EpsSweepResult& r, fmt::memory_buffer& out) {
@@ -138,21 +79,6 @@ void print_table(const experiments::EpsSweepResult& r, fmt::memory_buffer& out) 
              sci(r.central.worst), sci(r.cbrt_machine_eps));
 }
 
-nlohmann::json to_json(const experiments::RankResult& r) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "rank"},
-            {"rel_tol", r.rel_tol},
-            {"rank_full", r.rank_full},
-            {"rank_position", r.rank_position},
-            {"ranks_full", ranks_json(r.ranks_full)},
-            {"ranks_position", ranks_json(r.ranks_position)},
-            {"min_singular", singular_json(r.min_singular)},
-            {"min_singular_position", singular_json(r.min_singular_position)},
-            {"nearest_full", nearest_json(r.nearest_full, r.run.joints)},
-            {"nearest_position", nearest_json(r.nearest_position, r.run.joints)}});
-  return j;
-}
-
 void print_table(const experiments::RankResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "rank: singular values of the end-frame Jacobian over random poses (Eigen JacobiSVD)\n");
   fmt::format_to(std::back_inserter(out), "  model      {}\n  end frame  {}\n  joints     {}\n", r.run.model, r.run.end_frame, fmt::join(r.run.joints, ", "));
@@ -172,48 +98,17 @@ void print_table(const experiments::RankResult& r, fmt::memory_buffer& out) {
 }
 
 void add_jacobian_family(Registry& reg) {
-  {
-    auto* sub = reg.app->add_subcommand("jacobian-diff", "analytic and complex-step Jacobians against mj_jacSite");
-    auto cfg = std::make_shared<experiments::JacobianDiffConfig>();
-    auto opts = add_command_options(sub);
-    sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
-    add_seed_option(sub, cfg->seed);
-    add_json_flag(sub, *opts);
-    reg.on_run(sub, [=] {
-      opts->apply(*cfg);
-      return emit(experiments::run_jacobian_diff(*cfg), opts->json);
-    });
-  }
-  {
-    auto* sub = reg.app->add_subcommand("eps-sweep", "finite-difference step sweep against mj_jacSite");
-    auto cfg = std::make_shared<experiments::EpsSweepConfig>();
-    auto eps = std::make_shared<std::string>();
-    auto opts = add_command_options(sub);
-    auto* eps_opt = sub->add_option("--eps", *eps, "comma-separated steps (default: 1e-2,1e-4,...,1e-12)");
-    auto* fine = sub->add_flag("--fine", cfg->fine, "1e-1 to 1e-14, four steps a decade");
-    fine->excludes(eps_opt);
-    sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
-    add_seed_option(sub, cfg->seed);
-    add_json_flag(sub, *opts);
-    reg.on_run(sub, [=] {
-      opts->apply(*cfg);
-      // `--eps ""` is an empty list, not the default.
-      if (eps_opt->count() > 0) cfg->eps = parse_numbers(*eps, "--eps");
-      return emit(experiments::run_eps_sweep(*cfg), opts->json);
-    });
-  }
-  {
-    auto* sub = reg.app->add_subcommand("rank", "rank and smallest singular value of the Jacobian");
-    auto cfg = std::make_shared<experiments::RankConfig>();
-    auto opts = add_command_options(sub);
-    sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
-    add_seed_option(sub, cfg->seed);
-    add_json_flag(sub, *opts);
-    reg.on_run(sub, [=] {
-      opts->apply(*cfg);
-      return emit(experiments::run_rank(*cfg), opts->json);
-    });
-  }
+  namespace ex = experiments;
+  add_declared_command(reg, ex::jacobian_diff_params(), [](const ex::Args& args, fmt::memory_buffer& out) {
+    print_table(ex::run_jacobian_diff(ex::jacobian_diff_config(args)), out);
+  });
+  auto eps = add_declared_command(reg, ex::eps_sweep_params(), [](const ex::Args& args, fmt::memory_buffer& out) {
+    print_table(ex::run_eps_sweep(ex::eps_sweep_config(args)), out);
+  });
+  eps.at("fine")->excludes(eps.at("eps"));
+  add_declared_command(reg, ex::rank_params(), [](const ex::Args& args, fmt::memory_buffer& out) {
+    print_table(ex::run_rank(ex::rank_config(args)), out);
+  });
 }
 
 }  // namespace armkin::cli

@@ -9,11 +9,8 @@
 
 namespace armkin::cli {
 
-nlohmann::json to_json(const experiments::JacobianDiffResult& r);
 void print_table(const experiments::JacobianDiffResult& r, fmt::memory_buffer& out);
-nlohmann::json to_json(const experiments::EpsSweepResult& r);
 void print_table(const experiments::EpsSweepResult& r, fmt::memory_buffer& out);
-nlohmann::json to_json(const experiments::RankResult& r);
 void print_table(const experiments::RankResult& r, fmt::memory_buffer& out);
 void add_jacobian_family(Registry& reg);
 

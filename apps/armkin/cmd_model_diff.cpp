@@ -14,6 +14,7 @@
 #include "armkin/mujoco/png.hpp"
 #include "armkin/mujoco/render.hpp"
 #include "cli.hpp"
+#include "declared.hpp"
 #include "cmd_render.hpp"
 
 namespace armkin::cli {
@@ -21,16 +22,6 @@ namespace armkin::cli {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-
-nlohmann::json vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
-
-nlohmann::json gap_json(const experiments::GapSummary& g, bool rotation) {
-  nlohmann::json j{{"median_m", g.median_m}, {"worst_m", g.worst_m}};
-  if (rotation) j["worst_rotation_deg"] = g.worst_rotation_deg;
-  j["worst_pose"] = g.worst_pose;
-  j["worst_q"] = g.worst_q;
-  return j;
-}
 
 // One side's arm with its tool frame (a site, else a body) and the mapped joints as coordinates,
 // in the map's order, so that the worst pose's readings apply as they are.
@@ -82,62 +73,6 @@ void render_model_diff(const experiments::ModelDiffConfig& cfg, const experiment
 }
 
 }  // namespace
-
-nlohmann::json to_json(const experiments::ModelDiffResult& r) {
-  nlohmann::json map = nlohmann::json::array();
-  for (const auto& [a, b] : r.joint_map) map.push_back({a, b});
-  nlohmann::json joints = nlohmann::json::array();
-  for (const auto& row : r.joints)
-    joints.push_back({{"a", row.a},
-                      {"b", row.b},
-                      {"anchor_gap_m", row.anchor_gap_m},
-                      {"axis_gap_deg", row.axis_gap_deg},
-                      {"range_a", {row.range_a[0], row.range_a[1]}},
-                      {"range_b", {row.range_b[0], row.range_b[1]}},
-                      {"diverges", row.diverges}});
-  nlohmann::json unid = nlohmann::json::array();
-  for (const auto& u : r.fit.unidentifiable) {
-    nlohmann::json j{{"params", u.params}, {"meaning", u.meaning}};
-    if (u.has_combined) {
-      j["combined_rad"] = u.combined;
-      j["combined_in"] = u.combined_in;
-    }
-    unid.push_back(j);
-  }
-  nlohmann::json j{
-      {"command", "model-diff"},
-      {"model_a", r.model_a},
-      {"model_b", r.model_b},
-      {"frame_a", r.frame_a},
-      {"frame_b", r.frame_b},
-      {"joint_map", map},
-      {"poses", r.poses},
-      {"seed", r.seed},
-      {"raw", gap_json(r.raw, true)},
-      {"joints", joints},
-      {"tool", {{"position_gap_m", r.tool_gap_m}, {"rotation_gap_deg", r.tool_rotation_gap_deg}, {"diverges", r.tool_diverges}}},
-      {"first_divergence", r.first_divergence.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.first_divergence)},
-      {"fit",
-       {{"kind", experiments::to_string(r.fit.kind)},
-        {"joint_offsets_rad", r.fit.joint_offsets_rad},
-        {"joint_signs", r.fit.joint_signs},
-        {"base", {{"xyz_m", vec(r.fit.base_xyz_m)}, {"rotvec_rad", vec(r.fit.base_rotvec_rad)}}},
-        {"tool", {{"xyz_m", vec(r.fit.tool_xyz_m)}, {"rotvec_rad", vec(r.fit.tool_rotvec_rad)}, {"axes_of", r.fit.tool_body}}},
-        {"rank", r.fit.rank},
-        {"params", r.fit.params},
-        {"starts", r.fit.starts},
-        {"unidentifiable", unid}}},
-      {"after_fit", gap_json(r.after_fit, true)},
-      {"verdict", r.verdict}};
-  if (r.link.present)
-    j["link"] = {{"joint", r.link.joint},
-                 {"body", r.link.body},
-                 {"shift_m", vec(r.link.shift_m)},
-                 {"length_change_m", r.link.length_change_m},
-                 {"after_median_m", r.link.after_median_m},
-                 {"after_worst_m", r.link.after_worst_m}};
-  return j;
-}
 
 void print_table(const experiments::ModelDiffResult& r) {
   fmt::print("model-diff: two models of one arm at the same joint readings\n");
@@ -195,37 +130,27 @@ void print_table(const experiments::ModelDiffResult& r) {
 }
 
 void add_model_diff_commands(Registry& reg) {
-  auto* sub = reg.app->add_subcommand("model-diff", "where two model files of one arm disagree, and what explains it");
-  auto cfg = std::make_shared<experiments::ModelDiffConfig>();
-  auto map = std::make_shared<std::string>();
-  auto fit = std::make_shared<std::string>("all");
-  auto json = std::make_shared<bool>(false);
-  sub->add_option("A", cfg->model_a, "model file A (MJCF or URDF)")->required();
-  sub->add_option("B", cfg->model_b, "model file B (MJCF or URDF)")->required();
-  sub->add_option("--frame-a", cfg->frame_a, "tool frame of A: a site or a body")->capture_default_str();
-  sub->add_option("--frame-b", cfg->frame_b, "tool frame of B: a site or a body")->capture_default_str();
-  sub->add_option("--joint-map", *map, "joint pairs a1:b1,a2:b2,... (default: the joints on both paths, by name)");
-  sub->add_option("--poses", cfg->poses, "number of random poses")->capture_default_str();
-  add_seed_option(sub, cfg->seed);
-  sub->add_option("--fit", *fit, "what to fit: none, zeros (joint zeros and signs), frames (base and tool), all")
-      ->capture_default_str();
+  const auto& decl = experiments::model_diff_params();
+  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
+  auto args = std::make_shared<experiments::Args>(decl);
+  add_declared_options(sub, args);  // A and B are positional and required
+  // Not a parameter of the experiment: the CLI's picture.
   auto render = std::make_shared<std::string>();
   sub->add_option("--render", *render,
                   "also draw model A at the worst pose with both tool frames and the gap between them (a PNG file)");
+  auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print one JSON object");
   reg.on_run(sub, [=] {
     if (sub->count("--render") > 0) {
       check_png_out(*render, "--render");
       if (!mj::renderer_available()) throw InputError("--render: " + mj::renderer_missing());
     }
-    cfg->fit = experiments::parse_fit_kind(*fit);
     // Every check that needs no model first, so that an error is the only line on stderr.
-    if (sub->count("--joint-map") > 0) cfg->joint_map = experiments::parse_joint_map(*map);
-    experiments::check_model_diff_config(*cfg);
-    check_model(cfg->model_a, mj::ModelUse::kKinematics);
-    check_model(cfg->model_b, mj::ModelUse::kKinematics);
-    const auto r = experiments::run_model_diff(*cfg);
-    if (sub->count("--render") > 0) render_model_diff(*cfg, r, *render);
+    const experiments::ModelDiffConfig cfg = experiments::model_diff_config(*args);
+    check_model(cfg.model_a, mj::ModelUse::kKinematics);
+    check_model(cfg.model_b, mj::ModelUse::kKinematics);
+    const auto r = experiments::run_model_diff(cfg);
+    if (sub->count("--render") > 0) render_model_diff(cfg, r, *render);
     if (*json)
       print_json(to_json(r));
     else

@@ -9,13 +9,9 @@
 
 namespace armkin::cli {
 
-// per_pose: add the "poses" array (target, commanded q, gap, group, predicted) for figures.
-nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose = false);
 // per_pose: list predicted against measured for every free-space pose.
 void print_table(const experiments::SettleResult& r, fmt::memory_buffer& out, bool per_pose = false);
-nlohmann::json to_json(const experiments::KpSweepResult& r);
 void print_table(const experiments::KpSweepResult& r, fmt::memory_buffer& out);
-nlohmann::json to_json(const experiments::LadderResult& r);
 void print_table(const experiments::LadderResult& r, fmt::memory_buffer& out);
 void add_settle_family(Registry& reg);
 

@@ -15,6 +15,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/limits.hpp"
 #include "cli.hpp"
+#include "declared.hpp"
 #include "emit.hpp"
 #include "svg.hpp"
 
@@ -24,23 +25,6 @@ namespace {
 
 const char* kAxisNames[] = {"x", "y", "z"};
 
-// 100000000 or 1e8: a whole number of samples in [1, 1e10].
-int64_t parse_samples(const std::string& text) {
-  size_t used = 0;
-  double v = std::nan("");
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(v))
-    throw InputError("--samples takes a count such as 100000000 or 1e8, got '" + text + "'");
-  if (v != std::floor(v)) throw InputError("--samples " + text + " is not a whole number");
-  if (!(std::fabs(v) < 1e18))  // beyond what check_count can print as a whole number
-    throw InputError("--samples must be from 1 to " + std::to_string(experiments::kMaxWorkspaceSamples) + ", got " + text);
-  experiments::check_count("--samples", static_cast<long long>(v), experiments::kMaxWorkspaceSamples);
-  return static_cast<int64_t>(v);
-}
 
 // A colour ramp from dark blue through teal to yellow for t in [0, 1].
 std::string ramp(double t) {
@@ -178,46 +162,10 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
-nlohmann::json volumes_json(const experiments::WorkspaceVolumes& v) {
-  return {{"quarter_l", v.quarter}, {"half_l", v.half}, {"all_l", v.all}, {"change", v.change()},
-          {"converged_2pct", v.converged()}};
-}
-
 }  // namespace
 
 std::string workspace_svg_top(const experiments::WorkspaceResult& r) { return heat_map(r, true); }
 std::string workspace_svg_side(const experiments::WorkspaceResult& r) { return heat_map(r, false); }
-
-nlohmann::json to_json(const experiments::WorkspaceResult& r, bool timing) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "workspace"},
-                   {"voxel_m", r.voxel},
-                   {"threads", r.threads},
-                   {"grid", {{"nx", r.nx}, {"ny", r.ny}, {"nz", r.nz}, {"origin", r.origin}}},
-                   {"memory_bytes", r.memory_bytes},
-                   {"floor_z", r.floor_z},
-                   {"base", r.base_W},
-                   {"reachable", volumes_json(r.reachable)}});
-  if (timing) j["seconds"] = r.seconds;
-  if (r.usable_checked) {
-    j["usable"] = volumes_json(r.usable);
-    j["usable_fraction"] = r.usable_fraction();
-    j["usable_sample_fraction"] = static_cast<double>(r.usable_samples) / r.samples;
-    j["arm_geoms"] = r.arm_geoms;
-  }
-  if (r.direction_checked) {
-    j["dexterous"] = volumes_json(r.dexterous);
-    j["direction"] = {{"axis", kAxisNames[r.axis]}, {"direction", r.direction_W}, {"cone_deg", r.cone_deg}};
-  }
-  nlohmann::json env = nlohmann::json::array();
-  for (size_t k = 0; k < r.envelope_z.size(); ++k)
-    if (std::isfinite(r.envelope_r[k])) env.push_back({{"z", r.envelope_z[k]}, {"r", r.envelope_r[k]}});
-  j["envelope"] = env;
-  int below = 0;
-  for (unsigned char b : r.target_below_floor) below += b;
-  j["ik_targets"] = {{"count", r.targets.size()}, {"below_floor", below}};
-  return j;
-}
 
 void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out, bool timing) {
   fmt::format_to(std::back_inserter(out), "workspace: tool point of {} over {} samples within the joint limits (seed {})\n", r.run.end_frame,
@@ -265,52 +213,19 @@ void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out,
 }
 
 void add_workspace_command(Registry& reg) {
-  auto* sub = reg.app->add_subcommand("workspace", "reachable, usable and dexterous volumes from sampled joint space");
-  auto samples = std::make_shared<std::string>("1e8");
-  auto voxel = std::make_shared<double>(0.005);
-  auto usable = std::make_shared<bool>(false);
-  auto direction = std::make_shared<std::string>();
-  auto cone = std::make_shared<double>(10);
-  auto out = std::make_shared<std::string>();
-  auto threads = std::make_shared<int>(2);
-  auto seed = std::make_shared<uint64_t>(1);
+  const auto& decl = experiments::workspace_params();
+  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
+  auto args = std::make_shared<experiments::Args>(decl);
   auto opts = add_command_options(sub);
-  sub->add_option("--samples", *samples, "joint-space samples, 1 to 1e10 (100000000 or 1e8)")->capture_default_str();
-  sub->add_option("--voxel", *voxel, "voxel edge, m")->capture_default_str();
-  sub->add_flag("--usable", *usable, "also the usable volume: tool above the floor, no arm geom below it");
-  sub->add_option("--direction", *direction, "also the dexterous volume: end-frame AXIS:DX,DY,DZ (axis x, y or z)");
-  sub->add_option("--cone", *cone, "half-angle of the --direction cone, degrees, in (0, 180]")->capture_default_str();
+  add_declared_options(sub, args);
+  // Not a parameter of the experiment: where the CLI writes its pictures.
+  auto out = std::make_shared<std::string>();
   sub->add_option("--out", *out, "write workspace_top.svg and workspace_side.svg into this directory");
-  sub->add_option("--threads", *threads, "threads")->capture_default_str();
-  auto timing = std::make_shared<bool>(false);
-  sub->add_flag("--timing", *timing, "add the wall-clock seconds to --json and the table (not deterministic)");
-  add_seed_option(sub, *seed);
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
-    experiments::WorkspaceConfig cfg;
-    opts->apply(cfg);
-    cfg.samples = parse_samples(*samples);
-    cfg.voxel = *voxel;
-    cfg.usable = *usable;
-    cfg.seed = *seed;
-    experiments::check_count("--threads", *threads, experiments::kMaxThreads);
-    cfg.threads = *threads;
-    if (!std::isfinite(*cone) || !(*cone > 0 && *cone <= 180))
-      throw InputError(fmt::format("--cone {} is out of range; use a half-angle in (0, 180] degrees", *cone));
-    if (!direction->empty()) {
-      const auto colon = direction->find(':');
-      if (colon == std::string::npos)
-        throw InputError("--direction takes AXIS:DX,DY,DZ (axis x, y or z), got '" + *direction + "'");
-      const std::string axis = direction->substr(0, colon);
-      cfg.axis = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
-      if (cfg.axis < 0) throw InputError("unknown axis '" + axis + "' in --direction; axes: x, y, z");
-      const auto v = parse_numbers(direction->substr(colon + 1), "--direction", 3);
-      cfg.direction = true;
-      cfg.direction_W = {v[0], v[1], v[2]};
-      cfg.cone_deg = *cone;
-    } else if (sub->count("--cone") > 0) {
-      throw InputError("--cone needs --direction AXIS:DX,DY,DZ");
-    }
+    opts->apply(*args);
+    experiments::WorkspaceConfig cfg = experiments::workspace_config(*args);
+    const bool timing = args->flag("timing");
     if (!out->empty() && !std::filesystem::is_directory(*out))
       throw InputError("--out " + *out + " is not a directory");
     if (isatty(2)) {
@@ -329,9 +244,9 @@ void add_workspace_command(Registry& reg) {
       write_file(std::filesystem::path(*out) / "workspace_side.svg", svg::as_file(workspace_svg_side(r)));
     }
     if (opts->json)
-      print_json(to_json(r, *timing));
+      print_json(to_json(r, timing));
     else
-      print_text([&](fmt::memory_buffer& o) { print_table(r, o, *timing); });
+      print_text([&](fmt::memory_buffer& o) { print_table(r, o, timing); });
     return 0;
   });
 }

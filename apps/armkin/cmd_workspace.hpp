@@ -9,8 +9,6 @@
 
 namespace armkin::cli {
 
-// timing: add the wall-clock seconds (not deterministic).
-nlohmann::json to_json(const experiments::WorkspaceResult& r, bool timing = false);
 void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out, bool timing = false);
 // The heat maps as <svg> elements: top view (x, y) and side view (x, z).
 std::string workspace_svg_top(const experiments::WorkspaceResult& r);

@@ -6,6 +6,7 @@
 #include "armkin/error.hpp"
 #include "armkin/mujoco/messages.hpp"
 #include "armkin/mujoco/version.hpp"
+#include "armkin/experiments/params.hpp"
 #include "cli.hpp"
 #include "cmd_bench.hpp"
 #include "cmd_break.hpp"
@@ -69,6 +70,10 @@ int main(int argc, char** argv) {
     // No subcommand chosen (`armkin`, `armkin --bogus`): list them.
     if (app.get_subcommands().empty()) msg += "; commands: " + armkin::join_names(names);
     std::cerr << "armkin: error: " << msg << "\n";
+    return 2;
+  } catch (const armkin::experiments::ParamError& e) {
+    // The experiments layer names the parameter; the user typed its flag.
+    std::cerr << "armkin: error: " << armkin::cli::one_line(e.cli_message()) << "\n";
     return 2;
   } catch (const armkin::InputError& e) {
     std::cerr << "armkin: error: " << armkin::cli::one_line(e.what()) << "\n";

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "armkin/experiments/ik.hpp"
+#include "armkin/experiments/params.hpp"
 #include "armkin/mujoco/render.hpp"
 
 namespace armkin::cli {
@@ -19,7 +20,7 @@ std::vector<std::string> split_names(const std::string& text);
 // Parses a comma-separated list of finite numbers for `flag`. Throws InputError (naming the flag
 // and the bad entry) on an empty list or entry, a non-numeric entry, a non-finite or overflowing
 // value, or more than kMaxListEntries entries; with expected > 0, also on a different count.
-inline constexpr size_t kMaxListEntries = 1000;
+inline constexpr size_t kMaxListEntries = experiments::kMaxListEntries;
 std::vector<double> parse_numbers(const std::string& text, const std::string& flag, size_t expected = 0);
 
 // --direction AXIS:DX,DY,DZ (axis x, y or z; a finite, nonzero vector of any magnitude).

@@ -1,4 +1,5 @@
 #include "armkin/experiments/bench.hpp"
+#include "armkin/experiments/params.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -203,11 +204,11 @@ void time_workspace_overhead(const mj::Arm& arm, const BenchConfig& config, cons
 }  // namespace
 
 BenchResult run_bench(const BenchConfig& config) {
-  check_bench_count(config.poses, "--poses");
-  check_bench_count(config.targets, "--targets");
+  check_bench_count(config.poses, "{poses}");
+  check_bench_count(config.targets, "{targets}");
   check_bench_count(config.repetitions, "the repetitions");
   check_bench_count(config.ik_repetitions, "the IK repetitions");
-  check_bench_count(config.batch_poses, "--batch-poses");
+  check_bench_count(config.batch_poses, "{batch_poses}");
   check_bench_count(config.batch_repetitions, "the batch repetitions");
   check_bench_count(config.workspace_repetitions, "the workspace repetitions");
   if (!(config.workspace_samples >= 1 && config.workspace_samples <= 10000000000LL))

@@ -1,4 +1,6 @@
 #include "armkin/experiments/calibrate.hpp"
+#include "armkin/experiments/json.hpp"
+#include "armkin/experiments/params.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +22,7 @@ CalibLevel parse_calib_level(const std::string& name, const std::string& flag) {
   if (name == "zeros") return CalibLevel::kZeros;
   if (name == "zeros+frames") return CalibLevel::kZerosFrames;
   if (name == "links") return CalibLevel::kLinks;
-  throw InputError("unknown " + flag + " '" + name + "'; choices: zeros, zeros+frames, links");
+  throw ParamError("unknown " + flag + " '" + name + "'; choices: zeros, zeros+frames, links");
 }
 
 const char* to_string(CalibLevel level) {
@@ -138,7 +140,7 @@ std::vector<double> usable_poses(const Chain& chain, Rng& rng, int count) {
   FkWorkspace ws(chain);
   const long budget = 1000L * count + 1000;
   for (long tries = 0; static_cast<int>(out.size()) < count * n; ++tries) {
-    if (tries > budget) throw InputError("--simulate found fewer than " + std::to_string(count) + " poses with the tool above the floor");
+    if (tries > budget) throw ParamError("{simulate} found fewer than " + std::to_string(count) + " poses with the tool above the floor");
     sample_q(chain, rng, q.data());
     forward_kinematics(chain, q.data(), ws);
     if (ws.p_WE[2] >= kSimFloorClearanceM) out.insert(out.end(), q.begin(), q.end());
@@ -202,16 +204,16 @@ std::string coefficient_text(const Chain& chain, double c, const KinematicParam&
 
 CalibrateResult run_calibrate(const CalibrateConfig& config) {
   if (!(config.holdout >= 0 && config.holdout <= 0.9))
-    throw InputError("--holdout must be within [0, 0.9], got " + number_text(config.holdout));
-  if (config.simulate && !config.data.empty()) throw InputError("give --data or --simulate, not both");
-  if (!config.simulate && config.data.empty()) throw InputError("calibrate needs --data obs.csv (or --simulate)");
+    throw ParamError("{holdout} must be within [0, 0.9], got " + number_text(config.holdout));
+  if (config.simulate && !config.data.empty()) throw ParamError("give {data} or {simulate}, not both");
+  if (!config.simulate && config.data.empty()) throw ParamError("calibrate needs {data} obs.csv (or {simulate})");
   if (config.simulate && (config.poses < 2 || config.poses > 100000))
-    throw InputError("--poses must be within 2..100000, got " + std::to_string(config.poses));
+    throw ParamError("{poses} must be within 2..100000, got " + std::to_string(config.poses));
   if (!(std::isfinite(config.noise_m) && config.noise_m >= 0 && config.noise_m <= 0.1))
-    throw InputError("--noise must be within [0, 0.1] m, got " + number_text(config.noise_m));
+    throw ParamError("{noise} must be within [0, 0.1] m, got " + number_text(config.noise_m));
   // -1: not given. 0 is refused: real measurements have noise, and a ratio to zero means nothing.
   if (config.expected_noise_m != -1 && !(config.expected_noise_m > 0 && config.expected_noise_m <= 0.1))
-    throw InputError("--expected-noise must be within (0, 0.1] m, got " + number_text(config.expected_noise_m));
+    throw ParamError("{expected_noise} must be within (0, 0.1] m, got " + number_text(config.expected_noise_m));
 
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
@@ -249,10 +251,10 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
   const std::vector<KinematicParam> params = calibration_params(chain, config.params, r.poses);
   const int needed = structural_rank(chain, params, r.poses, config.seed);
   if (static_cast<int>(fit_rows.size()) < needed)
-    throw InputError("the fit has " + std::to_string(fit_rows.size()) + " rows (" + std::to_string(h) + " of " +
-                     std::to_string(total) + " held out) but --params " + to_string(config.params) + " has " +
+    throw ParamError("the fit has " + std::to_string(fit_rows.size()) + " rows (" + std::to_string(h) + " of " +
+                     std::to_string(total) + " held out) but {params} " + to_string(config.params) + " has " +
                      std::to_string(needed) + " identifiable parameters; give at least " + std::to_string(needed) +
-                     " rows to the fit (more rows, or a smaller --holdout)");
+                     " rows to the fit (more rows, or a smaller {holdout})");
 
   std::vector<Vec3> truth_points;
   std::vector<KinematicParam> sim_params;
@@ -414,5 +416,71 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
   }
   return r;
 }
+
+const ExperimentParams& calibrate_params() {
+  static const ExperimentParams d{
+      "calibrate",
+      "fit the model to measurements of the arm that was built",
+      {{"data", ArgKind::kText, "", "", 0, 0, {}, "CSV of joint readings and measured tool points (or poses)", "", true},
+       {"degrees", ArgKind::kFlag, "", "", 0, 0, {}, "the CSV's joint angles are in degrees"},
+       {"allow_out_of_range", ArgKind::kFlag, "", "", 0, 0, {}, "keep rows whose angles are outside the joint limits"},
+       {"params", ArgKind::kChoice, "zeros+frames", "", 0, 0, {"zeros", "zeros+frames", "links"},
+        "what to fit: zeros, zeros+frames, links"},
+       {"holdout", ArgKind::kReal, "0.2", "", 0, 0, {}, "fraction of the rows held out of the fit"},
+       {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
+       {"expected_noise", ArgKind::kReal, "", "m", 0, 0, {}, "per-axis noise of the measured points, m (real data)", "",
+        true},
+       {"simulate", ArgKind::kFlag, "", "", 0, 0, {}, "make the data from a perturbed copy of the model"},
+       {"simulate_params", ArgKind::kChoice, "", "", 0, 0, {"zeros", "zeros+frames", "links"},
+        "with --simulate: perturb this level (default: --params)", "", true},
+       // Bounds checked by run_calibrate, with its words.
+       {"poses", ArgKind::kInt, "60", "", 0, 0, {}, "with --simulate: rows to make"},
+       {"noise", ArgKind::kReal, "0.0002", "m", 0, 0, {}, "with --simulate: Gaussian noise per axis, m"},
+       {"no_sweep", ArgKind::kFlag, "", "", 0, 0, {}, "with --simulate: skip the N = 10, 20, 40, 80 sweep"}}};
+  return d;
+}
+
+CalibrateConfig calibrate_config(const Args& args) {
+  CalibrateConfig c;
+  c.model = args.model;
+  c.chain = args.chain;
+  c.simulate = args.flag("simulate");
+  // Values of the other mode would be silently ignored: refused, naming the mode.
+  if (!c.simulate) {
+    for (const char* name : {"poses", "noise", "no_sweep"})  // simulate_params: below
+      if (args.given(name) && (std::string(name) != "no_sweep" || args.flag(name)))
+        throw ParamError("{" + std::string(name) + "} applies to {simulate} only, not to {data}");
+  } else {
+    for (const char* name : {"degrees", "expected_noise", "allow_out_of_range"})
+      if (args.given(name) && (std::string(name) == "expected_noise" || args.flag(name)))
+        throw ParamError("{" + std::string(name) + "} applies to {data} only, not to {simulate}" +
+                         (std::string(name) == "expected_noise" ? " (its noise is {noise})" : ""));
+  }
+  if (args.given("data")) c.data = args.text("data");
+  c.degrees = args.flag("degrees");
+  c.allow_out_of_range = args.flag("allow_out_of_range");
+  c.params = parse_calib_level(args.text("params"));
+  if (args.given("simulate_params")) {
+    if (!c.simulate) throw ParamError("{simulate_params} needs {simulate}");
+    c.simulate_params = parse_calib_level(args.text("simulate_params"), "{simulate_params}");
+    c.has_simulate_params = true;
+  }
+  c.sweep = !args.flag("no_sweep");
+  if (args.given("expected_noise")) {
+    const double e = args.number("expected_noise");
+    if (!(e > 0 && e <= 0.1)) throw ParamError("{expected_noise} must be within (0, 0.1] m, got " + number_text(e));
+    c.expected_noise_m = e;
+  }
+  c.holdout = args.number("holdout");
+  c.seed = args.seed("seed");
+  const int64_t poses = args.integer("poses");
+  if (poses < -1'000'000 || poses > 1'000'000)  // beyond int: run_calibrate's words, the value as given
+    throw ParamError("{poses} must be within 2..100000, got " + std::to_string(poses));
+  c.poses = static_cast<int>(poses);
+  c.noise_m = args.number("noise");
+  return c;
+}
+
+nlohmann::json run_calibrate_json(const Args& args) { return to_json(run_calibrate(calibrate_config(args))); }
 
 }  // namespace armkin::experiments

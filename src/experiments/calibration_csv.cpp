@@ -1,4 +1,5 @@
 #include "armkin/experiments/calibration_csv.hpp"
+#include "armkin/experiments/params.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -141,10 +142,10 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
       const Range lim = limit_range(chain, c);
       if (q < lim.lower || q > lim.upper) {
         if (!options.allow_out_of_range)
-          throw InputError(where + ", column '" + joints[c] + "': " + fmt_g(cells[joint_col[c]]) + (options.degrees && jt.type == JointType::kHinge ? " deg" : "") +
+          throw ParamError(where + ", column '" + joints[c] + "': " + fmt_g(cells[joint_col[c]]) + (options.degrees && jt.type == JointType::kHinge ? " deg" : "") +
                            " is outside the joint's range [" + fmt_g(lim.lower / (jt.type == JointType::kHinge ? to_rad : 1.0)) + ", " +
                            fmt_g(lim.upper / (jt.type == JointType::kHinge ? to_rad : 1.0)) + "]" +
-                           (options.degrees ? "" : " rad") + " (give --allow-out-of-range to keep such rows)");
+                           (options.degrees ? "" : " rad") + " (give {allow_out_of_range} to keep such rows)");
         outside = true;
       }
       data.obs.q.push_back(q);

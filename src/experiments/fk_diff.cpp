@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/json.hpp"
 #include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/reference.hpp"
 #include "armkin/fk.hpp"
@@ -23,7 +24,7 @@ auto with_prefix(const std::string& prefix, F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const InputError& e) {
-    throw InputError(prefix + e.what());
+    throw ParamError(prefix + e.what());
   }
 }
 }  // namespace
@@ -55,7 +56,7 @@ double chain_number_gap(const Chain& a, const Chain& b) {
 OffsetsFrom parse_offsets_from(const std::string& name) {
   if (name == "compiled") return OffsetsFrom::kCompiled;
   if (name == "text") return OffsetsFrom::kText;
-  throw InputError("unknown --offsets-from '" + name + "'; sources: compiled (MuJoCo's compiled model), text (the "
+  throw ParamError("unknown {offsets_from} '" + name + "'; sources: compiled (MuJoCo's compiled model), text (the "
                    "model file as written)");
 }
 
@@ -74,7 +75,7 @@ namespace {
 // bodies and joints as MuJoCo's (the reference is indexed through MuJoCo's chain).
 Chain urdfdom_chain(const std::string& path, const ChainSpec& spec, const Chain& mujoco) {
   if (mj::prepare_model_file(path).format != mj::ModelFormat::kUrdf)
-    throw InputError("--reader urdfdom reads URDF files; '" + path + "' is MJCF");
+    throw ParamError("{reader} urdfdom reads URDF files; '" + path + "' is MJCF");
   KinematicArrays arrays = urdf::read_urdf(path);
   arrays.mujoco_arithmetic = mujoco.mujoco_arithmetic();  // the MuJoCo that answers (version.hpp)
   Chain chain = extract_chain(arrays, spec);
@@ -92,14 +93,14 @@ Chain urdfdom_chain(const std::string& path, const ChainSpec& spec, const Chain&
 }  // namespace
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config) {
-  check_count("--poses", config.poses, kMaxPoses);
+  check_count("{poses}", config.poses, kMaxPoses);
   ReferenceArm arm = load_reference_arm(config.model, config.chain);
   double text_gap = std::numeric_limits<double>::quiet_NaN();
   if (config.offsets_from == OffsetsFrom::kText) {
     // The chain from the numbers as typed; the compiled model stays only as the reference (its
     // ids and addresses, checked to be the text's, say where to read MuJoCo's answers).
     // The reader does not know the command line; its refusals get the option's name here.
-    KinematicArrays text = with_prefix("--offsets-from text: ", [&] { return read_mjcf_text(arm.model_path); });
+    KinematicArrays text = with_prefix("{offsets_from} text: ", [&] { return read_mjcf_text(arm.model_path); });
     check_same_structure(text, arm.arrays);
     text.mujoco_arithmetic = arm.arrays.mujoco_arithmetic;  // the MuJoCo that answers (version.hpp)
     Chain typed = extract_chain(text, config.chain);
@@ -111,7 +112,7 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   Chain urdf_chain;
   if (config.reader == Reader::kUrdfdom) {
     if (config.offsets_from == OffsetsFrom::kText)
-      throw InputError("--reader urdfdom and --offsets-from text are two sources for armkin's chain; pick one");
+      throw ParamError("{reader} urdfdom and {offsets_from} text are two sources for armkin's chain; pick one");
     urdf_chain = urdfdom_chain(arm.model_path, config.chain, arm.chain);
   }
   const Chain& chain = config.reader == Reader::kUrdfdom ? urdf_chain : arm.chain;
@@ -167,6 +168,37 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   return r;
 }
 
+const ExperimentParams& fk_diff_params() {
+  static const ExperimentParams d{
+      "fk-diff",
+      "armkin's FK against mj_kinematics over random poses",
+      {{"poses", ArgKind::kInt, "2000", "", 1, kMaxPoses, {}, "number of random poses"},
+       {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
+       {"offsets_from", ArgKind::kChoice, "compiled", "", 0, 0, {"compiled", "text"},
+        "where armkin's chain gets its numbers: compiled (MuJoCo's compiled model) or text (the model "
+        "file as written, read with tinyxml2)"},
+       {"reader", ArgKind::kChoice, "mujoco", "", 0, 0, {"mujoco", "urdfdom"},
+        "who reads the file for armkin's chain: mujoco (the compiled model) or urdfdom (a URDF, "
+        "without MuJoCo)"},
+       {"per_body", ArgKind::kFlag, "", "", 0, 0, {}, "frame-by-frame table for the worst pose"}}};
+  return d;
+}
+
+FkDiffConfig fk_diff_config(const Args& args) {
+  FkDiffConfig c;
+  c.model = args.model;
+  c.chain = args.chain;
+  c.poses = static_cast<int>(args.integer("poses"));
+  c.seed = args.seed("seed");
+  c.offsets_from = parse_offsets_from(args.text("offsets_from"));
+  c.reader = parse_reader(args.text("reader"));
+  return c;
+}
+
+nlohmann::json run_fk_diff_json(const Args& args) {
+  return to_json(run_fk_diff(fk_diff_config(args)), args.flag("per_body"));
+}
+
 namespace {
 
 int offset_index(const Chain& chain, const std::string& name) {
@@ -192,7 +224,7 @@ SwapResult measure_swap(const Chain& intact, int i, int j, const std::vector<dou
 }  // namespace
 
 BreakResult run_break(const BreakConfig& config) {
-  check_count("--poses", config.poses, kMaxPoses);
+  check_count("{poses}", config.poses, kMaxPoses);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
 
@@ -216,7 +248,7 @@ BreakResult run_break(const BreakConfig& config) {
   try {
     swap_link_offsets(chain, i, j);
   } catch (const InputError& e) {
-    throw InputError(std::string("--swap: ") + e.what());
+    throw ParamError(std::string("{swap}: ") + e.what());
   }
 
   Rng rng(config.seed);
@@ -230,5 +262,35 @@ BreakResult run_break(const BreakConfig& config) {
   }
   return r;
 }
+
+const ExperimentParams& break_params() {
+  static const ExperimentParams d{
+      "break",
+      "swap two chain offsets and measure the tip disagreement",
+      {{"swap", ArgKind::kNumbers, "", "", 0, 0, {}, "two offset indices I,J (default: upper_arm,lower_arm)", "", true},
+       {"all_pairs", ArgKind::kFlag, "", "", 0, 0, {}, "a table over every pair of offsets"},
+       {"poses", ArgKind::kInt, "2000", "", 1, kMaxPoses, {}, "number of random poses"},
+       {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"}}};
+  return d;
+}
+
+BreakConfig break_config(const Args& args) {
+  BreakConfig c;
+  c.model = args.model;
+  c.chain = args.chain;
+  if (args.given("swap")) {
+    const auto v = parse_numbers(args.text("swap"), "swap", 2);
+    for (double x : v)
+      if (x != std::floor(x) || std::abs(x) > 1e6)
+        throw ParamError("{swap} takes two whole offset indices, got " + args.text("swap"));
+    c.swap = std::array<int, 2>{static_cast<int>(v[0]), static_cast<int>(v[1])};
+  }
+  c.all_pairs = args.flag("all_pairs");
+  c.poses = static_cast<int>(args.integer("poses"));
+  c.seed = args.seed("seed");
+  return c;
+}
+
+nlohmann::json run_break_json(const Args& args) { return to_json(run_break(break_config(args))); }
 
 }  // namespace armkin::experiments

@@ -1,4 +1,6 @@
 #include "armkin/experiments/ik.hpp"
+#include "armkin/experiments/json.hpp"
+#include "armkin/experiments/params.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -48,30 +50,30 @@ std::string fmt_num(double v) {
 
 IkSingleResult run_ik_single(const IkSingleConfig& config) {
   for (double v : config.target)
-    if (!std::isfinite(v)) throw InputError("--target must be three finite numbers (m)");
+    if (!std::isfinite(v)) throw ParamError("{target} must be three finite numbers (m)");
   for (double v : config.target)
     if (std::fabs(v) > kMaxTargetM)
-      throw InputError("--target is too far: each coordinate must be within 1e6 m of the origin");
+      throw ParamError("{target} is too far: each coordinate must be within 1e6 m of the origin");
   if (config.direction) {
     const IkDirection& d = *config.direction;
-    if (d.axis < 0 || d.axis > 2) throw InputError("unknown --direction axis; axes: x, y, z");
+    if (d.axis < 0 || d.axis > 2) throw ParamError("unknown {direction} axis; axes: x, y, z");
     for (double v : d.direction_W)
-      if (!std::isfinite(v)) throw InputError("--direction must be three finite numbers");
+      if (!std::isfinite(v)) throw ParamError("{direction} must be three finite numbers");
     Vec3 unit;
-    if (!normalized(d.direction_W, unit)) throw InputError("--direction must not be the zero vector");
+    if (!normalized(d.direction_W, unit)) throw ParamError("{direction} must not be the zero vector");
   }
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
   if (!config.from.empty()) {
     if (static_cast<int>(config.from.size()) != n)
-      throw InputError("--from takes " + std::to_string(n) + " values (" + join_names(chain.coord_names()) +
+      throw ParamError("{from_} takes " + std::to_string(n) + " values (" + join_names(chain.coord_names()) +
                        "), got " + std::to_string(config.from.size()));
     for (int c = 0; c < n; ++c) {
       const Range r = limit_range(chain, c);
       const double v = config.from[c];
       if (!std::isfinite(v) || v < r.lower || v > r.upper)
-        throw InputError("--from " + chain.coord_names()[c] + " = " + fmt_num(v) + " is outside its limits [" +
+        throw ParamError("{from_} " + chain.coord_names()[c] + " = " + fmt_num(v) + " is outside its limits [" +
                          fmt_num(r.lower) + ", " + fmt_num(r.upper) + "]");
     }
   }
@@ -110,7 +112,7 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
 }
 
 IkBatchResult run_ik_batch(const IkBatchConfig& config) {
-  check_count("--targets", config.targets, kMaxIkTargets);
+  check_count("{targets}", config.targets, kMaxIkTargets);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
@@ -180,6 +182,92 @@ IkBatchResult run_ik_batch(const IkBatchConfig& config) {
   r.median_residual_m = median(res);
   r.median_time_us = median(times);
   return r;
+}
+
+const ExperimentParams& ik_params() {
+  static const ExperimentParams d{
+      "ik",
+      "inverse kinematics: one target, or the lesson's batch of targets",
+      {{"target", ArgKind::kVec3, "", "m", 0, 0, {}, "solve one target X,Y,Z (m, world frame)", "", true},
+       {"direction", ArgKind::kDirection, "", "", 0, 0, {}, "also point an end-frame axis: AXIS:DX,DY,DZ (axis x, y or z)",
+        "", true},
+       {"from_", ArgKind::kNumbers, "", "", 0, 0, {}, "first seed Q1,...,QN within the limits (default: the solver's seeds)",
+        "", true},
+       {"method", ArgKind::kChoice, "default", "", 0, 0, {"default", "dls"}, "solver: default or dls (the lesson's)"},
+       {"usable", ArgKind::kFlag, "", "", 0, 0, {}, "reject solutions in which an arm geom penetrates the floor"},
+       {"targets", ArgKind::kInt, "200", "", 1, kMaxIkTargets, {}, "batch: number of targets (at most 100000)"},
+       {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
+       {"compare_kdl", ArgKind::kFlag, "", "", 0, 0, {}, "batch: armkin beside Orocos KDL's LMA and NR_JL"},
+       {"timing", ArgKind::kFlag, "", "", 0, 0, {},
+        "batch: add the wall-clock median_time_us to --json (not deterministic)"}}};
+  return d;
+}
+
+namespace {
+IkMethod ik_method(const Args& args) {
+  try {
+    return parse_ik_method(args.text("method"));
+  } catch (const InputError& e) {
+    throw ParamError(std::string("{method}: ") + e.what());
+  }
+}
+}  // namespace
+
+IkMode ik_mode(const Args& args) {
+  if (args.given("target")) {
+    if (args.flag("compare_kdl")) throw ParamError("{compare_kdl} runs a batch of targets; drop {target}");
+    return IkMode::kSingle;
+  }
+  if (args.given("direction") || args.given("from_"))
+    throw ParamError("{direction} and {from_} need {target} (one target)");
+  return args.flag("compare_kdl") ? IkMode::kCompareKdl : IkMode::kBatch;
+}
+
+IkSingleConfig ik_single_config(const Args& args) {
+  IkSingleConfig c;
+  c.model = args.model;
+  c.chain = args.chain;
+  c.method = ik_method(args);
+  c.target = args.vec3("target");
+  if (args.given("direction")) c.direction = args.direction("direction");
+  if (args.given("from_")) c.from = args.numbers("from_");
+  c.usable = args.flag("usable");
+  c.seed = args.seed("seed");
+  return c;
+}
+
+namespace {
+// The chain, the targets and the seed: what both batches take.
+template <class Config>
+Config batch_config(const Args& args) {
+  Config c;
+  c.model = args.model;
+  c.chain = args.chain;
+  c.targets = static_cast<int>(args.integer("targets"));
+  c.seed = args.seed("seed");
+  return c;
+}
+}  // namespace
+
+IkBatchConfig ik_batch_config(const Args& args) {
+  IkBatchConfig c = batch_config<IkBatchConfig>(args);
+  c.method = ik_method(args);
+  c.usable = args.flag("usable");
+  return c;
+}
+
+IkCompareConfig ik_compare_config(const Args& args) { return batch_config<IkCompareConfig>(args); }
+
+nlohmann::json run_ik_json(const Args& args) {
+  switch (ik_mode(args)) {
+    case IkMode::kSingle:
+      return to_json(run_ik_single(ik_single_config(args)));
+    case IkMode::kCompareKdl:
+      return to_json(run_ik_compare_kdl(ik_compare_config(args)), args.flag("timing"));
+    case IkMode::kBatch:
+      break;
+  }
+  return to_json(run_ik_batch(ik_batch_config(args)), true, args.flag("timing"));
 }
 
 }  // namespace armkin::experiments

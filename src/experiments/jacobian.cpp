@@ -1,4 +1,5 @@
 #include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/params.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cstdio>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/json.hpp"
 #include "armkin/experiments/lesson.hpp"
 #include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/reference.hpp"
@@ -31,7 +33,7 @@ void keep_worst(double gap, int pose, double& worst, int& worst_pose) {
 }  // namespace
 
 JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
-  check_count("--poses", config.poses, kMaxPoses);
+  check_count("{poses}", config.poses, kMaxPoses);
   if (!(std::isfinite(config.complex_step_h) && config.complex_step_h > 0))
     throw InputError("the complex step h must be a finite number > 0");
   ReferenceArm arm = load_reference_arm(config.model, config.chain);
@@ -83,16 +85,16 @@ namespace {
 
 std::vector<double> sweep_steps(const EpsSweepConfig& config) {
   if (config.fine && !config.eps.empty())
-    throw InputError("--fine chooses its own steps; give either --fine or --eps, not both");
+    throw ParamError("{fine} chooses its own steps; give either {fine} or {eps}, not both");
   std::vector<double> steps = config.fine ? fine_eps_grid() : config.eps;
   if (steps.empty()) steps = lesson_eps();
-  check_count("--eps (the number of steps)", static_cast<long long>(steps.size()), kMaxEpsSteps);
+  check_count("{eps} (the number of steps)", static_cast<long long>(steps.size()), kMaxEpsSteps);
   for (double e : steps) {
-    if (!std::isfinite(e)) throw InputError("--eps: every step must be a finite number > 0, got a non-finite one");
+    if (!std::isfinite(e)) throw ParamError("{eps}: every step must be a finite number > 0, got a non-finite one");
     if (!(e >= kMinEps && e <= kMaxEps)) {
       char text[32];
       std::snprintf(text, sizeof text, "%g", e);
-      throw InputError(std::string("--eps: every step must be from 1e-300 to 1 (rad or m), got ") + text);
+      throw ParamError(std::string("{eps}: every step must be from 1e-300 to 1 (rad or m), got ") + text);
     }
   }
   return steps;
@@ -114,7 +116,7 @@ Valley valley_bottom(const std::vector<EpsRow>& rows, double EpsRow::*column) {
 }  // namespace
 
 EpsSweepResult run_eps_sweep(const EpsSweepConfig& config) {
-  check_count("--poses", config.poses, kMaxSweepPoses);
+  check_count("{poses}", config.poses, kMaxSweepPoses);
   const std::vector<double> steps = sweep_steps(config);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
@@ -209,7 +211,7 @@ std::vector<SingularPose> nearest(const std::vector<double>& key, const std::vec
 }  // namespace
 
 RankResult run_rank(const RankConfig& config) {
-  check_count("--poses", config.poses, kMaxPoses);
+  check_count("{poses}", config.poses, kMaxPoses);
   if (!(std::isfinite(config.rel_tol) && config.rel_tol > 0 && config.rel_tol < 1))
     throw InputError("the rank tolerance must be a number in (0, 1)");
   mj::Arm arm = mj::load_arm(config.model, config.chain);
@@ -260,5 +262,64 @@ RankResult run_rank(const RankConfig& config) {
   r.nearest_position = nearest(min_position, min_full, min_position, qs, n, config.nearest);
   return r;
 }
+
+namespace {
+Param poses_param(int def, int max) {
+  return {"poses", ArgKind::kInt, std::to_string(def), "", 1, static_cast<double>(max), {}, "number of random poses"};
+}
+const Param kSeedParam{"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"};
+
+// The chain, poses and seed: all that jacobian-diff and rank take.
+template <class Config>
+Config poses_config(const Args& args) {
+  Config c;
+  c.model = args.model;
+  c.chain = args.chain;
+  c.poses = static_cast<int>(args.integer("poses"));
+  c.seed = args.seed("seed");
+  return c;
+}
+}  // namespace
+
+const ExperimentParams& jacobian_diff_params() {
+  static const ExperimentParams d{"jacobian-diff", "analytic and complex-step Jacobians against mj_jacSite",
+                                  {poses_param(2000, kMaxPoses), kSeedParam}};
+  return d;
+}
+
+JacobianDiffConfig jacobian_diff_config(const Args& args) { return poses_config<JacobianDiffConfig>(args); }
+
+nlohmann::json run_jacobian_diff_json(const Args& args) { return to_json(run_jacobian_diff(jacobian_diff_config(args))); }
+
+const ExperimentParams& eps_sweep_params() {
+  static const ExperimentParams d{
+      "eps-sweep",
+      "finite-difference step sweep against mj_jacSite",
+      {{"eps", ArgKind::kNumbers, "", "m or rad", 0, 0, {}, "comma-separated steps (default: 1e-2,1e-4,...,1e-12)", "",
+        true},
+       {"fine", ArgKind::kFlag, "", "", 0, 0, {}, "1e-1 to 1e-14, four steps a decade"},
+       poses_param(200, kMaxSweepPoses),
+       kSeedParam}};
+  return d;
+}
+
+EpsSweepConfig eps_sweep_config(const Args& args) {
+  EpsSweepConfig c = poses_config<EpsSweepConfig>(args);
+  if (args.given("eps")) c.eps = args.numbers("eps");  // "" is an empty list, not the default
+  c.fine = args.flag("fine");
+  return c;
+}
+
+nlohmann::json run_eps_sweep_json(const Args& args) { return to_json(run_eps_sweep(eps_sweep_config(args))); }
+
+const ExperimentParams& rank_params() {
+  static const ExperimentParams d{"rank", "rank and smallest singular value of the Jacobian",
+                                  {poses_param(2000, kMaxPoses), kSeedParam}};
+  return d;
+}
+
+RankConfig rank_config(const Args& args) { return poses_config<RankConfig>(args); }
+
+nlohmann::json run_rank_json(const Args& args) { return to_json(run_rank(rank_config(args))); }
 
 }  // namespace armkin::experiments

@@ -1,4 +1,6 @@
 #include "armkin/experiments/model_diff.hpp"
+#include "armkin/experiments/json.hpp"
+#include "armkin/experiments/params.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +22,7 @@ FitKind parse_fit_kind(const std::string& name) {
   if (name == "zeros") return FitKind::kZeros;
   if (name == "frames") return FitKind::kFrames;
   if (name == "all") return FitKind::kAll;
-  throw InputError("unknown --fit '" + name + "'; choices: none, zeros, frames, all");
+  throw ParamError("unknown {fit} '" + name + "'; choices: none, zeros, frames, all");
 }
 
 const char* to_string(FitKind kind) {
@@ -42,7 +44,7 @@ std::vector<std::pair<std::string, std::string>> parse_joint_map(const std::stri
     const size_t colon = entry.find(':');
     if (colon == std::string::npos || entry.find(':', colon + 1) != std::string::npos || colon == 0 ||
         colon + 1 == entry.size())
-      throw InputError("--joint-map entry '" + entry + "' is not of the form joint_a:joint_b");
+      throw ParamError("{joint_map} entry '" + entry + "' is not of the form joint_a:joint_b");
     out.emplace_back(entry.substr(0, colon), entry.substr(colon + 1));
     start = comma + 1;
   }
@@ -146,15 +148,15 @@ std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, con
   const auto ja = path_joints(a.chain), jb = path_joints(b.chain);
   const std::string end_a = "'" + a.chain.end().name + "'", end_b = "'" + b.chain.end().name + "'";
   const bool given = !map.empty();  // messages name --joint-map only when it was given
-  const std::string names = given ? "--joint-map names joint '" : "joint '";
+  const std::string names = given ? "{joint_map} names joint '" : "joint '";
   if (map.empty()) {
     if (ja.size() != jb.size())
-      throw InputError("model A has " + std::to_string(ja.size()) + " joints on the path to " + end_a + " and model B has " +
-                       std::to_string(jb.size()) + " on the path to " + end_b + "; give --joint-map a1:b1,...");
+      throw ParamError("model A has " + std::to_string(ja.size()) + " joints on the path to " + end_a + " and model B has " +
+                       std::to_string(jb.size()) + " on the path to " + end_b + "; give {joint_map} a1:b1,...");
     for (const auto& n : ja) {
       if (index_of(jb, n) < 0)
-        throw InputError("joint '" + n + "' of model A is not on model B's path to " + end_b + " (" + join_names(jb) +
-                         "); give --joint-map a1:b1,...");
+        throw ParamError("joint '" + n + "' of model A is not on model B's path to " + end_b + " (" + join_names(jb) +
+                         "); give {joint_map} a1:b1,...");
       map.emplace_back(n, n);
     }
   }
@@ -175,11 +177,11 @@ std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, con
   // joint on either path is paired, or the pair is refused.
   for (const auto& n : ja)
     if (index_of(used_a, n) < 0)
-      throw InputError("--joint-map leaves joint '" + n + "' of model A's path to " + end_a +
+      throw ParamError("{joint_map} leaves joint '" + n + "' of model A's path to " + end_a +
                        " unpaired; pair every joint of both paths (" + join_names(ja) + ")");
   for (const auto& n : jb)
     if (index_of(used_b, n) < 0)
-      throw InputError("--joint-map leaves joint '" + n + "' of model B's path to " + end_b +
+      throw ParamError("{joint_map} leaves joint '" + n + "' of model B's path to " + end_b +
                        " unpaired; pair every joint of both paths (" + join_names(jb) + ")");
   std::stable_sort(map.begin(), map.end(),
                    [&](const auto& x, const auto& y) { return index_of(ja, x.first) < index_of(ja, y.first); });
@@ -303,8 +305,8 @@ void check_pair_types(const Chain& ca, const Chain& cb) {
     const ChainJoint& ja = ca.joints()[ca.coord_joint()[c]];
     const ChainJoint& jb = cb.joints()[cb.coord_joint()[c]];
     if (ja.type != jb.type)
-      throw InputError("joint '" + ja.name + "' of model A is a " + joint_type_text(ja.type) + " and joint '" + jb.name +
-                       "' of model B is a " + joint_type_text(jb.type) + "; a pair must be of one type (pair joints with --joint-map)");
+      throw ParamError("joint '" + ja.name + "' of model A is a " + joint_type_text(ja.type) + " and joint '" + jb.name +
+                       "' of model B is a " + joint_type_text(jb.type) + "; a pair must be of one type (pair joints with {joint_map})");
   }
 }
 
@@ -321,13 +323,13 @@ const char* joint_type_text(JointType type) {
 }
 
 void check_model_diff_config(const ModelDiffConfig& config) {
-  if (config.poses < 1) throw InputError("--poses must be at least 1, got " + std::to_string(config.poses));
-  if (config.poses > 1000000) throw InputError("--poses must be at most 1000000, got " + std::to_string(config.poses));
+  if (config.poses < 1) throw ParamError("{poses} must be at least 1, got " + std::to_string(config.poses));
+  if (config.poses > 1000000) throw ParamError("{poses} must be at most 1000000, got " + std::to_string(config.poses));
   // An empty path is a mistake, not "the embedded model": model-diff '' B compared SO-101 with itself.
   if (config.model_a.empty()) throw InputError("model A: the path is empty; give a model file");
   if (config.model_b.empty()) throw InputError("model B: the path is empty; give a model file");
-  if (config.frame_a.empty()) throw InputError("--frame-a is empty; give a site or a body of model A");
-  if (config.frame_b.empty()) throw InputError("--frame-b is empty; give a site or a body of model B");
+  if (config.frame_a.empty()) throw ParamError("{frame_a} is empty; give a site or a body of model A");
+  if (config.frame_b.empty()) throw ParamError("{frame_b} is empty; give a site or a body of model B");
 }
 
 ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
@@ -433,9 +435,9 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   // Fewer residuals than parameters cannot determine them: --poses 1 named a 265 mm tool gap.
   const int residuals = config.poses * rows_per_pose(FitOptions{}.rows);
   if (!params.empty() && residuals < r.fit.params)
-    throw InputError("--poses " + std::to_string(config.poses) + " gives " + std::to_string(residuals) +
-                     " residuals for the " + std::to_string(r.fit.params) + " parameters of --fit " + to_string(config.fit) +
-                     "; give --poses " + std::to_string((r.fit.params + rows_per_pose(FitOptions{}.rows) - 1) /
+    throw ParamError("{poses} " + std::to_string(config.poses) + " gives " + std::to_string(residuals) +
+                     " residuals for the " + std::to_string(r.fit.params) + " parameters of {fit} " + to_string(config.fit) +
+                     "; give {poses} " + std::to_string((r.fit.params + rows_per_pose(FitOptions{}.rows) - 1) /
                                                          rows_per_pose(FitOptions{}.rows)) +
                      " or more");
   if (!params.empty()) {
@@ -602,5 +604,46 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
                  std::to_string(r.fit.identifiable) + " its parameters can have: too few poses to trust it (more --poses)";
   return r;
 }
+
+const ExperimentParams& model_diff_params() {
+  static const ExperimentParams d = [] {
+    ExperimentParams e{
+        "model-diff",
+        "where two model files of one arm disagree, and what explains it",
+        {{"a", ArgKind::kText, "", "", 0, 0, {}, "model file A (MJCF or URDF)", "A"},
+         {"b", ArgKind::kText, "", "", 0, 0, {}, "model file B (MJCF or URDF)", "B"},
+         {"frame_a", ArgKind::kText, "gripperframe", "", 0, 0, {}, "tool frame of A: a site or a body"},
+         {"frame_b", ArgKind::kText, "gripperframe", "", 0, 0, {}, "tool frame of B: a site or a body"},
+         {"joint_map", ArgKind::kText, "", "", 0, 0, {},
+          "joint pairs a1:b1,a2:b2,... (default: the joints on both paths, by name)", "", true},
+         // Bounds checked by check_model_diff_config, with its words.
+         {"poses", ArgKind::kInt, "2000", "", 0, 0, {}, "number of random poses"},
+         {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
+         {"fit", ArgKind::kChoice, "all", "", 0, 0, {"none", "zeros", "frames", "all"},
+          "what to fit: none, zeros (joint zeros and signs), frames (base and tool), all"}}};
+    e.chain = false;
+    return e;
+  }();
+  return d;
+}
+
+ModelDiffConfig model_diff_config(const Args& args) {
+  ModelDiffConfig c;
+  c.model_a = args.text("a");
+  c.model_b = args.text("b");
+  c.frame_a = args.text("frame_a");
+  c.frame_b = args.text("frame_b");
+  c.fit = parse_fit_kind(args.text("fit"));
+  if (args.given("joint_map")) c.joint_map = parse_joint_map(args.text("joint_map"));
+  const int64_t poses = args.integer("poses");
+  if (poses < 1) throw ParamError("{poses} must be at least 1, got " + std::to_string(poses));
+  if (poses > 1000000) throw ParamError("{poses} must be at most 1000000, got " + std::to_string(poses));
+  c.poses = static_cast<int>(poses);
+  c.seed = args.seed("seed");
+  check_model_diff_config(c);
+  return c;
+}
+
+nlohmann::json run_model_diff_json(const Args& args) { return to_json(run_model_diff(model_diff_config(args))); }
 
 }  // namespace armkin::experiments

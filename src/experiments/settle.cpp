@@ -1,4 +1,6 @@
 #include "armkin/experiments/settle.hpp"
+#include "armkin/experiments/json.hpp"
+#include "armkin/experiments/params.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,19 +54,19 @@ std::string fmt_number(double v) {
 }
 
 void check_common(int targets, double seconds) {
-  check_count("--targets", targets, kMaxSettleTargets);
+  check_count("{targets}", targets, kMaxSettleTargets);
   if (!std::isfinite(seconds) || seconds <= 0 || seconds > kMaxSeconds)
-    throw InputError("--seconds must be a finite number in (0, 3600], got " + fmt_number(seconds));
+    throw ParamError("{seconds} must be a finite number in (0, 3600], got " + fmt_number(seconds));
 }
 
 void check_kp(double kp, const char* flag) {
   if (!std::isfinite(kp) || kp <= 0)
-    throw InputError(std::string(flag) + ": every gain must be a finite number > 0, got " + fmt_number(kp));
+    throw ParamError(std::string(flag) + ": every gain must be a finite number > 0, got " + fmt_number(kp));
 }
 
 void check_speed(double v) {
   if (!std::isfinite(v) || v <= 0)
-    throw InputError("--unsettled-speed must be a finite number > 0 (m/s), got " + std::to_string(v));
+    throw ParamError("{unsettled_speed} must be a finite number > 0 (m/s), got " + std::to_string(v));
 }
 
 GroupStats stats_of(const std::vector<double>& gaps) {
@@ -221,7 +223,7 @@ void summarize_settle(SettleResult& r) {
 
 SettleResult run_settle(const SettleConfig& config) {
   check_common(config.targets, config.seconds);
-  if (config.kp) check_kp(*config.kp, "--kp");
+  if (config.kp) check_kp(*config.kp, "{kp}");
   check_speed(config.unsettled_speed);
   Session s = open_session(config.model, config.chain, config.floor, config.targets, config.seed, config.method);
   // The run owns its model, so the gain is set in place; the file on disk is untouched.
@@ -232,9 +234,9 @@ SettleResult run_settle(const SettleConfig& config) {
 
 KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
   check_common(config.targets, config.seconds);
-  if (config.kp_list.empty()) throw InputError("--kp-list needs at least one kp");
-  check_count("--kp-list (the number of gains)", static_cast<long long>(config.kp_list.size()), kMaxKpList);
-  for (double kp : config.kp_list) check_kp(kp, "--kp-list");
+  if (config.kp_list.empty()) throw ParamError("{kp_list} needs at least one kp");
+  check_count("{kp_list} (the number of gains)", static_cast<long long>(config.kp_list.size()), kMaxKpList);
+  for (double kp : config.kp_list) check_kp(kp, "{kp_list}");
   check_speed(config.unsettled_speed);
   Session s = open_session(config.model, config.chain, "floor", config.targets, config.seed, config.method);
   KpSweepResult out;
@@ -299,5 +301,110 @@ LadderResult run_ladder(const LadderConfig& config) {
                       lesson_figure(LessonFigureId::kFloorMedian).value});
   return out;
 }
+
+namespace {
+// The options every settle-family experiment takes, in the CLI's order.
+std::vector<Param> settle_common() {
+  return {{"targets", ArgKind::kInt, "200", "", 1, kMaxSettleTargets, {},
+           "number of IK targets (FK of random angles within the limits)"},
+          {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
+          {"seconds", ArgKind::kReal, "2", "s", 0, 0, {}, "simulated time per pose, s, at most 3600"},
+          {"start", ArgKind::kChoice, "home", "", 0, 0, {"home", "solution"},
+           "where each run starts: home (the model's qpos0) or solution (at rest at the IK solution)"},
+          {"method", ArgKind::kChoice, "default", "", 0, 0, {"default", "dls"},
+           "the IK solver whose solutions are commanded: default or dls (the lesson's)"}};
+}
+
+template <class Config>
+void apply_common(const Args& args, Config& c) {
+  c.model = args.model;
+  c.chain = args.chain;
+  c.targets = static_cast<int>(args.integer("targets"));
+  c.seed = args.seed("seed");
+  c.seconds = args.real("seconds");
+  try {
+    c.start = parse_settle_start(args.text("start"));
+  } catch (const ParamError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw ParamError(std::string("{start}: ") + e.what());
+  }
+  try {
+    c.method = parse_ik_method(args.text("method"));
+  } catch (const InputError& e) {
+    throw ParamError(std::string("{method}: ") + e.what());
+  }
+}
+
+// The common options, then `own`, then the gravity feed-forward and the settled speed.
+ExperimentParams settle_family(std::string command, std::string help, std::vector<Param> own, std::string gravity_help) {
+  auto ps = settle_common();
+  ps.insert(ps.end(), own.begin(), own.end());
+  ps.push_back({"gravity_comp", ArgKind::kFlag, "", "", 0, 0, {}, std::move(gravity_help)});
+  ps.push_back({"unsettled_speed", ArgKind::kReal, "0.01", "m/s", 0, 0, {},
+                "end-frame speed above which a pose has not settled, m/s"});
+  return ExperimentParams{std::move(command), std::move(help), std::move(ps), true};
+}
+}  // namespace
+
+const ExperimentParams& settle_params() {
+  static const ExperimentParams d = [] {
+    ExperimentParams e = settle_family("settle", "command IK solutions to MuJoCo's servos and measure the gap",
+                                 {{"kp", ArgKind::kReal, "", "N m/rad", 0, 0, {},
+                                   "position gain of the chain's servos, N m/rad (default: the model's)", "", true}},
+                                 "add the gravity torque as a feed-forward on every step");
+    e.params.push_back({"per_pose", ArgKind::kFlag, "", "", 0, 0, {},
+                        "predicted against measured for every free-space pose (JSON: all poses)"});
+    return e;
+  }();
+  return d;
+}
+
+SettleConfig settle_config(const Args& args) {
+  SettleConfig c;
+  apply_common(args, c);
+  if (args.given("kp")) c.kp = args.real("kp");
+  c.gravity_comp = args.flag("gravity_comp");
+  c.unsettled_speed = args.real("unsettled_speed");
+  return c;
+}
+
+nlohmann::json run_settle_json(const Args& args) {
+  return to_json(run_settle(settle_config(args)), args.flag("per_pose"));
+}
+
+const ExperimentParams& kp_sweep_params() {
+  static const ExperimentParams d =
+      settle_family("kp-sweep", "the settle experiment at several servo gains",
+              {{"kp_list", ArgKind::kNumbers, "", "N m/rad", 0, 0, {},
+                "comma-separated gains, N m/rad (default: 250,500,998.22,2000,4000,8000)", "", true}},
+              "add the gravity feed-forward in every run");
+  return d;
+}
+
+KpSweepConfig kp_sweep_config(const Args& args) {
+  KpSweepConfig c;
+  apply_common(args, c);
+  if (args.given("kp_list")) c.kp_list = args.numbers("kp_list");
+  c.gravity_comp = args.flag("gravity_comp");
+  c.unsettled_speed = args.real("unsettled_speed");
+  return c;
+}
+
+nlohmann::json run_kp_sweep_json(const Args& args) { return to_json(run_kp_sweep(kp_sweep_config(args))); }
+
+const ExperimentParams& ladder_params() {
+  static const ExperimentParams d{"ladder", "the error ladder: geometry, finite differences, servo, contact",
+                                  settle_common(), true};
+  return d;
+}
+
+LadderConfig ladder_config(const Args& args) {
+  LadderConfig c;
+  apply_common(args, c);
+  return c;
+}
+
+nlohmann::json run_ladder_json(const Args& args) { return to_json(run_ladder(ladder_config(args))); }
 
 }  // namespace armkin::experiments

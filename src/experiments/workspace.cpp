@@ -1,4 +1,7 @@
 #include "armkin/experiments/workspace.hpp"
+#include "armkin/experiments/json.hpp"
+#include "armkin/experiments/limits.hpp"
+#include "armkin/experiments/params.hpp"
 
 #include <unistd.h>
 
@@ -100,23 +103,23 @@ struct JoinAll {
 
 void check_config(const WorkspaceConfig& c) {
   if (!(c.samples >= 1 && c.samples <= 10000000000LL))
-    throw InputError("--samples " + std::to_string(c.samples) + " is out of range; use 1 to 1e10");
-  if (!std::isfinite(c.voxel)) throw InputError("--voxel must be a finite number of metres");
-  if (!(c.voxel > 0)) throw InputError("--voxel " + number_text(c.voxel) + " must be above 0 m");
+    throw ParamError("{samples} " + std::to_string(c.samples) + " is out of range; use 1 to 1e10");
+  if (!std::isfinite(c.voxel)) throw ParamError("{voxel} must be a finite number of metres");
+  if (!(c.voxel > 0)) throw ParamError("{voxel} " + number_text(c.voxel) + " must be above 0 m");
   // Larger than any arm: a voxel's volume (voxel^3) would overflow long before, and a grid of one
   // cell measures nothing.
   if (c.voxel > kMaxVoxelM)
-    throw InputError("--voxel " + number_text(c.voxel) + " is too large; use at most " + number_text(kMaxVoxelM) + " m");
+    throw ParamError("{voxel} " + number_text(c.voxel) + " is too large; use at most " + number_text(kMaxVoxelM) + " m");
   check_thread_count(c.threads);  // the batches' limit (armkin/batch.hpp)
   if (c.direction) {
     if (c.axis < 0 || c.axis > 2) throw InputError("unknown end-frame axis; axes: x, y, z");
     for (double v : c.direction_W)
-      if (!std::isfinite(v)) throw InputError("--direction must be finite");
+      if (!std::isfinite(v)) throw ParamError("{direction} must be finite");
     // The overflow-safe normalisation that ik uses (armkin/spatial.hpp): 1e-300 and 1e200 are fine.
     Vec3 unit;
-    if (!normalized(c.direction_W, unit)) throw InputError("--direction must not be the zero vector");
+    if (!normalized(c.direction_W, unit)) throw ParamError("{direction} must not be the zero vector");
     if (!std::isfinite(c.cone_deg) || !(c.cone_deg > 0 && c.cone_deg <= 180))
-      throw InputError("--cone " + number_text(c.cone_deg) + " is out of range; use a half-angle in (0, 180] degrees");
+      throw ParamError("{cone} " + number_text(c.cone_deg) + " is out of range; use a half-angle in (0, 180] degrees");
   }
 }
 
@@ -247,7 +250,7 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     std::vector<std::string> names;
     for (const auto& n : arrays.geom_names)
       if (!n.empty()) names.push_back(n);
-    throw InputError("--usable needs a floor geom '" + config.floor + "' on the world body; named geoms: " +
+    throw ParamError("{usable} needs a floor geom '" + config.floor + "' on the world body; named geoms: " +
                      join_names(names));
   }
   r.floor_z = r.has_floor ? arrays.geom_pos[3 * floor + 2] : 0.0;
@@ -262,7 +265,7 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   const Grid grid = make_grid(chain, config.voxel);
   const double bytes = grid_bytes(grid, config.threads);
   if (!(bytes <= memory_limit()))
-    throw InputError("--voxel " + number_text(config.voxel) + " m is too small: its grids need " + human_bytes(bytes) +
+    throw ParamError("{voxel} " + number_text(config.voxel) + " m is too small: its grids need " + human_bytes(bytes) +
                      " (" + (grid.nx < 0 ? std::string("more than 1e7") : std::to_string(grid.nx)) +
                      " voxels a side, " + std::to_string(config.threads) + " threads), over the " +
                      human_bytes(memory_limit()) + " allowed (half this machine's memory); use a larger voxel");
@@ -417,6 +420,71 @@ WorkspaceResult run_workspace(const WorkspaceConfig& config) {
   WorkspaceResult r = workspace_map(arm.chain, arm.arrays, config);
   r.run = run_info(arm.model_path, arm.chain, RunInfo::Items::kSamples, config.samples, config.seed);
   return r;
+}
+
+const ExperimentParams& workspace_params() {
+  static const ExperimentParams d{
+      "workspace",
+      "reachable, usable and dexterous volumes from sampled joint space",
+      {{"samples", ArgKind::kInt, "100000000", "", 1, static_cast<double>(kMaxWorkspaceSamples), {},
+        "joint-space samples, 1 to 1e10 (100000000 or 1e8)"},
+       {"voxel", ArgKind::kReal, "0.005", "m", 0, 0, {}, "voxel edge, m"},
+       {"usable", ArgKind::kFlag, "", "", 0, 0, {}, "also the usable volume: tool above the floor, no arm geom below it"},
+       {"direction", ArgKind::kDirection, "", "", 0, 0, {},
+        "also the dexterous volume: end-frame AXIS:DX,DY,DZ (axis x, y or z)", "", true},
+       {"cone", ArgKind::kReal, "10", "deg", 0, 0, {}, "half-angle of the --direction cone, degrees, in (0, 180]"},
+       {"threads", ArgKind::kInt, "2", "", 1, kMaxThreads, {}, "threads"},
+       {"timing", ArgKind::kFlag, "", "", 0, 0, {}, "add the wall-clock seconds to --json and the table (not deterministic)"},
+       {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"}}};
+  return d;
+}
+
+namespace {
+// 100000000 or 1e8: a whole number of samples in [1, 1e10].
+int64_t parse_samples(const std::string& text) {
+  size_t used = 0;
+  double v = std::nan("");
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !std::isfinite(v))
+    throw ParamError("{samples} takes a count such as 100000000 or 1e8, got " + quoted(text));
+  if (v != std::floor(v)) throw ParamError("{samples} " + text + " is not a whole number");
+  if (!(std::fabs(v) < 1e18))  // beyond what check_count can print as a whole number
+    throw ParamError("{samples} must be from 1 to " + std::to_string(kMaxWorkspaceSamples) + ", got " + text);
+  check_count("{samples}", static_cast<long long>(v), kMaxWorkspaceSamples);
+  return static_cast<int64_t>(v);
+}
+}  // namespace
+
+WorkspaceConfig workspace_config(const Args& args) {
+  WorkspaceConfig c;
+  c.model = args.model;
+  c.chain = args.chain;
+  c.samples = parse_samples(args.text("samples"));
+  c.voxel = args.number("voxel");  // NaN reaches the experiment's own check and words
+  c.usable = args.flag("usable");
+  c.seed = args.seed("seed");
+  c.threads = static_cast<int>(args.integer("threads"));
+  const double cone = args.number("cone");
+  if (!std::isfinite(cone) || !(cone > 0 && cone <= 180))
+    throw ParamError("{cone} " + number_text(cone) + " is out of range; use a half-angle in (0, 180] degrees");
+  if (args.given("direction")) {
+    const IkDirection d = args.direction("direction");
+    c.direction = true;
+    c.axis = d.axis;
+    c.direction_W = d.direction_W;
+    c.cone_deg = cone;
+  } else if (args.given("cone")) {
+    throw ParamError("{cone} needs {direction} AXIS:DX,DY,DZ");
+  }
+  return c;
+}
+
+nlohmann::json run_workspace_json(const Args& args) {
+  return to_json(run_workspace(workspace_config(args)), args.flag("timing"));
 }
 
 }  // namespace armkin::experiments

@@ -1,6 +1,8 @@
 // armkin.experiments: every CLI experiment as a function returning the dict that its --json
-// prints. The JSON comes from the CLI's own to_json (apps/armkin), converted to Python objects;
-// non-finite numbers become None, as they do in the printed JSON.
+// prints. The JSON comes from the experiments layer's to_json (armkin/experiments/json.hpp),
+// converted to Python objects; non-finite numbers become None, as they do in the printed JSON.
+// The declared experiments (armkin/experiments/params.hpp) are run through `run`, with the values
+// as text (armkin/experiments.py converts the keyword arguments by kind); the others below.
 #include <pybind11/stl.h>
 
 #include <cmath>
@@ -11,15 +13,11 @@
 #include "armkin/experiments/bench.hpp"
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/ik.hpp"
+#include "armkin/experiments/json.hpp"
+#include "armkin/experiments/params.hpp"
 #include "armkin/experiments/jacobian.hpp"
 #include "armkin/experiments/settle.hpp"
-#include "cmd_bench.hpp"
-#include "cmd_ik.hpp"
-#include "cmd_jacobian_family.hpp"
-#include "cmd_settle_family.hpp"
 #include "common.hpp"
-#include "cmd_break.hpp"
-#include "cmd_fk_diff.hpp"
 
 namespace armkin::py_bind {
 namespace {
@@ -106,190 +104,25 @@ void add_experiments(py::module_& parent) {
   using namespace pybind11::literals;
 
   m.def(
-      "fk_diff",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int poses, uint64_t seed,
-         std::string offsets_from) {
-        ex::FkDiffConfig c;
-        apply(c, {model, site, body, joints});
-        c.poses = poses;
-        c.seed = seed;
-        c.offsets_from = ex::parse_offsets_from(offsets_from);
-        return run([c] { return cli::to_json(ex::run_fk_diff(c)); });
-      },
-      ARMKIN_CHAIN_ARGS, "poses"_a = 2000, "seed"_a = 1, "offsets_from"_a = "compiled",
-      (std::string("`armkin fk-diff`: armkin's FK against mj_kinematics over random poses (worst gaps in m). ") +
-       kChainDoc)
-          .c_str());
-
+      "params", [] { return to_python(ex::params_json()); },
+      "every declared experiment: command, python_name, help and its parameters (name, kind, default as "
+      "text, unit, min, max, choices, help, flag, optional)");
   m.def(
-      "break_",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints,
-         std::optional<std::pair<int, int>> swap, bool all_pairs, int poses, uint64_t seed) {
-        ex::BreakConfig c;
-        apply(c, {model, site, body, joints});
-        if (swap) c.swap = std::array<int, 2>{swap->first, swap->second};
-        c.all_pairs = all_pairs;
-        c.poses = poses;
-        c.seed = seed;
-        return run([c] { return cli::to_json(ex::run_break(c)); });
-      },
-      ARMKIN_CHAIN_ARGS, "swap"_a = py::none(), "all_pairs"_a = false, "poses"_a = 2000, "seed"_a = 1,
-      (std::string("`armkin break`: exchange two fixed offsets (swap=(i, j); None: upper_arm with lower_arm) and "
-                   "measure the tip displacement, m. ") +
-       kChainDoc)
-          .c_str());
-
-  m.def(
-      "jacobian_diff",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int poses,
-         uint64_t seed) {
-        ex::JacobianDiffConfig c;
-        apply(c, {model, site, body, joints});
-        c.poses = poses;
-        c.seed = seed;
-        return run([c] { return cli::to_json(ex::run_jacobian_diff(c)); });
-      },
-      ARMKIN_CHAIN_ARGS, "poses"_a = 2000, "seed"_a = 1,
-      (std::string("`armkin jacobian-diff`: analytic and complex-step Jacobians against mj_jacSite. ") + kChainDoc).c_str());
-
-  m.def(
-      "eps_sweep",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints,
-         std::optional<std::vector<double>> eps, bool fine, int poses, uint64_t seed) {
-        ex::EpsSweepConfig c;
-        apply(c, {model, site, body, joints});
-        if (eps) c.eps = *eps;
-        c.fine = fine;
-        c.poses = poses;
-        c.seed = seed;
-        return run([c] { return cli::to_json(ex::run_eps_sweep(c)); });
-      },
-      ARMKIN_CHAIN_ARGS, "eps"_a = py::none(), "fine"_a = false, "poses"_a = 200, "seed"_a = 1,
-      (std::string("`armkin eps-sweep`: worst finite-difference error per step (m/rad) against mj_jacSite. ") + kChainDoc)
-          .c_str());
-
-  m.def(
-      "rank",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int poses, uint64_t seed) {
-        ex::RankConfig c;
-        apply(c, {model, site, body, joints});
-        c.poses = poses;
-        c.seed = seed;
-        return run([c] { return cli::to_json(ex::run_rank(c)); });
-      },
-      ARMKIN_CHAIN_ARGS, "poses"_a = 2000, "seed"_a = 1,
-      (std::string("`armkin rank`: singular values of the Jacobian over random poses. ") + kChainDoc).c_str());
-
-  m.def(
-      "ik",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints,
-         std::optional<std::vector<double>> target, std::optional<std::pair<std::string, std::vector<double>>> direction,
-         std::optional<std::vector<double>> from_, std::string method, bool usable, int targets, uint64_t seed,
-         bool compare_kdl) {
-        const IkMethod m = parse_ik_method(method);
-        if (target) {
-          if (compare_kdl) throw InputError("--compare-kdl runs a batch of targets; drop --target");
-          ex::IkSingleConfig c;
-          apply(c, {model, site, body, joints});
-          if (target->size() != 3) throw InputError("--target needs 3 numbers, got " + std::to_string(target->size()));
-          c.target = {(*target)[0], (*target)[1], (*target)[2]};
-          if (direction) {
-            const std::string& a = direction->first;
-            if (a != "x" && a != "y" && a != "z") throw InputError("unknown --direction axis; axes: x, y, z");
-            if (direction->second.size() != 3) throw InputError("--direction must be three finite numbers");
-            c.direction = ex::IkDirection{a[0] - 'x', {direction->second[0], direction->second[1], direction->second[2]}};
-          }
-          if (from_) c.from = *from_;
-          c.method = m;
-          c.usable = usable;
-          c.seed = seed;
-          return run([c] { return cli::to_json(ex::run_ik_single(c)); });
+      "run",
+      [](const std::string& command, py::object model, std::string site, std::optional<std::string> body,
+         py::object joints, const std::map<std::string, std::string>& values) {
+        const ex::Experiment* e = ex::find_experiment(command);
+        if (!e) throw ArgumentError("no declared experiment '" + command + "'");
+        ex::Args args(e->params());
+        if (e->params().chain) apply(args, {model, site, body, joints});
+        for (const auto& [name, text] : values) {
+          if (!e->params().find(name)) throw ArgumentError(command + " has no parameter '" + name + "'");
+          args.set(name, text);
         }
-        if (direction || from_) throw InputError("--direction and --from need --target (one target)");
-        if (compare_kdl) {
-          ex::IkCompareConfig c;
-          apply(c, {model, site, body, joints});
-          c.targets = targets;
-          c.seed = seed;
-          return run([c] { return cli::to_json(ex::run_ik_compare_kdl(c)); });
-        }
-        ex::IkBatchConfig c;
-        apply(c, {model, site, body, joints});
-        c.targets = targets;
-        c.seed = seed;
-        c.method = m;
-        c.usable = usable;
-        return run([c] { return cli::to_json(ex::run_ik_batch(c)); });
+        return run([args, command] { return ex::run_experiment(command, args); });
       },
-      ARMKIN_CHAIN_ARGS, "target"_a = py::none(), "direction"_a = py::none(), "from_"_a = py::none(),
-      "method"_a = "default", "usable"_a = false, "targets"_a = 200, "seed"_a = 1, "compare_kdl"_a = false,
-      (std::string("`armkin ik`: with target=(x, y, z) m, one target (direction=(axis, (dx, dy, dz)), from_ = a seed); "
-                   "else the lesson's batch of `targets` random reachable targets; compare_kdl=True: beside Orocos "
-                   "KDL. method 'default' or 'dls'. ") +
-       kChainDoc)
-          .c_str());
-
-  m.def(
-      "settle",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int targets,
-         uint64_t seed, double seconds, std::optional<double> kp, bool gravity_comp, double unsettled_speed,
-         bool per_pose, std::string start, std::string method) {
-        ex::SettleConfig c;
-        c.start = ex::parse_settle_start(start);
-        c.method = parse_ik_method(method);
-        apply(c, {model, site, body, joints});
-        c.targets = targets;
-        c.seed = seed;
-        c.seconds = seconds;
-        c.kp = kp;
-        c.gravity_comp = gravity_comp;
-        c.unsettled_speed = unsettled_speed;
-        return run([c, per_pose] { return cli::to_json(ex::run_settle(c), per_pose); });
-      },
-      ARMKIN_CHAIN_ARGS, "targets"_a = 200, "seed"_a = 1, "seconds"_a = 2.0, "kp"_a = py::none(),
-      "gravity_comp"_a = false, "unsettled_speed"_a = ex::kUnsettledSpeed, "per_pose"_a = false, "start"_a = "home", "method"_a = "default",
-      (std::string("`armkin settle`: IK solutions commanded to MuJoCo's position servos (kp in N m/rad, None: the "
-                   "model's), `seconds` of physics, gaps per group in m. ") +
-       kChainDoc)
-          .c_str());
-
-  m.def(
-      "kp_sweep",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int targets,
-         uint64_t seed, double seconds, bool gravity_comp, std::optional<std::vector<double>> kp_list,
-         double unsettled_speed, std::string start, std::string method) {
-        ex::KpSweepConfig c;
-        c.start = ex::parse_settle_start(start);
-        c.method = parse_ik_method(method);
-        apply(c, {model, site, body, joints});
-        c.targets = targets;
-        c.seed = seed;
-        c.seconds = seconds;
-        c.gravity_comp = gravity_comp;
-        if (kp_list) c.kp_list = *kp_list;
-        c.unsettled_speed = unsettled_speed;
-        return run([c] { return cli::to_json(ex::run_kp_sweep(c)); });
-      },
-      ARMKIN_CHAIN_ARGS, "targets"_a = 200, "seed"_a = 1, "seconds"_a = 2.0, "gravity_comp"_a = false,
-      "kp_list"_a = py::none(), "unsettled_speed"_a = ex::kUnsettledSpeed, "start"_a = "home", "method"_a = "default",
-      (std::string("`armkin kp-sweep`: the settle experiment at each servo gain of kp_list (N m/rad). ") + kChainDoc)
-          .c_str());
-
-  m.def(
-      "ladder",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints, int targets,
-         uint64_t seed, double seconds, std::string start, std::string method) {
-        ex::LadderConfig c;
-        c.start = ex::parse_settle_start(start);
-        c.method = parse_ik_method(method);
-        apply(c, {model, site, body, joints});
-        c.targets = targets;
-        c.seed = seed;
-        c.seconds = seconds;
-        return run([c] { return cli::to_json(ex::run_ladder(c)); });
-      },
-      ARMKIN_CHAIN_ARGS, "targets"_a = 200, "seed"_a = 1, "seconds"_a = 2.0, "start"_a = "home", "method"_a = "default",
-      (std::string("`armkin ladder`: the error ladder from geometry to contact. ") + kChainDoc).c_str());
+      "command"_a, ARMKIN_CHAIN_ARGS, "values"_a = std::map<std::string, std::string>{},
+      "runs a declared experiment with its parameter values as text; returns its --json dict");
 
   m.def(
       "bench",
@@ -300,7 +133,7 @@ void add_experiments(py::module_& parent) {
         c.seed = seed;
         if (poses) c.poses = *poses;
         if (targets) c.targets = *targets;
-        return run([c] { return cli::to_json(ex::run_bench(c)); });
+        return run([c] { return ex::to_json(ex::run_bench(c)); });
       },
       ARMKIN_CHAIN_ARGS, "quick"_a = false, "seed"_a = 1, "poses"_a = py::none(), "targets"_a = py::none(),
       (std::string("`armkin bench`: the C++ timings beside MuJoCo and KDL (ns, us, poses/s). ") + kChainDoc).c_str());

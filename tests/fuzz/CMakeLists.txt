@@ -13,10 +13,12 @@ function(armkin_fuzzer name)
   target_compile_options(${name} PRIVATE ${ARMKIN_WARNINGS})
 endfunction()
 
+# The parsers themselves are the experiments layer's (armkin/experiments/params.hpp); parse.cpp
+# gives them the flags' spelling.
 armkin_fuzzer(numbers_fuzz ${PROJECT_SOURCE_DIR}/apps/armkin/parse.cpp)
-target_link_libraries(numbers_fuzz PRIVATE armkin_core)
+target_link_libraries(numbers_fuzz PRIVATE armkin_experiments)
 armkin_fuzzer(direction_fuzz ${PROJECT_SOURCE_DIR}/apps/armkin/parse.cpp)
-target_link_libraries(direction_fuzz PRIVATE armkin_core)
+target_link_libraries(direction_fuzz PRIVATE armkin_experiments)
 armkin_fuzzer(model_fuzz)
 target_link_libraries(model_fuzz PRIVATE armkin_mujoco MuJoCo::MuJoCo)
 armkin_fuzzer(urdf_fuzz)

@@ -48,14 +48,16 @@ def test_kp_sweep_ladder_and_bench_run():
 
 
 def test_bad_input_raises_value_error_with_the_cli_message():
+    # The CLI's message, naming the parameter where the CLI names its flag (test_bad_input_parity.py).
     code, _, err = run_cli("fk-diff", "--offsets-from", "typed")
     assert code == 2
     with pytest.raises(ValueError) as e:
         ex.fk_diff(offsets_from="typed")
-    assert "armkin: error: " + str(e.value) == err.strip()
+    assert "armkin: error: " + str(e.value).replace("offsets_from", "--offsets-from") == err.strip()
     code, _, err = run_cli("settle", "--targets", "0")
     with pytest.raises(ValueError) as e:
         ex.settle(targets=0)
-    assert "armkin: error: " + str(e.value) == err.strip()
+    assert str(e.value) == "targets must be from 1 to 10000, got 0"
+    assert "armkin: error: --" + str(e.value) == err.strip()
     with pytest.raises(ValueError, match="not found"):
         ex.rank(model="no/such.xml")

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/params.hpp"
 #include "armkin/kinematic_fit.hpp"
 
 namespace armkin::experiments {
@@ -23,8 +24,8 @@ enum class CalibLevel {
   kZerosFrames,  // also the base transform and the tool point (tool frame with pose rows)
   kLinks,        // also every fixed body offset's translation and rotation
 };
-// "zeros", "zeros+frames" or "links"; throws InputError naming them (flag names the option).
-CalibLevel parse_calib_level(const std::string& name, const std::string& flag = "--params");
+// "zeros", "zeros+frames" or "links"; throws ParamError naming them (flag: the parameter, marked "{params}").
+CalibLevel parse_calib_level(const std::string& name, const std::string& flag = "{params}");
 const char* to_string(CalibLevel level);
 
 // The parameters of a level, named for people: "shoulder_pan zero", "base x", "base rz",
@@ -141,5 +142,11 @@ struct CalibrateResult {
 };
 
 CalibrateResult run_calibrate(const CalibrateConfig& config);
+
+// calibrate's parameters, its config from their values (checked: ParamError names the
+// parameter; the flags of the other mode are refused), one run as its --json object.
+const ExperimentParams& calibrate_params();
+CalibrateConfig calibrate_config(const Args& args);
+nlohmann::json run_calibrate_json(const Args& args);
 
 }  // namespace armkin::experiments

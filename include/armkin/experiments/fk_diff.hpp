@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/params.hpp"
 #include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
@@ -72,6 +73,12 @@ struct FkDiffResult {
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config);
 
+// fk-diff's parameters (besides the chain), its config from their values (checked: ParamError
+// names the parameter), and one run as the JSON object --json prints.
+const ExperimentParams& fk_diff_params();
+FkDiffConfig fk_diff_config(const Args& args);
+nlohmann::json run_fk_diff_json(const Args& args);
+
 struct BreakConfig {
   std::string model;
   ChainSpec chain;
@@ -96,5 +103,9 @@ struct BreakResult {
 };
 
 BreakResult run_break(const BreakConfig& config);
+
+const ExperimentParams& break_params();
+BreakConfig break_config(const Args& args);
+nlohmann::json run_break_json(const Args& args);
 
 }  // namespace armkin::experiments

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include <nlohmann/json_fwd.hpp>
+
 #include "armkin/experiments/run_info.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/spatial.hpp"
@@ -122,5 +124,17 @@ struct IkCompareResult {
 
 // Throws InputError when armkin was built without KDL.
 IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config);
+
+// ik's parameters (armkin/experiments/params.hpp) and its three modes from their values: with
+// target, one target; else with compare_kdl, the batch beside KDL; else the lesson's batch.
+class Args;
+struct ExperimentParams;
+const ExperimentParams& ik_params();
+enum class IkMode { kSingle, kBatch, kCompareKdl };
+IkMode ik_mode(const Args& args);  // ParamError for options of another mode
+IkSingleConfig ik_single_config(const Args& args);
+IkBatchConfig ik_batch_config(const Args& args);
+IkCompareConfig ik_compare_config(const Args& args);
+nlohmann::json run_ik_json(const Args& args);
 
 }  // namespace armkin::experiments

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/params.hpp"
 #include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
@@ -40,6 +41,11 @@ struct JacobianDiffResult {
 };
 
 JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config);
+
+// jacobian-diff's parameters, its config from their values, one run as its --json object.
+const ExperimentParams& jacobian_diff_params();
+JacobianDiffConfig jacobian_diff_config(const Args& args);
+nlohmann::json run_jacobian_diff_json(const Args& args);
 
 // ---- eps-sweep ----------------------------------------------------------------------------
 
@@ -85,6 +91,10 @@ struct EpsSweepResult {
 // Throws InputError for poses < 1, an empty step list, or a step that is not finite and > 0.
 EpsSweepResult run_eps_sweep(const EpsSweepConfig& config);
 
+const ExperimentParams& eps_sweep_params();
+EpsSweepConfig eps_sweep_config(const Args& args);
+nlohmann::json run_eps_sweep_json(const Args& args);
+
 // ---- rank ---------------------------------------------------------------------------------
 
 struct RankConfig {
@@ -129,5 +139,9 @@ struct RankResult {
 
 // Singular values by Eigen's JacobiSVD of the analytic Jacobian (which matches mj_jacSite).
 RankResult run_rank(const RankConfig& config);
+
+const ExperimentParams& rank_params();
+RankConfig rank_config(const Args& args);
+nlohmann::json run_rank_json(const Args& args);
 
 }  // namespace armkin::experiments

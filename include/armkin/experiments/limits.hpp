@@ -19,7 +19,8 @@ constexpr int kMaxBenchCount = 1'000'000;   // bench --poses, --targets and its 
 constexpr long long kMaxWorkspaceSamples = 10'000'000'000LL;  // workspace --samples (1e10: minutes on 2 cores)
 constexpr int kMaxThreads = kMaxBatchThreads;  // workspace --threads, and every batch (armkin/batch.hpp)
 
-// Throws InputError "FLAG must be from 1 to MAX, got VALUE" unless 1 <= value <= max.
+// Throws ParamError "{name} must be from 1 to MAX, got VALUE" unless 1 <= value <= max (`flag` is
+// the parameter marked in braces, "{poses}"; armkin/experiments/params.hpp).
 void check_count(const std::string& flag, long long value, long long max);
 
 }  // namespace armkin::experiments

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "armkin/experiments/params.hpp"
 #include "armkin/kinematic_fit.hpp"
 #include "armkin/spatial.hpp"
 
@@ -126,6 +127,12 @@ struct ModelDiffResult {
 // a fit with fewer residuals than parameters.
 void check_model_diff_config(const ModelDiffConfig& config);
 ModelDiffResult run_model_diff(const ModelDiffConfig& config);
+
+// model-diff's parameters (two model files, no chain options), its config from their values
+// (checked: ParamError names the parameter), one run as its --json object.
+const ExperimentParams& model_diff_params();
+ModelDiffConfig model_diff_config(const Args& args);
+nlohmann::json run_model_diff_json(const Args& args);
 // "slide", "hinge", ...
 const char* joint_type_text(JointType type);
 

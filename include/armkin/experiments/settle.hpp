@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/params.hpp"
 #include "armkin/experiments/run_info.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/spatial.hpp"
@@ -186,5 +187,17 @@ struct LadderResult {
 };
 
 LadderResult run_ladder(const LadderConfig& config);
+
+// The settle family's parameters, configs from their values (checked: ParamError names the
+// parameter) and one run each as its --json object.
+const ExperimentParams& settle_params();
+SettleConfig settle_config(const Args& args);
+nlohmann::json run_settle_json(const Args& args);
+const ExperimentParams& kp_sweep_params();
+KpSweepConfig kp_sweep_config(const Args& args);
+nlohmann::json run_kp_sweep_json(const Args& args);
+const ExperimentParams& ladder_params();
+LadderConfig ladder_config(const Args& args);
+nlohmann::json run_ladder_json(const Args& args);
 
 }  // namespace armkin::experiments

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/params.hpp"
 #include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
@@ -89,5 +90,11 @@ double workspace_memory(const Chain& chain, double voxel, int threads);
 WorkspaceResult workspace_map(const Chain& chain, const KinematicArrays& arrays, const WorkspaceConfig& config);
 // workspace_map on the loaded config.model / config.chain.
 WorkspaceResult run_workspace(const WorkspaceConfig& config);
+
+// workspace's parameters, its config from their values (checked: ParamError names the
+// parameter), one run as its --json object.
+const ExperimentParams& workspace_params();
+WorkspaceConfig workspace_config(const Args& args);
+nlohmann::json run_workspace_json(const Args& args);
 
 }  // namespace armkin::experiments

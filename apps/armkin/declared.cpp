@@ -1,0 +1,26 @@
+#include "declared.hpp"
+
+namespace armkin::cli {
+
+std::map<std::string, CLI::Option*> add_declared_options(CLI::App* sub, const std::shared_ptr<experiments::Args>& args) {
+  std::map<std::string, CLI::Option*> out;
+  for (const auto& p : args->decl().params) {
+    const std::string& help = p.help;  // it names the unit where there is one
+    const std::string name = p.name;
+    CLI::Option* opt = nullptr;
+    if (p.kind == experiments::ArgKind::kFlag) {
+      opt = sub->add_flag_callback(p.cli_flag(), [args, name] { args->set(name, "true"); }, help);
+    } else {
+      opt = sub->add_option_function<std::string>(
+          p.cli_flag(), [args, name](const std::string& text) { args->set(name, text); }, help);
+      if (p.required())
+        opt->required();
+      else if (!p.optional)
+        opt->default_str(p.default_text);
+    }
+    out[p.name] = opt;
+  }
+  return out;
+}
+
+}  // namespace armkin::cli

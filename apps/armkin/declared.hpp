@@ -1,0 +1,43 @@
+// The CLI face of the declared experiments (armkin/experiments/params.hpp): one generic loop
+// registers a command's options from its declaration, each value kept as the text typed.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "armkin/experiments/params.hpp"
+#include "cli.hpp"
+
+namespace armkin::cli {
+
+// Adds an option (or flag) per declared parameter, in the declared order; the values land in
+// *args as text, parsed and checked by the experiments layer when the command runs. Returns the
+// options by parameter name, for a command's excludes/needs.
+std::map<std::string, CLI::Option*> add_declared_options(CLI::App* sub, const std::shared_ptr<experiments::Args>& args);
+
+// A declared experiment's subcommand: the chain options, the declared ones, --json. With --json
+// it prints experiments::run_experiment's object (what Python returns); else table(args, out)
+// writes the table. Returns the declared options by name (for excludes/needs).
+template <class Table>
+std::map<std::string, CLI::Option*> add_declared_command(Registry& reg, const experiments::ExperimentParams& decl,
+                                                         Table table) {
+  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
+  auto args = std::make_shared<experiments::Args>(decl);
+  auto opts = add_command_options(sub);
+  if (decl.physics) opts->use = mj::ModelUse::kPhysics;
+  auto options = add_declared_options(sub, args);
+  add_json_flag(sub, *opts);
+  const std::string command = decl.command;
+  reg.on_run(sub, [=] {
+    opts->apply(*args);
+    if (opts->json)
+      print_json(experiments::run_experiment(command, *args));
+    else
+      print_text([&](fmt::memory_buffer& out) { table(*args, out); });
+    return 0;
+  });
+  return options;
+}
+
+}  // namespace armkin::cli

@@ -1,0 +1,147 @@
+// One parameter list per experiment: each parameter's name, kind, default, unit, bounds and help,
+// declared once beside the experiment's Config struct. The CLI registers its options from it
+// (apps/armkin/declared.cpp), Python builds its keyword arguments, docstrings and stubs from it
+// (armkin.experiments, scripts/gen-stubs.py), and both hand the values over as text (Args), which
+// the typed getters below parse and check: the same words whichever face the value came from.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "armkin/chain.hpp"
+#include "armkin/error.hpp"
+#include "armkin/experiments/ik.hpp"
+#include "armkin/spatial.hpp"
+
+namespace armkin::experiments {
+
+enum class ArgKind {
+  kFlag,       // true when given (CLI: a flag; Python: bool)
+  kInt,        // a whole number within [min, max]
+  kSeed,       // a whole number from 0 to 2^64-1
+  kReal,       // a finite number
+  kText,       // any text
+  kNumbers,    // a comma-separated list of finite numbers (Python: a sequence)
+  kVec3,       // three finite numbers
+  kNames,      // a comma-separated list of names (Python: a sequence of str)
+  kChoice,     // one of `choices`
+  kDirection,  // AXIS:DX,DY,DZ (Python: (axis, (dx, dy, dz)))
+};
+const char* to_string(ArgKind kind);
+
+struct Param {
+  Param() = default;
+  Param(std::string name_, ArgKind kind_, std::string default_text_, std::string unit_, double min_, double max_,
+        std::vector<std::string> choices_, std::string help_, std::string flag_ = "", bool optional_ = false)
+      : name(std::move(name_)), kind(kind_), default_text(std::move(default_text_)), unit(std::move(unit_)), min(min_),
+        max(max_), choices(std::move(choices_)), help(std::move(help_)), flag(std::move(flag_)), optional(optional_) {}
+  std::string name;          // the Python keyword (snake_case); the CLI flag is --name with '_' -> '-'
+  ArgKind kind = ArgKind::kText;
+  std::string default_text;  // the default as the CLI would take it; "" with optional: none
+  std::string unit;          // SI unit of the value ("m", "s", "N m/rad"), or ""
+  double min = 0, max = 0;   // bounds of kInt (both 0: none)
+  std::vector<std::string> choices;  // kChoice
+  std::string help;
+  std::string flag;          // the CLI flag when not --name ("--from" for from_)
+  bool optional = false;     // no default: absent unless given (Python None)
+
+  std::string cli_flag() const;
+  // A CLI positional argument (flag without "--", "A"): required, and positional in Python too.
+  bool required() const { return !flag.empty() && flag[0] != '-'; }
+};
+
+struct ExperimentParams {
+  ExperimentParams(std::string command_, std::string help_, std::vector<Param> params_, bool physics_ = false)
+      : command(std::move(command_)), help(std::move(help_)), params(std::move(params_)), physics(physics_) {}
+  std::string command;  // the CLI subcommand ("fk-diff")
+  std::string help;     // one line: what the experiment does
+  std::vector<Param> params;
+  bool physics = false;  // the model is simulated (its meshes must load: mj::ModelUse::kPhysics)
+  bool chain = true;     // takes the chain options (model, site, body, joints)
+  const Param* find(const std::string& name) const;
+  std::string python_name() const;  // "fk_diff"; "break_" for break (a Python keyword)
+};
+
+// A bad parameter value. The message is written with the parameter's name in braces
+// ("{targets} must be from 1 to 100000, got 0"); what() shows the name ("targets must be ..."),
+// cli_message() the flag ("--targets must be ..."), so that each face names what its user typed.
+class ParamError : public InputError {
+ public:
+  explicit ParamError(const std::string& marked);
+  const std::string& marked() const { return marked_; }
+  std::string cli_message() const;
+
+ private:
+  std::string marked_;
+};
+
+// "{name}" -> name (python) or its CLI flag (every declaration is searched; the default rule
+// --name with '_' -> '-' otherwise).
+std::string render_marked(const std::string& marked, bool cli);
+
+// The values given to one run of an experiment, as text, and the chain both faces resolve.
+class Args {
+ public:
+  explicit Args(const ExperimentParams& decl) : decl_(&decl) {}
+  std::string model;  // the model file ("" the embedded SO-101)
+  ChainSpec chain;
+
+  // Throws std::logic_error for a name the declaration lacks (a bug, not bad input).
+  void set(const std::string& name, std::string text);
+  bool given(const std::string& name) const;
+  const ExperimentParams& decl() const { return *decl_; }
+
+  // Each getter parses the given text (or the default) by the parameter's kind and throws
+  // ParamError naming the parameter. An optional parameter not given has no value: check given().
+  bool flag(const std::string& name) const;
+  int64_t integer(const std::string& name) const;
+  uint64_t seed(const std::string& name) const;
+  double real(const std::string& name) const;
+  // A number, NaN and the infinities included: for a parameter whose range check (with its own
+  // words) comes later.
+  double number(const std::string& name) const;
+  std::string text(const std::string& name) const;
+  std::string choice(const std::string& name) const;
+  std::vector<double> numbers(const std::string& name) const;
+  Vec3 vec3(const std::string& name) const;
+  std::vector<std::string> names(const std::string& name) const;
+  IkDirection direction(const std::string& name) const;
+
+ private:
+  const Param& param(const std::string& name) const;
+  std::string value(const Param& p) const;
+  const ExperimentParams* decl_;
+  std::map<std::string, std::string> given_;
+};
+
+// Text parsers shared by every face: the messages name the parameter as "{name}".
+// A comma-separated list of finite numbers (expected > 0: exactly that many).
+inline constexpr size_t kMaxListEntries = 1000;
+std::vector<double> parse_numbers(const std::string& text, const std::string& name, size_t expected = 0);
+// AXIS:DX,DY,DZ (axis x, y or z; a finite, nonzero vector of any magnitude).
+IkDirection parse_direction(const std::string& text, const std::string& name = "direction");
+// A whole number from 0 to 2^64-1, decimal.
+uint64_t parse_seed(const std::string& text, const std::string& name = "seed");
+// "a, b" -> {"a", "b"} (entries trimmed of spaces and tabs; "" -> {}).
+std::vector<std::string> split_names(const std::string& text);
+// An entry quoted back in an error: at most 40 characters, control characters as '?'.
+std::string quoted(const std::string& s);
+
+// Every declared experiment, in the CLI's order, and one run of one: the JSON its --json prints.
+struct Experiment {
+  const ExperimentParams& (*params)();
+  nlohmann::json (*run)(const Args& args);
+};
+const std::vector<Experiment>& all_experiments();
+const Experiment* find_experiment(const std::string& command);
+nlohmann::json run_experiment(const std::string& command, const Args& args);
+
+// The declarations as JSON (for the stub generator and the drift tests).
+nlohmann::json params_json();
+
+}  // namespace armkin::experiments

@@ -1,0 +1,311 @@
+#include "armkin/experiments/params.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "armkin/experiments/calibrate.hpp"
+#include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/model_diff.hpp"
+#include "armkin/experiments/settle.hpp"
+#include "armkin/experiments/workspace.hpp"
+
+namespace armkin::experiments {
+
+const char* to_string(ArgKind kind) {
+  switch (kind) {
+    case ArgKind::kFlag: return "flag";
+    case ArgKind::kInt: return "int";
+    case ArgKind::kSeed: return "seed";
+    case ArgKind::kReal: return "real";
+    case ArgKind::kText: return "text";
+    case ArgKind::kNumbers: return "numbers";
+    case ArgKind::kVec3: return "vec3";
+    case ArgKind::kNames: return "names";
+    case ArgKind::kChoice: return "choice";
+    case ArgKind::kDirection: return "direction";
+  }
+  return "?";
+}
+
+std::string Param::cli_flag() const {
+  if (!flag.empty()) return flag;
+  // A Python keyword's parameter ends in '_' (from_): the flag does not (--from).
+  std::string f = "--" + (!name.empty() && name.back() == '_' ? name.substr(0, name.size() - 1) : name);
+  for (char& c : f)
+    if (c == '_') c = '-';
+  return f;
+}
+
+const Param* ExperimentParams::find(const std::string& name) const {
+  for (const auto& p : params)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+std::string ExperimentParams::python_name() const {
+  std::string n = command;
+  for (char& c : n)
+    if (c == '-') c = '_';
+  return n == "break" ? "break_" : n;
+}
+
+std::string render_marked(const std::string& marked, bool cli) {
+  std::string out;
+  size_t i = 0;
+  while (i < marked.size()) {
+    const size_t open = marked.find('{', i);
+    const size_t close = open == std::string::npos ? std::string::npos : marked.find('}', open);
+    if (close == std::string::npos) {
+      out += marked.substr(i);
+      break;
+    }
+    out += marked.substr(i, open - i);
+    const std::string name = marked.substr(open + 1, close - open - 1);
+    if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+      out += "{";  // not a parameter mark (a brace in a file name, say): kept as written
+      i = open + 1;
+      continue;
+    }
+    if (!cli) {
+      out += name;
+    } else {
+      Param p;
+      p.name = name;
+      for (const auto& e : all_experiments())
+        if (const Param* d = e.params().find(name)) {
+          p = *d;
+          break;
+        }
+      out += p.cli_flag();
+    }
+    i = close + 1;
+  }
+  return out;
+}
+
+ParamError::ParamError(const std::string& marked) : InputError(render_marked(marked, false)), marked_(marked) {}
+
+std::string ParamError::cli_message() const { return render_marked(marked_, true); }
+
+std::string quoted(const std::string& s) {
+  std::string out;
+  for (char c : s.substr(0, 40)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  if (s.size() > 40) out += "...";
+  return "'" + out + "'";
+}
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= text.size() && !text.empty()) {
+    const size_t comma = text.find(',', start);
+    const size_t end = comma == std::string::npos ? text.size() : comma;
+    std::string item = text.substr(start, end - start);
+    const auto first = item.find_first_not_of(" \t");
+    const auto last = item.find_last_not_of(" \t");
+    out.push_back(first == std::string::npos ? "" : item.substr(first, last - first + 1));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::vector<double> parse_numbers(const std::string& text, const std::string& name, size_t expected) {
+  const std::string flag = "{" + name + "}";
+  const std::vector<std::string> items = split_names(text);
+  if (items.empty()) throw ParamError(flag + " needs at least one number, got an empty list");
+  if (items.size() > kMaxListEntries)
+    throw ParamError(flag + " takes at most " + std::to_string(kMaxListEntries) + " numbers, got " +
+                     std::to_string(items.size()));
+  std::vector<double> out;
+  for (const auto& item : items) {
+    if (item.empty()) throw ParamError(flag + ": '' is not a number (an empty entry in " + quoted(text) + ")");
+    // strtod also reads hex floats, "nan(...)" and "infinity"; the checks below refuse the last
+    // two, and a hex float is a number.
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(item.c_str(), &end);
+    if (end != item.c_str() + item.size() || item.find('\0') != std::string::npos)
+      throw ParamError(flag + ": " + quoted(item) + " is not a number");
+    if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1))
+      throw ParamError(flag + ": " + quoted(item) + " is not a finite number");
+    out.push_back(v);
+  }
+  if (expected > 0 && out.size() != expected)
+    throw ParamError(flag + " needs " + std::to_string(expected) + " numbers, got " + std::to_string(out.size()));
+  return out;
+}
+
+IkDirection parse_direction(const std::string& text, const std::string& name) {
+  const std::string flag = "{" + name + "}";
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw ParamError(flag + " takes AXIS:DX,DY,DZ (axis x, y or z), got " + quoted(text));
+  const std::string axis = text.substr(0, colon);
+  IkDirection d;
+  d.axis = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+  if (d.axis < 0) throw ParamError("unknown axis " + quoted(axis) + " in " + flag + "; axes: x, y, z");
+  const auto v = parse_numbers(text.substr(colon + 1), name, 3);
+  d.direction_W = {v[0], v[1], v[2]};
+  Vec3 unit;
+  if (!normalized(d.direction_W, unit)) throw ParamError(flag + " must not be the zero vector");
+  return d;
+}
+
+uint64_t parse_seed(const std::string& text, const std::string& name) {
+  const std::string msg =
+      "{" + name + "} must be a whole number from 0 to 18446744073709551615, got " + quoted(text);
+  const bool digits = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) throw ParamError(msg);
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (errno == ERANGE || end != text.c_str() + text.size()) throw ParamError(msg);
+  return static_cast<uint64_t>(v);
+}
+
+void Args::set(const std::string& name, std::string text) {
+  param(name);
+  given_[name] = std::move(text);
+}
+
+bool Args::given(const std::string& name) const {
+  param(name);
+  return given_.count(name) > 0;
+}
+
+const Param& Args::param(const std::string& name) const {
+  const Param* p = decl_->find(name);
+  if (!p) throw std::logic_error(decl_->command + " declares no parameter '" + name + "'");
+  return *p;
+}
+
+std::string Args::value(const Param& p) const {
+  const auto it = given_.find(p.name);
+  if (it != given_.end()) return it->second;
+  if (p.optional) throw std::logic_error(decl_->command + ": optional parameter '" + p.name + "' read without a value");
+  return p.default_text;
+}
+
+bool Args::flag(const std::string& name) const {
+  const auto it = given_.find(param(name).name);
+  return it != given_.end() && it->second != "false";
+}
+
+int64_t Args::integer(const std::string& name) const {
+  const Param& p = param(name);
+  const std::string t = value(p);
+  const std::string range =
+      p.min != 0 || p.max != 0 ? " from " + std::to_string(static_cast<int64_t>(p.min)) + " to " +
+                                     std::to_string(static_cast<int64_t>(p.max))
+                               : "";
+  const size_t start = !t.empty() && t[0] == '-' ? 1 : 0;
+  const bool digits = t.size() > start && t.size() <= 19 && t.find_first_not_of("0123456789", start) == std::string::npos;
+  if (!digits) throw ParamError("{" + name + "} must be a whole number" + range + ", got " + quoted(t));
+  const long long v = std::strtoll(t.c_str(), nullptr, 10);
+  if (range.size() && (v < p.min || v > p.max))
+    throw ParamError("{" + name + "} must be" + range + ", got " + std::to_string(v));
+  return v;
+}
+
+uint64_t Args::seed(const std::string& name) const { return parse_seed(value(param(name)), name); }
+
+double Args::real(const std::string& name) const {
+  const std::string t = value(param(name));
+  if (split_names(t).size() > 1) throw ParamError("{" + name + "} takes one number, got " + quoted(t));
+  return parse_numbers(t, name, 1)[0];
+}
+
+double Args::number(const std::string& name) const {
+  const std::string t = value(param(name));
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size() || t.find('\0') != std::string::npos)
+    throw ParamError("{" + name + "}: " + quoted(t) + " is not a number");
+  return v;
+}
+
+std::string Args::text(const std::string& name) const { return value(param(name)); }
+
+std::string Args::choice(const std::string& name) const {
+  const Param& p = param(name);
+  const std::string t = value(p);
+  for (const auto& c : p.choices)
+    if (c == t) return t;
+  throw ParamError("unknown {" + name + "} " + quoted(t) + "; choices: " + join_names(p.choices));
+}
+
+std::vector<double> Args::numbers(const std::string& name) const { return parse_numbers(value(param(name)), name); }
+
+Vec3 Args::vec3(const std::string& name) const {
+  const auto v = parse_numbers(value(param(name)), name, 3);
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<std::string> Args::names(const std::string& name) const { return split_names(value(param(name))); }
+
+IkDirection Args::direction(const std::string& name) const { return parse_direction(value(param(name)), name); }
+
+const std::vector<Experiment>& all_experiments() {
+  // One line per experiment: its declaration and its run (beside its Config struct).
+  static const std::vector<Experiment> all{
+      {fk_diff_params, run_fk_diff_json},
+      {break_params, run_break_json},
+      {jacobian_diff_params, run_jacobian_diff_json},
+      {eps_sweep_params, run_eps_sweep_json},
+      {rank_params, run_rank_json},
+      {ik_params, run_ik_json},
+      {workspace_params, run_workspace_json},
+      {model_diff_params, run_model_diff_json},
+      {calibrate_params, run_calibrate_json},
+      {settle_params, run_settle_json},
+      {kp_sweep_params, run_kp_sweep_json},
+      {ladder_params, run_ladder_json},
+  };
+  return all;
+}
+
+const Experiment* find_experiment(const std::string& command) {
+  for (const auto& e : all_experiments())
+    if (e.params().command == command) return &e;
+  return nullptr;
+}
+
+nlohmann::json run_experiment(const std::string& command, const Args& args) {
+  const Experiment* e = find_experiment(command);
+  if (!e) throw std::logic_error("no declared experiment '" + command + "'");
+  return e->run(args);
+}
+
+nlohmann::json params_json() {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& e : all_experiments()) {
+    const ExperimentParams& d = e.params();
+    nlohmann::json ps = nlohmann::json::array();
+    for (const auto& p : d.params)
+      ps.push_back({{"name", p.name},
+                    {"kind", to_string(p.kind)},
+                    {"default", p.optional ? nlohmann::json(nullptr) : nlohmann::json(p.default_text)},
+                    {"unit", p.unit},
+                    {"min", p.min},
+                    {"max", p.max},
+                    {"choices", p.choices},
+                    {"help", p.help},
+                    {"flag", p.cli_flag()},
+                    {"optional", p.optional},
+                    {"required", p.required()}});
+    out.push_back({{"command", d.command},
+                   {"python_name", d.python_name()},
+                   {"help", d.help},
+                   {"chain", d.chain},
+                   {"params", ps}});
+  }
+  return out;
+}
+
+}  // namespace armkin::experiments

@@ -1,0 +1,84 @@
+// The one parameter list per experiment (src/experiments/params.cpp): marked messages, the typed
+// getters' defaults and checks, and the declarations themselves.
+#include "armkin/experiments/params.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <stdexcept>
+
+namespace armkin::experiments {
+namespace {
+
+template <class F>
+std::pair<std::string, std::string> messages_of(F&& f) {
+  try {
+    f();
+  } catch (const ParamError& e) {
+    return {e.what(), e.cli_message()};
+  }
+  ADD_FAILURE() << "no ParamError";
+  return {};
+}
+
+TEST(Params, MessagesNameTheParameterOrItsFlag) {
+  const ParamError e("{unsettled_speed} must be > 0; see {from_} and {a b} {}");
+  EXPECT_STREQ(e.what(), "unsettled_speed must be > 0; see from_ and {a b} {}");
+  EXPECT_EQ(e.cli_message(), "--unsettled-speed must be > 0; see --from and {a b} {}");
+  // A declared flag that is not --name: model-diff's positional A.
+  EXPECT_EQ(render_marked("{a} is empty", true), "A is empty");
+}
+
+TEST(Params, GettersApplyDefaultsAndBounds) {
+  const ExperimentParams& d = find_experiment("fk-diff")->params();
+  Args args(d);
+  EXPECT_EQ(args.integer("poses"), 2000);  // the default
+  EXPECT_FALSE(args.flag("per_body"));
+  args.set("poses", "0");
+  EXPECT_EQ(messages_of([&] { args.integer("poses"); }).second, "--poses must be from 1 to 1000000, got 0");
+  args.set("poses", "1.5");
+  EXPECT_EQ(messages_of([&] { args.integer("poses"); }).first,
+            "poses must be a whole number from 1 to 1000000, got '1.5'");
+  args.set("seed", "-1");
+  EXPECT_EQ(messages_of([&] { args.seed("seed"); }).second,
+            "--seed must be a whole number from 0 to 18446744073709551615, got '-1'");
+  args.set("per_body", "false");  // Python's per_body=False
+  EXPECT_FALSE(args.flag("per_body"));
+  args.set("per_body", "true");
+  EXPECT_TRUE(args.flag("per_body"));
+  EXPECT_THROW(args.set("bogus", "1"), std::logic_error);
+}
+
+TEST(Params, OneDirectionParser) {
+  const IkDirection d = parse_direction("y:0,2,0");
+  EXPECT_EQ(d.axis, 1);
+  EXPECT_EQ(d.direction_W[1], 2);
+  EXPECT_EQ(messages_of([] { parse_direction("w:0,0,1"); }).second, "unknown axis 'w' in --direction; axes: x, y, z");
+  EXPECT_EQ(messages_of([] { parse_direction("z:0,0,0"); }).first, "direction must not be the zero vector");
+  EXPECT_EQ(messages_of([] { parse_direction("z:0,0"); }).second, "--direction needs 3 numbers, got 2");
+}
+
+TEST(Params, EveryDeclarationIsComplete) {
+  std::set<std::string> commands;
+  for (const auto& e : all_experiments()) {
+    const ExperimentParams& d = e.params();
+    EXPECT_TRUE(commands.insert(d.command).second) << d.command;
+    EXPECT_FALSE(d.help.empty()) << d.command;
+    std::set<std::string> names;
+    for (const auto& p : d.params) {
+      EXPECT_TRUE(names.insert(p.name).second) << d.command << " " << p.name;
+      EXPECT_FALSE(p.help.empty()) << d.command << " " << p.name;
+      if (p.kind == ArgKind::kChoice && !p.optional) {
+        bool found = false;
+        for (const auto& c : p.choices) found = found || c == p.default_text;
+        EXPECT_TRUE(found) << d.command << " " << p.name;
+      }
+    }
+    EXPECT_EQ(find_experiment(d.command), &e);
+  }
+  EXPECT_EQ(find_experiment("lesson"), nullptr);  // the lead's
+  EXPECT_THROW(run_experiment("no-such", Args(all_experiments().front().params())), std::logic_error);
+}
+
+}  // namespace
+}  // namespace armkin::experiments

@@ -1,0 +1,86 @@
+"""30 bad inputs of the bad-input catalogue (docs/bad-input.md, tests/bad_input_test.cpp): Python
+and the CLI give the same one-line message, except that the CLI's names the flag where Python's
+names the parameter (the experiments layer writes it once, armkin/experiments/params.hpp)."""
+import re
+
+import pytest
+
+import armkin.experiments as ex
+from conftest import run_cli
+
+# (CLI words, Python call, the parameters the message names)
+CASES = [
+    (["fk-diff", "--poses", "0"], lambda: ex.fk_diff(poses=0), ["poses"]),
+    (["fk-diff", "--poses", "1000000000"], lambda: ex.fk_diff(poses=10**9), ["poses"]),
+    (["fk-diff", "--poses", "-5"], lambda: ex.fk_diff(poses=-5), ["poses"]),
+    (["fk-diff", "--seed", "-1"], lambda: ex.fk_diff(seed=-1), ["seed"]),
+    (["fk-diff", "--seed", "99999999999999999999999"], lambda: ex.fk_diff(seed=99999999999999999999999), ["seed"]),
+    (["fk-diff", "--offsets-from", "typed"], lambda: ex.fk_diff(offsets_from="typed"), ["offsets_from"]),
+    (["fk-diff", "--reader", "bogus"], lambda: ex.fk_diff(reader="bogus"), []),
+    (["fk-diff", "--reader", "urdfdom", "--offsets-from", "text"],
+     lambda: ex.fk_diff(reader="urdfdom", offsets_from="text"), ["reader", "offsets_from"]),
+    (["break", "--poses", "0"], lambda: ex.break_(poses=0), ["poses"]),
+    (["break", "--swap", "0,99"], lambda: ex.break_(swap=(0, 99)), ["swap"]),
+    (["jacobian-diff", "--poses", "0"], lambda: ex.jacobian_diff(poses=0), ["poses"]),
+    (["jacobian-diff", "--poses", "1000001"], lambda: ex.jacobian_diff(poses=1000001), ["poses"]),
+    (["eps-sweep", "--poses", "0"], lambda: ex.eps_sweep(poses=0), ["poses"]),
+    (["eps-sweep", "--poses", "200000"], lambda: ex.eps_sweep(poses=200000), ["poses"]),
+    (["eps-sweep", "--eps", "2"], lambda: ex.eps_sweep(eps=[2.0]), ["eps"]),
+    (["eps-sweep", "--eps", "1e-3,nan"], lambda: ex.eps_sweep(eps=[1e-3, float("nan")]), ["eps"]),
+    (["rank", "--poses", "0"], lambda: ex.rank(poses=0), ["poses"]),
+    (["ik", "--targets", "0"], lambda: ex.ik(targets=0), ["targets"]),
+    (["ik", "--targets", "100001"], lambda: ex.ik(targets=100001), ["targets"]),
+    (["ik", "--target", "0.2,0.05,0.1", "--from", "0,0,0"], lambda: ex.ik(target=[0.2, 0.05, 0.1], from_=[0, 0, 0]),
+     ["from_"]),
+    (["ik", "--target", "1e7,0,0"], lambda: ex.ik(target=[1e7, 0, 0]), ["target"]),
+    (["ik", "--target", "0.2,0,0.1", "--direction", "x:0,0,0"],
+     lambda: ex.ik(target=[0.2, 0, 0.1], direction=("x", (0, 0, 0))), ["direction"]),
+    (["settle", "--targets", "0"], lambda: ex.settle(targets=0), ["targets"]),
+    (["settle", "--seconds", "0"], lambda: ex.settle(seconds=0.0), ["seconds"]),
+    (["settle", "--kp", "-1"], lambda: ex.settle(kp=-1.0), ["kp"]),
+    (["settle", "--unsettled-speed", "0"], lambda: ex.settle(unsettled_speed=0.0), ["unsettled_speed"]),
+    (["kp-sweep", "--kp-list", "0"], lambda: ex.kp_sweep(kp_list=[0.0]), ["kp_list"]),
+    (["kp-sweep", "--targets", "20000"], lambda: ex.kp_sweep(targets=20000), ["targets"]),
+    (["ladder", "--targets", "0"], lambda: ex.ladder(targets=0), ["targets"]),
+    (["ladder", "--seconds", "4000"], lambda: ex.ladder(seconds=4000.0), ["seconds"]),
+    (["bench", "--poses", "0"], lambda: ex.bench(poses=0), ["poses"]),
+    (["model-diff", "a.xml", "b.xml", "--poses", "0"], lambda: ex.model_diff("a.xml", "b.xml", poses=0), ["poses"]),
+    (["model-diff", "a.xml", "b.xml", "--fit", "most"], lambda: ex.model_diff("a.xml", "b.xml", fit="most"), ["fit"]),
+    (["model-diff", "a.xml", "b.xml", "--joint-map", "j1"], lambda: ex.model_diff("a.xml", "b.xml", joint_map="j1"),
+     ["joint_map"]),
+    (["calibrate", "--simulate", "--noise", "1e300"], lambda: ex.calibrate(simulate=True, noise=1e300), ["noise"]),
+    (["calibrate", "--simulate", "--degrees"], lambda: ex.calibrate(simulate=True, degrees=True),
+     ["degrees", "data", "simulate"]),
+    (["calibrate", "--simulate", "--params", "most"], lambda: ex.calibrate(simulate=True, params="most"), ["params"]),
+    (["calibrate", "--simulate", "--holdout", "0.95"], lambda: ex.calibrate(simulate=True, holdout=0.95), ["holdout"]),
+    (["workspace", "--samples", "0"], lambda: ex.workspace(samples=0), ["samples"]),
+    (["workspace", "--samples", "10", "--voxel", "0"], lambda: ex.workspace(samples=10, voxel=0), ["voxel"]),
+    (["workspace", "--samples", "10", "--cone", "20"], lambda: ex.workspace(samples=10, cone=20), ["cone", "direction"]),
+    (["workspace", "--samples", "10", "--threads", "0"], lambda: ex.workspace(samples=10, threads=0), ["threads"]),
+    (["workspace", "--samples", "10", "--direction", "w:0,0,1"],
+     lambda: ex.workspace(samples=10, direction=("w", (0, 0, 1))), ["direction"]),
+]
+
+
+def flag(name):
+    return "--" + name.rstrip("_").replace("_", "-")
+
+
+@pytest.mark.parametrize("cli, call, names", CASES, ids=[" ".join(c[0]) for c in CASES])
+def test_same_message_but_flag_for_parameter(cli, call, names):
+    code, out, err = run_cli(*cli)
+    assert code == 2 and out == "", err
+    with pytest.raises(ValueError) as e:
+        call()
+    py = str(e.value)
+    for n in names:
+        assert re.search(r"(?<![-\w])" + re.escape(n) + r"(?![\w-])", py), (n, py)
+        assert flag(n) not in py, py
+    want = py
+    for n in names:
+        want = re.sub(r"(?<![-\w])" + re.escape(n) + r"(?![\w-])", flag(n), want)
+    assert err.strip() == "armkin: error: " + want
+
+
+def test_thirty_cases():
+    assert len(CASES) >= 30

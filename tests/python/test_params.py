@@ -1,0 +1,121 @@
+"""One parameter list per experiment (armkin/experiments/params.hpp): the CLI's options, the Python
+signatures and the checked-in stubs must agree with the declaration; each declared experiment
+returns the bytes of the CLI's --json; bad values give the CLI's words, with the parameter's name
+where the CLI names its flag."""
+import inspect
+import json
+import os
+import re
+import subprocess
+import sys
+
+import pytest
+
+import armkin.experiments as ex
+from armkin import _armkin
+from conftest import ROOT, run_cli
+
+DECLARED = _armkin._experiments.params()
+CHAIN = ["model", "site", "body", "joints"]
+CHAIN_FLAGS = {"--model", "--site", "--body", "--joints", "--json", "--help"}
+# Options of the CLI alone, not of the experiment: where it writes files.
+CLI_ONLY = {"workspace": {"--out"}, "model-diff": {"--render"}, "calibrate": {"--write-model"}}
+
+
+def by_command(command):
+    return next(d for d in DECLARED if d["command"] == command)
+
+
+def test_every_parameter_is_declared_well():
+    assert DECLARED, "no declared experiment"
+    for d in DECLARED:
+        names = [p["name"] for p in d["params"]]
+        assert len(names) == len(set(names)), d["command"]
+        for p in d["params"]:
+            assert re.fullmatch(r"[a-z][a-z0-9_]*", p["name"]), p["name"]
+            assert p["help"], p["name"]
+            assert p["flag"].startswith("--")
+            if p["kind"] == "choice":
+                assert p["default"] in p["choices"], p["name"]
+
+
+@pytest.mark.parametrize("decl", DECLARED, ids=[d["command"] for d in DECLARED])
+def test_cli_options_are_the_declaration(decl):
+    code, out, err = run_cli(decl["command"], "--help")
+    assert code == 0, err
+    flags = set(re.findall(r"^\s+(--[a-z][a-z0-9-]*)", out, re.M))
+    want = {p["flag"] for p in decl["params"] if not p["required"]}
+    assert flags - CHAIN_FLAGS - CLI_ONLY.get(decl["command"], set()) == want
+    for p in decl["params"]:  # the declared default is the one the CLI shows
+        if p["kind"] != "flag" and not p["optional"] and not p["required"]:
+            line = next(l for l in out.splitlines() if re.match(r"\s+" + re.escape(p["flag"]) + r"\b", l))
+            assert "[" + p["default"] + "]" in line, line
+
+
+@pytest.mark.parametrize("decl", DECLARED, ids=[d["command"] for d in DECLARED])
+def test_python_signature_is_the_declaration(decl):
+    f = getattr(ex, decl["python_name"])
+    sig = inspect.signature(f)
+    assert list(sig.parameters) == (CHAIN if decl["chain"] else []) + [p["name"] for p in decl["params"]]
+    for p in decl["params"]:
+        want = inspect.Parameter.empty if p["required"] else ex.python_default(p)
+        assert sig.parameters[p["name"]].default == want
+        assert p["help"] in f.__doc__
+
+
+def test_checked_in_stubs_are_generated_from_the_declaration():
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "gen-stubs.py"), "--check"],
+                       capture_output=True, text=True, env=env)
+    assert p.returncode == 0, p.stderr
+
+
+# Small budgets; each declared experiment at least once.
+SAME_BYTES = [
+    ("fk-diff", dict(poses=40, seed=3, per_body=True), ["--poses", "40", "--seed", "3", "--per-body"]),
+    ("fk-diff", dict(poses=20, offsets_from="text"), ["--poses", "20", "--offsets-from", "text"]),
+    ("break", dict(poses=30, swap=(1, 3)), ["--poses", "30", "--swap", "1,3"]),
+    ("break", dict(poses=20, all_pairs=True, seed=4), ["--poses", "20", "--all-pairs", "--seed", "4"]),
+    ("jacobian-diff", dict(poses=30), ["--poses", "30"]),
+    ("eps-sweep", dict(poses=10, eps=[1e-3, 1e-7]), ["--poses", "10", "--eps", "1e-3,1e-7"]),
+    ("eps-sweep", dict(poses=5, fine=True), ["--poses", "5", "--fine"]),
+    ("rank", dict(poses=40, joints=["shoulder_lift", "elbow_flex", "wrist_flex"]),
+     ["--poses", "40", "--joints", "shoulder_lift,elbow_flex,wrist_flex"]),
+    ("settle", dict(targets=4, seconds=0.3, kp=4000, per_pose=True),
+     ["--targets", "4", "--seconds", "0.3", "--kp", "4000", "--per-pose"]),
+    ("settle", dict(targets=3, seconds=0.2, start="solution", method="dls", gravity_comp=True),
+     ["--targets", "3", "--seconds", "0.2", "--start", "solution", "--method", "dls", "--gravity-comp"]),
+    ("kp-sweep", dict(targets=3, seconds=0.2, kp_list=[998.22, 4000]),
+     ["--targets", "3", "--seconds", "0.2", "--kp-list", "998.22,4000"]),
+    ("ladder", dict(targets=3, seconds=0.2), ["--targets", "3", "--seconds", "0.2"]),
+    ("ik", dict(target=[0.2, 0.05, 0.1], from_=[0, 0.1, 0, 0, 0]), ["--target", "0.2,0.05,0.1", "--from", "0,0.1,0,0,0"]),
+    ("ik", dict(target=[0.2, 0, 0.15], direction=("z", (0, 0, -1))), ["--target", "0.2,0,0.15", "--direction", "z:0,0,-1"]),
+    ("ik", dict(targets=20, method="dls", seed=2, usable=True), ["--targets", "20", "--method", "dls", "--seed", "2", "--usable"]),
+    ("workspace", dict(samples=20000, voxel=0.02, usable=True, direction=("z", (0, 0, -1)), cone=15),
+     ["--samples", "2e4", "--voxel", "0.02", "--usable", "--direction", "z:0,0,-1", "--cone", "15"]),
+    ("workspace", dict(samples=5000, threads=1, seed=7), ["--samples", "5000", "--threads", "1", "--seed", "7"]),
+]
+
+
+SO101 = os.path.join(ROOT, "models", "so101", "scene.xml")
+SO101_ARM = os.path.join(ROOT, "models", "so101", "so101.xml")
+SAME_BYTES += [
+    ("model-diff", dict(a=SO101, b=SO101, poses=20, fit="none"), [SO101, SO101, "--poses", "20", "--fit", "none"]),
+    ("model-diff", dict(a=SO101, b=SO101_ARM, poses=30, seed=2), [SO101, SO101_ARM, "--poses", "30", "--seed", "2"]),
+    ("calibrate", dict(simulate=True, poses=20, no_sweep=True, params="zeros"),
+     ["--simulate", "--poses", "20", "--no-sweep", "--params", "zeros"]),
+    ("calibrate", dict(simulate=True, poses=30, noise=1e-4, seed=3, simulate_params="links", holdout=0.25),
+     ["--simulate", "--poses", "30", "--noise", "1e-4", "--seed", "3", "--simulate-params", "links", "--holdout", "0.25"]),
+]
+
+
+@pytest.mark.parametrize("command, kwargs, flags", SAME_BYTES)
+def test_same_bytes_as_the_cli_json(command, kwargs, flags):
+    code, out, err = run_cli(command, *flags, "--json")
+    assert code == 0, err
+    got = json.dumps(getattr(ex, by_command(command)["python_name"])(**kwargs), indent=2, ensure_ascii=False)
+    assert got == out.rstrip("\n")
+
+
+def test_every_declared_experiment_is_in_the_bytes_test():
+    assert {d["command"] for d in DECLARED} <= {c for c, _, _ in SAME_BYTES}
