@@ -13,6 +13,11 @@ std::map<std::string, CLI::Option*> add_declared_options(CLI::App* sub, const st
     } else {
       opt = sub->add_option_function<std::string>(
           p.cli_flag(), [args, name](const std::string& text) { args->set(name, text); }, help);
+      // The value's type as CLI11 names it in --help (the text is parsed by the experiments layer).
+      if (p.kind == experiments::ArgKind::kInt || p.kind == experiments::ArgKind::kSeed)
+        opt->type_name("INT");
+      else if (p.kind == experiments::ArgKind::kReal)
+        opt->type_name("FLOAT");
       if (p.required())
         opt->required();
       else if (!p.optional)

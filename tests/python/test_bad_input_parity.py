@@ -76,9 +76,9 @@ def test_same_message_but_flag_for_parameter(cli, call, names):
     for n in names:
         assert re.search(r"(?<![-\w])" + re.escape(n) + r"(?![\w-])", py), (n, py)
         assert flag(n) not in py, py
-    want = py
+    want = py  # each parameter is named once (the library's own words may use the word again)
     for n in names:
-        want = re.sub(r"(?<![-\w])" + re.escape(n) + r"(?![\w-])", flag(n), want)
+        want = re.sub(r"(?<![-\w])" + re.escape(n) + r"(?![\w-])", flag(n), want, count=1)
     assert err.strip() == "armkin: error: " + want
 
 

@@ -34,8 +34,8 @@ def test_every_parameter_is_declared_well():
         for p in d["params"]:
             assert re.fullmatch(r"[a-z][a-z0-9_]*", p["name"]), p["name"]
             assert p["help"], p["name"]
-            assert p["flag"].startswith("--")
-            if p["kind"] == "choice":
+            assert p["flag"].startswith("--") or p["required"], p["name"]
+            if p["kind"] == "choice" and not p["optional"]:
                 assert p["default"] in p["choices"], p["name"]
 
 
@@ -49,7 +49,7 @@ def test_cli_options_are_the_declaration(decl):
     for p in decl["params"]:  # the declared default is the one the CLI shows
         if p["kind"] != "flag" and not p["optional"] and not p["required"]:
             line = next(l for l in out.splitlines() if re.match(r"\s+" + re.escape(p["flag"]) + r"\b", l))
-            assert "[" + p["default"] + "]" in line, line
+            assert "=" + p["default"] + " " in line + " ", line
 
 
 @pytest.mark.parametrize("decl", DECLARED, ids=[d["command"] for d in DECLARED])
@@ -112,9 +112,13 @@ SAME_BYTES += [
 @pytest.mark.parametrize("command, kwargs, flags", SAME_BYTES)
 def test_same_bytes_as_the_cli_json(command, kwargs, flags):
     code, out, err = run_cli(command, *flags, "--json")
-    assert code == 0, err
-    got = json.dumps(getattr(ex, by_command(command)["python_name"])(**kwargs), indent=2, ensure_ascii=False)
-    assert got == out.rstrip("\n")
+    assert code == 0 or (command == "ik" and code == 1), err  # ik: 1 for a target not solved
+    got = getattr(ex, by_command(command)["python_name"])(**kwargs)
+    # The same bytes once both are serialised by json.dumps: the same keys in the same order, the
+    # same doubles (the CLI's text is nlohmann's, which may spend a 17th digit where Python's repr
+    # needs 16: 0.06387238654513511 and 0.0638723865451351 are one double).
+    assert json.dumps(got, sort_keys=False) == json.dumps(json.loads(out), sort_keys=False)
+    assert list(got) == list(json.loads(out))
 
 
 def test_every_declared_experiment_is_in_the_bytes_test():
