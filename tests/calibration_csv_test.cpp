@@ -89,7 +89,8 @@ TEST(CalibrationCsv, CellsMustBeFiniteNumbers) {
 TEST(CalibrationCsv, AnglesOutsideTheLimits) {
   const std::string text = kJoints + ",x,y,z\n0,0,0,0,0,0,0,0\n0,0,1.8,0,0,0,0,0\n";
   const std::string m = error_of(text);
-  EXPECT_NE(m.find("obs.csv line 3, column 'elbow_flex': 1.8 is outside the joint's range [-1.69, 1.69] rad (give --allow-out-of-range"),
+  // The library names the parameter; the CLI puts its flag, --allow-out-of-range, in its place.
+  EXPECT_NE(m.find("obs.csv line 3, column 'elbow_flex': 1.8 is outside the joint's range [-1.69, 1.69] rad (give allow_out_of_range"),
             std::string::npos)
       << m;
   const CalibrationData d = parse_calibration_csv(text, "obs.csv", so101(), {false, true});
