@@ -9,8 +9,6 @@
 
 namespace armkin::cli {
 
-// timing: add the wall-clock seconds (not deterministic).
-nlohmann::json to_json(const experiments::WorkspaceResult& r, bool timing = false);
 void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out, bool timing = false);
 void add_workspace_command(Registry& reg);
 
