@@ -102,5 +102,23 @@ TEST(Spatial, NormalizedScalesBeforeSquaring) {
   EXPECT_EQ(u, before);
 }
 
+TEST(Spatial, TransformComposeInverseApply) {
+  // X_AB then X_BC carries a point of C into A as the two applied one after the other; X_AB
+  // composed with its inverse is the identity.
+  const Transform X_AB{quat_to_matrix(axis_angle_quat(Vec3{0, 0, 1}, 0.7)), Vec3{0.1, -0.2, 0.3}};
+  const Transform X_BC{quat_to_matrix(axis_angle_quat(Vec3{1, 0, 0}, -1.3)), Vec3{-0.4, 0.5, 0.25}};
+  const Vec3 p_C{0.3, 0.7, -1.1};
+  const Vec3 want = X_AB.apply(X_BC.apply(p_C));
+  const Vec3 got = compose(X_AB, X_BC).apply(p_C);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], kTol) << i;
+  EXPECT_NE(want, p_C);
+  const Transform I = compose(X_AB, inverse(X_AB));
+  const Mat3 eye{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(I.R[i], eye[i], kTol) << i;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(I.p[i], 0, kTol) << i;
+  const Vec3 back = inverse(X_AB).apply(X_AB.apply(p_C));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], p_C[i], kTol) << i;
+}
+
 }  // namespace
 }  // namespace armkin

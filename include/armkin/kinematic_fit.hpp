@@ -25,14 +25,6 @@
 
 namespace armkin {
 
-// A rigid transform: v_A = R v_B + p for X_AB.
-struct Transform {
-  Mat3 R{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major
-  Vec3 p{};                           // m
-};
-Transform compose(const Transform& a, const Transform& b);  // a * b
-Transform inverse(const Transform& a);
-
 // Rotation vector (axis times angle, rad) of a rotation matrix, and back. The angle is in
 // [0, pi]; at exactly pi the axis sign is arbitrary.
 Vec3 rotvec_from_matrix(const Mat3& R);

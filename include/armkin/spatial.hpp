@@ -204,6 +204,23 @@ inline T dot(const Vec3T<T>& a, const Vec3T<T>& b) {
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 
+// A rigid transform X_AB: the pose of frame B in frame A. A point p_B of B is
+// p_A = R_AB p_B + p_AB (X_AB.apply(p_B)); compose(X_AB, X_BC) is X_AC and inverse(X_AB) is X_BA.
+// (apply is a member: a free apply(X, std::array) would lose to std::apply found by ADL.)
+struct Transform {
+  Mat3 R{1, 0, 0, 0, 1, 0, 0, 0, 1};  // R_AB, row-major
+  Vec3 p{};                           // p_AB: B's origin in A, m
+  Vec3 apply(const Vec3& p_B) const { return add(rotate(R, p_B), p); }
+};
+inline Transform compose(const Transform& X_AB, const Transform& X_BC) {
+  return {mat_multiply(X_AB.R, X_BC.R), X_AB.apply(X_BC.p)};
+}
+inline Transform inverse(const Transform& X_AB) {
+  const Mat3 R_BA = transpose(X_AB.R);
+  const Vec3 p = rotate(R_BA, X_AB.p);
+  return {R_BA, {-p[0], -p[1], -p[2]}};
+}
+
 // v / |v| for a vector from outside (a user's direction): divided by its largest component first,
 // so that the squares neither overflow ((1e300, 1e300, 0) gives (0.707, 0.707, 0), not (0, 0, 0))
 // nor underflow (1e-200). Returns false, leaving out as it was, for a zero or non-finite v.

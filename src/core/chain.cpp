@@ -54,17 +54,6 @@ Quat quat_at(const std::vector<double>& a, int i) {
   return {a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]};
 }
 
-// A rigid transform X = (R, p): a point x in the child frame is R x + p in the parent frame.
-struct Xform {
-  Mat3 R{1, 0, 0, 0, 1, 0, 0, 0, 1};
-  Vec3 p{};
-};
-Xform compose(const Xform& a, const Xform& b) { return {mat_multiply(a.R, b.R), add(rotate(a.R, b.p), a.p)}; }
-Xform inverse(const Xform& a) {
-  const Mat3 Rt = transpose(a.R);
-  const Vec3 p = rotate(Rt, a.p);
-  return {Rt, {-p[0], -p[1], -p[2]}};
-}
 Mat3 rot_z(double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
   return {c, -s, 0, s, c, 0, 0, 0, 1};
@@ -187,13 +176,13 @@ void Chain::place_geoms(const KinematicArrays& m) {
   for (int b = 1; b < m.nbody; ++b)
     if (m.body_parentid[b] < 0 || m.body_parentid[b] >= b)
       throw InputError("model arrays: " + element("body", m.body_names, b) + " has its parent after it");
-  std::vector<Xform> X_WB(m.nbody);
+  std::vector<Transform> X_WB(m.nbody);
   for (int b = 1; b < m.nbody; ++b)  // parents come before children in MuJoCo's numbering
     X_WB[b] = compose(X_WB[m.body_parentid[b]], {quat_to_matrix(quat_at(m.body_quat, b)), vec3_at(m.body_pos, b)});
   // Joint frames at qpos0: F_k, then M_k at the motion value qpos0 + offset (+ quarter turns).
   const int nf = static_cast<int>(frames_.size());
-  std::vector<Xform> X_WJ(nf);
-  Xform running;
+  std::vector<Transform> X_WJ(nf);
+  Transform running;
   for (int k = 0; k < nf; ++k) {
     const JointFrame& f = frames_[k];
     running = compose(running, {f.F.R, f.F.p});
@@ -237,8 +226,8 @@ void Chain::place_geoms(const KinematicArrays& m) {
     cg.name = g < static_cast<int>(m.geom_names.size()) ? m.geom_names[g] : "";
     cg.mj_id = g;
     cg.frame = i < first ? -1 : frame_of_body[i];
-    const Xform X_WG = compose(X_WB[m.geom_bodyid[g]], {quat_to_matrix(quat_at(m.geom_quat, g)), vec3_at(m.geom_pos, g)});
-    const Xform X_JG = cg.frame < 0 ? X_WG : compose(inverse(X_WJ[cg.frame]), X_WG);
+    const Transform X_WG = compose(X_WB[m.geom_bodyid[g]], {quat_to_matrix(quat_at(m.geom_quat, g)), vec3_at(m.geom_pos, g)});
+    const Transform X_JG = cg.frame < 0 ? X_WG : compose(inverse(X_WJ[cg.frame]), X_WG);
     cg.R_JG = X_JG.R;
     cg.p_JG = X_JG.p;
     cg.type = static_cast<GeomType>(m.geom_type[g]);
@@ -257,13 +246,13 @@ void Chain::build_joint_frames() {
   // the axis, anchor) in the body; after the joint, G_k^-1 leads back to the body frame. The
   // bodies before the first joint, and the offsets of the bodies between joints, fold into F.
   frames_.clear();
-  Xform since;  // from the previous joint frame (or the world) to the current body point
+  Transform since;  // from the previous joint frame (or the world) to the current body point
   for (const ChainBody& body : bodies_) {
     since = compose(since, {quat_to_matrix(body.quat), body.pos});
     for (int j = body.joint_begin; j < body.joint_end; ++j) {
       const ChainJoint& jnt = joints_[j];
-      const Xform G{frame_of_axis(jnt.axis), jnt.pos};
-      const Xform F = compose(since, G);
+      const Transform G{frame_of_axis(jnt.axis), jnt.pos};
+      const Transform F = compose(since, G);
       JointFrame f;
       f.F.R = F.R;
       f.F.p = F.p;
@@ -275,7 +264,7 @@ void Chain::build_joint_frames() {
       since = inverse(G);
     }
   }
-  const Xform tip = compose(since, {quat_to_matrix(end_.quat), end_.pos});
+  const Transform tip = compose(since, {quat_to_matrix(end_.quat), end_.pos});
   tip_ = FixedTransform{};
   tip_.R = tip.R;
   tip_.p = tip.p;

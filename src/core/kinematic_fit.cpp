@@ -12,16 +12,6 @@
 
 namespace armkin {
 
-Transform compose(const Transform& a, const Transform& b) {
-  return {mat_multiply(a.R, b.R), add(rotate(a.R, b.p), a.p)};
-}
-
-Transform inverse(const Transform& a) {
-  const Mat3 Rt = transpose(a.R);
-  const Vec3 p = rotate(Rt, a.p);
-  return {Rt, {-p[0], -p[1], -p[2]}};
-}
-
 Mat3 matrix_from_rotvec(const Vec3& w) {
   const double angle = norm(w);
   if (angle == 0) return Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
@@ -155,7 +145,7 @@ Transform effective_base_at(const KinematicParams& v, const Vec3& c) {
   const Mat3 E = euler_matrix(v.base_euler);
   Transform out;
   out.R = mat_multiply(v.base.R, E);
-  out.p = add(rotate(v.base.R, sub(c, rotate(E, c))), v.base.p);
+  out.p = v.base.apply(sub(c, rotate(E, c)));
   return out;
 }
 
@@ -250,7 +240,7 @@ class Evaluator {
     const int n = chain.dof(), m = static_cast<int>(params_.size());
     const FkKernel kernel = bodies_ ? FkKernel::kMujoco : FkKernel::kFast;  // kMujoco fills p_WB, R_WB
     const Transform Xb = effective_base_at(v, pivot_);
-    const Vec3 pivot_obs = add(rotate(v.base.R, pivot_), v.base.p);  // the base Euler turn's pivot, observed
+    const Vec3 pivot_obs = v.base.apply(pivot_);  // the base Euler turn's pivot, observed
     const Transform Xt = effective_tool(v);
     const auto base_axes = euler_axes(v.base_euler);
     const auto tool_axes = euler_axes(v.tool_euler);
@@ -265,7 +255,7 @@ class Evaluator {
       const Vec3 t_E = rotate(ws_.R_WE, Xt.p);  // tool offset, chain world
       const Mat3 R_pre_tool = mat_multiply(mat_multiply(Xb.R, ws_.R_WE), v.tool.R);
       const Mat3 R_pred = mat_multiply(mat_multiply(Xb.R, ws_.R_WE), Xt.R);
-      const Vec3 p_pred = add(rotate(Xb.R, add(ws_.p_WE, t_E)), Xb.p);
+      const Vec3 p_pred = Xb.apply(add(ws_.p_WE, t_E));
       double res[12];
       for (int i = 0; i < 3; ++i) res[i] = p_pred[i] - obs_.p_WE[pose][i];
       if (mode_ == ResidualRows::kPoseMatrix) {
@@ -320,7 +310,7 @@ class Evaluator {
             const Mat3 R_pre = mat_multiply(R_P, quat_to_matrix(chain_.bodies()[b].quat));
             const Vec3 origin = add(p_P, rotate(R_P, chain.bodies()[b].pos));
             w = rotate(Xb.R, rotate(R_pre, euler_axes(turn)[p.axis]));
-            dp = cross(w, sub(p_pred, add(rotate(Xb.R, origin), Xb.p)));
+            dp = cross(w, sub(p_pred, Xb.apply(origin)));
             break;
           }
         }

@@ -269,7 +269,7 @@ FittedTable fitted_table(const Chain& a, const Chain& b, const KinematicParams& 
     forward_kinematics(b, q, wb);
     for (int c = 0; c < n; ++c) {
       const int ja = a.coord_joint()[c], jb = b.coord_joint()[c];
-      const Vec3 anchor = add(rotate(v.base.R, wa.anchor_W[ja]), v.base.p);
+      const Vec3 anchor = v.base.apply(wa.anchor_W[ja]);
       Vec3 axis = rotate(v.base.R, wa.axis_W[ja]);
       if (v.sign[c] < 0) axis = {-axis[0], -axis[1], -axis[2]};
       t.anchor_m[c] = std::max(t.anchor_m[c], norm(sub(anchor, wb.anchor_W[jb])));
