@@ -40,14 +40,6 @@ PoseObservations observe(const Chain& chain, const KinematicParams& truth, int p
   return obs;
 }
 
-TEST(RotationVector, RoundTripsNearZeroAndNearPi) {
-  for (const Vec3 w : {Vec3{1e-9, -2e-9, 3e-9}, Vec3{0.3, -0.2, 0.1}, Vec3{0, kPi - 1e-7, 0}, Vec3{0, 0, kPi}}) {
-    const Vec3 back = rotvec_from_matrix(matrix_from_rotvec(w));
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], w[i], 1e-12) << i;
-  }
-  EXPECT_NEAR(rotation_angle(matrix_from_rotvec({0, 0.5, 0}), matrix_from_rotvec({0, -0.25, 0})), 0.75, 1e-15);
-}
-
 TEST(KinematicFit, RecoversJointOffsetsAndSigns) {
   const Chain chain = so101();
   KinematicParams truth = KinematicParams::identity(chain);

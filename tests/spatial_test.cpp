@@ -120,5 +120,25 @@ TEST(Spatial, TransformComposeInverseApply) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], p_C[i], kTol) << i;
 }
 
+TEST(RotationVector, RoundTripsNearZeroAndNearPi) {
+  for (const Vec3 w : {Vec3{1e-9, -2e-9, 3e-9}, Vec3{0.3, -0.2, 0.1}, Vec3{0, std::numbers::pi - 1e-7, 0}, Vec3{0, 0, std::numbers::pi}}) {
+    const Vec3 back = rotvec_from_matrix(matrix_from_rotvec(w));
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], w[i], 1e-12) << i;
+  }
+  EXPECT_NEAR(rotation_angle(matrix_from_rotvec({0, 0.5, 0}), matrix_from_rotvec({0, -0.25, 0})), 0.75, 1e-15);
+}
+
+TEST(RotationVector, ExpAgreesWithTheQuaternionKernel) {
+  // Eigen's AngleAxis and the MuJoCo-order quaternion path build the same matrix to rounding.
+  const Vec3 u{0.48, -0.6, 0.64};
+  for (double angle : {1e-8, 0.4, 2.9}) {
+    const Mat3 a = matrix_from_rotvec({u[0] * angle, u[1] * angle, u[2] * angle});
+    const Mat3 b = quat_to_matrix(axis_angle_quat(u, angle));
+    for (int i = 0; i < 9; ++i) EXPECT_NEAR(a[i], b[i], 1e-15) << i;
+  }
+  EXPECT_EQ(matrix_from_rotvec({0, 0, 0}), (Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}));
+  EXPECT_EQ(rotvec_from_matrix(Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}), (Vec3{0, 0, 0}));
+}
+
 }  // namespace
 }  // namespace armkin

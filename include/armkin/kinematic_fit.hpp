@@ -25,13 +25,6 @@
 
 namespace armkin {
 
-// Rotation vector (axis times angle, rad) of a rotation matrix, and back. The angle is in
-// [0, pi]; at exactly pi the axis sign is arbitrary.
-Vec3 rotvec_from_matrix(const Mat3& R);
-Mat3 matrix_from_rotvec(const Vec3& w);
-// The angle (rad) of R_a^T R_b: how far apart two orientations are.
-double rotation_angle(const Mat3& R_a, const Mat3& R_b);
-
 enum class ParamKind {
   kJointOffset,      // index: chain coordinate
   kBaseTranslation,  // axis: x, y, z of the observed world

@@ -221,6 +221,15 @@ inline Transform inverse(const Transform& X_AB) {
   return {R_BA, {-p[0], -p[1], -p[2]}};
 }
 
+// The rotation log (through Eigen's AngleAxis) and exp (through the quaternion above), in
+// src/core/spatial.cpp: the rotation vector (axis times angle, rad) of a rotation matrix, and back.
+// The angle is in [0, pi]; at exactly pi the axis sign is arbitrary. Not templated: derivatives
+// never pass through them.
+Vec3 rotvec_from_matrix(const Mat3& R);
+Mat3 matrix_from_rotvec(const Vec3& w);
+// The angle (rad) of R_a^T R_b: how far apart two orientations are.
+double rotation_angle(const Mat3& R_a, const Mat3& R_b);
+
 // v / |v| for a vector from outside (a user's direction): divided by its largest component first,
 // so that the squares neither overflow ((1e300, 1e300, 0) gives (0.707, 0.707, 0), not (0, 0, 0))
 // nor underflow (1e-200). Returns false, leaving out as it was, for a zero or non-finite v.

@@ -171,16 +171,6 @@ bool finite3(const Vec3& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
-// Rotation vector (axis * angle, in the frame R is expressed in) of a rotation matrix. Eigen
-// goes through the quaternion (Shepperd's choice of the largest component), which keeps it well
-// conditioned near both 0 and pi.
-Vec3 rotation_log(const Mat3& R) {
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> M(R.data());
-  const Eigen::AngleAxisd aa{Eigen::Quaterniond(M)};
-  const Eigen::Vector3d w = aa.angle() * aa.axis();
-  return {w[0], w[1], w[2]};
-}
-
 // Two unit vectors completing a to an orthonormal basis.
 void perpendicular_basis(const Vec3& a, Vec3& u, Vec3& v) {
   const Vec3 helper = std::abs(a[0]) < 0.6 ? Vec3{1, 0, 0}
@@ -262,7 +252,7 @@ void evaluate_pose(const Task& t, const Vec3& p_WE, const Mat3& R_WE, IkWorkspac
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
         Rerr[3 * i + j] = A[3 * i] * B[3 * j] + A[3 * i + 1] * B[3 * j + 1] + A[3 * i + 2] * B[3 * j + 2];
-    const Vec3 omega = rotation_log(Rerr);
+    const Vec3 omega = rotvec_from_matrix(Rerr);
     out.rot = norm(omega);
     for (int r = 0; r < 3; ++r) out.e[3 + r] = t.wr * omega[r];
     if (want_jacobian)

@@ -12,41 +12,6 @@
 
 namespace armkin {
 
-Mat3 matrix_from_rotvec(const Vec3& w) {
-  const double angle = norm(w);
-  if (angle == 0) return Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
-  const Vec3 u{w[0] / angle, w[1] / angle, w[2] / angle};
-  return quat_to_matrix(axis_angle_quat(u, angle));
-}
-
-Vec3 rotvec_from_matrix(const Mat3& R) {
-  // Through the quaternion: accurate near 0 and near pi alike.
-  const double tr = R[0] + R[4] + R[8];
-  Quat q;
-  if (tr > 0) {
-    const double s = 2 * std::sqrt(tr + 1);
-    q = {0.25 * s, (R[7] - R[5]) / s, (R[2] - R[6]) / s, (R[3] - R[1]) / s};
-  } else if (R[0] > R[4] && R[0] > R[8]) {
-    const double s = 2 * std::sqrt(1 + R[0] - R[4] - R[8]);
-    q = {(R[7] - R[5]) / s, 0.25 * s, (R[1] + R[3]) / s, (R[2] + R[6]) / s};
-  } else if (R[4] > R[8]) {
-    const double s = 2 * std::sqrt(1 + R[4] - R[0] - R[8]);
-    q = {(R[2] - R[6]) / s, (R[1] + R[3]) / s, 0.25 * s, (R[5] + R[7]) / s};
-  } else {
-    const double s = 2 * std::sqrt(1 + R[8] - R[0] - R[4]);
-    q = {(R[3] - R[1]) / s, (R[2] + R[6]) / s, (R[5] + R[7]) / s, 0.25 * s};
-  }
-  if (q[0] < 0) q = {-q[0], -q[1], -q[2], -q[3]};
-  const Vec3 v{q[1], q[2], q[3]};
-  const double s = norm(v);
-  if (s == 0) return {0, 0, 0};
-  const double angle = 2 * std::atan2(s, q[0]);
-  return {v[0] / s * angle, v[1] / s * angle, v[2] / s * angle};
-}
-
-double rotation_angle(const Mat3& R_a, const Mat3& R_b) {
-  return norm(rotvec_from_matrix(mat_multiply(transpose(R_a), R_b)));
-}
 
 bool is_length(const Chain& chain, const KinematicParam& p) {
   switch (p.kind) {
