@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "armkin/random.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::test {
 
@@ -62,26 +63,17 @@ std::string upstream_so101() {
 
 namespace {
 
+std::string num(double v) { return format_g(v, 17); }
+
 std::string vec(Rng& rng, double lo, double hi) {
-  std::ostringstream s;
-  s.precision(17);
-  s << rng.uniform(lo, hi) << " " << rng.uniform(lo, hi) << " " << rng.uniform(lo, hi);
-  return s.str();
+  const double x = rng.uniform(lo, hi), y = rng.uniform(lo, hi), z = rng.uniform(lo, hi);  // drawn in this order
+  return num(x) + " " + num(y) + " " + num(z);
 }
 
 // Non-normalised on purpose: MuJoCo normalises quats and axes at compile time.
 std::string quat(Rng& rng) {
-  std::ostringstream s;
-  s.precision(17);
-  s << rng.uniform(-1, 1) << " " << rng.uniform(-1, 1) << " " << rng.uniform(-1, 1) << " " << rng.uniform(0.2, 1);
-  return s.str();
-}
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  const double w = rng.uniform(-1, 1), x = rng.uniform(-1, 1), y = rng.uniform(-1, 1), z = rng.uniform(0.2, 1);
+  return num(w) + " " + num(x) + " " + num(y) + " " + num(z);
 }
 
 }  // namespace

@@ -128,13 +128,17 @@ TEST(RotationVector, RoundTripsNearZeroAndNearPi) {
   EXPECT_NEAR(rotation_angle(matrix_from_rotvec({0, 0.5, 0}), matrix_from_rotvec({0, -0.25, 0})), 0.75, 1e-15);
 }
 
-TEST(RotationVector, ExpAgreesWithTheQuaternionKernel) {
-  // Eigen's AngleAxis and the MuJoCo-order quaternion path build the same matrix to rounding.
+TEST(RotationVector, ExpIsRodrigues) {
+  // R = I + sin(a) K + (1 - cos(a)) K^2, K the cross-product matrix of the unit axis.
   const Vec3 u{0.48, -0.6, 0.64};
+  const Mat3 K{0, -u[2], u[1], u[2], 0, -u[0], -u[1], u[0], 0};
+  const Mat3 K2 = mat_multiply(K, K);
   for (double angle : {1e-8, 0.4, 2.9}) {
-    const Mat3 a = matrix_from_rotvec({u[0] * angle, u[1] * angle, u[2] * angle});
-    const Mat3 b = quat_to_matrix(axis_angle_quat(u, angle));
-    for (int i = 0; i < 9; ++i) EXPECT_NEAR(a[i], b[i], 1e-15) << i;
+    const Mat3 R = matrix_from_rotvec({u[0] * angle, u[1] * angle, u[2] * angle});
+    for (int i = 0; i < 9; ++i) {
+      const double want = (i % 4 == 0 ? 1.0 : 0.0) + std::sin(angle) * K[i] + (1 - std::cos(angle)) * K2[i];
+      EXPECT_NEAR(R[i], want, 1e-15) << angle << " " << i;
+    }
   }
   EXPECT_EQ(matrix_from_rotvec({0, 0, 0}), (Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}));
   EXPECT_EQ(rotvec_from_matrix(Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}), (Vec3{0, 0, 0}));

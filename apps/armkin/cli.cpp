@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "armkin/error.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::cli {
 
@@ -90,8 +91,8 @@ nlohmann::json to_json(const experiments::RunInfo& run) {
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
 
-std::string sci(double v, int digits) { return fmt::format("{:.{}e}", v, digits); }
+std::string sci(double v, int digits) { return format_sci(v, digits); }
 
-std::string mm(double metres, int digits) { return fmt::format("{:.{}f} mm", metres * 1e3, digits); }
+std::string mm(double metres, int digits) { return format_fixed(metres * 1e3, digits) + " mm"; }
 
 }  // namespace armkin::cli

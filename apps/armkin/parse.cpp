@@ -7,6 +7,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/spatial.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::cli {
 
@@ -132,15 +133,9 @@ uint64_t parse_seed(const std::string& text) {
 }
 
 std::string num(double v, int digits) {
-  char buf[64];
   const double a = std::fabs(v);
-  if (!std::isfinite(v))
-    std::snprintf(buf, sizeof buf, "%s", std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
-  else if (a == 0 || (a >= 1e-3 && a < 1e6))
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  else
-    std::snprintf(buf, sizeof buf, "%.*e", digits, v);
-  return buf;
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+  return a == 0 || (a >= 1e-3 && a < 1e6) ? format_fixed(v, digits) : format_sci(v, digits);
 }
 
 }  // namespace armkin::cli

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <map>
 
+#include "armkin/text.hpp"
+
 namespace armkin::svg {
 
 namespace {
@@ -21,7 +23,7 @@ std::string colour(const std::string& chosen, int index) {
   return chosen.empty() ? kPalette[index % kPaletteSize] : chosen;
 }
 
-std::string num(double v) { return fmt::format("{:.1f}", v); }
+std::string num(double v) { return format_fixed(v, 1); }
 
 bool usable(double v, bool log) { return std::isfinite(v) && (!log || v > 0); }
 

@@ -19,12 +19,6 @@ std::string join_names(const std::vector<std::string>& names) {
   return out;
 }
 
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 namespace {
 
 const char* joint_type_name(int type) {

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "armkin/error.hpp"
+#include "armkin/text.hpp"
 #include "trig.hpp"
 
 namespace armkin {
@@ -718,9 +719,9 @@ void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int c
   batch_dispatch(chain, q, count, p_WE, R_WE, lowest_z, simd);
 }
 FkSimd fk_many_simd() { return kHaveAvx512 ? FkSimd::kAvx512 : kHaveAvx2Fma ? FkSimd::kAvx2 : FkSimd::kBaseline; }
-const char* to_string(FkSimd simd) {
-  return simd == FkSimd::kAvx512 ? "avx512" : simd == FkSimd::kAvx2 ? "avx2" : "baseline";
-}
+constexpr EnumName<FkSimd> kFkSimdNames[] = {
+    {FkSimd::kBaseline, "baseline"}, {FkSimd::kAvx2, "avx2"}, {FkSimd::kAvx512, "avx512"}};
+const char* to_string(FkSimd simd) { return name_of(kFkSimdNames, simd); }
 
 bool fk_simd_available(FkSimd simd) {
   return simd == FkSimd::kBaseline || (simd == FkSimd::kAvx2 && kHaveAvx2) || (simd == FkSimd::kAvx512 && kHaveAvx512);
@@ -736,13 +737,12 @@ void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& w
 }
 }  // namespace detail
 
-const char* to_string(FkKernel k) { return k == FkKernel::kFast ? "fast" : "mujoco"; }
+namespace {
+constexpr EnumName<FkKernel> kFkKernelNames[] = {{FkKernel::kFast, "fast"}, {FkKernel::kMujoco, "mujoco"}};
+}  // namespace
 
-FkKernel parse_fk_kernel(const std::string& name) {
-  if (name == "fast") return FkKernel::kFast;
-  if (name == "mujoco") return FkKernel::kMujoco;
-  throw InputError("unknown FK kernel '" + name + "'; kernels: fast, mujoco");
-}
+const char* to_string(FkKernel k) { return name_of(kFkKernelNames, k); }
+FkKernel parse_fk_kernel(const std::string& name) { return parse_name(kFkKernelNames, name, "FK kernel", "kernels"); }
 
 namespace {
 template <class T>

@@ -13,33 +13,21 @@
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
 #include "armkin/random.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin {
 
-const char* to_string(IkStatus s) {
-  switch (s) {
-    case IkStatus::kSolved: return "solved";
-    case IkStatus::kNotConverged: return "not_converged";
-    case IkStatus::kUnreachable: return "unreachable";
-    case IkStatus::kInvalidInput: return "invalid_input";
-    case IkStatus::kWrongWorkspace: return "wrong_workspace";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<IkStatus> kIkStatusNames[] = {
+    {IkStatus::kSolved, "solved"},           {IkStatus::kNotConverged, "not_converged"},
+    {IkStatus::kUnreachable, "unreachable"}, {IkStatus::kInvalidInput, "invalid_input"},
+    {IkStatus::kWrongWorkspace, "wrong_workspace"}};
+constexpr EnumName<IkMethod> kIkMethodNames[] = {{IkMethod::kDefault, "default"}, {IkMethod::kDls, "dls"}};
+}  // namespace
 
-const char* to_string(IkMethod m) {
-  switch (m) {
-    case IkMethod::kDefault: return "default";
-    case IkMethod::kDls: return "dls";
-  }
-  return "?";
-}
-
-IkMethod parse_ik_method(const std::string& name) {
-  if (name == "default") return IkMethod::kDefault;
-  if (name == "dls") return IkMethod::kDls;
-  throw InputError("unknown IK method '" + name + "'; methods: default, dls");
-}
+const char* to_string(IkStatus s) { return name_of(kIkStatusNames, s); }
+const char* to_string(IkMethod m) { return name_of(kIkMethodNames, m); }
+IkMethod parse_ik_method(const std::string& name) { return parse_name(kIkMethodNames, name, "IK method", "methods"); }
 
 IkOptions IkOptions::default_solver() { return IkOptions{}; }
 

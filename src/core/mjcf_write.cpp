@@ -4,17 +4,13 @@
 #include <cstdio>
 
 #include "armkin/error.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin {
 
 namespace {
 
-std::string num(double v) {
-  if (v == 0) return "0";  // also turns -0 into 0
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return v == 0 ? "0" : format_g(v, 17); }  // also turns -0 into 0
 
 std::string vec(const Vec3& v) { return num(v[0]) + " " + num(v[1]) + " " + num(v[2]); }
 std::string quat(const Quat& q) { return num(q[0]) + " " + num(q[1]) + " " + num(q[2]) + " " + num(q[3]); }

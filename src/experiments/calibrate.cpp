@@ -13,24 +13,19 @@
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
-CalibLevel parse_calib_level(const std::string& name, const std::string& flag) {
-  if (name == "zeros") return CalibLevel::kZeros;
-  if (name == "zeros+frames") return CalibLevel::kZerosFrames;
-  if (name == "links") return CalibLevel::kLinks;
-  throw InputError("unknown " + flag + " '" + name + "'; choices: zeros, zeros+frames, links");
-}
+namespace {
+constexpr EnumName<CalibLevel> kCalibLevelNames[] = {
+    {CalibLevel::kZeros, "zeros"}, {CalibLevel::kZerosFrames, "zeros+frames"}, {CalibLevel::kLinks, "links"}};
+}  // namespace
 
-const char* to_string(CalibLevel level) {
-  switch (level) {
-    case CalibLevel::kZeros: return "zeros";
-    case CalibLevel::kZerosFrames: return "zeros+frames";
-    case CalibLevel::kLinks: return "links";
-  }
-  return "?";
+CalibLevel parse_calib_level(const std::string& name, const std::string& flag) {
+  return parse_name(kCalibLevelNames, name, flag, "choices");
 }
+const char* to_string(CalibLevel level) { return name_of(kCalibLevelNames, level); }
 
 std::vector<KinematicParam> calibration_params(const Chain& chain, CalibLevel level, bool poses) {
   std::vector<KinematicParam> out;

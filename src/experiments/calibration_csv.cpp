@@ -12,6 +12,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/calibrate.hpp"
 #include "armkin/random.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
@@ -36,11 +37,6 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-std::string fmt_g(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -128,10 +124,10 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
       // limits check them again unless --allow-out-of-range): beyond, the fit's sums overflow.
       const bool coordinate = role[i] >= 0 && role[i] < 3;
       if (coordinate && std::abs(v) > kMaxMeasuredM)
-        throw InputError(where + ", column '" + header[i] + "': " + fmt_g(v) + " m is beyond " + fmt_g(kMaxMeasuredM) +
+        throw InputError(where + ", column '" + header[i] + "': " + format_g(v) + " m is beyond " + format_g(kMaxMeasuredM) +
                          " m from the origin; a measured tool point is in metres");
       if (role[i] < 0 && std::abs(v) > 1e6)
-        throw InputError(where + ", column '" + header[i] + "': " + fmt_g(v) + " is too large for a joint reading");
+        throw InputError(where + ", column '" + header[i] + "': " + format_g(v) + " is too large for a joint reading");
       cells[i] = v;
     }
     bool outside = false;
@@ -141,9 +137,9 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
       const Range lim = limit_range(chain, c);
       if (q < lim.lower || q > lim.upper) {
         if (!options.allow_out_of_range)
-          throw InputError(where + ", column '" + joints[c] + "': " + fmt_g(cells[joint_col[c]]) + (options.degrees && jt.type == JointType::kHinge ? " deg" : "") +
-                           " is outside the joint's range [" + fmt_g(lim.lower / (jt.type == JointType::kHinge ? to_rad : 1.0)) + ", " +
-                           fmt_g(lim.upper / (jt.type == JointType::kHinge ? to_rad : 1.0)) + "]" +
+          throw InputError(where + ", column '" + joints[c] + "': " + format_g(cells[joint_col[c]]) + (options.degrees && jt.type == JointType::kHinge ? " deg" : "") +
+                           " is outside the joint's range [" + format_g(lim.lower / (jt.type == JointType::kHinge ? to_rad : 1.0)) + ", " +
+                           format_g(lim.upper / (jt.type == JointType::kHinge ? to_rad : 1.0)) + "]" +
                            (options.degrees ? "" : " rad") + " (give --allow-out-of-range to keep such rows)");
         outside = true;
       }
@@ -156,8 +152,8 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
       Quat q{cells[value_col[3]], cells[value_col[4]], cells[value_col[5]], cells[value_col[6]]};
       const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
       if (!(std::abs(len - 1) <= kUnitQuatTolerance))
-        throw InputError(where + ": the quaternion (qw, qx, qy, qz) has norm " + fmt_g(len) + ", not 1 (within " +
-                         fmt_g(kUnitQuatTolerance) + ")");
+        throw InputError(where + ": the quaternion (qw, qx, qy, qz) has norm " + format_g(len) + ", not 1 (within " +
+                         format_g(kUnitQuatTolerance) + ")");
       for (double& x : q) x /= len;
       R = quat_to_matrix(q);
     }

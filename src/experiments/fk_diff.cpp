@@ -14,6 +14,7 @@
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 #include "armkin/urdf.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
@@ -52,22 +53,18 @@ double chain_number_gap(const Chain& a, const Chain& b) {
 }
 }  // namespace
 
+namespace {
+constexpr EnumName<OffsetsFrom> kOffsetsFromNames[] = {
+    {OffsetsFrom::kCompiled, "compiled", "MuJoCo's compiled model"}, {OffsetsFrom::kText, "text", "the model file as written"}};
+constexpr EnumName<Reader> kReaderNames[] = {{Reader::kMujoco, "mujoco"}, {Reader::kUrdfdom, "urdfdom"}};
+}  // namespace
+
 OffsetsFrom parse_offsets_from(const std::string& name) {
-  if (name == "compiled") return OffsetsFrom::kCompiled;
-  if (name == "text") return OffsetsFrom::kText;
-  throw InputError("unknown --offsets-from '" + name + "'; sources: compiled (MuJoCo's compiled model), text (the "
-                   "model file as written)");
+  return parse_name(kOffsetsFromNames, name, "--offsets-from", "sources");
 }
-
-const char* to_string(OffsetsFrom o) { return o == OffsetsFrom::kText ? "text" : "compiled"; }
-
-Reader parse_reader(const std::string& name) {
-  if (name == "mujoco") return Reader::kMujoco;
-  if (name == "urdfdom") return Reader::kUrdfdom;
-  throw InputError("unknown reader '" + name + "'; readers: mujoco, urdfdom");
-}
-
-std::string reader_name(Reader reader) { return reader == Reader::kUrdfdom ? "urdfdom" : "mujoco"; }
+const char* to_string(OffsetsFrom o) { return name_of(kOffsetsFromNames, o); }
+Reader parse_reader(const std::string& name) { return parse_name(kReaderNames, name, "reader", "readers"); }
+std::string reader_name(Reader reader) { return name_of(kReaderNames, reader); }
 
 namespace {
 // armkin's chain from urdfdom's reading of the file, checked to be the same path of the same

@@ -13,6 +13,7 @@
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
@@ -38,11 +39,6 @@ uint64_t target_seed(uint64_t seed, int k) {
 
 namespace {
 
-std::string fmt_num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -71,8 +67,8 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
       const Range r = limit_range(chain, c);
       const double v = config.from[c];
       if (!std::isfinite(v) || v < r.lower || v > r.upper)
-        throw InputError("--from " + chain.coord_names()[c] + " = " + fmt_num(v) + " is outside its limits [" +
-                         fmt_num(r.lower) + ", " + fmt_num(r.upper) + "]");
+        throw InputError("--from " + chain.coord_names()[c] + " = " + format_g(v) + " is outside its limits [" +
+                         format_g(r.lower) + ", " + format_g(r.upper) + "]");
     }
   }
 

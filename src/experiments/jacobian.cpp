@@ -89,11 +89,8 @@ std::vector<double> sweep_steps(const EpsSweepConfig& config) {
   check_count("--eps (the number of steps)", static_cast<long long>(steps.size()), kMaxEpsSteps);
   for (double e : steps) {
     if (!std::isfinite(e)) throw InputError("--eps: every step must be a finite number > 0, got a non-finite one");
-    if (!(e >= kMinEps && e <= kMaxEps)) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%g", e);
-      throw InputError(std::string("--eps: every step must be from 1e-300 to 1 (rad or m), got ") + text);
-    }
+    if (!(e >= kMinEps && e <= kMaxEps))
+      throw InputError("--eps: every step must be from 1e-300 to 1 (rad or m), got " + number_text(e));
   }
   return steps;
 }

@@ -12,26 +12,17 @@
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
-FitKind parse_fit_kind(const std::string& name) {
-  if (name == "none") return FitKind::kNone;
-  if (name == "zeros") return FitKind::kZeros;
-  if (name == "frames") return FitKind::kFrames;
-  if (name == "all") return FitKind::kAll;
-  throw InputError("unknown --fit '" + name + "'; choices: none, zeros, frames, all");
-}
+namespace {
+constexpr EnumName<FitKind> kFitKindNames[] = {
+    {FitKind::kNone, "none"}, {FitKind::kZeros, "zeros"}, {FitKind::kFrames, "frames"}, {FitKind::kAll, "all"}};
+}  // namespace
 
-const char* to_string(FitKind kind) {
-  switch (kind) {
-    case FitKind::kNone: return "none";
-    case FitKind::kZeros: return "zeros";
-    case FitKind::kFrames: return "frames";
-    case FitKind::kAll: return "all";
-  }
-  return "?";
-}
+FitKind parse_fit_kind(const std::string& name) { return parse_name(kFitKindNames, name, "--fit", "choices"); }
+const char* to_string(FitKind kind) { return name_of(kFitKindNames, kind); }
 
 std::vector<std::pair<std::string, std::string>> parse_joint_map(const std::string& text) {
   std::vector<std::pair<std::string, std::string>> out;
@@ -61,24 +52,18 @@ struct Side {
   Transform X_W_base;  // the body that carries the first moving body, in the world
 };
 
-std::string fmt(const char* format, double a) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, a);
-  return buf;
-}
-
 // A length in the unit that reads best: "19.9 mm", "2.6 µm", "3.1e-10 m".
 std::string length_text(double m) {
   const double a = std::abs(m);
   if (a == 0) return "0 m";
-  if (a >= 1e-3) return fmt("%.1f mm", m * 1e3);
-  if (a >= 1e-7) return fmt("%.1f µm", m * 1e6);
-  return fmt("%.1e m", m);
+  if (a >= 1e-3) return format_number("%.1f mm", m * 1e3);
+  if (a >= 1e-7) return format_number("%.1f µm", m * 1e6);
+  return format_number("%.1e m", m);
 }
 
 std::string angle_text(double rad) {
   const double d = std::abs(rad * kDeg);
-  return d >= 0.1 ? fmt("%.1f°", rad * kDeg) : fmt("%.3g°", rad * kDeg);
+  return d >= 0.1 ? format_number("%.1f°", rad * kDeg) : format_number("%.3g°", rad * kDeg);
 }
 
 ChainSpec frame_spec(const KinematicArrays& m, const std::string& frame, const std::string& label,
@@ -587,7 +572,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   } else if (r.link.present) {
     const double len = r.link.length_change_m, shift = norm(r.link.shift_m);
     const std::string change = std::abs(len) >= 0.5 * shift
-                                   ? fmt("%.3f mm ", std::abs(len) * 1e3) + (len >= 0 ? "longer" : "shorter")
+                                   ? format_number("%.3f mm ", std::abs(len) * 1e3) + (len >= 0 ? "longer" : "shorter")
                                    : "moved by " + direction_text(r.link.shift_m, shift, false);
     r.verdict = "a geometric difference remains at joint " + r.link.joint + ": " + length_text(r.after_fit.worst_m) +
                 " after the fit; the link to it (body " + r.link.body + "'s offset) is " + change + ", which leaves " +

@@ -18,26 +18,22 @@
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/physics.hpp"
 #include "armkin/stats.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
-const char* to_string(PoseGroup g) {
-  switch (g) {
-    case PoseGroup::kFree: return "free";
-    case PoseGroup::kFloor: return "floor";
-    case PoseGroup::kSelf: return "self";
-    case PoseGroup::kUnsettled: return "unsettled";
-    case PoseGroup::kUnsolved: return "unsolved";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<PoseGroup> kPoseGroupNames[] = {{PoseGroup::kFree, "free"}, {PoseGroup::kFloor, "floor"},
+                                                   {PoseGroup::kSelf, "self"}, {PoseGroup::kUnsettled, "unsettled"},
+                                                   {PoseGroup::kUnsolved, "unsolved"}};
+constexpr EnumName<SettleStart> kSettleStartNames[] = {{SettleStart::kHome, "home", "the model's qpos0"},
+                                                       {SettleStart::kSolution, "solution", "at rest at the command"}};
+}  // namespace
 
-const char* to_string(SettleStart s) { return s == SettleStart::kSolution ? "solution" : "home"; }
-
+const char* to_string(PoseGroup g) { return name_of(kPoseGroupNames, g); }
+const char* to_string(SettleStart s) { return name_of(kSettleStartNames, s); }
 SettleStart parse_settle_start(const std::string& name) {
-  if (name == "home") return SettleStart::kHome;
-  if (name == "solution") return SettleStart::kSolution;
-  throw InputError("unknown start '" + name + "'; starts: home (the model's qpos0), solution (at rest at the command)");
+  return parse_name(kSettleStartNames, name, "start", "starts");
 }
 
 namespace {
@@ -45,21 +41,15 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMaxSeconds = 3600;  // beyond an hour of simulated time a typo is likelier than intent
 
-std::string fmt_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 void check_common(int targets, double seconds) {
   check_count("--targets", targets, kMaxSettleTargets);
   if (!std::isfinite(seconds) || seconds <= 0 || seconds > kMaxSeconds)
-    throw InputError("--seconds must be a finite number in (0, 3600], got " + fmt_number(seconds));
+    throw InputError("--seconds must be a finite number in (0, 3600], got " + number_text(seconds));
 }
 
 void check_kp(double kp, const char* flag) {
   if (!std::isfinite(kp) || kp <= 0)
-    throw InputError(std::string(flag) + ": every gain must be a finite number > 0, got " + fmt_number(kp));
+    throw InputError(std::string(flag) + ": every gain must be a finite number > 0, got " + number_text(kp));
 }
 
 void check_speed(double v) {

@@ -19,6 +19,7 @@
 #include "armkin/fk.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
@@ -76,12 +77,7 @@ double grid_bytes(const Grid& g, int threads) {
 }
 
 std::string human_bytes(double b) {
-  char buf[48];
-  if (b >= 1e9)
-    std::snprintf(buf, sizeof buf, "%.3g GB", b / 1e9);
-  else
-    std::snprintf(buf, sizeof buf, "%.3g MB", b / 1e6);
-  return buf;
+  return b >= 1e9 ? format_number("%.3g GB", b / 1e9) : format_number("%.3g MB", b / 1e6);
 }
 
 double memory_limit() {

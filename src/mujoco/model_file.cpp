@@ -20,6 +20,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/mujoco/version.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::mj {
 
@@ -27,7 +28,8 @@ namespace fs = std::filesystem;
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
-std::string format_name(ModelFormat format) { return format == ModelFormat::kUrdf ? "URDF" : "MJCF"; }
+constexpr EnumName<ModelFormat> kModelFormatNames[] = {{ModelFormat::kMjcf, "MJCF"}, {ModelFormat::kUrdf, "URDF"}};
+std::string format_name(ModelFormat format) { return name_of(kModelFormatNames, format); }
 
 const std::vector<Mujoco3Attribute>& mujoco3_physics_attributes() {
   // Each was checked against MuJoCo 2.2.2 (model_file_test rejects them one by one there): an

@@ -1,0 +1,58 @@
+// Numbers and enum values as text: the one place armkin formats them.
+//
+// Numbers: one printf-style implementation (format_number) and the named forms every layer uses;
+// the CLI's sci/mm/num and the library's number_text are one-line wrappers over them. Enums: one
+// table per enum of (value, name[, note]); to_string and parse_* are one-line wrappers over
+// name_of and parse_name, and an unknown name's error lists the table's names.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace armkin {
+
+// One number through a printf format with a single double conversion ("%.1f mm", "%.3g°").
+std::string format_number(const char* format, double v);
+// printf's %.<precision>g: 6 is plain %g (0, -0.01, 1e-05); 17 round-trips every double.
+std::string format_g(double v, int precision = 6);
+// printf's %.<digits>f and %.<digits>e.
+std::string format_fixed(double v, int digits);
+std::string format_sci(double v, int digits);
+
+// One row of an enum's name table; the note, when there is one, follows the name in the error's
+// list ("home (the model's qpos0)").
+template <class E>
+struct EnumName {
+  E value;
+  const char* name;
+  const char* note = nullptr;
+};
+
+namespace detail {
+// "unknown <what> '<text>'; <plural>: a, b (note), c".
+[[noreturn]] void throw_unknown_name(const std::string& what, const std::string& text, const char* plural,
+                                     const std::string& choices);
+}  // namespace detail
+
+// The name of `value` in its table; "?" for a value the table does not hold.
+template <class E, std::size_t N>
+const char* name_of(const EnumName<E> (&names)[N], E value) {
+  for (const auto& n : names)
+    if (n.value == value) return n.name;
+  return "?";
+}
+
+// The value named `text`; otherwise InputError "unknown <what> '<text>'; <plural>: <the names>".
+template <class E, std::size_t N>
+E parse_name(const EnumName<E> (&names)[N], const std::string& text, const std::string& what, const char* plural) {
+  std::string choices;
+  for (const auto& n : names) {
+    if (text == n.name) return n.value;
+    if (!choices.empty()) choices += ", ";
+    choices += n.name;
+    if (n.note) choices += std::string(" (") + n.note + ")";
+  }
+  detail::throw_unknown_name(what, text, plural, choices);
+}
+
+}  // namespace armkin

@@ -1,0 +1,43 @@
+#include "armkin/text.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include "armkin/error.hpp"
+
+namespace armkin {
+
+std::string format_number(const char* format, double v) {
+  char buf[64];
+  const int n = std::snprintf(buf, sizeof buf, format, v);
+  if (n < 0) return {};
+  if (static_cast<size_t>(n) < sizeof buf) return std::string(buf, static_cast<size_t>(n));
+  std::string out(static_cast<size_t>(n) + 1, '\0');  // a fixed form of a huge number
+  std::snprintf(out.data(), out.size(), format, v);
+  out.resize(static_cast<size_t>(n));
+  return out;
+}
+
+namespace {
+// "%.<p><conversion>", with the precision written into the format.
+std::string with_precision(double v, int precision, char conversion) {
+  char format[16];
+  std::snprintf(format, sizeof format, "%%.%d%c", precision, conversion);
+  return format_number(format, v);
+}
+}  // namespace
+
+std::string format_g(double v, int precision) { return with_precision(v, precision, 'g'); }
+std::string format_fixed(double v, int digits) { return with_precision(v, digits, 'f'); }
+std::string format_sci(double v, int digits) { return with_precision(v, digits, 'e'); }
+
+std::string number_text(double v) { return format_g(v); }
+
+namespace detail {
+void throw_unknown_name(const std::string& what, const std::string& text, const char* plural,
+                        const std::string& choices) {
+  throw InputError("unknown " + what + " '" + text + "'; " + plural + ": " + choices);
+}
+}  // namespace detail
+
+}  // namespace armkin
