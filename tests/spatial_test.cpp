@@ -102,5 +102,47 @@ TEST(Spatial, NormalizedScalesBeforeSquaring) {
   EXPECT_EQ(u, before);
 }
 
+TEST(Spatial, TransformComposeInverseApply) {
+  // X_AB then X_BC carries a point of C into A as the two applied one after the other; X_AB
+  // composed with its inverse is the identity.
+  const Transform X_AB{quat_to_matrix(axis_angle_quat(Vec3{0, 0, 1}, 0.7)), Vec3{0.1, -0.2, 0.3}};
+  const Transform X_BC{quat_to_matrix(axis_angle_quat(Vec3{1, 0, 0}, -1.3)), Vec3{-0.4, 0.5, 0.25}};
+  const Vec3 p_C{0.3, 0.7, -1.1};
+  const Vec3 want = X_AB.apply(X_BC.apply(p_C));
+  const Vec3 got = compose(X_AB, X_BC).apply(p_C);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], kTol) << i;
+  EXPECT_NE(want, p_C);
+  const Transform I = compose(X_AB, inverse(X_AB));
+  const Mat3 eye{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(I.R[i], eye[i], kTol) << i;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(I.p[i], 0, kTol) << i;
+  const Vec3 back = inverse(X_AB).apply(X_AB.apply(p_C));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], p_C[i], kTol) << i;
+}
+
+TEST(RotationVector, RoundTripsNearZeroAndNearPi) {
+  for (const Vec3 w : {Vec3{1e-9, -2e-9, 3e-9}, Vec3{0.3, -0.2, 0.1}, Vec3{0, std::numbers::pi - 1e-7, 0}, Vec3{0, 0, std::numbers::pi}}) {
+    const Vec3 back = rotvec_from_matrix(matrix_from_rotvec(w));
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], w[i], 1e-12) << i;
+  }
+  EXPECT_NEAR(rotation_angle(matrix_from_rotvec({0, 0.5, 0}), matrix_from_rotvec({0, -0.25, 0})), 0.75, 1e-15);
+}
+
+TEST(RotationVector, ExpIsRodrigues) {
+  // R = I + sin(a) K + (1 - cos(a)) K^2, K the cross-product matrix of the unit axis.
+  const Vec3 u{0.48, -0.6, 0.64};
+  const Mat3 K{0, -u[2], u[1], u[2], 0, -u[0], -u[1], u[0], 0};
+  const Mat3 K2 = mat_multiply(K, K);
+  for (double angle : {1e-8, 0.4, 2.9}) {
+    const Mat3 R = matrix_from_rotvec({u[0] * angle, u[1] * angle, u[2] * angle});
+    for (int i = 0; i < 9; ++i) {
+      const double want = (i % 4 == 0 ? 1.0 : 0.0) + std::sin(angle) * K[i] + (1 - std::cos(angle)) * K2[i];
+      EXPECT_NEAR(R[i], want, 1e-15) << angle << " " << i;
+    }
+  }
+  EXPECT_EQ(matrix_from_rotvec({0, 0, 0}), (Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}));
+  EXPECT_EQ(rotvec_from_matrix(Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}), (Vec3{0, 0, 0}));
+}
+
 }  // namespace
 }  // namespace armkin

@@ -19,6 +19,7 @@
 #include "armkin/random.hpp"
 #include "armkin/spatial.hpp"
 #include "armkin/stats.hpp"
+#include "armkin/text.hpp"
 #include "armkin/urdf.hpp"
 
 #include "armkin/mujoco/calls.hpp"

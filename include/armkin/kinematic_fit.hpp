@@ -25,21 +25,6 @@
 
 namespace armkin {
 
-// A rigid transform: v_A = R v_B + p for X_AB.
-struct Transform {
-  Mat3 R{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major
-  Vec3 p{};                           // m
-};
-Transform compose(const Transform& a, const Transform& b);  // a * b
-Transform inverse(const Transform& a);
-
-// Rotation vector (axis times angle, rad) of a rotation matrix, and back. The angle is in
-// [0, pi]; at exactly pi the axis sign is arbitrary.
-Vec3 rotvec_from_matrix(const Mat3& R);
-Mat3 matrix_from_rotvec(const Vec3& w);
-// The angle (rad) of R_a^T R_b: how far apart two orientations are.
-double rotation_angle(const Mat3& R_a, const Mat3& R_b);
-
 enum class ParamKind {
   kJointOffset,      // index: chain coordinate
   kBaseTranslation,  // axis: x, y, z of the observed world

@@ -12,51 +12,6 @@
 
 namespace armkin {
 
-Transform compose(const Transform& a, const Transform& b) {
-  return {mat_multiply(a.R, b.R), add(rotate(a.R, b.p), a.p)};
-}
-
-Transform inverse(const Transform& a) {
-  const Mat3 Rt = transpose(a.R);
-  const Vec3 p = rotate(Rt, a.p);
-  return {Rt, {-p[0], -p[1], -p[2]}};
-}
-
-Mat3 matrix_from_rotvec(const Vec3& w) {
-  const double angle = norm(w);
-  if (angle == 0) return Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
-  const Vec3 u{w[0] / angle, w[1] / angle, w[2] / angle};
-  return quat_to_matrix(axis_angle_quat(u, angle));
-}
-
-Vec3 rotvec_from_matrix(const Mat3& R) {
-  // Through the quaternion: accurate near 0 and near pi alike.
-  const double tr = R[0] + R[4] + R[8];
-  Quat q;
-  if (tr > 0) {
-    const double s = 2 * std::sqrt(tr + 1);
-    q = {0.25 * s, (R[7] - R[5]) / s, (R[2] - R[6]) / s, (R[3] - R[1]) / s};
-  } else if (R[0] > R[4] && R[0] > R[8]) {
-    const double s = 2 * std::sqrt(1 + R[0] - R[4] - R[8]);
-    q = {(R[7] - R[5]) / s, 0.25 * s, (R[1] + R[3]) / s, (R[2] + R[6]) / s};
-  } else if (R[4] > R[8]) {
-    const double s = 2 * std::sqrt(1 + R[4] - R[0] - R[8]);
-    q = {(R[2] - R[6]) / s, (R[1] + R[3]) / s, 0.25 * s, (R[5] + R[7]) / s};
-  } else {
-    const double s = 2 * std::sqrt(1 + R[8] - R[0] - R[4]);
-    q = {(R[3] - R[1]) / s, (R[2] + R[6]) / s, (R[5] + R[7]) / s, 0.25 * s};
-  }
-  if (q[0] < 0) q = {-q[0], -q[1], -q[2], -q[3]};
-  const Vec3 v{q[1], q[2], q[3]};
-  const double s = norm(v);
-  if (s == 0) return {0, 0, 0};
-  const double angle = 2 * std::atan2(s, q[0]);
-  return {v[0] / s * angle, v[1] / s * angle, v[2] / s * angle};
-}
-
-double rotation_angle(const Mat3& R_a, const Mat3& R_b) {
-  return norm(rotvec_from_matrix(mat_multiply(transpose(R_a), R_b)));
-}
 
 bool is_length(const Chain& chain, const KinematicParam& p) {
   switch (p.kind) {
@@ -155,7 +110,7 @@ Transform effective_base_at(const KinematicParams& v, const Vec3& c) {
   const Mat3 E = euler_matrix(v.base_euler);
   Transform out;
   out.R = mat_multiply(v.base.R, E);
-  out.p = add(rotate(v.base.R, sub(c, rotate(E, c))), v.base.p);
+  out.p = v.base.apply(sub(c, rotate(E, c)));
   return out;
 }
 
@@ -250,7 +205,7 @@ class Evaluator {
     const int n = chain.dof(), m = static_cast<int>(params_.size());
     const FkKernel kernel = bodies_ ? FkKernel::kMujoco : FkKernel::kFast;  // kMujoco fills p_WB, R_WB
     const Transform Xb = effective_base_at(v, pivot_);
-    const Vec3 pivot_obs = add(rotate(v.base.R, pivot_), v.base.p);  // the base Euler turn's pivot, observed
+    const Vec3 pivot_obs = v.base.apply(pivot_);  // the base Euler turn's pivot, observed
     const Transform Xt = effective_tool(v);
     const auto base_axes = euler_axes(v.base_euler);
     const auto tool_axes = euler_axes(v.tool_euler);
@@ -265,7 +220,7 @@ class Evaluator {
       const Vec3 t_E = rotate(ws_.R_WE, Xt.p);  // tool offset, chain world
       const Mat3 R_pre_tool = mat_multiply(mat_multiply(Xb.R, ws_.R_WE), v.tool.R);
       const Mat3 R_pred = mat_multiply(mat_multiply(Xb.R, ws_.R_WE), Xt.R);
-      const Vec3 p_pred = add(rotate(Xb.R, add(ws_.p_WE, t_E)), Xb.p);
+      const Vec3 p_pred = Xb.apply(add(ws_.p_WE, t_E));
       double res[12];
       for (int i = 0; i < 3; ++i) res[i] = p_pred[i] - obs_.p_WE[pose][i];
       if (mode_ == ResidualRows::kPoseMatrix) {
@@ -320,7 +275,7 @@ class Evaluator {
             const Mat3 R_pre = mat_multiply(R_P, quat_to_matrix(chain_.bodies()[b].quat));
             const Vec3 origin = add(p_P, rotate(R_P, chain.bodies()[b].pos));
             w = rotate(Xb.R, rotate(R_pre, euler_axes(turn)[p.axis]));
-            dp = cross(w, sub(p_pred, add(rotate(Xb.R, origin), Xb.p)));
+            dp = cross(w, sub(p_pred, Xb.apply(origin)));
             break;
           }
         }

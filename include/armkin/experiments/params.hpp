@@ -17,6 +17,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/spatial.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
@@ -131,6 +132,20 @@ uint64_t parse_seed(const std::string& text, const std::string& name = "seed");
 std::vector<std::string> split_names(const std::string& text);
 // An entry quoted back in an error: at most 40 characters, control characters as '?'.
 std::string quoted(const std::string& s);
+
+// parse_name (armkin/text.hpp) for a parameter's value: `what` is marked ("{fit}"), and the error
+// a ParamError, so that each face names what its user typed.
+template <class E, std::size_t N>
+E parse_param_name(const EnumName<E> (&names)[N], const std::string& text, const std::string& what,
+                   const char* plural) {
+  try {
+    return parse_name(names, text, what, plural);
+  } catch (const ParamError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw ParamError(e.what());
+  }
+}
 
 // Every declared experiment, in the CLI's order, and one run of one: the JSON its --json prints.
 struct Experiment {
