@@ -274,20 +274,15 @@ std::string ladder_figure(const std::vector<Row>& ladder) {
   return svg::bar_chart(c);
 }
 
-// Each experiment's own table (as `armkin <command>` prints it), its JSON and its figures.
-void add_experiment(Section& s, const LessonResult& r, const ReportOptions& o, Run& run, nlohmann::json& json) {
+// Each experiment's own table (as `armkin <command>` prints it) and its figures; their JSON is
+// experiments::to_json(LessonResult)'s.
+void add_experiment(Section& s, const LessonResult& r, const ReportOptions& o, Run& run) {
   fmt::memory_buffer table;
   const std::string& c = s.command;
-  // The experiments whose table and JSON take no options.
-  const auto plain = [&](const auto& result) {
-    print_table(result, table);
-    json[c] = to_json(result);
-  };
+  // The experiments whose table takes no options.
+  const auto plain = [&](const auto& result) { print_table(result, table); };
   if (c == "fk-diff") {
     print_table(r.fk, table, false);
-    json[c] = to_json(r.fk);
-    // The typed-offsets run is stored beside the section's own, under its own command.
-    if (r.fk_typed) json["fk-diff --offsets-from text"] = to_json(*r.fk_typed);
   } else if (c == "break") {
     plain(r.broken);
   } else if (c == "eps-sweep") {
@@ -302,21 +297,17 @@ void add_experiment(Section& s, const LessonResult& r, const ReportOptions& o, R
     plain(r.rank);
   } else if (c == "ik") {
     print_table(r.ik, table);
-    json[c] = to_json(r.ik, false, o.timing);
   } else if (c == "ik --method dls") {
     print_table(r.ik_dls, table);
-    json[c] = to_json(r.ik_dls, false, o.timing);
     s.figures.push_back(make_figure("ik-iterations.svg",
                                     "How many iterations each solved target took, armkin's default solver "
                                     "against the lesson's damped least squares, on the same targets",
                                     ik_iterations_figure(r)));
   } else if (c == "ik --usable") {
     print_table(r.ik_usable, table);
-    json[c] = to_json(r.ik_usable, false, o.timing);
     if (run.can_render()) below_floor_picture(run, s, r.ik_usable);
   } else if (c == "workspace") {
     print_table(r.workspace, table, o.timing);
-    json[c] = to_json(r.workspace, o.timing);
     s.figures.push_back(make_figure("workspace-top.svg",
                                     "Top view: tool-point samples per cell (log scale), usable cells outlined, "
                                     "the base and the IK targets",
@@ -355,22 +346,20 @@ Built build_report(const LessonResult& r, const ReportOptions& options) {
   b.report.seed = r.seed;
   b.report.quick = r.quick;
   b.report.ladder = r.ladder;
-  nlohmann::json experiments = nlohmann::json::object();
   for (const auto& ls : r.sections) {
     Section s;
     static_cast<experiments::LessonSection&>(s) = ls;
-    if (s.available) add_experiment(s, r, options, run, experiments);
+    if (s.available) add_experiment(s, r, options, run);
     b.report.sections.push_back(std::move(s));
   }
   b.report.overview.push_back(make_figure("ladder.svg",
                                           "Each kind of error on one log scale, from rounding in the geometry to "
                                           "contact; grey bars are the lesson's figures, blue ours",
                                           ladder_figure(r.ladder)));
-  b.results = experiments::to_json(r);
-  b.results["experiments"] = experiments;
+  b.results = experiments::to_json(r, options.timing);
   b.results["pictures"] = run.pictures;
   if (!options.render)
-    b.results["pictures_note"] = "left out (--no-render)";
+    b.results["pictures_note"] = experiments::kPicturesLeftOut;
   else if (!mj::renderer_available())
     b.results["pictures_note"] = mj::renderer_missing();
   b.pictures = run.pictures;

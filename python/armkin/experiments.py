@@ -20,7 +20,7 @@ import numbers
 import os
 
 from ._armkin import _experiments as _ex
-from ._armkin._experiments import bench  # noqa: F401
+from ._armkin._experiments import bench, lesson  # noqa: F401
 
 # The Python type of each parameter kind (the stubs, scripts/gen-stubs.py, use the same table).
 KIND_TYPES = {
@@ -147,5 +147,5 @@ for _decl in DECLARED:
     assert not keyword.iskeyword(_decl["python_name"])
     globals()[_decl["python_name"]] = _make(_decl)
 
-__all__ = sorted({"bench"}
+__all__ = sorted({"bench", "lesson"}
                  | {d["python_name"] for d in DECLARED})

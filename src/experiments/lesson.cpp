@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/json.hpp"
 #include "armkin/mujoco/model.hpp"
 
 namespace armkin::experiments {
@@ -626,7 +627,7 @@ LessonResult run_lesson(const LessonConfig& config) {
   return out;
 }
 
-nlohmann::json to_json(const LessonResult& r) {
+nlohmann::json to_json(const LessonResult& r, bool timing) {
   nlohmann::json j{{"command", "lesson"},
                    {"seed", r.seed},
                    {"model", r.model},
@@ -639,6 +640,41 @@ nlohmann::json to_json(const LessonResult& r) {
   nlohmann::json ladder = nlohmann::json::array();
   for (const auto& row : r.ladder) ladder.push_back({{"rung", row.quantity}, {"lesson", row.lesson}, {"ours", row.ours}});
   j["ladder"] = ladder;
+  // Each experiment's JSON, as `armkin <command> --json` prints it (the IK batches without their
+  // per-target arrays).
+  nlohmann::json e = nlohmann::json::object();
+  for (const auto& s : r.sections) {
+    if (!s.available) continue;
+    const std::string& c = s.command;
+    if (c == "fk-diff") {
+      e[c] = to_json(r.fk);
+      // The typed-offsets run is stored beside the section's own, under its own command.
+      if (r.fk_typed) e["fk-diff --offsets-from text"] = to_json(*r.fk_typed);
+    } else if (c == "break") {
+      e[c] = to_json(r.broken);
+    } else if (c == "eps-sweep") {
+      e[c] = to_json(r.eps);
+    } else if (c == "jacobian-diff") {
+      e[c] = to_json(r.jacobian);
+    } else if (c == "rank") {
+      e[c] = to_json(r.rank);
+    } else if (c == "ik") {
+      e[c] = to_json(r.ik, false, timing);
+    } else if (c == "ik --method dls") {
+      e[c] = to_json(r.ik_dls, false, timing);
+    } else if (c == "ik --usable") {
+      e[c] = to_json(r.ik_usable, false, timing);
+    } else if (c == "workspace") {
+      e[c] = to_json(r.workspace, timing);
+    } else if (c == "settle") {
+      e[c] = to_json(r.settle);
+    } else if (c == "kp-sweep") {
+      e[c] = to_json(r.kp_sweep);
+    } else if (c == "settle --gravity-comp") {
+      e[c] = to_json(r.settle_gravity_comp);
+    }
+  }
+  j["experiments"] = e;
   return j;
 }
 

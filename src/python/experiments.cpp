@@ -11,6 +11,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/bench.hpp"
+#include "armkin/experiments/lesson.hpp"
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/json.hpp"
@@ -137,6 +138,31 @@ void add_experiments(py::module_& parent) {
       },
       ARMKIN_CHAIN_ARGS, "quick"_a = false, "seed"_a = 1, "poses"_a = py::none(), "targets"_a = py::none(),
       (std::string("`armkin bench`: the C++ timings beside MuJoCo and KDL (ns, us, poses/s). ") + kChainDoc).c_str());
+
+  m.def(
+      "lesson",
+      [](py::object model, uint64_t seed, bool quick) {
+        struct {
+          std::string model;
+          ChainSpec chain;
+        } where;  // the lesson's chain is the model's gripper frame; only the model is chosen
+        apply(where, {model, "gripperframe", std::nullopt, py::none()});
+        ex::LessonConfig c;
+        c.model = where.model;
+        c.seed = seed;
+        c.quick = quick;
+        return run([c] {
+          nlohmann::json j = ex::to_json(ex::run_lesson(c));
+          j["pictures"] = nlohmann::json::array();  // the report and its pictures are the CLI's
+          j["pictures_note"] = ex::kPicturesLeftOut;
+          return j;
+        });
+      },
+      "model"_a = py::none(), "seed"_a = 1, "quick"_a = false,
+      "`armkin lesson`: every experiment of the lesson, the lesson's figures beside ours (rows, verdicts, the "
+      "error ladder) and each experiment's JSON. Returns the dict that `armkin lesson --no-render --json` prints "
+      "(the CLI also writes the report directory and draws the pictures). model: MJCF path, None: the "
+      "embedded SO-101. quick: small counts, a few seconds. Raises ValueError for bad input.");
 }
 
 }  // namespace armkin::py_bind

@@ -123,3 +123,16 @@ def test_same_bytes_as_the_cli_json(command, kwargs, flags):
 
 def test_every_declared_experiment_is_in_the_bytes_test():
     assert {d["command"] for d in DECLARED} <= {c for c, _, _ in SAME_BYTES}
+
+
+def test_lesson_is_the_cli_json(tmp_path):
+    # `lesson` is not declared (its CLI also writes the report): Python returns what
+    # `armkin lesson --no-render --json` prints, the rows, verdicts, ladder and every experiment's JSON.
+    code, out, err = run_cli("lesson", "--quick", "--no-render", "--json", "--model", SO101, "--seed", "3",
+                             "--out", str(tmp_path / "report"))
+    assert code == 0, err
+    got = ex.lesson(model=SO101, seed=3, quick=True)
+    cli = json.loads(out)
+    assert json.dumps(got, sort_keys=False) == json.dumps(cli, sort_keys=False)
+    assert got["experiments"]["ik"]["targets"] > 0 and got["ladder"], got.keys()
+    assert got["pictures"] == [] and got["seed"] == 3

@@ -161,9 +161,12 @@ std::vector<LadderRung> ladder_rungs(const FkDiffResult& fk, const EpsSweepResul
 // order. Throws what the experiments throw.
 LessonResult run_lesson(const LessonConfig& config);
 
-// The lesson's own part of results.json: command, seed, model, version, quick, the ladder (rung,
-// lesson, ours) and the experiments this build lacks. The experiments' JSON, the pictures and the
-// wall times are the caller's to add (`armkin lesson`).
-nlohmann::json to_json(const LessonResult& r);
+// results.json without the report's parts: command, seed, model, version, quick, the ladder (rung,
+// lesson, ours), the experiments this build lacks, and under "experiments" each experiment's own
+// JSON by command (timing: with their wall-clock figures). The pictures and the lesson's wall
+// times are the report's to add (`armkin lesson`); Python's lesson() returns this.
+nlohmann::json to_json(const LessonResult& r, bool timing = false);
+// The pictures' note in results.json when they are not drawn (`lesson --no-render`, Python).
+inline constexpr const char* kPicturesLeftOut = "left out (--no-render)";
 
 }  // namespace armkin::experiments
