@@ -23,5 +23,6 @@ armkin_fuzzer(model_fuzz)
 target_link_libraries(model_fuzz PRIVATE armkin_mujoco MuJoCo::MuJoCo)
 armkin_fuzzer(urdf_fuzz)
 target_link_libraries(urdf_fuzz PRIVATE armkin_mujoco armkin_urdf)
-armkin_fuzzer(csv_fuzz ${PROJECT_SOURCE_DIR}/src/experiments/calibration_csv.cpp)  # the reader alone
-target_link_libraries(csv_fuzz PRIVATE armkin_mujoco)
+# The reader's errors are ParamErrors (params.cpp): the experiments library, not the file alone.
+armkin_fuzzer(csv_fuzz)
+target_link_libraries(csv_fuzz PRIVATE armkin_experiments)
