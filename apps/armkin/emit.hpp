@@ -5,9 +5,9 @@
 
 namespace armkin::cli {
 
-// The calls below find the to_json / print_table overloads declared before this header (they live
-// in armkin::cli, the results in armkin::experiments: no ADL), so a command file includes its own
-// header first and this one after it. Returns the exit code.
+// to_json is the experiments layer's (found by ADL on the result); print_table lives in armkin::cli
+// beside the command, so a command file includes its own header first and this one after it.
+// Returns the exit code.
 template <class Result>
 int emit(const Result& r, bool json) {
   if (json)
