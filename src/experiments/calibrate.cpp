@@ -436,9 +436,7 @@ const ExperimentParams& calibrate_params() {
 }
 
 CalibrateConfig calibrate_config(const Args& args) {
-  CalibrateConfig c;
-  c.model = args.model;
-  c.chain = args.chain;
+  CalibrateConfig c = chain_config<CalibrateConfig>(args);
   c.simulate = args.flag("simulate");
   // Values of the other mode would be silently ignored: refused, naming the mode.
   if (!c.simulate) {

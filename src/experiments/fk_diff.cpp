@@ -182,9 +182,7 @@ const ExperimentParams& fk_diff_params() {
 }
 
 FkDiffConfig fk_diff_config(const Args& args) {
-  FkDiffConfig c;
-  c.model = args.model;
-  c.chain = args.chain;
+  FkDiffConfig c = chain_config<FkDiffConfig>(args);
   c.poses = static_cast<int>(args.integer("poses"));
   c.seed = args.seed("seed");
   c.offsets_from = parse_offsets_from(args.text("offsets_from"));
@@ -272,9 +270,7 @@ const ExperimentParams& break_params() {
 }
 
 BreakConfig break_config(const Args& args) {
-  BreakConfig c;
-  c.model = args.model;
-  c.chain = args.chain;
+  BreakConfig c = chain_config<BreakConfig>(args);
   if (args.given("swap")) {
     const auto v = parse_numbers(args.text("swap"), "swap", 2);
     for (double x : v)

@@ -220,9 +220,7 @@ IkMode ik_mode(const Args& args) {
 }
 
 IkSingleConfig ik_single_config(const Args& args) {
-  IkSingleConfig c;
-  c.model = args.model;
-  c.chain = args.chain;
+  IkSingleConfig c = chain_config<IkSingleConfig>(args);
   c.method = ik_method(args);
   c.target = args.vec3("target");
   if (args.given("direction")) c.direction = args.direction("direction");
@@ -236,9 +234,7 @@ namespace {
 // The chain, the targets and the seed: what both batches take.
 template <class Config>
 Config batch_config(const Args& args) {
-  Config c;
-  c.model = args.model;
-  c.chain = args.chain;
+  Config c = chain_config<Config>(args);
   c.targets = static_cast<int>(args.integer("targets"));
   c.seed = args.seed("seed");
   return c;

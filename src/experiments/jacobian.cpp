@@ -269,9 +269,7 @@ const Param kSeedParam{"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"}
 // The chain, poses and seed: all that jacobian-diff and rank take.
 template <class Config>
 Config poses_config(const Args& args) {
-  Config c;
-  c.model = args.model;
-  c.chain = args.chain;
+  Config c = chain_config<Config>(args);
   c.poses = static_cast<int>(args.integer("poses"));
   c.seed = args.seed("seed");
   return c;

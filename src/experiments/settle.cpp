@@ -296,8 +296,6 @@ std::vector<Param> settle_common() {
 
 template <class Config>
 void apply_common(const Args& args, Config& c) {
-  c.model = args.model;
-  c.chain = args.chain;
   c.targets = static_cast<int>(args.integer("targets"));
   c.seed = args.seed("seed");
   c.seconds = args.real("seconds");
@@ -340,7 +338,7 @@ const ExperimentParams& settle_params() {
 }
 
 SettleConfig settle_config(const Args& args) {
-  SettleConfig c;
+  SettleConfig c = chain_config<SettleConfig>(args);
   apply_common(args, c);
   if (args.given("kp")) c.kp = args.real("kp");
   c.gravity_comp = args.flag("gravity_comp");
@@ -362,7 +360,7 @@ const ExperimentParams& kp_sweep_params() {
 }
 
 KpSweepConfig kp_sweep_config(const Args& args) {
-  KpSweepConfig c;
+  KpSweepConfig c = chain_config<KpSweepConfig>(args);
   apply_common(args, c);
   if (args.given("kp_list")) c.kp_list = args.numbers("kp_list");
   c.gravity_comp = args.flag("gravity_comp");
@@ -379,7 +377,7 @@ const ExperimentParams& ladder_params() {
 }
 
 LadderConfig ladder_config(const Args& args) {
-  LadderConfig c;
+  LadderConfig c = chain_config<LadderConfig>(args);
   apply_common(args, c);
   return c;
 }

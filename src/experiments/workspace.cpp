@@ -456,9 +456,7 @@ int64_t parse_samples(const std::string& text) {
 }  // namespace
 
 WorkspaceConfig workspace_config(const Args& args) {
-  WorkspaceConfig c;
-  c.model = args.model;
-  c.chain = args.chain;
+  WorkspaceConfig c = chain_config<WorkspaceConfig>(args);
   c.samples = parse_samples(args.text("samples"));
   c.voxel = args.number("voxel");  // NaN reaches the experiment's own check and words
   c.usable = args.flag("usable");

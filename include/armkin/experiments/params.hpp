@@ -120,6 +120,15 @@ class Args {
   std::map<std::string, std::string> given_;
 };
 
+// A Config holding the model and chain both faces resolved, for the experiment to fill in.
+template <class Config>
+Config chain_config(const Args& args) {
+  Config c;
+  c.model = args.model;
+  c.chain = args.chain;
+  return c;
+}
+
 // Text parsers shared by every face: the messages name the parameter as "{name}".
 // A comma-separated list of finite numbers (expected > 0: exactly that many).
 inline constexpr size_t kMaxListEntries = 1000;
