@@ -20,7 +20,6 @@ import numbers
 import os
 
 from ._armkin import _experiments as _ex
-from ._armkin._experiments import bench, lesson  # noqa: F401
 
 # The Python type of each parameter kind (the stubs, scripts/gen-stubs.py, use the same table).
 KIND_TYPES = {
@@ -141,6 +140,26 @@ def _make(decl):
     experiment.__module__ = __name__
     return experiment
 
+
+def _checked(name, kind, v):
+    return value_text({"name": name, "kind": kind}, v)
+
+
+# bench and lesson are bound by hand (their CLI adds what no declaration holds: the C++ peer's
+# keys, the report); their arguments go through the same checks as the declared ones'.
+def bench(model=None, site="gripperframe", body=None, joints=None, quick=False, seed=1, poses=None, targets=None):
+    return _ex.bench(model, site, body, joints, _checked("quick", "flag", quick) == "true", _checked("seed", "seed", seed),
+                     None if poses is None else int(_checked("poses", "int", poses)),
+                     None if targets is None else int(_checked("targets", "int", targets)))
+
+
+def lesson(model=None, seed=1, quick=False):
+    return _ex.lesson(model, _checked("seed", "seed", seed), _checked("quick", "flag", quick) == "true")
+
+
+# pybind11's docstrings open with the C++ signature: the text after it.
+bench.__doc__ = _ex.bench.__doc__.split("\n\n", 1)[-1].strip()
+lesson.__doc__ = _ex.lesson.__doc__.split("\n\n", 1)[-1].strip()
 
 DECLARED = _ex.params()
 for _decl in DECLARED:

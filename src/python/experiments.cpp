@@ -128,20 +128,21 @@ void add_experiments(py::module_& parent) {
   m.def(
       "bench",
       [](py::object model, std::string site, std::optional<std::string> body, py::object joints, bool quick,
-         uint64_t seed, std::optional<int> poses, std::optional<int> targets) {
+         const std::string& seed, std::optional<int> poses, std::optional<int> targets) {
         ex::BenchConfig c = quick ? ex::BenchConfig::quick() : ex::BenchConfig{};
         apply(c, {model, site, body, joints});
-        c.seed = seed;
+        c.seed = ex::parse_seed(seed);
         if (poses) c.poses = *poses;
         if (targets) c.targets = *targets;
         return run([c] { return ex::to_json(ex::run_bench(c)); });
       },
-      ARMKIN_CHAIN_ARGS, "quick"_a = false, "seed"_a = 1, "poses"_a = py::none(), "targets"_a = py::none(),
+      // seed as the text armkin/experiments.py made of it (value_text): the declared ones' words.
+      ARMKIN_CHAIN_ARGS, "quick"_a = false, "seed"_a = "1", "poses"_a = py::none(), "targets"_a = py::none(),
       (std::string("`armkin bench`: the C++ timings beside MuJoCo and KDL (ns, us, poses/s). ") + kChainDoc).c_str());
 
   m.def(
       "lesson",
-      [](py::object model, uint64_t seed, bool quick) {
+      [](py::object model, const std::string& seed, bool quick) {
         struct {
           std::string model;
           ChainSpec chain;
@@ -149,7 +150,7 @@ void add_experiments(py::module_& parent) {
         apply(where, {model, "gripperframe", std::nullopt, py::none()});
         ex::LessonConfig c;
         c.model = where.model;
-        c.seed = seed;
+        c.seed = ex::parse_seed(seed);
         c.quick = quick;
         return run([c] {
           nlohmann::json j = ex::to_json(ex::run_lesson(c));
@@ -158,7 +159,7 @@ void add_experiments(py::module_& parent) {
           return j;
         });
       },
-      "model"_a = py::none(), "seed"_a = 1, "quick"_a = false,
+      "model"_a = py::none(), "seed"_a = "1", "quick"_a = false,
       "`armkin lesson`: every experiment of the lesson, the lesson's figures beside ours (rows, verdicts, the "
       "error ladder) and each experiment's JSON. Returns the dict that `armkin lesson --no-render --json` prints "
       "(the CLI also writes the report directory and draws the pictures). model: MJCF path, None: the "

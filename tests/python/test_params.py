@@ -136,3 +136,16 @@ def test_lesson_is_the_cli_json(tmp_path):
     assert json.dumps(got, sort_keys=False) == json.dumps(cli, sort_keys=False)
     assert got["experiments"]["ik"]["targets"] > 0 and got["ladder"], got.keys()
     assert got["pictures"] == [] and got["seed"] == 3
+
+
+@pytest.mark.parametrize("bad, error", [(dict(seed=-1), ValueError), (dict(seed=2**64), ValueError),
+                                        (dict(seed="1"), TypeError), (dict(quick="yes"), TypeError)])
+def test_hand_bound_experiments_check_as_the_declared_ones(bad, error):
+    # bench and lesson are not declared; their arguments still get the declared experiments' words.
+    with pytest.raises(error) as want:
+        ex.fk_diff(**({"seed": bad["seed"]} if "seed" in bad else {"per_body": bad["quick"]}))
+    for f in (ex.bench, ex.lesson):
+        with pytest.raises(error) as got:
+            f(**bad)
+        expected = str(want.value).replace("per_body", "quick")
+        assert str(got.value) == expected and "\n" not in str(got.value), f.__name__
