@@ -46,7 +46,7 @@ double process_cpu_seconds() {
 }
 
 Figure make_figure(std::string file, std::string caption, std::string svg) {
-  return {std::move(file), std::move(caption), std::move(svg)};
+  return {std::move(file), std::move(caption), std::move(svg), {}, 0, 0};
 }
 
 svg::Series series(std::string name, std::string color = "", bool dashed = false) {
