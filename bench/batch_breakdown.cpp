@@ -85,7 +85,7 @@ __attribute__((target("avx2"), noinline)) void trans4(const double* q, int count
 int main(int argc, char** argv) {
   const std::string mode = argv[1];
   const int n = std::atoi(argv[2]);
-  const mj::Arm arm = mj::load_arm("", {});
+  const mj::Arm arm = mj::load_arm("models/so101/scene.xml", {});
   const Chain& chain = arm.chain;
   const int dof = chain.dof();
   const int count = 65536;

@@ -364,16 +364,19 @@ TEST(ForwardKinematics, ManyPosesKernelWithinBoundOfSinglePose) {
 // The batch kernel's builds against mj_kinematics and against the single-pose kernel (#29): end
 // positions within 1e-15 m of MuJoCo on the SO-101 and arm6 (1e-14 on 40 trap chains), and within
 // kBatchVsSingleTol of forward_kinematics_end, pose by pose; the worst gaps are printed.
+// The batch's gaps; only_*: the positions-only call (R_WE null), which the relaxed builds
+// compute by another path (the product applied to the end point from the right).
 struct BatchGap {
-  double vs_mujoco = 0, vs_single = 0, rot_vs_mujoco = 0, rot_vs_single = 0;
+  double vs_mujoco = 0, vs_single = 0, rot_vs_mujoco = 0, rot_vs_single = 0, only_vs_mujoco = 0, only_vs_single = 0;
 };
 BatchGap batch_gaps(const mjModel_* m, const Chain& chain, int poses, uint64_t seed, detail::FkSimd simd) {
   auto d = mj::make_data(m);
   const size_t n = chain.dof();
-  std::vector<double> q(n * poses), p(3 * poses), R(9 * poses);
+  std::vector<double> q(n * poses), p(3 * poses), R(9 * poses), p_only(3 * poses);
   Rng rng(seed);
   for (int i = 0; i < poses; ++i) sample_q(chain, rng, &q[n * i]);
   detail::forward_kinematics_end_many_simd(chain, q.data(), poses, p.data(), R.data(), simd);
+  detail::forward_kinematics_end_many_simd(chain, q.data(), poses, p_only.data(), nullptr, simd);
   FkWorkspace ws(chain);
   mj::ReferencePose ref;
   BatchGap g;
@@ -385,6 +388,9 @@ BatchGap batch_gaps(const mjModel_* m, const Chain& chain, int poses, uint64_t s
     g.vs_single = std::max(g.vs_single, norm(sub(pi, ws.p_WE)));
     g.rot_vs_mujoco = std::max(g.rot_vs_mujoco, max_abs_diff(&R[9 * i], ref.R_WE.data(), 9));
     g.rot_vs_single = std::max(g.rot_vs_single, max_abs_diff(&R[9 * i], ws.R_WE.data(), 9));
+    const Vec3 oi{p_only[3 * i], p_only[3 * i + 1], p_only[3 * i + 2]};
+    g.only_vs_mujoco = std::max(g.only_vs_mujoco, norm(sub(oi, ref.p_WE)));
+    g.only_vs_single = std::max(g.only_vs_single, norm(sub(oi, ws.p_WE)));
   }
   return g;
 }
@@ -398,6 +404,10 @@ void expect_batch_within(const mjModel_* m, const Chain& chain, int poses, uint6
     EXPECT_LE(g.rot_vs_mujoco, rot_tol) << detail::to_string(simd);
     EXPECT_LE(g.vs_single, single_tol) << detail::to_string(simd);
     EXPECT_LE(g.rot_vs_single, kBatchVsSingleRotTol) << detail::to_string(simd);
+    EXPECT_LE(g.only_vs_mujoco, tol) << detail::to_string(simd) << ", positions only";
+    EXPECT_LE(g.only_vs_single, single_tol) << detail::to_string(simd) << ", positions only";
+    worst.only_vs_mujoco = std::max(worst.only_vs_mujoco, g.only_vs_mujoco);
+    worst.only_vs_single = std::max(worst.only_vs_single, g.only_vs_single);
     worst.vs_mujoco = std::max(worst.vs_mujoco, g.vs_mujoco);
     worst.vs_single = std::max(worst.vs_single, g.vs_single);
     worst.rot_vs_mujoco = std::max(worst.rot_vs_mujoco, g.rot_vs_mujoco);
@@ -406,8 +416,9 @@ void expect_batch_within(const mjModel_* m, const Chain& chain, int poses, uint6
 }
 
 void print_gap(const char* what, const BatchGap& g) {
-  std::printf("%s: batch vs MuJoCo %.3g m (rotation %.3g), vs the single-pose kernel %.3g m (rotation %.3g)\n", what,
-              g.vs_mujoco, g.rot_vs_mujoco, g.vs_single, g.rot_vs_single);
+  std::printf("%s: batch vs MuJoCo %.3g m (rotation %.3g), vs the single-pose kernel %.3g m (rotation %.3g); "
+              "positions only: %.3g m vs MuJoCo, %.3g m vs the single-pose kernel\n",
+              what, g.vs_mujoco, g.rot_vs_mujoco, g.vs_single, g.rot_vs_single, g.only_vs_mujoco, g.only_vs_single);
 }
 
 TEST(ForwardKinematics, BatchKernelWithinBoundsOnTheArms) {

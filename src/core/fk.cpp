@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "armkin/error.hpp"
 #include "armkin/text.hpp"
@@ -583,10 +584,161 @@ struct LowestHook {
   }
 };
 
+constexpr int kBatchMaxDof = 32;  // q of one group on the stack; longer chains go pose by pose
+
+// The end frames' positions alone, for the relaxed builds (AVX2 + FMA, AVX-512F): the product
+// F_0 M_0 ... F_{n-1} M_{n-1} F_tip applied to the end frame's origin from the right, one point
+// through each transform (about 13 operations a joint frame), instead of the running frame's
+// rotation from the left (about 40). The poses go in blocks of kBlockGroups groups of lanes, each
+// step across the whole block before the next, so that the groups' independent chains of
+// multiplies overlap and each frame's constants are read once a block. The same transforms as
+// fast_kernel, so the same positions to rounding (tests/fk_test.cpp bounds them).
+constexpr int kBlockGroups = 8;
+
+// (Written through a reference: a vector returned by value would change the ABI of a function
+// compiled for the baseline.)
+template <class V, size_t... L>
+ARMKIN_INLINE void lanes_of(V& out, const double* const* rows, size_t k, std::index_sequence<L...>) {
+  out = V{rows[L][k]...};
+}
+constexpr int kBlockFrames = 16;  // longer chains take batch_kernel's path
+
+template <class C>
+ARMKIN_INLINE void batch_end_positions(const Chain& chain, const double* q, int count, double* p_WE) {
+  using V = typename C::Scalar;
+  using U = typename C::Bits;
+  using Step = JointFrame::Step;
+  constexpr int kW = C::kLanes;
+  constexpr int kG = kBlockGroups;
+  const size_t dof = chain.dof();
+  const int n = static_cast<int>(chain.frames().size());
+  const JointFrame* frames = chain.frames().data();
+  const Vec3& tip = chain.tip().p;
+  const C start = C::make(tip[0], tip[1], tip[2]);
+  V qv[kBatchMaxDof][kG];
+  V x[kBlockFrames][kG], s[kBlockFrames][kG], c[kBlockFrames][kG];
+  V px[kG], py[kG], pz[kG];
+  for (int i = 0; i < count; i += kW * kG) {
+    const int poses = std::min(kW * kG, count - i);
+    const int groups = (poses + kW - 1) / kW;
+    // One vector per coordinate and group, each made in a register (a vector loaded after eight
+    // scalar stores would wait for them); a last partial group repeats its last pose.
+    for (int g = 0; g < groups; ++g) {
+      const double* rows[kW];
+      for (int l = 0; l < kW; ++l) rows[l] = q + dof * static_cast<size_t>(i + std::min(g * kW + l, poses - 1));
+      for (size_t k = 0; k < dof; ++k) lanes_of(qv[k][g], rows, k, std::make_index_sequence<kW>{});
+    }
+    // The motions, frame by frame across the block, as motions() computes them. Whether any angle
+    // is outside the fast sine's range (or not finite) is gathered lane by lane, and read once.
+    constexpr uint64_t kAbs = ~(uint64_t{1} << 63);
+    U outside_lanes{};
+    for (int k = 0; k < n; ++k) {
+      const JointFrame& jf = frames[k];
+      U turns;
+      for (int l = 0; l < kW; ++l) turns[l] = static_cast<uint64_t>(jf.quarter_turns);
+      for (int g = 0; g < groups; ++g) {
+        const V xv = jf.coord >= 0 ? qv[jf.coord][g] + jf.motion_offset : V{};
+        sin_cos_lanes_minimax<V, U>(xv, s[k][g], c[k][g], turns);
+        x[k][g] = xv;
+        const V ax = ARMKIN_BIT_CAST(V, ARMKIN_BIT_CAST(U, xv) & kAbs);
+        outside_lanes |= ~ARMKIN_BIT_CAST(U, ax <= kSinCosReducedRange);  // NaN compares false
+      }
+    }
+    bool outside = false;
+    for (int l = 0; l < kW; ++l) outside |= outside_lanes[l] != 0;
+    if (outside) {  // libm's values for the rare angles outside the reduced range
+      for (int k = 0; k < n; ++k)
+        for (int g = 0; g < groups; ++g)
+          for (int l = 0; l < kW; ++l) {
+            if (std::fabs(x[k][g][l]) <= kSinCosReducedRange) continue;
+            double sl = std::sin(x[k][g][l]), cl = std::cos(x[k][g][l]);
+            add_quarter_turns(frames[k].quarter_turns, sl, cl);
+            s[k][g][l] = sl;
+            c[k][g][l] = cl;
+          }
+    }
+    for (int g = 0; g < groups; ++g) {
+      px[g] = start[0];
+      py[g] = start[1];
+      pz[g] = start[2];
+    }
+    for (int k = n - 1; k >= 0; --k) {
+      const JointFrame& jf = frames[k];
+      switch (jf.step) {
+        case Step::kSlide:
+          for (int g = 0; g < groups; ++g) pz[g] = pz[g] + x[k][g];
+          break;
+        case Step::kHeld:
+          break;
+        default:  // a turn about z
+          for (int g = 0; g < groups; ++g) {
+            const V x_new = px[g] * c[k][g] - py[g] * s[k][g];
+            py[g] = px[g] * s[k][g] + py[g] * c[k][g];
+            px[g] = x_new;
+          }
+          break;
+      }
+      const FixedTransform& F = jf.F;
+      const Vec3& p = F.p;
+      switch (F.kind) {
+        case FixedTransform::Kind::kIdentity:
+          for (int g = 0; g < groups; ++g) {
+            px[g] = p[0] + px[g];
+            py[g] = p[1] + py[g];
+            pz[g] = p[2] + pz[g];
+          }
+          break;
+        case FixedTransform::Kind::kAboutX:  // Rx(alpha) = [1 0 0; 0 c -s; 0 s c]
+          for (int g = 0; g < groups; ++g) {
+            const V y_new = p[1] + py[g] * F.cos_x - pz[g] * F.sin_x;
+            pz[g] = p[2] + py[g] * F.sin_x + pz[g] * F.cos_x;
+            py[g] = y_new;
+            px[g] = p[0] + px[g];
+          }
+          break;
+        case FixedTransform::Kind::kPermutation: {  // R e_j = sign[j] e_column[j]: exact
+          V* cols[3] = {px, py, pz};
+          for (int g = 0; g < groups; ++g) {
+            V out[3];
+            for (int j = 0; j < 3; ++j) out[F.column[j]] = F.sign[j] > 0 ? cols[j][g] : -cols[j][g];
+            px[g] = p[0] + out[0];
+            py[g] = p[1] + out[1];
+            pz[g] = p[2] + out[2];
+          }
+          break;
+        }
+        case FixedTransform::Kind::kGeneral: {
+          const Mat3& R = F.R;  // row-major
+          for (int g = 0; g < groups; ++g) {
+            const V x_new = p[0] + px[g] * R[0] + py[g] * R[1] + pz[g] * R[2];
+            const V y_new = p[1] + px[g] * R[3] + py[g] * R[4] + pz[g] * R[5];
+            pz[g] = p[2] + px[g] * R[6] + py[g] * R[7] + pz[g] * R[8];
+            px[g] = x_new;
+            py[g] = y_new;
+          }
+          break;
+        }
+      }
+    }
+    for (int g = 0; g < groups; ++g) {
+      // A turn leaves z alone, so a NaN or infinite angle would not reach every coordinate as it
+      // does in the running frame: 0 * x is NaN exactly in those lanes, and is added to each.
+      V poison = x[0][g] * 0.0;
+      for (int k = 1; k < n; ++k) poison = poison + x[k][g] * 0.0;
+      const int lanes = std::min(kW, poses - g * kW);
+      for (int l = 0; l < lanes; ++l) {
+        double* pl = p_WE + 3 * static_cast<size_t>(i + g * kW + l);
+        pl[0] = px[g][l] + poison[l];
+        pl[1] = py[g][l] + poison[l];
+        pl[2] = pz[g][l] + poison[l];
+      }
+    }
+  }
+}
+
 // The batch kernel: poses in groups of C::kLanes, transposed into one vector per coordinate
 // (structure of arrays), run through fast_kernel across poses, and transposed back. A last
 // partial group repeats its last pose in the spare lanes, whose results are dropped.
-constexpr int kBatchMaxDof = 32;  // q of one group on the stack; longer chains go pose by pose
 
 template <class C, bool kRotations, bool kLowest>
 ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE,
@@ -635,8 +787,14 @@ ARMKIN_INLINE void batch_outputs(const Chain& chain, const double* q, int count,
     batch_kernel<C, false, true>(chain, q, count, p, R, low);
   else if (R)
     batch_kernel<C, true, false>(chain, q, count, p, R, low);
-  else
+  else if constexpr (C::kRelaxed) {
+    if (chain.frames().size() <= static_cast<size_t>(kBlockFrames))
+      batch_end_positions<C>(chain, q, count, p);
+    else
+      batch_kernel<C, false, false>(chain, q, count, p, R, low);
+  } else {
     batch_kernel<C, false, false>(chain, q, count, p, R, low);
+  }
 }
 
 void batch_baseline(const Chain& chain, const double* q, int count, double* p, double* R, double* low) {
