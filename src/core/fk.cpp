@@ -593,7 +593,7 @@ constexpr int kBatchMaxDof = 32;  // q of one group on the stack; longer chains 
 // step across the whole block before the next, so that the groups' independent chains of
 // multiplies overlap and each frame's constants are read once a block. The same transforms as
 // fast_kernel, so the same positions to rounding (tests/fk_test.cpp bounds them).
-constexpr int kBlockGroups = 8;
+constexpr int kBlockGroups = 4;
 
 // (Written through a reference: a vector returned by value would change the ABI of a function
 // compiled for the baseline.)
