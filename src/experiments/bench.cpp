@@ -327,14 +327,34 @@ BenchResult run_bench(const BenchConfig& config) {
     std::vector<double> qb(static_cast<size_t>(count) * n), p(3 * static_cast<size_t>(count));
     for (int i = 0; i < count; ++i)
       std::copy(q_of(i % config.poses), q_of(i % config.poses) + n, &qb[static_cast<size_t>(i) * n]);
-    for (int threads : {1, 2}) {
-      BatchWorkspace batch(chain, threads);
-      const double s = wall_seconds(config.batch_repetitions, [&] {
-        batch_fk(chain, batch, qb.data(), count, p.data(), nullptr);
+    // 1 and 2 threads, and the AVX2 build on 1 thread, timed in turn within each repetition, so
+    // that a change of the machine's speed falls on all of them alike.
+    BatchWorkspace one(chain, 1), two(chain, 2);
+    const bool avx2 = detail::fk_simd_available(detail::FkSimd::kAvx2) && detail::fk_many_simd() != detail::FkSimd::kAvx2;
+    std::vector<double> t1, t2, t_avx2;
+    for (int r = -1; r < config.batch_repetitions; ++r) {  // r = -1: untimed, to warm up
+      const auto timed = [&](std::vector<double>& t, auto&& f) {
+        const auto t0 = Clock::now();
+        f();
+        const auto t_end = Clock::now();
         g_sink = g_sink + p[0];
-      });
-      (threads == 1 ? out.batch_fk_poses_per_s_1 : out.batch_fk_poses_per_s_2) = count / s;
+        if (r >= 0) t.push_back(seconds(t0, t_end));
+      };
+      timed(t1, [&] { batch_fk(chain, one, qb.data(), count, p.data(), nullptr); });
+      timed(t2, [&] { batch_fk(chain, two, qb.data(), count, p.data(), nullptr); });
+      if (avx2)
+        timed(t_avx2, [&] {
+          detail::forward_kinematics_end_many_simd(chain, qb.data(), count, p.data(), nullptr, detail::FkSimd::kAvx2);
+        });
     }
+    out.batch_fk_poses_per_s_1 = count / median(t1);
+    out.batch_fk_poses_per_s_2 = count / median(t2);
+    if (avx2)
+      out.batch_fk_avx2_poses_per_s_1 = count / median(t_avx2);
+    else if (detail::fk_many_simd() == detail::FkSimd::kAvx2)  // the 1-thread figure is the AVX2 build's
+      out.batch_fk_avx2_poses_per_s_1 = out.batch_fk_poses_per_s_1;
+    else
+      out.batch_fk_avx2_poses_per_s_1 = std::numeric_limits<double>::quiet_NaN();
     {
       BatchWorkspace batch(chain, 2);
       std::vector<double> R(9 * static_cast<size_t>(count));

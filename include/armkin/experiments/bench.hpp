@@ -71,6 +71,9 @@ struct BenchResult {
   // Batch FK throughput (end frame positions, forward_kinematics_end_many on every thread), poses
   // per second
   double batch_fk_poses_per_s_1 = 0, batch_fk_poses_per_s_2 = 0;
+  // The AVX2 + FMA build of the batch on 1 thread (what a CPU without AVX-512F runs), when this
+  // CPU has it; NaN when it has not.
+  double batch_fk_avx2_poses_per_s_1 = 0;
   // The workspace's overhead, on 2 threads: wall seconds of workspace_map over workspace_samples
   // samples, and of batch_fk over as many poses (the batch_poses array, run again and again).
   int64_t workspace_samples = 0;
@@ -88,6 +91,7 @@ struct BenchResult {
   // The batch's ratios (#29), machine-independent: the batch's poses/s on 1 thread times the
   // single-pose time (its SIMD gain); 2 threads over 1; the workspace over the bare batch FK.
   double batch_simd_speedup() const { return batch_fk_poses_per_s_1 * fk_ns * 1e-9; }
+  double batch_simd_speedup_avx2() const { return batch_fk_avx2_poses_per_s_1 * fk_ns * 1e-9; }
   double batch_thread_scaling() const { return batch_fk_poses_per_s_2 / batch_fk_poses_per_s_1; }
   double workspace_overhead() const { return workspace_map_s / workspace_bare_fk_s; }
 };
