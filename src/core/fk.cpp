@@ -601,7 +601,9 @@ template <class V, size_t... L>
 ARMKIN_INLINE void lanes_of(V& out, const double* const* rows, size_t k, std::index_sequence<L...>) {
   out = V{rows[L][k]...};
 }
-constexpr int kBlockFrames = 16;  // longer chains take batch_kernel's path
+// Longer chains take batch_kernel's path: the two orders' roundings drift apart with the chain's
+// length (1.3e-15 m on a 10-frame trap chain, beyond the 1e-15 bound).
+constexpr int kBlockFrames = 8;
 
 template <class C>
 ARMKIN_INLINE void batch_end_positions(const Chain& chain, const double* q, int count, double* p_WE) {
