@@ -215,10 +215,10 @@ endif()
 # The second URDF reader: urdfdom into a chain's arrays, without MuJoCo (src/urdf/). Without
 # urdfdom, armkin::urdf::read_urdf says in one line that this build has no urdfdom.
 if(ARMKIN_WITH_URDFDOM)
-  add_library(armkin_urdf src/urdf/urdf_reader.cpp)
+  add_library(armkin_urdf src/urdf/urdf_reader.cpp src/urdf/urdf_file.cpp)
   target_link_libraries(armkin_urdf PUBLIC armkin_core PRIVATE urdfdom::urdfdom_model)
 else()
-  add_library(armkin_urdf src/urdf/urdf_reader_none.cpp)
+  add_library(armkin_urdf src/urdf/urdf_reader_none.cpp src/urdf/urdf_file.cpp)
   target_link_libraries(armkin_urdf PUBLIC armkin_core)
 endif()
 target_compile_options(armkin_urdf PRIVATE ${ARMKIN_WARNINGS})

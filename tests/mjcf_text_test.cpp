@@ -12,6 +12,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/model_file.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin {
@@ -195,10 +196,44 @@ TEST(MjcfText, StructureMismatchIsNamed) {
   }
 }
 
+// fk-diff --offsets-from text reads the document the MuJoCo loader read and pre-edited (one parse):
+// what the pre-edit drops or rewrites (a missing mesh, its geom and contact pair, MuJoCo 3
+// attributes below MuJoCo 3, asset paths, an added <compiler>) must change nothing the text
+// reader returns.
+TEST(MjcfText, TheLoadersEditedDocumentGivesTheSameArrays) {
+  const std::string xml =
+      "<mujoco><compiler meshdir=\"assets\"/><asset><mesh name=\"m\" file=\"gone.stl\"/></asset>"
+      "<default><joint actuatorfrcrange=\"-1 1\" range=\"-30 60\"/></default>"
+      "<worldbody><body name=\"a\" pos=\"0.1 0 0\" quat=\"0.9 0.1 0.2 0.3\" gravcomp=\"1\">"
+      "<joint name=\"h\" axis=\"1 2 3\" ref=\"30\" limited=\"true\" actuatorfrcrange=\"-2 2\"/>"
+      "<geom name=\"shell\" type=\"mesh\" mesh=\"m\"/><geom name=\"keep\" size=\"0.1\"/>"
+      "<body name=\"b\" pos=\"0 0.2 0\"><joint name=\"s\" type=\"slide\" axis=\"0 0 2\"/><geom size=\"0.1\"/>"
+      "<site name=\"tip\" pos=\"0 0 0.1\" quat=\"1 1 0 0\"/></body></body></worldbody>"
+      "<contact><pair geom1=\"shell\" geom2=\"keep\"/></contact></mujoco>";
+  const std::string path = test::write_temp_xml(xml, "edited");
+  const KinematicArrays fresh = read_mjcf_text(path);
+  ModelFile file = read_model_file(path);
+  const mj::PreparedModel prepared = mj::prepare_model_file(file, {mj::ModelUse::kKinematics, 2002002});
+  ASSERT_EQ(prepared.edits.notes.size(), 2u);  // the mesh and the MuJoCo 3 attributes went
+  EXPECT_EQ(prepared.edits.mesh_geoms_dropped, 1);
+  EXPECT_EQ(prepared.edits.contact_pairs_dropped, 1);
+  const KinematicArrays edited = read_mjcf_text(file);
+  expect_same_arrays(edited, fresh);
+  EXPECT_EQ(edited.jnt_range, fresh.jnt_range);
+  EXPECT_EQ(edited.jnt_type, fresh.jnt_type);
+  EXPECT_NEAR(edited.jnt_range[1], 60 * 3.14159265358979323846 / 180, 1e-15);  // from the default
+}
+
 TEST(MjcfText, MissingOrBrokenFiles) {
   EXPECT_THROW(read_mjcf_text("/nonexistent/model.xml"), InputError);
   EXPECT_THROW(read_mjcf_text(test::write_temp_xml("<mujoco><worldbody>", "broken")), InputError);
-  EXPECT_THROW(read_mjcf_text(test::write_temp_xml("<robot name=\"urdf\"/>", "urdf")), InputError);
+  const std::string urdf = test::write_temp_xml("<robot name=\"urdf\"/>", "urdf");
+  try {
+    read_mjcf_text(urdf);
+    ADD_FAILURE() << "a URDF was read as MJCF";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), urdf + " has no <mujoco> root element");
+  }
 }
 
 }  // namespace

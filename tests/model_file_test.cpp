@@ -306,6 +306,28 @@ TEST(ModelFile, MjcfMissingMeshesAreDroppedForKinematicsOnly) {
   EXPECT_EQ(physics.model->npair, 1);
 }
 
+// The loader from a file read once (what fk-diff does) edits and prints as from the path; a
+// document is pre-edited once only.
+TEST(ModelFile, AFileReadOnceIsPreparedAsThePathIs) {
+  const fs::path d = fresh_dir("read-once");
+  const std::string path = write(d / "arm.xml", kMeshArm);
+  write(d / "parts/assets.xml", kMeshAssets);
+  write_stl(d / "assets/tetra.stl");
+  const mj::PreparedModel by_path = mj::prepare_model_file(path);
+  ModelFile file = read_model_file(path);
+  EXPECT_EQ(file.included(), (std::vector<std::string>{(d / "parts/assets.xml").string()}));
+  const mj::PreparedModel by_file = mj::prepare_model_file(file);
+  EXPECT_FALSE(by_file.xml.empty());
+  EXPECT_EQ(by_file.xml, by_path.xml);
+  EXPECT_EQ(by_file.edits.notes, by_path.edits.notes);
+  EXPECT_EQ(by_file.edits.missing_files, by_path.edits.missing_files);
+  EXPECT_THROW(mj::prepare_model_file(file), std::logic_error);
+  ModelFile again = read_model_file(path);
+  const mj::LoadedModel loaded = mj::load_model_file(again);
+  EXPECT_EQ(loaded.model->ngeom, 1);
+  EXPECT_EQ(loaded.format, ModelFormat::kMjcf);
+}
+
 TEST(ModelFile, MissingAndCyclicIncludesAreOneLine) {
   const fs::path d = fresh_dir("includes");
   const std::string a = write(d / "a.xml", "<mujoco><include file='nowhere.xml'/></mujoco>");

@@ -188,5 +188,25 @@ TEST(UrdfReader, BadFilesAreOneLine) {
   EXPECT_THROW(urdf::read_urdf("/nonexistent/robot.urdf"), InputError);
 }
 
+// Through the layer's one entry: the format is read_model_file's; urdfdom still parses the text.
+TEST(UrdfReader, TheLayersModelFileGivesTheSameArrays) {
+  const std::string path = write_urdf("layer.urdf", kTrapUrdf);
+  const KinematicArrays by_file = urdf::read_urdf(read_model_file(path));
+  const KinematicArrays by_path = urdf::read_urdf(path);
+  EXPECT_EQ(by_file.body_names, by_path.body_names);
+  EXPECT_EQ(by_file.body_pos, by_path.body_pos);
+  EXPECT_EQ(by_file.body_quat, by_path.body_quat);
+  EXPECT_EQ(by_file.jnt_axis, by_path.jnt_axis);
+  EXPECT_EQ(by_file.jnt_range, by_path.jnt_range);
+  EXPECT_GT(by_file.njnt, 0);
+  const std::string mjcf = write_urdf("robot.urdf", "<mujoco><worldbody/></mujoco>");
+  try {
+    urdf::read_urdf(read_model_file(mjcf));
+    ADD_FAILURE() << "MJCF read by urdfdom";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "urdfdom reads URDF files; '" + mjcf + "' is MJCF");
+  }
+}
+
 }  // namespace
 }  // namespace armkin

@@ -16,6 +16,7 @@
 #include "armkin/kinematic_fit.hpp"
 #include "armkin/mjcf_text.hpp"
 #include "armkin/mjcf_write.hpp"
+#include "armkin/model_io.hpp"
 #include "armkin/random.hpp"
 #include "armkin/spatial.hpp"
 #include "armkin/stats.hpp"

@@ -6,13 +6,15 @@
 #include <string>
 
 #include "armkin/chain.hpp"
+#include "armkin/model_io.hpp"
 
 namespace armkin {
 
-// Reads model_path (and the files it <include>s, spliced in place as MuJoCo does, relative to
-// the main file's directory) with tinyxml2 and returns the arrays a chain is made from, numbered
-// as MuJoCo numbers them: bodies in depth-first document order, each body's joints and sites in
-// the order they appear, joints and sites of the world first.
+// Reads an MJCF file's document (model_io.hpp: the files it <include>s are spliced in place as
+// MuJoCo does, relative to the main file's directory) and returns the arrays a chain is made
+// from, numbered as MuJoCo numbers them: bodies in depth-first document order, each body's
+// joints and sites in the order they appear, joints and sites of the world first. A command that
+// also compiles the file passes the ModelFile the MuJoCo loader read, so the file is parsed once.
 //
 // The frame numbers are taken as written: body pos and quat, joint axis and pos, site pos and
 // quat, with MuJoCo's defaults where an attribute is absent (pos 0, quat 1 0 0 0, axis 0 0 1).
@@ -26,9 +28,11 @@ namespace armkin {
 // class that sets a frame attribute (joint pos, axis or ref; site pos, quat or their
 // alternatives); compiler angle="degree" together with an axis-angle; compiler
 // coordinate="global" or fusestatic="true"; <frame>, <replicate>, <composite>, <flexcomp>,
-// <attach>. Also for a file that is missing or not XML, or a number that does not parse, and for
-// an <include> that is missing, has no <mujoco> root, includes itself or nests too deep (the
-// splicer the MuJoCo loader uses too: src/core/model_xml.hpp).
+// <attach>. Also for a URDF ("<path> has no <mujoco> root element") and a number that does not
+// parse.
+KinematicArrays read_mjcf_text(const ModelFile& file);
+// read_model_file(model_path), then the above: also throws read_model_file's errors (a file that
+// is missing or not XML, a number that is not finite, a bad <include>).
 KinematicArrays read_mjcf_text(const std::string& model_path);
 
 // Checks that arrays read from the text number the model as the compiled arrays do: the same

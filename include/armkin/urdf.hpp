@@ -1,11 +1,14 @@
 // A second, independent reading of URDF: urdfdom (the ROS parser) straight into the arrays a
 // chain is built from, without MuJoCo. fk-diff --reader urdfdom checks it against MuJoCo's own
-// import of the same file. This header includes neither MuJoCo nor urdfdom.
+// import of the same file. Part of the model-I/O layer (model_io.hpp): it takes the layer's
+// ModelFile, whose format says it is URDF, and keeps urdfdom's own parser for the file's text
+// (the independent reading). This header includes neither MuJoCo nor urdfdom.
 #pragma once
 
 #include <string>
 
 #include "armkin/chain.hpp"
+#include "armkin/model_io.hpp"
 
 namespace armkin::urdf {
 
@@ -19,8 +22,11 @@ namespace armkin::urdf {
 //     unlimited hinge, prismatic: a limited slide, fixed: no joint; qpos0 is 0;
 //   - bodies depth first from the root, parents before children (sibling order is urdfdom's,
 //     which may differ from MuJoCo's: compare by name); no sites.
-// Throws InputError with urdfdom's message when it cannot parse the file, and for floating or
-// planar joints (not supported).
+// Throws InputError for a file whose format is not URDF ("urdfdom reads URDF files; '<path>' is
+// MJCF"), with urdfdom's message when it cannot parse the file, and for floating or planar
+// joints (not supported).
+KinematicArrays read_urdf(const ModelFile& file);
+// urdfdom on path directly (no format check): also throws "URDF file '<path>' not found".
 KinematicArrays read_urdf(const std::string& path);
 
 }  // namespace armkin::urdf

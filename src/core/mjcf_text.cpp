@@ -1,5 +1,5 @@
-// The kinematic numbers of an MJCF file as written (see armkin/mjcf_text.hpp). tinyxml2 reads the
-// text; nothing here includes MuJoCo.
+// The kinematic numbers of an MJCF file as written (see armkin/mjcf_text.hpp), read from the
+// model-I/O layer's document (model_xml.hpp); nothing here includes MuJoCo.
 #include "armkin/mjcf_text.hpp"
 
 #include <tinyxml2.h>
@@ -8,9 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <map>
-#include <memory>
 #include <set>
 #include <type_traits>
 
@@ -21,8 +19,6 @@ namespace armkin {
 
 namespace {
 
-namespace fs = std::filesystem;
-using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -72,16 +68,6 @@ void normalise(double* v, int n, const XMLElement* e, const char* attribute) {
   if (!(norm > 1e-14))
     throw InputError(describe(e) + " attribute '" + attribute + "' has zero length");
   for (int i = 0; i < n; ++i) v[i] /= norm;
-}
-
-// Loads the main file; its root must be <mujoco>.
-std::unique_ptr<XMLDocument> load(const fs::path& path) {
-  auto doc = std::make_unique<XMLDocument>();
-  xml::load(*doc, path.string(), "model '" + path.string() + "'");
-  const XMLElement* root = doc->RootElement();
-  if (!root || std::strcmp(root->Name(), "mujoco") != 0)
-    throw InputError(path.string() + " has no <mujoco> root element");
-  return doc;
 }
 
 // Attributes a default class sets on joints and sites, with the classes' inheritance resolved.
@@ -259,11 +245,11 @@ bool is_true(const char* v) { return v && std::strcmp(v, "true") == 0; }
 
 }  // namespace
 
-KinematicArrays read_mjcf_text(const std::string& model_path) {
-  const fs::path path(model_path);
-  auto doc = load(path);
-  XMLElement* root = doc->RootElement();
-  xml::splice_includes(root, path, model_path);
+KinematicArrays read_mjcf_text(const std::string& model_path) { return read_mjcf_text(read_model_file(model_path)); }
+
+KinematicArrays read_mjcf_text(const ModelFile& file) {
+  if (file.format() != ModelFormat::kMjcf) throw InputError(file.path() + " has no <mujoco> root element");
+  const XMLElement* root = xml::document(file).RootElement();
 
   Reader r;
   for (const XMLElement* c = root->FirstChildElement("compiler"); c; c = c->NextSiblingElement("compiler")) {

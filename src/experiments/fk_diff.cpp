@@ -70,10 +70,10 @@ std::string reader_name(Reader reader) { return name_of(kReaderNames, reader); }
 namespace {
 // armkin's chain from urdfdom's reading of the file, checked to be the same path of the same
 // bodies and joints as MuJoCo's (the reference is indexed through MuJoCo's chain).
-Chain urdfdom_chain(const std::string& path, const ChainSpec& spec, const Chain& mujoco) {
-  if (mj::prepare_model_file(path).format != mj::ModelFormat::kUrdf)
-    throw ParamError("{reader} urdfdom reads URDF files; '" + path + "' is MJCF");
-  KinematicArrays arrays = urdf::read_urdf(path);
+Chain urdfdom_chain(const ModelFile& file, const ChainSpec& spec, const Chain& mujoco) {
+  if (file.format() != ModelFormat::kUrdf)
+    throw ParamError("{reader} urdfdom reads URDF files; '" + file.path() + "' is MJCF");
+  KinematicArrays arrays = urdf::read_urdf(file);
   arrays.mujoco_arithmetic = mujoco.mujoco_arithmetic();  // the MuJoCo that answers (version.hpp)
   Chain chain = extract_chain(arrays, spec);
   std::vector<std::string> a, b;
@@ -97,7 +97,8 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
     // The chain from the numbers as typed; the compiled model stays only as the reference (its
     // ids and addresses, checked to be the text's, say where to read MuJoCo's answers).
     // The reader does not know the command line; its refusals get the option's name here.
-    KinematicArrays text = with_prefix("{offsets_from} text: ", [&] { return read_mjcf_text(arm.model_path); });
+    // The document the loader read and pre-edited: its edits place no frame (model_io.hpp).
+    KinematicArrays text = with_prefix("{offsets_from} text: ", [&] { return read_mjcf_text(*arm.file); });
     check_same_structure(text, arm.arrays);
     text.mujoco_arithmetic = arm.arrays.mujoco_arithmetic;  // the MuJoCo that answers (version.hpp)
     Chain typed = extract_chain(text, config.chain);
@@ -110,7 +111,7 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   if (config.reader == Reader::kUrdfdom) {
     if (config.offsets_from == OffsetsFrom::kText)
       throw ParamError("{reader} urdfdom and {offsets_from} text are two sources for armkin's chain; pick one");
-    urdf_chain = urdfdom_chain(arm.model_path, config.chain, arm.chain);
+    urdf_chain = urdfdom_chain(*arm.file, config.chain, arm.chain);
   }
   const Chain& chain = config.reader == Reader::kUrdfdom ? urdf_chain : arm.chain;
 

@@ -9,7 +9,8 @@ namespace armkin::experiments {
 ReferenceArm load_reference_arm(const std::string& model_path, const ChainSpec& spec) {
   ReferenceArm arm;
   arm.model_path = model_path.empty() ? mj::default_model_path() : model_path;
-  mj::LoadedModel loaded = mj::load_model_file(arm.model_path);
+  arm.file = read_model_file(arm.model_path);
+  mj::LoadedModel loaded = mj::load_model_file(*arm.file);
   arm.notes = std::move(loaded.notes);
   arm.model = std::move(loaded.model);
   arm.data = mj::make_data(arm.model.get());

@@ -1,8 +1,8 @@
-// Reading MJCF and URDF files as users have them (tinyxml2 for the edits), then compiling them.
+// Editing MJCF and URDF files as users have them (the model-I/O layer's document, src/core/model_xml.hpp),
+// then compiling them.
 #include "armkin/mujoco/model_file.hpp"
 
 #include <mujoco/mujoco.h>
-#include <locale.h>
 #include <tinyxml2.h>
 #include <unistd.h>
 
@@ -28,9 +28,6 @@ namespace armkin::mj {
 namespace fs = std::filesystem;
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
-
-constexpr EnumName<ModelFormat> kModelFormatNames[] = {{ModelFormat::kMjcf, "MJCF"}, {ModelFormat::kUrdf, "URDF"}};
-std::string format_name(ModelFormat format) { return name_of(kModelFormatNames, format); }
 
 const std::vector<Mujoco3Attribute>& mujoco3_physics_attributes() {
   // Each was checked against MuJoCo 2.2.2 (model_file_test rejects them one by one there): an
@@ -100,92 +97,6 @@ void for_each_element(XMLElement* e, const F& f) {
   }
 }
 
-// Same, including defaults.
-template <class F>
-void for_each_element_all(XMLElement* e, const F& f) {
-  for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-    f(c);
-    for_each_element_all(c, f);
-  }
-}
-
-// ------------------------------------------------------------------- numbers as written
-
-// Attributes whose values are names, references to other elements, file paths or the URDF joint
-// type: text, never numbers, so a body named "nan" or a mesh file "inf" is not refused. The
-// same attribute names in MJCF and URDF; every other attribute is read as numbers.
-bool is_text_attribute(std::string_view element, std::string_view attribute) {
-  static const std::set<std::string_view> text{
-      "name", "class", "childclass", "model", "prefix", "type",
-      // MJCF references
-      "body", "body1", "body2", "joint", "joint1", "joint2", "jointinparent", "geom", "geom1", "geom2", "site",
-      "tendon", "tendon1", "tendon2", "actuator", "mesh", "material", "texture", "hfield", "skin", "cranksite",
-      "slidersite", "sidesite", "refsite", "objname", "refname", "target", "plugin", "instance",
-      // files and directories
-      "file", "fileback", "filedown", "filefront", "fileleft", "fileright", "fileup", "meshdir", "texturedir",
-      "assetdir", "content_type",
-      // URDF: link references, mesh files, Gazebo's references
-      "link", "filename", "reference"};
-  if (attribute.find(':') != std::string_view::npos) return true;  // xmlns:xacro and other namespaces
-  return text.count(attribute) > 0 || (element == "text" && attribute == "data");
-}
-
-// A token that reads as a whole number in the C locale (whatever locale the caller set): MuJoCo
-// and urdfdom read "nan", "-NaN", "inf", "Infinity" and overflow such as 1e999 as numbers.
-bool parse_number(const std::string& token, double& value) {
-  static const locale_t c_locale = newlocale(LC_ALL_MASK, "C", nullptr);
-  const char* begin = token.c_str();
-  char* end = nullptr;
-  value = c_locale ? strtod_l(begin, &end, c_locale) : std::strtod(begin, &end);
-  return end != begin && *end == '\0';
-}
-
-// "body 'l2'"; an element without a name after its nearest named (or default) ancestor: "joint
-// 'shoulder' origin", "default class 'arm' joint", "body 'l2' inertial"; else after its parent:
-// "worldbody geom".
-std::string element_label(const XMLElement* e) {
-  const auto own = [](const XMLElement* x) -> std::string {
-    const std::string tag = x->Name();
-    if (tag == "default") return "default class '" + (x->Attribute("class") ? attr(x, "class") : "main") + "'";
-    return x->Attribute("name") ? tag + " '" + attr(x, "name") + "'" : "";
-  };
-  if (const std::string s = own(e); !s.empty()) return s;
-  const auto up = [](const XMLElement* x) { return x->Parent() ? x->Parent()->ToElement() : nullptr; };
-  for (const XMLElement* a = up(e); a; a = up(a))
-    if (const std::string s = own(a); !s.empty()) return s + " " + e->Name();
-  return up(e) ? std::string(up(e)->Name()) + " " + e->Name() : std::string(e->Name());
-}
-
-// Every number of every attribute of the file's text must be finite. MuJoCo 2.2.2 turns a whole
-// vector into zeros when its first entry is nan (with only a warning) and takes inf silently,
-// so a frame offset could vanish before any check on the compiled model saw it. `where` names
-// the file ("model 'a.xml'", "model 'a.xml', included file 'b.xml'").
-void check_numbers(XMLElement* root, const std::string& where) {
-  const auto check = [&](const XMLElement* e) {
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-      if (is_text_attribute(e->Name(), a->Name())) continue;
-      const std::string value = a->Value();
-      std::vector<std::string> tokens;
-      for (size_t i = value.find_first_not_of(" \t\r\n"); i != std::string::npos;) {
-        const size_t j = value.find_first_of(" \t\r\n", i);
-        tokens.push_back(value.substr(i, j == std::string::npos ? std::string::npos : j - i));
-        i = j == std::string::npos ? j : value.find_first_not_of(" \t\r\n", j);
-      }
-      for (size_t k = 0; k < tokens.size(); ++k) {
-        double v = 0;
-        if (!parse_number(tokens[k], v) || std::isfinite(v)) continue;  // a keyword, or a good number
-        const std::string shown = value.size() <= 48 ? value : value.substr(0, 45) + "...";
-        throw InputError(where + " line " + std::to_string(e->GetLineNum()) + ": " + element_label(e) + " " + a->Name() +
-                         " is not finite (\"" + shown + "\"" +
-                         (tokens.size() > 1 ? ", entry " + std::to_string(k + 1) + " is " + tokens[k] : "") +
-                         "); every number in a model file must be finite");
-      }
-    }
-  };
-  check(root);
-  for_each_element_all(root, check);
-}
-
 struct MjcfDirs {
   std::string meshdir, texturedir, assetdir;
   bool strippath = false;
@@ -194,7 +105,7 @@ struct MjcfDirs {
 
 MjcfDirs read_compiler(XMLElement* root) {
   MjcfDirs d;
-  for_each_element_all(root, [&](XMLElement* e) {
+  xml::for_each_element_all(root, [&](XMLElement* e) {
     if (std::string(e->Name()) != "compiler") return;
     if (e->Attribute("meshdir")) d.meshdir = attr(e, "meshdir");
     if (e->Attribute("texturedir")) d.texturedir = attr(e, "texturedir");
@@ -251,18 +162,16 @@ std::string missing_error(const std::string& path, const ModelFileEdits& e) {
 // comes near the bound.
 void check_body_count(XMLElement* root, const std::string& path, const char* tag) {
   long count = 0;
-  for_each_element_all(root, [&](XMLElement* e) { count += std::string(e->Name()) == tag; });
+  xml::for_each_element_all(root, [&](XMLElement* e) { count += std::string(e->Name()) == tag; });
   if (count > kMaxModelBodies)
     throw InputError("model '" + path + "' has " + std::to_string(count) + " <" + tag + "> elements; armkin loads at most " +
                      std::to_string(kMaxModelBodies));
 }
 
-void prepare_mjcf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options, int version) {
+// doc: read_model_file's, includes spliced and numbers checked.
+void prepare_mjcf(XMLDocument& doc, const fs::path& model_dir, PreparedModel& out, const ModelFileOptions& options,
+                  int version) {
   XMLElement* root = doc.RootElement();
-  const fs::path model_dir = fs::absolute(out.path).parent_path();
-  xml::splice_includes(root, out.path, out.path, [&](XMLElement* included, const std::string& file) {
-    check_numbers(included, "model '" + out.path + "', included file '" + file + "'");
-  });
   check_body_count(root, out.path, "body");
   const MjcfDirs dirs = read_compiler(root);
   const std::string meshdir = dirs.meshdir.empty() ? dirs.assetdir : dirs.meshdir;
@@ -310,7 +219,7 @@ void prepare_mjcf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& 
   // MuJoCo 3 attributes that this MuJoCo rejects and kinematics does not read.
   if (kinematics && rejects_mujoco3_attributes(version)) {
     std::vector<std::pair<std::string, int>> counts;  // "kv on position", in first-seen order
-    for_each_element_all(root, [&](XMLElement* e) {
+    xml::for_each_element_all(root, [&](XMLElement* e) {
       for (const auto& a : mujoco3_physics_attributes()) {
         if (a.element != e->Name() || !e->Attribute(a.attribute.c_str())) continue;
         if (!a.value.empty() && attr(e, a.attribute.c_str()) != a.value) continue;
@@ -338,7 +247,7 @@ void prepare_mjcf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& 
   if (edits.notes.empty()) return;  // compiles from its own path, as it is
 
   // The edited text is compiled from elsewhere: make every file it names absolute.
-  for_each_element_all(root, [&](XMLElement* e) {
+  xml::for_each_element_all(root, [&](XMLElement* e) {
     const std::string name = e->Name();
     if (name == "mesh" || name == "hfield" || name == "skin") {
       if (e->Attribute("file"))
@@ -432,9 +341,9 @@ void check_urdf_joints(const XMLElement* robot, const std::string& path) {
       throw InputError(where + " is " + type + " and has no <limit>; give <limit lower=\"...\" upper=\"...\"> "
                        "(or make it continuous)");
     double lower = 0, upper = 0;
-    if (limit->Attribute("lower") && !parse_number(attr(limit, "lower"), lower))
+    if (limit->Attribute("lower") && !xml::parse_number(attr(limit, "lower"), lower))
       throw InputError(where + ": <limit lower> \"" + attr(limit, "lower") + "\" is not a number");
-    if (limit->Attribute("upper") && !parse_number(attr(limit, "upper"), upper))
+    if (limit->Attribute("upper") && !xml::parse_number(attr(limit, "upper"), upper))
       throw InputError(where + ": <limit upper> \"" + attr(limit, "upper") + "\" is not a number");
     if (lower > upper)
       throw InputError(where + ": <limit> has lower " + number_text(lower) + " above upper " + number_text(upper) +
@@ -442,12 +351,11 @@ void check_urdf_joints(const XMLElement* robot, const std::string& path) {
   }
 }
 
-void prepare_urdf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& options) {
+void prepare_urdf(XMLDocument& doc, const fs::path& dir, PreparedModel& out, const ModelFileOptions& options) {
   XMLElement* robot = doc.RootElement();
   check_urdf_joint_types(robot, out.path);
   check_urdf_joints(robot, out.path);
   check_body_count(robot, out.path, "link");
-  const fs::path dir = fs::absolute(out.path).parent_path();
   ModelFileEdits& edits = out.edits;
   const bool kinematics = options.use == ModelUse::kKinematics;
 
@@ -505,7 +413,7 @@ void prepare_urdf(XMLDocument& doc, PreparedModel& out, const ModelFileOptions& 
   doc.Print(&printer);
   out.xml = printer.CStr();
   out.source_lines.push_back(robot->GetLineNum());
-  for_each_element_all(robot, [&](XMLElement* e) { out.source_lines.push_back(e->GetLineNum()); });
+  xml::for_each_element_all(robot, [&](XMLElement* e) { out.source_lines.push_back(e->GetLineNum()); });
 }
 
 // A fresh directory of armkin's own for one edited model, removed with everything in it.
@@ -531,39 +439,23 @@ class TempDir {
 }  // namespace
 
 
-PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions& options) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError("model file '" + path + "' not found");
-  if (!fs::is_regular_file(path, ec)) throw InputError("model path '" + path + "' is not a file");
+PreparedModel prepare_model_file(ModelFile& file, const ModelFileOptions& options) {
+  ModelFile::Dom& dom = file.dom();
+  if (dom.prepared) throw std::logic_error("prepare_model_file: '" + file.path() + "' was prepared already");
+  dom.prepared = true;
   PreparedModel out;
-  out.path = path;
-  XMLDocument doc;
-  const std::string neither = "model '" + path + "' is neither MJCF nor URDF";
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
-    // A broken MJCF or URDF is named as such; anything else is neither.
-    std::ifstream in(path, std::ios::binary);
-    std::string head(4096, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<size_t>(in.gcount()));
-    for (const auto& [tag, format] : {std::pair{"<mujoco", ModelFormat::kMjcf}, std::pair{"<robot", ModelFormat::kUrdf}})
-      if (head.find(tag) != std::string::npos)
-        throw InputError("model '" + path + "' looks like " + format_name(format) + " but is not well-formed XML (" +
-                         xml::error_text(doc) + ")");
-    throw InputError(neither + ": it is not XML (" + xml::error_text(doc) + ")");
-  }
-  XMLElement* root = doc.RootElement();
-  const std::string name = root ? root->Name() : "";
-  if (name == "mujoco" || name == "robot") check_numbers(root, "model '" + path + "'");
-  if (name == "mujoco") {
-    out.format = ModelFormat::kMjcf;
-    prepare_mjcf(doc, out, options, options.mujoco_version > 0 ? options.mujoco_version : mj_version());
-  } else if (name == "robot") {
-    out.format = ModelFormat::kUrdf;
-    prepare_urdf(doc, out, options);
-  } else {
-    throw InputError(neither + ": its root element is <" + name + ">, not <mujoco> (MJCF) or <robot> (URDF)");
-  }
+  out.path = file.path();
+  out.format = file.format();
+  if (file.format() == ModelFormat::kMjcf)
+    prepare_mjcf(dom.doc, file.dir(), out, options, options.mujoco_version > 0 ? options.mujoco_version : mj_version());
+  else
+    prepare_urdf(dom.doc, file.dir(), out, options);
   return out;
+}
+
+PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions& options) {
+  ModelFile file = read_model_file(path);
+  return prepare_model_file(file, options);
 }
 
 namespace {
@@ -582,7 +474,7 @@ bool user_lines(const PreparedModel& prepared, char* error, size_t size) {
   XMLDocument edited;
   if (edited.Parse(prepared.xml.c_str()) != tinyxml2::XML_SUCCESS || !edited.RootElement()) return false;
   std::vector<int> lines{edited.RootElement()->GetLineNum()};
-  for_each_element_all(edited.RootElement(), [&](XMLElement* e) { lines.push_back(e->GetLineNum()); });
+  xml::for_each_element_all(edited.RootElement(), [&](XMLElement* e) { lines.push_back(e->GetLineNum()); });
   if (lines.size() != prepared.source_lines.size()) return false;
   for (size_t i = 0; i < lines.size(); ++i) {
     if (lines[i] != line) continue;
@@ -623,7 +515,12 @@ ModelPtr compile_prepared(const PreparedModel& prepared) {
 }
 
 LoadedModel load_model_file(const std::string& path, const ModelFileOptions& options) {
-  PreparedModel prepared = prepare_model_file(path, options);
+  ModelFile file = read_model_file(path);
+  return load_model_file(file, options);
+}
+
+LoadedModel load_model_file(ModelFile& file, const ModelFileOptions& options) {
+  PreparedModel prepared = prepare_model_file(file, options);
   LoadedModel out;
   out.model = compile_prepared(prepared);
   out.path = prepared.path;

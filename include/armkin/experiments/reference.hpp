@@ -3,10 +3,12 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/model_io.hpp"
 #include "armkin/mujoco/model.hpp"
 
 namespace armkin::experiments {
@@ -21,6 +23,9 @@ struct ReferenceArm {
   mj::ModelPtr model;
   mj::DataPtr data;
   std::vector<std::string> notes;  // what loading dropped from the file (model_file.hpp)
+  // The file as read once (model_io.hpp), its document pre-edited for MuJoCo: fk-diff's text
+  // reader and urdfdom's format check read it instead of parsing the file again.
+  std::optional<ModelFile> file;
 };
 
 // Loads model_path (empty: the embedded SO-101) and extracts the chain for spec.

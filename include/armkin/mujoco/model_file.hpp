@@ -1,6 +1,8 @@
 // Model files as users have them: MJCF or URDF (told apart by the root element, not the file
-// name), with mesh files that may be missing and attributes from a newer MuJoCo. The one loader
-// behind every command's --model. Does not include <mujoco/mujoco.h>.
+// name, in the model-I/O layer: armkin/model_io.hpp), with mesh files that may be missing and
+// attributes from a newer MuJoCo. The one loader behind every command's --model: its pre-edit
+// step checks and edits the layer's document before MuJoCo's own parser sees the file. Does not
+// include <mujoco/mujoco.h>.
 //
 // For kinematics, what cannot change a frame may be dropped before MuJoCo compiles the file:
 // geoms whose mesh file is missing (with their mesh assets and the contact pairs that name them),
@@ -13,15 +15,15 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/model_io.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/version.hpp"
 
 namespace armkin::mj {
 
-enum class ModelFormat { kMjcf, kUrdf };
-
-// "MJCF" or "URDF".
-std::string format_name(ModelFormat format);
+// The layer's (model_io.hpp).
+using armkin::ModelFormat;
+using armkin::format_name;
 
 // What the model is loaded for.
 enum class ModelUse {
@@ -61,15 +63,17 @@ struct PreparedModel {
   std::vector<int> source_lines;
 };
 
-// Reads and edits path for options.use. Throws InputError when the file is missing, is not XML,
-// has a root element other than <mujoco> or <robot>, includes a file that is missing, has a
-// number that is not finite in any attribute of its text or of an included file's (nan, inf,
-// 1e999; names, references and file names are text), has a URDF joint whose type is not
-// revolute, continuous, prismatic, fixed or planar (MuJoCo 2.2.2 crashes on an unknown one, and
-// cannot place a floating one below the root), or (for physics) names mesh files that are
-// missing. Every command's model, and Python's, is read here first.
+// Checks and edits a model file's document for options.use (in place: once per ModelFile; the
+// edits place no frame, so the MJCF text reader may read the same document afterwards). Throws
+// InputError when the file has a URDF joint whose type is not revolute, continuous, prismatic,
+// fixed or planar (MuJoCo 2.2.2 crashes on an unknown one, and cannot place a floating one below
+// the root), or (for physics) names mesh files that are missing. Every command's model, and
+// Python's, is read here first.
 // Also refused there: more than kMaxModelBodies bodies (<body> after includes, URDF <link>); a
 // URDF revolute or prismatic joint without <limit> or with lower above upper; a URDF <mimic>.
+PreparedModel prepare_model_file(ModelFile& file, const ModelFileOptions& options = {});
+// read_model_file(path) (model_io.hpp: a missing file, not XML, neither MJCF nor URDF, a number
+// that is not finite in the file or an included one, a bad <include>), then the above.
 PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions& options = {});
 inline constexpr long kMaxModelBodies = 1000;
 
@@ -86,6 +90,8 @@ struct LoadedModel {
 // a fresh directory of its own, removed afterwards). Throws InputError as prepare_model_file
 // does, or with MuJoCo's message when it rejects the model.
 LoadedModel load_model_file(const std::string& path, const ModelFileOptions& options = {});
+// The same for a file already read (its document is edited in place).
+LoadedModel load_model_file(ModelFile& file, const ModelFileOptions& options = {});
 
 // A MuJoCo 3 attribute that MuJoCo 2.2 rejects and that places no frame, dropped for kinematics
 // below MuJoCo 3 (with value: only when it has that value, e.g. integrator="implicitfast").
