@@ -1,5 +1,6 @@
 // NumPy input checks shared by the bindings.
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <sstream>
 
@@ -34,18 +35,50 @@ std::string shape_string(const py::array& a) {
   return s.str();
 }
 
-long first_non_finite(const double* values, long count) {
-  // A NaN or an infinity has every exponent bit set. The test is an OR over the bits, which the
-  // compiler vectorises (a branch per entry, as in isfinite, it does not); the index is looked
-  // for only when there is one.
-  constexpr uint64_t kExponent = 0x7ff0000000000000ULL;
+namespace {
+// Whether values[0, count) holds a NaN or an infinity. Those have every exponent bit set, and
+// only then does (bits & exponent) + 2^52 carry into the sign bit: an AND, an ADD and an OR per
+// entry, which compilers vectorise even at SSE2 width (the obvious `(bits & exponent) ==
+// exponent` compares 64-bit integers, which SSE2 cannot: GCC left that loop scalar, 5 ms per
+// 10^6 poses of a batch, more than the C++ batch FK spends on them on two threads). Eight
+// accumulators keep the ORs from forming one chain.
+[[gnu::always_inline]] inline bool any_non_finite_body(const double* values, long count) {
+  constexpr uint64_t kExponent = 0x7ff0000000000000ULL, kCarry = 0x0010000000000000ULL;
+  uint64_t acc[8] = {};
+  long i = 0;
+  for (; i + 8 <= count; i += 8)
+    for (int k = 0; k < 8; ++k) {
+      uint64_t bits;
+      std::memcpy(&bits, values + i + k, sizeof bits);
+      acc[k] |= (bits & kExponent) + kCarry;
+    }
   uint64_t any = 0;
-  for (long i = 0; i < count; ++i) {
+  for (; i < count; ++i) {
     uint64_t bits;
     std::memcpy(&bits, values + i, sizeof bits);
-    any |= static_cast<uint64_t>((bits & kExponent) == kExponent);
+    any |= (bits & kExponent) + kCarry;
   }
-  if (!any) return -1;
+  for (uint64_t a : acc) any |= a;
+  return (any >> 63) != 0;
+}
+bool any_non_finite_baseline(const double* values, long count) { return any_non_finite_body(values, count); }
+#if defined(__x86_64__) || defined(__i386__)
+// Four entries per instruction where the CPU has AVX2 (the batch checks 10^6 poses in blocks).
+[[gnu::target("avx2")]] bool any_non_finite_avx2(const double* values, long count) {
+  return any_non_finite_body(values, count);
+}
+const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
+#endif
+bool any_non_finite(const double* values, long count) {
+#if defined(__x86_64__) || defined(__i386__)
+  if (kHaveAvx2) return any_non_finite_avx2(values, count);
+#endif
+  return any_non_finite_baseline(values, count);
+}
+}  // namespace
+
+long first_non_finite(const double* values, long count) {
+  if (!any_non_finite(values, count)) return -1;  // the index is looked for only when there is one
   for (long i = 0; i < count; ++i)
     if (!std::isfinite(values[i])) return i;
   return -1;

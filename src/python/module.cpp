@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <dlfcn.h>
+#include <sys/mman.h>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -37,17 +38,25 @@ namespace {
 
 using Array = py::array_t<double>;
 
-// Large batch outputs come from a small cache of freed blocks: a fresh 100 MB block costs the
-// kernel about 18 ms of page faults and zeroing on this machine, more than the FK of 10^6 poses,
-// and a loop of batch calls would pay it on every call. A block goes back to the cache when its
-// NumPy array is freed (the capsule below); at most kCachedBlocks blocks, kCachedBytes in all, are
-// kept. The arrays are ordinary float64 arrays, every entry written by the FK.
+// Large batch outputs (fk's (N, 3) and (N, 3, 3), jacobian's (N, 6, n)) are blocks of their
+// own that go back to a small cache when their NumPy array is freed (the capsule below), and the
+// next batch takes them from there. Why: a fresh block is new pages, which the kernel zeroes on
+// first touch, inside the batch's threads: 10^6 poses' outputs are 96 MB, and touching them fresh
+// costs about as long as the C++ batch FK of those poses (10 ms). A NumPy view holds its base
+// (the array, which holds the capsule), so a block is reused only once no array sees it: every
+// array returned is new memory that no other live array shares, and the batch writes every entry.
+// The blocks are mapped on 2 MB boundaries with MADV_HUGEPAGE (a hint; ignored where transparent
+// huge pages are off): 512 times fewer page faults on a fresh block, and fewer TLB misses as the
+// batch writes them. Held when free: at most kCachedBlocks blocks and kCachedBytes in all (the
+// oldest dropped first), all of it unmapped when the last Arm is destroyed; _output_cache()
+// reports it (the tests read it).
 class BlockCache {
  public:
-  static constexpr size_t kMinBytes = size_t{1} << 20;  // smaller arrays: NumPy's own allocation
+  static constexpr size_t kMinBytes = size_t{4} << 20;  // smaller arrays: NumPy's own allocation
   static constexpr size_t kCachedBlocks = 4;
   static constexpr size_t kCachedBytes = size_t{512} << 20;
-  static constexpr size_t kHeader = 64;  // the block's size, then the data at 64-byte alignment
+  static constexpr size_t kAlign = size_t{2} << 20;  // a huge page
+  static constexpr size_t kHeader = 64;  // the block's sizes, then the data at 64-byte alignment
   static constexpr unsigned kNumpyDomain = 389047;  // NumPy's tracemalloc domain
 
   static Array make(std::vector<py::ssize_t> shape) {
@@ -63,6 +72,37 @@ class BlockCache {
       instance().give(b);
     });
     return Array(shape, reinterpret_cast<double*>(block + kHeader), owner);
+  }
+
+  // The arms alive: while there is none, nothing is kept.
+  static void arm_made() {
+    std::lock_guard<std::mutex> lock(instance().mutex_);
+    ++instance().arms_;
+  }
+  static void arm_gone() {
+    BlockCache& c = instance();
+    std::vector<char*> drop;
+    {
+      std::lock_guard<std::mutex> lock(c.mutex_);
+      if (--c.arms_ == 0) {
+        drop.swap(c.free_);
+        c.held_ = 0;
+      }
+    }
+    for (char* b : drop) unmap(b);
+  }
+
+  // {"blocks", "bytes"} held now, and the bounds.
+  static py::dict stats() {
+    BlockCache& c = instance();
+    py::dict d;
+    std::lock_guard<std::mutex> lock(c.mutex_);
+    d["blocks"] = c.free_.size();
+    d["bytes"] = c.held_;
+    d["max_blocks"] = kCachedBlocks;
+    d["max_bytes"] = kCachedBytes;
+    d["min_array_bytes"] = kMinBytes;
+    return d;
   }
 
  private:
@@ -84,40 +124,75 @@ class BlockCache {
     static BlockCache* cache = new BlockCache;  // never destroyed: arrays may outlive static destruction
     return *cache;
   }
+  struct Header {
+    size_t bytes;   // the array's
+    size_t mapped;  // the mapping's length
+  };
+  static size_t bytes_of(const char* block) {
+    Header h;
+    std::memcpy(&h, block, sizeof h);
+    return h.bytes;
+  }
+  // A new mapping of kHeader + bytes, rounded up to kAlign and starting on a kAlign boundary (a
+  // huge page can back only an aligned 2 MB range): kAlign more is mapped and the ends cut off.
+  static char* map_block(size_t bytes) {
+    const size_t mapped = (kHeader + bytes + kAlign - 1) / kAlign * kAlign;
+    void* m = mmap(nullptr, mapped + kAlign, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (m == MAP_FAILED) throw std::bad_alloc();
+    char* const start = static_cast<char*>(m);
+    char* const block = reinterpret_cast<char*>((reinterpret_cast<uintptr_t>(start) + kAlign - 1) / kAlign * kAlign);
+    if (block > start) munmap(start, static_cast<size_t>(block - start));
+    if (start + mapped + kAlign > block + mapped) munmap(block + mapped, static_cast<size_t>(start + mapped + kAlign - (block + mapped)));
+#ifdef MADV_HUGEPAGE
+    madvise(block, mapped, MADV_HUGEPAGE);  // a hint: its failure changes nothing but the speed
+#endif
+    const Header h{bytes, mapped};
+    std::memcpy(block, &h, sizeof h);
+    return block;
+  }
+  static void unmap(char* block) {
+    Header h;
+    std::memcpy(&h, block, sizeof h);
+    munmap(block, h.mapped);
+  }
   char* take(size_t bytes) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (size_t i = 0; i < free_.size(); ++i)
-        if (size_of(free_[i]) == bytes) {
+        if (bytes_of(free_[i]) == bytes) {
           char* b = free_[i];
           free_.erase(free_.begin() + static_cast<long>(i));
           held_ -= bytes;
           return b;
         }
     }
-    char* b = static_cast<char*>(std::aligned_alloc(64, (kHeader + bytes + 63) / 64 * 64));
-    if (!b) throw std::bad_alloc();
-    std::memcpy(b, &bytes, sizeof bytes);
-    return b;
+    return map_block(bytes);
   }
   void give(char* block) {
-    const size_t bytes = size_of(block);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (free_.size() < kCachedBlocks && held_ + bytes <= kCachedBytes) {
-      free_.push_back(block);
-      held_ += bytes;
-    } else {
-      std::free(block);
+    const size_t bytes = bytes_of(block);
+    std::vector<char*> drop;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (arms_ > 0 && bytes <= kCachedBytes) {
+        free_.push_back(block);
+        held_ += bytes;
+        // Over a bound: the oldest go, so that a program that moves to another batch size keeps
+        // its new blocks rather than the old ones.
+        while (free_.size() > kCachedBlocks || held_ > kCachedBytes) {
+          drop.push_back(free_.front());
+          held_ -= bytes_of(free_.front());
+          free_.erase(free_.begin());
+        }
+      } else {
+        drop.push_back(block);
+      }
     }
-  }
-  static size_t size_of(const char* block) {
-    size_t bytes;
-    std::memcpy(&bytes, block, sizeof bytes);
-    return bytes;
+    for (char* b : drop) unmap(b);
   }
   std::mutex mutex_;
-  std::vector<char*> free_;
-  size_t held_ = 0;
+  std::vector<char*> free_;  // oldest first
+  size_t held_ = 0;          // bytes of the arrays in free_
+  long arms_ = 0;
 };
 
 // Below this many items a batch runs on the calling thread: waking the workers costs more.
@@ -145,10 +220,15 @@ struct IkBatchSolution {
 
 class Arm {
  public:
-  Arm(const std::string& path, const ChainSpec& spec) : arm_(load(path, spec)), fk_(arm_.chain) {}
+  Arm(const std::string& path, const ChainSpec& spec) : arm_(load(path, spec)), fk_(arm_.chain) { BlockCache::arm_made(); }
   // armkin.from_mujoco: the chain of arrays read off a mujoco.MjModel, with no compiled model of
   // armkin's own (mujoco_fk and usable IK need one: they raise, naming armkin.load).
-  Arm(KinematicArrays arrays, const ChainSpec& spec) : arm_(from_arrays(std::move(arrays), spec)), fk_(arm_.chain) {}
+  Arm(KinematicArrays arrays, const ChainSpec& spec) : arm_(from_arrays(std::move(arrays), spec)), fk_(arm_.chain) {
+    BlockCache::arm_made();
+  }
+  ~Arm() { BlockCache::arm_gone(); }
+  Arm(const Arm&) = delete;
+  Arm& operator=(const Arm&) = delete;
 
   const Chain& chain() const { return arm_.chain; }
   int n() const { return chain().dof(); }
@@ -261,7 +341,7 @@ class Arm {
       return J;
     }
     const long N = batch_rows(q, "q", dof);
-    Array J(std::vector<py::ssize_t>{N, 6, dof});
+    Array J = BlockCache::make({N, 6, dof});
     const JacobianJob job{&chain(), q.data(), J.mutable_data(), dof};
     const int t = thread_count(threads, N);
     long bad = -1;
@@ -792,7 +872,9 @@ Returns (p_WE, R_WE): (3,) position in m and (3, 3) rotation matrix (v_W = R_WE 
 (N, 3) and (N, 3, 3) for a batch. A batch is within 5e-16 m (1e-15 per rotation entry) of the
 single calls, and the same whatever the thread count. A C-contiguous float64 q is read in place; other real dtypes are converted. Raises
 ValueError for a wrong shape, a complex or non-numeric dtype, or a non-finite entry. Batches
-release the GIL.)";
+release the GIL. A batch's arrays are new and the caller's own; one of 4 MiB or more takes memory
+that an earlier batch's freed array used (no page zeroing; at most 4 such blocks, 512 MB, are
+kept free, none once no Arm is left), never memory a live array or view still uses.)";
 
 const char* kJacobianDoc = R"(Geometric Jacobian of the end frame, world-aligned, at the end-frame point
 (the layout of MuJoCo's mj_jacSite).
@@ -802,7 +884,8 @@ threads  batches only: worker threads, 1 to 64 (None: all cores, at most 64, whe
          else 1).
 
 Returns (6, n), or (N, 6, n): rows 0-2 are the linear part (m/rad; m/m for a slide), rows 3-5
-the angular part (rad/rad; 0 for a slide). Raises ValueError as fk does.)";
+the angular part (rad/rad; 0 for a slide). Raises ValueError as fk does. A batch's array comes
+from fk's cache of freed output memory when it is 4 MiB or more.)";
 
 const char* kIkDoc = R"(Inverse kinematics: joint coordinates that put the end frame at target.
 
@@ -945,6 +1028,9 @@ void init_module(py::module_& m) {
       py::arg("body") = py::none(), py::arg("joints") = py::none(),
       "An Arm from a compiled model's arrays (see armkin.from_mujoco, which calls it).");
 
+  m.def("_output_cache", &BlockCache::stats,
+        "The cache of large batch outputs (see Arm.fk): {'blocks', 'bytes'} held now, free for the next "
+        "batch, and the bounds {'max_blocks', 'max_bytes', 'min_array_bytes'}.");
   m.def(
       "_rotation_problem",
       [](py::handle R_in) {
