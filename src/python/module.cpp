@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <dlfcn.h>
-#include <sys/mman.h>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -45,18 +44,16 @@ using Array = py::array_t<double>;
 // costs about as long as the C++ batch FK of those poses (10 ms). A NumPy view holds its base
 // (the array, which holds the capsule), so a block is reused only once no array sees it: every
 // array returned is new memory that no other live array shares, and the batch writes every entry.
-// The blocks are mapped on 2 MB boundaries with MADV_HUGEPAGE (a hint; ignored where transparent
-// huge pages are off): 512 times fewer page faults on a fresh block, and fewer TLB misses as the
-// batch writes them. Held when free: at most kCachedBlocks blocks and kCachedBytes in all (the
-// oldest dropped first), all of it unmapped when the last Arm is destroyed; _output_cache()
-// reports it (the tests read it).
+// Held when free: at most kCachedBlocks blocks and kCachedBytes in all (the oldest dropped first),
+// all of it freed when the last Arm is destroyed; _output_cache() reports it (the tests read it).
+// (MADV_HUGEPAGE on the blocks was tried: 54 page faults instead of 23,440 for a fresh 96 MB pair,
+// but 3.5 times the CPU time on this VM, where fresh huge pages are slow to come by.)
 class BlockCache {
  public:
-  static constexpr size_t kMinBytes = size_t{4} << 20;  // smaller arrays: NumPy's own allocation
+  static constexpr size_t kMinBytes = size_t{1} << 20;  // smaller arrays: NumPy's own allocation
   static constexpr size_t kCachedBlocks = 4;
   static constexpr size_t kCachedBytes = size_t{512} << 20;
-  static constexpr size_t kAlign = size_t{2} << 20;  // a huge page
-  static constexpr size_t kHeader = 64;  // the block's sizes, then the data at 64-byte alignment
+  static constexpr size_t kHeader = 64;  // the block's size, then the data at 64-byte alignment
   static constexpr unsigned kNumpyDomain = 389047;  // NumPy's tracemalloc domain
 
   static Array make(std::vector<py::ssize_t> shape) {
@@ -89,7 +86,7 @@ class BlockCache {
         c.held_ = 0;
       }
     }
-    for (char* b : drop) unmap(b);
+    for (char* b : drop) std::free(b);
   }
 
   // {"blocks", "bytes"} held now, and the bounds.
@@ -124,36 +121,16 @@ class BlockCache {
     static BlockCache* cache = new BlockCache;  // never destroyed: arrays may outlive static destruction
     return *cache;
   }
-  struct Header {
-    size_t bytes;   // the array's
-    size_t mapped;  // the mapping's length
-  };
   static size_t bytes_of(const char* block) {
-    Header h;
-    std::memcpy(&h, block, sizeof h);
-    return h.bytes;
+    size_t bytes;
+    std::memcpy(&bytes, block, sizeof bytes);
+    return bytes;
   }
-  // A new mapping of kHeader + bytes, rounded up to kAlign and starting on a kAlign boundary (a
-  // huge page can back only an aligned 2 MB range): kAlign more is mapped and the ends cut off.
-  static char* map_block(size_t bytes) {
-    const size_t mapped = (kHeader + bytes + kAlign - 1) / kAlign * kAlign;
-    void* m = mmap(nullptr, mapped + kAlign, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (m == MAP_FAILED) throw std::bad_alloc();
-    char* const start = static_cast<char*>(m);
-    char* const block = reinterpret_cast<char*>((reinterpret_cast<uintptr_t>(start) + kAlign - 1) / kAlign * kAlign);
-    if (block > start) munmap(start, static_cast<size_t>(block - start));
-    if (start + mapped + kAlign > block + mapped) munmap(block + mapped, static_cast<size_t>(start + mapped + kAlign - (block + mapped)));
-#ifdef MADV_HUGEPAGE
-    madvise(block, mapped, MADV_HUGEPAGE);  // a hint: its failure changes nothing but the speed
-#endif
-    const Header h{bytes, mapped};
-    std::memcpy(block, &h, sizeof h);
-    return block;
-  }
-  static void unmap(char* block) {
-    Header h;
-    std::memcpy(&h, block, sizeof h);
-    munmap(block, h.mapped);
+  static char* new_block(size_t bytes) {
+    char* b = static_cast<char*>(std::aligned_alloc(64, (kHeader + bytes + 63) / 64 * 64));
+    if (!b) throw std::bad_alloc();
+    std::memcpy(b, &bytes, sizeof bytes);
+    return b;
   }
   char* take(size_t bytes) {
     {
@@ -166,7 +143,7 @@ class BlockCache {
           return b;
         }
     }
-    return map_block(bytes);
+    return new_block(bytes);
   }
   void give(char* block) {
     const size_t bytes = bytes_of(block);
@@ -187,7 +164,7 @@ class BlockCache {
         drop.push_back(block);
       }
     }
-    for (char* b : drop) unmap(b);
+    for (char* b : drop) std::free(b);
   }
   std::mutex mutex_;
   std::vector<char*> free_;  // oldest first
@@ -872,7 +849,7 @@ Returns (p_WE, R_WE): (3,) position in m and (3, 3) rotation matrix (v_W = R_WE 
 (N, 3) and (N, 3, 3) for a batch. A batch is within 5e-16 m (1e-15 per rotation entry) of the
 single calls, and the same whatever the thread count. A C-contiguous float64 q is read in place; other real dtypes are converted. Raises
 ValueError for a wrong shape, a complex or non-numeric dtype, or a non-finite entry. Batches
-release the GIL. A batch's arrays are new and the caller's own; one of 4 MiB or more takes memory
+release the GIL. A batch's arrays are new and the caller's own; one of 1 MiB or more takes memory
 that an earlier batch's freed array used (no page zeroing; at most 4 such blocks, 512 MB, are
 kept free, none once no Arm is left), never memory a live array or view still uses.)";
 
@@ -885,7 +862,7 @@ threads  batches only: worker threads, 1 to 64 (None: all cores, at most 64, whe
 
 Returns (6, n), or (N, 6, n): rows 0-2 are the linear part (m/rad; m/m for a slide), rows 3-5
 the angular part (rad/rad; 0 for a slide). Raises ValueError as fk does. A batch's array comes
-from fk's cache of freed output memory when it is 4 MiB or more.)";
+from fk's cache of freed output memory when it is 1 MiB or more.)";
 
 const char* kIkDoc = R"(Inverse kinematics: joint coordinates that put the end frame at target.
 
