@@ -9,6 +9,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "parse.hpp"  // the CLI's spelling of a parameter (apps/armkin)
+
 namespace armkin::experiments {
 namespace {
 
@@ -17,7 +19,7 @@ std::pair<std::string, std::string> messages_of(F&& f) {
   try {
     f();
   } catch (const ParamError& e) {
-    return {e.what(), e.cli_message()};
+    return {e.what(), cli::cli_message(e)};
   }
   ADD_FAILURE() << "no ParamError";
   return {};
@@ -26,9 +28,12 @@ std::pair<std::string, std::string> messages_of(F&& f) {
 TEST(Params, MessagesNameTheParameterOrItsFlag) {
   const ParamError e("{unsettled_speed} must be > 0; see {from_} and {a b} {}");
   EXPECT_STREQ(e.what(), "unsettled_speed must be > 0; see from_ and {a b} {}");
-  EXPECT_EQ(e.cli_message(), "--unsettled-speed must be > 0; see --from and {a b} {}");
-  // A declared flag that is not --name: model-diff's positional A.
-  EXPECT_EQ(render_marked("{a} is empty", true), "A is empty");
+  EXPECT_EQ(cli::cli_message(e), "--unsettled-speed must be > 0; see --from and {a b} {}");
+  // A face's spelling gets the declaration (model-diff's positional A), or only the name.
+  const ParamSpelling spell = [](const Param& p) { return "<" + p.name + "|" + p.positional + ">"; };
+  EXPECT_EQ(render_marked("{a} and {no_such} are empty", spell), "<a|A> and <no_such|> are empty");
+  EXPECT_EQ(render_marked("{a} is empty"), "a is empty");
+  EXPECT_EQ(cli::cli_message(ParamError("{a} is empty")), "A is empty");
 }
 
 TEST(Params, GettersApplyDefaultsAndBounds) {

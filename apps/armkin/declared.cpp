@@ -5,14 +5,15 @@ namespace armkin::cli {
 std::map<std::string, CLI::Option*> add_declared_options(CLI::App* sub, const std::shared_ptr<experiments::Args>& args) {
   std::map<std::string, CLI::Option*> out;
   for (const auto& p : args->decl().params) {
-    const std::string& help = p.help;  // it names the unit where there is one
+    // It names the unit where there is one, and other parameters as "{name}": here their flags.
+    const std::string help = experiments::render_marked(p.help, flag_spelling);
     const std::string name = p.name;
     CLI::Option* opt = nullptr;
     if (p.kind == experiments::ArgKind::kFlag) {
-      opt = sub->add_flag_callback(p.cli_flag(), [args, name] { args->set(name, "true"); }, help);
+      opt = sub->add_flag_callback(flag_spelling(p), [args, name] { args->set(name, "true"); }, help);
     } else {
       opt = sub->add_option_function<std::string>(
-          p.cli_flag(), [args, name](const std::string& text) { args->set(name, text); }, help);
+          flag_spelling(p), [args, name](const std::string& text) { args->set(name, text); }, help);
       // The value's type as CLI11 names it in --help (the text is parsed by the experiments layer).
       if (p.kind == experiments::ArgKind::kInt || p.kind == experiments::ArgKind::kSeed)
         opt->type_name("INT");

@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const armkin::experiments::ParamError& e) {
     // The experiments layer names the parameter; the user typed its flag.
-    std::cerr << "armkin: error: " << armkin::cli::one_line(e.cli_message()) << "\n";
+    std::cerr << "armkin: error: " << armkin::cli::one_line(armkin::cli::cli_message(e)) << "\n";
     return 2;
   } catch (const armkin::InputError& e) {
     std::cerr << "armkin: error: " << armkin::cli::one_line(e.what()) << "\n";

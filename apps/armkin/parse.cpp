@@ -24,10 +24,21 @@ auto as_flag(const std::string& flag, F&& f) -> decltype(f(std::string())) {
   try {
     return f(name);
   } catch (const experiments::ParamError& e) {
-    throw InputError(e.cli_message());
+    throw InputError(cli_message(e));
   }
 }
 }  // namespace
+
+std::string flag_spelling(const experiments::Param& p) {
+  if (!p.positional.empty()) return p.positional;
+  const std::string& n = p.name;
+  std::string f = "--" + (!n.empty() && n.back() == '_' ? n.substr(0, n.size() - 1) : n);
+  for (char& c : f)
+    if (c == '_') c = '-';
+  return f;
+}
+
+std::string cli_message(const experiments::ParamError& e) { return experiments::render_marked(e.marked(), flag_spelling); }
 
 std::vector<std::string> split_names(const std::string& text) { return experiments::split_names(text); }
 

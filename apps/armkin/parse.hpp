@@ -14,6 +14,13 @@
 
 namespace armkin::cli {
 
+// The CLI's spelling of a declared parameter (armkin/experiments/params.hpp): a positional
+// argument's name ("A"), else --name with '_' -> '-' and a Python keyword's trailing '_' dropped
+// (from_ -> --from). The experiments layer gives only the name.
+std::string flag_spelling(const experiments::Param& p);
+// A ParamError's message with each parameter spelled as its flag ("--poses must be ...").
+std::string cli_message(const experiments::ParamError& e);
+
 // "a, b" -> {"a", "b"} (entries trimmed of spaces and tabs; "" -> {}).
 std::vector<std::string> split_names(const std::string& text);
 

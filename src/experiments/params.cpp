@@ -32,13 +32,11 @@ const char* to_string(ArgKind kind) {
   return "?";
 }
 
-std::string Param::cli_flag() const {
-  if (!flag.empty()) return flag;
-  // A Python keyword's parameter ends in '_' (from_): the flag does not (--from).
-  std::string f = "--" + (!name.empty() && name.back() == '_' ? name.substr(0, name.size() - 1) : name);
-  for (char& c : f)
-    if (c == '_') c = '-';
-  return f;
+Param ik_method_param(std::string help) {
+  Param p{"method", ArgKind::kChoice, "default", "", 0, 0, {"default", "dls"}, std::move(help)};
+  p.choice_what = "IK method";
+  p.choice_plural = "methods";
+  return p;
 }
 
 const Param* ExperimentParams::find(const std::string& name) const {
@@ -54,7 +52,7 @@ std::string ExperimentParams::python_name() const {
   return n == "break" ? "break_" : n;
 }
 
-std::string render_marked(const std::string& marked, bool cli) {
+std::string render_marked(const std::string& marked, const ParamSpelling& spell) {
   std::string out;
   size_t i = 0;
   while (i < marked.size()) {
@@ -71,7 +69,7 @@ std::string render_marked(const std::string& marked, bool cli) {
       i = open + 1;
       continue;
     }
-    if (!cli) {
+    if (!spell) {
       out += name;
     } else {
       Param p;
@@ -81,16 +79,14 @@ std::string render_marked(const std::string& marked, bool cli) {
           p = *d;
           break;
         }
-      out += p.cli_flag();
+      out += spell(p);
     }
     i = close + 1;
   }
   return out;
 }
 
-ParamError::ParamError(const std::string& marked) : InputError(render_marked(marked, false)), marked_(marked) {}
-
-std::string ParamError::cli_message() const { return render_marked(marked_, true); }
+ParamError::ParamError(const std::string& marked) : InputError(render_marked(marked)), marked_(marked) {}
 
 std::string quoted(const std::string& s) {
   std::string out;
@@ -295,14 +291,15 @@ nlohmann::json params_json() {
                     {"min", p.min},
                     {"max", p.max},
                     {"choices", p.choices},
-                    {"help", p.help},
-                    {"flag", p.cli_flag()},
+                    {"help", render_marked(p.help)},  // other parameters by name
+                    {"positional", p.positional},
                     {"optional", p.optional},
                     {"required", p.required()}});
     out.push_back({{"command", d.command},
                    {"python_name", d.python_name()},
                    {"help", d.help},
                    {"chain", d.chain},
+                   {"model", d.chain || d.model_only},
                    {"params", ps}});
   }
   return out;

@@ -107,7 +107,8 @@ void add_experiments(py::module_& parent) {
   m.def(
       "params", [] { return to_python(ex::params_json()); },
       "every declared experiment: command, python_name, help and its parameters (name, kind, default as "
-      "text, unit, min, max, choices, help, flag, optional)");
+      "text, unit, min, max, choices, help, positional (a CLI positional argument's name, '' for an option), "
+      "optional, required)");
   m.def(
       "run",
       [](const std::string& command, py::object model, std::string site, std::optional<std::string> body,

@@ -19,7 +19,20 @@ DECLARED = _armkin._experiments.params()
 CHAIN = ["model", "site", "body", "joints"]
 CHAIN_FLAGS = {"--model", "--site", "--body", "--joints", "--json", "--help"}
 # Options of the CLI alone, not of the experiment: where it writes files.
-CLI_ONLY = {"workspace": {"--out"}, "model-diff": {"--render"}, "calibrate": {"--write-model"}}
+# lesson's report: its folder, its pictures and its wall times.
+CLI_ONLY = {"workspace": {"--out"}, "model-diff": {"--render"}, "calibrate": {"--write-model"},
+            "lesson": {"--out", "--no-render", "--timing"}}
+
+
+def face_params(decl):
+    """The keyword arguments every face takes besides the declared ones: the chain, or the model alone."""
+    return CHAIN if decl["chain"] else ["model"] if decl["model"] else []
+
+
+def cli_flag(p):
+    """The CLI's spelling of a declared parameter (apps/armkin/parse.cpp, flag_spelling): the
+    declaration holds only the name, and a positional argument's name."""
+    return p["positional"] or "--" + (p["name"][:-1] if p["name"].endswith("_") else p["name"]).replace("_", "-")
 
 
 def by_command(command):
@@ -34,7 +47,8 @@ def test_every_parameter_is_declared_well():
         for p in d["params"]:
             assert re.fullmatch(r"[a-z][a-z0-9_]*", p["name"]), p["name"]
             assert p["help"], p["name"]
-            assert p["flag"].startswith("--") or p["required"], p["name"]
+            assert p["required"] == bool(p["positional"]), p["name"]
+            assert "-" not in p["name"] and not p["positional"].startswith("-"), p["name"]
             if p["kind"] == "choice" and not p["optional"]:
                 assert p["default"] in p["choices"], p["name"]
 
@@ -44,11 +58,11 @@ def test_cli_options_are_the_declaration(decl):
     code, out, err = run_cli(decl["command"], "--help")
     assert code == 0, err
     flags = set(re.findall(r"^\s+(--[a-z][a-z0-9-]*)", out, re.M))
-    want = {p["flag"] for p in decl["params"] if not p["required"]}
+    want = {cli_flag(p) for p in decl["params"] if not p["required"]}
     assert flags - CHAIN_FLAGS - CLI_ONLY.get(decl["command"], set()) == want
     for p in decl["params"]:  # the declared default is the one the CLI shows
         if p["kind"] != "flag" and not p["optional"] and not p["required"]:
-            line = next(l for l in out.splitlines() if re.match(r"\s+" + re.escape(p["flag"]) + r"\b", l))
+            line = next(l for l in out.splitlines() if re.match(r"\s+" + re.escape(cli_flag(p)) + r"\b", l))
             assert "=" + p["default"] + " " in line + " ", line
 
 

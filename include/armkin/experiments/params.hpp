@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
@@ -38,23 +39,48 @@ const char* to_string(ArgKind kind);
 struct Param {
   Param() = default;
   Param(std::string name_, ArgKind kind_, std::string default_text_, std::string unit_, double min_, double max_,
-        std::vector<std::string> choices_, std::string help_, std::string flag_ = "", bool optional_ = false)
+        std::vector<std::string> choices_, std::string help_, std::string positional_ = "", bool optional_ = false)
       : name(std::move(name_)), kind(kind_), default_text(std::move(default_text_)), unit(std::move(unit_)), min(min_),
-        max(max_), choices(std::move(choices_)), help(std::move(help_)), flag(std::move(flag_)), optional(optional_) {}
-  std::string name;          // the Python keyword (snake_case); the CLI flag is --name with '_' -> '-'
+        max(max_), choices(std::move(choices_)), help(std::move(help_)), positional(std::move(positional_)),
+        optional(optional_) {}
+  std::string name;          // the Python keyword (snake_case); the CLI spells its option (apps/armkin/parse.hpp)
   ArgKind kind = ArgKind::kText;
   std::string default_text;  // the default as the CLI would take it; "" with optional: none
   std::string unit;          // SI unit of the value ("m", "s", "N m/rad"), or ""
   double min = 0, max = 0;   // bounds of kInt (both 0: none)
   std::vector<std::string> choices;  // kChoice
-  std::string help;
-  std::string flag;          // the CLI flag when not --name ("--from" for from_)
+  std::string help;          // may name another parameter as "{name}" (each face spells it)
+  std::string positional;    // a CLI positional argument's name ("A"), "" for an option
   bool optional = false;     // no default: absent unless given (Python None)
+  // A kChoice read as an enum (named_choice): an unknown value is answered in the enum's words,
+  // "{start}: unknown start 'x'; starts: home (the model's qpos0), solution (...)".
+  std::string choice_what;
+  std::string choice_plural;
+  std::vector<std::string> choice_notes;  // one per choice ("" none)
 
-  std::string cli_flag() const;
-  // A CLI positional argument (flag without "--", "A"): required, and positional in Python too.
-  bool required() const { return !flag.empty() && flag[0] != '-'; }
+  // A CLI positional argument: required, and positional in Python too.
+  bool required() const { return !positional.empty(); }
 };
+
+// A kChoice parameter whose choices are an enum's name table (armkin/text.hpp), with the table's
+// words for an unknown value: one list for the declaration, its check and the parse after it.
+template <class E, std::size_t N>
+Param named_choice(Param p, const EnumName<E> (&names)[N], std::string what, std::string plural) {
+  p.kind = ArgKind::kChoice;
+  p.choices.clear();
+  p.choice_notes.clear();
+  for (const auto& n : names) {
+    p.choices.push_back(n.name);
+    p.choice_notes.push_back(n.note ? n.note : "");
+  }
+  p.choice_what = std::move(what);
+  p.choice_plural = std::move(plural);
+  return p;
+}
+
+// The IK solver (ik, and the settle family's solutions): default or dls, an unknown one answered
+// in parse_ik_method's words ("{method}: unknown IK method 'x'; methods: default, dls").
+Param ik_method_param(std::string help);
 
 struct ExperimentParams {
   ExperimentParams(std::string command_, std::string help_, std::vector<Param> params_, bool physics_ = false)
@@ -64,26 +90,29 @@ struct ExperimentParams {
   std::vector<Param> params;
   bool physics = false;  // the model is simulated (its meshes must load: mj::ModelUse::kPhysics)
   bool chain = true;     // takes the chain options (model, site, body, joints)
+  bool model_only = false;  // without the chain options, the model alone (lesson: its own frames)
   const Param* find(const std::string& name) const;
   std::string python_name() const;  // "fk_diff"; "break_" for break (a Python keyword)
 };
 
 // A bad parameter value. The message is written with the parameter's name in braces
 // ("{targets} must be from 1 to 100000, got 0"); what() shows the name ("targets must be ..."),
-// cli_message() the flag ("--targets must be ..."), so that each face names what its user typed.
+// and a face that spells parameters otherwise renders marked() with its spelling (the CLI: its
+// flag, "--targets must be ...", apps/armkin/parse.hpp), so that each face names what its user typed.
 class ParamError : public InputError {
  public:
   explicit ParamError(const std::string& marked);
   const std::string& marked() const { return marked_; }
-  std::string cli_message() const;
 
  private:
   std::string marked_;
 };
 
-// "{name}" -> name (python) or its CLI flag (every declaration is searched; the default rule
-// --name with '_' -> '-' otherwise).
-std::string render_marked(const std::string& marked, bool cli);
+// How a face spells a parameter: given its declaration (every declaration is searched for the
+// marked name; a Param holding only the name when none declares it).
+using ParamSpelling = std::function<std::string(const Param&)>;
+// "{name}" -> spell(its Param), or the name itself without a spelling (Python's words).
+std::string render_marked(const std::string& marked, const ParamSpelling& spell = nullptr);
 
 // The values given to one run of an experiment, as text, and the chain both faces resolve.
 class Args {
