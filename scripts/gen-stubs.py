@@ -21,6 +21,8 @@ def stub(decl):
     args = []
     if decl["chain"]:
         args = ['model: Model = None', 'site: str = "gripperframe"', 'body: Optional[str] = None', 'joints: Joints = None']
+    elif decl["model"]:
+        args = ['model: Model = None']
     for p in decl["params"]:
         t = KIND_TYPES[p["kind"]]
         if p["kind"] == "choice":

@@ -98,5 +98,18 @@ TEST(CmdBench, BadInputIsOneLine) {
   expect_bad_input("bench --poses 0", "poses");
 }
 
+
+// The declared counts (experiments::bench_params) replace --quick's budget when given: the same rule
+// as Python's bench(quick=True, poses=...). The run reports the counts it used.
+TEST(CmdBench, CountsGivenReplaceTheQuickBudget) {
+  const RunResult r = run_armkin("bench --quick --poses 7 --targets 2 --batch-poses 64 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = r.json();
+  EXPECT_EQ(j.at("poses").get<int>(), 7);
+  EXPECT_EQ(j.at("targets").get<int>(), 2);
+  EXPECT_EQ(j.at("batch_poses").get<int>(), 64);
+  EXPECT_EQ(j.at("repetitions").get<int>(), 3);  // the quick budget's
+}
+
 }  // namespace
 }  // namespace armkin::test

@@ -83,7 +83,8 @@ TEST(Params, EveryDeclarationIsComplete) {
     }
     EXPECT_EQ(find_experiment(d.command), &e);
   }
-  EXPECT_EQ(find_experiment("lesson"), nullptr);  // the lead's
+  EXPECT_NE(find_experiment("lesson"), nullptr);
+  EXPECT_NE(find_experiment("bench"), nullptr);
   EXPECT_THROW(run_experiment("no-such", Args(all_experiments().front().params())), std::logic_error);
 }
 

@@ -12,17 +12,21 @@
 #include <memory>
 #include <sys/wait.h>
 
+#include "armkin/text.hpp"
 #include "cli.hpp"
+#include "declared.hpp"
 #include "emit.hpp"
 
 namespace armkin::cli {
 
 namespace {
 
-std::string ratio(double x) { return std::isfinite(x) ? fmt::format("{:.1f}x", x) : "-"; }
-std::string ns(double x) { return std::isfinite(x) ? fmt::format("{:.0f} ns", x) : "-"; }
-std::string us(double x) { return std::isfinite(x) ? fmt::format("{:.1f} us", x) : "-"; }
-std::string pct(double x) { return std::isfinite(x) ? fmt::format("{:.0f}%", 100 * x) : "-"; }
+// A table cell: the figure through armkin's one formatter (armkin/text.hpp), "-" when there is none.
+std::string cell(const char* format, double x) { return std::isfinite(x) ? format_number(format, x) : "-"; }
+std::string ratio(double x) { return cell("%.1fx", x); }
+std::string ns(double x) { return cell("%.0f ns", x); }
+std::string us(double x) { return cell("%.1f us", x); }
+std::string pct(double x) { return cell("%.0f%%", 100 * x); }
 
 // The batch's ratios (#29): one line, after the batch FK's.
 void print_batch_ratios(const experiments::BenchResult& r, fmt::memory_buffer& out) {
@@ -152,31 +156,20 @@ void print_table(const BenchWithPeers& r, fmt::memory_buffer& out) {
 }  // namespace
 
 void add_bench_command(Registry& reg) {
-  auto* sub = reg.app->add_subcommand("bench", "FK, Jacobian and IK timings beside MuJoCo and KDL, in one run");
-  auto cfg = std::make_shared<experiments::BenchConfig>();
-  auto quick = std::make_shared<bool>(false);
+  const experiments::ExperimentParams& decl = experiments::bench_params();
+  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
+  auto args = std::make_shared<experiments::Args>(decl);
   auto opts = add_command_options(sub);
-  add_seed_option(sub, cfg->seed);
-  sub->add_option("--poses", cfg->poses, "random poses for the per-call timings")->capture_default_str();
-  sub->add_option("--targets", cfg->targets, "IK targets")->capture_default_str();
-  sub->add_flag("--quick", *quick, "a tiny budget (for tests; the figures are rough)");
-  auto batch_poses = std::make_shared<int>(0);
-  CLI::Option* batch_opt =
-      sub->add_option("--batch-poses", *batch_poses, "poses per batch FK run (default 65536; --quick 2048)");
+  add_declared_options(sub, args);
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
-    experiments::BenchConfig c = *cfg;
-    if (*quick) {
-      c = experiments::BenchConfig::quick();
-      c.seed = cfg->seed;
-    }
-    if (batch_opt->count() > 0) c.batch_poses = *batch_poses;  // checked by run_bench
-    opts->apply(c);
+    opts->apply(*args);
+    const experiments::BenchConfig c = experiments::bench_config(*args);
     BenchWithPeers r{experiments::run_bench(c), {}};
     if (!r.bench.optimized) std::cerr << "armkin: warning: not a Release build; the timings are not representative\n";
     // The peer measures the default arm (its own end frame rule); other models or frames get a note.
     if (c.model.empty() && c.chain.site == ChainSpec{}.site && c.chain.body.empty() && c.chain.joints.empty())
-      r.pinocchio = run_pinocchio_peer(*quick);
+      r.pinocchio = run_pinocchio_peer(args->flag("quick"));
     else
       r.pinocchio.note = "measured on the embedded SO-101's gripperframe only (run armkin bench without --model/--site)";
     return emit(r, opts->json);

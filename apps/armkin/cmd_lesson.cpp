@@ -11,6 +11,7 @@
 #include "armkin/experiments/lesson.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "cli.hpp"
+#include "declared.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 
@@ -22,11 +23,10 @@ using lesson::Row;
 using lesson::Section;
 using Clock = std::chrono::steady_clock;
 
+// The CLI's own options; the shared ones (seed, quick) are declared (experiments::lesson_params).
 struct Options {
   std::string out = "lesson-report";
   std::string model;
-  uint64_t seed = 1;
-  bool quick = false;
   bool json = false;
   bool timing = false;  // wall-clock seconds in results.json (not deterministic)
   bool render = true;   // the pictures of the arm (MuJoCo's renderer); --no-render leaves them out
@@ -55,15 +55,13 @@ void print_section(const Section& s, int k, int n) {
   if (s.why_shown()) fmt::print("  why: {}\n", s.why);
 }
 
-int run_lesson(const Options& opt) {
+int run_lesson(const Options& opt, experiments::Args& args) {
+  args.model = opt.model;
+  experiments::LessonConfig config = experiments::lesson_config(args);  // the values checked first
   check_model(opt.model, mj::ModelUse::kPhysics);  // the lesson runs settle: refuse before any output
   const auto dir = lesson::prepare_report_dir(opt.out);
   const auto t0 = Clock::now();
 
-  experiments::LessonConfig config;
-  config.model = opt.model;
-  config.seed = opt.seed;
-  config.quick = opt.quick;
   experiments::LessonResult result;
   {
     Progress progress(12);
@@ -91,8 +89,8 @@ int run_lesson(const Options& opt) {
     return 0;
   }
   fmt::print("armkin lesson: every experiment of \"Your kinematics meets theirs\", the lesson's figures beside ours\n");
-  fmt::print("  MuJoCo {}, model {}, seed {}{}\n", report.mujoco_version, report.model, opt.seed,
-             opt.quick ? ", --quick" : "");
+  fmt::print("  MuJoCo {}, model {}, seed {}{}\n", report.mujoco_version, report.model, config.seed,
+             config.quick ? ", --quick" : "");
   int k = 0;
   for (const auto& s : report.sections) print_section(s, ++k, static_cast<int>(report.sections.size()));
   fmt::print("\n== the error ladder {}\n", std::string(50, '='));
@@ -112,13 +110,13 @@ void add_lesson_command(Registry& reg) {
   auto opt = std::make_shared<Options>();
   sub->add_option("--out", opt->out, "report directory (created if missing; its parent must exist)")->capture_default_str();
   sub->add_option("--model", opt->model, kModelHelp)->check(not_empty("a file"));
-  add_seed_option(sub, opt->seed);
-  sub->add_flag("--quick", opt->quick, "small counts, so that the run takes a few seconds (for tests)");
+  auto args = std::make_shared<experiments::Args>(experiments::lesson_params());
+  add_declared_options(sub, args);
   sub->add_flag("--json", opt->json, "print results.json on stdout instead of the tables");
   sub->add_flag("--timing", opt->timing, "add wall-clock seconds to results.json (they differ from run to run)");
   sub->add_flag("--no-render", [opt](int64_t) { opt->render = false; },
                 "leave out the pictures of the arm (MuJoCo's renderer), e.g. to measure what they cost");
-  reg.on_run(sub, [opt] { return run_lesson(*opt); });
+  reg.on_run(sub, [opt, args] { return run_lesson(*opt, *args); });
 }
 
 }  // namespace armkin::cli

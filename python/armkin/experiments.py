@@ -30,6 +30,7 @@ KIND_TYPES = {
 
 CHAIN_DOC = ("model (MJCF or URDF path, None: the embedded SO-101), site, body and joints choose the chain "
              "as in armkin.load.")
+MODEL_DOC = "model (MJCF path, None: the embedded SO-101): the model; its chain is the experiment's own."
 
 
 def python_default(p):
@@ -102,7 +103,8 @@ def value_text(p, v):
 
 
 def docstring(decl):
-    lines = [f"`armkin {decl['command']}`: {decl['help']}.", ""] + ([CHAIN_DOC, ""] if decl["chain"] else [])
+    lines = [f"`armkin {decl['command']}`: {decl['help']}.", ""] + ([CHAIN_DOC, ""] if decl["chain"] else
+                                                                  [MODEL_DOC, ""] if decl["model"] else [])
     for p in decl["params"]:
         unit = f", {p['unit']}" if p["unit"] else ""
         choices = f"; one of {', '.join(p['choices'])}" if p["choices"] else ""
@@ -119,6 +121,8 @@ def signature(decl):
     if decl["chain"]:
         ps = [P("model", P.POSITIONAL_OR_KEYWORD, default=None), P("site", P.POSITIONAL_OR_KEYWORD, default="gripperframe"),
               P("body", P.POSITIONAL_OR_KEYWORD, default=None), P("joints", P.POSITIONAL_OR_KEYWORD, default=None)]
+    elif decl["model"]:
+        ps = [P("model", P.POSITIONAL_OR_KEYWORD, default=None)]
     ps += [P(p["name"], P.POSITIONAL_OR_KEYWORD) if p["required"]
            else P(p["name"], P.POSITIONAL_OR_KEYWORD, default=python_default(p)) for p in decl["params"]]
     return inspect.Signature(ps)
@@ -141,30 +145,9 @@ def _make(decl):
     return experiment
 
 
-def _checked(name, kind, v):
-    return value_text({"name": name, "kind": kind}, v)
-
-
-# bench and lesson are bound by hand (their CLI adds what no declaration holds: the C++ peer's
-# keys, the report); their arguments go through the same checks as the declared ones'.
-def bench(model=None, site="gripperframe", body=None, joints=None, quick=False, seed=1, poses=None, targets=None):
-    return _ex.bench(model, site, body, joints, _checked("quick", "flag", quick) == "true", _checked("seed", "seed", seed),
-                     None if poses is None else int(_checked("poses", "int", poses)),
-                     None if targets is None else int(_checked("targets", "int", targets)))
-
-
-def lesson(model=None, seed=1, quick=False):
-    return _ex.lesson(model, _checked("seed", "seed", seed), _checked("quick", "flag", quick) == "true")
-
-
-# pybind11's docstrings open with the C++ signature: the text after it.
-bench.__doc__ = _ex.bench.__doc__.split("\n\n", 1)[-1].strip()
-lesson.__doc__ = _ex.lesson.__doc__.split("\n\n", 1)[-1].strip()
-
 DECLARED = _ex.params()
 for _decl in DECLARED:
     assert not keyword.iskeyword(_decl["python_name"])
     globals()[_decl["python_name"]] = _make(_decl)
 
-__all__ = sorted({"bench", "lesson"}
-                 | {d["python_name"] for d in DECLARED})
+__all__ = sorted(d["python_name"] for d in DECLARED)

@@ -678,4 +678,34 @@ nlohmann::json to_json(const LessonResult& r, bool timing) {
   return j;
 }
 
+const ExperimentParams& lesson_params() {
+  static const ExperimentParams d = [] {
+    ExperimentParams e{"lesson",
+                       "every experiment of the lesson, the lesson's figures beside ours",
+                       {{"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
+                        {"quick", ArgKind::kFlag, "", "", 0, 0, {},
+                         "small counts, so that the run takes a few seconds (for tests)"}},
+                       true};
+    e.chain = false;  // the lesson's chain is the model's gripper frame: only the model is chosen
+    e.model_only = true;
+    return e;
+  }();
+  return d;
+}
+
+LessonConfig lesson_config(const Args& args) {
+  LessonConfig c;
+  c.model = args.model;
+  c.seed = args.seed("seed");
+  c.quick = args.flag("quick");
+  return c;
+}
+
+nlohmann::json run_lesson_json(const Args& args) {
+  nlohmann::json j = to_json(run_lesson(lesson_config(args)));
+  j["pictures"] = nlohmann::json::array();  // the report and its pictures are the CLI's
+  j["pictures_note"] = kPicturesLeftOut;
+  return j;
+}
+
 }  // namespace armkin::experiments

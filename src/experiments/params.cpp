@@ -7,9 +7,11 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "armkin/experiments/bench.hpp"
 #include "armkin/experiments/calibrate.hpp"
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/lesson.hpp"
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/experiments/settle.hpp"
 #include "armkin/experiments/workspace.hpp"
@@ -262,6 +264,8 @@ const std::vector<Experiment>& all_experiments() {
       {settle_params, run_settle_json},
       {kp_sweep_params, run_kp_sweep_json},
       {ladder_params, run_ladder_json},
+      {bench_params, run_bench_json},
+      {lesson_params, run_lesson_json},
   };
   return all;
 }

@@ -2,7 +2,7 @@
 // prints. The JSON comes from the experiments layer's to_json (armkin/experiments/json.hpp),
 // converted to Python objects; non-finite numbers become None, as they do in the printed JSON.
 // The declared experiments (armkin/experiments/params.hpp) are run through `run`, with the values
-// as text (armkin/experiments.py converts the keyword arguments by kind); the others below.
+// as text (armkin/experiments.py converts the keyword arguments by kind).
 #include <pybind11/stl.h>
 
 #include <cmath>
@@ -10,14 +10,8 @@
 #include <optional>
 
 #include "armkin/error.hpp"
-#include "armkin/experiments/bench.hpp"
-#include "armkin/experiments/lesson.hpp"
-#include "armkin/experiments/fk_diff.hpp"
-#include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/json.hpp"
 #include "armkin/experiments/params.hpp"
-#include "armkin/experiments/jacobian.hpp"
-#include "armkin/experiments/settle.hpp"
 #include "common.hpp"
 
 namespace armkin::py_bind {
@@ -93,10 +87,6 @@ py::object run(Run&& f) {
   py::arg("model") = py::none(), py::arg("site") = "gripperframe", py::arg("body") = py::none(), \
       py::arg("joints") = py::none()
 
-constexpr const char* kChainDoc =
-    "model (MJCF path, None: the embedded SO-101), site, body and joints choose the chain as in "
-    "armkin.load. Returns the dict that the CLI's --json prints (SI units; non-finite figures are None). "
-    "Raises ValueError with the CLI's one-line message for bad input.";
 
 }  // namespace
 
@@ -116,7 +106,10 @@ void add_experiments(py::module_& parent) {
         const ex::Experiment* e = ex::find_experiment(command);
         if (!e) throw ArgumentError("no declared experiment '" + command + "'");
         ex::Args args(e->params());
-        if (e->params().chain) apply(args, {model, site, body, joints});
+        if (e->params().chain)
+          apply(args, {model, site, body, joints});
+        else if (e->params().model_only)
+          apply(args, {model, "gripperframe", std::nullopt, py::none()});  // the model alone
         for (const auto& [name, text] : values) {
           if (!e->params().find(name)) throw ArgumentError(command + " has no parameter '" + name + "'");
           args.set(name, text);
@@ -126,45 +119,6 @@ void add_experiments(py::module_& parent) {
       "command"_a, ARMKIN_CHAIN_ARGS, "values"_a = std::map<std::string, std::string>{},
       "runs a declared experiment with its parameter values as text; returns its --json dict");
 
-  m.def(
-      "bench",
-      [](py::object model, std::string site, std::optional<std::string> body, py::object joints, bool quick,
-         const std::string& seed, std::optional<int> poses, std::optional<int> targets) {
-        ex::BenchConfig c = quick ? ex::BenchConfig::quick() : ex::BenchConfig{};
-        apply(c, {model, site, body, joints});
-        c.seed = ex::parse_seed(seed);
-        if (poses) c.poses = *poses;
-        if (targets) c.targets = *targets;
-        return run([c] { return ex::to_json(ex::run_bench(c)); });
-      },
-      // seed as the text armkin/experiments.py made of it (value_text): the declared ones' words.
-      ARMKIN_CHAIN_ARGS, "quick"_a = false, "seed"_a = "1", "poses"_a = py::none(), "targets"_a = py::none(),
-      (std::string("`armkin bench`: the C++ timings beside MuJoCo and KDL (ns, us, poses/s). ") + kChainDoc).c_str());
-
-  m.def(
-      "lesson",
-      [](py::object model, const std::string& seed, bool quick) {
-        struct {
-          std::string model;
-          ChainSpec chain;
-        } where;  // the lesson's chain is the model's gripper frame; only the model is chosen
-        apply(where, {model, "gripperframe", std::nullopt, py::none()});
-        ex::LessonConfig c;
-        c.model = where.model;
-        c.seed = ex::parse_seed(seed);
-        c.quick = quick;
-        return run([c] {
-          nlohmann::json j = ex::to_json(ex::run_lesson(c));
-          j["pictures"] = nlohmann::json::array();  // the report and its pictures are the CLI's
-          j["pictures_note"] = ex::kPicturesLeftOut;
-          return j;
-        });
-      },
-      "model"_a = py::none(), "seed"_a = "1", "quick"_a = false,
-      "`armkin lesson`: every experiment of the lesson, the lesson's figures beside ours (rows, verdicts, the "
-      "error ladder) and each experiment's JSON. Returns the dict that `armkin lesson --no-render --json` prints "
-      "(the CLI also writes the report directory and draws the pictures). model: MJCF path, None: the "
-      "embedded SO-101. quick: small counts, a few seconds. Raises ValueError for bad input.");
 }
 
 }  // namespace armkin::py_bind

@@ -70,7 +70,7 @@ def test_cli_options_are_the_declaration(decl):
 def test_python_signature_is_the_declaration(decl):
     f = getattr(ex, decl["python_name"])
     sig = inspect.signature(f)
-    assert list(sig.parameters) == (CHAIN if decl["chain"] else []) + [p["name"] for p in decl["params"]]
+    assert list(sig.parameters) == face_params(decl) + [p["name"] for p in decl["params"]]
     for p in decl["params"]:
         want = inspect.Parameter.empty if p["required"] else ex.python_default(p)
         assert sig.parameters[p["name"]].default == want
@@ -136,12 +136,14 @@ def test_same_bytes_as_the_cli_json(command, kwargs, flags):
 
 
 def test_every_declared_experiment_is_in_the_bytes_test():
-    assert {d["command"] for d in DECLARED} <= {c for c, _, _ in SAME_BYTES}
+    # lesson and bench have tests of their own below (the lesson writes a report folder; bench's
+    # timings differ from run to run).
+    assert {d["command"] for d in DECLARED} <= {c for c, _, _ in SAME_BYTES} | {"lesson", "bench"}
 
 
 def test_lesson_is_the_cli_json(tmp_path):
-    # `lesson` is not declared (its CLI also writes the report): Python returns what
-    # `armkin lesson --no-render --json` prints, the rows, verdicts, ladder and every experiment's JSON.
+    # Python returns what `armkin lesson --no-render --json` prints: the rows, verdicts, ladder and
+    # every experiment's JSON (the CLI also writes the report folder).
     code, out, err = run_cli("lesson", "--quick", "--no-render", "--json", "--model", SO101, "--seed", "3",
                              "--out", str(tmp_path / "report"))
     assert code == 0, err
@@ -152,14 +154,23 @@ def test_lesson_is_the_cli_json(tmp_path):
     assert got["pictures"] == [] and got["seed"] == 3
 
 
-@pytest.mark.parametrize("bad, error", [(dict(seed=-1), ValueError), (dict(seed=2**64), ValueError),
-                                        (dict(seed="1"), TypeError), (dict(quick="yes"), TypeError)])
-def test_hand_bound_experiments_check_as_the_declared_ones(bad, error):
-    # bench and lesson are not declared; their arguments still get the declared experiments' words.
-    with pytest.raises(error) as want:
-        ex.fk_diff(**({"seed": bad["seed"]} if "seed" in bad else {"per_body": bad["quick"]}))
-    for f in (ex.bench, ex.lesson):
-        with pytest.raises(error) as got:
-            f(**bad)
-        expected = str(want.value).replace("per_body", "quick")
-        assert str(got.value) == expected and "\n" not in str(got.value), f.__name__
+# The keys `armkin bench` adds from the Pinocchio peer's own process (apps/armkin/cmd_bench.cpp).
+PINOCCHIO_KEYS = {"pinocchio_available", "pinocchio_note", "pinocchio_version", "pinocchio_fk_ns",
+                  "pinocchio_jacobian_ns", "pinocchio_ik_us", "pinocchio_ik_solved_fraction", "pinocchio_fk_agreement_m"}
+PINOCCHIO_RATIOS = {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio"}
+
+
+def test_bench_is_the_cli_json_without_the_peer():
+    # The timings differ from run to run: the same keys in the same order, and the same counts,
+    # run facts and solved fractions' presence; the CLI adds the Pinocchio peer's keys.
+    flags = ["--quick", "--poses", "16", "--targets", "3", "--batch-poses", "256", "--seed", "5"]
+    code, out, err = run_cli("bench", *flags, "--json", "--model", SO101)
+    assert code == 0, err
+    cli = json.loads(out)
+    got = ex.bench(model=SO101, quick=True, poses=16, targets=3, batch_poses=256, seed=5)
+    assert [k for k in cli if k not in PINOCCHIO_KEYS] == list(got)
+    assert [k for k in cli["ratios"] if k not in PINOCCHIO_RATIOS] == list(got["ratios"])
+    for key in ("command", "model", "end_frame", "joints", "poses", "seed", "dof", "repetitions", "targets",
+                "batch_poses", "mujoco_version", "kdl_available", "fk_simd"):
+        assert got[key] == cli[key], key
+    assert got["poses"] == 16 and got["seed"] == 5 and got["targets"] == 3 and got["batch_poses"] == 256

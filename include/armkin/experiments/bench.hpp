@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/params.hpp"
 #include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
@@ -94,5 +95,12 @@ struct BenchResult {
 
 // Throws InputError for a count below 1 or a bad chain.
 BenchResult run_bench(const BenchConfig& config);
+
+// bench's parameters (besides the chain), its config from their values (quick: BenchConfig::quick's
+// budget, with any count given replacing the budget's), and one run as JSON: the CLI's --json
+// without the Pinocchio peer's keys, which `armkin bench` adds from its own process.
+const ExperimentParams& bench_params();
+BenchConfig bench_config(const Args& args);
+nlohmann::json run_bench_json(const Args& args);
 
 }  // namespace armkin::experiments

@@ -16,6 +16,7 @@
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/params.hpp"
 #include "armkin/experiments/settle.hpp"
 #include "armkin/experiments/workspace.hpp"
 
@@ -168,5 +169,12 @@ LessonResult run_lesson(const LessonConfig& config);
 nlohmann::json to_json(const LessonResult& r, bool timing = false);
 // The pictures' note in results.json when they are not drawn (`lesson --no-render`, Python).
 inline constexpr const char* kPicturesLeftOut = "left out (--no-render)";
+
+// The lesson's parameters shared by every face (the model, seed and quick; where the report goes,
+// its pictures and its wall times are the CLI's options), its config from their values, and one
+// run as JSON: results.json without the pictures (what `armkin lesson --no-render --json` prints).
+const ExperimentParams& lesson_params();
+LessonConfig lesson_config(const Args& args);
+nlohmann::json run_lesson_json(const Args& args);
 
 }  // namespace armkin::experiments
