@@ -84,3 +84,47 @@ def test_same_message_but_flag_for_parameter(cli, call, names):
 
 def test_thirty_cases():
     assert len(CASES) >= 30
+
+
+# Every whole-number parameter of every declared experiment, at the class: a huge int (more digits
+# than any int64), a huge negative one and a NumPy int give the CLI's one-line message (ValueError,
+# the parameter's name for the flag); a float or a bool is a one-line TypeError naming the
+# parameter. Never pybind11's multi-line TypeError.
+import numpy as np  # noqa: E402
+
+from armkin import _armkin  # noqa: E402
+
+DECLARED = _armkin._experiments.params()
+# What an experiment needs besides the value tried (Python keywords, CLI words).
+NEEDS = {"model-diff": (dict(a="a.xml", b="b.xml"), ["a.xml", "b.xml"]), "calibrate": (dict(simulate=True), ["--simulate"])}
+WHOLE = [(d, p) for d in DECLARED for p in d["params"] if p["kind"] in ("int", "seed")]
+
+
+def test_every_experiment_with_a_whole_number_is_tried():
+    assert {"bench", "lesson", "fk-diff", "settle", "calibrate"} <= {d["command"] for d, _ in WHOLE}
+    assert {"poses", "targets", "batch_poses", "seed"} <= {p["name"] for _, p in WHOLE}
+
+
+@pytest.mark.parametrize("decl, p", WHOLE, ids=[f"{d['command']} {p['name']}" for d, p in WHOLE])
+@pytest.mark.parametrize("value", [10**30, -10**30, "numpy"])
+def test_whole_numbers_at_the_class(decl, p, value):
+    if value == "numpy":  # refused whatever the bounds: 20 characters for an int, negative for a seed
+        value = np.int64(-1) if p["kind"] == "seed" else np.int64(-2**63)
+    kwargs, words = NEEDS.get(decl["command"], ({}, []))
+    f = getattr(ex, decl["python_name"])
+    with pytest.raises(ValueError) as e:
+        f(**kwargs, **{p["name"]: value})
+    py = str(e.value)
+    assert "\n" not in py and py.startswith(p["name"] + " must be "), py  # workspace samples: its own range words
+    code, out, err = run_cli(decl["command"], *words, flag(p["name"]), str(int(value)))
+    assert code == 2 and out == "", err
+    assert err == "armkin: error: " + flag(p["name"]) + py[len(p["name"]):] + "\n"
+
+
+@pytest.mark.parametrize("decl, p", WHOLE, ids=[f"{d['command']} {p['name']}" for d, p in WHOLE])
+@pytest.mark.parametrize("value, kind", [(1.5, "float"), (True, "bool"), (np.float64(2.0), "float64")])
+def test_not_an_int_is_one_line_type_error(decl, p, value, kind):
+    kwargs, _ = NEEDS.get(decl["command"], ({}, []))
+    with pytest.raises(TypeError) as e:
+        getattr(ex, decl["python_name"])(**kwargs, **{p["name"]: value})
+    assert str(e.value) == f"{p['name']} must be an int, got {kind}"
