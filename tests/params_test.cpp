@@ -2,6 +2,9 @@
 // getters' defaults and checks, and the declarations themselves.
 #include "armkin/experiments/params.hpp"
 
+#include "armkin/experiments/settle.hpp"
+#include "armkin/ik.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -54,6 +57,29 @@ TEST(Params, GettersApplyDefaultsAndBounds) {
   args.set("per_body", "true");
   EXPECT_TRUE(args.flag("per_body"));
   EXPECT_THROW(args.set("bogus", "1"), std::logic_error);
+}
+
+TEST(Params, EnumChoicesAreCheckedByTheDeclarationInTheEnumsWords) {
+  Args args(find_experiment("settle")->params());
+  args.set("start", "rest");
+  EXPECT_EQ(messages_of([&] { settle_config(args); }).second,
+            "--start: unknown start 'rest'; starts: home (the model's qpos0), solution (at rest at the command)");
+  args.set("start", "solution");
+  EXPECT_EQ(settle_config(args).start, SettleStart::kSolution);
+  // The declared method choices are parse_ik_method's names, and a bad one gets its words.
+  for (const char* command : {"settle", "ik", "kp-sweep", "ladder"}) {
+    const Param* method = find_experiment(command)->params().find("method");
+    ASSERT_NE(method, nullptr) << command;
+    for (const auto& c : method->choices) EXPECT_EQ(to_string(parse_ik_method(c)), c);
+  }
+  args.set("method", "lm");
+  std::string library;
+  try {
+    parse_ik_method("lm");
+  } catch (const InputError& e) {
+    library = e.what();
+  }
+  EXPECT_EQ(messages_of([&] { settle_config(args); }).second, "--method: " + library);
 }
 
 TEST(Params, OneDirectionParser) {

@@ -189,7 +189,7 @@ const ExperimentParams& ik_params() {
         "", true},
        {"from_", ArgKind::kNumbers, "", "", 0, 0, {}, "first seed Q1,...,QN within the limits (default: the solver's seeds)",
         "", true},
-       {"method", ArgKind::kChoice, "default", "", 0, 0, {"default", "dls"}, "solver: default or dls (the lesson's)"},
+       ik_method_param("solver: default or dls (the lesson's)"),
        {"usable", ArgKind::kFlag, "", "", 0, 0, {}, "reject solutions in which an arm geom penetrates the floor"},
        {"targets", ArgKind::kInt, "200", "", 1, kMaxIkTargets, {}, "batch: number of targets (at most 100000)"},
        {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
@@ -200,13 +200,7 @@ const ExperimentParams& ik_params() {
 }
 
 namespace {
-IkMethod ik_method(const Args& args) {
-  try {
-    return parse_ik_method(args.text("method"));
-  } catch (const InputError& e) {
-    throw ParamError(std::string("{method}: ") + e.what());
-  }
-}
+IkMethod ik_method(const Args& args) { return parse_ik_method(args.choice("method")); }  // declared choices
 }  // namespace
 
 IkMode ik_mode(const Args& args) {

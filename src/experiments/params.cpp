@@ -235,7 +235,15 @@ std::string Args::choice(const std::string& name) const {
   const std::string t = value(p);
   for (const auto& c : p.choices)
     if (c == t) return t;
-  throw ParamError("unknown {" + name + "} " + quoted(t) + "; choices: " + join_names(p.choices));
+  if (p.choice_what.empty())
+    throw ParamError("unknown {" + name + "} " + quoted(t) + "; choices: " + join_names(p.choices));
+  std::string choices;
+  for (size_t i = 0; i < p.choices.size(); ++i) {
+    choices += (i ? ", " : "") + p.choices[i];
+    if (i < p.choice_notes.size() && !p.choice_notes[i].empty()) choices += " (" + p.choice_notes[i] + ")";
+  }
+  // parse_name's words (armkin/text.hpp; params_test holds them equal).
+  throw ParamError("{" + name + "}: unknown " + p.choice_what + " '" + t + "'; " + p.choice_plural + ": " + choices);
 }
 
 std::vector<double> Args::numbers(const std::string& name) const { return parse_numbers(value(param(name)), name); }

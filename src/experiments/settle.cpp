@@ -288,10 +288,10 @@ std::vector<Param> settle_common() {
            "number of IK targets (FK of random angles within the limits)"},
           {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
           {"seconds", ArgKind::kReal, "2", "s", 0, 0, {}, "simulated time per pose, s, at most 3600"},
-          {"start", ArgKind::kChoice, "home", "", 0, 0, {"home", "solution"},
-           "where each run starts: home (the model's qpos0) or solution (at rest at the IK solution)"},
-          {"method", ArgKind::kChoice, "default", "", 0, 0, {"default", "dls"},
-           "the IK solver whose solutions are commanded: default or dls (the lesson's)"}};
+          named_choice({"start", ArgKind::kChoice, "home", "", 0, 0, {},
+                        "where each run starts: home (the model's qpos0) or solution (at rest at the IK solution)"},
+                       kSettleStartNames, "start", "starts"),
+          ik_method_param("the IK solver whose solutions are commanded: default or dls (the lesson's)")};
 }
 
 template <class Config>
@@ -299,18 +299,8 @@ void apply_common(const Args& args, Config& c) {
   c.targets = static_cast<int>(args.integer("targets"));
   c.seed = args.seed("seed");
   c.seconds = args.real("seconds");
-  try {
-    c.start = parse_settle_start(args.text("start"));
-  } catch (const ParamError&) {
-    throw;
-  } catch (const InputError& e) {
-    throw ParamError(std::string("{start}: ") + e.what());
-  }
-  try {
-    c.method = parse_ik_method(args.text("method"));
-  } catch (const InputError& e) {
-    throw ParamError(std::string("{method}: ") + e.what());
-  }
+  c.start = args.named("start", kSettleStartNames);
+  c.method = parse_ik_method(args.choice("method"));  // checked by the declared choices
 }
 
 // The common options, then `own`, then the gravity feed-forward and the settled speed.

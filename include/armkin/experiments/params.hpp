@@ -137,6 +137,11 @@ class Args {
   double number(const std::string& name) const;
   std::string text(const std::string& name) const;
   std::string choice(const std::string& name) const;
+  // A named_choice parameter's value as its enum (checked by choice(): parse_name cannot fail).
+  template <class E, std::size_t N>
+  E named(const std::string& name, const EnumName<E> (&names)[N]) const {
+    return parse_name(names, choice(name), name, "");
+  }
   std::vector<double> numbers(const std::string& name) const;
   Vec3 vec3(const std::string& name) const;
   std::vector<std::string> names(const std::string& name) const;
