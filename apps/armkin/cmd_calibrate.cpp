@@ -11,6 +11,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/calibrate.hpp"
 #include "armkin/mjcf_write.hpp"
+#include "armkin/text.hpp"
 #include "cmd_calibrate.hpp"
 #include "declared.hpp"
 #include "file_io.hpp"
@@ -24,7 +25,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 // A parameter value in readable units: mm or degrees.
 std::string readable(double v, const std::string& unit) {
   if (std::isnan(v)) return "-";
-  return unit == "m" ? fmt::format("{:.4f} mm", v * 1e3) : fmt::format("{:.4f} deg", v * kDeg);
+  return unit == "m" ? format_fixed(v * 1e3, 4) + " mm" : format_fixed(v * kDeg, 4) + " deg";
 }
 
 }  // namespace

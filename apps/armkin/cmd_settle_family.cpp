@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "armkin/error.hpp"
+#include "armkin/text.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
 #include "emit.hpp"
@@ -21,11 +22,11 @@ namespace {
 // "-" for an empty group or a figure that is not available.
 std::string gap_mm(double m) {
   if (!std::isfinite(m)) return "-";
-  return m < 1e-6 && m != 0 ? fmt::format("{:.1e} mm", m * 1e3) : mm(m, 3);
+  return m < 1e-6 && m != 0 ? format_sci(m * 1e3, 1) + " mm" : mm(m, 3);
 }
 
 // A ratio to three decimals, "-" when there is none.
-std::string ratio(double v) { return std::isfinite(v) ? fmt::format("{:.3f}", v) : "-"; }
+std::string ratio(double v) { return std::isfinite(v) ? format_fixed(v, 3) : "-"; }
 
 void group_row(const std::string& name, const experiments::GroupStats& g, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "  {:<28} {:>6} {:>14} {:>14}\n", name, g.poses, gap_mm(g.median_gap_m), gap_mm(g.worst_gap_m));
@@ -51,7 +52,7 @@ void print_table(const experiments::SettleResult& r, fmt::memory_buffer& out, bo
   group_row("free space", r.free, out);
   group_row("touching the floor", r.contact, out);
   group_row("arm touching itself", r.self_contact, out);
-  fmt::format_to(std::back_inserter(out), "  {:<28} {:>6}\n", fmt::format("unsettled (> {:g} mm/s)", r.unsettled_speed * 1e3), r.unsettled);
+  fmt::format_to(std::back_inserter(out), "  {:<28} {:>6}\n", "unsettled (> " + format_g(r.unsettled_speed * 1e3) + " mm/s)", r.unsettled);
   fmt::format_to(std::back_inserter(out), "  {:<28} {:>6} {:>14} {:>14}\n", "lesson: free space", 145, "0.220 mm", "0.540 mm");
   fmt::format_to(std::back_inserter(out), "  {:<28} {:>6} {:>14} {:>14}\n", "lesson: touching the floor", 53, "86.300 mm", "237.700 mm");
   fmt::format_to(std::back_inserter(out), "\n  prediction, free space: gravity bias at rest / kp, through jacp\n");

@@ -185,14 +185,9 @@ int structural_rank(const Chain& chain, const std::vector<KinematicParam>& param
 std::string coefficient_text(const Chain& chain, double c, const KinematicParam& carrier, const KinematicParam& held) {
   if (std::abs(c - 1) < 1e-6) return "";
   if (std::abs(c + 1) < 1e-6) return "-";
-  char buf[48];
-  const char* u_c = is_length(chain, carrier) ? "m" : "rad";
-  const char* u_h = is_length(chain, held) ? "m" : "rad";
-  if (std::string(u_c) == u_h)
-    std::snprintf(buf, sizeof buf, "%.4g ", c);
-  else
-    std::snprintf(buf, sizeof buf, "%.4g %s/%s ", c, u_c, u_h);
-  return buf;
+  const std::string u_c = is_length(chain, carrier) ? "m" : "rad";
+  const std::string u_h = is_length(chain, held) ? "m" : "rad";
+  return format_g(c, 4) + (u_c == u_h ? " " : " " + u_c + "/" + u_h + " ");
 }
 
 }  // namespace
@@ -350,7 +345,6 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
     const double dof_share = fr.residual_rows > fitted ? double(fr.residual_rows - fitted) / fr.residual_rows : 0;
     g.residual_rms_m = dof_share > 0 ? std::sqrt(sse / (3.0 * fit_obs.size() * dof_share)) : std::numeric_limits<double>::quiet_NaN();
     const double expected = config.simulate ? config.noise_m : config.expected_noise_m;
-    char buf[256];
     if (expected < 0) {
       g.message = "not checked: give --expected-noise (m per axis) to compare the residual with the measurement noise";
     } else if (!(dof_share > 0)) {
@@ -363,18 +357,15 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
       g.fired = g.ratio > kGoodnessRatio;
       if (g.fired) {
         const std::string next = config.params == CalibLevel::kZeros ? "zeros+frames" : "links";
+        // The --params words are part of the JSON (goodness.message): kept as they were.
+        const std::string residual = "residual " + format_fixed(g.ratio, 1) + "x the expected noise: the model lacks parameters";
         if (config.params == CalibLevel::kLinks)
-          std::snprintf(buf, sizeof buf,
-                        "residual %.1fx the expected noise: the model lacks parameters that even --params links has, "
-                        "or the noise is larger than stated",
-                        g.ratio);
+          g.message = residual + " that even --params links has, or the noise is larger than stated";
         else
-          std::snprintf(buf, sizeof buf, "residual %.1fx the expected noise: the model lacks parameters; try --params %s", g.ratio,
-                        next.c_str());
+          g.message = residual + "; try --params " + next;
       } else {
-        std::snprintf(buf, sizeof buf, "residual %.2fx the expected noise: consistent with the model and the noise", g.ratio);
+        g.message = "residual " + format_fixed(g.ratio, 2) + "x the expected noise: consistent with the model and the noise";
       }
-      g.message = buf;
     }
   }
 

@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
 
 #include "armkin/error.hpp"
+#include "armkin/text.hpp"
 #include "armkin/experiments/json.hpp"
 #include "armkin/mujoco/model.hpp"
 
@@ -86,17 +86,9 @@ namespace {
 using Id = LessonFigureId;
 using Clock = std::chrono::steady_clock;
 
-std::string format(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string format(const char* f, ...) {
-  char buf[512];
-  va_list ap;
-  va_start(ap, f);
-  const int n = std::vsnprintf(buf, sizeof buf, f, ap);
-  va_end(ap);
-  return n < 0 ? std::string() : std::string(buf, std::min<size_t>(static_cast<size_t>(n), sizeof buf - 1));
-}
-std::string sci(double v, int digits = 2) { return format("%.*e", digits, v); }
-std::string num(double v) { return format("%g", v); }
+std::string sci(double v, int digits = 2) { return format_sci(v, digits); }
+std::string num(double v) { return format_g(v); }
+std::string count_of(int a, int b) { return std::to_string(a) + " of " + std::to_string(b); }
 
 double fig(Id id) { return lesson_figure(id).value; }
 
@@ -104,8 +96,8 @@ std::string metres(double v) {
   if (!std::isfinite(v)) return "-";
   if (v == 0) return "0 m (bit-identical)";
   const double a = std::abs(v);
-  if (a >= 1) return format("%.3f m", v);
-  if (a >= 1e-5) return format("%.3g mm", v * 1e3);
+  if (a >= 1) return format_number("%.3f m", v);
+  if (a >= 1e-5) return format_number("%.3g mm", v * 1e3);
   return sci(v) + " m";
 }
 
@@ -138,7 +130,7 @@ LessonRow share_of(std::string quantity, Id id, Id of, int ours, int ours_of) {
   const int lesson = static_cast<int>(f.value), lesson_of = static_cast<int>(fig(of));
   const int expected = static_cast<int>(std::lround(static_cast<double>(lesson) * ours_of / lesson_of));
   const int tolerance = std::max(f.min_count, static_cast<int>(expected * f.tolerance + 1e-9));
-  return {std::move(quantity), format("%d of %d", lesson, lesson_of), format("%d of %d", ours, ours_of), true,
+  return {std::move(quantity), count_of(lesson, lesson_of), count_of(ours, ours_of), true,
           std::abs(ours - expected) <= tolerance, LessonRule::kShare, static_cast<double>(expected),
           static_cast<double>(ours), static_cast<double>(tolerance)};
 }
@@ -261,9 +253,9 @@ void run_fk(const LessonConfig& config, const Counts& n, Steps& steps, LessonRes
         const BreakResult& r = out.broken;
         s.rows.push_back(ours_only("offsets swapped", r.swap.name_i + " <-> " + r.swap.name_j, "two of six (unnamed)"));
         s.rows.push_back(compare_to("median tip move", Id::kBreakMedian, r.swap.median_m,
-                                    "about " + num(fig(Id::kBreakMedian)) + " m", format("%.3f m", r.swap.median_m)));
+                                    "about " + num(fig(Id::kBreakMedian)) + " m", format_number("%.3f m", r.swap.median_m)));
         s.rows.push_back(compare_to("worst tip move", Id::kBreakWorst, r.swap.worst_m,
-                                    "about " + num(fig(Id::kBreakWorst)) + " m", format("%.3f m", r.swap.worst_m)));
+                                    "about " + num(fig(Id::kBreakWorst)) + " m", format_number("%.3f m", r.swap.worst_m)));
         s.why = "the lesson does not say which two offsets it swapped; we swap " + r.swap.name_i + " and " +
                 r.swap.name_j + ", over our own random poses";
       });
@@ -419,13 +411,13 @@ void run_ik(const LessonConfig& config, const Counts& n, Steps& steps, LessonRes
       [&](LessonSection& s) {
         const WorkspaceResult& r = out.workspace;
         s.rows.push_back(ours_only("joint-space samples", std::to_string(r.samples)));
-        s.rows.push_back(ours_only("reachable volume", format("%.1f L", r.reachable.all)));
+        s.rows.push_back(ours_only("reachable volume", format_number("%.1f L", r.reachable.all)));
         s.rows.push_back(ours_only("usable volume",
-                                   format("%.1f L (%.0f%% of reachable)", r.usable.all, 100 * r.usable_fraction())));
-        s.rows.push_back(ours_only("pointing down within 10 deg", format("%.2f L", r.dexterous.all)));
+                                   format_fixed(r.usable.all, 1) + " L (" + format_fixed(100 * r.usable_fraction(), 0) + "% of reachable)"));
+        s.rows.push_back(ours_only("pointing down within 10 deg", format_number("%.2f L", r.dexterous.all)));
         s.rows.push_back(ours_only("change from 1/2 to all samples",
-                                   format("%.1f%% / %.1f%%", 100 * r.reachable.change(), 100 * r.usable.change())));
-        s.why = format("the lesson draws no map; these are ours, on %.0f mm voxels", r.voxel * 1000);
+                                   format_fixed(100 * r.reachable.change(), 1) + "% / " + format_fixed(100 * r.usable.change(), 1) + "%"));
+        s.why = format_number("the lesson draws no map; these are ours, on %.0f mm voxels", r.voxel * 1000);
       });
 }
 
@@ -456,8 +448,10 @@ void run_physics(const LessonConfig& config, const Counts& n, Steps& steps, Less
         s.rows.push_back(share_of("floor-contact poses", Id::kFloorPoses, Id::kSettleTrials, r.contact.poses, r.solved));
         s.rows.push_back(compare_to("floor contact, median gap", Id::kFloorMedian, r.contact.median_gap_m));
         s.rows.push_back(compare_to("floor contact, worst gap", Id::kFloorWorst, r.contact.worst_gap_m));
-        s.rows.push_back(ours_only("arm touching itself / unsettled", format("%d / %d", r.self_contact.poses, r.unsettled)));
-        s.rows.push_back(ours_only("predicted / measured, free space (median)", format("%.3f", r.predicted_over_measured)));
+        s.rows.push_back(ours_only("arm touching itself / unsettled", std::to_string(r.self_contact.poses) + " / " + std::to_string(r.unsettled)));
+        s.rows.push_back(ours_only("predicted / measured, free space (median)", format_fixed(r.predicted_over_measured, 3)));
+        // A printed command line, in a row every face returns with the same bytes (Python's lesson
+        // is the CLI's JSON): written here, since the flags' spelling is not this layer's (#26).
         s.rows.push_back(ours_only("setting compared (the closest to the lesson)",
                                    std::string("--method ") + armkin::to_string(r.method) + " --start " +
                                        to_string(r.start) + ", MuJoCo " + mj::version(),
@@ -503,18 +497,18 @@ void run_physics(const LessonConfig& config, const Counts& n, Steps& steps, Less
           const double c = stiff->contact.median_gap_m / base->contact.median_gap_m - 1;
           s.rows.push_back({"free-space median, " + from_to, "shrinks",
                             metres(base->free.median_gap_m) + " to " + metres(stiff->free.median_gap_m) +
-                                format(" (%+.0f %%)", 100 * f),
+                                format_number(" (%+.0f %%)", 100 * f),
                             true, f <= fig(Id::kKpFreeChange), LessonRule::kAtMost, fig(Id::kKpFreeChange), f});
           const auto& contact = lesson_figure(Id::kKpContactChange);
           s.rows.push_back({"floor-contact median, " + from_to, "does not shrink",
                             metres(base->contact.median_gap_m) + " to " + metres(stiff->contact.median_gap_m) +
-                                format(" (%+.0f %%)", 100 * c),
+                                format_number(" (%+.0f %%)", 100 * c),
                             true, std::abs(c - contact.value) < contact.tolerance, LessonRule::kWithin, contact.value,
                             c, contact.tolerance});
         }
         for (const auto& row : r.rows)
           if (row.free.poses == 0)
-            s.rows.push_back(ours_only("kp " + num(row.kp), format("no free-space pose settled (%d unsettled)", row.unsettled)));
+            s.rows.push_back(ours_only("kp " + num(row.kp), "no free-space pose settled (" + std::to_string(row.unsettled) + " unsettled)"));
         s.why = "the lesson reports only the direction of the change, for kp " + num(kp_stiff) +
                 " against the model's " + num(kp_model);
       });
@@ -558,7 +552,7 @@ std::vector<LessonRow> lesson_ladder(const LessonResult& r) {
     switch (rung.figure) {
       case Id::kFkWorstPosition: lesson_text = num(f.value) + " m"; break;
       case Id::kFreeMedian: lesson_text = num(1e3 * f.value) + " mm"; break;
-      case Id::kFloorMedian: lesson_text = format("%.0f mm", 1e3 * f.value); break;
+      case Id::kFloorMedian: lesson_text = format_number("%.0f mm", 1e3 * f.value); break;
       case Id::kBreakMedian: lesson_text = "about " + num(f.value) + " m"; break;
       default: lesson_text = sci(f.value, 1) + " " + f.unit; break;
     }
@@ -567,7 +561,7 @@ std::vector<LessonRow> lesson_ladder(const LessonResult& r) {
       continue;
     }
     ours_text = std::string(f.unit) == "m/rad"      ? sci(ours) + " m/rad"
-                : rung.figure == Id::kBreakMedian ? format("%.3f m", ours)
+                : rung.figure == Id::kBreakMedian ? format_number("%.3f m", ours)
                                                   : metres(ours);
     out.push_back(rung.figure == Id::kFkWorstPosition
                       ? rounding_to(rung.row.name, rung.figure, ours, lesson_text, ours_text)

@@ -206,16 +206,13 @@ std::string direction_text(const Vec3& v, double magnitude, bool rotation) {
   if (rotation) {
     const double angle = norm(v);
     if (single) return angle_text(v[top] < 0 ? -angle : angle) + " about " + axes[top];
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "%s about (%.3f, %.3f, %.3f)", angle_text(angle).c_str(), v[0] / angle, v[1] / angle,
-                  v[2] / angle);
-    return buf;
+    return angle_text(angle) + " about (" + format_fixed(v[0] / angle, 3) + ", " + format_fixed(v[1] / angle, 3) + ", " +
+           format_fixed(v[2] / angle, 3) + ")";
   }
   const double len = norm(v);
   if (single) return length_text(len) + " along " + (v[top] < 0 ? "-" : "") + axes[top];
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s (%.2f, %.2f, %.2f mm)", length_text(len).c_str(), v[0] * 1e3, v[1] * 1e3, v[2] * 1e3);
-  return buf;
+  return length_text(len) + " (" + format_fixed(v[0] * 1e3, 2) + ", " + format_fixed(v[1] * 1e3, 2) + ", " +
+         format_fixed(v[2] * 1e3, 2) + " mm)";
 }
 
 std::string frame_difference(const Vec3& xyz, const Vec3& rotvec) {
