@@ -2,12 +2,17 @@
 // getters' defaults and checks, and the declarations themselves.
 #include "armkin/experiments/params.hpp"
 
+#include "armkin/experiments/settle.hpp"
+#include "armkin/ik.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include <set>
 #include <stdexcept>
+
+#include "parse.hpp"  // the CLI's spelling of a parameter (apps/armkin)
 
 namespace armkin::experiments {
 namespace {
@@ -17,7 +22,7 @@ std::pair<std::string, std::string> messages_of(F&& f) {
   try {
     f();
   } catch (const ParamError& e) {
-    return {e.what(), e.cli_message()};
+    return {e.what(), cli::cli_message(e)};
   }
   ADD_FAILURE() << "no ParamError";
   return {};
@@ -26,9 +31,12 @@ std::pair<std::string, std::string> messages_of(F&& f) {
 TEST(Params, MessagesNameTheParameterOrItsFlag) {
   const ParamError e("{unsettled_speed} must be > 0; see {from_} and {a b} {}");
   EXPECT_STREQ(e.what(), "unsettled_speed must be > 0; see from_ and {a b} {}");
-  EXPECT_EQ(e.cli_message(), "--unsettled-speed must be > 0; see --from and {a b} {}");
-  // A declared flag that is not --name: model-diff's positional A.
-  EXPECT_EQ(render_marked("{a} is empty", true), "A is empty");
+  EXPECT_EQ(cli::cli_message(e), "--unsettled-speed must be > 0; see --from and {a b} {}");
+  // A face's spelling gets the declaration (model-diff's positional A), or only the name.
+  const ParamSpelling spell = [](const Param& p) { return "<" + p.name + "|" + p.positional + ">"; };
+  EXPECT_EQ(render_marked("{a} and {no_such} are empty", spell), "<a|A> and <no_such|> are empty");
+  EXPECT_EQ(render_marked("{a} is empty"), "a is empty");
+  EXPECT_EQ(cli::cli_message(ParamError("{a} is empty")), "A is empty");
 }
 
 TEST(Params, GettersApplyDefaultsAndBounds) {
@@ -49,6 +57,29 @@ TEST(Params, GettersApplyDefaultsAndBounds) {
   args.set("per_body", "true");
   EXPECT_TRUE(args.flag("per_body"));
   EXPECT_THROW(args.set("bogus", "1"), std::logic_error);
+}
+
+TEST(Params, EnumChoicesAreCheckedByTheDeclarationInTheEnumsWords) {
+  Args args(find_experiment("settle")->params());
+  args.set("start", "rest");
+  EXPECT_EQ(messages_of([&] { settle_config(args); }).second,
+            "--start: unknown start 'rest'; starts: home (the model's qpos0), solution (at rest at the command)");
+  args.set("start", "solution");
+  EXPECT_EQ(settle_config(args).start, SettleStart::kSolution);
+  // The declared method choices are parse_ik_method's names, and a bad one gets its words.
+  for (const char* command : {"settle", "ik", "kp-sweep", "ladder"}) {
+    const Param* method = find_experiment(command)->params().find("method");
+    ASSERT_NE(method, nullptr) << command;
+    for (const auto& c : method->choices) EXPECT_EQ(to_string(parse_ik_method(c)), c);
+  }
+  args.set("method", "lm");
+  std::string library;
+  try {
+    parse_ik_method("lm");
+  } catch (const InputError& e) {
+    library = e.what();
+  }
+  EXPECT_EQ(messages_of([&] { settle_config(args); }).second, "--method: " + library);
 }
 
 TEST(Params, OneDirectionParser) {
@@ -78,7 +109,8 @@ TEST(Params, EveryDeclarationIsComplete) {
     }
     EXPECT_EQ(find_experiment(d.command), &e);
   }
-  EXPECT_EQ(find_experiment("lesson"), nullptr);  // the lead's
+  EXPECT_NE(find_experiment("lesson"), nullptr);
+  EXPECT_NE(find_experiment("bench"), nullptr);
   EXPECT_THROW(run_experiment("no-such", Args(all_experiments().front().params())), std::logic_error);
 }
 

@@ -7,9 +7,11 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "armkin/experiments/bench.hpp"
 #include "armkin/experiments/calibrate.hpp"
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/lesson.hpp"
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/experiments/settle.hpp"
 #include "armkin/experiments/workspace.hpp"
@@ -32,13 +34,11 @@ const char* to_string(ArgKind kind) {
   return "?";
 }
 
-std::string Param::cli_flag() const {
-  if (!flag.empty()) return flag;
-  // A Python keyword's parameter ends in '_' (from_): the flag does not (--from).
-  std::string f = "--" + (!name.empty() && name.back() == '_' ? name.substr(0, name.size() - 1) : name);
-  for (char& c : f)
-    if (c == '_') c = '-';
-  return f;
+Param ik_method_param(std::string help) {
+  Param p{"method", ArgKind::kChoice, "default", "", 0, 0, {"default", "dls"}, std::move(help)};
+  p.choice_what = "IK method";
+  p.choice_plural = "methods";
+  return p;
 }
 
 const Param* ExperimentParams::find(const std::string& name) const {
@@ -54,7 +54,7 @@ std::string ExperimentParams::python_name() const {
   return n == "break" ? "break_" : n;
 }
 
-std::string render_marked(const std::string& marked, bool cli) {
+std::string render_marked(const std::string& marked, const ParamSpelling& spell) {
   std::string out;
   size_t i = 0;
   while (i < marked.size()) {
@@ -71,7 +71,7 @@ std::string render_marked(const std::string& marked, bool cli) {
       i = open + 1;
       continue;
     }
-    if (!cli) {
+    if (!spell) {
       out += name;
     } else {
       Param p;
@@ -81,16 +81,14 @@ std::string render_marked(const std::string& marked, bool cli) {
           p = *d;
           break;
         }
-      out += p.cli_flag();
+      out += spell(p);
     }
     i = close + 1;
   }
   return out;
 }
 
-ParamError::ParamError(const std::string& marked) : InputError(render_marked(marked, false)), marked_(marked) {}
-
-std::string ParamError::cli_message() const { return render_marked(marked_, true); }
+ParamError::ParamError(const std::string& marked) : InputError(render_marked(marked)), marked_(marked) {}
 
 std::string quoted(const std::string& s) {
   std::string out;
@@ -237,7 +235,15 @@ std::string Args::choice(const std::string& name) const {
   const std::string t = value(p);
   for (const auto& c : p.choices)
     if (c == t) return t;
-  throw ParamError("unknown {" + name + "} " + quoted(t) + "; choices: " + join_names(p.choices));
+  if (p.choice_what.empty())
+    throw ParamError("unknown {" + name + "} " + quoted(t) + "; choices: " + join_names(p.choices));
+  std::string choices;
+  for (size_t i = 0; i < p.choices.size(); ++i) {
+    choices += (i ? ", " : "") + p.choices[i];
+    if (i < p.choice_notes.size() && !p.choice_notes[i].empty()) choices += " (" + p.choice_notes[i] + ")";
+  }
+  // parse_name's words (armkin/text.hpp; params_test holds them equal).
+  throw ParamError("{" + name + "}: unknown " + p.choice_what + " '" + t + "'; " + p.choice_plural + ": " + choices);
 }
 
 std::vector<double> Args::numbers(const std::string& name) const { return parse_numbers(value(param(name)), name); }
@@ -266,6 +272,8 @@ const std::vector<Experiment>& all_experiments() {
       {settle_params, run_settle_json},
       {kp_sweep_params, run_kp_sweep_json},
       {ladder_params, run_ladder_json},
+      {bench_params, run_bench_json},
+      {lesson_params, run_lesson_json},
   };
   return all;
 }
@@ -295,14 +303,15 @@ nlohmann::json params_json() {
                     {"min", p.min},
                     {"max", p.max},
                     {"choices", p.choices},
-                    {"help", p.help},
-                    {"flag", p.cli_flag()},
+                    {"help", render_marked(p.help)},  // other parameters by name
+                    {"positional", p.positional},
                     {"optional", p.optional},
                     {"required", p.required()}});
     out.push_back({{"command", d.command},
                    {"python_name", d.python_name()},
                    {"help", d.help},
                    {"chain", d.chain},
+                   {"model", d.chain || d.model_only},
                    {"params", ps}});
   }
   return out;

@@ -19,7 +19,20 @@ DECLARED = _armkin._experiments.params()
 CHAIN = ["model", "site", "body", "joints"]
 CHAIN_FLAGS = {"--model", "--site", "--body", "--joints", "--json", "--help"}
 # Options of the CLI alone, not of the experiment: where it writes files.
-CLI_ONLY = {"workspace": {"--out"}, "model-diff": {"--render"}, "calibrate": {"--write-model"}}
+# lesson's report: its folder, its pictures and its wall times.
+CLI_ONLY = {"workspace": {"--out"}, "model-diff": {"--render"}, "calibrate": {"--write-model"},
+            "lesson": {"--out", "--no-render", "--timing"}}
+
+
+def face_params(decl):
+    """The keyword arguments every face takes besides the declared ones: the chain, or the model alone."""
+    return CHAIN if decl["chain"] else ["model"] if decl["model"] else []
+
+
+def cli_flag(p):
+    """The CLI's spelling of a declared parameter (apps/armkin/parse.cpp, flag_spelling): the
+    declaration holds only the name, and a positional argument's name."""
+    return p["positional"] or "--" + (p["name"][:-1] if p["name"].endswith("_") else p["name"]).replace("_", "-")
 
 
 def by_command(command):
@@ -34,7 +47,8 @@ def test_every_parameter_is_declared_well():
         for p in d["params"]:
             assert re.fullmatch(r"[a-z][a-z0-9_]*", p["name"]), p["name"]
             assert p["help"], p["name"]
-            assert p["flag"].startswith("--") or p["required"], p["name"]
+            assert p["required"] == bool(p["positional"]), p["name"]
+            assert "-" not in p["name"] and not p["positional"].startswith("-"), p["name"]
             if p["kind"] == "choice" and not p["optional"]:
                 assert p["default"] in p["choices"], p["name"]
 
@@ -44,11 +58,11 @@ def test_cli_options_are_the_declaration(decl):
     code, out, err = run_cli(decl["command"], "--help")
     assert code == 0, err
     flags = set(re.findall(r"^\s+(--[a-z][a-z0-9-]*)", out, re.M))
-    want = {p["flag"] for p in decl["params"] if not p["required"]}
+    want = {cli_flag(p) for p in decl["params"] if not p["required"]}
     assert flags - CHAIN_FLAGS - CLI_ONLY.get(decl["command"], set()) == want
     for p in decl["params"]:  # the declared default is the one the CLI shows
         if p["kind"] != "flag" and not p["optional"] and not p["required"]:
-            line = next(l for l in out.splitlines() if re.match(r"\s+" + re.escape(p["flag"]) + r"\b", l))
+            line = next(l for l in out.splitlines() if re.match(r"\s+" + re.escape(cli_flag(p)) + r"\b", l))
             assert "=" + p["default"] + " " in line + " ", line
 
 
@@ -56,7 +70,7 @@ def test_cli_options_are_the_declaration(decl):
 def test_python_signature_is_the_declaration(decl):
     f = getattr(ex, decl["python_name"])
     sig = inspect.signature(f)
-    assert list(sig.parameters) == (CHAIN if decl["chain"] else []) + [p["name"] for p in decl["params"]]
+    assert list(sig.parameters) == face_params(decl) + [p["name"] for p in decl["params"]]
     for p in decl["params"]:
         want = inspect.Parameter.empty if p["required"] else ex.python_default(p)
         assert sig.parameters[p["name"]].default == want
@@ -122,12 +136,14 @@ def test_same_bytes_as_the_cli_json(command, kwargs, flags):
 
 
 def test_every_declared_experiment_is_in_the_bytes_test():
-    assert {d["command"] for d in DECLARED} <= {c for c, _, _ in SAME_BYTES}
+    # lesson and bench have tests of their own below (the lesson writes a report folder; bench's
+    # timings differ from run to run).
+    assert {d["command"] for d in DECLARED} <= {c for c, _, _ in SAME_BYTES} | {"lesson", "bench"}
 
 
 def test_lesson_is_the_cli_json(tmp_path):
-    # `lesson` is not declared (its CLI also writes the report): Python returns what
-    # `armkin lesson --no-render --json` prints, the rows, verdicts, ladder and every experiment's JSON.
+    # Python returns what `armkin lesson --no-render --json` prints: the rows, verdicts, ladder and
+    # every experiment's JSON (the CLI also writes the report folder).
     code, out, err = run_cli("lesson", "--quick", "--no-render", "--json", "--model", SO101, "--seed", "3",
                              "--out", str(tmp_path / "report"))
     assert code == 0, err
@@ -138,14 +154,23 @@ def test_lesson_is_the_cli_json(tmp_path):
     assert got["pictures"] == [] and got["seed"] == 3
 
 
-@pytest.mark.parametrize("bad, error", [(dict(seed=-1), ValueError), (dict(seed=2**64), ValueError),
-                                        (dict(seed="1"), TypeError), (dict(quick="yes"), TypeError)])
-def test_hand_bound_experiments_check_as_the_declared_ones(bad, error):
-    # bench and lesson are not declared; their arguments still get the declared experiments' words.
-    with pytest.raises(error) as want:
-        ex.fk_diff(**({"seed": bad["seed"]} if "seed" in bad else {"per_body": bad["quick"]}))
-    for f in (ex.bench, ex.lesson):
-        with pytest.raises(error) as got:
-            f(**bad)
-        expected = str(want.value).replace("per_body", "quick")
-        assert str(got.value) == expected and "\n" not in str(got.value), f.__name__
+# The keys `armkin bench` adds from the Pinocchio peer's own process (apps/armkin/cmd_bench.cpp).
+PINOCCHIO_KEYS = {"pinocchio_available", "pinocchio_note", "pinocchio_version", "pinocchio_fk_ns",
+                  "pinocchio_jacobian_ns", "pinocchio_ik_us", "pinocchio_ik_solved_fraction", "pinocchio_fk_agreement_m"}
+PINOCCHIO_RATIOS = {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio"}
+
+
+def test_bench_is_the_cli_json_without_the_peer():
+    # The timings differ from run to run: the same keys in the same order, and the same counts,
+    # run facts and solved fractions' presence; the CLI adds the Pinocchio peer's keys.
+    flags = ["--quick", "--poses", "16", "--targets", "3", "--batch-poses", "256", "--seed", "5"]
+    code, out, err = run_cli("bench", *flags, "--json", "--model", SO101)
+    assert code == 0, err
+    cli = json.loads(out)
+    got = ex.bench(model=SO101, quick=True, poses=16, targets=3, batch_poses=256, seed=5)
+    assert [k for k in cli if k not in PINOCCHIO_KEYS] == list(got)
+    assert [k for k in cli["ratios"] if k not in PINOCCHIO_RATIOS] == list(got["ratios"])
+    for key in ("command", "model", "end_frame", "joints", "poses", "seed", "dof", "repetitions", "targets",
+                "batch_poses", "mujoco_version", "kdl_available", "fk_simd"):
+        assert got[key] == cli[key], key
+    assert got["poses"] == 16 and got["seed"] == 5 and got["targets"] == 3 and got["batch_poses"] == 256
