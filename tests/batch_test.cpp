@@ -17,6 +17,7 @@
 #include <new>
 #include <string>
 #include <system_error>
+#include <thread>
 
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
@@ -181,6 +182,53 @@ TEST(Batch, RepeatedRunsAndEmptyBatches) {
   batch_fk(arm.chain, batch, q.data(), 0, nullptr, nullptr);  // nothing to do, nothing touched
   batch_fk(arm.chain, batch, q.data(), 1, b.data(), nullptr);
   EXPECT_TRUE(same_bits(a.data(), b.data(), 3));
+}
+
+// run() as a pool for any job (the workspace map uses it): every item once, each slot's index
+// its thread's (slot 0 the caller's), on pools with and without IK seed tables.
+struct PoolJob {
+  std::vector<int>* item_slot;        // which slot ran each item
+  std::vector<std::thread::id>* ids;  // the thread of each slot
+};
+void pool_job(const void* context, BatchWorkspace::Slot& slot, int begin, int end) {
+  const PoolJob& c = *static_cast<const PoolJob*>(context);
+  (*c.ids)[slot.index] = std::this_thread::get_id();
+  for (int i = begin; i < end; ++i) (*c.item_slot)[i] += slot.index + 1;
+}
+
+TEST(Batch, RunIsAPoolOverItemsWithOneSlotPerThread) {
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  for (const int seed_samples : {kDefaultSeedTableSamples, 0}) {
+    for (const int threads : {1, 3}) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, seed table " + std::to_string(seed_samples));
+      BatchWorkspace pool(arm.chain, threads, seed_samples);
+      ASSERT_EQ(pool.threads(), threads);
+      for (int t = 0; t < threads; ++t) EXPECT_EQ(pool.slot(t).index, t);
+      const std::thread::id none{};
+      std::vector<std::thread::id> ids(threads, none);
+      std::vector<int> item_slot(10007, 0);
+      const PoolJob job{&item_slot, &ids};
+      pool.run(pool_job, &job, static_cast<int>(item_slot.size()), 3);
+      for (size_t i = 0; i < item_slot.size(); ++i) {
+        ASSERT_GE(item_slot[i], 1) << "item " << i << " not run";
+        ASSERT_LE(item_slot[i], threads) << "item " << i << " run twice or by a slot out of range";
+      }
+      EXPECT_EQ(ids[0], std::this_thread::get_id());  // slot 0 is the calling thread
+      for (int t = 1; t < threads; ++t) EXPECT_NE(ids[t], std::this_thread::get_id());
+    }
+  }
+  // A pool without seed tables still solves IK (no table seeds), as batch_ik on any pool does.
+  BatchWorkspace bare(arm.chain, 2, 0);
+  const std::vector<double> q = random_poses(arm.chain, 4, 11);
+  std::vector<double> p(12);
+  batch_fk(arm.chain, bare, q.data(), 4, p.data(), nullptr);
+  std::vector<IkTarget> targets(4);
+  for (int i = 0; i < 4; ++i) targets[i].p_WE = {p[3 * i], p[3 * i + 1], p[3 * i + 2]};
+  std::vector<double> q_out(4 * arm.chain.dof());
+  std::vector<IkStatus> status(4);
+  batch_ik(arm.chain, bare, targets.data(), 4, q.data(), IkOptions::default_solver(), q_out.data(), status.data(),
+           nullptr, nullptr);
+  for (IkStatus st : status) EXPECT_EQ(st, IkStatus::kSolved);  // seeded at the answers
 }
 
 TEST(Batch, BadThreadCountOrChainIsInputError) {

@@ -2,7 +2,8 @@
 //
 // A BatchWorkspace is made once for one chain and a thread count: it starts the worker threads
 // (std::thread) and gives each one its own FK and IK workspace. The batch_* calls then allocate
-// nothing. Every item is computed by a single-call function (forward_kinematics + jacobian,
+// nothing. It is the library's one thread pool: the workspace map runs its blocks through run()
+// as well. Every item is computed by a single-call function (forward_kinematics + jacobian,
 // solve_ik), or for the FK by its across-poses twin forward_kinematics_end_many, on inputs that
 // depend only on the item, so the results do not depend on the thread count or on which thread
 // took which item. Jacobians and IK are bit-identical to the single calls; the FK is within 5e-16
@@ -38,6 +39,9 @@ class BatchWorkspace {
   // refuses a thread or the memory for the workspaces: every worker already started is stopped
   // and joined first, and the message says so.
   BatchWorkspace(const Chain& chain, int threads);
+  // The same, with IK seed tables of `seed_table_samples` samples (0: none, for a pool that runs
+  // no IK; IkWorkspace's kDefaultSeedTableSamples above).
+  BatchWorkspace(const Chain& chain, int threads, int seed_table_samples);
   ~BatchWorkspace();
   BatchWorkspace(const BatchWorkspace&) = delete;
   BatchWorkspace& operator=(const BatchWorkspace&) = delete;
@@ -51,11 +55,13 @@ class BatchWorkspace {
     FkWorkspace fk;
     IkWorkspace ik;
     IkResult result;  // result.q sized to dof, so solve_ik allocates nothing
+    int index = 0;    // the slot's thread: 0 is the thread that calls run(), 1 to threads() - 1 workers
   };
   Slot& slot(int t) { return *slots_[t]; }
 
   // Runs job(context, slot, begin, end) over [0, count) in chunks of `chunk` items, on every
-  // thread, and returns when all items are done. Allocates nothing.
+  // thread (each with its own slot; the calling thread takes slot 0), and returns when all items
+  // are done. Which thread takes which chunk varies from run to run. Allocates nothing.
   using Job = void (*)(const void* context, Slot& slot, int begin, int end);
   void run(Job job, const void* context, int count, int chunk);
 

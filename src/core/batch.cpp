@@ -26,7 +26,10 @@ BatchWorkspace::Slot::Slot(const Chain& chain, std::shared_ptr<const IkSeedTable
   result.q.resize(chain.dof());
 }
 
-BatchWorkspace::BatchWorkspace(const Chain& chain, int threads) : dof_(chain.dof()) {
+BatchWorkspace::BatchWorkspace(const Chain& chain, int threads)
+    : BatchWorkspace(chain, threads, kDefaultSeedTableSamples) {}
+
+BatchWorkspace::BatchWorkspace(const Chain& chain, int threads, int seed_table_samples) : dof_(chain.dof()) {
   check_thread_count(threads);
   // A destructor does not run for a constructor that throws: without this, the members would be
   // destroyed under the started workers (glibc's pthread_cond_destroy then waits for them
@@ -34,10 +37,13 @@ BatchWorkspace::BatchWorkspace(const Chain& chain, int threads) : dof_(chain.dof
   int starting = 0;  // the worker being started, when that failed
   try {
     // One seed table for the chain, shared by every slot.
-    const std::shared_ptr<const IkSeedTable> table = make_ik_seed_table(chain);
+    const std::shared_ptr<const IkSeedTable> table = make_ik_seed_table(chain, std::max(seed_table_samples, 0));
     slots_.reserve(threads);
     workers_.reserve(threads - 1);
-    for (int t = 0; t < threads; ++t) slots_.push_back(std::make_unique<Slot>(chain, table));
+    for (int t = 0; t < threads; ++t) {
+      slots_.push_back(std::make_unique<Slot>(chain, table));
+      slots_.back()->index = t;
+    }
     for (int t = 1; t < threads; ++t) {
       starting = t;
       if (detail::batch_before_thread_start) detail::batch_before_thread_start(t);
