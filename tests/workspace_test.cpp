@@ -2,10 +2,15 @@
 // whose workspace is known exactly.
 #include "armkin/experiments/workspace.hpp"
 
+#include <dirent.h>
 #include <gtest/gtest.h>
+
+#include <system_error>
+#include <thread>
 
 #include "armkin/error.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "core/batch_testing.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin::experiments {
@@ -28,12 +33,20 @@ TEST(Workspace, SameMapForAnyThreadCountAndNestedVolumes) {
   const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
   // An odd count: the 1/4 and 1/2 boundaries fall inside blocks of samples.
   const WorkspaceResult a = workspace_map(arm.chain, arm.arrays, small(50001, 1));
-  const WorkspaceResult b = workspace_map(arm.chain, arm.arrays, small(50001, 2));
-  EXPECT_EQ(a.grid, b.grid);
-  EXPECT_EQ(a.top, b.top);
-  EXPECT_EQ(a.side_usable, b.side_usable);
-  EXPECT_EQ(a.reachable.quarter, b.reachable.quarter);
-  EXPECT_EQ(a.usable.half, b.usable.half);
+  // Blocks go to whichever pool thread is free: the maps are the same on 1, 2 and 3 threads.
+  for (const int threads : {2, 3}) {
+    const WorkspaceResult b = workspace_map(arm.chain, arm.arrays, small(50001, threads));
+    EXPECT_EQ(a.grid, b.grid);
+    EXPECT_EQ(a.top, b.top);
+    EXPECT_EQ(a.side, b.side);
+    EXPECT_EQ(a.top_usable, b.top_usable);
+    EXPECT_EQ(a.side_usable, b.side_usable);
+    EXPECT_EQ(a.reachable.quarter, b.reachable.quarter);
+    EXPECT_EQ(a.usable.half, b.usable.half);
+    EXPECT_EQ(a.dexterous.all, b.dexterous.all);
+    EXPECT_EQ(a.usable_samples, b.usable_samples);
+    EXPECT_EQ(a.dexterous_samples, b.dexterous_samples);
+  }
   uint64_t total = 0;
   for (uint32_t c : a.top) total += c;
   EXPECT_EQ(total, 50001u);  // every sample binned
@@ -104,6 +117,57 @@ TEST(Workspace, BadConfigsThrowBeforeAllocating) {
     EXPECT_NE(std::string(e.what()).find("GB"), std::string::npos) << e.what();
   }
   EXPECT_GT(workspace_memory(arm.chain, 0.005, 2), 1e7);
+}
+
+// The progress: from the calling thread only, never decreasing, ending at the total.
+TEST(Workspace, ProgressFromTheCallingThreadUpToTheTotal) {
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  WorkspaceConfig c = small(100000, 2);
+  std::vector<int64_t> seen;
+  bool other_thread = false;
+  const std::thread::id caller = std::this_thread::get_id();
+  c.progress = [&](int64_t done, int64_t total) {
+    other_thread |= std::this_thread::get_id() != caller;
+    EXPECT_EQ(total, 100000);
+    seen.push_back(done);
+  };
+  workspace_map(arm.chain, arm.arrays, c);
+  EXPECT_FALSE(other_thread);
+  ASSERT_GE(seen.size(), 2u);
+  for (size_t k = 1; k < seen.size(); ++k) EXPECT_GE(seen[k], seen[k - 1]);
+  EXPECT_EQ(seen.back(), 100000);
+}
+
+int live_threads() {
+  int n = 0;
+  DIR* d = opendir("/proc/self/task");
+  if (!d) return -1;
+  while (const dirent* e = readdir(d)) n += e->d_name[0] != '.';
+  closedir(d);
+  return n;
+}
+
+// The map runs on the batch pool: a thread the system refuses is the pool's one-line error, and
+// every thread that started is joined.
+TEST(Workspace, AThreadThatDoesNotStartIsOneLineAndJoinsTheOthers) {
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  const int before = live_threads();
+  ASSERT_GT(before, 0);
+  detail::batch_before_thread_start = [](int worker) {
+    if (worker == 2) throw std::system_error(EAGAIN, std::generic_category(), "pthread_create");
+  };
+  try {
+    workspace_map(arm.chain, arm.arrays, small(20000, 4));
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find("cannot set up a batch on 4 threads (thread 3 did not start: "), 0u) << what;
+    EXPECT_NE(what.find("Resource temporarily unavailable); use fewer threads"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  detail::batch_before_thread_start = nullptr;
+  EXPECT_EQ(live_threads(), before);
+  EXPECT_GT(workspace_map(arm.chain, arm.arrays, small(20000, 4)).reachable.all, 0);  // and then it runs
 }
 
 }  // namespace

@@ -13,8 +13,6 @@
 #include <cstring>
 #include <numeric>
 #include <string>
-#include <system_error>
-#include <thread>
 
 #include "armkin/batch.hpp"
 #include "armkin/error.hpp"
@@ -89,14 +87,6 @@ double memory_limit() {
   return phys / 2;  // leave the rest to everything else on the machine
 }
 
-// Joins every thread of a vector when it goes out of scope.
-struct JoinAll {
-  std::vector<std::thread>& threads;
-  ~JoinAll() {
-    for (auto& t : threads) t.join();
-  }
-};
-
 void check_config(const WorkspaceConfig& c) {
   if (!(c.samples >= 1 && c.samples <= 10000000000LL))
     throw ParamError("{samples} " + std::to_string(c.samples) + " is out of range; use 1 to 1e10");
@@ -119,13 +109,23 @@ void check_config(const WorkspaceConfig& c) {
   }
 }
 
-// Per-thread accumulators.
+// A sub-block's binning input: each sample's map cells and voxel layer (top_at -1 outside the
+// grid) and flags.
+struct Cells {
+  std::vector<int32_t> top_at, side_at, layer;
+  std::vector<uint8_t> flag;
+  int n = 0;  // samples held (0: none pending)
+};
+
+// Per-thread accumulators, and the thread's scratch arrays (allocated once).
 // The voxel flags are bitmaps (one bit a voxel, voxel i at bit i % 64 of word i / 64): a grid of
 // a byte a voxel was megabytes per thread, and its scattered updates missed the caches.
 struct Tally {
   std::vector<uint64_t> bits[3];  // reached, usable, dexterous (the last two empty unless checked)
   std::vector<uint32_t> top, top_usable, side, side_usable;
   int64_t usable = 0, dexterous = 0;
+  std::vector<double> q, p, R, lowest;
+  Cells cells[2];  // one sub-block being binned while the next is computed
 };
 
 struct Run {
@@ -136,90 +136,145 @@ struct Run {
   bool usable, dexterous;
   Vec3 dir_W{};  // unit
   double cos_cone = 0;
+  std::vector<double> lo_e{}, span_e{};  // each coordinate's range, repeating with RngLanes' period
+  int period = 0;
 };
 
-// Samples [s_begin, s_end), in blocks of kBlock: block b's samples come from an Rng seeded from
-// (seed, b), so every sample is the same whichever thread draws it, and the map the same for any
-// thread count. Thread t of `stride` takes every stride-th block.
-void run_blocks(const Run& run, Tally& t, int64_t s_begin, int64_t s_end, int thread, int stride,
-                std::atomic<int64_t>* done) {
-  const Chain& chain = *run.chain;
-  const int dof = chain.dof();
-  // The block's kBlock x dof angles are drawn at once by RngLanes (kBlock * dof is a multiple of
-  // its lane count), each coordinate's range repeating with a period of lcm(dof, lanes) values.
-  static_assert(kBlock % RngLanes::kLanes == 0);
-  std::vector<double> q(static_cast<size_t>(kBlock) * dof), p(3 * kBlock), R(run.dexterous ? 9 * kBlock : 0),
-      lowest(run.usable ? kBlock : 0);
-  std::vector<int64_t> voxel(kBlock);
-  std::vector<uint8_t> flag(kBlock);
-  std::vector<int32_t> top_at(kBlock), side_at(kBlock);  // the maps' cells (valid where voxel >= 0)
-  const int period = std::lcm(dof, RngLanes::kLanes);
-  std::vector<double> lo_e(period), span_e(period);
-  for (int e = 0; e < period; ++e) {
-    const Range r = sample_range(chain, e % dof);
-    lo_e[e] = r.lower;
-    span_e[e] = r.upper - r.lower;
+// A block's samples are drawn, put through the kernel and binned kSub at a time, so that the
+// angles, points and cells stay in the first-level cache (a whole block's angles are 8192 x dof
+// doubles). kSub x dof values are a whole number of RngLanes periods (kSub is a multiple of
+// kLanes), so the draws are the block's numbers in order, as if drawn at once.
+constexpr int kSub = 256;
+static_assert(kBlock % kSub == 0 && kSub % RngLanes::kLanes == 0);
+
+// The voxel and map cells of n points: (p - origin) / voxel truncated, which is its floor where
+// it is >= 0; a point below 0 or at or beyond the grid's count on an axis (only a non-finite one)
+// gets top_at -1. Branch-free, so that it vectorises; a clone per instruction set (integer
+// results: every build gives the same cells).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void cells_of(
+    const double* p, int n, double ox, double oy, double oz, double inv, int nx, int ny, int nz, int32_t* top_at,
+    int32_t* side_at, int32_t* layer) {
+  const double fx = nx, fy = ny, fz = nz;
+  for (int i = 0; i < n; ++i) {
+    const double tx = (p[3 * i] - ox) * inv, ty = (p[3 * i + 1] - oy) * inv, tz = (p[3 * i + 2] - oz) * inv;
+    const bool inside = (tx >= 0) & (ty >= 0) & (tz >= 0) & (tx < fx) & (ty < fy) & (tz < fz);
+    const int32_t ix = inside ? static_cast<int32_t>(tx) : 0;
+    const int32_t iy = inside ? static_cast<int32_t>(ty) : 0;
+    const int32_t iz = inside ? static_cast<int32_t>(tz) : 0;
+    top_at[i] = inside ? iy * nx + ix : -1;
+    side_at[i] = iz * nx + ix;
+    layer[i] = iz;
   }
+}
+
+// The points t.p (and t.R, t.lowest) of n samples into c, and their bitmap words prefetched:
+// they arrive while the next sub-block is computed.
+void stage(const Run& run, Tally& t, Cells& c, int n) {
   const Grid& g = run.grid;
-  const double inv = 1 / run.voxel;
-  const int64_t b0 = s_begin / kBlock, b1 = (s_end + kBlock - 1) / kBlock;
-  for (int64_t b = b0 + thread; b < b1; b += stride) {
-    const int64_t lo = std::max(s_begin, b * kBlock), hi = std::min(s_end, (b + 1) * kBlock);
-    const int skip = static_cast<int>(lo - b * kBlock), n = static_cast<int>(hi - lo);
-    RngLanes rng(run.config->seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(b) * 0xbf58476d1ce4e5b9ULL + 1);
-    // The whole block from its start, so that its rows are the same numbers always.
-    rng.uniform(lo_e.data(), span_e.data(), period, q.data(), q.size());
-    forward_kinematics_end_many(chain, q.data() + static_cast<size_t>(skip) * dof, n, p.data(),
-                                run.dexterous ? R.data() : nullptr, run.usable ? lowest.data() : nullptr);
-    // Binning in two passes. First every sample's voxel (a dense index, -1 outside the grid,
-    // which only a non-finite point is), map cells and flags; then the bitmap and map updates,
-    // each voxel's word prefetched kAhead samples before.
-    const int nx = g.nx, ny = g.ny, nz = g.nz;
-    const double ox = g.origin[0], oy = g.origin[1], oz = g.origin[2];
+  const int64_t plane = static_cast<int64_t>(g.nx) * g.ny;
+  cells_of(t.p.data(), n, g.origin[0], g.origin[1], g.origin[2], 1 / run.voxel, g.nx, g.ny, g.nz, c.top_at.data(),
+           c.side_at.data(), c.layer.data());
+  if (run.usable || run.dexterous) {
     for (int i = 0; i < n; ++i) {
-      const double* pi = &p[3 * static_cast<size_t>(i)];
-      const int ix = static_cast<int>(std::floor((pi[0] - ox) * inv));
-      const int iy = static_cast<int>(std::floor((pi[1] - oy) * inv));
-      const int iz = static_cast<int>(std::floor((pi[2] - oz) * inv));
-      const bool inside = ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz;
-      voxel[i] = inside ? (static_cast<int64_t>(iz) * ny + iy) * nx + ix : -1;
-      top_at[i] = inside ? iy * nx + ix : 0;  // (a point outside could overflow the products)
-      side_at[i] = inside ? iz * nx + ix : 0;
-      uint8_t f = WorkspaceResult::kReached;
-      if (run.usable && pi[2] > run.floor_z && lowest[i] > run.floor_z) f |= WorkspaceResult::kUsable;
+      uint8_t f = 0;
+      if (run.usable && t.p[3 * static_cast<size_t>(i) + 2] > run.floor_z && t.lowest[i] > run.floor_z)
+        f |= WorkspaceResult::kUsable;
       if (run.dexterous) {
-        const double* Ri = &R[9 * static_cast<size_t>(i)];
-        const int a = run.config->axis;
-        const double d = Ri[a] * run.dir_W[0] + Ri[3 + a] * run.dir_W[1] + Ri[6 + a] * run.dir_W[2];
+        const double* Ri = &t.R[9 * static_cast<size_t>(i)];
+        const int ax = run.config->axis;
+        const double d = Ri[ax] * run.dir_W[0] + Ri[3 + ax] * run.dir_W[1] + Ri[6 + ax] * run.dir_W[2];
         if (d >= run.cos_cone) f |= WorkspaceResult::kDexterous;
       }
-      flag[i] = f;
+      c.flag[i] = f;
     }
-    constexpr int kAhead = 48;
-    uint64_t *reached = t.bits[0].data(), *usable_bits = t.bits[1].data(), *dexterous_bits = t.bits[2].data();
-    uint32_t *top = t.top.data(), *side = t.side.data(), *top_u = t.top_usable.data(), *side_u = t.side_usable.data();
-    int64_t usable = 0, dexterous = 0;
-    for (int i = 0; i < n; ++i) {
-      if (i + kAhead < n && voxel[i + kAhead] >= 0) __builtin_prefetch(reached + (voxel[i + kAhead] >> 6), 1);
-      const int64_t at = voxel[i];
-      if (at < 0) continue;
-      const uint8_t f = flag[i];
-      const uint64_t bit = uint64_t{1} << (at & 63);
-      reached[at >> 6] |= bit;
-      if (f & WorkspaceResult::kUsable) usable_bits[at >> 6] |= bit;
-      if (f & WorkspaceResult::kDexterous) dexterous_bits[at >> 6] |= bit;
-      ++top[top_at[i]];
-      ++side[side_at[i]];
-      dexterous += (f & WorkspaceResult::kDexterous) != 0;
+  }
+  const uint64_t* reached = t.bits[0].data();
+  for (int i = 0; i < n; ++i)
+    if (c.top_at[i] >= 0) __builtin_prefetch(reached + ((c.layer[i] * plane + c.top_at[i]) >> 6), 1);
+  c.n = n;
+}
+
+// The bitmap and map updates of c's samples (kFlags: and the usable and dexterous ones).
+template <bool kFlags>
+void bin(const Run& run, Tally& t, Cells& c) {
+  const int64_t plane = static_cast<int64_t>(run.grid.nx) * run.grid.ny;
+  uint64_t *reached = t.bits[0].data(), *usable_bits = t.bits[1].data(), *dexterous_bits = t.bits[2].data();
+  uint32_t *top = t.top.data(), *side = t.side.data(), *top_u = t.top_usable.data(), *side_u = t.side_usable.data();
+  const int32_t* top_at = c.top_at.data();
+  const int32_t* side_at = c.side_at.data();
+  const int32_t* layer = c.layer.data();
+  const int n = c.n;
+  int64_t usable = 0, dexterous = 0;
+  for (int i = 0; i < n; ++i) {
+    if (top_at[i] < 0) continue;
+    const int64_t at = layer[i] * plane + top_at[i];
+    const uint64_t bit = uint64_t{1} << (at & 63);
+    reached[at >> 6] |= bit;
+    ++top[top_at[i]];
+    ++side[side_at[i]];
+    if constexpr (kFlags) {
+      const uint8_t f = c.flag[i];
+      if (f & WorkspaceResult::kDexterous) {
+        dexterous_bits[at >> 6] |= bit;
+        ++dexterous;
+      }
       if (f & WorkspaceResult::kUsable) {
+        usable_bits[at >> 6] |= bit;
         ++usable;
         ++top_u[top_at[i]];
         ++side_u[side_at[i]];
       }
     }
-    t.usable += usable;
-    t.dexterous += dexterous;
-    if (done) done->fetch_add(n, std::memory_order_relaxed);
+  }
+  t.usable += usable;
+  t.dexterous += dexterous;
+  c.n = 0;
+}
+
+// Samples [lo, hi) of block b into t (lo, hi within the block): block b's samples come from an
+// RngLanes seeded from (seed, b), so every sample is the same whichever thread draws it, and the
+// map the same for any thread count (the tallies are sums and unions).
+void run_block(const Run& run, Tally& t, int64_t b, int64_t lo, int64_t hi) {
+  const Chain& chain = *run.chain;
+  const int dof = chain.dof();
+  RngLanes rng(run.config->seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(b) * 0xbf58476d1ce4e5b9ULL + 1);
+  const int first = static_cast<int>(lo - b * kBlock), last = static_cast<int>(hi - b * kBlock);
+  const auto binning = run.usable || run.dexterous ? bin<true> : bin<false>;
+  int cur = 0;
+  // Every sub-block from the block's start is drawn (the stream's order), the ones before
+  // `first` only to be dropped.
+  for (int s0 = 0; s0 < last; s0 += kSub) {
+    rng.uniform(run.lo_e.data(), run.span_e.data(), run.period, t.q.data(), static_cast<size_t>(kSub) * dof);
+    const int a = std::max(first, s0) - s0, n = std::min(last, s0 + kSub) - s0 - a;  // used: [a, a + n)
+    if (n <= 0) continue;
+    forward_kinematics_end_many(chain, t.q.data() + static_cast<size_t>(a) * dof, n, t.p.data(),
+                                run.dexterous ? t.R.data() : nullptr, run.usable ? t.lowest.data() : nullptr);
+    stage(run, t, t.cells[cur], n);
+    cur ^= 1;
+    if (t.cells[cur].n > 0) binning(run, t, t.cells[cur]);  // the previous sub-block: its words arrived
+  }
+  if (t.cells[cur ^ 1].n > 0) binning(run, t, t.cells[cur ^ 1]);
+}
+
+// One phase's samples [begin, end) as a pool job over its blocks: item k is block b0 + k.
+struct PhaseJob {
+  const Run* run;
+  std::vector<Tally>* tallies;
+  int64_t begin, end, b0;
+  std::atomic<int64_t>* done;  // samples binned so far, for the progress
+};
+
+void phase_job(const void* context, BatchWorkspace::Slot& slot, int k_begin, int k_end) {
+  const PhaseJob& c = *static_cast<const PhaseJob*>(context);
+  Tally& t = (*c.tallies)[slot.index];
+  const WorkspaceConfig& config = *c.run->config;
+  for (int k = k_begin; k < k_end; ++k) {
+    const int64_t b = c.b0 + k;
+    const int64_t lo = std::max(c.begin, b * kBlock), hi = std::min(c.end, (b + 1) * kBlock);
+    run_block(*c.run, t, b, lo, hi);
+    const int64_t d = c.done->fetch_add(hi - lo, std::memory_order_relaxed) + (hi - lo);
+    // The progress callback is called from the calling thread only (slot 0), as promised.
+    if (slot.index == 0 && config.progress) config.progress(d, config.samples);
   }
 }
 
@@ -282,6 +337,17 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     normalized(config.direction_W, run.dir_W);  // nonzero and finite: check_config
     run.cos_cone = std::cos(config.cone_deg * M_PI / 180);
   }
+  run.period = std::lcm(chain.dof(), RngLanes::kLanes);
+  run.lo_e.resize(run.period);
+  run.span_e.resize(run.period);
+  for (int e = 0; e < run.period; ++e) {
+    const Range range = sample_range(chain, e % chain.dof());
+    run.lo_e[e] = range.lower;
+    run.span_e[e] = range.upper - range.lower;
+  }
+  // The one thread pool (armkin/batch.hpp): when the system refuses a thread, it joins every
+  // thread it started and says so in one line. No IK runs on it: no seed tables.
+  BatchWorkspace pool(chain, config.threads, 0);
   std::vector<Tally> tallies(config.threads);
   const size_t cells = static_cast<size_t>(grid.nx) * grid.ny * grid.nz;
   for (Tally& t : tallies) {
@@ -290,9 +356,19 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     if (config.usable) t.bits[1].assign(words, 0);
     if (config.direction) t.bits[2].assign(words, 0);
     t.top.assign(static_cast<size_t>(grid.nx) * grid.ny, 0);
-    t.top_usable = t.top;
+    t.top_usable.assign(config.usable ? t.top.size() : 0, 0);
     t.side.assign(static_cast<size_t>(grid.nx) * grid.nz, 0);
-    t.side_usable = t.side;
+    t.side_usable.assign(config.usable ? t.side.size() : 0, 0);
+    t.q.resize(static_cast<size_t>(kSub) * chain.dof());
+    t.p.resize(3 * kSub);
+    t.R.resize(config.direction ? 9 * kSub : 0);
+    t.lowest.resize(config.usable ? kSub : 0);
+    for (Cells& c : t.cells) {
+      c.top_at.resize(kSub);
+      c.side_at.resize(kSub);
+      c.layer.resize(kSub);
+      c.flag.resize(kSub);
+    }
   }
   // Three phases (samples up to 1/4, 1/2, all), the volumes counted after each.
   const int64_t ends[3] = {config.samples / 4, config.samples / 2, config.samples};
@@ -304,34 +380,10 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   for (int phase = 0; phase < 3; ++phase) {
     const int64_t end = ends[phase];
     if (end > begin) {
-      auto work = [&, begin, end](int t, std::atomic<int64_t>* d) {
-        run_blocks(run, tallies[t], begin, end, t, config.threads, d);
-      };
-      // Every thread that started is joined however this block is left: when the system refuses
-      // one, the others finish their blocks (a joinable std::thread would end the process).
-      std::vector<std::thread> workers;
-      workers.reserve(config.threads);
-      const JoinAll join_all{workers};
-      const auto start = [&](int t) {
-        try {
-          workers.emplace_back(work, t, &done);
-        } catch (const std::system_error& e) {
-          throw InputError("workspace: thread " + std::to_string(t + 1) + " of " + std::to_string(config.threads) +
-                           " did not start (" + e.what() + "); use fewer threads");
-        }
-      };
-      for (int t = 1; t < config.threads; ++t) start(t);
-      if (config.progress) {
-        start(0);
-        while (true) {
-          const int64_t d = done.load(std::memory_order_relaxed);
-          config.progress(d, config.samples);
-          if (d >= end) break;
-          std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        }
-      } else {
-        work(0, nullptr);
-      }
+      const int64_t b0 = begin / kBlock, b1 = (end + kBlock - 1) / kBlock;
+      const PhaseJob job{&run, &tallies, begin, end, b0, &done};
+      // Blocks one at a time: each is thousands of samples, so the pool's counter is touched rarely.
+      pool.run(phase_job, &job, static_cast<int>(b1 - b0), 1);
     }
     begin = end;
     // Count the occupied voxels of the union of the threads' grids.
@@ -370,14 +422,10 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     }
   }
   for (const Tally& t : tallies) {
-    for (size_t i = 0; i < r.top.size(); ++i) {
-      r.top[i] += t.top[i];
-      r.top_usable[i] += t.top_usable[i];
-    }
-    for (size_t i = 0; i < r.side.size(); ++i) {
-      r.side[i] += t.side[i];
-      r.side_usable[i] += t.side_usable[i];
-    }
+    for (size_t i = 0; i < r.top.size(); ++i) r.top[i] += t.top[i];
+    for (size_t i = 0; i < r.side.size(); ++i) r.side[i] += t.side[i];
+    for (size_t i = 0; i < t.top_usable.size(); ++i) r.top_usable[i] += t.top_usable[i];
+    for (size_t i = 0; i < t.side_usable.size(); ++i) r.side_usable[i] += t.side_usable[i];
     r.usable_samples += t.usable;
     r.dexterous_samples += t.dexterous;
   }

@@ -34,7 +34,8 @@ struct WorkspaceConfig {
   uint64_t seed = 1;            // the samples, and the lesson's IK targets
   int threads = 2;
   int ik_targets = 200;         // the lesson's targets, plotted over the maps
-  // Called from the calling thread now and then with the samples done so far.
+  // Called from the calling thread after each block of samples it bins, with the samples done
+  // so far (all the threads'), and once at the end with done = total.
   std::function<void(int64_t done, int64_t total)> progress;
 };
 
