@@ -3,14 +3,11 @@
 #include "cmd_workspace.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/limits.hpp"
@@ -18,6 +15,7 @@
 #include "declared.hpp"
 #include "emit.hpp"
 #include "file_io.hpp"
+#include "progress.hpp"
 #include "svg.hpp"
 
 namespace armkin::cli {
@@ -91,17 +89,13 @@ void add_workspace_command(Registry& reg) {
     experiments::WorkspaceConfig cfg = experiments::workspace_config(*args);
     const bool timing = args->flag("timing");
     const std::filesystem::path out_dir = out->empty() ? std::filesystem::path() : prepare_out_dir("--out", *out);
-    if (isatty(2)) {
-      auto t0 = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-      cfg.progress = [t0](int64_t done, int64_t total) {
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - *t0).count();
-        std::cerr << fmt::format("\r  workspace {:5.1f}%  {:.3g} of {:.3g} samples, {:.1f} M samples/s   ",
-                                 100.0 * done / total, static_cast<double>(done), static_cast<double>(total),
-                                 s > 0 ? 1e-6 * done / s : 0.0)
-                  << (done >= total ? "\n" : "") << std::flush;
-      };
-    }
-    const auto r = experiments::run_workspace(cfg);
+    const experiments::WorkspaceResult r = [&cfg] {
+      Progress progress;  // the one progress display: silent unless stderr is a terminal; gone before the output
+      cfg.progress = [&progress](int64_t done, int64_t total) { progress.done("workspace", done, total); };
+      experiments::WorkspaceResult result = experiments::run_workspace(cfg);
+      cfg.progress = nullptr;
+      return result;
+    }();
     if (!out->empty()) {
       write_file_atomic(out_dir / "workspace_top.svg", svg::as_file(svg::workspace_top(r)), "--out");
       write_file_atomic(out_dir / "workspace_side.svg", svg::as_file(svg::workspace_side(r)), "--out");
