@@ -213,7 +213,9 @@ TEST(Batch, RunIsAPoolOverItemsWithOneSlotPerThread) {
         ASSERT_GE(item_slot[i], 1) << "item " << i << " not run";
         ASSERT_LE(item_slot[i], threads) << "item " << i << " run twice or by a slot out of range";
       }
-      EXPECT_EQ(ids[0], std::this_thread::get_id());  // slot 0 is the calling thread
+      // Slot 0 is the calling thread. With workers, it may find every chunk taken (a busy machine):
+      // then it ran nothing, which is allowed; with 1 thread it ran everything.
+      if (threads == 1 || ids[0] != none) EXPECT_EQ(ids[0], std::this_thread::get_id());
       for (int t = 1; t < threads; ++t) EXPECT_NE(ids[t], std::this_thread::get_id());
     }
   }
