@@ -215,7 +215,9 @@ TEST(Batch, RunIsAPoolOverItemsWithOneSlotPerThread) {
       }
       // Slot 0 is the calling thread. With workers, it may find every chunk taken (a busy machine):
       // then it ran nothing, which is allowed; with 1 thread it ran everything.
-      if (threads == 1 || ids[0] != none) EXPECT_EQ(ids[0], std::this_thread::get_id());
+      if (threads == 1 || ids[0] != none) {
+        EXPECT_EQ(ids[0], std::this_thread::get_id());
+      }
       for (int t = 1; t < threads; ++t) EXPECT_NE(ids[t], std::this_thread::get_id());
     }
   }

@@ -75,8 +75,9 @@ class BatchWorkspace {
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_cv_, done_cv_;
-  uint64_t generation_ = 0;  // bumped for each run; workers wait for a new one
-  int busy_ = 0;             // workers still working on the current generation
+  // Bumped (under mutex_) for each run; workers wait for a new one, spinning briefly first.
+  std::atomic<uint64_t> generation_{0};
+  std::atomic<int> busy_{0};  // workers still working on the current generation
   bool stop_ = false;
   // The current run, read by the workers after they see a new generation.
   Job job_ = nullptr;

@@ -1,6 +1,7 @@
 #include "armkin/batch.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <exception>
 #include <string>
 #include <utility>
@@ -79,19 +80,40 @@ void BatchWorkspace::work(int t) {
   }
 }
 
+namespace {
+
+// Polls done() for up to kSpin before the caller blocks: a sleeping thread (and, in a VM, its
+// idle virtual CPU) takes tens of microseconds to wake, as long as a whole short batch.
+constexpr auto kSpin = std::chrono::microseconds(100);
+
+template <class Done>
+bool spin_until(Done&& done) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (int i = 1;; ++i) {
+    if (done()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+    if (i % 64 == 0 && std::chrono::steady_clock::now() > until) return false;
+  }
+}
+
+}  // namespace
+
 void BatchWorkspace::worker_loop(int t) {
   uint64_t seen = 0;
   for (;;) {
+    spin_until([&] { return generation_.load(std::memory_order_acquire) != seen; });
     {
-      std::unique_lock<std::mutex> lock(mutex_);
-      start_cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      std::unique_lock<std::mutex> lock(mutex_);  // the run's fields are read under the lock
+      start_cv_.wait(lock, [&] { return stop_ || generation_.load() != seen; });
       if (stop_) return;
-      seen = generation_;
+      seen = generation_.load();
     }
     work(t);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (--busy_ == 0) done_cv_.notify_one();
+    if (busy_.fetch_sub(1) == 1) {
+      std::lock_guard<std::mutex> lock(mutex_);  // so that the caller cannot miss the wake-up
+      done_cv_.notify_one();
     }
   }
 }
@@ -109,13 +131,14 @@ void BatchWorkspace::run(Job job, const void* context, int count, int chunk) {
     count_ = count;
     chunk_ = std::max(chunk, 1);
     next_.store(0, std::memory_order_relaxed);
-    busy_ = static_cast<int>(workers_.size());
-    ++generation_;
+    busy_.store(static_cast<int>(workers_.size()));
+    generation_.fetch_add(1);
   }
   start_cv_.notify_all();
   work(0);
+  if (spin_until([&] { return busy_.load(std::memory_order_acquire) == 0; })) return;
   std::unique_lock<std::mutex> lock(mutex_);
-  done_cv_.wait(lock, [&] { return busy_ == 0; });
+  done_cv_.wait(lock, [&] { return busy_.load() == 0; });
 }
 
 namespace {

@@ -329,7 +329,9 @@ BenchResult run_bench(const BenchConfig& config) {
     for (int i = 0; i < count; ++i)
       std::copy(q_of(i % config.poses), q_of(i % config.poses) + n, &qb[static_cast<size_t>(i) * n]);
     // 1 and 2 threads, and the AVX2 build on 1 thread, timed in turn within each repetition, so
-    // that a change of the machine's speed falls on all of them alike.
+    // that a change of the machine's speed falls on all of them alike. Each timed 2-thread call
+    // follows an untimed one, as in a loop of batches: the worker is awake (it spins briefly
+    // after a run), not asleep since the 1-thread call.
     BatchWorkspace one(chain, 1), two(chain, 2);
     const bool avx2 = detail::fk_simd_available(detail::FkSimd::kAvx2) && detail::fk_many_simd() != detail::FkSimd::kAvx2;
     std::vector<double> t1, t2, t_avx2;
@@ -342,6 +344,7 @@ BenchResult run_bench(const BenchConfig& config) {
         if (r >= 0) t.push_back(seconds(t0, t_end));
       };
       timed(t1, [&] { batch_fk(chain, one, qb.data(), count, p.data(), nullptr); });
+      batch_fk(chain, two, qb.data(), count, p.data(), nullptr);
       timed(t2, [&] { batch_fk(chain, two, qb.data(), count, p.data(), nullptr); });
       if (avx2)
         timed(t_avx2, [&] {
