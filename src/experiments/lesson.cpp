@@ -450,11 +450,11 @@ void run_physics(const LessonConfig& config, const Counts& n, Steps& steps, Less
         s.rows.push_back(compare_to("floor contact, worst gap", Id::kFloorWorst, r.contact.worst_gap_m));
         s.rows.push_back(ours_only("arm touching itself / unsettled", std::to_string(r.self_contact.poses) + " / " + std::to_string(r.unsettled)));
         s.rows.push_back(ours_only("predicted / measured, free space (median)", format_fixed(r.predicted_over_measured, 3)));
-        // A printed command line, in a row every face returns with the same bytes (Python's lesson
-        // is the CLI's JSON): written here, since the flags' spelling is not this layer's (#26).
+        // The setting in parameter names, as every face spells them alike (a flag's spelling is the
+        // CLI's, #26).
         s.rows.push_back(ours_only("setting compared (the closest to the lesson)",
-                                   std::string("--method ") + armkin::to_string(r.method) + " --start " +
-                                       to_string(r.start) + ", MuJoCo " + mj::version(),
+                                   std::string("method ") + armkin::to_string(r.method) + ", start " + to_string(r.start) +
+                                       ", MuJoCo " + mj::version(),
                                    "DLS, start not said"));
         s.why = "we compare the setting closest to the lesson, which does not say where its 2 s start: the lesson's "
                 "DLS solutions with the physics starting at rest at each solution (settle --method dls --start "
