@@ -3,7 +3,6 @@
 // whatever the thread count, and within 5e-16 m (1e-15 per rotation entry) of the single calls.
 #include "armkin/batch.hpp"
 
-#include <dirent.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -25,6 +24,7 @@
 #include "armkin/random.hpp"
 #include "core/batch_testing.hpp"
 #include "mujoco_fixture.hpp"
+#include "threads.hpp"
 
 namespace armkin {
 namespace {
@@ -268,16 +268,6 @@ TEST(Batch, ThreadCountsOutsideOneTo64AreRefused) {
   EXPECT_TRUE(same_bits(a.data(), b.data(), a.size()));
 }
 
-// The threads of this process (/proc/self/task), to see that none is left behind.
-int live_threads() {
-  int n = 0;
-  DIR* d = opendir("/proc/self/task");
-  if (!d) return -1;
-  while (const dirent* e = readdir(d)) n += e->d_name[0] != '.';
-  closedir(d);
-  return n;
-}
-
 // The hook fails worker `g_fail_at` (as std::thread does when the system refuses a thread, or
 // with bad_alloc), and is removed again however the test ends.
 int g_fail_at = 0;
@@ -300,7 +290,7 @@ struct FailingThreadStart {
 // what happened and what to do.
 TEST(Batch, AThreadThatDoesNotStartStopsTheOthersAndIsOneLine) {
   const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
-  const int before = live_threads();
+  const int before = test::live_threads();
   ASSERT_GT(before, 0);
   for (const int at : {1, 5, 7}) {
     for (const bool bad_alloc : {false, true}) {
@@ -317,7 +307,7 @@ TEST(Batch, AThreadThatDoesNotStartStopsTheOthersAndIsOneLine) {
         EXPECT_NE(what.find("); use fewer threads"), std::string::npos) << what;
         EXPECT_EQ(what.find('\n'), std::string::npos) << what;
       }
-      EXPECT_EQ(live_threads(), before);  // every started worker was joined
+      EXPECT_EQ(test::live_threads(), before);  // every started worker was joined
     }
   }
   // Without the hook the same workspace starts and works.
@@ -325,7 +315,7 @@ TEST(Batch, AThreadThatDoesNotStartStopsTheOthersAndIsOneLine) {
   const std::vector<double> q = random_poses(arm.chain, 5000, 7);
   std::vector<double> p(3 * 5000);
   batch_fk(arm.chain, batch, q.data(), 5000, p.data(), nullptr);
-  EXPECT_EQ(live_threads(), before + 7);
+  EXPECT_EQ(test::live_threads(), before + 7);
 }
 
 // The same, for real: an address-space limit too small for 64 thread stacks, in a child process

@@ -2,7 +2,6 @@
 // whose workspace is known exactly.
 #include "armkin/experiments/workspace.hpp"
 
-#include <dirent.h>
 #include <gtest/gtest.h>
 
 #include <system_error>
@@ -12,6 +11,7 @@
 #include "armkin/mujoco/model.hpp"
 #include "core/batch_testing.hpp"
 #include "mujoco_fixture.hpp"
+#include "threads.hpp"
 
 namespace armkin::experiments {
 namespace {
@@ -138,20 +138,11 @@ TEST(Workspace, ProgressFromTheCallingThreadUpToTheTotal) {
   EXPECT_EQ(seen.back(), 100000);
 }
 
-int live_threads() {
-  int n = 0;
-  DIR* d = opendir("/proc/self/task");
-  if (!d) return -1;
-  while (const dirent* e = readdir(d)) n += e->d_name[0] != '.';
-  closedir(d);
-  return n;
-}
-
 // The map runs on the batch pool: a thread the system refuses is the pool's one-line error, and
 // every thread that started is joined.
 TEST(Workspace, AThreadThatDoesNotStartIsOneLineAndJoinsTheOthers) {
   const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
-  const int before = live_threads();
+  const int before = test::live_threads();
   ASSERT_GT(before, 0);
   detail::batch_before_thread_start = [](int worker) {
     if (worker == 2) throw std::system_error(EAGAIN, std::generic_category(), "pthread_create");
@@ -166,7 +157,7 @@ TEST(Workspace, AThreadThatDoesNotStartIsOneLineAndJoinsTheOthers) {
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
   detail::batch_before_thread_start = nullptr;
-  EXPECT_EQ(live_threads(), before);
+  EXPECT_EQ(test::live_threads(), before);
   EXPECT_GT(workspace_map(arm.chain, arm.arrays, small(20000, 4)).reachable.all, 0);  // and then it runs
 }
 
