@@ -302,6 +302,18 @@ ARMKIN_INLINE void add_quarter_turns(int q, T& s, T& c) {
   }
 }
 
+// libm's sine and cosine in the lanes of x outside the fast sine's range (the rare slow path).
+template <int kW, class V>
+ARMKIN_INLINE void libm_outside_lanes(int quarter_turns, const V& x, V& s, V& c) {
+  for (int l = 0; l < kW; ++l) {
+    if (std::fabs(x[l]) <= kSinCosReducedRange) continue;
+    double sl = std::sin(x[l]), cl = std::cos(x[l]);
+    add_quarter_turns(quarter_turns, sl, cl);
+    s[l] = sl;
+    c[l] = cl;
+  }
+}
+
 template <class C, class T>
 ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T* c) {
   const JointFrame* frames = chain.frames().data();
@@ -324,17 +336,8 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
       x[k] = xv;
       outside |= any_lane_outside<T, U, kW>(xv);
     }
-    if (outside) {
-      for (int k = 0; k < n; ++k) {
-        for (int l = 0; l < kW; ++l) {
-          if (std::fabs(x[k][l]) <= kSinCosReducedRange) continue;
-          double sl = std::sin(x[k][l]), cl = std::cos(x[k][l]);
-          add_quarter_turns(frames[k].quarter_turns, sl, cl);
-          s[k][l] = sl;
-          c[k][l] = cl;
-        }
-      }
-    }
+    if (outside)
+      for (int k = 0; k < n; ++k) libm_outside_lanes<kW>(frames[k].quarter_turns, x[k], s[k], c[k]);
   } else if constexpr (std::is_same_v<T, double>) {
     // Each block of lanes is assembled in registers: storing the values one by one and loading
     // them as a vector would stall on the failed store-to-load forwarding.
@@ -650,14 +653,7 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const double* q, int 
     for (int l = 0; l < kW; ++l) outside |= outside_lanes[l] != 0;
     if (outside) {  // libm's values for the rare angles outside the reduced range
       for (int k = 0; k < n; ++k)
-        for (int g = 0; g < groups; ++g)
-          for (int l = 0; l < kW; ++l) {
-            if (std::fabs(x[k][g][l]) <= kSinCosReducedRange) continue;
-            double sl = std::sin(x[k][g][l]), cl = std::cos(x[k][g][l]);
-            add_quarter_turns(frames[k].quarter_turns, sl, cl);
-            s[k][g][l] = sl;
-            c[k][g][l] = cl;
-          }
+        for (int g = 0; g < groups; ++g) libm_outside_lanes<kW>(frames[k].quarter_turns, x[k][g], s[k][g], c[k][g]);
     }
     for (int g = 0; g < groups; ++g) {
       px[g] = start[0];
