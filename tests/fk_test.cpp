@@ -269,6 +269,19 @@ constexpr double kBatchVsSingleTol = 5e-16;      // m, end positions, the arms
 constexpr double kBatchVsSingleTrapTol = 1e-15;  // m, the trap chains
 constexpr double kBatchVsSingleRotTol = 1e-15;   // rotation entries
 
+// A chain of `bodies` nested bodies, each offset and tilted, with a limited hinge (a slide for body
+// `slide`) whose axis alternates between two tilted directions, and a tip site.
+std::string nested_chain_xml(int bodies, int slide) {
+  std::string xml = "<mujoco><worldbody>";
+  for (int b = 0; b < bodies; ++b)
+    xml += "<body pos=\"0.05 0.01 0.02\" euler=\"0.3 0.1 0\"><joint name=\"j" + std::to_string(b) + "\" type=\"" +
+           (b == slide ? "slide" : "hinge") + "\" axis=\"" + (b % 2 ? "1 0.2 0" : "0 0.3 1") +
+           "\" range=\"-2 2\" limited=\"true\"/><geom type=\"sphere\" size=\"0.01\"/>";
+  xml += "<site name=\"tip\" pos=\"0 0 0.03\"/>";
+  for (int b = 0; b < bodies; ++b) xml += "</body>";
+  return xml + "</worldbody></mujoco>";
+}
+
 TEST(ForwardKinematics, ManyPosesKernelWithinBoundOfSinglePose) {
   // forward_kinematics_end_many runs the kernel across poses (lanes of a vector); each lane must
   // be the single-pose kernel's result, to the last bit in the baseline build and within
@@ -276,15 +289,7 @@ TEST(ForwardKinematics, ManyPosesKernelWithinBoundOfSinglePose) {
   // lanes beyond the fast sine's range or not finite.
   std::vector<Chain> chains = test_chains();
   // More joints than the 8 whose sines are hoisted: ten bodies, tilted axes, a slide among them.
-  std::string xml = "<mujoco><worldbody>";
-  for (int b = 0; b < 10; ++b)
-    xml += "<body pos=\"0.05 0.01 0.02\" euler=\"0.3 0.1 0\"><joint name=\"j" + std::to_string(b) + "\" type=\"" +
-           (b == 6 ? "slide" : "hinge") + "\" axis=\"" + (b % 2 ? "1 0.2 0" : "0 0.3 1") +
-           "\" range=\"-2 2\" limited=\"true\"/><geom type=\"sphere\" size=\"0.01\"/>";
-  xml += "<site name=\"tip\" pos=\"0 0 0.03\"/>";
-  for (int b = 0; b < 10; ++b) xml += "</body>";
-  xml += "</worldbody></mujoco>";
-  auto longer = test::load_xml(xml);
+  auto longer = test::load_xml(nested_chain_xml(10, 6));
   chains.push_back(extract_chain(mj::kinematic_arrays(longer.get()), {"tip", "", {}}));
   ASSERT_GT(chains.back().frames().size(), 8u);
   for (const Chain& chain : chains) {
@@ -468,6 +473,66 @@ constexpr const char* kGeomArm = R"(<mujoco><worldbody>
     </body>
   </body>
 </worldbody></mujoco>)";
+
+// forward_kinematics_end_columns (the poses in columns: the workspace's layout) gives the rows
+// call's results to the bit in every build: only the loads and stores differ. Partial groups and
+// blocks, a stride longer than the count, angles beyond the fast sine's range and NaN, with and
+// without the rotations and the geoms' lowest points, and a chain of 34 coordinates (pose by pose).
+TEST(ForwardKinematics, ColumnsLayoutGivesTheRowsResultsBitForBit) {
+  std::vector<Chain> chains = test_chains();
+  auto longest = test::load_xml(nested_chain_xml(34, 3));
+  chains.push_back(extract_chain(mj::kinematic_arrays(longest.get()), {"tip", "", {}}));
+  ASSERT_EQ(chains.back().dof(), 34);
+  auto geoms = test::load_xml(kGeomArm);
+  chains.push_back(extract_chain(mj::kinematic_arrays(geoms.get()), {"tip", "", {}}));
+  ASSERT_FALSE(chains.back().geoms().empty());
+  const auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (std::memcmp(&a[i], &b[i], sizeof(double)) != 0 && !(std::isnan(a[i]) && std::isnan(b[i]))) return false;
+    return true;
+  };
+  for (const Chain& chain : chains) {
+    const size_t n = chain.dof();
+    const int count = 103;
+    const size_t stride = count + 5;
+    std::vector<double> q(n * count), columns(n * stride, 1e300);
+    Rng rng(3);
+    for (int i = 0; i < count; ++i) sample_q(chain, rng, &q[n * i]);
+    q[n * 5] = 3e5;
+    q[n * 9 + n - 1] = std::numeric_limits<double>::quiet_NaN();
+    for (int i = 0; i < count; ++i)
+      for (size_t c = 0; c < n; ++c) columns[c * stride + i] = q[n * i + c];
+    const bool lowest = n <= 32;  // the lowest points need a chain of at most 32 coordinates
+    for (auto simd : {detail::FkSimd::kBaseline, detail::FkSimd::kAvx2, detail::FkSimd::kAvx512}) {
+      if (!detail::fk_simd_available(simd)) continue;
+      for (int m : {1, 7, 9, 31, 32, 33, count}) {
+        for (const bool rotations : {false, true}) {
+          for (const bool low : {false, lowest}) {
+            std::vector<double> p(3 * m), R(rotations ? 9 * m : 0), lo(low ? m : 0);
+            detail::forward_kinematics_end_many_simd(chain, q.data(), m, p.data(), rotations ? R.data() : nullptr, simd,
+                                                     low ? lo.data() : nullptr);
+            std::vector<double> x(m), y(m), z(m), R2(R.size()), lo2(lo.size());
+            detail::forward_kinematics_end_columns_simd(chain, columns.data(), stride, m, x.data(), y.data(), z.data(),
+                                                        rotations ? R2.data() : nullptr, simd, low ? lo2.data() : nullptr);
+            std::vector<double> p2(3 * m);
+            for (int i = 0; i < m; ++i) {
+              p2[3 * i] = x[i];
+              p2[3 * i + 1] = y[i];
+              p2[3 * i + 2] = z[i];
+            }
+            const std::string where = chain.end().name + " dof " + std::to_string(n) + " " + detail::to_string(simd) +
+                                      " m " + std::to_string(m) + (rotations ? " R" : "") + (low ? " lowest" : "");
+            EXPECT_TRUE(same(p, p2)) << where;
+            EXPECT_TRUE(same(R, R2)) << where;
+            EXPECT_TRUE(same(lo, lo2)) << where;
+          }
+        }
+      }
+    }
+  }
+}
+
 
 // The lowest point of geom g from MuJoCo's own frame of it (geom_xpos, geom_xmat).
 double mujoco_lowest(const mjModel* m, const mjData* d, int g) {

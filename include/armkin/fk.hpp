@@ -94,6 +94,15 @@ FkStatus forward_kinematics_end(const Chain& chain, const T* q, FkWorkspaceT<T>&
 void forward_kinematics_end_many(const Chain& chain, const double* q, int count, double* p_WE,
                                  double* R_WE, double* lowest_z = nullptr);
 
+// forward_kinematics_end_many with the poses in columns (structure of arrays): coordinate c of
+// pose i is q[c * stride + i] (stride >= count), and the end points go to x_WE, y_WE and z_WE
+// (count each). The same results to the bit (the same arithmetic; only the loads and stores
+// differ), without the transposes between rows and lanes: the layout of bulk sampling (the
+// workspace). R_WE and lowest_z as above.
+void forward_kinematics_end_columns(const Chain& chain, const double* q, size_t stride, int count,
+                                    double* x_WE, double* y_WE, double* z_WE, double* R_WE = nullptr,
+                                    double* lowest_z = nullptr);
+
 namespace detail {
 // The fast kernel's double builds, for the test that they agree bit for bit: forward_kinematics
 // picks AVX2 at run time when the CPU has it, else the baseline (SSE2) build.
@@ -109,6 +118,9 @@ void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& w
 // forward_kinematics_end_many with the given build (same contract).
 void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int count, double* p_WE,
                                       double* R_WE, FkSimd simd, double* lowest_z = nullptr);
+void forward_kinematics_end_columns_simd(const Chain& chain, const double* q, size_t stride, int count,
+                                         double* x_WE, double* y_WE, double* z_WE, double* R_WE, FkSimd simd,
+                                         double* lowest_z = nullptr);
 }  // namespace detail
 
 extern template struct FkWorkspaceT<double>;

@@ -604,18 +604,89 @@ template <class V, size_t... L>
 ARMKIN_INLINE void lanes_of(V& out, const double* const* rows, size_t k, std::index_sequence<L...>) {
   out = V{rows[L][k]...};
 }
+// Where the batch kernels read the angles and write the end points. AosIo: the poses in rows, the
+// batch API's layout (q: count x dof, p: count x 3), transposed into lanes and back. SoaIo: the
+// poses in columns (q[c * stride + i], and x, y, z arrays), the workspace's layout, read and
+// written a whole vector at a time. The same arithmetic either way: the same bits.
+struct AosIo {
+  const double* q;
+  size_t dof;
+  double* p;
+  // out[k * out_stride] = coordinate k of poses [first, first + lanes); a partial group repeats
+  // its last pose. Each vector is made in a register (a vector loaded after eight scalar stores
+  // would wait for them).
+  template <int kW, class V>
+  ARMKIN_INLINE void load(V* out, size_t out_stride, int first, int lanes) const {
+    const double* rows[kW];
+    for (int l = 0; l < kW; ++l) rows[l] = q + dof * static_cast<size_t>(first + std::min(l, lanes - 1));
+    for (size_t k = 0; k < dof; ++k) lanes_of(out[k * out_stride], rows, k, std::make_index_sequence<kW>{});
+  }
+  // One pose's angles (its row; `buffer` unused) and end point, for chains too long for lanes.
+  const double* row(int i, double*) const { return q + dof * static_cast<size_t>(i); }
+  void store_one(int i, const Vec3& p_WE) const { std::copy(p_WE.begin(), p_WE.end(), p + 3 * static_cast<size_t>(i)); }
+  template <int kW, class V>
+  ARMKIN_INLINE void store(int first, int lanes, const V& x, const V& y, const V& z) const {
+    for (int l = 0; l < lanes; ++l) {
+      double* pl = p + 3 * static_cast<size_t>(first + l);
+      pl[0] = x[l];
+      pl[1] = y[l];
+      pl[2] = z[l];
+    }
+  }
+};
+
+struct SoaIo {
+  const double* q;
+  size_t dof, stride;
+  double *x, *y, *z;
+  template <int kW, class V>
+  ARMKIN_INLINE void load(V* out, size_t out_stride, int first, int lanes) const {
+    for (size_t k = 0; k < dof; ++k) {
+      const double* row = q + k * stride + first;
+      V& v = out[k * out_stride];
+      if (lanes == kW) {
+        std::memcpy(&v, row, sizeof(V));
+      } else {
+        for (int l = 0; l < kW; ++l) v[l] = row[std::min(l, lanes - 1)];
+      }
+    }
+  }
+  const double* row(int i, double* buffer) const {
+    for (size_t k = 0; k < dof; ++k) buffer[k] = q[k * stride + i];
+    return buffer;
+  }
+  void store_one(int i, const Vec3& p_WE) const {
+    x[i] = p_WE[0];
+    y[i] = p_WE[1];
+    z[i] = p_WE[2];
+  }
+  template <int kW, class V>
+  ARMKIN_INLINE void store(int first, int lanes, const V& vx, const V& vy, const V& vz) const {
+    if (lanes == kW) {
+      std::memcpy(x + first, &vx, sizeof(V));
+      std::memcpy(y + first, &vy, sizeof(V));
+      std::memcpy(z + first, &vz, sizeof(V));
+      return;
+    }
+    for (int l = 0; l < lanes; ++l) {
+      x[first + l] = vx[l];
+      y[first + l] = vy[l];
+      z[first + l] = vz[l];
+    }
+  }
+};
+
 // Longer chains take batch_kernel's path: the two orders' roundings drift apart with the chain's
 // length (1.3e-15 m on a 10-frame trap chain, beyond the 1e-15 bound).
 constexpr int kBlockFrames = 8;
 
-template <class C>
-ARMKIN_INLINE void batch_end_positions(const Chain& chain, const double* q, int count, double* p_WE) {
+template <class C, class Io>
+ARMKIN_INLINE void batch_end_positions(const Chain& chain, const Io& io, int count) {
   using V = typename C::Scalar;
   using U = typename C::Bits;
   using Step = JointFrame::Step;
   constexpr int kW = C::kLanes;
   constexpr int kG = kBlockGroups;
-  const size_t dof = chain.dof();
   const int n = static_cast<int>(chain.frames().size());
   const JointFrame* frames = chain.frames().data();
   const Vec3& tip = chain.tip().p;
@@ -626,13 +697,8 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const double* q, int 
   for (int i = 0; i < count; i += kW * kG) {
     const int poses = std::min(kW * kG, count - i);
     const int groups = (poses + kW - 1) / kW;
-    // One vector per coordinate and group, each made in a register (a vector loaded after eight
-    // scalar stores would wait for them); a last partial group repeats its last pose.
-    for (int g = 0; g < groups; ++g) {
-      const double* rows[kW];
-      for (int l = 0; l < kW; ++l) rows[l] = q + dof * static_cast<size_t>(i + std::min(g * kW + l, poses - 1));
-      for (size_t k = 0; k < dof; ++k) lanes_of(qv[k][g], rows, k, std::make_index_sequence<kW>{});
-    }
+    // One vector per coordinate and group; a last partial group repeats its last pose.
+    for (int g = 0; g < groups; ++g) io.template load<kW>(&qv[0][g], kG, i + g * kW, std::min(kW, poses - g * kW));
     // The motions, frame by frame across the block, as motions() computes them. Whether any angle
     // is outside the fast sine's range (or not finite) is gathered lane by lane, and read once.
     constexpr uint64_t kAbs = ~(uint64_t{1} << 63);
@@ -723,13 +789,7 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const double* q, int 
       // does in the running frame: 0 * x is NaN exactly in those lanes, and is added to each.
       V poison = x[0][g] * 0.0;
       for (int k = 1; k < n; ++k) poison = poison + x[k][g] * 0.0;
-      const int lanes = std::min(kW, poses - g * kW);
-      for (int l = 0; l < lanes; ++l) {
-        double* pl = p_WE + 3 * static_cast<size_t>(i + g * kW + l);
-        pl[0] = px[g][l] + poison[l];
-        pl[1] = py[g][l] + poison[l];
-        pl[2] = pz[g][l] + poison[l];
-      }
+      io.template store<kW>(i + g * kW, std::min(kW, poses - g * kW), px[g] + poison, py[g] + poison, pz[g] + poison);
     }
   }
 }
@@ -738,19 +798,14 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const double* q, int 
 // (structure of arrays), run through fast_kernel across poses, and transposed back. A last
 // partial group repeats its last pose in the spare lanes, whose results are dropped.
 
-template <class C, bool kRotations, bool kLowest>
-ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE,
-                                double* lowest_z) {
+template <class C, bool kRotations, bool kLowest, class Io>
+ARMKIN_INLINE void batch_kernel(const Chain& chain, const Io& io, int count, double* R_WE, double* lowest_z) {
   using V = typename C::Scalar;
   constexpr int kW = C::kLanes;
-  const size_t dof = chain.dof();
   for (int i = 0; i < count; i += kW) {
     const int lanes = std::min(kW, count - i);
     V qv[kBatchMaxDof];
-    for (int l = 0; l < kW; ++l) {
-      const double* ql = q + dof * static_cast<size_t>(i + std::min(l, lanes - 1));
-      for (size_t c = 0; c < dof; ++c) qv[c][l] = ql[c];
-    }
+    io.template load<kW>(qv, 1, i, lanes);
     Vec3T<V> p;
     Mat3T<V> R;
     if constexpr (kLowest) {
@@ -764,10 +819,9 @@ ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, 
     } else {
       fast_kernel<C, false>(chain, qv, static_cast<FkWorkspaceT<V>*>(nullptr), p, R);
     }
-    for (int l = 0; l < lanes; ++l) {
-      double* pl = p_WE + 3 * static_cast<size_t>(i + l);
-      for (int r = 0; r < 3; ++r) pl[r] = p[r][l];
-      if constexpr (kRotations) {
+    io.template store<kW>(i, lanes, p[0], p[1], p[2]);
+    if constexpr (kRotations) {
+      for (int l = 0; l < lanes; ++l) {
         double* Rl = R_WE + 9 * static_cast<size_t>(i + l);
         for (int r = 0; r < 9; ++r) Rl[r] = R[r][l];
       }
@@ -777,26 +831,27 @@ ARMKIN_INLINE void batch_kernel(const Chain& chain, const double* q, int count, 
 
 // The outputs asked for, chosen once per call; inlined into each build below, so that it is
 // compiled for that build's instruction set.
-template <class C>
-ARMKIN_INLINE void batch_outputs(const Chain& chain, const double* q, int count, double* p, double* R, double* low) {
+template <class C, class Io>
+ARMKIN_INLINE void batch_outputs(const Chain& chain, const Io& io, int count, double* R, double* low) {
   if (low && R)
-    batch_kernel<C, true, true>(chain, q, count, p, R, low);
+    batch_kernel<C, true, true>(chain, io, count, R, low);
   else if (low)
-    batch_kernel<C, false, true>(chain, q, count, p, R, low);
+    batch_kernel<C, false, true>(chain, io, count, R, low);
   else if (R)
-    batch_kernel<C, true, false>(chain, q, count, p, R, low);
+    batch_kernel<C, true, false>(chain, io, count, R, low);
   else if constexpr (C::kRelaxed) {
     if (chain.frames().size() <= static_cast<size_t>(kBlockFrames))
-      batch_end_positions<C>(chain, q, count, p);
+      batch_end_positions<C>(chain, io, count);
     else
-      batch_kernel<C, false, false>(chain, q, count, p, R, low);
+      batch_kernel<C, false, false>(chain, io, count, R, low);
   } else {
-    batch_kernel<C, false, false>(chain, q, count, p, R, low);
+    batch_kernel<C, false, false>(chain, io, count, R, low);
   }
 }
 
-void batch_baseline(const Chain& chain, const double* q, int count, double* p, double* R, double* low) {
-  batch_outputs<ColSoa<Lanes2, Lanes2U>>(chain, q, count, p, R, low);
+template <class Io>
+void batch_baseline(const Chain& chain, const Io& io, int count, double* R, double* low) {
+  batch_outputs<ColSoa<Lanes2, Lanes2U>>(chain, io, count, R, low);
 }
 
 #if ARMKIN_FK_AVX2
@@ -813,19 +868,19 @@ void batch_baseline(const Chain& chain, const double* q, int count, double* p, d
 #define ARMKIN_FUSED_TARGET(isa) __attribute__((target(isa), optimize("fp-contract=fast")))
 #define ARMKIN_FUSED_BODY
 #endif
-ARMKIN_FUSED_TARGET("avx2,fma") void batch_avx2(const Chain& chain, const double* q, int count, double* p,
-                                                double* R, double* low) {
+template <class Io>
+ARMKIN_FUSED_TARGET("avx2,fma") void batch_avx2(const Chain& chain, const Io& io, int count, double* R, double* low) {
   ARMKIN_FUSED_BODY
-  batch_outputs<ColSoa<Lanes4, Lanes4U, true>>(chain, q, count, p, R, low);
+  batch_outputs<ColSoa<Lanes4, Lanes4U, true>>(chain, io, count, R, low);
 }
 
 // Eight poses per register where the CPU has AVX-512F (which includes FMA).
 using Lanes8 = double __attribute__((vector_size(64)));
 using Lanes8U = uint64_t __attribute__((vector_size(64)));
-ARMKIN_FUSED_TARGET("avx512f") void batch_avx512(const Chain& chain, const double* q, int count, double* p,
-                                                     double* R, double* low) {
+template <class Io>
+ARMKIN_FUSED_TARGET("avx512f") void batch_avx512(const Chain& chain, const Io& io, int count, double* R, double* low) {
   ARMKIN_FUSED_BODY
-  batch_outputs<ColSoa<Lanes8, Lanes8U, true>>(chain, q, count, p, R, low);
+  batch_outputs<ColSoa<Lanes8, Lanes8U, true>>(chain, io, count, R, low);
 }
 const bool kHaveAvx512 = __builtin_cpu_supports("avx512f");
 const bool kHaveAvx2Fma = kHaveAvx2 && __builtin_cpu_supports("fma");
@@ -834,45 +889,62 @@ constexpr bool kHaveAvx2Fma = false;
 constexpr bool kHaveAvx512 = false;
 #endif
 
-void batch_dispatch(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE,
-                    double* lowest_z, detail::FkSimd simd) {
+template <class Io>
+void batch_dispatch(const Chain& chain, const Io& io, int count, double* R_WE, double* lowest_z,
+                    detail::FkSimd simd) {
   const bool avx2 = simd != detail::FkSimd::kBaseline;
   if (chain.dof() > kBatchMaxDof) {
     if (lowest_z)
       throw InputError("the geoms' lowest points need a chain of at most " + std::to_string(kBatchMaxDof) +
                        " coordinates, not " + std::to_string(chain.dof()));
+    // Pose by pose through the single-pose kernel, each pose's angles gathered into one row
+    // (allocated once a call, on this rare path only).
+    std::vector<double> row(chain.dof());
     Vec3 p;
     Mat3 R;
     for (int i = 0; i < count; ++i) {
       const size_t at = static_cast<size_t>(i);
+      const double* q = io.row(i, row.data());
       if (avx2)
-        fast_dispatch(chain, q + chain.dof() * at, nullptr, false, p, R);
+        fast_dispatch(chain, q, nullptr, false, p, R);
       else
-        fast_double(chain, q + chain.dof() * at, nullptr, false, p, R);
-      std::copy(p.begin(), p.end(), p_WE + 3 * at);
+        fast_double(chain, q, nullptr, false, p, R);
+      io.store_one(i, p);
       if (R_WE) std::copy(R.begin(), R.end(), R_WE + 9 * at);
     }
     return;
   }
 #if ARMKIN_FK_AVX2
-  if (simd == detail::FkSimd::kAvx512) return batch_avx512(chain, q, count, p_WE, R_WE, lowest_z);
-  if (simd == detail::FkSimd::kAvx2 && kHaveAvx2Fma) return batch_avx2(chain, q, count, p_WE, R_WE, lowest_z);
+  if (simd == detail::FkSimd::kAvx512) return batch_avx512(chain, io, count, R_WE, lowest_z);
+  if (simd == detail::FkSimd::kAvx2 && kHaveAvx2Fma) return batch_avx2(chain, io, count, R_WE, lowest_z);
 #endif
-  batch_baseline(chain, q, count, p_WE, R_WE, lowest_z);
+  batch_baseline(chain, io, count, R_WE, lowest_z);
 }
 
 }  // namespace
 
 void forward_kinematics_end_many(const Chain& chain, const double* q, int count, double* p_WE, double* R_WE,
                                  double* lowest_z) {
-  batch_dispatch(chain, q, count, p_WE, R_WE, lowest_z, detail::fk_many_simd());
+  batch_dispatch(chain, AosIo{q, static_cast<size_t>(chain.dof()), p_WE}, count, R_WE, lowest_z, detail::fk_many_simd());
+}
+
+void forward_kinematics_end_columns(const Chain& chain, const double* q, size_t stride, int count, double* x_WE,
+                                    double* y_WE, double* z_WE, double* R_WE, double* lowest_z) {
+  batch_dispatch(chain, SoaIo{q, static_cast<size_t>(chain.dof()), stride, x_WE, y_WE, z_WE}, count, R_WE, lowest_z,
+                 detail::fk_many_simd());
 }
 
 namespace detail {
 void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int count, double* p_WE,
                                       double* R_WE, FkSimd simd, double* lowest_z) {
   if (!fk_simd_available(simd)) throw InputError(std::string("this CPU has no ") + to_string(simd));
-  batch_dispatch(chain, q, count, p_WE, R_WE, lowest_z, simd);
+  batch_dispatch(chain, AosIo{q, static_cast<size_t>(chain.dof()), p_WE}, count, R_WE, lowest_z, simd);
+}
+void forward_kinematics_end_columns_simd(const Chain& chain, const double* q, size_t stride, int count,
+                                         double* x_WE, double* y_WE, double* z_WE, double* R_WE, FkSimd simd,
+                                         double* lowest_z) {
+  if (!fk_simd_available(simd)) throw InputError(std::string("this CPU has no ") + to_string(simd));
+  batch_dispatch(chain, SoaIo{q, static_cast<size_t>(chain.dof()), stride, x_WE, y_WE, z_WE}, count, R_WE, lowest_z, simd);
 }
 FkSimd fk_many_simd() { return kHaveAvx512 ? FkSimd::kAvx512 : kHaveAvx2Fma ? FkSimd::kAvx2 : FkSimd::kBaseline; }
 constexpr EnumName<FkSimd> kFkSimdNames[] = {

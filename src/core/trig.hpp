@@ -75,18 +75,17 @@ inline void sin_cos_lanes(const V& x, V& s, V& c, const U& quarter_turns = U{}) 
   const V z2 = z * z, z4 = z2 * z2;
   const V sin_p = ((kS3 + kS5 * z) + (kS7 + kS9 * z) * z2) + ((kS11 + kS13 * z) + (kS15 + kS17 * z) * z2) * z4;
   // r + (r z) p would round r = -0 to +0; sin(+-0) is r itself.
-  const U r_zero = ARMKIN_BIT_CAST(U, r == 0.0 ? U{} - 1 : U{});
-  const V sin_r = ARMKIN_BIT_CAST(V, (ARMKIN_BIT_CAST(U, r + (r * z) * sin_p) & ~r_zero) | (ARMKIN_BIT_CAST(U, r) & r_zero));
+  const V sin_r = r == 0.0 ? r : r + (r * z) * sin_p;  // sin(+-0) = +-0
   // cos r = 1 - z/2 + z^2 p(z); the rounding error of 1 - z/2 is recovered and added back.
   const V cos_p = ((kC4 + kC6 * z) + (kC8 + kC10 * z) * z2) + ((kC12 + kC14 * z) + kC16 * z2) * z4;
   const V half_z = 0.5 * z;
   const V w = 1.0 - half_z;
   const V cos_r = w + (((1.0 - w) - half_z) + z2 * cos_p);
   // Quadrants 1 and 3 swap the two; 2 and 3 negate the sine, 1 and 2 the cosine.
-  const U swap = U{} - (quadrant & 1);
-  const U sb = ARMKIN_BIT_CAST(U, sin_r), cb = ARMKIN_BIT_CAST(U, cos_r);
-  const U s_bits = ((sb & ~swap) | (cb & swap)) ^ ((quadrant & 2) << 62);
-  const U c_bits = ((cb & ~swap) | (sb & swap)) ^ (((quadrant + 1) & 2) << 62);
+  // Odd quadrants swap sine and cosine (a select: one blend on AVX2, a masked move on AVX-512F).
+  const auto swap = (quadrant & 1) != 0;
+  const U s_bits = ARMKIN_BIT_CAST(U, swap ? cos_r : sin_r) ^ ((quadrant & 2) << 62);
+  const U c_bits = ARMKIN_BIT_CAST(U, swap ? sin_r : cos_r) ^ (((quadrant + 1) & 2) << 62);
   s = ARMKIN_BIT_CAST(V, s_bits);
   c = ARMKIN_BIT_CAST(V, c_bits);
 }
@@ -119,16 +118,15 @@ inline void sin_cos_lanes_minimax(const V& x, V& s, V& c, const U& quarter_turns
   const V z2 = z * z;
   // Estrin's form again: three pairs, then z^2 and z^4.
   const V sin_p = (kMS1 + kMS2 * z) + ((kMS3 + kMS4 * z) + (kMS5 + kMS6 * z) * z2) * z2;
-  const U r_zero = ARMKIN_BIT_CAST(U, r == 0.0 ? U{} - 1 : U{});
-  const V sin_r = ARMKIN_BIT_CAST(V, (ARMKIN_BIT_CAST(U, r + (r * z) * sin_p) & ~r_zero) | (ARMKIN_BIT_CAST(U, r) & r_zero));
+  const V sin_r = r == 0.0 ? r : r + (r * z) * sin_p;  // sin(+-0) = +-0
   const V cos_p = (kMC1 + kMC2 * z) + ((kMC3 + kMC4 * z) + (kMC5 + kMC6 * z) * z2) * z2;
   const V half_z = 0.5 * z;
   const V w = 1.0 - half_z;
   const V cos_r = w + (((1.0 - w) - half_z) + z2 * cos_p);
-  const U swap = U{} - (quadrant & 1);
-  const U sb = ARMKIN_BIT_CAST(U, sin_r), cb = ARMKIN_BIT_CAST(U, cos_r);
-  const U s_bits = ((sb & ~swap) | (cb & swap)) ^ ((quadrant & 2) << 62);
-  const U c_bits = ((cb & ~swap) | (sb & swap)) ^ (((quadrant + 1) & 2) << 62);
+  // Odd quadrants swap sine and cosine (a select: one blend on AVX2, a masked move on AVX-512F).
+  const auto swap = (quadrant & 1) != 0;
+  const U s_bits = ARMKIN_BIT_CAST(U, swap ? cos_r : sin_r) ^ ((quadrant & 2) << 62);
+  const U c_bits = ARMKIN_BIT_CAST(U, swap ? sin_r : cos_r) ^ (((quadrant + 1) & 2) << 62);
   s = ARMKIN_BIT_CAST(V, s_bits);
   c = ARMKIN_BIT_CAST(V, c_bits);
 }
