@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <vector>
 
@@ -108,40 +109,46 @@ TEST(SampleQ, LimitedWithinRangeUnlimitedWithinPi) {
 namespace armkin {
 namespace {
 
-// RngLanes: the same seed the same numbers, each within its coordinate's range, covering it, and
-// the lanes' streams different from one another.
+// RngLanes: the same seed the same numbers, each within its column's range, covering it, with
+// 32 random bits, the lanes' streams different from one another, and a draw in two parts the same
+// as in one.
 TEST(RngLanes, SameSeedSameNumbersWithinRanges) {
-  const int period = 24;  // dof 3 with 8 lanes: lcm 24
-  std::vector<double> lo(period), span(period);
-  for (int e = 0; e < period; ++e) {
-    lo[e] = (e % 3) - 1.0;
-    span[e] = 0.5 * (1 + e % 3);
-  }
-  const size_t n = 8 * 3 * 1000;
-  std::vector<double> a(n), b(n), c(n);
-  RngLanes(7).uniform(lo.data(), span.data(), period, a.data(), n);
-  RngLanes(7).uniform(lo.data(), span.data(), period, b.data(), n);
-  RngLanes(8).uniform(lo.data(), span.data(), period, c.data(), n);
+  const int columns = 3;
+  const double lo[columns] = {-1.0, 0.0, 1.0}, span[columns] = {0.5, 1.0, 1.5};
+  const size_t n = 16 * 1000, stride = n + 5;  // a stride longer than the samples
+  std::vector<double> a(columns * stride, -7), b(a), c(a);
+  RngLanes(7).uniform_columns(lo, span, columns, a.data(), stride, n);
+  RngLanes(7).uniform_columns(lo, span, columns, b.data(), stride, n);
+  RngLanes(8).uniform_columns(lo, span, columns, c.data(), stride, n);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
-  double mins[3] = {1e9, 1e9, 1e9}, maxs[3] = {-1e9, -1e9, -1e9};
-  for (size_t e = 0; e < n; ++e) {
-    const int k = e % 3;
-    ASSERT_GE(a[e], lo[k]);
-    ASSERT_LT(a[e], lo[k] + span[k]);
-    mins[k] = std::min(mins[k], a[e]);
-    maxs[k] = std::max(maxs[k], a[e]);
+  for (int k = 0; k < columns; ++k) {
+    double lowest = 1e9, highest = -1e9;
+    for (size_t i = 0; i < n; ++i) {
+      const double v = a[k * stride + i];
+      ASSERT_GE(v, lo[k]);
+      ASSERT_LT(v, lo[k] + span[k]);
+      lowest = std::min(lowest, v);
+      highest = std::max(highest, v);
+    }
+    for (size_t i = n; i < stride; ++i) EXPECT_EQ(a[k * stride + i], -7) << "past the samples";
+    EXPECT_LT(lowest - lo[k], 0.001 * span[k]);
+    EXPECT_GT(highest - lo[k], 0.999 * span[k]);
   }
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_LT(mins[k] - lo[k], 0.01 * span[k]);
-    EXPECT_GT(maxs[k] - lo[k], 0.99 * span[k]);
+  // The unit column's numbers carry 32 bits: u * 2^32 is whole, and not always even.
+  bool odd = false;
+  for (size_t i = 0; i < n; ++i) {
+    const double u = a[stride + i] * 0x1p32;
+    ASSERT_EQ(u, std::floor(u));
+    odd |= std::fmod(u, 2) == 1;
   }
-  for (int l = 1; l < 8; ++l) EXPECT_NE(a[0], a[l]);
+  EXPECT_TRUE(odd);
+  for (int l = 1; l < 16; ++l) EXPECT_NE(a[0], a[l]);
   // Two half-length draws continue the stream: the same numbers as one draw.
-  std::vector<double> d(n);
+  std::vector<double> d(columns * stride, -7);
   RngLanes r(7);
-  r.uniform(lo.data(), span.data(), period, d.data(), n / 2);
-  r.uniform(lo.data(), span.data(), period, d.data() + n / 2, n / 2);
+  r.uniform_columns(lo, span, columns, d.data(), stride, n / 2);
+  r.uniform_columns(lo, span, columns, d.data() + n / 2, stride, n / 2);
   EXPECT_EQ(a, d);
 }
 

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "armkin/error.hpp"
+#include "armkin/experiments/workspace.hpp"
 #include "xml_check.hpp"
 
 namespace {
@@ -225,6 +227,31 @@ TEST(Svg, CheckerRejectsBrokenXml) {
   EXPECT_FALSE(parse_xml("<svg>a & b</svg>").ok());
   EXPECT_FALSE(parse_xml("<svg/><svg/>").ok());
   EXPECT_TRUE(parse_xml("<?xml version=\"1.0\"?>\n<svg a=\"&lt;\"><!-- c --><g/>t&amp;</svg>\n").ok());
+}
+
+// A workspace run without its maps (WorkspaceConfig::maps false) has no map to draw: a one-line
+// error, not a read past the empty maps.
+TEST(Svg, WorkspaceViewsNeedTheCountedMaps) {
+  armkin::experiments::WorkspaceResult r;
+  r.nx = r.ny = r.nz = 3;
+  r.voxel = 0.1;
+  for (auto view : {svg::workspace_top, svg::workspace_side}) {
+    try {
+      view(r);
+      ADD_FAILURE() << "drew a map that was not counted";
+    } catch (const armkin::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("counted no maps"), std::string::npos) << e.what();
+    }
+  }
+  r.top.assign(9, 1);
+  r.top_usable.assign(9, 0);
+  r.side = r.top;
+  r.side_usable = r.top_usable;
+  r.grid.assign(27, armkin::experiments::WorkspaceResult::kReached);
+  r.envelope_z.assign(3, 0.0);
+  r.envelope_r.assign(3, 0.1);
+  EXPECT_TRUE(well_formed(svg::workspace_top(r), "top").ok());
+  EXPECT_TRUE(well_formed(svg::workspace_side(r), "side").ok());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <system_error>
 #include <thread>
 
@@ -26,6 +27,7 @@ WorkspaceConfig small(int64_t samples, int threads) {
   c.cone_deg = 30;
   c.threads = threads;
   c.ik_targets = 20;
+  c.maps = true;
   return c;
 }
 
@@ -46,6 +48,41 @@ TEST(Workspace, SameMapForAnyThreadCountAndNestedVolumes) {
     EXPECT_EQ(a.dexterous.all, b.dexterous.all);
     EXPECT_EQ(a.usable_samples, b.usable_samples);
     EXPECT_EQ(a.dexterous_samples, b.dexterous_samples);
+    for (int iz = 0; iz < a.nz; ++iz) {
+      if (std::isfinite(a.envelope_r[iz]) || std::isfinite(b.envelope_r[iz])) {
+        EXPECT_EQ(a.envelope_r[iz], b.envelope_r[iz]) << iz;
+      }
+    }
+  }
+  // The byte grid holds as many reached voxels as the volume counts (the grid's rows are not whole
+  // words of the bitmaps: 47 voxels a side), and the envelope is each layer's farthest reached
+  // voxel centre from the base's vertical axis, as a visit of every voxel finds it.
+  int64_t reached = 0, usable = 0, dexterous = 0;
+  for (uint8_t f : a.grid) {
+    reached += (f & WorkspaceResult::kReached) != 0;
+    usable += (f & WorkspaceResult::kUsable) != 0;
+    dexterous += (f & WorkspaceResult::kDexterous) != 0;
+  }
+  const double litres = a.voxel * a.voxel * a.voxel * 1000;
+  EXPECT_NEAR(reached * litres, a.reachable.all, 1e-9);
+  EXPECT_NEAR(usable * litres, a.usable.all, 1e-9);
+  EXPECT_NEAR(dexterous * litres, a.dexterous.all, 1e-9);
+  EXPECT_GT(dexterous, 0);
+  EXPECT_NE(a.nx % 64, 0);
+  for (int iz = 0; iz < a.nz; ++iz) {
+    double best = -1;
+    for (int iy = 0; iy < a.ny; ++iy)
+      for (int ix = 0; ix < a.nx; ++ix)
+        if (a.grid[(static_cast<size_t>(iz) * a.ny + iy) * a.nx + ix] & WorkspaceResult::kReached) {
+          const double x = a.origin[0] + (ix + 0.5) * a.voxel - a.base_W[0];
+          const double y = a.origin[1] + (iy + 0.5) * a.voxel - a.base_W[1];
+          best = std::max(best, std::sqrt(x * x + y * y));
+        }
+    if (best < 0) {
+      EXPECT_TRUE(std::isnan(a.envelope_r[iz])) << iz;
+    } else {
+      EXPECT_EQ(a.envelope_r[iz], best) << iz;
+    }
   }
   uint64_t total = 0;
   for (uint32_t c : a.top) total += c;
@@ -74,6 +111,23 @@ TEST(Workspace, SameMapForAnyThreadCountAndNestedVolumes) {
   wide.cone_deg = 180;
   const WorkspaceResult w = workspace_map(arm.chain, arm.arrays, wide);
   EXPECT_EQ(w.dexterous.all, w.reachable.all);
+}
+
+TEST(Workspace, WithoutTheMapsTheSameVolumesAndGridAndNoMaps) {
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  const WorkspaceResult with = workspace_map(arm.chain, arm.arrays, small(30001, 2));
+  WorkspaceConfig c = small(30001, 2);
+  c.maps = false;
+  const WorkspaceResult without = workspace_map(arm.chain, arm.arrays, c);
+  EXPECT_EQ(with.grid, without.grid);
+  EXPECT_EQ(with.reachable.all, without.reachable.all);
+  EXPECT_EQ(with.usable.half, without.usable.half);
+  EXPECT_EQ(with.dexterous.all, without.dexterous.all);
+  EXPECT_EQ(with.usable_samples, without.usable_samples);
+  EXPECT_FALSE(with.top.empty());
+  EXPECT_FALSE(with.side_usable.empty());
+  EXPECT_TRUE(without.top.empty() && without.side.empty() && without.top_usable.empty() && without.side_usable.empty());
+  EXPECT_LT(without.memory_bytes, with.memory_bytes);
 }
 
 TEST(Workspace, SlideArmReachesALineOfVoxels) {

@@ -87,6 +87,7 @@ void add_workspace_command(Registry& reg) {
   reg.on_run(sub, [=] {
     opts->apply(*args);
     experiments::WorkspaceConfig cfg = experiments::workspace_config(*args);
+    cfg.maps = !out->empty();  // the maps are counted for the pictures only
     const bool timing = args->flag("timing");
     const std::filesystem::path out_dir = out->empty() ? std::filesystem::path() : prepare_out_dir("--out", *out);
     const experiments::WorkspaceResult r = [&cfg] {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 
+#include "armkin/error.hpp"
 #include "armkin/experiments/workspace.hpp"
 #include "armkin/text.hpp"
 
@@ -479,6 +480,9 @@ std::string heat_map(const experiments::WorkspaceResult& r, bool top) {
   const std::vector<uint32_t>& counts = top ? r.top : r.side;
   const std::vector<uint32_t>& usable = top ? r.top_usable : r.side_usable;
   const int nx = r.nx, nrows = top ? r.ny : r.nz;
+  // A run that did not count the maps (WorkspaceConfig::maps) has none to draw.
+  if (counts.size() != static_cast<size_t>(nx) * nrows || usable.size() != counts.size())
+    throw InputError("the workspace run counted no maps to draw (WorkspaceConfig::maps)");
   const int row_axis = top ? 1 : 2;
   // Crop to the cells with samples, then merge cells so that the map is at most 120 cells wide.
   int c0 = nx, c1 = -1, r0 = nrows, r1 = -1;

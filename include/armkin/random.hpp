@@ -29,10 +29,11 @@ class RngLanes {
  public:
   static constexpr int kLanes = 8;
   explicit RngLanes(uint64_t seed);
-  // out[e] = lo[e % period] + span[e % period] * u_e for e in [0, n), u_e uniform in [0, 1) with
-  // 52 random bits, drawn from lane e % kLanes. period > 0 must be a multiple of kLanes, n of
-  // kLanes too.
-  void uniform(const double* lo, const double* span, int period, double* out, size_t n);
+  // Samples in columns: out[c * stride + i] = lo[c] + span[c] * u for c in [0, columns) and i in
+  // [0, n), u uniform in [0, 1) with 32 random bits (2^-32 of the range). n must be a multiple
+  // of 2 * kLanes: each step gives samples i..i + 15 of one column, column after column. Drawing
+  // n samples in two calls gives the same numbers as in one.
+  void uniform_columns(const double* lo, const double* span, int columns, double* out, size_t stride, size_t n);
 
  private:
   alignas(64) uint64_t s_[4][kLanes];

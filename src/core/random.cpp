@@ -47,40 +47,47 @@ using D8 = double __attribute__((vector_size(64)));
 static_assert(RngLanes::kLanes == 8);
 
 // xoshiro256** on eight lanes; x * 5 and x * 9 as shifts and adds (no 64-bit vector multiply
-// before AVX-512DQ), which is the same product modulo 2^64. Cloned for AVX-512F and AVX2 (the
-// lane values are integers: every build gives the same numbers).
+// before AVX-512DQ), which is the same product modulo 2^64. Each step's 64 bits a lane make two
+// uniforms of 32 bits (the high half for samples i..i+7, the low half for i+8..i+15): the
+// step costs twice the conversion, so this halves the steps for samples that need no more
+// resolution (2^-32 of a joint's range). Cloned for AVX-512F and AVX2 (the lane values are
+// integers and the conversion exact: every build gives the same numbers).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void uniform_lanes(
-    uint64_t (*state)[RngLanes::kLanes], const double* lo, const double* span, int period, double* out,
-    size_t n) {
+    uint64_t (*state)[RngLanes::kLanes], const double* lo, const double* span, int columns, double* out,
+    size_t stride, size_t n) {
+  constexpr int kW = RngLanes::kLanes;
   U8 s0, s1, s2, s3;
   std::memcpy(&s0, state[0], sizeof(U8));
   std::memcpy(&s1, state[1], sizeof(U8));
   std::memcpy(&s2, state[2], sizeof(U8));
   std::memcpy(&s3, state[3], sizeof(U8));
-  int at = 0;
-  for (size_t e = 0; e < n; e += RngLanes::kLanes) {
-    const U8 m5 = (s1 << 2) + s1;
-    const U8 r7 = (m5 << 7) | (m5 >> 57);
-    const U8 result = (r7 << 3) + r7;
-    const U8 t = s1 << 17;
-    s2 ^= s0;
-    s3 ^= s1;
-    s1 ^= s2;
-    s0 ^= s3;
-    s2 ^= t;
-    s3 = (s3 << 45) | (s3 >> 19);
-    // 52 bits as the mantissa of a double in [1, 2), minus 1: exact, no integer conversion.
-    const U8 bits = (result >> 12) | 0x3ff0000000000000ULL;
-    D8 u;
-    std::memcpy(&u, &bits, sizeof(D8));
-    u = u - 1.0;
-    D8 l, w;
-    std::memcpy(&l, lo + at, sizeof(D8));
-    std::memcpy(&w, span + at, sizeof(D8));
-    const D8 v = l + w * u;
-    std::memcpy(out + e, &v, sizeof(D8));
-    at += RngLanes::kLanes;
-    if (at == period) at = 0;
+  constexpr uint64_t kMantissa32 = 0x000ffffffff00000ULL;  // mantissa bits 20..51
+  constexpr uint64_t kOne = 0x3ff0000000000000ULL;
+  for (size_t i = 0; i < n; i += 2 * kW) {
+    for (int c = 0; c < columns; ++c) {
+      const U8 m5 = (s1 << 2) + s1;
+      const U8 r7 = (m5 << 7) | (m5 >> 57);
+      const U8 result = (r7 << 3) + r7;
+      const U8 t = s1 << 17;
+      s2 ^= s0;
+      s3 ^= s1;
+      s1 ^= s2;
+      s0 ^= s3;
+      s2 ^= t;
+      s3 = (s3 << 45) | (s3 >> 19);
+      // 32 bits at the top of the mantissa of a double in [1, 2), minus 1: exact, no integer
+      // conversion.
+      const U8 high = ((result >> 12) & kMantissa32) | kOne;
+      const U8 low = ((result << 20) & kMantissa32) | kOne;
+      D8 uh, ul;
+      std::memcpy(&uh, &high, sizeof(D8));
+      std::memcpy(&ul, &low, sizeof(D8));
+      const D8 vh = lo[c] + span[c] * (uh - 1.0);
+      const D8 vl = lo[c] + span[c] * (ul - 1.0);
+      double* row = out + static_cast<size_t>(c) * stride + i;
+      std::memcpy(row, &vh, sizeof(D8));
+      std::memcpy(row + kW, &vl, sizeof(D8));
+    }
   }
   std::memcpy(state[0], &s0, sizeof(U8));
   std::memcpy(state[1], &s1, sizeof(U8));
@@ -89,8 +96,9 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void uniform_lanes(
 }
 }  // namespace
 
-void RngLanes::uniform(const double* lo, const double* span, int period, double* out, size_t n) {
-  uniform_lanes(s_, lo, span, period, out, n);
+void RngLanes::uniform_columns(const double* lo, const double* span, int columns, double* out, size_t stride,
+                               size_t n) {
+  uniform_lanes(s_, lo, span, columns, out, stride, n);
 }
 
 Range sample_range(const Chain& chain, int c) {

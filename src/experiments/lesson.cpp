@@ -400,6 +400,7 @@ void run_ik(const LessonConfig& config, const Counts& n, Steps& steps, LessonRes
   ws.direction = true;  // the tool's z axis within 10 degrees of straight down: picking from a table
   ws.seed = config.seed;
   ws.ik_targets = n.ik_targets;
+  ws.maps = true;  // the report draws them
   steps.step(
       section("workspace", "Reachable is not usable, mapped",
               "The lesson's third check-yourself question: joint limits describe the mechanism alone, and any "

@@ -6,12 +6,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <numeric>
 #include <string>
 
 #include "armkin/batch.hpp"
@@ -69,12 +69,12 @@ Grid make_grid(const Chain& chain, double voxel) {
   return g;
 }
 
-double grid_bytes(const Grid& g, int threads) {
-  // Three bits per voxel and thread (reached, usable, dexterous), four maps of 32-bit counts per
+double grid_bytes(const Grid& g, int threads, bool maps = true) {
+  // Three bits per voxel and thread (reached, usable, dexterous), with the maps four of 32-bit counts per
   // thread, and the one-byte-a-voxel grid of the result.
   const double n = g.nx < 0 ? 1e21 : g.cells();
-  const double maps = g.nx < 0 ? 0 : 4.0 * 4 * g.nx * (g.ny + g.nz);
-  return threads * (3 * n / 8 + maps) + n;
+  const double map_bytes = g.nx < 0 || !maps ? 0 : 4.0 * 4 * g.nx * (g.ny + g.nz);
+  return threads * (3 * n / 8 + map_bytes) + n;
 }
 
 std::string human_bytes(double b) {
@@ -120,11 +120,11 @@ struct Cells {
 // Per-thread accumulators, and the thread's scratch arrays (allocated once).
 // The voxel flags are bitmaps (one bit a voxel, voxel i at bit i % 64 of word i / 64): a grid of
 // a byte a voxel was megabytes per thread, and its scattered updates missed the caches.
-struct Tally {
+struct alignas(64) Tally {  // a cache line of its own: the threads write their own tallies only
   std::vector<uint64_t> bits[3];  // reached, usable, dexterous (the last two empty unless checked)
   std::vector<uint32_t> top, top_usable, side, side_usable;
   int64_t usable = 0, dexterous = 0;
-  std::vector<double> q, p, R, lowest;
+  std::vector<double> q, p, R, lowest;  // q: kSub samples in columns; p: their x, y and z columns
   Cells cells[2];  // one sub-block being binned while the next is computed
 };
 
@@ -136,27 +136,27 @@ struct Run {
   bool usable, dexterous;
   Vec3 dir_W{};  // unit
   double cos_cone = 0;
-  std::vector<double> lo_e{}, span_e{};  // each coordinate's range, repeating with RngLanes' period
-  int period = 0;
+  std::vector<double> lo{}, span{};  // each coordinate's sampling range
 };
 
 // A block's samples are drawn, put through the kernel and binned kSub at a time, so that the
 // angles, points and cells stay in the first-level cache (a whole block's angles are 8192 x dof
-// doubles). kSub x dof values are a whole number of RngLanes periods (kSub is a multiple of
-// kLanes), so the draws are the block's numbers in order, as if drawn at once.
+// doubles). The angles and points are in columns (structure of arrays), the kernel's lanes: no
+// transposes. kSub is a multiple of RngLanes' 16 samples a step, so the draws are the block's
+// numbers in order, as if drawn at once.
 constexpr int kSub = 256;
-static_assert(kBlock % kSub == 0 && kSub % RngLanes::kLanes == 0);
+static_assert(kBlock % kSub == 0 && kSub % (2 * RngLanes::kLanes) == 0);
 
 // The voxel and map cells of n points: (p - origin) / voxel truncated, which is its floor where
 // it is >= 0; a point below 0 or at or beyond the grid's count on an axis (only a non-finite one)
 // gets top_at -1. Branch-free, so that it vectorises; a clone per instruction set (integer
 // results: every build gives the same cells).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void cells_of(
-    const double* p, int n, double ox, double oy, double oz, double inv, int nx, int ny, int nz, int32_t* top_at,
-    int32_t* side_at, int32_t* layer) {
+    const double* x, const double* y, const double* z, int n, double ox, double oy, double oz, double inv, int nx,
+    int ny, int nz, int32_t* top_at, int32_t* side_at, int32_t* layer) {
   const double fx = nx, fy = ny, fz = nz;
   for (int i = 0; i < n; ++i) {
-    const double tx = (p[3 * i] - ox) * inv, ty = (p[3 * i + 1] - oy) * inv, tz = (p[3 * i + 2] - oz) * inv;
+    const double tx = (x[i] - ox) * inv, ty = (y[i] - oy) * inv, tz = (z[i] - oz) * inv;
     const bool inside = (tx >= 0) & (ty >= 0) & (tz >= 0) & (tx < fx) & (ty < fy) & (tz < fz);
     const int32_t ix = inside ? static_cast<int32_t>(tx) : 0;
     const int32_t iy = inside ? static_cast<int32_t>(ty) : 0;
@@ -172,12 +172,13 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void cells_of(
 void stage(const Run& run, Tally& t, Cells& c, int n) {
   const Grid& g = run.grid;
   const int64_t plane = static_cast<int64_t>(g.nx) * g.ny;
-  cells_of(t.p.data(), n, g.origin[0], g.origin[1], g.origin[2], 1 / run.voxel, g.nx, g.ny, g.nz, c.top_at.data(),
-           c.side_at.data(), c.layer.data());
+  const double* z = t.p.data() + 2 * kSub;
+  cells_of(t.p.data(), t.p.data() + kSub, z, n, g.origin[0], g.origin[1], g.origin[2], 1 / run.voxel, g.nx, g.ny,
+           g.nz, c.top_at.data(), c.side_at.data(), c.layer.data());
   if (run.usable || run.dexterous) {
     for (int i = 0; i < n; ++i) {
       uint8_t f = 0;
-      if (run.usable && t.p[3 * static_cast<size_t>(i) + 2] > run.floor_z && t.lowest[i] > run.floor_z)
+      if (run.usable && z[i] > run.floor_z && t.lowest[i] > run.floor_z)
         f |= WorkspaceResult::kUsable;
       if (run.dexterous) {
         const double* Ri = &t.R[9 * static_cast<size_t>(i)];
@@ -190,12 +191,13 @@ void stage(const Run& run, Tally& t, Cells& c, int n) {
   }
   const uint64_t* reached = t.bits[0].data();
   for (int i = 0; i < n; ++i)
-    if (c.top_at[i] >= 0) __builtin_prefetch(reached + ((c.layer[i] * plane + c.top_at[i]) >> 6), 1);
+    if (c.top_at[i] >= 0) __builtin_prefetch(reached + ((c.layer[i] * plane + c.top_at[i]) >> 6), 1, 1);  // into L2: used one sub-block later
   c.n = n;
 }
 
-// The bitmap and map updates of c's samples (kFlags: and the usable and dexterous ones).
-template <bool kFlags>
+// The bitmap and map updates of c's samples (kFlags: and the usable and dexterous ones; kMaps:
+// and the projection maps' counts).
+template <bool kFlags, bool kMaps>
 void bin(const Run& run, Tally& t, Cells& c) {
   const int64_t plane = static_cast<int64_t>(run.grid.nx) * run.grid.ny;
   uint64_t *reached = t.bits[0].data(), *usable_bits = t.bits[1].data(), *dexterous_bits = t.bits[2].data();
@@ -210,8 +212,10 @@ void bin(const Run& run, Tally& t, Cells& c) {
     const int64_t at = layer[i] * plane + top_at[i];
     const uint64_t bit = uint64_t{1} << (at & 63);
     reached[at >> 6] |= bit;
-    ++top[top_at[i]];
-    ++side[side_at[i]];
+    if constexpr (kMaps) {
+      ++top[top_at[i]];
+      ++side[side_at[i]];
+    }
     if constexpr (kFlags) {
       const uint8_t f = c.flag[i];
       if (f & WorkspaceResult::kDexterous) {
@@ -221,8 +225,10 @@ void bin(const Run& run, Tally& t, Cells& c) {
       if (f & WorkspaceResult::kUsable) {
         usable_bits[at >> 6] |= bit;
         ++usable;
-        ++top_u[top_at[i]];
-        ++side_u[side_at[i]];
+        if constexpr (kMaps) {
+          ++top_u[top_at[i]];
+          ++side_u[side_at[i]];
+        }
       }
     }
   }
@@ -239,16 +245,18 @@ void run_block(const Run& run, Tally& t, int64_t b, int64_t lo, int64_t hi) {
   const int dof = chain.dof();
   RngLanes rng(run.config->seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(b) * 0xbf58476d1ce4e5b9ULL + 1);
   const int first = static_cast<int>(lo - b * kBlock), last = static_cast<int>(hi - b * kBlock);
-  const auto binning = run.usable || run.dexterous ? bin<true> : bin<false>;
+  const bool flags = run.usable || run.dexterous, maps = run.config->maps;
+  const auto binning = flags ? (maps ? bin<true, true> : bin<true, false>) : (maps ? bin<false, true> : bin<false, false>);
   int cur = 0;
   // Every sub-block from the block's start is drawn (the stream's order), the ones before
   // `first` only to be dropped.
   for (int s0 = 0; s0 < last; s0 += kSub) {
-    rng.uniform(run.lo_e.data(), run.span_e.data(), run.period, t.q.data(), static_cast<size_t>(kSub) * dof);
+    rng.uniform_columns(run.lo.data(), run.span.data(), dof, t.q.data(), kSub, kSub);
     const int a = std::max(first, s0) - s0, n = std::min(last, s0 + kSub) - s0 - a;  // used: [a, a + n)
     if (n <= 0) continue;
-    forward_kinematics_end_many(chain, t.q.data() + static_cast<size_t>(a) * dof, n, t.p.data(),
-                                run.dexterous ? t.R.data() : nullptr, run.usable ? t.lowest.data() : nullptr);
+    double* p = t.p.data();
+    forward_kinematics_end_columns(chain, t.q.data() + a, kSub, n, p, p + kSub, p + 2 * kSub,
+                                   run.dexterous ? t.R.data() : nullptr, run.usable ? t.lowest.data() : nullptr);
     stage(run, t, t.cells[cur], n);
     cur ^= 1;
     if (t.cells[cur].n > 0) binning(run, t, t.cells[cur]);  // the previous sub-block: its words arrived
@@ -275,6 +283,108 @@ void phase_job(const void* context, BatchWorkspace::Slot& slot, int k_begin, int
     const int64_t d = c.done->fetch_add(hi - lo, std::memory_order_relaxed) + (hi - lo);
     // The progress callback is called from the calling thread only (slot 0), as promised.
     if (slot.index == 0 && config.progress) config.progress(d, config.samples);
+  }
+}
+
+// The occupied voxels of the union of the threads' bitmaps v, a word at a time (the popcnt
+// instruction where the CPU has it: std::popcount is a library call in a baseline x86-64 build).
+__attribute__((target_clones("popcnt", "default"))) int64_t count_union(const std::vector<Tally>& tallies, int v) {
+  int64_t count = 0;
+  const size_t words = tallies[0].bits[v].size();
+  for (size_t w = 0; w < words; ++w) {
+    uint64_t x = 0;
+    for (const Tally& t : tallies) x |= t.bits[v][w];
+    count += std::popcount(x);
+  }
+  return count;
+}
+
+// The threads' bitmaps ORed into the first thread's, a pool job over ranges of kMergeWords words.
+constexpr int kMergeWords = 4096;
+struct MergeJob {
+  std::vector<Tally>* tallies;
+};
+void merge_bitmaps(const void* context, BatchWorkspace::Slot&, int k_begin, int k_end) {
+  std::vector<Tally>& tallies = *static_cast<const MergeJob*>(context)->tallies;
+  for (int v = 0; v < 3; ++v) {
+    std::vector<uint64_t>& into = tallies[0].bits[v];
+    const size_t end = std::min(into.size(), static_cast<size_t>(k_end) * kMergeWords);
+    for (size_t t = 1; t < tallies.size(); ++t)
+      for (size_t w = static_cast<size_t>(k_begin) * kMergeWords; w < end; ++w) into[w] |= tallies[t].bits[v][w];
+  }
+}
+
+// Byte j of kSpread[b] is bit j of b: eight voxels' flags from eight bits at once (stored as a
+// little-endian word, so byte j lands on voxel j).
+static_assert(std::endian::native == std::endian::little);
+constexpr auto kSpread = [] {
+  std::array<uint64_t, 256> t{};
+  for (int b = 0; b < 256; ++b)
+    for (int j = 0; j < 8; ++j) t[b] |= static_cast<uint64_t>((b >> j) & 1) << (8 * j);
+  return t;
+}();
+
+// The 64 bits of a bitmap of `words` words (or none) from bit `at` on; bits past its end are 0.
+inline uint64_t bits64(const uint64_t* bits, size_t words, int64_t at) {
+  if (bits == nullptr) return 0;
+  const size_t w = static_cast<size_t>(at >> 6);
+  const int o = static_cast<int>(at & 63);
+  uint64_t v = bits[w] >> o;
+  if (o != 0 && w + 1 < words) v |= bits[w + 1] << (64 - o);
+  return v;
+}
+
+// The result's byte grid (zeroed before) and reach envelope from the merged bitmaps, a pool job
+// over the grid's layers: each item writes its own layer's bytes and envelope entry. A row is read
+// 64 voxels at a time: a run of empty voxels is left as it is, a run of merely reached ones is one
+// memset, any other a byte per voxel from kSpread. |x| is largest at a row's first or last reached voxel, so only
+// those two are measured.
+struct FinishJob {
+  const uint64_t* bits[3];  // reached, usable, dexterous (null: not checked)
+  size_t words;
+  const Grid* grid;
+  double voxel;
+  Vec3 base_W;
+  WorkspaceResult* r;
+};
+
+void finish_layers(const void* context, BatchWorkspace::Slot&, int z_begin, int z_end) {
+  const FinishJob& c = *static_cast<const FinishJob*>(context);
+  const Grid& g = *c.grid;
+  uint8_t* grid = c.r->grid.data();
+  for (int iz = z_begin; iz < z_end; ++iz) {
+    double best = -1;
+    for (int iy = 0; iy < g.ny; ++iy) {
+      const int64_t a = (static_cast<int64_t>(iz) * g.ny + iy) * g.nx;  // the row's first bit
+      int first = -1, last = -1;
+      for (int ix = 0; ix < g.nx; ix += 64) {
+        const int n = std::min(64, g.nx - ix);
+        const uint64_t mask = n == 64 ? ~uint64_t{0} : (uint64_t{1} << n) - 1;
+        const uint64_t reached = bits64(c.bits[0], c.words, a + ix) & mask;
+        const uint64_t usable = bits64(c.bits[1], c.words, a + ix) & reached;
+        const uint64_t dexterous = bits64(c.bits[2], c.words, a + ix) & reached;
+        uint8_t* out = grid + a + ix;
+        if (reached == 0) continue;
+        if (first < 0) first = ix + std::countr_zero(reached);
+        last = ix + 63 - std::countl_zero(reached);
+        if (reached == mask && usable == 0 && dexterous == 0) {
+          std::memset(out, WorkspaceResult::kReached, n);
+          continue;
+        }
+        for (int j = 0; j < n; j += 8) {
+          const uint64_t bytes = kSpread[(reached >> j) & 0xff] | kSpread[(usable >> j) & 0xff] << 1 |
+                                 kSpread[(dexterous >> j) & 0xff] << 2;
+          std::memcpy(out + j, &bytes, std::min(8, n - j));  // little-endian: byte k is voxel ix + j + k
+        }
+      }
+      if (first < 0) continue;
+      const double y = g.origin[1] + (iy + 0.5) * c.voxel - c.base_W[1];
+      for (int ix : {first, last}) {
+        const double x = g.origin[0] + (ix + 0.5) * c.voxel - c.base_W[0];
+        best = std::max(best, std::sqrt(x * x + y * y));
+      }
+    }
+    if (best >= 0) c.r->envelope_r[iz] = best;
   }
 }
 
@@ -314,7 +424,7 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   for (const ChainGeom& g : chain.geoms()) r.arm_geoms += g.frame >= 0;
 
   const Grid grid = make_grid(chain, config.voxel);
-  const double bytes = grid_bytes(grid, config.threads);
+  const double bytes = grid_bytes(grid, config.threads, config.maps);
   if (!(bytes <= memory_limit()))
     throw ParamError("{voxel} " + number_text(config.voxel) + " m is too small: its grids need " + human_bytes(bytes) +
                      " (" + (grid.nx < 0 ? std::string("more than 1e7") : std::to_string(grid.nx)) +
@@ -337,13 +447,10 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     normalized(config.direction_W, run.dir_W);  // nonzero and finite: check_config
     run.cos_cone = std::cos(config.cone_deg * M_PI / 180);
   }
-  run.period = std::lcm(chain.dof(), RngLanes::kLanes);
-  run.lo_e.resize(run.period);
-  run.span_e.resize(run.period);
-  for (int e = 0; e < run.period; ++e) {
-    const Range range = sample_range(chain, e % chain.dof());
-    run.lo_e[e] = range.lower;
-    run.span_e[e] = range.upper - range.lower;
+  for (int c = 0; c < chain.dof(); ++c) {
+    const Range range = sample_range(chain, c);
+    run.lo.push_back(range.lower);
+    run.span.push_back(range.upper - range.lower);
   }
   // The one thread pool (armkin/batch.hpp): when the system refuses a thread, it joins every
   // thread it started and says so in one line. No IK runs on it: no seed tables.
@@ -355,9 +462,9 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     t.bits[0].assign(words, 0);
     if (config.usable) t.bits[1].assign(words, 0);
     if (config.direction) t.bits[2].assign(words, 0);
-    t.top.assign(static_cast<size_t>(grid.nx) * grid.ny, 0);
+    t.top.assign(config.maps ? static_cast<size_t>(grid.nx) * grid.ny : 0, 0);
     t.top_usable.assign(config.usable ? t.top.size() : 0, 0);
-    t.side.assign(static_cast<size_t>(grid.nx) * grid.nz, 0);
+    t.side.assign(config.maps ? static_cast<size_t>(grid.nx) * grid.nz : 0, 0);
     t.side_usable.assign(config.usable ? t.side.size() : 0, 0);
     t.q.resize(static_cast<size_t>(kSub) * chain.dof());
     t.p.resize(3 * kSub);
@@ -386,41 +493,20 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
       pool.run(phase_job, &job, static_cast<int>(b1 - b0), 1);
     }
     begin = end;
-    // Count the occupied voxels of the union of the threads' grids.
-    // The union of the threads' bitmaps, counted a word at a time.
-    int64_t counts[3] = {0, 0, 0};
-    for (int v = 0; v < 3; ++v) {
-      const size_t words = tallies[0].bits[v].size();
-      for (size_t w = 0; w < words; ++w) {
-        uint64_t x = 0;
-        for (const Tally& t : tallies) x |= t.bits[v][w];
-        counts[v] += std::popcount(x);
-      }
-    }
     for (int v = 0; v < 3; ++v) {
       double& slot = phase == 0 ? vols[v]->quarter : phase == 1 ? vols[v]->half : vols[v]->all;
-      slot = counts[v] * litres;
+      slot = count_union(tallies, v) * litres;
     }
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (config.progress) config.progress(config.samples, config.samples);
 
-  r.grid.assign(cells, 0);
+  r.grid.assign(cells, 0);  // the reached voxels' bytes are written below
+  // The maps (when counted): the usable ones zero when the floor was not checked.
   r.top.assign(tallies[0].top.size(), 0);
   r.top_usable = r.top;
   r.side.assign(tallies[0].side.size(), 0);
   r.side_usable = r.side;
-  // The result's byte grid from the bitmaps: only the reached voxels are visited.
-  for (size_t w = 0; w < (cells + 63) / 64; ++w) {
-    uint64_t bits[3] = {0, 0, 0};
-    for (const Tally& t : tallies)
-      for (int v = 0; v < 3; ++v)
-        if (!t.bits[v].empty()) bits[v] |= t.bits[v][w];
-    for (uint64_t a = bits[0]; a != 0; a &= a - 1) {
-      const int b = std::countr_zero(a);
-      r.grid[64 * w + b] = static_cast<uint8_t>(1 | ((bits[1] >> b) & 1) << 1 | ((bits[2] >> b) & 1) << 2);
-    }
-  }
   for (const Tally& t : tallies) {
     for (size_t i = 0; i < r.top.size(); ++i) r.top[i] += t.top[i];
     for (size_t i = 0; i < r.side.size(); ++i) r.side[i] += t.side[i];
@@ -429,27 +515,17 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     r.usable_samples += t.usable;
     r.dexterous_samples += t.dexterous;
   }
-  // The envelope: per layer, the farthest reached voxel centre from the base's vertical axis.
+  // The byte grid and the envelope (per layer, the farthest reached voxel centre from the base's
+  // vertical axis), on the pool.
   r.envelope_z.resize(grid.nz);
   r.envelope_r.assign(grid.nz, std::nan(""));
-  for (int iz = 0; iz < grid.nz; ++iz) {
-    r.envelope_z[iz] = grid.origin[2] + (iz + 0.5) * config.voxel;
-    double best = -1;
-    for (int iy = 0; iy < grid.ny; ++iy) {
-      const double y = grid.origin[1] + (iy + 0.5) * config.voxel - r.base_W[1];
-      // |x| is largest at the row's first or last reached voxel: only those two are measured.
-      const uint8_t* row = &r.grid[(static_cast<size_t>(iz) * grid.ny + iy) * grid.nx];
-      int first = 0, last = grid.nx - 1;
-      while (first < grid.nx && !(row[first] & WorkspaceResult::kReached)) ++first;
-      if (first == grid.nx) continue;
-      while (!(row[last] & WorkspaceResult::kReached)) --last;
-      for (int ix : {first, last}) {
-        const double x = grid.origin[0] + (ix + 0.5) * config.voxel - r.base_W[0];
-        best = std::max(best, std::sqrt(x * x + y * y));
-      }
-    }
-    if (best >= 0) r.envelope_r[iz] = best;
-  }
+  for (int iz = 0; iz < grid.nz; ++iz) r.envelope_z[iz] = grid.origin[2] + (iz + 0.5) * config.voxel;
+  const int merge_items = static_cast<int>((tallies[0].bits[0].size() + kMergeWords - 1) / kMergeWords);
+  const MergeJob merge{&tallies};
+  if (tallies.size() > 1) pool.run(merge_bitmaps, &merge, merge_items, 1);
+  const auto plane = [&](int v) { return tallies[0].bits[v].empty() ? nullptr : tallies[0].bits[v].data(); };
+  const FinishJob finish{{plane(0), plane(1), plane(2)}, tallies[0].bits[0].size(), &grid, config.voxel, r.base_W, &r};
+  pool.run(finish_layers, &finish, grid.nz, 1);
   // The lesson's IK targets.
   if (config.ik_targets > 0) {
     r.targets = make_ik_targets(chain_in, config.ik_targets, config.seed);

@@ -34,6 +34,10 @@ struct WorkspaceConfig {
   uint64_t seed = 1;            // the samples, and the lesson's IK targets
   int threads = 2;
   int ik_targets = 200;         // the lesson's targets, plotted over the maps
+  // Also count the top and side maps (samples per cell), which only the pictures read (the CLI's
+  // --out, the lesson's report): they cost a tenth of the run. Without them top, side and their
+  // usable twins are empty.
+  bool maps = false;
   // Called from the calling thread after each block of samples it bins, with the samples done
   // so far (all the threads'), and once at the end with done = total.
   std::function<void(int64_t done, int64_t total)> progress;
@@ -69,7 +73,7 @@ struct WorkspaceResult {
   WorkspaceVolumes reachable, usable, dexterous;
   int64_t usable_samples = 0, dexterous_samples = 0;
   // Samples per map cell: top view (x, y) at [iy * nx + ix], side view (x, z) at [iz * nx + ix];
-  // the usable samples likewise.
+  // the usable samples likewise. Empty unless WorkspaceConfig::maps.
   std::vector<uint32_t> top, top_usable, side, side_usable;
   // The reach envelope: per voxel layer, its centre height and the farthest reached voxel centre
   // from the base's vertical axis (NaN for an empty layer).
