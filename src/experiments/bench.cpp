@@ -173,7 +173,7 @@ void time_workspace_overhead(const mj::Arm& arm, const BenchConfig& config, cons
   wc.samples = config.workspace_samples;
   wc.seed = config.seed;
   wc.threads = kThreads;
-  wc.ik_targets = 0;
+  wc.ik_targets = 0;  // and no maps, as `armkin workspace` without --out
   BatchWorkspace batch(chain, kThreads);
   std::vector<double> p(3 * static_cast<size_t>(count));
   const auto bare = [&] {

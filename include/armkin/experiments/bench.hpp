@@ -37,7 +37,7 @@ struct BenchConfig {
   // direction) against the bare batch FK of as many poses, both on 2 threads, medians of
   // workspace_repetitions runs each, interleaved.
   int64_t workspace_samples = 10000000;
-  int workspace_repetitions = 3;
+  int workspace_repetitions = 5;
   // A tiny budget for tests: a few poses and targets, a handful of repetitions.
   static BenchConfig quick();
 };
