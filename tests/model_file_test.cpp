@@ -268,11 +268,17 @@ const char* kMeshFreeArm = R"(<mujoco model="trap">
 </mujoco>
 )";
 
-TEST(ModelFile, MjcfMissingMeshesAreDroppedForKinematicsOnly) {
-  const fs::path d = fresh_dir("mjcf-meshes");
+// kMeshArm in d with its included assets and the one mesh file that is there; the arm's path.
+std::string write_mesh_arm(const fs::path& d) {
   const std::string path = write(d / "arm.xml", kMeshArm);
   write(d / "parts/assets.xml", kMeshAssets);
   write_stl(d / "assets/tetra.stl");
+  return path;
+}
+
+TEST(ModelFile, MjcfMissingMeshesAreDroppedForKinematicsOnly) {
+  const fs::path d = fresh_dir("mjcf-meshes");
+  const std::string path = write_mesh_arm(d);
 
   const mj::LoadedModel k = mj::load_model_file(path);
   EXPECT_EQ(k.edits.mesh_assets_dropped, 2);
@@ -310,9 +316,7 @@ TEST(ModelFile, MjcfMissingMeshesAreDroppedForKinematicsOnly) {
 // document is pre-edited once only.
 TEST(ModelFile, AFileReadOnceIsPreparedAsThePathIs) {
   const fs::path d = fresh_dir("read-once");
-  const std::string path = write(d / "arm.xml", kMeshArm);
-  write(d / "parts/assets.xml", kMeshAssets);
-  write_stl(d / "assets/tetra.stl");
+  const std::string path = write_mesh_arm(d);
   const mj::PreparedModel by_path = mj::prepare_model_file(path);
   ModelFile file = read_model_file(path);
   EXPECT_EQ(file.included(), (std::vector<std::string>{(d / "parts/assets.xml").string()}));

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <vector>
 
 #include "armkin/error.hpp"
@@ -33,15 +34,20 @@ std::string names_in_order(const tinyxml2::XMLElement* root) {
   return out;
 }
 
-std::string refusal(const Dir& d, const std::string& main) {
-  tinyxml2::XMLDocument doc;
-  xml::load(doc, (d.path / main).string(), "model");
+// The InputError f throws ("" when none).
+std::string error_of(const std::function<void()>& f) {
   try {
-    xml::splice_includes(doc.RootElement(), d.path / main, main);
+    f();
   } catch (const InputError& e) {
     return e.what();
   }
   return "";
+}
+
+std::string refusal(const Dir& d, const std::string& main) {
+  tinyxml2::XMLDocument doc;
+  xml::load(doc, (d.path / main).string(), "model");
+  return error_of([&] { xml::splice_includes(doc.RootElement(), d.path / main, main); });
 }
 
 TEST(ModelXml, SplicesInPlaceRelativeToTheMainFileAndChecksEachFile) {
@@ -74,12 +80,7 @@ TEST(ModelXml, RefusesMissingCyclicAndRootlessFilesInOneLine) {
 }
 
 std::string read_refusal(const std::string& path) {
-  try {
-    read_model_file(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return error_of([&] { read_model_file(path); });
 }
 
 TEST(ModelXml, ReadModelFileParsesOnceAndSaysWhatItRead) {
