@@ -3,14 +3,17 @@
 // builds them: the sines and cosines of the SO-101's five angles (minimax with FMA, as the batch
 // kernel runs them; Taylor with and without FMA, as the single-pose kernel's are), and the
 // transposes of q into one vector per coordinate and of the positions back. Prints the thread's
-// CPU time per pose. This VM gives perf no hardware counters and valgrind cannot decode the
-// kernel's AVX code, so CPU time (the median of three runs) stands in for instruction counts.
+// CPU time per pose. This VM gives perf no hardware counters; for instruction counts, link it
+// against Debian's MuJoCo 2.2.2 instead (-lmujoco and a core library built with
+// -DARMKIN_MUJOCO=system: valgrind stops in an instruction of PyPI's MuJoCo 4.2) and run
+//   valgrind --tool=callgrind build/batch_breakdown fk2 3   (and 1: the difference is the kernel's)
+// (valgrind decodes the AVX2 + FMA build, not the AVX-512F one).
 // Not built by CMake (it needs the internal src/core/trig.hpp):
 //   MJ=.venv/lib/python3.11/site-packages/mujoco
 //   g++ -std=c++20 -O2 -DNDEBUG -ffp-contract=off -Iinclude -Isrc/core bench/batch_breakdown.cpp \
 //     -o build/batch_breakdown build/libarmkin_mujoco.a build/libarmkin_core.a -ltinyxml2 \
 //     -L$MJ -l:libmujoco.so.4.2.0 -Wl,-rpath,$PWD/$MJ -lpthread
-//   build/batch_breakdown MODE 100   (MODE: fk fk512 fk2 fkbase trig8 trig8t trig4 trig4t
+//   build/batch_breakdown MODE 100   (MODE: fk fk512 fk2 fkbase cols512 cols2 trig8 trig8t trig4 trig4t
 //                                     trig4nofma trans4 trans8)
 #include <cstdio>
 #include <ctime>
@@ -32,7 +35,7 @@ __attribute__((target("avx512f"), optimize("fp-contract=fast"), noinline)) void 
     for (int k = 0; k < dof; ++k) {
       L8 xv, s, c;
       std::memcpy(&xv, x + 8 * ((g * dof + k) & 1023), sizeof xv);
-      if (taylor) sin_cos_lanes<L8, L8U>(xv, s, c); else sin_cos_lanes_minimax<L8, L8U>(xv, s, c);
+      if (taylor) sin_cos_lanes<L8, L8U>(xv, s, c); else { L8U none{}, outside{}; sin_cos_lanes_minimax<L8, L8U>(xv, s, c, none, outside); }
       acc += s + c;
     }
   std::memcpy(out, &acc, sizeof acc);
@@ -55,7 +58,7 @@ __attribute__((target("avx2,fma"), optimize("fp-contract=fast"), noinline)) void
     for (int k = 0; k < dof; ++k) {
       Lanes4 xv, s, c;
       std::memcpy(&xv, x + 4 * ((g * dof + k) & 1023), sizeof xv);
-      if (taylor) sin_cos_lanes<Lanes4, Lanes4U>(xv, s, c); else sin_cos_lanes_minimax<Lanes4, Lanes4U>(xv, s, c);
+      if (taylor) sin_cos_lanes<Lanes4, Lanes4U>(xv, s, c); else { Lanes4U none{}, outside{}; sin_cos_lanes_minimax<Lanes4, Lanes4U>(xv, s, c, none, outside); }
       acc += s + c;
     }
   std::memcpy(out, &acc, sizeof acc);
@@ -99,6 +102,18 @@ int main(int argc, char** argv) {
     else if (mode == "fk512") detail::forward_kinematics_end_many_simd(chain, q.data(), count, p.data(), nullptr, detail::FkSimd::kAvx512);
     else if (mode == "fk2") detail::forward_kinematics_end_many_simd(chain, q.data(), count, p.data(), nullptr, detail::FkSimd::kAvx2);
     else if (mode == "fkbase") detail::forward_kinematics_end_many_simd(chain, q.data(), count, p.data(), nullptr, detail::FkSimd::kBaseline);
+    else if (mode == "cols512" || mode == "cols2") {
+      // The columns layout (the workspace's): q transposed once, outside the timing's loop body.
+      static std::vector<double> qc = [&] {
+        std::vector<double> t((size_t)count * dof);
+        for (int i = 0; i < count; ++i)
+          for (int c = 0; c < dof; ++c) t[(size_t)c * count + i] = q[(size_t)i * dof + c];
+        return t;
+      }();
+      detail::forward_kinematics_end_columns_simd(chain, qc.data(), count, count, p.data(), p.data() + count,
+                                                  p.data() + 2 * count, nullptr,
+                                                  mode == "cols2" ? detail::FkSimd::kAvx2 : detail::FkSimd::kAvx512);
+    }
     else if (mode == "trig8") trig8(q.data(), count / 8, dof, p.data(), false);
     else if (mode == "trig8t") trig8(q.data(), count / 8, dof, p.data(), true);
     else if (mode == "trig4") trig4(q.data(), count / 4, dof, p.data(), false);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "armkin/random.hpp"
@@ -57,13 +58,22 @@ TEST(SinCos, WithinOneUlpAcrossTheReducedRange) {
 // The batch kernel's sine and cosine (sin_cos_lanes_minimax), built as the batch kernel builds it:
 // AVX2 with multiplies and adds fused. Not libm's bits, but within a unit or two in the last place.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target("avx2,fma"), optimize("fp-contract=fast"), noinline)) void minimax4(const double* x, double* s,
-                                                                                            double* c) {
+// Returns the lanes flagged outside the reduced range (bit l for lane l).
+__attribute__((target("avx2,fma"), optimize("fp-contract=fast"), noinline)) int minimax4(const double* x, double* s,
+                                                                                           double* c, int turns = 0) {
   Lanes4 xv, sv, cv;
   std::memcpy(&xv, x, sizeof xv);
-  sin_cos_lanes_minimax<Lanes4, Lanes4U>(xv, sv, cv);
+  const Lanes4U quarter_turns = Lanes4U{} + static_cast<uint64_t>(turns);
+  Lanes4U outside{};
+  sin_cos_lanes_minimax<Lanes4, Lanes4U>(xv, sv, cv, quarter_turns, outside);
   std::memcpy(s, &sv, sizeof sv);
   std::memcpy(c, &cv, sizeof cv);
+  int flagged = 0;
+  for (int l = 0; l < 4; ++l) {
+    EXPECT_TRUE(outside[l] == 0 || outside[l] == ~uint64_t{0}) << "lane " << l;
+    if (outside[l] != 0) flagged |= 1 << l;
+  }
+  return flagged;
 }
 
 TEST(SinCos, BatchMinimaxWithinTwoUlpsOfLibm) {
@@ -73,7 +83,7 @@ TEST(SinCos, BatchMinimaxWithinTwoUlpsOfLibm) {
   for (int i = 0; i < 250000; ++i) {
     double x[4], s[4], c[4];
     for (double& v : x) v = i < 125000 ? rng.uniform(-10, 10) : rng.uniform(-kSinCosReducedRange, kSinCosReducedRange);
-    minimax4(x, s, c);
+    ASSERT_EQ(minimax4(x, s, c), 0);
     for (int l = 0; l < 4; ++l) {
       worst = std::max({worst, ulps(s[l], std::sin(x[l])), ulps(c[l], std::cos(x[l]))});
       worst_abs = std::max({worst_abs, std::fabs(s[l] - std::sin(x[l])), std::fabs(c[l] - std::cos(x[l]))});
@@ -82,6 +92,32 @@ TEST(SinCos, BatchMinimaxWithinTwoUlpsOfLibm) {
   std::printf("minimax sin/cos: worst %.3g ulp, %.3g absolute\n", worst, worst_abs);
   EXPECT_LE(worst, 2.0);
   EXPECT_LE(worst_abs, 2.3e-16);
+}
+
+// Signed zeros, the quarter turns, and the lanes flagged for libm: beyond the range, infinite, NaN.
+TEST(SinCos, BatchMinimaxZerosTurnsAndFlags) {
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) GTEST_SKIP() << "no AVX2 + FMA";
+  double s[4], c[4];
+  const double zeros[4] = {0.0, -0.0, 0.0, -0.0};
+  EXPECT_EQ(minimax4(zeros, s, c), 0);
+  EXPECT_TRUE(same_bits(s[0], 0.0));
+  EXPECT_TRUE(same_bits(s[1], -0.0));  // sin(-0) is -0
+  EXPECT_EQ(c[0], 1.0);
+  EXPECT_EQ(c[1], 1.0);
+  const double x[4] = {0.3, -1.2, 2.9, -3.1};
+  for (int turns = 0; turns < 4; ++turns) {
+    EXPECT_EQ(minimax4(x, s, c, turns), 0);
+    for (int l = 0; l < 4; ++l) {
+      const double shifted = x[l] + turns * (std::numbers::pi / 2);
+      EXPECT_NEAR(s[l], std::sin(shifted), 4e-16) << "turns " << turns << ", x " << x[l];
+      EXPECT_NEAR(c[l], std::cos(shifted), 4e-16) << "turns " << turns << ", x " << x[l];
+    }
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  const double edge[4] = {kSinCosReducedRange, -kSinCosReducedRange, std::nextafter(kSinCosReducedRange, inf), -1e300};
+  EXPECT_EQ(minimax4(edge, s, c), 0b1100);
+  const double odd[4] = {inf, 1.0, std::numeric_limits<double>::quiet_NaN(), -inf};
+  EXPECT_EQ(minimax4(odd, s, c), 0b1101);
 }
 #endif
 

@@ -329,12 +329,15 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
       const T xv = frames[k].coord >= 0 ? q[frames[k].coord] + frames[k].motion_offset : T{};
       U turns;
       for (int l = 0; l < kW; ++l) turns[l] = static_cast<uint64_t>(frames[k].quarter_turns);
-      if constexpr (C::kRelaxed)
-        sin_cos_lanes_minimax<T, U>(xv, s[k], c[k], turns);
-      else
+      if constexpr (C::kRelaxed) {
+        U outside_lanes{};
+        sin_cos_lanes_minimax<T, U>(xv, s[k], c[k], turns, outside_lanes);
+        for (int l = 0; l < kW; ++l) outside |= outside_lanes[l] != 0;
+      } else {
         sin_cos_lanes<T, U>(xv, s[k], c[k], turns);
+        outside |= any_lane_outside<T, U, kW>(xv);
+      }
       x[k] = xv;
-      outside |= any_lane_outside<T, U, kW>(xv);
     }
     if (outside)
       for (int k = 0; k < n; ++k) libm_outside_lanes<kW>(frames[k].quarter_turns, x[k], s[k], c[k]);
@@ -597,12 +600,31 @@ constexpr int kBatchMaxDof = 32;  // q of one group on the stack; longer chains 
 // multiplies overlap and each frame's constants are read once a block. The same transforms as
 // fast_kernel, so the same positions to rounding (tests/fk_test.cpp bounds them).
 constexpr int kBlockGroups = 4;
+// Each group's point must stay in registers through the pass over the frames, so the loops over
+// the groups are unrolled whatever the compiler's size limits (a loop left rolled indexes px[g]
+// at run time, which puts the points in memory).
+#if defined(__clang__)
+#define ARMKIN_UNROLL_GROUPS _Pragma("unroll")
+#elif defined(__GNUC__)
+#define ARMKIN_UNROLL_GROUPS _Pragma("GCC unroll 16")
+#else
+#define ARMKIN_UNROLL_GROUPS
+#endif
 
 // (Written through a reference: a vector returned by value would change the ABI of a function
 // compiled for the baseline.)
 template <class V, size_t... L>
 ARMKIN_INLINE void lanes_of(V& out, const double* const* rows, size_t k, std::index_sequence<L...>) {
-  out = V{rows[L][k]...};
+  V v{rows[L][k]...};
+  // The empty asm keeps v whole in a register: without it GCC vectorises the loop over the
+  // coordinates into element stores, and the kernel's vector loads of them then wait for those
+  // stores to reach the cache (a vector load cannot be forwarded from several smaller stores).
+  // GCC's "x" takes any vector width; Clang's stops at 256 bits, and Clang (the fuzzers' build)
+  // does not split the vectors that way.
+#if defined(__GNUC__) && !defined(__clang__)
+  asm("" : "+x"(v));
+#endif
+  out = v;
 }
 // Where the batch kernels read the angles and write the end points. AosIo: the poses in rows, the
 // batch API's layout (q: count x dof, p: count x 3), transposed into lanes and back. SoaIo: the
@@ -696,32 +718,36 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const Io& io, int cou
   V px[kG], py[kG], pz[kG];
   for (int i = 0; i < count; i += kW * kG) {
     const int poses = std::min(kW * kG, count - i);
-    const int groups = (poses + kW - 1) / kW;
-    // One vector per coordinate and group; a last partial group repeats its last pose.
-    for (int g = 0; g < groups; ++g) io.template load<kW>(&qv[0][g], kG, i + g * kW, std::min(kW, poses - g * kW));
+    // Every block runs all kG groups (loops of a fixed count, unrolled, with no exits): in the
+    // last block a partial group repeats its last pose, and a group past the end the block's.
+    for (int g = 0; g < kG; ++g) {
+      const int lanes = poses - g * kW;
+      if (lanes > 0)
+        io.template load<kW>(&qv[0][g], kG, i + g * kW, std::min(kW, lanes));
+      else
+        io.template load<kW>(&qv[0][g], kG, i + poses - 1, 1);
+    }
     // The motions, frame by frame across the block, as motions() computes them. Whether any angle
     // is outside the fast sine's range (or not finite) is gathered lane by lane, and read once.
-    constexpr uint64_t kAbs = ~(uint64_t{1} << 63);
     U outside_lanes{};
     for (int k = 0; k < n; ++k) {
       const JointFrame& jf = frames[k];
       U turns;
       for (int l = 0; l < kW; ++l) turns[l] = static_cast<uint64_t>(jf.quarter_turns);
-      for (int g = 0; g < groups; ++g) {
+      for (int g = 0; g < kG; ++g) {
         const V xv = jf.coord >= 0 ? qv[jf.coord][g] + jf.motion_offset : V{};
-        sin_cos_lanes_minimax<V, U>(xv, s[k][g], c[k][g], turns);
+        sin_cos_lanes_minimax<V, U>(xv, s[k][g], c[k][g], turns, outside_lanes);
         x[k][g] = xv;
-        const V ax = ARMKIN_BIT_CAST(V, ARMKIN_BIT_CAST(U, xv) & kAbs);
-        outside_lanes |= ~ARMKIN_BIT_CAST(U, ax <= kSinCosReducedRange);  // NaN compares false
       }
     }
     bool outside = false;
     for (int l = 0; l < kW; ++l) outside |= outside_lanes[l] != 0;
     if (outside) {  // libm's values for the rare angles outside the reduced range
       for (int k = 0; k < n; ++k)
-        for (int g = 0; g < groups; ++g) libm_outside_lanes<kW>(frames[k].quarter_turns, x[k][g], s[k][g], c[k][g]);
+        for (int g = 0; g < kG; ++g) libm_outside_lanes<kW>(frames[k].quarter_turns, x[k][g], s[k][g], c[k][g]);
     }
-    for (int g = 0; g < groups; ++g) {
+    ARMKIN_UNROLL_GROUPS
+    for (int g = 0; g < kG; ++g) {
       px[g] = start[0];
       py[g] = start[1];
       pz[g] = start[2];
@@ -730,12 +756,14 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const Io& io, int cou
       const JointFrame& jf = frames[k];
       switch (jf.step) {
         case Step::kSlide:
-          for (int g = 0; g < groups; ++g) pz[g] = pz[g] + x[k][g];
+          ARMKIN_UNROLL_GROUPS
+          for (int g = 0; g < kG; ++g) pz[g] = pz[g] + x[k][g];
           break;
         case Step::kHeld:
           break;
         default:  // a turn about z
-          for (int g = 0; g < groups; ++g) {
+          ARMKIN_UNROLL_GROUPS
+          for (int g = 0; g < kG; ++g) {
             const V x_new = px[g] * c[k][g] - py[g] * s[k][g];
             py[g] = px[g] * s[k][g] + py[g] * c[k][g];
             px[g] = x_new;
@@ -746,14 +774,16 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const Io& io, int cou
       const Vec3& p = F.p;
       switch (F.kind) {
         case FixedTransform::Kind::kIdentity:
-          for (int g = 0; g < groups; ++g) {
+          ARMKIN_UNROLL_GROUPS
+          for (int g = 0; g < kG; ++g) {
             px[g] = p[0] + px[g];
             py[g] = p[1] + py[g];
             pz[g] = p[2] + pz[g];
           }
           break;
         case FixedTransform::Kind::kAboutX:  // Rx(alpha) = [1 0 0; 0 c -s; 0 s c]
-          for (int g = 0; g < groups; ++g) {
+          ARMKIN_UNROLL_GROUPS
+          for (int g = 0; g < kG; ++g) {
             const V y_new = p[1] + py[g] * F.cos_x - pz[g] * F.sin_x;
             pz[g] = p[2] + py[g] * F.sin_x + pz[g] * F.cos_x;
             py[g] = y_new;
@@ -761,19 +791,27 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const Io& io, int cou
           }
           break;
         case FixedTransform::Kind::kPermutation: {  // R e_j = sign[j] e_column[j]: exact
-          V* cols[3] = {px, py, pz};
-          for (int g = 0; g < groups; ++g) {
-            V out[3];
-            for (int j = 0; j < 3; ++j) out[F.column[j]] = F.sign[j] > 0 ? cols[j][g] : -cols[j][g];
-            px[g] = p[0] + out[0];
-            py[g] = p[1] + out[1];
-            pz[g] = p[2] + out[2];
+          // Output i is sign * input from[i], picked by value: an array indexed at run time would
+          // keep every group's point in memory, not in registers, through the whole pass.
+          int from[3];
+          double sign[3];
+          for (int j = 0; j < 3; ++j) {
+            from[F.column[j]] = j;
+            sign[F.column[j]] = F.sign[j];
+          }
+          ARMKIN_UNROLL_GROUPS
+          for (int g = 0; g < kG; ++g) {
+            const V in_x = px[g], in_y = py[g], in_z = pz[g];
+            px[g] = p[0] + sign[0] * (from[0] == 0 ? in_x : from[0] == 1 ? in_y : in_z);
+            py[g] = p[1] + sign[1] * (from[1] == 0 ? in_x : from[1] == 1 ? in_y : in_z);
+            pz[g] = p[2] + sign[2] * (from[2] == 0 ? in_x : from[2] == 1 ? in_y : in_z);
           }
           break;
         }
         case FixedTransform::Kind::kGeneral: {
           const Mat3& R = F.R;  // row-major
-          for (int g = 0; g < groups; ++g) {
+          ARMKIN_UNROLL_GROUPS
+          for (int g = 0; g < kG; ++g) {
             const V x_new = p[0] + px[g] * R[0] + py[g] * R[1] + pz[g] * R[2];
             const V y_new = p[1] + px[g] * R[3] + py[g] * R[4] + pz[g] * R[5];
             pz[g] = p[2] + px[g] * R[6] + py[g] * R[7] + pz[g] * R[8];
@@ -784,12 +822,14 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const Io& io, int cou
         }
       }
     }
-    for (int g = 0; g < groups; ++g) {
+    ARMKIN_UNROLL_GROUPS
+    for (int g = 0; g < kG; ++g) {
       // A turn leaves z alone, so a NaN or infinite angle would not reach every coordinate as it
       // does in the running frame: 0 * x is NaN exactly in those lanes, and is added to each.
       V poison = x[0][g] * 0.0;
       for (int k = 1; k < n; ++k) poison = poison + x[k][g] * 0.0;
-      io.template store<kW>(i + g * kW, std::min(kW, poses - g * kW), px[g] + poison, py[g] + poison, pz[g] + poison);
+      if (poses > g * kW)
+        io.template store<kW>(i + g * kW, std::min(kW, poses - g * kW), px[g] + poison, py[g] + poison, pz[g] + poison);
     }
   }
 }

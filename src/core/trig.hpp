@@ -102,33 +102,91 @@ inline constexpr double kMS1 = -1.66666666666666324348e-01, kMS2 = 8.33333333332
 inline constexpr double kMC1 = 4.16666666666666019037e-02, kMC2 = -1.38888888888741095749e-03,
                         kMC3 = 2.48015872894767294178e-05, kMC4 = -2.75573143513906633035e-07,
                         kMC5 = 2.08757232129817482790e-09, kMC6 = -1.13596475577881948265e-11;
+
+// Every constant of sin_cos_lanes_minimax, each in the 8 lanes of the widest vector.
+struct alignas(64) Splat {
+  double lane[8];
+};
+constexpr Splat splat(double v) { return {{v, v, v, v, v, v, v, v}}; }
+enum MinimaxConstant {
+  kSin6, kSin5, kSin4, kSin3, kSin2, kSin1,  // kMS6 to kMS1
+  kCos6, kCos5, kCos4, kCos3, kCos2, kCos1,  // kMC6 to kMC1
+  kTwoOverPiC, kRoundMagicC, kPio2HiC, kPio2MidC, kPio2LoC, kHalfC,
+  kAbsMaskC,  // all bits but the sign's
+  kRangeC,    // kSinCosReducedRange
+  kMinimaxConstants
+};
+inline constexpr Splat kMinimaxSplats[kMinimaxConstants] = {
+    splat(kMS6), splat(kMS5), splat(kMS4), splat(kMS3), splat(kMS2), splat(kMS1),
+    splat(kMC6), splat(kMC5), splat(kMC4), splat(kMC3), splat(kMC2), splat(kMC1),
+    splat(kTwoOverPi), splat(kRoundMagic), splat(kPio2Hi), splat(kPio2Mid), splat(kPio2Lo), splat(0.5),
+    splat(std::bit_cast<double>(~(uint64_t{1} << 63))), splat(kSinCosReducedRange)};
+// A reference, not a vector by value (a vector returned by value would change the ABI of a
+// function compiled for the baseline). GCC's and Clang's vectors alias their element type, and
+// each row is aligned for the widest vector.
+template <class V>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline const V& load_splat(const Splat* table, MinimaxConstant i) {
+  return *reinterpret_cast<const V*>(table[i].lane);
+}
 }  // namespace trig_detail
 
+// `outside` gets (ORs in) all ones in the lanes whose x is outside the reduced range or not
+// finite, which the caller then gives libm's values.
 template <class V, class U>
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
-inline void sin_cos_lanes_minimax(const V& x, V& s, V& c, const U& quarter_turns = U{}) {
+inline void sin_cos_lanes_minimax(const V& x, V& s, V& c, const U& quarter_turns, U& outside) {
   using namespace trig_detail;
-  const V y = x * kTwoOverPi + kRoundMagic;
-  const V k = y - kRoundMagic;
+  constexpr uint64_t kSign = uint64_t{1} << 63;
+  // Every constant is read from the table as an operand of its multiply or add. A constant GCC
+  // can see is broadcast into a register first, one more instruction each (a fifth of the AVX2
+  // kernel's), since AVX2's 16 registers cannot hold them all; the empty asm hides the table's
+  // contents, so each read is a load folded into the instruction that uses it.
+  const Splat* t = kMinimaxSplats;
+#if defined(__GNUC__)
+  asm volatile("" : "+r"(t));
+#endif
+  const V y = x * load_splat<V>(t, kTwoOverPiC) + load_splat<V>(t, kRoundMagicC);
+  const V k = y - load_splat<V>(t, kRoundMagicC);
   const U quadrant = ARMKIN_BIT_CAST(U, y) + quarter_turns;
-  const V r = (x - k * kPio2Hi) - (k * kPio2Mid + k * kPio2Lo);
+  const V r = (x - k * load_splat<V>(t, kPio2HiC)) -
+              (k * load_splat<V>(t, kPio2MidC) + k * load_splat<V>(t, kPio2LoC));
   const V z = r * r;
-  const V z2 = z * z;
-  // Estrin's form again: three pairs, then z^2 and z^4.
-  const V sin_p = (kMS1 + kMS2 * z) + ((kMS3 + kMS4 * z) + (kMS5 + kMS6 * z) * z2) * z2;
-  const V sin_r = r == 0.0 ? r : r + (r * z) * sin_p;  // sin(+-0) = +-0
-  const V cos_p = (kMC1 + kMC2 * z) + ((kMC3 + kMC4 * z) + (kMC5 + kMC6 * z) * z2) * z2;
-  const V half_z = 0.5 * z;
+  // Horner's rule: each coefficient is the addend of a multiply-add. The batch kernel runs many
+  // angles at once, so Horner's longer chain of dependent steps is hidden.
+  V sin_p = load_splat<V>(t, kSin6);
+  sin_p = sin_p * z + load_splat<V>(t, kSin5);
+  sin_p = sin_p * z + load_splat<V>(t, kSin4);
+  sin_p = sin_p * z + load_splat<V>(t, kSin3);
+  sin_p = sin_p * z + load_splat<V>(t, kSin2);
+  sin_p = sin_p * z + load_splat<V>(t, kSin1);
+  // |r^3 p| < |r|, so the sum has r's sign; OR-ing r's sign bit in keeps sin(-0) = -0, which
+  // r + (-0 z) p alone would round to +0.
+  const U sin_r_bits = ARMKIN_BIT_CAST(U, r + (r * z) * sin_p) | (ARMKIN_BIT_CAST(U, r) & kSign);
+  const V sin_r = ARMKIN_BIT_CAST(V, sin_r_bits);
+  V cos_p = load_splat<V>(t, kCos6);
+  cos_p = cos_p * z + load_splat<V>(t, kCos5);
+  cos_p = cos_p * z + load_splat<V>(t, kCos4);
+  cos_p = cos_p * z + load_splat<V>(t, kCos3);
+  cos_p = cos_p * z + load_splat<V>(t, kCos2);
+  cos_p = cos_p * z + load_splat<V>(t, kCos1);
+  // cos r = 1 - z/2 + z^2 p(z); the rounding error of 1 - z/2 is recovered and added back.
+  const V half_z = z * load_splat<V>(t, kHalfC);
   const V w = 1.0 - half_z;
-  const V cos_r = w + (((1.0 - w) - half_z) + z2 * cos_p);
-  // Odd quadrants swap sine and cosine (a select: one blend on AVX2, a masked move on AVX-512F).
-  const auto swap = (quadrant & 1) != 0;
-  const U s_bits = ARMKIN_BIT_CAST(U, swap ? cos_r : sin_r) ^ ((quadrant & 2) << 62);
-  const U c_bits = ARMKIN_BIT_CAST(U, swap ? sin_r : cos_r) ^ (((quadrant + 1) & 2) << 62);
+  const V cos_r = w + (((1.0 - w) - half_z) + (z * z) * cos_p);
+  // Odd quadrants swap sine and cosine (the mask "even" needs one compare, "odd" two); quadrants
+  // 2 and 3 negate the sine, 1 and 2 the cosine: bit 1 of q and of q + 1, moved to the sign bit.
+  const auto even = (quadrant & 1) == 0;
+  const U s_bits = ARMKIN_BIT_CAST(U, even ? sin_r : cos_r) ^ ((quadrant << 62) & kSign);
+  const U c_bits = ARMKIN_BIT_CAST(U, even ? cos_r : sin_r) ^ (((quadrant + 1) << 62) & kSign);
   s = ARMKIN_BIT_CAST(V, s_bits);
   c = ARMKIN_BIT_CAST(V, c_bits);
+  const V ax = ARMKIN_BIT_CAST(V, ARMKIN_BIT_CAST(U, x) & ARMKIN_BIT_CAST(U, load_splat<V>(t, kAbsMaskC)));  // |x|
+  outside |= ~ARMKIN_BIT_CAST(U, ax <= load_splat<V>(t, kRangeC));  // NaN compares false
 }
 
 inline void sin_cos_reduced(double x, double& s, double& c) { sin_cos_lanes<double, uint64_t>(x, s, c); }
