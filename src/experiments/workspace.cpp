@@ -110,7 +110,7 @@ void check_config(const WorkspaceConfig& c) {
 }
 
 // A sub-block's binning input: each sample's map cells and voxel layer (top_at -1 outside the
-// grid) and flags.
+// grid; side_at only when the maps are counted) and flags.
 struct Cells {
   std::vector<int32_t> top_at, side_at, layer;
   std::vector<uint8_t> flag;
@@ -125,7 +125,7 @@ struct alignas(64) Tally {  // a cache line of its own: the threads write their 
   std::vector<uint32_t> top, top_usable, side, side_usable;
   int64_t usable = 0, dexterous = 0;
   std::vector<double> q, p, R, lowest;  // q: kSub samples in columns; p: their x, y and z columns
-  Cells cells[2];  // one sub-block being binned while the next is computed
+  Cells cells;  // the sub-block being binned
 };
 
 struct Run {
@@ -149,8 +149,10 @@ static_assert(kBlock % kSub == 0 && kSub % (2 * RngLanes::kLanes) == 0);
 
 // The voxel and map cells of n points: (p - origin) / voxel truncated, which is its floor where
 // it is >= 0; a point below 0 or at or beyond the grid's count on an axis (only a non-finite one)
-// gets top_at -1. Branch-free, so that it vectorises; a clone per instruction set (integer
-// results: every build gives the same cells).
+// gets top_at -1. side_at (the side map's cell) only when it is not null: when the maps are
+// counted. Branch-free, so that it vectorises (the null test is the same for every point: the
+// loop is unswitched); a clone per instruction set (integer results: every build gives the same
+// cells).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void cells_of(
     const double* x, const double* y, const double* z, int n, double ox, double oy, double oz, double inv, int nx,
     int ny, int nz, int32_t* top_at, int32_t* side_at, int32_t* layer) {
@@ -162,19 +164,17 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void cells_of(
     const int32_t iy = inside ? static_cast<int32_t>(ty) : 0;
     const int32_t iz = inside ? static_cast<int32_t>(tz) : 0;
     top_at[i] = inside ? iy * nx + ix : -1;
-    side_at[i] = iz * nx + ix;
+    if (side_at) side_at[i] = iz * nx + ix;
     layer[i] = iz;
   }
 }
 
-// The points t.p (and t.R, t.lowest) of n samples into c, and their bitmap words prefetched:
-// they arrive while the next sub-block is computed.
+// The cells (and flags) of the points t.p (and t.R, t.lowest) of n samples into c.
 void stage(const Run& run, Tally& t, Cells& c, int n) {
   const Grid& g = run.grid;
-  const int64_t plane = static_cast<int64_t>(g.nx) * g.ny;
   const double* z = t.p.data() + 2 * kSub;
   cells_of(t.p.data(), t.p.data() + kSub, z, n, g.origin[0], g.origin[1], g.origin[2], 1 / run.voxel, g.nx, g.ny,
-           g.nz, c.top_at.data(), c.side_at.data(), c.layer.data());
+           g.nz, c.top_at.data(), run.config->maps ? c.side_at.data() : nullptr, c.layer.data());
   if (run.usable || run.dexterous) {
     for (int i = 0; i < n; ++i) {
       uint8_t f = 0;
@@ -189,9 +189,6 @@ void stage(const Run& run, Tally& t, Cells& c, int n) {
       c.flag[i] = f;
     }
   }
-  const uint64_t* reached = t.bits[0].data();
-  for (int i = 0; i < n; ++i)
-    if (c.top_at[i] >= 0) __builtin_prefetch(reached + ((c.layer[i] * plane + c.top_at[i]) >> 6), 1, 1);  // into L2: used one sub-block later
   c.n = n;
 }
 
@@ -247,7 +244,6 @@ void run_block(const Run& run, Tally& t, int64_t b, int64_t lo, int64_t hi) {
   const int first = static_cast<int>(lo - b * kBlock), last = static_cast<int>(hi - b * kBlock);
   const bool flags = run.usable || run.dexterous, maps = run.config->maps;
   const auto binning = flags ? (maps ? bin<true, true> : bin<true, false>) : (maps ? bin<false, true> : bin<false, false>);
-  int cur = 0;
   // Every sub-block from the block's start is drawn (the stream's order), the ones before
   // `first` only to be dropped.
   for (int s0 = 0; s0 < last; s0 += kSub) {
@@ -257,11 +253,9 @@ void run_block(const Run& run, Tally& t, int64_t b, int64_t lo, int64_t hi) {
     double* p = t.p.data();
     forward_kinematics_end_columns(chain, t.q.data() + a, kSub, n, p, p + kSub, p + 2 * kSub,
                                    run.dexterous ? t.R.data() : nullptr, run.usable ? t.lowest.data() : nullptr);
-    stage(run, t, t.cells[cur], n);
-    cur ^= 1;
-    if (t.cells[cur].n > 0) binning(run, t, t.cells[cur]);  // the previous sub-block: its words arrived
+    stage(run, t, t.cells, n);
+    binning(run, t, t.cells);
   }
-  if (t.cells[cur ^ 1].n > 0) binning(run, t, t.cells[cur ^ 1]);
 }
 
 // One phase's samples [begin, end) as a pool job over its blocks: item k is block b0 + k.
@@ -470,12 +464,11 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     t.p.resize(3 * kSub);
     t.R.resize(config.direction ? 9 * kSub : 0);
     t.lowest.resize(config.usable ? kSub : 0);
-    for (Cells& c : t.cells) {
-      c.top_at.resize(kSub);
-      c.side_at.resize(kSub);
-      c.layer.resize(kSub);
-      c.flag.resize(kSub);
-    }
+    Cells& c = t.cells;
+    c.top_at.resize(kSub);
+    c.side_at.resize(config.maps ? kSub : 0);
+    c.layer.resize(kSub);
+    c.flag.resize(kSub);
   }
   // Three phases (samples up to 1/4, 1/2, all), the volumes counted after each.
   const int64_t ends[3] = {config.samples / 4, config.samples / 2, config.samples};
