@@ -169,10 +169,20 @@ def main():
     batch_repeat = 3 if args.quick else 7
     for threads in (1, 2):
         r[f"fk_batch_poses_per_s_{threads}"] = N / wall(lambda: arm.fk(Q, threads=threads), batch_repeat)
-    # arm.fk(Q) against the C++ batch on the same N and threads (#29), timed in this invocation.
-    r["cpp_fk_batch_poses_per_s_2"] = cpp_batch_poses_per_s(N, args.seed)
-    r["python_batch_vs_cpp"] = (r["fk_batch_poses_per_s_2"] / r["cpp_fk_batch_poses_per_s_2"]
-                                if r["cpp_fk_batch_poses_per_s_2"] else None)
+    # arm.fk(Q) against the C++ batch on the same N and threads (#29), timed in this invocation,
+    # in turns: this VM changes speed within seconds, so each round times the two within half a
+    # second of each other, and the ratio is the median of the rounds' ratios.
+    rounds = 1 if args.quick else 7
+    python_rate, cpp_rate = [], []
+    for _ in range(rounds):
+        python_rate.append(N / wall(lambda: arm.fk(Q, threads=2), 3))
+        cpp_rate.append(cpp_batch_poses_per_s(N, args.seed))
+    if None in cpp_rate:
+        r["cpp_fk_batch_poses_per_s_2"] = r["python_batch_vs_cpp"] = r["python_batch_vs_cpp_rounds"] = None
+    else:
+        r["cpp_fk_batch_poses_per_s_2"] = statistics.median(cpp_rate)
+        r["python_batch_vs_cpp_rounds"] = [p / c for p, c in zip(python_rate, cpp_rate)]
+        r["python_batch_vs_cpp"] = statistics.median(r["python_batch_vs_cpp_rounds"])
     r["jacobian_batch_poses_per_s_2"] = N / wall(lambda: arm.jacobian(Q, threads=2), batch_repeat)
     r["ik_batch_targets_per_s_2"] = n_targets * 10 / wall(
         lambda: arm.ik(np.tile(targets, (10, 1)), tol=1e-6, threads=2), 3)

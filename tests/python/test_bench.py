@@ -2,6 +2,7 @@
 speed goals are benchmark figures, not tests)."""
 import json
 import os
+import statistics
 import subprocess
 import sys
 
@@ -40,8 +41,11 @@ def test_python_bench_quick_json():
         assert r["urdf_ik_solved_fraction"] == 1.0
         assert {p["arm"] for p in r["peers"].values()} == {"urdf", "mjcf"}
     # The C++ side comes from build/bin/armkin (ARMKIN_CLI) when it was built.
+    # Timed in turns with arm.fk(Q): the ratio is the median of the rounds' ratios.
     if r["cpp_fk_batch_poses_per_s_2"] is not None:
-        assert r["python_batch_vs_cpp"] == r["fk_batch_poses_per_s_2"] / r["cpp_fk_batch_poses_per_s_2"] > 0
+        rounds = r["python_batch_vs_cpp_rounds"]
+        assert len(rounds) == 1 and all(x > 0 for x in rounds), rounds  # --quick: one round
+        assert r["python_batch_vs_cpp"] == statistics.median(rounds)
     assert r["binding"] == "pybind11"
     if not os.path.isdir(PROBES):
         missing(f"no binding probes in {PROBES} (built by the bench/ targets)")

@@ -32,7 +32,10 @@ struct BenchConfig {
   int targets = 200;     // IK targets (end-frame positions of other random poses)
   int ik_repetitions = 3;         // timed solves of each target
   int batch_poses = 65536;        // poses per batch FK run
-  int batch_repetitions = 11;
+  // Timed batch runs of each kind, in turns; the median is reported. 65536 poses take about a
+  // millisecond, so 101 runs span a few tenths of a second: a few runs slowed by the VM's other
+  // tenants (the 2-thread ones most) no longer move the median, as they did with 11.
+  int batch_repetitions = 101;
   // The workspace's overhead (#29): workspace_map on this many samples (no floor test, no
   // direction) against the bare batch FK of as many poses, both on 2 threads, medians of
   // workspace_repetitions runs each, interleaved.
