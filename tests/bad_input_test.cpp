@@ -13,6 +13,7 @@
 #include "armkin/mujoco/version.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin::test {
 namespace {
@@ -191,7 +192,7 @@ TEST(BadInput, Workspace) {
 // is created, a missing parent or an existing file is refused, before any work, by each command.
 TEST(BadInput, OutFolderRuleIsTheSameForEveryCommand) {
   namespace fs = std::filesystem;
-  const fs::path base = fs::temp_directory_path() / ("armkin-out-rule-" + std::to_string(getpid()));
+  const fs::path base = armkin::test::test_temp_dir() / "out-rule";
   fs::remove_all(base);
   fs::create_directories(base);
   std::ofstream(base / "file") << "x";
@@ -247,7 +248,7 @@ TEST(BadInput, OlderCases) {
 // `armkin render`: every flag is checked before anything is drawn, and a build without OSMesa
 // says so in one line. Nothing of these writes a file.
 TEST(BadInput, Render) {
-  const std::string out = (std::filesystem::temp_directory_path() / ("armkin-bad-" + std::to_string(getpid()) + ".png")).string();
+  const std::string out = (armkin::test::test_temp_dir() / "bad.png").string();
   const std::string ok = " --out '" + out + "'";
   refused("render --pose 0,0,0,0" + ok, "--pose: needs 5 joint values (shoulder_pan, shoulder_lift, elbow_flex, wrist_flex, wrist_roll), got 4");
   refused("render --pose 0,0,2,0,0" + ok, "--pose: joint elbow_flex: 2 is outside its range [-1.69, 1.69] rad");

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "temp_dir.hpp"
+
 namespace armkin::test {
 
 struct RunResult {
@@ -42,7 +44,7 @@ inline std::string armkin_binary() {
 // args is passed to /bin/sh, so quote as in a shell.
 inline RunResult run_armkin(const std::string& args) {
   static int counter = 0;
-  const auto dir = std::filesystem::temp_directory_path() / ("armkin-cli-" + std::to_string(getpid()));
+  const auto dir = test_temp_dir() / "cli";
   std::filesystem::create_directories(dir);
   const auto out = dir / ("out" + std::to_string(counter));
   const auto err = dir / ("err" + std::to_string(counter++));

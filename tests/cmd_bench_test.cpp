@@ -68,12 +68,17 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
   EXPECT_EQ(pin, std::filesystem::exists(std::filesystem::path(ARMKIN_BINARY).parent_path() / "armkin-pinocchio-bench"));
   for (const char* key : {"pinocchio_fk_ns", "pinocchio_jacobian_ns", "pinocchio_ik_us", "pinocchio_ik_solved_fraction"}) {
     ASSERT_TRUE(j.contains(key)) << key;
-    if (pin) EXPECT_GT(j[key].get<double>(), 0) << key;
-    else EXPECT_TRUE(j[key].is_null()) << key;
+    if (pin) {
+      EXPECT_GT(j[key].get<double>(), 0) << key;
+    } else {
+      EXPECT_TRUE(j[key].is_null()) << key;
+    }
   }
   for (const char* key : {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio"}) {
     ASSERT_TRUE(ratios.contains(key)) << key;
-    if (pin) EXPECT_GT(ratios[key].get<double>(), 0) << key;
+    if (pin) {
+      EXPECT_GT(ratios[key].get<double>(), 0) << key;
+    }
   }
   if (pin) {
     EXPECT_FALSE(j["pinocchio_version"].get<std::string>().empty());

@@ -13,6 +13,7 @@
 #include "armkin/random.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin::test {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 const std::string kJoints = "shoulder_pan,shoulder_lift,elbow_flex,wrist_flex,wrist_roll";
 
 std::string write_csv(const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / ("armkin-calib-" + std::to_string(getpid()));
+  const auto dir = test_temp_dir() / "calib";
   std::filesystem::create_directories(dir);
   static int counter = 0;
   const auto path = dir / ("obs" + std::to_string(counter++) + ".csv");
@@ -157,7 +158,7 @@ TEST(CalibrateCommand, RealDataPointsDegreesAndPoses) {
 }
 
 TEST(CalibrateCommand, WriteModelLoadsAndMatches) {
-  const auto dir = std::filesystem::temp_directory_path() / ("armkin-calib-" + std::to_string(getpid()));
+  const auto dir = test_temp_dir() / "calib";
   std::filesystem::create_directories(dir);
   const std::string out = (dir / "calibrated.xml").string();
   const RunResult r = run_armkin("calibrate --simulate --params links --noise 0 --no-sweep --write-model " + out + " --json");

@@ -18,6 +18,7 @@
 #include "cli_helpers.hpp"
 #include "require.hpp"
 #include "xml_check.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -165,7 +166,9 @@ void ReportPagesAreSelfContainedAndCarryEveryFigure() {
       EXPECT_TRUE(pictures.count("settle-contact.png"));
       EXPECT_TRUE(pictures.count("settle-free.png"));
     }
-    if (has_command("ik")) EXPECT_TRUE(pictures.count("usable-below-floor.png"));
+    if (has_command("ik")) {
+      EXPECT_TRUE(pictures.count("usable-below-floor.png"));
+    }
     for (const auto& f : pictures) {
       SCOPED_TRACE(f);
       const auto img = armkin::mj::decode_png(slurp(dir / f));
@@ -362,7 +365,7 @@ void ReportRendersInHeadlessChromium() {
 }
 
 TEST(Lesson, QuickRunWritesEveryOutput) {
-  dir = fs::temp_directory_path() / ("armkin-lesson-" + std::to_string(getpid()));
+  dir = armkin::test::test_temp_dir() / "lesson";
   fs::remove_all(dir);
   // --json as well: stdout must then be exactly results.json.
   run = run_armkin("lesson --quick --json --out '" + dir.string() + "'");
@@ -407,14 +410,14 @@ TEST(Lesson, ChromiumAndZlibArePresentForTheScreenshotCheck) {
 // ---- bad --out ---------------------------------------------------------------------------------
 
 TEST(LessonBadInput, OutIsAnExistingFile) {
-  const fs::path file = fs::temp_directory_path() / ("armkin-lesson-file-" + std::to_string(getpid()));
+  const fs::path file = armkin::test::test_temp_dir() / "lesson-file";
   std::ofstream(file) << "x";
   armkin::test::expect_bad_input("lesson --quick --out '" + file.string() + "'", "existing file");
   fs::remove(file);
 }
 
 TEST(LessonBadInput, OutCannotBeCreated) {
-  const fs::path file = fs::temp_directory_path() / ("armkin-lesson-parent-" + std::to_string(getpid()));
+  const fs::path file = armkin::test::test_temp_dir() / "lesson-parent";
   std::ofstream(file) << "x";
   armkin::test::expect_bad_input("lesson --quick --out '" + (file / "report").string() + "'", "cannot be created");
   fs::remove(file);
@@ -425,7 +428,7 @@ TEST(LessonBadInput, OutCannotBeCreated) {
 // Ctrl-C mid-run: the process stops, says on stderr that the report was not written, and leaves
 // no results.json (an older one included), so nothing in DIR looks like a complete report.
 TEST(LessonInterrupt, SigintLeavesNoCompleteLookingReport) {
-  const fs::path dir = fs::temp_directory_path() / ("armkin-lesson-int-" + std::to_string(getpid()));
+  const fs::path dir = armkin::test::test_temp_dir() / "lesson-int";
   fs::create_directories(dir);
   std::ofstream(dir / "results.json") << "{\"from\": \"an older run\"}\n";
   const fs::path err = dir.string() + ".err";

@@ -6,12 +6,13 @@
 
 #include "cli_helpers.hpp"
 #include "xml_check.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin::test {
 namespace {
 
 TEST(CmdWorkspace, JsonSvgAndDeterminism) {
-  const auto dir = std::filesystem::temp_directory_path() / ("armkin-ws-" + std::to_string(getpid()));
+  const auto dir = armkin::test::test_temp_dir() / "ws";
   std::filesystem::create_directories(dir);
   const std::string args = "workspace --samples 2e4 --voxel 0.02 --usable --direction z:0,0,-1 --cone 10 --json --out " + dir.string();
   const RunResult r = run_armkin(args);

@@ -42,6 +42,7 @@
 
 #include "armkin/mujoco/version.hpp"
 #include "cli_helpers.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -278,7 +279,7 @@ TEST_P(Golden, MatchesTheStoredRun) {
   if (c.needs_kdl) GTEST_SKIP() << "this build has no KDL";
 #endif
   const std::string stem = c.name + "-seed" + std::to_string(seed);
-  const fs::path out_dir = fs::temp_directory_path() / ("armkin-golden-" + std::to_string(getpid()));
+  const fs::path out_dir = armkin::test::test_temp_dir() / "golden";
   std::string args = c.args + " --seed " + std::to_string(seed) + " --json";
   const bool lesson = c.args.rfind("lesson", 0) == 0;
   if (lesson) args += " --out " + out_dir.string();

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli_helpers.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin::test {
 namespace {
@@ -61,7 +62,7 @@ TEST(JsonDeterminism, PhysicsExperiments) {
 }
 
 TEST(JsonDeterminism, LessonQuick) {
-  const auto dir = std::filesystem::temp_directory_path() / ("armkin-determinism-" + std::to_string(getpid()));
+  const auto dir = armkin::test::test_temp_dir() / "determinism";
   const std::string args = "lesson --quick --seed 3 --json --out " + dir.string();
   const RunResult a = run_armkin(args), b = run_armkin(args);
   ASSERT_EQ(a.code, 0) << a.err;

@@ -14,6 +14,7 @@
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "mujoco_fixture.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin {
 namespace {
@@ -114,7 +115,7 @@ TEST(MjcfText, DegreesDefaultsAndTypesAsMujocoReadsThem) {
 }
 
 TEST(MjcfText, NestedIncludesAreSplicedInPlace) {
-  const fs::path dir = fs::temp_directory_path() / ("armkin-mjcf-text-" + std::to_string(::getpid()));
+  const fs::path dir = armkin::test::test_temp_dir() / "mjcf-text";
   fs::create_directories(dir / "sub");
   std::ofstream(dir / "main.xml") << "<mujoco><compiler angle=\"radian\"/><include file=\"sub/arm.xml\"/>"
                                      "<worldbody><body name=\"late\" pos=\"1 0 0\"><joint name=\"late_j\"/>"

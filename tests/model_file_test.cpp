@@ -19,6 +19,7 @@
 #include "armkin/fk.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin {
 namespace {
@@ -33,7 +34,7 @@ bool have_shared() { return fs::exists(kUrdf) && fs::exists(kMakersMjcf); }
 
 // A fresh directory for one test's files.
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("armkin-model-file-test-" + std::to_string(getpid())) / name;
+  const fs::path d = armkin::test::test_temp_dir() / "model-file" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

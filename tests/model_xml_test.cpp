@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "armkin/error.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin {
 namespace {
@@ -21,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Dir {
-  fs::path path = fs::temp_directory_path() / ("armkin-model-xml-" + std::to_string(::getpid()));
+  fs::path path = armkin::test::test_temp_dir() / "model-xml";
   Dir() { fs::create_directories(path / "sub"); }
   ~Dir() { fs::remove_all(path); }
   void write(const std::string& name, const std::string& text) const { std::ofstream(path / name) << text; }

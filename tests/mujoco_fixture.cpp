@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 
 #include "armkin/random.hpp"
 #include "armkin/text.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin::test {
 
@@ -26,6 +28,25 @@ class MujocoEnvironment : public ::testing::Environment {
 [[maybe_unused]] auto* const kEnvironment = ::testing::AddGlobalTestEnvironment(new MujocoEnvironment);
 }  // namespace
 
+namespace {
+struct TempRoot {
+  std::filesystem::path path = std::filesystem::temp_directory_path() / ("armkin-test-" + std::to_string(getpid()));
+  pid_t owner = getpid();
+  ~TempRoot() {
+    const char* keep = std::getenv("ARMKIN_KEEP_TEST_FILES");
+    if (getpid() != owner || (keep && *keep)) return;  // a forked child leaves its parent's files alone
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+}  // namespace
+
+std::filesystem::path test_temp_dir() {
+  static TempRoot root;  // destroyed at exit, after the last test
+  std::filesystem::create_directories(root.path);
+  return root.path;
+}
+
 void install_mujoco_handlers() {
   mju_user_warning = on_warning;
   mju_user_error = on_error;
@@ -33,9 +54,7 @@ void install_mujoco_handlers() {
 
 std::string write_temp_xml(const std::string& xml, const std::string& stem) {
   static std::atomic<int> counter{0};
-  const auto dir = std::filesystem::temp_directory_path() / ("armkin-test-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  const auto path = dir / (stem + "-" + std::to_string(counter++) + ".xml");
+  const auto path = test_temp_dir() / (stem + "-" + std::to_string(counter++) + ".xml");
   std::ofstream(path) << xml;
   return path.string();
 }

@@ -12,6 +12,7 @@
 #include "armkin/mujoco/render.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin::test {
 namespace {
@@ -197,7 +198,7 @@ TEST(Render, PngWritesAtomicallyAndRefusesAFolderThatIsNotThere) {
   img.width = 16;
   img.height = 16;
   img.rgb.assign(16 * 16 * 3, 100);
-  const fs::path dir = fs::temp_directory_path() / ("armkin-png-" + std::to_string(getpid()));
+  const fs::path dir = armkin::test::test_temp_dir() / "png";
   fs::create_directories(dir);
   mj::write_png(img, (dir / "a.png").string());
   EXPECT_EQ(mj::decode_png(slurp(dir / "a.png")).rgb, img.rgb);
@@ -241,7 +242,7 @@ TEST(Render, UpstreamArmGhostShowsBelowTheHorizon) {
 
 TEST(RenderCommand, WritesThePngOfTheAskedSize) {
   ARMKIN_REQUIRE_RENDERER();
-  const fs::path dir = fs::temp_directory_path() / ("armkin-render-" + std::to_string(getpid()));
+  const fs::path dir = armkin::test::test_temp_dir() / "render";
   fs::create_directories(dir);
   const std::string out = (dir / "arm.png").string();
   const RunResult r = run_armkin("render --pose 0.3,0.9,-0.6,0.4,0 --ghost 0,0,0,0,0 --frames gripperframe "
@@ -264,7 +265,7 @@ TEST(RenderCommand, WritesThePngOfTheAskedSize) {
 
 TEST(RenderCommand, ModelDiffDrawsModelAWithBothToolFrames) {
   ARMKIN_REQUIRE_RENDERER();
-  const fs::path out = fs::temp_directory_path() / ("armkin-model-diff-" + std::to_string(getpid()) + ".png");
+  const fs::path out = armkin::test::test_temp_dir() / "model-diff.png";
   const std::string a = embedded_so101();
   const RunResult r = run_armkin("model-diff '" + a + "' '" + a + "' --poses 20 --fit none --json --render '" +
                                  out.string() + "'");

@@ -12,6 +12,7 @@
 #include "armkin/error.hpp"
 #include "armkin/experiments/workspace.hpp"
 #include "xml_check.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -23,7 +24,7 @@ namespace svg = armkin::svg;
 XmlDoc well_formed(const std::string& element, const std::string& stem) {
   const XmlDoc doc = parse_xml(svg::as_file(element));
   EXPECT_TRUE(doc.ok()) << stem << ": " << doc.error;
-  const auto path = std::filesystem::temp_directory_path() / (stem + "-" + std::to_string(getpid()) + ".svg");
+  const auto path = armkin::test::test_temp_dir() / (stem + ".svg");
   std::ofstream(path) << svg::as_file(element);
   std::string why;
   EXPECT_TRUE(armkin::test::xmllint_ok(path.string(), &why)) << why;

@@ -12,6 +12,7 @@
 #include "armkin/mujoco/model_file.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin::experiments {
 namespace {
@@ -101,7 +102,7 @@ TEST(UpstreamSo101, EveryCommandRunsAndTheLessonWritesItsReport) {
     EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
     EXPECT_NO_THROW(r.json()) << args;
   }
-  const fs::path dir = fs::temp_directory_path() / ("armkin-upstream-lesson-" + std::to_string(getpid()));
+  const fs::path dir = armkin::test::test_temp_dir() / "upstream-lesson";
   fs::remove_all(dir);
   const test::RunResult r = test::run_armkin("lesson --quick" + m + " --out '" + dir.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -15,6 +15,7 @@
 #include "armkin/random.hpp"
 #include "armkin/urdf.hpp"
 #include "mujoco_fixture.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin {
 namespace {
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 const std::string kUrdf = ARMKIN_SOURCE_DIR "/../shared/models/so-arm100/so101_new_calib.urdf";
 
 std::string write_urdf(const std::string& name, const std::string& text) {
-  const fs::path d = fs::temp_directory_path() / ("armkin-urdf-test-" + std::to_string(getpid()));
+  const fs::path d = armkin::test::test_temp_dir() / "urdf";
   fs::create_directories(d);
   const fs::path p = d / name;
   std::ofstream(p) << text;
