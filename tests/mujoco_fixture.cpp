@@ -26,9 +26,7 @@ class MujocoEnvironment : public ::testing::Environment {
   void SetUp() override { install_mujoco_handlers(); }
 };
 [[maybe_unused]] auto* const kEnvironment = ::testing::AddGlobalTestEnvironment(new MujocoEnvironment);
-}  // namespace
 
-namespace {
 struct TempRoot {
   std::filesystem::path path = std::filesystem::temp_directory_path() / ("armkin-test-" + std::to_string(getpid()));
   pid_t owner = getpid();

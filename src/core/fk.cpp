@@ -323,6 +323,7 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
     using U = typename C::Bits;
     constexpr int kW = C::kLanes;
     bool outside = false;
+    U outside_lanes{};  // the relaxed builds': gathered by sin_cos_lanes_minimax, read once
     for (int k = 0; k < n; ++k) {
       // (motion_value's expression, written out: a vector returned by value would change the
       // ABI of a function compiled for the baseline.)
@@ -330,15 +331,14 @@ ARMKIN_INLINE void motions(const Chain& chain, const T* q, int n, T* x, T* s, T*
       U turns;
       for (int l = 0; l < kW; ++l) turns[l] = static_cast<uint64_t>(frames[k].quarter_turns);
       if constexpr (C::kRelaxed) {
-        U outside_lanes{};
         sin_cos_lanes_minimax<T, U>(xv, s[k], c[k], turns, outside_lanes);
-        for (int l = 0; l < kW; ++l) outside |= outside_lanes[l] != 0;
       } else {
         sin_cos_lanes<T, U>(xv, s[k], c[k], turns);
         outside |= any_lane_outside<T, U, kW>(xv);
       }
       x[k] = xv;
     }
+    if constexpr (C::kRelaxed) outside = any_lane_set<U, kW>(outside_lanes);
     if (outside)
       for (int k = 0; k < n; ++k) libm_outside_lanes<kW>(frames[k].quarter_turns, x[k], s[k], c[k]);
   } else if constexpr (std::is_same_v<T, double>) {
@@ -740,9 +740,7 @@ ARMKIN_INLINE void batch_end_positions(const Chain& chain, const Io& io, int cou
         x[k][g] = xv;
       }
     }
-    bool outside = false;
-    for (int l = 0; l < kW; ++l) outside |= outside_lanes[l] != 0;
-    if (outside) {  // libm's values for the rare angles outside the reduced range
+    if (any_lane_set<U, kW>(outside_lanes)) {  // libm's values for the rare angles outside the reduced range
       for (int k = 0; k < n; ++k)
         for (int g = 0; g < kG; ++g) libm_outside_lanes<kW>(frames[k].quarter_turns, x[k][g], s[k][g], c[k][g]);
     }

@@ -131,6 +131,16 @@ __attribute__((always_inline))
 inline const V& load_splat(const Splat* table, MinimaxConstant i) {
   return *reinterpret_cast<const V*>(table[i].lane);
 }
+// p = the degree-5 polynomial in z whose coefficients are table[top] (of z^5) to table[top + 5],
+// by Horner's rule: each coefficient the addend of a multiply-add.
+template <class V>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void horner5(const Splat* table, MinimaxConstant top, const V& z, V& p) {
+  p = load_splat<V>(table, top);
+  for (int i = 1; i <= 5; ++i) p = p * z + load_splat<V>(table, static_cast<MinimaxConstant>(top + i));
+}
 }  // namespace trig_detail
 
 // `outside` gets (ORs in) all ones in the lanes whose x is outside the reduced range or not
@@ -156,24 +166,15 @@ inline void sin_cos_lanes_minimax(const V& x, V& s, V& c, const U& quarter_turns
   const V r = (x - k * load_splat<V>(t, kPio2HiC)) -
               (k * load_splat<V>(t, kPio2MidC) + k * load_splat<V>(t, kPio2LoC));
   const V z = r * r;
-  // Horner's rule: each coefficient is the addend of a multiply-add. The batch kernel runs many
-  // angles at once, so Horner's longer chain of dependent steps is hidden.
-  V sin_p = load_splat<V>(t, kSin6);
-  sin_p = sin_p * z + load_splat<V>(t, kSin5);
-  sin_p = sin_p * z + load_splat<V>(t, kSin4);
-  sin_p = sin_p * z + load_splat<V>(t, kSin3);
-  sin_p = sin_p * z + load_splat<V>(t, kSin2);
-  sin_p = sin_p * z + load_splat<V>(t, kSin1);
+  // Horner's rule (the batch kernel runs many angles at once, so its longer chain of dependent
+  // steps is hidden).
+  V sin_p, cos_p;
+  horner5(t, kSin6, z, sin_p);
+  horner5(t, kCos6, z, cos_p);
   // |r^3 p| < |r|, so the sum has r's sign; OR-ing r's sign bit in keeps sin(-0) = -0, which
   // r + (-0 z) p alone would round to +0.
   const U sin_r_bits = ARMKIN_BIT_CAST(U, r + (r * z) * sin_p) | (ARMKIN_BIT_CAST(U, r) & kSign);
   const V sin_r = ARMKIN_BIT_CAST(V, sin_r_bits);
-  V cos_p = load_splat<V>(t, kCos6);
-  cos_p = cos_p * z + load_splat<V>(t, kCos5);
-  cos_p = cos_p * z + load_splat<V>(t, kCos4);
-  cos_p = cos_p * z + load_splat<V>(t, kCos3);
-  cos_p = cos_p * z + load_splat<V>(t, kCos2);
-  cos_p = cos_p * z + load_splat<V>(t, kCos1);
   // cos r = 1 - z/2 + z^2 p(z); the rounding error of 1 - z/2 is recovered and added back.
   const V half_z = z * load_splat<V>(t, kHalfC);
   const V w = 1.0 - half_z;
@@ -219,6 +220,17 @@ inline bool any_lane_outside(const V& x) {
     for (int l = 0; l < W; ++l) all = all && inside[l] != 0;
     return !all;
   }
+}
+
+// Whether any lane of a mask (sin_cos_lanes_minimax's `outside`) is set.
+template <class U, int W>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline bool any_lane_set(const U& mask) {
+  bool any = false;
+  for (int l = 0; l < W; ++l) any |= mask[l] != 0;
+  return any;
 }
 
 // libm's values for the angles of x[0, n) outside the reduced range (the rare slow path).

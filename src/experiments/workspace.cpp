@@ -114,7 +114,7 @@ void check_config(const WorkspaceConfig& c) {
 struct Cells {
   std::vector<int32_t> top_at, side_at, layer;
   std::vector<uint8_t> flag;
-  int n = 0;  // samples held (0: none pending)
+  int n = 0;  // samples in the sub-block
 };
 
 // Per-thread accumulators, and the thread's scratch arrays (allocated once).
@@ -231,7 +231,6 @@ void bin(const Run& run, Tally& t, Cells& c) {
   }
   t.usable += usable;
   t.dexterous += dexterous;
-  c.n = 0;
 }
 
 // Samples [lo, hi) of block b into t (lo, hi within the block): block b's samples come from an
