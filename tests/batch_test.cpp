@@ -8,15 +8,19 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <climits>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <new>
 #include <string>
 #include <system_error>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
@@ -185,40 +189,74 @@ TEST(Batch, RepeatedRunsAndEmptyBatches) {
 }
 
 // run() as a pool for any job (the workspace map uses it): every item once, each slot's index
-// its thread's (slot 0 the caller's), on pools with and without IK seed tables.
+// its thread's (slot 0 the caller's), on pools with and without IK seed tables; each claim the
+// size its schedule gives for where it starts.
 struct PoolJob {
   std::vector<int>* item_slot;        // which slot ran each item
   std::vector<std::thread::id>* ids;  // the thread of each slot
+  std::mutex* mutex;
+  std::vector<std::pair<int, int>>* claims;  // [begin, end) of every call
 };
 void pool_job(const void* context, BatchWorkspace::Slot& slot, int begin, int end) {
   const PoolJob& c = *static_cast<const PoolJob*>(context);
   (*c.ids)[slot.index] = std::this_thread::get_id();
   for (int i = begin; i < end; ++i) (*c.item_slot)[i] += slot.index + 1;
+  std::lock_guard<std::mutex> lock(*c.mutex);
+  c.claims->emplace_back(begin, end);
 }
 
 TEST(Batch, RunIsAPoolOverItemsWithOneSlotPerThread) {
   const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  using Schedule = BatchWorkspace::Schedule;
+  struct Case {
+    int count, chunk;
+    Schedule schedule;
+  };
+  // Counts below, at and past one chunk, and many chunks; the guided schedule's claims shrink to
+  // the chunk, the fixed one's are the chunk (the last one what is left).
+  const Case cases[] = {{10007, 3, Schedule::kFixed}, {10007, 3, Schedule::kGuided}, {1, 256, Schedule::kGuided},
+                        {255, 256, Schedule::kGuided}, {257, 256, Schedule::kGuided}, {65536, 256, Schedule::kGuided},
+                        {7, 1, Schedule::kFixed}};
   for (const int seed_samples : {kDefaultSeedTableSamples, 0}) {
-    for (const int threads : {1, 3}) {
-      SCOPED_TRACE(std::to_string(threads) + " threads, seed table " + std::to_string(seed_samples));
+    for (const int threads : {1, 2, 3}) {
       BatchWorkspace pool(arm.chain, threads, seed_samples);
       ASSERT_EQ(pool.threads(), threads);
       for (int t = 0; t < threads; ++t) EXPECT_EQ(pool.slot(t).index, t);
-      const std::thread::id none{};
-      std::vector<std::thread::id> ids(threads, none);
-      std::vector<int> item_slot(10007, 0);
-      const PoolJob job{&item_slot, &ids};
-      pool.run(pool_job, &job, static_cast<int>(item_slot.size()), 3);
-      for (size_t i = 0; i < item_slot.size(); ++i) {
-        ASSERT_GE(item_slot[i], 1) << "item " << i << " not run";
-        ASSERT_LE(item_slot[i], threads) << "item " << i << " run twice or by a slot out of range";
+      for (const Case& k : cases) {
+        SCOPED_TRACE(std::to_string(threads) + " threads, seed table " + std::to_string(seed_samples) + ", " +
+                     std::to_string(k.count) + " items, chunk " + std::to_string(k.chunk) +
+                     (k.schedule == Schedule::kGuided ? " guided" : " fixed"));
+        const std::thread::id none{};
+        std::vector<std::thread::id> ids(threads, none);
+        std::vector<int> item_slot(k.count, 0);
+        std::mutex mutex;
+        std::vector<std::pair<int, int>> claims;
+        const PoolJob job{&item_slot, &ids, &mutex, &claims};
+        pool.run(pool_job, &job, k.count, k.chunk, k.schedule);
+        for (size_t i = 0; i < item_slot.size(); ++i) {
+          ASSERT_GE(item_slot[i], 1) << "item " << i << " not run";
+          ASSERT_LE(item_slot[i], threads) << "item " << i << " run twice or by a slot out of range";
+        }
+        if (threads == 1) {  // no hand-over: one call over every item
+          ASSERT_EQ(claims.size(), 1u);
+          EXPECT_EQ(claims[0], std::make_pair(0, k.count));
+        } else {
+          for (const auto& [begin, end] : claims) {
+            const int left = k.count - begin;
+            const int size = k.schedule == Schedule::kGuided ? std::max(k.chunk, left / (2 * threads)) : k.chunk;
+            EXPECT_EQ(end - begin, std::min(size, left)) << "claim at " << begin;
+          }
+          if (k.schedule == Schedule::kGuided && k.count == 65536) {
+            EXPECT_LT(claims.size(), 40u);  // a few large claims, then chunks of 256 (not 256 chunks)
+          }
+        }
+        // Slot 0 is the calling thread. With workers, it may find every chunk taken (a busy
+        // machine): then it ran nothing, which is allowed; with 1 thread it ran everything.
+        if (threads == 1 || ids[0] != none) {
+          EXPECT_EQ(ids[0], std::this_thread::get_id());
+        }
+        for (int t = 1; t < threads; ++t) EXPECT_NE(ids[t], std::this_thread::get_id());
       }
-      // Slot 0 is the calling thread. With workers, it may find every chunk taken (a busy machine):
-      // then it ran nothing, which is allowed; with 1 thread it ran everything.
-      if (threads == 1 || ids[0] != none) {
-        EXPECT_EQ(ids[0], std::this_thread::get_id());
-      }
-      for (int t = 1; t < threads; ++t) EXPECT_NE(ids[t], std::this_thread::get_id());
     }
   }
   // A pool without seed tables still solves IK (no table seeds), as batch_ik on any pool does.
@@ -307,7 +345,7 @@ TEST(Batch, AThreadThatDoesNotStartStopsTheOthersAndIsOneLine) {
         EXPECT_NE(what.find("); use fewer threads"), std::string::npos) << what;
         EXPECT_EQ(what.find('\n'), std::string::npos) << what;
       }
-      EXPECT_EQ(test::live_threads(), before);  // every started worker was joined
+      EXPECT_EQ(test::live_threads_settled(before), before);  // every started worker was joined
     }
   }
   // Without the hook the same workspace starts and works.
@@ -315,7 +353,7 @@ TEST(Batch, AThreadThatDoesNotStartStopsTheOthersAndIsOneLine) {
   const std::vector<double> q = random_poses(arm.chain, 5000, 7);
   std::vector<double> p(3 * 5000);
   batch_fk(arm.chain, batch, q.data(), 5000, p.data(), nullptr);
-  EXPECT_EQ(test::live_threads(), before + 7);
+  EXPECT_EQ(test::live_threads_settled(before + 7), before + 7);
 }
 
 // The same, for real: an address-space limit too small for 64 thread stacks, in a child process

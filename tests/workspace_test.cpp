@@ -211,7 +211,7 @@ TEST(Workspace, AThreadThatDoesNotStartIsOneLineAndJoinsTheOthers) {
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
   detail::batch_before_thread_start = nullptr;
-  EXPECT_EQ(test::live_threads(), before);
+  EXPECT_EQ(test::live_threads_settled(before), before);
   EXPECT_GT(workspace_map(arm.chain, arm.arrays, small(20000, 4)).reachable.all, 0);  // and then it runs
 }
 

@@ -59,11 +59,19 @@ class BatchWorkspace {
   };
   Slot& slot(int t) { return *slots_[t]; }
 
-  // Runs job(context, slot, begin, end) over [0, count) in chunks of `chunk` items, on every
-  // thread (each with its own slot; the calling thread takes slot 0), and returns when all items
-  // are done. Which thread takes which chunk varies from run to run. Allocates nothing.
+  // How run() hands out items. kFixed: chunks of `chunk` items, for items whose cost varies a
+  // lot (IK targets, one at a time). kGuided: each claim takes max(chunk, remaining / (2 *
+  // threads)) items, for items of even cost (FK poses): a few large claims while much is left
+  // and `chunk`-sized ones at the end, so that the threads finish within one small chunk of each
+  // other (OpenMP's guided schedule).
+  enum class Schedule { kFixed, kGuided };
+
+  // Runs job(context, slot, begin, end) over [0, count), claimed as `schedule` says (chunk >= 1),
+  // on every thread (each with its own slot; the calling thread takes slot 0), and returns when
+  // all items are done; on one thread, in one call over [0, count). Which thread takes which
+  // chunk varies from run to run. Allocates nothing.
   using Job = void (*)(const void* context, Slot& slot, int begin, int end);
-  void run(Job job, const void* context, int count, int chunk);
+  void run(Job job, const void* context, int count, int chunk, Schedule schedule = Schedule::kFixed);
 
  private:
   void worker_loop(int t);
@@ -82,9 +90,16 @@ class BatchWorkspace {
   // The current run, read by the workers after they see a new generation.
   Job job_ = nullptr;
   const void* context_ = nullptr;
-  int count_ = 0, chunk_ = 1;
-  std::atomic<int> next_{0};  // the next unclaimed item
+  int64_t count_ = 0, chunk_ = 1;
+  Schedule schedule_ = Schedule::kFixed;
+  // The next unclaimed item, on a cache line of its own: the threads' claims must not pull the
+  // line the caller polls (busy_). 64-bit, so that a claim past the end near INT_MAX cannot wrap.
+  alignas(64) std::atomic<int64_t> next_{0};
 };
+
+// batch_fk's smallest claim, in poses (BatchWorkspace::Schedule::kGuided): a few microseconds
+// of work, so that the threads finish within that of each other.
+inline constexpr int kBatchFkChunk = 256;
 
 // End-frame FK of `count` poses (forward_kinematics_end_many, across poses, on every thread:
 // within 5e-16 m of forward_kinematics_end, 1e-15 per rotation entry). q: (count x dof). p_WE: (count x 3), m. R_WE: (count x 9),

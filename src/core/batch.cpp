@@ -73,10 +73,15 @@ void BatchWorkspace::stop_workers() {
 void BatchWorkspace::work(int t) {
   // Items are claimed in chunks from a shared counter, so a slow item (a hard IK target) does
   // not hold up the others; which thread takes which chunk does not change any result.
-  for (;;) {
-    const int begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
-    if (begin >= count_) return;
-    job_(context_, *slots_[t], begin, std::min(begin + chunk_, count_));
+  const int64_t guided_divisor = 2 * static_cast<int64_t>(threads());
+  int64_t begin = next_.load(std::memory_order_relaxed);
+  while (begin < count_) {
+    const int64_t size =
+        schedule_ == Schedule::kGuided ? std::max(chunk_, (count_ - begin) / guided_divisor) : chunk_;
+    // On failure `begin` is reloaded with the other thread's claim, and the size worked out again.
+    if (!next_.compare_exchange_weak(begin, begin + size, std::memory_order_relaxed)) continue;
+    job_(context_, *slots_[t], static_cast<int>(begin), static_cast<int>(std::min(begin + size, count_)));
+    begin = next_.load(std::memory_order_relaxed);
   }
 }
 
@@ -118,7 +123,7 @@ void BatchWorkspace::worker_loop(int t) {
   }
 }
 
-void BatchWorkspace::run(Job job, const void* context, int count, int chunk) {
+void BatchWorkspace::run(Job job, const void* context, int count, int chunk, Schedule schedule) {
   if (count <= 0) return;
   if (workers_.empty()) {  // one thread: no hand-over at all
     job(context, *slots_[0], 0, count);
@@ -130,6 +135,7 @@ void BatchWorkspace::run(Job job, const void* context, int count, int chunk) {
     context_ = context;
     count_ = count;
     chunk_ = std::max(chunk, 1);
+    schedule_ = schedule;
     next_.store(0, std::memory_order_relaxed);
     busy_.store(static_cast<int>(workers_.size()));
     generation_.fetch_add(1);
@@ -148,11 +154,6 @@ void check_sizes(const Chain& chain, const BatchWorkspace& ws, int count) {
     throw InputError("the batch workspace was made for a chain with " + std::to_string(ws.dof()) +
                      " coordinates, not " + std::to_string(chain.dof()));
   if (count < 0) throw InputError("batch count " + std::to_string(count) + " is negative");
-}
-
-// Chunks big enough that the shared counter is touched rarely, small enough to balance.
-int chunk_for(int count, int threads, int floor) {
-  return std::max(floor, count / (8 * threads));
 }
 
 struct FkJob {
@@ -217,14 +218,14 @@ void batch_fk(const Chain& chain, BatchWorkspace& ws, const double* q, int count
               double* R_WE) {
   check_sizes(chain, ws, count);
   const FkJob job{&chain, q, p_WE, R_WE};
-  ws.run(fk_job, &job, count, chunk_for(count, ws.threads(), 256));
+  ws.run(fk_job, &job, count, kBatchFkChunk, BatchWorkspace::Schedule::kGuided);
 }
 
 void batch_jacobian(const Chain& chain, BatchWorkspace& ws, const double* q, int count,
                     double* jacp, double* jacr) {
   check_sizes(chain, ws, count);
   const JacobianJob job{&chain, q, jacp, jacr};
-  ws.run(jacobian_job, &job, count, chunk_for(count, ws.threads(), 128));
+  ws.run(jacobian_job, &job, count, 32, BatchWorkspace::Schedule::kGuided);  // 32 Jacobians: a few microseconds
 }
 
 void batch_ik(const Chain& chain, BatchWorkspace& ws, const IkTarget* targets, int count,

@@ -566,7 +566,7 @@ class Arm {
   };
   long fk_checked(BatchWorkspace& ws, const double* q, long N, double* p, double* R) const {
     const FkCheckedJob job{&chain(), q, p, R, n()};
-    ws.run(&FkCheckedJob::run, &job, static_cast<int>(N), std::max(2048, static_cast<int>(N / (8 * ws.threads()))));
+    ws.run(&FkCheckedJob::run, &job, static_cast<int>(N), kBatchFkChunk, BatchWorkspace::Schedule::kGuided);  // as batch_fk
     return job.first.load();
   }
 
