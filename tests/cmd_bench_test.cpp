@@ -47,6 +47,10 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
   const double p1 = j["batch_fk_poses_per_s"]["threads_1"].get<double>(), p2 = j["batch_fk_poses_per_s"]["threads_2"].get<double>();
   EXPECT_DOUBLE_EQ(ratios["batch_simd_speedup"].get<double>(), p1 * j["fk_ns"].get<double>() * 1e-9);
   EXPECT_DOUBLE_EQ(ratios["batch_thread_scaling"].get<double>(), p2 / p1);
+  // ... and its ceiling, over the two threads' computing time in the call.
+  const double p2_compute = j["batch_fk_compute_poses_per_s_2"].get<double>();
+  EXPECT_GT(p2_compute, 0);
+  EXPECT_DOUBLE_EQ(ratios["batch_thread_scaling_compute"].get<double>(), p2_compute / p1);
   // The AVX2 build's figure: measured wherever the CPU has AVX2 and FMA (null otherwise).
   if (j["batch_fk_avx2_poses_per_s_1"].is_null()) {
     EXPECT_TRUE(ratios["batch_simd_speedup_avx2"].is_null());

@@ -31,10 +31,10 @@ std::string pct(double x) { return cell("%.0f%%", 100 * x); }
 // The batch's ratios (#29): one line, after the batch FK's.
 void print_batch_ratios(const experiments::BenchResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out),
-                 "  batch ratios: SIMD {:.2f}x the single-pose rate (AVX2 build {:.2f}x), 2 threads {:.2f}x 1, workspace ({} "
-                 "samples, 2 threads) {:.2f}x the bare batch FK\n",
-                 r.batch_simd_speedup(), r.batch_simd_speedup_avx2(), r.batch_thread_scaling(), r.workspace_samples,
-                 r.workspace_overhead());
+                 "  batch ratios: SIMD {:.2f}x the single-pose rate (AVX2 build {:.2f}x), 2 threads {:.2f}x 1 ({:.2f}x in "
+                 "the threads' computing time), workspace ({} samples, 2 threads) {:.2f}x the bare batch FK\n",
+                 r.batch_simd_speedup(), r.batch_simd_speedup_avx2(), r.batch_thread_scaling(),
+                 r.batch_thread_scaling_compute(), r.workspace_samples, r.workspace_overhead());
 }
 
 }  // namespace

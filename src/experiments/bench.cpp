@@ -161,6 +161,33 @@ bool within_limits(const Chain& chain, const double* q) {
 
 void check_bench_count(int value, const char* name) { check_count(name, value, kMaxBenchCount); }
 
+// batch_fk's work as a pool job on 2 threads (the same kernel, claims and schedule), each claim
+// timed: the poses each thread computed and the seconds it spent on them, by slot (0: the caller,
+// 1: the worker).
+struct TimedFkJob {
+  const Chain* chain;
+  const double* q;
+  double* p;
+  mutable double busy_s[2] = {0, 0};
+  mutable int poses[2] = {0, 0};
+  static void run(const void* context, BatchWorkspace::Slot& slot, int begin, int end) {
+    const TimedFkJob& j = *static_cast<const TimedFkJob*>(context);
+    const size_t at = static_cast<size_t>(begin);
+    const auto t0 = Clock::now();
+    forward_kinematics_end_many(*j.chain, j.q + j.chain->dof() * at, end - begin, j.p + 3 * at, nullptr);
+    j.busy_s[slot.index] += seconds(t0, Clock::now());
+    j.poses[slot.index] += end - begin;
+  }
+  // The two threads' rates while they computed, added: poses/s with no hand-over and no wait. A
+  // thread that claimed nothing adds nothing.
+  double computing_rate() const {
+    double rate = 0;
+    for (int t = 0; t < 2; ++t)
+      if (poses[t] > 0 && busy_s[t] > 0) rate += poses[t] / busy_s[t];
+    return rate;
+  }
+};
+
 // The workspace's overhead over the bare batch FK (#29): workspace_map on `samples` samples
 // without the floor test, and batch_fk over as many poses (qb, count poses, run again and again:
 // the kernel's inputs stay in cache as the workspace's blocks do), both on 2 threads, the runs
@@ -334,7 +361,7 @@ BenchResult run_bench(const BenchConfig& config) {
     // after a run), not asleep since the 1-thread call.
     BatchWorkspace one(chain, 1), two(chain, 2);
     const bool avx2 = detail::fk_simd_available(detail::FkSimd::kAvx2) && detail::fk_many_simd() != detail::FkSimd::kAvx2;
-    std::vector<double> t1, t2, t_avx2;
+    std::vector<double> t1, t2, rate2_computing, t_avx2;
     for (int r = -1; r < config.batch_repetitions; ++r) {  // r = -1: untimed, to warm up
       const auto timed = [&](std::vector<double>& t, auto&& f) {
         const auto t0 = Clock::now();
@@ -346,6 +373,11 @@ BenchResult run_bench(const BenchConfig& config) {
       timed(t1, [&] { batch_fk(chain, one, qb.data(), count, p.data(), nullptr); });
       batch_fk(chain, two, qb.data(), count, p.data(), nullptr);
       timed(t2, [&] { batch_fk(chain, two, qb.data(), count, p.data(), nullptr); });
+      {  // untimed: the two threads' computing rate in one more call
+        const TimedFkJob job{&chain, qb.data(), p.data()};
+        two.run(&TimedFkJob::run, &job, count, kBatchFkChunk, BatchWorkspace::Schedule::kGuided);
+        if (r >= 0) rate2_computing.push_back(job.computing_rate());
+      }
       if (avx2)
         timed(t_avx2, [&] {
           detail::forward_kinematics_end_many_simd(chain, qb.data(), count, p.data(), nullptr, detail::FkSimd::kAvx2);
@@ -353,6 +385,7 @@ BenchResult run_bench(const BenchConfig& config) {
     }
     out.batch_fk_poses_per_s_1 = count / median(t1);
     out.batch_fk_poses_per_s_2 = count / median(t2);
+    out.batch_fk_compute_poses_per_s_2 = median(rate2_computing);
     if (avx2)
       out.batch_fk_avx2_poses_per_s_1 = count / median(t_avx2);
     else if (detail::fk_many_simd() == detail::FkSimd::kAvx2)  // the 1-thread figure is the AVX2 build's

@@ -62,12 +62,14 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
   // The batch's ratios (#29) and the figures behind the workspace's.
   j["batch_fk_rotations_poses_per_s_2"] = r.batch_fk_rotations_poses_per_s_2;
   j["batch_fk_avx2_poses_per_s_1"] = r.batch_fk_avx2_poses_per_s_1;
+  j["batch_fk_compute_poses_per_s_2"] = r.batch_fk_compute_poses_per_s_2;
   j["workspace_samples"] = r.workspace_samples;
   j["workspace_map_s"] = r.workspace_map_s;
   j["workspace_bare_fk_s"] = r.workspace_bare_fk_s;
   j["ratios"]["batch_simd_speedup"] = r.batch_simd_speedup();
   j["ratios"]["batch_simd_speedup_avx2"] = r.batch_simd_speedup_avx2();
   j["ratios"]["batch_thread_scaling"] = r.batch_thread_scaling();
+  j["ratios"]["batch_thread_scaling_compute"] = r.batch_thread_scaling_compute();
   j["ratios"]["workspace_overhead"] = r.workspace_overhead();
   return j;
 }

@@ -75,6 +75,10 @@ struct BenchResult {
   // Batch FK throughput (end frame positions, forward_kinematics_end_many on every thread), poses
   // per second
   double batch_fk_poses_per_s_1 = 0, batch_fk_poses_per_s_2 = 0;
+  // The 2-thread figure over the threads' computing time alone (each thread's poses over its
+  // seconds in the kernel, added), without the hand-over and the wait for the last claim: what
+  // two threads of this machine deliver running the kernel side by side.
+  double batch_fk_compute_poses_per_s_2 = 0;
   // The AVX2 + FMA build of the batch on 1 thread (what a CPU without AVX-512F runs), when this
   // CPU has it; NaN when it has not.
   double batch_fk_avx2_poses_per_s_1 = 0;
@@ -97,6 +101,9 @@ struct BenchResult {
   double batch_simd_speedup() const { return batch_fk_poses_per_s_1 * fk_ns * 1e-9; }
   double batch_simd_speedup_avx2() const { return batch_fk_avx2_poses_per_s_1 * fk_ns * 1e-9; }
   double batch_thread_scaling() const { return batch_fk_poses_per_s_2 / batch_fk_poses_per_s_1; }
+  // The same over the threads' computing time: the machine's own two-thread scaling of the
+  // kernel, the ceiling of batch_thread_scaling (their quotient is the pool's share of the call).
+  double batch_thread_scaling_compute() const { return batch_fk_compute_poses_per_s_2 / batch_fk_poses_per_s_1; }
   double workspace_overhead() const { return workspace_map_s / workspace_bare_fk_s; }
 };
 
