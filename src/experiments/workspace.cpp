@@ -109,10 +109,11 @@ void check_config(const WorkspaceConfig& c) {
   }
 }
 
-// A sub-block's binning input: each sample's map cells and voxel layer (top_at -1 outside the
-// grid; side_at only when the maps are counted) and flags.
+// A sub-block's binning input: each sample's voxel index (-1 outside the grid) when
+// Run::voxel_index, else its map cells and voxel layer (top_at -1 outside the grid; side_at only
+// when the maps are counted); and its flags.
 struct Cells {
-  std::vector<int32_t> top_at, side_at, layer;
+  std::vector<int32_t> top_at, side_at, layer, voxel;
   std::vector<uint8_t> flag;
   int n = 0;  // samples in the sub-block
 };
@@ -134,6 +135,10 @@ struct Run {
   Grid grid;
   double voxel, floor_z;
   bool usable, dexterous;
+  // No maps and fewer than 2^31 voxels: voxels_of gives each sample's voxel index, and the
+  // binning reads one int a sample instead of two and a product (its share of the map's time
+  // went from 12.5 % to 9 %).
+  bool voxel_index = false;
   Vec3 dir_W{};  // unit
   double cos_cone = 0;
   std::vector<double> lo{}, span{};  // each coordinate's sampling range
@@ -147,25 +152,52 @@ struct Run {
 constexpr int kSub = 256;
 static_assert(kBlock % kSub == 0 && kSub % (2 * RngLanes::kLanes) == 0);
 
-// The voxel and map cells of n points: (p - origin) / voxel truncated, which is its floor where
-// it is >= 0; a point below 0 or at or beyond the grid's count on an axis (only a non-finite one)
-// gets top_at -1. side_at (the side map's cell) only when it is not null: when the maps are
-// counted. Branch-free, so that it vectorises (the null test is the same for every point: the
-// loop is unswitched); a clone per instruction set (integer results: every build gives the same
-// cells).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void cells_of(
-    const double* x, const double* y, const double* z, int n, double ox, double oy, double oz, double inv, int nx,
-    int ny, int nz, int32_t* top_at, int32_t* side_at, int32_t* layer) {
-  const double fx = nx, fy = ny, fz = nz;
+// What the cells are made from: the grid's origin, 1 / voxel, and its counts (a copy, so that
+// the loops' int stores cannot alias them).
+struct GridScale {
+  double ox, oy, oz, inv;
+  int nx, ny, nz;
+};
+
+// A point's voxel (ix, iy, iz): (p - origin) / voxel truncated, which is its floor where it is
+// >= 0; false (and the voxel 0) for a point below 0 or at or beyond the grid's count on an axis
+// (only a non-finite one). Branch-free, inlined into each clone below so that their loops
+// vectorise; a clone per instruction set (integer results: every build gives the same cells).
+[[gnu::always_inline]] inline bool voxel_cell(const GridScale& s, double x, double y, double z, int32_t& ix,
+                                              int32_t& iy, int32_t& iz) {
+  const double tx = (x - s.ox) * s.inv, ty = (y - s.oy) * s.inv, tz = (z - s.oz) * s.inv;
+  const bool inside = (tx >= 0) & (ty >= 0) & (tz >= 0) & (tx < s.nx) & (ty < s.ny) & (tz < s.nz);
+  ix = inside ? static_cast<int32_t>(tx) : 0;
+  iy = inside ? static_cast<int32_t>(ty) : 0;
+  iz = inside ? static_cast<int32_t>(tz) : 0;
+  return inside;
+}
+
+// The map cells and voxel layers of n points: top_at -1 outside the grid; side_at (the side
+// map's cell) only when it is not null: when the maps are counted (the null test is the same for
+// every point: the loop is unswitched).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void cells_of(const double* x, const double* y,
+                                                                             const double* z, int n, GridScale s,
+                                                                             int32_t* top_at, int32_t* side_at,
+                                                                             int32_t* layer) {
   for (int i = 0; i < n; ++i) {
-    const double tx = (x[i] - ox) * inv, ty = (y[i] - oy) * inv, tz = (z[i] - oz) * inv;
-    const bool inside = (tx >= 0) & (ty >= 0) & (tz >= 0) & (tx < fx) & (ty < fy) & (tz < fz);
-    const int32_t ix = inside ? static_cast<int32_t>(tx) : 0;
-    const int32_t iy = inside ? static_cast<int32_t>(ty) : 0;
-    const int32_t iz = inside ? static_cast<int32_t>(tz) : 0;
-    top_at[i] = inside ? iy * nx + ix : -1;
-    if (side_at) side_at[i] = iz * nx + ix;
+    int32_t ix, iy, iz;
+    const bool inside = voxel_cell(s, x[i], y[i], z[i], ix, iy, iz);
+    top_at[i] = inside ? iy * s.nx + ix : -1;
+    if (side_at) side_at[i] = iz * s.nx + ix;
     layer[i] = iz;
+  }
+}
+
+// The voxel indices of n points, (iz * ny + iy) * nx + ix or -1 outside, for Run::voxel_index (a
+// loop of its own: one writing either form behind a test was not vectorised).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void voxels_of(const double* x, const double* y,
+                                                                              const double* z, int n, GridScale s,
+                                                                              int32_t* voxel) {
+  for (int i = 0; i < n; ++i) {
+    int32_t ix, iy, iz;
+    const bool inside = voxel_cell(s, x[i], y[i], z[i], ix, iy, iz);
+    voxel[i] = inside ? (iz * s.ny + iy) * s.nx + ix : -1;
   }
 }
 
@@ -173,8 +205,12 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void cells_of(
 void stage(const Run& run, Tally& t, Cells& c, int n) {
   const Grid& g = run.grid;
   const double* z = t.p.data() + 2 * kSub;
-  cells_of(t.p.data(), t.p.data() + kSub, z, n, g.origin[0], g.origin[1], g.origin[2], 1 / run.voxel, g.nx, g.ny,
-           g.nz, c.top_at.data(), run.config->maps ? c.side_at.data() : nullptr, c.layer.data());
+  const GridScale s{g.origin[0], g.origin[1], g.origin[2], 1 / run.voxel, g.nx, g.ny, g.nz};
+  if (run.voxel_index)
+    voxels_of(t.p.data(), t.p.data() + kSub, z, n, s, c.voxel.data());
+  else
+    cells_of(t.p.data(), t.p.data() + kSub, z, n, s, c.top_at.data(), run.config->maps ? c.side_at.data() : nullptr,
+             c.layer.data());
   if (run.usable || run.dexterous) {
     for (int i = 0; i < n; ++i) {
       uint8_t f = 0;
@@ -193,8 +229,8 @@ void stage(const Run& run, Tally& t, Cells& c, int n) {
 }
 
 // The bitmap and map updates of c's samples (kFlags: and the usable and dexterous ones; kMaps:
-// and the projection maps' counts).
-template <bool kFlags, bool kMaps>
+// and the projection maps' counts; kVoxelIndex: c's cells are voxel indices).
+template <bool kFlags, bool kMaps, bool kVoxelIndex>
 void bin(const Run& run, Tally& t, Cells& c) {
   const int64_t plane = static_cast<int64_t>(run.grid.nx) * run.grid.ny;
   uint64_t *reached = t.bits[0].data(), *usable_bits = t.bits[1].data(), *dexterous_bits = t.bits[2].data();
@@ -202,11 +238,18 @@ void bin(const Run& run, Tally& t, Cells& c) {
   const int32_t* top_at = c.top_at.data();
   const int32_t* side_at = c.side_at.data();
   const int32_t* layer = c.layer.data();
+  const int32_t* voxel = c.voxel.data();
   const int n = c.n;
   int64_t usable = 0, dexterous = 0;
   for (int i = 0; i < n; ++i) {
-    if (top_at[i] < 0) continue;
-    const int64_t at = layer[i] * plane + top_at[i];
+    int64_t at;
+    if constexpr (kVoxelIndex) {
+      if (voxel[i] < 0) continue;
+      at = voxel[i];
+    } else {
+      if (top_at[i] < 0) continue;
+      at = layer[i] * plane + top_at[i];
+    }
     const uint64_t bit = uint64_t{1} << (at & 63);
     reached[at >> 6] |= bit;
     if constexpr (kMaps) {
@@ -242,7 +285,9 @@ void run_block(const Run& run, Tally& t, int64_t b, int64_t lo, int64_t hi) {
   RngLanes rng(run.config->seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(b) * 0xbf58476d1ce4e5b9ULL + 1);
   const int first = static_cast<int>(lo - b * kBlock), last = static_cast<int>(hi - b * kBlock);
   const bool flags = run.usable || run.dexterous, maps = run.config->maps;
-  const auto binning = flags ? (maps ? bin<true, true> : bin<true, false>) : (maps ? bin<false, true> : bin<false, false>);
+  const auto binning = run.voxel_index ? (flags ? bin<true, false, true> : bin<false, false, true>)
+                                 : (flags ? (maps ? bin<true, true, false> : bin<true, false, false>)
+                                          : (maps ? bin<false, true, false> : bin<false, false, false>));
   // Every sub-block from the block's start is drawn (the stream's order), the ones before
   // `first` only to be dropped.
   for (int s0 = 0; s0 < last; s0 += kSub) {
@@ -436,6 +481,7 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   r.cone_deg = config.cone_deg;
 
   Run run{&chain, &config, grid, config.voxel, r.floor_z, config.usable, config.direction};
+  run.voxel_index = grid.cells() < 2147483648.0 && !config.maps;
   if (config.direction) {
     normalized(config.direction_W, run.dir_W);  // nonzero and finite: check_config
     run.cos_cone = std::cos(config.cone_deg * M_PI / 180);
@@ -464,9 +510,10 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     t.R.resize(config.direction ? 9 * kSub : 0);
     t.lowest.resize(config.usable ? kSub : 0);
     Cells& c = t.cells;
-    c.top_at.resize(kSub);
     c.side_at.resize(config.maps ? kSub : 0);
-    c.layer.resize(kSub);
+    c.layer.resize(run.voxel_index ? 0 : kSub);
+    c.voxel.resize(run.voxel_index ? kSub : 0);
+    c.top_at.resize(run.voxel_index ? 0 : kSub);
     c.flag.resize(kSub);
   }
   // Three phases (samples up to 1/4, 1/2, all), the volumes counted after each.
