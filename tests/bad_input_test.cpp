@@ -10,7 +10,9 @@
 #include <string>
 #include <unistd.h>
 
+#include "armkin/files.hpp"
 #include "armkin/mujoco/version.hpp"
+#include "armkin/version.hpp"
 #include "cli_helpers.hpp"
 #include "mujoco_fixture.hpp"
 #include "temp_dir.hpp"
@@ -32,10 +34,11 @@ std::string arm(const std::string& l2_body, const std::string& j2_joint = "axis=
   return write_temp_xml(arm_xml(l2_body, j2_joint, tip_site), "arm");
 }
 
-// Exit 2, one line on stderr containing needle, empty stdout.
-void refused(const std::string& args, const std::string& needle) {
+// Exit 2, one line on stderr containing needle, empty stdout. timeout_s > 0 bounds a case that
+// could hang (killed: exit 137).
+void refused(const std::string& args, const std::string& needle, int timeout_s = 0) {
   SCOPED_TRACE("armkin " + args);
-  const RunResult r = run_armkin(args);
+  const RunResult r = run_armkin(args, timeout_s);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err_lines(), 1) << r.err;
   EXPECT_NE(r.err.find("armkin: error: "), std::string::npos) << r.err;
@@ -227,7 +230,7 @@ TEST(BadInput, HugeTarget) {
 // The older cases: missing or malformed model, unknown names, out-of-range flags.
 TEST(BadInput, OlderCases) {
   refused("fk-diff --model /no/such/file.xml", "model file '/no/such/file.xml' not found");
-  refused("fk-diff --model /tmp", "is not a file");
+  refused("fk-diff --model /tmp", "model file '/tmp' is not a regular file: it is a directory");
   refused("fk-diff --model " + write_temp_xml("<mujoco><worldbody></worldbod></mujoco>", "bad"), "is not well-formed XML");
   refused("fk-diff --model " + write_temp_xml("", "empty"), "is neither MJCF nor URDF");
   refused("fk-diff --site nope", "unknown site 'nope'; sites: baseframe, gripperframe");
@@ -267,7 +270,7 @@ TEST(BadInput, Render) {
   refused("render --pose 0,0,0,0,0 --camera 0,-20,0,0,0,0" + ok, "--camera: the distance (the third number) must be > 0 m");
   refused("render --pose 0,0,0,0,0 --camera 0,-20,nan,0,0,0" + ok, "--camera: 'nan' is not a finite number");
   refused("render --pose 0,0,0,0,0 --out /no/such/folder/a.png", "--out '/no/such/folder/a.png': the folder /no/such/folder does not exist");
-  refused("render --pose 0,0,0,0,0 --out /tmp", "--out '/tmp' is a directory; give a file name");
+  refused("render --pose 0,0,0,0,0 --out /tmp", "--out '/tmp' is not a regular file: it is a directory; give a file name");
   refused("render --pose 0,0,0,0,0 --out ''", "--out: needs a value, got an empty value");
   refused("render" + ok, "--pose is required");
   EXPECT_FALSE(std::filesystem::exists(out));
@@ -572,13 +575,13 @@ TEST(BadInput, Calibrate) {
   const std::string huge = write_temp_xml(header + "0,0,0,0,0,0.1,0.2,1e308\n0,0.1,0,0,0,0.1,0.2,0.3\n", "huge");
   refused("calibrate --data " + huge, "column 'z': 1e+308 m is beyond 1000 m from the origin");
   refused("calibrate --data /dev/zero", "data file '/dev/zero' is not a regular file");
-  refused("calibrate --data /tmp", "data file '/tmp' is a directory, not a file");
+  refused("calibrate --data /tmp", "data file '/tmp' is not a regular file: it is a directory");
   refused("calibrate --data ''", "--data");
   const std::string fifo = testing::TempDir() + "armkin_bad_input_fifo";
   std::remove(fifo.c_str());
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   refused("calibrate --data " + fifo, "is not a regular file");  // no hang
-  refused("calibrate --simulate --poses 20 --no-sweep --write-model " + fifo, "--write-model '" + fifo + "' exists and is not a regular file");
+  refused("calibrate --simulate --poses 20 --no-sweep --write-model " + fifo, "--write-model '" + fifo + "' is not a regular file: it is a FIFO");
   std::remove(fifo.c_str());
   // Flags of the other mode.
   for (const std::string flag : {"--poses 20", "--noise 0.001", "--no-sweep"})
@@ -593,7 +596,7 @@ TEST(BadInput, Calibrate) {
   EXPECT_LT(noise.err.size(), 120u) << noise.err;
   refused("calibrate --simulate --holdout ''", "--holdout");
   refused("calibrate --simulate --write-model ''", "--write-model");
-  refused("calibrate --simulate --write-model /no/such/dir/out.xml", "the directory '/no/such/dir' does not exist");
+  refused("calibrate --simulate --write-model /no/such/dir/out.xml", "--write-model '/no/such/dir/out.xml': the folder /no/such/dir does not exist");
 }
 
 // Item 6: --write-model is atomic: a model that does not load back never replaces a file.
@@ -664,6 +667,197 @@ TEST(BadInput, OneLineOnStderr) {
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_NE(ok.err.find("armkin: note: "), std::string::npos) << ok.err;  // printed once it succeeded
   refused("fk-diff --model '/tmp/a\nb.xml'", "/tmp/a\\nb.xml");
+}
+
+// ---------------------------------------------------------------------------- issue 38
+
+namespace fs = std::filesystem;
+
+// A fresh folder for one test's files.
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = armkin::test::test_temp_dir() / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+const std::string kSo101Header = "shoulder_pan,shoulder_lift,elbow_flex,wrist_flex,wrist_roll,x,y,z\n";
+
+// Item 1: no output replaces what the command reads: the data, the model, a file it includes,
+// the other model, by any path or link. Each is refused before anything is computed.
+TEST(BadInput, WritersNeverReplaceAnInput) {
+  const fs::path d = fresh_dir("writers-inputs");
+  fs::create_directory(d / "sub");
+  const std::string csv = kSo101Header + "0,0,0,0,0,0.1,0.2,0.3\n0,0.1,0,0,0,0.1,0.2,0.25\n";
+  std::ofstream(d / "obs.csv") << csv;
+  fs::create_symlink(d / "obs.csv", d / "link.csv");
+  fs::create_hard_link(d / "obs.csv", d / "hard.csv");
+  const std::string same_data = "is the same file as --data " + q(d / "obs.csv");
+  // The issue's case, then spellings it does not give.
+  for (const fs::path& target : {d / "obs.csv", d / "sub" / ".." / "obs.csv", d / "link.csv", d / "hard.csv"}) {
+    refused("calibrate --data " + q(d / "obs.csv") + " --write-model " + q(target),
+            "--write-model " + q(target) + " " + same_data);
+    refused("calibrate --data " + q(d / "link.csv") + " --write-model " + q(target), "is the same file as --data");
+  }
+  EXPECT_EQ(slurp(d / "obs.csv"), csv);
+  EXPECT_TRUE(fs::is_symlink(d / "link.csv"));
+  // The model, and a file it includes.
+  const std::string arm = md_arm("type='hinge' axis='0 1 0' limited='true' range='-1 1'", "writers-arm");
+  fs::copy_file(arm, d / "part.xml");
+  std::ofstream(d / "main.xml") << "<mujoco><include file='part.xml'/></mujoco>";
+  const std::string main_xml = (d / "main.xml").string(), part = (d / "part.xml").string();
+  const std::string part_text = slurp(part);
+  refused("calibrate --model " + main_xml + " --site tip --simulate --no-sweep --write-model " + main_xml,
+          "--write-model '" + main_xml + "' is the same file as --model '" + main_xml + "'");
+  refused("calibrate --model " + main_xml + " --site tip --simulate --no-sweep --write-model " + q(d / "sub" / ".." / "part.xml"),
+          "is the same file as the file --model includes '" + part + "'");
+  refused("render --model " + main_xml + " --site tip --pose 0,0 --out " + q(d / "." / "part.xml"),
+          "--out " + q(d / "." / "part.xml") + " is the same file as the file --model includes");
+  refused("render --pose 0,0,0,0,0 --out " + q(embedded_so101()), "is the same file as --model");
+  // model-diff --render: either model.
+  fs::copy_file(arm, d / "b-file.xml");
+  fs::create_symlink(d / "b-file.xml", d / "b.xml");
+  refused("model-diff " + main_xml + " " + q(d / "b.xml") + " --frame-a tip --frame-b tip --render " + q(d / "b.xml"),
+          "--render " + q(d / "b.xml") + " is the same file as model B");
+  refused("model-diff " + main_xml + " " + q(d / "b.xml") + " --frame-a tip --frame-b tip --render " + main_xml,
+          "is the same file as model A");
+  // A file inside --out DIR that is the model by another name.
+  fs::create_directory(d / "ws");
+  fs::create_symlink(main_xml, d / "ws" / "workspace_top.svg");
+  refused("workspace --model " + main_xml + " --site tip --samples 1000 --out " + q(d / "ws"),
+          "--out " + q(d / "ws" / "workspace_top.svg") + " is the same file as --model");
+  fs::create_directory(d / "report");
+  fs::create_symlink(embedded_so101(), d / "report" / "results.json");
+  refused("lesson --quick --out " + q(d / "report"), "--out " + q(d / "report" / "results.json") + " is the same file as --model");
+  EXPECT_EQ(slurp(part), part_text);
+  EXPECT_TRUE(fs::exists(d / "report" / "results.json"));
+}
+
+// Item 1: a target that exists and is not a regular file is refused, before anything is drawn or
+// fitted; nothing is ever written to it (never a real device: the check refuses first).
+TEST(BadInput, WritersRefuseSpecialFiles) {
+  const fs::path d = fresh_dir("writers-special");
+  ASSERT_EQ(mkfifo((d / "fifo.png").c_str(), 0600), 0);
+  fs::create_directory(d / "dir.png");
+  fs::create_symlink("/dev/null", d / "null.png");
+  const std::string pose = "render --pose 0,0,0,0,0 --out ";
+  refused(pose + "/dev/zero", "--out '/dev/zero' is not a regular file: it is a character device");
+  refused(pose + "/dev/full", "--out '/dev/full' is not a regular file: it is a character device");
+  refused(pose + q(d / "null.png"), "is not a regular file: it is a symlink to a character device");
+  refused(pose + q(d / "fifo.png"), "is not a regular file: it is a FIFO", 60);
+  refused(pose + q(d / "dir.png"), "is not a regular file: it is a directory; give a file name");
+  refused(pose + q(d / "dir.png/"), "is not a regular file: it is a directory");
+  refused(pose + q(d / "new" / ""), "names a folder; give a file name");
+  refused("calibrate --simulate --no-sweep --write-model /dev/full", "--write-model '/dev/full' is not a regular file: it is a character device");
+  refused("calibrate --simulate --no-sweep --write-model " + q(d / "dir.png"), "it is a directory");
+  const std::string so101 = embedded_so101();
+  refused("model-diff " + so101 + " " + so101 + " --render /dev/zero", "--render '/dev/zero' is not a regular file: it is a character device");
+  refused("model-diff " + so101 + " " + so101 + " --render " + q(d / "fifo.png"), "it is a FIFO", 60);
+  // Inside --out DIR, each file; and DIR itself.
+  fs::create_directory(d / "ws");
+  ASSERT_EQ(mkfifo((d / "ws" / "workspace_side.svg").c_str(), 0600), 0);
+  refused("workspace --samples 1000 --out " + q(d / "ws"), "--out " + q(d / "ws" / "workspace_side.svg") + " is not a regular file: it is a FIFO", 60);
+  fs::create_directory(d / "report");
+  fs::create_directory(d / "report" / "report.md");
+  refused("lesson --quick --out " + q(d / "report"), "--out " + q(d / "report" / "report.md") + " is not a regular file: it is a directory");
+  refused("workspace --samples 1000 --out /dev/null", "--out '/dev/null' is not a folder: it is a character device");
+  EXPECT_EQ(armkin::file_kind(d / "fifo.png"), "a FIFO");
+  EXPECT_TRUE(fs::is_empty(d / "dir.png"));
+  // A regular file is replaced whole, and a symlink to one is replaced by the new file.
+  std::ofstream(d / "kept.png") << "kept";
+  fs::create_symlink(d / "kept.png", d / "link.png");
+  const RunResult ok = run_armkin("calibrate --simulate --no-sweep --poses 30 --write-model " + q(d / "link.png"));
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_EQ(slurp(d / "kept.png"), "kept");
+  EXPECT_NE(slurp(d / "link.png").find("<mujoco"), std::string::npos);
+}
+
+// Item 6: a special file as an input is "not a regular file", and is never opened in a way that
+// waits: a FIFO as --model, as either model of model-diff, in <include>, as --data.
+TEST(BadInput, SpecialFilesAsInputsAreNotRegularFiles) {
+  const fs::path d = fresh_dir("special-inputs");
+  const fs::path fifo = d / "model.xml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_symlink(fifo, d / "to-fifo.urdf");
+  const std::string so101 = embedded_so101();
+  refused("fk-diff --model " + q(fifo), "model file " + q(fifo) + " is not a regular file: it is a FIFO", 60);
+  refused("ik --model " + q(d / "to-fifo.urdf") + " --target 0.2,0,0.15", "is not a regular file: it is a symlink to a FIFO", 60);
+  refused("model-diff " + so101 + " " + q(fifo), "model file " + q(fifo) + " is not a regular file: it is a FIFO", 60);
+  refused("model-diff " + q(fifo) + " " + so101 + " --render " + q(d / "x.png"), "is not a regular file: it is a FIFO", 60);
+  refused("fk-diff --model /dev/null", "model file '/dev/null' is not a regular file: it is a character device");
+  refused("calibrate --data " + q(d / "to-fifo.urdf"), "data file " + q(d / "to-fifo.urdf") + " is not a regular file", 60);
+  for (const std::string& include : {fifo.string(), std::string("/dev/zero"), d.string(), (d / "to-fifo.urdf").string()}) {
+    const std::string model = write_temp_xml("<mujoco><include file='" + include + "'/><worldbody/></mujoco>", "inc-special");
+    refused("fk-diff --model " + model, "includes '" + include + "', which is not a regular file: it is a", 60);
+  }
+}
+
+// Item 6: a CSV in another encoding is named as such, in one line.
+TEST(BadInput, CsvEncodingsAreNamed) {
+  const fs::path d = fresh_dir("csv-encodings");
+  const std::string csv = kSo101Header + "0,0,0,0,0,0.1,0.2,0.3\n0,0.1,0,0,0,0.1,0.2,0.25\n";
+  auto utf16 = [&](bool little, bool bom) {
+    std::string out = bom ? (little ? "\xFF\xFE" : "\xFE\xFF") : "";
+    for (char c : csv) out += little ? std::string{c, '\0'} : std::string{'\0', c};
+    return out;
+  };
+  std::string crlf_cr = csv;
+  crlf_cr.replace(crlf_cr.find('\n'), 1, "\r\n");
+  crlf_cr.replace(crlf_cr.rfind('\n'), 1, "\r");
+  std::string cr_only = csv;
+  for (char& c : cr_only) c = c == '\n' ? '\r' : c;
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {utf16(true, true), "the file is UTF-16 (it starts with a byte-order mark)"},
+      {utf16(false, true), "the file is UTF-16"},
+      {utf16(true, false), "looks like UTF-16 without a byte-order mark"},
+      {utf16(false, false), "looks like UTF-16 without a byte-order mark"},
+      {std::string("\xFF\xFE\0\0", 4) + "x", "the file is UTF-32"},
+      {csv.substr(0, csv.size() - 3) + std::string(1, '\0') + "\n", "line 3: an encoding problem: a NUL byte"},
+      {cr_only, "line 1: an encoding problem: the lines end in CR alone"},
+      {crlf_cr, "an encoding problem: a CR without LF"},
+      {bom + bom + csv, "line 1: an encoding problem: a second UTF-8 byte-order mark"},
+      {bom + csv + bom + "0,0.2,0,0,0,0.1,0.2,0.2\n", "line 4: an encoding problem: a second UTF-8 byte-order mark"}};
+  int k = 0;
+  for (const auto& [text, needle] : cases) {
+    const fs::path file = d / ("case" + std::to_string(k++) + ".csv");
+    std::ofstream(file, std::ios::binary) << text;
+    refused("calibrate --data " + q(file), needle);
+  }
+  // One BOM and CRLF line ends are fine.
+  std::string crlf;
+  for (char c : csv) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  std::ofstream(d / "ok.csv", std::ios::binary) << bom + crlf;
+  const RunResult r = run_armkin("calibrate --data " + q(d / "ok.csv") + " --params zeros --json");
+  EXPECT_EQ(r.err.find("encoding"), std::string::npos) << r.err;
+}
+
+// Item 5: the top level: an option before the command is named, with the commands; --version.
+TEST(BadInput, TopLevelOptions) {
+  for (const std::string args : {"--bogus fk-diff", "-x", "--json", "--model m.xml fk-diff", "--help=x fk-diff"}) {
+    const std::string word = args.substr(0, args.find(' '));
+    refused(args, "unknown option '" + word + "' before the command; options there: --help, --version; commands: fk-diff, break");
+  }
+  refused("fk-diff-x", "unknown command 'fk-diff-x'; commands: fk-diff");
+  for (const std::string args : {"--version", "--version fk-diff"}) {
+    const RunResult r = run_armkin(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, std::string("armkin ") + armkin::kVersionString + "\n");
+    EXPECT_EQ(r.err, "");
+  }
+}
+
+// Item 6: numbers in messages keep the digits that tell them from the limit.
+TEST(BadInput, MessageNumbersKeepTheirDigits) {
+  refused("render --pose 0,0,1.6900001,0,0 --out " + q(armkin::test::test_temp_dir() / "n.png"),
+          "--pose: joint elbow_flex: 1.6900001 is outside its range [-1.69, 1.69] rad");
+  refused("ik --target 0.2,0,0.15 --from 0,0,-1.69000000001,0,0", "elbow_flex = -1.69000000001 is outside its limits [-1.69, 1.69]");
+  const fs::path d = fresh_dir("csv-digits");
+  std::ofstream(d / "obs.csv") << kSo101Header << "0,0,1.6900001,0,0,0.1,0.2,0.3\n";
+  refused("calibrate --data " + q(d / "obs.csv"), "column 'elbow_flex': 1.6900001 is outside the joint's range [-1.69, 1.69] rad");
+  refused("calibrate --simulate --holdout 0.90000001", "--holdout must be within [0, 0.9], got 0.90000001");
 }
 
 }  // namespace

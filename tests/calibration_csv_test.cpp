@@ -102,7 +102,7 @@ TEST(CalibrationCsv, AnglesOutsideTheLimits) {
 
 TEST(CalibrationCsv, QuaternionsMustBeUnit) {
   const std::string m = error_of(kJoints + ",x,y,z,qw,qx,qy,qz\n0,0,0,0,0,0,0,0,1,0.1,0,0\n");
-  EXPECT_NE(m.find("obs.csv line 2: the quaternion (qw, qx, qy, qz) has norm 1.00499, not 1"), std::string::npos) << m;
+  EXPECT_NE(m.find("obs.csv line 2: the quaternion (qw, qx, qy, qz) has norm 1.004987562112089, not 1"), std::string::npos) << m;
   EXPECT_NE(error_of(kJoints + ",x,y,z,qw,qx,qy,qz\n0,0,0,0,0,0,0,0,0,0,0,0\n").find("has norm 0, not 1"), std::string::npos);
   EXPECT_EQ(error_of(kJoints + ",x,y,z,qw,qx,qy,qz\n0,0,0,0,0,0,0,0,1.00001,0,0,0\n"), "");  // printed to 6 digits
 }
@@ -150,6 +150,25 @@ TEST(CalibrationCsv, RowLimit) {
   EXPECT_NE(m.find("more than " + std::to_string(kMaxCsvRows) + " data rows"), std::string::npos) << m;
 }
 
+// An encoding problem is named as one, in the text itself (every face parses text here).
+TEST(CalibrationCsv, EncodingProblemsAreNamed) {
+  const std::string rows = kJoints + ",x,y,z\n0,0,0,0,0,0.1,0.2,0.3\n";
+  std::string wide;
+  for (char c : rows) wide += std::string{c, '\0'};
+  EXPECT_EQ(error_of("\xFF\xFE" + wide), "obs.csv: an encoding problem: the file is UTF-16 (it starts with a byte-order mark); save it as UTF-8");
+  EXPECT_NE(error_of(wide).find("obs.csv: an encoding problem: NUL bytes between the characters"), std::string::npos);
+  EXPECT_EQ(error_of(rows + std::string(1, '\0')), "obs.csv line 3: an encoding problem: a NUL byte (byte " +
+                                                        std::to_string(rows.size() + 1) + "); a CSV file is text");
+  EXPECT_NE(error_of("\xEF\xBB\xBF\xEF\xBB\xBF" + rows).find("obs.csv line 1: an encoding problem: a second UTF-8 byte-order mark"),
+            std::string::npos);
+  std::string mac = rows;
+  for (char& c : mac) c = c == '\n' ? '\r' : c;
+  EXPECT_NE(error_of(mac).find("obs.csv line 1: an encoding problem: the lines end in CR alone"), std::string::npos);
+  EXPECT_NE(error_of(kJoints + ",x,y,z\r0,0,0,0,0,0.1,0.2,0.3\n").find("a CR without LF"), std::string::npos);
+  // What is fine: one leading mark, CRLF line ends, a last line without an end.
+  EXPECT_EQ(error_of("\xEF\xBB\xBF" + kJoints + ",x,y,z\r\n0,0,0,0,0,0.1,0.2,0.3"), "");
+}
+
 TEST(CalibrationCsv, OnlyRegularFilesAreRead) {
   const auto error_reading = [](const std::string& path) {
     try {
@@ -161,13 +180,13 @@ TEST(CalibrationCsv, OnlyRegularFilesAreRead) {
   };
   EXPECT_NE(error_reading("/dev/zero").find("is not a regular file"), std::string::npos);
   EXPECT_NE(error_reading("/dev/null").find("is not a regular file"), std::string::npos);
-  EXPECT_NE(error_reading("/tmp").find("'/tmp' is a directory, not a file"), std::string::npos);
+  EXPECT_NE(error_reading("/tmp").find("'/tmp' is not a regular file: it is a directory"), std::string::npos);
   EXPECT_NE(error_reading("").find("the path is empty"), std::string::npos);
   EXPECT_NE(error_reading("/no/such.csv").find("'/no/such.csv' not found"), std::string::npos);
   const std::string fifo = testing::TempDir() + "armkin_csv_fifo";
   std::remove(fifo.c_str());
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_NE(error_reading(fifo).find("is not a regular file (a device, a FIFO or a socket)"), std::string::npos);  // no hang
+  EXPECT_NE(error_reading(fifo).find("is not a regular file: it is a FIFO"), std::string::npos);  // no hang
   std::remove(fifo.c_str());
 }
 

@@ -169,7 +169,7 @@ TEST(CalibrateCommand, WriteModelLoadsAndMatches) {
   EXPECT_LE(fk.json()["worst_position_m"].get<double>(), 1e-15) << fk.out;
   const RunResult t = run_armkin("calibrate --simulate --no-sweep --write-model " + out);
   EXPECT_NE(t.out.find("calibrated model written to " + out), std::string::npos) << t.out;
-  expect_bad_input("calibrate --simulate --no-sweep --write-model /no/such/dir/out.xml", "--write-model '/no/such/dir/out.xml': the directory '/no/such/dir' does not exist");
+  expect_bad_input("calibrate --simulate --no-sweep --write-model /no/such/dir/out.xml", "--write-model '/no/such/dir/out.xml': the folder /no/such/dir does not exist");
 }
 
 TEST(CalibrateCommand, BadInput) {

@@ -116,7 +116,7 @@ TEST(ModelXml, ReadModelFileRefusalsAreTheLoadersLines) {
   d.write("sub/inf.xml", "<mujoco>\n<worldbody><site pos=\"inf 0 0\"/></worldbody></mujoco>");
   const auto at = [&](const char* name) { return (d.path / name).string(); };
   EXPECT_EQ(read_refusal(at("none.xml")), "model file '" + at("none.xml") + "' not found");
-  EXPECT_EQ(read_refusal(at("sub")), "model path '" + at("sub") + "' is not a file");
+  EXPECT_EQ(read_refusal(at("sub")), "model file '" + at("sub") + "' is not a regular file: it is a directory");
   EXPECT_EQ(read_refusal(at("broken.xml")).rfind("model '" + at("broken.xml") + "' looks like MJCF but is not well-formed XML (XML_ERROR_", 0), 0u);
   EXPECT_EQ(read_refusal(at("broken.urdf")).rfind("model '" + at("broken.urdf") + "' looks like URDF but is not well-formed XML (", 0), 0u);
   EXPECT_EQ(read_refusal(at("notes.txt")).rfind("model '" + at("notes.txt") + "' is neither MJCF nor URDF: it is not XML (", 0), 0u);

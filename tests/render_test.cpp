@@ -193,20 +193,16 @@ TEST(Render, BadConfigurationsAreRefusedNamingTheProblem) {
   refused(cam, "the distance must be > 0");
 }
 
-TEST(Render, PngWritesAtomicallyAndRefusesAFolderThatIsNotThere) {
+// The bytes only: the file is the one writer's (files_test.cpp).
+TEST(Render, PngRoundTripsAndRefusesWhatIsNotAPng) {
   mj::Image img;
   img.width = 16;
   img.height = 16;
   img.rgb.assign(16 * 16 * 3, 100);
-  const fs::path dir = armkin::test::test_temp_dir() / "png";
-  fs::create_directories(dir);
-  mj::write_png(img, (dir / "a.png").string());
-  EXPECT_EQ(mj::decode_png(slurp(dir / "a.png")).rgb, img.rgb);
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "a.png") << "no temporary left";
-  EXPECT_THROW(mj::write_png(img, (dir / "missing" / "a.png").string()), InputError);
+  img.rgb[5] = 7;
+  EXPECT_EQ(mj::decode_png(mj::encode_png(img)).rgb, img.rgb);
   EXPECT_THROW(mj::decode_png("not a png"), InputError);
   EXPECT_THROW(mj::decode_png(mj::encode_png(img).substr(0, 60)), InputError);
-  fs::remove_all(dir);
 }
 
 // The upstream Menagerie arm (meshes; MuJoCo 3.1.3 or later): its contact scene, the settled arm

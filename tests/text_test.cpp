@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -27,6 +28,26 @@ TEST(Text, NumbersPrintAsPrintfDoes) {
   EXPECT_EQ(big.size(), 303u);
   EXPECT_EQ(big.substr(0, 4), "1000");
   EXPECT_EQ(big.substr(big.size() - 2), ".0");
+}
+
+// Messages keep the digits that tell a number from its limit: the shortest text that reads back.
+TEST(Text, MessageNumbersAreShortestRoundTrip) {
+  EXPECT_EQ(number_text(1.6900001), "1.6900001");  // %g said 1.69, beside a limit of 1.69
+  EXPECT_EQ(number_text(1.69), "1.69");
+  EXPECT_EQ(number_text(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(number_text(-0.01), "-0.01");
+  EXPECT_EQ(number_text(0), "0");
+  EXPECT_EQ(number_text(1e300), "1e+300");
+  EXPECT_EQ(number_text(1234567), "1234567");
+  EXPECT_EQ(number_text(1e-4), "0.0001");  // laid out as %g, not to_chars' 1e-04
+  EXPECT_EQ(number_text(1000), "1000");
+  EXPECT_EQ(number_text(1e-5), "1e-05");
+  EXPECT_EQ(number_text(1e6), "1e+06");
+  EXPECT_EQ(number_text(std::nextafter(1.0, 2.0)), "1.0000000000000002");
+  EXPECT_EQ(number_text(-std::numeric_limits<double>::infinity()), "-inf");
+  EXPECT_EQ(number_text(std::nan("")), "nan");
+  for (double v : {1.6900001, 0.1 + 0.2, 5e-324, 1.7976931348623157e308, -123.456e-7})
+    EXPECT_EQ(std::strtod(number_text(v).c_str(), nullptr), v) << number_text(v);
 }
 
 enum class Colour { kRed, kGreen, kBlue };

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 
@@ -88,19 +87,6 @@ void print_table(const experiments::CalibrateResult& r, const std::string& writt
   if (!written.empty()) fmt::format_to(std::back_inserter(out), "\n  calibrated model written to {}\n", written);
 }
 
-// --write-model's path: not empty, not a directory, a device or a FIFO (which would block the
-// write), in a directory that exists. Checked before anything is loaded.
-static void check_write_target(const std::string& path) {
-  if (path.empty()) throw InputError("--write-model: needs a file, got an empty value");
-  std::error_code ec;
-  const auto st = std::filesystem::status(path, ec);
-  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
-    throw InputError("--write-model '" + path + "' exists and is not a regular file (a directory, a device or a FIFO)");
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
-    throw InputError("--write-model '" + path + "': the directory '" + dir.string() + "' does not exist");
-}
-
 void add_calibrate_command(Registry& reg) {
   const auto& decl = experiments::calibrate_params();
   auto* sub = reg.app->add_subcommand(decl.command, decl.help);
@@ -113,7 +99,13 @@ void add_calibrate_command(Registry& reg) {
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {
     const auto cfg = std::make_shared<experiments::CalibrateConfig>(experiments::calibrate_config(*args));
-    if (sub->count("--write-model") > 0) check_write_target(*write);
+    // The calibrated model may replace neither the model it was fitted from nor the measurements.
+    std::vector<InputFile> inputs;
+    if (sub->count("--write-model") > 0) {
+      inputs = model_inputs("--model", opts->chain.model);
+      if (!cfg->data.empty()) inputs.push_back({"--data", cfg->data});
+      check_output_target(*write, "--write-model", inputs);
+    }
     opts->apply(*cfg);
     const auto r = experiments::run_calibrate(*cfg);
     if (!write->empty()) {
@@ -123,7 +115,7 @@ void add_calibrate_command(Registry& reg) {
       ChainSpec spec;
       spec.joints = r.chain.coord_names();
       if (r.chain.end().kind == EndKind::kSite) spec.site = r.chain.end().name; else spec.site = kCalibratedToolSite;
-      write_file_atomic(*write, write_calibrated_mjcf(r.chain, r.fitted, r.model_name), "--write-model",
+      write_output_file(*write, write_calibrated_mjcf(r.chain, r.fitted, r.model_name), "--write-model", inputs,
                         [&](const std::filesystem::path& tmp) {
                           try {
                             mj::load_arm(tmp.string(), spec, mj::ModelFileOptions{});

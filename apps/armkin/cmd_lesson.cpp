@@ -12,6 +12,7 @@
 #include "armkin/mujoco/model.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
+#include "file_io.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 
@@ -59,7 +60,8 @@ int run_lesson(const Options& opt, experiments::Args& args) {
   args.model = opt.model;
   experiments::LessonConfig config = experiments::lesson_config(args);  // the values checked first
   check_model(opt.model, mj::ModelUse::kPhysics);  // the lesson runs settle: refuse before any output
-  const auto dir = lesson::prepare_report_dir(opt.out);
+  const std::vector<InputFile> inputs = model_inputs("--model", opt.model);
+  const auto dir = lesson::prepare_report_dir(opt.out, inputs);
   const auto t0 = Clock::now();
 
   experiments::LessonResult result;
@@ -82,7 +84,7 @@ int run_lesson(const Options& opt, experiments::Args& args) {
     results["cpu_seconds"] = hundredths(process_cpu_seconds());
     results["render_cpu_seconds"] = hundredths(built.render_cpu_seconds);
   }
-  lesson::write_report(dir, built, results);
+  lesson::write_report(dir, built, results, inputs);
 
   if (opt.json) {
     print_json(results);

@@ -16,6 +16,7 @@
 #include "cli.hpp"
 #include "declared.hpp"
 #include "cmd_render.hpp"
+#include "file_io.hpp"
 
 namespace armkin::cli {
 
@@ -41,7 +42,7 @@ mj::Arm load_side(const std::string& model, const std::string& frame, const std:
 // --render: model A at the worst raw pose, both tool frames as triads (B's shorter), a rod between
 // the two tool points labelled with the gap, and an inset close to the tool.
 void render_model_diff(const experiments::ModelDiffConfig& cfg, const experiments::ModelDiffResult& r,
-                       const std::string& out) {
+                       const std::string& out, const std::vector<InputFile>& inputs) {
   std::vector<std::string> ja, jb;
   for (const auto& [a, b] : r.joint_map) ja.push_back(a), jb.push_back(b);
   const mj::Arm A = load_side(cfg.model_a, r.frame_a, ja);
@@ -69,7 +70,7 @@ void render_model_diff(const experiments::ModelDiffConfig& cfg, const experiment
   close.distance_m = std::max(0.12, 12 * gap);
   c.inset = mj::Inset{close, 260, 195};
   const mj::Image img = render_picture(A, c);
-  with_flag("--render", [&] { mj::write_png(img, out); });
+  write_output_file(out, mj::encode_png(img), "--render", inputs);
 }
 
 }  // namespace
@@ -141,16 +142,19 @@ void add_model_diff_commands(Registry& reg) {
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print one JSON object");
   reg.on_run(sub, [=] {
-    if (sub->count("--render") > 0) {
-      check_png_out(*render, "--render");
-      if (!mj::renderer_available()) throw InputError("--render: " + mj::renderer_missing());
-    }
     // Every check that needs no model first, so that an error is the only line on stderr.
     const experiments::ModelDiffConfig cfg = experiments::model_diff_config(*args);
+    std::vector<InputFile> inputs;
+    if (sub->count("--render") > 0) {
+      inputs = model_inputs("model A", cfg.model_a);
+      for (auto& f : model_inputs("model B", cfg.model_b)) inputs.push_back(std::move(f));
+      check_output_target(*render, "--render", inputs);
+      if (!mj::renderer_available()) throw InputError("--render: " + mj::renderer_missing());
+    }
     check_model(cfg.model_a, mj::ModelUse::kKinematics);
     check_model(cfg.model_b, mj::ModelUse::kKinematics);
     const auto r = experiments::run_model_diff(cfg);
-    if (sub->count("--render") > 0) render_model_diff(cfg, r, *render);
+    if (sub->count("--render") > 0) render_model_diff(cfg, r, *render, inputs);
     if (*json)
       print_json(to_json(r));
     else

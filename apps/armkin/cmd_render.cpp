@@ -3,27 +3,12 @@
 #include "cmd_render.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
-
-#include <filesystem>
-
 #include "armkin/error.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/mujoco/png.hpp"
+#include "file_io.hpp"
 
 namespace armkin::cli {
-
-namespace fs = std::filesystem;
-
-void check_png_out(const std::string& path, const std::string& flag) {
-  if (path.empty()) throw InputError(flag + " needs a file name, got an empty value");
-  const fs::path p(path);
-  std::error_code ec;
-  if (fs::is_directory(p, ec)) throw InputError(flag + " '" + path + "' is a directory; give a file name");
-  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  if (!fs::is_directory(dir, ec)) throw InputError(flag + " '" + path + "': the folder " + dir.string() + " does not exist");
-  if (access(dir.c_str(), W_OK) != 0) throw InputError(flag + " '" + path + "': the folder " + dir.string() + " is not writable");
-}
 
 mj::Image render_picture(const mj::Arm& arm, const mj::RenderConfig& config) {
   if (!mj::renderer_available()) throw InputError(mj::renderer_missing());
@@ -57,7 +42,8 @@ int run_render(const RenderOptions& o) {
   cfg.frames = split_names(o.frames);
   for (const auto& f : cfg.frames)
     if (f.empty()) throw InputError("--frames: an empty name in '" + o.frames + "'");
-  check_png_out(o.out, "--out");
+  const std::vector<InputFile> inputs = model_inputs("--model", o.chain.model);
+  check_output_target(o.out, "--out", inputs);
   if (!mj::renderer_available()) throw InputError(mj::renderer_missing());
 
   check_model(o.chain.model, mj::ModelUse::kKinematics);
@@ -68,7 +54,7 @@ int run_render(const RenderOptions& o) {
   const mj::Camera camera = cfg.camera ? *cfg.camera : mj::default_camera(arm.model.get(), arm.chain);
   cfg.camera = camera;
   const mj::Image img = render_picture(arm, cfg);
-  with_flag("--out", [&] { mj::write_png(img, o.out); });
+  write_output_file(o.out, mj::encode_png(img), "--out", inputs);
 
   if (o.json) {
     nlohmann::json j{{"command", "render"},

@@ -8,10 +8,6 @@
 
 namespace armkin::cli {
 
-// Refuses an --out that cannot be written (a missing folder, a directory, no write permission)
-// before anything is rendered: InputError "FLAG: ...".
-void check_png_out(const std::string& path, const std::string& flag);
-
 // The render itself, for commands that draw (render, lesson, model-diff --render): throws
 // InputError(renderer_missing()) first when the build has no renderer.
 mj::Image render_picture(const mj::Arm& arm, const mj::RenderConfig& config);

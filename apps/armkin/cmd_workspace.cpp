@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/limits.hpp"
@@ -24,7 +23,8 @@ namespace {
 
 const char* kAxisNames[] = {"x", "y", "z"};
 
-
+// What --out DIR holds: the top view, then the side view.
+constexpr const char* kWorkspaceFiles[] = {"workspace_top.svg", "workspace_side.svg"};
 
 }  // namespace
 
@@ -90,6 +90,11 @@ void add_workspace_command(Registry& reg) {
     cfg.maps = !out->empty();  // the maps are counted for the pictures only
     const bool timing = args->flag("timing");
     const std::filesystem::path out_dir = out->empty() ? std::filesystem::path() : prepare_out_dir("--out", *out);
+    std::vector<InputFile> inputs;
+    if (!out->empty()) {
+      inputs = model_inputs("--model", opts->chain.model);
+      for (const char* file : kWorkspaceFiles) check_output_target(out_dir / file, "--out", inputs);
+    }
     const experiments::WorkspaceResult r = [&cfg] {
       Progress progress;  // the one progress display: silent unless stderr is a terminal; gone before the output
       cfg.progress = [&progress](int64_t done, int64_t total) { progress.done("workspace", done, total); };
@@ -98,8 +103,8 @@ void add_workspace_command(Registry& reg) {
       return result;
     }();
     if (!out->empty()) {
-      write_file_atomic(out_dir / "workspace_top.svg", svg::as_file(svg::workspace_top(r)), "--out");
-      write_file_atomic(out_dir / "workspace_side.svg", svg::as_file(svg::workspace_side(r)), "--out");
+      write_output_file(out_dir / kWorkspaceFiles[0], svg::as_file(svg::workspace_top(r)), "--out", inputs);
+      write_output_file(out_dir / kWorkspaceFiles[1], svg::as_file(svg::workspace_side(r)), "--out", inputs);
     }
     if (opts->json)
       print_json(to_json(r, timing));

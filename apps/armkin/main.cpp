@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "armkin/error.hpp"
+#include "armkin/version.hpp"
 #include "armkin/mujoco/messages.hpp"
 #include "armkin/mujoco/version.hpp"
 #include "armkin/experiments/params.hpp"
@@ -23,6 +24,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"armkin: kinematics of a MuJoCo arm, verified against MuJoCo"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("armkin ") + armkin::kVersionString);
   std::function<int()> action;
   armkin::cli::Registry reg{&app, &action};
   armkin::cli::add_fk_diff_command(reg);
@@ -53,10 +55,17 @@ int main(int argc, char** argv) {
   armkin::mj::MessageSink mujoco_messages;
   try {
     armkin::mj::check_linked_version();  // one MuJoCo's headers with another's library: stop at once
-    // An unknown first word is a mistyped command: name the valid ones.
-    if (argc > 1 && argv[1][0] != '-') {
-      if (std::find(names.begin(), names.end(), argv[1]) == names.end())
-        throw armkin::InputError(std::string("unknown command '") + argv[1] + "'; commands: " + armkin::join_names(names));
+    // Before the command only --help and --version; the first other word is the command, and
+    // an unknown one is a mistyped command: name the valid ones.
+    for (int i = 1; i < argc; ++i) {
+      const std::string word = argv[i];
+      if (word == "-h" || word == "--help" || word == "--version") continue;
+      if (!word.empty() && word[0] == '-')
+        throw armkin::InputError("unknown option '" + word + "' before the command; options there: --help, --version; "
+                                 "commands: " + armkin::join_names(names));
+      if (std::find(names.begin(), names.end(), word) == names.end())
+        throw armkin::InputError("unknown command '" + word + "'; commands: " + armkin::join_names(names));
+      break;
     }
     app.parse(argc, argv);
     const int code = action ? action() : 0;
@@ -67,7 +76,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::string msg = armkin::cli::one_line(e.what());
-    // No subcommand chosen (`armkin`, `armkin --bogus`): list them.
+    // No subcommand chosen (`armkin`): list them.
     if (app.get_subcommands().empty()) msg += "; commands: " + armkin::join_names(names);
     std::cerr << "armkin: error: " << msg << "\n";
     return 2;

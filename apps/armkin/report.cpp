@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -369,7 +370,7 @@ Built build_report(const LessonResult& r, const ReportOptions& options) {
 }
 
 // ---- writing the report ---------------------------------------------------------------------
-// Each file is written atomically (write_file_atomic), results.json last (and an older
+// Each file is written atomically (write_output_file), results.json last (and an older
 // results.json removed first), so that a run stopped at any point never leaves a report that
 // looks complete. SIGINT and SIGTERM say so on stderr, remove the temporary file being written,
 // and end the process as the signal would.
@@ -380,7 +381,7 @@ namespace {
 char g_interrupt_message[4096] = "";
 
 void on_interrupt(int sig) {
-  if (partial_file()[0]) unlink(partial_file());
+  if (partial_output_file()[0]) unlink(partial_output_file());
   const ssize_t ignored = write(STDERR_FILENO, g_interrupt_message, std::strlen(g_interrupt_message));
   (void)ignored;
   std::signal(sig, SIG_DFL);
@@ -389,8 +390,15 @@ void on_interrupt(int sig) {
 
 }  // namespace
 
-fs::path prepare_report_dir(const std::string& out) {
+// Every file the report may write, checked before the run; write_report writes no other.
+constexpr const char* kReportFiles[] = {
+    "ladder.svg",      "eps-valley.svg", "ik-iterations.svg",      "workspace-top.svg", "workspace-side.svg",
+    "kp-sweep.svg",    "settle-gaps.svg", "usable-below-floor.png", "settle-contact.png", "settle-free.png",
+    "report.html",     "report.md",      "results.json"};
+
+fs::path prepare_report_dir(const std::string& out, const std::vector<InputFile>& inputs) {
   const fs::path dir = prepare_out_dir("--out", out);
+  for (const char* file : kReportFiles) check_output_target(dir / file, "--out", inputs);
   std::snprintf(g_interrupt_message, sizeof g_interrupt_message,
                 "armkin: interrupted: the report in %s was not written (no results.json)\n", dir.c_str());
   std::signal(SIGINT, on_interrupt);
@@ -400,15 +408,20 @@ fs::path prepare_report_dir(const std::string& out) {
   return dir;
 }
 
-void write_report(const fs::path& dir, const Built& built, const nlohmann::json& results) {
+void write_report(const fs::path& dir, const Built& built, const nlohmann::json& results,
+                  const std::vector<InputFile>& inputs) {
   const Report& report = built.report;
-  for (const auto& f : report.overview) write_file_atomic(dir / f.file, svg::as_file(f.svg), "--out");
+  auto write = [&](const std::string& file, const std::string& bytes) {
+    if (std::find(std::begin(kReportFiles), std::end(kReportFiles), file) == std::end(kReportFiles))
+      throw std::logic_error("report file " + file + " is not in kReportFiles");
+    write_output_file(dir / file, bytes, "--out", inputs);
+  };
+  for (const auto& f : report.overview) write(f.file, svg::as_file(f.svg));
   for (const auto& s : report.sections)
-    for (const auto& f : s.figures)
-      write_file_atomic(dir / f.file, f.is_picture() ? f.png : svg::as_file(f.svg), "--out");
-  write_file_atomic(dir / "report.html", render_html(report), "--out");
-  write_file_atomic(dir / "report.md", render_markdown(report), "--out");
-  write_file_atomic(dir / "results.json", results.dump(2) + "\n", "--out");
+    for (const auto& f : s.figures) write(f.file, f.is_picture() ? f.png : svg::as_file(f.svg));
+  write("report.html", render_html(report));
+  write("report.md", render_markdown(report));
+  write("results.json", results.dump(2) + "\n");
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "armkin/experiments/lesson.hpp"
+#include "armkin/files.hpp"
 #include "report_html.hpp"
 
 namespace armkin::cli::lesson {
@@ -27,11 +28,15 @@ struct Built {
 
 Built build_report(const experiments::LessonResult& r, const ReportOptions& options);
 
-// Creates the report directory up front, so that a bad --out fails before a minute of physics, and
-// removes an older run's results.json (it would make a partial report look whole).
-std::filesystem::path prepare_report_dir(const std::string& out);
+// Creates the report directory up front and checks every file the report may write in it
+// (check_output_target, against inputs: the model and its includes), so that a bad --out fails
+// before a minute of physics; then removes an older run's results.json (it would make a partial
+// report look whole).
+std::filesystem::path prepare_report_dir(const std::string& out, const std::vector<InputFile>& inputs);
 
-// Writes every figure, report.html, report.md and results.json (last) into dir.
-void write_report(const std::filesystem::path& dir, const Built& built, const nlohmann::json& results);
+// Writes every figure, report.html, report.md and results.json (last) into dir, each through
+// write_output_file.
+void write_report(const std::filesystem::path& dir, const Built& built, const nlohmann::json& results,
+                  const std::vector<InputFile>& inputs);
 
 }  // namespace armkin::cli::lesson

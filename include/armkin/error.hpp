@@ -17,8 +17,8 @@ class InputError : public std::runtime_error {
 // "a, b, c" (or "(none)"), for error messages that list the alternatives.
 std::string join_names(const std::vector<std::string>& names);
 
-// A number as a message shows it: the shortest of printf's %g (0, -0.01, 1e-05), not
-// std::to_string's six fixed decimals (0.000000).
+// Every number a message shows: %g, with more digits where the shortest text that reads back as
+// the same double needs them (to_chars: 1.6900001, not %g's 1.69), never to_string's 0.000000.
 std::string number_text(double v);
 
 }  // namespace armkin

@@ -1,7 +1,7 @@
 // Numbers and enum values as text: the one place armkin formats them.
 //
 // Numbers: one printf-style implementation (format_number) and the named forms every layer uses;
-// the CLI's sci/mm/num and the library's number_text are one-line wrappers over them. Enums: one
+// the CLI's sci/mm/num are wrappers over them; messages' number_text takes to_chars' digits. Enums: one
 // table per enum of (value, name[, note]); to_string and parse_* are one-line wrappers over
 // name_of and parse_name, and an unknown name's error lists the table's names.
 #pragma once

@@ -7,13 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <set>
 #include <string_view>
 #include <system_error>
 #include <utility>
 
 #include "armkin/error.hpp"
+#include "armkin/files.hpp"
 #include "armkin/text.hpp"
 
 namespace armkin {
@@ -44,7 +44,9 @@ std::string error_text(const XMLDocument& doc) {
 }
 
 void load(XMLDocument& doc, const std::string& path, const std::string& what) {
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) throw InputError(what + " is not XML (" + error_text(doc) + ")");
+  const std::string text = read_regular_file(path, what);
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+    throw InputError(what + " '" + path + "' is not XML (" + error_text(doc) + ")");
 }
 
 namespace {
@@ -64,17 +66,19 @@ void splice(XMLElement* parent, const fs::path& model_dir, std::vector<std::stri
     const std::string file = attribute ? attribute : "";
     if (file.empty()) throw InputError("model '" + model + "': an <include> without a file attribute");
     const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : model_dir / file;
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec))
+    const std::string kind = file_kind(p);
+    if (kind.empty())
       throw InputError("model '" + model + "' includes '" + file + "', which was not found (looked for " +
                        p.lexically_normal().string() + ")");
+    if (kind != "a regular file")  // never opened: a FIFO would hang the read
+      throw InputError("model '" + model + "' includes '" + file + "', which is not a regular file: it is " + kind);
     const std::string key = fs::weakly_canonical(p).string();
     if (std::find(stack.begin(), stack.end(), key) != stack.end())
       throw InputError("model '" + model + "' includes '" + file + "' within itself");
     if (stack.size() > kMaxIncludeDepth)
       throw InputError("model '" + model + "': <include> nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
     XMLDocument sub;
-    load(sub, p.string(), "included file '" + p.string() + "'");
+    load(sub, p.string(), "included file");
     XMLElement* root = sub.RootElement();
     if (!root || std::string_view(root->Name()) != "mujoco")
       throw InputError("included file '" + p.string() + "' has no <mujoco> root element");
@@ -179,20 +183,15 @@ void check_numbers(const XMLElement* root, const std::string& where) {
 }  // namespace xml
 
 ModelFile read_model_file(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError("model file '" + path + "' not found");
-  if (!fs::is_regular_file(path, ec)) throw InputError("model path '" + path + "' is not a file");
+  const std::string text = read_regular_file(path, "model file");
   auto dom = std::make_unique<ModelFile::Dom>();
   dom->path = path;
   dom->dir = fs::absolute(path).parent_path();
   XMLDocument& doc = dom->doc;
   const std::string neither = "model '" + path + "' is neither MJCF nor URDF";
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     // A broken MJCF or URDF is named as such; anything else is neither.
-    std::ifstream in(path, std::ios::binary);
-    std::string head(4096, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<size_t>(in.gcount()));
+    const std::string_view head = std::string_view(text).substr(0, 4096);
     for (const auto& [tag, format] : {std::pair{"<mujoco", ModelFormat::kMjcf}, std::pair{"<robot", ModelFormat::kUrdf}})
       if (head.find(tag) != std::string::npos)
         throw InputError("model '" + path + "' looks like " + format_name(format) + " but is not well-formed XML (" +

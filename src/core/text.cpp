@@ -1,5 +1,8 @@
 #include "armkin/text.hpp"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -31,7 +34,17 @@ std::string format_g(double v, int precision) { return with_precision(v, precisi
 std::string format_fixed(double v, int digits) { return with_precision(v, digits, 'f'); }
 std::string format_sci(double v, int digits) { return with_precision(v, digits, 'e'); }
 
-std::string number_text(double v) { return format_g(v); }
+// %g with at least the digits of the shortest text that reads back as v (std::to_chars): the
+// same as %g where six digits are enough (1000, 0.0001, 1e+06), and 1.6900001 stays 1.6900001
+// beside a limit of 1.69.
+std::string number_text(double v) {
+  if (!std::isfinite(v)) return format_g(v);
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  int digits = 0;
+  for (const char* c = buf; c != r.ptr && *c != 'e'; ++c) digits += *c >= '0' && *c <= '9';
+  return format_g(v, std::max(digits, 6));
+}
 
 namespace detail {
 void throw_unknown_name(const std::string& what, const std::string& text, const char* plural,

@@ -5,13 +5,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/calibrate.hpp"
+#include "armkin/files.hpp"
 #include "armkin/random.hpp"
 #include "armkin/text.hpp"
 
@@ -38,6 +37,41 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// The line (from 1) of byte `at`.
+int line_of(const std::string& text, size_t at) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
+// What makes the text something other than UTF-8 or ASCII lines, before any cell is read: each
+// would otherwise surface as a strange column name or "is not a number".
+void check_encoding(const std::string& text, const std::string& name) {
+  auto refuse = [&](const std::string& where, const std::string& what) {
+    throw InputError(where + ": an encoding problem: " + what);
+  };
+  const std::string_view bom = "\xEF\xBB\xBF";
+  if (text.compare(0, 4, std::string("\0\0\xFE\xFF", 4)) == 0 || text.compare(0, 4, std::string("\xFF\xFE\0\0", 4)) == 0)
+    refuse(name, "the file is UTF-32 (it starts with a byte-order mark); save it as UTF-8");
+  if (text.compare(0, 2, "\xFF\xFE") == 0 || text.compare(0, 2, "\xFE\xFF") == 0)
+    refuse(name, "the file is UTF-16 (it starts with a byte-order mark); save it as UTF-8");
+  if (const size_t nul = text.find('\0'); nul != std::string::npos) {
+    // UTF-16 without its mark: a NUL beside every ASCII character.
+    const size_t probe = std::min<size_t>(text.size(), 64);
+    const auto nuls = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(probe), '\0');
+    if (probe >= 4 && 2 * nuls + 2 >= static_cast<std::ptrdiff_t>(probe))
+      refuse(name, "NUL bytes between the characters: the file looks like UTF-16 without a byte-order mark; save it as UTF-8");
+    refuse(name + " line " + std::to_string(line_of(text, nul)), "a NUL byte (byte " + std::to_string(nul + 1) + "); a CSV file is text");
+  }
+  const size_t start = text.compare(0, 3, bom) == 0 ? 3 : 0;
+  if (const size_t again = text.find(bom, start); again != std::string::npos)
+    refuse(name + " line " + std::to_string(line_of(text, again)),
+           "a second UTF-8 byte-order mark (as when two files are joined); remove it");
+  for (size_t cr = text.find('\r'); cr != std::string::npos; cr = text.find('\r', cr + 1))
+    if (cr + 1 == text.size() || text[cr + 1] != '\n')
+      refuse(name + " line " + std::to_string(line_of(text, cr)),
+             text.find('\n') == std::string::npos
+                 ? "the lines end in CR alone (old Mac line ends); save the file with LF or CRLF line ends"
+                 : "a CR without LF among the line ends; save the file with LF or CRLF line ends");
+}
 
 }  // namespace
 
@@ -49,6 +83,7 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
   const std::vector<std::string> quat_cols{"qw", "qx", "qy", "qz"};
   const std::string expected = "the header names the chain's joints (" + join_names(joints) +
                                ") and x,y,z, or x,y,z,qw,qx,qy,qz";
+  check_encoding(text, name);
   // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
   std::istringstream in(text);
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) in.ignore(3);
@@ -125,10 +160,10 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
       // limits check them again unless --allow-out-of-range): beyond, the fit's sums overflow.
       const bool coordinate = role[i] >= 0 && role[i] < 3;
       if (coordinate && std::abs(v) > kMaxMeasuredM)
-        throw InputError(where + ", column '" + header[i] + "': " + format_g(v) + " m is beyond " + format_g(kMaxMeasuredM) +
+        throw InputError(where + ", column '" + header[i] + "': " + number_text(v) + " m is beyond " + number_text(kMaxMeasuredM) +
                          " m from the origin; a measured tool point is in metres");
       if (role[i] < 0 && std::abs(v) > 1e6)
-        throw InputError(where + ", column '" + header[i] + "': " + format_g(v) + " is too large for a joint reading");
+        throw InputError(where + ", column '" + header[i] + "': " + number_text(v) + " is too large for a joint reading");
       cells[i] = v;
     }
     bool outside = false;
@@ -138,9 +173,9 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
       const Range lim = limit_range(chain, c);
       if (q < lim.lower || q > lim.upper) {
         if (!options.allow_out_of_range)
-          throw ParamError(where + ", column '" + joints[c] + "': " + format_g(cells[joint_col[c]]) + (options.degrees && jt.type == JointType::kHinge ? " deg" : "") +
-                           " is outside the joint's range [" + format_g(lim.lower / (jt.type == JointType::kHinge ? to_rad : 1.0)) + ", " +
-                           format_g(lim.upper / (jt.type == JointType::kHinge ? to_rad : 1.0)) + "]" +
+          throw ParamError(where + ", column '" + joints[c] + "': " + number_text(cells[joint_col[c]]) + (options.degrees && jt.type == JointType::kHinge ? " deg" : "") +
+                           " is outside the joint's range [" + number_text(lim.lower / (jt.type == JointType::kHinge ? to_rad : 1.0)) + ", " +
+                           number_text(lim.upper / (jt.type == JointType::kHinge ? to_rad : 1.0)) + "]" +
                            (options.degrees ? "" : " rad") + " (give {allow_out_of_range} to keep such rows)");
         outside = true;
       }
@@ -153,8 +188,8 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
       Quat q{cells[value_col[3]], cells[value_col[4]], cells[value_col[5]], cells[value_col[6]]};
       const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
       if (!(std::abs(len - 1) <= kUnitQuatTolerance))
-        throw InputError(where + ": the quaternion (qw, qx, qy, qz) has norm " + format_g(len) + ", not 1 (within " +
-                         format_g(kUnitQuatTolerance) + ")");
+        throw InputError(where + ": the quaternion (qw, qx, qy, qz) has norm " + number_text(len) + ", not 1 (within " +
+                         number_text(kUnitQuatTolerance) + ")");
       for (double& x : q) x /= len;
       R = quat_to_matrix(q);
     }
@@ -170,28 +205,6 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
 
 CalibrationData read_calibration_csv(const std::string& path, const Chain& chain, const CsvOptions& options) {
   return parse_calibration_csv(read_regular_file(path, "data file", kMaxCsvBytes), path, chain, options);
-}
-
-std::string read_regular_file(const std::string& path, const std::string& what, uintmax_t max_bytes) {
-  if (path.empty()) throw InputError(what + ": the path is empty; give a file");
-  // Only a regular file: /dev/zero never ends, a FIFO blocks the open until a writer comes.
-  std::error_code ec;
-  const auto st = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(st)) throw InputError(what + " '" + path + "' not found");
-  if (std::filesystem::is_directory(st)) throw InputError(what + " '" + path + "' is a directory, not a file");
-  if (!std::filesystem::is_regular_file(st))
-    throw InputError(what + " '" + path + "' is not a regular file (a device, a FIFO or a socket)");
-  const uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) throw InputError(what + " '" + path + "' is not readable");
-  if (size > max_bytes)
-    throw InputError(what + " '" + path + "' has " + std::to_string(size) + " bytes; at most " + std::to_string(max_bytes) +
-                     " are read");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(what + " '" + path + "' is not readable");
-  std::string text(static_cast<size_t>(size), '\0');
-  f.read(text.data(), static_cast<std::streamsize>(size));
-  text.resize(static_cast<size_t>(f.gcount()));  // a file that shrank meanwhile
-  return text;
 }
 
 }  // namespace armkin::experiments

@@ -69,8 +69,8 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
       const Range r = limit_range(chain, c);
       const double v = config.from[c];
       if (!std::isfinite(v) || v < r.lower || v > r.upper)
-        throw ParamError("{from_} " + chain.coord_names()[c] + " = " + format_g(v) + " is outside its limits [" +
-                         format_g(r.lower) + ", " + format_g(r.upper) + "]");
+        throw ParamError("{from_} " + chain.coord_names()[c] + " = " + number_text(v) + " is outside its limits [" +
+                         number_text(r.lower) + ", " + number_text(r.upper) + "]");
     }
   }
 

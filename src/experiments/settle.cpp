@@ -56,7 +56,7 @@ void check_kp(double kp, const char* flag) {
 
 void check_speed(double v) {
   if (!std::isfinite(v) || v <= 0)
-    throw ParamError("{unsettled_speed} must be a finite number > 0 (m/s), got " + std::to_string(v));
+    throw ParamError("{unsettled_speed} must be a finite number > 0 (m/s), got " + number_text(v));
 }
 
 GroupStats stats_of(const std::vector<double>& gaps) {

@@ -12,13 +12,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <string_view>
 #include <system_error>
 
 #include "armkin/error.hpp"
+#include "armkin/files.hpp"
 #include "armkin/mujoco/version.hpp"
 #include "core/model_xml.hpp"
 #include "armkin/text.hpp"
@@ -501,11 +501,7 @@ ModelPtr compile_prepared(const PreparedModel& prepared) {
   }
   TempDir tmp;
   const fs::path file = tmp.path() / (prepared.format == ModelFormat::kUrdf ? "model.urdf" : "model.xml");
-  {
-    std::ofstream os(file, std::ios::binary);
-    os << prepared.xml;
-    if (!os) throw std::runtime_error("cannot write " + file.string());
-  }
+  write_output_file(file, prepared.xml, "the edited model");
   mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof(error));
   if (!m) {
     if (user_lines(prepared, error, sizeof(error))) reject("");

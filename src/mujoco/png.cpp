@@ -4,14 +4,10 @@
 #ifdef ARMKIN_HAVE_PNG
 #include <png.h>
 #endif
-#include <unistd.h>
 
 #include <csetjmp>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 
 #include "armkin/error.hpp"
 
@@ -128,31 +124,5 @@ Image decode_png(const std::string& bytes) {
 std::string encode_png(const Image&) { throw InputError("this armkin was built without libpng, so it cannot write PNG"); }
 Image decode_png(const std::string&) { throw InputError("this armkin was built without libpng, so it cannot read PNG"); }
 #endif
-
-void write_png(const Image& image, const std::string& path) {
-  namespace fs = std::filesystem;
-  const std::string bytes = encode_png(image);
-  const fs::path p(path);
-  if (p.filename().empty()) throw InputError("cannot write '" + path + "': give a file name");
-  const fs::path tmp = p.parent_path() / ("." + p.filename().string() + ".tmp-" + std::to_string(getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw InputError("cannot write '" + path + "': " + std::strerror(errno));
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.close();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError("cannot write '" + path + "'");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, p, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw InputError("cannot write '" + path + "': " + ec.message());
-  }
-}
 
 }  // namespace armkin::mj

@@ -3,7 +3,8 @@
 // text. A failure is a crash, a hang, an error of more than one line, or accepted rows with a
 // value the reader promises to refuse: a non-finite number, a measured coordinate beyond
 // kMaxMeasuredM, an angle outside the limits (without allow_out_of_range), a rotation that is not
-// one, more than kMaxCsvRows rows.
+// one, more than kMaxCsvRows rows, or an encoding problem (a NUL, a second byte-order mark, a CR
+// without LF).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -51,6 +52,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     require(std::string(e.what()).find('\n') == std::string::npos, "an error message of more than one line");
     return 0;
   }
+  // Accepted text is UTF-8 or ASCII lines: no NUL, no second byte-order mark, no CR without LF.
+  require(text.find('\0') == std::string::npos, "a NUL byte was accepted");
+  require(text.find("\xEF\xBB\xBF", text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0) == std::string::npos,
+          "a second byte-order mark was accepted");
+  for (size_t cr = text.find('\r'); cr != std::string::npos; cr = text.find('\r', cr + 1))
+    require(cr + 1 < text.size() && text[cr + 1] == '\n', "a CR without LF was accepted");
   const int n = chain.dof();
   require(d.obs.size() >= 1 && d.obs.size() <= armkin::experiments::kMaxCsvRows, "a row count outside 1..kMaxCsvRows");
   require(static_cast<int>(d.obs.q.size()) == d.obs.size() * n && d.obs.R_WE.size() == d.obs.p_WE.size() &&

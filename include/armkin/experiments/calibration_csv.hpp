@@ -34,14 +34,12 @@ inline constexpr uintmax_t kMaxCsvBytes = 64u << 20;  // 64 MiB
 inline constexpr int kMaxCsvRows = 100'000;  // the fit's Jacobian is 3 (or 6) rows a row
 
 // Parses text (named `name` in messages) for chain. A leading UTF-8 byte-order mark is skipped.
-// Refuses a measured coordinate beyond kMaxMeasuredM (armkin/experiments/calibrate.hpp), a joint
+// Refuses, as an encoding problem: UTF-16 or UTF-32 (a byte-order mark, or NULs between the
+// characters), any other NUL byte, a second byte-order mark, a CR without LF. Refuses a measured coordinate beyond kMaxMeasuredM (armkin/experiments/calibrate.hpp), a joint
 // value beyond 1e6, more than kMaxCsvRows rows.
 CalibrationData parse_calibration_csv(const std::string& text, const std::string& name, const Chain& chain,
                                       const CsvOptions& options = {});
-// The text of a regular file of at most max_bytes, for `what` ("data file") in messages; refuses
-// an empty path, a missing file, a directory, a device or FIFO, a larger file.
-std::string read_regular_file(const std::string& path, const std::string& what, uintmax_t max_bytes);
-// Reads the file at path (read_regular_file, kMaxCsvBytes), then parse_calibration_csv.
+// Reads the file at path (armkin/files.hpp's read_regular_file, kMaxCsvBytes), then parse_calibration_csv.
 CalibrationData read_calibration_csv(const std::string& path, const Chain& chain, const CsvOptions& options = {});
 
 // How far a quaternion's norm may be from 1 (measured poses print 6 or more digits).

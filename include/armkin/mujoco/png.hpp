@@ -1,5 +1,6 @@
 // PNG files of rendered pictures, through libpng: 8-bit RGB, no timestamp or other varying
-// chunk, so that the same picture gives the same bytes.
+// chunk, so that the same picture gives the same bytes. Only the bytes: the file is written by
+// the one writer (armkin/files.hpp).
 #pragma once
 
 #include <string>
@@ -13,9 +14,5 @@ std::string encode_png(const Image& image);
 // Reads a PNG (any colour type libpng reads) into 8-bit RGB; alpha is dropped. Throws InputError
 // when bytes is not a PNG libpng can decode.
 Image decode_png(const std::string& bytes);
-
-// Writes encode_png(image) to path atomically: a temporary name in the same folder, then rename.
-// Throws InputError ("cannot write PATH: why") when the folder is missing or not writable.
-void write_png(const Image& image, const std::string& path);
 
 }  // namespace armkin::mj
