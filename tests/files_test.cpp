@@ -116,7 +116,7 @@ TEST(Files, OutputTargetThatIsNotARegularFileIsRefused) {
   fs::create_symlink("/dev/zero", d / "zero.png");
   fs::create_symlink(d / "dir.png", d / "to-dir.png");
   const auto refusal = [](const fs::path& p) { return error_of([&] { check_output_target(p, "--out"); }); };
-  for (const char* dev : {"/dev/null", "/dev/zero", "/dev/full", "/dev/tty"})
+  for (const char* dev : {"/dev/null", "/dev/zero", "/dev/full", "/dev/urandom"})
     EXPECT_NE(refusal(dev).find(std::string("--out '") + dev + "' is not a regular file: it is a"), std::string::npos)
         << refusal(dev);
   EXPECT_EQ(refusal("/dev/full"), "--out '/dev/full' is not a regular file: it is a character device");

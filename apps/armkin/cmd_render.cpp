@@ -3,6 +3,7 @@
 #include "cmd_render.hpp"
 
 #include <fmt/format.h>
+
 #include "armkin/error.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/mujoco/png.hpp"
