@@ -765,13 +765,14 @@ TEST(BadInput, WritersRefuseSpecialFiles) {
   refused("workspace --samples 1000 --out /dev/null", "--out '/dev/null' is not a folder: it is a character device");
   EXPECT_EQ(armkin::file_kind(d / "fifo.png"), "a FIFO");
   EXPECT_TRUE(fs::is_empty(d / "dir.png"));
-  // A regular file is replaced whole, and a symlink to one is replaced by the new file.
-  std::ofstream(d / "kept.png") << "kept";
-  fs::create_symlink(d / "kept.png", d / "link.png");
-  const RunResult ok = run_armkin("calibrate --simulate --no-sweep --poses 30 --write-model " + q(d / "link.png"));
+  // Through a symlink to a regular file, that file is replaced whole and the link stays (as
+  // /dev/stdout's link does when stdout is a file).
+  std::ofstream(d / "named.xml") << "old";
+  fs::create_symlink(d / "named.xml", d / "link.xml");
+  const RunResult ok = run_armkin("calibrate --simulate --no-sweep --poses 30 --write-model " + q(d / "link.xml"));
   ASSERT_EQ(ok.code, 0) << ok.err;
-  EXPECT_EQ(slurp(d / "kept.png"), "kept");
-  EXPECT_NE(slurp(d / "link.png").find("<mujoco"), std::string::npos);
+  EXPECT_TRUE(fs::is_symlink(d / "link.xml"));
+  EXPECT_NE(slurp(d / "named.xml").find("<mujoco"), std::string::npos);
 }
 
 // Item 6: a special file as an input is "not a regular file", and is never opened in a way that

@@ -195,13 +195,15 @@ TEST(Files, WritesWholeFilesInPlaceAndLeavesNothingBehind) {
   EXPECT_EQ(slurp(target), std::string(100000, 'z'));
   EXPECT_FALSE(fs::exists(seen));
   EXPECT_STREQ(partial_output_file(), "");
-  // A symlink to a regular file is replaced by the file; what it pointed to stays.
-  std::ofstream(d / "kept.png") << "kept";
-  fs::create_symlink(d / "kept.png", d / "link.png");
+  // Through a symlink (a relative one, into another folder), the file it names is replaced and
+  // the link stays.
+  fs::create_directory(d / "real");
+  std::ofstream(d / "real" / "named.png") << "old";
+  fs::create_symlink("real/named.png", d / "link.png");
   write_output_file(d / "link.png", "new", "--out");
-  EXPECT_EQ(slurp(d / "link.png"), "new");
-  EXPECT_FALSE(fs::is_symlink(d / "link.png"));
-  EXPECT_EQ(slurp(d / "kept.png"), "kept");
+  EXPECT_TRUE(fs::is_symlink(d / "link.png"));
+  EXPECT_EQ(slurp(d / "real" / "named.png"), "new");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d / "real"), fs::directory_iterator{}), 1) << "no temporary left";
   write_output_file(d / "empty", "", "--out");
   EXPECT_EQ(fs::file_size(d / "empty"), 0u);
   int files = 0;

@@ -48,7 +48,8 @@ void check_output_target(const std::filesystem::path& path, const std::string& f
 // (".NAME.tmp-PID.EXT", the extension kept for a loader), flushed to disk, then renamed into place,
 // so that a reader never sees half a file and a failed write leaves the old one. `check`, when
 // given, runs on the temporary file before the rename (e.g. loading it back); what it throws
-// leaves path untouched. An existing target keeps its permissions. Throws InputError starting
+// leaves path untouched. An existing target keeps its permissions; through a symlink, the file it
+// names is replaced and the link stays. Throws InputError starting
 // with flag ("--out: cannot write 'x': No space left on device").
 void write_output_file(const std::filesystem::path& path, std::string_view bytes, const std::string& flag,
                        const std::vector<InputFile>& inputs = {},

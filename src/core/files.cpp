@@ -135,13 +135,21 @@ void check_output_target(const fs::path& path, const std::string& flag, const st
 void write_output_file(const fs::path& path, std::string_view bytes, const std::string& flag,
                        const std::vector<InputFile>& inputs, const std::function<void(const fs::path& tmp)>& check) {
   check_output_target(path, flag, inputs);
+  // Through a symlink, the file it names is replaced and the link stays: a rename over the link
+  // itself would replace, say, the system's /dev/stdout when stdout is a file.
+  struct stat link {};
+  std::error_code ec;
+  const bool is_link = ::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode);
+  const fs::path target = is_link ? fs::weakly_canonical(path, ec) : path;
+  if (ec) throw InputError(flag + " '" + path.string() + "': cannot follow the symlink: " + ec.message());
+  if (target != path) check_output_target(target, flag, inputs);
   // Built by appending: GCC 12 warns (-Wrestrict, falsely) on "literal" + a temporary string.
   std::string tmp_name(1, '.');
-  tmp_name += path.stem().string();
+  tmp_name += target.stem().string();
   tmp_name += ".tmp-";
   tmp_name += std::to_string(getpid());
-  tmp_name += path.extension().string();
-  const fs::path tmp = path.parent_path() / tmp_name;
+  tmp_name += target.extension().string();
+  const fs::path tmp = target.parent_path() / tmp_name;
   auto give_up = [&](int err) {
     ::unlink(tmp.c_str());
     set_partial({});
@@ -164,7 +172,7 @@ void write_output_file(const fs::path& path, std::string_view bytes, const std::
     done += static_cast<size_t>(n);
   }
   struct stat old {};
-  if (!err && ::stat(path.c_str(), &old) == 0 && S_ISREG(old.st_mode)) (void)::fchmod(fd, old.st_mode & 07777);
+  if (!err && ::stat(target.c_str(), &old) == 0 && S_ISREG(old.st_mode)) (void)::fchmod(fd, old.st_mode & 07777);
   // On disk before the rename, so that a crash leaves the old file or the new one, never an empty one.
   if (!err && ::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) err = errno;
   if (::close(fd) != 0 && !err) err = errno;
@@ -178,7 +186,7 @@ void write_output_file(const fs::path& path, std::string_view bytes, const std::
       throw;
     }
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) give_up(errno);
+  if (::rename(tmp.c_str(), target.c_str()) != 0) give_up(errno);
   set_partial({});
 }
 
