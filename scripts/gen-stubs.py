@@ -20,7 +20,7 @@ def stub(decl):
     from armkin.experiments import KIND_TYPES, python_default
     args = []
     if decl["chain"]:
-        args = ['model: Model = None', 'site: str = "gripperframe"', 'body: Optional[str] = None', 'joints: Joints = None']
+        args = ['model: Model = None', 'site: Optional[str] = None', 'body: Optional[str] = None', 'joints: Joints = None']
     elif decl["model"]:
         args = ['model: Model = None']
     for p in decl["params"]:

@@ -406,6 +406,43 @@ TEST(BadInput, ThreadCounts) {
 }
 
 
+// Memory sized by the input, under an address-space limit (`ulimit -v`, KiB): refused before it
+// is allocated, naming the flag, with exit 2; a run within the limit gives its result. ASan's
+// shadow memory needs an unlimited address space: not in the sanitized build.
+TEST(BadInput, MemoryUnderAnAddressSpaceLimit) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ASan needs an unlimited address space";
+#endif
+  const auto limited = [](const std::string& kib, const std::string& args) {
+    const auto dir = test_temp_dir() / "limited";
+    std::filesystem::create_directories(dir);
+    const std::string cmd = "ulimit -v " + kib + "; exec " + armkin_binary() + " " + args + " >" + (dir / "out").string() +
+                            " 2>" + (dir / "err").string() + " </dev/null";
+    const int status = std::system(("sh -c '" + cmd + "'").c_str());
+    RunResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = slurp(dir / "out");
+    r.err = slurp(dir / "err");
+    return r;
+  };
+  for (const std::string& args : {std::string("workspace --voxel 0.0008 --samples 1000"),
+                                  std::string("workspace --voxel 0.001 --samples 1000 --threads 2"),
+                                  std::string("workspace --voxel 0.0012 --samples 1000 --usable --json")}) {
+    SCOPED_TRACE(args);
+    const RunResult r = limited("1000000", args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err_lines(), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("armkin: error: --voxel ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("allowed (the address-space limit (ulimit -v) less what is mapped); use a larger voxel"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+  const RunResult ok = limited("1000000", "workspace --voxel 0.01 --samples 1000 --json");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_GT(ok.json()["reachable"]["all_l"].get<double>(), 0);
+}
+
 // ---------------------------------------------------------------------------- issue 27, items 4-11
 
 // Item 4: a huge or tiny --direction is the unit direction, in workspace as in ik.

@@ -2,6 +2,12 @@
 #include "armkin/experiments/limits.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <new>
 
 #include <string>
 #include <vector>
@@ -64,6 +70,82 @@ TEST(Limits, TheFineGridFitsTheStepBound) {
   EXPECT_LE(static_cast<int>(fine.size()), kMaxEpsSteps);
   EXPECT_NO_THROW(check_count("--eps (the number of steps)", static_cast<long long>(fine.size()), kMaxEpsSteps));
 }
+
+// The memory budget: half the machine's memory without an address-space limit.
+TEST(Limits, MemoryBudgetIsHalfThePhysicalMemory) {
+  const MemoryBudget b = memory_budget();
+  const double phys = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  rlimit as{};
+  ASSERT_EQ(getrlimit(RLIMIT_AS, &as), 0);
+  if (as.rlim_cur == RLIM_INFINITY) {
+    EXPECT_EQ(b.bytes, phys / 2);
+    EXPECT_STREQ(b.why, "half this machine's memory");
+  } else {
+    EXPECT_LE(b.bytes, phys / 2);
+  }
+  EXPECT_EQ(human_bytes(2.5e9), "2.5 GB");
+  EXPECT_EQ(human_bytes(6.4e8), "640 MB");
+}
+
+// A request over the budget is refused before anything is allocated, naming the parameter.
+TEST(Limits, MemoryRequestOverTheBudgetIsRefused) {
+  try {
+    const MemoryRequest r(1e30, "{voxel} 1e-09 m is too small: its grids need", " (2 threads)", "; use a larger voxel");
+    ADD_FAILURE();
+  } catch (const MemoryLimitError& e) {
+    EXPECT_EQ(e.marked().rfind("{voxel} 1e-09 m is too small: its grids need 1e+21 GB (2 threads), over the ", 0), 0u)
+        << e.marked();
+    EXPECT_NE(std::string(e.what()).find("allowed (half this machine's memory); use a larger voxel"), std::string::npos)
+        << e.what();
+  }
+}
+
+// A std::bad_alloc inside a request's scope is blamed on it, after the scope has been unwound;
+// a request left normally is forgotten.
+TEST(Limits, BadAllocIsBlamedOnTheRequestThatAskedForIt) {
+  try {
+    const MemoryRequest r(5e6, "{poses} 1000 need", " for the table");
+    throw std::bad_alloc();
+  } catch (const std::bad_alloc&) {
+    EXPECT_EQ(out_of_memory().marked(),
+              "{poses} 1000 need 5 MB for the table, more than this process could allocate (out of memory)");
+  }
+  EXPECT_EQ(out_of_memory().marked(), "out of memory: the input asks for more than this process could allocate");
+  { const MemoryRequest r(5e6, "{poses} 1000 need"); }
+  EXPECT_EQ(out_of_memory().marked(), "out of memory: the input asks for more than this process could allocate");
+}
+
+#if !defined(__SANITIZE_ADDRESS__)
+// Under an address-space limit the budget is what the limit leaves above what is mapped: a child
+// process lowers it (ASan's shadow memory needs an unlimited address space: not there).
+TEST(Limits, MemoryBudgetFollowsTheAddressSpaceLimit) {
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::FILE* f = std::fopen("/proc/self/statm", "r");
+    unsigned long long pages = 0;
+    if (!f || std::fscanf(f, "%llu", &pages) != 1) _exit(3);
+    std::fclose(f);
+    const double mapped = static_cast<double>(pages) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    const rlimit as{static_cast<rlim_t>(mapped + 200e6), RLIM_INFINITY};
+    if (setrlimit(RLIMIT_AS, &as) != 0) _exit(4);
+    const MemoryBudget b = memory_budget();
+    const bool ok = b.bytes > 100e6 && b.bytes <= 200e6 &&
+                    std::string(b.why) == "the address-space limit (ulimit -v) less what is mapped";
+    bool refused = false;
+    try {
+      const MemoryRequest r(300e6, "{q} needs");
+    } catch (const MemoryLimitError&) {
+      refused = true;
+    }
+    _exit(ok && refused ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+#endif
 
 }  // namespace
 }  // namespace armkin::experiments

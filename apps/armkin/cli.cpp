@@ -13,11 +13,9 @@
 namespace armkin::cli {
 
 ChainSpec ChainOptions::spec() const {
-  ChainSpec s;
-  s.site = site;
-  s.body = body;
-  s.joints = split_names(joints);
-  return s;
+  // Empty means not given: the parse refuses an empty value (not_empty).
+  const auto given = [](const std::string& v) { return v.empty() ? std::nullopt : std::optional<std::string>(v); };
+  return experiments::chain_spec(given(site), given(body), joints.empty() ? std::nullopt : std::optional(split_names(joints)));
 }
 
 // An empty value would otherwise read as "not given" (the default model, the site, every joint).
@@ -29,9 +27,8 @@ CLI::Validator not_empty(const std::string& what) {
 
 void add_chain_options(CLI::App* sub, ChainOptions& o) {
   sub->add_option("--model", o.model, kModelHelp)->check(not_empty("a file"));
-  auto* site = sub->add_option("--site", o.site, "end-frame site")->capture_default_str()->check(not_empty("a site name"));
-  auto* body = sub->add_option("--body", o.body, "end-frame body (instead of --site)")->check(not_empty("a body name"));
-  site->excludes(body);
+  sub->add_option("--site", o.site, "end-frame site")->default_str(ChainSpec{}.site)->check(not_empty("a site name"));
+  sub->add_option("--body", o.body, "end-frame body (instead of --site)")->check(not_empty("a body name"));
   sub->add_option("--joints", o.joints, "comma-separated chain joints (default: all on the path)")
       ->check(not_empty("joint names"));
 }

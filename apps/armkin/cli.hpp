@@ -35,7 +35,7 @@ struct Registry {
 
 struct ChainOptions {
   std::string model;
-  std::string site = "gripperframe";
+  std::string site;  // "" when not given (experiments::chain_spec resolves the default)
   std::string body;
   std::string joints;
   ChainSpec spec() const;
@@ -71,9 +71,9 @@ struct CommandOptions {
   // An experiment config's `model` and `chain`, from the chain options, after check_model.
   template <class Config>
   void apply(Config& cfg) const {
+    cfg.chain = chain.spec();  // the chain options' own errors before the model is read
     check_model(chain.model, use);
     cfg.model = chain.model;
-    cfg.chain = chain.spec();
   }
 };
 // Adds the chain options to sub (--json comes later, with add_json_flag, so that it is listed

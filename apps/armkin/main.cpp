@@ -6,6 +6,7 @@
 #include "armkin/error.hpp"
 #include "armkin/mujoco/messages.hpp"
 #include "armkin/mujoco/version.hpp"
+#include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/params.hpp"
 #include "cli.hpp"
 #include "cmd_bench.hpp"
@@ -77,6 +78,11 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const armkin::InputError& e) {
     std::cerr << "armkin: error: " << armkin::cli::one_line(e.what()) << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // Memory sized by the input that the allocator refused: the request that asked for it.
+    std::cerr << "armkin: error: " << armkin::cli::one_line(armkin::cli::cli_message(armkin::experiments::out_of_memory()))
+              << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "armkin: internal error: " << armkin::cli::one_line(e.what()) << "\n";

@@ -8,8 +8,9 @@
     >>> arm = armkin.from_mujoco(model)  # the chain of your own mujoco.MjModel, read at the call
 
 Units are SI (m, rad); quaternions are (w, x, y, z); rotation matrices satisfy v_W = R_WE v_E.
-Errors: armkin.ModelError (a ValueError) for a bad model or name, ValueError for a bad argument,
-RuntimeError for anything else; each carries the CLI's one-line message.
+Errors: armkin.ModelError (a ValueError) for a bad model or name, TypeError for an argument of
+the wrong type, ValueError for a bad value, MemoryError for a batch larger than the memory the
+process may allocate, RuntimeError for anything else; each is one line naming the parameter.
 """
 import os as _os
 import sys as _sys
@@ -32,11 +33,11 @@ def default_model_path():
     return path if _os.path.isfile(path) else None
 
 
-def load(path=None, site="gripperframe", body=None, joints=None):
+def load(path=None, site=None, body=None, joints=None):
     """Load an arm: a model file and the chain from the world to one end frame.
 
-    path    MJCF file (str or os.PathLike); None: the embedded SO-101 scene.
-    site    end-frame site (default "gripperframe"); ignored when body is given.
+    path    MJCF or URDF file (str or os.PathLike; bytes are refused); None: the embedded SO-101 scene.
+    site    end-frame site; None: "gripperframe", unless body is given (both raise ValueError).
     body    end-frame body instead of a site.
     joints  list of joint names that become the chain coordinates, in that order; None: every
             joint on the path (other joints on the path are held at their qpos0).
@@ -60,14 +61,14 @@ def load(path=None, site="gripperframe", body=None, joints=None):
 _SIZES = ("nq", "nv", "nbody", "njnt", "nsite", "ngeom")
 
 
-def from_mujoco(model, site="gripperframe", body=None, joints=None):
+def from_mujoco(model, site=None, body=None, joints=None):
     """An arm from your own compiled model: the chain of a mujoco.MjModel, read at the call.
 
     model   a mujoco.MjModel (of the mujoco package armkin was built against: one libmujoco in
             the process). Its compiled arrays are copied now (body_pos, body_quat, jnt_*, qpos0,
             site_*, geom_* and the names): an edit of model.body_pos after the call does not
             change this Arm; call from_mujoco again for the edited arm.
-    site    end-frame site (default "gripperframe"); ignored when body is given.
+    site    end-frame site; None: "gripperframe", unless body is given (both raise ValueError).
     body    end-frame body instead of a site.
     joints  list of joint names that become the chain coordinates, in that order; None: every
             joint on the path (other joints on the path are held at their qpos0).
@@ -83,7 +84,7 @@ def from_mujoco(model, site="gripperframe", body=None, joints=None):
     mujoco = _sys.modules.get("mujoco")  # an MjModel comes with its module imported
     if mujoco is None or not isinstance(model, mujoco.MjModel):
         t = type(model)
-        raise TypeError(f"from_mujoco needs a mujoco.MjModel, got {t.__module__}.{t.__qualname__}")
+        raise TypeError(f"model must be a mujoco.MjModel, got {t.__module__}.{t.__qualname__}")
     sizes = {name: getattr(model, name) for name in _SIZES}
     arrays = {name: getattr(model, name) for name in _armkin.KINEMATIC_FIELDS}
     return _armkin._arm_from_arrays(sizes, arrays, model.names, site=site, body=body, joints=joints)

@@ -119,7 +119,7 @@ def signature(decl):
     P = inspect.Parameter
     ps = []
     if decl["chain"]:
-        ps = [P("model", P.POSITIONAL_OR_KEYWORD, default=None), P("site", P.POSITIONAL_OR_KEYWORD, default="gripperframe"),
+        ps = [P("model", P.POSITIONAL_OR_KEYWORD, default=None), P("site", P.POSITIONAL_OR_KEYWORD, default=None),
               P("body", P.POSITIONAL_OR_KEYWORD, default=None), P("joints", P.POSITIONAL_OR_KEYWORD, default=None)]
     elif decl["model"]:
         ps = [P("model", P.POSITIONAL_OR_KEYWORD, default=None)]
@@ -135,7 +135,7 @@ def _make(decl):
     def experiment(*args, **kwargs):
         given = sig.bind(*args, **kwargs).arguments
         values = {n: value_text(by_name[n], v) for n, v in given.items() if n in by_name and v is not None}
-        return _ex.run(decl["command"], given.get("model"), given.get("site", "gripperframe"), given.get("body"),
+        return _ex.run(decl["command"], given.get("model"), given.get("site"), given.get("body"),
                        given.get("joints"), values)
 
     experiment.__name__ = experiment.__qualname__ = decl["python_name"]

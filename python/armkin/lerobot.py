@@ -17,7 +17,7 @@ and a jump to another branch of the 5-joint arm's solutions would throw the arm 
 import numpy as np
 
 from . import ModelError, load
-from ._armkin import _rotation_problem
+from ._armkin import _as_float64, _check_path, _joint_names, _optional_text, _real_number, _rotation_problem
 
 __all__ = ["RobotKinematics"]
 
@@ -36,6 +36,11 @@ class RobotKinematics:
     """
 
     def __init__(self, urdf_path, target_frame_name="gripper_frame_link", joint_names=None):
+        # Each argument by Arm's converters, so that a message names this class's parameter.
+        _check_path(urdf_path, "urdf_path")
+        if _optional_text(target_frame_name, "target_frame_name", "a link or site name") is None:
+            raise TypeError("target_frame_name must be a str (a link or site name), got NoneType")
+        _joint_names(joint_names, "joint_names")
         self.urdf_path = urdf_path
         self.target_frame_name = target_frame_name
         path = _load_frame(urdf_path, target_frame_name, None)
@@ -57,7 +62,7 @@ class RobotKinematics:
     def get_joint_v_offsets(self, joint_names=None):
         """Column indices of joints (default: joint_names) in placo's 6 x nv frame Jacobian: the
         floating base's 6 columns first, then the model's joints in Pinocchio's order."""
-        names = self.joint_names if joint_names is None else list(joint_names)
+        names = self.joint_names if joint_names is None else _joint_names(joint_names, "joint_names")
         for name in names:
             if name not in self._model_joints:
                 raise ValueError(f"unknown joint '{name}'; joints: {', '.join(self._model_joints)}")
@@ -66,7 +71,7 @@ class RobotKinematics:
     def forward_kinematics(self, joint_pos_deg):
         """(4, 4) homogeneous pose of the target frame in the world (metres), for joint positions
         in degrees (the first len(joint_names) values of joint_pos_deg are read)."""
-        q = np.deg2rad(self._angles(joint_pos_deg)[self._index])
+        q = np.deg2rad(self._angles(joint_pos_deg, "joint_pos_deg")[self._index])
         p, R = self._arm.fk(q)
         T = np.eye(4)
         T[:3, :3] = R
@@ -82,9 +87,9 @@ class RobotKinematics:
         A target out of reach gives the closest pose found. Values of current_joint_pos after
         the len(joint_names) joints (the gripper) are returned unchanged.
         """
-        current = np.asarray(current_joint_pos, dtype=np.float64)
-        q0 = np.clip(np.deg2rad(self._angles(current)[self._index]), self._lower, self._upper)
-        T = np.asarray(desired_ee_pose, dtype=np.float64)
+        current = _as_float64(current_joint_pos, "current_joint_pos")
+        q0 = np.clip(np.deg2rad(self._angles(current, "current_joint_pos")[self._index]), self._lower, self._upper)
+        T = _as_float64(desired_ee_pose, "desired_ee_pose")
         if T.shape != (4, 4):
             raise ValueError(f"desired_ee_pose must have shape (4, 4), got {T.shape}")
         if not np.isfinite(T).all():
@@ -97,6 +102,8 @@ class RobotKinematics:
             raise ValueError(f"desired_ee_pose's rotation (its upper-left 3x3) {problem}")
         if np.max(np.abs(T[:3, 3])) > 1e6:
             raise ValueError("desired_ee_pose is too far: each coordinate must be within 1e6 m of the origin")
+        position_weight = _real_number(position_weight, "position_weight")
+        orientation_weight = _real_number(orientation_weight, "orientation_weight")
         if not (np.isfinite(position_weight) and position_weight > 0):
             raise ValueError(f"position_weight must be a finite number > 0, got {position_weight}")
         if not (np.isfinite(orientation_weight) and orientation_weight >= 0):
@@ -116,14 +123,14 @@ class RobotKinematics:
         0-2 linear velocity (m/rad), rows 3-5 angular velocity (rad/rad), taken at the frame's
         origin with the world's axes (placo's LOCAL_WORLD_ALIGNED). Columns follow joint_names
         (default: this object's joint_names); joints that do not move the frame give zeros."""
-        q = np.deg2rad(self._angles(joint_pos_deg))
-        frame = self.target_frame_name if frame_name is None else frame_name
+        q = np.deg2rad(self._angles(joint_pos_deg, "joint_pos_deg"))
+        frame = _optional_text(frame_name, "frame_name", "a link or site name") or self.target_frame_name
         if frame == self.target_frame_name:
             J, names = self._arm.jacobian(q[self._index]), self._arm.joint_names
         else:
             arm, index = self._frame_arm(frame)
             J, names = arm.jacobian(q[index]), arm.joint_names
-        columns = self.joint_names if joint_names is None else list(joint_names)
+        columns = self.joint_names if joint_names is None else _joint_names(joint_names, "joint_names")
         out = np.zeros((6, len(columns)))
         for c, name in enumerate(columns):
             if name not in self.joint_names:
@@ -132,11 +139,14 @@ class RobotKinematics:
                 out[:, c] = J[:, names.index(name)]
         return out
 
-    def _angles(self, joint_pos_deg):
-        a = np.asarray(joint_pos_deg, dtype=np.float64)
+    def _angles(self, joint_pos_deg, name):
+        # Arm.fk's rule: real numbers of any dtype, complex refused (never its real part alone).
+        a = _as_float64(joint_pos_deg, name)
         if a.ndim != 1 or a.shape[0] < self._n:
-            raise ValueError(f"joint positions must have at least {self._n} values ({', '.join(self.joint_names)}), "
+            raise ValueError(f"{name} must have at least {self._n} values ({', '.join(self.joint_names)}), "
                              f"got shape {a.shape}")
+        if not np.isfinite(a[: self._n]).all():
+            raise ValueError(f"{name} must be finite")
         return a[: self._n]
 
     def _frame_arm(self, frame):

@@ -167,6 +167,23 @@ uint64_t parse_seed(const std::string& text, const std::string& name) {
   return static_cast<uint64_t>(v);
 }
 
+ChainSpec chain_spec(const std::optional<std::string>& site, const std::optional<std::string>& body,
+                     const std::optional<std::vector<std::string>>& joints) {
+  if (site && body) throw ParamError("give {site} or {body}, not both");
+  if (site && site->empty()) throw ParamError("{site} is empty; give a site name (or {body})");
+  if (body && body->empty()) throw ParamError("{body} is empty; give a body name");
+  ChainSpec spec;
+  if (site) spec.site = *site;
+  if (body) spec.body = *body;
+  if (joints) {
+    if (joints->empty()) throw ParamError("{joints} is empty; give joint names, or none for every joint on the path");
+    for (const auto& j : *joints)
+      if (j.empty()) throw ParamError("{joints}: an empty joint name; give joint names");
+    spec.joints = *joints;
+  }
+  return spec;
+}
+
 void Args::set(const std::string& name, std::string text) {
   param(name);
   given_[name] = std::move(text);

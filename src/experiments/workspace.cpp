@@ -77,16 +77,6 @@ double grid_bytes(const Grid& g, int threads, bool maps = true) {
   return threads * (3 * n / 8 + map_bytes) + n;
 }
 
-std::string human_bytes(double b) {
-  return b >= 1e9 ? format_number("%.3g GB", b / 1e9) : format_number("%.3g MB", b / 1e6);
-}
-
-double memory_limit() {
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  const double phys = pages > 0 && page > 0 ? static_cast<double>(pages) * page : 8e9;
-  return phys / 2;  // leave the rest to everything else on the machine
-}
-
 void check_config(const WorkspaceConfig& c) {
   if (!(c.samples >= 1 && c.samples <= 10000000000LL))
     throw ParamError("{samples} " + std::to_string(c.samples) + " is out of range; use 1 to 1e10");
@@ -463,11 +453,10 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
 
   const Grid grid = make_grid(chain, config.voxel);
   const double bytes = grid_bytes(grid, config.threads, config.maps);
-  if (!(bytes <= memory_limit()))
-    throw ParamError("{voxel} " + number_text(config.voxel) + " m is too small: its grids need " + human_bytes(bytes) +
-                     " (" + (grid.nx < 0 ? std::string("more than 1e7") : std::to_string(grid.nx)) +
-                     " voxels a side, " + std::to_string(config.threads) + " threads), over the " +
-                     human_bytes(memory_limit()) + " allowed (half this machine's memory); use a larger voxel");
+  const MemoryRequest grids(bytes, "{voxel} " + number_text(config.voxel) + " m is too small: its grids need",
+                           " (" + (grid.nx < 0 ? std::string("more than 1e7") : std::to_string(grid.nx)) +
+                               " voxels a side, " + std::to_string(config.threads) + " threads)",
+                           "; use a larger voxel");
   r.memory_bytes = bytes;
   r.origin = grid.origin;
   r.nx = grid.nx;

@@ -10,11 +10,32 @@ namespace armkin::py_bind {
 
 using F64C = py::array_t<double, py::array::c_style>;
 
-py::array_t<double> as_float64(py::handle h, const char* name) {
+namespace {
+// "{q} of shape (N, 5)": a memory request's head, the parameter marked.
+std::string marked_shape(const char* name, const py::array& a) {
+  return std::string("{") + name + "} of shape " + shape_string(a);
+}
+}  // namespace
+
+py::array_t<double> as_float64(py::handle h, const char* name, std::optional<experiments::MemoryRequest>* memory,
+                               double out_per_row) {
+  const auto outputs = [&](const py::array& a) {
+    return out_per_row * 8 * static_cast<double>(a.ndim() == 2 ? a.shape(0) : 1);
+  };
   // The common case first, at no cost: already float64 and C-contiguous.
-  if (F64C::check_(h)) return py::reinterpret_borrow<py::array_t<double>>(h);
-  py::array a = py::array::ensure(h);
-  if (!a) throw ArgumentError(std::string(name) + " must be an array of numbers");
+  if (F64C::check_(h)) {
+    auto a = py::reinterpret_borrow<py::array_t<double>>(h);
+    if (memory) request_memory(*memory, outputs(a), marked_shape(name, a), "for its outputs");
+    return a;
+  }
+  // NumPy's C API rather than py::array::ensure, which clears NumPy's MemoryError.
+  const auto& api = py::detail::npy_api::get();
+  auto a = py::reinterpret_steal<py::array>(api.PyArray_FromAny_(h.ptr(), nullptr, 0, 0, py::detail::npy_api::NPY_ARRAY_ENSUREARRAY_, nullptr));
+  if (!a) {
+    if (PyErr_ExceptionMatches(PyExc_MemoryError)) throw py::error_already_set();
+    PyErr_Clear();
+    throw ArgumentError(std::string(name) + " must be an array of numbers");
+  }
   const char kind = a.dtype().kind();
   if (kind == 'c')
     throw ArgumentError(std::string(name) + " is complex (" + py::str(a.dtype()).cast<std::string>() +
@@ -22,9 +43,28 @@ py::array_t<double> as_float64(py::handle h, const char* name) {
   if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
     throw ArgumentError(std::string(name) + " has dtype " + py::str(a.dtype()).cast<std::string>() +
                         "; armkin takes real numbers (converted to float64)");
-  auto out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
-  if (!out) throw py::error_already_set();
+  if (F64C::check_(a)) {
+    if (memory) request_memory(*memory, outputs(a), marked_shape(name, a), "for its outputs");
+    return py::reinterpret_borrow<py::array_t<double>>(a);
+  }
+  if (memory)
+    request_memory(*memory, 8 * static_cast<double>(a.size()) + outputs(a), marked_shape(name, a),
+                   "for its float64 copy and its outputs");
+  PyObject* descr = api.PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);  // FromAny steals it
+  auto out = py::reinterpret_steal<py::array_t<double>>(api.PyArray_FromAny_(
+      a.ptr(), descr, 0, 0,
+      py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_ | py::detail::npy_api::NPY_ARRAY_FORCECAST_ |
+          py::detail::npy_api::NPY_ARRAY_ENSUREARRAY_,
+      nullptr));
+  if (!out) throw py::error_already_set();  // NumPy's MemoryError, one line naming the size
   return out;
+}
+
+void request_memory(std::optional<experiments::MemoryRequest>& memory, double bytes, const std::string& head,
+                    const std::string& what) {
+  if (bytes < (1 << 20)) return;  // not worth the system calls
+  memory.reset();
+  memory.emplace(bytes, head + " needs", " " + what);
 }
 
 std::string shape_string(const py::array& a) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/experiments/limits.hpp"
 #include "armkin/mujoco/messages.hpp"
 
 namespace armkin::py_bind {
@@ -53,7 +54,16 @@ inline py::array_t<double> new_float64(int nd, const Py_intptr_t* dims) {
 // A float64, C-contiguous array holding `name`'s values: the argument itself when it already is
 // one (no copy), else a converted copy. Real numbers of any dtype (bool, integers, floats) are
 // converted; complex numbers, strings and objects raise ValueError rather than lose a part.
-py::array_t<double> as_float64(py::handle h, const char* name);
+// With `memory`, the copy and `out_per_row` doubles a row (rows: the first dimension of a 2-d
+// array, else 1) of the outputs the caller then allocates are checked against the memory budget
+// first (MemoryError naming `name` and the size), and *memory holds that request.
+py::array_t<double> as_float64(py::handle h, const char* name,
+                               std::optional<experiments::MemoryRequest>* memory = nullptr, double out_per_row = 0);
+// The request for `bytes` (MemoryError when over the budget: "q of shape (N, 5) needs 29 GB for
+// its outputs, over the ..."; head names the parameter marked, "{q} of shape (N, 5)"), held in
+// memory; below 1 MiB nothing is checked.
+void request_memory(std::optional<experiments::MemoryRequest>& memory, double bytes, const std::string& head,
+                    const std::string& what);
 
 // "(5,)" or "(2, 5)".
 std::string shape_string(const py::array& a);
@@ -67,15 +77,33 @@ long first_non_finite(const double* values, long count);
 
 void add_experiments(py::module_& m);
 
-// The chain arguments of armkin.load, from_mujoco and every experiment (module.cpp): site, body
-// and joints as a ChainSpec; an empty site, body, joint list or joint name raises ValueError.
-ChainSpec make_spec(const std::string& site, const std::optional<std::string>& body, py::object joints);
-// A model path argument (str or os.PathLike) named `name` in messages; "" raises ValueError.
+// The checked converters every binding's arguments go through (module.cpp): each binding takes
+// py::object, so that pybind11's many-line "incompatible function arguments" never reaches a
+// user. A wrong type raises a one-line TypeError naming the parameter and what it takes; a wrong
+// value a ValueError, with the CLI's words where the rule is the CLI's.
+//
+// The chain arguments of armkin.load, from_mujoco and every experiment: site and body (None: not
+// given), joints (None, or a list or tuple of str), resolved by experiments::chain_spec, the CLI's
+// rule: both site and body, or an empty one, raise ValueError.
+ChainSpec make_spec(py::handle site, py::handle body, py::handle joints);
+// None, or a list or tuple of str.
+std::optional<std::vector<std::string>> joint_names_arg(py::handle joints, const char* name);
+// A model path named `name`: str or os.PathLike (bytes: TypeError); "" or a NUL byte raises
+// ValueError.
 std::string model_path_arg(py::handle path, const char* name);
+// A str (`what`: what it names, for the message); None gives nullopt in optional_text.
+std::string text_arg(py::handle v, const char* name, const char* what);
+std::optional<std::string> optional_text(py::handle v, const char* name, const char* what);
+// True or False (numpy.bool_ too).
+bool flag_arg(py::handle v, const char* name);
+// A seed: any Python or NumPy int, in the CLI's range and words (experiments::parse_seed).
+uint64_t seed_arg(py::handle v, const char* name);
 // A real number (TypeError for a str, a complex, a bool, ...), a whole number within [lo, hi]
 // (TypeError for 1.5; ValueError, naming the range, for 10**12): never pybind11's RuntimeError.
 double real_number(py::handle v, const char* name);
 long long whole_number(py::handle v, const char* name, long long lo, long long hi);
+// v's type for a TypeError ("int", "numpy.ndarray").
+std::string type_name(py::handle v);
 // Runs f with MuJoCo's messages taken off stdout (MuJoCo prints its warnings there, which a
 // program's own output would carry): each warning becomes a Python RuntimeWarning ("MuJoCo
 // warning: ..."), after f returns; a MuJoCo error raises ValueError. Call with the GIL held.

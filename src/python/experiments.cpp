@@ -52,8 +52,8 @@ py::object to_python(const nlohmann::json& j) {
 // The chain options every experiment takes (the CLI's --model, --site, --body, --joints).
 struct ChainArgs {
   py::object model = py::none();
-  std::string site = "gripperframe";
-  std::optional<std::string> body;
+  py::object site = py::none();  // None: the default, unless body is given
+  py::object body = py::none();
   py::object joints = py::none();
 };
 
@@ -62,14 +62,14 @@ void apply(Config& c, const ChainArgs& a) {
   // No model: the embedded SO-101 as armkin.load finds it (an installed package's own copy; in a
   // build tree, None, and the library finds the source tree's).
   // The checks of armkin.load (module.cpp): an empty path, site or joint list is refused.
+  c.chain = make_spec(a.site, a.body, a.joints);
   py::object model = a.model;
   if (!model.is_none()) {
     c.model = model_path_arg(model, "model");
   } else {
     model = py::module_::import("armkin").attr("default_model_path")();
-    if (!model.is_none()) c.model = py::str(py::module_::import("os").attr("fspath")(model)).cast<std::string>();
+    if (!model.is_none()) c.model = model_path_arg(model, "model");
   }
-  c.chain = make_spec(a.site, a.body, a.joints);
 }
 
 // Runs the experiment without the GIL and converts its JSON.
@@ -84,7 +84,7 @@ py::object run(Run&& f) {
 }
 
 #define ARMKIN_CHAIN_ARGS                                                                        \
-  py::arg("model") = py::none(), py::arg("site") = "gripperframe", py::arg("body") = py::none(), \
+  py::arg("model") = py::none(), py::arg("site") = py::none(), py::arg("body") = py::none(), \
       py::arg("joints") = py::none()
 
 
@@ -101,15 +101,15 @@ void add_experiments(py::module_& parent) {
       "optional, required)");
   m.def(
       "run",
-      [](const std::string& command, py::object model, std::string site, std::optional<std::string> body,
-         py::object joints, const std::map<std::string, std::string>& values) {
+      [](const std::string& command, py::object model, py::object site, py::object body, py::object joints,
+         const std::map<std::string, std::string>& values) {
         const ex::Experiment* e = ex::find_experiment(command);
         if (!e) throw ArgumentError("no declared experiment '" + command + "'");
         ex::Args args(e->params());
         if (e->params().chain)
           apply(args, {model, site, body, joints});
         else if (e->params().model_only)
-          apply(args, {model, "gripperframe", std::nullopt, py::none()});  // the model alone
+          apply(args, {model, py::none(), py::none(), py::none()});  // the model alone
         for (const auto& [name, text] : values) {
           if (!e->params().find(name)) throw ArgumentError(command + " has no parameter '" + name + "'");
           args.set(name, text);

@@ -174,6 +174,7 @@ class BlockCache {
 
 // Below this many items a batch runs on the calling thread: waking the workers costs more.
 constexpr long kParallelFrom = 4096;
+constexpr long kMaxBatchRows = 1L << 30;  // poses or targets a batch (and random_poses) takes
 
 int hardware_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
@@ -219,12 +220,14 @@ class Arm {
 
   // ---- FK ---------------------------------------------------------------------------------
   py::tuple fk(py::handle q_in, py::object threads) {
+    check_threads(threads);
     // One pose of float64 in C order, the common case: read in place, with no wrapper.
     if (is_float64_c(q_in.ptr())) {
       const auto* a = py::detail::array_proxy(q_in.ptr());
       if (a->nd == 1 && a->dimensions[0] == n()) return fk_one(reinterpret_cast<const double*>(a->data));
     }
-    const Array q = as_float64(q_in, "q");
+    std::optional<experiments::MemoryRequest> memory;
+    const Array q = as_float64(q_in, "q", &memory, 3 + 9);
     if (q.ndim() == 1 && q.shape(0) == n()) return fk_one(q.data());
     const long N = batch_rows(q, "q", n());
     Array P = BlockCache::make({N, 3}), R = BlockCache::make({N, 3, 3});
@@ -308,8 +311,10 @@ class Arm {
 
   // ---- Jacobian ---------------------------------------------------------------------------
   Array jacobian(py::handle q_in, py::object threads) {
-    const Array q = as_float64(q_in, "q");
+    check_threads(threads);
     const int dof = n();
+    std::optional<experiments::MemoryRequest> memory;
+    const Array q = as_float64(q_in, "q", &memory, 6.0 * dof);
     if (q.ndim() == 1 && q.shape(0) == dof) {
       check_finite(q.data(), dof, 0, "q");
       Array J(std::vector<py::ssize_t>{6, dof});
@@ -334,12 +339,14 @@ class Arm {
   }
 
   // ---- IK ---------------------------------------------------------------------------------
-  py::object ik(py::handle target_in, py::handle q0_in, const std::string& method, py::object tol,
-                py::object direction, bool usable, uint64_t seed, py::object threads, py::object rotation,
+  py::object ik(py::handle target_in, py::handle q0_in, py::handle method_in, py::object tol,
+                py::object direction, py::handle usable_in, py::handle seed, py::object threads, py::object rotation,
                 py::object rotation_weight, py::object max_iterations, py::object max_restarts) {
+    const bool usable = flag_arg(usable_in, "usable");
     if (usable) need_model("Arm.ik(usable=True)", "or check the floor with MuJoCo's collision on your model");
-    IkOptions options = IkOptions::preset(parse_ik_method(method));
-    options.seed = seed;
+    IkOptions options = IkOptions::preset(parse_ik_method(text_arg(method_in, "method", "'default' or 'dls'")));
+    options.seed = seed_arg(seed, "seed");
+    check_threads(threads);
     if (!tol.is_none()) options.tolerance = positive(tol, "tol", "m");
     if (!rotation_weight.is_none()) options.rotation_weight = positive(rotation_weight, "rotation_weight", "m/rad");
     if (!max_iterations.is_none())
@@ -360,8 +367,11 @@ class Arm {
       if (!problem.empty()) throw ArgumentError("rotation " + problem);
       base.has_rotation = true;
     }
-    const Array target = as_float64(target_in, "target");
     const int dof = n();
+    // A batch's outputs and working arrays, a target each.
+    std::optional<experiments::MemoryRequest> memory;
+    const Array target = as_float64(target_in, "target", &memory,
+                                    (sizeof(IkTarget) + sizeof(IkStatus) + 6) / 8.0 + 2.0 * dof + 1);
     // q0: none, one seed for every target, or one per target.
     std::optional<Array> q0;
     if (!q0_in.is_none()) q0 = as_float64(q0_in, "q0");
@@ -382,7 +392,7 @@ class Arm {
     if (target.ndim() != 2 || target.shape(1) != 3)
       throw ArgumentError("target must have shape (3,) or (N, 3), got " + shape_string(target));
     const long N = target.shape(0);
-    if (N > (1L << 30)) throw ArgumentError("at most 2^30 targets per batch");
+    if (N > kMaxBatchRows) throw ArgumentError("at most 2^30 targets per batch");
     check_finite(target.data(), N * 3, 3, "target");
     check_target_range(target.data(), N * 3);
     std::vector<double> seeds;
@@ -451,10 +461,13 @@ class Arm {
     return py::make_tuple(std::move(p), std::move(R));
   }
 
-  Array random_poses(long count, uint64_t seed) const {
-    if (count < 0) throw ArgumentError("count must be >= 0, got " + std::to_string(count));
+  Array random_poses(py::handle count_in, py::handle seed) const {
+    const long count = static_cast<long>(whole_number(count_in, "count", 0, kMaxBatchRows));
+    Rng rng(seed_arg(seed, "seed"));
+    std::optional<experiments::MemoryRequest> memory;
+    request_memory(memory, 8.0 * count * n(), "{count} " + std::to_string(count),
+                   "for its (" + std::to_string(count) + ", " + std::to_string(n()) + ") poses");
     Array out(std::vector<py::ssize_t>{count, n()});
-    Rng rng(seed);
     for (long k = 0; k < count; ++k) sample_q(chain(), rng, out.mutable_data() + k * n());
     return out;
   }
@@ -616,14 +629,17 @@ class Arm {
     if (q.ndim() != 2 || q.shape(1) != dof)
       throw ArgumentError(std::string(name) + " must have shape (" + std::to_string(dof) + ",) or (N, " + std::to_string(dof) +
                           "), got " + shape_string(q));
-    if (q.shape(0) > (1L << 30)) throw ArgumentError("at most 2^30 poses per batch");
+    if (q.shape(0) > kMaxBatchRows) throw ArgumentError("at most 2^30 poses per batch");
     return q.shape(0);
   }
 
   static void check_finite(const double* v, long count, long row_length, const char* name) {
     const long bad = first_non_finite(v, count);
-    if (bad >= 0)
-      throw_non_finite(name, v, bad, row_length, std::string(name) == "target" ? "target positions (m)" : "joint coordinates");
+    if (bad < 0) return;
+    // What the numbers are, by the argument's name: q and q0 are joint coordinates.
+    const std::string n = name;
+    throw_non_finite(name, v, bad, row_length,
+                     n == "target" ? "target positions (m)" : n == "rotation" ? "a rotation's entries" : "joint coordinates");
   }
 
   // A seed within the limits, as the CLI's --from requires (same message).
@@ -700,6 +716,12 @@ class Arm {
     return x;
   }
 
+  // threads on a single-pose call: checked by the batch's rule and words, though one pose runs on
+  // the calling thread.
+  void check_threads(const py::object& threads) const {
+    if (!threads.is_none()) thread_count(threads, 1);
+  }
+
   int thread_count(py::object threads, long items) const {
     if (threads.is_none()) return items >= kParallelFrom ? std::min(hardware_threads(), kMaxBatchThreads) : 1;
     // Any Python int (numpy's too), read whole: 10**30 is refused by the same rule as 65, not
@@ -708,7 +730,7 @@ class Arm {
     if (!n) {
       PyErr_Clear();
       throw py::type_error("threads must be a whole number (1 to " + std::to_string(kMaxBatchThreads) + "), got " +
-                           py::repr(threads).cast<std::string>());
+                           type_name(threads));
     }
     int overflow = 0;
     const long long t = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
@@ -771,43 +793,89 @@ void add_fk_method(py::handle cls, const char* doc) {
 
 }  // namespace
 
-// Empty values are refused, as the CLI refuses --site '', --joints '': an empty one would read as
-// "not given" (every joint on the path).
-ChainSpec make_spec(const std::string& site, const std::optional<std::string>& body, py::object joints) {
-  ChainSpec spec;
-  if (site.empty() && !body) throw ArgumentError("site is empty; give a site name (or body=...)");
-  spec.site = site;
-  if (body) {
-    if (body->empty()) throw ArgumentError("body is empty; give a body name");
-    spec.body = *body;
+std::string type_name(py::handle v) {
+  const py::handle t(reinterpret_cast<PyObject*>(Py_TYPE(v.ptr())));
+  const std::string module = py::str(t.attr("__module__")), name = py::str(t.attr("__qualname__"));
+  return module == "builtins" ? name : module + "." + name;
+}
+
+std::string text_arg(py::handle v, const char* name, const char* what) {
+  if (!py::isinstance<py::str>(v))
+    throw py::type_error(std::string(name) + " must be a str (" + what + "), got " + type_name(v));
+  return v.cast<std::string>();
+}
+
+std::optional<std::string> optional_text(py::handle v, const char* name, const char* what) {
+  if (v.is_none()) return std::nullopt;
+  if (!py::isinstance<py::str>(v))
+    throw py::type_error(std::string(name) + " must be a str (" + what + ") or None, got " + type_name(v));
+  return v.cast<std::string>();
+}
+
+bool flag_arg(py::handle v, const char* name) {
+  if (py::isinstance<py::bool_>(v) || type_name(v) == "numpy.bool_" || type_name(v) == "numpy.bool")
+    return PyObject_IsTrue(v.ptr()) == 1;
+  throw py::type_error(std::string(name) + " must be True or False, got " + type_name(v));
+}
+
+uint64_t seed_arg(py::handle v, const char* name) {
+  const py::object n = py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr()));
+  if (!n || py::isinstance<py::bool_>(v)) {
+    PyErr_Clear();
+    throw py::type_error(std::string(name) + " must be a whole number (0 to 18446744073709551615), got " + type_name(v));
   }
-  if (!joints.is_none()) {
-    if (py::isinstance<py::str>(joints)) throw ArgumentError("joints must be a list of joint names, not one string");
-    for (py::handle j : joints) {
-      if (!py::isinstance<py::str>(j))
-        throw py::type_error("joints must be joint names (str), got " + py::repr(j).cast<std::string>());
-      spec.joints.push_back(j.cast<std::string>());
-      if (spec.joints.back().empty()) throw ArgumentError("joints: an empty joint name; give joint names");
-    }
-    if (spec.joints.empty()) throw ArgumentError("joints is empty; give joint names, or None for every joint on the path");
+  return experiments::parse_seed(py::str(n).cast<std::string>(), name);  // the CLI's range and words
+}
+
+// The chain arguments, converted, then the one rule both faces call (experiments::chain_spec).
+std::optional<std::vector<std::string>> joint_names_arg(py::handle joints, const char* name) {
+  if (joints.is_none()) return std::nullopt;
+  if (py::isinstance<py::str>(joints))
+    throw ArgumentError(std::string(name) + " must be a list of joint names, not one string");
+  if (!py::isinstance<py::list>(joints) && !py::isinstance<py::tuple>(joints))
+    throw py::type_error(std::string(name) + " must be a list of joint names (str) or None, got " + type_name(joints));
+  std::vector<std::string> names;
+  for (py::handle j : joints) {
+    if (!py::isinstance<py::str>(j))
+      throw py::type_error(std::string(name) + " must be joint names (str), got " + type_name(j));
+    names.push_back(j.cast<std::string>());
   }
-  return spec;
+  return names;
+}
+
+ChainSpec make_spec(py::handle site, py::handle body, py::handle joints) {
+  return experiments::chain_spec(optional_text(site, "site", "a site name"), optional_text(body, "body", "a body name"),
+                                 joint_names_arg(joints, "joints"));
 }
 
 std::string model_path_arg(py::handle path, const char* name) {
-  const std::string p = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+  const py::module_ os = py::module_::import("os");
+  const auto refuse = [&](const std::string& got) {
+    throw py::type_error(std::string(name) + " must be a file path (str or os.PathLike), got " + got);
+  };
+  // bytes are refused, as the experiments' text parameters refuse them: one kind of path for
+  // every function (os.fsdecode gives the str of a bytes path).
+  if (py::isinstance<py::bytes>(path)) refuse("bytes (decode it with os.fsdecode)");
+  if (!py::isinstance<py::str>(path) && !py::isinstance(path, os.attr("PathLike"))) refuse(type_name(path));
+  const py::object text = os.attr("fspath")(path);
+  if (!py::isinstance<py::str>(text)) refuse(type_name(path) + " whose os.fspath is " + type_name(text));
+  // The OS's bytes, as open() encodes a str (undecodable names arrive as surrogate escapes).
+  const std::string p = os.attr("fsencode")(text).cast<std::string>();
   if (p.empty())
     throw ArgumentError(std::string(name) + " is empty; give a model file, or None for the embedded SO-101");
+  if (p.find('\0') != std::string::npos) throw ArgumentError(std::string(name) + " contains a NUL byte; no file name has one");
   return p;
 }
 
 double real_number(py::handle v, const char* name) {
   if (py::isinstance<py::bool_>(v) || !PyNumber_Check(v.ptr()) || PyComplex_Check(v.ptr()))
-    throw py::type_error(std::string(name) + " must be a real number, got " + py::repr(v).cast<std::string>());
+    throw py::type_error(std::string(name) + " must be a real number, got " + type_name(v));
   const double x = PyFloat_AsDouble(v.ptr());
   if (x == -1 && PyErr_Occurred()) {
+    const bool overflow = PyErr_ExceptionMatches(PyExc_OverflowError);
     PyErr_Clear();
-    throw ArgumentError(std::string(name) + " must be a finite real number, got " + py::repr(v).cast<std::string>());
+    if (overflow) throw ArgumentError(std::string(name) + " is too large for a float64");
+    throw py::type_error(std::string(name) + " must be a real number, got " + type_name(v));  // an array, ...
   }
   return x;
 }
@@ -817,7 +885,7 @@ long long whole_number(py::handle v, const char* name, long long lo, long long h
   const std::string range = std::to_string(lo) + " to " + std::to_string(hi);
   if (!n || py::isinstance<py::bool_>(v)) {
     PyErr_Clear();
-    throw py::type_error(std::string(name) + " must be a whole number (" + range + "), got " + py::repr(v).cast<std::string>());
+    throw py::type_error(std::string(name) + " must be a whole number (" + range + "), got " + type_name(v));
   }
   int overflow = 0;
   const long long x = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
@@ -830,8 +898,8 @@ namespace {
 
 const char* kLoadDoc = R"(Load an arm: a model file and the chain from the world to one end frame.
 
-path    MJCF file (str or os.PathLike); None: the embedded SO-101 scene.
-site    end-frame site (default "gripperframe"); ignored when body is given.
+path    MJCF or URDF file (str or os.PathLike; bytes are refused); None: the embedded SO-101 scene.
+site    end-frame site; None: "gripperframe", unless body is given (both: ValueError).
 body    end-frame body instead of a site.
 joints  list of joint names that become the chain coordinates, in that order; None: every
         joint on the path. Other joints on the path are held at their qpos0.
@@ -918,6 +986,10 @@ void init_module(py::module_& m) {
       if (p) std::rethrow_exception(p);
     } catch (const ModelError& e) {
       PyErr_SetString(model_error.ptr(), e.what());
+    } catch (const experiments::MemoryLimitError& e) {
+      PyErr_SetString(PyExc_MemoryError, e.what());
+    } catch (const std::bad_alloc&) {
+      PyErr_SetString(PyExc_MemoryError, experiments::out_of_memory().what());
     } catch (const ArgumentError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const InputError& e) {
@@ -957,12 +1029,13 @@ void init_module(py::module_& m) {
 
   py::class_<Arm> arm_class(m, "Arm", "A loaded arm: the model and its chain, extracted once. Make one with armkin.load.");
   arm_class
-      .def(py::init([](py::object path, const std::string& site, std::optional<std::string> body, py::object joints) {
+      .def(py::init([](py::object path, py::object site, py::object body, py::object joints) {
+             const ChainSpec spec = make_spec(site, body, joints);
              std::string p;
              if (!path.is_none()) p = model_path_arg(path, "path");
-             return std::make_unique<Arm>(p, make_spec(site, body, joints));
+             return std::make_unique<Arm>(p, spec);
            }),
-           py::arg("path") = py::none(), py::arg("site") = "gripperframe", py::arg("body") = py::none(),
+           py::arg("path") = py::none(), py::arg("site") = py::none(), py::arg("body") = py::none(),
            py::arg("joints") = py::none(), kLoadDoc)
       .def_property_readonly("n", &Arm::n, "number of chain coordinates")
       .def_property_readonly("joint_names", [](const Arm& a) { return a.chain().coord_names(); },
@@ -997,14 +1070,31 @@ void init_module(py::module_& m) {
   m.attr("KINEMATIC_FIELDS") = py::tuple(py::cast(kinematic_field_names()));
   m.def(
       "_arm_from_arrays",
-      [](const py::dict& sizes, const py::dict& arrays, const py::bytes& names, const std::string& site,
-         std::optional<std::string> body, py::object joints) {
-        return std::make_unique<Arm>(kinematic_arrays_from(sizes, arrays, names), make_spec(site, body, joints));
+      [](const py::dict& sizes, const py::dict& arrays, const py::bytes& names, py::object site, py::object body,
+         py::object joints) {
+        const ChainSpec spec = make_spec(site, body, joints);
+        return std::make_unique<Arm>(kinematic_arrays_from(sizes, arrays, names), spec);
       },
-      py::arg("sizes"), py::arg("arrays"), py::arg("names"), py::arg("site") = "gripperframe",
+      py::arg("sizes"), py::arg("arrays"), py::arg("names"), py::arg("site") = py::none(),
       py::arg("body") = py::none(), py::arg("joints") = py::none(),
       "An Arm from a compiled model's arrays (see armkin.from_mujoco, which calls it).");
 
+  // The converters, for armkin.lerobot's arguments: the same rules and words as Arm's.
+  m.def("_as_float64", [](py::handle x, py::handle name) { return as_float64(x, text_arg(name, "name", "").c_str()); },
+        py::arg("x"), py::arg("name"), "x as a float64 array (ValueError naming `name` for complex or non-numeric x).");
+  m.def("_real_number", [](py::handle x, py::handle name) { return real_number(x, text_arg(name, "name", "").c_str()); },
+        py::arg("x"), py::arg("name"), "x as a float (TypeError naming `name` for anything but a real number).");
+  m.def(
+      "_optional_text",
+      [](py::handle x, py::handle name, py::handle what) {
+        return optional_text(x, text_arg(name, "name", "").c_str(), text_arg(what, "what", "").c_str());
+      },
+      py::arg("x"), py::arg("name"), py::arg("what"), "x, a str or None (TypeError naming `name` otherwise).");
+  m.def(
+      "_joint_names", [](py::handle x, py::handle name) { return joint_names_arg(x, text_arg(name, "name", "").c_str()); },
+      py::arg("x"), py::arg("name"), "x, None or a list or tuple of str (TypeError naming `name` otherwise).");
+  m.def("_check_path", [](py::handle x, py::handle name) { model_path_arg(x, text_arg(name, "name", "").c_str()); },
+        py::arg("x"), py::arg("name"), "None when x is a file path (str or os.PathLike) as load takes one.");
   m.def("_output_cache", &BlockCache::stats,
         "The cache of large batch outputs (see Arm.fk): {'blocks', 'bytes'} held now, free for the next "
         "batch, and the bounds {'max_blocks', 'max_bytes', 'min_array_bytes'}.");

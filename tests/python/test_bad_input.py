@@ -210,3 +210,290 @@ def test_mujoco_warnings_never_reach_stdout(tmp_path, capfd):
         warnings.simplefilter("always")
         armkin.load(str(p), site="tip")
     assert capfd.readouterr().out == ""
+
+
+# ---- Issue 38: the error contract at the Python face -----------------------------------------
+import inspect  # noqa: E402
+import os  # noqa: E402
+import pathlib  # noqa: E402
+import re  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+import armkin.experiments as ex  # noqa: E402
+from conftest import SANITIZED  # noqa: E402
+
+
+def one_line_naming(e, name):
+    text = str(e.value)
+    assert "\n" not in text and len(text) < 300, text
+    assert "incompatible function arguments" not in text and "Unable to cast" not in text, text
+    assert "error_already_set" not in text, text
+    assert re.search(r"(?<![\w])" + re.escape(name) + r"(?![\w])", text), (name, text)
+    return text
+
+
+def params_of(f):
+    """A public function's parameter names: its signature, or pybind11's first docstring line."""
+    try:
+        return [p for p in inspect.signature(f).parameters if p != "self"]
+    except ValueError:
+        head = (f.__init__ if isinstance(f, type) else f).__doc__.split("\n")[0]
+        inner = head[head.index("(") + 1:head.rindex(")")]
+        return [a.split(":")[0].strip() for a in re.split(r",\s*(?![^\[]*\])", inner) if a.split(":")[0].strip() != "self"]
+
+
+@pytest.fixture(scope="module")
+def kin():
+    return RobotKinematics(so101_scene(), target_frame_name="gripperframe")
+
+
+def public_calls(arm, kin):
+    """(label, function, good values for its required parameters) for every public function:
+    armkin's, Arm's methods, every experiment and the LeRobot class's."""
+    import mujoco
+    model = mujoco.MjModel.from_xml_path(so101_scene())
+    q, T = np.zeros(5), kin.forward_kinematics(np.zeros(5))
+    good = dict(q=q, target=[0.2, 0, 0.1], count=2, model=model, urdf_path=so101_scene(), joint_pos_deg=q,
+                current_joint_pos=q, desired_ee_pose=T, a="a.xml", b="b.xml")
+    calls = [("armkin.load", armkin.load, {}), ("armkin.from_mujoco", armkin.from_mujoco, {"model": model}),
+             ("armkin.Arm", armkin.Arm, {}), ("RobotKinematics", RobotKinematics, {"urdf_path": so101_scene()})]
+    for name in dir(armkin.Arm):
+        f = getattr(arm, name)
+        if not name.startswith("_") and callable(f):
+            calls.append((f"Arm.{name}", f, good))
+    for name in ex.__all__:
+        calls.append((f"experiments.{name}", getattr(ex, name), dict(good, model=None)))
+    for name in ("forward_kinematics", "inverse_kinematics", "compute_frame_jacobian", "get_joint_v_offsets"):
+        calls.append((f"RobotKinematics.{name}", getattr(kin, name), good))
+    return calls
+
+
+WRONG_TYPES = [object(), 1j, b"x", {"k": 1}]
+
+
+def test_every_parameter_of_every_function_refuses_a_wrong_type_in_one_line(arm, kin, capfd):
+    calls = public_calls(arm, kin)
+    labels = {c[0] for c in calls}
+    assert {"Arm.ik", "Arm.random_poses", "experiments.fk_diff", "experiments.model_diff"} <= labels
+    tried = 0
+    for label, f, good in calls:
+        names = params_of(f)
+        sig_required = [n for n in names if n in good and (label.startswith("Arm.") or label.startswith("Robot")
+                                                            or n in ("a", "b", "model", "urdf_path"))]
+        for name in names:
+            for wrong in WRONG_TYPES:
+                kwargs = {n: good[n] for n in sig_required if n != name}
+                if label.startswith("experiments.") and name not in ("a", "b"):
+                    kwargs = {n: v for n, v in kwargs.items() if n in ("a", "b")}
+                if label == "experiments.calibrate" and name != "simulate":
+                    kwargs["simulate"] = True
+                kwargs[name] = wrong
+                with pytest.raises((TypeError, ValueError)) as e:
+                    f(**kwargs)
+                one_line_naming(e, name)
+                tried += 1
+    assert tried > 400
+    assert capfd.readouterr().out == ""
+
+
+@pytest.mark.parametrize("call, kind, name", [
+    (lambda a: armkin.load(site=123), TypeError, "site"),
+    (lambda a: armkin.load(body=4.5), TypeError, "body"),
+    (lambda a: armkin.load(joints="shoulder_pan"), ValueError, "joints"),
+    (lambda a: armkin.load(joints=7), TypeError, "joints"),
+    (lambda a: armkin.load(joints=["shoulder_pan", 3]), TypeError, "joints"),
+    (lambda a: a.random_poses(2, seed=-1), ValueError, "seed"),
+    (lambda a: a.random_poses(2, seed=2**64), ValueError, "seed"),
+    (lambda a: a.random_poses(2, seed="1"), TypeError, "seed"),
+    (lambda a: a.random_poses(-3), ValueError, "count"),
+    (lambda a: a.random_poses(2.0), TypeError, "count"),
+    (lambda a: a.ik([0.2, 0, 0.1], seed=1.5), TypeError, "seed"),
+    (lambda a: a.ik([0.2, 0, 0.1], method=None), TypeError, "method"),
+    (lambda a: a.ik([0.2, 0, 0.1], usable="yes"), TypeError, "usable"),
+    (lambda a: a.ik([0.2, 0, 0.1], tol=np.zeros((3, 3))), TypeError, "tol"),
+    (lambda a: a.fk(np.zeros((5000, 5)), threads=np.zeros((4, 4))), TypeError, "threads"),
+    (lambda a: armkin.from_mujoco(object()), TypeError, "model"),
+    (lambda a: ex.fk_diff(site=5), TypeError, "site"),
+])
+def test_wrong_types_name_the_parameter(arm, call, kind, name):
+    with pytest.raises(kind) as e:
+        call(arm)
+    one_line_naming(e, name)
+
+
+def test_numpy_seeds_and_flags_pass(arm):
+    assert np.array_equal(arm.random_poses(3, seed=np.uint64(7)), arm.random_poses(3, seed=7))
+    assert arm.ik([0.2, 0, 0.1], seed=np.int32(3), usable=np.bool_(False)).ok
+
+
+def test_site_none_is_the_default_everywhere():
+    import mujoco
+    assert armkin.load(site=None).end_frame == "gripperframe"
+    assert armkin.Arm(so101_scene(), site=None).end_frame == "gripperframe"
+    assert armkin.load(site=None, body="gripper").end_frame == "gripper"
+    model = mujoco.MjModel.from_xml_path(so101_scene())
+    assert armkin.from_mujoco(model, site=None).end_frame == "gripperframe"
+    assert armkin.from_mujoco(model, body="gripper").end_frame == "gripper"
+    assert ex.fk_diff(poses=3, site=None)["worst_position_m"] < 1e-9
+
+
+def test_site_and_body_both_are_refused_by_every_face(tmp_path):
+    import mujoco
+    model = mujoco.MjModel.from_xml_path(so101_scene())
+    calls = [lambda: armkin.load(site="gripperframe", body="gripper"),
+             lambda: armkin.load(so101_scene(), site="x", body="tool"),
+             lambda: armkin.Arm(site="", body="gripper"),
+             lambda: armkin.from_mujoco(model, site="gripperframe", body="gripper"),
+             lambda: ex.fk_diff(poses=3, site="gripperframe", body="gripper"),
+             lambda: ex.workspace(samples=10, site="gripperframe", body="gripper")]
+    for call in calls:
+        with pytest.raises(ValueError, match=r"^give site or body, not both$"):
+            call()
+    for args in (["fk-diff", "--site", "gripperframe", "--body", "gripper"],
+                 ["jacobian-diff", "--body", "gripper", "--site", "x"],
+                 ["render", "--pose", "0,0,0,0,0", "--site", "gripperframe", "--body", "gripper", "--out",
+                  str(tmp_path / "x.png")]):
+        code, out, err = run_cli(*args)
+        assert (code, out, err) == (2, "", "armkin: error: give --site or --body, not both\n"), args
+    assert not (tmp_path / "x.png").exists()
+
+
+def test_empty_names_are_refused_not_read_as_not_given():
+    for kwargs, needle in [(dict(site=""), "site is empty"), (dict(joints=["shoulder_pan", ""]), "an empty joint name"),
+                           (dict(joints=()), "joints is empty"), (dict(body=""), "body is empty")]:
+        with pytest.raises(ValueError, match=needle):
+            armkin.load(**kwargs)
+    code, out, err = run_cli("fk-diff", "--joints", "shoulder_pan,,elbow_flex")
+    assert code == 2 and out == "" and err == "armkin: error: --joints: an empty joint name; give joint names\n"
+
+
+@pytest.mark.parametrize("threads, kind", [(0, ValueError), (65, ValueError), (-1, ValueError), (10**30, ValueError),
+                                           (1.5, TypeError), ("2", TypeError)])
+def test_threads_is_checked_on_single_poses_as_on_batches(arm, threads, kind):
+    q = np.zeros(5)
+    for call in (lambda t: arm.fk(q, threads=t), lambda t: arm.fk(list(q), threads=t),
+                 lambda t: arm.jacobian(q, threads=t), lambda t: arm.ik([0.2, 0, 0.1], threads=t)):
+        with pytest.raises(kind) as single:
+            call(threads)
+    with pytest.raises(kind) as batch:
+        arm.fk(np.zeros((5000, 5)), threads=threads)
+    assert str(single.value) == str(batch.value)  # the same rule and words
+    assert arm.fk(q, threads=1)[0].shape == (3,)
+
+
+def test_lerobot_refuses_complex_input_as_arm_fk_does(arm, kin):
+    z = np.zeros(6, dtype=complex)
+    with pytest.raises(ValueError) as fk_error:
+        arm.fk(np.zeros(5, dtype=complex))
+    for call, name in [(lambda: kin.forward_kinematics(z), "joint_pos_deg"),
+                       (lambda: kin.forward_kinematics([0, 0, 0, 0, 1j]), "joint_pos_deg"),
+                       (lambda: kin.inverse_kinematics(z, np.eye(4)), "current_joint_pos"),
+                       (lambda: kin.inverse_kinematics(np.zeros(5), np.eye(4, dtype=np.complex64)), "desired_ee_pose"),
+                       (lambda: kin.compute_frame_jacobian(z), "joint_pos_deg")]:
+        with pytest.raises(ValueError) as e:
+            call()
+        assert one_line_naming(e, name).startswith(name + " is complex (")
+        assert str(e.value).split("); ", 1)[1] == str(fk_error.value).split("); ", 1)[1]  # Arm.fk's words
+
+
+@pytest.mark.parametrize("kwargs, kind, name", [
+    (dict(position_weight="1"), TypeError, "position_weight"),
+    (dict(position_weight=None), TypeError, "position_weight"),
+    (dict(orientation_weight=[0.1]), TypeError, "orientation_weight"),
+    (dict(orientation_weight=1j), TypeError, "orientation_weight"),
+    (dict(position_weight=float("nan")), ValueError, "position_weight"),
+])
+def test_lerobot_weights_name_the_parameter(kin, kwargs, kind, name):
+    T = kin.forward_kinematics(np.zeros(5))
+    with pytest.raises(kind) as e:
+        kin.inverse_kinematics(np.zeros(5), T, **kwargs)
+    one_line_naming(e, name)
+    kin.inverse_kinematics(np.zeros(5), T, position_weight=np.float32(2), orientation_weight=0)
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), -float("inf")])
+def test_non_finite_rotation_is_named_a_rotation(arm, bad):
+    R = np.eye(3)
+    R[1, 2] = bad
+    for target in ([0.2, 0, 0.1], [[0.2, 0, 0.1], [0.1, 0, 0.1]]):
+        with pytest.raises(ValueError) as e:
+            arm.ik(target, rotation=R)
+        text = one_line_naming(e, "rotation")
+        assert text == f"rotation[1, 2] is {bad}; a rotation's entries must be finite", text
+        assert "joint coordinates" not in text
+    with pytest.raises(ValueError) as e:
+        arm.ik([0.2, 0, 0.1], direction=("x", (0, bad, 1)))
+    assert one_line_naming(e, "direction") == "direction must be three finite numbers"
+
+
+def test_model_paths_name_the_parameter_and_bytes_are_refused(tmp_path):
+    cases = [(lambda: armkin.load(123), TypeError, "path", "got int"),
+             (lambda: armkin.load(b"/no/such.xml"), TypeError, "path", "got bytes"),
+             (lambda: armkin.load(4.5), TypeError, "path", "got float"),
+             (lambda: armkin.load("models/a\0b.xml"), ValueError, "path", "NUL byte"),
+             (lambda: ex.fk_diff(model=123), TypeError, "model", "got int"),
+             (lambda: ex.fk_diff(model=b"scene.xml"), TypeError, "model", "got bytes"),
+             (lambda: ex.lesson(model=["scene.xml"]), TypeError, "model", "got list"),
+             (lambda: RobotKinematics(b"robot.urdf"), TypeError, "urdf_path", "got bytes"),
+             (lambda: RobotKinematics(42), TypeError, "urdf_path", "got int")]
+    for call, kind, name, words in cases:
+        with pytest.raises(kind) as e:
+            call()
+        assert words in one_line_naming(e, name)
+    # str and os.PathLike paths work alike.
+    scene = so101_scene()
+    assert armkin.load(pathlib.Path(scene)).n == armkin.load(scene).n == 5
+
+
+# ---- memory sized by the input: checked before anything is allocated ---------------------------
+HUGE = 3 * 10**8  # poses: 12 GB of angles as float64, 29 GB of fk outputs
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda a: a.fk(np.broadcast_to(np.zeros(5), (HUGE, 5))), "q"),
+    (lambda a: a.fk(np.broadcast_to(np.zeros(5, dtype=np.float32), (HUGE, 5))), "q"),
+    (lambda a: a.jacobian(np.broadcast_to(np.zeros(5), (10**8, 5))), "q"),
+    (lambda a: a.ik(np.broadcast_to(np.array([0.2, 0, 0.1]), (10**9, 3))), "target"),
+    (lambda a: a.random_poses(10**9), "count"),
+])
+def test_batches_too_large_for_memory_are_one_line_memory_errors(arm, call, name):
+    with pytest.raises(MemoryError) as e:
+        call(arm)
+    text = one_line_naming(e, name)
+    assert re.search(r"needs [\d.]+ GB .*over the [\d.]+ [GM]B allowed \(half this machine's memory\)$", text), text
+    assert arm.fk(np.zeros((10, 5)))[0].shape == (10, 3)  # the arm is as it was
+
+
+LIMITED = r"""
+import resource, sys
+import numpy as np
+import armkin
+arm = armkin.load()
+with open("/proc/self/statm") as f:
+    mapped = int(f.read().split()[0]) * resource.getpagesize()
+resource.setrlimit(resource.RLIMIT_AS, (mapped + 400 * 2**20, resource.RLIM_INFINITY))
+assert arm.fk(np.broadcast_to(np.zeros(5), (10**4, 5)))[0].shape == (10**4, 3)  # within the limit: computed
+for call in (lambda: arm.fk(np.broadcast_to(np.zeros(5), (5 * 10**6, 5))),   # 680 MB
+             lambda: arm.jacobian(np.broadcast_to(np.zeros(5), (2 * 10**6, 5))),  # 560 MB
+             lambda: arm.random_poses(2 * 10**7)):                                 # 800 MB
+    try:
+        call()
+        sys.exit("no MemoryError")
+    except MemoryError as e:
+        print(e)
+"""
+
+
+def test_batches_are_checked_against_the_address_space_limit():
+    if SANITIZED:
+        pytest.skip("ASan's shadow memory needs an unlimited address space")
+    p = subprocess.run([sys.executable, "-c", LIMITED], capture_output=True, text=True, timeout=300,
+                       env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.splitlines()
+    assert len(lines) == 3, p.stdout
+    for line, head in zip(lines, ["q of shape (5000000, 5) needs", "q of shape (2000000, 5) needs",
+                                  "count 20000000 needs 800 MB for its (20000000, 5) poses"]):
+        assert line.startswith(head), line
+        assert "allowed (the address-space limit (ulimit -v) less what is mapped)" in line, line

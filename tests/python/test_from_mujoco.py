@@ -100,7 +100,7 @@ def one_line(e):
 
 @pytest.mark.parametrize("bad", [None, "so101.xml", 3, {"body_pos": np.zeros((2, 3))}])
 def test_not_an_mjmodel_is_a_type_error(bad):
-    with pytest.raises(TypeError, match=r"^from_mujoco needs a mujoco.MjModel, got ") as e:
+    with pytest.raises(TypeError, match=r"^model must be a mujoco.MjModel, got ") as e:
         armkin.from_mujoco(bad)
     one_line(e)
 

@@ -99,7 +99,7 @@ def test_ik_degrees_in_and_out_gripper_passed_through(model):
     assert np.all(np.deg2rad(out) >= arm.lower - 1e-12) and np.all(np.deg2rad(out) <= arm.upper + 1e-12)
     with pytest.raises(ValueError, match=r"desired_ee_pose must have shape \(4, 4\)"):
         kin.inverse_kinematics(start, np.eye(3))
-    with pytest.raises(ValueError, match="joint positions must have at least 5 values"):
+    with pytest.raises(ValueError, match="joint_pos_deg must have at least 5 values"):
         kin.forward_kinematics([0, 0, 0])
 
 

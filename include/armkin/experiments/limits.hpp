@@ -6,6 +6,7 @@
 #include <string>
 
 #include "armkin/batch.hpp"
+#include "armkin/experiments/params.hpp"
 
 namespace armkin::experiments {
 
@@ -22,5 +23,42 @@ constexpr int kMaxThreads = kMaxBatchThreads;  // workspace --threads, and every
 // Throws ParamError "{name} must be from 1 to MAX, got VALUE" unless 1 <= value <= max (`flag` is
 // the parameter marked in braces, "{poses}"; armkin/experiments/params.hpp).
 void check_count(const std::string& flag, long long value, long long max);
+
+// Memory sized by the input. The budget is half the machine's physical memory (the rest is left
+// to everything else), or less when the address-space limit (RLIMIT_AS, `ulimit -v`) leaves less
+// room above what the process has mapped now. Every size check calls check below.
+struct MemoryBudget {
+  double bytes = 0;
+  const char* why = "";  // "half this machine's memory" or "the address-space limit (ulimit -v) ..."
+};
+MemoryBudget memory_budget();
+// "1.5 GB", "640 MB".
+std::string human_bytes(double bytes);
+
+// A request over the budget, or one the allocator then refused (std::bad_alloc): a ParamError
+// (the CLI exits 2 naming the flag; Python raises MemoryError naming the parameter).
+class MemoryLimitError : public ParamError {
+ public:
+  using ParamError::ParamError;
+};
+
+// A scope that allocates `bytes` for a parameter. The constructor throws MemoryLimitError
+// "HEAD X DETAIL, over the Y allowed (WHY)TAIL" when the budget cannot hold it; head names the
+// parameter marked ("{voxel} 1e-05 m is too small: its grids need"). A std::bad_alloc thrown
+// while the scope is alive is then blamed on it by out_of_memory(), also after the scope has
+// been left by that exception (the record stays for the catch; a normal exit clears it).
+class MemoryRequest {
+ public:
+  MemoryRequest(double bytes, std::string head, std::string detail = "", std::string tail = "");
+  ~MemoryRequest();
+  MemoryRequest(const MemoryRequest&) = delete;
+  MemoryRequest& operator=(const MemoryRequest&) = delete;
+
+ private:
+  int exceptions_;
+};
+// A std::bad_alloc on this thread as a MemoryLimitError naming the request that asked for it
+// ("... more than this process could allocate"), or the input in general when none is known.
+MemoryLimitError out_of_memory();
 
 }  // namespace armkin::experiments

@@ -154,6 +154,13 @@ class Args {
   std::map<std::string, std::string> given_;
 };
 
+// The chain both faces resolve from what their user gave (nullopt: not given): the end frame is
+// `site`, "gripperframe" when neither site nor body is given; `joints` the coordinates (nullopt:
+// every joint on the path). Throws ParamError naming them for site and body both given, or an
+// empty site, body, joint list or joint name (each would read as "not given").
+ChainSpec chain_spec(const std::optional<std::string>& site, const std::optional<std::string>& body,
+                     const std::optional<std::vector<std::string>>& joints);
+
 // A Config holding the model and chain both faces resolved, for the experiment to fill in.
 template <class Config>
 Config chain_config(const Args& args) {
