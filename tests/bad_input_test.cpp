@@ -441,6 +441,28 @@ TEST(BadInput, MemoryUnderAnAddressSpaceLimit) {
   const RunResult ok = limited("1000000", "workspace --voxel 0.01 --samples 1000 --json");
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_GT(ok.json()["reachable"]["all_l"].get<double>(), 0);
+
+  // The pose counts' arrays grow with the chain: 1e6 poses of a 201-joint chain need 1.6 GB.
+  std::string xml = "<mujoco><worldbody>", close;
+  for (int i = 0; i < 67; ++i) {
+    xml += "<body name='b" + std::to_string(i) + "' pos='0 0 0.01'>";
+    for (const char* axis : {"1 0 0", "0 1 0", "0 0 1"})
+      xml += "<joint name='j" + std::to_string(i) + axis[0] + axis[2] + "' axis='" + axis + "' range='-1 1'/>";
+    xml += "<geom size='0.005' mass='0.01'/>";
+    close += "</body>";
+  }
+  const std::string model = write_temp_xml(xml + close + "</worldbody></mujoco>", "joints201");
+  for (const std::string command : {"fk-diff", "jacobian-diff", "rank"}) {
+    const std::string args = command + " --model " + model + " --body b66 --poses ";
+    SCOPED_TRACE(args);
+    const RunResult r = limited("1000000", args + "1000000");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err_lines(), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("armkin: error: --poses 1000000 need 1.6", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("allowed (the address-space limit (ulimit -v) less what is mapped)"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(limited("1000000", args + "20 --json").code, 0);
+  }
 }
 
 // ---------------------------------------------------------------------------- issue 27, items 4-11

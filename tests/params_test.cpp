@@ -39,6 +39,26 @@ TEST(Params, MessagesNameTheParameterOrItsFlag) {
   EXPECT_EQ(cli::cli_message(ParamError("{a} is empty")), "A is empty");
 }
 
+// The chain options' one rule, for both faces: the default end frame, and what is refused.
+TEST(Params, ChainSpecResolvesTheEndFrameOnce) {
+  using Names = std::optional<std::vector<std::string>>;
+  EXPECT_EQ(chain_spec(std::nullopt, std::nullopt, std::nullopt).site, "gripperframe");
+  const ChainSpec body = chain_spec(std::nullopt, "gripper", Names({"a", "b"}));
+  EXPECT_EQ(body.body, "gripper");
+  EXPECT_EQ(body.joints, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(chain_spec("tip", std::nullopt, std::nullopt).site, "tip");
+  const std::pair<std::string, std::string> both{"give site or body, not both", "give --site or --body, not both"};
+  EXPECT_EQ(messages_of([] { chain_spec("tip", "gripper", std::nullopt); }), both);
+  EXPECT_EQ(messages_of([] { chain_spec("", "gripper", std::nullopt); }), both);
+  EXPECT_EQ(messages_of([] { chain_spec("", std::nullopt, std::nullopt); }).second,
+            "--site is empty; give a site name (or --body)");
+  EXPECT_EQ(messages_of([] { chain_spec(std::nullopt, "", std::nullopt); }).first, "body is empty; give a body name");
+  EXPECT_EQ(messages_of([] { chain_spec(std::nullopt, std::nullopt, Names(std::vector<std::string>{})); }).first,
+            "joints is empty; give joint names, or none for every joint on the path");
+  EXPECT_EQ(messages_of([] { chain_spec(std::nullopt, std::nullopt, Names({"a", ""})); }).second,
+            "--joints: an empty joint name; give joint names");
+}
+
 TEST(Params, GettersApplyDefaultsAndBounds) {
   const ExperimentParams& d = find_experiment("fk-diff")->params();
   Args args(d);

@@ -262,6 +262,7 @@ BenchResult run_bench(const BenchConfig& config) {
   // The same inputs for every side, drawn before any timing: poses (chain coordinates and the
   // matching full qpos), and IK targets that are end-frame positions of other random poses.
   Rng rng(config.seed);
+  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * (n + nq), "for their joint coordinates");
   std::vector<double> q(static_cast<size_t>(config.poses) * n), qpos(static_cast<size_t>(config.poses) * nq);
   for (int i = 0; i < config.poses; ++i) {
     sample_q(chain, rng, &q[static_cast<size_t>(i) * n]);

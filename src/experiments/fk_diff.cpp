@@ -125,6 +125,7 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   // Every pose first, then MuJoCo's answers pose by pose.
   const int n = chain.dof();
   Rng rng(config.seed);
+  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * n, "for their joint coordinates");
   std::vector<double> qs(static_cast<size_t>(config.poses) * n);
   for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * n);
 
@@ -248,6 +249,7 @@ BreakResult run_break(const BreakConfig& config) {
   }
 
   Rng rng(config.seed);
+  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * chain.dof(), "for their joint coordinates");
   std::vector<double> qs(static_cast<size_t>(config.poses) * chain.dof());
   for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * chain.dof());
 

@@ -47,6 +47,7 @@ JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
 
   // Every pose first, then MuJoCo's answers pose by pose.
   Rng rng(config.seed);
+  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * n, "for their joint coordinates");
   std::vector<double> qs(static_cast<size_t>(config.poses) * n);
   for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * n);
 
@@ -129,6 +130,8 @@ EpsSweepResult run_eps_sweep(const EpsSweepConfig& config) {
   // The poses and MuJoCo's Jacobian at each, computed once and shared by every step.
   Rng rng(config.seed);
   const size_t dof = static_cast<size_t>(n);
+  const MemoryRequest memory =
+      count_memory("{poses}", config.poses, 8.0 * 4 * dof, "for their joint coordinates and reference Jacobians");
   std::vector<double> qs(config.poses * dof), ref_jacp(config.poses * 3 * dof);
   mj::ReferencePose ref;
   for (int k = 0; k < config.poses; ++k) {
@@ -223,6 +226,7 @@ RankResult run_rank(const RankConfig& config) {
   Rng rng(config.seed);
   FkWorkspace ws(chain);
   const size_t dof = static_cast<size_t>(n);
+  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * (dof + 2), "for their joint coordinates");
   std::vector<double> qs(config.poses * dof), jac(6 * dof);
   // jacobian() writes row-major jacp then jacr, so the buffer is the 6 x n matrix [jacp; jacr].
   const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J_map(

@@ -68,6 +68,10 @@ MemoryRequest::~MemoryRequest() {
   if (std::uncaught_exceptions() == exceptions_) t_request.reset();
 }
 
+MemoryRequest count_memory(const std::string& flag, long long count, double bytes_each, const std::string& what) {
+  return MemoryRequest(static_cast<double>(count) * bytes_each, flag + " " + std::to_string(count) + " need", " " + what);
+}
+
 MemoryLimitError out_of_memory() {
   std::optional<Request> r;
   r.swap(t_request);

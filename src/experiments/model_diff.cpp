@@ -1,4 +1,5 @@
 #include "armkin/experiments/model_diff.hpp"
+#include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/json.hpp"
 #include "armkin/experiments/params.hpp"
 
@@ -358,6 +359,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     }
   }
   Rng rng(config.seed);
+  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * (n + 4), "for their joint coordinates and gaps");
   std::vector<double> qs(static_cast<size_t>(config.poses) * n);
   for (int k = 0; k < config.poses; ++k)
     for (int c = 0; c < n; ++c) qs[static_cast<size_t>(k) * n + c] = rng.uniform(ranges[c].lower, ranges[c].upper);

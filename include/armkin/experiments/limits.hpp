@@ -57,6 +57,9 @@ class MemoryRequest {
  private:
   int exceptions_;
 };
+// The request of `count` items of `bytes_each` (a count flag's arrays), named by the flag
+// marked: "{poses} 1000000 need 160 MB for their joint coordinates, over the ...".
+MemoryRequest count_memory(const std::string& flag, long long count, double bytes_each, const std::string& what);
 // A std::bad_alloc on this thread as a MemoryLimitError naming the request that asked for it
 // ("... more than this process could allocate"), or the input in general when none is known.
 MemoryLimitError out_of_memory();
