@@ -124,7 +124,8 @@ class RobotKinematics:
         origin with the world's axes (placo's LOCAL_WORLD_ALIGNED). Columns follow joint_names
         (default: this object's joint_names); joints that do not move the frame give zeros."""
         q = np.deg2rad(self._angles(joint_pos_deg, "joint_pos_deg"))
-        frame = _optional_text(frame_name, "frame_name", "a link or site name") or self.target_frame_name
+        frame = _optional_text(frame_name, "frame_name", "a link or site name")
+        frame = self.target_frame_name if frame is None else frame
         if frame == self.target_frame_name:
             J, names = self._arm.jacobian(q[self._index]), self._arm.joint_names
         else:

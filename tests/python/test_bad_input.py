@@ -397,6 +397,17 @@ def test_lerobot_refuses_complex_input_as_arm_fk_does(arm, kin):
         assert str(e.value).split("); ", 1)[1] == str(fk_error.value).split("); ", 1)[1]  # Arm.fk's words
 
 
+def test_lerobot_names_are_never_read_as_not_given(kin):
+    with pytest.raises(ValueError, match="body is empty"):
+        kin.compute_frame_jacobian(np.zeros(5), frame_name="")
+    with pytest.raises(TypeError) as e:
+        kin.compute_frame_jacobian(np.zeros(5), joint_names=5)
+    one_line_naming(e, "joint_names")
+    with pytest.raises(ValueError) as e:
+        kin.forward_kinematics([0, 0, float("nan"), 0, 0])
+    assert one_line_naming(e, "joint_pos_deg") == "joint_pos_deg must be finite"
+
+
 @pytest.mark.parametrize("kwargs, kind, name", [
     (dict(position_weight="1"), TypeError, "position_weight"),
     (dict(position_weight=None), TypeError, "position_weight"),
