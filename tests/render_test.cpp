@@ -238,6 +238,112 @@ TEST(Render, UpstreamArmGhostShowsBelowTheHorizon) {
   EXPECT_EQ(mj::encode_png(b), mj::encode_png(mj::render(arm.model.get(), arm.chain, g)));
 }
 
+// ---- pictures that would show none of the arm: errors, not pictures ---------------------------
+
+void refused_picture(const mjModel_* m, const Chain& chain, const mj::RenderConfig& c, const std::string& needle) {
+  try {
+    mj::render(m, chain, c);
+    ADD_FAILURE() << "a picture was drawn; expected: " << needle;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(needle), std::string::npos) << what;
+    EXPECT_LT(what.size(), 400u) << "no number printed with hundreds of digits: " << what;
+  }
+}
+
+// One hinge arm along +x at the origin, and (with_wall) an opaque wall at x = 1 between it and a
+// camera 2 m out along +x.
+std::string wall_xml(bool with_wall) {
+  return std::string("<mujoco><worldbody>") +
+         (with_wall ? "<geom name='wall' type='box' pos='1 0 0.1' size='0.05 2 2' rgba='0.5 0.5 0.5 1'/>" : "") +
+         "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1' range='-1 1' limited='true'/>"
+         "<geom type='capsule' fromto='0 0 0 0.2 0 0' size='0.03'/><site name='tip' pos='0.2 0 0'/></body>"
+         "</worldbody></mujoco>";
+}
+
+TEST(Render, ACameraThatSeesNoneOfTheArmIsRefused) {
+  ARMKIN_REQUIRE_RENDERER();
+  const mj::Arm& arm = embedded();
+  const std::string none = "the picture would show none of the arm: no pixel of its geoms is in view of the camera";
+  // Looking away from the arm: 3 m out along +x, looking further out, and straight down at the
+  // floor 2 m beside it.
+  mj::RenderConfig away = config(kOut);
+  away.camera = mj::Camera{0, 0, 0.5, {3, 0, 0.3}};
+  refused_picture(arm.model.get(), arm.chain, away, none);
+  away.camera = mj::Camera{0, -90, 0.3, {2, 2, 0}};
+  refused_picture(arm.model.get(), arm.chain, away, none);
+  // The same camera turned round to the arm draws it.
+  mj::RenderConfig back = config(kOut);
+  back.camera = mj::Camera{180, -10, 2.5, {0.1, 0, 0.15}};
+  EXPECT_NO_THROW(mj::render(arm.model.get(), arm.chain, back));
+  // Behind an opaque wall: refused; the same camera without the wall draws the arm.
+  for (const bool wall : {false, true}) {
+    SCOPED_TRACE(wall ? "with the wall" : "without the wall");
+    auto m = load_xml(wall_xml(wall));
+    const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}});
+    mj::RenderConfig c = config({0.3});
+    c.camera = mj::Camera{180, 0, 2, {0, 0, 0.1}};
+    if (wall)
+      refused_picture(m.get(), chain, c, none);
+    else
+      EXPECT_NO_THROW(mj::render(m.get(), chain, c));
+  }
+}
+
+TEST(Render, TheCamerasDistanceAndLookAtAreBoundedByTheFarClipPlane) {
+  const mj::Arm& arm = embedded();
+  const double far = mj::camera_reach_m(arm.model.get());
+  EXPECT_GT(far, 5.0) << "the bound leaves every useful view";
+  EXPECT_LT(far, 100.0);
+  const std::string beyond = "the camera: the distance 1e+308 m is beyond what MuJoCo draws; use at most " + number_text(far) + " m";
+  mj::RenderConfig c = config(kOut);
+  c.camera = mj::Camera{160, -20, 1e308, {0, 0, 0.1}};
+  refused_picture(arm.model.get(), arm.chain, c, beyond);
+  c.camera = mj::Camera{160, -20, 1.01 * far, {0, 0, 0.1}};
+  refused_picture(arm.model.get(), arm.chain, c, "is beyond what MuJoCo draws");
+  c.camera = mj::Camera{160, -20, 1, {1e308, 0, 0}};
+  refused_picture(arm.model.get(), arm.chain, c, "the camera: the point looked at (1e+308, 0, 0) m is too far from the model's centre");
+  c.camera = mj::Camera{160, -20, 1, {0, -2 * far, 0}};
+  refused_picture(arm.model.get(), arm.chain, c, "is too far from the model's centre");
+  c.inset = mj::Inset{mj::Camera{90, -10, 1e300, {0.2, 0, 0.1}}, 120, 90};
+  c.camera.reset();
+  refused_picture(arm.model.get(), arm.chain, c, "the inset camera: the distance 1e+300 m");
+  // The public check, as the CLI's --camera calls it: no prefix of its own.
+  try {
+    mj::check_camera(arm.model.get(), mj::Camera{0, 0, 1e308, {0, 0, 0}});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("the distance 1e+308 m", 0), 0u) << e.what();
+  }
+  EXPECT_NO_THROW(mj::check_camera(arm.model.get(), mj::default_camera(arm.model.get(), arm.chain)));
+}
+
+TEST(Render, AnArmWithoutAGeomToDrawIsRefusedBeforeDrawing) {
+  // No geom at all (the bodies' mass from inertials), and a geom only on the world body.
+  for (const std::string world_geom : {std::string(), std::string("<geom name='floor' type='plane' size='1 1 0.1'/>")}) {
+    auto m = load_xml("<mujoco><worldbody>" + world_geom +
+                      "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1'/>"
+                      "<inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/><site name='tip' pos='0.2 0 0'/>"
+                      "</body></worldbody></mujoco>");
+    const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}});
+    refused_picture(m.get(), chain, config({0.1}),
+                    "the picture would show none of the arm: body 'l1' and the bodies below it carry no geom in the "
+                    "drawn groups 0 to 3");
+  }
+}
+
+// The makers' URDF without its mesh files: every link's geoms are meshes, so the kinematics
+// loader drops them all.
+TEST(Render, TheMakersUrdfWithoutItsMeshesIsRefused) {
+  const std::string urdf = ARMKIN_SOURCE_DIR "/../shared/models/so-arm100/so101_new_calib.urdf";
+  if (!fs::exists(urdf)) ARMKIN_MISSING("so-arm100 not present");
+  ChainSpec spec;
+  spec.body = "gripper_frame_link";
+  const mj::Arm arm = mj::load_arm(urdf, spec);
+  refused_picture(arm.model.get(), arm.chain, config(std::vector<double>(arm.chain.dof(), 0.0)),
+                  "carry no geom in the drawn groups 0 to 3 (a model without geoms, or one whose mesh files were dropped)");
+}
+
 // ---- the command ------------------------------------------------------------------------------
 
 TEST(RenderCommand, WritesThePngOfTheAskedSize) {
@@ -281,6 +387,34 @@ TEST(RenderCommand, ModelDiffDrawsModelAWithBothToolFrames) {
   EXPECT_NE(bad.err.find("--render '/no/such/folder/x.png': the folder /no/such/folder does not exist"), std::string::npos)
       << bad.err;
   EXPECT_EQ(bad.out, "");
+}
+
+TEST(RenderCommand, APictureOfNothingIsOneLineAndNoFile) {
+  ARMKIN_REQUIRE_RENDERER();
+  const fs::path dir = armkin::test::test_temp_dir() / "render-nothing";
+  fs::create_directories(dir);
+  const std::string out = (dir / "x.png").string();
+  auto refused = [&](const std::string& args, const std::string& needle, const std::string& flag = "--out") {
+    SCOPED_TRACE(args);
+    const RunResult r = run_armkin(args + " " + flag + " '" + out + "'");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err_lines(), 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 400u) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(fs::exists(out));
+  };
+  refused("render --pose 0,0,0,0,0 --camera 0,-20,1e308,0,0,0.1", "--camera: the distance 1e+308 m is beyond what MuJoCo draws");
+  refused("render --pose 0,0,0,0,0 --camera 0,-20,1,0,1e300,0.1", "--camera: the point looked at (0, 1e+300, 0.1) m");
+  refused("render --pose 0,0,0,0,0 --camera 0,0,0.5,3,0,0.3", "the picture would show none of the arm");
+  const std::string bare = write_temp_xml("<mujoco><worldbody><body name='l1' pos='0 0 0.1'><joint name='j1' "
+                                          "type='hinge' axis='0 0 1'/><inertial pos='0 0 0' mass='0.1' "
+                                          "diaginertia='1e-4 1e-4 1e-4'/><site name='tip' pos='0.2 0 0'/></body>"
+                                          "</worldbody></mujoco>", "bare");
+  refused("render --model " + bare + " --site tip --pose 0.2", "carry no geom");
+  refused("model-diff " + bare + " " + bare + " --frame-a tip --frame-b tip --poses 5 --fit none",
+          "--render: the picture would show none of the arm", "--render");
+  fs::remove_all(dir);
 }
 
 }  // namespace

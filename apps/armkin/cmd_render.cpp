@@ -65,6 +65,7 @@ int run_render(const RenderOptions& o) {
   with_flag("--pose", [&] { mj::check_pose(arm.chain, cfg.q); });
   if (cfg.ghost) with_flag("--ghost", [&] { mj::check_pose(arm.chain, *cfg.ghost); });
   with_flag("--frames", [&] { mj::check_frames(arm.model.get(), cfg.frames); });
+  if (cfg.camera) with_flag("--camera", [&] { mj::check_camera(arm.model.get(), *cfg.camera); });
   const mj::Camera camera = cfg.camera ? *cfg.camera : mj::default_camera(arm.model.get(), arm.chain);
   cfg.camera = camera;
   const mj::Image img = render_picture(arm, cfg);

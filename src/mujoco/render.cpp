@@ -56,13 +56,29 @@ FrameRef find_frame(const mjModel* m, const std::string& name) {
                    "; bodies: " + join_names(object_names(m, mjOBJ_BODY, m->nbody)));
 }
 
-void check_camera(const Camera& c, const std::string& what) {
+std::string vec_text(const Vec3& v) {
+  return "(" + number_text(v[0]) + ", " + number_text(v[1]) + ", " + number_text(v[2]) + ")";
+}
+
+// what: the camera's name in the message ("" for none, as under the CLI's --camera).
+void check_camera_in(const mjModel* m, const Camera& c, const std::string& name) {
+  const std::string what = name.empty() ? std::string() : name + ": ";
   const bool finite = std::isfinite(c.azimuth_deg) && std::isfinite(c.elevation_deg) && std::isfinite(c.distance_m) &&
                       std::isfinite(c.lookat_W[0]) && std::isfinite(c.lookat_W[1]) && std::isfinite(c.lookat_W[2]);
-  if (!finite) throw InputError(what + ": every number must be finite");
-  if (!(c.distance_m > 0)) throw InputError(what + ": the distance must be > 0, got " + number_text(c.distance_m));
+  if (!finite) throw InputError(what + "every number must be finite");
+  if (!(c.distance_m > 0)) throw InputError(what + "the distance must be > 0, got " + number_text(c.distance_m));
   if (c.elevation_deg < -90 || c.elevation_deg > 90)
-    throw InputError(what + ": the elevation must be from -90 to 90 degrees, got " + number_text(c.elevation_deg));
+    throw InputError(what + "the elevation must be from -90 to 90 degrees, got " + number_text(c.elevation_deg));
+  const double reach = camera_reach_m(m);
+  const std::string limit = number_text(reach) + " m (MuJoCo's far clip plane: visual/map zfar " +
+                            number_text(m->vis.map.zfar) + " x the model's extent " + number_text(m->stat.extent) + " m)";
+  if (c.distance_m > reach)
+    throw InputError(what + "the distance " + number_text(c.distance_m) + " m is beyond what MuJoCo draws; use at most " + limit);
+  const Vec3 centre{m->stat.center[0], m->stat.center[1], m->stat.center[2]};
+  const double off = length(Vec3{c.lookat_W[0] - centre[0], c.lookat_W[1] - centre[1], c.lookat_W[2] - centre[2]});
+  if (!(off <= reach))
+    throw InputError(what + "the point looked at " + vec_text(c.lookat_W) + " m is too far from the model's centre " +
+                     vec_text(centre) + " m; keep it within " + limit);
 }
 
 void check_side(const char* what, int v) {
@@ -88,9 +104,10 @@ void check_config(const mjModel* m, const Chain& chain, const RenderConfig& c) {
   for (const auto& f : c.frames) find_frame(m, f);
   if (!(c.triad_length_m > 0) || !std::isfinite(c.triad_length_m))
     throw InputError("the triad length must be a finite number > 0");
-  if (c.camera) check_camera(*c.camera, "the camera");
+  check_arm_drawn(m, chain);
+  if (c.camera) check_camera_in(m, *c.camera, "the camera");
   if (c.inset) {
-    check_camera(c.inset->camera, "the inset camera");
+    check_camera_in(m, c.inset->camera, "the inset camera");
     if (c.inset->width < kMinImageSide || c.inset->height < kMinImageSide ||
         c.inset->width + 2 * kInsetBorder > c.width || c.inset->height + 2 * kInsetBorder > c.height)
       throw InputError("the inset (" + std::to_string(c.inset->width) + " x " + std::to_string(c.inset->height) +
@@ -115,6 +132,20 @@ void check_config(const mjModel* m, const Chain& chain, const RenderConfig& c) {
 
 void check_frames(const mjModel_* m, const std::vector<std::string>& names) {
   for (const auto& n : names) find_frame(m, n);
+}
+
+double camera_reach_m(const mjModel_* m) { return static_cast<double>(m->vis.map.zfar) * m->stat.extent; }
+
+void check_camera(const mjModel_* m, const Camera& camera) { check_camera_in(m, camera, ""); }
+
+void check_arm_drawn(const mjModel_* m, const Chain& chain) {
+  const auto groups = drawn_geom_groups(m, chain);
+  const std::vector<unsigned char> arm = arm_geoms(m, chain);
+  for (int g = 0; g < m->ngeom; ++g)
+    if (arm[g] && m->geom_group[g] >= 0 && m->geom_group[g] < 6 && groups[m->geom_group[g]]) return;
+  const std::string first = chain.bodies().empty() ? std::string("the arm") : "body '" + chain.bodies().front().name + "'";
+  throw InputError("the picture would show none of the arm: " + first + " and the bodies below it carry no geom in " +
+                   "the drawn groups 0 to 3 (a model without geoms, or one whose mesh files were dropped)");
 }
 
 void check_pose(const Chain& chain, const std::vector<double>& q, bool within_limits) {
@@ -375,6 +406,30 @@ Image read_pixels(const mjrContext& con, int width, int height) {
   return img;
 }
 
+// MuJoCo's segmentation pass paints each geom in the colour segid + 1 (bytes red, green, blue
+// from the lowest), without lighting or multisampling: the arm pure red, anything else pure green.
+constexpr int kArmSegid = 0xFF - 1;
+constexpr int kOtherSegid = 0xFF00 - 1;
+
+// The pixels where a solid arm geom is the nearest thing drawn: the scene just drawn again in
+// segmentation colours. Translucent geoms (a see-through floor, the ghost, a plane seen from
+// behind, as the drawing pass marked them) hide nothing and are left out.
+size_t arm_pixels(mjvScene& scn, const mjrContext& con, const std::vector<unsigned char>& arm, int width, int height) {
+  for (int i = 0; i < scn.ngeom; ++i) {
+    mjvGeom& g = scn.geoms[i];
+    const bool is_arm = g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < static_cast<int>(arm.size()) && arm[g.objid];
+    g.segid = g.transparent || g.rgba[3] < 0.995f ? -1 : is_arm ? kArmSegid : kOtherSegid;
+  }
+  scn.flags[mjRND_SEGMENT] = scn.flags[mjRND_IDCOLOR] = 1;
+  mjr_render(mjrRect{0, 0, width, height}, &scn, &con);
+  scn.flags[mjRND_SEGMENT] = scn.flags[mjRND_IDCOLOR] = 0;
+  std::vector<unsigned char> rgb(static_cast<size_t>(width) * height * 3);
+  mjr_readPixels(rgb.data(), nullptr, mjrRect{0, 0, width, height}, &con);
+  size_t n = 0;
+  for (size_t i = 0; i < rgb.size(); i += 3) n += rgb[i] == 255 && rgb[i + 1] == 0 && rgb[i + 2] == 0;
+  return n;
+}
+
 }  // namespace
 
 struct Renderer::State {
@@ -382,6 +437,7 @@ struct Renderer::State {
   DataPtr data;
   std::unique_ptr<Gl> gl;
   mjvOption opt;
+  std::vector<unsigned char> arm;  // arm_geoms
 };
 
 Renderer::Renderer(const mjModel_* m, const Chain& chain, int width, int height)
@@ -398,6 +454,7 @@ Renderer::Renderer(const mjModel_* m, const Chain& chain, int width, int height)
   if (!state_->data) throw InputError("MuJoCo could not allocate mjData for this model");
   state_->gl = std::make_unique<Gl>(mc, width, height);
   mjv_defaultOption(&state_->opt);
+  state_->arm = arm_geoms(mc, chain);
   const auto groups = drawn_geom_groups(mc, chain);
   for (int i = 0; i < mjNGROUP; ++i) {
     state_->opt.geomgroup[i] = i < 6 ? groups[i] : 0;
@@ -413,7 +470,8 @@ Renderer::Renderer(const mjModel_* m, const Chain& chain, int width, int height)
   warm.height = height;
   warm.q = q0;
   warm.within_limits = false;
-  (void)render(warm);
+  size_t unused = 0;
+  (void)draw(warm, unused);
 }
 
 Renderer::~Renderer() = default;
@@ -421,6 +479,20 @@ Renderer::~Renderer() = default;
 Image Renderer::render(const RenderConfig& c) {
   const mjModel* m = state_->model.get();
   check_config(m, chain_, c);
+  size_t shown = 0;
+  Image img = draw(c, shown);
+  if (shown == 0) {
+    const Camera camera = c.camera ? *c.camera : default_camera(m, chain_);
+    throw InputError("the picture would show none of the arm: no pixel of its geoms is in view of the camera (azimuth " +
+                     number_text(camera.azimuth_deg) + " deg, elevation " + number_text(camera.elevation_deg) +
+                     " deg, distance " + number_text(camera.distance_m) + " m, looking at " + vec_text(camera.lookat_W) +
+                     " m): it looks away from the arm, something opaque hides it, or the arm is smaller than a pixel");
+  }
+  return img;
+}
+
+Image Renderer::draw(const RenderConfig& c, size_t& shown) {
+  const mjModel* m = state_->model.get();
   if (c.width > width_ || c.height > height_)
     throw InputError("the picture (" + std::to_string(c.width) + " x " + std::to_string(c.height) +
                      ") is larger than the renderer's buffer (" + std::to_string(width_) + " x " +
@@ -435,6 +507,7 @@ Image Renderer::render(const RenderConfig& c) {
   mjr_render(full, &gl.scn_, &gl.con_);
   if (!c.caption.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, full, c.caption.c_str(), nullptr, &gl.con_);
   Image img = read_pixels(gl.con_, c.width, c.height);
+  shown = arm_pixels(gl.scn_, gl.con_, state_->arm, c.width, c.height);
 
   if (c.inset) {
     // The close view, drawn into the buffer's bottom-left corner, read back and pasted into the
@@ -474,6 +547,7 @@ Renderer::Renderer(const mjModel_*, const Chain& chain, int width, int height)
 }
 Renderer::~Renderer() = default;
 Image Renderer::render(const RenderConfig&) { throw InputError(renderer_missing()); }
+Image Renderer::draw(const RenderConfig&, size_t&) { throw InputError(renderer_missing()); }
 
 Image render(const mjModel_* m, const Chain& chain, const RenderConfig& c) {
   check_config(m, chain, c);

@@ -124,6 +124,17 @@ void check_pose(const Chain& chain, const std::vector<double>& q, bool within_li
 // Checks that every name is a site or a body of m. Throws InputError naming the sites and bodies.
 void check_frames(const mjModel_* m, const std::vector<std::string>& names);
 
+// The camera's bounds for m: its distance at most MuJoCo's far clip plane (visual/map zfar times
+// the model's extent, stat.extent: anything farther from the camera is never drawn), and the point
+// it looks at within that far clip distance of the model's centre (stat.center). Throws
+// InputError naming the bound and the value (finite, distance > 0 and elevation in [-90, 90] too).
+void check_camera(const mjModel_* m, const Camera& camera);
+double camera_reach_m(const mjModel_* m);  // that far clip distance, m
+
+// Throws InputError when the chain's bodies carry no geom that is drawn (drawn_geom_groups): a
+// model without geoms, or one whose mesh files were dropped. Nothing of the arm could show.
+void check_arm_drawn(const mjModel_* m, const Chain& chain);
+
 // A renderer kept for several pictures of one model: its OpenGL context, MuJoCo's rendering
 // context (shaders, textures, fonts) and one mjData are made once, which is most of the cost of a
 // picture. Pictures up to width x height. Use it on the thread that made it (an OSMesa context is
@@ -140,6 +151,8 @@ class Renderer {
   Image render(const RenderConfig& config);
 
  private:
+  // Draws config and counts the pixels where a solid arm geom is the nearest thing drawn.
+  Image draw(const RenderConfig& config, size_t& arm_pixels);
   struct State;
   const Chain& chain_;
   int width_, height_;
@@ -148,7 +161,10 @@ class Renderer {
 
 // Checks config against the model and chain (throws InputError: a size out of range, a pose as
 // check_pose refuses it, an unknown frame naming the sites and bodies, an inset larger than the
-// picture, a non-finite camera), then renders. Throws InputError when the build has no renderer
+// picture, a camera outside check_camera's bounds, an arm without a drawn geom), then renders.
+// A picture in which no pixel shows a solid arm geom (MuJoCo's segmentation pass over the same
+// scene: the camera looks away, something opaque hides the arm, or it is under a pixel) is an
+// InputError too, not a picture. Throws InputError when the build has no renderer
 // (renderer_missing) or OpenGL cannot be set up.
 Image render(const mjModel_* m, const Chain& chain, const RenderConfig& config);
 
