@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli_helpers.hpp"
+#include "mujoco_fixture.hpp"
 #include "xml_check.hpp"
 #include "temp_dir.hpp"
 
@@ -41,6 +42,22 @@ TEST(CmdWorkspace, JsonSvgAndDeterminism) {
   EXPECT_NE(table.out.find("not converged to 2 %"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("reach envelope"), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+// A volume of a handful of voxels that stops changing is not called converged: the note says
+// how many voxels it has and how many the rule needs.
+TEST(CmdWorkspace, FewVoxelsGetANoteInsteadOfConverged) {
+  const std::string tiny = write_temp_xml("<mujoco><worldbody><body name='b' pos='0 0 0.2'><joint name='s' type='slide' "
+                                          "axis='1 0 0' range='0 0.1' limited='true'/><geom type='sphere' size='0.01'/>"
+                                          "<site name='tip'/></body></worldbody></mujoco>", "tiny");
+  const RunResult r = run_armkin("workspace --model " + tiny + " --site tip --samples 20000 --voxel 0.01");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("NOTE: the reachable volume is 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("voxels, too few to say it has converged (it needs 1000"), std::string::npos) << r.out;
+  const RunResult j = run_armkin("workspace --model " + tiny + " --site tip --samples 20000 --voxel 0.01 --json");
+  ASSERT_EQ(j.code, 0) << j.err;
+  EXPECT_EQ(j.json()["reachable"]["change"], 0.0);
+  EXPECT_EQ(j.json()["reachable"]["converged_2pct"], false);
 }
 
 TEST(CmdWorkspace, BadInput) {

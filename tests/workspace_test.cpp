@@ -157,6 +157,54 @@ TEST(Workspace, SlideArmReachesALineOfVoxels) {
   EXPECT_THROW(workspace_map(chain, arrays, c), InputError);
 }
 
+// The voxel is bounded by the arm's reach, and "converged" needs enough voxels: --voxel 10 made a
+// grid of a few voxels that changed by nothing between 1/2 and all the samples.
+TEST(Workspace, AVoxelAboveATenthOfTheReachIsRefusedAndFewVoxelsNeverConverge) {
+  auto m = test::load_xml(R"(<mujoco><worldbody><body pos="0.003 0.004 0.2">
+      <joint name="s" type="slide" axis="1 0 0" range="0 0.1" limited="true"/>
+      <geom type="sphere" size="0.01"/><site name="tip" pos="0 0 0"/></body></worldbody></mujoco>)");
+  const KinematicArrays arrays = mj::kinematic_arrays(m.get());
+  const Chain chain = extract_chain(arrays, {"tip", "", {}});
+  WorkspaceConfig c;
+  c.samples = 20000;
+  c.ik_targets = 0;
+  for (const double v : {0.02, 0.0101, 10.0}) {
+    c.voxel = v;
+    try {
+      workspace_map(chain, arrays, c);
+      ADD_FAILURE() << v << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("more than a tenth of the arm's reach (0.1 m), too coarse to measure a volume; "
+                                           "use at most 0.01 m"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // At a tenth of the reach: 10 or 11 voxels that stop changing early, yet too few to converge.
+  c.voxel = 0.01;
+  const WorkspaceResult r = workspace_map(chain, arrays, c);
+  EXPECT_GE(r.reachable.voxels, 10);
+  EXPECT_LE(r.reachable.voxels, 11);
+  EXPECT_EQ(r.reachable.change(), 0.0);
+  EXPECT_FALSE(r.reachable.enough_voxels());
+  EXPECT_FALSE(r.reachable.converged());
+
+  // The SO-101: its reach bounds the voxel the same way, and a grid of thousands of voxels that
+  // settles does converge.
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  WorkspaceConfig s;
+  s.samples = 400000;
+  s.ik_targets = 0;
+  s.voxel = 0.2;
+  EXPECT_THROW(workspace_map(arm.chain, arm.arrays, s), InputError);
+  s.voxel = 0.04;
+  const WorkspaceResult so = workspace_map(arm.chain, arm.arrays, s);
+  EXPECT_GT(so.reachable.voxels, kMinConvergedVoxels);
+  EXPECT_NEAR(so.reachable.all, so.reachable.voxels * 0.064, 1e-9);  // litres of 4 cm voxels
+  EXPECT_LE(std::abs(so.reachable.change()), kConvergedChange);
+  EXPECT_TRUE(so.reachable.converged());
+}
+
 TEST(Workspace, BadConfigsThrowBeforeAllocating) {
   const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
   WorkspaceConfig c;

@@ -50,9 +50,12 @@ void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out,
                "against the floor at z = {:g} m)\n",
                100 * r.usable_fraction(), 100.0 * r.usable_samples / r.samples, r.arm_geoms, r.floor_z);
   const auto note = [&](const std::string& name, const experiments::WorkspaceVolumes& v) {
-    if (!v.converged())
+    if (std::abs(v.change()) > experiments::kConvergedChange)
       fmt::format_to(std::back_inserter(out), "  NOTE: the {} volume has not converged to 2 % (it changed {:.2f}% from 1/2 to all the samples)\n",
                  name, 100 * v.change());
+    else if (!v.enough_voxels())
+      fmt::format_to(std::back_inserter(out), "  NOTE: the {} volume is {:.0f} voxels, too few to say it has converged (it needs {:.0f}: "
+                 "a smaller --voxel, or more samples)\n", name, v.voxels, experiments::kMinConvergedVoxels);
   };
   fmt::format_to(std::back_inserter(out), "\n");
   note("reachable", r.reachable);

@@ -461,6 +461,11 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   const Chain chain = with_geoms(chain_in, kept);
   for (const ChainGeom& g : chain.geoms()) r.arm_geoms += g.frame >= 0;
 
+  const double reach = reach_bounds(chain).radius;
+  if (config.voxel > kMaxVoxelPerReach * reach)
+    throw ParamError("{voxel} " + number_text(config.voxel) + " m is more than a tenth of the arm's reach (" +
+                     number_text(reach) + " m), too coarse to measure a volume; use at most " +
+                     number_text(kMaxVoxelPerReach * reach) + " m");
   const Grid grid = make_grid(chain, config.voxel);
   const double bytes = grid_bytes(grid, config.threads, config.maps);
   if (!(bytes <= memory_limit()))
@@ -534,7 +539,9 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     begin = end;
     for (int v = 0; v < 3; ++v) {
       double& slot = phase == 0 ? vols[v]->quarter : phase == 1 ? vols[v]->half : vols[v]->all;
-      slot = count_union(tallies, v) * litres;
+      const double voxels = static_cast<double>(count_union(tallies, v));
+      slot = voxels * litres;
+      if (phase == 2) vols[v]->voxels = voxels;
     }
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -17,8 +17,18 @@
 
 namespace armkin::experiments {
 
-// The largest voxel edge, m: larger than any arm (1e300 made every volume inf).
+// The largest voxel edge, m: larger than any arm (1e300 made every volume inf). Checked before the
+// model is read; with the arm, a voxel is also at most kMaxVoxelPerReach of its reach (the
+// bounding radius of every tool point: the link offsets end to end plus each slide's travel), as
+// a grid coarser than ten voxels across the reach measures no volume (--voxel 10 gave 1e6 L for a
+// 0.44 m arm).
 inline constexpr double kMaxVoxelM = 10;
+inline constexpr double kMaxVoxelPerReach = 0.1;
+// A volume has converged when it changed by at most kConvergedChange from 1/2 to all the samples
+// and holds at least kMinConvergedVoxels occupied voxels: on fewer, a 2 % change is under 20
+// voxels, and a grid of a handful of voxels "changes" by nothing whatever the samples.
+inline constexpr double kConvergedChange = 0.02;
+inline constexpr double kMinConvergedVoxels = 1000;
 
 struct WorkspaceConfig {
   std::string model;  // empty: the embedded SO-101
@@ -45,8 +55,10 @@ struct WorkspaceConfig {
 
 struct WorkspaceVolumes {
   double quarter = 0, half = 0, all = 0;  // litres, after 1/4, 1/2 and all the samples
+  double voxels = 0;                      // occupied voxels after all the samples
   double change() const { return all > 0 ? (all - half) / all : 0; }  // from 1/2 to all
-  bool converged() const { return std::abs(change()) <= 0.02; }
+  bool enough_voxels() const { return voxels >= kMinConvergedVoxels; }
+  bool converged() const { return std::abs(change()) <= kConvergedChange && enough_voxels(); }
 };
 
 struct WorkspaceResult {
@@ -89,8 +101,9 @@ struct WorkspaceResult {
 // check; throws InputError as run_workspace does.
 double workspace_memory(const Chain& chain, double voxel, int threads);
 
-// Throws InputError for samples outside [1, 1e10], a voxel <= 0, non-finite or too small for the
-// memory (naming the memory it would need), a cone outside (0, 180], a zero direction, an axis
+// Throws InputError for samples outside [1, 1e10], a voxel <= 0, non-finite, above
+// kMaxVoxelPerReach of the arm's reach (naming the reach and the largest allowed) or too small for
+// the memory (naming the memory it would need), a cone outside (0, 180], a zero direction, an axis
 // outside 0..2, threads < 1, or --usable on a model without the floor geom.
 WorkspaceResult workspace_map(const Chain& chain, const KinematicArrays& arrays, const WorkspaceConfig& config);
 // workspace_map on the loaded config.model / config.chain.
