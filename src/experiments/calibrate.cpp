@@ -182,6 +182,15 @@ int structural_rank(const Chain& chain, const std::vector<KinematicParam>& param
   return identifiability(chain, params, obs, KinematicParams::identity(chain), calibration_fit_options(poses)).rank;
 }
 
+// Real measurements have noise: 0 (a ratio to nothing) and values under the floor (which the
+// ratio raised in silence) are refused, as are NaN and values above kMaxExpectedNoiseM.
+void check_expected_noise(double e) {
+  if (!(e >= kMinExpectedNoiseM && e <= kMaxExpectedNoiseM))
+    throw ParamError("{expected_noise} must be within [" + number_text(kMinExpectedNoiseM) + ", " +
+                     number_text(kMaxExpectedNoiseM) + "] m, got " + number_text(e) +
+                     (e >= 0 && e < kMinExpectedNoiseM ? " (below the floor: residuals under it are rounding, not noise)" : ""));
+}
+
 std::string coefficient_text(const Chain& chain, double c, const KinematicParam& carrier, const KinematicParam& held) {
   if (std::abs(c - 1) < 1e-6) return "";
   if (std::abs(c + 1) < 1e-6) return "-";
@@ -201,9 +210,7 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
     throw ParamError("{poses} must be within 2..100000, got " + std::to_string(config.poses));
   if (!(std::isfinite(config.noise_m) && config.noise_m >= 0 && config.noise_m <= 0.1))
     throw ParamError("{noise} must be within [0, 0.1] m, got " + number_text(config.noise_m));
-  // -1: not given. 0 is refused: real measurements have noise, and a ratio to zero means nothing.
-  if (config.expected_noise_m != -1 && !(config.expected_noise_m > 0 && config.expected_noise_m <= 0.1))
-    throw ParamError("{expected_noise} must be within (0, 0.1] m, got " + number_text(config.expected_noise_m));
+  if (config.expected_noise_m != -1) check_expected_noise(config.expected_noise_m);  // -1: not given
 
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
@@ -352,8 +359,8 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
     } else {
       g.checked = true;
       g.expected_noise_m = expected;
-      // A noise-free simulation still leaves rounding: compare with 1 nm at least.
-      g.ratio = g.residual_rms_m / std::max(expected, 1e-9);
+      // A noise-free simulation still leaves rounding: compare with the floor at least.
+      g.ratio = g.residual_rms_m / std::max(expected, kMinExpectedNoiseM);
       g.fired = g.ratio > kGoodnessRatio;
       if (g.fired) {
         const std::string next = config.params == CalibLevel::kZeros ? "zeros+frames" : "links";
@@ -451,9 +458,8 @@ CalibrateConfig calibrate_config(const Args& args) {
   }
   c.sweep = !args.flag("no_sweep");
   if (args.given("expected_noise")) {
-    const double e = args.number("expected_noise");
-    if (!(e > 0 && e <= 0.1)) throw ParamError("{expected_noise} must be within (0, 0.1] m, got " + number_text(e));
-    c.expected_noise_m = e;
+    c.expected_noise_m = args.number("expected_noise");
+    check_expected_noise(c.expected_noise_m);
   }
   c.holdout = args.number("holdout");
   c.seed = args.seed("seed");

@@ -47,6 +47,10 @@ inline constexpr double kSimToolM = 5e-3;                                  // to
 inline constexpr double kSimFloorClearanceM = 0.02;
 // The goodness-of-fit line fires above this ratio of residual to expected noise.
 inline constexpr double kGoodnessRatio = 1.5;
+// --expected-noise, m per axis: at least the floor below which a residual is the doubles' own
+// rounding, not measurement noise (the ratio is taken against it), at most 0.1 m.
+inline constexpr double kMinExpectedNoiseM = 1e-9;
+inline constexpr double kMaxExpectedNoiseM = 0.1;
 // The sweep's fit sizes, and the held-out figure it looks for.
 inline constexpr int kSweepSizes[] = {10, 20, 40, 80};
 inline constexpr double kSweepTargetM = 0.5e-3;
