@@ -285,5 +285,130 @@ TEST(ModelDiff, RefusesEmptyPathsAndFramesAndTooFewPoses) {
   EXPECT_STREQ(joint_type_text(JointType::kSlide), "slide");
 }
 
+// A fit on too few poses picks one of many equally good values: the verdict names none of them,
+// says the poses are too few and how many reach the rank the parameters have. --poses 2 --fit
+// all against the makers' URDF named a 7.9 deg shoulder_pan zero that 2000 poses show is not there.
+TEST(ModelDiff, ARankDeficientFitNamesNoParameterAndThePosesNeeded) {
+  if (makers("so101_new_calib.urdf").empty()) ARMKIN_MISSING("reference models not present");
+  ModelDiffConfig cfg;
+  cfg.model_a = test::embedded_so101();
+  cfg.model_b = makers("so101_new_calib.urdf");
+  cfg.frame_b = "gripper_frame_link";
+  cfg.fit = FitKind::kAll;
+  cfg.poses = 2;
+  const ModelDiffResult r = run_model_diff(cfg);
+  EXPECT_EQ(r.fit.params, 17);
+  EXPECT_EQ(r.fit.identifiable, 15);  // a base turn about shoulder_pan, a tool turn about wrist_roll
+  EXPECT_LT(r.fit.rank, 15);
+  ASSERT_TRUE(r.fit.rank_deficient());
+  EXPECT_GT(r.fit.poses_needed, 2);
+  EXPECT_TRUE(has(r.verdict, "too few poses for the fit: its rank is " + std::to_string(r.fit.rank) +
+                                 " on 2 poses, below the 15 its parameters have")) << r.verdict;
+  EXPECT_TRUE(has(r.verdict, "--poses " + std::to_string(r.fit.poses_needed) + " or more reaches rank 15")) << r.verdict;
+  for (const char* finding : {"zero differs", "turns the other way", "frames differ", "bases differ", "same arm", "geometric"})
+    EXPECT_FALSE(has(r.verdict, finding)) << r.verdict;
+  EXPECT_FALSE(r.link.present);
+  // poses_needed is the least count that reaches the rank: the count below it falls short (or is
+  // refused for too few residuals), and the count itself is full rank.
+  cfg.poses = r.fit.poses_needed;
+  const ModelDiffResult enough = run_model_diff(cfg);
+  EXPECT_EQ(enough.fit.rank, 15);
+  EXPECT_FALSE(enough.fit.rank_deficient());
+  EXPECT_EQ(enough.fit.poses_needed, 0);
+  EXPECT_FALSE(has(enough.verdict, "too few poses")) << enough.verdict;
+  if (r.fit.poses_needed - 1 > 2) {
+    cfg.poses = r.fit.poses_needed - 1;
+    EXPECT_TRUE(run_model_diff(cfg).fit.rank_deficient());
+  }
+  // 2000 poses: the same arm, no shoulder_pan zero.
+  cfg.poses = 2000;
+  const ModelDiffResult many = run_model_diff(cfg);
+  EXPECT_EQ(many.fit.rank, 15);
+  EXPECT_TRUE(has(many.verdict, "same arm")) << many.verdict;
+  EXPECT_FALSE(has(many.verdict, "shoulder_pan's zero")) << many.verdict;
+  // Three poses with --fit frames (12 parameters) and one with --fit zeros: the same rule.
+  cfg.poses = 1;
+  cfg.fit = FitKind::kFrames;
+  const ModelDiffResult one = run_model_diff(cfg);
+  if (one.fit.rank_deficient()) {
+    EXPECT_TRUE(has(one.verdict, "too few poses for the fit")) << one.verdict;
+    EXPECT_GT(one.fit.poses_needed, 1);
+  } else {
+    EXPECT_EQ(one.fit.rank, one.fit.identifiable);
+  }
+}
+
+// A slide's fitted zero is a length, named as one however small: a 5 um zero was "same arm: the
+// models agree to 6.5e-19 m (rounding)".
+TEST(ModelDiff, ASlidesZeroIsALengthNeverRounding) {
+  auto slide_arm = [](const std::string& ref, const std::string& stem) {
+    return test::write_temp_xml("<mujoco><compiler angle='radian'/><worldbody><body name='l1' pos='0 0 0.1'>"
+                                "<joint name='j1' type='hinge' axis='0 0 1' limited='true' range='-1 1'/>"
+                                "<geom size='0.02' mass='0.1'/><body name='l2' pos='0 0 0.1'><joint name='j2' type='slide' "
+                                "axis='1 0 0' limited='true' range='-0.05 0.05' ref='" + ref + "'/><geom size='0.02' "
+                                "mass='0.1'/><site name='tip' pos='0.1 0 0.05'/></body></body></worldbody></mujoco>",
+                                stem);
+  };
+  ModelDiffConfig cfg;
+  cfg.model_a = slide_arm("0", "slide_a");
+  cfg.frame_a = cfg.frame_b = "tip";
+  cfg.poses = 200;
+  cfg.fit = FitKind::kZeros;
+  for (const auto& [ref, text] : std::vector<std::pair<std::string, std::string>>{
+           {"0.003", "-3.0 mm"}, {"0.00002", "-20.0 µm"}, {"0.000005", "-5.0 µm"}, {"0.0000002", "-0.2 µm"}}) {
+    SCOPED_TRACE(ref);
+    cfg.model_b = slide_arm(ref, "slide_b");
+    const ModelDiffResult r = run_model_diff(cfg);
+    EXPECT_TRUE(r.joints[1].slide);
+    EXPECT_NEAR(r.fit.joint_offsets_rad[1], -std::stod(ref), 1e-12) << "a length in m";
+    EXPECT_TRUE(has(r.verdict, "same arm: joint j2's zero differs by " + text)) << r.verdict;
+    EXPECT_FALSE(has(r.verdict, "the models agree")) << r.verdict;
+  }
+  // The same file: nothing to name.
+  cfg.model_b = cfg.model_a;
+  EXPECT_TRUE(has(run_model_diff(cfg).verdict, "same arm: the models agree exactly"));
+}
+
+// A joint without a name is named "#<id> (unnamed)" in the tables and messages, not "".
+TEST(ModelDiff, UnnamedJointsAreNamedAsUnnamed) {
+  auto arm = [](const std::string& j1, const std::string& j2, const std::string& stem) {
+    return test::write_temp_xml("<mujoco><compiler angle='radian'/><worldbody><body name='l1' pos='0 0 0.1'>"
+                                "<joint " + j1 + " type='hinge' axis='0 0 1' limited='true' range='-1 1'/>"
+                                "<geom size='0.02' mass='0.1'/><body name='l2' pos='0 0 0.1'><joint " + j2 +
+                                " type='hinge' axis='0 1 0' limited='true' range='-1 1'/><geom size='0.02' mass='0.1'/>"
+                                "<site name='tip' pos='0.1 0 0.05'/></body></body></worldbody></mujoco>",
+                                stem);
+  };
+  ModelDiffConfig cfg;
+  cfg.model_a = arm("", "", "unnamed_a");
+  cfg.model_b = arm("", "", "unnamed_b");
+  cfg.frame_a = cfg.frame_b = "tip";
+  cfg.poses = 50;
+  cfg.fit = FitKind::kZeros;
+  const ModelDiffResult r = run_model_diff(cfg);
+  ASSERT_EQ(r.joints.size(), 2u);
+  EXPECT_EQ(r.joints[0].a, "#0 (unnamed)");
+  EXPECT_EQ(r.joints[1].b, "#1 (unnamed)");
+  EXPECT_EQ(r.joint_map[1].first, "#1 (unnamed)");
+  EXPECT_TRUE(has(r.verdict, "same arm")) << r.verdict;
+  EXPECT_EQ(joint_label("elbow", 3), "elbow");
+  // Against named joints: the message names the unnamed joint as such.
+  cfg.model_b = arm("name='j1'", "name='j2'", "named_b");
+  try {
+    run_model_diff(cfg);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has(e.what(), "joint #0 (unnamed) of model A is not on model B's path to 'tip' (j1, j2)")) << e.what();
+    EXPECT_FALSE(has(e.what(), "''")) << e.what();
+  }
+  // One unnamed joint in B, paired by --joint-map with its label.
+  cfg.model_b = arm("name='j1'", "", "half_b");
+  cfg.joint_map = parse_joint_map("#0 (unnamed):j1,#1 (unnamed):#1 (unnamed)");
+  const ModelDiffResult mapped = run_model_diff(cfg);
+  EXPECT_EQ(mapped.joints[0].b, "j1");
+  EXPECT_EQ(mapped.joints[1].b, "#1 (unnamed)");
+  EXPECT_LE(mapped.raw.worst_m, 1e-15);
+}
+
 }  // namespace
 }  // namespace armkin::experiments

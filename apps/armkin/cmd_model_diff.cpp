@@ -23,12 +23,11 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-// One side's arm with its tool frame (a site, else a body) and the mapped joints as coordinates,
-// in the map's order, so that the worst pose's readings apply as they are.
-mj::Arm load_side(const std::string& model, const std::string& frame, const std::vector<std::string>& joints) {
+// One side's arm with its tool frame (a site, else a body), every joint of its path a coordinate
+// in path order (the pairs cover every path joint, and an unnamed joint has no name to list).
+mj::Arm load_side(const std::string& model, const std::string& frame) {
   ChainSpec spec;
   spec.site = frame;
-  spec.joints = joints;
   try {
     return mj::load_arm(model, spec, {mj::ModelUse::kKinematics});
   } catch (const InputError&) {
@@ -38,18 +37,32 @@ mj::Arm load_side(const std::string& model, const std::string& frame, const std:
   }
 }
 
+// The map's readings q (in the map's order, joints by experiments::joint_label) as the chain's
+// coordinates.
+std::vector<double> in_path_order(const Chain& chain, const std::vector<std::string>& labels, const std::vector<double>& q) {
+  std::vector<double> out(chain.dof(), 0.0);
+  for (int c = 0; c < chain.dof(); ++c) {
+    const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];
+    const auto it = std::find(labels.begin(), labels.end(), experiments::joint_label(j.name, j.mj_id));
+    if (it == labels.end()) throw InputError("--render: joint " + experiments::joint_label(j.name, j.mj_id) + " is not paired");
+    out[c] = q[it - labels.begin()];
+  }
+  return out;
+}
+
 // --render: model A at the worst raw pose, both tool frames as triads (B's shorter), a rod between
 // the two tool points labelled with the gap, and an inset close to the tool.
 void render_model_diff(const experiments::ModelDiffConfig& cfg, const experiments::ModelDiffResult& r,
                        const std::string& out) {
   std::vector<std::string> ja, jb;
   for (const auto& [a, b] : r.joint_map) ja.push_back(a), jb.push_back(b);
-  const mj::Arm A = load_side(cfg.model_a, r.frame_a, ja);
-  const mj::Arm B = load_side(cfg.model_b, r.frame_b, jb);
-  const std::vector<double>& q = r.raw.worst_q;
+  const mj::Arm A = load_side(cfg.model_a, r.frame_a);
+  const mj::Arm B = load_side(cfg.model_b, r.frame_b);
+  const std::vector<double> q = in_path_order(A.chain, ja, r.raw.worst_q);
+  const std::vector<double> qb = in_path_order(B.chain, jb, r.raw.worst_q);
   FkWorkspace wa(A.chain), wb(B.chain);
   forward_kinematics(A.chain, q.data(), wa);
-  forward_kinematics(B.chain, q.data(), wb);
+  forward_kinematics(B.chain, qb.data(), wb);
   const Vec3 pa = wa.p_WE, pb = wb.p_WE;
   const double gap = std::sqrt((pb[0] - pa[0]) * (pb[0] - pa[0]) + (pb[1] - pa[1]) * (pb[1] - pa[1]) +
                                (pb[2] - pa[2]) * (pb[2] - pa[2]));
@@ -68,7 +81,8 @@ void render_model_diff(const experiments::ModelDiffConfig& cfg, const experiment
   close.lookat_W = mid;
   close.distance_m = std::max(0.12, 12 * gap);
   c.inset = mj::Inset{close, 260, 195};
-  const mj::Image img = render_picture(A, c);
+  mj::Image img;
+  with_flag("--render", [&] { img = render_picture(A, c); });
   with_flag("--render", [&] { mj::write_png(img, out); });
 }
 
@@ -97,6 +111,9 @@ void print_table(const experiments::ModelDiffResult& r) {
   if (r.fit.kind != experiments::FitKind::kNone) {
     fmt::print("\n  fit ({}): {} parameters, rank {}, best of {} starts\n", experiments::to_string(r.fit.kind), r.fit.params,
                r.fit.rank, r.fit.starts);
+    if (r.fit.rank_deficient())
+      fmt::print("  the rank is below the {} these parameters have: the values below are one of many that fit these poses "
+                 "equally, not findings\n", r.fit.identifiable);
     if (r.fit.kind != experiments::FitKind::kFrames) {
       fmt::print("  {:<28} {:>14} {:>6}\n", "joint", "zero offset", "sign");
       for (size_t c = 0; c < r.joints.size(); ++c)

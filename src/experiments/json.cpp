@@ -496,6 +496,8 @@ nlohmann::json to_json(const experiments::ModelDiffResult& r) {
         {"base", {{"xyz_m", vec(r.fit.base_xyz_m)}, {"rotvec_rad", vec(r.fit.base_rotvec_rad)}}},
         {"tool", {{"xyz_m", vec(r.fit.tool_xyz_m)}, {"rotvec_rad", vec(r.fit.tool_rotvec_rad)}, {"axes_of", r.fit.tool_body}}},
         {"rank", r.fit.rank},
+        {"identifiable", r.fit.identifiable},
+        {"poses_needed", r.fit.poses_needed},
         {"params", r.fit.params},
         {"starts", r.fit.starts},
         {"unidentifiable", unid}}},

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string_view>
 
 #include "armkin/chain.hpp"
 #include "armkin/error.hpp"
@@ -93,6 +94,8 @@ Side load_side(const std::string& path, const std::string& frame, const std::str
   s.label = label;
   // The loader of every --model: MJCF or URDF, missing meshes dropped (kinematics only).
   s.arrays = mj::kinematic_arrays(mj::load_model_file(s.path).model.get());
+  for (int j = 0; j < static_cast<int>(s.arrays.jnt_names.size()); ++j)
+    s.arrays.jnt_names[j] = joint_label(s.arrays.jnt_names[j], j);
   s.chain = extract_chain(s.arrays, frame_spec(s.arrays, frame, label, s.path));
   return s;
 }
@@ -122,6 +125,13 @@ std::vector<std::string> path_joints(const Chain& chain) {
   return out;
 }
 
+constexpr std::string_view kUnnamed = " (unnamed)";  // joint_label's suffix
+
+// "joint 'elbow'", or "joint #3 (unnamed)".
+std::string joint_ref(const std::string& label) {
+  return label.starts_with('#') && label.ends_with(kUnnamed) ? "joint " + label : "joint '" + label + "'";
+}
+
 int index_of(const std::vector<std::string>& names, const std::string& name) {
   const auto it = std::find(names.begin(), names.end(), name);
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());
@@ -133,14 +143,14 @@ std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, con
   const auto ja = path_joints(a.chain), jb = path_joints(b.chain);
   const std::string end_a = "'" + a.chain.end().name + "'", end_b = "'" + b.chain.end().name + "'";
   const bool given = !map.empty();  // messages name --joint-map only when it was given
-  const std::string names = given ? "{joint_map} names joint '" : "joint '";
+  const std::string names = given ? "{joint_map} names " : "";
   if (map.empty()) {
     if (ja.size() != jb.size())
       throw ParamError("model A has " + std::to_string(ja.size()) + " joints on the path to " + end_a + " and model B has " +
                        std::to_string(jb.size()) + " on the path to " + end_b + "; give {joint_map} a1:b1,...");
     for (const auto& n : ja) {
       if (index_of(jb, n) < 0)
-        throw ParamError("joint '" + n + "' of model A is not on model B's path to " + end_b + " (" + join_names(jb) +
+        throw ParamError(joint_ref(n) + " of model A is not on model B's path to " + end_b + " (" + join_names(jb) +
                          "); give {joint_map} a1:b1,...");
       map.emplace_back(n, n);
     }
@@ -148,13 +158,13 @@ std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, con
   std::vector<std::string> used_a, used_b;
   for (const auto& [na, nb] : map) {
     if (index_of(ja, na) < 0)
-      throw InputError(names + na + "', which is not on model A's path to " + end_a +
+      throw InputError(names + joint_ref(na) + ", which is not on model A's path to " + end_a +
                        "; joints: " + join_names(ja));
     if (index_of(jb, nb) < 0)
-      throw InputError(names + nb + "', which is not on model B's path to " + end_b +
+      throw InputError(names + joint_ref(nb) + ", which is not on model B's path to " + end_b +
                        "; joints: " + join_names(jb));
     if (index_of(used_a, na) >= 0 || index_of(used_b, nb) >= 0)
-      throw InputError(names + (index_of(used_a, na) >= 0 ? na : nb) + "' twice");
+      throw InputError(names + joint_ref(index_of(used_a, na) >= 0 ? na : nb) + " twice");
     used_a.push_back(na);
     used_b.push_back(nb);
   }
@@ -162,11 +172,11 @@ std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, con
   // joint on either path is paired, or the pair is refused.
   for (const auto& n : ja)
     if (index_of(used_a, n) < 0)
-      throw ParamError("{joint_map} leaves joint '" + n + "' of model A's path to " + end_a +
+      throw ParamError("{joint_map} leaves " + joint_ref(n) + " of model A's path to " + end_a +
                        " unpaired; pair every joint of both paths (" + join_names(ja) + ")");
   for (const auto& n : jb)
     if (index_of(used_b, n) < 0)
-      throw ParamError("{joint_map} leaves joint '" + n + "' of model B's path to " + end_b +
+      throw ParamError("{joint_map} leaves " + joint_ref(n) + " of model B's path to " + end_b +
                        " unpaired; pair every joint of both paths (" + join_names(jb) + ")");
   std::stable_sort(map.begin(), map.end(),
                    [&](const auto& x, const auto& y) { return index_of(ja, x.first) < index_of(ja, y.first); });
@@ -280,6 +290,38 @@ int identifiable_count(const Chain& chain, const std::vector<KinematicParam>& pa
   return identifiability(chain, params, obs, KinematicParams::identity(chain)).rank;
 }
 
+// The least pose count whose poses (poses_of(k): this seed's first k) give the parameters the
+// rank `identifiable`: more than `tried` (the count that fell short) and at least the least count
+// the fit accepts (residual rows at least the parameters); 0 beyond kMaxPosesNeeded. More poses
+// never lower the rank: doubling, then bisection.
+template <class PosesOf>
+int poses_needed(const Chain& chain, const std::vector<KinematicParam>& params, int identifiable, int tried,
+                 const PosesOf& poses_of) {
+  const std::vector<double> all = poses_of(kMaxPosesNeeded);
+  auto full_rank = [&](int k) {
+    PoseObservations obs;
+    obs.dof = chain.dof();
+    obs.q.assign(all.begin(), all.begin() + static_cast<long>(k) * obs.dof);
+    obs.p_WE.assign(k, Vec3{0, 0, 0});
+    obs.R_WE.assign(k, Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1});
+    return identifiability(chain, params, obs, KinematicParams::identity(chain)).rank >= identifiable;
+  };
+  const int rows = rows_per_pose(FitOptions{}.rows);
+  int lo = std::max((static_cast<int>(params.size()) + rows - 1) / rows - 1, tried);  // lo fails, hi passes
+  if (lo >= kMaxPosesNeeded) return 0;
+  int hi = lo + 1;
+  while (!full_rank(hi)) {
+    if (hi >= kMaxPosesNeeded) return 0;
+    lo = hi;
+    hi = std::min(2 * hi, kMaxPosesNeeded);
+  }
+  while (hi - lo > 1) {
+    const int mid = lo + (hi - lo) / 2;
+    (full_rank(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
 // Joints of different types are not two readings of one joint: a slide's metres against a
 // hinge's radians fit to nonsense. Names both.
 void check_pair_types(const Chain& ca, const Chain& cb) {
@@ -287,12 +329,16 @@ void check_pair_types(const Chain& ca, const Chain& cb) {
     const ChainJoint& ja = ca.joints()[ca.coord_joint()[c]];
     const ChainJoint& jb = cb.joints()[cb.coord_joint()[c]];
     if (ja.type != jb.type)
-      throw ParamError("joint '" + ja.name + "' of model A is a " + joint_type_text(ja.type) + " and joint '" + jb.name +
-                       "' of model B is a " + joint_type_text(jb.type) + "; a pair must be of one type (pair joints with {joint_map})");
+      throw ParamError(joint_ref(ja.name) + " of model A is a " + joint_type_text(ja.type) + " and " + joint_ref(jb.name) +
+                       " of model B is a " + joint_type_text(jb.type) + "; a pair must be of one type (pair joints with {joint_map})");
   }
 }
 
 }  // namespace
+
+std::string joint_label(const std::string& name, int joint_id) {
+  return name.empty() ? "#" + std::to_string(joint_id) + std::string(kUnnamed) : name;
+}
 
 const char* joint_type_text(JointType type) {
   switch (type) {
@@ -351,16 +397,21 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     ranges[c] = {std::max(ra.lower, rb.lower), std::min(ra.upper, rb.upper)};
     if (!(ranges[c].lower < ranges[c].upper)) {
       const char* unit = ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide ? " m" : " rad";
-      throw InputError("the ranges of joint '" + names_a[c] + "' of model A [" + number_text(ra.lower) + ", " +
-                       number_text(ra.upper) + "]" + unit + " and joint '" + names_b[c] + "' of model B [" +
+      throw InputError("the ranges of " + joint_ref(names_a[c]) + " of model A [" + number_text(ra.lower) + ", " +
+                       number_text(ra.upper) + "]" + unit + " and " + joint_ref(names_b[c]) + " of model B [" +
                        number_text(rb.lower) + ", " + number_text(rb.upper) + "]" + unit +
                        " do not overlap: no pose is within the limits of both");
     }
   }
-  Rng rng(config.seed);
-  std::vector<double> qs(static_cast<size_t>(config.poses) * n);
-  for (int k = 0; k < config.poses; ++k)
-    for (int c = 0; c < n; ++c) qs[static_cast<size_t>(k) * n + c] = rng.uniform(ranges[c].lower, ranges[c].upper);
+  // The first k poses of a seed are the same for every count: --poses k would use these.
+  auto poses_of = [&](int count) {
+    Rng rng(config.seed);
+    std::vector<double> out(static_cast<size_t>(count) * n);
+    for (int k = 0; k < count; ++k)
+      for (int c = 0; c < n; ++c) out[static_cast<size_t>(k) * n + c] = rng.uniform(ranges[c].lower, ranges[c].upper);
+    return out;
+  };
+  const std::vector<double> qs = poses_of(config.poses);
 
   // The raw gap and the joint-by-joint table, both models at the same q.
   FkWorkspace wa(ca), wb(cb);
@@ -448,6 +499,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     // How many the parameters' symmetry allows (the rank on well-spread poses): below it, the
     // poses do not determine what the fit names.
     r.fit.identifiable = identifiable_count(ca, params, ranges, config.seed);
+    if (r.fit.rank_deficient()) r.fit.poses_needed = poses_needed(ca, params, r.fit.identifiable, config.poses, poses_of);
     r.fit.singular_values = fr.singular_values;
     r.fit.starts = fr.starts;
     for (const auto& g : fr.unidentifiable) {
@@ -460,7 +512,8 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
         base_rot |= params[i].kind == ParamKind::kBaseRotation;
         tool_rot |= params[i].kind == ParamKind::kToolRotation;
       }
-      if (joint_param >= 0 && (base_rot || tool_rot)) {
+      // Too few poses: the combined value is no finding either.
+      if (joint_param >= 0 && (base_rot || tool_rot) && !r.fit.rank_deficient()) {
         const std::string joint = names_a[params[joint_param].index];
         u.meaning = std::string("a turn of the ") + (base_rot ? "base" : "tool") + " about " + joint +
                     "'s axis is the same motion as " + joint + "'s zero";
@@ -501,7 +554,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   // offset fitted in turn, with the fit's own parameters; the body that explains the most (the
   // first in chain order among equals) is named.
   const FittedTable table = fitted_table(ca, cb, fitted, qs, config.poses);
-  if (!explained && !params.empty()) {
+  if (!explained && !params.empty() && !r.fit.rank_deficient()) {
     double best_worst = r.after_fit.worst_m;
     for (int c = 0; c < n; ++c) {
       const int j = ca.coord_joint()[c];
@@ -556,7 +609,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     for (int c = 0; c < n; ++c) {
       if (fitted.sign[c] < 0) findings.push_back("joint " + names_a[c] + " turns the other way");
       const bool slide = ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide;
-      if (slide ? std::abs(fitted.offset[c]) > kRoundingM : std::abs(fitted.offset[c]) * kDeg > kRoundingDeg)
+      if (slide ? std::abs(fitted.offset[c]) > kSlideZeroFloorM : std::abs(fitted.offset[c]) * kDeg > kRoundingDeg)
         findings.push_back("joint " + names_a[c] + "'s zero differs by " +
                            (ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide ? length_text(fitted.offset[c])
                                                                                         : angle_text(fitted.offset[c])));
@@ -581,9 +634,14 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
                 angle_text(r.after_fit.worst_rotation_deg / kDeg) + " after the fit" +
                 (config.fit == FitKind::kZeros ? "; --fit frames or all measures it" : "");
   }
-  if (!params.empty() && r.fit.rank < r.fit.identifiable)
-    r.verdict += "; warning: the fit's rank is " + std::to_string(r.fit.rank) + ", below the " +
-                 std::to_string(r.fit.identifiable) + " its parameters can have: too few poses to trust it (more --poses)";
+  // A rank-deficient fit picks one of many equally good values: none of them is a finding.
+  if (r.fit.rank_deficient())
+    r.verdict = "too few poses for the fit: its rank is " + std::to_string(r.fit.rank) + " on " + std::to_string(config.poses) +
+                (config.poses == 1 ? " pose" : " poses") + ", below the " + std::to_string(r.fit.identifiable) +
+                " its parameters have, so the poses do not determine the fitted values and none is named; " +
+                (r.fit.poses_needed > 0 ? "--poses " + std::to_string(r.fit.poses_needed) + " or more reaches rank " +
+                                              std::to_string(r.fit.identifiable)
+                                        : "more than " + std::to_string(kMaxPosesNeeded) + " --poses are needed");
   return r;
 }
 

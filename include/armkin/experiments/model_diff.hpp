@@ -44,6 +44,12 @@ struct ModelDiffConfig {
 // 1.5708 for pi/2 moves a frame by a few micrometres).
 inline constexpr double kRoundingM = 1e-5;
 inline constexpr double kRoundingDeg = 0.01;
+// A slide's fitted zero is a length the file states, not an angle that URDF rounds to six digits:
+// beyond this (the doubles' rounding of a fitted length) it is named in the verdict. 10 um of
+// kRoundingM called a 5 um slide zero "rounding".
+inline constexpr double kSlideZeroFloorM = 1e-9;
+// The most poses the search for a rank-deficient fit's poses_needed tries.
+inline constexpr int kMaxPosesNeeded = 10000;
 
 struct GapSummary {
   double median_m = 0;            // tool point |p_B - p_A|, median over poses
@@ -84,7 +90,13 @@ struct FitReport {
   Vec3 tool_xyz_m{}, tool_rotvec_rad{};
   std::string tool_body;  // that body's name
   int rank = 0, params = 0;
-  int identifiable = 0;  // the rank the parameters have on well-spread poses; rank below it: a warning
+  // The rank the parameters have on well-spread poses. A fit whose rank is below it is not
+  // determined by its poses: the verdict then names no fitted value, only poses_needed, the
+  // least --poses whose poses (this seed's, which every count shares) give the fit's Jacobian at
+  // the model's values that rank (at most kMaxPosesNeeded; 0 when the rank is full).
+  int identifiable = 0;
+  int poses_needed = 0;
+  bool rank_deficient() const { return params > 0 && rank < identifiable; }
   std::vector<double> singular_values;
   std::vector<Unidentifiable> unidentifiable;
   int starts = 0;
@@ -135,6 +147,9 @@ ModelDiffConfig model_diff_config(const Args& args);
 nlohmann::json run_model_diff_json(const Args& args);
 // "slide", "hinge", ...
 const char* joint_type_text(JointType type);
+// How model-diff names a joint in its tables, JSON and messages: its name, or "#<joint id>
+// (unnamed)" for a joint without one (which is then matched, and given to --joint-map, by it).
+std::string joint_label(const std::string& name, int joint_id);
 
 // Parses "a1:b1,a2:b2". Throws InputError on an entry without exactly one ':' or an empty name.
 std::vector<std::pair<std::string, std::string>> parse_joint_map(const std::string& text);
