@@ -435,7 +435,21 @@ TEST(BadInput, WorkspaceEmptyValuesAndHugeVoxel) {
   refused("workspace --samples 10 --out ''", "--out");
   refused("workspace --samples 10 --voxel 1e300", "--voxel 1e+300 is too large; use at most 10 m");
   refused("workspace --samples 10 --voxel 11", "is too large");
-  const RunResult ok = run_armkin("workspace --samples 1000 --voxel 10 --json");
+}
+
+// A voxel coarser than a tenth of the arm's reach measures no volume: --voxel 10 gave 1000 L
+// "converged" and a 6.4 m envelope for a 0.44 m arm. Refused naming the reach and the largest.
+TEST(BadInput, WorkspaceVoxelAboveATenthOfTheReach) {
+  for (const std::string v : {"10", "0.2", "0.05"})
+    refused("workspace --samples 10 --voxel " + v, "m is more than a tenth of the arm's reach (");
+  refused("workspace --samples 10 --voxel 0.2 --json", "too coarse to measure a volume; use at most 0.0");
+  // A tiny arm: one slide of 0.1 m, so at most 1 cm.
+  const std::string tiny = write_temp_xml("<mujoco><worldbody><body name='b' pos='0 0 0.2'><joint name='s' type='slide' "
+                                          "axis='1 0 0' range='0 0.1' limited='true'/><geom type='sphere' size='0.01'/>"
+                                          "<site name='tip'/></body></worldbody></mujoco>", "tiny");
+  refused("workspace --model " + tiny + " --site tip --samples 10 --voxel 0.02",
+          "--voxel 0.02 m is more than a tenth of the arm's reach (0.1 m), too coarse to measure a volume; use at most 0.01 m");
+  const RunResult ok = run_armkin("workspace --model " + tiny + " --site tip --samples 1000 --voxel 0.01 --json");
   EXPECT_EQ(ok.code, 0) << ok.err;
 }
 
@@ -586,7 +600,10 @@ TEST(BadInput, Calibrate) {
   refused("calibrate --data " + huge + " --simulate-params zeros", "--simulate-params needs --simulate");
   for (const std::string flag : {"--degrees", "--expected-noise 0.001", "--allow-out-of-range"})
     refused("calibrate --simulate " + flag, "applies to --data only, not to --simulate");
-  refused("calibrate --data " + huge + " --expected-noise 0", "--expected-noise must be within (0, 0.1] m, got 0");
+  // --expected-noise below its floor was raised to 1e-9 m in silence: refused, as 0 and above 0.1 m are.
+  for (const std::string v : {"0", "1e-12", "1e-10", "9.99e-10", "-0.001", "0.5", "nan"})
+    refused("calibrate --data " + huge + " --expected-noise " + v, "--expected-noise must be within [1e-09, 0.1] m, got ");
+  refused("calibrate --data " + huge + " --expected-noise 1e-12", "got 1e-12 (below the floor: residuals under it are rounding, not noise)");
   const RunResult noise = run_armkin("calibrate --simulate --noise 1e300");
   EXPECT_EQ(noise.code, 2);
   EXPECT_NE(noise.err.find("--noise must be within [0, 0.1] m, got 1e+300"), std::string::npos) << noise.err;
