@@ -254,7 +254,7 @@ void refused_picture(const mjModel_* m, const Chain& chain, const mj::RenderConf
 // One hinge arm along +x at the origin, and (with_wall) an opaque wall at x = 1 between it and a
 // camera 2 m out along +x.
 std::string wall_xml(bool with_wall) {
-  return std::string("<mujoco><worldbody>") +
+  return std::string("<mujoco><compiler angle='radian'/><worldbody>") +
          (with_wall ? "<geom name='wall' type='box' pos='1 0 0.1' size='0.05 2 2' rgba='0.5 0.5 0.5 1'/>" : "") +
          "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1' range='-1 1' limited='true'/>"
          "<geom type='capsule' fromto='0 0 0 0.2 0 0' size='0.03'/><site name='tip' pos='0.2 0 0'/></body>"

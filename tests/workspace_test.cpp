@@ -130,14 +130,21 @@ TEST(Workspace, WithoutTheMapsTheSameVolumesAndGridAndNoMaps) {
   EXPECT_LT(without.memory_bytes, with.memory_bytes);
 }
 
-TEST(Workspace, SlideArmReachesALineOfVoxels) {
-  // One slide along x through [0, 0.1] m: the tool points fill a segment 0.1 m long, so 10 or 11
-  // voxels of 1 cm (depending on where the grid's edges fall), and nothing else.
-  auto m = test::load_xml(R"(<mujoco><worldbody><body pos="0.003 0.004 0.2">
+// One slide along x through [0, 0.1] m, the tool point at the body's origin: a reach of 0.1 m.
+struct SlideArm {
+  mj::ModelPtr model = test::load_xml(R"(<mujoco><worldbody><body pos="0.003 0.004 0.2">
       <joint name="s" type="slide" axis="1 0 0" range="0 0.1" limited="true"/>
       <geom type="sphere" size="0.01"/><site name="tip" pos="0 0 0"/></body></worldbody></mujoco>)");
-  const KinematicArrays arrays = mj::kinematic_arrays(m.get());
-  const Chain chain = extract_chain(arrays, {"tip", "", {}});
+  KinematicArrays arrays = mj::kinematic_arrays(model.get());
+  Chain chain = extract_chain(arrays, {"tip", "", {}});
+};
+
+TEST(Workspace, SlideArmReachesALineOfVoxels) {
+  // The tool points fill a segment 0.1 m long, so 10 or 11 voxels of 1 cm (depending on where the
+  // grid's edges fall), and nothing else.
+  const SlideArm slide;
+  const KinematicArrays& arrays = slide.arrays;
+  const Chain& chain = slide.chain;
   WorkspaceConfig c;
   c.samples = 20000;
   c.voxel = 0.01;
@@ -160,11 +167,9 @@ TEST(Workspace, SlideArmReachesALineOfVoxels) {
 // The voxel is bounded by the arm's reach, and "converged" needs enough voxels: --voxel 10 made a
 // grid of a few voxels that changed by nothing between 1/2 and all the samples.
 TEST(Workspace, AVoxelAboveATenthOfTheReachIsRefusedAndFewVoxelsNeverConverge) {
-  auto m = test::load_xml(R"(<mujoco><worldbody><body pos="0.003 0.004 0.2">
-      <joint name="s" type="slide" axis="1 0 0" range="0 0.1" limited="true"/>
-      <geom type="sphere" size="0.01"/><site name="tip" pos="0 0 0"/></body></worldbody></mujoco>)");
-  const KinematicArrays arrays = mj::kinematic_arrays(m.get());
-  const Chain chain = extract_chain(arrays, {"tip", "", {}});
+  const SlideArm slide;
+  const KinematicArrays& arrays = slide.arrays;
+  const Chain& chain = slide.chain;
   WorkspaceConfig c;
   c.samples = 20000;
   c.ik_targets = 0;
@@ -193,7 +198,7 @@ TEST(Workspace, AVoxelAboveATenthOfTheReachIsRefusedAndFewVoxelsNeverConverge) {
   // settles does converge.
   const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
   WorkspaceConfig s;
-  s.samples = 400000;
+  s.samples = 2000000;
   s.ik_targets = 0;
   s.voxel = 0.2;
   EXPECT_THROW(workspace_map(arm.chain, arm.arrays, s), InputError);

@@ -641,7 +641,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
                 " its parameters have, so the poses do not determine the fitted values and none is named; " +
                 (r.fit.poses_needed > 0 ? "--poses " + std::to_string(r.fit.poses_needed) + " or more reaches rank " +
                                               std::to_string(r.fit.identifiable)
-                                        : "more than " + std::to_string(kMaxPosesNeeded) + " --poses are needed");
+                                        : "no --poses up to " + std::to_string(std::max(kMaxPosesNeeded, config.poses)) + " reaches it");
   return r;
 }
 
