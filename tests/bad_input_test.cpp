@@ -519,7 +519,30 @@ TEST(BadInput, ModelDiffRankWarning) {
   const std::string verdict_few = few.json()["verdict"], verdict_many = many.json()["verdict"];
   EXPECT_EQ(verdict_many.find("warning"), std::string::npos) << verdict_many;
   if (rank_few < rank_many) {
-    EXPECT_NE(verdict_few.find("warning: the fit's rank is"), std::string::npos) << verdict_few;
+    // A rank-deficient fit names no fitted value; it says how many poses reach the full rank.
+    const int needed = few.json()["fit"]["poses_needed"];
+    EXPECT_GT(needed, 2);
+    EXPECT_NE(verdict_few.find("too few poses for the fit: its rank is " + std::to_string(rank_few) + " on 2 poses"),
+              std::string::npos) << verdict_few;
+    EXPECT_NE(verdict_few.find("--poses " + std::to_string(needed) + " or more reaches rank " + std::to_string(rank_many)),
+              std::string::npos) << verdict_few;
+    EXPECT_EQ(verdict_few.find("same arm"), std::string::npos) << verdict_few;
+  }
+  EXPECT_EQ(many.json()["fit"]["poses_needed"], 0);
+  // Other counts and fits: one pose of --fit frames (12 parameters), three of --fit all.
+  for (const std::string args : {" --poses 1 --fit frames --json", " --poses 3 --fit all --json", " --poses 1 --fit zeros --json"}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_armkin("model-diff " + so101 + " " + so101 + args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto fit = r.json()["fit"];
+    const std::string verdict = r.json()["verdict"];
+    if (fit["rank"].get<int>() < fit["identifiable"].get<int>()) {
+      EXPECT_NE(verdict.find("too few poses for the fit"), std::string::npos) << verdict;
+      EXPECT_GT(fit["poses_needed"].get<int>(), 0);
+    } else {
+      EXPECT_EQ(fit["poses_needed"], 0);
+      EXPECT_EQ(verdict.find("too few poses"), std::string::npos) << verdict;
+    }
   }
 }
 
