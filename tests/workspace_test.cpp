@@ -137,19 +137,23 @@ struct SlideArm {
       <geom type="sphere" size="0.01"/><site name="tip" pos="0 0 0"/></body></worldbody></mujoco>)");
   KinematicArrays arrays = mj::kinematic_arrays(model.get());
   Chain chain = extract_chain(arrays, {"tip", "", {}});
+  // 20000 samples, no IK targets.
+  static WorkspaceConfig config(double voxel) {
+    WorkspaceConfig c;
+    c.samples = 20000;
+    c.voxel = voxel;
+    c.ik_targets = 0;
+    return c;
+  }
+  WorkspaceResult map(const WorkspaceConfig& c) const { return workspace_map(chain, arrays, c); }
 };
 
 TEST(Workspace, SlideArmReachesALineOfVoxels) {
   // The tool points fill a segment 0.1 m long, so 10 or 11 voxels of 1 cm (depending on where the
   // grid's edges fall), and nothing else.
   const SlideArm slide;
-  const KinematicArrays& arrays = slide.arrays;
-  const Chain& chain = slide.chain;
-  WorkspaceConfig c;
-  c.samples = 20000;
-  c.voxel = 0.01;
-  c.ik_targets = 0;
-  const WorkspaceResult r = workspace_map(chain, arrays, c);
+  WorkspaceConfig c = SlideArm::config(0.01);
+  const WorkspaceResult r = slide.map(c);
   const double voxels = r.reachable.all / (1e3 * c.voxel * c.voxel * c.voxel);
   EXPECT_GE(voxels, 10 - 1e-9);
   EXPECT_LE(voxels, 11 + 1e-9);
@@ -161,22 +165,16 @@ TEST(Workspace, SlideArmReachesALineOfVoxels) {
   EXPECT_NEAR(far, 0.1, 0.011);
   // No floor geom: --usable is refused, naming the geoms.
   c.usable = true;
-  EXPECT_THROW(workspace_map(chain, arrays, c), InputError);
+  EXPECT_THROW(slide.map(c), InputError);
 }
 
 // The voxel is bounded by the arm's reach, and "converged" needs enough voxels: --voxel 10 made a
 // grid of a few voxels that changed by nothing between 1/2 and all the samples.
 TEST(Workspace, AVoxelAboveATenthOfTheReachIsRefusedAndFewVoxelsNeverConverge) {
   const SlideArm slide;
-  const KinematicArrays& arrays = slide.arrays;
-  const Chain& chain = slide.chain;
-  WorkspaceConfig c;
-  c.samples = 20000;
-  c.ik_targets = 0;
   for (const double v : {0.02, 0.0101, 10.0}) {
-    c.voxel = v;
     try {
-      workspace_map(chain, arrays, c);
+      slide.map(SlideArm::config(v));
       ADD_FAILURE() << v << " accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("more than a tenth of the arm's reach (0.1 m), too coarse to measure a volume; "
@@ -186,8 +184,7 @@ TEST(Workspace, AVoxelAboveATenthOfTheReachIsRefusedAndFewVoxelsNeverConverge) {
     }
   }
   // At a tenth of the reach: 10 or 11 voxels that stop changing early, yet too few to converge.
-  c.voxel = 0.01;
-  const WorkspaceResult r = workspace_map(chain, arrays, c);
+  const WorkspaceResult r = slide.map(SlideArm::config(0.01));
   EXPECT_GE(r.reachable.voxels, 10);
   EXPECT_LE(r.reachable.voxels, 11);
   EXPECT_EQ(r.reachable.change(), 0.0);
