@@ -293,8 +293,9 @@ TEST(Render, ACameraThatSeesNoneOfTheArmIsRefused) {
 TEST(Render, TheCamerasDistanceAndLookAtAreBoundedByTheFarClipPlane) {
   const mj::Arm& arm = embedded();
   const double far = mj::camera_reach_m(arm.model.get());
+  // 50 x the extent: 20.5 m on MuJoCo 4.2.0, 100 m on 2.2.2 (whose extent counts the floor).
   EXPECT_GT(far, 5.0) << "the bound leaves every useful view";
-  EXPECT_LT(far, 100.0);
+  EXPECT_LE(far, 100.0);
   const std::string beyond = "the camera: the distance 1e+308 m is beyond what MuJoCo draws; use at most " + number_text(far) + " m";
   mj::RenderConfig c = config(kOut);
   c.camera = mj::Camera{160, -20, 1e308, {0, 0, 0.1}};
