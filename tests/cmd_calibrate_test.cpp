@@ -207,8 +207,9 @@ TEST(CalibrateCommand, BadInput) {
   expect_bad_input("calibrate --simulate --noise -1", "--noise must be within [0, 0.1] m");
   expect_bad_input("calibrate --simulate --poses 1", "--poses must be within 2..100000");
   // --expected-noise is real data's (issue 27: refused with --simulate, whose noise is --noise).
-  expect_bad_input("calibrate --data x.csv --expected-noise -0.001", "--expected-noise must be within (0, 0.1] m");
-  expect_bad_input("calibrate --data x.csv --expected-noise 0", "--expected-noise must be within (0, 0.1] m, got 0");
+  expect_bad_input("calibrate --data x.csv --expected-noise -0.001", "--expected-noise must be within [1e-09, 0.1] m");
+  expect_bad_input("calibrate --data x.csv --expected-noise 0", "--expected-noise must be within [1e-09, 0.1] m, got 0");
+  expect_bad_input("calibrate --data x.csv --expected-noise 5e-10", "got 5e-10 (below the floor");
   expect_bad_input("calibrate --data x.csv --expected-noise nan", "--expected-noise");
   expect_bad_input("calibrate --simulate --expected-noise 0.001", "--expected-noise applies to --data only");
   expect_bad_input("calibrate --simulate --model /no/such/model.xml", "model file '/no/such/model.xml' not found");
