@@ -497,7 +497,21 @@ TEST(BadInput, WorkspaceEmptyValuesAndHugeVoxel) {
   refused("workspace --samples 10 --out ''", "--out");
   refused("workspace --samples 10 --voxel 1e300", "--voxel 1e+300 is too large; use at most 10 m");
   refused("workspace --samples 10 --voxel 11", "is too large");
-  const RunResult ok = run_armkin("workspace --samples 1000 --voxel 10 --json");
+}
+
+// A voxel coarser than a tenth of the arm's reach measures no volume: --voxel 10 gave 1000 L
+// "converged" and a 6.4 m envelope for a 0.44 m arm. Refused naming the reach and the largest.
+TEST(BadInput, WorkspaceVoxelAboveATenthOfTheReach) {
+  for (const std::string v : {"10", "0.2", "0.05"})
+    refused("workspace --samples 10 --voxel " + v, "m is more than a tenth of the arm's reach (");
+  refused("workspace --samples 10 --voxel 0.2 --json", "too coarse to measure a volume; use at most 0.0");
+  // A tiny arm: one slide of 0.1 m, so at most 1 cm.
+  const std::string tiny = write_temp_xml("<mujoco><worldbody><body name='b' pos='0 0 0.2'><joint name='s' type='slide' "
+                                          "axis='1 0 0' range='0 0.1' limited='true'/><geom type='sphere' size='0.01'/>"
+                                          "<site name='tip'/></body></worldbody></mujoco>", "tiny");
+  refused("workspace --model " + tiny + " --site tip --samples 10 --voxel 0.02",
+          "--voxel 0.02 m is more than a tenth of the arm's reach (0.1 m), too coarse to measure a volume; use at most 0.01 m");
+  const RunResult ok = run_armkin("workspace --model " + tiny + " --site tip --samples 1000 --voxel 0.01 --json");
   EXPECT_EQ(ok.code, 0) << ok.err;
 }
 
@@ -567,7 +581,30 @@ TEST(BadInput, ModelDiffRankWarning) {
   const std::string verdict_few = few.json()["verdict"], verdict_many = many.json()["verdict"];
   EXPECT_EQ(verdict_many.find("warning"), std::string::npos) << verdict_many;
   if (rank_few < rank_many) {
-    EXPECT_NE(verdict_few.find("warning: the fit's rank is"), std::string::npos) << verdict_few;
+    // A rank-deficient fit names no fitted value; it says how many poses reach the full rank.
+    const int needed = few.json()["fit"]["poses_needed"];
+    EXPECT_GT(needed, 2);
+    EXPECT_NE(verdict_few.find("too few poses for the fit: its rank is " + std::to_string(rank_few) + " on 2 poses"),
+              std::string::npos) << verdict_few;
+    EXPECT_NE(verdict_few.find("--poses " + std::to_string(needed) + " or more reaches rank " + std::to_string(rank_many)),
+              std::string::npos) << verdict_few;
+    EXPECT_EQ(verdict_few.find("same arm"), std::string::npos) << verdict_few;
+  }
+  EXPECT_EQ(many.json()["fit"]["poses_needed"], 0);
+  // Other counts and fits: one pose of --fit frames (12 parameters), three of --fit all.
+  for (const std::string args : {" --poses 1 --fit frames --json", " --poses 3 --fit all --json", " --poses 1 --fit zeros --json"}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_armkin("model-diff " + so101 + " " + so101 + args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto fit = r.json()["fit"];
+    const std::string verdict = r.json()["verdict"];
+    if (fit["rank"].get<int>() < fit["identifiable"].get<int>()) {
+      EXPECT_NE(verdict.find("too few poses for the fit"), std::string::npos) << verdict;
+      EXPECT_GT(fit["poses_needed"].get<int>(), 0);
+    } else {
+      EXPECT_EQ(fit["poses_needed"], 0);
+      EXPECT_EQ(verdict.find("too few poses"), std::string::npos) << verdict;
+    }
   }
 }
 
@@ -648,7 +685,10 @@ TEST(BadInput, Calibrate) {
   refused("calibrate --data " + huge + " --simulate-params zeros", "--simulate-params needs --simulate");
   for (const std::string flag : {"--degrees", "--expected-noise 0.001", "--allow-out-of-range"})
     refused("calibrate --simulate " + flag, "applies to --data only, not to --simulate");
-  refused("calibrate --data " + huge + " --expected-noise 0", "--expected-noise must be within (0, 0.1] m, got 0");
+  // --expected-noise below its floor was raised to 1e-9 m in silence: refused, as 0 and above 0.1 m are.
+  for (const std::string v : {"0", "1e-12", "1e-10", "9.99e-10", "-0.001", "0.5", "nan"})
+    refused("calibrate --data " + huge + " --expected-noise " + v, "--expected-noise must be within [1e-09, 0.1] m, got ");
+  refused("calibrate --data " + huge + " --expected-noise 1e-12", "got 1e-12 (below the floor: residuals under it are rounding, not noise)");
   const RunResult noise = run_armkin("calibrate --simulate --noise 1e300");
   EXPECT_EQ(noise.code, 2);
   EXPECT_NE(noise.err.find("--noise must be within [0, 0.1] m, got 1e+300"), std::string::npos) << noise.err;

@@ -130,19 +130,30 @@ TEST(Workspace, WithoutTheMapsTheSameVolumesAndGridAndNoMaps) {
   EXPECT_LT(without.memory_bytes, with.memory_bytes);
 }
 
-TEST(Workspace, SlideArmReachesALineOfVoxels) {
-  // One slide along x through [0, 0.1] m: the tool points fill a segment 0.1 m long, so 10 or 11
-  // voxels of 1 cm (depending on where the grid's edges fall), and nothing else.
-  auto m = test::load_xml(R"(<mujoco><worldbody><body pos="0.003 0.004 0.2">
+// One slide along x through [0, 0.1] m, the tool point at the body's origin: a reach of 0.1 m.
+struct SlideArm {
+  mj::ModelPtr model = test::load_xml(R"(<mujoco><worldbody><body pos="0.003 0.004 0.2">
       <joint name="s" type="slide" axis="1 0 0" range="0 0.1" limited="true"/>
       <geom type="sphere" size="0.01"/><site name="tip" pos="0 0 0"/></body></worldbody></mujoco>)");
-  const KinematicArrays arrays = mj::kinematic_arrays(m.get());
-  const Chain chain = extract_chain(arrays, {"tip", "", {}});
-  WorkspaceConfig c;
-  c.samples = 20000;
-  c.voxel = 0.01;
-  c.ik_targets = 0;
-  const WorkspaceResult r = workspace_map(chain, arrays, c);
+  KinematicArrays arrays = mj::kinematic_arrays(model.get());
+  Chain chain = extract_chain(arrays, {"tip", "", {}});
+  // 20000 samples, no IK targets.
+  static WorkspaceConfig config(double voxel) {
+    WorkspaceConfig c;
+    c.samples = 20000;
+    c.voxel = voxel;
+    c.ik_targets = 0;
+    return c;
+  }
+  WorkspaceResult map(const WorkspaceConfig& c) const { return workspace_map(chain, arrays, c); }
+};
+
+TEST(Workspace, SlideArmReachesALineOfVoxels) {
+  // The tool points fill a segment 0.1 m long, so 10 or 11 voxels of 1 cm (depending on where the
+  // grid's edges fall), and nothing else.
+  const SlideArm slide;
+  WorkspaceConfig c = SlideArm::config(0.01);
+  const WorkspaceResult r = slide.map(c);
   const double voxels = r.reachable.all / (1e3 * c.voxel * c.voxel * c.voxel);
   EXPECT_GE(voxels, 10 - 1e-9);
   EXPECT_LE(voxels, 11 + 1e-9);
@@ -154,7 +165,46 @@ TEST(Workspace, SlideArmReachesALineOfVoxels) {
   EXPECT_NEAR(far, 0.1, 0.011);
   // No floor geom: --usable is refused, naming the geoms.
   c.usable = true;
-  EXPECT_THROW(workspace_map(chain, arrays, c), InputError);
+  EXPECT_THROW(slide.map(c), InputError);
+}
+
+// The voxel is bounded by the arm's reach, and "converged" needs enough voxels: --voxel 10 made a
+// grid of a few voxels that changed by nothing between 1/2 and all the samples.
+TEST(Workspace, AVoxelAboveATenthOfTheReachIsRefusedAndFewVoxelsNeverConverge) {
+  const SlideArm slide;
+  for (const double v : {0.02, 0.0101, 10.0}) {
+    try {
+      slide.map(SlideArm::config(v));
+      ADD_FAILURE() << v << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("more than a tenth of the arm's reach (0.1 m), too coarse to measure a volume; "
+                                           "use at most 0.01 m"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // At a tenth of the reach: 10 or 11 voxels that stop changing early, yet too few to converge.
+  const WorkspaceResult r = slide.map(SlideArm::config(0.01));
+  EXPECT_GE(r.reachable.voxels, 10);
+  EXPECT_LE(r.reachable.voxels, 11);
+  EXPECT_EQ(r.reachable.change(), 0.0);
+  EXPECT_FALSE(r.reachable.enough_voxels());
+  EXPECT_FALSE(r.reachable.converged());
+
+  // The SO-101: its reach bounds the voxel the same way, and a grid of thousands of voxels that
+  // settles does converge.
+  const mj::Arm arm = mj::load_arm(test::embedded_so101(), {});
+  WorkspaceConfig s;
+  s.samples = 2000000;
+  s.ik_targets = 0;
+  s.voxel = 0.2;
+  EXPECT_THROW(workspace_map(arm.chain, arm.arrays, s), InputError);
+  s.voxel = 0.04;
+  const WorkspaceResult so = workspace_map(arm.chain, arm.arrays, s);
+  EXPECT_GT(so.reachable.voxels, kMinConvergedVoxels);
+  EXPECT_NEAR(so.reachable.all, so.reachable.voxels * 0.064, 1e-9);  // litres of 4 cm voxels
+  EXPECT_LE(std::abs(so.reachable.change()), kConvergedChange);
+  EXPECT_TRUE(so.reachable.converged());
 }
 
 TEST(Workspace, BadConfigsThrowBeforeAllocating) {
