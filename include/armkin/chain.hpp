@@ -59,6 +59,20 @@ enum class JointType : int { kFree = 0, kBall = 1, kSlide = 2, kHinge = 3 };
   X(double, geom_pos, ngeom, 3)    \
   X(double, geom_quat, ngeom, 4)   \
   X(double, geom_rbound, ngeom, 1)
+// The mass properties inverse dynamics reads (armkin/dynamics.hpp), listed once like the fields
+// above: the MuJoCo sources (src/mujoco/model.cpp, armkin.from_mujoco) copy them; a source
+// without masses (the text reader, urdfdom) leaves all of them empty, and its chain has none.
+//   body_mass     kg                                   body_inertia  kg m^2, principal, in the inertial frame
+//   body_ipos     m, the inertial frame in the body    body_iquat    its orientation in the body frame
+//   dof_armature  kg m^2 (kg for a slide)
+// body_ipos and body_iquat are the inertial frame as mj_kinematics places it (resolve_sameframe
+// writes them), so that the centre of mass is MuJoCo's xipos to rounding.
+#define ARMKIN_INERTIAL_FIELDS(X)   \
+  X(double, body_mass, nbody, 1)    \
+  X(double, body_inertia, nbody, 3) \
+  X(double, body_ipos, nbody, 3)    \
+  X(double, body_iquat, nbody, 4)   \
+  X(double, dof_armature, nv, 1)
 // The names, one per object: X(name, count, mjModel's name address field).
 #define ARMKIN_KINEMATIC_NAMES(X)         \
   X(body_names, nbody, name_bodyadr)      \
@@ -75,7 +89,12 @@ struct KinematicArrays {
 #undef ARMKIN_NAMES_MEMBER
 #define ARMKIN_FIELD_MEMBER(type, name, count, per_row) std::vector<type> name;  // (count x per_row)
   ARMKIN_KINEMATIC_FIELDS(ARMKIN_FIELD_MEMBER)
+  ARMKIN_INERTIAL_FIELDS(ARMKIN_FIELD_MEMBER)
 #undef ARMKIN_FIELD_MEMBER
+  // m->opt.gravity, m/s^2, in the world frame; zero where the model disables gravity.
+  Vec3 gravity{0, 0, -9.81};
+  // Whether the mass properties above were read (all of them, or none).
+  bool has_inertia() const { return !body_mass.empty(); }
 };
 
 // Throws InputError naming the first field whose size does not match its count (source says
@@ -94,6 +113,7 @@ struct SameFrameArrays {
   std::vector<double> body_ipos, body_iquat;                        // (nbody x 3), (nbody x 4)
 };
 // Throws InputError (naming source) for a size that does not match or a code outside 0 to 4.
+// With mass properties, body_ipos and body_iquat become the inertial frames mj_kinematics applies.
 void resolve_sameframe(KinematicArrays& arrays, const SameFrameArrays& same, const std::string& source);
 
 // Which end frame, and which joints are the chain's coordinates.
@@ -214,6 +234,17 @@ struct ChainGeom {
   int contype = 1, conaffinity = 1;
 };
 
+// The rigid load a joint frame carries (inverse dynamics, armkin/dynamics.hpp): every body that
+// moves with joint frame k until the next joint, with the bodies hanging off the path (held at
+// qpos0) and past the end frame lumped on, in the frame after joint k's motion (J_k). Composite
+// mass, centre of mass and rotational inertia about that centre (parallel-axis theorem), computed
+// once at extraction (docs/conventions.md).
+struct LinkInertia {
+  double mass = 0;                      // kg
+  Vec3 com{};                           // m, in J_k
+  Mat3 inertia{0, 0, 0, 0, 0, 0, 0, 0, 0};  // kg m^2, about com, axes of J_k, row-major
+};
+
 // Immutable once made: extract_chain builds one from a model's arrays, with_link_offsets and
 // swap_link_offsets build a changed copy, and nothing edits a chain in place, so the joint-frame form derived from the
 // bodies and joints can never fall out of step with them. A default-constructed chain is empty
@@ -254,6 +285,13 @@ class Chain {
   const std::vector<ChainGeom>& geoms() const { return geoms_; }
   // The MuJoCo-order kernel's quaternion arithmetic: the extracting MuJoCo's.
   MujocoArithmetic mujoco_arithmetic() const { return mujoco_arithmetic_; }
+  // Mass properties, when the source had them (KinematicArrays::has_inertia): one LinkInertia per
+  // joint frame (frames()), the model's gravity (m/s^2, world) and each coordinate's
+  // dof_armature (dof). with_link_offsets keeps each load in its joint frame.
+  bool has_inertia() const { return has_inertia_; }
+  const std::vector<LinkInertia>& inertias() const { return inertias_; }
+  const Vec3& gravity() const { return gravity_; }
+  const std::vector<double>& armature() const { return armature_; }
 
  private:
   friend Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
@@ -262,6 +300,9 @@ class Chain {
   void set_link_offset(int i, const LinkOffset& o);  // for with_link_offsets, on its own copy
   void build_joint_frames();
   void place_geoms(const KinematicArrays& m);
+  void place_inertias(const KinematicArrays& m);
+  struct Placement;
+  Placement placement(const KinematicArrays& m) const;
 
   std::vector<ChainBody> bodies_;
   std::vector<ChainJoint> joints_;
@@ -276,11 +317,16 @@ class Chain {
   uint64_t shape_ = 0;
   std::vector<ChainGeom> geoms_;
   MujocoArithmetic mujoco_arithmetic_ = MujocoArithmetic::kV2;
+  bool has_inertia_ = false;
+  std::vector<LinkInertia> inertias_;
+  Vec3 gravity_{};
+  std::vector<double> armature_;
 };
 
 // Builds the chain from the world to spec's end frame. Throws InputError for an unknown site,
 // body or joint (naming the valid ones), a ball or free joint on the path, or a path with no
-// joint in it.
+// joint in it; with mass properties, for a negative or non-finite mass, inertia or armature, or
+// principal inertias that break the triangle inequality (A + B >= C), of a body the chain moves.
 Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
 
 // A hash of every number and index the chain's kinematics depend on (offsets, joints, limits, end

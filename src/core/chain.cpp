@@ -162,20 +162,33 @@ static uint64_t hash_chain(const Chain& chain);
 // (where each joint's motion is the identity), each joint frame likewise, and a geom's pose in
 // its joint frame is the difference of the two: rounding of order 1e-16 m, harmless for the
 // floor test it serves.
-void Chain::place_geoms(const KinematicArrays& m) {
-  geoms_.clear();
-  if (m.ngeom == 0) return;
+// Every model body and joint frame placed at the model's qpos0, and where each body hangs on the
+// chain: what the geoms and the mass properties are placed in their joint frames by.
+struct Chain::Placement {
+  std::vector<Transform> X_WB;     // (nbody) body frames at qpos0
+  std::vector<Transform> X_WJ;     // (frames) joint frames after their motion at qpos0
+  std::vector<int> chain_index;    // (nbody) index in bodies() of the body, -1 off the path
+  std::vector<int> frame_of_body;  // (chain bodies) the last joint frame at or before it, -1: none
+  // Index in bodies() of the nearest chain body at or above model body b.
+  int chain_body(const KinematicArrays& m, int b) const {
+    while (chain_index[b] < 0) b = m.body_parentid[b];
+    return chain_index[b];
+  }
+};
+
+Chain::Placement Chain::placement(const KinematicArrays& m) const {
   // MuJoCo numbers parents before children; other sources of arrays are held to that here, so
-  // that the climb below ends.
+  // that the climbs end.
   for (int b = 1; b < m.nbody; ++b)
     if (m.body_parentid[b] < 0 || m.body_parentid[b] >= b)
       throw InputError("model arrays: " + element("body", m.body_names, b) + " has its parent after it");
-  std::vector<Transform> X_WB(m.nbody);
+  Placement pl;
+  pl.X_WB.resize(m.nbody);
   for (int b = 1; b < m.nbody; ++b)  // parents come before children in MuJoCo's numbering
-    X_WB[b] = compose(X_WB[m.body_parentid[b]], {quat_to_matrix(quat_at(m.body_quat, b)), vec3_at(m.body_pos, b)});
+    pl.X_WB[b] = compose(pl.X_WB[m.body_parentid[b]], {quat_to_matrix(quat_at(m.body_quat, b)), vec3_at(m.body_pos, b)});
   // Joint frames at qpos0: F_k, then M_k at the motion value qpos0 + offset (+ quarter turns).
   const int nf = static_cast<int>(frames_.size());
-  std::vector<Transform> X_WJ(nf);
+  pl.X_WJ.resize(nf);
   Transform running;
   for (int k = 0; k < nf; ++k) {
     const JointFrame& f = frames_[k];
@@ -187,18 +200,29 @@ void Chain::place_geoms(const KinematicArrays& m) {
       else
         running = compose(running, {rot_z(x + f.quarter_turns * (M_PI / 2)), Vec3{}});
     }
-    X_WJ[k] = running;
+    pl.X_WJ[k] = running;
   }
   // Each model body's nearest ancestor on the chain, and the last joint frame at or before it.
-  std::vector<int> chain_index(m.nbody, -1);
-  for (size_t i = 0; i < bodies_.size(); ++i) chain_index[bodies_[i].mj_id] = static_cast<int>(i);
-  std::vector<int> frame_of_body(bodies_.size(), -1);
+  pl.chain_index.assign(m.nbody, -1);
+  for (size_t i = 0; i < bodies_.size(); ++i) pl.chain_index[bodies_[i].mj_id] = static_cast<int>(i);
+  pl.frame_of_body.assign(bodies_.size(), -1);
   for (int k = 0; k < nf; ++k) {
     const int j = frames_[k].joint;
     for (size_t i = 0; i < bodies_.size(); ++i)
       if (j >= bodies_[i].joint_begin && j < bodies_[i].joint_end)
-        for (size_t i2 = i; i2 < bodies_.size(); ++i2) frame_of_body[i2] = k;
+        for (size_t i2 = i; i2 < bodies_.size(); ++i2) pl.frame_of_body[i2] = k;
   }
+  return pl;
+}
+
+void Chain::place_geoms(const KinematicArrays& m) {
+  geoms_.clear();
+  if (m.ngeom == 0) return;
+  const Placement pl = placement(m);
+  const std::vector<Transform>& X_WB = pl.X_WB;
+  const std::vector<Transform>& X_WJ = pl.X_WJ;
+  const std::vector<int>& chain_index = pl.chain_index;
+  const std::vector<int>& frame_of_body = pl.frame_of_body;
   const int first = first_moving_body();
   for (int g = 0; g < m.ngeom; ++g)
     if (m.geom_type[g] != static_cast<int>(GeomType::kPlane) && (m.geom_bodyid[g] < 0 || m.geom_bodyid[g] >= m.nbody))
@@ -236,6 +260,80 @@ void Chain::place_geoms(const KinematicArrays& m) {
   }
   std::stable_sort(geoms_.begin(), geoms_.end(),
                    [](const ChainGeom& a, const ChainGeom& b) { return a.frame < b.frame; });
+}
+
+// The mass of every body the chain moves (from the first moving body down, the bodies hanging off
+// it included), placed in its joint frame at qpos0 and summed per frame: a body's principal
+// inertia turned to the frame's axes (R D R^T) and moved to the frame's centre of mass by the
+// parallel-axis theorem. Bodies above the first joint move with nothing and are left out.
+void Chain::place_inertias(const KinematicArrays& m) {
+  has_inertia_ = m.has_inertia();
+  inertias_.assign(frames_.size(), LinkInertia{});
+  armature_.assign(coord_joint_.size(), 0.0);
+  gravity_ = m.gravity;
+  if (!has_inertia_) return;
+  check_values("model", "gravity", gravity_.data(), 3, "m/s^2");
+  for (int c = 0; c < dof(); ++c) {
+    const ChainJoint& j = joints_[coord_joint_[c]];
+    const double a = m.dof_armature[j.dofadr];
+    if (!std::isfinite(a) || a < 0) throw InputError(element("joint", m.jnt_names, j.mj_id) + " armature is negative or not finite");
+    armature_[c] = a;
+  }
+  const Placement pl = placement(m);
+  // Each body's mass, centre and inertia in its joint frame; then the frames' sums.
+  struct Part {
+    int frame;
+    double mass;
+    Vec3 com;
+    Mat3 inertia;  // about the body's own centre of mass, axes of the joint frame
+  };
+  std::vector<Part> parts;
+  for (int b = 1; b < m.nbody; ++b) {
+    int a = b;
+    while (a != 0 && pl.chain_index[a] < 0) a = m.body_parentid[a];
+    if (a == 0) continue;  // not under the chain (another free body, the world's own)
+    const int frame = pl.frame_of_body[pl.chain_index[a]];
+    if (frame < 0) continue;  // fixed in the world
+    const std::string what = element("body", m.body_names, b);
+    const double mass = m.body_mass[b];
+    const Vec3 d = vec3_at(m.body_inertia, b);
+    if (!std::isfinite(mass) || mass < 0) throw InputError(what + " mass is negative or not finite");
+    if (!std::isfinite(d[0]) || !std::isfinite(d[1]) || !std::isfinite(d[2]) || d[0] < 0 || d[1] < 0 || d[2] < 0)
+      throw InputError(what + " inertia is negative or not finite");
+    // Principal moments of a real body: each at most the sum of the other two (rounding allowed).
+    const double slack = 1e-12 * (d[0] + d[1] + d[2]);
+    for (int i = 0; i < 3; ++i)
+      if (d[(i + 1) % 3] + d[(i + 2) % 3] + slack < d[i])
+        throw InputError(what + " inertia breaks the triangle inequality (each principal moment at most the sum of the other two)");
+    if (mass > kMaxModelValue || d[0] + d[1] + d[2] > kMaxModelValue)
+      throw InputError(what + " mass or inertia is too large (above 1e6 kg or kg m^2)");
+    if (pl.chain_index[b] < 0) {  // the path's own offsets were checked on the way down
+      check_values(what, "pos", m.body_pos.data() + 3 * b, 3, "m");
+      check_unit(what, "quat", m.body_quat.data() + 4 * b, 4);
+    }
+    check_values(what, "ipos", m.body_ipos.data() + 3 * b, 3, "m");
+    check_unit(what, "iquat", m.body_iquat.data() + 4 * b, 4);
+    const Transform X_WI = compose(pl.X_WB[b], {quat_to_matrix(quat_at(m.body_iquat, b)), vec3_at(m.body_ipos, b)});
+    const Transform X_JI = compose(inverse(pl.X_WJ[frame]), X_WI);
+    const Mat3 D{d[0], 0, 0, 0, d[1], 0, 0, 0, d[2]};
+    parts.push_back({frame, mass, X_JI.p, mat_multiply(mat_multiply(X_JI.R, D), transpose(X_JI.R))});
+  }
+  for (const Part& p : parts) {
+    LinkInertia& L = inertias_[p.frame];
+    L.mass += p.mass;
+    for (int i = 0; i < 3; ++i) L.com[i] += p.mass * p.com[i];
+  }
+  for (LinkInertia& L : inertias_)
+    if (L.mass > 0)
+      for (double& c : L.com) c /= L.mass;
+  for (const Part& p : parts) {
+    LinkInertia& L = inertias_[p.frame];
+    const Vec3 r = sub(p.com, L.com);
+    const double rr = dot(r, r);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        L.inertia[3 * i + j] += p.inertia[3 * i + j] + p.mass * ((i == j ? rr : 0.0) - r[i] * r[j]);
+  }
 }
 
 void Chain::build_joint_frames() {
@@ -370,7 +468,16 @@ void check_sizes(const KinematicArrays& k, const std::string& source) {
 #undef ARMKIN_CHECK_NAMES
 #define ARMKIN_CHECK_FIELD(type, name, count, per_row) need(k.name.size(), 1LL * per_row * k.count, #name);
   ARMKIN_KINEMATIC_FIELDS(ARMKIN_CHECK_FIELD)
+  // The mass properties come all together or not at all.
+  if (k.has_inertia()) {
+    ARMKIN_INERTIAL_FIELDS(ARMKIN_CHECK_FIELD)
+  }
 #undef ARMKIN_CHECK_FIELD
+#define ARMKIN_CHECK_EMPTY(type, name, count, per_row) need(k.name.size(), 0, #name);
+  if (!k.has_inertia()) {
+    ARMKIN_INERTIAL_FIELDS(ARMKIN_CHECK_EMPTY)
+  }
+#undef ARMKIN_CHECK_EMPTY
 }
 
 void resolve_sameframe(KinematicArrays& k, const SameFrameArrays& s, const std::string& source) {
@@ -418,6 +525,11 @@ void resolve_sameframe(KinematicArrays& k, const SameFrameArrays& s, const std::
   for (int i = 0; i < k.nsite; ++i)
     resolve(code(s.site_sameframe, i, "site_sameframe"), body_of(k.site_bodyid[i], "site"), &k.site_pos[3 * i],
             &k.site_quat[4 * i]);
+  if (k.has_inertia()) {
+    need(k.body_ipos.size(), 3LL * k.nbody, "body_ipos");
+    need(k.body_iquat.size(), 4LL * k.nbody, "body_iquat");
+    for (int b = 0; b < k.nbody; ++b) inertial(b, &k.body_ipos[3 * b], &k.body_iquat[4 * b]);
+  }
   for (int i = 0; i < k.ngeom; ++i)
     resolve(code(s.geom_sameframe, i, "geom_sameframe"), body_of(k.geom_bodyid[i], "geom"), &k.geom_pos[3 * i],
             &k.geom_quat[4 * i]);
@@ -517,6 +629,7 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
   }
   chain.build_joint_frames();
   chain.place_geoms(m);
+  chain.place_inertias(m);
   return chain;
 }
 

@@ -86,7 +86,9 @@ KinematicArrays kinematic_arrays(const mjModel_* m) {
 #undef ARMKIN_COPY_NAMES
 #define ARMKIN_COPY_FIELD(type, name, count, per_row) k.name = copy_as<type>(m->name, 1LL * per_row * m->count);
   ARMKIN_KINEMATIC_FIELDS(ARMKIN_COPY_FIELD)
+  ARMKIN_INERTIAL_FIELDS(ARMKIN_COPY_FIELD)
 #undef ARMKIN_COPY_FIELD
+  for (int i = 0; i < 3; ++i) k.gravity[i] = (m->opt.disableflags & mjDSBL_GRAVITY) ? 0.0 : m->opt.gravity[i];
   SameFrameArrays same;
   same.body_sameframe = copy_as<int>(m->body_sameframe, m->nbody);
   same.site_sameframe = copy_as<int>(m->site_sameframe, m->nsite);
@@ -156,6 +158,25 @@ void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* 
     w.nv = m->nv;
   }
   gather_reference(chain, w, out);
+}
+
+void reference_rne(const mjModel_* m, mjData_* d, const Chain& chain, const double* q, const double* qd,
+                   const double* qdd, double* tau) {
+  chain_to_qpos(chain, m->qpos0, m->nq, q, d->qpos);
+  mju_zero(d->qvel, m->nv);
+  mju_zero(d->qacc, m->nv);
+  for (int c = 0; c < chain.dof(); ++c) {
+    const int dof = chain.joints()[chain.coord_joint()[c]].dofadr;
+    if (qd) d->qvel[dof] = qd[c];
+    if (qdd) d->qacc[dof] = qdd[c];
+  }
+  // mj_rne reads cinert and cdof (mj_comPos) and cvel and cdof_dot (mj_comVel).
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_comVel(m, d);
+  std::vector<mjtNum> res(m->nv);
+  mj_rne(m, d, qdd ? 1 : 0, res.data());
+  for (int c = 0; c < chain.dof(); ++c) tau[c] = res[chain.joints()[chain.coord_joint()[c]].dofadr];
 }
 
 std::vector<unsigned char> arm_geoms(const mjModel_* m, const Chain& chain) {

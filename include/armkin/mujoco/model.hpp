@@ -73,6 +73,12 @@ void gather_reference(const Chain& chain, const WorldArrays& w, ReferencePose& o
 void reference(const mjModel_* m, mjData_* d, const Chain& chain, const double* q,
                bool jacobians, ReferencePose& out);
 
+// MuJoCo's inverse dynamics at the chain's dofs (tau, dof): qpos from q (qpos0 elsewhere), qvel
+// and qacc qd and qdd at the chain's dofs and zero elsewhere (null: zero), then mj_kinematics,
+// mj_comPos, mj_comVel and mj_rne(m, d, qdd ? 1 : 0, .), the reference of armkin/dynamics.hpp.
+void reference_rne(const mjModel_* m, mjData_* d, const Chain& chain, const double* q, const double* qd,
+                   const double* qdd, double* tau);
+
 // arm_geom_mask (chain.hpp) over the compiled model: the one rule for which geoms are the arm's.
 // The floor check (collision.hpp), the settle runs (physics.hpp) and the renderer use it.
 std::vector<unsigned char> arm_geoms(const mjModel_* m, const Chain& chain);
