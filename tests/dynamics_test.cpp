@@ -25,6 +25,12 @@ constexpr double kGravityTol = 1e-12;  // relative, matches mj_rne at rest
 constexpr double kRneTol = 1e-11;      // relative, matches mj_rne in motion
 constexpr double kFdTol = 1e-6;        // relative, matches a central difference
 
+ChainSpec to_site(const std::string& site) {
+  ChainSpec spec;
+  spec.site = site;
+  return spec;
+}
+
 double scale_of(const std::vector<double>& tau) {
   double s = 1;
   for (double t : tau) s = std::max(s, std::abs(t));
@@ -238,15 +244,15 @@ TEST(Dynamics, So101MatchesMjRne) {
 }
 
 TEST(Dynamics, IndustrialArmsMatchMjRne) {
-  expect_matches(test::arm6(), {"tool"}, true, "arm6");
-  expect_matches(kUr5eLike, {"attachment_site"}, false, "ur5e-like", 1000);
-  expect_matches(kPandaLike, {"flange"}, false, "panda-like", 1000);
+  expect_matches(test::arm6(), to_site("tool"), true, "arm6");
+  expect_matches(kUr5eLike, to_site("attachment_site"), false, "ur5e-like", 1000);
+  expect_matches(kPandaLike, to_site("flange"), false, "panda-like", 1000);
 }
 
 TEST(Dynamics, TrapChainsMatchMjRne) {
   for (uint64_t seed = 1; seed <= 40; ++seed) {
-    expect_matches(test::trap_model_xml(seed), {"tip"}, false, "trap " + std::to_string(seed), 100);
-    expect_matches(inertial_trap_xml(seed), {"tip"}, false, "inertial trap " + std::to_string(seed), 100);
+    expect_matches(test::trap_model_xml(seed), to_site("tip"), false, "trap " + std::to_string(seed), 100);
+    expect_matches(inertial_trap_xml(seed), to_site("tip"), false, "inertial trap " + std::to_string(seed), 100);
   }
 }
 
@@ -254,12 +260,12 @@ TEST(Dynamics, DisabledGravityIsZero) {
   std::string xml = kUr5eLike;
   xml.replace(xml.find("<worldbody>"), 11, "<option><flag gravity=\"disable\"/></option><worldbody>");
   const mj::ModelPtr m = test::load_xml(xml);
-  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {"attachment_site"});
+  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), to_site("attachment_site"));
   DynamicsWorkspace ws(chain);
   std::vector<double> q(chain.dof(), 0.3), tau(chain.dof(), 1.0);
   gravity_torques(chain, ws, q.data(), tau.data());
   for (double t : tau) EXPECT_EQ(t, 0.0);
-  const Worst w = worst_against_mujoco(m.get(), {"attachment_site"}, 200, 3);
+  const Worst w = worst_against_mujoco(m.get(), to_site("attachment_site"), 200, 3);
   EXPECT_LE(w.rne, kRneTol);
 }
 
@@ -268,7 +274,7 @@ TEST(Dynamics, DisabledGravityIsZero) {
 TEST(Dynamics, GravityIsTheGradientOfThePotential) {
   for (const auto& [xml, site] : {std::pair{std::string(kPandaLike), "flange"}, std::pair{inertial_trap_xml(5), "tip"}}) {
     const mj::ModelPtr m = test::load_xml(xml);
-    const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {site});
+    const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), to_site(site));
     auto d = mj::make_data(m.get());
     const auto potential = [&](const std::vector<double>& q) {
       chain_to_qpos(chain, m->qpos0, m->nq, q.data(), d->qpos);
@@ -301,7 +307,7 @@ TEST(Dynamics, GravityIsTheGradientOfThePotential) {
 // positive on the diagonal; the velocity part is quadratic in qd: tau(q, 2 qd) - g = 4 (tau(q, qd) - g).
 TEST(Dynamics, MassMatrixIsSymmetricAndVelocityTermsQuadratic) {
   const mj::ModelPtr m = test::load_xml(kPandaLike);
-  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {"flange"});
+  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), to_site("flange"));
   DynamicsWorkspace ws(chain);
   const int n = chain.dof();
   std::vector<double> q(n), g(n), col(n), M(n * n), qd(n), qd2(n), t1(n), t2(n), e(n, 0.0);
@@ -331,12 +337,12 @@ TEST(Dynamics, ArmatureIsItsOwnTerm) {
   std::string xml = kUr5eLike;
   xml.replace(xml.find("name=\"elbow\""), 12, "name=\"elbow\" armature=\"0.25\"");
   const mj::ModelPtr m = test::load_xml(xml);
-  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), {"attachment_site"});
+  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), to_site("attachment_site"));
   std::vector<double> qdd(chain.dof(), 2.0), tau(chain.dof());
   armature_torques(chain, qdd.data(), tau.data());
   for (int c = 0; c < chain.dof(); ++c) EXPECT_EQ(tau[c], chain.coord_names()[c] == "elbow" ? 0.5 : 0.0);
   // mj_rne leaves armature out, and so does inverse_dynamics.
-  const Worst w = worst_against_mujoco(m.get(), {"attachment_site"}, 100, 2);
+  const Worst w = worst_against_mujoco(m.get(), to_site("attachment_site"), 100, 2);
   EXPECT_LE(w.rne, kRneTol);
 }
 
@@ -370,7 +376,7 @@ TEST(Dynamics, RefusesBadMassProperties) {
     KinematicArrays bad = good;
     (bad.*c.field)[c.index] = c.value;
     try {
-      extract_chain(bad, {"attachment_site"});
+      extract_chain(bad, to_site("attachment_site"));
       ADD_FAILURE() << "no error for " << c.message;
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()), c.message);
@@ -379,20 +385,20 @@ TEST(Dynamics, RefusesBadMassProperties) {
   // Non-finite gravity, and a field of the wrong size.
   KinematicArrays g = good;
   g.gravity[2] = nan;
-  EXPECT_THROW(extract_chain(g, {"attachment_site"}), InputError);
+  EXPECT_THROW(extract_chain(g, to_site("attachment_site")), InputError);
   KinematicArrays shortened = good;
   shortened.body_inertia.pop_back();
-  EXPECT_THROW(extract_chain(shortened, {"attachment_site"}), InputError);
+  EXPECT_THROW(extract_chain(shortened, to_site("attachment_site")), InputError);
   // The base, which the chain does not move, may be anything (MuJoCo ignores it too).
   KinematicArrays base = good;
   base.body_mass[1] = 0;
-  EXPECT_NO_THROW(extract_chain(base, {"attachment_site"}));
+  EXPECT_NO_THROW(extract_chain(base, to_site("attachment_site")));
 }
 
 TEST(Dynamics, ChainWithoutMassesRefusesDynamics) {
   const KinematicArrays text = read_mjcf_text(test::arm6());
   ASSERT_FALSE(text.has_inertia());
-  const Chain chain = extract_chain(text, {"tool"});
+  const Chain chain = extract_chain(text, to_site("tool"));
   DynamicsWorkspace ws(chain);
   std::vector<double> q(chain.dof()), tau(chain.dof());
   EXPECT_THROW(gravity_torques(chain, ws, q.data(), tau.data()), InputError);

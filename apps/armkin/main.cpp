@@ -11,6 +11,7 @@
 #include "cmd_bench.hpp"
 #include "cmd_break.hpp"
 #include "cmd_calibrate.hpp"
+#include "cmd_dynamics_diff.hpp"
 #include "cmd_fk_diff.hpp"
 #include "cmd_ik.hpp"
 #include "cmd_jacobian_family.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   armkin::cli::Registry reg{&app, &action};
   armkin::cli::add_fk_diff_command(reg);
   armkin::cli::add_break_command(reg);
+  armkin::cli::add_dynamics_diff_command(reg);
   armkin::cli::add_jacobian_family(reg);
   armkin::cli::add_settle_family(reg);
   armkin::cli::add_lesson_command(reg);

@@ -174,6 +174,29 @@ nlohmann::json to_json(const FkDiffResult& r, bool per_body) {
   return j;
 }
 
+// from dynamics_diff
+nlohmann::json to_json(const DynamicsDiffResult& r, bool per_body) {
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "dynamics-diff"},
+            {"worst_gravity_nm", r.worst_gravity_nm},
+            {"worst_gravity_pose", r.worst_gravity_pose},
+            {"worst_gravity_relative", r.worst_gravity_relative},
+            {"worst_gravity_relative_pose", r.worst_gravity_relative_pose},
+            {"worst_rne_nm", r.worst_rne_nm},
+            {"worst_rne_pose", r.worst_rne_pose},
+            {"worst_rne_relative", r.worst_rne_relative},
+            {"worst_rne_relative_pose", r.worst_rne_relative_pose},
+            {"mujoco_version", r.mujoco_version},
+            {"notes", r.notes}});
+  if (per_body) {
+    j["per_body"] = nlohmann::json::array();
+    for (const auto& f : r.per_body)
+      j["per_body"].push_back({{"body", f.body}, {"joint", f.joint}, {"ours", f.ours}, {"mujoco", f.mujoco}, {"gap", f.gap}});
+    j["first_divergence"] = r.first_divergence.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.first_divergence);
+  }
+  return j;
+}
+
 // from ik
 nlohmann::json to_json(const experiments::IkSingleResult& r) {
   nlohmann::json j = to_json(r.run);

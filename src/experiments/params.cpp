@@ -9,6 +9,7 @@
 
 #include "armkin/experiments/bench.hpp"
 #include "armkin/experiments/calibrate.hpp"
+#include "armkin/experiments/dynamics_diff.hpp"
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/jacobian.hpp"
 #include "armkin/experiments/lesson.hpp"
@@ -262,6 +263,7 @@ const std::vector<Experiment>& all_experiments() {
   static const std::vector<Experiment> all{
       {fk_diff_params, run_fk_diff_json},
       {break_params, run_break_json},
+      {dynamics_diff_params, run_dynamics_diff_json},
       {jacobian_diff_params, run_jacobian_diff_json},
       {eps_sweep_params, run_eps_sweep_json},
       {rank_params, run_rank_json},

@@ -8,6 +8,7 @@
 
 #include "armkin/experiments/bench.hpp"
 #include "armkin/experiments/calibrate.hpp"
+#include "armkin/experiments/dynamics_diff.hpp"
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/jacobian.hpp"
@@ -24,6 +25,8 @@ nlohmann::json to_json(const RunInfo& run);
 // per_body: add the frame-by-frame gaps at the worst pose ("per_body").
 nlohmann::json to_json(const FkDiffResult& r, bool per_body = false);
 nlohmann::json to_json(const BreakResult& r);
+// per_body: add the joint-by-joint forces at the worst pose ("per_body").
+nlohmann::json to_json(const DynamicsDiffResult& r, bool per_body = false);
 nlohmann::json to_json(const JacobianDiffResult& r);
 nlohmann::json to_json(const EpsSweepResult& r);
 nlohmann::json to_json(const RankResult& r);
