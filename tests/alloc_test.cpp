@@ -1,5 +1,5 @@
-// The no-allocation guarantee: after warm-up, FK, the Jacobian, IK (sized out.q; both methods;
-// position and direction tasks) and batch runs make no heap allocation at all.
+// The no-allocation guarantee: after warm-up, FK, the Jacobian, inverse dynamics, IK (sized out.q;
+// both methods; position and direction tasks) and batch runs make no heap allocation at all.
 //
 // This test binary replaces the global operator new / delete with counting versions over
 // malloc / free. Under AddressSanitizer the executable's replacement still takes precedence
@@ -11,6 +11,7 @@
 #include <new>
 
 #include "armkin/batch.hpp"
+#include "armkin/dynamics.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
@@ -139,6 +140,21 @@ void expect_ik_allocates_nothing(const IkOptions& options, const std::vector<IkT
   EXPECT_EQ(allocations_in(run), 0) << to_string(options.method);
   // The calls did real work (solve rates themselves are ik_test's business).
   EXPECT_GE(2 * solved, static_cast<int>(targets.size())) << to_string(options.method);
+}
+
+TEST(NoAllocation, InverseDynamics) {
+  const Inputs in;
+  DynamicsWorkspace ws(in.chain);
+  std::vector<double> qd(in.n, 0.5), qdd(in.n, -2.0), tau(in.n);
+  gravity_torques(in.chain, ws, in.q.data(), tau.data());  // warm-up
+  EXPECT_EQ(allocations_in([&] {
+              for (int i = 0; i < Inputs::kPoses; ++i) {
+                gravity_torques(in.chain, ws, &in.q[i * in.n], tau.data());
+                inverse_dynamics(in.chain, ws, &in.q[i * in.n], qd.data(), qdd.data(), tau.data());
+                armature_torques(in.chain, qdd.data(), tau.data());
+              }
+            }),
+            0);
 }
 
 TEST(NoAllocation, IkBothMethodsPositionAndDirection) {

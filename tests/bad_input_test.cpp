@@ -71,6 +71,29 @@ TEST(BadInput, NonFiniteModelNumbers) {
   refused("settle --model " + nan_pos + " --site tip --targets 2", "body 'l2' pos is not finite");
 }
 
+// Mass properties that no body has: MuJoCo's compiler refuses them (its one line, in either
+// version's words), for dynamics-diff as for every command that loads the model; a NaN mass is
+// the text check's. armkin's own check of the compiled numbers (a user's edited MjModel) is in
+// dynamics_test and tests/python/test_dynamics.py.
+TEST(BadInput, MassProperties) {
+  const auto inertial = [](const std::string& attrs) { return arm("pos='0 0 0.1'><inertial pos='0 0 0.05' " + attrs + "/"); };
+  // arm()'s l2 body gets the inertial as a child element: the attribute list closes the tag.
+  const std::string negative_mass = inertial("mass='-1' diaginertia='1e-3 1e-3 1e-3'");
+  refused("dynamics-diff --model " + negative_mass + " --site tip --poses 5", "mass and inertia");
+  refused("dynamics-diff --model " + negative_mass + " --site tip --poses 5 --json", "mass and inertia");
+  refused("fk-diff --model " + negative_mass + " --site tip --poses 5", "mass and inertia");
+  refused("dynamics-diff --model " + inertial("mass='1' diaginertia='-1e-3 1e-3 1e-3'") + " --site tip", "mass and inertia");
+  refused("dynamics-diff --model " + inertial("mass='1' diaginertia='1e-3 1e-3 5e-3'") + " --site tip", "A + B >= C");
+  refused("dynamics-diff --model " + inertial("mass='1' diaginertia='5e-3 1e-3 1e-3'") + " --site tip", "A + B >= C");
+  refused("dynamics-diff --model " + inertial("mass='1' fullinertia='1e-3 1e-3 5e-3 0 0 0'") + " --site tip", "A + B >= C");
+  refused("dynamics-diff --model " + inertial("mass='1' fullinertia='1e-3 1e-3 1e-3 2e-3 0 0'") + " --site tip",
+          "inertia must have positive eigenvalues");
+  refused("dynamics-diff --model " + inertial("mass='nan' diaginertia='1e-3 1e-3 1e-3'") + " --site tip", "is not finite");
+  refused("dynamics-diff --model " + inertial("mass='1' diaginertia='1e-3 inf 1e-3'") + " --site tip", "is not finite");
+  refused("dynamics-diff --model " + arm("pos='0 0 0.1'><geom size='0.01' mass='-2'/") + " --site tip", "negative");
+  refused("settle --model " + negative_mass + " --site tip --targets 2", "mass and inertia");
+}
+
 // Case 1, second half: a MuJoCo warning on a model that still loads goes to stderr, once, and
 // stdout stays one JSON object. (A NaN in the text is refused now, issue 27.) The warning is one
 // the linked MuJoCo gives: 2.x's full contact buffer (two arm spheres inside a post, one contact
