@@ -85,6 +85,54 @@ TEST(Settle, GravityCompensationRemovesTheFreeGapNotTheContactGap) {
   EXPECT_EQ(r.warnings, 0) << r.first_warning;
 }
 
+// armkin's own gravity torques predict the same sag as MuJoCo's bias, to rounding.
+TEST(Settle, OurGravityTorquesPredictTheSameSag) {
+  const SettleResult& b = baseline();
+  EXPECT_LE(b.gravity_ours_vs_mujoco_nm, 1e-12);
+  EXPECT_NEAR(b.predicted_ours_median_m, b.predicted_median_m, 1e-9 * b.predicted_median_m);
+  EXPECT_NEAR(b.predicted_ours_over_measured, b.predicted_over_measured, 1e-9);
+  EXPECT_FALSE(b.compensate);
+}
+
+// The servo targets that make each solution the equilibrium cancel the free-space sag (down to
+// what friction loss leaves), and leave the floor's refusal as it was.
+TEST(Settle, CompensateCancelsTheFreeSagNotTheContactGap) {
+  SettleConfig c = config();
+  c.compensate = true;
+  const SettleResult r = run_settle(c);
+  const SettleResult& b = baseline();
+  EXPECT_TRUE(r.compensate);
+  EXPECT_TRUE(std::isnan(r.predicted_over_measured));
+  EXPECT_EQ(r.warnings, 0) << r.first_warning;
+#ifdef NDEBUG
+  EXPECT_LE(r.free.median_gap_m, 0.02e-3);
+#else
+  EXPECT_LE(r.free.median_gap_m, b.free.median_gap_m / 3);
+#endif
+  EXPECT_LT(std::abs(r.contact.median_gap_m - b.contact.median_gap_m), 0.25 * b.contact.median_gap_m);
+  // Clipped poses are named, each with its joints.
+  for (int k : r.clipped_poses) EXPECT_FALSE(r.poses[k].clipped.empty()) << k;
+  SettleConfig both = c;
+  both.gravity_comp = true;
+  EXPECT_THROW(run_settle(both), ParamError);
+}
+
+// With the dls solver the gap to the target keeps the solver's residual; the sag (settled tool
+// against the commanded solution's) is what the compensation cancels.
+TEST(Settle, CompensateWithDlsCancelsTheSag) {
+  SettleConfig c = config();
+  c.compensate = true;
+  c.method = IkMethod::kDls;
+  c.start = SettleStart::kSolution;
+  const SettleResult r = run_settle(c);
+#ifdef NDEBUG
+  EXPECT_LE(r.free.median_sag_m, 0.02e-3);
+#else
+  EXPECT_LE(r.free.median_sag_m, 0.1e-3);
+#endif
+  EXPECT_LE(r.free.median_sag_m, r.free.median_gap_m);
+}
+
 TEST(Settle, ReferenceModelWithMeshesAgrees) {
   const std::string ref = test::reference_so101();
   if (ref.empty()) ARMKIN_MISSING("../shared/models/so101-mujoco2 not found");

@@ -47,7 +47,7 @@ void print_table(const experiments::SettleResult& r, fmt::memory_buffer& out, bo
              r.solved, to_string(r.method));
   fmt::format_to(std::back_inserter(out), "  start      {}\n", start_text(r.start));
   fmt::format_to(std::back_inserter(out), "  servos     kp {:g} N m/rad, {:g} s = {} steps, gravity compensation {}\n", r.kp, r.seconds, r.steps,
-             r.gravity_comp ? "on (ideal feed-forward)" : "off");
+             r.gravity_comp ? "on (ideal feed-forward)" : r.compensate ? "by the servo targets (--compensate)" : "off");
   fmt::format_to(std::back_inserter(out), "\n  {:<28} {:>6} {:>14} {:>14}\n", "group", "poses", "median gap", "worst gap");
   group_row("free space", r.free, out);
   group_row("touching the floor", r.contact, out);
@@ -56,12 +56,24 @@ void print_table(const experiments::SettleResult& r, fmt::memory_buffer& out, bo
   fmt::format_to(std::back_inserter(out), "  {:<28} {:>6} {:>14} {:>14}\n", "lesson: free space", 145, "0.220 mm", "0.540 mm");
   fmt::format_to(std::back_inserter(out), "  {:<28} {:>6} {:>14} {:>14}\n", "lesson: touching the floor", 53, "86.300 mm", "237.700 mm");
   fmt::format_to(std::back_inserter(out), "\n  prediction, free space: gravity bias at rest / kp, through jacp\n");
-  if (r.gravity_comp)
-    fmt::format_to(std::back_inserter(out), "    not applicable: the feed-forward cancels the gravity bias (measured median {})\n",
-               gap_mm(r.free.median_gap_m));
-  else
-    fmt::format_to(std::back_inserter(out), "    predicted median {}, measured median {}, median predicted/measured {}\n",
+  if (r.gravity_comp || r.compensate) {
+    fmt::format_to(std::back_inserter(out), "    not applicable: the {} cancels the gravity bias (measured median {})\n",
+               r.gravity_comp ? "feed-forward" : "compensated command", gap_mm(r.free.median_gap_m));
+  } else {
+    fmt::format_to(std::back_inserter(out), "    MuJoCo's bias:       predicted median {}, measured median {}, median predicted/measured {}\n",
                gap_mm(r.predicted_median_m), gap_mm(r.free.median_gap_m), ratio(r.predicted_over_measured));
+    fmt::format_to(std::back_inserter(out), "    armkin's torques:    predicted median {}, median predicted/measured {}\n",
+               gap_mm(r.predicted_ours_median_m), ratio(r.predicted_ours_over_measured));
+  }
+  fmt::format_to(std::back_inserter(out), "    gravity torques, armkin's against MuJoCo's bias: worst {:.2e} N m\n", r.gravity_ours_vs_mujoco_nm);
+  if (r.compensate) {
+    fmt::format_to(std::back_inserter(out), "    sag (settled tool against the commanded solution's): median free {}, floor {}\n",
+               gap_mm(r.free.median_sag_m), gap_mm(r.contact.median_sag_m));
+    std::string names;
+    for (int k : r.clipped_poses) names += (names.empty() ? "" : "; ") + fmt::format("{} ({})", k, fmt::join(r.poses[k].clipped, ", "));
+    fmt::format_to(std::back_inserter(out), "    commands clipped by ctrlrange or forcerange: {} pose(s){}\n", r.clipped_poses.size(),
+               names.empty() ? "" : ": " + names);
+  }
   fmt::format_to(std::back_inserter(out), "    friction-loss band (frictionloss / kp through |jacp|): median {}\n", gap_mm(r.friction_band_median_m));
   fmt::format_to(std::back_inserter(out), "  MuJoCo warnings: {}{}\n", r.warnings, r.first_warning.empty() ? "" : " (" + r.first_warning + ")");
   if (per_pose) {

@@ -350,8 +350,10 @@ nlohmann::json to_json(const experiments::RankResult& r) {
 
 // from settle_family
 namespace {
-nlohmann::json group_json(const experiments::GroupStats& g) {
-  return {{"poses", g.poses}, {"median_gap_m", g.median_gap_m}, {"worst_gap_m", g.worst_gap_m}};
+nlohmann::json group_json(const experiments::GroupStats& g, bool sag = false) {
+  nlohmann::json j{{"poses", g.poses}, {"median_gap_m", g.median_gap_m}, {"worst_gap_m", g.worst_gap_m}};
+  if (sag) j["median_sag_m"] = g.median_sag_m;
+  return j;
 }
 }  // namespace
 
@@ -366,16 +368,25 @@ nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
             {"gravity_comp", r.gravity_comp},
             {"start", experiments::to_string(r.start)},
             {"method", to_string(r.method)},
-            {"free", group_json(r.free)},
-            {"contact", group_json(r.contact)},
-            {"self_contact", group_json(r.self_contact)},
+            {"compensate", r.compensate},
+            {"free", group_json(r.free, r.compensate)},
+            {"contact", group_json(r.contact, r.compensate)},
+            {"self_contact", group_json(r.self_contact, r.compensate)},
             {"unsettled", r.unsettled},
             {"unsettled_speed_mps", r.unsettled_speed},
             {"predicted_over_measured", r.predicted_over_measured},
             {"predicted_median_m", r.predicted_median_m},
+            {"predicted_ours_over_measured", r.predicted_ours_over_measured},
+            {"predicted_ours_median_m", r.predicted_ours_median_m},
+            {"gravity_ours_vs_mujoco_nm", r.gravity_ours_vs_mujoco_nm},
             {"friction_band_median_m", r.friction_band_median_m},
             {"warnings", r.warnings}});
   if (!r.first_warning.empty()) j["first_warning"] = r.first_warning;
+  if (r.compensate) {
+    nlohmann::json clipped = nlohmann::json::array();
+    for (int k : r.clipped_poses) clipped.push_back({{"index", k}, {"joints", r.poses[k].clipped}});
+    j["clipped_poses"] = clipped;
+  }
   if (per_pose) {
     nlohmann::json poses = nlohmann::json::array();
     for (const auto& p : r.poses) {
@@ -388,6 +399,8 @@ nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
                         {"speed_mps", p.speed},
                         {"deepest_m", p.deepest_m}};
       if (p.predicted_m >= 0) pj["predicted_m"] = p.predicted_m;
+      if (p.predicted_ours_m >= 0) pj["predicted_ours_m"] = p.predicted_ours_m;
+      if (r.compensate) pj["sag_m"] = p.sag_m;
       if (p.friction_band_m >= 0) pj["friction_band_m"] = p.friction_band_m;
       poses.push_back(pj);
     }

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "armkin/dynamics.hpp"
 #include "armkin/error.hpp"
 #include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/fk_diff.hpp"
@@ -59,8 +60,9 @@ void check_speed(double v) {
     throw ParamError("{unsettled_speed} must be a finite number > 0 (m/s), got " + std::to_string(v));
 }
 
-GroupStats stats_of(const std::vector<double>& gaps) {
-  return {static_cast<int>(gaps.size()), gaps.empty() ? kNaN : median(gaps), gaps.empty() ? kNaN : max_of(gaps)};
+GroupStats stats_of(const std::vector<double>& gaps, const std::vector<double>& sags) {
+  return {static_cast<int>(gaps.size()), gaps.empty() ? kNaN : median(gaps), gaps.empty() ? kNaN : max_of(gaps),
+          sags.empty() ? kNaN : median(sags)};
 }
 
 // The model, its servos, one reusable mjData, and the IK solutions of the targets: everything
@@ -94,6 +96,7 @@ Session open_session(const std::string& model, const ChainSpec& spec, const std:
 struct RunSetup {
   double seconds = 2;
   bool gravity_comp = false;
+  bool compensate = false;
   double unsettled_speed = kUnsettledSpeed;
   uint64_t seed = 1;
   SettleStart start = SettleStart::kHome;
@@ -113,6 +116,7 @@ SettleResult run_physics(Session& s, const RunSetup& setup) {
   r.kp = s.servos.kp.front();
   r.seconds = seconds;
   r.gravity_comp = gravity_comp;
+  r.compensate = setup.compensate;
   r.start = setup.start;
   r.method = setup.method;
   r.unsettled_speed = setup.unsettled_speed;
@@ -124,10 +128,25 @@ SettleResult run_physics(Session& s, const RunSetup& setup) {
   options.gravity_comp = gravity_comp;
   options.start_at_command = setup.start == SettleStart::kSolution;
   mj::SettleOutcome out;
-  mj::StandingError se;
+  mj::StandingError se, ours;
+  DynamicsWorkspace dyn(chain);
+  FkWorkspace fk(chain);
+  std::vector<double> tau(chain.dof()), ctrl(chain.dof());
+  std::vector<unsigned char> clipped;
   for (PoseRecord& p : r.poses) {
     if (!p.solved) continue;
+    gravity_torques(chain, dyn, p.q_cmd.data(), tau.data());
+    if (setup.compensate) {
+      if (mj::compensate_servos(m, chain, s.servos, p.q_cmd.data(), tau.data(), ctrl.data(), clipped)) {
+        r.clipped_poses.push_back(p.index);
+        for (int c = 0; c < chain.dof(); ++c)
+          if (clipped[c]) p.clipped.push_back(chain.coord_names()[c]);
+      }
+      options.ctrl = ctrl.data();
+    }
     mj::settle(m, chain, s.servos, p.q_cmd.data(), options, *s.ws, out);
+    forward_kinematics_end(chain, p.q_cmd.data(), fk);
+    p.sag_m = norm(sub(out.p_WE, fk.p_WE));
     p.p_WE = out.p_WE;
     p.q_end = out.q;
     p.speed = out.speed;
@@ -138,9 +157,16 @@ SettleResult run_physics(Session& s, const RunSetup& setup) {
     if (out.warnings > 0 && r.first_warning.empty()) r.first_warning = out.first_warning;
     r.warnings += out.warnings;
     mj::predict_standing_error(m, chain, s.servos, p.q_cmd.data(), *s.ws, se);
-    // The prediction is the gravity sag; with the feed-forward there is none to predict.
-    p.predicted_m = gravity_comp ? -1.0 : se.gap_m;
+    mj::predict_standing_error(chain, s.servos, p.q_cmd.data(), tau.data(), *s.ws, ours);
+    // The prediction is the gravity sag; with the feed-forward or the compensated command there
+    // is none to predict.
+    const bool cancelled = gravity_comp || setup.compensate;
+    p.predicted_m = cancelled ? -1.0 : se.gap_m;
+    p.predicted_ours_m = cancelled ? -1.0 : ours.gap_m;
     p.friction_band_m = se.friction_band_m;
+    p.gravity_gap_nm = 0;
+    for (int c = 0; c < chain.dof(); ++c) p.gravity_gap_nm = std::max(p.gravity_gap_nm, std::abs(tau[c] - se.gravity[c]));
+    r.gravity_ours_vs_mujoco_nm = std::max(r.gravity_ours_vs_mujoco_nm, p.gravity_gap_nm);
   }
   summarize_settle(r);
   return r;
@@ -173,7 +199,8 @@ std::vector<PoseRecord> settle_targets(const Chain& chain, int n, uint64_t seed,
 }
 
 void summarize_settle(SettleResult& r) {
-  std::vector<double> free, floor, self, ratio, predicted, band;
+  std::vector<double> free, floor, self, ratio, predicted, band, ratio_ours, predicted_ours;
+  std::vector<double> free_sag, floor_sag, self_sag;
   r.unsettled = 0;
   r.solved = 0;
   for (PoseRecord& p : r.poses) {
@@ -190,24 +217,33 @@ void summarize_settle(SettleResult& r) {
     } else if (p.floor_contact) {
       p.group = PoseGroup::kFloor;
       floor.push_back(p.gap_m);
+      floor_sag.push_back(p.sag_m);
     } else if (p.self_contact) {
       p.group = PoseGroup::kSelf;
       self.push_back(p.gap_m);
+      self_sag.push_back(p.sag_m);
     } else {
       p.group = PoseGroup::kFree;
       free.push_back(p.gap_m);
+      free_sag.push_back(p.sag_m);
       if (p.predicted_m >= 0 && p.gap_m > 0) {
         ratio.push_back(p.predicted_m / p.gap_m);
         predicted.push_back(p.predicted_m);
       }
+      if (p.predicted_ours_m >= 0 && p.gap_m > 0) {
+        ratio_ours.push_back(p.predicted_ours_m / p.gap_m);
+        predicted_ours.push_back(p.predicted_ours_m);
+      }
       if (p.friction_band_m >= 0) band.push_back(p.friction_band_m);
     }
   }
-  r.free = stats_of(free);
-  r.contact = stats_of(floor);
-  r.self_contact = stats_of(self);
+  r.free = stats_of(free, free_sag);
+  r.contact = stats_of(floor, floor_sag);
+  r.self_contact = stats_of(self, self_sag);
   r.predicted_over_measured = ratio.empty() ? kNaN : median(ratio);
   r.predicted_median_m = predicted.empty() ? kNaN : median(predicted);
+  r.predicted_ours_over_measured = ratio_ours.empty() ? kNaN : median(ratio_ours);
+  r.predicted_ours_median_m = predicted_ours.empty() ? kNaN : median(predicted_ours);
   r.friction_band_median_m = band.empty() ? kNaN : median(band);
 }
 
@@ -218,8 +254,10 @@ SettleResult run_settle(const SettleConfig& config) {
   Session s = open_session(config.model, config.chain, config.floor, config.targets, config.seed, config.method);
   // The run owns its model, so the gain is set in place; the file on disk is untouched.
   if (config.kp) mj::set_servo_kp(s.arm.model.get(), s.servos, *config.kp);
-  return run_physics(s, {config.seconds, config.gravity_comp, config.unsettled_speed, config.seed, config.start,
-                         config.method});
+  if (config.compensate && config.gravity_comp)
+    throw ParamError("{compensate} and {gravity_comp} both cancel gravity (a servo command, an ideal force); pick one");
+  return run_physics(s, {config.seconds, config.gravity_comp, config.compensate, config.unsettled_speed, config.seed,
+                         config.start, config.method});
 }
 
 KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
@@ -236,7 +274,7 @@ KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
   out.gravity_comp = config.gravity_comp;
   out.start = config.start;
   out.method = config.method;
-  const RunSetup setup{config.seconds, config.gravity_comp, config.unsettled_speed, config.seed, config.start,
+  const RunSetup setup{config.seconds, config.gravity_comp, false, config.unsettled_speed, config.seed, config.start,
                        config.method};
   for (double kp : config.kp_list) {
     mj::set_servo_kp(s.arm.model.get(), s.servos, kp);
@@ -322,6 +360,9 @@ const ExperimentParams& settle_params() {
                                  "add the gravity torque as a feed-forward on every step");
     e.params.push_back({"per_pose", ArgKind::kFlag, "", "", 0, 0, {},
                         "predicted against measured for every free-space pose (JSON: all poses)"});
+    e.params.push_back({"compensate", ArgKind::kFlag, "", "", 0, 0, {},
+                        "command the servo targets that make each solution the equilibrium under armkin's gravity "
+                        "torques (only ctrl changes)"});
     return e;
   }();
   return d;
@@ -332,6 +373,7 @@ SettleConfig settle_config(const Args& args) {
   apply_common(args, c);
   if (args.given("kp")) c.kp = args.real("kp");
   c.gravity_comp = args.flag("gravity_comp");
+  c.compensate = args.flag("compensate");
   c.unsettled_speed = args.real("unsettled_speed");
   return c;
 }

@@ -106,7 +106,8 @@ SettleWorkspace::SettleWorkspace(const mjModel_* m, const Chain& chain, const st
       arm_geom(m->ngeom, 0),
       qfrc(m->nv, 0.0),
       fk(chain),
-      jacp(3 * chain.dof(), 0.0) {
+      jacp(3 * chain.dof(), 0.0),
+      gravity(chain.dof(), 0.0) {
   if (!data) throw InputError("MuJoCo could not allocate mjData for this model");
   for (int a = 0; a < m->nu; ++a) {
     double v = 0;
@@ -137,7 +138,8 @@ void settle(const mjModel_* m, const Chain& chain, const Servos& servos, const d
     mj_forward(m, d);
   }
   mju_copy(d->ctrl, ws.hold_ctrl.data(), m->nu);
-  for (int c = 0; c < chain.dof(); ++c) d->ctrl[servos.actuator[c]] = q_cmd[c];
+  const double* ctrl = options.ctrl ? options.ctrl : q_cmd;
+  for (int c = 0; c < chain.dof(); ++c) d->ctrl[servos.actuator[c]] = ctrl[c];
 
   for (int k = 0; k < steps; ++k) {
     if (options.gravity_comp) {
@@ -193,7 +195,13 @@ void predict_standing_error(const mjModel_* m, const Chain& chain, const Servos&
   mj_kinematics(m, d);
   mj_comPos(m, d);
   gravity_bias(m, d, ws.qfrc.data());
+  std::vector<double>& g = ws.gravity;
+  for (int c = 0; c < chain.dof(); ++c) g[c] = ws.qfrc[chain.joints()[chain.coord_joint()[c]].dofadr];
+  predict_standing_error(chain, servos, q, g.data(), ws, out);
+}
 
+void predict_standing_error(const Chain& chain, const Servos& servos, const double* q, const double* gravity,
+                            SettleWorkspace& ws, StandingError& out) {
   forward_kinematics(chain, q, ws.fk);
   jacobian(chain, ws.fk, ws.jacp.data(), nullptr);
 
@@ -205,7 +213,7 @@ void predict_standing_error(const mjModel_* m, const Chain& chain, const Servos&
   out.friction_band_m = 0;
   out.torque_ratio = 0;
   for (int c = 0; c < n; ++c) {
-    const double g = ws.qfrc[chain.joints()[chain.coord_joint()[c]].dofadr];
+    const double g = gravity[c];
     out.gravity[c] = g;
     const double dq = -g / servos.kp[c];
     const Vec3 col{ws.jacp[c], ws.jacp[n + c], ws.jacp[2 * n + c]};
@@ -214,6 +222,30 @@ void predict_standing_error(const mjModel_* m, const Chain& chain, const Servos&
     out.torque_ratio = std::max(out.torque_ratio, std::abs(g) / servos.force_limit[c]);
   }
   out.gap_m = norm(out.dp_W);
+}
+
+bool compensate_servos(const mjModel_* m, const Chain& chain, const Servos& servos, const double* q, const double* tau,
+                       double* ctrl, std::vector<unsigned char>& clipped) {
+  clipped.assign(chain.dof(), 0);
+  bool any = false;
+  for (int c = 0; c < chain.dof(); ++c) {
+    const int a = servos.actuator[c];
+    const mjtNum* gain = m->actuator_gainprm + mjNGAIN * a;
+    const mjtNum* bias = m->actuator_biasprm + mjNBIAS * a;
+    const double force = tau[c] / m->actuator_gear[6 * a];
+    double u = (force - bias[0] - bias[1] * q[c]) / gain[0];
+    const double* fr = m->actuator_forcerange + 2 * a;
+    bool clip = m->actuator_forcelimited[a] && (force < fr[0] || force > fr[1]);
+    if (m->actuator_ctrllimited[a]) {
+      const double* cr = m->actuator_ctrlrange + 2 * a;
+      clip = clip || u < cr[0] || u > cr[1];
+      u = std::clamp(u, cr[0], cr[1]);
+    }
+    ctrl[c] = u;
+    clipped[c] = clip;
+    any = any || clip;
+  }
+  return any;
 }
 
 }  // namespace armkin::mj

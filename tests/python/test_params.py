@@ -88,6 +88,8 @@ def test_checked_in_stubs_are_generated_from_the_declaration():
 SAME_BYTES = [
     ("fk-diff", dict(poses=40, seed=3, per_body=True), ["--poses", "40", "--seed", "3", "--per-body"]),
     ("fk-diff", dict(poses=20, offsets_from="text"), ["--poses", "20", "--offsets-from", "text"]),
+    ("dynamics-diff", dict(poses=30, seed=2, per_body=True), ["--poses", "30", "--seed", "2", "--per-body"]),
+    ("settle", dict(targets=3, seconds=0.2, compensate=True), ["--targets", "3", "--seconds", "0.2", "--compensate"]),
     ("break", dict(poses=30, swap=(1, 3)), ["--poses", "30", "--swap", "1,3"]),
     ("break", dict(poses=20, all_pairs=True, seed=4), ["--poses", "20", "--all-pairs", "--seed", "4"]),
     ("jacobian-diff", dict(poses=30), ["--poses", "30"]),

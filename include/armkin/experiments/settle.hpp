@@ -40,6 +40,9 @@ struct SettleConfig {
   double seconds = 2.0;       // simulated time per pose, s (0 < seconds <= 3600)
   std::optional<double> kp;   // the servos' position gain, N m/rad; none: as compiled
   bool gravity_comp = false;  // ideal gravity feed-forward on every step
+  // Command the servo targets that make each solution the equilibrium under armkin's own gravity
+  // torques (mj::compensate_servos) instead of the solution itself: only ctrl changes.
+  bool compensate = false;
   double unsettled_speed = kUnsettledSpeed;  // m/s
   std::string floor = "floor";               // the floor geom's name
   SettleStart start = SettleStart::kHome;
@@ -68,6 +71,10 @@ struct PoseRecord {
   double deepest_m = 0;       // deepest arm-floor penetration (<= 0), m
   double predicted_m = -1;    // predicted standing error |jacp g / kp|, m; < 0: not available
   double friction_band_m = -1;  // sum_c |jacp_c| frictionloss_c / kp_c, m; < 0: not available
+  double predicted_ours_m = -1;  // the same prediction from armkin's gravity torques, m; < 0: none
+  double gravity_gap_nm = 0;     // max_c |armkin's gravity torque - MuJoCo's bias|, N m
+  double sag_m = 0;              // |p_WE - FK(q_cmd)|: the settled tool against the commanded one, m
+  std::vector<std::string> clipped;  // with compensate: joints whose command ctrlrange or forcerange clipped
   // Filled by summarize_settle:
   double gap_m = 0;  // |target - p_WE|, m
   PoseGroup group = PoseGroup::kFree;
@@ -77,6 +84,7 @@ struct GroupStats {
   int poses = 0;
   double median_gap_m = 0;  // NaN when the group is empty
   double worst_gap_m = 0;
+  double median_sag_m = 0;  // median of PoseRecord::sag_m (NaN when empty)
 };
 
 struct SettleResult {
@@ -97,6 +105,13 @@ struct SettleResult {
   double predicted_over_measured = 0;
   double predicted_median_m = 0;
   double friction_band_median_m = 0;
+  // The same from armkin's own gravity torques (armkin/dynamics.hpp), and the worst gap between
+  // those torques and MuJoCo's bias over every solved pose, N m.
+  double predicted_ours_over_measured = 0;
+  double predicted_ours_median_m = 0;
+  double gravity_ours_vs_mujoco_nm = 0;
+  bool compensate = false;
+  std::vector<int> clipped_poses;  // with compensate: the poses whose command was clipped
   int warnings = 0;  // MuJoCo warnings over all runs
   std::string first_warning;
   std::vector<PoseRecord> poses;  // every target, in order

@@ -50,6 +50,9 @@ struct SettleOptions {
   // false: start at the model's qpos0 (mj_resetData). true: start at rest at the command, the
   // chain's joints at q_cmd (other joints at qpos0), then mj_forward.
   bool start_at_command = false;
+  // The chain servos' ctrl (dof), or null: q_cmd itself. settle --compensate sends the servo
+  // targets of compensate_servos here, and q_cmd stays the pose to hold (and to start from).
+  const double* ctrl = nullptr;
 };
 
 // Everything a run of settles needs, made once. data is the one mjData of the run: for the
@@ -65,6 +68,7 @@ struct SettleWorkspace {
   std::vector<double> qfrc;          // (nv) scratch for the gravity feed-forward
   FkWorkspace fk;                    // for the prediction's Jacobian
   std::vector<double> jacp;          // (3 x dof)
+  std::vector<double> gravity;       // (dof) scratch: the chain's part of qfrc
 };
 
 // Where a settle run ended. Kinematics, velocities and contacts are those of a final mj_forward
@@ -115,5 +119,17 @@ struct StandingError {
 // ws.data (mj_kinematics, mj_comPos), ws.fk and ws.jacp.
 void predict_standing_error(const mjModel_* m, const Chain& chain, const Servos& servos,
                             const double* q, SettleWorkspace& ws, StandingError& out);
+// The same prediction from given gravity torques (dof, N m: armkin's own, armkin/dynamics.hpp),
+// without MuJoCo's bias. Uses ws.fk and ws.jacp.
+void predict_standing_error(const Chain& chain, const Servos& servos, const double* q, const double* gravity,
+                            SettleWorkspace& ws, StandingError& out);
+
+// The servo targets that make q the servos' equilibrium under the gravity torques tau (dof, N m):
+// at rest each actuator's force gain ctrl + bias0 + bias1 q, times its gear, must equal tau
+// (kp (u - q) = tau for a position servo), so u = (tau / gear - bias0 - bias1 q) / gain. ctrl
+// (dof) gets u clamped into ctrlrange; the return value says whether ctrlrange clipped u or
+// forcerange cannot give tau / gear, and clipped (dof) which coordinates.
+bool compensate_servos(const mjModel_* m, const Chain& chain, const Servos& servos, const double* q, const double* tau,
+                       double* ctrl, std::vector<unsigned char>& clipped);
 
 }  // namespace armkin::mj
