@@ -65,7 +65,7 @@ def from_mujoco(model, site="gripperframe", body=None, joints=None):
 
     model   a mujoco.MjModel (of the mujoco package armkin was built against: one libmujoco in
             the process). Its compiled arrays are copied now (body_pos, body_quat, jnt_*, qpos0,
-            site_*, geom_* and the names): an edit of model.body_pos after the call does not
+            site_*, geom_*, the masses and inertias, dof_armature, opt.gravity and the names): an edit of model.body_pos after the call does not
             change this Arm; call from_mujoco again for the edited arm.
     site    end-frame site (default "gripperframe"); ignored when body is given.
     body    end-frame body instead of a site.
@@ -86,6 +86,8 @@ def from_mujoco(model, site="gripperframe", body=None, joints=None):
         raise TypeError(f"from_mujoco needs a mujoco.MjModel, got {t.__module__}.{t.__qualname__}")
     sizes = {name: getattr(model, name) for name in _SIZES}
     arrays = {name: getattr(model, name) for name in _armkin.KINEMATIC_FIELDS}
+    gravity_off = model.opt.disableflags & int(mujoco.mjtDisableBit.mjDSBL_GRAVITY)
+    arrays["gravity"] = model.opt.gravity * 0.0 if gravity_off else model.opt.gravity
     return _armkin._arm_from_arrays(sizes, arrays, model.names, site=site, body=body, joints=joints)
 
 

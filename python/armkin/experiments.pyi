@@ -29,6 +29,16 @@ def break_(
     seed: int = 1,
 ) -> dict[str, Any]:
     """`armkin break`: swap two chain offsets and measure the tip disagreement."""
+def dynamics_diff(
+    model: Model = None,
+    site: str = "gripperframe",
+    body: Optional[str] = None,
+    joints: Joints = None,
+    poses: int = 2000,
+    seed: int = 1,
+    per_body: bool = False,
+) -> dict[str, Any]:
+    """`armkin dynamics-diff`: armkin's inverse dynamics against mj_rne over random poses, velocities and accelerations."""
 def jacobian_diff(
     model: Model = None,
     site: str = "gripperframe",
@@ -133,6 +143,7 @@ def settle(
     gravity_comp: bool = False,
     unsettled_speed: float = 0.01,
     per_pose: bool = False,
+    compensate: bool = False,
 ) -> dict[str, Any]:
     """`armkin settle`: command IK solutions to MuJoCo's servos and measure the gap."""
 def kp_sweep(

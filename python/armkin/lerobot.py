@@ -132,6 +132,30 @@ class RobotKinematics:
                 out[:, c] = J[:, names.index(name)]
         return out
 
+    def compensate_sag(self, joint_pos_deg, kp):
+        """Servo targets (degrees) that make joint_pos_deg the position servos' resting pose under
+        gravity: a model-based feed-forward for position-servo arms, which sag under their own
+        weight and stop short of their target. At rest a servo holds kp (u - q) = tau_g(q), so
+        u = q + tau_g(q) / kp, with tau_g armkin's own gravity torques from the model's masses
+        (Arm.gravity). Only as good as the model's masses, and kp must be the servos' own
+        position gain, N m/rad: one number, or one per chain joint. Joints that do not move the
+        target frame (the gripper) pass through unchanged; friction is not modelled."""
+        a = self._angles(joint_pos_deg)
+        n = len(self._index)
+        try:
+            gains = np.asarray(kp, dtype=np.float64)
+        except (TypeError, ValueError):
+            gains = None
+        if gains is not None and gains.ndim == 0:
+            gains = np.full(n, float(gains))
+        if gains is None or gains.shape != (n,) or not np.all(np.isfinite(gains)) or np.any(gains <= 0):
+            raise ValueError(f"kp must be one finite number > 0 (N m/rad) or {n} of them ({', '.join(self._arm.joint_names)}), "
+                             f"got {kp!r}")
+        q = np.deg2rad(a[self._index])
+        out = np.array(joint_pos_deg, dtype=np.float64, copy=True)
+        out[self._index] = np.rad2deg(q + self._arm.gravity(q) / gains)
+        return out
+
     def _angles(self, joint_pos_deg):
         a = np.asarray(joint_pos_deg, dtype=np.float64)
         if a.ndim != 1 or a.shape[0] < self._n:

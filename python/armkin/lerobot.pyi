@@ -15,5 +15,7 @@ class RobotKinematics:
     def inverse_kinematics(self, current_joint_pos: npt.ArrayLike, desired_ee_pose: npt.ArrayLike,
                            position_weight: float = 1.0,
                            orientation_weight: float = 0.01) -> npt.NDArray[np.float64]: ...  # degrees
+    def compensate_sag(self, joint_pos_deg: npt.ArrayLike,
+                       kp: Union[float, Sequence[float]]) -> npt.NDArray[np.float64]: ...  # degrees
     def compute_frame_jacobian(self, joint_pos_deg: npt.ArrayLike, frame_name: Optional[str] = None,
                                joint_names: Optional[Sequence[str]] = None) -> npt.NDArray[np.float64]: ...  # (6, n)

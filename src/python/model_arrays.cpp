@@ -88,11 +88,12 @@ std::vector<std::string> kinematic_field_names() {
   std::vector<std::string> out;
 #define ARMKIN_FIELD_NAME(type, name, count, per_row) out.push_back(#name);
   ARMKIN_KINEMATIC_FIELDS(ARMKIN_FIELD_NAME)
+  ARMKIN_INERTIAL_FIELDS(ARMKIN_FIELD_NAME)
 #undef ARMKIN_FIELD_NAME
 #define ARMKIN_NAME_ADR(name, count, adr) out.push_back(#adr);
   ARMKIN_KINEMATIC_NAMES(ARMKIN_NAME_ADR)
 #undef ARMKIN_NAME_ADR
-  for (const char* name : {"body_sameframe", "site_sameframe", "geom_sameframe", "body_ipos", "body_iquat"}) out.push_back(name);
+  for (const char* name : {"body_sameframe", "site_sameframe", "geom_sameframe"}) out.push_back(name);
   return out;
 }
 
@@ -115,7 +116,11 @@ KinematicArrays kinematic_arrays_from(const py::dict& sizes, const py::dict& arr
   k.mujoco_arithmetic = mj::mujoco_arithmetic(mj::linked_version());
 #define ARMKIN_READ_FIELD(type, name, count, per_row) k.name = read<type>(arrays, #name, k.count, per_row);
   ARMKIN_KINEMATIC_FIELDS(ARMKIN_READ_FIELD)
+  ARMKIN_INERTIAL_FIELDS(ARMKIN_READ_FIELD)
 #undef ARMKIN_READ_FIELD
+  // opt.gravity, zero where the model disables it (python/armkin/__init__.py reads the flag).
+  const std::vector<double> gravity = read<double>(arrays, "gravity", 1, 3);
+  for (int i = 0; i < 3; ++i) k.gravity[i] = gravity[i];
   const std::string names = names_bytes;
 #define ARMKIN_READ_NAMES(name, count, adr) k.name = read_names(names, arrays, #adr, k.count);
   ARMKIN_KINEMATIC_NAMES(ARMKIN_READ_NAMES)
@@ -156,8 +161,8 @@ KinematicArrays kinematic_arrays_from(const py::dict& sizes, const py::dict& arr
   same.body_sameframe = read<int>(arrays, "body_sameframe", k.nbody, 1);
   same.site_sameframe = read<int>(arrays, "site_sameframe", k.nsite, 1);
   same.geom_sameframe = read<int>(arrays, "geom_sameframe", k.ngeom, 1);
-  same.body_ipos = read<double>(arrays, "body_ipos", k.nbody, 3);
-  same.body_iquat = read<double>(arrays, "body_iquat", k.nbody, 4);
+  same.body_ipos = k.body_ipos;
+  same.body_iquat = k.body_iquat;
   for (const auto& [v, name] : {std::pair{&same.body_sameframe, "body_sameframe"}, std::pair{&same.site_sameframe, "site_sameframe"},
                                  std::pair{&same.geom_sameframe, "geom_sameframe"}})
     check_range(*v, name, 1, 0, 5, "a frame code (mjtSameFrame)");

@@ -23,6 +23,7 @@
 #include "armkin/chain.hpp"
 #include "armkin/mujoco/collision.hpp"
 #include "armkin/error.hpp"
+#include "armkin/dynamics.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/experiments/ik.hpp"
@@ -435,6 +436,43 @@ class Arm {
     return py::cast(std::move(out));
   }
 
+  // ---- inverse dynamics ------------------------------------------------------------------
+  // tau for q, qd and qdd of one shape, (n,) or (N, n); qd and qdd None: zero (gravity alone).
+  Array dynamics(py::handle q_in, py::handle qd_in, py::handle qdd_in) {
+    const Array q = as_float64(q_in, "q");
+    const bool one = q.ndim() == 1 && q.shape(0) == n();
+    const long N = one ? 1 : batch_rows(q, "q", n());
+    check_finite(q.data(), N * n(), n(), "q");
+    const auto same_shape = [&](py::handle h, const char* name) -> std::optional<Array> {
+      if (h.is_none()) return std::nullopt;
+      Array a = as_float64(h, name);
+      if (a.ndim() != q.ndim() || (a.ndim() == 2 && a.shape(0) != N) || a.shape(a.ndim() - 1) != n())
+        throw ArgumentError(std::string(name) + " must have the shape of q, " + shape_string(q) + ", got " + shape_string(a));
+      const long bad = first_non_finite(a.data(), N * n());
+      if (bad >= 0) throw_non_finite(name, a.data(), bad, n(), "joint velocities or accelerations");
+      return a;
+    };
+    const std::optional<Array> qd = same_shape(qd_in, "qd"), qdd = same_shape(qdd_in, "qdd");
+    if (!dyn_) {
+      try {
+        dyn_ = std::make_unique<DynamicsWorkspace>(chain());
+      } catch (const InputError& e) {
+        throw ModelError(e.what());
+      }
+    }
+    Array out = one ? Array(n()) : Array(std::vector<py::ssize_t>{N, n()});
+    for (long k = 0; k < N; ++k) {
+      const size_t at = static_cast<size_t>(k) * n();
+      try {
+        inverse_dynamics(chain(), *dyn_, q.data() + at, qd ? qd->data() + at : nullptr, qdd ? qdd->data() + at : nullptr,
+                         out.mutable_data() + at);
+      } catch (const InputError& e) {
+        throw ModelError(e.what());
+      }
+    }
+    return out;
+  }
+
   // ---- references and helpers for tests and the lesson --------------------------------------
   // MuJoCo's own answer (mj_kinematics on the loaded model) for one pose.
   py::tuple mujoco_fk(py::handle q_in) {
@@ -729,6 +767,7 @@ class Arm {
   mj::Arm arm_;
   FkWorkspace fk_;
   std::unique_ptr<IkWorkspace> ik_ws_;
+  std::unique_ptr<DynamicsWorkspace> dyn_;  // gravity and inverse_dynamics, under the GIL
   IkResult ik_result_;
   std::unique_ptr<mj::FloorCheck> floor_;
   mj::DataPtr data_;
@@ -864,6 +903,27 @@ Returns (6, n), or (N, 6, n): rows 0-2 are the linear part (m/rad; m/m for a sli
 the angular part (rad/rad; 0 for a slide). Raises ValueError as fk does. A batch's array comes
 from fk's cache of freed output memory when it is 1 MiB or more.)";
 
+const char* kGravityDoc = R"(Gravity torques: the generalized forces that hold the arm still at q, against
+the model's gravity (MuJoCo's mj_rne at zero velocity and acceleration, the bias qfrc_bias at
+rest), computed by armkin's own recursive Newton-Euler from the model's masses and inertias.
+
+q  (n,) or (N, n) joint coordinates (rad or m).
+
+Returns (n,) or (N, n): N m for hinges, N for slides. Armature, damping and friction are not in
+it. Raises ValueError as fk does.)";
+
+const char* kInverseDynamicsDoc = R"(Inverse dynamics: the generalized forces that give the chain the
+velocities qd and accelerations qdd at q, gravity included (the terms of MuJoCo's mj_rne; no
+armature, damping, friction loss or passive force: mj_inverse adds dof_armature * qacc).
+Bodies past the end frame and joints off the chain ride along, held at qpos0.
+
+q    (n,) or (N, n) joint coordinates (rad or m).
+qd   the same shape: joint velocities (rad/s or m/s).
+qdd  the same shape: joint accelerations (rad/s^2 or m/s^2).
+
+Returns q's shape: N m for hinges, N for slides. Raises ValueError for a wrong shape or a
+non-finite entry.)";
+
 const char* kIkDoc = R"(Inverse kinematics: joint coordinates that put the end frame at target.
 
 target     (3,) end-frame position in W, m; or (N, 3) for N targets (solved in parallel,
@@ -975,6 +1035,8 @@ void init_module(py::module_& m) {
                              "the model file that was loaded (None for an arm made by armkin.from_mujoco)")
       .def_property_readonly("end_frame", [](const Arm& a) { return a.chain().end().name; }, "the end frame's name")
       .def("fk", &Arm::fk, py::arg("q"), py::arg("threads") = py::none(), kFkDoc)
+      .def("gravity", [](Arm& a, py::handle q) { return a.dynamics(q, py::none(), py::none()); }, py::arg("q"), kGravityDoc)
+      .def("inverse_dynamics", &Arm::dynamics, py::arg("q"), py::arg("qd"), py::arg("qdd"), kInverseDynamicsDoc)
       .def("jacobian", &Arm::jacobian, py::arg("q"), py::arg("threads") = py::none(), kJacobianDoc)
       .def("ik", &Arm::ik, py::arg("target"), py::arg("q0") = py::none(), py::arg("method") = "default",
            py::arg("tol") = py::none(), py::arg("direction") = py::none(), py::arg("usable") = false,

@@ -139,3 +139,21 @@ def test_teleoperation_line_and_circle(model):
             assert line["worst_position_error_m"] < 1e-9 and circle["worst_position_error_m"] < 1e-9
         else:
             assert line["worst_position_error_m"] < 1e-3 and circle["worst_position_error_m"] < 1e-3
+
+
+def test_compensate_sag_is_q_plus_gravity_over_kp(model):
+    """compensate_sag(deg, kp): u = q + tau_g(q) / kp in degrees, the gripper passed through."""
+    kin, arm = model
+    q = arm.random_poses(5, seed=8)
+    for row in q:
+        deg = np.append(np.rad2deg(row), 12.5)  # a gripper value after the arm's joints
+        u = kin.compensate_sag(deg, 998.22)
+        np.testing.assert_allclose(np.deg2rad(u[:5]), row + arm.gravity(row) / 998.22, rtol=0, atol=1e-15)
+        assert u[5] == 12.5
+        per_joint = kin.compensate_sag(deg, [998.22, 500, 998.22, 998.22, 998.22])
+        assert per_joint[1] - deg[1] == pytest.approx(998.22 / 500 * (u[1] - deg[1]), rel=1e-9)
+    # The correction holds the arm up: against the sag, not zero.
+    assert np.max(np.abs(kin.compensate_sag(np.zeros(5), 998.22))) > 1e-3
+    for bad in (0, -1, np.nan, [1, 2], "x"):
+        with pytest.raises(ValueError, match="kp must be one finite number > 0"):
+            kin.compensate_sag(np.zeros(5), bad)
