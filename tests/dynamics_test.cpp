@@ -84,7 +84,7 @@ void expect_matches(const std::string& xml_or_path, const ChainSpec& spec, bool 
 // A six-joint industrial arm with the UR5e's published link lengths and masses (inertias
 // diagonal about offset centres), gravity along -z.
 const char* kUr5eLike = R"(<mujoco model="ur5e-like">
-  <compiler angle="radian"/>
+  <compiler angle="radian" autolimits="true"/>
   <worldbody>
     <body name="base" pos="0 0 0">
       <inertial pos="0 0 0" mass="4" diaginertia="0.00443 0.00443 0.0072"/>
@@ -121,7 +121,7 @@ const char* kUr5eLike = R"(<mujoco model="ur5e-like">
 // inertia tensors, and a two-finger hand past the end frame whose fingers slide: the hand and
 // its fingers (held at qpos0) are loads on link 7.
 const char* kPandaLike = R"(<mujoco model="panda-like">
-  <compiler angle="radian"/>
+  <compiler angle="radian" autolimits="true"/>
   <worldbody>
     <body name="link0">
       <inertial pos="-0.041 -0.0001 0.05" mass="0.63" diaginertia="0.0031 0.0042 0.0043"/>
@@ -187,7 +187,7 @@ std::string inertial_trap_xml(uint64_t seed) {
   };
   const auto quat = [&] { return num(rng.uniform(0.2, 1)) + " " + vec(-1, 1); };
   std::ostringstream x;
-  x << "<mujoco model=\"inertial-trap" << seed << "\">\n  <compiler angle=\"radian\"/>\n"
+  x << "<mujoco model=\"inertial-trap" << seed << "\">\n  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
     << "  <option gravity=\"" << vec(-6, 6) << "\"/>\n  <worldbody>\n"
     << "    <body name=\"distractor\" pos=\"1 1 1\"><freejoint/><geom type=\"sphere\" size=\"0.05\"/></body>\n";
   const auto inertial = [&](double mass) {
