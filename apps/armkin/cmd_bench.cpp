@@ -57,6 +57,10 @@ void print_table(const experiments::BenchResult& r, fmt::memory_buffer& out) {
              ns(r.mj_kinematics_ns), "", ratio(r.mj_kinematics_ns / r.fk_all_frames_ns), "");
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "FK + Jacobian", ns(r.fk_jacobian_ns),
              ns(r.mj_jacobian_ns), ns(r.kdl_jacobian_ns), ratio(r.jacobian_vs_mj()), ratio(r.jacobian_vs_kdl()));
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "inverse dynamics (RNE)", ns(r.rne_ns),
+             ns(r.mj_rne_ns), "", ratio(r.rne_vs_mj()), "");
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "gravity torques", ns(r.gravity_ns), "", "",
+             "", "");
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "IK default, 1 um (median/target)", us(r.ik_us), "",
              us(r.kdl_lma_us), "", ratio(r.ik_vs_kdl_lma()));
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "IK dls, 0.1 mm (median/target)", us(r.ik_dls_us), "",

@@ -1,4 +1,6 @@
 #include "armkin/experiments/bench.hpp"
+
+#include "armkin/dynamics.hpp"
 #include "armkin/experiments/params.hpp"
 
 #include <algorithm>
@@ -312,6 +314,30 @@ BenchResult run_bench(const BenchConfig& config) {
   timer.add(&out.mj_jacobian_ns, [&](int i) {
     mj::end_jacobian(m, data.get(), qpos_of(i), chain.end(), mjp.data(), mjr.data());
     g_sink = g_sink + mjp[0];
+  });
+  // Inverse dynamics: the same random motions for both, from a stream of their own (the other
+  // draws stay as they were).
+  Rng motion_rng(config.seed ^ 0x5eed);
+  std::vector<double> qd(static_cast<size_t>(config.poses) * n), qdd(qd.size());
+  for (size_t i = 0; i < qd.size(); ++i) {
+    qd[i] = motion_rng.uniform(-3, 3);
+    qdd[i] = motion_rng.uniform(-10, 10);
+  }
+  DynamicsWorkspace dyn(chain);
+  std::vector<double> tau(n);
+  timer.add(&out.gravity_ns, [&](int i) {
+    gravity_torques(chain, dyn, q_of(i), tau.data());
+    g_sink = g_sink + tau[0];
+  });
+  timer.add(&out.rne_ns, [&](int i) {
+    const size_t at = static_cast<size_t>(i) * n;
+    inverse_dynamics(chain, dyn, q_of(i), &qd[at], &qdd[at], tau.data());
+    g_sink = g_sink + tau[0];
+  });
+  timer.add(&out.mj_rne_ns, [&](int i) {
+    const size_t at = static_cast<size_t>(i) * n;
+    mj::reference_rne(m, data.get(), chain, q_of(i), &qd[at], &qdd[at], tau.data());
+    g_sink = g_sink + tau[0];
   });
 #ifdef ARMKIN_BENCH_KDL
   out.kdl_available = true;

@@ -47,6 +47,9 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
             {"ik_dls_solved_fraction", r.ik_dls_solved_fraction},
             {"mj_kinematics_ns", r.mj_kinematics_ns},
             {"mj_jacobian_ns", r.mj_jacobian_ns},
+            {"rne_ns", r.rne_ns},
+            {"gravity_ns", r.gravity_ns},
+            {"mj_rne_ns", r.mj_rne_ns},
             {"kdl_fk_ns", r.kdl_fk_ns},
             {"kdl_jacobian_ns", r.kdl_jacobian_ns},
             {"kdl_lma_us", r.kdl_lma_us},
@@ -57,6 +60,7 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
              {{"fk_vs_mj", r.fk_vs_mj()},
               {"fk_vs_kdl", r.fk_vs_kdl()},
               {"jacobian_vs_mj", r.jacobian_vs_mj()},
+              {"rne_vs_mj", r.rne_vs_mj()},
               {"jacobian_vs_kdl", r.jacobian_vs_kdl()},
               {"ik_vs_kdl_lma", r.ik_vs_kdl_lma()}}}});
   // The batch's ratios (#29) and the figures behind the workspace's.

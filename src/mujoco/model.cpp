@@ -174,9 +174,9 @@ void reference_rne(const mjModel_* m, mjData_* d, const Chain& chain, const doub
   mj_kinematics(m, d);
   mj_comPos(m, d);
   mj_comVel(m, d);
-  std::vector<mjtNum> res(m->nv);
-  mj_rne(m, d, qdd ? 1 : 0, res.data());
-  for (int c = 0; c < chain.dof(); ++c) tau[c] = res[chain.joints()[chain.coord_joint()[c]].dofadr];
+  // qfrc_inverse as the scratch result: no allocation, so the bench can time this call.
+  mj_rne(m, d, qdd ? 1 : 0, d->qfrc_inverse);
+  for (int c = 0; c < chain.dof(); ++c) tau[c] = d->qfrc_inverse[chain.joints()[chain.coord_joint()[c]].dofadr];
 }
 
 std::vector<unsigned char> arm_geoms(const mjModel_* m, const Chain& chain) {

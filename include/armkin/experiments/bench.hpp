@@ -67,6 +67,9 @@ struct BenchResult {
   // MuJoCo, per call
   double mj_kinematics_ns = 0;  // copy qpos + mj_kinematics (every body, geom and site)
   double mj_jacobian_ns = 0;    // mj_kinematics + mj_comPos + mj_jacSite
+  double rne_ns = 0;            // inverse_dynamics (armkin/dynamics.hpp) from q, qd, qdd
+  double gravity_ns = 0;        // gravity_torques from q
+  double mj_rne_ns = 0;         // qpos, qvel, qacc + mj_kinematics + mj_comPos + mj_comVel + mj_rne
   // KDL, per call
   double kdl_fk_ns = 0;         // ChainFkSolverPos_recursive::JntToCart to the end frame
   double kdl_jacobian_ns = 0;   // ChainJntToJacSolver::JntToJac
@@ -94,6 +97,7 @@ struct BenchResult {
   double fk_vs_mj() const { return mj_kinematics_ns / fk_ns; }
   double fk_vs_kdl() const { return kdl_fk_ns / fk_ns; }
   double jacobian_vs_mj() const { return mj_jacobian_ns / fk_jacobian_ns; }
+  double rne_vs_mj() const { return mj_rne_ns / rne_ns; }
   double jacobian_vs_kdl() const { return kdl_jacobian_ns / fk_jacobian_ns; }
   double ik_vs_kdl_lma() const { return kdl_lma_us / ik_us; }
   // The batch's ratios (#29), machine-independent: the batch's poses/s on 1 thread times the
