@@ -66,7 +66,7 @@ def from_mujoco(model, site=None, body=None, joints=None):
 
     model   a mujoco.MjModel (of the mujoco package armkin was built against: one libmujoco in
             the process). Its compiled arrays are copied now (body_pos, body_quat, jnt_*, qpos0,
-            site_*, geom_* and the names): an edit of model.body_pos after the call does not
+            site_*, geom_*, the masses and inertias, dof_armature, opt.gravity and the names): an edit of model.body_pos after the call does not
             change this Arm; call from_mujoco again for the edited arm.
     site    end-frame site; None: "gripperframe", unless body is given (both raise ValueError).
     body    end-frame body instead of a site.
@@ -87,6 +87,8 @@ def from_mujoco(model, site=None, body=None, joints=None):
         raise TypeError(f"model must be a mujoco.MjModel, got {t.__module__}.{t.__qualname__}")
     sizes = {name: getattr(model, name) for name in _SIZES}
     arrays = {name: getattr(model, name) for name in _armkin.KINEMATIC_FIELDS}
+    gravity_off = model.opt.disableflags & int(mujoco.mjtDisableBit.mjDSBL_GRAVITY)
+    arrays["gravity"] = model.opt.gravity * 0.0 if gravity_off else model.opt.gravity
     return _armkin._arm_from_arrays(sizes, arrays, model.names, site=site, body=body, joints=joints)
 
 

@@ -47,6 +47,9 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
             {"ik_dls_solved_fraction", r.ik_dls_solved_fraction},
             {"mj_kinematics_ns", r.mj_kinematics_ns},
             {"mj_jacobian_ns", r.mj_jacobian_ns},
+            {"rne_ns", r.rne_ns},
+            {"gravity_ns", r.gravity_ns},
+            {"mj_rne_ns", r.mj_rne_ns},
             {"kdl_fk_ns", r.kdl_fk_ns},
             {"kdl_jacobian_ns", r.kdl_jacobian_ns},
             {"kdl_lma_us", r.kdl_lma_us},
@@ -57,6 +60,7 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
              {{"fk_vs_mj", r.fk_vs_mj()},
               {"fk_vs_kdl", r.fk_vs_kdl()},
               {"jacobian_vs_mj", r.jacobian_vs_mj()},
+              {"rne_vs_mj", r.rne_vs_mj()},
               {"jacobian_vs_kdl", r.jacobian_vs_kdl()},
               {"ik_vs_kdl_lma", r.ik_vs_kdl_lma()}}}});
   // The batch's ratios (#29) and the figures behind the workspace's.
@@ -171,6 +175,29 @@ nlohmann::json to_json(const FkDiffResult& r, bool per_body) {
   if (per_body)
     for (const auto& f : r.per_body)
       j["per_body"].push_back({{"frame", f.body}, {"position_m", f.position_m}, {"rotation", f.rotation}});
+  return j;
+}
+
+// from dynamics_diff
+nlohmann::json to_json(const DynamicsDiffResult& r, bool per_body) {
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "dynamics-diff"},
+            {"worst_gravity_nm", r.worst_gravity_nm},
+            {"worst_gravity_pose", r.worst_gravity_pose},
+            {"worst_gravity_relative", r.worst_gravity_relative},
+            {"worst_gravity_relative_pose", r.worst_gravity_relative_pose},
+            {"worst_rne_nm", r.worst_rne_nm},
+            {"worst_rne_pose", r.worst_rne_pose},
+            {"worst_rne_relative", r.worst_rne_relative},
+            {"worst_rne_relative_pose", r.worst_rne_relative_pose},
+            {"mujoco_version", r.mujoco_version},
+            {"notes", r.notes}});
+  if (per_body) {
+    j["per_body"] = nlohmann::json::array();
+    for (const auto& f : r.per_body)
+      j["per_body"].push_back({{"body", f.body}, {"joint", f.joint}, {"ours", f.ours}, {"mujoco", f.mujoco}, {"gap", f.gap}});
+    j["first_divergence"] = r.first_divergence.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.first_divergence);
+  }
   return j;
 }
 
@@ -327,8 +354,10 @@ nlohmann::json to_json(const experiments::RankResult& r) {
 
 // from settle_family
 namespace {
-nlohmann::json group_json(const experiments::GroupStats& g) {
-  return {{"poses", g.poses}, {"median_gap_m", g.median_gap_m}, {"worst_gap_m", g.worst_gap_m}};
+nlohmann::json group_json(const experiments::GroupStats& g, bool sag = false) {
+  nlohmann::json j{{"poses", g.poses}, {"median_gap_m", g.median_gap_m}, {"worst_gap_m", g.worst_gap_m}};
+  if (sag) j["median_sag_m"] = g.median_sag_m;
+  return j;
 }
 }  // namespace
 
@@ -343,16 +372,25 @@ nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
             {"gravity_comp", r.gravity_comp},
             {"start", experiments::to_string(r.start)},
             {"method", to_string(r.method)},
-            {"free", group_json(r.free)},
-            {"contact", group_json(r.contact)},
-            {"self_contact", group_json(r.self_contact)},
+            {"compensate", r.compensate},
+            {"free", group_json(r.free, r.compensate)},
+            {"contact", group_json(r.contact, r.compensate)},
+            {"self_contact", group_json(r.self_contact, r.compensate)},
             {"unsettled", r.unsettled},
             {"unsettled_speed_mps", r.unsettled_speed},
             {"predicted_over_measured", r.predicted_over_measured},
             {"predicted_median_m", r.predicted_median_m},
+            {"predicted_ours_over_measured", r.predicted_ours_over_measured},
+            {"predicted_ours_median_m", r.predicted_ours_median_m},
+            {"gravity_ours_vs_mujoco_nm", r.gravity_ours_vs_mujoco_nm},
             {"friction_band_median_m", r.friction_band_median_m},
             {"warnings", r.warnings}});
   if (!r.first_warning.empty()) j["first_warning"] = r.first_warning;
+  if (r.compensate) {
+    nlohmann::json clipped = nlohmann::json::array();
+    for (int k : r.clipped_poses) clipped.push_back({{"index", k}, {"joints", r.poses[k].clipped}});
+    j["clipped_poses"] = clipped;
+  }
   if (per_pose) {
     nlohmann::json poses = nlohmann::json::array();
     for (const auto& p : r.poses) {
@@ -365,6 +403,8 @@ nlohmann::json to_json(const experiments::SettleResult& r, bool per_pose) {
                         {"speed_mps", p.speed},
                         {"deepest_m", p.deepest_m}};
       if (p.predicted_m >= 0) pj["predicted_m"] = p.predicted_m;
+      if (p.predicted_ours_m >= 0) pj["predicted_ours_m"] = p.predicted_ours_m;
+      if (r.compensate) pj["sag_m"] = p.sag_m;
       if (p.friction_band_m >= 0) pj["friction_band_m"] = p.friction_band_m;
       poses.push_back(pj);
     }
