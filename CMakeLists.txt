@@ -27,14 +27,18 @@ include(GNUInstallDirs)
 if(ARMKIN_SANITIZE)
   # -O1, as the sanitizers' authors advise: -O0 made Eigen's fits in the suite ~100x slower than
   # Release (one model-diff test took 5 minutes), and -O1 keeps every check and the stack traces.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
+  # -g1: the reports need functions, files and lines, not variables; line tables alone make the
+  # objects half the size, and the builds and links faster.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
 # The fuzz build instruments everything for libFuzzer's coverage, with ASan and UBSan halting on
 # the first error; only the fuzz targets link libFuzzer's main.
 if(ARMKIN_FUZZ)
-  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Line tables only, for the same reason as the sanitized build's -g1.
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -14,7 +14,7 @@ only=${2:-}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DARMKIN_FUZZ=ON \
-  -DARMKIN_BUILD_TESTS=OFF -DARMKIN_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+  -DARMKIN_BUILD_TESTS=OFF -DARMKIN_BUILD_BENCH=OFF -DARMKIN_WITH_KDL=OFF "${launcher[@]}" >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target numbers_fuzz direction_fuzz model_fuzz urdf_fuzz csv_fuzz
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1

@@ -1,17 +1,28 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per source file. ARMKIN_SOURCE_DIR lets tests read models/ and, when it is
-# there, the reference data in ../shared/models.
+# What every test program compiles the same way: the include paths, the definitions (ARMKIN_SOURCE_DIR
+# lets tests read models/ and, when it is there, the reference data in ../shared/models) and the
+# libraries. An interface target, so that the shared helpers below compile once for all tests.
+add_library(armkin_test_settings INTERFACE)
+target_link_libraries(armkin_test_settings INTERFACE armkin_cli armkin_experiments MuJoCo::MuJoCo GTest::gtest)
+# src/ for the internal headers that some tests check directly (core/trig.hpp).
+target_include_directories(armkin_test_settings INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(armkin_test_settings INTERFACE
+  ARMKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ARMKIN_BINARY="$<TARGET_FILE:armkin>")
+target_compile_options(armkin_test_settings INTERFACE ${ARMKIN_WARNINGS})
+
+# The shared helpers (the MuJoCo fixture, whose global environment turns MuJoCo's warnings into
+# failures), compiled once and linked into every test program. An object library, so that the
+# environment's registration is linked even where a test calls nothing of the file.
+add_library(armkin_test_support OBJECT mujoco_fixture.cpp)
+target_link_libraries(armkin_test_support PUBLIC armkin_test_settings)
+
+# One test executable per source file.
 function(armkin_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE armkin_cli armkin_experiments MuJoCo::MuJoCo GTest::gtest_main)
-  # src/ for the internal headers that some tests check directly (core/trig.hpp).
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-  target_compile_definitions(${name} PRIVATE
-    ARMKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ARMKIN_BINARY="$<TARGET_FILE:armkin>")
-  target_compile_options(${name} PRIVATE ${ARMKIN_WARNINGS})
+  target_link_libraries(${name} PRIVATE armkin_test_support GTest::gtest_main)
   if(ARMKIN_SANITIZE)
     # Mesa's own process-lifetime allocations (the renderer's OSMesa) are not leaks of armkin's.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 ENVIRONMENT
@@ -21,11 +32,11 @@ function(armkin_test name)
   endif()
 endfunction()
 
-# Every tests/*_test.cpp is its own executable; the shared helpers are linked into each.
+# Every tests/*_test.cpp is its own executable.
 file(GLOB ARMKIN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(test_source ${ARMKIN_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
-  armkin_test(${test_name} mujoco_fixture.cpp)
+  armkin_test(${test_name})
 endforeach()
 
 # The installed library and tool, used from outside through find_package.
