@@ -1,13 +1,8 @@
 #!/usr/bin/env bash
-# The main job: set up, build, and run the lesson's experiments on the embedded SO-101.
+# The main job: set up what the armkin tool needs (no test programs, no peers), build the tool, and
+# run the lesson's experiments on the embedded SO-101. Options go to `armkin lesson` (--quick,
+# --out DIR, ...).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh build
-bin=build/bin/armkin
-if "$bin" lesson --help >/dev/null 2>&1; then
-  "$bin" lesson "$@"
-else
-  "$bin" fk-diff --per-body
-  echo
-  "$bin" break --all-pairs
-fi
+scripts/setup.sh --tool build
+build/bin/armkin lesson "$@"

@@ -7,15 +7,24 @@
 #      peers armkin is measured and tested beside, from requirements-peers.txt (pinned) and
 #      lerobot from requirements-lerobot.txt, without its dependencies (no torch);
 #   3. CMake into BUILD_DIR, with ccache.
-# Usage: scripts/setup.sh [BUILD_DIR] [extra cmake args...]   (default build dir: build)
+# Usage: scripts/setup.sh [--tool] [BUILD_DIR] [extra cmake args...]   (default build dir: build)
+# --tool: only what the armkin tool needs to build and run (scripts/run-lesson.sh): no packages of
+# the tests, no peers, and only the armkin target is built. The configuration is the full one, so
+# a later full set-up of the same BUILD_DIR builds the rest.
 # -DARMKIN_MUJOCO=system builds against Debian's libmujoco-dev (2.2.2) instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+tool=0
+if [ "${1:-}" = "--tool" ]; then tool=1; shift; fi
 
-debs=(build-essential cmake pkg-config ccache libmujoco-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
-      libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev chromium libxml2-utils
-      libtinyxml2-dev liburdfdom-dev libosmesa6-dev libpng-dev python3 python3-dev python3-venv
-      clang-14 libclang-rt-14-dev)  # clang-14 and its libFuzzer runtime: scripts/fuzz.sh
+# What the build and the tool need; the configure also finds the test libraries (small), so that
+# --tool and the full set-up share one configuration.
+debs=(build-essential cmake pkg-config ccache libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+      libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev libtinyxml2-dev liburdfdom-dev
+      libosmesa6-dev libpng-dev python3 python3-dev python3-venv)
+# What only the tests use: Debian's MuJoCo 2.2.2 (the sanitized pass), chromium (the report test),
+# xmllint (the SVG checks), clang-14 and its libFuzzer runtime (scripts/fuzz.sh).
+[ $tool -eq 1 ] || debs+=(libmujoco-dev chromium libxml2-utils clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -28,19 +37,26 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # The Python environment: Debian's interpreter (not whatever python3 comes first on PATH), so that
-# every machine of this kind builds the same module.
+# every machine of this kind builds the same module. The peers go in on top (not with --tool),
+# each layer remade when its requirements change.
 python=/usr/bin/python3
 "$python" -c 'import sys; sys.exit(sys.version_info < (3, 11))' ||
   { echo "setup: $python is older than 3.11 (the mujoco package needs 3.11 or later)" >&2; exit 1; }
-want=$(cat requirements.txt requirements-peers.txt requirements-lerobot.txt | sha256sum | cut -d' ' -f1)
+pip=(.venv/bin/pip install -q --disable-pip-version-check --no-input)
+want=$(sha256sum < requirements.txt | cut -d' ' -f1)
 if [ ! -x .venv/bin/python ] || [ "$(cat .venv/.requirements.sha256 2>/dev/null)" != "$want" ]; then
-  echo "setup: making .venv from requirements.txt, requirements-peers.txt, requirements-lerobot.txt"
+  echo "setup: making .venv from requirements.txt"
   rm -rf .venv
   "$python" -m venv .venv
-  .venv/bin/pip install -q --disable-pip-version-check --no-input -r requirements.txt
-  .venv/bin/pip install -q --disable-pip-version-check --no-input -c requirements.txt -r requirements-peers.txt
-  .venv/bin/pip install -q --disable-pip-version-check --no-input --no-deps -r requirements-lerobot.txt
+  "${pip[@]}" -r requirements.txt
   echo "$want" > .venv/.requirements.sha256
+fi
+want_peers=$(cat requirements.txt requirements-peers.txt requirements-lerobot.txt | sha256sum | cut -d' ' -f1)
+if [ $tool -eq 0 ] && [ "$(cat .venv/.peers.sha256 2>/dev/null)" != "$want_peers" ]; then
+  echo "setup: installing the peers into .venv from requirements-peers.txt, requirements-lerobot.txt"
+  "${pip[@]}" -c requirements.txt -r requirements-peers.txt
+  "${pip[@]}" --no-deps -r requirements-lerobot.txt
+  echo "$want_peers" > .venv/.peers.sha256
 fi
 
 build=${1:-build}
@@ -48,4 +64,6 @@ shift || true
 export CCACHE_BASEDIR="$PWD"  # cache hits across build directories and clones
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
   -DPython_EXECUTABLE="$PWD/.venv/bin/python" "$@" >/dev/null
-cmake --build "$build" -j"$(nproc)"
+targets=()
+[ $tool -eq 0 ] || targets=(--target armkin)
+cmake --build "$build" -j"$(nproc)" "${targets[@]}"
