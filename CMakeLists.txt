@@ -185,13 +185,10 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/share/ar
 set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
 
 # Rendering (src/mujoco/render.cpp): MuJoCo's own renderer, offscreen through OSMesa (Mesa's
-# software OpenGL, Debian's libosmesa6-dev, found with pkg-config), and PNG files through libpng.
-# Without OSMesa the build still works and `armkin render` says in one line that it cannot render.
-# MuJoCo's OpenGL loader finds OSMesaGetProcAddress among the process's symbols, so the library
-# links libOSMesa itself (an absolute path, so that installed consumers need no pkg-config).
-# Both are optional, so that `pip install .` works where neither is installed: without them the
-# one-line refusal names what is missing.
-option(ARMKIN_OSMESA "Render offscreen through OSMesa when pkg-config finds it" ON)
+# software OpenGL), which render.cpp loads at run time (dlopen), as MuJoCo's Python does: nothing
+# links OSMesa, and where libOSMesa is missing `armkin render` says in one line to install
+# libosmesa6. PNG files through libpng; optional, so that `pip install .` works where it is not
+# installed: without it the one-line refusal names it.
 find_package(PNG)
 if(PNG_FOUND)
   target_link_libraries(armkin_mujoco PRIVATE PNG::PNG)
@@ -199,22 +196,7 @@ if(PNG_FOUND)
 else()
   message(STATUS "libpng not found (Debian: libpng-dev): armkin render will say it cannot write pictures")
 endif()
-set(ARMKIN_WITH_OSMESA OFF)
-if(ARMKIN_OSMESA AND PNG_FOUND)
-  find_package(PkgConfig QUIET)
-  if(PkgConfig_FOUND)
-    pkg_check_modules(OSMESA QUIET osmesa)
-  endif()
-  if(OSMESA_FOUND)
-    set(ARMKIN_WITH_OSMESA ON)
-    target_include_directories(armkin_mujoco PRIVATE ${OSMESA_INCLUDE_DIRS})
-    target_link_libraries(armkin_mujoco PRIVATE ${OSMESA_LINK_LIBRARIES})
-    target_compile_definitions(armkin_mujoco PRIVATE ARMKIN_HAVE_OSMESA)
-    message(STATUS "armkin renders offscreen with OSMesa ${OSMESA_VERSION}")
-  else()
-    message(STATUS "OSMesa not found (pkg-config osmesa; Debian: libosmesa6-dev): armkin render will say it cannot render")
-  endif()
-endif()
+target_link_libraries(armkin_mujoco PRIVATE ${CMAKE_DL_LIBS})
 
 # The second URDF reader: urdfdom into a chain's arrays, without MuJoCo (src/urdf/). Without
 # urdfdom, armkin::urdf::read_urdf says in one line that this build has no urdfdom.

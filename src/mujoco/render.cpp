@@ -1,11 +1,8 @@
 // Offscreen pictures by MuJoCo's renderer through OSMesa (see armkin/mujoco/render.hpp).
 #include "armkin/mujoco/render.hpp"
 
+#include <dlfcn.h>
 #include <mujoco/mujoco.h>
-
-#ifdef ARMKIN_HAVE_OSMESA
-#include <GL/osmesa.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -18,18 +15,58 @@
 
 namespace armkin::mj {
 
-bool renderer_available() {
-#ifdef ARMKIN_HAVE_OSMESA
-  return true;
-#else
-  return false;
-#endif
+namespace {
+
+// OSMesa (Mesa's software OpenGL) is loaded when first needed, not linked, as MuJoCo's own Python
+// does: armkin then runs where Mesa is not installed, and only rendering says what is missing.
+// RTLD_GLOBAL, before MuJoCo's OpenGL loader first runs (mjr_makeContext): that loader looks for
+// OSMesaGetProcAddress among the process's global symbols. Never unloaded: Mesa keeps
+// process-lifetime state (tests/lsan.supp names the library).
+using OSMesaContext = struct osmesa_context*;
+constexpr unsigned kOsmesaRgba = 0x1908;      // OSMESA_RGBA, GL/osmesa.h
+constexpr unsigned kGlUnsignedByte = 0x1401;  // GL_UNSIGNED_BYTE, GL/gl.h
+constexpr const char* kOsmesaPackage = "libosmesa6";
+
+struct OsMesa {
+  OSMesaContext (*create)(unsigned format, int depth_bits, int stencil_bits, int accum_bits, OSMesaContext share) = nullptr;
+  unsigned char (*make_current)(OSMesaContext ctx, void* buffer, unsigned type, int width, int height) = nullptr;
+  void (*destroy)(OSMesaContext ctx) = nullptr;
+  std::string missing;  // why it is not there, in one line; "" when loaded
+};
+
+const OsMesa& osmesa() {
+  static const OsMesa lib = [] {
+    OsMesa l;
+    void* handle = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"})
+      if ((handle = dlopen(name, RTLD_NOW | RTLD_GLOBAL))) break;
+    if (handle) {
+      l.create = reinterpret_cast<decltype(l.create)>(dlsym(handle, "OSMesaCreateContextExt"));
+      l.make_current = reinterpret_cast<decltype(l.make_current)>(dlsym(handle, "OSMesaMakeCurrent"));
+      l.destroy = reinterpret_cast<decltype(l.destroy)>(dlsym(handle, "OSMesaDestroyContext"));
+    }
+    if (!handle)
+      l.missing = std::string("cannot render: Mesa's offscreen OpenGL library (libOSMesa.so.8) is not "
+                              "installed; install ") + kOsmesaPackage + " (Debian: apt-get install " + kOsmesaPackage + ")";
+    else if (!l.create || !l.make_current || !l.destroy)
+      l.missing = std::string("cannot render: the libOSMesa found lacks OSMesaCreateContextExt; install ") +
+                  kOsmesaPackage;
+    return l;
+  }();
+  return lib;
 }
 
+}  // namespace
+
+bool renderer_available() { return renderer_missing().empty(); }
+
 std::string renderer_missing() {
-  if (renderer_available()) return "";
-  return "this armkin was built without OSMesa or libpng, so it cannot render (install libosmesa6-dev and "
-         "libpng-dev and rebuild: scripts/setup.sh does both)";
+#ifndef ARMKIN_HAVE_PNG
+  return "this armkin was built without libpng, so it cannot write pictures (install libpng-dev and rebuild: "
+         "scripts/setup.sh does)";
+#else
+  return osmesa().missing;
+#endif
 }
 
 namespace {
@@ -190,8 +227,6 @@ std::array<unsigned char, 6> drawn_geom_groups(const mjModel_* m, const Chain& c
   return on;
 }
 
-#ifdef ARMKIN_HAVE_OSMESA
-
 namespace {
 
 // The OpenGL side of one picture: an OSMesa context drawing into our own buffer, and MuJoCo's
@@ -200,10 +235,10 @@ class Gl {
  public:
   Gl(const mjModel* m, int width, int height)
       : pixels_(static_cast<size_t>(width) * height * 4), width_(width), height_(height) {
-    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    ctx_ = gl_.create(kOsmesaRgba, 24, 8, 0, nullptr);
     if (!ctx_) throw InputError("OSMesa could not create an OpenGL context");
-    if (!OSMesaMakeCurrent(ctx_, pixels_.data(), GL_UNSIGNED_BYTE, width, height)) {
-      OSMesaDestroyContext(ctx_);
+    if (!gl_.make_current(ctx_, pixels_.data(), kGlUnsignedByte, width, height)) {
+      gl_.destroy(ctx_);
       throw InputError("OSMesa could not make its OpenGL context current");
     }
     mjr_defaultContext(&con_);
@@ -221,15 +256,15 @@ class Gl {
       mjv_freeScene(&scn_);
       mjr_freeContext(&con_);
     }
-    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(ctx_);
+    gl_.make_current(nullptr, nullptr, kGlUnsignedByte, 0, 0);
+    gl_.destroy(ctx_);
   }
   Gl(const Gl&) = delete;
   Gl& operator=(const Gl&) = delete;
 
   // Another renderer on this thread may have made its own context current.
   void make_current() {
-    if (!OSMesaMakeCurrent(ctx_, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_))
+    if (!gl_.make_current(ctx_, pixels_.data(), kGlUnsignedByte, width_, height_))
       throw InputError("OSMesa could not make its OpenGL context current");
   }
 
@@ -237,6 +272,7 @@ class Gl {
   mjvScene scn_;
 
  private:
+  const OsMesa& gl_ = osmesa();  // loaded: the renderer checks renderer_available() first
   std::vector<unsigned char> pixels_;
   int width_, height_;
   OSMesaContext ctx_ = nullptr;
@@ -386,6 +422,7 @@ struct Renderer::State {
 
 Renderer::Renderer(const mjModel_* m, const Chain& chain, int width, int height)
     : chain_(chain), width_(width), height_(height), state_(std::make_unique<State>()) {
+  if (!renderer_available()) throw InputError(renderer_missing());
   check_side("the width", width);
   check_side("the height", height);
   // The offscreen buffer is sized from the model's visual/global offwidth and offheight (640 x
@@ -463,23 +500,5 @@ Image render(const mjModel_* m, const Chain& chain, const RenderConfig& c) {
   Renderer r(m, chain, c.width, c.height);
   return r.render(c);
 }
-
-#else  // no OSMesa
-
-struct Renderer::State {};
-
-Renderer::Renderer(const mjModel_*, const Chain& chain, int width, int height)
-    : chain_(chain), width_(width), height_(height) {
-  throw InputError(renderer_missing());
-}
-Renderer::~Renderer() = default;
-Image Renderer::render(const RenderConfig&) { throw InputError(renderer_missing()); }
-
-Image render(const mjModel_* m, const Chain& chain, const RenderConfig& c) {
-  check_config(m, chain, c);
-  throw InputError(renderer_missing());
-}
-
-#endif
 
 }  // namespace armkin::mj

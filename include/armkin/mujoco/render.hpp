@@ -96,7 +96,8 @@ struct RenderConfig {
   std::optional<Inset> inset;
 };
 
-// Whether this build can render (it was built with OSMesa), and if not, why, in one line.
+// Whether armkin can render here (libOSMesa loads at run time, and the build can write PNG), and if
+// not, why, in one line naming the package to install.
 bool renderer_available();
 std::string renderer_missing();
 
