@@ -187,16 +187,17 @@ set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEP
 # Rendering (src/mujoco/render.cpp): MuJoCo's own renderer, offscreen through OSMesa (Mesa's
 # software OpenGL), which render.cpp loads at run time (dlopen), as MuJoCo's Python does: nothing
 # links OSMesa, and where libOSMesa is missing `armkin render` says in one line to install
-# libosmesa6. PNG files through libpng; optional, so that `pip install .` works where it is not
-# installed: without it the one-line refusal names it.
+# libosmesa6. PNG files are written with zlib (src/mujoco/png.cpp); libpng, optional, only reads
+# them back (the tests).
+find_package(ZLIB REQUIRED)
+target_link_libraries(armkin_mujoco PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
 find_package(PNG)
 if(PNG_FOUND)
   target_link_libraries(armkin_mujoco PRIVATE PNG::PNG)
   target_compile_definitions(armkin_mujoco PRIVATE ARMKIN_HAVE_PNG)
 else()
-  message(STATUS "libpng not found (Debian: libpng-dev): armkin render will say it cannot write pictures")
+  message(STATUS "libpng not found (Debian: libpng-dev): armkin writes pictures, but mj::decode_png cannot read them")
 endif()
-target_link_libraries(armkin_mujoco PRIVATE ${CMAKE_DL_LIBS})
 
 # The second URDF reader: urdfdom into a chain's arrays, without MuJoCo (src/urdf/). Without
 # urdfdom, armkin::urdf::read_urdf says in one line that this build has no urdfdom.

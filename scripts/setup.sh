@@ -21,7 +21,7 @@ if [ "${1:-}" = "--tool" ]; then tool=1; shift; fi
 # --tool and the full set-up share one configuration.
 debs=(build-essential cmake pkg-config ccache libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev
       libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev libtinyxml2-dev liburdfdom-dev
-      libosmesa6-dev libpng-dev python3 python3-dev python3-venv)
+      libosmesa6 zlib1g-dev libpng-dev python3 python3-dev python3-venv)
 # What only the tests use: Debian's MuJoCo 2.2.2 (the sanitized pass), chromium (the report test),
 # xmllint (the SVG checks), clang-14 and its libFuzzer runtime (scripts/fuzz.sh).
 [ $tool -eq 1 ] || debs+=(libmujoco-dev chromium libxml2-utils clang-14 libclang-rt-14-dev)

@@ -60,14 +60,7 @@ const OsMesa& osmesa() {
 
 bool renderer_available() { return renderer_missing().empty(); }
 
-std::string renderer_missing() {
-#ifndef ARMKIN_HAVE_PNG
-  return "this armkin was built without libpng, so it cannot write pictures (install libpng-dev and rebuild: "
-         "scripts/setup.sh does)";
-#else
-  return osmesa().missing;
-#endif
-}
+std::string renderer_missing() { return osmesa().missing; }
 
 namespace {
 

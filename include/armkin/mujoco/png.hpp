@@ -1,5 +1,6 @@
-// PNG files of rendered pictures, through libpng: 8-bit RGB, no timestamp or other varying
-// chunk, so that the same picture gives the same bytes.
+// PNG files of rendered pictures, written with zlib alone: 8-bit RGB, no timestamp or other
+// varying chunk, so that the same picture gives the same bytes. Read back through libpng, where the
+// build has it (the tests).
 #pragma once
 
 #include <string>
@@ -11,7 +12,7 @@ namespace armkin::mj {
 // The PNG file's bytes.
 std::string encode_png(const Image& image);
 // Reads a PNG (any colour type libpng reads) into 8-bit RGB; alpha is dropped. Throws InputError
-// when bytes is not a PNG libpng can decode.
+// when bytes is not a PNG libpng can decode, or the build has no libpng.
 Image decode_png(const std::string& bytes);
 
 // Writes encode_png(image) to path atomically: a temporary name in the same folder, then rename.
