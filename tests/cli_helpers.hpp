@@ -41,14 +41,15 @@ inline std::string armkin_binary() {
   return other && *other ? other : ARMKIN_BINARY;
 }
 
-// args is passed to /bin/sh, so quote as in a shell.
-inline RunResult run_armkin(const std::string& args) {
+// args is passed to /bin/sh, so quote as in a shell. wrapper, when given, is a command that runs
+// the tool (its arguments follow).
+inline RunResult run_armkin(const std::string& args, const std::string& wrapper = "") {
   static int counter = 0;
   const auto dir = test_temp_dir() / "cli";
   std::filesystem::create_directories(dir);
   const auto out = dir / ("out" + std::to_string(counter));
   const auto err = dir / ("err" + std::to_string(counter++));
-  const std::string cmd = armkin_binary() + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const std::string cmd = (wrapper.empty() ? "" : wrapper + " ") + armkin_binary() + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

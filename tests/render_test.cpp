@@ -1,10 +1,11 @@
 // src/mujoco/render.cpp and png.cpp: offscreen pictures by MuJoCo's renderer. Sizes, PNG round
-// trips through libpng, determinism, a ghost pose that shows where the arm moved, and the
-// upstream arm's contact scene.
+// trips through libpng, determinism, a ghost pose that shows where the arm moved, the upstream
+// arm's contact scene, and the tool on a machine without libOSMesa.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "armkin/error.hpp"
 #include "armkin/mujoco/model_file.hpp"
@@ -281,6 +282,44 @@ TEST(RenderCommand, ModelDiffDrawsModelAWithBothToolFrames) {
   EXPECT_NE(bad.err.find("--render '/no/such/folder/x.png': the folder /no/such/folder does not exist"), std::string::npos)
       << bad.err;
   EXPECT_EQ(bad.out, "");
+}
+
+// Where libOSMesa is not installed (here a mount namespace puts an empty file over every copy the
+// loader knows of: root only), the tool still runs. render and model-diff --render refuse in one
+// line naming the package, with nothing on stdout and no file; the lesson leaves its pictures out
+// with that line as its note.
+TEST(RenderCommand, WithoutLibOSMesaTheToolSaysWhatToInstall) {
+  if (geteuid() != 0 || std::system("command -v unshare >/dev/null 2>&1") != 0)
+    ARMKIN_MISSING("hiding libOSMesa needs root and unshare");
+  const fs::path dir = armkin::test::test_temp_dir() / "no-osmesa";
+  fs::create_directories(dir);
+  std::ofstream(dir / "empty").close();
+  std::ofstream(dir / "hide.sh") << "set -e\n"
+                                    "for f in $(/sbin/ldconfig -p | awk '/libOSMesa/ {print $NF}'); do\n"
+                                    "  mount --bind '" << (dir / "empty").string() << "' \"$(realpath \"$f\")\"\n"
+                                    "done\n"
+                                    "exec \"$@\"\n";
+  const std::string hidden = "unshare -m sh '" + (dir / "hide.sh").string() + "'";
+  const std::string out = (dir / "arm.png").string();
+  const std::string needle = "install libosmesa6";
+  for (const std::string& args : {"render --pose 0,0,0,0,0 --out '" + out + "'",
+                                  "render --pose 0.3,0.9,-0.6,0.4,0 --ghost 0,0,0,0,0 --size 300x200 --json --out '" + out + "'",
+                                  "model-diff '" + embedded_so101() + "' '" + embedded_so101() + "' --poses 20 --render '" + out + "'"}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_armkin(args, hidden);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err_lines(), 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(fs::exists(out));
+  }
+  const fs::path report = dir / "report";
+  const RunResult lesson = run_armkin("lesson --quick --out '" + report.string() + "'", hidden);
+  ASSERT_EQ(lesson.code, 0) << lesson.err;
+  const auto results = nlohmann::json::parse(slurp(report / "results.json"));
+  EXPECT_TRUE(results.at("pictures").empty());
+  EXPECT_NE(results.at("pictures_note").get<std::string>().find(needle), std::string::npos) << results.at("pictures_note");
+  fs::remove_all(dir);
 }
 
 }  // namespace
