@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Compares the speed ratios of two armkin builds: `armkin bench --json` of each, interleaved.
 
-Usage: /usr/bin/python3 scripts/bench-compare.py [--rounds 20] [--limit 5] OLD_ARMKIN NEW_ARMKIN
+Usage: /usr/bin/python3 scripts/bench-compare.py [--rounds 20] [--limit 5] [--quick] OLD_ARMKIN NEW_ARMKIN
 
 The ratios (armkin against MuJoCo and KDL, measured in one process) are what must not drop. This
 VM runs a process at one of two speeds, about 1.4x apart, and the ratios differ a little between
@@ -24,9 +24,10 @@ RATIOS = {
 }
 
 
-def bench(binary):
+def bench(binary, quick):
     try:
-        out = subprocess.run([binary, "bench", "--json"], check=True, capture_output=True, text=True)
+        out = subprocess.run([binary, "bench", "--json"] + (["--quick"] if quick else []), check=True,
+                             capture_output=True, text=True)
         return json.loads(out.stdout)
     except (OSError, subprocess.CalledProcessError, json.JSONDecodeError) as e:
         print(f"bench-compare: '{binary} bench --json' failed: {str(e).splitlines()[0]}", file=sys.stderr)
@@ -39,6 +40,7 @@ def main():
     ap.add_argument("new")
     ap.add_argument("--rounds", type=int, default=20)
     ap.add_argument("--limit", type=float, default=5.0, help="largest allowed drop, percent")
+    ap.add_argument("--quick", action="store_true", help="bench --quick: rough figures, for testing the comparison")
     a = ap.parse_args()
     if a.rounds < 1 or not 0 < a.limit < 100:
         print("bench-compare: --rounds must be >= 1 and --limit in (0, 100)", file=sys.stderr)
@@ -46,7 +48,7 @@ def main():
     runs = {"old": [], "new": []}
     for _ in range(a.rounds):
         for key, binary in (("old", a.old), ("new", a.new)):
-            runs[key].append(bench(binary))
+            runs[key].append(bench(binary, a.quick))
     speeds = [r["mj_kinematics_ns"] for rs in runs.values() for r in rs]
     lo, hi = min(speeds), max(speeds)
     # Two speeds when the slowest run is clearly apart from the fastest: split at their geometric mean.

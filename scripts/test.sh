@@ -9,7 +9,8 @@ jobs=$(nproc)
 # checkout, so here a missing one is a failure, not a skip (tests/require.hpp, tests/python/conftest.py).
 export ARMKIN_REQUIRE_ALL=1
 scripts/setup.sh build
-(cd build && ctest --output-on-failure -j"$jobs")
+# The Python suite (python_pytest) runs once, on the package as pip installs it: pip-test.sh.
+(cd build && ctest --output-on-failure -j"$jobs" -E '^python_pytest$')
 # The package as pip installs it, tested from a fresh venv (a few minutes: ccache has build/'s objects).
 scripts/pip-test.sh
 # The benchmarks are timings: the sanitized pass builds the suite without them.

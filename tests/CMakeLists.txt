@@ -54,11 +54,11 @@ target_include_directories(parse_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/armkin)
 
 # The speed-ratio comparison of two builds (scripts/bench-compare.py), run on the tool against
 # itself: it reads every key it needs from `bench --json` and groups the runs. The limit is wide
-# open, since three rounds of one build against itself judge nothing. Not in sanitized builds,
-# whose bench leaves KDL out.
+# open, since three rounds of one build against itself judge nothing; so the runs are --quick
+# (the same keys, 0.4 s a run instead of several). Not in sanitized builds, whose bench leaves KDL out.
 if(NOT ARMKIN_SANITIZE)
   add_test(NAME bench_compare_runs
-           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench-compare.py --rounds 3 --limit 99
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench-compare.py --rounds 3 --limit 99 --quick
                    $<TARGET_FILE:armkin> $<TARGET_FILE:armkin>)
   set_tests_properties(bench_compare_runs PROPERTIES
                        PASS_REGULAR_EXPRESSION "IK vs KDL LMA +[0-9.]+ +[0-9.]+ +[-+][0-9.]+%" TIMEOUT 300)
