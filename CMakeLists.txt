@@ -36,9 +36,10 @@ endif()
 # The fuzz build instruments everything for libFuzzer's coverage, with ASan and UBSan halting on
 # the first error; only the fuzz targets link libFuzzer's main.
 if(ARMKIN_FUZZ)
-  # Line tables only, for the same reason as the sanitized build's -g1.
+  # -O1 and line tables only, as OSS-Fuzz builds its targets: clang's ASan and coverage build of
+  # src/core/fk.cpp alone took 283 s of CPU at -O2, 239 s at -O1 (both with line tables).
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer
-                      -gline-tables-only)
+                      -O1 -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
