@@ -27,14 +27,19 @@ include(GNUInstallDirs)
 if(ARMKIN_SANITIZE)
   # -O1, as the sanitizers' authors advise: -O0 made Eigen's fits in the suite ~100x slower than
   # Release (one model-diff test took 5 minutes), and -O1 keeps every check and the stack traces.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
+  # -g1: the reports need functions, files and lines, not variables; line tables alone make the
+  # objects half the size, and the builds and links faster.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
 # The fuzz build instruments everything for libFuzzer's coverage, with ASan and UBSan halting on
 # the first error; only the fuzz targets link libFuzzer's main.
 if(ARMKIN_FUZZ)
-  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -O1 and line tables only, as OSS-Fuzz builds its targets: clang's ASan and coverage build of
+  # src/core/fk.cpp alone took 283 s of CPU at -O2, 239 s at -O1 (both with line tables).
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -O1 -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -181,35 +186,18 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/share/ar
 set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
 
 # Rendering (src/mujoco/render.cpp): MuJoCo's own renderer, offscreen through OSMesa (Mesa's
-# software OpenGL, Debian's libosmesa6-dev, found with pkg-config), and PNG files through libpng.
-# Without OSMesa the build still works and `armkin render` says in one line that it cannot render.
-# MuJoCo's OpenGL loader finds OSMesaGetProcAddress among the process's symbols, so the library
-# links libOSMesa itself (an absolute path, so that installed consumers need no pkg-config).
-# Both are optional, so that `pip install .` works where neither is installed: without them the
-# one-line refusal names what is missing.
-option(ARMKIN_OSMESA "Render offscreen through OSMesa when pkg-config finds it" ON)
+# software OpenGL), which render.cpp loads at run time (dlopen), as MuJoCo's Python does: nothing
+# links OSMesa, and where libOSMesa is missing `armkin render` says in one line to install
+# libosmesa6. PNG files are written with zlib (src/mujoco/png.cpp); libpng, optional, only reads
+# them back (the tests).
+find_package(ZLIB REQUIRED)
+target_link_libraries(armkin_mujoco PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
 find_package(PNG)
 if(PNG_FOUND)
   target_link_libraries(armkin_mujoco PRIVATE PNG::PNG)
   target_compile_definitions(armkin_mujoco PRIVATE ARMKIN_HAVE_PNG)
 else()
-  message(STATUS "libpng not found (Debian: libpng-dev): armkin render will say it cannot write pictures")
-endif()
-set(ARMKIN_WITH_OSMESA OFF)
-if(ARMKIN_OSMESA AND PNG_FOUND)
-  find_package(PkgConfig QUIET)
-  if(PkgConfig_FOUND)
-    pkg_check_modules(OSMESA QUIET osmesa)
-  endif()
-  if(OSMESA_FOUND)
-    set(ARMKIN_WITH_OSMESA ON)
-    target_include_directories(armkin_mujoco PRIVATE ${OSMESA_INCLUDE_DIRS})
-    target_link_libraries(armkin_mujoco PRIVATE ${OSMESA_LINK_LIBRARIES})
-    target_compile_definitions(armkin_mujoco PRIVATE ARMKIN_HAVE_OSMESA)
-    message(STATUS "armkin renders offscreen with OSMesa ${OSMESA_VERSION}")
-  else()
-    message(STATUS "OSMesa not found (pkg-config osmesa; Debian: libosmesa6-dev): armkin render will say it cannot render")
-  endif()
+  message(STATUS "libpng not found (Debian: libpng-dev): armkin writes pictures, but mj::decode_png cannot read them")
 endif()
 
 # The second URDF reader: urdfdom into a chain's arrays, without MuJoCo (src/urdf/). Without

@@ -9,10 +9,12 @@ jobs=$(nproc)
 # checkout, so here a missing one is a failure, not a skip (tests/require.hpp, tests/python/conftest.py).
 export ARMKIN_REQUIRE_ALL=1
 scripts/setup.sh build
-(cd build && ctest --output-on-failure -j"$jobs")
+# The Python suite (python_pytest) runs once, on the package as pip installs it: pip-test.sh.
+(cd build && ctest --output-on-failure -j"$jobs" -E '^python_pytest$')
 # The package as pip installs it, tested from a fresh venv (a few minutes: ccache has build/'s objects).
 scripts/pip-test.sh
-scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON -DARMKIN_MUJOCO=system
+# The benchmarks are timings: the sanitized pass builds the suite without them.
+scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON -DARMKIN_MUJOCO=system -DARMKIN_BUILD_BENCH=OFF
 (cd build-asan && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
    ctest --output-on-failure -j"$jobs")
 # The five fuzz targets (tests/fuzz), 45 s each, built with clang in build-fuzz/.

@@ -38,7 +38,7 @@ std::string arm(const std::string& l2_body, const std::string& j2_joint = "axis=
 // could hang (killed: exit 137).
 void refused(const std::string& args, const std::string& needle, int timeout_s = 0) {
   SCOPED_TRACE("armkin " + args);
-  const RunResult r = run_armkin(args, timeout_s);
+  const RunResult r = run_armkin(args, timeout_s > 0 ? "timeout -s KILL " + std::to_string(timeout_s) : "");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err_lines(), 1) << r.err;
   EXPECT_NE(r.err.find("armkin: error: "), std::string::npos) << r.err;
