@@ -157,6 +157,33 @@ TEST(CalibrateCommand, RealDataPointsDegreesAndPoses) {
   }
 }
 
+// Rows too alike for their parameters (one pose measured again and again; only the wrist roll
+// moving): the fit's rank is below the rank the parameters reach on spread poses, so no fitted
+// value is called identifiable, and the note says what is needed. Spread rows get no note.
+TEST(CalibrateCommand, ARankDeficientFitNamesNoFinding) {
+  const KinematicParams truth = so101_truth();
+  const std::string spread = truth_csv(truth, 40, false, false);
+  const std::string header = spread.substr(0, spread.find('\n') + 1);
+  const std::string first = spread.substr(header.size(), spread.find('\n', header.size()) + 1 - header.size());
+  std::string same = header, roll = header;
+  for (int k = 0; k < 40; ++k) same += first;
+  for (int k = 0; k < 40; ++k) roll += "0.1,0.2,-0.3,0.4," + std::to_string(-1.5 + 0.075 * k) + ",0.1,0.05,0.2\n";
+  for (const std::string& data : {same, roll}) {
+    const RunResult r = run_armkin("calibrate --data " + write_csv(data) + " --params zeros --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = r.json();
+    EXPECT_LT(j["rank"].get<int>(), j["structural_rank"].get<int>());
+    EXPECT_NE(j["rank_note"].get<std::string>().find("no fitted value is a finding"), std::string::npos) << j["rank_note"];
+    for (const auto& p : j["parameters"]) EXPECT_FALSE(p["identifiable"].get<bool>()) << p["name"];
+    const RunResult t = run_armkin("calibrate --data " + write_csv(data) + " --params zeros");
+    EXPECT_NE(t.out.find("not a finding: the fit's rank"), std::string::npos) << t.out;
+  }
+  const RunResult ok = run_armkin("calibrate --data " + write_csv(spread) + " --params zeros --json");
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_EQ(ok.json()["rank"], ok.json()["structural_rank"]);
+  EXPECT_TRUE(ok.json()["rank_note"].is_null());
+}
+
 TEST(CalibrateCommand, WriteModelLoadsAndMatches) {
   const auto dir = test_temp_dir() / "calib";
   std::filesystem::create_directories(dir);

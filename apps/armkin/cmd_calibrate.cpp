@@ -40,12 +40,16 @@ void print_table(const experiments::CalibrateResult& r, const std::string& writt
   fmt::format_to(std::back_inserter(out), "  rows    {} fitted, {} held out (seed {})\n", r.rows, r.holdout_rows, r.seed);
   fmt::format_to(std::back_inserter(out), "  params  {}: {} parameters, rank {}, condition {:.3g}\n\n", experiments::to_string(r.params), r.parameter_count, r.rank,
              r.condition);
+  if (!r.rank_note.empty()) fmt::format_to(std::back_inserter(out), "  not a finding: {}\n\n", r.rank_note);
   if (r.simulated)
     fmt::format_to(std::back_inserter(out), "  {:<22} {:>14} {:>13} {:>14}\n", "parameter", "fitted", "std error", "true");
   else
     fmt::format_to(std::back_inserter(out), "  {:<22} {:>14} {:>13}\n", "parameter", "fitted", "std error");
   for (const auto& p : r.parameters) {
-    const std::string note = p.held ? "  held (unidentifiable)" : (p.identifiable ? "" : "  carries a combination");
+    const std::string note = p.held                 ? "  held (unidentifiable)"
+                             : !r.rank_note.empty() ? "  not a finding (rank)"
+                             : p.identifiable       ? ""
+                                                    : "  carries a combination";
     if (r.simulated)
       fmt::format_to(std::back_inserter(out), "  {:<22} {:>14} {:>13} {:>14}{}\n", p.name, readable(p.value, p.unit), readable(p.stderr_, p.unit),
                  readable(p.true_value, p.unit), note);

@@ -288,7 +288,14 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
   r.rows = static_cast<int>(fit_rows.size());
   r.holdout_rows = h;
   r.rank = fr.rank;
+  r.structural_rank = needed;
   r.parameter_count = static_cast<int>(params.size());
+  const bool rank_deficient = fr.rank < needed;
+  if (rank_deficient)
+    r.rank_note = "the fit's rank " + std::to_string(fr.rank) + " is below the " + std::to_string(needed) +
+                  " these parameters reach on poses spread over the joint ranges: its rows are too few or too alike, so "
+                  "no fitted value is a finding; measure at least " + std::to_string(needed) +
+                  " rows at poses spread over every joint's range";
   r.condition = fr.condition;
   r.iterations = fr.iterations;
 
@@ -316,7 +323,7 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
     p.value = value_of(r.fitted, params[i]);
     p.stderr_ = fr.standard_error[i];
     p.held = std::find(fr.held.begin(), fr.held.end(), static_cast<int>(i)) != fr.held.end();
-    p.identifiable = !p.held && !carrier[i];
+    p.identifiable = !rank_deficient && !p.held && !carrier[i];
     if (config.simulate) {
       p.has_truth = true;
       p.true_value = value_of(r.truth, params[i]);

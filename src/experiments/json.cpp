@@ -122,6 +122,8 @@ nlohmann::json to_json(const experiments::CalibrateResult& r, const std::string&
                    {"seed", r.seed},
                    {"out_of_range_rows", r.out_of_range_rows},
                    {"rank", r.rank},
+                   {"structural_rank", r.structural_rank},
+                   {"rank_note", r.rank_note.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.rank_note)},
                    {"parameter_count", r.parameter_count},
                    {"parameters", params},
                    {"unidentifiable", unid},

@@ -125,6 +125,11 @@ struct CalibrateResult {
   uint64_t seed = 0;
   int out_of_range_rows = 0;
   int rank = 0, parameter_count = 0;
+  // The rank these parameters reach on well-spread poses. A fit of lower rank (rows too few or too
+  // alike) names no fitted value as a finding: every parameter is then not identifiable, and
+  // rank_note says so and what is needed.
+  int structural_rank = 0;
+  std::string rank_note;
   double condition = 0;
   std::vector<CalibParam> parameters;
   std::vector<CalibCombination> unidentifiable;
