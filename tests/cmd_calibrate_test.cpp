@@ -157,18 +157,20 @@ TEST(CalibrateCommand, RealDataPointsDegreesAndPoses) {
   }
 }
 
-// Rows too alike for their parameters (one pose measured again and again; only the wrist roll
-// moving): the fit's rank is below the rank the parameters reach on spread poses, so no fitted
+// Rows too alike for their parameters (one pose measured again and again; only the pan
+// turning): the fit's rank is below the rank the parameters reach on spread poses, so no fitted
 // value is called identifiable, and the note says what is needed. Spread rows get no note.
 TEST(CalibrateCommand, ARankDeficientFitNamesNoFinding) {
   const KinematicParams truth = so101_truth();
   const std::string spread = truth_csv(truth, 40, false, false);
   const std::string header = spread.substr(0, spread.find('\n') + 1);
   const std::string first = spread.substr(header.size(), spread.find('\n', header.size()) + 1 - header.size());
-  std::string same = header, roll = header;
+  // Only the pan turning: each zero's column is the pan's rotation of one fixed vector, so the
+  // five zeros span at most three directions.
+  std::string same = header, pan = header;
   for (int k = 0; k < 40; ++k) same += first;
-  for (int k = 0; k < 40; ++k) roll += "0.1,0.2,-0.3,0.4," + std::to_string(-1.5 + 0.075 * k) + ",0.1,0.05,0.2\n";
-  for (const std::string& data : {same, roll}) {
+  for (int k = 0; k < 40; ++k) pan += std::to_string(-1.5 + 0.075 * k) + ",0.2,-0.3,0.4,0.1,0.1,0.05,0.2\n";
+  for (const std::string& data : {same, pan}) {
     const RunResult r = run_armkin("calibrate --data " + write_csv(data) + " --params zeros --json");
     ASSERT_EQ(r.code, 0) << r.err;
     const auto j = r.json();
