@@ -271,6 +271,13 @@ TEST(ExtractChain, RefusesNonFiniteAndHugeNumbers) {
     (bad.*c.field)[c.index] = c.value;
     EXPECT_EQ(extraction_error(bad, spec), c.message);
   }
+  // A reversed range on an unlimited joint (MuJoCo's autolimits dropped it), as from_mujoco gets it.
+  KinematicArrays unlimited = good;
+  unlimited.jnt_limited[hinge] = 0;
+  unlimited.jnt_range[2 * hinge] = 1.69;
+  unlimited.jnt_range[2 * hinge + 1] = -1.69;
+  EXPECT_EQ(extraction_error(unlimited, spec),
+            "joint 'hinge_z' range is empty (lower limit above the upper); MuJoCo left the joint unlimited");
   // Numbers off the path do not matter: the other hinge's range, the floater's position.
   KinematicArrays off = good;
   off.jnt_range[2 * 3] = nan;

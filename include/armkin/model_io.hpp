@@ -42,6 +42,19 @@ class ModelFile {
   std::unique_ptr<Dom> dom_;
 };
 
+// What a model may make MuJoCo build, checked in the text before MuJoCo compiles it: MuJoCo's
+// compile time grows much faster than the file (2000 links: 76 s; one <replicate count="10000">
+// of 300 bytes: 93 s, an empty one of count 100000: 47 s). Each element of <worldbody> is
+// counted times the product of the <replicate> counts around it (nested ones multiply).
+inline constexpr long kMaxModelBodies = 1000;     // <body> (URDF <link>) elements, multiplied
+inline constexpr long kMaxModelElements = 20000;  // every element under <worldbody>, multiplied
+inline constexpr long kMaxReplicas = kMaxModelBodies;  // the product of the replicate counts around anything
+inline constexpr long kMaxIncludedElements = 100000;   // elements (and files) the <include> splicer copies
+inline constexpr long kMaxAssetCells = 1L << 24;  // hfield nrow x ncol; texture width x height (x 6 for a cube)
+// A builtin <mesh>'s resolution (the first params entry; plate and wedge: the first two); the
+// vertices grow as its square (MuJoCo 4.2, supersphere 100: 0.4 s, 200: 2.2 s, 1000: 43 s).
+inline constexpr long kMaxMeshResolution = 100;
+
 // Reads path with tinyxml2 and tells MJCF from URDF by its root element; splices an MJCF's
 // <include>s. Every number in every attribute of the text (and of each included file, before it
 // is spliced) must be finite, since MuJoCo's parser zeroes or keeps nan and inf silently. Throws
@@ -49,7 +62,13 @@ class ModelFile {
 // but is not well-formed XML" when it starts like one), a root other than <mujoco> or <robot>
 // ("is neither MJCF nor URDF"), a number that is not finite (names, references and file names
 // are text), and an <include> without a file, missing, not MJCF, including itself or nested
-// deeper than 32.
+// deeper than 32, or includes that copy more than kMaxIncludedElements elements.
+// Also the bounds above (a <replicate> count not from 1 to kMaxReplicas; an hfield or texture
+// over kMaxAssetCells; a builtin mesh over kMaxMeshResolution), <composite>, <flexcomp>, <flex> (deformables, many bodies each),
+// <attach> and an <asset> <model> (another model file, not read here), and a range (joint range,
+// ctrlrange, forcerange, actrange, actuatorfrcrange, in defaults too) whose lower is above its
+// upper or equal to it but not 0 0 (MuJoCo's "no range"): under autolimits MuJoCo compiles such
+// a joint as unlimited, in silence.
 ModelFile read_model_file(const std::string& path);
 
 }  // namespace armkin

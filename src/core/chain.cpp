@@ -487,8 +487,12 @@ Chain extract_chain(const KinematicArrays& m, const ChainSpec& spec) {
       check_values(jwhat, "pos", jnt.pos.data(), 3, "m");
       check_values(jwhat, "range", &m.jnt_range[2 * j], 2, unit);
       check_values(jwhat, "ref", &jnt.qpos0, 1, unit);
-      if (jnt.limited && !(jnt.lower <= jnt.upper))
-        throw InputError(jwhat + " range is empty (lower limit above the upper)");
+      // Unlimited too: MuJoCo leaves a joint with a reversed range unlimited under autolimits,
+      // a typo that moved the joint anywhere (the text check refuses it first; this is for
+      // models that come compiled, such as from_mujoco's).
+      if (!(jnt.lower <= jnt.upper))
+        throw InputError(jwhat + " range is empty (lower limit above the upper)" +
+                         (jnt.limited ? "" : "; MuJoCo left the joint unlimited"));
       chain.joints_.push_back(jnt);
     }
     body.joint_end = static_cast<int>(chain.joints_.size());

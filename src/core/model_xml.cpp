@@ -5,6 +5,7 @@
 #include <locale.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -49,14 +50,21 @@ void load(XMLDocument& doc, const std::string& path, const std::string& what) {
 
 namespace {
 
-// stack holds the files being spliced (canonical), against cycles.
+long count_elements(const XMLElement* root) {
+  long n = 0;
+  for_each_element_all(root, [&](const XMLElement*) { ++n; });
+  return n;
+}
+
+// stack holds the files being spliced (canonical), against cycles; copied counts the elements
+// and files copied in so far, against a diamond of includes that doubles at every level.
 void splice(XMLElement* parent, const fs::path& model_dir, std::vector<std::string>& stack, const std::string& model,
-            const IncludedFileCheck& check, std::vector<std::string>* included) {
+            const IncludedFileCheck& check, std::vector<std::string>* included, long& copied) {
   XMLDocument* doc = parent->GetDocument();
   for (XMLElement* c = parent->FirstChildElement(); c;) {
     XMLElement* next = c->NextSiblingElement();
     if (std::string_view(c->Name()) != "include") {
-      splice(c, model_dir, stack, model, check, included);
+      splice(c, model_dir, stack, model, check, included, copied);
       c = next;
       continue;
     }
@@ -81,8 +89,12 @@ void splice(XMLElement* parent, const fs::path& model_dir, std::vector<std::stri
     if (check) check(root, file);
     if (included) included->push_back(p.lexically_normal().string());
     stack.push_back(key);
-    splice(root, model_dir, stack, model, check, included);
+    splice(root, model_dir, stack, model, check, included, copied);
     stack.pop_back();
+    copied += 1 + count_elements(root);
+    if (copied > kMaxIncludedElements)
+      throw InputError("model '" + model + "': its <include>s copy in more than " + std::to_string(kMaxIncludedElements) +
+                       " elements (the last: '" + file + "'); armkin loads at most that many");
     tinyxml2::XMLNode* after = c;
     for (const tinyxml2::XMLNode* s = root->FirstChild(); s; s = s->NextSibling())
       after = parent->InsertAfterChild(after, s->DeepClone(doc));
@@ -136,7 +148,8 @@ std::string element_label(const XMLElement* e) {
 void splice_includes(XMLElement* root, const fs::path& main_file, const std::string& model,
                      const IncludedFileCheck& check, std::vector<std::string>* included) {
   std::vector<std::string> stack{fs::weakly_canonical(main_file).string()};
-  splice(root, fs::absolute(main_file).parent_path(), stack, model, check, included);
+  long copied = 0;
+  splice(root, fs::absolute(main_file).parent_path(), stack, model, check, included, copied);
 }
 
 bool parse_number(const std::string& token, double& value) {
@@ -176,6 +189,156 @@ void check_numbers(const XMLElement* root, const std::string& where) {
   for_each_element_all(root, check);
 }
 
+namespace {
+
+std::string line_of(const XMLElement* e) {
+  return e->GetLineNum() > 0 ? " line " + std::to_string(e->GetLineNum()) : " (in an included file)";
+}
+
+// The whitespace-separated numbers of a value; false when one is not a number.
+bool numbers_of(const char* value, std::vector<double>& out) {
+  out.clear();
+  std::string token;
+  for (const char* p = value;; ++p) {
+    if (*p && !std::isspace(static_cast<unsigned char>(*p))) {
+      token += *p;
+      continue;
+    }
+    double v = 0;
+    if (!token.empty() && !parse_number(token, v)) return false;
+    if (!token.empty()) out.push_back(v);
+    token.clear();
+    if (!*p) return true;
+  }
+}
+
+// A whole number of e's attribute (clamped to +-1e15), `otherwise` when absent, and 0 when it is
+// not one whole number ("1.5", "2 3", "many"): what the bounds read as nothing, or refuse as a count.
+long whole(const XMLElement* e, const char* attribute, long otherwise) {
+  const char* v = e->Attribute(attribute);
+  std::vector<double> n;
+  if (!v) return otherwise;
+  if (!numbers_of(v, n) || n.size() != 1 || n[0] != std::floor(n[0])) return 0;
+  return n[0] > 1e15 ? 1000000000000000L : n[0] < -1e15 ? -1000000000000000L : static_cast<long>(n[0]);
+}
+
+// Ranges that MuJoCo drops in silence when lower is not below upper (autolimits, limited="auto"):
+// a joint's then moves without limit.
+constexpr const char* kRangeAttributes[] = {"range", "ctrlrange", "forcerange", "actrange", "actuatorfrcrange"};
+
+void check_range(const XMLElement* e, const char* attribute, const std::string& where) {
+  const char* value = e->Attribute(attribute);
+  std::vector<double> v;
+  if (!value || !numbers_of(value, v) || v.size() != 2) return;  // one number (a light's range) or not numbers
+  const std::string head = where + line_of(e) + ": " + element_label(e) + " " + attribute + " \"" + value + "\"";
+  if (v[0] > v[1])
+    throw InputError(head + " has lower " + number_text(v[0]) + " above upper " + number_text(v[1]) +
+                     "; an empty range has no pose (MuJoCo would drop it in silence, leaving no limit)");
+  if (v[0] == v[1] && v[0] != 0)
+    throw InputError(head + " is a single value; give lower below upper (\"0 0\" means no range)");
+}
+
+}  // namespace
+
+void check_elements(const XMLElement* root, const std::string& where) {
+  for_each_element_all(root, [&](const XMLElement* e) {
+    const std::string tag = e->Name();
+    const auto at = [&] { return where + line_of(e) + ": "; };
+    if (tag == "composite" || tag == "flexcomp" || tag == "flex")
+      throw InputError(at() + "<" + tag + "> makes a deformable object of many bodies, which armkin does not load "
+                       "(it reads rigid arms); remove it");
+    const XMLElement* parent = e->Parent() ? e->Parent()->ToElement() : nullptr;
+    if (tag == "attach" || (tag == "model" && parent && std::string_view(parent->Name()) == "asset"))
+      throw InputError(at() + "<" + tag + "> brings in another model file, which armkin does not read; "
+                       "put its bodies in this file or an <include>d one");
+    if (tag == "replicate") {
+      const long count = whole(e, "count", 1);
+      if (e->Attribute("count") && (count < 1 || count > kMaxReplicas))
+        throw InputError(at() + "<replicate count=\"" + attr(e, "count") + "\">: the count must be from 1 to " +
+                         std::to_string(kMaxReplicas));
+    }
+    const auto cells = [&](const char* a, const char* b, long faces, const std::string& what) {
+      const long x = whole(e, a, 0), y = whole(e, b, 0);
+      if (x > 0 && y > 0 && static_cast<double>(x) * static_cast<double>(y) * faces > static_cast<double>(kMaxAssetCells))
+        throw InputError(at() + "<" + tag + "> " + a + " " + std::to_string(x) + " x " + b + " " + std::to_string(y) +
+                         (faces > 1 ? " x 6 faces" : "") + " makes more " + what + " than armkin loads (" +
+                         std::to_string(kMaxAssetCells) + ")");
+    };
+    if (tag == "hfield") cells("nrow", "ncol", 1, "height samples");
+    if (tag == "texture" && e->Attribute("builtin")) {
+      const std::string type = attr(e, "type");
+      cells("width", "height", type == "cube" || type == "skybox" ? 6 : 1, "texels");
+    }
+    if (tag == "mesh" && e->Attribute("builtin") && e->Attribute("params")) {
+      const std::string builtin = attr(e, "builtin");
+      std::vector<double> params;
+      numbers_of(e->Attribute("params"), params);
+      const size_t resolutions = builtin == "plate" || builtin == "wedge" ? 2 : 1;
+      for (size_t k = 0; k < std::min(resolutions, params.size()); ++k)
+        if (params[k] > kMaxMeshResolution)
+          throw InputError(at() + "<mesh builtin=\"" + builtin + "\"> params \"" + attr(e, "params") + "\": a resolution of " +
+                           number_text(params[k]) + " makes too many vertices; armkin loads at most " +
+                           std::to_string(kMaxMeshResolution));
+    }
+    for (const char* a : kRangeAttributes) check_range(e, a, where);
+  });
+}
+
+namespace {
+
+struct SizeCount {
+  long bodies = 0, elements = 0;
+  const XMLElement* over = nullptr;  // the innermost replicate under which a bound was first passed
+};
+
+long times(long a, long b) { return static_cast<double>(a) * static_cast<double>(b) > 1e15 ? 1000000000000000L : a * b; }
+
+void count_size(const XMLElement* e, long copies, const XMLElement* replicate, const std::string& model, SizeCount& n) {
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    long inner = copies;
+    const XMLElement* around = replicate;
+    if (std::string_view(c->Name()) == "replicate") {
+      inner = times(copies, std::max(1L, whole(c, "count", 1)));
+      around = c;
+      if (inner > kMaxReplicas)
+        throw InputError("model '" + model + "'" + line_of(c) + ": <replicate count=\"" + attr(c, "count") +
+                         "\"> inside others makes " + std::to_string(inner) + " copies (the product of the counts); "
+                         "armkin loads at most " + std::to_string(kMaxReplicas));
+    }
+    const std::string_view tag = c->Name();
+    n.elements += tag == "replicate" ? 0 : inner;  // a replicate compiles to its copies, not to an object
+    n.bodies += tag == "body" ? inner : 0;
+    if (!n.over && around && (n.elements > kMaxModelElements || n.bodies > kMaxModelBodies)) n.over = around;
+    count_size(c, inner, around, model, n);
+  }
+}
+
+}  // namespace
+
+void check_model_size(const XMLElement* root, ModelFormat format, const std::string& model) {
+  if (format == ModelFormat::kUrdf) {
+    long links = 0;
+    for_each_element_all(root, [&](const XMLElement* e) { links += std::string_view(e->Name()) == "link"; });
+    if (links > kMaxModelBodies)
+      throw InputError("model '" + model + "' has " + std::to_string(links) + " <link> elements; armkin loads at most " +
+                       std::to_string(kMaxModelBodies));
+    return;
+  }
+  SizeCount n;
+  for (const XMLElement* w = root->FirstChildElement("worldbody"); w; w = w->NextSiblingElement("worldbody"))
+    count_size(w, 1, nullptr, model, n);
+  const std::string replicated =
+      n.over ? " (each counted times the <replicate> counts around it; over the bound inside <replicate count=\"" +
+                   attr(n.over, "count") + "\">" + line_of(n.over) + ")"
+             : "";
+  if (n.bodies > kMaxModelBodies)
+    throw InputError("model '" + model + "' has " + std::to_string(n.bodies) + " <body> elements" + replicated +
+                     "; armkin loads at most " + std::to_string(kMaxModelBodies));
+  if (n.elements > kMaxModelElements)
+    throw InputError("model '" + model + "' has " + std::to_string(n.elements) + " elements in <worldbody>" + replicated +
+                     "; armkin loads at most " + std::to_string(kMaxModelElements));
+}
+
 }  // namespace xml
 
 ModelFile read_model_file(const std::string& path) {
@@ -206,15 +369,19 @@ ModelFile read_model_file(const std::string& path) {
   xml::check_numbers(root, "model '" + path + "'");
   if (name == "mujoco") {
     dom->format = ModelFormat::kMjcf;
+    xml::check_elements(root, "model '" + path + "'");
     xml::splice_includes(
         root, path, path,
         [&](XMLElement* included, const std::string& file) {
-          xml::check_numbers(included, "model '" + path + "', included file '" + file + "'");
+          const std::string where = "model '" + path + "', included file '" + file + "'";
+          xml::check_numbers(included, where);
+          xml::check_elements(included, where);
         },
         &dom->included);
   } else {
     dom->format = ModelFormat::kUrdf;
   }
+  xml::check_model_size(root, dom->format, path);
   return ModelFile(std::move(dom));
 }
 

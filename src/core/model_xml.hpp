@@ -44,10 +44,23 @@ using IncludedFileCheck = std::function<void(tinyxml2::XMLElement* root, const s
 // Paths are relative to the main model's directory, as MuJoCo resolves them. `model` names the
 // main file in errors; `included` (if given) gets each file spliced, resolved, in order. Throws
 // InputError for an <include> without a file, a missing file, one that is not XML or has no
-// <mujoco> root, a file that includes itself, or nesting deeper than kMaxIncludeDepth.
+// <mujoco> root, a file that includes itself, nesting deeper than kMaxIncludeDepth, or more than
+// kMaxIncludedElements elements and files copied in all (a file included twice by a file
+// included twice ... grows exponentially).
 void splice_includes(tinyxml2::XMLElement* root, const std::filesystem::path& main_file, const std::string& model,
                      const IncludedFileCheck& check = {}, std::vector<std::string>* included = nullptr);
 inline constexpr size_t kMaxIncludeDepth = 32;
+
+// MJCF, per file (main and each included one, before splicing, so lines are the file's): the
+// bounds and refusals of read_model_file (model_io.hpp) that one element shows: a <replicate>
+// count, an hfield's or texture's size, a deformable or <attach>, a range that vanishes. `where`
+// as for check_numbers.
+void check_elements(const tinyxml2::XMLElement* root, const std::string& where);
+
+// After splicing: bodies (URDF links) and <worldbody> elements, each counted times the replicate
+// counts around it, against kMaxModelBodies and kMaxModelElements, and each replicate's product
+// of counts against kMaxReplicas. `model` names the file.
+void check_model_size(const tinyxml2::XMLElement* root, ModelFormat format, const std::string& model);
 
 // A token that reads as a whole number in the C locale (whatever locale the caller set): MuJoCo
 // and urdfdom read "nan", "-NaN", "inf", "Infinity" and overflow such as 1e999 as numbers.

@@ -2,9 +2,10 @@
 // (fuzz/recipe.hpp), one line per body, joint or site, so the fuzzer chooses the numbers and
 // attributes of a valid MJCF (pos, quat, euler, axisangle, axis, range, ref, joint types,
 // nesting; NaN, inf, huge and tiny values) instead of raw bytes that MuJoCo's parser rejects.
-// A failure is a crash, a hang, or armkin accepting a model and then producing a non-finite or
-// wrong number: every chain value must be finite, and FK at a few poses must be finite and match
-// mj_kinematics (the MuJoCo-order kernel to rounding, the fast kernel to 1e-9 of the chain's size).
+// A failure is a crash, a hang (a replicated model the size bound let through), or armkin
+// accepting a model and then producing a non-finite or wrong number: every chain value must be
+// finite, and FK at a few poses must be finite and match mj_kinematics (the MuJoCo-order kernel
+// to rounding, the fast kernel to 1e-9 of the chain's size).
 #include <mujoco/mujoco.h>
 
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "armkin/chain.hpp"
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
+#include "armkin/model_io.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/messages.hpp"
 #include "armkin/random.hpp"
@@ -59,6 +61,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string xml = armkin::fuzz::to_mjcf(recipe);
     std::fwrite(xml.data(), 1, xml.size(), f);
     std::fclose(f);
+  }
+  // The text check every loader runs first (read_model_file): a model that multiplies
+  // (<replicate>) and is refused there never reaches MuJoCo's compiler; one that passes must
+  // compile within the time limit. Models without a replicate go on to MuJoCo as they are, so
+  // that the checks of the compiled numbers are fuzzed on their own.
+  try {
+    armkin::read_model_file(path);
+  } catch (const armkin::InputError& e) {
+    require(std::string(e.what()).find('\n') == std::string::npos, "an error message of more than one line");
+    if (recipe.replicates()) return 0;
   }
   armkin::mj::MessageSink sink;  // MuJoCo's warnings collected, its errors thrown
   armkin::mj::ModelPtr model;

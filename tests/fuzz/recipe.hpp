@@ -3,6 +3,8 @@
 //   j TYPE AX AY AZ PX PY PZ LOWER UPPER REF LIMITED        a joint on the last body (hinge, slide,
 //                                                           ball or free: the first letter counts)
 //   s X Y Z [q ... | e ... | a ...]                         the site 'tip' on the last body
+//   r COUNT                                                 a <replicate count> around the last body
+//                                                           (up to 3 each, nested: the size bound)
 // Numbers are copied into the XML as written (so "nan", "inf", "1e999", "-0" reach MuJoCo's
 // parser); characters that could break the XML are dropped. Sizes are bounded so that one input
 // stays fast: at most 24 bodies, 3 joints each.
@@ -31,6 +33,7 @@ struct RecipeBody {
   std::string pos[3] = {"0", "0", "0"};
   Orientation rot;
   std::vector<RecipeJoint> joints;
+  std::vector<std::string> replicate;  // counts, outermost first
 };
 
 struct Recipe {
@@ -40,6 +43,11 @@ struct Recipe {
   std::string site_pos[3] = {"0", "0", "0"};
   Orientation site_rot;
   std::string last_body_name() const { return "b" + std::to_string(bodies.size()); }
+  bool replicates() const {
+    for (const auto& b : bodies)
+      if (!b.replicate.empty()) return true;
+    return false;
+  }
 };
 
 inline std::string number_token(const std::string& t) {
@@ -98,6 +106,8 @@ inline Recipe parse_recipe(const std::string& text) {
       j.ref = (in >> t) ? number_token(t) : "0";
       j.limited = (in >> t) && !t.empty() && t[0] != '0';
       r.bodies.back().joints.push_back(j);
+    } else if (tag[0] == 'r' && !r.bodies.empty() && r.bodies.back().replicate.size() < 3) {
+      r.bodies.back().replicate.push_back((in >> t) ? number_token(t) : "2");
     } else if (tag[0] == 's' && !r.bodies.empty() && !r.has_site) {
       r.has_site = true;
       r.site_body = static_cast<int>(r.bodies.size());
@@ -118,6 +128,7 @@ inline std::string orientation_attr(const Orientation& o) {
 inline void body_xml(const Recipe& r, int id, int depth, std::string& out) {
   const RecipeBody& b = r.bodies[id - 1];
   const std::string pad(2 * depth, ' ');
+  for (const auto& count : b.replicate) out += pad + "<replicate count=\"" + count + "\" offset=\"0.01 0 0\">\n";
   out += pad + "<body name=\"b" + std::to_string(id) + "\" pos=\"" + b.pos[0] + " " + b.pos[1] + " " + b.pos[2] +
          "\"" + orientation_attr(b.rot) + ">\n";
   int k = 0;
@@ -134,6 +145,7 @@ inline void body_xml(const Recipe& r, int id, int depth, std::string& out) {
   for (int c = 1; c <= static_cast<int>(r.bodies.size()); ++c)
     if (r.bodies[c - 1].parent == id && c != id) body_xml(r, c, depth + 1, out);
   out += pad + "</body>\n";
+  for (size_t k = 0; k < b.replicate.size(); ++k) out += pad + "</replicate>\n";
 }
 
 inline std::string to_mjcf(const Recipe& r) {
