@@ -313,6 +313,100 @@ TEST(ModelFile, MjcfMissingMeshesAreDroppedForKinematicsOnly) {
   EXPECT_EQ(physics.model->npair, 1);
 }
 
+// Issue 38, item 4: every asset file a kinematic command does not need, not only meshes. The
+// textures (one a cube of six files, one face missing), the skin and one height field are
+// missing; a builtin texture and a height field without a file stay.
+const char* kAssetArm = R"(<mujoco model="assets">
+  <compiler angle="radian" texturedir="tex" meshdir="geo" autolimits="true"/>
+  <asset>
+    <texture name="wood" type="2d" file="wood.png"/>
+    <texture type="cube" fileright="r.png" fileleft="l.png" fileup="u.png" filedown="d.png" filefront="f.png"
+             fileback="b.png"/>
+    <texture name="grid" type="2d" builtin="checker" width="8" height="8" rgb1="0 0 0" rgb2="1 1 1"/>
+    <material name="woody" texture="wood" rgba="0.6 0.4 0.2 1"/>
+    <material name="gridded" texture="grid"/>
+    <hfield name="terrain" file="terrain.png" size="1 1 0.1 0.1"/>
+    <hfield name="pad" nrow="4" ncol="4" size="1 1 0.1 0.1"/>
+    <skin file="arm.skn"/>
+  </asset>
+  <worldbody>
+    <geom name="ground" type="hfield" hfield="terrain"/>
+    <geom name="flat" type="hfield" hfield="pad" pos="3 0 0"/>
+    <body name="link1" pos="0 0 0.1">
+      <joint name="j1" axis="0 1 0" range="-1 1"/>
+      <geom name="g1" size="0.02" material="woody"/>
+      <body name="link2" pos="0 0.05 0.2">
+        <joint name="j2" axis="1 0 0" range="-1 1"/>
+        <geom size="0.02" material="gridded"/>
+        <site name="tip" pos="0 0 0.1"/>
+      </body>
+    </body>
+  </worldbody>
+  <contact><pair geom1="ground" geom2="g1"/></contact>
+</mujoco>
+)";
+
+TEST(ModelFile, MissingTexturesSkinsAndHeightFieldsAreDropped) {
+  const fs::path d = fresh_dir("mjcf-assets");
+  const std::string path = write(d / "arm.xml", kAssetArm);
+  for (const char* face : {"r", "l", "u", "d", "f"}) write(d / "tex" / (std::string(face) + ".png"), "x");
+
+  const mj::LoadedModel k = mj::load_model_file(path);
+  EXPECT_EQ(k.edits.textures_dropped, 2);
+  EXPECT_EQ(k.edits.materials_edited, 1);
+  EXPECT_EQ(k.edits.skins_dropped, 1);
+  EXPECT_EQ(k.edits.hfields_dropped, 1);
+  EXPECT_EQ(k.edits.hfield_geoms_dropped, 1);
+  EXPECT_EQ(k.edits.contact_pairs_dropped, 1);
+  EXPECT_EQ(k.edits.missing_asset_files,
+            (std::vector<std::string>{(d / "tex/wood.png").string(), (d / "tex/b.png").string(),
+                                      (d / "geo/terrain.png").string(), (d / "geo/arm.skn").string()}));
+  EXPECT_EQ(k.model->ntex, 1);  // the builtin one
+  EXPECT_EQ(k.model->nhfield, 1);
+  EXPECT_EQ(k.model->nskin, 0);
+  EXPECT_EQ(k.model->ngeom, 3);
+  EXPECT_EQ(k.model->nmat, 2);  // "woody" keeps its colour without its texture
+  ASSERT_EQ(k.notes.size(), 1u);
+  EXPECT_EQ(k.notes[0], "kinematics only: 4 asset files are missing (first: " + (d / "tex/wood.png").string() +
+                            "); dropped 2 textures (unset on 1 material), 1 skin and 1 height field with the 1 geom that "
+                            "uses it");
+
+  // The frames are those of the file written without the missing assets.
+  std::string bare = kAssetArm;
+  for (const std::string cut :
+       {"    <texture name=\"wood\" type=\"2d\" file=\"wood.png\"/>\n", " texture=\"wood\"",
+        "    <hfield name=\"terrain\" file=\"terrain.png\" size=\"1 1 0.1 0.1\"/>\n", "    <skin file=\"arm.skn\"/>\n",
+        "    <geom name=\"ground\" type=\"hfield\" hfield=\"terrain\"/>\n",
+        "  <contact><pair geom1=\"ground\" geom2=\"g1\"/></contact>\n"}) {
+    ASSERT_NE(bare.find(cut), std::string::npos) << cut;
+    bare.erase(bare.find(cut), cut.size());
+  }
+  bare.erase(bare.find("    <texture type=\"cube\""), bare.find("    <texture name=\"grid\"") - bare.find("    <texture type=\"cube\""));
+  const mj::LoadedModel ref = mj::load_model_file(write(d / "bare.xml", bare));
+  EXPECT_TRUE(ref.notes.empty());
+  expect_same_kinematics(mj::kinematic_arrays(k.model.get()), mj::kinematic_arrays(ref.model.get()));
+
+  // Physics needs the height field; textures and skins only colour a picture, so they go there too.
+  try {
+    mj::load_model_file(path, {mj::ModelUse::kPhysics});
+    FAIL() << "a missing height field loaded for physics";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "model '" + path + "': 1 height-field file is missing (first: " +
+                                         (d / "geo/terrain.png").string() + "); physics needs the collision geometry, so "
+                                         "this command cannot run without them (kinematics-only commands drop the height fields)");
+  }
+  std::string no_terrain = kAssetArm;
+  no_terrain.replace(no_terrain.find("file=\"terrain.png\""), 18, "nrow=\"2\" ncol=\"2\"");
+  const mj::LoadedModel p = mj::load_model_file(write(d / "physics.xml", no_terrain), {mj::ModelUse::kPhysics});
+  EXPECT_EQ(p.model->nhfield, 2);
+  EXPECT_EQ(p.model->ngeom, 4);
+  EXPECT_EQ(p.model->npair, 1);
+  ASSERT_EQ(p.notes.size(), 1u);
+  EXPECT_EQ(p.notes[0], "3 asset files are missing (first: " + (d / "tex/wood.png").string() +
+                            "); dropped 2 textures (unset on 1 material) and 1 skin (textures and skins only colour a "
+                            "picture)");
+}
+
 // The loader from a file read once (what fk-diff does) edits and prints as from the path; a
 // document is pre-edited once only.
 TEST(ModelFile, AFileReadOnceIsPreparedAsThePathIs) {

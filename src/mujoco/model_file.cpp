@@ -149,30 +149,41 @@ std::string mesh_note(const ModelFileEdits& e, ModelFormat format) {
   return s;
 }
 
-std::string missing_error(const std::string& path, const ModelFileEdits& e) {
-  return "model '" + path + "': " + std::to_string(e.missing_files.size()) + " mesh file" +
-         (e.missing_files.size() == 1 ? " is" : "s are") + " missing (first: " + e.missing_files.front() +
+// kind: "mesh" or "height-field".
+std::string missing_error(const std::string& path, const std::vector<std::string>& files, const std::string& kind) {
+  return "model '" + path + "': " + std::to_string(files.size()) + " " + kind + " file" +
+         (files.size() == 1 ? " is" : "s are") + " missing (first: " + files.front() +
          "); physics needs the collision geometry, so this command cannot run without them (kinematics-only "
-         "commands drop the meshes)";
+         "commands drop the " + (kind == "mesh" ? "meshes" : "height fields") + ")";
+}
+
+// The other asset files dropped: textures and skins for any use (they only colour a picture),
+// height fields for kinematics.
+std::string asset_note(const ModelFileEdits& e, bool kinematics) {
+  const auto n = [](int k, const std::string& what) { return std::to_string(k) + " " + what + (k == 1 ? "" : "s"); };
+  const size_t files = e.missing_asset_files.size();
+  std::vector<std::string> parts;
+  if (e.textures_dropped > 0)
+    parts.push_back(n(e.textures_dropped, "texture") +
+                    (e.materials_edited > 0 ? " (unset on " + n(e.materials_edited, "material") + ")" : ""));
+  if (e.skins_dropped > 0) parts.push_back(n(e.skins_dropped, "skin"));
+  if (e.hfields_dropped > 0)
+    parts.push_back(n(e.hfields_dropped, "height field") + " with the " + n(e.hfield_geoms_dropped, "geom") +
+                    (e.hfield_geoms_dropped == 1 ? " that uses it" : " that use them"));
+  std::string list;
+  for (size_t i = 0; i < parts.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  return std::string(kinematics ? "kinematics only: " : "") + std::to_string(files) + " asset file" +
+         (files == 1 ? " is" : "s are") + " missing (first: " + e.missing_asset_files.front() + "); dropped " + list +
+         (kinematics ? "" : " (textures and skins only colour a picture)");
 }
 
 // ---------------------------------------------------------------------------------------- MJCF
-
-// MuJoCo's compile time grows fast with the body count (2000 links: 76 s); no real arm or scene
-// comes near the bound.
-void check_body_count(XMLElement* root, const std::string& path, const char* tag) {
-  long count = 0;
-  xml::for_each_element_all(root, [&](XMLElement* e) { count += std::string(e->Name()) == tag; });
-  if (count > kMaxModelBodies)
-    throw InputError("model '" + path + "' has " + std::to_string(count) + " <" + tag + "> elements; armkin loads at most " +
-                     std::to_string(kMaxModelBodies));
-}
 
 // doc: read_model_file's, includes spliced and numbers checked.
 void prepare_mjcf(XMLDocument& doc, const fs::path& model_dir, PreparedModel& out, const ModelFileOptions& options,
                   int version) {
   XMLElement* root = doc.RootElement();
-  check_body_count(root, out.path, "body");
   const MjcfDirs dirs = read_compiler(root);
   const std::string meshdir = dirs.meshdir.empty() ? dirs.assetdir : dirs.meshdir;
   const std::string texturedir = dirs.texturedir.empty() ? dirs.assetdir : dirs.texturedir;
@@ -195,14 +206,70 @@ void prepare_mjcf(XMLDocument& doc, const fs::path& model_dir, PreparedModel& ou
     }
     return true;
   });
-  if (!kinematics && !edits.missing_files.empty()) throw InputError(missing_error(out.path, edits));
+  if (!kinematics && !edits.missing_files.empty())
+    throw InputError(missing_error(out.path, edits.missing_files, "mesh"));
+
+  // The other assets with files: textures (with a cube's six faces), skins and height fields.
+  // Textures and skins only colour a picture, so they go for any use; height fields are
+  // collision geometry, dropped with their geoms for kinematics only, as meshes are.
+  std::set<std::string> dropped_textures, dropped_hfields;
+  std::vector<std::string> missing_hfields;
+  for_each_element(root, [&](XMLElement* e) {
+    const std::string tag = e->Name();
+    const bool texture = tag == "texture";
+    if (!texture && tag != "skin" && tag != "hfield") return true;
+    std::vector<std::string> missing;
+    for (const char* a : {"file", "fileright", "fileleft", "fileup", "filedown", "filefront", "fileback"}) {
+      if (!e->Attribute(a) || (!texture && std::string_view(a) != "file")) continue;
+      const fs::path p = mjcf_asset_path(model_dir, texture ? texturedir : meshdir, attr(e, a), dirs.strippath);
+      if (!exists_file(p)) missing.push_back(p.string());
+    }
+    if (missing.empty()) return true;
+    if (tag == "hfield" && !kinematics) {
+      missing_hfields.insert(missing_hfields.end(), missing.begin(), missing.end());
+      return true;
+    }
+    edits.missing_asset_files.insert(edits.missing_asset_files.end(), missing.begin(), missing.end());
+    // MuJoCo names an unnamed asset after its file, without directories and extension.
+    const std::string name = e->Attribute("name") ? attr(e, "name") : fs::path(attr(e, "file")).stem().string();
+    if (texture) {
+      dropped_textures.insert(name);
+      ++edits.textures_dropped;
+    } else if (tag == "hfield") {
+      dropped_hfields.insert(name);
+      ++edits.hfields_dropped;
+    } else {
+      ++edits.skins_dropped;
+    }
+    e->Parent()->DeleteChild(e);
+    return false;
+  });
+  if (!missing_hfields.empty()) throw InputError(missing_error(out.path, missing_hfields, "height-field"));
+  // A material that names a dropped texture (MuJoCo 3: or a <layer> of it) keeps its colour.
+  if (!dropped_textures.empty())
+    xml::for_each_element_all(root, [&](XMLElement* m) {
+      if (std::string_view(m->Name()) != "material") return;
+      bool edited = dropped_textures.count(attr(m, "texture")) > 0;
+      if (edited) m->DeleteAttribute("texture");
+      for (XMLElement* l = m->FirstChildElement("layer"); l;) {
+        XMLElement* next = l->NextSiblingElement("layer");
+        if (dropped_textures.count(attr(l, "texture"))) {
+          m->DeleteChild(l);
+          edited = true;
+        }
+        l = next;
+      }
+      edits.materials_edited += edited;
+    });
 
   std::set<std::string> dropped_geoms;
-  if (!dropped_meshes.empty()) {
+  if (!dropped_meshes.empty() || !dropped_hfields.empty()) {
     for_each_element(root, [&](XMLElement* e) {
-      if (std::string(e->Name()) != "geom" || !dropped_meshes.count(attr(e, "mesh"))) return true;
+      if (std::string(e->Name()) != "geom") return true;
+      const bool mesh = dropped_meshes.count(attr(e, "mesh")) > 0, hfield = dropped_hfields.count(attr(e, "hfield")) > 0;
+      if (!mesh && !hfield) return true;
       if (e->Attribute("name")) dropped_geoms.insert(attr(e, "name"));
-      ++edits.mesh_geoms_dropped;
+      ++(mesh ? edits.mesh_geoms_dropped : edits.hfield_geoms_dropped);
       e->Parent()->DeleteChild(e);
       return false;
     });
@@ -213,8 +280,9 @@ void prepare_mjcf(XMLDocument& doc, const fs::path& model_dir, PreparedModel& ou
       e->Parent()->DeleteChild(e);
       return false;
     });
-    edits.notes.push_back(mesh_note(edits, ModelFormat::kMjcf));
   }
+  if (!dropped_meshes.empty()) edits.notes.push_back(mesh_note(edits, ModelFormat::kMjcf));
+  if (!edits.missing_asset_files.empty()) edits.notes.push_back(asset_note(edits, kinematics));
 
   // MuJoCo 3 attributes that this MuJoCo rejects and kinematics does not read.
   if (kinematics && rejects_mujoco3_attributes(version)) {
@@ -259,7 +327,7 @@ void prepare_mjcf(XMLDocument& doc, const fs::path& model_dir, PreparedModel& ou
       for (const char* a : {"meshdir", "texturedir", "assetdir", "strippath"}) e->DeleteAttribute(a);
     }
   });
-  if (!dropped_meshes.empty()) {
+  if (!dropped_meshes.empty() || !dropped_hfields.empty()) {
     XMLElement* c = last_compiler(doc, root);
     if (!dirs.has_boundmass) c->SetAttribute("boundmass", kBoundMass);
     if (!dirs.has_boundinertia) c->SetAttribute("boundinertia", kBoundInertia);
@@ -325,8 +393,9 @@ void check_urdf_joint_types(const XMLElement* robot, const std::string& path) {
 
 // What MuJoCo's URDF path took silently and urdfdom refuses (or ignores), refused here for both
 // readers alike: a revolute or prismatic joint without <limit> (urdfdom: "no limit"; MuJoCo made
-// it unlimited), a <limit> with lower above upper (MuJoCo made the joint unlimited), and <mimic>
-// (both readers ignored it, so the mimicking joint moved freely).
+// it unlimited), a <limit> with lower above upper (MuJoCo made the joint unlimited) or without
+// lower or upper (read as 0 by the URDF rule), and <mimic> (both readers ignored it, so the
+// mimicking joint moved freely).
 void check_urdf_joints(const XMLElement* robot, const std::string& path) {
   for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const std::string type = attr(j, "type");
@@ -340,10 +409,15 @@ void check_urdf_joints(const XMLElement* robot, const std::string& path) {
     if (!limit)
       throw InputError(where + " is " + type + " and has no <limit>; give <limit lower=\"...\" upper=\"...\"> "
                        "(or make it continuous)");
+    // URDF reads an absent bound as 0, which a <limit effort velocity> rarely means.
+    for (const char* side : {"lower", "upper"})
+      if (!limit->Attribute(side))
+        throw InputError(where + " is " + type + " and its <limit> has no " + side +
+                         "; give both lower and upper (URDF would read the missing one as 0)");
     double lower = 0, upper = 0;
-    if (limit->Attribute("lower") && !xml::parse_number(attr(limit, "lower"), lower))
+    if (!xml::parse_number(attr(limit, "lower"), lower))
       throw InputError(where + ": <limit lower> \"" + attr(limit, "lower") + "\" is not a number");
-    if (limit->Attribute("upper") && !xml::parse_number(attr(limit, "upper"), upper))
+    if (!xml::parse_number(attr(limit, "upper"), upper))
       throw InputError(where + ": <limit upper> \"" + attr(limit, "upper") + "\" is not a number");
     if (lower > upper)
       throw InputError(where + ": <limit> has lower " + number_text(lower) + " above upper " + number_text(upper) +
@@ -355,7 +429,6 @@ void prepare_urdf(XMLDocument& doc, const fs::path& dir, PreparedModel& out, con
   XMLElement* robot = doc.RootElement();
   check_urdf_joint_types(robot, out.path);
   check_urdf_joints(robot, out.path);
-  check_body_count(robot, out.path, "link");
   ModelFileEdits& edits = out.edits;
   const bool kinematics = options.use == ModelUse::kKinematics;
 
@@ -395,7 +468,7 @@ void prepare_urdf(XMLDocument& doc, const fs::path& dir, PreparedModel& out, con
     }
   }
   if (!edits.missing_files.empty()) {
-    if (!kinematics) throw InputError(missing_error(out.path, edits));
+    if (!kinematics) throw InputError(missing_error(out.path, edits.missing_files, "mesh"));
     edits.mesh_assets_dropped = static_cast<int>(edits.missing_files.size());
     edits.notes.push_back(mesh_note(edits, ModelFormat::kUrdf));
   }

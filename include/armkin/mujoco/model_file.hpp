@@ -5,10 +5,11 @@
 // include <mujoco/mujoco.h>.
 //
 // For kinematics, what cannot change a frame may be dropped before MuJoCo compiles the file:
-// geoms whose mesh file is missing (with their mesh assets and the contact pairs that name them),
-// and MuJoCo 3 attributes that MuJoCo 2.2 rejects and only physics or rendering reads. A URDF
-// keeps its fixed links as bodies (MuJoCo fuses them by default). For physics nothing is dropped,
-// and a model with missing mesh files is refused.
+// geoms whose mesh or height-field file is missing (with those assets and the contact pairs that
+// name them), textures and skins whose files are missing, and MuJoCo 3 attributes that MuJoCo 2.2
+// rejects and only physics or rendering reads. A URDF keeps its fixed links as bodies (MuJoCo
+// fuses them by default). For physics only textures and skins with missing files are dropped
+// (they only colour a picture); a model with missing mesh or height-field files is refused.
 #pragma once
 
 #include <string>
@@ -27,8 +28,8 @@ using armkin::format_name;
 
 // What the model is loaded for.
 enum class ModelUse {
-  kKinematics,  // frames only: missing meshes and physics-only MuJoCo 3 attributes are dropped
-  kPhysics,     // collision geometry and dynamics: nothing is dropped, missing meshes are an error
+  kKinematics,  // frames only: missing asset files and physics-only MuJoCo 3 attributes are dropped
+  kPhysics,     // collision geometry and dynamics: missing meshes and height fields are an error
 };
 
 struct ModelFileOptions {
@@ -44,6 +45,11 @@ struct ModelFileEdits {
   int mesh_assets_dropped = 0;  // MJCF <mesh> assets, or distinct URDF mesh files, that are missing
   int contact_pairs_dropped = 0;           // MJCF <pair> elements that named a dropped geom
   std::vector<std::string> missing_files;  // the mesh files looked for, resolved, in file order
+  // MJCF assets other than meshes whose files are missing: textures and skins (for any use: they
+  // only colour a picture), height fields and their geoms (for kinematics; physics refuses them).
+  int textures_dropped = 0, skins_dropped = 0, hfields_dropped = 0, hfield_geoms_dropped = 0;
+  int materials_edited = 0;  // materials that named a dropped texture (it is unset, the colour stays)
+  std::vector<std::string> missing_asset_files;  // their files, resolved, in file order
   std::vector<std::string> attributes_dropped;  // e.g. "kv on position (7)", in file order
   bool fixed_links_kept = false;  // URDF: compiled with fusestatic="false"
   // One line each, for the user: what was dropped and why. Empty when nothing was.
@@ -69,13 +75,14 @@ struct PreparedModel {
 // fixed or planar (MuJoCo 2.2.2 crashes on an unknown one, and cannot place a floating one below
 // the root), or (for physics) names mesh files that are missing. Every command's model, and
 // Python's, is read here first.
-// Also refused there: more than kMaxModelBodies bodies (<body> after includes, URDF <link>); a
-// URDF revolute or prismatic joint without <limit> or with lower above upper; a URDF <mimic>.
+// Also refused there: a URDF revolute or prismatic joint without <limit>, with a <limit> that
+// has no lower or no upper, or with lower above upper; a URDF <mimic>.
 PreparedModel prepare_model_file(ModelFile& file, const ModelFileOptions& options = {});
 // read_model_file(path) (model_io.hpp: a missing file, not XML, neither MJCF nor URDF, a number
-// that is not finite in the file or an included one, a bad <include>), then the above.
+// that is not finite in the file or an included one, a bad <include>, a model over the layer's
+// size bounds, such as kMaxModelBodies, or a range that would vanish), then the above.
 PreparedModel prepare_model_file(const std::string& path, const ModelFileOptions& options = {});
-inline constexpr long kMaxModelBodies = 1000;
+using armkin::kMaxModelBodies;  // the layer's (model_io.hpp)
 
 // A compiled model and what was done to its file.
 struct LoadedModel {
