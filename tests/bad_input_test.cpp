@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
+#include <vector>
 #include <unistd.h>
 
 #include "armkin/mujoco/version.hpp"
@@ -664,6 +666,115 @@ TEST(BadInput, OneLineOnStderr) {
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_NE(ok.err.find("armkin: note: "), std::string::npos) << ok.err;  // printed once it succeeded
   refused("fk-diff --model '/tmp/a\nb.xml'", "/tmp/a\\nb.xml");
+}
+
+// Issue 38, item 2: what the compiled model holds is bounded in the text, before MuJoCo compiles
+// (a 300-byte <replicate count="10000"> took 93 s): replicate counts multiply, in included files
+// too, for every command.
+TEST(BadInput, ModelsThatMultiply) {
+  const std::string link = "<body name='b' pos='0 0 0.1'><joint name='j' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
+                           "<site name='tip' pos='0.1 0 0'/></body>";
+  const auto model = [&](const std::string& world, const std::string& stem) {
+    return write_temp_xml("<mujoco>\n<worldbody>\n" + world + "</worldbody></mujoco>", stem);
+  };
+  refused("fk-diff --model " + model("<replicate count='10000' offset='0.1 0 0'>" + link + "</replicate>", "rep") +
+              " --site tip_0",
+          "line 3: <replicate count=\"10000\">: the count must be from 1 to 1000");
+  const std::string nested =
+      model("<replicate count='8' offset='1 0 0'>\n<replicate count='8' offset='0 1 0'>\n<replicate count='16' "
+            "offset='0 0 1'>" + link + "</replicate></replicate></replicate>", "nested");
+  refused("ik --model " + nested + " --site tip --target 0.1,0,0.1",
+          "line 5: <replicate count=\"16\"> inside others makes 1024 copies (the product of the counts); armkin loads at most 1000");
+  refused("model-diff " + nested + " " + nested + " --frame-a tip --frame-b tip", "makes 1024 copies");
+  // In an included file, around a body with 30 geoms: 700 bodies, 22400 elements.
+  std::string geoms;
+  for (int i = 0; i < 30; ++i) geoms += "<geom size='0.01'/>";
+  const std::string part = write_temp_xml("<mujoco><replicate count='700' offset='0.1 0 0'><body><joint/>" + geoms +
+                                          "</body></replicate></mujoco>", "part");
+  const std::string heavy = model(link + "<include file='" + std::filesystem::path(part).filename().string() + "'/>", "heavy");
+  refused("settle --model " + heavy + " --site tip --targets 1", "elements in <worldbody>");
+  refused("jacobian-diff --model " + heavy + " --site tip", "armkin loads at most 20000");
+  refused("fk-diff --model " + model("<flexcomp name='cloth' type='grid' count='60 60 1' spacing='.1 .1 .1' dim='2'/>" + link,
+                                     "flex") + " --site tip",
+          "line 3: <flexcomp> makes a deformable object of many bodies, which armkin does not load");
+  refused("fk-diff --model " + write_temp_xml("<mujoco><asset>\n<hfield name='h' nrow='8000' ncol='8000' size='1 1 1 1'/>"
+                                              "</asset><worldbody>" + link + "</worldbody></mujoco>", "hfield") + " --site tip",
+          "line 2: <hfield> nrow 8000 x ncol 8000 makes more height samples than armkin loads (16777216)");
+  refused("fk-diff --model " + write_temp_xml("<mujoco><asset><model name='o' file='other.xml'/></asset><worldbody>" + link +
+                                              "</worldbody></mujoco>", "attach") + " --site tip",
+          "<model> brings in another model file, which armkin does not read");
+}
+
+// Issue 38, item 3: a range whose lower is above its upper compiles, under autolimits, as an
+// unlimited joint (IK reached 2.27 rad on a +-1.69 joint; model-diff said "agree exactly").
+TEST(BadInput, RangesThatVanish) {
+  const std::string swapped = arm("pos='0 0 0.1'", "axis='0 1 0' range='1.69 -1.69'");
+  refused("ik --model " + swapped + " --site tip --target 0.1,0,0.2",
+          "joint 'j2' range \"1.69 -1.69\" has lower 1.69 above upper -1.69; an empty range has no pose");
+  refused("model-diff " + swapped + " " + arm("pos='0 0 0.1'") + " --frame-a tip --frame-b tip", "above upper -1.69");
+  // Whatever limited says; a single value is no range either; settle reads the same text.
+  for (const auto& [command, joint, needle] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"fk-diff", "limited='true' range='0.5 -0.5'", "range \"0.5 -0.5\" has lower 0.5 above upper -0.5"},
+           {"fk-diff", "limited='false' range='3 2'", "range \"3 2\" has lower 3 above upper 2"},
+           {"settle --targets 1", "range='0.5 0.5'", "range \"0.5 0.5\" is a single value"}})
+    refused(command + " --model " + arm("pos='0 0 0.1'", "axis='0 1 0' " + joint) + " --site tip", needle);
+  const std::string by_class = write_temp_xml(
+      "<mujoco>\n<default>\n<default class='arm'>\n<joint range='45 -45'/></default></default><worldbody>"
+      "<body name='l1' childclass='arm'><joint name='j1' axis='0 0 1'/><geom size='0.02' mass='0.1'/>"
+      "<site name='tip' pos='0.1 0 0'/></body></worldbody></mujoco>", "class");
+  refused("fk-diff --model " + by_class + " --site tip", "line 4: default class 'arm' joint range \"45 -45\" has lower 45 above upper -45");
+  std::string actuated = arm_xml("pos='0 0 0.1'", "axis='0 1 0'", "pos='0 0 0.1'");
+  actuated.insert(actuated.rfind("</mujoco>"), "<actuator><position joint='j2' kp='1' ctrlrange='1 -1'/></actuator>");
+  refused("fk-diff --model " + write_temp_xml(actuated, "ctrl") + " --site tip",
+          "position ctrlrange \"1 -1\" has lower 1 above upper -1");
+}
+
+// A URDF <limit> without lower or upper (the URDF rule reads it as 0, never meant in silence),
+// or with both equal (MuJoCo drops it).
+TEST(BadInput, UrdfLimitsThatVanish) {
+  const auto urdf = [](const std::string& limit, const std::string& type) {
+    return write_temp_xml("<robot name='r'>\n  <link name='base'/>\n  <link name='l1'/>\n  <joint name='j1' type='" + type +
+                              "'><parent link='base'/><child link='l1'/><axis xyz='0 0 1'/>\n    " + limit + "</joint>\n</robot>\n",
+                          "limit");
+  };
+  for (const std::string reader : {"", " --reader urdfdom"}) {
+    refused("fk-diff --model " + urdf("<limit upper='1.5' effort='1' velocity='1'/>", "revolute") + " --body l1" + reader,
+            "line 4: joint 'j1' is revolute and its <limit> has no lower; give both lower and upper");
+    refused("fk-diff --model " + urdf("<limit lower='-0.1' effort='1' velocity='1'/>", "prismatic") + " --body l1" + reader,
+            "joint 'j1' is prismatic and its <limit> has no upper");
+    refused("fk-diff --model " + urdf("<limit effort='1' velocity='1'/>", "revolute") + " --body l1" + reader, "has no lower");
+    // Equal bounds: MuJoCo ignores the limit (the joint moved freely), urdfdom held it.
+    refused("fk-diff --model " + urdf("<limit lower='0' upper='0' effort='1' velocity='1'/>", "revolute") + " --body l1" + reader,
+            "line 4: joint 'j1': <limit> has lower and upper both 0, which MuJoCo ignores, leaving the joint unlimited");
+    refused("fk-diff --model " + urdf("<limit lower='0.3' upper='0.3'/>", "prismatic") + " --body l1" + reader,
+            "has lower and upper both 0.3");
+  }
+  refused("ik --model " + urdf("<limit lower='0.3' upper='0.3'/>", "prismatic") + " --body l1 --target 0,0,0.3",
+          "has lower and upper both 0.3");
+  // A continuous joint's <limit> carries effort and velocity only.
+  const RunResult ok = run_armkin("fk-diff --model " + urdf("<limit effort='1' velocity='1'/>", "continuous") + " --body l1 --poses 5");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+}
+
+// Issue 38, item 4: the kinematics-only path drops every missing asset file, not only meshes; a
+// physics command drops the textures and skins and refuses the height field.
+TEST(BadInput, MissingAssetFilesDoNotBlockKinematics) {
+  const std::string assets = write_temp_xml(
+      "<mujoco><asset><texture name='t' type='2d' file='no-such.png'/><material name='m' texture='t'/>"
+      "<texture type='skybox' fileright='r.png' fileleft='l.png' fileup='u.png' filedown='d.png' filefront='f.png' "
+      "fileback='b.png'/><skin file='no-such.skn'/><hfield name='h' file='no-such-terrain.png' size='1 1 1 1'/></asset>"
+      "<worldbody><geom type='hfield' hfield='h'/><body name='l1' pos='0 0 0.1'><joint name='j1' axis='0 0 1' range='-1 1'/>"
+      "<geom size='0.02' mass='0.1' material='m'/><site name='tip' pos='0.1 0 0'/></body></worldbody></mujoco>", "assets");
+  for (const std::string command : {"fk-diff --poses 5", "jacobian-diff --poses 5", "ik --target 0.1,0,0.1"}) {
+    const RunResult r = run_armkin(command + " --model " + assets + " --site tip");
+    EXPECT_EQ(r.code, 0) << command << ": " << r.err;
+    // The texture, the six faces of the skybox, the skin and the height field.
+    EXPECT_NE(r.err.find("kinematics only: 9 asset files are missing (first: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("dropped 2 textures (unset on 1 material), 1 skin and 1 height field with the 1 geom that uses it"),
+              std::string::npos) << r.err;
+  }
+  refused("settle --model " + assets + " --site tip --targets 1",
+          "1 height-field file is missing (first: ");
 }
 
 }  // namespace

@@ -393,8 +393,8 @@ void check_urdf_joint_types(const XMLElement* robot, const std::string& path) {
 
 // What MuJoCo's URDF path took silently and urdfdom refuses (or ignores), refused here for both
 // readers alike: a revolute or prismatic joint without <limit> (urdfdom: "no limit"; MuJoCo made
-// it unlimited), a <limit> with lower above upper (MuJoCo made the joint unlimited) or without
-// lower or upper (read as 0 by the URDF rule), and <mimic> (both readers ignored it, so the
+// it unlimited), a <limit> with lower above upper or equal to it (MuJoCo made the joint
+// unlimited) or without lower or upper (read as 0 by the URDF rule), and <mimic> (both readers ignored it, so the
 // mimicking joint moved freely).
 void check_urdf_joints(const XMLElement* robot, const std::string& path) {
   for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
@@ -422,6 +422,10 @@ void check_urdf_joints(const XMLElement* robot, const std::string& path) {
     if (lower > upper)
       throw InputError(where + ": <limit> has lower " + number_text(lower) + " above upper " + number_text(upper) +
                        "; an empty range has no pose");
+    // MuJoCo ignores such a limit (with a warning) and the joint moves freely; urdfdom holds it.
+    if (lower == upper)
+      throw InputError(where + ": <limit> has lower and upper both " + number_text(lower) +
+                       ", which MuJoCo ignores, leaving the joint unlimited; make the joint fixed, or give a range");
   }
 }
 
