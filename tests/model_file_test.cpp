@@ -325,6 +325,7 @@ const char* kAssetArm = R"(<mujoco model="assets">
     <texture name="grid" type="2d" builtin="checker" width="8" height="8" rgb1="0 0 0" rgb2="1 1 1"/>
     <material name="woody" texture="wood" rgba="0.6 0.4 0.2 1"/>
     <material name="gridded" texture="grid"/>
+    <material name="plain" rgba="1 0 0 1"/>
     <hfield name="terrain" file="terrain.png" size="1 1 0.1 0.1"/>
     <hfield name="pad" nrow="4" ncol="4" size="1 1 0.1 0.1"/>
     <skin file="arm.skn"/>
@@ -365,7 +366,7 @@ TEST(ModelFile, MissingTexturesSkinsAndHeightFieldsAreDropped) {
   EXPECT_EQ(k.model->nhfield, 1);
   EXPECT_EQ(k.model->nskin, 0);
   EXPECT_EQ(k.model->ngeom, 3);
-  EXPECT_EQ(k.model->nmat, 2);  // "woody" keeps its colour without its texture
+  EXPECT_EQ(k.model->nmat, 3);  // "woody" keeps its colour without its texture
   ASSERT_EQ(k.notes.size(), 1u);
   EXPECT_EQ(k.notes[0], "kinematics only: 4 asset files are missing (first: " + (d / "tex/wood.png").string() +
                             "); dropped 2 textures (unset on 1 material), 1 skin and 1 height field with the 1 geom that "

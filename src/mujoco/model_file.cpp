@@ -233,10 +233,10 @@ void prepare_mjcf(XMLDocument& doc, const fs::path& model_dir, PreparedModel& ou
     // MuJoCo names an unnamed asset after its file, without directories and extension.
     const std::string name = e->Attribute("name") ? attr(e, "name") : fs::path(attr(e, "file")).stem().string();
     if (texture) {
-      dropped_textures.insert(name);
+      if (!name.empty()) dropped_textures.insert(name);  // a cube of faces only has no name to refer to
       ++edits.textures_dropped;
     } else if (tag == "hfield") {
-      dropped_hfields.insert(name);
+      if (!name.empty()) dropped_hfields.insert(name);
       ++edits.hfields_dropped;
     } else {
       ++edits.skins_dropped;
@@ -249,11 +249,11 @@ void prepare_mjcf(XMLDocument& doc, const fs::path& model_dir, PreparedModel& ou
   if (!dropped_textures.empty())
     xml::for_each_element_all(root, [&](XMLElement* m) {
       if (std::string_view(m->Name()) != "material") return;
-      bool edited = dropped_textures.count(attr(m, "texture")) > 0;
+      bool edited = m->Attribute("texture") && dropped_textures.count(attr(m, "texture")) > 0;
       if (edited) m->DeleteAttribute("texture");
       for (XMLElement* l = m->FirstChildElement("layer"); l;) {
         XMLElement* next = l->NextSiblingElement("layer");
-        if (dropped_textures.count(attr(l, "texture"))) {
+        if (l->Attribute("texture") && dropped_textures.count(attr(l, "texture"))) {
           m->DeleteChild(l);
           edited = true;
         }
@@ -266,7 +266,8 @@ void prepare_mjcf(XMLDocument& doc, const fs::path& model_dir, PreparedModel& ou
   if (!dropped_meshes.empty() || !dropped_hfields.empty()) {
     for_each_element(root, [&](XMLElement* e) {
       if (std::string(e->Name()) != "geom") return true;
-      const bool mesh = dropped_meshes.count(attr(e, "mesh")) > 0, hfield = dropped_hfields.count(attr(e, "hfield")) > 0;
+      const bool mesh = dropped_meshes.count(attr(e, "mesh")) > 0;
+      const bool hfield = e->Attribute("hfield") && dropped_hfields.count(attr(e, "hfield")) > 0;
       if (!mesh && !hfield) return true;
       if (e->Attribute("name")) dropped_geoms.insert(attr(e, "name"));
       ++(mesh ? edits.mesh_geoms_dropped : edits.hfield_geoms_dropped);
