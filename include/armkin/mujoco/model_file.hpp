@@ -76,7 +76,7 @@ struct PreparedModel {
 // the root), or (for physics) names mesh files that are missing. Every command's model, and
 // Python's, is read here first.
 // Also refused there: a URDF revolute or prismatic joint without <limit>, with a <limit> that
-// has no lower or no upper, or with lower above upper; a URDF <mimic>.
+// has no lower or no upper, or whose lower is not below its upper; a URDF <mimic>.
 PreparedModel prepare_model_file(ModelFile& file, const ModelFileOptions& options = {});
 // read_model_file(path) (model_io.hpp: a missing file, not XML, neither MJCF nor URDF, a number
 // that is not finite in the file or an included one, a bad <include>, a model over the layer's
