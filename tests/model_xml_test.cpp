@@ -199,7 +199,16 @@ TEST(ModelXml, IncludesThatDoubleAreBounded) {
   d.write("sub/l24.xml", "<mujoco><size/></mujoco>");
   d.write("main.xml", "<mujoco><include file=\"sub/l0.xml\"/></mujoco>");
   const std::string e = read_refusal((d.path / "main.xml").string());
-  EXPECT_EQ(e.rfind("model '" + (d.path / "main.xml").string() + "': its <include>s copy in more than 100000 elements", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("model '" + (d.path / "main.xml").string() + "': its <include>s read more than 1000 files", 0), 0u) << e;
+  // Few files, many elements: one file of 30000 sites included four times.
+  std::string sites;
+  for (int i = 0; i < 30000; ++i) sites += "<site/>";
+  d.write("sub/sites.xml", "<mujoco><worldbody>" + sites + "</worldbody></mujoco>");
+  d.write("four.xml", "<mujoco><include file=\"sub/sites.xml\"/><include file=\"sub/sites.xml\"/>"
+                      "<include file=\"sub/sites.xml\"/><include file=\"sub/sites.xml\"/></mujoco>");
+  const std::string four = read_refusal((d.path / "four.xml").string());
+  EXPECT_EQ(four, "model '" + (d.path / "four.xml").string() + "': its <include>s copy in more than 100000 elements (the "
+                  "last: 'sub/sites.xml'); armkin loads at most that many");
 }
 
 TEST(ModelXml, AssetSizesDeformablesAndOtherModelsAreRefused) {

@@ -49,7 +49,7 @@ class ModelFile {
 inline constexpr long kMaxModelBodies = 1000;     // <body> (URDF <link>) elements, multiplied
 inline constexpr long kMaxModelElements = 20000;  // every element under <worldbody>, multiplied
 inline constexpr long kMaxReplicas = kMaxModelBodies;  // the product of the replicate counts around anything
-inline constexpr long kMaxIncludedElements = 100000;   // elements (and files) the <include> splicer copies
+inline constexpr long kMaxIncludedElements = 100000;   // elements the <include> splicer copies in all
 inline constexpr long kMaxAssetCells = 1L << 24;  // hfield nrow x ncol; texture width x height (x 6 for a cube)
 // A builtin <mesh>'s resolution (the first params entry; plate and wedge: the first two); the
 // vertices grow as its square (MuJoCo 4.2, supersphere 100: 0.4 s, 200: 2.2 s, 1000: 43 s).
@@ -62,7 +62,7 @@ inline constexpr long kMaxMeshResolution = 100;
 // but is not well-formed XML" when it starts like one), a root other than <mujoco> or <robot>
 // ("is neither MJCF nor URDF"), a number that is not finite (names, references and file names
 // are text), and an <include> without a file, missing, not MJCF, including itself or nested
-// deeper than 32, or includes that copy more than kMaxIncludedElements elements.
+// deeper than 32, or includes that read 1000 files or copy kMaxIncludedElements elements.
 // Also the bounds above (a <replicate> count not from 1 to kMaxReplicas; an hfield or texture
 // over kMaxAssetCells; a builtin mesh over kMaxMeshResolution), <composite>, <flexcomp>, <flex> (deformables, many bodies each),
 // <attach> and an <asset> <model> (another model file, not read here), and a range (joint range,

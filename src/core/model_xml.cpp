@@ -56,10 +56,14 @@ long count_elements(const XMLElement* root) {
   return n;
 }
 
-// stack holds the files being spliced (canonical), against cycles; copied counts the elements
-// and files copied in so far, against a diamond of includes that doubles at every level.
+// What the splicer has copied in so far, against a diamond of includes that doubles at every level.
+struct Copied {
+  long elements = 0, files = 0;
+};
+
+// stack holds the files being spliced (canonical), against cycles.
 void splice(XMLElement* parent, const fs::path& model_dir, std::vector<std::string>& stack, const std::string& model,
-            const IncludedFileCheck& check, std::vector<std::string>* included, long& copied) {
+            const IncludedFileCheck& check, std::vector<std::string>* included, Copied& copied) {
   XMLDocument* doc = parent->GetDocument();
   for (XMLElement* c = parent->FirstChildElement(); c;) {
     XMLElement* next = c->NextSiblingElement();
@@ -81,6 +85,9 @@ void splice(XMLElement* parent, const fs::path& model_dir, std::vector<std::stri
       throw InputError("model '" + model + "' includes '" + file + "' within itself");
     if (stack.size() > kMaxIncludeDepth)
       throw InputError("model '" + model + "': <include> nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
+    if (++copied.files > static_cast<long>(kMaxIncludedFiles))
+      throw InputError("model '" + model + "': its <include>s read more than " + std::to_string(kMaxIncludedFiles) +
+                       " files (the last: '" + file + "'); armkin reads at most that many");
     XMLDocument sub;
     load(sub, p.string(), "included file '" + p.string() + "'");
     XMLElement* root = sub.RootElement();
@@ -91,8 +98,8 @@ void splice(XMLElement* parent, const fs::path& model_dir, std::vector<std::stri
     stack.push_back(key);
     splice(root, model_dir, stack, model, check, included, copied);
     stack.pop_back();
-    copied += 1 + count_elements(root);
-    if (copied > kMaxIncludedElements)
+    copied.elements += count_elements(root);
+    if (copied.elements > kMaxIncludedElements)
       throw InputError("model '" + model + "': its <include>s copy in more than " + std::to_string(kMaxIncludedElements) +
                        " elements (the last: '" + file + "'); armkin loads at most that many");
     tinyxml2::XMLNode* after = c;
@@ -148,7 +155,7 @@ std::string element_label(const XMLElement* e) {
 void splice_includes(XMLElement* root, const fs::path& main_file, const std::string& model,
                      const IncludedFileCheck& check, std::vector<std::string>* included) {
   std::vector<std::string> stack{fs::weakly_canonical(main_file).string()};
-  long copied = 0;
+  Copied copied;
   splice(root, fs::absolute(main_file).parent_path(), stack, model, check, included, copied);
 }
 

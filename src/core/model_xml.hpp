@@ -45,11 +45,12 @@ using IncludedFileCheck = std::function<void(tinyxml2::XMLElement* root, const s
 // main file in errors; `included` (if given) gets each file spliced, resolved, in order. Throws
 // InputError for an <include> without a file, a missing file, one that is not XML or has no
 // <mujoco> root, a file that includes itself, nesting deeper than kMaxIncludeDepth, or more than
-// kMaxIncludedElements elements and files copied in all (a file included twice by a file
-// included twice ... grows exponentially).
+// kMaxIncludedFiles files read or kMaxIncludedElements elements copied in all (a file included
+// twice by a file included twice ... grows exponentially).
 void splice_includes(tinyxml2::XMLElement* root, const std::filesystem::path& main_file, const std::string& model,
                      const IncludedFileCheck& check = {}, std::vector<std::string>* included = nullptr);
 inline constexpr size_t kMaxIncludeDepth = 32;
+inline constexpr size_t kMaxIncludedFiles = 1000;  // real models include a few dozen
 
 // MJCF, per file (main and each included one, before splicing, so lines are the file's): the
 // bounds and refusals of read_model_file (model_io.hpp) that one element shows: a <replicate>
