@@ -4,7 +4,7 @@
 # corpus in git stays as it is; a crash leaves its input as build-fuzz/crash-* and fails the run.
 #   scripts/fuzz.sh            # 60 s per target
 #   scripts/fuzz.sh 3600       # an hour per target
-#   scripts/fuzz.sh 600 model  # one target (numbers, direction, model, urdf, csv)
+#   scripts/fuzz.sh 600 model  # one target (numbers, direction, model, urdf, csv, files)
 # The seed is fixed (ARMKIN_FUZZ_SEED, default 1), so a CI run explores the same inputs first and a
 # finding repeats; ARMKIN_FUZZ_SEED=0 lets libFuzzer pick one.
 set -euo pipefail
@@ -15,11 +15,11 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DARMKIN_FUZZ=ON \
   -DARMKIN_BUILD_TESTS=OFF -DARMKIN_BUILD_BENCH=OFF -DARMKIN_WITH_KDL=OFF "${launcher[@]}" >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target numbers_fuzz direction_fuzz model_fuzz urdf_fuzz csv_fuzz
+cmake --build build-fuzz -j"$(nproc)" --target numbers_fuzz direction_fuzz model_fuzz urdf_fuzz csv_fuzz files_fuzz
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 root=$(pwd)
-for target in numbers direction model urdf csv; do
+for target in numbers direction model urdf csv files; do
   [[ -n "$only" && "$only" != "$target" ]] && continue
   scratch=$(mktemp -d)
   log="$root/build-fuzz/$target.log"

@@ -17,5 +17,5 @@ scripts/pip-test.sh
 scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON -DARMKIN_MUJOCO=system -DARMKIN_BUILD_BENCH=OFF
 (cd build-asan && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
    ctest --output-on-failure -j"$jobs")
-# The five fuzz targets (tests/fuzz), 45 s each, built with clang in build-fuzz/.
+# The six fuzz targets (tests/fuzz), 45 s each, built with clang in build-fuzz/.
 scripts/fuzz.sh "${ARMKIN_FUZZ_SECONDS:-45}"

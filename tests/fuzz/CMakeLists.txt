@@ -26,3 +26,6 @@ target_link_libraries(urdf_fuzz PRIVATE armkin_mujoco armkin_urdf)
 # The reader's errors are ParamErrors (params.cpp): the experiments library, not the file alone.
 armkin_fuzzer(csv_fuzz)
 target_link_libraries(csv_fuzz PRIVATE armkin_experiments)
+# The one writer's target check and write (armkin/files.hpp), on paths in a scratch folder.
+armkin_fuzzer(files_fuzz)
+target_link_libraries(files_fuzz PRIVATE armkin_core)
