@@ -8,7 +8,10 @@
 // FK: forwardKinematics + updateFramePlacement against forward_kinematics_end; Jacobian:
 // computeFrameJacobian (LOCAL_WORLD_ALIGNED) against forward_kinematics + jacobian; IK: CLIK
 // (damped least squares, integrate, clipped) against solve_ik's default solver, both from the
-// zero pose, on the same 200 targets, to 1 um. Times are the median of 7 rounds over all inputs.
+// zero pose, on the same 200 targets, to 1 um. Inverse dynamics: rnea against inverse_dynamics
+// (random velocities in [-3, 3] rad/s and accelerations in [-10, 10] rad/s^2), and
+// computeGeneralizedGravity against gravity_torques, after the torques agree within 1e-9 relative
+// over the poses (else exit 1). Times are the median of 7 rounds over all inputs.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "armkin/dynamics.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/jacobian.hpp"
@@ -104,6 +108,53 @@ int main(int argc, char** argv) {
       g_sink = jac[0];
     });
 
+    // Inverse dynamics, checked first like the FK: relative to max(1 N m, the pose's largest torque).
+    std::vector<double> qd(kPoses * n), qdd(kPoses * n), tau(n), tau_pin(n);
+    for (int i = 0; i < kPoses * n; ++i) {
+      qd[i] = rng.uniform(-3, 3);
+      qdd[i] = rng.uniform(-10, 10);
+    }
+    DynamicsWorkspace dyn(chain);
+    double worst_rne = 0;
+    for (int i = 0; i < kPoses; ++i) {
+      for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 0) {
+          inverse_dynamics(chain, dyn, &q[i * n], &qd[i * n], &qdd[i * n], tau.data());
+          pin.rne(&q[i * n], &qd[i * n], &qdd[i * n], tau_pin.data());
+        } else {
+          gravity_torques(chain, dyn, &q[i * n], tau.data());
+          pin.gravity(&q[i * n], tau_pin.data());
+        }
+        double scale = 1, diff = 0;
+        for (int c = 0; c < n; ++c) {
+          scale = std::max(scale, std::abs(tau[c]));
+          diff = std::max(diff, std::abs(tau[c] - tau_pin[c]));
+        }
+        worst_rne = std::max(worst_rne, diff / scale);
+      }
+    }
+    if (!(worst_rne <= 1e-9)) {
+      std::fprintf(stderr, "armkin-pinocchio-bench: Pinocchio's torques differ from armkin's by %.3g relative (> 1e-9)\n",
+                   worst_rne);
+      return 1;
+    }
+    const double armkin_rne = median_ns_per_call(kPoses, kRounds, [&](int i) {
+      inverse_dynamics(chain, dyn, &q[i * n], &qd[i * n], &qdd[i * n], tau.data());
+      g_sink = tau[0];
+    });
+    const double pin_rne = median_ns_per_call(kPoses, kRounds, [&](int i) {
+      pin.rne(&q[i * n], &qd[i * n], &qdd[i * n], tau_pin.data());
+      g_sink = tau_pin[0];
+    });
+    const double armkin_gravity = median_ns_per_call(kPoses, kRounds, [&](int i) {
+      gravity_torques(chain, dyn, &q[i * n], tau.data());
+      g_sink = tau[0];
+    });
+    const double pin_gravity = median_ns_per_call(kPoses, kRounds, [&](int i) {
+      pin.gravity(&q[i * n], tau_pin.data());
+      g_sink = tau_pin[0];
+    });
+
     IkOptions options;
     options.tolerance = kTol;
     IkWorkspace iws(chain);
@@ -131,11 +182,15 @@ int main(int argc, char** argv) {
         "{\"model\": \"%s\", \"poses\": %d, \"targets\": %d, \"tolerance_m\": %g, \"fk_agreement_m\": %.3g,\n"
         " \"pinocchio_version\": \"%s\", \"pinocchio_fk_ns\": %.2f, \"pinocchio_jacobian_ns\": %.2f,\n"
         " \"pinocchio_ik_us\": %.3f, \"pinocchio_ik_solved_fraction\": %.4f,\n"
+        " \"pinocchio_rne_ns\": %.2f, \"pinocchio_gravity_ns\": %.2f, \"rne_agreement_relative\": %.3g,\n"
         " \"armkin_fk_ns\": %.2f, \"armkin_jacobian_ns\": %.2f, \"armkin_ik_us\": %.3f, \"armkin_ik_solved_fraction\": %.4f,\n"
-        " \"ratios\": {\"fk_vs_pinocchio\": %.3f, \"jacobian_vs_pinocchio\": %.3f, \"ik_vs_pinocchio\": %.3f}}\n",
+        " \"armkin_rne_ns\": %.2f, \"armkin_gravity_ns\": %.2f,\n"
+        " \"ratios\": {\"fk_vs_pinocchio\": %.3f, \"jacobian_vs_pinocchio\": %.3f, \"ik_vs_pinocchio\": %.3f,\n"
+        "            \"rne_vs_pinocchio\": %.3f, \"gravity_vs_pinocchio\": %.3f}}\n",
         arm.model_path.c_str(), kPoses, kTargets, kTol, worst, peer::PinocchioArm::version().c_str(), pin_fk, pin_jac,
-        pin_ik, double(pin_solved) / kTargets, armkin_fk, armkin_jac, armkin_ik, double(armkin_solved) / kTargets,
-        pin_fk / armkin_fk, pin_jac / armkin_jac, pin_ik / armkin_ik);
+        pin_ik, double(pin_solved) / kTargets, pin_rne, pin_gravity, worst_rne, armkin_fk, armkin_jac, armkin_ik,
+        double(armkin_solved) / kTargets, armkin_rne, armkin_gravity, pin_fk / armkin_fk, pin_jac / armkin_jac,
+        pin_ik / armkin_ik, pin_rne / armkin_rne, pin_gravity / armkin_gravity);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "armkin-pinocchio-bench: %s\n", e.what());
     return 2;

@@ -4,12 +4,14 @@
 #include "pinocchio_peer.hpp"
 
 #include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace armkin::peer {
@@ -19,6 +21,9 @@ pinocchio::SE3 se3(const Quat& q, const Vec3& p) {
   Eigen::Quaterniond e(q[0], q[1], q[2], q[3]);
   return pinocchio::SE3(e.normalized().toRotationMatrix(), Eigen::Vector3d(p[0], p[1], p[2]));
 }
+
+Eigen::Matrix3d matrix(const Mat3& R) { return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data()); }
+Eigen::Vector3d vector(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 }  // namespace
 
 struct PinocchioArm::Impl {
@@ -26,7 +31,7 @@ struct PinocchioArm::Impl {
   pinocchio::Data data;
   pinocchio::FrameIndex frame = 0;
   Eigen::MatrixXd J;
-  Eigen::VectorXd q, v;
+  Eigen::VectorXd q, v, a;
 };
 
 PinocchioArm::PinocchioArm(const Chain& chain) : impl_(std::make_unique<Impl>()) {
@@ -60,7 +65,23 @@ PinocchioArm::PinocchioArm(const Chain& chain) : impl_(std::make_unique<Impl>())
   impl_->J = Eigen::MatrixXd::Zero(6, m.nv);
   impl_->q = pinocchio::neutral(m);
   impl_->v = Eigen::VectorXd::Zero(m.nv);
+  impl_->a = Eigen::VectorXd::Zero(m.nv);
   if (m.nq != chain.dof()) throw std::invalid_argument("pinocchio peer: nq differs from the chain's dof");
+  if (!chain.has_inertia()) return;
+  // Each load is given in armkin's joint frame J_k (z along the axis, its own twist), Pinocchio's
+  // joint k + 1 has the body's axes: both placed in the world at q = 0, the load moved between them.
+  pinocchio::forwardKinematics(m, impl_->data, impl_->q);
+  pinocchio::SE3 X_WJ = pinocchio::SE3::Identity();
+  for (size_t k = 0; k < chain.frames().size(); ++k) {
+    const JointFrame& fr = chain.frames()[k];
+    const double th = fr.motion_offset + fr.quarter_turns * (M_PI / 2);
+    X_WJ = X_WJ * pinocchio::SE3(matrix(fr.F.R), vector(fr.F.p)) *
+           pinocchio::SE3(Eigen::AngleAxisd(th, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d::Zero());
+    const LinkInertia& L = chain.inertias()[k];
+    const pinocchio::Inertia I_J(L.mass, vector(L.com), matrix(L.inertia));
+    m.inertias[k + 1] = (impl_->data.oMi[k + 1].inverse() * X_WJ).act(I_J);
+  }
+  m.gravity.linear(vector(chain.gravity()));
 }
 
 PinocchioArm::~PinocchioArm() = default;
@@ -113,6 +134,20 @@ bool PinocchioArm::ik(const double* target, double tol, int max_iterations, doub
   }
   Eigen::Map<Eigen::VectorXd>(q, s.model.nq) = s.q;
   return converged;
+}
+
+void PinocchioArm::rne(const double* q, const double* v, const double* a, double* tau) {
+  Impl& s = *impl_;
+  s.q = Eigen::Map<const Eigen::VectorXd>(q, s.model.nq);
+  s.v = Eigen::Map<const Eigen::VectorXd>(v, s.model.nv);
+  s.a = Eigen::Map<const Eigen::VectorXd>(a, s.model.nv);
+  Eigen::Map<Eigen::VectorXd>(tau, s.model.nv) = pinocchio::rnea(s.model, s.data, s.q, s.v, s.a);
+}
+
+void PinocchioArm::gravity(const double* q, double* tau) {
+  Impl& s = *impl_;
+  s.q = Eigen::Map<const Eigen::VectorXd>(q, s.model.nq);
+  Eigen::Map<Eigen::VectorXd>(tau, s.model.nv) = pinocchio::computeGeneralizedGravity(s.model, s.data, s.q);
 }
 
 }  // namespace armkin::peer

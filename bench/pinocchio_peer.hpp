@@ -14,7 +14,7 @@ namespace armkin::peer {
 class PinocchioArm {
  public:
   // Throws std::invalid_argument for a chain this conversion does not cover (a held joint, a
-  // nonzero qpos0, a slide).
+  // nonzero qpos0, a slide). A chain with masses gives the model its loads and gravity.
   explicit PinocchioArm(const Chain& chain);
   ~PinocchioArm();
   PinocchioArm(const PinocchioArm&) = delete;
@@ -30,6 +30,10 @@ class PinocchioArm {
   // integrate, joints clipped to their limits, from q (in/out) until |p - target| <= tol.
   // Returns whether it converged within max_iterations.
   bool ik(const double* target, double tol, int max_iterations, double* q);
+  // rnea: the generalized forces (dof) for q, v, a; and computeGeneralizedGravity for q. The
+  // model carries the chain's LinkInertia loads and gravity (a chain with masses only).
+  void rne(const double* q, const double* v, const double* a, double* tau);
+  void gravity(const double* q, double* tau);
 
  private:
   struct Impl;

@@ -70,7 +70,8 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
   ASSERT_TRUE(j.contains("pinocchio_available"));
   const bool pin = j["pinocchio_available"].get<bool>();
   EXPECT_EQ(pin, std::filesystem::exists(std::filesystem::path(ARMKIN_BINARY).parent_path() / "armkin-pinocchio-bench"));
-  for (const char* key : {"pinocchio_fk_ns", "pinocchio_jacobian_ns", "pinocchio_ik_us", "pinocchio_ik_solved_fraction"}) {
+  for (const char* key : {"pinocchio_fk_ns", "pinocchio_jacobian_ns", "pinocchio_ik_us", "pinocchio_ik_solved_fraction",
+                          "pinocchio_rne_ns", "pinocchio_gravity_ns"}) {
     ASSERT_TRUE(j.contains(key)) << key;
     if (pin) {
       EXPECT_GT(j[key].get<double>(), 0) << key;
@@ -78,7 +79,8 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
       EXPECT_TRUE(j[key].is_null()) << key;
     }
   }
-  for (const char* key : {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio"}) {
+  for (const char* key : {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio", "rne_vs_pinocchio",
+                          "gravity_vs_pinocchio"}) {
     ASSERT_TRUE(ratios.contains(key)) << key;
     if (pin) {
       EXPECT_GT(ratios[key].get<double>(), 0) << key;
@@ -87,6 +89,7 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
   if (pin) {
     EXPECT_FALSE(j["pinocchio_version"].get<std::string>().empty());
     EXPECT_LE(j["pinocchio_fk_agreement_m"].get<double>(), 1e-14);
+    EXPECT_LE(j["pinocchio_rne_agreement_relative"].get<double>(), 1e-9);
   } else {
     EXPECT_FALSE(j["pinocchio_note"].get<std::string>().empty());
   }

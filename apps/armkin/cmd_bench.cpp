@@ -125,8 +125,9 @@ struct BenchWithPeers {
 };
 
 constexpr const char* kPinocchioKeys[] = {"pinocchio_version", "pinocchio_fk_ns", "pinocchio_jacobian_ns", "pinocchio_ik_us",
-                                          "pinocchio_ik_solved_fraction"};
-constexpr const char* kPinocchioRatios[] = {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio"};
+                                          "pinocchio_ik_solved_fraction", "pinocchio_rne_ns", "pinocchio_gravity_ns"};
+constexpr const char* kPinocchioRatios[] = {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio",
+                                            "rne_vs_pinocchio", "gravity_vs_pinocchio"};
 
 nlohmann::json to_json(const BenchWithPeers& r) {
   nlohmann::json j = experiments::to_json(r.bench);
@@ -136,6 +137,8 @@ nlohmann::json to_json(const BenchWithPeers& r) {
   for (const char* key : kPinocchioRatios)
     j["ratios"][key] = r.pinocchio.available ? r.pinocchio.figures.at("ratios").at(key) : nlohmann::json();
   if (r.pinocchio.available) j["pinocchio_fk_agreement_m"] = r.pinocchio.figures.value("fk_agreement_m", nlohmann::json());
+  if (r.pinocchio.available)
+    j["pinocchio_rne_agreement_relative"] = r.pinocchio.figures.value("rne_agreement_relative", nlohmann::json());
   return j;
 }
 
@@ -149,13 +152,17 @@ void print_table(const BenchWithPeers& r, fmt::memory_buffer& out) {
   const nlohmann::json& q = p.at("ratios");
   fmt::format_to(std::back_inserter(out),
                  "\n  Pinocchio {} (C++, its own process; the same arm to {:.1e} m): FK {} ({} for armkin there, {}), "
-                 "Jacobian {} ({}), IK {} solving {} ({} for armkin, {})\n",
+                 "Jacobian {} ({}), IK {} solving {} ({} for armkin, {}), rnea {} ({} for armkin there, {}), "
+                 "computeGeneralizedGravity {} ({} for armkin there, {})\n",
                  p.at("pinocchio_version").get<std::string>(), p.value("fk_agreement_m", 0.0),
                  ns(p.at("pinocchio_fk_ns").get<double>()), ns(p.at("armkin_fk_ns").get<double>()),
                  ratio(q.at("fk_vs_pinocchio").get<double>()), ns(p.at("pinocchio_jacobian_ns").get<double>()),
                  ratio(q.at("jacobian_vs_pinocchio").get<double>()), us(p.at("pinocchio_ik_us").get<double>()),
                  pct(p.at("pinocchio_ik_solved_fraction").get<double>()), us(p.at("armkin_ik_us").get<double>()),
-                 ratio(q.at("ik_vs_pinocchio").get<double>()));
+                 ratio(q.at("ik_vs_pinocchio").get<double>()), ns(p.at("pinocchio_rne_ns").get<double>()),
+                 ns(p.at("armkin_rne_ns").get<double>()), ratio(q.at("rne_vs_pinocchio").get<double>()),
+                 ns(p.at("pinocchio_gravity_ns").get<double>()), ns(p.at("armkin_gravity_ns").get<double>()),
+                 ratio(q.at("gravity_vs_pinocchio").get<double>()));
 }
 
 }  // namespace

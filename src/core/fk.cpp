@@ -12,6 +12,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/text.hpp"
+#include "motions.hpp"
 #include "trig.hpp"
 
 namespace armkin {
@@ -973,6 +974,9 @@ void forward_kinematics_end_columns(const Chain& chain, const double* q, size_t 
 }
 
 namespace detail {
+void joint_motions(const Chain& chain, const double* q, double* x, double* s, double* c) {
+  motions<Col<double>>(chain, q, static_cast<int>(chain.frames().size()), x, s, c);
+}
 void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int count, double* p_WE,
                                       double* R_WE, FkSimd simd, double* lowest_z) {
   if (!fk_simd_available(simd)) throw InputError(std::string("this CPU has no ") + to_string(simd));

@@ -158,8 +158,10 @@ def test_lesson_is_the_cli_json(tmp_path):
 
 # The keys `armkin bench` adds from the Pinocchio peer's own process (apps/armkin/cmd_bench.cpp).
 PINOCCHIO_KEYS = {"pinocchio_available", "pinocchio_note", "pinocchio_version", "pinocchio_fk_ns",
-                  "pinocchio_jacobian_ns", "pinocchio_ik_us", "pinocchio_ik_solved_fraction", "pinocchio_fk_agreement_m"}
-PINOCCHIO_RATIOS = {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio"}
+                  "pinocchio_jacobian_ns", "pinocchio_ik_us", "pinocchio_ik_solved_fraction", "pinocchio_fk_agreement_m",
+                  "pinocchio_rne_ns", "pinocchio_gravity_ns", "pinocchio_rne_agreement_relative"}
+PINOCCHIO_RATIOS = {"fk_vs_pinocchio", "jacobian_vs_pinocchio", "ik_vs_pinocchio", "rne_vs_pinocchio",
+                    "gravity_vs_pinocchio"}
 
 
 def test_bench_is_the_cli_json_without_the_peer():
