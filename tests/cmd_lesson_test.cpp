@@ -90,7 +90,7 @@ void ResultsJsonCarriesEveryExperimentThisBuildHas() {
   EXPECT_EQ(ex.at("fk-diff --offsets-from text").at("offsets_from"), "text");
   EXPECT_LE(ex.at("fk-diff --offsets-from text").at("worst_position_m").get<double>(), 1e-15);
   ASSERT_TRUE(j.at("ladder").is_array());
-  EXPECT_EQ(j.at("ladder").size(), 5u);
+  EXPECT_EQ(j.at("ladder").size(), 6u);
 }
 
 void EverySvgIsWellFormedWithLabelledAxesAndData() {

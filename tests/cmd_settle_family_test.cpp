@@ -88,9 +88,18 @@ TEST(CmdSettle, Ladder) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = r.json();
   EXPECT_EQ(j["command"], "ladder");
-  ASSERT_EQ(j["rows"].size(), 4u);
+  ASSERT_EQ(j["rows"].size(), 5u);
   EXPECT_EQ(j["rows"][0]["unit"], "m");
   EXPECT_EQ(j["rows"][1]["unit"], "m/rad");
+  EXPECT_EQ(j["rows"][4]["name"], "gravity torques: ours vs MuJoCo");
+  EXPECT_EQ(j["rows"][4]["unit"], "N m");
+  EXPECT_LE(j["rows"][4]["value"].get<double>(), 1e-13);
+  EXPECT_TRUE(j["rows"][4]["lesson"].is_null());
+  // The table gives the rung no lesson figure: a dash.
+  const RunResult t = run_armkin("ladder --targets 4 --seconds 1");
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("gravity torques: ours vs MuJoCo"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find(" - N m"), std::string::npos) << t.out;
 }
 
 TEST(CmdSettle, RefusesAModelWhoseMeshesAreMissing) {

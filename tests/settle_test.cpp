@@ -313,7 +313,7 @@ TEST(Ladder, RungsClimbFromRoundingToContact) {
   c.fd_poses = 20;
   c.targets = kTargets / 2;
   const LadderResult r = run_ladder(c);
-  ASSERT_EQ(r.rows.size(), 4u);
+  ASSERT_EQ(r.rows.size(), 5u);
   EXPECT_LE(r.rows[0].value, 1e-15);                // geometry: rounding
   EXPECT_GT(r.rows[1].value, 1e-10);                // finite differences
   EXPECT_LT(r.rows[1].value, 1e-6);
@@ -321,6 +321,10 @@ TEST(Ladder, RungsClimbFromRoundingToContact) {
   EXPECT_GT(r.rows[3].value, 10 * r.rows[2].value);  // contact
   EXPECT_EQ(r.rows[0].lesson, 3.5e-16);
   EXPECT_EQ(r.rows[3].lesson, 86.3e-3);
+  // Our gravity torques against mj_rne's: rounding, and no lesson figure to compare with.
+  EXPECT_EQ(r.rows[4].unit, "N m");
+  EXPECT_LE(r.rows[4].value, 1e-13);
+  EXPECT_TRUE(std::isnan(r.rows[4].lesson));
 }
 
 }  // namespace

@@ -106,7 +106,8 @@ void print_table(const experiments::LadderResult& r, fmt::memory_buffer& out) {
              start_text(r.start));
   fmt::format_to(std::back_inserter(out), "  {:<48} {:>10} {:>10} {:<6} {}\n", "rung", "armkin", "lesson", "unit", "measured by");
   for (const auto& row : r.rows)
-    fmt::format_to(std::back_inserter(out), "  {:<48} {:>10} {:>10} {:<6} {}\n", row.name, sci(row.value), sci(row.lesson), row.unit, row.source);
+    fmt::format_to(std::back_inserter(out), "  {:<48} {:>10} {:>10} {:<6} {}\n", row.name, sci(row.value),
+                   std::isfinite(row.lesson) ? sci(row.lesson) : "-", row.unit, row.source);
 }
 
 void add_settle_family(Registry& reg) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "armkin/error.hpp"
@@ -546,11 +547,16 @@ std::vector<LessonRow> lesson_ladder(const LessonResult& r) {
                     "break, median tip move of " + std::to_string(r.broken.run.count) + " poses", fig(Id::kBreakMedian)}});
   std::vector<LessonRow> out;
   for (const auto& rung : rungs) {
-    const auto& f = lesson_figure(rung.figure);
     const double ours = rung.row.value;
+    if (!rung.figure) {  // no lesson figure to compare with: ours alone
+      out.push_back(ours_only(rung.row.name, sci(ours) + " " + rung.row.unit));
+      out.back().value = ours;
+      continue;
+    }
+    const auto& f = lesson_figure(*rung.figure);
     // Each rung prints as the lesson's own ladder does (it rounds the contact one to millimetres).
     std::string lesson_text, ours_text;
-    switch (rung.figure) {
+    switch (*rung.figure) {
       case Id::kFkWorstPosition: lesson_text = num(f.value) + " m"; break;
       case Id::kFreeMedian: lesson_text = num(1e3 * f.value) + " mm"; break;
       case Id::kFloorMedian: lesson_text = format_number("%.0f mm", 1e3 * f.value); break;
@@ -565,7 +571,7 @@ std::vector<LessonRow> lesson_ladder(const LessonResult& r) {
                 : rung.figure == Id::kBreakMedian ? format_number("%.3f m", ours)
                                                   : metres(ours);
     out.push_back(rung.figure == Id::kFkWorstPosition
-                      ? rounding_to(rung.row.name, rung.figure, ours, lesson_text, ours_text)
+                      ? rounding_to(rung.row.name, *rung.figure, ours, lesson_text, ours_text)
                       : compare(rung.row.name, f.value, ours, f.tolerance, lesson_text, ours_text));
   }
   return out;
@@ -601,6 +607,11 @@ std::vector<LadderRung> ladder_rungs(const FkDiffResult& g, const EpsSweepResult
       {Id::kFloorMedian,
        {"arm pressed into the floor", s.contact.median_gap_m, "m",
         "settle, median of " + std::to_string(s.contact.poses) + " floor-contact poses", fig(Id::kFloorMedian)}},
+      // The lesson stops at MuJoCo's physics; armkin's own gravity torques have no figure there.
+      {std::nullopt,
+       {"gravity torques: ours vs MuJoCo", s.gravity_ours_vs_mujoco_nm, "N m",
+        "settle, worst |ours - mj_rne| torque over " + std::to_string(s.solved) + " solved poses",
+        std::numeric_limits<double>::quiet_NaN()}},
   };
 }
 

@@ -151,9 +151,11 @@ struct LessonResult {
 };
 
 // The error ladder's rungs, one definition for `armkin ladder` (run_ladder) and the lesson's
-// ladder: geometry, finite differences, servo, contact, each with its figure in the table.
+// ladder: geometry, finite differences, servo, contact, each with its figure in the table; then
+// the gravity torques, ours against MuJoCo's, which the lesson has no figure for (nullopt; the
+// row's lesson is NaN).
 struct LadderRung {
-  LessonFigureId figure;
+  std::optional<LessonFigureId> figure;
   LadderRow row;
 };
 std::vector<LadderRung> ladder_rungs(const FkDiffResult& fk, const EpsSweepResult& eps, const SettleResult& settle);

@@ -188,9 +188,9 @@ struct LadderConfig {
 struct LadderRow {
   std::string name;    // what is measured
   double value = 0;    // ours
-  std::string unit;    // "m" or "m/rad"
+  std::string unit;    // "m", "m/rad" or "N m"
   std::string source;  // which experiment, and which statistic
-  double lesson = 0;   // the lesson's figure, same unit
+  double lesson = 0;   // the lesson's figure, same unit; NaN where it has none (JSON null)
 };
 
 struct LadderResult {
