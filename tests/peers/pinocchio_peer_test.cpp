@@ -1,6 +1,8 @@
 // Pinocchio's model of armkin's chain (bench/pinocchio_peer.cpp) is the same arm: its end frame
 // agrees with armkin's FK within 1e-14 m, and its frame Jacobian with armkin's, over 1000 poses,
-// on the embedded MJCF and on the makers' URDF (issue 28). Built only with the Pinocchio peer.
+// on the embedded MJCF and on the makers' URDF (issue 28); and its rnea and generalized gravity,
+// with the chain's loads, agree with armkin's inverse dynamics (issue 41). Built only with the
+// Pinocchio peer.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "armkin/dynamics.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/jacobian.hpp"
 #include "armkin/mujoco/model.hpp"
@@ -54,6 +57,42 @@ TEST(PinocchioPeer, SameArmOnTheMakersUrdf) {
   ChainSpec spec;
   spec.body = "gripper_frame_link";
   expect_same_arm(mj::load_arm(urdf, spec));
+}
+
+// The same loads and gravity: relative to max(1 N m, the pose's largest torque), as dynamics-diff.
+TEST(PinocchioPeer, SameInverseDynamicsOnTheEmbeddedMjcf) {
+  const mj::Arm arm = mj::load_arm("", ChainSpec{});
+  const Chain& chain = arm.chain;
+  peer::PinocchioArm pin(chain);
+  const int n = chain.dof();
+  DynamicsWorkspace ws(chain);
+  Rng rng(41);
+  std::vector<double> q(n), qd(n), qdd(n), ours(n), theirs(n);
+  double worst_rne = 0, worst_gravity = 0, largest_gravity = 0;
+  for (int i = 0; i < 1000; ++i) {
+    sample_q(chain, rng, q.data());
+    for (int c = 0; c < n; ++c) {
+      qd[c] = rng.uniform(-3, 3);
+      qdd[c] = rng.uniform(-10, 10);
+    }
+    inverse_dynamics(chain, ws, q.data(), qd.data(), qdd.data(), ours.data());
+    pin.rne(q.data(), qd.data(), qdd.data(), theirs.data());
+    double scale = 1, diff = 0;
+    for (int c = 0; c < n; ++c) {
+      scale = std::max(scale, std::abs(ours[c]));
+      diff = std::max(diff, std::abs(ours[c] - theirs[c]));
+    }
+    worst_rne = std::max(worst_rne, diff / scale);
+    gravity_torques(chain, ws, q.data(), ours.data());
+    pin.gravity(q.data(), theirs.data());
+    for (int c = 0; c < n; ++c) {
+      worst_gravity = std::max(worst_gravity, std::abs(ours[c] - theirs[c]));
+      largest_gravity = std::max(largest_gravity, std::abs(ours[c]));
+    }
+  }
+  EXPECT_LE(worst_rne, 1e-12);
+  EXPECT_LE(worst_gravity, 1e-12);
+  EXPECT_GT(largest_gravity, 0.1);  // the arm's weight is there to compare
 }
 
 }  // namespace
