@@ -455,7 +455,7 @@ TEST(BadInput, MemoryUnderAnAddressSpaceLimit) {
   };
   for (const std::string& args : {std::string("workspace --voxel 0.0008 --samples 1000"),
                                   std::string("workspace --voxel 0.001 --samples 1000 --threads 2"),
-                                  std::string("workspace --voxel 0.0012 --samples 1000 --usable --json")}) {
+                                  std::string("workspace --voxel 0.0011 --samples 1000 --usable --json")}) {
     SCOPED_TRACE(args);
     const RunResult r = limited("1000000", args);
     EXPECT_EQ(r.code, 2) << r.err;

@@ -452,10 +452,11 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   for (const ChainGeom& g : chain.geoms()) r.arm_geoms += g.frame >= 0;
 
   const double reach = reach_bounds(chain).radius;
-  if (config.voxel > kMaxVoxelPerReach * reach)
+  const double largest = reach / (1 / kMaxVoxelPerReach);  // divided, not times 0.1: 0.1 m / 10 is 0.01 m
+  if (config.voxel > largest)
     throw ParamError("{voxel} " + number_text(config.voxel) + " m is more than a tenth of the arm's reach (" +
                      number_text(reach) + " m), too coarse to measure a volume; use at most " +
-                     number_text(kMaxVoxelPerReach * reach) + " m");
+                     number_text(largest) + " m");
   const Grid grid = make_grid(chain, config.voxel);
   const double bytes = grid_bytes(grid, config.threads, config.maps);
   const MemoryRequest grids(bytes, "{voxel} " + number_text(config.voxel) + " m is too small: its grids need",
