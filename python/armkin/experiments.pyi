@@ -31,7 +31,7 @@ def break_(
     """`armkin break`: swap two chain offsets and measure the tip disagreement."""
 def dynamics_diff(
     model: Model = None,
-    site: str = "gripperframe",
+    site: Optional[str] = None,
     body: Optional[str] = None,
     joints: Joints = None,
     poses: int = 2000,

@@ -254,7 +254,7 @@ def public_calls(arm, kin):
     import mujoco
     model = mujoco.MjModel.from_xml_path(so101_scene())
     q, T = np.zeros(5), kin.forward_kinematics(np.zeros(5))
-    good = dict(q=q, target=[0.2, 0, 0.1], count=2, model=model, urdf_path=so101_scene(), joint_pos_deg=q,
+    good = dict(q=q, qd=q, qdd=q, kp=998.22, target=[0.2, 0, 0.1], count=2, model=model, urdf_path=so101_scene(), joint_pos_deg=q,
                 current_joint_pos=q, desired_ee_pose=T, a="a.xml", b="b.xml")
     calls = [("armkin.load", armkin.load, {}), ("armkin.from_mujoco", armkin.from_mujoco, {"model": model}),
              ("armkin.Arm", armkin.Arm, {}), ("RobotKinematics", RobotKinematics, {"urdf_path": so101_scene()})]

@@ -154,6 +154,9 @@ def test_compensate_sag_is_q_plus_gravity_over_kp(model):
         assert per_joint[1] - deg[1] == pytest.approx(998.22 / 500 * (u[1] - deg[1]), rel=1e-9)
     # The correction holds the arm up: against the sag, not zero.
     assert np.max(np.abs(kin.compensate_sag(np.zeros(5), 998.22))) > 1e-3
-    for bad in (0, -1, np.nan, [1, 2], "x"):
+    for bad in (0, -1, np.nan, [1, 2]):
         with pytest.raises(ValueError, match="kp must be one finite number > 0"):
+            kin.compensate_sag(np.zeros(5), bad)
+    for bad in ("x", "1", 1j):  # not real numbers: named as such, as Arm.fk names q
+        with pytest.raises((TypeError, ValueError), match=r"^kp "):
             kin.compensate_sag(np.zeros(5), bad)
