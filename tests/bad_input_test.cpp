@@ -1080,7 +1080,7 @@ TEST(BadInput, MissingAssetFilesDoNotBlockKinematics) {
       "<mujoco><asset><texture name='t' type='2d' file='no-such.png'/><material name='m' texture='t'/>"
       "<texture type='skybox' fileright='r.png' fileleft='l.png' fileup='u.png' filedown='d.png' filefront='f.png' "
       "fileback='b.png'/><skin file='no-such.skn'/><hfield name='h' file='no-such-terrain.png' size='1 1 1 1'/></asset>"
-      "<worldbody><geom type='hfield' hfield='h'/><body name='l1' pos='0 0 0.1'><joint name='j1' axis='0 0 1' range='-1 1'/>"
+      "<worldbody><geom type='hfield' hfield='h'/><body name='l1' pos='0 0 0.1'><joint name='j1' axis='0 0 1' limited='true' range='-1 1'/>"
       "<geom size='0.02' mass='0.1' material='m'/><site name='tip' pos='0.1 0 0'/></body></worldbody></mujoco>", "assets");
   for (const std::string command : {"fk-diff --poses 5", "jacobian-diff --poses 5", "ik --target 0.1,0,0.1"}) {
     const RunResult r = run_armkin(command + " --model " + assets + " --site tip");
