@@ -57,7 +57,9 @@ std::string slurp(const fs::path& p) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > 200) return 0;
   std::string rel(reinterpret_cast<const char*>(data), size);
-  if (rel.find('\0') != std::string::npos) return 0;
+  // No NUL (not a path) and no line break: a message quotes the path as given, and each face folds
+  // it to one line (the CLI's one_line), so the check here is on paths a message keeps whole.
+  if (rel.find_first_of(std::string("\0\n\r", 3)) != std::string::npos) return 0;
   // Stay inside the scratch folder: no absolute path, no climbing out of it.
   if (!rel.empty() && rel[0] == '/') return 0;
   if (rel.find("..") != std::string::npos && rel.find("dir/..") == std::string::npos) return 0;
