@@ -1,4 +1,4 @@
-// The lesson's published figures ("Your kinematics meets theirs", /work/shared/lesson), in one
+// The lesson's published figures ("Your kinematics meets theirs", ../shared/lesson), in one
 // table, and `run_lesson`: every experiment of the lesson with the lesson's figure beside ours.
 // `armkin lesson` (its comparison rows and the report), the error ladder (`armkin ladder` and the
 // report's ladder) and `armkin eps-sweep` all read the figures here, by name.
