@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include "armkin/simd.hpp"
 #include "armkin/spatial.hpp"
 
 namespace armkin {
@@ -108,10 +109,7 @@ namespace detail {
 // picks AVX2 at run time when the CPU has it, else the baseline (SSE2) build.
 // forward_kinematics_end_many also has an AVX-512F build (kAvx512), chosen first when the CPU has
 // it; the single-pose kernel has none.
-enum class FkSimd { kBaseline, kAvx2, kAvx512 };
-const char* to_string(FkSimd simd);  // "baseline", "avx2", "avx512"
-FkSimd fk_many_simd();               // the build forward_kinematics_end_many runs on this CPU
-bool fk_simd_available(FkSimd simd);
+// FkSimd, fk_many_simd and fk_simd_available: armkin/simd.hpp.
 // forward_kinematics(chain, q, ws, FkKernel::kFast) with the given build; throws InputError when
 // the CPU lacks it.
 void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& ws, FkSimd simd);

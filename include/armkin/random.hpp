@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "armkin/chain.hpp"
+#include "armkin/simd.hpp"
 
 namespace armkin {
 
@@ -34,6 +35,10 @@ class RngLanes {
   // of 2 * kLanes: each step gives samples i..i + 15 of one column, column after column. Drawing
   // n samples in two calls gives the same numbers as in one.
   void uniform_columns(const double* lo, const double* span, int columns, double* out, size_t stride, size_t n);
+  // The same with the given build (the same numbers in every build; a build the CPU lacks runs
+  // the widest it has below it).
+  void uniform_columns(const double* lo, const double* span, int columns, double* out, size_t stride, size_t n,
+                       detail::FkSimd simd);
 
  private:
   alignas(64) uint64_t s_[4][kLanes];

@@ -996,6 +996,12 @@ const char* to_string(FkSimd simd) { return name_of(kFkSimdNames, simd); }
 bool fk_simd_available(FkSimd simd) {
   return simd == FkSimd::kBaseline || (simd == FkSimd::kAvx2 && kHaveAvx2) || (simd == FkSimd::kAvx512 && kHaveAvx512);
 }
+std::vector<FkSimd> fk_many_simd_builds() {
+  std::vector<FkSimd> builds{FkSimd::kBaseline};
+  if (kHaveAvx2Fma) builds.push_back(FkSimd::kAvx2);
+  if (kHaveAvx512) builds.push_back(FkSimd::kAvx512);
+  return builds;
+}
 void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& ws, FkSimd simd) {
   if (simd == FkSimd::kAvx512) throw InputError("the single-pose kernel has no avx512 build; builds: baseline, avx2");
   if (!fk_simd_available(simd)) throw InputError("this CPU has no AVX2");

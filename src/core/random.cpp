@@ -51,10 +51,11 @@ static_assert(RngLanes::kLanes == 8);
 // uniforms of 32 bits (the high half for samples i..i+7, the low half for i+8..i+15): the
 // step costs twice the conversion, so this halves the steps for samples that need no more
 // resolution (2^-32 of a joint's range). Cloned for AVX-512F and AVX2 (the lane values are
-// integers and the conversion exact: every build gives the same numbers).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void uniform_lanes(
-    uint64_t (*state)[RngLanes::kLanes], const double* lo, const double* span, int columns, double* out,
-    size_t stride, size_t n) {
+// integers and the conversion exact: every build gives the same numbers). Inlined into one
+// function per build below, so that a caller can force one.
+[[gnu::always_inline]] inline void uniform_lanes(uint64_t (*state)[RngLanes::kLanes], const double* lo,
+                                                 const double* span, int columns, double* out, size_t stride,
+                                                 size_t n) {
   constexpr int kW = RngLanes::kLanes;
   U8 s0, s1, s2, s3;
   std::memcpy(&s0, state[0], sizeof(U8));
@@ -94,11 +95,38 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void uniform_lanes(
   std::memcpy(state[2], &s2, sizeof(U8));
   std::memcpy(state[3], &s3, sizeof(U8));
 }
+
+using Lanes = uint64_t (*)[RngLanes::kLanes];
+void uniform_baseline(Lanes state, const double* lo, const double* span, int columns, double* out, size_t stride,
+                      size_t n) {
+  uniform_lanes(state, lo, span, columns, out, stride, n);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void uniform_avx2(Lanes state, const double* lo, const double* span, int columns,
+                                                  double* out, size_t stride, size_t n) {
+  uniform_lanes(state, lo, span, columns, out, stride, n);
+}
+__attribute__((target("avx512f"))) void uniform_avx512(Lanes state, const double* lo, const double* span,
+                                                       int columns, double* out, size_t stride, size_t n) {
+  uniform_lanes(state, lo, span, columns, out, stride, n);
+}
+const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
+const bool kHaveAvx512 = __builtin_cpu_supports("avx512f");
+#endif
 }  // namespace
 
 void RngLanes::uniform_columns(const double* lo, const double* span, int columns, double* out, size_t stride,
                                size_t n) {
-  uniform_lanes(s_, lo, span, columns, out, stride, n);
+  uniform_columns(lo, span, columns, out, stride, n, detail::FkSimd::kAvx512);
+}
+
+void RngLanes::uniform_columns(const double* lo, const double* span, int columns, double* out, size_t stride,
+                               size_t n, detail::FkSimd simd) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (simd == detail::FkSimd::kAvx512 && kHaveAvx512) return uniform_avx512(s_, lo, span, columns, out, stride, n);
+  if (simd != detail::FkSimd::kBaseline && kHaveAvx2) return uniform_avx2(s_, lo, span, columns, out, stride, n);
+#endif
+  uniform_baseline(s_, lo, span, columns, out, stride, n);
 }
 
 Range sample_range(const Chain& chain, int c) {

@@ -14,6 +14,7 @@
 #include "armkin/chain.hpp"
 #include "armkin/experiments/params.hpp"
 #include "armkin/experiments/run_info.hpp"
+#include "armkin/voxels.hpp"
 
 namespace armkin::experiments {
 
@@ -51,6 +52,8 @@ struct WorkspaceConfig {
   // Called from the calling thread after each block of samples it bins, with the samples done
   // so far (all the threads'), and once at the end with done = total.
   std::function<void(int64_t done, int64_t total)> progress;
+  // The voxel engine's build (armkin/voxels.hpp; the best this CPU runs), for the benchmark.
+  detail::FkSimd simd = detail::fk_many_simd();
 };
 
 struct WorkspaceVolumes {
@@ -69,7 +72,7 @@ struct WorkspaceResult {
   int threads = 0;
   // The grid: voxel (ix, iy, iz) spans origin + voxel * [i, i + 1) on each axis; flags at
   // (iz * ny + iy) * nx + ix: bit 0 reached, bit 1 usable, bit 2 dexterous.
-  enum Flag : uint8_t { kReached = 1, kUsable = 2, kDexterous = 4 };
+  enum Flag : uint8_t { kReached = kVoxelReached, kUsable = kVoxelUsable, kDexterous = kVoxelDexterous };
   Vec3 origin{};
   int nx = 0, ny = 0, nz = 0;
   std::vector<uint8_t> grid;
