@@ -3,7 +3,8 @@
 //
 // How a run is compared with its golden file:
 //   - strings, booleans, integers (counts, poses, iterations, groups, indices) and array lengths:
-//     identical; a key missing on either side is a difference;
+//     identical (a rounding-level figure printed in a string, such as the ladder's "4.4e-16 N m",
+//     as the lesson's rows below); a key missing on either side is a difference;
 //   - floats: equal to a relative 1e-6 (finer than any figure the tables print);
 //   - rounding-level floats (|golden| < 1e-9: FK and Jacobian gaps against MuJoCo, IK residuals):
 //     only the threshold they sit under must hold: 1e-15, 1e-14, 1e-12 or 1e-9, the first that is
@@ -129,6 +130,9 @@ bool same_number(double golden, double now) {
   return std::abs(now - golden) <= 1e-6 * std::abs(golden);
 }
 
+void compare_words(const std::string& golden, const std::string& now, const std::string& where,
+                   std::vector<std::string>& out);
+
 void compare(const json& golden, const json& now, const std::string& path, std::vector<std::string>& out) {
   auto differ = [&](const std::string& what) {
     if (out.size() < 30) out.push_back(path + ": " + what);
@@ -158,6 +162,8 @@ void compare(const json& golden, const json& now, const std::string& path, std::
     if (golden.size() != now.size())
       return differ("golden has " + std::to_string(golden.size()) + " entries, now " + std::to_string(now.size()));
     for (size_t i = 0; i < golden.size(); ++i) compare(golden[i], now[i], path + "/" + std::to_string(i), out);
+  } else if (golden.is_string()) {  // a figure printed in a string: as the report's rows are compared
+    compare_words(golden.get<std::string>(), now.get<std::string>(), path, out);
   } else if (golden != now) {
     differ("golden " + golden.dump() + ", now " + now.dump());
   }
@@ -334,6 +340,10 @@ TEST(GoldenCompare, SeesEveryKindOfDifference) {
   d.clear();
   compare_words("2.72e-16 m, median 0.218 mm", "3.1e-16 m, median 0.219 mm", "cell", d);
   EXPECT_EQ(d.size(), 1u);  // 0.218 -> 0.219; the rounding-level gap stays under 1e-15
+  d.clear();
+  compare(json{{"gap", "6.66e-16 N m"}, {"ours", "0.27 mm"}, {"unit", "6.66e-16 N m"}},
+          json{{"gap", "4.44e-16 N m"}, {"ours", "0.28 mm"}, {"unit", "4.44e-16 N"}}, "", d);
+  EXPECT_EQ(d.size(), 2u);  // a figure in a string as in a row: 0.27 -> 0.28 and the lost "m" seen
 }
 
 // The lesson's rows: a figure, an ours or a verdict that changes is seen; the wording around the

@@ -243,6 +243,11 @@ struct LinkInertia {
   double mass = 0;                      // kg
   Vec3 com{};                           // m, in J_k
   Mat3 inertia{0, 0, 0, 0, 0, 0, 0, 0, 0};  // kg m^2, about com, axes of J_k, row-major
+  // What the gravity-only pass reads, derived from the above and the frames: the mass of this
+  // load and every later one, and this load's first moment plus the later loads' mass at the next
+  // frame's fixed origin (F_{k+1}.p; a slide's motion is added when it is known), in J_k.
+  double subtree_mass = 0;  // kg
+  Vec3 first_moment{};      // kg m
 };
 
 // Immutable once made: extract_chain builds one from a model's arrays, with_link_offsets and
@@ -301,6 +306,7 @@ class Chain {
   void build_joint_frames();
   void place_geoms(const KinematicArrays& m);
   void place_inertias(const KinematicArrays& m);
+  void sum_loads();  // LinkInertia::subtree_mass and first_moment, after the frames and loads
   struct Placement;
   Placement placement(const KinematicArrays& m) const;
 

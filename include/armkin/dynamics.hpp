@@ -17,22 +17,18 @@
 namespace armkin {
 
 // Workspace for one chain, sized in the constructor and never reallocated: per joint frame k,
-// the frame's rotation from its parent frame and origin in it (R_PJ, p_PJ), and its angular
-// velocity and acceleration and its origin's linear acceleration, each in J_k's own axes; then
-// the force and moment (about J_k's origin) that frame k's subtree needs. At rest
-// (gravity_torques) w and dw are not written. Then each frame's motion value and its sine and
-// cosine (the FK kernel's).
+// its origin in its parent frame (p_PJ, written by inverse_dynamics), and its angular velocity
+// and acceleration and its origin's linear acceleration, each in J_k's own axes (at rest,
+// gravity_torques writes only a). Then each frame's motion value and its sine and cosine (the FK
+// kernel's).
 struct DynamicsWorkspace {
   explicit DynamicsWorkspace(const Chain& chain);
   bool fits(const Chain& chain) const { return chain_shape_ == chain.shape() && w.size() == chain.frames().size(); }
 
-  std::vector<Mat3> R_PJ;   // (frames)
   std::vector<Vec3> p_PJ;   // (frames) m
   std::vector<Vec3> w;      // (frames) rad/s
   std::vector<Vec3> dw;     // (frames) rad/s^2
   std::vector<Vec3> a;      // (frames) m/s^2, gravity included (the base accelerates up by -g)
-  std::vector<Vec3> f;      // (frames) N
-  std::vector<Vec3> n;      // (frames) N m
   std::vector<double> x, sin_x, cos_x;  // (frames rounded up to 8) rad or m; the padding unread
 
  private:

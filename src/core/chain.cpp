@@ -334,6 +334,18 @@ void Chain::place_inertias(const KinematicArrays& m) {
       for (int j = 0; j < 3; ++j)
         L.inertia[3 * i + j] += p.inertia[3 * i + j] + p.mass * ((i == j ? rr : 0.0) - r[i] * r[j]);
   }
+  sum_loads();
+}
+
+void Chain::sum_loads() {
+  double later = 0;  // the mass of the loads after frame k
+  for (int k = static_cast<int>(inertias_.size()) - 1; k >= 0; --k) {
+    LinkInertia& L = inertias_[k];
+    const Vec3 next_origin = k + 1 < static_cast<int>(frames_.size()) ? frames_[k + 1].F.p : Vec3{};
+    for (int i = 0; i < 3; ++i) L.first_moment[i] = L.mass * L.com[i] + later * next_origin[i];
+    later += L.mass;
+    L.subtree_mass = later;
+  }
 }
 
 void Chain::build_joint_frames() {
@@ -683,6 +695,7 @@ Chain with_link_offsets(const Chain& chain, const std::vector<LinkOffset>& offse
   Chain out = chain;
   for (int k = 0; k < n; ++k) out.set_link_offset(k, {chain.link_offset(k).name, offsets[k].pos, offsets[k].quat});
   out.build_joint_frames();
+  out.sum_loads();  // the frames' fixed origins moved
   return out;
 }
 

@@ -8,13 +8,10 @@
 namespace armkin {
 
 DynamicsWorkspace::DynamicsWorkspace(const Chain& chain)
-    : R_PJ(chain.frames().size()),
-      p_PJ(chain.frames().size()),
+    : p_PJ(chain.frames().size()),
       w(chain.frames().size()),
       dw(chain.frames().size()),
       a(chain.frames().size()),
-      f(chain.frames().size()),
-      n(chain.frames().size()),
       x(chain.quarter_turns().size()),
       sin_x(chain.quarter_turns().size()),
       cos_x(chain.quarter_turns().size()),
@@ -22,7 +19,21 @@ DynamicsWorkspace::DynamicsWorkspace(const Chain& chain)
 
 namespace {
 
+#if defined(__GNUC__)
+#define ARMKIN_DYN_INLINE inline __attribute__((always_inline))
+#else
+#define ARMKIN_DYN_INLINE inline
+#endif
+
 Vec3 scaled(const Vec3& v, double s) { return {v[0] * s, v[1] * s, v[2] * s}; }
+
+// dst = v entry by entry: GCC otherwise assembles a Vec3 on the stack one double at a time and
+// copies it as 16 bytes, a load that stalls on the failed store-to-load forwarding.
+ARMKIN_DYN_INLINE void put(Vec3& dst, const Vec3& v) {
+  dst[0] = v[0];
+  dst[1] = v[1];
+  dst[2] = v[2];
+}
 
 void check(const Chain& chain, const DynamicsWorkspace& ws) {
   if (!chain.has_inertia())
@@ -30,51 +41,110 @@ void check(const Chain& chain, const DynamicsWorkspace& ws) {
   if (!ws.fits(chain)) throw InputError("the dynamics workspace was made for another chain");
 }
 
+// Frame k's rotation from its parent, R_PJ = F.R Rz(x), applied as its two factors in the form
+// each takes (chain.hpp's FixedTransform kinds; the FK kernel's steps): F.R as the identity, a
+// turn about x, a signed permutation (exact) or a full product, and Rz(x) as one turn of x and y
+// by the FK's own sine and cosine, only for a moving hinge. The form is a template argument, so
+// that each frame branches once and no 3x3 product is made unless F is general.
+enum class Form : int { kIdentity, kAboutX, kPermutation, kGeneral };
+
+Form form_of(const JointFrame& fr) {
+  using Kind = FixedTransform::Kind;
+  switch (fr.F.kind) {
+    case Kind::kIdentity: return Form::kIdentity;
+    case Kind::kAboutX:  // a quarter turn about x is also a permutation (column and sign set)
+      return fr.step == JointFrame::Step::kTurnQuarterX ? Form::kPermutation : Form::kAboutX;
+    case Kind::kPermutation: return Form::kPermutation;
+    default: return Form::kGeneral;
+  }
+}
+
+template <Form kForm, bool kTurns>
+struct Rotation {
+  const FixedTransform& F;
+  double c, s;
+
+  // v in P's axes -> J's: Rz(x)^T F.R^T v.
+  ARMKIN_DYN_INLINE Vec3 to_child(const Vec3& v) const {
+    const Mat3& R = F.R;
+    Vec3 u;
+    if constexpr (kForm == Form::kIdentity) {
+      u = v;
+    } else if constexpr (kForm == Form::kAboutX) {
+      u = {v[0], R[4] * v[1] + R[7] * v[2], R[5] * v[1] + R[8] * v[2]};
+    } else if constexpr (kForm == Form::kPermutation) {
+      for (int j = 0; j < 3; ++j) u[j] = F.sign[j] * v[F.column[j]];
+    } else {
+      u = rotate_transposed(R, v);
+    }
+    if constexpr (!kTurns) return u;
+    return {c * u[0] + s * u[1], c * u[1] - s * u[0], u[2]};
+  }
+
+  // u in J's axes -> P's: F.R Rz(x) u.
+  ARMKIN_DYN_INLINE Vec3 to_parent(const Vec3& u_J) const {
+    const Mat3& R = F.R;
+    Vec3 u = u_J;
+    if constexpr (kTurns) u = {c * u_J[0] - s * u_J[1], s * u_J[0] + c * u_J[1], u_J[2]};
+    if constexpr (kForm == Form::kIdentity) {
+      return u;
+    } else if constexpr (kForm == Form::kAboutX) {
+      return {u[0], R[4] * u[1] + R[5] * u[2], R[7] * u[1] + R[8] * u[2]};
+    } else if constexpr (kForm == Form::kPermutation) {
+      Vec3 v;
+      for (int j = 0; j < 3; ++j) v[F.column[j]] = F.sign[j] * u[j];
+      return v;
+    } else {
+      return rotate(R, u);
+    }
+  }
+};
+
+// Calls body(rotation) with frame k's rotation in its form.
+template <class Body>
+ARMKIN_DYN_INLINE void with_rotation(const JointFrame& fr, double c, double s, Body&& body) {
+  const bool turns = fr.coord >= 0 && !fr.slide;
+  switch (form_of(fr)) {
+    case Form::kIdentity:
+      return turns ? body(Rotation<Form::kIdentity, true>{fr.F, c, s}) : body(Rotation<Form::kIdentity, false>{fr.F, c, s});
+    case Form::kAboutX:
+      return turns ? body(Rotation<Form::kAboutX, true>{fr.F, c, s}) : body(Rotation<Form::kAboutX, false>{fr.F, c, s});
+    case Form::kPermutation:
+      return turns ? body(Rotation<Form::kPermutation, true>{fr.F, c, s})
+                   : body(Rotation<Form::kPermutation, false>{fr.F, c, s});
+    case Form::kGeneral:
+      return turns ? body(Rotation<Form::kGeneral, true>{fr.F, c, s}) : body(Rotation<Form::kGeneral, false>{fr.F, c, s});
+  }
+}
+
 // Each joint frame J_k in its parent P (the previous joint frame, the world for k = 0) is
 // F_k M_k(q): the fixed transform, then the turn about, or the move along, J_k's z axis, by the
 // FK kernel's own motions (the same sines and cosines). A forward pass carries velocities and
 // accelerations out along the chain in each frame's own axes, a backward pass sums the forces each
 // frame's subtree needs, and each coordinate's generalized force is the z component of its
-// frame's moment (hinge) or force (slide). Without kMoving (gravity alone) every velocity and
-// acceleration but the base's -g is zero, and the terms made of them are left out, not computed
-// as zeros.
-template <bool kMoving>
-void rne(const Chain& chain, DynamicsWorkspace& ws, const double* q, const double* qd, const double* qdd,
-         double* tau) {
-  const std::vector<JointFrame>& frames = chain.frames();
-  const std::vector<LinkInertia>& loads = chain.inertias();
-  const int nf = static_cast<int>(frames.size());
-  detail::joint_motions(chain, q, ws.x.data(), ws.sin_x.data(), ws.cos_x.data());
+// frame's moment (hinge) or force (slide).
+void rne_moving(const Chain& chain, DynamicsWorkspace& ws, const double* qd, const double* qdd, double* tau) {
+  const JointFrame* frames = chain.frames().data();
+  const LinkInertia* loads = chain.inertias().data();
+  const int nf = static_cast<int>(chain.frames().size());
   const Vec3& g = chain.gravity();
   Vec3 w_P{}, dw_P{}, a_P{-g[0], -g[1], -g[2]};
   for (int k = 0; k < nf; ++k) {
     const JointFrame& fr = frames[k];
     const int c = fr.coord;
-    Mat3& R = ws.R_PJ[k];
-    Vec3& p = ws.p_PJ[k];
-    R = fr.F.R;
-    p = fr.F.p;
-    if (c >= 0 && fr.slide) {
-      p = add(p, scaled(Vec3{R[2], R[5], R[8]}, ws.x[k]));
-    } else if (c >= 0) {
-      const double ct = ws.cos_x[k], st = ws.sin_x[k];
-      for (int i = 0; i < 3; ++i) {  // R <- R Rz(x)
-        const double r0 = R[3 * i], r1 = R[3 * i + 1];
-        R[3 * i] = r0 * ct + r1 * st;
-        R[3 * i + 1] = r1 * ct - r0 * st;
-      }
-    }
-    if constexpr (!kMoving) {  // only gravity, carried into J_k's axes
-      ws.a[k] = a_P = rotate_transposed(R, a_P);
-      continue;
-    }
+    Vec3 p = fr.F.p;
+    if (c >= 0 && fr.slide) p = add(p, scaled(Vec3{fr.F.R[2], fr.F.R[5], fr.F.R[8]}, ws.x[k]));
+    put(ws.p_PJ[k], p);
     const double v = c >= 0 && qd ? qd[c] : 0.0;
     const double acc = c >= 0 && qdd ? qdd[c] : 0.0;
     // The origin's acceleration, carried rigidly from P, then in J_k's axes.
     const Vec3 a_O = add(a_P, add(cross(dw_P, p), cross(w_P, cross(w_P, p))));
-    Vec3 w_J = rotate_transposed(R, w_P);
-    Vec3 dw_J = rotate_transposed(R, dw_P);
-    Vec3 a_J = rotate_transposed(R, a_O);
+    Vec3 w_J, dw_J, a_J;
+    with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) {
+      w_J = R.to_child(w_P);
+      dw_J = R.to_child(dw_P);
+      a_J = R.to_child(a_O);
+    });
     if (c >= 0 && fr.slide) {  // z (v) moves the origin: Coriolis 2 w x z v, and z acc
       const Vec3 wz = cross(w_J, Vec3{0, 0, v});
       a_J = {a_J[0] + 2 * wz[0], a_J[1] + 2 * wz[1], a_J[2] + 2 * wz[2] + acc};
@@ -82,35 +152,62 @@ void rne(const Chain& chain, DynamicsWorkspace& ws, const double* q, const doubl
       dw_J = {dw_J[0] + w_J[1] * v, dw_J[1] - w_J[0] * v, dw_J[2] + acc};
       w_J[2] += v;
     }
-    ws.w[k] = w_P = w_J;
-    ws.dw[k] = dw_P = dw_J;
-    ws.a[k] = a_P = a_J;
+    put(ws.w[k], w_J);
+    put(ws.dw[k], dw_J);
+    put(ws.a[k], a_J);
+    put(w_P, w_J);
+    put(dw_P, dw_J);
+    put(a_P, a_J);
   }
   Vec3 f_child{}, n_child{};  // the subtree after frame k, in J_k's axes, the moment about J_k's origin
   for (int k = nf - 1; k >= 0; --k) {
     const LinkInertia& L = loads[k];
-    Vec3 f, n;
-    if constexpr (kMoving) {
-      const Vec3& w = ws.w[k];
-      const Vec3& dw = ws.dw[k];
-      // The load's centre: m a_c; about it, I dw + w x I w.
-      const Vec3 a_c = add(ws.a[k], add(cross(dw, L.com), cross(w, cross(w, L.com))));
-      const Vec3 F = scaled(a_c, L.mass);
-      const Vec3 N = add(rotate(L.inertia, dw), cross(w, rotate(L.inertia, w)));
-      f = add(F, f_child);
-      n = add(add(N, cross(L.com, F)), n_child);
-    } else {  // at rest: m a at the centre, no moment about it
-      const Vec3 F = scaled(ws.a[k], L.mass);
-      f = add(F, f_child);
-      n = add(cross(L.com, F), n_child);
-    }
-    ws.f[k] = f;
-    ws.n[k] = n;
+    const Vec3& w = ws.w[k];
+    const Vec3& dw = ws.dw[k];
+    // The load's centre: m a_c; about it, I dw + w x I w.
+    const Vec3 a_c = add(ws.a[k], add(cross(dw, L.com), cross(w, cross(w, L.com))));
+    const Vec3 F = scaled(a_c, L.mass);
+    const Vec3 N = add(rotate(L.inertia, dw), cross(w, rotate(L.inertia, w)));
+    const Vec3 f = add(F, f_child);
+    const Vec3 n = add(add(N, cross(L.com, F)), n_child);
     const JointFrame& fr = frames[k];
     if (fr.coord >= 0) tau[fr.coord] = fr.slide ? f[2] : n[2];
     // Into the parent's axes, the moment about the parent's origin.
-    f_child = rotate(ws.R_PJ[k], f);
-    n_child = add(rotate(ws.R_PJ[k], n), cross(ws.p_PJ[k], f_child));
+    with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) {
+      f_child = R.to_parent(f);
+      n_child = add(R.to_parent(n), cross(ws.p_PJ[k], f_child));
+    });
+  }
+}
+
+// At rest every acceleration is the base's -g, carried into each frame's axes (a_k), and the
+// subtree after frame k only weighs: its force is subtree_mass a_k and its moment about J_k's
+// origin S_k x a_k, with S_k its first moment about that origin. S_k is the load's own first
+// moment plus the later loads' at the next origin (LinkInertia::first_moment, a slide's motion
+// added here), plus S_{k+1} turned into J_k's axes: one rotation per frame each way.
+void rne_gravity(const Chain& chain, DynamicsWorkspace& ws, double* tau) {
+  const JointFrame* frames = chain.frames().data();
+  const LinkInertia* loads = chain.inertias().data();
+  const int nf = static_cast<int>(chain.frames().size());
+  const Vec3& g = chain.gravity();
+  Vec3 a_P{-g[0], -g[1], -g[2]};
+  for (int k = 0; k < nf; ++k) {
+    with_rotation(frames[k], ws.cos_x[k], ws.sin_x[k], [&](const auto& R) { a_P = R.to_child(a_P); });
+    put(ws.a[k], a_P);
+  }
+  Vec3 S_child{};  // S_{k+1} in J_k's axes
+  for (int k = nf - 1; k >= 0; --k) {
+    const LinkInertia& L = loads[k];
+    const JointFrame& fr = frames[k];
+    Vec3 S = add(L.first_moment, S_child);
+    if (k + 1 < nf && frames[k + 1].slide && frames[k + 1].coord >= 0) {  // the next origin moved along F's z
+      const JointFrame& next = frames[k + 1];
+      const double d = loads[k + 1].subtree_mass * ws.x[k + 1];
+      S = add(S, scaled(Vec3{next.F.R[2], next.F.R[5], next.F.R[8]}, d));
+    }
+    const Vec3& a = ws.a[k];
+    if (fr.coord >= 0) tau[fr.coord] = fr.slide ? L.subtree_mass * a[2] : S[0] * a[1] - S[1] * a[0];
+    with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) { S_child = R.to_parent(S); });
   }
 }
 
@@ -119,12 +216,14 @@ void rne(const Chain& chain, DynamicsWorkspace& ws, const double* q, const doubl
 void inverse_dynamics(const Chain& chain, DynamicsWorkspace& ws, const double* q, const double* qd,
                       const double* qdd, double* tau) {
   check(chain, ws);
-  rne<true>(chain, ws, q, qd, qdd, tau);
+  detail::joint_motions(chain, q, ws.x.data(), ws.sin_x.data(), ws.cos_x.data());
+  rne_moving(chain, ws, qd, qdd, tau);
 }
 
 void gravity_torques(const Chain& chain, DynamicsWorkspace& ws, const double* q, double* tau) {
   check(chain, ws);
-  rne<false>(chain, ws, q, nullptr, nullptr, tau);
+  detail::joint_motions(chain, q, ws.x.data(), ws.sin_x.data(), ws.cos_x.data());
+  rne_gravity(chain, ws, tau);
 }
 
 void armature_torques(const Chain& chain, const double* qdd, double* tau) {

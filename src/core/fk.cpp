@@ -974,7 +974,17 @@ void forward_kinematics_end_columns(const Chain& chain, const double* q, size_t 
 }
 
 namespace detail {
+#if ARMKIN_FK_AVX2
+// The same lanes' values four at a time (sin_cos_lanes gives each lane the scalar result).
+__attribute__((target("avx2"))) void joint_motions_avx2(const Chain& chain, const double* q, double* x, double* s,
+                                                        double* c) {
+  motions<Col4>(chain, q, static_cast<int>(chain.frames().size()), x, s, c);
+}
+#endif
 void joint_motions(const Chain& chain, const double* q, double* x, double* s, double* c) {
+#if ARMKIN_FK_AVX2
+  if (kHaveAvx2) return joint_motions_avx2(chain, q, x, s, c);
+#endif
   motions<Col<double>>(chain, q, static_cast<int>(chain.frames().size()), x, s, c);
 }
 void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int count, double* p_WE,
