@@ -123,7 +123,7 @@ ARMKIN_DYN_INLINE void with_rotation(const JointFrame& fr, double c, double s, B
 // accelerations out along the chain in each frame's own axes, a backward pass sums the forces each
 // frame's subtree needs, and each coordinate's generalized force is the z component of its
 // frame's moment (hinge) or force (slide).
-void rne_moving(const Chain& chain, DynamicsWorkspace& ws, const double* qd, const double* qdd, double* tau) {
+ARMKIN_DYN_INLINE void rne_moving_kernel(const Chain& chain, DynamicsWorkspace& ws, const double* qd, const double* qdd, double* tau) {
   const JointFrame* frames = chain.frames().data();
   const LinkInertia* loads = chain.inertias().data();
   const int nf = static_cast<int>(chain.frames().size());
@@ -211,12 +211,33 @@ void rne_gravity(const Chain& chain, DynamicsWorkspace& ws, double* tau) {
   }
 }
 
+// Baseline x86-64 and, chosen at run time, an AVX2 build of the moving pass: the same IEEE
+// operations (no FMA: ISO C++ mode does not contract, AVX2 alone has none), so the same bits, with
+// the three-vector arithmetic paired into wider instructions (about 10 % off the SO-101's RNE; the
+// gravity pass gained nothing so).
+void rne_moving(const Chain& chain, DynamicsWorkspace& ws, const double* qd, const double* qdd, double* tau) {
+  rne_moving_kernel(chain, ws, qd, qdd, tau);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+#define ARMKIN_DYN_AVX2 1
+__attribute__((target("avx2"))) void rne_moving_avx2(const Chain& chain, DynamicsWorkspace& ws, const double* qd,
+                                                     const double* qdd, double* tau) {
+  rne_moving_kernel(chain, ws, qd, qdd, tau);
+}
+const bool kAvx2 = __builtin_cpu_supports("avx2");
+#else
+#define ARMKIN_DYN_AVX2 0
+#endif
+
 }  // namespace
 
 void inverse_dynamics(const Chain& chain, DynamicsWorkspace& ws, const double* q, const double* qd,
                       const double* qdd, double* tau) {
   check(chain, ws);
   detail::joint_motions(chain, q, ws.x.data(), ws.sin_x.data(), ws.cos_x.data());
+#if ARMKIN_DYN_AVX2
+  if (kAvx2) return rne_moving_avx2(chain, ws, qd, qdd, tau);
+#endif
   rne_moving(chain, ws, qd, qdd, tau);
 }
 
