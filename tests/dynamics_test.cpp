@@ -269,6 +269,50 @@ TEST(Dynamics, DisabledGravityIsZero) {
   EXPECT_LE(w.rne, kRneTol);
 }
 
+// The gravity pass (subtree masses and first moments summed at extraction) and the moving pass at
+// zero velocity and acceleration are two computations of one thing: they agree on every arm kind,
+// and on a chain whose link offsets were changed after extraction (the sums must follow them).
+TEST(Dynamics, GravityPassAgreesWithTheMovingPassAfterNewLinkOffsets) {
+  const auto agree = [](const Chain& chain, const std::string& what) {
+    DynamicsWorkspace ws(chain);
+    const int n = chain.dof();
+    std::vector<double> q(n), at_rest(n), gravity(n);
+    Rng rng(11);
+    double worst = 0;
+    for (int k = 0; k < 200; ++k) {
+      sample_q(chain, rng, q.data());
+      inverse_dynamics(chain, ws, q.data(), nullptr, nullptr, at_rest.data());
+      gravity_torques(chain, ws, q.data(), gravity.data());
+      worst = std::max(worst, relative_gap(gravity, at_rest));
+    }
+    EXPECT_LE(worst, kGravityTol) << what;
+    EXPECT_GT(scale_of(gravity), 0) << what;
+  };
+  const mj::ModelPtr so101 = mj::load_model(test::embedded_so101());
+  const Chain chain = extract_chain(mj::kinematic_arrays(so101.get()), {});
+  agree(chain, "so101");
+  std::vector<LinkOffset> offsets;
+  for (int i = 0; i < chain.num_link_offsets(); ++i) {
+    LinkOffset o = chain.link_offset(i);
+    for (double& x : o.pos) x *= 1.3;
+    offsets.push_back(o);
+  }
+  const Chain longer = with_link_offsets(chain, offsets);
+  agree(longer, "so101, link offsets 1.3 times as long");
+  // The new offsets move the loads' frames: the torques are not the original chain's.
+  DynamicsWorkspace ws(chain), ws_longer(longer);
+  std::vector<double> q(chain.dof(), 0.4), a(chain.dof()), b(chain.dof());
+  gravity_torques(chain, ws, q.data(), a.data());
+  gravity_torques(longer, ws_longer, q.data(), b.data());
+  EXPECT_GT(relative_gap(a, b), 1e-6);
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    const mj::ModelPtr m = test::load_xml(inertial_trap_xml(seed));
+    agree(extract_chain(mj::kinematic_arrays(m.get()), to_site("tip")), "inertial trap " + std::to_string(seed));
+    const mj::ModelPtr t = test::load_xml(test::trap_model_xml(seed));
+    agree(extract_chain(mj::kinematic_arrays(t.get()), to_site("tip")), "trap " + std::to_string(seed));
+  }
+}
+
 // Gravity torques are the gradient of the potential energy -g . sum(m_b xipos_b) (MuJoCo's
 // kinematics place the centres; mj_rne is not used), by a central difference.
 TEST(Dynamics, GravityIsTheGradientOfThePotential) {
