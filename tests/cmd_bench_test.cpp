@@ -64,6 +64,34 @@ TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
   EXPECT_DOUBLE_EQ(ratios["workspace_overhead"].get<double>(),
                    j["workspace_map_s"].get<double>() / j["workspace_bare_fk_s"].get<double>());
   EXPECT_EQ(j["workspace_samples"].get<int64_t>(), 100000);  // --quick
+  // Per SIMD build (#43): baseline always, avx2 with AVX2 and FMA, avx512f with AVX-512F; each
+  // ratio from the figures beside it, and the default build's workspace figures out's own.
+  const auto& by_isa = j["ratios_by_isa"];
+  const auto& figures = j["figures_by_isa"];
+  ASSERT_TRUE(by_isa.contains("baseline"));
+  EXPECT_EQ(by_isa.contains("avx2"), !j["batch_fk_avx2_poses_per_s_1"].is_null());
+  for (const auto& [isa, f] : figures.items()) {
+    ASSERT_TRUE(by_isa.contains(isa)) << isa;
+    const auto& q = by_isa[isa];
+    EXPECT_GT(f["batch_fk_poses_per_s_1"].get<double>(), 0) << isa;
+    EXPECT_DOUBLE_EQ(q["batch_simd_speedup"].get<double>(),
+                     f["batch_fk_poses_per_s_1"].get<double>() * j["fk_ns"].get<double>() * 1e-9) << isa;
+    EXPECT_DOUBLE_EQ(q["workspace_overhead"].get<double>(),
+                     f["workspace_map_s"].get<double>() / f["workspace_bare_fk_s"].get<double>()) << isa;
+    if (isa == "avx512f") {  // the single-pose kernel has no AVX-512F build
+      EXPECT_TRUE(q["batch_jacobian_speedup"].is_null());
+    } else {
+      EXPECT_DOUBLE_EQ(q["batch_jacobian_speedup"].get<double>(),
+                       f["batch_jacobian_per_s_1"].get<double>() * j["fk_jacobian_ns"].get<double>() * 1e-9) << isa;
+    }
+    if (isa == (j["batch_fk_simd"].get<std::string>() == "avx512" ? "avx512f" : j["batch_fk_simd"].get<std::string>())) {
+      EXPECT_EQ(f["workspace_map_s"].get<double>(), j["workspace_map_s"].get<double>());
+    }
+    if (isa == "avx2") {
+      EXPECT_EQ(f["batch_fk_poses_per_s_1"].get<double>(), j["batch_fk_avx2_poses_per_s_1"].get<double>());
+    }
+  }
+  EXPECT_EQ(by_isa.size(), figures.size());
   EXPECT_GT(j["batch_fk_rotations_poses_per_s_2"].get<double>(), 0);
   // Pinocchio (#28), from armkin-pinocchio-bench beside the binary: in a build that has it, every
   // key is a positive figure and the ratios are the peer's own; else each is null and a note says why.

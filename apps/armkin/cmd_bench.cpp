@@ -37,6 +37,21 @@ void print_batch_ratios(const experiments::BenchResult& r, fmt::memory_buffer& o
                  r.batch_thread_scaling_compute(), r.workspace_samples, r.workspace_overhead());
 }
 
+// The batch's ratios for each SIMD build this CPU runs (#43), side by side.
+void print_isa_ratios(const experiments::BenchResult& r, fmt::memory_buffer& out) {
+  if (r.by_isa.empty()) return;
+  fmt::format_to(std::back_inserter(out), "  {:<34}", "by SIMD build (what a CPU with it sees)");
+  for (const auto& f : r.by_isa) fmt::format_to(std::back_inserter(out), " {:>10}", f.isa);
+  const auto row = [&](const char* label, auto ratio_of) {
+    fmt::format_to(std::back_inserter(out), "\n  {:<34}", label);
+    for (const auto& f : r.by_isa) fmt::format_to(std::back_inserter(out), " {:>10}", cell("%.2fx", ratio_of(f)));
+  };
+  row("  batch FK, 1 thread x single-pose", [&](const auto& f) { return r.batch_simd_speedup(f); });
+  row("  workspace over bare batch FK", [&](const auto& f) { return r.workspace_overhead(f); });
+  row("  Jacobians, 1 thread x single-pose", [&](const auto& f) { return r.batch_jacobian_speedup(f); });
+  fmt::format_to(std::back_inserter(out), "\n");
+}
+
 }  // namespace
 
 void print_table(const experiments::BenchResult& r, fmt::memory_buffer& out) {
@@ -70,6 +85,7 @@ void print_table(const experiments::BenchResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "  batch FK ({} poses a run, {} build): {:.1f} M poses/s on 1 thread, {:.1f} M poses/s on 2 threads\n",
              r.batch_poses, r.batch_fk_simd, 1e-6 * r.batch_fk_poses_per_s_1, 1e-6 * r.batch_fk_poses_per_s_2);
   print_batch_ratios(r, out);
+  print_isa_ratios(r, out);
   fmt::format_to(std::back_inserter(out), "\n  MuJoCo: copy qpos + mj_kinematics (every body, geom and site of the model); for the\n"
              "  Jacobian, + mj_comPos + mj_jacSite. KDL: ChainFkSolverPos_recursive, ChainJntToJacSolver,\n"
              "  ChainIkSolverPos_LMA (position-only weights, eps 1e-5) from a zero seed. armkin: only\n"

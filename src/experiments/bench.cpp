@@ -163,6 +163,19 @@ bool within_limits(const Chain& chain, const double* q) {
 
 void check_bench_count(int value, const char* name) { check_count(name, value, kMaxBenchCount); }
 
+// The ISA's name in ratios_by_isa: the instruction set the build needs (AVX-512F, not "avx512").
+const char* isa_name(detail::FkSimd simd) {
+  return simd == detail::FkSimd::kAvx512 ? "avx512f" : detail::to_string(simd);
+}
+// out.by_isa's entry for the build, added (in the order of the calls) when new.
+BenchResult::IsaFigures& isa_figures(BenchResult& out, detail::FkSimd simd) {
+  for (BenchResult::IsaFigures& f : out.by_isa)
+    if (f.isa == isa_name(simd)) return f;
+  out.by_isa.push_back({});
+  out.by_isa.back().isa = isa_name(simd);
+  return out.by_isa.back();
+}
+
 // batch_fk's work as a pool job on 2 threads (the same kernel, claims and schedule), each claim
 // timed: the poses each thread computed and the seconds it spent on them, by slot (0: the caller,
 // 1: the worker).
@@ -190,10 +203,25 @@ struct TimedFkJob {
   }
 };
 
-// The workspace's overhead over the bare batch FK (#29): workspace_map on `samples` samples
-// without the floor test, and batch_fk over as many poses (qb, count poses, run again and again:
-// the kernel's inputs stay in cache as the workspace's blocks do), both on 2 threads, the runs
-// interleaved, medians.
+// The bare batch FK with a given build, as batch_fk runs it (the same claims and schedule).
+struct SimdFkJob {
+  const Chain* chain;
+  const double* q;
+  double* p;
+  detail::FkSimd simd;
+  static void run(const void* context, BatchWorkspace::Slot&, int begin, int end) {
+    const SimdFkJob& j = *static_cast<const SimdFkJob*>(context);
+    const size_t at = static_cast<size_t>(begin);
+    detail::forward_kinematics_end_many_simd(*j.chain, j.q + j.chain->dof() * at, end - begin, j.p + 3 * at, nullptr,
+                                             j.simd);
+  }
+};
+
+// The workspace's overhead over the bare batch FK (#29), for each build (#43): workspace_map on
+// `samples` samples without the floor test, and the batch FK over as many poses (qb, count poses,
+// run again and again: the kernel's inputs stay in cache as the workspace's blocks do), both on 2
+// threads with the build, the runs interleaved (every build's pair in each repetition), medians.
+// The default build's pair is out's own.
 void time_workspace_overhead(const mj::Arm& arm, const BenchConfig& config, const std::vector<double>& qb, int count,
                              BenchResult& out) {
   const Chain& chain = arm.chain;
@@ -205,30 +233,46 @@ void time_workspace_overhead(const mj::Arm& arm, const BenchConfig& config, cons
   wc.ik_targets = 0;  // and no maps, as `armkin workspace` without --out
   BatchWorkspace batch(chain, kThreads);
   std::vector<double> p(3 * static_cast<size_t>(count));
-  const auto bare = [&] {
+  const std::vector<detail::FkSimd> builds = detail::fk_many_simd_builds();
+  const auto bare = [&](detail::FkSimd simd) {
     for (int64_t done = 0; done < config.workspace_samples; done += count) {
       const int m = static_cast<int>(std::min<int64_t>(count, config.workspace_samples - done));
-      batch_fk(chain, batch, qb.data(), m, p.data(), nullptr);
+      const SimdFkJob job{&chain, qb.data(), p.data(), simd};
+      batch.run(&SimdFkJob::run, &job, m, kBatchFkChunk, BatchWorkspace::Schedule::kGuided);
       g_sink = g_sink + p[0];
     }
   };
-  const auto map = [&] { g_sink = g_sink + workspace_map(chain, arm.arrays, wc).reachable.all; };
-  bare();
-  map();
-  std::vector<double> t_bare, t_map;
+  const auto map = [&](detail::FkSimd simd) {
+    wc.simd = simd;
+    g_sink = g_sink + workspace_map(chain, arm.arrays, wc).reachable.all;
+  };
+  for (detail::FkSimd simd : builds) {
+    bare(simd);
+    map(simd);
+  }
+  std::vector<std::vector<double>> t_bare(builds.size()), t_map(builds.size());
   for (int r = 0; r < config.workspace_repetitions; ++r) {
-    auto t0 = Clock::now();
-    bare();
-    auto t1 = Clock::now();
-    t_bare.push_back(seconds(t0, t1));
-    t0 = Clock::now();
-    map();
-    t1 = Clock::now();
-    t_map.push_back(seconds(t0, t1));
+    for (size_t k = 0; k < builds.size(); ++k) {
+      auto t0 = Clock::now();
+      bare(builds[k]);
+      auto t1 = Clock::now();
+      t_bare[k].push_back(seconds(t0, t1));
+      t0 = Clock::now();
+      map(builds[k]);
+      t1 = Clock::now();
+      t_map[k].push_back(seconds(t0, t1));
+    }
   }
   out.workspace_samples = config.workspace_samples;
-  out.workspace_bare_fk_s = median(t_bare);
-  out.workspace_map_s = median(t_map);
+  for (size_t k = 0; k < builds.size(); ++k) {
+    BenchResult::IsaFigures& f = isa_figures(out, builds[k]);
+    f.workspace_bare_fk_s = median(t_bare[k]);
+    f.workspace_map_s = median(t_map[k]);
+    if (builds[k] == detail::fk_many_simd()) {
+      out.workspace_bare_fk_s = f.workspace_bare_fk_s;
+      out.workspace_map_s = f.workspace_map_s;
+    }
+  }
 }
 
 }  // namespace
@@ -382,13 +426,16 @@ BenchResult run_bench(const BenchConfig& config) {
     std::vector<double> qb(static_cast<size_t>(count) * n), p(3 * static_cast<size_t>(count));
     for (int i = 0; i < count; ++i)
       std::copy(q_of(i % config.poses), q_of(i % config.poses) + n, &qb[static_cast<size_t>(i) * n]);
-    // 1 and 2 threads, and the AVX2 build on 1 thread, timed in turn within each repetition, so
-    // that a change of the machine's speed falls on all of them alike. Each timed 2-thread call
-    // follows an untimed one, as in a loop of batches: the worker is awake (it spins briefly
-    // after a run), not asleep since the 1-thread call.
+    // 1 and 2 threads, and each SIMD build on 1 thread (the batch FK, then pose by pose the
+    // Jacobian of the first `poses` poses), timed in turn within each repetition, so that a
+    // change of the machine's speed falls on all of them alike. Each timed 2-thread call follows
+    // an untimed one, as in a loop of batches: the worker is awake (it spins briefly after a
+    // run), not asleep since the 1-thread call.
     BatchWorkspace one(chain, 1), two(chain, 2);
-    const bool avx2 = detail::fk_simd_available(detail::FkSimd::kAvx2) && detail::fk_many_simd() != detail::FkSimd::kAvx2;
-    std::vector<double> t1, t2, rate2_computing, t_avx2;
+    const std::vector<detail::FkSimd> builds = detail::fk_many_simd_builds();
+    std::vector<double> t1, t2, rate2_computing;
+    std::vector<std::vector<double>> t_isa(builds.size()), t_jac(builds.size());
+    const int jac_count = config.poses;
     for (int r = -1; r < config.batch_repetitions; ++r) {  // r = -1: untimed, to warm up
       const auto timed = [&](std::vector<double>& t, auto&& f) {
         const auto t0 = Clock::now();
@@ -405,20 +452,30 @@ BenchResult run_bench(const BenchConfig& config) {
         two.run(&TimedFkJob::run, &job, count, kBatchFkChunk, BatchWorkspace::Schedule::kGuided);
         if (r >= 0) rate2_computing.push_back(job.computing_rate());
       }
-      if (avx2)
-        timed(t_avx2, [&] {
-          detail::forward_kinematics_end_many_simd(chain, qb.data(), count, p.data(), nullptr, detail::FkSimd::kAvx2);
+      for (size_t k = 0; k < builds.size(); ++k) {
+        timed(t_isa[k], [&] {
+          detail::forward_kinematics_end_many_simd(chain, qb.data(), count, p.data(), nullptr, builds[k]);
         });
+        if (builds[k] == detail::FkSimd::kAvx512) continue;  // no single-pose build
+        timed(t_jac[k], [&] {
+          for (int i = 0; i < jac_count; ++i) {
+            detail::forward_kinematics_simd(chain, q_of(i), fk, builds[k]);
+            jacobian(chain, fk, jacp.data(), jacr.data());
+            g_sink = g_sink + jacp[0];
+          }
+        });
+      }
     }
     out.batch_fk_poses_per_s_1 = count / median(t1);
     out.batch_fk_poses_per_s_2 = count / median(t2);
     out.batch_fk_compute_poses_per_s_2 = median(rate2_computing);
-    if (avx2)
-      out.batch_fk_avx2_poses_per_s_1 = count / median(t_avx2);
-    else if (detail::fk_many_simd() == detail::FkSimd::kAvx2)  // the 1-thread figure is the AVX2 build's
-      out.batch_fk_avx2_poses_per_s_1 = out.batch_fk_poses_per_s_1;
-    else
-      out.batch_fk_avx2_poses_per_s_1 = std::numeric_limits<double>::quiet_NaN();
+    out.batch_fk_avx2_poses_per_s_1 = std::numeric_limits<double>::quiet_NaN();
+    for (size_t k = 0; k < builds.size(); ++k) {
+      BenchResult::IsaFigures& f = isa_figures(out, builds[k]);
+      f.batch_fk_poses_per_s_1 = count / median(t_isa[k]);
+      f.batch_jacobian_per_s_1 = t_jac[k].empty() ? kNaN : jac_count / median(t_jac[k]);
+      if (builds[k] == detail::FkSimd::kAvx2) out.batch_fk_avx2_poses_per_s_1 = f.batch_fk_poses_per_s_1;
+    }
     {
       BatchWorkspace batch(chain, 2);
       std::vector<double> R(9 * static_cast<size_t>(count));

@@ -75,6 +75,19 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
   j["ratios"]["batch_thread_scaling"] = r.batch_thread_scaling();
   j["ratios"]["batch_thread_scaling_compute"] = r.batch_thread_scaling_compute();
   j["ratios"]["workspace_overhead"] = r.workspace_overhead();
+  // Per SIMD build (#43): the same ratios, and the figures behind them.
+  nlohmann::json by_isa = nlohmann::json::object(), figures = nlohmann::json::object();
+  for (const auto& f : r.by_isa) {
+    by_isa[f.isa] = {{"batch_simd_speedup", r.batch_simd_speedup(f)},
+                     {"workspace_overhead", r.workspace_overhead(f)},
+                     {"batch_jacobian_speedup", r.batch_jacobian_speedup(f)}};
+    figures[f.isa] = {{"batch_fk_poses_per_s_1", f.batch_fk_poses_per_s_1},
+                      {"workspace_map_s", f.workspace_map_s},
+                      {"workspace_bare_fk_s", f.workspace_bare_fk_s},
+                      {"batch_jacobian_per_s_1", f.batch_jacobian_per_s_1}};
+  }
+  j["ratios_by_isa"] = by_isa;
+  j["figures_by_isa"] = figures;
   return j;
 }
 

@@ -89,6 +89,19 @@ struct BenchResult {
   // samples, and of batch_fk over as many poses (the batch_poses array, run again and again).
   int64_t workspace_samples = 0;
   double workspace_map_s = 0, workspace_bare_fk_s = 0;
+  // The batch's figures for each SIMD build the batch FK runs on this CPU (#43), narrowest first,
+  // measured in the same turns as the figures above: what a CPU with only that build would see.
+  struct IsaFigures {
+    std::string isa;                   // "baseline", "avx2" or "avx512f"
+    double batch_fk_poses_per_s_1 = 0;  // forward_kinematics_end_many with this build, 1 thread
+    // workspace_map with this build, and the bare batch FK of as many poses with it, 2 threads, s
+    double workspace_map_s = 0, workspace_bare_fk_s = 0;
+    // forward_kinematics + jacobian pose after pose with this build of the single-pose kernel, 1
+    // thread (batch_jacobian's work), Jacobians/s; NaN for avx512f (the single-pose kernel has no
+    // such build)
+    double batch_jacobian_per_s_1 = 0;
+  };
+  std::vector<IsaFigures> by_isa;
   // Batch FK with the rotations too (what Python's arm.fk(Q) computes), 2 threads, poses/s: the
   // C++ side of bench/python_bench.py's python_batch_vs_cpp.
   double batch_fk_rotations_poses_per_s_2 = 0;
@@ -109,6 +122,11 @@ struct BenchResult {
   // kernel, the ceiling of batch_thread_scaling (their quotient is the pool's share of the call).
   double batch_thread_scaling_compute() const { return batch_fk_compute_poses_per_s_2 / batch_fk_poses_per_s_1; }
   double workspace_overhead() const { return workspace_map_s / workspace_bare_fk_s; }
+  // by_isa's ratios: the build's batch rate times the single-pose time of the default build, its
+  // workspace over its bare batch FK, its Jacobians' rate times fk_jacobian_ns.
+  double batch_simd_speedup(const IsaFigures& f) const { return f.batch_fk_poses_per_s_1 * fk_ns * 1e-9; }
+  double workspace_overhead(const IsaFigures& f) const { return f.workspace_map_s / f.workspace_bare_fk_s; }
+  double batch_jacobian_speedup(const IsaFigures& f) const { return f.batch_jacobian_per_s_1 * fk_jacobian_ns * 1e-9; }
 };
 
 // Throws InputError for a count below 1 or a bad chain.
