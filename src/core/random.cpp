@@ -42,73 +42,91 @@ RngLanes::RngLanes(uint64_t seed) {
 }
 
 namespace {
-using U8 = uint64_t __attribute__((vector_size(64)));
-using D8 = double __attribute__((vector_size(64)));
 static_assert(RngLanes::kLanes == 8);
 
 // xoshiro256** on eight lanes; x * 5 and x * 9 as shifts and adds (no 64-bit vector multiply
 // before AVX-512DQ), which is the same product modulo 2^64. Each step's 64 bits a lane make two
 // uniforms of 32 bits (the high half for samples i..i+7, the low half for i+8..i+15): the
 // step costs twice the conversion, so this halves the steps for samples that need no more
-// resolution (2^-32 of a joint's range). Cloned for AVX-512F and AVX2 (the lane values are
-// integers and the conversion exact: every build gives the same numbers). Inlined into one
+// resolution (2^-32 of a joint's range). The eight lanes are held in registers of U's width
+// (eight lanes in one AVX-512F register, two of four in AVX2, four of two in SSE2): GCC lowered
+// a 64-byte vector type in an AVX2 build through the stack, and the draws took more of the
+// workspace's time than the FK kernel (42 % against 40 %, perf record). The lanes are
+// independent and the conversion exact, so every build gives the same numbers. Inlined into one
 // function per build below, so that a caller can force one.
+template <class U, class D>
 [[gnu::always_inline]] inline void uniform_lanes(uint64_t (*state)[RngLanes::kLanes], const double* lo,
                                                  const double* span, int columns, double* out, size_t stride,
                                                  size_t n) {
-  constexpr int kW = RngLanes::kLanes;
-  U8 s0, s1, s2, s3;
-  std::memcpy(&s0, state[0], sizeof(U8));
-  std::memcpy(&s1, state[1], sizeof(U8));
-  std::memcpy(&s2, state[2], sizeof(U8));
-  std::memcpy(&s3, state[3], sizeof(U8));
+  constexpr int kL = RngLanes::kLanes;
+  constexpr int kW = sizeof(U) / sizeof(uint64_t);  // lanes a register
+  constexpr int kParts = kL / kW;
+  static_assert(kL % kW == 0 && sizeof(D) == sizeof(U));
+  U s0[kParts], s1[kParts], s2[kParts], s3[kParts];
+  for (int k = 0; k < kParts; ++k) {
+    std::memcpy(&s0[k], state[0] + k * kW, sizeof(U));
+    std::memcpy(&s1[k], state[1] + k * kW, sizeof(U));
+    std::memcpy(&s2[k], state[2] + k * kW, sizeof(U));
+    std::memcpy(&s3[k], state[3] + k * kW, sizeof(U));
+  }
   constexpr uint64_t kMantissa32 = 0x000ffffffff00000ULL;  // mantissa bits 20..51
   constexpr uint64_t kOne = 0x3ff0000000000000ULL;
-  for (size_t i = 0; i < n; i += 2 * kW) {
+  for (size_t i = 0; i < n; i += 2 * kL) {
     for (int c = 0; c < columns; ++c) {
-      const U8 m5 = (s1 << 2) + s1;
-      const U8 r7 = (m5 << 7) | (m5 >> 57);
-      const U8 result = (r7 << 3) + r7;
-      const U8 t = s1 << 17;
-      s2 ^= s0;
-      s3 ^= s1;
-      s1 ^= s2;
-      s0 ^= s3;
-      s2 ^= t;
-      s3 = (s3 << 45) | (s3 >> 19);
-      // 32 bits at the top of the mantissa of a double in [1, 2), minus 1: exact, no integer
-      // conversion.
-      const U8 high = ((result >> 12) & kMantissa32) | kOne;
-      const U8 low = ((result << 20) & kMantissa32) | kOne;
-      D8 uh, ul;
-      std::memcpy(&uh, &high, sizeof(D8));
-      std::memcpy(&ul, &low, sizeof(D8));
-      const D8 vh = lo[c] + span[c] * (uh - 1.0);
-      const D8 vl = lo[c] + span[c] * (ul - 1.0);
       double* row = out + static_cast<size_t>(c) * stride + i;
-      std::memcpy(row, &vh, sizeof(D8));
-      std::memcpy(row + kW, &vl, sizeof(D8));
+#pragma GCC unroll 4
+      for (int k = 0; k < kParts; ++k) {
+        const U m5 = (s1[k] << 2) + s1[k];
+        const U r7 = (m5 << 7) | (m5 >> 57);
+        const U result = (r7 << 3) + r7;
+        const U t = s1[k] << 17;
+        s2[k] ^= s0[k];
+        s3[k] ^= s1[k];
+        s1[k] ^= s2[k];
+        s0[k] ^= s3[k];
+        s2[k] ^= t;
+        s3[k] = (s3[k] << 45) | (s3[k] >> 19);
+        // 32 bits at the top of the mantissa of a double in [1, 2), minus 1: exact, no integer
+        // conversion.
+        const U high = ((result >> 12) & kMantissa32) | kOne;
+        const U low = ((result << 20) & kMantissa32) | kOne;
+        D uh, ul;
+        std::memcpy(&uh, &high, sizeof(D));
+        std::memcpy(&ul, &low, sizeof(D));
+        const D vh = lo[c] + span[c] * (uh - 1.0);
+        const D vl = lo[c] + span[c] * (ul - 1.0);
+        std::memcpy(row + k * kW, &vh, sizeof(D));
+        std::memcpy(row + kL + k * kW, &vl, sizeof(D));
+      }
     }
   }
-  std::memcpy(state[0], &s0, sizeof(U8));
-  std::memcpy(state[1], &s1, sizeof(U8));
-  std::memcpy(state[2], &s2, sizeof(U8));
-  std::memcpy(state[3], &s3, sizeof(U8));
+  for (int k = 0; k < kParts; ++k) {
+    std::memcpy(state[0] + k * kW, &s0[k], sizeof(U));
+    std::memcpy(state[1] + k * kW, &s1[k], sizeof(U));
+    std::memcpy(state[2] + k * kW, &s2[k], sizeof(U));
+    std::memcpy(state[3] + k * kW, &s3[k], sizeof(U));
+  }
 }
+using U2 = uint64_t __attribute__((vector_size(16)));
+using D2 = double __attribute__((vector_size(16)));
+using U4 = uint64_t __attribute__((vector_size(32)));
+using D4 = double __attribute__((vector_size(32)));
+using U8 = uint64_t __attribute__((vector_size(64)));
+using D8 = double __attribute__((vector_size(64)));
 
 using Lanes = uint64_t (*)[RngLanes::kLanes];
 void uniform_baseline(Lanes state, const double* lo, const double* span, int columns, double* out, size_t stride,
                       size_t n) {
-  uniform_lanes(state, lo, span, columns, out, stride, n);
+  uniform_lanes<U2, D2>(state, lo, span, columns, out, stride, n);
 }
 #if defined(__x86_64__) && defined(__GNUC__)
 __attribute__((target("avx2"))) void uniform_avx2(Lanes state, const double* lo, const double* span, int columns,
                                                   double* out, size_t stride, size_t n) {
-  uniform_lanes(state, lo, span, columns, out, stride, n);
+  uniform_lanes<U4, D4>(state, lo, span, columns, out, stride, n);
 }
 __attribute__((target("avx512f"))) void uniform_avx512(Lanes state, const double* lo, const double* span,
                                                        int columns, double* out, size_t stride, size_t n) {
-  uniform_lanes(state, lo, span, columns, out, stride, n);
+  uniform_lanes<U8, D8>(state, lo, span, columns, out, stride, n);
 }
 const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
 const bool kHaveAvx512 = __builtin_cpu_supports("avx512f");
