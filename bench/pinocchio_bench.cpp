@@ -11,7 +11,8 @@
 // zero pose, on the same 200 targets, to 1 um. Inverse dynamics: rnea against inverse_dynamics
 // (random velocities in [-3, 3] rad/s and accelerations in [-10, 10] rad/s^2), and
 // computeGeneralizedGravity against gravity_torques, after the torques agree within 1e-9 relative
-// over the poses (else exit 1). Times are the median of 7 rounds over all inputs.
+// over the poses (else exit 1). Each pair is timed in rounds, in turns (in_turns below): the times
+// are the medians over rounds, and each ratio the median of the rounds' ratios.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,17 +33,41 @@ using namespace armkin;
 
 namespace {
 
-template <class F>
-double median_ns_per_call(int calls, int rounds, F&& f) {
-  std::vector<double> t;
-  f(0);
-  for (int r = 0; r < rounds; ++r) {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// armkin's and Pinocchio's call timed in rounds, in turns (issue 43): each round is one pass of
+// `calls` calls of each, back to back (a fraction of a second apart: the VM changes speed within
+// seconds), the order swapped every round; each figure is the median over rounds of the mean
+// time per call, and the ratio the median of the rounds' ratios (Pinocchio's time over armkin's),
+// as the MuJoCo and KDL ratios of `armkin bench` are. One untimed pass of each first.
+struct InTurns {
+  double armkin_ns, pin_ns, ratio;
+};
+template <class A, class P>
+InTurns in_turns(int calls, int rounds, A&& armkin, P&& pin) {
+  const auto pass = [calls](auto& f) {
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < calls; ++i) f(i);
-    t.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls);
+    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls;
+  };
+  pass(armkin);
+  pass(pin);
+  std::vector<double> a(rounds), p(rounds), ratio(rounds);
+  for (int r = 0; r < rounds; ++r) {
+    if (r % 2 == 0) {
+      a[r] = pass(armkin);
+      p[r] = pass(pin);
+    } else {
+      p[r] = pass(pin);
+      a[r] = pass(armkin);
+    }
+    ratio[r] = p[r] / a[r];
   }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  return {median(a), median(p), median(ratio)};
 }
 
 volatile double g_sink = 0;
@@ -56,7 +81,9 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--quick") == 0) quick = true;
     else model = argv[i];
   }
-  const int kPoses = 1000, kTargets = quick ? 20 : 200, kRounds = quick ? 3 : 7;
+  // Rounds: a pass over the poses is about 0.1 ms a side, over the IK targets a few ms for armkin
+  // and a few hundred for Pinocchio.
+  const int kPoses = 1000, kTargets = quick ? 20 : 200, kRounds = quick ? 5 : 41, kIkRounds = quick ? 3 : 7;
   constexpr double kTol = 1e-6;
   constexpr int kPinIterations = 1000;
   try {
@@ -89,24 +116,28 @@ int main(int argc, char** argv) {
       return 1;
     }
 
-    const double armkin_fk = median_ns_per_call(kPoses, kRounds, [&](int i) {
-      forward_kinematics_end(chain, &q[i * n], ws);
-      g_sink = ws.p_WE[0];
-    });
-    const double pin_fk = median_ns_per_call(kPoses, kRounds, [&](int i) {
-      pin.fk(&q[i * n], p, R);
-      g_sink = p[0];
-    });
+    const InTurns fk = in_turns(
+        kPoses, kRounds,
+        [&](int i) {
+          forward_kinematics_end(chain, &q[i * n], ws);
+          g_sink = ws.p_WE[0];
+        },
+        [&](int i) {
+          pin.fk(&q[i * n], p, R);
+          g_sink = p[0];
+        });
     std::vector<double> jacp(3 * n), jacr(3 * n), jac(6 * n);
-    const double armkin_jac = median_ns_per_call(kPoses, kRounds, [&](int i) {
-      forward_kinematics(chain, &q[i * n], ws);
-      jacobian(chain, ws, jacp.data(), jacr.data());
-      g_sink = jacp[0];
-    });
-    const double pin_jac = median_ns_per_call(kPoses, kRounds, [&](int i) {
-      pin.jacobian(&q[i * n], jac.data());
-      g_sink = jac[0];
-    });
+    const InTurns jacobian_t = in_turns(
+        kPoses, kRounds,
+        [&](int i) {
+          forward_kinematics(chain, &q[i * n], ws);
+          jacobian(chain, ws, jacp.data(), jacr.data());
+          g_sink = jacp[0];
+        },
+        [&](int i) {
+          pin.jacobian(&q[i * n], jac.data());
+          g_sink = jac[0];
+        });
 
     // Inverse dynamics, checked first like the FK: relative to max(1 N m, the pose's largest torque).
     std::vector<double> qd(kPoses * n), qdd(kPoses * n), tau(n), tau_pin(n);
@@ -138,22 +169,26 @@ int main(int argc, char** argv) {
                    worst_rne);
       return 1;
     }
-    const double armkin_rne = median_ns_per_call(kPoses, kRounds, [&](int i) {
-      inverse_dynamics(chain, dyn, &q[i * n], &qd[i * n], &qdd[i * n], tau.data());
-      g_sink = tau[0];
-    });
-    const double pin_rne = median_ns_per_call(kPoses, kRounds, [&](int i) {
-      pin.rne(&q[i * n], &qd[i * n], &qdd[i * n], tau_pin.data());
-      g_sink = tau_pin[0];
-    });
-    const double armkin_gravity = median_ns_per_call(kPoses, kRounds, [&](int i) {
-      gravity_torques(chain, dyn, &q[i * n], tau.data());
-      g_sink = tau[0];
-    });
-    const double pin_gravity = median_ns_per_call(kPoses, kRounds, [&](int i) {
-      pin.gravity(&q[i * n], tau_pin.data());
-      g_sink = tau_pin[0];
-    });
+    const InTurns rne = in_turns(
+        kPoses, kRounds,
+        [&](int i) {
+          inverse_dynamics(chain, dyn, &q[i * n], &qd[i * n], &qdd[i * n], tau.data());
+          g_sink = tau[0];
+        },
+        [&](int i) {
+          pin.rne(&q[i * n], &qd[i * n], &qdd[i * n], tau_pin.data());
+          g_sink = tau_pin[0];
+        });
+    const InTurns gravity = in_turns(
+        kPoses, kRounds,
+        [&](int i) {
+          gravity_torques(chain, dyn, &q[i * n], tau.data());
+          g_sink = tau[0];
+        },
+        [&](int i) {
+          pin.gravity(&q[i * n], tau_pin.data());
+          g_sink = tau_pin[0];
+        });
 
     IkOptions options;
     options.tolerance = kTol;
@@ -168,18 +203,21 @@ int main(int argc, char** argv) {
       qi = zero;
       pin_solved += pin.ik(t.p_WE.data(), kTol, kPinIterations, qi.data());
     }
-    const double armkin_ik = median_ns_per_call(kTargets, kRounds, [&](int i) {
-      solve_ik(chain, targets[i], zero.data(), options, iws, out);
-      g_sink = out.q[0];
-    }) / 1e3;
-    const double pin_ik = median_ns_per_call(kTargets, kRounds, [&](int i) {
-      qi = zero;
-      pin.ik(targets[i].p_WE.data(), kTol, kPinIterations, qi.data());
-      g_sink = qi[0];
-    }) / 1e3;
+    const InTurns ik = in_turns(
+        kTargets, kIkRounds,
+        [&](int i) {
+          solve_ik(chain, targets[i], zero.data(), options, iws, out);
+          g_sink = out.q[0];
+        },
+        [&](int i) {
+          qi = zero;
+          pin.ik(targets[i].p_WE.data(), kTol, kPinIterations, qi.data());
+          g_sink = qi[0];
+        });
 
     std::printf(
         "{\"model\": \"%s\", \"poses\": %d, \"targets\": %d, \"tolerance_m\": %g, \"fk_agreement_m\": %.3g,\n"
+        " \"rounds\": %d, \"ik_rounds\": %d,\n"
         " \"pinocchio_version\": \"%s\", \"pinocchio_fk_ns\": %.2f, \"pinocchio_jacobian_ns\": %.2f,\n"
         " \"pinocchio_ik_us\": %.3f, \"pinocchio_ik_solved_fraction\": %.4f,\n"
         " \"pinocchio_rne_ns\": %.2f, \"pinocchio_gravity_ns\": %.2f, \"rne_agreement_relative\": %.3g,\n"
@@ -187,10 +225,10 @@ int main(int argc, char** argv) {
         " \"armkin_rne_ns\": %.2f, \"armkin_gravity_ns\": %.2f,\n"
         " \"ratios\": {\"fk_vs_pinocchio\": %.3f, \"jacobian_vs_pinocchio\": %.3f, \"ik_vs_pinocchio\": %.3f,\n"
         "            \"rne_vs_pinocchio\": %.3f, \"gravity_vs_pinocchio\": %.3f}}\n",
-        arm.model_path.c_str(), kPoses, kTargets, kTol, worst, peer::PinocchioArm::version().c_str(), pin_fk, pin_jac,
-        pin_ik, double(pin_solved) / kTargets, pin_rne, pin_gravity, worst_rne, armkin_fk, armkin_jac, armkin_ik,
-        double(armkin_solved) / kTargets, armkin_rne, armkin_gravity, pin_fk / armkin_fk, pin_jac / armkin_jac,
-        pin_ik / armkin_ik, pin_rne / armkin_rne, pin_gravity / armkin_gravity);
+        arm.model_path.c_str(), kPoses, kTargets, kTol, worst, kRounds, kIkRounds, peer::PinocchioArm::version().c_str(),
+        fk.pin_ns, jacobian_t.pin_ns, ik.pin_ns / 1e3, double(pin_solved) / kTargets, rne.pin_ns, gravity.pin_ns, worst_rne,
+        fk.armkin_ns, jacobian_t.armkin_ns, ik.armkin_ns / 1e3, double(armkin_solved) / kTargets, rne.armkin_ns,
+        gravity.armkin_ns, fk.ratio, jacobian_t.ratio, ik.ratio, rne.ratio, gravity.ratio);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "armkin-pinocchio-bench: %s\n", e.what());
     return 2;

@@ -21,7 +21,35 @@ RATIOS = {
     "FK + Jacobian vs mj_jacSite": lambda r: r["mj_jacobian_ns"] / r["fk_jacobian_ns"],
     "FK + Jacobian vs KDL": lambda r: r["kdl_jacobian_ns"] / r["fk_jacobian_ns"],
     "IK vs KDL LMA": lambda r: r["kdl_lma_us"] / r["ik_us"],
+    # The batch's ratios (#29; the workspace's inverted, so that higher is better for every row),
+    # and the Pinocchio peer's (#28, #43): null where a build has no peer.
+    "batch SIMD speed-up": lambda r: r["ratios"]["batch_simd_speedup"],
+    "batch 2 threads over 1": lambda r: r["ratios"]["batch_thread_scaling"],
+    "bare batch FK over workspace": lambda r: 1 / r["ratios"]["workspace_overhead"],
+    "FK vs Pinocchio": lambda r: r["ratios"]["fk_vs_pinocchio"],
+    "FK + Jacobian vs Pinocchio": lambda r: r["ratios"]["jacobian_vs_pinocchio"],
+    "IK vs Pinocchio": lambda r: r["ratios"]["ik_vs_pinocchio"],
+    "RNE vs Pinocchio": lambda r: r["ratios"]["rne_vs_pinocchio"],
+    "gravity vs Pinocchio": lambda r: r["ratios"]["gravity_vs_pinocchio"],
 }
+
+# Each SIMD build's (#43; absent from a build before ratios_by_isa).
+for _isa in ("baseline", "avx2", "avx512f"):
+    RATIOS[f"{_isa}: batch SIMD speed-up"] = lambda r, i=_isa: r["ratios_by_isa"][i]["batch_simd_speedup"]
+    RATIOS[f"{_isa}: bare FK over workspace"] = lambda r, i=_isa: 1 / r["ratios_by_isa"][i]["workspace_overhead"]
+
+
+def values(f, runs):
+    """f of each run that has its figures (a missing key or a null is left out)."""
+    out = []
+    for r in runs:
+        try:
+            v = f(r)
+        except (KeyError, TypeError, ZeroDivisionError):
+            continue
+        if v is not None:
+            out.append(v)
+    return out
 
 
 def bench(binary, quick):
@@ -65,16 +93,17 @@ def main():
         if not old and not new:
             continue
         print(f"{name}: old {len(old)}, new {len(new)}")
-        print(f"  {'median ratio':30} {'old':>8} {'new':>8} {'change':>8}")
+        print(f"  {'median ratio':34} {'old':>8} {'new':>8} {'change':>8}")
         for label, f in RATIOS.items():
-            mo = statistics.median(map(f, old)) if old else float("nan")
-            mn = statistics.median(map(f, new)) if new else float("nan")
-            change = 100 * (mn / mo - 1)
-            judged = in_group is not None and len(old) >= 3 and len(new) >= 3
+            vo, vn = values(f, old), values(f, new)
+            mo = statistics.median(vo) if vo else float("nan")
+            mn = statistics.median(vn) if vn else float("nan")
+            change = 100 * (mn / mo - 1) if vo and vn else float("nan")
+            judged = in_group is not None and len(vo) >= 3 and len(vn) >= 3
             flag = ""
             if judged and change < -a.limit:
                 flag, failed = "  DROP", True
-            print(f"  {label:30} {mo:8.2f} {mn:8.2f} {change:+7.1f}%{flag}")
+            print(f"  {label:34} {mo:8.2f} {mn:8.2f} {change:+7.1f}%{flag}")
     return 1 if failed else 0
 
 
