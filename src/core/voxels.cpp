@@ -77,7 +77,7 @@ struct alignas(64) Tally {  // a cache line of its own: the threads write their 
   std::vector<uint32_t> top, top_usable, side, side_usable;
   int64_t usable = 0, dexterous = 0;
   std::vector<double> q, p, R, lowest;  // q: kSub samples in columns; p: their x, y and z columns
-  Cells cells;  // the sub-block being binned
+  Cells cells[2];  // the sub-block being staged, and the one before it, binned after it
 };
 
 struct Run {
@@ -262,6 +262,16 @@ void bin(const Run& run, Tally& t, Cells& c) {
   t.dexterous += dexterous;
 }
 
+// Asks for the bitmap words that binning c will write (the voxel index path; the maps' path
+// leaves it to the binning).
+void prefetch_words(const Run& run, const Tally& t, const Cells& c) {
+  if (!run.voxel_index) return;
+  const uint64_t* reached = t.bits[0].data();
+  const int32_t* voxel = c.voxel.data();
+  for (int i = 0; i < c.n; ++i)
+    if (voxel[i] >= 0) __builtin_prefetch(reached + (voxel[i] >> 6), 1);
+}
+
 // Samples [lo, hi) of block b into t (lo, hi within the block): block b's samples come from an
 // RngLanes seeded from (seed, b), so every sample is the same whichever thread draws it, and the
 // map the same for any thread count (the tallies are sums and unions).
@@ -275,7 +285,10 @@ void run_block(const Run& run, Tally& t, int64_t b, int64_t lo, int64_t hi) {
                                  : (flags ? (maps ? bin<true, true, false> : bin<true, false, false>)
                                           : (maps ? bin<false, true, false> : bin<false, false, false>));
   // Every sub-block from the block's start is drawn (the stream's order), the ones before
-  // `first` only to be dropped.
+  // `first` only to be dropped. Each is binned one sub-block late, its bitmap words prefetched
+  // when its cells are made: the draws and the kernel of the next sub-block hide the words'
+  // trip from the shared cache (a thread's bitmap is 0.7 MB at 5 mm, beyond Zen 3's 512 KB L2).
+  Cells* pending = nullptr;
   for (int s0 = 0; s0 < last; s0 += kSub) {
     rng.uniform_columns(run.lo.data(), run.span.data(), dof, t.q.data(), kSub, kSub, run.config->simd);
     const int a = std::max(first, s0) - s0, n = std::min(last, s0 + kSub) - s0 - a;  // used: [a, a + n)
@@ -284,9 +297,13 @@ void run_block(const Run& run, Tally& t, int64_t b, int64_t lo, int64_t hi) {
     detail::forward_kinematics_end_columns_simd(chain, t.q.data() + a, kSub, n, p, p + kSub, p + 2 * kSub,
                                                 run.dexterous ? t.R.data() : nullptr, run.config->simd,
                                                 run.usable ? t.lowest.data() : nullptr);
-    stage(run, t, t.cells, n);
-    binning(run, t, t.cells);
+    Cells& c = t.cells[(s0 / kSub) & 1];
+    stage(run, t, c, n);
+    prefetch_words(run, t, c);
+    if (pending) binning(run, t, *pending);
+    pending = &c;
   }
+  if (pending) binning(run, t, *pending);
 }
 
 // One phase's samples [begin, end) as a pool job over its blocks: item k is block b0 + k.
@@ -446,12 +463,13 @@ VoxelCounts sample_voxels(const Chain& chain, const VoxelGrid& grid, const Voxel
     t.p.resize(3 * kSub);
     t.R.resize(s.dexterous ? 9 * kSub : 0);
     t.lowest.resize(s.usable ? kSub : 0);
-    Cells& c = t.cells;
-    c.side_at.resize(s.maps ? kSub : 0);
-    c.layer.resize(run.voxel_index ? 0 : kSub);
-    c.voxel.resize(run.voxel_index ? kSub : 0);
-    c.top_at.resize(run.voxel_index ? 0 : kSub);
-    c.flag.resize(kSub);
+    for (Cells& c : t.cells) {
+      c.side_at.resize(s.maps ? kSub : 0);
+      c.layer.resize(run.voxel_index ? 0 : kSub);
+      c.voxel.resize(run.voxel_index ? kSub : 0);
+      c.top_at.resize(run.voxel_index ? 0 : kSub);
+      c.flag.resize(kSub);
+    }
   }
   // Three phases (samples up to 1/4, 1/2, all), the voxels counted after each.
   const int64_t ends[3] = {s.samples / 4, s.samples / 2, s.samples};
