@@ -19,7 +19,8 @@ if [ "${1:-}" = "--tool" ]; then tool=1; shift; fi
 
 # What the build and the tool need; the configure also finds the test libraries (small), so that
 # --tool and the full set-up share one configuration.
-debs=(build-essential cmake pkg-config ccache libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+# (CLI11 is vendored: third_party/CLI11.)
+debs=(build-essential cmake pkg-config ccache libeigen3-dev nlohmann-json3-dev libfmt-dev
       libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev libtinyxml2-dev liburdfdom-dev
       libosmesa6 zlib1g-dev libpng-dev python3 python3-dev python3-venv)
 # What only the tests use: Debian's MuJoCo 2.2.2 (the sanitized pass), chromium (the report test),
