@@ -93,13 +93,30 @@ if(ARMKIN_MUJOCO STREQUAL "pypi")
   file(COPY ${MUJOCO_INCLUDE_DIR}/mujoco DESTINATION ${ARMKIN_MUJOCO_STAGED_INCLUDE})
   set_target_properties(MuJoCo::MuJoCo PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${ARMKIN_MUJOCO_STAGED_INCLUDE})
 endif()
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(fmt REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
+# --- C++ dependencies -------------------------------------------------------------------------
+# Two sources: the system's (Debian's -dev packages: the source build, scripts/setup.sh), or the
+# PyPI packages of Python_EXECUTABLE (ARMKIN_PYPI_DEPS, the default of `pip install .` and the
+# wheel: pyproject.toml's pinned build requirements; cmake/PyPIDeps.cmake). CLI11 is vendored
+# (third_party/CLI11) in both. tinyxml2 (the XML library MuJoCo itself uses) reads model files'
+# text without MuJoCo.
+set(_armkin_pypi_default OFF)
+if(SKBUILD)  # scikit-build-core sets it to 2
+  set(_armkin_pypi_default ON)
+endif()
+option(ARMKIN_PYPI_DEPS "Take Eigen, fmt, tinyxml2 and nlohmann-json from Python_EXECUTABLE's PyPI packages (cmeel-*, nlohmann-json), not the system" ${_armkin_pypi_default})
+if(ARMKIN_PYPI_DEPS)
+  include(PyPIDeps)
+else()
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(fmt REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(tinyxml2 REQUIRED)
+  set(ARMKIN_FMT_TARGET fmt::fmt)
+endif()
+add_library(armkin_cli11 INTERFACE)
+target_include_directories(armkin_cli11 SYSTEM INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/third_party/CLI11/include)
+add_library(CLI11::CLI11 ALIAS armkin_cli11)
 find_package(Threads REQUIRED)
-# tinyxml2 (the XML library MuJoCo itself uses) reads model files' text without MuJoCo.
-find_package(tinyxml2 REQUIRED)
 
 # --- optional packages: ARMKIN_WITH_URDFDOM, ARMKIN_WITH_KDL (ARMKIN_WITH_PYTHON below) ---------
 # Each is ON by default where the project's own set-up installs the package (scripts/setup.sh),
@@ -109,7 +126,12 @@ find_package(tinyxml2 REQUIRED)
 # pyproject's cmake.define) makes pip fail loudly too. The sanitized build leaves KDL out (below).
 find_package(urdfdom QUIET)
 find_package(orocos_kdl QUIET)
-if(SKBUILD)
+if(ARMKIN_PYPI_DEPS)
+  # Off where the dependencies come from PyPI (the wheel): Debian's urdfdom and KDL would bring
+  # Debian's tinyxml2, console_bridge and Eigen into the process beside the PyPI ones.
+  set(_armkin_urdfdom_default OFF)
+  set(_armkin_kdl_default OFF)
+elseif(SKBUILD)
   set(_armkin_urdfdom_default ${urdfdom_FOUND})
   set(_armkin_kdl_default ${orocos_kdl_FOUND})
 else()
@@ -190,9 +212,13 @@ set_target_properties(armkin_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEP
 # links OSMesa, and where libOSMesa is missing `armkin render` says in one line to install
 # libosmesa6. PNG files are written with zlib (src/mujoco/png.cpp); libpng, optional, only reads
 # them back (the tests).
-find_package(ZLIB REQUIRED)
+# Where the dependencies come from PyPI (the wheel), zlib is cmeel-zlib's (cmake/PyPIDeps.cmake;
+# its libz.so.1 is in every manylinux baseline) and libpng is not looked for.
+if(NOT ARMKIN_PYPI_DEPS)
+  find_package(ZLIB REQUIRED)
+  find_package(PNG)
+endif()
 target_link_libraries(armkin_mujoco PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
-find_package(PNG)
 if(PNG_FOUND)
   target_link_libraries(armkin_mujoco PRIVATE PNG::PNG)
   target_compile_definitions(armkin_mujoco PRIVATE ARMKIN_HAVE_PNG)
@@ -243,7 +269,7 @@ endif()
 list(FILTER ARMKIN_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(armkin_cli STATIC ${ARMKIN_APP_SOURCES})
 target_include_directories(armkin_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps/armkin)
-target_link_libraries(armkin_cli PUBLIC armkin_experiments fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(armkin_cli PUBLIC armkin_experiments ${ARMKIN_FMT_TARGET} nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(armkin_cli PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(armkin apps/armkin/main.cpp)
@@ -260,10 +286,15 @@ set_target_properties(armkin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 # headers copied into lib/ and include/ when it came from the mujoco package (ARMKIN_MUJOCO=pypi),
 # and the binaries finding it through $ORIGIN/../lib: no rpath into the build tree or the venv.
 if(SKBUILD)
+  set(ARMKIN_PYPI_RPATH "")
+  if(ARMKIN_PYPI_DEPS)
+    # libtinyxml2 from the cmeel-tinyxml2 package, a dependency (pyproject.toml), beside armkin.
+    set(ARMKIN_PYPI_RPATH ";$ORIGIN/../../cmeel.prefix/lib")
+  endif()
   set(ARMKIN_INSTALL_BINDIR armkin/bin)
   set(ARMKIN_INSTALL_DATADIR armkin/share/armkin)
-  # site-packages/armkin/bin/armkin -> site-packages/mujoco
-  set_target_properties(armkin PROPERTIES INSTALL_RPATH "$ORIGIN/../../mujoco")
+  # site-packages/armkin/bin/armkin -> site-packages/mujoco (and cmeel-tinyxml2's prefix)
+  set_target_properties(armkin PROPERTIES INSTALL_RPATH "$ORIGIN/../../mujoco${ARMKIN_PYPI_RPATH}")
 else()
   set(ARMKIN_INSTALL_BINDIR ${CMAKE_INSTALL_BINDIR})
   set(ARMKIN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/armkin)

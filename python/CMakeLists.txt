@@ -32,7 +32,8 @@ set_target_properties(armkin_python PROPERTIES
 # beside armkin in site-packages (the library `import mujoco` loads); in a cmake --install
 # prefix, the copy in lib/.
 if(SKBUILD)
-  set_target_properties(armkin_python PROPERTIES INSTALL_RPATH "$ORIGIN/../mujoco")
+  string(REPLACE "$ORIGIN/../../" "$ORIGIN/../" _module_pypi_rpath "${ARMKIN_PYPI_RPATH}")
+  set_target_properties(armkin_python PROPERTIES INSTALL_RPATH "$ORIGIN/../mujoco${_module_pypi_rpath}")
 else()
   file(RELATIVE_PATH _module_to_lib ${CMAKE_INSTALL_PREFIX}/${ARMKIN_PYTHON_PACKAGE_DIR}
        ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
