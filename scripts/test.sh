@@ -11,7 +11,9 @@ export ARMKIN_REQUIRE_ALL=1
 scripts/setup.sh build
 # The Python suite (python_pytest) runs once, on the package as pip installs it: pip-test.sh.
 (cd build && ctest --output-on-failure -j"$jobs" -E '^python_pytest$')
-# The package as pip installs it, tested from a fresh venv (a few minutes: ccache has build/'s objects).
+# The Python package from PyPI alone: the self-contained wheel (scripts/wheel.sh, Debian's headers
+# hidden), `pip install .` in a fresh venv, and the suite against the wheel with Debian's
+# libraries hidden where it first runs (scripts/pip-test.sh).
 scripts/pip-test.sh
 # The benchmarks are timings: the sanitized pass builds the suite without them.
 scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DARMKIN_SANITIZE=ON -DARMKIN_MUJOCO=system -DARMKIN_BUILD_BENCH=OFF
