@@ -31,6 +31,8 @@ export CMAKE_ARGS="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
 # the version the requirement files pin.
 export PIP_CONSTRAINT="$PWD/requirements.txt $PWD/requirements-wheel.txt" PIP_DISABLE_PIP_VERSION_CHECK=1
 t=$SECONDS
+# A new configuration for pip's own environment (ccache still has step 1's objects).
+rm -rf build-wheel
 "$venv/bin/pip" install -q --no-input .
 echo "pip-test: pip install . took $((SECONDS - t)) s"
 unset CMAKE_ARGS
