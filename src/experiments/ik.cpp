@@ -47,17 +47,8 @@ namespace {
 IkSingleResult run_ik_single(const IkSingleConfig& config) {
   for (double v : config.target)
     if (!std::isfinite(v)) throw ParamError("{target} must be three finite numbers (m)");
-  for (double v : config.target)
-    if (std::fabs(v) > kMaxTargetM)
-      throw ParamError("{target} is too far: each coordinate must be within 1e6 m of the origin");
-  if (config.direction) {
-    const IkDirection& d = *config.direction;
-    if (d.axis < 0 || d.axis > 2) throw ParamError("unknown {direction} axis; axes: x, y, z");
-    for (double v : d.direction_W)
-      if (!std::isfinite(v)) throw ParamError("{direction} must be three finite numbers");
-    Vec3 unit;
-    if (!normalized(d.direction_W, unit)) throw ParamError("{direction} must not be the zero vector");
-  }
+  check_target_range(config.target.data(), 3);
+  if (config.direction) check_direction(*config.direction);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
@@ -65,13 +56,7 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
     if (static_cast<int>(config.from.size()) != n)
       throw ParamError("{from_} takes " + std::to_string(n) + " values (" + join_names(chain.coord_names()) +
                        "), got " + std::to_string(config.from.size()));
-    for (int c = 0; c < n; ++c) {
-      const Range r = limit_range(chain, c);
-      const double v = config.from[c];
-      if (!std::isfinite(v) || v < r.lower || v > r.upper)
-        throw ParamError("{from_} " + chain.coord_names()[c] + " = " + number_text(v) + " is outside its limits [" +
-                         number_text(r.lower) + ", " + number_text(r.upper) + "]");
-    }
+    check_joint_limits(chain, config.from.data(), "from_");
   }
 
   IkSingleResult r;

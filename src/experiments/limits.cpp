@@ -3,18 +3,64 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <optional>
+#include <thread>
 
+#include "armkin/error.hpp"
 #include "armkin/experiments/params.hpp"
+#include "armkin/random.hpp"
+#include "armkin/spatial.hpp"
 #include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
+namespace {
+[[noreturn]] void refuse_count(const std::string& flag, const std::string& value, long long max) {
+  throw ParamError(flag + " must be from 1 to " + std::to_string(max) + ", got " + value);
+}
+}  // namespace
+
 void check_count(const std::string& flag, long long value, long long max) {
-  if (value < 1 || value > max)
-    throw ParamError(flag + " must be from 1 to " + std::to_string(max) + ", got " + std::to_string(value));
+  if (value < 1 || value > max) refuse_count(flag, std::to_string(value), max);
+}
+
+void check_threads(long long threads) { check_count("{threads}", threads, kMaxThreads); }
+
+void refuse_threads(const std::string& text) { refuse_count("{threads}", text, kMaxThreads); }
+
+int default_threads(long long items) {
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return items >= kParallelFrom ? std::min(cores, kMaxThreads) : 1;
+}
+
+void check_target_range(const double* p_W, long count, const std::string& name) {
+  static_assert(kMaxTargetM == 1e6, "the message below says 1e6 m");
+  for (long i = 0; i < count; ++i)
+    if (!(std::fabs(p_W[i]) <= kMaxTargetM))
+      throw ParamError("{" + name + "} is too far: each coordinate must be within 1e6 m of the origin, got " +
+                       number_text(p_W[i]) + (count > 3 ? " (row " + std::to_string(i / 3) + ")" : ""));
+}
+
+void check_joint_limits(const Chain& chain, const double* q, const std::string& name) {
+  for (int c = 0; c < chain.dof(); ++c) {
+    const Range r = limit_range(chain, c);
+    if (!std::isfinite(q[c]) || q[c] < r.lower || q[c] > r.upper)
+      throw ParamError("{" + name + "} " + chain.coord_names()[c] + " = " + number_text(q[c]) +
+                       " is outside its limits [" + number_text(r.lower) + ", " + number_text(r.upper) + "]");
+  }
+}
+
+void check_direction(const IkDirection& d, const std::string& name) {
+  const std::string flag = "{" + name + "}";
+  if (d.axis < 0 || d.axis > 2) throw ParamError("unknown axis " + std::to_string(d.axis) + " in " + flag + "; axes: x, y, z");
+  for (double v : d.direction_W)
+    if (!std::isfinite(v)) throw ParamError(flag + " must be three finite numbers");
+  Vec3 unit;
+  if (!normalized(d.direction_W, unit)) throw ParamError(flag + " must not be the zero vector");
 }
 
 namespace {

@@ -1,4 +1,5 @@
 #include "armkin/experiments/params.hpp"
+#include "armkin/experiments/limits.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -151,8 +152,7 @@ IkDirection parse_direction(const std::string& text, const std::string& name) {
   if (d.axis < 0) throw ParamError("unknown axis " + quoted(axis) + " in " + flag + "; axes: x, y, z");
   const auto v = parse_numbers(text.substr(colon + 1), name, 3);
   d.direction_W = {v[0], v[1], v[2]};
-  Vec3 unit;
-  if (!normalized(d.direction_W, unit)) throw ParamError(flag + " must not be the zero vector");
+  check_direction(d, name);
   return d;
 }
 

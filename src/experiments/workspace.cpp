@@ -86,7 +86,7 @@ void check_config(const WorkspaceConfig& c) {
   // cell measures nothing.
   if (c.voxel > kMaxVoxelM)
     throw ParamError("{voxel} " + number_text(c.voxel) + " is too large; use at most " + number_text(kMaxVoxelM) + " m");
-  check_thread_count(c.threads);  // the batches' limit (armkin/batch.hpp)
+  check_threads(c.threads);  // the batches' limit (armkin/batch.hpp), in the parameter's words
   if (c.direction) {
     if (c.axis < 0 || c.axis > 2) throw InputError("unknown end-frame axis; axes: x, y, z");
     for (double v : c.direction_W)

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <atomic>
 #include <optional>
-#include <thread>
 
 #include "armkin/error.hpp"
 #include "armkin/jacobian.hpp"
@@ -13,11 +12,6 @@
 
 namespace armkin::py_bind {
 namespace {
-
-// Below this many items a batch runs on the calling thread: waking the workers costs more.
-constexpr long kParallelFrom = 4096;
-
-int hardware_threads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
 // The first non-finite entry of values (rows x row_length), or -1, scanned on the batch's
 // threads (a 10^6-pose batch is 40 MB to read).
@@ -307,21 +301,19 @@ void Arm::check_threads(const py::object& threads) const {
 }
 
 int Arm::thread_count(const py::object& threads, long items) const {
-  if (threads.is_none()) return items >= kParallelFrom ? std::min(hardware_threads(), kMaxBatchThreads) : 1;
+  if (threads.is_none()) return experiments::default_threads(items);
   // Any Python int (numpy's too), read whole: 10**30 is refused by the same rule as 65, not
   // cut to an int first.
   const py::object n = py::reinterpret_steal<py::object>(PyNumber_Index(threads.ptr()));
   if (!n) {
     PyErr_Clear();
-    throw py::type_error("threads must be a whole number (1 to " + std::to_string(kMaxBatchThreads) + "), got " +
-                         type_name(threads));
+    throw py::type_error("threads must be a whole number (1 to " + std::to_string(experiments::kMaxThreads) +
+                         "), got " + type_name(threads));
   }
   int overflow = 0;
   const long long t = PyLong_AsLongLongAndOverflow(n.ptr(), &overflow);
-  if (overflow != 0)
-    throw ArgumentError("thread count " + py::str(n).cast<std::string>() + " is not valid; use 1 to " +
-                        std::to_string(kMaxBatchThreads));
-  check_thread_count(t);
+  if (overflow != 0) experiments::refuse_threads(py::str(n).cast<std::string>());
+  experiments::check_threads(t);
   return static_cast<int>(t);
 }
 

@@ -6,44 +6,42 @@
 
 #include "arm.hpp"
 #include "armkin/experiments/ik.hpp"
-#include "armkin/random.hpp"
+#include "armkin/experiments/params.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::py_bind {
 namespace {
 
+// direction as (dx, dy, dz) for the end frame's z axis, or (axis, (dx, dy, dz)) with axis "x",
+// "y", "z" or 0..2: written as the CLI's AXIS:DX,DY,DZ (17 digits: the same doubles) and read by
+// its parser, experiments::parse_direction, so that both faces take the same directions.
 void parse_direction(py::handle d, IkTarget& t) {
-  // (dx, dy, dz) for the end frame's z axis, or (axis, (dx, dy, dz)) with axis "x", "y", "z" or 0..2.
   py::object vec = py::reinterpret_borrow<py::object>(d);
-  t.axis = 2;
+  std::string axis = "z";
   if (py::isinstance<py::tuple>(d) && py::len(d) == 2) {
     py::tuple pair = py::reinterpret_borrow<py::tuple>(d);
-    py::object axis = pair[0];
-    if (py::isinstance<py::str>(axis)) {
-      const std::string a = axis.cast<std::string>();
-      if (a != "x" && a != "y" && a != "z") throw ArgumentError("unknown direction axis '" + a + "'; axes: x, y, z");
-      t.axis = a[0] - 'x';
+    py::object a = pair[0];
+    if (py::isinstance<py::str>(a)) {
+      axis = a.cast<std::string>();
     } else {
-      const int a = axis.cast<int>();
-      if (a < 0 || a > 2) throw ArgumentError("unknown direction axis " + std::to_string(a) + "; axes: x, y, z (0, 1, 2)");
-      t.axis = a;
+      // An axis index (Python's spelling only): 0, 1, 2 are "x", "y", "z".
+      axis = std::string(1, static_cast<char>('x' + whole_number(a, "direction axis", 0, 2)));
     }
     vec = pair[1];
   }
   const Array v = as_float64(vec, "direction");
   if (v.ndim() != 1 || v.shape(0) != 3) throw ArgumentError("direction must be three finite numbers, got shape " + shape_string(v));
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(v.data()[i])) throw ArgumentError("direction must be three finite numbers");
-  t.direction_W = {v.data()[0], v.data()[1], v.data()[2]};
-  if (norm(t.direction_W) == 0) throw ArgumentError("direction must not be the zero vector");
+  std::string text = axis + ":";
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0) text += ',';
+    text += format_g(v.data()[i], 17);
+  }
+  const experiments::IkDirection parsed = experiments::parse_direction(text);
+  t.axis = parsed.axis;
+  t.direction_W = parsed.direction_W;
   t.has_direction = true;
 }
 
-void check_target_range(const double* v, long count) {
-  for (long i = 0; i < count; ++i)
-    if (!(std::abs(v[i]) <= experiments::kMaxTargetM))
-      throw ArgumentError("target is too far: each coordinate must be within 1e6 m of the origin (entry " +
-                          std::to_string(i) + " is " + number_text(v[i]) + ")");
-}
 
 double positive(py::handle v, const char* name, const char* unit) {
   const double x = real_number(v, name);
@@ -93,7 +91,7 @@ py::object Arm::ik(py::handle target_in, py::handle q0_in, py::handle method_in,
 
   if (target.ndim() == 1 && target.shape(0) == 3) {
     check_finite(target.data(), 3, 0, "target");
-    check_target_range(target.data(), 3);
+    experiments::check_target_range(target.data(), 3);
     base.p_WE = {target.data()[0], target.data()[1], target.data()[2]};
     const double* seed_q = nullptr;
     if (q0) {
@@ -109,7 +107,7 @@ py::object Arm::ik(py::handle target_in, py::handle q0_in, py::handle method_in,
   const long N = target.shape(0);
   if (N > kMaxBatchRows) throw ArgumentError("at most 2^30 targets per batch");
   check_finite(target.data(), N * 3, 3, "target");
-  check_target_range(target.data(), N * 3);
+  experiments::check_target_range(target.data(), N * 3);
   std::vector<double> seeds;
   if (q0) {
     if (q0->ndim() == 1 && q0->shape(0) == dof) {
@@ -162,13 +160,7 @@ py::object Arm::ik(py::handle target_in, py::handle q0_in, py::handle method_in,
 
 void Arm::check_seed(const double* q) const {
   check_finite(q, n(), 0, "q0");
-  for (int c = 0; c < n(); ++c) {
-    const Range r = limit_range(chain(), c);
-    if (q[c] < r.lower || q[c] > r.upper)
-      throw ArgumentError("q0 " + chain().coord_names()[c] + " = " + py::str(py::float_(q[c])).cast<std::string>() +
-                          " is outside its limits [" + py::str(py::float_(r.lower)).cast<std::string>() + ", " +
-                          py::str(py::float_(r.upper)).cast<std::string>() + "]");
-  }
+  experiments::check_joint_limits(chain(), q, "q0");  // the CLI's --from rule
 }
 
 IkSolution Arm::solve_one(const IkTarget& target, const double* q0, IkOptions options, bool usable) {

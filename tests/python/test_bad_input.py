@@ -99,9 +99,9 @@ def cases(tmp_path):
         ("ik zero direction", ["ik", "--target", "0.2,0,0.15", "--direction", "z:0,0,0"], "zero vector",
          lambda: armkin.load().ik([0.2, 0, 0.15], direction=[0, 0, 0]), "zero vector", ValueError),
         ("threads", ["workspace", "--samples", "10", "--threads", "65"], "--threads must be from 1 to 64",
-         lambda: armkin.load().fk(np.zeros((5000, 5)), threads=65), "use 1 to 64", ValueError),
+         lambda: armkin.load().fk(np.zeros((5000, 5)), threads=65), "threads must be from 1 to 64, got 65", ValueError),
         ("threads zero", ["workspace", "--samples", "10", "--threads", "0"], "--threads must be from 1 to 64",
-         lambda: armkin.load().fk(np.zeros((5000, 5)), threads=0), "use 1 to 64", ValueError),
+         lambda: armkin.load().fk(np.zeros((5000, 5)), threads=0), "threads must be from 1 to 64, got 0", ValueError),
     ]
 
 
@@ -435,7 +435,8 @@ def test_non_finite_rotation_is_named_a_rotation(arm, bad):
         assert "joint coordinates" not in text
     with pytest.raises(ValueError) as e:
         arm.ik([0.2, 0, 0.1], direction=("x", (0, bad, 1)))
-    assert one_line_naming(e, "direction") == "direction must be three finite numbers"
+    # The CLI's parser's words (--direction x:0,nan,1).
+    assert one_line_naming(e, "direction") == f"direction: '{bad}' is not a finite number"
 
 
 def test_model_paths_name_the_parameter_and_bytes_are_refused(tmp_path):

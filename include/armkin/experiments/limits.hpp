@@ -6,6 +6,8 @@
 #include <string>
 
 #include "armkin/batch.hpp"
+#include "armkin/chain.hpp"
+#include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/params.hpp"
 
 namespace armkin::experiments {
@@ -23,6 +25,25 @@ constexpr int kMaxThreads = kMaxBatchThreads;  // workspace --threads, and every
 // Throws ParamError "{name} must be from 1 to MAX, got VALUE" unless 1 <= value <= max (`flag` is
 // the parameter marked in braces, "{poses}"; armkin/experiments/params.hpp).
 void check_count(const std::string& flag, long long value, long long max);
+
+// The rules every face calls (the CLI through the experiments, Python's Arm directly), each
+// naming the parameter marked, so that each face spells it ("--threads", "threads").
+// {threads} from 1 to kMaxThreads: "{threads} must be from 1 to 64, got 0" (check_count's words).
+void check_threads(long long threads);
+// The same words for a count too large for any integer type, given as its decimal text.
+[[noreturn]] void refuse_threads(const std::string& text);
+// The threads a batch of `items` runs on when none is asked for: every core (at most
+// kMaxThreads) from kParallelFrom items, else 1 (below it, waking the workers costs more).
+inline constexpr long kParallelFrom = 4096;
+int default_threads(long long items);
+// Each of the `count` coordinates of p_W (targets, m, three a row) within kMaxTargetM of the
+// origin; "{target} is too far: ..." names the value (and its row, for more than one target).
+void check_target_range(const double* p_W, long count, const std::string& name = "target");
+// q (chain.dof() values) within the joint limits, a non-finite value counted outside:
+// "{from_} elbow_flex = 2 is outside its limits [-1.69, 1.69]".
+void check_joint_limits(const Chain& chain, const double* q, const std::string& name);
+// An end-frame axis 0..2 and a finite, nonzero vector (parse_direction checks its text with it).
+void check_direction(const IkDirection& d, const std::string& name = "direction");
 
 // Memory sized by the input. The budget is half the machine's physical memory (the rest is left
 // to everything else), or less when the address-space limit (RLIMIT_AS, `ulimit -v`) leaves less
