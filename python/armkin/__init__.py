@@ -53,9 +53,7 @@ def load(path=None, site=None, body=None, joints=None):
     Raises armkin.ModelError (a ValueError) with the CLI's one-line message for a missing or
     malformed file, or an unknown site, body or joint (the message lists the valid names).
     """
-    if path is None:
-        path = default_model_path()
-    return Arm(path, site=site, body=body, joints=joints)
+    return Arm(path, site=site, body=body, joints=joints)  # Arm finds the embedded model for None
 
 
 _SIZES = ("nq", "nv", "nbody", "njnt", "nsite", "ngeom")

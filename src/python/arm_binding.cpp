@@ -136,9 +136,7 @@ void add_arm(py::module_& m) {
   arm_class
       .def(py::init([](py::object path, py::object site, py::object body, py::object joints) {
              const ChainSpec spec = make_spec(site, body, joints);
-             std::string p;
-             if (!path.is_none()) p = model_path_arg(path, "path");
-             return std::make_unique<Arm>(p, spec);
+             return std::make_unique<Arm>(model_or_embedded(path, "path"), spec);
            }),
            py::arg("path") = py::none(), py::arg("site") = py::none(), py::arg("body") = py::none(),
            py::arg("joints") = py::none(), kLoadDoc)

@@ -91,6 +91,9 @@ std::optional<std::vector<std::string>> joint_names_arg(py::handle joints, const
 // A model path named `name`: str or os.PathLike (bytes: TypeError); "" or a NUL byte raises
 // ValueError.
 std::string model_path_arg(py::handle path, const char* name);
+// model_path_arg, or for None the embedded SO-101 as armkin.default_model_path finds it (ModelError
+// when it is absent): what Arm(), armkin.load() and their path=None mean.
+std::string model_or_embedded(py::handle path, const char* name);
 // A str (`what`: what it names, for the message); None gives nullopt in optional_text.
 std::string text_arg(py::handle v, const char* name, const char* what);
 std::optional<std::string> optional_text(py::handle v, const char* name, const char* what);

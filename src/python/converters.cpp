@@ -108,4 +108,15 @@ long long whole_number(py::handle v, const char* name, long long lo, long long h
   return x;
 }
 
+std::string model_or_embedded(py::handle path, const char* name) {
+  if (!path.is_none()) return model_path_arg(path, name);
+  // The package's own lookup (beside an installed package; a build tree's names the source
+  // tree's models/), not the library's, which looks beside the program: here the interpreter.
+  const py::object found = py::module_::import("armkin").attr("default_model_path")();
+  if (found.is_none())
+    throw ModelError("the embedded SO-101 model was not found beside the armkin package (" +
+                     py::str(py::module_::import("armkin").attr("__file__")).cast<std::string>() + "); give a model file");
+  return model_path_arg(found, name);
+}
+
 }  // namespace armkin::py_bind

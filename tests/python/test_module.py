@@ -25,6 +25,15 @@ def test_load_default_so101(arm):
     assert arm.model_path.endswith("so101/scene.xml")
 
 
+def test_arm_with_no_path_is_load_with_no_path(arm):
+    # Both find the embedded model as the package does (armkin.default_model_path), from a build
+    # tree and from an installed package alike, not relative to the interpreter.
+    for made in (armkin.Arm(), armkin.Arm(None, site="gripperframe"), armkin.load()):
+        assert made.model_path == arm.model_path == armkin.default_model_path()
+        q = made.random_poses(3, seed=2)
+        assert np.array_equal(made.fk(q)[0], arm.fk(q)[0])
+
+
 def test_fk_single_shapes_and_input_kinds(arm):
     p, R = arm.fk([0] * 5)
     assert p.shape == (3,) and R.shape == (3, 3) and p.dtype == np.float64
@@ -107,7 +116,7 @@ def test_fk_arguments_and_signature(arm):
                  lambda: armkin.Arm.fk(arm, q), lambda: arm.fk(q=q)):
         assert np.array_equal(call()[0], p)
     # The batch's thread argument is checked as before.
-    with pytest.raises(ValueError, match="use 1 to 64"):
+    with pytest.raises(ValueError, match="threads must be from 1 to 64, got 65"):
         arm.fk(np.zeros((5000, 5)), threads=65)
     with pytest.raises(TypeError):
         arm.fk()
@@ -168,7 +177,7 @@ def test_fk_batch_within_bound_of_loop(arm):
     assert np.array_equal(P3, P)
     empty_P, empty_R = arm.fk(np.zeros((0, 5)))
     assert empty_P.shape == (0, 3) and empty_R.shape == (0, 3, 3)
-    with pytest.raises(ValueError, match="thread count 0 is not valid; use 1 to 64"):
+    with pytest.raises(ValueError, match="^threads must be from 1 to 64, got 0$"):
         arm.fk(Q, threads=0)
 
 
@@ -373,8 +382,8 @@ def test_ik_direction_and_usable(arm):
     (dict(method="newton"), "unknown IK method 'newton'; methods: default, dls"),
     (dict(tol=-1.0), "tol must be a finite number > 0 (m), got -1.0"),
     (dict(direction=[0, 0, 0]), "direction must not be the zero vector"),
-    (dict(direction=("w", [0, 0, 1])), "unknown direction axis 'w'; axes: x, y, z"),
-    (dict(q0=[0, 0, 0, 0, 10]), "q0 wrist_roll = 10.0 is outside its limits"),
+    (dict(direction=("w", [0, 0, 1])), "unknown axis 'w' in direction; axes: x, y, z"),
+    (dict(q0=[0, 0, 0, 0, 10]), "q0 wrist_roll = 10 is outside its limits"),
     (dict(q0=[0, 0, 0]), "q0 must have shape (5,), got (3,)"),
 ])
 def test_ik_bad_input(arm, kwargs, message):
@@ -549,7 +558,7 @@ def test_non_finite_model_text_is_model_error(tmp_path):
 @pytest.mark.parametrize("threads", [0, -1, 65, 400, 10**6, 10**30, -10**30])
 def test_thread_counts_outside_1_to_64_are_value_errors(arm, threads):
     Q = arm.random_poses(5000, seed=4)
-    message = f"^thread count {threads} is not valid; use 1 to 64$"
+    message = f"^threads must be from 1 to 64, got {threads}$"  # the CLI's --threads words
     with pytest.raises(ValueError, match=message):
         arm.fk(Q, threads=threads)
     with pytest.raises(ValueError, match=message):
@@ -583,7 +592,7 @@ def test_threads_10_to_the_6_returns_at_once():
                 print(e)
         """, timeout=60)
     assert code == 0, err
-    assert out == "thread count 1000000 is not valid; use 1 to 64\n" * 2
+    assert out == "threads must be from 1 to 64, got 1000000\n" * 2
 
 
 @pytest.mark.skipif(SANITIZED, reason="sanitizers reserve terabytes of address space: no limit can be set")
