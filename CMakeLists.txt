@@ -279,7 +279,8 @@ if(NOT SKBUILD)
   include(CMakePackageConfigHelpers)
   # The consumer's face (docs/conventions.md, "Installed headers"): the core (armkin::core), the
   # urdfdom reader (armkin::urdf) and the MuJoCo bridge (armkin::mujoco), with their headers in
-  # armkin/ and armkin/mujoco/, the umbrella armkin/armkin.hpp and the generated armkin/version.hpp.
+  # armkin/ and armkin/mujoco/, the umbrellas armkin/armkin.hpp (the core) and armkin/mujoco.hpp (the
+  # bridge), and the generated armkin/version.hpp.
   # The experiments (include/armkin/experiments/: the CLI's limits, the lesson's figures) are the
   # CLI's and the Python module's, which link them statically: neither their headers nor their
   # library (nor armkin_kdl, which only they call) are installed. Internal headers

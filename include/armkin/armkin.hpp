@@ -1,6 +1,6 @@
-// Every installed armkin header in one include. The core (armkin::core) needs no MuJoCo to
-// compile or link; the bridge's functions (armkin/mujoco/, armkin::mujoco) and the urdfdom
-// reader (armkin/urdf.hpp, armkin::urdf) need their libraries only where they are called.
+// The core's headers in one include: armkin::core, which needs no MuJoCo to compile or link, and
+// the urdfdom reader (armkin/urdf.hpp, armkin::urdf), which needs its library only where it is
+// called. The MuJoCo bridge's headers have their own umbrella, armkin/mujoco.hpp.
 // The experiments' headers (armkin/experiments/) are the CLI's and the Python module's, not
 // installed (docs/conventions.md, "Installed headers").
 #pragma once
@@ -23,12 +23,3 @@
 #include "armkin/text.hpp"
 #include "armkin/urdf.hpp"
 
-#include "armkin/mujoco/calls.hpp"
-#include "armkin/mujoco/collision.hpp"
-#include "armkin/mujoco/messages.hpp"
-#include "armkin/mujoco/model.hpp"
-#include "armkin/mujoco/model_file.hpp"
-#include "armkin/mujoco/physics.hpp"
-#include "armkin/mujoco/png.hpp"
-#include "armkin/mujoco/render.hpp"
-#include "armkin/mujoco/version.hpp"

@@ -1,7 +1,7 @@
 // The MuJoCo bridge: loads a model with the installed armkin, runs FK and the Jacobian, prints the tip.
-#include <armkin/fk.hpp>
-#include <armkin/jacobian.hpp>
-#include <armkin/mujoco/model.hpp>
+// Through the two umbrellas: the core's and the bridge's.
+#include <armkin/armkin.hpp>
+#include <armkin/mujoco.hpp>
 #include <cstdio>
 #include <vector>
 

@@ -1,6 +1,6 @@
 // The core alone: a chain from arrays written by hand (no MuJoCo anywhere), its FK and Jacobian.
 // Links armkin::core only; run.sh checks that the executable does not load libmujoco. It includes
-// the umbrella header: every installed header compiles without MuJoCo's.
+// the core's umbrella header: every core header compiles without MuJoCo's.
 #include <armkin/armkin.hpp>
 #include <cstdio>
 #include <vector>

@@ -54,6 +54,12 @@ done < <(find "$tmp/prefix/lib" "$tmp/prefix/bin" -type f \( -name '*.a' -o -nam
 if grep -l 'mujoco/mujoco.h' "$inc"/*.hpp "$inc"/experiments/*.hpp 2>/dev/null | grep -q .; then
   echo "a core or experiments header includes MuJoCo"; exit 1
 fi
+# The two umbrellas: armkin/armkin.hpp the core (no bridge header), armkin/mujoco.hpp every
+# bridge header.
+if grep -qE '#include *[<"]armkin/mujoco' "$inc/armkin.hpp"; then echo "armkin/armkin.hpp includes a MuJoCo bridge header"; exit 1; fi
+for f in "$inc"/mujoco/*.hpp; do
+  grep -qF "#include \"armkin/mujoco/$(basename "$f")\"" "$inc/mujoco.hpp" || { echo "armkin/mujoco.hpp misses mujoco/$(basename "$f")"; exit 1; }
+done
 model=$("$tmp/prefix/bin/armkin" fk-diff --poses 10 --json | grep '"model"')
 echo "$model"
 [[ "$model" == *"$tmp/prefix/share/armkin/models/so101/scene.xml"* ]]
