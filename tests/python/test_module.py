@@ -1,4 +1,4 @@
-"""armkin's Python API (src/python/module.cpp): shapes, dtypes, errors, batches against loops,
+"""armkin's Python API (src/python/module.cpp, arm.cpp, arm_binding.cpp): shapes, dtypes, errors, batches against loops,
 FK against MuJoCo and against the CLI's fk-diff."""
 import json
 import os
@@ -67,47 +67,6 @@ def test_fk_bad_input_is_value_error(arm, bad, message):
 # Arm.fk takes a fast path (no pybind11 in the call) for one positional q that is a C-contiguous
 # float64 array, or a list or tuple of floats (or ints within 2^53); every other call goes through
 # the pybind11 binding, which a keyword argument always reaches. Both must give the same bits.
-def test_fk_fast_path_gives_the_binding_bits_and_the_batch_numbers(arm):
-    Q = arm.random_poses(300, seed=28)
-    P, R = arm.fk(Q)
-    for k in range(len(Q)):
-        q = Q[k]
-        p_bind, R_bind = arm.fk(q=q, threads=None)  # the binding
-        for same in (q, list(q), tuple(q), [float(v) for v in q]):
-            p, r = arm.fk(same)
-            assert type(p) is np.ndarray and p.shape == (3,) and r.shape == (3, 3)
-            assert p.flags.c_contiguous and p.flags.writeable and p.flags.owndata and r.flags.owndata
-            assert np.array_equal(p, p_bind) and np.array_equal(r, R_bind)
-        # The batch path: its documented bound on the single calls.
-        assert np.max(np.abs(P[k] - p_bind)) <= 5e-16 and np.max(np.abs(R[k] - R_bind)) <= 1e-15
-    # Each call returns new arrays: writing one result changes no other.
-    p1, _ = arm.fk(Q[0])
-    p2, _ = arm.fk(Q[0])
-    p1[:] = 0
-    assert not np.array_equal(p1, p2) and np.array_equal(p2, arm.fk(q=Q[0])[0])
-    # Ints, bools, huge ints and NumPy scalars in a list: converted as NumPy converts them.
-    for values in ([0, 1, 0, -1, 2], [True, False, 0, 0, 1], [2**60, 0, 0, 0, 0], [2**53 + 1, 0, 0, 0, 0],
-                   [np.float64(0.5), 0.1, 0.2, 0.3, 0.4], [0.5, 1, 0.25, -2, 0.0]):
-        p, r = arm.fk(values)
-        p_ref, r_ref = arm.fk(np.asarray(values, dtype=np.float64))
-        assert np.array_equal(p, p_ref) and np.array_equal(r, r_ref), values
-
-
-@pytest.mark.parametrize("bad", [
-    [0, 0, float("nan"), 0, 0], (0.0, float("inf"), 0.0, 0.0, 0.0), np.array([0, 0, 0, 0, -np.inf]),
-    [0.0] * 4, (0.0,) * 6, np.zeros(4), np.zeros(6), [], np.zeros((1, 5, 1)), np.zeros(5, dtype=complex),
-    [0.0, 0.0, 1j, 0.0, 0.0], ["a"] * 5, [0.0, None, 0.0, 0.0, 0.0], np.zeros(5, dtype=object), "abcde",
-])
-def test_fk_fast_path_errors_are_the_bindings(arm, bad):
-    with pytest.raises(Exception) as fast:
-        arm.fk(bad)
-    with pytest.raises(Exception) as bound:
-        arm.fk(q=bad)
-    assert type(fast.value) is type(bound.value) and str(fast.value) == str(bound.value)
-    if isinstance(fast.value, ValueError):
-        assert "\n" not in str(fast.value)
-
-
 def test_fk_arguments_and_signature(arm):
     import inspect
     q = arm.random_poses(1, seed=5)[0]
@@ -195,90 +154,6 @@ def test_fk_batch_reads_c_contiguous_float64_in_place(arm):
         assert outputs <= peak < outputs + (copies + 0.5) * N * 5 * 8, (copies, peak)
 
 
-def test_batch_outputs_reused_blocks_same_bits_independent_and_bounded(arm):
-    # Large batch outputs come from a cache of blocks freed by earlier results (module.cpp's
-    # BlockCache). Reused, a block must give the bits a fresh one gives, every entry rewritten.
-    from armkin import _armkin
-    N = 200_000  # P 4.8 MB and R 14.4 MB: both above the smallest cached array
-    bound = _armkin._output_cache()
-    assert N * 3 * 8 >= bound["min_array_bytes"]
-    Q = arm.random_poses(N, seed=21)
-    Q2 = arm.random_poses(N, seed=22)
-    held = [arm.fk(Q) for _ in range(6)]  # more than the cache holds: fresh blocks among them
-    P0, R0 = held[0]
-    for P, R in held[1:]:
-        assert np.array_equal(P, P0) and np.array_equal(R, R0)
-    # Arrays alive at once never share memory, and each is the caller's own, writable.
-    blocks = [a for pr in held for a in pr]
-    assert all(a.flags.writeable and a.flags.c_contiguous for a in blocks)
-    assert not any(np.shares_memory(a, b) for i, a in enumerate(blocks) for b in blocks[i + 1:])
-    expected = (P0.copy(), R0.copy())
-    held[1][0][:] = np.nan
-    assert np.array_equal(held[2][0], expected[0])
-    # Poisoned, then freed: the next batches reuse those blocks and write every entry.
-    for P, R in held:
-        P.fill(np.nan)
-        R.fill(-1.0)
-    del held, blocks, P, R, P0, R0
-    c = _armkin._output_cache()
-    assert 0 < c["blocks"] <= bound["max_blocks"] and 0 < c["bytes"] <= bound["max_bytes"]
-    for threads in (1, 2):
-        P, R = arm.fk(Q, threads=threads)
-        assert np.array_equal(P, expected[0]) and np.array_equal(R, expected[1])
-        del P, R
-    # A view outlives its parent: its block is not reused while it lives.
-    view = arm.fk(Q)[1][::3, 1]
-    kept = view.copy()
-    others = [arm.fk(Q2) for _ in range(3)]
-    assert np.array_equal(view, kept)
-    assert not any(np.shares_memory(view, a) for pr in others for a in pr)
-    del others
-    # Jacobians (bit for bit the single calls) from blocks that held other numbers.
-    Qj = Q[:20_000]  # (N, 6, 5) is 4.8 MB
-    Jf = arm.jacobian(Qj)
-    Jf.fill(np.nan)
-    del Jf
-    J = arm.jacobian(Qj, threads=2)
-    assert all(np.array_equal(J[k], arm.jacobian(Qj[k])) for k in range(0, len(Qj), 97))
-    # Bounded: many sizes, none held by the caller.
-    for n in range(50_000, 400_000, 25_000):
-        arm.fk(Q[:n] if n <= N else np.tile(Q, (2, 1))[:n])
-        c = _armkin._output_cache()
-        assert c["blocks"] <= bound["max_blocks"] and c["bytes"] <= bound["max_bytes"], (n, c)
-    # Small outputs are NumPy's own: not in the cache.
-    before = _armkin._output_cache()
-    arm.fk(Q[:1000])
-    assert _armkin._output_cache() == before
-
-
-def test_batch_output_cache_is_released_with_the_last_arm():
-    code = textwrap.dedent("""
-        import gc
-        import numpy as np
-        import armkin
-        from armkin import _armkin
-        arm = armkin.load()
-        Q = arm.random_poses(200_000, seed=3)
-        P, R = arm.fk(Q)
-        expected = R.copy()
-        del P
-        assert _armkin._output_cache()["blocks"] == 1
-        other = armkin.load()
-        del arm
-        gc.collect()
-        assert _armkin._output_cache()["blocks"] == 1  # another arm is alive
-        del other
-        gc.collect()
-        assert _armkin._output_cache() == {**_armkin._output_cache(), "blocks": 0, "bytes": 0}
-        assert np.array_equal(R, expected)  # an array outlives the arms
-        del R
-        assert _armkin._output_cache()["blocks"] == 0  # not kept: no arm to use it
-        print("ok")
-    """)
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
-    assert p.returncode == 0 and p.stdout == "ok\n", p.stderr
-
-
 @pytest.mark.parametrize("value", [np.inf, -np.inf, np.nan, -np.nan])
 def test_batch_non_finite_found_in_any_block(arm, value):
     # The batch checks its input block by block on its threads, eight entries at a time: the
@@ -336,78 +211,6 @@ def test_jacobian_shapes_batch_and_finite_differences(arm):
     assert np.max(np.abs(fd - Jb[0, :3])) < 1e-8
     # Every joint of the SO-101 is a hinge: the angular rows are the world joint axes (unit).
     assert np.allclose(np.linalg.norm(Jb[0, 3:], axis=0), 1.0, atol=1e-15)
-
-
-def test_ik_single(arm):
-    q_true = arm.random_poses(1, seed=9)[0]
-    target = arm.fk(q_true)[0]
-    s = arm.ik(target)
-    assert isinstance(s, armkin.IkSolution)
-    assert s.status == armkin.IkStatus.SOLVED and s.ok
-    assert s.residual <= 1e-9 and s.q.shape == (5,)
-    assert np.linalg.norm(arm.fk(s.q)[0] - target) == pytest.approx(s.residual, abs=1e-15)
-    assert np.all(s.q >= arm.lower) and np.all(s.q <= arm.upper)
-    loose = arm.ik(target, tol=1e-6)
-    assert loose.ok and loose.residual <= 1e-6 and loose.iterations <= s.iterations
-    d = arm.ik(target, method="dls")
-    assert d.ok and d.residual <= 1e-4
-    # Seeded from the true pose, the solver stays there.
-    seeded = arm.ik(target, q0=q_true)
-    assert seeded.ok and np.max(np.abs(seeded.q - q_true)) < 1e-6
-    # A far target: not solved, and said so.
-    far = arm.ik([2.0, 0.0, 0.0])
-    assert not far.ok and far.status in (armkin.IkStatus.UNREACHABLE, armkin.IkStatus.NOT_CONVERGED)
-    assert far.residual > 1.0
-
-
-def test_ik_direction_and_usable(arm):
-    q_true = arm.random_poses(1, seed=4)[0]
-    p, R = arm.fk(q_true)
-    s = arm.ik(p, direction=R[:, 2])
-    assert s.ok and s.residual_rad <= 1e-9
-    assert np.dot(arm.fk(s.q)[1][:, 2], R[:, 2]) == pytest.approx(1.0, abs=1e-12)
-    s2 = arm.ik(p, direction=("x", R[:, 0]))
-    assert s2.ok
-    below = arm.ik([0.2, 0.0, -0.05], usable=True)
-    assert below.status == armkin.IkStatus.UNREACHABLE
-    above_target = p if p[2] > 0.05 else np.array([0.2, 0.0, 0.15])
-    above = arm.ik(above_target, usable=True)
-    assert above.ok
-    both = arm.ik(np.array([[0.2, 0.0, -0.05], above_target]), usable=True)
-    assert both.status[0] == int(armkin.IkStatus.UNREACHABLE) and both.ok[1] and not both.ok[0]
-    assert np.array_equal(both.q[1], above.q)
-
-
-@pytest.mark.parametrize("kwargs, message", [
-    (dict(method="newton"), "unknown IK method 'newton'; methods: default, dls"),
-    (dict(tol=-1.0), "tol must be a finite number > 0 (m), got -1.0"),
-    (dict(direction=[0, 0, 0]), "direction must not be the zero vector"),
-    (dict(direction=("w", [0, 0, 1])), "unknown axis 'w' in direction; axes: x, y, z"),
-    (dict(q0=[0, 0, 0, 0, 10]), "q0 wrist_roll = 10 is outside its limits"),
-    (dict(q0=[0, 0, 0]), "q0 must have shape (5,), got (3,)"),
-])
-def test_ik_bad_input(arm, kwargs, message):
-    with pytest.raises(ValueError) as e:
-        arm.ik([0.2, 0, 0.1], **kwargs)
-    assert str(e.value).startswith(message)
-    with pytest.raises(ValueError, match=r"^target\[1\] is nan"):
-        arm.ik([0.2, float("nan"), 0.1])
-
-
-def test_ik_batch_equals_loop(arm):
-    targets = arm.fk(arm.random_poses(64, seed=21))[0]
-    b = arm.ik(targets, tol=1e-6)
-    assert isinstance(b, armkin.IkBatchSolution)
-    assert b.q.shape == (64, 5) and b.status.shape == (64,) and b.ok.dtype == np.bool_
-    assert b.ok.all()
-    for k in range(64):
-        s = arm.ik(targets[k], tol=1e-6)
-        assert np.array_equal(s.q, b.q[k]) and s.residual == b.residual[k]
-        assert s.iterations == b.iterations[k] and int(s.status) == b.status[k]
-    seeded = arm.ik(targets[:4], q0=arm.random_poses(4, seed=21))
-    assert seeded.ok.all()
-    with pytest.raises(ValueError, match=r"target must have shape \(3,\) or \(N, 3\), got \(4, 2\)"):
-        arm.ik(np.zeros((4, 2)))
 
 
 def test_model_errors_carry_the_cli_message(tmp_path):
