@@ -18,6 +18,7 @@
 #include "armkin/error.hpp"
 #include "cli_helpers.hpp"
 #include "temp_dir.hpp"
+#include "error_of.hpp"
 
 namespace armkin {
 namespace {
@@ -33,15 +34,7 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 // A listening Unix socket at path (closed, the node stays); false where sockets cannot be made.
 bool make_socket(const fs::path& path) {

@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <new>
 
 #include <string>
@@ -19,6 +18,7 @@
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "cli_helpers.hpp"
+#include "error_of.hpp"
 
 namespace armkin::experiments {
 namespace {
@@ -37,22 +37,15 @@ TEST(Limits, CheckCount) {
 }
 
 // The rules both faces call: the words name the parameter marked, which each face spells.
-std::string marked_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ParamError& e) {
-    return e.marked();
-  }
-  return "no error";
-}
+using test::error_of;
 
 TEST(Limits, SharedRulesOfThreadsTargetsJointLimitsAndDirections) {
   EXPECT_NO_THROW(check_threads(1));
   EXPECT_NO_THROW(check_threads(kMaxThreads));
-  EXPECT_EQ(marked_error([] { check_threads(65); }), "{threads} must be from 1 to 64, got 65");
-  EXPECT_EQ(marked_error([] { check_threads(0); }), "{threads} must be from 1 to 64, got 0");
-  EXPECT_EQ(marked_error([] { refuse_threads("1000000000000000000000000000000"); }),
-            "{threads} must be from 1 to 64, got 1000000000000000000000000000000");
+  EXPECT_EQ(error_of([] { check_threads(65); }), "threads must be from 1 to 64, got 65");
+  EXPECT_EQ(error_of([] { check_threads(0); }), "threads must be from 1 to 64, got 0");
+  EXPECT_EQ(error_of([] { refuse_threads("1000000000000000000000000000000"); }),
+            "threads must be from 1 to 64, got 1000000000000000000000000000000");
   EXPECT_EQ(default_threads(kParallelFrom - 1), 1);
   EXPECT_GE(default_threads(kParallelFrom), 1);
   EXPECT_LE(default_threads(kParallelFrom), kMaxThreads);
@@ -60,31 +53,31 @@ TEST(Limits, SharedRulesOfThreadsTargetsJointLimitsAndDirections) {
   const double near[6] = {0.2, 0, 0.1, -1e6, 1e6, 0};
   EXPECT_NO_THROW(check_target_range(near, 6));
   const double far[6] = {0.2, 0, 0.1, 0, 1e7, 0};
-  EXPECT_EQ(marked_error([&] { check_target_range(far + 3, 3); }),
-            "{target} is too far: each coordinate must be within 1e6 m of the origin, got 1e+07");
-  EXPECT_EQ(marked_error([&] { check_target_range(far, 6); }),
-            "{target} is too far: each coordinate must be within 1e6 m of the origin, got 1e+07 (row 1)");
+  EXPECT_EQ(error_of([&] { check_target_range(far + 3, 3); }),
+            "target is too far: each coordinate must be within 1e6 m of the origin, got 1e+07");
+  EXPECT_EQ(error_of([&] { check_target_range(far, 6); }),
+            "target is too far: each coordinate must be within 1e6 m of the origin, got 1e+07 (row 1)");
   const double nan_target[3] = {std::nan(""), 0, 0};
-  EXPECT_NE(marked_error([&] { check_target_range(nan_target, 3); }), "no error");
+  EXPECT_NE(error_of([&] { check_target_range(nan_target, 3); }), "");
 
   const mj::Arm arm = mj::load_arm("", ChainSpec{});
   std::vector<double> q(arm.chain.dof(), 0.0);
   EXPECT_NO_THROW(check_joint_limits(arm.chain, q.data(), "from_"));
   q[2] = limit_range(arm.chain, 2).upper + 1e-9;
-  EXPECT_EQ(marked_error([&] { check_joint_limits(arm.chain, q.data(), "from_"); })
-                .rfind("{from_} elbow_flex = " + number_text(q[2]) + " is outside its limits [", 0),
+  EXPECT_EQ(error_of([&] { check_joint_limits(arm.chain, q.data(), "from_"); })
+                .rfind("from_ elbow_flex = " + number_text(q[2]) + " is outside its limits [", 0),
             0u);
   q[2] = std::nan("");
-  EXPECT_NE(marked_error([&] { check_joint_limits(arm.chain, q.data(), "q0"); }).find("{q0} elbow_flex = nan"),
+  EXPECT_NE(error_of([&] { check_joint_limits(arm.chain, q.data(), "q0"); }).find("q0 elbow_flex = nan"),
             std::string::npos);
 
   EXPECT_NO_THROW(check_direction(IkDirection{0, {0, 0, -1e-300}}));
-  EXPECT_EQ(marked_error([] { check_direction(IkDirection{3, {0, 0, 1}}); }), "unknown axis 3 in {direction}; axes: x, y, z");
-  EXPECT_EQ(marked_error([] { check_direction(IkDirection{2, {0, std::nan(""), 1}}); }),
-            "{direction} must be three finite numbers");
-  EXPECT_EQ(marked_error([] { check_direction(IkDirection{2, {0, 0, 0}}); }), "{direction} must not be the zero vector");
+  EXPECT_EQ(error_of([] { check_direction(IkDirection{3, {0, 0, 1}}); }), "unknown axis 3 in direction; axes: x, y, z");
+  EXPECT_EQ(error_of([] { check_direction(IkDirection{2, {0, std::nan(""), 1}}); }),
+            "direction must be three finite numbers");
+  EXPECT_EQ(error_of([] { check_direction(IkDirection{2, {0, 0, 0}}); }), "direction must not be the zero vector");
   // parse_direction, the CLI's parser, ends in the same check.
-  EXPECT_EQ(marked_error([] { parse_direction("z:0,0,0"); }), "{direction} must not be the zero vector");
+  EXPECT_EQ(error_of([] { parse_direction("z:0,0,0"); }), "direction must not be the zero vector");
 }
 
 // Each command enforces its row of the table: one above the bound is refused in one line that

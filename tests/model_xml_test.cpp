@@ -17,6 +17,7 @@
 
 #include "armkin/error.hpp"
 #include "temp_dir.hpp"
+#include "error_of.hpp"
 
 namespace armkin {
 namespace {
@@ -37,15 +38,7 @@ std::string names_in_order(const tinyxml2::XMLElement* root) {
   return out;
 }
 
-// The InputError f throws ("" when none).
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 std::string refusal(const Dir& d, const std::string& main) {
   tinyxml2::XMLDocument doc;

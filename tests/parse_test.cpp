@@ -7,18 +7,12 @@
 #include <cmath>
 
 #include "armkin/error.hpp"
+#include "error_of.hpp"
 
 namespace armkin::cli {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 TEST(Parse, Numbers) {
   EXPECT_EQ(parse_numbers("0.2, 0,-1e-3", "--target", 3), (std::vector<double>{0.2, 0, -1e-3}));
