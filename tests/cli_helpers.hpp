@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <initializer_list>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "temp_dir.hpp"
@@ -66,6 +68,19 @@ inline void expect_bad_input(const std::string& args, const std::string& needle)
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err_lines(), 1) << r.err;
   EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
+}
+
+// The --json output of a run that must succeed. A failed run throws, which fails the test with
+// the command and its stderr (as ASSERT_EQ on the exit code would).
+inline nlohmann::json json_of(const std::string& args) {
+  const RunResult r = run_armkin(args);
+  if (r.code != 0) throw std::runtime_error("armkin " + args + " exited " + std::to_string(r.code) + ": " + r.err);
+  return r.json();
+}
+
+// Each of keys is in j (a JSON object).
+inline void expect_keys(const nlohmann::json& j, std::initializer_list<const char*> keys) {
+  for (const char* key : keys) EXPECT_TRUE(j.contains(key)) << key;
 }
 
 }  // namespace armkin::test

@@ -13,9 +13,7 @@ namespace armkin::test {
 namespace {
 
 TEST(CmdBench, QuickJsonHasEveryKeyAndPositiveFigures) {
-  const RunResult r = run_armkin("bench --quick --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("bench --quick --json");
   for (const char* key : {"fk_ns", "fk_all_frames_ns", "fk_jacobian_ns", "fk_mujoco_kernel_ns", "ik_us", "ik_dls_us",
                           "mj_kinematics_ns", "mj_jacobian_ns"}) {
     ASSERT_TRUE(j.contains(key)) << key;
@@ -122,9 +120,7 @@ TEST(CmdBench, BadInputIsOneLine) {
 // The declared counts (experiments::bench_params) replace --quick's budget when given: the same rule
 // as Python's bench(quick=True, poses=...). The run reports the counts it used.
 TEST(CmdBench, CountsGivenReplaceTheQuickBudget) {
-  const RunResult r = run_armkin("bench --quick --poses 7 --targets 2 --batch-poses 64 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("bench --quick --poses 7 --targets 2 --batch-poses 64 --json");
   EXPECT_EQ(j.at("poses").get<int>(), 7);
   EXPECT_EQ(j.at("targets").get<int>(), 2);
   EXPECT_EQ(j.at("batch_poses").get<int>(), 64);

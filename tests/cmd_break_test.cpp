@@ -5,9 +5,7 @@ namespace armkin::test {
 namespace {
 
 TEST(BreakCommand, AllPairsJson) {
-  const RunResult r = run_armkin("break --all-pairs --poses 300 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("break --all-pairs --poses 300 --json");
   EXPECT_EQ(j["command"], "break");
   EXPECT_EQ(j["swap"], nlohmann::json({1, 2}));
   EXPECT_EQ(j["pairs"].size(), 15u);

@@ -67,12 +67,9 @@ KinematicParams so101_truth() {
 }
 
 TEST(CalibrateCommand, JsonCarriesTheIssueKeys) {
-  const RunResult r = run_armkin("calibrate --simulate --seed 1 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
-  for (const char* key : {"command", "model", "params", "rows", "holdout_rows", "seed", "rank", "parameters", "unidentifiable",
-                          "condition", "before", "after", "holdout", "holdout_truth", "goodness_of_fit", "written_model"})
-    EXPECT_TRUE(j.contains(key)) << key;
+  const auto j = json_of("calibrate --simulate --seed 1 --json");
+  expect_keys(j, {"command", "model", "params", "rows", "holdout_rows", "seed", "rank", "parameters", "unidentifiable",
+                          "condition", "before", "after", "holdout", "holdout_truth", "goodness_of_fit", "written_model"});
   for (const char* gap : {"before", "after", "holdout", "holdout_truth"})
     for (const char* key : {"median_m", "worst_m"}) EXPECT_TRUE(j[gap].contains(key)) << gap << "." << key;
   for (const auto& p : j["parameters"])

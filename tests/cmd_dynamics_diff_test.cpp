@@ -6,14 +6,11 @@ namespace armkin::test {
 namespace {
 
 TEST(DynamicsDiffCommand, JsonCarriesTheDocumentedKeys) {
-  const RunResult r = run_armkin("dynamics-diff --poses 200 --json --per-body");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
-  for (const char* key : {"command", "model", "end_frame", "joints", "poses", "seed", "worst_gravity_nm",
+  const auto j = json_of("dynamics-diff --poses 200 --json --per-body");
+  expect_keys(j, {"command", "model", "end_frame", "joints", "poses", "seed", "worst_gravity_nm",
                           "worst_gravity_pose", "worst_gravity_relative", "worst_gravity_relative_pose", "worst_rne_nm",
                           "worst_rne_pose", "worst_rne_relative", "worst_rne_relative_pose", "mujoco_version", "notes",
-                          "per_body", "first_divergence"})
-    EXPECT_TRUE(j.contains(key)) << key;
+                          "per_body", "first_divergence"});
   EXPECT_EQ(j["command"], "dynamics-diff");
   EXPECT_EQ(j["poses"], 200);
   EXPECT_LE(j["worst_gravity_relative"].get<double>(), 1e-12);

@@ -8,12 +8,9 @@ namespace armkin::test {
 namespace {
 
 TEST(FkDiffCommand, JsonCarriesTheDocumentedKeys) {
-  const RunResult r = run_armkin("fk-diff --poses 200 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
-  for (const char* key : {"command", "model", "end_frame", "joints", "poses", "seed", "worst_position_m",
-                          "worst_rotation", "mujoco_version"})
-    EXPECT_TRUE(j.contains(key)) << key;
+  const auto j = json_of("fk-diff --poses 200 --json");
+  expect_keys(j, {"command", "model", "end_frame", "joints", "poses", "seed", "worst_position_m",
+                          "worst_rotation", "mujoco_version"});
   EXPECT_EQ(j["command"], "fk-diff");
   EXPECT_EQ(j["poses"], 200);
   EXPECT_EQ(j["end_frame"], "gripperframe");
@@ -40,9 +37,7 @@ TEST(FkDiffCommand, ReferenceModelWithMeshes) {
 }
 
 TEST(FkDiffCommand, OffsetsFromText) {
-  const RunResult r = run_armkin("fk-diff --poses 200 --offsets-from text --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("fk-diff --poses 200 --offsets-from text --json");
   EXPECT_EQ(j["offsets_from"], "text");
   EXPECT_EQ(j["text_vs_compiled"].get<double>(), 0.0);
   EXPECT_LE(j["worst_position_m"].get<double>(), 1e-15);

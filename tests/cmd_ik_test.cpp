@@ -7,9 +7,7 @@ namespace armkin::test {
 namespace {
 
 TEST(CmdIk, SingleTargetJson) {
-  const RunResult r = run_armkin("ik --target 0.25,0.0,0.02 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("ik --target 0.25,0.0,0.02 --json");
   EXPECT_EQ(j["command"], "ik");
   EXPECT_EQ(j["status"], "solved");
   EXPECT_EQ(j["q"].size(), 5u);
@@ -41,8 +39,7 @@ TEST(CmdIk, BatchJson) {
   RunResult r = run_armkin("ik --targets 50 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = r.json();
-  for (const char* key : {"command", "method", "targets", "solved", "median_iterations", "median_residual_m", "below_floor"})
-    EXPECT_TRUE(j.contains(key)) << key;
+  expect_keys(j, {"command", "method", "targets", "solved", "median_iterations", "median_residual_m", "below_floor"});
   EXPECT_FALSE(j.contains("usable"));
   EXPECT_EQ(j["targets"], 50);
   EXPECT_EQ(j["solved"], 50);
@@ -76,9 +73,7 @@ TEST(CmdIk, BadInput) {
 
 #ifdef ARMKIN_HAVE_KDL
 TEST(CmdIk, CompareKdl) {
-  const RunResult r = run_armkin("ik --compare-kdl --targets 20 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("ik --compare-kdl --targets 20 --json");
   EXPECT_EQ(j["rows"].size(), 6u);
   EXPECT_EQ(j["rows"][3]["solver"], "KDL LMA (position weights)");
 }

@@ -7,12 +7,9 @@ namespace armkin::test {
 namespace {
 
 TEST(JacobianDiffCommand, JsonCarriesTheDocumentedKeys) {
-  const RunResult r = run_armkin("jacobian-diff --poses 200 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
-  for (const char* key : {"command", "poses", "seed", "worst_position_jacobian", "worst_rotation_jacobian",
-                          "worst_complex_step", "end_frame", "joints"})
-    EXPECT_TRUE(j.contains(key)) << key;
+  const auto j = json_of("jacobian-diff --poses 200 --json");
+  expect_keys(j, {"command", "poses", "seed", "worst_position_jacobian", "worst_rotation_jacobian",
+                          "worst_complex_step", "end_frame", "joints"});
   EXPECT_EQ(j["command"], "jacobian-diff");
   EXPECT_EQ(j["poses"], 200);
   EXPECT_LE(j["worst_position_jacobian"].get<double>(), 1e-14);
@@ -33,9 +30,7 @@ TEST(JacobianDiffCommand, TableAndChainOptions) {
 }
 
 TEST(EpsSweepCommand, JsonRowsAndValley) {
-  const RunResult r = run_armkin("eps-sweep --poses 100 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("eps-sweep --poses 100 --json");
   EXPECT_EQ(j["command"], "eps-sweep");
   EXPECT_EQ(j["poses"], 100);
   ASSERT_EQ(j["rows"].size(), 6u);
@@ -92,9 +87,7 @@ TEST(EpsSweepCommand, BadInput) {
 }
 
 TEST(RankCommand, So101JsonAndTable) {
-  const RunResult r = run_armkin("rank --poses 300 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("rank --poses 300 --json");
   EXPECT_EQ(j["command"], "rank");
   EXPECT_EQ(j["poses"], 300);
   EXPECT_EQ(j["rank_full"], 5);

@@ -16,12 +16,9 @@ std::string so101_variant_with_offset() {
 
 TEST(ModelDiffCommand, JsonCarriesTheDocumentedKeys) {
   const std::string b = so101_variant_with_offset();
-  const RunResult r = run_armkin("model-diff " + embedded_so101() + " " + b + " --poses 300 --fit zeros --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
-  for (const char* key : {"command", "model_a", "model_b", "frame_a", "frame_b", "joint_map", "poses", "seed", "raw",
-                          "joints", "first_divergence", "fit", "after_fit", "verdict"})
-    EXPECT_TRUE(j.contains(key)) << key;
+  const auto j = json_of("model-diff " + embedded_so101() + " " + b + " --poses 300 --fit zeros --json");
+  expect_keys(j, {"command", "model_a", "model_b", "frame_a", "frame_b", "joint_map", "poses", "seed", "raw",
+                          "joints", "first_divergence", "fit", "after_fit", "verdict"});
   for (const char* key : {"median_m", "worst_m", "worst_rotation_deg"}) EXPECT_TRUE(j["raw"].contains(key)) << key;
   for (const char* key : {"a", "b", "anchor_gap_m", "axis_gap_deg", "range_a", "range_b"})
     EXPECT_TRUE(j["joints"][0].contains(key)) << key;

@@ -10,11 +10,8 @@ namespace armkin::test {
 namespace {
 
 TEST(CmdSettle, JsonHasTheIssueKeys) {
-  const RunResult r = run_armkin("settle --targets 6 --seconds 1 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
-  for (const char* key : {"command", "kp", "seconds", "free", "contact", "unsettled", "predicted_over_measured"})
-    EXPECT_TRUE(j.contains(key)) << key;
+  const auto j = json_of("settle --targets 6 --seconds 1 --json");
+  expect_keys(j, {"command", "kp", "seconds", "free", "contact", "unsettled", "predicted_over_measured"});
   EXPECT_EQ(j["command"], "settle");
   EXPECT_EQ(j["kp"], 998.22);
   EXPECT_EQ(j["seconds"], 1.0);
@@ -51,9 +48,7 @@ TEST(CmdSettle, StartAndMethodReachEveryCommand) {
 }
 
 TEST(CmdSettle, KpAndGravityCompAndPerPose) {
-  const RunResult r = run_armkin("settle --targets 3 --seconds 1 --kp 2500 --gravity-comp --per-pose --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("settle --targets 3 --seconds 1 --kp 2500 --gravity-comp --per-pose --json");
   EXPECT_EQ(j["kp"], 2500.0);
   EXPECT_EQ(j["gravity_comp"], true);
   ASSERT_EQ(j["poses"].size(), 3u);
@@ -70,9 +65,7 @@ TEST(CmdSettle, TablePrintsGroupsAndPrediction) {
 }
 
 TEST(CmdSettle, KpSweepRows) {
-  const RunResult r = run_armkin("kp-sweep --kp-list 500,4000 --targets 4 --seconds 1 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("kp-sweep --kp-list 500,4000 --targets 4 --seconds 1 --json");
   EXPECT_EQ(j["command"], "kp-sweep");
   ASSERT_EQ(j["rows"].size(), 2u);
   EXPECT_EQ(j["rows"][1]["kp"], 4000.0);
@@ -84,9 +77,7 @@ TEST(CmdSettle, KpSweepRows) {
 }
 
 TEST(CmdSettle, Ladder) {
-  const RunResult r = run_armkin("ladder --targets 4 --seconds 1 --json");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = r.json();
+  const auto j = json_of("ladder --targets 4 --seconds 1 --json");
   EXPECT_EQ(j["command"], "ladder");
   ASSERT_EQ(j["rows"].size(), 5u);
   EXPECT_EQ(j["rows"][0]["unit"], "m");
