@@ -847,10 +847,7 @@ namespace {
 // A workspace made for another chain is refused on every call, in every build, and the end frame
 // it leaves is NaN; slots no kernel wrote are NaN, never stale.
 TEST(ForwardKinematics, WrongWorkspaceIsRefused) {
-  auto m = mj::load_model(test::embedded_so101());
-  const auto arrays = mj::kinematic_arrays(m.get());
-  const Chain full = extract_chain(arrays, {});
-  const Chain shorter = extract_chain(arrays, {"", "lower_arm", {}});
+  const auto [full, shorter] = test::so101_full_and_shorter();
   FkWorkspace ws(shorter);
   const std::vector<double> q(full.dof(), 0.1);
   EXPECT_EQ(forward_kinematics(full, q.data(), ws), FkStatus::kWrongWorkspace);

@@ -377,10 +377,7 @@ namespace {
 // A workspace made for another chain, even one of the same size, is refused with its own status
 // and NaN outputs, never an out-of-bounds read or an answer for the wrong limits.
 TEST(Ik, WrongWorkspaceIsRefused) {
-  auto m = mj::load_model(test::embedded_so101());
-  const auto arrays = mj::kinematic_arrays(m.get());
-  const Chain full = extract_chain(arrays, {});
-  const Chain shorter = extract_chain(arrays, {"", "lower_arm", {}});
+  const auto [full, shorter] = test::so101_full_and_shorter();
   const Chain swapped = swap_link_offsets(full, 1, 2);  // same sizes, other numbers
   IkTarget t;
   t.p_WE = {0.2, 0, 0.15};

@@ -101,10 +101,8 @@ namespace armkin {
 namespace {
 
 TEST(Jacobian, WrongWorkspaceGivesNan) {
-  auto m = mj::load_model(test::embedded_so101());
-  const auto arrays = mj::kinematic_arrays(m.get());
-  const Chain full = extract_chain(arrays, {});
-  const FkWorkspace ws(extract_chain(arrays, {"", "lower_arm", {}}));
+  const auto [full, shorter] = test::so101_full_and_shorter();
+  const FkWorkspace ws(shorter);
   std::vector<double> jacp(3 * full.dof(), 0.0), jacr(3 * full.dof(), 0.0);
   jacobian(full, ws, jacp.data(), jacr.data());
   for (double v : jacp) EXPECT_TRUE(std::isnan(v));

@@ -68,6 +68,11 @@ armkin::mj::ModelPtr load_xml(const std::string& xml) {
 }
 
 std::string embedded_so101() { return ARMKIN_SOURCE_DIR "/models/so101/scene.xml"; }
+FullAndShorter so101_full_and_shorter() {
+  const auto m = mj::load_model(embedded_so101());
+  const auto arrays = mj::kinematic_arrays(m.get());
+  return {extract_chain(arrays, {}), extract_chain(arrays, {"", "lower_arm", {}})};
+}
 std::string arm6() { return ARMKIN_SOURCE_DIR "/models/arm6/scene.xml"; }
 std::string reference_so101() {
   const std::string p = ARMKIN_SOURCE_DIR "/../shared/models/so101-mujoco2/scene.xml";

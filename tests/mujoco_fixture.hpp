@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "armkin/chain.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/version.hpp"
 #include "require.hpp"  // ARMKIN_MISSING: a missing ../shared file or tool
@@ -29,6 +30,13 @@ std::string embedded_so101();     // models/so101/scene.xml
 std::string reference_so101();    // ../shared/models/so101-mujoco2/scene.xml ("" when absent)
 std::string arm6();               // models/arm6/scene.xml
 std::string upstream_so101();     // ../shared/models/so101-menagerie/scene.xml ("" when absent)
+
+// The embedded SO-101's whole chain and its chain to lower_arm (fewer joints): a workspace made
+// for one is the wrong one for the other.
+struct FullAndShorter {
+  Chain full, shorter;
+};
+FullAndShorter so101_full_and_shorter();
 
 // Tests of the upstream Menagerie SO-101 need MuJoCo 3.1.3 or later. On an older MuJoCo (the
 // sanitized pass links Debian's 2.2.2) they are reported as not applicable by version, a skip

@@ -132,14 +132,7 @@ py::tuple Arm::fk(py::handle q_in, py::object threads) {
   const double* qd = q.data();
   double* pd = P.mutable_data();
   double* rd = R.mutable_data();
-  const int t = thread_count(threads, N);
-  long bad = -1;
-  if (N > 0) {
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(batch_mutex_);
-    BatchWorkspace& ws = batch(t);
-    bad = fk_checked(ws, qd, N, pd, rd);
-  }
+  const long bad = on_batch(threads, N, [&](BatchWorkspace& ws) { return fk_checked(ws, qd, N, pd, rd); });
   if (bad >= 0) throw_non_finite("q", qd, bad, n(), "joint coordinates");
   return py::make_tuple(std::move(P), std::move(R));
 }
@@ -159,15 +152,11 @@ Array Arm::jacobian(py::handle q_in, py::object threads) {
   const long N = batch_rows(q, "q", dof);
   Array J = output_array({N, 6, dof});
   const JacobianJob job{&chain(), q.data(), J.mutable_data(), dof};
-  const int t = thread_count(threads, N);
-  long bad = -1;
-  if (N > 0) {
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(batch_mutex_);
-    BatchWorkspace& ws = batch(t);
-    bad = scan_finite(ws, job.q, N, dof);
-    if (bad < 0) ws.run(&JacobianJob::run, &job, static_cast<int>(N), 256);
-  }
+  const long bad = on_batch(threads, N, [&](BatchWorkspace& ws) {
+    const long first = scan_finite(ws, job.q, N, dof);
+    if (first < 0) ws.run(&JacobianJob::run, &job, static_cast<int>(N), 256);
+    return first;
+  });
   if (bad >= 0) throw_non_finite("q", job.q, bad, dof, "joint coordinates");
   return J;
 }

@@ -101,6 +101,16 @@ class Arm {
   void check_threads(const py::object& threads) const;
   // Caller holds batch_mutex_.
   BatchWorkspace& batch(int threads);
+  // f(ws) on the batch workspace of `threads` for N items, without the GIL and under
+  // batch_mutex_; -1 without a call when N is 0. Returns f's answer (the first bad entry, or -1).
+  template <class F>
+  long on_batch(const py::object& threads, long N, F&& f) {
+    const int t = thread_count(threads, N);
+    if (N == 0) return -1;
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(batch_mutex_);
+    return f(batch(t));
+  }
 
   mj::Arm arm_;
   FkWorkspace fk_;

@@ -77,7 +77,7 @@ long first_non_finite(const double* values, long count);
 
 void add_experiments(py::module_& m);
 
-// The checked converters every binding's arguments go through (module.cpp): each binding takes
+// The checked converters every binding's arguments go through (converters.cpp): each binding takes
 // py::object, so that pybind11's many-line "incompatible function arguments" never reaches a
 // user. A wrong type raises a one-line TypeError naming the parameter and what it takes; a wrong
 // value a ValueError, with the CLI's words where the rule is the CLI's.

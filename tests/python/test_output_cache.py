@@ -10,7 +10,7 @@ import armkin
 
 
 def test_batch_outputs_reused_blocks_same_bits_independent_and_bounded(arm):
-    # Large batch outputs come from a cache of blocks freed by earlier results (module.cpp's
+    # Large batch outputs come from a cache of blocks freed by earlier results (output_cache.cpp's
     # BlockCache). Reused, a block must give the bits a fresh one gives, every entry rewritten.
     from armkin import _armkin
     N = 200_000  # P 4.8 MB and R 14.4 MB: both above the smallest cached array
