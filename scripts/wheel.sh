@@ -44,21 +44,26 @@ rm -f dist/armkin-*.whl
 PATH="$PWD/$venv/bin:$PATH" LD_LIBRARY_PATH="$prefix_lib" \
   "$venv/bin/auditwheel" repair -w dist --exclude 'libmujoco.so.4.2.0' "$raw"/armkin-*.whl
 wheel=$(ls dist/armkin-*.whl)
-show=$("$venv/bin/auditwheel" show "$wheel")
-echo "$show"
-# The only library outside the wheel is libmujoco, and the tag that the symbols allow is the
-# wheel's own: no symbol too recent for it.
-"$venv/bin/python" - "$wheel" "$show" <<'PY'
-import json, re, sys
-wheel, show = sys.argv[1], sys.argv[2]
-tag = re.search(r'platform tag:\s*"([^"]+)"', show)
-m = re.search(r"external shared libraries are required by the wheel:\s*(\{.*?\})", show, re.S)
-external = set(json.loads(m.group(1))) if m else set()
+"$venv/bin/auditwheel" show "$wheel"
+# The only library outside the wheel is libmujoco (which keeps auditwheel's overall tag at
+# linux_x86_64: it cannot see that the mujoco package provides it), and the tag its symbols allow
+# is the wheel's own: no symbol too recent for it, no blacklisted one, no ISA it cannot tag.
+"$venv/bin/auditwheel" show --json "$wheel" > "$raw/show.json"
+"$venv/bin/python" - "$wheel" "$raw/show.json" <<'PY'
+import json, sys
+wheel, show = sys.argv[1], json.load(open(sys.argv[2]))
 problems = []
-if external - {"libmujoco.so.4.2.0"}:
-    problems.append(f"libraries outside the wheel besides libmujoco.so.4.2.0: {sorted(external - {'libmujoco.so.4.2.0'})}")
-if not tag or not tag.group(1).startswith("manylinux_2_") or not wheel.endswith(f"-cp311-cp311-{tag.group(1)}.whl"):
-    problems.append(f"the wheel's tag is not the one auditwheel show computes ({tag.group(1) if tag else 'none'})")
+external = set(show["external_libs"])
+if external != {"libmujoco.so.4.2.0"}:
+    problems.append(f"the libraries outside the wheel are {sorted(external)}, not libmujoco.so.4.2.0 alone")
+tag = show["sym_tag"]
+if not tag.startswith("manylinux_2_") or not wheel.endswith(f"-cp311-cp311-{tag}.whl"):
+    problems.append(f"the tag its symbols allow ({tag}) is not the wheel's own")
+if show["unsupported_isa"]:
+    problems.append("it depends on ISA extensions that no manylinux tag allows")
+blacklisted = show["policy_upgrades"].get(tag, {}).get("blacklisted_symbols")
+if blacklisted:
+    problems.append(f"symbols blacklisted for {tag}: {blacklisted}")
 for p in problems:
     print(f"wheel: {p}", file=sys.stderr)
 sys.exit(1 if problems else 0)
