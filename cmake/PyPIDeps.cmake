@@ -11,9 +11,11 @@ if(NOT Python_Interpreter_FOUND)
   message(FATAL_ERROR "ARMKIN_PYPI_DEPS needs a Python (-DPython_EXECUTABLE=...) with pyproject.toml's build requirements")
 endif()
 execute_process(COMMAND ${Python_EXECUTABLE} -c [=[
-import importlib.util as u, os, sysconfig
-p = os.path.join(sysconfig.get_paths()["platlib"], "cmeel.prefix")
-print(p if os.path.isdir(p) else "")
+import importlib.util as u, os, sys
+# The first cmeel.prefix on the path: pip's isolated build puts the build requirements in an
+# overlay on sys.path, not in the interpreter's own site-packages.
+p = [os.path.join(d, "cmeel.prefix") for d in sys.path if os.path.isdir(os.path.join(d, "cmeel.prefix"))]
+print(p[0] if p else "")
 s = u.find_spec("nlohmann_json")
 print(os.path.join(s.submodule_search_locations[0], "include") if s else "")
 ]=] OUTPUT_VARIABLE _armkin_pypi OUTPUT_STRIP_TRAILING_WHITESPACE)
