@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "armkin/mujoco/png.hpp"
@@ -135,6 +137,53 @@ void EverySvgIsWellFormedWithLabelledAxesAndData() {
   }
 }
 
+// Issue 40's acceptance for the pictures: in the worst floor-contact picture the target and the
+// settled tool are at least a tenth of the width apart, both inside; in the below-floor picture
+// the target is at least 5 % of the height below its floor point; the filmstrip has at least 5
+// frames, is at least 3 times as wide as high, and ends where the settle run ended.
+void PicturesShowTheMoment(const std::map<std::string, nlohmann::json>& pictures) {
+  auto inside = [](const nlohmann::json& p, const nlohmann::json& xy) {
+    ASSERT_TRUE(xy.is_array()) << xy;
+    const double x = xy.at(0), y = xy.at(1);
+    EXPECT_TRUE(x >= 0 && x < p.at("size").at(0).get<double>() && y >= 0 && y < p.at("size").at(1).get<double>())
+        << xy << " outside " << p.at("size");
+  };
+  if (pictures.count("settle-contact.png")) {
+    const auto& p = pictures.at("settle-contact.png");
+    const auto& pts = p.at("points");
+    inside(p, pts.at("target"));
+    inside(p, pts.at("tool"));
+    inside(p, pts.at("ghost_tool"));
+    const double dx = pts.at("target").at(0).get<double>() - pts.at("tool").at(0).get<double>();
+    const double dy = pts.at("target").at(1).get<double>() - pts.at("tool").at(1).get<double>();
+    EXPECT_GE(std::hypot(dx, dy), 0.1 * p.at("size").at(0).get<double>()) << pts;
+  }
+  if (pictures.count("usable-below-floor.png")) {
+    const auto& p = pictures.at("usable-below-floor.png");
+    const auto& pts = p.at("points");
+    inside(p, pts.at("target"));
+    inside(p, pts.at("target_floor"));
+    EXPECT_GE(pts.at("target").at(1).get<double>() - pts.at("target_floor").at(1).get<double>(),
+              0.05 * p.at("size").at(1).get<double>())
+        << pts;
+  }
+  if (pictures.count("settle-contact-strip.png")) {
+    const auto& p = pictures.at("settle-contact-strip.png");
+    const auto& frames = p.at("frames_s");
+    EXPECT_GE(frames.size(), 5u);
+    EXPECT_EQ(frames.front().get<double>(), 0.0);
+    EXPECT_GE(p.at("size").at(0).get<double>(), 3 * p.at("size").at(1).get<double>());
+    EXPECT_EQ(p.at("frame_points").size(), frames.size());
+    ASSERT_EQ(p.at("frame_gap_m").size(), frames.size());
+    // The last frame is the settled pose of the worst floor-contact settle: the same gap, to the
+    // rounding of FK against MuJoCo's site position.
+    const nlohmann::json all = run.json();
+    const auto& settle = all.at("experiments").at("settle");
+    EXPECT_NEAR(p.at("frame_gap_m").back().get<double>(), settle.at("contact").at("worst_gap_m").get<double>(), 1e-12);
+    EXPECT_EQ(frames.back().get<double>(), settle.at("seconds").get<double>());
+  }
+}
+
 void ReportPagesAreSelfContainedAndCarryEveryFigure() {
   ASSERT_EQ(run.code, 0) << run.err;
   const std::string html = slurp(dir / "report.html");
@@ -156,27 +205,38 @@ void ReportPagesAreSelfContainedAndCarryEveryFigure() {
     EXPECT_EQ(fs::path(file).extension(), ".png") << file;
     EXPECT_TRUE(fs::exists(dir / file)) << file;
   }
-  // The pictures of the arm (MuJoCo's renderer): listed in results.json, 640 x 480, referenced by
-  // both pages.
+  // The pictures of the arm (MuJoCo's renderer): listed in results.json with their caption,
+  // camera, named points and size, which is the PNG's; referenced by both pages.
   const auto results = nlohmann::json::parse(slurp(dir / "results.json"));
   if (armkin::mj::renderer_available()) {
-    std::set<std::string> pictures;
-    for (const auto& p : results.at("pictures")) pictures.insert(p.get<std::string>());
+    std::map<std::string, nlohmann::json> pictures;
+    for (const auto& p : results.at("pictures")) {
+      for (const char* key : {"file", "caption", "camera", "points", "size"}) EXPECT_TRUE(p.contains(key)) << key << " in " << p;
+      pictures[p.at("file").get<std::string>()] = p;
+    }
     if (has_command("settle")) {
       EXPECT_TRUE(pictures.count("settle-contact.png"));
       EXPECT_TRUE(pictures.count("settle-free.png"));
+      EXPECT_TRUE(pictures.count("settle-contact-strip.png"));
     }
     if (has_command("ik")) {
       EXPECT_TRUE(pictures.count("usable-below-floor.png"));
     }
-    for (const auto& f : pictures) {
+    for (const auto& [f, p] : pictures) {
       SCOPED_TRACE(f);
       const auto img = armkin::mj::decode_png(slurp(dir / f));
-      EXPECT_EQ(img.width, 640);
-      EXPECT_EQ(img.height, 480);
+      EXPECT_EQ(img.width, p.at("size").at(0).get<int>());
+      EXPECT_EQ(img.height, p.at("size").at(1).get<int>());
+      if (f != "settle-contact-strip.png") {
+        EXPECT_EQ(img.width, 640);
+        EXPECT_EQ(img.height, 480);
+      }
+      for (const char* key : {"azimuth_deg", "elevation_deg", "distance_m", "lookat_m"})
+        EXPECT_TRUE(p.at("camera").contains(key)) << key;
       EXPECT_NE(html.find("<img src=\"" + f + "\""), std::string::npos);
       EXPECT_NE(md.find("](" + f + ")"), std::string::npos);
     }
+    PicturesShowTheMoment(pictures);
   } else {
     EXPECT_TRUE(results.at("pictures").empty());
     EXPECT_NE(results.at("pictures_note").get<std::string>().find("OSMesa"), std::string::npos);

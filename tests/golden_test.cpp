@@ -106,10 +106,19 @@ std::string relative_paths(const std::string& text) {
   return std::regex_replace(text, checkout, "$$SOURCE/models/");
 }
 
+// The lesson's pictures are left out on both sides: whether they are drawn depends on the machine
+// (libOSMesa), and what they show (files, cameras, pixel points) is cmd_lesson_test.cpp's.
+void drop_pictures(json& j) {
+  if (!j.is_object() || j.value("command", "") != "lesson") return;
+  j.erase("pictures");
+  j.erase("pictures_note");
+}
+
 void normalise(json& j, bool top) {
   if (j.is_object()) {
     for (const auto& key : kExcluded) j.erase(key);
     if (top && j.value("command", "") == "lesson") j.erase("seconds");
+    if (top) drop_pictures(j);
     for (auto& [key, value] : j.items()) normalise(value, false);
   } else if (j.is_array()) {
     for (auto& v : j) normalise(v, false);
@@ -308,7 +317,9 @@ TEST_P(Golden, MatchesTheStoredRun) {
   }
   ASSERT_TRUE(fs::exists(json_file)) << json_file << " is missing; see the comment at the top of golden_test.cpp";
   std::vector<std::string> diffs;
-  compare(json::parse(slurp(json_file)), now, "", diffs);
+  json golden = json::parse(slurp(json_file));
+  drop_pictures(golden);
+  compare(golden, now, "", diffs);
   if (lesson) compare_rows(slurp(md_file), report, diffs);
   std::string all;
   for (const auto& d : diffs) all += "\n  " + d;

@@ -4,6 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "armkin/fk.hpp"
+
 #include "armkin/error.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/mujoco/png.hpp"
@@ -16,20 +20,60 @@ mj::Image render_picture(const mj::Arm& arm, const mj::RenderConfig& config) {
   return mj::render(arm.model.get(), arm.chain, config);
 }
 
-namespace {
-
-struct RenderOptions {
-  ChainOptions chain;
-  std::string pose, ghost, frames, camera, size = "800x600", out;
-  bool json = false;
-};
-
 nlohmann::json camera_json(const mj::Camera& c) {
   return {{"azimuth_deg", c.azimuth_deg},
           {"elevation_deg", c.elevation_deg},
           {"distance_m", c.distance_m},
           {"lookat_m", {c.lookat_W[0], c.lookat_W[1], c.lookat_W[2]}}};
 }
+
+namespace {
+
+Vec3 tool_of(const Chain& chain, const std::vector<double>& q) {
+  FkWorkspace ws(chain);
+  forward_kinematics(chain, q.data(), ws);
+  return ws.p_WE;
+}
+
+}  // namespace
+
+void add_target(mj::RenderConfig& c, const mj::Arm& arm, const Vec3& target, bool rod) {
+  const mj::Rgba rgba = mj::marker_rgba(arm.model.get(), arm.chain, c.ghost_rgba);
+  c.floor_alpha = std::min(c.floor_alpha, 0.6f);
+  c.floor_reflection = false;
+  c.markers.push_back({target, 0.008, rgba});
+  if (!rod) return;
+  const Vec3 tool = tool_of(arm.chain, c.q);
+  const double gap = std::sqrt(std::pow(tool[0] - target[0], 2) + std::pow(tool[1] - target[1], 2) +
+                               std::pow(tool[2] - target[2], 2));
+  c.segments.push_back({target, tool, 0.0025, rgba});
+  c.labels.push_back({{0.5 * (target[0] + tool[0]), 0.5 * (target[1] + tool[1]), 0.5 * (target[2] + tool[2])},
+                      fmt::format("{:.1f} mm", 1e3 * gap), rgba});
+}
+
+nlohmann::json picture_points(const mj::Arm& arm, const mj::RenderConfig& c, const mj::Camera& camera,
+                              const std::optional<Vec3>& target) {
+  auto pixel = [&](const Vec3& p) {
+    const auto px = mj::project(arm.model.get(), camera, c.width, c.height, p);
+    return px ? nlohmann::json{(*px)[0], (*px)[1]} : nlohmann::json(nullptr);
+  };
+  nlohmann::json j = nlohmann::json::object();
+  j["tool"] = pixel(tool_of(arm.chain, c.q));
+  if (c.ghost) j["ghost_tool"] = pixel(tool_of(arm.chain, *c.ghost));
+  if (target) {
+    j["target"] = pixel(*target);
+    j["target_floor"] = pixel({(*target)[0], (*target)[1], mj::floor_height(arm.model.get(), c.floor)});
+  }
+  return j;
+}
+
+namespace {
+
+struct RenderOptions {
+  ChainOptions chain;
+  std::string pose, ghost, frames, camera, target, size = "800x600", out;
+  bool json = false;
+};
 
 int run_render(const RenderOptions& o) {
   // Every flag is checked before anything is loaded or drawn, the model's own checks next.
@@ -39,7 +83,16 @@ int run_render(const RenderOptions& o) {
   cfg.height = size.height;
   cfg.q = parse_pose(o.pose, "--pose");
   if (!o.ghost.empty()) cfg.ghost = parse_pose(o.ghost, "--ghost");
-  if (!o.camera.empty()) cfg.camera = parse_camera(o.camera);
+  // "fit": the lesson's view, chosen from the poses once the model is loaded.
+  const bool fit = o.camera == "fit";
+  if (!o.camera.empty() && !fit) cfg.camera = parse_camera(o.camera);
+  std::optional<Vec3> target;
+  if (!o.target.empty()) {
+    const auto v = parse_numbers(o.target, "--target", 3);
+    for (const double x : v)
+      if (!std::isfinite(x)) throw InputError("--target: every coordinate must be finite, got '" + o.target + "'");
+    target = Vec3{v[0], v[1], v[2]};
+  }
   cfg.frames = split_names(o.frames);
   for (const auto& f : cfg.frames)
     if (f.empty()) throw InputError("--frames: an empty name in '" + o.frames + "'");
@@ -53,6 +106,16 @@ int run_render(const RenderOptions& o) {
   if (cfg.ghost) with_flag("--ghost", [&] { mj::check_pose(arm.chain, *cfg.ghost); });
   with_flag("--frames", [&] { mj::check_frames(arm.model.get(), cfg.frames); });
   if (cfg.camera) with_flag("--camera", [&] { mj::check_camera(arm.model.get(), *cfg.camera); });
+  if (target) add_target(cfg, arm, *target);
+  if (fit) {
+    std::vector<std::vector<double>> poses{cfg.q};
+    if (cfg.ghost) poses.push_back(*cfg.ghost);
+    std::vector<Vec3> points;
+    if (target)
+      points = {*target, Vec3{(*target)[0], (*target)[1], mj::floor_height(arm.model.get(), cfg.floor)}};
+    cfg.camera = mj::plane_camera(arm.model.get(), arm.chain, poses, points, cfg.width, cfg.height,
+                                  mj::floor_height(arm.model.get(), cfg.floor));
+  }
   const mj::Camera camera = cfg.camera ? *cfg.camera : mj::default_camera(arm.model.get(), arm.chain);
   cfg.camera = camera;
   const mj::Image img = render_picture(arm, cfg);
@@ -66,7 +129,9 @@ int run_render(const RenderOptions& o) {
                      {"pose", cfg.q},
                      {"ghost", cfg.ghost ? nlohmann::json(*cfg.ghost) : nlohmann::json(nullptr)},
                      {"frames", cfg.frames},
+                     {"target", target ? nlohmann::json{(*target)[0], (*target)[1], (*target)[2]} : nlohmann::json(nullptr)},
                      {"camera", camera_json(camera)},
+                     {"points", picture_points(arm, cfg, camera, target)},
                      {"width", img.width},
                      {"height", img.height},
                      {"out", o.out}};
@@ -97,7 +162,10 @@ void add_render_command(Registry& reg) {
   sub->add_option("--frames", o->frames, "sites or bodies to draw as axis triads (x red, y green, z blue)");
   sub->add_option("--camera", o->camera,
                   "free camera AZ,EL,DIST,X,Y,Z: azimuth and elevation in degrees, distance and the point looked at in m "
-                  "(default: the model's view of the arm's workspace)");
+                  "(default: the model's view of the arm's workspace), or 'fit': straight at the arm's plane, the floor "
+                  "edge-on, framing the poses and the target");
+  sub->add_option("--target", o->target,
+                  "a target X,Y,Z (m): drawn as a marker, with a rod to the tool labelled with its length");
   sub->add_option("--size", o->size, "picture size WxH in pixels, 16 to 4096 a side")->capture_default_str();
   sub->add_option("--out", o->out, "the PNG file to write")->required();
   sub->add_flag("--json", o->json, "print one JSON object");

@@ -13,7 +13,9 @@
 #include <memory>
 #include <optional>
 
+#include "armkin/fk.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/physics.hpp"
 #include "armkin/mujoco/png.hpp"
 #include "armkin/mujoco/render.hpp"
 #include "cli.hpp"
@@ -21,6 +23,7 @@
 #include "cmd_fk_diff.hpp"
 #include "cmd_ik.hpp"
 #include "cmd_jacobian_family.hpp"
+#include "cmd_render.hpp"
 #include "cmd_settle_family.hpp"
 #include "cmd_workspace.hpp"
 #include "file_io.hpp"
@@ -82,28 +85,43 @@ struct Run {
   std::optional<mj::Arm> arm;
   std::unique_ptr<mj::Renderer> renderer;
   double render_seconds = 0, render_cpu_seconds = 0;
-  std::vector<std::string> pictures;  // file names, in the order drawn
+  nlohmann::json pictures = nlohmann::json::array();  // results.json's entries, in the order drawn
+  std::vector<std::string> files;                     // their file names
   bool can_render() const { return render && mj::renderer_available(); }
+  // The full model (meshes and all, as the physics loads it), whatever the kinematics dropped.
   const mj::Arm& the_arm() {
     if (!arm) arm = mj::load_arm(model, ChainSpec{}, {mj::ModelUse::kPhysics});
     return *arm;
   }
-  Figure picture(std::string file, std::string caption, mj::RenderConfig config) {
+  mj::Renderer& the_renderer() {
+    if (!renderer) renderer = std::make_unique<mj::Renderer>(the_arm().model.get(), the_arm().chain, kPictureWidth, kPictureHeight);
+    return *renderer;
+  }
+  // config's camera must be set; its size is the picture's (kPictureWidth x kPictureHeight).
+  Figure picture(std::string file, std::string caption, mj::RenderConfig config, const std::optional<Vec3>& target) {
     const auto t0 = Clock::now();
     const double cpu0 = process_cpu_seconds();
-    if (!renderer) renderer = std::make_unique<mj::Renderer>(the_arm().model.get(), the_arm().chain, kPictureWidth, kPictureHeight);
     config.width = kPictureWidth;
     config.height = kPictureHeight;
     Figure f;
     f.file = std::move(file);
     f.caption = std::move(caption);
-    f.png = mj::encode_png(renderer->render(config));
+    f.png = mj::encode_png(the_renderer().render(config));
     f.width = kPictureWidth;
     f.height = kPictureHeight;
-    pictures.push_back(f.file);
+    add_entry(f, *config.camera, picture_points(the_arm(), config, *config.camera, target));
     render_seconds += seconds_since(t0);
     render_cpu_seconds += process_cpu_seconds() - cpu0;
     return f;
+  }
+  nlohmann::json& add_entry(const Figure& f, const mj::Camera& camera, nlohmann::json points) {
+    files.push_back(f.file);
+    pictures.push_back({{"file", f.file},
+                        {"caption", f.caption},
+                        {"camera", camera_json(camera)},
+                        {"points", std::move(points)},
+                        {"size", {f.width, f.height}}});
+    return pictures.back();
   }
 };
 
@@ -125,8 +143,6 @@ std::string eps_figure(const experiments::EpsSweepResult& r) {
   return svg::line_chart(c);
 }
 
-constexpr mj::Rgba kTargetRgba{0.95f, 0.1f, 0.1f, 1};
-
 // "Reachable is not usable": the deepest target below the floor, the arm at its IK solution
 // through the (translucent) floor.
 void below_floor_picture(Run& run, Section& s, const experiments::IkBatchResult& r) {
@@ -135,24 +151,117 @@ void below_floor_picture(Run& run, Section& s, const experiments::IkBatchResult&
     if (i < r.is_below_floor.size() && r.is_below_floor[i] && (k < 0 || r.target[i][2] < r.target[k][2]))
       k = static_cast<int>(i);
   if (k < 0) return;
+  const mj::Arm& arm = run.the_arm();
   mj::RenderConfig c;
   c.q = r.q[k];
   c.within_limits = false;
-  c.floor_alpha = 0.55f;
-  c.markers.push_back({r.target[k], 0.008, kTargetRgba});
-  const mj::Arm& arm = run.the_arm();
-  c.camera = mj::fit_camera(arm.model.get(), arm.chain, {c.q}, {r.target[k], Vec3{r.target[k][0], r.target[k][1], 0}});
+  add_target(c, arm, r.target[k], false);
+  const double floor_z = mj::floor_height(arm.model.get(), c.floor);
+  c.camera = mj::plane_camera(arm.model.get(), arm.chain, {c.q}, {r.target[k], Vec3{r.target[k][0], r.target[k][1], floor_z}},
+                              Run::kPictureWidth, Run::kPictureHeight, floor_z);
   s.figures.push_back(run.picture(
       "usable-below-floor.png",
-      fmt::format("Target {} lies {:.0f} mm below the floor (red): the IK solution reaches it, so it counts as "
-                  "reachable, but the arm passes through the floor (drawn translucent) to get there; ik --usable "
-                  "turns such a solution down",
-                  k, -1e3 * r.target[k][2]),
-      c));
+      fmt::format("Target {} lies {:.0f} mm below the floor (the marker; the floor seen edge-on): the IK solution "
+                  "reaches it, so it counts as reachable, but the arm passes through the floor (drawn translucent) to "
+                  "get there; ik --usable turns such a solution down",
+                  k, 1e3 * (floor_z - r.target[k][2])),
+      c, r.target[k]));
+}
+
+// The times of the filmstrip's frames, s: the settle run's start, its first moves, and its end.
+const std::vector<double> kStripFrames{0, 0.05, 0.1, 0.25, 0.5, 1, 2};
+constexpr int kStripFrameWidth = 280, kStripFrameHeight = 360;
+
+// The worst floor-contact settle as a filmstrip: the same run again (same model, kp, start and
+// gravity compensation as the settle section; the physics is deterministic, so its last frame is
+// the settled pose of settle-contact.png), stopped at each frame time, every frame drawn from one
+// camera that frames them all, side by side in one picture.
+void contact_strip(Run& run, Section& s, const experiments::SettleResult& r, const experiments::PoseRecord& p) {
+  if (r.compensate) return;  // its servo targets are not kept: the run cannot be replayed
+  const auto t0 = Clock::now();
+  const double cpu0 = process_cpu_seconds();
+  const mj::Arm& arm = run.the_arm();
+  mj::ModelPtr model = mj::copy_model(arm.model.get());
+  mj::Servos servos = mj::find_servos(model.get(), arm.chain);
+  if (servos.kp.front() != r.kp) mj::set_servo_kp(model.get(), servos, r.kp);
+  mj::SettleWorkspace ws(model.get(), arm.chain, "floor");
+  mj::SettleOptions options;
+  options.gravity_comp = r.gravity_comp;
+  options.start_at_command = r.start == experiments::SettleStart::kSolution;
+  std::vector<double> times;
+  for (const double t : kStripFrames)
+    if (t < r.seconds) times.push_back(t);
+  times.push_back(r.seconds);
+  std::vector<std::vector<double>> frames;
+  for (const double t : times) {
+    if (t == 0) {
+      std::vector<double> q0(arm.chain.dof());
+      for (int k = 0; k < arm.chain.dof(); ++k) q0[k] = arm.chain.joints()[arm.chain.coord_joint()[k]].qpos0;
+      frames.push_back(options.start_at_command ? p.q_cmd : q0);
+      continue;
+    }
+    options.seconds = t;
+    mj::SettleOutcome out;
+    mj::settle(model.get(), arm.chain, servos, p.q_cmd.data(), options, ws, out);
+    frames.push_back(out.q);
+  }
+  std::vector<std::vector<double>> poses = frames;
+  poses.push_back(p.q_cmd);
+  const double floor_z = mj::floor_height(arm.model.get(), "floor");
+  const mj::Camera camera = mj::plane_camera(arm.model.get(), arm.chain, poses, {p.target}, kStripFrameWidth,
+                                             kStripFrameHeight, floor_z);
+  mj::Image strip;
+  strip.width = kStripFrameWidth * static_cast<int>(frames.size());
+  strip.height = kStripFrameHeight;
+  strip.rgb.assign(static_cast<size_t>(strip.width) * strip.height * 3, 0);
+  nlohmann::json frame_points = nlohmann::json::array(), gaps = nlohmann::json::array();
+  for (size_t i = 0; i < frames.size(); ++i) {
+    mj::RenderConfig c;
+    c.width = kStripFrameWidth;
+    c.height = kStripFrameHeight;
+    c.q = frames[i];
+    c.ghost = p.q_cmd;
+    c.within_limits = false;
+    c.camera = camera;
+    add_target(c, arm, p.target, true);
+    c.caption = fmt::format("{:g} s", times[i]);
+    const mj::Image img = run.the_renderer().render(c);
+    const size_t x0 = i * kStripFrameWidth;
+    for (int y = 0; y < img.height; ++y)
+      std::memcpy(&strip.rgb[(static_cast<size_t>(y) * strip.width + x0) * 3], &img.rgb[static_cast<size_t>(y) * img.width * 3],
+                  static_cast<size_t>(img.width) * 3);
+    // The frame's points, moved to its place in the strip.
+    nlohmann::json pts = picture_points(arm, c, camera, p.target);
+    for (auto& [name, v] : pts.items())
+      if (v.is_array()) v[0] = v[0].get<double>() + static_cast<double>(x0);
+    frame_points.push_back(pts);
+    FkWorkspace fk(arm.chain);
+    forward_kinematics(arm.chain, frames[i].data(), fk);
+    gaps.push_back(std::sqrt(std::pow(fk.p_WE[0] - p.target[0], 2) + std::pow(fk.p_WE[1] - p.target[1], 2) +
+                             std::pow(fk.p_WE[2] - p.target[2], 2)));
+  }
+  Figure f;
+  f.file = "settle-contact-strip.png";
+  f.caption = fmt::format("The worst floor-contact settle (target {}) frame by frame, at {} s: the commanded solution "
+                          "as the ghost, the arm solid as the physics moves it, the rod from the target to the tool "
+                          "labelled with its length; it ends {:.1f} mm from the target",
+                          p.index, fmt::join(times, ", "), 1e3 * gaps.back().get<double>());
+  f.png = mj::encode_png(strip);
+  f.width = strip.width;
+  f.height = strip.height;
+  nlohmann::json& e = run.add_entry(f, camera, frame_points.back());
+  e["frames_s"] = times;
+  e["frame_size"] = {kStripFrameWidth, kStripFrameHeight};
+  e["frame_points"] = frame_points;
+  e["frame_gap_m"] = gaps;
+  s.figures.push_back(std::move(f));
+  run.render_seconds += seconds_since(t0);
+  run.render_cpu_seconds += process_cpu_seconds() - cpu0;
 }
 
 // "Where the agreement stops": the worst floor-contact pose and the worst free-space pose, each
-// with the commanded IK solution as the ghost and the arm after the physics solid.
+// with the commanded IK solution as the ghost and the arm after the physics solid, and the
+// filmstrip of the worst floor-contact settle.
 void settle_pictures(Run& run, Section& s, const experiments::SettleResult& r) {
   using experiments::PoseGroup;
   auto worst = [&r](PoseGroup g) {
@@ -171,26 +280,28 @@ void settle_pictures(Run& run, Section& s, const experiments::SettleResult& r) {
     c.q = p.q_end;
     c.ghost = p.q_cmd;
     c.within_limits = false;  // contact may push a settled joint a hair past its limit
-    c.floor_alpha = 0.6f;
-    c.markers.push_back({p.target, 0.007, kTargetRgba});
-    c.camera = mj::fit_camera(arm.model.get(), arm.chain, {p.q_end, p.q_cmd}, {p.target});
+    add_target(c, arm, p.target, true);
+    c.camera = mj::plane_camera(arm.model.get(), arm.chain, {p.q_end, p.q_cmd}, {p.target}, Run::kPictureWidth,
+                                Run::kPictureHeight, mj::floor_height(arm.model.get(), c.floor));
     return c;
   };
   if (contact >= 0)
     s.figures.push_back(run.picture(
         "settle-contact.png",
-        fmt::format("The worst floor-contact pose (target {}): the commanded IK solution as the translucent ghost, "
-                    "reaching into the floor; the arm after 2 s of physics solid, stopped by the floor {} from the "
-                    "target (red). In free space the worst gap is {}",
-                    contact, contact_gap, free_gap),
-        config(r.poses[contact])));
+        fmt::format("The worst floor-contact pose (target {}), seen square to the arm's plane with the floor edge-on: "
+                    "the commanded IK solution as the translucent ghost, reaching into the floor; the arm after {:g} s "
+                    "of physics solid, stopped by the floor {} from the target (the marker, and the rod to the tool). "
+                    "In free space the worst gap is {}",
+                    contact, r.seconds, contact_gap, free_gap),
+        config(r.poses[contact]), r.poses[contact].target));
   if (free >= 0)
     s.figures.push_back(run.picture(
         "settle-free.png",
         fmt::format("The worst free-space pose (target {}): ghost and solid arm coincide, {} apart at the tool "
                     "(the servo's sag under gravity), against {} in floor contact",
                     free, free_gap, contact_gap),
-        config(r.poses[free])));
+        config(r.poses[free]), r.poses[free].target));
+  if (contact >= 0) contact_strip(run, s, r, r.poses[contact]);
 }
 
 std::vector<double> group_gaps(const experiments::SettleResult& r, experiments::PoseGroup g) {
@@ -363,7 +474,7 @@ Built build_report(const LessonResult& r, const ReportOptions& options) {
     b.results["pictures_note"] = experiments::kPicturesLeftOut;
   else if (!mj::renderer_available())
     b.results["pictures_note"] = mj::renderer_missing();
-  b.pictures = run.pictures;
+  b.pictures = run.files;
   b.render_seconds = run.render_seconds;
   b.render_cpu_seconds = run.render_cpu_seconds;
   return b;
@@ -394,6 +505,7 @@ void on_interrupt(int sig) {
 constexpr const char* kReportFiles[] = {
     "ladder.svg",      "eps-valley.svg", "ik-iterations.svg",      "workspace-top.svg", "workspace-side.svg",
     "kp-sweep.svg",    "settle-gaps.svg", "usable-below-floor.png", "settle-contact.png", "settle-free.png",
+    "settle-contact-strip.png",
     "report.html",     "report.md",      "results.json"};
 
 fs::path prepare_report_dir(const std::string& out, const std::vector<InputFile>& inputs) {

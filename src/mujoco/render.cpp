@@ -242,6 +242,166 @@ Camera fit_camera(const mjModel_* m, const Chain& chain, const std::vector<std::
   return c;
 }
 
+double floor_height(const mjModel_* m, const std::string& floor) {
+  const int id = floor.empty() ? -1 : mj_name2id(m, mjOBJ_GEOM, floor.c_str());
+  if (id < 0) return 0;
+  // A floor is a geom of the world body: its frame is its model position.
+  return m->geom_pos[3 * id + 2];
+}
+
+namespace {
+
+// The free camera's frame (as mjv_updateCamera makes it): forward from azimuth and elevation, up
+// in the vertical plane through forward, the eye distance behind the point looked at.
+struct CameraFrame {
+  Vec3 eye{}, forward{}, up{}, right{};
+};
+
+CameraFrame camera_frame(const Camera& c) {
+  const double az = c.azimuth_deg * M_PI / 180, el = c.elevation_deg * M_PI / 180;
+  const double ca = std::cos(az), sa = std::sin(az), ce = std::cos(el), se = std::sin(el);
+  CameraFrame f;
+  f.forward = {ce * ca, ce * sa, se};
+  f.up = {-se * ca, -se * sa, ce};
+  f.right = {f.forward[1] * f.up[2] - f.forward[2] * f.up[1], f.forward[2] * f.up[0] - f.forward[0] * f.up[2],
+             f.forward[0] * f.up[1] - f.forward[1] * f.up[0]};
+  for (int i = 0; i < 3; ++i) f.eye[i] = c.lookat_W[i] - c.distance_m * f.forward[i];
+  return f;
+}
+
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+}  // namespace
+
+std::optional<Pixel> project(const mjModel_* m, const Camera& camera, int width, int height, const Vec3& p_W) {
+  const CameraFrame f = camera_frame(camera);
+  const Vec3 v{p_W[0] - f.eye[0], p_W[1] - f.eye[1], p_W[2] - f.eye[2]};
+  const double z = dot(v, f.forward);
+  if (!(z > 0)) return std::nullopt;
+  // mjr_render's frustum: half height tan(fovy / 2) at unit depth, half width that times the
+  // viewport's aspect ratio, centred.
+  const double t = std::tan(0.5 * m->vis.global.fovy * M_PI / 180);
+  const double aspect = static_cast<double>(width) / height;
+  const double xn = dot(v, f.right) / (z * t * aspect), yn = dot(v, f.up) / (z * t);  // -1 to 1 across
+  return Pixel{0.5 * width * (1 + xn), 0.5 * height * (1 - yn)};
+}
+
+Camera plane_camera(const mjModel_* m, const Chain& chain, const std::vector<std::vector<double>>& poses,
+                    const std::vector<Vec3>& points, int width, int height, double floor_z) {
+  std::vector<Vec3> arm;
+  FkWorkspace ws(chain);
+  for (const auto& q : poses) {
+    check_pose(chain, q, false);
+    forward_kinematics(chain, q.data(), ws);
+    for (const auto& a : ws.anchor_W) arm.push_back(a);
+    arm.push_back(ws.p_WE);
+  }
+  if (arm.empty()) return fit_camera(m, chain, poses, points);
+  // The vertical plane through the arm's points: the principal direction of their spread across
+  // the floor (x, y). Its normal is the direction the camera looks along.
+  double mx = 0, my = 0;
+  for (const auto& p : arm) mx += p[0], my += p[1];
+  mx /= static_cast<double>(arm.size()), my /= static_cast<double>(arm.size());
+  double sxx = 0, sxy = 0, syy = 0;
+  for (const auto& p : arm) {
+    const double dx = p[0] - mx, dy = p[1] - my;
+    sxx += dx * dx, sxy += dx * dy, syy += dy * dy;
+  }
+  const double n = static_cast<double>(arm.size());
+  const double along = 0.5 * std::atan2(2 * sxy, sxx - syy);  // the principal axis's angle
+  const double spread = std::sqrt(std::max(0.0, 0.5 * (sxx + syy) + std::hypot(0.5 * (sxx - syy), sxy)) / n);
+  if (!(spread >= 0.01)) return fit_camera(m, chain, poses, points);
+  // Look along the plane's normal, from the side nearer the model's own view.
+  const double model_az = m->vis.global.azimuth * M_PI / 180;
+  double az = along + M_PI / 2;
+  if (std::cos(az - model_az) < 0) az += M_PI;
+  Camera c;
+  c.azimuth_deg = std::remainder(az * 180 / M_PI, 360.0);
+
+  std::vector<Vec3> all = arm;
+  all.insert(all.end(), points.begin(), points.end());
+  Vec3 lo = all[0], hi = all[0];
+  for (const auto& p : all)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  constexpr double kThickness = 0.06;
+  c.lookat_W = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
+  const double t = std::tan(0.5 * m->vis.global.fovy * M_PI / 180);
+  const double aspect = static_cast<double>(width) / height;
+  // The distance that fits every point: grown until each (grown by the thickness across the
+  // view) projects inside the middle 90 %; the elevation puts the eye kFloorEyeHeight above the
+  // floor at that distance. A few rounds settle both.
+  double half = 0;
+  for (const auto& p : all) half = std::max(half, length(Vec3{p[0] - c.lookat_W[0], p[1] - c.lookat_W[1], p[2] - c.lookat_W[2]}));
+  // The elevation that puts the eye kFloorEyeHeight above the floor, and then the largest of
+  // |x| / (t aspect) and |y| / t at unit depth over the points grown by the thickness: 1 is the
+  // picture's edge.
+  auto fit = [&](Camera& cam) {
+    const double rise = cam.lookat_W[2] - (floor_z + kFloorEyeHeight);
+    cam.elevation_deg = std::asin(std::clamp(rise / cam.distance_m, -1.0, 1.0)) * 180 / M_PI;
+    const CameraFrame f = camera_frame(cam);
+    double need = 0;
+    for (const auto& p : all) {
+      const Vec3 v{p[0] - f.eye[0], p[1] - f.eye[1], p[2] - f.eye[2]};
+      const double z = dot(v, f.forward) - kThickness;
+      if (!(z > 0)) return 2.0;
+      need = std::max({need, (std::abs(dot(v, f.right)) + kThickness) / (z * t * aspect),
+                       (std::abs(dot(v, f.up)) + kThickness) / (z * t)});
+    }
+    return need;
+  };
+  c.distance_m = 2 * (half + kThickness) / (t * std::min(aspect, 1.0)) + half;
+  for (int round = 0; round < 20; ++round) {
+    const double need = fit(c);
+    if (need >= 0.8 && need <= 0.9) break;
+    c.distance_m *= std::clamp(need / 0.85, 0.5, 2.0);
+  }
+  for (int round = 0; round < 60 && fit(c) > 0.9; ++round) c.distance_m *= 1.05;
+  const double reach = camera_reach_m(m);
+  c.distance_m = std::min(c.distance_m, reach);
+  return c;
+}
+
+namespace {
+
+// The colours an arm geom is drawn in: its material's rgba when it has one (MuJoCo draws a
+// material's colour over the geom's default), else its own.
+std::vector<Rgba> arm_colours(const mjModel_* m, const Chain& chain, const Rgba& ghost) {
+  std::vector<Rgba> out;
+  const std::vector<unsigned char> arm = arm_geoms(m, chain);
+  const auto groups = drawn_geom_groups(m, chain);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int group = m->geom_group[g];
+    if (!arm[g] || group < 0 || group >= 6 || !groups[group]) continue;
+    const int mat = m->geom_matid[g];
+    const float* src = mat >= 0 ? m->mat_rgba + 4 * mat : m->geom_rgba + 4 * g;
+    Rgba c{src[0], src[1], src[2], src[3]};
+    out.push_back(c);
+    Rgba tinted = c;  // as build_scene tints the ghost
+    for (int k = 0; k < 3; ++k) tinted[k] = 0.5f * c[k] + 0.5f * ghost[k];
+    out.push_back(tinted);
+  }
+  return out;
+}
+
+}  // namespace
+
+double nearest_arm_colour_distance(const mjModel_* m, const Chain& chain, const Rgba& rgba, const Rgba& ghost_rgba) {
+  double best = INFINITY;
+  for (const auto& c : arm_colours(m, chain, ghost_rgba))
+    best = std::min(best, std::sqrt(std::pow(c[0] - rgba[0], 2) + std::pow(c[1] - rgba[1], 2) + std::pow(c[2] - rgba[2], 2)));
+  return best;
+}
+
+Rgba marker_rgba(const mjModel_* m, const Chain& chain, const Rgba& ghost_rgba) {
+  static constexpr Rgba kCandidates[] = {
+      {1.0f, 0.1f, 0.9f, 1}, {0.0f, 0.9f, 0.9f, 1}, {1.0f, 0.9f, 0.0f, 1}, {0.1f, 0.9f, 0.1f, 1}, {1.0f, 0.5f, 0.0f, 1}};
+  Rgba best = kCandidates[0];
+  double best_d = -1;
+  for (const auto& c : kCandidates)
+    if (const double d = nearest_arm_colour_distance(m, chain, c, ghost_rgba); d > best_d) best = c, best_d = d;
+  return best;
+}
+
 std::array<unsigned char, 6> drawn_geom_groups(const mjModel_* m, const Chain& chain) {
   std::array<unsigned char, 6> on{1, 1, 1, 0, 0, 0};
   const std::vector<unsigned char> arm = arm_geoms(m, chain);
@@ -366,6 +526,7 @@ void build_scene(const mjModel* m, mjData* d, const Chain& chain, const RenderCo
   mjv_defaultPerturb(&pert);
   set_pose(m, d, chain, c.q);
   mjv_updateScene(m, d, &opt, &pert, &cam, mjCAT_ALL, &scn);
+  scn.flags[mjRND_REFLECTION] = c.floor_reflection ? 1 : 0;  // the scene is reused: set every time
 
   const int floor = c.floor.empty() ? -1 : mj_name2id(m, mjOBJ_GEOM, c.floor.c_str());
   if (floor >= 0 && c.floor_alpha < 1)
@@ -400,9 +561,8 @@ void build_scene(const mjModel* m, mjData* d, const Chain& chain, const RenderCo
   }
   for (const auto& l : c.labels) {
     const mjtNum size[3] = {0.01, 0.01, 0.01};
-    const float white[4] = {1, 1, 1, 1};
     mjvGeom* g = next_geom(scn);
-    mjv_initGeom(g, mjGEOM_LABEL, size, l.p_W.data(), nullptr, white);
+    mjv_initGeom(g, mjGEOM_LABEL, size, l.p_W.data(), nullptr, l.rgba.data());
     g->category = mjCAT_DECOR;
     std::snprintf(g->label, sizeof g->label, "%s", l.text.c_str());
   }

@@ -48,6 +48,7 @@ struct Marker {
 struct Label {
   Vec3 p_W{};
   std::string text;
+  Rgba rgba{1, 1, 1, 1};
 };
 
 // An axis triad at a pose in the world (x red, y green, z blue), for a frame that is not in the
@@ -89,6 +90,9 @@ struct RenderConfig {
   // translucent, without its reflection, so that what lies under it shows.
   std::string floor = "floor";
   float floor_alpha = 1;
+  // false: the floor mirrors nothing (MuJoCo draws a reflective plane's mirror image of the scene,
+  // which under a ghost reads as a second ghost).
+  bool floor_reflection = true;
   std::vector<Segment> segments;
   std::vector<Marker> markers;
   std::vector<Label> labels;
@@ -113,6 +117,39 @@ Camera default_camera(const mjModel_* m, const Chain& chain);
 // Poses need only be finite (check_pose without the limits).
 Camera fit_camera(const mjModel_* m, const Chain& chain, const std::vector<std::vector<double>>& poses,
                   const std::vector<Vec3>& points = {});
+
+// The lesson's view of a few poses of an arm: it looks straight at the arm's plane and puts the
+// floor edge-on, so that a gap in the plane shows at its full length and the floor is a line
+// where the arm crosses it. The plane is the vertical plane that best fits the poses' joint
+// anchors and end frames (for a pan-and-tilt arm such as the SO-101, the plane the shoulder pan
+// angle turns the arm into); of its two sides, the one nearer the model's own azimuth. The eye is
+// kFloorEyeHeight above the floor (at floor_z), and the camera is as near as it can be while every
+// anchor, end frame and point (grown by 6 cm for the links' thickness) lies inside the middle 90 %
+// of a width x height picture. Falls back to fit_camera when the poses are too close to vertical
+// for a plane (their spread across the floor under 1 cm). Poses need only be finite.
+inline constexpr double kFloorEyeHeight = 0.01;  // m
+Camera plane_camera(const mjModel_* m, const Chain& chain, const std::vector<std::vector<double>>& poses,
+                    const std::vector<Vec3>& points, int width, int height, double floor_z);
+
+// The height of the floor geom named floor (its frame's z, m); 0 when the model has none.
+double floor_height(const mjModel_* m, const std::string& floor);
+
+// A pixel position: x to the right and y down from the picture's top-left corner, in pixels (the
+// pixel in column i and row j covers [i, i + 1) x [j, j + 1)).
+using Pixel = std::array<double, 2>;
+
+// Where camera draws the world point p_W in a width x height picture (MuJoCo's free camera:
+// vertical field of view visual/global fovy, the horizontal one from the aspect ratio), whether
+// inside the picture or not; none when p_W is not in front of the camera.
+std::optional<Pixel> project(const mjModel_* m, const Camera& camera, int width, int height, const Vec3& p_W);
+
+// A colour for markers that no geom of the arm has (geom or material rgba, as drawn and as the
+// ghost tints it): of a few saturated candidates (magenta, cyan, yellow, green, orange), the one
+// farthest (in RGB) from the nearest arm colour.
+Rgba marker_rgba(const mjModel_* m, const Chain& chain, const Rgba& ghost_rgba = RenderConfig{}.ghost_rgba);
+// The smallest RGB distance from rgba to a colour of an arm geom, drawn or tinted as a ghost.
+double nearest_arm_colour_distance(const mjModel_* m, const Chain& chain, const Rgba& rgba,
+                                   const Rgba& ghost_rgba = RenderConfig{}.ghost_rgba);
 
 // Which geom groups are drawn: 0, 1 and 2 (MuJoCo's visual groups); 3 too (where models keep
 // collision geoms) when no arm geom is in 0 to 2, as in the mesh-free embedded SO-101. (6) flags.
