@@ -3,11 +3,13 @@
 // arm's contact scene, and the tool on a machine without libOSMesa.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "armkin/error.hpp"
+#include "armkin/fk.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/mujoco/png.hpp"
 #include "armkin/mujoco/render.hpp"
@@ -233,6 +235,144 @@ TEST(Render, UpstreamArmGhostShowsBelowTheHorizon) {
   for (size_t i = 0; i < a.rgb.size(); i += 3) yellow += a.rgb[i] > 150 && a.rgb[i + 1] > 110 && a.rgb[i + 2] < 60;
   EXPECT_GT(yellow, 500u);
   EXPECT_EQ(mj::encode_png(b), mj::encode_png(mj::render(arm.model.get(), arm.chain, g)));
+}
+
+// ---- the lesson's view: the arm's plane square on, the floor edge-on, points in pixels ----------
+
+Vec3 tool_of(const Chain& chain, const std::vector<double>& q) {
+  FkWorkspace ws(chain);
+  forward_kinematics(chain, q.data(), ws);
+  return ws.p_WE;
+}
+
+// The centroid of the pixels where the marker colour (pure magenta, lit) shows, and their count.
+std::pair<mj::Pixel, size_t> magenta_centroid(const mj::Image& img) {
+  double sx = 0, sy = 0;
+  size_t n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const unsigned char* p = &img.rgb[(static_cast<size_t>(y) * img.width + x) * 3];
+      if (p[0] > 110 && p[2] > 110 && p[1] < 70 && std::abs(p[0] - p[2]) < 60) sx += x + 0.5, sy += y + 0.5, ++n;
+    }
+  return {{n ? sx / n : NAN, n ? sy / n : NAN}, n};
+}
+
+// The SO-101 reaching out at pan 0.4 rad (solid), the same further down through the floor (ghost),
+// and a target beside them.
+const std::vector<double> kReach = {0.4, 0.9, 0.2, 0.9, 0.0};
+const std::vector<double> kDown = {0.4, 1.3, 0.2, 0.9, 0.0};
+const Vec3 kTarget{0.22, 0.16, -0.04};
+
+TEST(Render, ThePlaneCameraLooksSquareAtTheArmsPlaneWithTheFloorEdgeOn) {
+  const mj::Arm& arm = embedded();
+  const mj::Camera c = mj::plane_camera(arm.model.get(), arm.chain, {kReach, kDown}, {kTarget}, 640, 480, 0);
+  // The SO-101's links stay (within their few mm of side offsets) in the vertical plane the pan
+  // angle turns them into, through the pan joint's anchor and the tool: the camera looks across it,
+  // square to it within 3 degrees.
+  FkWorkspace reach(arm.chain);
+  forward_kinematics(arm.chain, kReach.data(), reach);
+  const double px = reach.p_WE[0] - reach.anchor_W[0][0], py = reach.p_WE[1] - reach.anchor_W[0][1];
+  const double az = c.azimuth_deg * M_PI / 180;
+  EXPECT_LT(std::abs(std::cos(az) * px + std::sin(az) * py) / std::hypot(px, py), std::sin(3 * M_PI / 180))
+      << c.azimuth_deg;
+  // Of the plane's two sides, the one nearer the model's own view.
+  EXPECT_GT(std::cos(az - mj::default_camera(arm.model.get(), arm.chain).azimuth_deg * M_PI / 180), 0);
+  // The eye is kFloorEyeHeight above the floor: the floor is a line.
+  const double eye_z = c.lookat_W[2] - c.distance_m * std::sin(c.elevation_deg * M_PI / 180);
+  EXPECT_NEAR(eye_z, mj::kFloorEyeHeight, 1e-9);
+  // Every anchor, end frame and point is inside the picture, and the view is not needlessly wide:
+  // the extreme points reach at least half way to the edges.
+  std::vector<Vec3> pts{kTarget};
+  for (const auto& q : {kReach, kDown}) {
+    FkWorkspace ws(arm.chain);
+    forward_kinematics(arm.chain, q.data(), ws);
+    pts.insert(pts.end(), ws.anchor_W.begin(), ws.anchor_W.end());
+    pts.push_back(ws.p_WE);
+  }
+  double widest = 0;
+  for (const auto& p : pts) {
+    const auto px = mj::project(arm.model.get(), c, 640, 480, p);
+    ASSERT_TRUE(px);
+    EXPECT_GT((*px)[0], 0);
+    EXPECT_LT((*px)[0], 640);
+    EXPECT_GT((*px)[1], 0);
+    EXPECT_LT((*px)[1], 480);
+    widest = std::max({widest, std::abs((*px)[0] - 320) / 320, std::abs((*px)[1] - 240) / 240});
+  }
+  EXPECT_GT(widest, 0.5);
+  // A point behind the camera has no pixel.
+  const Vec3 behind{c.lookat_W[0] - 2 * c.distance_m * std::cos(az), c.lookat_W[1] - 2 * c.distance_m * std::sin(az),
+                    c.lookat_W[2]};
+  EXPECT_FALSE(mj::project(arm.model.get(), c, 640, 480, behind));
+}
+
+TEST(Render, TheMarkerColourIsNoArmGeomsColour) {
+  const mj::Arm& arm = embedded();
+  const mj::Rgba c = mj::marker_rgba(arm.model.get(), arm.chain);
+  // The embedded arm is grey with red gripper pads: the marker is not red, and far from both.
+  EXPECT_GT(mj::nearest_arm_colour_distance(arm.model.get(), arm.chain, c), 0.4);
+  EXPECT_LT(mj::nearest_arm_colour_distance(arm.model.get(), arm.chain, {0.95f, 0.1f, 0.1f, 1}), 0.2)
+      << "the old red marker is the pads' colour";
+}
+
+TEST(Render, NoFloorReflectionChangesThePicture) {
+  ARMKIN_REQUIRE_RENDERER();
+  const mj::Arm& arm = embedded();
+  mj::RenderConfig a = config(kOut);
+  mj::RenderConfig b = a;
+  b.floor_reflection = false;
+  EXPECT_GT(differing_pixels(mj::render(arm.model.get(), arm.chain, a), mj::render(arm.model.get(), arm.chain, b)), 100u);
+}
+
+// render --json's points, checked against the picture: a marker drawn at each named point's world
+// position, with the command's own camera, shows centred on the pixel the command gave.
+TEST(RenderCommand, NamedPointsAreWhereTheCameraDrawsThem) {
+  ARMKIN_REQUIRE_RENDERER();
+  const fs::path dir = armkin::test::test_temp_dir() / "render-points";
+  fs::create_directories(dir);
+  const std::string out = (dir / "arm.png").string();
+  auto csv = [](const std::vector<double>& v) {
+    std::string s;
+    for (double x : v) s += (s.empty() ? "" : ",") + number_text(x);
+    return s;
+  };
+  const RunResult r = run_armkin("render --pose " + csv(kReach) + " --ghost " + csv(kDown) + " --target " +
+                                 csv({kTarget[0], kTarget[1], kTarget[2]}) + " --camera fit --size 480x360 --json --out '" + out + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = r.json();
+  const auto& jc = j.at("camera");
+  const mj::Camera cam{jc.at("azimuth_deg"), jc.at("elevation_deg"), jc.at("distance_m"),
+                       {jc.at("lookat_m").at(0), jc.at("lookat_m").at(1), jc.at("lookat_m").at(2)}};
+  const mj::Arm& arm = embedded();
+  const mj::Image drawn = mj::decode_png(slurp(out));
+  EXPECT_EQ(drawn.width, 480);
+  const std::map<std::string, Vec3> world{{"tool", tool_of(arm.chain, kReach)},
+                                          {"ghost_tool", tool_of(arm.chain, kDown)},
+                                          {"target", kTarget},
+                                          {"target_floor", {kTarget[0], kTarget[1], 0}}};
+  ASSERT_EQ(j.at("points").size(), world.size()) << j.at("points");
+  for (const auto& [name, p_W] : world) {
+    SCOPED_TRACE(name);
+    const auto& px = j.at("points").at(name);
+    ASSERT_TRUE(px.is_array()) << px;
+    // The arm folded back over its base, away from every point; the floor invisible, so that the
+    // points below it show.
+    mj::RenderConfig c = config(kFolded, 480, 360);
+    c.camera = cam;
+    c.floor_alpha = 0;
+    c.floor_reflection = false;
+    c.markers.push_back({p_W, 0.008, {1, 0, 1, 1}});
+    const auto [at, n] = magenta_centroid(mj::render(arm.model.get(), arm.chain, c));
+    EXPECT_GT(n, 30u) << "the marker shows";
+    EXPECT_NEAR(at[0], px.at(0).get<double>(), 1.0);
+    EXPECT_NEAR(at[1], px.at(1).get<double>(), 1.0);
+  }
+  // A target that is not three finite numbers is refused in one line.
+  const RunResult bad = run_armkin("render --pose 0,0,0,0,0 --target 0,0,nan --out '" + out + "'");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err_lines(), 1) << bad.err;
+  EXPECT_NE(bad.err.find("--target"), std::string::npos) << bad.err;
+  fs::remove_all(dir);
 }
 
 // ---- pictures that would show none of the arm: errors, not pictures ---------------------------
