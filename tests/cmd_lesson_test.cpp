@@ -19,6 +19,7 @@
 #include "armkin/mujoco/render.hpp"
 #include "cli_helpers.hpp"
 #include "require.hpp"
+#include "svg_extent.hpp"
 #include "xml_check.hpp"
 #include "temp_dir.hpp"
 
@@ -121,6 +122,10 @@ void EverySvgIsWellFormedWithLabelledAxesAndData() {
     ASSERT_TRUE(doc.ok()) << doc.error;
     std::string why;
     EXPECT_TRUE(armkin::test::xmllint_ok((dir / f).string(), &why)) << why;
+    // Every label inside the figure's box (issue 40: the ladder's bottom name was cut off).
+    std::string outside;
+    for (const auto& o : armkin::test::labels_outside(slurp(dir / f))) outside += "\n  " + o;
+    EXPECT_TRUE(outside.empty()) << outside;
     const auto titles = doc.with_class("axis-title");
     ASSERT_FALSE(titles.empty());
     for (const auto* t : titles) EXPECT_FALSE(t->text.empty());

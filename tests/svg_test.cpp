@@ -11,6 +11,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/workspace.hpp"
+#include "svg_extent.hpp"
 #include "xml_check.hpp"
 #include "temp_dir.hpp"
 
@@ -208,6 +209,50 @@ TEST(Svg, HistogramCountsWholeNumbers) {
   ASSERT_TRUE(well_formed(folded, "hist-overflow").ok());
   EXPECT_NE(folded.find("dls: 3 at \u226510"), std::string::npos);
   EXPECT_NE(folded.find(">\u226510</text>"), std::string::npos);
+}
+
+// The lesson's ladder: long category names and value labels at the bars' ends. Every label lies
+// inside the chart's box, by the width the charts lay text out with: a long name is wrapped onto
+// lines in the label column, a value label that would run off the right edge goes inside its bar.
+TEST(Svg, EveryLadderLabelStaysInsideItsBox) {
+  svg::BarChart c;
+  c.title = "The error ladder: ours beside the lesson's";
+  c.value = {"gap (m; m/rad for the Jacobian)", true, 1e-17, 1};
+  c.width = 900;
+  c.categories = {"geometry: armkin FK vs mj_kinematics", "finite-difference Jacobian (forward, best step)",
+                  "position servo settling, free space", "arm pressed into the floor", "gravity torques: ours vs MuJoCo",
+                  "for scale: a swapped link offset (break, median)"};
+  svg::BarSeries lesson{"lesson", {3.5e-16, 1.8e-8, 2.2e-4, 8.6e-2, NAN, 0.25}, "#9aa4ad"};
+  svg::BarSeries ours{"armkin", {3.0e-16, 1.4e-8, 2.7e-4, 6.7e-2, 4.4e-16, 1.0}, "#0072B2"};
+  c.series = {lesson, ours};
+  c.bar_labels = {{"3.5e-16 m", "1.8e-08 m/rad", "0.22 mm", "86 mm", "", "about 0.25 m"},
+                  {"3.02e-16 m", "1.36e-08 m/rad", "0.27 mm", "67.2 mm", "4.44e-16 N m", "1.000 m at the axis end"}};
+  const std::string out = svg::bar_chart(c);
+  const XmlDoc doc = well_formed(out, "ladder");
+  ASSERT_TRUE(doc.ok());
+  const auto outside = armkin::test::labels_outside(out);
+  std::string all;
+  for (const auto& o : outside) all += "\n  " + o;
+  EXPECT_TRUE(outside.empty()) << all;
+  // The bottom name is on two lines, every word of it kept.
+  EXPECT_NE(out.find("<tspan x=\"253.9\" dy=\"0\">for scale: a swapped link offset</tspan>"), std::string::npos) << out;
+  EXPECT_NE(out.find(">(break, median)</tspan>"), std::string::npos);
+  EXPECT_EQ(doc.with_class("category").size(), 6u);
+}
+
+// The check itself can fail: a label past the right edge, one above the top, one turned on end
+// past the bottom.
+TEST(Svg, TheLabelCheckSeesALabelOutsideTheBox) {
+  const std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200\" height=\"100\" font-size=\"12\">"
+                          "<text x=\"150\" y=\"50\">a long label here</text>"
+                          "<text x=\"10\" y=\"5\">top</text>"
+                          "<text x=\"20\" y=\"90\" text-anchor=\"middle\" transform=\"rotate(-90 20 90)\">on end</text>"
+                          "<text x=\"100\" y=\"50\" text-anchor=\"middle\">fits</text></svg>";
+  const auto outside = armkin::test::labels_outside(svg);
+  ASSERT_EQ(outside.size(), 3u);
+  EXPECT_NE(outside[0].find("a long label here"), std::string::npos);
+  EXPECT_NE(outside[1].find("top"), std::string::npos);
+  EXPECT_NE(outside[2].find("on end"), std::string::npos);
 }
 
 TEST(Svg, EmptyChartsAreStillWellFormed) {

@@ -174,9 +174,28 @@ std::string legend(const std::vector<LegendEntry>& entries, double x, double y) 
   return out + "</g>\n";
 }
 
-double text_width(const std::string& s, double font_px) { return 0.56 * font_px * static_cast<double>(s.size()); }
-
 }  // namespace
+
+double text_width(std::string_view s, double font_px) { return 0.56 * font_px * static_cast<double>(s.size()); }
+
+std::vector<std::string> wrap_words(const std::string& text, double width, double font_px) {
+  std::vector<std::string> lines;
+  std::string line;
+  size_t at = 0;
+  while (at < text.size()) {
+    const size_t space = text.find(' ', at);
+    const std::string word = text.substr(at, space == std::string::npos ? std::string::npos : space - at);
+    at = space == std::string::npos ? text.size() : space + 1;
+    if (!line.empty() && text_width(line + " " + word, font_px) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = line.empty() ? word : line + " " + word;
+    }
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
 
 std::string escape(std::string_view text) {
   std::string out;
@@ -227,8 +246,17 @@ std::vector<Tick> ticks(double lo, double hi, bool log) {
   return out;
 }
 
+// The legend's column right of the plot: its swatch, a gap and the widest name, with a margin.
+double legend_column(const std::vector<std::string>& names, double at_least) {
+  double w = 0;
+  for (const auto& n : names) w = std::max(w, text_width(n, 12));
+  return std::max(at_least, 18 + 26 + w + 8);
+}
+
 std::string line_chart(const LineChart& c) {
-  const double left = 80, right_legend = 180, top = 40, bottom = 58;
+  std::vector<std::string> names;
+  for (const auto& s : c.series) names.push_back(s.name);
+  const double left = 80, right_legend = legend_column(names, 180), top = 40, bottom = 58;
   const double x0 = left, x1 = c.width - right_legend, y0 = top, y1 = c.height - bottom;
   std::vector<double> xs, ys;
   for (const auto& s : c.series) {
@@ -283,9 +311,16 @@ std::string line_chart(const LineChart& c) {
 
 std::string bar_chart(const BarChart& c) {
   const double bar_h = 16, bar_gap = 3, row_gap = 16, top = 42 + 20.0 * static_cast<double>(c.series.size());
+  // A category wider than the label column is wrapped onto lines of the column's width, so that
+  // it never runs off the chart's left edge.
+  constexpr double kLabelColumn = 280, kLabelPad = 8, kLineHeight = 14;
+  std::vector<std::vector<std::string>> cat_lines;
   double label_w = 0;
-  for (const auto& cat : c.categories) label_w = std::max(label_w, text_width(cat, 12));
-  const double x0 = std::min(label_w + 20, 280.0), x1 = c.width - 110.0;
+  for (const auto& cat : c.categories) {
+    cat_lines.push_back(wrap_words(cat, kLabelColumn - 20 - kLabelPad, 12));
+    for (const auto& l : cat_lines.back()) label_w = std::max(label_w, text_width(l, 12));
+  }
+  const double x0 = std::min(label_w + 20, kLabelColumn), x1 = c.width - 110.0;
   const size_t ns = c.series.size();
   const double row_h = static_cast<double>(ns) * (bar_h + bar_gap) + row_gap;
   const double y1 = top + row_h * static_cast<double>(c.categories.size());
@@ -312,8 +347,18 @@ std::string bar_chart(const BarChart& c) {
   out += "<g class=\"data\">\n";
   for (size_t k = 0; k < c.categories.size(); ++k) {
     const double ry = top + row_h * static_cast<double>(k);
-    out += fmt::format("<text class=\"category\" x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n", num(x0 - 8),
-                       num(ry + (row_h - row_gap) / 2 + 4), escape(c.categories[k]));
+    const auto& lines = cat_lines[k];
+    const double base = ry + (row_h - row_gap) / 2 + 4 - kLineHeight / 2 * static_cast<double>(lines.size() - 1);
+    if (lines.size() == 1) {
+      out += fmt::format("<text class=\"category\" x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n",
+                         num(x0 - kLabelPad), num(base), escape(c.categories[k]));
+    } else {
+      out += fmt::format("<text class=\"category\" x=\"{}\" y=\"{}\" text-anchor=\"end\">", num(x0 - kLabelPad), num(base));
+      for (size_t i = 0; i < lines.size(); ++i)
+        out += fmt::format("<tspan x=\"{}\" dy=\"{}\">{}</tspan>", num(x0 - kLabelPad), i ? num(kLineHeight) : "0",
+                           escape(lines[i]));
+      out += "</text>\n";
+    }
     for (size_t i = 0; i < ns; ++i) {
       const double v = k < c.series[i].values.size() ? c.series[i].values[k] : std::nan("");
       const double by = ry + static_cast<double>(i) * (bar_h + bar_gap);
@@ -327,9 +372,16 @@ std::string bar_chart(const BarChart& c) {
       const double xe = usable(v, sx.log) ? sx(std::clamp(v, sx.lo, sx.hi)) : x0 + 2;
       out += fmt::format("<rect class=\"bar\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n", num(x0),
                          num(by), num(std::max(xe - x0, 1.0)), num(bar_h), entries[i].colour);
-      if (!label.empty())
+      // The label after the bar's end; inside it (white) where it would run off the right edge.
+      const double lw = text_width(label, 11);
+      if (label.empty()) {
+      } else if (xe + 4 + lw > c.width - 4 && xe - 4 - lw >= x0) {
+        out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"end\" fill=\"#ffffff\">{}</text>\n",
+                           num(xe - 4), num(by + bar_h - 4), escape(label));
+      } else {
         out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\">{}</text>\n", num(xe + 4), num(by + bar_h - 4),
                            escape(label));
+      }
     }
   }
   out += "</g>\n";
@@ -398,7 +450,10 @@ std::string strip_chart(const StripChart& c) {
 }
 
 std::string histogram(const Histogram& c) {
-  const double x0 = 70, x1 = c.width - (c.series.size() > 1 ? 170.0 : 20.0), y0 = 40, y1 = c.height - 58.0;
+  std::vector<std::string> names;
+  for (const auto& s : c.series) names.push_back(s.name);
+  const double x0 = 70, x1 = c.width - (c.series.size() > 1 ? legend_column(names, 170) : 20.0), y0 = 40,
+               y1 = c.height - 58.0;
   auto bin_of = [&](int v) { return c.overflow_at > 0 ? std::min(v, c.overflow_at) : v; };
   int vmin = 0, vmax = 0;
   bool any = false;
@@ -503,7 +558,12 @@ std::string heat_map(const experiments::WorkspaceResult& r, bool top) {
     }
   const double peak = *std::max_element(cell.begin(), cell.end());
   const double px = std::max(2.0, std::floor(480.0 / std::max(w, h)));
-  const double left = 60, topm = 40, W = left + w * px + 150, H = topm + h * px + 50;
+  const std::string title = fmt::format("{} view (x, {}): tool-point samples per cell, {:.0f} mm cells, {} samples",
+                                        top ? "top" : "side", top ? "y" : "z", merge * r.voxel * 1000, r.samples);
+  // Wide enough for the title and the legend's longest entry.
+  const double left = 60, topm = 40, H = topm + h * px + 50;
+  const double W = std::max({left + w * px + 150, left + w * px + 14 + 18 + text_width("IK target, above floor", 12) + 8,
+                             left + text_width(title, 14) + 8});
   const double m_per_cell = merge * r.voxel;
   const double x_min = r.origin[0] + c0 * r.voxel, row_min = r.origin[row_axis] + r0 * r.voxel;
   // World (x, row coordinate) to pixels; rows grow upwards.
@@ -514,10 +574,7 @@ std::string heat_map(const experiments::WorkspaceResult& r, bool top) {
       "font-family=\"sans-serif\" font-size=\"12\">\n",
       W, H, W, H);
   s += fmt::format("<rect width=\"{:.0f}\" height=\"{:.0f}\" fill=\"white\"/>\n", W, H);
-  s += fmt::format("<text x=\"{}\" y=\"20\" font-size=\"14\">{}</text>\n", left,
-                   escape(fmt::format("{} view (x, {}): tool-point samples per cell, {:.0f} mm cells, {} samples",
-                                           top ? "top" : "side", top ? "y" : "z", m_per_cell * 1000,
-                                           r.samples)));
+  s += fmt::format("<text x=\"{}\" y=\"20\" font-size=\"14\">{}</text>\n", left, escape(title));
   s += "<g class=\"data\">\n";  // the heat map's cells (the lesson report's figure check counts them)
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {

@@ -16,6 +16,12 @@ namespace armkin::svg {
 // Escapes &, <, >, " and ' for XML text and attribute values.
 std::string escape(std::string_view text);
 
+// The width a text takes in the charts' sans-serif font at font_px, estimated (0.56 em a
+// character): what every chart lays its labels out by.
+double text_width(std::string_view text, double font_px);
+// text broken at spaces into lines no wider than width (a word wider than that gets a line of its own).
+std::vector<std::string> wrap_words(const std::string& text, double width, double font_px);
+
 // The standalone-file form: an XML declaration, then the <svg> element.
 std::string as_file(const std::string& svg_element);
 
