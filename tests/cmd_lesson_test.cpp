@@ -18,6 +18,7 @@
 #include "armkin/mujoco/png.hpp"
 #include "armkin/mujoco/render.hpp"
 #include "cli_helpers.hpp"
+#include "mujoco_fixture.hpp"
 #include "require.hpp"
 #include "svg_extent.hpp"
 #include "xml_check.hpp"
@@ -146,7 +147,13 @@ void EverySvgIsWellFormedWithLabelledAxesAndData() {
 // settled tool are at least a tenth of the width apart, both inside; in the below-floor picture
 // the target is at least 5 % of the height below its floor point; the filmstrip has at least 5
 // frames, is at least 3 times as wide as high, and ends where the settle run ended.
-void PicturesShowTheMoment(const std::map<std::string, nlohmann::json>& pictures) {
+std::map<std::string, nlohmann::json> pictures_of(const nlohmann::json& results) {
+  std::map<std::string, nlohmann::json> out;
+  for (const auto& p : results.at("pictures")) out[p.at("file").get<std::string>()] = p;
+  return out;
+}
+
+void PicturesShowTheMoment(const std::map<std::string, nlohmann::json>& pictures, const nlohmann::json& results) {
   auto inside = [](const nlohmann::json& p, const nlohmann::json& xy) {
     ASSERT_TRUE(xy.is_array()) << xy;
     const double x = xy.at(0), y = xy.at(1);
@@ -182,8 +189,7 @@ void PicturesShowTheMoment(const std::map<std::string, nlohmann::json>& pictures
     ASSERT_EQ(p.at("frame_gap_m").size(), frames.size());
     // The last frame is the settled pose of the worst floor-contact settle: the same gap, to the
     // rounding of FK against MuJoCo's site position.
-    const nlohmann::json all = run.json();
-    const auto& settle = all.at("experiments").at("settle");
+    const auto& settle = results.at("experiments").at("settle");
     EXPECT_NEAR(p.at("frame_gap_m").back().get<double>(), settle.at("contact").at("worst_gap_m").get<double>(), 1e-12);
     EXPECT_EQ(frames.back().get<double>(), settle.at("seconds").get<double>());
   }
@@ -241,7 +247,7 @@ void ReportPagesAreSelfContainedAndCarryEveryFigure() {
       EXPECT_NE(html.find("<img src=\"" + f + "\""), std::string::npos);
       EXPECT_NE(md.find("](" + f + ")"), std::string::npos);
     }
-    PicturesShowTheMoment(pictures);
+    PicturesShowTheMoment(pictures, results);
   } else {
     EXPECT_TRUE(results.at("pictures").empty());
     EXPECT_NE(results.at("pictures_note").get<std::string>().find("OSMesa"), std::string::npos);
@@ -456,6 +462,27 @@ TEST(Lesson, QuickRunWritesEveryOutput) {
     ReportRendersInHeadlessChromium();
   }
   fs::remove_all(dir);
+}
+
+// The Menagerie arm's pictures show its meshes (the printed parts' yellow; the lesson's pictures
+// load the full model for the physics, whatever the kinematics drops), with the marker in a
+// colour the arm does not have, and they pass the same acceptance as the embedded arm's.
+TEST(Lesson, TheMenagerieArmsPicturesDrawItsMeshes) {
+  if (!armkin::mj::renderer_available()) ARMKIN_MISSING(armkin::mj::renderer_missing());
+  ARMKIN_REQUIRE_UPSTREAM_SO101(path);
+  const fs::path out = armkin::test::test_temp_dir() / "lesson-menagerie";
+  fs::remove_all(out);
+  const RunResult r = run_armkin("lesson --quick --json --model '" + path + "' --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto results = r.json();
+  const auto pictures = pictures_of(results);
+  ASSERT_TRUE(pictures.count("settle-contact.png"));
+  const auto img = armkin::mj::decode_png(slurp(out / "settle-contact.png"));
+  size_t yellow = 0;
+  for (size_t i = 0; i < img.rgb.size(); i += 3) yellow += img.rgb[i] > 150 && img.rgb[i + 1] > 110 && img.rgb[i + 2] < 60;
+  EXPECT_GT(yellow, 3000u) << "the meshes are drawn";
+  PicturesShowTheMoment(pictures, results);
+  fs::remove_all(out);
 }
 
 // Makes a skipped screenshot visible in the test report; in CI, a failure (tests/require.hpp).
