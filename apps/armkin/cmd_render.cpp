@@ -37,7 +37,7 @@ Vec3 tool_of(const Chain& chain, const std::vector<double>& q) {
 
 }  // namespace
 
-void add_target(mj::RenderConfig& c, const mj::Arm& arm, const Vec3& target, bool rod) {
+void add_target(mj::RenderConfig& c, const mj::Arm& arm, const Vec3& target, bool rod, bool label) {
   const mj::Rgba rgba = mj::marker_rgba(arm.model.get(), arm.chain, c.ghost_rgba);
   c.floor_alpha = std::min(c.floor_alpha, 0.6f);
   c.floor_reflection = false;
@@ -47,7 +47,8 @@ void add_target(mj::RenderConfig& c, const mj::Arm& arm, const Vec3& target, boo
   const double gap = std::sqrt(std::pow(tool[0] - target[0], 2) + std::pow(tool[1] - target[1], 2) +
                                std::pow(tool[2] - target[2], 2));
   c.segments.push_back({target, tool, 0.0025, rgba});
-  c.labels.push_back({{0.5 * (target[0] + tool[0]), 0.5 * (target[1] + tool[1]), 0.5 * (target[2] + tool[2])},
+  if (label)
+    c.labels.push_back({{0.5 * (target[0] + tool[0]), 0.5 * (target[1] + tool[1]), 0.5 * (target[2] + tool[2])},
                       fmt::format("{:.1f} mm", 1e3 * gap), rgba});
 }
 

@@ -22,8 +22,9 @@ nlohmann::json camera_json(const mj::Camera& camera);
 // What a picture of a settled arm against its target draws (render --target, the lesson's
 // pictures): the floor translucent and without its reflection, the target as a sphere in
 // marker_rgba (a colour no arm geom has) and (with rod) a rod from it to the solid arm's tool in
-// the same colour, labelled with its length in mm at its middle.
-void add_target(mj::RenderConfig& config, const mj::Arm& arm, const Vec3& target_W, bool rod = true);
+// the same colour, labelled (with label) with its length in mm at its middle.
+void add_target(mj::RenderConfig& config, const mj::Arm& arm, const Vec3& target_W, bool rod = true,
+                bool label = true);
 
 // The named points of a picture, each [x, y] in pixels from the top-left corner (y down) as the
 // picture's own camera projects it (mj::project), null when behind the camera: tool (the solid

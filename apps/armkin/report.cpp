@@ -223,8 +223,13 @@ void contact_strip(Run& run, Section& s, const experiments::SettleResult& r, con
     c.ghost = p.q_cmd;
     c.within_limits = false;
     c.camera = camera;
-    add_target(c, arm, p.target, true);
-    c.caption = fmt::format("{:g} s", times[i]);
+    // The gap in the frame's caption: a label at the rod's middle would run off a narrow frame.
+    add_target(c, arm, p.target, true, false);
+    FkWorkspace fk(arm.chain);
+    forward_kinematics(arm.chain, frames[i].data(), fk);
+    const double gap = std::sqrt(std::pow(fk.p_WE[0] - p.target[0], 2) + std::pow(fk.p_WE[1] - p.target[1], 2) +
+                                 std::pow(fk.p_WE[2] - p.target[2], 2));
+    c.caption = fmt::format("{:g} s: {:.1f} mm", times[i], 1e3 * gap);
     const mj::Image img = run.the_renderer().render(c);
     const size_t x0 = i * kStripFrameWidth;
     for (int y = 0; y < img.height; ++y)
@@ -235,16 +240,13 @@ void contact_strip(Run& run, Section& s, const experiments::SettleResult& r, con
     for (auto& [name, v] : pts.items())
       if (v.is_array()) v[0] = v[0].get<double>() + static_cast<double>(x0);
     frame_points.push_back(pts);
-    FkWorkspace fk(arm.chain);
-    forward_kinematics(arm.chain, frames[i].data(), fk);
-    gaps.push_back(std::sqrt(std::pow(fk.p_WE[0] - p.target[0], 2) + std::pow(fk.p_WE[1] - p.target[1], 2) +
-                             std::pow(fk.p_WE[2] - p.target[2], 2)));
+    gaps.push_back(gap);
   }
   Figure f;
   f.file = "settle-contact-strip.png";
   f.caption = fmt::format("The worst floor-contact settle (target {}) frame by frame, at {} s: the commanded solution "
-                          "as the ghost, the arm solid as the physics moves it, the rod from the target to the tool "
-                          "labelled with its length; it ends {:.1f} mm from the target",
+                          "as the ghost, the arm solid as the physics moves it, the rod from the target to the tool, "
+                          "and each frame's time and gap; it ends {:.1f} mm from the target",
                           p.index, fmt::join(times, ", "), 1e3 * gaps.back().get<double>());
   f.png = mj::encode_png(strip);
   f.width = strip.width;
