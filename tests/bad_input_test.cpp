@@ -289,6 +289,9 @@ TEST(BadInput, Render) {
   refused("render --pose 0,0,0,0,0 --size 5000x300" + ok, "--size: each side must be from 16 to 4096 pixels, got '5000x300'");
   refused("render --pose 0,0,0,0,0 --size 8x300" + ok, "--size: each side must be from 16 to 4096 pixels");
   refused("render --pose 0,0,0,0,0 --size 800" + ok, "--size takes WxH in whole pixels (e.g. 800x600), got '800'");
+  refused("render --pose 0,0,0,0,0 --target 0,0,nan" + ok, "--target: 'nan' is not a finite number");
+  refused("render --pose 0,0,0,0,0 --target 0,0" + ok, "--target needs 3 numbers, got 2");
+  refused("render --pose 0,0,0,0,0 --camera fitt" + ok, "--camera: 'fitt' is not a number");
   refused("render --pose 0,0,0,0,0 --size 80.5x60" + ok, "--size takes WxH");
   refused("render --pose 0,0,0,0,0 --camera 1,2,3" + ok, "--camera needs 6 numbers, got 3");
   refused("render --pose 0,0,0,0,0 --camera 0,-95,1,0,0,0" + ok, "--camera: the elevation (the second number) must be from -90 to 90");

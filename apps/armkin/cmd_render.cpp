@@ -89,9 +89,7 @@ int run_render(const RenderOptions& o) {
   if (!o.camera.empty() && !fit) cfg.camera = parse_camera(o.camera);
   std::optional<Vec3> target;
   if (!o.target.empty()) {
-    const auto v = parse_numbers(o.target, "--target", 3);
-    for (const double x : v)
-      if (!std::isfinite(x)) throw InputError("--target: every coordinate must be finite, got '" + o.target + "'");
+    const auto v = parse_numbers(o.target, "--target", 3);  // three finite numbers
     target = Vec3{v[0], v[1], v[2]};
   }
   cfg.frames = split_names(o.frames);
