@@ -47,9 +47,30 @@ void add_target(mj::RenderConfig& c, const mj::Arm& arm, const Vec3& target, boo
   const double gap = std::sqrt(std::pow(tool[0] - target[0], 2) + std::pow(tool[1] - target[1], 2) +
                                std::pow(tool[2] - target[2], 2));
   c.segments.push_back({target, tool, 0.0025, rgba});
-  if (label)
-    c.labels.push_back({{0.5 * (target[0] + tool[0]), 0.5 * (target[1] + tool[1]), 0.5 * (target[2] + tool[2])},
-                      fmt::format("{:.1f} mm", 1e3 * gap), rgba});
+  if (!label) return;
+  // The label starts at its anchor and runs right: with the camera known, its anchor slides along
+  // the rod towards the end drawn further left until the text (about 12 px a character in
+  // MuJoCo's normal font at the 150 % scale the renderer uses) fits in the picture.
+  const std::string text = fmt::format("{:.1f} mm", 1e3 * gap);
+  Vec3 at{0.5 * (target[0] + tool[0]), 0.5 * (target[1] + tool[1]), 0.5 * (target[2] + tool[2])};
+  if (c.camera) {
+    const double text_px = 12.0 * static_cast<double>(text.size()) + 6;
+    auto x_of = [&](const Vec3& p) {
+      const auto px = mj::project(arm.model.get(), *c.camera, c.width, c.height, p);
+      return px ? (*px)[0] : NAN;
+    };
+    const Vec3& left = x_of(target) < x_of(tool) ? target : tool;
+    for (const double f : {0.5, 0.375, 0.25, 0.125, 0.0}) {
+      const Vec3 p{left[0] + f * (target[0] + tool[0] - 2 * left[0]), left[1] + f * (target[1] + tool[1] - 2 * left[1]),
+                   left[2] + f * (target[2] + tool[2] - 2 * left[2])};
+      const double x = x_of(p);
+      if (x >= 0 && x + text_px <= c.width) {
+        at = p;
+        break;
+      }
+    }
+  }
+  c.labels.push_back({at, text, rgba});
 }
 
 nlohmann::json picture_points(const mj::Arm& arm, const mj::RenderConfig& c, const mj::Camera& camera,
@@ -105,7 +126,6 @@ int run_render(const RenderOptions& o) {
   if (cfg.ghost) with_flag("--ghost", [&] { mj::check_pose(arm.chain, *cfg.ghost); });
   with_flag("--frames", [&] { mj::check_frames(arm.model.get(), cfg.frames); });
   if (cfg.camera) with_flag("--camera", [&] { mj::check_camera(arm.model.get(), *cfg.camera); });
-  if (target) add_target(cfg, arm, *target);
   if (fit) {
     std::vector<std::vector<double>> poses{cfg.q};
     if (cfg.ghost) poses.push_back(*cfg.ghost);
@@ -117,6 +137,7 @@ int run_render(const RenderOptions& o) {
   }
   const mj::Camera camera = cfg.camera ? *cfg.camera : mj::default_camera(arm.model.get(), arm.chain);
   cfg.camera = camera;
+  if (target) add_target(cfg, arm, *target);  // with the camera: its label is kept inside the picture
   const mj::Image img = render_picture(arm, cfg);
   write_output_file(o.out, mj::encode_png(img), "--out", inputs);
 

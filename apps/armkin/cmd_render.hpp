@@ -22,7 +22,8 @@ nlohmann::json camera_json(const mj::Camera& camera);
 // What a picture of a settled arm against its target draws (render --target, the lesson's
 // pictures): the floor translucent and without its reflection, the target as a sphere in
 // marker_rgba (a colour no arm geom has) and (with rod) a rod from it to the solid arm's tool in
-// the same colour, labelled (with label) with its length in mm at its middle.
+// the same colour, labelled (with label) with its length in mm at its middle, or (with config's
+// camera set) nearer its left end where the text would run off the picture's right edge.
 void add_target(mj::RenderConfig& config, const mj::Arm& arm, const Vec3& target_W, bool rod = true,
                 bool label = true);
 

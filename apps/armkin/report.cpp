@@ -282,9 +282,11 @@ void settle_pictures(Run& run, Section& s, const experiments::SettleResult& r) {
     c.q = p.q_end;
     c.ghost = p.q_cmd;
     c.within_limits = false;  // contact may push a settled joint a hair past its limit
-    add_target(c, arm, p.target, true);
+    c.width = Run::kPictureWidth;
+    c.height = Run::kPictureHeight;
     c.camera = mj::plane_camera(arm.model.get(), arm.chain, {p.q_end, p.q_cmd}, {p.target}, Run::kPictureWidth,
                                 Run::kPictureHeight, mj::floor_height(arm.model.get(), c.floor));
+    add_target(c, arm, p.target, true);
     return c;
   };
   if (contact >= 0)
