@@ -11,12 +11,16 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "armkin/mujoco/png.hpp"
 #include "armkin/mujoco/render.hpp"
 #include "cli_helpers.hpp"
+#include "mujoco_fixture.hpp"
 #include "require.hpp"
+#include "svg_extent.hpp"
 #include "xml_check.hpp"
 #include "temp_dir.hpp"
 
@@ -119,6 +123,10 @@ void EverySvgIsWellFormedWithLabelledAxesAndData() {
     ASSERT_TRUE(doc.ok()) << doc.error;
     std::string why;
     EXPECT_TRUE(armkin::test::xmllint_ok((dir / f).string(), &why)) << why;
+    // Every label inside the figure's box (issue 40: the ladder's bottom name was cut off).
+    std::string outside;
+    for (const auto& o : armkin::test::labels_outside(slurp(dir / f))) outside += "\n  " + o;
+    EXPECT_TRUE(outside.empty()) << outside;
     const auto titles = doc.with_class("axis-title");
     ASSERT_FALSE(titles.empty());
     for (const auto* t : titles) EXPECT_FALSE(t->text.empty());
@@ -132,6 +140,58 @@ void EverySvgIsWellFormedWithLabelledAxesAndData() {
         marks += doc.elements[k].name == "circle" || doc.elements[k].name == "rect" || doc.elements[k].name == "path";
     }
     EXPECT_GE(marks, 4);
+  }
+}
+
+// Issue 40's acceptance for the pictures: in the worst floor-contact picture the target and the
+// settled tool are at least a tenth of the width apart, both inside; in the below-floor picture
+// the target is at least 5 % of the height below its floor point; the filmstrip has at least 5
+// frames, is at least 3 times as wide as high, and ends where the settle run ended.
+std::map<std::string, nlohmann::json> pictures_of(const nlohmann::json& results) {
+  std::map<std::string, nlohmann::json> out;
+  for (const auto& p : results.at("pictures")) out[p.at("file").get<std::string>()] = p;
+  return out;
+}
+
+void PicturesShowTheMoment(const std::map<std::string, nlohmann::json>& pictures, const nlohmann::json& results) {
+  auto inside = [](const nlohmann::json& p, const nlohmann::json& xy) {
+    ASSERT_TRUE(xy.is_array()) << xy;
+    const double x = xy.at(0), y = xy.at(1);
+    EXPECT_TRUE(x >= 0 && x < p.at("size").at(0).get<double>() && y >= 0 && y < p.at("size").at(1).get<double>())
+        << xy << " outside " << p.at("size");
+  };
+  if (pictures.count("settle-contact.png")) {
+    const auto& p = pictures.at("settle-contact.png");
+    const auto& pts = p.at("points");
+    inside(p, pts.at("target"));
+    inside(p, pts.at("tool"));
+    inside(p, pts.at("ghost_tool"));
+    const double dx = pts.at("target").at(0).get<double>() - pts.at("tool").at(0).get<double>();
+    const double dy = pts.at("target").at(1).get<double>() - pts.at("tool").at(1).get<double>();
+    EXPECT_GE(std::hypot(dx, dy), 0.1 * p.at("size").at(0).get<double>()) << pts;
+  }
+  if (pictures.count("usable-below-floor.png")) {
+    const auto& p = pictures.at("usable-below-floor.png");
+    const auto& pts = p.at("points");
+    inside(p, pts.at("target"));
+    inside(p, pts.at("target_floor"));
+    EXPECT_GE(pts.at("target").at(1).get<double>() - pts.at("target_floor").at(1).get<double>(),
+              0.05 * p.at("size").at(1).get<double>())
+        << pts;
+  }
+  if (pictures.count("settle-contact-strip.png")) {
+    const auto& p = pictures.at("settle-contact-strip.png");
+    const auto& frames = p.at("frames_s");
+    EXPECT_GE(frames.size(), 5u);
+    EXPECT_EQ(frames.front().get<double>(), 0.0);
+    EXPECT_GE(p.at("size").at(0).get<double>(), 3 * p.at("size").at(1).get<double>());
+    EXPECT_EQ(p.at("frame_points").size(), frames.size());
+    ASSERT_EQ(p.at("frame_gap_m").size(), frames.size());
+    // The last frame is the settled pose of the worst floor-contact settle: the same gap, to the
+    // rounding of FK against MuJoCo's site position.
+    const auto& settle = results.at("experiments").at("settle");
+    EXPECT_NEAR(p.at("frame_gap_m").back().get<double>(), settle.at("contact").at("worst_gap_m").get<double>(), 1e-12);
+    EXPECT_EQ(frames.back().get<double>(), settle.at("seconds").get<double>());
   }
 }
 
@@ -156,27 +216,38 @@ void ReportPagesAreSelfContainedAndCarryEveryFigure() {
     EXPECT_EQ(fs::path(file).extension(), ".png") << file;
     EXPECT_TRUE(fs::exists(dir / file)) << file;
   }
-  // The pictures of the arm (MuJoCo's renderer): listed in results.json, 640 x 480, referenced by
-  // both pages.
+  // The pictures of the arm (MuJoCo's renderer): listed in results.json with their caption,
+  // camera, named points and size, which is the PNG's; referenced by both pages.
   const auto results = nlohmann::json::parse(slurp(dir / "results.json"));
   if (armkin::mj::renderer_available()) {
-    std::set<std::string> pictures;
-    for (const auto& p : results.at("pictures")) pictures.insert(p.get<std::string>());
+    std::map<std::string, nlohmann::json> pictures;
+    for (const auto& p : results.at("pictures")) {
+      for (const char* key : {"file", "caption", "camera", "points", "size"}) EXPECT_TRUE(p.contains(key)) << key << " in " << p;
+      pictures[p.at("file").get<std::string>()] = p;
+    }
     if (has_command("settle")) {
       EXPECT_TRUE(pictures.count("settle-contact.png"));
       EXPECT_TRUE(pictures.count("settle-free.png"));
+      EXPECT_TRUE(pictures.count("settle-contact-strip.png"));
     }
     if (has_command("ik")) {
       EXPECT_TRUE(pictures.count("usable-below-floor.png"));
     }
-    for (const auto& f : pictures) {
+    for (const auto& [f, p] : pictures) {
       SCOPED_TRACE(f);
       const auto img = armkin::mj::decode_png(slurp(dir / f));
-      EXPECT_EQ(img.width, 640);
-      EXPECT_EQ(img.height, 480);
+      EXPECT_EQ(img.width, p.at("size").at(0).get<int>());
+      EXPECT_EQ(img.height, p.at("size").at(1).get<int>());
+      if (f != "settle-contact-strip.png") {
+        EXPECT_EQ(img.width, 640);
+        EXPECT_EQ(img.height, 480);
+      }
+      for (const char* key : {"azimuth_deg", "elevation_deg", "distance_m", "lookat_m"})
+        EXPECT_TRUE(p.at("camera").contains(key)) << key;
       EXPECT_NE(html.find("<img src=\"" + f + "\""), std::string::npos);
       EXPECT_NE(md.find("](" + f + ")"), std::string::npos);
     }
+    PicturesShowTheMoment(pictures, results);
   } else {
     EXPECT_TRUE(results.at("pictures").empty());
     EXPECT_NE(results.at("pictures_note").get<std::string>().find("OSMesa"), std::string::npos);
@@ -391,6 +462,27 @@ TEST(Lesson, QuickRunWritesEveryOutput) {
     ReportRendersInHeadlessChromium();
   }
   fs::remove_all(dir);
+}
+
+// The Menagerie arm's pictures show its meshes (the printed parts' yellow; the lesson's pictures
+// load the full model for the physics, whatever the kinematics drops), with the marker in a
+// colour the arm does not have, and they pass the same acceptance as the embedded arm's.
+TEST(Lesson, TheMenagerieArmsPicturesDrawItsMeshes) {
+  if (!armkin::mj::renderer_available()) ARMKIN_MISSING(armkin::mj::renderer_missing());
+  ARMKIN_REQUIRE_UPSTREAM_SO101(path);
+  const fs::path out = armkin::test::test_temp_dir() / "lesson-menagerie";
+  fs::remove_all(out);
+  const RunResult r = run_armkin("lesson --quick --json --model '" + path + "' --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto results = r.json();
+  const auto pictures = pictures_of(results);
+  ASSERT_TRUE(pictures.count("settle-contact.png"));
+  const auto img = armkin::mj::decode_png(slurp(out / "settle-contact.png"));
+  size_t yellow = 0;
+  for (size_t i = 0; i < img.rgb.size(); i += 3) yellow += img.rgb[i] > 150 && img.rgb[i + 1] > 110 && img.rgb[i + 2] < 60;
+  EXPECT_GT(yellow, 3000u) << "the meshes are drawn";
+  PicturesShowTheMoment(pictures, results);
+  fs::remove_all(out);
 }
 
 // Makes a skipped screenshot visible in the test report; in CI, a failure (tests/require.hpp).
