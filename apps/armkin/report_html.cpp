@@ -134,7 +134,12 @@ std::string render_html(const Report& r) {
 
 std::string render_markdown(const Report& r) {
   std::string out = "# armkin: your kinematics meets theirs\n\n";
-  out += "_" + header_line(r) + "_\n\n" + kIntro + "\n\n";
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "_" + std::string&&.
+  out += '_';
+  out += header_line(r);
+  out += "_\n\n";
+  out += kIntro;
+  out += "\n\n";
   out += "## The error ladder\n\nFrom the geometry to contact, each rung is a different kind of error, measured by "
          "one of the experiments below.\n\n";
   out += md_table(r.ladder) + "\n";
