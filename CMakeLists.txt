@@ -155,7 +155,7 @@ add_compile_options($<$<CONFIG:Debug,RelWithDebInfo>:-ffile-prefix-map=${CMAKE_C
 # Sources are globbed per layer so that adding a file needs no edit here.
 file(GLOB ARMKIN_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 file(GLOB ARMKIN_MUJOCO_SOURCES CONFIGURE_DEPENDS src/mujoco/*.cpp)
-file(GLOB ARMKIN_EXPERIMENT_SOURCES CONFIGURE_DEPENDS src/experiments/*.cpp)
+file(GLOB ARMKIN_EXPERIMENT_SOURCES CONFIGURE_DEPENDS src/experiments/*.cpp src/experiments/*/*.cpp)
 file(GLOB ARMKIN_APP_SOURCES CONFIGURE_DEPENDS apps/armkin/*.cpp)
 
 # armkin/version.hpp: the project's version, written once above (project()).

@@ -102,7 +102,7 @@ TEST(FkDiffCommand, BadInput) {
   expect_bad_input("fk-diff --model " + sdf, "is neither MJCF nor URDF: its root element is <sdf>");
   expect_bad_input("jacobian-diff --model " + sdf, "is neither MJCF nor URDF");
   expect_bad_input("fk-diff --model " ARMKIN_SOURCE_DIR "/README.md", "is neither MJCF nor URDF: it is not XML");
-  expect_bad_input("fk-diff --reader kdl", "unknown reader 'kdl'; readers: mujoco, urdfdom");
+  expect_bad_input("fk-diff --reader kdl", "unknown --reader 'kdl'; readers: mujoco, urdfdom");
   expect_bad_input("fk-diff --reader urdfdom", "--reader urdfdom reads URDF files");
   expect_bad_input("fk-diff --site nope", "unknown site 'nope'; sites: baseframe, gripperframe");
   expect_bad_input("fk-diff --body nope", "unknown body 'nope'; bodies: world, base, shoulder");

@@ -1,7 +1,7 @@
 // The Jacobian experiments end to end through the library: jacobian-diff at ULP level, the
 // finite-difference valley at the finite-difference level, and the rank of the Jacobian.
 #include "armkin/experiments/jacobian.hpp"
-#include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/lesson/figures.hpp"
 
 #include <gtest/gtest.h>
 

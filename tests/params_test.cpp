@@ -113,7 +113,7 @@ TEST(Params, OneDirectionParser) {
 
 TEST(Params, EveryDeclarationIsComplete) {
   std::set<std::string> commands;
-  for (const auto& e : all_experiments()) {
+  for (const auto& e : registry()) {
     const ExperimentParams& d = e.params();
     EXPECT_TRUE(commands.insert(d.command).second) << d.command;
     EXPECT_FALSE(d.help.empty()) << d.command;
@@ -131,7 +131,7 @@ TEST(Params, EveryDeclarationIsComplete) {
   }
   EXPECT_NE(find_experiment("lesson"), nullptr);
   EXPECT_NE(find_experiment("bench"), nullptr);
-  EXPECT_THROW(run_experiment("no-such", Args(all_experiments().front().params())), std::logic_error);
+  EXPECT_THROW(run_experiment("no-such", Args(registry().front().params())), std::logic_error);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/framework/spec.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
 #include "emit.hpp"
@@ -31,8 +32,9 @@ void print_table(const experiments::BreakResult& r, fmt::memory_buffer& out) {
 }
 
 void add_break_command(Registry& reg) {
-  add_declared_command(reg, experiments::break_params(), [](const experiments::Args& args, fmt::memory_buffer& out) {
-    print_table(experiments::run_break(experiments::break_config(args)), out);
+  const auto& spec = experiments::break_spec();
+  add_declared_command(reg, spec.params(), [&spec](const experiments::Args& args, fmt::memory_buffer& out) {
+    print_table(spec.run(spec.config(args)), out);
   });
 }
 

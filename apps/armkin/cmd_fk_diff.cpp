@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/framework/spec.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
 
@@ -38,8 +39,10 @@ void print_table(const experiments::FkDiffResult& r, fmt::memory_buffer& out, bo
 }
 
 void add_fk_diff_command(Registry& reg) {
-  add_declared_command(reg, experiments::fk_diff_params(), [](const experiments::Args& args, fmt::memory_buffer& out) {
-    print_table(experiments::run_fk_diff(experiments::fk_diff_config(args)), out, args.flag("per_body"));
+  const auto& spec = experiments::fk_diff_spec();
+  add_declared_command(reg, spec.params(), [&spec](const experiments::Args& args, fmt::memory_buffer& out) {
+    const auto c = spec.config(args);
+    print_table(spec.run(c), out, c.per_body);
   });
 }
 

@@ -10,7 +10,9 @@
 #include <optional>
 
 #include "armkin/error.hpp"
-#include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/framework/spec.hpp"
+#include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/lesson/figures.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
 #include "emit.hpp"
@@ -99,15 +101,19 @@ void print_table(const experiments::RankResult& r, fmt::memory_buffer& out) {
 
 void add_jacobian_family(Registry& reg) {
   namespace ex = experiments;
-  add_declared_command(reg, ex::jacobian_diff_params(), [](const ex::Args& args, fmt::memory_buffer& out) {
-    print_table(ex::run_jacobian_diff(ex::jacobian_diff_config(args)), out);
+  // Each table printed from its spec's run (the CLI's options are the spec's fields).
+  const auto& jd = ex::jacobian_diff_spec();
+  add_declared_command(reg, jd.params(), [&jd](const ex::Args& args, fmt::memory_buffer& out) {
+    print_table(jd.run(jd.config(args)), out);
   });
-  auto eps = add_declared_command(reg, ex::eps_sweep_params(), [](const ex::Args& args, fmt::memory_buffer& out) {
-    print_table(ex::run_eps_sweep(ex::eps_sweep_config(args)), out);
+  const auto& es = ex::eps_sweep_spec();
+  auto eps = add_declared_command(reg, es.params(), [&es](const ex::Args& args, fmt::memory_buffer& out) {
+    print_table(es.run(es.config(args)), out);
   });
   eps.at("fine")->excludes(eps.at("eps"));
-  add_declared_command(reg, ex::rank_params(), [](const ex::Args& args, fmt::memory_buffer& out) {
-    print_table(ex::run_rank(ex::rank_config(args)), out);
+  const auto& rk = ex::rank_spec();
+  add_declared_command(reg, rk.params(), [&rk](const ex::Args& args, fmt::memory_buffer& out) {
+    print_table(rk.run(rk.config(args)), out);
   });
 }
 

@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "armkin/experiments/lesson.hpp"
 
 namespace armkin::experiments {
 
@@ -78,24 +77,6 @@ nlohmann::json to_json(const experiments::BenchResult& r) {
   return j;
 }
 
-// from break
-nlohmann::json to_json(const experiments::BreakResult& r) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "break"},
-            {"offsets", r.offsets},
-            {"swap", {r.swap.i, r.swap.j}},
-            {"swap_names", {r.swap.name_i, r.swap.name_j}},
-            {"median_m", r.swap.median_m},
-            {"worst_m", r.swap.worst_m}});
-  if (!r.pairs.empty()) {
-    nlohmann::json pairs = nlohmann::json::array();
-    for (const auto& p : r.pairs)
-      pairs.push_back({{"swap", {p.i, p.j}}, {"names", {p.name_i, p.name_j}}, {"median_m", p.median_m}, {"worst_m", p.worst_m}});
-    j["pairs"] = pairs;
-  }
-  return j;
-}
-
 // from calibrate
 namespace {
 nlohmann::json gap_json(const experiments::GapStats& g) { return {{"median_m", g.median_m}, {"worst_m", g.worst_m}}; }
@@ -154,29 +135,6 @@ nlohmann::json to_json(const experiments::CalibrateResult& r, const std::string&
                        {"sweep_target_m", experiments::kSweepTargetM},
                        {"poses_needed", r.poses_needed > 0 ? nlohmann::json(r.poses_needed) : nlohmann::json(nullptr)}};
   }
-  return j;
-}
-
-// from fk_diff
-nlohmann::json to_json(const FkDiffResult& r, bool per_body) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "fk-diff"},
-            {"worst_position_m", r.worst_position_m},
-            {"worst_position_pose", r.worst_position_pose},
-            {"worst_rotation", r.worst_rotation},
-            {"worst_rotation_pose", r.worst_rotation_pose},
-            {"worst_axis", r.worst_axis},
-            {"worst_anchor_m", r.worst_anchor_m},
-            {"kernel", "fast"},
-            {"mujoco_kernel", {{"worst_position_m", r.mujoco_kernel_worst_position_m},
-                               {"worst_rotation", r.mujoco_kernel_worst_rotation}}},
-            {"mujoco_version", r.mujoco_version},
-            {"offsets_from", experiments::to_string(r.offsets_from)}});
-  if (r.offsets_from == experiments::OffsetsFrom::kText) j["text_vs_compiled"] = r.text_vs_compiled;
-  j["reader"] = r.reader;
-  if (per_body)
-    for (const auto& f : r.per_body)
-      j["per_body"].push_back({{"frame", f.body}, {"position_m", f.position_m}, {"rotation", f.rotation}});
   return j;
 }
 
@@ -267,90 +225,6 @@ nlohmann::json to_json(const experiments::IkCompareResult& r, bool timing) {
   }
   nlohmann::json j = to_json(r.run);
   j.update({{"command", "ik --compare-kdl"}, {"rows", rows}});
-  return j;
-}
-
-// from jacobian_family
-namespace {
-nlohmann::json valley_json(const experiments::Valley& v) { return {{"eps", v.eps}, {"worst", v.worst}}; }
-}  // namespace
-
-namespace {
-nlohmann::json singular_json(const experiments::SingularStats& s) {
-  return {{"median", s.median}, {"min", s.min}, {"max", s.max}};
-}
-}  // namespace
-
-namespace {
-nlohmann::json ranks_json(const std::vector<experiments::RankCount>& counts) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& c : counts) j.push_back({{"rank", c.rank}, {"poses", c.poses}});
-  return j;
-}
-}  // namespace
-
-namespace {
-nlohmann::json nearest_json(const std::vector<experiments::SingularPose>& poses,
-                            const std::vector<std::string>& joints) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& p : poses) {
-    nlohmann::json q = nlohmann::json::object();
-    for (size_t c = 0; c < joints.size(); ++c) q[joints[c]] = p.q[c];
-    j.push_back({{"pose", p.pose},
-                 {"min_singular_full", p.min_singular_full},
-                 {"min_singular_position", p.min_singular_position},
-                 {"q", q}});
-  }
-  return j;
-}
-}  // namespace
-
-nlohmann::json to_json(const experiments::JacobianDiffResult& r) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "jacobian-diff"},
-            {"worst_position_jacobian", r.worst_position_jacobian},
-            {"worst_position_pose", r.worst_position_pose},
-            {"worst_rotation_jacobian", r.worst_rotation_jacobian},
-            {"worst_rotation_pose", r.worst_rotation_pose},
-            {"worst_complex_step", r.worst_complex_step},
-            {"worst_complex_step_pose", r.worst_complex_step_pose},
-            {"complex_step_h", r.complex_step_h},
-            {"mujoco_kernel",
-             {{"worst_position_jacobian", r.mujoco_kernel_worst_position_jacobian},
-              {"worst_rotation_jacobian", r.mujoco_kernel_worst_rotation_jacobian}}},
-            {"mujoco_version", r.mujoco_version}});
-  return j;
-}
-
-nlohmann::json to_json(const experiments::EpsSweepResult& r) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : r.rows)
-    rows.push_back({{"eps", row.eps}, {"forward", row.forward}, {"central", row.central}, {"complex_step", row.complex_step}});
-  nlohmann::json lesson = nlohmann::json::array();
-  for (const auto& f : experiments::lesson_forward_column()) lesson.push_back({{"eps", f.at}, {"forward", f.value}});
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "eps-sweep"},
-            {"rows", rows},
-            {"valley", {{"forward", valley_json(r.forward)}, {"central", valley_json(r.central)}}},
-            {"machine_eps", r.machine_eps},
-            {"sqrt_machine_eps", r.sqrt_machine_eps},
-            {"cbrt_machine_eps", r.cbrt_machine_eps},
-            {"lesson_forward", lesson}});
-  return j;
-}
-
-nlohmann::json to_json(const experiments::RankResult& r) {
-  nlohmann::json j = to_json(r.run);
-  j.update({{"command", "rank"},
-            {"rel_tol", r.rel_tol},
-            {"rank_full", r.rank_full},
-            {"rank_position", r.rank_position},
-            {"ranks_full", ranks_json(r.ranks_full)},
-            {"ranks_position", ranks_json(r.ranks_position)},
-            {"min_singular", singular_json(r.min_singular)},
-            {"min_singular_position", singular_json(r.min_singular_position)},
-            {"nearest_full", nearest_json(r.nearest_full, r.run.joints)},
-            {"nearest_position", nearest_json(r.nearest_position, r.run.joints)}});
   return j;
 }
 

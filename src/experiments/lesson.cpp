@@ -13,71 +13,6 @@
 #include "armkin/experiments/json.hpp"
 #include "armkin/mujoco/model.hpp"
 
-namespace armkin::experiments {
-
-namespace {
-
-using Id = LessonFigureId;
-
-// The lesson's tables, as published (n = 200 IK targets, n = 198 settle trials).
-const LessonFigure kFigures[] = {
-    {Id::kFkWorstPosition, 3.5e-16, "m", "the error ladder: your maths vs the engine's, worst of 2000 poses", 10},
-    {Id::kFkPoses, 2000, "poses", "the error ladder: worst of 2000 poses", 0},
-    {Id::kBreakMedian, 0.25, "m", "the measured median tip disagreement is about 0.25 m", 1.25},
-    {Id::kBreakWorst, 0.59, "m", "and the worst case about 0.59 m", 1.25},
-    {Id::kForward1e2, 2.2e-3, "m/rad", "finite-difference table, eps 1e-2", 3, 0, 1e-2},
-    {Id::kForward1e4, 2.2e-5, "m/rad", "finite-difference table, eps 1e-4", 3, 0, 1e-4},
-    {Id::kForward1e6, 2.2e-7, "m/rad", "finite-difference table, eps 1e-6", 3, 0, 1e-6},
-    {Id::kForward1e8, 1.8e-8, "m/rad", "finite-difference table, eps 1e-8", 3, 0, 1e-8},
-    {Id::kForward1e10, 1.6e-6, "m/rad", "finite-difference table, eps 1e-10", 3, 0, 1e-10},
-    {Id::kForward1e12, 1.7e-4, "m/rad", "finite-difference table, eps 1e-12", 3, 0, 1e-12},
-    {Id::kForwardValleyEps, 1e-8, "rad", "the bottom of the valley sits near eps = 1e-8", 10},
-    {Id::kRank, 5, "rank", "five joints: the 6 x 5 Jacobian has rank five", 0},
-    {Id::kIkTargets, 200, "targets", "IK table: n = 200 trials", 0},
-    {Id::kIkSolved, 198, "targets", "IK table: targets solved 198", 0, 3},
-    {Id::kIkMedianIterations, 16, "iterations", "IK table: median iterations 16", 1.3},
-    {Id::kIkMedianResidual, 0.05e-3, "m", "IK table: median residual 0.05 mm", 1.5},
-    {Id::kIkBelowFloor, 49, "targets", "IK table: targets that were below the floor 49", 0.25, 3},
-    {Id::kSettleTrials, 198, "poses", "settle table: n = 198 trials", 0},
-    {Id::kFreePoses, 145, "poses", "settle table: settled in free space, 145 poses", 0.1, 3},
-    {Id::kFreeMedian, 0.22e-3, "m", "settle table: free space, median gap 0.22 mm", 1.3},
-    {Id::kFreeWorst, 0.54e-3, "m", "settle table: free space, worst gap 0.54 mm", 1.3},
-    {Id::kFloorPoses, 53, "poses", "settle table: settled touching the floor, 53 poses", 0.1, 3},
-    {Id::kFloorMedian, 86.3e-3, "m", "settle table: touching the floor, median gap 86.3 mm", 1.3},
-    {Id::kFloorWorst, 237.7e-3, "m", "settle table: touching the floor, worst gap 237.7 mm", 1.3},
-    {Id::kKpModel, 998.22, "N m/rad", "the model's servo gain", 0},
-    {Id::kKpStiff, 4000, "N m/rad", "raising kp to 4000", 0},
-    // The lesson gives the direction only: we ask the free-space median to shrink by 30 % at least,
-    // and the contact median to stay within 25 % of where it was.
-    {Id::kKpFreeChange, -0.3, "fraction", "a stiffer servo shrinks the free-space gap", 0},
-    {Id::kKpContactChange, 0, "fraction", "the contact gap does not shrink", 0.25},
-    // Rounding against rounding (a few units of 1e-16 m on either side) counts as agreement.
-    {Id::kRoundingLevel, 1e-15, "m", "the error ladder: geometry is rounding", 0},
-};
-
-}  // namespace
-
-const LessonFigure& lesson_figure(LessonFigureId id) {
-  for (const auto& f : kFigures)
-    if (f.id == id) return f;
-  throw std::logic_error("lesson figure missing from the table");
-}
-
-std::vector<LessonFigure> lesson_forward_column() {
-  std::vector<LessonFigure> out;
-  for (Id id : {Id::kForward1e2, Id::kForward1e4, Id::kForward1e6, Id::kForward1e8, Id::kForward1e10, Id::kForward1e12})
-    out.push_back(lesson_figure(id));
-  return out;
-}
-
-std::vector<double> lesson_eps() {
-  std::vector<double> out;
-  for (const auto& f : lesson_forward_column()) out.push_back(f.at);
-  return out;
-}
-
-}  // namespace armkin::experiments
-
 // ---- the lesson, run ------------------------------------------------------------------------
 
 namespace armkin::experiments {
@@ -92,59 +27,6 @@ std::string num(double v) { return format_g(v); }
 std::string count_of(int a, int b) { return std::to_string(a) + " of " + std::to_string(b); }
 
 double fig(Id id) { return lesson_figure(id).value; }
-
-std::string metres(double v) {
-  if (!std::isfinite(v)) return "-";
-  if (v == 0) return "0 m (bit-identical)";
-  const double a = std::abs(v);
-  if (a >= 1) return format_number("%.3f m", v);
-  if (a >= 1e-5) return format_number("%.3g mm", v * 1e3);
-  return sci(v) + " m";
-}
-
-// Agreement of two positive figures within a factor.
-LessonRow compare(std::string quantity, double lesson, double ours, double factor, std::string lesson_text = "",
-                  std::string ours_text = "") {
-  const bool agree = lesson > 0 && ours > 0 && std::max(lesson / ours, ours / lesson) <= factor;
-  return {std::move(quantity), lesson_text.empty() ? metres(lesson) : lesson_text,
-          ours_text.empty() ? metres(ours) : ours_text, true, agree, LessonRule::kFactor, lesson, ours, factor};
-}
-LessonRow ours_only(std::string quantity, std::string ours, std::string lesson = "-") {
-  return {std::move(quantity), std::move(lesson), std::move(ours), false, true};
-}
-LessonRow count_row(std::string quantity, int lesson, int ours, int tolerance) {
-  return {std::move(quantity), std::to_string(lesson), std::to_string(ours), true, std::abs(lesson - ours) <= tolerance,
-          LessonRule::kCount, static_cast<double>(lesson), static_cast<double>(ours), static_cast<double>(tolerance)};
-}
-
-// A figure of ours against the lesson's, agreeing within the table's factor.
-LessonRow compare_to(std::string quantity, Id id, double ours, std::string lesson_text = "",
-                     std::string ours_text = "") {
-  const auto& f = lesson_figure(id);
-  return compare(std::move(quantity), f.value, ours, f.tolerance, std::move(lesson_text), std::move(ours_text));
-}
-
-// A count against the lesson's share ("145 of 198"), within the table's fraction of the count the
-// share predicts for our sample, and at least its min_count.
-LessonRow share_of(std::string quantity, Id id, Id of, int ours, int ours_of) {
-  const auto& f = lesson_figure(id);
-  const int lesson = static_cast<int>(f.value), lesson_of = static_cast<int>(fig(of));
-  const int expected = static_cast<int>(std::lround(static_cast<double>(lesson) * ours_of / lesson_of));
-  const int tolerance = std::max(f.min_count, static_cast<int>(expected * f.tolerance + 1e-9));
-  return {std::move(quantity), count_of(lesson, lesson_of), count_of(ours, ours_of), true,
-          std::abs(ours - expected) <= tolerance, LessonRule::kShare, static_cast<double>(expected),
-          static_cast<double>(ours), static_cast<double>(tolerance)};
-}
-
-// Two rounding-level gaps: ours under the rounding level agrees with the lesson's.
-LessonRow rounding_to(std::string quantity, Id id, double ours, std::string lesson_text = "",
-                      std::string ours_text = "") {
-  LessonRow r = compare_to(std::move(quantity), id, ours, std::move(lesson_text), std::move(ours_text));
-  r.rule = LessonRule::kRounding;
-  r.tolerance = fig(Id::kRoundingLevel);
-  r.agree = ours <= r.tolerance;
-  return r;
-}
 
 LessonSection section(std::string command, std::string title, std::string explanation) {
   LessonSection s;
@@ -578,42 +460,6 @@ std::vector<LessonRow> lesson_ladder(const LessonResult& r) {
 }
 
 }  // namespace
-
-const char* to_string(LessonRule rule) {
-  switch (rule) {
-    case LessonRule::kNone: return "none";
-    case LessonRule::kFactor: return "within a factor";
-    case LessonRule::kRounding: return "under the rounding level";
-    case LessonRule::kCount: return "count within";
-    case LessonRule::kShare: return "share within";
-    case LessonRule::kDecade: return "within a factor, log scale";
-    case LessonRule::kAtMost: return "at most";
-    case LessonRule::kWithin: return "within";
-  }
-  return "?";
-}
-
-std::vector<LadderRung> ladder_rungs(const FkDiffResult& g, const EpsSweepResult& e, const SettleResult& s) {
-  return {
-      {Id::kFkWorstPosition,
-       {"geometry: armkin FK vs mj_kinematics", g.worst_position_m, "m",
-        "fk-diff, worst end-frame gap of " + std::to_string(g.run.count) + " poses", fig(Id::kFkWorstPosition)}},
-      {Id::kForward1e8,
-       {"finite-difference Jacobian (forward, best step)", e.forward.worst, "m/rad",
-        "eps-sweep valley bottom, worst entry of " + std::to_string(e.run.count) + " poses", fig(Id::kForward1e8)}},
-      {Id::kFreeMedian,
-       {"position servo settling, free space", s.free.median_gap_m, "m",
-        "settle, median of " + std::to_string(s.free.poses) + " free-space poses", fig(Id::kFreeMedian)}},
-      {Id::kFloorMedian,
-       {"arm pressed into the floor", s.contact.median_gap_m, "m",
-        "settle, median of " + std::to_string(s.contact.poses) + " floor-contact poses", fig(Id::kFloorMedian)}},
-      // The lesson stops at MuJoCo's physics; armkin's own gravity torques have no figure there.
-      {std::nullopt,
-       {"gravity torques: ours vs MuJoCo", s.gravity_ours_vs_mujoco_nm, "N m",
-        "settle, worst |ours - mj_rne| torque over " + std::to_string(s.solved) + " solved poses",
-        std::numeric_limits<double>::quiet_NaN()}},
-  };
-}
 
 LessonResult run_lesson(const LessonConfig& config) {
   LessonResult out;

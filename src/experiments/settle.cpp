@@ -14,7 +14,7 @@
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/jacobian.hpp"
-#include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/ladder/rungs.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/ik.hpp"

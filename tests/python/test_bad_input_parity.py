@@ -16,7 +16,7 @@ CASES = [
     (["fk-diff", "--seed", "-1"], lambda: ex.fk_diff(seed=-1), ["seed"]),
     (["fk-diff", "--seed", "99999999999999999999999"], lambda: ex.fk_diff(seed=99999999999999999999999), ["seed"]),
     (["fk-diff", "--offsets-from", "typed"], lambda: ex.fk_diff(offsets_from="typed"), ["offsets_from"]),
-    (["fk-diff", "--reader", "bogus"], lambda: ex.fk_diff(reader="bogus"), []),
+    (["fk-diff", "--reader", "bogus"], lambda: ex.fk_diff(reader="bogus"), ["reader"]),
     (["fk-diff", "--reader", "urdfdom", "--offsets-from", "text"],
      lambda: ex.fk_diff(reader="urdfdom", offsets_from="text"), ["reader", "offsets_from"]),
     (["break", "--poses", "0"], lambda: ex.break_(poses=0), ["poses"]),

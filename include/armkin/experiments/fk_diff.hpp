@@ -8,8 +8,11 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include <nlohmann/json_fwd.hpp>
+
 #include "armkin/experiments/params.hpp"
 #include "armkin/experiments/run_info.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
@@ -31,6 +34,13 @@ enum class Reader {
 Reader parse_reader(const std::string& name);
 std::string reader_name(Reader reader);
 
+inline constexpr EnumName<OffsetsFrom> kOffsetsFromNames[] = {
+    {OffsetsFrom::kCompiled, "compiled", "MuJoCo's compiled model"}, {OffsetsFrom::kText, "text", "the model file as written"}};
+inline constexpr EnumName<Reader> kReaderNames[] = {{Reader::kMujoco, "mujoco"}, {Reader::kUrdfdom, "urdfdom"}};
+
+template <class Config, class Result>
+class Spec;  // armkin/experiments/framework/spec.hpp
+
 struct FkDiffConfig {
   std::string model;  // empty: the embedded SO-101
   ChainSpec chain;
@@ -38,6 +48,7 @@ struct FkDiffConfig {
   uint64_t seed = 1;
   OffsetsFrom offsets_from = OffsetsFrom::kCompiled;
   Reader reader = Reader::kMujoco;
+  bool per_body = false;  // the JSON's frame-by-frame gaps at the worst pose
 };
 
 struct FrameGap {
@@ -73,11 +84,10 @@ struct FkDiffResult {
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config);
 
-// fk-diff's parameters (besides the chain), its config from their values (checked: ParamError
-// names the parameter), and one run as the JSON object --json prints.
-const ExperimentParams& fk_diff_params();
-FkDiffConfig fk_diff_config(const Args& args);
-nlohmann::json run_fk_diff_json(const Args& args);
+// The result as the JSON object --json prints (per_body: the frame-by-frame gaps), and the spec
+// (src/experiments/fk_diff/spec.cpp): its fields, its config from a face's values, its run.
+nlohmann::json to_json(const FkDiffResult& r, bool per_body = false);
+const Spec<FkDiffConfig, FkDiffResult>& fk_diff_spec();
 
 struct BreakConfig {
   std::string model;
@@ -104,8 +114,7 @@ struct BreakResult {
 
 BreakResult run_break(const BreakConfig& config);
 
-const ExperimentParams& break_params();
-BreakConfig break_config(const Args& args);
-nlohmann::json run_break_json(const Args& args);
+nlohmann::json to_json(const BreakResult& r);
+const Spec<BreakConfig, BreakResult>& break_spec();
 
 }  // namespace armkin::experiments

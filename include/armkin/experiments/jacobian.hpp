@@ -9,10 +9,15 @@
 #include <vector>
 
 #include "armkin/chain.hpp"
+#include <nlohmann/json_fwd.hpp>
+
 #include "armkin/experiments/params.hpp"
 #include "armkin/experiments/run_info.hpp"
 
 namespace armkin::experiments {
+
+template <class Config, class Result>
+class Spec;  // armkin/experiments/framework/spec.hpp
 
 // ---- jacobian-diff ------------------------------------------------------------------------
 
@@ -42,10 +47,9 @@ struct JacobianDiffResult {
 
 JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config);
 
-// jacobian-diff's parameters, its config from their values, one run as its --json object.
-const ExperimentParams& jacobian_diff_params();
-JacobianDiffConfig jacobian_diff_config(const Args& args);
-nlohmann::json run_jacobian_diff_json(const Args& args);
+// The result as its --json object, and the spec (src/experiments/jacobian_diff/).
+nlohmann::json to_json(const JacobianDiffResult& r);
+const Spec<JacobianDiffConfig, JacobianDiffResult>& jacobian_diff_spec();
 
 // ---- eps-sweep ----------------------------------------------------------------------------
 
@@ -91,9 +95,8 @@ struct EpsSweepResult {
 // Throws InputError for poses < 1, an empty step list, or a step that is not finite and > 0.
 EpsSweepResult run_eps_sweep(const EpsSweepConfig& config);
 
-const ExperimentParams& eps_sweep_params();
-EpsSweepConfig eps_sweep_config(const Args& args);
-nlohmann::json run_eps_sweep_json(const Args& args);
+nlohmann::json to_json(const EpsSweepResult& r);
+const Spec<EpsSweepConfig, EpsSweepResult>& eps_sweep_spec();  // src/experiments/eps_sweep/
 
 // ---- rank ---------------------------------------------------------------------------------
 
@@ -140,8 +143,7 @@ struct RankResult {
 // Singular values by Eigen's JacobiSVD of the analytic Jacobian (which matches mj_jacSite).
 RankResult run_rank(const RankConfig& config);
 
-const ExperimentParams& rank_params();
-RankConfig rank_config(const Args& args);
-nlohmann::json run_rank_json(const Args& args);
+nlohmann::json to_json(const RankResult& r);
+const Spec<RankConfig, RankResult>& rank_spec();  // src/experiments/rank/
 
 }  // namespace armkin::experiments

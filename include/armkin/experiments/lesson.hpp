@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/ladder/rungs.hpp"
+#include "armkin/experiments/lesson/figures.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/experiments/jacobian.hpp"
 #include "armkin/experiments/params.hpp"
@@ -22,84 +24,7 @@
 
 namespace armkin::experiments {
 
-enum class LessonFigureId {
-  kFkWorstPosition,    // fk-diff
-  kFkPoses,
-  kBreakMedian,        // break
-  kBreakWorst,
-  kForward1e2,         // eps-sweep: the forward-difference column, eps 1e-2 ... 1e-12
-  kForward1e4,
-  kForward1e6,
-  kForward1e8,
-  kForward1e10,
-  kForward1e12,
-  kForwardValleyEps,   // where that column bottoms out
-  kRank,               // rank of the 6 x 5 Jacobian
-  kIkTargets,          // ik (the lesson's damped least squares)
-  kIkSolved,
-  kIkMedianIterations,
-  kIkMedianResidual,
-  kIkBelowFloor,
-  kSettleTrials,       // settle: the IK solutions commanded
-  kFreePoses,
-  kFreeMedian,
-  kFreeWorst,
-  kFloorPoses,
-  kFloorMedian,
-  kFloorWorst,
-  kKpModel,            // kp-sweep: the model's servo gain, and the stiffer one the lesson tries
-  kKpStiff,
-  kKpFreeChange,       // the change of the free-space median from kKpModel to kKpStiff: at most
-  kKpContactChange,    // ... of the contact median: within tolerance of no change
-  kRoundingLevel,      // two rounding-level gaps (FK against MuJoCo) agree when both are under it
-};
-
-struct LessonFigure {
-  LessonFigureId id;
-  double value;         // in unit
-  const char* unit;     // "m", "m/rad", "rad" (a step), or what is counted ("poses", "targets"...)
-  const char* source;   // where the lesson gives it, in its own words where short
-  // When ours agrees: a figure within this factor either way (ratio > 1), or a count within this
-  // fraction of what the lesson's share predicts for our sample (at least min_count off).
-  double tolerance;
-  int min_count = 0;
-  double at = 0;        // the forward-difference column: the step eps it was measured at, rad
-};
-
-const LessonFigure& lesson_figure(LessonFigureId id);
-
-// The forward-difference column of the eps table, in the lesson's order (eps 1e-2 down to 1e-12).
-std::vector<LessonFigure> lesson_forward_column();
-// Its steps, the default step list of eps-sweep.
-std::vector<double> lesson_eps();
-
 // ---- the lesson, run ------------------------------------------------------------------------
-
-// How a row's verdict is reached.
-enum class LessonRule {
-  kNone,      // ours only, nothing compared
-  kFactor,    // both positive, within `tolerance` (a factor) of each other
-  kRounding,  // ours under `tolerance` (the rounding level): rounding against rounding
-  kCount,     // |ours - figure| <= tolerance
-  kShare,     // a count against the lesson's share: within `tolerance` of the count it predicts
-  kDecade,    // |log10(ours / figure)| <= log10(tolerance)
-  kAtMost,    // ours <= figure
-  kWithin,    // |ours - figure| < tolerance
-};
-const char* to_string(LessonRule rule);
-
-// One row of a "lesson against ours" table.
-struct LessonRow {
-  std::string quantity;
-  std::string lesson;  // the lesson's figure as printed; "-" where it gives none
-  std::string ours;    // ours as printed
-  bool compared = false;  // a like-for-like comparison was made
-  bool agree = true;      // only meaningful when compared
-  LessonRule rule = LessonRule::kNone;
-  double figure = NAN;     // the lesson's figure, in the unit of `value` (for kShare: the expected count)
-  double value = NAN;      // ours
-  double tolerance = NAN;  // as the rule reads it
-};
 
 // One experiment of the lesson.
 struct LessonSection {
@@ -149,16 +74,6 @@ struct LessonResult {
   SettleResult settle, settle_gravity_comp;
   KpSweepResult kp_sweep;
 };
-
-// The error ladder's rungs, one definition for `armkin ladder` (run_ladder) and the lesson's
-// ladder: geometry, finite differences, servo, contact, each with its figure in the table; then
-// the gravity torques, ours against MuJoCo's, which the lesson has no figure for (nullopt; the
-// row's lesson is NaN).
-struct LadderRung {
-  std::optional<LessonFigureId> figure;
-  LadderRow row;
-};
-std::vector<LadderRung> ladder_rungs(const FkDiffResult& fk, const EpsSweepResult& eps, const SettleResult& settle);
 
 // Runs every experiment of the lesson with its defaults (or --quick counts), in the lesson's
 // order. Throws what the experiments throw.

@@ -197,12 +197,13 @@ E parse_param_name(const EnumName<E> (&names)[N], const std::string& text, const
   }
 }
 
-// Every declared experiment, in the CLI's order, and one run of one: the JSON its --json prints.
+// Every declared experiment, in the CLI's order (the registry, src/experiments/registry.cpp; a
+// Spec's entry() or a declaration and its run), and one run of one: the JSON its --json prints.
 struct Experiment {
-  const ExperimentParams& (*params)();
-  nlohmann::json (*run)(const Args& args);
+  std::function<const ExperimentParams&()> params;
+  std::function<nlohmann::json(const Args& args)> run;
 };
-const std::vector<Experiment>& all_experiments();
+const std::vector<Experiment>& registry();
 const Experiment* find_experiment(const std::string& command);
 nlohmann::json run_experiment(const std::string& command, const Args& args);
 

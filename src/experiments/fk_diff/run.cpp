@@ -1,3 +1,4 @@
+// fk-diff's run: armkin's FK against mj_kinematics over random poses.
 #include "armkin/experiments/fk_diff.hpp"
 
 #include <algorithm>
@@ -5,7 +6,6 @@
 #include <limits>
 
 #include "armkin/error.hpp"
-#include "armkin/experiments/json.hpp"
 #include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/reference.hpp"
 #include "armkin/fk.hpp"
@@ -54,18 +54,7 @@ double chain_number_gap(const Chain& a, const Chain& b) {
 }
 }  // namespace
 
-namespace {
-constexpr EnumName<OffsetsFrom> kOffsetsFromNames[] = {
-    {OffsetsFrom::kCompiled, "compiled", "MuJoCo's compiled model"}, {OffsetsFrom::kText, "text", "the model file as written"}};
-constexpr EnumName<Reader> kReaderNames[] = {{Reader::kMujoco, "mujoco"}, {Reader::kUrdfdom, "urdfdom"}};
-}  // namespace
 
-OffsetsFrom parse_offsets_from(const std::string& name) {
-  return parse_param_name(kOffsetsFromNames, name, "{offsets_from}", "sources");
-}
-const char* to_string(OffsetsFrom o) { return name_of(kOffsetsFromNames, o); }
-Reader parse_reader(const std::string& name) { return parse_name(kReaderNames, name, "reader", "readers"); }
-std::string reader_name(Reader reader) { return name_of(kReaderNames, reader); }
 
 namespace {
 // armkin's chain from urdfdom's reading of the file, checked to be the same path of the same
@@ -166,127 +155,5 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
                         max_abs_diff(exact.R_WE.data(), worst_ref.R_WE.data(), 9)});
   return r;
 }
-
-const ExperimentParams& fk_diff_params() {
-  static const ExperimentParams d{
-      "fk-diff",
-      "armkin's FK against mj_kinematics over random poses",
-      {{"poses", ArgKind::kInt, "2000", "", 1, kMaxPoses, {}, "number of random poses"},
-       {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
-       {"offsets_from", ArgKind::kChoice, "compiled", "", 0, 0, {"compiled", "text"},
-        "where armkin's chain gets its numbers: compiled (MuJoCo's compiled model) or text (the model "
-        "file as written, read with tinyxml2)"},
-       {"reader", ArgKind::kChoice, "mujoco", "", 0, 0, {"mujoco", "urdfdom"},
-        "who reads the file for armkin's chain: mujoco (the compiled model) or urdfdom (a URDF, "
-        "without MuJoCo)"},
-       {"per_body", ArgKind::kFlag, "", "", 0, 0, {}, "frame-by-frame table for the worst pose"}}};
-  return d;
-}
-
-FkDiffConfig fk_diff_config(const Args& args) {
-  FkDiffConfig c = chain_config<FkDiffConfig>(args);
-  c.poses = static_cast<int>(args.integer("poses"));
-  c.seed = args.seed("seed");
-  c.offsets_from = parse_offsets_from(args.text("offsets_from"));
-  c.reader = parse_reader(args.text("reader"));
-  return c;
-}
-
-nlohmann::json run_fk_diff_json(const Args& args) {
-  return to_json(run_fk_diff(fk_diff_config(args)), args.flag("per_body"));
-}
-
-namespace {
-
-int offset_index(const Chain& chain, const std::string& name) {
-  for (int i = 0; i < chain.num_link_offsets(); ++i)
-    if (chain.link_offset(i).name == name) return i;
-  return -1;
-}
-
-SwapResult measure_swap(const Chain& intact, int i, int j, const std::vector<double>& qs) {
-  const Chain broken = swap_link_offsets(intact, i, j);
-  FkWorkspace a(intact), b(broken);
-  const int n = intact.dof();
-  std::vector<double> gaps;
-  gaps.reserve(qs.size() / std::max(n, 1));
-  for (size_t k = 0; k + n <= qs.size(); k += n) {
-    forward_kinematics(intact, qs.data() + k, a);
-    forward_kinematics(broken, qs.data() + k, b);
-    gaps.push_back(norm(sub(a.p_WE, b.p_WE)));
-  }
-  return {i, j, intact.link_offset(i).name, intact.link_offset(j).name, median(gaps), max_of(gaps)};
-}
-
-}  // namespace
-
-BreakResult run_break(const BreakConfig& config) {
-  check_count("{poses}", config.poses, kMaxPoses);
-  mj::Arm arm = mj::load_arm(config.model, config.chain);
-  const Chain& chain = arm.chain;
-
-  BreakResult r;
-  r.run = run_info(arm.model_path, chain, RunInfo::Items::kPoses, config.poses, config.seed);
-  for (int i = 0; i < chain.num_link_offsets(); ++i) r.offsets.push_back(chain.link_offset(i).name);
-
-  int i = 0, j = 0;
-  if (config.swap) {
-    i = (*config.swap)[0];
-    j = (*config.swap)[1];
-  } else {
-    i = offset_index(chain, "upper_arm");
-    j = offset_index(chain, "lower_arm");
-    if (i < 0 || j < 0) {  // another arm: the two offsets before the end frame's
-      i = std::max(0, chain.num_link_offsets() - 3);
-      j = chain.num_link_offsets() - 2;
-    }
-  }
-  // Validates the indices before any work; the library's message gets the option's name.
-  try {
-    swap_link_offsets(chain, i, j);
-  } catch (const InputError& e) {
-    throw ParamError(std::string("{swap}: ") + e.what());
-  }
-
-  Rng rng(config.seed);
-  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * chain.dof(), "for their joint coordinates");
-  std::vector<double> qs(static_cast<size_t>(config.poses) * chain.dof());
-  for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * chain.dof());
-
-  r.swap = measure_swap(chain, i, j, qs);
-  if (config.all_pairs) {
-    for (int a = 0; a < chain.num_link_offsets(); ++a)
-      for (int b = a + 1; b < chain.num_link_offsets(); ++b) r.pairs.push_back(measure_swap(chain, a, b, qs));
-  }
-  return r;
-}
-
-const ExperimentParams& break_params() {
-  static const ExperimentParams d{
-      "break",
-      "swap two chain offsets and measure the tip disagreement",
-      {{"swap", ArgKind::kNumbers, "", "", 0, 0, {}, "two offset indices I,J (default: upper_arm,lower_arm)", "", true},
-       {"all_pairs", ArgKind::kFlag, "", "", 0, 0, {}, "a table over every pair of offsets"},
-       {"poses", ArgKind::kInt, "2000", "", 1, kMaxPoses, {}, "number of random poses"},
-       {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"}}};
-  return d;
-}
-
-BreakConfig break_config(const Args& args) {
-  BreakConfig c = chain_config<BreakConfig>(args);
-  if (args.given("swap")) {
-    const auto v = parse_numbers(args.text("swap"), "swap", 2);
-    for (double x : v)
-      if (x != std::floor(x) || std::abs(x) > 1e6)
-        throw ParamError("{swap} takes two whole offset indices, got " + args.text("swap"));
-    c.swap = std::array<int, 2>{static_cast<int>(v[0]), static_cast<int>(v[1])};
-  }
-  c.all_pairs = args.flag("all_pairs");
-  c.poses = static_cast<int>(args.integer("poses"));
-  c.seed = args.seed("seed");
-  return c;
-}
-
-nlohmann::json run_break_json(const Args& args) { return to_json(run_break(break_config(args))); }
 
 }  // namespace armkin::experiments

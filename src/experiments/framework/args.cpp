@@ -1,3 +1,5 @@
+// The parameters' text as typed values: the parsers, the getters and the marked messages, the
+// same for every face.
 #include "armkin/experiments/params.hpp"
 
 #include <nlohmann/json.hpp>
@@ -7,15 +9,6 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "armkin/experiments/bench.hpp"
-#include "armkin/experiments/calibrate.hpp"
-#include "armkin/experiments/dynamics_diff.hpp"
-#include "armkin/experiments/fk_diff.hpp"
-#include "armkin/experiments/jacobian.hpp"
-#include "armkin/experiments/lesson.hpp"
-#include "armkin/experiments/model_diff.hpp"
-#include "armkin/experiments/settle.hpp"
-#include "armkin/experiments/workspace.hpp"
 
 namespace armkin::experiments {
 
@@ -77,7 +70,7 @@ std::string render_marked(const std::string& marked, const ParamSpelling& spell)
     } else {
       Param p;
       p.name = name;
-      for (const auto& e : all_experiments())
+      for (const auto& e : registry())
         if (const Param* d = e.params().find(name)) {
           p = *d;
           break;
@@ -274,66 +267,5 @@ Vec3 Args::vec3(const std::string& name) const {
 std::vector<std::string> Args::names(const std::string& name) const { return split_names(value(param(name))); }
 
 IkDirection Args::direction(const std::string& name) const { return parse_direction(value(param(name)), name); }
-
-const std::vector<Experiment>& all_experiments() {
-  // One line per experiment: its declaration and its run (beside its Config struct).
-  static const std::vector<Experiment> all{
-      {fk_diff_params, run_fk_diff_json},
-      {break_params, run_break_json},
-      {dynamics_diff_params, run_dynamics_diff_json},
-      {jacobian_diff_params, run_jacobian_diff_json},
-      {eps_sweep_params, run_eps_sweep_json},
-      {rank_params, run_rank_json},
-      {ik_params, run_ik_json},
-      {workspace_params, run_workspace_json},
-      {model_diff_params, run_model_diff_json},
-      {calibrate_params, run_calibrate_json},
-      {settle_params, run_settle_json},
-      {kp_sweep_params, run_kp_sweep_json},
-      {ladder_params, run_ladder_json},
-      {bench_params, run_bench_json},
-      {lesson_params, run_lesson_json},
-  };
-  return all;
-}
-
-const Experiment* find_experiment(const std::string& command) {
-  for (const auto& e : all_experiments())
-    if (e.params().command == command) return &e;
-  return nullptr;
-}
-
-nlohmann::json run_experiment(const std::string& command, const Args& args) {
-  const Experiment* e = find_experiment(command);
-  if (!e) throw std::logic_error("no declared experiment '" + command + "'");
-  return e->run(args);
-}
-
-nlohmann::json params_json() {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& e : all_experiments()) {
-    const ExperimentParams& d = e.params();
-    nlohmann::json ps = nlohmann::json::array();
-    for (const auto& p : d.params)
-      ps.push_back({{"name", p.name},
-                    {"kind", to_string(p.kind)},
-                    {"default", p.optional ? nlohmann::json(nullptr) : nlohmann::json(p.default_text)},
-                    {"unit", p.unit},
-                    {"min", p.min},
-                    {"max", p.max},
-                    {"choices", p.choices},
-                    {"help", render_marked(p.help)},  // other parameters by name
-                    {"positional", p.positional},
-                    {"optional", p.optional},
-                    {"required", p.required()}});
-    out.push_back({{"command", d.command},
-                   {"python_name", d.python_name()},
-                   {"help", d.help},
-                   {"chain", d.chain},
-                   {"model", d.chain || d.model_only},
-                   {"params", ps}});
-  }
-  return out;
-}
 
 }  // namespace armkin::experiments

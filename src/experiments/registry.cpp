@@ -1,0 +1,81 @@
+// The registry: every experiment, in the CLI's order. Adding one is one line here.
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+
+#include "armkin/experiments/bench.hpp"
+#include "armkin/experiments/calibrate.hpp"
+#include "armkin/experiments/dynamics_diff.hpp"
+#include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/framework/spec.hpp"
+#include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/model_diff.hpp"
+#include "armkin/experiments/params.hpp"
+#include "armkin/experiments/settle.hpp"
+#include "armkin/experiments/workspace.hpp"
+
+namespace armkin::experiments {
+
+const std::vector<Experiment>& registry() {
+  // One line per experiment: its declaration and its run (beside its Config struct).
+  static const std::vector<Experiment> all{
+      fk_diff_spec().entry(),
+      break_spec().entry(),
+      {dynamics_diff_params, run_dynamics_diff_json},
+      jacobian_diff_spec().entry(),
+      eps_sweep_spec().entry(),
+      rank_spec().entry(),
+      {ik_params, run_ik_json},
+      {workspace_params, run_workspace_json},
+      {model_diff_params, run_model_diff_json},
+      {calibrate_params, run_calibrate_json},
+      {settle_params, run_settle_json},
+      {kp_sweep_params, run_kp_sweep_json},
+      {ladder_params, run_ladder_json},
+      {bench_params, run_bench_json},
+      {lesson_params, run_lesson_json},
+  };
+  return all;
+}
+
+const Experiment* find_experiment(const std::string& command) {
+  for (const auto& e : registry())
+    if (e.params().command == command) return &e;
+  return nullptr;
+}
+
+nlohmann::json run_experiment(const std::string& command, const Args& args) {
+  const Experiment* e = find_experiment(command);
+  if (!e) throw std::logic_error("no declared experiment '" + command + "'");
+  return e->run(args);
+}
+
+nlohmann::json params_json() {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& e : registry()) {
+    const ExperimentParams& d = e.params();
+    nlohmann::json ps = nlohmann::json::array();
+    for (const auto& p : d.params)
+      ps.push_back({{"name", p.name},
+                    {"kind", to_string(p.kind)},
+                    {"default", p.optional ? nlohmann::json(nullptr) : nlohmann::json(p.default_text)},
+                    {"unit", p.unit},
+                    {"min", p.min},
+                    {"max", p.max},
+                    {"choices", p.choices},
+                    {"help", render_marked(p.help)},  // other parameters by name
+                    {"positional", p.positional},
+                    {"optional", p.optional},
+                    {"required", p.required()}});
+    out.push_back({{"command", d.command},
+                   {"python_name", d.python_name()},
+                   {"help", d.help},
+                   {"chain", d.chain},
+                   {"model", d.chain || d.model_only},
+                   {"params", ps}});
+  }
+  return out;
+}
+
+}  // namespace armkin::experiments

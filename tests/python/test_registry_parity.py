@@ -1,0 +1,104 @@
+"""Every field of every experiment in the registry (armkin._armkin._experiments.params()), tried
+through both faces: its default (the CLI's --help shows the Python signature's), one value out of
+its bounds (the CLI exits 2 with one line, Python raises ValueError with the same words, each face
+naming the parameter in its own spelling) and a value of the wrong type (Python's TypeError and the
+CLI's exit 2 both name it). Generated from the declarations: a new field is tried without a line here."""
+import inspect
+import math
+import re
+
+import pytest
+
+import armkin.experiments as ex
+from armkin import _armkin
+from conftest import run_cli
+
+DECLARED = _armkin._experiments.params()
+# What an experiment needs besides the value tried (Python keywords, CLI words).
+NEEDS = {"model-diff": (dict(a="a.xml", b="b.xml"), ["a.xml", "b.xml"]), "calibrate": (dict(simulate=True), ["--simulate"])}
+FIELDS = [(d, p) for d in DECLARED for p in d["params"] if not p["required"]]
+IDS = [f"{d['command']} {p['name']}" for d, p in FIELDS]
+
+
+def flag(name):
+    return "--" + name.rstrip("_").replace("_", "-")
+
+
+def python_words(decl, cli_message):
+    """The CLI's message in Python's spelling: each declared flag as its parameter's name."""
+    names = {flag(p["name"]): p["name"] for p in decl["params"]}
+    names.update({flag(n): n for n in ("model", "site", "body", "joints")})
+    return re.sub(r"--[a-z][a-z0-9-]*", lambda m: names.get(m.group(0), m.group(0)), cli_message)
+
+
+# One value out of bounds per kind, as (Python value, CLI text); None: the kind has no bounds.
+def out_of_bounds(p):
+    kind = p["kind"]
+    if kind == "int" and (p["min"] or p["max"]):
+        return int(p["max"]) + 1, str(int(p["max"]) + 1)
+    if kind == "seed":
+        return -1, "-1"
+    if kind == "choice":
+        return "no-such-choice", "no-such-choice"
+    if kind == "real":
+        return math.nan, "nan"
+    if kind == "numbers":
+        return [math.nan], "nan"
+    if kind == "vec3":
+        return [1.0, 2.0], "1,2"
+    if kind == "direction":
+        return ("w", (0.0, 0.0, 1.0)), "w:0,0,1"
+    return None
+
+
+WRONG_TYPE = {"flag": 1, "int": 1.5, "seed": 1.5, "real": "x", "text": 5, "choice": 5, "numbers": "1,2",
+              "vec3": "1,2,3", "names": 5, "direction": 5}
+WRONG_TEXT = {"int": "1.5", "seed": "x", "real": "x", "numbers": "x", "vec3": "x", "direction": "x"}
+
+
+def test_every_field_is_tried():
+    assert {d["command"] for d, _ in FIELDS} >= {"fk-diff", "break", "settle", "ik", "workspace", "calibrate"}
+    assert len(FIELDS) > 60
+
+
+@pytest.mark.parametrize("decl, p", FIELDS, ids=IDS)
+def test_default_is_the_same_in_both_faces(decl, p):
+    f = getattr(ex, decl["python_name"])
+    default = inspect.signature(f).parameters[p["name"]].default
+    assert default == ex.python_default(p)
+    code, out, err = run_cli(decl["command"], "--help")
+    assert code == 0, err
+    line = next(l for l in out.splitlines() if l.strip().startswith(flag(p["name"]) + " ") or
+                l.strip() == flag(p["name"]))
+    if p["kind"] == "flag" or p["optional"]:
+        assert "=" not in line.split()[0] + (line.split()[1] if len(line.split()) > 1 else ""), line
+    else:
+        assert "=" + p["default"] in line, line
+
+
+BOUNDED = [(d, p) for d, p in FIELDS if out_of_bounds(p) is not None]
+
+
+@pytest.mark.parametrize("decl, p", BOUNDED, ids=[f"{d['command']} {p['name']}" for d, p in BOUNDED])
+def test_out_of_bounds_gives_one_line_in_both_faces(decl, p):
+    value, text = out_of_bounds(p)
+    kwargs, words = NEEDS.get(decl["command"], ({}, []))
+    code, out, err = run_cli(decl["command"], *words, flag(p["name"]), text)
+    assert code == 2 and out == "" and err.count("\n") == 1 and err.startswith("armkin: error: "), err
+    assert flag(p["name"]) in err, err
+    with pytest.raises(ValueError) as e:
+        getattr(ex, decl["python_name"])(**kwargs, **{p["name"]: value})
+    py = str(e.value)
+    assert "\n" not in py and flag(p["name"]) not in py, py
+    assert python_words(decl, err.strip()[len("armkin: error: "):]) == py
+
+
+@pytest.mark.parametrize("decl, p", FIELDS, ids=IDS)
+def test_wrong_type_is_refused_by_both_faces(decl, p):
+    kwargs, words = NEEDS.get(decl["command"], ({}, []))
+    with pytest.raises(TypeError) as e:
+        getattr(ex, decl["python_name"])(**kwargs, **{p["name"]: WRONG_TYPE[p["kind"]]})
+    assert "\n" not in str(e.value) and str(e.value).startswith(p["name"] + " must be "), str(e.value)
+    if p["kind"] in WRONG_TEXT:  # the CLI's text is never the wrong type, only not a number
+        code, out, err = run_cli(decl["command"], *words, flag(p["name"]), WRONG_TEXT[p["kind"]])
+        assert code == 2 and out == "" and err.count("\n") == 1 and flag(p["name"]) in err, err
