@@ -4,7 +4,8 @@
     build/bin/armkin-pinocchio-bench > docs/peers/cpp.json
     PYTHONPATH=build/python .venv/bin/python bench/python_bench.py --json > docs/peers/python.json
     PYTHONPATH=build/python .venv/bin/python bench/teleop_peers.py --json > docs/peers/teleop.json
-    scripts/peers-doc.py [--date YYYY-MM-DD] [--machine TEXT]
+    build/bin/armkin-pinocchio-bench > docs/peers/cpp-dynamics.json   # optional: a later run for the dynamics columns
+    scripts/peers-doc.py [--date YYYY-MM-DD] [--dynamics-date YYYY-MM-DD] [--dynamics-load TEXT] [--machine TEXT]
 """
 import argparse
 import datetime
@@ -23,9 +24,18 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--date", default=datetime.date.today().isoformat())
     parser.add_argument("--machine", default="AMD EPYC, 2 vCPU, 24 GiB, Debian 12 (GCC 12, Python 3.11)")
+    parser.add_argument("--dynamics-date", default=None, help="when cpp-dynamics.json was measured")
+    parser.add_argument("--dynamics-load", default=None, help="the load average during that run")
     args = parser.parse_args()
     with open(os.path.join(DIR, "cpp.json")) as fh:
         c = json.load(fh)
+    # The inverse-dynamics columns: cpp-dynamics.json (a whole later run of the same bench) when it
+    # exists, else cpp.json's own.
+    d = c
+    dyn_path = os.path.join(DIR, "cpp-dynamics.json")
+    if os.path.exists(dyn_path):
+        with open(dyn_path) as fh:
+            d = json.load(fh)
     with open(os.path.join(DIR, "python.json")) as fh:
         py = json.load(fh)
     with open(os.path.join(DIR, "teleop.json")) as fh:
@@ -48,20 +58,34 @@ def main():
         "",
         "## C++ (`build/bin/armkin-pinocchio-bench`; `armkin bench` runs it and adds its keys)",
         "",
-        "| peer | version | FK (ns) | Jacobian (ns) | IK (us) | IK solved (1 um) | armkin / peer |",
-        "|---|---|---|---|---|---|---|",
+        "| peer | version | FK (ns) | Jacobian (ns) | IK (us) | IK solved (1 um) | inverse dynamics (ns) | "
+        "gravity (ns) | armkin / peer |",
+        "|---|---|---|---|---|---|---|---|---|",
         f"| armkin | this tree | {c['armkin_fk_ns']:.1f} | {c['armkin_jacobian_ns']:.1f} | {c['armkin_ik_us']:.2f} | "
-        f"{c['armkin_ik_solved_fraction']:.3f} | |",
+        f"{c['armkin_ik_solved_fraction']:.3f} | {f(d.get('armkin_rne_ns'), '.1f')} | "
+        f"{f(d.get('armkin_gravity_ns'), '.1f')} | |",
         f"| Pinocchio (pin wheel's C++) | {c['pinocchio_version']} | {c['pinocchio_fk_ns']:.1f} | "
         f"{c['pinocchio_jacobian_ns']:.1f} | {c['pinocchio_ik_us']:.2f} | {c['pinocchio_ik_solved_fraction']:.3f} | "
+        f"{f(d.get('pinocchio_rne_ns'), '.1f')} | {f(d.get('pinocchio_gravity_ns'), '.1f')} | "
         f"FK {c['ratios']['fk_vs_pinocchio']:.1f}x, Jacobian {c['ratios']['jacobian_vs_pinocchio']:.1f}x, "
-        f"IK {c['ratios']['ik_vs_pinocchio']:.0f}x |",
+        f"IK {c['ratios']['ik_vs_pinocchio']:.0f}x, inverse dynamics {f(d['ratios'].get('rne_vs_pinocchio'), '.1f')}x, "
+        f"gravity {f(d['ratios'].get('gravity_vs_pinocchio'), '.1f')}x |",
         "",
-        f"{c['targets']} targets, FK and Jacobian over {c['poses']} poses. Pinocchio: `forwardKinematics` +",
+        f"{c['targets']} targets, FK, Jacobian and dynamics over {c['poses']} poses. Pinocchio: `forwardKinematics` +",
         "`updateFramePlacement`; `computeFrameJacobian` (`LOCAL_WORLD_ALIGNED`); IK in its CLIK style",
         "(damped least squares 1e-6 on the frame Jacobian's linear rows, `integrate`, clipped to the limits,",
-        "1000 iterations). armkin: `forward_kinematics_end`; `forward_kinematics` + `jacobian`;",
-        "`solve_ik` (default solver, tolerance 1e-6). Pinocchio's model is built from armkin's chain",
+        "1000 iterations); `rnea` and `computeGeneralizedGravity`. armkin: `forward_kinematics_end`;",
+        "`forward_kinematics` + `jacobian`; `solve_ik` (default solver, tolerance 1e-6); `inverse_dynamics`",
+        "and `gravity_torques`. Inverse dynamics at random velocities (|qd| <= 3 rad/s) and accelerations",
+        "(|qdd| <= 10 rad/s^2), after both sides' torques agree"
+        f" ({f(d.get('rne_agreement_relative'), '.2g')} relative, over max(1 N m, the pose's largest torque)).",
+    ]
+    if d is not c:
+        out += [f"The inverse dynamics columns come from a later run of the same bench (`docs/peers/cpp-dynamics.json`,"
+                f" {args.dynamics_date or 'date not given'}, load average {args.dynamics_load or 'not given'}), the other"
+                " columns from `cpp.json`: compare each ratio within its own run."]
+    out += [
+        "Pinocchio's model is built from armkin's chain, masses included",
         "(the bench links no Pinocchio parser: see docs/python.md for its own URDF and MJCF parsers).",
         "",
         "## Python (`bench/python_bench.py`, `peers`)",

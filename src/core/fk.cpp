@@ -974,7 +974,17 @@ void forward_kinematics_end_columns(const Chain& chain, const double* q, size_t 
 }
 
 namespace detail {
+#if ARMKIN_FK_AVX2
+// The same lanes' values four at a time (sin_cos_lanes gives each lane the scalar result).
+__attribute__((target("avx2"))) void joint_motions_avx2(const Chain& chain, const double* q, double* x, double* s,
+                                                        double* c) {
+  motions<Col4>(chain, q, static_cast<int>(chain.frames().size()), x, s, c);
+}
+#endif
 void joint_motions(const Chain& chain, const double* q, double* x, double* s, double* c) {
+#if ARMKIN_FK_AVX2
+  if (kHaveAvx2) return joint_motions_avx2(chain, q, x, s, c);
+#endif
   motions<Col<double>>(chain, q, static_cast<int>(chain.frames().size()), x, s, c);
 }
 void forward_kinematics_end_many_simd(const Chain& chain, const double* q, int count, double* p_WE,
@@ -995,6 +1005,12 @@ const char* to_string(FkSimd simd) { return name_of(kFkSimdNames, simd); }
 
 bool fk_simd_available(FkSimd simd) {
   return simd == FkSimd::kBaseline || (simd == FkSimd::kAvx2 && kHaveAvx2) || (simd == FkSimd::kAvx512 && kHaveAvx512);
+}
+std::vector<FkSimd> fk_many_simd_builds() {
+  std::vector<FkSimd> builds{FkSimd::kBaseline};
+  if (kHaveAvx2Fma) builds.push_back(FkSimd::kAvx2);
+  if (kHaveAvx512) builds.push_back(FkSimd::kAvx512);
+  return builds;
 }
 void forward_kinematics_simd(const Chain& chain, const double* q, FkWorkspace& ws, FkSimd simd) {
   if (simd == FkSimd::kAvx512) throw InputError("the single-pose kernel has no avx512 build; builds: baseline, avx2");
