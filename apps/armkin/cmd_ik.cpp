@@ -83,10 +83,9 @@ void add_ik_command(Registry& reg) {
   auto args = std::make_shared<ex::Args>(decl);
   auto opts = add_command_options(sub);
   auto o = add_declared_options(sub, args);
-  // Flags that would otherwise be silently ignored are refused together (one line from CLI11).
+  // Flags that would otherwise be silently ignored are refused together (one line from CLI11);
+  // direction and from_ without target: ik_mode's check, the words Python gives too.
   o.at("target")->excludes(o.at("targets"))->excludes(o.at("compare_kdl"))->excludes(o.at("timing"));
-  o.at("direction")->needs(o.at("target"));
-  o.at("from_")->needs(o.at("target"));
   o.at("compare_kdl")->excludes(o.at("method"))->excludes(o.at("usable"));
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=] {

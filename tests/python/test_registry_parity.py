@@ -18,6 +18,18 @@ DECLARED = _armkin._experiments.params()
 NEEDS = {"model-diff": (dict(a="a.xml", b="b.xml"), ["a.xml", "b.xml"]), "calibrate": (dict(simulate=True), ["--simulate"])}
 FIELDS = [(d, p) for d in DECLARED for p in d["params"] if not p["required"]]
 IDS = [f"{d['command']} {p['name']}" for d, p in FIELDS]
+# What one field needs besides (Python keywords, CLI words): a value checked only in its mode.
+FIELD_NEEDS = {("ik", "direction"): (dict(target=(0.2, 0.0, 0.1)), ["--target", "0.2,0,0.1"]),
+               ("ik", "from_"): (dict(target=(0.2, 0.0, 0.1)), ["--target", "0.2,0,0.1"])}
+
+
+def needs(decl, p):
+    """The keywords and CLI words a try of p runs with: the experiment's, the field's, never p itself."""
+    kwargs, words = NEEDS.get(decl["command"], ({}, []))
+    more_kwargs, more_words = FIELD_NEEDS.get((decl["command"], p["name"]), ({}, []))
+    kwargs = {k: v for k, v in {**kwargs, **more_kwargs}.items() if k != p["name"]}
+    words = [w for w in words + more_words if w != flag(p["name"])]
+    return kwargs, words
 
 
 def flag(name):
@@ -82,7 +94,7 @@ BOUNDED = [(d, p) for d, p in FIELDS if out_of_bounds(p) is not None]
 @pytest.mark.parametrize("decl, p", BOUNDED, ids=[f"{d['command']} {p['name']}" for d, p in BOUNDED])
 def test_out_of_bounds_gives_one_line_in_both_faces(decl, p):
     value, text = out_of_bounds(p)
-    kwargs, words = NEEDS.get(decl["command"], ({}, []))
+    kwargs, words = needs(decl, p)
     code, out, err = run_cli(decl["command"], *words, flag(p["name"]), text)
     assert code == 2 and out == "" and err.count("\n") == 1 and err.startswith("armkin: error: "), err
     assert flag(p["name"]) in err, err
@@ -95,7 +107,7 @@ def test_out_of_bounds_gives_one_line_in_both_faces(decl, p):
 
 @pytest.mark.parametrize("decl, p", FIELDS, ids=IDS)
 def test_wrong_type_is_refused_by_both_faces(decl, p):
-    kwargs, words = NEEDS.get(decl["command"], ({}, []))
+    kwargs, words = needs(decl, p)
     with pytest.raises(TypeError) as e:
         getattr(ex, decl["python_name"])(**kwargs, **{p["name"]: WRONG_TYPE[p["kind"]]})
     assert "\n" not in str(e.value) and str(e.value).startswith(p["name"] + " must be "), str(e.value)
