@@ -2,6 +2,7 @@
 // getters' defaults and checks, and the declarations themselves.
 #include "armkin/experiments/params.hpp"
 
+#include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/settle.hpp"
 #include "armkin/ik.hpp"
 
@@ -82,10 +83,10 @@ TEST(Params, GettersApplyDefaultsAndBounds) {
 TEST(Params, EnumChoicesAreCheckedByTheDeclarationInTheEnumsWords) {
   Args args(find_experiment("settle")->params());
   args.set("start", "rest");
-  EXPECT_EQ(messages_of([&] { settle_config(args); }).second,
+  EXPECT_EQ(messages_of([&] { settle_spec().config(args); }).second,
             "--start: unknown start 'rest'; starts: home (the model's qpos0), solution (at rest at the command)");
   args.set("start", "solution");
-  EXPECT_EQ(settle_config(args).start, SettleStart::kSolution);
+  EXPECT_EQ(settle_spec().config(args).start, SettleStart::kSolution);
   // The declared method choices are parse_ik_method's names, and a bad one gets its words.
   for (const char* command : {"settle", "ik", "kp-sweep", "ladder"}) {
     const Param* method = find_experiment(command)->params().find("method");
@@ -99,7 +100,7 @@ TEST(Params, EnumChoicesAreCheckedByTheDeclarationInTheEnumsWords) {
   } catch (const InputError& e) {
     library = e.what();
   }
-  EXPECT_EQ(messages_of([&] { settle_config(args); }).second, "--method: " + library);
+  EXPECT_EQ(messages_of([&] { settle_spec().config(args); }).second, "--method: " + library);
 }
 
 TEST(Params, OneDirectionParser) {

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/framework/spec.hpp"
 #include "armkin/text.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
@@ -112,14 +113,19 @@ void print_table(const experiments::LadderResult& r, fmt::memory_buffer& out) {
 
 void add_settle_family(Registry& reg) {
   namespace ex = experiments;
-  add_declared_command(reg, ex::settle_params(), [](const ex::Args& args, fmt::memory_buffer& out) {
-    print_table(ex::run_settle(ex::settle_config(args)), out, args.flag("per_pose"));
+  // Each table printed from its spec's run (the CLI's options are the spec's fields).
+  const auto& st = ex::settle_spec();
+  add_declared_command(reg, st.params(), [&st](const ex::Args& args, fmt::memory_buffer& out) {
+    const auto c = st.config(args);
+    print_table(st.run(c), out, c.per_pose);
   });
-  add_declared_command(reg, ex::kp_sweep_params(), [](const ex::Args& args, fmt::memory_buffer& out) {
-    print_table(ex::run_kp_sweep(ex::kp_sweep_config(args)), out);
+  const auto& kp = ex::kp_sweep_spec();
+  add_declared_command(reg, kp.params(), [&kp](const ex::Args& args, fmt::memory_buffer& out) {
+    print_table(kp.run(kp.config(args)), out);
   });
-  add_declared_command(reg, ex::ladder_params(), [](const ex::Args& args, fmt::memory_buffer& out) {
-    print_table(ex::run_ladder(ex::ladder_config(args)), out);
+  const auto& ld = ex::ladder_spec();
+  add_declared_command(reg, ld.params(), [&ld](const ex::Args& args, fmt::memory_buffer& out) {
+    print_table(ld.run(ld.config(args)), out);
   });
 }
 

@@ -30,9 +30,9 @@ const std::vector<Experiment>& registry() {
       {workspace_params, run_workspace_json},
       {model_diff_params, run_model_diff_json},
       {calibrate_params, run_calibrate_json},
-      {settle_params, run_settle_json},
-      {kp_sweep_params, run_kp_sweep_json},
-      {ladder_params, run_ladder_json},
+      settle_spec().entry(),
+      kp_sweep_spec().entry(),
+      ladder_spec().entry(),
       {bench_params, run_bench_json},
       {lesson_params, run_lesson_json},
   };

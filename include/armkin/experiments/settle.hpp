@@ -13,6 +13,7 @@
 #include "armkin/experiments/run_info.hpp"
 #include "armkin/ik.hpp"
 #include "armkin/spatial.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
@@ -29,6 +30,8 @@ enum class SettleStart {
   kSolution,  // qpos = the commanded solution (other joints at qpos0), qvel = 0, mj_forward
 };
 const char* to_string(SettleStart s);
+inline constexpr EnumName<SettleStart> kSettleStartNames[] = {{SettleStart::kHome, "home", "the model's qpos0"},
+                                                              {SettleStart::kSolution, "solution", "at rest at the command"}};
 // "home" or "solution"; throws InputError naming both.
 SettleStart parse_settle_start(const std::string& name);
 
@@ -47,6 +50,7 @@ struct SettleConfig {
   std::string floor = "floor";               // the floor geom's name
   SettleStart start = SettleStart::kHome;
   IkMethod method = IkMethod::kDefault;  // the solver whose solutions are commanded (its preset)
+  bool per_pose = false;  // the JSON's arrays of every pose (the table: every free-space pose)
 };
 
 // Free space: no active contact of any arm geom. Floor: an arm geom touches the floor. Self: the
@@ -203,16 +207,12 @@ struct LadderResult {
 
 LadderResult run_ladder(const LadderConfig& config);
 
-// The settle family's parameters, configs from their values (checked: ParamError names the
-// parameter) and one run each as its --json object.
-const ExperimentParams& settle_params();
-SettleConfig settle_config(const Args& args);
-nlohmann::json run_settle_json(const Args& args);
-const ExperimentParams& kp_sweep_params();
-KpSweepConfig kp_sweep_config(const Args& args);
-nlohmann::json run_kp_sweep_json(const Args& args);
-const ExperimentParams& ladder_params();
-LadderConfig ladder_config(const Args& args);
-nlohmann::json run_ladder_json(const Args& args);
+// The settle family's specs (src/experiments/settle/, kp_sweep/, ladder/): their fields, their
+// config from a face's values, their run and their result's JSON.
+template <class Config, class Result>
+class Spec;  // armkin/experiments/framework/spec.hpp
+const Spec<SettleConfig, SettleResult>& settle_spec();
+const Spec<KpSweepConfig, KpSweepResult>& kp_sweep_spec();
+const Spec<LadderConfig, LadderResult>& ladder_spec();
 
 }  // namespace armkin::experiments

@@ -254,4 +254,13 @@ Field<Config, int> targets_field(int max, std::string help) {
   return std::move(Field(&Config::targets, "targets", std::move(help)).bounds(1, max));
 }
 
+// The IK solver (ik, and the settle family's solutions): ik_method_param's choices, read by
+// parse_ik_method (the declared choices checked first, in their words).
+template <class Config>
+FieldDecl<Config> ik_method_field(std::string help) {
+  return custom_field<Config>(ik_method_param(std::move(help)), [](const Args& args, Config& c) {
+    c.method = parse_ik_method(args.choice("method"));
+  });
+}
+
 }  // namespace armkin::experiments

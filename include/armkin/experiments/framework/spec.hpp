@@ -32,7 +32,12 @@ class Spec {
     bool model_only = false;  // without the chain options, the model alone
   };
 
-  explicit Spec(Decl d) : d_(std::move(d)), params_(make_params(d_)) {}
+  // Built in the spec's own file, where the result's to_json is declared: the default JSON is
+  // bound here, not wherever the registry happens to call it.
+  explicit Spec(Decl d) : d_(std::move(d)), params_(make_params(d_)) {
+    if constexpr (requires(const Result& r) { to_json(r); })
+      if (!d_.json) d_.json = [](const Result& r, const Config&) { return to_json(r); };
+  }
 
   const ExperimentParams& params() const { return params_; }
   const std::string& command() const { return d_.command; }
@@ -50,7 +55,6 @@ class Spec {
   Result run(const Config& c) const { return d_.run(c); }
   nlohmann::json json(const Result& r, const Config& c) const {
     if (d_.json) return d_.json(r, c);
-    if constexpr (requires { to_json(r); }) return to_json(r);
     throw std::logic_error(d_.command + " declares no JSON for its result");
   }
   nlohmann::json run_json(const Args& args) const {

@@ -1,6 +1,6 @@
+// The settle and kp-sweep runs: IK solutions commanded to MuJoCo's servos, the gap measured (one
+// session of solutions, run at each gain).
 #include "armkin/experiments/settle.hpp"
-#include "armkin/experiments/json.hpp"
-#include "armkin/experiments/params.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,10 +11,7 @@
 #include "armkin/dynamics.hpp"
 #include "armkin/error.hpp"
 #include "armkin/experiments/limits.hpp"
-#include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/ik.hpp"
-#include "armkin/experiments/jacobian.hpp"
-#include "armkin/experiments/ladder/rungs.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/ik.hpp"
@@ -29,8 +26,6 @@ namespace {
 constexpr EnumName<PoseGroup> kPoseGroupNames[] = {{PoseGroup::kFree, "free"}, {PoseGroup::kFloor, "floor"},
                                                    {PoseGroup::kSelf, "self"}, {PoseGroup::kUnsettled, "unsettled"},
                                                    {PoseGroup::kUnsolved, "unsolved"}};
-constexpr EnumName<SettleStart> kSettleStartNames[] = {{SettleStart::kHome, "home", "the model's qpos0"},
-                                                       {SettleStart::kSolution, "solution", "at rest at the command"}};
 }  // namespace
 
 const char* to_string(PoseGroup g) { return name_of(kPoseGroupNames, g); }
@@ -283,137 +278,5 @@ KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
   }
   return out;
 }
-
-LadderResult run_ladder(const LadderConfig& config) {
-  LadderResult out;
-  out.start = config.start;
-  out.method = config.method;
-
-  FkDiffConfig fk;
-  fk.model = config.model;
-  fk.chain = config.chain;
-  fk.poses = config.fk_poses;
-  fk.seed = config.seed;
-  const FkDiffResult g = run_fk_diff(fk);
-  out.engine = "mujoco " + g.mujoco_version;
-
-  EpsSweepConfig eps;
-  eps.model = config.model;
-  eps.chain = config.chain;
-  eps.poses = config.fd_poses;
-  eps.seed = config.seed;
-  const EpsSweepResult e = run_eps_sweep(eps);
-
-  SettleConfig sc;
-  sc.model = config.model;
-  sc.chain = config.chain;
-  sc.targets = config.targets;
-  sc.seed = config.seed;
-  sc.seconds = config.seconds;
-  sc.start = config.start;
-  sc.method = config.method;
-  const SettleResult s = run_settle(sc);
-  out.run = s.run;
-
-  for (const auto& rung : ladder_rungs(g, e, s)) out.rows.push_back(rung.row);
-  return out;
-}
-
-namespace {
-// The options every settle-family experiment takes, in the CLI's order.
-std::vector<Param> settle_common() {
-  return {{"targets", ArgKind::kInt, "200", "", 1, kMaxSettleTargets, {},
-           "number of IK targets (FK of random angles within the limits)"},
-          {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
-          {"seconds", ArgKind::kReal, "2", "s", 0, 0, {}, "simulated time per pose, s, at most 3600"},
-          named_choice({"start", ArgKind::kChoice, "home", "", 0, 0, {},
-                        "where each run starts: home (the model's qpos0) or solution (at rest at the IK solution)"},
-                       kSettleStartNames, "start", "starts"),
-          ik_method_param("the IK solver whose solutions are commanded: default or dls (the lesson's)")};
-}
-
-template <class Config>
-void apply_common(const Args& args, Config& c) {
-  c.targets = static_cast<int>(args.integer("targets"));
-  c.seed = args.seed("seed");
-  c.seconds = args.real("seconds");
-  c.start = args.named("start", kSettleStartNames);
-  c.method = parse_ik_method(args.choice("method"));  // checked by the declared choices
-}
-
-// The common options, then `own`, then the gravity feed-forward and the settled speed.
-ExperimentParams settle_family(std::string command, std::string help, std::vector<Param> own, std::string gravity_help) {
-  auto ps = settle_common();
-  ps.insert(ps.end(), own.begin(), own.end());
-  ps.push_back({"gravity_comp", ArgKind::kFlag, "", "", 0, 0, {}, std::move(gravity_help)});
-  ps.push_back({"unsettled_speed", ArgKind::kReal, "0.01", "m/s", 0, 0, {},
-                "end-frame speed above which a pose has not settled, m/s"});
-  return ExperimentParams{std::move(command), std::move(help), std::move(ps), true};
-}
-}  // namespace
-
-const ExperimentParams& settle_params() {
-  static const ExperimentParams d = [] {
-    ExperimentParams e = settle_family("settle", "command IK solutions to MuJoCo's servos and measure the gap",
-                                 {{"kp", ArgKind::kReal, "", "N m/rad", 0, 0, {},
-                                   "position gain of the chain's servos, N m/rad (default: the model's)", "", true}},
-                                 "add the gravity torque as a feed-forward on every step");
-    e.params.push_back({"per_pose", ArgKind::kFlag, "", "", 0, 0, {},
-                        "predicted against measured for every free-space pose (JSON: all poses)"});
-    e.params.push_back({"compensate", ArgKind::kFlag, "", "", 0, 0, {},
-                        "command the servo targets that make each solution the equilibrium under armkin's gravity "
-                        "torques (only ctrl changes)"});
-    return e;
-  }();
-  return d;
-}
-
-SettleConfig settle_config(const Args& args) {
-  SettleConfig c = chain_config<SettleConfig>(args);
-  apply_common(args, c);
-  if (args.given("kp")) c.kp = args.real("kp");
-  c.gravity_comp = args.flag("gravity_comp");
-  c.compensate = args.flag("compensate");
-  c.unsettled_speed = args.real("unsettled_speed");
-  return c;
-}
-
-nlohmann::json run_settle_json(const Args& args) {
-  return to_json(run_settle(settle_config(args)), args.flag("per_pose"));
-}
-
-const ExperimentParams& kp_sweep_params() {
-  static const ExperimentParams d =
-      settle_family("kp-sweep", "the settle experiment at several servo gains",
-              {{"kp_list", ArgKind::kNumbers, "", "N m/rad", 0, 0, {},
-                "comma-separated gains, N m/rad (default: 250,500,998.22,2000,4000,8000)", "", true}},
-              "add the gravity feed-forward in every run");
-  return d;
-}
-
-KpSweepConfig kp_sweep_config(const Args& args) {
-  KpSweepConfig c = chain_config<KpSweepConfig>(args);
-  apply_common(args, c);
-  if (args.given("kp_list")) c.kp_list = args.numbers("kp_list");
-  c.gravity_comp = args.flag("gravity_comp");
-  c.unsettled_speed = args.real("unsettled_speed");
-  return c;
-}
-
-nlohmann::json run_kp_sweep_json(const Args& args) { return to_json(run_kp_sweep(kp_sweep_config(args))); }
-
-const ExperimentParams& ladder_params() {
-  static const ExperimentParams d{"ladder", "the error ladder: geometry, finite differences, servo, contact",
-                                  settle_common(), true};
-  return d;
-}
-
-LadderConfig ladder_config(const Args& args) {
-  LadderConfig c = chain_config<LadderConfig>(args);
-  apply_common(args, c);
-  return c;
-}
-
-nlohmann::json run_ladder_json(const Args& args) { return to_json(run_ladder(ladder_config(args))); }
 
 }  // namespace armkin::experiments
