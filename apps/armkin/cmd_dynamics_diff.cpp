@@ -5,6 +5,7 @@
 
 #include <iterator>
 
+#include "armkin/experiments/framework/spec.hpp"
 #include "declared.hpp"
 
 namespace armkin::cli {
@@ -34,8 +35,10 @@ void print_table(const experiments::DynamicsDiffResult& r, fmt::memory_buffer& o
 }
 
 void add_dynamics_diff_command(Registry& reg) {
-  add_declared_command(reg, experiments::dynamics_diff_params(), [](const experiments::Args& args, fmt::memory_buffer& out) {
-    print_table(experiments::run_dynamics_diff(experiments::dynamics_diff_config(args)), out, args.flag("per_body"));
+  const auto& spec = experiments::dynamics_diff_spec();
+  add_declared_command(reg, spec.params(), [&spec](const experiments::Args& args, fmt::memory_buffer& out) {
+    const auto c = spec.config(args);
+    print_table(spec.run(c), out, c.per_body);
   });
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/framework/spec.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
 #include "emit.hpp"
@@ -78,38 +79,33 @@ void print_table(const experiments::IkCompareResult& r, fmt::memory_buffer& out)
 
 void add_ik_command(Registry& reg) {
   namespace ex = experiments;
-  const auto& decl = ex::ik_params();
+  const auto& spec = ex::ik_spec();
+  const auto& decl = spec.params();
   auto* sub = reg.app->add_subcommand(decl.command, decl.help);
   auto args = std::make_shared<ex::Args>(decl);
   auto opts = add_command_options(sub);
   auto o = add_declared_options(sub, args);
   // Flags that would otherwise be silently ignored are refused together (one line from CLI11);
-  // direction and from_ without target: ik_mode's check, the words Python gives too.
+  // direction and from_ without target: the spec's mode check, the words Python gives too.
   o.at("target")->excludes(o.at("targets"))->excludes(o.at("compare_kdl"))->excludes(o.at("timing"));
   o.at("compare_kdl")->excludes(o.at("method"))->excludes(o.at("usable"));
   add_json_flag(sub, *opts);
-  reg.on_run(sub, [=] {
+  reg.on_run(sub, [=, &spec] {
     opts->apply(*args);
-    const ex::IkMode mode = ex::ik_mode(*args);
+    const ex::IkConfig c = spec.config(*args);
+    const ex::IkRunResult r = spec.run(c);
+    // One target not solved: exit code 1 (the batch's "status" is a list).
+    const int code = r.mode == ex::IkMode::kSingle && r.single.ik.status != IkStatus::kSolved ? 1 : 0;
     if (opts->json) {
-      const auto j = ex::run_experiment(decl.command, *args);
-      print_json(j);
-      // One target not solved: exit code 1 (the batch's "status" is a list).
-      return mode == ex::IkMode::kSingle && j.at("status") != to_string(IkStatus::kSolved) ? 1 : 0;
+      print_json(spec.json(r, c));
+    } else if (r.mode == ex::IkMode::kSingle) {
+      print_text([&](fmt::memory_buffer& out) { print_table(r.single, out); });
+    } else if (r.mode == ex::IkMode::kCompareKdl) {
+      print_text([&](fmt::memory_buffer& out) { print_table(r.compare, out); });
+    } else {
+      print_text([&](fmt::memory_buffer& out) { print_table(r.batch, out); });
     }
-    if (mode == ex::IkMode::kSingle) {
-      const auto r = ex::run_ik_single(ex::ik_single_config(*args));
-      print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
-      return r.ik.status == IkStatus::kSolved ? 0 : 1;
-    }
-    if (mode == ex::IkMode::kCompareKdl) {
-      const auto r = ex::run_ik_compare_kdl(ex::ik_compare_config(*args));
-      print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
-      return 0;
-    }
-    const auto r = ex::run_ik_batch(ex::ik_batch_config(*args));
-    print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
-    return 0;
+    return code;
   });
 }
 

@@ -22,11 +22,11 @@ const std::vector<Experiment>& registry() {
   static const std::vector<Experiment> all{
       fk_diff_spec().entry(),
       break_spec().entry(),
-      {dynamics_diff_params, run_dynamics_diff_json},
+      dynamics_diff_spec().entry(),
       jacobian_diff_spec().entry(),
       eps_sweep_spec().entry(),
       rank_spec().entry(),
-      {ik_params, run_ik_json},
+      ik_spec().entry(),
       {workspace_params, run_workspace_json},
       {model_diff_params, run_model_diff_json},
       {calibrate_params, run_calibrate_json},

@@ -26,6 +26,7 @@ struct DynamicsDiffConfig {
   ChainSpec chain;
   int poses = 2000;
   uint64_t seed = 1;
+  bool per_body = false;  // the joint-by-joint forces at the worst pose (table and JSON)
 };
 
 // One coordinate's generalized force at the worst pose, ours beside MuJoCo's.
@@ -53,8 +54,11 @@ struct DynamicsDiffResult {
 
 DynamicsDiffResult run_dynamics_diff(const DynamicsDiffConfig& config);
 
-const ExperimentParams& dynamics_diff_params();
-DynamicsDiffConfig dynamics_diff_config(const Args& args);
-nlohmann::json run_dynamics_diff_json(const Args& args);
+// The result as the JSON object --json prints (per_body: the joint-by-joint forces at the worst
+// pose), and the spec (src/experiments/dynamics_diff/spec.cpp).
+nlohmann::json to_json(const DynamicsDiffResult& r, bool per_body = false);
+template <class Config, class Result>
+class Spec;  // armkin/experiments/framework/spec.hpp
+const Spec<DynamicsDiffConfig, DynamicsDiffResult>& dynamics_diff_spec();
 
 }  // namespace armkin::experiments

@@ -125,16 +125,43 @@ struct IkCompareResult {
 // Throws InputError when armkin was built without KDL.
 IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config);
 
-// ik's parameters (armkin/experiments/params.hpp) and its three modes from their values: with
-// target, one target; else with compare_kdl, the batch beside KDL; else the lesson's batch.
-class Args;
-struct ExperimentParams;
-const ExperimentParams& ik_params();
+// ik as one experiment: its three modes in one Config. With target, one target; else with
+// compare_kdl, the batch beside KDL; else the lesson's batch.
+struct IkConfig {
+  std::string model;
+  ChainSpec chain;
+  std::optional<Vec3> target;  // one target p_WE, m
+  std::optional<IkDirection> direction;
+  std::optional<std::vector<double>> from;  // the one target's first seed
+  IkMethod method = IkMethod::kDefault;
+  bool usable = false;
+  int targets = 200;  // the batch's
+  uint64_t seed = 1;
+  bool compare_kdl = false;
+  bool timing = false;  // the batch's wall-clock median in the JSON (not deterministic)
+};
 enum class IkMode { kSingle, kBatch, kCompareKdl };
-IkMode ik_mode(const Args& args);  // ParamError for options of another mode
-IkSingleConfig ik_single_config(const Args& args);
-IkBatchConfig ik_batch_config(const Args& args);
-IkCompareConfig ik_compare_config(const Args& args);
-nlohmann::json run_ik_json(const Args& args);
+IkMode ik_mode(const IkConfig& c);  // ParamError for options of another mode
+IkSingleConfig ik_single_config(const IkConfig& c);
+IkBatchConfig ik_batch_config(const IkConfig& c);
+IkCompareConfig ik_compare_config(const IkConfig& c);
+
+// The result of the mode the config chose (the others left empty).
+struct IkRunResult {
+  IkMode mode = IkMode::kBatch;
+  IkSingleResult single;
+  IkBatchResult batch;
+  IkCompareResult compare;
+};
+IkRunResult run_ik(const IkConfig& c);
+
+// The JSON --json prints: the mode's result (timing: the batch's median time).
+nlohmann::json to_json(const IkSingleResult& r);
+// per_target: the per-target arrays; timing: the median time (not deterministic).
+nlohmann::json to_json(const IkBatchResult& r, bool per_target = true, bool timing = false);
+nlohmann::json to_json(const IkCompareResult& r, bool timing = false);
+template <class Config, class Result>
+class Spec;  // armkin/experiments/framework/spec.hpp
+const Spec<IkConfig, IkRunResult>& ik_spec();  // src/experiments/ik/spec.cpp
 
 }  // namespace armkin::experiments

@@ -22,12 +22,6 @@ namespace armkin::experiments {
 // model, end_frame, joints, the count under "poses", "targets" or "samples", seed.
 nlohmann::json to_json(const RunInfo& run);
 
-// per_body: add the joint-by-joint forces at the worst pose ("per_body").
-nlohmann::json to_json(const DynamicsDiffResult& r, bool per_body = false);
-nlohmann::json to_json(const IkSingleResult& r);
-// per_target: the per-target arrays; timing: the median time (not deterministic).
-nlohmann::json to_json(const IkBatchResult& r, bool per_target = true, bool timing = false);
-nlohmann::json to_json(const IkCompareResult& r, bool timing = false);
 nlohmann::json to_json(const SettleResult& r, bool per_pose = false);
 nlohmann::json to_json(const KpSweepResult& r);
 nlohmann::json to_json(const LadderResult& r);

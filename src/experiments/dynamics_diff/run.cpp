@@ -1,10 +1,10 @@
+// dynamics-diff's run: armkin's inverse dynamics against mj_rne over random poses.
 #include "armkin/experiments/dynamics_diff.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "armkin/dynamics.hpp"
-#include "armkin/experiments/json.hpp"
 #include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/reference.hpp"
 #include "armkin/mujoco/model.hpp"
@@ -91,27 +91,6 @@ DynamicsDiffResult run_dynamics_diff(const DynamicsDiffConfig& config) {
   for (auto it = r.per_body.rbegin(); it != r.per_body.rend() && r.first_divergence.empty(); ++it)
     if (!(it->gap <= kDivergenceRelative * scale)) r.first_divergence = it->body;
   return r;
-}
-
-const ExperimentParams& dynamics_diff_params() {
-  static const ExperimentParams d{
-      "dynamics-diff",
-      "armkin's inverse dynamics against mj_rne over random poses, velocities and accelerations",
-      {{"poses", ArgKind::kInt, "2000", "", 1, kMaxPoses, {}, "number of random poses"},
-       {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
-       {"per_body", ArgKind::kFlag, "", "", 0, 0, {}, "joint-by-joint table for the worst pose"}}};
-  return d;
-}
-
-DynamicsDiffConfig dynamics_diff_config(const Args& args) {
-  DynamicsDiffConfig c = chain_config<DynamicsDiffConfig>(args);
-  c.poses = static_cast<int>(args.integer("poses"));
-  c.seed = args.seed("seed");
-  return c;
-}
-
-nlohmann::json run_dynamics_diff_json(const Args& args) {
-  return to_json(run_dynamics_diff(dynamics_diff_config(args)), args.flag("per_body"));
 }
 
 }  // namespace armkin::experiments

@@ -1,5 +1,5 @@
+// ik's runs: one target, the lesson's batch (and the mode a config chooses).
 #include "armkin/experiments/ik.hpp"
-#include "armkin/experiments/json.hpp"
 #include "armkin/experiments/params.hpp"
 
 #include <algorithm>
@@ -165,80 +165,63 @@ IkBatchResult run_ik_batch(const IkBatchConfig& config) {
   return r;
 }
 
-const ExperimentParams& ik_params() {
-  static const ExperimentParams d{
-      "ik",
-      "inverse kinematics: one target, or the lesson's batch of targets",
-      {{"target", ArgKind::kVec3, "", "m", 0, 0, {}, "solve one target X,Y,Z (m, world frame)", "", true},
-       {"direction", ArgKind::kDirection, "", "", 0, 0, {}, "also point an end-frame axis: AXIS:DX,DY,DZ (axis x, y or z)",
-        "", true},
-       {"from_", ArgKind::kNumbers, "", "", 0, 0, {}, "first seed Q1,...,QN within the limits (default: the solver's seeds)",
-        "", true},
-       ik_method_param("solver: default or dls (the lesson's)"),
-       {"usable", ArgKind::kFlag, "", "", 0, 0, {}, "reject solutions in which an arm geom penetrates the floor"},
-       {"targets", ArgKind::kInt, "200", "", 1, kMaxIkTargets, {}, "batch: number of targets (at most 100000)"},
-       {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
-       {"compare_kdl", ArgKind::kFlag, "", "", 0, 0, {}, "batch: armkin beside Orocos KDL's LMA and NR_JL"},
-       {"timing", ArgKind::kFlag, "", "", 0, 0, {},
-        "batch: add the wall-clock median_time_us to --json (not deterministic)"}}};
-  return d;
-}
-
-namespace {
-IkMethod ik_method(const Args& args) { return parse_ik_method(args.choice("method")); }  // declared choices
-}  // namespace
-
-IkMode ik_mode(const Args& args) {
-  if (args.given("target")) {
-    if (args.flag("compare_kdl")) throw ParamError("{compare_kdl} runs a batch of targets; drop {target}");
+IkMode ik_mode(const IkConfig& c) {
+  if (c.target) {
+    if (c.compare_kdl) throw ParamError("{compare_kdl} runs a batch of targets; drop {target}");
     return IkMode::kSingle;
   }
-  if (args.given("direction") || args.given("from_"))
-    throw ParamError("{direction} and {from_} need {target} (one target)");
-  return args.flag("compare_kdl") ? IkMode::kCompareKdl : IkMode::kBatch;
+  if (c.direction || c.from) throw ParamError("{direction} and {from_} need {target} (one target)");
+  return c.compare_kdl ? IkMode::kCompareKdl : IkMode::kBatch;
 }
 
-IkSingleConfig ik_single_config(const Args& args) {
-  IkSingleConfig c = chain_config<IkSingleConfig>(args);
-  c.method = ik_method(args);
-  c.target = args.vec3("target");
-  if (args.given("direction")) c.direction = args.direction("direction");
-  if (args.given("from_")) c.from = args.numbers("from_");
-  c.usable = args.flag("usable");
-  c.seed = args.seed("seed");
-  return c;
+IkSingleConfig ik_single_config(const IkConfig& c) {
+  IkSingleConfig s;
+  s.model = c.model;
+  s.chain = c.chain;
+  s.target = c.target.value_or(Vec3{});
+  s.direction = c.direction;
+  s.from = c.from.value_or(std::vector<double>{});
+  s.method = c.method;
+  s.usable = c.usable;
+  s.seed = c.seed;
+  return s;
 }
 
-namespace {
-// The chain, the targets and the seed: what both batches take.
-template <class Config>
-Config batch_config(const Args& args) {
-  Config c = chain_config<Config>(args);
-  c.targets = static_cast<int>(args.integer("targets"));
-  c.seed = args.seed("seed");
-  return c;
-}
-}  // namespace
-
-IkBatchConfig ik_batch_config(const Args& args) {
-  IkBatchConfig c = batch_config<IkBatchConfig>(args);
-  c.method = ik_method(args);
-  c.usable = args.flag("usable");
-  return c;
+IkBatchConfig ik_batch_config(const IkConfig& c) {
+  IkBatchConfig b;
+  b.model = c.model;
+  b.chain = c.chain;
+  b.targets = c.targets;
+  b.seed = c.seed;
+  b.method = c.method;
+  b.usable = c.usable;
+  return b;
 }
 
-IkCompareConfig ik_compare_config(const Args& args) { return batch_config<IkCompareConfig>(args); }
+IkCompareConfig ik_compare_config(const IkConfig& c) {
+  IkCompareConfig k;
+  k.model = c.model;
+  k.chain = c.chain;
+  k.targets = c.targets;
+  k.seed = c.seed;
+  return k;
+}
 
-nlohmann::json run_ik_json(const Args& args) {
-  switch (ik_mode(args)) {
+IkRunResult run_ik(const IkConfig& c) {
+  IkRunResult r;
+  r.mode = ik_mode(c);
+  switch (r.mode) {
     case IkMode::kSingle:
-      return to_json(run_ik_single(ik_single_config(args)));
+      r.single = run_ik_single(ik_single_config(c));
+      break;
     case IkMode::kCompareKdl:
-      return to_json(run_ik_compare_kdl(ik_compare_config(args)), args.flag("timing"));
+      r.compare = run_ik_compare_kdl(ik_compare_config(c));
+      break;
     case IkMode::kBatch:
+      r.batch = run_ik_batch(ik_batch_config(c));
       break;
   }
-  return to_json(run_ik_batch(ik_batch_config(args)), true, args.flag("timing"));
+  return r;
 }
 
 }  // namespace armkin::experiments
