@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/limits.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
@@ -78,7 +79,8 @@ void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out,
 }
 
 void add_workspace_command(Registry& reg) {
-  const auto& decl = experiments::workspace_params();
+  const auto& spec = experiments::workspace_spec();
+  const auto& decl = spec.params();
   auto* sub = reg.app->add_subcommand(decl.command, decl.help);
   auto args = std::make_shared<experiments::Args>(decl);
   auto opts = add_command_options(sub);
@@ -87,11 +89,11 @@ void add_workspace_command(Registry& reg) {
   auto out = std::make_shared<std::string>();
   sub->add_option("--out", *out, "write workspace_top.svg and workspace_side.svg into this directory");
   add_json_flag(sub, *opts);
-  reg.on_run(sub, [=] {
+  reg.on_run(sub, [=, &spec] {
     opts->apply(*args);
-    experiments::WorkspaceConfig cfg = experiments::workspace_config(*args);
+    experiments::WorkspaceConfig cfg = spec.config(*args);
     cfg.maps = !out->empty();  // the maps are counted for the pictures only
-    const bool timing = args->flag("timing");
+    const bool timing = cfg.timing;
     const std::filesystem::path out_dir = out->empty() ? std::filesystem::path() : prepare_out_dir("--out", *out);
     std::vector<InputFile> inputs;
     if (!out->empty()) {

@@ -27,7 +27,7 @@ const std::vector<Experiment>& registry() {
       eps_sweep_spec().entry(),
       rank_spec().entry(),
       ik_spec().entry(),
-      {workspace_params, run_workspace_json},
+      workspace_spec().entry(),
       {model_diff_params, run_model_diff_json},
       {calibrate_params, run_calibrate_json},
       settle_spec().entry(),

@@ -44,6 +44,7 @@ struct WorkspaceConfig {
   double cone_deg = 10;         //   (0, 180]
   uint64_t seed = 1;            // the samples, and the lesson's IK targets
   int threads = 2;
+  bool timing = false;          // the wall-clock seconds in the JSON and the table (not deterministic)
   int ik_targets = 200;         // the lesson's targets, plotted over the maps
   // Also count the top and side maps (samples per cell), which only the pictures read (the CLI's
   // --out, the lesson's report): they cost a tenth of the run. Without them top, side and their
@@ -114,8 +115,8 @@ WorkspaceResult run_workspace(const WorkspaceConfig& config);
 
 // workspace's parameters, its config from their values (checked: ParamError names the
 // parameter), one run as its --json object.
-const ExperimentParams& workspace_params();
-WorkspaceConfig workspace_config(const Args& args);
-nlohmann::json run_workspace_json(const Args& args);
+template <class Config, class Result>
+class Spec;  // armkin/experiments/framework/spec.hpp
+const Spec<WorkspaceConfig, WorkspaceResult>& workspace_spec();  // src/experiments/workspace/spec.cpp
 
 }  // namespace armkin::experiments

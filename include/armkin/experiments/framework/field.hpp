@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "armkin/experiments/limits.hpp"
 #include "armkin/experiments/params.hpp"
 #include "armkin/spatial.hpp"
 #include "armkin/text.hpp"
@@ -252,6 +253,12 @@ std::vector<FieldDecl<Config>> poses_and_seed(int max) {
 template <class Config>
 Field<Config, int> targets_field(int max, std::string help) {
   return std::move(Field(&Config::targets, "targets", std::move(help)).bounds(1, max));
+}
+
+// The threads a run splits over (1 to kMaxThreads, armkin/experiments/limits.hpp).
+template <class Config>
+Field<Config, int> threads_field() {
+  return std::move(Field(&Config::threads, "threads", "threads").bounds(1, kMaxThreads));
 }
 
 // The IK solver (ik, and the settle family's solutions): ik_method_param's choices, read by
