@@ -432,11 +432,11 @@ const ExperimentParams& calibrate_params() {
         true},
        {"simulate", ArgKind::kFlag, "", "", 0, 0, {}, "make the data from a perturbed copy of the model"},
        {"simulate_params", ArgKind::kChoice, "", "", 0, 0, {"zeros", "zeros+frames", "links"},
-        "with --simulate: perturb this level (default: --params)", "", true},
+        "with {simulate}: perturb this level (default: {params})", "", true},
        // Bounds checked by run_calibrate, with its words.
-       {"poses", ArgKind::kInt, "60", "", 0, 0, {}, "with --simulate: rows to make"},
-       {"noise", ArgKind::kReal, "0.0002", "m", 0, 0, {}, "with --simulate: Gaussian noise per axis, m"},
-       {"no_sweep", ArgKind::kFlag, "", "", 0, 0, {}, "with --simulate: skip the N = 10, 20, 40, 80 sweep"}}};
+       {"poses", ArgKind::kInt, "60", "", 0, 0, {}, "with {simulate}: rows to make"},
+       {"noise", ArgKind::kReal, "0.0002", "m", 0, 0, {}, "with {simulate}: Gaussian noise per axis, m"},
+       {"no_sweep", ArgKind::kFlag, "", "", 0, 0, {}, "with {simulate}: skip the N = 10, 20, 40, 80 sweep"}}};
   return d;
 }
 
