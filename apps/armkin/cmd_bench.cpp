@@ -1,6 +1,8 @@
 // bench: armkin's FK, Jacobian, IK and batch FK beside MuJoCo and KDL, measured in one run.
 #include "cmd_bench.hpp"
 
+#include "armkin/experiments/framework/spec.hpp"
+
 #include <fmt/format.h>
 
 #include <iterator>
@@ -184,15 +186,16 @@ void print_table(const BenchWithPeers& r, fmt::memory_buffer& out) {
 }  // namespace
 
 void add_bench_command(Registry& reg) {
-  const experiments::ExperimentParams& decl = experiments::bench_params();
+  const auto& spec = experiments::bench_spec();
+  const experiments::ExperimentParams& decl = spec.params();
   auto* sub = reg.app->add_subcommand(decl.command, decl.help);
   auto args = std::make_shared<experiments::Args>(decl);
   auto opts = add_command_options(sub);
   add_declared_options(sub, args);
   add_json_flag(sub, *opts);
-  reg.on_run(sub, [=] {
+  reg.on_run(sub, [=, &spec] {
     opts->apply(*args);
-    const experiments::BenchConfig c = experiments::bench_config(*args);
+    const experiments::BenchConfig c = spec.config(*args);
     BenchWithPeers r{experiments::run_bench(c), {}};
     if (!r.bench.optimized) std::cerr << "armkin: warning: not a Release build; the timings are not representative\n";
     // The peer measures the default arm (its own end frame rule); other models or frames get a note.

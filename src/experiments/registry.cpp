@@ -33,7 +33,7 @@ const std::vector<Experiment>& registry() {
       settle_spec().entry(),
       kp_sweep_spec().entry(),
       ladder_spec().entry(),
-      {bench_params, run_bench_json},
+      bench_spec().entry(),
       {lesson_params, run_lesson_json},
   };
   return all;

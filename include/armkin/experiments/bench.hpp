@@ -135,8 +135,8 @@ BenchResult run_bench(const BenchConfig& config);
 // bench's parameters (besides the chain), its config from their values (quick: BenchConfig::quick's
 // budget, with any count given replacing the budget's), and one run as JSON: the CLI's --json
 // without the Pinocchio peer's keys, which `armkin bench` adds from its own process.
-const ExperimentParams& bench_params();
-BenchConfig bench_config(const Args& args);
-nlohmann::json run_bench_json(const Args& args);
+template <class Config, class Result>
+class Spec;  // armkin/experiments/framework/spec.hpp
+const Spec<BenchConfig, BenchResult>& bench_spec();  // src/experiments/bench/spec.cpp
 
 }  // namespace armkin::experiments

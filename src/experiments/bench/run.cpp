@@ -518,31 +518,4 @@ BenchResult run_bench(const BenchConfig& config) {
   return out;
 }
 
-const ExperimentParams& bench_params() {
-  static const ExperimentParams d{
-      "bench",
-      "FK, Jacobian and IK timings beside MuJoCo and KDL, in one run",
-      {{"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
-       {"poses", ArgKind::kInt, "", "", 1, kMaxBenchCount, {}, "random poses for the per-call timings (default 1024; "
-        "{quick} 64)", "", true},
-       {"targets", ArgKind::kInt, "", "", 1, kMaxBenchCount, {}, "IK targets (default 200; {quick} 8)", "", true},
-       {"quick", ArgKind::kFlag, "", "", 0, 0, {}, "a tiny budget (for tests; the figures are rough)"},
-       {"batch_poses", ArgKind::kInt, "", "", 1, kMaxBenchCount, {}, "poses per batch FK run (default 65536; {quick} 2048)",
-        "", true}}};
-  return d;
-}
-
-BenchConfig bench_config(const Args& args) {
-  BenchConfig c = args.flag("quick") ? BenchConfig::quick() : BenchConfig{};
-  c.model = args.model;
-  c.chain = args.chain;
-  c.seed = args.seed("seed");
-  if (args.given("poses")) c.poses = static_cast<int>(args.integer("poses"));
-  if (args.given("targets")) c.targets = static_cast<int>(args.integer("targets"));
-  if (args.given("batch_poses")) c.batch_poses = static_cast<int>(args.integer("batch_poses"));
-  return c;
-}
-
-nlohmann::json run_bench_json(const Args& args) { return to_json(run_bench(bench_config(args))); }
-
 }  // namespace armkin::experiments
