@@ -2,6 +2,7 @@
 // getters' defaults and checks, and the declarations themselves.
 #include "armkin/experiments/params.hpp"
 
+#include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/settle.hpp"
 #include "armkin/ik.hpp"
 
@@ -82,10 +83,10 @@ TEST(Params, GettersApplyDefaultsAndBounds) {
 TEST(Params, EnumChoicesAreCheckedByTheDeclarationInTheEnumsWords) {
   Args args(find_experiment("settle")->params());
   args.set("start", "rest");
-  EXPECT_EQ(messages_of([&] { settle_config(args); }).second,
+  EXPECT_EQ(messages_of([&] { settle_spec().config(args); }).second,
             "--start: unknown start 'rest'; starts: home (the model's qpos0), solution (at rest at the command)");
   args.set("start", "solution");
-  EXPECT_EQ(settle_config(args).start, SettleStart::kSolution);
+  EXPECT_EQ(settle_spec().config(args).start, SettleStart::kSolution);
   // The declared method choices are parse_ik_method's names, and a bad one gets its words.
   for (const char* command : {"settle", "ik", "kp-sweep", "ladder"}) {
     const Param* method = find_experiment(command)->params().find("method");
@@ -99,7 +100,7 @@ TEST(Params, EnumChoicesAreCheckedByTheDeclarationInTheEnumsWords) {
   } catch (const InputError& e) {
     library = e.what();
   }
-  EXPECT_EQ(messages_of([&] { settle_config(args); }).second, "--method: " + library);
+  EXPECT_EQ(messages_of([&] { settle_spec().config(args); }).second, "--method: " + library);
 }
 
 TEST(Params, OneDirectionParser) {
@@ -113,7 +114,7 @@ TEST(Params, OneDirectionParser) {
 
 TEST(Params, EveryDeclarationIsComplete) {
   std::set<std::string> commands;
-  for (const auto& e : all_experiments()) {
+  for (const auto& e : registry()) {
     const ExperimentParams& d = e.params();
     EXPECT_TRUE(commands.insert(d.command).second) << d.command;
     EXPECT_FALSE(d.help.empty()) << d.command;
@@ -131,7 +132,7 @@ TEST(Params, EveryDeclarationIsComplete) {
   }
   EXPECT_NE(find_experiment("lesson"), nullptr);
   EXPECT_NE(find_experiment("bench"), nullptr);
-  EXPECT_THROW(run_experiment("no-such", Args(all_experiments().front().params())), std::logic_error);
+  EXPECT_THROW(run_experiment("no-such", Args(registry().front().params())), std::logic_error);
 }
 
 }  // namespace
