@@ -808,7 +808,12 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  std::string s(1, '\'');  // piece by piece: GCC 12's -Wrestrict misfires on "x" + std::string&&
+  s += p.string();
+  s += '\'';
+  return s;
+}
 
 const std::string kSo101Header = "shoulder_pan,shoulder_lift,elbow_flex,wrist_flex,wrist_roll,x,y,z\n";
 

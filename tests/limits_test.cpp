@@ -86,8 +86,8 @@ TEST(Limits, EveryCommandRefusesOneAboveItsBound) {
   const auto above = [](long long max) { return std::to_string(max + 1); };
   const auto names = [](long long max) { return "from 1 to " + std::to_string(max) + ", got " + std::to_string(max + 1); };
   std::string many_eps, many_kp;
-  for (int i = 0; i <= kMaxEpsSteps; ++i) many_eps += (i ? "," : "") + std::string("1e-6");
-  for (int i = 0; i <= kMaxKpList; ++i) many_kp += (i ? "," : "") + std::string("5");
+  for (int i = 0; i <= kMaxEpsSteps; ++i) many_eps += i ? ",1e-6" : "1e-6";
+  for (int i = 0; i <= kMaxKpList; ++i) many_kp += i ? ",5" : "5";
   const struct {
     std::string args;
     long long max;

@@ -126,7 +126,7 @@ std::string Name(const mjModel* m, mjtObj type, int id) {
 // "body_pos[5][2] (wrist)": the array, the row and element, and the row's name if it has one.
 std::string Where(const char* array, int i, int width, const mjModel* m, mjtObj type) {
   std::string where = std::string(array) + "[" + std::to_string(i / width) + "]";
-  if (width > 1) where += "[" + std::to_string(i % width) + "]";
+  if (width > 1) where += std::string(1, '[') + std::to_string(i % width) + "]";
   if (type != mjOBJ_UNKNOWN) {
     const std::string name = Name(m, type, i / width);
     if (!name.empty()) where += " (" + name + ")";

@@ -333,7 +333,10 @@ TEST(RenderCommand, NamedPointsAreWhereTheCameraDrawsThem) {
   const std::string out = (dir / "arm.png").string();
   auto csv = [](const std::vector<double>& v) {
     std::string s;
-    for (double x : v) s += (s.empty() ? "" : ",") + number_text(x);
+    for (double x : v) {
+      if (!s.empty()) s += ',';
+      s += number_text(x);
+    }
     return s;
   };
   const RunResult r = run_armkin("render --pose " + csv(kReach) + " --ghost " + csv(kDown) + " --target " +
@@ -458,7 +461,7 @@ TEST(Render, TheCamerasDistanceAndLookAtAreBoundedByTheFarClipPlane) {
 
 TEST(Render, AnArmWithoutAGeomToDrawIsRefusedBeforeDrawing) {
   // No geom at all (the bodies' mass from inertials), and a geom only on the world body.
-  for (const std::string world_geom : {std::string(), std::string("<geom name='floor' type='plane' size='1 1 0.1'/>")}) {
+  for (const std::string& world_geom : {std::string(), std::string("<geom name='floor' type='plane' size='1 1 0.1'/>")}) {
     auto m = load_xml("<mujoco><worldbody>" + world_geom +
                       "<body name='l1' pos='0 0 0.1'><joint name='j1' type='hinge' axis='0 0 1'/>"
                       "<inertial pos='0 0 0' mass='0.1' diaginertia='1e-4 1e-4 1e-4'/><site name='tip' pos='0.2 0 0'/>"
