@@ -9,6 +9,8 @@
 #include <cstring>
 #include <string>
 
+#include <unistd.h>  // sysconf: the L2 cache size
+
 #include "armkin/batch.hpp"
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
@@ -90,6 +92,10 @@ struct Run {
   // binning reads one int a sample instead of two and a product (its share of the map's time
   // went from 12.5 % to 9 %).
   bool voxel_index = false;
+  // Bin each sub-block one sub-block late, its bitmap words prefetched when its cells are made:
+  // only where a thread's bitmaps outgrow the L2 cache (Zen 3's 512 KB at 5 mm). Where they fit
+  // (Zen 5's 1 MB), the late binning and its prefetch cost the workspace a third of its time.
+  bool bin_late = false;
   Vec3 dir_W{};  // unit
   double cos_cone = 0;
   std::vector<double> lo{}, span{};  // each coordinate's sampling range
@@ -285,9 +291,10 @@ void run_block(const Run& run, Tally& t, int64_t b, int64_t lo, int64_t hi) {
                                  : (flags ? (maps ? bin<true, true, false> : bin<true, false, false>)
                                           : (maps ? bin<false, true, false> : bin<false, false, false>));
   // Every sub-block from the block's start is drawn (the stream's order), the ones before
-  // `first` only to be dropped. Each is binned one sub-block late, its bitmap words prefetched
-  // when its cells are made: the draws and the kernel of the next sub-block hide the words'
-  // trip from the shared cache (a thread's bitmap is 0.7 MB at 5 mm, beyond Zen 3's 512 KB L2).
+  // `first` only to be dropped. With run.bin_late each is binned one sub-block late, its bitmap
+  // words prefetched when its cells are made: the draws and the kernel of the next sub-block hide
+  // the words' trip from the shared cache (a thread's bitmap is 0.7 MB at 5 mm, beyond Zen 3's
+  // 512 KB L2).
   Cells* pending = nullptr;
   for (int s0 = 0; s0 < last; s0 += kSub) {
     rng.uniform_columns(run.lo.data(), run.span.data(), dof, t.q.data(), kSub, kSub, run.config->simd);
@@ -299,6 +306,10 @@ void run_block(const Run& run, Tally& t, int64_t b, int64_t lo, int64_t hi) {
                                                 run.usable ? t.lowest.data() : nullptr);
     Cells& c = t.cells[(s0 / kSub) & 1];
     stage(run, t, c, n);
+    if (!run.bin_late) {
+      binning(run, t, c);
+      continue;
+    }
     prefetch_words(run, t, c);
     if (pending) binning(run, t, *pending);
     pending = &c;
@@ -450,6 +461,9 @@ VoxelCounts sample_voxels(const Chain& chain, const VoxelGrid& grid, const Voxel
   BatchWorkspace pool(chain, s.threads, 0);
   std::vector<Tally> tallies(s.threads);
   const size_t cells = static_cast<size_t>(grid.nx) * grid.ny * grid.nz;
+  const size_t bitmap_bytes = (cells + 63) / 64 * 8;  // the reached words, which the prefetch asks for
+  const long l2_bytes = sysconf(_SC_LEVEL2_CACHE_SIZE);  // 0 or -1 where the system does not say: not late
+  run.bin_late = run.voxel_index && l2_bytes > 0 && bitmap_bytes > static_cast<size_t>(l2_bytes);
   for (Tally& t : tallies) {
     const size_t words = (cells + 63) / 64;
     t.bits[0].assign(words, 0);
