@@ -93,8 +93,8 @@ struct Run {
   // went from 12.5 % to 9 %).
   bool voxel_index = false;
   // Bin each sub-block one sub-block late, its bitmap words prefetched when its cells are made:
-  // only where a thread's bitmaps outgrow the L2 cache (Zen 3's 512 KB at 5 mm). Where they fit
-  // (Zen 5's 1 MB), the late binning and its prefetch cost the workspace a third of its time.
+  // only where a thread's reached bitmap outgrows the L2 cache (Zen 3's 512 KB at 5 mm). Where it
+  // fits (Zen 5's 1 MB), the late binning and its prefetch cost the workspace a third of its time.
   bool bin_late = false;
   Vec3 dir_W{};  // unit
   double cos_cone = 0;
@@ -461,11 +461,12 @@ VoxelCounts sample_voxels(const Chain& chain, const VoxelGrid& grid, const Voxel
   BatchWorkspace pool(chain, s.threads, 0);
   std::vector<Tally> tallies(s.threads);
   const size_t cells = static_cast<size_t>(grid.nx) * grid.ny * grid.nz;
-  const size_t bitmap_bytes = (cells + 63) / 64 * 8;  // the reached words, which the prefetch asks for
-  const long l2_bytes = sysconf(_SC_LEVEL2_CACHE_SIZE);  // 0 or -1 where the system does not say: not late
-  run.bin_late = run.voxel_index && l2_bytes > 0 && bitmap_bytes > static_cast<size_t>(l2_bytes);
+  const size_t words = (cells + 63) / 64;  // of each bitmap
+  // The reached bitmap (the words the prefetch asks for) against L2; sysconf says 0 or -1 where
+  // the system does not know: not late.
+  const long l2_bytes = sysconf(_SC_LEVEL2_CACHE_SIZE);
+  run.bin_late = run.voxel_index && l2_bytes > 0 && words * sizeof(uint64_t) > static_cast<size_t>(l2_bytes);
   for (Tally& t : tallies) {
-    const size_t words = (cells + 63) / 64;
     t.bits[0].assign(words, 0);
     if (s.usable) t.bits[1].assign(words, 0);
     if (s.dexterous) t.bits[2].assign(words, 0);
