@@ -41,7 +41,7 @@ std::set<std::string> names(const mjModel* m, const std::vector<unsigned char>& 
 
 TEST(ArmGeoms, OneRuleForTheChainAndMujocosChecks) {
   const mj::ModelPtr m = test::load_xml(kModel);
-  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), ChainSpec{"tip"});
+  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), ChainSpec{"tip", "", {}});
   const std::set<std::string> arm{"base_box", "link_capsule", "jaw_box"};
   EXPECT_EQ(names(m.get(), mj::arm_geoms(m.get(), chain)), arm);
   std::set<std::string> placed;
@@ -51,7 +51,7 @@ TEST(ArmGeoms, OneRuleForTheChainAndMujocosChecks) {
 
 TEST(ArmGeoms, BodiesOutOfRangeAreNotTheArms) {
   const mj::ModelPtr m = test::load_xml(kModel);
-  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), ChainSpec{"tip"});
+  const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), ChainSpec{"tip", "", {}});
   std::vector<int> bodyid(m->geom_bodyid, m->geom_bodyid + m->ngeom);
   const int box = mj_name2id(m.get(), mjOBJ_GEOM, "base_box");
   bodyid[box] = m->nbody;  // out of range
