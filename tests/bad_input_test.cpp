@@ -719,7 +719,7 @@ TEST(BadInput, Calibrate) {
   refused("calibrate --data " + huge + " --expected-noise 1e-12", "got 1e-12 (below the floor: residuals under it are rounding, not noise)");
   const RunResult noise = run_armkin("calibrate --simulate --noise 1e300");
   EXPECT_EQ(noise.code, 2);
-  EXPECT_NE(noise.err.find("--noise must be within [0, 0.1] m, got 1e+300"), std::string::npos) << noise.err;
+  EXPECT_NE(noise.err.find("--noise must be from 0 to 0.1, got 1e+300"), std::string::npos) << noise.err;
   EXPECT_LT(noise.err.size(), 120u) << noise.err;
   refused("calibrate --simulate --holdout ''", "--holdout");
   refused("calibrate --simulate --write-model ''", "--write-model");
@@ -787,7 +787,7 @@ TEST(BadInput, OneLineOnStderr) {
       "<joint name='j1' type='hinge' axis='0 0 1'/><geom type='mesh' mesh='m'/><geom size='0.02' mass='0.1'/>"
       "<site name='tip' pos='0.1 0 0'/></body></worldbody></mujoco>", "meshes");
   refused("fk-diff --model " + meshes + " --site tip --poses 0", "--poses");
-  refused("model-diff " + meshes + " " + meshes + " --frame-a tip --frame-b tip --poses 0", "--poses must be at least 1");
+  refused("model-diff " + meshes + " " + meshes + " --frame-a tip --frame-b tip --poses 0", "--poses must be from 1 to 1000000, got 0");
   refused("workspace --model " + meshes + " --site tip --samples 10 --usable --voxel 0", "--voxel 0 must be above 0 m");
   refused("ik --model " + meshes + " --site tip --target 0.1,0,0.1 --method newton", "unknown IK method");
   const RunResult ok = run_armkin("fk-diff --model " + meshes + " --site tip --poses 5");
@@ -990,7 +990,7 @@ TEST(BadInput, MessageNumbersKeepTheirDigits) {
   const fs::path d = fresh_dir("csv-digits");
   std::ofstream(d / "obs.csv") << kSo101Header << "0,0,1.6900001,0,0,0.1,0.2,0.3\n";
   refused("calibrate --data " + q(d / "obs.csv"), "column 'elbow_flex': 1.6900001 is outside the joint's range [-1.69, 1.69] rad");
-  refused("calibrate --simulate --holdout 0.90000001", "--holdout must be within [0, 0.9], got 0.90000001");
+  refused("calibrate --simulate --holdout 0.90000001", "--holdout must be from 0 to 0.9, got 0.90000001");
 }
 
 // Issue 38, item 2: what the compiled model holds is bounded in the text, before MuJoCo compiles

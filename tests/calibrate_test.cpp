@@ -123,13 +123,12 @@ TEST(Calibrate, NoiseFreeRecoversTheErrorsExactly) {
 
 TEST(Calibrate, AnIncompleteModelFailsTheGoodnessCheck) {
   CalibrateConfig c = simulated(CalibLevel::kZerosFrames);
-  c.has_simulate_params = true;
   c.simulate_params = CalibLevel::kLinks;
   const CalibrateResult r = run_calibrate(c);
   EXPECT_TRUE(r.goodness.checked);
   EXPECT_TRUE(r.goodness.fired);
   EXPECT_GT(r.goodness.ratio, kGoodnessRatio);
-  EXPECT_NE(r.goodness.message.find("x the expected noise: the model lacks parameters; try --params links"), std::string::npos)
+  EXPECT_NE(r.goodness.message.find("x the expected noise: the model lacks parameters; try {params} links"), std::string::npos)
       << r.goodness.message;
 }
 

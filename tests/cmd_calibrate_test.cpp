@@ -106,6 +106,9 @@ TEST(CalibrateCommand, IncompleteModelSaysSo) {
   const RunResult r = run_armkin("calibrate --simulate --simulate-params links --params zeros+frames --no-sweep");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("x the expected noise: the model lacks parameters; try --params links"), std::string::npos) << r.out;
+  const RunResult j = run_armkin("calibrate --simulate --simulate-params links --params zeros+frames --no-sweep --json");
+  ASSERT_EQ(j.code, 0) << j.err;
+  EXPECT_NE(j.json()["goodness_of_fit"]["message"].get<std::string>().find("; try --params links"), std::string::npos) << j.out;
 }
 
 TEST(CalibrateCommand, RealDataPointsDegreesAndPoses) {
@@ -117,6 +120,9 @@ TEST(CalibrateCommand, RealDataPointsDegreesAndPoses) {
     for (int c = 0; c < 5; ++c) EXPECT_NEAR(j["parameters"][c]["value"].get<double>(), truth.offset[c], 1e-9) << c;
     EXPECT_FALSE(j["parameters"][0].contains("true_value"));
     EXPECT_FALSE(j["goodness_of_fit"]["checked"].get<bool>());  // no --expected-noise
+    // The message names the parameter in the CLI's spelling (Python's: test_experiments.py).
+    EXPECT_EQ(j["goodness_of_fit"]["message"],
+              "not checked: give --expected-noise (m per axis) to compare the residual with the measurement noise");
     EXPECT_EQ(j["holdout_rows"], 8);
     const RunResult all = run_armkin("calibrate --data " + write_csv(truth_csv(truth, 40, false, false)) + " --params zeros --holdout 0 --json");
     ASSERT_EQ(all.code, 0) << all.err;
@@ -229,9 +235,9 @@ TEST(CalibrateCommand, BadInput) {
   expect_bad_input("calibrate --simulate --params frames", "unknown --params 'frames'; choices: zeros, zeros+frames, links");
   expect_bad_input("calibrate --simulate --simulate-params all", "unknown --simulate-params 'all'");
   expect_bad_input("calibrate --simulate-params links --data x.csv", "--simulate-params needs --simulate");
-  expect_bad_input("calibrate --simulate --holdout 1.5", "--holdout must be within [0, 0.9]");
-  expect_bad_input("calibrate --simulate --noise -1", "--noise must be within [0, 0.1] m");
-  expect_bad_input("calibrate --simulate --poses 1", "--poses must be within 2..100000");
+  expect_bad_input("calibrate --simulate --holdout 1.5", "--holdout must be from 0 to 0.9, got 1.5");
+  expect_bad_input("calibrate --simulate --noise -1", "--noise must be from 0 to 0.1, got -1");
+  expect_bad_input("calibrate --simulate --poses 1", "--poses must be from 2 to 100000, got 1");
   // --expected-noise is real data's (issue 27: refused with --simulate, whose noise is --noise).
   expect_bad_input("calibrate --data x.csv --expected-noise -0.001", "--expected-noise must be within [1e-09, 0.1] m");
   expect_bad_input("calibrate --data x.csv --expected-noise 0", "--expected-noise must be within [1e-09, 0.1] m, got 0");

@@ -63,7 +63,7 @@ TEST(ModelDiffCommand, BadInput) {
   expect_bad_input("model-diff " + so101 + " " + so101 + " --frame-a tip",
                    "frame 'tip' is neither a site nor a body of model A");
   expect_bad_input("model-diff " + so101 + " " + so101 + " --fit some", "unknown --fit 'some'; choices: none, zeros, frames, all");
-  expect_bad_input("model-diff " + so101 + " " + so101 + " --poses 0", "--poses must be at least 1");
+  expect_bad_input("model-diff " + so101 + " " + so101 + " --poses 0", "--poses must be from 1 to 1000000, got 0");
   expect_bad_input("model-diff " + so101, "B is required");
 }
 

@@ -9,11 +9,13 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/calibrate.hpp"
+#include "armkin/experiments/framework/spec.hpp"
 #include "armkin/mjcf_write.hpp"
 #include "armkin/text.hpp"
 #include "cmd_calibrate.hpp"
 #include "declared.hpp"
 #include "file_io.hpp"
+#include "parse.hpp"
 
 namespace armkin::cli {
 
@@ -74,7 +76,7 @@ void print_table(const experiments::CalibrateResult& r, const std::string& writt
     row("held out vs truth", r.holdout_truth);
     row("  (before the fit)", r.holdout_truth_before);
   }
-  fmt::format_to(std::back_inserter(out), "\n  goodness of fit: {}\n", r.goodness.message);
+  fmt::format_to(std::back_inserter(out), "\n  goodness of fit: {}\n", experiments::render_marked(r.goodness.message, flag_spelling));
   if (!r.sweep.empty()) {
     fmt::format_to(std::back_inserter(out), "\n  poses needed (fresh poses, {} test poses against the truth)\n", experiments::kSweepTestPoses);
     for (const auto& s : r.sweep) {
@@ -92,7 +94,8 @@ void print_table(const experiments::CalibrateResult& r, const std::string& writt
 }
 
 void add_calibrate_command(Registry& reg) {
-  const auto& decl = experiments::calibrate_params();
+  const auto& spec = experiments::calibrate_spec();
+  const auto& decl = spec.params();
   auto* sub = reg.app->add_subcommand(decl.command, decl.help);
   auto opts = add_command_options(sub);
   auto args = std::make_shared<experiments::Args>(decl);
@@ -101,8 +104,9 @@ void add_calibrate_command(Registry& reg) {
   auto write = std::make_shared<std::string>();
   sub->add_option("--write-model", *write, "write the calibrated chain as an MJCF file");
   add_json_flag(sub, *opts);
-  reg.on_run(sub, [=] {
-    const auto cfg = std::make_shared<experiments::CalibrateConfig>(experiments::calibrate_config(*args));
+  reg.on_run(sub, [=, &spec] {
+    opts->apply(*args);
+    const auto cfg = std::make_shared<experiments::CalibrateConfig>(spec.config(*args));
     // The calibrated model may replace neither the model it was fitted from nor the measurements.
     std::vector<InputFile> inputs;
     if (sub->count("--write-model") > 0) {
@@ -110,7 +114,6 @@ void add_calibrate_command(Registry& reg) {
       if (!cfg->data.empty()) inputs.push_back({"--data", cfg->data});
       check_output_target(*write, "--write-model", inputs);
     }
-    opts->apply(*cfg);
     const auto r = experiments::run_calibrate(*cfg);
     if (!write->empty()) {
       // Written under a temporary name beside the target, loaded back (MuJoCo compiles it and
@@ -133,7 +136,7 @@ void add_calibrate_command(Registry& reg) {
       std::cerr << "armkin: warning: " << r.out_of_range_rows
                 << " rows have angles outside the joint limits (kept with --allow-out-of-range)\n";
     if (opts->json)
-      print_json(to_json(r, *write));
+      print_json(to_json(r, *write, flag_spelling));
     else
       print_text([&](fmt::memory_buffer& out) { print_table(r, *write, out); });
     return 0;

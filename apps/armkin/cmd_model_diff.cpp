@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "armkin/error.hpp"
+#include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/mujoco/model_file.hpp"
@@ -17,6 +18,7 @@
 #include "declared.hpp"
 #include "cmd_render.hpp"
 #include "file_io.hpp"
+#include "parse.hpp"
 
 namespace armkin::cli {
 
@@ -144,11 +146,12 @@ void print_table(const experiments::ModelDiffResult& r) {
       fmt::print("  with body {}'s offset fitted too: shift ({:.4f}, {:.4f}, {:.4f}) mm, worst {}\n", r.link.body,
                  r.link.shift_m[0] * 1e3, r.link.shift_m[1] * 1e3, r.link.shift_m[2] * 1e3, mm(r.link.after_worst_m, 6));
   }
-  fmt::print("\n  verdict: {}\n", r.verdict);
+  fmt::print("\n  verdict: {}\n", experiments::render_marked(r.verdict, flag_spelling));
 }
 
 void add_model_diff_commands(Registry& reg) {
-  const auto& decl = experiments::model_diff_params();
+  const auto& spec = experiments::model_diff_spec();
+  const auto& decl = spec.params();
   auto* sub = reg.app->add_subcommand(decl.command, decl.help);
   auto args = std::make_shared<experiments::Args>(decl);
   add_declared_options(sub, args);  // A and B are positional and required
@@ -158,9 +161,9 @@ void add_model_diff_commands(Registry& reg) {
                   "also draw model A at the worst pose with both tool frames and the gap between them (a PNG file)");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print one JSON object");
-  reg.on_run(sub, [=] {
+  reg.on_run(sub, [=, &spec] {
     // Every check that needs no model first, so that an error is the only line on stderr.
-    const experiments::ModelDiffConfig cfg = experiments::model_diff_config(*args);
+    const experiments::ModelDiffConfig cfg = spec.config(*args);
     std::vector<InputFile> inputs;
     if (sub->count("--render") > 0) {
       inputs = model_inputs("model A", cfg.model_a);
@@ -173,7 +176,7 @@ void add_model_diff_commands(Registry& reg) {
     const auto r = experiments::run_model_diff(cfg);
     if (sub->count("--render") > 0) render_model_diff(cfg, r, *render, inputs);
     if (*json)
-      print_json(to_json(r));
+      print_json(to_json(r, flag_spelling));
     else
       print_table(r);
     return 0;

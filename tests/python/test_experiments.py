@@ -1,11 +1,12 @@
 """armkin.experiments (src/python/experiments.cpp): the same dicts as the CLI's --json."""
 import json
+import os
 
 import pytest
 
 import armkin
 import armkin.experiments as ex
-from conftest import run_cli
+from conftest import ROOT, run_cli
 
 
 def cli_json(*args):
@@ -61,3 +62,15 @@ def test_bad_input_raises_value_error_with_the_cli_message():
     assert "armkin: error: --" + str(e.value) == err.strip()
     with pytest.raises(ValueError, match="not found"):
         ex.rank(model="no/such.xml")
+
+
+def test_result_messages_name_parameters_as_python_spells_them():
+    # The CLI reads "--poses 37 or more", "try --params links" (cmd_model_diff_test, bad_input_test,
+    # cmd_calibrate_test); Python the parameters' names.
+    so101 = os.path.join(ROOT, "models", "so101", "scene.xml")
+    r = ex.model_diff(so101, so101, poses=2)
+    needed = r["fit"]["poses_needed"]
+    assert needed > 2 and f"; poses {needed} or more reaches rank 15" in r["verdict"], r["verdict"]
+    assert "--" not in r["verdict"]
+    c = ex.calibrate(simulate=True, simulate_params="links", params="zeros+frames", no_sweep=True)
+    assert c["goodness_of_fit"]["message"].endswith("the model lacks parameters; try params links"), c

@@ -125,11 +125,30 @@ SAME_BYTES += [
 ]
 
 
+# The result messages that name a parameter, in each face's spelling ("try --params links" from the
+# CLI, "try params links" from Python): the CLI's text with its flags as Python's names.
+FACE_SPELLED = {"model-diff": [("verdict",)], "calibrate": [("goodness_of_fit", "message")]}
+
+
+def python_spelling(command, cli):
+    names = {p["name"] for p in by_command(command)["params"]}
+    for path in FACE_SPELLED.get(command, []):
+        holder = cli
+        for key in path[:-1]:
+            holder = holder[key]
+        text = holder[path[-1]]
+        for n in sorted(names, key=len, reverse=True):
+            text = text.replace("--" + n.rstrip("_").replace("_", "-"), n)
+        holder[path[-1]] = text
+    return cli
+
+
 @pytest.mark.parametrize("command, kwargs, flags", SAME_BYTES)
 def test_same_bytes_as_the_cli_json(command, kwargs, flags):
     code, out, err = run_cli(command, *flags, "--json")
     assert code == 0 or (command == "ik" and code == 1), err  # ik: 1 for a target not solved
     got = getattr(ex, by_command(command)["python_name"])(**kwargs)
+    out = json.dumps(python_spelling(command, json.loads(out)))
     # The same bytes once both are serialised by json.dumps: the same keys in the same order, the
     # same doubles (the CLI's text is nlohmann's, which may spend a 17th digit where Python's repr
     # needs 16: 0.06387238654513511 and 0.0638723865451351 are one double).

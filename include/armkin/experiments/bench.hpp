@@ -135,6 +135,7 @@ BenchResult run_bench(const BenchConfig& config);
 // bench's parameters (besides the chain), its config from their values (quick: BenchConfig::quick's
 // budget, with any count given replacing the budget's), and one run as JSON: the CLI's --json
 // without the Pinocchio peer's keys, which `armkin bench` adds from its own process.
+nlohmann::json to_json(const BenchResult& r);  // src/experiments/bench/spec.cpp
 template <class Config, class Result>
 class Spec;  // armkin/experiments/framework/spec.hpp
 const Spec<BenchConfig, BenchResult>& bench_spec();  // src/experiments/bench/spec.cpp

@@ -10,12 +10,15 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "armkin/chain.hpp"
 #include "armkin/experiments/params.hpp"
 #include "armkin/kinematic_fit.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
@@ -24,6 +27,8 @@ enum class CalibLevel {
   kZerosFrames,  // also the base transform and the tool point (tool frame with pose rows)
   kLinks,        // also every fixed body offset's translation and rotation
 };
+inline constexpr EnumName<CalibLevel> kCalibLevelNames[] = {
+    {CalibLevel::kZeros, "zeros"}, {CalibLevel::kZerosFrames, "zeros+frames"}, {CalibLevel::kLinks, "links"}};
 // "zeros", "zeros+frames" or "links"; throws ParamError naming them (flag: the parameter, marked "{params}").
 CalibLevel parse_calib_level(const std::string& name, const std::string& flag = "{params}");
 const char* to_string(CalibLevel level);
@@ -56,6 +61,12 @@ inline constexpr int kSweepSizes[] = {10, 20, 40, 80};
 inline constexpr double kSweepTargetM = 0.5e-3;
 inline constexpr int kSweepTestPoses = 200;
 
+// The bounds of the fields: the held-out fraction, and --simulate's rows and noise.
+inline constexpr double kMaxHoldout = 0.9;
+inline constexpr int kMinSimulatedPoses = 2;
+inline constexpr int kMaxSimulatedPoses = 100000;
+inline constexpr double kMaxSimulatedNoiseM = 0.1;
+
 // A measured coordinate (x, y, z of the CSV) beyond this is refused: no arm reaches a kilometre,
 // and 1e308 made every residual overflow.
 inline constexpr double kMaxMeasuredM = 1e3;
@@ -72,8 +83,7 @@ struct CalibrateConfig {
   double expected_noise_m = -1;  // real data: per-axis noise of a measured point, m; -1: not given
   // --simulate
   bool simulate = false;
-  bool has_simulate_params = false;
-  CalibLevel simulate_params = CalibLevel::kZerosFrames;  // default: params
+  std::optional<CalibLevel> simulate_params;  // none: params
   int poses = 60;
   double noise_m = 2e-4;  // per axis, Gaussian
   bool sweep = true;      // repeat the fit for N = kSweepSizes
@@ -108,7 +118,7 @@ struct GoodnessOfFit {
   double residual_rms_m = 0;      // per axis, with the fitted parameters' degrees of freedom removed
   double ratio = 0;               // residual / expected
   bool fired = false;             // ratio > kGoodnessRatio
-  std::string message;            // one line
+  std::string message;            // one line, marked: "{params}" (to_json spells it for the face)
 };
 
 struct SweepRow {
@@ -150,12 +160,16 @@ struct CalibrateResult {
   int iterations = 0;
 };
 
+// Throws ParamError for what needs no model: a value out of its bounds, data and simulate both
+// or neither. run_calibrate calls it first.
+void check_calibrate_config(const CalibrateConfig& config);
 CalibrateResult run_calibrate(const CalibrateConfig& config);
 
-// calibrate's parameters, its config from their values (checked: ParamError names the
-// parameter; the flags of the other mode are refused), one run as its --json object.
-const ExperimentParams& calibrate_params();
-CalibrateConfig calibrate_config(const Args& args);
-nlohmann::json run_calibrate_json(const Args& args);
+// The --json object. written: the model file the CLI wrote ("" for none: null); spell: the
+// face's spelling of the goodness message's parameters (none: Python's names).
+nlohmann::json to_json(const CalibrateResult& r, const std::string& written = "", const ParamSpelling& spell = nullptr);
+template <class Config, class Result>
+class Spec;  // armkin/experiments/framework/spec.hpp
+const Spec<CalibrateConfig, CalibrateResult>& calibrate_spec();  // src/experiments/calibrate/spec.cpp
 
 }  // namespace armkin::experiments

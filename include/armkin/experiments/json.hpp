@@ -1,6 +1,7 @@
 // Every experiment result as one JSON object: what `armkin <command> --json` prints and what
-// armkin.experiments returns (src/experiments/json.cpp). One to_json per result struct; the run
-// header comes first in each.
+// armkin.experiments returns. Each result's to_json is declared in its experiment's header and
+// defined in its folder; this header gathers them for the faces, with the run header that comes
+// first in each (src/experiments/json.cpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -21,15 +22,5 @@ namespace armkin::experiments {
 
 // model, end_frame, joints, the count under "poses", "targets" or "samples", seed.
 nlohmann::json to_json(const RunInfo& run);
-
-nlohmann::json to_json(const SettleResult& r, bool per_pose = false);
-nlohmann::json to_json(const KpSweepResult& r);
-nlohmann::json to_json(const LadderResult& r);
-nlohmann::json to_json(const BenchResult& r);
-// timing: the wall-clock seconds (not deterministic).
-nlohmann::json to_json(const WorkspaceResult& r, bool timing = false);
-nlohmann::json to_json(const ModelDiffResult& r);
-// written: the model file calibrate wrote ("" for none: null).
-nlohmann::json to_json(const CalibrateResult& r, const std::string& written = "");
 
 }  // namespace armkin::experiments

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "armkin/experiments/params.hpp"
 #include "armkin/kinematic_fit.hpp"
 #include "armkin/spatial.hpp"
+#include "armkin/text.hpp"
 
 namespace armkin::experiments {
 
@@ -26,6 +28,8 @@ enum class FitKind {
   kFrames,  // a fixed base and a fixed tool transform
   kAll,     // both
 };
+inline constexpr EnumName<FitKind> kFitKindNames[] = {
+    {FitKind::kNone, "none"}, {FitKind::kZeros, "zeros"}, {FitKind::kFrames, "frames"}, {FitKind::kAll, "all"}};
 // "none", "zeros", "frames" or "all"; throws InputError naming them.
 FitKind parse_fit_kind(const std::string& name);
 const char* to_string(FitKind kind);
@@ -130,21 +134,24 @@ struct ModelDiffResult {
   FitReport fit;
   GapSummary after_fit;          // the tool-point gap left by the fit (none: the raw gap)
   LinkFinding link;
-  std::string verdict;           // one line
+  std::string verdict;           // one line, marked: "{poses}" (to_json spells it for the face)
 };
 
-// Throws InputError for what needs no model: --poses outside 1..1000000, an empty path or frame.
+// The most poses model-diff takes.
+inline constexpr int kMaxModelDiffPoses = 1000000;
+
+// Throws InputError for what needs no model: poses outside 1..1000000, an empty path or frame.
 // run_model_diff calls it first; the CLI calls it before it reads a model (one line on stderr).
 // Later, with the models: a pair of joints of different types, joint ranges that do not overlap,
 // a fit with fewer residuals than parameters.
 void check_model_diff_config(const ModelDiffConfig& config);
 ModelDiffResult run_model_diff(const ModelDiffConfig& config);
 
-// model-diff's parameters (two model files, no chain options), its config from their values
-// (checked: ParamError names the parameter), one run as its --json object.
-const ExperimentParams& model_diff_params();
-ModelDiffConfig model_diff_config(const Args& args);
-nlohmann::json run_model_diff_json(const Args& args);
+// The --json object; the verdict's parameters in the face's spelling (none: Python's names).
+nlohmann::json to_json(const ModelDiffResult& r, const ParamSpelling& spell = nullptr);
+template <class Config, class Result>
+class Spec;  // armkin/experiments/framework/spec.hpp
+const Spec<ModelDiffConfig, ModelDiffResult>& model_diff_spec();  // src/experiments/model_diff/spec.cpp
 // "slide", "hinge", ...
 const char* joint_type_text(JointType type);
 // How model-diff names a joint in its tables, JSON and messages: its name, or "#<joint id>

@@ -209,6 +209,10 @@ LadderResult run_ladder(const LadderConfig& config);
 
 // The settle family's specs (src/experiments/settle/, kp_sweep/, ladder/): their fields, their
 // config from a face's values, their run and their result's JSON.
+// The results' JSON (src/experiments/settle/json.cpp).
+nlohmann::json to_json(const SettleResult& r, bool per_pose = false);
+nlohmann::json to_json(const KpSweepResult& r);
+nlohmann::json to_json(const LadderResult& r);
 template <class Config, class Result>
 class Spec;  // armkin/experiments/framework/spec.hpp
 const Spec<SettleConfig, SettleResult>& settle_spec();

@@ -115,6 +115,8 @@ WorkspaceResult run_workspace(const WorkspaceConfig& config);
 
 // workspace's parameters, its config from their values (checked: ParamError names the
 // parameter), one run as its --json object.
+// The result's JSON; timing: the wall-clock seconds (not deterministic).
+nlohmann::json to_json(const WorkspaceResult& r, bool timing = false);
 template <class Config, class Result>
 class Spec;  // armkin/experiments/framework/spec.hpp
 const Spec<WorkspaceConfig, WorkspaceResult>& workspace_spec();  // src/experiments/workspace/spec.cpp

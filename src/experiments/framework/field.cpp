@@ -44,4 +44,10 @@ void check_real_bounds(const std::string& name, double v, std::optional<double> 
     throw ParamError("{" + name + "} must be at least " + default_text(*lo) + ", got " + default_text(v));
 }
 
+void check_int_bounds(const std::string& name, long long v, long long lo, long long hi) {
+  if (v < lo || v > hi)  // Args::integer's words
+    throw ParamError("{" + name + "} must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                     std::to_string(v));
+}
+
 }  // namespace armkin::experiments

@@ -106,7 +106,7 @@ const Spec<IkConfig, IkRunResult>& ik_spec() {
             }
             return to_json(r.batch, true, c.timing);
           },
-      .validate = [](const C& c) { ik_mode(c); },
+      .validate = [](const C& c, const Given&) { ik_mode(c); },
   });
   return spec;
 }

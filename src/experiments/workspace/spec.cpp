@@ -33,6 +33,48 @@ int64_t parse_samples(const std::string& text) {
 }  // namespace
 
 
+namespace {
+const char* kAxisNames[] = {"x", "y", "z"};
+}  // namespace
+
+namespace {
+nlohmann::json volumes_json(const WorkspaceVolumes& v) {
+  return {{"quarter_l", v.quarter}, {"half_l", v.half}, {"all_l", v.all}, {"change", v.change()},
+          {"converged_2pct", v.converged()}};
+}
+}  // namespace
+
+nlohmann::json to_json(const WorkspaceResult& r, bool timing) {
+  nlohmann::json j = to_json(r.run);
+  j.update({{"command", "workspace"},
+                   {"voxel_m", r.voxel},
+                   {"threads", r.threads},
+                   {"grid", {{"nx", r.nx}, {"ny", r.ny}, {"nz", r.nz}, {"origin", r.origin}}},
+                   {"memory_bytes", r.memory_bytes},
+                   {"floor_z", r.floor_z},
+                   {"base", r.base_W},
+                   {"reachable", volumes_json(r.reachable)}});
+  if (timing) j["seconds"] = r.seconds;
+  if (r.usable_checked) {
+    j["usable"] = volumes_json(r.usable);
+    j["usable_fraction"] = r.usable_fraction();
+    j["usable_sample_fraction"] = static_cast<double>(r.usable_samples) / r.samples;
+    j["arm_geoms"] = r.arm_geoms;
+  }
+  if (r.direction_checked) {
+    j["dexterous"] = volumes_json(r.dexterous);
+    j["direction"] = {{"axis", kAxisNames[r.axis]}, {"direction", r.direction_W}, {"cone_deg", r.cone_deg}};
+  }
+  nlohmann::json env = nlohmann::json::array();
+  for (size_t k = 0; k < r.envelope_z.size(); ++k)
+    if (std::isfinite(r.envelope_r[k])) env.push_back({{"z", r.envelope_z[k]}, {"r", r.envelope_r[k]}});
+  j["envelope"] = env;
+  int below = 0;
+  for (unsigned char b : r.target_below_floor) below += b;
+  j["ik_targets"] = {{"count", r.targets.size()}, {"below_floor", below}};
+  return j;
+}
+
 const Spec<WorkspaceConfig, WorkspaceResult>& workspace_spec() {
   using C = WorkspaceConfig;
   const C defaults{};

@@ -34,6 +34,9 @@ std::string default_text(const IkDirection& v);
 // Throws ParamError "{name} must be from LO to HI, got V" (a real parameter's bounds).
 void check_real_bounds(const std::string& name, double v, std::optional<double> lo, std::optional<double> hi);
 
+// Throws ParamError "{name} must be from LO to HI, got V" (an integer parameter's bounds).
+void check_int_bounds(const std::string& name, long long v, long long lo, long long hi);
+
 // One field of a Config, type-erased: its declaration and its reader.
 template <class Config>
 struct FieldDecl {

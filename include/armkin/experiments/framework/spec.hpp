@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <set>
 #include <stdexcept>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,6 +17,20 @@
 
 namespace armkin::experiments {
 
+// The parameters the user gave (a flag only when set): a check across fields refuses a value that
+// another would silently override, whichever face it came from.
+class Given {
+ public:
+  explicit Given(const Args& args) {
+    for (const auto& p : args.decl().params)
+      if (args.given(p.name) && (p.kind != ArgKind::kFlag || args.flag(p.name))) names_.insert(p.name);
+  }
+  bool operator()(const std::string& name) const { return names_.count(name) > 0; }
+
+ private:
+  std::set<std::string> names_;
+};
+
 template <class Config, class Result>
 class Spec {
  public:
@@ -26,7 +41,8 @@ class Spec {
     std::function<Result(const Config&)> run;
     // The result's JSON; none: the result's own to_json(const Result&).
     std::function<nlohmann::json(const Result&, const Config&)> json = nullptr;
-    std::function<void(const Config&)> validate = nullptr;  // checks across fields (ParamError)
+    // Checks across fields (ParamError), with what the user gave.
+    std::function<void(const Config&, const Given&)> validate = nullptr;
     bool physics = false;  // the model is simulated (its meshes must load)
     bool chain = true;     // takes the chain options (model, site, body, joints)
     bool model_only = false;  // without the chain options, the model alone
@@ -49,7 +65,7 @@ class Spec {
     if constexpr (requires { c.chain; }) c.chain = args.chain;
     if constexpr (requires { c.model; }) c.model = args.model;
     for (const auto& f : d_.fields) f.read(args, c);
-    if (d_.validate) d_.validate(c);
+    if (d_.validate) d_.validate(c, Given(args));
     return c;
   }
   Result run(const Config& c) const { return d_.run(c); }

@@ -1,6 +1,6 @@
+// model-diff's run: the two models compared pose by pose, the fit, the link and the verdict.
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/experiments/limits.hpp"
-#include "armkin/experiments/json.hpp"
 #include "armkin/experiments/params.hpp"
 
 #include <algorithm>
@@ -20,13 +20,6 @@
 
 namespace armkin::experiments {
 
-namespace {
-constexpr EnumName<FitKind> kFitKindNames[] = {
-    {FitKind::kNone, "none"}, {FitKind::kZeros, "zeros"}, {FitKind::kFrames, "frames"}, {FitKind::kAll, "all"}};
-}  // namespace
-
-FitKind parse_fit_kind(const std::string& name) { return parse_param_name(kFitKindNames, name, "{fit}", "choices"); }
-const char* to_string(FitKind kind) { return name_of(kFitKindNames, kind); }
 
 std::vector<std::pair<std::string, std::string>> parse_joint_map(const std::string& text) {
   std::vector<std::pair<std::string, std::string>> out;
@@ -352,8 +345,7 @@ const char* joint_type_text(JointType type) {
 }
 
 void check_model_diff_config(const ModelDiffConfig& config) {
-  if (config.poses < 1) throw ParamError("{poses} must be at least 1, got " + std::to_string(config.poses));
-  if (config.poses > 1000000) throw ParamError("{poses} must be at most 1000000, got " + std::to_string(config.poses));
+  check_count("{poses}", config.poses, kMaxModelDiffPoses);  // the field's bounds, for a library caller
   // An empty path is a mistake, not "the embedded model": model-diff '' B compared SO-101 with itself.
   if (config.model_a.empty()) throw InputError("model A: the path is empty; give a model file");
   if (config.model_b.empty()) throw InputError("model B: the path is empty; give a model file");
@@ -361,71 +353,77 @@ void check_model_diff_config(const ModelDiffConfig& config) {
   if (config.frame_b.empty()) throw ParamError("{frame_b} is empty; give a site or a body of model B");
 }
 
-ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
-  check_model_diff_config(config);
-  Side A = load_side(config.model_a, config.frame_a, "model A");
-  Side B = load_side(config.model_b, config.frame_b, "model B");
-  const auto map = match_joints(A, B, config.joint_map);
+namespace {
+
+// The two sides with their matched joints as coordinates, in A's path order (checked: every joint
+// paired, each pair of one type).
+struct Pair {
+  Side A, B;
   std::vector<std::string> names_a, names_b;
-  for (const auto& [na, nb] : map) {
-    names_a.push_back(na);
-    names_b.push_back(nb);
+  std::vector<std::pair<std::string, std::string>> map;
+};
+Pair load_pair(const ModelDiffConfig& config) {
+  Pair p;
+  p.A = load_side(config.model_a, config.frame_a, "model A");
+  p.B = load_side(config.model_b, config.frame_b, "model B");
+  p.map = match_joints(p.A, p.B, config.joint_map);
+  for (const auto& [na, nb] : p.map) {
+    p.names_a.push_back(na);
+    p.names_b.push_back(nb);
   }
-  A.chain = with_joints(A, names_a);
-  B.chain = with_joints(B, names_b);
-  check_pair_types(A.chain, B.chain);
-  A.X_W_base = base_frame(A.chain);
-  B.X_W_base = base_frame(B.chain);
-  const Chain& ca = A.chain;
-  const Chain& cb = B.chain;
-  const int n = ca.dof();
+  p.A.chain = with_joints(p.A, p.names_a);
+  p.B.chain = with_joints(p.B, p.names_b);
+  check_pair_types(p.A.chain, p.B.chain);
+  p.A.X_W_base = base_frame(p.A.chain);
+  p.B.X_W_base = base_frame(p.B.chain);
+  return p;
+}
 
-  ModelDiffResult r;
-  r.model_a = A.path;
-  r.model_b = B.path;
-  r.frame_a = ca.end().name;
-  r.frame_b = cb.end().name;
-  r.joint_map = map;
-  r.poses = config.poses;
-  r.seed = config.seed;
-
-  // Poses within the limits of both (B's where the two ranges do not overlap): B's readings,
-  // given to both models as they are.
-  // Ranges that do not overlap leave no pose within the limits of both: refused, naming them.
-  std::vector<Range> ranges(n);
-  for (int c = 0; c < n; ++c) {
+// The sampling range of each pair: within the limits of both. Ranges that do not overlap leave
+// no pose within the limits of both: refused, naming them.
+std::vector<Range> common_ranges(const Pair& p) {
+  const Chain &ca = p.A.chain, &cb = p.B.chain;
+  std::vector<Range> ranges(ca.dof());
+  for (int c = 0; c < ca.dof(); ++c) {
     const Range ra = sample_range(ca, c), rb = sample_range(cb, c);
     ranges[c] = {std::max(ra.lower, rb.lower), std::min(ra.upper, rb.upper)};
     if (!(ranges[c].lower < ranges[c].upper)) {
       const char* unit = ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide ? " m" : " rad";
-      throw InputError("the ranges of " + joint_ref(names_a[c]) + " of model A [" + number_text(ra.lower) + ", " +
-                       number_text(ra.upper) + "]" + unit + " and " + joint_ref(names_b[c]) + " of model B [" +
+      throw InputError("the ranges of " + joint_ref(p.names_a[c]) + " of model A [" + number_text(ra.lower) + ", " +
+                       number_text(ra.upper) + "]" + unit + " and " + joint_ref(p.names_b[c]) + " of model B [" +
                        number_text(rb.lower) + ", " + number_text(rb.upper) + "]" + unit +
                        " do not overlap: no pose is within the limits of both");
     }
   }
-  // The first k poses of a seed are the same for every count: --poses k would use these.
-  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * (n + 4), "for their joint coordinates and gaps");
-  auto poses_of = [&](int count) {
-    Rng rng(config.seed);
-    std::vector<double> out(static_cast<size_t>(count) * n);
-    for (int k = 0; k < count; ++k)
-      for (int c = 0; c < n; ++c) out[static_cast<size_t>(k) * n + c] = rng.uniform(ranges[c].lower, ranges[c].upper);
-    return out;
-  };
-  const std::vector<double> qs = poses_of(config.poses);
+  return ranges;
+}
 
-  // The raw gap and the joint-by-joint table, both models at the same q.
+// The first `count` poses of a seed (the same for every count: --poses k uses the first k).
+std::vector<double> seeded_poses(const std::vector<Range>& ranges, uint64_t seed, int count) {
+  const int n = static_cast<int>(ranges.size());
+  Rng rng(seed);
+  std::vector<double> out(static_cast<size_t>(count) * n);
+  for (int k = 0; k < count; ++k)
+    for (int c = 0; c < n; ++c) out[static_cast<size_t>(k) * n + c] = rng.uniform(ranges[c].lower, ranges[c].upper);
+  return out;
+}
+
+// The raw gap and the joint-by-joint table, both models at the same q (B's readings); B's tool
+// poses are the fit's observations.
+PoseObservations compare_raw(const Pair& p, const std::vector<double>& qs, int poses, ModelDiffResult& r) {
+  const Chain &ca = p.A.chain, &cb = p.B.chain;
+  const Transform &X_A = p.A.X_W_base, &X_B = p.B.X_W_base;
+  const int n = ca.dof();
   FkWorkspace wa(ca), wb(cb);
   PoseObservations obs;
   obs.dof = n;
   obs.q = qs;
-  std::vector<double> gaps(config.poses), rots(config.poses);
+  std::vector<double> gaps(poses), rots(poses);
   r.joints.resize(n);
   for (int c = 0; c < n; ++c) {
     JointRow& row = r.joints[c];
-    row.a = names_a[c];
-    row.b = names_b[c];
+    row.a = p.names_a[c];
+    row.b = p.names_b[c];
     const Range ra = sample_range(ca, c), rb = sample_range(cb, c);
     row.range_a[0] = ra.lower, row.range_a[1] = ra.upper;
     row.range_b[0] = rb.lower, row.range_b[1] = rb.upper;
@@ -433,7 +431,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     row.limited_b = cb.joints()[cb.coord_joint()[c]].limited;
     row.slide = ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide;
   }
-  for (int k = 0; k < config.poses; ++k) {
+  for (int k = 0; k < poses; ++k) {
     const double* q = qs.data() + static_cast<size_t>(k) * n;
     forward_kinematics(ca, q, wa);
     forward_kinematics(cb, q, wb);
@@ -444,14 +442,13 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
     for (int c = 0; c < n; ++c) {
       const int ja = ca.coord_joint()[c], jb = cb.coord_joint()[c];
       JointRow& row = r.joints[c];
-      row.anchor_gap_m = std::max(row.anchor_gap_m, norm(sub(in_frame(A.X_W_base, wa.anchor_W[ja]), in_frame(B.X_W_base, wb.anchor_W[jb]))));
-      row.axis_gap_deg = std::max(row.axis_gap_deg, axis_angle_deg(rotate_transposed(A.X_W_base.R, wa.axis_W[ja]),
-                                                                   rotate_transposed(B.X_W_base.R, wb.axis_W[jb])));
+      row.anchor_gap_m = std::max(row.anchor_gap_m, norm(sub(in_frame(X_A, wa.anchor_W[ja]), in_frame(X_B, wb.anchor_W[jb]))));
+      row.axis_gap_deg = std::max(row.axis_gap_deg, axis_angle_deg(rotate_transposed(X_A.R, wa.axis_W[ja]),
+                                                                   rotate_transposed(X_B.R, wb.axis_W[jb])));
     }
-    r.tool_gap_m = std::max(r.tool_gap_m, norm(sub(in_frame(A.X_W_base, wa.p_WE), in_frame(B.X_W_base, wb.p_WE))));
-    r.tool_rotation_gap_deg =
-        std::max(r.tool_rotation_gap_deg, rotation_angle(mat_multiply(transpose(A.X_W_base.R), wa.R_WE),
-                                                         mat_multiply(transpose(B.X_W_base.R), wb.R_WE)) * kDeg);
+    r.tool_gap_m = std::max(r.tool_gap_m, norm(sub(in_frame(X_A, wa.p_WE), in_frame(X_B, wb.p_WE))));
+    r.tool_rotation_gap_deg = std::max(r.tool_rotation_gap_deg, rotation_angle(mat_multiply(transpose(X_A.R), wa.R_WE),
+                                                                               mat_multiply(transpose(X_B.R), wb.R_WE)) * kDeg);
   }
   r.raw = summarize(gaps, rots, qs, n);
   for (auto& row : r.joints) {
@@ -460,73 +457,92 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   }
   r.tool_diverges = r.tool_gap_m > kRoundingM || r.tool_rotation_gap_deg > kRoundingDeg;
   if (r.first_divergence.empty() && r.tool_diverges) r.first_divergence = "tool";
+  return obs;
+}
 
-  // The fit.
+// Fewer residuals than parameters cannot determine them: --poses 1 named a 265 mm tool gap.
+void check_residuals(const ModelDiffConfig& config, int params) {
+  const int rows = rows_per_pose(FitOptions{}.rows);
+  const int residuals = config.poses * rows;
+  if (params > 0 && residuals < params)
+    throw ParamError("{poses} " + std::to_string(config.poses) + " gives " + std::to_string(residuals) +
+                     " residuals for the " + std::to_string(params) + " parameters of {fit} " + to_string(config.fit) +
+                     "; give {poses} " + std::to_string((params + rows - 1) / rows) + " or more");
+}
+
+// The fit's starts: the model's values, then the difference of the range midpoints (two
+// calibrations of one arm) and the signs the table suggests (an axis turned by more than 90°).
+std::vector<KinematicParams> fit_starts(const ModelDiffResult& r, const KinematicParams& model, FitKind kind) {
+  std::vector<KinematicParams> starts{model};
+  if (kind == FitKind::kFrames) return starts;
+  const int n = static_cast<int>(r.joints.size());
+  KinematicParams mid = model;
+  bool any = false;
+  for (int c = 0; c < n; ++c) {
+    if (!r.joints[c].limited_a || !r.joints[c].limited_b) continue;
+    mid.offset[c] = 0.5 * (r.joints[c].range_a[0] + r.joints[c].range_a[1]) -
+                    0.5 * (r.joints[c].range_b[0] + r.joints[c].range_b[1]);
+    any |= mid.offset[c] != 0;
+  }
+  if (any) starts.push_back(mid);
+  KinematicParams flipped = model;
+  any = false;
+  for (int c = 0; c < n; ++c)
+    if (r.joints[c].axis_gap_deg > 90) flipped.sign[c] = -1, any = true;
+  if (any) starts.push_back(flipped);
+  return starts;
+}
+
+// One group the poses cannot tell apart, in words, with its combined value where armkin knows
+// the symmetry (a base or tool turn about a joint's axis is that joint's zero).
+Unidentifiable describe_group(const NullGroup& g, const std::vector<KinematicParam>& params,
+                              const std::vector<std::string>& names_a, const KinematicParams& fitted, bool rank_deficient) {
+  Unidentifiable u;
+  int joint_param = -1;
+  bool base_rot = false, tool_rot = false;
+  for (int i : g.params) {
+    u.params.push_back(params[i].name);
+    if (params[i].kind == ParamKind::kJointOffset) joint_param = i;
+    base_rot |= params[i].kind == ParamKind::kBaseRotation;
+    tool_rot |= params[i].kind == ParamKind::kToolRotation;
+  }
+  // Too few poses: the combined value is no finding either.
+  if (joint_param >= 0 && (base_rot || tool_rot) && !rank_deficient) {
+    const std::string joint = names_a[params[joint_param].index];
+    u.meaning = std::string("a turn of the ") + (base_rot ? "base" : "tool") + " about " + joint +
+                "'s axis is the same motion as " + joint + "'s zero";
+    u.has_combined = true;
+    u.combined = fitted.offset[params[joint_param].index];
+    u.combined_in = params[joint_param].name;
+  } else {
+    u.meaning = "these parameters move the tool together; how they split is arbitrary";
+  }
+  return u;
+}
+
+// The fit of what commonly differs (config.fit's parameters) to B's tool poses: r.fit, and the
+// fitted values (the model's when nothing is fitted).
+KinematicParams fit_models(const Pair& p, const ModelDiffConfig& config, const std::vector<KinematicParam>& params,
+                           const std::vector<Range>& ranges, const PoseObservations& obs, ModelDiffResult& r) {
+  const Chain& ca = p.A.chain;
   KinematicParams fitted = KinematicParams::identity(ca);
   r.fit.kind = config.fit;
   r.fit.tool_body = ca.bodies().back().name;
-  const auto params = params_for(config.fit, ca);
   r.fit.params = static_cast<int>(params.size());
-  // Fewer residuals than parameters cannot determine them: --poses 1 named a 265 mm tool gap.
-  const int residuals = config.poses * rows_per_pose(FitOptions{}.rows);
-  if (!params.empty() && residuals < r.fit.params)
-    throw ParamError("{poses} " + std::to_string(config.poses) + " gives " + std::to_string(residuals) +
-                     " residuals for the " + std::to_string(r.fit.params) + " parameters of {fit} " + to_string(config.fit) +
-                     "; give {poses} " + std::to_string((r.fit.params + rows_per_pose(FitOptions{}.rows) - 1) /
-                                                         rows_per_pose(FitOptions{}.rows)) +
-                     " or more");
   if (!params.empty()) {
-    std::vector<KinematicParams> starts{fitted};
-    if (config.fit != FitKind::kFrames) {
-      // The difference of the range midpoints (two calibrations of one arm), and the signs the
-      // table suggests (an axis turned by more than 90 degrees).
-      KinematicParams mid = fitted;
-      bool any = false;
-      for (int c = 0; c < n; ++c) {
-        if (!r.joints[c].limited_a || !r.joints[c].limited_b) continue;
-        mid.offset[c] = 0.5 * (r.joints[c].range_a[0] + r.joints[c].range_a[1]) -
-                        0.5 * (r.joints[c].range_b[0] + r.joints[c].range_b[1]);
-        any |= mid.offset[c] != 0;
-      }
-      if (any) starts.push_back(mid);
-      KinematicParams flipped = fitted;
-      any = false;
-      for (int c = 0; c < n; ++c)
-        if (r.joints[c].axis_gap_deg > 90) flipped.sign[c] = -1, any = true;
-      if (any) starts.push_back(flipped);
-    }
-    const FitResult fr = fit_kinematic_params(ca, params, obs, starts);
+    const FitResult fr = fit_kinematic_params(ca, params, obs, fit_starts(r, fitted, config.fit));
     fitted = fr.values;
     r.fit.rank = fr.rank;
     // How many the parameters' symmetry allows (the rank on well-spread poses): below it, the
     // poses do not determine what the fit names.
     r.fit.identifiable = identifiable_count(ca, params, ranges, config.seed);
-    if (r.fit.rank_deficient()) r.fit.poses_needed = poses_needed(ca, params, r.fit.identifiable, config.poses, poses_of);
+    if (r.fit.rank_deficient())
+      r.fit.poses_needed = poses_needed(ca, params, r.fit.identifiable, config.poses,
+                                        [&](int count) { return seeded_poses(ranges, config.seed, count); });
     r.fit.singular_values = fr.singular_values;
     r.fit.starts = fr.starts;
-    for (const auto& g : fr.unidentifiable) {
-      Unidentifiable u;
-      int joint_param = -1;
-      bool base_rot = false, tool_rot = false;
-      for (int i : g.params) {
-        u.params.push_back(params[i].name);
-        if (params[i].kind == ParamKind::kJointOffset) joint_param = i;
-        base_rot |= params[i].kind == ParamKind::kBaseRotation;
-        tool_rot |= params[i].kind == ParamKind::kToolRotation;
-      }
-      // Too few poses: the combined value is no finding either.
-      if (joint_param >= 0 && (base_rot || tool_rot) && !r.fit.rank_deficient()) {
-        const std::string joint = names_a[params[joint_param].index];
-        u.meaning = std::string("a turn of the ") + (base_rot ? "base" : "tool") + " about " + joint +
-                    "'s axis is the same motion as " + joint + "'s zero";
-        u.has_combined = true;
-        u.combined = fitted.offset[params[joint_param].index];
-        u.combined_in = params[joint_param].name;
-      } else {
-        u.meaning = "these parameters move the tool together; how they split is arbitrary";
-      }
-      r.fit.unidentifiable.push_back(u);
-    }
+    for (const auto& g : fr.unidentifiable)
+      r.fit.unidentifiable.push_back(describe_group(g, params, p.names_a, fitted, r.fit.rank_deficient()));
   }
   r.fit.joint_offsets_rad = fitted.offset;
   r.fit.joint_signs = fitted.sign;
@@ -536,156 +552,158 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   const Mat3 R_site = ca.end().kind == EndKind::kSite ? quat_to_matrix(ca.end().quat) : Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
   r.fit.tool_xyz_m = rotate(R_site, fitted.tool.p);
   r.fit.tool_rotvec_rad = rotate(R_site, rotvec_from_matrix(fitted.tool.R));
+  return fitted;
+}
 
-  // What the fit leaves.
-  auto after = [&](const Chain& chain, const KinematicParams& v) {
-    std::vector<double> g(config.poses), rot(config.poses);
-    for (int k = 0; k < config.poses; ++k) {
-      Vec3 p;
-      Mat3 R;
-      predict_pose(chain, v, qs.data() + static_cast<size_t>(k) * n, p, R);
-      g[k] = norm(sub(p, obs.p_WE[k]));
-      rot[k] = rotation_angle(R, obs.R_WE[k]) * kDeg;
-    }
-    return summarize(g, rot, qs, n);
-  };
-  r.after_fit = params.empty() ? r.raw : after(ca, fitted);
-  const bool explained = r.after_fit.worst_m <= kRoundingM && r.after_fit.worst_rotation_deg <= kRoundingDeg;
-
-  // A geometric difference: locate it on one link. Each body that carries a matched joint has its
-  // offset fitted in turn, with the fit's own parameters; the body that explains the most (the
-  // first in chain order among equals) is named.
-  const FittedTable table = fitted_table(ca, cb, fitted, qs, config.poses);
-  if (!explained && !params.empty() && !r.fit.rank_deficient()) {
-    double best_worst = r.after_fit.worst_m;
-    for (int c = 0; c < n; ++c) {
-      const int j = ca.coord_joint()[c];
-      int body = 0;
-      while (!(ca.bodies()[body].joint_begin <= j && j < ca.bodies()[body].joint_end)) ++body;
-      const int offset_index = body - ca.first_moving_body();
-      auto link_params = params;
-      const auto shift = body_shift_params(ca, offset_index);
-      link_params.insert(link_params.end(), shift.begin(), shift.end());
-      FitOptions opts;
-      opts.search_starts = false;
-      const FitResult lr = fit_kinematic_params(ca, link_params, obs, {fitted}, opts);
-      const GapSummary with_link = after(ca, lr.values);
-      if (with_link.worst_m >= best_worst - std::max(kRoundingM, 1e-3 * best_worst)) continue;
-      best_worst = with_link.worst_m;
-      r.link.present = true;
-      r.link.joint = names_a[c];
-      r.link.body = ca.bodies()[body].name;
-      r.link.shift_m = lr.values.body_shift[offset_index];
-      const Vec3 pos = ca.bodies()[body].pos;
-      r.link.length_change_m = norm(add(pos, r.link.shift_m)) - norm(pos);
-      r.link.after_median_m = with_link.median_m;
-      r.link.after_worst_m = with_link.worst_m;
-      r.link.rank = lr.rank;
-      r.link.params = static_cast<int>(link_params.size());
-    }
+// The tool-point gap the model `v` leaves against the observations.
+GapSummary gap_after(const Chain& chain, const KinematicParams& v, const std::vector<double>& qs,
+                     const PoseObservations& obs) {
+  const int n = chain.dof(), poses = obs.size();
+  std::vector<double> g(poses), rot(poses);
+  for (int k = 0; k < poses; ++k) {
+    Vec3 p;
+    Mat3 R;
+    predict_pose(chain, v, qs.data() + static_cast<size_t>(k) * n, p, R);
+    g[k] = norm(sub(p, obs.p_WE[k]));
+    rot[k] = rotation_angle(R, obs.R_WE[k]) * kDeg;
   }
+  return summarize(g, rot, qs, n);
+}
 
-  // The verdict, in one line.
+// A geometric difference: locate it on one link. Each body that carries a matched joint has its
+// offset fitted in turn, with the fit's own parameters; the body that explains the most (the
+// first in chain order among equals) is named.
+void locate_link(const Pair& p, const std::vector<KinematicParam>& params, const KinematicParams& fitted,
+                 const std::vector<double>& qs, const PoseObservations& obs, ModelDiffResult& r) {
+  const Chain& ca = p.A.chain;
+  double best_worst = r.after_fit.worst_m;
+  for (int c = 0; c < ca.dof(); ++c) {
+    const int j = ca.coord_joint()[c];
+    int body = 0;
+    while (!(ca.bodies()[body].joint_begin <= j && j < ca.bodies()[body].joint_end)) ++body;
+    const int offset_index = body - ca.first_moving_body();
+    auto link_params = params;
+    const auto shift = body_shift_params(ca, offset_index);
+    link_params.insert(link_params.end(), shift.begin(), shift.end());
+    FitOptions opts;
+    opts.search_starts = false;
+    const FitResult lr = fit_kinematic_params(ca, link_params, obs, {fitted}, opts);
+    const GapSummary with_link = gap_after(ca, lr.values, qs, obs);
+    if (with_link.worst_m >= best_worst - std::max(kRoundingM, 1e-3 * best_worst)) continue;
+    best_worst = with_link.worst_m;
+    r.link.present = true;
+    r.link.joint = p.names_a[c];
+    r.link.body = ca.bodies()[body].name;
+    r.link.shift_m = lr.values.body_shift[offset_index];
+    const Vec3 pos = ca.bodies()[body].pos;
+    r.link.length_change_m = norm(add(pos, r.link.shift_m)) - norm(pos);
+    r.link.after_median_m = with_link.median_m;
+    r.link.after_worst_m = with_link.worst_m;
+    r.link.rank = lr.rank;
+    r.link.params = static_cast<int>(link_params.size());
+  }
+}
+
+// The findings of a fit that explains the gap: "the tool frames differ by ...", "joint x turns
+// the other way", "joint y's zero differs by ...".
+std::vector<std::string> fit_findings(const Chain& ca, const ModelDiffResult& r, const KinematicParams& fitted) {
+  std::vector<std::string> findings;
+  const std::string tool = frame_difference(r.fit.tool_xyz_m, r.fit.tool_rotvec_rad);
+  if (!tool.empty()) findings.push_back("the tool frames differ by " + tool);
+  const std::string base = frame_difference(r.fit.base_xyz_m, r.fit.base_rotvec_rad);
+  if (!base.empty()) findings.push_back("the bases differ by " + base);
+  for (int c = 0; c < ca.dof(); ++c) {
+    const std::string& name = r.joints[c].a;
+    if (fitted.sign[c] < 0) findings.push_back("joint " + name + " turns the other way");
+    const bool slide = ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide;
+    if (slide ? std::abs(fitted.offset[c]) > kSlideZeroFloorM : std::abs(fitted.offset[c]) * kDeg > kRoundingDeg)
+      findings.push_back("joint " + name + "'s zero differs by " +
+                         (slide ? length_text(fitted.offset[c]) : angle_text(fitted.offset[c])));
+  }
+  return findings;
+}
+
+// The verdict, in one line (marked: "{fit}" and "{poses}" in the face's spelling).
+std::string verdict(const Chain& ca, const ModelDiffConfig& config, const ModelDiffResult& r,
+                    const KinematicParams& fitted, bool fitted_any, const FittedTable& table) {
+  // A rank-deficient fit picks one of many equally good values: none of them is a finding.
+  if (r.fit.rank_deficient())
+    return "too few poses for the fit: its rank is " + std::to_string(r.fit.rank) + " on " + std::to_string(config.poses) +
+           (config.poses == 1 ? " pose" : " poses") + ", below the " + std::to_string(r.fit.identifiable) +
+           " its parameters have, so the poses do not determine the fitted values and none is named; " +
+           (r.fit.poses_needed > 0 ? "{poses} " + std::to_string(r.fit.poses_needed) + " or more reaches rank " +
+                                         std::to_string(r.fit.identifiable)
+                                   : "no {poses} up to " + std::to_string(std::max(kMaxPosesNeeded, config.poses)) +
+                                         " reaches it");
   auto agree = [](double m) { return m == 0 ? std::string("exactly") : "to " + length_text(m) + " (rounding)"; };
-  // How well the joints agree: the raw table when no joint diverges there (each model's own base),
-  // else the fitted model's anchors.
-  double joints_agree = 0;
-  const bool raw_joints_agree = std::none_of(r.joints.begin(), r.joints.end(), [](const JointRow& row) { return row.diverges; });
-  if (raw_joints_agree)
-    for (const auto& row : r.joints) joints_agree = std::max(joints_agree, row.anchor_gap_m);
-  else
-    for (double g : table.anchor_m) joints_agree = std::max(joints_agree, g);
-  if (params.empty()) {
+  if (!fitted_any) {
     if (!r.tool_diverges && r.first_divergence.empty() && r.raw.worst_m <= kRoundingM)
-      r.verdict = "same arm: the models agree " + agree(r.raw.worst_m);
+      return "same arm: the models agree " + agree(r.raw.worst_m);
+    return "the models differ by " + length_text(r.raw.worst_m) + " at worst, first at " +
+           (r.first_divergence == "tool" ? "the tool frame" : "joint " + r.first_divergence) +
+           "; {fit} zeros, frames or all explains what it can";
+  }
+  const bool explained = r.after_fit.worst_m <= kRoundingM && r.after_fit.worst_rotation_deg <= kRoundingDeg;
+  if (explained) {
+    // How well the joints agree: the raw table when no joint diverges there (each model's own
+    // base), else the fitted model's anchors.
+    double joints_agree = 0;
+    const bool raw_joints_agree =
+        std::none_of(r.joints.begin(), r.joints.end(), [](const JointRow& row) { return row.diverges; });
+    if (raw_joints_agree)
+      for (const auto& row : r.joints) joints_agree = std::max(joints_agree, row.anchor_gap_m);
     else
-      r.verdict = "the models differ by " + length_text(r.raw.worst_m) + " at worst, first at " +
-                  (r.first_divergence == "tool" ? "the tool frame" : "joint " + r.first_divergence) +
-                  "; --fit zeros|frames|all explains what it can";
-  } else if (explained) {
-    std::vector<std::string> findings;
-    const std::string tool = frame_difference(r.fit.tool_xyz_m, r.fit.tool_rotvec_rad);
-    if (!tool.empty()) findings.push_back("the tool frames differ by " + tool);
-    const std::string base = frame_difference(r.fit.base_xyz_m, r.fit.base_rotvec_rad);
-    if (!base.empty()) findings.push_back("the bases differ by " + base);
-    for (int c = 0; c < n; ++c) {
-      if (fitted.sign[c] < 0) findings.push_back("joint " + names_a[c] + " turns the other way");
-      const bool slide = ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide;
-      if (slide ? std::abs(fitted.offset[c]) > kSlideZeroFloorM : std::abs(fitted.offset[c]) * kDeg > kRoundingDeg)
-        findings.push_back("joint " + names_a[c] + "'s zero differs by " +
-                           (ca.joints()[ca.coord_joint()[c]].type == JointType::kSlide ? length_text(fitted.offset[c])
-                                                                                        : angle_text(fitted.offset[c])));
-    }
+      for (double g : table.anchor_m) joints_agree = std::max(joints_agree, g);
+    const std::vector<std::string> findings = fit_findings(ca, r, fitted);
+    if (findings.empty()) return "same arm: the models agree " + agree(r.after_fit.worst_m);
     std::string list;
     for (size_t i = 0; i < findings.size(); ++i) list += (i ? (i + 1 == findings.size() ? " and " : ", ") : "") + findings[i];
-    if (findings.empty())
-      r.verdict = "same arm: the models agree " + agree(r.after_fit.worst_m);
-    else
-      r.verdict = "same arm: " + list + "; the joints agree to " + length_text(joints_agree) +
-                  (joints_agree > 0 ? " (rounding in the files)" : "");
-  } else if (r.link.present) {
+    return "same arm: " + list + "; the joints agree to " + length_text(joints_agree) +
+           (joints_agree > 0 ? " (rounding in the files)" : "");
+  }
+  if (r.link.present) {
     const double len = r.link.length_change_m, shift = norm(r.link.shift_m);
     const std::string change = std::abs(len) >= 0.5 * shift
                                    ? format_number("%.3f mm ", std::abs(len) * 1e3) + (len >= 0 ? "longer" : "shorter")
                                    : "moved by " + direction_text(r.link.shift_m, shift, false);
-    r.verdict = "a geometric difference remains at joint " + r.link.joint + ": " + length_text(r.after_fit.worst_m) +
-                " after the fit; the link to it (body " + r.link.body + "'s offset) is " + change + ", which leaves " +
-                length_text(r.link.after_worst_m);
-  } else {
-    r.verdict = "a difference remains at the tool frame: " + length_text(r.after_fit.worst_m) + ", " +
-                angle_text(r.after_fit.worst_rotation_deg / kDeg) + " after the fit" +
-                (config.fit == FitKind::kZeros ? "; --fit frames or all measures it" : "");
+    return "a geometric difference remains at joint " + r.link.joint + ": " + length_text(r.after_fit.worst_m) +
+           " after the fit; the link to it (body " + r.link.body + "'s offset) is " + change + ", which leaves " +
+           length_text(r.link.after_worst_m);
   }
-  // A rank-deficient fit picks one of many equally good values: none of them is a finding.
-  if (r.fit.rank_deficient())
-    r.verdict = "too few poses for the fit: its rank is " + std::to_string(r.fit.rank) + " on " + std::to_string(config.poses) +
-                (config.poses == 1 ? " pose" : " poses") + ", below the " + std::to_string(r.fit.identifiable) +
-                " its parameters have, so the poses do not determine the fitted values and none is named; " +
-                (r.fit.poses_needed > 0 ? "--poses " + std::to_string(r.fit.poses_needed) + " or more reaches rank " +
-                                              std::to_string(r.fit.identifiable)
-                                        : "no --poses up to " + std::to_string(std::max(kMaxPosesNeeded, config.poses)) + " reaches it");
+  return "a difference remains at the tool frame: " + length_text(r.after_fit.worst_m) + ", " +
+         angle_text(r.after_fit.worst_rotation_deg / kDeg) + " after the fit" +
+         (config.fit == FitKind::kZeros ? "; {fit} frames or all measures it" : "");
+}
+
+}  // namespace
+
+ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
+  check_model_diff_config(config);
+  const Pair pair = load_pair(config);
+  const Chain &ca = pair.A.chain, &cb = pair.B.chain;
+  ModelDiffResult r;
+  r.model_a = pair.A.path;
+  r.model_b = pair.B.path;
+  r.frame_a = ca.end().name;
+  r.frame_b = cb.end().name;
+  r.joint_map = pair.map;
+  r.poses = config.poses;
+  r.seed = config.seed;
+
+  const std::vector<Range> ranges = common_ranges(pair);
+  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * (ca.dof() + 4), "for their joint coordinates and gaps");
+  const std::vector<double> qs = seeded_poses(ranges, config.seed, config.poses);
+  const PoseObservations obs = compare_raw(pair, qs, config.poses, r);
+
+  const auto params = params_for(config.fit, ca);
+  check_residuals(config, static_cast<int>(params.size()));
+  const KinematicParams fitted = fit_models(pair, config, params, ranges, obs, r);
+  r.after_fit = params.empty() ? r.raw : gap_after(ca, fitted, qs, obs);
+  const bool explained = r.after_fit.worst_m <= kRoundingM && r.after_fit.worst_rotation_deg <= kRoundingDeg;
+  const FittedTable table = fitted_table(ca, cb, fitted, qs, config.poses);
+  if (!explained && !params.empty() && !r.fit.rank_deficient()) locate_link(pair, params, fitted, qs, obs, r);
+  r.verdict = verdict(ca, config, r, fitted, !params.empty(), table);
   return r;
 }
-
-const ExperimentParams& model_diff_params() {
-  static const ExperimentParams d = [] {
-    ExperimentParams e{
-        "model-diff",
-        "where two model files of one arm disagree, and what explains it",
-        {{"a", ArgKind::kText, "", "", 0, 0, {}, "model file A (MJCF or URDF)", "A"},
-         {"b", ArgKind::kText, "", "", 0, 0, {}, "model file B (MJCF or URDF)", "B"},
-         {"frame_a", ArgKind::kText, "gripperframe", "", 0, 0, {}, "tool frame of A: a site or a body"},
-         {"frame_b", ArgKind::kText, "gripperframe", "", 0, 0, {}, "tool frame of B: a site or a body"},
-         {"joint_map", ArgKind::kText, "", "", 0, 0, {},
-          "joint pairs a1:b1,a2:b2,... (default: the joints on both paths, by name)", "", true},
-         // Bounds checked by check_model_diff_config, with its words.
-         {"poses", ArgKind::kInt, "2000", "", 0, 0, {}, "number of random poses"},
-         {"seed", ArgKind::kSeed, "1", "", 0, 0, {}, "random seed"},
-         {"fit", ArgKind::kChoice, "all", "", 0, 0, {"none", "zeros", "frames", "all"},
-          "what to fit: none, zeros (joint zeros and signs), frames (base and tool), all"}}};
-    e.chain = false;
-    return e;
-  }();
-  return d;
-}
-
-ModelDiffConfig model_diff_config(const Args& args) {
-  ModelDiffConfig c;
-  c.model_a = args.text("a");
-  c.model_b = args.text("b");
-  c.frame_a = args.text("frame_a");
-  c.frame_b = args.text("frame_b");
-  c.fit = parse_fit_kind(args.text("fit"));
-  if (args.given("joint_map")) c.joint_map = parse_joint_map(args.text("joint_map"));
-  const int64_t poses = args.integer("poses");
-  if (poses < 1) throw ParamError("{poses} must be at least 1, got " + std::to_string(poses));
-  if (poses > 1000000) throw ParamError("{poses} must be at most 1000000, got " + std::to_string(poses));
-  c.poses = static_cast<int>(poses);
-  c.seed = args.seed("seed");
-  check_model_diff_config(c);
-  return c;
-}
-
-nlohmann::json run_model_diff_json(const Args& args) { return to_json(run_model_diff(model_diff_config(args))); }
 
 }  // namespace armkin::experiments
