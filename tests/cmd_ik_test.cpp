@@ -69,6 +69,12 @@ TEST(CmdIk, BadInput) {
   expect_bad_input("ik --target 0.2,0,0.1 --direction z:0,0,0", "zero");
   expect_bad_input("ik --method newton", "default, dls");
   expect_bad_input("ik --targets 0", "--targets");
+  // The spec's check (Python's words are the same, by name): what another would silently override.
+  expect_bad_input("ik --target 0.2,0,0.1 --targets 5", "give --target or --targets, not both");
+  expect_bad_input("ik --target 0.2,0,0.1 --compare-kdl", "give --target or --compare-kdl, not both");
+  expect_bad_input("ik --target 0.2,0,0.1 --timing", "give --target or --timing, not both");
+  expect_bad_input("ik --compare-kdl --method dls", "give --compare-kdl or --method, not both");
+  expect_bad_input("ik --compare-kdl --usable", "give --compare-kdl or --usable, not both");
 }
 
 #ifdef ARMKIN_HAVE_KDL

@@ -84,11 +84,9 @@ void add_ik_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand(decl.command, decl.help);
   auto args = std::make_shared<ex::Args>(decl);
   auto opts = add_command_options(sub);
-  auto o = add_declared_options(sub, args);
-  // Flags that would otherwise be silently ignored are refused together (one line from CLI11);
-  // direction and from_ without target: the spec's mode check, the words Python gives too.
-  o.at("target")->excludes(o.at("targets"))->excludes(o.at("compare_kdl"))->excludes(o.at("timing"));
-  o.at("compare_kdl")->excludes(o.at("method"))->excludes(o.at("usable"));
+  // Values that another would silently override are refused by the spec's check (the words
+  // Python gives too).
+  add_declared_options(sub, args);
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=, &spec] {
     opts->apply(*args);

@@ -114,3 +114,27 @@ def test_wrong_type_is_refused_by_both_faces(decl, p):
     if p["kind"] in WRONG_TEXT:  # the CLI's text is never the wrong type, only not a number
         code, out, err = run_cli(decl["command"], *words, flag(p["name"]), WRONG_TEXT[p["kind"]])
         assert code == 2 and out == "" and err.count("\n") == 1 and flag(p["name"]) in err, err
+
+
+# Parameters another would silently override, refused by the spec's check in both faces: one line
+# naming both, each in the face's spelling. (command, (name, Python value, CLI text) twice.)
+EXCLUSIVE = [
+    ("ik", ("target", (0.2, 0.0, 0.1), "0.2,0,0.1"), ("targets", 5, "5")),
+    ("ik", ("target", (0.2, 0.0, 0.1), "0.2,0,0.1"), ("compare_kdl", True, None)),
+    ("ik", ("target", (0.2, 0.0, 0.1), "0.2,0,0.1"), ("timing", True, None)),
+    ("ik", ("compare_kdl", True, None), ("method", "dls", "dls")),
+    ("ik", ("compare_kdl", True, None), ("usable", True, None)),
+]
+
+
+@pytest.mark.parametrize("command, a, b", EXCLUSIVE, ids=[f"{c} {a[0]} {b[0]}" for c, a, b in EXCLUSIVE])
+def test_exclusive_parameters_are_refused_by_both_faces(command, a, b):
+    decl = next(d for d in DECLARED if d["command"] == command)
+    words = [w for name, _, text in (a, b) for w in ([flag(name)] + ([text] if text is not None else []))]
+    code, out, err = run_cli(command, *words)
+    assert code == 2 and out == "" and err.count("\n") == 1, err
+    assert f"give {flag(a[0])} or {flag(b[0])}, not both" in err, err
+    with pytest.raises(ValueError) as e:
+        getattr(ex, decl["python_name"])(**{a[0]: a[1], b[0]: b[1]})
+    assert str(e.value) == f"give {a[0]} or {b[0]}, not both"
+    assert python_words(decl, err.strip()[len("armkin: error: "):]) == str(e.value)

@@ -10,6 +10,16 @@ namespace armkin::experiments {
 
 namespace {
 const char* kAxisNames[] = {"x", "y", "z"};
+
+// Values another parameter would silently override: one target runs no batch (its count, KDL's
+// comparison, its timing), and the comparison runs KDL's solvers beside armkin's default one
+// (no method, no usable check). Refused in both faces, naming both.
+void check_exclusive(const Given& given) {
+  constexpr const char* kExclusive[][2] = {{"target", "targets"},  {"target", "compare_kdl"}, {"target", "timing"},
+                                           {"compare_kdl", "method"}, {"compare_kdl", "usable"}};
+  for (const auto& [a, b] : kExclusive)
+    if (given(a) && given(b)) throw ParamError("give {" + std::string(a) + "} or {" + b + "}, not both");
+}
 }  // namespace
 
 nlohmann::json to_json(const experiments::IkSingleResult& r) {
@@ -106,7 +116,11 @@ const Spec<IkConfig, IkRunResult>& ik_spec() {
             }
             return to_json(r.batch, true, c.timing);
           },
-      .validate = [](const C& c, const Given&) { ik_mode(c); },
+      .validate =
+          [](const C& c, const Given& given) {
+            check_exclusive(given);
+            ik_mode(c);
+          },
   });
   return spec;
 }
