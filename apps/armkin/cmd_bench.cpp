@@ -187,11 +187,7 @@ void print_table(const BenchWithPeers& r, fmt::memory_buffer& out) {
 
 void add_bench_command(Registry& reg) {
   const auto& spec = experiments::bench_spec();
-  const experiments::ExperimentParams& decl = spec.params();
-  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
-  auto args = std::make_shared<experiments::Args>(decl);
-  auto opts = add_command_options(sub);
-  add_declared_options(sub, args);
+  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=, &spec] {
     opts->apply(*args);

@@ -95,11 +95,7 @@ void print_table(const experiments::CalibrateResult& r, const std::string& writt
 
 void add_calibrate_command(Registry& reg) {
   const auto& spec = experiments::calibrate_spec();
-  const auto& decl = spec.params();
-  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
-  auto opts = add_command_options(sub);
-  auto args = std::make_shared<experiments::Args>(decl);
-  add_declared_options(sub, args);
+  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
   // Not a parameter of the experiment: the file the CLI writes.
   auto write = std::make_shared<std::string>();
   sub->add_option("--write-model", *write, "write the calibrated chain as an MJCF file");

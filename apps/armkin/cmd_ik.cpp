@@ -80,13 +80,9 @@ void print_table(const experiments::IkCompareResult& r, fmt::memory_buffer& out)
 void add_ik_command(Registry& reg) {
   namespace ex = experiments;
   const auto& spec = ex::ik_spec();
-  const auto& decl = spec.params();
-  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
-  auto args = std::make_shared<ex::Args>(decl);
-  auto opts = add_command_options(sub);
   // Values that another would silently override are refused by the spec's check (the words
   // Python gives too).
-  add_declared_options(sub, args);
+  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=, &spec] {
     opts->apply(*args);

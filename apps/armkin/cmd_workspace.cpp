@@ -80,11 +80,7 @@ void print_table(const experiments::WorkspaceResult& r, fmt::memory_buffer& out,
 
 void add_workspace_command(Registry& reg) {
   const auto& spec = experiments::workspace_spec();
-  const auto& decl = spec.params();
-  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
-  auto args = std::make_shared<experiments::Args>(decl);
-  auto opts = add_command_options(sub);
-  add_declared_options(sub, args);
+  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
   // Not a parameter of the experiment: where the CLI writes its pictures.
   auto out = std::make_shared<std::string>();
   sub->add_option("--out", *out, "write workspace_top.svg and workspace_side.svg into this directory");

@@ -16,17 +16,30 @@ namespace armkin::cli {
 // options by parameter name, for a command's excludes/needs.
 std::map<std::string, CLI::Option*> add_declared_options(CLI::App* sub, const std::shared_ptr<experiments::Args>& args);
 
+// A declared experiment's subcommand before its own options and --json: the chain options (the
+// model's use by the declaration) and the declared ones, the values landing in *args.
+struct DeclaredSubcommand {
+  CLI::App* sub;
+  std::shared_ptr<experiments::Args> args;
+  std::shared_ptr<CommandOptions> opts;
+  std::map<std::string, CLI::Option*> options;  // by parameter name
+};
+inline DeclaredSubcommand add_declared_subcommand(Registry& reg, const experiments::ExperimentParams& decl) {
+  DeclaredSubcommand d{reg.app->add_subcommand(decl.command, decl.help), std::make_shared<experiments::Args>(decl),
+                       nullptr, {}};
+  d.opts = add_command_options(d.sub);
+  if (decl.physics) d.opts->use = mj::ModelUse::kPhysics;
+  d.options = add_declared_options(d.sub, d.args);
+  return d;
+}
+
 // A declared experiment's subcommand: the chain options, the declared ones, --json. With --json
 // it prints experiments::run_experiment's object (what Python returns); else table(args, out)
 // writes the table. Returns the declared options by name (for excludes/needs).
 template <class Table>
 std::map<std::string, CLI::Option*> add_declared_command(Registry& reg, const experiments::ExperimentParams& decl,
                                                          Table table) {
-  auto* sub = reg.app->add_subcommand(decl.command, decl.help);
-  auto args = std::make_shared<experiments::Args>(decl);
-  auto opts = add_command_options(sub);
-  if (decl.physics) opts->use = mj::ModelUse::kPhysics;
-  auto options = add_declared_options(sub, args);
+  const auto [sub, args, opts, options] = add_declared_subcommand(reg, decl);
   add_json_flag(sub, *opts);
   const std::string command = decl.command;
   reg.on_run(sub, [=] {

@@ -1,5 +1,6 @@
 // ik's runs: one target, the lesson's batch (and the mode a config chooses).
 #include "armkin/experiments/ik.hpp"
+#include "armkin/experiments/framework/chain_run.hpp"
 #include "armkin/experiments/params.hpp"
 
 #include <algorithm>
@@ -175,35 +176,26 @@ IkMode ik_mode(const IkConfig& c) {
 }
 
 IkSingleConfig ik_single_config(const IkConfig& c) {
-  IkSingleConfig s;
-  s.model = c.model;
-  s.chain = c.chain;
+  auto s = chain_run_of<IkSingleConfig>(c);
   s.target = c.target.value_or(Vec3{});
   s.direction = c.direction;
   s.from = c.from.value_or(std::vector<double>{});
   s.method = c.method;
   s.usable = c.usable;
-  s.seed = c.seed;
   return s;
 }
 
 IkBatchConfig ik_batch_config(const IkConfig& c) {
-  IkBatchConfig b;
-  b.model = c.model;
-  b.chain = c.chain;
+  auto b = chain_run_of<IkBatchConfig>(c);
   b.targets = c.targets;
-  b.seed = c.seed;
   b.method = c.method;
   b.usable = c.usable;
   return b;
 }
 
 IkCompareConfig ik_compare_config(const IkConfig& c) {
-  IkCompareConfig k;
-  k.model = c.model;
-  k.chain = c.chain;
+  auto k = chain_run_of<IkCompareConfig>(c);
   k.targets = c.targets;
-  k.seed = c.seed;
   return k;
 }
 

@@ -102,7 +102,7 @@ const Spec<IkConfig, IkRunResult>& ik_spec() {
                  targets_field<C>(kMaxIkTargets, "batch: number of targets (at most 100000)"),
                  seed_field<C>(),
                  Field(&C::compare_kdl, "compare_kdl", "batch: armkin beside Orocos KDL's LMA and NR_JL"),
-                 Field(&C::timing, "timing", "batch: add the wall-clock median_time_us to --json (not deterministic)")},
+                 Field(&C::timing, "timing", "batch: add the wall-clock median_time_us to the result (not deterministic)")},
       .run = run_ik,
       .json =
           [](const IkRunResult& r, const C& c) {

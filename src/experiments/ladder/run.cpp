@@ -3,6 +3,7 @@
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/jacobian.hpp"
 #include "armkin/experiments/ladder/rungs.hpp"
+#include "armkin/experiments/framework/chain_run.hpp"
 #include "armkin/experiments/settle.hpp"
 
 namespace armkin::experiments {
@@ -12,26 +13,17 @@ LadderResult run_ladder(const LadderConfig& config) {
   out.start = config.start;
   out.method = config.method;
 
-  FkDiffConfig fk;
-  fk.model = config.model;
-  fk.chain = config.chain;
+  auto fk = chain_run_of<FkDiffConfig>(config);
   fk.poses = config.fk_poses;
-  fk.seed = config.seed;
   const FkDiffResult g = run_fk_diff(fk);
   out.engine = "mujoco " + g.mujoco_version;
 
-  EpsSweepConfig eps;
-  eps.model = config.model;
-  eps.chain = config.chain;
+  auto eps = chain_run_of<EpsSweepConfig>(config);
   eps.poses = config.fd_poses;
-  eps.seed = config.seed;
   const EpsSweepResult e = run_eps_sweep(eps);
 
-  SettleConfig sc;
-  sc.model = config.model;
-  sc.chain = config.chain;
+  auto sc = chain_run_of<SettleConfig>(config);
   sc.targets = config.targets;
-  sc.seed = config.seed;
   sc.seconds = config.seconds;
   sc.start = config.start;
   sc.method = config.method;

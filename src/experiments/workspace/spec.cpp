@@ -112,7 +112,7 @@ const Spec<WorkspaceConfig, WorkspaceResult>& workspace_spec() {
                                      throw ParamError("{cone} needs {direction} AXIS:DX,DY,DZ");
                                  }),
                  threads_field<C>(),
-                 Field(&C::timing, "timing", "add the wall-clock seconds to --json and the table (not deterministic)"),
+                 Field(&C::timing, "timing", "add the wall-clock seconds to the result and the table (not deterministic)"),
                  seed_field<C>()},
       .run = run_workspace,
       .json = [](const WorkspaceResult& r, const C& c) { return to_json(r, c.timing); },
