@@ -37,22 +37,6 @@ experiments::IkDirection parse_direction(const std::string& text);
 // (including a value out of range, which strtoull would clamp).
 uint64_t parse_seed(const std::string& text);
 
-// --size WxH: two whole numbers of pixels, each from mj::kMinImageSide to mj::kMaxImageSide
-// (16 to 4096). Throws InputError naming the flag.
-struct ImageSize {
-  int width = 0, height = 0;
-};
-ImageSize parse_size(const std::string& text, const std::string& flag = "--size");
-
-// --camera AZ,EL,DIST,X,Y,Z: MuJoCo's free camera, azimuth and elevation in degrees (elevation
-// from -90 to 90, negative from above), distance in m (> 0), the point looked at in m.
-mj::Camera parse_camera(const std::string& text, const std::string& flag = "--camera");
-
-// A joint list as a pose (--pose, --ghost): numbers, NaN and infinities included, so that the
-// pose check can name the joint whose value is not finite. Throws InputError for an entry that is
-// not a number.
-std::vector<double> parse_pose(const std::string& text, const std::string& flag);
-
 // A number in a fixed, readable form of bounded length: "0.2000" (fixed with `digits` decimals)
 // for magnitudes from 1e-3 to 1e6, "1.0000e+300" beyond them, "nan"/"inf"/"-inf" for non-finite.
 std::string num(double v, int digits = 4);

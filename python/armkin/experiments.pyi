@@ -185,6 +185,20 @@ def bench(
     batch_poses: Optional[int] = None,
 ) -> dict[str, Any]:
     """`armkin bench`: FK, Jacobian and IK timings beside MuJoCo and KDL, in one run."""
+def render(
+    model: Model = None,
+    site: Optional[str] = None,
+    body: Optional[str] = None,
+    joints: Joints = None,
+    pose: Optional[Sequence[float]] = None,
+    ghost: Optional[Sequence[float]] = None,
+    frames: Optional[Sequence[str]] = None,
+    camera: Optional[str] = None,
+    target: Optional[Sequence[float]] = None,
+    size: str = "800x600",
+    out: Optional[str] = None,
+) -> dict[str, Any]:
+    """`armkin render`: a picture of the model at a pose (MuJoCo's renderer, offscreen)."""
 def lesson(
     model: Model = None,
     seed: int = 1,

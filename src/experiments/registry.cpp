@@ -12,6 +12,7 @@
 #include "armkin/experiments/lesson.hpp"
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/experiments/params.hpp"
+#include "armkin/experiments/render.hpp"
 #include "armkin/experiments/settle.hpp"
 #include "armkin/experiments/workspace.hpp"
 
@@ -34,6 +35,7 @@ const std::vector<Experiment>& registry() {
       kp_sweep_spec().entry(),
       ladder_spec().entry(),
       bench_spec().entry(),
+      render_spec().entry(),
       {lesson_params, run_lesson_json},
   };
   return all;

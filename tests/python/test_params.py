@@ -8,6 +8,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 
 import pytest
 
@@ -122,6 +123,14 @@ SAME_BYTES += [
      ["--simulate", "--poses", "20", "--no-sweep", "--params", "zeros"]),
     ("calibrate", dict(simulate=True, poses=30, noise=1e-4, seed=3, simulate_params="links", holdout=0.25),
      ["--simulate", "--poses", "30", "--noise", "1e-4", "--seed", "3", "--simulate-params", "links", "--holdout", "0.25"]),
+]
+PICTURE = os.path.join(tempfile.mkdtemp(prefix="armkin-bytes-"), "same.png")  # both faces write it, in turn
+SAME_BYTES += [
+    ("render", dict(pose=[0, 0.3, 0, 0, 0], out=PICTURE), ["--pose", "0,0.3,0,0,0", "--out", PICTURE]),
+    ("render", dict(pose=[0, 0, 0, 0, 0], ghost=[0, 0.5, 0, 0, 0], target=(0.2, 0.1, 0.05), camera="fit", size="320x240",
+                    frames=["gripperframe"], out=PICTURE),
+     ["--pose", "0,0,0,0,0", "--ghost", "0,0.5,0,0,0", "--target", "0.2,0.1,0.05", "--camera", "fit", "--size", "320x240",
+      "--frames", "gripperframe", "--out", PICTURE]),
 ]
 
 

@@ -5,7 +5,9 @@ naming the parameter in its own spelling) and a value of the wrong type (Python'
 CLI's exit 2 both name it). Generated from the declarations: a new field is tried without a line here."""
 import inspect
 import math
+import os
 import re
+import tempfile
 
 import pytest
 
@@ -15,7 +17,9 @@ from conftest import run_cli
 
 DECLARED = _armkin._experiments.params()
 # What an experiment needs besides the value tried (Python keywords, CLI words).
-NEEDS = {"model-diff": (dict(a="a.xml", b="b.xml"), ["a.xml", "b.xml"]), "calibrate": (dict(simulate=True), ["--simulate"])}
+PICTURE = os.path.join(tempfile.mkdtemp(prefix="armkin-parity-"), "parity.png")
+NEEDS = {"model-diff": (dict(a="a.xml", b="b.xml"), ["a.xml", "b.xml"]), "calibrate": (dict(simulate=True), ["--simulate"]),
+         "render": (dict(pose=[0, 0, 0, 0, 0], out=PICTURE), ["--pose", "0,0,0,0,0", "--out", PICTURE])}
 FIELDS = [(d, p) for d in DECLARED for p in d["params"] if not p["required"]]
 IDS = [f"{d['command']} {p['name']}" for d, p in FIELDS]
 # What one field needs besides (Python keywords, CLI words): a value checked only in its mode.
@@ -28,7 +32,10 @@ def needs(decl, p):
     kwargs, words = NEEDS.get(decl["command"], ({}, []))
     more_kwargs, more_words = FIELD_NEEDS.get((decl["command"], p["name"]), ({}, []))
     kwargs = {k: v for k, v in {**kwargs, **more_kwargs}.items() if k != p["name"]}
-    words = [w for w in words + more_words if w != flag(p["name"])]
+    words = words + more_words
+    if flag(p["name"]) in words:  # p's own flag and, unless p is a flag, its value
+        i = words.index(flag(p["name"]))
+        words = words[:i] + words[i + (1 if p["kind"] == "flag" else 2):]
     return kwargs, words
 
 
