@@ -40,7 +40,7 @@ const Spec<Toy, ToyResult>& toy_spec() {
       .run = [](const Toy& t) { return ToyResult{2 * t.step}; },
       .json = [](const ToyResult& r, const Toy&) { return nlohmann::json{{"twice", r.twice}}; },
       .validate =
-          [](const Toy& t) {
+          [](const Toy& t, const Given&) {
             if (t.loud && t.label == "quiet") throw ParamError("{loud} and {label} quiet disagree");
           },
       .chain = false,
@@ -126,6 +126,22 @@ TEST(Field, FkDiffSpecDeclaresItsConfig) {
   const FkDiffConfig c = spec.config(args);
   EXPECT_TRUE(c.per_body);
   EXPECT_EQ(c.reader, Reader::kUrdfdom);
+}
+
+// What the user gave: a value given (even the default's), a flag only when set (Python's False
+// reaches the framework as "false"), nothing else.
+TEST(Field, GivenNamesWhatTheUserGave) {
+  Args args(toy_spec().params());
+  args.set("count", "3");
+  args.set("step", "0.25");  // the default's value, given all the same
+  args.set("loud", "false");
+  const Given given(args);
+  EXPECT_TRUE(given("count"));
+  EXPECT_TRUE(given("step"));
+  EXPECT_FALSE(given("loud"));
+  EXPECT_FALSE(given("label"));
+  args.set("loud", "true");
+  EXPECT_TRUE(Given(args)("loud"));
 }
 
 }  // namespace

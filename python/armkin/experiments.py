@@ -18,6 +18,7 @@ import inspect
 import keyword
 import numbers
 import os
+from collections.abc import Mapping, Set as AbstractSet
 
 from ._armkin import _experiments as _ex
 
@@ -61,8 +62,13 @@ def _real_text(name, v):
     return repr(float(v))
 
 
+def _is_sequence(v):
+    """A list, tuple or array: iterable, ordered, and not text or a mapping (a dict's keys are no list)."""
+    return hasattr(v, "__iter__") and not isinstance(v, (str, bytes, Mapping, AbstractSet))
+
+
 def _numbers_text(name, v):
-    if isinstance(v, (str, bytes)) or not hasattr(v, "__iter__"):
+    if not _is_sequence(v):
         raise _type_error(name, "a sequence of real numbers", v)
     # An int as typed (a whole-number message quotes it back as the CLI's would).
     return ",".join(str(int(x)) if isinstance(x, numbers.Integral) and not isinstance(x, bool)
@@ -92,7 +98,7 @@ def value_text(p, v):
     if kind in ("numbers", "vec3"):
         return _numbers_text(name, v)
     if kind == "names":
-        if isinstance(v, (str, bytes)) or not hasattr(v, "__iter__") or not all(isinstance(x, str) for x in v):
+        if not _is_sequence(v) or not all(isinstance(x, str) for x in v):
             raise _type_error(name, "a sequence of str", v)
         return ",".join(v)
     if kind == "direction":
