@@ -112,6 +112,18 @@ BatchStats run_batch(const Chain& chain, Task task, int n, const IkOptions& o, u
   return s;
 }
 
+// A batch solved to a nanometre (and, with angle, a nanoradian): at least `share` of its targets,
+// none outside the limits, no success claimed beyond the tolerance.
+void expect_solved(const BatchStats& s, double share, bool angle) {
+  EXPECT_GE(s.solved, share * s.targets);
+  EXPECT_LE(s.worst_residual, 1e-9);
+  if (angle) {
+    EXPECT_LE(s.worst_rad, 1e-9);
+  }
+  EXPECT_EQ(s.outside_limits, 0);
+  EXPECT_EQ(s.false_success, 0);
+}
+
 void print(const char* what, const BatchStats& s) {
   std::printf("%-28s %6d/%-6d median it %4.1f median res %.3g worst res %.3g worst rad %.3g\n",
               what, s.solved, s.targets, s.median_iterations, s.median_residual,
@@ -188,10 +200,8 @@ TEST(Ik, DefaultOnTrapChains) {
       const BatchStats s = run_batch(chain, task, n, IkOptions{}, seed, m.get());
       EXPECT_EQ(s.mujoco_checked, s.solved);
       print(task == Task::kPose ? "trap chain, pose" : "trap chain, position", s);
-      EXPECT_GE(s.solved, 0.999 * n) << "dof " << chain.dof();
-      EXPECT_LE(s.worst_residual, 1e-9);
-      EXPECT_EQ(s.outside_limits, 0);
-      EXPECT_EQ(s.false_success, 0);
+      SCOPED_TRACE("dof " + std::to_string(chain.dof()));
+      expect_solved(s, 0.999, false);
     }
   }
 }
@@ -204,11 +214,7 @@ TEST(Ik, DefaultOnArm6PositionAndPose) {
   for (Task task : {Task::kPosition, Task::kPose}) {
     const BatchStats s = run_batch(chain, task, n, IkOptions{}, 3, arm6.model.get());
     print(task == Task::kPose ? "arm6, pose" : "arm6, position", s);
-    EXPECT_GE(s.solved, 0.999 * n);
-    EXPECT_LE(s.worst_residual, 1e-9);
-    EXPECT_LE(s.worst_rad, 1e-9);
-    EXPECT_EQ(s.outside_limits, 0);
-    EXPECT_EQ(s.false_success, 0);
+    expect_solved(s, 0.999, true);
   }
 }
 
@@ -217,11 +223,7 @@ TEST(Ik, DirectionTargetsFromFk) {
   const int n = 100 * kScale;
   const BatchStats s = run_batch(chain, Task::kDirection, n, IkOptions{}, 5);
   print("default, SO-101, direction", s);
-  EXPECT_GE(s.solved, 0.99 * n);
-  EXPECT_LE(s.worst_residual, 1e-9);
-  EXPECT_LE(s.worst_rad, 1e-9);
-  EXPECT_EQ(s.outside_limits, 0);
-  EXPECT_EQ(s.false_success, 0);
+  expect_solved(s, 0.99, true);
 }
 
 TEST(Ik, InfeasibleDirectionIsUnreachableWithTheClosestSolution) {
