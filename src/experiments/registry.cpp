@@ -12,6 +12,7 @@
 #include "armkin/experiments/lesson.hpp"
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/experiments/params.hpp"
+#include "armkin/experiments/render.hpp"
 #include "armkin/experiments/settle.hpp"
 #include "armkin/experiments/workspace.hpp"
 
@@ -28,12 +29,13 @@ const std::vector<Experiment>& registry() {
       rank_spec().entry(),
       ik_spec().entry(),
       workspace_spec().entry(),
-      {model_diff_params, run_model_diff_json},
-      {calibrate_params, run_calibrate_json},
+      model_diff_spec().entry(),
+      calibrate_spec().entry(),
       settle_spec().entry(),
       kp_sweep_spec().entry(),
       ladder_spec().entry(),
       bench_spec().entry(),
+      render_spec().entry(),
       {lesson_params, run_lesson_json},
   };
   return all;

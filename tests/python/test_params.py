@@ -8,6 +8,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 
 import pytest
 
@@ -123,6 +124,32 @@ SAME_BYTES += [
     ("calibrate", dict(simulate=True, poses=30, noise=1e-4, seed=3, simulate_params="links", holdout=0.25),
      ["--simulate", "--poses", "30", "--noise", "1e-4", "--seed", "3", "--simulate-params", "links", "--holdout", "0.25"]),
 ]
+PICTURE = os.path.join(tempfile.mkdtemp(prefix="armkin-bytes-"), "same.png")  # both faces write it, in turn
+SAME_BYTES += [
+    ("render", dict(pose=[0, 0.3, 0, 0, 0], out=PICTURE), ["--pose", "0,0.3,0,0,0", "--out", PICTURE]),
+    ("render", dict(pose=[0, 0, 0, 0, 0], ghost=[0, 0.5, 0, 0, 0], target=(0.2, 0.1, 0.05), camera="fit", size="320x240",
+                    frames=["gripperframe"], out=PICTURE),
+     ["--pose", "0,0,0,0,0", "--ghost", "0,0.5,0,0,0", "--target", "0.2,0.1,0.05", "--camera", "fit", "--size", "320x240",
+      "--frames", "gripperframe", "--out", PICTURE]),
+]
+
+
+# The result messages that name a parameter, in each face's spelling ("try --params links" from the
+# CLI, "try params links" from Python): the CLI's text with its flags as Python's names.
+FACE_SPELLED = {"model-diff": [("verdict",)], "calibrate": [("goodness_of_fit", "message")]}
+
+
+def python_spelling(command, cli):
+    names = {p["name"] for p in by_command(command)["params"]}
+    for path in FACE_SPELLED.get(command, []):
+        holder = cli
+        for key in path[:-1]:
+            holder = holder[key]
+        text = holder[path[-1]]
+        for n in sorted(names, key=len, reverse=True):
+            text = text.replace("--" + n.rstrip("_").replace("_", "-"), n)
+        holder[path[-1]] = text
+    return cli
 
 
 @pytest.mark.parametrize("command, kwargs, flags", SAME_BYTES)
@@ -130,6 +157,7 @@ def test_same_bytes_as_the_cli_json(command, kwargs, flags):
     code, out, err = run_cli(command, *flags, "--json")
     assert code == 0 or (command == "ik" and code == 1), err  # ik: 1 for a target not solved
     got = getattr(ex, by_command(command)["python_name"])(**kwargs)
+    out = json.dumps(python_spelling(command, json.loads(out)))
     # The same bytes once both are serialised by json.dumps: the same keys in the same order, the
     # same doubles (the CLI's text is nlohmann's, which may spend a 17th digit where Python's repr
     # needs 16: 0.06387238654513511 and 0.0638723865451351 are one double).
