@@ -97,6 +97,73 @@ void ResultsJsonCarriesEveryExperimentThisBuildHas() {
   EXPECT_EQ(j.at("ladder").size(), 6u);
 }
 
+// The sections: the ids, each row's verdict from the lesson's figure, our spread and the
+// rule (recomputed here from the JSON alone), one setting for the sections that command solutions.
+void SectionsCarryTheVerdictsAndTheirSettings() {
+  ASSERT_EQ(run.code, 0) << run.err;
+  const auto j = run.json();
+  EXPECT_EQ(j.at("seeds"), 3);  // --quick's
+  std::map<std::string, nlohmann::json> by_id;
+  for (const auto& s : j.at("sections")) by_id[s.at("id").get<std::string>()] = s;
+  for (const char* id : {"fk_diff", "break", "eps_sweep", "jacobian_diff", "rank", "ik", "ik_dls", "ik_usable",
+                         "workspace", "settle", "kp_sweep", "gravity_comp"})
+    EXPECT_TRUE(by_id.count(id) || !has_command("settle")) << id;
+  int spreads = 0;
+  for (const auto& [id, s] : by_id) {
+    for (const auto& r : s.at("rows")) {
+      SCOPED_TRACE(id + ": " + r.at("quantity").get<std::string>());
+      for (const char* key : {"quantity", "lesson", "ours", "spread", "verdict", "why"}) EXPECT_TRUE(r.contains(key)) << key;
+      const auto& v = r.at("verdict");
+      if (!r.at("spread").is_null()) {
+        ++spreads;
+        const auto& sp = r.at("spread");
+        EXPECT_LE(sp.at("p10").get<double>(), sp.at("median").get<double>());
+        EXPECT_LE(sp.at("median").get<double>(), sp.at("p90").get<double>());
+        const auto& l = sp.at("lesson");
+        if (v == "differs by design") {
+          EXPECT_TRUE(r.at("why").is_string());
+        } else if (l.is_number()) {
+          const double x = l.get<double>();
+          const bool within = x >= sp.at("p10").get<double>() && x <= sp.at("p90").get<double>();
+          EXPECT_EQ(v, within ? "within our spread" : "outside our spread");
+        } else if (l.is_object()) {  // a range: within when it meets [p10, p90]
+          const double lo = l.at("low").is_null() ? -1e300 : l.at("low").get<double>();
+          const double hi = l.at("high").is_null() ? 1e300 : l.at("high").get<double>();
+          const bool within = lo <= sp.at("p90").get<double>() && hi >= sp.at("p10").get<double>();
+          EXPECT_EQ(v, within ? "within our spread" : "outside our spread");
+        } else {
+          EXPECT_TRUE(v.is_null());  // no figure of the lesson's: a spread, no verdict
+        }
+      }
+      if (v == "differs by design") {
+        EXPECT_TRUE(r.at("why").is_string());
+      }
+    }
+  }
+  if (!by_id.count("settle")) return;
+  EXPECT_GE(spreads, 10);
+  const auto& settle = by_id.at("settle").at("setting");
+  for (const char* key : {"method", "start", "kp", "gravity_comp", "seeds"}) EXPECT_TRUE(settle.contains(key)) << key;
+  for (const char* id : {"kp_sweep", "gravity_comp"}) {
+    EXPECT_EQ(by_id.at(id).at("setting").at("method"), settle.at("method")) << id;
+    EXPECT_EQ(by_id.at(id).at("setting").at("start"), settle.at("start")) << id;
+  }
+  EXPECT_EQ(by_id.at("gravity_comp").at("setting").at("gravity_comp"), true);
+  EXPECT_TRUE(by_id.at("ik_dls").at("setting").at("damping_lambda").is_number());
+  EXPECT_TRUE(by_id.at("ik_dls").at("setting").at("damping_lambda_note").is_string());
+  // Every kp-sweep gain has stable and unsettled_share, and stable follows the quarter rule.
+  int gains = 0;
+  for (const auto& r : by_id.at("kp_sweep").at("rows")) {
+    if (!r.contains("stable")) continue;
+    ++gains;
+    EXPECT_EQ(r.at("stable").get<bool>(), r.at("unsettled_share").get<double>() <= 0.25);
+    if (!r.at("stable").get<bool>()) {
+      EXPECT_NE(r.at("ours").get<std::string>().find("unstable (the servo oscillates at the timestep"), std::string::npos);
+    }
+  }
+  EXPECT_EQ(gains, 6);
+}
+
 void EverySvgIsWellFormedWithLabelledAxesAndData() {
   ASSERT_EQ(run.code, 0) << run.err;
   std::set<std::string> files;
@@ -450,6 +517,10 @@ TEST(Lesson, QuickRunWritesEveryOutput) {
     ResultsJsonCarriesEveryExperimentThisBuildHas();
   }
   {
+    SCOPED_TRACE("sections");
+    SectionsCarryTheVerdictsAndTheirSettings();
+  }
+  {
     SCOPED_TRACE("svg");
     EverySvgIsWellFormedWithLabelledAxesAndData();
   }
@@ -553,6 +624,8 @@ TEST(LessonInterrupt, SigintLeavesNoCompleteLookingReport) {
 TEST(LessonBadInput, EmptyOutAndBadSeed) {
   armkin::test::expect_bad_input("lesson --quick --out ''", "--out");
   armkin::test::expect_bad_input("lesson --quick --seed x", "--seed");
+  armkin::test::expect_bad_input("lesson --quick --seeds 0", "--seeds");
+  armkin::test::expect_bad_input("lesson --quick --seeds 1001", "--seeds");
 }
 
 }  // namespace

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
 namespace armkin::experiments {
 namespace {
 
@@ -62,6 +66,71 @@ TEST(Figures, CountsAndMetres) {
   EXPECT_EQ(metres(1.5), "1.500 m");
   EXPECT_EQ(metres(2.5e-3), "2.5 mm");
   EXPECT_EQ(to_string(LessonRule::kShare), std::string("share within"));
+}
+
+TEST(Figures, SpreadIsTheMedianAndTheTenthAndNinetiethPercentiles) {
+  // 11 values 0..10: the p-quantile sits at position p * 10, exactly on a value.
+  std::vector<double> v;
+  for (int i = 10; i >= 0; --i) v.push_back(i);
+  v.push_back(NAN);  // an empty group's median: left out
+  const Spread s = spread_of(v, "m");
+  EXPECT_EQ(s.seeds, 11);
+  EXPECT_EQ(s.median, 5);
+  EXPECT_EQ(s.p10, 1);
+  EXPECT_EQ(s.p90, 9);
+  // Between order statistics, linearly (numpy's default): {1, 2, 4}, p90 at position 1.8.
+  const Spread t = spread_of({4, 1, 2}, "m");
+  EXPECT_DOUBLE_EQ(t.p90, 2 + 0.8 * 2);
+  EXPECT_DOUBLE_EQ(t.p10, 1 + 0.2 * 1);
+  EXPECT_EQ(spread_of({7}, "m").p10, 7);
+  EXPECT_THROW(spread_of({NAN}, "m"), std::invalid_argument);
+}
+
+TEST(Figures, TheVerdictIsWithinOurSpreadWhenTheLessonsFigureLiesInP10ToP90) {
+  const std::vector<double> per_seed{0.10, 0.20, 0.30, 0.40, 0.50, 0.60, 0.70, 0.80, 0.90, 1.00, 1.10};  // p10 0.2, p90 1.0
+  auto row = [&](double lesson) { return with_spread(ours_only("gap", "0.1 m", "-"), lesson, lesson, per_seed, "m"); };
+  EXPECT_EQ(verdict_of(row(0.5)), kWithinSpread);
+  EXPECT_EQ(verdict_of(row(0.2)), kWithinSpread);   // the ends count
+  EXPECT_EQ(verdict_of(row(1.0)), kWithinSpread);
+  EXPECT_EQ(verdict_of(row(0.199)), kOutsideSpread);
+  EXPECT_EQ(verdict_of(row(1.001)), kOutsideSpread);
+  EXPECT_TRUE(row(0.5).compared);
+  EXPECT_TRUE(row(0.5).agree);
+  EXPECT_FALSE(row(1.5).agree);
+  EXPECT_EQ(row(0.5).rule, LessonRule::kSpread);
+  EXPECT_EQ(row(0.5).ours, "0.1 m");  // ours stays --seed's figure
+  // A range (a direction: "shrinks by 30 % at least") is within when it meets [p10, p90].
+  EXPECT_EQ(verdict_of(with_spread(ours_only("change", "-"), -INFINITY, 0.15, per_seed, "fraction")), kOutsideSpread);
+  EXPECT_EQ(verdict_of(with_spread(ours_only("change", "-"), -INFINITY, 0.25, per_seed, "fraction")), kWithinSpread);
+  EXPECT_TRUE(within_spread(spread_of(per_seed, "m"), 1.0, 2.0));
+  EXPECT_FALSE(within_spread(spread_of(per_seed, "m"), 1.01, 2.0));
+  // No lesson figure: a spread, no verdict.
+  const LessonRow none = with_spread(ours_only("gap", "1 m"), NAN, NAN, per_seed, "m");
+  ASSERT_TRUE(none.spread.has_value());
+  EXPECT_EQ(verdict_of(none), "");
+  // By design: whatever the spread says.
+  const LessonRow design = by_design(row(0.5), "another solver");
+  EXPECT_EQ(verdict_of(design), kByDesign);
+  EXPECT_EQ(design.why, "another solver");
+  // Without a spread the row's own rule: agrees or differs.
+  EXPECT_EQ(verdict_of(compare("gap", 1e-3, 3e-3, 5)), "agrees");
+  EXPECT_EQ(verdict_of(compare("gap", 1e-3, 3e-3, 2)), "differs");
+  EXPECT_EQ(verdict_of(ours_only("x", "1")), "");
+  // A figure no seed measured (an empty group every time): the row keeps its own rule.
+  EXPECT_FALSE(with_spread(compare("gap", 1e-3, 3e-3, 5), 1e-3, 1e-3, {NAN, NAN}, "m").spread.has_value());
+}
+
+TEST(Figures, AGainIsUnstableWhenMoreThanAQuarterDoNotSettle) {
+  EXPECT_TRUE(stable_gain(0));
+  EXPECT_TRUE(stable_gain(0.25));
+  EXPECT_FALSE(stable_gain(0.2501));
+  EXPECT_FALSE(stable_gain(159.0 / 200));  // the kp 8000
+}
+
+TEST(Figures, SpreadTextSaysTheUnit) {
+  EXPECT_EQ(spread_text(spread_of({0.5, 0.7, 0.6}, "share")), "52 % to 68 % (median 60 %, 3 seeds)");
+  EXPECT_EQ(spread_text(spread_of({2e-3}, "m")), "2 mm to 2 mm (median 2 mm, 1 seed)");
+  EXPECT_EQ(spread_text(spread_of({-0.5}, "fraction")), "-50 % to -50 % (median -50 %, 1 seed)");
 }
 
 }  // namespace

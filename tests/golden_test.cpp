@@ -12,11 +12,11 @@
 //   - wall-clock fields (kExcluded below) are not stored and not compared;
 //   - the model path is stored relative to the source tree.
 // ARMKIN_BINARY_OVERRIDE=path runs another build's armkin against the same files (cli_helpers.hpp).
-// The lesson's rows are compared too: report.md's "lesson against ours" tables (the error ladder,
-// then one per experiment), row by row, the lesson's figure, ours and the verdict; a figure's
-// numbers must print the same (the rounding-level ones under the same threshold as above). The
-// prose around them (titles, explanations, captions, row labels) is not compared: rewording the
-// report needs no regeneration.
+// The lesson's rows are compared from its JSON (results.json's "sections", which the terminal,
+// report.html and report.md print): each row's label, the lesson's figure, ours, our spread and the
+// verdict, and each section's setting; a figure's numbers must print the same (the rounding-level
+// ones under the same threshold as above). The prose (titles, the whys, the damping's note) is
+// dropped on both sides (drop_prose): rewording the report needs no regeneration.
 //
 // The cases whose output depends on the MuJoCo version are stored per version
 // (tests/golden/mujoco-X.Y.Z/): the Release pass checks the default build's (PyPI's MuJoCo), the
@@ -31,13 +31,12 @@
 // afterwards to see it pass.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -80,7 +79,7 @@ const std::vector<Case> kCases = {
     {"settle_gravity_comp", "settle --targets 10 --seconds 1 --gravity-comp", false, true},
     {"kp_sweep", "kp-sweep --targets 6 --seconds 0.5", false, true},
     {"ladder", "ladder --targets 10 --seconds 1", false, true},
-    {"lesson_quick", "lesson --quick", false, true},
+    {"lesson_quick", "lesson --quick --seeds 3", false, true},
 };
 
 // Wall-clock fields: a key with one of these names is dropped wherever it appears, except
@@ -114,11 +113,23 @@ void drop_pictures(json& j) {
   j.erase("pictures_note");
 }
 
+// The lesson sections' prose: titles and whys, on both sides.
+void drop_prose(json& j) {
+  if (!j.is_object() || j.value("command", "") != "lesson" || !j.contains("sections")) return;
+  for (auto& s : j["sections"]) {
+    s.erase("title");
+    s.erase("why");
+    if (s.contains("setting") && s["setting"].is_object()) s["setting"].erase("damping_lambda_note");
+    for (auto& r : s["rows"]) r.erase("why");
+  }
+}
+
 void normalise(json& j, bool top) {
   if (j.is_object()) {
     for (const auto& key : kExcluded) j.erase(key);
     if (top && j.value("command", "") == "lesson") j.erase("seconds");
     if (top) drop_pictures(j);
+    if (top) drop_prose(j);
     for (auto& [key, value] : j.items()) normalise(value, false);
   } else if (j.is_array()) {
     for (auto& v : j) normalise(v, false);
@@ -178,15 +189,6 @@ void compare(const json& golden, const json& now, const std::string& path, std::
   }
 }
 
-// report.md with its wall times masked and the model path made relative.
-std::string normalise_report(const std::string& md) {
-  std::string s = relative_paths(md);
-  s = std::regex_replace(s, std::regex(R"(\(\d+(\.\d+)? s\)</summary>)"), "(WALL)</summary>");
-  s = std::regex_replace(s, std::regex(R"(· \d+(\.\d+)? s on this machine)"), "· WALL on this machine");
-  s = std::regex_replace(s, std::regex(R"((median time[^\n|]*?)\d+(\.\d+)? us)"), "$1WALL us");
-  return s;
-}
-
 // Word by word; a word that is a number (optionally with a sign, a unit or punctuation after it
 // is split off by the regex) is compared as a printed figure.
 void compare_words(const std::string& golden, const std::string& now, const std::string& where,
@@ -209,71 +211,6 @@ void compare_words(const std::string& golden, const std::string& now, const std:
     same = numbers && std::abs(vg) < 1e-9 && std::abs(vn) < rounding_threshold(vg);
   }
   if (!same && out.size() < 30) out.push_back(where + ": golden '" + golden + "', now '" + now + "'");
-}
-
-// report.md's "lesson against ours" tables: for each row, its label, the lesson's figure, ours and
-// the verdict, as printed.
-using LessonTable = std::vector<std::array<std::string, 4>>;
-std::vector<LessonTable> lesson_tables(const std::string& md) {
-  std::vector<LessonTable> tables;
-  std::istringstream in(md);
-  std::string line;
-  bool inside = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("| quantity | lesson | ours |", 0) == 0) {
-      tables.emplace_back();
-      inside = true;
-      continue;
-    }
-    if (!inside || line.rfind("|---", 0) == 0) continue;
-    if (line.rfind("| ", 0) != 0) {
-      inside = false;
-      continue;
-    }
-    // Cells end at an unescaped " | " (report_html.cpp escapes a pipe in a cell as "\|").
-    std::vector<std::string> cells{""};
-    for (size_t i = 2; i < line.size(); ++i) {
-      if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
-        cells.back() += '|';
-        ++i;
-      } else if (line[i] == '|' && line[i - 1] == ' ') {
-        cells.back().pop_back();  // the space before the pipe
-        cells.emplace_back();
-        ++i;  // the space after it
-      } else {
-        cells.back() += line[i];
-      }
-    }
-    cells.resize(4);
-    tables.back().push_back({cells[0], cells[1], cells[2], cells[3]});
-  }
-  return tables;
-}
-
-// The lesson's rows, golden against now: the same tables with the same number of rows, and in each
-// row the same figure, ours (as printed figures, compare_words) and verdict.
-void compare_rows(const std::string& golden_md, const std::string& now_md, std::vector<std::string>& out) {
-  const auto g = lesson_tables(golden_md), n = lesson_tables(now_md);
-  if (g.size() != n.size()) {
-    out.push_back("report.md has " + std::to_string(g.size()) + " lesson tables in the golden copy, now " +
-                  std::to_string(n.size()));
-    return;
-  }
-  for (size_t t = 0; t < g.size(); ++t) {
-    const std::string table = t == 0 ? "the ladder" : "section " + std::to_string(t);
-    if (g[t].size() != n[t].size()) {
-      out.push_back("report.md, " + table + ": " + std::to_string(g[t].size()) + " rows in the golden copy, now " +
-                    std::to_string(n[t].size()));
-      continue;
-    }
-    for (size_t r = 0; r < g[t].size(); ++r) {
-      const std::string where = "report.md, " + table + ", row " + std::to_string(r + 1) + " (" + g[t][r][0] + ")";
-      compare_words(g[t][r][1], n[t][r][1], where + ", lesson", out);
-      compare_words(g[t][r][2], n[t][r][2], where + ", ours", out);
-      if (g[t][r][3] != n[t][r][3] && out.size() < 30)
-        out.push_back(where + ": verdict golden '" + g[t][r][3] + "', now '" + n[t][r][3] + "'");
-    }
-  }
 }
 
 void write(const fs::path& p, const std::string& text) {
@@ -304,23 +241,19 @@ TEST_P(Golden, MatchesTheStoredRun) {
   json now = r.json();
   normalise(now, true);
   now["exit_code"] = r.code;
-  std::string report;
-  if (lesson) report = normalise_report(slurp(out_dir / "report.md"));
   fs::remove_all(out_dir);
 
   const fs::path json_file = golden_dir(c) / (stem + ".json");
-  const fs::path md_file = golden_dir(c) / (stem + ".md");
   if (update_mode()) {
     write(json_file, now.dump(2) + "\n");
-    if (lesson) write(md_file, report);
     GTEST_SKIP() << "wrote " << json_file;
   }
   ASSERT_TRUE(fs::exists(json_file)) << json_file << " is missing; see the comment at the top of golden_test.cpp";
   std::vector<std::string> diffs;
   json golden = json::parse(slurp(json_file));
   drop_pictures(golden);
+  drop_prose(golden);
   compare(golden, now, "", diffs);
-  if (lesson) compare_rows(slurp(md_file), report, diffs);
   std::string all;
   for (const auto& d : diffs) all += "\n  " + d;
   EXPECT_TRUE(diffs.empty()) << "armkin " << args << " differs from " << json_file << ":" << all
@@ -357,28 +290,37 @@ TEST(GoldenCompare, SeesEveryKindOfDifference) {
   EXPECT_EQ(d.size(), 2u);  // a figure in a string as in a row: 0.27 -> 0.28 and the lost "m" seen
 }
 
-// The lesson's rows: a figure, an ours or a verdict that changes is seen; the wording around the
-// tables, and the rows' labels, are not compared.
+// The lesson's rows: a figure, ours, the spread or a verdict that changes is seen; the prose (the
+// titles and whys) is not compared.
 TEST(GoldenCompare, SeesTheLessonRowsAndNotTheProse) {
-  const std::string golden =
-      "# title\n\n| quantity | lesson | ours | |\n|---|---:|---:|---|\n| gap | 3.5e-16 m | 2.7e-16 m | agrees |\n"
-      "| a \\| b | 0.22 mm | 0.218 mm | agrees |\n\nSome prose.\n\n| quantity | lesson | ours | |\n|---|---:|---:|---|\n"
-      "| poses | 2000 | 200 |  |\n";
-  auto rows_of = [&](const std::string& now) {
+  const json golden = json::parse(R"({"command": "lesson", "sections": [{"id": "settle", "title": "T", "why": "w",
+      "setting": {"method": "dls", "damping_lambda_note": "n"},
+      "rows": [{"quantity": "gap", "lesson": "0.22 mm", "ours": "0.218 mm", "verdict": "within our spread",
+                "spread": {"seeds": 3, "median": 2.2e-4, "p10": 2e-4, "p90": 2.4e-4}, "why": null},
+               {"quantity": "fk", "lesson": "3.5e-16 m", "ours": "2.7e-16 m", "verdict": "agrees", "spread": null}]}]})");
+  auto diffs = [&](const std::function<void(json&)>& change) {
+    json g = golden, n = golden;
+    change(n);
+    normalise(n, true);
+    normalise(g, true);
     std::vector<std::string> d;
-    compare_rows(golden, now, d);
+    compare(g, n, "", d);
     return d.size();
   };
-  EXPECT_EQ(lesson_tables(golden).size(), 2u);
-  EXPECT_EQ(lesson_tables(golden)[0][1][0], "a | b");
-  EXPECT_EQ(rows_of(golden), 0u);
-  std::string reworded = std::regex_replace(golden, std::regex("Some prose|# title"), "other words");
-  reworded = std::regex_replace(reworded, std::regex("\\| gap \\|"), "| the gap, renamed |");
-  EXPECT_EQ(rows_of(reworded), 0u) << reworded;
-  EXPECT_EQ(rows_of(std::regex_replace(golden, std::regex("0\\.218 mm"), "0.219 mm")), 1u);
-  EXPECT_EQ(rows_of(std::regex_replace(golden, std::regex("2\\.7e-16"), "3.1e-16")), 0u);  // under 1e-15
-  EXPECT_EQ(rows_of(std::regex_replace(golden, std::regex("0\\.218 mm \\| agrees"), "0.218 mm | **differs**")), 1u);
-  EXPECT_EQ(rows_of(std::regex_replace(golden, std::regex("\\| poses \\| 2000 \\| 200 \\|  \\|\\n"), "")), 1u);
+  EXPECT_EQ(diffs([](json&) {}), 0u);
+  EXPECT_EQ(diffs([](json& n) {
+              n["sections"][0]["title"] = "other words";
+              n["sections"][0]["why"] = "reworded";
+              n["sections"][0]["setting"]["damping_lambda_note"] = "reworded";
+              n["sections"][0]["rows"][0]["why"] = "a new why";
+            }),
+            0u);
+  EXPECT_EQ(diffs([](json& n) { n["sections"][0]["rows"][0]["ours"] = "0.219 mm"; }), 1u);
+  EXPECT_EQ(diffs([](json& n) { n["sections"][0]["rows"][1]["ours"] = "3.1e-16 m"; }), 0u);  // under 1e-15
+  EXPECT_EQ(diffs([](json& n) { n["sections"][0]["rows"][0]["verdict"] = "outside our spread"; }), 1u);
+  EXPECT_EQ(diffs([](json& n) { n["sections"][0]["rows"][0]["spread"]["p90"] = 2.5e-4; }), 1u);
+  EXPECT_EQ(diffs([](json& n) { n["sections"][0]["setting"]["method"] = "default"; }), 1u);
+  EXPECT_EQ(diffs([](json& n) { n["sections"][0]["rows"].erase(1); }), 1u);
 }
 
 }  // namespace

@@ -73,5 +73,38 @@ TEST(JsonDeterminism, LessonQuick) {
   std::filesystem::remove_all(dir);
 }
 
+// With --timing, the wall-clock fields are the only ones that differ between two runs of the same
+// seeds, and each of them says so in its name ("time" or "seconds"): dropping every such key
+// leaves the same JSON. The seeds run on the pool, so this also sees a result that depends on
+// which thread ran which seed.
+void drop_timing(nlohmann::json& j) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end();) {
+      if (it.key().find("time") != std::string::npos || it.key().find("seconds") != std::string::npos)
+        it = j.erase(it);
+      else
+        drop_timing(*it++);
+    }
+  } else if (j.is_array()) {
+    for (auto& v : j) drop_timing(v);
+  }
+}
+
+TEST(JsonDeterminism, LessonSeedsDifferOnlyInTheirTimingFields) {
+  const auto dir = armkin::test::test_temp_dir() / "determinism-timing";
+  const std::string args = "lesson --quick --seeds 3 --seed 5 --timing --no-render --json --out " + dir.string();
+  const RunResult a = run_armkin(args), b = run_armkin(args);
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  nlohmann::json ja = a.json(), jb = b.json();
+  EXPECT_TRUE(ja.contains("total_seconds"));
+  EXPECT_TRUE(ja.contains("seeds_seconds"));
+  EXPECT_EQ(ja.at("seeds"), 3);
+  drop_timing(ja);
+  drop_timing(jb);
+  EXPECT_EQ(ja.dump(), jb.dump());
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace armkin::test

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -49,10 +50,18 @@ void print_section(const Section& s, int k, int n) {
     return;
   }
   fmt::print("{}", s.terminal);
-  fmt::print("\n  {:<46} {:>22}  {:<24}\n", "lesson against ours", "lesson", "ours");
+  if (!s.setting.empty()) fmt::print("  setting: {}\n", s.setting.text());
+  if (!s.setting.damping_note.empty()) fmt::print("  damping_lambda: {}\n", s.setting.damping_note);
+  fmt::print("\n  {:<46} {:>22}  {:<24} {:<40}\n", "lesson against ours", "lesson", "ours", "our spread (p10 to p90)");
+  for (const auto& r : s.rows) {
+    std::string v = experiments::verdict_of(r);
+    if (r.compared && !r.agree && !r.by_design)
+      for (char& c : v) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));  // the eye finds it
+    fmt::print("  {:<46} {:>22}  {:<24} {:<40} {}\n", r.quantity, r.lesson, r.ours,
+               r.spread ? experiments::spread_text(*r.spread) : "", v);
+  }
   for (const auto& r : s.rows)
-    fmt::print("  {:<46} {:>22}  {:<24} {}\n", r.quantity, r.lesson, r.ours,
-               r.compared ? (r.agree ? "agrees" : "DIFFERS") : "");
+    if (!r.why.empty()) fmt::print("  {}: {}\n", r.quantity, r.why);
   if (s.why_shown()) fmt::print("  why: {}\n", s.why);
 }
 
@@ -66,7 +75,7 @@ int run_lesson(const Options& opt, experiments::Args& args) {
 
   experiments::LessonResult result;
   {
-    Progress progress(12);
+    Progress progress(experiments::kLessonSteps);
     config.on_step = [&progress](int, int, const std::string& command) { progress.step(command); };
     result = experiments::run_lesson(config);
   }
@@ -80,6 +89,7 @@ int run_lesson(const Options& opt, experiments::Args& args) {
     for (const auto& s : report.sections) seconds[s.command] = hundredths(s.seconds);
     results["seconds"] = seconds;
     results["total_seconds"] = hundredths(report.total_seconds);
+    results["seeds_seconds"] = hundredths(result.seeds_seconds);
     results["render_seconds"] = hundredths(built.render_seconds);
     results["cpu_seconds"] = hundredths(process_cpu_seconds());
     results["render_cpu_seconds"] = hundredths(built.render_cpu_seconds);
@@ -91,7 +101,8 @@ int run_lesson(const Options& opt, experiments::Args& args) {
     return 0;
   }
   fmt::print("armkin lesson: every experiment of \"Your kinematics meets theirs\", the lesson's figures beside ours\n");
-  fmt::print("  MuJoCo {}, model {}, seed {}{}\n", report.mujoco_version, report.model, config.seed,
+  fmt::print("  MuJoCo {}, model {}, seed {}, spreads over {} seeds ({} to {}){}\n", report.mujoco_version, report.model,
+             config.seed, result.seeds, config.seed, config.seed + static_cast<uint64_t>(result.seeds) - 1,
              config.quick ? ", --quick" : "");
   int k = 0;
   for (const auto& s : report.sections) print_section(s, ++k, static_cast<int>(report.sections.size()));

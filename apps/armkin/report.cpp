@@ -339,14 +339,36 @@ std::string ik_iterations_figure(const LessonResult& r) {
   return svg::histogram(h);
 }
 
-std::string kp_figure(const experiments::KpSweepResult& r) {
+// A figure's legend line for its section's setting: the solver and start of the commanded
+// solutions, and the one draw the figure shows.
+std::string figure_setting(const experiments::LessonSetting& s, uint64_t seed) {
+  std::string out = "method " + s.method + ", start " + s.start;
+  if (s.gravity_comp && *s.gravity_comp) out += ", gravity_comp on";
+  return out + ", seed " + std::to_string(seed);
+}
+
+// An unstable gain (the section's row says so: its poses do not settle) is no gap on the line: its
+// medians are drawn apart, grey markers only.
+std::string kp_figure(const experiments::KpSweepResult& r, const std::vector<Row>& rows, const std::string& setting) {
+  auto stable = [&rows](double kp) {
+    for (const auto& row : rows)
+      if (row.stable && std::abs(row.kp - kp) < 1e-9) return *row.stable;
+    return true;
+  };
   svg::LineChart c;
-  c.title = "Settle gap against servo gain";
+  c.title = "Settle gap against servo gain (" + setting + ")";
   c.x = axis("servo gain kp (N m/rad)", true);
   c.y = axis("gap between target and settled tip (m)", true);
   svg::Series fm = series("free space, median", "#0072B2"), fw = series("free space, worst", "#0072B2", true),
               cm = series("floor contact, median", "#D55E00"), cw = series("floor contact, worst", "#D55E00", true);
+  svg::Series unstable = series("unstable gain: medians of poses that did not settle either", "#8c959f");
+  unstable.line = false;
   for (const auto& row : r.rows) {
+    if (!stable(row.kp)) {
+      for (double v : {row.free.poses ? row.free.median_gap_m : NAN, row.contact.poses ? row.contact.median_gap_m : NAN})
+        unstable.x.push_back(row.kp), unstable.y.push_back(v);
+      continue;
+    }
     auto add = [&](svg::Series& se, double v) { se.x.push_back(row.kp), se.y.push_back(v); };
     add(fm, row.free.poses ? row.free.median_gap_m : NAN);
     add(fw, row.free.poses ? row.free.worst_gap_m : NAN);
@@ -354,14 +376,15 @@ std::string kp_figure(const experiments::KpSweepResult& r) {
     add(cw, row.contact.poses ? row.contact.worst_gap_m : NAN);
   }
   c.series = {fm, fw, cm, cw};
+  if (!unstable.x.empty()) c.series.push_back(unstable);
   c.vlines = {{experiments::lesson_figure(LessonFigureId::kKpModel).value, "model's kp"}};
   return svg::line_chart(c);
 }
 
-std::string settle_gaps_figure(const LessonResult& r) {
+std::string settle_gaps_figure(const LessonResult& r, const experiments::LessonSetting& setting) {
   using experiments::PoseGroup;
   svg::StripChart c;
-  c.title = "Settle gaps: free space against floor contact";
+  c.title = "Settle gaps (" + figure_setting(setting, r.seed) + ")";
   c.y = axis("gap between target and settled tip (m)", true);
   c.x_title = "pose group, after 2 s of physics";
   c.groups = {group("free (dls, at solution)", group_gaps(r.settle, PoseGroup::kFree), "#0072B2"),
@@ -439,13 +462,13 @@ void add_experiment(Section& s, const LessonResult& r, const ReportOptions& o, R
     plain(r.kp_sweep);
     s.figures.push_back(make_figure("kp-sweep.svg",
                                     "Free-space and floor-contact gaps, median and worst, against kp (log-log)",
-                                    kp_figure(r.kp_sweep)));
+                                    kp_figure(r.kp_sweep, s.rows, figure_setting(s.setting, r.seed))));
   } else if (c == "settle --gravity-comp") {
     plain(r.settle_gravity_comp);
     s.figures.push_back(make_figure("settle-gaps.svg",
                                     "Gap per pose on a log scale, with the quartiles and the median beside each "
                                     "group; without and with gravity compensation",
-                                    settle_gaps_figure(r)));
+                                    settle_gaps_figure(r, s.setting)));
   }
   s.terminal = fmt::to_string(table);
 }
@@ -461,6 +484,7 @@ Built build_report(const LessonResult& r, const ReportOptions& options) {
   b.report.mujoco_version = r.mujoco_version;
   b.report.seed = r.seed;
   b.report.quick = r.quick;
+  b.report.seeds = r.seeds;
   b.report.ladder = r.ladder;
   for (const auto& ls : r.sections) {
     Section s;

@@ -25,6 +25,9 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: now
 tr.agree td.verdict { color: #1a7f37; }
 tr.differ td.verdict { color: #bc4c00; font-weight: bold; }
 tr.differ td.ours { background: #fff1e5; }
+tr.design td.verdict { color: #57606a; }
+p.setting { color: #57606a; font-size: 14px; }
+p.note { font-size: 13px; color: #57606a; margin: .2em 0; }
 p.why { background: #fff8c5; border-left: 4px solid #d4a72c; padding: .4em .8em; }
 p.missing { color: #57606a; font-style: italic; }
 pre { background: #f6f8fa; border: 1px solid #d0d7de; padding: .7em; overflow-x: auto; font-size: 12px;
@@ -41,20 +44,40 @@ details summary { cursor: pointer; color: #0969da; }
 }
 )";
 
-std::string verdict(const Row& r) {
+std::string verdict(const Row& r) { return experiments::verdict_of(r); }
+std::string spread(const Row& r) { return r.spread ? experiments::spread_text(*r.spread) : ""; }
+// The row's class: agrees (or within our spread), differs (or outside it), by design.
+const char* row_class(const Row& r) {
+  if (r.by_design) return "design";
   if (!r.compared) return "";
-  return r.agree ? "agrees" : "differs";
+  return r.agree ? "agree" : "differ";
+}
+bool any_spread(const std::vector<Row>& rows) {
+  for (const auto& r : rows)
+    if (r.spread) return true;
+  return false;
+}
+// The rows' own whys ("differs by design", a floor under a gap), after the table.
+std::vector<std::pair<std::string, std::string>> row_whys(const std::vector<Row>& rows) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& r : rows)
+    if (!r.why.empty()) out.emplace_back(r.quantity, r.why);
+  return out;
 }
 
 std::string html_table(const std::vector<Row>& rows) {
-  std::string out = "<table>\n<tr><th>quantity</th><th>lesson</th><th>ours</th><th></th></tr>\n";
+  const bool spreads = any_spread(rows);
+  std::string out = std::string("<table>\n<tr><th>quantity</th><th>lesson</th><th>ours</th>") +
+                    (spreads ? "<th>our spread (p10 to p90)</th>" : "") + "<th></th></tr>\n";
   for (const auto& r : rows)
     out += fmt::format(
-        "<tr class=\"{}\"><td>{}</td><td class=\"num\">{}</td><td class=\"num ours\">{}</td>"
+        "<tr class=\"{}\"><td>{}</td><td class=\"num\">{}</td><td class=\"num ours\">{}</td>{}"
         "<td class=\"verdict\">{}</td></tr>\n",
-        r.compared ? (r.agree ? "agree" : "differ") : "", escape(r.quantity), escape(r.lesson), escape(r.ours),
-        verdict(r));
-  return out + "</table>\n";
+        row_class(r), escape(r.quantity), escape(r.lesson), escape(r.ours),
+        spreads ? "<td class=\"num\">" + escape(spread(r)) + "</td>" : "", verdict(r));
+  out += "</table>\n";
+  for (const auto& [q, why] : row_whys(rows)) out += "<p class=\"note\"><i>" + escape(q) + "</i>: " + escape(why) + "</p>\n";
+  return out;
 }
 
 std::string html_figure(const Figure& f) {
@@ -73,15 +96,26 @@ std::string md_cell(const std::string& s) {
 }
 
 std::string md_table(const std::vector<Row>& rows) {
-  std::string out = "| quantity | lesson | ours | |\n|---|---:|---:|---|\n";
-  for (const auto& r : rows)
-    out += fmt::format("| {} | {} | {} | {} |\n", md_cell(r.quantity), md_cell(r.lesson), md_cell(r.ours),
-                       r.compared && !r.agree ? "**differs**" : verdict(r));
+  const bool spreads = any_spread(rows);
+  std::string out = spreads ? "| quantity | lesson | ours | our spread (p10 to p90) | |\n|---|---:|---:|---:|---|\n"
+                            : "| quantity | lesson | ours | |\n|---|---:|---:|---|\n";
+  for (const auto& r : rows) {
+    const std::string v = verdict(r);
+    const std::string shown = r.compared && !r.agree && !r.by_design ? "**" + v + "**" : v;
+    out += spreads ? fmt::format("| {} | {} | {} | {} | {} |\n", md_cell(r.quantity), md_cell(r.lesson),
+                                 md_cell(r.ours), md_cell(spread(r)), shown)
+                   : fmt::format("| {} | {} | {} | {} |\n", md_cell(r.quantity), md_cell(r.lesson), md_cell(r.ours),
+                                 shown);
+  }
+  const auto whys = row_whys(rows);
+  if (!whys.empty()) out += "\n";
+  for (const auto& [q, why] : whys) out += "- _" + q + "_: " + why + "\n";
   return out;
 }
 
 std::string header_line(const Report& r) {
-  return fmt::format("MuJoCo {} · model {} · seed {}{} · {:.1f} s on this machine", r.mujoco_version, r.model, r.seed,
+  return fmt::format("MuJoCo {} · model {} · seed {} · spreads over {} seeds ({} to {}){} · {:.1f} s on this machine",
+                     r.mujoco_version, r.model, r.seed, r.seeds, r.seed, r.seed + static_cast<uint64_t>(r.seeds) - 1,
                      r.quick ? " · --quick (small counts, for tests)" : "", r.total_seconds);
 }
 
@@ -116,7 +150,10 @@ std::string render_html(const Report& r) {
       out += "<p class=\"missing\">This build of armkin does not include this experiment yet.</p>\n</section>\n";
       continue;
     }
+    if (!s.setting.empty()) out += "<p class=\"setting\"><b>Setting:</b> " + escape(s.setting.text()) + "</p>\n";
     out += "<p>" + escape(s.explanation) + "</p>\n";
+    if (!s.setting.damping_note.empty())
+      out += "<p class=\"setting\">damping_lambda: " + escape(s.setting.damping_note) + "</p>\n";
     out += html_table(s.rows);
     if (s.why_shown())
       out += std::string("<p class=\"why\"><b>") + (s.differs() ? "Why we differ:" : "How we compare:") + "</b> " +
@@ -152,7 +189,10 @@ std::string render_markdown(const Report& r) {
       out += "_This build of armkin does not include this experiment yet._\n\n";
       continue;
     }
-    out += s.explanation + "\n\n" + md_table(s.rows) + "\n";
+    if (!s.setting.empty()) out += "_Setting: " + s.setting.text() + "_\n\n";
+    out += s.explanation + "\n\n";
+    if (!s.setting.damping_note.empty()) out += "damping_lambda: " + s.setting.damping_note + "\n\n";
+    out += md_table(s.rows) + "\n";
     if (s.why_shown()) out += std::string(s.differs() ? "**Why we differ:** " : "**How we compare:** ") + s.why + "\n\n";
     for (const auto& f : s.figures) out += "![" + f.caption + "](" + f.file + ")\n\n";
     out += fmt::format("<details><summary>terminal output ({:.1f} s)</summary>\n\n```text\n{}```\n\n</details>\n\n",

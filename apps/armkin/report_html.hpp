@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "armkin/experiments/lesson.hpp"
@@ -34,6 +35,7 @@ struct Section : experiments::LessonSection {
 struct Report {
   std::string model, mujoco_version;
   uint64_t seed = 1;
+  int seeds = 1;  // the spreads' (LessonResult::seeds)
   bool quick = false;
   double total_seconds = 0;
   std::vector<Row> ladder;      // the error ladder as a table

@@ -71,6 +71,7 @@ struct IkBatchConfig {
   IkMethod method = IkMethod::kDefault;
   bool usable = false;
   std::string floor = "floor";
+  std::optional<double> lambda;  // dls: the damping instead of the preset's (the lesson's lambda row)
 };
 
 struct IkBatchResult {

@@ -101,7 +101,8 @@ IkBatchResult run_ik_batch(const IkBatchConfig& config) {
   IkBatchResult r;
   r.run = run_info(arm.model_path, chain, RunInfo::Items::kTargets, config.targets, config.seed);
   r.method = config.method;
-  const IkOptions base = IkOptions::preset(config.method);
+  IkOptions base = IkOptions::preset(config.method);
+  if (config.lambda) base.lambda = *config.lambda;
   r.tolerance_m = base.tolerance;
 
   std::vector<double> q_source;

@@ -86,6 +86,7 @@ const char* to_string(LessonRule rule) {
     case LessonRule::kDecade: return "within a factor, log scale";
     case LessonRule::kAtMost: return "at most";
     case LessonRule::kWithin: return "within";
+    case LessonRule::kSpread: return "within our spread";
   }
   return "?";
 }
@@ -141,6 +142,73 @@ LessonRow rounding_to(std::string quantity, LessonFigureId id, double ours, std:
   r.tolerance = fig(Id::kRoundingLevel);
   r.agree = ours <= r.tolerance;
   return r;
+}
+
+}  // namespace armkin::experiments
+
+// ---- our spread over seeds ----------------------------------------------------------------------
+
+namespace armkin::experiments {
+
+namespace {
+// The p-quantile of sorted values, linear between order statistics (position p * (n - 1)).
+double quantile(const std::vector<double>& sorted, double p) {
+  const double at = p * static_cast<double>(sorted.size() - 1);
+  const size_t i = static_cast<size_t>(std::floor(at));
+  if (i + 1 >= sorted.size()) return sorted.back();
+  return sorted[i] + (at - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
+}
+}  // namespace
+
+Spread spread_of(std::vector<double> values, std::string unit) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }), values.end());
+  if (values.empty()) throw std::invalid_argument("spread_of: no finite value");
+  std::sort(values.begin(), values.end());
+  return {static_cast<int>(values.size()), quantile(values, 0.5), quantile(values, 0.1), quantile(values, 0.9),
+          std::move(unit)};
+}
+
+bool within_spread(const Spread& s, double low, double high) { return low <= s.p90 && high >= s.p10; }
+
+std::string verdict_of(const LessonRow& r) {
+  if (r.by_design) return kByDesign;
+  if (r.spread && r.rule == LessonRule::kSpread) return within_spread(*r.spread, r.lesson_low, r.lesson_high) ? kWithinSpread : kOutsideSpread;
+  if (!r.compared) return "";
+  return r.agree ? "agrees" : "differs";
+}
+
+LessonRow with_spread(LessonRow row, double low, double high, const std::vector<double>& per_seed, std::string unit) {
+  bool any = false;
+  for (double v : per_seed) any = any || std::isfinite(v);
+  if (!any) return row;  // no seed measured it (e.g. no floor contact at all): the row's own rule
+  row.spread = spread_of(per_seed, std::move(unit));
+  row.lesson_low = low;
+  row.lesson_high = high;
+  if (!std::isnan(low) && !std::isnan(high)) {  // NaN: the lesson gives no figure, ours alone
+    row.compared = true;
+    row.rule = LessonRule::kSpread;
+    row.agree = within_spread(*row.spread, low, high);
+  }
+  return row;
+}
+
+LessonRow by_design(LessonRow row, std::string why) {
+  row.by_design = true;
+  row.compared = true;
+  row.agree = false;
+  row.why = std::move(why);
+  return row;
+}
+
+std::string spread_text(const Spread& s) {
+  auto one = [&](double v) {
+    if (s.unit == "m") return metres(v);
+    if (s.unit == "share") return format_number("%.0f %%", 100 * v);
+    if (s.unit == "fraction") return format_number("%+.0f %%", 100 * v);
+    return format_g(v);
+  };
+  return one(s.p10) + " to " + one(s.p90) + " (median " + one(s.median) + ", " + std::to_string(s.seeds) +
+         (s.seeds == 1 ? " seed)" : " seeds)");
 }
 
 }  // namespace armkin::experiments

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,8 +72,20 @@ enum class LessonRule {
   kDecade,    // |log10(ours / figure)| <= log10(tolerance)
   kAtMost,    // ours <= figure
   kWithin,    // |ours - figure| < tolerance
+  kSpread,    // the lesson's figure (or range) against our spread over seeds (spread_verdict)
 };
 const char* to_string(LessonRule rule);
+
+// Our figure over several seeds (seeds = seed, seed + 1, ...): its median and its 10th and 90th
+// percentiles (linear between order statistics, numpy's default), in `unit`.
+struct Spread {
+  int seeds = 0;
+  double median = NAN, p10 = NAN, p90 = NAN;
+  std::string unit;  // "m", "share" (of the commanded poses or the targets), "iterations", "fraction"
+};
+// The spread of the finite values (NaN ones, e.g. an empty group's median, are left out; seeds
+// counts the values kept). Throws std::invalid_argument when none is finite.
+Spread spread_of(std::vector<double> values, std::string unit);
 
 // One row of a "lesson against ours" table.
 struct LessonRow {
@@ -85,7 +98,46 @@ struct LessonRow {
   double figure = NAN;     // the lesson's figure, in the unit of `value` (for kShare: the expected count)
   double value = NAN;      // ours
   double tolerance = NAN;  // as the rule reads it
+  // Over seeds (kSpread): ours for --seed in `ours`, the spread over every seed here, and the
+  // lesson's figure in the spread's unit as [lesson_low, lesson_high] (a point: both the same;
+  // a direction such as "shrinks by 30 % at least": a half-line).
+  std::optional<Spread> spread{};
+  double lesson_low = NAN, lesson_high = NAN;
+  // The setting differs from the lesson's on purpose (e.g. armkin's default solver): no verdict
+  // of agreement, and `why` says what differs.
+  bool by_design = false;
+  std::string why{};
+  // A kp-sweep row: its gain, N m/rad, the share of the commanded poses that did not settle
+  // (over every seed of the sweep) and whether the gain counts as stable (stable_gain).
+  double kp = NAN;
+  double unsettled_share = NAN;
+  std::optional<bool> stable{};
 };
+
+// A gain at which more than a quarter of the commanded poses do not settle is unstable: the servo
+// oscillates at the timestep, and its gap is no gap.
+inline constexpr double kUnstableShare = 0.25;
+inline bool stable_gain(double unsettled_share) { return unsettled_share <= kUnstableShare; }
+
+// The verdict words of a row, the one rule every face prints:
+//   - "differs by design" when the setting differs on purpose (by_design, with its why);
+//   - with a spread: "within our spread" when the lesson's figure lies in [p10, p90] of ours
+//     (a range: when it meets [p10, p90]), else "outside our spread";
+//   - a figure that does not depend on the draw (no spread): "agrees" or "differs", by its rule;
+//   - nothing compared: "" (JSON null).
+std::string verdict_of(const LessonRow& r);
+inline constexpr const char* kWithinSpread = "within our spread";
+inline constexpr const char* kOutsideSpread = "outside our spread";
+inline constexpr const char* kByDesign = "differs by design";
+// The rule itself: [low, high] meets [p10, p90].
+bool within_spread(const Spread& s, double low, double high);
+// row (its quantity, lesson and ours texts) compared by the spread of per_seed (ours for each
+// seed, --seed first) against the lesson's [low, high], in unit.
+LessonRow with_spread(LessonRow row, double low, double high, const std::vector<double>& per_seed, std::string unit);
+// The same row marked "differs by design", with why (the spread kept when given).
+LessonRow by_design(LessonRow row, std::string why);
+// The spread as the tables print it: "0.19 to 0.26 mm (median 0.22 mm, 20 seeds)".
+std::string spread_text(const Spread& s);
 
 // ---- the comparison rules (src/experiments/lesson/figures.cpp) ---------------------------------
 
