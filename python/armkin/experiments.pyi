@@ -189,6 +189,7 @@ def lesson(
     model: Model = None,
     seed: int = 1,
     quick: bool = False,
+    seeds: Optional[int] = None,
 ) -> dict[str, Any]:
     """`armkin lesson`: every experiment of the lesson, the lesson's figures beside ours."""
 # --- end of the generated stubs ---

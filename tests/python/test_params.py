@@ -147,13 +147,18 @@ def test_lesson_is_the_cli_json(tmp_path):
     # Python returns what `armkin lesson --no-render --json` prints: the rows, verdicts, ladder and
     # every experiment's JSON (the CLI also writes the report folder).
     code, out, err = run_cli("lesson", "--quick", "--no-render", "--json", "--model", SO101, "--seed", "3",
-                             "--out", str(tmp_path / "report"))
+                             "--seeds", "2", "--out", str(tmp_path / "report"))
     assert code == 0, err
-    got = ex.lesson(model=SO101, seed=3, quick=True)
+    got = ex.lesson(model=SO101, seed=3, quick=True, seeds=2)
     cli = json.loads(out)
     assert json.dumps(got, sort_keys=False) == json.dumps(cli, sort_keys=False)
     assert got["experiments"]["ik"]["targets"] > 0 and got["ladder"], got.keys()
-    assert got["pictures"] == [] and got["seed"] == 3
+    assert got["pictures"] == [] and got["seed"] == 3 and got["seeds"] == 2
+    # The verdicts, as every face prints them: a spread over the 2 seeds on the settle rows.
+    settle = next(s for s in got["sections"] if s["id"] == "settle")
+    assert settle["setting"]["method"] == "dls" and settle["setting"]["seeds"] == 2
+    spread = next(r["spread"] for r in settle["rows"] if r["quantity"] == "floor contact, median gap")
+    assert spread["seeds"] == 2 and spread["p10"] <= spread["median"] <= spread["p90"]
 
 
 # The keys `armkin bench` adds from the Pinocchio peer's own process (apps/armkin/cmd_bench.cpp).
