@@ -625,9 +625,9 @@ void run_physics(const LessonConfig& config, const Counts& n, Steps& steps, Less
           const double u = share(unsettled, solved);
           const bool stable = stable_gain(u);
           const std::string text =
-              stable ? "free " + metres(row.free.median_gap_m) + ", floor " + metres(row.contact.median_gap_m) + " (medians)"
+              stable ? metres(row.free.median_gap_m) + " (floor contact " + metres(row.contact.median_gap_m) + ")"
                      : "unstable (the servo oscillates at the timestep " + format_g(timestep) + " s)";
-          LessonRow g = ours_only("kp " + num(row.kp), text);
+          LessonRow g = ours_only("kp " + num(row.kp) + ", free-space median gap", text);
           g.kp = row.kp;
           g.unsettled_share = u;
           g.stable = stable;
