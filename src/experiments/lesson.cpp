@@ -400,7 +400,8 @@ void run_ik(const LessonConfig& config, const Counts& n, Steps& steps, LessonRes
     auto solved = per_seed(seeds, N, [&](R x) { return share(get(x).solved, get(x).run.count); });
     auto its = per_seed(seeds, N, [&](R x) { return get(x).median_iterations; });
     auto res = per_seed(seeds, N, [&](R x) { return get(x).median_residual_m; });
-    s.rows.push_back(spread_share(prefix + "targets solved", Id::kIkSolved, Id::kIkTargets, r.solved, r.run.count, solved));
+    LessonRow sv = spread_share(prefix + "targets solved", Id::kIkSolved, Id::kIkTargets, r.solved, r.run.count, solved);
+    s.rows.push_back(design ? by_design(sv, design_why) : sv);
     LessonRow it = spread_figure(compare_to(prefix + "median iterations", Id::kIkMedianIterations, r.median_iterations,
                                             num(fig(Id::kIkMedianIterations)), num(r.median_iterations)),
                                  Id::kIkMedianIterations, its, "iterations");
@@ -427,7 +428,8 @@ void run_ik(const LessonConfig& config, const Counts& n, Steps& steps, LessonRes
         s.rows.push_back(ours_only("targets", std::to_string(r.run.count), num(fig(Id::kIkTargets))));
         s.rows.push_back(ours_only("tolerance", sci(r.tolerance_m, 0) + " m", "0.1 mm"));
         ik_rows(s, r, [](R x) -> const IkBatchResult& { return x.ik; }, "", true,
-                "armkin's default solver, not the lesson's: it converges quadratically and polishes to 1e-9 m");
+                "armkin's default solver, not the lesson's: it converges quadratically, polishes to 1e-9 m and "
+                "restarts from a table of seeds, so it solves every reachable target");
         s.rows.push_back(below_row(r));
         s.why = "our default solver is not the lesson's: it converges quadratically and polishes to 1e-9 m, so it "
                 "needs fewer iterations and leaves a far smaller residual (ik --method dls below is the lesson's "
