@@ -3,11 +3,13 @@
 
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <system_error>
 
 #include "armkin/error.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
+#include "load_xml.hpp"
 #include "armkin/mujoco/version.hpp"
 
 namespace armkin::mj {
@@ -40,6 +42,12 @@ std::string default_model_path() {
                    exe.parent_path().string() + "); give a model file");
 }
 
+mjModel* load_xml(const char* path, char* error, int error_size) {
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  return mj_loadXML(path, nullptr, error, error_size);
+}
+
 ModelPtr load_model(const std::string& path) {
   check_linked_version();  // a library user's start-up: one MuJoCo's headers, another's library
   namespace fs = std::filesystem;
@@ -47,7 +55,7 @@ ModelPtr load_model(const std::string& path) {
   if (!fs::exists(path, ec)) throw InputError("model file '" + path + "' not found");
   if (!fs::is_regular_file(path, ec)) throw InputError("model path '" + path + "' is not a file");
   char error[1000] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  mjModel* m = load_xml(path.c_str(), error, sizeof(error));
   if (!m) {
     std::string msg = error;
     for (char& c : msg)

@@ -1,6 +1,7 @@
 // Editing MJCF and URDF files as users have them (the model-I/O layer's document, src/core/model_xml.hpp),
 // then compiling them.
 #include "armkin/mujoco/model_file.hpp"
+#include "load_xml.hpp"
 
 #include <mujoco/mujoco.h>
 #include <tinyxml2.h>
@@ -573,14 +574,14 @@ ModelPtr compile_prepared(const PreparedModel& prepared) {
     throw InputError("MuJoCo rejected model '" + prepared.path + "'" + where + ": " + one_line(error));
   };
   if (prepared.xml.empty()) {
-    mjModel* m = mj_loadXML(prepared.path.c_str(), nullptr, error, sizeof(error));
+    mjModel* m = load_xml(prepared.path.c_str(), error, sizeof(error));
     if (!m) reject("");
     return ModelPtr(m);
   }
   TempDir tmp;
   const fs::path file = tmp.path() / (prepared.format == ModelFormat::kUrdf ? "model.urdf" : "model.xml");
   write_output_file(file, prepared.xml, "the edited model");
-  mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof(error));
+  mjModel* m = load_xml(file.c_str(), error, sizeof(error));
   if (!m) {
     if (user_lines(prepared, error, sizeof(error))) reject("");
     reject(" (after armkin's edits for " + format_name(prepared.format) + ")");
