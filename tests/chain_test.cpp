@@ -299,5 +299,26 @@ TEST(ExtractChain, FingerprintTellsChainsApart) {
   EXPECT_NE(fingerprint(c), fingerprint(swap_link_offsets(c, 0, 1)));
 }
 
+// The loads in columns (what the inverse dynamics' vector pass reads) are the loads, frame by
+// frame, the padding zero; a changed copy carries them.
+TEST(ExtractChain, LoadColumnsAreTheLoads) {
+  const mj::ModelPtr so101 = mj::load_model(test::embedded_so101());
+  const Chain chain = extract_chain(mj::kinematic_arrays(so101.get()), {});
+  std::vector<LinkOffset> offsets;
+  for (int i = 0; i < chain.num_link_offsets(); ++i) offsets.push_back(chain.link_offset(i));
+  for (const Chain& c : {chain, with_link_offsets(chain, offsets)}) {
+    const size_t nf = c.frames().size(), stride = c.quarter_turns().size();
+    ASSERT_EQ(c.load_columns().size(), Chain::kLoadColumns * stride);
+    for (size_t k = 0; k < stride; ++k) {
+      const LinkInertia L = k < nf ? c.inertias()[k] : LinkInertia{};
+      const auto at = [&](int f) { return c.load_columns()[f * stride + k]; };
+      EXPECT_EQ(at(Chain::kLoadMass), L.mass) << k;
+      for (int i = 0; i < 3; ++i) EXPECT_EQ(at(Chain::kLoadCom + i), L.com[i]) << k;
+      for (int i = 0; i < 9; ++i) EXPECT_EQ(at(Chain::kLoadInertia + i), L.inertia[i]) << k;
+    }
+    EXPECT_GT(c.load_columns()[Chain::kLoadMass * stride], 0);
+  }
+}
+
 }  // namespace
 }  // namespace armkin

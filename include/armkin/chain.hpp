@@ -297,6 +297,11 @@ class Chain {
   const std::vector<LinkInertia>& inertias() const { return inertias_; }
   const Vec3& gravity() const { return gravity_; }
   const std::vector<double>& armature() const { return armature_; }
+  // The loads again, in columns for the inverse dynamics' vector pass over the frames: field f
+  // (kLoadMass, kLoadCom + i, kLoadInertia + 3 i + j) of frame k at load_columns()[f * stride + k],
+  // stride = the frames rounded up to 8 (quarter_turns().size()); the padding zero.
+  enum LoadColumn : int { kLoadMass = 0, kLoadCom = 1, kLoadInertia = 4, kLoadColumns = 13 };
+  const std::vector<double>& load_columns() const { return load_columns_; }
 
  private:
   friend Chain extract_chain(const KinematicArrays& model, const ChainSpec& spec);
@@ -306,7 +311,7 @@ class Chain {
   void build_joint_frames();
   void place_geoms(const KinematicArrays& m);
   void place_inertias(const KinematicArrays& m);
-  void sum_loads();  // LinkInertia::subtree_mass and first_moment, after the frames and loads
+  void sum_loads();  // LinkInertia::subtree_mass and first_moment, load_columns_: after the frames and loads
   struct Placement;
   Placement placement(const KinematicArrays& m) const;
 
@@ -325,6 +330,7 @@ class Chain {
   MujocoArithmetic mujoco_arithmetic_ = MujocoArithmetic::kV2;
   bool has_inertia_ = false;
   std::vector<LinkInertia> inertias_;
+  std::vector<double> load_columns_;  // inertias_ in columns (sum_loads)
   Vec3 gravity_{};
   std::vector<double> armature_;
 };

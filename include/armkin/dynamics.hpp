@@ -17,18 +17,21 @@
 namespace armkin {
 
 // Workspace for one chain, sized in the constructor and never reallocated: per joint frame k,
-// its origin in its parent frame (p_PJ, written by inverse_dynamics), and its angular velocity
-// and acceleration and its origin's linear acceleration, each in J_k's own axes (at rest,
-// gravity_torques writes only a). Then each frame's motion value and its sine and cosine (the FK
-// kernel's).
+// its origin in its parent frame (p_PJ, written by inverse_dynamics), and, at rest
+// (gravity_torques), its origin's linear acceleration a in J_k's axes. inverse_dynamics keeps its
+// per-frame values in columns (value v of frame k at columns[v * stride + k], stride the frames
+// rounded up to 8, the padding zero and unread): J_k's angular velocity (rad/s), acceleration
+// (rad/s^2) and its origin's linear acceleration (m/s^2, gravity included: the base accelerates
+// up by -g), each in J_k's axes, then the load's force (N) and moment about J_k's origin (N m).
+// Then each frame's motion value and its sine and cosine (the FK kernel's).
 struct DynamicsWorkspace {
   explicit DynamicsWorkspace(const Chain& chain);
-  bool fits(const Chain& chain) const { return chain_shape_ == chain.shape() && w.size() == chain.frames().size(); }
+  bool fits(const Chain& chain) const { return chain_shape_ == chain.shape() && p_PJ.size() == chain.frames().size(); }
 
+  enum Column : int { kW = 0, kDw = 3, kA = 6, kForce = 9, kMoment = 12, kColumns = 15 };
   std::vector<Vec3> p_PJ;   // (frames) m
-  std::vector<Vec3> w;      // (frames) rad/s
-  std::vector<Vec3> dw;     // (frames) rad/s^2
-  std::vector<Vec3> a;      // (frames) m/s^2, gravity included (the base accelerates up by -g)
+  std::vector<Vec3> a;      // (frames) m/s^2, at rest
+  std::vector<double> columns;  // (kColumns x stride)
   std::vector<double> x, sin_x, cos_x;  // (frames rounded up to 8) rad or m; the padding unread
 
  private:

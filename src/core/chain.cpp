@@ -346,6 +346,14 @@ void Chain::sum_loads() {
     later += L.mass;
     L.subtree_mass = later;
   }
+  const size_t stride = (inertias_.size() + 7) / 8 * 8;
+  load_columns_.assign(kLoadColumns * stride, 0.0);
+  for (size_t k = 0; k < inertias_.size(); ++k) {
+    const LinkInertia& L = inertias_[k];
+    load_columns_[kLoadMass * stride + k] = L.mass;
+    for (int i = 0; i < 3; ++i) load_columns_[(kLoadCom + i) * stride + k] = L.com[i];
+    for (int i = 0; i < 9; ++i) load_columns_[(kLoadInertia + i) * stride + k] = L.inertia[i];
+  }
 }
 
 void Chain::build_joint_frames() {

@@ -4,14 +4,14 @@
 
 #include "armkin/error.hpp"
 #include "motions.hpp"
+#include "trig.hpp"
 
 namespace armkin {
 
 DynamicsWorkspace::DynamicsWorkspace(const Chain& chain)
     : p_PJ(chain.frames().size()),
-      w(chain.frames().size()),
-      dw(chain.frames().size()),
       a(chain.frames().size()),
+      columns(kColumns * chain.quarter_turns().size()),
       x(chain.quarter_turns().size()),
       sin_x(chain.quarter_turns().size()),
       cos_x(chain.quarter_turns().size()),
@@ -21,7 +21,9 @@ namespace {
 
 #if defined(__GNUC__)
 #define ARMKIN_DYN_INLINE inline __attribute__((always_inline))
+#define ARMKIN_DYN_LAMBDA_INLINE __attribute__((always_inline))
 #else
+#define ARMKIN_DYN_LAMBDA_INLINE
 #define ARMKIN_DYN_INLINE inline
 #endif
 
@@ -59,7 +61,17 @@ Form form_of(const JointFrame& fr) {
   }
 }
 
-template <Form kForm, bool kTurns>
+// A signed permutation's columns, as a template argument: column j of F.R is signed unit vector
+// kColumns[kPerm][j], so that the entries are picked in registers, not through an index.
+constexpr int kPermColumns[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+
+int perm_of(const FixedTransform& F) {
+  for (int i = 0; i < 6; ++i)
+    if (F.column[0] == kPermColumns[i][0] && F.column[1] == kPermColumns[i][1]) return i;
+  return 0;
+}
+
+template <Form kForm, bool kTurns, int kPerm = 0>
 struct Rotation {
   const FixedTransform& F;
   double c, s;
@@ -73,7 +85,7 @@ struct Rotation {
     } else if constexpr (kForm == Form::kAboutX) {
       u = {v[0], R[4] * v[1] + R[7] * v[2], R[5] * v[1] + R[8] * v[2]};
     } else if constexpr (kForm == Form::kPermutation) {
-      for (int j = 0; j < 3; ++j) u[j] = F.sign[j] * v[F.column[j]];
+      for (int j = 0; j < 3; ++j) u[j] = F.sign[j] * v[kPermColumns[kPerm][j]];
     } else {
       u = rotate_transposed(R, v);
     }
@@ -92,7 +104,7 @@ struct Rotation {
       return {u[0], R[4] * u[1] + R[5] * u[2], R[7] * u[1] + R[8] * u[2]};
     } else if constexpr (kForm == Form::kPermutation) {
       Vec3 v;
-      for (int j = 0; j < 3; ++j) v[F.column[j]] = F.sign[j] * u[j];
+      for (int j = 0; j < 3; ++j) v[kPermColumns[kPerm][j]] = F.sign[j] * u[j];
       return v;
     } else {
       return rotate(R, u);
@@ -101,6 +113,17 @@ struct Rotation {
 };
 
 // Calls body(rotation) with frame k's rotation in its form.
+template <bool kTurns, class Body>
+ARMKIN_DYN_INLINE void with_permutation(const JointFrame& fr, double c, double s, Body&& body) {
+  switch (perm_of(fr.F)) {
+    case 0: return body(Rotation<Form::kPermutation, kTurns, 0>{fr.F, c, s});
+    case 1: return body(Rotation<Form::kPermutation, kTurns, 1>{fr.F, c, s});
+    case 2: return body(Rotation<Form::kPermutation, kTurns, 2>{fr.F, c, s});
+    case 3: return body(Rotation<Form::kPermutation, kTurns, 3>{fr.F, c, s});
+    case 4: return body(Rotation<Form::kPermutation, kTurns, 4>{fr.F, c, s});
+    default: return body(Rotation<Form::kPermutation, kTurns, 5>{fr.F, c, s});
+  }
+}
 template <class Body>
 ARMKIN_DYN_INLINE void with_rotation(const JointFrame& fr, double c, double s, Body&& body) {
   const bool turns = fr.coord >= 0 && !fr.slide;
@@ -110,23 +133,72 @@ ARMKIN_DYN_INLINE void with_rotation(const JointFrame& fr, double c, double s, B
     case Form::kAboutX:
       return turns ? body(Rotation<Form::kAboutX, true>{fr.F, c, s}) : body(Rotation<Form::kAboutX, false>{fr.F, c, s});
     case Form::kPermutation:
-      return turns ? body(Rotation<Form::kPermutation, true>{fr.F, c, s})
-                   : body(Rotation<Form::kPermutation, false>{fr.F, c, s});
+      return turns ? with_permutation<true>(fr, c, s, body) : with_permutation<false>(fr, c, s, body);
     case Form::kGeneral:
       return turns ? body(Rotation<Form::kGeneral, true>{fr.F, c, s}) : body(Rotation<Form::kGeneral, false>{fr.F, c, s});
+  }
+}
+
+template <class V>
+ARMKIN_DYN_INLINE V load_lanes(const double* p) {
+  V v;
+  __builtin_memcpy(&v, p, sizeof(V));
+  return v;
+}
+template <class V>
+ARMKIN_DYN_INLINE void store_lanes(double* p, const V& v) {
+  using Unaligned __attribute__((aligned(8))) = V;  // one unaligned store, not a copy through the stack
+  *reinterpret_cast<Unaligned*>(p) = v;
+}
+
+// Each load's force and moment, for as many frames at once as V has lanes (none of it depends on
+// the next frame's): the force m a_c at the load's centre, and about J_k's origin the moment
+// I dw + w x I w + c x m a_c. Lane by lane the same IEEE operations as one frame's, in the same
+// order. The frames are padded to 8 in both column sets, so whole vectors are read and written.
+template <class V, int kStride>
+ARMKIN_DYN_INLINE void load_forces(const double* loads, double* col, int runtime_stride, int nf) {
+  const int stride = kStride > 0 ? kStride : runtime_stride;
+  using W = DynamicsWorkspace;
+  constexpr int kLanes = sizeof(V) / sizeof(double);
+  for (int k = 0; k < nf; k += kLanes) {
+    const auto at = [&](const double* base, int v) { return load_lanes<V>(base + v * stride + k); };
+    const Vec3T<V> w{at(col, W::kW), at(col, W::kW + 1), at(col, W::kW + 2)};
+    const Vec3T<V> dw{at(col, W::kDw), at(col, W::kDw + 1), at(col, W::kDw + 2)};
+    const Vec3T<V> a{at(col, W::kA), at(col, W::kA + 1), at(col, W::kA + 2)};
+    const V m = at(loads, Chain::kLoadMass);
+    const Vec3T<V> com{at(loads, Chain::kLoadCom), at(loads, Chain::kLoadCom + 1), at(loads, Chain::kLoadCom + 2)};
+    Mat3T<V> I;
+    for (int i = 0; i < 9; ++i) I[i] = at(loads, Chain::kLoadInertia + i);
+    const Vec3T<V> a_c = add(a, add(cross(dw, com), cross(w, cross(w, com))));
+    const Vec3T<V> F{a_c[0] * m, a_c[1] * m, a_c[2] * m};
+    const Vec3T<V> N = add(rotate(I, dw), cross(w, rotate(I, w)));
+    const Vec3T<V> n = add(N, cross(com, F));
+    for (int i = 0; i < 3; ++i) {
+      store_lanes(col + (W::kForce + i) * stride + k, F[i]);
+      store_lanes(col + (W::kMoment + i) * stride + k, n[i]);
+    }
   }
 }
 
 // Each joint frame J_k in its parent P (the previous joint frame, the world for k = 0) is
 // F_k M_k(q): the fixed transform, then the turn about, or the move along, J_k's z axis, by the
 // FK kernel's own motions (the same sines and cosines). A forward pass carries velocities and
-// accelerations out along the chain in each frame's own axes, a backward pass sums the forces each
-// frame's subtree needs, and each coordinate's generalized force is the z component of its
-// frame's moment (hinge) or force (slide).
+// accelerations out along the chain in each frame's own axes, a vector pass over the frames makes
+// each load's force and moment (load_forces), a backward pass sums them over each frame's subtree,
+// and each coordinate's generalized force is the z component of its frame's moment (hinge) or
+// force (slide).
+template <class V, int kStride>
 ARMKIN_DYN_INLINE void rne_moving_kernel(const Chain& chain, DynamicsWorkspace& ws, const double* qd, const double* qdd, double* tau) {
+  using W = DynamicsWorkspace;
   const JointFrame* frames = chain.frames().data();
-  const LinkInertia* loads = chain.inertias().data();
   const int nf = static_cast<int>(chain.frames().size());
+  const int stride = kStride > 0 ? kStride : static_cast<int>(ws.x.size());
+  double* col = ws.columns.data();
+  const auto put_column = [&](int v, int k, const Vec3& u) {
+    col[v * stride + k] = u[0];
+    col[(v + 1) * stride + k] = u[1];
+    col[(v + 2) * stride + k] = u[2];
+  };
   const Vec3& g = chain.gravity();
   Vec3 w_P{}, dw_P{}, a_P{-g[0], -g[1], -g[2]};
   for (int k = 0; k < nf; ++k) {
@@ -140,7 +212,7 @@ ARMKIN_DYN_INLINE void rne_moving_kernel(const Chain& chain, DynamicsWorkspace& 
     // The origin's acceleration, carried rigidly from P, then in J_k's axes.
     const Vec3 a_O = add(a_P, add(cross(dw_P, p), cross(w_P, cross(w_P, p))));
     Vec3 w_J, dw_J, a_J;
-    with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) {
+    with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) ARMKIN_DYN_LAMBDA_INLINE {
       w_J = R.to_child(w_P);
       dw_J = R.to_child(dw_P);
       a_J = R.to_child(a_O);
@@ -152,28 +224,24 @@ ARMKIN_DYN_INLINE void rne_moving_kernel(const Chain& chain, DynamicsWorkspace& 
       dw_J = {dw_J[0] + w_J[1] * v, dw_J[1] - w_J[0] * v, dw_J[2] + acc};
       w_J[2] += v;
     }
-    put(ws.w[k], w_J);
-    put(ws.dw[k], dw_J);
-    put(ws.a[k], a_J);
+    put_column(W::kW, k, w_J);
+    put_column(W::kDw, k, dw_J);
+    put_column(W::kA, k, a_J);
     put(w_P, w_J);
     put(dw_P, dw_J);
     put(a_P, a_J);
   }
+  load_forces<V, kStride>(chain.load_columns().data(), col, stride, nf);
   Vec3 f_child{}, n_child{};  // the subtree after frame k, in J_k's axes, the moment about J_k's origin
   for (int k = nf - 1; k >= 0; --k) {
-    const LinkInertia& L = loads[k];
-    const Vec3& w = ws.w[k];
-    const Vec3& dw = ws.dw[k];
-    // The load's centre: m a_c; about it, I dw + w x I w.
-    const Vec3 a_c = add(ws.a[k], add(cross(dw, L.com), cross(w, cross(w, L.com))));
-    const Vec3 F = scaled(a_c, L.mass);
-    const Vec3 N = add(rotate(L.inertia, dw), cross(w, rotate(L.inertia, w)));
+    const Vec3 F{col[W::kForce * stride + k], col[(W::kForce + 1) * stride + k], col[(W::kForce + 2) * stride + k]};
+    const Vec3 N{col[W::kMoment * stride + k], col[(W::kMoment + 1) * stride + k], col[(W::kMoment + 2) * stride + k]};
     const Vec3 f = add(F, f_child);
-    const Vec3 n = add(add(N, cross(L.com, F)), n_child);
+    const Vec3 n = add(N, n_child);
     const JointFrame& fr = frames[k];
     if (fr.coord >= 0) tau[fr.coord] = fr.slide ? f[2] : n[2];
     // Into the parent's axes, the moment about the parent's origin.
-    with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) {
+    with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) ARMKIN_DYN_LAMBDA_INLINE {
       f_child = R.to_parent(f);
       n_child = add(R.to_parent(n), cross(ws.p_PJ[k], f_child));
     });
@@ -192,7 +260,7 @@ void rne_gravity(const Chain& chain, DynamicsWorkspace& ws, double* tau) {
   const Vec3& g = chain.gravity();
   Vec3 a_P{-g[0], -g[1], -g[2]};
   for (int k = 0; k < nf; ++k) {
-    with_rotation(frames[k], ws.cos_x[k], ws.sin_x[k], [&](const auto& R) { a_P = R.to_child(a_P); });
+    with_rotation(frames[k], ws.cos_x[k], ws.sin_x[k], [&](const auto& R) ARMKIN_DYN_LAMBDA_INLINE { a_P = R.to_child(a_P); });
     put(ws.a[k], a_P);
   }
   Vec3 S_child{};  // S_{k+1} in J_k's axes
@@ -207,24 +275,35 @@ void rne_gravity(const Chain& chain, DynamicsWorkspace& ws, double* tau) {
     }
     const Vec3& a = ws.a[k];
     if (fr.coord >= 0) tau[fr.coord] = fr.slide ? L.subtree_mass * a[2] : S[0] * a[1] - S[1] * a[0];
-    with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) { S_child = R.to_parent(S); });
+    with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) ARMKIN_DYN_LAMBDA_INLINE { S_child = R.to_parent(S); });
   }
 }
 
-// Baseline x86-64 and, chosen at run time, an AVX2 build of the moving pass: the same IEEE
-// operations (no FMA: ISO C++ mode does not contract, AVX2 alone has none), so the same bits, with
-// the three-vector arithmetic paired into wider instructions (about 10 % off the SO-101's RNE; the
-// gravity pass gained nothing so).
+// Baseline x86-64 (the loads' pass two frames at a time) and, chosen at run time, AVX2 (four)
+// and AVX-512F (eight) builds of the moving pass: the same IEEE operations in every build (no
+// FMA: the core is compiled with -ffp-contract=off), so the same bits.
 void rne_moving(const Chain& chain, DynamicsWorkspace& ws, const double* qd, const double* qdd, double* tau) {
-  rne_moving_kernel(chain, ws, qd, qdd, tau);
+  // Up to 8 frames (most arms), the columns' stride is a constant: their addresses are offsets.
+  if (ws.x.size() == 8) return rne_moving_kernel<Lanes2, 8>(chain, ws, qd, qdd, tau);
+  rne_moving_kernel<Lanes2, 0>(chain, ws, qd, qdd, tau);
 }
 #if defined(__x86_64__) && defined(__GNUC__)
 #define ARMKIN_DYN_AVX2 1
 __attribute__((target("avx2"))) void rne_moving_avx2(const Chain& chain, DynamicsWorkspace& ws, const double* qd,
                                                      const double* qdd, double* tau) {
-  rne_moving_kernel(chain, ws, qd, qdd, tau);
+  // Up to 8 frames (most arms), the columns' stride is a constant: their addresses are offsets.
+  if (ws.x.size() == 8) return rne_moving_kernel<Lanes4, 8>(chain, ws, qd, qdd, tau);
+  rne_moving_kernel<Lanes4, 0>(chain, ws, qd, qdd, tau);
+}
+using Lanes8 = double __attribute__((vector_size(64)));
+__attribute__((target("avx512f"))) void rne_moving_avx512(const Chain& chain, DynamicsWorkspace& ws, const double* qd,
+                                                     const double* qdd, double* tau) {
+  // Up to 8 frames (most arms), the columns' stride is a constant: their addresses are offsets.
+  if (ws.x.size() == 8) return rne_moving_kernel<Lanes8, 8>(chain, ws, qd, qdd, tau);
+  rne_moving_kernel<Lanes8, 0>(chain, ws, qd, qdd, tau);
 }
 const bool kAvx2 = __builtin_cpu_supports("avx2");
+const bool kAvx512 = __builtin_cpu_supports("avx512f");
 #else
 #define ARMKIN_DYN_AVX2 0
 #endif
@@ -236,6 +315,7 @@ void inverse_dynamics(const Chain& chain, DynamicsWorkspace& ws, const double* q
   check(chain, ws);
   detail::joint_motions(chain, q, ws.x.data(), ws.sin_x.data(), ws.cos_x.data());
 #if ARMKIN_DYN_AVX2
+  if (kAvx512) return rne_moving_avx512(chain, ws, qd, qdd, tau);
   if (kAvx2) return rne_moving_avx2(chain, ws, qd, qdd, tau);
 #endif
   rne_moving(chain, ws, qd, qdd, tau);
