@@ -627,6 +627,15 @@ ARMKIN_INLINE void lanes_of(V& out, const double* const* rows, size_t k, std::in
 #endif
   out = v;
 }
+// The same for lane L at at[L * step] (the rows of a whole group, one after another).
+template <class V, size_t... L>
+ARMKIN_INLINE void lanes_of_rows(V& out, const double* at, size_t step, std::index_sequence<L...>) {
+  V v{at[L * step]...};
+#if defined(__GNUC__) && !defined(__clang__)
+  asm("" : "+x"(v));
+#endif
+  out = v;
+}
 // Where the batch kernels read the angles and write the end points. AosIo: the poses in rows, the
 // batch API's layout (q: count x dof, p: count x 3), transposed into lanes and back. SoaIo: the
 // poses in columns (q[c * stride + i], and x, y, z arrays), the workspace's layout, read and
@@ -640,6 +649,11 @@ struct AosIo {
   // would wait for them).
   template <int kW, class V>
   ARMKIN_INLINE void load(V* out, size_t out_stride, int first, int lanes) const {
+    if (lanes == kW) {  // a whole group (nearly every one): its rows at fixed offsets from the first
+      const double* row0 = q + dof * static_cast<size_t>(first);
+      for (size_t k = 0; k < dof; ++k) lanes_of_rows(out[k * out_stride], row0 + k, dof, std::make_index_sequence<kW>{});
+      return;
+    }
     const double* rows[kW];
     for (int l = 0; l < kW; ++l) rows[l] = q + dof * static_cast<size_t>(first + std::min(l, lanes - 1));
     for (size_t k = 0; k < dof; ++k) lanes_of(out[k * out_stride], rows, k, std::make_index_sequence<kW>{});
