@@ -678,14 +678,15 @@ struct SoaIo {
   double *x, *y, *z;
   template <int kW, class V>
   ARMKIN_INLINE void load(V* out, size_t out_stride, int first, int lanes) const {
+    if (lanes == kW) {  // a whole group: one vector load a coordinate (a memcpy went by 16-byte halves)
+      using Unaligned __attribute__((aligned(8))) = V;
+      for (size_t k = 0; k < dof; ++k) out[k * out_stride] = *reinterpret_cast<const Unaligned*>(q + k * stride + first);
+      return;
+    }
     for (size_t k = 0; k < dof; ++k) {
       const double* row = q + k * stride + first;
       V& v = out[k * out_stride];
-      if (lanes == kW) {
-        std::memcpy(&v, row, sizeof(V));
-      } else {
-        for (int l = 0; l < kW; ++l) v[l] = row[std::min(l, lanes - 1)];
-      }
+      for (int l = 0; l < kW; ++l) v[l] = row[std::min(l, lanes - 1)];
     }
   }
   const double* row(int i, double* buffer) const {
