@@ -240,6 +240,7 @@ ARMKIN_DYN_INLINE void rne_moving_kernel(const Chain& chain, DynamicsWorkspace& 
     const Vec3 n = add(N, n_child);
     const JointFrame& fr = frames[k];
     if (fr.coord >= 0) tau[fr.coord] = fr.slide ? f[2] : n[2];
+    if (k == 0) break;  // the base takes the rest: nothing reads it
     // Into the parent's axes, the moment about the parent's origin.
     with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) ARMKIN_DYN_LAMBDA_INLINE {
       f_child = R.to_parent(f);
@@ -275,6 +276,7 @@ void rne_gravity(const Chain& chain, DynamicsWorkspace& ws, double* tau) {
     }
     const Vec3& a = ws.a[k];
     if (fr.coord >= 0) tau[fr.coord] = fr.slide ? L.subtree_mass * a[2] : S[0] * a[1] - S[1] * a[0];
+    if (k == 0) break;
     with_rotation(fr, ws.cos_x[k], ws.sin_x[k], [&](const auto& R) ARMKIN_DYN_LAMBDA_INLINE { S_child = R.to_parent(S); });
   }
 }
