@@ -139,11 +139,11 @@ ARMKIN_DYN_INLINE void with_rotation(const JointFrame& fr, double c, double s, B
   }
 }
 
+// (Vectors pass through references: one returned by value would change the ABI of a function
+// compiled for the baseline.)
 template <class V>
-ARMKIN_DYN_INLINE V load_lanes(const double* p) {
-  V v;
+ARMKIN_DYN_INLINE void load_lanes(V& v, const double* p) {
   __builtin_memcpy(&v, p, sizeof(V));
-  return v;
 }
 template <class V>
 ARMKIN_DYN_INLINE void store_lanes(double* p, const V& v) {
@@ -161,14 +161,17 @@ ARMKIN_DYN_INLINE void load_forces(const double* loads, double* col, int runtime
   using W = DynamicsWorkspace;
   constexpr int kLanes = sizeof(V) / sizeof(double);
   for (int k = 0; k < nf; k += kLanes) {
-    const auto at = [&](const double* base, int v) { return load_lanes<V>(base + v * stride + k); };
-    const Vec3T<V> w{at(col, W::kW), at(col, W::kW + 1), at(col, W::kW + 2)};
-    const Vec3T<V> dw{at(col, W::kDw), at(col, W::kDw + 1), at(col, W::kDw + 2)};
-    const Vec3T<V> a{at(col, W::kA), at(col, W::kA + 1), at(col, W::kA + 2)};
-    const V m = at(loads, Chain::kLoadMass);
-    const Vec3T<V> com{at(loads, Chain::kLoadCom), at(loads, Chain::kLoadCom + 1), at(loads, Chain::kLoadCom + 2)};
+    Vec3T<V> w, dw, a, com;
+    V m;
     Mat3T<V> I;
-    for (int i = 0; i < 9; ++i) I[i] = at(loads, Chain::kLoadInertia + i);
+    for (int i = 0; i < 3; ++i) {
+      load_lanes(w[i], col + (W::kW + i) * stride + k);
+      load_lanes(dw[i], col + (W::kDw + i) * stride + k);
+      load_lanes(a[i], col + (W::kA + i) * stride + k);
+      load_lanes(com[i], loads + (Chain::kLoadCom + i) * stride + k);
+    }
+    load_lanes(m, loads + Chain::kLoadMass * stride + k);
+    for (int i = 0; i < 9; ++i) load_lanes(I[i], loads + (Chain::kLoadInertia + i) * stride + k);
     const Vec3T<V> a_c = add(a, add(cross(dw, com), cross(w, cross(w, com))));
     const Vec3T<V> F{a_c[0] * m, a_c[1] * m, a_c[2] * m};
     const Vec3T<V> N = add(rotate(I, dw), cross(w, rotate(I, w)));
@@ -194,7 +197,7 @@ ARMKIN_DYN_INLINE void rne_moving_kernel(const Chain& chain, DynamicsWorkspace& 
   const int nf = static_cast<int>(chain.frames().size());
   const int stride = kStride > 0 ? kStride : static_cast<int>(ws.x.size());
   double* col = ws.columns.data();
-  const auto put_column = [&](int v, int k, const Vec3& u) {
+  const auto put_column = [&](int v, int k, const Vec3& u) ARMKIN_DYN_LAMBDA_INLINE {
     col[v * stride + k] = u[0];
     col[(v + 1) * stride + k] = u[1];
     col[(v + 2) * stride + k] = u[2];
