@@ -11,6 +11,7 @@
 
 #include "armkin/error.hpp"
 #include "cli_helpers.hpp"
+#include "error_of.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin::experiments {
@@ -230,34 +231,23 @@ TEST(ModelDiff, BadInput) {
   ModelDiffConfig cfg;
   cfg.model_a = test::embedded_so101();
   cfg.model_b = test::embedded_so101();
+  const auto refusal = [&] { return test::error_of([&] { run_model_diff(cfg); }); };
   cfg.frame_b = "nope";
-  try {
-    run_model_diff(cfg);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(has(e.what(), "frame 'nope' is neither a site nor a body of model B")) << e.what();
-    EXPECT_TRUE(has(e.what(), "sites: baseframe, gripperframe")) << e.what();
-  }
+  std::string e = refusal();
+  EXPECT_TRUE(has(e, "frame 'nope' is neither a site nor a body of model B")) << e;
+  EXPECT_TRUE(has(e, "sites: baseframe, gripperframe")) << e;
   cfg.frame_b = "gripperframe";
   cfg.joint_map = parse_joint_map("shoulder_pan:elbow");
-  try {
-    run_model_diff(cfg);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(has(e.what(), "joint 'elbow', which is not on model B's path")) << e.what();
-  }
+  e = refusal();
+  EXPECT_TRUE(has(e, "joint 'elbow', which is not on model B's path")) << e;
   EXPECT_THROW(parse_joint_map("a:b,c"), InputError);
   EXPECT_THROW(parse_joint_map("a::b"), InputError);
   EXPECT_THROW(parse_fit_kind("some"), InputError);
   // Different joint counts and no map: the gripper's own frame adds the gripper joint.
   cfg.joint_map.clear();
   cfg.frame_b = "moving_jaw_so101_v1";
-  try {
-    run_model_diff(cfg);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(has(e.what(), "model A has 5 joints on the path to 'gripperframe' and model B has 6")) << e.what();
-  }
+  e = refusal();
+  EXPECT_TRUE(has(e, "model A has 5 joints on the path to 'gripperframe' and model B has 6")) << e;
 }
 
 
