@@ -98,20 +98,19 @@ TEST(Field, ValuesAreReadAndChecked) {
   EXPECT_TRUE(t.loud);
   EXPECT_EQ(toy_spec().run_json(args)["twice"], 2.0);
 
-  args.set("count", "11");
-  EXPECT_EQ(message_of(args), "count must be from 1 to 10, got 11");
-  args.set("count", "1");
-  args.set("step", "1.5");
-  EXPECT_EQ(message_of(args), "step must be from 0 to 1, got 1.5");
-  args.set("step", "0.5");
-  args.set("gain", "-1");
-  EXPECT_EQ(message_of(args), "gain must be at least 0, got -1");
-  args.set("gain", "1");
-  args.set("colour", "green");
-  EXPECT_EQ(message_of(args), "unknown colour 'green'; colours: red (warm), blue (cold)");
-  args.set("colour", "red");
-  args.set("label", "quiet");
-  EXPECT_EQ(message_of(args), "loud and label quiet disagree");
+  // One bad value at a time, each set back to a good one before the next.
+  struct Bad {
+    const char *param, *bad, *good, *message;
+  };
+  for (const Bad& b : {Bad{"count", "11", "1", "count must be from 1 to 10, got 11"},
+                       Bad{"step", "1.5", "0.5", "step must be from 0 to 1, got 1.5"},
+                       Bad{"gain", "-1", "1", "gain must be at least 0, got -1"},
+                       Bad{"colour", "green", "red", "unknown colour 'green'; colours: red (warm), blue (cold)"},
+                       Bad{"label", "quiet", nullptr, "loud and label quiet disagree"}}) {
+    args.set(b.param, b.bad);
+    EXPECT_EQ(message_of(args), b.message) << b.param;
+    if (b.good) args.set(b.param, b.good);
+  }
 }
 
 // A migrated experiment's spec: its declaration is what the faces iterate.
