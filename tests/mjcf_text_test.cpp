@@ -14,6 +14,7 @@
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "mujoco_fixture.hpp"
+#include "same_frames.hpp"
 #include "temp_dir.hpp"
 
 namespace armkin {
@@ -24,16 +25,7 @@ namespace fs = std::filesystem;
 // Every frame number and the structure, exactly.
 void expect_same_arrays(const KinematicArrays& t, const KinematicArrays& c) {
   check_same_structure(t, c);
-  EXPECT_EQ(t.body_pos, c.body_pos);
-  EXPECT_EQ(t.body_quat, c.body_quat);
-  EXPECT_EQ(t.jnt_axis, c.jnt_axis);
-  EXPECT_EQ(t.jnt_pos, c.jnt_pos);
-  EXPECT_EQ(t.jnt_limited, c.jnt_limited);
-  EXPECT_EQ(t.qpos0, c.qpos0);
-  EXPECT_EQ(t.site_pos, c.site_pos);
-  EXPECT_EQ(t.site_quat, c.site_quat);
-  ASSERT_EQ(t.jnt_range.size(), c.jnt_range.size());
-  for (size_t i = 0; i < t.jnt_range.size(); ++i) EXPECT_NEAR(t.jnt_range[i], c.jnt_range[i], 1e-15) << i;
+  test::expect_same_frames(t, c, 1e-15);
 }
 
 void expect_text_equals_compiled(const std::string& path) {

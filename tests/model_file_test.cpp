@@ -19,6 +19,7 @@
 #include "armkin/fk.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
+#include "same_frames.hpp"
 #include "temp_dir.hpp"
 
 namespace armkin {
@@ -72,16 +73,8 @@ void expect_same_kinematics(const KinematicArrays& a, const KinematicArrays& b) 
   EXPECT_EQ(a.jnt_names, b.jnt_names);
   EXPECT_EQ(a.site_names, b.site_names);
   EXPECT_EQ(a.body_parentid, b.body_parentid);
-  EXPECT_EQ(a.body_pos, b.body_pos);  // bit for bit: the edits move no frame
-  EXPECT_EQ(a.body_quat, b.body_quat);
   EXPECT_EQ(a.jnt_type, b.jnt_type);
-  EXPECT_EQ(a.jnt_axis, b.jnt_axis);
-  EXPECT_EQ(a.jnt_pos, b.jnt_pos);
-  EXPECT_EQ(a.jnt_limited, b.jnt_limited);
-  EXPECT_EQ(a.jnt_range, b.jnt_range);
-  EXPECT_EQ(a.qpos0, b.qpos0);
-  EXPECT_EQ(a.site_pos, b.site_pos);
-  EXPECT_EQ(a.site_quat, b.site_quat);
+  test::expect_same_frames(a, b);  // bit for bit: the edits move no frame
 }
 
 // ------------------------------------------------------------------------ the makers' files
