@@ -133,6 +133,12 @@ TEST(KinematicFit, BadInput) {
   empty.dof = chain.dof();
   EXPECT_THROW(fit_kinematic_params(chain, frame_params(), empty, {KinematicParams::identity(chain)}), InputError);
   EXPECT_THROW(body_shift_params(chain, 99), InputError);
+  // An incremental rotation has no value to read or set; an Euler angle has.
+  KinematicParams v = KinematicParams::identity(chain);
+  EXPECT_THROW(param_value(v, {ParamKind::kBaseRotation, 0, 1, "base ry"}), InputError);
+  EXPECT_THROW(param_value(v, {ParamKind::kToolRotation, 0, 2, "tool rz"}), InputError);
+  param_value(v, {ParamKind::kToolEuler, 0, 2, "tool ez"}) = 0.25;
+  EXPECT_EQ(v.tool_euler[2], 0.25);
 }
 
 }  // namespace
@@ -158,18 +164,6 @@ std::vector<KinematicParam> every_additive_kind(const Chain& chain) {
   return out;
 }
 
-double& field(KinematicParams& v, const KinematicParam& p) {
-  switch (p.kind) {
-    case ParamKind::kJointOffset: return v.offset[p.index];
-    case ParamKind::kBaseTranslation: return v.base.p[p.axis];
-    case ParamKind::kBaseEuler: return v.base_euler[p.axis];
-    case ParamKind::kToolTranslation: return v.tool.p[p.axis];
-    case ParamKind::kToolEuler: return v.tool_euler[p.axis];
-    case ParamKind::kBodyShift: return v.body_shift[p.index][p.axis];
-    default: return v.body_euler[p.index][p.axis];
-  }
-}
-
 // The analytic Jacobian of the point and pose rows against central differences of the residuals
 // (the pose rows' rotation part is exact where the rotation residual is zero: observed = model).
 TEST(KinematicFitJacobian, EulerShiftAndJointColumnsMatchCentralDifferences) {
@@ -180,7 +174,7 @@ TEST(KinematicFitJacobian, EulerShiftAndJointColumnsMatchCentralDifferences) {
     const auto params = every_additive_kind(chain);
     Rng rng(seed);
     KinematicParams v = KinematicParams::identity(chain);
-    for (const auto& p : params) field(v, p) = rng.uniform(-0.05, 0.05);
+    for (const auto& p : params) param_value(v, p) = rng.uniform(-0.05, 0.05);
     const PoseObservations obs = observe(chain, v, 6, seed);
     for (ResidualRows rows : {ResidualRows::kPoint, ResidualRows::kPose, ResidualRows::kPoseMatrix}) {
       FitOptions o;
@@ -193,8 +187,8 @@ TEST(KinematicFitJacobian, EulerShiftAndJointColumnsMatchCentralDifferences) {
       const double h = 1e-6;
       for (int c = 0; c < m; ++c) {
         KinematicParams a = v, b = v;
-        field(a, params[c]) += h;
-        field(b, params[c]) -= h;
+        param_value(a, params[c]) += h;
+        param_value(b, params[c]) -= h;
         std::vector<double> ra, rb;
         fit_residuals(chain, params, obs, a, o, &ra, nullptr);
         fit_residuals(chain, params, obs, b, o, &rb, nullptr);

@@ -72,6 +72,11 @@ struct KinematicParams {
   static KinematicParams identity(const Chain& chain);
 };
 
+// The value of a coordinate parameter within values (a joint offset, a translation or an Euler
+// angle). Throws InputError for an incremental rotation (kBaseRotation, kToolRotation), which
+// has no value of its own.
+double& param_value(KinematicParams& values, const KinematicParam& p);
+
 // Rx(e[0]) Ry(e[1]) Rz(e[2]), and its quaternion.
 Mat3 euler_matrix(const Vec3& e);
 Quat euler_quat(const Vec3& e);

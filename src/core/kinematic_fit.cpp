@@ -27,6 +27,20 @@ bool is_length(const Chain& chain, const KinematicParam& p) {
   }
 }
 
+double& param_value(KinematicParams& values, const KinematicParam& p) {
+  switch (p.kind) {
+    case ParamKind::kJointOffset: return values.offset[p.index];
+    case ParamKind::kBaseTranslation: return values.base.p[p.axis];
+    case ParamKind::kBaseEuler: return values.base_euler[p.axis];
+    case ParamKind::kToolTranslation: return values.tool.p[p.axis];
+    case ParamKind::kToolEuler: return values.tool_euler[p.axis];
+    case ParamKind::kBodyShift: return values.body_shift[p.index][p.axis];
+    case ParamKind::kBodyEuler: return values.body_euler[p.index][p.axis];
+    default: break;
+  }
+  throw InputError("parameter '" + p.name + "' is an incremental rotation, which has no value of its own");
+}
+
 std::vector<KinematicParam> joint_offset_params(const Chain& chain) {
   std::vector<KinematicParam> out;
   for (int c = 0; c < chain.dof(); ++c)
@@ -299,15 +313,9 @@ class Evaluator {
       const KinematicParam& p = params_[i];
       const double d = step(static_cast<int>(i));
       switch (p.kind) {
-        case ParamKind::kJointOffset: out.offset[p.index] += d; break;
-        case ParamKind::kBaseTranslation: out.base.p[p.axis] += d; break;
         case ParamKind::kBaseRotation: base_rot[p.axis] += d; break;
-        case ParamKind::kToolTranslation: out.tool.p[p.axis] += d; break;
         case ParamKind::kToolRotation: tool_rot[p.axis] += d; break;
-        case ParamKind::kBodyShift: out.body_shift[p.index][p.axis] += d; break;
-        case ParamKind::kBaseEuler: out.base_euler[p.axis] += d; break;
-        case ParamKind::kToolEuler: out.tool_euler[p.axis] += d; break;
-        case ParamKind::kBodyEuler: out.body_euler[p.index][p.axis] += d; break;
+        default: param_value(out, p) += d; break;
       }
     }
     out.base.R = mat_multiply(matrix_from_rotvec(base_rot), out.base.R);

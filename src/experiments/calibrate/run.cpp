@@ -58,20 +58,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-double& slot(KinematicParams& v, const KinematicParam& p) {
-  switch (p.kind) {
-    case ParamKind::kJointOffset: return v.offset[p.index];
-    case ParamKind::kBaseTranslation: return v.base.p[p.axis];
-    case ParamKind::kBaseEuler: return v.base_euler[p.axis];
-    case ParamKind::kToolTranslation: return v.tool.p[p.axis];
-    case ParamKind::kToolEuler: return v.tool_euler[p.axis];
-    case ParamKind::kBodyShift: return v.body_shift[p.index][p.axis];
-    case ParamKind::kBodyEuler: return v.body_euler[p.index][p.axis];
-    default: break;
-  }
-  throw InputError("calibration parameter '" + p.name + "' has an incremental kind");
-}
-double value_of(KinematicParams v, const KinematicParam& p) { return slot(v, p); }
+double value_of(KinematicParams v, const KinematicParam& p) { return param_value(v, p); }
 
 // The perturbation bound of a parameter in --simulate (a slide's zero in m, a hinge's in rad).
 double sim_bound(const Chain& chain, const KinematicParam& p) {
@@ -241,7 +228,7 @@ Simulated simulate_rows(const CalibrateConfig& config, const Chain& chain, const
   Rng perturb_rng(config.seed * 0x9E3779B97F4A7C15ull + 2);
   for (int i = 0; i < static_cast<int>(sim_params.size()); ++i) {
     const double x = perturb_rng.uniform(-1, 1) * sim_bound(chain, sim_params[i]);
-    if (std::find(id.held.begin(), id.held.end(), i) == id.held.end()) slot(r.truth, sim_params[i]) = x;
+    if (std::find(id.held.begin(), id.held.end(), i) == id.held.end()) param_value(r.truth, sim_params[i]) = x;
   }
   Rng noise_rng(config.seed * 0x9E3779B97F4A7C15ull + 3);
   return observe(chain, r.truth, qs, config.noise_m, noise_rng);
