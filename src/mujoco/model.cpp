@@ -99,23 +99,21 @@ KinematicArrays kinematic_arrays(const mjModel_* m) {
   return k;
 }
 
+namespace {
+// out[i] = the row of src (one Vec3 or Mat3 per MuJoCo object) of items[i].mj_id.
+template <class Item, class Row>
+void gather_rows(const std::vector<Item>& items, const double* src, std::vector<Row>& out) {
+  out.resize(items.size());
+  for (size_t i = 0; i < items.size(); ++i)
+    std::memcpy(out[i].data(), src + out[i].size() * items[i].mj_id, sizeof(Row));
+}
+}  // namespace
+
 void gather_reference(const Chain& chain, const WorldArrays& w, ReferencePose& out) {
-  const int nb = static_cast<int>(chain.bodies().size());
-  out.p_WB.resize(nb);
-  out.R_WB.resize(nb);
-  for (int b = 0; b < nb; ++b) {
-    const int id = chain.bodies()[b].mj_id;
-    std::memcpy(out.p_WB[b].data(), w.xpos + 3 * id, sizeof(Vec3));
-    std::memcpy(out.R_WB[b].data(), w.xmat + 9 * id, sizeof(Mat3));
-  }
-  const int nj = static_cast<int>(chain.joints().size());
-  out.anchor_W.resize(nj);
-  out.axis_W.resize(nj);
-  for (int j = 0; j < nj; ++j) {
-    const int id = chain.joints()[j].mj_id;
-    std::memcpy(out.anchor_W[j].data(), w.xanchor + 3 * id, sizeof(Vec3));
-    std::memcpy(out.axis_W[j].data(), w.xaxis + 3 * id, sizeof(Vec3));
-  }
+  gather_rows(chain.bodies(), w.xpos, out.p_WB);
+  gather_rows(chain.bodies(), w.xmat, out.R_WB);
+  gather_rows(chain.joints(), w.xanchor, out.anchor_W);
+  gather_rows(chain.joints(), w.xaxis, out.axis_W);
   std::memcpy(out.p_WE.data(), w.p_WE, sizeof(Vec3));
   std::memcpy(out.R_WE.data(), w.R_WE, sizeof(Mat3));
   if (!w.jacp) return;
