@@ -654,9 +654,13 @@ namespace {
 struct Hasher {
   uint64_t h = 1469598103934665603ULL;
   template <class T>
-  void add(const T& v) {
+  void add_one(const T& v) {
     const auto* p = reinterpret_cast<const unsigned char*>(&v);
     for (size_t i = 0; i < sizeof(T); ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  }
+  template <class... T>
+  void add(const T&... v) {
+    (add_one(v), ...);
   }
 };
 }  // namespace
@@ -664,26 +668,10 @@ struct Hasher {
 static uint64_t hash_chain(const Chain& chain) {
   Hasher hs;
   hs.add(chain.bodies().size());
-  for (const ChainBody& b : chain.bodies()) {
-    hs.add(b.pos);
-    hs.add(b.quat);
-    hs.add(b.joint_begin);
-    hs.add(b.joint_end);
-  }
+  for (const ChainBody& b : chain.bodies()) hs.add(b.pos, b.quat, b.joint_begin, b.joint_end);
   hs.add(chain.joints().size());
-  for (const ChainJoint& j : chain.joints()) {
-    hs.add(j.type);
-    hs.add(j.axis);
-    hs.add(j.pos);
-    hs.add(j.qpos0);
-    hs.add(j.limited);
-    hs.add(j.lower);
-    hs.add(j.upper);
-    hs.add(j.coord);
-  }
-  hs.add(chain.end().kind);
-  hs.add(chain.end().pos);
-  hs.add(chain.end().quat);
+  for (const ChainJoint& j : chain.joints()) hs.add(j.type, j.axis, j.pos, j.qpos0, j.limited, j.lower, j.upper, j.coord);
+  hs.add(chain.end().kind, chain.end().pos, chain.end().quat);
   return hs.h;
 }
 
