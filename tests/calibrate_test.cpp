@@ -16,6 +16,7 @@
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
+#include "reference_poses.hpp"
 
 namespace armkin::experiments {
 namespace {
@@ -166,22 +167,15 @@ TEST(Calibrate, WrittenModelIsTheFittedChain) {
   const std::string truth = test::write_temp_xml(write_calibrated_mjcf(r.chain, r.truth, r.model_name), "truth");
   const mj::Arm arm = mj::load_arm(fitted, ChainSpec{});
   ASSERT_EQ(arm.chain.coord_names(), r.chain.coord_names());
-  auto d = mj::make_data(arm.model.get());
-  mj::ReferencePose ref;
-  Rng rng(5);
-  std::vector<double> q(r.chain.dof());
   double worst = 0;
-  for (int k = 0; k < 500; ++k) {
-    sample_q(r.chain, rng, q.data());
-    mj::reference(arm.model.get(), d.get(), arm.chain, q.data(), false, ref);
+  test::for_reference_poses(arm, r.chain, 5, 500, [&](const double* q, const mj::ReferencePose& ref) {
     Vec3 p;
     Mat3 R;
-    predict_pose(r.chain, r.fitted, q.data(), p, R);
+    predict_pose(r.chain, r.fitted, q, p, R);
     worst = std::max(worst, norm(sub(p, ref.p_WE)));
     for (int i = 0; i < 9; ++i) EXPECT_NEAR(R[i], ref.R_WE[i], 2e-15);  // rotation entries: the FK tests' 2e-15
-  }
+  });
   EXPECT_LE(worst, 1e-15);
-  EXPECT_EQ(mj::warning_count(d.get()), 0);
 
   FkDiffConfig fc;
   fc.model = fitted;

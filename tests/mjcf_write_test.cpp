@@ -10,6 +10,7 @@
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
+#include "reference_poses.hpp"
 #include "xml_check.hpp"
 
 namespace armkin {
@@ -41,21 +42,14 @@ std::pair<double, double> written_gap(const Chain& chain, const KinematicParams&
   spec.joints = chain.coord_names();
   const mj::Arm arm = mj::load_arm(path, spec);
   EXPECT_EQ(arm.chain.dof(), chain.dof());
-  auto d = mj::make_data(arm.model.get());
-  mj::ReferencePose ref;
-  Rng rng(seed);
-  std::vector<double> q(chain.dof());
   double worst_p = 0, worst_R = 0;
-  for (int k = 0; k < 200; ++k) {
-    sample_q(chain, rng, q.data());
-    mj::reference(arm.model.get(), d.get(), arm.chain, q.data(), false, ref);
+  test::for_reference_poses(arm, chain, seed, 200, [&](const double* q, const mj::ReferencePose& ref) {
     Vec3 p;
     Mat3 R;
-    predict_pose(chain, v, q.data(), p, R);
+    predict_pose(chain, v, q, p, R);
     worst_p = std::max(worst_p, norm(sub(p, ref.p_WE)));
     for (int i = 0; i < 9; ++i) worst_R = std::max(worst_R, std::abs(R[i] - ref.R_WE[i]));
-  }
-  EXPECT_EQ(mj::warning_count(d.get()), 0);
+  });
   return {worst_p, worst_R};
 }
 

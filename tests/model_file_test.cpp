@@ -19,6 +19,7 @@
 #include "armkin/fk.hpp"
 #include "armkin/random.hpp"
 #include "mujoco_fixture.hpp"
+#include "reference_poses.hpp"
 #include "same_frames.hpp"
 #include "temp_dir.hpp"
 
@@ -109,20 +110,13 @@ TEST(ModelFile, MakersUrdfLoadsWithoutItsMeshesAndKeepsTheToolFrame) {
 TEST(ModelFile, MakersUrdfFkMatchesMujocoTo1e15) {
   if (!have_shared()) ARMKIN_MISSING("../shared/models/so-arm100 not present");
   const mj::Arm arm = mj::load_arm(kUrdf, {"", "gripper_frame_link", {}}, mj::ModelFileOptions{});
-  mj::DataPtr d = mj::make_data(arm.model.get());
   FkWorkspace ws(arm.chain);
-  mj::ReferencePose ref;
-  Rng rng(7);
-  std::vector<double> q(arm.chain.dof());
   double worst = 0;
-  for (int k = 0; k < 2000; ++k) {
-    sample_q(arm.chain, rng, q.data());
-    forward_kinematics(arm.chain, q.data(), ws);
-    mj::reference(arm.model.get(), d.get(), arm.chain, q.data(), false, ref);
+  test::for_reference_poses(arm, arm.chain, 7, 2000, [&](const double* q, const mj::ReferencePose& ref) {
+    forward_kinematics(arm.chain, q, ws);
     worst = std::max(worst, norm(sub(ws.p_WE, ref.p_WE)));
-  }
+  });
   EXPECT_LE(worst, 1e-15);
-  EXPECT_EQ(mj::warning_count(d.get()), 0);
 }
 
 TEST(ModelFile, MakersUrdfIsRefusedForPhysics) {

@@ -15,6 +15,7 @@
 #include "armkin/random.hpp"
 #include "armkin/urdf.hpp"
 #include "mujoco_fixture.hpp"
+#include "reference_poses.hpp"
 #include "temp_dir.hpp"
 
 namespace armkin {
@@ -141,20 +142,14 @@ double worst_gap_against_mujoco(const std::string& path, const std::string& end_
     EXPECT_EQ(chain.joints()[j].lower, arm.chain.joints()[j].lower) << chain.joints()[j].name;
     EXPECT_EQ(chain.joints()[j].upper, arm.chain.joints()[j].upper) << chain.joints()[j].name;
   }
-  mj::DataPtr d = mj::make_data(arm.model.get());
   FkWorkspace ws(chain);
-  mj::ReferencePose ref;
-  Rng rng(3);
-  std::vector<double> q(chain.dof());
   double worst = 0;
-  for (int k = 0; k < poses; ++k) {
-    sample_q(chain, rng, q.data());
-    forward_kinematics(chain, q.data(), ws);
-    mj::reference(arm.model.get(), d.get(), arm.chain, q.data(), false, ref);
+  test::for_reference_poses(arm, chain, 3, poses, [&](const double* q, const mj::ReferencePose& ref) {
+    forward_kinematics(chain, q, ws);
     worst = std::max(worst, norm(sub(ws.p_WE, ref.p_WE)));
     for (size_t j = 0; j < chain.joints().size(); ++j)
       worst = std::max(worst, norm(sub(ws.anchor_W[j], ref.anchor_W[j])));
-  }
+  });
   return worst;
 }
 
