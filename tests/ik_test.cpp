@@ -35,26 +35,10 @@ struct BatchStats {
   long long total_restarts = 0;
 };
 
-Chain load_chain(const std::string& path, const std::string& site) {
-  auto m = mj::load_model(path);
-  ChainSpec spec;
-  spec.site = site;
-  return extract_chain(mj::kinematic_arrays(m.get()), spec);
-}
-
-// A model kept beside its chain, for the tests that re-measure solutions with MuJoCo's FK.
-struct Loaded {
-  mj::ModelPtr model;
-  Chain chain;
-};
-Loaded load(const std::string& path, const std::string& site) {
-  Loaded l;
-  l.model = mj::load_model(path);
-  ChainSpec spec;
-  spec.site = site;
-  l.chain = extract_chain(mj::kinematic_arrays(l.model.get()), spec);
-  return l;
-}
+// The chain to site as the experiments load it; load() keeps the model beside it, for the tests
+// that re-measure solutions with MuJoCo's FK.
+mj::Arm load(const std::string& path, const std::string& site) { return mj::load_arm(path, {site, "", {}}); }
+Chain load_chain(const std::string& path, const std::string& site) { return load(path, site).chain; }
 
 // With m, every solution reported solved is re-measured by mj_kinematics as well: a solution
 // only armkin's own FK believes in counts as a false success.
@@ -131,7 +115,7 @@ void print(const char* what, const BatchStats& s) {
 }
 
 TEST(Ik, DlsReproducesTheLessonsTable) {
-  const Loaded so101 = load(test::embedded_so101(), "gripperframe");
+  const mj::Arm so101 = load(test::embedded_so101(), "gripperframe");
   const BatchStats s = run_batch(so101.chain, Task::kPosition, 200, IkOptions::dls(), 1, so101.model.get());
   EXPECT_EQ(s.mujoco_checked, s.solved);
   print("dls, SO-101", s);
@@ -144,7 +128,7 @@ TEST(Ik, DlsReproducesTheLessonsTable) {
 }
 
 TEST(Ik, DefaultSolvesEverySo101TargetToANanometre) {
-  const Loaded so101 = load(test::embedded_so101(), "gripperframe");
+  const mj::Arm so101 = load(test::embedded_so101(), "gripperframe");
   const int n = 1000 * kScale;  // 10,000 in the Release pass
   const BatchStats s = run_batch(so101.chain, Task::kPosition, n, IkOptions{}, 7, so101.model.get());
   EXPECT_EQ(s.mujoco_checked, n);
@@ -207,7 +191,7 @@ TEST(Ik, DefaultOnTrapChains) {
 }
 
 TEST(Ik, DefaultOnArm6PositionAndPose) {
-  const Loaded arm6 = load(test::arm6(), "tool");
+  const mj::Arm arm6 = load(test::arm6(), "tool");
   const Chain& chain = arm6.chain;
   ASSERT_EQ(chain.dof(), 6);
   const int n = 200 * kScale;
