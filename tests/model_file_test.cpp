@@ -18,6 +18,7 @@
 #include "armkin/error.hpp"
 #include "armkin/fk.hpp"
 #include "armkin/random.hpp"
+#include "error_of.hpp"
 #include "mujoco_fixture.hpp"
 #include "reference_poses.hpp"
 #include "same_frames.hpp"
@@ -27,6 +28,7 @@ namespace armkin {
 namespace {
 
 namespace fs = std::filesystem;
+using test::error_of;
 
 const std::string kShared = ARMKIN_SOURCE_DIR "/../shared/models/so-arm100";
 const std::string kUrdf = kShared + "/so101_new_calib.urdf";
@@ -121,15 +123,10 @@ TEST(ModelFile, MakersUrdfFkMatchesMujocoTo1e15) {
 
 TEST(ModelFile, MakersUrdfIsRefusedForPhysics) {
   if (!have_shared()) ARMKIN_MISSING("../shared/models/so-arm100 not present");
-  try {
-    mj::load_model_file(kUrdf, {mj::ModelUse::kPhysics});
-    FAIL() << "a URDF without its meshes loaded for physics";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("13 mesh files are missing"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("physics"), std::string::npos) << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos);
-  }
+  const std::string msg = error_of([&] { mj::load_model_file(kUrdf, {mj::ModelUse::kPhysics}); });
+  EXPECT_NE(msg.find("13 mesh files are missing"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("physics"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos);
 }
 
 TEST(ModelFile, MakersMjcfLoadsForKinematicsWithKvDropped) {
@@ -173,27 +170,18 @@ TEST(ModelFile, NeitherMjcfNorUrdfIsOneLine) {
            {"robot.sdf", "<sdf version=\"1.6\"><model name=\"m\"/></sdf>", "its root element is <sdf>"},
            {"empty.urdf", "", "it is not XML"}}) {
     const std::string path = write(d / name, text);
-    try {
-      mj::prepare_model_file(path);
-      ADD_FAILURE() << name << " was accepted";
-    } catch (const InputError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find("is neither MJCF nor URDF"), std::string::npos) << msg;
-      EXPECT_NE(msg.find(needle), std::string::npos) << msg;
-      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    }
+    const std::string msg = error_of([&] { mj::prepare_model_file(path); });
+    EXPECT_NE(msg.find("is neither MJCF nor URDF"), std::string::npos) << name << ": " << msg;
+    EXPECT_NE(msg.find(needle), std::string::npos) << name << ": " << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
   // A broken MJCF or URDF is named as what it meant to be.
   for (const auto& [name, text, needle] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"model.xml", "<mujoco><worldbody>", "looks like MJCF but is not well-formed XML"},
            {"robot.urdf", "<?xml version='1.0'?>\n<robot name='r'><link name='a'></robot>",
             "looks like URDF but is not well-formed XML"}}) {
-    try {
-      mj::prepare_model_file(write(d / name, text));
-      ADD_FAILURE() << name << " was accepted";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
+    const std::string msg = error_of([&] { mj::prepare_model_file(write(d / name, text)); });
+    EXPECT_NE(msg.find(needle), std::string::npos) << name << ": " << msg;
   }
   EXPECT_THROW(mj::prepare_model_file((d / "absent.xml").string()), InputError);
   EXPECT_THROW(mj::prepare_model_file(d.string()), InputError);  // a directory
@@ -284,12 +272,8 @@ TEST(ModelFile, MjcfMissingMeshesAreDroppedForKinematicsOnly) {
   const mj::LoadedModel ref = mj::load_model_file(write(d / "free.xml", kMeshFreeArm));
   expect_same_kinematics(mj::kinematic_arrays(k.model.get()), mj::kinematic_arrays(ref.model.get()));
 
-  try {
-    mj::load_model_file(path, {mj::ModelUse::kPhysics});
-    FAIL() << "missing meshes loaded for physics";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("2 mesh files are missing"), std::string::npos) << e.what();
-  }
+  const std::string refused = error_of([&] { mj::load_model_file(path, {mj::ModelUse::kPhysics}); });
+  EXPECT_NE(refused.find("2 mesh files are missing"), std::string::npos) << refused;
   // With every mesh there, physics compiles the file itself, untouched.
   write_stl(d / "assets/missing_shell.stl");
   write_stl(d / "assets/sub/box_from_mesh.stl");
@@ -375,14 +359,10 @@ TEST(ModelFile, MissingTexturesSkinsAndHeightFieldsAreDropped) {
   expect_same_kinematics(mj::kinematic_arrays(k.model.get()), mj::kinematic_arrays(ref.model.get()));
 
   // Physics needs the height field; textures and skins only colour a picture, so they go there too.
-  try {
-    mj::load_model_file(path, {mj::ModelUse::kPhysics});
-    FAIL() << "a missing height field loaded for physics";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "model '" + path + "': 1 height-field file is missing (first: " +
-                                         (d / "geo/terrain.png").string() + "); physics needs the collision geometry, so "
-                                         "this command cannot run without them (kinematics-only commands drop the height fields)");
-  }
+  EXPECT_EQ(error_of([&] { mj::load_model_file(path, {mj::ModelUse::kPhysics}); }),
+            "model '" + path + "': 1 height-field file is missing (first: " + (d / "geo/terrain.png").string() +
+                "); physics needs the collision geometry, so this command cannot run without them (kinematics-only "
+                "commands drop the height fields)");
   std::string no_terrain = kAssetArm;
   no_terrain.replace(no_terrain.find("file=\"terrain.png\""), 18, "nrow=\"2\" ncol=\"2\"");
   const mj::LoadedModel p = mj::load_model_file(write(d / "physics.xml", no_terrain), {mj::ModelUse::kPhysics});
@@ -594,15 +574,10 @@ TEST(ModelFile, UrdfJointTypesOutsideUrdfAreOneLine) {
     SCOPED_TRACE(c.attribute);
     const std::string path = write(d / "robot.urdf", urdf_with_joint(c.attribute));
     for (const auto use : {mj::ModelUse::kKinematics, mj::ModelUse::kPhysics}) {
-      try {
-        mj::prepare_model_file(path, {use});
-        ADD_FAILURE() << "accepted";
-      } catch (const InputError& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find(c.needle), std::string::npos) << what;
-        EXPECT_NE(what.find("model '" + path + "' line 4: "), std::string::npos) << what;
-        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-      }
+      const std::string what = error_of([&] { mj::prepare_model_file(path, {use}); });
+      EXPECT_NE(what.find(c.needle), std::string::npos) << what;
+      EXPECT_NE(what.find("model '" + path + "' line 4: "), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     }
     EXPECT_THROW(mj::load_model_file(path), InputError);
   }
@@ -613,15 +588,10 @@ TEST(ModelFile, UrdfJointTypesOutsideUrdfAreOneLine) {
 // Refused by the loader for `use`, with the message containing every needle.
 void expect_refused(const std::string& path, const std::vector<std::string>& needles) {
   for (const auto use : {mj::ModelUse::kKinematics, mj::ModelUse::kPhysics}) {
-    try {
-      mj::load_model_file(path, {use});
-      ADD_FAILURE() << "accepted " << path;
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      for (const auto& n : needles) EXPECT_NE(what.find(n), std::string::npos) << "needle: " << n << "\n" << what;
-      EXPECT_NE(what.find("; every number in a model file must be finite"), std::string::npos) << what;
-      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    }
+    const std::string what = error_of([&] { mj::load_model_file(path, {use}); });
+    for (const auto& n : needles) EXPECT_NE(what.find(n), std::string::npos) << "needle: " << n << "\n" << what;
+    EXPECT_NE(what.find("; every number in a model file must be finite"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
 }
 
