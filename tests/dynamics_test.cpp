@@ -16,6 +16,7 @@
 #include "armkin/mjcf_text.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
+#include "error_of.hpp"
 #include "mujoco_fixture.hpp"
 
 namespace armkin {
@@ -419,12 +420,7 @@ TEST(Dynamics, RefusesBadMassProperties) {
   for (const Case& c : cases) {
     KinematicArrays bad = good;
     (bad.*c.field)[c.index] = c.value;
-    try {
-      extract_chain(bad, to_site("attachment_site"));
-      ADD_FAILURE() << "no error for " << c.message;
-    } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()), c.message);
-    }
+    EXPECT_EQ(test::error_of([&] { extract_chain(bad, to_site("attachment_site")); }), c.message);
   }
   // Non-finite gravity, and a field of the wrong size.
   KinematicArrays g = good;

@@ -13,6 +13,7 @@
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
+#include "error_of.hpp"
 #include "mujoco_fixture.hpp"
 #include "same_frames.hpp"
 #include "temp_dir.hpp"
@@ -127,15 +128,10 @@ TEST(MjcfText, NestedIncludesAreSplicedInPlace) {
 void expect_refused(const std::string& xml, const std::string& element, const std::string& attribute) {
   SCOPED_TRACE(xml);
   const std::string path = test::write_temp_xml(xml, "refused");
-  try {
-    read_mjcf_text(path);
-    ADD_FAILURE() << "not refused";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    EXPECT_NE(what.find(element), std::string::npos) << what;
-    EXPECT_NE(what.find(attribute), std::string::npos) << what;
-  }
+  const std::string what = test::error_of([&] { read_mjcf_text(path); });
+  EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  EXPECT_NE(what.find(element), std::string::npos) << what;
+  EXPECT_NE(what.find(attribute), std::string::npos) << what;
 }
 
 TEST(MjcfText, RefusesEveryOtherWayOfSettingAFrame) {
@@ -181,12 +177,8 @@ TEST(MjcfText, StructureMismatchIsNamed) {
   KinematicArrays c = mj::kinematic_arrays(m.get());
   KinematicArrays t = read_mjcf_text(test::arm6());
   t.jnt_names[2] = "renamed";
-  try {
-    check_same_structure(t, c);
-    ADD_FAILURE() << "not refused";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("jnt_names[2]"), std::string::npos) << e.what();
-  }
+  const std::string what = test::error_of([&] { check_same_structure(t, c); });
+  EXPECT_NE(what.find("jnt_names[2]"), std::string::npos) << what;
 }
 
 // fk-diff --offsets-from text reads the document the MuJoCo loader read and pre-edited (one parse):
@@ -221,12 +213,7 @@ TEST(MjcfText, MissingOrBrokenFiles) {
   EXPECT_THROW(read_mjcf_text("/nonexistent/model.xml"), InputError);
   EXPECT_THROW(read_mjcf_text(test::write_temp_xml("<mujoco><worldbody>", "broken")), InputError);
   const std::string urdf = test::write_temp_xml("<robot name=\"urdf\"/>", "urdf");
-  try {
-    read_mjcf_text(urdf);
-    ADD_FAILURE() << "a URDF was read as MJCF";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), urdf + " has no <mujoco> root element");
-  }
+  EXPECT_EQ(test::error_of([&] { read_mjcf_text(urdf); }), urdf + " has no <mujoco> root element");
 }
 
 }  // namespace
