@@ -26,7 +26,7 @@ Report sample() {
   s.rows.push_back({"contact median", "86.3 mm", "196 mm", true, false});
   s.why = "different <targets>";
   s.terminal = "table <raw> & | pipes\n";
-  s.figures.push_back({"gaps.svg", "gaps per pose", "<svg xmlns=\"http://www.w3.org/2000/svg\"><title>t</title></svg>"});
+  s.figures.push_back({"gaps.svg", "gaps per pose", "<svg xmlns=\"http://www.w3.org/2000/svg\"><title>t</title></svg>", "", 0, 0});
   r.sections.push_back(s);
   Section agree = s;
   agree.command = "break";
