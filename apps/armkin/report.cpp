@@ -176,7 +176,8 @@ constexpr int kStripFrameWidth = 280, kStripFrameHeight = 360;
 // gravity compensation as the settle section; the physics is deterministic, so its last frame is
 // the settled pose of settle-contact.png), stopped at each frame time, every frame drawn from one
 // camera that frames them all, side by side in one picture.
-void contact_strip(Run& run, Section& s, const experiments::SettleResult& r, const experiments::PoseRecord& p) {
+void contact_strip(Run& run, Section& s, const experiments::SettleResult& r, const experiments::PoseRecord& p,
+                   const std::string& setting) {
   if (r.compensate) return;  // its servo targets are not kept: the run cannot be replayed
   const auto t0 = Clock::now();
   const double cpu0 = process_cpu_seconds();
@@ -247,7 +248,8 @@ void contact_strip(Run& run, Section& s, const experiments::SettleResult& r, con
   f.caption = fmt::format("The worst floor-contact settle (target {}) frame by frame, at {} s: the commanded solution "
                           "as the ghost, the arm solid as the physics moves it, the rod from the target to the tool, "
                           "and each frame's time and gap; it ends {:.1f} mm from the target",
-                          p.index, fmt::join(times, ", "), 1e3 * gaps.back().get<double>());
+                          p.index, fmt::join(times, ", "), 1e3 * gaps.back().get<double>()) +
+              setting;
   f.png = mj::encode_png(strip);
   f.width = strip.width;
   f.height = strip.height;
@@ -264,7 +266,11 @@ void contact_strip(Run& run, Section& s, const experiments::SettleResult& r, con
 // "Where the agreement stops": the worst floor-contact pose and the worst free-space pose, each
 // with the commanded IK solution as the ghost and the arm after the physics solid, and the
 // filmstrip of the worst floor-contact settle.
-void settle_pictures(Run& run, Section& s, const experiments::SettleResult& r) {
+std::string figure_setting(const experiments::LessonSetting& s, uint64_t seed);
+
+void settle_pictures(Run& run, Section& s, const experiments::SettleResult& r, uint64_t seed) {
+  // Each picture's legend names the setting that commanded it, as the section's header does.
+  const std::string setting = " (" + figure_setting(s.setting, seed) + ")";
   using experiments::PoseGroup;
   auto worst = [&r](PoseGroup g) {
     int k = -1;
@@ -296,16 +302,18 @@ void settle_pictures(Run& run, Section& s, const experiments::SettleResult& r) {
                     "the commanded IK solution as the translucent ghost, reaching into the floor; the arm after {:g} s "
                     "of physics solid, stopped by the floor {} from the target (the marker, and the rod to the tool). "
                     "In free space the worst gap is {}",
-                    contact, r.seconds, contact_gap, free_gap),
+                    contact, r.seconds, contact_gap, free_gap) +
+            setting,
         config(r.poses[contact]), r.poses[contact].target));
   if (free >= 0)
     s.figures.push_back(run.picture(
         "settle-free.png",
         fmt::format("The worst free-space pose (target {}): ghost and solid arm coincide, {} apart at the tool "
                     "(the servo's sag under gravity), against {} in floor contact",
-                    free, free_gap, contact_gap),
+                    free, free_gap, contact_gap) +
+            setting,
         config(r.poses[free]), r.poses[free].target));
-  if (contact >= 0) contact_strip(run, s, r, r.poses[contact]);
+  if (contact >= 0) contact_strip(run, s, r, r.poses[contact], setting);
 }
 
 std::vector<double> group_gaps(const experiments::SettleResult& r, experiments::PoseGroup g) {
@@ -457,7 +465,7 @@ void add_experiment(Section& s, const LessonResult& r, const ReportOptions& o, R
                                     svg::workspace_side(r.workspace)));
   } else if (c == "settle") {
     plain(r.settle);
-    if (run.can_render()) settle_pictures(run, s, r.settle);
+    if (run.can_render()) settle_pictures(run, s, r.settle, r.seed);
   } else if (c == "kp-sweep") {
     plain(r.kp_sweep);
     s.figures.push_back(make_figure("kp-sweep.svg",
