@@ -144,11 +144,7 @@ LessonRow rounding_to(std::string quantity, LessonFigureId id, double ours, std:
   return r;
 }
 
-}  // namespace armkin::experiments
-
 // ---- our spread over seeds ----------------------------------------------------------------------
-
-namespace armkin::experiments {
 
 namespace {
 // The p-quantile of sorted values, linear between order statistics (position p * (n - 1)).
