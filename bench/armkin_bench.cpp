@@ -68,28 +68,37 @@ Inputs& inputs() {
   return in;
 }
 
-void BM_ArmkinFkEndFrame(benchmark::State& state) {
-  Inputs& in = inputs();
-  FkWorkspace ws(in.arm.chain);
+// The timed loop of the per-pose benchmarks: one_pose(i) on the poses' indices in turn, cycling.
+template <class OnePose>
+void over_poses(benchmark::State& state, OnePose&& one_pose) {
   int i = 0;
   for (auto _ : state) {
-    forward_kinematics_end(in.arm.chain, &in.q[i * in.n], ws);
-    benchmark::DoNotOptimize(ws.p_WE);
+    one_pose(i);
     i = (i + 1) & (kPoses - 1);
   }
+}
+
+// The per-pose FK benchmarks: fk(chain, q, ws), one of armkin's FK calls, on each pose in turn.
+template <class Fk>
+void fk_bench(benchmark::State& state, Fk&& fk) {
+  Inputs& in = inputs();
+  FkWorkspace ws(in.arm.chain);
+  over_poses(state, [&](int i) {
+    fk(in.arm.chain, &in.q[i * in.n], ws);
+    benchmark::DoNotOptimize(ws.p_WE);
+  });
+}
+
+void BM_ArmkinFkEndFrame(benchmark::State& state) {
+  fk_bench(state, [](const Chain& c, const double* q, FkWorkspace& ws) { forward_kinematics_end(c, q, ws); });
 }
 BENCHMARK(BM_ArmkinFkEndFrame);
 
 // The bit-exact kernel (mj_kinematics' operations in its order), for comparison.
 void BM_ArmkinFkEndFrameMujocoKernel(benchmark::State& state) {
-  Inputs& in = inputs();
-  FkWorkspace ws(in.arm.chain);
-  int i = 0;
-  for (auto _ : state) {
-    forward_kinematics_end(in.arm.chain, &in.q[i * in.n], ws, FkKernel::kMujoco);
-    benchmark::DoNotOptimize(ws.p_WE);
-    i = (i + 1) & (kPoses - 1);
-  }
+  fk_bench(state, [](const Chain& c, const double* q, FkWorkspace& ws) {
+    forward_kinematics_end(c, q, ws, FkKernel::kMujoco);
+  });
 }
 BENCHMARK(BM_ArmkinFkEndFrameMujocoKernel);
 
@@ -101,28 +110,18 @@ void BM_ArmkinFkAllFramesSimd(benchmark::State& state) {
     state.SkipWithError("this CPU has no AVX2");
     return;
   }
-  Inputs& in = inputs();
-  FkWorkspace ws(in.arm.chain);
-  int i = 0;
-  for (auto _ : state) {
-    detail::forward_kinematics_simd(in.arm.chain, &in.q[i * in.n], ws, simd);
-    benchmark::DoNotOptimize(ws.p_WE);
-    i = (i + 1) & (kPoses - 1);
-  }
+  fk_bench(state, [simd](const Chain& c, const double* q, FkWorkspace& ws) {
+    detail::forward_kinematics_simd(c, q, ws, simd);
+  });
   state.SetLabel(simd == detail::FkSimd::kAvx2 ? "avx2" : "baseline");
 }
 BENCHMARK(BM_ArmkinFkAllFramesSimd)->Arg(static_cast<int>(detail::FkSimd::kBaseline))->Arg(static_cast<int>(detail::FkSimd::kAvx2));
 
 void BM_ArmkinFkAllFrames(benchmark::State& state) {
-  Inputs& in = inputs();
-  FkWorkspace ws(in.arm.chain);
-  int i = 0;
-  for (auto _ : state) {
-    forward_kinematics(in.arm.chain, &in.q[i * in.n], ws);
-    benchmark::DoNotOptimize(ws.p_WE);
+  fk_bench(state, [](const Chain& c, const double* q, FkWorkspace& ws) {
+    forward_kinematics(c, q, ws);
     benchmark::DoNotOptimize(ws.anchor_W.data());
-    i = (i + 1) & (kPoses - 1);
-  }
+  });
 }
 BENCHMARK(BM_ArmkinFkAllFrames);
 
@@ -130,14 +129,12 @@ void BM_ArmkinFkJacobian(benchmark::State& state) {
   Inputs& in = inputs();
   FkWorkspace ws(in.arm.chain);
   std::vector<double> jacp(3 * in.n), jacr(3 * in.n);
-  int i = 0;
-  for (auto _ : state) {
+  over_poses(state, [&](int i) {
     forward_kinematics(in.arm.chain, &in.q[i * in.n], ws);
     jacobian(in.arm.chain, ws, jacp.data(), jacr.data());
     benchmark::DoNotOptimize(jacp.data());
     benchmark::DoNotOptimize(jacr.data());
-    i = (i + 1) & (kPoses - 1);
-  }
+  });
 }
 BENCHMARK(BM_ArmkinFkJacobian);
 
@@ -218,13 +215,11 @@ void BM_MjKinematics(benchmark::State& state) {
   mjModel* m = in.arm.model.get();
   mj::DataPtr data = mj::make_data(m);
   mjData* d = data.get();
-  int i = 0;
-  for (auto _ : state) {
+  over_poses(state, [&](int i) {
     mju_copy(d->qpos, &in.qpos[i * m->nq], m->nq);
     mj_kinematics(m, d);
     benchmark::DoNotOptimize(d->site_xpos);
-    i = (i + 1) & (kPoses - 1);
-  }
+  });
 }
 BENCHMARK(BM_MjKinematics);
 
@@ -236,15 +231,13 @@ void BM_MjKinematicsComPosJacSite(benchmark::State& state) {
   mjData* d = data.get();
   std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
   const int site = in.arm.chain.end().mj_id;
-  int i = 0;
-  for (auto _ : state) {
+  over_poses(state, [&](int i) {
     mju_copy(d->qpos, &in.qpos[i * m->nq], m->nq);
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_jacSite(m, d, jacp.data(), jacr.data(), site);
     benchmark::DoNotOptimize(jacp.data());
-    i = (i + 1) & (kPoses - 1);
-  }
+  });
 }
 BENCHMARK(BM_MjKinematicsComPosJacSite);
 
@@ -271,12 +264,10 @@ void BM_KdlFk(benchmark::State& state) {
   KdlInputs& k = kdl_inputs();
   KDL::ChainFkSolverPos_recursive fk(k.k.chain);
   KDL::Frame frame;
-  int i = 0;
-  for (auto _ : state) {
+  over_poses(state, [&](int i) {
     fk.JntToCart(k.q[i], frame);
     benchmark::DoNotOptimize(frame);
-    i = (i + 1) & (kPoses - 1);
-  }
+  });
 }
 BENCHMARK(BM_KdlFk);
 
@@ -284,12 +275,10 @@ void BM_KdlJacobian(benchmark::State& state) {
   KdlInputs& k = kdl_inputs();
   KDL::ChainJntToJacSolver solver(k.k.chain);
   KDL::Jacobian jac(inputs().n);
-  int i = 0;
-  for (auto _ : state) {
+  over_poses(state, [&](int i) {
     solver.JntToJac(k.q[i], jac);
     benchmark::DoNotOptimize(jac.data.data());
-    i = (i + 1) & (kPoses - 1);
-  }
+  });
 }
 BENCHMARK(BM_KdlJacobian);
 

@@ -101,6 +101,18 @@ def wall(f, repeat):
 ARMKIN_CLI = os.environ.get("ARMKIN_CLI", os.path.join(HERE, "..", "build", "bin", "armkin"))
 
 
+def ik_us_and_solved(arm, targets, reps):
+    """One IK's median time in us over the targets (each timed over reps calls), and the fraction solved."""
+    times, solved = [], 0
+    for t in targets:
+        solved += arm.ik(t, tol=1e-6).ok
+        t0 = time.perf_counter()
+        for _ in range(reps):
+            arm.ik(t, tol=1e-6)
+        times.append((time.perf_counter() - t0) / reps)
+    return statistics.median(times) * 1e6, solved / len(targets)
+
+
 def cpp_batch_poses_per_s(n, seed):
     """The C++ batch FK's poses/s for n poses with the rotations, 2 threads (`armkin bench`'s
     batch_fk_rotations_poses_per_s_2; its per-call figures on the quick budget are not used), or
@@ -156,15 +168,7 @@ def main():
     r["jacobian_us"] = per_call(lambda: arm.jacobian(q), number, repeat) * 1e6
 
     targets = arm.fk(arm.random_poses(n_targets, args.seed + 1))[0]
-    ik_times, solved = [], 0
-    for t in targets:
-        solved += arm.ik(t, tol=1e-6).ok
-        t0 = time.perf_counter()
-        for _ in range(ik_reps):
-            arm.ik(t, tol=1e-6)
-        ik_times.append((time.perf_counter() - t0) / ik_reps)
-    r["ik_us"] = statistics.median(ik_times) * 1e6
-    r["ik_solved_fraction"] = solved / n_targets
+    r["ik_us"], r["ik_solved_fraction"] = ik_us_and_solved(arm, targets, ik_reps)
 
     batch_repeat = 3 if args.quick else 7
     for threads in (1, 2):
@@ -211,15 +215,7 @@ def main():
     targets_urdf = arm_urdf.fk(arm_urdf.random_poses(n_targets, args.seed + 1))[0]
     r["urdf_fk_us"] = per_call(lambda: arm_urdf.fk(q_urdf), number, repeat) * 1e6
     r["urdf_jacobian_us"] = per_call(lambda: arm_urdf.jacobian(q_urdf), number, repeat) * 1e6
-    ik_times, solved = [], 0
-    for t in targets_urdf:
-        solved += arm_urdf.ik(t, tol=1e-6).ok
-        t0 = time.perf_counter()
-        for _ in range(ik_reps):
-            arm_urdf.ik(t, tol=1e-6)
-        ik_times.append((time.perf_counter() - t0) / ik_reps)
-    r["urdf_ik_us"] = statistics.median(ik_times) * 1e6
-    r["urdf_ik_solved_fraction"] = solved / n_targets
+    r["urdf_ik_us"], r["urdf_ik_solved_fraction"] = ik_us_and_solved(arm_urdf, targets_urdf, ik_reps)
     r["peers"] = python_peers.measure(arm_urdf, armkin.load(MJCF_ROBOT), MAKERS_URDF, MJCF_ROBOT, q_urdf, q, targets_urdf,
                                       targets, max(number // 4, 50), repeat, 1 if args.quick else 2)
     ours = {"urdf": (r["urdf_fk_us"], r["urdf_ik_us"], r["urdf_ik_solved_fraction"]),
