@@ -63,11 +63,15 @@ struct IkSingleResult {
 // 0..2, a --from of the wrong length or outside the limits (naming the joint and its range).
 IkSingleResult run_ik_single(const IkSingleConfig& config);
 
-struct IkBatchConfig {
-  std::string model;
+// A batch of targets (make_ik_targets): what the lesson's batch and --compare-kdl share.
+struct IkTargetsConfig {
+  std::string model;  // empty: the embedded SO-101
   ChainSpec chain;
   int targets = 200;
   uint64_t seed = 1;
+};
+
+struct IkBatchConfig : IkTargetsConfig {
   IkMethod method = IkMethod::kDefault;
   bool usable = false;
   std::string floor = "floor";
@@ -100,12 +104,7 @@ struct IkBatchResult {
 IkBatchResult run_ik_batch(const IkBatchConfig& config);
 
 // --compare-kdl: armkin and Orocos KDL on the same targets.
-struct IkCompareConfig {
-  std::string model;
-  ChainSpec chain;
-  int targets = 200;
-  uint64_t seed = 1;
-};
+using IkCompareConfig = IkTargetsConfig;
 
 struct IkSolverRow {
   std::string solver;     // e.g. "armkin default", "KDL LMA (position weights)"

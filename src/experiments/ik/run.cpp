@@ -187,8 +187,8 @@ IkSingleConfig ik_single_config(const IkConfig& c) {
 }
 
 IkBatchConfig ik_batch_config(const IkConfig& c) {
-  auto b = chain_run_of<IkBatchConfig>(c);
-  b.targets = c.targets;
+  IkBatchConfig b;
+  static_cast<IkTargetsConfig&>(b) = ik_compare_config(c);  // the same targets as --compare-kdl's
   b.method = c.method;
   b.usable = c.usable;
   return b;
