@@ -4,6 +4,7 @@
 #include "armkin/experiments/lesson/figures.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cfloat>
 #include <cmath>
@@ -28,6 +29,19 @@ void expect_within_a_decade(double eps, double centre) {
   EXPECT_GE(eps, centre / 10 * (1 - 1e-9)) << eps;
   EXPECT_LE(eps, centre * 10 * (1 + 1e-9)) << eps;
 }
+
+// run refuses (InputError) its default config with member set to each of values, one at a time.
+template <class Config, class T, class Run>
+void expect_refused(Run run, T Config::*member, std::initializer_list<T> values) {
+  for (const T& v : values) {
+    Config cfg;
+    cfg.*member = v;
+    EXPECT_THROW(run(cfg), InputError) << v;
+  }
+}
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ---- jacobian-diff ------------------------------------------------------------------------
 
@@ -87,12 +101,8 @@ TEST(JacobianDiff, TrapChains) {
 }
 
 TEST(JacobianDiff, RejectsBadInput) {
-  JacobianDiffConfig cfg;
-  cfg.poses = 0;
-  EXPECT_THROW(run_jacobian_diff(cfg), InputError);
-  cfg.poses = 10;
-  cfg.complex_step_h = 0;
-  EXPECT_THROW(run_jacobian_diff(cfg), InputError);
+  expect_refused(run_jacobian_diff, &JacobianDiffConfig::poses, {0, -1});
+  expect_refused(run_jacobian_diff, &JacobianDiffConfig::complex_step_h, {0.0, -1e-20, kNan, kInf});
 }
 
 // ---- eps-sweep ----------------------------------------------------------------------------
@@ -161,19 +171,13 @@ TEST(EpsSweep, SameSeedSameRows) {
   cfg.seed = 4;
   const auto a = run_eps_sweep(cfg), b = run_eps_sweep(cfg);
   ASSERT_EQ(a.rows.size(), 2u);
-  for (size_t i = 0; i < a.rows.size(); ++i) {
-    EXPECT_EQ(a.rows[i].forward, b.rows[i].forward);
-    EXPECT_EQ(a.rows[i].central, b.rows[i].central);
-    EXPECT_EQ(a.rows[i].complex_step, b.rows[i].complex_step);
-  }
+  EXPECT_EQ(to_json(a).dump(), to_json(b).dump());  // every figure, to the last digit
   cfg.seed = 5;
   EXPECT_NE(run_eps_sweep(cfg).rows[0].forward, a.rows[0].forward);
 }
 
 TEST(EpsSweep, RejectsBadSteps) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double inf = std::numeric_limits<double>::infinity();
-  for (const std::vector<double>& eps : std::vector<std::vector<double>>{{0.0}, {1e-3, -1e-3}, {nan}, {inf}}) {
+  for (const std::vector<double>& eps : std::vector<std::vector<double>>{{0.0}, {1e-3, -1e-3}, {kNan}, {kInf}}) {
     EpsSweepConfig cfg;
     cfg.eps = eps;
     cfg.poses = 2;
@@ -257,12 +261,8 @@ TEST(Rank, SameSeedSameResult) {
 }
 
 TEST(Rank, RejectsBadInput) {
-  RankConfig cfg;
-  cfg.poses = 0;
-  EXPECT_THROW(run_rank(cfg), InputError);
-  cfg.poses = 10;
-  cfg.rel_tol = 0;
-  EXPECT_THROW(run_rank(cfg), InputError);
+  expect_refused(run_rank, &RankConfig::poses, {0, -1});
+  expect_refused(run_rank, &RankConfig::rel_tol, {0.0, 1.0, -0.5, kNan});
 }
 
 }  // namespace

@@ -9,17 +9,23 @@
 namespace armkin::test {
 namespace {
 
-// code: the expected exit code (ik exits 1 when the target is not reached).
-void same_bytes_twice(const std::string& args, int code = 0) {
+// `armkin args` run twice: both exit with code (ik exits 1 when the target is not reached) and
+// print the same bytes, which it returns.
+std::string twice(const std::string& args, int code = 0) {
   SCOPED_TRACE("armkin " + args);
-  const RunResult a = run_armkin(args);
-  const RunResult b = run_armkin(args);
-  ASSERT_EQ(a.code, code) << a.err;
-  ASSERT_EQ(b.code, code) << b.err;
+  const RunResult a = run_armkin(args), b = run_armkin(args);
+  EXPECT_EQ(a.code, code) << a.err;
+  EXPECT_EQ(b.code, code) << b.err;
   EXPECT_FALSE(a.out.empty());
   EXPECT_EQ(a.out, b.out);
-  EXPECT_EQ(a.out.find("time_us"), std::string::npos) << "a wall-clock field without --timing";
-  EXPECT_EQ(a.out.find("seconds\""), std::string::npos) << "a wall-clock field without --timing";
+  return a.out;
+}
+
+// The same bytes twice, and no wall-clock field without --timing.
+void same_bytes_twice(const std::string& args, int code = 0) {
+  const std::string out = twice(args, code);
+  EXPECT_EQ(out.find("time_us"), std::string::npos) << "a wall-clock field without --timing: " << args;
+  EXPECT_EQ(out.find("seconds\""), std::string::npos) << "a wall-clock field without --timing: " << args;
 }
 
 TEST(JsonDeterminism, GeometryExperiments) {
@@ -49,27 +55,17 @@ TEST(JsonDeterminism, TimingComesBackOnlyWhenAskedFor) {
 
 TEST(JsonDeterminism, PhysicsExperiments) {
   // `seconds` here is the simulated time (a config value), not wall time.
-  const auto twice = [](const std::string& args) {
-    SCOPED_TRACE("armkin " + args);
-    const RunResult a = run_armkin(args), b = run_armkin(args);
-    ASSERT_EQ(a.code, 0) << a.err;
-    EXPECT_EQ(a.out, b.out);
-    EXPECT_EQ(a.out.find("time_us"), std::string::npos);
-  };
-  twice("settle --targets 3 --seconds 0.3 --seed 7 --per-pose --json");
-  twice("kp-sweep --targets 2 --seconds 0.3 --kp-list 500,2000 --seed 7 --json");
-  twice("ladder --targets 2 --seconds 0.3 --seed 7 --json");
+  for (const char* args : {"settle --targets 3 --seconds 0.3 --seed 7 --per-pose --json",
+                           "kp-sweep --targets 2 --seconds 0.3 --kp-list 500,2000 --seed 7 --json",
+                           "ladder --targets 2 --seconds 0.3 --seed 7 --json"})
+    EXPECT_EQ(twice(args).find("time_us"), std::string::npos) << args;
 }
 
 TEST(JsonDeterminism, LessonQuick) {
   const auto dir = armkin::test::test_temp_dir() / "determinism";
-  const std::string args = "lesson --quick --seed 3 --json --out " + dir.string();
-  const RunResult a = run_armkin(args), b = run_armkin(args);
-  ASSERT_EQ(a.code, 0) << a.err;
-  ASSERT_EQ(b.code, 0) << b.err;
-  EXPECT_EQ(a.out, b.out);
-  EXPECT_FALSE(a.json().contains("total_seconds"));
-  EXPECT_EQ(slurp(dir / "results.json"), a.out);
+  const std::string out = twice("lesson --quick --seed 3 --json --out " + dir.string());
+  EXPECT_FALSE(nlohmann::json::parse(out).contains("total_seconds"));
+  EXPECT_EQ(slurp(dir / "results.json"), out);
   std::filesystem::remove_all(dir);
 }
 

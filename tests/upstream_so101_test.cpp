@@ -25,6 +25,14 @@ constexpr int kTargets = 200;
 constexpr int kTargets = 24;
 #endif
 
+// An experiment's defaults on the upstream model.
+template <class Config>
+Config on(const std::string& path) {
+  Config c;
+  c.model = path;
+  return c;
+}
+
 TEST(UpstreamSo101, LoadsWithItsMeshesForPhysics) {
   ARMKIN_REQUIRE_UPSTREAM_SO101(path);
   mj::ModelFileOptions opt;
@@ -39,9 +47,7 @@ TEST(UpstreamSo101, LoadsWithItsMeshesForPhysics) {
 
 TEST(UpstreamSo101, FkDiffIsRoundingAndTheMujocoOrderKernelIsExact) {
   ARMKIN_REQUIRE_UPSTREAM_SO101(path);
-  FkDiffConfig cfg;
-  cfg.model = path;
-  const FkDiffResult r = run_fk_diff(cfg);
+  const FkDiffResult r = run_fk_diff(on<FkDiffConfig>(path));
   EXPECT_EQ(r.run.count, 2000);
   EXPECT_EQ(r.mujoco_version, mj::version());
   EXPECT_LE(r.worst_position_m, 1e-14);
@@ -52,9 +58,7 @@ TEST(UpstreamSo101, FkDiffIsRoundingAndTheMujocoOrderKernelIsExact) {
 
 TEST(UpstreamSo101, JacobianDiffAnalyticRowsMatchMjJacSite) {
   ARMKIN_REQUIRE_UPSTREAM_SO101(path);
-  JacobianDiffConfig cfg;
-  cfg.model = path;
-  const JacobianDiffResult r = run_jacobian_diff(cfg);
+  const JacobianDiffResult r = run_jacobian_diff(on<JacobianDiffConfig>(path));
   EXPECT_LE(r.worst_position_jacobian, 1e-14);
   EXPECT_LE(r.worst_rotation_jacobian, 1e-14);
   EXPECT_LE(r.worst_complex_step, 1e-14);
@@ -63,8 +67,7 @@ TEST(UpstreamSo101, JacobianDiffAnalyticRowsMatchMjJacSite) {
 
 TEST(UpstreamSo101, SettleFreeSpaceBelowAMillimetre) {
   ARMKIN_REQUIRE_UPSTREAM_SO101(path);
-  SettleConfig cfg;
-  cfg.model = path;
+  SettleConfig cfg = on<SettleConfig>(path);
   cfg.targets = kTargets;
   const SettleResult r = run_settle(cfg);
   EXPECT_EQ(r.warnings, 0) << r.first_warning;
@@ -79,8 +82,7 @@ TEST(UpstreamSo101, SettleFreeSpaceBelowAMillimetre) {
 
 TEST(UpstreamSo101, WorkspaceUsableWithTheMeshGeoms) {
   ARMKIN_REQUIRE_UPSTREAM_SO101(path);
-  WorkspaceConfig cfg;
-  cfg.model = path;
+  WorkspaceConfig cfg = on<WorkspaceConfig>(path);
   cfg.samples = 200000;
   cfg.voxel = 0.02;
   cfg.usable = true;
