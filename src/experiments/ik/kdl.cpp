@@ -131,22 +131,27 @@ IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
   KDL::JntArray q_init(n), q_out(n);
   kdl::to_kdl_q(k, zero.data(), q_init);
   std::vector<double> q(n);
+  // One KDL solver on every target from the zero seed, scored as armkin's are (pose: the
+  // rotation too).
+  const auto kdl_row = [&](const IkSolverRow& row, KDL::ChainIkSolverPos& solver, bool pose) {
+    Scorer s(chain);
+    s.row = row;
+    for (int i = 0; i < config.targets; ++i) {
+      const KDL::Frame goal(kdl::to_kdl(rotations[i]), kdl::to_kdl(targets[i]));
+      const auto t0 = Clock::now();
+      solver.CartToJnt(q_init, goal, q_out);
+      const auto t1 = Clock::now();
+      kdl::from_kdl_q(k, q_out, q.data());
+      s.add(q.data(), targets[i], pose ? &rotations[i] : nullptr, micros(t0, t1));
+    }
+    out.rows.push_back(s.finish());
+  };
   {
     // LMA with position-only weights: KDL's default eps 1e-5, 500 iterations. It knows no limits.
     Eigen::Matrix<double, 6, 1> L;
     L << 1, 1, 1, 0, 0, 0;
     KDL::ChainIkSolverPos_LMA lma(k.chain, L, 1e-5, 500, 1e-15);
-    Scorer s(chain);
-    s.row = {"KDL LMA (position weights)", "position", "zero", 1e-5, config.targets};
-    for (int i = 0; i < config.targets; ++i) {
-      const KDL::Frame goal(kdl::to_kdl(rotations[i]), kdl::to_kdl(targets[i]));
-      const auto t0 = Clock::now();
-      lma.CartToJnt(q_init, goal, q_out);
-      const auto t1 = Clock::now();
-      kdl::from_kdl_q(k, q_out, q.data());
-      s.add(q.data(), targets[i], nullptr, micros(t0, t1));
-    }
-    out.rows.push_back(s.finish());
+    kdl_row({"KDL LMA (position weights)", "position", "zero", 1e-5, config.targets}, lma, false);
   }
   {
     // NR_JL on the full pose (it has no position-only mode): pinv velocity solver, limits by
@@ -154,17 +159,7 @@ IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
     KDL::ChainFkSolverPos_recursive fk(k.chain);
     KDL::ChainIkSolverVel_pinv vel(k.chain);
     KDL::ChainIkSolverPos_NR_JL nr(k.chain, k.q_min, k.q_max, fk, vel, 100, 1e-6);
-    Scorer s(chain);
-    s.row = {"KDL NR_JL", "pose", "zero", 1e-6, config.targets};
-    for (int i = 0; i < config.targets; ++i) {
-      const KDL::Frame goal(kdl::to_kdl(rotations[i]), kdl::to_kdl(targets[i]));
-      const auto t0 = Clock::now();
-      nr.CartToJnt(q_init, goal, q_out);
-      const auto t1 = Clock::now();
-      kdl::from_kdl_q(k, q_out, q.data());
-      s.add(q.data(), targets[i], &rotations[i], micros(t0, t1));
-    }
-    out.rows.push_back(s.finish());
+    kdl_row({"KDL NR_JL", "pose", "zero", 1e-6, config.targets}, nr, true);
   }
   {
     // armkin's default on the same full-pose task, for the NR_JL row (on a 5-joint arm most
