@@ -29,61 +29,47 @@ using namespace armkin;
 using L8 = double __attribute__((vector_size(64)));
 using L8U = uint64_t __attribute__((vector_size(64)));
 volatile double sink;
-__attribute__((target("avx512f"), optimize("fp-contract=fast"), noinline)) void trig8(const double* x, int groups, int dof, double* out, bool taylor) {
-  L8 acc{};
+// The parts' bodies, one per lane type V (W doubles, U its mask): always inlined into each build's
+// function below, so that they compile with its target and its FMA contraction.
+template <class V, class U, int W>
+__attribute__((always_inline)) inline void trig_lanes(const double* x, int groups, int dof, double* out, bool taylor) {
+  V acc{};
   for (int g = 0; g < groups; ++g)
     for (int k = 0; k < dof; ++k) {
-      L8 xv, s, c;
-      std::memcpy(&xv, x + 8 * ((g * dof + k) & 1023), sizeof xv);
-      if (taylor) sin_cos_lanes<L8, L8U>(xv, s, c); else { L8U none{}, outside{}; sin_cos_lanes_minimax<L8, L8U>(xv, s, c, none, outside); }
+      V xv, s, c;
+      std::memcpy(&xv, x + W * ((g * dof + k) & 1023), sizeof xv);
+      if (taylor) sin_cos_lanes<V, U>(xv, s, c); else { U none{}, outside{}; sin_cos_lanes_minimax<V, U>(xv, s, c, none, outside); }
       acc += s + c;
     }
   std::memcpy(out, &acc, sizeof acc);
 }
 // The batch kernel's transposes alone: q rows into one vector per coordinate, and p back.
-__attribute__((target("avx512f"), noinline)) void trans8(const double* q, int count, int dof, double* p) {
-  for (int i = 0; i < count; i += 8) {
-    L8 qv[32];
-    for (int l = 0; l < 8; ++l) {
+template <class V, int W>
+__attribute__((always_inline)) inline void trans_lanes(const double* q, int count, int dof, double* p) {
+  for (int i = 0; i < count; i += W) {
+    V qv[32];
+    for (int l = 0; l < W; ++l) {
       const double* ql = q + dof * (size_t)(i + l);
       for (int c = 0; c < dof; ++c) qv[c][l] = ql[c];
     }
-    L8 a = qv[0] + qv[1], b = qv[1] + qv[2], cc = qv[2] + qv[dof - 1];
-    for (int l = 0; l < 8; ++l) { double* pl = p + 3 * (size_t)(i + l); pl[0] = a[l]; pl[1] = b[l]; pl[2] = cc[l]; }
+    V a = qv[0] + qv[1], b = qv[1] + qv[2], cc = qv[2] + qv[dof - 1];
+    for (int l = 0; l < W; ++l) { double* pl = p + 3 * (size_t)(i + l); pl[0] = a[l]; pl[1] = b[l]; pl[2] = cc[l]; }
   }
+}
+__attribute__((target("avx512f"), optimize("fp-contract=fast"), noinline)) void trig8(const double* x, int groups, int dof, double* out, bool taylor) {
+  trig_lanes<L8, L8U, 8>(x, groups, dof, out, taylor);
+}
+__attribute__((target("avx512f"), noinline)) void trans8(const double* q, int count, int dof, double* p) {
+  trans_lanes<L8, 8>(q, count, dof, p);
 }
 __attribute__((target("avx2,fma"), optimize("fp-contract=fast"), noinline)) void trig4(const double* x, int groups, int dof, double* out, bool taylor) {
-  Lanes4 acc{};
-  for (int g = 0; g < groups; ++g)
-    for (int k = 0; k < dof; ++k) {
-      Lanes4 xv, s, c;
-      std::memcpy(&xv, x + 4 * ((g * dof + k) & 1023), sizeof xv);
-      if (taylor) sin_cos_lanes<Lanes4, Lanes4U>(xv, s, c); else { Lanes4U none{}, outside{}; sin_cos_lanes_minimax<Lanes4, Lanes4U>(xv, s, c, none, outside); }
-      acc += s + c;
-    }
-  std::memcpy(out, &acc, sizeof acc);
+  trig_lanes<Lanes4, Lanes4U, 4>(x, groups, dof, out, taylor);
 }
 __attribute__((target("avx2"), optimize("fp-contract=off"), noinline)) void trig4nofma(const double* x, int groups, int dof, double* out) {
-  Lanes4 acc{};
-  for (int g = 0; g < groups; ++g)
-    for (int k = 0; k < dof; ++k) {
-      Lanes4 xv, s, c;
-      std::memcpy(&xv, x + 4 * ((g * dof + k) & 1023), sizeof xv);
-      sin_cos_lanes<Lanes4, Lanes4U>(xv, s, c);
-      acc += s + c;
-    }
-  std::memcpy(out, &acc, sizeof acc);
+  trig_lanes<Lanes4, Lanes4U, 4>(x, groups, dof, out, true);
 }
 __attribute__((target("avx2"), noinline)) void trans4(const double* q, int count, int dof, double* p) {
-  for (int i = 0; i < count; i += 4) {
-    Lanes4 qv[32];
-    for (int l = 0; l < 4; ++l) {
-      const double* ql = q + dof * (size_t)(i + l);
-      for (int c = 0; c < dof; ++c) qv[c][l] = ql[c];
-    }
-    Lanes4 a = qv[0] + qv[1], b = qv[1] + qv[2], cc = qv[2] + qv[dof - 1];
-    for (int l = 0; l < 4; ++l) { double* pl = p + 3 * (size_t)(i + l); pl[0] = a[l]; pl[1] = b[l]; pl[2] = cc[l]; }
-  }
+  trans_lanes<Lanes4, 4>(q, count, dof, p);
 }
 int main(int argc, char** argv) {
   const std::string mode = argv[1];
