@@ -69,3 +69,10 @@ if(NOT ARMKIN_SANITIZE)
   set_tests_properties(bench_compare_bad_rounds PROPERTIES
                        PASS_REGULAR_EXPRESSION "^bench-compare: --rounds must be >= 1 and --limit in \\(0, 100\\)\n$" TIMEOUT 60)
 endif()
+
+# The map of sources to their tests (docs/testing.md) against the tracked files: a source with
+# neither a test file of its name nor a row, or a row naming a test file or source that is not there.
+if(Python_Interpreter_FOUND)
+  add_test(NAME test_map COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_map_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(test_map PROPERTIES TIMEOUT 60)
+endif()
