@@ -12,6 +12,7 @@
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
+#include "targets.hpp"
 
 #ifdef ARMKIN_HAVE_KDL
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -72,15 +73,14 @@ struct Scorer {
 }  // namespace
 
 IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
-  check_count("{targets}", config.targets, kMaxIkTargets);
-  mj::Arm arm = mj::load_arm(config.model, config.chain);
-  const Chain& chain = arm.chain;
+  const TargetsRun start = load_targets(config);
+  const Chain& chain = start.arm.chain;
   const int n = chain.dof();
   IkCompareResult out;
-  out.run = run_info(arm.model_path, chain, RunInfo::Items::kTargets, config.targets, config.seed);
+  out.run = start.run;
 
-  std::vector<double> q_source;
-  const std::vector<Vec3> targets = make_ik_targets(chain, config.targets, config.seed, &q_source);
+  const std::vector<Vec3>& targets = start.targets;
+  const std::vector<double>& q_source = start.q_source;
   std::vector<Mat3> rotations(config.targets);
   {
     FkWorkspace fk(chain);

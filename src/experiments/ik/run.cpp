@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include "armkin/mujoco/collision.hpp"
 #include "armkin/error.hpp"
@@ -17,6 +18,7 @@
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 #include "armkin/text.hpp"
+#include "targets.hpp"
 
 namespace armkin::experiments {
 
@@ -38,6 +40,14 @@ std::vector<Vec3> make_ik_targets(const Chain& chain, int n, uint64_t seed, std:
 
 uint64_t target_seed(uint64_t seed, int k) {
   return seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(k);
+}
+
+TargetsRun load_targets(const IkTargetsConfig& config) {
+  check_count("{targets}", config.targets, kMaxIkTargets);
+  TargetsRun t{mj::load_arm(config.model, config.chain), {}, {}, {}};
+  t.run = run_info(t.arm.model_path, t.arm.chain, RunInfo::Items::kTargets, config.targets, config.seed);
+  t.targets = make_ik_targets(t.arm.chain, config.targets, config.seed, &t.q_source);
+  return t;
 }
 
 namespace {
@@ -94,20 +104,19 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
 }
 
 IkBatchResult run_ik_batch(const IkBatchConfig& config) {
-  check_count("{targets}", config.targets, kMaxIkTargets);
-  mj::Arm arm = mj::load_arm(config.model, config.chain);
+  TargetsRun start = load_targets(config);
+  const mj::Arm& arm = start.arm;
   const Chain& chain = arm.chain;
   const int n = chain.dof();
 
   IkBatchResult r;
-  r.run = run_info(arm.model_path, chain, RunInfo::Items::kTargets, config.targets, config.seed);
+  r.run = std::move(start.run);
+  r.target = std::move(start.targets);
   r.method = config.method;
   IkOptions base = IkOptions::preset(config.method);
   if (config.lambda) base.lambda = *config.lambda;
   r.tolerance_m = base.tolerance;
 
-  std::vector<double> q_source;
-  r.target = make_ik_targets(chain, config.targets, config.seed, &q_source);
   IkWorkspace ws(chain);
   // One mjData for the whole run (about 160 MB for the SO-101 scene).
   std::unique_ptr<mj::FloorCheck> floor;
