@@ -57,6 +57,14 @@ def cases(tmp_path):
     nan_pos = mjcf(tmp_path, "nanpos.xml", l2_body="pos='nan -0.028 0'")
     big = many_links(tmp_path, 1001)
     p_far = [1e7, 0, 0.1]
+
+    def lerobot(path):
+        return RobotKinematics(path, target_frame_name="l2")
+
+    def to_l2(name, path, needle, load=lambda path: armkin.load(path, body="l2")):
+        """A model refused in the same words by `fk-diff --body l2` and by load(path)."""
+        return (name, ["fk-diff", "--model", path, "--body", "l2"], needle, lambda: load(path), needle, ValueError)
+
     return [
         ("missing file", ["fk-diff", "--model", "/no/such/model.xml"], "not found",
          lambda: armkin.load("/no/such/model.xml"), "not found", ValueError),
@@ -72,22 +80,15 @@ def cases(tmp_path):
          lambda: armkin.load(site="nope"), "unknown site 'nope'", ValueError),
         ("joint twice", ["fk-diff", "--joints", "shoulder_pan,shoulder_pan"], "named twice",
          lambda: armkin.load(joints=["shoulder_pan", "shoulder_pan"]), "named twice", ValueError),
-        ("urdf type", ["fk-diff", "--model", capital, "--body", "l2"], "which is not a URDF joint type",
-         lambda: armkin.load(capital, body="l2"), "which is not a URDF joint type", ValueError),
-        ("urdf type lerobot", ["fk-diff", "--model", capital, "--body", "l2"], "which is not a URDF joint type",
-         lambda: RobotKinematics(capital, target_frame_name="l2"), "which is not a URDF joint type", ValueError),
-        ("nan in urdf", ["fk-diff", "--model", nan_rpy, "--body", "l2"], "rpy is not finite",
-         lambda: armkin.load(nan_rpy, body="l2"), "rpy is not finite", ValueError),
+        to_l2("urdf type", capital, "which is not a URDF joint type"),
+        to_l2("urdf type lerobot", capital, "which is not a URDF joint type", lerobot),
+        to_l2("nan in urdf", nan_rpy, "rpy is not finite"),
         ("nan in mjcf", ["fk-diff", "--model", nan_pos, "--site", "tip"], "body 'l2' pos is not finite",
          lambda: armkin.load(nan_pos, site="tip"), "body 'l2' pos is not finite", ValueError),
-        ("urdf lower above upper", ["fk-diff", "--model", swapped, "--body", "l2"], "has lower 1 above upper -1",
-         lambda: armkin.load(swapped, body="l2"), "has lower 1 above upper -1", ValueError),
-        ("urdf lower above upper lerobot", ["fk-diff", "--model", swapped, "--body", "l2"], "above upper",
-         lambda: RobotKinematics(swapped, target_frame_name="l2"), "above upper", ValueError),
-        ("urdf revolute without limit", ["fk-diff", "--model", nolimit, "--body", "l2"], "has no <limit>",
-         lambda: armkin.load(nolimit, body="l2"), "has no <limit>", ValueError),
-        ("urdf mimic", ["fk-diff", "--model", mimic, "--body", "l2"], "has <mimic>",
-         lambda: armkin.load(mimic, body="l2"), "has <mimic>", ValueError),
+        to_l2("urdf lower above upper", swapped, "has lower 1 above upper -1"),
+        to_l2("urdf lower above upper lerobot", swapped, "above upper", lerobot),
+        to_l2("urdf revolute without limit", nolimit, "has no <limit>"),
+        to_l2("urdf mimic", mimic, "has <mimic>"),
         ("too many bodies", ["fk-diff", "--model", big, "--body", "l5"], "armkin loads at most 1000",
          lambda: armkin.load(big, body="l5"), "armkin loads at most 1000", ValueError),
         ("ik target too far", ["ik", "--target", "1e7,0,0.1"], "within 1e6 m of the origin",
