@@ -576,6 +576,15 @@ ScaledSvd scaled_svd(Eigen::MatrixXd J) {
   return out;
 }
 
+// What a fit's result reports of its identifiability (the held parameters aside: only
+// hold_unidentifiable holds any).
+void report_identifiability(const Identifiability& id, FitResult& result) {
+  result.rank = id.rank;
+  result.singular_values = id.singular_values;
+  result.condition = id.condition;
+  result.unidentifiable = id.unidentifiable;
+}
+
 // Rank, singular values, condition and the null directions (largest component 1) at values.
 Identifiability analyze(Evaluator& ev, const KinematicParams& values, double tolerance) {
   Eigen::MatrixXd J;
@@ -698,10 +707,7 @@ FitResult fit_identifiable(const Chain& chain, const std::vector<KinematicParam>
   FitResult result;
   result.starts = 1;
   result.values = start;
-  result.rank = id.rank;
-  result.singular_values = id.singular_values;
-  result.condition = id.condition;
-  result.unidentifiable = id.unidentifiable;
+  report_identifiability(id, result);
   result.held = id.held;
   result.standard_error.assign(params.size(), std::numeric_limits<double>::quiet_NaN());
   Evaluator ev(chain, free, obs, all, options);
@@ -804,11 +810,7 @@ FitResult fit_kinematic_params(const Chain& chain, const std::vector<KinematicPa
   result.cost = polished.cost;
   result.iterations = polished.iterations;
 
-  const Identifiability id = analyze(full, result.values, options.rank_tolerance);
-  result.rank = id.rank;
-  result.singular_values = id.singular_values;
-  result.condition = id.condition;
-  result.unidentifiable = id.unidentifiable;
+  report_identifiability(analyze(full, result.values, options.rank_tolerance), result);
   return result;
 }
 
