@@ -1,8 +1,8 @@
 // armkin's recursive Newton-Euler against MuJoCo's mj_rne, on the SO-101, arm6, a UR5e-like and a
-// Panda-like arm (tests/models) and random trap chains with inertial traps, and against finite
-// differences of the potential energy. Two kinds of tolerance, never mixed: "matches MuJoCo" is
-// relative to max(1 N m, the pose's largest torque), 1e-12 for gravity and 1e-11 with velocities
-// and accelerations; "matches finite differences" is 1e-6 of the same scale.
+// Panda-like arm and random trap chains with inertial traps, and against finite differences of
+// the potential energy. Two kinds of tolerance, never mixed: "matches MuJoCo" is relative to
+// max(1 N m, the pose's largest torque), 1e-12 for gravity and 1e-11 with velocities and
+// accelerations; "matches finite differences" is 1e-6 of the same scale.
 #include "armkin/dynamics.hpp"
 
 #include <gtest/gtest.h>
@@ -16,7 +16,6 @@
 #include "armkin/mjcf_text.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "armkin/random.hpp"
-#include "cli_helpers.hpp"
 #include "error_of.hpp"
 #include "mujoco_fixture.hpp"
 
@@ -82,6 +81,94 @@ void expect_matches(const std::string& xml_or_path, const ChainSpec& spec, bool 
   EXPECT_LE(w.gravity, kGravityTol) << what;
   EXPECT_LE(w.rne, kRneTol) << what;
 }
+
+// A six-joint industrial arm with the UR5e's published link lengths and masses (inertias
+// diagonal about offset centres), gravity along -z.
+const char* kUr5eLike = R"(<mujoco model="ur5e-like">
+  <compiler angle="radian" autolimits="true"/>
+  <worldbody>
+    <body name="base" pos="0 0 0">
+      <inertial pos="0 0 0" mass="4" diaginertia="0.00443 0.00443 0.0072"/>
+      <body name="shoulder_link" pos="0 0 0.163">
+        <inertial pos="0 0 0" mass="3.761" diaginertia="0.0102675 0.0102675 0.00666"/>
+        <joint name="shoulder_pan" axis="0 0 1" range="-6.28 6.28"/>
+        <body name="upper_arm_link" pos="0 0.138 0" quat="0.7071068 0 0.7071068 0">
+          <inertial pos="0 0 0.2125" mass="8.058" diaginertia="0.133886 0.133886 0.0151074"/>
+          <joint name="shoulder_lift" axis="0 1 0" range="-6.28 6.28"/>
+          <body name="forearm_link" pos="0 -0.131 0.425">
+            <inertial pos="0 0 0.196" mass="2.846" diaginertia="0.0311796 0.0311796 0.004095"/>
+            <joint name="elbow" axis="0 1 0" range="-3.14 3.14"/>
+            <body name="wrist_1_link" pos="0 0 0.392" quat="0.7071068 0 0.7071068 0">
+              <inertial pos="0 0.127 0" mass="1.37" diaginertia="0.0025599 0.0025599 0.0021942"/>
+              <joint name="wrist_1" axis="0 1 0" range="-6.28 6.28"/>
+              <body name="wrist_2_link" pos="0 0.127 0">
+                <inertial pos="0 0 0.1" mass="1.3" diaginertia="0.0025599 0.0025599 0.0021942"/>
+                <joint name="wrist_2" axis="0 0 1" range="-6.28 6.28"/>
+                <body name="wrist_3_link" pos="0 0 0.1">
+                  <inertial pos="0 0.0771 0" quat="0.7071068 0.7071068 0 0" mass="0.365" diaginertia="0.000991 0.000991 0.000185"/>
+                  <joint name="wrist_3" axis="0 1 0" range="-6.28 6.28"/>
+                  <site name="attachment_site" pos="0 0.1 0" quat="-0.7071068 0.7071068 0 0"/>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>)";
+
+// A seven-joint arm with the Panda's kinematics (modified DH, alternating quarter turns), full
+// inertia tensors, and a two-finger hand past the end frame whose fingers slide: the hand and
+// its fingers (held at qpos0) are loads on link 7.
+const char* kPandaLike = R"(<mujoco model="panda-like">
+  <compiler angle="radian" autolimits="true"/>
+  <worldbody>
+    <body name="link0">
+      <inertial pos="-0.041 -0.0001 0.05" mass="0.63" diaginertia="0.0031 0.0042 0.0043"/>
+      <body name="link1" pos="0 0 0.333">
+        <inertial pos="0.0034 0.0025 -0.0737" mass="4.97" fullinertia="0.7034 0.7068 0.0091 -1.4e-05 0.00068 0.00192"/>
+        <joint name="joint1" axis="0 0 1" range="-2.9 2.9"/>
+        <body name="link2" quat="1 -1 0 0">
+          <inertial pos="-0.0039 -0.0293 -0.0045" mass="0.647" fullinertia="0.008 0.0282 0.0284 -0.00039 0.00102 7e-05"/>
+          <joint name="joint2" axis="0 0 1" range="-1.76 1.76"/>
+          <body name="link3" pos="0 -0.316 0" quat="1 1 0 0">
+            <inertial pos="0.0272 0.0392 -0.0667" mass="3.229" fullinertia="0.0372 0.0361 0.0108 -0.00048 -0.00114 -0.00128"/>
+            <joint name="joint3" axis="0 0 1" range="-2.9 2.9"/>
+            <body name="link4" pos="0.0825 0 0" quat="1 1 0 0">
+              <inertial pos="-0.0530 0.1044 0.0275" mass="3.588" fullinertia="0.0259 0.0195 0.0283 0.00078 -0.00013 0.00086"/>
+              <joint name="joint4" axis="0 0 1" range="-3.07 -0.07"/>
+              <body name="link5" pos="-0.0825 0.384 0" quat="1 -1 0 0">
+                <inertial pos="-0.0119 0.0417 -0.1231" mass="1.226" fullinertia="0.0356 0.0294 0.0087 -0.00021 -4e-05 2e-05"/>
+                <joint name="joint5" axis="0 0 1" range="-2.9 2.9"/>
+                <body name="link6" quat="1 1 0 0">
+                  <inertial pos="0.0601 -0.0141 -0.0105" mass="1.666" fullinertia="0.002 0.004 0.0054 1e-05 -0.00012 3e-05"/>
+                  <joint name="joint6" axis="0 0 1" range="-0.02 3.75"/>
+                  <body name="link7" pos="0.088 0 0" quat="1 1 0 0">
+                    <inertial pos="0.0105 -0.0043 0.0617" mass="0.735" fullinertia="0.0125 0.01 0.0048 -4e-05 -0.00012 -7e-05"/>
+                    <joint name="joint7" axis="0 0 1" range="-2.9 2.9"/>
+                    <site name="flange" pos="0 0 0.107"/>
+                    <body name="hand" pos="0 0 0.107" quat="0.9238795 0 0 -0.3826834">
+                      <inertial pos="-0.01 0 0.03" mass="0.73" diaginertia="0.001 0.0025 0.0017"/>
+                      <body name="left_finger" pos="0 0 0.0584">
+                        <inertial pos="0 0.01 0.02" mass="0.015" diaginertia="2.4e-06 2.3e-06 7.5e-07"/>
+                        <joint name="finger_joint1" type="slide" axis="0 1 0" range="0 0.04" ref="0.01"/>
+                      </body>
+                      <body name="right_finger" pos="0 0 0.0584" quat="0 0 0 1">
+                        <inertial pos="0 0.01 0.02" mass="0.015" diaginertia="2.4e-06 2.3e-06 7.5e-07"/>
+                        <joint name="finger_joint2" type="slide" axis="0 1 0" range="0 0.04"/>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>)";
 
 std::string num(double v) {
   std::ostringstream s;
@@ -159,8 +246,8 @@ TEST(Dynamics, So101MatchesMjRne) {
 
 TEST(Dynamics, IndustrialArmsMatchMjRne) {
   expect_matches(test::arm6(), to_site("tool"), true, "arm6");
-  expect_matches(test::ur5e_like(), to_site("attachment_site"), true, "ur5e-like", 1000);
-  expect_matches(test::panda_like(), to_site("flange"), true, "panda-like", 1000);
+  expect_matches(kUr5eLike, to_site("attachment_site"), false, "ur5e-like", 1000);
+  expect_matches(kPandaLike, to_site("flange"), false, "panda-like", 1000);
 }
 
 TEST(Dynamics, TrapChainsMatchMjRne) {
@@ -171,7 +258,7 @@ TEST(Dynamics, TrapChainsMatchMjRne) {
 }
 
 TEST(Dynamics, DisabledGravityIsZero) {
-  std::string xml = test::slurp(test::ur5e_like());
+  std::string xml = kUr5eLike;
   xml.replace(xml.find("<worldbody>"), 11, "<option><flag gravity=\"disable\"/></option><worldbody>");
   const mj::ModelPtr m = test::load_xml(xml);
   const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), to_site("attachment_site"));
@@ -230,7 +317,7 @@ TEST(Dynamics, GravityPassAgreesWithTheMovingPassAfterNewLinkOffsets) {
 // Gravity torques are the gradient of the potential energy -g . sum(m_b xipos_b) (MuJoCo's
 // kinematics place the centres; mj_rne is not used), by a central difference.
 TEST(Dynamics, GravityIsTheGradientOfThePotential) {
-  for (const auto& [xml, site] : {std::pair{test::slurp(test::panda_like()), "flange"}, std::pair{inertial_trap_xml(5), "tip"}}) {
+  for (const auto& [xml, site] : {std::pair{std::string(kPandaLike), "flange"}, std::pair{inertial_trap_xml(5), "tip"}}) {
     const mj::ModelPtr m = test::load_xml(xml);
     const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), to_site(site));
     auto d = mj::make_data(m.get());
@@ -264,7 +351,7 @@ TEST(Dynamics, GravityIsTheGradientOfThePotential) {
 // The inertial part is a symmetric mass matrix M(q) (column j: tau(q, 0, e_j) - tau(q, 0, 0)),
 // positive on the diagonal; the velocity part is quadratic in qd: tau(q, 2 qd) - g = 4 (tau(q, qd) - g).
 TEST(Dynamics, MassMatrixIsSymmetricAndVelocityTermsQuadratic) {
-  const mj::ModelPtr m = mj::load_model(test::panda_like());
+  const mj::ModelPtr m = test::load_xml(kPandaLike);
   const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), to_site("flange"));
   DynamicsWorkspace ws(chain);
   const int n = chain.dof();
@@ -292,7 +379,7 @@ TEST(Dynamics, MassMatrixIsSymmetricAndVelocityTermsQuadratic) {
 }
 
 TEST(Dynamics, ArmatureIsItsOwnTerm) {
-  std::string xml = test::slurp(test::ur5e_like());
+  std::string xml = kUr5eLike;
   xml.replace(xml.find("name=\"elbow\""), 12, "name=\"elbow\" armature=\"0.25\"");
   const mj::ModelPtr m = test::load_xml(xml);
   const Chain chain = extract_chain(mj::kinematic_arrays(m.get()), to_site("attachment_site"));
@@ -305,7 +392,7 @@ TEST(Dynamics, ArmatureIsItsOwnTerm) {
 }
 
 TEST(Dynamics, RefusesBadMassProperties) {
-  const mj::ModelPtr m = mj::load_model(test::ur5e_like());
+  const mj::ModelPtr m = test::load_xml(kUr5eLike);
   const KinematicArrays good = mj::kinematic_arrays(m.get());
   const int fore = 4;  // forearm_link
   ASSERT_EQ(good.body_names[fore], "forearm_link");

@@ -178,6 +178,37 @@ TEST(ForwardKinematics, ComplexScalarAgreesWithDouble) {
   }
 }
 
+// Right angles everywhere: quarter-turn body rotations, axes along x, y and z, a slide, a held
+// joint, and a tool site turned by 90 degrees. The fast kernel's exact shortcuts (quarter turns
+// about x, identity offsets, a signed-permutation tool frame) all occur, and must match MuJoCo.
+constexpr const char* kRightAngles = R"(
+<mujoco>
+  <compiler angle="degree"/>
+  <worldbody>
+    <body name="base" pos="0 0 0.1" euler="0 0 90">
+      <joint name="j0" axis="0 0 1"/>
+      <geom size="0.02"/>
+      <body name="b1" pos="0 0.05 0.1" euler="90 0 0">
+        <joint name="j1" axis="0 0 1" pos="0 0 0.02"/>
+        <geom size="0.02"/>
+        <body name="b2" pos="0.2 0 0">
+          <joint name="j2" axis="0 0 1"/>
+          <geom size="0.02"/>
+          <body name="b3" pos="0.15 0 0" euler="0 90 0">
+            <joint name="j3" axis="1 0 0"/>
+            <joint name="s4" type="slide" axis="0 1 0" limited="true" range="-0.05 0.05"/>
+            <geom size="0.02"/>
+            <body name="b5" pos="0 0 0.05" euler="-90 0 0">
+              <joint name="j5" axis="0 -1 0" ref="30"/>
+              <geom size="0.02"/>
+              <site name="tool" pos="0.01 0 0.08" euler="0 90 0"/>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>)";
 
 // Every chain the tests use: the SO-101 (whole, a subset, a body end frame), arm6, trap chains and
 // the right-angle arm.
@@ -194,7 +225,7 @@ std::vector<Chain> test_chains() {
     auto m = test::load_xml(test::trap_model_xml(seed));
     chains.push_back(extract_chain(mj::kinematic_arrays(m.get()), {"tip", "", {}}));
   }
-  auto right = mj::load_model(test::right_angles());
+  auto right = test::load_xml(kRightAngles);
   chains.push_back(extract_chain(mj::kinematic_arrays(right.get()), {"tool", "", {}}));
   return chains;
 }
@@ -771,7 +802,7 @@ TEST(ForwardKinematics, BothKernelsAreWithinRoundingOfLongDouble) {
 }
 
 TEST(ForwardKinematics, RightAngleShortcutsMatchMujoco) {
-  auto m = mj::load_model(test::right_angles());
+  auto m = test::load_xml(kRightAngles);
   const KinematicArrays a = mj::kinematic_arrays(m.get());
   for (const ChainSpec& spec : {ChainSpec{"tool", "", {}}, ChainSpec{"tool", "", {"j5", "j0", "s4", "j2"}}}) {
     const Chain chain = extract_chain(a, spec);

@@ -74,10 +74,6 @@ FullAndShorter so101_full_and_shorter() {
   return {extract_chain(arrays, {}), extract_chain(arrays, {"", "lower_arm", {}})};
 }
 std::string arm6() { return ARMKIN_SOURCE_DIR "/models/arm6/scene.xml"; }
-std::string ur5e_like() { return ARMKIN_SOURCE_DIR "/tests/models/ur5e_like.xml"; }
-std::string panda_like() { return ARMKIN_SOURCE_DIR "/tests/models/panda_like.xml"; }
-std::string right_angles() { return ARMKIN_SOURCE_DIR "/tests/models/right_angles.xml"; }
-std::string traps_urdf() { return ARMKIN_SOURCE_DIR "/tests/models/traps.urdf"; }
 std::string reference_so101() {
   const std::string p = ARMKIN_SOURCE_DIR "/../shared/models/so101-mujoco2/scene.xml";
   return std::filesystem::exists(p) ? p : "";

@@ -29,10 +29,6 @@ armkin::mj::ModelPtr load_xml(const std::string& xml);
 std::string embedded_so101();     // models/so101/scene.xml
 std::string reference_so101();    // ../shared/models/so101-mujoco2/scene.xml ("" when absent)
 std::string arm6();               // models/arm6/scene.xml
-std::string ur5e_like();          // tests/models/ur5e_like.xml (a UR5e-like arm with masses)
-std::string panda_like();         // tests/models/panda_like.xml (a Panda-like arm with a hand)
-std::string right_angles();       // tests/models/right_angles.xml (FK's exact shortcuts)
-std::string traps_urdf();         // tests/models/traps.urdf (the URDF conventions' traps)
 std::string upstream_so101();     // ../shared/models/so101-menagerie/scene.xml ("" when absent)
 
 // The embedded SO-101's whole chain and its chain to lower_arm (fewer joints): a workspace made

@@ -33,6 +33,53 @@ std::string write_urdf(const std::string& name, const std::string& text) {
   return p.string();
 }
 
+// Traps: rpy on every axis (and one past a quarter turn), a fixed link in the middle of the
+// chain, a prismatic joint, a continuous joint without an <axis> (URDF's default x), an axis that
+// is not unit length, a side branch, meshes that are nowhere (package:// and relative), links
+// without <inertial>, and the tool as a fixed link at the end.
+const char* kTrapUrdf = R"(<?xml version="1.0"?>
+<robot name="traps">
+  <link name="base"><visual><geometry><mesh filename="package://traps/meshes/base.stl"/></geometry></visual></link>
+  <link name="l1"><collision><geometry><mesh filename="meshes/l1.stl"/></geometry></collision></link>
+  <link name="mount"/>
+  <link name="l2"/>
+  <link name="l3"/>
+  <link name="side"/>
+  <link name="l4"/>
+  <link name="tool"/>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/><child link="l1"/>
+    <origin xyz="0.01 -0.02 0.1" rpy="0.3 -0.7 1.1"/>
+    <axis xyz="0 0 1"/><limit lower="-2" upper="1.5" effort="1" velocity="1"/>
+  </joint>
+  <joint name="mount_joint" type="fixed">
+    <parent link="l1"/><child link="mount"/>
+    <origin xyz="0 0.05 0.02" rpy="1.5708 0 -0.4"/>
+  </joint>
+  <joint name="elbow" type="revolute">
+    <parent link="mount"/><child link="l2"/>
+    <origin xyz="0.12 0 0" rpy="-2.1 0.9 3.0"/>
+    <axis xyz="0 2 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="slide" type="prismatic">
+    <parent link="l2"/><child link="l3"/>
+    <origin xyz="0 0 0.08" rpy="0 1.2 0"/>
+    <axis xyz="0.6 0 0.8"/><limit lower="-0.03" upper="0.05" effort="1" velocity="1"/>
+  </joint>
+  <joint name="side_joint" type="revolute">
+    <parent link="l2"/><child link="side"/>
+    <origin xyz="0 0.1 0"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="roll" type="continuous">
+    <parent link="l3"/><child link="l4"/>
+    <origin xyz="0.02 0.01 0.03" rpy="0.2 0.4 -0.6"/>
+  </joint>
+  <joint name="tool_joint" type="fixed">
+    <parent link="l4"/><child link="tool"/>
+    <origin xyz="0 0 0.05" rpy="0 3.14159 0"/>
+  </joint>
+</robot>
+)";
 
 Mat3 rot_x(double a) { return {1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a)}; }
 Mat3 rot_y(double a) { return {std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a)}; }
@@ -44,10 +91,9 @@ int index_of(const std::vector<std::string>& names, const std::string& name) {
   return -1;
 }
 
-// The traps of tests/models/traps.urdf, read by urdfdom and by MuJoCo.
 TEST(UrdfReader, RpyIsFixedAxisRollPitchYaw) {
   // R = Rz(yaw) Ry(pitch) Rx(roll), built here from matrices, not quaternions.
-  const KinematicArrays k = urdf::read_urdf(test::traps_urdf());
+  const KinematicArrays k = urdf::read_urdf(write_urdf("rpy.urdf", kTrapUrdf));
   const int b = index_of(k.body_names, "l1");
   ASSERT_GE(b, 0);
   const Mat3 expected = mat_multiply(rot_z(1.1), mat_multiply(rot_y(-0.7), rot_x(0.3)));
@@ -59,7 +105,7 @@ TEST(UrdfReader, RpyIsFixedAxisRollPitchYaw) {
 }
 
 TEST(UrdfReader, JointsAsTheUrdfDefinesThem) {
-  const KinematicArrays k = urdf::read_urdf(test::traps_urdf());
+  const KinematicArrays k = urdf::read_urdf(write_urdf("joints.urdf", kTrapUrdf));
   EXPECT_EQ(k.body_names[0], "world");
   EXPECT_EQ(k.body_names[1], "base");
   EXPECT_EQ(k.nbody, 9);
@@ -108,7 +154,7 @@ double worst_gap_against_mujoco(const std::string& path, const std::string& end_
 }
 
 TEST(UrdfReader, TrapChainAgreesWithMujocosImport) {
-  const std::string path = test::traps_urdf();
+  const std::string path = write_urdf("traps.urdf", kTrapUrdf);
   EXPECT_LE(worst_gap_against_mujoco(path, "tool", 500), 1e-14);
   EXPECT_LE(worst_gap_against_mujoco(path, "side", 200), 1e-14);
 }
@@ -140,7 +186,7 @@ TEST(UrdfReader, BadFilesAreOneLine) {
 
 // Through the layer's one entry: the format is read_model_file's; urdfdom still parses the text.
 TEST(UrdfReader, TheLayersModelFileGivesTheSameArrays) {
-  const std::string path = test::traps_urdf();
+  const std::string path = write_urdf("layer.urdf", kTrapUrdf);
   const KinematicArrays by_file = urdf::read_urdf(read_model_file(path));
   const KinematicArrays by_path = urdf::read_urdf(path);
   EXPECT_EQ(by_file.body_names, by_path.body_names);
