@@ -150,6 +150,17 @@ void add_arm(py::module_& m) {
       .def_property_readonly("model_path", &Arm::model_path,
                              "the model file that was loaded (None for an arm made by armkin.from_mujoco)")
       .def_property_readonly("end_frame", [](const Arm& a) { return a.chain().end().name; }, "the end frame's name")
+      .def("__repr__", [](const Arm& a) {
+        // What was loaded, as a user would pass it again: the file (an Arm made by from_mujoco has
+        // none), the end frame by its kind, and the chain's coordinates.
+        const auto& end = a.chain().end();
+        const std::string chain = std::string(end.kind == EndKind::kSite ? "site=" : "body=") +
+                                  py::repr(py::str(end.name)).cast<std::string>() +
+                                  ", joints=" + py::repr(py::cast(a.chain().coord_names())).cast<std::string>();
+        const py::object path = a.model_path();
+        if (path.is_none()) return "<armkin.Arm from a mujoco.MjModel, " + chain + ">";
+        return "armkin.Arm(" + py::repr(path).cast<std::string>() + ", " + chain + ")";
+      })
       .def("fk", &Arm::fk, py::arg("q"), py::arg("threads") = py::none(), kFkDoc)
       .def("gravity", [](Arm& a, py::handle q) { return a.dynamics(q, py::none(), py::none()); }, py::arg("q"), kGravityDoc)
       .def("inverse_dynamics", &Arm::dynamics, py::arg("q"), py::arg("qd"), py::arg("qdd"), kInverseDynamicsDoc)

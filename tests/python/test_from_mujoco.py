@@ -90,6 +90,8 @@ def test_body_end_frame_and_joint_subset(model):
     ref = armkin.load(so101_scene(), body="lower_arm", joints=["shoulder_lift", "elbow_flex"])
     assert arm.joint_names == ["shoulder_lift", "elbow_flex"]
     assert np.array_equal(arm.fk([0.1, 0.2])[0], ref.fk([0.1, 0.2])[0])
+    # No file to name: the repr says where the arm came from, not a path that would load another.
+    assert repr(arm) == "<armkin.Arm from a mujoco.MjModel, body='lower_arm', joints=['shoulder_lift', 'elbow_flex']>"
 
 
 def one_line(e):

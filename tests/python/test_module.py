@@ -34,6 +34,18 @@ def test_arm_with_no_path_is_load_with_no_path(arm):
         assert np.array_equal(made.fk(q)[0], arm.fk(q)[0])
 
 
+def test_repr_says_what_was_loaded_and_loads_it_again(arm):
+    # The repr is the call that made the arm: evaluated again, it gives the same chain.
+    for made in (arm, armkin.load(body="gripper"), armkin.load(joints=["wrist_roll", "shoulder_pan"])):
+        text = repr(made)
+        assert text.startswith("armkin.Arm(") and repr(made.model_path) in text
+        again = eval(text, {"armkin": armkin})
+        assert again.joint_names == made.joint_names and again.end_frame == made.end_frame
+        q = made.random_poses(2, seed=3)
+        assert np.array_equal(again.fk(q)[0], made.fk(q)[0])
+    assert "body='gripper'" in repr(armkin.load(body="gripper"))
+
+
 def test_fk_single_shapes_and_input_kinds(arm):
     p, R = arm.fk([0] * 5)
     assert p.shape == (3,) and R.shape == (3, 3) and p.dtype == np.float64
