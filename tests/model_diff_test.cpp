@@ -5,14 +5,21 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <nlohmann/json.hpp>
 
 #include "armkin/error.hpp"
+#include "armkin/mujoco/png.hpp"
+#include "armkin/mujoco/render.hpp"
 #include "cli_helpers.hpp"
 #include "error_of.hpp"
 #include "mujoco_fixture.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin::experiments {
 namespace {
@@ -399,6 +406,69 @@ TEST(ModelDiff, UnnamedJointsAreNamedAsUnnamed) {
   EXPECT_EQ(mapped.joints[1].b, "#1 (unnamed)");
   EXPECT_LE(mapped.raw.worst_m, 1e-15);
 }
+
+// render: the run draws model A at the worst raw pose and writes the PNG through the one writer;
+// the JSON says where, and a run without render keeps its JSON (no key).
+TEST(ModelDiff, RenderWritesThePictureOfTheWorstPose) {
+  if (!mj::renderer_available()) ARMKIN_MISSING(mj::renderer_missing());
+  const std::filesystem::path dir = test::test_temp_dir() / "model-diff-render";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ModelDiffConfig cfg;
+  cfg.model_a = test::embedded_so101();
+  cfg.model_b = variant("<joint name=\"elbow_flex\" class=\"servo\"",
+                        "<joint name=\"elbow_flex\" class=\"servo\" ref=\"0.1\"", "render-b");
+  cfg.poses = 20;
+  cfg.fit = FitKind::kNone;
+  EXPECT_FALSE(to_json(run_model_diff(cfg)).contains("render"));
+  cfg.render = (dir / "diff.png").string();
+  const ModelDiffResult r = run_model_diff(cfg);
+  EXPECT_EQ(r.render, *cfg.render);
+  EXPECT_EQ(to_json(r)["render"], *cfg.render);
+  const std::string bytes = test::slurp(*cfg.render);
+  ASSERT_GE(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  const mj::Image img = mj::decode_png(bytes);
+  EXPECT_EQ(img.width, 800);
+  EXPECT_EQ(img.height, 600);
+  std::filesystem::remove_all(dir);
+}
+
+// A target the one writer refuses is refused before any work (here before a tool frame that is
+// in neither model), naming render (a ParamError, which each face spells): either model, a FIFO,
+// a folder, a missing folder, /dev/null. Nothing is written.
+TEST(ModelDiff, RenderRefusesBadTargetsBeforeAnyWork) {
+  const std::filesystem::path dir = test::test_temp_dir() / "model-diff-render-refused";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "folder");
+  ASSERT_EQ(mkfifo((dir / "fifo.png").c_str(), 0600), 0);
+  const std::string a = (dir / "a.xml").string(), b = (dir / "b.xml").string();
+  std::ofstream(a) << so101_text();
+  std::ofstream(b) << so101_text();
+  auto refused = [&](const std::string& target, const std::string& words) {
+    SCOPED_TRACE(target);
+    ModelDiffConfig cfg;
+    cfg.model_a = a;
+    cfg.model_b = b;
+    cfg.frame_b = "no_such_frame";
+    cfg.render = target;
+    try {
+      run_model_diff(cfg);
+      ADD_FAILURE() << "no error";
+    } catch (const ParamError& e) {
+      EXPECT_EQ(std::string(e.what()), "render '" + target + "'" + words);
+    }
+  };
+  refused(a, " is the same file as model A '" + a + "', which armkin reads; give another file name");
+  refused(b, " is the same file as model B '" + b + "', which armkin reads; give another file name");
+  refused((dir / "fifo.png").string(), " is not a regular file: it is a FIFO");
+  refused((dir / "folder").string(), " is not a regular file: it is a directory; give a file name");
+  refused((dir / "no" / "x.png").string(), ": the folder " + (dir / "no").string() + " does not exist");
+  refused("/dev/null", " is not a regular file: it is a character device");
+  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
+  std::filesystem::remove_all(dir);
+}
+
 
 }  // namespace
 }  // namespace armkin::experiments

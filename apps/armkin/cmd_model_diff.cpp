@@ -3,21 +3,13 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
 #include <numbers>
 
-#include "armkin/error.hpp"
 #include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/model_diff.hpp"
-#include "armkin/fk.hpp"
 #include "armkin/mujoco/model_file.hpp"
-#include "armkin/mujoco/png.hpp"
-#include "armkin/mujoco/render.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
-#include "cmd_render.hpp"
-#include "file_io.hpp"
 #include "parse.hpp"
 
 namespace armkin::cli {
@@ -25,69 +17,6 @@ namespace armkin::cli {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-
-// One side's arm with its tool frame (a site, else a body), every joint of its path a coordinate
-// in path order (the pairs cover every path joint, and an unnamed joint has no name to list).
-mj::Arm load_side(const std::string& model, const std::string& frame) {
-  ChainSpec spec;
-  spec.site = frame;
-  try {
-    return mj::load_arm(model, spec, {mj::ModelUse::kKinematics});
-  } catch (const InputError&) {
-    spec.site.clear();
-    spec.body = frame;
-    return mj::load_arm(model, spec, {mj::ModelUse::kKinematics});
-  }
-}
-
-// The map's readings q (in the map's order, joints by experiments::joint_label) as the chain's
-// coordinates.
-std::vector<double> in_path_order(const Chain& chain, const std::vector<std::string>& labels, const std::vector<double>& q) {
-  std::vector<double> out(chain.dof(), 0.0);
-  for (int c = 0; c < chain.dof(); ++c) {
-    const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];
-    const auto it = std::find(labels.begin(), labels.end(), experiments::joint_label(j.name, j.mj_id));
-    if (it == labels.end()) throw InputError("--render: joint " + experiments::joint_label(j.name, j.mj_id) + " is not paired");
-    out[c] = q[it - labels.begin()];
-  }
-  return out;
-}
-
-// --render: model A at the worst raw pose, both tool frames as triads (B's shorter), a rod between
-// the two tool points labelled with the gap, and an inset close to the tool.
-void render_model_diff(const experiments::ModelDiffConfig& cfg, const experiments::ModelDiffResult& r,
-                       const std::string& out, const std::vector<InputFile>& inputs) {
-  std::vector<std::string> ja, jb;
-  for (const auto& [a, b] : r.joint_map) ja.push_back(a), jb.push_back(b);
-  const mj::Arm A = load_side(cfg.model_a, r.frame_a);
-  const mj::Arm B = load_side(cfg.model_b, r.frame_b);
-  const std::vector<double> q = in_path_order(A.chain, ja, r.raw.worst_q);
-  const std::vector<double> qb = in_path_order(B.chain, jb, r.raw.worst_q);
-  FkWorkspace wa(A.chain), wb(B.chain);
-  forward_kinematics(A.chain, q.data(), wa);
-  forward_kinematics(B.chain, qb.data(), wb);
-  const Vec3 pa = wa.p_WE, pb = wb.p_WE;
-  const double gap = std::sqrt((pb[0] - pa[0]) * (pb[0] - pa[0]) + (pb[1] - pa[1]) * (pb[1] - pa[1]) +
-                               (pb[2] - pa[2]) * (pb[2] - pa[2]));
-  const Vec3 mid{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
-
-  mj::RenderConfig c;
-  c.q = q;
-  c.triads = {mj::Triad{pa, wa.R_WE, 0.06}, mj::Triad{pb, wb.R_WE, 0.04}};
-  c.segments = {mj::Segment{pa, pb, 0.0015, {1.0f, 0.85f, 0.1f, 1}}};
-  // One label, a little above the rod, so that it stays readable when the two points coincide.
-  c.labels = {mj::Label{Vec3{mid[0], mid[1], mid[2] + 0.03}, fmt::format("gap {:.2f} mm", gap * 1e3)}};
-  c.caption = fmt::format("A at pose {}, tool frames A (long), B (short)", r.raw.worst_pose);
-  c.floor_alpha = 0.5f;  // random poses often put the tool below the floor
-  c.camera = mj::fit_camera(A.model.get(), A.chain, {q}, {pb});
-  mj::Camera close = *c.camera;
-  close.lookat_W = mid;
-  close.distance_m = std::max(0.12, 12 * gap);
-  c.inset = mj::Inset{close, 260, 195};
-  mj::Image img;
-  with_flag("--render", [&] { img = render_picture(A, c); });
-  write_output_file(out, mj::encode_png(img), "--render", inputs);
-}
 
 }  // namespace
 
@@ -155,26 +84,15 @@ void add_model_diff_commands(Registry& reg) {
   auto* sub = reg.app->add_subcommand(decl.command, decl.help);
   auto args = std::make_shared<experiments::Args>(decl);
   add_declared_options(sub, args);  // A and B are positional and required
-  // Not a parameter of the experiment: the CLI's picture.
-  auto render = std::make_shared<std::string>();
-  sub->add_option("--render", *render,
-                  "also draw model A at the worst pose with both tool frames and the gap between them (a PNG file)");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print one JSON object");
   reg.on_run(sub, [=, &spec] {
-    // Every check that needs no model first, so that an error is the only line on stderr.
+    // Every check that needs no model first (the picture's target and the renderer too), so that
+    // an error is the only line on stderr.
     const experiments::ModelDiffConfig cfg = spec.config(*args);
-    std::vector<InputFile> inputs;
-    if (sub->count("--render") > 0) {
-      inputs = model_inputs("model A", cfg.model_a);
-      for (auto& f : model_inputs("model B", cfg.model_b)) inputs.push_back(std::move(f));
-      check_output_target(*render, "--render", inputs);
-      if (!mj::renderer_available()) throw InputError("--render: " + mj::renderer_missing());
-    }
     check_model(cfg.model_a, mj::ModelUse::kKinematics);
     check_model(cfg.model_b, mj::ModelUse::kKinematics);
     const auto r = experiments::run_model_diff(cfg);
-    if (sub->count("--render") > 0) render_model_diff(cfg, r, *render, inputs);
     if (*json)
       print_json(to_json(r, flag_spelling));
     else

@@ -108,6 +108,7 @@ def model_diff(
     poses: int = 2000,
     seed: int = 1,
     fit: Literal["none", "zeros", "frames", "all"] = "all",
+    render: Optional[str] = None,
 ) -> dict[str, Any]:
     """`armkin model-diff`: where two model files of one arm disagree, and what explains it."""
 def calibrate(

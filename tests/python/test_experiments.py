@@ -74,3 +74,21 @@ def test_result_messages_name_parameters_as_python_spells_them():
     assert "--" not in r["verdict"]
     c = ex.calibrate(simulate=True, simulate_params="links", params="zeros+frames", no_sweep=True)
     assert c["goodness_of_fit"]["message"].endswith("the model lacks parameters; try params links"), c
+
+
+# The file outputs declared as parameters (model-diff's render): written
+# by the run through the one writer in both faces, the same bytes and dict; a target the writer
+# refuses is refused before any work, in one line naming the parameter in the face's spelling.
+SO101_XML = os.path.join(ROOT, "models", "so101", "so101.xml")
+
+
+def test_model_diff_render_writes_the_png_the_cli_writes(tmp_path):
+    png = str(tmp_path / "diff.png")
+    got = ex.model_diff(SO101_XML, SO101_XML, poses=20, fit="none", render=png)
+    assert got["render"] == png
+    python_bytes = open(png, "rb").read()
+    assert python_bytes[:8] == b"\x89PNG\r\n\x1a\n"
+    assert cli_json("model-diff", SO101_XML, SO101_XML, "--poses", "20", "--fit", "none", "--render", png) == got
+    assert open(png, "rb").read() == python_bytes
+    assert "render" not in ex.model_diff(SO101_XML, SO101_XML, poses=20, fit="none")
+

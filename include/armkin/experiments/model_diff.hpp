@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,6 +43,9 @@ struct ModelDiffConfig {
   int poses = 2000;
   uint64_t seed = 1;
   FitKind fit = FitKind::kAll;
+  // A PNG of model A at the worst raw pose, both tool frames and the gap between them (none: no
+  // picture); written through the one writer (armkin/files.hpp).
+  std::optional<std::string> render;
 };
 
 // Beyond these, a gap is a difference and not rounding (URDF files round angles to six digits:
@@ -135,6 +139,7 @@ struct ModelDiffResult {
   GapSummary after_fit;          // the tool-point gap left by the fit (none: the raw gap)
   LinkFinding link;
   std::string verdict;           // one line, marked: "{poses}" (to_json spells it for the face)
+  std::string render;            // the picture written (config.render), "" for none
 };
 
 // The most poses model-diff takes.
@@ -145,6 +150,14 @@ inline constexpr int kMaxModelDiffPoses = 1000000;
 // Later, with the models: a pair of joints of different types, joint ranges that do not overlap,
 // a fit with fewer residuals than parameters.
 void check_model_diff_config(const ModelDiffConfig& config);
+// With config.render, before any work (the spec's check, and run_model_diff's first): ParamError
+// naming {render} for a target the one writer refuses (check_output_target: either model or a file
+// it includes among the inputs) or a build without the renderer.
+void check_model_diff_picture(const ModelDiffConfig& config);
+// The picture of config.render: model A at r's worst raw pose, both tool frames as triads (B's
+// shorter), a rod between the two tool points labelled with the gap, an inset close to the tool
+// (src/experiments/model_diff/picture.cpp). run_model_diff draws it last.
+void draw_model_diff(const ModelDiffConfig& config, const ModelDiffResult& r);
 ModelDiffResult run_model_diff(const ModelDiffConfig& config);
 
 // The --json object; the verdict's parameters in the face's spelling (none: Python's names).

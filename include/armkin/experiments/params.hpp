@@ -197,6 +197,32 @@ E parse_param_name(const EnumName<E> (&names)[N], const std::string& text, const
   }
 }
 
+// A check that names no parameter (the model's, the renderer's), said of the one checked:
+// "{pose}: joint ..."; a ParamError passes unchanged.
+template <class F>
+decltype(auto) of_param(const std::string& name, F&& check) {
+  try {
+    return check();
+  } catch (const ParamError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw ParamError("{" + name + "}: " + e.what());
+  }
+}
+
+// The one writer's words (armkin/files.hpp), given the parameter's mark as their flag ("{out}
+// '/x/a.png': the folder ..."), as a ParamError.
+template <class F>
+decltype(auto) as_param(F&& f) {
+  try {
+    return f();
+  } catch (const ParamError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw ParamError(e.what());
+  }
+}
+
 // Every declared experiment, in the CLI's order (the registry, src/experiments/registry.cpp; a
 // Spec's entry() or a declaration and its run), and one run of one: the JSON its --json prints.
 struct Experiment {

@@ -679,6 +679,7 @@ std::string verdict(const Chain& ca, const ModelDiffConfig& config, const ModelD
 
 ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   check_model_diff_config(config);
+  check_model_diff_picture(config);
   const Pair pair = load_pair(config);
   const Chain &ca = pair.A.chain, &cb = pair.B.chain;
   ModelDiffResult r;
@@ -703,6 +704,10 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   const FittedTable table = fitted_table(ca, cb, fitted, qs, config.poses);
   if (!explained && !params.empty() && !r.fit.rank_deficient()) locate_link(pair, params, fitted, qs, obs, r);
   r.verdict = verdict(ca, config, r, fitted, !params.empty(), table);
+  if (config.render) {
+    draw_model_diff(config, r);
+    r.render = *config.render;
+  }
   return r;
 }
 

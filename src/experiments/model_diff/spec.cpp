@@ -78,6 +78,7 @@ nlohmann::json to_json(const ModelDiffResult& r, const ParamSpelling& spell) {
                  {"length_change_m", r.link.length_change_m},
                  {"after_median_m", r.link.after_median_m},
                  {"after_worst_m", r.link.after_worst_m}};
+  if (!r.render.empty()) j["render"] = r.render;  // only when drawn: a run without keeps its JSON
   return j;
 }
 
@@ -98,9 +99,15 @@ const Spec<ModelDiffConfig, ModelDiffResult>& model_diff_spec() {
                                  }),
                  poses_field<C>(kMaxModelDiffPoses), seed_field<C>(),
                  Field(&C::fit, "fit", "what to fit: none, zeros (joint zeros and signs), frames (base and tool), all")
-                     .names(kFitKindNames, "choices")},
+                     .names(kFitKindNames, "choices"),
+                 Field(&C::render, "render",
+                       "also draw model A at the worst pose with both tool frames and the gap between them (a PNG file)")},
       .run = run_model_diff,
-      .validate = [](const C& c, const Given&) { check_model_diff_config(c); },
+      .validate =
+          [](const C& c, const Given&) {
+            check_model_diff_config(c);
+            check_model_diff_picture(c);
+          },
       .chain = false,
   });
   return spec;

@@ -66,34 +66,6 @@ void check_render_config(const PictureConfig& c) {
     if (f.empty()) throw ParamError("{frames}: an empty name");
 }
 
-namespace {
-
-// A check of the model's that names no parameter, said of the one checked ("{pose}: joint ...").
-template <class F>
-void of_param(const std::string& name, F&& check) {
-  try {
-    check();
-  } catch (const ParamError&) {
-    throw;
-  } catch (const InputError& e) {
-    throw ParamError("{" + name + "}: " + e.what());
-  }
-}
-
-// The one writer's words start with the parameter ("{out} '/x/a.png': the folder ...").
-template <class F>
-void as_param(F&& f) {
-  try {
-    f();
-  } catch (const ParamError&) {
-    throw;
-  } catch (const InputError& e) {
-    throw ParamError(e.what());
-  }
-}
-
-}  // namespace
-
 PictureResult run_render(const PictureConfig& c) {
   // Every value is checked before anything is loaded or drawn, the model's own checks next.
   check_render_config(c);
