@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "armkin/error.hpp"
@@ -15,8 +19,11 @@
 #include "armkin/mujoco/model.hpp"
 #include "armkin/mujoco/model_file.hpp"
 #include "armkin/random.hpp"
+#include "cli_helpers.hpp"
+#include "error_of.hpp"
 #include "mujoco_fixture.hpp"
 #include "reference_poses.hpp"
+#include "temp_dir.hpp"
 
 namespace armkin::experiments {
 namespace {
@@ -213,6 +220,65 @@ TEST(Calibrate, BadConfigurationIsNamed) {
   EXPECT_THROW(run_calibrate(c), InputError);
   EXPECT_THROW(parse_calib_level("frames"), InputError);
   EXPECT_EQ(parse_calib_level("zeros+frames"), CalibLevel::kZerosFrames);
+}
+
+// write_model: the run writes the calibrated chain through the one writer, and what it wrote
+// loads back as the fitted chain (MuJoCo's mj_kinematics on it at rounding); the JSON says where.
+TEST(Calibrate, WriteModelWritesTheFittedChain) {
+  const std::filesystem::path dir = test::test_temp_dir() / "calibrate-write-model";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  CalibrateConfig c = simulated(CalibLevel::kLinks, 0);
+  c.write_model = (dir / "calibrated.xml").string();
+  const CalibrateResult r = run_calibrate(c);
+  EXPECT_EQ(r.written_model, *c.write_model);
+  EXPECT_EQ(to_json(r)["written_model"], *c.write_model);
+  const mj::Arm arm = mj::load_arm(*c.write_model, ChainSpec{});
+  ASSERT_EQ(arm.chain.coord_names(), r.chain.coord_names());
+  double worst = 0;
+  test::for_reference_poses(arm, r.chain, 5, 200, [&](const double* q, const mj::ReferencePose& ref) {
+    Vec3 p;
+    Mat3 R;
+    predict_pose(r.chain, r.fitted, q, p, R);
+    worst = std::max(worst, norm(sub(p, ref.p_WE)));
+  });
+  EXPECT_LE(worst, 1e-15);
+  EXPECT_TRUE(to_json(run_calibrate(simulated(CalibLevel::kZeros)))["written_model"].is_null());
+  std::filesystem::remove_all(dir);
+}
+
+// A target the one writer refuses is refused before the fit (here a fit that would itself be
+// refused: 16 rows for 23 parameters), naming write_model (a ParamError, which each face spells),
+// and nothing is written: the model itself, a FIFO, a folder, a missing folder, /dev/null.
+TEST(Calibrate, WriteModelRefusesBadTargetsBeforeTheFit) {
+  const std::filesystem::path dir = test::test_temp_dir() / "calibrate-write-refused";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "folder");
+  ASSERT_EQ(mkfifo((dir / "fifo.xml").c_str(), 0600), 0);
+  const std::string model = (dir / "arm.xml").string();
+  std::ofstream(model) << test::slurp(std::string(ARMKIN_SOURCE_DIR) + "/models/so101/so101.xml");
+  const std::string text = test::slurp(model);
+  auto refused = [&](const std::string& target, const std::string& words) {
+    SCOPED_TRACE(target);
+    CalibrateConfig c = simulated(CalibLevel::kLinks);
+    c.model = model;
+    c.poses = 20;
+    c.write_model = target;
+    try {
+      run_calibrate(c);
+      ADD_FAILURE() << "no error";
+    } catch (const ParamError& e) {
+      EXPECT_EQ(std::string(e.what()), "write_model '" + target + "'" + words);
+    }
+  };
+  refused(model, " is the same file as model '" + model + "', which armkin reads; give another file name");
+  refused((dir / "fifo.xml").string(), " is not a regular file: it is a FIFO");
+  refused((dir / "folder").string(), " is not a regular file: it is a directory; give a file name");
+  refused((dir / "no" / "c.xml").string(), ": the folder " + (dir / "no").string() + " does not exist");
+  refused("/dev/null", " is not a regular file: it is a character device");
+  EXPECT_EQ(test::slurp(model), text);
+  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -3,18 +3,15 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <numbers>
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/calibrate.hpp"
 #include "armkin/experiments/framework/spec.hpp"
-#include "armkin/mjcf_write.hpp"
 #include "armkin/text.hpp"
 #include "cmd_calibrate.hpp"
 #include "declared.hpp"
-#include "file_io.hpp"
 #include "parse.hpp"
 
 namespace armkin::cli {
@@ -31,7 +28,7 @@ std::string readable(double v, const std::string& unit) {
 
 }  // namespace
 
-void print_table(const experiments::CalibrateResult& r, const std::string& written, fmt::memory_buffer& out) {
+void print_table(const experiments::CalibrateResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "calibrate: fit the model to measured tool {}\n", r.poses ? "poses" : "points");
   fmt::format_to(std::back_inserter(out), "  model   {}\n", r.model);
   if (r.simulated)
@@ -90,51 +87,25 @@ void print_table(const experiments::CalibrateResult& r, const std::string& writt
     else
       fmt::format_to(std::back_inserter(out), "    no size up to {} gives a held-out error under {}\n", experiments::kSweepSizes[3], mm(experiments::kSweepTargetM, 1));
   }
-  if (!written.empty()) fmt::format_to(std::back_inserter(out), "\n  calibrated model written to {}\n", written);
+  if (!r.written_model.empty())
+    fmt::format_to(std::back_inserter(out), "\n  calibrated model written to {}\n", r.written_model);
 }
 
 void add_calibrate_command(Registry& reg) {
   const auto& spec = experiments::calibrate_spec();
   const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
-  // Not a parameter of the experiment: the file the CLI writes.
-  auto write = std::make_shared<std::string>();
-  sub->add_option("--write-model", *write, "write the calibrated chain as an MJCF file");
   add_json_flag(sub, *opts);
   reg.on_run(sub, [=, &spec] {
     opts->apply(*args);
-    const auto cfg = std::make_shared<experiments::CalibrateConfig>(spec.config(*args));
-    // The calibrated model may replace neither the model it was fitted from nor the measurements.
-    std::vector<InputFile> inputs;
-    if (sub->count("--write-model") > 0) {
-      inputs = model_inputs("--model", opts->chain.model);
-      if (!cfg->data.empty()) inputs.push_back({"--data", cfg->data});
-      check_output_target(*write, "--write-model", inputs);
-    }
-    const auto r = experiments::run_calibrate(*cfg);
-    if (!write->empty()) {
-      // Written under a temporary name beside the target, loaded back (MuJoCo compiles it and
-      // armkin finds the same chain in it), and only then renamed into place: a file that does
-      // not load never replaces an existing one.
-      ChainSpec spec;
-      spec.joints = r.chain.coord_names();
-      if (r.chain.end().kind == EndKind::kSite) spec.site = r.chain.end().name; else spec.site = kCalibratedToolSite;
-      write_output_file(*write, write_calibrated_mjcf(r.chain, r.fitted, r.model_name), "--write-model", inputs,
-                        [&](const std::filesystem::path& tmp) {
-                          try {
-                            mj::load_arm(tmp.string(), spec, mj::ModelFileOptions{});
-                          } catch (const InputError& e) {
-                            throw InputError("--write-model: the calibrated model does not load back, so '" + *write +
-                                             "' was not written: " + e.what());
-                          }
-                        });
-    }
+    // Every check before the fit: --write-model's target among them.
+    const auto r = experiments::run_calibrate(spec.config(*args));
     if (r.out_of_range_rows > 0)
       std::cerr << "armkin: warning: " << r.out_of_range_rows
                 << " rows have angles outside the joint limits (kept with --allow-out-of-range)\n";
     if (opts->json)
-      print_json(to_json(r, *write, flag_spelling));
+      print_json(to_json(r, flag_spelling));
     else
-      print_text([&](fmt::memory_buffer& out) { print_table(r, *write, out); });
+      print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
     return 0;
   });
 }

@@ -128,6 +128,7 @@ def calibrate(
     poses: int = 60,
     noise: float = 0.0002,
     no_sweep: bool = False,
+    write_model: Optional[str] = None,
 ) -> dict[str, Any]:
     """`armkin calibrate`: fit the model to measurements of the arm that was built."""
 def settle(

@@ -76,7 +76,7 @@ def test_result_messages_name_parameters_as_python_spells_them():
     assert c["goodness_of_fit"]["message"].endswith("the model lacks parameters; try params links"), c
 
 
-# The file outputs declared as parameters (model-diff's render): written
+# The file outputs declared as parameters (model-diff's render, calibrate's write_model): written
 # by the run through the one writer in both faces, the same bytes and dict; a target the writer
 # refuses is refused before any work, in one line naming the parameter in the face's spelling.
 SO101_XML = os.path.join(ROOT, "models", "so101", "so101.xml")
@@ -92,3 +92,50 @@ def test_model_diff_render_writes_the_png_the_cli_writes(tmp_path):
     assert open(png, "rb").read() == python_bytes
     assert "render" not in ex.model_diff(SO101_XML, SO101_XML, poses=20, fit="none")
 
+
+def test_calibrate_write_model_writes_the_model_the_cli_writes(tmp_path):
+    xml = str(tmp_path / "calibrated.xml")
+    got = ex.calibrate(simulate=True, params="links", noise=0.0, no_sweep=True, write_model=xml)
+    assert got["written_model"] == xml
+    python_text = open(xml).read()
+    # It loads back, and MuJoCo's kinematics on it is armkin's reading of it.
+    assert ex.fk_diff(model=xml, poses=200)["worst_position_m"] <= 1e-15
+    assert cli_json("calibrate", "--simulate", "--params", "links", "--noise", "0", "--no-sweep",
+                    "--write-model", xml) == got
+    assert open(xml).read() == python_text
+    assert ex.calibrate(simulate=True, no_sweep=True)["written_model"] is None
+
+
+def _targets(tmp_path):
+    """(target, words after it) for each refused target; the model file the run reads is arm.xml."""
+    (tmp_path / "folder").mkdir()
+    os.mkfifo(tmp_path / "fifo")
+    model = str(tmp_path / "arm.xml")
+    with open(SO101_XML) as src, open(model, "w") as dst:
+        dst.write(src.read())
+    return model, [(model, " is the same file as "), (str(tmp_path / "fifo"), " is not a regular file: it is a FIFO"),
+                   (str(tmp_path / "folder"), " is not a regular file: it is a directory; give a file name"),
+                   (str(tmp_path / "no" / "x.out"), f": the folder {tmp_path / 'no'} does not exist"),
+                   ("/dev/null", " is not a regular file: it is a character device")]
+
+
+@pytest.mark.parametrize("output", ["render", "write_model"])
+def test_file_outputs_refuse_bad_targets_in_both_faces(tmp_path, output):
+    model, targets = _targets(tmp_path)
+    for target, words in targets:
+        if output == "render":
+            call = lambda: ex.model_diff(model, SO101_XML, poses=20, render=target)
+            cli = ["model-diff", model, SO101_XML, "--poses", "20", "--render", target]
+        else:
+            call = lambda: ex.calibrate(model=model, simulate=True, no_sweep=True, write_model=target)
+            cli = ["calibrate", "--model", model, "--simulate", "--no-sweep", "--write-model", target]
+        with pytest.raises(ValueError) as e:
+            call()
+        py = str(e.value)
+        assert py.startswith(f"{output} '{target}'{words}") and "\n" not in py, py
+        code, out, err = run_cli(*cli)
+        assert code == 2 and out == "" and err.count("\n") == 1, err
+        flag = "--" + output.replace("_", "-")
+        want = "armkin: error: " + py.replace(output, flag, 1).replace("same file as model '", "same file as --model '")
+        assert err.strip() == want
+    assert not os.path.exists(tmp_path / "no")

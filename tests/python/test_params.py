@@ -21,7 +21,7 @@ CHAIN = ["model", "site", "body", "joints"]
 CHAIN_FLAGS = {"--model", "--site", "--body", "--joints", "--json", "--help"}
 # Options of the CLI alone, not of the experiment: where it writes files.
 # lesson's report: its folder, its pictures and its wall times.
-CLI_ONLY = {"workspace": {"--out"}, "calibrate": {"--write-model"}, "lesson": {"--out", "--no-render", "--timing"}}
+CLI_ONLY = {"workspace": {"--out"}, "lesson": {"--out", "--no-render", "--timing"}}
 
 
 def face_params(decl):

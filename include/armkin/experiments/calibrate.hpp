@@ -87,6 +87,9 @@ struct CalibrateConfig {
   int poses = 60;
   double noise_m = 2e-4;  // per axis, Gaussian
   bool sweep = true;      // repeat the fit for N = kSweepSizes
+  // The calibrated chain as an MJCF file (none: not written), through the one writer
+  // (armkin/files.hpp), loaded back before it replaces anything.
+  std::optional<std::string> write_model;
 };
 
 struct CalibParam {
@@ -158,16 +161,24 @@ struct CalibrateResult {
   KinematicParams fitted, truth;
   std::string model_name;
   int iterations = 0;
+  std::string written_model;  // config.write_model, once written; "" for none
 };
 
 // Throws ParamError for what needs no model: a value out of its bounds, data and simulate both
 // or neither. run_calibrate calls it first.
 void check_calibrate_config(const CalibrateConfig& config);
+// With config.write_model, before the fit (the spec's check, and run_calibrate's first):
+// ParamError naming {write_model} for a target the one writer refuses (check_output_target: the
+// model, a file it includes and the data among the inputs).
+void check_calibrate_output(const CalibrateConfig& config);
+// Fits and judges; with config.write_model, writes the calibrated chain (write_calibrated_mjcf)
+// under a temporary name, loads it back (MuJoCo compiles it and armkin finds the same chain in
+// it) and only then renames it into place: a file that does not load never replaces one.
 CalibrateResult run_calibrate(const CalibrateConfig& config);
 
-// The --json object. written: the model file the CLI wrote ("" for none: null); spell: the
-// face's spelling of the goodness message's parameters (none: Python's names).
-nlohmann::json to_json(const CalibrateResult& r, const std::string& written = "", const ParamSpelling& spell = nullptr);
+// The --json object (written_model: null for none); spell: the face's spelling of the goodness
+// message's parameters (none: Python's names).
+nlohmann::json to_json(const CalibrateResult& r, const ParamSpelling& spell = nullptr);
 template <class Config, class Result>
 class Spec;  // armkin/experiments/framework/spec.hpp
 const Spec<CalibrateConfig, CalibrateResult>& calibrate_spec();  // src/experiments/calibrate/spec.cpp

@@ -12,8 +12,11 @@
 
 #include "armkin/error.hpp"
 #include "armkin/experiments/calibration_csv.hpp"
+#include "armkin/files.hpp"
 #include "armkin/fk.hpp"
+#include "armkin/mjcf_write.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/model_file.hpp"
 #include "armkin/random.hpp"
 #include "armkin/stats.hpp"
 #include "armkin/text.hpp"
@@ -366,8 +369,43 @@ void check_calibrate_config(const CalibrateConfig& config) {
   if (config.expected_noise_m != -1) check_expected_noise(config.expected_noise_m);  // -1: not given
 }
 
+namespace {
+
+// The files the calibrated model may replace none of: the model it was fitted from, the files it
+// includes, the measurements.
+std::vector<InputFile> output_inputs(const CalibrateConfig& c) {
+  std::vector<InputFile> inputs = model_input_files("{model}", c.model.empty() ? mj::default_model_path() : c.model);
+  if (!c.data.empty()) inputs.push_back({"{data}", c.data});
+  return inputs;
+}
+
+void write_model(const CalibrateConfig& config, const CalibrateResult& r) {
+  const std::string& path = *config.write_model;
+  ChainSpec spec;
+  spec.joints = r.chain.coord_names();
+  spec.site = r.chain.end().kind == EndKind::kSite ? r.chain.end().name : kCalibratedToolSite;
+  as_param([&] {
+    write_output_file(path, write_calibrated_mjcf(r.chain, r.fitted, r.model_name), "{write_model}", output_inputs(config),
+                      [&](const std::filesystem::path& tmp) {
+                        try {
+                          mj::load_arm(tmp.string(), spec, mj::ModelFileOptions{});
+                        } catch (const InputError& e) {
+                          throw ParamError("{write_model}: the calibrated model does not load back, so '" + path + "'" +
+                                           " was not written: " + e.what());
+                        }
+                      });
+  });
+}
+
+}  // namespace
+
+void check_calibrate_output(const CalibrateConfig& config) {
+  if (config.write_model) as_param([&] { check_output_target(*config.write_model, "{write_model}", output_inputs(config)); });
+}
+
 CalibrateResult run_calibrate(const CalibrateConfig& config) {
   check_calibrate_config(config);
+  check_calibrate_output(config);
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   CalibrateResult r;
@@ -427,6 +465,10 @@ CalibrateResult run_calibrate(const CalibrateConfig& config) {
   r.goodness = goodness_of_fit(chain, config, r, fr, fit_obs);
   check_finite(r, fr);
   if (config.simulate && config.sweep) sweep_sizes(chain, config, params, r);
+  if (config.write_model) {
+    write_model(config, r);
+    r.written_model = *config.write_model;
+  }
   return r;
 }
 

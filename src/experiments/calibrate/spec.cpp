@@ -11,7 +11,7 @@ namespace {
 nlohmann::json gap_json(const GapStats& g) { return {{"median_m", g.median_m}, {"worst_m", g.worst_m}}; }
 }  // namespace
 
-nlohmann::json to_json(const CalibrateResult& r, const std::string& written, const ParamSpelling& spell) {
+nlohmann::json to_json(const CalibrateResult& r, const ParamSpelling& spell) {
   nlohmann::json params = nlohmann::json::array();
   for (const auto& p : r.parameters) {
     nlohmann::json j{{"name", p.name}, {"unit", p.unit}, {"value", p.value}, {"stderr", p.stderr_}, {"identifiable", p.identifiable},
@@ -49,7 +49,7 @@ nlohmann::json to_json(const CalibrateResult& r, const std::string& written, con
                           {"ratio", g.checked ? nlohmann::json(g.ratio) : nlohmann::json(nullptr)},
                           {"fired", g.fired},
                           {"message", render_marked(g.message, spell)}};
-  j["written_model"] = written.empty() ? nlohmann::json(nullptr) : nlohmann::json(written);
+  j["written_model"] = r.written_model.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.written_model);
   if (r.simulated) {
     nlohmann::json sweep = nlohmann::json::array();
     for (const auto& s : r.sweep)
@@ -81,6 +81,7 @@ void check_mode(const CalibrateConfig& c, const Given& given) {
       throw ParamError("{expected_noise} applies to {data} only, not to {simulate} (its noise is {noise})");
   }
   check_calibrate_config(c);
+  check_calibrate_output(c);
 }
 }  // namespace
 
@@ -108,7 +109,8 @@ const Spec<CalibrateConfig, CalibrateResult>& calibrate_spec() {
                      .names(kCalibLevelNames, "choices"),
                  Field(&C::poses, "poses", "with {simulate}: rows to make").bounds(kMinSimulatedPoses, kMaxSimulatedPoses),
                  Field(&C::noise_m, "noise", "with {simulate}: Gaussian noise per axis, m").unit("m").bounds(0.0, kMaxSimulatedNoiseM),
-                 custom_field<C>(no_sweep, [](const Args& args, C& c) { c.sweep = !args.flag("no_sweep"); })},
+                 custom_field<C>(no_sweep, [](const Args& args, C& c) { c.sweep = !args.flag("no_sweep"); }),
+                 Field(&C::write_model, "write_model", "write the calibrated chain as an MJCF file")},
       .run = run_calibrate,
       .validate = check_mode,
   });
