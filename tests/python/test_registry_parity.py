@@ -2,8 +2,11 @@
 through both faces: its default (the CLI's --help shows the Python signature's), one value out of
 its bounds (the CLI exits 2 with one line, Python raises ValueError with the same words, each face
 naming the parameter in its own spelling) and a value of the wrong type (Python's TypeError and the
-CLI's exit 2 both name it). Generated from the declarations: a new field is tried without a line here."""
+CLI's exit 2 both name it). Generated from the declarations: a new field is tried without a line here.
+And from the CLI's side: every option `armkin CMD --help` lists is a parameter of the Python function,
+with the default the CLI shows."""
 import inspect
+import keyword
 import math
 import os
 import re
@@ -145,3 +148,83 @@ def test_exclusive_parameters_are_refused_by_both_faces(command, a, b):
         getattr(ex, decl["python_name"])(**{a[0]: a[1], b[0]: b[1]})
     assert str(e.value) == f"give {a[0]} or {b[0]}, not both"
     assert python_words(decl, err.strip()[len("armkin: error: "):]) == str(e.value)
+
+
+# The faces' options: every option of every subcommand the CLI lists (`armkin --help`, then
+# `armkin CMD --help`; --help and --json, the CLI's output switch, aside) is a parameter of
+# armkin.experiments.<cmd> (a Python keyword with a trailing underscore), with the same default.
+def _help(*args):
+    code, out, err = run_cli(*args, "--help")
+    assert code == 0, err
+    return out
+
+
+def _section(text, title):
+    """The lines of one section of CLI11's help ("Subcommands:", "Options:") up to the next."""
+    lines, inside = [], False
+    for line in text.splitlines():
+        if not line.startswith(" "):
+            inside = line.strip() == title
+        elif inside:
+            lines.append(line)
+    return lines
+
+
+def _python_name(word):
+    name = word.replace("-", "_")
+    return name + "_" if keyword.iskeyword(name) else name
+
+
+def _cli_options():
+    """(command, option, type word or None, shown default or None) for every option of every command."""
+    out = []
+    for line in _section(_help(), "Subcommands:"):
+        command = line.split()[0]
+        for opt in _section(_help(command), "Options:"):
+            m = re.match(r"\s+(?:-\w,)?(--[a-z][a-z0-9-]*)(?: ([A-Z]+)(?:=(\S+))?(?=\s|$))?", opt)
+            if m and m.group(1) not in ("--help", "--json"):
+                out.append((command, m.group(1), m.group(2), m.group(3)))
+    return out
+
+
+CLI_OPTIONS = _cli_options()
+# Until the lesson3 branch lands: the lesson's and workspace's file outputs and wall times are
+# options of the CLI alone.
+NOT_YET = {("lesson", "--out"), ("lesson", "--timing"), ("lesson", "--no-render"), ("lesson", "--render"),
+           ("workspace", "--out")}
+
+
+def test_every_command_and_option_is_listed():
+    commands = {c for c, *_ in CLI_OPTIONS}
+    assert commands >= {"fk-diff", "model-diff", "calibrate", "render", "lesson", "workspace"}, commands
+    assert ("model-diff", "--render", "TEXT", None) in CLI_OPTIONS
+    assert ("calibrate", "--write-model", "TEXT", None) in CLI_OPTIONS
+    assert ("calibrate", "--noise", "FLOAT", "2e-04") in CLI_OPTIONS
+
+
+@pytest.mark.parametrize("command, option, kind, shown", [
+    pytest.param(*o, marks=[pytest.mark.xfail(reason="until the lesson3 branch lands")] if o[:2] in NOT_YET else [])
+    for o in CLI_OPTIONS], ids=[f"{c} {o}" for c, o, *_ in CLI_OPTIONS])
+def test_every_cli_option_is_a_python_parameter_with_its_default(command, option, kind, shown):
+    f = getattr(ex, _python_name(command))
+    params = inspect.signature(f).parameters
+    name = _python_name(option[2:])
+    assert name in params, f"armkin {command} {option} is no parameter of armkin.experiments.{f.__name__}"
+    default = params[name].default
+    if kind is None:  # a flag: off unless given
+        assert default is False, (option, default)
+    elif shown is None:  # no default shown: Python's None, the same "not given"
+        assert default is None, (option, default)
+    elif name == "site":  # the chain's rule (chain_spec): no site and no body is gripperframe
+        assert default is None and shown == "gripperframe", (option, default, shown)
+    elif kind == "INT":
+        assert isinstance(default, int) and default == int(shown), (option, default, shown)
+    elif kind == "FLOAT":
+        assert isinstance(default, float) and default == float(shown), (option, default, shown)
+    else:
+        text = ",".join(str(v) for v in default) if isinstance(default, (list, tuple)) else default
+        assert text == shown, (option, default, shown)
+
+
+def test_no_site_is_the_site_the_cli_shows():
+    assert ex.fk_diff(poses=5) == ex.fk_diff(poses=5, site="gripperframe")
