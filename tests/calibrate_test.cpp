@@ -136,7 +136,7 @@ TEST(Calibrate, AnIncompleteModelFailsTheGoodnessCheck) {
   EXPECT_TRUE(r.goodness.checked);
   EXPECT_TRUE(r.goodness.fired);
   EXPECT_GT(r.goodness.ratio, kGoodnessRatio);
-  EXPECT_NE(r.goodness.message.find("x the expected noise: the model lacks parameters; try {params} links"), std::string::npos)
+  EXPECT_NE(r.goodness.message.find(marks_of("x the expected noise: the model lacks parameters; try {params} links")), std::string::npos)
       << r.goodness.message;
 }
 

@@ -41,7 +41,7 @@ const Spec<Toy, ToyResult>& toy_spec() {
       .json = [](const ToyResult& r, const Toy&) { return nlohmann::json{{"twice", r.twice}}; },
       .validate =
           [](const Toy& t, const Given&) {
-            if (t.loud && t.label == "quiet") throw ParamError("{loud} and {label} quiet disagree");
+            if (t.loud && t.label == "quiet") throw ParamError("{loud} and {label} quiet disagree"_marks);
           },
       .chain = false,
   });

@@ -138,10 +138,10 @@ TEST(Limits, MemoryBudgetIsHalfThePhysicalMemory) {
 // A request over the budget is refused before anything is allocated, naming the parameter.
 TEST(Limits, MemoryRequestOverTheBudgetIsRefused) {
   try {
-    const MemoryRequest r(1e30, "{voxel} 1e-09 m is too small: its grids need", " (2 threads)", "; use a larger voxel");
+    const MemoryRequest r(1e30, "{voxel} 1e-09 m is too small: its grids need"_marks, " (2 threads)", "; use a larger voxel");
     ADD_FAILURE();
   } catch (const MemoryLimitError& e) {
-    EXPECT_EQ(e.marked().rfind("{voxel} 1e-09 m is too small: its grids need 1e+21 GB (2 threads), over the ", 0), 0u)
+    EXPECT_EQ(e.marked().rfind(marks_of("{voxel} 1e-09 m is too small: its grids need 1e+21 GB (2 threads), over the "), 0), 0u)
         << e.marked();
     EXPECT_NE(std::string(e.what()).find("allowed (half this machine's memory); use a larger voxel"), std::string::npos)
         << e.what();
@@ -152,14 +152,14 @@ TEST(Limits, MemoryRequestOverTheBudgetIsRefused) {
 // a request left normally is forgotten.
 TEST(Limits, BadAllocIsBlamedOnTheRequestThatAskedForIt) {
   try {
-    const MemoryRequest r(5e6, "{poses} 1000 need", " for the table");
+    const MemoryRequest r(5e6, "{poses} 1000 need"_marks, " for the table");
     throw std::bad_alloc();
   } catch (const std::bad_alloc&) {
     EXPECT_EQ(out_of_memory().marked(),
-              "{poses} 1000 need 5 MB for the table, more than this process could allocate (out of memory)");
+              marks_of("{poses} 1000 need 5 MB for the table, more than this process could allocate (out of memory)"));
   }
   EXPECT_EQ(out_of_memory().marked(), "out of memory: the input asks for more than this process could allocate");
-  { const MemoryRequest r(5e6, "{poses} 1000 need"); }
+  { const MemoryRequest r(5e6, "{poses} 1000 need"_marks); }
   EXPECT_EQ(out_of_memory().marked(), "out of memory: the input asks for more than this process could allocate");
 }
 
@@ -182,7 +182,7 @@ TEST(Limits, MemoryBudgetFollowsTheAddressSpaceLimit) {
                     std::string(b.why) == "the address-space limit (ulimit -v) less what is mapped";
     bool refused = false;
     try {
-      const MemoryRequest r(300e6, "{q} needs");
+      const MemoryRequest r(300e6, "{q} needs"_marks);
     } catch (const MemoryLimitError&) {
       refused = true;
     }

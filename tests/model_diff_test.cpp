@@ -301,7 +301,7 @@ TEST(ModelDiff, ARankDeficientFitNamesNoParameterAndThePosesNeeded) {
   EXPECT_GT(r.fit.poses_needed, 2);
   EXPECT_TRUE(has(r.verdict, "too few poses for the fit: its rank is " + std::to_string(r.fit.rank) +
                                  " on 2 poses, below the 15 its parameters have")) << r.verdict;
-  EXPECT_TRUE(has(r.verdict, "{poses} " + std::to_string(r.fit.poses_needed) + " or more reaches rank 15")) << r.verdict;
+  EXPECT_TRUE(has(r.verdict, marks_of("{poses} ") + std::to_string(r.fit.poses_needed) + " or more reaches rank 15")) << r.verdict;
   for (const char* finding : {"zero differs", "turns the other way", "frames differ", "bases differ", "same arm", "geometric"})
     EXPECT_FALSE(has(r.verdict, finding)) << r.verdict;
   EXPECT_FALSE(r.link.present);

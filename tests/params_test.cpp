@@ -30,14 +30,33 @@ std::pair<std::string, std::string> messages_of(F&& f) {
 }
 
 TEST(Params, MessagesNameTheParameterOrItsFlag) {
-  const ParamError e("{unsettled_speed} must be > 0; see {from_} and {a b} {}");
+  const ParamError e("{unsettled_speed} must be > 0; see {from_} and {a b} {}"_marks);
   EXPECT_STREQ(e.what(), "unsettled_speed must be > 0; see from_ and {a b} {}");
   EXPECT_EQ(cli::cli_message(e), "--unsettled-speed must be > 0; see --from and {a b} {}");
   // A face's spelling gets the declaration (model-diff's positional A), or only the name.
   const ParamSpelling spell = [](const Param& p) { return "<" + p.name + "|" + p.positional + ">"; };
-  EXPECT_EQ(render_marked("{a} and {no_such} are empty", spell), "<a|A> and <no_such|> are empty");
-  EXPECT_EQ(render_marked("{a} is empty"), "a is empty");
-  EXPECT_EQ(cli::cli_message(ParamError("{a} is empty")), "A is empty");
+  EXPECT_EQ(render_marked("{a} and {no_such} are empty"_marks, spell), "<a|A> and <no_such|> are empty");
+  EXPECT_EQ(render_marked(param_mark("a") + " is empty"), "a is empty");
+  EXPECT_EQ(cli::cli_message(ParamError("{a} is empty"_marks)), "A is empty");
+}
+
+// A mark is two control characters, never braces: user text that reads "{seed}" is printed as
+// typed by both faces, and a mark character in user text is shown as '?', never as a mark.
+TEST(Params, BracesInUserTextAreText) {
+  const std::string path = "/tmp/{seed}/{poses}/arm.xml";
+  const ParamError e(param_mark("model") + " '" + path + "' not found");
+  EXPECT_EQ(std::string(e.what()), "model '" + path + "' not found");
+  EXPECT_EQ(cli::cli_message(e), "--model '" + path + "' not found");
+  EXPECT_EQ(cli::cli_message(ParamError("unknown {fit} "_marks + quoted("{poses}"))), "unknown --fit '{poses}'");
+  // Words without a mark, through exact() (an InputError said of a parameter): braces and all.
+  EXPECT_EQ(std::string(ParamError::exact("model file '" + path + "' not found").what()), "model file '" + path + "' not found");
+  EXPECT_EQ(cli::cli_message(ParamError::exact("model file '" + path + "' not found")), "model file '" + path + "' not found");
+  EXPECT_EQ(quoted(std::string("\x01seed\x02")), "'?seed?'");
+  EXPECT_EQ(printable(std::string("a\x01seed\x02\n")), "a?seed??");
+  EXPECT_EQ(render_marked(std::string("a\x01") + "b \x02 " + param_mark("poses")), "a?b ? poses");
+  EXPECT_EQ(marks_of("{poses} and {a b} {}"), param_mark("poses") + " and {a b} {}");
+  // Until lesson.cpp and workspace/ are converted: a message without any mark reads {name} as one.
+  EXPECT_EQ(cli::cli_message(ParamError("{seeds} must be from 1 to 100")), "--seeds must be from 1 to 100");
 }
 
 // The chain options' one rule, for both faces: the default end frame, and what is refused.

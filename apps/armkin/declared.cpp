@@ -6,7 +6,7 @@ std::map<std::string, CLI::Option*> add_declared_options(CLI::App* sub, const st
   std::map<std::string, CLI::Option*> out;
   for (const auto& p : args->decl().params) {
     // It names the unit where there is one, and other parameters as "{name}": here their flags.
-    const std::string help = experiments::render_marked(p.help, flag_spelling);
+    const std::string help = experiments::render_marked(experiments::marks_of(p.help), flag_spelling);
     const std::string name = p.name;
     CLI::Option* opt = nullptr;
     if (p.kind == experiments::ArgKind::kFlag) {

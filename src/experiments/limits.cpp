@@ -28,9 +28,9 @@ void check_count(const std::string& flag, long long value, long long max) {
   if (value < 1 || value > max) refuse_count(flag, std::to_string(value), max);
 }
 
-void check_threads(long long threads) { check_count("{threads}", threads, kMaxThreads); }
+void check_threads(long long threads) { check_count("{threads}"_marks, threads, kMaxThreads); }
 
-void refuse_threads(const std::string& text) { refuse_count("{threads}", text, kMaxThreads); }
+void refuse_threads(const std::string& text) { refuse_count("{threads}"_marks, text, kMaxThreads); }
 
 int default_threads(long long items) {
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -41,7 +41,7 @@ void check_target_range(const double* p_W, long count, const std::string& name) 
   static_assert(kMaxTargetM == 1e6, "the message below says 1e6 m");
   for (long i = 0; i < count; ++i)
     if (!(std::fabs(p_W[i]) <= kMaxTargetM))
-      throw ParamError("{" + name + "} is too far: each coordinate must be within 1e6 m of the origin, got " +
+      throw ParamError(param_mark(name) + " is too far: each coordinate must be within 1e6 m of the origin, got " +
                        number_text(p_W[i]) + (count > 3 ? " (row " + std::to_string(i / 3) + ")" : ""));
 }
 
@@ -49,13 +49,13 @@ void check_joint_limits(const Chain& chain, const double* q, const std::string& 
   for (int c = 0; c < chain.dof(); ++c) {
     const Range r = limit_range(chain, c);
     if (!std::isfinite(q[c]) || q[c] < r.lower || q[c] > r.upper)
-      throw ParamError("{" + name + "} " + chain.coord_names()[c] + " = " + number_text(q[c]) +
+      throw ParamError(param_mark(name) + " " + chain.coord_names()[c] + " = " + number_text(q[c]) +
                        " is outside its limits [" + number_text(r.lower) + ", " + number_text(r.upper) + "]");
   }
 }
 
 void check_direction(const IkDirection& d, const std::string& name) {
-  const std::string flag = "{" + name + "}";
+  const std::string flag = param_mark(name);
   if (d.axis < 0 || d.axis > 2) throw ParamError("unknown axis " + std::to_string(d.axis) + " in " + flag + "; axes: x, y, z");
   for (double v : d.direction_W)
     if (!std::isfinite(v)) throw ParamError(flag + " must be three finite numbers");

@@ -66,7 +66,7 @@ nlohmann::json params_json() {
                     {"min", p.min},
                     {"max", p.max},
                     {"choices", p.choices},
-                    {"help", render_marked(p.help)},  // other parameters by name
+                    {"help", render_marked(marks_of(p.help))},  // other parameters by name (declared text: {name})
                     {"positional", p.positional},
                     {"optional", p.optional},
                     {"required", p.required()}});

@@ -214,7 +214,7 @@ Array Arm::random_poses(py::handle count_in, py::handle seed) const {
   const long count = static_cast<long>(whole_number(count_in, "count", 0, kMaxBatchRows));
   Rng rng(seed_arg(seed, "seed"));
   std::optional<experiments::MemoryRequest> memory;
-  request_memory(memory, 8.0 * count * n(), "{count} " + std::to_string(count),
+  request_memory(memory, 8.0 * count * n(), experiments::param_mark("count") + " " + std::to_string(count),
                  "for its (" + std::to_string(count) + ", " + std::to_string(n()) + ") poses");
   Array out(std::vector<py::ssize_t>{count, n()});
   for (long k = 0; k < count; ++k) sample_q(chain(), rng, out.mutable_data() + k * n());

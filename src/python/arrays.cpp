@@ -13,7 +13,7 @@ using F64C = py::array_t<double, py::array::c_style>;
 namespace {
 // "{q} of shape (N, 5)": a memory request's head, the parameter marked.
 std::string marked_shape(const char* name, const py::array& a) {
-  return std::string("{") + name + "} of shape " + shape_string(a);
+  return experiments::param_mark(name) + " of shape " + shape_string(a);
 }
 }  // namespace
 

@@ -1,12 +1,14 @@
 """30 bad inputs of the bad-input catalogue (docs/bad-input.md, tests/bad_input_test.cpp): Python
 and the CLI give the same one-line message, except that the CLI's names the flag where Python's
-names the parameter (the experiments layer writes it once, armkin/experiments/params.hpp)."""
+names the parameter (the experiments layer writes it once, armkin/experiments/params.hpp); and user
+text that reads like a parameter is printed as typed."""
+import os
 import re
 
 import pytest
 
 import armkin.experiments as ex
-from conftest import run_cli
+from conftest import ROOT, run_cli
 
 # (CLI words, Python call, the parameters the message names)
 CASES = [
@@ -131,3 +133,41 @@ def test_not_an_int_is_one_line_type_error(decl, p, value, kind):
     with pytest.raises(TypeError) as e:
         getattr(ex, decl["python_name"])(**kwargs, **{p["name"]: value})
     assert str(e.value) == f"{p['name']} must be an int, got {kind}"
+
+
+# User text that reads like a parameter ("{seed}", "{poses}" in a path or a value) is printed as
+# typed by both faces: a parameter's mark is two control characters no user text holds once it
+# passes through the message builders (armkin/experiments/params.hpp, param_mark), never braces.
+# (CLI words, Python call, the text as typed, the parameter the message names)
+SO101_XML = os.path.join(ROOT, "models", "so101", "so101.xml")
+BRACED = [
+    (["render", "--model", "/tmp/{seed}/{poses}/arm.xml", "--pose", "0,0,0,0,0", "--out", "/tmp/x.png"],
+     lambda: ex.render(model="/tmp/{seed}/{poses}/arm.xml", pose=[0, 0, 0, 0, 0], out="/tmp/x.png"),
+     "/tmp/{seed}/{poses}/arm.xml", None),
+    (["model-diff", SO101_XML, SO101_XML, "--render", "/tmp/{seed}/{poses}/x.png"],
+     lambda: ex.model_diff(SO101_XML, SO101_XML, render="/tmp/{seed}/{poses}/x.png"), "/tmp/{seed}/{poses}/x.png", "render"),
+    (["calibrate", "--simulate", "--write-model", "/tmp/{poses}/{seed}.xml"],
+     lambda: ex.calibrate(simulate=True, write_model="/tmp/{poses}/{seed}.xml"), "/tmp/{poses}/{seed}.xml", "write_model"),
+    (["calibrate", "--data", "/tmp/{seed}/{poses}.csv"], lambda: ex.calibrate(data="/tmp/{seed}/{poses}.csv"),
+     "/tmp/{seed}/{poses}.csv", None),
+    (["fk-diff", "--offsets-from", "{seed}{poses}"], lambda: ex.fk_diff(offsets_from="{seed}{poses}"), "'{seed}{poses}'",
+     "offsets_from"),
+    (["ik", "--method", "{poses}"], lambda: ex.ik(method="{poses}"), "'{poses}'", "method"),
+    (["calibrate", "--simulate", "--params", "{seed}"], lambda: ex.calibrate(simulate=True, params="{seed}"), "'{seed}'",
+     "params"),
+    (["model-diff", SO101_XML, SO101_XML, "--joint-map", "{seed}"], lambda: ex.model_diff(SO101_XML, SO101_XML, joint_map="{seed}"),
+     "'{seed}'", "joint_map"),
+]
+
+
+@pytest.mark.parametrize("cli, call, typed, name", BRACED, ids=[" ".join(c[0][:2]) + " " + c[2] for c in BRACED])
+def test_braces_in_user_text_are_printed_as_typed(cli, call, typed, name):
+    code, out, err = run_cli(*cli)
+    assert code == 2 and out == "" and err.count("\n") == 1, err
+    with pytest.raises(ValueError) as e:
+        call()
+    py = str(e.value)
+    assert typed in py and typed in err, (py, err)
+    assert "--seed" not in err and "--poses" not in err, err
+    want = py if name is None else re.sub(r"(?<![-\w])" + re.escape(name) + r"(?![\w-])", flag(name), py, count=1)
+    assert err.strip() == "armkin: error: " + want

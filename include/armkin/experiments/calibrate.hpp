@@ -30,7 +30,7 @@ enum class CalibLevel {
 inline constexpr EnumName<CalibLevel> kCalibLevelNames[] = {
     {CalibLevel::kZeros, "zeros"}, {CalibLevel::kZerosFrames, "zeros+frames"}, {CalibLevel::kLinks, "links"}};
 // "zeros", "zeros+frames" or "links"; throws ParamError naming them (flag: the parameter, marked "{params}").
-CalibLevel parse_calib_level(const std::string& name, const std::string& flag = "{params}");
+CalibLevel parse_calib_level(const std::string& name, const std::string& flag = "{params}"_marks);
 const char* to_string(CalibLevel level);
 
 // The parameters of a level, named for people: "shoulder_pan zero", "base x", "base rz",

@@ -11,6 +11,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -95,23 +96,46 @@ struct ExperimentParams {
   std::string python_name() const;  // "fk_diff"; "break_" for break (a Python keyword)
 };
 
-// A bad parameter value. The message is written with the parameter's name in braces
-// ("{targets} must be from 1 to 100000, got 0"); what() shows the name ("targets must be ..."),
-// and a face that spells parameters otherwise renders marked() with its spelling (the CLI: its
-// flag, "--targets must be ...", apps/armkin/parse.hpp), so that each face names what its user typed.
+// A parameter named in a message is a mark: its name between kMarkOpen and kMarkClose, two
+// control characters that user text never holds once it passes through the message builders
+// (quoted() turns every control character into '?'), so that a path or a value reading "{seed}"
+// is printed as typed, never as a parameter. Each face spells the marks (render_marked).
+inline constexpr char kMarkOpen = '\x01';
+inline constexpr char kMarkClose = '\x02';
+// The mark of one parameter: param_mark("poses").
+std::string param_mark(std::string_view name);
+// Declared text that writes a mark as {name} ("give {data} or {simulate}, not both"): each such
+// pair of braces a mark, every other character as written. For a help, and for a message's
+// literal, "..."_marks, which only a literal can be: user text never becomes a mark.
+std::string marks_of(std::string_view declared);
+inline std::string operator""_marks(const char* text, std::size_t size) { return marks_of({text, size}); }
+
+// A bad parameter value. The message holds its parameters as marks (param_mark, "..."_marks:
+// "{targets}"_marks + " must be from 1 to 100000, got 0"); what() shows the name ("targets must
+// be ..."), and a face that spells parameters otherwise renders marked() with its spelling (the
+// CLI: its flag, "--targets must be ...", apps/armkin/parse.hpp), so that each face names what
+// its user typed.
 class ParamError : public InputError {
  public:
+  // A message without any mark is read as declared text ({name} a mark): the notation that
+  // lesson.cpp and workspace/ still throw, until they are converted (issue #39). Words that
+  // may carry user text and no mark (an InputError said of a parameter) go through exact().
   explicit ParamError(const std::string& marked);
+  // The message as it is: its marks are marks, its braces text.
+  static ParamError exact(const std::string& marked);
   const std::string& marked() const { return marked_; }
 
  private:
+  struct Exact {};
+  ParamError(Exact, const std::string& marked);
   std::string marked_;
 };
 
 // How a face spells a parameter: given its declaration (every declaration is searched for the
 // marked name; a Param holding only the name when none declares it).
 using ParamSpelling = std::function<std::string(const Param&)>;
-// "{name}" -> spell(its Param), or the name itself without a spelling (Python's words).
+// Each mark -> spell(its Param), or the name itself without a spelling (Python's words); a
+// stray mark character -> '?'.
 std::string render_marked(const std::string& marked, const ParamSpelling& spell = nullptr);
 
 // The values given to one run of an experiment, as text, and the chain both faces resolve.
@@ -180,7 +204,9 @@ IkDirection parse_direction(const std::string& text, const std::string& name = "
 uint64_t parse_seed(const std::string& text, const std::string& name = "seed");
 // "a, b" -> {"a", "b"} (entries trimmed of spaces and tabs; "" -> {}).
 std::vector<std::string> split_names(const std::string& text);
-// An entry quoted back in an error: at most 40 characters, control characters as '?'.
+// User text as a message shows it: every control character (a mark's among them) as '?'.
+std::string printable(const std::string& s);
+// An entry quoted back in an error: at most 40 characters, printable().
 std::string quoted(const std::string& s);
 
 // parse_name (armkin/text.hpp) for a parameter's value: `what` is marked ("{fit}"), and the error
@@ -189,11 +215,11 @@ template <class E, std::size_t N>
 E parse_param_name(const EnumName<E> (&names)[N], const std::string& text, const std::string& what,
                    const char* plural) {
   try {
-    return parse_name(names, text, what, plural);
+    return parse_name(names, printable(text), what, plural);  // no name holds a control character
   } catch (const ParamError&) {
     throw;
   } catch (const InputError& e) {
-    throw ParamError(e.what());
+    throw ParamError::exact(e.what());
   }
 }
 
@@ -206,7 +232,7 @@ decltype(auto) of_param(const std::string& name, F&& check) {
   } catch (const ParamError&) {
     throw;
   } catch (const InputError& e) {
-    throw ParamError("{" + name + "}: " + e.what());
+    throw ParamError::exact(param_mark(name) + ": " + e.what());
   }
 }
 
@@ -219,7 +245,7 @@ decltype(auto) as_param(F&& f) {
   } catch (const ParamError&) {
     throw;
   } catch (const InputError& e) {
-    throw ParamError(e.what());
+    throw ParamError::exact(e.what());
   }
 }
 

@@ -161,7 +161,7 @@ bool within_limits(const Chain& chain, const double* q) {
   return true;
 }
 
-void check_bench_count(int value, const char* name) { check_count(name, value, kMaxBenchCount); }
+void check_bench_count(int value, const std::string& flag) { check_count(flag, value, kMaxBenchCount); }
 
 // The ISA's name in ratios_by_isa: the instruction set the build needs (AVX-512F, not "avx512").
 const char* isa_name(detail::FkSimd simd) {
@@ -278,11 +278,11 @@ void time_workspace_overhead(const mj::Arm& arm, const BenchConfig& config, cons
 }  // namespace
 
 BenchResult run_bench(const BenchConfig& config) {
-  check_bench_count(config.poses, "{poses}");
-  check_bench_count(config.targets, "{targets}");
+  check_bench_count(config.poses, "{poses}"_marks);
+  check_bench_count(config.targets, "{targets}"_marks);
   check_bench_count(config.repetitions, "the repetitions");
   check_bench_count(config.ik_repetitions, "the IK repetitions");
-  check_bench_count(config.batch_poses, "{batch_poses}");
+  check_bench_count(config.batch_poses, "{batch_poses}"_marks);
   check_bench_count(config.batch_repetitions, "the batch repetitions");
   check_bench_count(config.workspace_repetitions, "the workspace repetitions");
   if (!(config.workspace_samples >= 1 && config.workspace_samples <= 10000000000LL))
@@ -308,7 +308,7 @@ BenchResult run_bench(const BenchConfig& config) {
   // The same inputs for every side, drawn before any timing: poses (chain coordinates and the
   // matching full qpos), and IK targets that are end-frame positions of other random poses.
   Rng rng(config.seed);
-  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * (n + nq), "for their joint coordinates");
+  const MemoryRequest memory = count_memory("{poses}"_marks, config.poses, 8.0 * (n + nq), "for their joint coordinates");
   std::vector<double> q(static_cast<size_t>(config.poses) * n), qpos(static_cast<size_t>(config.poses) * nq);
   for (int i = 0; i < config.poses; ++i) {
     sample_q(chain, rng, &q[static_cast<size_t>(i) * n]);

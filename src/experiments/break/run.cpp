@@ -37,7 +37,7 @@ SwapResult measure_swap(const Chain& intact, int i, int j, const std::vector<dou
 }  // namespace
 
 BreakResult run_break(const BreakConfig& config) {
-  check_count("{poses}", config.poses, kMaxPoses);
+  check_count("{poses}"_marks, config.poses, kMaxPoses);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
 
@@ -61,11 +61,11 @@ BreakResult run_break(const BreakConfig& config) {
   try {
     swap_link_offsets(chain, i, j);
   } catch (const InputError& e) {
-    throw ParamError(std::string("{swap}: ") + e.what());
+    throw ParamError(std::string("{swap}: "_marks) + e.what());
   }
 
   Rng rng(config.seed);
-  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * chain.dof(), "for their joint coordinates");
+  const MemoryRequest memory = count_memory("{poses}"_marks, config.poses, 8.0 * chain.dof(), "for their joint coordinates");
   std::vector<double> qs(static_cast<size_t>(config.poses) * chain.dof());
   for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * chain.dof());
 

@@ -40,7 +40,7 @@ const Spec<BreakConfig, BreakResult>& break_spec() {
                                    const auto v = parse_numbers(args.text("swap"), "swap", 2);
                                    for (double x : v)
                                      if (x != std::floor(x) || std::abs(x) > 1e6)
-                                       throw ParamError("{swap} takes two whole offset indices, got " +
+                                       throw ParamError("{swap} takes two whole offset indices, got "_marks +
                                                         args.text("swap"));
                                    c.swap = std::array<int, 2>{static_cast<int>(v[0]), static_cast<int>(v[1])};
                                  }),

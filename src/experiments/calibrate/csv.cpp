@@ -176,7 +176,7 @@ CalibrationData parse_calibration_csv(const std::string& text, const std::string
           throw ParamError(where + ", column '" + joints[c] + "': " + number_text(cells[joint_col[c]]) + (options.degrees && jt.type == JointType::kHinge ? " deg" : "") +
                            " is outside the joint's range [" + number_text(lim.lower / (jt.type == JointType::kHinge ? to_rad : 1.0)) + ", " +
                            number_text(lim.upper / (jt.type == JointType::kHinge ? to_rad : 1.0)) + "]" +
-                           (options.degrees ? "" : " rad") + " (give {allow_out_of_range} to keep such rows)");
+                           (options.degrees ? "" : " rad") + " (give {allow_out_of_range} to keep such rows)"_marks);
         outside = true;
       }
       data.obs.q.push_back(q);

@@ -121,7 +121,7 @@ std::vector<double> usable_poses(const Chain& chain, Rng& rng, int count) {
   FkWorkspace ws(chain);
   const long budget = 1000L * count + 1000;
   for (long tries = 0; static_cast<int>(out.size()) < count * n; ++tries) {
-    if (tries > budget) throw ParamError("{simulate} found fewer than " + std::to_string(count) + " poses with the tool above the floor");
+    if (tries > budget) throw ParamError("{simulate} found fewer than "_marks + std::to_string(count) + " poses with the tool above the floor");
     sample_q(chain, rng, q.data());
     forward_kinematics(chain, q.data(), ws);
     if (ws.p_WE[2] >= kSimFloorClearanceM) out.insert(out.end(), q.begin(), q.end());
@@ -172,7 +172,7 @@ int structural_rank(const Chain& chain, const std::vector<KinematicParam>& param
 // ratio raised in silence) are refused, as are NaN and values above kMaxExpectedNoiseM.
 void check_expected_noise(double e) {
   if (!(e >= kMinExpectedNoiseM && e <= kMaxExpectedNoiseM))
-    throw ParamError("{expected_noise} must be within [" + number_text(kMinExpectedNoiseM) + ", " +
+    throw ParamError("{expected_noise} must be within ["_marks + number_text(kMinExpectedNoiseM) + ", " +
                      number_text(kMaxExpectedNoiseM) + "] m, got " + number_text(e) +
                      (e >= 0 && e < kMinExpectedNoiseM ? " (below the floor: residuals under it are rounding, not noise)" : ""));
 }
@@ -207,9 +207,9 @@ void check_fit_rows(const Split& split, const CalibrateConfig& config, int neede
   if (static_cast<int>(split.fit.size()) >= needed) return;
   const size_t total = split.fit.size() + split.held.size();
   throw ParamError("the fit has " + std::to_string(split.fit.size()) + " rows (" + std::to_string(split.held.size()) +
-                   " of " + std::to_string(total) + " held out) but {params} " + to_string(config.params) + " has " +
+                   " of " + std::to_string(total) + " held out) but {params} "_marks + to_string(config.params) + " has " +
                    std::to_string(needed) + " identifiable parameters; give at least " + std::to_string(needed) +
-                   " rows to the fit (more rows, or a smaller {holdout})");
+                   " rows to the fit (more rows, or a smaller {holdout})"_marks);
 }
 
 // --simulate: a perturbed copy of the model (the truth) measured at usable poses with noise.
@@ -296,7 +296,7 @@ GoodnessOfFit goodness_of_fit(const Chain& chain, const CalibrateConfig& config,
   g.residual_rms_m = dof_share > 0 ? std::sqrt(sse / (3.0 * fit_obs.size() * dof_share)) : std::numeric_limits<double>::quiet_NaN();
   const double expected = config.simulate ? config.noise_m : config.expected_noise_m;
   if (expected < 0) {
-    g.message = "not checked: give {expected_noise} (m per axis) to compare the residual with the measurement noise";
+    g.message = "not checked: give {expected_noise} (m per axis) to compare the residual with the measurement noise"_marks;
     return g;
   }
   if (!(dof_share > 0)) {
@@ -314,9 +314,9 @@ GoodnessOfFit goodness_of_fit(const Chain& chain, const CalibrateConfig& config,
   }
   const std::string residual = "residual " + format_fixed(g.ratio, 1) + "x the expected noise: the model lacks parameters";
   if (config.params == CalibLevel::kLinks)
-    g.message = residual + " that even {params} links has, or the noise is larger than stated";
+    g.message = residual + " that even {params} links has, or the noise is larger than stated"_marks;
   else
-    g.message = residual + "; try {params} " + (config.params == CalibLevel::kZeros ? "zeros+frames" : "links");
+    g.message = residual + "; try {params} "_marks + (config.params == CalibLevel::kZeros ? "zeros+frames" : "links");
   return g;
 }
 
@@ -361,10 +361,10 @@ void sweep_sizes(const Chain& chain, const CalibrateConfig& config, const std::v
 void check_calibrate_config(const CalibrateConfig& config) {
   // The fields' bounds (the faces check them as they read), for a library caller.
   check_real_bounds("holdout", config.holdout, 0.0, kMaxHoldout);
-  if (config.simulate && !config.data.empty()) throw ParamError("give {data} or {simulate}, not both");
-  if (!config.simulate && config.data.empty()) throw ParamError("calibrate needs {data} obs.csv (or {simulate})");
+  if (config.simulate && !config.data.empty()) throw ParamError("give {data} or {simulate}, not both"_marks);
+  if (!config.simulate && config.data.empty()) throw ParamError("calibrate needs {data} obs.csv (or {simulate})"_marks);
   if (config.simulate) check_int_bounds("poses", config.poses, kMinSimulatedPoses, kMaxSimulatedPoses);
-  if (!std::isfinite(config.noise_m)) throw ParamError("{noise}: " + number_text(config.noise_m) + " is not a finite number");
+  if (!std::isfinite(config.noise_m)) throw ParamError("{noise}: "_marks + number_text(config.noise_m) + " is not a finite number");
   check_real_bounds("noise", config.noise_m, 0.0, kMaxSimulatedNoiseM);
   if (config.expected_noise_m != -1) check_expected_noise(config.expected_noise_m);  // -1: not given
 }
@@ -374,8 +374,8 @@ namespace {
 // The files the calibrated model may replace none of: the model it was fitted from, the files it
 // includes, the measurements.
 std::vector<InputFile> output_inputs(const CalibrateConfig& c) {
-  std::vector<InputFile> inputs = model_input_files("{model}", c.model.empty() ? mj::default_model_path() : c.model);
-  if (!c.data.empty()) inputs.push_back({"{data}", c.data});
+  std::vector<InputFile> inputs = model_input_files("{model}"_marks, c.model.empty() ? mj::default_model_path() : c.model);
+  if (!c.data.empty()) inputs.push_back({"{data}"_marks, c.data});
   return inputs;
 }
 
@@ -385,12 +385,12 @@ void write_model(const CalibrateConfig& config, const CalibrateResult& r) {
   spec.joints = r.chain.coord_names();
   spec.site = r.chain.end().kind == EndKind::kSite ? r.chain.end().name : kCalibratedToolSite;
   as_param([&] {
-    write_output_file(path, write_calibrated_mjcf(r.chain, r.fitted, r.model_name), "{write_model}", output_inputs(config),
+    write_output_file(path, write_calibrated_mjcf(r.chain, r.fitted, r.model_name), "{write_model}"_marks, output_inputs(config),
                       [&](const std::filesystem::path& tmp) {
                         try {
                           mj::load_arm(tmp.string(), spec, mj::ModelFileOptions{});
                         } catch (const InputError& e) {
-                          throw ParamError("{write_model}: the calibrated model does not load back, so '" + path + "'" +
+                          throw ParamError("{write_model}: the calibrated model does not load back, so '"_marks + path + "'" +
                                            " was not written: " + e.what());
                         }
                       });
@@ -400,7 +400,7 @@ void write_model(const CalibrateConfig& config, const CalibrateResult& r) {
 }  // namespace
 
 void check_calibrate_output(const CalibrateConfig& config) {
-  if (config.write_model) as_param([&] { check_output_target(*config.write_model, "{write_model}", output_inputs(config)); });
+  if (config.write_model) as_param([&] { check_output_target(*config.write_model, "{write_model}"_marks, output_inputs(config)); });
 }
 
 CalibrateResult run_calibrate(const CalibrateConfig& config) {

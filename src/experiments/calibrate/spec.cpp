@@ -72,13 +72,13 @@ namespace {
 void check_mode(const CalibrateConfig& c, const Given& given) {
   if (!c.simulate) {
     for (const char* name : {"poses", "noise", "no_sweep"})
-      if (given(name)) throw ParamError("{" + std::string(name) + "} applies to {simulate} only, not to {data}");
-    if (given("simulate_params")) throw ParamError("{simulate_params} needs {simulate}");
+      if (given(name)) throw ParamError(param_mark(name) + " applies to {simulate} only, not to {data}"_marks);
+    if (given("simulate_params")) throw ParamError("{simulate_params} needs {simulate}"_marks);
   } else {
     for (const char* name : {"degrees", "allow_out_of_range"})
-      if (given(name)) throw ParamError("{" + std::string(name) + "} applies to {data} only, not to {simulate}");
+      if (given(name)) throw ParamError(param_mark(name) + " applies to {data} only, not to {simulate}"_marks);
     if (given("expected_noise"))
-      throw ParamError("{expected_noise} applies to {data} only, not to {simulate} (its noise is {noise})");
+      throw ParamError("{expected_noise} applies to {data} only, not to {simulate} (its noise is {noise})"_marks);
   }
   check_calibrate_config(c);
   check_calibrate_output(c);

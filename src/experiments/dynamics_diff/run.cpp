@@ -36,7 +36,7 @@ void keep_worst(const std::pair<double, double>& g, int pose, double& abs, int& 
 }  // namespace
 
 DynamicsDiffResult run_dynamics_diff(const DynamicsDiffConfig& config) {
-  check_count("{poses}", config.poses, kMaxPoses);
+  check_count("{poses}"_marks, config.poses, kMaxPoses);
   ReferenceArm arm = load_reference_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   DynamicsDiffResult r;

@@ -28,14 +28,14 @@ namespace {
 
 std::vector<double> sweep_steps(const EpsSweepConfig& config) {
   if (config.fine && !config.eps.empty())
-    throw ParamError("{fine} chooses its own steps; give either {fine} or {eps}, not both");
+    throw ParamError("{fine} chooses its own steps; give either {fine} or {eps}, not both"_marks);
   std::vector<double> steps = config.fine ? fine_eps_grid() : config.eps;
   if (steps.empty()) steps = lesson_eps();
-  check_count("{eps} (the number of steps)", static_cast<long long>(steps.size()), kMaxEpsSteps);
+  check_count("{eps} (the number of steps)"_marks, static_cast<long long>(steps.size()), kMaxEpsSteps);
   for (double e : steps) {
-    if (!std::isfinite(e)) throw ParamError("{eps}: every step must be a finite number > 0, got a non-finite one");
+    if (!std::isfinite(e)) throw ParamError("{eps}: every step must be a finite number > 0, got a non-finite one"_marks);
     if (!(e >= kMinEps && e <= kMaxEps))
-      throw ParamError("{eps}: every step must be from 1e-300 to 1 (rad or m), got " + number_text(e));
+      throw ParamError("{eps}: every step must be from 1e-300 to 1 (rad or m), got "_marks + number_text(e));
   }
   return steps;
 }
@@ -56,7 +56,7 @@ Valley valley_bottom(const std::vector<EpsRow>& rows, double EpsRow::*column) {
 }  // namespace
 
 EpsSweepResult run_eps_sweep(const EpsSweepConfig& config) {
-  check_count("{poses}", config.poses, kMaxSweepPoses);
+  check_count("{poses}"_marks, config.poses, kMaxSweepPoses);
   const std::vector<double> steps = sweep_steps(config);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
@@ -73,7 +73,7 @@ EpsSweepResult run_eps_sweep(const EpsSweepConfig& config) {
   Rng rng(config.seed);
   const size_t dof = static_cast<size_t>(n);
   const MemoryRequest memory =
-      count_memory("{poses}", config.poses, 8.0 * 4 * dof, "for their joint coordinates and reference Jacobians");
+      count_memory("{poses}"_marks, config.poses, 8.0 * 4 * dof, "for their joint coordinates and reference Jacobians");
   std::vector<double> qs(config.poses * dof), ref_jacp(config.poses * 3 * dof);
   mj::ReferencePose ref;
   for (int k = 0; k < config.poses; ++k) {

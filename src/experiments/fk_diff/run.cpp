@@ -61,7 +61,7 @@ namespace {
 // bodies and joints as MuJoCo's (the reference is indexed through MuJoCo's chain).
 Chain urdfdom_chain(const ModelFile& file, const ChainSpec& spec, const Chain& mujoco) {
   if (file.format() != ModelFormat::kUrdf)
-    throw ParamError("{reader} urdfdom reads URDF files; '" + file.path() + "' is MJCF");
+    throw ParamError("{reader} urdfdom reads URDF files; '"_marks + file.path() + "' is MJCF");
   KinematicArrays arrays = urdf::read_urdf(file);
   arrays.mujoco_arithmetic = mujoco.mujoco_arithmetic();  // the MuJoCo that answers (version.hpp)
   Chain chain = extract_chain(arrays, spec);
@@ -79,7 +79,7 @@ Chain urdfdom_chain(const ModelFile& file, const ChainSpec& spec, const Chain& m
 }  // namespace
 
 FkDiffResult run_fk_diff(const FkDiffConfig& config) {
-  check_count("{poses}", config.poses, kMaxPoses);
+  check_count("{poses}"_marks, config.poses, kMaxPoses);
   ReferenceArm arm = load_reference_arm(config.model, config.chain);
   double text_gap = std::numeric_limits<double>::quiet_NaN();
   if (config.offsets_from == OffsetsFrom::kText) {
@@ -87,7 +87,7 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
     // ids and addresses, checked to be the text's, say where to read MuJoCo's answers).
     // The reader does not know the command line; its refusals get the option's name here.
     // The document the loader read and pre-edited: its edits place no frame (model_io.hpp).
-    KinematicArrays text = with_prefix("{offsets_from} text: ", [&] { return read_mjcf_text(*arm.file); });
+    KinematicArrays text = with_prefix("{offsets_from} text: "_marks, [&] { return read_mjcf_text(*arm.file); });
     check_same_structure(text, arm.arrays);
     text.mujoco_arithmetic = arm.arrays.mujoco_arithmetic;  // the MuJoCo that answers (version.hpp)
     Chain typed = extract_chain(text, config.chain);
@@ -99,7 +99,7 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   Chain urdf_chain;
   if (config.reader == Reader::kUrdfdom) {
     if (config.offsets_from == OffsetsFrom::kText)
-      throw ParamError("{reader} urdfdom and {offsets_from} text are two sources for armkin's chain; pick one");
+      throw ParamError("{reader} urdfdom and {offsets_from} text are two sources for armkin's chain; pick one"_marks);
     urdf_chain = urdfdom_chain(*arm.file, config.chain, arm.chain);
   }
   const Chain& chain = config.reader == Reader::kUrdfdom ? urdf_chain : arm.chain;
@@ -114,7 +114,7 @@ FkDiffResult run_fk_diff(const FkDiffConfig& config) {
   // Every pose first, then MuJoCo's answers pose by pose.
   const int n = chain.dof();
   Rng rng(config.seed);
-  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * n, "for their joint coordinates");
+  const MemoryRequest memory = count_memory("{poses}"_marks, config.poses, 8.0 * n, "for their joint coordinates");
   std::vector<double> qs(static_cast<size_t>(config.poses) * n);
   for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * n);
 

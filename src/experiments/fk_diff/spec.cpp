@@ -9,7 +9,7 @@
 namespace armkin::experiments {
 
 OffsetsFrom parse_offsets_from(const std::string& name) {
-  return parse_param_name(kOffsetsFromNames, name, "{offsets_from}", "sources");
+  return parse_param_name(kOffsetsFromNames, name, "{offsets_from}"_marks, "sources");
 }
 const char* to_string(OffsetsFrom o) { return name_of(kOffsetsFromNames, o); }
 Reader parse_reader(const std::string& name) { return parse_name(kReaderNames, name, "reader", "readers"); }

@@ -49,21 +49,52 @@ std::string ExperimentParams::python_name() const {
   return n == "break" ? "break_" : n;
 }
 
+namespace {
+bool is_param_name(std::string_view name) {
+  return !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string_view::npos;
+}
+}  // namespace
+
+std::string param_mark(std::string_view name) {
+  std::string m(1, kMarkOpen);
+  m += name;
+  m += kMarkClose;
+  return m;
+}
+
+std::string marks_of(std::string_view declared) {
+  std::string out;
+  size_t i = 0;
+  while (i < declared.size()) {
+    const size_t open = declared.find('{', i);
+    const size_t close = open == std::string_view::npos ? open : declared.find('}', open);
+    if (close == std::string_view::npos) {
+      out += declared.substr(i);
+      break;
+    }
+    out += declared.substr(i, open - i);
+    const std::string_view name = declared.substr(open + 1, close - open - 1);
+    if (!is_param_name(name)) {
+      out += '{';  // not a mark (a brace of the text): kept as written
+      i = open + 1;
+      continue;
+    }
+    out += param_mark(name);
+    i = close + 1;
+  }
+  return out;
+}
+
 std::string render_marked(const std::string& marked, const ParamSpelling& spell) {
   std::string out;
   size_t i = 0;
   while (i < marked.size()) {
-    const size_t open = marked.find('{', i);
-    const size_t close = open == std::string::npos ? std::string::npos : marked.find('}', open);
-    if (close == std::string::npos) {
-      out += marked.substr(i);
-      break;
-    }
-    out += marked.substr(i, open - i);
-    const std::string name = marked.substr(open + 1, close - open - 1);
-    if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
-      out += "{";  // not a parameter mark (a brace in a file name, say): kept as written
-      i = open + 1;
+    const char c = marked[i];
+    const size_t close = c == kMarkOpen ? marked.find(kMarkClose, i + 1) : std::string::npos;
+    const std::string name = close == std::string::npos ? "" : marked.substr(i + 1, close - i - 1);
+    if (!is_param_name(name)) {
+      out += c == kMarkOpen || c == kMarkClose ? '?' : c;  // a stray mark character is not shown raw
+      ++i;
       continue;
     }
     if (!spell) {
@@ -83,13 +114,19 @@ std::string render_marked(const std::string& marked, const ParamSpelling& spell)
   return out;
 }
 
-ParamError::ParamError(const std::string& marked) : InputError(render_marked(marked)), marked_(marked) {}
+ParamError::ParamError(const std::string& marked)
+    : ParamError(Exact{}, marked.find(kMarkOpen) == std::string::npos ? marks_of(marked) : marked) {}
+ParamError::ParamError(Exact, const std::string& marked) : InputError(render_marked(marked)), marked_(marked) {}
+ParamError ParamError::exact(const std::string& marked) { return ParamError(Exact{}, marked); }
+
+std::string printable(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  return out;
+}
 
 std::string quoted(const std::string& s) {
-  std::string out;
-  for (char c : s.substr(0, 40)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-  if (s.size() > 40) out += "...";
-  return "'" + out + "'";
+  return "'" + printable(s.substr(0, 40)) + (s.size() > 40 ? "..." : "") + "'";
 }
 
 std::vector<std::string> split_names(const std::string& text) {
@@ -109,7 +146,7 @@ std::vector<std::string> split_names(const std::string& text) {
 }
 
 std::vector<double> parse_numbers(const std::string& text, const std::string& name, size_t expected) {
-  const std::string flag = "{" + name + "}";
+  const std::string flag = param_mark(name);
   const std::vector<std::string> items = split_names(text);
   if (items.empty()) throw ParamError(flag + " needs at least one number, got an empty list");
   if (items.size() > kMaxListEntries)
@@ -135,7 +172,7 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& na
 }
 
 IkDirection parse_direction(const std::string& text, const std::string& name) {
-  const std::string flag = "{" + name + "}";
+  const std::string flag = param_mark(name);
   const auto colon = text.find(':');
   if (colon == std::string::npos)
     throw ParamError(flag + " takes AXIS:DX,DY,DZ (axis x, y or z), got " + quoted(text));
@@ -151,7 +188,7 @@ IkDirection parse_direction(const std::string& text, const std::string& name) {
 
 uint64_t parse_seed(const std::string& text, const std::string& name) {
   const std::string msg =
-      "{" + name + "} must be a whole number from 0 to 18446744073709551615, got " + quoted(text);
+      param_mark(name) + " must be a whole number from 0 to 18446744073709551615, got " + quoted(text);
   const bool digits = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos;
   if (!digits) throw ParamError(msg);
   errno = 0;
@@ -163,16 +200,16 @@ uint64_t parse_seed(const std::string& text, const std::string& name) {
 
 ChainSpec chain_spec(const std::optional<std::string>& site, const std::optional<std::string>& body,
                      const std::optional<std::vector<std::string>>& joints) {
-  if (site && body) throw ParamError("give {site} or {body}, not both");
-  if (site && site->empty()) throw ParamError("{site} is empty; give a site name (or {body})");
-  if (body && body->empty()) throw ParamError("{body} is empty; give a body name");
+  if (site && body) throw ParamError("give {site} or {body}, not both"_marks);
+  if (site && site->empty()) throw ParamError("{site} is empty; give a site name (or {body})"_marks);
+  if (body && body->empty()) throw ParamError("{body} is empty; give a body name"_marks);
   ChainSpec spec;
   if (site) spec.site = *site;
   if (body) spec.body = *body;
   if (joints) {
-    if (joints->empty()) throw ParamError("{joints} is empty; give joint names, or none for every joint on the path");
+    if (joints->empty()) throw ParamError("{joints} is empty; give joint names, or none for every joint on the path"_marks);
     for (const auto& j : *joints)
-      if (j.empty()) throw ParamError("{joints}: an empty joint name; give joint names");
+      if (j.empty()) throw ParamError("{joints}: an empty joint name; give joint names"_marks);
     spec.joints = *joints;
   }
   return spec;
@@ -215,10 +252,10 @@ int64_t Args::integer(const std::string& name) const {
                                : "";
   const size_t start = !t.empty() && t[0] == '-' ? 1 : 0;
   const bool digits = t.size() > start && t.size() <= 19 && t.find_first_not_of("0123456789", start) == std::string::npos;
-  if (!digits) throw ParamError("{" + name + "} must be a whole number" + range + ", got " + quoted(t));
+  if (!digits) throw ParamError(param_mark(name) + " must be a whole number" + range + ", got " + quoted(t));
   const long long v = std::strtoll(t.c_str(), nullptr, 10);
   if (range.size() && (v < p.min || v > p.max))
-    throw ParamError("{" + name + "} must be" + range + ", got " + std::to_string(v));
+    throw ParamError(param_mark(name) + " must be" + range + ", got " + std::to_string(v));
   return v;
 }
 
@@ -226,7 +263,7 @@ uint64_t Args::seed(const std::string& name) const { return parse_seed(value(par
 
 double Args::real(const std::string& name) const {
   const std::string t = value(param(name));
-  if (split_names(t).size() > 1) throw ParamError("{" + name + "} takes one number, got " + quoted(t));
+  if (split_names(t).size() > 1) throw ParamError(param_mark(name) + " takes one number, got " + quoted(t));
   return parse_numbers(t, name, 1)[0];
 }
 
@@ -235,7 +272,7 @@ double Args::number(const std::string& name) const {
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
   if (t.empty() || end != t.c_str() + t.size() || t.find('\0') != std::string::npos)
-    throw ParamError("{" + name + "}: " + quoted(t) + " is not a number");
+    throw ParamError(param_mark(name) + ": " + quoted(t) + " is not a number");
   return v;
 }
 
@@ -247,14 +284,14 @@ std::string Args::choice(const std::string& name) const {
   for (const auto& c : p.choices)
     if (c == t) return t;
   if (p.choice_what.empty())
-    throw ParamError("unknown {" + name + "} " + quoted(t) + "; choices: " + join_names(p.choices));
+    throw ParamError("unknown " + param_mark(name) + " " + quoted(t) + "; choices: " + join_names(p.choices));
   std::string choices;
   for (size_t i = 0; i < p.choices.size(); ++i) {
     choices += (i ? ", " : "") + p.choices[i];
     if (i < p.choice_notes.size() && !p.choice_notes[i].empty()) choices += " (" + p.choice_notes[i] + ")";
   }
   // parse_name's words (armkin/text.hpp; params_test holds them equal).
-  throw ParamError("{" + name + "}: unknown " + p.choice_what + " '" + t + "'; " + p.choice_plural + ": " + choices);
+  throw ParamError(param_mark(name) + ": unknown " + p.choice_what + " '" + printable(t) + "'; " + p.choice_plural + ": " + choices);
 }
 
 std::vector<double> Args::numbers(const std::string& name) const { return parse_numbers(value(param(name)), name); }

@@ -38,15 +38,15 @@ std::string default_text(const IkDirection& v) {
 
 void check_real_bounds(const std::string& name, double v, std::optional<double> lo, std::optional<double> hi) {
   if (lo && hi && (v < *lo || v > *hi))
-    throw ParamError("{" + name + "} must be from " + default_text(*lo) + " to " + default_text(*hi) + ", got " +
+    throw ParamError(param_mark(name) + " must be from " + default_text(*lo) + " to " + default_text(*hi) + ", got " +
                      default_text(v));
   if (lo && !hi && v < *lo)
-    throw ParamError("{" + name + "} must be at least " + default_text(*lo) + ", got " + default_text(v));
+    throw ParamError(param_mark(name) + " must be at least " + default_text(*lo) + ", got " + default_text(v));
 }
 
 void check_int_bounds(const std::string& name, long long v, long long lo, long long hi) {
   if (v < lo || v > hi)  // Args::integer's words
-    throw ParamError("{" + name + "} must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+    throw ParamError(param_mark(name) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
                      std::to_string(v));
 }
 

@@ -72,7 +72,7 @@ struct Scorer {
 }  // namespace
 
 IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
-  check_count("{targets}", config.targets, kMaxIkTargets);
+  check_count("{targets}"_marks, config.targets, kMaxIkTargets);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
@@ -195,8 +195,8 @@ IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
 
 IkCompareResult run_ik_compare_kdl(const IkCompareConfig& config) {
   // A bad count is refused as in a build with KDL, before the missing peer is named.
-  check_count("{targets}", config.targets, kMaxIkTargets);
-  throw ParamError("{compare_kdl} needs Orocos KDL: install liborocos-kdl-dev and rebuild armkin");
+  check_count("{targets}"_marks, config.targets, kMaxIkTargets);
+  throw ParamError("{compare_kdl} needs Orocos KDL: install liborocos-kdl-dev and rebuild armkin"_marks);
 }
 
 #endif

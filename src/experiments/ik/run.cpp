@@ -47,7 +47,7 @@ namespace {
 
 IkSingleResult run_ik_single(const IkSingleConfig& config) {
   for (double v : config.target)
-    if (!std::isfinite(v)) throw ParamError("{target} must be three finite numbers (m)");
+    if (!std::isfinite(v)) throw ParamError("{target} must be three finite numbers (m)"_marks);
   check_target_range(config.target.data(), 3);
   if (config.direction) check_direction(*config.direction);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
@@ -55,7 +55,7 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
   const int n = chain.dof();
   if (!config.from.empty()) {
     if (static_cast<int>(config.from.size()) != n)
-      throw ParamError("{from_} takes " + std::to_string(n) + " values (" + join_names(chain.coord_names()) +
+      throw ParamError("{from_} takes "_marks + std::to_string(n) + " values (" + join_names(chain.coord_names()) +
                        "), got " + std::to_string(config.from.size()));
     check_joint_limits(chain, config.from.data(), "from_");
   }
@@ -94,7 +94,7 @@ IkSingleResult run_ik_single(const IkSingleConfig& config) {
 }
 
 IkBatchResult run_ik_batch(const IkBatchConfig& config) {
-  check_count("{targets}", config.targets, kMaxIkTargets);
+  check_count("{targets}"_marks, config.targets, kMaxIkTargets);
   mj::Arm arm = mj::load_arm(config.model, config.chain);
   const Chain& chain = arm.chain;
   const int n = chain.dof();
@@ -169,10 +169,10 @@ IkBatchResult run_ik_batch(const IkBatchConfig& config) {
 
 IkMode ik_mode(const IkConfig& c) {
   if (c.target) {
-    if (c.compare_kdl) throw ParamError("{compare_kdl} runs a batch of targets; drop {target}");
+    if (c.compare_kdl) throw ParamError("{compare_kdl} runs a batch of targets; drop {target}"_marks);
     return IkMode::kSingle;
   }
-  if (c.direction || c.from) throw ParamError("{direction} and {from_} need {target} (one target)");
+  if (c.direction || c.from) throw ParamError("{direction} and {from_} need {target} (one target)"_marks);
   return c.compare_kdl ? IkMode::kCompareKdl : IkMode::kBatch;
 }
 

@@ -18,7 +18,7 @@ void check_exclusive(const Given& given) {
   constexpr const char* kExclusive[][2] = {{"target", "targets"},  {"target", "compare_kdl"}, {"target", "timing"},
                                            {"compare_kdl", "method"}, {"compare_kdl", "usable"}};
   for (const auto& [a, b] : kExclusive)
-    if (given(a) && given(b)) throw ParamError("give {" + std::string(a) + "} or {" + b + "}, not both");
+    if (given(a) && given(b)) throw ParamError("give " + param_mark(a) + " or " + param_mark(b) + ", not both");
 }
 }  // namespace
 

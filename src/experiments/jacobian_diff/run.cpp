@@ -31,7 +31,7 @@ void keep_worst(double gap, int pose, double& worst, int& worst_pose) {
 }  // namespace
 
 JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
-  check_count("{poses}", config.poses, kMaxPoses);
+  check_count("{poses}"_marks, config.poses, kMaxPoses);
   if (!(std::isfinite(config.complex_step_h) && config.complex_step_h > 0))
     throw InputError("the complex step h must be a finite number > 0");
   ReferenceArm arm = load_reference_arm(config.model, config.chain);
@@ -45,7 +45,7 @@ JacobianDiffResult run_jacobian_diff(const JacobianDiffConfig& config) {
 
   // Every pose first, then MuJoCo's answers pose by pose.
   Rng rng(config.seed);
-  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * n, "for their joint coordinates");
+  const MemoryRequest memory = count_memory("{poses}"_marks, config.poses, 8.0 * n, "for their joint coordinates");
   std::vector<double> qs(static_cast<size_t>(config.poses) * n);
   for (int k = 0; k < config.poses; ++k) sample_q(chain, rng, qs.data() + static_cast<size_t>(k) * n);
 

@@ -46,7 +46,7 @@ std::vector<double> in_path_order(const Chain& chain, const std::vector<std::str
   for (int c = 0; c < chain.dof(); ++c) {
     const ChainJoint& j = chain.joints()[chain.coord_joint()[c]];
     const auto it = std::find(labels.begin(), labels.end(), joint_label(j.name, j.mj_id));
-    if (it == labels.end()) throw ParamError("{render}: joint " + joint_label(j.name, j.mj_id) + " is not paired");
+    if (it == labels.end()) throw ParamError("{render}: joint "_marks + joint_label(j.name, j.mj_id) + " is not paired");
     out[c] = q[it - labels.begin()];
   }
   return out;
@@ -62,8 +62,8 @@ std::string gap_text(double m) {
 
 void check_model_diff_picture(const ModelDiffConfig& c) {
   if (!c.render) return;
-  as_param([&] { check_output_target(*c.render, "{render}", picture_inputs(c)); });
-  if (!mj::renderer_available()) throw ParamError("{render}: " + mj::renderer_missing());
+  as_param([&] { check_output_target(*c.render, "{render}"_marks, picture_inputs(c)); });
+  if (!mj::renderer_available()) throw ParamError("{render}: "_marks + mj::renderer_missing());
 }
 
 void draw_model_diff(const ModelDiffConfig& cfg, const ModelDiffResult& r) {
@@ -95,7 +95,7 @@ void draw_model_diff(const ModelDiffConfig& cfg, const ModelDiffResult& r) {
   close.distance_m = std::max(0.12, 12 * gap);
   c.inset = mj::Inset{close, 260, 195};
   const mj::Image img = of_param("render", [&] { return render_picture(A, c); });
-  as_param([&] { write_output_file(*cfg.render, mj::encode_png(img), "{render}", picture_inputs(cfg)); });
+  as_param([&] { write_output_file(*cfg.render, mj::encode_png(img), "{render}"_marks, picture_inputs(cfg)); });
 }
 
 }  // namespace armkin::experiments

@@ -30,7 +30,7 @@ std::vector<std::pair<std::string, std::string>> parse_joint_map(const std::stri
     const size_t colon = entry.find(':');
     if (colon == std::string::npos || entry.find(':', colon + 1) != std::string::npos || colon == 0 ||
         colon + 1 == entry.size())
-      throw ParamError("{joint_map} entry '" + entry + "' is not of the form joint_a:joint_b");
+      throw ParamError("{joint_map} entry '"_marks + entry + "' is not of the form joint_a:joint_b");
     out.emplace_back(entry.substr(0, colon), entry.substr(colon + 1));
     start = comma + 1;
   }
@@ -137,28 +137,28 @@ std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, con
   const auto ja = path_joints(a.chain), jb = path_joints(b.chain);
   const std::string end_a = "'" + a.chain.end().name + "'", end_b = "'" + b.chain.end().name + "'";
   const bool given = !map.empty();  // messages name --joint-map only when it was given
-  const std::string names = given ? "{joint_map} names " : "";
+  const std::string names = given ? "{joint_map} names "_marks : "";
   if (map.empty()) {
     if (ja.size() != jb.size())
       throw ParamError("model A has " + std::to_string(ja.size()) + " joints on the path to " + end_a + " and model B has " +
-                       std::to_string(jb.size()) + " on the path to " + end_b + "; give {joint_map} a1:b1,...");
+                       std::to_string(jb.size()) + " on the path to " + end_b + "; give {joint_map} a1:b1,..."_marks);
     for (const auto& n : ja) {
       if (index_of(jb, n) < 0)
         throw ParamError(joint_ref(n) + " of model A is not on model B's path to " + end_b + " (" + join_names(jb) +
-                         "); give {joint_map} a1:b1,...");
+                         "); give {joint_map} a1:b1,..."_marks);
       map.emplace_back(n, n);
     }
   }
   std::vector<std::string> used_a, used_b;
   for (const auto& [na, nb] : map) {
     if (index_of(ja, na) < 0)
-      throw InputError(names + joint_ref(na) + ", which is not on model A's path to " + end_a +
-                       "; joints: " + join_names(ja));
+      throw ParamError::exact(names + joint_ref(na) + ", which is not on model A's path to " + end_a +
+                              "; joints: " + join_names(ja));
     if (index_of(jb, nb) < 0)
-      throw InputError(names + joint_ref(nb) + ", which is not on model B's path to " + end_b +
-                       "; joints: " + join_names(jb));
+      throw ParamError::exact(names + joint_ref(nb) + ", which is not on model B's path to " + end_b +
+                              "; joints: " + join_names(jb));
     if (index_of(used_a, na) >= 0 || index_of(used_b, nb) >= 0)
-      throw InputError(names + joint_ref(index_of(used_a, na) >= 0 ? na : nb) + " twice");
+      throw ParamError::exact(names + joint_ref(index_of(used_a, na) >= 0 ? na : nb) + " twice");
     used_a.push_back(na);
     used_b.push_back(nb);
   }
@@ -166,11 +166,11 @@ std::vector<std::pair<std::string, std::string>> match_joints(const Side& a, con
   // joint on either path is paired, or the pair is refused.
   for (const auto& n : ja)
     if (index_of(used_a, n) < 0)
-      throw ParamError("{joint_map} leaves " + joint_ref(n) + " of model A's path to " + end_a +
+      throw ParamError("{joint_map} leaves "_marks + joint_ref(n) + " of model A's path to " + end_a +
                        " unpaired; pair every joint of both paths (" + join_names(ja) + ")");
   for (const auto& n : jb)
     if (index_of(used_b, n) < 0)
-      throw ParamError("{joint_map} leaves " + joint_ref(n) + " of model B's path to " + end_b +
+      throw ParamError("{joint_map} leaves "_marks + joint_ref(n) + " of model B's path to " + end_b +
                        " unpaired; pair every joint of both paths (" + join_names(jb) + ")");
   std::stable_sort(map.begin(), map.end(),
                    [&](const auto& x, const auto& y) { return index_of(ja, x.first) < index_of(ja, y.first); });
@@ -324,7 +324,7 @@ void check_pair_types(const Chain& ca, const Chain& cb) {
     const ChainJoint& jb = cb.joints()[cb.coord_joint()[c]];
     if (ja.type != jb.type)
       throw ParamError(joint_ref(ja.name) + " of model A is a " + joint_type_text(ja.type) + " and " + joint_ref(jb.name) +
-                       " of model B is a " + joint_type_text(jb.type) + "; a pair must be of one type (pair joints with {joint_map})");
+                       " of model B is a " + joint_type_text(jb.type) + "; a pair must be of one type (pair joints with {joint_map})"_marks);
   }
 }
 
@@ -345,12 +345,12 @@ const char* joint_type_text(JointType type) {
 }
 
 void check_model_diff_config(const ModelDiffConfig& config) {
-  check_count("{poses}", config.poses, kMaxModelDiffPoses);  // the field's bounds, for a library caller
+  check_count("{poses}"_marks, config.poses, kMaxModelDiffPoses);  // the field's bounds, for a library caller
   // An empty path is a mistake, not "the embedded model": model-diff '' B compared SO-101 with itself.
   if (config.model_a.empty()) throw InputError("model A: the path is empty; give a model file");
   if (config.model_b.empty()) throw InputError("model B: the path is empty; give a model file");
-  if (config.frame_a.empty()) throw ParamError("{frame_a} is empty; give a site or a body of model A");
-  if (config.frame_b.empty()) throw ParamError("{frame_b} is empty; give a site or a body of model B");
+  if (config.frame_a.empty()) throw ParamError("{frame_a} is empty; give a site or a body of model A"_marks);
+  if (config.frame_b.empty()) throw ParamError("{frame_b} is empty; give a site or a body of model B"_marks);
 }
 
 namespace {
@@ -465,9 +465,9 @@ void check_residuals(const ModelDiffConfig& config, int params) {
   const int rows = rows_per_pose(FitOptions{}.rows);
   const int residuals = config.poses * rows;
   if (params > 0 && residuals < params)
-    throw ParamError("{poses} " + std::to_string(config.poses) + " gives " + std::to_string(residuals) +
-                     " residuals for the " + std::to_string(params) + " parameters of {fit} " + to_string(config.fit) +
-                     "; give {poses} " + std::to_string((params + rows - 1) / rows) + " or more");
+    throw ParamError("{poses} "_marks + std::to_string(config.poses) + " gives " + std::to_string(residuals) +
+                     " residuals for the " + std::to_string(params) + " parameters of {fit} "_marks + to_string(config.fit) +
+                     "; give {poses} "_marks + std::to_string((params + rows - 1) / rows) + " or more");
 }
 
 // The fit's starts: the model's values, then the difference of the range midpoints (two
@@ -631,9 +631,9 @@ std::string verdict(const Chain& ca, const ModelDiffConfig& config, const ModelD
     return "too few poses for the fit: its rank is " + std::to_string(r.fit.rank) + " on " + std::to_string(config.poses) +
            (config.poses == 1 ? " pose" : " poses") + ", below the " + std::to_string(r.fit.identifiable) +
            " its parameters have, so the poses do not determine the fitted values and none is named; " +
-           (r.fit.poses_needed > 0 ? "{poses} " + std::to_string(r.fit.poses_needed) + " or more reaches rank " +
+           (r.fit.poses_needed > 0 ? "{poses} "_marks + std::to_string(r.fit.poses_needed) + " or more reaches rank " +
                                          std::to_string(r.fit.identifiable)
-                                   : "no {poses} up to " + std::to_string(std::max(kMaxPosesNeeded, config.poses)) +
+                                   : "no {poses} up to "_marks + std::to_string(std::max(kMaxPosesNeeded, config.poses)) +
                                          " reaches it");
   auto agree = [](double m) { return m == 0 ? std::string("exactly") : "to " + length_text(m) + " (rounding)"; };
   if (!fitted_any) {
@@ -641,7 +641,7 @@ std::string verdict(const Chain& ca, const ModelDiffConfig& config, const ModelD
       return "same arm: the models agree " + agree(r.raw.worst_m);
     return "the models differ by " + length_text(r.raw.worst_m) + " at worst, first at " +
            (r.first_divergence == "tool" ? "the tool frame" : "joint " + r.first_divergence) +
-           "; {fit} zeros, frames or all explains what it can";
+           "; {fit} zeros, frames or all explains what it can"_marks;
   }
   const bool explained = r.after_fit.worst_m <= kRoundingM && r.after_fit.worst_rotation_deg <= kRoundingDeg;
   if (explained) {
@@ -672,7 +672,7 @@ std::string verdict(const Chain& ca, const ModelDiffConfig& config, const ModelD
   }
   return "a difference remains at the tool frame: " + length_text(r.after_fit.worst_m) + ", " +
          angle_text(r.after_fit.worst_rotation_deg / kDeg) + " after the fit" +
-         (config.fit == FitKind::kZeros ? "; {fit} frames or all measures it" : "");
+         (config.fit == FitKind::kZeros ? "; {fit} frames or all measures it"_marks : "");
 }
 
 }  // namespace
@@ -692,7 +692,7 @@ ModelDiffResult run_model_diff(const ModelDiffConfig& config) {
   r.seed = config.seed;
 
   const std::vector<Range> ranges = common_ranges(pair);
-  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * (ca.dof() + 4), "for their joint coordinates and gaps");
+  const MemoryRequest memory = count_memory("{poses}"_marks, config.poses, 8.0 * (ca.dof() + 4), "for their joint coordinates and gaps");
   const std::vector<double> qs = seeded_poses(ranges, config.seed, config.poses);
   const PoseObservations obs = compare_raw(pair, qs, config.poses, r);
 

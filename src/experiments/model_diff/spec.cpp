@@ -8,7 +8,7 @@
 
 namespace armkin::experiments {
 
-FitKind parse_fit_kind(const std::string& name) { return parse_param_name(kFitKindNames, name, "{fit}", "choices"); }
+FitKind parse_fit_kind(const std::string& name) { return parse_param_name(kFitKindNames, name, "{fit}"_marks, "choices"); }
 const char* to_string(FitKind kind) { return name_of(kFitKindNames, kind); }
 
 namespace {

@@ -66,7 +66,7 @@ std::vector<SingularPose> nearest(const std::vector<double>& key, const std::vec
 }  // namespace
 
 RankResult run_rank(const RankConfig& config) {
-  check_count("{poses}", config.poses, kMaxPoses);
+  check_count("{poses}"_marks, config.poses, kMaxPoses);
   if (!(std::isfinite(config.rel_tol) && config.rel_tol > 0 && config.rel_tol < 1))
     throw InputError("the rank tolerance must be a number in (0, 1)");
   mj::Arm arm = mj::load_arm(config.model, config.chain);
@@ -81,7 +81,7 @@ RankResult run_rank(const RankConfig& config) {
   Rng rng(config.seed);
   FkWorkspace ws(chain);
   const size_t dof = static_cast<size_t>(n);
-  const MemoryRequest memory = count_memory("{poses}", config.poses, 8.0 * (dof + 2), "for their joint coordinates");
+  const MemoryRequest memory = count_memory("{poses}"_marks, config.poses, 8.0 * (dof + 2), "for their joint coordinates");
   std::vector<double> qs(config.poses * dof), jac(6 * dof);
   // jacobian() writes row-major jacp then jacr, so the buffer is the 6 x n matrix [jacp; jacr].
   const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J_map(

@@ -12,7 +12,7 @@
 namespace armkin::experiments {
 
 std::pair<int, int> parse_image_size(const std::string& text, const std::string& name) {
-  const std::string flag = "{" + name + "}";
+  const std::string flag = param_mark(name);
   const auto x = text.find('x');
   auto whole = [](const std::string& t) {
     return !t.empty() && t.size() <= 6 && t.find_first_not_of("0123456789") == std::string::npos;
@@ -28,7 +28,7 @@ std::pair<int, int> parse_image_size(const std::string& text, const std::string&
 }
 
 mj::Camera parse_camera(const std::string& text, const std::string& name) {
-  const std::string flag = "{" + name + "}";
+  const std::string flag = param_mark(name);
   const auto v = parse_numbers(text, name, 6);
   mj::Camera c{v[0], v[1], v[2], {v[3], v[4], v[5]}};
   if (c.elevation_deg < -90 || c.elevation_deg > 90)
@@ -40,7 +40,7 @@ mj::Camera parse_camera(const std::string& text, const std::string& name) {
 }
 
 std::vector<double> parse_pose(const std::string& text, const std::string& name) {
-  const std::string flag = "{" + name + "}";
+  const std::string flag = param_mark(name);
   const std::vector<std::string> items = split_names(text);
   if (items.empty()) throw ParamError(flag + " needs the chain's joint values, got an empty list");
   if (items.size() > kMaxListEntries)
@@ -58,12 +58,12 @@ std::vector<double> parse_pose(const std::string& text, const std::string& name)
 }
 
 void check_render_config(const PictureConfig& c) {
-  if (c.pose.empty()) throw ParamError("{pose} is required");
-  if (c.out.empty()) throw ParamError("{out} is required");
+  if (c.pose.empty()) throw ParamError("{pose} is required"_marks);
+  if (c.out.empty()) throw ParamError("{out} is required"_marks);
   parse_image_size(c.size);
   if (!c.camera.empty() && c.camera != "fit") parse_camera(c.camera);
   for (const auto& f : c.frames)
-    if (f.empty()) throw ParamError("{frames}: an empty name");
+    if (f.empty()) throw ParamError("{frames}: an empty name"_marks);
 }
 
 PictureResult run_render(const PictureConfig& c) {
@@ -78,8 +78,8 @@ PictureResult run_render(const PictureConfig& c) {
   if (!c.camera.empty() && !fit) cfg.camera = parse_camera(c.camera);
   std::vector<InputFile> inputs;
   as_param([&] {
-    inputs = model_input_files("{model}", c.model.empty() ? mj::default_model_path() : c.model);
-    check_output_target(c.out, "{out}", inputs);
+    inputs = model_input_files("{model}"_marks, c.model.empty() ? mj::default_model_path() : c.model);
+    check_output_target(c.out, "{out}"_marks, inputs);
   });
 
   const mj::Arm arm = mj::load_arm(c.model, c.chain, {mj::ModelUse::kKinematics});
@@ -99,7 +99,7 @@ PictureResult run_render(const PictureConfig& c) {
   cfg.camera = camera;
   if (c.target) add_target(cfg, arm, *c.target);  // with the camera: its label is kept inside the picture
   const mj::Image img = render_picture(arm, cfg);
-  as_param([&] { write_output_file(c.out, mj::encode_png(img), "{out}", inputs); });
+  as_param([&] { write_output_file(c.out, mj::encode_png(img), "{out}"_marks, inputs); });
 
   PictureResult r;
   r.model = arm.model_path;

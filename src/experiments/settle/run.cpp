@@ -40,19 +40,19 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMaxSeconds = 3600;  // beyond an hour of simulated time a typo is likelier than intent
 
 void check_common(int targets, double seconds) {
-  check_count("{targets}", targets, kMaxSettleTargets);
+  check_count("{targets}"_marks, targets, kMaxSettleTargets);
   if (!std::isfinite(seconds) || seconds <= 0 || seconds > kMaxSeconds)
-    throw ParamError("{seconds} must be a finite number in (0, 3600], got " + number_text(seconds));
+    throw ParamError("{seconds} must be a finite number in (0, 3600], got "_marks + number_text(seconds));
 }
 
-void check_kp(double kp, const char* flag) {
+void check_kp(double kp, const std::string& flag) {
   if (!std::isfinite(kp) || kp <= 0)
-    throw ParamError(std::string(flag) + ": every gain must be a finite number > 0, got " + number_text(kp));
+    throw ParamError(flag + ": every gain must be a finite number > 0, got " + number_text(kp));
 }
 
 void check_speed(double v) {
   if (!std::isfinite(v) || v <= 0)
-    throw ParamError("{unsettled_speed} must be a finite number > 0 (m/s), got " + number_text(v));
+    throw ParamError("{unsettled_speed} must be a finite number > 0 (m/s), got "_marks + number_text(v));
 }
 
 GroupStats stats_of(const std::vector<double>& gaps, const std::vector<double>& sags) {
@@ -244,22 +244,22 @@ void summarize_settle(SettleResult& r) {
 
 SettleResult run_settle(const SettleConfig& config) {
   check_common(config.targets, config.seconds);
-  if (config.kp) check_kp(*config.kp, "{kp}");
+  if (config.kp) check_kp(*config.kp, "{kp}"_marks);
   check_speed(config.unsettled_speed);
   Session s = open_session(config.model, config.chain, config.floor, config.targets, config.seed, config.method);
   // The run owns its model, so the gain is set in place; the file on disk is untouched.
   if (config.kp) mj::set_servo_kp(s.arm.model.get(), s.servos, *config.kp);
   if (config.compensate && config.gravity_comp)
-    throw ParamError("{compensate} and {gravity_comp} both cancel gravity (a servo command, an ideal force); pick one");
+    throw ParamError("{compensate} and {gravity_comp} both cancel gravity (a servo command, an ideal force); pick one"_marks);
   return run_physics(s, {config.seconds, config.gravity_comp, config.compensate, config.unsettled_speed, config.seed,
                          config.start, config.method});
 }
 
 KpSweepResult run_kp_sweep(const KpSweepConfig& config) {
   check_common(config.targets, config.seconds);
-  if (config.kp_list.empty()) throw ParamError("{kp_list} needs at least one kp");
-  check_count("{kp_list} (the number of gains)", static_cast<long long>(config.kp_list.size()), kMaxKpList);
-  for (double kp : config.kp_list) check_kp(kp, "{kp_list}");
+  if (config.kp_list.empty()) throw ParamError("{kp_list} needs at least one kp"_marks);
+  check_count("{kp_list} (the number of gains)"_marks, static_cast<long long>(config.kp_list.size()), kMaxKpList);
+  for (double kp : config.kp_list) check_kp(kp, "{kp_list}"_marks);
   check_speed(config.unsettled_speed);
   Session s = open_session(config.model, config.chain, "floor", config.targets, config.seed, config.method);
   KpSweepResult out;

@@ -92,7 +92,7 @@ class Field {
   template <std::size_t N>
   Field& names(const EnumName<Value> (&table)[N], std::string plural) requires std::is_enum_v<Value> {
     set_table(table);
-    parse_enum_ = [&table, what = "{" + name_ + "}", plural = std::move(plural)](const std::string& text) {
+    parse_enum_ = [&table, what = param_mark(name_), plural = std::move(plural)](const std::string& text) {
       return parse_param_name(table, text, what, plural.c_str());
     };
     return *this;
