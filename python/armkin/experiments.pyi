@@ -108,6 +108,7 @@ def model_diff(
     poses: int = 2000,
     seed: int = 1,
     fit: Literal["none", "zeros", "frames", "all"] = "all",
+    render: Optional[str] = None,
 ) -> dict[str, Any]:
     """`armkin model-diff`: where two model files of one arm disagree, and what explains it."""
 def calibrate(
@@ -127,6 +128,7 @@ def calibrate(
     poses: int = 60,
     noise: float = 0.0002,
     no_sweep: bool = False,
+    write_model: Optional[str] = None,
 ) -> dict[str, Any]:
     """`armkin calibrate`: fit the model to measurements of the arm that was built."""
 def settle(
