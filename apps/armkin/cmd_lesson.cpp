@@ -9,7 +9,7 @@
 #include <cmath>
 #include <ctime>
 
-#include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/lesson/lesson.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
@@ -25,7 +25,7 @@ using lesson::Row;
 using lesson::Section;
 using Clock = std::chrono::steady_clock;
 
-// The CLI's own options; the shared ones (seed, quick) are declared (experiments::lesson_params).
+// The CLI's own options; the shared ones (seed, quick, seeds) are declared (experiments::lesson_spec).
 struct Options {
   std::string out = "lesson-report";
   std::string model;
@@ -67,7 +67,7 @@ void print_section(const Section& s, int k, int n) {
 
 int run_lesson(const Options& opt, experiments::Args& args) {
   args.model = opt.model;
-  experiments::LessonConfig config = experiments::lesson_config(args);  // the values checked first
+  experiments::LessonConfig config = experiments::lesson_spec().config(args);  // the values checked first
   check_model(opt.model, mj::ModelUse::kPhysics);  // the lesson runs settle: refuse before any output
   const std::vector<InputFile> inputs = model_inputs("--model", opt.model);
   const auto dir = lesson::prepare_report_dir(opt.out, inputs);
@@ -123,7 +123,7 @@ void add_lesson_command(Registry& reg) {
   auto opt = std::make_shared<Options>();
   sub->add_option("--out", opt->out, "report directory (created if missing; its parent must exist)")->capture_default_str();
   sub->add_option("--model", opt->model, kModelHelp)->check(not_empty("a file"));
-  auto args = std::make_shared<experiments::Args>(experiments::lesson_params());
+  auto args = std::make_shared<experiments::Args>(experiments::lesson_spec().params());
   add_declared_options(sub, args);
   sub->add_flag("--json", opt->json, "print results.json on stdout instead of the tables");
   sub->add_flag("--timing", opt->timing, "add wall-clock seconds to results.json (they differ from run to run)");

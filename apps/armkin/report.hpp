@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/lesson/lesson.hpp"
 #include "armkin/files.hpp"
 #include "report_html.hpp"
 

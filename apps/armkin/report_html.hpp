@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/lesson/lesson.hpp"
 
 namespace armkin::cli::lesson {
 

@@ -9,7 +9,7 @@
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/jacobian.hpp"
-#include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/lesson/lesson.hpp"
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/experiments/params.hpp"
 #include "armkin/experiments/render.hpp"
@@ -36,7 +36,7 @@ const std::vector<Experiment>& registry() {
       ladder_spec().entry(),
       bench_spec().entry(),
       render_spec().entry(),
-      {lesson_params, run_lesson_json},
+      lesson_spec().entry(),
   };
   return all;
 }

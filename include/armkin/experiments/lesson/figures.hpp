@@ -1,7 +1,7 @@
 // The lesson's published figures ("Your kinematics meets theirs", ../shared/lesson), in one
 // table, and the rules by which a figure of ours is compared with one of the lesson's. Any
 // experiment may include this (eps-sweep's default steps, the ladder's figures); the lesson's run
-// is armkin/experiments/lesson.hpp, which only the registry and apps/ include.
+// is armkin/experiments/lesson/lesson.hpp, which only the registry and apps/ include.
 #pragma once
 
 #include <cmath>

@@ -1,7 +1,6 @@
-// The lesson's published figures ("Your kinematics meets theirs", ../shared/lesson), in one
-// table, and `run_lesson`: every experiment of the lesson with the lesson's figure beside ours.
-// `armkin lesson` (its comparison rows and the report), the error ladder (`armkin ladder` and the
-// report's ladder) and `armkin eps-sweep` all read the figures here, by name.
+// The lesson's run, `run_lesson`: every experiment of the lesson with the lesson's figure beside
+// ours (the figures and their comparison rules: lesson/figures.hpp), and its spec. Only the
+// registry and apps/ include it.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/ladder/rungs.hpp"
 #include "armkin/experiments/lesson/figures.hpp"
 #include "armkin/experiments/ik.hpp"
@@ -122,11 +122,8 @@ nlohmann::json to_json(const LessonResult& r, bool timing = false);
 // The pictures' note in results.json when they are not drawn (`lesson --no-render`, Python).
 inline constexpr const char* kPicturesLeftOut = "left out (--no-render)";
 
-// The lesson's parameters shared by every face (the model, seed and quick; where the report goes,
-// its pictures and its wall times are the CLI's options), its config from their values, and one
-// run as JSON: results.json without the pictures (what `armkin lesson --no-render --json` prints).
-const ExperimentParams& lesson_params();
-LessonConfig lesson_config(const Args& args);
-nlohmann::json run_lesson_json(const Args& args);
+// The lesson, declared (the registry's entry): the model, seed, quick and seeds; its JSON is
+// results.json without the pictures (what `armkin lesson --no-render --json` prints).
+const Spec<LessonConfig, LessonResult>& lesson_spec();
 
 }  // namespace armkin::experiments
