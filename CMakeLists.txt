@@ -239,8 +239,9 @@ target_compile_options(armkin_urdf PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
 
 add_library(armkin_experiments ${ARMKIN_EXPERIMENT_SOURCES})
+# fmt: the experiments' tables and the lesson's report are text (armkin/experiments/tables.hpp).
 target_link_libraries(armkin_experiments PUBLIC armkin_core armkin_mujoco armkin_urdf
-                      $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+                      $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:${ARMKIN_FMT_TARGET}>)
 target_compile_options(armkin_experiments PRIVATE ${ARMKIN_WARNINGS})
 set_target_properties(armkin_experiments PROPERTIES EXPORT_NAME experiments POSITION_INDEPENDENT_CODE ON)
 

@@ -1,7 +1,7 @@
 // The lesson report's HTML and Markdown renderings: escaping, the why line only where a row
 // differs, missing experiments named, figures inline in HTML and by path in Markdown.
-#include "report_html.hpp"
-#include "svg.hpp"
+#include "armkin/experiments/lesson/report_html.hpp"
+#include "armkin/experiments/figures/svg.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 namespace {
 
-using namespace armkin::cli::lesson;
+using namespace armkin::experiments::lesson;
 
 Report sample() {
   Report r;

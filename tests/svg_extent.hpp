@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "svg.hpp"
+#include "armkin/experiments/figures/svg.hpp"
 #include "xml_check.hpp"
 
 namespace armkin::test {

@@ -1,6 +1,6 @@
 // The lesson report's SVG writer: escaping, ticks, and every chart kind well-formed, with its
 // axes labelled and its data drawn where the scales put it.
-#include "svg.hpp"
+#include "armkin/experiments/figures/svg.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,14 +1,14 @@
-// `armkin break`: its table and JSON (shared with `lesson`) and its registration.
+// `armkin break`: its registration (its table: armkin/experiments/tables.hpp, shared with the lesson's report).
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/tables.hpp"
 #include "cli.hpp"
 
 namespace armkin::cli {
 
-void print_table(const experiments::BreakResult& r, fmt::memory_buffer& out);
 void add_break_command(Registry& reg);
 
 }  // namespace armkin::cli

@@ -1,17 +1,15 @@
-// Table and JSON renderings of the Jacobian experiments (jacobian-diff, eps-sweep, rank), shared
-// by their subcommands and by `lesson`.
+// The Jacobian experiments' subcommands (jacobian-diff, eps-sweep, rank); their tables:
+// armkin/experiments/tables.hpp, shared with the lesson's report.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include "armkin/experiments/jacobian.hpp"
+#include "armkin/experiments/tables.hpp"
 #include "cli.hpp"
 
 namespace armkin::cli {
 
-void print_table(const experiments::JacobianDiffResult& r, fmt::memory_buffer& out);
-void print_table(const experiments::EpsSweepResult& r, fmt::memory_buffer& out);
-void print_table(const experiments::RankResult& r, fmt::memory_buffer& out);
 void add_jacobian_family(Registry& reg);
 
 }  // namespace armkin::cli

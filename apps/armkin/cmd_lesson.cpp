@@ -3,27 +3,61 @@
 #include "cmd_lesson.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
 
 #include "armkin/experiments/lesson/lesson.hpp"
+#include "armkin/experiments/lesson/report.hpp"
+#include "armkin/files.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
 #include "file_io.hpp"
 #include "progress.hpp"
-#include "report.hpp"
 
 namespace armkin::cli {
 
 namespace {
 
+namespace lesson = experiments::lesson;
 using lesson::Row;
 using lesson::Section;
 using Clock = std::chrono::steady_clock;
+
+// While the report is made: SIGINT and SIGTERM say on stderr that it was not written, remove the
+// temporary file being written, and end the process as the signal would. The CLI's, not the
+// library's: a Python process keeps its own handlers.
+char g_interrupt_message[4096] = "";  // a plain C string: the handler makes async-signal-safe calls only
+
+void on_interrupt(int sig) {
+  if (partial_output_file()[0]) unlink(partial_output_file());
+  const ssize_t ignored = write(STDERR_FILENO, g_interrupt_message, std::strlen(g_interrupt_message));
+  (void)ignored;
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+struct InterruptNote {
+  explicit InterruptNote(const std::string& dir) {
+    std::snprintf(g_interrupt_message, sizeof g_interrupt_message,
+                  "armkin: interrupted: the report in %s was not written (no results.json)\n", dir.c_str());
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+  }
+  ~InterruptNote() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  InterruptNote(const InterruptNote&) = delete;
+  InterruptNote& operator=(const InterruptNote&) = delete;
+};
 
 // The CLI's own options; the shared ones (seed, quick, seeds) are declared (experiments::lesson_spec).
 struct Options {
@@ -71,6 +105,7 @@ int run_lesson(const Options& opt, experiments::Args& args) {
   check_model(opt.model, mj::ModelUse::kPhysics);  // the lesson runs settle: refuse before any output
   const std::vector<InputFile> inputs = model_inputs("--model", opt.model);
   const auto dir = lesson::prepare_report_dir(opt.out, inputs);
+  const InterruptNote interrupt_note(dir.string());
   const auto t0 = Clock::now();
 
   experiments::LessonResult result;

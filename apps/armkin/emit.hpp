@@ -5,9 +5,8 @@
 
 namespace armkin::cli {
 
-// to_json is the experiments layer's (found by ADL on the result); print_table lives in armkin::cli
-// beside the command, so a command file includes its own header first and this one after it.
-// Returns the exit code.
+// to_json and print_table are the experiments layer's (armkin/experiments/tables.hpp), found by
+// ADL on the result. Returns the exit code.
 template <class Result>
 int emit(const Result& r, bool json) {
   if (json)

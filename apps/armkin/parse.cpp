@@ -54,10 +54,6 @@ uint64_t parse_seed(const std::string& text) {
   return as_flag("--seed", [&](const std::string& name) { return experiments::parse_seed(text, name); });
 }
 
-std::string num(double v, int digits) {
-  const double a = std::fabs(v);
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
-  return a == 0 || (a >= 1e-3 && a < 1e6) ? format_fixed(v, digits) : format_sci(v, digits);
-}
+std::string num(double v, int digits) { return format_readable(v, digits); }
 
 }  // namespace armkin::cli

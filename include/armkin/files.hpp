@@ -55,6 +55,13 @@ void write_output_file(const std::filesystem::path& path, std::string_view bytes
                        const std::vector<InputFile>& inputs = {},
                        const std::function<void(const std::filesystem::path& tmp)>& check = {});
 
+// An output that names a folder (`--out`, Python's `out`; docs/bad-input.md): the folder is
+// created when missing, but its parent must exist, so that a mistyped path never creates a tree
+// of folders; an existing file, anything else that is not a folder, or a folder that cannot be
+// written, is refused (InputError starting with flag). Checked before any work; returns the
+// folder. Each file in it goes through write_output_file.
+std::filesystem::path prepare_out_dir(const std::string& flag, const std::string& out);
+
 // The temporary file being written, for a signal handler to remove ("" when none): a plain C
 // string, as an async-signal-safe handler needs it.
 const char* partial_output_file();

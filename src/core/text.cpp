@@ -33,6 +33,12 @@ std::string with_precision(double v, int precision, char conversion) {
 std::string format_g(double v, int precision) { return with_precision(v, precision, 'g'); }
 std::string format_fixed(double v, int digits) { return with_precision(v, digits, 'f'); }
 std::string format_sci(double v, int digits) { return with_precision(v, digits, 'e'); }
+std::string format_mm(double metres, int digits) { return format_fixed(metres * 1e3, digits) + " mm"; }
+std::string format_readable(double v, int digits) {
+  const double a = std::fabs(v);
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+  return a == 0 || (a >= 1e-3 && a < 1e6) ? format_fixed(v, digits) : format_sci(v, digits);
+}
 
 // %g with at least the digits of the shortest text that reads back as v (std::to_chars): the
 // same as %g where six digits are enough (1000, 0.0001, 1e+06), and 1.6900001 stays 1.6900001

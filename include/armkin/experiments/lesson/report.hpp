@@ -10,9 +10,9 @@
 
 #include "armkin/experiments/lesson/lesson.hpp"
 #include "armkin/files.hpp"
-#include "report_html.hpp"
+#include "armkin/experiments/lesson/report_html.hpp"
 
-namespace armkin::cli::lesson {
+namespace armkin::experiments::lesson {
 
 struct ReportOptions {
   bool render = true;   // the pictures of the arm (MuJoCo's renderer), when this build can draw
@@ -39,4 +39,4 @@ std::filesystem::path prepare_report_dir(const std::string& out, const std::vect
 void write_report(const std::filesystem::path& dir, const Built& built, const nlohmann::json& results,
                   const std::vector<InputFile>& inputs);
 
-}  // namespace armkin::cli::lesson
+}  // namespace armkin::experiments::lesson

@@ -1,12 +1,11 @@
-#include "report.hpp"
+#include "armkin/experiments/lesson/report.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
+#include <fmt/ranges.h>  // fmt::join
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -15,21 +14,16 @@
 
 #include "armkin/fk.hpp"
 #include "armkin/mujoco/model.hpp"
+#include "armkin/mujoco/model_file.hpp"
 #include "armkin/mujoco/physics.hpp"
 #include "armkin/mujoco/png.hpp"
 #include "armkin/mujoco/render.hpp"
-#include "cli.hpp"
-#include "cmd_break.hpp"
-#include "cmd_fk_diff.hpp"
-#include "cmd_ik.hpp"
-#include "cmd_jacobian_family.hpp"
-#include "cmd_render.hpp"
-#include "cmd_settle_family.hpp"
-#include "cmd_workspace.hpp"
-#include "file_io.hpp"
-#include "svg.hpp"
+#include "armkin/experiments/figures/svg.hpp"
+#include "armkin/experiments/render.hpp"
+#include "armkin/experiments/tables.hpp"
+#include "armkin/files.hpp"
 
-namespace armkin::cli::lesson {
+namespace armkin::experiments::lesson {
 
 namespace {
 
@@ -519,23 +513,7 @@ Built build_report(const LessonResult& r, const ReportOptions& options) {
 // ---- writing the report ---------------------------------------------------------------------
 // Each file is written atomically (write_output_file), results.json last (and an older
 // results.json removed first), so that a run stopped at any point never leaves a report that
-// looks complete. SIGINT and SIGTERM say so on stderr, remove the temporary file being written,
-// and end the process as the signal would.
-
-namespace {
-
-// What the signal handler needs, as a plain C string (it may only make async-signal-safe calls).
-char g_interrupt_message[4096] = "";
-
-void on_interrupt(int sig) {
-  if (partial_output_file()[0]) unlink(partial_output_file());
-  const ssize_t ignored = write(STDERR_FILENO, g_interrupt_message, std::strlen(g_interrupt_message));
-  (void)ignored;
-  std::signal(sig, SIG_DFL);
-  std::raise(sig);
-}
-
-}  // namespace
+// looks complete.
 
 // Every file the report may write, checked before the run; write_report writes no other.
 constexpr const char* kReportFiles[] = {
@@ -547,10 +525,6 @@ constexpr const char* kReportFiles[] = {
 fs::path prepare_report_dir(const std::string& out, const std::vector<InputFile>& inputs) {
   const fs::path dir = prepare_out_dir("--out", out);
   for (const char* file : kReportFiles) check_output_target(dir / file, "--out", inputs);
-  std::snprintf(g_interrupt_message, sizeof g_interrupt_message,
-                "armkin: interrupted: the report in %s was not written (no results.json)\n", dir.c_str());
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
   std::error_code ec;
   fs::remove(dir / "results.json", ec);
   return dir;
@@ -570,8 +544,6 @@ void write_report(const fs::path& dir, const Built& built, const nlohmann::json&
   write("report.html", render_html(report));
   write("report.md", render_markdown(report));
   write("results.json", results.dump(2) + "\n");
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
 }
 
-}  // namespace armkin::cli::lesson
+}  // namespace armkin::experiments::lesson

@@ -9,7 +9,7 @@
 
 #include "armkin/experiments/lesson/lesson.hpp"
 
-namespace armkin::cli::lesson {
+namespace armkin::experiments::lesson {
 
 // One row of a "lesson against ours" table: run_lesson's.
 using Row = experiments::LessonRow;
@@ -48,4 +48,4 @@ std::string render_html(const Report& report);
 // The same content as Markdown, referring to the SVG files by relative path.
 std::string render_markdown(const Report& report);
 
-}  // namespace armkin::cli::lesson
+}  // namespace armkin::experiments::lesson

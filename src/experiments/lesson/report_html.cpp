@@ -1,11 +1,11 @@
 // The lesson report as HTML and as Markdown, from the same Report.
-#include "report_html.hpp"
+#include "armkin/experiments/lesson/report_html.hpp"
 
 #include <fmt/format.h>
 
-#include "svg.hpp"
+#include "armkin/experiments/figures/svg.hpp"
 
-namespace armkin::cli::lesson {
+namespace armkin::experiments::lesson {
 
 namespace {
 
@@ -201,4 +201,4 @@ std::string render_markdown(const Report& r) {
   return out;
 }
 
-}  // namespace armkin::cli::lesson
+}  // namespace armkin::experiments::lesson

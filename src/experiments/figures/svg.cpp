@@ -1,4 +1,4 @@
-#include "svg.hpp"
+#include "armkin/experiments/figures/svg.hpp"
 
 #include <fmt/format.h>
 
