@@ -74,7 +74,7 @@ scripts/hide.sh libs bash -c '
   set -euo pipefail
   cd /tmp
   "$1/bin/python" -c "import armkin; print(\"pip-test: import armkin:\", armkin.load().fk([0] * 5)[0])"
-  "$1/bin/python" -c "import armkin.experiments as ex; r = ex.lesson(quick=True); print(\"pip-test: lesson(quick=True):\", len(r), \"keys\")"
+  "$1/bin/python" -c "import armkin.experiments as ex; r = ex.lesson(quick=True, out=\"$2/py-lesson\"); print(\"pip-test: lesson(quick=True):\", len(r), \"keys\")"
   "$1/bin/armkin" fk-diff --poses 200 | head -3
   "$1/bin/armkin" lesson --quick --out "$2/lesson" | tail -3' hide "$PWD/$venv" "$out"
 rm -rf "$out"

@@ -895,6 +895,11 @@ TEST(BadInput, WritersRefuseSpecialFiles) {
   fs::create_directory(d / "report" / "report.md");
   refused("lesson --quick --out " + q(d / "report"), "--out " + q(d / "report" / "report.md") + " is not a regular file: it is a directory");
   refused("workspace --samples 1000 --out /dev/null", "--out '/dev/null' is not a folder: it is a character device");
+  refused("lesson --quick --out /dev/null", "--out '/dev/null' is not a folder: it is a character device");
+  // A FIFO where the folder is wanted: refused without opening it, by both folder outputs.
+  ASSERT_EQ(mkfifo((d / "fifo-dir").c_str(), 0600), 0);
+  for (const std::string command : {"lesson --quick", "workspace --samples 1000"})
+    refused(command + " --out " + q(d / "fifo-dir"), "--out " + q(d / "fifo-dir") + " is not a folder: it is a FIFO", 60);
   EXPECT_EQ(armkin::file_kind(d / "fifo.png"), "a FIFO");
   EXPECT_TRUE(fs::is_empty(d / "dir.png"));
   // Through a symlink to a regular file, that file is replaced whole and the link stays (as

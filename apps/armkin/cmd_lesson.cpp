@@ -1,17 +1,16 @@
-// `armkin lesson`: runs every experiment of the lesson (experiments::run_lesson), prints each table
-// with the lesson's figure beside ours, and writes the report directory (report.cpp).
+// `armkin lesson`: runs every experiment of the lesson and writes the report directory (the spec's
+// run, experiments::lesson::run_lesson_report), then prints each table with the lesson's figure
+// beside ours.
 #include "cmd_lesson.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <cctype>
-#include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
+#include <filesystem>
 
 #include "armkin/experiments/lesson/lesson.hpp"
 #include "armkin/experiments/lesson/report.hpp"
@@ -19,7 +18,6 @@
 #include "armkin/mujoco/model.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
-#include "file_io.hpp"
 #include "progress.hpp"
 
 namespace armkin::cli {
@@ -29,7 +27,6 @@ namespace {
 namespace lesson = experiments::lesson;
 using lesson::Row;
 using lesson::Section;
-using Clock = std::chrono::steady_clock;
 
 // While the report is made: SIGINT and SIGTERM say on stderr that it was not written, remove the
 // temporary file being written, and end the process as the signal would. The CLI's, not the
@@ -59,22 +56,12 @@ struct InterruptNote {
   InterruptNote& operator=(const InterruptNote&) = delete;
 };
 
-// The CLI's own options; the shared ones (seed, quick, seeds) are declared (experiments::lesson_spec).
+// The CLI's own options; the experiment's (seed, quick, seeds, out, render, timing) are declared
+// (experiments::lesson_spec).
 struct Options {
-  std::string out = "lesson-report";
   std::string model;
   bool json = false;
-  bool timing = false;  // wall-clock seconds in results.json (not deterministic)
-  bool render = true;   // the pictures of the arm (MuJoCo's renderer); --no-render leaves them out
 };
-
-double process_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double hundredths(double s) { return std::round(s * 100) / 100; }
 
 void print_section(const Section& s, int k, int n) {
   fmt::print("\n== {}/{}  armkin {}  ({:.1f} s) {}\n", k, n, s.command, s.seconds,
@@ -101,35 +88,21 @@ void print_section(const Section& s, int k, int n) {
 
 int run_lesson(const Options& opt, experiments::Args& args) {
   args.model = opt.model;
-  experiments::LessonConfig config = experiments::lesson_spec().config(args);  // the values checked first
+  const auto& spec = experiments::lesson_spec();
+  experiments::LessonConfig config = spec.config(args);  // the values checked first
   check_model(opt.model, mj::ModelUse::kPhysics);  // the lesson runs settle: refuse before any output
-  const std::vector<InputFile> inputs = model_inputs("--model", opt.model);
-  const auto dir = lesson::prepare_report_dir(opt.out, inputs);
-  const InterruptNote interrupt_note(dir.string());
-  const auto t0 = Clock::now();
-
-  experiments::LessonResult result;
+  lesson::LessonRun run;
   {
+    const InterruptNote interrupt_note(std::filesystem::path(config.out).string());
     Progress progress(experiments::kLessonSteps);
     config.on_step = [&progress](int, int, const std::string& command) { progress.step(command); };
-    result = experiments::run_lesson(config);
+    run = spec.run(config);  // the report's folder and files checked first, then the run and the report
   }
-  lesson::Built built = lesson::build_report(result, {opt.render, opt.timing});
-  lesson::Report& report = built.report;
-  report.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-
-  nlohmann::json results = built.results;
-  if (opt.timing) {
-    nlohmann::json seconds = nlohmann::json::object();
-    for (const auto& s : report.sections) seconds[s.command] = hundredths(s.seconds);
-    results["seconds"] = seconds;
-    results["total_seconds"] = hundredths(report.total_seconds);
-    results["seeds_seconds"] = hundredths(result.seeds_seconds);
-    results["render_seconds"] = hundredths(built.render_seconds);
-    results["cpu_seconds"] = hundredths(process_cpu_seconds());
-    results["render_cpu_seconds"] = hundredths(built.render_cpu_seconds);
-  }
-  lesson::write_report(dir, built, results, inputs);
+  const lesson::Report& report = run.built.report;
+  const experiments::LessonResult& result = run.lesson;
+  const nlohmann::json& results = run.results;
+  const std::filesystem::path& dir = run.dir;
+  const lesson::Built& built = run.built;
 
   if (opt.json) {
     print_json(results);
@@ -156,14 +129,10 @@ int run_lesson(const Options& opt, experiments::Args& args) {
 void add_lesson_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand("lesson", "every experiment of the lesson, with a report directory");
   auto opt = std::make_shared<Options>();
-  sub->add_option("--out", opt->out, "report directory (created if missing; its parent must exist)")->capture_default_str();
   sub->add_option("--model", opt->model, kModelHelp)->check(not_empty("a file"));
   auto args = std::make_shared<experiments::Args>(experiments::lesson_spec().params());
   add_declared_options(sub, args);
   sub->add_flag("--json", opt->json, "print results.json on stdout instead of the tables");
-  sub->add_flag("--timing", opt->timing, "add wall-clock seconds to results.json (they differ from run to run)");
-  sub->add_flag("--no-render", [opt](int64_t) { opt->render = false; },
-                "leave out the pictures of the arm (MuJoCo's renderer), e.g. to measure what they cost");
   reg.on_run(sub, [opt, args] { return run_lesson(*opt, *args); });
 }
 

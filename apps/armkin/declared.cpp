@@ -10,7 +10,11 @@ std::map<std::string, CLI::Option*> add_declared_options(CLI::App* sub, const st
     const std::string name = p.name;
     CLI::Option* opt = nullptr;
     if (p.kind == experiments::ArgKind::kFlag) {
-      opt = sub->add_flag_callback(flag_spelling(p), [args, name] { args->set(name, "true"); }, help);
+      // A default-true flag is given to turn it off (--no-render: "leave out the pictures ...").
+      const bool negated = p.default_text == "true";
+      opt = sub->add_flag_callback(
+          flag_spelling(p), [args, name, negated] { args->set(name, negated ? "false" : "true"); },
+          negated ? "leave out " + help : help);
     } else {
       opt = sub->add_option_function<std::string>(
           flag_spelling(p), [args, name](const std::string& text) { args->set(name, text); }, help);

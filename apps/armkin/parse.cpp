@@ -32,7 +32,9 @@ auto as_flag(const std::string& flag, F&& f) -> decltype(f(std::string())) {
 std::string flag_spelling(const experiments::Param& p) {
   if (!p.positional.empty()) return p.positional;
   const std::string& n = p.name;
-  std::string f = "--" + (!n.empty() && n.back() == '_' ? n.substr(0, n.size() - 1) : n);
+  // A flag whose default is true is turned off: --no-render.
+  const bool negated = p.kind == experiments::ArgKind::kFlag && p.default_text == "true";
+  std::string f = (negated ? "--no-" : "--") + (!n.empty() && n.back() == '_' ? n.substr(0, n.size() - 1) : n);
   for (char& c : f)
     if (c == '_') c = '-';
   return f;

@@ -16,7 +16,7 @@ namespace armkin::cli {
 
 // The CLI's spelling of a declared parameter (armkin/experiments/params.hpp): a positional
 // argument's name ("A"), else --name with '_' -> '-' and a Python keyword's trailing '_' dropped
-// (from_ -> --from). The experiments layer gives only the name.
+// (from_ -> --from); a flag whose default is true, --no-name (render -> --no-render). The experiments layer gives only the name.
 std::string flag_spelling(const experiments::Param& p);
 // A ParamError's message with each parameter spelled as its flag ("--poses must be ...").
 std::string cli_message(const experiments::ParamError& e);

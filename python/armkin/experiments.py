@@ -40,7 +40,7 @@ def python_default(p):
         return None
     kind, text = p["kind"], p["default"]
     if kind == "flag":
-        return False
+        return text == "true"  # a default-true flag: the CLI's --no-NAME
     if kind in ("int", "seed"):
         return int(text)
     if kind == "real":

@@ -97,6 +97,7 @@ def workspace(
     threads: int = 2,
     timing: bool = False,
     seed: int = 1,
+    out: Optional[str] = None,
 ) -> dict[str, Any]:
     """`armkin workspace`: reachable, usable and dexterous volumes from sampled joint space."""
 def model_diff(
@@ -204,6 +205,9 @@ def lesson(
     seed: int = 1,
     quick: bool = False,
     seeds: Optional[int] = None,
+    out: str = "lesson-report",
+    render: bool = True,
+    timing: bool = False,
 ) -> dict[str, Any]:
     """`armkin lesson`: every experiment of the lesson, the lesson's figures beside ours."""
 # --- end of the generated stubs ---

@@ -9,7 +9,7 @@
 #include "armkin/experiments/fk_diff.hpp"
 #include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/jacobian.hpp"
-#include "armkin/experiments/lesson/lesson.hpp"
+#include "armkin/experiments/lesson/report.hpp"
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/experiments/params.hpp"
 #include "armkin/experiments/render.hpp"

@@ -1,12 +1,28 @@
 """30 bad inputs of the bad-input catalogue (docs/bad-input.md, tests/bad_input_test.cpp): Python
 and the CLI give the same one-line message, except that the CLI's names the flag where Python's
 names the parameter (the experiments layer writes it once, armkin/experiments/params.hpp)."""
+import os
 import re
+import tempfile
 
 import pytest
 
 import armkin.experiments as ex
-from conftest import run_cli
+from conftest import ROOT, run_cli
+
+# The folder outputs' bad targets (lesson's and workspace's out; the one writer's rule, armkin/files.hpp):
+# a FIFO, a device, a file where a folder is wanted, a missing parent, and a file of the report
+# that is the model itself. Both faces refuse them before any work, naming out (and model).
+FILES = tempfile.mkdtemp(prefix="armkin-parity-files-")
+SO101 = os.path.join(ROOT, "models", "so101", "scene.xml")
+os.mkfifo(os.path.join(FILES, "fifo"))
+open(os.path.join(FILES, "plain"), "w").close()
+os.mkdir(os.path.join(FILES, "rep"))
+os.symlink(SO101, os.path.join(FILES, "rep", "results.json"))
+os.mkdir(os.path.join(FILES, "maps"))
+os.symlink(SO101, os.path.join(FILES, "maps", "workspace_side.svg"))
+BAD_FOLDERS = [os.path.join(FILES, "fifo"), "/dev/null", os.path.join(FILES, "plain"),
+               os.path.join(FILES, "missing", "report"), os.path.join(FILES, "plain", "report")]
 
 # (CLI words, Python call, the parameters the message names)
 CASES = [
@@ -62,6 +78,13 @@ CASES = [
     (["workspace", "--samples", "10", "--threads", "0"], lambda: ex.workspace(samples=10, threads=0), ["threads"]),
     (["workspace", "--samples", "10", "--direction", "w:0,0,1"],
      lambda: ex.workspace(samples=10, direction=("w", (0, 0, 1))), ["direction"]),
+] + [c for d in BAD_FOLDERS for c in (
+    (["lesson", "--quick", "--out", d], lambda d=d: ex.lesson(quick=True, out=d), ["out"]),
+    (["workspace", "--samples", "10", "--out", d], lambda d=d: ex.workspace(samples=10, out=d), ["out"]))] + [
+    (["lesson", "--quick", "--model", SO101, "--out", os.path.join(FILES, "rep")],
+     lambda: ex.lesson(model=SO101, quick=True, out=os.path.join(FILES, "rep")), ["out", "model"]),
+    (["workspace", "--samples", "10", "--model", SO101, "--out", os.path.join(FILES, "maps")],
+     lambda: ex.workspace(model=SO101, samples=10, out=os.path.join(FILES, "maps")), ["out", "model"]),
 ]
 
 

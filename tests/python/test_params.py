@@ -19,10 +19,8 @@ from conftest import ROOT, run_cli
 DECLARED = _armkin._experiments.params()
 CHAIN = ["model", "site", "body", "joints"]
 CHAIN_FLAGS = {"--model", "--site", "--body", "--joints", "--json", "--help"}
-# Options of the CLI alone, not of the experiment: where it writes files.
-# lesson's report: its folder, its pictures and its wall times.
-CLI_ONLY = {"workspace": {"--out"}, "model-diff": {"--render"}, "calibrate": {"--write-model"},
-            "lesson": {"--out", "--no-render", "--timing"}}
+# Options of the CLI alone, not of the experiment: where it writes files (not yet declared).
+CLI_ONLY = {"model-diff": {"--render"}, "calibrate": {"--write-model"}}
 
 
 def face_params(decl):
@@ -33,7 +31,9 @@ def face_params(decl):
 def cli_flag(p):
     """The CLI's spelling of a declared parameter (apps/armkin/parse.cpp, flag_spelling): the
     declaration holds only the name, and a positional argument's name."""
-    return p["positional"] or "--" + (p["name"][:-1] if p["name"].endswith("_") else p["name"]).replace("_", "-")
+    negated = p["kind"] == "flag" and p["default"] == "true"  # a default-true flag: --no-render
+    return p["positional"] or ("--no-" if negated else "--") + (p["name"][:-1] if p["name"].endswith("_") else
+                                                               p["name"]).replace("_", "-")
 
 
 def by_command(command):
@@ -165,6 +165,17 @@ def test_same_bytes_as_the_cli_json(command, kwargs, flags):
     assert list(got) == list(json.loads(out))
 
 
+def test_workspace_out_writes_the_same_maps_in_both_faces(tmp_path):
+    code, out, err = run_cli("workspace", "--samples", "2000", "--voxel", "0.02", "--json", "--out", str(tmp_path / "cli"))
+    assert code == 0, err
+    got = ex.workspace(samples=2000, voxel=0.02, out=str(tmp_path / "py"))
+    assert json.dumps(got) == json.dumps(json.loads(out))
+    for name in ("workspace_top.svg", "workspace_side.svg"):
+        cli = (tmp_path / "cli" / name).read_bytes()
+        assert cli.startswith(b"<?xml") and cli == (tmp_path / "py" / name).read_bytes(), name
+    assert sorted(os.listdir(tmp_path / "py")) == ["workspace_side.svg", "workspace_top.svg"]
+
+
 def test_every_declared_experiment_is_in_the_bytes_test():
     # lesson and bench have tests of their own below (the lesson writes a report folder; bench's
     # timings differ from run to run).
@@ -177,9 +188,17 @@ def test_lesson_is_the_cli_json(tmp_path):
     code, out, err = run_cli("lesson", "--quick", "--no-render", "--json", "--model", SO101, "--seed", "3",
                              "--seeds", "2", "--out", str(tmp_path / "report"))
     assert code == 0, err
-    got = ex.lesson(model=SO101, seed=3, quick=True, seeds=2)
+    got = ex.lesson(model=SO101, seed=3, quick=True, seeds=2, out=str(tmp_path / "py"), render=False)
     cli = json.loads(out)
     assert json.dumps(got, sort_keys=False) == json.dumps(cli, sort_keys=False)
+    # Both faces write the same report: results.json (what each returned) and every figure, byte
+    # for byte (report.html and report.md differ in their wall times only).
+    cli_files = sorted(os.listdir(tmp_path / "report"))
+    assert cli_files == sorted(os.listdir(tmp_path / "py")) and "results.json" in cli_files and "ladder.svg" in cli_files
+    for name in cli_files:
+        if name.endswith((".json", ".svg")):
+            assert (tmp_path / "report" / name).read_bytes() == (tmp_path / "py" / name).read_bytes(), name
+    assert json.loads((tmp_path / "py" / "results.json").read_text()) == got
     assert got["experiments"]["ik"]["targets"] > 0 and got["ladder"], got.keys()
     assert got["pictures"] == [] and got["seed"] == 3 and got["seeds"] == 2
     # The verdicts, as every face prints them: a spread over the 2 seeds on the settle rows.

@@ -39,8 +39,10 @@ def needs(decl, p):
     return kwargs, words
 
 
-def flag(name):
-    return "--" + name.rstrip("_").replace("_", "-")
+def flag(name, p=None):
+    """The CLI's spelling; given its declaration, a default-true flag's is --no-NAME (--no-render)."""
+    negated = p is not None and p["kind"] == "flag" and p["default"] == "true"
+    return ("--no-" if negated else "--") + name.rstrip("_").replace("_", "-")
 
 
 def python_words(decl, cli_message):
@@ -87,8 +89,8 @@ def test_default_is_the_same_in_both_faces(decl, p):
     assert default == ex.python_default(p)
     code, out, err = run_cli(decl["command"], "--help")
     assert code == 0, err
-    line = next(l for l in out.splitlines() if l.strip().startswith(flag(p["name"]) + " ") or
-                l.strip() == flag(p["name"]))
+    line = next(l for l in out.splitlines() if l.strip().startswith(flag(p["name"], p) + " ") or
+                l.strip() == flag(p["name"], p))
     if p["kind"] == "flag" or p["optional"]:
         assert "=" not in line.split()[0] + (line.split()[1] if len(line.split()) > 1 else ""), line
     else:

@@ -23,7 +23,7 @@
 namespace armkin::experiments {
 
 enum class ArgKind {
-  kFlag,       // true when given (CLI: a flag; Python: bool)
+  kFlag,       // true when given (CLI: a flag; Python: bool); default "true": the CLI's --no-NAME
   kInt,        // a whole number within [min, max]
   kSeed,       // a whole number from 0 to 2^64-1
   kReal,       // a finite number
@@ -107,6 +107,19 @@ class ParamError : public InputError {
  private:
   std::string marked_;
 };
+
+// Runs f; an InputError it throws whose message names a parameter as "{out}" (the one writer's,
+// armkin/files.hpp, given "{out}" for its flag) becomes a ParamError, so that each face spells it.
+template <class F>
+auto in_param_words(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const ParamError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw ParamError(e.what());
+  }
+}
 
 // How a face spells a parameter: given its declaration (every declaration is searched for the
 // marked name; a Param holding only the name when none declares it).

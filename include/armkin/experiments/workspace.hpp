@@ -46,8 +46,11 @@ struct WorkspaceConfig {
   int threads = 2;
   bool timing = false;          // the wall-clock seconds in the JSON and the table (not deterministic)
   int ik_targets = 200;         // the lesson's targets, plotted over the maps
-  // Also count the top and side maps (samples per cell), which only the pictures read (the CLI's
-  // --out, the lesson's report): they cost a tenth of the run. Without them top, side and their
+  // The folder the maps go to, workspace_top.svg and workspace_side.svg (created if missing; its
+  // parent must exist; checked before any work); none: no maps.
+  std::optional<std::string> out;
+  // Also count the top and side maps (samples per cell), which only the pictures read (out, the
+  // lesson's report; out sets it): they cost a tenth of the run. Without them top, side and their
   // usable twins are empty.
   bool maps = false;
   // Called from the calling thread after each block of samples it bins, with the samples done

@@ -202,8 +202,9 @@ std::string Args::value(const Param& p) const {
 }
 
 bool Args::flag(const std::string& name) const {
-  const auto it = given_.find(param(name).name);
-  return it != given_.end() && it->second != "false";
+  const Param& p = param(name);
+  const auto it = given_.find(p.name);
+  return it != given_.end() ? it->second != "false" : p.default_text == "true";
 }
 
 int64_t Args::integer(const std::string& name) const {

@@ -523,8 +523,8 @@ constexpr const char* kReportFiles[] = {
     "report.html",     "report.md",      "results.json"};
 
 fs::path prepare_report_dir(const std::string& out, const std::vector<InputFile>& inputs) {
-  const fs::path dir = prepare_out_dir("--out", out);
-  for (const char* file : kReportFiles) check_output_target(dir / file, "--out", inputs);
+  const fs::path dir = in_param_words([&] { return prepare_out_dir("{out}", out); });
+  for (const char* file : kReportFiles) in_param_words([&] { check_output_target(dir / file, "{out}", inputs); });
   std::error_code ec;
   fs::remove(dir / "results.json", ec);
   return dir;
@@ -536,7 +536,7 @@ void write_report(const fs::path& dir, const Built& built, const nlohmann::json&
   auto write = [&](const std::string& file, const std::string& bytes) {
     if (std::find(std::begin(kReportFiles), std::end(kReportFiles), file) == std::end(kReportFiles))
       throw std::logic_error("report file " + file + " is not in kReportFiles");
-    write_output_file(dir / file, bytes, "--out", inputs);
+    in_param_words([&] { write_output_file(dir / file, bytes, "{out}", inputs); });
   };
   for (const auto& f : report.overview) write(f.file, svg::as_file(f.svg));
   for (const auto& s : report.sections)
@@ -544,6 +544,35 @@ void write_report(const fs::path& dir, const Built& built, const nlohmann::json&
   write("report.html", render_html(report));
   write("report.md", render_markdown(report));
   write("results.json", results.dump(2) + "\n");
+}
+
+namespace {
+double hundredths(double s) { return std::round(s * 100) / 100; }
+}  // namespace
+
+LessonRun run_lesson_report(const LessonConfig& config) {
+  const std::string model = config.model.empty() ? mj::default_model_path() : config.model;
+  const std::vector<InputFile> inputs = in_param_words([&] { return model_input_files("{model}", model); });
+  LessonRun out;
+  out.dir = prepare_report_dir(config.out, inputs);
+  const auto t0 = Clock::now();
+  out.lesson = run_lesson(config);
+  out.built = build_report(out.lesson, {config.render, config.timing});
+  Report& report = out.built.report;
+  report.total_seconds = seconds_since(t0);
+  out.results = out.built.results;
+  if (config.timing) {
+    nlohmann::json seconds = nlohmann::json::object();
+    for (const auto& s : report.sections) seconds[s.command] = hundredths(s.seconds);
+    out.results["seconds"] = seconds;
+    out.results["total_seconds"] = hundredths(report.total_seconds);
+    out.results["seeds_seconds"] = hundredths(out.lesson.seeds_seconds);
+    out.results["render_seconds"] = hundredths(out.built.render_seconds);
+    out.results["cpu_seconds"] = hundredths(process_cpu_seconds());
+    out.results["render_cpu_seconds"] = hundredths(out.built.render_cpu_seconds);
+  }
+  write_report(out.dir, out.built, out.results, inputs);
+  return out;
 }
 
 }  // namespace armkin::experiments::lesson

@@ -8,6 +8,7 @@
 #include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/json.hpp"
 #include "armkin/experiments/lesson/lesson.hpp"
+#include "armkin/experiments/lesson/report.hpp"
 
 namespace armkin::experiments {
 
@@ -121,9 +122,9 @@ nlohmann::json to_json(const LessonResult& r, bool timing) {
 }
 
 
-const Spec<LessonConfig, LessonResult>& lesson_spec() {
+const Spec<LessonConfig, lesson::LessonRun>& lesson_spec() {
   using C = LessonConfig;
-  static const Spec<C, LessonResult> spec({
+  static const Spec<C, lesson::LessonRun> spec({
       .command = "lesson",
       .summary = "every experiment of the lesson, the lesson's figures beside ours",
       .fields = {seed_field<C>(),
@@ -134,15 +135,12 @@ const Spec<LessonConfig, LessonResult>& lesson_spec() {
                            "); the kp sweep and gravity compensation run the first " +
                            std::to_string(kPhysicsSweepSeeds) + " at most")
                      .bounds(1, kMaxSeeds)
-                     .optional()},
-      .run = run_lesson,
-      .json =
-          [](const LessonResult& r, const C&) {
-            nlohmann::json j = to_json(r);
-            j["pictures"] = nlohmann::json::array();  // the report and its pictures are the CLI's
-            j["pictures_note"] = kPicturesLeftOut;
-            return j;
-          },
+                     .optional(),
+                 Field(&C::out, "out", "report directory (created if missing; its parent must exist)"),
+                 Field(&C::render, "render", "the pictures of the arm (MuJoCo's renderer), e.g. to measure what they cost"),
+                 Field(&C::timing, "timing", "add wall-clock seconds to results.json (they differ from run to run)")},
+      .run = lesson::run_lesson_report,
+      .json = [](const lesson::LessonRun& r, const C&) { return r.results; },
       .physics = true,
       .chain = false,  // the lesson's chain is the model's gripper frame: only the model is chosen
       .model_only = true,

@@ -9,6 +9,8 @@
 #include <utility>
 
 #include "armkin/batch.hpp"
+#include "armkin/experiments/figures/svg.hpp"
+#include "armkin/files.hpp"
 #include "armkin/error.hpp"
 #include "armkin/experiments/ik.hpp"
 #include "armkin/mujoco/model.hpp"
@@ -144,11 +146,37 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   return r;
 }
 
+namespace {
+// What out holds: the top view, then the side view.
+constexpr const char* kWorkspaceFiles[] = {"workspace_top.svg", "workspace_side.svg"};
+}  // namespace
+
 WorkspaceResult run_workspace(const WorkspaceConfig& config) {
   check_config(config);
+  // The maps' folder and files, checked before any work (the one writer's rule, against the model's files).
+  std::filesystem::path dir;
+  std::vector<InputFile> inputs;
+  if (config.out) {
+    const std::string model = config.model.empty() ? mj::default_model_path() : config.model;
+    inputs = in_param_words([&] { return model_input_files("{model}", model); });
+    dir = in_param_words([&] { return prepare_out_dir("{out}", *config.out); });
+    for (const char* file : kWorkspaceFiles) in_param_words([&] { check_output_target(dir / file, "{out}", inputs); });
+  }
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
-  WorkspaceResult r = workspace_map(arm.chain, arm.arrays, config);
+  WorkspaceResult r;
+  if (config.out && !config.maps) {
+    WorkspaceConfig with_maps = config;
+    with_maps.maps = true;
+    r = workspace_map(arm.chain, arm.arrays, with_maps);
+  } else {
+    r = workspace_map(arm.chain, arm.arrays, config);
+  }
   r.run = run_info(arm.model_path, arm.chain, RunInfo::Items::kSamples, config.samples, config.seed);
+  if (config.out) {
+    const std::string views[] = {svg::workspace_top(r), svg::workspace_side(r)};
+    for (int k = 0; k < 2; ++k)
+      in_param_words([&] { write_output_file(dir / kWorkspaceFiles[k], svg::as_file(views[k]), "{out}", inputs); });
+  }
   return r;
 }
 

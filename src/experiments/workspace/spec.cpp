@@ -113,7 +113,8 @@ const Spec<WorkspaceConfig, WorkspaceResult>& workspace_spec() {
                                  }),
                  threads_field<C>(),
                  Field(&C::timing, "timing", "add the wall-clock seconds to the result and the table (not deterministic)"),
-                 seed_field<C>()},
+                 seed_field<C>(),
+                 Field(&C::out, "out", "write workspace_top.svg and workspace_side.svg into this directory")},
       .run = run_workspace,
       .json = [](const WorkspaceResult& r, const C& c) { return to_json(r, c.timing); },
   });

@@ -145,7 +145,8 @@ class Field {
     } else if constexpr (std::is_enum_v<Value>) {
       p.default_text = enum_text_(defaults.*member_);
     } else if constexpr (std::is_same_v<Value, bool>) {
-      p.default_text = "";  // a flag: false unless given
+      // A flag: false unless given; a default-true one is "true" (the CLI's --no-NAME turns it off).
+      p.default_text = defaults.*member_ ? "true" : "";
     } else if constexpr (std::is_integral_v<Value> && std::is_signed_v<Value>) {
       p.default_text = default_text(static_cast<int64_t>(defaults.*member_));
     } else {

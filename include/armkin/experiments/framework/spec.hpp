@@ -17,13 +17,14 @@
 
 namespace armkin::experiments {
 
-// The parameters the user gave (a flag only when set): a check across fields refuses a value that
-// another would silently override, whichever face it came from.
+// The parameters the user gave (a flag only when set away from its default): a check across
+// fields refuses a value that another would silently override, whichever face it came from.
 class Given {
  public:
   explicit Given(const Args& args) {
     for (const auto& p : args.decl().params)
-      if (args.given(p.name) && (p.kind != ArgKind::kFlag || args.flag(p.name))) names_.insert(p.name);
+      if (args.given(p.name) && (p.kind != ArgKind::kFlag || args.flag(p.name) != (p.default_text == "true")))
+        names_.insert(p.name);
   }
   bool operator()(const std::string& name) const { return names_.count(name) > 0; }
 

@@ -69,6 +69,12 @@ struct LessonConfig {
   // sweep and gravity compensation over the first min(seeds, 5)). 0: kDefaultSeeds, or
   // kQuickSeeds with quick.
   int seeds = 0;
+  // The report (run_lesson_report, lesson/report.hpp; run_lesson reads none of these): its folder
+  // (created if missing; its parent must exist), the pictures of the arm (MuJoCo's renderer), and
+  // the wall-clock seconds in results.json (not deterministic).
+  std::string out = "lesson-report";
+  bool render = true;
+  bool timing = false;
   // Called before each experiment (k from 1 to total), e.g. to show progress; may be empty.
   std::function<void(int k, int total, const std::string& command)> on_step;
 };
@@ -119,11 +125,7 @@ nlohmann::json to_json(const LessonSetting& setting);
 // JSON by command (timing: with their wall-clock figures). The pictures and the lesson's wall
 // times are the report's to add (`armkin lesson`); Python's lesson() returns this.
 nlohmann::json to_json(const LessonResult& r, bool timing = false);
-// The pictures' note in results.json when they are not drawn (`lesson --no-render`, Python).
+// The pictures' note in results.json when they are not drawn (`lesson --no-render`, render=False).
 inline constexpr const char* kPicturesLeftOut = "left out (--no-render)";
-
-// The lesson, declared (the registry's entry): the model, seed, quick and seeds; its JSON is
-// results.json without the pictures (what `armkin lesson --no-render --json` prints).
-const Spec<LessonConfig, LessonResult>& lesson_spec();
 
 }  // namespace armkin::experiments
