@@ -216,8 +216,9 @@ TEST(BadInput, Workspace) {
           "--out '/no/such/dir': the folder /no/such does not exist (only the last folder is created)");
 }
 
-// One rule for every --out that names a folder (armkin/files.hpp, prepare_out_dir; docs/bad-input.md): the last folder
-// is created, a missing parent or an existing file is refused, before any work, by each command.
+// One rule for every --out that names a folder (armkin/files.hpp, prepare_out_dir;
+// docs/bad-input.md): the last folder is created, a missing parent or an existing file is
+// refused, before any work, by each command.
 TEST(BadInput, OutFolderRuleIsTheSameForEveryCommand) {
   namespace fs = std::filesystem;
   const fs::path base = armkin::test::test_temp_dir() / "out-rule";
