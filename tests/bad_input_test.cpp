@@ -216,8 +216,9 @@ TEST(BadInput, Workspace) {
           "--out '/no/such/dir': the folder /no/such does not exist (only the last folder is created)");
 }
 
-// One rule for every --out that names a folder (file_io.hpp, docs/bad-input.md): the last folder
-// is created, a missing parent or an existing file is refused, before any work, by each command.
+// One rule for every --out that names a folder (armkin/files.hpp, prepare_out_dir;
+// docs/bad-input.md): the last folder is created, a missing parent or an existing file is
+// refused, before any work, by each command.
 TEST(BadInput, OutFolderRuleIsTheSameForEveryCommand) {
   namespace fs = std::filesystem;
   const fs::path base = armkin::test::test_temp_dir() / "out-rule";
@@ -895,6 +896,11 @@ TEST(BadInput, WritersRefuseSpecialFiles) {
   fs::create_directory(d / "report" / "report.md");
   refused("lesson --quick --out " + q(d / "report"), "--out " + q(d / "report" / "report.md") + " is not a regular file: it is a directory");
   refused("workspace --samples 1000 --out /dev/null", "--out '/dev/null' is not a folder: it is a character device");
+  refused("lesson --quick --out /dev/null", "--out '/dev/null' is not a folder: it is a character device");
+  // A FIFO where the folder is wanted: refused without opening it, by both folder outputs.
+  ASSERT_EQ(mkfifo((d / "fifo-dir").c_str(), 0600), 0);
+  for (const std::string command : {"lesson --quick", "workspace --samples 1000"})
+    refused(command + " --out " + q(d / "fifo-dir"), "--out " + q(d / "fifo-dir") + " is not a folder: it is a FIFO", 60);
   EXPECT_EQ(armkin::file_kind(d / "fifo.png"), "a FIFO");
   EXPECT_TRUE(fs::is_empty(d / "dir.png"));
   // Through a symlink to a regular file, that file is replaced whole and the link stays (as

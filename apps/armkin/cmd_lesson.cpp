@@ -1,46 +1,67 @@
-// `armkin lesson`: runs every experiment of the lesson (experiments::run_lesson), prints each table
-// with the lesson's figure beside ours, and writes the report directory (report.cpp).
+// `armkin lesson`: runs every experiment of the lesson and writes the report directory (the spec's
+// run, experiments::lesson::run_lesson_report), then prints each table with the lesson's figure
+// beside ours.
 #include "cmd_lesson.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cctype>
-#include <chrono>
-#include <cmath>
-#include <ctime>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 
-#include "armkin/experiments/lesson.hpp"
+#include "armkin/experiments/lesson/lesson.hpp"
+#include "armkin/experiments/lesson/report.hpp"
+#include "armkin/files.hpp"
 #include "armkin/mujoco/model.hpp"
 #include "cli.hpp"
 #include "declared.hpp"
-#include "file_io.hpp"
 #include "progress.hpp"
-#include "report.hpp"
 
 namespace armkin::cli {
 
 namespace {
 
+namespace lesson = experiments::lesson;
 using lesson::Row;
 using lesson::Section;
-using Clock = std::chrono::steady_clock;
 
-// The CLI's own options; the shared ones (seed, quick) are declared (experiments::lesson_params).
-struct Options {
-  std::string out = "lesson-report";
-  std::string model;
-  bool json = false;
-  bool timing = false;  // wall-clock seconds in results.json (not deterministic)
-  bool render = true;   // the pictures of the arm (MuJoCo's renderer); --no-render leaves them out
-};
+// While the report is made: SIGINT and SIGTERM say on stderr that it was not written, remove the
+// temporary file being written, and end the process as the signal would. The CLI's, not the
+// library's: a Python process keeps its own handlers.
+char g_interrupt_message[4096] = "";  // a plain C string: the handler makes async-signal-safe calls only
 
-double process_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+void on_interrupt(int sig) {
+  if (partial_output_file()[0]) unlink(partial_output_file());
+  const ssize_t ignored = write(STDERR_FILENO, g_interrupt_message, std::strlen(g_interrupt_message));
+  (void)ignored;
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
 }
 
-double hundredths(double s) { return std::round(s * 100) / 100; }
+struct InterruptNote {
+  explicit InterruptNote(const std::string& dir) {
+    std::snprintf(g_interrupt_message, sizeof g_interrupt_message,
+                  "armkin: interrupted: the report in %s was not written (no results.json)\n", dir.c_str());
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+  }
+  ~InterruptNote() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  InterruptNote(const InterruptNote&) = delete;
+  InterruptNote& operator=(const InterruptNote&) = delete;
+};
+
+// The CLI's own options; the experiment's (seed, quick, seeds, out, render, timing) are declared
+// (experiments::lesson_spec).
+struct Options {
+  std::string model;
+  bool json = false;
+};
 
 void print_section(const Section& s, int k, int n) {
   fmt::print("\n== {}/{}  armkin {}  ({:.1f} s) {}\n", k, n, s.command, s.seconds,
@@ -67,34 +88,21 @@ void print_section(const Section& s, int k, int n) {
 
 int run_lesson(const Options& opt, experiments::Args& args) {
   args.model = opt.model;
-  experiments::LessonConfig config = experiments::lesson_config(args);  // the values checked first
+  const auto& spec = experiments::lesson_spec();
+  experiments::LessonConfig config = spec.config(args);  // the values checked first
   check_model(opt.model, mj::ModelUse::kPhysics);  // the lesson runs settle: refuse before any output
-  const std::vector<InputFile> inputs = model_inputs("--model", opt.model);
-  const auto dir = lesson::prepare_report_dir(opt.out, inputs);
-  const auto t0 = Clock::now();
-
-  experiments::LessonResult result;
+  lesson::LessonRun run;
   {
+    const InterruptNote interrupt_note(std::filesystem::path(config.out).string());
     Progress progress(experiments::kLessonSteps);
     config.on_step = [&progress](int, int, const std::string& command) { progress.step(command); };
-    result = experiments::run_lesson(config);
+    run = spec.run(config);  // the report's folder and files checked first, then the run and the report
   }
-  lesson::Built built = lesson::build_report(result, {opt.render, opt.timing});
-  lesson::Report& report = built.report;
-  report.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-
-  nlohmann::json results = built.results;
-  if (opt.timing) {
-    nlohmann::json seconds = nlohmann::json::object();
-    for (const auto& s : report.sections) seconds[s.command] = hundredths(s.seconds);
-    results["seconds"] = seconds;
-    results["total_seconds"] = hundredths(report.total_seconds);
-    results["seeds_seconds"] = hundredths(result.seeds_seconds);
-    results["render_seconds"] = hundredths(built.render_seconds);
-    results["cpu_seconds"] = hundredths(process_cpu_seconds());
-    results["render_cpu_seconds"] = hundredths(built.render_cpu_seconds);
-  }
-  lesson::write_report(dir, built, results, inputs);
+  const lesson::Report& report = run.built.report;
+  const experiments::LessonResult& result = run.lesson;
+  const nlohmann::json& results = run.results;
+  const std::filesystem::path& dir = run.dir;
+  const lesson::Built& built = run.built;
 
   if (opt.json) {
     print_json(results);
@@ -121,14 +129,10 @@ int run_lesson(const Options& opt, experiments::Args& args) {
 void add_lesson_command(Registry& reg) {
   auto* sub = reg.app->add_subcommand("lesson", "every experiment of the lesson, with a report directory");
   auto opt = std::make_shared<Options>();
-  sub->add_option("--out", opt->out, "report directory (created if missing; its parent must exist)")->capture_default_str();
   sub->add_option("--model", opt->model, kModelHelp)->check(not_empty("a file"));
-  auto args = std::make_shared<experiments::Args>(experiments::lesson_params());
+  auto args = std::make_shared<experiments::Args>(experiments::lesson_spec().params());
   add_declared_options(sub, args);
   sub->add_flag("--json", opt->json, "print results.json on stdout instead of the tables");
-  sub->add_flag("--timing", opt->timing, "add wall-clock seconds to results.json (they differ from run to run)");
-  sub->add_flag("--no-render", [opt](int64_t) { opt->render = false; },
-                "leave out the pictures of the arm (MuJoCo's renderer), e.g. to measure what they cost");
   reg.on_run(sub, [opt, args] { return run_lesson(*opt, *args); });
 }
 

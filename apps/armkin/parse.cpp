@@ -32,7 +32,9 @@ auto as_flag(const std::string& flag, F&& f) -> decltype(f(std::string())) {
 std::string flag_spelling(const experiments::Param& p) {
   if (!p.positional.empty()) return p.positional;
   const std::string& n = p.name;
-  std::string f = "--" + (!n.empty() && n.back() == '_' ? n.substr(0, n.size() - 1) : n);
+  // A flag whose default is true is turned off: --no-render.
+  const bool negated = p.kind == experiments::ArgKind::kFlag && p.default_text == "true";
+  std::string f = (negated ? "--no-" : "--") + (!n.empty() && n.back() == '_' ? n.substr(0, n.size() - 1) : n);
   for (char& c : f)
     if (c == '_') c = '-';
   return f;
@@ -54,10 +56,6 @@ uint64_t parse_seed(const std::string& text) {
   return as_flag("--seed", [&](const std::string& name) { return experiments::parse_seed(text, name); });
 }
 
-std::string num(double v, int digits) {
-  const double a = std::fabs(v);
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
-  return a == 0 || (a >= 1e-3 && a < 1e6) ? format_fixed(v, digits) : format_sci(v, digits);
-}
+std::string num(double v, int digits) { return format_readable(v, digits); }
 
 }  // namespace armkin::cli

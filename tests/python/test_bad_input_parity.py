@@ -4,6 +4,7 @@ names the parameter (the experiments layer writes it once, armkin/experiments/pa
 text that reads like a parameter is printed as typed."""
 import os
 import re
+import tempfile
 
 import pytest
 
@@ -64,6 +65,13 @@ CASES = [
     (["workspace", "--samples", "10", "--threads", "0"], lambda: ex.workspace(samples=10, threads=0), ["threads"]),
     (["workspace", "--samples", "10", "--direction", "w:0,0,1"],
      lambda: ex.workspace(samples=10, direction=("w", (0, 0, 1))), ["direction"]),
+] + [c for d in BAD_FOLDERS for c in (
+    (["lesson", "--quick", "--out", d], lambda d=d: ex.lesson(quick=True, out=d), ["out"]),
+    (["workspace", "--samples", "10", "--out", d], lambda d=d: ex.workspace(samples=10, out=d), ["out"]))] + [
+    (["lesson", "--quick", "--model", SO101, "--out", os.path.join(FILES, "rep")],
+     lambda: ex.lesson(model=SO101, quick=True, out=os.path.join(FILES, "rep")), ["out", "model"]),
+    (["workspace", "--samples", "10", "--model", SO101, "--out", os.path.join(FILES, "maps")],
+     lambda: ex.workspace(model=SO101, samples=10, out=os.path.join(FILES, "maps")), ["out", "model"]),
 ]
 
 

@@ -42,8 +42,10 @@ def needs(decl, p):
     return kwargs, words
 
 
-def flag(name):
-    return "--" + name.rstrip("_").replace("_", "-")
+def flag(name, p=None):
+    """The CLI's spelling; given its declaration, a default-true flag's is --no-NAME (--no-render)."""
+    negated = p is not None and p["kind"] == "flag" and p["default"] == "true"
+    return ("--no-" if negated else "--") + name.rstrip("_").replace("_", "-")
 
 
 def python_words(decl, cli_message):
@@ -90,8 +92,8 @@ def test_default_is_the_same_in_both_faces(decl, p):
     assert default == ex.python_default(p)
     code, out, err = run_cli(decl["command"], "--help")
     assert code == 0, err
-    line = next(l for l in out.splitlines() if l.strip().startswith(flag(p["name"]) + " ") or
-                l.strip() == flag(p["name"]))
+    line = next(l for l in out.splitlines() if l.strip().startswith(flag(p["name"], p) + " ") or
+                l.strip() == flag(p["name"], p))
     if p["kind"] == "flag" or p["optional"]:
         assert "=" not in line.split()[0] + (line.split()[1] if len(line.split()) > 1 else ""), line
     else:
@@ -188,10 +190,6 @@ def _cli_options():
 
 
 CLI_OPTIONS = _cli_options()
-# Until the lesson3 branch lands: the lesson's and workspace's file outputs and wall times are
-# options of the CLI alone.
-NOT_YET = {("lesson", "--out"), ("lesson", "--timing"), ("lesson", "--no-render"), ("lesson", "--render"),
-           ("workspace", "--out")}
 
 
 def test_every_command_and_option_is_listed():
@@ -199,19 +197,23 @@ def test_every_command_and_option_is_listed():
     assert commands >= {"fk-diff", "model-diff", "calibrate", "render", "lesson", "workspace"}, commands
     assert ("model-diff", "--render", "TEXT", None) in CLI_OPTIONS
     assert ("calibrate", "--write-model", "TEXT", None) in CLI_OPTIONS
+    assert ("lesson", "--out", "TEXT", "lesson-report") in CLI_OPTIONS
+    assert ("lesson", "--no-render", None, None) in CLI_OPTIONS
     assert ("calibrate", "--noise", "FLOAT", "2e-04") in CLI_OPTIONS
 
 
-@pytest.mark.parametrize("command, option, kind, shown", [
-    pytest.param(*o, marks=[pytest.mark.xfail(reason="until the lesson3 branch lands")] if o[:2] in NOT_YET else [])
-    for o in CLI_OPTIONS], ids=[f"{c} {o}" for c, o, *_ in CLI_OPTIONS])
+@pytest.mark.parametrize("command, option, kind, shown", CLI_OPTIONS, ids=[f"{c} {o}" for c, o, *_ in CLI_OPTIONS])
 def test_every_cli_option_is_a_python_parameter_with_its_default(command, option, kind, shown):
     f = getattr(ex, _python_name(command))
     params = inspect.signature(f).parameters
-    name = _python_name(option[2:])
+    # A flag whose default is true is --no-NAME on the command line and NAME=True in Python.
+    negated = kind is None and option.startswith("--no-") and _python_name(option[5:]) in params
+    name = _python_name(option[5:] if negated else option[2:])
     assert name in params, f"armkin {command} {option} is no parameter of armkin.experiments.{f.__name__}"
     default = params[name].default
-    if kind is None:  # a flag: off unless given
+    if negated:
+        assert default is True, (option, default)
+    elif kind is None:  # a flag: off unless given
         assert default is False, (option, default)
     elif shown is None:  # no default shown: Python's None, the same "not given"
         assert default is None, (option, default)

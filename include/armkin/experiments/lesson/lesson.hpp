@@ -1,7 +1,6 @@
-// The lesson's published figures ("Your kinematics meets theirs", ../shared/lesson), in one
-// table, and `run_lesson`: every experiment of the lesson with the lesson's figure beside ours.
-// `armkin lesson` (its comparison rows and the report), the error ladder (`armkin ladder` and the
-// report's ladder) and `armkin eps-sweep` all read the figures here, by name.
+// The lesson's run, `run_lesson`: every experiment of the lesson with the lesson's figure beside
+// ours (the figures and their comparison rules: lesson/figures.hpp), and its spec. Only the
+// registry and apps/ include it.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "armkin/experiments/fk_diff.hpp"
+#include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/ladder/rungs.hpp"
 #include "armkin/experiments/lesson/figures.hpp"
 #include "armkin/experiments/ik.hpp"
@@ -69,6 +69,12 @@ struct LessonConfig {
   // sweep and gravity compensation over the first min(seeds, 5)). 0: kDefaultSeeds, or
   // kQuickSeeds with quick.
   int seeds = 0;
+  // The report (run_lesson_report, lesson/report.hpp; run_lesson reads none of these): its folder
+  // (created if missing; its parent must exist), the pictures of the arm (MuJoCo's renderer), and
+  // the wall-clock seconds in results.json (not deterministic).
+  std::string out = "lesson-report";
+  bool render = true;
+  bool timing = false;
   // Called before each experiment (k from 1 to total), e.g. to show progress; may be empty.
   std::function<void(int k, int total, const std::string& command)> on_step;
 };
@@ -119,14 +125,7 @@ nlohmann::json to_json(const LessonSetting& setting);
 // JSON by command (timing: with their wall-clock figures). The pictures and the lesson's wall
 // times are the report's to add (`armkin lesson`); Python's lesson() returns this.
 nlohmann::json to_json(const LessonResult& r, bool timing = false);
-// The pictures' note in results.json when they are not drawn (`lesson --no-render`, Python).
+// The pictures' note in results.json when they are not drawn (`lesson --no-render`, render=False).
 inline constexpr const char* kPicturesLeftOut = "left out (--no-render)";
-
-// The lesson's parameters shared by every face (the model, seed and quick; where the report goes,
-// its pictures and its wall times are the CLI's options), its config from their values, and one
-// run as JSON: results.json without the pictures (what `armkin lesson --no-render --json` prints).
-const ExperimentParams& lesson_params();
-LessonConfig lesson_config(const Args& args);
-nlohmann::json run_lesson_json(const Args& args);
 
 }  // namespace armkin::experiments
