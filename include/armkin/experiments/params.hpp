@@ -117,22 +117,19 @@ inline std::string operator""_marks(const char* text, std::size_t size) { return
 // its user typed.
 class ParamError : public InputError {
  public:
-  // A message without any mark is read as declared text ({name} a mark): the notation that
-  // lesson.cpp and workspace/ still throw, until they are converted (issue #39). Words that
-  // may carry user text and no mark (an InputError said of a parameter) go through exact().
+  // The message as it is: its marks (param_mark, "..."_marks) are marks, its braces text.
   explicit ParamError(const std::string& marked);
-  // The message as it is: its marks are marks, its braces text.
+  // The same, said where a message is passed on (an InputError said of a parameter).
   static ParamError exact(const std::string& marked);
   const std::string& marked() const { return marked_; }
 
  private:
-  struct Exact {};
-  ParamError(Exact, const std::string& marked);
   std::string marked_;
 };
 
-// Runs f; an InputError it throws whose message names a parameter as "{out}" (the one writer's,
-// armkin/files.hpp, given "{out}" for its flag) becomes a ParamError, so that each face spells it.
+// Runs f; an InputError it throws whose message names a parameter by its mark (the one writer's,
+// armkin/files.hpp, given "{out}"_marks for its flag) becomes a ParamError, so that each face
+// spells it; the rest of the message (a user's path) is kept as written.
 template <class F>
 auto in_param_words(F&& f) -> decltype(f()) {
   try {
@@ -140,7 +137,7 @@ auto in_param_words(F&& f) -> decltype(f()) {
   } catch (const ParamError&) {
     throw;
   } catch (const InputError& e) {
-    throw ParamError(e.what());
+    throw ParamError::exact(e.what());
   }
 }
 

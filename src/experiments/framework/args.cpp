@@ -114,10 +114,8 @@ std::string render_marked(const std::string& marked, const ParamSpelling& spell)
   return out;
 }
 
-ParamError::ParamError(const std::string& marked)
-    : ParamError(Exact{}, marked.find(kMarkOpen) == std::string::npos ? marks_of(marked) : marked) {}
-ParamError::ParamError(Exact, const std::string& marked) : InputError(render_marked(marked)), marked_(marked) {}
-ParamError ParamError::exact(const std::string& marked) { return ParamError(Exact{}, marked); }
+ParamError::ParamError(const std::string& marked) : InputError(render_marked(marked)), marked_(marked) {}
+ParamError ParamError::exact(const std::string& marked) { return ParamError(marked); }
 
 std::string printable(const std::string& s) {
   std::string out;

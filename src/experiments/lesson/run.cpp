@@ -719,7 +719,7 @@ LessonResult run_lesson(const LessonConfig& config) {
   out.quick = config.quick;
   const Counts n = counts_for(config.quick);
   if (config.seeds < 0 || config.seeds > kMaxSeeds)
-    throw ParamError("{seeds} must be from 1 to " + std::to_string(kMaxSeeds) + ", got " + std::to_string(config.seeds));
+    throw ParamError("{seeds} must be from 1 to "_marks + std::to_string(kMaxSeeds) + ", got " + std::to_string(config.seeds));
   out.seeds = config.seeds > 0 ? config.seeds : config.quick ? kQuickSeeds : kDefaultSeeds;
   out.physics_seeds = std::min(out.seeds, kPhysicsSweepSeeds);
   const auto t0 = Clock::now();

@@ -24,23 +24,23 @@ namespace {
 
 void check_config(const WorkspaceConfig& c) {
   if (!(c.samples >= 1 && c.samples <= 10000000000LL))
-    throw ParamError("{samples} " + std::to_string(c.samples) + " is out of range; use 1 to 1e10");
-  if (!std::isfinite(c.voxel)) throw ParamError("{voxel} must be a finite number of metres");
-  if (!(c.voxel > 0)) throw ParamError("{voxel} " + number_text(c.voxel) + " must be above 0 m");
+    throw ParamError("{samples} "_marks + std::to_string(c.samples) + " is out of range; use 1 to 1e10");
+  if (!std::isfinite(c.voxel)) throw ParamError("{voxel} must be a finite number of metres"_marks);
+  if (!(c.voxel > 0)) throw ParamError("{voxel} "_marks + number_text(c.voxel) + " must be above 0 m");
   // Larger than any arm: a voxel's volume (voxel^3) would overflow long before, and a grid of one
   // cell measures nothing.
   if (c.voxel > kMaxVoxelM)
-    throw ParamError("{voxel} " + number_text(c.voxel) + " is too large; use at most " + number_text(kMaxVoxelM) + " m");
+    throw ParamError("{voxel} "_marks + number_text(c.voxel) + " is too large; use at most " + number_text(kMaxVoxelM) + " m");
   check_threads(c.threads);  // the batches' limit (armkin/batch.hpp), in the parameter's words
   if (c.direction) {
     if (c.axis < 0 || c.axis > 2) throw InputError("unknown end-frame axis; axes: x, y, z");
     for (double v : c.direction_W)
-      if (!std::isfinite(v)) throw ParamError("{direction} must be finite");
+      if (!std::isfinite(v)) throw ParamError("{direction} must be finite"_marks);
     // The overflow-safe normalisation that ik uses (armkin/spatial.hpp): 1e-300 and 1e200 are fine.
     Vec3 unit;
-    if (!normalized(c.direction_W, unit)) throw ParamError("{direction} must not be the zero vector");
+    if (!normalized(c.direction_W, unit)) throw ParamError("{direction} must not be the zero vector"_marks);
     if (!std::isfinite(c.cone_deg) || !(c.cone_deg > 0 && c.cone_deg <= 180))
-      throw ParamError("{cone} " + number_text(c.cone_deg) + " is out of range; use a half-angle in (0, 180] degrees");
+      throw ParamError("{cone} "_marks + number_text(c.cone_deg) + " is out of range; use a half-angle in (0, 180] degrees");
   }
 }
 
@@ -67,7 +67,7 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
     std::vector<std::string> names;
     for (const auto& n : arrays.geom_names)
       if (!n.empty()) names.push_back(n);
-    throw ParamError("{usable} needs a floor geom '" + config.floor + "' on the world body; named geoms: " +
+    throw ParamError("{usable} needs a floor geom '"_marks + config.floor + "' on the world body; named geoms: " +
                      join_names(names));
   }
   r.floor_z = r.has_floor ? arrays.geom_pos[3 * floor + 2] : 0.0;
@@ -82,12 +82,12 @@ WorkspaceResult workspace_map(const Chain& chain_in, const KinematicArrays& arra
   const double reach = voxel_reach(chain);
   const double largest = reach / (1 / kMaxVoxelPerReach);  // divided, not times 0.1: 0.1 m / 10 is 0.01 m
   if (config.voxel > largest)
-    throw ParamError("{voxel} " + number_text(config.voxel) + " m is more than a tenth of the arm's reach (" +
+    throw ParamError("{voxel} "_marks + number_text(config.voxel) + " m is more than a tenth of the arm's reach (" +
                      number_text(reach) + " m), too coarse to measure a volume; use at most " +
                      number_text(largest) + " m");
   const VoxelGrid grid = voxel_grid(chain, config.voxel);
   const double bytes = voxel_memory_bytes(grid, config.threads, config.maps);
-  const MemoryRequest grids(bytes, "{voxel} " + number_text(config.voxel) + " m is too small: its grids need",
+  const MemoryRequest grids(bytes, "{voxel} "_marks + number_text(config.voxel) + " m is too small: its grids need",
                            " (" + (grid.nx < 0 ? std::string("more than 1e7") : std::to_string(grid.nx)) +
                                " voxels a side, " + std::to_string(config.threads) + " threads)",
                            "; use a larger voxel");
@@ -158,9 +158,9 @@ WorkspaceResult run_workspace(const WorkspaceConfig& config) {
   std::vector<InputFile> inputs;
   if (config.out) {
     const std::string model = config.model.empty() ? mj::default_model_path() : config.model;
-    inputs = in_param_words([&] { return model_input_files("{model}", model); });
-    dir = in_param_words([&] { return prepare_out_dir("{out}", *config.out); });
-    for (const char* file : kWorkspaceFiles) in_param_words([&] { check_output_target(dir / file, "{out}", inputs); });
+    inputs = in_param_words([&] { return model_input_files("{model}"_marks, model); });
+    dir = in_param_words([&] { return prepare_out_dir("{out}"_marks, *config.out); });
+    for (const char* file : kWorkspaceFiles) in_param_words([&] { check_output_target(dir / file, "{out}"_marks, inputs); });
   }
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   WorkspaceResult r;
@@ -175,7 +175,7 @@ WorkspaceResult run_workspace(const WorkspaceConfig& config) {
   if (config.out) {
     const std::string views[] = {svg::workspace_top(r), svg::workspace_side(r)};
     for (int k = 0; k < 2; ++k)
-      in_param_words([&] { write_output_file(dir / kWorkspaceFiles[k], svg::as_file(views[k]), "{out}", inputs); });
+      in_param_words([&] { write_output_file(dir / kWorkspaceFiles[k], svg::as_file(views[k]), "{out}"_marks, inputs); });
   }
   return r;
 }

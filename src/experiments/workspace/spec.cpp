@@ -23,11 +23,11 @@ int64_t parse_samples(const std::string& text) {
     used = 0;
   }
   if (used != text.size() || text.empty() || !std::isfinite(v))
-    throw ParamError("{samples} takes a count such as 100000000 or 1e8, got " + quoted(text));
-  if (v != std::floor(v)) throw ParamError("{samples} " + text + " is not a whole number");
+    throw ParamError("{samples} takes a count such as 100000000 or 1e8, got "_marks + quoted(text));
+  if (v != std::floor(v)) throw ParamError("{samples} "_marks + printable(text) + " is not a whole number");
   if (!(std::fabs(v) < 1e18))  // beyond what check_count can print as a whole number
-    throw ParamError("{samples} must be from 1 to " + std::to_string(kMaxWorkspaceSamples) + ", got " + text);
-  check_count("{samples}", static_cast<long long>(v), kMaxWorkspaceSamples);
+    throw ParamError("{samples} must be from 1 to "_marks + std::to_string(kMaxWorkspaceSamples) + ", got " + printable(text));
+  check_count("{samples}"_marks, static_cast<long long>(v), kMaxWorkspaceSamples);
   return static_cast<int64_t>(v);
 }
 }  // namespace
@@ -104,12 +104,12 @@ const Spec<WorkspaceConfig, WorkspaceResult>& workspace_spec() {
                                  [](const Args& args, C& c) {
                                    const double v = args.number("cone");
                                    if (!std::isfinite(v) || !(v > 0 && v <= 180))
-                                     throw ParamError("{cone} " + number_text(v) +
+                                     throw ParamError("{cone} "_marks + number_text(v) +
                                                       " is out of range; use a half-angle in (0, 180] degrees");
                                    if (args.given("direction"))
                                      c.cone_deg = v;
                                    else if (args.given("cone"))
-                                     throw ParamError("{cone} needs {direction} AXIS:DX,DY,DZ");
+                                     throw ParamError("{cone} needs {direction} AXIS:DX,DY,DZ"_marks);
                                  }),
                  threads_field<C>(),
                  Field(&C::timing, "timing", "add the wall-clock seconds to the result and the table (not deterministic)"),
