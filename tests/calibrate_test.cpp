@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
@@ -165,6 +164,22 @@ TEST(Calibrate, SameSeedSameNumbers) {
   EXPECT_NE(run_calibrate(c).parameters[0].true_value, a.parameters[0].true_value);
 }
 
+// The worst gap between the fitted chain's prediction and mj_kinematics on the written file `path`
+// over `poses` reference poses, m; each rotation entry checked to the FK tests' 2e-15.
+double worst_gap_to_file(const std::string& path, const CalibrateResult& r, int poses) {
+  const mj::Arm arm = mj::load_arm(path, ChainSpec{});
+  EXPECT_EQ(arm.chain.coord_names(), r.chain.coord_names());
+  double worst = 0;
+  test::for_reference_poses(arm, r.chain, 5, poses, [&](const double* q, const mj::ReferencePose& ref) {
+    Vec3 p;
+    Mat3 R;
+    predict_pose(r.chain, r.fitted, q, p, R);
+    worst = std::max(worst, norm(sub(p, ref.p_WE)));
+    for (int i = 0; i < 9; ++i) EXPECT_NEAR(R[i], ref.R_WE[i], 2e-15);
+  });
+  return worst;
+}
+
 // The calibrated chain written as MJCF: MuJoCo loads it, mj_kinematics on it is the fitted chain,
 // armkin's fk-diff on it is at rounding, and (noise-free) model-diff against the truth written
 // the same way is at the fit's precision.
@@ -172,17 +187,7 @@ TEST(Calibrate, WrittenModelIsTheFittedChain) {
   const CalibrateResult r = run_calibrate(simulated(CalibLevel::kLinks, 0));
   const std::string fitted = test::write_temp_xml(write_calibrated_mjcf(r.chain, r.fitted, r.model_name), "calibrated");
   const std::string truth = test::write_temp_xml(write_calibrated_mjcf(r.chain, r.truth, r.model_name), "truth");
-  const mj::Arm arm = mj::load_arm(fitted, ChainSpec{});
-  ASSERT_EQ(arm.chain.coord_names(), r.chain.coord_names());
-  double worst = 0;
-  test::for_reference_poses(arm, r.chain, 5, 500, [&](const double* q, const mj::ReferencePose& ref) {
-    Vec3 p;
-    Mat3 R;
-    predict_pose(r.chain, r.fitted, q, p, R);
-    worst = std::max(worst, norm(sub(p, ref.p_WE)));
-    for (int i = 0; i < 9; ++i) EXPECT_NEAR(R[i], ref.R_WE[i], 2e-15);  // rotation entries: the FK tests' 2e-15
-  });
-  EXPECT_LE(worst, 1e-15);
+  EXPECT_LE(worst_gap_to_file(fitted, r, 500), 1e-15);
 
   FkDiffConfig fc;
   fc.model = fitted;
@@ -233,16 +238,7 @@ TEST(Calibrate, WriteModelWritesTheFittedChain) {
   const CalibrateResult r = run_calibrate(c);
   EXPECT_EQ(r.written_model, *c.write_model);
   EXPECT_EQ(to_json(r)["written_model"], *c.write_model);
-  const mj::Arm arm = mj::load_arm(*c.write_model, ChainSpec{});
-  ASSERT_EQ(arm.chain.coord_names(), r.chain.coord_names());
-  double worst = 0;
-  test::for_reference_poses(arm, r.chain, 5, 200, [&](const double* q, const mj::ReferencePose& ref) {
-    Vec3 p;
-    Mat3 R;
-    predict_pose(r.chain, r.fitted, q, p, R);
-    worst = std::max(worst, norm(sub(p, ref.p_WE)));
-  });
-  EXPECT_LE(worst, 1e-15);
+  EXPECT_LE(worst_gap_to_file(*c.write_model, r, 200), 1e-15);
   EXPECT_TRUE(to_json(run_calibrate(simulated(CalibLevel::kZeros)))["written_model"].is_null());
   std::filesystem::remove_all(dir);
 }
@@ -251,11 +247,8 @@ TEST(Calibrate, WriteModelWritesTheFittedChain) {
 // refused: 16 rows for 23 parameters), naming write_model (a ParamError, which each face spells),
 // and nothing is written: the model itself, a FIFO, a folder, a missing folder, /dev/null.
 TEST(Calibrate, WriteModelRefusesBadTargetsBeforeTheFit) {
-  const std::filesystem::path dir = test::test_temp_dir() / "calibrate-write-refused";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir / "folder");
-  ASSERT_EQ(mkfifo((dir / "fifo.xml").c_str(), 0600), 0);
-  const std::string model = (dir / "arm.xml").string();
+  const test::RefusedTargets bad = test::refused_targets("calibrate-write-refused", ".xml");
+  const std::string model = (bad.dir / "arm.xml").string();
   std::ofstream(model) << test::slurp(std::string(ARMKIN_SOURCE_DIR) + "/models/so101/so101.xml");
   const std::string text = test::slurp(model);
   auto refused = [&](const std::string& target, const std::string& words) {
@@ -272,13 +265,10 @@ TEST(Calibrate, WriteModelRefusesBadTargetsBeforeTheFit) {
     }
   };
   refused(model, " is the same file as model '" + model + "', which armkin reads; give another file name");
-  refused((dir / "fifo.xml").string(), " is not a regular file: it is a FIFO");
-  refused((dir / "folder").string(), " is not a regular file: it is a directory; give a file name");
-  refused((dir / "no" / "c.xml").string(), ": the folder " + (dir / "no").string() + " does not exist");
-  refused("/dev/null", " is not a regular file: it is a character device");
+  for (const auto& [target, words] : bad.targets) refused(target, words);
   EXPECT_EQ(test::slurp(model), text);
-  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
-  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(std::filesystem::exists(bad.dir / "no"));
+  std::filesystem::remove_all(bad.dir);
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
@@ -438,11 +437,8 @@ TEST(ModelDiff, RenderWritesThePictureOfTheWorstPose) {
 // in neither model), naming render (a ParamError, which each face spells): either model, a FIFO,
 // a folder, a missing folder, /dev/null. Nothing is written.
 TEST(ModelDiff, RenderRefusesBadTargetsBeforeAnyWork) {
-  const std::filesystem::path dir = test::test_temp_dir() / "model-diff-render-refused";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir / "folder");
-  ASSERT_EQ(mkfifo((dir / "fifo.png").c_str(), 0600), 0);
-  const std::string a = (dir / "a.xml").string(), b = (dir / "b.xml").string();
+  const test::RefusedTargets bad = test::refused_targets("model-diff-render-refused", ".png");
+  const std::string a = (bad.dir / "a.xml").string(), b = (bad.dir / "b.xml").string();
   std::ofstream(a) << so101_text();
   std::ofstream(b) << so101_text();
   auto refused = [&](const std::string& target, const std::string& words) {
@@ -461,12 +457,9 @@ TEST(ModelDiff, RenderRefusesBadTargetsBeforeAnyWork) {
   };
   refused(a, " is the same file as model A '" + a + "', which armkin reads; give another file name");
   refused(b, " is the same file as model B '" + b + "', which armkin reads; give another file name");
-  refused((dir / "fifo.png").string(), " is not a regular file: it is a FIFO");
-  refused((dir / "folder").string(), " is not a regular file: it is a directory; give a file name");
-  refused((dir / "no" / "x.png").string(), ": the folder " + (dir / "no").string() + " does not exist");
-  refused("/dev/null", " is not a regular file: it is a character device");
-  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
-  std::filesystem::remove_all(dir);
+  for (const auto& [target, words] : bad.targets) refused(target, words);
+  EXPECT_FALSE(std::filesystem::exists(bad.dir / "no"));
+  std::filesystem::remove_all(bad.dir);
 }
 
 

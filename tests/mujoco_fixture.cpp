@@ -2,6 +2,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <sys/stat.h>
+
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -43,6 +45,19 @@ std::filesystem::path test_temp_dir() {
   static TempRoot root;  // destroyed at exit, after the last test
   std::filesystem::create_directories(root.path);
   return root.path;
+}
+
+RefusedTargets refused_targets(const std::string& name, const std::string& extension) {
+  RefusedTargets t{test_temp_dir() / name, {}};
+  std::filesystem::remove_all(t.dir);
+  std::filesystem::create_directories(t.dir / "folder");
+  const std::filesystem::path fifo = t.dir / ("fifo" + extension);
+  if (mkfifo(fifo.c_str(), 0600) != 0) ADD_FAILURE() << "mkfifo " << fifo;
+  t.targets = {{fifo.string(), " is not a regular file: it is a FIFO"},
+               {(t.dir / "folder").string(), " is not a regular file: it is a directory; give a file name"},
+               {(t.dir / "no" / ("x" + extension)).string(), ": the folder " + (t.dir / "no").string() + " does not exist"},
+               {"/dev/null", " is not a regular file: it is a character device"}};
+  return t;
 }
 
 void install_mujoco_handlers() {

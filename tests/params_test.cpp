@@ -55,8 +55,10 @@ TEST(Params, BracesInUserTextAreText) {
   EXPECT_EQ(printable(std::string("a\x01seed\x02\n")), "a?seed??");
   EXPECT_EQ(render_marked(std::string("a\x01") + "b \x02 " + param_mark("poses")), "a?b ? poses");
   EXPECT_EQ(marks_of("{poses} and {a b} {}"), param_mark("poses") + " and {a b} {}");
-  // Until lesson.cpp and workspace/ are converted: a message without any mark reads {name} as one.
-  EXPECT_EQ(cli::cli_message(ParamError("{seeds} must be from 1 to 100")), "--seeds must be from 1 to 100");
+  // Braces are never a mark in a message, with or without marks beside them (only in declared
+  // text: a help, a "..."_marks literal).
+  EXPECT_EQ(cli::cli_message(ParamError("{seeds} must be from 1 to 100")), "{seeds} must be from 1 to 100");
+  EXPECT_EQ(cli::cli_message(ParamError("{seeds} must be from 1 to 100"_marks)), "--seeds must be from 1 to 100");
 }
 
 // The chain options' one rule, for both faces: the default end frame, and what is refused.

@@ -186,20 +186,16 @@ void print_table(const BenchWithPeers& r, fmt::memory_buffer& out) {
 }  // namespace
 
 void add_bench_command(Registry& reg) {
-  const auto& spec = experiments::bench_spec();
-  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
-  add_json_flag(sub, *opts);
-  reg.on_run(sub, [=, &spec] {
-    opts->apply(*args);
-    const experiments::BenchConfig c = spec.config(*args);
+  add_spec_command(reg, experiments::bench_spec(), [](const experiments::BenchConfig& c, const CommandOptions& opts,
+                                                      const experiments::Args& args) {
     BenchWithPeers r{experiments::run_bench(c), {}};
     if (!r.bench.optimized) std::cerr << "armkin: warning: not a Release build; the timings are not representative\n";
     // The peer measures the default arm (its own end frame rule); other models or frames get a note.
     if (c.model.empty() && c.chain.site == ChainSpec{}.site && c.chain.body.empty() && c.chain.joints.empty())
-      r.pinocchio = run_pinocchio_peer(args->flag("quick"));
+      r.pinocchio = run_pinocchio_peer(args.flag("quick"));
     else
       r.pinocchio.note = "measured on the embedded SO-101's gripperframe only (run armkin bench without --model/--site)";
-    return emit(r, opts->json);
+    return emit(r, opts.json);
   });
 }
 

@@ -92,21 +92,14 @@ void print_table(const experiments::CalibrateResult& r, fmt::memory_buffer& out)
 }
 
 void add_calibrate_command(Registry& reg) {
-  const auto& spec = experiments::calibrate_spec();
-  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
-  add_json_flag(sub, *opts);
-  reg.on_run(sub, [=, &spec] {
-    opts->apply(*args);
+  add_spec_command(reg, experiments::calibrate_spec(), [](const experiments::CalibrateConfig& c,
+                                                          const CommandOptions& opts, const experiments::Args&) {
     // Every check before the fit: --write-model's target among them.
-    const auto r = experiments::run_calibrate(spec.config(*args));
+    const auto r = experiments::run_calibrate(c);
     if (r.out_of_range_rows > 0)
       std::cerr << "armkin: warning: " << r.out_of_range_rows
                 << " rows have angles outside the joint limits (kept with --allow-out-of-range)\n";
-    if (opts->json)
-      print_json(to_json(r, flag_spelling));
-    else
-      print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
-    return 0;
+    return emit_json_or_table(opts.json, to_json(r, flag_spelling), [&](fmt::memory_buffer& out) { print_table(r, out); });
   });
 }
 

@@ -19,15 +19,11 @@ void add_ik_command(Registry& reg) {
   const auto& spec = ex::ik_spec();
   // Values that another would silently override are refused by the spec's check (the words
   // Python gives too).
-  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
-  add_json_flag(sub, *opts);
-  reg.on_run(sub, [=, &spec] {
-    opts->apply(*args);
-    const ex::IkConfig c = spec.config(*args);
+  add_spec_command(reg, spec, [&spec](const ex::IkConfig& c, const CommandOptions& opts, const ex::Args&) {
     const ex::IkRunResult r = spec.run(c);
     // One target not solved: exit code 1 (the batch's "status" is a list).
     const int code = r.mode == ex::IkMode::kSingle && r.single.ik.status != IkStatus::kSolved ? 1 : 0;
-    if (opts->json) {
+    if (opts.json) {
       print_json(spec.json(r, c));
     } else if (r.mode == ex::IkMode::kSingle) {
       print_text([&](fmt::memory_buffer& out) { print_table(r.single, out); });

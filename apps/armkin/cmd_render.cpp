@@ -30,16 +30,9 @@ void print_table(const experiments::PictureResult& r, fmt::memory_buffer& out) {
 
 void add_render_command(Registry& reg) {
   const auto& spec = experiments::render_spec();
-  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
-  add_json_flag(sub, *opts);
-  reg.on_run(sub, [=, &spec] {
-    opts->apply(*args);
-    const experiments::PictureResult r = spec.run(spec.config(*args));
-    if (opts->json)
-      print_json(to_json(r));
-    else
-      print_text([&](fmt::memory_buffer& out) { print_table(r, out); });
-    return 0;
+  add_spec_command(reg, spec, [&spec](const experiments::PictureConfig& c, const CommandOptions& opts, const experiments::Args&) {
+    const experiments::PictureResult r = spec.run(c);
+    return emit_json_or_table(opts.json, to_json(r), [&](fmt::memory_buffer& out) { print_table(r, out); });
   });
 }
 

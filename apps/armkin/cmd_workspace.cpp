@@ -19,11 +19,7 @@ namespace armkin::cli {
 
 void add_workspace_command(Registry& reg) {
   const auto& spec = experiments::workspace_spec();
-  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
-  add_json_flag(sub, *opts);
-  reg.on_run(sub, [=, &spec] {
-    opts->apply(*args);
-    experiments::WorkspaceConfig cfg = spec.config(*args);
+  add_spec_command(reg, spec, [&spec](experiments::WorkspaceConfig cfg, const CommandOptions& opts, const experiments::Args&) {
     const bool timing = cfg.timing;
     const experiments::WorkspaceResult r = [&cfg, &spec] {
       Progress progress;  // the one progress display: silent unless stderr is a terminal; gone before the output
@@ -32,11 +28,7 @@ void add_workspace_command(Registry& reg) {
       cfg.progress = nullptr;
       return result;
     }();
-    if (opts->json)
-      print_json(to_json(r, timing));
-    else
-      print_text([&](fmt::memory_buffer& o) { print_table(r, o, timing); });
-    return 0;
+    return emit_json_or_table(opts.json, to_json(r, timing), [&](fmt::memory_buffer& o) { print_table(r, o, timing); });
   });
 }
 

@@ -53,4 +53,28 @@ std::map<std::string, CLI::Option*> add_declared_command(Registry& reg, const ex
   return options;
 }
 
+// A declared experiment's subcommand that prints its own way: the chain options, the declared
+// ones and --json; when it runs, body(config, opts, args) gets the spec's config read from the
+// values typed (every check of the spec done) and returns the exit code.
+template <class Spec, class Body>
+CLI::App* add_spec_command(Registry& reg, const Spec& spec, Body body) {
+  const auto [sub, args, opts, options] = add_declared_subcommand(reg, spec.params());
+  add_json_flag(sub, *opts);
+  reg.on_run(sub, [=, &spec] {
+    opts->apply(*args);
+    return body(spec.config(*args), *opts, *args);
+  });
+  return sub;
+}
+
+// The result as JSON with --json, else the table that table(out) writes.
+template <class Table>
+int emit_json_or_table(bool json, const nlohmann::json& j, Table table) {
+  if (json)
+    print_json(j);
+  else
+    print_text([&](fmt::memory_buffer& out) { table(out); });
+  return 0;
+}
+
 }  // namespace armkin::cli

@@ -2,14 +2,31 @@
 and the CLI give the same one-line message, except that the CLI's names the flag where Python's
 names the parameter (the experiments layer writes it once, armkin/experiments/params.hpp); and user
 text that reads like a parameter is printed as typed."""
+import atexit
 import os
 import re
+import shutil
 import tempfile
 
 import pytest
 
 import armkin.experiments as ex
 from conftest import ROOT, run_cli
+
+# The folder outputs' bad targets (lesson's and workspace's out; the one writer's rule, armkin/files.hpp):
+# a FIFO, a device, a file where a folder is wanted, a missing parent, and a file of the report
+# that is the model itself. Both faces refuse them before any work, naming out (and model).
+FILES = tempfile.mkdtemp(prefix="armkin-parity-files-")
+atexit.register(shutil.rmtree, FILES, True)  # the suite leaves nothing behind
+SO101 = os.path.join(ROOT, "models", "so101", "scene.xml")
+os.mkfifo(os.path.join(FILES, "fifo"))
+open(os.path.join(FILES, "plain"), "w").close()
+os.mkdir(os.path.join(FILES, "rep"))
+os.symlink(SO101, os.path.join(FILES, "rep", "results.json"))
+os.mkdir(os.path.join(FILES, "maps"))
+os.symlink(SO101, os.path.join(FILES, "maps", "workspace_side.svg"))
+BAD_FOLDERS = [os.path.join(FILES, "fifo"), "/dev/null", os.path.join(FILES, "plain"),
+               os.path.join(FILES, "missing", "report"), os.path.join(FILES, "plain", "report")]
 
 # (CLI words, Python call, the parameters the message names)
 CASES = [

@@ -127,20 +127,6 @@ class ParamError : public InputError {
   std::string marked_;
 };
 
-// Runs f; an InputError it throws whose message names a parameter by its mark (the one writer's,
-// armkin/files.hpp, given "{out}"_marks for its flag) becomes a ParamError, so that each face
-// spells it; the rest of the message (a user's path) is kept as written.
-template <class F>
-auto in_param_words(F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const ParamError&) {
-    throw;
-  } catch (const InputError& e) {
-    throw ParamError::exact(e.what());
-  }
-}
-
 // How a face spells a parameter: given its declaration (every declaration is searched for the
 // marked name; a Param holding only the name when none declares it).
 using ParamSpelling = std::function<std::string(const Param&)>;
@@ -247,7 +233,8 @@ decltype(auto) of_param(const std::string& name, F&& check) {
 }
 
 // The one writer's words (armkin/files.hpp), given the parameter's mark as their flag ("{out}
-// '/x/a.png': the folder ..."), as a ParamError.
+// '/x/a.png': the folder ..."), as a ParamError, so that each face spells the parameter; the rest
+// of the message (a user's path) is kept as written.
 template <class F>
 decltype(auto) as_param(F&& f) {
   try {

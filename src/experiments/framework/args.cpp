@@ -124,7 +124,12 @@ std::string printable(const std::string& s) {
 }
 
 std::string quoted(const std::string& s) {
-  return "'" + printable(s.substr(0, 40)) + (s.size() > 40 ? "..." : "") + "'";
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "'" + std::string&&.
+  std::string out = "'";
+  out += printable(s.substr(0, 40));
+  if (s.size() > 40) out += "...";
+  out += '\'';
+  return out;
 }
 
 std::vector<std::string> split_names(const std::string& text) {

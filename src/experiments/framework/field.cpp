@@ -20,7 +20,10 @@ std::string default_text(const std::string& v) { return v; }
 
 std::string default_text(const std::vector<double>& v) {
   std::string out;
-  for (size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + default_text(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) out += ',';
+    out += default_text(v[i]);
+  }
   return out;
 }
 

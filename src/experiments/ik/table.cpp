@@ -22,7 +22,7 @@ namespace {
 const char* kAxisNames[] = {"x", "y", "z"};
 
 std::string vec3(const Vec3& v, int digits = 4) {
-  return "(" + num(v[0], digits) + ", " + num(v[1], digits) + ", " + num(v[2], digits) + ")";
+  return fmt::format("({}, {}, {})", num(v[0], digits), num(v[1], digits), num(v[2], digits));
 }
 }  // namespace
 

@@ -523,8 +523,8 @@ constexpr const char* kReportFiles[] = {
     "report.html",     "report.md",      "results.json"};
 
 fs::path prepare_report_dir(const std::string& out, const std::vector<InputFile>& inputs) {
-  const fs::path dir = in_param_words([&] { return prepare_out_dir("{out}"_marks, out); });
-  for (const char* file : kReportFiles) in_param_words([&] { check_output_target(dir / file, "{out}"_marks, inputs); });
+  const fs::path dir = as_param([&] { return prepare_out_dir("{out}"_marks, out); });
+  for (const char* file : kReportFiles) as_param([&] { check_output_target(dir / file, "{out}"_marks, inputs); });
   std::error_code ec;
   fs::remove(dir / "results.json", ec);
   return dir;
@@ -536,7 +536,7 @@ void write_report(const fs::path& dir, const Built& built, const nlohmann::json&
   auto write = [&](const std::string& file, const std::string& bytes) {
     if (std::find(std::begin(kReportFiles), std::end(kReportFiles), file) == std::end(kReportFiles))
       throw std::logic_error("report file " + file + " is not in kReportFiles");
-    in_param_words([&] { write_output_file(dir / file, bytes, "{out}"_marks, inputs); });
+    as_param([&] { write_output_file(dir / file, bytes, "{out}"_marks, inputs); });
   };
   for (const auto& f : report.overview) write(f.file, svg::as_file(f.svg));
   for (const auto& s : report.sections)
@@ -552,7 +552,7 @@ double hundredths(double s) { return std::round(s * 100) / 100; }
 
 LessonRun run_lesson_report(const LessonConfig& config) {
   const std::string model = config.model.empty() ? mj::default_model_path() : config.model;
-  const std::vector<InputFile> inputs = in_param_words([&] { return model_input_files("{model}"_marks, model); });
+  const std::vector<InputFile> inputs = as_param([&] { return model_input_files("{model}"_marks, model); });
   LessonRun out;
   out.dir = prepare_report_dir(config.out, inputs);
   const auto t0 = Clock::now();

@@ -158,9 +158,9 @@ WorkspaceResult run_workspace(const WorkspaceConfig& config) {
   std::vector<InputFile> inputs;
   if (config.out) {
     const std::string model = config.model.empty() ? mj::default_model_path() : config.model;
-    inputs = in_param_words([&] { return model_input_files("{model}"_marks, model); });
-    dir = in_param_words([&] { return prepare_out_dir("{out}"_marks, *config.out); });
-    for (const char* file : kWorkspaceFiles) in_param_words([&] { check_output_target(dir / file, "{out}"_marks, inputs); });
+    inputs = as_param([&] { return model_input_files("{model}"_marks, model); });
+    dir = as_param([&] { return prepare_out_dir("{out}"_marks, *config.out); });
+    for (const char* file : kWorkspaceFiles) as_param([&] { check_output_target(dir / file, "{out}"_marks, inputs); });
   }
   const mj::Arm arm = mj::load_arm(config.model, config.chain);
   WorkspaceResult r;
@@ -175,7 +175,7 @@ WorkspaceResult run_workspace(const WorkspaceConfig& config) {
   if (config.out) {
     const std::string views[] = {svg::workspace_top(r), svg::workspace_side(r)};
     for (int k = 0; k < 2; ++k)
-      in_param_words([&] { write_output_file(dir / kWorkspaceFiles[k], svg::as_file(views[k]), "{out}"_marks, inputs); });
+      as_param([&] { write_output_file(dir / kWorkspaceFiles[k], svg::as_file(views[k]), "{out}"_marks, inputs); });
   }
   return r;
 }
