@@ -59,16 +59,5 @@ TEST(Parse, Seed) {
   EXPECT_EQ(error_of([] { parse_seed("1e3"); }), msg + "'1e3'");
 }
 
-TEST(Parse, ReadableNumbers) {
-  EXPECT_EQ(num(0.2), "0.2000");
-  EXPECT_EQ(num(0), "0.0000");
-  EXPECT_EQ(num(-123456.7, 1), "-123456.7");
-  EXPECT_EQ(num(1e300), "1.0000e+300");
-  EXPECT_EQ(num(1e-7), "1.0000e-07");
-  EXPECT_EQ(num(NAN), "nan");
-  EXPECT_EQ(num(-INFINITY), "-inf");
-  EXPECT_LE(num(-1.7e308).size(), 12u);
-}
-
 }  // namespace
 }  // namespace armkin::cli

@@ -53,6 +53,20 @@ TEST(Text, MessageNumbersAreShortestRoundTrip) {
 enum class Colour { kRed, kGreen, kBlue };
 constexpr EnumName<Colour> kColours[] = {{Colour::kRed, "red"}, {Colour::kGreen, "green", "the grass"}};
 
+// The tables' fixed, readable numbers, and their millimetres.
+TEST(Text, ReadableNumbers) {
+  EXPECT_EQ(format_readable(0.2), "0.2000");
+  EXPECT_EQ(format_readable(0), "0.0000");
+  EXPECT_EQ(format_readable(-123456.7, 1), "-123456.7");
+  EXPECT_EQ(format_readable(1e300), "1.0000e+300");
+  EXPECT_EQ(format_readable(1e-7), "1.0000e-07");
+  EXPECT_EQ(format_readable(NAN), "nan");
+  EXPECT_EQ(format_readable(-INFINITY), "-inf");
+  EXPECT_LE(format_readable(-1.7e308).size(), 12u);
+  EXPECT_EQ(format_mm(0.00022), "0.22 mm");
+  EXPECT_EQ(format_mm(0.0123456, 4), "12.3456 mm");
+}
+
 TEST(Text, EnumNamesComeFromOneTable) {
   EXPECT_STREQ(name_of(kColours, Colour::kGreen), "green");
   EXPECT_STREQ(name_of(kColours, Colour::kBlue), "?");  // not in the table

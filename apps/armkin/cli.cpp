@@ -79,6 +79,4 @@ void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
 
 std::string sci(double v, int digits) { return format_sci(v, digits); }
 
-std::string mm(double metres, int digits) { return format_mm(metres, digits); }
-
 }  // namespace armkin::cli

@@ -114,7 +114,5 @@ void print_json(const nlohmann::json& j);
 
 // "1.23e-16" style, for magnitudes that span many decades.
 std::string sci(double v, int digits = 2);
-// A millimetre figure: "0.22 mm".
-std::string mm(double metres, int digits = 2);
 
 }  // namespace armkin::cli

@@ -33,7 +33,7 @@ void print_table(const experiments::CalibrateResult& r, fmt::memory_buffer& out)
   fmt::format_to(std::back_inserter(out), "  model   {}\n", r.model);
   if (r.simulated)
     fmt::format_to(std::back_inserter(out), "  data    simulated: errors at --params {}, noise {} per axis (seed {})\n", experiments::to_string(r.simulate_params),
-               mm(r.noise_m, 3), r.seed);
+               format_mm(r.noise_m, 3), r.seed);
   else
     fmt::format_to(std::back_inserter(out), "  data    {}\n", r.data);
   fmt::format_to(std::back_inserter(out), "  rows    {} fitted, {} held out (seed {})\n", r.rows, r.holdout_rows, r.seed);
@@ -64,7 +64,7 @@ void print_table(const experiments::CalibrateResult& r, fmt::memory_buffer& out)
     if (g.rows == 0)
       fmt::format_to(std::back_inserter(out), "  {:<22} {:>12} {:>12}\n", name, "-", "-");
     else
-      fmt::format_to(std::back_inserter(out), "  {:<22} {:>12} {:>12}\n", name, mm(g.median_m, 4), mm(g.worst_m, 4));
+      fmt::format_to(std::back_inserter(out), "  {:<22} {:>12} {:>12}\n", name, format_mm(g.median_m, 4), format_mm(g.worst_m, 4));
   };
   row("before, fitted rows", r.before);
   row("after, fitted rows", r.after);
@@ -78,14 +78,14 @@ void print_table(const experiments::CalibrateResult& r, fmt::memory_buffer& out)
     fmt::format_to(std::back_inserter(out), "\n  poses needed (fresh poses, {} test poses against the truth)\n", experiments::kSweepTestPoses);
     for (const auto& s : r.sweep) {
       if (s.fitted)
-        fmt::format_to(std::back_inserter(out), "    N = {:<3}  median {}  worst {}\n", s.poses, mm(s.median_m, 4), mm(s.worst_m, 4));
+        fmt::format_to(std::back_inserter(out), "    N = {:<3}  median {}  worst {}\n", s.poses, format_mm(s.median_m, 4), format_mm(s.worst_m, 4));
       else
         fmt::format_to(std::back_inserter(out), "    N = {:<3}  fewer poses than identifiable parameters\n", s.poses);
     }
     if (r.poses_needed > 0)
-      fmt::format_to(std::back_inserter(out), "    {} poses give a held-out error under {} against the truth\n", r.poses_needed, mm(experiments::kSweepTargetM, 1));
+      fmt::format_to(std::back_inserter(out), "    {} poses give a held-out error under {} against the truth\n", r.poses_needed, format_mm(experiments::kSweepTargetM, 1));
     else
-      fmt::format_to(std::back_inserter(out), "    no size up to {} gives a held-out error under {}\n", experiments::kSweepSizes[3], mm(experiments::kSweepTargetM, 1));
+      fmt::format_to(std::back_inserter(out), "    no size up to {} gives a held-out error under {}\n", experiments::kSweepSizes[3], format_mm(experiments::kSweepTargetM, 1));
   }
   if (!r.written_model.empty())
     fmt::format_to(std::back_inserter(out), "\n  calibrated model written to {}\n", r.written_model);

@@ -5,6 +5,7 @@
 
 #include <numbers>
 
+#include "armkin/text.hpp"
 #include "armkin/experiments/framework/spec.hpp"
 #include "armkin/experiments/model_diff.hpp"
 #include "armkin/mujoco/model_file.hpp"
@@ -25,17 +26,17 @@ void print_table(const experiments::ModelDiffResult& r) {
   fmt::print("  A  {}  (frame {})\n  B  {}  (frame {})\n", r.model_a, r.frame_a, r.model_b, r.frame_b);
   fmt::print("  poses {} within the limits of both (seed {})\n", r.poses, r.seed);
   fmt::print("\n  raw gap of the tool frames\n");
-  fmt::print("  tool point  median {}  worst {} (pose {})\n", mm(r.raw.median_m, 3), mm(r.raw.worst_m, 3), r.raw.worst_pose);
+  fmt::print("  tool point  median {}  worst {} (pose {})\n", format_mm(r.raw.median_m, 3), format_mm(r.raw.worst_m, 3), r.raw.worst_pose);
   fmt::print("  tool rotation worst {:.3f} deg\n", r.raw.worst_rotation_deg);
   fmt::print("\n  joint by joint, bases aligned (worst over the poses)\n");
   fmt::print("  {:<28} {:>12} {:>12}  {:>20}  {:>20}\n", "joint (A / B)", "anchor", "axis deg", "range A rad", "range B rad");
   for (const auto& row : r.joints) {
     const std::string name = row.a == row.b ? row.a : row.a + " / " + row.b;
-    fmt::print("  {:<28} {:>12} {:>12.5f}  {:>20}  {:>20}{}\n", name, mm(row.anchor_gap_m, 4), row.axis_gap_deg,
+    fmt::print("  {:<28} {:>12} {:>12.5f}  {:>20}  {:>20}{}\n", name, format_mm(row.anchor_gap_m, 4), row.axis_gap_deg,
                fmt::format("{:.4f} {:.4f}", row.range_a[0], row.range_a[1]),
                fmt::format("{:.4f} {:.4f}", row.range_b[0], row.range_b[1]), row.diverges ? "  <- diverges" : "");
   }
-  fmt::print("  {:<28} {:>12} {:>12.5f}{}\n", "tool frame", mm(r.tool_gap_m, 4), r.tool_rotation_gap_deg,
+  fmt::print("  {:<28} {:>12} {:>12.5f}{}\n", "tool frame", format_mm(r.tool_gap_m, 4), r.tool_rotation_gap_deg,
              r.tool_diverges ? "  <- diverges" : "");
   fmt::print("  first divergence: {}\n",
              r.first_divergence.empty() ? "none (all within rounding)"
@@ -69,11 +70,11 @@ void print_table(const experiments::ModelDiffResult& r) {
       fmt::print("    {}{}\n", u.meaning,
                  u.has_combined ? fmt::format("; combined {:.5f} deg, reported in {}", u.combined * kDeg, u.combined_in) : "");
     }
-    fmt::print("  after the fit: median {}  worst {}  rotation {:.2e} deg\n", mm(r.after_fit.median_m, 4),
-               mm(r.after_fit.worst_m, 4), r.after_fit.worst_rotation_deg);
+    fmt::print("  after the fit: median {}  worst {}  rotation {:.2e} deg\n", format_mm(r.after_fit.median_m, 4),
+               format_mm(r.after_fit.worst_m, 4), r.after_fit.worst_rotation_deg);
     if (r.link.present)
       fmt::print("  with body {}'s offset fitted too: shift ({:.4f}, {:.4f}, {:.4f}) mm, worst {}\n", r.link.body,
-                 r.link.shift_m[0] * 1e3, r.link.shift_m[1] * 1e3, r.link.shift_m[2] * 1e3, mm(r.link.after_worst_m, 6));
+                 r.link.shift_m[0] * 1e3, r.link.shift_m[1] * 1e3, r.link.shift_m[2] * 1e3, format_mm(r.link.after_worst_m, 6));
   }
   fmt::print("\n  verdict: {}\n", experiments::render_marked(r.verdict, flag_spelling));
 }

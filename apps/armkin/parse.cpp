@@ -56,6 +56,4 @@ uint64_t parse_seed(const std::string& text) {
   return as_flag("--seed", [&](const std::string& name) { return experiments::parse_seed(text, name); });
 }
 
-std::string num(double v, int digits) { return format_readable(v, digits); }
-
 }  // namespace armkin::cli

@@ -37,8 +37,4 @@ experiments::IkDirection parse_direction(const std::string& text);
 // (including a value out of range, which strtoull would clamp).
 uint64_t parse_seed(const std::string& text);
 
-// A number in a fixed, readable form of bounded length: "0.2000" (fixed with `digits` decimals)
-// for magnitudes from 1e-3 to 1e6, "1.0000e+300" beyond them, "nan"/"inf"/"-inf" for non-finite.
-std::string num(double v, int digits = 4);
-
 }  // namespace armkin::cli

@@ -19,10 +19,10 @@ std::string format_g(double v, int precision = 6);
 std::string format_fixed(double v, int digits);
 std::string format_sci(double v, int digits);
 // A length in millimetres from metres: "0.22 mm".
-std::string format_mm(double metres, int digits);
+std::string format_mm(double metres, int digits = 2);
 // A fixed, readable form of bounded length: "0.2000" (fixed, `digits` decimals) for magnitudes from
 // 1e-3 to 1e6, "1.0000e+300" beyond them, "nan"/"inf"/"-inf" for non-finite (the tables' num).
-std::string format_readable(double v, int digits);
+std::string format_readable(double v, int digits = 4);
 
 // One row of an enum's name table; the note, when there is one, follows the name in the error's
 // list ("home (the model's qpos0)").

@@ -14,15 +14,13 @@ namespace armkin::experiments {
 namespace {
 // The tables' number forms (armkin/text.hpp).
 std::string sci(double v, int digits = 2) { return format_sci(v, digits); }
-std::string mm(double metres, int digits = 2) { return format_mm(metres, digits); }
-std::string num(double v, int digits = 4) { return format_readable(v, digits); }
 }  // namespace
 
 namespace {
 const char* kAxisNames[] = {"x", "y", "z"};
 
 std::string vec3(const Vec3& v, int digits = 4) {
-  return fmt::format("({}, {}, {})", num(v[0], digits), num(v[1], digits), num(v[2], digits));
+  return fmt::format("({}, {}, {})", format_readable(v[0], digits), format_readable(v[1], digits), format_readable(v[2], digits));
 }
 }  // namespace
 
@@ -59,7 +57,7 @@ void print_table(const experiments::IkBatchResult& r, fmt::memory_buffer& out) {
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "targets", r.run.count);
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "targets solved", r.solved);
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "median iterations", fmt::format("{:g}", r.median_iterations));
-  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "median residual", r.median_residual_m >= 1e-6 ? mm(r.median_residual_m, 3)
+  fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "median residual", r.median_residual_m >= 1e-6 ? format_mm(r.median_residual_m, 3)
                                                                                  : sci(r.median_residual_m) + " m");
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "worst residual", sci(r.worst_residual_m) + " m");
   fmt::format_to(std::back_inserter(out), "  {:<34} {:>12}\n", "targets below the floor (z < 0)", r.below_floor);

@@ -15,7 +15,6 @@ namespace armkin::experiments {
 namespace {
 // The tables' number forms (armkin/text.hpp).
 std::string sci(double v, int digits = 2) { return format_sci(v, digits); }
-std::string mm(double metres, int digits = 2) { return format_mm(metres, digits); }
 }  // namespace
 
 namespace {
@@ -24,7 +23,7 @@ namespace {
 // "-" for an empty group or a figure that is not available.
 std::string gap_mm(double m) {
   if (!std::isfinite(m)) return "-";
-  return m < 1e-6 && m != 0 ? format_sci(m * 1e3, 1) + " mm" : mm(m, 3);
+  return m < 1e-6 && m != 0 ? format_sci(m * 1e3, 1) + " mm" : format_mm(m, 3);
 }
 
 // A ratio to three decimals, "-" when there is none.
